@@ -1,0 +1,256 @@
+//! Small 3-D vector and matrix types over any [`Scalar`], and the rigid
+//! transforms (`f64` constants) that describe a model's geometry.
+
+use crate::scalar::{exact_sin_cos, Scalar};
+
+/// A 3-vector `(x, y, z)`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Vec3<S>(pub [S; 3]);
+
+/// A 3×3 matrix, row-major: `m.0[row][col]`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Mat3<S>(pub [[S; 3]; 3]);
+
+/// A symmetric 3×3 matrix stored as its six distinct entries
+/// `[xx, xy, xz, yy, yz, zz]` (an inertia tensor).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Sym3<S>(pub [S; 6]);
+
+impl<S: Scalar> Vec3<S> {
+    /// `(0, 0, 0)`.
+    pub fn zero() -> Self {
+        Vec3([S::zero(), S::zero(), S::zero()])
+    }
+    /// A constant vector.
+    pub fn constant(v: [f64; 3]) -> Self {
+        Vec3(v.map(S::from_f64))
+    }
+    /// `self + o`.
+    pub fn add(&self, o: &Self) -> Self {
+        let [a, b, c] = &self.0;
+        let [x, y, z] = &o.0;
+        Vec3([a.clone() + x.clone(), b.clone() + y.clone(), c.clone() + z.clone()])
+    }
+    /// `self - o`.
+    pub fn sub(&self, o: &Self) -> Self {
+        let [a, b, c] = &self.0;
+        let [x, y, z] = &o.0;
+        Vec3([a.clone() - x.clone(), b.clone() - y.clone(), c.clone() - z.clone()])
+    }
+    /// `s · self`.
+    pub fn scale(&self, s: &S) -> Self {
+        Vec3(self.0.clone().map(|x| s.clone() * x))
+    }
+    /// `self · o`.
+    pub fn dot(&self, o: &Self) -> S {
+        let [a, b, c] = &self.0;
+        let [x, y, z] = &o.0;
+        a.clone() * x.clone() + b.clone() * y.clone() + c.clone() * z.clone()
+    }
+    /// `self × o`.
+    pub fn cross(&self, o: &Self) -> Self {
+        let [a, b, c] = &self.0;
+        let [x, y, z] = &o.0;
+        Vec3([
+            b.clone() * z.clone() - c.clone() * y.clone(),
+            c.clone() * x.clone() - a.clone() * z.clone(),
+            a.clone() * y.clone() - b.clone() * x.clone(),
+        ])
+    }
+}
+
+impl<S: Scalar> Mat3<S> {
+    /// The identity.
+    pub fn identity() -> Self {
+        Mat3::constant(IDENTITY)
+    }
+    /// A constant matrix.
+    pub fn constant(m: [[f64; 3]; 3]) -> Self {
+        Mat3(m.map(|row| row.map(S::from_f64)))
+    }
+    /// `self · v`.
+    pub fn mul_vec(&self, v: &Vec3<S>) -> Vec3<S> {
+        Vec3(std::array::from_fn(|i| Vec3(self.0[i].clone()).dot(v)))
+    }
+    /// `selfᵀ · v`.
+    pub fn tr_mul_vec(&self, v: &Vec3<S>) -> Vec3<S> {
+        self.transpose().mul_vec(v)
+    }
+    /// `selfᵀ`.
+    pub fn transpose(&self) -> Self {
+        Mat3(std::array::from_fn(|i| std::array::from_fn(|j| self.0[j][i].clone())))
+    }
+    /// `self · o`.
+    pub fn mul(&self, o: &Self) -> Self {
+        let ot = o.transpose();
+        Mat3(std::array::from_fn(|i| {
+            std::array::from_fn(|j| Vec3(self.0[i].clone()).dot(&Vec3(ot.0[j].clone())))
+        }))
+    }
+}
+
+impl<S: Scalar> Sym3<S> {
+    /// A constant symmetric matrix `[xx, xy, xz, yy, yz, zz]`.
+    pub fn constant(m: [f64; 6]) -> Self {
+        Sym3(m.map(S::from_f64))
+    }
+    /// The zero matrix.
+    pub fn zero() -> Self {
+        Sym3::constant([0.0; 6])
+    }
+    fn at(&self, i: usize, j: usize) -> S {
+        const IDX: [[usize; 3]; 3] = [[0, 1, 2], [1, 3, 4], [2, 4, 5]];
+        self.0[IDX[i][j]].clone()
+    }
+    /// `self · v`.
+    pub fn mul_vec(&self, v: &Vec3<S>) -> Vec3<S> {
+        Vec3(std::array::from_fn(|i| {
+            self.at(i, 0) * v.0[0].clone()
+                + self.at(i, 1) * v.0[1].clone()
+                + self.at(i, 2) * v.0[2].clone()
+        }))
+    }
+    /// `self + o`.
+    pub fn add(&self, o: &Self) -> Self {
+        Sym3(std::array::from_fn(|k| self.0[k].clone() + o.0[k].clone()))
+    }
+    /// `R · self · Rᵀ`: the tensor re-expressed in the frame whose axes are
+    /// the columns of... i.e. `I_parent = R I_child Rᵀ` for `v_parent = R v_child`.
+    pub fn rotate(&self, r: &Mat3<S>) -> Self {
+        // A = R·S (full), then only the six upper entries of A·Rᵀ.
+        let a: [[S; 3]; 3] = std::array::from_fn(|i| {
+            std::array::from_fn(|j| {
+                r.0[i][0].clone() * self.at(0, j)
+                    + r.0[i][1].clone() * self.at(1, j)
+                    + r.0[i][2].clone() * self.at(2, j)
+            })
+        });
+        let e = |i: usize, j: usize| Vec3(a[i].clone()).dot(&Vec3(r.0[j].clone()));
+        Sym3([e(0, 0), e(0, 1), e(0, 2), e(1, 1), e(1, 2), e(2, 2)])
+    }
+    /// `m (|p|² E − p pᵀ) + 2 (p·h) E − (p hᵀ + h pᵀ)`: the change of a body's
+    /// rotational inertia about a point when that point moves by `−p`
+    /// (`h` is the first moment of mass about the old point, `m` the mass).
+    pub fn shift(m: &S, p: &Vec3<S>, h: &Vec3<S>) -> Self {
+        let pp = p.dot(p);
+        let ph = p.dot(h);
+        let diag = m.clone() * pp + S::from_f64(2.0) * ph;
+        let e = |i: usize, j: usize| {
+            let off = m.clone() * p.0[i].clone() * p.0[j].clone()
+                + p.0[i].clone() * h.0[j].clone()
+                + h.0[i].clone() * p.0[j].clone();
+            if i == j {
+                diag.clone() - off
+            } else {
+                -off
+            }
+        };
+        Sym3([e(0, 0), e(0, 1), e(0, 2), e(1, 1), e(1, 2), e(2, 2)])
+    }
+}
+
+/// The 3×3 identity.
+pub const IDENTITY: [[f64; 3]; 3] = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
+
+/// A constant rigid transform: `x_parent = rot · x_child + trans`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Iso {
+    /// Rotation, row-major; its columns are the child axes in the parent frame.
+    pub rot: [[f64; 3]; 3],
+    /// Origin of the child frame in the parent frame (m).
+    pub trans: [f64; 3],
+}
+
+impl Iso {
+    /// The identity transform.
+    pub const IDENTITY: Iso = Iso { rot: IDENTITY, trans: [0.0; 3] };
+
+    /// A pure translation.
+    pub fn translation(t: [f64; 3]) -> Self {
+        Iso { rot: IDENTITY, trans: t }
+    }
+    /// `Rot_x(angle)`, exact at multiples of π/2.
+    pub fn rot_x(angle: f64) -> Self {
+        let (s, c) = exact_sin_cos(angle);
+        Iso { rot: [[1.0, 0.0, 0.0], [0.0, c, -s], [0.0, s, c]], trans: [0.0; 3] }
+    }
+    /// `Rot_y(angle)`, exact at multiples of π/2.
+    pub fn rot_y(angle: f64) -> Self {
+        let (s, c) = exact_sin_cos(angle);
+        Iso { rot: [[c, 0.0, s], [0.0, 1.0, 0.0], [-s, 0.0, c]], trans: [0.0; 3] }
+    }
+    /// `Rot_z(angle)`, exact at multiples of π/2.
+    pub fn rot_z(angle: f64) -> Self {
+        let (s, c) = exact_sin_cos(angle);
+        Iso { rot: [[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]], trans: [0.0; 3] }
+    }
+    /// URDF's `<origin xyz rpy>`: `Trans(xyz) · Rot_z(yaw) · Rot_y(pitch) · Rot_x(roll)`.
+    pub fn from_xyz_rpy(xyz: [f64; 3], rpy: [f64; 3]) -> Self {
+        Iso::translation(xyz)
+            .then(&Iso::rot_z(rpy[2]))
+            .then(&Iso::rot_y(rpy[1]))
+            .then(&Iso::rot_x(rpy[0]))
+    }
+    /// `self · o` (first `self`, then `o` in the moved frame).
+    pub fn then(&self, o: &Iso) -> Iso {
+        let rot = std::array::from_fn(|i| {
+            std::array::from_fn(|j| (0..3).map(|k| self.rot[i][k] * o.rot[k][j]).sum())
+        });
+        let trans = std::array::from_fn(|i| {
+            self.trans[i] + (0..3).map(|k| self.rot[i][k] * o.trans[k]).sum::<f64>()
+        });
+        Iso { rot, trans }
+    }
+    /// The rotation applied to a vector.
+    pub fn rotate(&self, v: [f64; 3]) -> [f64; 3] {
+        std::array::from_fn(|i| (0..3).map(|k| self.rot[i][k] * v[k]).sum())
+    }
+    /// The transform applied to a point.
+    pub fn apply(&self, v: [f64; 3]) -> [f64; 3] {
+        let r = self.rotate(v);
+        std::array::from_fn(|i| r[i] + self.trans[i])
+    }
+}
+
+/// `R I Rᵀ` for a constant rotation and symmetric tensor `[xx, xy, xz, yy, yz, zz]`.
+pub fn rotate_inertia(rot: &[[f64; 3]; 3], i: [f64; 6]) -> [f64; 6] {
+    Sym3::<f64>(i).rotate(&Mat3(*rot)).0
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn rotate_inertia_matches_full_product() {
+        let r = Iso::rot_x(0.3).then(&Iso::rot_z(-1.1)).rot;
+        let i = [2.0, 0.1, -0.2, 3.0, 0.05, 4.0];
+        let full = |i: [f64; 6]| {
+            [[i[0], i[1], i[2]], [i[1], i[3], i[4]], [i[2], i[4], i[5]]]
+        };
+        let m = Mat3(r).mul(&Mat3(full(i))).mul(&Mat3(r).transpose());
+        let got = full(rotate_inertia(&r, i));
+        for a in 0..3 {
+            for b in 0..3 {
+                assert!((m.0[a][b] - got[a][b]).abs() < 1e-14);
+            }
+        }
+    }
+
+    #[test]
+    fn shift_is_parallel_axis_theorem() {
+        // A point mass m at c (relative to the old point): its inertia about
+        // the old point is m(|c|²E − c cᵀ); about a point at −p it is that
+        // with c + p. shift() must give the difference.
+        let m = 1.7;
+        let c = Vec3([0.3, -0.2, 0.5]);
+        let p = Vec3([-0.4, 0.1, 0.25]);
+        let point = |c: &Vec3<f64>| Sym3::shift(&m, c, &Vec3::zero());
+        let h = c.scale(&m);
+        let expected = point(&c.add(&p));
+        let got = point(&c).add(&Sym3::shift(&m, &p, &h));
+        for k in 0..6 {
+            assert!((expected.0[k] - got.0[k]).abs() < 1e-14, "{k}");
+        }
+    }
+}

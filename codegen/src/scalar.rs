@@ -1,0 +1,96 @@
+//! The narrow scalar trait every recursion is written over.
+//!
+//! The algorithms in [`crate::algo`] are written once, generic over
+//! [`Scalar`]. Run over `f64` they are the recursive reference
+//! implementation; run over [`crate::sym::Sym`] they trace an expression
+//! graph that is simplified and emitted as Rust. The trait asks only for
+//! arithmetic, `sin`, `cos`, `sqrt` and constants, so a symbol type can
+//! implement it (nalgebra's `RealField` would demand comparisons a symbol
+//! cannot answer).
+
+use core::ops::{Add, Div, Mul, Neg, Sub};
+
+/// Arithmetic, trigonometry and constants: all a recursion may ask of a scalar.
+///
+/// Implementations must not be asked to compare values: the recursions
+/// branch on the model's structure (joint kind, axis), never on a scalar.
+pub trait Scalar:
+    Clone
+    + Add<Output = Self>
+    + Sub<Output = Self>
+    + Mul<Output = Self>
+    + Div<Output = Self>
+    + Neg<Output = Self>
+{
+    /// A structural constant of the model (a length, a mass, 0, 1, …).
+    fn from_f64(value: f64) -> Self;
+    /// Sine (argument in radians).
+    fn sin(&self) -> Self;
+    /// Cosine (argument in radians).
+    fn cos(&self) -> Self;
+    /// Square root.
+    fn sqrt(&self) -> Self;
+
+    /// `0`.
+    fn zero() -> Self {
+        Self::from_f64(0.0)
+    }
+    /// `1`.
+    fn one() -> Self {
+        Self::from_f64(1.0)
+    }
+}
+
+impl Scalar for f64 {
+    fn from_f64(value: f64) -> Self {
+        value
+    }
+    fn sin(&self) -> Self {
+        f64::sin(*self)
+    }
+    fn cos(&self) -> Self {
+        f64::cos(*self)
+    }
+    fn sqrt(&self) -> Self {
+        f64::sqrt(*self)
+    }
+}
+
+/// Sine and cosine of a *structural constant* (a D-H twist, an `rpy` angle),
+/// exact at multiples of π/2.
+///
+/// `f64::cos(π/2)` is `6.1e-17`, not `0`; in a symbolic expansion that
+/// turns every structural zero of the model into work. An angle within
+/// `1e-12` rad of a multiple of π/2 is taken to be exactly that multiple,
+/// so its sine and cosine are exactly `0` or `±1`.
+pub fn exact_sin_cos(angle: f64) -> (f64, f64) {
+    let quarter = angle / core::f64::consts::FRAC_PI_2;
+    let k = quarter.round();
+    if (quarter - k).abs() * core::f64::consts::FRAC_PI_2 < 1e-12 {
+        match (k as i64).rem_euclid(4) {
+            0 => (0.0, 1.0),
+            1 => (1.0, 0.0),
+            2 => (0.0, -1.0),
+            _ => (-1.0, 0.0),
+        }
+    } else {
+        (angle.sin(), angle.cos())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::exact_sin_cos;
+    use core::f64::consts::{FRAC_PI_2, PI};
+
+    #[test]
+    fn exact_at_quarter_turns() {
+        assert_eq!(exact_sin_cos(0.0), (0.0, 1.0));
+        assert_eq!(exact_sin_cos(FRAC_PI_2), (1.0, 0.0));
+        assert_eq!(exact_sin_cos(-FRAC_PI_2), (-1.0, 0.0));
+        assert_eq!(exact_sin_cos(PI), (0.0, -1.0));
+        assert_eq!(exact_sin_cos(3.0 * FRAC_PI_2), (-1.0, 0.0));
+        let (s, c) = exact_sin_cos(0.3);
+        assert_eq!((s, c), (0.3f64.sin(), 0.3f64.cos()));
+    }
+}

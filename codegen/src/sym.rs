@@ -1,0 +1,599 @@
+//! The symbolic engine: an expression graph stored as an arena.
+//!
+//! Nodes live in a `Vec<Node>` addressed by [`Id`]; children always come
+//! before parents. Every insertion goes through [`Graph::add_node`], which
+//! first simplifies (constant folding, 0/1 identities, negation folding,
+//! exact trigonometry of constants) and then hash-conses: an equal node
+//! already in the arena is returned instead of a new one, so every common
+//! subexpression exists once. The `HashMap` is only ever looked up, never
+//! iterated, so everything built from the graph is deterministic.
+//!
+//! [`Sym`] is the [`Scalar`] that traces the recursions into a graph.
+
+use crate::scalar::{exact_sin_cos, Scalar};
+use std::cell::RefCell;
+use std::collections::HashMap;
+use std::rc::Rc;
+
+/// Index of a node in a [`Graph`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub struct Id(pub u32);
+
+/// One operation of the expression graph.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Node {
+    /// A constant, stored as its bit pattern (so `Node` can be hashed).
+    Const(u64),
+    /// An input: the `index`-th element of argument `arg`.
+    Input {
+        /// Which argument (0 for `q`, 1 for `qd`, …).
+        arg: u16,
+        /// Element index.
+        index: u16,
+    },
+    /// `a + b`.
+    Add(Id, Id),
+    /// `a − b`.
+    Sub(Id, Id),
+    /// `a · b`.
+    Mul(Id, Id),
+    /// `a / b`.
+    Div(Id, Id),
+    /// `−a`.
+    Neg(Id),
+    /// `sin a`.
+    Sin(Id),
+    /// `cos a`.
+    Cos(Id),
+    /// `√a`.
+    Sqrt(Id),
+}
+
+impl Node {
+    /// The constant's value, if this is one.
+    pub fn constant(&self) -> Option<f64> {
+        match self {
+            Node::Const(bits) => Some(f64::from_bits(*bits)),
+            _ => None,
+        }
+    }
+    /// The children, in order.
+    pub fn children(&self) -> impl Iterator<Item = Id> {
+        let (a, b) = match *self {
+            Node::Const(_) | Node::Input { .. } => (None, None),
+            Node::Add(a, b) | Node::Sub(a, b) | Node::Mul(a, b) | Node::Div(a, b) => (Some(a), Some(b)),
+            Node::Neg(a) | Node::Sin(a) | Node::Cos(a) | Node::Sqrt(a) => (Some(a), None),
+        };
+        a.into_iter().chain(b)
+    }
+}
+
+fn konst(v: f64) -> Node {
+    // Fold −0 into +0 so that the two never make two nodes.
+    Node::Const(if v == 0.0 { 0.0f64.to_bits() } else { v.to_bits() })
+}
+
+/// The expression arena.
+#[derive(Clone, Debug, Default)]
+pub struct Graph {
+    nodes: Vec<Node>,
+    memo: HashMap<Node, Id>,
+}
+
+impl Graph {
+    /// An empty graph.
+    pub fn new() -> Self {
+        Self::default()
+    }
+
+    /// The nodes, children before parents.
+    pub fn nodes(&self) -> &[Node] {
+        &self.nodes
+    }
+
+    /// The node behind an id.
+    pub fn node(&self, id: Id) -> Node {
+        self.nodes[id.0 as usize]
+    }
+
+    /// The constant behind an id, if it is one.
+    pub fn constant(&self, id: Id) -> Option<f64> {
+        self.node(id).constant()
+    }
+
+    fn intern(&mut self, node: Node) -> Id {
+        if let Some(&id) = self.memo.get(&node) {
+            return id;
+        }
+        let id = Id(u32::try_from(self.nodes.len()).expect("expression graph exceeds 2^32 nodes"));
+        self.nodes.push(node);
+        self.memo.insert(node, id);
+        id
+    }
+
+    /// Inserts a constant.
+    pub fn constant_node(&mut self, v: f64) -> Id {
+        self.intern(konst(v))
+    }
+
+    /// Inserts an input.
+    pub fn input(&mut self, arg: u16, index: u16) -> Id {
+        self.intern(Node::Input { arg, index })
+    }
+
+    fn neg_of(&self, id: Id) -> Option<Id> {
+        match self.node(id) {
+            Node::Neg(a) => Some(a),
+            _ => None,
+        }
+    }
+
+    /// Simplifies `node` and inserts it (or finds its equal). The rules,
+    /// applied until none fires:
+    ///
+    /// - constants fold (`sin`/`cos` exactly at multiples of π/2);
+    /// - `x + 0 = x`, `x − 0 = x`, `0 − x = −x`, `x − x = 0`, `x·0 = 0`,
+    ///   `x·1 = x`, `x·(−1) = −x`, `0/x = 0`, `x/1 = x`, `x/c = (1/c)·x`;
+    /// - negation: `−(−x) = x`, `x + (−y) = x − y`, `(−x) + y = y − x`,
+    ///   `x − (−y) = x + y`, `(−x) − y = −(x + y)`, `(−x)·y = −(x·y)`,
+    ///   `c·(−x) = (−c)·x`, `(−x)/y = −(x/y)`, `sin(−x) = −sin x`, `cos(−x) = cos x`;
+    /// - `c₁·(c₂·x) = (c₁c₂)·x`;
+    /// - `+` and `·` are commutative: constants go first, then lower ids.
+    pub fn add_node(&mut self, node: Node) -> Id {
+        use Node::*;
+        let k = |g: &Graph, id: Id| g.constant(id);
+        match node {
+            Add(a, b) => match (k(self, a), k(self, b)) {
+                (Some(x), Some(y)) => self.constant_node(x + y),
+                (Some(z), _) if z == 0.0 => b,
+                (_, Some(z)) if z == 0.0 => a,
+                _ => {
+                    if let Some(nb) = self.neg_of(b) {
+                        return self.add_node(Sub(a, nb));
+                    }
+                    if let Some(na) = self.neg_of(a) {
+                        return self.add_node(Sub(b, na));
+                    }
+                    let (a, b) = self.order(a, b);
+                    self.intern(Add(a, b))
+                }
+            },
+            Sub(a, b) => match (k(self, a), k(self, b)) {
+                (Some(x), Some(y)) => self.constant_node(x - y),
+                (_, Some(z)) if z == 0.0 => a,
+                (Some(z), _) if z == 0.0 => self.add_node(Neg(b)),
+                _ if a == b => self.constant_node(0.0),
+                _ => {
+                    if let Some(nb) = self.neg_of(b) {
+                        return self.add_node(Add(a, nb));
+                    }
+                    if let Some(na) = self.neg_of(a) {
+                        let s = self.add_node(Add(na, b));
+                        return self.add_node(Neg(s));
+                    }
+                    self.intern(Sub(a, b))
+                }
+            },
+            Mul(a, b) => {
+                let (a, b) = self.order(a, b);
+                match (k(self, a), k(self, b)) {
+                    (Some(x), Some(y)) => self.constant_node(x * y),
+                    (Some(z), _) if z == 0.0 => self.constant_node(0.0),
+                    (Some(o), _) if o == 1.0 => b,
+                    (Some(m), _) if m == -1.0 => self.add_node(Neg(b)),
+                    (Some(c), None) => {
+                        if let Some(nb) = self.neg_of(b) {
+                            let c = self.constant_node(-c);
+                            return self.add_node(Mul(c, nb));
+                        }
+                        if let Mul(x, y) = self.node(b) {
+                            if let Some(c2) = self.constant(x) {
+                                let cc = self.constant_node(c * c2);
+                                return self.add_node(Mul(cc, y));
+                            }
+                        }
+                        self.intern(Mul(a, b))
+                    }
+                    _ => match (self.neg_of(a), self.neg_of(b)) {
+                        (Some(na), Some(nb)) => self.add_node(Mul(na, nb)),
+                        (Some(na), None) => {
+                            let m = self.add_node(Mul(na, b));
+                            self.add_node(Neg(m))
+                        }
+                        (None, Some(nb)) => {
+                            let m = self.add_node(Mul(a, nb));
+                            self.add_node(Neg(m))
+                        }
+                        (None, None) => self.intern(Mul(a, b)),
+                    },
+                }
+            }
+            Div(a, b) => match (k(self, a), k(self, b)) {
+                (Some(x), Some(y)) => self.constant_node(x / y),
+                (Some(z), _) if z == 0.0 => self.constant_node(0.0),
+                (_, Some(c)) => {
+                    let inv = self.constant_node(1.0 / c);
+                    self.add_node(Mul(inv, a))
+                }
+                _ => {
+                    if let Some(na) = self.neg_of(a) {
+                        let d = self.add_node(Div(na, b));
+                        return self.add_node(Neg(d));
+                    }
+                    self.intern(Div(a, b))
+                }
+            },
+            Neg(a) => match self.node(a) {
+                Const(_) => self.constant_node(-k(self, a).unwrap_or(0.0)),
+                Neg(x) => x,
+                _ => self.intern(Neg(a)),
+            },
+            Sin(a) => match self.node(a) {
+                Const(_) => self.constant_node(exact_sin_cos(k(self, a).unwrap_or(0.0)).0),
+                Neg(x) => {
+                    let s = self.add_node(Sin(x));
+                    self.add_node(Neg(s))
+                }
+                _ => self.intern(Sin(a)),
+            },
+            Cos(a) => match self.node(a) {
+                Const(_) => self.constant_node(exact_sin_cos(k(self, a).unwrap_or(0.0)).1),
+                Neg(x) => self.add_node(Cos(x)),
+                _ => self.intern(Cos(a)),
+            },
+            Sqrt(a) => match k(self, a) {
+                Some(x) => self.constant_node(x.sqrt()),
+                None => self.intern(Sqrt(a)),
+            },
+            Const(_) | Input { .. } => self.intern(node),
+        }
+    }
+
+    /// Commutative operands: a constant first, otherwise the lower id first.
+    fn order(&self, a: Id, b: Id) -> (Id, Id) {
+        match (self.constant(a), self.constant(b)) {
+            (None, Some(_)) => (b, a),
+            (Some(_), None) => (a, b),
+            _ => (a.min(b), a.max(b)),
+        }
+    }
+
+    /// Evaluates every node; `inputs[arg][index]` supplies the inputs.
+    /// Missing inputs evaluate to NaN.
+    pub fn eval(&self, inputs: &[&[f64]]) -> Vec<f64> {
+        let mut v: Vec<f64> = Vec::with_capacity(self.nodes.len());
+        for node in &self.nodes {
+            let x = |id: Id| v[id.0 as usize];
+            let value = match *node {
+                Node::Const(bits) => f64::from_bits(bits),
+                Node::Input { arg, index } => inputs
+                    .get(arg as usize)
+                    .and_then(|a| a.get(index as usize))
+                    .copied()
+                    .unwrap_or(f64::NAN),
+                Node::Add(a, b) => x(a) + x(b),
+                Node::Sub(a, b) => x(a) - x(b),
+                Node::Mul(a, b) => x(a) * x(b),
+                Node::Div(a, b) => x(a) / x(b),
+                Node::Neg(a) => -x(a),
+                Node::Sin(a) => x(a).sin(),
+                Node::Cos(a) => x(a).cos(),
+                Node::Sqrt(a) => x(a).sqrt(),
+            };
+            v.push(value);
+        }
+        v
+    }
+
+    /// Marks the nodes reachable from `roots` (dead-code elimination).
+    pub fn live(&self, roots: &[Id]) -> Vec<bool> {
+        let mut live = vec![false; self.nodes.len()];
+        for r in roots {
+            live[r.0 as usize] = true;
+        }
+        for i in (0..self.nodes.len()).rev() {
+            if live[i] {
+                for c in self.nodes[i].children() {
+                    live[c.0 as usize] = true;
+                }
+            }
+        }
+        live
+    }
+
+    /// Counts the operations needed to compute `roots`.
+    pub fn op_count(&self, roots: &[Id]) -> OpCount {
+        let live = self.live(roots);
+        let mut ops = OpCount::default();
+        let mut trig_args: Vec<Id> = Vec::new();
+        for (node, _) in self.nodes.iter().zip(&live).filter(|(_, l)| **l) {
+            match *node {
+                Node::Add(..) | Node::Sub(..) => ops.add += 1,
+                Node::Mul(..) => ops.mul += 1,
+                Node::Div(..) => ops.div += 1,
+                Node::Neg(..) => ops.neg += 1,
+                Node::Sqrt(..) => ops.sqrt += 1,
+                Node::Sin(a) | Node::Cos(a) => {
+                    if !trig_args.contains(&a) {
+                        trig_args.push(a);
+                        ops.sin_cos += 1;
+                    }
+                }
+                Node::Const(_) | Node::Input { .. } => {}
+            }
+        }
+        ops
+    }
+}
+
+/// Operation counts of generated code. A `sin` and a `cos` of the same
+/// argument count as one `sin_cos`.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct OpCount {
+    /// Additions and subtractions.
+    pub add: usize,
+    /// Multiplications.
+    pub mul: usize,
+    /// Negations.
+    pub neg: usize,
+    /// Divisions.
+    pub div: usize,
+    /// Square roots.
+    pub sqrt: usize,
+    /// Sine/cosine pairs (or lone sines or cosines).
+    pub sin_cos: usize,
+}
+
+impl OpCount {
+    /// All arithmetic operations: add + mul + neg + div + sqrt.
+    pub fn arithmetic(&self) -> usize {
+        self.add + self.mul + self.neg + self.div + self.sqrt
+    }
+}
+
+impl std::fmt::Display for OpCount {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(
+            f,
+            "{} mul, {} add, {} neg, {} div, {} sqrt, {} sin_cos",
+            self.mul, self.add, self.neg, self.div, self.sqrt, self.sin_cos
+        )
+    }
+}
+
+/// A symbolic scalar: a free constant, or a node of a shared graph.
+#[derive(Clone, Debug)]
+pub enum Sym {
+    /// A constant not yet in any graph.
+    Const(f64),
+    /// A node of the graph it points to.
+    Node(Id, Rc<RefCell<Graph>>),
+}
+
+impl Sym {
+    /// Input `index` of argument `arg` of `graph`.
+    pub fn input(graph: &Rc<RefCell<Graph>>, arg: u16, index: u16) -> Sym {
+        let id = graph.borrow_mut().input(arg, index);
+        Sym::Node(id, graph.clone())
+    }
+
+    /// This value's node in `graph` (inserting a free constant).
+    pub fn id_in(&self, graph: &Rc<RefCell<Graph>>) -> Id {
+        match self {
+            Sym::Const(c) => graph.borrow_mut().constant_node(*c),
+            Sym::Node(id, _) => *id,
+        }
+    }
+
+    fn graph(&self) -> Option<&Rc<RefCell<Graph>>> {
+        match self {
+            Sym::Const(_) => None,
+            Sym::Node(_, g) => Some(g),
+        }
+    }
+
+    fn binary(self, o: Sym, f: fn(f64, f64) -> f64, make: fn(Id, Id) -> Node) -> Sym {
+        if let (Sym::Const(a), Sym::Const(b)) = (&self, &o) {
+            return Sym::Const(f(*a, *b));
+        }
+        let g = self.graph().or(o.graph()).cloned().unwrap_or_default();
+        let (a, b) = (self.id_in(&g), o.id_in(&g));
+        let id = g.borrow_mut().add_node(make(a, b));
+        Sym::from_id(id, g)
+    }
+
+    fn unary(self, f: fn(f64) -> f64, make: fn(Id) -> Node) -> Sym {
+        match self {
+            Sym::Const(a) => Sym::Const(f(a)),
+            Sym::Node(a, g) => {
+                let id = g.borrow_mut().add_node(make(a));
+                Sym::from_id(id, g)
+            }
+        }
+    }
+
+    fn from_id(id: Id, g: Rc<RefCell<Graph>>) -> Sym {
+        let c = g.borrow().constant(id);
+        match c {
+            Some(c) => Sym::Const(c),
+            None => Sym::Node(id, g),
+        }
+    }
+}
+
+macro_rules! sym_op {
+    ($trait:ident, $method:ident, $op:tt, $node:ident) => {
+        impl core::ops::$trait for Sym {
+            type Output = Sym;
+            fn $method(self, o: Sym) -> Sym {
+                self.binary(o, |a, b| a $op b, Node::$node)
+            }
+        }
+    };
+}
+sym_op!(Add, add, +, Add);
+sym_op!(Sub, sub, -, Sub);
+sym_op!(Mul, mul, *, Mul);
+sym_op!(Div, div, /, Div);
+
+impl core::ops::Neg for Sym {
+    type Output = Sym;
+    fn neg(self) -> Sym {
+        self.unary(|a| -a, Node::Neg)
+    }
+}
+
+impl Scalar for Sym {
+    fn from_f64(value: f64) -> Self {
+        Sym::Const(value)
+    }
+    fn sin(&self) -> Self {
+        self.clone().unary(|a| exact_sin_cos(a).0, Node::Sin)
+    }
+    fn cos(&self) -> Self {
+        self.clone().unary(|a| exact_sin_cos(a).1, Node::Cos)
+    }
+    fn sqrt(&self) -> Self {
+        self.clone().unary(f64::sqrt, Node::Sqrt)
+    }
+}
+
+/// Parses a tiny s-expression language into `graph` through the
+/// simplifying constructors: numbers, symbols (`x`, `y`, `z`, … become
+/// inputs of argument 0, numbered in order of first use within `names`),
+/// and `(+ a b)`, `(- a b)`, `(* a b)`, `(/ a b)`, `(neg a)`, `(sin a)`,
+/// `(cos a)`, `(sqrt a)`. Used to state simplification rules as one-line
+/// tests: `"(* x 1)" => "x"`.
+pub fn parse_sexpr(graph: &mut Graph, names: &mut Vec<String>, src: &str) -> Result<Id, String> {
+    let tokens: Vec<String> = src
+        .replace('(', " ( ")
+        .replace(')', " ) ")
+        .split_whitespace()
+        .map(str::to_string)
+        .collect();
+    let mut pos = 0;
+    let id = parse_tokens(graph, names, &tokens, &mut pos)?;
+    if pos != tokens.len() {
+        return Err(format!("trailing input after token {pos} in `{src}`"));
+    }
+    Ok(id)
+}
+
+fn parse_tokens(g: &mut Graph, names: &mut Vec<String>, t: &[String], pos: &mut usize) -> Result<Id, String> {
+    let tok = t.get(*pos).ok_or("unexpected end of input")?.clone();
+    *pos += 1;
+    if tok != "(" {
+        if let Ok(v) = tok.parse::<f64>() {
+            return Ok(g.constant_node(v));
+        }
+        let index = names.iter().position(|n| *n == tok).unwrap_or_else(|| {
+            names.push(tok.clone());
+            names.len() - 1
+        });
+        return Ok(g.input(0, index as u16));
+    }
+    let op = t.get(*pos).ok_or("missing operator")?.clone();
+    *pos += 1;
+    let mut args = Vec::new();
+    while t.get(*pos).map(String::as_str) != Some(")") {
+        if *pos >= t.len() {
+            return Err("missing `)`".into());
+        }
+        args.push(parse_tokens(g, names, t, pos)?);
+    }
+    *pos += 1;
+    let node = match (op.as_str(), args.as_slice()) {
+        ("+", [a, b]) => Node::Add(*a, *b),
+        ("-", [a, b]) => Node::Sub(*a, *b),
+        ("*", [a, b]) => Node::Mul(*a, *b),
+        ("/", [a, b]) => Node::Div(*a, *b),
+        ("neg", [a]) => Node::Neg(*a),
+        ("sin", [a]) => Node::Sin(*a),
+        ("cos", [a]) => Node::Cos(*a),
+        ("sqrt", [a]) => Node::Sqrt(*a),
+        _ => return Err(format!("unknown form `({op} …)` with {} arguments", args.len())),
+    };
+    Ok(g.add_node(node))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Both sides are built in one graph through the simplifying
+    /// constructors; a rule holds when they hash-cons to the same node.
+    fn rewrites_to(from: &str, to: &str) {
+        let mut g = Graph::new();
+        let mut names = Vec::new();
+        let a = parse_sexpr(&mut g, &mut names, from).unwrap();
+        let b = parse_sexpr(&mut g, &mut names, to).unwrap();
+        assert_eq!(a, b, "`{from}` should simplify to `{to}`; graph: {:?}", g.nodes());
+    }
+
+    macro_rules! rules {
+        ($($name:ident: $from:literal => $to:literal,)*) => {
+            $( #[test] fn $name() { rewrites_to($from, $to); } )*
+        };
+    }
+
+    rules! {
+        mul_one: "(* x 1)" => "x",
+        mul_one_left: "(* 1 x)" => "x",
+        mul_zero: "(* x 0)" => "0",
+        mul_minus_one: "(* x -1)" => "(neg x)",
+        add_zero: "(+ x 0)" => "x",
+        add_zero_left: "(+ 0 x)" => "x",
+        sub_zero: "(- x 0)" => "x",
+        zero_sub: "(- 0 x)" => "(neg x)",
+        sub_self: "(- x x)" => "0",
+        neg_neg: "(neg (neg x))" => "x",
+        add_neg: "(+ x (neg y))" => "(- x y)",
+        neg_add: "(+ (neg x) y)" => "(- y x)",
+        sub_neg: "(- x (neg y))" => "(+ x y)",
+        neg_sub: "(- (neg x) y)" => "(neg (+ x y))",
+        mul_neg: "(* (neg x) y)" => "(neg (* x y))",
+        mul_neg_neg: "(* (neg x) (neg y))" => "(* x y)",
+        const_mul_neg: "(* 2 (neg x))" => "(* -2 x)",
+        const_mul_const_mul: "(* 2 (* 3 x))" => "(* 6 x)",
+        add_commutes: "(+ y x)" => "(+ x y)",
+        mul_commutes: "(* y x)" => "(* x y)",
+        mul_const_first: "(* x 3)" => "(* 3 x)",
+        fold_add: "(+ 2 3)" => "5",
+        fold_mul: "(* 2 3.5)" => "7",
+        div_one: "(/ x 1)" => "x",
+        div_const: "(/ x 4)" => "(* 0.25 x)",
+        zero_div: "(/ 0 x)" => "0",
+        div_neg: "(/ (neg x) y)" => "(neg (/ x y))",
+        cos_half_pi_exact: "(cos 1.5707963267948966)" => "0",
+        sin_half_pi_exact: "(sin 1.5707963267948966)" => "1",
+        sin_pi_exact: "(sin 3.141592653589793)" => "0",
+        cos_minus_half_pi: "(cos -1.5707963267948966)" => "0",
+        sin_neg: "(sin (neg x))" => "(neg (sin x))",
+        cos_neg: "(cos (neg x))" => "(cos x)",
+        sqrt_const: "(sqrt 16)" => "4",
+        shared_subexpression: "(+ (* x y) (* x y))" => "(+ (* y x) (* x y))",
+    }
+
+    #[test]
+    fn hash_consing_shares_nodes() {
+        let mut g = Graph::new();
+        let mut names = Vec::new();
+        let before = parse_sexpr(&mut g, &mut names, "(* (sin x) (cos x))").unwrap();
+        let n = g.nodes().len();
+        let again = parse_sexpr(&mut g, &mut names, "(* (cos x) (sin x))").unwrap();
+        assert_eq!(before, again);
+        assert_eq!(g.nodes().len(), n);
+    }
+
+    #[test]
+    fn eval_and_op_count() {
+        let mut g = Graph::new();
+        let mut names = Vec::new();
+        let e = parse_sexpr(&mut g, &mut names, "(+ (* (sin x) (cos x)) (/ y (sqrt x)))").unwrap();
+        let v = g.eval(&[&[0.7, 2.0]]);
+        let want = 0.7f64.sin() * 0.7f64.cos() + 2.0 / 0.7f64.sqrt();
+        assert!((v[e.0 as usize] - want).abs() < 1e-15);
+        let ops = g.op_count(&[e]);
+        assert_eq!(ops, OpCount { add: 1, mul: 1, neg: 0, div: 1, sqrt: 1, sin_cos: 1 });
+    }
+}

@@ -1,0 +1,10 @@
+//! # kanegen
+//!
+//! The facade of the kanegen toolchain: the symbolic engine and recursive
+//! reference ([`codegen`]), the generated UR10 functions ([`ur10`]), and the
+//! command line's simulations.
+#![forbid(unsafe_code)]
+#![warn(missing_docs)]
+
+pub use kanegen_codegen as codegen;
+pub use ur10_generated as ur10;

@@ -1,0 +1,4 @@
+//! The kanegen command line.
+fn main() {
+    println!("{}", ur10_generated::DOF);
+}

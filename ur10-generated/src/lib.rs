@@ -1,0 +1,24 @@
+//! # ur10-generated
+//!
+//! The UR10's (CB3) kinematics and dynamics as flat, branch-free Rust,
+//! generated at build time by `kanegen-codegen` from `Robot::ur10()`
+//! (parameters and conventions: standard D-H, gravity `(0, 0, −9.81)` m/s²
+//! in the base frame, SI units; see the repository's README).
+//!
+//! `no_std`, no allocation, no `unsafe`, no panics, no branches. With the
+//! default `std` feature, trigonometry is `std`'s `sin_cos`; without it,
+//! `libm`'s. The [`f32`] module has the same functions in single precision.
+//!
+//! ```
+//! let q = [0.0; 6];
+//! let g = ur10_generated::gravity(&q);
+//! assert!((g[1] + 119.172).abs() < 1e-3);
+//! ```
+#![no_std]
+#![forbid(unsafe_code)]
+#![warn(missing_docs)]
+
+#[cfg(feature = "std")]
+extern crate std;
+
+include!(concat!(env!("OUT_DIR"), "/ur10.rs"));
