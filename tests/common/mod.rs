@@ -1,0 +1,60 @@
+//! Shared helpers for the integration tests: a seeded RNG and tolerances.
+#![allow(dead_code)]
+
+use kanegen::codegen::{MultiBody, Robot};
+
+/// SplitMix64: a tiny, seeded, reproducible generator.
+pub struct Rng(u64);
+
+impl Rng {
+    pub fn new(seed: u64) -> Self {
+        Rng(seed)
+    }
+    pub fn next_u64(&mut self) -> u64 {
+        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        z ^ (z >> 31)
+    }
+    /// Uniform in `[lo, hi)`.
+    pub fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
+        lo + (hi - lo) * ((self.next_u64() >> 11) as f64 / (1u64 << 53) as f64)
+    }
+    pub fn vec6(&mut self, range: f64) -> [f64; 6] {
+        std::array::from_fn(|_| self.uniform(-range, range))
+    }
+}
+
+/// A random state: q ∈ [−π, π], q̇ ∈ [−2, 2] rad/s, q̈ ∈ [−5, 5] rad/s².
+pub fn state(rng: &mut Rng) -> ([f64; 6], [f64; 6], [f64; 6]) {
+    (rng.vec6(std::f64::consts::PI), rng.vec6(2.0), rng.vec6(5.0))
+}
+
+pub fn ur10() -> MultiBody {
+    Robot::ur10().multibody().expect("the built-in UR10 is valid")
+}
+
+/// `‖a − b‖∞ / max(‖b‖∞, floor)`: the norm-wise relative error.
+pub fn rel_err(a: &[f64], b: &[f64], floor: f64) -> f64 {
+    assert_eq!(a.len(), b.len());
+    let diff = a.iter().zip(b).map(|(x, y)| (x - y).abs()).fold(0.0, f64::max);
+    let scale = b.iter().map(|y| y.abs()).fold(floor, f64::max);
+    diff / scale
+}
+
+pub fn flat<const R: usize, const C: usize>(m: &[[f64; C]; R]) -> Vec<f64> {
+    m.iter().flatten().copied().collect()
+}
+
+pub fn flat_vec(m: &[Vec<f64>]) -> Vec<f64> {
+    m.iter().flatten().copied().collect()
+}
+
+pub fn to_f32(v: &[f64; 6]) -> [f32; 6] {
+    v.map(|x| x as f32)
+}
+
+pub fn widen(v: &[f32]) -> Vec<f64> {
+    v.iter().map(|x| f64::from(*x)).collect()
+}
