@@ -1,1 +1,54 @@
-fn main() {}
+//! Generated UR10 functions vs the recursive `f64` reference
+//! (`kanegen_codegen::algo`, the same algorithms run at run time over a
+//! `MultiBody`), measured in the same run. `cargo bench --bench dynamics`.
+use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
+use kanegen::codegen::{algo, Robot};
+use kanegen::ur10;
+use std::hint::black_box;
+
+const Q: [f64; 6] = [0.3, -1.1, 1.4, -0.7, 0.9, 0.2];
+const QD: [f64; 6] = [0.5, -0.4, 0.8, 1.2, -0.9, 1.5];
+const QDD: [f64; 6] = [1.0, -2.0, 3.0, -1.5, 2.5, -3.0];
+const TAU: [f64; 6] = [20.0, -80.0, -30.0, 5.0, 2.0, 1.0];
+
+fn bench(c: &mut Criterion) {
+    let mb = Robot::ur10().multibody().expect("valid model");
+    let mut g = c.benchmark_group("ur10");
+    macro_rules! pair {
+        ($name:literal, $gen:expr, $rec:expr) => {
+            g.bench_function(BenchmarkId::new($name, "generated"), |b| b.iter($gen));
+            g.bench_function(BenchmarkId::new($name, "recursive"), |b| b.iter($rec));
+        };
+    }
+    pair!("forward_kinematics", || ur10::forward_kinematics(black_box(&Q)), || algo::forward_kinematics(
+        &mb,
+        black_box(&Q)
+    ));
+    pair!("jacobian", || ur10::jacobian(black_box(&Q)), || algo::jacobian(&mb, black_box(&Q)));
+    pair!("torques", || ur10::torques(black_box(&Q), black_box(&QD), black_box(&QDD)), || algo::rnea(
+        &mb,
+        black_box(&Q),
+        black_box(&QD),
+        black_box(&QDD)
+    ));
+    pair!("gravity", || ur10::gravity(black_box(&Q)), || algo::gravity(&mb, black_box(&Q)));
+    pair!("mass_matrix", || ur10::mass_matrix(black_box(&Q)), || algo::mass_matrix(&mb, black_box(&Q)));
+    pair!("bias", || ur10::bias(black_box(&Q), black_box(&QD)), || algo::bias(&mb, black_box(&Q), black_box(&QD)));
+    pair!("forward_dynamics", || ur10::forward_dynamics(black_box(&Q), black_box(&QD), black_box(&TAU)), || {
+        algo::forward_dynamics(&mb, black_box(&Q), black_box(&QD), black_box(&TAU))
+    });
+    let (qf, qdf, qddf) = (Q.map(|x| x as f32), QD.map(|x| x as f32), QDD.map(|x| x as f32));
+    g.bench_function(BenchmarkId::new("torques", "generated_f32"), |b| {
+        b.iter(|| ur10::f32::torques(black_box(&qf), black_box(&qdf), black_box(&qddf)))
+    });
+    g.finish();
+}
+
+criterion_group! {
+    name = benches;
+    config = Criterion::default()
+        .warm_up_time(std::time::Duration::from_millis(500))
+        .measurement_time(std::time::Duration::from_secs(2));
+    targets = bench
+}
+criterion_main!(benches);

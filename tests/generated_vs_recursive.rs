@@ -51,7 +51,10 @@ fn dynamics_match_reference() {
         }
     }
     let names = ["torques", "gravity", "mass_matrix", "bias"];
-    eprintln!("max relative error over {STATES} states (torques, gravity, mass_matrix, bias, forward_dynamics∘torques): {}", sci(&worst));
+    eprintln!(
+        "max relative error over {STATES} states (torques, gravity, mass_matrix, bias, forward_dynamics∘torques): {}",
+        sci(&worst)
+    );
     for (name, e) in names.iter().zip(&worst) {
         assert!(*e < TOL, "{name}: max relative error {e:e} over {STATES} states");
     }
@@ -103,7 +106,9 @@ fn symbolic_graph_evaluates_to_reference() {
                 Function::Gravity => (t.eval(&[&q]), algo::gravity(&mb, &q), TOL),
                 Function::MassMatrix => (t.eval(&[&q]), flat_vec(&algo::mass_matrix(&mb, &q)), TOL),
                 Function::Bias => (t.eval(&[&q, &qd]), algo::bias(&mb, &q, &qd), TOL),
-                Function::ForwardDynamics => (t.eval(&[&q, &qd, &qdd]), algo::forward_dynamics(&mb, &q, &qd, &qdd), TOL_FD),
+                Function::ForwardDynamics => {
+                    (t.eval(&[&q, &qd, &qdd]), algo::forward_dynamics(&mb, &q, &qd, &qdd), TOL_FD)
+                }
             };
             let e = rel_err(&got, &want, 1.0);
             assert!(e < tol, "{}: symbolic {e:e}", t.function.name());
@@ -133,7 +138,7 @@ fn f32_module_within_single_precision() {
         let tau = algo::rnea(&mb, &q, &qd, &qdd);
         let tauf = tau.iter().map(|t| *t as f32).collect::<Vec<_>>();
         let tauf: [f32; 6] = std::array::from_fn(|i| tauf[i]);
-        
+
         let errs = [
             rel_err(&flat32(&ur10::f32::forward_kinematics(&qf)), &flat(&algo::forward_kinematics(&mb, &q)), 1.0),
             rel_err(&flat32(&ur10::f32::jacobian(&qf)), &flat_vec(&algo::jacobian(&mb, &q)), 1.0),
@@ -141,7 +146,11 @@ fn f32_module_within_single_precision() {
             rel_err(&widen(&ur10::f32::gravity(&qf)), &algo::gravity(&mb, &q), 1.0),
             rel_err(&flat32(&ur10::f32::mass_matrix(&qf)), &flat_vec(&algo::mass_matrix(&mb, &q)), 1.0),
             rel_err(&widen(&ur10::f32::bias(&qf, &qdf)), &algo::bias(&mb, &q, &qd), 1.0),
-            rel_err(&widen(&ur10::f32::forward_dynamics(&qf, &qdf, &tauf)), &algo::forward_dynamics(&mb, &q, &qd, &tauf.map(f64::from)), 1.0),
+            rel_err(
+                &widen(&ur10::f32::forward_dynamics(&qf, &qdf, &tauf)),
+                &algo::forward_dynamics(&mb, &q, &qd, &tauf.map(f64::from)),
+                1.0,
+            ),
         ];
         for (w, e) in worst.iter_mut().zip(errs) {
             *w = w.max(e);

@@ -47,7 +47,8 @@ fn torques_are_mass_matrix_times_acceleration_plus_bias() {
     let mut worst = 0.0f64;
     for _ in 0..STATES {
         let (q, qd, qdd) = state(&mut rng);
-        let mqb: Vec<f64> = matvec(&ur10::mass_matrix(&q), &qdd).iter().zip(ur10::bias(&q, &qd)).map(|(a, b)| a + b).collect();
+        let mqb: Vec<f64> =
+            matvec(&ur10::mass_matrix(&q), &qdd).iter().zip(ur10::bias(&q, &qd)).map(|(a, b)| a + b).collect();
         worst = worst.max(rel_err(&mqb, &ur10::torques(&q, &qd, &qdd), 1.0));
     }
     assert!(worst < 1e-12, "τ vs M q̈ + b: {worst:e}");

@@ -54,9 +54,12 @@ fn generated_code_never_reads_q1_for_dynamics() {
     for f in [Function::Torques, Function::Gravity, Function::MassMatrix, Function::Bias, Function::ForwardDynamics] {
         let t = trace::trace(&mb, f);
         let live = t.graph.live(&t.outputs);
-        let reads_q1 = t.graph.nodes().iter().zip(&live).any(|(n, l)| {
-            *l && *n == kanegen::codegen::sym::Node::Input { arg: 0, index: 0 }
-        });
+        let reads_q1 = t
+            .graph
+            .nodes()
+            .iter()
+            .zip(&live)
+            .any(|(n, l)| *l && *n == kanegen::codegen::sym::Node::Input { arg: 0, index: 0 });
         assert!(!reads_q1, "{} reads q[0]", f.name());
     }
     // And in the checked-in generated source: no sin_cos(q[0]) outside the kinematics.
@@ -196,7 +199,10 @@ fn bad_models_give_typed_errors() {
         Err(ModelError::NoJoints { robot }) if robot == "ur10"
     ));
     let e = ur10_with(|r| r.joints[2].dh.a = f64::NAN).unwrap_err();
-    assert!(matches!(&e, ModelError::NonFinite { joint, index: 3, field, .. } if joint == "elbow" && field == "dh.a"), "{e}");
+    assert!(
+        matches!(&e, ModelError::NonFinite { joint, index: 3, field, .. } if joint == "elbow" && field == "dh.a"),
+        "{e}"
+    );
     assert!(e.to_string().contains("joint 3 (`elbow`): dh.a is not finite"), "{e}");
     let e = ur10_with(|r| r.joints[0].link.com[1] = f64::INFINITY).unwrap_err();
     assert!(matches!(&e, ModelError::NonFinite { index: 1, field, .. } if field == "link.com[1]"), "{e}");

@@ -58,12 +58,7 @@ fn axis_rotation<S: Scalar>(axis: [f64; 3], angle: &S) -> Mat3<S> {
     let (o, z) = (S::one(), S::zero());
     let coordinate = axis.iter().filter(|x| **x == 0.0).count() == 2;
     if coordinate {
-        let (k, sign) = axis
-            .iter()
-            .enumerate()
-            .find(|(_, x)| **x != 0.0)
-            .map(|(k, x)| (k, *x))
-            .unwrap_or((2, 1.0));
+        let (k, sign) = axis.iter().enumerate().find(|(_, x)| **x != 0.0).map(|(k, x)| (k, *x)).unwrap_or((2, 1.0));
         let s = S::from_f64(sign) * s;
         return match k {
             0 => Mat3([[o, z.clone(), z.clone()], [z.clone(), c.clone(), -s.clone()], [z, s, c]]),
@@ -115,11 +110,7 @@ pub fn body_poses<S: Scalar>(mb: &MultiBody, q: &[S]) -> Vec<Pose<S>> {
 
 /// The pose of each link's named frame (the D-H frame i) in the base frame.
 pub fn link_frames<S: Scalar>(mb: &MultiBody, q: &[S]) -> Vec<Pose<S>> {
-    body_poses(mb, q)
-        .iter()
-        .zip(&mb.bodies)
-        .map(|(p, b)| p.then(&Pose::constant(&b.frame)))
-        .collect()
+    body_poses(mb, q).iter().zip(&mb.bodies).map(|(p, b)| p.then(&Pose::constant(&b.frame))).collect()
 }
 
 /// Forward kinematics: the tip (the UR10's flange) in the base frame, as a
@@ -210,9 +201,7 @@ pub fn forward_pass<S: Scalar>(
         let w_p = r.tr_mul_vec(&parent.w);
         let wd_p = r.tr_mul_vec(&parent.wd);
         let mut v = r.tr_mul_vec(&parent.v.add(&parent.w.cross(p)));
-        let mut vd = r.tr_mul_vec(
-            &parent.vd.add(&parent.wd.cross(p)).add(&parent.w.cross(&parent.w.cross(p))),
-        );
+        let mut vd = r.tr_mul_vec(&parent.vd.add(&parent.wd.cross(p)).add(&parent.w.cross(&parent.w.cross(p))));
         let (w, wd) = match b.kind {
             JointKind::Revolute => {
                 let aq = a.scale(&qd[i]);
@@ -221,9 +210,7 @@ pub fn forward_pass<S: Scalar>(
             JointKind::Prismatic => {
                 let aq = a.scale(&qd[i]);
                 v = v.add(&aq);
-                vd = vd
-                    .add(&w_p.cross(&aq).scale(&S::from_f64(2.0)))
-                    .add(&a.scale(&qdd[i]));
+                vd = vd.add(&w_p.cross(&aq).scale(&S::from_f64(2.0))).add(&a.scale(&qdd[i]));
                 (w_p, wd_p)
             }
         };
@@ -299,21 +286,14 @@ pub fn kane<S: Scalar>(mb: &MultiBody, q: &[S], qd: &[S], qdd: &[S]) -> Vec<S> {
     let n = mb.dof();
     let x = local_transforms(mb, q);
     let motion = forward_pass(mb, &x, qd, qdd, minus_gravity(mb));
-    let inertia_force: Vec<(Vec3<S>, Vec3<S>)> = mb
-        .bodies
-        .iter()
-        .zip(&motion)
-        .map(|(b, m)| (m.vcd.scale(&S::from_f64(b.mass)), euler_moment(b, m)))
-        .collect();
+    let inertia_force: Vec<(Vec3<S>, Vec3<S>)> =
+        mb.bodies.iter().zip(&motion).map(|(b, m)| (m.vcd.scale(&S::from_f64(b.mass)), euler_moment(b, m))).collect();
     let zeros = vec![S::zero(); n];
     (0..n)
         .map(|j| {
             let unit: Vec<S> = (0..n).map(|k| S::from_f64(if k == j { 1.0 } else { 0.0 })).collect();
             let partial = forward_pass(mb, &x, &unit, &zeros, Vec3::zero());
-            inertia_force
-                .iter()
-                .zip(&partial)
-                .fold(S::zero(), |acc, ((f, nn), pv)| acc + f.dot(&pv.vc) + nn.dot(&pv.w))
+            inertia_force.iter().zip(&partial).fold(S::zero(), |acc, ((f, nn), pv)| acc + f.dot(&pv.vc) + nn.dot(&pv.w))
         })
         .collect()
 }

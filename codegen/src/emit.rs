@@ -243,10 +243,7 @@ pub fn function(traced: &Traced, prec: Precision) -> (TokenStream, Needs) {
             (quote!([#ty; #len]), quote!([#(#out),*]))
         }
         Shape::Matrix(rows, cols) => {
-            let rows_tokens: Vec<TokenStream> = out
-                .chunks(cols.max(1))
-                .map(|row| quote!([#(#row),*]))
-                .collect();
+            let rows_tokens: Vec<TokenStream> = out.chunks(cols.max(1)).map(|row| quote!([#(#row),*])).collect();
             let (r, c) = (Literal::usize_unsuffixed(rows), Literal::usize_unsuffixed(cols));
             (quote!([[#ty; #c]; #r]), quote!([#(#rows_tokens),*]))
         }

@@ -184,10 +184,13 @@ fn constants(mb: &MultiBody) -> TokenStream {
         /// The joint names, in the order of every joint vector.
         pub const JOINT_NAMES: [&str; #n] = [#(#names),*];
         /// Position limits `[lower, upper]` (rad; m for prismatic joints); infinite where none is given.
+        #[allow(clippy::approx_constant)]
         pub const POSITION_LIMITS: [[f64; 2]; #n] = [#(#pos),*];
         /// Velocity limits, max |q̇| (rad/s; m/s); infinite where none is given.
+        #[allow(clippy::approx_constant)]
         pub const VELOCITY_LIMITS: [f64; #n] = [#(#vel),*];
         /// Torque limits, max |τ| (N·m; N); infinite where none is given.
+        #[allow(clippy::approx_constant)]
         pub const TORQUE_LIMITS: [f64; #n] = [#(#tor),*];
     }
 }

@@ -83,9 +83,7 @@ impl<S: Scalar> Mat3<S> {
     /// `self · o`.
     pub fn mul(&self, o: &Self) -> Self {
         let ot = o.transpose();
-        Mat3(std::array::from_fn(|i| {
-            std::array::from_fn(|j| Vec3(self.0[i].clone()).dot(&Vec3(ot.0[j].clone())))
-        }))
+        Mat3(std::array::from_fn(|i| std::array::from_fn(|j| Vec3(self.0[i].clone()).dot(&Vec3(ot.0[j].clone())))))
     }
 }
 
@@ -105,9 +103,7 @@ impl<S: Scalar> Sym3<S> {
     /// `self · v`.
     pub fn mul_vec(&self, v: &Vec3<S>) -> Vec3<S> {
         Vec3(std::array::from_fn(|i| {
-            self.at(i, 0) * v.0[0].clone()
-                + self.at(i, 1) * v.0[1].clone()
-                + self.at(i, 2) * v.0[2].clone()
+            self.at(i, 0) * v.0[0].clone() + self.at(i, 1) * v.0[1].clone() + self.at(i, 2) * v.0[2].clone()
         }))
     }
     /// `self + o`.
@@ -186,19 +182,12 @@ impl Iso {
     }
     /// URDF's `<origin xyz rpy>`: `Trans(xyz) · Rot_z(yaw) · Rot_y(pitch) · Rot_x(roll)`.
     pub fn from_xyz_rpy(xyz: [f64; 3], rpy: [f64; 3]) -> Self {
-        Iso::translation(xyz)
-            .then(&Iso::rot_z(rpy[2]))
-            .then(&Iso::rot_y(rpy[1]))
-            .then(&Iso::rot_x(rpy[0]))
+        Iso::translation(xyz).then(&Iso::rot_z(rpy[2])).then(&Iso::rot_y(rpy[1])).then(&Iso::rot_x(rpy[0]))
     }
     /// `self · o` (first `self`, then `o` in the moved frame).
     pub fn then(&self, o: &Iso) -> Iso {
-        let rot = std::array::from_fn(|i| {
-            std::array::from_fn(|j| (0..3).map(|k| self.rot[i][k] * o.rot[k][j]).sum())
-        });
-        let trans = std::array::from_fn(|i| {
-            self.trans[i] + (0..3).map(|k| self.rot[i][k] * o.trans[k]).sum::<f64>()
-        });
+        let rot = std::array::from_fn(|i| std::array::from_fn(|j| (0..3).map(|k| self.rot[i][k] * o.rot[k][j]).sum()));
+        let trans = std::array::from_fn(|i| self.trans[i] + (0..3).map(|k| self.rot[i][k] * o.trans[k]).sum::<f64>());
         Iso { rot, trans }
     }
     /// The rotation applied to a vector.
@@ -225,9 +214,7 @@ mod tests {
     fn rotate_inertia_matches_full_product() {
         let r = Iso::rot_x(0.3).then(&Iso::rot_z(-1.1)).rot;
         let i = [2.0, 0.1, -0.2, 3.0, 0.05, 4.0];
-        let full = |i: [f64; 6]| {
-            [[i[0], i[1], i[2]], [i[1], i[3], i[4]], [i[2], i[4], i[5]]]
-        };
+        let full = |i: [f64; 6]| [[i[0], i[1], i[2]], [i[1], i[3], i[4]], [i[2], i[4], i[5]]];
         let m = Mat3(r).mul(&Mat3(full(i))).mul(&Mat3(r).transpose());
         let got = full(rotate_inertia(&r, i));
         for a in 0..3 {

@@ -242,13 +242,7 @@ impl Robot {
             .map(|i| Joint {
                 name: NAMES[i].to_string(),
                 kind: JointKind::Revolute,
-                dh: DhParams {
-                    convention: Convention::Standard,
-                    a: A[i],
-                    alpha: ALPHA[i],
-                    d: D[i],
-                    theta: 0.0,
-                },
+                dh: DhParams { convention: Convention::Standard, a: A[i], alpha: ALPHA[i], d: D[i], theta: 0.0 },
                 link: Link { mass: MASS[i], com: COM[i], inertia: INERTIA[i] },
                 limits: Limits {
                     position: Some([-2.0 * PI, 2.0 * PI]),
@@ -296,27 +290,19 @@ impl Robot {
             let (pre, offset, post) = match (convention, j.kind) {
                 // Rot_z(θ) and Trans_z(d) commute: d goes before the motion,
                 // so the body frame is Craig's frame i (at joint i).
-                (Convention::Standard, JointKind::Revolute) => (
-                    Iso::translation([0.0, 0.0, d]),
-                    theta,
-                    Iso::translation([a, 0.0, 0.0]).then(&Iso::rot_x(alpha)),
-                ),
-                (Convention::Standard, JointKind::Prismatic) => (
-                    Iso::rot_z(theta),
-                    d,
-                    Iso::translation([a, 0.0, 0.0]).then(&Iso::rot_x(alpha)),
-                ),
+                (Convention::Standard, JointKind::Revolute) => {
+                    (Iso::translation([0.0, 0.0, d]), theta, Iso::translation([a, 0.0, 0.0]).then(&Iso::rot_x(alpha)))
+                }
+                (Convention::Standard, JointKind::Prismatic) => {
+                    (Iso::rot_z(theta), d, Iso::translation([a, 0.0, 0.0]).then(&Iso::rot_x(alpha)))
+                }
                 (Convention::Modified, JointKind::Revolute) => (
-                    Iso::rot_x(alpha)
-                        .then(&Iso::translation([a, 0.0, 0.0]))
-                        .then(&Iso::translation([0.0, 0.0, d])),
+                    Iso::rot_x(alpha).then(&Iso::translation([a, 0.0, 0.0])).then(&Iso::translation([0.0, 0.0, d])),
                     theta,
                     Iso::IDENTITY,
                 ),
                 (Convention::Modified, JointKind::Prismatic) => (
-                    Iso::rot_x(alpha)
-                        .then(&Iso::translation([a, 0.0, 0.0]))
-                        .then(&Iso::rot_z(theta)),
+                    Iso::rot_x(alpha).then(&Iso::translation([a, 0.0, 0.0])).then(&Iso::rot_z(theta)),
                     d,
                     Iso::IDENTITY,
                 ),
@@ -337,12 +323,7 @@ impl Robot {
             carry = post;
         }
         let tip = bodies.len() - 1;
-        Ok(MultiBody {
-            name: self.name.clone(),
-            gravity: self.gravity,
-            tip: (tip, bodies[tip].frame),
-            bodies,
-        })
+        Ok(MultiBody { name: self.name.clone(), gravity: self.gravity, tip: (tip, bodies[tip].frame), bodies })
     }
 }
 
@@ -373,9 +354,7 @@ impl Joint {
             Err((false, moments)) => {
                 return Err(ModelError::InertiaNotPositiveDefinite { joint: joint(), index, moments })
             }
-            Err((true, moments)) => {
-                return Err(ModelError::TriangleInequality { joint: joint(), index, moments })
-            }
+            Err((true, moments)) => return Err(ModelError::TriangleInequality { joint: joint(), index, moments }),
         }
         self.limits.validate(&self.name, index)
     }

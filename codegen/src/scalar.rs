@@ -15,12 +15,7 @@ use core::ops::{Add, Div, Mul, Neg, Sub};
 /// Implementations must not be asked to compare values: the recursions
 /// branch on the model's structure (joint kind, axis), never on a scalar.
 pub trait Scalar:
-    Clone
-    + Add<Output = Self>
-    + Sub<Output = Self>
-    + Mul<Output = Self>
-    + Div<Output = Self>
-    + Neg<Output = Self>
+    Clone + Add<Output = Self> + Sub<Output = Self> + Mul<Output = Self> + Div<Output = Self> + Neg<Output = Self>
 {
     /// A structural constant of the model (a length, a mass, 0, 1, …).
     fn from_f64(value: f64) -> Self;

@@ -145,8 +145,8 @@ impl Graph {
         match node {
             Add(a, b) => match (k(self, a), k(self, b)) {
                 (Some(x), Some(y)) => self.constant_node(x + y),
-                (Some(z), _) if z == 0.0 => b,
-                (_, Some(z)) if z == 0.0 => a,
+                (Some(0.0), _) => b,
+                (_, Some(0.0)) => a,
                 _ => {
                     if let Some(nb) = self.neg_of(b) {
                         return self.add_node(Sub(a, nb));
@@ -160,8 +160,8 @@ impl Graph {
             },
             Sub(a, b) => match (k(self, a), k(self, b)) {
                 (Some(x), Some(y)) => self.constant_node(x - y),
-                (_, Some(z)) if z == 0.0 => a,
-                (Some(z), _) if z == 0.0 => self.add_node(Neg(b)),
+                (_, Some(0.0)) => a,
+                (Some(0.0), _) => self.add_node(Neg(b)),
                 _ if a == b => self.constant_node(0.0),
                 _ => {
                     if let Some(nb) = self.neg_of(b) {
@@ -178,9 +178,9 @@ impl Graph {
                 let (a, b) = self.order(a, b);
                 match (k(self, a), k(self, b)) {
                     (Some(x), Some(y)) => self.constant_node(x * y),
-                    (Some(z), _) if z == 0.0 => self.constant_node(0.0),
-                    (Some(o), _) if o == 1.0 => b,
-                    (Some(m), _) if m == -1.0 => self.add_node(Neg(b)),
+                    (Some(0.0), _) => self.constant_node(0.0),
+                    (Some(1.0), _) => b,
+                    (Some(-1.0), _) => self.add_node(Neg(b)),
                     (Some(c), None) => {
                         if let Some(nb) = self.neg_of(b) {
                             let c = self.constant_node(-c);
@@ -210,7 +210,7 @@ impl Graph {
             }
             Div(a, b) => match (k(self, a), k(self, b)) {
                 (Some(x), Some(y)) => self.constant_node(x / y),
-                (Some(z), _) if z == 0.0 => self.constant_node(0.0),
+                (Some(0.0), _) => self.constant_node(0.0),
                 (_, Some(c)) => {
                     let inv = self.constant_node(1.0 / c);
                     self.add_node(Mul(inv, a))
@@ -266,11 +266,9 @@ impl Graph {
             let x = |id: Id| v[id.0 as usize];
             let value = match *node {
                 Node::Const(bits) => f64::from_bits(bits),
-                Node::Input { arg, index } => inputs
-                    .get(arg as usize)
-                    .and_then(|a| a.get(index as usize))
-                    .copied()
-                    .unwrap_or(f64::NAN),
+                Node::Input { arg, index } => {
+                    inputs.get(arg as usize).and_then(|a| a.get(index as usize)).copied().unwrap_or(f64::NAN)
+                }
                 Node::Add(a, b) => x(a) + x(b),
                 Node::Sub(a, b) => x(a) - x(b),
                 Node::Mul(a, b) => x(a) * x(b),
@@ -465,12 +463,8 @@ impl Scalar for Sym {
 /// `(cos a)`, `(sqrt a)`. Used to state simplification rules as one-line
 /// tests: `"(* x 1)" => "x"`.
 pub fn parse_sexpr(graph: &mut Graph, names: &mut Vec<String>, src: &str) -> Result<Id, String> {
-    let tokens: Vec<String> = src
-        .replace('(', " ( ")
-        .replace(')', " ) ")
-        .split_whitespace()
-        .map(str::to_string)
-        .collect();
+    let tokens: Vec<String> =
+        src.replace('(', " ( ").replace(')', " ) ").split_whitespace().map(str::to_string).collect();
     let mut pos = 0;
     let id = parse_tokens(graph, names, &tokens, &mut pos)?;
     if pos != tokens.len() {

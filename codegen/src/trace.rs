@@ -135,9 +135,8 @@ impl Traced {
 pub fn trace(mb: &MultiBody, function: Function) -> Traced {
     let n = mb.dof();
     let g = Rc::new(RefCell::new(Graph::new()));
-    let args: Vec<Vec<Sym>> = (0..function.args().len())
-        .map(|arg| (0..n).map(|i| Sym::input(&g, arg as u16, i as u16)).collect())
-        .collect();
+    let args: Vec<Vec<Sym>> =
+        (0..function.args().len()).map(|arg| (0..n).map(|i| Sym::input(&g, arg as u16, i as u16)).collect()).collect();
     let a = |k: usize| args[k].as_slice();
     let (values, shape): (Vec<Sym>, Shape) = match function {
         Function::ForwardKinematics => {

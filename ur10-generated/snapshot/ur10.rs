@@ -21,6 +21,7 @@ pub const JOINT_NAMES: [&str; 6] = [
     "wrist3",
 ];
 /// Position limits `[lower, upper]` (rad; m for prismatic joints); infinite where none is given.
+#[allow(clippy::approx_constant)]
 pub const POSITION_LIMITS: [[f64; 2]; 6] = [
     [-6.283185307179586, 6.283185307179586],
     [-6.283185307179586, 6.283185307179586],
@@ -30,6 +31,7 @@ pub const POSITION_LIMITS: [[f64; 2]; 6] = [
     [-6.283185307179586, 6.283185307179586],
 ];
 /// Velocity limits, max |q̇| (rad/s; m/s); infinite where none is given.
+#[allow(clippy::approx_constant)]
 pub const VELOCITY_LIMITS: [f64; 6] = [
     2.094,
     2.094,
@@ -39,6 +41,7 @@ pub const VELOCITY_LIMITS: [f64; 6] = [
     3.141592653589793,
 ];
 /// Torque limits, max |τ| (N·m; N); infinite where none is given.
+#[allow(clippy::approx_constant)]
 pub const TORQUE_LIMITS: [f64; 6] = [330.0, 330.0, 150.0, 56.0, 56.0, 56.0];
 /// `(sin x, cos x)`, computed together.
 #[inline(always)]
