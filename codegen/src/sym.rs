@@ -137,7 +137,8 @@ impl Graph {
     /// - negation: `−(−x) = x`, `x + (−y) = x − y`, `(−x) + y = y − x`,
     ///   `x − (−y) = x + y`, `(−x) − y = −(x + y)`, `(−x)·y = −(x·y)`,
     ///   `c·(−x) = (−c)·x`, `(−x)/y = −(x/y)`, `sin(−x) = −sin x`, `cos(−x) = cos x`;
-    /// - `c₁·(c₂·x) = (c₁c₂)·x`;
+    /// - `c₁·(c₂·x) = (c₁c₂)·x`, `c₁·x ± c₂·x = (c₁ ± c₂)·x`, and a negative
+    ///   factor moves into the sign: `x + (−c)·y = x − c·y`, `x − (−c)·y = x + c·y`;
     /// - `+` and `·` are commutative: constants go first, then lower ids.
     pub fn add_node(&mut self, node: Node) -> Id {
         use Node::*;
@@ -153,6 +154,18 @@ impl Graph {
                     }
                     if let Some(na) = self.neg_of(a) {
                         return self.add_node(Sub(b, na));
+                    }
+                    match (self.scaled(a), self.scaled(b)) {
+                        (Some((c1, x)), Some((c2, y))) if x == y => return self.scale(c1 + c2, x),
+                        (_, Some((c, y))) if c < 0.0 => {
+                            let m = self.scale(-c, y);
+                            return self.add_node(Sub(a, m));
+                        }
+                        (Some((c, x)), _) if c < 0.0 => {
+                            let m = self.scale(-c, x);
+                            return self.add_node(Sub(b, m));
+                        }
+                        _ => {}
                     }
                     let (a, b) = self.order(a, b);
                     self.intern(Add(a, b))
@@ -170,6 +183,14 @@ impl Graph {
                     if let Some(na) = self.neg_of(a) {
                         let s = self.add_node(Add(na, b));
                         return self.add_node(Neg(s));
+                    }
+                    match (self.scaled(a), self.scaled(b)) {
+                        (Some((c1, x)), Some((c2, y))) if x == y => return self.scale(c1 - c2, x),
+                        (_, Some((c, y))) if c < 0.0 => {
+                            let m = self.scale(-c, y);
+                            return self.add_node(Add(a, m));
+                        }
+                        _ => {}
                     }
                     self.intern(Sub(a, b))
                 }
@@ -247,6 +268,20 @@ impl Graph {
             },
             Const(_) | Input { .. } => self.intern(node),
         }
+    }
+
+    /// `c·x` as `(c, x)`, if `id` is a product with a constant factor.
+    fn scaled(&self, id: Id) -> Option<(f64, Id)> {
+        match self.node(id) {
+            Node::Mul(c, x) => self.constant(c).map(|c| (c, x)),
+            _ => None,
+        }
+    }
+
+    /// Inserts `c·x`.
+    fn scale(&mut self, c: f64, x: Id) -> Id {
+        let c = self.constant_node(c);
+        self.add_node(Node::Mul(c, x))
     }
 
     /// Commutative operands: a constant first, otherwise the lower id first.
@@ -565,6 +600,11 @@ mod tests {
         sin_neg: "(sin (neg x))" => "(neg (sin x))",
         cos_neg: "(cos (neg x))" => "(cos x)",
         sqrt_const: "(sqrt 16)" => "4",
+        collect_terms: "(+ (* 2 x) (* 3 x))" => "(* 5 x)",
+        collect_terms_sub: "(- (* 2 x) (* 3 x))" => "(* -1 x)",
+        negative_factor_add: "(+ x (* -2 y))" => "(- x (* 2 y))",
+        negative_factor_add_left: "(+ (* -2 y) x)" => "(- x (* 2 y))",
+        negative_factor_sub: "(- x (* -2 y))" => "(+ x (* 2 y))",
         shared_subexpression: "(+ (* x y) (* x y))" => "(+ (* y x) (* x y))",
     }
 
