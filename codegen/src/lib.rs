@@ -27,6 +27,7 @@ pub mod model;
 pub mod scalar;
 pub mod sym;
 pub mod trace;
+pub mod tree;
 
 pub use emit::{MathBackend, Precision};
 pub use model::{Convention, DhParams, Joint, JointKind, Limits, Link, ModelError, MultiBody, Robot};

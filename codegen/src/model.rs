@@ -2,7 +2,7 @@
 //! validation, and the canonical kinematic tree ([`MultiBody`]) that every
 //! algorithm runs over.
 
-use crate::math::{rotate_inertia, Iso};
+use crate::math::Iso;
 use core::f64::consts::{FRAC_PI_2, PI};
 
 /// Which Denavit–Hartenberg convention a joint's parameters follow.
@@ -153,6 +153,12 @@ pub enum ModelError {
         /// Its principal moments, ascending.
         moments: [f64; 3],
     },
+    /// The kinematic structure is invalid (see [`crate::tree::TreeError`]).
+    #[error("{why}")]
+    Structure {
+        /// What is wrong.
+        why: String,
+    },
     /// A limit is negative or its bounds are reversed.
     #[error("joint {index} (`{joint}`): {field} limit is invalid: {why}")]
     BadLimit {
@@ -281,49 +287,40 @@ impl Robot {
     /// The canonical kinematic tree of this chain (validated first).
     pub fn multibody(&self) -> Result<MultiBody, ModelError> {
         self.validate()?;
-        let mut bodies = Vec::with_capacity(self.joints.len());
-        // The fixed transform left over from the previous joint (standard D-H
-        // puts d, a, α after the joint's rotation).
-        let mut carry = Iso::IDENTITY;
-        for (i, j) in self.joints.iter().enumerate() {
-            let DhParams { convention, a, alpha, d, theta } = j.dh;
-            let (pre, offset, post) = match (convention, j.kind) {
-                // Rot_z(θ) and Trans_z(d) commute: d goes before the motion,
-                // so the body frame is Craig's frame i (at joint i).
-                (Convention::Standard, JointKind::Revolute) => {
-                    (Iso::translation([0.0, 0.0, d]), theta, Iso::translation([a, 0.0, 0.0]).then(&Iso::rot_x(alpha)))
-                }
-                (Convention::Standard, JointKind::Prismatic) => {
-                    (Iso::rot_z(theta), d, Iso::translation([a, 0.0, 0.0]).then(&Iso::rot_x(alpha)))
-                }
-                (Convention::Modified, JointKind::Revolute) => (
-                    Iso::rot_x(alpha).then(&Iso::translation([a, 0.0, 0.0])).then(&Iso::translation([0.0, 0.0, d])),
-                    theta,
-                    Iso::IDENTITY,
-                ),
-                (Convention::Modified, JointKind::Prismatic) => (
-                    Iso::rot_x(alpha).then(&Iso::translation([a, 0.0, 0.0])).then(&Iso::rot_z(theta)),
-                    d,
-                    Iso::IDENTITY,
-                ),
-            };
-            bodies.push(Body {
-                name: j.name.clone(),
-                parent: i.checked_sub(1),
-                origin: carry.then(&pre),
-                axis: [0.0, 0.0, 1.0],
-                kind: j.kind,
-                offset,
-                mass: j.link.mass,
-                com: post.apply(j.link.com),
-                inertia: rotate_inertia(&post.rot, j.link.inertia),
-                frame: post,
-                limits: j.limits,
-            });
-            carry = post;
+        crate::tree::Description::from(self).multibody(&crate::tree::Options::default()).map_err(|e| match e {
+            crate::tree::TreeError::Model(m) => m,
+            other => ModelError::Structure { why: other.to_string() },
+        })
+    }
+}
+
+impl DhParams {
+    /// The joint's placement as `(pre, offset, post)`: the link's D-H frame
+    /// relative to the previous link's D-H frame is
+    /// `pre · Motion(q + offset) · post`, where the motion is `Rot_z` (revolute)
+    /// or `Trans_z` (prismatic). Everything that commutes with the motion goes
+    /// into `pre`, so the body frame `pre · Motion` is Craig's frame i (at joint i).
+    pub fn placement(&self, kind: JointKind) -> (Iso, f64, Iso) {
+        let DhParams { convention, a, alpha, d, theta } = *self;
+        match (convention, kind) {
+            // Rot_z(θ) and Trans_z(d) commute: d goes before the motion.
+            (Convention::Standard, JointKind::Revolute) => {
+                (Iso::translation([0.0, 0.0, d]), theta, Iso::translation([a, 0.0, 0.0]).then(&Iso::rot_x(alpha)))
+            }
+            (Convention::Standard, JointKind::Prismatic) => {
+                (Iso::rot_z(theta), d, Iso::translation([a, 0.0, 0.0]).then(&Iso::rot_x(alpha)))
+            }
+            (Convention::Modified, JointKind::Revolute) => (
+                Iso::rot_x(alpha).then(&Iso::translation([a, 0.0, 0.0])).then(&Iso::translation([0.0, 0.0, d])),
+                theta,
+                Iso::IDENTITY,
+            ),
+            (Convention::Modified, JointKind::Prismatic) => (
+                Iso::rot_x(alpha).then(&Iso::translation([a, 0.0, 0.0])).then(&Iso::rot_z(theta)),
+                d,
+                Iso::IDENTITY,
+            ),
         }
-        let tip = bodies.len() - 1;
-        Ok(MultiBody { name: self.name.clone(), gravity: self.gravity, tip: (tip, bodies[tip].frame), bodies })
     }
 }
 
@@ -457,6 +454,7 @@ impl MultiBody {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::math::rotate_inertia;
 
     #[test]
     fn principal_moments_of_known_tensor() {
