@@ -22,6 +22,7 @@
 
 pub mod algo;
 pub mod emit;
+pub mod load;
 pub mod math;
 pub mod model;
 pub mod scalar;
@@ -33,7 +34,9 @@ pub use emit::{MathBackend, Precision};
 pub use model::{Convention, DhParams, Joint, JointKind, Limits, Link, ModelError, MultiBody, Robot};
 pub use scalar::Scalar;
 pub use sym::OpCount;
+pub use load::LoadError;
 pub use trace::Function;
+pub use tree::{Description, Options, TreeError};
 
 use proc_macro2::{Literal, TokenStream};
 use quote::quote;
@@ -45,6 +48,12 @@ pub enum Error {
     /// The model is invalid.
     #[error(transparent)]
     Model(#[from] ModelError),
+    /// The description is invalid.
+    #[error(transparent)]
+    Tree(#[from] TreeError),
+    /// A description file is invalid (names the file, line and element).
+    #[error(transparent)]
+    Load(#[from] LoadError),
     /// The emitted tokens did not parse (a kanegen bug).
     #[error("generated code does not parse: {0}")]
     Syntax(#[from] syn::Error),
@@ -68,23 +77,77 @@ pub struct Generated {
     pub code: String,
     /// The operation count of each generated function, in emission order.
     pub op_counts: Vec<(Function, OpCount)>,
+    /// Degrees of freedom of the generated functions.
+    pub dof: usize,
+}
+
+#[derive(Clone, Debug)]
+enum Source {
+    Robot(Robot),
+    Description(Description),
+    File(PathBuf),
 }
 
 /// What to generate, in the style of `prost-build`'s `Config`: build it,
 /// adjust it, then call [`Config::generate`] or [`Config::write_to_out_dir`].
+///
+/// ```no_run
+/// // build.rs
+/// kanegen_codegen::Config::from_file("robots/arm.urdf")
+///     .tip("tool0")
+///     .lock("gripper_finger_joint", 0.0)
+///     .write_to_out_dir("arm.rs")
+///     .unwrap();
+/// ```
 #[derive(Clone, Debug)]
 pub struct Config {
-    robot: Robot,
+    source: Source,
+    options: Options,
     functions: Vec<Function>,
     f32: bool,
     math: MathBackend,
+    module: Option<String>,
 }
 
 impl Config {
     /// All seven functions in `f64` and `f32`, with `std`'s trigonometry
     /// when the including crate's `std` feature is on and `libm`'s otherwise.
     pub fn new(robot: Robot) -> Self {
-        Config { robot, functions: Function::ALL.to_vec(), f32: true, math: MathBackend::StdFeature("std".into()) }
+        Self::with_source(Source::Robot(robot))
+    }
+
+    /// A robot from a `.toml` (kanegen's format) or `.urdf` file.
+    pub fn from_file(path: impl Into<PathBuf>) -> Self {
+        Self::with_source(Source::File(path.into()))
+    }
+
+    /// A robot from a [`Description`] built in code.
+    pub fn from_description(description: Description) -> Self {
+        Self::with_source(Source::Description(description))
+    }
+
+    fn with_source(source: Source) -> Self {
+        Config {
+            source,
+            options: Options::default(),
+            functions: Function::ALL.to_vec(),
+            f32: true,
+            math: MathBackend::StdFeature("std".into()),
+            module: None,
+        }
+    }
+
+    /// The link whose frame forward kinematics and the Jacobian report
+    /// (required when the tree has more than one moving leaf).
+    pub fn tip(&mut self, link: &str) -> &mut Self {
+        self.options.tip = Some(link.to_string());
+        self
+    }
+
+    /// Turns `joint` into a fixed joint at `position` (rad or m).
+    pub fn lock(&mut self, joint: &str, position: f64) -> &mut Self {
+        self.options.lock.push((joint.to_string(), position));
+        self
     }
 
     /// Generate only these functions (in this order).
@@ -105,16 +168,55 @@ impl Config {
         self
     }
 
+    /// Wrap everything in `pub mod NAME { … }`.
+    pub fn module(&mut self, name: &str) -> &mut Self {
+        self.module = Some(name.to_string());
+        self
+    }
+
+    /// The robot file, if the robot comes from one.
+    pub fn file(&self) -> Option<&Path> {
+        match &self.source {
+            Source::File(p) => Some(p),
+            _ => None,
+        }
+    }
+
+    /// The canonical tree of the configured robot, validated (and, when
+    /// forward dynamics is requested, checked for an invertible mass matrix).
+    pub fn multibody(&self) -> Result<MultiBody, Error> {
+        let mb = match &self.source {
+            Source::Robot(r) => {
+                r.validate()?;
+                tree::Description::from(r).multibody(&self.options)?
+            }
+            Source::Description(d) => d.multibody(&self.options)?,
+            Source::File(path) => {
+                let loaded = load::load(path)?;
+                let mb = loaded.description.multibody(&self.options).map_err(|e| loaded.locate(&e))?;
+                if self.functions.contains(&Function::ForwardDynamics) {
+                    tree::check_invertible(&mb).map_err(|e| loaded.locate(&e))?;
+                }
+                return Ok(mb);
+            }
+        };
+        if self.functions.contains(&Function::ForwardDynamics) {
+            tree::check_invertible(&mb)?;
+        }
+        Ok(mb)
+    }
+
     /// Traces every requested function of the robot.
     pub fn trace(&self) -> Result<Vec<trace::Traced>, Error> {
-        let mb = self.robot.multibody()?;
+        let mb = self.multibody()?;
         Ok(self.functions.iter().map(|f| trace::trace(&mb, *f)).collect())
     }
 
-    /// Runs the pipeline and returns the formatted module.
+    /// Runs the pipeline — trace, simplify (on insertion), schedule, emit,
+    /// format — and returns the module.
     pub fn generate(&self) -> Result<Generated, Error> {
-        let mb = self.robot.multibody()?;
-        let traced = self.trace()?;
+        let mb = self.multibody()?;
+        let traced: Vec<trace::Traced> = self.functions.iter().map(|f| trace::trace(&mb, *f)).collect();
         let mut tokens = constants(&mb);
         tokens.extend(emit::module_items(&traced, Precision::F64, &self.math));
         if self.f32 {
@@ -127,12 +229,22 @@ impl Config {
                 }
             });
         }
+        if let Some(name) = &self.module {
+            let name = syn::parse_str::<syn::Ident>(name)?;
+            let doc = format!(" Kinematics and dynamics of `{}`, generated by kanegen.", mb.name);
+            tokens = quote! {
+                #[doc = #doc]
+                pub mod #name {
+                    #tokens
+                }
+            };
+        }
         let body = emit::format(tokens)?;
         let op_counts: Vec<(Function, OpCount)> = traced.iter().map(|t| (t.function, t.op_count())).collect();
         let mut code = format!(
             "// @generated by kanegen-codegen {} for robot `{}`. Do not edit by hand.\n//\n",
             env!("CARGO_PKG_VERSION"),
-            self.robot.name
+            mb.name
         );
         code.push_str("// Operation counts (after simplification and common-subexpression sharing):\n");
         for (f, ops) in &op_counts {
@@ -140,12 +252,16 @@ impl Config {
         }
         code.push('\n');
         code.push_str(&body);
-        Ok(Generated { code, op_counts })
+        Ok(Generated { code, op_counts, dof: mb.dof() })
     }
 
     /// Generates into `$OUT_DIR/file_name`, writing only when the contents
-    /// change (so dependants are not rebuilt needlessly). Returns the path.
+    /// change (so dependants are not rebuilt needlessly), and prints
+    /// `cargo:rerun-if-changed` for the robot file. Returns the path.
     pub fn write_to_out_dir(&self, file_name: &str) -> Result<PathBuf, Error> {
+        if let Some(file) = self.file() {
+            println!("cargo:rerun-if-changed={}", file.display());
+        }
         let dir = std::env::var_os("OUT_DIR").ok_or(Error::NoOutDir)?;
         let path = Path::new(&dir).join(file_name);
         write_if_changed(&path, &self.generate()?.code)?;

@@ -1,0 +1,448 @@
+//! Robot description files: kanegen's TOML format and URDF (via
+//! `urdf-rs`), read into a [`Description`]. Every error names the file,
+//! the line where it can be found, the element and the reason.
+
+use crate::model::{Convention, DhParams, Limits, Link};
+use crate::tree::{Description, JointSpec, Motion, Placement, TreeError};
+use serde::Deserialize;
+use std::path::{Path, PathBuf};
+
+/// A description file could not be used.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+#[error("{}{}: {element}: {reason}", file.display(), line.map(|l| format!(":{l}")).unwrap_or_default())]
+pub struct LoadError {
+    /// The file.
+    pub file: PathBuf,
+    /// The 1-based line of the element, where known.
+    pub line: Option<usize>,
+    /// The element: ``joint `elbow` ``, ``link `tool0` ``, `TOML`, `XML`, …
+    pub element: String,
+    /// What is wrong.
+    pub reason: String,
+}
+
+/// The formats kanegen reads.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Format {
+    /// kanegen's TOML description.
+    Toml,
+    /// The ROS Unified Robot Description Format.
+    Urdf,
+}
+
+impl Format {
+    /// By extension: `.toml` or `.urdf` (also `.xml`).
+    pub fn of(path: &Path) -> Option<Format> {
+        match path.extension()?.to_str()?.to_ascii_lowercase().as_str() {
+            "toml" => Some(Format::Toml),
+            "urdf" | "xml" => Some(Format::Urdf),
+            _ => None,
+        }
+    }
+}
+
+/// A loaded description and where its elements are, for error messages.
+#[derive(Clone, Debug)]
+pub struct Loaded {
+    /// The description.
+    pub description: Description,
+    /// The file it came from.
+    pub file: PathBuf,
+    source: String,
+    format: Format,
+}
+
+impl Loaded {
+    /// Turns a [`TreeError`] about this description into a [`LoadError`]
+    /// with the element's line.
+    pub fn locate(&self, e: &TreeError) -> LoadError {
+        let element = e.element().unwrap_or_else(|| "robot".into());
+        let reason = match e {
+            TreeError::Invalid { reason, .. } => reason.clone(),
+            TreeError::Model(m) => m.to_string(),
+        };
+        LoadError { file: self.file.clone(), line: find_element(&self.source, self.format, &element), element, reason }
+    }
+}
+
+/// Reads a `.toml` or `.urdf` file.
+pub fn load(path: &Path) -> Result<Loaded, LoadError> {
+    let err = |element: &str, reason: String| LoadError {
+        file: path.to_path_buf(),
+        line: None,
+        element: element.into(),
+        reason,
+    };
+    let format = Format::of(path)
+        .ok_or_else(|| err("file", "unknown format: the file name must end in .toml or .urdf".into()))?;
+    let source = std::fs::read_to_string(path).map_err(|e| err("file", e.to_string()))?;
+    let description = match format {
+        Format::Toml => parse_toml(&source, path)?,
+        Format::Urdf => parse_urdf(&source, path)?,
+    };
+    Ok(Loaded { description, file: path.to_path_buf(), source, format })
+}
+
+/// Parses kanegen's TOML format (see the README).
+pub fn parse_toml(source: &str, file: &Path) -> Result<Description, LoadError> {
+    let doc: TomlRobot = toml::from_str(source).map_err(|e| LoadError {
+        file: file.to_path_buf(),
+        line: e.span().map(|s| line_of(source, s.start)),
+        element: "TOML".into(),
+        reason: e.message().to_string(),
+    })?;
+    let at = |span: std::ops::Range<usize>, element: String, reason: String| LoadError {
+        file: file.to_path_buf(),
+        line: Some(line_of(source, span.start)),
+        element,
+        reason,
+    };
+    let base = doc.base.unwrap_or_else(|| "base".into());
+    let mut joints = Vec::with_capacity(doc.joint.len());
+    let mut previous = base.clone();
+    for spanned in doc.joint {
+        let span = spanned.span();
+        let j = spanned.into_inner();
+        let element = format!("joint `{}`", j.name);
+        let angle = |a: &Angle, what: &str| a.value().map_err(|r| at(span.clone(), element.clone(), format!("{what}: {r}")));
+        let placement = match (&j.dh, &j.origin) {
+            (Some(dh), None) => {
+                if j.axis.is_some() {
+                    return Err(at(span, element, "`axis` is not allowed with `dh` (a D-H joint moves about z)".into()));
+                }
+                Placement::Dh(DhParams {
+                    convention: dh.convention,
+                    a: dh.a,
+                    alpha: angle(&dh.alpha, "dh.alpha")?,
+                    d: dh.d,
+                    theta: angle(&dh.theta, "dh.theta")?,
+                })
+            }
+            (None, Some(o)) => Placement::Origin {
+                xyz: o.xyz,
+                rpy: [angle(&o.rpy[0], "origin.rpy")?, angle(&o.rpy[1], "origin.rpy")?, angle(&o.rpy[2], "origin.rpy")?],
+                axis: j.axis.unwrap_or([0.0, 0.0, 1.0]),
+            },
+            (Some(_), Some(_)) => return Err(at(span, element, "give either `dh` or `origin`, not both".into())),
+            (None, None) => return Err(at(span, element, "missing `dh` or `origin`".into())),
+        };
+        let link = j.link.unwrap_or_default();
+        let limits = j.limits.unwrap_or_default();
+        let position = match &limits.position {
+            Some([lo, hi]) => Some([angle(lo, "limits.position")?, angle(hi, "limits.position")?]),
+            None => None,
+        };
+        let child = link.name.clone().unwrap_or_else(|| j.name.clone());
+        let parent = j.parent.clone().unwrap_or_else(|| previous.clone());
+        previous = child.clone();
+        joints.push(JointSpec {
+            name: j.name.clone(),
+            parent,
+            child,
+            motion: j.kind,
+            placement,
+            offset: angle(&j.offset.unwrap_or(Angle::Number(0.0)), "offset")?,
+            limits: Limits {
+                position,
+                velocity: limits.velocity.as_ref().map(|v| angle(v, "limits.velocity")).transpose()?,
+                torque: limits.torque,
+            },
+            link: Link { mass: link.mass, com: link.com, inertia: link.inertia },
+            mimic: false,
+        });
+    }
+    Ok(Description { name: doc.name, gravity: doc.gravity.unwrap_or([0.0, 0.0, -9.81]), base, joints })
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct TomlRobot {
+    name: String,
+    gravity: Option<[f64; 3]>,
+    base: Option<String>,
+    #[serde(default)]
+    joint: Vec<toml::Spanned<TomlJoint>>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct TomlJoint {
+    name: String,
+    #[serde(rename = "type")]
+    kind: Motion,
+    parent: Option<String>,
+    dh: Option<TomlDh>,
+    origin: Option<TomlOrigin>,
+    axis: Option<[f64; 3]>,
+    offset: Option<Angle>,
+    limits: Option<TomlLimits>,
+    link: Option<TomlLink>,
+}
+
+impl<'de> Deserialize<'de> for Motion {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        let s = String::deserialize(d)?;
+        match s.as_str() {
+            "revolute" | "continuous" => Ok(Motion::Revolute),
+            "prismatic" => Ok(Motion::Prismatic),
+            "fixed" => Ok(Motion::Fixed),
+            other => Err(serde::de::Error::custom(format!(
+                "unknown joint type `{other}`: expected `revolute`, `continuous`, `prismatic` or `fixed`"
+            ))),
+        }
+    }
+}
+
+impl<'de> Deserialize<'de> for Convention {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        let s = String::deserialize(d)?;
+        match s.as_str() {
+            "standard" => Ok(Convention::Standard),
+            "modified" => Ok(Convention::Modified),
+            other => Err(serde::de::Error::custom(format!(
+                "unknown D-H convention `{other}`: expected `standard` or `modified`"
+            ))),
+        }
+    }
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct TomlDh {
+    convention: Convention,
+    #[serde(default)]
+    a: f64,
+    #[serde(default)]
+    alpha: Angle,
+    #[serde(default)]
+    d: f64,
+    #[serde(default)]
+    theta: Angle,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct TomlOrigin {
+    #[serde(default)]
+    xyz: [f64; 3],
+    #[serde(default)]
+    rpy: [Angle; 3],
+}
+
+#[derive(Deserialize, Default)]
+#[serde(deny_unknown_fields)]
+struct TomlLimits {
+    position: Option<[Angle; 2]>,
+    velocity: Option<Angle>,
+    torque: Option<f64>,
+}
+
+#[derive(Deserialize, Default)]
+#[serde(deny_unknown_fields)]
+struct TomlLink {
+    name: Option<String>,
+    #[serde(default)]
+    mass: f64,
+    #[serde(default)]
+    com: [f64; 3],
+    /// `[Ixx, Ixy, Ixz, Iyy, Iyz, Izz]` about the centre of mass.
+    #[serde(default)]
+    inertia: [f64; 6],
+}
+
+/// An angle: a number (rad) or a multiple of π written `"pi/2"`, `"-pi/4"`,
+/// `"2*pi"`, `"3*pi/2"`.
+#[derive(Clone, Debug, Deserialize, PartialEq)]
+#[serde(untagged)]
+enum Angle {
+    Number(f64),
+    Text(String),
+}
+
+impl Default for Angle {
+    fn default() -> Self {
+        Angle::Number(0.0)
+    }
+}
+
+impl Angle {
+    fn value(&self) -> Result<f64, String> {
+        match self {
+            Angle::Number(v) => Ok(*v),
+            Angle::Text(t) => parse_pi(t).ok_or_else(|| {
+                format!("`{t}` is not an angle: write a number (rad) or a multiple of pi such as \"pi/2\" or \"-3*pi/4\"")
+            }),
+        }
+    }
+}
+
+fn parse_pi(text: &str) -> Option<f64> {
+    let t: String = text.chars().filter(|c| !c.is_whitespace()).collect();
+    let (sign, t) = match t.strip_prefix('-') {
+        Some(rest) => (-1.0, rest.to_string()),
+        None => (1.0, t),
+    };
+    if let Ok(v) = t.parse::<f64>() {
+        return Some(sign * v);
+    }
+    let (num, den) = match t.split_once('/') {
+        Some((n, d)) => (n.to_string(), d.parse::<f64>().ok()?),
+        None => (t, 1.0),
+    };
+    let factor = match num.as_str() {
+        "pi" => 1.0,
+        _ => num.strip_suffix("*pi")?.parse::<f64>().ok()?,
+    };
+    Some(sign * factor * std::f64::consts::PI / den)
+}
+
+fn line_of(source: &str, byte: usize) -> usize {
+    source[..byte.min(source.len())].bytes().filter(|b| *b == b'\n').count() + 1
+}
+
+/// The line of ``joint `x` `` / ``link `y` `` in the source.
+fn find_element(source: &str, format: Format, element: &str) -> Option<usize> {
+    let (kind, name) = element.split_once(" `")?;
+    let name = name.strip_suffix('`')?;
+    match format {
+        Format::Urdf => {
+            let open = format!("<{kind}");
+            let mut from = 0;
+            while let Some(i) = source[from..].find(&open) {
+                let start = from + i;
+                let end = source[start..].find('>').map_or(source.len(), |e| start + e);
+                let tag = &source[start..end];
+                if tag.contains(&format!("name=\"{name}\"")) || tag.contains(&format!("name='{name}'")) {
+                    return Some(line_of(source, start));
+                }
+                from = start + open.len();
+            }
+            None
+        }
+        Format::Toml => {
+            // `name = "x"` of a joint, or of a link table.
+            let quoted = format!("\"{name}\"");
+            source
+                .lines()
+                .position(|l| {
+                    let l = l.trim();
+                    l.starts_with("name") && l.contains(&quoted)
+                })
+                .map(|i| i + 1)
+        }
+    }
+}
+
+/// Parses a URDF document.
+pub fn parse_urdf(source: &str, file: &Path) -> Result<Description, LoadError> {
+    let err = |line: Option<usize>, element: String, reason: String| LoadError {
+        file: file.to_path_buf(),
+        line,
+        element,
+        reason,
+    };
+    let robot = urdf_rs::read_from_string(source).map_err(|e| {
+        let reason = e.to_string();
+        // The XML parser reports `line:column` first; keep it as the line.
+        let line = reason.split(':').next().and_then(|l| l.trim().parse::<usize>().ok());
+        err(line, "XML".into(), reason)
+    })?;
+    let joint_line = |name: &str| find_element(source, Format::Urdf, &format!("joint `{name}`"));
+    let links: Vec<&urdf_rs::Link> = robot.links.iter().collect();
+    let link = |name: &str| links.iter().find(|l| l.name == name).copied();
+    for j in &robot.joints {
+        let element = format!("joint `{}`", j.name);
+        use urdf_rs::JointType as T;
+        if matches!(j.joint_type, T::Floating | T::Planar | T::Spherical) {
+            let kind = format!("{:?}", j.joint_type).to_lowercase();
+            return Err(err(
+                joint_line(&j.name),
+                element,
+                format!("{kind} joints are not supported (only revolute, continuous, prismatic and fixed)"),
+            ));
+        }
+        for (role, name) in [("parent", &j.parent.link), ("child", &j.child.link)] {
+            if link(name).is_none() {
+                return Err(err(joint_line(&j.name), element, format!("names a missing {role} link `{name}`")));
+            }
+        }
+    }
+    let roots: Vec<&str> = robot
+        .links
+        .iter()
+        .map(|l| l.name.as_str())
+        .filter(|n| !robot.joints.iter().any(|j| j.child.link == *n))
+        .collect();
+    let base = match roots.as_slice() {
+        [one] => one.to_string(),
+        [] => return Err(err(None, "robot".into(), "every link is some joint's child: the links form a loop".into())),
+        many => {
+            return Err(err(
+                find_element(source, Format::Urdf, &format!("link `{}`", many[1])),
+                format!("link `{}`", many[1]),
+                format!("the tree has several roots {many:?}: a robot must have exactly one base link"),
+            ))
+        }
+    };
+    let joints = robot
+        .joints
+        .iter()
+        .map(|j| {
+            use urdf_rs::JointType as T;
+            let motion = match j.joint_type {
+                T::Revolute | T::Continuous => Motion::Revolute,
+                T::Prismatic => Motion::Prismatic,
+                _ => Motion::Fixed,
+            };
+            let l = &j.limit;
+            let limits = match j.joint_type {
+                T::Revolute | T::Prismatic => Limits {
+                    position: (l.lower.is_finite() && l.upper.is_finite() && l.lower < l.upper)
+                        .then_some([l.lower, l.upper]),
+                    velocity: (l.velocity.is_finite() && l.velocity > 0.0).then_some(l.velocity),
+                    torque: (l.effort.is_finite() && l.effort > 0.0).then_some(l.effort),
+                },
+                T::Continuous => Limits {
+                    position: None,
+                    velocity: (l.velocity.is_finite() && l.velocity > 0.0).then_some(l.velocity),
+                    torque: (l.effort.is_finite() && l.effort > 0.0).then_some(l.effort),
+                },
+                _ => Limits::default(),
+            };
+            let inertial = &link(&j.child.link).map(|l| l.inertial.clone()).unwrap_or_default();
+            let i = &inertial.inertia;
+            let r = crate::math::Iso::from_xyz_rpy([0.0; 3], inertial.origin.rpy.0);
+            let inertia = crate::math::rotate_inertia(&r.rot, [i.ixx, i.ixy, i.ixz, i.iyy, i.iyz, i.izz]);
+            JointSpec {
+                name: j.name.clone(),
+                parent: j.parent.link.clone(),
+                child: j.child.link.clone(),
+                motion,
+                placement: Placement::Origin { xyz: j.origin.xyz.0, rpy: j.origin.rpy.0, axis: j.axis.xyz.0 },
+                offset: 0.0,
+                limits,
+                link: Link { mass: inertial.mass.value, com: inertial.origin.xyz.0, inertia },
+                mimic: j.mimic.is_some(),
+            }
+        })
+        .collect();
+    Ok(Description { name: robot.name, gravity: [0.0, 0.0, -9.81], base, joints })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::parse_pi;
+    use std::f64::consts::{FRAC_PI_2, FRAC_PI_4, PI};
+
+    #[test]
+    fn angles_as_multiples_of_pi() {
+        assert_eq!(parse_pi("pi/2"), Some(FRAC_PI_2));
+        assert_eq!(parse_pi("-pi/2"), Some(-FRAC_PI_2));
+        assert_eq!(parse_pi("pi"), Some(PI));
+        assert_eq!(parse_pi("-3*pi/4"), Some(-3.0 * PI / 4.0));
+        assert_eq!(parse_pi(" pi / 4 "), Some(FRAC_PI_4));
+        assert_eq!(parse_pi("0.25"), Some(0.25));
+        assert_eq!(parse_pi("tau"), None);
+        assert_eq!(parse_pi("pi/x"), None);
+    }
+}

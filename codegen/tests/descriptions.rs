@@ -1,0 +1,119 @@
+//! Robot description files: `robots/ur10.toml` and a UR10 URDF with the ROS
+//! joint origins describe the same arm as `Robot::ur10()`; locking and
+//! fixed-joint merging are exact; trees are numbered depth-first.
+use kanegen_codegen::{algo, Config, Robot};
+use std::f64::consts::PI;
+use std::path::PathBuf;
+
+fn repo(path: &str) -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("..").join(path)
+}
+
+/// SplitMix64, seeded.
+struct Rng(u64);
+impl Rng {
+    fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
+        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        z ^= z >> 31;
+        lo + (hi - lo) * ((z >> 11) as f64 / (1u64 << 53) as f64)
+    }
+    fn vec(&mut self, n: usize, r: f64) -> Vec<f64> {
+        (0..n).map(|_| self.uniform(-r, r)).collect()
+    }
+}
+
+fn rel_err(a: &[f64], b: &[f64]) -> f64 {
+    let d = a.iter().zip(b).map(|(x, y)| (x - y).abs()).fold(0.0, f64::max);
+    d / b.iter().map(|y| y.abs()).fold(1.0, f64::max)
+}
+
+#[test]
+fn ur10_toml_generates_the_same_code_as_the_built_in_model() {
+    let from_file = Config::from_file(repo("robots/ur10.toml")).generate().unwrap().code;
+    let built_in = Config::new(Robot::ur10()).generate().unwrap().code;
+    assert!(from_file == built_in, "robots/ur10.toml and Robot::ur10() generate different code");
+}
+
+#[test]
+fn ur10_urdf_has_the_same_dynamics() {
+    let urdf = Config::from_file(repo("robots/ur10.urdf")).tip("wrist_3_link").multibody().unwrap();
+    let dh = Robot::ur10().multibody().unwrap();
+    assert_eq!(urdf.dof(), 6);
+    let names: Vec<&str> = urdf.bodies.iter().map(|b| b.name.as_str()).collect();
+    assert_eq!(names, ["shoulder_pan_joint", "shoulder_lift_joint", "elbow_joint", "wrist_1_joint", "wrist_2_joint", "wrist_3_joint"]);
+    let mut rng = Rng(7);
+    let mut worst = [0.0f64; 4];
+    for _ in 0..2000 {
+        let (q, qd, qdd) = (rng.vec(6, PI), rng.vec(6, 2.0), rng.vec(6, 5.0));
+        let flat = |m: Vec<Vec<f64>>| m.into_iter().flatten().collect::<Vec<_>>();
+        let errs = [
+            rel_err(&algo::rnea(&urdf, &q, &qd, &qdd), &algo::rnea(&dh, &q, &qd, &qdd)),
+            rel_err(&flat(algo::mass_matrix(&urdf, &q)), &flat(algo::mass_matrix(&dh, &q))),
+            rel_err(&algo::gravity(&urdf, &q), &algo::gravity(&dh, &q)),
+            {
+                // The URDF's base_link_inertia turns the arm by π about z:
+                // T_urdf = Rot_z(π) · T_dh.
+                let (tu, td) = (algo::forward_kinematics(&urdf, &q), algo::forward_kinematics(&dh, &q));
+                let turned: Vec<f64> = (0..4)
+                    .flat_map(|r| (0..4).map(move |c| (r, c)))
+                    .map(|(r, c)| match r {
+                        0 | 1 => -td[r][c],
+                        _ => td[r][c],
+                    })
+                    .collect();
+                rel_err(&tu.iter().flatten().copied().collect::<Vec<_>>(), &turned)
+            },
+        ];
+        for (w, e) in worst.iter_mut().zip(errs) {
+            *w = w.max(e);
+        }
+    }
+    eprintln!("URDF vs Robot::ur10(): torques {:.1e}, mass matrix {:.1e}, gravity {:.1e}, Rot_z(π)-turned flange {:.1e}", worst[0], worst[1], worst[2], worst[3]);
+    for (what, e) in ["torques", "mass matrix", "gravity", "forward kinematics"].iter().zip(worst) {
+        assert!(e < 1e-12, "{what}: URDF vs D-H {e:e}");
+    }
+}
+
+#[test]
+fn locking_a_joint_is_exact() {
+    // The UR10 with wrist 3 locked at 0.3 rad is a 5-joint arm whose wrist-2
+    // link carries the merged wrist-3 link: its dynamics must equal the full
+    // arm's at q6 = 0.3, q̇6 = q̈6 = 0 (for the first five joints).
+    let locked = Config::new(Robot::ur10()).lock("wrist3", 0.3).multibody().unwrap();
+    let full = Robot::ur10().multibody().unwrap();
+    assert_eq!(locked.dof(), 5);
+    let mut rng = Rng(8);
+    for _ in 0..500 {
+        let (q, qd, qdd) = (rng.vec(5, PI), rng.vec(5, 2.0), rng.vec(5, 5.0));
+        let ext = |v: &[f64], last: f64| v.iter().copied().chain([last]).collect::<Vec<_>>();
+        let tau_full = algo::rnea(&full, &ext(&q, 0.3), &ext(&qd, 0.0), &ext(&qdd, 0.0));
+        let e = rel_err(&algo::rnea(&locked, &q, &qd, &qdd), &tau_full[..5]);
+        assert!(e < 1e-12, "locked vs full torques: {e:e}");
+        let tl = algo::forward_kinematics(&locked, &q);
+        let tf = algo::forward_kinematics(&full, &ext(&q, 0.3));
+        let e = rel_err(&tl.iter().flatten().copied().collect::<Vec<_>>(), &tf.iter().flatten().copied().collect::<Vec<_>>());
+        assert!(e < 1e-12, "locked vs full flange: {e:e}");
+    }
+}
+
+#[test]
+fn trees_are_numbered_depth_first() {
+    let hand = Config::from_file(repo("robots/two_finger_hand.toml")).tip("left_tip").multibody().unwrap();
+    let names: Vec<&str> = hand.bodies.iter().map(|b| b.name.as_str()).collect();
+    assert_eq!(names, ["wrist", "left_base", "left_tip_joint", "right_base", "right_tip_joint"]);
+    let parents: Vec<Option<usize>> = hand.bodies.iter().map(|b| b.parent).collect();
+    assert_eq!(parents, [None, Some(0), Some(1), Some(0), Some(3)]);
+    // Without a tip the hand is ambiguous: two moving leaves.
+    let err = Config::from_file(repo("robots/two_finger_hand.toml")).multibody().unwrap_err().to_string();
+    assert!(err.contains("2 moving leaf links") && err.contains("left_tip") && err.contains("right_tip"), "{err}");
+    // The right finger does not move the left tip: zero Jacobian columns.
+    let q = [0.3, -0.2, 0.5, 0.7, -0.4];
+    let j = algo::jacobian(&hand, &q);
+    for row in &j {
+        assert_eq!((row[3], row[4]), (0.0, 0.0));
+    }
+    assert!(j.iter().any(|row| row[1] != 0.0));
+}
