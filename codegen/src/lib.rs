@@ -31,10 +31,10 @@ pub mod trace;
 pub mod tree;
 
 pub use emit::{MathBackend, Precision};
+pub use load::LoadError;
 pub use model::{Convention, DhParams, Joint, JointKind, Limits, Link, ModelError, MultiBody, Robot};
 pub use scalar::Scalar;
 pub use sym::OpCount;
-pub use load::LoadError;
 pub use trace::Function;
 pub use tree::{Description, Options, TreeError};
 

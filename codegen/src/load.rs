@@ -59,7 +59,14 @@ impl Loaded {
         let element = e.element().unwrap_or_else(|| "robot".into());
         let reason = match e {
             TreeError::Invalid { reason, .. } => reason.clone(),
-            TreeError::Model(m) => m.to_string(),
+            // The element is named separately: drop the "joint N (`x`): " prefix.
+            TreeError::Model(m) => {
+                let text = m.to_string();
+                match text.split_once("`): ") {
+                    Some((head, rest)) if head.starts_with("joint ") => rest.to_string(),
+                    _ => text,
+                }
+            }
         };
         LoadError { file: self.file.clone(), line: find_element(&self.source, self.format, &element), element, reason }
     }
@@ -104,11 +111,16 @@ pub fn parse_toml(source: &str, file: &Path) -> Result<Description, LoadError> {
         let span = spanned.span();
         let j = spanned.into_inner();
         let element = format!("joint `{}`", j.name);
-        let angle = |a: &Angle, what: &str| a.value().map_err(|r| at(span.clone(), element.clone(), format!("{what}: {r}")));
+        let angle =
+            |a: &Angle, what: &str| a.value().map_err(|r| at(span.clone(), element.clone(), format!("{what}: {r}")));
         let placement = match (&j.dh, &j.origin) {
             (Some(dh), None) => {
                 if j.axis.is_some() {
-                    return Err(at(span, element, "`axis` is not allowed with `dh` (a D-H joint moves about z)".into()));
+                    return Err(at(
+                        span,
+                        element,
+                        "`axis` is not allowed with `dh` (a D-H joint moves about z)".into(),
+                    ));
                 }
                 Placement::Dh(DhParams {
                     convention: dh.convention,
@@ -120,7 +132,11 @@ pub fn parse_toml(source: &str, file: &Path) -> Result<Description, LoadError> {
             }
             (None, Some(o)) => Placement::Origin {
                 xyz: o.xyz,
-                rpy: [angle(&o.rpy[0], "origin.rpy")?, angle(&o.rpy[1], "origin.rpy")?, angle(&o.rpy[2], "origin.rpy")?],
+                rpy: [
+                    angle(&o.rpy[0], "origin.rpy")?,
+                    angle(&o.rpy[1], "origin.rpy")?,
+                    angle(&o.rpy[2], "origin.rpy")?,
+                ],
                 axis: j.axis.unwrap_or([0.0, 0.0, 1.0]),
             },
             (Some(_), Some(_)) => return Err(at(span, element, "give either `dh` or `origin`, not both".into())),
@@ -270,7 +286,9 @@ impl Angle {
         match self {
             Angle::Number(v) => Ok(*v),
             Angle::Text(t) => parse_pi(t).ok_or_else(|| {
-                format!("`{t}` is not an angle: write a number (rad) or a multiple of pi such as \"pi/2\" or \"-3*pi/4\"")
+                format!(
+                    "`{t}` is not an angle: write a number (rad) or a multiple of pi such as \"pi/2\" or \"-3*pi/4\""
+                )
             }),
         }
     }
@@ -343,8 +361,11 @@ pub fn parse_urdf(source: &str, file: &Path) -> Result<Description, LoadError> {
     };
     let robot = urdf_rs::read_from_string(source).map_err(|e| {
         let reason = e.to_string();
-        // The XML parser reports `line:column` first; keep it as the line.
-        let line = reason.split(':').next().and_then(|l| l.trim().parse::<usize>().ok());
+        // The XML parser reports `Line: N, Column: M`; keep the line.
+        let line = reason
+            .split_once("Line: ")
+            .and_then(|(_, rest)| rest.split(|c: char| !c.is_ascii_digit()).next())
+            .and_then(|n| n.parse::<usize>().ok());
         err(line, "XML".into(), reason)
     })?;
     let joint_line = |name: &str| find_element(source, Format::Urdf, &format!("joint `{name}`"));

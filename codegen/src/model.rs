@@ -315,11 +315,9 @@ impl DhParams {
                 theta,
                 Iso::IDENTITY,
             ),
-            (Convention::Modified, JointKind::Prismatic) => (
-                Iso::rot_x(alpha).then(&Iso::translation([a, 0.0, 0.0])).then(&Iso::rot_z(theta)),
-                d,
-                Iso::IDENTITY,
-            ),
+            (Convention::Modified, JointKind::Prismatic) => {
+                (Iso::rot_x(alpha).then(&Iso::translation([a, 0.0, 0.0])).then(&Iso::rot_z(theta)), d, Iso::IDENTITY)
+            }
         }
     }
 }

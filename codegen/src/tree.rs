@@ -187,7 +187,8 @@ impl JointSpec {
     }
 
     fn validate(&self, index: usize) -> Result<(), TreeError> {
-        let mut numbers: Vec<(String, f64)> = vec![("offset".into(), self.offset), ("link.mass".into(), self.link.mass)];
+        let mut numbers: Vec<(String, f64)> =
+            vec![("offset".into(), self.offset), ("link.mass".into(), self.link.mass)];
         match self.placement {
             Placement::Dh(dh) => numbers.extend([
                 ("dh.a".into(), dh.a),
@@ -237,12 +238,6 @@ impl JointSpec {
                 return Err(invalid(self.element(), format!("axis {axis:?} has zero length")));
             }
         }
-        if self.mimic && self.motion != Motion::Fixed {
-            return Err(invalid(
-                self.element(),
-                "mimic joints are not supported unless locked (lock it at a position to use the model)",
-            ));
-        }
         self.limits.validate(&self.name, index).map_err(TreeError::from)
     }
 
@@ -267,7 +262,9 @@ impl JointSpec {
                     post: Iso::IDENTITY,
                 }
             }
-            Placement::Transform(t) => Geometry { pre: t, axis: [0.0, 0.0, 1.0], offset: self.offset, post: Iso::IDENTITY },
+            Placement::Transform(t) => {
+                Geometry { pre: t, axis: [0.0, 0.0, 1.0], offset: self.offset, post: Iso::IDENTITY }
+            }
         };
         match kind {
             Some(k) => {
@@ -336,6 +333,12 @@ impl Description {
                 j.offset = 0.0;
             }
         }
+        if let Some(j) = joints.iter().find(|j| j.mimic && j.motion != Motion::Fixed) {
+            return Err(invalid(
+                j.element(),
+                "mimic joints are not supported unless locked (lock it at a position to use the model)",
+            ));
+        }
         self.reduce(&joints, options)
     }
 
@@ -371,7 +374,8 @@ impl Description {
         let mut attach: Vec<(String, Attach)> = vec![(self.base.clone(), Attach { body: None, frame: Iso::IDENTITY })];
         let mut bodies: Vec<Body> = Vec::new();
         let mut visited = vec![false; joints.len()];
-        let mut stack: Vec<usize> = joints.iter().enumerate().rev().filter(|(_, j)| j.parent == self.base).map(|(i, _)| i).collect();
+        let mut stack: Vec<usize> =
+            joints.iter().enumerate().rev().filter(|(_, j)| j.parent == self.base).map(|(i, _)| i).collect();
         while let Some(i) = stack.pop() {
             visited[i] = true;
             let j = &joints[i];
@@ -474,7 +478,7 @@ pub fn check_invertible(mb: &MultiBody) -> Result<(), TreeError> {
     let mut d = vec![0.0; n];
     for j in 0..n {
         d[j] = m[j][j] - (0..j).map(|k| l[j][k] * l[j][k] * d[k]).sum::<f64>();
-        if !(d[j] > 1e-12 * scale.max(f64::MIN_POSITIVE)) {
+        if d[j].is_nan() || d[j] <= 1e-12 * scale.max(f64::MIN_POSITIVE) {
             return Err(invalid(
                 format!("joint `{}`", mb.bodies[j].name),
                 "has nothing massive beyond it: the mass matrix is singular, so forward dynamics cannot be generated",

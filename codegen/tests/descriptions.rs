@@ -43,7 +43,10 @@ fn ur10_urdf_has_the_same_dynamics() {
     let dh = Robot::ur10().multibody().unwrap();
     assert_eq!(urdf.dof(), 6);
     let names: Vec<&str> = urdf.bodies.iter().map(|b| b.name.as_str()).collect();
-    assert_eq!(names, ["shoulder_pan_joint", "shoulder_lift_joint", "elbow_joint", "wrist_1_joint", "wrist_2_joint", "wrist_3_joint"]);
+    assert_eq!(
+        names,
+        ["shoulder_pan_joint", "shoulder_lift_joint", "elbow_joint", "wrist_1_joint", "wrist_2_joint", "wrist_3_joint"]
+    );
     let mut rng = Rng(7);
     let mut worst = [0.0f64; 4];
     for _ in 0..2000 {
@@ -71,7 +74,10 @@ fn ur10_urdf_has_the_same_dynamics() {
             *w = w.max(e);
         }
     }
-    eprintln!("URDF vs Robot::ur10(): torques {:.1e}, mass matrix {:.1e}, gravity {:.1e}, Rot_z(π)-turned flange {:.1e}", worst[0], worst[1], worst[2], worst[3]);
+    eprintln!(
+        "URDF vs Robot::ur10(): torques {:.1e}, mass matrix {:.1e}, gravity {:.1e}, Rot_z(π)-turned flange {:.1e}",
+        worst[0], worst[1], worst[2], worst[3]
+    );
     for (what, e) in ["torques", "mass matrix", "gravity", "forward kinematics"].iter().zip(worst) {
         assert!(e < 1e-12, "{what}: URDF vs D-H {e:e}");
     }
@@ -94,7 +100,10 @@ fn locking_a_joint_is_exact() {
         assert!(e < 1e-12, "locked vs full torques: {e:e}");
         let tl = algo::forward_kinematics(&locked, &q);
         let tf = algo::forward_kinematics(&full, &ext(&q, 0.3));
-        let e = rel_err(&tl.iter().flatten().copied().collect::<Vec<_>>(), &tf.iter().flatten().copied().collect::<Vec<_>>());
+        let e = rel_err(
+            &tl.iter().flatten().copied().collect::<Vec<_>>(),
+            &tf.iter().flatten().copied().collect::<Vec<_>>(),
+        );
         assert!(e < 1e-12, "locked vs full flange: {e:e}");
     }
 }

@@ -1,0 +1,101 @@
+//! Every rejected input has a file under `tests/data/bad/`, and each gives a
+//! typed error naming the file, the line, the element and the reason —
+//! never a panic.
+use kanegen_codegen::{Config, Error};
+use std::path::PathBuf;
+
+fn bad(file: &str) -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/data/bad").join(file)
+}
+
+/// Generates from `file` and checks the error's location and words.
+fn rejects(file: &str, line: Option<usize>, element: &str, reason: &str) {
+    let err = Config::from_file(bad(file)).generate().expect_err(file);
+    let Error::Load(e) = &err else { panic!("{file}: expected a LoadError, got {err:?}") };
+    let msg = err.to_string();
+    eprintln!("{msg}");
+    assert!(e.file.ends_with(file), "{msg}");
+    assert_eq!(e.line, line, "{file}: line; message: {msg}");
+    assert_eq!(e.element, element, "{msg}");
+    assert!(e.reason.contains(reason), "{file}: `{}` should contain `{reason}`", e.reason);
+    if let Some(l) = line {
+        assert!(msg.starts_with(&format!("{}:{l}: {element}: ", e.file.display())), "{msg}");
+        assert_eq!(msg.matches(element).count(), 1, "the element is named once: {msg}");
+    }
+}
+
+#[test]
+fn floating_planar_and_spherical_joints() {
+    rejects("floating.urdf", Some(10), "joint `j1`", "floating joints are not supported");
+    rejects("planar.urdf", Some(10), "joint `j1`", "planar joints are not supported");
+    rejects("spherical.urdf", Some(10), "joint `j1`", "spherical joints are not supported");
+}
+
+#[test]
+fn mimic_joints_unless_locked() {
+    rejects("mimic.urdf", Some(17), "joint `j2`", "mimic joints are not supported unless locked");
+    let locked = Config::from_file(bad("mimic.urdf")).lock("j2", 0.5).tip("l2").multibody().unwrap();
+    assert_eq!(locked.dof(), 1);
+}
+
+#[test]
+fn loops_several_roots_and_missing_links() {
+    rejects("loop.urdf", None, "robot", "the links form a loop");
+    rejects("several_roots.urdf", Some(7), "link `other_root`", "several roots");
+    rejects("missing_link.urdf", Some(17), "joint `j2`", "names a missing child link `l3`");
+    rejects("missing_parent.toml", Some(10), "joint `j2`", "names a missing parent link `nowhere`");
+}
+
+#[test]
+fn bad_mass_properties() {
+    rejects("negative_mass.urdf", Some(4), "link `l1`", "mass must be ≥ 0 kg, got -1");
+    rejects("not_psd.urdf", Some(4), "link `l1`", "is not positive semi-definite");
+    rejects("triangle.urdf", Some(4), "link `l1`", "breaks the triangle inequality");
+    rejects("negative_mass.toml", Some(10), "link `j2`", "mass must be ≥ 0 kg, got -2");
+    rejects("nonfinite.toml", Some(10), "joint `j2`", "link.mass is not finite (NaN)");
+}
+
+#[test]
+fn zero_length_axis() {
+    rejects("zero_axis.urdf", Some(10), "joint `j1`", "axis [0.0, 0.0, 0.0] has zero length");
+}
+
+#[test]
+fn malformed_files_name_the_line() {
+    rejects("malformed.urdf", Some(5), "XML", "");
+    rejects("malformed.toml", Some(11), "TOML", "");
+    rejects("unknown_field.toml", Some(12), "TOML", "unknown field `lenght`");
+    rejects("unknown_type.toml", Some(11), "TOML", "unknown joint type `floating`");
+    rejects("bad_angle.toml", Some(9), "joint `j2`", "`quarter turn` is not an angle");
+    rejects("dh_and_origin.toml", Some(9), "joint `j2`", "give either `dh` or `origin`, not both");
+    rejects("duplicate.toml", Some(4), "joint `j1`", "the joint name is used twice");
+}
+
+#[test]
+fn singular_mass_matrix_only_for_forward_dynamics() {
+    rejects("singular.urdf", Some(15), "joint `j2`", "the mass matrix is singular");
+    // Without forward dynamics the same robot is fine.
+    let code = Config::from_file(bad("singular.urdf"))
+        .functions(&[kanegen_codegen::Function::Torques, kanegen_codegen::Function::ForwardKinematics])
+        .generate()
+        .unwrap()
+        .code;
+    assert!(code.contains("pub fn torques(q: &[f64; 2]"));
+}
+
+#[test]
+fn unknown_extension_and_missing_file() {
+    let err = Config::from_file("robot.yaml").generate().unwrap_err().to_string();
+    assert!(err.contains("robot.yaml: file: unknown format"), "{err}");
+    let err = Config::from_file("no/such/robot.urdf").generate().unwrap_err().to_string();
+    assert!(err.starts_with("no/such/robot.urdf: file: "), "{err}");
+}
+
+#[test]
+fn bad_lock_and_tip() {
+    let hand = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../robots/two_finger_hand.toml");
+    let err = Config::from_file(&hand).lock("thumb", 0.0).tip("left_tip").generate().unwrap_err().to_string();
+    assert!(err.contains("joint `thumb`: cannot be locked: no joint has this name"), "{err}");
+    let err = Config::from_file(&hand).tip("elbow").generate().unwrap_err().to_string();
+    assert!(err.contains("link `elbow`: cannot be the tip: no link has this name"), "{err}");
+}
