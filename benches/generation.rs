@@ -1,0 +1,66 @@
+//! Generation time: the whole pipeline (load, trace, simplify, schedule,
+//! emit, format) for the UR10, a 7-joint arm and random chains of 12 and
+//! 24 joints. `cargo bench --bench generation`.
+use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
+use kanegen::codegen::model::{Convention, DhParams, Limits, Link};
+use kanegen::codegen::tree::{Description, JointSpec, Motion, Placement};
+use kanegen::codegen::{Config, Function, Robot};
+
+/// A deterministic pseudo-random D-H chain of `n` revolute joints.
+fn chain(n: usize) -> Description {
+    let mut s = 0x2545_F491_4F6C_DD1Du64;
+    let mut r = move || {
+        s ^= s << 13;
+        s ^= s >> 7;
+        s ^= s << 17;
+        (s >> 11) as f64 / (1u64 << 53) as f64
+    };
+    let joints = (0..n)
+        .map(|i| JointSpec {
+            name: format!("j{i}"),
+            parent: if i == 0 { "base".into() } else { format!("l{}", i - 1) },
+            child: format!("l{i}"),
+            motion: Motion::Revolute,
+            placement: Placement::Dh(DhParams {
+                convention: Convention::Standard,
+                a: 0.3 * r(),
+                alpha: [0.0, std::f64::consts::FRAC_PI_2, -std::f64::consts::FRAC_PI_2][i % 3],
+                d: 0.2 * r(),
+                theta: 0.0,
+            }),
+            offset: 0.0,
+            limits: Limits::default(),
+            link: Link {
+                mass: 1.0 + r(),
+                com: [0.1 * r(), 0.05 * r(), 0.02 * r()],
+                inertia: [0.02, 0.001, 0.0, 0.03, 0.002, 0.025],
+            },
+            mimic: false,
+        })
+        .collect();
+    Description { name: format!("chain{n}"), gravity: [0.0, 0.0, -9.81], base: "base".into(), joints }
+}
+
+fn bench(c: &mut Criterion) {
+    let mut g = c.benchmark_group("generate");
+    g.sample_size(10);
+    let panda = concat!(env!("CARGO_MANIFEST_DIR"), "/robots/panda.toml");
+    g.bench_function(BenchmarkId::new("all_seven", "ur10"), |b| b.iter(|| Config::new(Robot::ur10()).generate()));
+    g.bench_function(BenchmarkId::new("torques_only", "ur10"), |b| {
+        b.iter(|| Config::new(Robot::ur10()).functions(&[Function::Torques]).f32(false).generate())
+    });
+    g.bench_function(BenchmarkId::new("mass_matrix_only", "ur10"), |b| {
+        b.iter(|| Config::new(Robot::ur10()).functions(&[Function::MassMatrix]).f32(false).generate())
+    });
+    g.bench_function(BenchmarkId::new("all_seven", "panda_7"), |b| b.iter(|| Config::from_file(panda).generate()));
+    for n in [6, 12, 24] {
+        let d = chain(n);
+        g.bench_function(BenchmarkId::new("all_seven", format!("chain_{n}")), |b| {
+            b.iter(|| Config::from_description(d.clone()).generate())
+        });
+    }
+    g.finish();
+}
+
+criterion_group!(benches, bench);
+criterion_main!(benches);
