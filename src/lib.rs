@@ -8,3 +8,5 @@
 
 pub use kanegen_codegen as codegen;
 pub use ur10_generated as ur10;
+
+pub mod generate;

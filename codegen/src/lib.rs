@@ -283,6 +283,13 @@ pub fn compile(robot: Robot, file_name: &str) -> Result<PathBuf, Error> {
     Config::new(robot).write_to_out_dir(file_name)
 }
 
+/// The one-call shortcut for a robot file (`.toml` or `.urdf`): all seven
+/// functions, `f64` and `f32`, written to `$OUT_DIR/file_name`, with
+/// `cargo:rerun-if-changed` for the robot file.
+pub fn compile_file(robot_file: impl Into<PathBuf>, file_name: &str) -> Result<PathBuf, Error> {
+    Config::from_file(robot_file).write_to_out_dir(file_name)
+}
+
 /// `DOF`, the joint names and the limits as constants.
 fn constants(mb: &MultiBody) -> TokenStream {
     let n = Literal::usize_unsuffixed(mb.dof());

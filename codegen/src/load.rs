@@ -285,7 +285,7 @@ impl Angle {
     fn value(&self) -> Result<f64, String> {
         match self {
             Angle::Number(v) => Ok(*v),
-            Angle::Text(t) => parse_pi(t).ok_or_else(|| {
+            Angle::Text(t) => parse_angle(t).ok_or_else(|| {
                 format!(
                     "`{t}` is not an angle: write a number (rad) or a multiple of pi such as \"pi/2\" or \"-3*pi/4\""
                 )
@@ -294,7 +294,9 @@ impl Angle {
     }
 }
 
-fn parse_pi(text: &str) -> Option<f64> {
+/// Parses an angle written as a number (rad) or a multiple of π: `"pi/2"`,
+/// `"-pi/4"`, `"2*pi"`, `"3*pi/2"`, `"0.25"`.
+pub fn parse_angle(text: &str) -> Option<f64> {
     let t: String = text.chars().filter(|c| !c.is_whitespace()).collect();
     let (sign, t) = match t.strip_prefix('-') {
         Some(rest) => (-1.0, rest.to_string()),
@@ -457,13 +459,13 @@ mod tests {
 
     #[test]
     fn angles_as_multiples_of_pi() {
-        assert_eq!(parse_pi("pi/2"), Some(FRAC_PI_2));
-        assert_eq!(parse_pi("-pi/2"), Some(-FRAC_PI_2));
-        assert_eq!(parse_pi("pi"), Some(PI));
-        assert_eq!(parse_pi("-3*pi/4"), Some(-3.0 * PI / 4.0));
-        assert_eq!(parse_pi(" pi / 4 "), Some(FRAC_PI_4));
-        assert_eq!(parse_pi("0.25"), Some(0.25));
-        assert_eq!(parse_pi("tau"), None);
-        assert_eq!(parse_pi("pi/x"), None);
+        assert_eq!(parse_angle("pi/2"), Some(FRAC_PI_2));
+        assert_eq!(parse_angle("-pi/2"), Some(-FRAC_PI_2));
+        assert_eq!(parse_angle("pi"), Some(PI));
+        assert_eq!(parse_angle("-3*pi/4"), Some(-3.0 * PI / 4.0));
+        assert_eq!(parse_angle(" pi / 4 "), Some(FRAC_PI_4));
+        assert_eq!(parse_angle("0.25"), Some(0.25));
+        assert_eq!(parse_angle("tau"), None);
+        assert_eq!(parse_angle("pi/x"), None);
     }
 }

@@ -1,0 +1,110 @@
+//! `kanegen generate ROBOT.{toml,urdf} [--tip LINK] [--lock J=V]… [--out FILE.rs]`:
+//! the code generator from the command line.
+
+use kanegen_codegen::{Config, Error, Generated};
+use std::path::{Path, PathBuf};
+use std::time::{Duration, Instant};
+
+/// What `generate` was asked to do.
+#[derive(Clone, Debug, Default)]
+pub struct Request {
+    /// The robot file.
+    pub robot: PathBuf,
+    /// The tip link, if the tree needs one named.
+    pub tip: Option<String>,
+    /// `JOINT=VALUE` locks (value in rad or m; `pi/2` style allowed).
+    pub lock: Vec<String>,
+    /// Where to write the module; stdout when `None`.
+    pub out: Option<PathBuf>,
+}
+
+/// The generated module and how long it took.
+#[derive(Debug)]
+pub struct Report {
+    /// The module.
+    pub generated: Generated,
+    /// Wall-clock time of the whole pipeline (load to formatted text).
+    pub elapsed: Duration,
+}
+
+/// Why `generate` failed.
+#[derive(Debug, thiserror::Error)]
+pub enum GenerateError {
+    /// A `--lock` argument is not `JOINT=VALUE`.
+    #[error("--lock `{0}`: expected JOINT=VALUE, e.g. --lock finger=0.02 or --lock wrist=pi/2")]
+    BadLock(String),
+    /// Generation failed.
+    #[error(transparent)]
+    Generate(#[from] Error),
+    /// The output file could not be written.
+    #[error("{path}: {source}")]
+    Write {
+        /// The file.
+        path: PathBuf,
+        /// The cause.
+        source: std::io::Error,
+    },
+}
+
+/// Parses `JOINT=VALUE`.
+pub fn parse_lock(arg: &str) -> Result<(String, f64), GenerateError> {
+    let bad = || GenerateError::BadLock(arg.to_string());
+    let (joint, value) = arg.split_once('=').ok_or_else(bad)?;
+    let value = kanegen_codegen::load::parse_angle(value).filter(|v| v.is_finite()).ok_or_else(bad)?;
+    if joint.trim().is_empty() {
+        return Err(bad());
+    }
+    Ok((joint.trim().to_string(), value))
+}
+
+/// Generates the module for `req.robot`.
+pub fn generate(req: &Request) -> Result<Report, GenerateError> {
+    let start = Instant::now();
+    let mut config = Config::from_file(&req.robot);
+    if let Some(tip) = &req.tip {
+        config.tip(tip);
+    }
+    for l in &req.lock {
+        let (joint, value) = parse_lock(l)?;
+        config.lock(&joint, value);
+    }
+    let generated = config.generate()?;
+    Ok(Report { generated, elapsed: start.elapsed() })
+}
+
+/// Writes the module to `out` (atomically: a temporary file renamed into
+/// place, so a failure never leaves a partial file) or to stdout.
+pub fn write(report: &Report, out: Option<&Path>) -> Result<(), GenerateError> {
+    match out {
+        Some(path) => {
+            let tmp = path.with_extension("rs.kanegen-tmp");
+            let result =
+                std::fs::write(&tmp, &report.generated.code).and_then(|()| std::fs::rename(&tmp, path));
+            result.map_err(|source| {
+                let _ = std::fs::remove_file(&tmp);
+                GenerateError::Write { path: path.to_path_buf(), source }
+            })
+        }
+        None => {
+            use std::io::Write;
+            let mut stdout = std::io::stdout().lock();
+            stdout
+                .write_all(report.generated.code.as_bytes())
+                .map_err(|source| GenerateError::Write { path: "<stdout>".into(), source })
+        }
+    }
+}
+
+/// The op-count and timing summary printed on stderr.
+pub fn summary(report: &Report, robot: &Path) -> String {
+    let mut s = format!(
+        "kanegen: {} ({} moving joints) generated in {:.1} ms\n",
+        robot.display(),
+        report.generated.dof,
+        report.elapsed.as_secs_f64() * 1e3
+    );
+    for (f, ops) in &report.generated.op_counts {
+        s.push_str(&format!("  {:<20} {ops}\n", f.name()));
+    }
+    s
+}
