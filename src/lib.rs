@@ -8,3 +8,11 @@
 
 pub use kanegen_codegen as codegen;
 pub use ur10_generated as ur10;
+
+pub mod csv;
+pub mod error;
+pub mod linalg;
+pub mod paper;
+pub mod plot;
+pub mod summary;
+pub mod trajectory;

@@ -1,0 +1,290 @@
+//! Minimal CSV: writing tables of `f64` at full precision (Rust's `{}`, the
+//! shortest text that parses back to the same number) and reading numeric
+//! tables with errors that name the file, line and column.
+
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+
+/// Why reading a CSV file failed; every variant names the file, and all but
+/// the I/O error name the line (1-based, the header is line 1).
+#[derive(Debug, thiserror::Error)]
+pub enum CsvError {
+    /// The file could not be read.
+    #[error("{path}: cannot read: {source}")]
+    Io {
+        /// The file.
+        path: PathBuf,
+        /// The cause.
+        source: std::io::Error,
+    },
+    /// The file has no header line.
+    #[error("{path}:1: the file is empty (expected a header line such as `t,q1,q2,q3,q4,q5,q6`)")]
+    Empty {
+        /// The file.
+        path: PathBuf,
+    },
+    /// The header names no data rows follow it.
+    #[error("{path}:{line}: no data rows after the header")]
+    NoRows {
+        /// The file.
+        path: PathBuf,
+        /// The header's line.
+        line: usize,
+    },
+    /// A required column is missing from the header.
+    #[error("{path}:{line}: missing column `{column}` in the header")]
+    MissingColumn {
+        /// The file.
+        path: PathBuf,
+        /// The header's line.
+        line: usize,
+        /// The column.
+        column: String,
+    },
+    /// A column name appears twice.
+    #[error("{path}:{line}: column `{column}` appears twice in the header")]
+    DuplicateColumn {
+        /// The file.
+        path: PathBuf,
+        /// The header's line.
+        line: usize,
+        /// The column.
+        column: String,
+    },
+    /// Only some of a group of optional columns (e.g. `qd1..qd6`) are present.
+    #[error("{path}:{line}: incomplete column group: `{present}` is present but `{missing}` is missing")]
+    IncompleteGroup {
+        /// The file.
+        path: PathBuf,
+        /// The header's line.
+        line: usize,
+        /// A column that is there.
+        present: String,
+        /// A column of the same group that is not.
+        missing: String,
+    },
+    /// A row has the wrong number of fields.
+    #[error("{path}:{line}: expected {expected} fields (as in the header), found {found}")]
+    FieldCount {
+        /// The file.
+        path: PathBuf,
+        /// The line.
+        line: usize,
+        /// The header's field count.
+        expected: usize,
+        /// This row's.
+        found: usize,
+    },
+    /// A field is not a number.
+    #[error("{path}:{line}: column `{column}`: `{text}` is not a number")]
+    NotANumber {
+        /// The file.
+        path: PathBuf,
+        /// The line.
+        line: usize,
+        /// The column.
+        column: String,
+        /// The field's text.
+        text: String,
+    },
+    /// A field is NaN or infinite.
+    #[error("{path}:{line}: column `{column}`: `{text}` is not a finite number")]
+    NotFinite {
+        /// The file.
+        path: PathBuf,
+        /// The line.
+        line: usize,
+        /// The column.
+        column: String,
+        /// The field's text.
+        text: String,
+    },
+    /// Time does not increase strictly from one row to the next.
+    #[error("{path}:{line}: time must increase strictly: t = {t} follows t = {previous} (line {previous_line})")]
+    TimeNotIncreasing {
+        /// The file.
+        path: PathBuf,
+        /// The line.
+        line: usize,
+        /// This row's time.
+        t: f64,
+        /// The previous row's time.
+        previous: f64,
+        /// The previous row's line.
+        previous_line: usize,
+    },
+    /// Too few rows for what was asked.
+    #[error("{path}:{line}: {message}")]
+    Invalid {
+        /// The file.
+        path: PathBuf,
+        /// The line.
+        line: usize,
+        /// What is wrong.
+        message: String,
+    },
+}
+
+/// A numeric table read from a file: its header and rows, with the file
+/// line of each row kept for error messages.
+#[derive(Clone, Debug)]
+pub struct Table {
+    /// The file it came from.
+    pub path: PathBuf,
+    /// The header's line number.
+    pub header_line: usize,
+    /// Column names, trimmed.
+    pub columns: Vec<String>,
+    /// Rows of finite numbers.
+    pub rows: Vec<Vec<f64>>,
+    /// The 1-based file line of each row.
+    pub lines: Vec<usize>,
+}
+
+impl Table {
+    /// The index of `name`, if the header has it.
+    pub fn column(&self, name: &str) -> Option<usize> {
+        self.columns.iter().position(|c| c == name)
+    }
+
+    /// The index of `name`, or a [`CsvError::MissingColumn`].
+    pub fn require(&self, name: &str) -> Result<usize, CsvError> {
+        self.column(name).ok_or_else(|| CsvError::MissingColumn {
+            path: self.path.clone(),
+            line: self.header_line,
+            column: name.to_string(),
+        })
+    }
+
+    /// All of `names` or none of them; an error names the first missing one.
+    pub fn group(&self, names: &[String]) -> Result<Option<Vec<usize>>, CsvError> {
+        let found: Vec<Option<usize>> = names.iter().map(|n| self.column(n)).collect();
+        match (found.iter().position(Option::is_some), found.iter().position(Option::is_none)) {
+            (None, _) => Ok(None),
+            (Some(_), None) => Ok(Some(found.into_iter().flatten().collect())),
+            (Some(p), Some(m)) => Err(CsvError::IncompleteGroup {
+                path: self.path.clone(),
+                line: self.header_line,
+                present: names[p].clone(),
+                missing: names[m].clone(),
+            }),
+        }
+    }
+}
+
+/// Reads a numeric CSV file (see [`parse`]).
+pub fn read(path: &Path) -> Result<Table, CsvError> {
+    let text = std::fs::read_to_string(path).map_err(|source| CsvError::Io { path: path.to_path_buf(), source })?;
+    parse(path, &text)
+}
+
+/// Parses CSV text: a header line, then rows of numbers separated by
+/// commas. Blank lines and lines starting with `#` are skipped; fields are
+/// trimmed; every field must be a finite number.
+pub fn parse(path: &Path, text: &str) -> Result<Table, CsvError> {
+    let path_buf = path.to_path_buf();
+    let mut lines = text
+        .lines()
+        .enumerate()
+        .map(|(i, l)| (i + 1, l.trim_start_matches('\u{feff}').trim()))
+        .filter(|(_, l)| !l.is_empty() && !l.starts_with('#'));
+    let (header_line, header) = lines.next().ok_or_else(|| CsvError::Empty { path: path_buf.clone() })?;
+    let columns: Vec<String> = header.split(',').map(|c| c.trim().to_string()).collect();
+    for (i, c) in columns.iter().enumerate() {
+        if columns[..i].contains(c) {
+            return Err(CsvError::DuplicateColumn { path: path_buf, line: header_line, column: c.clone() });
+        }
+    }
+    let mut rows = Vec::new();
+    let mut row_lines = Vec::new();
+    for (line, l) in lines {
+        let fields: Vec<&str> = l.split(',').map(str::trim).collect();
+        if fields.len() != columns.len() {
+            return Err(CsvError::FieldCount { path: path_buf, line, expected: columns.len(), found: fields.len() });
+        }
+        let mut row = Vec::with_capacity(fields.len());
+        for (f, c) in fields.iter().zip(&columns) {
+            let v: f64 = f.parse().map_err(|_| CsvError::NotANumber {
+                path: path_buf.clone(),
+                line,
+                column: c.clone(),
+                text: f.to_string(),
+            })?;
+            if !v.is_finite() {
+                return Err(CsvError::NotFinite { path: path_buf, line, column: c.clone(), text: f.to_string() });
+            }
+            row.push(v);
+        }
+        rows.push(row);
+        row_lines.push(line);
+    }
+    if rows.is_empty() {
+        return Err(CsvError::NoRows { path: path_buf, line: header_line });
+    }
+    Ok(Table { path: path_buf, header_line, columns, rows, lines: row_lines })
+}
+
+/// Formats a table: the header, then one line per row, every number with
+/// `{}` (the shortest representation that round-trips).
+pub fn format(columns: &[String], rows: &[Vec<f64>]) -> String {
+    let mut out = String::with_capacity(rows.len() * columns.len() * 20 + 64);
+    out.push_str(&columns.join(","));
+    out.push('\n');
+    for row in rows {
+        for (i, v) in row.iter().enumerate() {
+            if i > 0 {
+                out.push(',');
+            }
+            // Writing to a String cannot fail.
+            let _ = write!(out, "{v}");
+        }
+        out.push('\n');
+    }
+    out
+}
+
+/// Column names `prefix1..prefixN`.
+pub fn numbered(prefix: &str, n: usize) -> Vec<String> {
+    (1..=n).map(|i| format!("{prefix}{i}")).collect()
+}
+
+/// Writes `contents` to `path` atomically: into a temporary file in the
+/// same directory, then renamed over `path`, so readers (and a failed run)
+/// never see a partial file.
+pub fn write_atomic(path: &Path, contents: &[u8]) -> std::io::Result<()> {
+    let dir = match path.parent() {
+        Some(d) if !d.as_os_str().is_empty() => d.to_path_buf(),
+        _ => PathBuf::from("."),
+    };
+    let name = path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_else(|| "out".into());
+    let tmp = dir.join(format!(".{name}.tmp-{}", std::process::id()));
+    let result = std::fs::write(&tmp, contents).and_then(|()| std::fs::rename(&tmp, path));
+    if result.is_err() {
+        let _ = std::fs::remove_file(&tmp);
+    }
+    result
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn round_trips_full_precision() {
+        let v = [0.1 + 0.2, std::f64::consts::PI, -1e-300, 123456789.12345679, 1.0 / 3.0];
+        let text = format(&["a".into(), "b".into(), "c".into(), "d".into(), "e".into()], &[v.to_vec()]);
+        let t = parse(Path::new("x.csv"), &text).unwrap();
+        assert_eq!(t.rows[0], v.to_vec());
+        assert_eq!(t.lines, vec![2]);
+    }
+
+    #[test]
+    fn names_the_line_of_a_bad_field() {
+        let e = parse(Path::new("x.csv"), "t,q1\n0,1\n\n0.1,abc\n").unwrap_err();
+        assert_eq!(e.to_string(), "x.csv:4: column `q1`: `abc` is not a number");
+        let e = parse(Path::new("x.csv"), "t,q1\n0,NaN\n").unwrap_err();
+        assert!(matches!(e, CsvError::NotFinite { line: 2, .. }), "{e}");
+        let e = parse(Path::new("x.csv"), "").unwrap_err();
+        assert!(matches!(e, CsvError::Empty { .. }), "{e}");
+    }
+}

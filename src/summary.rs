@@ -1,0 +1,153 @@
+//! `kanegen summary`: the generated UR10 torques at named poses, each
+//! generated function's operation count, and how far the generated
+//! functions are from the recursive reference over seeded random states.
+
+use crate::error::Error;
+use crate::linalg::V6;
+use kanegen_codegen::{algo, Config, MultiBody, Robot};
+use std::f64::consts::{FRAC_PI_2, FRAC_PI_4, PI};
+use std::fmt::Write as _;
+use ur10_generated as ur10;
+
+/// SplitMix64: a tiny, well-mixed, seeded generator (Steele, Lea and Flood
+/// 2014), enough for test states.
+#[derive(Clone, Debug)]
+pub struct SplitMix64(u64);
+
+impl SplitMix64 {
+    /// A generator with this seed.
+    pub fn new(seed: u64) -> Self {
+        SplitMix64(seed)
+    }
+
+    /// The next 64 random bits.
+    pub fn next_u64(&mut self) -> u64 {
+        self.0 = self.0.wrapping_add(0x9e37_79b9_7f4a_7c15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
+        z ^ (z >> 31)
+    }
+
+    /// Uniform in `[lo, hi)`.
+    pub fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
+        lo + (hi - lo) * ((self.next_u64() >> 11) as f64 / (1u64 << 53) as f64)
+    }
+
+    /// Six uniform values in `[−r, r)`.
+    pub fn vec6(&mut self, r: f64) -> V6 {
+        std::array::from_fn(|_| self.uniform(-r, r))
+    }
+}
+
+/// The named poses the summary shows (radians).
+pub fn named_poses() -> Vec<(&'static str, V6)> {
+    vec![
+        ("zero", [0.0; 6]),
+        ("upright", [0.0, -FRAC_PI_2, 0.0, -FRAC_PI_2, 0.0, 0.0]),
+        ("home", [0.0, -FRAC_PI_2, FRAC_PI_2, -FRAC_PI_2, -FRAC_PI_2, 0.0]),
+        ("README check", [0.0, -FRAC_PI_4, FRAC_PI_2, 0.0, FRAC_PI_2, 0.0]),
+        ("paper start", crate::paper::start_pose()),
+    ]
+}
+
+/// `‖a − b‖∞ / ‖b‖∞`.
+fn rel(a: &[f64], b: &[f64]) -> f64 {
+    let d = a.iter().zip(b).fold(0.0_f64, |m, (x, y)| m.max((x - y).abs()));
+    let n = b.iter().fold(0.0_f64, |m, y| m.max(y.abs()));
+    if n == 0.0 {
+        d
+    } else {
+        d / n
+    }
+}
+
+/// The largest relative deviation, generated against recursive, of each
+/// generated function over `states` random states: q ∈ [−π, π), q̇ ∈
+/// [−2, 2) rad/s, q̈ ∈ [−5, 5) rad/s², τ ∈ [−50, 50) N·m.
+pub fn deviations(mb: &MultiBody, states: usize, seed: u64) -> Vec<(&'static str, f64)> {
+    let mut rng = SplitMix64::new(seed);
+    let mut worst = [0.0_f64; 7];
+    for _ in 0..states {
+        let (q, qd, qdd, tau) = (rng.vec6(PI), rng.vec6(2.0), rng.vec6(5.0), rng.vec6(50.0));
+        let flat = |m: &[[f64; 6]; 6]| m.iter().flatten().copied().collect::<Vec<f64>>();
+        let d = [
+            rel(
+                &ur10::forward_kinematics(&q).iter().flatten().copied().collect::<Vec<_>>(),
+                &algo::forward_kinematics(mb, &q[..]).iter().flatten().copied().collect::<Vec<_>>(),
+            ),
+            rel(&flat(&ur10::jacobian(&q)), &algo::jacobian(mb, &q[..]).concat()),
+            rel(&ur10::torques(&q, &qd, &qdd), &algo::rnea(mb, &q[..], &qd[..], &qdd[..])),
+            rel(&ur10::gravity(&q), &algo::gravity(mb, &q[..])),
+            rel(&flat(&ur10::mass_matrix(&q)), &algo::mass_matrix(mb, &q[..]).concat()),
+            rel(&ur10::bias(&q, &qd), &algo::bias(mb, &q[..], &qd[..])),
+            rel(&ur10::forward_dynamics(&q, &qd, &tau), &algo::forward_dynamics(mb, &q[..], &qd[..], &tau[..])),
+        ];
+        for (w, v) in worst.iter_mut().zip(d) {
+            *w = w.max(v);
+        }
+    }
+    let names = ["forward_kinematics", "jacobian", "torques", "gravity", "mass_matrix", "bias", "forward_dynamics"];
+    names.into_iter().zip(worst).collect()
+}
+
+/// The text `kanegen summary` prints.
+pub fn run(states: usize, seed: u64) -> Result<String, Error> {
+    let robot = Robot::ur10();
+    let mb = robot.multibody().map_err(|e| Error::Model(e.into()))?;
+    let mut s = String::new();
+    let _ = writeln!(s, "UR10 (CB3), generated code; gravity (0, 0, -9.81) m/s² in the base frame");
+    let _ = writeln!(s);
+    let _ = writeln!(s, "static torques tau = torques(q, 0, 0) (N·m) and flange position (m)");
+    let _ = writeln!(
+        s,
+        "  {:<13} {:>9} {:>9} {:>9} {:>9} {:>9} {:>9}   flange (x, y, z)",
+        "pose", "tau1", "tau2", "tau3", "tau4", "tau5", "tau6"
+    );
+    for (name, q) in named_poses() {
+        let tau = ur10::torques(&q, &[0.0; 6], &[0.0; 6]);
+        let t = ur10::forward_kinematics(&q);
+        let _ = write!(s, "  {name:<13}");
+        for v in tau {
+            // Print -0.000 as 0.000.
+            let v = if v.abs() < 5e-4 { 0.0 } else { v };
+            let _ = write!(s, " {v:>9.3}");
+        }
+        let _ = writeln!(s, "   ({:.4}, {:.4}, {:.4})", t[0][3], t[1][3], t[2][3]);
+    }
+    let _ = writeln!(s);
+    let _ = writeln!(s, "operation counts of the generated functions");
+    for traced in Config::new(robot).trace()? {
+        let _ = writeln!(s, "  {:<20} {}", traced.function.name(), traced.op_count());
+    }
+    let _ = writeln!(s);
+    let _ = writeln!(s, "max relative deviation, generated vs recursive, over {states} random states (seed {seed})");
+    for (name, d) in deviations(&mb, states, seed) {
+        let _ = writeln!(s, "  {name:<20} {d:.2e}");
+    }
+    Ok(s)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn splitmix_is_uniform_enough_and_seeded() {
+        let mut a = SplitMix64::new(7);
+        let mut b = SplitMix64::new(7);
+        let xs: Vec<f64> = (0..10_000).map(|_| a.uniform(0.0, 1.0)).collect();
+        assert_eq!(xs[..5], (0..5).map(|_| b.uniform(0.0, 1.0)).collect::<Vec<_>>()[..]);
+        let mean = xs.iter().sum::<f64>() / xs.len() as f64;
+        assert!((mean - 0.5).abs() < 0.01, "mean {mean}");
+        assert!(xs.iter().all(|x| (0.0..1.0).contains(x)));
+    }
+
+    #[test]
+    fn generated_matches_reference_on_random_states() {
+        let mb = Robot::ur10().multibody().unwrap();
+        for (name, d) in deviations(&mb, 50, 1) {
+            assert!(d < 1e-10, "{name}: {d:e}");
+        }
+    }
+}
