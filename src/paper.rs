@@ -56,8 +56,8 @@ pub const PAPER_TORQUES: [f64; 6] = [20.0, 20.0, 15.0, 10.0, 5.0, 5.0];
 pub const DAMPING: [f64; 6] = [40.0, 40.0, 30.0, 10.0, 1.0, 0.1];
 
 /// RK4 steps per 1 ms sample in the gravity-free undamped run (see
-/// [`fig5`]): 100, i.e. a 10 µs step.
-pub const FREE_SUBSTEPS: usize = 100;
+/// [`fig5`]): 200, i.e. a 5 µs step.
+pub const FREE_SUBSTEPS: usize = 200;
 
 /// The start pose in radians.
 pub fn start_pose() -> V6 {
