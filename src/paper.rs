@@ -96,19 +96,22 @@ pub struct Fig2 {
     pub p: Vec<[f64; 3]>,
     /// `max |T_generated − T_reference|` over all samples and entries.
     pub fk_deviation: f64,
+    /// Smallest |det J| along the path (0 at a singularity; 0.24 at UR's home pose).
+    pub min_abs_det: f64,
 }
 
 /// Fig. 2: constant joint velocities from the start pose.
 pub fn fig2(mb: &MultiBody) -> Fig2 {
     let q0 = start_pose();
     let w = DRINKING_VELOCITIES_DEG.map(|d| d * DEG);
-    let mut out = Fig2 { t: vec![], q: vec![], p: vec![], fk_deviation: 0.0 };
+    let mut out = Fig2 { t: vec![], q: vec![], p: vec![], fk_deviation: 0.0, min_abs_det: f64::INFINITY };
     for k in 0..SAMPLES {
         let t = time(k);
         let q: V6 = std::array::from_fn(|i| q0[i] + w[i] * t);
         let tf = ur10::forward_kinematics(&q);
         let r = algo::forward_kinematics(mb, &q[..]);
         out.fk_deviation = out.fk_deviation.max(dev(&flat4(&tf), &flat4(&r)));
+        out.min_abs_det = out.min_abs_det.min(det(&ur10::jacobian(&q)).abs());
         out.t.push(t);
         out.q.push(q);
         out.p.push([tf[0][3], tf[1][3], tf[2][3]]);
@@ -164,7 +167,7 @@ impl Fig2 {
                     y_label: "position (m)".into(),
                     series: time_series,
                     equal_aspect: false,
-                    legend: Legend::UpperLeft,
+                    legend: Legend::MiddleRight,
                 },
             ],
             size: (1400, 1050),
@@ -679,6 +682,15 @@ pub fn fig5_figure(damped: &Fig5, free: &Fig5) -> Figure {
 
 // ---------------------------------------------------------------- all
 
+/// `1.23e-15`, or `0 (identical)`.
+fn sci(v: f64) -> String {
+    if v == 0.0 {
+        "0 (identical)".into()
+    } else {
+        format!("{v:.2e}")
+    }
+}
+
 /// Everything `kanegen paper` computes.
 #[derive(Clone, Debug)]
 pub struct Report {
@@ -745,7 +757,8 @@ impl Report {
             f2.p[n][2],
             f2.path_length()
         );
-        let _ = writeln!(s, "  max |FK generated - reference|            {:.2e}", f2.fk_deviation);
+        let _ = writeln!(s, "  min |det J| along the path (home: 0.24)   {:.4}", f2.min_abs_det);
+        let _ = writeln!(s, "  max |FK generated - reference|            {}", sci(f2.fk_deviation));
         let _ = writeln!(s);
         let _ = writeln!(s, "Fig. 3  inverse dynamics (lift {LIFT_HEIGHT} m and back in {DURATION} s, minimum jerk)");
         let _ = writeln!(s, "  max position tracking error               {:.2e} m", f3.position_error);
@@ -753,9 +766,9 @@ impl Report {
         let _ = writeln!(s, "  max twist error |J qd - xdot|             {:.2e}", f3.velocity_error);
         let _ = writeln!(s, "  Newton iterations per sample (max)        {}", f3.newton_iterations);
         let _ = writeln!(s, "  min |det J| along the motion              {:.4}", f3.min_abs_det);
-        let _ = writeln!(s, "  max |FK generated - reference|            {:.2e}", f3.fk_deviation);
-        let _ = writeln!(s, "  max |J generated - reference|             {:.2e}", f3.jacobian_deviation);
-        let _ = writeln!(s, "  max |tau generated - RNEA reference|      {:.2e} N·m", f3.torque_deviation);
+        let _ = writeln!(s, "  max |FK generated - reference|            {}", sci(f3.fk_deviation));
+        let _ = writeln!(s, "  max |J generated - reference|             {}", sci(f3.jacobian_deviation));
+        let _ = writeln!(s, "  max |tau generated - RNEA reference|      {} N·m", sci(f3.torque_deviation));
         let _ = writeln!(s, "  joint  name      peak |tau| (N·m)  limit (N·m)  margin (N·m)  margin (%)");
         let peaks = f3.peak_torques();
         for i in 0..6 {
@@ -775,7 +788,7 @@ impl Report {
         let _ = writeln!(s, "Fig. 5  forward dynamics (tau = 20, 20, 15, 10, 5, 5 N·m, RK4, {DURATION} s)");
         let _ = writeln!(
             s,
-            "  run                          step    work W (J)   dT+dV+D (J)   (W-(dT+dV+D))/W   max q̈ dev (rel)"
+            "  run                          step    work W (J)   dT+dV+D (J)   (W-(dT+dV+D))/W   max qdd dev (rel)"
         );
         for (name, r) in [("(A) + g(q) - B qd, gravity", f5), ("(B) no gravity, no damping", ff)] {
             let k = r.t.len() - 1;
@@ -798,6 +811,12 @@ impl Report {
             ff.peak_velocities()[5]
         );
         let _ = writeln!(s, "  damping B = {:?} N·m·s/rad", DAMPING);
+        let _ = writeln!(
+            s,
+            "  max |T generated - reference| / T: (A) {}, (B) {}",
+            sci(f5.kinetic_deviation),
+            sci(ff.kinetic_deviation)
+        );
         let _ = writeln!(s, "  joint  final qd (A) (rad/s)  peak |qd| (A)  velocity limit  peak |qd| (B)");
         let (pa, pb) = (f5.peak_velocities(), ff.peak_velocities());
         let k = f5.t.len() - 1;

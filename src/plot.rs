@@ -38,6 +38,8 @@ pub enum Legend {
     UpperLeft,
     /// Lower left corner.
     LowerLeft,
+    /// Middle of the right edge.
+    MiddleRight,
 }
 
 /// One line of a chart.
@@ -183,7 +185,8 @@ fn range(panel: &Panel, axis: usize) -> (f64, f64) {
     }
     let span = hi - lo;
     let pad = if span > 1e-9 * hi.abs().max(lo.abs()).max(1e-12) { 0.05 * span } else { 0.5 * hi.abs().max(1e-3) };
-    if axis == 0 && span > 0.0 {
+    // Time axes run exactly over the data; paths in space get a margin.
+    if axis == 0 && span > 0.0 && !panel.equal_aspect {
         (lo, hi)
     } else {
         (lo - pad, hi + pad)
@@ -255,6 +258,7 @@ fn draw_panel<DB: DrawingBackend>(
             Legend::LowerRight => SeriesLabelPosition::LowerRight,
             Legend::UpperLeft => SeriesLabelPosition::UpperLeft,
             Legend::LowerLeft => SeriesLabelPosition::LowerLeft,
+            Legend::MiddleRight => SeriesLabelPosition::MiddleRight,
         })
         .background_style(WHITE.mix(0.85))
         .border_style(RGBColor(180, 180, 180))
