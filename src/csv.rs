@@ -174,14 +174,27 @@ impl Table {
 
 /// Reads a numeric CSV file (see [`parse`]).
 pub fn read(path: &Path) -> Result<Table, CsvError> {
+    read_selected(path, |_| true)
+}
+
+/// Reads a CSV file keeping only the columns whose names pass `keep` (see
+/// [`parse_selected`]).
+pub fn read_selected(path: &Path, keep: impl Fn(&str) -> bool) -> Result<Table, CsvError> {
     let text = std::fs::read_to_string(path).map_err(|source| CsvError::Io { path: path.to_path_buf(), source })?;
-    parse(path, &text)
+    parse_selected(path, &text, keep)
 }
 
 /// Parses CSV text: a header line, then rows of numbers separated by
-/// commas. Blank lines and lines starting with `#` are skipped; fields are
-/// trimmed; every field must be a finite number.
+/// commas (no quoting). Blank lines and lines starting with `#` are
+/// skipped; fields are trimmed; every field must be a finite number.
 pub fn parse(path: &Path, text: &str) -> Result<Table, CsvError> {
+    parse_selected(path, text, |_| true)
+}
+
+/// Like [`parse`], but only the columns whose names pass `keep` are parsed
+/// and kept; the others may hold any text (without commas). Every row
+/// must still have as many fields as the header.
+pub fn parse_selected(path: &Path, text: &str, keep: impl Fn(&str) -> bool) -> Result<Table, CsvError> {
     let path_buf = path.to_path_buf();
     let mut lines = text
         .lines()
@@ -189,21 +202,23 @@ pub fn parse(path: &Path, text: &str) -> Result<Table, CsvError> {
         .map(|(i, l)| (i + 1, l.trim_start_matches('\u{feff}').trim()))
         .filter(|(_, l)| !l.is_empty() && !l.starts_with('#'));
     let (header_line, header) = lines.next().ok_or_else(|| CsvError::Empty { path: path_buf.clone() })?;
-    let columns: Vec<String> = header.split(',').map(|c| c.trim().to_string()).collect();
-    for (i, c) in columns.iter().enumerate() {
-        if columns[..i].contains(c) {
+    let all: Vec<String> = header.split(',').map(|c| c.trim().to_string()).collect();
+    for (i, c) in all.iter().enumerate() {
+        if all[..i].contains(c) && keep(c) {
             return Err(CsvError::DuplicateColumn { path: path_buf, line: header_line, column: c.clone() });
         }
     }
+    let kept: Vec<bool> = all.iter().map(|c| keep(c)).collect();
+    let columns: Vec<String> = all.iter().zip(&kept).filter(|(_, k)| **k).map(|(c, _)| c.clone()).collect();
     let mut rows = Vec::new();
     let mut row_lines = Vec::new();
     for (line, l) in lines {
         let fields: Vec<&str> = l.split(',').map(str::trim).collect();
-        if fields.len() != columns.len() {
-            return Err(CsvError::FieldCount { path: path_buf, line, expected: columns.len(), found: fields.len() });
+        if fields.len() != all.len() {
+            return Err(CsvError::FieldCount { path: path_buf, line, expected: all.len(), found: fields.len() });
         }
-        let mut row = Vec::with_capacity(fields.len());
-        for (f, c) in fields.iter().zip(&columns) {
+        let mut row = Vec::with_capacity(columns.len());
+        for ((f, c), _) in fields.iter().zip(&all).zip(&kept).filter(|(_, k)| **k) {
             let v: f64 = f.parse().map_err(|_| CsvError::NotANumber {
                 path: path_buf.clone(),
                 line,
@@ -286,5 +301,16 @@ mod tests {
         assert!(matches!(e, CsvError::NotFinite { line: 2, .. }), "{e}");
         let e = parse(Path::new("x.csv"), "").unwrap_err();
         assert!(matches!(e, CsvError::Empty { .. }), "{e}");
+    }
+
+    #[test]
+    fn unselected_columns_may_hold_text() {
+        let text = "note,t,q1\nrest,0,1.5\nlift,0.1,2\n";
+        let t = parse_selected(Path::new("x.csv"), text, |c| c != "note").unwrap();
+        assert_eq!(t.columns, ["t", "q1"]);
+        assert_eq!(t.rows, [vec![0.0, 1.5], vec![0.1, 2.0]]);
+        assert!(parse(Path::new("x.csv"), text).is_err());
+        let e = parse_selected(Path::new("x.csv"), "note,t\na,b,0\n", |c| c != "note").unwrap_err();
+        assert!(matches!(e, CsvError::FieldCount { line: 2, expected: 2, found: 3, .. }), "{e}");
     }
 }

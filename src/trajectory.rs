@@ -7,7 +7,8 @@
 //!
 //! A CSV file with a header: `t,q1..q6` (s, rad), optionally `qd1..qd6`
 //! (rad/s) and `qdd1..qdd6` (rad/s²), in any column order; other columns
-//! are ignored; blank lines and lines starting with `#` are skipped. Time
+//! are ignored and may hold any text (fields are split at commas, without
+//! quoting); blank lines and lines starting with `#` are skipped. Time
 //! must increase strictly (the steps need not be equal).
 //!
 //! # Differentiation
@@ -258,6 +259,16 @@ pub fn format_output(tr: &Trajectory, samples: &[Sample]) -> String {
     out
 }
 
+/// `t`, `q1..q6`, `qd1..qd6`, `qdd1..qdd6`: the columns the tool reads
+/// (the others are ignored and may hold any text).
+pub fn is_trajectory_column(name: &str) -> bool {
+    let joint = |rest: &str| matches!(rest, "1" | "2" | "3" | "4" | "5" | "6");
+    name == "t"
+        || name.strip_prefix("qdd").is_some_and(joint)
+        || name.strip_prefix("qd").is_some_and(joint)
+        || name.strip_prefix('q').is_some_and(joint)
+}
+
 /// `dir/stem_torques.csv` for `dir/stem.csv`.
 pub fn default_output(input: &Path) -> PathBuf {
     let stem = input.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_else(|| "trajectory".into());
@@ -267,7 +278,7 @@ pub fn default_output(input: &Path) -> PathBuf {
 /// Runs the tool: reads `input`, writes the output CSV (atomically) and
 /// returns the report.
 pub fn run(input: &Path, out: Option<&Path>, window: usize) -> Result<Report, Error> {
-    let table = csv::read(input)?;
+    let table = csv::read_selected(input, is_trajectory_column)?;
     let tr = from_table(&table, window)?;
     let out = out.map(Path::to_path_buf).unwrap_or_else(|| default_output(input));
     if same_file(input, &out) {

@@ -62,7 +62,9 @@ fn given_velocities_and_accelerations_give_the_reference_torques() {
     let dir = scratch("full");
     let out = dir.join("full_torques.csv");
     let (t, stdout) = ok(&data("full_state.csv"), &out, &[]);
-    let input = csv::read(&data("full_state.csv")).unwrap();
+    // Its `note` column holds text, which the tool ignores.
+    let input = csv::read_selected(&data("full_state.csv"), kanegen::trajectory::is_trajectory_column).unwrap();
+    assert!(input.column("note").is_none());
     assert_eq!(t.rows.len(), input.rows.len());
     assert!(stdout.contains("velocities: from the file; accelerations: from the file"), "{stdout}");
     assert!(stdout.contains("all samples within"), "{stdout}");
