@@ -615,13 +615,10 @@ impl Fig5 {
         (w - (de + self.dissipated[n])) / w
     }
 
-    /// The largest |balance| at any sample, relative to the work so far
-    /// (from 0.1 s on, when the work is no longer tiny).
-    pub fn worst_energy_balance(&self) -> f64 {
-        (100..self.t.len()).fold(0.0, |m, k| {
-            let de = self.kinetic[k] - self.kinetic[0] + self.potential[k] - self.potential[0];
-            m.max(((self.work[k] - de - self.dissipated[k]) / self.work[k]).abs())
-        })
+    /// The absolute imbalance `W − (ΔT + ΔV + D)` at sample `k` (J).
+    pub fn imbalance(&self, k: usize) -> f64 {
+        let de = self.kinetic[k] - self.kinetic[0] + self.potential[k] - self.potential[0];
+        self.work[k] - (de + self.dissipated[k])
     }
 
     /// Peak |q̇| of each joint (rad/s).
@@ -810,6 +807,16 @@ impl Report {
             self.fig5_free_1khz_balance,
             ff.peak_velocities()[5]
         );
+        for (name, r) in [("(A)", f5), ("(B)", ff)] {
+            let n = r.t.len() - 1;
+            let _ = writeln!(
+                s,
+                "  {name} imbalance W-(dT+dV+D): {:+.3e} J at 50 ms, {:+.3e} J at 6 s (drift in between {:.1e} J)",
+                r.imbalance(50),
+                r.imbalance(n),
+                (r.imbalance(n) - r.imbalance(50)).abs()
+            );
+        }
         let _ = writeln!(s, "  damping B = {:?} N·m·s/rad", DAMPING);
         let _ = writeln!(
             s,

@@ -230,6 +230,16 @@ fn fig5_energy_balances_are_below_1e_minus_6() {
         let b = balance(&t);
         eprintln!("{name}: energy balance {b:e}");
         assert!(b.abs() < 1e-6, "{name}: energy balance {b:e}");
+        if gravity {
+            // The damped run's imbalance is made while the wrists spin up
+            // (first 10 ms); afterwards it does not drift.
+            let imbalance = |r: &[f64]| {
+                let e = |r: &[f64]| col(&t, r, "kinetic") + col(&t, r, "potential");
+                col(&t, r, "work") - (e(r) - e(&t.rows[0]) + col(&t, r, "dissipated"))
+            };
+            let drift = (imbalance(&t.rows[6000]) - imbalance(&t.rows[50])).abs();
+            assert!(drift < 1e-8, "{name}: imbalance drifts by {drift:e} J after 50 ms");
+        }
         // The energy columns are the reference's energies of the state.
         for row in t.rows.iter().step_by(250) {
             let (q, qd) = (cols(&t, row, "q"), cols(&t, row, "qd"));
