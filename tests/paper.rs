@@ -347,3 +347,45 @@ fn plots_are_valid_non_empty_svg_and_png() {
         assert_eq!(check_png(&run().dir.join(format!("{stem}.png"))), size, "{stem}.png size");
     }
 }
+
+#[test]
+fn paper_into_an_unusable_directory_fails_cleanly() {
+    // `--out` names an existing regular file: a clear error and exit 1.
+    let file = Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("not-a-dir-{}", std::process::id()));
+    std::fs::write(&file, "x").unwrap();
+    let o = Command::new(env!("CARGO_BIN_EXE_kanegen")).arg("paper").arg("--out").arg(&file).output().unwrap();
+    let stderr = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(1), "{stderr}");
+    assert!(stderr.starts_with(&format!("error: {}", file.display())) && !stderr.contains("panicked"), "{stderr}");
+    // A subcommand is required.
+    let o = Command::new(env!("CARGO_BIN_EXE_kanegen")).output().unwrap();
+    assert_eq!(o.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("paper"));
+}
+
+#[test]
+fn summary_shows_the_hand_checkable_torques_and_small_deviations() {
+    let o = Command::new(env!("CARGO_BIN_EXE_kanegen")).args(["summary", "--states", "200"]).output().unwrap();
+    assert!(o.status.success());
+    let s = String::from_utf8(o.stdout).unwrap();
+    // The README's values: g(0) = (0, −119.172, −38.426, 0, 0, 0) N·m and
+    // g(0, −π/4, π/2, 0, π/2, 0) = (0, −82.634, −25.538, 1.633, 0, 0) N·m.
+    let row = |name: &str| -> Vec<f64> {
+        let line = s.lines().find(|l| l.trim_start().starts_with(name)).unwrap();
+        line[line.find(name).unwrap() + name.len()..].split_whitespace().take(6).map(|v| v.parse().unwrap()).collect()
+    };
+    let close = |a: &[f64], b: &[f64]| a.iter().zip(b).all(|(x, y)| (x - y).abs() < 1.5e-3);
+    assert!(close(&row("zero"), &[0.0, -119.172, -38.426, 0.0, 0.0, 0.0]), "{s}");
+    assert!(close(&row("README check"), &[0.0, -82.634, -25.538, 1.633, 0.0, 0.0]), "{s}");
+    assert!(close(&row("upright"), &[0.0; 6]), "{s}");
+    // Seven op counts, and seven deviations, each tiny.
+    assert_eq!(s.matches(" sin_cos").count(), 7, "{s}");
+    let devs: Vec<f64> = s
+        .lines()
+        .skip_while(|l| !l.starts_with("max relative deviation"))
+        .skip(1)
+        .map(|l| l.split_whitespace().nth(1).unwrap().parse().unwrap())
+        .collect();
+    assert_eq!(devs.len(), 7, "{s}");
+    assert!(devs.iter().all(|d| *d < 1e-12), "{devs:?}");
+}
