@@ -30,6 +30,9 @@ pub enum Error {
         /// When.
         t: f64,
     },
+    /// A command-line option has an unusable value.
+    #[error("{0}")]
+    Option(String),
     /// Newton's differential-kinematics correction did not converge.
     #[error("inverse kinematics did not converge at t = {t} s (residual {residual:e})")]
     NoConvergence {

@@ -278,6 +278,9 @@ pub fn default_output(input: &Path) -> PathBuf {
 /// Runs the tool: reads `input`, writes the output CSV (atomically) and
 /// returns the report.
 pub fn run(input: &Path, out: Option<&Path>, window: usize) -> Result<Report, Error> {
+    if window < 3 || window % 2 == 0 {
+        return Err(Error::Option(format!("--window must be odd and at least 3, not {window}")));
+    }
     let table = csv::read_selected(input, is_trajectory_column)?;
     let tr = from_table(&table, window)?;
     let out = out.map(Path::to_path_buf).unwrap_or_else(|| default_output(input));

@@ -255,3 +255,12 @@ fn a_failed_run_leaves_an_existing_output_untouched() {
     assert_eq!(std::fs::read_to_string(&out).unwrap(), "previous results\n");
     assert_eq!(std::fs::read_dir(&dir).unwrap().count(), 1);
 }
+
+#[test]
+fn an_even_window_is_refused_before_anything_is_read() {
+    let dir = scratch("window");
+    let o = torques(&data("quadratic_q_only.csv"), &dir.join("out.csv"), &["--window", "4"]);
+    assert_eq!(o.status.code(), Some(1));
+    assert_eq!(String::from_utf8_lossy(&o.stderr), "error: --window must be odd and at least 3, not 4\n");
+    assert_eq!(std::fs::read_dir(&dir).unwrap().count(), 0);
+}
