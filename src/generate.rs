@@ -78,8 +78,7 @@ pub fn write(report: &Report, out: Option<&Path>) -> Result<(), GenerateError> {
     match out {
         Some(path) => {
             let tmp = path.with_extension("rs.kanegen-tmp");
-            let result =
-                std::fs::write(&tmp, &report.generated.code).and_then(|()| std::fs::rename(&tmp, path));
+            let result = std::fs::write(&tmp, &report.generated.code).and_then(|()| std::fs::rename(&tmp, path));
             result.map_err(|source| {
                 let _ = std::fs::remove_file(&tmp);
                 GenerateError::Write { path: path.to_path_buf(), source }

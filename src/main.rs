@@ -1,5 +1,5 @@
-//! The kanegen command line: the paper's experiments, the trajectory tool
-//! and a summary of the generated UR10 code.
+//! The kanegen command line: the paper's experiments, the trajectory tool,
+//! a summary of the generated UR10 code, and the code generator for any robot.
 #![forbid(unsafe_code)]
 
 use clap::{Parser, Subcommand};
@@ -45,6 +45,24 @@ enum Command {
         #[arg(long, default_value_t = 2024)]
         seed: u64,
     },
+    /// Generate the kinematics and dynamics module of any robot described
+    /// in a kanegen TOML or URDF file. The module goes to stdout (or
+    /// `--out`); the op counts and the generation time go to stderr.
+    Generate {
+        /// The robot description: `.toml` (kanegen's format) or `.urdf`.
+        robot: PathBuf,
+        /// The link whose frame forward kinematics and the Jacobian report
+        /// (required when the tree has more than one moving leaf).
+        #[arg(long)]
+        tip: Option<String>,
+        /// Lock a joint at a position, e.g. `--lock finger=0.02` or
+        /// `--lock wrist=pi/2` (rad or m); repeatable.
+        #[arg(long, value_name = "JOINT=VALUE")]
+        lock: Vec<String>,
+        /// Write the module to this file instead of stdout.
+        #[arg(long)]
+        out: Option<PathBuf>,
+    },
 }
 
 fn main() -> ExitCode {
@@ -55,6 +73,21 @@ fn main() -> ExitCode {
             kanegen::trajectory::run(&trajectory, out.as_deref(), window).map(|r| print!("{}", r.summary))
         }
         Command::Summary { states, seed } => kanegen::summary::run(states, seed).map(|s| print!("{s}")),
+        Command::Generate { robot, tip, lock, out } => {
+            let request = kanegen::generate::Request { robot, tip, lock, out };
+            let result = kanegen::generate::generate(&request).and_then(|report| {
+                kanegen::generate::write(&report, request.out.as_deref())?;
+                eprint!("{}", kanegen::generate::summary(&report, &request.robot));
+                Ok(())
+            });
+            return match result {
+                Ok(()) => ExitCode::SUCCESS,
+                Err(e) => {
+                    eprintln!("error: {e}");
+                    ExitCode::FAILURE
+                }
+            };
+        }
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

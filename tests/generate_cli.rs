@@ -1,0 +1,80 @@
+//! `kanegen generate`: the module on stdout or in `--out`, op counts and
+//! timing on stderr, typed errors with file and line and a non-zero exit.
+use std::path::Path;
+use std::process::Command;
+
+fn kanegen(args: &[&str]) -> std::process::Output {
+    Command::new(env!("CARGO_BIN_EXE_kanegen")).args(args).current_dir(env!("CARGO_MANIFEST_DIR")).output().unwrap()
+}
+
+#[test]
+fn generates_the_ur10_module_to_stdout() {
+    let out = kanegen(&["generate", "robots/ur10.toml"]);
+    assert!(out.status.success());
+    let code = String::from_utf8(out.stdout).unwrap();
+    let expected = kanegen::codegen::Config::new(kanegen::codegen::Robot::ur10()).generate().unwrap().code;
+    assert_eq!(code, expected, "robots/ur10.toml through the CLI = Robot::ur10()");
+    let err = String::from_utf8(out.stderr).unwrap();
+    assert!(err.contains("(6 moving joints) generated in"), "{err}");
+    assert!(err.contains("torques") && err.contains("mul,") && err.contains("sin_cos"), "{err}");
+}
+
+#[test]
+fn writes_out_with_tip_and_locks() {
+    let dir = std::env::temp_dir().join(format!("kanegen-cli-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = dir.join("hand.rs");
+    let out = kanegen(&[
+        "generate",
+        "robots/two_finger_hand.toml",
+        "--tip",
+        "right_tip",
+        "--lock",
+        "left_base=pi/4",
+        "--lock",
+        "left_tip_joint=-0.2",
+        "--out",
+        file.to_str().unwrap(),
+    ]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(out.stdout.is_empty());
+    let code = std::fs::read_to_string(&file).unwrap();
+    assert!(code.contains("pub const DOF: usize = 3;"), "{}", &code[..400]);
+    assert!(code.contains("pub fn jacobian(q: &[f64; 3]) -> [[f64; 3]; 6]"));
+    assert!(code.contains("pub fn mass_matrix(q: &[f64; 3]) -> [[f64; 3]; 3]"));
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn bad_input_fails_with_location_and_no_output_file() {
+    let dir = std::env::temp_dir().join(format!("kanegen-cli-bad-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = dir.join("never.rs");
+    for (robot, extra, message) in [
+        (
+            "codegen/tests/data/bad/floating.urdf",
+            &[][..],
+            "floating.urdf:10: joint `j1`: floating joints are not supported",
+        ),
+        ("codegen/tests/data/bad/malformed.toml", &[][..], "malformed.toml:11: TOML:"),
+        (
+            "codegen/tests/data/bad/singular.urdf",
+            &[][..],
+            "singular.urdf:15: joint `j2`: has nothing massive beyond it",
+        ),
+        ("robots/two_finger_hand.toml", &[][..], "2 moving leaf links"),
+        ("robots/ur10.toml", &["--lock", "wrist3"][..], "--lock `wrist3`: expected JOINT=VALUE"),
+        ("robots/ur10.toml", &["--lock", "thumb=0"][..], "joint `thumb`: cannot be locked"),
+        ("no/such/robot.urdf", &[][..], "no/such/robot.urdf: file:"),
+    ] {
+        let mut args = vec!["generate", robot, "--out", file.to_str().unwrap()];
+        args.extend(extra);
+        let out = kanegen(&args);
+        let err = String::from_utf8(out.stderr).unwrap();
+        assert_eq!(out.status.code(), Some(1), "{robot}: {err}");
+        assert!(err.contains(message), "{robot}: `{err}` should contain `{message}`");
+        assert!(!err.contains("panicked"), "{err}");
+        assert!(!Path::new(&file).exists(), "{robot}: a failed run must not write {}", file.display());
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}
