@@ -454,7 +454,7 @@ pub fn parse_urdf(source: &str, file: &Path) -> Result<Description, LoadError> {
 
 #[cfg(test)]
 mod tests {
-    use super::parse_pi;
+    use super::parse_angle;
     use std::f64::consts::{FRAC_PI_2, FRAC_PI_4, PI};
 
     #[test]
