@@ -9,36 +9,7 @@ use std::f64::consts::{FRAC_PI_2, FRAC_PI_4, PI};
 use std::fmt::Write as _;
 use ur10_generated as ur10;
 
-/// SplitMix64: a tiny, well-mixed, seeded generator (Steele, Lea and Flood
-/// 2014), enough for test states.
-#[derive(Clone, Debug)]
-pub struct SplitMix64(u64);
-
-impl SplitMix64 {
-    /// A generator with this seed.
-    pub fn new(seed: u64) -> Self {
-        SplitMix64(seed)
-    }
-
-    /// The next 64 random bits.
-    pub fn next_u64(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9e37_79b9_7f4a_7c15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
-        z ^ (z >> 31)
-    }
-
-    /// Uniform in `[lo, hi)`.
-    pub fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
-        lo + (hi - lo) * ((self.next_u64() >> 11) as f64 / (1u64 << 53) as f64)
-    }
-
-    /// Six uniform values in `[−r, r)`.
-    pub fn vec6(&mut self, r: f64) -> V6 {
-        std::array::from_fn(|_| self.uniform(-r, r))
-    }
-}
+pub use kanegen_codegen::rng::SplitMix64;
 
 /// The named poses the summary shows (radians).
 pub fn named_poses() -> Vec<(&'static str, V6)> {

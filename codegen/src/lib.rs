@@ -25,6 +25,7 @@ pub mod emit;
 pub mod load;
 pub mod math;
 pub mod model;
+pub mod rng;
 pub mod scalar;
 pub mod sym;
 pub mod trace;

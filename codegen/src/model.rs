@@ -214,6 +214,19 @@ pub(crate) fn check_inertia(i: [f64; 6], allow_zero: bool) -> Result<(), (bool, 
     Ok(())
 }
 
+/// Checks that every component of a gravity vector is finite.
+pub(crate) fn check_gravity(gravity: [f64; 3]) -> Result<(), ModelError> {
+    match gravity.iter().position(|g| !g.is_finite()) {
+        Some(k) => Err(ModelError::NonFinite {
+            joint: "gravity".into(),
+            index: 0,
+            field: format!("gravity[{k}]"),
+            value: gravity[k],
+        }),
+        None => Ok(()),
+    }
+}
+
 impl Robot {
     /// The UR10 (CB3) exactly as `shared/ur10/README.md` gives it: UR's
     /// standard D-H table, CB3 masses and centres of mass, the ROS 2
@@ -268,16 +281,7 @@ impl Robot {
         if self.joints.is_empty() {
             return Err(ModelError::NoJoints { robot: self.name.clone() });
         }
-        for (k, g) in self.gravity.iter().enumerate() {
-            if !g.is_finite() {
-                return Err(ModelError::NonFinite {
-                    joint: "gravity".into(),
-                    index: 0,
-                    field: format!("gravity[{k}]"),
-                    value: *g,
-                });
-            }
-        }
+        check_gravity(self.gravity)?;
         for (i, j) in self.joints.iter().enumerate() {
             j.validate(i + 1)?;
         }

@@ -6,7 +6,9 @@
 //! the order they appear (as Pinocchio and KDL do).
 
 use crate::math::{rotate_inertia, Iso, Sym3, Vec3};
-use crate::model::{check_inertia, Body, DhParams, JointKind, Limits, Link, ModelError, MultiBody, Robot};
+use crate::model::{
+    check_gravity, check_inertia, Body, DhParams, JointKind, Limits, Link, ModelError, MultiBody, Robot,
+};
 
 /// How a joint moves.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -426,17 +428,7 @@ impl Description {
         if bodies.is_empty() {
             return Err(TreeError::Model(ModelError::NoJoints { robot: self.name.clone() }));
         }
-        for (k, g) in self.gravity.iter().enumerate() {
-            if !g.is_finite() {
-                return Err(ModelError::NonFinite {
-                    joint: "gravity".into(),
-                    index: 0,
-                    field: format!("gravity[{k}]"),
-                    value: *g,
-                }
-                .into());
-            }
-        }
+        check_gravity(self.gravity)?;
         let tip_name = match &options.tip {
             Some(t) => t.clone(),
             None => {

@@ -9,21 +9,7 @@ fn repo(path: &str) -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("..").join(path)
 }
 
-/// SplitMix64, seeded.
-struct Rng(u64);
-impl Rng {
-    fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^= z >> 31;
-        lo + (hi - lo) * ((z >> 11) as f64 / (1u64 << 53) as f64)
-    }
-    fn vec(&mut self, n: usize, r: f64) -> Vec<f64> {
-        (0..n).map(|_| self.uniform(-r, r)).collect()
-    }
-}
+use kanegen_codegen::rng::SplitMix64 as Rng;
 
 fn rel_err(a: &[f64], b: &[f64]) -> f64 {
     let d = a.iter().zip(b).map(|(x, y)| (x - y).abs()).fold(0.0, f64::max);
@@ -47,7 +33,7 @@ fn ur10_urdf_has_the_same_dynamics() {
         names,
         ["shoulder_pan_joint", "shoulder_lift_joint", "elbow_joint", "wrist_1_joint", "wrist_2_joint", "wrist_3_joint"]
     );
-    let mut rng = Rng(7);
+    let mut rng = Rng::new(7);
     let mut worst = [0.0f64; 4];
     for _ in 0..2000 {
         let (q, qd, qdd) = (rng.vec(6, PI), rng.vec(6, 2.0), rng.vec(6, 5.0));
@@ -91,7 +77,7 @@ fn locking_a_joint_is_exact() {
     let locked = Config::new(Robot::ur10()).lock("wrist3", 0.3).multibody().unwrap();
     let full = Robot::ur10().multibody().unwrap();
     assert_eq!(locked.dof(), 5);
-    let mut rng = Rng(8);
+    let mut rng = Rng::new(8);
     for _ in 0..500 {
         let (q, qd, qdd) = (rng.vec(5, PI), rng.vec(5, 2.0), rng.vec(5, 5.0));
         let ext = |v: &[f64], last: f64| v.iter().copied().chain([last]).collect::<Vec<_>>();

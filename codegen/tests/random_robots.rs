@@ -9,24 +9,21 @@ use kanegen_codegen::tree::{Description, JointSpec, Motion, Options, Placement};
 use kanegen_codegen::{algo, trace, Function, MultiBody};
 use proptest::prelude::*;
 
-struct Rng(u64);
+use kanegen_codegen::rng::SplitMix64;
+
+struct Rng(SplitMix64);
 impl Rng {
     fn next(&mut self) -> f64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^= z >> 31;
-        (z >> 11) as f64 / (1u64 << 53) as f64
+        self.0.unit()
     }
     fn range(&mut self, lo: f64, hi: f64) -> f64 {
-        lo + (hi - lo) * self.next()
+        self.0.uniform(lo, hi)
     }
     fn pick(&mut self, n: usize) -> usize {
         ((self.next() * n as f64) as usize).min(n - 1)
     }
     fn vec3(&mut self, r: f64) -> [f64; 3] {
-        [self.range(-r, r), self.range(-r, r), self.range(-r, r)]
+        self.0.array(r)
     }
 }
 
@@ -41,7 +38,7 @@ fn random_link(rng: &mut Rng) -> Link {
 }
 
 fn random_robot(seed: u64, n: usize, tree: bool) -> MultiBody {
-    let mut rng = Rng(seed);
+    let mut rng = Rng(SplitMix64::new(seed));
     let mut joints: Vec<JointSpec> = Vec::new();
     let mut moving = 0;
     let mut k = 0;
@@ -113,7 +110,7 @@ fn rel_err(a: &[f64], b: &[f64]) -> f64 {
 }
 
 fn state(seed: u64, n: usize) -> (Vec<f64>, Vec<f64>, Vec<f64>) {
-    let mut rng = Rng(seed ^ 0xABCD);
+    let mut rng = Rng(SplitMix64::new(seed ^ 0xABCD));
     let v = |rng: &mut Rng, r: f64| (0..n).map(|_| rng.range(-r, r)).collect::<Vec<_>>();
     (v(&mut rng, 3.0), v(&mut rng, 1.5), v(&mut rng, 3.0))
 }
