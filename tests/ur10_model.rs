@@ -225,6 +225,10 @@ fn bad_models_give_typed_errors() {
     assert!(matches!(&e, ModelError::BadLimit { field: "position", index: 1, .. }), "{e}");
     let e = ur10_with(|r| r.joints[0].limits.torque = Some(-3.0)).unwrap_err();
     assert!(matches!(&e, ModelError::BadLimit { field: "torque", .. }), "{e}");
+    // The constructor validates too.
+    assert!(matches!(Robot::new("empty", [0.0, 0.0, -9.81], vec![]), Err(ModelError::NoJoints { .. })));
+    let ur10 = Robot::ur10();
+    assert_eq!(Robot::new("ur10", ur10.gravity, ur10.joints.clone()).unwrap(), ur10);
     // Generation reports the same error instead of panicking.
     let mut bad = Robot::ur10();
     bad.joints[3].link.mass = -2.0;

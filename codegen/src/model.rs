@@ -228,6 +228,13 @@ pub(crate) fn check_gravity(gravity: [f64; 3]) -> Result<(), ModelError> {
 }
 
 impl Robot {
+    /// A validated robot: the same checks as [`Robot::validate`].
+    pub fn new(name: impl Into<String>, gravity: [f64; 3], joints: Vec<Joint>) -> Result<Robot, ModelError> {
+        let robot = Robot { name: name.into(), gravity, joints };
+        robot.validate()?;
+        Ok(robot)
+    }
+
     /// The UR10 (CB3) exactly as `shared/ur10/README.md` gives it: UR's
     /// standard D-H table, CB3 masses and centres of mass, the ROS 2
     /// description's inertia tensors rotated into the D-H axes, floor mount

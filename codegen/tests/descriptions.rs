@@ -112,3 +112,52 @@ fn trees_are_numbered_depth_first() {
     }
     assert!(j.iter().any(|row| row[1] != 0.0));
 }
+
+fn idents(tokens: proc_macro2::TokenStream, out: &mut Vec<String>) {
+    for t in tokens {
+        match t {
+            proc_macro2::TokenTree::Ident(i) => out.push(i.to_string()),
+            proc_macro2::TokenTree::Group(g) => idents(g.stream(), out),
+            _ => {}
+        }
+    }
+}
+
+#[test]
+fn every_robot_generates_branch_free_code() {
+    for (file, tip) in [
+        ("robots/ur10.toml", None),
+        ("robots/ur10.urdf", Some("tool0")),
+        ("robots/panda.toml", None),
+        ("robots/gantry.toml", None),
+        ("robots/two_finger_hand.toml", Some("left_tip")),
+    ] {
+        let mut c = Config::from_file(repo(file));
+        if let Some(t) = tip {
+            c.tip(t);
+        }
+        let code = c.generate().unwrap().code;
+        assert_eq!(code, c.generate().unwrap().code, "{file}: generation is not deterministic");
+        let mut words = Vec::new();
+        idents(code.parse().unwrap(), &mut words);
+        for keyword in ["if", "match", "for", "while", "loop", "unsafe", "panic", "unwrap", "Vec", "Box"] {
+            assert!(!words.iter().any(|w| w == keyword), "{file}: generated code contains `{keyword}`");
+        }
+        assert!(words.iter().filter(|w| *w == "fn").count() >= 14, "{file}");
+    }
+}
+
+#[test]
+fn writes_only_when_the_contents_change() {
+    let dir = std::env::temp_dir().join(format!("kanegen-write-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = dir.join("out.rs");
+    kanegen_codegen::write_if_changed(&file, "a").unwrap();
+    let first = std::fs::metadata(&file).unwrap().modified().unwrap();
+    std::thread::sleep(std::time::Duration::from_millis(20));
+    kanegen_codegen::write_if_changed(&file, "a").unwrap();
+    assert_eq!(std::fs::metadata(&file).unwrap().modified().unwrap(), first, "unchanged contents were rewritten");
+    kanegen_codegen::write_if_changed(&file, "b").unwrap();
+    assert_eq!(std::fs::read_to_string(&file).unwrap(), "b");
+    std::fs::remove_dir_all(&dir).unwrap();
+}
