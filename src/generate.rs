@@ -1,7 +1,7 @@
 //! `kanegen generate ROBOT.{toml,urdf} [--tip LINK] [--lock J=V]… [--out FILE.rs]`:
 //! the code generator from the command line.
 
-use kanegen_codegen::{Config, Error, Generated};
+use kanegen_codegen::{Config, Error, Function, Generated};
 use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
 
@@ -16,6 +16,8 @@ pub struct Request {
     pub lock: Vec<String>,
     /// Where to write the module; stdout when `None`.
     pub out: Option<PathBuf>,
+    /// The functions to generate, by name; all seven when empty.
+    pub functions: Vec<String>,
 }
 
 /// The generated module and how long it took.
@@ -30,6 +32,12 @@ pub struct Report {
 /// Why `generate` failed.
 #[derive(Debug, thiserror::Error)]
 pub enum GenerateError {
+    /// A `--functions` name is not one kanegen generates.
+    #[error(
+        "--functions: unknown function `{0}` (expected forward_kinematics, jacobian, torques, gravity, \
+         mass_matrix, bias, forward_dynamics or kane_torques)"
+    )]
+    UnknownFunction(String),
     /// A `--lock` argument is not `JOINT=VALUE`.
     #[error("--lock `{0}`: expected JOINT=VALUE, e.g. --lock finger=0.02 or --lock wrist=pi/2")]
     BadLock(String),
@@ -67,6 +75,14 @@ pub fn generate(req: &Request) -> Result<Report, GenerateError> {
     for l in &req.lock {
         let (joint, value) = parse_lock(l)?;
         config.lock(&joint, value);
+    }
+    if !req.functions.is_empty() {
+        let functions = req
+            .functions
+            .iter()
+            .map(|n| Function::from_name(n.trim()).ok_or_else(|| GenerateError::UnknownFunction(n.clone())))
+            .collect::<Result<Vec<_>, _>>()?;
+        config.functions(&functions);
     }
     let generated = config.generate()?;
     Ok(Report { generated, elapsed: start.elapsed() })

@@ -62,6 +62,10 @@ enum Command {
         /// Write the module to this file instead of stdout.
         #[arg(long)]
         out: Option<PathBuf>,
+        /// Generate only these functions, e.g. `--functions torques,gravity`
+        /// (default: all seven).
+        #[arg(long, value_delimiter = ',')]
+        functions: Vec<String>,
     },
 }
 
@@ -73,8 +77,8 @@ fn main() -> ExitCode {
             kanegen::trajectory::run(&trajectory, out.as_deref(), window).map(|r| print!("{}", r.summary))
         }
         Command::Summary { states, seed } => kanegen::summary::run(states, seed).map(|s| print!("{s}")),
-        Command::Generate { robot, tip, lock, out } => {
-            let request = kanegen::generate::Request { robot, tip, lock, out };
+        Command::Generate { robot, tip, lock, out, functions } => {
+            let request = kanegen::generate::Request { robot, tip, lock, out, functions };
             let result = kanegen::generate::generate(&request).and_then(|report| {
                 kanegen::generate::write(&report, request.out.as_deref())?;
                 eprint!("{}", kanegen::generate::summary(&report, &request.robot));

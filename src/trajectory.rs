@@ -142,6 +142,19 @@ pub fn from_table(table: &Table, window: usize) -> Result<Trajectory, CsvError> 
         (None, true) => (differentiate(&t, &qd, w).0, false),
         (None, false) => (differentiate(&t, &q, w).1, false),
     };
+    // Differentiating over vanishing time steps can overflow: refuse the
+    // sample rather than report NaN torques.
+    for k in 0..t.len() {
+        for (what, v) in [("qd", &qd[k]), ("qdd", &qdd[k])] {
+            if let Some(i) = v.iter().position(|x| !x.is_finite()) {
+                return Err(CsvError::Invalid {
+                    path: table.path.clone(),
+                    line: table.lines[k],
+                    message: format!("{what}{} is not finite ({}): are the time steps too small?", i + 1, v[i]),
+                });
+            }
+        }
+    }
     Ok(Trajectory { t, q, qd, qdd, qd_given, qdd_given, window: w })
 }
 
@@ -222,7 +235,8 @@ pub fn evaluate(q: &V6, qd: &V6, qdd: &V6) -> Sample {
     let mut violations = Vec::new();
     for (prefix, m) in [("q", &pos_margin), ("qd", &vel_margin), ("tau", &tau_margin)] {
         for (i, v) in m.iter().enumerate() {
-            if *v < 0.0 {
+            // A NaN margin counts as a violation too.
+            if v.is_nan() || *v < 0.0 {
                 violations.push(format!("{prefix}{}", i + 1));
             }
         }

@@ -46,6 +46,17 @@ fn writes_out_with_tip_and_locks() {
 }
 
 #[test]
+fn chooses_the_functions() {
+    // Without forward dynamics a robot with a singular mass matrix is fine.
+    let out =
+        kanegen(&["generate", "codegen/tests/data/bad/singular.urdf", "--functions", "forward_kinematics,torques"]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let code = String::from_utf8(out.stdout).unwrap();
+    assert!(code.contains("pub fn torques(") && code.contains("pub fn forward_kinematics("));
+    assert!(!code.contains("pub fn mass_matrix(") && !code.contains("pub fn forward_dynamics("));
+}
+
+#[test]
 fn bad_input_fails_with_location_and_no_output_file() {
     let dir = std::env::temp_dir().join(format!("kanegen-cli-bad-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
@@ -66,6 +77,7 @@ fn bad_input_fails_with_location_and_no_output_file() {
         ("robots/ur10.toml", &["--lock", "wrist3"][..], "--lock `wrist3`: expected JOINT=VALUE"),
         ("robots/ur10.toml", &["--lock", "thumb=0"][..], "joint `thumb`: cannot be locked"),
         ("no/such/robot.urdf", &[][..], "no/such/robot.urdf: file:"),
+        ("robots/ur10.toml", &["--functions", "torques,inverse"][..], "unknown function `inverse`"),
     ] {
         let mut args = vec!["generate", robot, "--out", file.to_str().unwrap()];
         args.extend(extra);

@@ -20,9 +20,19 @@ fn mass_matrix_is_symmetric_positive_definite() {
     for _ in 0..STATES {
         let q = rng.vec6(std::f64::consts::PI);
         let m = ur10::mass_matrix(&q);
+        // `mass_matrix` emits M_ij and M_ji from one node, so its symmetry is
+        // structural; the physics is the symmetry of the inertia matrix seen
+        // by Newton–Euler: column j of τ(q, 0, e_j) − g(q).
+        let g = ur10::gravity(&q);
+        let unit = |j: usize| -> [f64; 6] { std::array::from_fn(|k| if k == j { 1.0 } else { 0.0 }) };
+        let cols: Vec<[f64; 6]> = (0..6).map(|j| ur10::torques(&q, &[0.0; 6], &unit(j))).collect();
         for i in 0..6 {
-            for j in 0..6 {
-                assert_eq!(m[i][j], m[j][i], "M not symmetric at ({i}, {j}), q = {q:?}");
+            for j in 0..i {
+                let (a, b) = (cols[j][i] - g[i], cols[i][j] - g[j]);
+                assert!(
+                    (a - b).abs() < 1e-12 * m[0][0].abs().max(1.0),
+                    "RNEA inertia not symmetric at ({i}, {j}): {a} vs {b}"
+                );
             }
         }
         // Cholesky: every pivot must be positive.

@@ -207,6 +207,18 @@ fn fig5_velocity_changes_match_forward_dynamics() {
             scale = scale.max((vc[i] - va[i]).abs());
         }
     }
+    // The first 50 ms too, where Simpson's rule on 1 ms samples of the
+    // 3–5 ms wrist transients is itself only accurate to a few 1e-4 of the change.
+    let (mut dv_early, mut scale_early) = (0.0_f64, 0.0_f64);
+    for k in (0..50).step_by(2) {
+        let (va, vc) = (cols(&t, &t.rows[k], "qd"), cols(&t, &t.rows[k + 2], "qd"));
+        for i in 0..6 {
+            dv_early = dv_early.max((vc[i] - va[i] - simpson(h, acc[k][i], acc[k + 1][i], acc[k + 2][i])).abs());
+            scale_early = scale_early.max((vc[i] - va[i]).abs());
+        }
+    }
+    eprintln!("first 50 ms: qd residual {dv_early:e} rad/s of changes up to {scale_early:e}");
+    assert!(dv_early < 1e-3 * scale_early, "first 50 ms: velocity changes differ from ∫q̈ by {dv_early:e} rad/s");
     eprintln!("Simpson residuals: qd {dv:e} rad/s (largest change {scale:e}), q {dq:e} rad");
     assert!(dv < 2e-7, "velocity changes differ from ∫q̈ by {dv:e} rad/s");
     assert!(dq < 1e-8, "position changes differ from ∫q̇ by {dq:e} rad");

@@ -182,6 +182,47 @@ fn every_limit_violation_is_flagged() {
 }
 
 #[test]
+fn position_and_torque_violations_are_flagged() {
+    let dir = scratch("limits");
+    let input = dir.join("limits.csv");
+    // Row 2: q1 beyond +2π. Row 3: a shoulder acceleration of 200 rad/s²
+    // needs far more than the 330 N·m limit. Row 4: both.
+    let zeros = "0,0,0,0,0,0";
+    let text = format!(
+        "t,q1,q2,q3,q4,q5,q6,qd1,qd2,qd3,qd4,qd5,qd6,qdd1,qdd2,qdd3,qdd4,qdd5,qdd6\n\
+         0,0,-1.5707963267948966,0,-1.5707963267948966,0,0,{zeros},{zeros}\n\
+         0.1,6.5,-1.5707963267948966,0,-1.5707963267948966,0,0,{zeros},{zeros}\n\
+         0.2,0,-1.5707963267948966,0,-1.5707963267948966,0,0,{zeros},0,200,0,0,0,0\n\
+         0.3,-6.5,-1.5707963267948966,0,-1.5707963267948966,0,0,{zeros},0,200,0,0,0,0\n"
+    );
+    std::fs::write(&input, text).unwrap();
+    let out = dir.join("limits_torques.csv");
+    let (t, _) = ok(&input, &out, &[]);
+    let v = violations(&out);
+    assert_eq!(v[..2], ["", "q1"]);
+    // The shoulder's acceleration also couples into other joints' torques.
+    assert!(v[2].split(' ').any(|x| x == "tau2") && !v[2].contains('q'), "{v:?}");
+    assert!(v[3].starts_with("q1 ") && v[3].split(' ').any(|x| x == "tau2"), "{v:?}");
+    let pm = t.column("pos_margin1").unwrap();
+    assert!((t.rows[1][pm] - (2.0 * std::f64::consts::PI - 6.5)).abs() < 1e-12);
+    let tm = t.column("tau_margin2").unwrap();
+    assert!(t.rows[2][tm] < 0.0 && t.rows[0][tm] > 0.0);
+}
+
+#[test]
+fn vanishing_time_steps_are_refused_not_turned_into_nan() {
+    let dir = scratch("tiny-steps");
+    let input = dir.join("tiny.csv");
+    std::fs::write(&input, "t,q1,q2,q3,q4,q5,q6\n0,0,0,0,0,0,0\n1e-310,1,0,0,0,0,0\n2e-310,0,0,0,0,0,0\n").unwrap();
+    let out = dir.join("tiny_torques.csv");
+    let o = torques(&input, &out, &[]);
+    let stderr = String::from_utf8(o.stderr).unwrap();
+    assert_eq!(o.status.code(), Some(1), "{stderr}");
+    assert!(stderr.contains("tiny.csv:2: ") && stderr.contains("is not finite"), "{stderr}");
+    assert!(!out.exists());
+}
+
+#[test]
 fn the_default_output_sits_next_to_the_input() {
     let dir = scratch("default");
     let input = dir.join("session.csv");

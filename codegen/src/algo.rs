@@ -10,6 +10,12 @@
 //! the parent's, `p_i` is body `i`'s origin in the parent frame, `a_i` the
 //! joint axis (the paper's `k_i`; `(0, 0, 1)` for D-H). Units: SI (m, kg,
 //! s, rad, N, N·m).
+//!
+//! # Panics
+//!
+//! Every joint vector (`q`, `qd`, `qdd`, `tau`) must have `mb.dof()`
+//! elements; a shorter slice panics on indexing, as slices do. (The
+//! generated functions take fixed-size arrays, so they cannot.)
 
 use crate::math::{Mat3, Sym3, Vec3};
 use crate::model::{Body, JointKind, MultiBody};

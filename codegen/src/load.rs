@@ -371,6 +371,16 @@ pub fn parse_urdf(source: &str, file: &Path) -> Result<Description, LoadError> {
         err(line, "XML".into(), reason)
     })?;
     let joint_line = |name: &str| find_element(source, Format::Urdf, &format!("joint `{name}`"));
+    for (i, l) in robot.links.iter().enumerate() {
+        if robot.links[..i].iter().any(|o| o.name == l.name) {
+            let element = format!("link `{}`", l.name);
+            return Err(err(
+                find_element(source, Format::Urdf, &element),
+                element,
+                "the link name is used twice".into(),
+            ));
+        }
+    }
     let links: Vec<&urdf_rs::Link> = robot.links.iter().collect();
     let link = |name: &str| links.iter().find(|l| l.name == name).copied();
     for j in &robot.joints {

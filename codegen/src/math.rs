@@ -225,6 +225,25 @@ mod tests {
     }
 
     #[test]
+    fn rpy_is_the_urdf_closed_form() {
+        // URDF: R = Rz(yaw) Ry(pitch) Rx(roll), written out independently.
+        let (r, p, y) = (0.3f64, -1.1f64, 2.4f64);
+        let (sr, cr, sp, cp, sy, cy) = (r.sin(), r.cos(), p.sin(), p.cos(), y.sin(), y.cos());
+        let want = [
+            [cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr],
+            [sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr],
+            [-sp, cp * sr, cp * cr],
+        ];
+        let got = Iso::from_xyz_rpy([0.1, 0.2, 0.3], [r, p, y]);
+        for i in 0..3 {
+            for j in 0..3 {
+                assert!((got.rot[i][j] - want[i][j]).abs() < 1e-15, "({i}, {j})");
+            }
+        }
+        assert_eq!(got.trans, [0.1, 0.2, 0.3]);
+    }
+
+    #[test]
     fn shift_is_parallel_axis_theorem() {
         // A point mass m at c (relative to the old point): its inertia about
         // the old point is m(|c|²E − c cᵀ); about a point at −p it is that

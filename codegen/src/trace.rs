@@ -55,6 +55,11 @@ impl Function {
         }
     }
 
+    /// The function with this Rust name (`"torques"`, `"mass_matrix"`, …).
+    pub fn from_name(name: &str) -> Option<Function> {
+        Function::ALL.into_iter().chain([Function::KaneTorques]).find(|f| f.name() == name)
+    }
+
     /// The argument names, each a vector of N joint values.
     pub fn args(self) -> &'static [&'static str] {
         match self {

@@ -464,6 +464,13 @@ impl Description {
 pub fn check_invertible(mb: &MultiBody) -> Result<(), TreeError> {
     let q: Vec<f64> = (0..mb.dof()).map(|i| 0.31 + 0.57 * i as f64).collect();
     let m = crate::algo::mass_matrix(mb, &q);
+    if let Some(k) = m.iter().flatten().position(|x| !x.is_finite()) {
+        let j = k / mb.dof();
+        return Err(invalid(
+            format!("joint `{}`", mb.bodies[j].name),
+            "the mass matrix is not finite (are the masses or inertias too large?)",
+        ));
+    }
     let scale = (0..mb.dof()).map(|i| m[i][i].abs()).fold(0.0, f64::max);
     let n = mb.dof();
     let mut l = vec![vec![0.0; n]; n];

@@ -149,9 +149,21 @@ proptest! {
         // Symmetric positive definite: exact symmetry, positive LDLᵀ pivots.
         let mut l = vec![vec![0.0; n]; n];
         let mut d = vec![0.0; n];
+        // M's symmetry is structural (one node for M_ij and M_ji); check the
+        // inertia matrix Newton–Euler sees, τ(q, 0, e_j) − τ(q, 0, 0), instead.
+        let zeros = vec![0.0; n];
+        let g = algo::rnea(&mb, &q, &zeros, &zeros);
+        let cols: Vec<Vec<f64>> = (0..n)
+            .map(|j| {
+                let e: Vec<f64> = (0..n).map(|k| if k == j { 1.0 } else { 0.0 }).collect();
+                algo::rnea(&mb, &q, &zeros, &e).iter().zip(&g).map(|(t, g)| t - g).collect()
+            })
+            .collect();
+        let scale = (0..n).map(|i| m[i][i].abs()).fold(1.0, f64::max);
         for j in 0..n {
             for i in 0..n {
-                prop_assert_eq!(m[i][j], m[j][i]);
+                prop_assert!((cols[j][i] - cols[i][j]).abs() < 1e-12 * scale, "RNEA inertia asymmetric at ({}, {})", i, j);
+                prop_assert!((cols[j][i] - m[i][j]).abs() < 1e-12 * scale, "CRBA vs RNEA at ({}, {})", i, j);
             }
             d[j] = m[j][j] - (0..j).map(|k| l[j][k] * l[j][k] * d[k]).sum::<f64>();
             prop_assert!(d[j] > 0.0, "pivot {} = {:e}", j, d[j]);

@@ -42,6 +42,7 @@ fn mimic_joints_unless_locked() {
 fn loops_several_roots_and_missing_links() {
     rejects("loop.urdf", None, "robot", "the links form a loop");
     rejects("several_roots.urdf", Some(7), "link `other_root`", "several roots");
+    rejects("duplicate_link.urdf", Some(4), "link `l1`", "the link name is used twice");
     rejects("missing_link.urdf", Some(17), "joint `j2`", "names a missing child link `l3`");
     rejects("missing_parent.toml", Some(10), "joint `j2`", "names a missing parent link `nowhere`");
 }
