@@ -7,7 +7,7 @@
 //!
 //! `no_std`, no allocation, no `unsafe`, no panics, no branches. With the
 //! default `std` feature, trigonometry is `std`'s `sin_cos`; without it,
-//! `libm`'s. The [`f32`] module has the same functions in single precision.
+//! `libm`'s. The [`f32`](mod@f32) module has the same functions in single precision.
 //!
 //! ```
 //! let q = [0.0; 6];
