@@ -317,7 +317,8 @@ pub fn parse_angle(text: &str) -> Option<f64> {
 }
 
 fn line_of(source: &str, byte: usize) -> usize {
-    source[..byte.min(source.len())].bytes().filter(|b| *b == b'\n').count() + 1
+    // Bytes, not `str` slicing: a span need not fall on a character boundary.
+    source.as_bytes()[..byte.min(source.len())].iter().filter(|b| **b == b'\n').count() + 1
 }
 
 /// The line of ``joint `x` `` / ``link `y` `` in the source.
