@@ -377,12 +377,13 @@ pub fn mass_matrix<S: Scalar>(mb: &MultiBody, q: &[S]) -> Vec<Vec<S>> {
     m
 }
 
-/// Solves `M x = r` for a symmetric positive definite `M` by a
-/// square-root-free Cholesky (LDLᵀ) factorisation, with no pivoting and so
-/// no branches: `D_j = M_jj − Σ_k L_jk² D_k`, `L_ij = (M_ij − Σ_k L_ik L_jk D_k) / D_j`,
-/// then forward and back substitution. Each `1/D_j` is computed once.
-pub fn ldlt_solve<S: Scalar>(m: &[Vec<S>], r: &[S]) -> Vec<S> {
-    let n = r.len();
+/// The square-root-free Cholesky (LDLᵀ) factorisation of a symmetric
+/// positive definite `M`, with no pivoting and so no branches:
+/// `D_j = M_jj − Σ_k L_jk² D_k`, `L_ij = (M_ij − Σ_k L_ik L_jk D_k) / D_j`.
+/// Returns `(L, D, 1/D)`, each `1/D_j` computed once; `L` is unit lower
+/// triangular with its diagonal and upper part left at zero.
+pub fn ldlt<S: Scalar>(m: &[Vec<S>]) -> (Vec<Vec<S>>, Vec<S>, Vec<S>) {
+    let n = m.len();
     let mut l = vec![vec![S::zero(); n]; n];
     let mut d: Vec<S> = Vec::with_capacity(n);
     let mut inv: Vec<S> = Vec::with_capacity(n);
@@ -402,6 +403,14 @@ pub fn ldlt_solve<S: Scalar>(m: &[Vec<S>], r: &[S]) -> Vec<S> {
         d.push(dj);
         inv.push(ij);
     }
+    (l, d, inv)
+}
+
+/// Solves `M x = r` for a symmetric positive definite `M`: [`ldlt`], then
+/// forward and back substitution.
+pub fn ldlt_solve<S: Scalar>(m: &[Vec<S>], r: &[S]) -> Vec<S> {
+    let n = r.len();
+    let (l, _, inv) = ldlt(m);
     let mut y: Vec<S> = Vec::with_capacity(n);
     for i in 0..n {
         let mut s = r[i].clone();

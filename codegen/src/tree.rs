@@ -472,20 +472,12 @@ pub fn check_invertible(mb: &MultiBody) -> Result<(), TreeError> {
         ));
     }
     let scale = (0..mb.dof()).map(|i| m[i][i].abs()).fold(0.0, f64::max);
-    let n = mb.dof();
-    let mut l = vec![vec![0.0; n]; n];
-    let mut d = vec![0.0; n];
-    for j in 0..n {
-        d[j] = m[j][j] - (0..j).map(|k| l[j][k] * l[j][k] * d[k]).sum::<f64>();
-        if d[j].is_nan() || d[j] <= 1e-12 * scale.max(f64::MIN_POSITIVE) {
-            return Err(invalid(
-                format!("joint `{}`", mb.bodies[j].name),
-                "has nothing massive beyond it: the mass matrix is singular, so forward dynamics cannot be generated",
-            ));
-        }
-        for i in (j + 1)..n {
-            l[i][j] = (m[i][j] - (0..j).map(|k| l[i][k] * l[j][k] * d[k]).sum::<f64>()) / d[j];
-        }
+    let (_, d, _) = crate::algo::ldlt(&m);
+    if let Some(j) = d.iter().position(|dj| dj.is_nan() || *dj <= 1e-12 * scale.max(f64::MIN_POSITIVE)) {
+        return Err(invalid(
+            format!("joint `{}`", mb.bodies[j].name),
+            "has nothing massive beyond it: the mass matrix is singular, so forward dynamics cannot be generated",
+        ));
     }
     Ok(())
 }
