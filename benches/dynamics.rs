@@ -2,7 +2,7 @@
 //! (`kanegen_codegen::algo`, the same algorithms run at run time over a
 //! `MultiBody`), measured in the same run. `cargo bench --bench dynamics`.
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
-use kanegen::codegen::{algo, Robot};
+use kanegen::codegen::{algo, Config, Robot};
 use kanegen::ur10;
 use std::hint::black_box;
 
@@ -12,7 +12,7 @@ const QDD: [f64; 6] = [1.0, -2.0, 3.0, -1.5, 2.5, -3.0];
 const TAU: [f64; 6] = [20.0, -80.0, -30.0, 5.0, 2.0, 1.0];
 
 fn bench(c: &mut Criterion) {
-    let mb = Robot::ur10().multibody().expect("valid model");
+    let mb = Config::new(Robot::ur10()).multibody().expect("valid model");
     let mut g = c.benchmark_group("ur10");
     macro_rules! pair {
         ($name:literal, $gen:expr, $rec:expr) => {

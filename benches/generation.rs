@@ -2,8 +2,8 @@
 //! emit, format) for the UR10, a 7-joint arm and random chains of 12 and
 //! 24 joints. `cargo bench --bench generation`.
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
-use kanegen::codegen::model::{Convention, DhParams, Limits, Link};
-use kanegen::codegen::tree::{Description, JointSpec, Motion, Placement};
+use kanegen::codegen::description::{Description, JointSpec, Placement};
+use kanegen::codegen::model::{Convention, DhParams, JointKind, Limits, Link};
 use kanegen::codegen::{Config, Function, Robot};
 
 /// A deterministic pseudo-random D-H chain of `n` revolute joints.
@@ -20,7 +20,7 @@ fn chain(n: usize) -> Description {
             name: format!("j{i}"),
             parent: if i == 0 { "base".into() } else { format!("l{}", i - 1) },
             child: format!("l{i}"),
-            motion: Motion::Revolute,
+            kind: JointKind::Revolute,
             placement: Placement::Dh(DhParams {
                 convention: Convention::Standard,
                 a: 0.3 * r(),

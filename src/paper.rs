@@ -17,7 +17,7 @@ use crate::csv;
 use crate::error::Error;
 use crate::linalg::{self, M6, V6};
 use crate::plot::{self, Figure, Legend, Panel, Series, Style};
-use kanegen_codegen::{algo, MultiBody, Robot};
+use kanegen_codegen::{algo, Config, MultiBody, Robot};
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 use ur10_generated as ur10;
@@ -71,7 +71,7 @@ pub fn time(k: usize) -> f64 {
 
 /// The UR10's multibody model.
 pub fn model() -> Result<MultiBody, Error> {
-    Robot::ur10().multibody().map_err(|e| Error::Model(e.into()))
+    Ok(Config::new(Robot::ur10()).multibody()?)
 }
 
 /// `max_k ‖a_k − b_k‖∞`.

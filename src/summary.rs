@@ -65,7 +65,7 @@ pub fn deviations(mb: &MultiBody, states: usize, seed: u64) -> Vec<(&'static str
 /// The text `kanegen summary` prints.
 pub fn run(states: usize, seed: u64) -> Result<String, Error> {
     let robot = Robot::ur10();
-    let mb = robot.multibody().map_err(|e| Error::Model(e.into()))?;
+    let mb = Config::new(robot.clone()).multibody()?;
     let mut s = String::new();
     let _ = writeln!(s, "UR10 (CB3), generated code; gravity (0, 0, -9.81) m/s² in the base frame");
     let _ = writeln!(s);
@@ -116,7 +116,7 @@ mod tests {
 
     #[test]
     fn generated_matches_reference_on_random_states() {
-        let mb = Robot::ur10().multibody().unwrap();
+        let mb = Config::new(Robot::ur10()).multibody().unwrap();
         for (name, d) in deviations(&mb, 50, 1) {
             assert!(d < 1e-10, "{name}: {d:e}");
         }

@@ -5,7 +5,7 @@
 //! The command runs once (in release builds about 2 s); every test reads
 //! its output.
 
-use kanegen::codegen::{algo, MultiBody, Robot};
+use kanegen::codegen::{algo, Config, MultiBody, Robot};
 use kanegen::csv::{self, Table};
 use kanegen::paper;
 use std::path::{Path, PathBuf};
@@ -31,7 +31,7 @@ fn run() -> &'static Run {
 }
 
 fn model() -> MultiBody {
-    Robot::ur10().multibody().unwrap()
+    Config::new(Robot::ur10()).multibody().unwrap()
 }
 
 fn table(name: &str) -> Table {

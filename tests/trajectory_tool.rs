@@ -4,7 +4,7 @@
 //! flagged, and every bad input gets a line-numbered error, a non-zero
 //! exit and no output file.
 
-use kanegen::codegen::{algo, Robot};
+use kanegen::codegen::{algo, Config, Robot};
 use kanegen::csv::{self, Table};
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
@@ -58,7 +58,7 @@ fn get6(t: &Table, row: &[f64], prefix: &str) -> [f64; 6] {
 
 #[test]
 fn given_velocities_and_accelerations_give_the_reference_torques() {
-    let mb = Robot::ur10().multibody().unwrap();
+    let mb = Config::new(Robot::ur10()).multibody().unwrap();
     let dir = scratch("full");
     let out = dir.join("full_torques.csv");
     let (t, stdout) = ok(&data("full_state.csv"), &out, &[]);
@@ -93,7 +93,7 @@ fn given_velocities_and_accelerations_give_the_reference_torques() {
 
 #[test]
 fn differentiation_is_exact_for_quadratic_motion_with_uneven_steps() {
-    let mb = Robot::ur10().multibody().unwrap();
+    let mb = Config::new(Robot::ur10()).multibody().unwrap();
     let dir = scratch("quadratic");
     let out = dir.join("q_torques.csv");
     let (t, stdout) = ok(&data("quadratic_q_only.csv"), &out, &[]);

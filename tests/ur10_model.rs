@@ -4,7 +4,7 @@
 mod common;
 
 use common::*;
-use kanegen::codegen::{algo, trace, Function, ModelError, Robot};
+use kanegen::codegen::{algo, trace, Config, Function, LinkError, ModelError, Robot};
 use kanegen::ur10;
 use std::f64::consts::{FRAC_PI_2, FRAC_PI_4, PI};
 
@@ -175,7 +175,7 @@ fn modified_table_gives_the_same_arm() {
         j.link.com = [c[0] + std_a, c[1], c[2]];
         j.link.inertia = kanegen::codegen::math::rotate_inertia(&r.rot, j.link.inertia);
     }
-    let (ms, mm) = (standard.multibody().unwrap(), modified.multibody().unwrap());
+    let (ms, mm) = (Config::new(standard).multibody().unwrap(), Config::new(modified).multibody().unwrap());
     let mut rng = Rng::new(23);
     for _ in 0..500 {
         let (q, qd, qdd) = state(&mut rng);
@@ -208,23 +208,33 @@ fn bad_models_give_typed_errors() {
     assert!(matches!(&e, ModelError::NonFinite { index: 1, field, .. } if field == "link.com[1]"), "{e}");
     let e = ur10_with(|r| r.gravity[2] = f64::NAN).unwrap_err();
     assert!(matches!(&e, ModelError::NonFinite { field, .. } if field == "gravity[2]"), "{e}");
-    for mass in [0.0, -1.0] {
-        let e = ur10_with(|r| r.joints[4].link.mass = mass).unwrap_err();
-        assert!(matches!(&e, ModelError::NonPositiveMass { joint, index: 5, .. } if joint == "wrist2"), "{e}");
-    }
+    // One rule for every description: a massless link is allowed (its
+    // mass matrix is checked when forward dynamics is generated), a
+    // negative mass is not.
+    assert_eq!(ur10_with(|r| r.joints[4].link.mass = 0.0), Ok(()));
+    let e = ur10_with(|r| r.joints[4].link.mass = -1.0).unwrap_err();
+    assert!(
+        matches!(&e, ModelError::Link { joint, index: 5, source: LinkError::NegativeMass(_) } if joint == "wrist2"),
+        "{e}"
+    );
     // Negative definite, and indefinite through a large product of inertia.
-    let e = ur10_with(|r| r.joints[1].link.inertia[0] = -0.02814).unwrap_err();
-    assert!(matches!(&e, ModelError::InertiaNotPositiveDefinite { index: 2, .. }), "{e}");
-    let e = ur10_with(|r| r.joints[1].link.inertia[2] = 0.5).unwrap_err();
-    assert!(matches!(&e, ModelError::InertiaNotPositiveDefinite { index: 2, .. }), "{e}");
+    for edit in
+        [|r: &mut Robot| r.joints[1].link.inertia[0] = -0.02814, |r: &mut Robot| r.joints[1].link.inertia[2] = 0.5]
+    {
+        let e = ur10_with(edit).unwrap_err();
+        assert!(matches!(&e, ModelError::Link { index: 2, source: LinkError::NotPositiveSemiDefinite(_), .. }), "{e}");
+    }
     // Positive definite but physically impossible: Izz > Ixx + Iyy.
     let e = ur10_with(|r| r.joints[5].link.inertia = [0.0004, 0.0, 0.0, 0.0004, 0.0, 0.001]).unwrap_err();
-    assert!(matches!(&e, ModelError::TriangleInequality { joint, index: 6, .. } if joint == "wrist3"), "{e}");
+    assert!(
+        matches!(&e, ModelError::Link { joint, index: 6, source: LinkError::TriangleInequality(_) } if joint == "wrist3"),
+        "{e}"
+    );
     assert!(e.to_string().contains("triangle inequality"), "{e}");
     let e = ur10_with(|r| r.joints[0].limits.position = Some([1.0, -1.0])).unwrap_err();
-    assert!(matches!(&e, ModelError::BadLimit { field: "position", index: 1, .. }), "{e}");
+    assert!(matches!(&e, ModelError::BadLimit { index: 1, source, .. } if source.field == "position"), "{e}");
     let e = ur10_with(|r| r.joints[0].limits.torque = Some(-3.0)).unwrap_err();
-    assert!(matches!(&e, ModelError::BadLimit { field: "torque", .. }), "{e}");
+    assert!(matches!(&e, ModelError::BadLimit { source, .. } if source.field == "torque"), "{e}");
     // The constructor validates too.
     assert!(matches!(Robot::new("empty", [0.0, 0.0, -9.81], vec![]), Err(ModelError::NoJoints { .. })));
     let ur10 = Robot::ur10();
@@ -233,5 +243,5 @@ fn bad_models_give_typed_errors() {
     let mut bad = Robot::ur10();
     bad.joints[3].link.mass = -2.0;
     let err = kanegen::codegen::Config::new(bad).generate().unwrap_err();
-    assert!(err.to_string().contains("joint 4 (`wrist1`): link mass must be > 0 kg"), "{err}");
+    assert!(err.to_string().contains("joint 4 (`wrist1`): link mass must be ≥ 0 kg, got -2"), "{err}");
 }

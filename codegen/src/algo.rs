@@ -17,86 +17,17 @@
 //! elements; a shorter slice panics on indexing, as slices do. (The
 //! generated functions take fixed-size arrays, so they cannot.)
 
-use crate::math::{Mat3, Sym3, Vec3};
-use crate::model::{Body, JointKind, MultiBody};
+use crate::inertia::SpatialInertia;
+use crate::math::{Pose, Sym3, Vec3};
+use crate::multibody::{Body, MultiBody};
 use crate::scalar::Scalar;
 
-/// A rigid transform over any scalar: `x_parent = rot · x_child + trans`.
-#[derive(Clone, Debug)]
-pub struct Pose<S> {
-    /// Rotation; its columns are the child axes in the parent frame.
-    pub rot: Mat3<S>,
-    /// The child origin in the parent frame (m).
-    pub trans: Vec3<S>,
-}
-
-impl<S: Scalar> Pose<S> {
-    /// The identity.
-    pub fn identity() -> Self {
-        Pose { rot: Mat3::identity(), trans: Vec3::zero() }
-    }
-    /// A constant transform.
-    pub fn constant(iso: &crate::math::Iso) -> Self {
-        Pose { rot: Mat3::constant(iso.rot), trans: Vec3::constant(iso.trans) }
-    }
-    /// `self · o`.
-    pub fn then(&self, o: &Pose<S>) -> Pose<S> {
-        Pose { rot: self.rot.mul(&o.rot), trans: self.rot.mul_vec(&o.trans).add(&self.trans) }
-    }
-    /// The homogeneous 4×4 matrix, row-major.
-    pub fn to_rows(&self) -> [[S; 4]; 4] {
-        std::array::from_fn(|i| {
-            if i < 3 {
-                let r = &self.rot.0[i];
-                [r[0].clone(), r[1].clone(), r[2].clone(), self.trans.0[i].clone()]
-            } else {
-                [S::zero(), S::zero(), S::zero(), S::one()]
-            }
-        })
-    }
-}
-
-/// The rotation by `angle` about a unit `axis`: exact coordinate rotations
-/// for `±x`, `±y`, `±z` (the common case, branching on the model's
-/// structure), Rodrigues' formula otherwise.
-fn axis_rotation<S: Scalar>(axis: [f64; 3], angle: &S) -> Mat3<S> {
-    let (s, c) = (angle.sin(), angle.cos());
-    let (o, z) = (S::one(), S::zero());
-    let coordinate = axis.iter().filter(|x| **x == 0.0).count() == 2;
-    if coordinate {
-        let (k, sign) = axis.iter().enumerate().find(|(_, x)| **x != 0.0).map(|(k, x)| (k, *x)).unwrap_or((2, 1.0));
-        let s = S::from_f64(sign) * s;
-        return match k {
-            0 => Mat3([[o, z.clone(), z.clone()], [z.clone(), c.clone(), -s.clone()], [z, s, c]]),
-            1 => Mat3([[c.clone(), z.clone(), s.clone()], [z.clone(), o, z.clone()], [-s, z, c]]),
-            _ => Mat3([[c.clone(), -s.clone(), z.clone()], [s, c, z.clone()], [z.clone(), z, o]]),
-        };
-    }
-    // R = c E + (1 − c) a aᵀ + s [a]×
-    let a = axis.map(S::from_f64);
-    let t = S::one() - c.clone();
-    let skew = [
-        [z.clone(), -a[2].clone(), a[1].clone()],
-        [a[2].clone(), z.clone(), -a[0].clone()],
-        [-a[1].clone(), a[0].clone(), z],
-    ];
-    Mat3(std::array::from_fn(|i| {
-        std::array::from_fn(|j| {
-            let diag = if i == j { c.clone() } else { S::zero() };
-            diag + t.clone() * a[i].clone() * a[j].clone() + s.clone() * skew[i][j].clone()
-        })
-    }))
-}
-
-/// `X_parent←body(q)`: the joint's fixed origin, then its motion.
+/// `X_parent←body(q)`: the joint's fixed origin, then its motion
+/// `X_J(q + offset)` ([`crate::joint::JointModel::transform`]).
 pub fn joint_transform<S: Scalar>(b: &Body, q: &S) -> Pose<S> {
     let origin = Pose::constant(&b.origin);
     let var = if b.offset == 0.0 { q.clone() } else { q.clone() + S::from_f64(b.offset) };
-    let motion = match b.kind {
-        JointKind::Revolute => Pose { rot: axis_rotation(b.axis, &var), trans: Vec3::zero() },
-        JointKind::Prismatic => Pose { rot: Mat3::identity(), trans: Vec3::constant(b.axis).scale(&var) },
-    };
-    origin.then(&motion)
+    origin.then(&b.joint.transform(&var))
 }
 
 /// Every body's pose in the base frame: `⁰T_i = ⁰T_parent · X_i(q_i)` (the
@@ -119,8 +50,8 @@ pub fn link_frames<S: Scalar>(mb: &MultiBody, q: &[S]) -> Vec<Pose<S>> {
     body_poses(mb, q).iter().zip(&mb.bodies).map(|(p, b)| p.then(&Pose::constant(&b.frame))).collect()
 }
 
-/// Forward kinematics: the tip (the UR10's flange) in the base frame, as a
-/// row-major homogeneous matrix (rotation, translation in m).
+/// Forward kinematics: the tip frame in the base frame, as a row-major
+/// homogeneous matrix (rotation, translation in m).
 pub fn forward_kinematics<S: Scalar>(mb: &MultiBody, q: &[S]) -> [[S; 4]; 4] {
     tip_pose(mb, &body_poses(mb, q)).to_rows()
 }
@@ -131,21 +62,19 @@ fn tip_pose<S: Scalar>(mb: &MultiBody, poses: &[Pose<S>]) -> Pose<S> {
 }
 
 /// The geometric Jacobian of the tip: origin at the tip, base-frame axes,
-/// rows `[v; ω]`, one column per joint. Column `j` is `[z_j × (p_tip − o_j); z_j]`
-/// for a revolute joint and `[z_j; 0]` for a prismatic one, where `z_j` is
-/// joint j's axis and `o_j` its origin in the base frame; it is zero for a
-/// joint that does not move the tip.
+/// rows `[v; ω]`, one column per joint. With joint j's motion subspace
+/// `S_j = (a, l)` turned into the base frame (`z = R_j a`, `y = R_j l`) and
+/// its origin `o_j`, column j is `[y + z × (p_tip − o_j); z]`: for a revolute
+/// joint `[z × (p_tip − o_j); z]`, for a prismatic one `[y; 0]`. It is zero
+/// for a joint that does not move the tip.
 pub fn jacobian<S: Scalar>(mb: &MultiBody, q: &[S]) -> [Vec<S>; 6] {
     let poses = body_poses(mb, q);
     let tip = tip_pose(mb, &poses).trans;
     let mut jac: [Vec<S>; 6] = std::array::from_fn(|_| vec![S::zero(); mb.dof()]);
     for j in mb.path_to(mb.tip.0) {
-        let b = &mb.bodies[j];
-        let z = poses[j].rot.mul_vec(&Vec3::constant(b.axis));
-        let (lin, ang) = match b.kind {
-            JointKind::Revolute => (z.cross(&tip.sub(&poses[j].trans)), z),
-            JointKind::Prismatic => (z, Vec3::zero()),
-        };
+        let s = mb.bodies[j].joint.subspace();
+        let ang = poses[j].rot.mul_vec(&s.angular());
+        let lin = poses[j].rot.mul_vec(&s.linear()).add(&ang.cross(&tip.sub(&poses[j].trans)));
         for k in 0..3 {
             jac[k][j] = lin.0[k].clone();
             jac[k + 3][j] = ang.0[k].clone();
@@ -171,18 +100,19 @@ pub struct BodyMotion<S> {
     pub vcd: Vec3<S>,
 }
 
-/// The forward pass, the paper's eqs. (3)–(8), with gravity entering as the
-/// base acceleration `v̇_0 = −g` (eq. 16, corrected): for body i with parent p,
+/// The forward pass, the paper's eqs. (3)–(8) over a tree, with gravity
+/// entering as the base acceleration `v̇_0 = −g` (eq. 16, corrected): for
+/// body i with parent p, joint subspace `S_i = (a_i, l_i)` (angular, linear)
+/// and `ω_i⁻ = R_iᵀ ω_p`,
 ///
-/// - (3) `ω_i = R_iᵀ ω_p + a_i q̇_i`
-/// - (4) `ω̇_i = R_iᵀ ω̇_p + (R_iᵀ ω_p) × a_i q̇_i + a_i q̈_i`
-/// - (5) `v_i = R_iᵀ (v_p + ω_p × p_i)`
-/// - (6) `v̇_i = R_iᵀ [v̇_p + ω̇_p × p_i + ω_p × (ω_p × p_i)]`
+/// - (3) `ω_i = ω_i⁻ + a_i q̇_i`
+/// - (4) `ω̇_i = R_iᵀ ω̇_p + ω_i⁻ × a_i q̇_i + a_i q̈_i`
+/// - (5) `v_i = R_iᵀ (v_p + ω_p × p_i) + l_i q̇_i`
+/// - (6) `v̇_i = R_iᵀ [v̇_p + ω̇_p × p_i + ω_p × (ω_p × p_i)] + 2 ω_i⁻ × l_i q̇_i + l_i q̈_i`
 /// - (7) `v_ci = v_i + ω_i × c_i`
 /// - (8) `v̇_ci = v̇_i + ω̇_i × c_i + ω_i × (ω_i × c_i)`
 ///
-/// (a prismatic joint adds `a_i q̇_i` to (5) and `2 ω_i × a_i q̇_i + a_i q̈_i`
-/// to (6), and nothing to (3), (4)).
+/// (a revolute joint has `l_i = 0`, a prismatic one `a_i = 0`).
 pub fn forward_pass<S: Scalar>(
     mb: &MultiBody,
     x: &[Pose<S>],
@@ -202,24 +132,19 @@ pub fn forward_pass<S: Scalar>(
     for (i, b) in mb.bodies.iter().enumerate() {
         let parent = b.parent.map_or(&base, |p| &out[p]);
         let (r, p) = (&x[i].rot, &x[i].trans);
-        let a = Vec3::constant(b.axis);
-        let c = Vec3::constant(b.com);
+        let s = b.joint.subspace();
+        let (a, l) = (s.angular(), s.linear());
+        let c = Vec3::constant(b.link.com);
         let w_p = r.tr_mul_vec(&parent.w);
         let wd_p = r.tr_mul_vec(&parent.wd);
-        let mut v = r.tr_mul_vec(&parent.v.add(&parent.w.cross(p)));
-        let mut vd = r.tr_mul_vec(&parent.vd.add(&parent.wd.cross(p)).add(&parent.w.cross(&parent.w.cross(p))));
-        let (w, wd) = match b.kind {
-            JointKind::Revolute => {
-                let aq = a.scale(&qd[i]);
-                (w_p.add(&aq), wd_p.add(&w_p.cross(&aq)).add(&a.scale(&qdd[i])))
-            }
-            JointKind::Prismatic => {
-                let aq = a.scale(&qd[i]);
-                v = v.add(&aq);
-                vd = vd.add(&w_p.cross(&aq).scale(&S::from_f64(2.0))).add(&a.scale(&qdd[i]));
-                (w_p, wd_p)
-            }
-        };
+        let v = r.tr_mul_vec(&parent.v.add(&parent.w.cross(p))).add(&l.scale(&qd[i]));
+        let vd = r
+            .tr_mul_vec(&parent.vd.add(&parent.wd.cross(p)).add(&parent.w.cross(&parent.w.cross(p))))
+            .add(&w_p.cross(&l.scale(&qd[i])).scale(&S::from_f64(2.0)))
+            .add(&l.scale(&qdd[i]));
+        let aq = a.scale(&qd[i]);
+        let w = w_p.add(&aq);
+        let wd = wd_p.add(&w_p.cross(&aq)).add(&a.scale(&qdd[i]));
         let vc = v.add(&w.cross(&c));
         let vcd = vd.add(&wd.cross(&c)).add(&w.cross(&w.cross(&c)));
         out.push(BodyMotion { w, wd, v, vd, vc, vcd });
@@ -236,46 +161,36 @@ fn minus_gravity<S: Scalar>(mb: &MultiBody) -> Vec3<S> {
     Vec3::constant(mb.gravity.map(|g| -g))
 }
 
-/// Euler's equation, the paper's eq. (11): `N_i = I_i ω̇_i + ω_i × (I_i ω_i)`
-/// (about the centre of mass, body axes).
-fn euler_moment<S: Scalar>(b: &Body, m: &BodyMotion<S>) -> Vec3<S> {
-    let inertia = Sym3::constant(b.inertia);
-    inertia.mul_vec(&m.wd).add(&m.w.cross(&inertia.mul_vec(&m.w)))
-}
-
 /// Inverse dynamics by recursive Newton–Euler (Luh, Walker & Paul 1980;
-/// Featherstone's RNEA): the forward pass, then one backward pass
+/// Featherstone's RNEA, spatial_v2's `ID.m`): the forward pass, each body's
+/// inertial wrench, then one backward pass
 ///
-/// - `f_i = m_i v̇_ci`, `n_i = I_i ω̇_i + ω_i × (I_i ω_i)`
-/// - `F_i = f_i + Σ_c R_c F_c`
-/// - `N_i = n_i + c_i × f_i + Σ_c (R_c N_c + p_c × R_c F_c)`
-/// - `τ_i = a_i · N_i` (revolute) or `a_i · F_i` (prismatic).
+/// - `f_i = m_i v̇_ci`, `n_i = I_i ω̇_i + ω_i × (I_i ω_i) + c_i × f_i` ([`crate::Link::newton_euler`], about the body origin)
+/// - `τ_i = S_iᵀ (n_i, f_i)`
+/// - `(n_p, f_p) += X_i* (n_i, f_i)`: `f_p += R_i f_i`, `n_p += R_i n_i + p_i × R_i f_i`.
 ///
 /// Returns `τ = M(q) q̈ + C(q, q̇) q̇ + g(q)` (N·m or N).
 pub fn rnea<S: Scalar>(mb: &MultiBody, q: &[S], qd: &[S], qdd: &[S]) -> Vec<S> {
     let x = local_transforms(mb, q);
     let motion = forward_pass(mb, &x, qd, qdd, minus_gravity(mb));
-    let n = mb.dof();
-    let mut force: Vec<Vec3<S>> = Vec::with_capacity(n);
-    let mut moment: Vec<Vec3<S>> = Vec::with_capacity(n);
-    for (b, m) in mb.bodies.iter().zip(&motion) {
-        let f = m.vcd.scale(&S::from_f64(b.mass));
-        moment.push(euler_moment(b, m).add(&Vec3::constant(b.com).cross(&f)));
-        force.push(f);
-    }
-    let mut tau = vec![S::zero(); n];
-    for i in (0..n).rev() {
+    let mut wrench: Vec<(Vec3<S>, Vec3<S>)> = mb
+        .bodies
+        .iter()
+        .zip(&motion)
+        .map(|(b, m)| {
+            let (f, n) = b.link.newton_euler(&m.w, &m.wd, &m.vcd);
+            (n.add(&Vec3::constant(b.link.com).cross(&f)), f)
+        })
+        .collect();
+    let mut tau = vec![S::zero(); mb.dof()];
+    for i in (0..mb.dof()).rev() {
         let b = &mb.bodies[i];
-        let a = Vec3::constant(b.axis);
-        tau[i] = match b.kind {
-            JointKind::Revolute => a.dot(&moment[i]),
-            JointKind::Prismatic => a.dot(&force[i]),
-        };
+        let (n, f) = &wrench[i];
+        tau[i] = b.joint.subspace().project(n, f);
         if let Some(p) = b.parent {
-            let f = x[i].rot.mul_vec(&force[i]);
-            let m = x[i].rot.mul_vec(&moment[i]).add(&x[i].trans.cross(&f));
-            force[p] = force[p].add(&f);
-            moment[p] = moment[p].add(&m);
+            let (n, f) = x[i].wrench_to_parent(n, f);
+            let force = wrench[p].1.add(&f);
+            wrench[p] = (wrench[p].0.add(&n), force);
         }
     }
     tau
@@ -293,7 +208,7 @@ pub fn kane<S: Scalar>(mb: &MultiBody, q: &[S], qd: &[S], qdd: &[S]) -> Vec<S> {
     let x = local_transforms(mb, q);
     let motion = forward_pass(mb, &x, qd, qdd, minus_gravity(mb));
     let inertia_force: Vec<(Vec3<S>, Vec3<S>)> =
-        mb.bodies.iter().zip(&motion).map(|(b, m)| (m.vcd.scale(&S::from_f64(b.mass)), euler_moment(b, m))).collect();
+        mb.bodies.iter().zip(&motion).map(|(b, m)| b.link.newton_euler(&m.w, &m.wd, &m.vcd)).collect();
     let zeros = vec![S::zero(); n];
     (0..n)
         .map(|j| {
@@ -316,61 +231,32 @@ pub fn bias<S: Scalar>(mb: &MultiBody, q: &[S], qd: &[S]) -> Vec<S> {
 }
 
 /// The joint-space mass matrix `M(q)` (kg·m²) by the composite-rigid-body
-/// algorithm (Featherstone, Table 6.2), written with 3-vectors.
+/// algorithm (Featherstone, Table 6.2; spatial_v2's `HandC.m`):
 ///
-/// Backward pass: each body's composite inertia — mass `m`, first moment
-/// `h = m c` and rotational inertia `I_o` about the body origin — is
-/// folded into its parent's as `m_p += m`, `h_p += R h + m p`,
-/// `I_p += R I_o Rᵀ + m(|p|²E − p pᵀ) + 2(p·Rh)E − (p (Rh)ᵀ + Rh pᵀ)`.
-/// Then for joint i the spatial force of a unit motion, `(H, L) = (I_o a, a × h)`
-/// (revolute) or `(h × a, m a)` (prismatic), gives `M_ii = a·H` (or `a·L`)
-/// and, carried to each ancestor j by `L ← R L`, `H ← R H + p × L`,
-/// `M_ij = M_ji = a_j·H` (or `a_j·L`).
+/// - composite inertias, leaves first: `I^c_i = I_i + Σ_children X_cᵀ I^c_c X_c` ([`SpatialInertia::to_parent`]);
+/// - for each joint i, the wrench of a unit motion `F = I^c_i S_i` gives
+///   `M_ii = S_iᵀ F`; carried to each ancestor j by `F ← X* F`, it gives
+///   `M_ji = M_ij = S_jᵀ F`.
 pub fn mass_matrix<S: Scalar>(mb: &MultiBody, q: &[S]) -> Vec<Vec<S>> {
     let n = mb.dof();
     let x = local_transforms(mb, q);
-    let mut mass: Vec<S> = Vec::with_capacity(n);
-    let mut first: Vec<Vec3<S>> = Vec::with_capacity(n);
-    let mut rot: Vec<Sym3<S>> = Vec::with_capacity(n);
-    for b in &mb.bodies {
-        let m = S::from_f64(b.mass);
-        let c = Vec3::constant(b.com);
-        rot.push(Sym3::constant(b.inertia).add(&Sym3::shift(&m, &c, &Vec3::zero())));
-        first.push(c.scale(&m));
-        mass.push(m);
-    }
+    let mut composite: Vec<SpatialInertia<S>> = mb.bodies.iter().map(|b| b.link.spatial_inertia()).collect();
     for i in (0..n).rev() {
         if let Some(p) = mb.bodies[i].parent {
-            let (r, t) = (&x[i].rot, &x[i].trans);
-            let rh = r.mul_vec(&first[i]);
-            let io = rot[i].rotate(r).add(&Sym3::shift(&mass[i], t, &rh));
-            rot[p] = rot[p].add(&io);
-            first[p] = first[p].add(&rh.add(&t.scale(&mass[i])));
-            mass[p] = mass[p].clone() + mass[i].clone();
+            let moved = composite[i].to_parent(&x[i]);
+            composite[p] = composite[p].add(&moved);
         }
     }
-    let project = |b: &Body, h: &Vec3<S>, l: &Vec3<S>| {
-        let a = Vec3::constant(b.axis);
-        match b.kind {
-            JointKind::Revolute => a.dot(h),
-            JointKind::Prismatic => a.dot(l),
-        }
-    };
     let mut m = vec![vec![S::zero(); n]; n];
     for i in 0..n {
-        let b = &mb.bodies[i];
-        let a = Vec3::constant(b.axis);
-        let (mut h, mut l) = match b.kind {
-            JointKind::Revolute => (rot[i].mul_vec(&a), a.cross(&first[i])),
-            JointKind::Prismatic => (first[i].cross(&a), a.scale(&mass[i])),
-        };
-        m[i][i] = project(b, &h, &l);
+        let s = mb.bodies[i].joint.subspace();
+        let (mut moment, mut force) = composite[i].apply(&s.angular(), &s.linear());
+        m[i][i] = s.project(&moment, &force);
         let mut j = i;
         while let Some(p) = mb.bodies[j].parent {
-            l = x[j].rot.mul_vec(&l);
-            h = x[j].rot.mul_vec(&h).add(&x[j].trans.cross(&l));
+            (moment, force) = x[j].wrench_to_parent(&moment, &force);
             j = p;
-            m[j][i] = project(&mb.bodies[j], &h, &l);
+            m[j][i] = mb.bodies[j].joint.subspace().project(&moment, &force);
             m[i][j] = m[j][i].clone();
         }
     }
@@ -444,8 +330,8 @@ pub fn kinetic_energy<S: Scalar>(mb: &MultiBody, q: &[S], qd: &[S]) -> S {
     let zeros = vec![S::zero(); mb.dof()];
     let motion = forward_pass(mb, &x, qd, &zeros, Vec3::zero());
     let twice = mb.bodies.iter().zip(&motion).fold(S::zero(), |acc, (b, m)| {
-        let iw = Sym3::constant(b.inertia).mul_vec(&m.w);
-        acc + S::from_f64(b.mass) * m.vc.dot(&m.vc) + m.w.dot(&iw)
+        let iw = Sym3::constant(b.link.inertia).mul_vec(&m.w);
+        acc + S::from_f64(b.link.mass) * m.vc.dot(&m.vc) + m.w.dot(&iw)
     });
     S::from_f64(0.5) * twice
 }
@@ -455,7 +341,7 @@ pub fn kinetic_energy<S: Scalar>(mb: &MultiBody, q: &[S], qd: &[S]) -> S {
 pub fn potential_energy<S: Scalar>(mb: &MultiBody, q: &[S]) -> S {
     let g = Vec3::constant(mb.gravity);
     body_poses(mb, q).iter().zip(&mb.bodies).fold(S::zero(), |acc, (pose, b)| {
-        let pc = pose.rot.mul_vec(&Vec3::constant(b.com)).add(&pose.trans);
-        acc - S::from_f64(b.mass) * g.dot(&pc)
+        let pc = pose.rot.mul_vec(&Vec3::constant(b.link.com)).add(&pose.trans);
+        acc - S::from_f64(b.link.mass) * g.dot(&pc)
     })
 }

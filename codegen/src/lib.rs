@@ -21,23 +21,31 @@
 #![warn(missing_docs)]
 
 pub mod algo;
+pub mod check;
+pub mod description;
 pub mod emit;
+pub mod inertia;
+pub mod joint;
 pub mod load;
+pub mod lower;
 pub mod math;
 pub mod model;
+pub mod multibody;
 pub mod rng;
 pub mod scalar;
 pub mod sym;
 pub mod trace;
-pub mod tree;
 
+pub use description::{Description, DescriptionError, JointSpec, Options, Placement};
 pub use emit::{MathBackend, Precision};
+pub use inertia::{Link, LinkError, SpatialInertia};
+pub use joint::{JointModel, MotionSubspace};
 pub use load::LoadError;
-pub use model::{Convention, DhParams, Joint, JointKind, Limits, Link, ModelError, MultiBody, Robot};
+pub use model::{Convention, DhParams, Joint, JointKind, LimitError, Limits, ModelError, Robot};
+pub use multibody::{Body, MultiBody};
 pub use scalar::Scalar;
 pub use sym::OpCount;
 pub use trace::Function;
-pub use tree::{Description, Options, TreeError};
 
 use proc_macro2::{Literal, TokenStream};
 use quote::quote;
@@ -49,9 +57,9 @@ pub enum Error {
     /// The model is invalid.
     #[error(transparent)]
     Model(#[from] ModelError),
-    /// The description is invalid.
+    /// The description is invalid, or fails a check.
     #[error(transparent)]
-    Tree(#[from] TreeError),
+    Description(#[from] DescriptionError),
     /// A description file is invalid (names the file, line and element).
     #[error(transparent)]
     Load(#[from] LoadError),
@@ -183,26 +191,31 @@ impl Config {
         }
     }
 
-    /// The canonical tree of the configured robot, validated (and, when
-    /// forward dynamics is requested, checked for an invertible mass matrix).
+    /// The canonical tree of the configured robot: the description is
+    /// loaded, validated and lowered ([`Description::multibody`], the one
+    /// path from any description to a [`MultiBody`]), then checked
+    /// ([`check::invertible_mass_matrix`] when forward dynamics is
+    /// requested). Errors about a file name its line.
     pub fn multibody(&self) -> Result<MultiBody, Error> {
-        let mb = match &self.source {
+        let description = match &self.source {
             Source::Robot(r) => {
                 r.validate()?;
-                tree::Description::from(r).multibody(&self.options)?
+                Description::from(r)
             }
-            Source::Description(d) => d.multibody(&self.options)?,
+            Source::Description(d) => d.clone(),
             Source::File(path) => {
                 let loaded = load::load(path)?;
-                let mb = loaded.description.multibody(&self.options).map_err(|e| loaded.locate(&e))?;
-                if self.functions.contains(&Function::ForwardDynamics) {
-                    tree::check_invertible(&mb).map_err(|e| loaded.locate(&e))?;
-                }
-                return Ok(mb);
+                return self.lower_and_check(&loaded.description).map_err(|e| loaded.locate(&e).into());
             }
         };
+        Ok(self.lower_and_check(&description)?)
+    }
+
+    /// The lowering and check stages.
+    fn lower_and_check(&self, description: &Description) -> Result<MultiBody, DescriptionError> {
+        let mb = description.multibody(&self.options)?;
         if self.functions.contains(&Function::ForwardDynamics) {
-            tree::check_invertible(&mb)?;
+            check::invertible_mass_matrix(&mb)?;
         }
         Ok(mb)
     }

@@ -2,8 +2,8 @@
 //! `urdf-rs`), read into a [`Description`]. Every error names the file,
 //! the line where it can be found, the element and the reason.
 
-use crate::model::{Convention, DhParams, Limits, Link};
-use crate::tree::{Description, JointSpec, Motion, Placement, TreeError};
+use crate::description::{Description, DescriptionError, JointSpec, Placement};
+use crate::model::{Convention, DhParams, JointKind, Limits, Link};
 use serde::Deserialize;
 use std::path::{Path, PathBuf};
 
@@ -53,22 +53,15 @@ pub struct Loaded {
 }
 
 impl Loaded {
-    /// Turns a [`TreeError`] about this description into a [`LoadError`]
-    /// with the element's line.
-    pub fn locate(&self, e: &TreeError) -> LoadError {
-        let element = e.element().unwrap_or_else(|| "robot".into());
-        let reason = match e {
-            TreeError::Invalid { reason, .. } => reason.clone(),
-            // The element is named separately: drop the "joint N (`x`): " prefix.
-            TreeError::Model(m) => {
-                let text = m.to_string();
-                match text.split_once("`): ") {
-                    Some((head, rest)) if head.starts_with("joint ") => rest.to_string(),
-                    _ => text,
-                }
-            }
-        };
-        LoadError { file: self.file.clone(), line: find_element(&self.source, self.format, &element), element, reason }
+    /// Turns a [`DescriptionError`] about this description into a
+    /// [`LoadError`] with the element's line.
+    pub fn locate(&self, e: &DescriptionError) -> LoadError {
+        LoadError {
+            file: self.file.clone(),
+            line: find_element(&self.source, self.format, &e.element),
+            element: e.element.clone(),
+            reason: e.reason.clone(),
+        }
     }
 }
 
@@ -155,7 +148,7 @@ pub fn parse_toml(source: &str, file: &Path) -> Result<Description, LoadError> {
             name: j.name.clone(),
             parent,
             child,
-            motion: j.kind,
+            kind: j.kind,
             placement,
             offset: angle(&j.offset.unwrap_or(Angle::Number(0.0)), "offset")?,
             limits: Limits {
@@ -185,7 +178,7 @@ struct TomlRobot {
 struct TomlJoint {
     name: String,
     #[serde(rename = "type")]
-    kind: Motion,
+    kind: JointKind,
     parent: Option<String>,
     dh: Option<TomlDh>,
     origin: Option<TomlOrigin>,
@@ -195,13 +188,13 @@ struct TomlJoint {
     link: Option<TomlLink>,
 }
 
-impl<'de> Deserialize<'de> for Motion {
+impl<'de> Deserialize<'de> for JointKind {
     fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
         let s = String::deserialize(d)?;
         match s.as_str() {
-            "revolute" | "continuous" => Ok(Motion::Revolute),
-            "prismatic" => Ok(Motion::Prismatic),
-            "fixed" => Ok(Motion::Fixed),
+            "revolute" | "continuous" => Ok(JointKind::Revolute),
+            "prismatic" => Ok(JointKind::Prismatic),
+            "fixed" => Ok(JointKind::Fixed),
             other => Err(serde::de::Error::custom(format!(
                 "unknown joint type `{other}`: expected `revolute`, `continuous`, `prismatic` or `fixed`"
             ))),
@@ -423,10 +416,10 @@ pub fn parse_urdf(source: &str, file: &Path) -> Result<Description, LoadError> {
         .iter()
         .map(|j| {
             use urdf_rs::JointType as T;
-            let motion = match j.joint_type {
-                T::Revolute | T::Continuous => Motion::Revolute,
-                T::Prismatic => Motion::Prismatic,
-                _ => Motion::Fixed,
+            let kind = match j.joint_type {
+                T::Revolute | T::Continuous => JointKind::Revolute,
+                T::Prismatic => JointKind::Prismatic,
+                _ => JointKind::Fixed,
             };
             let l = &j.limit;
             let limits = match j.joint_type {
@@ -451,7 +444,7 @@ pub fn parse_urdf(source: &str, file: &Path) -> Result<Description, LoadError> {
                 name: j.name.clone(),
                 parent: j.parent.link.clone(),
                 child: j.child.link.clone(),
-                motion,
+                kind,
                 placement: Placement::Origin { xyz: j.origin.xyz.0, rpy: j.origin.rpy.0, axis: j.axis.xyz.0 },
                 offset: 0.0,
                 limits,

@@ -1,5 +1,6 @@
-//! Small 3-D vector and matrix types over any [`Scalar`], and the rigid
-//! transforms (`f64` constants) that describe a model's geometry.
+//! Small 3-D vector and matrix types over any [`Scalar`], the rigid
+//! transform over any scalar ([`Pose`]), and the constant rigid transforms
+//! ([`Iso`]) that describe a model's geometry.
 
 use crate::scalar::{exact_sin_cos, Scalar};
 
@@ -85,6 +86,36 @@ impl<S: Scalar> Mat3<S> {
         let ot = o.transpose();
         Mat3(std::array::from_fn(|i| std::array::from_fn(|j| Vec3(self.0[i].clone()).dot(&Vec3(ot.0[j].clone())))))
     }
+
+    /// The rotation about a unit `axis` by the angle whose sine and cosine
+    /// are `s` and `c`: exact coordinate rotations for `±x`, `±y`, `±z` (the
+    /// common case, branching on the model's structure), Rodrigues' formula
+    /// `R = c E + (1 − c) a aᵀ + s [a]×` otherwise.
+    pub fn axis_angle(axis: [f64; 3], s: S, c: S) -> Self {
+        let (o, z) = (S::one(), S::zero());
+        if axis.iter().filter(|x| **x == 0.0).count() == 2 {
+            let (k, sign) = axis.iter().enumerate().find(|(_, x)| **x != 0.0).map_or((2, 1.0), |(k, x)| (k, *x));
+            let s = S::from_f64(sign) * s;
+            return match k {
+                0 => Mat3([[o, z.clone(), z.clone()], [z.clone(), c.clone(), -s.clone()], [z, s, c]]),
+                1 => Mat3([[c.clone(), z.clone(), s.clone()], [z.clone(), o, z.clone()], [-s, z, c]]),
+                _ => Mat3([[c.clone(), -s.clone(), z.clone()], [s, c, z.clone()], [z.clone(), z, o]]),
+            };
+        }
+        let a = axis.map(S::from_f64);
+        let t = S::one() - c.clone();
+        let skew = [
+            [z.clone(), -a[2].clone(), a[1].clone()],
+            [a[2].clone(), z.clone(), -a[0].clone()],
+            [-a[1].clone(), a[0].clone(), z],
+        ];
+        Mat3(std::array::from_fn(|i| {
+            std::array::from_fn(|j| {
+                let diag = if i == j { c.clone() } else { S::zero() };
+                diag + t.clone() * a[i].clone() * a[j].clone() + s.clone() * skew[i][j].clone()
+            })
+        }))
+    }
 }
 
 impl<S: Scalar> Sym3<S> {
@@ -110,8 +141,8 @@ impl<S: Scalar> Sym3<S> {
     pub fn add(&self, o: &Self) -> Self {
         Sym3(std::array::from_fn(|k| self.0[k].clone() + o.0[k].clone()))
     }
-    /// `R · self · Rᵀ`: the tensor re-expressed in the frame whose axes are
-    /// the columns of... i.e. `I_parent = R I_child Rᵀ` for `v_parent = R v_child`.
+    /// `R · self · Rᵀ`: the tensor re-expressed in the parent frame,
+    /// `I_parent = R I_child Rᵀ` for `v_parent = R v_child`.
     pub fn rotate(&self, r: &Mat3<S>) -> Self {
         // A = R·S (full), then only the six upper entries of A·Rᵀ.
         let a: [[S; 3]; 3] = std::array::from_fn(|i| {
@@ -142,6 +173,49 @@ impl<S: Scalar> Sym3<S> {
             }
         };
         Sym3([e(0, 0), e(0, 1), e(0, 2), e(1, 1), e(1, 2), e(2, 2)])
+    }
+}
+
+/// A rigid transform over any scalar: `x_parent = rot · x_child + trans`.
+#[derive(Clone, Debug)]
+pub struct Pose<S> {
+    /// Rotation; its columns are the child axes in the parent frame.
+    pub rot: Mat3<S>,
+    /// The child origin in the parent frame (m).
+    pub trans: Vec3<S>,
+}
+
+impl<S: Scalar> Pose<S> {
+    /// The identity.
+    pub fn identity() -> Self {
+        Pose { rot: Mat3::identity(), trans: Vec3::zero() }
+    }
+    /// A constant transform.
+    pub fn constant(iso: &Iso) -> Self {
+        Pose { rot: Mat3::constant(iso.rot), trans: Vec3::constant(iso.trans) }
+    }
+    /// `self · o`.
+    pub fn then(&self, o: &Pose<S>) -> Pose<S> {
+        Pose { rot: self.rot.mul(&o.rot), trans: self.rot.mul_vec(&o.trans).add(&self.trans) }
+    }
+    /// A wrench `(moment about the child origin, force)` in child axes,
+    /// expressed about the parent origin in parent axes (Featherstone's
+    /// `X*`): `f' = R f`, `n' = R n + p × f'`.
+    pub fn wrench_to_parent(&self, moment: &Vec3<S>, force: &Vec3<S>) -> (Vec3<S>, Vec3<S>) {
+        let f = self.rot.mul_vec(force);
+        let n = self.rot.mul_vec(moment).add(&self.trans.cross(&f));
+        (n, f)
+    }
+    /// The homogeneous 4×4 matrix, row-major.
+    pub fn to_rows(&self) -> [[S; 4]; 4] {
+        std::array::from_fn(|i| {
+            if i < 3 {
+                let r = &self.rot.0[i];
+                [r[0].clone(), r[1].clone(), r[2].clone(), self.trans.0[i].clone()]
+            } else {
+                [S::zero(), S::zero(), S::zero(), S::one()]
+            }
+        })
     }
 }
 

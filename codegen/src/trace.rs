@@ -2,8 +2,8 @@
 //! [`Sym`] inputs and record the expression graph of its outputs.
 
 use crate::algo;
-use crate::model::MultiBody;
 use crate::sym::{Graph, Id, OpCount, Sym};
+use crate::MultiBody;
 use std::cell::RefCell;
 use std::rc::Rc;
 

@@ -26,7 +26,7 @@ fn ur10_toml_generates_the_same_code_as_the_built_in_model() {
 #[test]
 fn ur10_urdf_has_the_same_dynamics() {
     let urdf = Config::from_file(repo("robots/ur10.urdf")).tip("wrist_3_link").multibody().unwrap();
-    let dh = Robot::ur10().multibody().unwrap();
+    let dh = Config::new(Robot::ur10()).multibody().unwrap();
     assert_eq!(urdf.dof(), 6);
     let names: Vec<&str> = urdf.bodies.iter().map(|b| b.name.as_str()).collect();
     assert_eq!(
@@ -75,7 +75,7 @@ fn locking_a_joint_is_exact() {
     // link carries the merged wrist-3 link: its dynamics must equal the full
     // arm's at q6 = 0.3, q̇6 = q̈6 = 0 (for the first five joints).
     let locked = Config::new(Robot::ur10()).lock("wrist3", 0.3).multibody().unwrap();
-    let full = Robot::ur10().multibody().unwrap();
+    let full = Config::new(Robot::ur10()).multibody().unwrap();
     assert_eq!(locked.dof(), 5);
     let mut rng = Rng::new(8);
     for _ in 0..500 {

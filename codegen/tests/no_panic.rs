@@ -1,7 +1,7 @@
 //! Malformed robot files give errors, never panics: random text, and the
 //! shipped robot files with random bytes deleted or replaced.
+use kanegen_codegen::description::Options;
 use kanegen_codegen::load::{parse_toml, parse_urdf};
-use kanegen_codegen::tree::Options;
 use proptest::prelude::*;
 use std::path::Path;
 

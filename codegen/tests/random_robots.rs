@@ -4,8 +4,8 @@
 //! core: generated (the traced expression graph, which the emitter prints
 //! node for node) = recursive, M symmetric positive definite, τ = M q̈ + b,
 //! forward dynamics inverts inverse dynamics, and the power balance.
-use kanegen_codegen::model::{Convention, DhParams, Limits, Link};
-use kanegen_codegen::tree::{Description, JointSpec, Motion, Options, Placement};
+use kanegen_codegen::description::{Description, JointSpec, Options, Placement};
+use kanegen_codegen::model::{Convention, DhParams, JointKind, Limits, Link};
 use kanegen_codegen::{algo, trace, Function, MultiBody};
 use proptest::prelude::*;
 
@@ -56,12 +56,12 @@ fn random_robot(seed: u64, n: usize, tree: bool) -> MultiBody {
             joints[joints.len() - 1].child.clone()
         };
         let fixed = k > 0 && rng.next() < 0.15;
-        let motion = if fixed {
-            Motion::Fixed
+        let kind = if fixed {
+            JointKind::Fixed
         } else if rng.next() < 0.25 {
-            Motion::Prismatic
+            JointKind::Prismatic
         } else {
-            Motion::Revolute
+            JointKind::Revolute
         };
         let quarter = |rng: &mut Rng| (rng.pick(4) as f64 - 1.0) * std::f64::consts::FRAC_PI_2;
         let placement = match rng.pick(3) {
@@ -83,14 +83,14 @@ fn random_robot(seed: u64, n: usize, tree: bool) -> MultiBody {
                 Placement::Origin { xyz: rng.vec3(0.3), rpy: rng.vec3(3.0), axis }
             }
         };
-        if motion != Motion::Fixed {
+        if kind != JointKind::Fixed {
             moving += 1;
         }
         joints.push(JointSpec {
             name: format!("j{k}"),
             parent,
             child: format!("l{k}"),
-            motion,
+            kind,
             placement,
             offset: rng.range(-0.5, 0.5),
             limits: Limits::default(),
@@ -99,7 +99,7 @@ fn random_robot(seed: u64, n: usize, tree: bool) -> MultiBody {
         });
         k += 1;
     }
-    let tip = joints.iter().rev().find(|j| j.motion != Motion::Fixed).map(|j| j.child.clone());
+    let tip = joints.iter().rev().find(|j| j.kind != JointKind::Fixed).map(|j| j.child.clone());
     let d = Description { name: "random".into(), gravity: [0.0, 0.0, -9.81], base: "base".into(), joints };
     d.multibody(&Options { tip, lock: vec![] }).expect("random robots are valid")
 }

@@ -1,7 +1,7 @@
 //! Shared helpers for the integration tests: a seeded RNG and tolerances.
 #![allow(dead_code)]
 
-use kanegen::codegen::{MultiBody, Robot};
+use kanegen::codegen::{Config, MultiBody, Robot};
 
 pub use kanegen::codegen::rng::SplitMix64 as Rng;
 
@@ -11,7 +11,7 @@ pub fn state(rng: &mut Rng) -> ([f64; 6], [f64; 6], [f64; 6]) {
 }
 
 pub fn ur10() -> MultiBody {
-    Robot::ur10().multibody().expect("the built-in UR10 is valid")
+    Config::new(Robot::ur10()).multibody().expect("the built-in UR10 is valid")
 }
 
 /// `‖a − b‖∞ / max(‖b‖∞, floor)`: the norm-wise relative error.

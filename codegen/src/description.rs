@@ -1,0 +1,226 @@
+//! General robot descriptions — D-H or `xyz`/`rpy` joints, revolute,
+//! prismatic and fixed, serial chains and kinematic trees — as files and
+//! code give them, and their validation. [`crate::lower`] reduces a
+//! description to the canonical [`crate::MultiBody`].
+
+use crate::joint::JointModel;
+use crate::math::Iso;
+use crate::model::{first_non_finite, gravity_numbers, DhParams, JointKind, Limits, Link, Robot};
+
+/// Where a joint sits on its parent link.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Placement {
+    /// By D-H parameters, relative to the parent link's D-H frame; the axis is z.
+    Dh(DhParams),
+    /// URDF style: the joint frame is `Trans(xyz) · Rot_z(yaw) · Rot_y(pitch) ·
+    /// Rot_x(roll)` in the parent link's frame, and the child link's frame is
+    /// the joint frame after the motion about (or along) `axis`.
+    Origin {
+        /// Translation (m).
+        xyz: [f64; 3],
+        /// Roll, pitch, yaw (rad).
+        rpy: [f64; 3],
+        /// Joint axis in the joint frame (normalised on use; ignored for fixed joints).
+        axis: [f64; 3],
+    },
+    /// A fixed transform from the parent link's frame (what a locked joint
+    /// becomes); a moving joint placed so moves about its z axis.
+    Transform(Iso),
+}
+
+/// One joint of a description and the link it carries.
+#[derive(Clone, Debug, PartialEq)]
+pub struct JointSpec {
+    /// The joint's name.
+    pub name: String,
+    /// The parent link's name.
+    pub parent: String,
+    /// The child link's name.
+    pub child: String,
+    /// Revolute, prismatic or fixed.
+    pub kind: JointKind,
+    /// Where the joint sits.
+    pub placement: Placement,
+    /// Added to the joint variable (rad or m); for a D-H joint, on top of θ or d.
+    pub offset: f64,
+    /// Limits.
+    pub limits: Limits,
+    /// The child link's mass properties, in the child link's frame. A mass
+    /// of zero (with a zero inertia) is a massless frame such as a tool flange.
+    pub link: Link,
+    /// Whether the joint mimics another (allowed only when locked).
+    pub mimic: bool,
+}
+
+/// A robot as a file describes it: a base link and joints, each naming its
+/// parent and child link.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Description {
+    /// Name.
+    pub name: String,
+    /// Gravity in the base frame (m/s²).
+    pub gravity: [f64; 3],
+    /// The base (root) link's name.
+    pub base: String,
+    /// The joints, in file order.
+    pub joints: Vec<JointSpec>,
+}
+
+/// Choices made when reducing a description to a [`MultiBody`].
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Options {
+    /// The link whose frame forward kinematics and the Jacobian report;
+    /// may be `None` only when exactly one moving leaf link exists.
+    pub tip: Option<String>,
+    /// Joints to turn into fixed ones at the given position (rad or m).
+    pub lock: Vec<(String, f64)>,
+}
+
+/// What is wrong with a description, naming the element.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+#[error("{element}: {reason}")]
+pub struct DescriptionError {
+    /// The element: ``joint `elbow` ``, ``link `tool0` ``, `tip`, `gravity`
+    /// or `robot`.
+    pub element: String,
+    /// What is wrong.
+    pub reason: String,
+}
+
+pub(crate) fn invalid(element: impl Into<String>, reason: impl Into<String>) -> DescriptionError {
+    DescriptionError { element: element.into(), reason: reason.into() }
+}
+
+impl From<&Robot> for Description {
+    /// A D-H chain: joint i's child link is named after the joint, and its
+    /// parent is the previous joint's link (the base `(base)` for the first).
+    fn from(r: &Robot) -> Self {
+        let joints = r
+            .joints
+            .iter()
+            .enumerate()
+            .map(|(i, j)| JointSpec {
+                name: j.name.clone(),
+                parent: if i == 0 { "(base)".into() } else { r.joints[i - 1].name.clone() },
+                child: j.name.clone(),
+                kind: j.kind,
+                placement: Placement::Dh(j.dh),
+                offset: 0.0,
+                limits: j.limits,
+                link: j.link,
+                mimic: false,
+            })
+            .collect();
+        Description { name: r.name.clone(), gravity: r.gravity, base: "(base)".into(), joints }
+    }
+}
+
+/// A moving joint's geometry: `link frame = pre · X_J(q + offset) · post`
+/// relative to the parent link's frame.
+pub(crate) struct Geometry {
+    pub(crate) pre: Iso,
+    pub(crate) joint: JointModel,
+    pub(crate) offset: f64,
+    pub(crate) post: Iso,
+}
+
+impl Geometry {
+    /// The link frame at joint position `q`, exact at quarter turns.
+    pub(crate) fn at(&self, q: f64) -> Iso {
+        self.pre.then(&self.joint.fixed_transform(self.offset + q)).then(&self.post)
+    }
+}
+
+impl JointSpec {
+    pub(crate) fn element(&self) -> String {
+        format!("joint `{}`", self.name)
+    }
+
+    fn numbers(&self) -> Vec<(String, f64)> {
+        let mut numbers: Vec<(String, f64)> = vec![("offset".into(), self.offset)];
+        match self.placement {
+            Placement::Dh(dh) => numbers.extend(dh.numbers()),
+            Placement::Origin { xyz, rpy, axis } => {
+                for (name, v) in [("origin.xyz", xyz), ("origin.rpy", rpy), ("axis", axis)] {
+                    numbers.extend(v.iter().enumerate().map(|(k, x)| (format!("{name}[{k}]"), *x)));
+                }
+            }
+            Placement::Transform(t) => {
+                numbers.extend(t.trans.iter().enumerate().map(|(k, x)| (format!("transform[{k}]"), *x)));
+            }
+        }
+        numbers.extend(self.link.numbers());
+        numbers
+    }
+
+    /// Checks the joint: every number finite, the link's mass properties
+    /// ([`Link::check`]), a non-zero axis, and the limits.
+    pub fn validate(&self) -> Result<(), DescriptionError> {
+        if let Some((field, value)) = first_non_finite(self.numbers()) {
+            return Err(invalid(self.element(), format!("{field} is not finite ({value})")));
+        }
+        self.link.check().map_err(|e| invalid(format!("link `{}`", self.child), e.to_string()))?;
+        if let (Placement::Origin { axis, .. }, JointKind::Revolute | JointKind::Prismatic) =
+            (self.placement, self.kind)
+        {
+            let n = axis.iter().map(|a| a * a).sum::<f64>().sqrt();
+            if n < 1e-12 {
+                return Err(invalid(self.element(), format!("axis {axis:?} has zero length")));
+            }
+        }
+        self.limits.check().map_err(|e| invalid(self.element(), e.to_string()))
+    }
+
+    /// The geometry of a moving joint, `None` for a fixed one.
+    pub(crate) fn geometry(&self) -> Option<Geometry> {
+        let joint = |axis: [f64; 3]| match self.kind {
+            JointKind::Prismatic => Some(JointModel::Prismatic { axis }),
+            JointKind::Revolute => Some(JointModel::Revolute { axis }),
+            JointKind::Fixed => None,
+        };
+        let z = [0.0, 0.0, 1.0];
+        Some(match self.placement {
+            Placement::Dh(dh) => {
+                let (pre, off, post) = dh.placement(self.kind);
+                Geometry { pre, joint: joint(z)?, offset: off + self.offset, post }
+            }
+            Placement::Origin { xyz, rpy, axis } => {
+                let n = axis.iter().map(|a| a * a).sum::<f64>().sqrt();
+                Geometry {
+                    pre: Iso::from_xyz_rpy(xyz, rpy),
+                    joint: joint(axis.map(|a| a / n))?,
+                    offset: self.offset,
+                    post: Iso::IDENTITY,
+                }
+            }
+            Placement::Transform(t) => Geometry { pre: t, joint: joint(z)?, offset: self.offset, post: Iso::IDENTITY },
+        })
+    }
+
+    /// The child link's frame in the parent link's frame for a fixed joint
+    /// (a fixed D-H joint is the D-H transform at θ).
+    pub(crate) fn fixed_transform(&self) -> Iso {
+        match self.placement {
+            Placement::Dh(dh) => {
+                let (pre, off, post) = dh.placement(JointKind::Fixed);
+                pre.then(&Iso::rot_z(off + self.offset)).then(&post)
+            }
+            Placement::Origin { xyz, rpy, .. } => Iso::from_xyz_rpy(xyz, rpy),
+            Placement::Transform(t) => t,
+        }
+    }
+}
+
+impl Description {
+    /// Checks gravity and every joint (not yet the structure, which
+    /// [`Description::multibody`] checks as it lowers the tree).
+    pub fn validate(&self) -> Result<(), DescriptionError> {
+        for j in &self.joints {
+            j.validate()?;
+        }
+        match first_non_finite(gravity_numbers(self.gravity)) {
+            Some((field, value)) => Err(invalid("gravity", format!("{field} is not finite ({value})"))),
+            None => Ok(()),
+        }
+    }
+}

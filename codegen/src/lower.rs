@@ -1,0 +1,175 @@
+//! Lowering a [`Description`] to the canonical [`MultiBody`]: joints
+//! locked, fixed joints merged into their parent link (masses, centres of
+//! mass and inertias combined exactly), moving joints numbered depth-first
+//! from the root in the order they appear (as Pinocchio and KDL do). This is
+//! the one path from any description to a `MultiBody`.
+
+use crate::description::{invalid, Description, DescriptionError, JointSpec, Options, Placement};
+use crate::math::Iso;
+use crate::model::JointKind;
+use crate::multibody::{Body, MultiBody};
+
+impl Description {
+    /// Validates the description and reduces it to the canonical tree:
+    /// joints locked, fixed joints merged into their parent link, moving
+    /// joints numbered depth-first.
+    pub fn multibody(&self, options: &Options) -> Result<MultiBody, DescriptionError> {
+        self.validate()?;
+        let mut joints = self.joints.clone();
+        for (name, value) in &options.lock {
+            if !value.is_finite() {
+                return Err(invalid(format!("joint `{name}`"), format!("lock position {value} is not finite")));
+            }
+            let j = joints
+                .iter_mut()
+                .find(|j| j.name == *name)
+                .ok_or_else(|| invalid(format!("joint `{name}`"), "cannot be locked: no joint has this name"))?;
+            let Some(geometry) = j.geometry() else {
+                return Err(invalid(j.element(), "cannot be locked: it is already fixed"));
+            };
+            j.kind = JointKind::Fixed;
+            j.placement = Placement::Transform(geometry.at(*value));
+            j.offset = 0.0;
+        }
+        if let Some(j) = joints.iter().find(|j| j.mimic && j.kind != JointKind::Fixed) {
+            return Err(invalid(
+                j.element(),
+                "mimic joints are not supported unless locked (lock it at a position to use the model)",
+            ));
+        }
+        self.reduce(&joints, options)
+    }
+
+    fn reduce(&self, joints: &[JointSpec], options: &Options) -> Result<MultiBody, DescriptionError> {
+        // Structure: every link is the child of at most one joint; every
+        // parent exists; everything hangs from the base.
+        let mut names = std::collections::BTreeSet::new();
+        for j in joints {
+            if !names.insert(j.name.as_str()) {
+                return Err(invalid(j.element(), "the joint name is used twice"));
+            }
+        }
+        let child_of = |link: &str| joints.iter().position(|j| j.child == link);
+        for (i, j) in joints.iter().enumerate() {
+            if j.child == self.base {
+                return Err(invalid(j.element(), format!("its child is the base link `{}`: a loop", self.base)));
+            }
+            if let Some(k) = joints.iter().skip(i + 1).position(|o| o.child == j.child) {
+                return Err(invalid(
+                    format!("link `{}`", j.child),
+                    format!("is the child of two joints, `{}` and `{}`: a loop", j.name, joints[i + 1 + k].name),
+                ));
+            }
+            if j.parent != self.base && child_of(&j.parent).is_none() {
+                return Err(invalid(j.element(), format!("names a missing parent link `{}`", j.parent)));
+            }
+        }
+        // Depth-first from the base, children in file order.
+        struct Attach {
+            body: Option<usize>,
+            frame: Iso,
+        }
+        let mut attach: Vec<(String, Attach)> = vec![(self.base.clone(), Attach { body: None, frame: Iso::IDENTITY })];
+        let mut bodies: Vec<Body> = Vec::new();
+        let mut visited = vec![false; joints.len()];
+        let mut stack: Vec<usize> =
+            joints.iter().enumerate().rev().filter(|(_, j)| j.parent == self.base).map(|(i, _)| i).collect();
+        while let Some(i) = stack.pop() {
+            visited[i] = true;
+            let j = &joints[i];
+            let parent = attach.iter().find(|(n, _)| *n == j.parent).map(|(_, a)| (a.body, a.frame));
+            let Some((pbody, pframe)) = parent else {
+                return Err(invalid(j.element(), format!("names a missing parent link `{}`", j.parent)));
+            };
+            match j.geometry() {
+                Some(g) => {
+                    bodies.push(Body {
+                        name: j.name.clone(),
+                        parent: pbody,
+                        origin: pframe.then(&g.pre),
+                        joint: g.joint,
+                        offset: g.offset,
+                        link: j.link.transformed(&g.post.rot, g.post.trans),
+                        frame: g.post,
+                        limits: j.limits,
+                    });
+                    attach.push((j.child.clone(), Attach { body: Some(bodies.len() - 1), frame: g.post }));
+                }
+                None => {
+                    let frame = pframe.then(&j.fixed_transform());
+                    if let Some(b) = pbody {
+                        let link = j.link.transformed(&frame.rot, frame.trans);
+                        bodies[b].link = bodies[b].link.merged(&link);
+                    }
+                    attach.push((j.child.clone(), Attach { body: pbody, frame }));
+                }
+            }
+            for (k, c) in joints.iter().enumerate().rev() {
+                if c.parent == j.child {
+                    stack.push(k);
+                }
+            }
+        }
+        if let Some(i) = visited.iter().position(|v| !v) {
+            return Err(invalid(
+                joints[i].element(),
+                format!("is not connected to the base link `{}`: its links form a loop", self.base),
+            ));
+        }
+        if bodies.is_empty() {
+            return Err(invalid("robot", format!("robot `{}` has no joints", self.name)));
+        }
+        let tip_name = match &options.tip {
+            Some(t) => t.clone(),
+            None => {
+                let leaves: Vec<&str> = attach
+                    .iter()
+                    .filter(|(n, a)| a.body.is_some() && !joints.iter().any(|j| j.parent == *n))
+                    .map(|(n, _)| n.as_str())
+                    .collect();
+                match leaves.as_slice() {
+                    [one] => one.to_string(),
+                    _ => {
+                        return Err(invalid(
+                            "tip",
+                            format!("the tree has {} moving leaf links {leaves:?}: name one as the tip", leaves.len()),
+                        ))
+                    }
+                }
+            }
+        };
+        let tip = match attach.iter().find(|(n, _)| *n == tip_name) {
+            Some((_, Attach { body: Some(b), frame })) => (*b, *frame),
+            Some(_) => return Err(invalid(format!("link `{tip_name}`"), "cannot be the tip: it is fixed to the base")),
+            None => return Err(invalid(format!("link `{tip_name}`"), "cannot be the tip: no link has this name")),
+        };
+        Ok(MultiBody { name: self.name.clone(), gravity: self.gravity, bodies, tip })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::Robot;
+
+    #[test]
+    fn ur10_lowers_to_the_modified_table() {
+        let mb = Description::from(&Robot::ur10()).multibody(&Options::default()).unwrap();
+        assert_eq!(mb.dof(), 6);
+        // Centre of mass in the joint frame equals the modified-D-H vectors
+        // c' of docs/ur10-model.md.
+        let expected = [
+            [0.021, -0.027, 0.0],
+            [-0.232, 0.0, 0.158],
+            [-0.3323, 0.0, 0.068],
+            [0.0, -0.018, 0.007],
+            [0.0, 0.018, -0.007],
+            [0.0, 0.0, -0.026],
+        ];
+        for (b, e) in mb.bodies.iter().zip(expected) {
+            for k in 0..3 {
+                assert!((b.link.com[k] - e[k]).abs() < 1e-15, "{}: {:?}", b.name, b.link.com);
+            }
+        }
+    }
+}

@@ -1,0 +1,77 @@
+//! The canonical kinematic tree every algorithm runs over: bodies in
+//! depth-first order, parents before children, one moving joint each.
+//! It is plain data; [`crate::description`] builds it and [`crate::algo`]
+//! reads it.
+
+use crate::inertia::Link;
+use crate::joint::JointModel;
+use crate::math::Iso;
+use crate::model::Limits;
+
+/// One body of the canonical tree and the joint that moves it.
+///
+/// The body frame is the joint frame after the joint's motion:
+/// `X_parent←body(q) = origin · X_J(q + offset)`, with `X_J` from
+/// [`JointModel::transform`].
+#[derive(Clone, Debug, PartialEq)]
+pub struct Body {
+    /// The joint's name.
+    pub name: String,
+    /// Index of the parent body; `None` for a body attached to the base.
+    pub parent: Option<usize>,
+    /// Fixed transform from the parent's body frame to this joint's frame.
+    pub origin: Iso,
+    /// How the joint moves.
+    pub joint: JointModel,
+    /// Added to `q` before the motion (rad or m).
+    pub offset: f64,
+    /// The body's mass properties in its body frame.
+    pub link: Link,
+    /// Fixed transform from the body frame to the frame the user named for
+    /// this link (for a D-H table, frame i); reported by forward kinematics.
+    pub frame: Iso,
+    /// The joint's limits.
+    pub limits: Limits,
+}
+
+/// The canonical kinematic tree.
+#[derive(Clone, Debug, PartialEq)]
+pub struct MultiBody {
+    /// Name.
+    pub name: String,
+    /// Gravity in the base frame (m/s²).
+    pub gravity: [f64; 3],
+    /// The bodies; `bodies[i].parent < Some(i)`.
+    pub bodies: Vec<Body>,
+    /// The tip frame for forward kinematics and the Jacobian: a body and a
+    /// fixed transform from its body frame.
+    pub tip: (usize, Iso),
+}
+
+impl MultiBody {
+    /// Number of moving joints.
+    pub fn dof(&self) -> usize {
+        self.bodies.len()
+    }
+    /// The children of each body, in order.
+    pub fn children(&self) -> Vec<Vec<usize>> {
+        let mut c = vec![Vec::new(); self.bodies.len()];
+        for (i, b) in self.bodies.iter().enumerate() {
+            if let Some(p) = b.parent {
+                c[p].push(i);
+            }
+        }
+        c
+    }
+    /// `j` and its ancestors, root first.
+    pub fn path_to(&self, j: usize) -> Vec<usize> {
+        let mut path = vec![j];
+        let mut k = j;
+        while let Some(p) = self.bodies[k].parent {
+            path.push(p);
+            k = p;
+        }
+        path.reverse();
+        path
+    }
+}
