@@ -1,20 +1,30 @@
-//! Generation time: the whole pipeline (load, trace, simplify, schedule,
-//! emit, format) for the UR10, a 7-joint arm and random chains of 12 and
-//! 24 joints. `cargo bench --bench generation`.
+//! Generation time: one successful `Config::generate` per iteration (it
+//! panics on an error), i.e. validate and build the tree (checking that the
+//! mass matrix is invertible when forward dynamics is requested), trace,
+//! simplify, schedule, emit and format. The `Config` and its robot are made
+//! inside the iteration too (`Robot::ur10()`, a clone of the chain; small
+//! next to generation). Group `generate`, 10 samples each:
+//!
+//! - `all_seven/ur10`: `Robot::ur10()`, all seven functions, `f64` and `f32`;
+//! - `torques_only/ur10`, `mass_matrix_only/ur10`: that one function, `f64` only;
+//! - `all_seven/panda_7`: `robots/panda.toml` (7 joints), read and parsed in
+//!   every iteration, all seven functions, `f64` and `f32`;
+//! - `all_seven/chain_6`, `chain_12`, `chain_24`: seeded pseudo-random
+//!   standard D-H chains of 6, 12 and 24 revolute joints (drawn once,
+//!   outside the timing), all seven functions, `f64` and `f32`.
+//!
+//! `cargo bench --bench generation`.
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
 use kanegen::codegen::model::{Convention, DhParams, Limits, Link};
+use kanegen::codegen::rng::SplitMix64;
 use kanegen::codegen::tree::{Description, JointSpec, Motion, Placement};
 use kanegen::codegen::{Config, Function, Robot};
 
-/// A deterministic pseudo-random D-H chain of `n` revolute joints.
+/// A deterministic pseudo-random D-H chain of `n` revolute joints (the
+/// same seed for every `n`).
 fn chain(n: usize) -> Description {
-    let mut s = 0x2545_F491_4F6C_DD1Du64;
-    let mut r = move || {
-        s ^= s << 13;
-        s ^= s >> 7;
-        s ^= s << 17;
-        (s >> 11) as f64 / (1u64 << 53) as f64
-    };
+    let mut rng = SplitMix64::new(0x2545_F491_4F6C_DD1D);
+    let mut r = move || rng.unit();
     let joints = (0..n)
         .map(|i| JointSpec {
             name: format!("j{i}"),
@@ -45,18 +55,22 @@ fn bench(c: &mut Criterion) {
     let mut g = c.benchmark_group("generate");
     g.sample_size(10);
     let panda = concat!(env!("CARGO_MANIFEST_DIR"), "/robots/panda.toml");
-    g.bench_function(BenchmarkId::new("all_seven", "ur10"), |b| b.iter(|| Config::new(Robot::ur10()).generate()));
+    g.bench_function(BenchmarkId::new("all_seven", "ur10"), |b| {
+        b.iter(|| Config::new(Robot::ur10()).generate().unwrap())
+    });
     g.bench_function(BenchmarkId::new("torques_only", "ur10"), |b| {
-        b.iter(|| Config::new(Robot::ur10()).functions(&[Function::Torques]).f32(false).generate())
+        b.iter(|| Config::new(Robot::ur10()).functions(&[Function::Torques]).f32(false).generate().unwrap())
     });
     g.bench_function(BenchmarkId::new("mass_matrix_only", "ur10"), |b| {
-        b.iter(|| Config::new(Robot::ur10()).functions(&[Function::MassMatrix]).f32(false).generate())
+        b.iter(|| Config::new(Robot::ur10()).functions(&[Function::MassMatrix]).f32(false).generate().unwrap())
     });
-    g.bench_function(BenchmarkId::new("all_seven", "panda_7"), |b| b.iter(|| Config::from_file(panda).generate()));
+    g.bench_function(BenchmarkId::new("all_seven", "panda_7"), |b| {
+        b.iter(|| Config::from_file(panda).generate().unwrap())
+    });
     for n in [6, 12, 24] {
         let d = chain(n);
         g.bench_function(BenchmarkId::new("all_seven", format!("chain_{n}")), |b| {
-            b.iter(|| Config::from_description(d.clone()).generate())
+            b.iter(|| Config::from_description(d.clone()).generate().unwrap())
         });
     }
     g.finish();
