@@ -2,7 +2,7 @@
 <!-- The UR10 (CB3) with the joint origins of Universal Robots' ROS description
      (ur_description): link frames are Craig's modified D-H frames, the base is
      turned by pi about z (base_link_inertia), and each inertial is given in the
-     D-H axes of shared/ur10/README.md rotated by rpy = (alpha_i, 0, 0). -->
+     D-H axes of docs/ur10-model.md rotated by rpy = (alpha_i, 0, 0). -->
 <robot name="ur10">
   <link name="base_link"/>
   <link name="base_link_inertia">

@@ -380,7 +380,7 @@ fn summary_shows_the_hand_checkable_torques_and_small_deviations() {
     let o = Command::new(env!("CARGO_BIN_EXE_kanegen")).args(["summary", "--states", "200"]).output().unwrap();
     assert!(o.status.success());
     let s = String::from_utf8(o.stdout).unwrap();
-    // The README's values: g(0) = (0, −119.172, −38.426, 0, 0, 0) N·m and
+    // The values of docs/ur10-model.md: g(0) = (0, −119.172, −38.426, 0, 0, 0) N·m and
     // g(0, −π/4, π/2, 0, π/2, 0) = (0, −82.634, −25.538, 1.633, 0, 0) N·m.
     let row = |name: &str| -> Vec<f64> {
         let line = s.lines().find(|l| l.trim_start().starts_with(name)).unwrap();
