@@ -302,7 +302,7 @@ fn modified_table_gives_the_same_arm() {
 #[test]
 fn paper_errata_1_and_2_move_the_flange() {
     use kanegen::codegen::Convention;
-    let standard = Robot::ur10().multibody().unwrap();
+    let standard = Config::new(Robot::ur10()).multibody().unwrap();
     let flange = |mb: &kanegen::codegen::MultiBody, q: &[f64; 6]| {
         let t = algo::forward_kinematics(mb, q);
         [t[0][3], t[1][3], t[2][3]]
@@ -311,13 +311,13 @@ fn paper_errata_1_and_2_move_the_flange() {
     // 1. Table I's α5 = +90°: the flange moves by 2·d6 = 184.4 mm in every pose.
     let mut flipped = Robot::ur10();
     flipped.joints[4].dh.alpha = FRAC_PI_2;
-    let flipped = flipped.multibody().unwrap();
+    let flipped = Config::new(flipped).multibody().unwrap();
     // 2. Row i's a_i, α_i put into equation (1) (modified D-H) as a_{i−1}, α_{i−1}.
     let mut mixed = Robot::ur10();
     for j in &mut mixed.joints {
         j.dh.convention = Convention::Modified;
     }
-    let mixed = mixed.multibody().unwrap();
+    let mixed = Config::new(mixed).multibody().unwrap();
     let e0 = dist(flange(&mixed, &[0.0; 6]), flange(&standard, &[0.0; 6]));
     assert!((e0 - 0.1925).abs() < 5e-5, "mixed-up table at q = 0: {e0}");
     let mut rng = Rng::new(24);
