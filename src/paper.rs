@@ -15,7 +15,7 @@
 
 use crate::csv;
 use crate::error::Error;
-use crate::linalg::{self, M6, V6};
+use crate::linalg::{self, flatten, max_abs_diff, Lu, V6};
 use crate::plot::{self, Figure, Legend, Panel, Series, Style};
 use kanegen_codegen::{algo, MultiBody, Robot};
 use std::fmt::Write as _;
@@ -74,15 +74,6 @@ pub fn model() -> Result<MultiBody, Error> {
     Robot::ur10().multibody().map_err(|e| Error::Model(e.into()))
 }
 
-/// `max_k ‖a_k − b_k‖∞`.
-fn dev(a: &[f64], b: &[f64]) -> f64 {
-    a.iter().zip(b).fold(0.0, |m, (x, y)| m.max((x - y).abs()))
-}
-
-fn flat4(m: &[[f64; 4]; 4]) -> Vec<f64> {
-    m.iter().flatten().copied().collect()
-}
-
 // ---------------------------------------------------------------- Fig. 2
 
 /// Fig. 2's result.
@@ -110,8 +101,8 @@ pub fn fig2(mb: &MultiBody) -> Fig2 {
         let q: V6 = std::array::from_fn(|i| q0[i] + w[i] * t);
         let tf = ur10::forward_kinematics(&q);
         let r = algo::forward_kinematics(mb, &q[..]);
-        out.fk_deviation = out.fk_deviation.max(dev(&flat4(&tf), &flat4(&r)));
-        out.min_abs_det = out.min_abs_det.min(det(&ur10::jacobian(&q)).abs());
+        out.fk_deviation = out.fk_deviation.max(max_abs_diff(&flatten(&tf), &flatten(&r)));
+        out.min_abs_det = out.min_abs_det.min(linalg::det(&ur10::jacobian(&q)).abs());
         out.t.push(t);
         out.q.push(q);
         out.p.push([tf[0][3], tf[1][3], tf[2][3]]);
@@ -240,33 +231,6 @@ fn orientation_error(t: &[[f64; 4]; 4], td: &[[f64; 4]; 4]) -> [f64; 3] {
     e
 }
 
-fn norm(v: &[f64]) -> f64 {
-    v.iter().map(|x| x * x).sum::<f64>().sqrt()
-}
-
-fn det(a: &M6) -> f64 {
-    let mut m = *a;
-    let mut d = 1.0;
-    for c in 0..6 {
-        let p = (c..6).fold(c, |p, r| if m[r][c].abs() > m[p][c].abs() { r } else { p });
-        if m[p][c] == 0.0 {
-            return 0.0;
-        }
-        if p != c {
-            m.swap(p, c);
-            d = -d;
-        }
-        d *= m[c][c];
-        for r in c + 1..6 {
-            let f = m[r][c] / m[c][c];
-            for k in c..6 {
-                m[r][k] -= f * m[c][k];
-            }
-        }
-    }
-    d
-}
-
 /// `J̇(q, q̇) q̇` by a central finite difference of the generated Jacobian
 /// along `q̇`: `(J(q + εq̇) − J(q − εq̇)) q̇ / 2ε` with `ε|q̇|∞ = 1e-5` rad
 /// (truncation and rounding errors both about 1e-10 relative).
@@ -339,27 +303,29 @@ pub fn fig3(mb: &MultiBody) -> Result<Fig3, Error> {
         }
         out.newton_iterations = out.newton_iterations.max(iterations);
         let j = ur10::jacobian(&q);
-        out.min_abs_det = out.min_abs_det.min(det(&j).abs());
+        let lu = Lu::new(&j);
+        out.min_abs_det = out.min_abs_det.min(lu.det().abs());
         let xd = [0.0, 0.0, LIFT_HEIGHT * ds, 0.0, 0.0, 0.0];
-        let qd = linalg::solve(&j, &xd).ok_or(Error::Singular { what: "the Jacobian", t })?;
+        let qd = lu.solve(&xd).ok_or(Error::Singular { what: "the Jacobian", t })?;
         let bias = jdot_qd(&q, &qd);
         let rhs: V6 = std::array::from_fn(|i| if i == 2 { LIFT_HEIGHT * dds } else { 0.0 } - bias[i]);
-        let qdd = linalg::solve(&j, &rhs).ok_or(Error::Singular { what: "the Jacobian", t })?;
+        let qdd = lu.solve(&rhs).ok_or(Error::Singular { what: "the Jacobian", t })?;
         let tau = ur10::torques(&q, &qd, &qdd);
 
         // Tracking errors of the final sample.
         let tf = ur10::forward_kinematics(&q);
         let pe = [pd[0] - tf[0][3], pd[1] - tf[1][3], pd[2] - tf[2][3]];
-        out.position_error = out.position_error.max(norm(&pe));
-        out.orientation_error = out.orientation_error.max(norm(&orientation_error(&tf, &td)));
-        out.velocity_error = out.velocity_error.max(dev(&linalg::mul(&j, &qd), &xd));
+        out.position_error = out.position_error.max(linalg::norm(&pe));
+        out.orientation_error = out.orientation_error.max(linalg::norm(&orientation_error(&tf, &td)));
+        out.velocity_error = out.velocity_error.max(max_abs_diff(&linalg::mul(&j, &qd), &xd));
         // Generated against the recursive reference.
-        out.fk_deviation = out.fk_deviation.max(dev(&flat4(&tf), &flat4(&algo::forward_kinematics(mb, &q[..]))));
+        out.fk_deviation =
+            out.fk_deviation.max(max_abs_diff(&flatten(&tf), &flatten(&algo::forward_kinematics(mb, &q[..]))));
         let jr = algo::jacobian(mb, &q[..]);
         for (row, rrow) in j.iter().zip(&jr) {
-            out.jacobian_deviation = out.jacobian_deviation.max(dev(row, rrow));
+            out.jacobian_deviation = out.jacobian_deviation.max(max_abs_diff(row, rrow));
         }
-        out.torque_deviation = out.torque_deviation.max(dev(&tau, &algo::rnea(mb, &q[..], &qd[..], &qdd[..])));
+        out.torque_deviation = out.torque_deviation.max(max_abs_diff(&tau, &algo::rnea(mb, &q[..], &qd[..], &qdd[..])));
 
         out.t.push(t);
         out.q.push(q);
@@ -393,7 +359,7 @@ impl Fig3 {
 
     /// Peak |τ| of each joint (N·m).
     pub fn peak_torques(&self) -> V6 {
-        std::array::from_fn(|i| self.tau.iter().fold(0.0_f64, |m, t| m.max(t[i].abs())))
+        linalg::peak_abs(&self.tau)
     }
 
     /// The picture: joints 1–3 and 4–6 with the torque limits (left), and
@@ -589,7 +555,7 @@ pub fn fig5(mb: &MultiBody, case: Fig5Case, substeps: usize) -> Result<Fig5, Err
         let kinetic = 0.5 * linalg::dot(&qd, &linalg::mul(&m, &qd));
         let potential = if case == Fig5Case::Damped { algo::potential_energy(mb, &q[..]) } else { 0.0 };
         let r = reference_qdd(mb, case, &q, &qd, &tau);
-        out.qdd_deviation = out.qdd_deviation.max(dev(&qdd, &r) / linalg::max_abs(&r).max(f64::MIN_POSITIVE));
+        out.qdd_deviation = out.qdd_deviation.max(max_abs_diff(&qdd, &r) / linalg::max_abs(&r).max(f64::MIN_POSITIVE));
         if kinetic > 0.0 {
             let kr = algo::kinetic_energy(mb, &q[..], &qd[..]);
             out.kinetic_deviation = out.kinetic_deviation.max((kinetic - kr).abs() / kr);
@@ -623,7 +589,7 @@ impl Fig5 {
 
     /// Peak |q̇| of each joint (rad/s).
     pub fn peak_velocities(&self) -> V6 {
-        std::array::from_fn(|i| self.qd.iter().fold(0.0_f64, |m, v| m.max(v[i].abs())))
+        linalg::peak_abs(&self.qd)
     }
 
     /// `t,q1..q6,qd1..qd6,tau1..tau6,work,dissipated,kinetic,potential`.

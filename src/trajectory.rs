@@ -35,7 +35,7 @@
 
 use crate::csv::{self, CsvError, Table};
 use crate::error::Error;
-use crate::linalg::V6;
+use crate::linalg::{self, Lu, V6};
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 use ur10_generated as ur10;
@@ -184,10 +184,14 @@ pub fn differentiate(t: &[f64], y: &[V6], w: usize) -> (Vec<V6>, Vec<V6>) {
                 }
             }
         }
+        // The normal matrix is positive definite for three or more distinct
+        // times; the solve is unchecked, and `from_table` refuses what is
+        // not finite.
+        let normal = Lu::new(&a);
         let mut first = [0.0; 6];
         let mut second = [0.0; 6];
         for j in 0..6 {
-            let c = solve3(&a, &b[j]);
+            let c = normal.substitute(&b[j]);
             first[j] = c[1] / span;
             second[j] = 2.0 * c[2] / (span * span);
         }
@@ -195,31 +199,6 @@ pub fn differentiate(t: &[f64], y: &[V6], w: usize) -> (Vec<V6>, Vec<V6>) {
         d2.push(second);
     }
     (d1, d2)
-}
-
-/// Solves a 3×3 system by Gaussian elimination with partial pivoting (the
-/// fit's normal matrix is positive definite for three or more distinct
-/// times).
-fn solve3(a: &[[f64; 3]; 3], b: &[f64; 3]) -> [f64; 3] {
-    let mut m = *a;
-    let mut x = *b;
-    for c in 0..3 {
-        let p = (c..3).fold(c, |p, r| if m[r][c].abs() > m[p][c].abs() { r } else { p });
-        m.swap(c, p);
-        x.swap(c, p);
-        for r in c + 1..3 {
-            let f = m[r][c] / m[c][c];
-            for k in c..3 {
-                m[r][k] -= f * m[c][k];
-            }
-            x[r] -= f * x[c];
-        }
-    }
-    for c in (0..3).rev() {
-        let s: f64 = (c + 1..3).map(|k| m[c][k] * x[k]).sum();
-        x[c] = (x[c] - s) / m[c][c];
-    }
-    x
 }
 
 /// Torques, flange position and margins at one sample.
@@ -334,8 +313,9 @@ fn summarise(table: &Table, tr: &Trajectory, samples: &[Sample], out: &Path) -> 
         s,
         "  joint  name      peak |tau| (N·m)  tau margin (N·m)  min pos margin (rad)  min vel margin (rad/s)"
     );
+    let peaks = linalg::peak_abs(samples.iter().map(|x| &x.tau));
     for i in 0..6 {
-        let peak = samples.iter().fold(0.0_f64, |m, x| m.max(x.tau[i].abs()));
+        let peak = peaks[i];
         let min = |f: &dyn Fn(&Sample) -> f64| samples.iter().map(f).fold(f64::INFINITY, f64::min);
         let _ = writeln!(
             s,
