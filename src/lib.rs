@@ -12,6 +12,7 @@ pub use ur10_generated as ur10;
 pub mod csv;
 pub mod error;
 pub mod generate;
+pub mod integrate;
 pub mod linalg;
 pub mod paper;
 pub mod plot;

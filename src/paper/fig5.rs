@@ -1,0 +1,276 @@
+//! Fig. 5, forward dynamics: the paper's constant torques [`PAPER_TORQUES`]
+//! on the arm at rest in the start pose, integrated for 6 s by fixed-step
+//! RK4 ([`rk4_step`]), in two runs ([`Fig5Case`]):
+//!
+//! ```text
+//! (A) M(q) q̈ + c(q, q̇) + g(q) = τ_paper + g(q) − B q̇    (gravity compensated, damped)
+//! (B) M(q) q̈ + c(q, q̇)        = τ_paper                (no gravity, no damping)
+//! ```
+//!
+//! (N·m; B = [`DAMPING`] in N·m·s/rad). The work `W = ∫ τ_drive · q̇ dt`
+//! and the dissipated energy `D = ∫ q̇ᵀ B q̇ dt` (J) are integrated as two
+//! extra states by the same RK4 stages, so the energy balance
+//! `W = ΔT + ΔV + D` ([`EnergyBalance`]) holds to integration accuracy.
+
+use super::{start_pose, time, RATE, SAMPLES};
+use crate::csv;
+use crate::error::Error;
+use crate::integrate::rk4_step;
+use crate::linalg::{self, max_abs_diff, V6};
+use crate::plot::{Figure, Legend, Panel, Series, Style};
+use kanegen_codegen::{algo, MultiBody};
+use ur10_generated as ur10;
+
+/// The paper's constant joint torques τ_paper for Fig. 5 (N·m).
+pub const PAPER_TORQUES: [f64; 6] = [20.0, 20.0, 15.0, 10.0, 5.0, 5.0];
+
+/// Fig. 5's viscous joint damping B (N·m·s/rad, diagonal). Joints 1–3 get
+/// twice their torque, so they settle at 0.5 rad/s (29 °/s); the wrists
+/// get the largest damping whose time constant `M_ii / B_ii` (about 3.4,
+/// 4.9 and 3.5 ms for wrists 3, 2 and 1) RK4 at 1 kHz still resolves, so
+/// they settle at 1, 5 and 50 rad/s: the paper's 5 N·m is far more than a
+/// wrist with a 0.00034 kg·m² axial inertia needs.
+pub const DAMPING: [f64; 6] = [40.0, 40.0, 30.0, 10.0, 1.0, 0.1];
+
+/// RK4 steps per 1 ms sample in the gravity-free undamped run (see
+/// [`fig5`]): 200, i.e. a 5 µs step.
+pub const FREE_SUBSTEPS: usize = 200;
+
+/// Which Fig. 5 run.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Fig5Case {
+    /// `τ = τ_paper + g(q) − B q̇` under gravity.
+    Damped,
+    /// `τ = τ_paper`, no gravity, no damping.
+    Free,
+}
+
+/// One Fig. 5 run.
+#[derive(Clone, Debug)]
+pub struct Fig5 {
+    /// Which run.
+    pub case: Fig5Case,
+    /// RK4 steps per 1 ms sample.
+    pub substeps: usize,
+    /// Sample times (s).
+    pub t: Vec<f64>,
+    /// Joint positions (rad).
+    pub q: Vec<V6>,
+    /// Joint velocities (rad/s).
+    pub qd: Vec<V6>,
+    /// Total applied joint torque, damping included (N·m).
+    pub tau: Vec<V6>,
+    /// Work done by the drive torque `τ_paper (+ g(q))` since t = 0 (J).
+    pub work: Vec<f64>,
+    /// Energy dissipated by the damping since t = 0 (J).
+    pub dissipated: Vec<f64>,
+    /// Kinetic energy ½ q̇ᵀ M(q) q̇ (J).
+    pub kinetic: Vec<f64>,
+    /// Potential energy (J; 0 in the gravity-free run).
+    pub potential: Vec<f64>,
+    /// Largest ‖q̈_generated − q̈_reference‖∞ / ‖q̈_reference‖∞ at the samples.
+    pub qdd_deviation: f64,
+    /// Largest |T_generated − T_reference| / T_reference.
+    pub kinetic_deviation: f64,
+}
+
+/// State: q, q̇, work, dissipated energy.
+type State = [f64; 14];
+
+/// The drive torque (what does the work), the total applied torque and q̈.
+fn dynamics(case: Fig5Case, q: &V6, qd: &V6) -> Option<(V6, V6, V6)> {
+    match case {
+        Fig5Case::Damped => {
+            let g = ur10::gravity(q);
+            let drive: V6 = std::array::from_fn(|i| PAPER_TORQUES[i] + g[i]);
+            let tau: V6 = std::array::from_fn(|i| drive[i] - DAMPING[i] * qd[i]);
+            let qdd = ur10::forward_dynamics(q, qd, &tau);
+            qdd.iter().all(|v| v.is_finite()).then_some((drive, tau, qdd))
+        }
+        Fig5Case::Free => {
+            let (m, b, g) = (ur10::mass_matrix(q), ur10::bias(q, qd), ur10::gravity(q));
+            let rhs: V6 = std::array::from_fn(|i| PAPER_TORQUES[i] - (b[i] - g[i]));
+            let qdd = linalg::solve(&m, &rhs)?;
+            Some((PAPER_TORQUES, PAPER_TORQUES, qdd))
+        }
+    }
+}
+
+/// The state's time derivative.
+fn rate(case: Fig5Case, x: &State, t: f64) -> Result<State, Error> {
+    let q: V6 = std::array::from_fn(|i| x[i]);
+    let qd: V6 = std::array::from_fn(|i| x[6 + i]);
+    let (drive, _, qdd) = dynamics(case, &q, &qd).ok_or(Error::Singular { what: "the mass matrix", t })?;
+    let mut d = [0.0; 14];
+    d[..6].copy_from_slice(&qd);
+    d[6..12].copy_from_slice(&qdd);
+    d[12] = linalg::dot(&drive, &qd);
+    d[13] = if case == Fig5Case::Damped { (0..6).map(|i| DAMPING[i] * qd[i] * qd[i]).sum() } else { 0.0 };
+    Ok(d)
+}
+
+/// The recursive reference's q̈ for the same case.
+fn reference_qdd(mb: &MultiBody, case: Fig5Case, q: &V6, qd: &V6, tau: &V6) -> Vec<f64> {
+    match case {
+        Fig5Case::Damped => algo::forward_dynamics(mb, &q[..], &qd[..], &tau[..]),
+        Fig5Case::Free => {
+            let (b, g) = (algo::bias(mb, &q[..], &qd[..]), algo::gravity(mb, &q[..]));
+            let rhs: Vec<f64> = (0..6).map(|i| tau[i] - (b[i] - g[i])).collect();
+            algo::ldlt_solve(&algo::mass_matrix(mb, &q[..]), &rhs)
+        }
+    }
+}
+
+/// Fig. 5: fixed-step RK4 from the start pose at rest, `substeps` steps per
+/// 1 ms sample, 6 s. The work and dissipation integrals are state
+/// variables integrated by the same RK4 stages. The potential energy comes
+/// from the recursive reference (`algo::potential_energy`; the generated
+/// crate has no such function), the kinetic energy from the generated mass
+/// matrix.
+pub fn fig5(mb: &MultiBody, case: Fig5Case, substeps: usize) -> Result<Fig5, Error> {
+    let substeps = substeps.max(1);
+    let h = 1.0 / (RATE * substeps as f64);
+    let mut x: State = [0.0; 14];
+    x[..6].copy_from_slice(&start_pose());
+    let mut out = Fig5 {
+        case,
+        substeps,
+        t: vec![],
+        q: vec![],
+        qd: vec![],
+        tau: vec![],
+        work: vec![],
+        dissipated: vec![],
+        kinetic: vec![],
+        potential: vec![],
+        qdd_deviation: 0.0,
+        kinetic_deviation: 0.0,
+    };
+    for k in 0..SAMPLES {
+        let t = time(k);
+        if k > 0 {
+            for s in 0..substeps {
+                let ts = time(k - 1) + s as f64 * h;
+                x = rk4_step(|x, t| rate(case, x, t), &x, ts, h)?;
+            }
+        }
+        let q: V6 = std::array::from_fn(|i| x[i]);
+        let qd: V6 = std::array::from_fn(|i| x[6 + i]);
+        let (_, tau, qdd) = dynamics(case, &q, &qd).ok_or(Error::Singular { what: "the mass matrix", t })?;
+        let m = ur10::mass_matrix(&q);
+        let kinetic = 0.5 * linalg::dot(&qd, &linalg::mul(&m, &qd));
+        let potential = if case == Fig5Case::Damped { algo::potential_energy(mb, &q[..]) } else { 0.0 };
+        let r = reference_qdd(mb, case, &q, &qd, &tau);
+        out.qdd_deviation = out.qdd_deviation.max(max_abs_diff(&qdd, &r) / linalg::max_abs(&r).max(f64::MIN_POSITIVE));
+        if kinetic > 0.0 {
+            let kr = algo::kinetic_energy(mb, &q[..], &qd[..]);
+            out.kinetic_deviation = out.kinetic_deviation.max((kinetic - kr).abs() / kr);
+        }
+        out.t.push(t);
+        out.q.push(q);
+        out.qd.push(qd);
+        out.tau.push(tau);
+        out.work.push(x[12]);
+        out.dissipated.push(x[13]);
+        out.kinetic.push(kinetic);
+        out.potential.push(potential);
+    }
+    Ok(out)
+}
+
+/// A Fig. 5 run's energy account at one sample: the work the drive torque
+/// has done since t = 0, against the energy stored and dissipated since.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct EnergyBalance {
+    /// `W = ∫ τ_drive · q̇ dt` since t = 0 (J).
+    pub work: f64,
+    /// `ΔT + ΔV + D`: the change of kinetic and potential energy since
+    /// t = 0 plus the energy dissipated by the damping (J).
+    pub stored_and_dissipated: f64,
+}
+
+impl EnergyBalance {
+    /// The imbalance `W − (ΔT + ΔV + D)` (J); 0 up to integration error.
+    pub fn imbalance(&self) -> f64 {
+        self.work - self.stored_and_dissipated
+    }
+
+    /// The relative imbalance `(W − (ΔT + ΔV + D)) / W`.
+    pub fn relative(&self) -> f64 {
+        self.imbalance() / self.work
+    }
+}
+
+impl Fig5 {
+    /// The energy account at sample `k`.
+    pub fn energy_balance_at(&self, k: usize) -> EnergyBalance {
+        let stored = self.kinetic[k] - self.kinetic[0] + self.potential[k] - self.potential[0];
+        EnergyBalance { work: self.work[k], stored_and_dissipated: stored + self.dissipated[k] }
+    }
+
+    /// The relative energy balance `(W − (ΔT + ΔV + D)) / W` at the end of
+    /// the run.
+    pub fn energy_balance(&self) -> f64 {
+        self.energy_balance_at(self.t.len() - 1).relative()
+    }
+
+    /// The absolute imbalance `W − (ΔT + ΔV + D)` at sample `k` (J).
+    pub fn imbalance(&self, k: usize) -> f64 {
+        self.energy_balance_at(k).imbalance()
+    }
+
+    /// Peak |q̇| of each joint (rad/s).
+    pub fn peak_velocities(&self) -> V6 {
+        linalg::peak_abs(&self.qd)
+    }
+
+    /// `t,q1..q6,qd1..qd6,tau1..tau6,work,dissipated,kinetic,potential`.
+    pub fn csv(&self) -> String {
+        let mut cols = vec!["t".to_string()];
+        for p in ["q", "qd", "tau"] {
+            cols.extend(csv::numbered(p, 6));
+        }
+        cols.extend(["work", "dissipated", "kinetic", "potential"].map(String::from));
+        let rows: Vec<Vec<f64>> = (0..self.t.len())
+            .map(|k| {
+                std::iter::once(self.t[k])
+                    .chain(self.q[k])
+                    .chain(self.qd[k])
+                    .chain(self.tau[k])
+                    .chain([self.work[k], self.dissipated[k], self.kinetic[k], self.potential[k]])
+                    .collect()
+            })
+            .collect();
+        csv::format(&cols, &rows)
+    }
+
+    fn panels(&self, name: &str, style: Style) -> Vec<Panel> {
+        let panel = |joints: std::ops::Range<usize>, title: String| Panel {
+            title,
+            x_label: "t (s)".into(),
+            y_label: "joint velocity (rad/s)".into(),
+            series: joints
+                .map(|i| {
+                    let pts = self.t.iter().zip(&self.qd).map(|(t, v)| (*t, v[i])).collect();
+                    Series::line(format!("joint {} ({})", i + 1, ur10::JOINT_NAMES[i]), pts, i).styled(style)
+                })
+                .collect(),
+            equal_aspect: false,
+            legend: Legend::LowerRight,
+        };
+        vec![panel(0..3, format!("{name}: joints 1–3")), panel(3..6, format!("{name}: joints 4–6"))]
+    }
+}
+
+/// Fig. 5's picture: both runs, joints 1–3 and 4–6.
+pub fn fig5_figure(damped: &Fig5, free: &Fig5) -> Figure {
+    let mut panels = damped.panels("(A) τ = τ_paper + g(q) − B·dq/dt, gravity", Style::Line);
+    panels.extend(free.panels("(B) τ = τ_paper, no gravity, no damping", Style::Thin));
+    Figure {
+        title: "Fig. 5: joint velocities under constant torques 20, 20, 15, 10, 5, 5 N·m (RK4)".into(),
+        rows: 2,
+        cols: 2,
+        panels,
+        size: (1400, 1050),
+    }
+}
