@@ -7,6 +7,7 @@
 
 use kanegen::codegen::{algo, MultiBody, Robot};
 use kanegen::csv::{self, Table};
+use kanegen::linalg::{max_abs, max_abs_diff};
 use kanegen::paper;
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -45,11 +46,6 @@ fn cols(t: &Table, row: &[f64], prefix: &str) -> [f64; 6] {
 
 fn col(t: &Table, row: &[f64], name: &str) -> f64 {
     row[t.column(name).unwrap()]
-}
-
-fn max_abs_diff(a: &[f64], b: &[f64]) -> f64 {
-    assert_eq!(a.len(), b.len());
-    a.iter().zip(b).fold(0.0, |m, (x, y)| m.max((x - y).abs()))
 }
 
 #[test]
@@ -110,7 +106,7 @@ fn fig3_torque_columns_are_the_inverse_dynamics_of_the_motion() {
         let (q, qd, qdd, tau) = (cols(&t, row, "q"), cols(&t, row, "qd"), cols(&t, row, "qdd"), cols(&t, row, "tau"));
         let r = algo::rnea(&mb, &q[..], &qd[..], &qdd[..]);
         worst = worst.max(max_abs_diff(&tau, &r));
-        peak = peak.max(r.iter().fold(0.0, |m, v: &f64| m.max(v.abs())));
+        peak = peak.max(max_abs(&r));
     }
     assert!(worst < 1e-10, "torques differ from RNEA by {worst:e} N·m");
     // Gravity dominates a slow lift: the shoulder holds 60–80 N·m.

@@ -1,16 +1,20 @@
-//! Fig. 3, inverse dynamics: the flange rises [`LIFT_HEIGHT`] and comes back
-//! down in 6 s ([`lift_profile`]) with its orientation fixed. The joint
-//! motion comes from resolved rate with a Newton correction at every
-//! sample,
+//! Fig. 3, inverse dynamics: the flange rises [`LIFT_HEIGHT`] `= 0.3 m` and
+//! comes back down in 6 s with its orientation fixed,
+//! `p_d(t) = p₀ + [0, 0, 0.3 m · s(t)]` ([`lift_profile`]). At every 1 ms
+//! sample the joint motion is predicted from the previous sample and
+//! corrected by Newton's method on the pose error, then differentiated by
+//! resolved rate:
 //!
 //! ```text
-//! q ← q + J(q)⁻¹ e,   e = [p_d − p(q); ½ Σᵢ rᵢ × r_dᵢ]   until |e|∞ < 1e-15
-//! q̇ = J⁻¹ [ṗ_d; 0],   q̈ = J⁻¹ ([p̈_d; 0] − J̇ q̇)
+//! q ← q + q̇ h + ½ q̈ h²                                  (prediction, h = 1 ms)
+//! q ← q + J(q)⁻¹ e,  e = [p_d − p(q); ½ Σᵢ rᵢ × r_dᵢ]     (until |e|∞ < 1e-15, ≤ 8 steps)
+//! q̇ = J⁻¹ [ṗ_d; 0],  q̈ = J⁻¹ ([p̈_d; 0] − J̇ q̇)
 //! ```
 //!
-//! (m, rad; m/s, rad/s; m/s², rad/s²), and the torques `τ = M(q) q̈ +
-//! c(q, q̇) + g(q)` (N·m) from the generated inverse dynamics, each
-//! compared with the recursive reference.
+//! (`e` in m and rad, `rᵢ` the columns of the rotation; q̇ in rad/s, q̈ in
+//! rad/s²). The torques `τ = M(q) q̈ + c(q, q̇) + g(q)` (N·m) come from
+//! the generated inverse dynamics; forward kinematics, Jacobian and
+//! torques are each compared with the recursive reference.
 
 use super::{start_pose, time, DURATION, RATE, SAMPLES};
 use crate::csv;

@@ -74,7 +74,7 @@ pub struct Fig5 {
     pub kinetic_deviation: f64,
 }
 
-/// State: q, q̇, work, dissipated energy.
+/// The integrated state `x = [q (rad); q̇ (rad/s); W (J); D (J)]`.
 type State = [f64; 14];
 
 /// The drive torque (what does the work), the total applied torque and q̈.
@@ -96,7 +96,8 @@ fn dynamics(case: Fig5Case, q: &V6, qd: &V6) -> Option<(V6, V6, V6)> {
     }
 }
 
-/// The state's time derivative.
+/// The state's time derivative `ẋ = [q̇; q̈; τ_drive · q̇; q̇ᵀ B q̇]` at `x`
+/// (`t` only names the time in the error).
 fn rate(case: Fig5Case, x: &State, t: f64) -> Result<State, Error> {
     let q: V6 = std::array::from_fn(|i| x[i]);
     let qd: V6 = std::array::from_fn(|i| x[6 + i]);
