@@ -1,10 +1,4 @@
-//! Fig. 2, kinematics: the drinking task's constant joint velocities ω =
-//! [`DRINKING_VELOCITIES_DEG`] for 6 s from the start pose,
-//! `q(t) = q₀ + ω t` (rad), and the flange path `p(t)` (m, base frame)
-//! from the generated forward kinematics at 1 kHz. Along the way the
-//! generated forward kinematics is compared with the recursive reference,
-//! and `|det J(q)|` is tracked to see how near the motion comes to a
-//! singularity.
+//! Fig. 2, kinematics: the drinking task's flange path ([`fig2`]).
 
 use super::{start_pose, time, DEG, SAMPLES};
 use crate::csv;
@@ -31,7 +25,13 @@ pub struct Fig2 {
     pub min_abs_det: f64,
 }
 
-/// Fig. 2: constant joint velocities from the start pose.
+/// Fig. 2, kinematics: the drinking task's constant joint velocities ω =
+/// [`DRINKING_VELOCITIES_DEG`] for 6 s from the start pose,
+/// `q(t) = q₀ + ω t` (rad), and the flange path `p(t)` (m, base frame)
+/// from the generated forward kinematics at 1 kHz. Along the way the
+/// generated forward kinematics is compared with the recursive reference,
+/// and `|det J(q)|` is tracked to see how near the motion comes to a
+/// singularity.
 pub fn fig2(mb: &MultiBody) -> Fig2 {
     let q0 = start_pose();
     let w = DRINKING_VELOCITIES_DEG.map(|d| d * DEG);

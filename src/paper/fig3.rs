@@ -1,20 +1,4 @@
-//! Fig. 3, inverse dynamics: the flange rises [`LIFT_HEIGHT`] `= 0.3 m` and
-//! comes back down in 6 s with its orientation fixed,
-//! `p_d(t) = p₀ + [0, 0, 0.3 m · s(t)]` ([`lift_profile`]). At every 1 ms
-//! sample the joint motion is predicted from the previous sample and
-//! corrected by Newton's method on the pose error, then differentiated by
-//! resolved rate:
-//!
-//! ```text
-//! q ← q + q̇ h + ½ q̈ h²                                  (prediction, h = 1 ms)
-//! q ← q + J(q)⁻¹ e,  e = [p_d − p(q); ½ Σᵢ rᵢ × r_dᵢ]     (until |e|∞ < 1e-15, ≤ 8 steps)
-//! q̇ = J⁻¹ [ṗ_d; 0],  q̈ = J⁻¹ ([p̈_d; 0] − J̇ q̇)
-//! ```
-//!
-//! (`e` in m and rad, `rᵢ` the columns of the rotation; q̇ in rad/s, q̈ in
-//! rad/s²). The torques `τ = M(q) q̈ + c(q, q̇) + g(q)` (N·m) come from
-//! the generated inverse dynamics; forward kinematics, Jacobian and
-//! torques are each compared with the recursive reference.
+//! Fig. 3, inverse dynamics: the torques of a vertical lift of the hand ([`fig3`]).
 
 use super::{start_pose, time, DURATION, RATE, SAMPLES};
 use crate::csv;
@@ -106,7 +90,29 @@ pub fn jdot_qd(q: &V6, qd: &V6) -> V6 {
     std::array::from_fn(|i| (vp[i] - vm[i]) / (2.0 * eps))
 }
 
-/// Fig. 3: the vertical lift from the start pose.
+/// Fig. 3, inverse dynamics: the flange rises [`LIFT_HEIGHT`] `= 0.3 m`
+/// from the start pose and comes back down in 6 s with its orientation
+/// fixed, `p_d(t) = p₀ + [0, 0, 0.3 m · s(t)]` ([`lift_profile`]). At every
+/// 1 ms sample the joint motion is predicted from the previous sample and
+/// corrected by Newton's method on the pose error, then differentiated by
+/// resolved rate:
+///
+/// ```text
+/// q ← q + q̇ h + ½ q̈ h²                                  (prediction, h = 1 ms)
+/// q ← q + J(q)⁻¹ e,  e = [p_d − p(q); ½ Σᵢ rᵢ × r_dᵢ]     (until |e|∞ < 1e-15, ≤ 8 steps)
+/// q̇ = J⁻¹ [ṗ_d; 0],  q̈ = J⁻¹ ([p̈_d; 0] − J̇ q̇)
+/// ```
+///
+/// (`e` in m and rad, `rᵢ` the columns of the rotation; q̇ in rad/s, q̈ in
+/// rad/s²; `J̇ q̇` by [`jdot_qd`]). The torques `τ = M(q) q̈ + c(q, q̇) +
+/// g(q)` (N·m) come from the generated inverse dynamics; forward
+/// kinematics, Jacobian and torques are each compared with the recursive
+/// reference.
+///
+/// # Errors
+///
+/// [`Error::NoConvergence`] when Newton's method leaves a residual above
+/// 1e-12, [`Error::Singular`] when the Jacobian is singular.
 pub fn fig3(mb: &MultiBody) -> Result<Fig3, Error> {
     let q0 = start_pose();
     let t0 = ur10::forward_kinematics(&q0);

@@ -1,16 +1,4 @@
-//! Fig. 5, forward dynamics: the paper's constant torques [`PAPER_TORQUES`]
-//! on the arm at rest in the start pose, integrated for 6 s by fixed-step
-//! RK4 ([`rk4_step`]), in two runs ([`Fig5Case`]):
-//!
-//! ```text
-//! (A) M(q) q̈ + c(q, q̇) + g(q) = τ_paper + g(q) − B q̇    (gravity compensated, damped)
-//! (B) M(q) q̈ + c(q, q̇)        = τ_paper                (no gravity, no damping)
-//! ```
-//!
-//! (N·m; B = [`DAMPING`] in N·m·s/rad). The work `W = ∫ τ_drive · q̇ dt`
-//! and the dissipated energy `D = ∫ q̇ᵀ B q̇ dt` (J) are integrated as two
-//! extra states by the same RK4 stages, so the energy balance
-//! `W = ΔT + ΔV + D` ([`EnergyBalance`]) holds to integration accuracy.
+//! Fig. 5, forward dynamics: joint velocities under the paper's constant torques ([`fig5`]).
 
 use super::{start_pose, time, RATE, SAMPLES};
 use crate::csv;
@@ -122,12 +110,26 @@ fn reference_qdd(mb: &MultiBody, case: Fig5Case, q: &V6, qd: &V6, tau: &V6) -> V
     }
 }
 
-/// Fig. 5: fixed-step RK4 from the start pose at rest, `substeps` steps per
-/// 1 ms sample, 6 s. The work and dissipation integrals are state
-/// variables integrated by the same RK4 stages. The potential energy comes
-/// from the recursive reference (`algo::potential_energy`; the generated
-/// crate has no such function), the kinetic energy from the generated mass
-/// matrix.
+/// Fig. 5, forward dynamics: the paper's constant torques [`PAPER_TORQUES`]
+/// on the arm at rest in the start pose, in one of two runs ([`Fig5Case`]):
+///
+/// ```text
+/// Damped: M(q) q̈ + c(q, q̇) + g(q) = τ_paper + g(q) − B q̇   (gravity compensated, damped)
+/// Free:   M(q) q̈ + c(q, q̇)        = τ_paper               (no gravity, no damping)
+/// ```
+///
+/// (N·m; B = [`DAMPING`] in N·m·s/rad), integrated for 6 s by fixed-step
+/// RK4 ([`rk4_step`]) with `substeps` steps per 1 ms sample. The work
+/// `W = ∫ τ_drive · q̇ dt` and the dissipated energy `D = ∫ q̇ᵀ B q̇ dt` (J)
+/// are two more states integrated by the same RK4 stages, so the energy
+/// balance `W = ΔT + ΔV + D` ([`EnergyBalance`]) holds to integration
+/// accuracy. The potential energy `V` comes from the recursive reference
+/// (`algo::potential_energy`; the generated crate has no such function),
+/// the kinetic energy `T = ½ q̇ᵀ M(q) q̇` from the generated mass matrix.
+///
+/// # Errors
+///
+/// [`Error::Singular`] when the mass matrix is singular or q̈ is not finite.
 pub fn fig5(mb: &MultiBody, case: Fig5Case, substeps: usize) -> Result<Fig5, Error> {
     let substeps = substeps.max(1);
     let h = 1.0 / (RATE * substeps as f64);
