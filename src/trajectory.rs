@@ -185,8 +185,9 @@ pub fn differentiate(t: &[f64], y: &[V6], w: usize) -> (Vec<V6>, Vec<V6>) {
             }
         }
         // The normal matrix is positive definite for three or more distinct
-        // times; the solve is unchecked, and `from_table` refuses what is
-        // not finite.
+        // times. It is factored once for all six joints; the substitution
+        // is unchecked, and `from_table` refuses derivatives that are not
+        // finite.
         let normal = Lu::new(&a);
         let mut first = [0.0; 6];
         let mut second = [0.0; 6];
