@@ -55,7 +55,7 @@ impl Precision {
     }
 }
 
-/// How generated code computes `sin`, `cos` and `sqrt`.
+/// How generated code computes `sin` and `cos`.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub enum MathBackend {
     /// `std`'s methods when the including crate's feature of this name is
@@ -124,10 +124,6 @@ impl Scheduler<'_> {
                 };
                 (quote!(-#t), Prec::Unary)
             }
-            Node::Sqrt(a) => {
-                let t = self.expr(a).0;
-                (quote!(sqrt(#t)), Prec::Atom)
-            }
             // Bound by their `sin_cos` let; reached only for a lone sin/cos.
             Node::Sin(a) => {
                 let t = self.expr(a).0;
@@ -146,8 +142,6 @@ impl Scheduler<'_> {
 pub struct Needs {
     /// Calls `sin_cos`.
     pub sin_cos: bool,
-    /// Calls `sqrt`.
-    pub sqrt: bool,
 }
 
 /// Emits one traced function as a `pub fn`.
@@ -233,7 +227,6 @@ pub fn function(traced: &Traced, prec: Precision) -> (TokenStream, Needs) {
         stmts.push(quote!(let #name = #e;));
         s.names[i] = Some(name);
     }
-    needs.sqrt = nodes.iter().zip(&live).any(|(n, l)| *l && matches!(n, Node::Sqrt(_)));
     let out: Vec<TokenStream> = traced.outputs.iter().map(|o| s.expr(*o).0).collect();
     let ty = prec.ty();
     let n = Literal::usize_unsuffixed(traced.dof);
@@ -277,12 +270,12 @@ pub fn function(traced: &Traced, prec: Precision) -> (TokenStream, Needs) {
     (tokens, needs)
 }
 
-/// The private `sin_cos` and `sqrt` helpers a module's functions call.
+/// The private `sin_cos` helper a module's functions call.
 pub fn helpers(needs: Needs, prec: Precision, math: &MathBackend) -> TokenStream {
     let ty = prec.ty();
-    let (libm_sc, libm_sqrt) = match prec {
-        Precision::F64 => (quote!(::libm::sincos), quote!(::libm::sqrt)),
-        Precision::F32 => (quote!(::libm::sincosf), quote!(::libm::sqrtf)),
+    let libm_sc = match prec {
+        Precision::F64 => quote!(::libm::sincos),
+        Precision::F32 => quote!(::libm::sincosf),
     };
     let body = |std: TokenStream, libm: TokenStream| match math {
         MathBackend::Std => std,
@@ -303,14 +296,6 @@ pub fn helpers(needs: Needs, prec: Precision, math: &MathBackend) -> TokenStream
             fn sin_cos(x: #ty) -> (#ty, #ty) { #b }
         });
     }
-    if needs.sqrt {
-        let b = body(quote!(x.sqrt()), quote!(#libm_sqrt(x)));
-        out.extend(quote! {
-            /// `√x`.
-            #[inline(always)]
-            fn sqrt(x: #ty) -> #ty { #b }
-        });
-    }
     out
 }
 
@@ -321,7 +306,6 @@ pub fn module_items(traced: &[Traced], prec: Precision, math: &MathBackend) -> T
     for t in traced {
         let (f, n) = function(t, prec);
         needs.sin_cos |= n.sin_cos;
-        needs.sqrt |= n.sqrt;
         items.extend(f);
     }
     let mut out = helpers(needs, prec, math);

@@ -4,7 +4,7 @@
 //! [`Scalar`]. Run over `f64` they are the recursive reference
 //! implementation; run over [`crate::sym::Sym`] they trace an expression
 //! graph that is simplified and emitted as Rust. The trait asks only for
-//! arithmetic, `sin`, `cos`, `sqrt` and constants, so a symbol type can
+//! arithmetic, `sin`, `cos` and constants, so a symbol type can
 //! implement it (nalgebra's `RealField` would demand comparisons a symbol
 //! cannot answer).
 
@@ -23,8 +23,6 @@ pub trait Scalar:
     fn sin(&self) -> Self;
     /// Cosine (argument in radians).
     fn cos(&self) -> Self;
-    /// Square root.
-    fn sqrt(&self) -> Self;
 
     /// `0`.
     fn zero() -> Self {
@@ -45,9 +43,6 @@ impl Scalar for f64 {
     }
     fn cos(&self) -> Self {
         f64::cos(*self)
-    }
-    fn sqrt(&self) -> Self {
-        f64::sqrt(*self)
     }
 }
 

@@ -45,8 +45,6 @@ pub enum Node {
     Sin(Id),
     /// `cos a`.
     Cos(Id),
-    /// `√a`.
-    Sqrt(Id),
 }
 
 impl Node {
@@ -62,7 +60,7 @@ impl Node {
         let (a, b) = match *self {
             Node::Const(_) | Node::Input { .. } => (None, None),
             Node::Add(a, b) | Node::Sub(a, b) | Node::Mul(a, b) | Node::Div(a, b) => (Some(a), Some(b)),
-            Node::Neg(a) | Node::Sin(a) | Node::Cos(a) | Node::Sqrt(a) => (Some(a), None),
+            Node::Neg(a) | Node::Sin(a) | Node::Cos(a) => (Some(a), None),
         };
         a.into_iter().chain(b)
     }
@@ -262,10 +260,6 @@ impl Graph {
                 Neg(x) => self.add_node(Cos(x)),
                 _ => self.intern(Cos(a)),
             },
-            Sqrt(a) => match k(self, a) {
-                Some(x) => self.constant_node(x.sqrt()),
-                None => self.intern(Sqrt(a)),
-            },
             Const(_) | Input { .. } => self.intern(node),
         }
     }
@@ -311,7 +305,6 @@ impl Graph {
                 Node::Neg(a) => -x(a),
                 Node::Sin(a) => x(a).sin(),
                 Node::Cos(a) => x(a).cos(),
-                Node::Sqrt(a) => x(a).sqrt(),
             };
             v.push(value);
         }
@@ -345,7 +338,6 @@ impl Graph {
                 Node::Mul(..) => ops.mul += 1,
                 Node::Div(..) => ops.div += 1,
                 Node::Neg(..) => ops.neg += 1,
-                Node::Sqrt(..) => ops.sqrt += 1,
                 Node::Sin(a) | Node::Cos(a) => {
                     if !trig_args.contains(&a) {
                         trig_args.push(a);
@@ -371,25 +363,27 @@ pub struct OpCount {
     pub neg: usize,
     /// Divisions.
     pub div: usize,
-    /// Square roots.
-    pub sqrt: usize,
     /// Sine/cosine pairs (or lone sines or cosines).
     pub sin_cos: usize,
 }
 
 impl OpCount {
-    /// All arithmetic operations: add + mul + neg + div + sqrt.
+    /// All arithmetic operations: add + mul + neg + div.
     pub fn arithmetic(&self) -> usize {
-        self.add + self.mul + self.neg + self.div + self.sqrt
+        self.add + self.mul + self.neg + self.div
     }
 }
 
+/// `64 mul, 34 add, 4 neg, 0 div, 0 sqrt, 6 sin_cos`. No recursion takes
+/// a square root, so the `0 sqrt` column is constant text: it is kept so
+/// that the headers and doc comments of generated files (and the checked-in
+/// snapshot) stay byte-identical; dropping it is a deliberate output change.
 impl std::fmt::Display for OpCount {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         write!(
             f,
-            "{} mul, {} add, {} neg, {} div, {} sqrt, {} sin_cos",
-            self.mul, self.add, self.neg, self.div, self.sqrt, self.sin_cos
+            "{} mul, {} add, {} neg, {} div, 0 sqrt, {} sin_cos",
+            self.mul, self.add, self.neg, self.div, self.sin_cos
         )
     }
 }
@@ -486,16 +480,13 @@ impl Scalar for Sym {
     fn cos(&self) -> Self {
         self.clone().unary(|a| exact_sin_cos(a).1, Node::Cos)
     }
-    fn sqrt(&self) -> Self {
-        self.clone().unary(f64::sqrt, Node::Sqrt)
-    }
 }
 
 /// Parses a tiny s-expression language into `graph` through the
 /// simplifying constructors: numbers, symbols (`x`, `y`, `z`, … become
 /// inputs of argument 0, numbered in order of first use within `names`),
 /// and `(+ a b)`, `(- a b)`, `(* a b)`, `(/ a b)`, `(neg a)`, `(sin a)`,
-/// `(cos a)`, `(sqrt a)`. Used to state simplification rules as one-line
+/// `(cos a)`. Used to state simplification rules as one-line
 /// tests: `"(* x 1)" => "x"`.
 pub fn parse_sexpr(graph: &mut Graph, names: &mut Vec<String>, src: &str) -> Result<Id, String> {
     let tokens: Vec<String> =
@@ -539,7 +530,6 @@ fn parse_tokens(g: &mut Graph, names: &mut Vec<String>, t: &[String], pos: &mut 
         ("neg", [a]) => Node::Neg(*a),
         ("sin", [a]) => Node::Sin(*a),
         ("cos", [a]) => Node::Cos(*a),
-        ("sqrt", [a]) => Node::Sqrt(*a),
         _ => return Err(format!("unknown form `({op} …)` with {} arguments", args.len())),
     };
     Ok(g.add_node(node))
@@ -599,7 +589,6 @@ mod tests {
         cos_minus_half_pi: "(cos -1.5707963267948966)" => "0",
         sin_neg: "(sin (neg x))" => "(neg (sin x))",
         cos_neg: "(cos (neg x))" => "(cos x)",
-        sqrt_const: "(sqrt 16)" => "4",
         collect_terms: "(+ (* 2 x) (* 3 x))" => "(* 5 x)",
         collect_terms_sub: "(- (* 2 x) (* 3 x))" => "(* -1 x)",
         negative_factor_add: "(+ x (* -2 y))" => "(- x (* 2 y))",
@@ -623,11 +612,11 @@ mod tests {
     fn eval_and_op_count() {
         let mut g = Graph::new();
         let mut names = Vec::new();
-        let e = parse_sexpr(&mut g, &mut names, "(+ (* (sin x) (cos x)) (/ y (sqrt x)))").unwrap();
+        let e = parse_sexpr(&mut g, &mut names, "(+ (* (sin x) (cos x)) (/ y (neg x)))").unwrap();
         let v = g.eval(&[&[0.7, 2.0]]);
-        let want = 0.7f64.sin() * 0.7f64.cos() + 2.0 / 0.7f64.sqrt();
+        let want = 0.7f64.sin() * 0.7f64.cos() + 2.0 / -0.7;
         assert!((v[e.0 as usize] - want).abs() < 1e-15);
         let ops = g.op_count(&[e]);
-        assert_eq!(ops, OpCount { add: 1, mul: 1, neg: 0, div: 1, sqrt: 1, sin_cos: 1 });
+        assert_eq!(ops, OpCount { add: 1, mul: 1, neg: 1, div: 1, sin_cos: 1 });
     }
 }
