@@ -33,10 +33,7 @@ pub struct Report {
 #[derive(Debug, thiserror::Error)]
 pub enum GenerateError {
     /// A `--functions` name is not one kanegen generates.
-    #[error(
-        "--functions: unknown function `{0}` (expected forward_kinematics, jacobian, torques, gravity, \
-         mass_matrix, bias, forward_dynamics or kane_torques)"
-    )]
+    #[error("--functions: unknown function `{0}` (expected {expected})", expected = function_names())]
     UnknownFunction(String),
     /// A `--lock` argument is not `JOINT=VALUE`.
     #[error("--lock `{0}`: expected JOINT=VALUE, e.g. --lock finger=0.02 or --lock wrist=pi/2")]
@@ -52,6 +49,17 @@ pub enum GenerateError {
         /// The cause.
         source: std::io::Error,
     },
+}
+
+/// The names of every function kanegen generates, read from its table:
+/// `forward_kinematics, jacobian, … or kane_torques`.
+pub fn function_names() -> String {
+    let names: Vec<&str> = Function::EVERY.iter().map(|f| f.name()).collect();
+    match names.split_last() {
+        Some((last, [])) => (*last).to_string(),
+        Some((last, rest)) => format!("{} or {last}", rest.join(", ")),
+        None => String::new(),
+    }
 }
 
 /// Parses `JOINT=VALUE`.
@@ -122,4 +130,18 @@ pub fn summary(report: &Report, robot: &Path) -> String {
         s.push_str(&format!("  {:<20} {ops}\n", f.name()));
     }
     s
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn unknown_function_lists_every_function_from_the_table() {
+        assert_eq!(
+            GenerateError::UnknownFunction("inverse".into()).to_string(),
+            "--functions: unknown function `inverse` (expected forward_kinematics, jacobian, torques, gravity, \
+             mass_matrix, bias, forward_dynamics or kane_torques)"
+        );
+    }
 }

@@ -4,7 +4,7 @@
 
 use crate::error::Error;
 use crate::linalg::V6;
-use kanegen_codegen::{algo, Config, MultiBody, Robot};
+use kanegen_codegen::{algo, Config, Function, MultiBody, Robot};
 use std::f64::consts::{FRAC_PI_2, FRAC_PI_4, PI};
 use std::fmt::Write as _;
 use ur10_generated as ur10;
@@ -38,28 +38,34 @@ fn rel(a: &[f64], b: &[f64]) -> f64 {
 /// [−2, 2) rad/s, q̈ ∈ [−5, 5) rad/s², τ ∈ [−50, 50) N·m.
 pub fn deviations(mb: &MultiBody, states: usize, seed: u64) -> Vec<(&'static str, f64)> {
     let mut rng = SplitMix64::new(seed);
-    let mut worst = [0.0_f64; 7];
+    let mut worst = Function::ALL.map(|f| (f.name(), 0.0_f64));
     for _ in 0..states {
         let (q, qd, qdd, tau) = (rng.vec6(PI), rng.vec6(2.0), rng.vec6(5.0), rng.vec6(50.0));
         let flat = |m: &[[f64; 6]; 6]| m.iter().flatten().copied().collect::<Vec<f64>>();
         let d = [
-            rel(
-                &ur10::forward_kinematics(&q).iter().flatten().copied().collect::<Vec<_>>(),
-                &algo::forward_kinematics(mb, &q[..]).iter().flatten().copied().collect::<Vec<_>>(),
+            (
+                Function::ForwardKinematics,
+                rel(
+                    &ur10::forward_kinematics(&q).iter().flatten().copied().collect::<Vec<_>>(),
+                    &algo::forward_kinematics(mb, &q[..]).iter().flatten().copied().collect::<Vec<_>>(),
+                ),
             ),
-            rel(&flat(&ur10::jacobian(&q)), &algo::jacobian(mb, &q[..]).concat()),
-            rel(&ur10::torques(&q, &qd, &qdd), &algo::rnea(mb, &q[..], &qd[..], &qdd[..])),
-            rel(&ur10::gravity(&q), &algo::gravity(mb, &q[..])),
-            rel(&flat(&ur10::mass_matrix(&q)), &algo::mass_matrix(mb, &q[..]).concat()),
-            rel(&ur10::bias(&q, &qd), &algo::bias(mb, &q[..], &qd[..])),
-            rel(&ur10::forward_dynamics(&q, &qd, &tau), &algo::forward_dynamics(mb, &q[..], &qd[..], &tau[..])),
+            (Function::Jacobian, rel(&flat(&ur10::jacobian(&q)), &algo::jacobian(mb, &q[..]).concat())),
+            (Function::Torques, rel(&ur10::torques(&q, &qd, &qdd), &algo::rnea(mb, &q[..], &qd[..], &qdd[..]))),
+            (Function::Gravity, rel(&ur10::gravity(&q), &algo::gravity(mb, &q[..]))),
+            (Function::MassMatrix, rel(&flat(&ur10::mass_matrix(&q)), &algo::mass_matrix(mb, &q[..]).concat())),
+            (Function::Bias, rel(&ur10::bias(&q, &qd), &algo::bias(mb, &q[..], &qd[..]))),
+            (
+                Function::ForwardDynamics,
+                rel(&ur10::forward_dynamics(&q, &qd, &tau), &algo::forward_dynamics(mb, &q[..], &qd[..], &tau[..])),
+            ),
         ];
-        for (w, v) in worst.iter_mut().zip(d) {
+        for ((name, w), (f, v)) in worst.iter_mut().zip(d) {
+            debug_assert_eq!(*name, f.name(), "deviations are listed in the order of Function::ALL");
             *w = w.max(v);
         }
     }
-    let names = ["forward_kinematics", "jacobian", "torques", "gravity", "mass_matrix", "bias", "forward_dynamics"];
-    names.into_iter().zip(worst).collect()
+    worst.to_vec()
 }
 
 /// The text `kanegen summary` prints.

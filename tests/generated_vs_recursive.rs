@@ -93,7 +93,7 @@ fn kane_equals_newton_euler() {
 fn symbolic_graph_evaluates_to_reference() {
     let mb = ur10();
     let mut rng = Rng::new(5);
-    let traced: Vec<_> = Function::ALL.iter().chain(&[Function::KaneTorques]).map(|f| trace::trace(&mb, *f)).collect();
+    let traced: Vec<_> = Function::EVERY.iter().map(|f| trace::trace(&mb, *f)).collect();
     for _ in 0..500 {
         let (q, qd, qdd) = state(&mut rng);
         for t in &traced {

@@ -1,102 +1,19 @@
 //! Stage 1 of the pipeline: run a recursion of [`crate::algo`] over
-//! [`Sym`] inputs and record the expression graph of its outputs.
+//! [`Sym`] inputs and record the expression graph of its outputs (stage 2,
+//! simplification, happens in [`crate::sym`] as each node is inserted).
+//!
+//! Every generated function is described once, by one row of the
+//! `functions!` table below: its Rust name, its arguments, its output shape
+//! as a function of the degrees of freedom, its doc comment (equation and
+//! units), the recursion to trace, and whether it is in the default set.
+//! [`Function`], [`SPECS`], [`Function::ALL`] and [`Function::EVERY`] are
+//! all derived from that one declaration, so a new function costs one row.
 
 use crate::algo;
-use crate::model::MultiBody;
 use crate::sym::{Graph, Id, OpCount, Sym};
+use crate::MultiBody;
 use std::cell::RefCell;
 use std::rc::Rc;
-
-/// The functions kanegen generates.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
-pub enum Function {
-    /// `forward_kinematics(q) -> [[T; 4]; 4]`: base → tip, row-major.
-    ForwardKinematics,
-    /// `jacobian(q) -> [[T; N]; 6]`: rows `[v; ω]`, tip origin, base axes.
-    Jacobian,
-    /// `torques(q, qd, qdd) -> [T; N]`: inverse dynamics.
-    Torques,
-    /// `gravity(q) -> [T; N]`.
-    Gravity,
-    /// `mass_matrix(q) -> [[T; N]; N]`.
-    MassMatrix,
-    /// `bias(q, qd) -> [T; N]`: `C(q, q̇) q̇ + g(q)`.
-    Bias,
-    /// `forward_dynamics(q, qd, tau) -> [T; N]`.
-    ForwardDynamics,
-    /// `kane_torques(q, qd, qdd) -> [T; N]`: inverse dynamics by Kane's
-    /// method (not emitted by default; for comparison).
-    KaneTorques,
-}
-
-impl Function {
-    /// The seven functions every generated module has, in emission order.
-    pub const ALL: [Function; 7] = [
-        Function::ForwardKinematics,
-        Function::Jacobian,
-        Function::Torques,
-        Function::Gravity,
-        Function::MassMatrix,
-        Function::Bias,
-        Function::ForwardDynamics,
-    ];
-
-    /// The Rust name of the function.
-    pub fn name(self) -> &'static str {
-        match self {
-            Function::ForwardKinematics => "forward_kinematics",
-            Function::Jacobian => "jacobian",
-            Function::Torques => "torques",
-            Function::Gravity => "gravity",
-            Function::MassMatrix => "mass_matrix",
-            Function::Bias => "bias",
-            Function::ForwardDynamics => "forward_dynamics",
-            Function::KaneTorques => "kane_torques",
-        }
-    }
-
-    /// The function with this Rust name (`"torques"`, `"mass_matrix"`, …).
-    pub fn from_name(name: &str) -> Option<Function> {
-        Function::ALL.into_iter().chain([Function::KaneTorques]).find(|f| f.name() == name)
-    }
-
-    /// The argument names, each a vector of N joint values.
-    pub fn args(self) -> &'static [&'static str] {
-        match self {
-            Function::ForwardKinematics | Function::Jacobian | Function::Gravity | Function::MassMatrix => &["q"],
-            Function::Bias => &["q", "qd"],
-            Function::Torques | Function::KaneTorques => &["q", "qd", "qdd"],
-            Function::ForwardDynamics => &["q", "qd", "tau"],
-        }
-    }
-
-    /// A one-paragraph doc comment: what it computes, the equation, units.
-    pub fn doc(self) -> &'static str {
-        match self {
-            Function::ForwardKinematics => {
-                "Forward kinematics: the pose of the tip frame in the base frame, `⁰T_tip(q) = ⁰T_1 ⋯`, \
-                 as a row-major homogeneous matrix (rotation; translation in m). `q` in rad (m for prismatic joints)."
-            }
-            Function::Jacobian => {
-                "Geometric Jacobian of the tip: rows `[v; ω]` (m/s, rad/s per unit joint rate), origin at the tip, \
-                 base-frame axes; column j is `[z_j × (p_tip − o_j); z_j]` for a revolute joint, `[z_j; 0]` for a prismatic one."
-            }
-            Function::Torques | Function::KaneTorques => {
-                "Inverse dynamics: the joint torques `τ = M(q) q̈ + C(q, q̇) q̇ + g(q)` (N·m; N for prismatic joints) \
-                 that produce accelerations `qdd` (rad/s²) at positions `q` (rad) and velocities `qd` (rad/s)."
-            }
-            Function::Gravity => "Gravity torques `g(q) = τ(q, 0, 0)` (N·m): what holds the arm still at `q` (rad).",
-            Function::MassMatrix => {
-                "The joint-space mass matrix `M(q)` (kg·m²), symmetric positive definite: kinetic energy is `½ q̇ᵀ M q̇`."
-            }
-            Function::Bias => "The bias torques `b(q, q̇) = C(q, q̇) q̇ + g(q) = τ(q, q̇, 0)` (N·m).",
-            Function::ForwardDynamics => {
-                "Forward dynamics: the joint accelerations `q̈ = M(q)⁻¹ (τ − b(q, q̇))` (rad/s²), by a flat, \
-                 pivot-free LDLᵀ solve of `M q̈ = τ − b`."
-            }
-        }
-    }
-}
 
 /// How a function's outputs are laid out.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -105,6 +22,235 @@ pub enum Shape {
     Vector(usize),
     /// `[[T; cols]; rows]`, row-major.
     Matrix(usize, usize),
+}
+
+impl Shape {
+    /// The number of scalar outputs.
+    pub fn len(self) -> usize {
+        match self {
+            Shape::Vector(n) => n,
+            Shape::Matrix(rows, cols) => rows * cols,
+        }
+    }
+
+    /// Whether there are no outputs.
+    pub fn is_empty(self) -> bool {
+        self.len() == 0
+    }
+}
+
+/// A recursion of [`crate::algo`] run over symbols: the robot and one
+/// slice of `N` symbols per argument (in the order of [`Spec::args`]) in,
+/// the outputs out, row-major.
+pub type Recursion = fn(&MultiBody, &[&[Sym]]) -> Vec<Sym>;
+
+/// Everything kanegen knows about one generated function: one row of the table.
+#[derive(Clone, Copy, Debug)]
+pub struct Spec {
+    /// The function this row describes.
+    pub function: Function,
+    /// The Rust name of the generated function (`"torques"`, …).
+    pub name: &'static str,
+    /// The argument names, each a vector of `N` joint values.
+    pub args: &'static [&'static str],
+    /// The output layout for `N` degrees of freedom.
+    pub shape: fn(usize) -> Shape,
+    /// A one-paragraph doc comment: what it computes, the equation, units.
+    pub doc: &'static str,
+    /// The recursion traced to build it.
+    pub recursion: Recursion,
+    /// Whether it is in the default set, [`Function::ALL`].
+    pub default: bool,
+}
+
+/// Defines [`Function`] and [`SPECS`] from one row per function.
+macro_rules! functions {
+    ($(
+        $variant:ident {
+            name: $name:literal,
+            args: [$($arg:ident),+],
+            shape: $shape:expr,
+            default: $default:literal,
+            recursion: $recursion:expr,
+            doc: $doc:literal $(,)?
+        }
+    )*) => {
+        /// The functions kanegen generates, one per row of [`SPECS`].
+        #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+        pub enum Function {
+            $(
+                #[doc = concat!("`", $name, "(", stringify!($($arg),+), ")`: ", $doc)]
+                #[doc = ""]
+                #[doc = concat!("In the default set [`Function::ALL`]: `", stringify!($default), "`.")]
+                $variant,
+            )*
+        }
+
+        const TABLE: [Spec; [$(stringify!($variant)),*].len()] = [$(
+            Spec {
+                function: Function::$variant,
+                name: $name,
+                args: &[$(stringify!($arg)),+],
+                shape: $shape,
+                doc: $doc,
+                recursion: $recursion,
+                default: $default,
+            },
+        )*];
+    };
+}
+
+/// The outputs of a matrix-valued recursion, row-major.
+fn flat<R: IntoIterator<Item = Sym>>(rows: impl IntoIterator<Item = R>) -> Vec<Sym> {
+    rows.into_iter().flatten().collect()
+}
+
+functions! {
+    ForwardKinematics {
+        name: "forward_kinematics",
+        args: [q],
+        shape: |_| Shape::Matrix(4, 4),
+        default: true,
+        recursion: |mb, a| flat(algo::forward_kinematics(mb, a[0])),
+        doc: "Forward kinematics: the pose of the tip frame in the base frame, `⁰T_tip(q) = ⁰T_1 ⋯`, \
+              as a row-major homogeneous matrix (rotation; translation in m). `q` in rad (m for prismatic joints).",
+    }
+    Jacobian {
+        name: "jacobian",
+        args: [q],
+        shape: |n| Shape::Matrix(6, n),
+        default: true,
+        recursion: |mb, a| flat(algo::jacobian(mb, a[0])),
+        doc: "Geometric Jacobian of the tip: rows `[v; ω]` (m/s, rad/s per unit joint rate), origin at the tip, \
+              base-frame axes; column j is `[z_j × (p_tip − o_j); z_j]` for a revolute joint, `[z_j; 0]` for a prismatic one.",
+    }
+    Torques {
+        name: "torques",
+        args: [q, qd, qdd],
+        shape: Shape::Vector,
+        default: true,
+        recursion: |mb, a| algo::rnea(mb, a[0], a[1], a[2]),
+        doc: "Inverse dynamics: the joint torques `τ = M(q) q̈ + C(q, q̇) q̇ + g(q)` (N·m; N for prismatic joints) \
+              that produce accelerations `qdd` (rad/s²) at positions `q` (rad) and velocities `qd` (rad/s).",
+    }
+    Gravity {
+        name: "gravity",
+        args: [q],
+        shape: Shape::Vector,
+        default: true,
+        recursion: |mb, a| algo::gravity(mb, a[0]),
+        doc: "Gravity torques `g(q) = τ(q, 0, 0)` (N·m): what holds the arm still at `q` (rad).",
+    }
+    MassMatrix {
+        name: "mass_matrix",
+        args: [q],
+        shape: |n| Shape::Matrix(n, n),
+        default: true,
+        recursion: |mb, a| flat(algo::mass_matrix(mb, a[0])),
+        doc: "The joint-space mass matrix `M(q)` (kg·m²), symmetric positive definite: kinetic energy is `½ q̇ᵀ M q̇`.",
+    }
+    Bias {
+        name: "bias",
+        args: [q, qd],
+        shape: Shape::Vector,
+        default: true,
+        recursion: |mb, a| algo::bias(mb, a[0], a[1]),
+        doc: "The bias torques `b(q, q̇) = C(q, q̇) q̇ + g(q) = τ(q, q̇, 0)` (N·m).",
+    }
+    ForwardDynamics {
+        name: "forward_dynamics",
+        args: [q, qd, tau],
+        shape: Shape::Vector,
+        default: true,
+        recursion: |mb, a| algo::forward_dynamics(mb, a[0], a[1], a[2]),
+        doc: "Forward dynamics: the joint accelerations `q̈ = M(q)⁻¹ (τ − b(q, q̇))` (rad/s²), by a flat, \
+              pivot-free LDLᵀ solve of `M q̈ = τ − b`.",
+    }
+    KaneTorques {
+        name: "kane_torques",
+        args: [q, qd, qdd],
+        shape: Shape::Vector,
+        default: false,
+        recursion: |mb, a| algo::kane(mb, a[0], a[1], a[2]),
+        doc: "Inverse dynamics: the joint torques `τ = M(q) q̈ + C(q, q̇) q̇ + g(q)` (N·m; N for prismatic joints) \
+              that produce accelerations `qdd` (rad/s²) at positions `q` (rad) and velocities `qd` (rad/s).",
+    }
+}
+
+/// The description of every function, in the order of [`Function`]'s
+/// variants (`SPECS[f as usize].function == f`).
+pub static SPECS: [Spec; TABLE.len()] = TABLE;
+
+/// How many functions are in the default set.
+const DEFAULTS: usize = {
+    let (mut i, mut k) = (0, 0);
+    while i < TABLE.len() {
+        if TABLE[i].default {
+            k += 1;
+        }
+        i += 1;
+    }
+    k
+};
+
+/// The functions of the table, in table order: all of them, or only the defaults.
+const fn select<const N: usize>(only_defaults: bool) -> [Function; N] {
+    let mut out = [TABLE[0].function; N];
+    let (mut i, mut k) = (0, 0);
+    while i < TABLE.len() {
+        if TABLE[i].default || !only_defaults {
+            out[k] = TABLE[i].function;
+            k += 1;
+        }
+        i += 1;
+    }
+    out
+}
+
+impl Function {
+    /// The seven functions every generated module has, in emission order
+    /// (the rows of the table in its default set).
+    pub const ALL: [Function; DEFAULTS] = select(true);
+
+    /// Every function kanegen can generate, the defaults first, then the
+    /// ones generated only on request (`kane_torques`).
+    pub const EVERY: [Function; TABLE.len()] = select(false);
+
+    /// This function's row of the table.
+    pub fn spec(self) -> &'static Spec {
+        &SPECS[self as usize]
+    }
+
+    /// The Rust name of the function.
+    pub fn name(self) -> &'static str {
+        self.spec().name
+    }
+
+    /// The function with this Rust name (`"torques"`, `"mass_matrix"`, …).
+    pub fn from_name(name: &str) -> Option<Function> {
+        SPECS.iter().find(|s| s.name == name).map(|s| s.function)
+    }
+
+    /// The argument names, each a vector of N joint values.
+    pub fn args(self) -> &'static [&'static str] {
+        self.spec().args
+    }
+
+    /// A one-paragraph doc comment: what it computes, the equation, units.
+    pub fn doc(self) -> &'static str {
+        self.spec().doc
+    }
+
+    /// The output layout for `dof` degrees of freedom.
+    pub fn shape(self, dof: usize) -> Shape {
+        (self.spec().shape)(dof)
+    }
+}
+
+impl std::fmt::Display for Function {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.name())
+    }
 }
 
 /// One function traced into a graph.
@@ -138,28 +284,57 @@ impl Traced {
 
 /// Runs `function`'s recursion over symbols.
 pub fn trace(mb: &MultiBody, function: Function) -> Traced {
+    let spec = function.spec();
     let n = mb.dof();
     let g = Rc::new(RefCell::new(Graph::new()));
     let args: Vec<Vec<Sym>> =
-        (0..function.args().len()).map(|arg| (0..n).map(|i| Sym::input(&g, arg as u16, i as u16)).collect()).collect();
-    let a = |k: usize| args[k].as_slice();
-    let (values, shape): (Vec<Sym>, Shape) = match function {
-        Function::ForwardKinematics => {
-            (algo::forward_kinematics(mb, a(0)).into_iter().flatten().collect(), Shape::Matrix(4, 4))
-        }
-        Function::Jacobian => (algo::jacobian(mb, a(0)).into_iter().flatten().collect(), Shape::Matrix(6, n)),
-        Function::Torques => (algo::rnea(mb, a(0), a(1), a(2)), Shape::Vector(n)),
-        Function::KaneTorques => (algo::kane(mb, a(0), a(1), a(2)), Shape::Vector(n)),
-        Function::Gravity => (algo::gravity(mb, a(0)), Shape::Vector(n)),
-        Function::MassMatrix => (algo::mass_matrix(mb, a(0)).into_iter().flatten().collect(), Shape::Matrix(n, n)),
-        Function::Bias => (algo::bias(mb, a(0), a(1)), Shape::Vector(n)),
-        Function::ForwardDynamics => (algo::forward_dynamics(mb, a(0), a(1), a(2)), Shape::Vector(n)),
-    };
+        (0..spec.args.len()).map(|arg| (0..n).map(|i| Sym::input(&g, arg as u16, i as u16)).collect()).collect();
+    let slices: Vec<&[Sym]> = args.iter().map(Vec::as_slice).collect();
+    let values = (spec.recursion)(mb, &slices);
+    let shape = (spec.shape)(n);
+    debug_assert_eq!(values.len(), shape.len(), "{}: outputs do not fill its shape", spec.name);
     let outputs = values.iter().map(|v| v.id_in(&g)).collect();
     drop(values);
+    drop(slices);
     drop(args);
     // Every symbol is dropped, so the graph has one owner left; clone it
     // otherwise rather than panic.
     let graph = Rc::try_unwrap(g).map_or_else(|g| g.borrow().clone(), RefCell::into_inner);
     Traced { function, graph, outputs, shape, dof: n }
+}
+
+/// Traces each of `functions`, in order.
+pub fn trace_all(mb: &MultiBody, functions: &[Function]) -> Vec<Traced> {
+    functions.iter().map(|f| trace(mb, *f)).collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_function_is_described_once() {
+        for (i, spec) in SPECS.iter().enumerate() {
+            assert_eq!(spec.function as usize, i, "{}: row out of order", spec.name);
+            assert_eq!(Function::from_name(spec.name), Some(spec.function));
+            assert_eq!(spec.function.to_string(), spec.name);
+        }
+        let names: Vec<&str> = Function::ALL.iter().map(|f| f.name()).collect();
+        let defaults =
+            ["forward_kinematics", "jacobian", "torques", "gravity", "mass_matrix", "bias", "forward_dynamics"];
+        assert_eq!(names, defaults);
+        assert_eq!(Function::EVERY[..7], Function::ALL);
+        assert_eq!(Function::EVERY[7..], [Function::KaneTorques]);
+        assert_eq!(Function::from_name("inverse"), None);
+    }
+
+    #[test]
+    fn every_recursion_fills_its_shape() {
+        let mb = crate::Robot::ur10().multibody().unwrap();
+        for f in Function::EVERY {
+            let t = trace(&mb, f);
+            assert_eq!(t.outputs.len(), f.shape(6).len(), "{f}");
+            assert_eq!(t.shape, f.shape(6));
+        }
+    }
 }
