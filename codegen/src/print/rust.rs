@@ -1,0 +1,385 @@
+//! Stage 4 for Rust: print each [`Schedule`] as a flat, branch-free
+//! `pub fn` with `quote!` (bindings as `let`, the outputs as an array
+//! literal), add the private helpers the functions call, lay out the module
+//! (`pub mod f32`, an optional wrapping module, the `@generated` header),
+//! and stage 5: [`format`](fn@format) the tokens with `prettyplease`.
+//!
+//! Expressions get the fewest parentheses that keep their meaning *and*
+//! their floating-point evaluation order: `a − (b − c)` and `a + (b + c)`
+//! keep theirs, since IEEE 754 sums are not associative.
+
+use crate::schedule::{Name, Needs, Schedule, Step};
+use crate::sym::{Graph, Id, Node, OpCount};
+use crate::trace::Shape;
+use crate::Function;
+use proc_macro2::{Ident, Literal, TokenStream};
+use quote::{format_ident, quote};
+
+/// The floating-point type of a generated module.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Precision {
+    /// `f64`.
+    F64,
+    /// `f32`, for single-precision FPUs.
+    F32,
+}
+
+impl Precision {
+    fn ty(self) -> TokenStream {
+        match self {
+            Precision::F64 => quote!(f64),
+            Precision::F32 => quote!(f32),
+        }
+    }
+
+    /// A literal that round-trips: the shortest decimal that reads back
+    /// as the same `f64` (or the same `f32` after rounding).
+    pub fn literal_tokens(self, v: f64) -> TokenStream {
+        let ty = self.ty();
+        let (finite, negative) = match self {
+            Precision::F64 => (v.is_finite(), v.is_sign_negative()),
+            Precision::F32 => ((v as f32).is_finite(), (v as f32).is_sign_negative()),
+        };
+        if !finite {
+            return if v.is_nan() {
+                quote!(<#ty>::NAN)
+            } else if negative {
+                quote!(<#ty>::NEG_INFINITY)
+            } else {
+                quote!(<#ty>::INFINITY)
+            };
+        }
+        let lit = match self {
+            Precision::F64 => Literal::f64_unsuffixed(v.abs()),
+            Precision::F32 => Literal::f32_unsuffixed((v as f32).abs()),
+        };
+        if negative && v != 0.0 {
+            quote!(-#lit)
+        } else {
+            quote!(#lit)
+        }
+    }
+}
+
+/// How generated code computes `sin` and `cos`.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum MathBackend {
+    /// `std`'s methods when the including crate's feature of this name is
+    /// on, `libm` otherwise (for `no_std` targets). The crate must depend
+    /// on `libm`.
+    StdFeature(String),
+    /// Always `std`'s methods.
+    Std,
+    /// Always `libm` (the crate must depend on `libm`).
+    Libm,
+}
+
+/// Precedence of a printed expression, for minimal parentheses.
+#[derive(Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
+enum Prec {
+    Sum = 1,
+    Product = 2,
+    Unary = 3,
+    Atom = 4,
+}
+
+/// Renders nodes as Rust expressions: a bound node by its name, any other
+/// node inlined.
+struct ExprRenderer<'a> {
+    graph: &'a Graph,
+    prec: Precision,
+    args: Vec<Ident>,
+    names: Vec<Option<Ident>>,
+}
+
+impl<'a> ExprRenderer<'a> {
+    fn new(graph: &'a Graph, prec: Precision, args: &[&str], names: &[Option<Name>]) -> Self {
+        let args = args.iter().map(|a| format_ident!("{}", a)).collect();
+        let names = names.iter().map(|n| n.map(|n| format_ident!("{}", n.to_string()))).collect();
+        ExprRenderer { graph, prec, args, names }
+    }
+
+    /// The name bound to `id`.
+    fn name(&self, id: Id) -> Option<&Ident> {
+        self.names[id.0 as usize].as_ref()
+    }
+
+    /// The expression computing `id` (its name, if bound), and its precedence.
+    fn expr(&self, id: Id) -> (TokenStream, Prec) {
+        match self.name(id) {
+            Some(name) => (quote!(#name), Prec::Atom),
+            None => self.definition(id),
+        }
+    }
+
+    /// The expression computing `id` from its children, and its precedence.
+    fn definition(&self, id: Id) -> (TokenStream, Prec) {
+        let paren = |(t, p): (TokenStream, Prec), min: Prec| if p < min { quote!((#t)) } else { t };
+        let bin = |a: Id, b: Id, op: TokenStream, p: Prec| {
+            let l = paren(self.expr(a), p);
+            // The right operand keeps its own grouping at equal precedence:
+            // floating-point `a − (b − c)` and `a + (b + c)` are not `a − b − c`.
+            let r = match self.expr(b) {
+                (t, q) if q <= p => quote!((#t)),
+                (t, _) => t,
+            };
+            (quote!(#l #op #r), p)
+        };
+        match self.graph.node(id) {
+            Node::Const(bits) => {
+                let v = f64::from_bits(bits);
+                let p = if v.is_sign_negative() && v != 0.0 { Prec::Unary } else { Prec::Atom };
+                (self.prec.literal_tokens(v), p)
+            }
+            Node::Input { arg, index } => {
+                let a = &self.args[arg as usize];
+                let i = Literal::usize_unsuffixed(index as usize);
+                (quote!(#a[#i]), Prec::Atom)
+            }
+            Node::Add(a, b) => bin(a, b, quote!(+), Prec::Sum),
+            Node::Sub(a, b) => bin(a, b, quote!(-), Prec::Sum),
+            Node::Mul(a, b) => bin(a, b, quote!(*), Prec::Product),
+            Node::Div(a, b) => bin(a, b, quote!(/), Prec::Product),
+            Node::Neg(a) => {
+                let t = match self.expr(a) {
+                    (t, Prec::Atom) => t,
+                    (t, _) => quote!((#t)),
+                };
+                (quote!(-#t), Prec::Unary)
+            }
+            // Bound by their `sin_cos` let; reached only for a lone sin/cos.
+            Node::Sin(a) => {
+                let t = self.expr(a).0;
+                (quote!(sin_cos(#t).0), Prec::Atom)
+            }
+            Node::Cos(a) => {
+                let t = self.expr(a).0;
+                (quote!(sin_cos(#t).1), Prec::Atom)
+            }
+        }
+    }
+
+    /// One binding: `let x3 = …;` or `let (s1, c1) = sin_cos(q[0]);`.
+    fn step(&self, step: Step) -> TokenStream {
+        match step {
+            Step::Let(id) => {
+                let name = self.name(id);
+                let e = self.definition(id).0;
+                quote!(let #name = #e;)
+            }
+            Step::SinCos { arg, sin, cos } => {
+                let arg = self.expr(arg).0;
+                let bind = |id: Option<Id>| match id.and_then(|id| self.name(id)) {
+                    Some(name) => quote!(#name),
+                    None => quote!(_),
+                };
+                let (s, c) = (bind(sin), bind(cos));
+                quote!(let (#s, #c) = sin_cos(#arg);)
+            }
+        }
+    }
+}
+
+/// Prints one scheduled function as a `pub fn`.
+pub fn function(schedule: &Schedule, prec: Precision) -> TokenStream {
+    let traced = schedule.traced;
+    let f = traced.function;
+    let r = ExprRenderer::new(&traced.graph, prec, f.args(), &schedule.names);
+    let stmts = schedule.steps.iter().map(|s| r.step(*s));
+    let out: Vec<TokenStream> = traced.outputs.iter().map(|o| r.expr(*o).0).collect();
+    let ty = prec.ty();
+    let n = Literal::usize_unsuffixed(traced.dof);
+    let (ret_ty, ret) = match traced.shape {
+        Shape::Vector(len) => {
+            let len = Literal::usize_unsuffixed(len);
+            (quote!([#ty; #len]), quote!([#(#out),*]))
+        }
+        Shape::Matrix(rows, cols) => {
+            let rows_tokens: Vec<TokenStream> = out.chunks(cols.max(1)).map(|row| quote!([#(#row),*])).collect();
+            let (r, c) = (Literal::usize_unsuffixed(rows), Literal::usize_unsuffixed(cols));
+            (quote!([[#ty; #c]; #r]), quote!([#(#rows_tokens),*]))
+        }
+    };
+    let params = r.args.iter().map(|a| quote!(#a: &[#ty; #n]));
+    let name = format_ident!("{}", f.name());
+    let doc = format!(" {}", f.doc());
+    let cost = format!(" Cost: {} (kanegen op count, after simplification and sharing).", schedule.ops);
+    quote! {
+        #[doc = #doc]
+        #[doc = ""]
+        #[doc = #cost]
+        #[must_use]
+        #[inline]
+        #[allow(
+            clippy::approx_constant,
+            clippy::excessive_precision,
+            clippy::unreadable_literal,
+            clippy::too_many_lines,
+            clippy::many_single_char_names,
+            clippy::neg_multiply,
+            clippy::suboptimal_flops,
+            unused_variables
+        )]
+        pub fn #name(#(#params),*) -> #ret_ty {
+            #(#stmts)*
+            #ret
+        }
+    }
+}
+
+/// The private `sin_cos` helper a module's functions call, if they need it.
+pub fn helpers(needs: Needs, prec: Precision, math: &MathBackend) -> TokenStream {
+    let ty = prec.ty();
+    let libm_sc = match prec {
+        Precision::F64 => quote!(::libm::sincos),
+        Precision::F32 => quote!(::libm::sincosf),
+    };
+    let body = |std: TokenStream, libm: TokenStream| match math {
+        MathBackend::Std => std,
+        MathBackend::Libm => libm,
+        MathBackend::StdFeature(feature) => quote! {
+            #[cfg(feature = #feature)]
+            { #std }
+            #[cfg(not(feature = #feature))]
+            { #libm }
+        },
+    };
+    let mut out = TokenStream::new();
+    if needs.sin_cos {
+        let b = body(quote!(x.sin_cos()), quote!(#libm_sc(x)));
+        out.extend(quote! {
+            /// `(sin x, cos x)`, computed together.
+            #[inline(always)]
+            fn sin_cos(x: #ty) -> (#ty, #ty) { #b }
+        });
+    }
+    out
+}
+
+/// A module's helpers and functions for one precision.
+pub fn module_items(schedules: &[Schedule], prec: Precision, math: &MathBackend) -> TokenStream {
+    let needs = schedules.iter().fold(Needs::default(), |n, s| n | s.needs);
+    let mut out = helpers(needs, prec, math);
+    out.extend(schedules.iter().map(|s| function(s, prec)));
+    out
+}
+
+/// How a generated Rust file is laid out around its functions.
+#[derive(Clone, Copy, Debug)]
+pub struct Layout<'a> {
+    /// Also print `pub mod f32` with the same functions in single precision.
+    pub f32: bool,
+    /// How the functions compute `sin` and `cos`.
+    pub math: &'a MathBackend,
+    /// Wrap everything in `pub mod NAME { … }`.
+    pub module: Option<&'a str>,
+}
+
+/// The whole module: `constants` (already printed), the `f64` helpers and
+/// functions, then per `layout` `pub mod f32` and a wrapping module whose
+/// doc names `robot`.
+pub fn module(
+    robot: &str,
+    constants: TokenStream,
+    schedules: &[Schedule],
+    layout: Layout,
+) -> Result<TokenStream, syn::Error> {
+    let mut tokens = constants;
+    tokens.extend(module_items(schedules, Precision::F64, layout.math));
+    if layout.f32 {
+        let items = module_items(schedules, Precision::F32, layout.math);
+        tokens.extend(quote! {
+            /// The same functions in single precision, for microcontrollers
+            /// with a single-precision FPU.
+            pub mod f32 {
+                #items
+            }
+        });
+    }
+    if let Some(name) = layout.module {
+        let name = syn::parse_str::<syn::Ident>(name)?;
+        let doc = format!(" Kinematics and dynamics of `{robot}`, generated by kanegen.");
+        tokens = quote! {
+            #[doc = #doc]
+            pub mod #name {
+                #tokens
+            }
+        };
+    }
+    Ok(tokens)
+}
+
+/// The `@generated` header: the version, the robot, each function's cost.
+pub fn header(robot: &str, op_counts: &[(Function, OpCount)]) -> String {
+    let mut code = format!(
+        "// @generated by kanegen-codegen {} for robot `{robot}`. Do not edit by hand.\n//\n",
+        env!("CARGO_PKG_VERSION"),
+    );
+    code.push_str("// Operation counts (after simplification and common-subexpression sharing):\n");
+    for (f, ops) in op_counts {
+        code.push_str(&format!("//   {:<20} {ops}\n", f.name()));
+    }
+    code.push('\n');
+    code
+}
+
+/// Stage 5: formats tokens as a Rust file with `prettyplease`.
+pub fn format(tokens: TokenStream) -> Result<String, syn::Error> {
+    let file: syn::File = syn::parse2(tokens)?;
+    Ok(prettyplease::unparse(&file))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::sym::parse_sexpr;
+
+    /// Symbols `a`, `b`, `c`, … are `q[0]`, `q[1]`, `q[2]`, … in order of
+    /// first use; the expression is built through the simplifying
+    /// constructors, then printed with nothing bound.
+    fn prints_as(from: &str, rust: &str) {
+        let mut g = Graph::new();
+        let mut names = Vec::new();
+        let id = parse_sexpr(&mut g, &mut names, from).unwrap();
+        let r = ExprRenderer::new(&g, Precision::F64, &["q"], &vec![None; g.nodes().len()]);
+        let want: TokenStream = rust.parse().unwrap();
+        assert_eq!(r.expr(id).0.to_string(), want.to_string(), "`{from}` should print as `{rust}`");
+    }
+
+    macro_rules! rules {
+        ($($name:ident: $from:literal => $to:literal,)*) => {
+            $( #[test] fn $name() { prints_as($from, $to); } )*
+        };
+    }
+
+    rules! {
+        sub_of_sub_keeps_parens: "(- a (- b c))" => "q[0] - (q[1] - q[2])",
+        sub_then_sub_needs_none: "(- (- a b) c)" => "q[0] - q[1] - q[2]",
+        add_of_add_keeps_parens: "(+ a (+ b c))" => "q[0] + (q[1] + q[2])",
+        sub_of_add_keeps_parens: "(- a (+ b c))" => "q[0] - (q[1] + q[2])",
+        sum_times: "(* (+ a b) c)" => "(q[0] + q[1]) * q[2]",
+        times_sum: "(* a (- b c))" => "q[0] * (q[1] - q[2])",
+        product_plus_needs_none: "(+ (* a b) c)" => "q[0] * q[1] + q[2]",
+        product_of_product_keeps_parens: "(* a (* b c))" => "q[0] * (q[1] * q[2])",
+        div_of_product_keeps_parens: "(/ a (* b c))" => "q[0] / (q[1] * q[2])",
+        product_over_needs_none: "(/ (* a b) c)" => "q[0] * q[1] / q[2]",
+        neg_of_product: "(neg (* a b))" => "-(q[0] * q[1])",
+        neg_of_sum: "(neg (- a b))" => "-(q[0] - q[1])",
+        neg_of_input: "(neg a)" => "-q[0]",
+        negative_constant_factor: "(* -2 a)" => "-2.0 * q[0]",
+        negative_constant_subtrahend: "(- a -0.5)" => "q[0] - -0.5",
+        negative_constant_term: "(+ a -0.5)" => "-0.5 + q[0]",
+        constant: "(* 0.25 a)" => "0.25 * q[0]",
+        times_neg_is_neg_times: "(* a (neg b))" => "-(q[0] * q[1])",
+        lone_cos: "(cos a)" => "sin_cos(q[0]).1",
+    }
+
+    #[test]
+    fn literals_round_trip() {
+        assert_eq!(Precision::F64.literal_tokens(0.1).to_string(), "0.1");
+        assert_eq!(Precision::F32.literal_tokens(0.1).to_string(), "0.1");
+        assert_eq!(Precision::F64.literal_tokens(-1.5).to_string(), "- 1.5");
+        assert_eq!(Precision::F64.literal_tokens(-0.0).to_string(), "0.0");
+        assert_eq!(Precision::F32.literal_tokens(1e300).to_string(), "< f32 > :: INFINITY");
+    }
+}

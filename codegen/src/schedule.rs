@@ -1,0 +1,237 @@
+//! Stage 3 of the pipeline: schedule a traced function into plain data
+//! that any printer (stage 4) can turn into code.
+//!
+//! The schedule decides *what* is computed and in which order, never how
+//! it is spelled:
+//!
+//! - dead-code elimination: only nodes reachable from the outputs are live;
+//! - use counts: a live node used once is inlined into its one user, a node
+//!   used more than once is bound to a name (`let x3 = …` in Rust);
+//! - children before parents: bindings follow the order of the arena;
+//! - `sin a` and `cos a` of one argument are bound together by one
+//!   `sin_cos(a)` call, named `s{i+1}`, `c{i+1}` for joint variable `q[i]`
+//!   (as in the paper) and `sa{k}`, `ca{k}` otherwise;
+//! - which helpers (`sin_cos`) the printed module must provide.
+//!
+//! It knows no language: names are identifiers valid in Rust and C alike,
+//! and expressions stay nodes of the [`crate::sym::Graph`].
+
+use crate::sym::{Id, Node, OpCount};
+use crate::trace::Traced;
+
+/// The name of a bound node, the same in every printed language.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Name {
+    /// The `k`-th shared intermediate value: `x{k}`.
+    Temp(usize),
+    /// `sin q[i]`: `s{i+1}`, as in the paper.
+    SinQ(u16),
+    /// `cos q[i]`: `c{i+1}`.
+    CosQ(u16),
+    /// The sine of the `k`-th other angle: `sa{k}`.
+    Sin(usize),
+    /// The cosine of the `k`-th other angle: `ca{k}`.
+    Cos(usize),
+}
+
+impl std::fmt::Display for Name {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match *self {
+            Name::Temp(k) => write!(f, "x{k}"),
+            Name::SinQ(i) => write!(f, "s{}", i + 1),
+            Name::CosQ(i) => write!(f, "c{}", i + 1),
+            Name::Sin(k) => write!(f, "sa{k}"),
+            Name::Cos(k) => write!(f, "ca{k}"),
+        }
+    }
+}
+
+/// One binding of the function body, in the order they are printed.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Step {
+    /// Bind this node to its name ([`Schedule::names`]).
+    Let(Id),
+    /// Bind `sin arg` and `cos arg` with one call; either may be unused
+    /// (`None`), and each used one has its name in [`Schedule::names`].
+    SinCos {
+        /// The angle.
+        arg: Id,
+        /// The `sin` node, if live.
+        sin: Option<Id>,
+        /// The `cos` node, if live.
+        cos: Option<Id>,
+    },
+}
+
+/// What a function needs from the module around it.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Needs {
+    /// Calls `sin_cos`.
+    pub sin_cos: bool,
+}
+
+impl std::ops::BitOr for Needs {
+    type Output = Needs;
+    fn bitor(self, other: Needs) -> Needs {
+        Needs { sin_cos: self.sin_cos || other.sin_cos }
+    }
+}
+
+/// A traced function, scheduled: what to bind, in which order, by which
+/// name. Node-indexed vectors have one entry per node of `traced.graph`.
+#[derive(Debug)]
+pub struct Schedule<'t> {
+    /// The function and its expression graph.
+    pub traced: &'t Traced,
+    /// Whether each node is reachable from an output.
+    pub live: Vec<bool>,
+    /// How often each node is used by live nodes and outputs.
+    pub uses: Vec<usize>,
+    /// The bindings, children before parents.
+    pub steps: Vec<Step>,
+    /// The name of each bound node; unnamed nodes are inlined.
+    pub names: Vec<Option<Name>>,
+    /// The helpers the printed function calls.
+    pub needs: Needs,
+    /// The operations the function costs.
+    pub ops: OpCount,
+}
+
+impl Schedule<'_> {
+    /// The name of `id`, if it is bound.
+    pub fn name(&self, id: Id) -> Option<Name> {
+        self.names[id.0 as usize]
+    }
+}
+
+/// The `sin` and `cos` nodes of each angle, in order of first appearance.
+fn trig_pairs(nodes: &[Node], live: &[bool]) -> Vec<(Id, Option<Id>, Option<Id>)> {
+    let mut pairs: Vec<(Id, Option<Id>, Option<Id>)> = Vec::new();
+    for (i, node) in nodes.iter().enumerate() {
+        if let (true, Node::Sin(a) | Node::Cos(a)) = (live[i], node) {
+            let slot = match pairs.iter().position(|(arg, _, _)| arg == a) {
+                Some(k) => k,
+                None => {
+                    pairs.push((*a, None, None));
+                    pairs.len() - 1
+                }
+            };
+            if matches!(node, Node::Sin(_)) {
+                pairs[slot].1 = Some(Id(i as u32));
+            } else {
+                pairs[slot].2 = Some(Id(i as u32));
+            }
+        }
+    }
+    pairs
+}
+
+/// Schedules one traced function.
+pub fn schedule(traced: &Traced) -> Schedule<'_> {
+    let graph = &traced.graph;
+    let nodes = graph.nodes();
+    let live = graph.live(&traced.outputs);
+    let mut uses = vec![0usize; nodes.len()];
+    for (i, node) in nodes.iter().enumerate() {
+        if live[i] {
+            for c in node.children() {
+                uses[c.0 as usize] += 1;
+            }
+        }
+    }
+    for o in &traced.outputs {
+        uses[o.0 as usize] += 1;
+    }
+    let pairs = trig_pairs(nodes, &live);
+    let mut names: Vec<Option<Name>> = vec![None; nodes.len()];
+    let mut steps = Vec::new();
+    let mut needs = Needs::default();
+    // One counter numbers both the temporaries and the other angles.
+    let mut counter = 0usize;
+    for (i, node) in nodes.iter().enumerate() {
+        let bind = live[i]
+            && match node {
+                Node::Const(_) | Node::Input { .. } => false,
+                Node::Sin(_) | Node::Cos(_) => true,
+                _ => uses[i] > 1,
+            };
+        if !bind || names[i].is_some() {
+            continue;
+        }
+        if let Node::Sin(a) | Node::Cos(a) = node {
+            needs.sin_cos = true;
+            let (_, sin, cos) = pairs.iter().find(|(arg, _, _)| arg == a).copied().unwrap_or((*a, None, None));
+            let (sn, cn) = match graph.node(*a) {
+                Node::Input { arg: 0, index } => (Name::SinQ(index), Name::CosQ(index)),
+                _ => {
+                    counter += 1;
+                    (Name::Sin(counter - 1), Name::Cos(counter - 1))
+                }
+            };
+            if let Some(sid) = sin {
+                names[sid.0 as usize] = Some(sn);
+            }
+            if let Some(cid) = cos {
+                names[cid.0 as usize] = Some(cn);
+            }
+            steps.push(Step::SinCos { arg: *a, sin, cos });
+            continue;
+        }
+        names[i] = Some(Name::Temp(counter));
+        counter += 1;
+        steps.push(Step::Let(Id(i as u32)));
+    }
+    let ops = graph.op_count(&traced.outputs);
+    Schedule { traced, live, uses, steps, names, needs, ops }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::sym::{parse_sexpr, Graph};
+    use crate::trace::{Shape, Traced};
+    use crate::Function;
+
+    /// A one-output "function" of `q` from an s-expression.
+    fn traced(src: &str) -> Traced {
+        let mut graph = Graph::new();
+        let mut names = vec!["q0".to_string(), "q1".to_string()];
+        let out = parse_sexpr(&mut graph, &mut names, src).unwrap();
+        Traced { function: Function::Gravity, graph, outputs: vec![out], shape: Shape::Vector(1), dof: 2 }
+    }
+
+    #[test]
+    fn shared_nodes_are_bound_and_single_uses_inlined() {
+        let t = traced("(* (+ q0 q1) (+ (+ q0 q1) (* q0 q1)))");
+        let s = schedule(&t);
+        let sum = Id(t.graph.nodes().iter().position(|n| *n == Node::Add(Id(0), Id(1))).unwrap() as u32);
+        assert_eq!(s.steps, [Step::Let(sum)]);
+        assert_eq!(s.name(sum), Some(Name::Temp(0)));
+        assert_eq!(s.uses[sum.0 as usize], 2);
+        assert!(!s.needs.sin_cos);
+    }
+
+    #[test]
+    fn sin_and_cos_of_one_angle_are_one_step() {
+        let t = traced("(+ (* (sin q1) (cos q1)) (cos (* q0 q1)))");
+        let s = schedule(&t);
+        let names: Vec<String> = s.names.iter().flatten().map(Name::to_string).collect();
+        assert_eq!(names, ["s2", "c2", "ca0"]);
+        assert!(matches!(
+            s.steps[..],
+            [Step::SinCos { sin: Some(_), cos: Some(_), .. }, Step::SinCos { sin: None, .. }]
+        ));
+        assert!(s.needs.sin_cos);
+        assert_eq!(s.ops.sin_cos, 2);
+    }
+
+    #[test]
+    fn dead_nodes_are_not_scheduled() {
+        let mut t = traced("(+ q0 q1)");
+        let mut names = vec!["q0".to_string(), "q1".to_string()];
+        parse_sexpr(&mut t.graph, &mut names, "(* (sin q0) (+ q0 q1))").unwrap();
+        let s = schedule(&t);
+        assert!(s.steps.is_empty());
+        assert_eq!(s.live.iter().filter(|l| **l).count(), 3);
+    }
+}
