@@ -71,28 +71,25 @@ enum Command {
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
-    let result = match cli.command {
-        Command::Paper { out } => kanegen::paper::run(&out).map(|r| print!("{}", r.summary())),
+    match cli.command {
+        Command::Paper { out } => exit_code(kanegen::paper::run(&out).map(|r| print!("{}", r.summary()))),
         Command::Torques { trajectory, out, window } => {
-            kanegen::trajectory::run(&trajectory, out.as_deref(), window).map(|r| print!("{}", r.summary))
+            exit_code(kanegen::trajectory::run(&trajectory, out.as_deref(), window).map(|r| print!("{}", r.summary)))
         }
-        Command::Summary { states, seed } => kanegen::summary::run(states, seed).map(|s| print!("{s}")),
+        Command::Summary { states, seed } => exit_code(kanegen::summary::run(states, seed).map(|s| print!("{s}"))),
         Command::Generate { robot, tip, lock, out, functions } => {
             let request = kanegen::generate::Request { robot, tip, lock, out, functions };
-            let result = kanegen::generate::generate(&request).and_then(|report| {
+            exit_code(kanegen::generate::generate(&request).and_then(|report| {
                 kanegen::generate::write(&report, request.out.as_deref())?;
                 eprint!("{}", kanegen::generate::summary(&report, &request.robot));
                 Ok(())
-            });
-            return match result {
-                Ok(()) => ExitCode::SUCCESS,
-                Err(e) => {
-                    eprintln!("error: {e}");
-                    ExitCode::FAILURE
-                }
-            };
+            }))
         }
-    };
+    }
+}
+
+/// Success, or the error on stderr and a failing exit code.
+fn exit_code(result: Result<(), impl std::fmt::Display>) -> ExitCode {
     match result {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {

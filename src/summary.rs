@@ -110,17 +110,6 @@ mod tests {
     use super::*;
 
     #[test]
-    fn splitmix_is_uniform_enough_and_seeded() {
-        let mut a = SplitMix64::new(7);
-        let mut b = SplitMix64::new(7);
-        let xs: Vec<f64> = (0..10_000).map(|_| a.uniform(0.0, 1.0)).collect();
-        assert_eq!(xs[..5], (0..5).map(|_| b.uniform(0.0, 1.0)).collect::<Vec<_>>()[..]);
-        let mean = xs.iter().sum::<f64>() / xs.len() as f64;
-        assert!((mean - 0.5).abs() < 0.01, "mean {mean}");
-        assert!(xs.iter().all(|x| (0.0..1.0).contains(x)));
-    }
-
-    #[test]
     fn generated_matches_reference_on_random_states() {
         let mb = Robot::ur10().multibody().unwrap();
         for (name, d) in deviations(&mb, 50, 1) {

@@ -1,4 +1,5 @@
-//! The symbolic engine: an expression graph stored as an arena.
+//! Stage 2 of the pipeline, simplification, and the symbolic engine it
+//! runs in: an expression graph stored as an arena.
 //!
 //! Nodes live in a `Vec<Node>` addressed by [`Id`]; children always come
 //! before parents. Every insertion goes through [`Graph::add_node`], which
