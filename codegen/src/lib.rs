@@ -47,8 +47,6 @@ pub use sym::OpCount;
 pub use trace::Function;
 pub use tree::{Description, Options, TreeError};
 
-use proc_macro2::{Literal, TokenStream};
-use quote::quote;
 use std::path::{Path, PathBuf};
 
 /// Why generation failed.
@@ -227,7 +225,7 @@ impl Config {
         let traced = trace::trace_all(&mb, &self.functions); // 1, 2: trace, simplify
         let schedules: Vec<schedule::Schedule> = traced.iter().map(schedule::schedule).collect(); // 3: schedule
         let layout = print::rust::Layout { f32: self.f32, math: &self.math, module: self.module.as_deref() };
-        let tokens = print::rust::module(&mb.name, constants(&mb), &schedules, layout)?; // 4: print
+        let tokens = print::rust::module(&mb.name, &constants(&mb), &schedules, layout)?; // 4: print
         let body = print::rust::format(tokens)?; // 5: format
         let op_counts: Vec<(Function, OpCount)> = schedules.iter().map(|s| (s.traced.function, s.ops)).collect();
         let code = print::rust::header(&mb.name, &op_counts) + &body;
@@ -269,31 +267,15 @@ pub fn compile_file(robot_file: impl Into<PathBuf>, file_name: &str) -> Result<P
     Config::from_file(robot_file).write_to_out_dir(file_name)
 }
 
-/// `DOF`, the joint names and the limits as constants.
-fn constants(mb: &MultiBody) -> TokenStream {
-    let n = Literal::usize_unsuffixed(mb.dof());
-    let names = mb.bodies.iter().map(|b| b.name.as_str());
-    let lit = |v: f64| Precision::F64.literal_tokens(v);
-    let pos = mb.bodies.iter().map(|b| {
-        let [lo, hi] = b.limits.position.unwrap_or([f64::NEG_INFINITY, f64::INFINITY]);
-        let (lo, hi) = (lit(lo), lit(hi));
-        quote!([#lo, #hi])
-    });
-    let vel = mb.bodies.iter().map(|b| lit(b.limits.velocity.unwrap_or(f64::INFINITY)));
-    let tor = mb.bodies.iter().map(|b| lit(b.limits.torque.unwrap_or(f64::INFINITY)));
-    quote! {
-        /// Number of moving joints: the length of every joint vector.
-        pub const DOF: usize = #n;
-        /// The joint names, in the order of every joint vector.
-        pub const JOINT_NAMES: [&str; #n] = [#(#names),*];
-        /// Position limits `[lower, upper]` (rad; m for prismatic joints); infinite where none is given.
-        #[allow(clippy::approx_constant)]
-        pub const POSITION_LIMITS: [[f64; 2]; #n] = [#(#pos),*];
-        /// Velocity limits, max |q̇| (rad/s; m/s); infinite where none is given.
-        #[allow(clippy::approx_constant)]
-        pub const VELOCITY_LIMITS: [f64; #n] = [#(#vel),*];
-        /// Torque limits, max |τ| (N·m; N); infinite where none is given.
-        #[allow(clippy::approx_constant)]
-        pub const TORQUE_LIMITS: [f64; #n] = [#(#tor),*];
-    }
+/// What the module's constants say of each joint: its name and limits.
+fn constants(mb: &MultiBody) -> Vec<print::JointConstants<'_>> {
+    mb.bodies
+        .iter()
+        .map(|b| print::JointConstants {
+            name: &b.name,
+            position: b.limits.position.unwrap_or([f64::NEG_INFINITY, f64::INFINITY]),
+            velocity: b.limits.velocity.unwrap_or(f64::INFINITY),
+            torque: b.limits.torque.unwrap_or(f64::INFINITY),
+        })
+        .collect()
 }

@@ -8,3 +8,17 @@
 //!   stage 5, [`rust::format`], which formats it with `prettyplease`.
 
 pub mod rust;
+
+/// One moving joint as a module's constants describe it, in the order of
+/// every joint vector.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct JointConstants<'a> {
+    /// The joint's name.
+    pub name: &'a str,
+    /// Position limits `[lower, upper]` (rad; m for prismatic joints), infinite where none is given.
+    pub position: [f64; 2],
+    /// Velocity limit, max |q̇| (rad/s; m/s), infinite where none is given.
+    pub velocity: f64,
+    /// Torque limit, max |τ| (N·m; N), infinite where none is given.
+    pub torque: f64,
+}

@@ -8,6 +8,7 @@
 //! their floating-point evaluation order: `a − (b − c)` and `a + (b + c)`
 //! keep theirs, since IEEE 754 sums are not associative.
 
+use super::JointConstants;
 use crate::schedule::{Name, Needs, Schedule, Step};
 use crate::sym::{Graph, Id, Node, OpCount};
 use crate::trace::Shape;
@@ -256,6 +257,34 @@ pub fn helpers(needs: Needs, prec: Precision, math: &MathBackend) -> TokenStream
     out
 }
 
+/// `DOF`, `JOINT_NAMES` and the limits as `pub const`s (in `f64`).
+pub fn constants(joints: &[JointConstants]) -> TokenStream {
+    let n = Literal::usize_unsuffixed(joints.len());
+    let names = joints.iter().map(|j| j.name);
+    let lit = |v: f64| Precision::F64.literal_tokens(v);
+    let pos = joints.iter().map(|j| {
+        let (lo, hi) = (lit(j.position[0]), lit(j.position[1]));
+        quote!([#lo, #hi])
+    });
+    let vel = joints.iter().map(|j| lit(j.velocity));
+    let tor = joints.iter().map(|j| lit(j.torque));
+    quote! {
+        /// Number of moving joints: the length of every joint vector.
+        pub const DOF: usize = #n;
+        /// The joint names, in the order of every joint vector.
+        pub const JOINT_NAMES: [&str; #n] = [#(#names),*];
+        /// Position limits `[lower, upper]` (rad; m for prismatic joints); infinite where none is given.
+        #[allow(clippy::approx_constant)]
+        pub const POSITION_LIMITS: [[f64; 2]; #n] = [#(#pos),*];
+        /// Velocity limits, max |q̇| (rad/s; m/s); infinite where none is given.
+        #[allow(clippy::approx_constant)]
+        pub const VELOCITY_LIMITS: [f64; #n] = [#(#vel),*];
+        /// Torque limits, max |τ| (N·m; N); infinite where none is given.
+        #[allow(clippy::approx_constant)]
+        pub const TORQUE_LIMITS: [f64; #n] = [#(#tor),*];
+    }
+}
+
 /// A module's helpers and functions for one precision.
 pub fn module_items(schedules: &[Schedule], prec: Precision, math: &MathBackend) -> TokenStream {
     let needs = schedules.iter().fold(Needs::default(), |n, s| n | s.needs);
@@ -275,16 +304,16 @@ pub struct Layout<'a> {
     pub module: Option<&'a str>,
 }
 
-/// The whole module: `constants` (already printed), the `f64` helpers and
+/// The whole module: the [`constants`] of `joints`, the `f64` helpers and
 /// functions, then per `layout` `pub mod f32` and a wrapping module whose
 /// doc names `robot`.
 pub fn module(
     robot: &str,
-    constants: TokenStream,
+    joints: &[JointConstants],
     schedules: &[Schedule],
     layout: Layout,
 ) -> Result<TokenStream, syn::Error> {
-    let mut tokens = constants;
+    let mut tokens = constants(joints);
     tokens.extend(module_items(schedules, Precision::F64, layout.math));
     if layout.f32 {
         let items = module_items(schedules, Precision::F32, layout.math);
@@ -372,6 +401,17 @@ mod tests {
         constant: "(* 0.25 a)" => "0.25 * q[0]",
         times_neg_is_neg_times: "(* a (neg b))" => "-(q[0] * q[1])",
         lone_cos: "(cos a)" => "sin_cos(q[0]).1",
+    }
+
+    #[test]
+    fn missing_limits_print_as_infinities() {
+        let j = JointConstants { name: "j1", position: [f64::NEG_INFINITY, f64::INFINITY], velocity: 2.5, torque: 1e3 };
+        let text = format(constants(&[j])).unwrap();
+        assert!(text.contains("pub const DOF: usize = 1;"), "{text}");
+        assert!(text.contains(r#"JOINT_NAMES: [&str; 1] = ["j1"];"#), "{text}");
+        assert!(text.contains("[[<f64>::NEG_INFINITY, <f64>::INFINITY]]"), "{text}");
+        assert!(text.contains("VELOCITY_LIMITS: [f64; 1] = [2.5];"), "{text}");
+        assert!(text.contains("TORQUE_LIMITS: [f64; 1] = [1000.0];"), "{text}");
     }
 
     #[test]
