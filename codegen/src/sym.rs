@@ -1,4 +1,5 @@
-//! The symbolic engine: an expression graph stored as an arena.
+//! Stage 2 of the pipeline, simplification, and the symbolic engine it
+//! runs in: an expression graph stored as an arena.
 //!
 //! Nodes live in a `Vec<Node>` addressed by [`Id`]; children always come
 //! before parents. Every insertion goes through [`Graph::add_node`], which
@@ -14,6 +15,12 @@ use crate::scalar::{exact_sin_cos, Scalar};
 use std::cell::RefCell;
 use std::collections::HashMap;
 use std::rc::Rc;
+
+mod sexpr;
+#[cfg(test)]
+mod tests;
+
+pub use sexpr::parse_sexpr;
 
 /// Index of a node in a [`Graph`].
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
@@ -45,8 +52,6 @@ pub enum Node {
     Sin(Id),
     /// `cos a`.
     Cos(Id),
-    /// `√a`.
-    Sqrt(Id),
 }
 
 impl Node {
@@ -62,7 +67,7 @@ impl Node {
         let (a, b) = match *self {
             Node::Const(_) | Node::Input { .. } => (None, None),
             Node::Add(a, b) | Node::Sub(a, b) | Node::Mul(a, b) | Node::Div(a, b) => (Some(a), Some(b)),
-            Node::Neg(a) | Node::Sin(a) | Node::Cos(a) | Node::Sqrt(a) => (Some(a), None),
+            Node::Neg(a) | Node::Sin(a) | Node::Cos(a) => (Some(a), None),
         };
         a.into_iter().chain(b)
     }
@@ -262,10 +267,6 @@ impl Graph {
                 Neg(x) => self.add_node(Cos(x)),
                 _ => self.intern(Cos(a)),
             },
-            Sqrt(a) => match k(self, a) {
-                Some(x) => self.constant_node(x.sqrt()),
-                None => self.intern(Sqrt(a)),
-            },
             Const(_) | Input { .. } => self.intern(node),
         }
     }
@@ -311,7 +312,6 @@ impl Graph {
                 Node::Neg(a) => -x(a),
                 Node::Sin(a) => x(a).sin(),
                 Node::Cos(a) => x(a).cos(),
-                Node::Sqrt(a) => x(a).sqrt(),
             };
             v.push(value);
         }
@@ -345,7 +345,6 @@ impl Graph {
                 Node::Mul(..) => ops.mul += 1,
                 Node::Div(..) => ops.div += 1,
                 Node::Neg(..) => ops.neg += 1,
-                Node::Sqrt(..) => ops.sqrt += 1,
                 Node::Sin(a) | Node::Cos(a) => {
                     if !trig_args.contains(&a) {
                         trig_args.push(a);
@@ -371,25 +370,27 @@ pub struct OpCount {
     pub neg: usize,
     /// Divisions.
     pub div: usize,
-    /// Square roots.
-    pub sqrt: usize,
     /// Sine/cosine pairs (or lone sines or cosines).
     pub sin_cos: usize,
 }
 
 impl OpCount {
-    /// All arithmetic operations: add + mul + neg + div + sqrt.
+    /// All arithmetic operations: add + mul + neg + div.
     pub fn arithmetic(&self) -> usize {
-        self.add + self.mul + self.neg + self.div + self.sqrt
+        self.add + self.mul + self.neg + self.div
     }
 }
 
+/// `64 mul, 34 add, 4 neg, 0 div, 0 sqrt, 6 sin_cos`. No recursion takes
+/// a square root, so the `0 sqrt` column is constant text: it is kept so
+/// that the headers and doc comments of generated files (and the checked-in
+/// snapshot) stay byte-identical; dropping it is a deliberate output change.
 impl std::fmt::Display for OpCount {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         write!(
             f,
-            "{} mul, {} add, {} neg, {} div, {} sqrt, {} sin_cos",
-            self.mul, self.add, self.neg, self.div, self.sqrt, self.sin_cos
+            "{} mul, {} add, {} neg, {} div, 0 sqrt, {} sin_cos",
+            self.mul, self.add, self.neg, self.div, self.sin_cos
         )
     }
 }
@@ -485,149 +486,5 @@ impl Scalar for Sym {
     }
     fn cos(&self) -> Self {
         self.clone().unary(|a| exact_sin_cos(a).1, Node::Cos)
-    }
-    fn sqrt(&self) -> Self {
-        self.clone().unary(f64::sqrt, Node::Sqrt)
-    }
-}
-
-/// Parses a tiny s-expression language into `graph` through the
-/// simplifying constructors: numbers, symbols (`x`, `y`, `z`, … become
-/// inputs of argument 0, numbered in order of first use within `names`),
-/// and `(+ a b)`, `(- a b)`, `(* a b)`, `(/ a b)`, `(neg a)`, `(sin a)`,
-/// `(cos a)`, `(sqrt a)`. Used to state simplification rules as one-line
-/// tests: `"(* x 1)" => "x"`.
-pub fn parse_sexpr(graph: &mut Graph, names: &mut Vec<String>, src: &str) -> Result<Id, String> {
-    let tokens: Vec<String> =
-        src.replace('(', " ( ").replace(')', " ) ").split_whitespace().map(str::to_string).collect();
-    let mut pos = 0;
-    let id = parse_tokens(graph, names, &tokens, &mut pos)?;
-    if pos != tokens.len() {
-        return Err(format!("trailing input after token {pos} in `{src}`"));
-    }
-    Ok(id)
-}
-
-fn parse_tokens(g: &mut Graph, names: &mut Vec<String>, t: &[String], pos: &mut usize) -> Result<Id, String> {
-    let tok = t.get(*pos).ok_or("unexpected end of input")?.clone();
-    *pos += 1;
-    if tok != "(" {
-        if let Ok(v) = tok.parse::<f64>() {
-            return Ok(g.constant_node(v));
-        }
-        let index = names.iter().position(|n| *n == tok).unwrap_or_else(|| {
-            names.push(tok.clone());
-            names.len() - 1
-        });
-        return Ok(g.input(0, index as u16));
-    }
-    let op = t.get(*pos).ok_or("missing operator")?.clone();
-    *pos += 1;
-    let mut args = Vec::new();
-    while t.get(*pos).map(String::as_str) != Some(")") {
-        if *pos >= t.len() {
-            return Err("missing `)`".into());
-        }
-        args.push(parse_tokens(g, names, t, pos)?);
-    }
-    *pos += 1;
-    let node = match (op.as_str(), args.as_slice()) {
-        ("+", [a, b]) => Node::Add(*a, *b),
-        ("-", [a, b]) => Node::Sub(*a, *b),
-        ("*", [a, b]) => Node::Mul(*a, *b),
-        ("/", [a, b]) => Node::Div(*a, *b),
-        ("neg", [a]) => Node::Neg(*a),
-        ("sin", [a]) => Node::Sin(*a),
-        ("cos", [a]) => Node::Cos(*a),
-        ("sqrt", [a]) => Node::Sqrt(*a),
-        _ => return Err(format!("unknown form `({op} …)` with {} arguments", args.len())),
-    };
-    Ok(g.add_node(node))
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    /// Both sides are built in one graph through the simplifying
-    /// constructors; a rule holds when they hash-cons to the same node.
-    fn rewrites_to(from: &str, to: &str) {
-        let mut g = Graph::new();
-        let mut names = Vec::new();
-        let a = parse_sexpr(&mut g, &mut names, from).unwrap();
-        let b = parse_sexpr(&mut g, &mut names, to).unwrap();
-        assert_eq!(a, b, "`{from}` should simplify to `{to}`; graph: {:?}", g.nodes());
-    }
-
-    macro_rules! rules {
-        ($($name:ident: $from:literal => $to:literal,)*) => {
-            $( #[test] fn $name() { rewrites_to($from, $to); } )*
-        };
-    }
-
-    rules! {
-        mul_one: "(* x 1)" => "x",
-        mul_one_left: "(* 1 x)" => "x",
-        mul_zero: "(* x 0)" => "0",
-        mul_minus_one: "(* x -1)" => "(neg x)",
-        add_zero: "(+ x 0)" => "x",
-        add_zero_left: "(+ 0 x)" => "x",
-        sub_zero: "(- x 0)" => "x",
-        zero_sub: "(- 0 x)" => "(neg x)",
-        sub_self: "(- x x)" => "0",
-        neg_neg: "(neg (neg x))" => "x",
-        add_neg: "(+ x (neg y))" => "(- x y)",
-        neg_add: "(+ (neg x) y)" => "(- y x)",
-        sub_neg: "(- x (neg y))" => "(+ x y)",
-        neg_sub: "(- (neg x) y)" => "(neg (+ x y))",
-        mul_neg: "(* (neg x) y)" => "(neg (* x y))",
-        mul_neg_neg: "(* (neg x) (neg y))" => "(* x y)",
-        const_mul_neg: "(* 2 (neg x))" => "(* -2 x)",
-        const_mul_const_mul: "(* 2 (* 3 x))" => "(* 6 x)",
-        add_commutes: "(+ y x)" => "(+ x y)",
-        mul_commutes: "(* y x)" => "(* x y)",
-        mul_const_first: "(* x 3)" => "(* 3 x)",
-        fold_add: "(+ 2 3)" => "5",
-        fold_mul: "(* 2 3.5)" => "7",
-        div_one: "(/ x 1)" => "x",
-        div_const: "(/ x 4)" => "(* 0.25 x)",
-        zero_div: "(/ 0 x)" => "0",
-        div_neg: "(/ (neg x) y)" => "(neg (/ x y))",
-        cos_half_pi_exact: "(cos 1.5707963267948966)" => "0",
-        sin_half_pi_exact: "(sin 1.5707963267948966)" => "1",
-        sin_pi_exact: "(sin 3.141592653589793)" => "0",
-        cos_minus_half_pi: "(cos -1.5707963267948966)" => "0",
-        sin_neg: "(sin (neg x))" => "(neg (sin x))",
-        cos_neg: "(cos (neg x))" => "(cos x)",
-        sqrt_const: "(sqrt 16)" => "4",
-        collect_terms: "(+ (* 2 x) (* 3 x))" => "(* 5 x)",
-        collect_terms_sub: "(- (* 2 x) (* 3 x))" => "(* -1 x)",
-        negative_factor_add: "(+ x (* -2 y))" => "(- x (* 2 y))",
-        negative_factor_add_left: "(+ (* -2 y) x)" => "(- x (* 2 y))",
-        negative_factor_sub: "(- x (* -2 y))" => "(+ x (* 2 y))",
-        shared_subexpression: "(+ (* x y) (* x y))" => "(+ (* y x) (* x y))",
-    }
-
-    #[test]
-    fn hash_consing_shares_nodes() {
-        let mut g = Graph::new();
-        let mut names = Vec::new();
-        let before = parse_sexpr(&mut g, &mut names, "(* (sin x) (cos x))").unwrap();
-        let n = g.nodes().len();
-        let again = parse_sexpr(&mut g, &mut names, "(* (cos x) (sin x))").unwrap();
-        assert_eq!(before, again);
-        assert_eq!(g.nodes().len(), n);
-    }
-
-    #[test]
-    fn eval_and_op_count() {
-        let mut g = Graph::new();
-        let mut names = Vec::new();
-        let e = parse_sexpr(&mut g, &mut names, "(+ (* (sin x) (cos x)) (/ y (sqrt x)))").unwrap();
-        let v = g.eval(&[&[0.7, 2.0]]);
-        let want = 0.7f64.sin() * 0.7f64.cos() + 2.0 / 0.7f64.sqrt();
-        assert!((v[e.0 as usize] - want).abs() < 1e-15);
-        let ops = g.op_count(&[e]);
-        assert_eq!(ops, OpCount { add: 1, mul: 1, neg: 0, div: 1, sqrt: 1, sin_cos: 1 });
     }
 }

@@ -1,0 +1,24 @@
+//! Stage 4 of the pipeline: printers. A printer turns the plain-data
+//! [`crate::schedule::Schedule`]s of stage 3 into the source of one
+//! language. It knows no robots (a schedule carries its function's name,
+//! arguments, output shape and doc), and the schedule knows no syntax, so
+//! printers for other targets are siblings of [`rust`].
+//!
+//! - [`rust`]: a flat, branch-free Rust module built with `quote!`, and
+//!   stage 5, [`rust::format`], which formats it with `prettyplease`.
+
+pub mod rust;
+
+/// One moving joint as a module's constants describe it, in the order of
+/// every joint vector.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct JointConstants<'a> {
+    /// The joint's name.
+    pub name: &'a str,
+    /// Position limits `[lower, upper]` (rad; m for prismatic joints), infinite where none is given.
+    pub position: [f64; 2],
+    /// Velocity limit, max |q̇| (rad/s; m/s), infinite where none is given.
+    pub velocity: f64,
+    /// Torque limit, max |τ| (N·m; N), infinite where none is given.
+    pub torque: f64,
+}
