@@ -96,18 +96,12 @@ pub fn generate(req: &Request) -> Result<Report, GenerateError> {
     Ok(Report { generated, elapsed: start.elapsed() })
 }
 
-/// Writes the module to `out` (atomically: a temporary file renamed into
-/// place, so a failure never leaves a partial file) or to stdout.
+/// Writes the module to `out` (atomically, by [`kanegen_codegen::write_atomic`],
+/// so a failure never leaves a partial file) or to stdout.
 pub fn write(report: &Report, out: Option<&Path>) -> Result<(), GenerateError> {
     match out {
-        Some(path) => {
-            let tmp = path.with_extension("rs.kanegen-tmp");
-            let result = std::fs::write(&tmp, &report.generated.code).and_then(|()| std::fs::rename(&tmp, path));
-            result.map_err(|source| {
-                let _ = std::fs::remove_file(&tmp);
-                GenerateError::Write { path: path.to_path_buf(), source }
-            })
-        }
+        Some(path) => kanegen_codegen::write_atomic(path, report.generated.code.as_bytes())
+            .map_err(|source| GenerateError::Write { path: path.to_path_buf(), source }),
         None => {
             use std::io::Write;
             let mut stdout = std::io::stdout().lock();

@@ -163,6 +163,21 @@ pub fn max_abs_diff(a: &[f64], b: &[f64]) -> f64 {
     a.iter().zip(b).fold(0.0, |m, (x, y)| m.max((x - y).abs()))
 }
 
+/// The norm-wise relative difference `‖a − b‖∞ / ‖b‖∞`, or the absolute
+/// difference `‖a − b‖∞` when `b` is zero.
+///
+/// # Panics
+///
+/// When `a` and `b` differ in length.
+pub fn rel_diff(a: &[f64], b: &[f64]) -> f64 {
+    let (d, n) = (max_abs_diff(a, b), max_abs(b));
+    if n == 0.0 {
+        d
+    } else {
+        d / n
+    }
+}
+
 /// The entries of a row-major matrix, row after row.
 pub fn flatten<const R: usize, const C: usize>(m: &[[f64; C]; R]) -> Vec<f64> {
     m.as_flattened().to_vec()

@@ -3,7 +3,7 @@
 //! functions are from the recursive reference over seeded random states.
 
 use crate::error::Error;
-use crate::linalg::V6;
+use crate::linalg::{flatten, rel_diff as rel, V6};
 use kanegen_codegen::{algo, Config, Function, MultiBody, Robot};
 use std::f64::consts::{FRAC_PI_2, FRAC_PI_4, PI};
 use std::fmt::Write as _;
@@ -22,17 +22,6 @@ pub fn named_poses() -> Vec<(&'static str, V6)> {
     ]
 }
 
-/// `‖a − b‖∞ / ‖b‖∞`.
-fn rel(a: &[f64], b: &[f64]) -> f64 {
-    let d = a.iter().zip(b).fold(0.0_f64, |m, (x, y)| m.max((x - y).abs()));
-    let n = b.iter().fold(0.0_f64, |m, y| m.max(y.abs()));
-    if n == 0.0 {
-        d
-    } else {
-        d / n
-    }
-}
-
 /// The largest relative deviation, generated against recursive, of each
 /// generated function over `states` random states: q ∈ [−π, π), q̇ ∈
 /// [−2, 2) rad/s, q̈ ∈ [−5, 5) rad/s², τ ∈ [−50, 50) N·m.
@@ -41,19 +30,15 @@ pub fn deviations(mb: &MultiBody, states: usize, seed: u64) -> Vec<(&'static str
     let mut worst = Function::ALL.map(|f| (f.name(), 0.0_f64));
     for _ in 0..states {
         let (q, qd, qdd, tau) = (rng.vec6(PI), rng.vec6(2.0), rng.vec6(5.0), rng.vec6(50.0));
-        let flat = |m: &[[f64; 6]; 6]| m.iter().flatten().copied().collect::<Vec<f64>>();
         let d = [
             (
                 Function::ForwardKinematics,
-                rel(
-                    &ur10::forward_kinematics(&q).iter().flatten().copied().collect::<Vec<_>>(),
-                    &algo::forward_kinematics(mb, &q[..]).iter().flatten().copied().collect::<Vec<_>>(),
-                ),
+                rel(&flatten(&ur10::forward_kinematics(&q)), &flatten(&algo::forward_kinematics(mb, &q[..]))),
             ),
-            (Function::Jacobian, rel(&flat(&ur10::jacobian(&q)), &algo::jacobian(mb, &q[..]).concat())),
+            (Function::Jacobian, rel(&flatten(&ur10::jacobian(&q)), &algo::jacobian(mb, &q[..]).concat())),
             (Function::Torques, rel(&ur10::torques(&q, &qd, &qdd), &algo::rnea(mb, &q[..], &qd[..], &qdd[..]))),
             (Function::Gravity, rel(&ur10::gravity(&q), &algo::gravity(mb, &q[..]))),
-            (Function::MassMatrix, rel(&flat(&ur10::mass_matrix(&q)), &algo::mass_matrix(mb, &q[..]).concat())),
+            (Function::MassMatrix, rel(&flatten(&ur10::mass_matrix(&q)), &algo::mass_matrix(mb, &q[..]).concat())),
             (Function::Bias, rel(&ur10::bias(&q, &qd), &algo::bias(mb, &q[..], &qd[..]))),
             (
                 Function::ForwardDynamics,

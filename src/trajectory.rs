@@ -286,7 +286,7 @@ pub fn run(input: &Path, out: Option<&Path>, window: usize) -> Result<Report, Er
     }
     let samples: Vec<Sample> = (0..tr.t.len()).map(|k| evaluate(&tr.q[k], &tr.qd[k], &tr.qdd[k])).collect();
     let text = format_output(&tr, &samples);
-    csv::write_atomic(&out, text.as_bytes()).map_err(Error::io(&out))?;
+    kanegen_codegen::write_atomic(&out, text.as_bytes()).map_err(Error::io(&out))?;
     let summary = summarise(&table, &tr, &samples, &out);
     Ok(Report { trajectory: tr, samples, out, summary })
 }

@@ -259,12 +259,30 @@ impl Config {
     }
 }
 
-/// Writes `contents` to `path` unless the file already holds exactly that.
+/// Writes `contents` to `path` unless the file already holds exactly that
+/// (atomically, by [`write_atomic`]).
 pub fn write_if_changed(path: &Path, contents: &str) -> Result<(), Error> {
     if std::fs::read_to_string(path).is_ok_and(|old| old == contents) {
         return Ok(());
     }
-    std::fs::write(path, contents).map_err(|source| Error::Io { path: path.to_path_buf(), source })
+    write_atomic(path, contents.as_bytes()).map_err(|source| Error::Io { path: path.to_path_buf(), source })
+}
+
+/// Writes `contents` to `path` atomically: into a temporary file in the
+/// same directory, then renamed over `path`, so readers (and a failed run)
+/// never see a partial file.
+pub fn write_atomic(path: &Path, contents: &[u8]) -> std::io::Result<()> {
+    let dir = match path.parent() {
+        Some(d) if !d.as_os_str().is_empty() => d.to_path_buf(),
+        _ => PathBuf::from("."),
+    };
+    let name = path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_else(|| "out".into());
+    let tmp = dir.join(format!(".{name}.tmp-{}", std::process::id()));
+    let result = std::fs::write(&tmp, contents).and_then(|()| std::fs::rename(&tmp, path));
+    if result.is_err() {
+        let _ = std::fs::remove_file(&tmp);
+    }
+    result
 }
 
 /// The one-call shortcut for a build script: all seven functions, `f64`

@@ -3,7 +3,6 @@
 
 use super::{fig2, fig3, fig5, fig5_figure, model, Fig2, Fig3, Fig5, Fig5Case};
 use super::{DAMPING, DURATION, FREE_SUBSTEPS, LIFT_HEIGHT, RATE, SAMPLES, START_POSE_DEG};
-use crate::csv;
 use crate::error::Error;
 use crate::plot;
 use std::fmt::Write as _;
@@ -49,7 +48,7 @@ pub fn run(out: &Path) -> Result<Report, Error> {
     let mut files = Vec::new();
     let mut write_csv = |name: &str, text: String| -> Result<(), Error> {
         let path = out.join(name);
-        csv::write_atomic(&path, text.as_bytes()).map_err(Error::io(&path))?;
+        kanegen_codegen::write_atomic(&path, text.as_bytes()).map_err(Error::io(&path))?;
         files.push(path);
         Ok(())
     };
