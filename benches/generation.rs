@@ -1,7 +1,7 @@
 //! Generation time: one successful `Config::generate` per iteration (it
 //! panics on an error), i.e. validate and build the tree (checking that the
 //! mass matrix is invertible when forward dynamics is requested), trace,
-//! simplify, schedule, emit and format. The `Config` and its robot are made
+//! simplify, schedule, print and format. The `Config` and its robot are made
 //! inside the iteration too (`Robot::ur10()`, a clone of the chain; small
 //! next to generation). Group `generate`, 10 samples each:
 //!

@@ -177,7 +177,7 @@ impl Config {
         self
     }
 
-    /// How the generated code computes `sin`, `cos` and `sqrt`.
+    /// How the generated code computes `sin` and `cos`.
     pub fn math(&mut self, math: MathBackend) -> &mut Self {
         self.math = math;
         self
