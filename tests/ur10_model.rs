@@ -4,7 +4,7 @@
 mod common;
 
 use common::*;
-use kanegen::codegen::{algo, trace, Config, Function, LinkError, ModelError, Robot};
+use kanegen::codegen::{algo, trace, Config, Fault, Function, LinkError, ModelError, Robot};
 use kanegen::ur10;
 use std::f64::consts::{FRAC_PI_2, FRAC_PI_4, PI};
 
@@ -345,21 +345,24 @@ fn bad_models_give_typed_errors() {
     ));
     let e = ur10_with(|r| r.joints[2].dh.a = f64::NAN).unwrap_err();
     assert!(
-        matches!(&e, ModelError::NonFinite { joint, index: 3, field, .. } if joint == "elbow" && field == "dh.a"),
+        matches!(&e, ModelError::Joint { joint, index: 3, fault: Fault::NonFinite { field, .. } } if joint == "elbow" && field == "dh.a"),
         "{e}"
     );
     assert!(e.to_string().contains("joint 3 (`elbow`): dh.a is not finite"), "{e}");
     let e = ur10_with(|r| r.joints[0].link.com[1] = f64::INFINITY).unwrap_err();
-    assert!(matches!(&e, ModelError::NonFinite { index: 1, field, .. } if field == "link.com[1]"), "{e}");
+    assert!(
+        matches!(&e, ModelError::Joint { index: 1, fault: Fault::NonFinite { field, .. }, .. } if field == "link.com[1]"),
+        "{e}"
+    );
     let e = ur10_with(|r| r.gravity[2] = f64::NAN).unwrap_err();
-    assert!(matches!(&e, ModelError::NonFinite { field, .. } if field == "gravity[2]"), "{e}");
+    assert!(matches!(&e, ModelError::Gravity { field, .. } if field == "gravity[2]"), "{e}");
     // One rule for every description: a massless link is allowed (its
     // mass matrix is checked when forward dynamics is generated), a
     // negative mass is not.
     assert_eq!(ur10_with(|r| r.joints[4].link.mass = 0.0), Ok(()));
     let e = ur10_with(|r| r.joints[4].link.mass = -1.0).unwrap_err();
     assert!(
-        matches!(&e, ModelError::Link { joint, index: 5, source: LinkError::NegativeMass(_) } if joint == "wrist2"),
+        matches!(&e, ModelError::Joint { joint, index: 5, fault: Fault::Link(LinkError::NegativeMass(_)) } if joint == "wrist2"),
         "{e}"
     );
     // Negative definite, and indefinite through a large product of inertia.
@@ -367,19 +370,22 @@ fn bad_models_give_typed_errors() {
         [|r: &mut Robot| r.joints[1].link.inertia[0] = -0.02814, |r: &mut Robot| r.joints[1].link.inertia[2] = 0.5]
     {
         let e = ur10_with(edit).unwrap_err();
-        assert!(matches!(&e, ModelError::Link { index: 2, source: LinkError::NotPositiveSemiDefinite(_), .. }), "{e}");
+        assert!(
+            matches!(&e, ModelError::Joint { index: 2, fault: Fault::Link(LinkError::NotPositiveSemiDefinite(_)), .. }),
+            "{e}"
+        );
     }
     // Positive definite but physically impossible: Izz > Ixx + Iyy.
     let e = ur10_with(|r| r.joints[5].link.inertia = [0.0004, 0.0, 0.0, 0.0004, 0.0, 0.001]).unwrap_err();
     assert!(
-        matches!(&e, ModelError::Link { joint, index: 6, source: LinkError::TriangleInequality(_) } if joint == "wrist3"),
+        matches!(&e, ModelError::Joint { joint, index: 6, fault: Fault::Link(LinkError::TriangleInequality(_)) } if joint == "wrist3"),
         "{e}"
     );
     assert!(e.to_string().contains("triangle inequality"), "{e}");
     let e = ur10_with(|r| r.joints[0].limits.position = Some([1.0, -1.0])).unwrap_err();
-    assert!(matches!(&e, ModelError::BadLimit { index: 1, source, .. } if source.field == "position"), "{e}");
+    assert!(matches!(&e, ModelError::Joint { index: 1, fault: Fault::Limit(l), .. } if l.field == "position"), "{e}");
     let e = ur10_with(|r| r.joints[0].limits.torque = Some(-3.0)).unwrap_err();
-    assert!(matches!(&e, ModelError::BadLimit { source, .. } if source.field == "torque"), "{e}");
+    assert!(matches!(&e, ModelError::Joint { fault: Fault::Limit(l), .. } if l.field == "torque"), "{e}");
     // The constructor validates too.
     assert!(matches!(Robot::new("empty", [0.0, 0.0, -9.81], vec![]), Err(ModelError::NoJoints { .. })));
     let ur10 = Robot::ur10();

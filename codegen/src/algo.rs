@@ -18,7 +18,8 @@
 //! generated functions take fixed-size arrays, so they cannot.)
 
 use crate::inertia::SpatialInertia;
-use crate::math::{Pose, Sym3, Vec3};
+pub use crate::math::Pose;
+use crate::math::{Sym3, Vec3};
 use crate::multibody::{Body, MultiBody};
 use crate::scalar::Scalar;
 

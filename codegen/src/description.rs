@@ -5,7 +5,7 @@
 
 use crate::joint::JointModel;
 use crate::math::Iso;
-use crate::model::{first_non_finite, gravity_numbers, DhParams, JointKind, Limits, Link, Robot};
+use crate::model::{check_joint, first_non_finite, gravity_numbers, DhParams, Fault, JointKind, Limits, Link, Robot};
 
 /// Where a joint sits on its parent link.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -66,7 +66,7 @@ pub struct Description {
     pub joints: Vec<JointSpec>,
 }
 
-/// Choices made when reducing a description to a [`MultiBody`].
+/// Choices made when reducing a description to a [`crate::MultiBody`].
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Options {
     /// The link whose frame forward kinematics and the Jacobian report;
@@ -78,17 +78,30 @@ pub struct Options {
 
 /// What is wrong with a description, naming the element.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
-#[error("{element}: {reason}")]
+#[error("{element}: {problem}")]
 pub struct DescriptionError {
     /// The element: ``joint `elbow` ``, ``link `tool0` ``, `tip`, `gravity`
     /// or `robot`.
     pub element: String,
-    /// What is wrong.
-    pub reason: String,
+    /// What is wrong with it.
+    pub problem: Problem,
+}
+
+/// What is wrong with an element of a description.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum Problem {
+    /// A number, a link's mass properties or a limit is invalid
+    /// ([`check_joint`]).
+    #[error("{0}")]
+    Invalid(Fault),
+    /// The structure is invalid: a loop, a missing link, a name used twice,
+    /// a bad lock or tip, a singular mass matrix, …
+    #[error("{0}")]
+    Structure(String),
 }
 
 pub(crate) fn invalid(element: impl Into<String>, reason: impl Into<String>) -> DescriptionError {
-    DescriptionError { element: element.into(), reason: reason.into() }
+    DescriptionError { element: element.into(), problem: Problem::Structure(reason.into()) }
 }
 
 impl From<&Robot> for Description {
@@ -153,73 +166,88 @@ impl JointSpec {
         numbers
     }
 
-    /// Checks the joint: every number finite, the link's mass properties
-    /// ([`Link::check`]), a non-zero axis, and the limits.
+    /// Checks the joint by [`check_joint`] (numbers, the link's mass
+    /// properties, the limits; a link's fault names the link) and its axis.
     pub fn validate(&self) -> Result<(), DescriptionError> {
-        if let Some((field, value)) = first_non_finite(self.numbers()) {
-            return Err(invalid(self.element(), format!("{field} is not finite ({value})")));
-        }
-        self.link.check().map_err(|e| invalid(format!("link `{}`", self.child), e.to_string()))?;
+        check_joint(self.numbers(), &self.link, &self.limits).map_err(|fault| {
+            let element = match fault {
+                Fault::Link(_) => format!("link `{}`", self.child),
+                _ => self.element(),
+            };
+            DescriptionError { element, problem: Problem::Invalid(fault) }
+        })?;
         if let (Placement::Origin { axis, .. }, JointKind::Revolute | JointKind::Prismatic) =
             (self.placement, self.kind)
         {
-            let n = axis.iter().map(|a| a * a).sum::<f64>().sqrt();
-            if n < 1e-12 {
+            if norm(axis) < 1e-12 {
                 return Err(invalid(self.element(), format!("axis {axis:?} has zero length")));
             }
         }
-        self.limits.check().map_err(|e| invalid(self.element(), e.to_string()))
+        Ok(())
     }
 
     /// The geometry of a moving joint, `None` for a fixed one.
     pub(crate) fn geometry(&self) -> Option<Geometry> {
-        let joint = |axis: [f64; 3]| match self.kind {
-            JointKind::Prismatic => Some(JointModel::Prismatic { axis }),
-            JointKind::Revolute => Some(JointModel::Revolute { axis }),
+        match self.kind {
+            JointKind::Revolute => Some(self.placed(JointKind::Revolute, JointModel::Revolute { axis: self.axis() })),
+            JointKind::Prismatic => {
+                Some(self.placed(JointKind::Prismatic, JointModel::Prismatic { axis: self.axis() }))
+            }
             JointKind::Fixed => None,
-        };
-        let z = [0.0, 0.0, 1.0];
-        Some(match self.placement {
-            Placement::Dh(dh) => {
-                let (pre, off, post) = dh.placement(self.kind);
-                Geometry { pre, joint: joint(z)?, offset: off + self.offset, post }
-            }
-            Placement::Origin { xyz, rpy, axis } => {
-                let n = axis.iter().map(|a| a * a).sum::<f64>().sqrt();
-                Geometry {
-                    pre: Iso::from_xyz_rpy(xyz, rpy),
-                    joint: joint(axis.map(|a| a / n))?,
-                    offset: self.offset,
-                    post: Iso::IDENTITY,
-                }
-            }
-            Placement::Transform(t) => Geometry { pre: t, joint: joint(z)?, offset: self.offset, post: Iso::IDENTITY },
-        })
+        }
     }
 
-    /// The child link's frame in the parent link's frame for a fixed joint
-    /// (a fixed D-H joint is the D-H transform at θ).
-    pub(crate) fn fixed_transform(&self) -> Iso {
+    /// The unit joint axis in the joint frame (z for D-H and transforms).
+    fn axis(&self) -> [f64; 3] {
+        match self.placement {
+            Placement::Origin { axis, .. } => axis.map(|a| a / norm(axis)),
+            Placement::Dh(_) | Placement::Transform(_) => [0.0, 0.0, 1.0],
+        }
+    }
+
+    /// The joint's geometry when it moves as `kind` by `joint`.
+    fn placed(&self, kind: JointKind, joint: JointModel) -> Geometry {
         match self.placement {
             Placement::Dh(dh) => {
-                let (pre, off, post) = dh.placement(JointKind::Fixed);
-                pre.then(&Iso::rot_z(off + self.offset)).then(&post)
+                let (pre, off, post) = dh.placement(kind);
+                Geometry { pre, joint, offset: off + self.offset, post }
             }
+            Placement::Origin { xyz, rpy, .. } => {
+                Geometry { pre: Iso::from_xyz_rpy(xyz, rpy), joint, offset: self.offset, post: Iso::IDENTITY }
+            }
+            Placement::Transform(t) => Geometry { pre: t, joint, offset: self.offset, post: Iso::IDENTITY },
+        }
+    }
+
+    /// The child link's frame in the parent link's frame for a fixed joint:
+    /// a fixed D-H joint is the D-H transform at θ, a fixed `origin` joint
+    /// its `xyz`/`rpy`.
+    pub(crate) fn fixed_transform(&self) -> Iso {
+        match self.placement {
+            Placement::Dh(_) => self.placed(JointKind::Fixed, JointModel::Revolute { axis: [0.0, 0.0, 1.0] }).at(0.0),
             Placement::Origin { xyz, rpy, .. } => Iso::from_xyz_rpy(xyz, rpy),
             Placement::Transform(t) => t,
         }
     }
 }
 
+/// The Euclidean length of a 3-vector.
+fn norm(v: [f64; 3]) -> f64 {
+    v.iter().map(|a| a * a).sum::<f64>().sqrt()
+}
+
 impl Description {
-    /// Checks gravity and every joint (not yet the structure, which
+    /// Checks every joint and gravity (not yet the structure, which
     /// [`Description::multibody`] checks as it lowers the tree).
     pub fn validate(&self) -> Result<(), DescriptionError> {
         for j in &self.joints {
             j.validate()?;
         }
         match first_non_finite(gravity_numbers(self.gravity)) {
-            Some((field, value)) => Err(invalid("gravity", format!("{field} is not finite ({value})"))),
+            Some((field, value)) => Err(DescriptionError {
+                element: "gravity".into(),
+                problem: Problem::Invalid(Fault::NonFinite { field, value }),
+            }),
             None => Ok(()),
         }
     }

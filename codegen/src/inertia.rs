@@ -65,7 +65,7 @@ pub fn principal_moments(i: [f64; 6]) -> [f64; 3] {
 impl Link {
     /// The numbers of the link with their field names (`link.mass`,
     /// `link.com[k]`, `link.inertia[k]`), for finiteness checks.
-    pub fn numbers(&self) -> Vec<(String, f64)> {
+    pub(crate) fn numbers(&self) -> Vec<(String, f64)> {
         let mut numbers = vec![("link.mass".to_string(), self.mass)];
         numbers.extend(self.com.iter().enumerate().map(|(k, v)| (format!("link.com[{k}]"), *v)));
         numbers.extend(self.inertia.iter().enumerate().map(|(k, v)| (format!("link.inertia[{k}]"), *v)));
@@ -101,11 +101,16 @@ impl Link {
 
     /// Two rigid links (mass properties in one frame) as one: masses add,
     /// the centre of mass is the weighted mean, and both inertias move to it
-    /// by the parallel-axis theorem. Two massless links stay as they are.
+    /// by the parallel-axis theorem. Two massless links keep the first's
+    /// centre of mass, and their inertias add.
     pub fn merged(&self, other: &Link) -> Link {
         let total = self.mass + other.mass;
         if total <= 0.0 {
-            return *self;
+            return Link {
+                mass: total,
+                com: self.com,
+                inertia: std::array::from_fn(|k| self.inertia[k] + other.inertia[k]),
+            };
         }
         let c: [f64; 3] = std::array::from_fn(|k| (self.mass * self.com[k] + other.mass * other.com[k]) / total);
         let shift = |m: f64, p: [f64; 3]| {
@@ -219,6 +224,14 @@ mod tests {
         let m = a.merged(&b);
         assert_eq!((m.mass, m.com), (2.0, [0.0; 3]));
         assert_eq!(m.inertia, [0.0, 0.0, 0.0, 2.0, 0.0, 2.0]);
+    }
+
+    #[test]
+    fn merged_massless_links_keep_their_inertias() {
+        let a = Link { mass: 0.0, com: [0.1, 0.0, 0.0], inertia: [1e-3, 0.0, 0.0, 1e-3, 0.0, 1e-3] };
+        let m = a.merged(&a);
+        assert_eq!((m.mass, m.com), (0.0, a.com));
+        assert_eq!(m.inertia, [2e-3, 0.0, 0.0, 2e-3, 0.0, 2e-3]);
     }
 
     #[test]

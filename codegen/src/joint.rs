@@ -6,7 +6,8 @@ use crate::math::{Iso, Mat3, Pose, Vec3};
 use crate::scalar::{exact_sin_cos, Scalar};
 
 /// How a moving joint of the canonical tree moves. Its joint frame is the
-/// body frame at `q = 0`; the axis is a unit vector in that frame.
+/// body frame where the joint's motion is zero (`q + offset = 0`); the axis
+/// is a unit vector in that frame.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum JointModel {
     /// Turns about `axis`: `q` in rad, torque in N·m.

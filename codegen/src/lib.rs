@@ -44,11 +44,11 @@ pub mod schedule;
 pub mod sym;
 pub mod trace;
 
-pub use description::{Description, DescriptionError, JointSpec, Options, Placement};
+pub use description::{Description, DescriptionError, JointSpec, Options, Placement, Problem};
 pub use inertia::{Link, LinkError, SpatialInertia};
 pub use joint::{JointModel, MotionSubspace};
 pub use load::LoadError;
-pub use model::{Convention, DhParams, Joint, JointKind, LimitError, Limits, ModelError, Robot};
+pub use model::{Convention, DhParams, Fault, Joint, JointKind, LimitError, Limits, ModelError, Robot};
 pub use multibody::{Body, MultiBody};
 pub use print::rust::{MathBackend, Precision};
 pub use scalar::Scalar;
@@ -276,8 +276,12 @@ pub fn write_atomic(path: &Path, contents: &[u8]) -> std::io::Result<()> {
         Some(d) if !d.as_os_str().is_empty() => d.to_path_buf(),
         _ => PathBuf::from("."),
     };
+    // Unique per process and call, so two threads writing one path never
+    // share a temporary file.
+    static CALLS: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(0);
+    let call = CALLS.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
     let name = path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_else(|| "out".into());
-    let tmp = dir.join(format!(".{name}.tmp-{}", std::process::id()));
+    let tmp = dir.join(format!(".{name}.tmp-{}-{call}", std::process::id()));
     let result = std::fs::write(&tmp, contents).and_then(|()| std::fs::rename(&tmp, path));
     if result.is_err() {
         let _ = std::fs::remove_file(&tmp);

@@ -60,7 +60,7 @@ impl Loaded {
             file: self.file.clone(),
             line: find_element(&self.source, self.format, &e.element),
             element: e.element.clone(),
-            reason: e.reason.clone(),
+            reason: e.problem.to_string(),
         }
     }
 }
@@ -316,6 +316,9 @@ fn line_of(source: &str, byte: usize) -> usize {
 
 /// The line of ``joint `x` `` / ``link `y` `` in the source.
 fn find_element(source: &str, format: Format, element: &str) -> Option<usize> {
+    if element == "gravity" && format == Format::Toml {
+        return source.lines().position(|l| l.trim_start().starts_with("gravity")).map(|i| i + 1);
+    }
     let (kind, name) = element.split_once(" `")?;
     let name = name.strip_suffix('`')?;
     match format {
@@ -438,8 +441,11 @@ pub fn parse_urdf(source: &str, file: &Path) -> Result<Description, LoadError> {
             };
             let inertial = &link(&j.child.link).map(|l| l.inertial.clone()).unwrap_or_default();
             let i = &inertial.inertia;
-            let r = crate::math::Iso::from_xyz_rpy([0.0; 3], inertial.origin.rpy.0);
-            let inertia = crate::math::rotate_inertia(&r.rot, [i.ixx, i.ixy, i.ixz, i.iyy, i.iyz, i.izz]);
+            // URDF gives the inertia about the centre of mass in the axes of
+            // `<inertial><origin>`; the link's frame holds that origin.
+            let at_com =
+                Link { mass: inertial.mass.value, com: [0.0; 3], inertia: [i.ixx, i.ixy, i.ixz, i.iyy, i.iyz, i.izz] };
+            let origin = crate::math::Iso::from_xyz_rpy(inertial.origin.xyz.0, inertial.origin.rpy.0);
             JointSpec {
                 name: j.name.clone(),
                 parent: j.parent.link.clone(),
@@ -448,7 +454,7 @@ pub fn parse_urdf(source: &str, file: &Path) -> Result<Description, LoadError> {
                 placement: Placement::Origin { xyz: j.origin.xyz.0, rpy: j.origin.rpy.0, axis: j.axis.xyz.0 },
                 offset: 0.0,
                 limits,
-                link: Link { mass: inertial.mass.value, com: inertial.origin.xyz.0, inertia },
+                link: at_com.transformed(&origin.rot, origin.trans),
                 mimic: j.mimic.is_some(),
             }
         })

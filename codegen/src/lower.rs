@@ -12,7 +12,9 @@ use crate::multibody::{Body, MultiBody};
 impl Description {
     /// Validates the description and reduces it to the canonical tree:
     /// joints locked, fixed joints merged into their parent link, moving
-    /// joints numbered depth-first.
+    /// joints numbered depth-first. [`crate::Config::multibody`] runs this
+    /// and then the checks of [`crate::check`] that the requested functions
+    /// need (an invertible mass matrix for forward dynamics).
     pub fn multibody(&self, options: &Options) -> Result<MultiBody, DescriptionError> {
         self.validate()?;
         let mut joints = self.joints.clone();

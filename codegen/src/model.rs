@@ -1,8 +1,8 @@
 //! The robot model as users write it in code: a serial arm as a D-H table
 //! ([`Robot`]), and the pieces every description shares — D-H parameters,
 //! the joint kind, limits — with their validation. It is data: the
-//! descriptions ([`crate::description`]) turn it into the canonical
-//! [`crate::MultiBody`] the algorithms read.
+//! descriptions ([`crate::description`]) carry it, and [`crate::lower`]
+//! turns them into the canonical [`crate::MultiBody`] the algorithms read.
 
 pub use crate::inertia::Link;
 use crate::inertia::LinkError;
@@ -99,38 +99,65 @@ pub enum ModelError {
         /// The robot's name.
         robot: String,
     },
-    /// A number is NaN or infinite.
-    #[error("joint {index} (`{joint}`): {field} is not finite ({value})")]
-    NonFinite {
-        /// Joint name (or `gravity`).
+    /// A gravity component is NaN or infinite.
+    #[error("{field} is not finite ({value})")]
+    Gravity {
+        /// The field, e.g. `gravity[2]`.
+        field: String,
+        /// The offending value.
+        value: f64,
+    },
+    /// A joint's numbers, link or limits are invalid.
+    #[error("joint {index} (`{joint}`): {}", fault.describe())]
+    Joint {
+        /// Joint name.
         joint: String,
-        /// Joint index, 1-based (0 for the robot itself).
+        /// Joint index, 1-based.
         index: usize,
-        /// The field, e.g. `link.inertia[3]`.
+        /// What is wrong.
+        fault: Fault,
+    },
+}
+
+/// What is wrong with one joint's numbers, link or limits: the verdict of
+/// [`check_joint`], the one validator every description uses.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum Fault {
+    /// A number is NaN or infinite.
+    #[error("{field} is not finite ({value})")]
+    NonFinite {
+        /// The field, e.g. `link.inertia[3]` or `dh.a`.
         field: String,
         /// The offending value.
         value: f64,
     },
     /// The link's mass properties are physically impossible.
-    #[error("joint {index} (`{joint}`): link {source}")]
-    Link {
-        /// Joint name.
-        joint: String,
-        /// Joint index, 1-based.
-        index: usize,
-        /// What is wrong.
-        source: LinkError,
-    },
+    #[error("{0}")]
+    Link(LinkError),
     /// A limit is negative or its bounds are reversed.
-    #[error("joint {index} (`{joint}`): {} limit is invalid: {}", source.field, source.why)]
-    BadLimit {
-        /// Joint name.
-        joint: String,
-        /// Joint index, 1-based.
-        index: usize,
-        /// What is wrong.
-        source: LimitError,
-    },
+    #[error("{0}")]
+    Limit(LimitError),
+}
+
+impl Fault {
+    /// The fault in a sentence about the joint (`link mass must be ≥ 0 kg, …`).
+    pub fn describe(&self) -> String {
+        match self {
+            Fault::Link(e) => format!("link {e}"),
+            other => other.to_string(),
+        }
+    }
+}
+
+/// The one validator of a joint of any description: every number finite,
+/// the link's mass properties possible ([`Link::check`]), the limits
+/// consistent ([`Limits::check`]).
+pub fn check_joint(numbers: Vec<(String, f64)>, link: &Link, limits: &Limits) -> Result<(), Fault> {
+    if let Some((field, value)) = first_non_finite(numbers) {
+        return Err(Fault::NonFinite { field, value });
+    }
+    link.check().map_err(Fault::Link)?;
+    limits.check().map_err(Fault::Limit)
 }
 
 /// A limit that is negative or has its bounds reversed.
@@ -144,12 +171,12 @@ pub struct LimitError {
 }
 
 /// The first number that is not finite, with its field name.
-pub fn first_non_finite(numbers: Vec<(String, f64)>) -> Option<(String, f64)> {
+pub(crate) fn first_non_finite(numbers: Vec<(String, f64)>) -> Option<(String, f64)> {
     numbers.into_iter().find(|(_, v)| !v.is_finite())
 }
 
 /// The gravity vector's components with their field names.
-pub fn gravity_numbers(gravity: [f64; 3]) -> Vec<(String, f64)> {
+pub(crate) fn gravity_numbers(gravity: [f64; 3]) -> Vec<(String, f64)> {
     gravity.iter().enumerate().map(|(k, g)| (format!("gravity[{k}]"), *g)).collect()
 }
 
@@ -206,16 +233,16 @@ impl Robot {
         Robot { name: "ur10".to_string(), gravity: [0.0, 0.0, -9.81], joints }
     }
 
-    /// Checks the model: at least one joint; every number finite; every
-    /// link's mass properties physically possible ([`Link::check`]: mass
-    /// ≥ 0, inertia positive semi-definite, triangle inequality); limits
-    /// non-negative with `lower ≤ upper`.
+    /// Checks the model: at least one joint, gravity finite, and every
+    /// joint by [`check_joint`] (numbers finite; mass ≥ 0, inertia positive
+    /// semi-definite and obeying the triangle inequality; limits
+    /// non-negative with `lower ≤ upper`).
     pub fn validate(&self) -> Result<(), ModelError> {
         if self.joints.is_empty() {
             return Err(ModelError::NoJoints { robot: self.name.clone() });
         }
         if let Some((field, value)) = first_non_finite(gravity_numbers(self.gravity)) {
-            return Err(ModelError::NonFinite { joint: "gravity".into(), index: 0, field, value });
+            return Err(ModelError::Gravity { field, value });
         }
         for (i, j) in self.joints.iter().enumerate() {
             j.validate(i + 1)?;
@@ -226,7 +253,7 @@ impl Robot {
 
 impl DhParams {
     /// The four numbers with their field names (`dh.a`, …).
-    pub fn numbers(&self) -> Vec<(String, f64)> {
+    pub(crate) fn numbers(&self) -> Vec<(String, f64)> {
         vec![
             ("dh.a".into(), self.a),
             ("dh.alpha".into(), self.alpha),
@@ -237,10 +264,11 @@ impl DhParams {
 
     /// The joint's placement as `(pre, offset, post)`: the link's D-H frame
     /// relative to the previous link's D-H frame is
-    /// `pre · Motion(q + offset) · post`, where the motion is `Rot_z`
-    /// (revolute) or `Trans_z` (prismatic); a fixed joint is placed as a
-    /// revolute one at `q = 0`. Everything that commutes with the motion goes
-    /// into `pre`, so the body frame `pre · Motion` is Craig's frame i (at joint i).
+    /// `pre · X_J(q + offset) · post`, where the joint's motion `X_J` is
+    /// `Rot_z` (revolute) or `Trans_z` (prismatic); a fixed joint is placed as
+    /// a revolute one at `q = 0`. Everything that commutes with the motion
+    /// goes into `pre`, so the body frame `pre · X_J` is Craig's frame i (at
+    /// joint i).
     pub fn placement(&self, kind: JointKind) -> (Iso, f64, Iso) {
         let DhParams { convention, a, alpha, d, theta } = *self;
         match (convention, kind) {
@@ -265,14 +293,13 @@ impl DhParams {
 
 impl Joint {
     fn validate(&self, index: usize) -> Result<(), ModelError> {
-        let joint = || self.name.clone();
         let mut numbers = self.dh.numbers();
         numbers.extend(self.link.numbers());
-        if let Some((field, value)) = first_non_finite(numbers) {
-            return Err(ModelError::NonFinite { joint: joint(), index, field, value });
-        }
-        self.link.check().map_err(|source| ModelError::Link { joint: joint(), index, source })?;
-        self.limits.check().map_err(|source| ModelError::BadLimit { joint: joint(), index, source })
+        check_joint(numbers, &self.link, &self.limits).map_err(|fault| ModelError::Joint {
+            joint: self.name.clone(),
+            index,
+            fault,
+        })
     }
 }
 

@@ -1,7 +1,7 @@
 //! The canonical kinematic tree every algorithm runs over: bodies in
 //! depth-first order, parents before children, one moving joint each.
-//! It is plain data; [`crate::description`] builds it and [`crate::algo`]
-//! reads it.
+//! It is plain data: [`crate::lower`] builds it from a description and
+//! [`crate::algo`] reads it.
 
 use crate::inertia::Link;
 use crate::joint::JointModel;

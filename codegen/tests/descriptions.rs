@@ -161,3 +161,25 @@ fn writes_only_when_the_contents_change() {
     assert_eq!(std::fs::read_to_string(&file).unwrap(), "b");
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn atomic_writes_from_many_threads_never_collide() {
+    let dir = std::env::temp_dir().join(format!("kanegen-atomic-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = dir.join("out.rs");
+    std::thread::scope(|s| {
+        for t in 0..8 {
+            let file = &file;
+            s.spawn(move || {
+                for k in 0..20 {
+                    kanegen_codegen::write_atomic(file, format!("{t} {k}").as_bytes()).unwrap();
+                }
+            });
+        }
+    });
+    // The last write wins whole; no temporary file is left behind.
+    let text = std::fs::read_to_string(&file).unwrap();
+    assert!(text.ends_with(" 19"), "{text}");
+    assert_eq!(std::fs::read_dir(&dir).unwrap().count(), 1);
+    std::fs::remove_dir_all(&dir).unwrap();
+}

@@ -54,6 +54,13 @@ fn bad_mass_properties() {
     rejects("triangle.urdf", Some(4), "link `l1`", "breaks the triangle inequality");
     rejects("negative_mass.toml", Some(10), "link `j2`", "mass must be ≥ 0 kg, got -2");
     rejects("nonfinite.toml", Some(10), "joint `j2`", "link.mass is not finite (NaN)");
+    // Gravity is located at its line; the field names the component.
+    let err = Config::from_file(bad("nonfinite_gravity.toml")).generate().unwrap_err();
+    let Error::Load(e) = &err else { panic!("{err:?}") };
+    assert_eq!(
+        (e.line, e.element.as_str(), e.reason.as_str()),
+        (Some(2), "gravity", "gravity[2] is not finite (-inf)")
+    );
 }
 
 #[test]
@@ -99,4 +106,23 @@ fn bad_lock_and_tip() {
     assert!(err.contains("joint `thumb`: cannot be locked: no joint has this name"), "{err}");
     let err = Config::from_file(&hand).tip("elbow").generate().unwrap_err().to_string();
     assert!(err.contains("link `elbow`: cannot be the tip: no link has this name"), "{err}");
+}
+
+#[test]
+fn description_errors_are_typed() {
+    use kanegen_codegen::{DescriptionError, Fault, LinkError, Problem};
+    let mut d = kanegen_codegen::Description::from(&kanegen_codegen::Robot::ur10());
+    d.joints[2].link.mass = -3.0;
+    let err = Config::from_description(d.clone()).multibody().unwrap_err();
+    let Error::Description(DescriptionError { element, problem }) = &err else { panic!("{err:?}") };
+    assert_eq!(element, "link `elbow`");
+    assert_eq!(*problem, Problem::Invalid(Fault::Link(LinkError::NegativeMass(-3.0))));
+    assert_eq!(err.to_string(), "link `elbow`: mass must be ≥ 0 kg, got -3");
+    d.joints[2].link.mass = 4.27;
+    d.joints[0].limits.velocity = Some(-1.0);
+    let err = Config::from_description(d).multibody().unwrap_err();
+    let Error::Description(DescriptionError { element, problem: Problem::Invalid(Fault::Limit(l)) }) = &err else {
+        panic!("{err:?}")
+    };
+    assert_eq!((element.as_str(), l.field), ("joint `base`", "velocity"));
 }
