@@ -121,7 +121,7 @@ pub fn summary(report: &Report, robot: &Path) -> String {
         report.elapsed.as_secs_f64() * 1e3
     );
     for (f, ops) in &report.generated.op_counts {
-        s.push_str(&format!("  {:<20} {ops}\n", f.name()));
+        s.push_str(&format!("  {:<28} {ops}\n", f.name()));
     }
     s
 }
@@ -135,7 +135,8 @@ mod tests {
         assert_eq!(
             GenerateError::UnknownFunction("inverse".into()).to_string(),
             "--functions: unknown function `inverse` (expected forward_kinematics, jacobian, torques, gravity, \
-             mass_matrix, bias, forward_dynamics or kane_torques)"
+             mass_matrix, bias, forward_dynamics, torques_derivatives, forward_dynamics_derivatives, \
+             mass_matrix_inverse, coriolis_matrix, jacobian_dot, jacobian_dot_qd, all_terms or kane_torques)"
         );
     }
 }

@@ -4,7 +4,7 @@
 
 use crate::error::Error;
 use crate::linalg::{flatten, rel_diff as rel, V6};
-use kanegen_codegen::{algo, Config, Function, MultiBody, Robot};
+use kanegen_codegen::{Config, Function, MultiBody, Robot};
 use std::f64::consts::{FRAC_PI_2, FRAC_PI_4, PI};
 use std::fmt::Write as _;
 use ur10_generated as ur10;
@@ -22,6 +22,59 @@ pub fn named_poses() -> Vec<(&'static str, V6)> {
     ]
 }
 
+/// The outputs of the generated UR10 function `f`, flat in the order of
+/// [`Function::shape`], at `(q, q̇, q̈)` or `(q, q̇, τ)` (each function
+/// reads the arguments it names).
+pub fn generated(f: Function, q: &V6, qd: &V6, qdd: &V6, tau: &V6) -> Vec<f64> {
+    let cat = |parts: &[&[f64]]| parts.concat();
+    match f {
+        Function::ForwardKinematics => flatten(&ur10::forward_kinematics(q)),
+        Function::Jacobian => flatten(&ur10::jacobian(q)),
+        Function::Torques => ur10::torques(q, qd, qdd).to_vec(),
+        Function::Gravity => ur10::gravity(q).to_vec(),
+        Function::MassMatrix => flatten(&ur10::mass_matrix(q)),
+        Function::Bias => ur10::bias(q, qd).to_vec(),
+        Function::ForwardDynamics => ur10::forward_dynamics(q, qd, tau).to_vec(),
+        Function::TorquesDerivatives => {
+            let (t, dq, dqd) = ur10::torques_derivatives(q, qd, qdd);
+            cat(&[&t, &flatten(&dq), &flatten(&dqd)])
+        }
+        Function::ForwardDynamicsDerivatives => {
+            let (a, dq, dqd, minv) = ur10::forward_dynamics_derivatives(q, qd, tau);
+            cat(&[&a, &flatten(&dq), &flatten(&dqd), &flatten(&minv)])
+        }
+        Function::MassMatrixInverse => flatten(&ur10::mass_matrix_inverse(q)),
+        Function::CoriolisMatrix => flatten(&ur10::coriolis_matrix(q, qd)),
+        Function::JacobianDot => flatten(&ur10::jacobian_dot(q, qd)),
+        Function::JacobianDotQd => ur10::jacobian_dot_qd(q, qd).to_vec(),
+        Function::AllTerms => {
+            let t = ur10::all_terms(q, qd);
+            cat(&[
+                &flatten(&t.forward_kinematics),
+                &flatten(&t.jacobian),
+                &t.jacobian_dot_qd,
+                &flatten(&t.mass_matrix),
+                &t.bias,
+                &t.gravity,
+            ])
+        }
+        Function::KaneTorques => ur10::torques(q, qd, qdd).to_vec(),
+    }
+}
+
+/// The arguments `f` reads, from `(q, q̇, q̈, τ)`.
+fn args<'a>(f: Function, q: &'a V6, qd: &'a V6, qdd: &'a V6, tau: &'a V6) -> Vec<&'a [f64]> {
+    f.args()
+        .iter()
+        .map(|a| match *a {
+            "q" => &q[..],
+            "qd" => &qd[..],
+            "qdd" => &qdd[..],
+            _ => &tau[..],
+        })
+        .collect()
+}
+
 /// The largest relative deviation, generated against recursive, of each
 /// generated function over `states` random states: q ∈ [−π, π), q̇ ∈
 /// [−2, 2) rad/s, q̈ ∈ [−5, 5) rad/s², τ ∈ [−50, 50) N·m.
@@ -30,24 +83,9 @@ pub fn deviations(mb: &MultiBody, states: usize, seed: u64) -> Vec<(&'static str
     let mut worst = Function::ALL.map(|f| (f.name(), 0.0_f64));
     for _ in 0..states {
         let (q, qd, qdd, tau) = (rng.vec6(PI), rng.vec6(2.0), rng.vec6(5.0), rng.vec6(50.0));
-        let d = [
-            (
-                Function::ForwardKinematics,
-                rel(&flatten(&ur10::forward_kinematics(&q)), &flatten(&algo::forward_kinematics(mb, &q[..]))),
-            ),
-            (Function::Jacobian, rel(&flatten(&ur10::jacobian(&q)), &algo::jacobian(mb, &q[..]).concat())),
-            (Function::Torques, rel(&ur10::torques(&q, &qd, &qdd), &algo::rnea(mb, &q[..], &qd[..], &qdd[..]))),
-            (Function::Gravity, rel(&ur10::gravity(&q), &algo::gravity(mb, &q[..]))),
-            (Function::MassMatrix, rel(&flatten(&ur10::mass_matrix(&q)), &algo::mass_matrix(mb, &q[..]).concat())),
-            (Function::Bias, rel(&ur10::bias(&q, &qd), &algo::bias(mb, &q[..], &qd[..]))),
-            (
-                Function::ForwardDynamics,
-                rel(&ur10::forward_dynamics(&q, &qd, &tau), &algo::forward_dynamics(mb, &q[..], &qd[..], &tau[..])),
-            ),
-        ];
-        for ((name, w), (f, v)) in worst.iter_mut().zip(d) {
-            debug_assert_eq!(*name, f.name(), "deviations are listed in the order of Function::ALL");
-            *w = w.max(v);
+        for (f, (_, w)) in Function::ALL.into_iter().zip(worst.iter_mut()) {
+            let want = f.reference(mb, &args(f, &q, &qd, &qdd, &tau));
+            *w = w.max(rel(&generated(f, &q, &qd, &qdd, &tau), &want));
         }
     }
     worst.to_vec()
@@ -80,12 +118,12 @@ pub fn run(states: usize, seed: u64) -> Result<String, Error> {
     let _ = writeln!(s);
     let _ = writeln!(s, "operation counts of the generated functions");
     for traced in Config::new(robot).trace()? {
-        let _ = writeln!(s, "  {:<20} {}", traced.function.name(), traced.op_count());
+        let _ = writeln!(s, "  {:<28} {}", traced.function.name(), traced.op_count());
     }
     let _ = writeln!(s);
     let _ = writeln!(s, "max relative deviation, generated vs recursive, over {states} random states (seed {seed})");
     for (name, d) in deviations(&mb, states, seed) {
-        let _ = writeln!(s, "  {name:<20} {d:.2e}");
+        let _ = writeln!(s, "  {name:<28} {d:.2e}");
     }
     Ok(s)
 }

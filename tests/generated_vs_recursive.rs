@@ -97,18 +97,12 @@ fn symbolic_graph_evaluates_to_reference() {
     for _ in 0..500 {
         let (q, qd, qdd) = state(&mut rng);
         for t in &traced {
-            let (got, want, tol) = match t.function {
-                Function::ForwardKinematics => (t.eval(&[&q]), flat(&algo::forward_kinematics(&mb, &q)), TOL),
-                Function::Jacobian => (t.eval(&[&q]), flat_vec(&algo::jacobian(&mb, &q)), TOL),
-                Function::Torques | Function::KaneTorques => {
-                    (t.eval(&[&q, &qd, &qdd]), algo::rnea(&mb, &q, &qd, &qdd), TOL)
-                }
-                Function::Gravity => (t.eval(&[&q]), algo::gravity(&mb, &q), TOL),
-                Function::MassMatrix => (t.eval(&[&q]), flat_vec(&algo::mass_matrix(&mb, &q)), TOL),
-                Function::Bias => (t.eval(&[&q, &qd]), algo::bias(&mb, &q, &qd), TOL),
-                Function::ForwardDynamics => {
-                    (t.eval(&[&q, &qd, &qdd]), algo::forward_dynamics(&mb, &q, &qd, &qdd), TOL_FD)
-                }
+            let all: [&[f64]; 3] = [&q, &qd, &qdd];
+            let args = &all[..t.function.args().len()];
+            let (got, want) = (t.eval(args), t.function.reference(&mb, args));
+            let tol = match t.function {
+                Function::ForwardDynamics | Function::ForwardDynamicsDerivatives | Function::MassMatrixInverse => TOL_FD,
+                _ => TOL,
             };
             let e = rel_err(&got, &want, 1.0);
             assert!(e < tol, "{}: symbolic {e:e}", t.function.name());

@@ -386,14 +386,15 @@ fn summary_shows_the_hand_checkable_torques_and_small_deviations() {
     assert!(close(&row("zero"), &[0.0, -119.172, -38.426, 0.0, 0.0, 0.0]), "{s}");
     assert!(close(&row("README check"), &[0.0, -82.634, -25.538, 1.633, 0.0, 0.0]), "{s}");
     assert!(close(&row("upright"), &[0.0; 6]), "{s}");
-    // Seven op counts, and seven deviations, each tiny.
-    assert_eq!(s.matches(" sin_cos").count(), 7, "{s}");
+    // An op count and a deviation for every generated function, each deviation tiny.
+    let n = kanegen::codegen::Function::ALL.len();
+    assert_eq!(s.matches(" sin_cos").count(), n, "{s}");
     let devs: Vec<f64> = s
         .lines()
         .skip_while(|l| !l.starts_with("max relative deviation"))
         .skip(1)
         .map(|l| l.split_whitespace().nth(1).unwrap().parse().unwrap())
         .collect();
-    assert_eq!(devs.len(), 7, "{s}");
+    assert_eq!(devs.len(), n, "{s}");
     assert!(devs.iter().all(|d| *d < 1e-12), "{devs:?}");
 }

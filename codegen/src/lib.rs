@@ -30,6 +30,7 @@
 pub mod algo;
 pub mod check;
 pub mod description;
+pub mod differentiate;
 pub mod inertia;
 pub mod joint;
 pub mod load;

@@ -190,14 +190,14 @@ mod tests {
     use super::*;
     use crate::sym::{parse_sexpr, Graph};
     use crate::trace::Function;
-    use crate::trace::{Shape, Traced};
+    use crate::trace::{Returns, Shape, Traced};
 
     /// A one-output "function" of `q` from an s-expression.
     fn traced(src: &str) -> Traced {
         let mut graph = Graph::new();
         let mut names = vec!["q0".to_string(), "q1".to_string()];
         let out = parse_sexpr(&mut graph, &mut names, src).unwrap();
-        Traced { function: Function::Gravity, graph, outputs: vec![out], shape: Shape::Vector(1), dof: 2 }
+        Traced { function: Function::Gravity, graph, outputs: vec![out], shape: Returns::One(Shape::Vector(1)), dof: 2 }
     }
 
     #[test]

@@ -16,6 +16,7 @@ use std::cell::RefCell;
 use std::collections::HashMap;
 use std::rc::Rc;
 
+mod diff;
 mod sexpr;
 #[cfg(test)]
 mod tests;
@@ -83,6 +84,8 @@ fn konst(v: f64) -> Node {
 pub struct Graph {
     nodes: Vec<Node>,
     memo: HashMap<Node, Id>,
+    /// Fresh arguments handed out so far ([`Graph::fresh_arg`]).
+    fresh: u16,
 }
 
 impl Graph {
@@ -419,7 +422,7 @@ impl Sym {
         }
     }
 
-    fn graph(&self) -> Option<&Rc<RefCell<Graph>>> {
+    pub(crate) fn graph(&self) -> Option<&Rc<RefCell<Graph>>> {
         match self {
             Sym::Const(_) => None,
             Sym::Node(_, g) => Some(g),
@@ -446,7 +449,7 @@ impl Sym {
         }
     }
 
-    fn from_id(id: Id, g: Rc<RefCell<Graph>>) -> Sym {
+    pub(crate) fn from_id(id: Id, g: Rc<RefCell<Graph>>) -> Sym {
         let c = g.borrow().constant(id);
         match c {
             Some(c) => Sym::Const(c),

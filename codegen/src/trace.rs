@@ -39,10 +39,62 @@ impl Shape {
     }
 }
 
+/// What a function returns: one array, a tuple of arrays, or a struct of
+/// named arrays; the traced outputs fill the parts in order, each row-major.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum Returns {
+    /// One array.
+    One(Shape),
+    /// A tuple of arrays.
+    Tuple(Vec<Shape>),
+    /// A struct with one public array field per part.
+    Struct {
+        /// The struct's name.
+        name: &'static str,
+        /// The fields, in order.
+        fields: Vec<(&'static str, Shape)>,
+    },
+}
+
+impl Returns {
+    /// The arrays, in order.
+    pub fn parts(&self) -> Vec<Shape> {
+        match self {
+            Returns::One(s) => vec![*s],
+            Returns::Tuple(parts) => parts.clone(),
+            Returns::Struct { fields, .. } => fields.iter().map(|(_, s)| *s).collect(),
+        }
+    }
+
+    /// The number of scalar outputs.
+    pub fn len(&self) -> usize {
+        self.parts().iter().map(|s| s.len()).sum()
+    }
+
+    /// Whether there are no outputs.
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+}
+
+/// `[T; n]`.
+fn vector(n: usize) -> Returns {
+    Returns::One(Shape::Vector(n))
+}
+
+/// `[[T; n]; n]`.
+fn square(n: usize) -> Returns {
+    Returns::One(Shape::Matrix(n, n))
+}
+
 /// A recursion of [`crate::algo`] run over symbols: the robot and one
 /// slice of `N` symbols per argument (in the order of [`Spec::args`]) in,
 /// the outputs out, row-major.
 pub type Recursion = fn(&MultiBody, &[&[Sym]]) -> Vec<Sym>;
+
+/// The same recursion over `f64` (the row's one expression, instantiated
+/// for the other scalar).
+pub type Reference = fn(&MultiBody, &[&[f64]]) -> Vec<f64>;
 
 /// Everything kanegen knows about one generated function: one row of the table.
 #[derive(Clone, Copy, Debug)]
@@ -54,11 +106,13 @@ pub struct Spec {
     /// The argument names, each a vector of `N` joint values.
     pub args: &'static [&'static str],
     /// The output layout for `N` degrees of freedom.
-    pub shape: fn(usize) -> Shape,
+    pub shape: fn(usize) -> Returns,
     /// A one-paragraph doc comment: what it computes, the equation, units.
     pub doc: &'static str,
     /// The recursion traced to build it.
     pub recursion: Recursion,
+    /// The same recursion over `f64`: the recursive reference.
+    pub reference: Reference,
     /// Whether it is in the default set, [`Function::ALL`].
     pub default: bool,
 }
@@ -94,6 +148,7 @@ macro_rules! functions {
                 shape: $shape,
                 doc: $doc,
                 recursion: $recursion,
+                reference: $recursion,
                 default: $default,
             },
         )*];
@@ -101,7 +156,7 @@ macro_rules! functions {
 }
 
 /// The outputs of a matrix-valued recursion, row-major.
-fn flat<R: IntoIterator<Item = Sym>>(rows: impl IntoIterator<Item = R>) -> Vec<Sym> {
+fn flat<T, R: IntoIterator<Item = T>>(rows: impl IntoIterator<Item = R>) -> Vec<T> {
     rows.into_iter().flatten().collect()
 }
 
@@ -109,7 +164,7 @@ functions! {
     ForwardKinematics {
         name: "forward_kinematics",
         args: [q],
-        shape: |_| Shape::Matrix(4, 4),
+        shape: |_| Returns::One(Shape::Matrix(4, 4)),
         default: true,
         recursion: |mb, a| flat(algo::forward_kinematics(mb, a[0])),
         doc: "Forward kinematics: the pose of the tip frame in the base frame, `⁰T_tip(q) = ⁰T_1 ⋯`, \
@@ -118,7 +173,7 @@ functions! {
     Jacobian {
         name: "jacobian",
         args: [q],
-        shape: |n| Shape::Matrix(6, n),
+        shape: |n| Returns::One(Shape::Matrix(6, n)),
         default: true,
         recursion: |mb, a| flat(algo::jacobian(mb, a[0])),
         doc: "Geometric Jacobian of the tip: rows `[v; ω]` (m/s, rad/s per unit joint rate), origin at the tip, \
@@ -127,7 +182,7 @@ functions! {
     Torques {
         name: "torques",
         args: [q, qd, qdd],
-        shape: Shape::Vector,
+        shape: vector,
         default: true,
         recursion: |mb, a| algo::rnea(mb, a[0], a[1], a[2]),
         doc: "Inverse dynamics: the joint torques `τ = M(q) q̈ + C(q, q̇) q̇ + g(q)` (N·m; N for prismatic joints) \
@@ -136,7 +191,7 @@ functions! {
     Gravity {
         name: "gravity",
         args: [q],
-        shape: Shape::Vector,
+        shape: vector,
         default: true,
         recursion: |mb, a| algo::gravity(mb, a[0]),
         doc: "Gravity torques `g(q) = τ(q, 0, 0)` (N·m): what holds the arm still at `q` (rad).",
@@ -144,7 +199,7 @@ functions! {
     MassMatrix {
         name: "mass_matrix",
         args: [q],
-        shape: |n| Shape::Matrix(n, n),
+        shape: square,
         default: true,
         recursion: |mb, a| flat(algo::mass_matrix(mb, a[0])),
         doc: "The joint-space mass matrix `M(q)` (kg·m²), symmetric positive definite: kinetic energy is `½ q̇ᵀ M q̇`.",
@@ -152,7 +207,7 @@ functions! {
     Bias {
         name: "bias",
         args: [q, qd],
-        shape: Shape::Vector,
+        shape: vector,
         default: true,
         recursion: |mb, a| algo::bias(mb, a[0], a[1]),
         doc: "The bias torques `b(q, q̇) = C(q, q̇) q̇ + g(q) = τ(q, q̇, 0)` (N·m).",
@@ -160,16 +215,106 @@ functions! {
     ForwardDynamics {
         name: "forward_dynamics",
         args: [q, qd, tau],
-        shape: Shape::Vector,
+        shape: vector,
         default: true,
         recursion: |mb, a| algo::forward_dynamics(mb, a[0], a[1], a[2]),
         doc: "Forward dynamics: the joint accelerations `q̈ = M(q)⁻¹ (τ − b(q, q̇))` (rad/s²), by a flat, \
               pivot-free LDLᵀ solve of `M q̈ = τ − b`.",
     }
+    TorquesDerivatives {
+        name: "torques_derivatives",
+        args: [q, qd, qdd],
+        shape: |n| Returns::Tuple(vec![Shape::Vector(n), Shape::Matrix(n, n), Shape::Matrix(n, n)]),
+        default: true,
+        recursion: |mb, a| {
+            let (tau, dq, dqd) = algo::torques_derivatives(mb, a[0], a[1], a[2]);
+            tau.into_iter().chain(dq.into_iter().flatten()).chain(dqd.into_iter().flatten()).collect()
+        },
+        doc: "Inverse dynamics and its exact partial derivatives: `(τ, ∂τ/∂q, ∂τ/∂q̇)`, with `[i][j] = ∂τ_i/∂x_j` \
+              (N·m, N·m/rad, N·m·s/rad); `∂τ/∂q̈` is `mass_matrix`. Symbolic derivatives of the Newton–Euler recursion.",
+    }
+    ForwardDynamicsDerivatives {
+        name: "forward_dynamics_derivatives",
+        args: [q, qd, tau],
+        shape: |n| Returns::Tuple(vec![Shape::Vector(n), Shape::Matrix(n, n), Shape::Matrix(n, n), Shape::Matrix(n, n)]),
+        default: true,
+        recursion: |mb, a| {
+            let (qdd, dq, dqd, minv) = algo::forward_dynamics_derivatives(mb, a[0], a[1], a[2]);
+            qdd.into_iter().chain(flat(dq)).chain(flat(dqd)).chain(flat(minv)).collect()
+        },
+        doc: "Forward dynamics and its exact partial derivatives: `(q̈, ∂q̈/∂q, ∂q̈/∂q̇, ∂q̈/∂τ = M⁻¹)`, with \
+              `[i][j] = ∂q̈_i/∂x_j`, by Carpentier and Mansard's identity `∂q̈/∂(q, q̇) = −M⁻¹ ∂τ/∂(q, q̇)` at the computed `q̈`.",
+    }
+    MassMatrixInverse {
+        name: "mass_matrix_inverse",
+        args: [q],
+        shape: square,
+        default: true,
+        recursion: |mb, a| flat(algo::mass_matrix_inverse(mb, a[0])),
+        doc: "The inverse mass matrix `M(q)⁻¹` (1/(kg·m²)), exactly symmetric: one pivot-free LDLᵀ \
+              factorisation of `M`, then one solve per unit vector.",
+    }
+    CoriolisMatrix {
+        name: "coriolis_matrix",
+        args: [q, qd],
+        shape: square,
+        default: true,
+        recursion: |mb, a| flat(algo::coriolis_matrix(mb, a[0], a[1])),
+        doc: "The Coriolis matrix `C(q, q̇)` (N·m·s/rad) from the Christoffel symbols of the first kind, \
+              `C_ij = Σ_k ½ (∂M_ij/∂q_k + ∂M_ik/∂q_j − ∂M_jk/∂q_i) q̇_k`: `C q̇ = b − g` and `Ṁ = C + Cᵀ`.",
+    }
+    JacobianDot {
+        name: "jacobian_dot",
+        args: [q, qd],
+        shape: |n| Returns::One(Shape::Matrix(6, n)),
+        default: true,
+        recursion: |mb, a| flat(algo::jacobian_dot(mb, a[0], a[1])),
+        doc: "The time derivative `J̇(q, q̇) = Σ_k ∂J/∂q_k q̇_k` of `jacobian` along `q̇` (same point, axes and rows \
+              `[v; ω]`; m/s and rad/s per unit joint rate, per second).",
+    }
+    JacobianDotQd {
+        name: "jacobian_dot_qd",
+        args: [q, qd],
+        shape: |_| Returns::One(Shape::Vector(6)),
+        default: true,
+        recursion: |mb, a| algo::jacobian_dot_qd(mb, a[0], a[1]).to_vec(),
+        doc: "`J̇ q̇`: the tip's classical acceleration at `q̈ = 0`, base axes: `[p̈; ω̇]` of the tip origin \
+              (m/s², rad/s²). Operational-space control uses `ẍ = J q̈ + J̇ q̇`.",
+    }
+    AllTerms {
+        name: "all_terms",
+        args: [q, qd],
+        shape: |n| Returns::Struct {
+            name: "AllTerms",
+            fields: vec![
+                ("forward_kinematics", Shape::Matrix(4, 4)),
+                ("jacobian", Shape::Matrix(6, n)),
+                ("jacobian_dot_qd", Shape::Vector(6)),
+                ("mass_matrix", Shape::Matrix(n, n)),
+                ("bias", Shape::Vector(n)),
+                ("gravity", Shape::Vector(n)),
+            ],
+        },
+        default: true,
+        recursion: |mb, a| {
+            let t = algo::all_terms(mb, a[0], a[1]);
+            flat(t.forward_kinematics)
+                .into_iter()
+                .chain(flat(t.jacobian))
+                .chain(t.jacobian_dot_qd)
+                .chain(flat(t.mass_matrix))
+                .chain(t.bias)
+                .chain(t.gravity)
+                .collect()
+        },
+        doc: "Everything a computed-torque or operational-space controller needs at one tick, from one trace \
+              (each angle's sine and cosine once, subexpressions shared): `forward_kinematics`, `jacobian`, \
+              `jacobian_dot_qd`, `mass_matrix`, `bias` and `gravity` of `(q, q̇)`.",
+    }
     KaneTorques {
         name: "kane_torques",
         args: [q, qd, qdd],
-        shape: Shape::Vector,
+        shape: vector,
         default: false,
         recursion: |mb, a| algo::kane(mb, a[0], a[1], a[2]),
         doc: "Inverse dynamics: the joint torques `τ = M(q) q̈ + C(q, q̇) q̇ + g(q)` (N·m; N for prismatic joints) \
@@ -242,8 +387,15 @@ impl Function {
     }
 
     /// The output layout for `dof` degrees of freedom.
-    pub fn shape(self, dof: usize) -> Shape {
+    pub fn shape(self, dof: usize) -> Returns {
         (self.spec().shape)(dof)
+    }
+
+    /// The recursive reference over `f64`: the outputs, flat in the order
+    /// of [`Function::shape`], for one slice per argument (in the order of
+    /// [`Function::args`], each of `mb.dof()` values).
+    pub fn reference(self, mb: &MultiBody, args: &[&[f64]]) -> Vec<f64> {
+        (self.spec().reference)(mb, args)
     }
 }
 
@@ -263,7 +415,7 @@ pub struct Traced {
     /// The output nodes, row-major.
     pub outputs: Vec<Id>,
     /// The output layout.
-    pub shape: Shape,
+    pub shape: Returns,
     /// Degrees of freedom (length of every argument).
     pub dof: usize,
 }
@@ -320,11 +472,25 @@ mod tests {
             assert_eq!(spec.function.to_string(), spec.name);
         }
         let names: Vec<&str> = Function::ALL.iter().map(|f| f.name()).collect();
-        let defaults =
-            ["forward_kinematics", "jacobian", "torques", "gravity", "mass_matrix", "bias", "forward_dynamics"];
+        let defaults = [
+            "forward_kinematics",
+            "jacobian",
+            "torques",
+            "gravity",
+            "mass_matrix",
+            "bias",
+            "forward_dynamics",
+            "torques_derivatives",
+            "forward_dynamics_derivatives",
+            "mass_matrix_inverse",
+            "coriolis_matrix",
+            "jacobian_dot",
+            "jacobian_dot_qd",
+            "all_terms",
+        ];
         assert_eq!(names, defaults);
-        assert_eq!(Function::EVERY[..7], Function::ALL);
-        assert_eq!(Function::EVERY[7..], [Function::KaneTorques]);
+        assert_eq!(Function::EVERY[..14], Function::ALL);
+        assert_eq!(Function::EVERY[14..], [Function::KaneTorques]);
         assert_eq!(Function::from_name("inverse"), None);
     }
 

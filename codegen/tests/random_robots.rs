@@ -122,19 +122,15 @@ proptest! {
     fn generated_equals_recursive(seed in any::<u64>(), n in 1usize..=12, tree in any::<bool>()) {
         let mb = random_robot(seed, n, tree);
         let (q, qd, qdd) = state(seed, n);
-        let flat = |m: Vec<Vec<f64>>| m.into_iter().flatten().collect::<Vec<f64>>();
-        for f in Function::ALL {
+        for f in Function::EVERY {
             let t = trace::trace(&mb, f);
-            let (got, want) = match f {
-                Function::ForwardKinematics => (t.eval(&[&q]), algo::forward_kinematics(&mb, &q).iter().flatten().copied().collect()),
-                Function::Jacobian => (t.eval(&[&q]), algo::jacobian(&mb, &q).into_iter().flatten().collect()),
-                Function::Torques | Function::KaneTorques => (t.eval(&[&q, &qd, &qdd]), algo::rnea(&mb, &q, &qd, &qdd)),
-                Function::Gravity => (t.eval(&[&q]), algo::gravity(&mb, &q)),
-                Function::MassMatrix => (t.eval(&[&q]), flat(algo::mass_matrix(&mb, &q))),
-                Function::Bias => (t.eval(&[&q, &qd]), algo::bias(&mb, &q, &qd)),
-                Function::ForwardDynamics => (t.eval(&[&q, &qd, &qdd]), algo::forward_dynamics(&mb, &q, &qd, &qdd)),
+            let all: [&[f64]; 3] = [&q, &qd, &qdd];
+            let args = &all[..f.args().len()];
+            let (got, want) = (t.eval(args), f.reference(&mb, args));
+            let tol = match f {
+                Function::ForwardDynamics | Function::ForwardDynamicsDerivatives | Function::MassMatrixInverse => 1e-8,
+                _ => 1e-11,
             };
-            let tol = if f == Function::ForwardDynamics { 1e-8 } else { 1e-11 };
             prop_assert!(rel_err(&got, &want) < tol, "{}: {:e}", f.name(), rel_err(&got, &want));
         }
         // Kane = Newton–Euler on every random robot too.

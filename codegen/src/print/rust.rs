@@ -11,8 +11,7 @@
 use super::JointConstants;
 use crate::schedule::{Name, Needs, Schedule, Step};
 use crate::sym::{Graph, Id, Node, OpCount};
-use crate::trace::Function;
-use crate::trace::Shape;
+use crate::trace::{Function, Returns, Shape};
 use proc_macro2::{Ident, Literal, TokenStream};
 use quote::{format_ident, quote};
 
@@ -190,21 +189,35 @@ pub fn function(schedule: &Schedule, prec: Precision) -> TokenStream {
     let out: Vec<TokenStream> = traced.outputs.iter().map(|o| r.expr(*o).0).collect();
     let ty = prec.ty();
     let n = Literal::usize_unsuffixed(traced.dof);
-    let (ret_ty, ret) = match traced.shape {
-        Shape::Vector(len) => {
-            let len = Literal::usize_unsuffixed(len);
-            (quote!([#ty; #len]), quote!([#(#out),*]))
+    let mut rest = out.as_slice();
+    let parts: Vec<TokenStream> = traced
+        .shape
+        .parts()
+        .iter()
+        .map(|shape| {
+            let (part, tail) = rest.split_at(shape.len());
+            rest = tail;
+            array_expr(*shape, part)
+        })
+        .collect();
+    let (ret_ty, ret) = match &traced.shape {
+        Returns::One(shape) => (array_type(*shape, &ty), quote!(#(#parts)*)),
+        Returns::Tuple(shapes) => {
+            let types = shapes.iter().map(|s| array_type(*s, &ty));
+            (quote!((#(#types),*)), quote!((#(#parts),*)))
         }
-        Shape::Matrix(rows, cols) => {
-            let rows_tokens: Vec<TokenStream> = out.chunks(cols.max(1)).map(|row| quote!([#(#row),*])).collect();
-            let (r, c) = (Literal::usize_unsuffixed(rows), Literal::usize_unsuffixed(cols));
-            (quote!([[#ty; #c]; #r]), quote!([#(#rows_tokens),*]))
+        Returns::Struct { name, fields } => {
+            let name = format_ident!("{}", name);
+            let names = fields.iter().map(|(f, _)| format_ident!("{}", f));
+            (quote!(#name), quote!(#name { #(#names: #parts),* }))
         }
     };
     let params = r.args.iter().map(|a| quote!(#a: &[#ty; #n]));
     let name = format_ident!("{}", f.name());
     let doc = format!(" {}", f.doc());
     let cost = format!(" Cost: {} (kanegen op count, after simplification and sharing).", schedule.ops);
+    // A tuple of arrays is the documented return type, not a type to name.
+    let tuple_allow = matches!(traced.shape, Returns::Tuple(_)).then(|| quote!(#[allow(clippy::type_complexity)]));
     quote! {
         #[doc = #doc]
         #[doc = ""]
@@ -221,11 +234,65 @@ pub fn function(schedule: &Schedule, prec: Precision) -> TokenStream {
             clippy::suboptimal_flops,
             unused_variables
         )]
+        #tuple_allow
         pub fn #name(#(#params),*) -> #ret_ty {
             #(#stmts)*
             #ret
         }
     }
+}
+
+/// The type of one output array: `[T; n]` or `[[T; cols]; rows]`.
+fn array_type(shape: Shape, ty: &TokenStream) -> TokenStream {
+    match shape {
+        Shape::Vector(len) => {
+            let len = Literal::usize_unsuffixed(len);
+            quote!([#ty; #len])
+        }
+        Shape::Matrix(rows, cols) => {
+            let (r, c) = (Literal::usize_unsuffixed(rows), Literal::usize_unsuffixed(cols));
+            quote!([[#ty; #c]; #r])
+        }
+    }
+}
+
+/// The array literal of one output, row-major.
+fn array_expr(shape: Shape, out: &[TokenStream]) -> TokenStream {
+    match shape {
+        Shape::Vector(_) => quote!([#(#out),*]),
+        Shape::Matrix(_, cols) => {
+            let rows: Vec<TokenStream> = out.chunks(cols.max(1)).map(|row| quote!([#(#row),*])).collect();
+            quote!([#(#rows),*])
+        }
+    }
+}
+
+/// The definition of each struct the functions return, once per name.
+fn structs(schedules: &[Schedule], prec: Precision) -> TokenStream {
+    let ty = prec.ty();
+    let mut seen: Vec<&str> = Vec::new();
+    let mut out = TokenStream::new();
+    for s in schedules {
+        if let Returns::Struct { name, fields } = &s.traced.shape {
+            if seen.contains(name) {
+                continue;
+            }
+            seen.push(name);
+            let doc = format!(" What `{}` returns: each field as the function of that name returns it.", s.traced.function.name());
+            let ident = format_ident!("{}", name);
+            let fields = fields.iter().map(|(f, shape)| {
+                let (field, t) = (format_ident!("{}", f), array_type(*shape, &ty));
+                let doc = format!(" As `{f}` returns it.");
+                quote!(#[doc = #doc] pub #field: #t)
+            });
+            out.extend(quote! {
+                #[doc = #doc]
+                #[derive(Clone, Copy, Debug, PartialEq)]
+                pub struct #ident { #(#fields),* }
+            });
+        }
+    }
+    out
 }
 
 /// The private `sin_cos` helper a module's functions call, if they need it.
@@ -289,6 +356,7 @@ pub fn constants(joints: &[JointConstants]) -> TokenStream {
 pub fn module_items(schedules: &[Schedule], prec: Precision, math: &MathBackend) -> TokenStream {
     let needs = schedules.iter().fold(Needs::default(), |n, s| n | s.needs);
     let mut out = helpers(needs, prec, math);
+    out.extend(structs(schedules, prec));
     out.extend(schedules.iter().map(|s| function(s, prec)));
     out
 }

@@ -17,6 +17,9 @@
 //! elements; a shorter slice panics on indexing, as slices do. (The
 //! generated functions take fixed-size arrays, so they cannot.)
 
+mod derivatives;
+pub use derivatives::*;
+
 use crate::inertia::SpatialInertia;
 pub use crate::math::Pose;
 use crate::math::{Sym3, Vec3};
@@ -296,8 +299,14 @@ pub fn ldlt<S: Scalar>(m: &[Vec<S>]) -> (Vec<Vec<S>>, Vec<S>, Vec<S>) {
 /// Solves `M x = r` for a symmetric positive definite `M`: [`ldlt`], then
 /// forward and back substitution.
 pub fn ldlt_solve<S: Scalar>(m: &[Vec<S>], r: &[S]) -> Vec<S> {
-    let n = r.len();
     let (l, _, inv) = ldlt(m);
+    ldlt_substitute(&l, &inv, r)
+}
+
+/// Solves `L D Lᵀ x = r` for the factors of [`ldlt`]: forward substitution
+/// `y = L⁻¹ r`, then back substitution `x = L⁻ᵀ D⁻¹ y`.
+pub fn ldlt_substitute<S: Scalar>(l: &[Vec<S>], inv: &[S], r: &[S]) -> Vec<S> {
+    let n = r.len();
     let mut y: Vec<S> = Vec::with_capacity(n);
     for i in 0..n {
         let mut s = r[i].clone();
@@ -315,6 +324,18 @@ pub fn ldlt_solve<S: Scalar>(m: &[Vec<S>], r: &[S]) -> Vec<S> {
         x[i] = s;
     }
     x
+}
+
+/// `M(q)⁻¹` (1/(kg·m²)): [`ldlt`] once, then one [`ldlt_substitute`] per
+/// unit column `e_j`, keeping the lower triangle and mirroring it, so the
+/// result is exactly symmetric.
+pub fn mass_matrix_inverse<S: Scalar>(mb: &MultiBody, q: &[S]) -> Vec<Vec<S>> {
+    let n = mb.dof();
+    let (l, _, inv) = ldlt(&mass_matrix(mb, q));
+    let columns: Vec<Vec<S>> = (0..n)
+        .map(|j| ldlt_substitute(&l, &inv, &(0..n).map(|k| S::from_f64(if k == j { 1.0 } else { 0.0 })).collect::<Vec<_>>()))
+        .collect();
+    (0..n).map(|i| (0..n).map(|j| columns[i.min(j)][i.max(j)].clone()).collect()).collect()
 }
 
 /// Forward dynamics `q̈ = M(q)⁻¹ (τ − b(q, q̇))` (rad/s²).

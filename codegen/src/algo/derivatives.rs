@@ -1,0 +1,126 @@
+//! What controllers embed beyond the seven functions: the exact
+//! derivatives of the dynamics, the Coriolis matrix, J̇ and J̇q̇, and all the
+//! terms of one control tick together. Each is written once over
+//! [`Differentiable`]: over `f64` (dual numbers) it is the recursive
+//! reference, over [`crate::sym::Sym`] the derivative pass traces it.
+
+use super::{bias, forward_dynamics, forward_kinematics, gravity, jacobian, mass_matrix, mass_matrix_inverse, rnea};
+use crate::differentiate::{lift, Differentiable};
+use crate::multibody::MultiBody;
+use crate::scalar::Scalar;
+
+/// A matrix as rows.
+pub type Matrix<S> = Vec<Vec<S>>;
+
+/// `a · b` of two matrices.
+fn mat_mul<S: Scalar>(a: &Matrix<S>, b: &Matrix<S>) -> Matrix<S> {
+    let inner = b.len();
+    a.iter()
+        .map(|row| {
+            (0..b.first().map_or(0, Vec::len))
+                .map(|j| (0..inner).fold(S::zero(), |acc, k| acc + row[k].clone() * b[k][j].clone()))
+                .collect()
+        })
+        .collect()
+}
+
+/// `τ(q, q̇, q̈)` and its partial derivatives `∂τ/∂q`, `∂τ/∂q̇` (row i,
+/// column j: `∂τ_i/∂x_j`; N·m/rad, N·m·s/rad). `∂τ/∂q̈` is `M(q)`.
+pub fn torques_derivatives<S: Differentiable>(
+    mb: &MultiBody,
+    q: &[S],
+    qd: &[S],
+    qdd: &[S],
+) -> (Vec<S>, Matrix<S>, Matrix<S>) {
+    let (q_t, qd_t, qdd_t) = (lift(q), lift(qd), lift(qdd));
+    let (tau, dq) = S::jacobian(|x| rnea(mb, x, &qd_t, &qdd_t), q);
+    let (_, dqd) = S::jacobian(|x| rnea(mb, &q_t, x, &qdd_t), qd);
+    (tau, dq, dqd)
+}
+
+/// `q̈ = FD(q, q̇, τ)` and its partial derivatives `∂q̈/∂q`, `∂q̈/∂q̇` and
+/// `∂q̈/∂τ = M⁻¹`, by Carpentier & Mansard's identity (RSS 2018):
+/// differentiating `τ = ID(q, q̇, q̈)` at the computed `q̈` gives
+/// `∂q̈/∂q = −M⁻¹ ∂τ/∂q` and `∂q̈/∂q̇ = −M⁻¹ ∂τ/∂q̇`.
+pub fn forward_dynamics_derivatives<S: Differentiable>(
+    mb: &MultiBody,
+    q: &[S],
+    qd: &[S],
+    tau: &[S],
+) -> (Vec<S>, Matrix<S>, Matrix<S>, Matrix<S>) {
+    let qdd = forward_dynamics(mb, q, qd, tau);
+    let minv = mass_matrix_inverse(mb, q);
+    let (_, dq, dqd) = torques_derivatives(mb, q, qd, &qdd);
+    let minus = |m: Matrix<S>| m.into_iter().map(|row| row.into_iter().map(|x| -x).collect()).collect();
+    let (ddq, ddqd) = (minus(mat_mul(&minv, &dq)), minus(mat_mul(&minv, &dqd)));
+    (qdd, ddq, ddqd, minv)
+}
+
+/// The Coriolis matrix `C(q, q̇)` (N·m·s/rad) from the Christoffel symbols
+/// of the first kind, `C_ij = Σ_k ½ (∂M_ij/∂q_k + ∂M_ik/∂q_j − ∂M_jk/∂q_i) q̇_k`:
+/// so `C q̇ = b − g` and `Ṁ = C + Cᵀ`.
+pub fn coriolis_matrix<S: Differentiable>(mb: &MultiBody, q: &[S], qd: &[S]) -> Matrix<S> {
+    let n = mb.dof();
+    let (_, dm) = S::jacobian(|x| mass_matrix(mb, x).concat(), q);
+    // dm[i * n + j][k] = ∂M_ij/∂q_k
+    let d = |i: usize, j: usize, k: usize| dm[i * n + j][k].clone();
+    let half = S::from_f64(0.5);
+    (0..n)
+        .map(|i| {
+            (0..n)
+                .map(|j| {
+                    let sum = (0..n).fold(S::zero(), |acc, k| {
+                        acc + (d(i, j, k) + d(i, k, j) - d(j, k, i)) * qd[k].clone()
+                    });
+                    half.clone() * sum
+                })
+                .collect()
+        })
+        .collect()
+}
+
+/// `J̇(q, q̇)`: the time derivative of [`jacobian`] along `q̇` (same point,
+/// axes and rows `[v; ω]`), `Σ_k ∂J/∂q_k q̇_k`.
+pub fn jacobian_dot<S: Differentiable>(mb: &MultiBody, q: &[S], qd: &[S]) -> [Vec<S>; 6] {
+    let n = mb.dof();
+    let (_, d) = S::jvp(|x| jacobian(mb, x).concat(), q, qd);
+    std::array::from_fn(|r| d[r * n..(r + 1) * n].to_vec())
+}
+
+/// `J̇ q̇`: the tip's classical acceleration at `q̈ = 0` (linear: p̈ of the
+/// tip origin, m/s²; angular: ω̇, rad/s²), base axes.
+pub fn jacobian_dot_qd<S: Differentiable>(mb: &MultiBody, q: &[S], qd: &[S]) -> [S; 6] {
+    let jd = jacobian_dot(mb, q, qd);
+    std::array::from_fn(|r| jd[r].iter().zip(qd).fold(S::zero(), |acc, (a, b)| acc + a.clone() * b.clone()))
+}
+
+/// Everything a computed-torque or operational-space controller needs at
+/// one tick.
+#[derive(Clone, Debug, PartialEq)]
+pub struct AllTerms<S> {
+    /// [`forward_kinematics`].
+    pub forward_kinematics: [[S; 4]; 4],
+    /// [`jacobian`].
+    pub jacobian: [Vec<S>; 6],
+    /// [`jacobian_dot_qd`].
+    pub jacobian_dot_qd: [S; 6],
+    /// [`mass_matrix`].
+    pub mass_matrix: Matrix<S>,
+    /// [`bias`].
+    pub bias: Vec<S>,
+    /// [`gravity`].
+    pub gravity: Vec<S>,
+}
+
+/// [`AllTerms`] at `(q, q̇)`: traced once, so every angle's sine and cosine
+/// is computed once and subexpressions are shared across the terms.
+pub fn all_terms<S: Differentiable>(mb: &MultiBody, q: &[S], qd: &[S]) -> AllTerms<S> {
+    AllTerms {
+        forward_kinematics: forward_kinematics(mb, q),
+        jacobian: jacobian(mb, q),
+        jacobian_dot_qd: jacobian_dot_qd(mb, q, qd),
+        mass_matrix: mass_matrix(mb, q),
+        bias: bias(mb, q, qd),
+        gravity: gravity(mb, q),
+    }
+}
