@@ -101,7 +101,9 @@ fn symbolic_graph_evaluates_to_reference() {
             let args = &all[..t.function.args().len()];
             let (got, want) = (t.eval(args), t.function.reference(&mb, args));
             let tol = match t.function {
-                Function::ForwardDynamics | Function::ForwardDynamicsDerivatives | Function::MassMatrixInverse => TOL_FD,
+                Function::ForwardDynamics | Function::ForwardDynamicsDerivatives | Function::MassMatrixInverse => {
+                    TOL_FD
+                }
                 _ => TOL,
             };
             let e = rel_err(&got, &want, 1.0);

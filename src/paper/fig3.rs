@@ -74,22 +74,6 @@ fn orientation_error(t: &[[f64; 4]; 4], td: &[[f64; 4]; 4]) -> [f64; 3] {
     e
 }
 
-/// `J̇(q, q̇) q̇` by a central finite difference of the generated Jacobian
-/// along `q̇`: `(J(q + εq̇) − J(q − εq̇)) q̇ / 2ε` with `ε|q̇|∞ = 1e-5` rad
-/// (truncation and rounding errors both about 1e-10 relative).
-pub fn jdot_qd(q: &V6, qd: &V6) -> V6 {
-    let n = linalg::max_abs(qd);
-    if n == 0.0 {
-        return [0.0; 6];
-    }
-    let eps = 1e-5 / n;
-    let qp: V6 = std::array::from_fn(|i| q[i] + eps * qd[i]);
-    let qm: V6 = std::array::from_fn(|i| q[i] - eps * qd[i]);
-    let (jp, jm) = (ur10::jacobian(&qp), ur10::jacobian(&qm));
-    let (vp, vm) = (linalg::mul(&jp, qd), linalg::mul(&jm, qd));
-    std::array::from_fn(|i| (vp[i] - vm[i]) / (2.0 * eps))
-}
-
 /// Fig. 3, inverse dynamics: the flange rises [`LIFT_HEIGHT`] `= 0.3 m`
 /// from the start pose and comes back down in 6 s with its orientation
 /// fixed, `p_d(t) = p₀ + [0, 0, 0.3 m · s(t)]` ([`lift_profile`]). At every
@@ -104,7 +88,7 @@ pub fn jdot_qd(q: &V6, qd: &V6) -> V6 {
 /// ```
 ///
 /// (`e` in m and rad, `rᵢ` the columns of the rotation; q̇ in rad/s, q̈ in
-/// rad/s²; `J̇ q̇` by [`jdot_qd`]). The torques `τ = M(q) q̈ + c(q, q̇) +
+/// rad/s²; `J̇ q̇` exactly, by the generated `jacobian_dot_qd`). The torques `τ = M(q) q̈ + c(q, q̇) +
 /// g(q)` (N·m) come from the generated inverse dynamics; forward
 /// kinematics, Jacobian and torques are each compared with the recursive
 /// reference.
@@ -172,7 +156,7 @@ pub fn fig3(mb: &MultiBody) -> Result<Fig3, Error> {
         out.min_abs_det = out.min_abs_det.min(lu.det().abs());
         let xd = [0.0, 0.0, LIFT_HEIGHT * ds, 0.0, 0.0, 0.0];
         let qd = lu.solve(&xd).ok_or(Error::Singular { what: "the Jacobian", t })?;
-        let bias = jdot_qd(&q, &qd);
+        let bias = ur10::jacobian_dot_qd(&q, &qd);
         let rhs: V6 = std::array::from_fn(|i| if i == 2 { LIFT_HEIGHT * dds } else { 0.0 } - bias[i]);
         let qdd = lu.solve(&rhs).ok_or(Error::Singular { what: "the Jacobian", t })?;
         let tau = ur10::torques(&q, &qd, &qdd);

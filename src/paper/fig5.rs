@@ -76,10 +76,13 @@ fn dynamics(case: Fig5Case, q: &V6, qd: &V6) -> Option<(V6, V6, V6)> {
             qdd.iter().all(|v| v.is_finite()).then_some((drive, tau, qdd))
         }
         Fig5Case::Free => {
-            let (m, b, g) = (ur10::mass_matrix(q), ur10::bias(q, qd), ur10::gravity(q));
-            let rhs: V6 = std::array::from_fn(|i| PAPER_TORQUES[i] - (b[i] - g[i]));
-            let qdd = linalg::solve(&m, &rhs)?;
-            Some((PAPER_TORQUES, PAPER_TORQUES, qdd))
+            // Without gravity: q̈ = M⁻¹ (τ − C(q, q̇) q̇), with the generated
+            // inverse mass matrix and Coriolis matrix.
+            let (minv, c) = (ur10::mass_matrix_inverse(q), ur10::coriolis_matrix(q, qd));
+            let cqd = linalg::mul(&c, qd);
+            let rhs: V6 = std::array::from_fn(|i| PAPER_TORQUES[i] - cqd[i]);
+            let qdd = linalg::mul(&minv, &rhs);
+            qdd.iter().all(|v| v.is_finite()).then_some((PAPER_TORQUES, PAPER_TORQUES, qdd))
         }
     }
 }
@@ -118,7 +121,11 @@ fn reference_qdd(mb: &MultiBody, case: Fig5Case, q: &V6, qd: &V6, tau: &V6) -> V
 /// Free:   M(q) q̈ + c(q, q̇)        = τ_paper               (no gravity, no damping)
 /// ```
 ///
-/// (N·m; B = [`DAMPING`] in N·m·s/rad), integrated for 6 s by fixed-step
+/// (N·m; B = [`DAMPING`] in N·m·s/rad). The damped run solves for q̈ with
+/// the generated `forward_dynamics`; the free run as
+/// `q̈ = M⁻¹ (τ − C(q, q̇) q̇)` with the generated `mass_matrix_inverse` and
+/// `coriolis_matrix`, so its energy balance checks those two too. Both are
+/// integrated for 6 s by fixed-step
 /// RK4 ([`rk4_step`]) with `substeps` steps per 1 ms sample. The work
 /// `W = ∫ τ_drive · q̇ dt` and the dissipated energy `D = ∫ q̇ᵀ B q̇ dt` (J)
 /// are two more states integrated by the same RK4 stages, so the energy

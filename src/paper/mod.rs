@@ -23,7 +23,7 @@ mod fig5;
 mod report;
 
 pub use fig2::{fig2, Fig2, DRINKING_VELOCITIES_DEG};
-pub use fig3::{fig3, jdot_qd, lift_profile, Fig3, LIFT_HEIGHT};
+pub use fig3::{fig3, lift_profile, Fig3, LIFT_HEIGHT};
 pub use fig5::{fig5, fig5_figure, EnergyBalance, Fig5, Fig5Case, DAMPING, FREE_SUBSTEPS, PAPER_TORQUES};
 pub use report::{run, Report};
 

@@ -69,9 +69,8 @@ pub fn coriolis_matrix<S: Differentiable>(mb: &MultiBody, q: &[S], qd: &[S]) -> 
         .map(|i| {
             (0..n)
                 .map(|j| {
-                    let sum = (0..n).fold(S::zero(), |acc, k| {
-                        acc + (d(i, j, k) + d(i, k, j) - d(j, k, i)) * qd[k].clone()
-                    });
+                    let sum =
+                        (0..n).fold(S::zero(), |acc, k| acc + (d(i, j, k) + d(i, k, j) - d(j, k, i)) * qd[k].clone());
                     half.clone() * sum
                 })
                 .collect()

@@ -333,7 +333,9 @@ pub fn mass_matrix_inverse<S: Scalar>(mb: &MultiBody, q: &[S]) -> Vec<Vec<S>> {
     let n = mb.dof();
     let (l, _, inv) = ldlt(&mass_matrix(mb, q));
     let columns: Vec<Vec<S>> = (0..n)
-        .map(|j| ldlt_substitute(&l, &inv, &(0..n).map(|k| S::from_f64(if k == j { 1.0 } else { 0.0 })).collect::<Vec<_>>()))
+        .map(|j| {
+            ldlt_substitute(&l, &inv, &(0..n).map(|k| S::from_f64(if k == j { 1.0 } else { 0.0 })).collect::<Vec<_>>())
+        })
         .collect();
     (0..n).map(|i| (0..n).map(|j| columns[i.min(j)][i.max(j)].clone()).collect()).collect()
 }

@@ -278,7 +278,10 @@ fn structs(schedules: &[Schedule], prec: Precision) -> TokenStream {
                 continue;
             }
             seen.push(name);
-            let doc = format!(" What `{}` returns: each field as the function of that name returns it.", s.traced.function.name());
+            let doc = format!(
+                " What `{}` returns: each field as the function of that name returns it.",
+                s.traced.function.name()
+            );
             let ident = format_ident!("{}", name);
             let fields = fields.iter().map(|(f, shape)| {
                 let (field, t) = (format_ident!("{}", f), array_type(*shape, &ty));

@@ -167,7 +167,8 @@ mod tests {
         let d = g.tangent(&[f], &[(x, vx), (y, vy)])[0];
         let at = |g: &Graph, p: [f64; 2], id| g.eval(&[&p])[id as usize];
         let (p, h) = ([0.4, 1.1], 1e-6);
-        let fd = (at(&g, [p[0] + 0.3 * h, p[1] - 0.7 * h], f.0) - at(&g, [p[0] - 0.3 * h, p[1] + 0.7 * h], f.0)) / (2.0 * h);
+        let fd =
+            (at(&g, [p[0] + 0.3 * h, p[1] - 0.7 * h], f.0) - at(&g, [p[0] - 0.3 * h, p[1] + 0.7 * h], f.0)) / (2.0 * h);
         let exact = at(&g, p, d.0);
         assert!((exact - fd).abs() < 1e-9, "{exact} vs {fd}");
     }
