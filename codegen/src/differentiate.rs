@@ -183,7 +183,7 @@ mod tests {
         let outside = y.clone() * y.clone();
         let (value, jac) =
             Sym::jacobian(|v| f(v).into_iter().map(|e| e * outside.clone()).collect(), &[x.clone(), y.clone()]);
-        let (_, d) = Sym::jvp(|v| f(v), &[x, y], &[Sym::Const(1.0), Sym::Const(0.0)]);
+        let (_, d) = Sym::jvp(f, &[x, y], &[Sym::Const(1.0), Sym::Const(0.0)]);
         let ids: Vec<Id> = value.iter().chain(jac.iter().flatten()).chain(&d).map(|s| s.id_in(&g)).collect::<Vec<_>>();
         let at = [0.7, 1.9];
         let vals = g.borrow().eval(&[&at]);
