@@ -37,6 +37,52 @@ fn bench(c: &mut Criterion) {
     pair!("forward_dynamics", || ur10::forward_dynamics(black_box(&Q), black_box(&QD), black_box(&TAU)), || {
         algo::forward_dynamics(&mb, black_box(&Q), black_box(&QD), black_box(&TAU))
     });
+    pair!("torques_derivatives", || ur10::torques_derivatives(black_box(&Q), black_box(&QD), black_box(&QDD)), || {
+        algo::torques_derivatives(&mb, black_box(&Q[..]), black_box(&QD[..]), black_box(&QDD[..]))
+    });
+    pair!(
+        "forward_dynamics_derivatives",
+        || ur10::forward_dynamics_derivatives(black_box(&Q), black_box(&QD), black_box(&TAU)),
+        || algo::forward_dynamics_derivatives(&mb, black_box(&Q[..]), black_box(&QD[..]), black_box(&TAU[..]))
+    );
+    pair!("mass_matrix_inverse", || ur10::mass_matrix_inverse(black_box(&Q)), || algo::mass_matrix_inverse(
+        &mb,
+        black_box(&Q[..])
+    ));
+    pair!("coriolis_matrix", || ur10::coriolis_matrix(black_box(&Q), black_box(&QD)), || algo::coriolis_matrix(
+        &mb,
+        black_box(&Q[..]),
+        black_box(&QD[..])
+    ));
+    pair!("jacobian_dot", || ur10::jacobian_dot(black_box(&Q), black_box(&QD)), || algo::jacobian_dot(
+        &mb,
+        black_box(&Q[..]),
+        black_box(&QD[..])
+    ));
+    pair!("jacobian_dot_qd", || ur10::jacobian_dot_qd(black_box(&Q), black_box(&QD)), || algo::jacobian_dot_qd(
+        &mb,
+        black_box(&Q[..]),
+        black_box(&QD[..])
+    ));
+    pair!("all_terms", || ur10::all_terms(black_box(&Q), black_box(&QD)), || algo::all_terms(
+        &mb,
+        black_box(&Q[..]),
+        black_box(&QD[..])
+    ));
+    // `all_terms` against the six functions it replaces, called one after another.
+    g.bench_function(BenchmarkId::new("all_terms", "separate_calls"), |b| {
+        b.iter(|| {
+            let (q, qd) = (black_box(&Q), black_box(&QD));
+            (
+                ur10::forward_kinematics(q),
+                ur10::jacobian(q),
+                ur10::jacobian_dot_qd(q, qd),
+                ur10::mass_matrix(q),
+                ur10::bias(q, qd),
+                ur10::gravity(q),
+            )
+        })
+    });
     let (qf, qdf, qddf) = (Q.map(|x| x as f32), QD.map(|x| x as f32), QDD.map(|x| x as f32));
     g.bench_function(BenchmarkId::new("torques", "generated_f32"), |b| {
         b.iter(|| ur10::f32::torques(black_box(&qf), black_box(&qdf), black_box(&qddf)))

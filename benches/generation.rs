@@ -5,13 +5,13 @@
 //! inside the iteration too (`Robot::ur10()`, a clone of the chain; small
 //! next to generation). Group `generate`, 10 samples each:
 //!
-//! - `all_seven/ur10`: `Robot::ur10()`, all seven functions, `f64` and `f32`;
+//! - `all/ur10`: `Robot::ur10()`, every default function, `f64` and `f32`;
 //! - `torques_only/ur10`, `mass_matrix_only/ur10`: that one function, `f64` only;
-//! - `all_seven/panda_7`: `robots/panda.toml` (7 joints), read and parsed in
-//!   every iteration, all seven functions, `f64` and `f32`;
-//! - `all_seven/chain_6`, `chain_12`, `chain_24`: seeded pseudo-random
+//! - `all/panda_7`: `robots/panda.toml` (7 joints), read and parsed in
+//!   every iteration, every default function, `f64` and `f32`;
+//! - `all/chain_6`, `chain_12`, `chain_24`: seeded pseudo-random
 //!   standard D-H chains of 6, 12 and 24 revolute joints (drawn once,
-//!   outside the timing), all seven functions, `f64` and `f32`.
+//!   outside the timing), every default function, `f64` and `f32`.
 //!
 //! `cargo bench --bench generation`.
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
@@ -55,21 +55,17 @@ fn bench(c: &mut Criterion) {
     let mut g = c.benchmark_group("generate");
     g.sample_size(10);
     let panda = concat!(env!("CARGO_MANIFEST_DIR"), "/robots/panda.toml");
-    g.bench_function(BenchmarkId::new("all_seven", "ur10"), |b| {
-        b.iter(|| Config::new(Robot::ur10()).generate().unwrap())
-    });
+    g.bench_function(BenchmarkId::new("all", "ur10"), |b| b.iter(|| Config::new(Robot::ur10()).generate().unwrap()));
     g.bench_function(BenchmarkId::new("torques_only", "ur10"), |b| {
         b.iter(|| Config::new(Robot::ur10()).functions(&[Function::Torques]).f32(false).generate().unwrap())
     });
     g.bench_function(BenchmarkId::new("mass_matrix_only", "ur10"), |b| {
         b.iter(|| Config::new(Robot::ur10()).functions(&[Function::MassMatrix]).f32(false).generate().unwrap())
     });
-    g.bench_function(BenchmarkId::new("all_seven", "panda_7"), |b| {
-        b.iter(|| Config::from_file(panda).generate().unwrap())
-    });
+    g.bench_function(BenchmarkId::new("all", "panda_7"), |b| b.iter(|| Config::from_file(panda).generate().unwrap()));
     for n in [6, 12, 24] {
         let d = chain(n);
-        g.bench_function(BenchmarkId::new("all_seven", format!("chain_{n}")), |b| {
+        g.bench_function(BenchmarkId::new("all", format!("chain_{n}")), |b| {
             b.iter(|| Config::from_description(d.clone()).generate().unwrap())
         });
     }

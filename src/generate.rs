@@ -16,7 +16,7 @@ pub struct Request {
     pub lock: Vec<String>,
     /// Where to write the module; stdout when `None`.
     pub out: Option<PathBuf>,
-    /// The functions to generate, by name; all seven when empty.
+    /// The functions to generate, by name; every default function when empty.
     pub functions: Vec<String>,
 }
 

@@ -63,7 +63,7 @@ enum Command {
         #[arg(long)]
         out: Option<PathBuf>,
         /// Generate only these functions, e.g. `--functions torques,gravity`
-        /// (default: all seven).
+        /// (default: every default function).
         #[arg(long, value_delimiter = ',')]
         functions: Vec<String>,
     },

@@ -126,7 +126,7 @@ pub struct Config {
 }
 
 impl Config {
-    /// All seven functions in `f64` and `f32`, with `std`'s trigonometry
+    /// Every default function ([`Function::ALL`]) in `f64` and `f32`, with `std`'s trigonometry
     /// when the including crate's `std` feature is on and `libm`'s otherwise.
     pub fn new(robot: Robot) -> Self {
         Self::with_source(Source::Robot(robot))
@@ -290,14 +290,14 @@ pub fn write_atomic(path: &Path, contents: &[u8]) -> std::io::Result<()> {
     result
 }
 
-/// The one-call shortcut for a build script: all seven functions, `f64`
+/// The one-call shortcut for a build script: every default function, `f64`
 /// and `f32`, written to `$OUT_DIR/file_name`.
 pub fn compile(robot: Robot, file_name: &str) -> Result<PathBuf, Error> {
     Config::new(robot).write_to_out_dir(file_name)
 }
 
-/// The one-call shortcut for a robot file (`.toml` or `.urdf`): all seven
-/// functions, `f64` and `f32`, written to `$OUT_DIR/file_name`, with
+/// The one-call shortcut for a robot file (`.toml` or `.urdf`): every
+/// default function, `f64` and `f32`, written to `$OUT_DIR/file_name`, with
 /// `cargo:rerun-if-changed` for the robot file.
 pub fn compile_file(robot_file: impl Into<PathBuf>, file_name: &str) -> Result<PathBuf, Error> {
     Config::from_file(robot_file).write_to_out_dir(file_name)

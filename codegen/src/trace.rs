@@ -353,7 +353,7 @@ const fn select<const N: usize>(only_defaults: bool) -> [Function; N] {
 }
 
 impl Function {
-    /// The seven functions every generated module has, in emission order
+    /// The functions every generated module has, in emission order
     /// (the rows of the table in its default set).
     pub const ALL: [Function; DEFAULTS] = select(true);
 
