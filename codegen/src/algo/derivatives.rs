@@ -4,8 +4,12 @@
 //! [`Differentiable`]: over `f64` (dual numbers) it is the recursive
 //! reference, over [`crate::sym::Sym`] the derivative pass traces it.
 
-use super::{bias, forward_dynamics, forward_kinematics, gravity, jacobian, mass_matrix, mass_matrix_inverse, rnea};
+use super::{
+    bias, body_poses, forward_dynamics, forward_kinematics, forward_pass, gravity, jacobian, local_transforms,
+    mass_matrix, mass_matrix_inverse, rnea,
+};
 use crate::differentiate::{lift, Differentiable};
+use crate::math::Vec3;
 use crate::multibody::MultiBody;
 use crate::scalar::Scalar;
 
@@ -87,10 +91,21 @@ pub fn jacobian_dot<S: Differentiable>(mb: &MultiBody, q: &[S], qd: &[S]) -> [Ve
 }
 
 /// `J̇ q̇`: the tip's classical acceleration at `q̈ = 0` (linear: p̈ of the
-/// tip origin, m/s²; angular: ω̇, rad/s²), base axes.
-pub fn jacobian_dot_qd<S: Differentiable>(mb: &MultiBody, q: &[S], qd: &[S]) -> [S; 6] {
-    let jd = jacobian_dot(mb, q, qd);
-    std::array::from_fn(|r| jd[r].iter().zip(qd).fold(S::zero(), |acc, (a, b)| acc + a.clone() * b.clone()))
+/// tip origin, m/s²; angular: ω̇, rad/s²), base axes. From the forward
+/// pass at `q̈ = 0` without gravity (the paper's eqs. 3–6): with the tip at
+/// `r` in its body's frame, `p̈ = R (v̇ + ω̇ × r + ω × (ω × r))` and
+/// `ω̇_base = R ω̇`, `R` the body's rotation into the base frame.
+pub fn jacobian_dot_qd<S: Scalar>(mb: &MultiBody, q: &[S], qd: &[S]) -> [S; 6] {
+    let x = local_transforms(mb, q);
+    let zeros = vec![S::zero(); mb.dof()];
+    let motion = forward_pass(mb, &x, qd, &zeros, Vec3::zero());
+    let (body, frame) = mb.tip;
+    let m = &motion[body];
+    let r = Vec3::constant(frame.trans);
+    let linear = m.vd.add(&m.wd.cross(&r)).add(&m.w.cross(&m.w.cross(&r)));
+    let rot = &body_poses(mb, q)[body].rot;
+    let (lin, ang) = (rot.mul_vec(&linear), rot.mul_vec(&m.wd));
+    std::array::from_fn(|k| if k < 3 { lin.0[k].clone() } else { ang.0[k - 3].clone() })
 }
 
 /// Everything a computed-torque or operational-space controller needs at
