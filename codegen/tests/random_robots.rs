@@ -200,3 +200,134 @@ proptest! {
         }
     }
 }
+
+/// The central-difference Jacobian of `f` at `x` with step `h`:
+/// `[i][j] = ∂f_i/∂x_j`.
+fn central_jacobian(f: impl Fn(&[f64]) -> Vec<f64>, x: &[f64], h: f64) -> Vec<Vec<f64>> {
+    let cols: Vec<Vec<f64>> = (0..x.len())
+        .map(|j| {
+            let mut p = x.to_vec();
+            p[j] += h;
+            let mut m = x.to_vec();
+            m[j] -= h;
+            f(&p).iter().zip(f(&m)).map(|(a, b)| (a - b) / (2.0 * h)).collect()
+        })
+        .collect();
+    (0..cols[0].len()).map(|i| (0..x.len()).map(|j| cols[j][i]).collect()).collect()
+}
+
+/// The central difference of `f` along `d` at `x`: `d/dt f(x + t d)`.
+fn central_along(f: impl Fn(&[f64]) -> Vec<f64>, x: &[f64], d: &[f64], h: f64) -> Vec<f64> {
+    let p: Vec<f64> = x.iter().zip(d).map(|(x, d)| x + h * d).collect();
+    let m: Vec<f64> = x.iter().zip(d).map(|(x, d)| x - h * d).collect();
+    f(&p).iter().zip(f(&m)).map(|(a, b)| (a - b) / (2.0 * h)).collect()
+}
+
+fn mat_vec(a: &[Vec<f64>], x: &[f64]) -> Vec<f64> {
+    a.iter().map(|row| row.iter().zip(x).map(|(a, b)| a * b).sum()).collect()
+}
+
+/// The controller functions of the recursive reference (dual numbers over
+/// `f64`) on random robots, against central differences and the identities
+/// they must satisfy. Written with an explicit `TestRunner` (the strategy
+/// of the `proptest!` tests above) so the worst errors over all cases can be
+/// printed at the end; 1024 cases take ≈ 0.4 s in release.
+#[test]
+fn reference_derivatives_and_identities() {
+    use proptest::test_runner::{Config, TestRunner};
+    use std::cell::RefCell;
+
+    /// Step in q (rad or m): central differences have truncation error
+    /// `h²/6 |f'''|` and rounding error `≈ ε |f| / h`, smallest together
+    /// near `h = (3ε)^{1/3} ≈ 9e-6`, both `≈ 1e-11 |f|` there.
+    const H: f64 = 1e-5;
+    /// Step in q̇, τ: τ is quadratic in q̇, q̈ = M⁻¹(τ − b) quadratic in q̇ and
+    /// linear in τ, so their central differences are exact (no truncation
+    /// term) and only rounding, `ε |f| / h`, is left: a large step is best.
+    const H_POLY: f64 = 1.0;
+    /// Finite differences vs the exact derivatives, relative (floor 1).
+    const TOL_FD: f64 = 1e-6;
+    const NAMES: [&str; 11] = [
+        "∂τ/∂q vs FD",
+        "∂τ/∂q̇ vs FD",
+        "∂q̈/∂q vs FD",
+        "∂q̈/∂q̇ vs FD",
+        "∂q̈/∂τ vs FD",
+        "Ṁ − 2C skew",
+        "C q̇ vs b − g",
+        "M⁻¹ M vs I",
+        "J̇ vs FD of J",
+        "J̇q̇ vs J̇ · q̇",
+        "J̇q̇ vs FD of J q̇",
+    ];
+    let tols = [TOL_FD, TOL_FD, TOL_FD, TOL_FD, TOL_FD, 1e-6, 1e-11, 1e-9, TOL_FD, 1e-12, TOL_FD];
+    let worst = RefCell::new([0.0f64; 11]);
+
+    let mut runner = TestRunner::new(Config { cases: 1024, failure_persistence: None, ..Config::default() });
+    let result = runner.run(&(any::<u64>(), 1usize..=12, any::<bool>()), |(seed, n, tree)| {
+        let mb = random_robot(seed, n, tree);
+        let (q, qd, qdd) = state(seed, n);
+        // τ = ID(q, q̇, q̈), so the forward dynamics is evaluated where q̈ is moderate.
+        let tau = algo::rnea(&mb, &q, &qd, &qdd);
+        let flat = |m: &[Vec<f64>]| m.concat();
+
+        let (_, dq, dqd) = algo::torques_derivatives(&mb, &q, &qd, &qdd);
+        let fd_dq = central_jacobian(|x| algo::rnea(&mb, x, &qd, &qdd), &q, H);
+        let fd_dqd = central_jacobian(|x| algo::rnea(&mb, &q, x, &qdd), &qd, H_POLY);
+
+        let (_, aq, aqd, at) = algo::forward_dynamics_derivatives(&mb, &q, &qd, &tau);
+        let fd_aq = central_jacobian(|x| algo::forward_dynamics(&mb, x, &qd, &tau), &q, H);
+        let fd_aqd = central_jacobian(|x| algo::forward_dynamics(&mb, &q, x, &tau), &qd, H_POLY);
+        let fd_at = central_jacobian(|x| algo::forward_dynamics(&mb, &q, &qd, x), &tau, H_POLY);
+
+        // Ṁ − 2C skew, Ṁ = (M(q + h q̇) − M(q − h q̇)) / 2h; ‖S + Sᵀ‖ relative to ‖Ṁ‖ (floor 1).
+        let c = algo::coriolis_matrix(&mb, &q, &qd);
+        let md = central_along(|x| flat(&algo::mass_matrix(&mb, x)), &q, &qd, H);
+        let sym: Vec<f64> = (0..n * n)
+            .map(|k| (md[k] - 2.0 * c[k / n][k % n]) + (md[(k % n) * n + k / n] - 2.0 * c[k % n][k / n]))
+            .collect();
+        let md_scale = md.iter().fold(1.0f64, |a, x| a.max(x.abs()));
+        let skew = sym.iter().fold(0.0f64, |a, x| a.max(x.abs())) / md_scale;
+
+        let b_g: Vec<f64> = algo::bias(&mb, &q, &qd).iter().zip(algo::gravity(&mb, &q)).map(|(b, g)| b - g).collect();
+        let (m, minv) = (algo::mass_matrix(&mb, &q), algo::mass_matrix_inverse(&mb, &q));
+        let minv_m: Vec<f64> = (0..n * n).map(|k| (0..n).map(|l| minv[k / n][l] * m[l][k % n]).sum::<f64>()).collect();
+        let eye: Vec<f64> = (0..n * n).map(|k| if k / n == k % n { 1.0 } else { 0.0 }).collect();
+
+        let jd = algo::jacobian_dot(&mb, &q, &qd);
+        let fd_jd = central_along(|x| algo::jacobian(&mb, x).concat(), &q, &qd, H);
+        let jdqd = algo::jacobian_dot_qd(&mb, &q, &qd);
+
+        let errs = [
+            rel_err(&flat(&fd_dq), &flat(&dq)),
+            rel_err(&flat(&fd_dqd), &flat(&dqd)),
+            rel_err(&flat(&fd_aq), &flat(&aq)),
+            rel_err(&flat(&fd_aqd), &flat(&aqd)),
+            rel_err(&flat(&fd_at), &flat(&at)),
+            skew,
+            rel_err(&mat_vec(&c, &qd), &b_g),
+            rel_err(&minv_m, &eye),
+            rel_err(&fd_jd, &jd.concat()),
+            rel_err(&jdqd, &mat_vec(&jd, &qd)),
+            rel_err(&central_along(|x| mat_vec(&algo::jacobian(&mb, x), &qd), &q, &qd, H), &jdqd),
+        ];
+        {
+            let mut w = worst.borrow_mut();
+            for (w, e) in w.iter_mut().zip(errs) {
+                *w = w.max(e);
+            }
+        }
+        for ((name, e), tol) in NAMES.iter().zip(errs).zip(tols) {
+            prop_assert!(e < tol, "{} (n = {}, tree = {}): {:e} > {:e}", name, n, tree, e, tol);
+        }
+        Ok(())
+    });
+    let worst = worst.into_inner();
+    eprintln!(
+        "reference on random robots, worst over the cases run: {}",
+        NAMES.iter().zip(worst).map(|(n, e)| format!("{n} {e:.2e}")).collect::<Vec<_>>().join(", ")
+    );
+    if let Err(e) = result {
+        panic!("{e}");
+    }
+}
