@@ -414,3 +414,30 @@ fn f32_new_functions_within_single_precision() {
         assert!(*e < TOL_F32, "f32 {name}: max relative error {e:e} > {TOL_F32:e}");
     }
 }
+
+/// `J̇ q̇` is the tip origin's classical acceleration at `q̈ = 0`: its
+/// linear part equals the second central difference of the tip position
+/// of `forward_kinematics` along `q(t) = q + t q̇`,
+/// `(p(q + h q̇) − 2 p(q) + p(q − h q̇)) / h²`. Truncation `h²/12 |p''''|`,
+/// rounding `≈ 4 ε |p| / h²`: `h = 1e-4` gives ≈ 1e-9 and ≈ 1e-7 (m/s²,
+/// |p| ≈ 1.5 m), so the bound is 1e-5 relative (floor 1).
+#[test]
+fn jacobian_dot_qd_is_the_tip_acceleration() {
+    const H2: f64 = 1e-4;
+    let mut rng = Rng::new(88);
+    let mut worst = 0.0f64;
+    for _ in 0..STATES {
+        let (q, qd, _) = state(&mut rng);
+        let p = |x: &[f64; 6]| {
+            let t = ur10::forward_kinematics(x);
+            [t[0][3], t[1][3], t[2][3]]
+        };
+        let (pp, p0, pm) = (p(&axpy(&q, H2, &qd)), p(&q), p(&axpy(&q, -H2, &qd)));
+        let acc: Vec<f64> = (0..3).map(|i| (pp[i] - 2.0 * p0[i] + pm[i]) / (H2 * H2)).collect();
+        worst = worst.max(rel_err(&acc, &ur10::jacobian_dot_qd(&q, &qd)[..3], 1.0));
+    }
+    eprintln!(
+        "linear J̇q̇ vs second central difference of the tip position (h = {H2:e}) over {STATES} states: {worst:.2e}"
+    );
+    assert!(worst < 1e-5, "linear J̇q̇ vs p̈: {worst:e}");
+}
