@@ -231,7 +231,9 @@ fn derivatives_match_central_differences() {
 
 /// `Ṁ − 2C` skew-symmetric (equivalently `Ṁ = C + Cᵀ`), `Ṁ` the central
 /// difference of the generated `mass_matrix` along q̇:
-/// `(M(q + h q̇) − M(q − h q̇)) / 2h`.
+/// `(M(q + h q̇) − M(q − h q̇)) / 2h` (h = [`H`]). The bound is the
+/// difference's error budget, `h² |q̇|³ |M'''| / 6 + ε |M| / h ≈ 1e-9`
+/// (measured worst 2.5e-9 relative to ‖Ṁ‖), with a margin of 40.
 const TOL_SKEW: f64 = 1e-7;
 
 #[test]
