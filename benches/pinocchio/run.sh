@@ -1,0 +1,98 @@
+#!/usr/bin/env bash
+# Pinocchio (C++) timings for the UR10, next to kanegen's benchmarks.
+#
+#   benches/pinocchio/run.sh                 # install, build both variants, run, print the table
+#   REPEATS=5 ITERS=20000 benches/pinocchio/run.sh   # quicker, noisier
+#
+# Environment: PYTHON (python3), PIN_VERSION (4.1.0), BUILD_DIR
+# (benches/pinocchio/build), REPEATS (21), ITERS (100000), CXX (g++),
+# NO_INSTALL=1 to skip pip, CPU=n to pin the runs to core n with taskset.
+set -euo pipefail
+
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
+repo="$(cd "$here/../.." && pwd)"
+PYTHON="${PYTHON:-python3}"
+PIN_VERSION="${PIN_VERSION:-4.1.0}"
+BUILD_DIR="${BUILD_DIR:-$here/build}"
+REPEATS="${REPEATS:-21}"
+ITERS="${ITERS:-100000}"
+CXX="${CXX:-g++}"
+URDF="$repo/robots/ur10.urdf"
+
+# 1. Install. The `pin` wheel (cmeel) ships Pinocchio's headers and shared
+# libraries, but not Eigen's or urdfdom_headers' headers (they are only in
+# its "build" extra); those two come as cmeel wheels as well.
+if [[ "${NO_INSTALL:-0}" != 1 ]]; then
+  "$PYTHON" -m pip install -q "pin==$PIN_VERSION" "cmeel-eigen==3.4.1" "cmeel-urdfdom-headers==3.0.0"
+fi
+
+# 2. Paths: everything is under site-packages/cmeel.prefix.
+PREFIX="$("$PYTHON" -c 'import cmeel, pathlib; print(pathlib.Path(cmeel.__file__).resolve().parent.parent / "cmeel.prefix")')"
+[[ -f "$PREFIX/include/pinocchio/config.hpp" ]] || { echo "no Pinocchio headers under $PREFIX" >&2; exit 1; }
+[[ -f "$PREFIX/include/eigen3/Eigen/Core" ]] || { echo "no Eigen headers under $PREFIX (pip install cmeel-eigen)" >&2; exit 1; }
+LIB="$PREFIX/lib"
+pin_ver="$(sed -n 's/^# *define PINOCCHIO_\(MAJOR\|MINOR\|PATCH\)_VERSION \([0-9]*\)/\2/p' "$PREFIX/include/pinocchio/config.hpp" | paste -sd.)"
+
+# The compile definitions the wheel's CMake targets export (pinocchio_headers,
+# pinocchio_parsers), minus PINOCCHIO_ENABLE_TEMPLATE_INSTANTIATION for the
+# benchmark so every algorithm is instantiated with the benchmark's flags.
+COMMON=(-std=c++17 -DNDEBUG
+  -DBOOST_MPL_LIMIT_LIST_SIZE=30 -DBOOST_MPL_LIMIT_VECTOR_SIZE=30
+  -DBOOST_MPL_CFG_NO_PREPROCESSED_HEADERS -DBOOST_FUSION_INVOKE_MAX_ARITY=12
+  -I"$PREFIX/include" -I"$PREFIX/include/eigen3"
+  -I"$PREFIX/include/urdfdom_headers" -I"$PREFIX/include/urdfdom")
+PARSER_DEFS=(-DPINOCCHIO_ENABLE_TEMPLATE_INSTANTIATION -DPINOCCHIO_WITH_URDFDOM
+  -DPINOCCHIO_URDFDOM_HEADERS_MAJOR_VERSION=3 -DPINOCCHIO_URDFDOM_HEADERS_MINOR_VERSION=0
+  -DPINOCCHIO_URDFDOM_HEADERS_PATCH_VERSION=0)
+RPATH=(-L"$LIB" -Wl,-rpath,"$LIB")
+
+mkdir -p "$BUILD_DIR"
+# Rebuild when the output is missing, older than its source, or was built
+# with a different command line (kept next to it in <output>.cmd).
+stale() { [[ ! -f "$1" ]] || [[ "$2" -nt "$1" ]] || [[ "$(cat "$1.cmd" 2>/dev/null)" != "$3" ]]; }
+
+# 3. Build. URDF loading: its own shared library, generic x86-64, hidden
+# visibility (see loader.cpp for why).
+cmd=("$CXX" -O3 -fPIC -shared -fvisibility=hidden -fvisibility-inlines-hidden
+  "${COMMON[@]}" "${PARSER_DEFS[@]}" "$here/loader.cpp" -o "$BUILD_DIR/libur10loader.so"
+  "${RPATH[@]}" -lpinocchio_parsers -lpinocchio_default -lboost_serialization
+  -lboost_filesystem -lurdfdom_model)
+if stale "$BUILD_DIR/libur10loader.so" "$here/loader.cpp" "${cmd[*]}"; then
+  echo "building libur10loader.so ..." >&2
+  "${cmd[@]}"
+  echo "${cmd[*]}" > "$BUILD_DIR/libur10loader.so.cmd"
+fi
+declare -A FLAGS=([baseline]="-O3" [native]="-O3 -march=native")
+for v in baseline native; do
+  exe="$BUILD_DIR/ur10_$v"
+  # shellcheck disable=SC2206
+  cmd=("$CXX" ${FLAGS[$v]} -fvisibility=hidden -fvisibility-inlines-hidden "${COMMON[@]}"
+    "$here/ur10.cpp" -o "$exe" -L"$BUILD_DIR" -Wl,-rpath,"$BUILD_DIR" -lur10loader
+    "${RPATH[@]}" -lboost_serialization)
+  if stale "$exe" "$here/ur10.cpp" "${cmd[*]}"; then
+    echo "building ur10_$v (${FLAGS[$v]}) ... (4-5 minutes each on 2 cores: Pinocchio is heavy to compile)" >&2
+    "${cmd[@]}"
+    echo "${cmd[*]}" > "$exe.cmd"
+  fi
+done
+
+# 4. Run, one build after the other (single-threaded).
+pin=()
+[[ -n "${CPU:-}" ]] && pin=(taskset -c "$CPU")
+for v in baseline native; do
+  echo "== ur10_$v (${FLAGS[$v]}): $REPEATS repeats x $ITERS calls" >&2
+  OMP_NUM_THREADS=1 "${pin[@]}" "$BUILD_DIR/ur10_$v" "$URDF" "$REPEATS" "$ITERS" | tee "$BUILD_DIR/$v.out" | grep -v '^BENCH' >&2
+done
+
+echo
+echo "Pinocchio $pin_ver (pip pin==$PIN_VERSION), $("$CXX" --version | head -1)"
+echo "CPU: $(lscpu | sed -n 's/^Model name: *//p'), $(nproc) cores visible; load average after the runs:$(uptime | sed 's/.*load average://')"
+echo "flags: -std=c++17 -DNDEBUG, header-instantiated; baseline = -O3, native = -O3 -march=native"
+echo "ns per call, median of $REPEATS repeats x $ITERS calls (min in parentheses)"
+echo
+join -t $'\t' -j 1 -o 1.2,1.3,1.4,2.3,2.4 \
+  <(grep '^BENCH' "$BUILD_DIR/baseline.out" | awk -F'\t' '{printf "%02d\t%s\t%s\t%s\n", NR, $2, $3, $4}') \
+  <(grep '^BENCH' "$BUILD_DIR/native.out" | awk -F'\t' '{printf "%02d\t%s\t%s\t%s\n", NR, $2, $3, $4}') |
+  awk -F'\t' 'BEGIN { printf "| %-78s | %19s | %19s |\n|%s|%s|%s|\n", "call", "-O3", "-O3 -march=native", \
+                      "--------------------------------------------------------------------------------", "---------------------:", "---------------------:" }
+              { printf "| %-78s | %8.1f (%8.1f) | %8.1f (%8.1f) |\n", $1, $2, $3, $4, $5 }'
