@@ -15,10 +15,11 @@ fn forbidden() -> [String; 3] {
 }
 
 /// Directory names never walked: build output and git's metadata anywhere,
-/// `out` at the root.
+/// `out` at the root, and the Pinocchio benchmark's build directory (its
+/// compile commands name the machine's paths; it is not tracked).
 fn skipped(rel: &Path) -> bool {
     let name = rel.file_name().and_then(|n| n.to_str()).unwrap_or("");
-    name == "target" || name == ".git" || rel == Path::new("out")
+    name == "target" || name == ".git" || rel == Path::new("out") || rel == Path::new("benches/pinocchio/build")
 }
 
 fn walk(root: &Path, dir: &Path, files: &mut Vec<PathBuf>) {

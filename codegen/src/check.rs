@@ -7,7 +7,9 @@ use crate::algo;
 use crate::description::{invalid, DescriptionError};
 use crate::multibody::MultiBody;
 
-/// Checks that `M(q)` is invertible, as forward dynamics needs: a moving
+/// Checks that `M(q)` is invertible, as every function that divides by it
+/// needs (forward dynamics, its derivatives, `M⁻¹`: the rows of
+/// [`crate::trace::SPECS`] marked `inverts_mass_matrix`): a moving
 /// joint with nothing massive beyond it makes `M` singular. Factors `M`
 /// (by [`algo::ldlt`], the factorisation the generated solve traces) at a
 /// generic configuration and names the first joint whose pivot vanishes

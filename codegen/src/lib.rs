@@ -201,8 +201,9 @@ impl Config {
     /// The canonical tree of the configured robot: the description is
     /// loaded, validated and lowered ([`Description::multibody`], the one
     /// path from any description to a [`MultiBody`]), then checked
-    /// ([`check::invertible_mass_matrix`] when forward dynamics is
-    /// requested). Errors about a file name its line.
+    /// ([`check::invertible_mass_matrix`] when a requested function divides
+    /// by the mass matrix: forward dynamics, its derivatives, `M⁻¹`).
+    /// Errors about a file name its line.
     pub fn multibody(&self) -> Result<MultiBody, Error> {
         let description = match &self.source {
             Source::Robot(r) => {
@@ -221,7 +222,7 @@ impl Config {
     /// The lowering and check stages.
     fn lower_and_check(&self, description: &Description) -> Result<MultiBody, DescriptionError> {
         let mb = description.multibody(&self.options)?;
-        if self.functions.contains(&Function::ForwardDynamics) {
+        if self.functions.iter().any(|f| f.inverts_mass_matrix()) {
             check::invertible_mass_matrix(&mb)?;
         }
         Ok(mb)

@@ -115,6 +115,9 @@ pub struct Spec {
     pub reference: Reference,
     /// Whether it is in the default set, [`Function::ALL`].
     pub default: bool,
+    /// Whether it divides by the mass matrix's LDLᵀ pivots, so that
+    /// [`crate::check::invertible_mass_matrix`] must pass first.
+    pub inverts_mass_matrix: bool,
 }
 
 /// Defines [`Function`] and [`SPECS`] from one row per function.
@@ -125,6 +128,7 @@ macro_rules! functions {
             args: [$($arg:ident),+],
             shape: $shape:expr,
             default: $default:literal,
+            $(inverts_mass_matrix: $inverts:literal,)?
             recursion: $recursion:expr,
             doc: $doc:literal $(,)?
         }
@@ -150,6 +154,7 @@ macro_rules! functions {
                 recursion: $recursion,
                 reference: $recursion,
                 default: $default,
+                inverts_mass_matrix: false $(|| $inverts)?,
             },
         )*];
     };
@@ -217,6 +222,7 @@ functions! {
         args: [q, qd, tau],
         shape: vector,
         default: true,
+        inverts_mass_matrix: true,
         recursion: |mb, a| algo::forward_dynamics(mb, a[0], a[1], a[2]),
         doc: "Forward dynamics: the joint accelerations `q̈ = M(q)⁻¹ (τ − b(q, q̇))` (rad/s²), by a flat, \
               pivot-free LDLᵀ solve of `M q̈ = τ − b`.",
@@ -238,6 +244,7 @@ functions! {
         args: [q, qd, tau],
         shape: |n| Returns::Tuple(vec![Shape::Vector(n), Shape::Matrix(n, n), Shape::Matrix(n, n), Shape::Matrix(n, n)]),
         default: true,
+        inverts_mass_matrix: true,
         recursion: |mb, a| {
             let (qdd, dq, dqd, minv) = algo::forward_dynamics_derivatives(mb, a[0], a[1], a[2]);
             qdd.into_iter().chain(flat(dq)).chain(flat(dqd)).chain(flat(minv)).collect()
@@ -250,6 +257,7 @@ functions! {
         args: [q],
         shape: square,
         default: true,
+        inverts_mass_matrix: true,
         recursion: |mb, a| flat(algo::mass_matrix_inverse(mb, a[0])),
         doc: "The inverse mass matrix `M(q)⁻¹` (1/(kg·m²)), exactly symmetric: one pivot-free LDLᵀ \
               factorisation of `M`, then one solve per unit vector.",
@@ -384,6 +392,11 @@ impl Function {
     /// A one-paragraph doc comment: what it computes, the equation, units.
     pub fn doc(self) -> &'static str {
         self.spec().doc
+    }
+
+    /// Whether generating it needs an invertible mass matrix.
+    pub fn inverts_mass_matrix(self) -> bool {
+        self.spec().inverts_mass_matrix
     }
 
     /// The output layout for `dof` degrees of freedom.

@@ -105,7 +105,9 @@ fn random_robot(seed: u64, n: usize, tree: bool) -> MultiBody {
 }
 
 fn rel_err(a: &[f64], b: &[f64]) -> f64 {
-    let d = a.iter().zip(b).map(|(x, y)| (x - y).abs()).fold(0.0, f64::max);
+    // NaN anywhere makes the error NaN, so that `e < tol` fails.
+    let max = |m: f64, d: f64| if m.is_nan() || d.is_nan() { f64::NAN } else { m.max(d) };
+    let d = a.iter().zip(b).map(|(x, y)| (x - y).abs()).fold(0.0, max);
     d / b.iter().map(|y| y.abs()).fold(1.0, f64::max)
 }
 

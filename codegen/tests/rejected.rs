@@ -89,6 +89,14 @@ fn singular_mass_matrix_only_for_forward_dynamics() {
         .unwrap()
         .code;
     assert!(code.contains("pub fn torques(q: &[f64; 2]"));
+    // Every function that divides by M is refused on it, not only forward dynamics.
+    use kanegen_codegen::Function;
+    for f in [Function::MassMatrixInverse, Function::ForwardDynamicsDerivatives] {
+        let err = Config::from_file(bad("singular.urdf")).functions(&[f]).generate().unwrap_err().to_string();
+        assert!(err.contains("the mass matrix is singular"), "{f}: {err}");
+    }
+    let inverting: Vec<&str> = Function::EVERY.iter().filter(|f| f.inverts_mass_matrix()).map(|f| f.name()).collect();
+    assert_eq!(inverting, ["forward_dynamics", "forward_dynamics_derivatives", "mass_matrix_inverse"]);
 }
 
 #[test]

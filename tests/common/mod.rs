@@ -17,7 +17,9 @@ pub fn ur10() -> MultiBody {
 /// `‖a − b‖∞ / max(‖b‖∞, floor)`: the norm-wise relative error.
 pub fn rel_err(a: &[f64], b: &[f64], floor: f64) -> f64 {
     assert_eq!(a.len(), b.len());
-    let diff = a.iter().zip(b).map(|(x, y)| (x - y).abs()).fold(0.0, f64::max);
+    // NaN anywhere makes the error NaN, so that `e < tol` fails.
+    let max = |m: f64, d: f64| if m.is_nan() || d.is_nan() { f64::NAN } else { m.max(d) };
+    let diff = a.iter().zip(b).map(|(x, y)| (x - y).abs()).fold(0.0, max);
     let scale = b.iter().map(|y| y.abs()).fold(floor, f64::max);
     diff / scale
 }

@@ -128,7 +128,7 @@ pub struct AllTerms<S> {
 
 /// [`AllTerms`] at `(q, q̇)`: traced once, so every angle's sine and cosine
 /// is computed once and subexpressions are shared across the terms.
-pub fn all_terms<S: Differentiable>(mb: &MultiBody, q: &[S], qd: &[S]) -> AllTerms<S> {
+pub fn all_terms<S: Scalar>(mb: &MultiBody, q: &[S], qd: &[S]) -> AllTerms<S> {
     AllTerms {
         forward_kinematics: forward_kinematics(mb, q),
         jacobian: jacobian(mb, q),

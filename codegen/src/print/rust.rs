@@ -275,6 +275,13 @@ fn structs(schedules: &[Schedule], prec: Precision) -> TokenStream {
     for s in schedules {
         if let Returns::Struct { name, fields } = &s.traced.shape {
             if seen.contains(name) {
+                debug_assert!(
+                    schedules.iter().all(|o| match &o.traced.shape {
+                        Returns::Struct { name: n, fields: f } => n != name || f == fields,
+                        _ => true,
+                    }),
+                    "two functions return a struct `{name}` with different fields"
+                );
                 continue;
             }
             seen.push(name);

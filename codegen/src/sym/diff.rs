@@ -13,9 +13,15 @@ impl Graph {
     /// A new argument number, never used before in this graph: the inputs
     /// of a function to be differentiated, before [`Graph::substitute`]
     /// puts the real arguments in their place.
+    ///
+    /// # Panics
+    ///
+    /// After 32,768 fresh arguments in one graph (a kanegen bug: every
+    /// function to generate asks for a handful).
     pub fn fresh_arg(&mut self) -> u16 {
+        let arg = FRESH_BASE.checked_add(self.fresh).expect("more than 32768 fresh arguments in one graph");
         self.fresh += 1;
-        FRESH_BASE + self.fresh - 1
+        arg
     }
 
     /// The directional derivative of every root (forward mode): with
@@ -25,6 +31,7 @@ impl Graph {
     /// `(a ± b)˙ = ȧ ± ḃ`, `(ab)˙ = ȧb + aḃ`, `(a/b)˙ = (ȧ − (a/b)ḃ)/b`,
     /// `(−a)˙ = −ȧ`, `(sin a)˙ = cos a · ȧ`, `(cos a)˙ = −sin a · ȧ`.
     pub fn tangent(&mut self, roots: &[Id], seeds: &[(Id, Id)]) -> Vec<Id> {
+        debug_assert!(seeds.iter().all(|(x, _)| matches!(self.node(*x), Node::Input { .. })), "seeds must be inputs");
         let end = roots.iter().map(|r| r.0 as usize + 1).max().unwrap_or(0);
         let live = self.live(roots);
         let mut t: Vec<Option<Id>> = vec![None; end];
@@ -85,6 +92,7 @@ impl Graph {
     /// `roots` with each input node `from` replaced by the node `to`, for
     /// every pair of `map`, rebuilt through the simplifying constructors.
     pub fn substitute(&mut self, roots: &[Id], map: &[(Id, Id)]) -> Vec<Id> {
+        debug_assert!(map.iter().all(|(x, _)| matches!(self.node(*x), Node::Input { .. })), "only inputs are replaced");
         let end = roots.iter().map(|r| r.0 as usize + 1).max().unwrap_or(0);
         let live = self.live(roots);
         let mut new: Vec<Id> = (0..end as u32).map(Id).collect();
