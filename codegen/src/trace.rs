@@ -474,46 +474,4 @@ pub fn trace_all(mb: &MultiBody, functions: &[Function]) -> Vec<Traced> {
 }
 
 #[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn every_function_is_described_once() {
-        for (i, spec) in SPECS.iter().enumerate() {
-            assert_eq!(spec.function as usize, i, "{}: row out of order", spec.name);
-            assert_eq!(Function::from_name(spec.name), Some(spec.function));
-            assert_eq!(spec.function.to_string(), spec.name);
-        }
-        let names: Vec<&str> = Function::ALL.iter().map(|f| f.name()).collect();
-        let defaults = [
-            "forward_kinematics",
-            "jacobian",
-            "torques",
-            "gravity",
-            "mass_matrix",
-            "bias",
-            "forward_dynamics",
-            "torques_derivatives",
-            "forward_dynamics_derivatives",
-            "mass_matrix_inverse",
-            "coriolis_matrix",
-            "jacobian_dot",
-            "jacobian_dot_qd",
-            "all_terms",
-        ];
-        assert_eq!(names, defaults);
-        assert_eq!(Function::EVERY[..14], Function::ALL);
-        assert_eq!(Function::EVERY[14..], [Function::KaneTorques]);
-        assert_eq!(Function::from_name("inverse"), None);
-    }
-
-    #[test]
-    fn every_recursion_fills_its_shape() {
-        let mb = crate::Config::new(crate::Robot::ur10()).multibody().unwrap();
-        for f in Function::EVERY {
-            let t = trace(&mb, f);
-            assert_eq!(t.outputs.len(), f.shape(6).len(), "{f}");
-            assert_eq!(t.shape, f.shape(6));
-        }
-    }
-}
+mod tests;
