@@ -90,3 +90,15 @@ fn bad_input_fails_with_location_and_no_output_file() {
     }
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn functions_names_the_controller_functions_too() {
+    let out = kanegen(&["generate", "robots/panda.toml", "--functions", "coriolis_matrix,all_terms,torques_derivatives"]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let code = String::from_utf8(out.stdout).unwrap();
+    assert!(code.contains("pub fn coriolis_matrix(q: &[f64; 7], qd: &[f64; 7]) -> [[f64; 7]; 7]"), "{code}");
+    assert!(code.contains("pub fn all_terms(q: &[f64; 7], qd: &[f64; 7]) -> AllTerms"));
+    assert!(code.contains("pub struct AllTerms"));
+    assert!(code.contains("-> ([f64; 7], [[f64; 7]; 7], [[f64; 7]; 7])"));
+    assert!(!code.contains("pub fn torques("), "only the requested functions");
+}
