@@ -93,7 +93,8 @@ fn bad_input_fails_with_location_and_no_output_file() {
 
 #[test]
 fn functions_names_the_controller_functions_too() {
-    let out = kanegen(&["generate", "robots/panda.toml", "--functions", "coriolis_matrix,all_terms,torques_derivatives"]);
+    let out =
+        kanegen(&["generate", "robots/panda.toml", "--functions", "coriolis_matrix,all_terms,torques_derivatives"]);
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
     let code = String::from_utf8(out.stdout).unwrap();
     assert!(code.contains("pub fn coriolis_matrix(q: &[f64; 7], qd: &[f64; 7]) -> [[f64; 7]; 7]"), "{code}");
