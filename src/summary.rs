@@ -62,19 +62,6 @@ pub fn generated(f: Function, q: &V6, qd: &V6, qdd: &V6, tau: &V6) -> Vec<f64> {
     }
 }
 
-/// The arguments `f` reads, from `(q, q̇, q̈, τ)`.
-fn args<'a>(f: Function, q: &'a V6, qd: &'a V6, qdd: &'a V6, tau: &'a V6) -> Vec<&'a [f64]> {
-    f.args()
-        .iter()
-        .map(|a| match *a {
-            "q" => &q[..],
-            "qd" => &qd[..],
-            "qdd" => &qdd[..],
-            _ => &tau[..],
-        })
-        .collect()
-}
-
 /// The largest relative deviation, generated against recursive, of each
 /// generated function over `states` random states: q ∈ [−π, π), q̇ ∈
 /// [−2, 2) rad/s, q̈ ∈ [−5, 5) rad/s², τ ∈ [−50, 50) N·m.
@@ -84,7 +71,7 @@ pub fn deviations(mb: &MultiBody, states: usize, seed: u64) -> Vec<(&'static str
     for _ in 0..states {
         let (q, qd, qdd, tau) = (rng.vec6(PI), rng.vec6(2.0), rng.vec6(5.0), rng.vec6(50.0));
         for (f, (_, w)) in Function::ALL.into_iter().zip(worst.iter_mut()) {
-            let want = f.reference(mb, &args(f, &q, &qd, &qdd, &tau));
+            let want = f.reference(mb, &f.arguments(&q, &qd, &qdd, &tau));
             *w = w.max(rel(&generated(f, &q, &qd, &qdd, &tau), &want));
         }
     }

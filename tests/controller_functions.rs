@@ -12,7 +12,8 @@
 mod common;
 
 use common::*;
-use kanegen::codegen::algo;
+use kanegen::codegen::Function;
+use kanegen::summary::generated;
 use kanegen::ur10;
 
 type M6 = [[f64; 6]; 6];
@@ -87,6 +88,17 @@ fn central_along(f: impl Fn(&[f64; 6]) -> Vec<f64>, x: &[f64; 6], direction: &[f
     p.iter().zip(&m).map(|(a, b)| (a - b) / (2.0 * H)).collect()
 }
 
+/// The seven controller functions, in table order.
+const NEW: [Function; 7] = [
+    Function::TorquesDerivatives,
+    Function::ForwardDynamicsDerivatives,
+    Function::MassMatrixInverse,
+    Function::CoriolisMatrix,
+    Function::JacobianDot,
+    Function::JacobianDotQd,
+    Function::AllTerms,
+];
+
 #[test]
 fn new_functions_match_reference() {
     let mb = ur10();
@@ -95,67 +107,20 @@ fn new_functions_match_reference() {
     for _ in 0..STATES {
         let (q, qd, qdd) = state(&mut rng);
         let tau = torque(&mut rng);
-
-        let (t, dq, dqd) = ur10::torques_derivatives(&q, &qd, &qdd);
-        let (t_r, dq_r, dqd_r) = algo::torques_derivatives(&mb, &q, &qd, &qdd);
-        let td = [t.to_vec(), flat(&dq), flat(&dqd)].concat();
-        let td_r = [t_r, flat_vec(&dq_r), flat_vec(&dqd_r)].concat();
-
-        let (a, aq, aqd, at) = ur10::forward_dynamics_derivatives(&q, &qd, &tau);
-        let (a_r, aq_r, aqd_r, at_r) = algo::forward_dynamics_derivatives(&mb, &q, &qd, &tau);
-        let fd = [a.to_vec(), flat(&aq), flat(&aqd), flat(&at)].concat();
-        let fd_r = [a_r, flat_vec(&aq_r), flat_vec(&aqd_r), flat_vec(&at_r)].concat();
-
-        let terms = ur10::all_terms(&q, &qd);
-        let terms_r = algo::all_terms(&mb, &q, &qd);
-        let all = [
-            flat(&terms.forward_kinematics),
-            flat(&terms.jacobian),
-            terms.jacobian_dot_qd.to_vec(),
-            flat(&terms.mass_matrix),
-            terms.bias.to_vec(),
-            terms.gravity.to_vec(),
-        ]
-        .concat();
-        let all_r = [
-            flat(&terms_r.forward_kinematics),
-            flat_vec(&terms_r.jacobian),
-            terms_r.jacobian_dot_qd.to_vec(),
-            flat_vec(&terms_r.mass_matrix),
-            terms_r.bias,
-            terms_r.gravity,
-        ]
-        .concat();
-
-        update(
-            &mut worst,
-            &[
-                rel_err(&td, &td_r, 1.0),
-                rel_err(&fd, &fd_r, 1.0),
-                rel_err(&flat(&ur10::mass_matrix_inverse(&q)), &flat_vec(&algo::mass_matrix_inverse(&mb, &q)), 1.0),
-                rel_err(&flat(&ur10::coriolis_matrix(&q, &qd)), &flat_vec(&algo::coriolis_matrix(&mb, &q, &qd)), 1.0),
-                rel_err(&flat(&ur10::jacobian_dot(&q, &qd)), &flat_vec(&algo::jacobian_dot(&mb, &q, &qd)), 1.0),
-                rel_err(&ur10::jacobian_dot_qd(&q, &qd), &algo::jacobian_dot_qd(&mb, &q, &qd), 1.0),
-                rel_err(&all, &all_r, 1.0),
-            ],
-        );
+        let errs = NEW.map(|f| {
+            let want = f.reference(&mb, &f.arguments(&q, &qd, &qdd, &tau));
+            rel_err(&generated(f, &q, &qd, &qdd, &tau), &want, 1.0)
+        });
+        update(&mut worst, &errs);
     }
-    let names = [
-        "torques_derivatives",
-        "forward_dynamics_derivatives",
-        "mass_matrix_inverse",
-        "coriolis_matrix",
-        "jacobian_dot",
-        "jacobian_dot_qd",
-        "all_terms",
-    ];
+    let names = NEW.map(|f| f.name());
     eprintln!(
         "generated vs reference over {STATES} states, max relative error ({}): {}",
         names.join(", "),
         sci(&worst)
     );
     for (name, e) in names.iter().zip(&worst) {
-        assert!(*e < TOL, "{name}: max relative error {e:e} > {TOL:e}");
+        assert!(*e < TOL, "{name}: generated vs reference {e:e} > {TOL:e}");
     }
 }
 
@@ -346,71 +311,34 @@ fn f32_new_functions_within_single_precision() {
         let (q, qd, qdd, tau) = (qf.map(f64::from), qdf.map(f64::from), qddf.map(f64::from), tauf.map(f64::from));
 
         let (t, dq, dqd) = ur10::f32::torques_derivatives(&qf, &qdf, &qddf);
-        let (t_r, dq_r, dqd_r) = algo::torques_derivatives(&mb, &q, &qd, &qdd);
         let (a, aq, aqd, at) = ur10::f32::forward_dynamics_derivatives(&qf, &qdf, &tauf);
-        let (a_r, aq_r, aqd_r, at_r) = algo::forward_dynamics_derivatives(&mb, &q, &qd, &tau);
         let terms = ur10::f32::all_terms(&qf, &qdf);
-        let terms_r = algo::all_terms(&mb, &q, &qd);
-        let all = [
-            flat32(&terms.forward_kinematics),
-            flat32(&terms.jacobian),
-            widen(&terms.jacobian_dot_qd),
-            flat32(&terms.mass_matrix),
-            widen(&terms.bias),
-            widen(&terms.gravity),
-        ]
-        .concat();
-        let all_r = [
-            flat(&terms_r.forward_kinematics),
-            flat_vec(&terms_r.jacobian),
-            terms_r.jacobian_dot_qd.to_vec(),
-            flat_vec(&terms_r.mass_matrix),
-            terms_r.bias,
-            terms_r.gravity,
-        ]
-        .concat();
-        update(
-            &mut worst,
-            &[
-                rel_err(
-                    &[widen(&t), flat32(&dq), flat32(&dqd)].concat(),
-                    &[t_r, flat_vec(&dq_r), flat_vec(&dqd_r)].concat(),
-                    1.0,
-                ),
-                rel_err(
-                    &[widen(&a), flat32(&aq), flat32(&aqd), flat32(&at)].concat(),
-                    &[a_r, flat_vec(&aq_r), flat_vec(&aqd_r), flat_vec(&at_r)].concat(),
-                    1.0,
-                ),
-                rel_err(
-                    &flat32(&ur10::f32::mass_matrix_inverse(&qf)),
-                    &flat_vec(&algo::mass_matrix_inverse(&mb, &q)),
-                    1.0,
-                ),
-                rel_err(
-                    &flat32(&ur10::f32::coriolis_matrix(&qf, &qdf)),
-                    &flat_vec(&algo::coriolis_matrix(&mb, &q, &qd)),
-                    1.0,
-                ),
-                rel_err(
-                    &flat32(&ur10::f32::jacobian_dot(&qf, &qdf)),
-                    &flat_vec(&algo::jacobian_dot(&mb, &q, &qd)),
-                    1.0,
-                ),
-                rel_err(&widen(&ur10::f32::jacobian_dot_qd(&qf, &qdf)), &algo::jacobian_dot_qd(&mb, &q, &qd), 1.0),
-                rel_err(&all, &all_r, 1.0),
-            ],
-        );
+        // The f32 outputs, flat in the order of each function's shape (as `NEW`).
+        let got = [
+            [widen(&t), flat32(&dq), flat32(&dqd)].concat(),
+            [widen(&a), flat32(&aq), flat32(&aqd), flat32(&at)].concat(),
+            flat32(&ur10::f32::mass_matrix_inverse(&qf)),
+            flat32(&ur10::f32::coriolis_matrix(&qf, &qdf)),
+            flat32(&ur10::f32::jacobian_dot(&qf, &qdf)),
+            widen(&ur10::f32::jacobian_dot_qd(&qf, &qdf)),
+            [
+                flat32(&terms.forward_kinematics),
+                flat32(&terms.jacobian),
+                widen(&terms.jacobian_dot_qd),
+                flat32(&terms.mass_matrix),
+                widen(&terms.bias),
+                widen(&terms.gravity),
+            ]
+            .concat(),
+        ];
+        let errs: Vec<f64> = NEW
+            .iter()
+            .zip(&got)
+            .map(|(f, g)| rel_err(g, &f.reference(&mb, &f.arguments(&q, &qd, &qdd, &tau)), 1.0))
+            .collect();
+        update(&mut worst, &errs);
     }
-    let names = [
-        "torques_derivatives",
-        "forward_dynamics_derivatives",
-        "mass_matrix_inverse",
-        "coriolis_matrix",
-        "jacobian_dot",
-        "jacobian_dot_qd",
-        "all_terms",
-    ];
+    let names = NEW.map(|f| f.name());
     eprintln!("f32 vs f64 reference over {STATES} states, max relative error ({}): {}", names.join(", "), sci(&worst));
     for (name, e) in names.iter().zip(&worst) {
         assert!(*e < TOL_F32, "f32 {name}: max relative error {e:e} > {TOL_F32:e}");

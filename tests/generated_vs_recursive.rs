@@ -100,12 +100,8 @@ fn symbolic_graph_evaluates_to_reference() {
             let all: [&[f64]; 3] = [&q, &qd, &qdd];
             let args = &all[..t.function.args().len()];
             let (got, want) = (t.eval(args), t.function.reference(&mb, args));
-            let tol = match t.function {
-                Function::ForwardDynamics | Function::ForwardDynamicsDerivatives | Function::MassMatrixInverse => {
-                    TOL_FD
-                }
-                _ => TOL,
-            };
+            // What goes through the LDLᵀ solve gets the looser bound.
+            let tol = if t.function.inverts_mass_matrix() { TOL_FD } else { TOL };
             let e = rel_err(&got, &want, 1.0);
             assert!(e < tol, "{}: symbolic {e:e}", t.function.name());
         }

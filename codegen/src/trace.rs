@@ -404,6 +404,20 @@ impl Function {
         (self.spec().shape)(dof)
     }
 
+    /// This function's arguments, picked by name from the joint vectors
+    /// `(q, q̇, q̈, τ)`, in the order of [`Function::args`].
+    pub fn arguments<'a, T>(self, q: &'a [T], qd: &'a [T], qdd: &'a [T], tau: &'a [T]) -> Vec<&'a [T]> {
+        self.args()
+            .iter()
+            .map(|a| match *a {
+                "q" => q,
+                "qd" => qd,
+                "qdd" => qdd,
+                _ => tau,
+            })
+            .collect()
+    }
+
     /// The recursive reference over `f64`: the outputs, flat in the order
     /// of [`Function::shape`], for one slice per argument (in the order of
     /// [`Function::args`], each of `mb.dof()` values).

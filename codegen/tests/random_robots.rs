@@ -129,10 +129,8 @@ proptest! {
             let all: [&[f64]; 3] = [&q, &qd, &qdd];
             let args = &all[..f.args().len()];
             let (got, want) = (t.eval(args), f.reference(&mb, args));
-            let tol = match f {
-                Function::ForwardDynamics | Function::ForwardDynamicsDerivatives | Function::MassMatrixInverse => 1e-8,
-                _ => 1e-11,
-            };
+            // What goes through the LDLᵀ solve gets the looser bound.
+            let tol = if f.inverts_mass_matrix() { 1e-8 } else { 1e-11 };
             prop_assert!(rel_err(&got, &want) < tol, "{}: {:e}", f.name(), rel_err(&got, &want));
         }
         // Kane = Newton–Euler on every random robot too.
