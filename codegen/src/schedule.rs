@@ -181,7 +181,7 @@ pub fn schedule(traced: &Traced) -> Schedule<'_> {
         counter += 1;
         steps.push(Step::Let(Id(i as u32)));
     }
-    let ops = graph.op_count(&traced.outputs);
+    let ops = graph.op_count_of_live(&live);
     Schedule { traced, live, uses, steps, names, needs, ops }
 }
 

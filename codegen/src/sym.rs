@@ -339,10 +339,15 @@ impl Graph {
 
     /// Counts the operations needed to compute `roots`.
     pub fn op_count(&self, roots: &[Id]) -> OpCount {
-        let live = self.live(roots);
+        self.op_count_of_live(&self.live(roots))
+    }
+
+    /// Counts the operations of the nodes marked in `live` (as
+    /// [`Graph::live`] marks them).
+    pub fn op_count_of_live(&self, live: &[bool]) -> OpCount {
         let mut ops = OpCount::default();
         let mut trig_args: Vec<Id> = Vec::new();
-        for (node, _) in self.nodes.iter().zip(&live).filter(|(_, l)| **l) {
+        for (node, _) in self.nodes.iter().zip(live).filter(|(_, l)| **l) {
             match *node {
                 Node::Add(..) | Node::Sub(..) => ops.add += 1,
                 Node::Mul(..) => ops.mul += 1,
