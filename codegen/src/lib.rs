@@ -126,8 +126,8 @@ pub struct Config {
 }
 
 impl Config {
-    /// Every default function ([`Function::ALL`]) in `f64` and `f32`, with `std`'s trigonometry
-    /// when the including crate's `std` feature is on and `libm`'s otherwise.
+    /// Every default function ([`Function::ALL`]) in `f64` and `f32`, with kanegen's own
+    /// branch-free `sin_cos` ([`MathBackend::Poly`]): the module needs no dependency and no feature.
     pub fn new(robot: Robot) -> Self {
         Self::with_source(Source::Robot(robot))
     }
@@ -148,7 +148,7 @@ impl Config {
             options: Options::default(),
             functions: Function::ALL.to_vec(),
             f32: true,
-            math: MathBackend::StdFeature("std".into()),
+            math: MathBackend::Poly,
             module: None,
         }
     }

@@ -11,6 +11,11 @@
 //! - `sin a` and `cos a` of one argument are bound together by one
 //!   `sin_cos(a)` call, named `s{i+1}`, `c{i+1}` for joint variable `q[i]`
 //!   (as in the paper) and `sa{k}`, `ca{k}` otherwise;
+//! - the `sin_cos` steps of the joint variables themselves come first,
+//!   side by side: they depend on nothing, and the compiler interleaves
+//!   their independent, branch-free polynomials. (Printing them as one
+//!   `[q[0], …].map(sin_cos)` cost 34 % more instructions in the UR10's
+//!   `forward_kinematics`: 720 against 537, callgrind);
 //! - which helpers (`sin_cos`) the printed module must provide.
 //!
 //! It knows no language: names are identifiers valid in Rust and C alike,
@@ -181,6 +186,11 @@ pub fn schedule(traced: &Traced) -> Schedule<'_> {
         counter += 1;
         steps.push(Step::Let(Id(i as u32)));
     }
+    // The angles that are arguments depend on nothing: compute them first, side by side.
+    let of_argument =
+        |s: &Step| matches!(s, Step::SinCos { arg, .. } if matches!(graph.node(*arg), Node::Input { .. }));
+    let (mut steps, rest): (Vec<Step>, Vec<Step>) = steps.into_iter().partition(of_argument);
+    steps.extend(rest);
     let ops = graph.op_count_of_live(&live);
     Schedule { traced, live, uses, steps, names, needs, ops }
 }

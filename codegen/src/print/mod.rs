@@ -8,6 +8,7 @@
 //!   stage 5, [`rust::format`], which formats it with `prettyplease`.
 
 pub mod rust;
+pub mod trig;
 
 /// One moving joint as a module's constants describe it, in the order of
 /// every joint vector.

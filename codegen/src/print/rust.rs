@@ -15,6 +15,9 @@ use crate::trace::{Function, Returns, Shape};
 use proc_macro2::{Ident, Literal, TokenStream};
 use quote::{format_ident, quote};
 
+mod math;
+pub use math::{helpers, MathBackend};
+
 /// The floating-point type of a generated module.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Precision {
@@ -59,19 +62,6 @@ impl Precision {
             quote!(#lit)
         }
     }
-}
-
-/// How generated code computes `sin` and `cos`.
-#[derive(Clone, Debug, PartialEq, Eq)]
-pub enum MathBackend {
-    /// `std`'s methods when the including crate's feature of this name is
-    /// on, `libm` otherwise (for `no_std` targets). The crate must depend
-    /// on `libm`.
-    StdFeature(String),
-    /// Always `std`'s methods.
-    Std,
-    /// Always `libm` (the crate must depend on `libm`).
-    Libm,
 }
 
 /// Precedence of a printed expression, for minimal parentheses.
@@ -159,6 +149,14 @@ impl<'a> ExprRenderer<'a> {
         }
     }
 
+    /// The name bound to a `sin`/`cos` node, or `_` if it is unused.
+    fn bound(&self, id: Option<Id>) -> TokenStream {
+        match id.and_then(|id| self.name(id)) {
+            Some(name) => quote!(#name),
+            None => quote!(_),
+        }
+    }
+
     /// One binding: `let x3 = …;` or `let (s1, c1) = sin_cos(q[0]);`.
     fn step(&self, step: Step) -> TokenStream {
         match step {
@@ -169,11 +167,7 @@ impl<'a> ExprRenderer<'a> {
             }
             Step::SinCos { arg, sin, cos } => {
                 let arg = self.expr(arg).0;
-                let bind = |id: Option<Id>| match id.and_then(|id| self.name(id)) {
-                    Some(name) => quote!(#name),
-                    None => quote!(_),
-                };
-                let (s, c) = (bind(sin), bind(cos));
+                let (s, c) = (self.bound(sin), self.bound(cos));
                 quote!(let (#s, #c) = sin_cos(#arg);)
             }
         }
@@ -301,35 +295,6 @@ fn structs(schedules: &[Schedule], prec: Precision) -> TokenStream {
                 pub struct #ident { #(#fields),* }
             });
         }
-    }
-    out
-}
-
-/// The private `sin_cos` helper a module's functions call, if they need it.
-pub fn helpers(needs: Needs, prec: Precision, math: &MathBackend) -> TokenStream {
-    let ty = prec.ty();
-    let libm_sc = match prec {
-        Precision::F64 => quote!(::libm::sincos),
-        Precision::F32 => quote!(::libm::sincosf),
-    };
-    let body = |std: TokenStream, libm: TokenStream| match math {
-        MathBackend::Std => std,
-        MathBackend::Libm => libm,
-        MathBackend::StdFeature(feature) => quote! {
-            #[cfg(feature = #feature)]
-            { #std }
-            #[cfg(not(feature = #feature))]
-            { #libm }
-        },
-    };
-    let mut out = TokenStream::new();
-    if needs.sin_cos {
-        let b = body(quote!(x.sin_cos()), quote!(#libm_sc(x)));
-        out.extend(quote! {
-            /// `(sin x, cos x)`, computed together.
-            #[inline(always)]
-            fn sin_cos(x: #ty) -> (#ty, #ty) { #b }
-        });
     }
     out
 }

@@ -1,0 +1,117 @@
+//! The module-level helper the printed functions call: `sin_cos` in the
+//! chosen [`MathBackend`].
+
+use super::Precision;
+use crate::print::trig::{self, Kernel};
+use crate::schedule::Needs;
+use proc_macro2::{Literal, TokenStream};
+use quote::quote;
+
+/// How generated code computes `sin` and `cos`.
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub enum MathBackend {
+    /// kanegen's own branch-free reduction and polynomial
+    /// ([`crate::print::trig`]): no dependency, no feature, no `std`.
+    /// `f64` max abs error 1.1e-16 for |x| ≤ 1e5; `f32` 7.8e-8 for
+    /// |x| ≤ 1e4.
+    #[default]
+    Poly,
+    /// `std`'s methods when the including crate's feature of this name is
+    /// on, `libm` otherwise (for `no_std` targets). The crate must depend
+    /// on `libm`.
+    StdFeature(String),
+    /// Always `std`'s methods.
+    Std,
+    /// Always `libm` (the crate must depend on `libm`).
+    Libm,
+}
+
+/// The body of `sin_cos(x)` with kanegen's polynomial for `prec`.
+fn poly_body(prec: Precision) -> TokenStream {
+    let (k, bits): (&Kernel, TokenStream) = match prec {
+        Precision::F64 => (&trig::F64, quote!(u64)),
+        Precision::F32 => (&trig::F32, quote!(u32)),
+    };
+    let ty = prec.ty();
+    let lit = |v: f64| prec.literal_tokens(v);
+    // c₀ + z·(c₁ + z·(… + z·cₙ)), innermost first.
+    let horner = |c: &[f64]| {
+        let mut it = c.iter().rev();
+        let mut acc = it.next().map(|v| lit(*v)).unwrap_or_else(|| lit(0.0));
+        for (depth, ci) in it.enumerate() {
+            let ci = lit(*ci);
+            acc = if depth == 0 { quote!(#ci + z * #acc) } else { quote!(#ci + z * (#acc)) };
+        }
+        acc
+    };
+    let (two_over_pi, shift) = (lit(k.two_over_pi), lit(k.shift));
+    let [p1, p2, p3] = k.pio2.map(lit);
+    let (ps, pc) = (horner(k.sin), horner(k.cos));
+    let sign = Literal::u32_unsuffixed(k.sign_bit - 1);
+    quote! {
+        // Round x·2/π to the integer k by adding 1.5·2^m; k mod 4 is in t's low bits.
+        let t = x * #two_over_pi + #shift;
+        let k = t - #shift;
+        // Cody–Waite: r = x − k·π/2 with π/2 in three pieces, |r| ≤ π/4.
+        let r = x - k * #p1 - k * #p2 - k * #p3;
+        let z = r * r;
+        let s = r + z * r * (#ps);
+        let hz = 0.5 * z;
+        let w = 1.0 - hz;
+        let c = w + (1.0 - w - hz + z * (z * (#pc)));
+        // Quadrant k mod 4: bit 0 swaps sin and cos, bit 1 (of k, of k + 1) flips their signs.
+        let n: #bits = t.to_bits();
+        let swap = (n & 1).wrapping_neg();
+        let (sb, cb) = (s.to_bits(), c.to_bits());
+        let sin = (sb & !swap) | (cb & swap);
+        let cos = (cb & !swap) | (sb & swap);
+        (<#ty>::from_bits(sin ^ ((n & 2) << #sign)), <#ty>::from_bits(cos ^ ((n.wrapping_add(1) & 2) << #sign)))
+    }
+}
+
+/// The `sin_cos` helper a module's functions call.
+pub fn helpers(needs: Needs, prec: Precision, math: &MathBackend) -> TokenStream {
+    let ty = prec.ty();
+    let libm_sc = match prec {
+        Precision::F64 => quote!(::libm::sincos),
+        Precision::F32 => quote!(::libm::sincosf),
+    };
+    let (body, doc) = match math {
+        MathBackend::Poly => (poly_body(prec), poly_doc(prec)),
+        MathBackend::Std => (quote!(x.sin_cos()), " `std`'s `sin_cos`.".to_string()),
+        MathBackend::Libm => (quote!(#libm_sc(x)), " `libm`'s `sincos`.".to_string()),
+        MathBackend::StdFeature(feature) => (
+            quote! {
+                #[cfg(feature = #feature)]
+                { x.sin_cos() }
+                #[cfg(not(feature = #feature))]
+                { #libm_sc(x) }
+            },
+            format!(" `std`'s `sin_cos` with the crate feature `{feature}`, `libm`'s `sincos` without."),
+        ),
+    };
+    let mut out = TokenStream::new();
+    if needs.sin_cos {
+        out.extend(quote! {
+            /// `(sin x, cos x)` of an angle `x` (rad), as this module's functions compute them:
+            #[doc = #doc]
+            #[must_use]
+            #[inline(always)]
+            #[allow(clippy::excessive_precision, clippy::unreadable_literal, clippy::approx_constant)]
+            pub fn sin_cos(x: #ty) -> (#ty, #ty) { #body }
+        });
+    }
+    out
+}
+
+/// The doc line of the polynomial `sin_cos`.
+fn poly_doc(prec: Precision) -> String {
+    match prec {
+        Precision::F64 => " kanegen's branch-free Cody–Waite reduction and polynomial, max abs error 1.1e-16 \
+                           for |x| ≤ 1e5 (measured against `std` at 10⁷ points); NaN for NaN or ±∞."
+            .to_string(),
+        Precision::F32 => " kanegen's branch-free Cody–Waite reduction and polynomial, max abs error 7.8e-8 \
+                           for |x| ≤ 1e4 (measured against the exact sine at 10⁷ points); NaN for NaN or ±∞."
+            .to_string(),
+    }
+}

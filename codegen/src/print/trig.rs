@@ -1,0 +1,137 @@
+//! kanegen's own `sin_cos`: a branch-free Cody–Waite reduction and
+//! polynomial, described once as data ([`Kernel`]) for every printer, so
+//! that the generated code needs neither `std` nor `libm` (the default,
+//! [`super::rust::MathBackend::Poly`]).
+//!
+//! For an angle `x` (rad):
+//!
+//! 1. `t = x·(2/π) + 1.5·2^m` rounds `x·2/π` to the nearest integer `k`
+//!    without a rounding instruction (`m` is the mantissa width: 52 for
+//!    `f64`, 23 for `f32`; `f64::round` is a library call on baseline
+//!    x86-64), and `k = t − 1.5·2^m`. The low bits of `t` are `k mod 4`.
+//! 2. Cody–Waite: `r = ((x − k·P₁) − k·P₂) − k·P₃` with `P₁ + P₂ + P₃ = π/2`
+//!    split so that `k·P₁` and `k·P₂` are exact for the stated range; then
+//!    |r| ≤ π/4.
+//! 3. With `z = r²`: `sin r = r + z·r·(S₁ + z·(S₂ + …))` and
+//!    `cos r = w + (((1 − w) − z/2) + z·(z·(C₁ + z·(C₂ + …))))`,
+//!    `w = 1 − z/2` (fdlibm's `__kernel_sin`/`__kernel_cos` for `f64`;
+//!    Cephes' `sinf`/`cosf` for `f32`).
+//! 4. The quadrant `k mod 4` swaps sin and cos (bit 0) and flips signs
+//!    (bit 1 for sin, bit 1 of `k + 1` for cos) by masks on the bits: no
+//!    branch, no table.
+//!
+//! Accuracy against `std` (measured by `tests/sin_cos.rs` over 10⁷ points
+//! each): `f64` max abs error 1.1e-16 for |x| ≤ 1e5 (and 1e6); `f32`
+//! 7.8e-8 against the exact sine of the `f32` input for |x| ≤ 1e4.
+//! Beyond that the error grows in proportion to |x|, as `k·P₁` stops being
+//! exact (`f64`: 7e-9 at 1e8, 1e-6 at 1e10; `f32`: 1e-6 at 1e5), and past
+//! |x| ≈ 2^(m−1)·π the rounding trick fails and the result is meaningless
+//! (possibly infinite). NaN and ±∞ give NaN; `sin(−0)` gives `+0`.
+
+/// One precision's reduction constants and polynomial coefficients.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Kernel {
+    /// 2/π rounded to the precision.
+    pub two_over_pi: f64,
+    /// 1.5·2^m, m the mantissa width: adding it rounds to an integer.
+    pub shift: f64,
+    /// π/2 = P₁ + P₂ + P₃, each exact in the precision.
+    pub pio2: [f64; 3],
+    /// S₁, S₂, …: `sin r = r + z·r·(S₁ + z·(S₂ + …))`.
+    pub sin: &'static [f64],
+    /// C₁, C₂, …: `cos r = 1 − z/2 + z²·(C₁ + z·(C₂ + …))`.
+    pub cos: &'static [f64],
+    /// The position of the sign bit (63 or 31).
+    pub sign_bit: u32,
+}
+
+/// The `f64` kernel: fdlibm's coefficients (max error < 1 ulp on |r| ≤ π/4),
+/// π/2 in three 33-bit pieces (fdlibm's `pio2_1`, `pio2_2`, `pio2_3`).
+pub const F64: Kernel = Kernel {
+    two_over_pi: std::f64::consts::FRAC_2_PI,
+    shift: 6_755_399_441_055_744.0,
+    pio2: [1.570_796_326_734_125_6, 6.077_100_506_303_966e-11, 2.022_266_248_711_166_5e-21],
+    sin: &[
+        -1.666_666_666_666_663_2e-1,
+        8.333_333_333_322_49e-3,
+        -1.984_126_982_985_795e-4,
+        2.755_731_370_707_007e-6,
+        -2.505_076_025_340_686_3e-8,
+        1.589_690_995_211_55e-10,
+    ],
+    cos: &[
+        4.166_666_666_666_66e-2,
+        -1.388_888_888_887_411e-3,
+        2.480_158_728_947_673e-5,
+        -2.755_731_435_139_066_3e-7,
+        2.087_572_321_298_175e-9,
+        -1.135_964_755_778_819_5e-11,
+    ],
+    sign_bit: 63,
+};
+
+/// The `f32` kernel: Cephes' `sinf`/`cosf` coefficients, π/2 in three
+/// pieces of which the first two have 8 and 11 significant bits.
+pub const F32: Kernel = Kernel {
+    two_over_pi: std::f32::consts::FRAC_2_PI as f64,
+    shift: 12_582_912.0,
+    pio2: [1.570_312_5, 4.837_512_969_970_703e-4, 7.549_789_954_891_882e-8],
+    sin: &[-1.666_665_461_1e-1, 8.332_160_873_6e-3, -1.951_529_589_1e-4],
+    cos: &[4.166_664_568_298_827e-2, -1.388_731_625_493_765e-3, 2.443_315_711_809_948e-5],
+    sign_bit: 31,
+};
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The `f64` kernel evaluated as the printed code evaluates it.
+    fn sin_cos_f64(x: f64) -> (f64, f64) {
+        let k = &F64;
+        let t = x * k.two_over_pi + k.shift;
+        let n = t - k.shift;
+        let r = ((x - n * k.pio2[0]) - n * k.pio2[1]) - n * k.pio2[2];
+        let z = r * r;
+        let horner = |c: &[f64]| c.iter().rev().copied().reduce(|acc, ci| ci + z * acc).unwrap_or(0.0);
+        let s = r + z * r * horner(k.sin);
+        let hz = 0.5 * z;
+        let w = 1.0 - hz;
+        let c = w + (((1.0 - w) - hz) + z * (z * horner(k.cos)));
+        let bits = t.to_bits();
+        let swap = (bits & 1).wrapping_neg();
+        let (sb, cb) = (s.to_bits(), c.to_bits());
+        let sin = (sb & !swap) | (cb & swap);
+        let cos = (cb & !swap) | (sb & swap);
+        (f64::from_bits(sin ^ ((bits & 2) << 62)), f64::from_bits(cos ^ ((bits.wrapping_add(1) & 2) << 62)))
+    }
+
+    #[test]
+    fn the_pieces_of_pi_over_2_add_up() {
+        let sum = F64.pio2[0] + F64.pio2[1] + F64.pio2[2];
+        assert_eq!(sum, std::f64::consts::FRAC_PI_2);
+        let sum32 = (F32.pio2[0] as f32) + (F32.pio2[1] as f32) + (F32.pio2[2] as f32);
+        assert_eq!(sum32, std::f32::consts::FRAC_PI_2);
+    }
+
+    #[test]
+    fn the_first_pieces_are_short_enough_for_exact_products() {
+        // k·P₁ and k·P₂ are exact when k has at most 53 − bits(P) bits.
+        let bits = |v: f64| 53 - v.to_bits().trailing_zeros().min(52);
+        assert!(bits(F64.pio2[0]) <= 33 && bits(F64.pio2[1]) <= 33);
+        let bits32 = |v: f64| 24 - (v as f32).to_bits().trailing_zeros().min(23);
+        assert!(bits32(F32.pio2[0]) <= 8 && bits32(F32.pio2[1]) <= 11);
+    }
+
+    #[test]
+    fn the_reference_evaluation_matches_std_within_one_ulp() {
+        for i in -2000..=2000 {
+            let x = f64::from(i) * 0.0137;
+            let (s, c) = sin_cos_f64(x);
+            assert!((s - x.sin()).abs() <= 1.2e-16 && (c - x.cos()).abs() <= 1.2e-16, "x = {x}");
+        }
+        let (s, c) = sin_cos_f64(f64::NAN);
+        assert!(s.is_nan() && c.is_nan());
+        let (s, c) = sin_cos_f64(f64::INFINITY);
+        assert!(s.is_nan() && c.is_nan());
+    }
+}
