@@ -3,7 +3,7 @@
 use super::{start_pose, time, DEG, SAMPLES};
 use crate::csv;
 use crate::linalg::{self, flatten, max_abs_diff, V6};
-use crate::plot::{Figure, Legend, Panel, Series};
+use crate::plot::{Figure, Panel, Series};
 use kanegen_codegen::{algo, MultiBody};
 use ur10_generated as ur10;
 
@@ -71,14 +71,8 @@ impl Fig2 {
         let proj = |a: usize, b: usize, title: &str, xl: &str, yl: &str| {
             let pts = self.p.iter().map(|p| (p[a], p[b])).collect::<Vec<_>>();
             let start = pts[0];
-            Panel {
-                title: title.into(),
-                x_label: xl.into(),
-                y_label: yl.into(),
-                series: vec![Series::line("flange path", pts, 0), Series::marker("start (t = 0)", start, 3)],
-                equal_aspect: true,
-                legend: Legend::UpperRight,
-            }
+            let series = vec![Series::line("flange path", pts, 0), Series::marker("start (t = 0)", start, 3)];
+            Panel::new(title, xl, yl, series).with_equal_aspect()
         };
         let axis = ["x", "y", "z"];
         let time_series = (0..3)
@@ -92,14 +86,7 @@ impl Fig2 {
                 proj(0, 1, "top view (x–y)", "x (m)", "y (m)"),
                 proj(0, 2, "side view (x–z)", "x (m)", "z (m)"),
                 proj(1, 2, "front view (y–z)", "y (m)", "z (m)"),
-                Panel {
-                    title: "flange position against time".into(),
-                    x_label: "t (s)".into(),
-                    y_label: "position (m)".into(),
-                    series: time_series,
-                    equal_aspect: false,
-                    legend: Legend::MiddleRight,
-                },
+                Panel::new("flange position against time", "t (s)", "position (m)", time_series),
             ],
             size: (1400, 1050),
         }

@@ -4,7 +4,7 @@ use super::{start_pose, time, DURATION, RATE, SAMPLES};
 use crate::csv;
 use crate::error::Error;
 use crate::linalg::{self, flatten, max_abs_diff, Lu, V6};
-use crate::plot::{Figure, Legend, Panel, Series};
+use crate::plot::{Figure, Panel, Series};
 use kanegen_codegen::{algo, MultiBody};
 use ur10_generated as ur10;
 
@@ -211,46 +211,60 @@ impl Fig3 {
         linalg::peak_abs(&self.tau)
     }
 
-    /// The picture: joints 1–3 and 4–6 with the torque limits (left), and
-    /// the change from the start's static torque, to show the dynamic part
-    /// the limits' scale hides (right).
+    /// The picture: the torques of joints 1–3 and 4–6 (left), each panel
+    /// scaled to its data, and their change from the start's static
+    /// torque, the dynamic part (right). A torque limit is drawn as a
+    /// dashed line only where [`limit_line_fits`]; the others are stated in
+    /// the panel's note with the largest share `|τ|/limit` of its joints, so
+    /// that a limit far off the data does not flatten it.
     pub fn figure(&self) -> Figure {
         let label = |i: usize| format!("joint {} ({})", i + 1, ur10::JOINT_NAMES[i]);
-        let with_limits = |joints: std::ops::Range<usize>, title: &str| {
-            let mut series: Vec<Series> = joints
-                .clone()
-                .map(|i| Series::line(label(i), self.t.iter().zip(&self.tau).map(|(t, tau)| (*t, tau[i])).collect(), i))
-                .collect();
-            let mut seen = Vec::new();
-            for i in joints {
-                let lim = ur10::TORQUE_LIMITS[i];
-                let legend = !seen.contains(&lim);
-                seen.push(lim);
-                let text = format!("±{lim} N·m limit");
-                series.push(Series::hline(text.clone(), lim, 0.0, DURATION, 7, legend));
-                series.push(Series::hline(text, -lim, 0.0, DURATION, 7, false));
-            }
-            Panel {
-                title: title.into(),
-                x_label: "t (s)".into(),
-                y_label: "joint torque τ (N·m)".into(),
-                series,
-                equal_aspect: false,
-                legend: Legend::LowerRight,
-            }
+        let series = |i: usize, offset: f64| -> Vec<(f64, f64)> {
+            self.t.iter().zip(&self.tau).map(|(t, tau)| (*t, tau[i] - offset)).collect()
         };
-        let change = |joints: std::ops::Range<usize>, title: &str| Panel {
-            title: title.into(),
-            x_label: "t (s)".into(),
-            y_label: "τ(t) − τ(0) (N·m)".into(),
-            series: joints
-                .map(|i| {
-                    let pts = self.t.iter().zip(&self.tau).map(|(t, tau)| (*t, tau[i] - self.tau[0][i])).collect();
-                    Series::line(label(i), pts, i)
-                })
-                .collect(),
-            equal_aspect: false,
-            legend: Legend::UpperRight,
+        let peaks = self.peak_torques();
+        let with_limits = |joints: std::ops::Range<usize>, title: &str| {
+            let mut lines: Vec<Series> = joints.clone().map(|i| Series::line(label(i), series(i, 0.0), i)).collect();
+            let (lo, hi) = lines
+                .iter()
+                .flat_map(|s| &s.points)
+                .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), p| (lo.min(p.1), hi.max(p.1)));
+            let limits = limit_groups(joints.clone().map(|i| (i, ur10::TORQUE_LIMITS[i])));
+            let mut off_scale = Vec::new();
+            for (dash, (lim, group)) in limits.iter().enumerate() {
+                let names = joint_list(group);
+                // A limit of one joint in that joint's colour, a shared one in grey.
+                let color = if group.len() == 1 { group[0] } else { 7 };
+                let fits = [*lim, -*lim].map(|y| limit_line_fits(y, (lo, hi)));
+                for (y, fits) in [*lim, -*lim].into_iter().zip(fits) {
+                    if fits {
+                        let text = format!("{}{} N·m limit ({names})", if y < 0.0 { '−' } else { '+' }, y.abs());
+                        let line = Series::hline(text, y, (0.0, DURATION), color, dash);
+                        lines.push(line);
+                    }
+                }
+                match fits {
+                    [false, false] => off_scale.push(format!("±{lim} N·m ({names})")),
+                    [true, false] => off_scale.push(format!("−{lim} N·m ({names})")),
+                    [false, true] => off_scale.push(format!("+{lim} N·m ({names})")),
+                    [true, true] => {}
+                }
+            }
+            let (share, worst) = joints
+                .clone()
+                .map(|i| (peaks[i] / ur10::TORQUE_LIMITS[i], i))
+                .fold((0.0, joints.start), |a, b| if b.0 > a.0 { b } else { a });
+            let share = format!("largest |τ|/limit: {:.0} % (joint {})", 100.0 * share, worst + 1);
+            let note = if off_scale.is_empty() {
+                share
+            } else {
+                format!("limits off scale: {}\n{share}", off_scale.join(", "))
+            };
+            Panel::new(title, "t (s)", "joint torque τ (N·m)", lines).with_note(note)
+        };
+        let change = |joints: std::ops::Range<usize>, title: &str| {
+            let lines = joints.map(|i| Series::line(label(i), series(i, self.tau[0][i]), i)).collect();
+            Panel::new(title, "t (s)", "τ(t) − τ(0) (N·m)", lines)
         };
         Figure {
             title: format!(
@@ -266,5 +280,63 @@ impl Fig3 {
             ],
             size: (1500, 1050),
         }
+    }
+}
+
+/// A limit line is drawn only when it widens the y span of the data by at
+/// most this factor, so that the data keep at least 1/1.5 = 2/3 of the
+/// panel's height.
+pub const LIMIT_LINE_FACTOR: f64 = 1.5;
+
+/// Whether a limit line at `y` may be drawn over data spanning `[lo, hi]`:
+/// the span of `[lo, hi] ∪ {y}` is at most [`LIMIT_LINE_FACTOR`] · `(hi − lo)`.
+/// Flat data (`hi ≤ lo`) get no limit line.
+pub fn limit_line_fits(y: f64, (lo, hi): (f64, f64)) -> bool {
+    let span = hi - lo;
+    span > 0.0 && hi.max(y) - lo.min(y) <= LIMIT_LINE_FACTOR * span
+}
+
+/// The distinct limits of `(joint, limit)` pairs in first-seen order, each
+/// with its joints (0-based).
+fn limit_groups(limits: impl Iterator<Item = (usize, f64)>) -> Vec<(f64, Vec<usize>)> {
+    let mut groups: Vec<(f64, Vec<usize>)> = Vec::new();
+    for (i, lim) in limits {
+        match groups.iter_mut().find(|g| g.0 == lim) {
+            Some(g) => g.1.push(i),
+            None => groups.push((lim, vec![i])),
+        }
+    }
+    groups
+}
+
+/// "joint 3", "joints 1, 2" (numbered from 1).
+fn joint_list(joints: &[usize]) -> String {
+    let n: Vec<String> = joints.iter().map(|i| (i + 1).to_string()).collect();
+    format!("joint{} {}", if n.len() == 1 { "" } else { "s" }, n.join(", "))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_limit_line_is_drawn_only_near_the_data() {
+        // Joints 1–3 of the lift: τ within −0.06…73.4 N·m.
+        let data = (-0.06, 73.4);
+        assert!(!limit_line_fits(150.0, data), "150 would double the span");
+        assert!(!limit_line_fits(-330.0, data));
+        assert!(limit_line_fits(100.0, data), "span 100.06 ≤ 1.5 · 73.46");
+        assert!(!limit_line_fits(110.3, data), "span 110.36 > 110.19");
+        // Inside the data's range always fits; flat data never get a line.
+        assert!(limit_line_fits(30.0, data));
+        assert!(!limit_line_fits(0.0, (0.0, 0.0)));
+    }
+
+    #[test]
+    fn limits_are_grouped_by_value() {
+        let g = limit_groups([(0, 330.0), (1, 330.0), (2, 150.0)].into_iter());
+        assert_eq!(g, vec![(330.0, vec![0, 1]), (150.0, vec![2])]);
+        assert_eq!(joint_list(&g[0].1), "joints 1, 2");
+        assert_eq!(joint_list(&g[1].1), "joint 3");
     }
 }

@@ -5,7 +5,7 @@ use crate::csv;
 use crate::error::Error;
 use crate::integrate::rk4_step;
 use crate::linalg::{self, max_abs_diff, V6};
-use crate::plot::{Figure, Legend, Panel, Series, Style};
+use crate::plot::{Figure, Panel, Series};
 use kanegen_codegen::{algo, MultiBody};
 use ur10_generated as ur10;
 
@@ -46,6 +46,11 @@ pub struct Fig5 {
     pub q: Vec<V6>,
     /// Joint velocities (rad/s).
     pub qd: Vec<V6>,
+    /// Smallest q̇ of each joint over the RK4 steps from sample `k − 1` to
+    /// sample `k`, both included (rad/s; `qd[0]` at `k = 0`).
+    pub qd_low: Vec<V6>,
+    /// Largest q̇ of each joint over the same steps (rad/s).
+    pub qd_high: Vec<V6>,
     /// Total applied joint torque, damping included (N·m).
     pub tau: Vec<V6>,
     /// Work done by the drive torque `τ_paper (+ g(q))` since t = 0 (J).
@@ -148,6 +153,8 @@ pub fn fig5(mb: &MultiBody, case: Fig5Case, substeps: usize) -> Result<Fig5, Err
         t: vec![],
         q: vec![],
         qd: vec![],
+        qd_low: vec![],
+        qd_high: vec![],
         tau: vec![],
         work: vec![],
         dissipated: vec![],
@@ -158,14 +165,19 @@ pub fn fig5(mb: &MultiBody, case: Fig5Case, substeps: usize) -> Result<Fig5, Err
     };
     for k in 0..SAMPLES {
         let t = time(k);
+        let qd_of = |x: &State| -> V6 { std::array::from_fn(|i| x[6 + i]) };
+        let (mut low, mut high) = (qd_of(&x), qd_of(&x));
         if k > 0 {
             for s in 0..substeps {
                 let ts = time(k - 1) + s as f64 * h;
                 x = rk4_step(|x, t| rate(case, x, t), &x, ts, h)?;
+                let v = qd_of(&x);
+                low = std::array::from_fn(|i| low[i].min(v[i]));
+                high = std::array::from_fn(|i| high[i].max(v[i]));
             }
         }
         let q: V6 = std::array::from_fn(|i| x[i]);
-        let qd: V6 = std::array::from_fn(|i| x[6 + i]);
+        let qd = qd_of(&x);
         let (_, tau, qdd) = dynamics(case, &q, &qd).ok_or(Error::Singular { what: "the mass matrix", t })?;
         let m = ur10::mass_matrix(&q);
         let kinetic = 0.5 * linalg::dot(&qd, &linalg::mul(&m, &qd));
@@ -179,6 +191,8 @@ pub fn fig5(mb: &MultiBody, case: Fig5Case, substeps: usize) -> Result<Fig5, Err
         out.t.push(t);
         out.q.push(q);
         out.qd.push(qd);
+        out.qd_low.push(low);
+        out.qd_high.push(high);
         out.tau.push(tau);
         out.work.push(x[12]);
         out.dissipated.push(x[13]);
@@ -254,33 +268,57 @@ impl Fig5 {
         csv::format(&cols, &rows)
     }
 
-    fn panels(&self, name: &str, style: Style) -> Vec<Panel> {
-        let panel = |joints: std::ops::Range<usize>, title: String| Panel {
-            title,
-            x_label: "t (s)".into(),
-            y_label: "joint velocity (rad/s)".into(),
-            series: joints
-                .map(|i| {
-                    let pts = self.t.iter().zip(&self.qd).map(|(t, v)| (*t, v[i])).collect();
-                    Series::line(format!("joint {} ({})", i + 1, ur10::JOINT_NAMES[i]), pts, i).styled(style)
-                })
-                .collect(),
-            equal_aspect: false,
-            legend: Legend::LowerRight,
-        };
-        vec![panel(0..3, format!("{name}: joints 1–3")), panel(3..6, format!("{name}: joints 4–6"))]
+    /// The envelope of joint `joint`'s speed |q̇| (rad/s) as a staircase:
+    /// for each run of `window` sample intervals, the largest |q̇| over all
+    /// RK4 steps in it (from [`qd_low`](Self::qd_low) and
+    /// [`qd_high`](Self::qd_high)), held over its time span (s): the points
+    /// `(t_start, peak), (t_end, peak)` of each run in turn. A last, shorter
+    /// run is kept.
+    pub fn speed_envelope(&self, joint: usize, window: usize) -> Vec<(f64, f64)> {
+        let window = window.max(1);
+        let speed = |k: usize| self.qd_low[k][joint].abs().max(self.qd_high[k][joint].abs());
+        (1..self.t.len())
+            .step_by(window)
+            .flat_map(|k0| {
+                let k1 = (k0 + window).min(self.t.len());
+                let peak = (k0..k1).map(speed).fold(0.0, f64::max);
+                [(self.t[k0 - 1], peak), (self.t[k1 - 1], peak)]
+            })
+            .collect()
     }
 }
 
-/// Fig. 5's picture: both runs, joints 1–3 and 4–6.
+/// The window of Fig. 5 (B)'s speed envelope (samples of 1 ms).
+pub const ENVELOPE_WINDOW: usize = 50;
+
+/// Fig. 5's picture: joints 1–3 and 4–6 of the damped run (A), their
+/// velocities at the 1 kHz samples, and of the free run (B), whose wrist 3
+/// turns at up to 14 kHz so that its 1 kHz samples alias: there the
+/// envelope of |q̇| ([`Fig5::speed_envelope`], [`ENVELOPE_WINDOW`]) from
+/// every 5 µs RK4 step, on a log scale.
 pub fn fig5_figure(damped: &Fig5, free: &Fig5) -> Figure {
-    let mut panels = damped.panels("(A) τ = τ_paper + g(q) − B·dq/dt, gravity", Style::Line);
-    panels.extend(free.panels("(B) τ = τ_paper, no gravity, no damping", Style::Thin));
+    let label = |i: usize| format!("joint {} ({})", i + 1, ur10::JOINT_NAMES[i]);
+    let a = |joints: std::ops::Range<usize>| {
+        let title = format!("(A) τ = τ_paper + g(q) − B·dq/dt, gravity: joints {}–{}", joints.start + 1, joints.end);
+        let lines = joints
+            .map(|i| Series::line(label(i), damped.t.iter().zip(&damped.qd).map(|(t, v)| (*t, v[i])).collect(), i))
+            .collect();
+        Panel::new(title, "t (s)", "joint velocity dq/dt (rad/s)", lines)
+    };
+    let step_us = 1e6 / (RATE * free.substeps as f64);
+    let b = |joints: std::ops::Range<usize>| {
+        let title = format!("(B) τ = τ_paper, no gravity, no damping: joints {}–{}", joints.start + 1, joints.end);
+        let lines =
+            joints.map(|i| Series::line(label(i), free.speed_envelope(i, ENVELOPE_WINDOW), i)).collect::<Vec<_>>();
+        Panel::new(title, "t (s)", "peak |dq/dt| (rad/s), log scale", lines)
+            .with_log_y()
+            .with_note(format!("envelope: largest |dq/dt| per {ENVELOPE_WINDOW} ms over all {step_us} µs RK4 steps"))
+    };
     Figure {
         title: "Fig. 5: joint velocities under constant torques 20, 20, 15, 10, 5, 5 N·m (RK4)".into(),
         rows: 2,
         cols: 2,
-        panels,
+        panels: vec![a(0..3), a(3..6), b(0..3), b(3..6)],
         size: (1400, 1050),
     }
 }

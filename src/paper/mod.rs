@@ -23,8 +23,10 @@ mod fig5;
 mod report;
 
 pub use fig2::{fig2, Fig2, DRINKING_VELOCITIES_DEG};
-pub use fig3::{fig3, lift_profile, Fig3, LIFT_HEIGHT};
-pub use fig5::{fig5, fig5_figure, EnergyBalance, Fig5, Fig5Case, DAMPING, FREE_SUBSTEPS, PAPER_TORQUES};
+pub use fig3::{fig3, lift_profile, limit_line_fits, Fig3, LIFT_HEIGHT, LIMIT_LINE_FACTOR};
+pub use fig5::{
+    fig5, fig5_figure, EnergyBalance, Fig5, Fig5Case, DAMPING, ENVELOPE_WINDOW, FREE_SUBSTEPS, PAPER_TORQUES,
+};
 pub use report::{run, Report};
 
 use crate::error::Error;
