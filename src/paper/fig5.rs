@@ -322,3 +322,42 @@ pub fn fig5_figure(damped: &Fig5, free: &Fig5) -> Figure {
         size: (1400, 1050),
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A run of `n` samples with q̇ = 0 at the samples and, for joint 1, the
+    /// extremes `lows` and `highs` between them.
+    fn run(lows: &[f64], highs: &[f64]) -> Fig5 {
+        let n = lows.len();
+        let row = |v: f64| -> V6 { [v, 0.0, 0.0, 0.0, 0.0, 0.0] };
+        Fig5 {
+            case: Fig5Case::Free,
+            substeps: 1,
+            t: (0..n).map(time).collect(),
+            q: vec![[0.0; 6]; n],
+            qd: vec![[0.0; 6]; n],
+            qd_low: lows.iter().map(|v| row(*v)).collect(),
+            qd_high: highs.iter().map(|v| row(*v)).collect(),
+            tau: vec![[0.0; 6]; n],
+            work: vec![0.0; n],
+            dissipated: vec![0.0; n],
+            kinetic: vec![0.0; n],
+            potential: vec![0.0; n],
+            qdd_deviation: 0.0,
+            kinetic_deviation: 0.0,
+        }
+    }
+
+    #[test]
+    fn the_envelope_holds_the_largest_speed_of_each_window() {
+        // Samples 0…5: windows of 2 intervals are (0, 2], (2, 4], (4, 5].
+        let r = run(&[0.0, -1.0, -4.0, 0.0, -0.5, -2.0], &[0.0, 3.0, 1.0, 2.5, 0.5, 0.0]);
+        let e = r.speed_envelope(0, 2);
+        assert_eq!(e, [(0.0, 4.0), (0.002, 4.0), (0.002, 2.5), (0.004, 2.5), (0.004, 2.0), (0.005, 2.0)]);
+        // The other joints stand still; a window of 0 counts as 1.
+        assert!(r.speed_envelope(3, 2).iter().all(|p| p.1 == 0.0));
+        assert_eq!(r.speed_envelope(0, 0).len(), 10);
+    }
+}
