@@ -2,7 +2,6 @@
 //! (vector, for the web) and as PNG (with the DejaVu Sans font the repository
 //! carries, registered with plotters' `ab_glyph` text renderer).
 
-use plotters::coord::Shift;
 use plotters::prelude::*;
 use plotters::style::FontStyle;
 use std::path::Path;
@@ -14,6 +13,34 @@ static FONT: &[u8] = include_bytes!("../assets/fonts/DejaVuSans.ttf");
 /// The family name the charts ask for.
 const FAMILY: &str = "sans-serif";
 
+mod draw;
+pub mod legend;
+pub mod ticks;
+
+/// Font sizes in CSS pixels (the SVG's `font-size`; the PNG is drawn at
+/// the same size). A 1400 px wide picture printed at a page width of
+/// 17 cm has 82 px/cm, so the smallest, 20 px, is 2.4 mm (7 pt).
+pub mod font_px {
+    /// The figure's title.
+    pub const TITLE: f64 = 30.0;
+    /// A panel's caption.
+    pub const CAPTION: f64 = 22.0;
+    /// The note under a panel's caption, the legend entries and the tick labels.
+    pub const SMALL: f64 = 20.0;
+    /// The axis descriptions.
+    pub const AXIS: f64 = 22.0;
+}
+
+/// The size to ask plotters for to get at least `px` CSS pixels: its SVG
+/// backend writes `font-size = size / 1.24`, and the mesh rounds the size
+/// down to whole pixels, so it is rounded up here.
+fn font(px: f64) -> (&'static str, f64) {
+    (FAMILY, (px * 1.24).ceil())
+}
+
+/// The dash patterns of [`Style::Dashed`]: (dash, gap) in px.
+pub const DASHES: [(u32, u32); 4] = [(14, 6), (4, 4), (26, 6), (8, 8)];
+
 /// How a series is drawn.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Style {
@@ -21,8 +48,8 @@ pub enum Style {
     Line,
     /// A thin solid line, 1 px (for dense, fast-changing data).
     Thin,
-    /// A dashed line (limits).
-    Dashed,
+    /// A dashed line, 2 px, with the pattern `DASHES[i % 4]` (limits).
+    Dashed(usize),
     /// A filled circle at each point.
     Marker,
 }
@@ -40,6 +67,18 @@ pub enum Legend {
     LowerLeft,
     /// Middle of the right edge.
     MiddleRight,
+    /// The corner or edge middle that hides the fewest drawn points
+    /// ([`legend::best`]).
+    Best,
+}
+
+/// How an axis maps values.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Scale {
+    /// Linear.
+    Linear,
+    /// Logarithmic, ticks at the decades; values ≤ 0 are left out.
+    Log,
 }
 
 /// One line of a chart.
@@ -74,15 +113,21 @@ impl Series {
         Series { label: label.into(), points: vec![p], color, style: Style::Marker, hide_in_legend: false }
     }
 
-    /// A dashed horizontal line at `y` over `[x0, x1]`.
-    pub fn hline(label: impl Into<String>, y: f64, x0: f64, x1: f64, color: usize, legend: bool) -> Self {
+    /// A horizontal line at `y` over `[x0, x1]`, dashed with pattern `dash`.
+    pub fn hline(label: impl Into<String>, y: f64, (x0, x1): (f64, f64), color: usize, dash: usize) -> Self {
         Series {
             label: label.into(),
             points: vec![(x0, y), (x1, y)],
             color,
-            style: Style::Dashed,
-            hide_in_legend: !legend,
+            style: Style::Dashed(dash),
+            hide_in_legend: false,
         }
+    }
+
+    /// The same series left out of the legend.
+    pub fn unlabelled(mut self) -> Self {
+        self.hide_in_legend = true;
+        self
     }
 }
 
@@ -91,6 +136,9 @@ impl Series {
 pub struct Panel {
     /// Panel caption.
     pub title: String,
+    /// Smaller text under the caption (e.g. limits off the scale), one
+    /// line per `\n`.
+    pub note: Option<String>,
     /// X axis label, with its unit.
     pub x_label: String,
     /// Y axis label, with its unit.
@@ -101,6 +149,77 @@ pub struct Panel {
     pub equal_aspect: bool,
     /// Where the legend goes.
     pub legend: Legend,
+    /// The y axis' scale.
+    pub y_scale: Scale,
+}
+
+impl Panel {
+    /// A panel with linear axes, no note and the legend where it hides the
+    /// least ([`Legend::Best`]).
+    pub fn new(title: impl Into<String>, x_label: &str, y_label: &str, series: Vec<Series>) -> Self {
+        Panel {
+            title: title.into(),
+            note: None,
+            x_label: x_label.into(),
+            y_label: y_label.into(),
+            series,
+            equal_aspect: false,
+            legend: Legend::Best,
+            y_scale: Scale::Linear,
+        }
+    }
+
+    /// With a note under the caption.
+    pub fn with_note(mut self, note: impl Into<String>) -> Self {
+        self.note = Some(note.into());
+        self
+    }
+
+    /// With the legend at `legend`.
+    pub fn with_legend(mut self, legend: Legend) -> Self {
+        self.legend = legend;
+        self
+    }
+
+    /// With equal scales on both axes.
+    pub fn with_equal_aspect(mut self) -> Self {
+        self.equal_aspect = true;
+        self
+    }
+
+    /// With a logarithmic y axis.
+    pub fn with_log_y(mut self) -> Self {
+        self.y_scale = Scale::Log;
+        self
+    }
+
+    /// The points as drawn: `(x, log₁₀ y)` on a log axis (points with
+    /// y ≤ 0 left out), else as given.
+    pub fn drawn_points<'a>(&self, s: &'a Series) -> impl Iterator<Item = (f64, f64)> + 'a {
+        let log = self.y_scale == Scale::Log;
+        s.points.iter().filter(move |p| !log || p.1 > 0.0).map(move |p| if log { (p.0, p.1.log10()) } else { *p })
+    }
+
+    /// The axis range drawn (in drawn coordinates, so `log₁₀ y` on a log
+    /// axis): the data's range over all series, the y axis padded by 5 %
+    /// of it, the x axis exact (paths in space, `equal_aspect`, padded too);
+    /// a flat range is widened by half its value (or ±0.5e-3).
+    pub fn range(&self, axis: usize) -> (f64, f64) {
+        let vals =
+            self.series.iter().flat_map(|s| self.drawn_points(s).map(move |p| if axis == 0 { p.0 } else { p.1 }));
+        let (lo, hi) = vals.fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| (lo.min(v), hi.max(v)));
+        if !lo.is_finite() || !hi.is_finite() {
+            return (0.0, 1.0);
+        }
+        let span = hi - lo;
+        let pad = if span > 1e-9 * hi.abs().max(lo.abs()).max(1e-12) { 0.05 * span } else { 0.5 * hi.abs().max(1e-3) };
+        // Time axes run exactly over the data; paths in space get a margin.
+        if axis == 0 && span > 0.0 && !self.equal_aspect {
+            (lo, hi)
+        } else {
+            (lo - pad, hi + pad)
+        }
+    }
 }
 
 /// A picture: a title over a grid of panels.
@@ -165,104 +284,37 @@ pub fn write(fig: &Figure, dir: &Path, stem: &str) -> Result<[std::path::PathBuf
     register_font().map_err(err(&png))?;
     {
         let root = SVGBackend::new(&svg, fig.size).into_drawing_area();
-        draw(&root, fig).map_err(err(&svg))?;
+        draw::draw(&root, fig).map_err(err(&svg))?;
         root.present().map_err(|e| err(&svg)(e.to_string()))?;
     }
     {
         let root = BitMapBackend::new(&png, fig.size).into_drawing_area();
-        draw(&root, fig).map_err(err(&png))?;
+        draw::draw(&root, fig).map_err(err(&png))?;
         root.present().map_err(|e| err(&png)(e.to_string()))?;
     }
     Ok([svg, png])
 }
 
-/// The data range of a panel, padded by 5 % (and widened when flat).
-fn range(panel: &Panel, axis: usize) -> (f64, f64) {
-    let vals = panel.series.iter().flat_map(|s| s.points.iter().map(move |p| if axis == 0 { p.0 } else { p.1 }));
-    let (lo, hi) = vals.fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| (lo.min(v), hi.max(v)));
-    if !lo.is_finite() || !hi.is_finite() {
-        return (0.0, 1.0);
-    }
-    let span = hi - lo;
-    let pad = if span > 1e-9 * hi.abs().max(lo.abs()).max(1e-12) { 0.05 * span } else { 0.5 * hi.abs().max(1e-3) };
-    // Time axes run exactly over the data; paths in space get a margin.
-    if axis == 0 && span > 0.0 && !panel.equal_aspect {
-        (lo, hi)
-    } else {
-        (lo - pad, hi + pad)
-    }
-}
+#[cfg(test)]
+mod tests {
+    use super::*;
 
-fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, fig: &Figure) -> Result<(), String> {
-    root.fill(&WHITE).map_err(|e| e.to_string())?;
-    let inner = root.titled(&fig.title, (FAMILY, 26)).map_err(|e| e.to_string())?;
-    let areas = inner.split_evenly((fig.rows, fig.cols));
-    for (area, panel) in areas.iter().zip(&fig.panels) {
-        draw_panel(area, panel).map_err(|e| e.to_string())?;
+    #[test]
+    fn a_panel_spans_its_data_padded_on_y_only() {
+        let p = Panel::new("p", "t (s)", "v", vec![Series::line("a", vec![(0.0, -1.0), (6.0, 3.0)], 0)]);
+        assert_eq!(p.range(0), (0.0, 6.0));
+        assert_eq!(p.range(1), (-1.2, 3.2));
+        // Flat data get ±half their value.
+        let flat = Panel::new("p", "t", "v", vec![Series::line("a", vec![(0.0, 2.0), (1.0, 2.0)], 0)]);
+        assert_eq!(flat.range(1), (1.0, 3.0));
     }
-    Ok(())
-}
 
-fn draw_panel<DB: DrawingBackend>(
-    area: &DrawingArea<DB, Shift>,
-    panel: &Panel,
-) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
-    let (mut x0, mut x1) = range(panel, 0);
-    let (mut y0, mut y1) = range(panel, 1);
-    if panel.equal_aspect {
-        // Same metres per pixel on both axes.
-        let (w, h) = area.dim_in_pixel();
-        let (w, h) = ((w as f64 - 90.0).max(1.0), (h as f64 - 90.0).max(1.0));
-        let s = ((x1 - x0) / w).max((y1 - y0) / h);
-        let (cx, cy) = ((x0 + x1) / 2.0, (y0 + y1) / 2.0);
-        (x0, x1) = (cx - s * w / 2.0, cx + s * w / 2.0);
-        (y0, y1) = (cy - s * h / 2.0, cy + s * h / 2.0);
+    #[test]
+    fn a_log_panel_spans_the_decades_of_its_positive_data() {
+        let pts = vec![(0.0, 0.0), (1.0, 1.0), (2.0, 1e4), (3.0, -5.0)];
+        let p = Panel::new("p", "t (s)", "v", vec![Series::line("a", pts, 0)]).with_log_y();
+        assert_eq!(p.drawn_points(&p.series[0]).collect::<Vec<_>>(), [(1.0, 0.0), (2.0, 4.0)]);
+        assert_eq!(p.range(1), (-0.2, 4.2));
+        assert_eq!(p.range(0), (1.0, 2.0));
     }
-    let mut chart = ChartBuilder::on(area)
-        .caption(&panel.title, (FAMILY, 18))
-        .margin(8)
-        .x_label_area_size(40)
-        .y_label_area_size(70)
-        .build_cartesian_2d(x0..x1, y0..y1)?;
-    chart
-        .configure_mesh()
-        .x_desc(panel.x_label.as_str())
-        .y_desc(panel.y_label.as_str())
-        .label_style((FAMILY, 13))
-        .axis_desc_style((FAMILY, 14))
-        .light_line_style(RGBColor(242, 242, 242))
-        .draw()?;
-    for s in &panel.series {
-        let color = palette(s.color);
-        let pts = s.points.iter().copied();
-        let drawn = match s.style {
-            Style::Dashed => chart.draw_series(DashedLineSeries::new(pts, 8, 5, color.stroke_width(1)))?,
-            Style::Line => chart.draw_series(LineSeries::new(pts, color.stroke_width(2)))?,
-            Style::Thin => chart.draw_series(LineSeries::new(pts, color.stroke_width(1)))?,
-            Style::Marker => chart.draw_series(pts.map(|p| Circle::new(p, 6, color.filled())))?,
-        };
-        if !s.hide_in_legend {
-            if s.style == Style::Marker {
-                drawn.label(s.label.as_str()).legend(move |(x, y)| Circle::new((x + 9, y), 5, color.filled()));
-            } else {
-                drawn
-                    .label(s.label.as_str())
-                    .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], color.stroke_width(2)));
-            }
-        }
-    }
-    chart
-        .configure_series_labels()
-        .position(match panel.legend {
-            Legend::UpperRight => SeriesLabelPosition::UpperRight,
-            Legend::LowerRight => SeriesLabelPosition::LowerRight,
-            Legend::UpperLeft => SeriesLabelPosition::UpperLeft,
-            Legend::LowerLeft => SeriesLabelPosition::LowerLeft,
-            Legend::MiddleRight => SeriesLabelPosition::MiddleRight,
-        })
-        .background_style(WHITE.mix(0.85))
-        .border_style(RGBColor(180, 180, 180))
-        .label_font((FAMILY, 13))
-        .draw()?;
-    Ok(())
 }
