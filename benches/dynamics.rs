@@ -83,6 +83,28 @@ fn bench(c: &mut Criterion) {
             )
         })
     });
+    // The x4 batch functions (four states per call) against four scalar calls.
+    let lanes = |x: [f64; 6]| x.map(|v| [v, v + 0.1, v - 0.2, v * 0.5]);
+    let lane = |x: &[[f64; 4]; 6], k: usize| x.map(|l| l[k]);
+    let (q4, qd4, qdd4, tau4) = (lanes(Q), lanes(QD), lanes(QDD), lanes(TAU));
+    macro_rules! batch {
+        ($name:literal, $x4:expr, $scalar:expr) => {
+            g.bench_function(BenchmarkId::new($name, "x4"), |b| b.iter($x4));
+            g.bench_function(BenchmarkId::new($name, "scalar_x4"), |b| b.iter(|| [0, 1, 2, 3].map($scalar)));
+        };
+    }
+    batch!("torques", || ur10::x4::torques(black_box(&q4), black_box(&qd4), black_box(&qdd4)), |k| ur10::torques(
+        black_box(&lane(&q4, k)),
+        black_box(&lane(&qd4, k)),
+        black_box(&lane(&qdd4, k))
+    ));
+    batch!("mass_matrix", || ur10::x4::mass_matrix(black_box(&q4)), |k| ur10::mass_matrix(black_box(&lane(&q4, k))));
+    batch!("forward_dynamics", || ur10::x4::forward_dynamics(black_box(&q4), black_box(&qd4), black_box(&tau4)), |k| {
+        ur10::forward_dynamics(black_box(&lane(&q4, k)), black_box(&lane(&qd4, k)), black_box(&lane(&tau4, k)))
+    });
+    batch!("forward_kinematics", || ur10::x4::forward_kinematics(black_box(&q4)), |k| ur10::forward_kinematics(
+        black_box(&lane(&q4, k))
+    ));
     let (qf, qdf, qddf) = (Q.map(|x| x as f32), QD.map(|x| x as f32), QDD.map(|x| x as f32));
     g.bench_function(BenchmarkId::new("torques", "generated_f32"), |b| {
         b.iter(|| ur10::f32::torques(black_box(&qf), black_box(&qdf), black_box(&qddf)))

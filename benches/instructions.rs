@@ -34,6 +34,11 @@ fn f32s(x: [f64; 6]) -> [f32; 6] {
     x.map(|v| v as f32)
 }
 
+/// Four copies of a state, `[joint][lane]`, for the `x4` functions.
+fn lanes(x: [f64; 6]) -> [[f64; 4]; 6] {
+    x.map(|v| [v, v + 0.1, v - 0.2, v * 0.5])
+}
+
 /// Every function the count covers, by the name the baseline uses.
 fn functions() -> Vec<(&'static str, Call)> {
     vec![
@@ -87,6 +92,27 @@ fn functions() -> Vec<(&'static str, Call)> {
         }),
         ("f32::forward_dynamics", || {
             black_box(ur10::f32::forward_dynamics(black_box(&f32s(Q)), black_box(&f32s(QD)), black_box(&f32s(TAU))));
+        }),
+        ("x4::forward_kinematics", || {
+            black_box(ur10::x4::forward_kinematics(black_box(&lanes(Q))));
+        }),
+        ("x4::jacobian", || {
+            black_box(ur10::x4::jacobian(black_box(&lanes(Q))));
+        }),
+        ("x4::torques", || {
+            black_box(ur10::x4::torques(black_box(&lanes(Q)), black_box(&lanes(QD)), black_box(&lanes(QDD))));
+        }),
+        ("x4::gravity", || {
+            black_box(ur10::x4::gravity(black_box(&lanes(Q))));
+        }),
+        ("x4::mass_matrix", || {
+            black_box(ur10::x4::mass_matrix(black_box(&lanes(Q))));
+        }),
+        ("x4::bias", || {
+            black_box(ur10::x4::bias(black_box(&lanes(Q)), black_box(&lanes(QD))));
+        }),
+        ("x4::forward_dynamics", || {
+            black_box(ur10::x4::forward_dynamics(black_box(&lanes(Q)), black_box(&lanes(QD)), black_box(&lanes(TAU))));
         }),
         ("sin_cos", || {
             black_box(ur10::sin_cos(black_box(Q[1])));

@@ -34,6 +34,13 @@ fn idents(tokens: TokenStream, out: &mut Vec<String>) {
 #[test]
 fn generated_code_has_no_branches_or_loops() {
     let code = Config::new(Robot::ur10()).generate().unwrap().code;
+    // `impl Trait for Type` headers (the x4 lanes' arithmetic) are not loops.
+    let code: String = code
+        .lines()
+        .map(|l| if l.trim_start().starts_with("impl ") { "impl X {" } else { l })
+        .collect::<Vec<_>>()
+        .join("\n");
+    assert!(code.contains("impl X {"), "the x4 module's operator impls are gone: update this test");
     let tokens: TokenStream = code.parse().unwrap();
     let mut words = Vec::new();
     idents(tokens, &mut words);

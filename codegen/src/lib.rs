@@ -121,6 +121,7 @@ pub struct Config {
     options: Options,
     functions: Vec<Function>,
     f32: bool,
+    x4: bool,
     math: MathBackend,
     module: Option<String>,
 }
@@ -148,6 +149,7 @@ impl Config {
             options: Options::default(),
             functions: Function::ALL.to_vec(),
             f32: true,
+            x4: true,
             math: MathBackend::Poly,
             module: None,
         }
@@ -175,6 +177,13 @@ impl Config {
     /// Also emit `pub mod f32` with the same functions in single precision.
     pub fn f32(&mut self, on: bool) -> &mut Self {
         self.f32 = on;
+        self
+    }
+
+    /// Also emit `pub mod x4` with the batch functions (on by default):
+    /// those of [`Function::batch`] for four states at once.
+    pub fn x4(&mut self, on: bool) -> &mut Self {
+        self.x4 = on;
         self
     }
 
@@ -239,7 +248,8 @@ impl Config {
         let mb = self.multibody()?;
         let traced = trace::trace_all(&mb, &self.functions); // 1, 2: trace, simplify
         let schedules: Vec<schedule::Schedule> = traced.iter().map(schedule::schedule).collect(); // 3: schedule
-        let layout = print::rust::Layout { f32: self.f32, math: &self.math, module: self.module.as_deref() };
+        let layout =
+            print::rust::Layout { f32: self.f32, math: &self.math, x4: self.x4, module: self.module.as_deref() };
         let tokens = print::rust::module(&mb.name, &constants(&mb), &schedules, layout)?; // 4: print
         let body = print::rust::format(tokens)?; // 5: format
         let op_counts: Vec<(Function, OpCount)> = schedules.iter().map(|s| (s.traced.function, s.ops)).collect();

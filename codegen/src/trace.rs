@@ -118,6 +118,8 @@ pub struct Spec {
     /// Whether it divides by the mass matrix's LDLᵀ pivots, so that
     /// [`crate::check::invertible_mass_matrix`] must pass first.
     pub inverts_mass_matrix: bool,
+    /// Whether the module's `x4` batch (four states at once) has it too.
+    pub batch: bool,
 }
 
 /// Defines [`Function`] and [`SPECS`] from one row per function.
@@ -129,6 +131,7 @@ macro_rules! functions {
             shape: $shape:expr,
             default: $default:literal,
             $(inverts_mass_matrix: $inverts:literal,)?
+            $(batch: $batch:literal,)?
             recursion: $recursion:expr,
             doc: $doc:literal $(,)?
         }
@@ -155,6 +158,7 @@ macro_rules! functions {
                 reference: $recursion,
                 default: $default,
                 inverts_mass_matrix: false $(|| $inverts)?,
+                batch: false $(|| $batch)?,
             },
         )*];
     };
@@ -171,6 +175,7 @@ functions! {
         args: [q],
         shape: |_| Returns::One(Shape::Matrix(4, 4)),
         default: true,
+        batch: true,
         recursion: |mb, a| flat(algo::forward_kinematics(mb, a[0])),
         doc: "Forward kinematics: the pose of the tip frame in the base frame, `⁰T_tip(q) = ⁰T_1 ⋯`, \
               as a row-major homogeneous matrix (rotation; translation in m). `q` in rad (m for prismatic joints).",
@@ -180,6 +185,7 @@ functions! {
         args: [q],
         shape: |n| Returns::One(Shape::Matrix(6, n)),
         default: true,
+        batch: true,
         recursion: |mb, a| flat(algo::jacobian(mb, a[0])),
         doc: "Geometric Jacobian of the tip: rows `[v; ω]` (m/s, rad/s per unit joint rate), origin at the tip, \
               base-frame axes; column j is `[z_j × (p_tip − o_j); z_j]` for a revolute joint, `[z_j; 0]` for a prismatic one.",
@@ -189,6 +195,7 @@ functions! {
         args: [q, qd, qdd],
         shape: vector,
         default: true,
+        batch: true,
         recursion: |mb, a| algo::rnea(mb, a[0], a[1], a[2]),
         doc: "Inverse dynamics: the joint torques `τ = M(q) q̈ + C(q, q̇) q̇ + g(q)` (N·m; N for prismatic joints) \
               that produce accelerations `qdd` (rad/s²) at positions `q` (rad) and velocities `qd` (rad/s).",
@@ -198,6 +205,7 @@ functions! {
         args: [q],
         shape: vector,
         default: true,
+        batch: true,
         recursion: |mb, a| algo::gravity(mb, a[0]),
         doc: "Gravity torques `g(q) = τ(q, 0, 0)` (N·m): what holds the arm still at `q` (rad).",
     }
@@ -206,6 +214,7 @@ functions! {
         args: [q],
         shape: square,
         default: true,
+        batch: true,
         recursion: |mb, a| flat(algo::mass_matrix(mb, a[0])),
         doc: "The joint-space mass matrix `M(q)` (kg·m²), symmetric positive definite: kinetic energy is `½ q̇ᵀ M q̇`.",
     }
@@ -214,6 +223,7 @@ functions! {
         args: [q, qd],
         shape: vector,
         default: true,
+        batch: true,
         recursion: |mb, a| algo::bias(mb, a[0], a[1]),
         doc: "The bias torques `b(q, q̇) = C(q, q̇) q̇ + g(q) = τ(q, q̇, 0)` (N·m).",
     }
@@ -223,6 +233,7 @@ functions! {
         shape: vector,
         default: true,
         inverts_mass_matrix: true,
+        batch: true,
         recursion: |mb, a| algo::forward_dynamics(mb, a[0], a[1], a[2]),
         doc: "Forward dynamics: the joint accelerations `q̈ = M(q)⁻¹ (τ − b(q, q̇))` (rad/s²), by a flat, \
               pivot-free LDLᵀ solve of `M q̈ = τ − b`.",
@@ -397,6 +408,11 @@ impl Function {
     /// Whether generating it needs an invertible mass matrix.
     pub fn inverts_mass_matrix(self) -> bool {
         self.spec().inverts_mass_matrix
+    }
+
+    /// Whether the module's `x4` batch has it (four states at once).
+    pub fn batch(self) -> bool {
+        self.spec().batch
     }
 
     /// The output layout for `dof` degrees of freedom.

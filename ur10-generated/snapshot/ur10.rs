@@ -4867,6 +4867,1172 @@ pub fn all_terms(q: &[f64; 6], qd: &[f64; 6]) -> AllTerms {
         ],
     }
 }
+/// The batch functions: four states at once, for sampling-based MPC,
+/// trajectory checks and data generation. Each lane equals the
+/// scalar function bit for bit.
+pub mod x4 {
+    /// Four `f64` lanes with lane-wise arithmetic.
+    #[derive(Clone, Copy)]
+    struct Lanes([f64; 4]);
+    impl core::ops::Add for Lanes {
+        type Output = Lanes;
+        #[inline(always)]
+        fn add(self, b: Lanes) -> Lanes {
+            Lanes([
+                self.0[0] + b.0[0],
+                self.0[1] + b.0[1],
+                self.0[2] + b.0[2],
+                self.0[3] + b.0[3],
+            ])
+        }
+    }
+    impl core::ops::Add<f64> for Lanes {
+        type Output = Lanes;
+        #[inline(always)]
+        fn add(self, b: f64) -> Lanes {
+            Lanes([self.0[0] + b, self.0[1] + b, self.0[2] + b, self.0[3] + b])
+        }
+    }
+    impl core::ops::Add<Lanes> for f64 {
+        type Output = Lanes;
+        #[inline(always)]
+        fn add(self, b: Lanes) -> Lanes {
+            Lanes([self + b.0[0], self + b.0[1], self + b.0[2], self + b.0[3]])
+        }
+    }
+    impl core::ops::Sub for Lanes {
+        type Output = Lanes;
+        #[inline(always)]
+        fn sub(self, b: Lanes) -> Lanes {
+            Lanes([
+                self.0[0] - b.0[0],
+                self.0[1] - b.0[1],
+                self.0[2] - b.0[2],
+                self.0[3] - b.0[3],
+            ])
+        }
+    }
+    impl core::ops::Sub<f64> for Lanes {
+        type Output = Lanes;
+        #[inline(always)]
+        fn sub(self, b: f64) -> Lanes {
+            Lanes([self.0[0] - b, self.0[1] - b, self.0[2] - b, self.0[3] - b])
+        }
+    }
+    impl core::ops::Sub<Lanes> for f64 {
+        type Output = Lanes;
+        #[inline(always)]
+        fn sub(self, b: Lanes) -> Lanes {
+            Lanes([self - b.0[0], self - b.0[1], self - b.0[2], self - b.0[3]])
+        }
+    }
+    impl core::ops::Mul for Lanes {
+        type Output = Lanes;
+        #[inline(always)]
+        fn mul(self, b: Lanes) -> Lanes {
+            Lanes([
+                self.0[0] * b.0[0],
+                self.0[1] * b.0[1],
+                self.0[2] * b.0[2],
+                self.0[3] * b.0[3],
+            ])
+        }
+    }
+    impl core::ops::Mul<f64> for Lanes {
+        type Output = Lanes;
+        #[inline(always)]
+        fn mul(self, b: f64) -> Lanes {
+            Lanes([self.0[0] * b, self.0[1] * b, self.0[2] * b, self.0[3] * b])
+        }
+    }
+    impl core::ops::Mul<Lanes> for f64 {
+        type Output = Lanes;
+        #[inline(always)]
+        fn mul(self, b: Lanes) -> Lanes {
+            Lanes([self * b.0[0], self * b.0[1], self * b.0[2], self * b.0[3]])
+        }
+    }
+    impl core::ops::Div for Lanes {
+        type Output = Lanes;
+        #[inline(always)]
+        fn div(self, b: Lanes) -> Lanes {
+            Lanes([
+                self.0[0] / b.0[0],
+                self.0[1] / b.0[1],
+                self.0[2] / b.0[2],
+                self.0[3] / b.0[3],
+            ])
+        }
+    }
+    impl core::ops::Div<f64> for Lanes {
+        type Output = Lanes;
+        #[inline(always)]
+        fn div(self, b: f64) -> Lanes {
+            Lanes([self.0[0] / b, self.0[1] / b, self.0[2] / b, self.0[3] / b])
+        }
+    }
+    impl core::ops::Div<Lanes> for f64 {
+        type Output = Lanes;
+        #[inline(always)]
+        fn div(self, b: Lanes) -> Lanes {
+            Lanes([self / b.0[0], self / b.0[1], self / b.0[2], self / b.0[3]])
+        }
+    }
+    impl core::ops::Neg for Lanes {
+        type Output = Lanes;
+        #[inline(always)]
+        fn neg(self) -> Lanes {
+            Lanes([-self.0[0], -self.0[1], -self.0[2], -self.0[3]])
+        }
+    }
+    /// The scalar [`super::sin_cos`] of each lane.
+    #[inline(always)]
+    fn sin_cos(x: Lanes) -> (Lanes, Lanes) {
+        let (s0, c0) = super::sin_cos(x.0[0]);
+        let (s1, c1) = super::sin_cos(x.0[1]);
+        let (s2, c2) = super::sin_cos(x.0[2]);
+        let (s3, c3) = super::sin_cos(x.0[3]);
+        (Lanes([s0, s1, s2, s3]), Lanes([c0, c1, c2, c3]))
+    }
+    /// A joint vector's lanes as [`Lanes`].
+    #[inline(always)]
+    fn a_lanes<const N: usize>(x: &[[f64; 4]; N]) -> [Lanes; N] {
+        (*x).map(Lanes)
+    }
+    /// [`super::forward_kinematics`] of four states at once: every joint vector is `[joint][lane]`, every output has the lane innermost.
+    #[must_use]
+    #[inline]
+    #[allow(
+        clippy::approx_constant,
+        clippy::excessive_precision,
+        clippy::unreadable_literal,
+        clippy::too_many_lines,
+        clippy::many_single_char_names,
+        clippy::neg_multiply,
+        clippy::suboptimal_flops,
+        clippy::double_parens,
+        unused_parens,
+        unused_variables
+    )]
+    pub fn forward_kinematics(q: &[[f64; 4]; 6]) -> [[[f64; 4]; 4]; 4] {
+        let q = a_lanes(q);
+        let (s1, c1) = sin_cos(q[0]);
+        let (s2, c2) = sin_cos(q[1]);
+        let (s3, c3) = sin_cos(q[2]);
+        let (s4, c4) = sin_cos(q[3]);
+        let (s5, c5) = sin_cos(q[4]);
+        let (s6, c6) = sin_cos(q[5]);
+        let x0 = c1 * c2;
+        let x1 = c1 * s2;
+        let x2 = s1 * c2;
+        let x3 = s1 * s2;
+        let x4 = x0 * c3 - x1 * s3;
+        let x5 = x0 * s3 + x1 * c3;
+        let x6 = x2 * c3 - x3 * s3;
+        let x7 = x2 * s3 + x3 * c3;
+        let x8 = s2 * c3 + c2 * s3;
+        let x9 = c2 * c3 - s2 * s3;
+        let x10 = x4 * c4 - x5 * s4;
+        let x11 = x4 * s4 + x5 * c4;
+        let x12 = x6 * c4 - x7 * s4;
+        let x13 = x6 * s4 + x7 * c4;
+        let x14 = x8 * c4 + x9 * s4;
+        let x15 = x9 * c4 - x8 * s4;
+        let x16 = x10 * c5 + s1 * s5;
+        let x17 = s1 * c5 - x10 * s5;
+        let x18 = x12 * c5 - c1 * s5;
+        let x19 = x12 * s5 + c1 * c5;
+        let x20 = x14 * c5;
+        let x21 = x14 * s5;
+        [
+            [
+                (x16 * c6 - x11 * s6).0,
+                (-(x16 * s6 + x11 * c6)).0,
+                (x17).0,
+                (0.163941 * s1 - 0.5723 * x4 - 0.612 * x0 + 0.1157 * x11 + 0.0922 * x17)
+                    .0,
+            ],
+            [
+                (x18 * c6 - x13 * s6).0,
+                (-(x18 * s6 + x13 * c6)).0,
+                (-x19).0,
+                (-0.5723 * x6 - 0.163941 * c1 - 0.612 * x2 + 0.1157 * x13 - 0.0922 * x19)
+                    .0,
+            ],
+            [
+                (x20 * c6 + x15 * s6).0,
+                (x15 * c6 - x20 * s6).0,
+                (-x21).0,
+                (0.1273 - 0.612 * s2 - 0.5723 * x8 - 0.1157 * x15 - 0.0922 * x21).0,
+            ],
+            [[0.0; 4], [0.0; 4], [0.0; 4], [1.0; 4]],
+        ]
+    }
+    /// [`super::jacobian`] of four states at once: every joint vector is `[joint][lane]`, every output has the lane innermost.
+    #[must_use]
+    #[inline]
+    #[allow(
+        clippy::approx_constant,
+        clippy::excessive_precision,
+        clippy::unreadable_literal,
+        clippy::too_many_lines,
+        clippy::many_single_char_names,
+        clippy::neg_multiply,
+        clippy::suboptimal_flops,
+        clippy::double_parens,
+        unused_parens,
+        unused_variables
+    )]
+    pub fn jacobian(q: &[[f64; 4]; 6]) -> [[[f64; 4]; 6]; 6] {
+        let q = a_lanes(q);
+        let (s1, c1) = sin_cos(q[0]);
+        let (s2, c2) = sin_cos(q[1]);
+        let (s3, c3) = sin_cos(q[2]);
+        let (s4, c4) = sin_cos(q[3]);
+        let (s5, c5) = sin_cos(q[4]);
+        let x0 = c1 * c2;
+        let x1 = c1 * s2;
+        let x2 = s1 * c2;
+        let x3 = s1 * s2;
+        let x4 = -c1;
+        let x5 = x0 * c3 - x1 * s3;
+        let x6 = x0 * s3 + x1 * c3;
+        let x7 = x2 * c3 - x3 * s3;
+        let x8 = x2 * s3 + x3 * c3;
+        let x9 = s2 * c3 + c2 * s3;
+        let x10 = c2 * c3 - s2 * s3;
+        let x11 = 0.1273 - 0.612 * s2;
+        let x12 = x5 * s4 + x6 * c4;
+        let x13 = x7 * s4 + x8 * c4;
+        let x14 = x10 * c4 - x9 * s4;
+        let x15 = 0.612 * x0;
+        let x16 = 0.163941 * s1 - 0.5723 * x5 - x15;
+        let x17 = 0.612 * x2;
+        let x18 = -0.5723 * x7 - 0.163941 * c1 - x17;
+        let x19 = x11 - 0.5723 * x9;
+        let x20 = s1 * c5 - (x5 * c4 - x6 * s4) * s5;
+        let x21 = (x7 * c4 - x8 * s4) * s5 + c1 * c5;
+        let x22 = (x9 * c4 + x10 * s4) * s5;
+        let x23 = x16 + 0.1157 * x12;
+        let x24 = x18 + 0.1157 * x13;
+        let x25 = x19 - 0.1157 * x14;
+        let x26 = x23 + 0.0922 * x20;
+        let x27 = x24 - 0.0922 * x21;
+        let x28 = x25 - 0.0922 * x22;
+        let x29 = x28 - 0.1273;
+        let x30 = x28 - x11;
+        let x31 = x28 - x19;
+        let x32 = x26 - x23;
+        let x33 = x27 - x24;
+        let x34 = x28 - x25;
+        [
+            [
+                (-x27).0,
+                (-(c1 * x29)).0,
+                (-(c1 * x30)).0,
+                (-(c1 * x31)).0,
+                (x13 * x34 + x14 * x33).0,
+                [0.0; 4],
+            ],
+            [
+                (x26).0,
+                (-(s1 * x29)).0,
+                (-(s1 * x30)).0,
+                (-(s1 * x31)).0,
+                (-(x14 * x32 + x12 * x34)).0,
+                [0.0; 4],
+            ],
+            [
+                [0.0; 4],
+                (s1 * x27 + c1 * x26).0,
+                (s1 * (x17 + x27) + c1 * (x15 + x26)).0,
+                (s1 * (x27 - x18) + c1 * (x26 - x16)).0,
+                (x12 * x33 - x13 * x32).0,
+                [0.0; 4],
+            ],
+            [[0.0; 4], (s1).0, (s1).0, (s1).0, (x12).0, (x20).0],
+            [[0.0; 4], (x4).0, (x4).0, (x4).0, (x13).0, (-x21).0],
+            [[1.0; 4], [0.0; 4], [0.0; 4], [0.0; 4], (-x14).0, (-x22).0],
+        ]
+    }
+    /// [`super::torques`] of four states at once: every joint vector is `[joint][lane]`, every output has the lane innermost.
+    #[must_use]
+    #[inline]
+    #[allow(
+        clippy::approx_constant,
+        clippy::excessive_precision,
+        clippy::unreadable_literal,
+        clippy::too_many_lines,
+        clippy::many_single_char_names,
+        clippy::neg_multiply,
+        clippy::suboptimal_flops,
+        clippy::double_parens,
+        unused_parens,
+        unused_variables
+    )]
+    pub fn torques(
+        q: &[[f64; 4]; 6],
+        qd: &[[f64; 4]; 6],
+        qdd: &[[f64; 4]; 6],
+    ) -> [[f64; 4]; 6] {
+        let q = a_lanes(q);
+        let qd = a_lanes(qd);
+        let qdd = a_lanes(qdd);
+        let (s2, c2) = sin_cos(q[1]);
+        let (s3, c3) = sin_cos(q[2]);
+        let (s4, c4) = sin_cos(q[3]);
+        let (s5, c5) = sin_cos(q[4]);
+        let (s6, c6) = sin_cos(q[5]);
+        let x0 = qd[0] * s2;
+        let x1 = qd[0] * c2;
+        let x2 = 9.81 * s2;
+        let x3 = 9.81 * c2;
+        let x4 = qdd[0] * s2 + qd[1] * x1;
+        let x5 = qdd[0] * c2 - qd[1] * x0;
+        let x6 = 0.158 * x1;
+        let x7 = -0.23199999999999998 * qd[1] - 0.158 * x0;
+        let x8 = -0.23199999999999998 * x1;
+        let x9 = x3 + (-0.23199999999999998 * qdd[1] - 0.158 * x4)
+            + (qd[1] * x6 + x0 * x8);
+        let x10 = c3 * x0 + s3 * x1;
+        let x11 = c3 * x1 - s3 * x0;
+        let x12 = -0.612 * qd[1];
+        let x13 = -0.612 * x1;
+        let x14 = x2 - (x1 * x13 + qd[1] * x12);
+        let x15 = x3 - 0.612 * qdd[1] + x0 * x13;
+        let x16 = x0 * x12 + 0.612 * x5;
+        let x17 = c3 * x14 + s3 * x15;
+        let x18 = c3 * x15 - s3 * x14;
+        let x19 = qd[1] + qd[2];
+        let x20 = c3 * x4 + s3 * x5 + qd[2] * x11;
+        let x21 = c3 * x5 - s3 * x4 - qd[2] * x10;
+        let x22 = qdd[1] + qdd[2];
+        let x23 = 0.068 * x11;
+        let x24 = -0.33230000000000004 * x19 - 0.068 * x10;
+        let x25 = -0.33230000000000004 * x11;
+        let x26 = x17 + 0.068 * x21 - (x11 * x25 + x19 * x24);
+        let x27 = x18 + (-0.33230000000000004 * x22 - 0.068 * x20)
+            + (x19 * x23 + x10 * x25);
+        let x28 = x16 + 0.33230000000000004 * x21 + (x10 * x24 - x11 * x23);
+        let x29 = c4 * x10 + s4 * x11;
+        let x30 = c4 * x11 - s4 * x10;
+        let x31 = 0.163941 * x11;
+        let x32 = -0.5723 * x19 - 0.163941 * x10;
+        let x33 = -0.5723 * x11;
+        let x34 = x17 + 0.163941 * x21 - (x11 * x33 + x19 * x32);
+        let x35 = x18 + (-0.5723 * x22 - 0.163941 * x20) + (x19 * x31 + x10 * x33);
+        let x36 = x16 + 0.5723 * x21 + (x10 * x32 - x11 * x31);
+        let x37 = c4 * x34 + s4 * x35;
+        let x38 = c4 * x35 - s4 * x34;
+        let x39 = qd[3] + x19;
+        let x40 = c4 * x20 + s4 * x21 + qd[3] * x30;
+        let x41 = c4 * x21 - s4 * x20 - qd[3] * x29;
+        let x42 = qdd[3] + x22;
+        let x43 = 0.007 * x30 + 0.018 * x39;
+        let x44 = 0.007 * x29;
+        let x45 = -0.018 * x29;
+        let x46 = x37 + (0.007 * x41 + 0.018 * x42) + (x30 * x45 + x39 * x44);
+        let x47 = x38 - 0.007 * x40 + (x39 * x43 - x29 * x45);
+        let x48 = x36 - 0.018 * x40 - (x29 * x44 + x30 * x43);
+        let x49 = c5 * x29 + s5 * x39;
+        let x50 = c5 * x39 - s5 * x29;
+        let x51 = -0.1157 * x39;
+        let x52 = -0.1157 * x29;
+        let x53 = x37 + 0.1157 * x42 + x30 * x52;
+        let x54 = x38 - (x39 * x51 + x29 * x52);
+        let x55 = x36 - 0.1157 * x40 + x30 * x51;
+        let x56 = c5 * x53 + s5 * x55;
+        let x57 = c5 * x55 - s5 * x53;
+        let x58 = qd[4] - x30;
+        let x59 = c5 * x40 + s5 * x42 + qd[4] * x50;
+        let x60 = c5 * x42 - s5 * x40 - qd[4] * x49;
+        let x61 = qdd[4] - x41;
+        let x62 = -0.007 * x50 - 0.018 * x58;
+        let x63 = -0.007 * x49;
+        let x64 = 0.018 * x49;
+        let x65 = x56 + (-0.007 * x60 - 0.018 * x61) + (x50 * x64 + x58 * x63);
+        let x66 = x57 + 0.007 * x59 + (x58 * x62 - x49 * x64);
+        let x67 = 0.018 * x59 - x54 - (x49 * x63 + x50 * x62);
+        let x68 = c6 * x49 - s6 * x58;
+        let x69 = s6 * x49 + c6 * x58;
+        let x70 = 0.0922 * x58;
+        let x71 = 0.0922 * x49;
+        let x72 = x56 - 0.0922 * x61 + x50 * x71;
+        let x73 = 0.0922 * x59 - x54 + x50 * x70;
+        let x74 = qd[5] + x50;
+        let x75 = c6 * x59 - s6 * x61 - qd[5] * x69;
+        let x76 = s6 * x59 + c6 * x61 + qd[5] * x68;
+        let x77 = 0.026 * x69;
+        let x78 = -0.026 * x68;
+        let x79 = c6 * x72 - s6 * x73 + 0.026 * x76 + x74 * x78;
+        let x80 = x74 * x77 - (s6 * x72 + c6 * x73 - 0.026 * x75);
+        let x81 = 0.02814 * x0 + 0.00005 * x1 - 0.01561 * qd[1];
+        let x82 = 0.00005 * x0 + 0.77068 * x1 + 0.00002 * qd[1];
+        let x83 = 0.00002 * x1 - 0.01561 * x0 + 0.76943 * qd[1];
+        let x84 = 0.01014 * x10 + 0.00008 * x11 + 0.00916 * x19;
+        let x85 = 0.00008 * x10 + 0.30928 * x11;
+        let x86 = 0.00916 * x10 + 0.30646 * x19;
+        let x87 = 0.00296 * x29 - 0.00001 * x39;
+        let x88 = 0.00258 * x30 + 0.00024 * x39;
+        let x89 = 0.00024 * x30 - 0.00001 * x29 + 0.00222 * x39;
+        let x90 = 0.00296 * x49 + 0.00001 * x58;
+        let x91 = 0.00258 * x50 + 0.00024 * x58;
+        let x92 = 0.00001 * x49 + 0.00024 * x50 + 0.00222 * x58;
+        let x93 = 0.365 * x79;
+        let x94 = 0.365 * x80;
+        let x95 = 0.0004 * x68;
+        let x96 = -0.00041 * x69;
+        let x97 = 0.00034 * x74;
+        let x98 = 0.00034 * (qdd[5] + x60) + (x68 * x96 + x69 * x95);
+        let x99 = 0.0004 * x75 - (x69 * x97 + x74 * x96) + 0.00949 * x80;
+        let x100 = x74 * x95 - x68 * x97 - 0.00041 * x76 - 0.00949 * x79;
+        let x101 = c6 * x93 - s6 * x94;
+        let x102 = s6 * x93 + c6 * x94;
+        let x103 = 2.0 * x65 + x101;
+        let x104 = 2.0 * x66
+            + 0.365 * (x57 - (x58 * x70 + x49 * x71) + (x69 * x77 - x68 * x78));
+        let x105 = 0.00296 * x59 + 0.00001 * x61 + (x50 * x92 - x58 * x91)
+            + (0.036 * x67 + 0.014 * x66) + (c6 * x99 - s6 * x100 - 0.0922 * x102);
+        let x106 = 0.00258 * x60 + 0.00024 * x61 + (x58 * x90 - x49 * x92) - 0.014 * x65
+            + x98;
+        let x107 = 0.00001 * x59 + 0.00024 * x60 + 0.00222 * x61
+            + (x49 * x91 - x50 * x90) - 0.036 * x65
+            - (s6 * x99 + c6 * x100 + 0.0922 * x101);
+        let x108 = c5 * x103 - s5 * x104;
+        let x109 = s5 * x103 + c5 * x104;
+        let x110 = 2.0 * x46 + x108;
+        let x111 = 2.0 * x47 - (2.0 * x67 - x102);
+        let x112 = 2.0 * x48 + x109;
+        let x113 = 0.00296 * x40 - 0.00001 * x42 + (x30 * x89 - x39 * x88)
+            + (-0.036 * x48 - 0.014 * x47) + (c5 * x105 - s5 * x106 - 0.1157 * x109);
+        let x114 = 0.00258 * x41 + 0.00024 * x42 + (x39 * x87 - x29 * x89) + 0.014 * x46
+            - x107;
+        let x115 = 0.00024 * x41 - 0.00001 * x40 + 0.00222 * x42
+            + (x29 * x88 - x30 * x87) + 0.036 * x46
+            + (s5 * x105 + c5 * x106 + 0.1157 * x108);
+        let x116 = c4 * x110 - s4 * x111;
+        let x117 = s4 * x110 + c4 * x111;
+        let x118 = 0.01014 * x20 + 0.00008 * x21 + 0.00916 * x22
+            + (x11 * x86 - x19 * x85) - 0.29036 * x27
+            + (c4 * x113 - s4 * x114 - 0.163941 * x117);
+        let x119 = 0.00008 * x20 + 0.30928 * x21 + (x19 * x84 - x10 * x86)
+            + (0.29036 * x26 + 1.418921 * x28)
+            + (s4 * x113 + c4 * x114 + (0.163941 * x116 + 0.5723 * x112));
+        let x120 = 0.00916 * x20 + 0.30646 * x22 + (x10 * x85 - x11 * x84)
+            - 1.418921 * x27 + (x115 - 0.5723 * x117);
+        [
+            (0.03529 * qdd[0]
+                + (0.1491 * (0.021 * qdd[0] - qd[0] * (-0.027 * qd[0]))
+                    - 0.19169999999999998 * (qd[0] * (0.021 * qd[0]) - 0.027 * qdd[0]))
+                + (s2
+                    * (0.02814 * x4 + 0.00005 * x5 - 0.01561 * qdd[1]
+                        + (x1 * x83 - qd[1] * x82) - 2.0065999999999997 * x9
+                        + (c3 * x118 - s3 * x119))
+                    + c2
+                        * (0.00005 * x4 + 0.77068 * x5 + 0.00002 * qdd[1]
+                            + (qd[1] * x81 - x0 * x83)
+                            + (2.0065999999999997
+                                * (x2 + 0.158 * x5 - (x1 * x8 + qd[1] * x7))
+                                + 2.9463999999999997
+                                    * (x0 * x7 - x1 * x6 + 0.23199999999999998 * x5))
+                            + (s3 * x118 + c3 * x119 + 0.612 * (4.27 * x28 + x112)))))
+                .0,
+            (0.00002 * x5 - 0.01561 * x4 + 0.76943 * qdd[1] + (x0 * x82 - x1 * x81)
+                - 2.9463999999999997 * x9
+                + (x120 - 0.612 * (s3 * (4.27 * x26 + x116) + c3 * (4.27 * x27 + x117))))
+                .0,
+            (x120).0,
+            (x115).0,
+            (x107).0,
+            (x98).0,
+        ]
+    }
+    /// [`super::gravity`] of four states at once: every joint vector is `[joint][lane]`, every output has the lane innermost.
+    #[must_use]
+    #[inline]
+    #[allow(
+        clippy::approx_constant,
+        clippy::excessive_precision,
+        clippy::unreadable_literal,
+        clippy::too_many_lines,
+        clippy::many_single_char_names,
+        clippy::neg_multiply,
+        clippy::suboptimal_flops,
+        clippy::double_parens,
+        unused_parens,
+        unused_variables
+    )]
+    pub fn gravity(q: &[[f64; 4]; 6]) -> [[f64; 4]; 6] {
+        let q = a_lanes(q);
+        let (s2, c2) = sin_cos(q[1]);
+        let (s3, c3) = sin_cos(q[2]);
+        let (s4, c4) = sin_cos(q[3]);
+        let (s5, c5) = sin_cos(q[4]);
+        let (s6, c6) = sin_cos(q[5]);
+        let x0 = 9.81 * s2;
+        let x1 = 9.81 * c2;
+        let x2 = c3 * x0 + s3 * x1;
+        let x3 = c3 * x1 - s3 * x0;
+        let x4 = c4 * x2 + s4 * x3;
+        let x5 = c4 * x3 - s4 * x2;
+        let x6 = c5 * x4;
+        let x7 = s5 * x4;
+        let x8 = c6 * x6 + s6 * x5;
+        let x9 = c6 * x5 - s6 * x6;
+        let x10 = -0.014 * x6;
+        let x11 = 0.365 * x8;
+        let x12 = 0.365 * x9;
+        let x13 = -0.00949 * x9;
+        let x14 = -0.00949 * x8;
+        let x15 = c6 * x11 - s6 * x12;
+        let x16 = s6 * x11 + c6 * x12;
+        let x17 = 2.0 * x6 + x15;
+        let x18 = -2.365 * x7;
+        let x19 = -0.036 * x5 - 0.014 * x7 + (-0.0922 * x16 - (c6 * x13 + s6 * x14));
+        let x20 = s6 * x13 - c6 * x14 - 0.0922 * x15 - 0.036 * x6;
+        let x21 = c5 * x17 - s5 * x18;
+        let x22 = s5 * x17 + c5 * x18;
+        let x23 = 2.0 * x4 + x21;
+        let x24 = 2.0 * x5 - (-2.0 * x5 - x16);
+        let x25 = c5 * x19 - s5 * x10 - 0.1157 * x22 - 0.014 * x5;
+        let x26 = 0.014 * x4 - x20;
+        let x27 = s5 * x19 + c5 * x10 + 0.1157 * x21 + 0.036 * x4;
+        let x28 = c4 * x23 - s4 * x24;
+        let x29 = s4 * x23 + c4 * x24;
+        let x30 = c4 * x25 - s4 * x26 - 0.163941 * x29 - 0.29036 * x3;
+        let x31 = 0.29036 * x2 + (s4 * x25 + c4 * x26 + (0.163941 * x28 + 0.5723 * x22));
+        let x32 = x27 - 0.5723 * x29 - 1.418921 * x3;
+        [
+            (s2 * (c3 * x30 - s3 * x31 - 19.684746 * c2)
+                + c2 * (19.684746 * s2 + (s3 * x30 + c3 * x31 + 0.612 * x22)))
+                .0,
+            (x32 - 0.612 * (s3 * (4.27 * x2 + x28) + c3 * (4.27 * x3 + x29))
+                - 28.904183999999997 * c2)
+                .0,
+            (x32).0,
+            (x27).0,
+            (x20).0,
+            [0.0; 4],
+        ]
+    }
+    /// [`super::mass_matrix`] of four states at once: every joint vector is `[joint][lane]`, every output has the lane innermost.
+    #[must_use]
+    #[inline]
+    #[allow(
+        clippy::approx_constant,
+        clippy::excessive_precision,
+        clippy::unreadable_literal,
+        clippy::too_many_lines,
+        clippy::many_single_char_names,
+        clippy::neg_multiply,
+        clippy::suboptimal_flops,
+        clippy::double_parens,
+        unused_parens,
+        unused_variables
+    )]
+    pub fn mass_matrix(q: &[[f64; 4]; 6]) -> [[[f64; 4]; 6]; 6] {
+        let q = a_lanes(q);
+        let (s2, c2) = sin_cos(q[1]);
+        let (s3, c3) = sin_cos(q[2]);
+        let (s4, c4) = sin_cos(q[3]);
+        let (s5, c5) = sin_cos(q[4]);
+        let (s6, c6) = sin_cos(q[5]);
+        let x0 = 0.00064674 * c6;
+        let x1 = -0.00065674 * s6;
+        let x2 = 0.003706 + (0.0013528506 + (c6 * x0 - s6 * x1));
+        let x3 = 0.00001 - (s6 * x0 + c6 * x1);
+        let x4 = 0.002868
+            + (0.0013528506 - (s6 * (-0.00064674 * s6) + c6 * (-0.00065674 * c6)));
+        let x5 = -0.060163 * s5;
+        let x6 = c5 * x2;
+        let x7 = -0.003018 * s5;
+        let x8 = s5 * x3;
+        let x9 = c5 * x3 - 0.000492 * s5 + 0.0069608591 * s5;
+        let x10 = 0.0069608591 * c5;
+        let x11 = 0.003706 + (0.028419448850000004 + (c5 * x6 - s5 * x7));
+        let x12 = -0.00001 + (s5 * x6 + c5 * x7);
+        let x13 = 0.002678 + (0.000000000000000010408340855860843 + x4);
+        let x14 = 0.000492 + (-0.000492 * c5 - x8 + x10);
+        let x15 = 0.002868
+            + (0.028419448850000004 + (s5 * (s5 * x2) + c5 * (0.003018 * c5)));
+        let x16 = 0.014 + 0.060163 * c5;
+        let x17 = c4 * x5 + 0.29563049999999996 * s4;
+        let x18 = s4 * x5;
+        let x19 = 0.29563049999999996 * c4;
+        let x20 = x18 - x19;
+        let x21 = s4 * x9;
+        let x22 = c4 * x11 + x21;
+        let x23 = c4 * x9;
+        let x24 = x23 + s4 * x13;
+        let x25 = c4 * x12 - s4 * x14;
+        let x26 = s4 * x12 + c4 * x14;
+        let x27 = 0.163941 * x16;
+        let x28 = 0.5723 * x17;
+        let x29 = 1.5469732045645652 + 2.0 * (x27 - x28);
+        let x30 = 0.163941 * x17;
+        let x31 = x26 - 0.163941 * x20;
+        let x32 = 0.029884479999999953
+            + (c4 * x22 + s4 * x24 + (x29 - (1.4296566208500003 - x28 - x28)));
+        let x33 = 0.00008 + (s4 * x22 - c4 * x24 + 0.5723 * x20);
+        let x34 = 0.10564662800000002
+            + (x25 - (-0.40953929071950007 - 0.5723 * x16 + x30));
+        let x35 = 0.8005319283000001
+            + (s4 * (s4 * x11 - x23) + c4 * (c4 * x13 - x21) + x29);
+        let x36 = 0.7779674483000001 + (x15 + (x29 - (x27 + (0.117316583714565 + x27))));
+        let x37 = -1.418921 + (-2.4980895000000003 + x17);
+        let x38 = c3 * x37 - s3 * x20;
+        let x39 = s3 * x33;
+        let x40 = c3 * x32 - x39;
+        let x41 = c3 * x33;
+        let x42 = x41 - s3 * x35;
+        let x43 = c3 * x34 - s3 * x31;
+        let x44 = s3 * x34 + c3 * x31;
+        let x45 = 3.23418744 - 1.224 * x38;
+        let x46 = 0.612 * x38;
+        let x47 = 0.00005 + (s3 * x40 + c3 * x42 + 0.612 * (s3 * x37 + c3 * x20));
+        let x48 = s2
+            * (0.44992119999999997 + (x43 + 0.612 * (0.29036 + (0.715602465 + x16))))
+            + c2 * (0.00002 + x44);
+        let x49 = x36 - x46;
+        let x50 = s2 * x43 + c2 * x44;
+        let x51 = x19 - x18;
+        let x52 = x25 - x30;
+        let x53 = x26 + 0.163941 * x51;
+        let x54 = x15 - x28;
+        let x55 = x54 - 0.612 * (s3 * x51 + c3 * x17);
+        let x56 = s2 * (c3 * x52 - s3 * x53) + c2 * (s3 * x52 + c3 * x53);
+        let x57 = -0.060163 * c5;
+        let x58 = x8 + 0.000492 * c5 - x10;
+        let x59 = c4 * x57;
+        let x60 = s4 * x57;
+        let x61 = x23 + s4 * x4 - 0.163941 * x60;
+        let x62 = x21 - c4 * x4 + (0.163941 * x59 - 0.034431284900000005 * s5);
+        let x63 = x58 - 0.5723 * x60;
+        let x64 = x63 - 0.612 * (s3 * x59 + c3 * x60);
+        let x65 = s2 * (c3 * x61 - s3 * x62)
+            + c2 * (s3 * x61 + c3 * x62 - 0.036819756 * s5);
+        let x66 = -0.00033999999999999997 * s5;
+        let x67 = 0.00033999999999999997 * c5;
+        let x68 = c4 * x66;
+        let x69 = s4 * x66;
+        let x70 = s2 * (c3 * x68 - s3 * x69) + c2 * (s3 * x68 + c3 * x69);
+        [
+            [
+                (0.043597000000000004
+                    + (s2
+                        * (c2 * x47
+                            + s2
+                                * (0.34518280000000007
+                                    + (c3 * x40 - s3 * x42
+                                        + (x45 - (3.2341874399999995 - x46 - x46)))))
+                        + c2
+                            * (s2 * x47
+                                + c2
+                                    * (1.7712876
+                                        + (s3 * (x41 + s3 * x32) + c3 * (x39 + c3 * x35) + x45)))))
+                    .0,
+                (x48).0,
+                (x50).0,
+                (x56).0,
+                (x65).0,
+                (x70).0,
+            ],
+            [(x48).0, (1.4529948 + (x36 + x45)).0, (x49).0, (x55).0, (x64).0, (x67).0],
+            [(x50).0, (x49).0, (x36).0, (x54).0, (x63).0, (x67).0],
+            [(x56).0, (x55).0, (x54).0, (x15).0, (x58).0, (x67).0],
+            [(x65).0, (x64).0, (x63).0, (x58).0, (x4).0, [0.0; 4]],
+            [(x70).0, (x67).0, (x67).0, (x67).0, [0.0; 4], [0.00033999999999999997; 4]],
+        ]
+    }
+    /// [`super::bias`] of four states at once: every joint vector is `[joint][lane]`, every output has the lane innermost.
+    #[must_use]
+    #[inline]
+    #[allow(
+        clippy::approx_constant,
+        clippy::excessive_precision,
+        clippy::unreadable_literal,
+        clippy::too_many_lines,
+        clippy::many_single_char_names,
+        clippy::neg_multiply,
+        clippy::suboptimal_flops,
+        clippy::double_parens,
+        unused_parens,
+        unused_variables
+    )]
+    pub fn bias(q: &[[f64; 4]; 6], qd: &[[f64; 4]; 6]) -> [[f64; 4]; 6] {
+        let q = a_lanes(q);
+        let qd = a_lanes(qd);
+        let (s2, c2) = sin_cos(q[1]);
+        let (s3, c3) = sin_cos(q[2]);
+        let (s4, c4) = sin_cos(q[3]);
+        let (s5, c5) = sin_cos(q[4]);
+        let (s6, c6) = sin_cos(q[5]);
+        let x0 = qd[0] * s2;
+        let x1 = qd[0] * c2;
+        let x2 = 9.81 * s2;
+        let x3 = 9.81 * c2;
+        let x4 = qd[1] * x1;
+        let x5 = qd[1] * x0;
+        let x6 = 0.158 * x1;
+        let x7 = -0.23199999999999998 * qd[1] - 0.158 * x0;
+        let x8 = -0.23199999999999998 * x1;
+        let x9 = x3 - 0.158 * x4 + (qd[1] * x6 + x0 * x8);
+        let x10 = c3 * x0 + s3 * x1;
+        let x11 = c3 * x1 - s3 * x0;
+        let x12 = -0.612 * qd[1];
+        let x13 = -0.612 * x1;
+        let x14 = x2 - (x1 * x13 + qd[1] * x12);
+        let x15 = x3 + x0 * x13;
+        let x16 = x0 * x12 - 0.612 * x5;
+        let x17 = c3 * x14 + s3 * x15;
+        let x18 = c3 * x15 - s3 * x14;
+        let x19 = qd[1] + qd[2];
+        let x20 = c3 * x4 - s3 * x5 + qd[2] * x11;
+        let x21 = s3 * x4 + c3 * x5 + qd[2] * x10;
+        let x22 = 0.068 * x11;
+        let x23 = -0.33230000000000004 * x19 - 0.068 * x10;
+        let x24 = -0.33230000000000004 * x11;
+        let x25 = x17 - 0.068 * x21 - (x11 * x24 + x19 * x23);
+        let x26 = x18 - 0.068 * x20 + (x19 * x22 + x10 * x24);
+        let x27 = x16 - 0.33230000000000004 * x21 + (x10 * x23 - x11 * x22);
+        let x28 = c4 * x10 + s4 * x11;
+        let x29 = c4 * x11 - s4 * x10;
+        let x30 = 0.163941 * x11;
+        let x31 = -0.5723 * x19 - 0.163941 * x10;
+        let x32 = -0.5723 * x11;
+        let x33 = x17 - 0.163941 * x21 - (x11 * x32 + x19 * x31);
+        let x34 = x18 - 0.163941 * x20 + (x19 * x30 + x10 * x32);
+        let x35 = x16 - 0.5723 * x21 + (x10 * x31 - x11 * x30);
+        let x36 = c4 * x33 + s4 * x34;
+        let x37 = c4 * x34 - s4 * x33;
+        let x38 = qd[3] + x19;
+        let x39 = c4 * x20 - s4 * x21 + qd[3] * x29;
+        let x40 = s4 * x20 + c4 * x21 + qd[3] * x28;
+        let x41 = 0.007 * x29 + 0.018 * x38;
+        let x42 = 0.007 * x28;
+        let x43 = -0.018 * x28;
+        let x44 = x36 - 0.007 * x40 + (x29 * x43 + x38 * x42);
+        let x45 = x37 - 0.007 * x39 + (x38 * x41 - x28 * x43);
+        let x46 = x35 - 0.018 * x39 - (x28 * x42 + x29 * x41);
+        let x47 = c5 * x28 + s5 * x38;
+        let x48 = c5 * x38 - s5 * x28;
+        let x49 = -0.1157 * x38;
+        let x50 = -0.1157 * x28;
+        let x51 = x36 + x29 * x50;
+        let x52 = x37 - (x38 * x49 + x28 * x50);
+        let x53 = x35 - 0.1157 * x39 + x29 * x49;
+        let x54 = c5 * x51 + s5 * x53;
+        let x55 = c5 * x53 - s5 * x51;
+        let x56 = qd[4] - x29;
+        let x57 = c5 * x39 + qd[4] * x48;
+        let x58 = s5 * x39 + qd[4] * x47;
+        let x59 = -0.007 * x48 - 0.018 * x56;
+        let x60 = -0.007 * x47;
+        let x61 = 0.018 * x47;
+        let x62 = x54 + (0.007 * x58 - 0.018 * x40) + (x48 * x61 + x56 * x60);
+        let x63 = x55 + 0.007 * x57 + (x56 * x59 - x47 * x61);
+        let x64 = 0.018 * x57 - x52 - (x47 * x60 + x48 * x59);
+        let x65 = c6 * x47 - s6 * x56;
+        let x66 = s6 * x47 + c6 * x56;
+        let x67 = 0.0922 * x56;
+        let x68 = 0.0922 * x47;
+        let x69 = x54 - 0.0922 * x40 + x48 * x68;
+        let x70 = 0.0922 * x57 - x52 + x48 * x67;
+        let x71 = qd[5] + x48;
+        let x72 = c6 * x57 - s6 * x40 - qd[5] * x66;
+        let x73 = s6 * x57 + c6 * x40 + qd[5] * x65;
+        let x74 = 0.026 * x66;
+        let x75 = -0.026 * x65;
+        let x76 = c6 * x69 - s6 * x70 + 0.026 * x73 + x71 * x75;
+        let x77 = x71 * x74 - (s6 * x69 + c6 * x70 - 0.026 * x72);
+        let x78 = 0.02814 * x0 + 0.00005 * x1 - 0.01561 * qd[1];
+        let x79 = 0.00005 * x0 + 0.77068 * x1 + 0.00002 * qd[1];
+        let x80 = 0.00002 * x1 - 0.01561 * x0 + 0.76943 * qd[1];
+        let x81 = 0.01014 * x10 + 0.00008 * x11 + 0.00916 * x19;
+        let x82 = 0.00008 * x10 + 0.30928 * x11;
+        let x83 = 0.00916 * x10 + 0.30646 * x19;
+        let x84 = 0.00024 * x40;
+        let x85 = 0.00296 * x28 - 0.00001 * x38;
+        let x86 = 0.00258 * x29 + 0.00024 * x38;
+        let x87 = 0.00024 * x29 - 0.00001 * x28 + 0.00222 * x38;
+        let x88 = 0.00296 * x47 + 0.00001 * x56;
+        let x89 = 0.00258 * x48 + 0.00024 * x56;
+        let x90 = 0.00001 * x47 + 0.00024 * x48 + 0.00222 * x56;
+        let x91 = 0.365 * x76;
+        let x92 = 0.365 * x77;
+        let x93 = 0.0004 * x65;
+        let x94 = -0.00041 * x66;
+        let x95 = 0.00034 * x71;
+        let x96 = x65 * x94 + x66 * x93 - 0.00034 * x58;
+        let x97 = 0.0004 * x72 - (x66 * x95 + x71 * x94) + 0.00949 * x77;
+        let x98 = x71 * x93 - x65 * x95 - 0.00041 * x73 - 0.00949 * x76;
+        let x99 = c6 * x91 - s6 * x92;
+        let x100 = s6 * x91 + c6 * x92;
+        let x101 = 2.0 * x62 + x99;
+        let x102 = 2.0 * x63
+            + 0.365 * (x55 - (x56 * x67 + x47 * x68) + (x66 * x74 - x65 * x75));
+        let x103 = 0.00296 * x57 + 0.00001 * x40 + (x48 * x90 - x56 * x89)
+            + (0.036 * x64 + 0.014 * x63) + (c6 * x97 - s6 * x98 - 0.0922 * x100);
+        let x104 = x84 - 0.00258 * x58 + (x56 * x88 - x47 * x90) - 0.014 * x62 + x96;
+        let x105 = 0.00001 * x57 - 0.00024 * x58 + 0.00222 * x40
+            + (x47 * x89 - x48 * x88) - 0.036 * x62
+            - (s6 * x97 + c6 * x98 + 0.0922 * x99);
+        let x106 = c5 * x101 - s5 * x102;
+        let x107 = s5 * x101 + c5 * x102;
+        let x108 = 2.0 * x44 + x106;
+        let x109 = 2.0 * x45 - (2.0 * x64 - x100);
+        let x110 = 2.0 * x46 + x107;
+        let x111 = 0.00296 * x39 + (x29 * x87 - x38 * x86) + (-0.036 * x46 - 0.014 * x45)
+            + (c5 * x103 - s5 * x104 - 0.1157 * x107);
+        let x112 = x38 * x85 - x28 * x87 - 0.00258 * x40 + 0.014 * x44 - x105;
+        let x113 = -0.00001 * x39 - x84 + (x28 * x86 - x29 * x85) + 0.036 * x44
+            + (s5 * x103 + c5 * x104 + 0.1157 * x106);
+        let x114 = c4 * x108 - s4 * x109;
+        let x115 = s4 * x108 + c4 * x109;
+        let x116 = 0.01014 * x20 - 0.00008 * x21 + (x11 * x83 - x19 * x82)
+            - 0.29036 * x26 + (c4 * x111 - s4 * x112 - 0.163941 * x115);
+        let x117 = 0.00008 * x20 - 0.30928 * x21 + (x19 * x81 - x10 * x83)
+            + (0.29036 * x25 + 1.418921 * x27)
+            + (s4 * x111 + c4 * x112 + (0.163941 * x114 + 0.5723 * x110));
+        let x118 = 0.00916 * x20 + (x10 * x82 - x11 * x81) - 1.418921 * x26
+            + (x113 - 0.5723 * x115);
+        [
+            (-0.1491 * (qd[0] * (-0.027 * qd[0]))
+                - 0.19169999999999998 * (qd[0] * (0.021 * qd[0]))
+                + (s2
+                    * (0.02814 * x4 - 0.00005 * x5 + (x1 * x80 - qd[1] * x79)
+                        - 2.0065999999999997 * x9 + (c3 * x116 - s3 * x117))
+                    + c2
+                        * (0.00005 * x4 - 0.77068 * x5 + (qd[1] * x78 - x0 * x80)
+                            + (2.0065999999999997
+                                * (x2 - 0.158 * x5 - (x1 * x8 + qd[1] * x7))
+                                + 2.9463999999999997
+                                    * (x0 * x7 - x1 * x6 - 0.23199999999999998 * x5))
+                            + (s3 * x116 + c3 * x117 + 0.612 * (4.27 * x27 + x110)))))
+                .0,
+            (-0.01561 * x4 - 0.00002 * x5 + (x0 * x79 - x1 * x78)
+                - 2.9463999999999997 * x9
+                + (x118 - 0.612 * (s3 * (4.27 * x25 + x114) + c3 * (4.27 * x26 + x115))))
+                .0,
+            (x118).0,
+            (x113).0,
+            (x105).0,
+            (x96).0,
+        ]
+    }
+    /// [`super::forward_dynamics`] of four states at once: every joint vector is `[joint][lane]`, every output has the lane innermost.
+    #[must_use]
+    #[inline]
+    #[allow(
+        clippy::approx_constant,
+        clippy::excessive_precision,
+        clippy::unreadable_literal,
+        clippy::too_many_lines,
+        clippy::many_single_char_names,
+        clippy::neg_multiply,
+        clippy::suboptimal_flops,
+        clippy::double_parens,
+        unused_parens,
+        unused_variables
+    )]
+    pub fn forward_dynamics(
+        q: &[[f64; 4]; 6],
+        qd: &[[f64; 4]; 6],
+        tau: &[[f64; 4]; 6],
+    ) -> [[f64; 4]; 6] {
+        let q = a_lanes(q);
+        let qd = a_lanes(qd);
+        let tau = a_lanes(tau);
+        let (s2, c2) = sin_cos(q[1]);
+        let (s3, c3) = sin_cos(q[2]);
+        let (s4, c4) = sin_cos(q[3]);
+        let (s5, c5) = sin_cos(q[4]);
+        let (s6, c6) = sin_cos(q[5]);
+        let x0 = 0.00064674 * c6;
+        let x1 = -0.00065674 * s6;
+        let x2 = 0.003706 + (0.0013528506 + (c6 * x0 - s6 * x1));
+        let x3 = 0.00001 - (s6 * x0 + c6 * x1);
+        let x4 = 0.002868
+            + (0.0013528506 - (s6 * (-0.00064674 * s6) + c6 * (-0.00065674 * c6)));
+        let x5 = -0.060163 * s5;
+        let x6 = c5 * x2;
+        let x7 = -0.003018 * s5;
+        let x8 = s5 * x3;
+        let x9 = c5 * x3 - 0.000492 * s5 + 0.0069608591 * s5;
+        let x10 = 0.0069608591 * c5;
+        let x11 = 0.003706 + (0.028419448850000004 + (c5 * x6 - s5 * x7));
+        let x12 = -0.00001 + (s5 * x6 + c5 * x7);
+        let x13 = 0.002678 + (0.000000000000000010408340855860843 + x4);
+        let x14 = 0.000492 + (-0.000492 * c5 - x8 + x10);
+        let x15 = 0.002868
+            + (0.028419448850000004 + (s5 * (s5 * x2) + c5 * (0.003018 * c5)));
+        let x16 = 0.014 + 0.060163 * c5;
+        let x17 = c4 * x5 + 0.29563049999999996 * s4;
+        let x18 = s4 * x5;
+        let x19 = 0.29563049999999996 * c4;
+        let x20 = x18 - x19;
+        let x21 = s4 * x9;
+        let x22 = c4 * x11 + x21;
+        let x23 = c4 * x9;
+        let x24 = x23 + s4 * x13;
+        let x25 = c4 * x12 - s4 * x14;
+        let x26 = s4 * x12 + c4 * x14;
+        let x27 = 0.163941 * x16;
+        let x28 = 0.5723 * x17;
+        let x29 = 1.5469732045645652 + 2.0 * (x27 - x28);
+        let x30 = 0.163941 * x17;
+        let x31 = x26 - 0.163941 * x20;
+        let x32 = 0.029884479999999953
+            + (c4 * x22 + s4 * x24 + (x29 - (1.4296566208500003 - x28 - x28)));
+        let x33 = 0.00008 + (s4 * x22 - c4 * x24 + 0.5723 * x20);
+        let x34 = 0.10564662800000002
+            + (x25 - (-0.40953929071950007 - 0.5723 * x16 + x30));
+        let x35 = 0.8005319283000001
+            + (s4 * (s4 * x11 - x23) + c4 * (c4 * x13 - x21) + x29);
+        let x36 = 0.7779674483000001 + (x15 + (x29 - (x27 + (0.117316583714565 + x27))));
+        let x37 = -1.418921 + (-2.4980895000000003 + x17);
+        let x38 = c3 * x37 - s3 * x20;
+        let x39 = s3 * x33;
+        let x40 = c3 * x32 - x39;
+        let x41 = c3 * x33;
+        let x42 = x41 - s3 * x35;
+        let x43 = c3 * x34 - s3 * x31;
+        let x44 = s3 * x34 + c3 * x31;
+        let x45 = 3.23418744 - 1.224 * x38;
+        let x46 = 0.612 * x38;
+        let x47 = 0.00005 + (s3 * x40 + c3 * x42 + 0.612 * (s3 * x37 + c3 * x20));
+        let x48 = 0.043597000000000004
+            + (s2
+                * (c2 * x47
+                    + s2
+                        * (0.34518280000000007
+                            + (c3 * x40 - s3 * x42
+                                + (x45 - (3.2341874399999995 - x46 - x46)))))
+                + c2
+                    * (s2 * x47
+                        + c2
+                            * (1.7712876
+                                + (s3 * (x41 + s3 * x32) + c3 * (x39 + c3 * x35) + x45))));
+        let x49 = x19 - x18;
+        let x50 = x25 - x30;
+        let x51 = x26 + 0.163941 * x49;
+        let x52 = x15 - x28;
+        let x53 = -0.060163 * c5;
+        let x54 = x8 + 0.000492 * c5 - x10;
+        let x55 = c4 * x53;
+        let x56 = s4 * x53;
+        let x57 = x23 + s4 * x4 - 0.163941 * x56;
+        let x58 = x21 - c4 * x4 + (0.163941 * x55 - 0.034431284900000005 * s5);
+        let x59 = x54 - 0.5723 * x56;
+        let x60 = -0.00033999999999999997 * s5;
+        let x61 = 0.00033999999999999997 * c5;
+        let x62 = c4 * x60;
+        let x63 = s4 * x60;
+        let x64 = qd[0] * s2;
+        let x65 = qd[0] * c2;
+        let x66 = 9.81 * s2;
+        let x67 = 9.81 * c2;
+        let x68 = qd[1] * x65;
+        let x69 = qd[1] * x64;
+        let x70 = 0.158 * x65;
+        let x71 = -0.23199999999999998 * qd[1] - 0.158 * x64;
+        let x72 = -0.23199999999999998 * x65;
+        let x73 = x67 - 0.158 * x68 + (qd[1] * x70 + x64 * x72);
+        let x74 = c3 * x64 + s3 * x65;
+        let x75 = c3 * x65 - s3 * x64;
+        let x76 = -0.612 * qd[1];
+        let x77 = -0.612 * x65;
+        let x78 = x66 - (x65 * x77 + qd[1] * x76);
+        let x79 = x67 + x64 * x77;
+        let x80 = x64 * x76 - 0.612 * x69;
+        let x81 = c3 * x78 + s3 * x79;
+        let x82 = c3 * x79 - s3 * x78;
+        let x83 = qd[1] + qd[2];
+        let x84 = c3 * x68 - s3 * x69 + qd[2] * x75;
+        let x85 = s3 * x68 + c3 * x69 + qd[2] * x74;
+        let x86 = 0.068 * x75;
+        let x87 = -0.33230000000000004 * x83 - 0.068 * x74;
+        let x88 = -0.33230000000000004 * x75;
+        let x89 = x81 - 0.068 * x85 - (x75 * x88 + x83 * x87);
+        let x90 = x82 - 0.068 * x84 + (x83 * x86 + x74 * x88);
+        let x91 = x80 - 0.33230000000000004 * x85 + (x74 * x87 - x75 * x86);
+        let x92 = c4 * x74 + s4 * x75;
+        let x93 = c4 * x75 - s4 * x74;
+        let x94 = 0.163941 * x75;
+        let x95 = -0.5723 * x83 - 0.163941 * x74;
+        let x96 = -0.5723 * x75;
+        let x97 = x81 - 0.163941 * x85 - (x75 * x96 + x83 * x95);
+        let x98 = x82 - 0.163941 * x84 + (x83 * x94 + x74 * x96);
+        let x99 = x80 - 0.5723 * x85 + (x74 * x95 - x75 * x94);
+        let x100 = c4 * x97 + s4 * x98;
+        let x101 = c4 * x98 - s4 * x97;
+        let x102 = qd[3] + x83;
+        let x103 = c4 * x84 - s4 * x85 + qd[3] * x93;
+        let x104 = s4 * x84 + c4 * x85 + qd[3] * x92;
+        let x105 = 0.007 * x93 + 0.018 * x102;
+        let x106 = 0.007 * x92;
+        let x107 = -0.018 * x92;
+        let x108 = x100 - 0.007 * x104 + (x93 * x107 + x102 * x106);
+        let x109 = x101 - 0.007 * x103 + (x102 * x105 - x92 * x107);
+        let x110 = x99 - 0.018 * x103 - (x92 * x106 + x93 * x105);
+        let x111 = c5 * x92 + s5 * x102;
+        let x112 = c5 * x102 - s5 * x92;
+        let x113 = -0.1157 * x102;
+        let x114 = -0.1157 * x92;
+        let x115 = x100 + x93 * x114;
+        let x116 = x101 - (x102 * x113 + x92 * x114);
+        let x117 = x99 - 0.1157 * x103 + x93 * x113;
+        let x118 = c5 * x115 + s5 * x117;
+        let x119 = c5 * x117 - s5 * x115;
+        let x120 = qd[4] - x93;
+        let x121 = c5 * x103 + qd[4] * x112;
+        let x122 = s5 * x103 + qd[4] * x111;
+        let x123 = -0.007 * x112 - 0.018 * x120;
+        let x124 = -0.007 * x111;
+        let x125 = 0.018 * x111;
+        let x126 = x118 + (0.007 * x122 - 0.018 * x104) + (x112 * x125 + x120 * x124);
+        let x127 = x119 + 0.007 * x121 + (x120 * x123 - x111 * x125);
+        let x128 = 0.018 * x121 - x116 - (x111 * x124 + x112 * x123);
+        let x129 = c6 * x111 - s6 * x120;
+        let x130 = s6 * x111 + c6 * x120;
+        let x131 = 0.0922 * x120;
+        let x132 = 0.0922 * x111;
+        let x133 = x118 - 0.0922 * x104 + x112 * x132;
+        let x134 = 0.0922 * x121 - x116 + x112 * x131;
+        let x135 = qd[5] + x112;
+        let x136 = c6 * x121 - s6 * x104 - qd[5] * x130;
+        let x137 = s6 * x121 + c6 * x104 + qd[5] * x129;
+        let x138 = 0.026 * x130;
+        let x139 = -0.026 * x129;
+        let x140 = c6 * x133 - s6 * x134 + 0.026 * x137 + x135 * x139;
+        let x141 = x135 * x138 - (s6 * x133 + c6 * x134 - 0.026 * x136);
+        let x142 = 0.02814 * x64 + 0.00005 * x65 - 0.01561 * qd[1];
+        let x143 = 0.00005 * x64 + 0.77068 * x65 + 0.00002 * qd[1];
+        let x144 = 0.00002 * x65 - 0.01561 * x64 + 0.76943 * qd[1];
+        let x145 = 0.01014 * x74 + 0.00008 * x75 + 0.00916 * x83;
+        let x146 = 0.00008 * x74 + 0.30928 * x75;
+        let x147 = 0.00916 * x74 + 0.30646 * x83;
+        let x148 = 0.00024 * x104;
+        let x149 = 0.00296 * x92 - 0.00001 * x102;
+        let x150 = 0.00258 * x93 + 0.00024 * x102;
+        let x151 = 0.00024 * x93 - 0.00001 * x92 + 0.00222 * x102;
+        let x152 = 0.00296 * x111 + 0.00001 * x120;
+        let x153 = 0.00258 * x112 + 0.00024 * x120;
+        let x154 = 0.00001 * x111 + 0.00024 * x112 + 0.00222 * x120;
+        let x155 = 0.365 * x140;
+        let x156 = 0.365 * x141;
+        let x157 = 0.0004 * x129;
+        let x158 = -0.00041 * x130;
+        let x159 = 0.00034 * x135;
+        let x160 = x129 * x158 + x130 * x157 - 0.00034 * x122;
+        let x161 = 0.0004 * x136 - (x130 * x159 + x135 * x158) + 0.00949 * x141;
+        let x162 = x135 * x157 - x129 * x159 - 0.00041 * x137 - 0.00949 * x140;
+        let x163 = c6 * x155 - s6 * x156;
+        let x164 = s6 * x155 + c6 * x156;
+        let x165 = 2.0 * x126 + x163;
+        let x166 = 2.0 * x127
+            + 0.365 * (x119 - (x120 * x131 + x111 * x132) + (x130 * x138 - x129 * x139));
+        let x167 = 0.00296 * x121 + 0.00001 * x104 + (x112 * x154 - x120 * x153)
+            + (0.036 * x128 + 0.014 * x127) + (c6 * x161 - s6 * x162 - 0.0922 * x164);
+        let x168 = x148 - 0.00258 * x122 + (x120 * x152 - x111 * x154) - 0.014 * x126
+            + x160;
+        let x169 = 0.00001 * x121 - 0.00024 * x122 + 0.00222 * x104
+            + (x111 * x153 - x112 * x152) - 0.036 * x126
+            - (s6 * x161 + c6 * x162 + 0.0922 * x163);
+        let x170 = c5 * x165 - s5 * x166;
+        let x171 = s5 * x165 + c5 * x166;
+        let x172 = 2.0 * x108 + x170;
+        let x173 = 2.0 * x109 - (2.0 * x128 - x164);
+        let x174 = 2.0 * x110 + x171;
+        let x175 = 0.00296 * x103 + (x93 * x151 - x102 * x150)
+            + (-0.036 * x110 - 0.014 * x109) + (c5 * x167 - s5 * x168 - 0.1157 * x171);
+        let x176 = x102 * x149 - x92 * x151 - 0.00258 * x104 + 0.014 * x108 - x169;
+        let x177 = -0.00001 * x103 - x148 + (x92 * x150 - x93 * x149) + 0.036 * x108
+            + (s5 * x167 + c5 * x168 + 0.1157 * x170);
+        let x178 = c4 * x172 - s4 * x173;
+        let x179 = s4 * x172 + c4 * x173;
+        let x180 = 0.01014 * x84 - 0.00008 * x85 + (x75 * x147 - x83 * x146)
+            - 0.29036 * x90 + (c4 * x175 - s4 * x176 - 0.163941 * x179);
+        let x181 = 0.00008 * x84 - 0.30928 * x85 + (x83 * x145 - x74 * x147)
+            + (0.29036 * x89 + 1.418921 * x91)
+            + (s4 * x175 + c4 * x176 + (0.163941 * x178 + 0.5723 * x174));
+        let x182 = 0.00916 * x84 + (x74 * x146 - x75 * x145) - 1.418921 * x90
+            + (x177 - 0.5723 * x179);
+        let x183 = tau[0]
+            - (-0.1491 * (qd[0] * (-0.027 * qd[0]))
+                - 0.19169999999999998 * (qd[0] * (0.021 * qd[0]))
+                + (s2
+                    * (0.02814 * x68 - 0.00005 * x69 + (x65 * x144 - qd[1] * x143)
+                        - 2.0065999999999997 * x73 + (c3 * x180 - s3 * x181))
+                    + c2
+                        * (0.00005 * x68 - 0.77068 * x69 + (qd[1] * x142 - x64 * x144)
+                            + (2.0065999999999997
+                                * (x66 - 0.158 * x69 - (x65 * x72 + qd[1] * x71))
+                                + 2.9463999999999997
+                                    * (x64 * x71 - x65 * x70 - 0.23199999999999998 * x69))
+                            + (s3 * x180 + c3 * x181 + 0.612 * (4.27 * x91 + x174)))));
+        let x184 = 1.0 / x48;
+        let x185 = (s2
+            * (0.44992119999999997 + (x43 + 0.612 * (0.29036 + (0.715602465 + x16))))
+            + c2 * (0.00002 + x44)) * x184;
+        let x186 = (s2 * x43 + c2 * x44) * x184;
+        let x187 = (s2 * (c3 * x50 - s3 * x51) + c2 * (s3 * x50 + c3 * x51)) * x184;
+        let x188 = (s2 * (c3 * x57 - s3 * x58)
+            + c2 * (s3 * x57 + c3 * x58 - 0.036819756 * s5)) * x184;
+        let x189 = (s2 * (c3 * x62 - s3 * x63) + c2 * (s3 * x62 + c3 * x63)) * x184;
+        let x190 = 1.4529948 + (x36 + x45) - x48 * (x185 * x185);
+        let x191 = 1.0 / x190;
+        let x192 = x191 * (x36 - x46 - x48 * (x185 * x186));
+        let x193 = x191 * (x52 - 0.612 * (s3 * x49 + c3 * x17) - x48 * (x185 * x187));
+        let x194 = x191 * (x59 - 0.612 * (s3 * x55 + c3 * x56) - x48 * (x185 * x188));
+        let x195 = x191 * (x61 - x48 * (x185 * x189));
+        let x196 = x36 - x48 * (x186 * x186) - x190 * (x192 * x192);
+        let x197 = 1.0 / x196;
+        let x198 = x197 * (x52 - x48 * (x186 * x187) - x190 * (x192 * x193));
+        let x199 = x197 * (x59 - x48 * (x186 * x188) - x190 * (x192 * x194));
+        let x200 = x197 * (x61 - x48 * (x186 * x189) - x190 * (x192 * x195));
+        let x201 = x15 - x48 * (x187 * x187) - x190 * (x193 * x193)
+            - x196 * (x198 * x198);
+        let x202 = 1.0 / x201;
+        let x203 = x202
+            * (x54 - x48 * (x187 * x188) - x190 * (x193 * x194) - x196 * (x198 * x199));
+        let x204 = x202
+            * (x61 - x48 * (x187 * x189) - x190 * (x193 * x195) - x196 * (x198 * x200));
+        let x205 = x4 - x48 * (x188 * x188) - x190 * (x194 * x194) - x196 * (x199 * x199)
+            - x201 * (x203 * x203);
+        let x206 = 1.0 / x205;
+        let x207 = x206
+            * (x48 * (x188 * x189) + x190 * (x194 * x195) + x196 * (x199 * x200)
+                + x201 * (x203 * x204));
+        let x208 = tau[1]
+            - (-0.01561 * x68 - 0.00002 * x69 + (x64 * x143 - x65 * x142)
+                - 2.9463999999999997 * x73
+                + (x182 - 0.612 * (s3 * (4.27 * x89 + x178) + c3 * (4.27 * x90 + x179))))
+            - x183 * x185;
+        let x209 = tau[2] - x182 - x183 * x186 - x192 * x208;
+        let x210 = tau[3] - x177 - x183 * x187 - x193 * x208 - x198 * x209;
+        let x211 = tau[4] - x169 - x183 * x188 - x194 * x208 - x199 * x209 - x203 * x210;
+        let x212 = 1.0
+            / (0.00033999999999999997 - x48 * (x189 * x189) - x190 * (x195 * x195)
+                - x196 * (x200 * x200) - x201 * (x204 * x204) - x205 * (x207 * x207))
+            * (tau[5] - x160 - x183 * x189 - x195 * x208 - x200 * x209 - x204 * x210
+                + x207 * x211);
+        let x213 = x206 * x211 + x207 * x212;
+        let x214 = x202 * x210 - x203 * x213 - x204 * x212;
+        let x215 = x197 * x209 - x198 * x214 - x199 * x213 - x200 * x212;
+        let x216 = x191 * x208 - x192 * x215 - x193 * x214 - x194 * x213 - x195 * x212;
+        [
+            (x183 * x184 - x185 * x216 - x186 * x215 - x187 * x214 - x188 * x213
+                - x189 * x212)
+                .0,
+            (x216).0,
+            (x215).0,
+            (x214).0,
+            (x213).0,
+            (x212).0,
+        ]
+    }
+}
 /// The same functions in single precision, for microcontrollers
 /// with a single-precision FPU.
 pub mod f32 {

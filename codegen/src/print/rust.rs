@@ -15,6 +15,7 @@ use crate::trace::{Function, Returns, Shape};
 use proc_macro2::{Ident, Literal, TokenStream};
 use quote::{format_ident, quote};
 
+pub mod lanes;
 mod math;
 pub use math::{helpers, MathBackend};
 
@@ -343,6 +344,8 @@ pub struct Layout<'a> {
     pub f32: bool,
     /// How the functions compute `sin` and `cos`.
     pub math: &'a MathBackend,
+    /// Also print `pub mod x4` with the batch functions (four states at once).
+    pub x4: bool,
     /// Wrap everything in `pub mod NAME { … }`.
     pub module: Option<&'a str>,
 }
@@ -358,6 +361,9 @@ pub fn module(
 ) -> Result<TokenStream, syn::Error> {
     let mut tokens = constants(joints);
     tokens.extend(module_items(schedules, Precision::F64, layout.math));
+    if layout.x4 {
+        tokens.extend(lanes::module(schedules));
+    }
     if layout.f32 {
         let items = module_items(schedules, Precision::F32, layout.math);
         tokens.extend(quote! {
