@@ -41,6 +41,21 @@ pub enum CsvError {
         /// The column.
         column: String,
     },
+    /// The header is one field holding another separator (`;`, a tab).
+    #[error(
+        "{path}:{line}: the header `{header}` has no commas but is separated by {separator}: fields must be \
+         separated by commas (e.g. `t,q1,q2`), with `.` as the decimal point"
+    )]
+    Delimiter {
+        /// The file.
+        path: PathBuf,
+        /// The header's line.
+        line: usize,
+        /// The header's text.
+        header: String,
+        /// `` `;` `` or `a tab`.
+        separator: &'static str,
+    },
     /// A column name appears twice.
     #[error("{path}:{line}: column `{column}` appears twice in the header")]
     DuplicateColumn {
@@ -203,6 +218,17 @@ pub fn parse_selected(path: &Path, text: &str, keep: impl Fn(&str) -> bool) -> R
         .filter(|(_, l)| !l.is_empty() && !l.starts_with('#'));
     let (header_line, header) = lines.next().ok_or_else(|| CsvError::Empty { path: path_buf.clone() })?;
     let all: Vec<String> = header.split(',').map(|c| c.trim().to_string()).collect();
+    if all.len() == 1 {
+        let separator = [(';', "`;`"), ('\t', "tabs"), ('|', "`|`")].into_iter().find(|(c, _)| header.contains(*c));
+        if let Some((_, separator)) = separator {
+            return Err(CsvError::Delimiter {
+                path: path_buf,
+                line: header_line,
+                header: header.to_string(),
+                separator,
+            });
+        }
+    }
     for (i, c) in all.iter().enumerate() {
         if all[..i].contains(c) && keep(c) {
             return Err(CsvError::DuplicateColumn { path: path_buf, line: header_line, column: c.clone() });
@@ -284,6 +310,20 @@ mod tests {
         assert!(matches!(e, CsvError::NotFinite { line: 2, .. }), "{e}");
         let e = parse(Path::new("x.csv"), "").unwrap_err();
         assert!(matches!(e, CsvError::Empty { .. }), "{e}");
+    }
+
+    #[test]
+    fn another_separator_is_named() {
+        let e = parse(Path::new("x.csv"), "# exported\nt;q1;q2\n0;0,5;1\n").unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "x.csv:2: the header `t;q1;q2` has no commas but is separated by `;`: fields must be separated by \
+             commas (e.g. `t,q1,q2`), with `.` as the decimal point"
+        );
+        let e = parse(Path::new("x.csv"), "t\tq1\n0\t1\n").unwrap_err();
+        assert!(matches!(e, CsvError::Delimiter { separator: "tabs", line: 1, .. }), "{e}");
+        // A one-column file is still fine.
+        assert_eq!(parse(Path::new("x.csv"), "t\n0\n").unwrap().rows, [vec![0.0]]);
     }
 
     #[test]

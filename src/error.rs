@@ -16,6 +16,9 @@ pub enum Error {
     /// An input CSV file is malformed (names the file and line).
     #[error(transparent)]
     Csv(#[from] crate::csv::CsvError),
+    /// An output path cannot be used.
+    #[error(transparent)]
+    Output(#[from] crate::output::OutputError),
     /// Drawing a picture failed.
     #[error(transparent)]
     Plot(#[from] crate::plot::PlotError),

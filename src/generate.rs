@@ -38,6 +38,12 @@ pub enum GenerateError {
     /// A `--lock` argument is not `JOINT=VALUE`.
     #[error("--lock `{0}`: expected JOINT=VALUE, e.g. --lock finger=0.02 or --lock wrist=pi/2")]
     BadLock(String),
+    /// A `--lock` value is a number, but not a finite one.
+    #[error("--lock `{0}`: the value `{1}` is not a finite number")]
+    NonFiniteLock(String, String),
+    /// The output path cannot be used.
+    #[error(transparent)]
+    Output(#[from] crate::output::OutputError),
     /// Generation failed.
     #[error(transparent)]
     Generate(#[from] Error),
@@ -66,15 +72,22 @@ pub fn function_names() -> String {
 pub fn parse_lock(arg: &str) -> Result<(String, f64), GenerateError> {
     let bad = || GenerateError::BadLock(arg.to_string());
     let (joint, value) = arg.split_once('=').ok_or_else(bad)?;
-    let value = kanegen_codegen::load::parse_angle(value).filter(|v| v.is_finite()).ok_or_else(bad)?;
     if joint.trim().is_empty() {
         return Err(bad());
     }
+    let value = match kanegen_codegen::load::parse_angle(value) {
+        Some(v) if v.is_finite() => v,
+        Some(_) => return Err(GenerateError::NonFiniteLock(arg.to_string(), value.trim().to_string())),
+        None => return Err(bad()),
+    };
     Ok((joint.trim().to_string(), value))
 }
 
 /// Generates the module for `req.robot`.
 pub fn generate(req: &Request) -> Result<Report, GenerateError> {
+    if let Some(out) = &req.out {
+        crate::output::check_file(out, Some(&req.robot))?;
+    }
     let start = Instant::now();
     let mut config = Config::from_file(&req.robot);
     if let Some(tip) = &req.tip {

@@ -9,11 +9,13 @@
 pub use kanegen_codegen as codegen;
 pub use ur10_generated as ur10;
 
+pub mod arm;
 pub mod csv;
 pub mod error;
 pub mod generate;
 pub mod integrate;
 pub mod linalg;
+pub mod output;
 pub mod paper;
 pub mod plot;
 pub mod summary;

@@ -22,8 +22,9 @@ enum Command {
         #[arg(long, default_value = "out")]
         out: PathBuf,
     },
-    /// Joint torques, flange path and limit margins for a joint trajectory
-    /// CSV (`t,q1..q6`, optionally `qd1..qd6`, `qdd1..qdd6`).
+    /// Joint torques, tip path and limit margins for a joint trajectory
+    /// CSV (`t,q1..qN`, optionally `qd1..qdN`, `qdd1..qddN`), for the UR10
+    /// or the robot of `--robot`.
     Torques {
         /// The input trajectory.
         #[arg(long)]
@@ -31,9 +32,25 @@ enum Command {
         /// The output CSV (default: `<input stem>_torques.csv` next to the input).
         #[arg(long)]
         out: Option<PathBuf>,
-        /// Samples in the centred quadratic fit that differentiates q (odd, at least 3).
-        #[arg(long, default_value_t = 5)]
-        window: usize,
+        /// Samples in the centred quadratic fit that differentiates q (odd,
+        /// at least 3, at most the number of samples; default 5, or fewer
+        /// when the trajectory is shorter).
+        #[arg(long)]
+        window: Option<usize>,
+        /// The robot: a kanegen TOML or URDF file, run through the recursive
+        /// reference with its own limits (default: the generated UR10).
+        #[arg(long)]
+        robot: Option<PathBuf>,
+        /// With `--robot`: the link whose origin is reported as `x,y,z`.
+        #[arg(long)]
+        tip: Option<String>,
+        /// With `--robot`: lock a joint at a position (rad or m); repeatable.
+        #[arg(long, value_name = "JOINT=VALUE")]
+        lock: Vec<String>,
+        /// Exit with status 2 when any sample violates a limit (the output
+        /// file is still written).
+        #[arg(long)]
+        strict: bool,
     },
     /// The generated torques at named poses, each generated function's
     /// operation count, and its deviation from the recursive reference.
@@ -73,8 +90,24 @@ fn main() -> ExitCode {
     let cli = Cli::parse();
     match cli.command {
         Command::Paper { out } => exit_code(kanegen::paper::run(&out).map(|r| print!("{}", r.summary()))),
-        Command::Torques { trajectory, out, window } => {
-            exit_code(kanegen::trajectory::run(&trajectory, out.as_deref(), window).map(|r| print!("{}", r.summary)))
+        Command::Torques { trajectory, out, window, robot, tip, lock, strict } => {
+            let request = kanegen::trajectory::Request { trajectory, out, window, robot, tip, lock };
+            match kanegen::trajectory::run(&request) {
+                Ok(report) => {
+                    print!("{}", report.summary);
+                    if strict && report.violating > 0 {
+                        eprintln!(
+                            "error: --strict: {} of {} samples violate a limit (see {})",
+                            report.violating,
+                            report.samples.len(),
+                            report.out.display()
+                        );
+                        return ExitCode::from(2);
+                    }
+                    ExitCode::SUCCESS
+                }
+                Err(e) => exit_code(Err(e)),
+            }
         }
         Command::Summary { states, seed } => exit_code(kanegen::summary::run(states, seed).map(|s| print!("{s}"))),
         Command::Generate { robot, tip, lock, out, functions } => {

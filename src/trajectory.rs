@@ -1,56 +1,65 @@
-//! `kanegen torques`: a user's joint trajectory through the generated UR10
-//! model — the torques it needs, the flange path, and each joint's margin to
-//! its position, velocity and torque limits, with every violating sample
-//! flagged.
+//! `kanegen torques`: a user's joint trajectory through a robot model —
+//! the torques it needs, the tip path, and each joint's margin to its
+//! position, velocity and torque limits, with every violating sample
+//! flagged. The robot is the generated UR10 unless `--robot` names a file
+//! ([`crate::arm`]).
 //!
 //! # Input
 //!
-//! A CSV file with a header: `t,q1..q6` (s, rad), optionally `qd1..qd6`
-//! (rad/s) and `qdd1..qdd6` (rad/s²), in any column order; other columns
-//! are ignored and may hold any text (fields are split at commas, without
-//! quoting); blank lines and lines starting with `#` are skipped. Time
-//! must increase strictly (the steps need not be equal).
+//! A CSV file with a header: `t,q1..qN` (s, rad or m), optionally
+//! `qd1..qdN` (rad/s) and `qdd1..qddN` (rad/s²), in any column order, N
+//! being the robot's number of moving joints (6 for the UR10); a file with
+//! another number of joint columns is an error naming both counts. Other
+//! columns are ignored and may hold any text (fields are split at commas,
+//! without quoting); blank lines and lines starting with `#` are skipped.
+//! Time must increase strictly (the steps need not be equal).
 //!
 //! # Differentiation
 //!
 //! Missing velocities and accelerations come from a centred local
 //! quadratic least-squares fit (Savitzky–Golay smoothing, generalised to
 //! uneven time steps): at each sample, `q(t) ≈ a + b (t − tᵢ) + c (t − tᵢ)²`
-//! is fitted to the `W` samples centred on it (default `W` = 5; the window
-//! is shifted inward at the first and last `W/2` samples), and `q̇ᵢ = b`,
-//! `q̈ᵢ = 2c`. The fit is exact for quadratics; for smooth motions at step
-//! `h` its errors are O(h²), and it averages out sample noise. If only
-//! `qd` is given, `q̈` is the fitted slope of `qd`.
+//! is fitted to the `W` samples centred on it (default `W` = 5, or the
+//! largest odd number of samples the file has if fewer; the window is
+//! shifted inward at the first and last `W/2` samples), and `q̇ᵢ = b`,
+//! `q̈ᵢ = 2c`. A `W` given with `--window` larger than the trajectory is an
+//! error. The fit is exact for quadratics; for smooth motions at step `h`
+//! its errors are O(h²), and it averages out sample noise. If only `qd` is
+//! given, `q̈` is the fitted slope of `qd`.
 //!
 //! # Output
 //!
-//! One row per input sample: `t`, `tau1..tau6` (N·m), `x,y,z` (flange
-//! position in the base frame, m), `qd1..qd6` and `qdd1..qdd6` as used,
-//! then `pos_margin1..6` (rad to the nearer position limit),
-//! `vel_margin1..6` (rad/s), `tau_margin1..6` (N·m) — negative means
-//! violated — and `violations`, the violated limits of that sample
-//! (`q2 qd5 tau1`; empty when none). The whole file is built in memory and
-//! written to a temporary file that is renamed into place, so an error
-//! never leaves a partial output.
+//! One row per input sample: `t`, `tau1..tauN` (N·m or N), `x,y,z` (tip
+//! position in the base frame, m; the flange for the UR10), `qd1..qdN` and
+//! `qdd1..qddN` as used, then `pos_margin1..N` (rad or m to the nearer
+//! position limit), `vel_margin1..N`, `tau_margin1..N` — negative means
+//! violated, `inf` means the joint has no such limit — and `violations`,
+//! the violated limits of that sample (`q2 qd5 tau1`; empty when none).
+//! The whole file is built in memory and written to a temporary file that
+//! is renamed into place, so an error never leaves a partial output.
 
+mod report;
+
+pub use report::degrees_hint;
+
+use crate::arm::Arm;
 use crate::csv::{self, CsvError, Table};
 use crate::error::Error;
-use crate::linalg::{self, Lu, V6};
+use crate::linalg::Lu;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
-use ur10_generated as ur10;
 
 /// A trajectory read from a file.
 #[derive(Clone, Debug)]
 pub struct Trajectory {
     /// Sample times (s).
     pub t: Vec<f64>,
-    /// Joint positions (rad).
-    pub q: Vec<V6>,
-    /// Joint velocities (rad/s), given or differentiated.
-    pub qd: Vec<V6>,
-    /// Joint accelerations (rad/s²), given or differentiated.
-    pub qdd: Vec<V6>,
+    /// Joint positions (rad or m), one vector of N per sample.
+    pub q: Vec<Vec<f64>>,
+    /// Joint velocities, given or differentiated.
+    pub qd: Vec<Vec<f64>>,
+    /// Joint accelerations, given or differentiated.
+    pub qdd: Vec<Vec<f64>>,
     /// Whether `qd` came from the file.
     pub qd_given: bool,
     /// Whether `qdd` came from the file.
@@ -62,16 +71,16 @@ pub struct Trajectory {
 /// One output sample.
 #[derive(Clone, Debug)]
 pub struct Sample {
-    /// Joint torques (N·m).
-    pub tau: V6,
-    /// Flange position (m).
+    /// Joint torques (N·m or N).
+    pub tau: Vec<f64>,
+    /// Tip position (m).
     pub p: [f64; 3],
-    /// Distance to the nearer position limit (rad).
-    pub pos_margin: V6,
-    /// `v_max − |q̇|` (rad/s).
-    pub vel_margin: V6,
-    /// `τ_max − |τ|` (N·m).
-    pub tau_margin: V6,
+    /// Distance to the nearer position limit (rad or m).
+    pub pos_margin: Vec<f64>,
+    /// `v_max − |q̇|`.
+    pub vel_margin: Vec<f64>,
+    /// `τ_max − |τ|`.
+    pub tau_margin: Vec<f64>,
     /// Violated limits, e.g. `["q2", "tau1"]`.
     pub violations: Vec<String>,
 }
@@ -87,14 +96,66 @@ pub struct Report {
     pub out: PathBuf,
     /// The text printed on success.
     pub summary: String,
+    /// The number of samples that violate a limit.
+    pub violating: usize,
 }
 
-fn names(prefix: &str) -> Vec<String> {
-    csv::numbered(prefix, 6)
+/// What `kanegen torques` was asked to do.
+#[derive(Clone, Debug, Default)]
+pub struct Request {
+    /// The input trajectory.
+    pub trajectory: PathBuf,
+    /// The output CSV (default: [`default_output`]).
+    pub out: Option<PathBuf>,
+    /// `--window`: samples in the differentiating fit (default 5, shrunk
+    /// to the trajectory when it is shorter; one given here is not).
+    pub window: Option<usize>,
+    /// The robot file; the generated UR10 when `None`.
+    pub robot: Option<PathBuf>,
+    /// The tip link (with `robot`).
+    pub tip: Option<String>,
+    /// `JOINT=VALUE` locks (with `robot`).
+    pub lock: Vec<String>,
 }
 
-/// Reads and validates a trajectory table; differentiates what is missing.
-pub fn from_table(table: &Table, window: usize) -> Result<Trajectory, CsvError> {
+/// The default differentiation window.
+pub const DEFAULT_WINDOW: usize = 5;
+
+/// The joint number of a column `q<k>`, `qd<k>` or `qdd<k>` (`k ≥ 1`, no
+/// leading zero), with the prefix.
+fn joint_column(name: &str) -> Option<(&'static str, usize)> {
+    let number = |rest: &str| -> Option<usize> {
+        let ok = !rest.is_empty() && !rest.starts_with('0') && rest.bytes().all(|b| b.is_ascii_digit());
+        ok.then(|| rest.parse().ok()).flatten()
+    };
+    ["qdd", "qd", "q"].into_iter().find_map(|p| name.strip_prefix(p).and_then(number).map(|k| (p, k)))
+}
+
+/// Reads and validates a trajectory table for a robot of `dof` joints
+/// (`robot` names it in errors); differentiates what is missing with the
+/// window `window` (`None`: [`DEFAULT_WINDOW`], shrunk to fit).
+pub fn from_table(table: &Table, window: Option<usize>, dof: usize, robot: &str) -> Result<Trajectory, CsvError> {
+    let invalid = |line: usize, message: String| CsvError::Invalid { path: table.path.clone(), line, message };
+    let joints: Vec<(&str, usize)> = table.columns.iter().filter_map(|c| joint_column(c)).collect();
+    let q_max = joints.iter().filter(|(p, _)| *p == "q").map(|(_, k)| *k).max().unwrap_or(0);
+    let hint = if robot == "ur10" { "; name another robot with --robot ROBOT.{toml,urdf}" } else { "" };
+    if q_max != dof && q_max > 0 {
+        let q_count = joints.iter().filter(|(p, _)| *p == "q").count();
+        return Err(invalid(
+            table.header_line,
+            format!(
+                "the file has {q_count} joint columns (q1..q{q_max}), but the robot `{robot}` has {dof} moving \
+                 joints (q1..q{dof}){hint}"
+            ),
+        ));
+    }
+    if let Some(&(p, k)) = joints.iter().find(|(_, k)| *k > dof) {
+        return Err(invalid(
+            table.header_line,
+            format!("column `{p}{k}`: the robot `{robot}` has {dof} moving joints ({p}1..{p}{dof}){hint}"),
+        ));
+    }
+    let names = |prefix: &str| csv::numbered(prefix, dof);
     let it = table.require("t")?;
     let iq: Vec<usize> = names("q").iter().map(|n| table.require(n)).collect::<Result<_, _>>()?;
     let iqd = table.group(&names("qd"))?;
@@ -111,28 +172,33 @@ pub fn from_table(table: &Table, window: usize) -> Result<Trajectory, CsvError> 
             });
         }
     }
-    let pick = |idx: &[usize]| -> Vec<V6> { table.rows.iter().map(|r| std::array::from_fn(|i| r[idx[i]])).collect() };
+    let pick =
+        |idx: &[usize]| -> Vec<Vec<f64>> { table.rows.iter().map(|r| idx.iter().map(|&i| r[i]).collect()).collect() };
     let q = pick(&iq);
     let needs_fit = iqd.is_none() || iqdd.is_none();
-    if window < 3 || window % 2 == 0 {
-        return Err(CsvError::Invalid {
-            path: table.path.clone(),
-            line: table.header_line,
-            message: format!("the differentiation window must be odd and at least 3, not {window}"),
-        });
+    let asked = window.unwrap_or(DEFAULT_WINDOW);
+    if asked < 3 || asked % 2 == 0 {
+        return Err(invalid(
+            table.header_line,
+            format!("the differentiation window must be odd and at least 3, not {asked}"),
+        ));
     }
-    if needs_fit && t.len() < 3 {
-        return Err(CsvError::Invalid {
-            path: table.path.clone(),
-            line: *table.lines.last().unwrap_or(&table.header_line),
-            message: format!(
-                "{} sample(s): differentiating q needs at least 3 (or give qd1..qd6 and qdd1..qdd6)",
-                t.len()
-            ),
-        });
+    let n = t.len();
+    let last_line = *table.lines.last().unwrap_or(&table.header_line);
+    if needs_fit && n < 3 {
+        return Err(invalid(
+            last_line,
+            format!("{n} sample(s): differentiating q needs at least 3 (or give qd1..qd{dof} and qdd1..qdd{dof})"),
+        ));
     }
-    // The largest odd window that fits.
-    let w = window.min(if t.len() % 2 == 1 { t.len() } else { t.len() - 1 }).max(3);
+    if needs_fit && window.is_some_and(|w| w > n) {
+        return Err(invalid(
+            last_line,
+            format!("--window {asked} is larger than the trajectory ({n} samples): the window must fit in it"),
+        ));
+    }
+    // The default window shrinks to the largest odd one that fits.
+    let w = asked.min(if n % 2 == 1 { n } else { n - 1 }).max(3);
     let (qd, qd_given) = match &iqd {
         Some(idx) => (pick(idx), true),
         None => (differentiate(&t, &q, w).0, false),
@@ -144,14 +210,13 @@ pub fn from_table(table: &Table, window: usize) -> Result<Trajectory, CsvError> 
     };
     // Differentiating over vanishing time steps can overflow: refuse the
     // sample rather than report NaN torques.
-    for k in 0..t.len() {
+    for k in 0..n {
         for (what, v) in [("qd", &qd[k]), ("qdd", &qdd[k])] {
             if let Some(i) = v.iter().position(|x| !x.is_finite()) {
-                return Err(CsvError::Invalid {
-                    path: table.path.clone(),
-                    line: table.lines[k],
-                    message: format!("{what}{} is not finite ({}): are the time steps too small?", i + 1, v[i]),
-                });
+                return Err(invalid(
+                    table.lines[k],
+                    format!("{what}{} is not finite ({}): are the time steps too small?", i + 1, v[i]),
+                ));
             }
         }
     }
@@ -159,10 +224,11 @@ pub fn from_table(table: &Table, window: usize) -> Result<Trajectory, CsvError> 
 }
 
 /// The centred quadratic least-squares fit of [the module docs](self):
-/// first and second derivatives of `y` at every sample, window `w` (odd,
-/// at most `t.len()`, at least 3).
-pub fn differentiate(t: &[f64], y: &[V6], w: usize) -> (Vec<V6>, Vec<V6>) {
+/// first and second derivatives of `y` (one vector per sample, all of one
+/// length) at every sample, window `w` (odd, at most `t.len()`, at least 3).
+pub fn differentiate(t: &[f64], y: &[Vec<f64>], w: usize) -> (Vec<Vec<f64>>, Vec<Vec<f64>>) {
     let n = t.len();
+    let dim = y.first().map_or(0, Vec::len);
     let half = w / 2;
     let mut d1 = Vec::with_capacity(n);
     let mut d2 = Vec::with_capacity(n);
@@ -171,7 +237,7 @@ pub fn differentiate(t: &[f64], y: &[V6], w: usize) -> (Vec<V6>, Vec<V6>) {
         let span = t[lo + w - 1] - t[lo];
         // Normal equations of the fit in the scaled time s = (t − tᵢ)/span.
         let mut a = [[0.0; 3]; 3];
-        let mut b = [[0.0; 3]; 6];
+        let mut b = vec![[0.0; 3]; dim];
         for k in lo..lo + w {
             let s = (t[k] - t[i]) / span;
             let phi = [1.0, s, s * s];
@@ -179,39 +245,41 @@ pub fn differentiate(t: &[f64], y: &[V6], w: usize) -> (Vec<V6>, Vec<V6>) {
                 for c in 0..3 {
                     a[r][c] += phi[r] * phi[c];
                 }
-                for j in 0..6 {
+                for j in 0..dim {
                     b[j][r] += phi[r] * y[k][j];
                 }
             }
         }
         // The normal matrix is positive definite for three or more distinct
-        // times. It is factored once for all six joints; the substitution
-        // is unchecked, and `from_table` refuses derivatives that are not
+        // times. It is factored once for all joints; the substitution is
+        // unchecked, and `from_table` refuses derivatives that are not
         // finite.
         let normal = Lu::new(&a);
-        let mut first = [0.0; 6];
-        let mut second = [0.0; 6];
-        for j in 0..6 {
-            let c = normal.substitute(&b[j]);
-            first[j] = c[1] / span;
-            second[j] = 2.0 * c[2] / (span * span);
-        }
+        let (first, second): (Vec<f64>, Vec<f64>) = b
+            .iter()
+            .map(|bj| {
+                let c = normal.substitute(bj);
+                (c[1] / span, 2.0 * c[2] / (span * span))
+            })
+            .unzip();
         d1.push(first);
         d2.push(second);
     }
     (d1, d2)
 }
 
-/// Torques, flange position and margins at one sample.
-pub fn evaluate(q: &V6, qd: &V6, qdd: &V6) -> Sample {
-    let tau = ur10::torques(q, qd, qdd);
-    let tf = ur10::forward_kinematics(q);
-    let pos_margin: V6 = std::array::from_fn(|i| {
-        let [lo, hi] = ur10::POSITION_LIMITS[i];
-        (q[i] - lo).min(hi - q[i])
-    });
-    let vel_margin: V6 = std::array::from_fn(|i| ur10::VELOCITY_LIMITS[i] - qd[i].abs());
-    let tau_margin: V6 = std::array::from_fn(|i| ur10::TORQUE_LIMITS[i] - tau[i].abs());
+/// Torques, tip position and margins at one sample.
+pub fn evaluate(arm: &Arm, q: &[f64], qd: &[f64], qdd: &[f64]) -> Sample {
+    let tau = arm.torques(q, qd, qdd);
+    let n = arm.dof();
+    let pos_margin: Vec<f64> = (0..n)
+        .map(|i| {
+            let [lo, hi] = arm.position_limits[i];
+            (q[i] - lo).min(hi - q[i])
+        })
+        .collect();
+    let vel_margin: Vec<f64> = (0..n).map(|i| arm.velocity_limits[i] - qd[i].abs()).collect();
+    let tau_margin: Vec<f64> = (0..n).map(|i| arm.torque_limits[i] - tau[i].abs()).collect();
     let mut violations = Vec::new();
     for (prefix, m) in [("q", &pos_margin), ("qd", &vel_margin), ("tau", &tau_margin)] {
         for (i, v) in m.iter().enumerate() {
@@ -221,29 +289,30 @@ pub fn evaluate(q: &V6, qd: &V6, qdd: &V6) -> Sample {
             }
         }
     }
-    Sample { tau, p: [tf[0][3], tf[1][3], tf[2][3]], pos_margin, vel_margin, tau_margin, violations }
+    Sample { p: arm.tip_position(q), tau, pos_margin, vel_margin, tau_margin, violations }
 }
 
 /// The output CSV text.
 pub fn format_output(tr: &Trajectory, samples: &[Sample]) -> String {
+    let dof = tr.q.first().map_or(0, Vec::len);
     let mut cols = vec!["t".to_string()];
-    cols.extend(names("tau"));
+    cols.extend(csv::numbered("tau", dof));
     cols.extend(["x", "y", "z"].map(String::from));
     for p in ["qd", "qdd", "pos_margin", "vel_margin", "tau_margin"] {
-        cols.extend(names(p));
+        cols.extend(csv::numbered(p, dof));
     }
     cols.push("violations".into());
     let mut out = cols.join(",");
     out.push('\n');
     for (k, s) in samples.iter().enumerate() {
-        let nums = std::iter::once(tr.t[k])
-            .chain(s.tau)
-            .chain(s.p)
-            .chain(tr.qd[k])
-            .chain(tr.qdd[k])
-            .chain(s.pos_margin)
-            .chain(s.vel_margin)
-            .chain(s.tau_margin);
+        let nums = std::iter::once(&tr.t[k])
+            .chain(&s.tau)
+            .chain(&s.p)
+            .chain(&tr.qd[k])
+            .chain(&tr.qdd[k])
+            .chain(&s.pos_margin)
+            .chain(&s.vel_margin)
+            .chain(&s.tau_margin);
         for v in nums {
             let _ = write!(out, "{v},");
         }
@@ -253,14 +322,10 @@ pub fn format_output(tr: &Trajectory, samples: &[Sample]) -> String {
     out
 }
 
-/// `t`, `q1..q6`, `qd1..qd6`, `qdd1..qdd6`: the columns the tool reads
+/// `t`, `q<k>`, `qd<k>`, `qdd<k>` (`k ≥ 1`): the columns the tool reads
 /// (the others are ignored and may hold any text).
 pub fn is_trajectory_column(name: &str) -> bool {
-    let joint = |rest: &str| matches!(rest, "1" | "2" | "3" | "4" | "5" | "6");
-    name == "t"
-        || name.strip_prefix("qdd").is_some_and(joint)
-        || name.strip_prefix("qd").is_some_and(joint)
-        || name.strip_prefix('q').is_some_and(joint)
+    name == "t" || joint_column(name).is_some()
 }
 
 /// `dir/stem_torques.csv` for `dir/stem.csv`.
@@ -269,82 +334,39 @@ pub fn default_output(input: &Path) -> PathBuf {
     input.with_file_name(format!("{stem}_torques.csv"))
 }
 
-/// Runs the tool: reads `input`, writes the output CSV (atomically) and
+/// The robot of a request: the file's (with its tip and locks), or the
+/// generated UR10.
+pub fn arm(req: &Request) -> Result<Arm, Error> {
+    let locks = req
+        .lock
+        .iter()
+        .map(|l| crate::generate::parse_lock(l).map_err(|e| Error::Option(e.to_string())))
+        .collect::<Result<Vec<_>, _>>()?;
+    match &req.robot {
+        Some(path) => Ok(Arm::from_file(path, req.tip.as_deref(), &locks)?),
+        None if req.tip.is_some() || !locks.is_empty() => {
+            Err(Error::Option("--tip and --lock need --robot ROBOT.{toml,urdf}".into()))
+        }
+        None => Ok(Arm::ur10()),
+    }
+}
+
+/// Runs the tool: reads the input, writes the output CSV (atomically) and
 /// returns the report.
-pub fn run(input: &Path, out: Option<&Path>, window: usize) -> Result<Report, Error> {
-    if window < 3 || window % 2 == 0 {
-        return Err(Error::Option(format!("--window must be odd and at least 3, not {window}")));
+pub fn run(req: &Request) -> Result<Report, Error> {
+    if let Some(w) = req.window.filter(|w| *w < 3 || w % 2 == 0) {
+        return Err(Error::Option(format!("--window must be odd and at least 3, not {w}")));
     }
+    let input = &req.trajectory;
+    let out = req.out.clone().unwrap_or_else(|| default_output(input));
+    crate::output::check_file(&out, Some(input))?;
+    let arm = arm(req)?;
     let table = csv::read_selected(input, is_trajectory_column)?;
-    let tr = from_table(&table, window)?;
-    let out = out.map(Path::to_path_buf).unwrap_or_else(|| default_output(input));
-    if same_file(input, &out) {
-        return Err(Error::Io {
-            path: out,
-            source: std::io::Error::new(std::io::ErrorKind::InvalidInput, "the output would overwrite the input"),
-        });
-    }
-    let samples: Vec<Sample> = (0..tr.t.len()).map(|k| evaluate(&tr.q[k], &tr.qd[k], &tr.qdd[k])).collect();
+    let tr = from_table(&table, req.window, arm.dof(), &arm.name)?;
+    let samples: Vec<Sample> = (0..tr.t.len()).map(|k| evaluate(&arm, &tr.q[k], &tr.qd[k], &tr.qdd[k])).collect();
     let text = format_output(&tr, &samples);
     kanegen_codegen::write_atomic(&out, text.as_bytes()).map_err(Error::io(&out))?;
-    let summary = summarise(&table, &tr, &samples, &out);
-    Ok(Report { trajectory: tr, samples, out, summary })
-}
-
-fn same_file(a: &Path, b: &Path) -> bool {
-    match (a.canonicalize(), b.canonicalize()) {
-        (Ok(a), Ok(b)) => a == b,
-        _ => false,
-    }
-}
-
-fn summarise(table: &Table, tr: &Trajectory, samples: &[Sample], out: &Path) -> String {
-    let mut s = String::new();
-    let n = tr.t.len();
-    let _ = writeln!(s, "{}: {n} samples, t = {} .. {} s", table.path.display(), tr.t[0], tr.t[n - 1]);
-    let how = |given: bool| {
-        if given {
-            "from the file".to_string()
-        } else {
-            format!("centred quadratic fit over {} samples", tr.window)
-        }
-    };
-    let _ = writeln!(s, "  velocities: {}; accelerations: {}", how(tr.qd_given), how(tr.qdd_given));
-    let _ = writeln!(
-        s,
-        "  joint  name      peak |tau| (N·m)  tau margin (N·m)  min pos margin (rad)  min vel margin (rad/s)"
-    );
-    let peaks = linalg::peak_abs(samples.iter().map(|x| &x.tau));
-    for i in 0..6 {
-        let peak = peaks[i];
-        let min = |f: &dyn Fn(&Sample) -> f64| samples.iter().map(f).fold(f64::INFINITY, f64::min);
-        let _ = writeln!(
-            s,
-            "  {:<5}  {:<8}  {:>16.3}  {:>16.3}  {:>20.4}  {:>22.4}",
-            i + 1,
-            ur10::JOINT_NAMES[i],
-            peak,
-            min(&|x| x.tau_margin[i]),
-            min(&|x| x.pos_margin[i]),
-            min(&|x| x.vel_margin[i])
-        );
-    }
-    let flagged: Vec<usize> = (0..n).filter(|&k| !samples[k].violations.is_empty()).collect();
-    match flagged.first() {
-        None => {
-            let _ = writeln!(s, "  all samples within the position, velocity and torque limits");
-        }
-        Some(&k) => {
-            let _ = writeln!(
-                s,
-                "  LIMITS VIOLATED at {} of {n} samples; first at t = {} s (line {}): {}",
-                flagged.len(),
-                tr.t[k],
-                table.lines[k],
-                samples[k].violations.join(" ")
-            );
-        }
-    }
-    let _ = writeln!(s, "  wrote {}", out.display());
-    s
+    let summary = report::summarise(&arm, &table, &tr, &samples, &out);
+    let violating = samples.iter().filter(|s| !s.violations.is_empty()).count();
+    Ok(Report { trajectory: tr, samples, out, summary, violating })
 }

@@ -103,3 +103,57 @@ fn functions_names_the_controller_functions_too() {
     assert!(code.contains("-> ([f64; 7], [[f64; 7]; 7], [[f64; 7]; 7])"));
     assert!(!code.contains("pub fn torques("), "only the requested functions");
 }
+
+#[test]
+fn refuses_to_overwrite_its_input() {
+    let dir = std::env::temp_dir().join(format!("kanegen-cli-input-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let robot = dir.join("p.toml");
+    let original = std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("robots/ur10.toml")).unwrap();
+    std::fs::write(&robot, &original).unwrap();
+    // The same file under another spelling too.
+    for out in [robot.clone(), dir.join(".").join("p.toml")] {
+        let o = kanegen(&["generate", robot.to_str().unwrap(), "--out", out.to_str().unwrap()]);
+        let err = String::from_utf8(o.stderr).unwrap();
+        assert_eq!(o.status.code(), Some(1), "{err}");
+        assert_eq!(
+            err,
+            format!("error: {}: the output would overwrite the input; choose another --out\n", out.display())
+        );
+        assert_eq!(std::fs::read_to_string(&robot).unwrap(), original, "the description is untouched");
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn a_function_named_twice_is_generated_once_and_the_module_compiles() {
+    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("generate-twice-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = dir.join("twice.rs");
+    let o = kanegen(&[
+        "generate",
+        "robots/ur10.toml",
+        "--functions",
+        "torques,gravity,torques, torques",
+        "--out",
+        file.to_str().unwrap(),
+    ]);
+    let err = String::from_utf8(o.stderr).unwrap();
+    assert!(o.status.success(), "{err}");
+    let code = std::fs::read_to_string(&file).unwrap();
+    // Once in f64 and once in the f32 module; the summary lists it once.
+    assert_eq!(code.matches("pub fn torques(").count(), 2);
+    assert_eq!(code.matches("pub fn gravity(").count(), 2);
+    assert_eq!(err.lines().filter(|l| l.trim_start().starts_with("torques ")).count(), 1, "{err}");
+    // Type-check the module as a crate (E0428 would be a duplicate definition).
+    let rustc = std::env::var("RUSTC").unwrap_or_else(|_| "rustc".into());
+    let check = Command::new(rustc)
+        .args(["--edition", "2021", "--crate-type", "lib", "--emit=metadata", "--cfg", "feature=\"std\""])
+        .arg("--out-dir")
+        .arg(&dir)
+        .arg(&file)
+        .output()
+        .unwrap();
+    assert!(check.status.success(), "{}", String::from_utf8_lossy(&check.stderr));
+    std::fs::remove_dir_all(&dir).unwrap();
+}

@@ -166,9 +166,15 @@ impl Config {
         self
     }
 
-    /// Generate only these functions (in this order).
+    /// Generate only these functions (in this order; a function named
+    /// twice is generated once, where it first appears).
     pub fn functions(&mut self, functions: &[Function]) -> &mut Self {
-        self.functions = functions.to_vec();
+        self.functions.clear();
+        for f in functions {
+            if !self.functions.contains(f) {
+                self.functions.push(*f);
+            }
+        }
         self
     }
 

@@ -9,6 +9,38 @@ use crate::math::Iso;
 use crate::model::JointKind;
 use crate::multibody::{Body, MultiBody};
 
+/// Where a link sits in the canonical tree.
+struct Attach {
+    /// The body it is part of; `None` for links fixed to the base.
+    body: Option<usize>,
+    /// Its frame in that body's frame.
+    frame: Iso,
+    /// Held by a locked joint, directly or through fixed joints.
+    locked: bool,
+}
+
+/// The links on moving bodies with no such link below them (and, with
+/// `skip_locked`, not held by a locked joint).
+fn leaf_links<'a>(attach: &'a [(String, Attach)], joints: &[JointSpec], skip_locked: bool) -> Vec<&'a str> {
+    let counted: Vec<&str> = attach
+        .iter()
+        .filter(|(_, a)| a.body.is_some() && !(skip_locked && a.locked))
+        .map(|(n, _)| n.as_str())
+        .collect();
+    let parent_link = |m: &str| joints.iter().find(|j| j.child == m).map(|j| j.parent.as_str());
+    let below = |n: &str, m: &str| {
+        let mut k = parent_link(m);
+        while let Some(p) = k {
+            if p == n {
+                return true;
+            }
+            k = parent_link(p);
+        }
+        false
+    };
+    counted.iter().copied().filter(|n| !counted.iter().any(|m| below(n, m))).collect()
+}
+
 impl Description {
     /// Validates the description and reduces it to the canonical tree:
     /// joints locked, fixed joints merged into their parent link, moving
@@ -29,6 +61,12 @@ impl Description {
             let Some(geometry) = j.geometry() else {
                 return Err(invalid(j.element(), "cannot be locked: it is already fixed"));
             };
+            if let Some([lo, hi]) = j.limits.position.filter(|[lo, hi]| !(lo..=hi).contains(&value)) {
+                return Err(invalid(
+                    j.element(),
+                    format!("cannot be locked at {value}: outside its position limits [{lo}, {hi}]"),
+                ));
+            }
             j.kind = JointKind::Fixed;
             j.placement = Placement::Transform(geometry.at(*value));
             j.offset = 0.0;
@@ -36,7 +74,11 @@ impl Description {
         if let Some(j) = joints.iter().find(|j| j.mimic && j.kind != JointKind::Fixed) {
             return Err(invalid(
                 j.element(),
-                "mimic joints are not supported unless locked (lock it at a position to use the model)",
+                format!(
+                    "mimic joints are not supported unless locked: lock it at a position, e.g. \
+                     `--lock {0}=0` on the command line or `.lock(\"{0}\", 0.0)` in a build script",
+                    j.name
+                ),
             ));
         }
         self.reduce(&joints, options)
@@ -67,11 +109,8 @@ impl Description {
             }
         }
         // Depth-first from the base, children in file order.
-        struct Attach {
-            body: Option<usize>,
-            frame: Iso,
-        }
-        let mut attach: Vec<(String, Attach)> = vec![(self.base.clone(), Attach { body: None, frame: Iso::IDENTITY })];
+        let mut attach: Vec<(String, Attach)> =
+            vec![(self.base.clone(), Attach { body: None, frame: Iso::IDENTITY, locked: false })];
         let mut bodies: Vec<Body> = Vec::new();
         let mut visited = vec![false; joints.len()];
         let mut stack: Vec<usize> =
@@ -79,8 +118,8 @@ impl Description {
         while let Some(i) = stack.pop() {
             visited[i] = true;
             let j = &joints[i];
-            let parent = attach.iter().find(|(n, _)| *n == j.parent).map(|(_, a)| (a.body, a.frame));
-            let Some((pbody, pframe)) = parent else {
+            let parent = attach.iter().find(|(n, _)| *n == j.parent).map(|(_, a)| (a.body, a.frame, a.locked));
+            let Some((pbody, pframe, plocked)) = parent else {
                 return Err(invalid(j.element(), format!("names a missing parent link `{}`", j.parent)));
             };
             match j.geometry() {
@@ -95,7 +134,8 @@ impl Description {
                         frame: g.post,
                         limits: j.limits,
                     });
-                    attach.push((j.child.clone(), Attach { body: Some(bodies.len() - 1), frame: g.post }));
+                    attach
+                        .push((j.child.clone(), Attach { body: Some(bodies.len() - 1), frame: g.post, locked: false }));
                 }
                 None => {
                     let frame = pframe.then(&j.fixed_transform());
@@ -103,7 +143,8 @@ impl Description {
                         let link = j.link.transformed(&frame.rot, frame.trans);
                         bodies[b].link = bodies[b].link.merged(&link);
                     }
-                    attach.push((j.child.clone(), Attach { body: pbody, frame }));
+                    let locked = plocked || options.lock.iter().any(|(name, _)| *name == j.name);
+                    attach.push((j.child.clone(), Attach { body: pbody, frame, locked }));
                 }
             }
             for (k, c) in joints.iter().enumerate().rev() {
@@ -119,16 +160,31 @@ impl Description {
             ));
         }
         if bodies.is_empty() {
-            return Err(invalid("robot", format!("robot `{}` has no joints", self.name)));
+            let locked = options.lock.len();
+            let reason = if locked > 0 && joints.iter().all(|j| j.kind == JointKind::Fixed) {
+                format!(
+                    "robot `{}` has no moving joint left: {locked} locked and {} fixed in the file; unlock at \
+                     least one joint",
+                    self.name,
+                    self.joints.iter().filter(|j| j.kind == JointKind::Fixed).count()
+                )
+            } else {
+                format!("robot `{}` has no moving joints", self.name)
+            };
+            return Err(invalid("robot", reason));
         }
         let tip_name = match &options.tip {
             Some(t) => t.clone(),
             None => {
-                let leaves: Vec<&str> = attach
-                    .iter()
-                    .filter(|(n, a)| a.body.is_some() && !joints.iter().any(|j| j.parent == *n))
-                    .map(|(n, _)| n.as_str())
-                    .collect();
+                // A single leaf is the tip. Otherwise the links held by locked
+                // joints (and what is fixed to them) count as part of the body
+                // before the lock, e.g. a gripper's locked fingers as part of
+                // the hand: one leaf left is the tip, else the list says which
+                // leaves remain.
+                let mut leaves = leaf_links(&attach, joints, false);
+                if leaves.len() > 1 {
+                    leaves = leaf_links(&attach, joints, true);
+                }
                 match leaves.as_slice() {
                     [one] => one.to_string(),
                     _ => {
@@ -141,9 +197,18 @@ impl Description {
             }
         };
         let tip = match attach.iter().find(|(n, _)| *n == tip_name) {
-            Some((_, Attach { body: Some(b), frame })) => (*b, *frame),
+            Some((_, Attach { body: Some(b), frame, .. })) => (*b, *frame),
             Some(_) => return Err(invalid(format!("link `{tip_name}`"), "cannot be the tip: it is fixed to the base")),
-            None => return Err(invalid(format!("link `{tip_name}`"), "cannot be the tip: no link has this name")),
+            None => {
+                let reason = match joints.iter().find(|j| j.name == tip_name) {
+                    Some(j) => format!(
+                        "cannot be the tip: `{tip_name}` is a joint, and the tip is a link; its child link is `{}`",
+                        j.child
+                    ),
+                    None => "cannot be the tip: no link has this name".to_string(),
+                };
+                return Err(invalid(format!("link `{tip_name}`"), reason));
+            }
         };
         Ok(MultiBody { name: self.name.clone(), gravity: self.gravity, bodies, tip })
     }

@@ -37,6 +37,7 @@ pub struct Report {
 /// Runs the three experiments and writes their CSV, SVG and PNG files into
 /// `out` (created if needed).
 pub fn run(out: &Path) -> Result<Report, Error> {
+    crate::output::check_dir(out)?;
     std::fs::create_dir_all(out).map_err(Error::io(out))?;
     let mb = model()?;
     let fig2 = fig2(&mb);

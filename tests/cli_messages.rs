@@ -1,0 +1,170 @@
+//! Messages that say what to do: each bad input to `generate`, `torques`
+//! or `paper` names the problem and the fix, exits with status 1 and
+//! writes nothing.
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+fn kanegen(args: &[&str]) -> (Option<i32>, String, String) {
+    let o = Command::new(env!("CARGO_BIN_EXE_kanegen"))
+        .args(args)
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .output()
+        .unwrap();
+    (o.status.code(), String::from_utf8(o.stdout).unwrap(), String::from_utf8(o.stderr).unwrap())
+}
+
+fn scratch(name: &str) -> PathBuf {
+    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("messages-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+/// `generate` fails with exactly `message` on stderr and prints no code.
+fn generate_fails(args: &[&str], message: &str) {
+    let (code, stdout, stderr) = kanegen(&[&["generate"], args].concat());
+    assert_eq!(code, Some(1), "{args:?}: {stderr}");
+    assert_eq!(stderr, format!("error: {message}\n"), "{args:?}");
+    assert!(stdout.is_empty(), "{args:?}");
+}
+
+#[test]
+fn a_non_finite_lock_value_says_so() {
+    generate_fails(
+        &["robots/ur10.toml", "--lock", "wrist3=1e400"],
+        "--lock `wrist3=1e400`: the value `1e400` is not a finite number",
+    );
+    generate_fails(
+        &["robots/ur10.toml", "--lock", "wrist3=abc"],
+        "--lock `wrist3=abc`: expected JOINT=VALUE, e.g. --lock finger=0.02 or --lock wrist=pi/2",
+    );
+}
+
+#[test]
+fn a_lock_outside_the_joints_limits_names_them() {
+    generate_fails(
+        &["robots/two_finger_hand.toml", "--tip", "right_tip", "--lock", "left_base=-5"],
+        "robots/two_finger_hand.toml:15: joint `left_base`: cannot be locked at -5: outside its position limits \
+         [-1.5707963267948966, 1.5707963267948966]",
+    );
+    // At the limit is inside.
+    let (code, _, stderr) =
+        kanegen(&["generate", "robots/two_finger_hand.toml", "--tip", "right_tip", "--lock", "left_base=-pi/2"]);
+    assert_eq!(code, Some(0), "{stderr}");
+}
+
+#[test]
+fn a_tip_that_names_a_joint_names_its_child_link() {
+    generate_fails(
+        &["robots/two_finger_hand.toml", "--tip", "left_tip_fixed"],
+        "robots/two_finger_hand.toml:50: link `left_tip_fixed`: cannot be the tip: `left_tip_fixed` is a joint, and the \
+         tip is a link; its child link is `left_tip`",
+    );
+}
+
+#[test]
+fn locking_every_joint_says_so() {
+    let mut args = vec!["robots/two_finger_hand.toml"];
+    for l in ["wrist=0", "left_base=0", "right_base=0", "left_tip_joint=0", "right_tip_joint=0"] {
+        args.extend(["--lock", l]);
+    }
+    generate_fails(
+        &args,
+        "robots/two_finger_hand.toml: robot: robot `two_finger_hand` has no moving joint left: 5 locked and 2 fixed \
+         in the file; unlock at least one joint",
+    );
+}
+
+#[test]
+fn a_mimic_joint_shows_the_lock_syntax() {
+    generate_fails(
+        &["codegen/tests/data/bad/mimic.urdf", "--tip", "l2"],
+        "codegen/tests/data/bad/mimic.urdf:17: joint `j2`: mimic joints are not supported unless locked: lock it at \
+         a position, e.g. `--lock j2=0` on the command line or `.lock(\"j2\", 0.0)` in a build script",
+    );
+    // As the message says.
+    let (code, _, stderr) = kanegen(&[
+        "generate",
+        "codegen/tests/data/bad/mimic.urdf",
+        "--tip",
+        "l2",
+        "--lock",
+        "j2=0",
+        "--functions",
+        "torques",
+    ]);
+    assert_eq!(code, Some(0), "{stderr}");
+}
+
+#[test]
+fn locked_links_are_not_moving_leaves() {
+    // Both fingers moving: two leaves to choose from.
+    generate_fails(
+        &["robots/two_finger_hand.toml"],
+        "robots/two_finger_hand.toml: tip: the tree has 2 moving leaf links [\"left_tip\", \"right_tip\"]: name one \
+         as the tip",
+    );
+    // The left fingertip joint locked: its links are part of the proximal
+    // link, which the list now names.
+    generate_fails(
+        &["robots/two_finger_hand.toml", "--lock", "left_tip_joint=0"],
+        "robots/two_finger_hand.toml: tip: the tree has 2 moving leaf links [\"left_proximal\", \"right_tip\"]: \
+         name one as the tip",
+    );
+    // The left finger locked: only the right one is left, and it is the tip.
+    let (code, _, stderr) = kanegen(&[
+        "generate",
+        "robots/two_finger_hand.toml",
+        "--lock",
+        "left_base=0",
+        "--lock",
+        "left_tip_joint=0",
+        "--functions",
+        "torques",
+    ]);
+    assert_eq!(code, Some(0), "{stderr}");
+    assert!(stderr.contains("(3 moving joints)"), "{stderr}");
+    // Both fingers locked: the palm is the one leaf.
+    let mut args = vec!["generate", "robots/two_finger_hand.toml", "--functions", "forward_kinematics"];
+    for l in ["left_base=0", "right_base=0", "left_tip_joint=0", "right_tip_joint=0"] {
+        args.extend(["--lock", l]);
+    }
+    let (code, _, stderr) = kanegen(&args);
+    assert_eq!(code, Some(0), "{stderr}");
+    assert!(stderr.contains("(1 moving joints)"), "{stderr}");
+}
+
+#[test]
+fn output_paths_that_cannot_be_written_say_why() {
+    let dir = scratch("out");
+    let missing = dir.join("missing/ur10.rs");
+    generate_fails(
+        &["robots/ur10.toml", "--out", missing.to_str().unwrap()],
+        &format!(
+            "{}: the directory `{}` does not exist; create it first or choose another --out",
+            missing.display(),
+            dir.join("missing").display()
+        ),
+    );
+    generate_fails(
+        &["robots/ur10.toml", "--out", dir.to_str().unwrap()],
+        &format!("{}: is a directory; --out takes a file name", dir.display()),
+    );
+    // `paper --out` takes a directory: a file there is refused before any work.
+    let file = dir.join("results.txt");
+    std::fs::write(&file, "keep me").unwrap();
+    for out in [file.clone(), file.join("sub")] {
+        let (code, stdout, stderr) = kanegen(&["paper", "--out", out.to_str().unwrap()]);
+        assert_eq!(code, Some(1), "{stderr}");
+        assert_eq!(
+            stderr,
+            format!(
+                "error: {}: is a file, not a directory; --out takes a directory (created if needed)\n",
+                file.display()
+            )
+        );
+        assert!(stdout.is_empty());
+    }
+    assert_eq!(std::fs::read_to_string(&file).unwrap(), "keep me");
+    assert_eq!(std::fs::read_dir(&dir).unwrap().count(), 1, "nothing else written");
+}
