@@ -69,6 +69,11 @@ fn bad_input_fails_with_location_and_no_output_file() {
         ),
         ("codegen/tests/data/bad/malformed.toml", &[][..], "malformed.toml:11: TOML:"),
         (
+            "codegen/tests/data/bad/truncated.urdf",
+            &[][..],
+            "truncated.urdf:16: XML: Unexpected end of stream: still inside the root element",
+        ),
+        (
             "codegen/tests/data/bad/singular.urdf",
             &[][..],
             "singular.urdf:15: joint `j2`: has nothing massive beyond it",

@@ -350,6 +350,28 @@ fn find_element(source: &str, format: Format, element: &str) -> Option<usize> {
     }
 }
 
+/// The first well-formedness error of an XML document, by `xml-rs`: its
+/// 1-based line and column and the reason; `None` for a well-formed one.
+pub fn xml_error(source: &str) -> Option<(usize, usize, String)> {
+    use xml::common::Position;
+    let reader = xml::reader::EventReader::new_with_config(
+        source.as_bytes(),
+        xml::ParserConfig::new().ignore_comments(true).coalesce_characters(false),
+    );
+    for event in reader {
+        match event {
+            Ok(xml::reader::XmlEvent::EndDocument) => return None,
+            Ok(_) => {}
+            Err(e) => {
+                let p = e.position();
+                let reason = e.msg().to_string();
+                return Some((p.row as usize + 1, p.column as usize + 1, reason));
+            }
+        }
+    }
+    None
+}
+
 /// Parses a URDF document.
 pub fn parse_urdf(source: &str, file: &Path) -> Result<Description, LoadError> {
     let err = |line: Option<usize>, element: String, reason: String| LoadError {
@@ -359,6 +381,11 @@ pub fn parse_urdf(source: &str, file: &Path) -> Result<Description, LoadError> {
         reason,
     };
     let robot = urdf_rs::read_from_string(source).map_err(|e| {
+        // A located XML parser finds where the document is malformed (urdf-rs
+        // does not always say: "No elements found" for a truncated file).
+        if let Some((line, column, reason)) = xml_error(source) {
+            return err(Some(line), "XML".into(), format!("{reason} (column {column})"));
+        }
         let reason = e.to_string();
         // The XML parser reports `Line: N, Column: M`; keep the line.
         let line = reason

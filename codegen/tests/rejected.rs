@@ -70,7 +70,10 @@ fn zero_length_axis() {
 
 #[test]
 fn malformed_files_name_the_line() {
-    rejects("malformed.urdf", Some(5), "XML", "");
+    rejects("malformed.urdf", Some(5), "XML", "Unexpected token inside opening tag: < (column 5)");
+    // Truncated: the end of the file, where the document stops.
+    rejects("truncated.urdf", Some(16), "XML", "Unexpected end of stream: still inside the root element");
+    rejects("not_nested.urdf", Some(13), "XML", "Unexpected closing tag: robot != link (column 8)");
     rejects("malformed.toml", Some(11), "TOML", "");
     rejects("unknown_field.toml", Some(12), "TOML", "unknown field `lenght`");
     rejects("unknown_type.toml", Some(11), "TOML", "unknown joint type `floating`");
