@@ -24,8 +24,96 @@
 //! let generated = Config::new(Robot::ur10()).generate().unwrap();
 //! assert!(generated.code.contains("pub fn torques"));
 //! ```
+//!
+//! # In a build script
+//!
+//! The usual workflow: the robot file sits in your crate, `build.rs`
+//! generates the module into `OUT_DIR` (rewriting it only when it changes,
+//! and telling Cargo to rerun when the robot file changes), and your crate
+//! includes it. In `Cargo.toml`, `kanegen-codegen` is a build-dependency
+//! (the generated code itself depends on nothing of kanegen's):
+//!
+//! ```toml
+//! [build-dependencies]
+//! kanegen-codegen = { path = "../kanegen/codegen" }
+//! ```
+//!
+//! `build.rs` — print a failure with `{}` (Display), which names the file,
+//! the line, the element and the reason, e.g. ``arm.urdf:10: joint `j1`:
+//! floating joints are not supported``; `.unwrap()` or `expect` would
+//! print the error's `Debug` form instead:
+//!
+//! ```no_run
+//! fn main() {
+//!     let result = kanegen_codegen::Config::from_file("arm.urdf")
+//!         .tip("tool0") // needed only when the tree has several moving leaves
+//!         .lock("gripper_joint", 0.0) // a joint turned into a fixed one
+//!         .write_to_out_dir("arm.rs");
+//!     if let Err(e) = result {
+//!         // Cargo shows it as `warning: my-crate@0.1.0: arm.urdf:10: …`.
+//!         println!("cargo:warning={e}");
+//!         std::process::exit(1);
+//!     }
+//! }
+//! ```
+//!
+//! `src/lib.rs`: `mod arm { include!(concat!(env!("OUT_DIR"), "/arm.rs")); }`;
+//! then `arm::torques(&q, &qd, &qdd)`, `arm::DOF`, `arm::JOINT_NAMES`,
+//! `arm::POSITION_LIMITS` and the rest, each documented in the generated
+//! code. [`Config`] also chooses the functions ([`Config::functions`]), the
+//! `f32` module ([`Config::f32`]), how `sin`/`cos` are computed
+//! ([`Config::math`], [`MathBackend`]) and a wrapping module
+//! ([`Config::module`]); [`compile_file`] is the one-call shortcut.
+//!
+//! # The TOML format
+//!
+//! Besides URDF ([`load::parse_urdf`]), kanegen reads its own TOML
+//! ([`load::parse_toml`]): a robot `name`, optional `gravity` (m/s² in the
+//! base frame; default `[0, 0, -9.81]`) and `base` link name (default
+//! `"base"`), and one `[[joint]]` table per joint, in order:
+//!
+//! | key | meaning |
+//! |---|---|
+//! | `name`, `type` | the joint's name; `revolute`, `continuous` (revolute without position limits), `prismatic` or `fixed` |
+//! | `parent` | the parent link's name; default: the previous joint's link (the base for the first joint) |
+//! | `dh = { convention, a, alpha, d, theta }` | D-H parameters, `standard` or `modified` (Craig's); the joint moves about (along) z, and `theta` (`d`) is its offset |
+//! | `origin = { xyz, rpy }`, `axis` | or URDF-style: the joint frame in the parent link's frame (m, rad) and the axis in it (default z) |
+//! | `offset` | added to the joint variable (rad or m) |
+//! | `limits = { position = [lo, hi], velocity, torque }` | optional; rad, rad/s, N·m (m, m/s, N for prismatic joints) |
+//! | `link = { name, mass, com, inertia }` | the child link: name (default: the joint's), kg, centre of mass in the link frame (m), inertia about the centre of mass `[Ixx, Ixy, Ixz, Iyy, Iyz, Izz]` (kg·m²); omitted: a massless frame |
+//!
+//! Angles are numbers (rad) or multiples of π as strings (`"pi/2"`,
+//! `"-3*pi/4"`); unknown keys are errors. A two-joint planar arm, loaded
+//! and generated:
+//!
+//! ```
+//! let toml = r#"
+//! name = "planar2"
+//!
+//! [[joint]]
+//! name = "shoulder"
+//! type = "revolute"
+//! dh = { convention = "standard", a = 0.5, alpha = 0.0, d = 0.0, theta = 0.0 }
+//! limits = { position = ["-pi", "pi"], velocity = 2.0, torque = 50.0 }
+//! link = { mass = 2.0, com = [-0.25, 0.0, 0.0], inertia = [0.001, 0.0, 0.0, 0.04, 0.0, 0.04] }
+//!
+//! [[joint]]
+//! name = "elbow"
+//! type = "revolute"
+//! dh = { convention = "standard", a = 0.4, alpha = 0.0, d = 0.0, theta = 0.0 }
+//! link = { mass = 1.0, com = [-0.2, 0.0, 0.0], inertia = [0.001, 0.0, 0.0, 0.013, 0.0, 0.013] }
+//! "#;
+//! let description = kanegen_codegen::load::parse_toml(toml, "planar2.toml".as_ref()).unwrap();
+//! let generated = kanegen_codegen::Config::from_description(description).generate().unwrap();
+//! assert_eq!(generated.dof, 2);
+//! assert!(generated.code.contains("pub const DOF: usize = 2;"));
+//! // The elbow has no torque limit: an infinite one.
+//! assert!(generated.code.contains("pub const TORQUE_LIMITS: [f64; 2] = [50.0, <f64>::INFINITY];"));
+//! ```
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]
+// The build-script examples are whole `build.rs` files, `fn main` included.
+#![allow(clippy::needless_doctest_main)]
 
 pub mod algo;
 pub mod check;
@@ -59,7 +147,13 @@ pub use trace::Function;
 use std::path::{Path, PathBuf};
 
 /// Why generation failed.
-#[derive(Debug, thiserror::Error)]
+///
+/// Its `Debug` form is its `Display` form (the file, line, element and
+/// reason), so that a build script that calls `.unwrap()` or returns
+/// `Result<(), Error>` from `main` still shows the message rather than a
+/// dump of the fields; [the crate docs](crate#in-a-build-script) show the
+/// recommended pattern.
+#[derive(thiserror::Error)]
 pub enum Error {
     /// The model is invalid.
     #[error(transparent)]
@@ -86,6 +180,12 @@ pub enum Error {
     NoOutDir,
 }
 
+impl std::fmt::Debug for Error {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        std::fmt::Display::fmt(self, f)
+    }
+}
+
 /// The result of a generation: the formatted file and what it costs.
 #[derive(Debug)]
 pub struct Generated {
@@ -109,11 +209,16 @@ enum Source {
 ///
 /// ```no_run
 /// // build.rs
-/// kanegen_codegen::Config::from_file("robots/arm.urdf")
-///     .tip("tool0")
-///     .lock("gripper_finger_joint", 0.0)
-///     .write_to_out_dir("arm.rs")
-///     .unwrap();
+/// fn main() {
+///     let result = kanegen_codegen::Config::from_file("robots/arm.urdf")
+///         .tip("tool0")
+///         .lock("gripper_finger_joint", 0.0)
+///         .write_to_out_dir("arm.rs");
+///     if let Err(e) = result {
+///         println!("cargo:warning={e}"); // `robots/arm.urdf:12: joint `j2`: …`
+///         std::process::exit(1);
+///     }
+/// }
 /// ```
 #[derive(Clone, Debug)]
 pub struct Config {

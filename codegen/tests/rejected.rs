@@ -137,3 +137,15 @@ fn description_errors_are_typed() {
     };
     assert_eq!((element.as_str(), l.field), ("joint `base`", "velocity"));
 }
+
+#[test]
+fn the_debug_form_is_the_message_so_unwrap_in_a_build_script_reads_well() {
+    let err = Config::from_file(bad("floating.urdf")).generate().unwrap_err();
+    assert_eq!(format!("{err:?}"), err.to_string());
+    // What `.unwrap()` in a build script prints.
+    let panic = std::panic::catch_unwind(|| Config::from_file(bad("floating.urdf")).generate().unwrap()).unwrap_err();
+    let msg = panic.downcast_ref::<String>().expect("a formatted panic message");
+    assert!(msg.starts_with("called `Result::unwrap()` on an `Err` value: "), "{msg}");
+    assert!(msg.contains("floating.urdf:10: joint `j1`: floating joints are not supported"), "{msg}");
+    assert!(!msg.contains("LoadError") && !msg.contains("line: Some"), "{msg}");
+}
