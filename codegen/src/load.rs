@@ -5,7 +5,10 @@
 use crate::description::{Description, DescriptionError, JointSpec, Placement};
 use crate::model::{Convention, DhParams, JointKind, Limits, Link};
 use serde::Deserialize;
+
+mod xml_check;
 use std::path::{Path, PathBuf};
+pub use xml_check::xml_error;
 
 /// A description file could not be used.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
@@ -348,28 +351,6 @@ fn find_element(source: &str, format: Format, element: &str) -> Option<usize> {
                 .map(|i| i + 1)
         }
     }
-}
-
-/// The first well-formedness error of an XML document, by `xml-rs`: its
-/// 1-based line and column and the reason; `None` for a well-formed one.
-pub fn xml_error(source: &str) -> Option<(usize, usize, String)> {
-    use xml::common::Position;
-    let reader = xml::reader::EventReader::new_with_config(
-        source.as_bytes(),
-        xml::ParserConfig::new().ignore_comments(true).coalesce_characters(false),
-    );
-    for event in reader {
-        match event {
-            Ok(xml::reader::XmlEvent::EndDocument) => return None,
-            Ok(_) => {}
-            Err(e) => {
-                let p = e.position();
-                let reason = e.msg().to_string();
-                return Some((p.row as usize + 1, p.column as usize + 1, reason));
-            }
-        }
-    }
-    None
 }
 
 /// Parses a URDF document.
