@@ -359,9 +359,9 @@ pub fn run(req: &Request) -> Result<Report, Error> {
     }
     let input = &req.trajectory;
     let out = req.out.clone().unwrap_or_else(|| default_output(input));
-    crate::output::check_file(&out, Some(input))?;
     let arm = arm(req)?;
     let table = csv::read_selected(input, is_trajectory_column)?;
+    crate::output::check_file(&out, Some(input))?;
     let tr = from_table(&table, req.window, arm.dof(), &arm.name)?;
     let samples: Vec<Sample> = (0..tr.t.len()).map(|k| evaluate(&arm, &tr.q[k], &tr.qd[k], &tr.qdd[k])).collect();
     let text = format_output(&tr, &samples);
