@@ -2,7 +2,7 @@
 //! files: torques equal the recursive inverse dynamics, the documented
 //! differentiation is exact for quadratics and O(h²) otherwise, limits are
 //! flagged, and every bad input gets a line-numbered error, a non-zero
-//! exit and no output file.
+//! exit and no output file. The other options: `tests/torques_options.rs`.
 
 use kanegen::codegen::{algo, Config, Robot};
 use kanegen::csv::{self, Table};

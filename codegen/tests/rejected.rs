@@ -70,7 +70,10 @@ fn zero_length_axis() {
 
 #[test]
 fn malformed_files_name_the_line() {
-    rejects("malformed.urdf", Some(5), "XML", "");
+    rejects("malformed.urdf", Some(5), "XML", "Unexpected token inside opening tag: < (column 5)");
+    // Truncated: the end of the file, where the document stops.
+    rejects("truncated.urdf", Some(16), "XML", "Unexpected end of stream: still inside the root element");
+    rejects("not_nested.urdf", Some(13), "XML", "Unexpected closing tag: robot != link (column 8)");
     rejects("malformed.toml", Some(11), "TOML", "");
     rejects("unknown_field.toml", Some(12), "TOML", "unknown field `lenght`");
     rejects("unknown_type.toml", Some(11), "TOML", "unknown joint type `floating`");
@@ -133,4 +136,16 @@ fn description_errors_are_typed() {
         panic!("{err:?}")
     };
     assert_eq!((element.as_str(), l.field), ("joint `base`", "velocity"));
+}
+
+#[test]
+fn the_debug_form_is_the_message_so_unwrap_in_a_build_script_reads_well() {
+    let err = Config::from_file(bad("floating.urdf")).generate().unwrap_err();
+    assert_eq!(format!("{err:?}"), err.to_string());
+    // What `.unwrap()` in a build script prints.
+    let panic = std::panic::catch_unwind(|| Config::from_file(bad("floating.urdf")).generate().unwrap()).unwrap_err();
+    let msg = panic.downcast_ref::<String>().expect("a formatted panic message");
+    assert!(msg.starts_with("called `Result::unwrap()` on an `Err` value: "), "{msg}");
+    assert!(msg.contains("floating.urdf:10: joint `j1`: floating joints are not supported"), "{msg}");
+    assert!(!msg.contains("LoadError") && !msg.contains("line: Some"), "{msg}");
 }
