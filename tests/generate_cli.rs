@@ -146,14 +146,14 @@ fn a_function_named_twice_is_generated_once_and_the_module_compiles() {
     let err = String::from_utf8(o.stderr).unwrap();
     assert!(o.status.success(), "{err}");
     let code = std::fs::read_to_string(&file).unwrap();
-    // Once in f64 and once in the f32 module; the summary lists it once.
-    assert_eq!(code.matches("pub fn torques(").count(), 2);
-    assert_eq!(code.matches("pub fn gravity(").count(), 2);
+    // Once each in f64, in the f32 module and in the x4 batch; the summary lists it once.
+    assert_eq!(code.matches("pub fn torques(").count(), 3);
+    assert_eq!(code.matches("pub fn gravity(").count(), 3);
     assert_eq!(err.lines().filter(|l| l.trim_start().starts_with("torques ")).count(), 1, "{err}");
     // Type-check the module as a crate (E0428 would be a duplicate definition).
     let rustc = std::env::var("RUSTC").unwrap_or_else(|_| "rustc".into());
     let check = Command::new(rustc)
-        .args(["--edition", "2021", "--crate-type", "lib", "--emit=metadata", "--cfg", "feature=\"std\""])
+        .args(["--edition", "2021", "--crate-type", "lib", "--emit=metadata"])
         .arg("--out-dir")
         .arg(&dir)
         .arg(&file)
