@@ -21,11 +21,21 @@ fn snapshot_matches_fresh_generation() {
     );
 }
 
+/// Every identifier, except the `for` of an `impl Trait for Type` header
+/// (the x4 lanes' arithmetic), which is not a loop.
 fn idents(tokens: TokenStream, out: &mut Vec<String>) {
+    let mut impl_header = false;
     for t in tokens {
         match t {
-            TokenTree::Ident(i) => out.push(i.to_string()),
-            TokenTree::Group(g) => idents(g.stream(), out),
+            TokenTree::Ident(i) if impl_header && i == "for" => {}
+            TokenTree::Ident(i) => {
+                impl_header |= i == "impl";
+                out.push(i.to_string());
+            }
+            TokenTree::Group(g) => {
+                impl_header &= g.delimiter() != proc_macro2::Delimiter::Brace;
+                idents(g.stream(), out);
+            }
             _ => {}
         }
     }
@@ -34,13 +44,6 @@ fn idents(tokens: TokenStream, out: &mut Vec<String>) {
 #[test]
 fn generated_code_has_no_branches_or_loops() {
     let code = Config::new(Robot::ur10()).generate().unwrap().code;
-    // `impl Trait for Type` headers (the x4 lanes' arithmetic) are not loops.
-    let code: String = code
-        .lines()
-        .map(|l| if l.trim_start().starts_with("impl ") { "impl X {" } else { l })
-        .collect::<Vec<_>>()
-        .join("\n");
-    assert!(code.contains("impl X {"), "the x4 module's operator impls are gone: update this test");
     let tokens: TokenStream = code.parse().unwrap();
     let mut words = Vec::new();
     idents(tokens, &mut words);

@@ -113,11 +113,21 @@ fn trees_are_numbered_depth_first() {
     assert!(j.iter().any(|row| row[1] != 0.0));
 }
 
+/// Every identifier, except the `for` of an `impl Trait for Type` header
+/// (the x4 lanes' arithmetic), which is not a loop.
 fn idents(tokens: proc_macro2::TokenStream, out: &mut Vec<String>) {
+    let mut impl_header = false;
     for t in tokens {
         match t {
-            proc_macro2::TokenTree::Ident(i) => out.push(i.to_string()),
-            proc_macro2::TokenTree::Group(g) => idents(g.stream(), out),
+            proc_macro2::TokenTree::Ident(i) if impl_header && i == "for" => {}
+            proc_macro2::TokenTree::Ident(i) => {
+                impl_header |= i == "impl";
+                out.push(i.to_string());
+            }
+            proc_macro2::TokenTree::Group(g) => {
+                impl_header &= g.delimiter() != proc_macro2::Delimiter::Brace;
+                idents(g.stream(), out);
+            }
             _ => {}
         }
     }

@@ -1,8 +1,9 @@
-//! The whole integration: one call in the build script.
+// build.rs — kanegen-codegen is the only (build-)dependency; the generated code needs nothing
 fn main() {
-    // `tip` may be omitted: the arm has a single moving leaf (tool0).
-    if let Err(e) = kanegen_codegen::Config::from_file("arm.urdf").write_to_out_dir("arm.rs") {
-        println!("cargo:warning={e}");
+    let result = kanegen_codegen::Config::from_file("arm.urdf") // or a .toml; .tip(LINK), .lock(JOINT, VALUE)
+        .write_to_out_dir("arm.rs"); // writes only when the contents change; prints cargo:rerun-if-changed
+    if let Err(e) = result {
+        println!("cargo:warning={e}"); // Display: file, line, element and reason
         std::process::exit(1);
     }
 }

@@ -17,8 +17,10 @@
 //   all_terms            644 mul, 480 add, 14 neg, 0 div, 0 sqrt, 6 sin_cos
 
 /// Number of moving joints: the length of every joint vector.
+#[allow(dead_code)]
 pub const DOF: usize = 6;
 /// The joint names, in the order of every joint vector.
+#[allow(dead_code)]
 pub const JOINT_NAMES: [&str; 6] = [
     "base",
     "shoulder",
@@ -28,7 +30,7 @@ pub const JOINT_NAMES: [&str; 6] = [
     "wrist3",
 ];
 /// Position limits `[lower, upper]` (rad; m for prismatic joints); infinite where none is given.
-#[allow(clippy::approx_constant)]
+#[allow(clippy::approx_constant, dead_code)]
 pub const POSITION_LIMITS: [[f64; 2]; 6] = [
     [-6.283185307179586, 6.283185307179586],
     [-6.283185307179586, 6.283185307179586],
@@ -38,7 +40,7 @@ pub const POSITION_LIMITS: [[f64; 2]; 6] = [
     [-6.283185307179586, 6.283185307179586],
 ];
 /// Velocity limits, max |q̇| (rad/s; m/s); infinite where none is given.
-#[allow(clippy::approx_constant)]
+#[allow(clippy::approx_constant, dead_code)]
 pub const VELOCITY_LIMITS: [f64; 6] = [
     2.094,
     2.094,
@@ -48,7 +50,7 @@ pub const VELOCITY_LIMITS: [f64; 6] = [
     3.141592653589793,
 ];
 /// Torque limits, max |τ| (N·m; N); infinite where none is given.
-#[allow(clippy::approx_constant)]
+#[allow(clippy::approx_constant, dead_code)]
 pub const TORQUE_LIMITS: [f64; 6] = [330.0, 330.0, 150.0, 56.0, 56.0, 56.0];
 /// `(sin x, cos x)` of an angle `x` (rad), as this module's functions compute them:
 /// kanegen's branch-free Cody–Waite reduction and polynomial, max abs error 1.1e-16 for |x| ≤ 1e5 (measured against `std` at 10⁷ points); NaN for NaN or ±∞.
@@ -57,7 +59,8 @@ pub const TORQUE_LIMITS: [f64; 6] = [330.0, 330.0, 150.0, 56.0, 56.0, 56.0];
 #[allow(
     clippy::excessive_precision,
     clippy::unreadable_literal,
-    clippy::approx_constant
+    clippy::approx_constant,
+    dead_code
 )]
 pub fn sin_cos(x: f64) -> (f64, f64) {
     let t = x * 0.6366197723675814 + 6755399441055744.0;
@@ -105,6 +108,7 @@ pub fn sin_cos(x: f64) -> (f64, f64) {
 }
 /// What `all_terms` returns: each field as the function of that name returns it.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[allow(dead_code)]
 pub struct AllTerms {
     /// As `forward_kinematics` returns it.
     pub forward_kinematics: [[f64; 4]; 4],
@@ -132,7 +136,8 @@ pub struct AllTerms {
     clippy::many_single_char_names,
     clippy::neg_multiply,
     clippy::suboptimal_flops,
-    unused_variables
+    unused_variables,
+    dead_code
 )]
 pub fn forward_kinematics(q: &[f64; 6]) -> [[f64; 4]; 4] {
     let (s1, c1) = sin_cos(q[0]);
@@ -198,7 +203,8 @@ pub fn forward_kinematics(q: &[f64; 6]) -> [[f64; 4]; 4] {
     clippy::many_single_char_names,
     clippy::neg_multiply,
     clippy::suboptimal_flops,
-    unused_variables
+    unused_variables,
+    dead_code
 )]
 pub fn jacobian(q: &[f64; 6]) -> [[f64; 6]; 6] {
     let (s1, c1) = sin_cos(q[0]);
@@ -270,7 +276,8 @@ pub fn jacobian(q: &[f64; 6]) -> [[f64; 6]; 6] {
     clippy::many_single_char_names,
     clippy::neg_multiply,
     clippy::suboptimal_flops,
-    unused_variables
+    unused_variables,
+    dead_code
 )]
 pub fn torques(q: &[f64; 6], qd: &[f64; 6], qdd: &[f64; 6]) -> [f64; 6] {
     let (s2, c2) = sin_cos(q[1]);
@@ -448,7 +455,8 @@ pub fn torques(q: &[f64; 6], qd: &[f64; 6], qdd: &[f64; 6]) -> [f64; 6] {
     clippy::many_single_char_names,
     clippy::neg_multiply,
     clippy::suboptimal_flops,
-    unused_variables
+    unused_variables,
+    dead_code
 )]
 pub fn gravity(q: &[f64; 6]) -> [f64; 6] {
     let (s2, c2) = sin_cos(q[1]);
@@ -513,7 +521,8 @@ pub fn gravity(q: &[f64; 6]) -> [f64; 6] {
     clippy::many_single_char_names,
     clippy::neg_multiply,
     clippy::suboptimal_flops,
-    unused_variables
+    unused_variables,
+    dead_code
 )]
 pub fn mass_matrix(q: &[f64; 6]) -> [[f64; 6]; 6] {
     let (s2, c2) = sin_cos(q[1]);
@@ -637,7 +646,8 @@ pub fn mass_matrix(q: &[f64; 6]) -> [[f64; 6]; 6] {
     clippy::many_single_char_names,
     clippy::neg_multiply,
     clippy::suboptimal_flops,
-    unused_variables
+    unused_variables,
+    dead_code
 )]
 pub fn bias(q: &[f64; 6], qd: &[f64; 6]) -> [f64; 6] {
     let (s2, c2) = sin_cos(q[1]);
@@ -807,7 +817,8 @@ pub fn bias(q: &[f64; 6], qd: &[f64; 6]) -> [f64; 6] {
     clippy::many_single_char_names,
     clippy::neg_multiply,
     clippy::suboptimal_flops,
-    unused_variables
+    unused_variables,
+    dead_code
 )]
 pub fn forward_dynamics(q: &[f64; 6], qd: &[f64; 6], tau: &[f64; 6]) -> [f64; 6] {
     let (s2, c2) = sin_cos(q[1]);
@@ -1107,7 +1118,8 @@ pub fn forward_dynamics(q: &[f64; 6], qd: &[f64; 6], tau: &[f64; 6]) -> [f64; 6]
     clippy::many_single_char_names,
     clippy::neg_multiply,
     clippy::suboptimal_flops,
-    unused_variables
+    unused_variables,
+    dead_code
 )]
 #[allow(clippy::type_complexity)]
 pub fn torques_derivatives(
@@ -2166,7 +2178,8 @@ pub fn torques_derivatives(
     clippy::many_single_char_names,
     clippy::neg_multiply,
     clippy::suboptimal_flops,
-    unused_variables
+    unused_variables,
+    dead_code
 )]
 #[allow(clippy::type_complexity)]
 pub fn forward_dynamics_derivatives(
@@ -3661,7 +3674,8 @@ pub fn forward_dynamics_derivatives(
     clippy::many_single_char_names,
     clippy::neg_multiply,
     clippy::suboptimal_flops,
-    unused_variables
+    unused_variables,
+    dead_code
 )]
 pub fn mass_matrix_inverse(q: &[f64; 6]) -> [[f64; 6]; 6] {
     let (s2, c2) = sin_cos(q[1]);
@@ -3842,7 +3856,8 @@ pub fn mass_matrix_inverse(q: &[f64; 6]) -> [[f64; 6]; 6] {
     clippy::many_single_char_names,
     clippy::neg_multiply,
     clippy::suboptimal_flops,
-    unused_variables
+    unused_variables,
+    dead_code
 )]
 pub fn coriolis_matrix(q: &[f64; 6], qd: &[f64; 6]) -> [[f64; 6]; 6] {
     let (s2, c2) = sin_cos(q[1]);
@@ -4222,7 +4237,8 @@ pub fn coriolis_matrix(q: &[f64; 6], qd: &[f64; 6]) -> [[f64; 6]; 6] {
     clippy::many_single_char_names,
     clippy::neg_multiply,
     clippy::suboptimal_flops,
-    unused_variables
+    unused_variables,
+    dead_code
 )]
 pub fn jacobian_dot(q: &[f64; 6], qd: &[f64; 6]) -> [[f64; 6]; 6] {
     let (s1, c1) = sin_cos(q[0]);
@@ -4354,7 +4370,8 @@ pub fn jacobian_dot(q: &[f64; 6], qd: &[f64; 6]) -> [[f64; 6]; 6] {
     clippy::many_single_char_names,
     clippy::neg_multiply,
     clippy::suboptimal_flops,
-    unused_variables
+    unused_variables,
+    dead_code
 )]
 pub fn jacobian_dot_qd(q: &[f64; 6], qd: &[f64; 6]) -> [f64; 6] {
     let (s1, c1) = sin_cos(q[0]);
@@ -4455,7 +4472,8 @@ pub fn jacobian_dot_qd(q: &[f64; 6], qd: &[f64; 6]) -> [f64; 6] {
     clippy::many_single_char_names,
     clippy::neg_multiply,
     clippy::suboptimal_flops,
-    unused_variables
+    unused_variables,
+    dead_code
 )]
 pub fn all_terms(q: &[f64; 6], qd: &[f64; 6]) -> AllTerms {
     let (s1, c1) = sin_cos(q[0]);
@@ -4870,6 +4888,7 @@ pub fn all_terms(q: &[f64; 6], qd: &[f64; 6]) -> AllTerms {
 /// The batch functions: four states at once, for sampling-based MPC,
 /// trajectory checks and data generation. Each lane equals the
 /// scalar function bit for bit.
+#[allow(dead_code)]
 pub mod x4 {
     /// Four `f64` lanes with lane-wise arithmetic.
     #[derive(Clone, Copy)]
@@ -5012,7 +5031,8 @@ pub mod x4 {
         clippy::suboptimal_flops,
         clippy::double_parens,
         unused_parens,
-        unused_variables
+        unused_variables,
+        dead_code
     )]
     pub fn forward_kinematics(q: &[[f64; 4]; 6]) -> [[[f64; 4]; 4]; 4] {
         let q = a_lanes(q);
@@ -5081,7 +5101,8 @@ pub mod x4 {
         clippy::suboptimal_flops,
         clippy::double_parens,
         unused_parens,
-        unused_variables
+        unused_variables,
+        dead_code
     )]
     pub fn jacobian(q: &[[f64; 4]; 6]) -> [[[f64; 4]; 6]; 6] {
         let q = a_lanes(q);
@@ -5168,7 +5189,8 @@ pub mod x4 {
         clippy::suboptimal_flops,
         clippy::double_parens,
         unused_parens,
-        unused_variables
+        unused_variables,
+        dead_code
     )]
     pub fn torques(
         q: &[[f64; 4]; 6],
@@ -5360,7 +5382,8 @@ pub mod x4 {
         clippy::suboptimal_flops,
         clippy::double_parens,
         unused_parens,
-        unused_variables
+        unused_variables,
+        dead_code
     )]
     pub fn gravity(q: &[[f64; 4]; 6]) -> [[f64; 4]; 6] {
         let q = a_lanes(q);
@@ -5428,7 +5451,8 @@ pub mod x4 {
         clippy::suboptimal_flops,
         clippy::double_parens,
         unused_parens,
-        unused_variables
+        unused_variables,
+        dead_code
     )]
     pub fn mass_matrix(q: &[[f64; 4]; 6]) -> [[[f64; 4]; 6]; 6] {
         let q = a_lanes(q);
@@ -5557,7 +5581,8 @@ pub mod x4 {
         clippy::suboptimal_flops,
         clippy::double_parens,
         unused_parens,
-        unused_variables
+        unused_variables,
+        dead_code
     )]
     pub fn bias(q: &[[f64; 4]; 6], qd: &[[f64; 4]; 6]) -> [[f64; 4]; 6] {
         let q = a_lanes(q);
@@ -5733,7 +5758,8 @@ pub mod x4 {
         clippy::suboptimal_flops,
         clippy::double_parens,
         unused_parens,
-        unused_variables
+        unused_variables,
+        dead_code
     )]
     pub fn forward_dynamics(
         q: &[[f64; 4]; 6],
@@ -6035,6 +6061,7 @@ pub mod x4 {
 }
 /// The same functions in single precision, for microcontrollers
 /// with a single-precision FPU.
+#[allow(dead_code)]
 pub mod f32 {
     /// `(sin x, cos x)` of an angle `x` (rad), as this module's functions compute them:
     /// kanegen's branch-free Cody–Waite reduction and polynomial, max abs error 7.8e-8 for |x| ≤ 1e4 (measured against the exact sine at 10⁷ points); NaN for NaN or ±∞.
@@ -6043,7 +6070,8 @@ pub mod f32 {
     #[allow(
         clippy::excessive_precision,
         clippy::unreadable_literal,
-        clippy::approx_constant
+        clippy::approx_constant,
+        dead_code
     )]
     pub fn sin_cos(x: f32) -> (f32, f32) {
         let t = x * 0.63661975 + 12582912.0;
@@ -6068,6 +6096,7 @@ pub mod f32 {
     }
     /// What `all_terms` returns: each field as the function of that name returns it.
     #[derive(Clone, Copy, Debug, PartialEq)]
+    #[allow(dead_code)]
     pub struct AllTerms {
         /// As `forward_kinematics` returns it.
         pub forward_kinematics: [[f32; 4]; 4],
@@ -6095,7 +6124,8 @@ pub mod f32 {
         clippy::many_single_char_names,
         clippy::neg_multiply,
         clippy::suboptimal_flops,
-        unused_variables
+        unused_variables,
+        dead_code
     )]
     pub fn forward_kinematics(q: &[f32; 6]) -> [[f32; 4]; 4] {
         let (s1, c1) = sin_cos(q[0]);
@@ -6161,7 +6191,8 @@ pub mod f32 {
         clippy::many_single_char_names,
         clippy::neg_multiply,
         clippy::suboptimal_flops,
-        unused_variables
+        unused_variables,
+        dead_code
     )]
     pub fn jacobian(q: &[f32; 6]) -> [[f32; 6]; 6] {
         let (s1, c1) = sin_cos(q[0]);
@@ -6233,7 +6264,8 @@ pub mod f32 {
         clippy::many_single_char_names,
         clippy::neg_multiply,
         clippy::suboptimal_flops,
-        unused_variables
+        unused_variables,
+        dead_code
     )]
     pub fn torques(q: &[f32; 6], qd: &[f32; 6], qdd: &[f32; 6]) -> [f32; 6] {
         let (s2, c2) = sin_cos(q[1]);
@@ -6412,7 +6444,8 @@ pub mod f32 {
         clippy::many_single_char_names,
         clippy::neg_multiply,
         clippy::suboptimal_flops,
-        unused_variables
+        unused_variables,
+        dead_code
     )]
     pub fn gravity(q: &[f32; 6]) -> [f32; 6] {
         let (s2, c2) = sin_cos(q[1]);
@@ -6477,7 +6510,8 @@ pub mod f32 {
         clippy::many_single_char_names,
         clippy::neg_multiply,
         clippy::suboptimal_flops,
-        unused_variables
+        unused_variables,
+        dead_code
     )]
     pub fn mass_matrix(q: &[f32; 6]) -> [[f32; 6]; 6] {
         let (s2, c2) = sin_cos(q[1]);
@@ -6598,7 +6632,8 @@ pub mod f32 {
         clippy::many_single_char_names,
         clippy::neg_multiply,
         clippy::suboptimal_flops,
-        unused_variables
+        unused_variables,
+        dead_code
     )]
     pub fn bias(q: &[f32; 6], qd: &[f32; 6]) -> [f32; 6] {
         let (s2, c2) = sin_cos(q[1]);
@@ -6766,7 +6801,8 @@ pub mod f32 {
         clippy::many_single_char_names,
         clippy::neg_multiply,
         clippy::suboptimal_flops,
-        unused_variables
+        unused_variables,
+        dead_code
     )]
     pub fn forward_dynamics(q: &[f32; 6], qd: &[f32; 6], tau: &[f32; 6]) -> [f32; 6] {
         let (s2, c2) = sin_cos(q[1]);
@@ -7060,7 +7096,8 @@ pub mod f32 {
         clippy::many_single_char_names,
         clippy::neg_multiply,
         clippy::suboptimal_flops,
-        unused_variables
+        unused_variables,
+        dead_code
     )]
     #[allow(clippy::type_complexity)]
     pub fn torques_derivatives(
@@ -8133,7 +8170,8 @@ pub mod f32 {
         clippy::many_single_char_names,
         clippy::neg_multiply,
         clippy::suboptimal_flops,
-        unused_variables
+        unused_variables,
+        dead_code
     )]
     #[allow(clippy::type_complexity)]
     pub fn forward_dynamics_derivatives(
@@ -9637,7 +9675,8 @@ pub mod f32 {
         clippy::many_single_char_names,
         clippy::neg_multiply,
         clippy::suboptimal_flops,
-        unused_variables
+        unused_variables,
+        dead_code
     )]
     pub fn mass_matrix_inverse(q: &[f32; 6]) -> [[f32; 6]; 6] {
         let (s2, c2) = sin_cos(q[1]);
@@ -9816,7 +9855,8 @@ pub mod f32 {
         clippy::many_single_char_names,
         clippy::neg_multiply,
         clippy::suboptimal_flops,
-        unused_variables
+        unused_variables,
+        dead_code
     )]
     pub fn coriolis_matrix(q: &[f32; 6], qd: &[f32; 6]) -> [[f32; 6]; 6] {
         let (s2, c2) = sin_cos(q[1]);
@@ -10196,7 +10236,8 @@ pub mod f32 {
         clippy::many_single_char_names,
         clippy::neg_multiply,
         clippy::suboptimal_flops,
-        unused_variables
+        unused_variables,
+        dead_code
     )]
     pub fn jacobian_dot(q: &[f32; 6], qd: &[f32; 6]) -> [[f32; 6]; 6] {
         let (s1, c1) = sin_cos(q[0]);
@@ -10328,7 +10369,8 @@ pub mod f32 {
         clippy::many_single_char_names,
         clippy::neg_multiply,
         clippy::suboptimal_flops,
-        unused_variables
+        unused_variables,
+        dead_code
     )]
     pub fn jacobian_dot_qd(q: &[f32; 6], qd: &[f32; 6]) -> [f32; 6] {
         let (s1, c1) = sin_cos(q[0]);
@@ -10430,7 +10472,8 @@ pub mod f32 {
         clippy::many_single_char_names,
         clippy::neg_multiply,
         clippy::suboptimal_flops,
-        unused_variables
+        unused_variables,
+        dead_code
     )]
     pub fn all_terms(q: &[f32; 6], qd: &[f32; 6]) -> AllTerms {
         let (s1, c1) = sin_cos(q[0]);

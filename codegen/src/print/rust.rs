@@ -227,7 +227,8 @@ pub fn function(schedule: &Schedule, prec: Precision) -> TokenStream {
             clippy::many_single_char_names,
             clippy::neg_multiply,
             clippy::suboptimal_flops,
-            unused_variables
+            unused_variables,
+            dead_code
         )]
         #tuple_allow
         pub fn #name(#(#params),*) -> #ret_ty {
@@ -293,6 +294,7 @@ fn structs(schedules: &[Schedule], prec: Precision) -> TokenStream {
             out.extend(quote! {
                 #[doc = #doc]
                 #[derive(Clone, Copy, Debug, PartialEq)]
+                #[allow(dead_code)]
                 pub struct #ident { #(#fields),* }
             });
         }
@@ -313,17 +315,19 @@ pub fn constants(joints: &[JointConstants]) -> TokenStream {
     let tor = joints.iter().map(|j| lit(j.torque));
     quote! {
         /// Number of moving joints: the length of every joint vector.
+        #[allow(dead_code)]
         pub const DOF: usize = #n;
         /// The joint names, in the order of every joint vector.
+        #[allow(dead_code)]
         pub const JOINT_NAMES: [&str; #n] = [#(#names),*];
         /// Position limits `[lower, upper]` (rad; m for prismatic joints); infinite where none is given.
-        #[allow(clippy::approx_constant)]
+        #[allow(clippy::approx_constant, dead_code)]
         pub const POSITION_LIMITS: [[f64; 2]; #n] = [#(#pos),*];
         /// Velocity limits, max |q̇| (rad/s; m/s); infinite where none is given.
-        #[allow(clippy::approx_constant)]
+        #[allow(clippy::approx_constant, dead_code)]
         pub const VELOCITY_LIMITS: [f64; #n] = [#(#vel),*];
         /// Torque limits, max |τ| (N·m; N); infinite where none is given.
-        #[allow(clippy::approx_constant)]
+        #[allow(clippy::approx_constant, dead_code)]
         pub const TORQUE_LIMITS: [f64; #n] = [#(#tor),*];
     }
 }
@@ -369,6 +373,7 @@ pub fn module(
         tokens.extend(quote! {
             /// The same functions in single precision, for microcontrollers
             /// with a single-precision FPU.
+            #[allow(dead_code)]
             pub mod f32 {
                 #items
             }

@@ -130,7 +130,8 @@ fn function(schedule: &Schedule) -> TokenStream {
             clippy::suboptimal_flops,
             clippy::double_parens,
             unused_parens,
-            unused_variables
+            unused_variables,
+            dead_code
         )]
         pub fn #name(#(#params),*) -> #ret_ty {
             #(#lanes)*
@@ -154,6 +155,7 @@ pub fn module(schedules: &[Schedule]) -> TokenStream {
         /// The batch functions: four states at once, for sampling-based MPC,
         /// trajectory checks and data generation. Each lane equals the
         /// scalar function bit for bit.
+        #[allow(dead_code)]
         pub mod x4 {
             #ty
             /// A joint vector's lanes as [`Lanes`].

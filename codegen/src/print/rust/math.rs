@@ -97,7 +97,7 @@ pub fn helpers(needs: Needs, prec: Precision, math: &MathBackend) -> TokenStream
             #[doc = #doc]
             #[must_use]
             #[inline(always)]
-            #[allow(clippy::excessive_precision, clippy::unreadable_literal, clippy::approx_constant)]
+            #[allow(clippy::excessive_precision, clippy::unreadable_literal, clippy::approx_constant, dead_code)]
             pub fn sin_cos(x: #ty) -> (#ty, #ty) { #body }
         });
     }
