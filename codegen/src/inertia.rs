@@ -169,6 +169,26 @@ impl<S: Scalar> SpatialInertia<S> {
         SpatialInertia { first_moment: rh.add(&p.scale(&self.mass)), inertia, mass: self.mass.clone() }
     }
 
+    /// The body's inertial wrench about its origin from the *origin's*
+    /// motion, by Newton's and Euler's equations in the first moments
+    /// (Khalil & Dombre, *Modeling, Identification and Control of Robots*,
+    /// §9.3, eqs. 9.87–9.88): for angular velocity `ω`, angular acceleration
+    /// `ω̇` and classical acceleration of the origin `v̇` (m/s², gravity
+    /// included),
+    ///
+    /// - `f = m v̇ + ω̇ × h + ω × (ω × h)` (N),
+    /// - `n = I_o ω̇ + ω × (I_o ω) + h × v̇` (N·m, about the origin).
+    ///
+    /// It equals `f = m v̇_c`, `n = I_c ω̇ + ω × (I_c ω) + c × f` (the
+    /// centre-of-mass form of [`Link::newton_euler`]) without computing the
+    /// centre of mass's acceleration. Returns `(n, f)`.
+    pub fn inertial_wrench(&self, w: &Vec3<S>, wd: &Vec3<S>, vd: &Vec3<S>) -> (Vec3<S>, Vec3<S>) {
+        let h = &self.first_moment;
+        let f = vd.scale(&self.mass).add(&wd.cross(h)).add(&w.cross(&w.cross(h)));
+        let n = self.inertia.mul_vec(wd).add(&w.cross(&self.inertia.mul_vec(w))).add(&h.cross(vd));
+        (n, f)
+    }
+
     /// The inertia of two bodies about one origin: every part adds.
     pub fn add(&self, o: &SpatialInertia<S>) -> SpatialInertia<S> {
         SpatialInertia {

@@ -18,7 +18,9 @@
 //! generated functions take fixed-size arrays, so they cannot.)
 
 mod derivatives;
+mod regroup;
 pub use derivatives::*;
+pub use regroup::{grouped_inertias, unmoved_part};
 
 use crate::inertia::SpatialInertia;
 pub use crate::math::Pose;
@@ -161,6 +163,15 @@ pub fn local_transforms<S: Scalar>(mb: &MultiBody, q: &[S]) -> Vec<Pose<S>> {
     mb.bodies.iter().zip(q).map(|(b, q)| joint_transform(b, q)).collect()
 }
 
+/// A constant inertia as one of any scalar.
+fn constant_inertia<S: Scalar>(i: &SpatialInertia<f64>) -> SpatialInertia<S> {
+    SpatialInertia {
+        mass: S::from_f64(i.mass),
+        first_moment: Vec3::constant(i.first_moment.0),
+        inertia: Sym3::constant(i.inertia.0),
+    }
+}
+
 fn minus_gravity<S: Scalar>(mb: &MultiBody) -> Vec3<S> {
     Vec3::constant(mb.gravity.map(|g| -g))
 }
@@ -169,7 +180,10 @@ fn minus_gravity<S: Scalar>(mb: &MultiBody) -> Vec3<S> {
 /// Featherstone's RNEA, spatial_v2's `ID.m`): the forward pass, each body's
 /// inertial wrench, then one backward pass
 ///
-/// - `f_i = m_i v̇_ci`, `n_i = I_i ω̇_i + ω_i × (I_i ω_i) + c_i × f_i` ([`crate::Link::newton_euler`], about the body origin)
+/// - `f_i = m_i v̇_i + ω̇_i × h_i + ω_i × (ω_i × h_i)`, `n_i = I_oi ω̇_i + ω_i × (I_oi ω_i) + h_i × v̇_i`
+///   about the body origin, with the first moment `h_i = m_i c_i` and the
+///   inertia about the origin `I_oi` (Khalil's form,
+///   [`SpatialInertia::inertial_wrench`]: no centre-of-mass acceleration)
 /// - `τ_i = S_iᵀ (n_i, f_i)`
 /// - `(n_p, f_p) += X_i* (n_i, f_i)`: `f_p += R_i f_i`, `n_p += R_i n_i + p_i × R_i f_i`.
 ///
@@ -177,14 +191,10 @@ fn minus_gravity<S: Scalar>(mb: &MultiBody) -> Vec3<S> {
 pub fn rnea<S: Scalar>(mb: &MultiBody, q: &[S], qd: &[S], qdd: &[S]) -> Vec<S> {
     let x = local_transforms(mb, q);
     let motion = forward_pass(mb, &x, qd, qdd, minus_gravity(mb));
-    let mut wrench: Vec<(Vec3<S>, Vec3<S>)> = mb
-        .bodies
+    let mut wrench: Vec<(Vec3<S>, Vec3<S>)> = grouped_inertias(mb)
         .iter()
         .zip(&motion)
-        .map(|(b, m)| {
-            let (f, n) = b.link.newton_euler(&m.w, &m.wd, &m.vcd);
-            (n.add(&Vec3::constant(b.link.com).cross(&f)), f)
-        })
+        .map(|(inertia, m)| constant_inertia(inertia).inertial_wrench(&m.w, &m.wd, &m.vd))
         .collect();
     let mut tau = vec![S::zero(); mb.dof()];
     for i in (0..mb.dof()).rev() {
@@ -244,7 +254,7 @@ pub fn bias<S: Scalar>(mb: &MultiBody, q: &[S], qd: &[S]) -> Vec<S> {
 pub fn mass_matrix<S: Scalar>(mb: &MultiBody, q: &[S]) -> Vec<Vec<S>> {
     let n = mb.dof();
     let x = local_transforms(mb, q);
-    let mut composite: Vec<SpatialInertia<S>> = mb.bodies.iter().map(|b| b.link.spatial_inertia()).collect();
+    let mut composite: Vec<SpatialInertia<S>> = grouped_inertias(mb).iter().map(constant_inertia).collect();
     for i in (0..n).rev() {
         if let Some(p) = mb.bodies[i].parent {
             let moved = composite[i].to_parent(&x[i]);
