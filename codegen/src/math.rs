@@ -158,18 +158,20 @@ impl<S: Scalar> Sym3<S> {
     /// `m (|p|² E − p pᵀ) + 2 (p·h) E − (p hᵀ + h pᵀ)`: the change of a body's
     /// rotational inertia about a point when that point moves by `−p`
     /// (`h` is the first moment of mass about the old point, `m` the mass).
+    ///
+    /// Entry by entry, so that nothing is added only to be taken away again:
+    /// `S_ii = Σ_{k≠i} (m p_k² + 2 p_k h_k)` and
+    /// `S_ij = −(m p_i p_j + p_i h_j + h_i p_j)` for `i ≠ j`.
     pub fn shift(m: &S, p: &Vec3<S>, h: &Vec3<S>) -> Self {
-        let pp = p.dot(p);
-        let ph = p.dot(h);
-        let diag = m.clone() * pp + S::from_f64(2.0) * ph;
+        let (p, h) = (&p.0, &h.0);
         let e = |i: usize, j: usize| {
-            let off = m.clone() * p.0[i].clone() * p.0[j].clone()
-                + p.0[i].clone() * h.0[j].clone()
-                + h.0[i].clone() * p.0[j].clone();
             if i == j {
-                diag.clone() - off
+                let term =
+                    |k: usize| m.clone() * p[k].clone() * p[k].clone() + S::from_f64(2.0) * p[k].clone() * h[k].clone();
+                let (a, b) = ((i + 1) % 3, (i + 2) % 3);
+                term(a.min(b)) + term(a.max(b))
             } else {
-                -off
+                -(m.clone() * p[i].clone() * p[j].clone() + p[i].clone() * h[j].clone() + h[i].clone() * p[j].clone())
             }
         };
         Sym3([e(0, 0), e(0, 1), e(0, 2), e(1, 1), e(1, 2), e(2, 2)])

@@ -133,8 +133,21 @@ proptest! {
             let tol = if f.inverts_mass_matrix() { 1e-8 } else { 1e-11 };
             prop_assert!(rel_err(&got, &want) < tol, "{}: {:e}", f.name(), rel_err(&got, &want));
         }
-        // Kane = Newton–Euler on every random robot too.
+        // Kane (centre-of-mass form, the links' own inertias) = Newton–Euler
+        // (first moments, grouped inertias) on every random robot too.
         prop_assert!(rel_err(&algo::kane(&mb, &q, &qd, &qdd), &algo::rnea(&mb, &q, &qd, &qdd)) < 1e-11);
+        // body_poses (runs of parallel joints multiplied first) = the plain
+        // product ⁰T_i = ⁰T_parent · X_i, left to right.
+        let mut plain: Vec<algo::Pose<f64>> = Vec::new();
+        for (i, b) in mb.bodies.iter().enumerate() {
+            let x = algo::joint_transform(b, &q[i]);
+            let pose = b.parent.map_or(x.clone(), |p| plain[p].then(&x));
+            plain.push(pose);
+        }
+        for (got, want) in algo::body_poses(&mb, &q).iter().zip(&plain) {
+            let flat = |p: &algo::Pose<f64>| p.to_rows().concat();
+            prop_assert!(rel_err(&flat(got), &flat(want)) < 1e-13, "body_poses: {:e}", rel_err(&flat(got), &flat(want)));
+        }
     }
 
     #[test]

@@ -31,24 +31,59 @@ use crate::scalar::Scalar;
 /// `X_parent←body(q)`: the joint's fixed origin, then its motion
 /// `X_J(q + offset)` ([`crate::joint::JointModel::transform`]).
 pub fn joint_transform<S: Scalar>(b: &Body, q: &S) -> Pose<S> {
-    let origin = Pose::constant(&b.origin);
+    Pose::constant(&b.origin).then(&joint_motion(b, q))
+}
+
+/// The joint's motion alone, `X_J(q + offset)`.
+fn joint_motion<S: Scalar>(b: &Body, q: &S) -> Pose<S> {
     let var = if b.offset == 0.0 { q.clone() } else { q.clone() + S::from_f64(b.offset) };
-    origin.then(&b.joint.transform(&var))
+    b.joint.transform(&var)
 }
 
 /// Every body's pose in the base frame: `⁰T_i = ⁰T_parent · X_i(q_i)` (the
-/// paper's eq. 2 over a tree).
+/// paper's eq. 2 over a tree), with the product of a run of parallel
+/// joints taken in the cheaper order.
+///
+/// A run is a chain of revolute joints about one axis with no rotation
+/// between their joint frames (joints 2–4 of the UR10). For the body `i`
+/// of a run that starts at joint `j`, with `⁰F_j = ⁰T_parent(j) · origin_j`
+/// the first joint's frame,
+///
+/// `⁰T_i = ⁰F_j · (X_J(q_j) · X_{j+1}(q_{j+1}) ⋯ X_i(q_i))`:
+///
+/// the product in parentheses is a planar motion about the common axis, so
+/// its rotation is that of the summed angle (two products for its cosine
+/// and sine), and only one dense rotation meets it.
 pub fn body_poses<S: Scalar>(mb: &MultiBody, q: &[S]) -> Vec<Pose<S>> {
     let mut poses: Vec<Pose<S>> = Vec::with_capacity(mb.dof());
+    // Each body's (⁰F_j of its run's first joint, the run's motion so far).
+    let mut runs: Vec<(Pose<S>, Pose<S>)> = Vec::with_capacity(mb.dof());
     for (i, b) in mb.bodies.iter().enumerate() {
-        let x = joint_transform(b, &q[i]);
-        let pose = match b.parent {
-            Some(p) => poses[p].then(&x),
-            None => x,
+        let motion = joint_motion(b, &q[i]);
+        let (frame, local) = match b.parent {
+            Some(p) if continues_run(mb, p, i) => {
+                let (frame, local) = &runs[p];
+                (frame.clone(), local.then(&Pose::constant(&b.origin)).then(&motion))
+            }
+            Some(p) => (poses[p].then(&Pose::constant(&b.origin)), motion),
+            None => (Pose::constant(&b.origin), motion),
         };
-        poses.push(pose);
+        poses.push(frame.then(&local));
+        runs.push((frame, local));
     }
     poses
+}
+
+/// Whether body `i` continues the run of parallel revolute joints of its
+/// parent `p` ([`body_poses`]): both revolute about the same axis, and no
+/// rotation from `p`'s body frame to `i`'s joint frame.
+fn continues_run(mb: &MultiBody, p: usize, i: usize) -> bool {
+    use crate::joint::JointModel::Revolute;
+    let (parent, body) = (&mb.bodies[p], &mb.bodies[i]);
+    match (parent.joint, body.joint) {
+        (Revolute { axis: a }, Revolute { axis: b }) => a == b && body.origin.rot == crate::math::IDENTITY,
+        _ => false,
+    }
 }
 
 /// The pose of each link's named frame (the D-H frame i) in the base frame.
