@@ -3,7 +3,7 @@
 //! inertia about a body origin ([`SpatialInertia`]) that the composite-body
 //! recursions fold from child to parent.
 
-use crate::math::{Pose, Sym3, Vec3};
+use crate::math::{Mat3, Pose, Sym3, Vec3};
 use crate::scalar::Scalar;
 use core::f64::consts::PI;
 
@@ -187,6 +187,19 @@ impl<S: Scalar> SpatialInertia<S> {
         let f = vd.scale(&self.mass).add(&wd.cross(h)).add(&w.cross(&w.cross(h)));
         let n = self.inertia.mul_vec(wd).add(&w.cross(&self.inertia.mul_vec(w))).add(&h.cross(vd));
         (n, f)
+    }
+
+    /// The same body's inertia in the frame turned by `R`, about the same
+    /// origin: `h' = R h`, `I' = R I_o Rᵀ` ([`Sym3::rotate_about`] for `R`
+    /// the rotation about the coordinate axis `k` by the angle with sine `s`
+    /// and cosine `c`).
+    pub fn rotated_about(&self, k: usize, s: &S, c: &S) -> SpatialInertia<S> {
+        let r = Mat3::axis_angle(std::array::from_fn(|i| if i == k { 1.0 } else { 0.0 }), s.clone(), c.clone());
+        SpatialInertia {
+            mass: self.mass.clone(),
+            first_moment: r.mul_vec(&self.first_moment),
+            inertia: self.inertia.rotate_about(k, s, c),
+        }
     }
 
     /// The inertia of two bodies about one origin: every part adds.

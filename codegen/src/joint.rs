@@ -2,6 +2,7 @@
 //! `JointModel::calc`: a moving joint gives its transform `X_J(q)` and its
 //! motion subspace `S`, so the recursions never branch on the joint's type.
 
+use crate::inertia::SpatialInertia;
 use crate::math::{Iso, Mat3, Pose, Vec3};
 use crate::scalar::{exact_sin_cos, Scalar};
 
@@ -75,6 +76,23 @@ impl JointModel {
             }
             JointModel::Prismatic { axis } => Pose { rot: Mat3::identity(), trans: Vec3::constant(axis).scale(q) },
         }
+    }
+
+    /// A body's spatial inertia in the body frame, re-expressed in the
+    /// joint frame (`X_J(q)ᵀ I X_J(q)`, Featherstone's notation): a turn
+    /// about a coordinate axis in the double angle
+    /// ([`SpatialInertia::rotated_about`]), any other motion by
+    /// [`SpatialInertia::to_parent`].
+    pub fn inertia_to_joint_frame<S: Scalar>(&self, inertia: &SpatialInertia<S>, q: &S) -> SpatialInertia<S> {
+        if let JointModel::Revolute { axis } = *self {
+            if let [Some((k, sign))] =
+                axis.iter().enumerate().filter(|(_, a)| **a != 0.0).map(|(k, a)| Some((k, *a))).collect::<Vec<_>>()[..]
+            {
+                let s = S::from_f64(sign) * q.sin();
+                return inertia.rotated_about(k, &s, &q.cos());
+            }
+        }
+        inertia.to_parent(&self.transform(q))
     }
 
     /// `X_J(q)` at a fixed position, exact at quarter turns (what a locked

@@ -118,6 +118,9 @@ impl<S: Scalar> Mat3<S> {
     }
 }
 
+/// Where entry `(i, j)` of a [`Sym3`] is stored.
+const SYM3_INDEX: [[usize; 3]; 3] = [[0, 1, 2], [1, 3, 4], [2, 4, 5]];
+
 impl<S: Scalar> Sym3<S> {
     /// A constant symmetric matrix `[xx, xy, xz, yy, yz, zz]`.
     pub fn constant(m: [f64; 6]) -> Self {
@@ -128,8 +131,7 @@ impl<S: Scalar> Sym3<S> {
         Sym3::constant([0.0; 6])
     }
     fn at(&self, i: usize, j: usize) -> S {
-        const IDX: [[usize; 3]; 3] = [[0, 1, 2], [1, 3, 4], [2, 4, 5]];
-        self.0[IDX[i][j]].clone()
+        self.0[SYM3_INDEX[i][j]].clone()
     }
     /// `self · v`.
     pub fn mul_vec(&self, v: &Vec3<S>) -> Vec3<S> {
@@ -154,6 +156,31 @@ impl<S: Scalar> Sym3<S> {
         });
         let e = |i: usize, j: usize| Vec3(a[i].clone()).dot(&Vec3(r.0[j].clone()));
         Sym3([e(0, 0), e(0, 1), e(0, 2), e(1, 1), e(1, 2), e(2, 2)])
+    }
+    /// `R · self · Rᵀ` for `R` the rotation about the coordinate axis `k`
+    /// (0, 1, 2 for x, y, z) by the angle whose sine and cosine are `s` and
+    /// `c`, touching only what the turn changes: with `(i, j)` the plane of
+    /// the turn and `δ = S_ii − S_jj`,
+    ///
+    /// - `t = s² δ + 2sc S_ij`, `S'_ii = S_ii − t`, `S'_jj = S_jj + t`,
+    /// - `S'_ij = sc δ + (1 − 2s²) S_ij`,
+    /// - `S'_ik = c S_ik − s S_jk`, `S'_jk = s S_ik + c S_jk`, `S'_kk = S_kk`
+    ///
+    /// (`c² S_ii + s² S_jj − 2sc S_ij = S_ii − t`, and so on).
+    pub fn rotate_about(&self, k: usize, s: &S, c: &S) -> Self {
+        let (i, j) = ((k + 1) % 3, (k + 2) % 3);
+        let (a, b, o) = (self.at(i, i), self.at(j, j), self.at(i, j));
+        let delta = a.clone() - b.clone();
+        let (ss, sc) = (s.clone() * s.clone(), s.clone() * c.clone());
+        let two = S::from_f64(2.0);
+        let t = ss.clone() * delta.clone() + two.clone() * sc.clone() * o.clone();
+        let mut out = self.0.clone();
+        out[SYM3_INDEX[i][i]] = a - t.clone();
+        out[SYM3_INDEX[j][j]] = b + t;
+        out[SYM3_INDEX[i][j]] = sc * delta + (S::one() - two * ss) * o;
+        out[SYM3_INDEX[i][k]] = c.clone() * self.at(i, k) - s.clone() * self.at(j, k);
+        out[SYM3_INDEX[j][k]] = s.clone() * self.at(i, k) + c.clone() * self.at(j, k);
+        Sym3(out)
     }
     /// `m (|p|² E − p pᵀ) + 2 (p·h) E − (p hᵀ + h pᵀ)`: the change of a body's
     /// rotational inertia about a point when that point moves by `−p`
@@ -296,6 +323,20 @@ mod tests {
         for a in 0..3 {
             for b in 0..3 {
                 assert!((m.0[a][b] - got[a][b]).abs() < 1e-14);
+            }
+        }
+    }
+
+    #[test]
+    fn rotate_about_is_the_full_product() {
+        let i = Sym3([2.0, 0.1, -0.2, 3.0, 0.05, 4.0]);
+        let (s, c) = (0.7f64.sin(), 0.7f64.cos());
+        for k in 0..3 {
+            let axis: [f64; 3] = std::array::from_fn(|j| if j == k { 1.0 } else { 0.0 });
+            let want = i.rotate(&Mat3::axis_angle(axis, s, c));
+            let got = i.rotate_about(k, &s, &c);
+            for e in 0..6 {
+                assert!((got.0[e] - want.0[e]).abs() < 1e-15, "axis {k}, entry {e}: {got:?} vs {want:?}");
             }
         }
     }

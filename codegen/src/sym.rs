@@ -16,6 +16,7 @@ use std::cell::RefCell;
 use std::collections::HashMap;
 use std::rc::Rc;
 
+mod collect;
 mod diff;
 mod sexpr;
 #[cfg(test)]
@@ -163,6 +164,9 @@ impl Graph {
                     if let Some(na) = self.neg_of(a) {
                         return self.add_node(Sub(b, na));
                     }
+                    if let Some(r) = self.collect(1.0, a, 1.0, b).or_else(|| self.collect(1.0, b, 1.0, a)) {
+                        return r;
+                    }
                     match (self.scaled(a), self.scaled(b)) {
                         (Some((c1, x)), Some((c2, y))) if x == y => return self.scale(c1 + c2, x),
                         (_, Some((c, y))) if c < 0.0 => {
@@ -192,6 +196,9 @@ impl Graph {
                         let s = self.add_node(Add(na, b));
                         return self.add_node(Neg(s));
                     }
+                    if let Some(r) = self.collect(1.0, a, -1.0, b).or_else(|| self.collect(-1.0, b, 1.0, a)) {
+                        return r;
+                    }
                     match (self.scaled(a), self.scaled(b)) {
                         (Some((c1, x)), Some((c2, y))) if x == y => return self.scale(c1 - c2, x),
                         (_, Some((c, y))) if c < 0.0 => {
@@ -199,6 +206,9 @@ impl Graph {
                             return self.add_node(Add(a, m));
                         }
                         _ => {}
+                    }
+                    if let Some(&d) = self.memo.get(&Sub(b, a)) {
+                        return self.add_node(Neg(d));
                     }
                     self.intern(Sub(a, b))
                 }

@@ -292,7 +292,9 @@ pub fn mass_matrix<S: Scalar>(mb: &MultiBody, q: &[S]) -> Vec<Vec<S>> {
     let mut composite: Vec<SpatialInertia<S>> = grouped_inertias(mb).iter().map(constant_inertia).collect();
     for i in (0..n).rev() {
         if let Some(p) = mb.bodies[i].parent {
-            let moved = composite[i].to_parent(&x[i]);
+            let b = &mb.bodies[i];
+            let var = if b.offset == 0.0 { q[i].clone() } else { q[i].clone() + S::from_f64(b.offset) };
+            let moved = b.joint.inertia_to_joint_frame(&composite[i], &var).to_parent(&Pose::constant(&b.origin));
             composite[p] = composite[p].add(&moved);
         }
     }

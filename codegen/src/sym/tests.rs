@@ -59,6 +59,27 @@ rules! {
     negative_factor_add_left: "(+ (* -2 y) x)" => "(- x (* 2 y))",
     negative_factor_sub: "(- x (* -2 y))" => "(+ x (* 2 y))",
     shared_subexpression: "(+ (* x y) (* x y))" => "(+ (* y x) (* x y))",
+    collect_one_level: "(+ (+ y (* 2 x)) (* 3 x))" => "(+ y (* 5 x))",
+    collect_one_level_left: "(+ (* 3 x) (+ (* 2 x) y))" => "(+ y (* 5 x))",
+    collect_one_level_sub: "(- (- y (* 2 x)) (* 3 x))" => "(- y (* 5 x))",
+    collect_from_subtrahend: "(- (* 3 x) (+ y (* 2 x)))" => "(- x y)",
+    collect_plain_term: "(+ (- y x) (* 3 x))" => "(+ y (* 2 x))",
+    collect_constants: "(+ 2 (+ 3 x))" => "(+ 5 x)",
+    collect_constants_sub: "(- (- 7 x) 3)" => "(- 4 x)",
+    collect_to_cancellation: "(- (+ y (* 2 x)) (* 2 x))" => "y",
+}
+
+#[test]
+fn reversed_difference_is_the_negated_one() {
+    let mut g = Graph::new();
+    let mut names = Vec::new();
+    let first = parse_sexpr(&mut g, &mut names, "(- x y)").unwrap();
+    let second = parse_sexpr(&mut g, &mut names, "(- y x)").unwrap();
+    assert_eq!(g.node(second), Node::Neg(first));
+    // Without the other difference in the graph, a difference stays one.
+    let mut h = Graph::new();
+    let alone = parse_sexpr(&mut h, &mut Vec::new(), "(- y x)").unwrap();
+    assert!(matches!(h.node(alone), Node::Sub(..)));
 }
 
 #[test]
