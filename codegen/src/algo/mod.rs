@@ -36,8 +36,16 @@ pub fn joint_transform<S: Scalar>(b: &Body, q: &S) -> Pose<S> {
 
 /// The joint's motion alone, `X_J(q + offset)`.
 fn joint_motion<S: Scalar>(b: &Body, q: &S) -> Pose<S> {
-    let var = if b.offset == 0.0 { q.clone() } else { q.clone() + S::from_f64(b.offset) };
-    b.joint.transform(&var)
+    b.joint.transform(&joint_variable(b, q))
+}
+
+/// `q + offset`, the argument of the joint's motion.
+fn joint_variable<S: Scalar>(b: &Body, q: &S) -> S {
+    if b.offset == 0.0 {
+        q.clone()
+    } else {
+        q.clone() + S::from_f64(b.offset)
+    }
 }
 
 /// Every body's pose in the base frame: `⁰T_i = ⁰T_parent · X_i(q_i)` (the
@@ -282,7 +290,10 @@ pub fn bias<S: Scalar>(mb: &MultiBody, q: &[S], qd: &[S]) -> Vec<S> {
 /// The joint-space mass matrix `M(q)` (kg·m²) by the composite-rigid-body
 /// algorithm (Featherstone, Table 6.2; spatial_v2's `HandC.m`):
 ///
-/// - composite inertias, leaves first: `I^c_i = I_i + Σ_children X_cᵀ I^c_c X_c` ([`SpatialInertia::to_parent`]);
+/// - composite inertias, leaves first: `I^c_i = I_i + Σ_children X_cᵀ I^c_c X_c`, each `X_c = origin_c · X_J(q_c)`
+///   applied in two steps: turned into the joint frame ([`crate::JointModel::inertia_to_joint_frame`]),
+///   then moved by the constant origin ([`SpatialInertia::to_parent`]); the body inertias `I_i` are
+///   the grouped ones ([`grouped_inertias`]);
 /// - for each joint i, the wrench of a unit motion `F = I^c_i S_i` gives
 ///   `M_ii = S_iᵀ F`; carried to each ancestor j by `F ← X* F`, it gives
 ///   `M_ji = M_ij = S_jᵀ F`.
@@ -293,8 +304,8 @@ pub fn mass_matrix<S: Scalar>(mb: &MultiBody, q: &[S]) -> Vec<Vec<S>> {
     for i in (0..n).rev() {
         if let Some(p) = mb.bodies[i].parent {
             let b = &mb.bodies[i];
-            let var = if b.offset == 0.0 { q[i].clone() } else { q[i].clone() + S::from_f64(b.offset) };
-            let moved = b.joint.inertia_to_joint_frame(&composite[i], &var).to_parent(&Pose::constant(&b.origin));
+            let turned = b.joint.inertia_to_joint_frame(&composite[i], &joint_variable(b, &q[i]));
+            let moved = turned.to_parent(&Pose::constant(&b.origin));
             composite[p] = composite[p].add(&moved);
         }
     }
