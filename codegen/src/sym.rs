@@ -17,11 +17,13 @@ use std::collections::HashMap;
 use std::rc::Rc;
 
 mod collect;
+mod count;
 mod diff;
 mod sexpr;
 #[cfg(test)]
 mod tests;
 
+pub use count::OpCount;
 pub use sexpr::parse_sexpr;
 
 /// Index of a node in a [`Graph`].
@@ -148,6 +150,9 @@ impl Graph {
     ///   `c·(−x) = (−c)·x`, `(−x)/y = −(x/y)`, `sin(−x) = −sin x`, `cos(−x) = cos x`;
     /// - `c₁·(c₂·x) = (c₁c₂)·x`, `c₁·x ± c₂·x = (c₁ ± c₂)·x`, and a negative
     ///   factor moves into the sign: `x + (−c)·y = x − c·y`, `x − (−c)·y = x + c·y`;
+    /// - like terms one level into a sum: `(u ± c₁·x) ± c₂·x = u ± (c₁ ± c₂)·x`,
+    ///   constants alike (`(u + c₁) + c₂ = u + (c₁ + c₂)`; `sym/collect.rs`);
+    /// - `y − x = −(x − y)` when `x − y` is already in the graph;
     /// - `+` and `·` are commutative: constants go first, then lower ids.
     pub fn add_node(&mut self, node: Node) -> Id {
         use Node::*;
@@ -373,43 +378,6 @@ impl Graph {
             }
         }
         ops
-    }
-}
-
-/// Operation counts of generated code. A `sin` and a `cos` of the same
-/// argument count as one `sin_cos`.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
-pub struct OpCount {
-    /// Additions and subtractions.
-    pub add: usize,
-    /// Multiplications.
-    pub mul: usize,
-    /// Negations.
-    pub neg: usize,
-    /// Divisions.
-    pub div: usize,
-    /// Sine/cosine pairs (or lone sines or cosines).
-    pub sin_cos: usize,
-}
-
-impl OpCount {
-    /// All arithmetic operations: add + mul + neg + div.
-    pub fn arithmetic(&self) -> usize {
-        self.add + self.mul + self.neg + self.div
-    }
-}
-
-/// `64 mul, 34 add, 4 neg, 0 div, 0 sqrt, 6 sin_cos`. No recursion takes
-/// a square root, so the `0 sqrt` column is constant text: it is kept so
-/// that the headers and doc comments of generated files (and the checked-in
-/// snapshot) stay byte-identical; dropping it is a deliberate output change.
-impl std::fmt::Display for OpCount {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(
-            f,
-            "{} mul, {} add, {} neg, {} div, 0 sqrt, {} sin_cos",
-            self.mul, self.add, self.neg, self.div, self.sin_cos
-        )
     }
 }
 

@@ -1,0 +1,39 @@
+//! What generated code costs: [`OpCount`], as [`super::Graph::op_count`]
+//! counts it.
+
+/// Operation counts of generated code. A `sin` and a `cos` of the same
+/// argument count as one `sin_cos`.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct OpCount {
+    /// Additions and subtractions.
+    pub add: usize,
+    /// Multiplications.
+    pub mul: usize,
+    /// Negations.
+    pub neg: usize,
+    /// Divisions.
+    pub div: usize,
+    /// Sine/cosine pairs (or lone sines or cosines).
+    pub sin_cos: usize,
+}
+
+impl OpCount {
+    /// All arithmetic operations: add + mul + neg + div.
+    pub fn arithmetic(&self) -> usize {
+        self.add + self.mul + self.neg + self.div
+    }
+}
+
+/// `64 mul, 34 add, 4 neg, 0 div, 0 sqrt, 6 sin_cos`. No recursion takes
+/// a square root, so the `0 sqrt` column is constant text: it is kept so
+/// that the headers and doc comments of generated files (and the checked-in
+/// snapshot) stay byte-identical; dropping it is a deliberate output change.
+impl std::fmt::Display for OpCount {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(
+            f,
+            "{} mul, {} add, {} neg, {} div, 0 sqrt, {} sin_cos",
+            self.mul, self.add, self.neg, self.div, self.sin_cos
+        )
+    }
+}
