@@ -172,7 +172,7 @@ impl<S: Scalar> SpatialInertia<S> {
     /// The body's inertial wrench about its origin from the *origin's*
     /// motion, by Newton's and Euler's equations in the first moments
     /// (Khalil & Dombre, *Modeling, Identification and Control of Robots*,
-    /// §9.3, eqs. 9.87–9.88): for angular velocity `ω`, angular acceleration
+    /// ch. 9, the customised Newton–Euler): for angular velocity `ω`, angular acceleration
     /// `ω̇` and classical acceleration of the origin `v̇` (m/s², gravity
     /// included),
     ///
@@ -281,6 +281,22 @@ mod tests {
         }
         for k in 0..6 {
             assert!((moved.inertia.0[k] - want.inertia.0[k]).abs() < 1e-14, "{k}");
+        }
+    }
+
+    #[test]
+    fn first_moment_wrench_is_the_centre_of_mass_form() {
+        // Khalil's form about the origin = Newton–Euler at the centre of
+        // mass, carried to the origin: f = m v̇_c, n = n_c + c × f.
+        let link = Link { mass: 1.7, com: [0.3, -0.2, 0.5], inertia: [0.2, 0.01, -0.02, 0.3, 0.005, 0.25] };
+        let (w, wd, vd) = (Vec3([0.5, -1.0, 2.0]), Vec3([1.5, 0.3, -0.7]), Vec3([0.1, 0.2, 9.81]));
+        let c = Vec3(link.com);
+        let vcd = vd.add(&wd.cross(&c)).add(&w.cross(&w.cross(&c)));
+        let (f_c, n_c) = link.newton_euler(&w, &wd, &vcd);
+        let n_o = n_c.add(&c.cross(&f_c));
+        let (n, f) = link.spatial_inertia::<f64>().inertial_wrench(&w, &wd, &vd);
+        for k in 0..3 {
+            assert!((f.0[k] - f_c.0[k]).abs() < 1e-13 && (n.0[k] - n_o.0[k]).abs() < 1e-13, "{k}: {n:?} {n_o:?}");
         }
     }
 

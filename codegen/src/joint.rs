@@ -78,21 +78,25 @@ impl JointModel {
         }
     }
 
+    /// The axis as `(k, ±1)` if it is the coordinate axis `±e_k`.
+    pub fn coordinate_axis(&self) -> Option<(usize, f64)> {
+        let axis = self.axis();
+        let k = axis.iter().position(|a| *a != 0.0)?;
+        (axis.iter().filter(|a| **a != 0.0).count() == 1).then_some((k, axis[k]))
+    }
+
     /// A body's spatial inertia in the body frame, re-expressed in the
     /// joint frame (`X_J(q)ᵀ I X_J(q)`, Featherstone's notation): a turn
-    /// about a coordinate axis in the double angle
-    /// ([`SpatialInertia::rotated_about`]), any other motion by
+    /// about a coordinate axis by [`SpatialInertia::rotated_about`], which
+    /// touches only what the turn changes; any other motion by
     /// [`SpatialInertia::to_parent`].
     pub fn inertia_to_joint_frame<S: Scalar>(&self, inertia: &SpatialInertia<S>, q: &S) -> SpatialInertia<S> {
-        if let JointModel::Revolute { axis } = *self {
-            if let [Some((k, sign))] =
-                axis.iter().enumerate().filter(|(_, a)| **a != 0.0).map(|(k, a)| Some((k, *a))).collect::<Vec<_>>()[..]
-            {
-                let s = S::from_f64(sign) * q.sin();
-                return inertia.rotated_about(k, &s, &q.cos());
+        match (self, self.coordinate_axis()) {
+            (JointModel::Revolute { .. }, Some((k, sign))) => {
+                inertia.rotated_about(k, &(S::from_f64(sign) * q.sin()), &q.cos())
             }
+            _ => inertia.to_parent(&self.transform(q)),
         }
-        inertia.to_parent(&self.transform(q))
     }
 
     /// `X_J(q)` at a fixed position, exact at quarter turns (what a locked

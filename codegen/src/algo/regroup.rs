@@ -1,5 +1,6 @@
-//! Grouping the inertial parameters (Khalil & Dombre, *Modeling,
-//! Identification and Control of Robots*, §14.4; Gautier & Khalil 1990):
+//! Grouping the inertial parameters (the base inertial parameters of
+//! Khalil & Dombre, *Modeling, Identification and Control of Robots*,
+//! ch. 9; Gautier & Khalil, IEEE Trans. Robot. Autom. 6(3), 1990):
 //! the part of a body's inertia that its own joint cannot move travels with
 //! the parent instead, so the recursions carry fewer non-zero parameters.
 //! The torques and the mass matrix are unchanged (exactly, up to rounding).
@@ -14,11 +15,12 @@
 //! so it moves exactly as if it were fixed to the parent, and `P` joins the
 //! parent's inertia through the constant origin transform. For a revolute
 //! joint about the unit axis `a` that is `P = (m, (h·a) a, α (E − a aᵀ))`,
-//! for any `α`: `α` is the moment about the axis `e` of the body frame
-//! after `a` (`y` for `z`, Khalil's choice `XXR = XX − YY`), which it
-//! zeroes; for an axis off the coordinate axes `α = 0`. For a prismatic
-//! joint `P = (0, 0, I_o)`. A part moved onto the base moves nothing and is
-//! dropped. Bodies are grouped leaves first, so the part a child hands its
+//! for any `α`. For a coordinate axis `α` is the moment about the first
+//! axis of the turn's plane (`x` for `z`, `y` for `x`, `z` for `y`), which
+//! it zeroes (Khalil zeroes `YY` instead, `XXR = XX − YY`; zeroing `XX`
+//! costs the UR10's mass matrix one operation less); for an axis off the
+//! coordinate axes `α = 0`. For a prismatic joint `P = (0, 0, I_o)`. A
+//! part moved onto the base moves nothing and is dropped. Bodies are grouped leaves first, so the part a child hands its
 //! parent is grouped again with the parent's own.
 
 use crate::inertia::SpatialInertia;
@@ -32,13 +34,8 @@ pub fn unmoved_part(inertia: &SpatialInertia<f64>, joint: &JointModel) -> Spatia
     match *joint {
         JointModel::Revolute { axis: a } => {
             let along = Vec3(a).dot(&inertia.first_moment);
-            let alpha = match a.iter().position(|x| *x != 0.0) {
-                Some(k) if a.iter().filter(|x| **x != 0.0).count() == 1 => {
-                    let e = (k + 1) % 3;
-                    inertia.inertia.0[[0, 3, 5][e]]
-                }
-                _ => 0.0,
-            };
+            // The moment about the first axis of the turn's plane (x for z).
+            let alpha = joint.coordinate_axis().map_or(0.0, |(k, _)| inertia.inertia.0[[0, 3, 5][(k + 1) % 3]]);
             let perp: [f64; 6] = {
                 let idx = [(0, 0), (0, 1), (0, 2), (1, 1), (1, 2), (2, 2)];
                 idx.map(|(i, j)| alpha * (if i == j { 1.0 } else { 0.0 } - a[i] * a[j]))
