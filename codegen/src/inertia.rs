@@ -3,7 +3,7 @@
 //! inertia about a body origin ([`SpatialInertia`]) that the composite-body
 //! recursions fold from child to parent.
 
-use crate::math::{Pose, Sym3, Vec3};
+use crate::math::{Mat3, Pose, Sym3, Vec3};
 use crate::scalar::Scalar;
 use core::f64::consts::PI;
 
@@ -169,6 +169,39 @@ impl<S: Scalar> SpatialInertia<S> {
         SpatialInertia { first_moment: rh.add(&p.scale(&self.mass)), inertia, mass: self.mass.clone() }
     }
 
+    /// The body's inertial wrench about its origin from the *origin's*
+    /// motion, by Newton's and Euler's equations in the first moments
+    /// (Khalil & Dombre, *Modeling, Identification and Control of Robots*,
+    /// ch. 9, the customised Newton–Euler): for angular velocity `ω`, angular acceleration
+    /// `ω̇` and classical acceleration of the origin `v̇` (m/s², gravity
+    /// included),
+    ///
+    /// - `f = m v̇ + ω̇ × h + ω × (ω × h)` (N),
+    /// - `n = I_o ω̇ + ω × (I_o ω) + h × v̇` (N·m, about the origin).
+    ///
+    /// It equals `f = m v̇_c`, `n = I_c ω̇ + ω × (I_c ω) + c × f` (the
+    /// centre-of-mass form of [`Link::newton_euler`]) without computing the
+    /// centre of mass's acceleration. Returns `(n, f)`.
+    pub fn inertial_wrench(&self, w: &Vec3<S>, wd: &Vec3<S>, vd: &Vec3<S>) -> (Vec3<S>, Vec3<S>) {
+        let h = &self.first_moment;
+        let f = vd.scale(&self.mass).add(&wd.cross(h)).add(&w.cross(&w.cross(h)));
+        let n = self.inertia.mul_vec(wd).add(&w.cross(&self.inertia.mul_vec(w))).add(&h.cross(vd));
+        (n, f)
+    }
+
+    /// The same body's inertia in the frame turned by `R`, about the same
+    /// origin: `h' = R h`, `I' = R I_o Rᵀ` ([`Sym3::rotate_about`] for `R`
+    /// the rotation about the coordinate axis `k` by the angle with sine `s`
+    /// and cosine `c`).
+    pub fn rotated_about(&self, k: usize, s: &S, c: &S) -> SpatialInertia<S> {
+        let r = Mat3::axis_angle(std::array::from_fn(|i| if i == k { 1.0 } else { 0.0 }), s.clone(), c.clone());
+        SpatialInertia {
+            mass: self.mass.clone(),
+            first_moment: r.mul_vec(&self.first_moment),
+            inertia: self.inertia.rotate_about(k, s, c),
+        }
+    }
+
     /// The inertia of two bodies about one origin: every part adds.
     pub fn add(&self, o: &SpatialInertia<S>) -> SpatialInertia<S> {
         SpatialInertia {
@@ -248,6 +281,22 @@ mod tests {
         }
         for k in 0..6 {
             assert!((moved.inertia.0[k] - want.inertia.0[k]).abs() < 1e-14, "{k}");
+        }
+    }
+
+    #[test]
+    fn first_moment_wrench_is_the_centre_of_mass_form() {
+        // Khalil's form about the origin = Newton–Euler at the centre of
+        // mass, carried to the origin: f = m v̇_c, n = n_c + c × f.
+        let link = Link { mass: 1.7, com: [0.3, -0.2, 0.5], inertia: [0.2, 0.01, -0.02, 0.3, 0.005, 0.25] };
+        let (w, wd, vd) = (Vec3([0.5, -1.0, 2.0]), Vec3([1.5, 0.3, -0.7]), Vec3([0.1, 0.2, 9.81]));
+        let c = Vec3(link.com);
+        let vcd = vd.add(&wd.cross(&c)).add(&w.cross(&w.cross(&c)));
+        let (f_c, n_c) = link.newton_euler(&w, &wd, &vcd);
+        let n_o = n_c.add(&c.cross(&f_c));
+        let (n, f) = link.spatial_inertia::<f64>().inertial_wrench(&w, &wd, &vd);
+        for k in 0..3 {
+            assert!((f.0[k] - f_c.0[k]).abs() < 1e-13 && (n.0[k] - n_o.0[k]).abs() < 1e-13, "{k}: {n:?} {n_o:?}");
         }
     }
 

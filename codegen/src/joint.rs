@@ -2,6 +2,7 @@
 //! `JointModel::calc`: a moving joint gives its transform `X_J(q)` and its
 //! motion subspace `S`, so the recursions never branch on the joint's type.
 
+use crate::inertia::SpatialInertia;
 use crate::math::{Iso, Mat3, Pose, Vec3};
 use crate::scalar::{exact_sin_cos, Scalar};
 
@@ -74,6 +75,27 @@ impl JointModel {
                 Pose { rot: Mat3::axis_angle(axis, q.sin(), q.cos()), trans: Vec3::zero() }
             }
             JointModel::Prismatic { axis } => Pose { rot: Mat3::identity(), trans: Vec3::constant(axis).scale(q) },
+        }
+    }
+
+    /// The axis as `(k, ±1)` if it is the coordinate axis `±e_k`.
+    pub fn coordinate_axis(&self) -> Option<(usize, f64)> {
+        let axis = self.axis();
+        let k = axis.iter().position(|a| *a != 0.0)?;
+        (axis.iter().filter(|a| **a != 0.0).count() == 1).then_some((k, axis[k]))
+    }
+
+    /// A body's spatial inertia in the body frame, re-expressed in the
+    /// joint frame (`X_J(q)ᵀ I X_J(q)`, Featherstone's notation): a turn
+    /// about a coordinate axis by [`SpatialInertia::rotated_about`], which
+    /// touches only what the turn changes; any other motion by
+    /// [`SpatialInertia::to_parent`].
+    pub fn inertia_to_joint_frame<S: Scalar>(&self, inertia: &SpatialInertia<S>, q: &S) -> SpatialInertia<S> {
+        match (self, self.coordinate_axis()) {
+            (JointModel::Revolute { .. }, Some((k, sign))) => {
+                inertia.rotated_about(k, &(S::from_f64(sign) * q.sin()), &q.cos())
+            }
+            _ => inertia.to_parent(&self.transform(q)),
         }
     }
 
