@@ -52,6 +52,21 @@ pub const VELOCITY_LIMITS: [f64; 6] = [
 /// Torque limits, max |τ| (N·m; N); infinite where none is given.
 #[allow(clippy::approx_constant, dead_code)]
 pub const TORQUE_LIMITS: [f64; 6] = [330.0, 330.0, 150.0, 56.0, 56.0, 56.0];
+/// The quadrant step of [`sin_cos`]: from `t` (whose low bits hold k mod 4) and the
+/// sine `s` and cosine `c` of the reduced angle, `(sin x, cos x)`, without a branch.
+#[inline(always)]
+#[allow(dead_code)]
+fn sin_cos_quadrant(t: f64, s: f64, c: f64) -> (f64, f64) {
+    let n: u64 = t.to_bits();
+    let swap = (n & 1).wrapping_neg();
+    let (sb, cb) = (s.to_bits(), c.to_bits());
+    let sin = (sb & !swap) | (cb & swap);
+    let cos = (cb & !swap) | (sb & swap);
+    (
+        <f64>::from_bits(sin ^ ((n & 2) << 62)),
+        <f64>::from_bits(cos ^ ((n.wrapping_add(1) & 2) << 62)),
+    )
+}
 /// `(sin x, cos x)` of an angle `x` (rad), as this module's functions compute them:
 /// kanegen's branch-free Cody–Waite reduction and polynomial, max abs error 1.1e-16 for |x| ≤ 1e5 (measured against `std` at 10⁷ points); NaN for NaN or ±∞.
 #[must_use]
@@ -96,15 +111,7 @@ pub fn sin_cos(x: f64) -> (f64, f64) {
                                                 + z
                                                     * (0.000000002087572321298175
                                                         + z * -0.000000000011359647557788195)))))));
-    let n: u64 = t.to_bits();
-    let swap = (n & 1).wrapping_neg();
-    let (sb, cb) = (s.to_bits(), c.to_bits());
-    let sin = (sb & !swap) | (cb & swap);
-    let cos = (cb & !swap) | (sb & swap);
-    (
-        <f64>::from_bits(sin ^ ((n & 2) << 62)),
-        <f64>::from_bits(cos ^ ((n.wrapping_add(1) & 2) << 62)),
-    )
+    sin_cos_quadrant(t, s, c)
 }
 /// What `all_terms` returns: each field as the function of that name returns it.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -3504,137 +3511,169 @@ pub fn all_terms(q: &[f64; 6], qd: &[f64; 6]) -> AllTerms {
 /// scalar function bit for bit.
 #[allow(dead_code)]
 pub mod x4 {
-    /// Four `f64` lanes with lane-wise arithmetic.
+    /// `L` `f64` lanes with lane-wise arithmetic.
     #[derive(Clone, Copy)]
-    struct Lanes([f64; 4]);
-    impl core::ops::Add for Lanes {
-        type Output = Lanes;
+    struct Lanes<const L: usize>([f64; L]);
+    impl<const L: usize> core::ops::Add for Lanes<L> {
+        type Output = Lanes<L>;
         #[inline(always)]
-        fn add(self, b: Lanes) -> Lanes {
-            Lanes([
-                self.0[0] + b.0[0],
-                self.0[1] + b.0[1],
-                self.0[2] + b.0[2],
-                self.0[3] + b.0[3],
-            ])
+        fn add(self, b: Lanes<L>) -> Lanes<L> {
+            Lanes(core::array::from_fn(|i| self.0[i] + b.0[i]))
         }
     }
-    impl core::ops::Add<f64> for Lanes {
-        type Output = Lanes;
+    impl<const L: usize> core::ops::Add<f64> for Lanes<L> {
+        type Output = Lanes<L>;
         #[inline(always)]
-        fn add(self, b: f64) -> Lanes {
-            Lanes([self.0[0] + b, self.0[1] + b, self.0[2] + b, self.0[3] + b])
+        fn add(self, b: f64) -> Lanes<L> {
+            Lanes(self.0.map(|a| a + b))
         }
     }
-    impl core::ops::Add<Lanes> for f64 {
-        type Output = Lanes;
+    impl<const L: usize> core::ops::Add<Lanes<L>> for f64 {
+        type Output = Lanes<L>;
         #[inline(always)]
-        fn add(self, b: Lanes) -> Lanes {
-            Lanes([self + b.0[0], self + b.0[1], self + b.0[2], self + b.0[3]])
+        fn add(self, b: Lanes<L>) -> Lanes<L> {
+            Lanes(b.0.map(|b| self + b))
         }
     }
-    impl core::ops::Sub for Lanes {
-        type Output = Lanes;
+    impl<const L: usize> core::ops::Sub for Lanes<L> {
+        type Output = Lanes<L>;
         #[inline(always)]
-        fn sub(self, b: Lanes) -> Lanes {
-            Lanes([
-                self.0[0] - b.0[0],
-                self.0[1] - b.0[1],
-                self.0[2] - b.0[2],
-                self.0[3] - b.0[3],
-            ])
+        fn sub(self, b: Lanes<L>) -> Lanes<L> {
+            Lanes(core::array::from_fn(|i| self.0[i] - b.0[i]))
         }
     }
-    impl core::ops::Sub<f64> for Lanes {
-        type Output = Lanes;
+    impl<const L: usize> core::ops::Sub<f64> for Lanes<L> {
+        type Output = Lanes<L>;
         #[inline(always)]
-        fn sub(self, b: f64) -> Lanes {
-            Lanes([self.0[0] - b, self.0[1] - b, self.0[2] - b, self.0[3] - b])
+        fn sub(self, b: f64) -> Lanes<L> {
+            Lanes(self.0.map(|a| a - b))
         }
     }
-    impl core::ops::Sub<Lanes> for f64 {
-        type Output = Lanes;
+    impl<const L: usize> core::ops::Sub<Lanes<L>> for f64 {
+        type Output = Lanes<L>;
         #[inline(always)]
-        fn sub(self, b: Lanes) -> Lanes {
-            Lanes([self - b.0[0], self - b.0[1], self - b.0[2], self - b.0[3]])
+        fn sub(self, b: Lanes<L>) -> Lanes<L> {
+            Lanes(b.0.map(|b| self - b))
         }
     }
-    impl core::ops::Mul for Lanes {
-        type Output = Lanes;
+    impl<const L: usize> core::ops::Mul for Lanes<L> {
+        type Output = Lanes<L>;
         #[inline(always)]
-        fn mul(self, b: Lanes) -> Lanes {
-            Lanes([
-                self.0[0] * b.0[0],
-                self.0[1] * b.0[1],
-                self.0[2] * b.0[2],
-                self.0[3] * b.0[3],
-            ])
+        fn mul(self, b: Lanes<L>) -> Lanes<L> {
+            Lanes(core::array::from_fn(|i| self.0[i] * b.0[i]))
         }
     }
-    impl core::ops::Mul<f64> for Lanes {
-        type Output = Lanes;
+    impl<const L: usize> core::ops::Mul<f64> for Lanes<L> {
+        type Output = Lanes<L>;
         #[inline(always)]
-        fn mul(self, b: f64) -> Lanes {
-            Lanes([self.0[0] * b, self.0[1] * b, self.0[2] * b, self.0[3] * b])
+        fn mul(self, b: f64) -> Lanes<L> {
+            Lanes(self.0.map(|a| a * b))
         }
     }
-    impl core::ops::Mul<Lanes> for f64 {
-        type Output = Lanes;
+    impl<const L: usize> core::ops::Mul<Lanes<L>> for f64 {
+        type Output = Lanes<L>;
         #[inline(always)]
-        fn mul(self, b: Lanes) -> Lanes {
-            Lanes([self * b.0[0], self * b.0[1], self * b.0[2], self * b.0[3]])
+        fn mul(self, b: Lanes<L>) -> Lanes<L> {
+            Lanes(b.0.map(|b| self * b))
         }
     }
-    impl core::ops::Div for Lanes {
-        type Output = Lanes;
+    impl<const L: usize> core::ops::Div for Lanes<L> {
+        type Output = Lanes<L>;
         #[inline(always)]
-        fn div(self, b: Lanes) -> Lanes {
-            Lanes([
-                self.0[0] / b.0[0],
-                self.0[1] / b.0[1],
-                self.0[2] / b.0[2],
-                self.0[3] / b.0[3],
-            ])
+        fn div(self, b: Lanes<L>) -> Lanes<L> {
+            Lanes(core::array::from_fn(|i| self.0[i] / b.0[i]))
         }
     }
-    impl core::ops::Div<f64> for Lanes {
-        type Output = Lanes;
+    impl<const L: usize> core::ops::Div<f64> for Lanes<L> {
+        type Output = Lanes<L>;
         #[inline(always)]
-        fn div(self, b: f64) -> Lanes {
-            Lanes([self.0[0] / b, self.0[1] / b, self.0[2] / b, self.0[3] / b])
+        fn div(self, b: f64) -> Lanes<L> {
+            Lanes(self.0.map(|a| a / b))
         }
     }
-    impl core::ops::Div<Lanes> for f64 {
-        type Output = Lanes;
+    impl<const L: usize> core::ops::Div<Lanes<L>> for f64 {
+        type Output = Lanes<L>;
         #[inline(always)]
-        fn div(self, b: Lanes) -> Lanes {
-            Lanes([self / b.0[0], self / b.0[1], self / b.0[2], self / b.0[3]])
+        fn div(self, b: Lanes<L>) -> Lanes<L> {
+            Lanes(b.0.map(|b| self / b))
         }
     }
-    impl core::ops::Neg for Lanes {
-        type Output = Lanes;
+    impl<const L: usize> core::ops::Neg for Lanes<L> {
+        type Output = Lanes<L>;
         #[inline(always)]
-        fn neg(self) -> Lanes {
-            Lanes([-self.0[0], -self.0[1], -self.0[2], -self.0[3]])
+        fn neg(self) -> Lanes<L> {
+            Lanes(self.0.map(|a| -a))
         }
     }
-    /// The scalar [`super::sin_cos`] of each lane.
+    /// [`super::sin_cos`] of each lane: its reduction and polynomial over the lanes.
     #[inline(always)]
-    fn sin_cos(x: Lanes) -> (Lanes, Lanes) {
-        let (s0, c0) = super::sin_cos(x.0[0]);
-        let (s1, c1) = super::sin_cos(x.0[1]);
-        let (s2, c2) = super::sin_cos(x.0[2]);
-        let (s3, c3) = super::sin_cos(x.0[3]);
-        (Lanes([s0, s1, s2, s3]), Lanes([c0, c1, c2, c3]))
+    #[allow(
+        clippy::excessive_precision,
+        clippy::unreadable_literal,
+        clippy::approx_constant
+    )]
+    fn sin_cos<const L: usize>(x: Lanes<L>) -> (Lanes<L>, Lanes<L>) {
+        let t = x * 0.6366197723675814 + 6755399441055744.0;
+        let k = t - 6755399441055744.0;
+        let r = x - k * 1.5707963267341256 - k * 0.00000000006077100506303966
+            - k * 0.0000000000000000000020222662487111665;
+        let z = r * r;
+        let s = r
+            + z * r
+                * (-0.16666666666666632
+                    + z
+                        * (0.00833333333332249
+                            + z
+                                * (-0.0001984126982985795
+                                    + z
+                                        * (0.000002755731370707007
+                                            + z
+                                                * (-0.000000025050760253406863
+                                                    + z * 0.000000000158969099521155)))));
+        let hz = 0.5 * z;
+        let w = 1.0 - hz;
+        let c = w
+            + (1.0 - w - hz
+                + z
+                    * (z
+                        * (0.0416666666666666
+                            + z
+                                * (-0.001388888888887411
+                                    + z
+                                        * (0.00002480158728947673
+                                            + z
+                                                * (-0.00000027557314351390663
+                                                    + z
+                                                        * (0.000000002087572321298175
+                                                            + z * -0.000000000011359647557788195)))))));
+        let sc: [(f64, f64); L] = core::array::from_fn(|i| super::sin_cos_quadrant(
+            t.0[i],
+            s.0[i],
+            c.0[i],
+        ));
+        (Lanes(sc.map(|p| p.0)), Lanes(sc.map(|p| p.1)))
     }
     /// A joint vector's lanes as [`Lanes`].
     #[inline(always)]
-    fn a_lanes<const N: usize>(x: &[[f64; 4]; N]) -> [Lanes; N] {
+    fn a_lanes<const L: usize, const N: usize>(x: &[[f64; L]; N]) -> [Lanes<L>; N] {
         (*x).map(Lanes)
     }
-    /// [`super::forward_kinematics`] of four states at once: every joint vector is `[joint][lane]`, every output has the lane innermost.
-    #[must_use]
-    #[inline]
+    /// Lanes 0 and 1 of a joint vector.
+    #[inline(always)]
+    fn low<const N: usize>(x: &[[f64; 4]; N]) -> [[f64; 2]; N] {
+        x.map(|l| [l[0], l[1]])
+    }
+    /// Lanes 2 and 3 of a joint vector.
+    #[inline(always)]
+    fn high<const N: usize>(x: &[[f64; 4]; N]) -> [[f64; 2]; N] {
+        x.map(|l| [l[2], l[3]])
+    }
+    /// Lanes 0, 1 of `low` and 2, 3 of `high` as four lanes.
+    #[inline(always)]
+    fn join(low: [f64; 2], high: [f64; 2]) -> [f64; 4] {
+        [low[0], low[1], high[0], high[1]]
+    }
+    #[inline(never)]
     #[allow(
         clippy::approx_constant,
         clippy::excessive_precision,
@@ -3645,10 +3684,11 @@ pub mod x4 {
         clippy::suboptimal_flops,
         clippy::double_parens,
         unused_parens,
-        unused_variables,
-        dead_code
+        unused_variables
     )]
-    pub fn forward_kinematics(q: &[[f64; 4]; 6]) -> [[[f64; 4]; 4]; 4] {
+    fn forward_kinematics_lanes<const L: usize>(
+        q: &[[f64; L]; 6],
+    ) -> [[[f64; L]; 4]; 4] {
         let q = a_lanes(q);
         let (s1, c1) = sin_cos(q[0]);
         let (s2, c2) = sin_cos(q[1]);
@@ -3690,12 +3730,49 @@ pub mod x4 {
                 (-x14).0,
                 (0.1273 + (-0.5723 * x1 - 0.612 * s2) - 0.1157 * x3 - 0.0922 * x14).0,
             ],
-            [[0.0; 4], [0.0; 4], [0.0; 4], [1.0; 4]],
+            [[0.0; L], [0.0; L], [0.0; L], [1.0; L]],
         ]
     }
-    /// [`super::jacobian`] of four states at once: every joint vector is `[joint][lane]`, every output has the lane innermost.
+    /// [`super::forward_kinematics`] of four states at once: every joint vector is `[joint][lane]`, every output has the lane innermost.
     #[must_use]
     #[inline]
+    pub fn forward_kinematics(q: &[[f64; 4]; 6]) -> [[[f64; 4]; 4]; 4] {
+        #[cfg(target_feature = "avx")] { forward_kinematics_lanes::<4>(q) }
+        #[cfg(not(target_feature = "avx"))]
+        {
+            let (a, b) = (
+                forward_kinematics_lanes::<2>(&low(q)),
+                forward_kinematics_lanes::<2>(&high(q)),
+            );
+            [
+                [
+                    join(a[0][0], b[0][0]),
+                    join(a[0][1], b[0][1]),
+                    join(a[0][2], b[0][2]),
+                    join(a[0][3], b[0][3]),
+                ],
+                [
+                    join(a[1][0], b[1][0]),
+                    join(a[1][1], b[1][1]),
+                    join(a[1][2], b[1][2]),
+                    join(a[1][3], b[1][3]),
+                ],
+                [
+                    join(a[2][0], b[2][0]),
+                    join(a[2][1], b[2][1]),
+                    join(a[2][2], b[2][2]),
+                    join(a[2][3], b[2][3]),
+                ],
+                [
+                    join(a[3][0], b[3][0]),
+                    join(a[3][1], b[3][1]),
+                    join(a[3][2], b[3][2]),
+                    join(a[3][3], b[3][3]),
+                ],
+            ]
+        }
+    }
+    #[inline(never)]
     #[allow(
         clippy::approx_constant,
         clippy::excessive_precision,
@@ -3706,10 +3783,9 @@ pub mod x4 {
         clippy::suboptimal_flops,
         clippy::double_parens,
         unused_parens,
-        unused_variables,
-        dead_code
+        unused_variables
     )]
-    pub fn jacobian(q: &[[f64; 4]; 6]) -> [[[f64; 4]; 6]; 6] {
+    fn jacobian_lanes<const L: usize>(q: &[[f64; L]; 6]) -> [[[f64; L]; 6]; 6] {
         let q = a_lanes(q);
         let (s1, c1) = sin_cos(q[0]);
         let (s2, c2) = sin_cos(q[1]);
@@ -3748,7 +3824,7 @@ pub mod x4 {
                 (-(c1 * x23)).0,
                 (-(c1 * x24)).0,
                 (-(x9 * x20 + x6 * x18)).0,
-                [0.0; 4],
+                [0.0; L],
             ],
             [
                 (x17).0,
@@ -3756,24 +3832,82 @@ pub mod x4 {
                 (-(s1 * x23)).0,
                 (-(s1 * x24)).0,
                 (x8 * x20 - x6 * x16).0,
-                [0.0; 4],
+                [0.0; L],
             ],
             [
-                [0.0; 4],
+                [0.0; L],
                 (s1 * x19 + c1 * x17).0,
                 (s1 * (x19 - s1 * x1) + c1 * (x17 - c1 * x1)).0,
                 (s1 * (x19 - x11) + c1 * (x17 - x10)).0,
                 (-(x8 * x18 + x9 * x16)).0,
-                [0.0; 4],
+                [0.0; L],
             ],
-            [[0.0; 4], (s1).0, (s1).0, (s1).0, (x8).0, (x13).0],
-            [[0.0; 4], (x0).0, (x0).0, (x0).0, (x9).0, (-x14).0],
-            [[1.0; 4], [0.0; 4], [0.0; 4], [0.0; 4], (-x6).0, (-x15).0],
+            [[0.0; L], (s1).0, (s1).0, (s1).0, (x8).0, (x13).0],
+            [[0.0; L], (x0).0, (x0).0, (x0).0, (x9).0, (-x14).0],
+            [[1.0; L], [0.0; L], [0.0; L], [0.0; L], (-x6).0, (-x15).0],
         ]
     }
-    /// [`super::torques`] of four states at once: every joint vector is `[joint][lane]`, every output has the lane innermost.
+    /// [`super::jacobian`] of four states at once: every joint vector is `[joint][lane]`, every output has the lane innermost.
     #[must_use]
     #[inline]
+    pub fn jacobian(q: &[[f64; 4]; 6]) -> [[[f64; 4]; 6]; 6] {
+        #[cfg(target_feature = "avx")] { jacobian_lanes::<4>(q) }
+        #[cfg(not(target_feature = "avx"))]
+        {
+            let (a, b) = (jacobian_lanes::<2>(&low(q)), jacobian_lanes::<2>(&high(q)));
+            [
+                [
+                    join(a[0][0], b[0][0]),
+                    join(a[0][1], b[0][1]),
+                    join(a[0][2], b[0][2]),
+                    join(a[0][3], b[0][3]),
+                    join(a[0][4], b[0][4]),
+                    join(a[0][5], b[0][5]),
+                ],
+                [
+                    join(a[1][0], b[1][0]),
+                    join(a[1][1], b[1][1]),
+                    join(a[1][2], b[1][2]),
+                    join(a[1][3], b[1][3]),
+                    join(a[1][4], b[1][4]),
+                    join(a[1][5], b[1][5]),
+                ],
+                [
+                    join(a[2][0], b[2][0]),
+                    join(a[2][1], b[2][1]),
+                    join(a[2][2], b[2][2]),
+                    join(a[2][3], b[2][3]),
+                    join(a[2][4], b[2][4]),
+                    join(a[2][5], b[2][5]),
+                ],
+                [
+                    join(a[3][0], b[3][0]),
+                    join(a[3][1], b[3][1]),
+                    join(a[3][2], b[3][2]),
+                    join(a[3][3], b[3][3]),
+                    join(a[3][4], b[3][4]),
+                    join(a[3][5], b[3][5]),
+                ],
+                [
+                    join(a[4][0], b[4][0]),
+                    join(a[4][1], b[4][1]),
+                    join(a[4][2], b[4][2]),
+                    join(a[4][3], b[4][3]),
+                    join(a[4][4], b[4][4]),
+                    join(a[4][5], b[4][5]),
+                ],
+                [
+                    join(a[5][0], b[5][0]),
+                    join(a[5][1], b[5][1]),
+                    join(a[5][2], b[5][2]),
+                    join(a[5][3], b[5][3]),
+                    join(a[5][4], b[5][4]),
+                    join(a[5][5], b[5][5]),
+                ],
+            ]
+        }
+    }
+    #[inline(never)]
     #[allow(
         clippy::approx_constant,
         clippy::excessive_precision,
@@ -3784,14 +3918,13 @@ pub mod x4 {
         clippy::suboptimal_flops,
         clippy::double_parens,
         unused_parens,
-        unused_variables,
-        dead_code
+        unused_variables
     )]
-    pub fn torques(
-        q: &[[f64; 4]; 6],
-        qd: &[[f64; 4]; 6],
-        qdd: &[[f64; 4]; 6],
-    ) -> [[f64; 4]; 6] {
+    fn torques_lanes<const L: usize>(
+        q: &[[f64; L]; 6],
+        qd: &[[f64; L]; 6],
+        qdd: &[[f64; L]; 6],
+    ) -> [[f64; L]; 6] {
         let q = a_lanes(q);
         let qd = a_lanes(qd);
         let qdd = a_lanes(qdd);
@@ -3920,9 +4053,32 @@ pub mod x4 {
             (x64).0,
         ]
     }
-    /// [`super::gravity`] of four states at once: every joint vector is `[joint][lane]`, every output has the lane innermost.
+    /// [`super::torques`] of four states at once: every joint vector is `[joint][lane]`, every output has the lane innermost.
     #[must_use]
     #[inline]
+    pub fn torques(
+        q: &[[f64; 4]; 6],
+        qd: &[[f64; 4]; 6],
+        qdd: &[[f64; 4]; 6],
+    ) -> [[f64; 4]; 6] {
+        #[cfg(target_feature = "avx")] { torques_lanes::<4>(q, qd, qdd) }
+        #[cfg(not(target_feature = "avx"))]
+        {
+            let (a, b) = (
+                torques_lanes::<2>(&low(q), &low(qd), &low(qdd)),
+                torques_lanes::<2>(&high(q), &high(qd), &high(qdd)),
+            );
+            [
+                join(a[0], b[0]),
+                join(a[1], b[1]),
+                join(a[2], b[2]),
+                join(a[3], b[3]),
+                join(a[4], b[4]),
+                join(a[5], b[5]),
+            ]
+        }
+    }
+    #[inline(never)]
     #[allow(
         clippy::approx_constant,
         clippy::excessive_precision,
@@ -3933,10 +4089,9 @@ pub mod x4 {
         clippy::suboptimal_flops,
         clippy::double_parens,
         unused_parens,
-        unused_variables,
-        dead_code
+        unused_variables
     )]
-    pub fn gravity(q: &[[f64; 4]; 6]) -> [[f64; 4]; 6] {
+    fn gravity_lanes<const L: usize>(q: &[[f64; L]; 6]) -> [[f64; L]; 6] {
         let q = a_lanes(q);
         let (s2, c2) = sin_cos(q[1]);
         let (s3, c3) = sin_cos(q[2]);
@@ -3960,12 +4115,28 @@ pub mod x4 {
             (x11).0,
             (x8).0,
             (-x6).0,
-            [0.0; 4],
+            [0.0; L],
         ]
     }
-    /// [`super::mass_matrix`] of four states at once: every joint vector is `[joint][lane]`, every output has the lane innermost.
+    /// [`super::gravity`] of four states at once: every joint vector is `[joint][lane]`, every output has the lane innermost.
     #[must_use]
     #[inline]
+    pub fn gravity(q: &[[f64; 4]; 6]) -> [[f64; 4]; 6] {
+        #[cfg(target_feature = "avx")] { gravity_lanes::<4>(q) }
+        #[cfg(not(target_feature = "avx"))]
+        {
+            let (a, b) = (gravity_lanes::<2>(&low(q)), gravity_lanes::<2>(&high(q)));
+            [
+                join(a[0], b[0]),
+                join(a[1], b[1]),
+                join(a[2], b[2]),
+                join(a[3], b[3]),
+                join(a[4], b[4]),
+                join(a[5], b[5]),
+            ]
+        }
+    }
+    #[inline(never)]
     #[allow(
         clippy::approx_constant,
         clippy::excessive_precision,
@@ -3976,10 +4147,9 @@ pub mod x4 {
         clippy::suboptimal_flops,
         clippy::double_parens,
         unused_parens,
-        unused_variables,
-        dead_code
+        unused_variables
     )]
-    pub fn mass_matrix(q: &[[f64; 4]; 6]) -> [[[f64; 4]; 6]; 6] {
+    fn mass_matrix_lanes<const L: usize>(q: &[[f64; L]; 6]) -> [[[f64; L]; 6]; 6] {
         let q = a_lanes(q);
         let (s2, c2) = sin_cos(q[1]);
         let (s3, c3) = sin_cos(q[2]);
@@ -4074,13 +4244,74 @@ pub mod x4 {
             ],
             [(x44).0, (x43).0, (x28).0, (x46).0, (x54).0, (x58).0],
             [(x48).0, (x47).0, (x46).0, (x12).0, (x8).0, (x58).0],
-            [(x56).0, (x55).0, (x54).0, (x8).0, (x2).0, [0.0; 4]],
-            [(x61).0, (x58).0, (x58).0, (x58).0, [0.0; 4], [0.00034; 4]],
+            [(x56).0, (x55).0, (x54).0, (x8).0, (x2).0, [0.0; L]],
+            [(x61).0, (x58).0, (x58).0, (x58).0, [0.0; L], [0.00034; L]],
         ]
     }
-    /// [`super::bias`] of four states at once: every joint vector is `[joint][lane]`, every output has the lane innermost.
+    /// [`super::mass_matrix`] of four states at once: every joint vector is `[joint][lane]`, every output has the lane innermost.
     #[must_use]
     #[inline]
+    pub fn mass_matrix(q: &[[f64; 4]; 6]) -> [[[f64; 4]; 6]; 6] {
+        #[cfg(target_feature = "avx")] { mass_matrix_lanes::<4>(q) }
+        #[cfg(not(target_feature = "avx"))]
+        {
+            let (a, b) = (
+                mass_matrix_lanes::<2>(&low(q)),
+                mass_matrix_lanes::<2>(&high(q)),
+            );
+            [
+                [
+                    join(a[0][0], b[0][0]),
+                    join(a[0][1], b[0][1]),
+                    join(a[0][2], b[0][2]),
+                    join(a[0][3], b[0][3]),
+                    join(a[0][4], b[0][4]),
+                    join(a[0][5], b[0][5]),
+                ],
+                [
+                    join(a[1][0], b[1][0]),
+                    join(a[1][1], b[1][1]),
+                    join(a[1][2], b[1][2]),
+                    join(a[1][3], b[1][3]),
+                    join(a[1][4], b[1][4]),
+                    join(a[1][5], b[1][5]),
+                ],
+                [
+                    join(a[2][0], b[2][0]),
+                    join(a[2][1], b[2][1]),
+                    join(a[2][2], b[2][2]),
+                    join(a[2][3], b[2][3]),
+                    join(a[2][4], b[2][4]),
+                    join(a[2][5], b[2][5]),
+                ],
+                [
+                    join(a[3][0], b[3][0]),
+                    join(a[3][1], b[3][1]),
+                    join(a[3][2], b[3][2]),
+                    join(a[3][3], b[3][3]),
+                    join(a[3][4], b[3][4]),
+                    join(a[3][5], b[3][5]),
+                ],
+                [
+                    join(a[4][0], b[4][0]),
+                    join(a[4][1], b[4][1]),
+                    join(a[4][2], b[4][2]),
+                    join(a[4][3], b[4][3]),
+                    join(a[4][4], b[4][4]),
+                    join(a[4][5], b[4][5]),
+                ],
+                [
+                    join(a[5][0], b[5][0]),
+                    join(a[5][1], b[5][1]),
+                    join(a[5][2], b[5][2]),
+                    join(a[5][3], b[5][3]),
+                    join(a[5][4], b[5][4]),
+                    join(a[5][5], b[5][5]),
+                ],
+            ]
+        }
+    }
+    #[inline(never)]
     #[allow(
         clippy::approx_constant,
         clippy::excessive_precision,
@@ -4091,10 +4322,12 @@ pub mod x4 {
         clippy::suboptimal_flops,
         clippy::double_parens,
         unused_parens,
-        unused_variables,
-        dead_code
+        unused_variables
     )]
-    pub fn bias(q: &[[f64; 4]; 6], qd: &[[f64; 4]; 6]) -> [[f64; 4]; 6] {
+    fn bias_lanes<const L: usize>(
+        q: &[[f64; L]; 6],
+        qd: &[[f64; L]; 6],
+    ) -> [[f64; L]; 6] {
         let q = a_lanes(q);
         let qd = a_lanes(qd);
         let (s2, c2) = sin_cos(q[1]);
@@ -4212,9 +4445,28 @@ pub mod x4 {
             (x62).0,
         ]
     }
-    /// [`super::forward_dynamics`] of four states at once: every joint vector is `[joint][lane]`, every output has the lane innermost.
+    /// [`super::bias`] of four states at once: every joint vector is `[joint][lane]`, every output has the lane innermost.
     #[must_use]
     #[inline]
+    pub fn bias(q: &[[f64; 4]; 6], qd: &[[f64; 4]; 6]) -> [[f64; 4]; 6] {
+        #[cfg(target_feature = "avx")] { bias_lanes::<4>(q, qd) }
+        #[cfg(not(target_feature = "avx"))]
+        {
+            let (a, b) = (
+                bias_lanes::<2>(&low(q), &low(qd)),
+                bias_lanes::<2>(&high(q), &high(qd)),
+            );
+            [
+                join(a[0], b[0]),
+                join(a[1], b[1]),
+                join(a[2], b[2]),
+                join(a[3], b[3]),
+                join(a[4], b[4]),
+                join(a[5], b[5]),
+            ]
+        }
+    }
+    #[inline(never)]
     #[allow(
         clippy::approx_constant,
         clippy::excessive_precision,
@@ -4225,14 +4477,13 @@ pub mod x4 {
         clippy::suboptimal_flops,
         clippy::double_parens,
         unused_parens,
-        unused_variables,
-        dead_code
+        unused_variables
     )]
-    pub fn forward_dynamics(
-        q: &[[f64; 4]; 6],
-        qd: &[[f64; 4]; 6],
-        tau: &[[f64; 4]; 6],
-    ) -> [[f64; 4]; 6] {
+    fn forward_dynamics_lanes<const L: usize>(
+        q: &[[f64; L]; 6],
+        qd: &[[f64; L]; 6],
+        tau: &[[f64; L]; 6],
+    ) -> [[f64; L]; 6] {
         let q = a_lanes(q);
         let qd = a_lanes(qd);
         let tau = a_lanes(tau);
@@ -4461,11 +4712,51 @@ pub mod x4 {
             (x163).0,
         ]
     }
+    /// [`super::forward_dynamics`] of four states at once: every joint vector is `[joint][lane]`, every output has the lane innermost.
+    #[must_use]
+    #[inline]
+    pub fn forward_dynamics(
+        q: &[[f64; 4]; 6],
+        qd: &[[f64; 4]; 6],
+        tau: &[[f64; 4]; 6],
+    ) -> [[f64; 4]; 6] {
+        #[cfg(target_feature = "avx")] { forward_dynamics_lanes::<4>(q, qd, tau) }
+        #[cfg(not(target_feature = "avx"))]
+        {
+            let (a, b) = (
+                forward_dynamics_lanes::<2>(&low(q), &low(qd), &low(tau)),
+                forward_dynamics_lanes::<2>(&high(q), &high(qd), &high(tau)),
+            );
+            [
+                join(a[0], b[0]),
+                join(a[1], b[1]),
+                join(a[2], b[2]),
+                join(a[3], b[3]),
+                join(a[4], b[4]),
+                join(a[5], b[5]),
+            ]
+        }
+    }
 }
 /// The same functions in single precision, for microcontrollers
 /// with a single-precision FPU.
 #[allow(dead_code)]
 pub mod f32 {
+    /// The quadrant step of [`sin_cos`]: from `t` (whose low bits hold k mod 4) and the
+    /// sine `s` and cosine `c` of the reduced angle, `(sin x, cos x)`, without a branch.
+    #[inline(always)]
+    #[allow(dead_code)]
+    fn sin_cos_quadrant(t: f32, s: f32, c: f32) -> (f32, f32) {
+        let n: u32 = t.to_bits();
+        let swap = (n & 1).wrapping_neg();
+        let (sb, cb) = (s.to_bits(), c.to_bits());
+        let sin = (sb & !swap) | (cb & swap);
+        let cos = (cb & !swap) | (sb & swap);
+        (
+            <f32>::from_bits(sin ^ ((n & 2) << 30)),
+            <f32>::from_bits(cos ^ ((n.wrapping_add(1) & 2) << 30)),
+        )
+    }
     /// `(sin x, cos x)` of an angle `x` (rad), as this module's functions compute them:
     /// kanegen's branch-free Cody–Waite reduction and polynomial, max abs error 7.8e-8 for |x| ≤ 1e4 (measured against the exact sine at 10⁷ points); NaN for NaN or ±∞.
     #[must_use]
@@ -4487,15 +4778,7 @@ pub mod f32 {
         let c = w
             + (1.0 - w - hz
                 + z * (z * (0.041666646 + z * (-0.0013887316 + z * 0.000024433157))));
-        let n: u32 = t.to_bits();
-        let swap = (n & 1).wrapping_neg();
-        let (sb, cb) = (s.to_bits(), c.to_bits());
-        let sin = (sb & !swap) | (cb & swap);
-        let cos = (cb & !swap) | (sb & swap);
-        (
-            <f32>::from_bits(sin ^ ((n & 2) << 30)),
-            <f32>::from_bits(cos ^ ((n.wrapping_add(1) & 2) << 30)),
-        )
+        sin_cos_quadrant(t, s, c)
     }
     /// What `all_terms` returns: each field as the function of that name returns it.
     #[derive(Clone, Copy, Debug, PartialEq)]

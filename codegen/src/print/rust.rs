@@ -366,7 +366,7 @@ pub fn module(
     let mut tokens = constants(joints);
     tokens.extend(module_items(schedules, Precision::F64, layout.math));
     if layout.x4 {
-        tokens.extend(lanes::module(schedules));
+        tokens.extend(lanes::module(schedules, layout.math));
     }
     if layout.f32 {
         let items = module_items(schedules, Precision::F32, layout.math);

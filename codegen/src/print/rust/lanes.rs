@@ -3,40 +3,45 @@
 //!
 //! Each joint vector is `[[f64; 4]; N]`, indexed `[joint][lane]`, and each
 //! output keeps its shape with the lane innermost. The body is the scalar
-//! body, printed over a private `Lanes` type (`[f64; 4]` with lane-wise
-//! `+ − × ÷`, also against `f64` constants), whose arrays LLVM
-//! vectorises. Every lane runs the scalar function's operations in the
-//! scalar function's order, so each lane equals the scalar result bit for
-//! bit.
+//! body, printed once as a function generic over the lane count `L`, over
+//! a private `Lanes<L>` type (`[f64; L]` with lane-wise `+ − × ÷`, also
+//! against `f64` constants) whose arrays LLVM vectorises. With AVX (one
+//! register holds four `f64`) the public function runs it on all four
+//! lanes; without (SSE2: two `f64` per register and 16 registers, where
+//! four lanes spill), on two halves of two lanes, which measured faster.
+//! Every lane runs the scalar function's operations in the scalar
+//! function's order, so each lane equals the scalar result bit for bit.
 
-use super::{array_expr, array_type, ExprRenderer, Precision};
+use super::math::poly_reduce;
+use super::{array_expr, array_type, ExprRenderer, MathBackend, Precision};
 use crate::schedule::Schedule;
 use crate::sym::Node;
+use crate::trace::Shape;
 use proc_macro2::{Literal, TokenStream};
 use quote::{format_ident, quote};
 
 /// The number of states a batch function evaluates at once.
 pub const LANES: usize = 4;
 
-/// The `Lanes` type, its arithmetic and the lane-wise `sin_cos`.
-fn lanes_type(sin_cos: bool) -> TokenStream {
-    let idx: Vec<Literal> = (0..LANES).map(Literal::usize_unsuffixed).collect();
+/// The `Lanes<L>` type, its arithmetic, the lane-wise `sin_cos`, and the
+/// helpers that split four lanes into two halves and join them again.
+fn lanes_type(sin_cos: bool, math: &MathBackend) -> TokenStream {
     let op = |tr: TokenStream, method: TokenStream, sym: TokenStream| {
         quote! {
-            impl core::ops::#tr for Lanes {
-                type Output = Lanes;
+            impl<const L: usize> core::ops::#tr for Lanes<L> {
+                type Output = Lanes<L>;
                 #[inline(always)]
-                fn #method(self, b: Lanes) -> Lanes { Lanes([#(self.0[#idx] #sym b.0[#idx]),*]) }
+                fn #method(self, b: Lanes<L>) -> Lanes<L> { Lanes(core::array::from_fn(|i| self.0[i] #sym b.0[i])) }
             }
-            impl core::ops::#tr<f64> for Lanes {
-                type Output = Lanes;
+            impl<const L: usize> core::ops::#tr<f64> for Lanes<L> {
+                type Output = Lanes<L>;
                 #[inline(always)]
-                fn #method(self, b: f64) -> Lanes { Lanes([#(self.0[#idx] #sym b),*]) }
+                fn #method(self, b: f64) -> Lanes<L> { Lanes(self.0.map(|a| a #sym b)) }
             }
-            impl core::ops::#tr<Lanes> for f64 {
-                type Output = Lanes;
+            impl<const L: usize> core::ops::#tr<Lanes<L>> for f64 {
+                type Output = Lanes<L>;
                 #[inline(always)]
-                fn #method(self, b: Lanes) -> Lanes { Lanes([#(self #sym b.0[#idx]),*]) }
+                fn #method(self, b: Lanes<L>) -> Lanes<L> { Lanes(b.0.map(|b| self #sym b)) }
             }
         }
     };
@@ -44,36 +49,69 @@ fn lanes_type(sin_cos: bool) -> TokenStream {
     let sub = op(quote!(Sub), quote!(sub), quote!(-));
     let mul = op(quote!(Mul), quote!(mul), quote!(*));
     let div = op(quote!(Div), quote!(div), quote!(/));
-    let trig = sin_cos.then(|| {
-        let pairs: Vec<_> = (0..LANES).map(|i| (format_ident!("s{}", i), format_ident!("c{}", i))).collect();
-        let (s, c): (Vec<_>, Vec<_>) = pairs.into_iter().unzip();
-        quote! {
-            /// The scalar [`super::sin_cos`] of each lane.
-            #[inline(always)]
-            fn sin_cos(x: Lanes) -> (Lanes, Lanes) {
-                #(let (#s, #c) = super::sin_cos(x.0[#idx]);)*
-                (Lanes([#(#s),*]), Lanes([#(#c),*]))
+    let trig = sin_cos.then(|| match math {
+        // The polynomial's arithmetic over the lanes, the quadrant's bits per lane.
+        MathBackend::Poly => {
+            let reduce = poly_reduce(Precision::F64);
+            quote! {
+                /// [`super::sin_cos`] of each lane: its reduction and polynomial over the lanes.
+                #[inline(always)]
+                #[allow(clippy::excessive_precision, clippy::unreadable_literal, clippy::approx_constant)]
+                fn sin_cos<const L: usize>(x: Lanes<L>) -> (Lanes<L>, Lanes<L>) {
+                    #reduce
+                    let sc: [(f64, f64); L] = core::array::from_fn(|i| super::sin_cos_quadrant(t.0[i], s.0[i], c.0[i]));
+                    (Lanes(sc.map(|p| p.0)), Lanes(sc.map(|p| p.1)))
+                }
             }
         }
+        _ => quote! {
+            /// The scalar [`super::sin_cos`] of each lane.
+            #[inline(always)]
+            fn sin_cos<const L: usize>(x: Lanes<L>) -> (Lanes<L>, Lanes<L>) {
+                let sc = x.0.map(super::sin_cos);
+                (Lanes(sc.map(|p| p.0)), Lanes(sc.map(|p| p.1)))
+            }
+        },
     });
     quote! {
-        /// Four `f64` lanes with lane-wise arithmetic.
+        /// `L` `f64` lanes with lane-wise arithmetic.
         #[derive(Clone, Copy)]
-        struct Lanes([f64; 4]);
+        struct Lanes<const L: usize>([f64; L]);
         #add
         #sub
         #mul
         #div
-        impl core::ops::Neg for Lanes {
-            type Output = Lanes;
+        impl<const L: usize> core::ops::Neg for Lanes<L> {
+            type Output = Lanes<L>;
             #[inline(always)]
-            fn neg(self) -> Lanes { Lanes([#(-self.0[#idx]),*]) }
+            fn neg(self) -> Lanes<L> { Lanes(self.0.map(|a| -a)) }
         }
         #trig
+        /// A joint vector's lanes as [`Lanes`].
+        #[inline(always)]
+        fn a_lanes<const L: usize, const N: usize>(x: &[[f64; L]; N]) -> [Lanes<L>; N] {
+            (*x).map(Lanes)
+        }
+        /// Lanes 0 and 1 of a joint vector.
+        #[inline(always)]
+        fn low<const N: usize>(x: &[[f64; 4]; N]) -> [[f64; 2]; N] {
+            x.map(|l| [l[0], l[1]])
+        }
+        /// Lanes 2 and 3 of a joint vector.
+        #[inline(always)]
+        fn high<const N: usize>(x: &[[f64; 4]; N]) -> [[f64; 2]; N] {
+            x.map(|l| [l[2], l[3]])
+        }
+        /// Lanes 0, 1 of `low` and 2, 3 of `high` as four lanes.
+        #[inline(always)]
+        fn join(low: [f64; 2], high: [f64; 2]) -> [f64; 4] {
+            [low[0], low[1], high[0], high[1]]
+        }
     }
 }
 
-/// One scheduled function over four lanes.
+/// One scheduled function: the body generic over the lane count, and the
+/// public four-lane function.
 fn function(schedule: &Schedule) -> TokenStream {
     let traced = schedule.traced;
     let f = traced.function;
@@ -86,7 +124,7 @@ fn function(schedule: &Schedule) -> TokenStream {
         .map(|o| match traced.graph.node(*o) {
             Node::Const(bits) => {
                 let c = Precision::F64.literal_tokens(f64::from_bits(bits));
-                quote!([#c; 4])
+                quote!([#c; L])
             }
             _ => {
                 let e = r.expr(*o).0;
@@ -95,7 +133,6 @@ fn function(schedule: &Schedule) -> TokenStream {
         })
         .collect();
     let n = Literal::usize_unsuffixed(traced.dof);
-    let lane = quote!([f64; 4]);
     let mut rest = out.as_slice();
     let parts: Vec<TokenStream> = traced
         .shape
@@ -107,19 +144,39 @@ fn function(schedule: &Schedule) -> TokenStream {
             array_expr(*shape, part)
         })
         .collect();
-    let types: Vec<TokenStream> = traced.shape.parts().iter().map(|s| array_type(*s, &lane)).collect();
-    let (ret_ty, ret) = match types.len() {
-        1 => (quote!(#(#types)*), quote!(#(#parts)*)),
-        _ => (quote!((#(#types),*)), quote!((#(#parts),*))),
+    // Batch functions return one array (the table marks only those).
+    let [shape] = traced.shape.parts()[..] else { return TokenStream::new() };
+    let (ret_l, ret_4) = (array_type(shape, &quote!([f64; L])), array_type(shape, &quote!([f64; 4])));
+    // The four-lane output from the halves `a` and `b`, element by element.
+    let joined = {
+        let elems: Vec<TokenStream> = match shape {
+            Shape::Vector(len) => (0..len)
+                .map(|i| {
+                    let i = Literal::usize_unsuffixed(i);
+                    quote!(join(a[#i], b[#i]))
+                })
+                .collect(),
+            Shape::Matrix(rows, cols) => (0..rows * cols)
+                .map(|k| {
+                    let (i, j) = (Literal::usize_unsuffixed(k / cols), Literal::usize_unsuffixed(k % cols));
+                    quote!(join(a[#i][#j], b[#i][#j]))
+                })
+                .collect(),
+        };
+        array_expr(shape, &elems)
     };
-    let params = r.args.iter().map(|a| quote!(#a: &[[f64; 4]; #n]));
-    let lanes = r.args.iter().map(|a| quote!(let #a = a_lanes(#a);));
+    let args = &r.args;
+    let params_l = args.iter().map(|a| quote!(#a: &[[f64; L]; #n]));
+    let params_4 = args.iter().map(|a| quote!(#a: &[[f64; 4]; #n]));
+    let lanes = args.iter().map(|a| quote!(let #a = a_lanes(#a);));
     let name = format_ident!("{}", f.name());
-    let doc = format!(" [`super::{}`] of four states at once: every joint vector is `[joint][lane]`, every output has the lane innermost.", f.name());
+    let body = format_ident!("{}_lanes", f.name());
+    let doc = format!(
+        " [`super::{}`] of four states at once: every joint vector is `[joint][lane]`, every output has the lane innermost.",
+        f.name()
+    );
     quote! {
-        #[doc = #doc]
-        #[must_use]
-        #[inline]
+        #[inline(never)]
         #[allow(
             clippy::approx_constant,
             clippy::excessive_precision,
@@ -130,26 +187,39 @@ fn function(schedule: &Schedule) -> TokenStream {
             clippy::suboptimal_flops,
             clippy::double_parens,
             unused_parens,
-            unused_variables,
-            dead_code
+            unused_variables
         )]
-        pub fn #name(#(#params),*) -> #ret_ty {
+        fn #body<const L: usize>(#(#params_l),*) -> #ret_l {
             #(#lanes)*
             #(#stmts)*
-            #ret
+            #(#parts)*
+        }
+        #[doc = #doc]
+        #[must_use]
+        #[inline]
+        pub fn #name(#(#params_4),*) -> #ret_4 {
+            #[cfg(target_feature = "avx")]
+            {
+                #body::<4>(#(#args),*)
+            }
+            #[cfg(not(target_feature = "avx"))]
+            {
+                let (a, b) = (#body::<2>(#(&low(#args)),*), #body::<2>(#(&high(#args)),*));
+                #joined
+            }
         }
     }
 }
 
 /// `pub mod x4` for the schedules whose function is marked `batch`, or
 /// nothing if there are none.
-pub fn module(schedules: &[Schedule]) -> TokenStream {
+pub fn module(schedules: &[Schedule], math: &MathBackend) -> TokenStream {
     let batch: Vec<&Schedule> = schedules.iter().filter(|s| s.traced.function.batch()).collect();
     if batch.is_empty() {
         return TokenStream::new();
     }
     let sin_cos = batch.iter().any(|s| s.needs.sin_cos);
-    let ty = lanes_type(sin_cos);
+    let ty = lanes_type(sin_cos, math);
     let functions = batch.iter().map(|s| function(s));
     quote! {
         /// The batch functions: four states at once, for sampling-based MPC,
@@ -158,11 +228,6 @@ pub fn module(schedules: &[Schedule]) -> TokenStream {
         #[allow(dead_code)]
         pub mod x4 {
             #ty
-            /// A joint vector's lanes as [`Lanes`].
-            #[inline(always)]
-            fn a_lanes<const N: usize>(x: &[[f64; 4]; N]) -> [Lanes; N] {
-                (*x).map(Lanes)
-            }
             #(#functions)*
         }
     }

@@ -26,13 +26,19 @@ pub enum MathBackend {
     Libm,
 }
 
-/// The body of `sin_cos(x)` with kanegen's polynomial for `prec`.
-fn poly_body(prec: Precision) -> TokenStream {
-    let (k, bits): (&Kernel, TokenStream) = match prec {
+/// The kernel of `prec`, and its unsigned integer type of the same width.
+fn kernel(prec: Precision) -> (&'static Kernel, TokenStream) {
+    match prec {
         Precision::F64 => (&trig::F64, quote!(u64)),
         Precision::F32 => (&trig::F32, quote!(u32)),
-    };
-    let ty = prec.ty();
+    }
+}
+
+/// Statements binding `t` (x·2/π + 1.5·2^m), `s` and `c` (sine and cosine
+/// of the reduced angle) from `x`, in any type with `+ − ×` against the
+/// precision's constants: the scalar, or the x4 lanes.
+pub(super) fn poly_reduce(prec: Precision) -> TokenStream {
+    let (k, _) = kernel(prec);
     let lit = |v: f64| prec.literal_tokens(v);
     // c₀ + z·(c₁ + z·(… + z·cₙ)), innermost first.
     let horner = |c: &[f64]| {
@@ -47,7 +53,6 @@ fn poly_body(prec: Precision) -> TokenStream {
     let (two_over_pi, shift) = (lit(k.two_over_pi), lit(k.shift));
     let [p1, p2, p3] = k.pio2.map(lit);
     let (ps, pc) = (horner(k.sin), horner(k.cos));
-    let sign = Literal::u32_unsuffixed(k.sign_bit - 1);
     quote! {
         // Round x·2/π to the integer k by adding 1.5·2^m; k mod 4 is in t's low bits.
         let t = x * #two_over_pi + #shift;
@@ -59,13 +64,29 @@ fn poly_body(prec: Precision) -> TokenStream {
         let hz = 0.5 * z;
         let w = 1.0 - hz;
         let c = w + (1.0 - w - hz + z * (z * (#pc)));
-        // Quadrant k mod 4: bit 0 swaps sin and cos, bit 1 (of k, of k + 1) flips their signs.
-        let n: #bits = t.to_bits();
-        let swap = (n & 1).wrapping_neg();
-        let (sb, cb) = (s.to_bits(), c.to_bits());
-        let sin = (sb & !swap) | (cb & swap);
-        let cos = (cb & !swap) | (sb & swap);
-        (<#ty>::from_bits(sin ^ ((n & 2) << #sign)), <#ty>::from_bits(cos ^ ((n.wrapping_add(1) & 2) << #sign)))
+    }
+}
+
+/// `sin_cos_quadrant(t, s, c)`: the quadrant k mod 4, read from `t`'s low
+/// bits, swaps sin and cos (bit 0) and flips their signs (bit 1 of k, of
+/// k + 1) by masks on the bits.
+fn quadrant(prec: Precision) -> TokenStream {
+    let (k, bits) = kernel(prec);
+    let ty = prec.ty();
+    let sign = Literal::u32_unsuffixed(k.sign_bit - 1);
+    quote! {
+        /// The quadrant step of [`sin_cos`]: from `t` (whose low bits hold k mod 4) and the
+        /// sine `s` and cosine `c` of the reduced angle, `(sin x, cos x)`, without a branch.
+        #[inline(always)]
+        #[allow(dead_code)]
+        fn sin_cos_quadrant(t: #ty, s: #ty, c: #ty) -> (#ty, #ty) {
+            let n: #bits = t.to_bits();
+            let swap = (n & 1).wrapping_neg();
+            let (sb, cb) = (s.to_bits(), c.to_bits());
+            let sin = (sb & !swap) | (cb & swap);
+            let cos = (cb & !swap) | (sb & swap);
+            (<#ty>::from_bits(sin ^ ((n & 2) << #sign)), <#ty>::from_bits(cos ^ ((n.wrapping_add(1) & 2) << #sign)))
+        }
     }
 }
 
@@ -77,7 +98,10 @@ pub fn helpers(needs: Needs, prec: Precision, math: &MathBackend) -> TokenStream
         Precision::F32 => quote!(::libm::sincosf),
     };
     let (body, doc) = match math {
-        MathBackend::Poly => (poly_body(prec), poly_doc(prec)),
+        MathBackend::Poly => {
+            let reduce = poly_reduce(prec);
+            (quote!(#reduce sin_cos_quadrant(t, s, c)), poly_doc(prec))
+        }
         MathBackend::Std => (quote!(x.sin_cos()), " `std`'s `sin_cos`.".to_string()),
         MathBackend::Libm => (quote!(#libm_sc(x)), " `libm`'s `sincos`.".to_string()),
         MathBackend::StdFeature(feature) => (
@@ -91,6 +115,9 @@ pub fn helpers(needs: Needs, prec: Precision, math: &MathBackend) -> TokenStream
         ),
     };
     let mut out = TokenStream::new();
+    if needs.sin_cos && *math == MathBackend::Poly {
+        out.extend(quadrant(prec));
+    }
     if needs.sin_cos {
         out.extend(quote! {
             /// `(sin x, cos x)` of an angle `x` (rad), as this module's functions compute them:
