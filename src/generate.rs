@@ -1,7 +1,7 @@
-//! `kanegen generate ROBOT.{toml,urdf} [--tip LINK] [--lock J=V]… [--out FILE.rs]`:
-//! the code generator from the command line.
+//! `kanegen generate ROBOT.{toml,urdf} [--tip LINK] [--lock J=V]… [--out FILE.rs]`
+//! (or `--lang c --out DIR`): the code generator from the command line.
 
-use kanegen_codegen::{Config, Error, Function, Generated};
+use kanegen_codegen::{Config, Error, Function, Generated, Lang};
 use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
 
@@ -14,8 +14,11 @@ pub struct Request {
     pub tip: Option<String>,
     /// `JOINT=VALUE` locks (value in rad or m; `pi/2` style allowed).
     pub lock: Vec<String>,
-    /// Where to write the module; stdout when `None`.
+    /// Where to write the module (stdout when `None`); for [`Lang::C`], the
+    /// directory that gets `NAME.h` and `NAME.c` (required).
     pub out: Option<PathBuf>,
+    /// The language to print.
+    pub lang: Lang,
     /// The functions to generate, by name; every default function when empty.
     pub functions: Vec<String>,
 }
@@ -38,6 +41,9 @@ pub enum GenerateError {
     /// A `--lock` argument is not `JOINT=VALUE`.
     #[error("--lock `{0}`: expected JOINT=VALUE, e.g. --lock finger=0.02 or --lock wrist=pi/2")]
     BadLock(String),
+    /// `--lang c` without `--out DIR`.
+    #[error("--lang c writes two files (NAME.h and NAME.c): name their directory with --out DIR")]
+    COutNeedsDir,
     /// Generation failed.
     #[error(transparent)]
     Generate(#[from] Error),
@@ -76,7 +82,11 @@ pub fn parse_lock(arg: &str) -> Result<(String, f64), GenerateError> {
 /// Generates the module for `req.robot`.
 pub fn generate(req: &Request) -> Result<Report, GenerateError> {
     let start = Instant::now();
+    if req.lang == Lang::C && req.out.is_none() {
+        return Err(GenerateError::COutNeedsDir);
+    }
     let mut config = Config::from_file(&req.robot);
+    config.lang(req.lang);
     if let Some(tip) = &req.tip {
         config.tip(tip);
     }
@@ -97,8 +107,19 @@ pub fn generate(req: &Request) -> Result<Report, GenerateError> {
 }
 
 /// Writes the module to `out` (atomically, by [`kanegen_codegen::write_atomic`],
-/// so a failure never leaves a partial file) or to stdout.
+/// so a failure never leaves a partial file) or to stdout; C's `NAME.h` and
+/// `NAME.c` into the directory `out` (created if needed).
 pub fn write(report: &Report, out: Option<&Path>) -> Result<(), GenerateError> {
+    let generated = &report.generated;
+    if let (Some(header), Some(dir)) = (&generated.header, out) {
+        std::fs::create_dir_all(dir).map_err(|source| GenerateError::Write { path: dir.to_path_buf(), source })?;
+        for (ext, contents) in [("h", header), ("c", &generated.code)] {
+            let path = dir.join(format!("{}.{ext}", generated.name));
+            kanegen_codegen::write_atomic(&path, contents.as_bytes())
+                .map_err(|source| GenerateError::Write { path: path.clone(), source })?;
+        }
+        return Ok(());
+    }
     match out {
         Some(path) => kanegen_codegen::write_atomic(path, report.generated.code.as_bytes())
             .map_err(|source| GenerateError::Write { path: path.to_path_buf(), source }),

@@ -59,14 +59,36 @@ enum Command {
         /// `--lock wrist=pi/2` (rad or m); repeatable.
         #[arg(long, value_name = "JOINT=VALUE")]
         lock: Vec<String>,
-        /// Write the module to this file instead of stdout.
+        /// Write the module to this file instead of stdout (for `--lang c`:
+        /// the directory that gets NAME.h and NAME.c).
         #[arg(long)]
         out: Option<PathBuf>,
+        /// The language: `rust` (one module) or `c` (C99: NAME.h and NAME.c).
+        #[arg(long, value_enum, default_value_t = LangArg::Rust)]
+        lang: LangArg,
         /// Generate only these functions, e.g. `--functions torques,gravity`
         /// (default: every default function).
         #[arg(long, value_delimiter = ',')]
         functions: Vec<String>,
     },
+}
+
+/// `--lang`.
+#[derive(Clone, Copy, Debug, clap::ValueEnum)]
+enum LangArg {
+    /// One Rust module.
+    Rust,
+    /// C99: a header and a source.
+    C,
+}
+
+impl From<LangArg> for kanegen::codegen::Lang {
+    fn from(l: LangArg) -> Self {
+        match l {
+            LangArg::Rust => kanegen::codegen::Lang::Rust,
+            LangArg::C => kanegen::codegen::Lang::C,
+        }
+    }
 }
 
 fn main() -> ExitCode {
@@ -77,8 +99,8 @@ fn main() -> ExitCode {
             exit_code(kanegen::trajectory::run(&trajectory, out.as_deref(), window).map(|r| print!("{}", r.summary)))
         }
         Command::Summary { states, seed } => exit_code(kanegen::summary::run(states, seed).map(|s| print!("{s}"))),
-        Command::Generate { robot, tip, lock, out, functions } => {
-            let request = kanegen::generate::Request { robot, tip, lock, out, functions };
+        Command::Generate { robot, tip, lock, out, lang, functions } => {
+            let request = kanegen::generate::Request { robot, tip, lock, out, lang: lang.into(), functions };
             exit_code(kanegen::generate::generate(&request).and_then(|report| {
                 kanegen::generate::write(&report, request.out.as_deref())?;
                 eprint!("{}", kanegen::generate::summary(&report, &request.robot));

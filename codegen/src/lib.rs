@@ -51,6 +51,7 @@ pub use joint::{JointModel, MotionSubspace};
 pub use load::LoadError;
 pub use model::{Convention, DhParams, Fault, Joint, JointKind, LimitError, Limits, ModelError, Robot};
 pub use multibody::{Body, MultiBody};
+pub use print::c::CMath;
 pub use print::rust::{MathBackend, Precision};
 pub use scalar::Scalar;
 pub use sym::OpCount;
@@ -86,11 +87,27 @@ pub enum Error {
     NoOutDir,
 }
 
-/// The result of a generation: the formatted file and what it costs.
+/// The language [`Config`] prints.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Lang {
+    /// One Rust module ([`print::rust`]).
+    #[default]
+    Rust,
+    /// C99: a header `NAME.h` and a source `NAME.c` ([`print::c`]).
+    C,
+}
+
+/// The result of a generation: the formatted file(s) and what they cost.
 #[derive(Debug)]
 pub struct Generated {
-    /// The formatted Rust source, marked `@generated`.
+    /// The source, marked `@generated`: the Rust module, or for [`Lang::C`] `NAME.c`.
     pub code: String,
+    /// For [`Lang::C`], the header `NAME.h` that [`Generated::code`] includes.
+    pub header: Option<String>,
+    /// The identifier every C function, type and constant starts with (`ur10`):
+    /// the [`Config::module`] name if set, else the robot's name, made a C
+    /// identifier by [`print::c::identifier`]. Also the stem of the C file names.
+    pub name: String,
     /// The operation count of each generated function, in emission order.
     pub op_counts: Vec<(Function, OpCount)>,
     /// Degrees of freedom of the generated functions.
@@ -123,6 +140,7 @@ pub struct Config {
     f32: bool,
     math: MathBackend,
     module: Option<String>,
+    lang: Lang,
 }
 
 impl Config {
@@ -150,6 +168,7 @@ impl Config {
             f32: true,
             math: MathBackend::StdFeature("std".into()),
             module: None,
+            lang: Lang::Rust,
         }
     }
 
@@ -187,6 +206,14 @@ impl Config {
     /// Wrap everything in `pub mod NAME { … }`.
     pub fn module(&mut self, name: &str) -> &mut Self {
         self.module = Some(name.to_string());
+        self
+    }
+
+    /// The language to print: Rust (the default) or C99 ([`Lang::C`]: a
+    /// header and a source; [`MathBackend::Libm`], `Std` and `StdFeature` all
+    /// mean `<math.h>`'s `sin`/`cos` in C).
+    pub fn lang(&mut self, lang: Lang) -> &mut Self {
+        self.lang = lang;
         self
     }
 
@@ -234,29 +261,81 @@ impl Config {
     }
 
     /// Runs the pipeline — trace, simplify (on insertion), schedule, print,
-    /// format — and returns the module.
+    /// format — and returns the module (for [`Lang::C`], `NAME.c` including `NAME.h`).
     pub fn generate(&self) -> Result<Generated, Error> {
+        self.generate_with_stem(None)
+    }
+
+    /// [`Config::generate`], the C source including `{stem}.h` (`NAME.h` when `None`).
+    fn generate_with_stem(&self, stem: Option<&str>) -> Result<Generated, Error> {
         let mb = self.multibody()?;
         let traced = trace::trace_all(&mb, &self.functions); // 1, 2: trace, simplify
         let schedules: Vec<schedule::Schedule> = traced.iter().map(schedule::schedule).collect(); // 3: schedule
-        let layout = print::rust::Layout { f32: self.f32, math: &self.math, module: self.module.as_deref() };
-        let tokens = print::rust::module(&mb.name, &constants(&mb), &schedules, layout)?; // 4: print
-        let body = print::rust::format(tokens)?; // 5: format
         let op_counts: Vec<(Function, OpCount)> = schedules.iter().map(|s| (s.traced.function, s.ops)).collect();
-        let code = print::rust::header(&mb.name, &op_counts) + &body;
-        Ok(Generated { code, op_counts, dof: mb.dof() })
+        let name = print::c::identifier(self.module.as_deref().unwrap_or(&mb.name));
+        let (code, header) = match self.lang {
+            Lang::Rust => {
+                let layout = print::rust::Layout { f32: self.f32, math: &self.math, module: self.module.as_deref() };
+                let tokens = print::rust::module(&mb.name, &constants(&mb), &schedules, layout)?; // 4: print
+                let body = print::rust::format(tokens)?; // 5: format
+                (print::rust::header(&mb.name, &op_counts) + &body, None)
+            }
+            Lang::C => {
+                let header_file = format!("{}.h", stem.unwrap_or(&name));
+                let layout =
+                    print::c::CLayout { prefix: &name, header_file: &header_file, f32: self.f32, math: self.c_math() };
+                let files = print::c::files(&mb.name, &constants(&mb), &schedules, layout); // 4: print
+                (files.source, Some(files.header))
+            }
+        };
+        Ok(Generated { code, header, name, op_counts, dof: mb.dof() })
+    }
+
+    /// The C math backend [`Config::math`] asks for.
+    fn c_math(&self) -> CMath {
+        match self.math {
+            MathBackend::Libm | MathBackend::Std | MathBackend::StdFeature(_) => CMath::Libm,
+        }
+    }
+
+    /// Generates into `dir`: `NAME.rs`, or for [`Lang::C`] `NAME.h` and
+    /// `NAME.c` (NAME as in [`Generated::name`]), each written only when
+    /// its contents change, atomically. Returns the paths written.
+    pub fn write_to_dir(&self, dir: impl AsRef<Path>) -> Result<Vec<PathBuf>, Error> {
+        let generated = self.generate()?;
+        let dir = dir.as_ref();
+        let files = match &generated.header {
+            Some(header) => {
+                vec![(format!("{}.h", generated.name), header), (format!("{}.c", generated.name), &generated.code)]
+            }
+            None => vec![(format!("{}.rs", generated.name), &generated.code)],
+        };
+        files
+            .into_iter()
+            .map(|(file, contents)| {
+                let path = dir.join(file);
+                write_if_changed(&path, contents).map(|()| path)
+            })
+            .collect()
     }
 
     /// Generates into `$OUT_DIR/file_name`, writing only when the contents
     /// change (so dependants are not rebuilt needlessly), and prints
     /// `cargo:rerun-if-changed` for the robot file. Returns the path.
+    /// For [`Lang::C`], `file_name` names the source (`arm.c`) and the
+    /// header is written beside it with the same stem (`arm.h`).
     pub fn write_to_out_dir(&self, file_name: &str) -> Result<PathBuf, Error> {
         if let Some(file) = self.file() {
             println!("cargo:rerun-if-changed={}", file.display());
         }
         let dir = std::env::var_os("OUT_DIR").ok_or(Error::NoOutDir)?;
         let path = Path::new(&dir).join(file_name);
-        write_if_changed(&path, &self.generate()?.code)?;
+        let stem = Path::new(file_name).file_stem().map(|s| s.to_string_lossy().into_owned());
+        let generated = self.generate_with_stem(stem.as_deref())?;
+        if let Some(header) = &generated.header {
+            write_if_changed(&path.with_extension("h"), header)?;
+        }
+        write_if_changed(&path, &generated.code)?;
         Ok(path)
     }
 }

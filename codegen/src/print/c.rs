@@ -1,0 +1,446 @@
+//! Stage 4 for C99: print the same [`Schedule`]s as the Rust printer, as
+//! a header `NAME.h` and a source `NAME.c`.
+//!
+//! - Every generated function becomes `void NAME_fn(const double q[N], …,
+//!   double out[R][C])`: the arguments in the Rust order, then one
+//!   caller-owned output array per returned array, row-major, in the Rust
+//!   order (a Rust tuple gives one output per element). A Rust struct
+//!   return (`all_terms`) becomes one pointer to a C struct with the same
+//!   fields (`NAME_AllTerms *terms`), so one call fills every field.
+//! - `float` variants are suffixed `_f32`.
+//! - No allocation, no branches, no written globals: `const` locals,
+//!   stores to the outputs.
+//! - Expressions keep the Rust printer's evaluation order and grouping
+//!   (the same minimal parentheses: `a − (b − c)` keeps its own), so a C
+//!   compiler that does not contract or reassociate (no `-ffast-math`,
+//!   `-ffp-contract=off`, which `-std=c99` implies for GCC) computes the
+//!   same IEEE 754 values as the Rust code with the same `sin`/`cos`.
+//!
+//! `sin`/`cos` come from `<math.h>` ([`CMath::Libm`], link with `-lm`).
+
+use super::JointConstants;
+use crate::print::rust::Precision;
+use crate::schedule::{Name, Schedule, Step};
+use crate::sym::{Graph, Id, Node, OpCount};
+use crate::trace::{Function, Returns, Shape};
+use std::cell::Cell;
+use std::fmt::Write as _;
+
+/// How the C output computes `sin` and `cos`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum CMath {
+    /// `<math.h>`'s `sin`/`cos` (`sinf`/`cosf`); link with `-lm`.
+    Libm,
+}
+
+/// What the two C files are called and what they contain.
+#[derive(Clone, Copy, Debug)]
+pub struct CLayout<'a> {
+    /// The identifier prefix of every function, type and constant (`ur10`).
+    pub prefix: &'a str,
+    /// The header's file name, as the source includes it (`ur10.h`).
+    pub header_file: &'a str,
+    /// Also print the `float` variants, suffixed `_f32`.
+    pub f32: bool,
+    /// How `sin` and `cos` are computed.
+    pub math: CMath,
+}
+
+/// The printed header and source.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct CFiles {
+    /// `NAME.h`: constants, structs, prototypes.
+    pub header: String,
+    /// `NAME.c`: the definitions.
+    pub source: String,
+}
+
+/// `name` made a C identifier: letters, digits and `_` kept (lower-cased),
+/// anything else `_`, and a leading digit (or nothing at all) prefixed
+/// with `robot_`.
+pub fn identifier(name: &str) -> String {
+    let mut id: String = name
+        .chars()
+        .map(|c| if c.is_ascii_alphanumeric() || c == '_' { c.to_ascii_lowercase() } else { '_' })
+        .collect();
+    if id.is_empty() || id.starts_with(|c: char| c.is_ascii_digit()) {
+        id.insert_str(0, "robot_");
+    }
+    id
+}
+
+/// The C type of a precision.
+fn ty(p: Precision) -> &'static str {
+    match p {
+        Precision::F64 => "double",
+        Precision::F32 => "float",
+    }
+}
+
+/// The function-name suffix of a precision.
+fn suffix(p: Precision) -> &'static str {
+    match p {
+        Precision::F64 => "",
+        Precision::F32 => "_f32",
+    }
+}
+
+/// A C floating constant that reads back as the same value: the shortest
+/// round-trip decimal (Rust's `{:?}`, always with a `.` or an exponent),
+/// `f`-suffixed for `float`, with `-` in front of negative values (as the
+/// Rust printer, `-0.0` prints as `0.0`). Non-finite values use `<math.h>`'s
+/// `HUGE_VAL`/`NAN` and set `math_h`.
+fn literal(p: Precision, v: f64, math_h: &Cell<bool>) -> String {
+    let (finite, negative) = match p {
+        Precision::F64 => (v.is_finite(), v.is_sign_negative() && v != 0.0),
+        Precision::F32 => ((v as f32).is_finite(), (v as f32).is_sign_negative() && v != 0.0),
+    };
+    let sign = if negative { "-" } else { "" };
+    if !finite {
+        math_h.set(true);
+        return match (v.is_nan(), p) {
+            (true, Precision::F64) => "NAN".into(),
+            (true, Precision::F32) => "(float)NAN".into(),
+            (false, Precision::F64) => format!("{sign}HUGE_VAL"),
+            (false, Precision::F32) => format!("{sign}HUGE_VALF"),
+        };
+    }
+    match p {
+        Precision::F64 => format!("{sign}{:?}", v.abs()),
+        Precision::F32 => format!("{sign}{:?}f", (v as f32).abs()),
+    }
+}
+
+/// Precedence of a printed expression, as in the Rust printer.
+#[derive(Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
+enum Prec {
+    Sum = 1,
+    Product = 2,
+    Unary = 3,
+    Atom = 4,
+}
+
+/// Renders nodes as C expressions: a bound node by its name, any other
+/// node inlined, with the Rust printer's parentheses.
+struct Renderer<'a> {
+    graph: &'a Graph,
+    prec: Precision,
+    args: &'a [&'a str],
+    names: &'a [Option<Name>],
+    prefix: &'a str,
+    math: CMath,
+    /// Whether `<math.h>` is needed.
+    math_h: &'a Cell<bool>,
+}
+
+impl Renderer<'_> {
+    fn expr(&self, id: Id) -> (String, Prec) {
+        match self.names[id.0 as usize] {
+            Some(name) => (name.to_string(), Prec::Atom),
+            None => self.definition(id),
+        }
+    }
+
+    fn definition(&self, id: Id) -> (String, Prec) {
+        let bin = |a: Id, b: Id, op: &str, p: Prec| {
+            let l = match self.expr(a) {
+                (t, q) if q < p => format!("({t})"),
+                (t, _) => t,
+            };
+            // The right operand keeps its own grouping at equal precedence.
+            let r = match self.expr(b) {
+                (t, q) if q <= p => format!("({t})"),
+                (t, _) => t,
+            };
+            (format!("{l} {op} {r}"), p)
+        };
+        match self.graph.node(id) {
+            Node::Const(bits) => {
+                let v = f64::from_bits(bits);
+                let p = if v.is_sign_negative() && v != 0.0 { Prec::Unary } else { Prec::Atom };
+                (literal(self.prec, v, self.math_h), p)
+            }
+            Node::Input { arg, index } => (format!("{}[{index}]", self.args[arg as usize]), Prec::Atom),
+            Node::Add(a, b) => bin(a, b, "+", Prec::Sum),
+            Node::Sub(a, b) => bin(a, b, "-", Prec::Sum),
+            Node::Mul(a, b) => bin(a, b, "*", Prec::Product),
+            Node::Div(a, b) => bin(a, b, "/", Prec::Product),
+            Node::Neg(a) => match self.expr(a) {
+                (t, Prec::Atom) => (format!("-{t}"), Prec::Unary),
+                (t, _) => (format!("-({t})"), Prec::Unary),
+            },
+            // Bound by their sin/cos step; reached only for a lone sin/cos.
+            Node::Sin(a) => (format!("{}({})", self.trig("sin"), self.expr(a).0), Prec::Atom),
+            Node::Cos(a) => (format!("{}({})", self.trig("cos"), self.expr(a).0), Prec::Atom),
+        }
+    }
+
+    /// The name of the C function computing `sin` or `cos` alone.
+    fn trig(&self, f: &str) -> String {
+        match self.math {
+            CMath::Libm => {
+                self.math_h.set(true);
+                let _ = self.prefix;
+                format!("{f}{}", if self.prec == Precision::F32 { "f" } else { "" })
+            }
+        }
+    }
+
+    /// The statements of one step, indented.
+    fn step(&self, step: Step, out: &mut String) {
+        let t = ty(self.prec);
+        match step {
+            Step::Let(id) => {
+                let name = self.names[id.0 as usize].map(|n| n.to_string()).unwrap_or_default();
+                let _ = writeln!(out, "    const {t} {name} = {};", self.definition(id).0);
+            }
+            Step::SinCos { arg, sin, cos } => {
+                let x = self.expr(arg).0;
+                for (f, id) in [("sin", sin), ("cos", cos)] {
+                    if let Some(name) = id.and_then(|id| self.names[id.0 as usize]) {
+                        let _ = writeln!(out, "    const {t} {name} = {}({x});", self.trig(f));
+                    }
+                }
+            }
+        }
+    }
+}
+
+/// The C names of a function's outputs, one per returned array (a
+/// struct return has one: the pointer to the struct).
+fn output_names(f: Function, returns: &Returns) -> Vec<String> {
+    let names: &[&str] = match f {
+        Function::ForwardKinematics => &["t"],
+        Function::Jacobian => &["jac"],
+        Function::Torques | Function::KaneTorques => &["tau"],
+        Function::Gravity => &["g"],
+        Function::MassMatrix => &["m"],
+        Function::Bias => &["b"],
+        Function::ForwardDynamics => &["qdd"],
+        Function::TorquesDerivatives => &["tau", "dtau_dq", "dtau_dqd"],
+        Function::ForwardDynamicsDerivatives => &["qdd", "dqdd_dq", "dqdd_dqd", "minv"],
+        Function::MassMatrixInverse => &["minv"],
+        Function::CoriolisMatrix => &["c"],
+        Function::JacobianDot => &["jdot"],
+        Function::JacobianDotQd => &["jdot_qd"],
+        Function::AllTerms => &["terms"],
+    };
+    let wanted = match returns {
+        Returns::Struct { .. } => 1,
+        r => r.parts().len(),
+    };
+    if names.len() == wanted {
+        names.iter().map(|n| n.to_string()).collect()
+    } else {
+        (0..wanted).map(|k| format!("out{k}")).collect()
+    }
+}
+
+/// `name[n]` or `name[rows][cols]`.
+fn declarator(name: &str, shape: Shape) -> String {
+    match shape {
+        Shape::Vector(n) => format!("{name}[{n}]"),
+        Shape::Matrix(r, c) => format!("{name}[{r}][{c}]"),
+    }
+}
+
+/// The C type of a struct return: `NAME_AllTerms`, `NAME_AllTerms_f32`.
+fn struct_type(prefix: &str, name: &str, p: Precision) -> String {
+    format!("{prefix}_{name}{}", suffix(p))
+}
+
+/// The prototype of one function, without the `;`.
+fn prototype(s: &Schedule, prefix: &str, p: Precision) -> String {
+    let f = s.traced.function;
+    let (t, n) = (ty(p), s.traced.dof);
+    let mut params: Vec<String> = f.args().iter().map(|a| format!("const {t} {a}[{n}]")).collect();
+    let outs = output_names(f, &s.traced.shape);
+    match &s.traced.shape {
+        Returns::Struct { name, .. } => params.push(format!("{} *{}", struct_type(prefix, name, p), outs[0])),
+        r => params.extend(r.parts().iter().zip(&outs).map(|(shape, o)| format!("{t} {}", declarator(o, *shape)))),
+    }
+    format!("void {prefix}_{}{}({})", f.name(), suffix(p), params.join(", "))
+}
+
+/// The lvalue of each scalar output, row-major, in the order of the
+/// traced outputs.
+fn lvalues(s: &Schedule) -> Vec<String> {
+    let outs = output_names(s.traced.function, &s.traced.shape);
+    let element = |base: &str, shape: Shape, k: usize| match shape {
+        Shape::Vector(_) => format!("{base}[{k}]"),
+        Shape::Matrix(_, c) => format!("{base}[{}][{}]", k / c, k % c),
+    };
+    match &s.traced.shape {
+        Returns::Struct { fields, .. } => fields
+            .iter()
+            .flat_map(|(field, shape)| {
+                let base = format!("{}->{field}", outs[0]);
+                (0..shape.len()).map(move |k| element(&base, *shape, k))
+            })
+            .collect(),
+        r => r
+            .parts()
+            .iter()
+            .zip(&outs)
+            .flat_map(|(shape, o)| (0..shape.len()).map(move |k| element(o, *shape, k)))
+            .collect(),
+    }
+}
+
+/// One function's definition.
+fn definition(s: &Schedule, layout: &CLayout, p: Precision, math_h: &Cell<bool>) -> String {
+    let traced = s.traced;
+    let args = traced.function.args();
+    let r = Renderer {
+        graph: &traced.graph,
+        prec: p,
+        args,
+        names: &s.names,
+        prefix: layout.prefix,
+        math: layout.math,
+        math_h,
+    };
+    let mut out = format!("{}\n{{\n", prototype(s, layout.prefix, p));
+    // An argument no output depends on (a gantry's forward kinematics
+    // ignores nothing, but a locked tree may): silence -Wunused-parameter.
+    for (k, a) in args.iter().enumerate() {
+        let used = traced
+            .graph
+            .nodes()
+            .iter()
+            .zip(&s.live)
+            .any(|(n, l)| *l && matches!(n, Node::Input { arg, .. } if *arg as usize == k));
+        if !used {
+            let _ = writeln!(out, "    (void){a};");
+        }
+    }
+    for step in &s.steps {
+        r.step(*step, &mut out);
+    }
+    for (lv, o) in lvalues(s).iter().zip(&traced.outputs) {
+        let _ = writeln!(out, "    {lv} = {};", r.expr(*o).0);
+    }
+    out.push_str("}\n");
+    out
+}
+
+/// A C string literal of `s`: `"` and `\` escaped, other bytes outside
+/// printable ASCII as octal escapes.
+fn string_literal(s: &str) -> String {
+    let mut out = String::from("\"");
+    for b in s.bytes() {
+        match b {
+            b'"' | b'\\' => {
+                out.push('\\');
+                out.push(b as char);
+            }
+            0x20..=0x7e => out.push(b as char),
+            _ => {
+                let _ = write!(out, "\\{b:03o}");
+            }
+        }
+    }
+    out.push('"');
+    out
+}
+
+/// A doc paragraph as a C comment (no `*/` inside).
+fn comment(text: &str, indent: &str) -> String {
+    format!("{indent}/* {} */\n", text.replace("*/", "* /"))
+}
+
+/// The `@generated` banner with each function's cost.
+fn banner(robot: &str, op_counts: &[(Function, OpCount)]) -> String {
+    let mut s = format!(
+        "/* @generated by kanegen-codegen {} for robot `{robot}`. Do not edit by hand.\n *\n",
+        env!("CARGO_PKG_VERSION")
+    );
+    s.push_str(" * Operation counts (after simplification and common-subexpression sharing):\n");
+    for (f, ops) in op_counts {
+        let _ = writeln!(s, " *   {:<28} {ops}", f.name());
+    }
+    s.push_str(" */\n");
+    s
+}
+
+/// The header and source of a module: constants, then per precision the
+/// struct types, prototypes and definitions.
+pub fn files(robot: &str, joints: &[JointConstants], schedules: &[Schedule], layout: CLayout) -> CFiles {
+    let prefix = layout.prefix;
+    let upper = prefix.to_ascii_uppercase();
+    let n = joints.len();
+    let precisions: &[Precision] = if layout.f32 { &[Precision::F64, Precision::F32] } else { &[Precision::F64] };
+    let op_counts: Vec<(Function, OpCount)> = schedules.iter().map(|s| (s.traced.function, s.ops)).collect();
+    let (header_math, source_math) = (Cell::new(false), Cell::new(false));
+
+    let mut decls = String::new();
+    let _ =
+        writeln!(decls, "/* Number of moving joints: the length of every joint vector. */\n#define {upper}_DOF {n}\n");
+    let names: Vec<String> = joints.iter().map(|j| string_literal(j.name)).collect();
+    let _ = writeln!(
+        decls,
+        "/* The joint names, in the order of every joint vector. */\nstatic const char *const {prefix}_joint_names[{upper}_DOF] = {{{}}};",
+        names.join(", ")
+    );
+    let lit = |v: f64| literal(Precision::F64, v, &header_math);
+    let pos: Vec<String> =
+        joints.iter().map(|j| format!("{{{}, {}}}", lit(j.position[0]), lit(j.position[1]))).collect();
+    let vel: Vec<String> = joints.iter().map(|j| lit(j.velocity)).collect();
+    let tor: Vec<String> = joints.iter().map(|j| lit(j.torque)).collect();
+    let _ = writeln!(
+        decls,
+        "/* Position limits [lower, upper] (rad; m for prismatic joints); infinite where none is given. */\n\
+         static const double {prefix}_position_limits[{upper}_DOF][2] = {{{}}};\n\
+         /* Velocity limits, max |qd| (rad/s; m/s); infinite where none is given. */\n\
+         static const double {prefix}_velocity_limits[{upper}_DOF] = {{{}}};\n\
+         /* Torque limits, max |tau| (N m; N); infinite where none is given. */\n\
+         static const double {prefix}_torque_limits[{upper}_DOF] = {{{}}};",
+        pos.join(", "),
+        vel.join(", "),
+        tor.join(", ")
+    );
+
+    let mut bodies = String::new();
+    for &p in precisions {
+        let mut seen: Vec<&str> = Vec::new();
+        for s in schedules {
+            if let Returns::Struct { name, fields } = &s.traced.shape {
+                if seen.contains(name) {
+                    continue;
+                }
+                seen.push(name);
+                let st = struct_type(prefix, name, p);
+                let _ = writeln!(decls, "\n/* What `{prefix}_{}{}` fills: each field as the function of that name computes it. */\ntypedef struct {st} {{", s.traced.function.name(), suffix(p));
+                for (field, shape) in fields {
+                    let _ = writeln!(decls, "    {} {};", ty(p), declarator(field, *shape));
+                }
+                let _ = writeln!(decls, "}} {st};");
+            }
+        }
+        for s in schedules {
+            decls.push('\n');
+            decls.push_str(&comment(s.traced.function.doc(), ""));
+            let _ = writeln!(decls, "/* Cost: {} (kanegen op count). */\n{};", s.ops, prototype(s, prefix, p));
+            bodies.push('\n');
+            bodies.push_str(&definition(s, &layout, p, &source_math));
+        }
+    }
+
+    let guard = format!("KANEGEN_{upper}_H");
+    let mut header = banner(robot, &op_counts);
+    let _ = writeln!(header, "#ifndef {guard}\n#define {guard}\n");
+    if header_math.get() {
+        header.push_str("#include <math.h>\n\n");
+    }
+    header.push_str("#ifdef __cplusplus\nextern \"C\" {\n#endif\n\n");
+    header.push_str(&decls);
+    let _ = writeln!(header, "\n#ifdef __cplusplus\n}}\n#endif\n\n#endif /* {guard} */");
+
+    let mut source = banner(robot, &op_counts);
+    let _ = writeln!(source, "#include \"{}\"", layout.header_file);
+    if source_math.get() {
+        source.push_str("#include <math.h>\n");
+    }
+    source.push_str(&bodies);
+    CFiles { header, source }
+}
