@@ -1,4 +1,5 @@
-//! The checked-in generated UR10 code (`ur10-generated/snapshot/ur10.rs`,
+//! The checked-in generated UR10 code (`ur10-generated/snapshot/ur10.rs`, as
+//! `ur10-generated/build.rs` configures it, with the `na` module,
 //! for review) must equal a fresh generation byte for byte, and contain no
 //! branches or loops. `KANEGEN_BLESS=1 cargo test --test snapshot`
 //! rewrites the snapshot after a deliberate change.
@@ -9,7 +10,7 @@ const SNAPSHOT: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/ur10-generated/snap
 
 #[test]
 fn snapshot_matches_fresh_generation() {
-    let fresh = Config::new(Robot::ur10()).generate().unwrap().code;
+    let fresh = Config::new(Robot::ur10()).nalgebra(true).generate().unwrap().code;
     if std::env::var_os("KANEGEN_BLESS").is_some() {
         std::fs::write(SNAPSHOT, &fresh).unwrap();
     }

@@ -1,7 +1,9 @@
-//! Generates the UR10's kinematics and dynamics into `$OUT_DIR/ur10.rs`.
+//! Generates the UR10's kinematics and dynamics into `$OUT_DIR/ur10.rs`
+//! (with the `na` module, compiled with the crate's `nalgebra` feature).
 fn main() {
     println!("cargo:rerun-if-changed=build.rs");
-    if let Err(e) = kanegen_codegen::compile(kanegen_codegen::Robot::ur10(), "ur10.rs") {
+    let config = kanegen_codegen::Config::new(kanegen_codegen::Robot::ur10()).nalgebra(true).clone();
+    if let Err(e) = config.write_to_out_dir("ur10.rs") {
         println!("cargo:warning=kanegen: {e}");
         std::process::exit(1);
     }

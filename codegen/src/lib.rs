@@ -141,6 +141,7 @@ pub struct Config {
     math: MathBackend,
     module: Option<String>,
     lang: Lang,
+    nalgebra: bool,
 }
 
 impl Config {
@@ -169,6 +170,7 @@ impl Config {
             math: MathBackend::StdFeature("std".into()),
             module: None,
             lang: Lang::Rust,
+            nalgebra: false,
         }
     }
 
@@ -214,6 +216,16 @@ impl Config {
     /// mean `<math.h>`'s `sin`/`cos` in C).
     pub fn lang(&mut self, lang: Lang) -> &mut Self {
         self.lang = lang;
+        self
+    }
+
+    /// Also emit `#[cfg(feature = "nalgebra")] pub mod na` (and `na::f32`):
+    /// the same functions over nalgebra's `SVector`, `SMatrix` and
+    /// `IsometryMatrix3`, bit for bit ([`print::nalgebra`]). The including
+    /// crate declares the feature: `nalgebra = ["dep:nalgebra"]`, with an
+    /// optional dependency on nalgebra 0.35.
+    pub fn nalgebra(&mut self, on: bool) -> &mut Self {
+        self.nalgebra = on;
         self
     }
 
@@ -275,7 +287,12 @@ impl Config {
         let name = print::c::identifier(self.module.as_deref().unwrap_or(&mb.name));
         let (code, header) = match self.lang {
             Lang::Rust => {
-                let layout = print::rust::Layout { f32: self.f32, math: &self.math, module: self.module.as_deref() };
+                let layout = print::rust::Layout {
+                    f32: self.f32,
+                    math: &self.math,
+                    module: self.module.as_deref(),
+                    nalgebra: self.nalgebra,
+                };
                 let tokens = print::rust::module(&mb.name, &constants(&mb), &schedules, layout)?; // 4: print
                 let body = print::rust::format(tokens)?; // 5: format
                 (print::rust::header(&mb.name, &op_counts) + &body, None)

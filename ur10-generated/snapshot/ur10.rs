@@ -9617,3 +9617,412 @@ pub mod f32 {
         }
     }
 }
+/// The same functions over nalgebra types (`SVector`, `SMatrix`,
+/// `IsometryMatrix3`), converting once and changing no value:
+/// matrices are indexed `(row, column)` exactly as the row-major
+/// arrays `[row][column]`.
+#[cfg(feature = "nalgebra")]
+pub mod na {
+    #[allow(unused_imports)]
+    use ::nalgebra::{
+        IsometryMatrix3, Matrix3, Rotation3, SMatrix, SVector, Translation3,
+    };
+    /// The row-major homogeneous matrix `[[R, p], [0, 1]]` as an
+    /// isometry: the rotation matrix `R` and translation `p`, unchanged.
+    #[inline]
+    fn pose(t: &[[f64; 4]; 4]) -> IsometryMatrix3<f64> {
+        let rotation = Matrix3::new(
+            t[0][0],
+            t[0][1],
+            t[0][2],
+            t[1][0],
+            t[1][1],
+            t[1][2],
+            t[2][0],
+            t[2][1],
+            t[2][2],
+        );
+        IsometryMatrix3 {
+            rotation: Rotation3::from_matrix_unchecked(rotation),
+            translation: Translation3::new(t[0][3], t[1][3], t[2][3]),
+        }
+    }
+    /// What `all_terms` returns: each field as the function of that name returns it.
+    #[derive(Clone, Copy, Debug, PartialEq)]
+    pub struct AllTerms {
+        /// As `forward_kinematics` returns it.
+        pub forward_kinematics: IsometryMatrix3<f64>,
+        /// As `jacobian` returns it.
+        pub jacobian: SMatrix<f64, 6, 6>,
+        /// As `jacobian_dot_qd` returns it.
+        pub jacobian_dot_qd: SVector<f64, 6>,
+        /// As `mass_matrix` returns it.
+        pub mass_matrix: SMatrix<f64, 6, 6>,
+        /// As `bias` returns it.
+        pub bias: SVector<f64, 6>,
+        /// As `gravity` returns it.
+        pub gravity: SVector<f64, 6>,
+    }
+    /// [`super::forward_kinematics`] over nalgebra types: Forward kinematics: the pose of the tip frame in the base frame, `⁰T_tip(q) = ⁰T_1 ⋯`, as a row-major homogeneous matrix (rotation; translation in m). `q` in rad (m for prismatic joints).
+    #[must_use]
+    #[inline]
+    pub fn forward_kinematics(q: &SVector<f64, 6>) -> IsometryMatrix3<f64> {
+        let r = super::forward_kinematics(&(*q).into());
+        pose(&r)
+    }
+    /// [`super::jacobian`] over nalgebra types: Geometric Jacobian of the tip: rows `[v; ω]` (m/s, rad/s per unit joint rate), origin at the tip, base-frame axes; column j is `[z_j × (p_tip − o_j); z_j]` for a revolute joint, `[z_j; 0]` for a prismatic one.
+    #[must_use]
+    #[inline]
+    pub fn jacobian(q: &SVector<f64, 6>) -> SMatrix<f64, 6, 6> {
+        let r = super::jacobian(&(*q).into());
+        SMatrix::from_fn(|i, j| r[i][j])
+    }
+    /// [`super::torques`] over nalgebra types: Inverse dynamics: the joint torques `τ = M(q) q̈ + C(q, q̇) q̇ + g(q)` (N·m; N for prismatic joints) that produce accelerations `qdd` (rad/s²) at positions `q` (rad) and velocities `qd` (rad/s).
+    #[must_use]
+    #[inline]
+    pub fn torques(
+        q: &SVector<f64, 6>,
+        qd: &SVector<f64, 6>,
+        qdd: &SVector<f64, 6>,
+    ) -> SVector<f64, 6> {
+        let r = super::torques(&(*q).into(), &(*qd).into(), &(*qdd).into());
+        SVector::from(r)
+    }
+    /// [`super::gravity`] over nalgebra types: Gravity torques `g(q) = τ(q, 0, 0)` (N·m): what holds the arm still at `q` (rad).
+    #[must_use]
+    #[inline]
+    pub fn gravity(q: &SVector<f64, 6>) -> SVector<f64, 6> {
+        let r = super::gravity(&(*q).into());
+        SVector::from(r)
+    }
+    /// [`super::mass_matrix`] over nalgebra types: The joint-space mass matrix `M(q)` (kg·m²), symmetric positive definite: kinetic energy is `½ q̇ᵀ M q̇`.
+    #[must_use]
+    #[inline]
+    pub fn mass_matrix(q: &SVector<f64, 6>) -> SMatrix<f64, 6, 6> {
+        let r = super::mass_matrix(&(*q).into());
+        SMatrix::from_fn(|i, j| r[i][j])
+    }
+    /// [`super::bias`] over nalgebra types: The bias torques `b(q, q̇) = C(q, q̇) q̇ + g(q) = τ(q, q̇, 0)` (N·m).
+    #[must_use]
+    #[inline]
+    pub fn bias(q: &SVector<f64, 6>, qd: &SVector<f64, 6>) -> SVector<f64, 6> {
+        let r = super::bias(&(*q).into(), &(*qd).into());
+        SVector::from(r)
+    }
+    /// [`super::forward_dynamics`] over nalgebra types: Forward dynamics: the joint accelerations `q̈ = M(q)⁻¹ (τ − b(q, q̇))` (rad/s²), by a flat, pivot-free LDLᵀ solve of `M q̈ = τ − b`.
+    #[must_use]
+    #[inline]
+    pub fn forward_dynamics(
+        q: &SVector<f64, 6>,
+        qd: &SVector<f64, 6>,
+        tau: &SVector<f64, 6>,
+    ) -> SVector<f64, 6> {
+        let r = super::forward_dynamics(&(*q).into(), &(*qd).into(), &(*tau).into());
+        SVector::from(r)
+    }
+    /// [`super::torques_derivatives`] over nalgebra types: Inverse dynamics and its exact partial derivatives: `(τ, ∂τ/∂q, ∂τ/∂q̇)`, with `[i][j] = ∂τ_i/∂x_j` (N·m, N·m/rad, N·m·s/rad); `∂τ/∂q̈` is `mass_matrix`. Symbolic derivatives of the Newton–Euler recursion.
+    #[must_use]
+    #[inline]
+    #[allow(clippy::type_complexity)]
+    pub fn torques_derivatives(
+        q: &SVector<f64, 6>,
+        qd: &SVector<f64, 6>,
+        qdd: &SVector<f64, 6>,
+    ) -> (SVector<f64, 6>, SMatrix<f64, 6, 6>, SMatrix<f64, 6, 6>) {
+        let r = super::torques_derivatives(&(*q).into(), &(*qd).into(), &(*qdd).into());
+        {
+            let (r0, r1, r2) = r;
+            (
+                SVector::from(r0),
+                SMatrix::from_fn(|i, j| r1[i][j]),
+                SMatrix::from_fn(|i, j| r2[i][j]),
+            )
+        }
+    }
+    /// [`super::forward_dynamics_derivatives`] over nalgebra types: Forward dynamics and its exact partial derivatives: `(q̈, ∂q̈/∂q, ∂q̈/∂q̇, ∂q̈/∂τ = M⁻¹)`, with `[i][j] = ∂q̈_i/∂x_j`, by Carpentier and Mansard's identity `∂q̈/∂(q, q̇) = −M⁻¹ ∂τ/∂(q, q̇)` at the computed `q̈`.
+    #[must_use]
+    #[inline]
+    #[allow(clippy::type_complexity)]
+    pub fn forward_dynamics_derivatives(
+        q: &SVector<f64, 6>,
+        qd: &SVector<f64, 6>,
+        tau: &SVector<f64, 6>,
+    ) -> (SVector<f64, 6>, SMatrix<f64, 6, 6>, SMatrix<f64, 6, 6>, SMatrix<f64, 6, 6>) {
+        let r = super::forward_dynamics_derivatives(
+            &(*q).into(),
+            &(*qd).into(),
+            &(*tau).into(),
+        );
+        {
+            let (r0, r1, r2, r3) = r;
+            (
+                SVector::from(r0),
+                SMatrix::from_fn(|i, j| r1[i][j]),
+                SMatrix::from_fn(|i, j| r2[i][j]),
+                SMatrix::from_fn(|i, j| r3[i][j]),
+            )
+        }
+    }
+    /// [`super::mass_matrix_inverse`] over nalgebra types: The inverse mass matrix `M(q)⁻¹` (1/(kg·m²)), exactly symmetric: one pivot-free LDLᵀ factorisation of `M`, then one solve per unit vector.
+    #[must_use]
+    #[inline]
+    pub fn mass_matrix_inverse(q: &SVector<f64, 6>) -> SMatrix<f64, 6, 6> {
+        let r = super::mass_matrix_inverse(&(*q).into());
+        SMatrix::from_fn(|i, j| r[i][j])
+    }
+    /// [`super::coriolis_matrix`] over nalgebra types: The Coriolis matrix `C(q, q̇)` (N·m·s/rad) from the Christoffel symbols of the first kind, `C_ij = Σ_k ½ (∂M_ij/∂q_k + ∂M_ik/∂q_j − ∂M_jk/∂q_i) q̇_k`: `C q̇ = b − g` and `Ṁ = C + Cᵀ`.
+    #[must_use]
+    #[inline]
+    pub fn coriolis_matrix(
+        q: &SVector<f64, 6>,
+        qd: &SVector<f64, 6>,
+    ) -> SMatrix<f64, 6, 6> {
+        let r = super::coriolis_matrix(&(*q).into(), &(*qd).into());
+        SMatrix::from_fn(|i, j| r[i][j])
+    }
+    /// [`super::jacobian_dot`] over nalgebra types: The time derivative `J̇(q, q̇) = Σ_k ∂J/∂q_k q̇_k` of `jacobian` along `q̇` (same point, axes and rows `[v; ω]`; m/s and rad/s per unit joint rate, per second).
+    #[must_use]
+    #[inline]
+    pub fn jacobian_dot(
+        q: &SVector<f64, 6>,
+        qd: &SVector<f64, 6>,
+    ) -> SMatrix<f64, 6, 6> {
+        let r = super::jacobian_dot(&(*q).into(), &(*qd).into());
+        SMatrix::from_fn(|i, j| r[i][j])
+    }
+    /// [`super::jacobian_dot_qd`] over nalgebra types: `J̇ q̇`: the tip's classical acceleration at `q̈ = 0`, base axes: `[p̈; ω̇]` of the tip origin (m/s², rad/s²). Operational-space control uses `ẍ = J q̈ + J̇ q̇`.
+    #[must_use]
+    #[inline]
+    pub fn jacobian_dot_qd(
+        q: &SVector<f64, 6>,
+        qd: &SVector<f64, 6>,
+    ) -> SVector<f64, 6> {
+        let r = super::jacobian_dot_qd(&(*q).into(), &(*qd).into());
+        SVector::from(r)
+    }
+    /// [`super::all_terms`] over nalgebra types: Everything a computed-torque or operational-space controller needs at one tick, from one trace (each angle's sine and cosine once, subexpressions shared): `forward_kinematics`, `jacobian`, `jacobian_dot_qd`, `mass_matrix`, `bias` and `gravity` of `(q, q̇)`.
+    #[must_use]
+    #[inline]
+    pub fn all_terms(q: &SVector<f64, 6>, qd: &SVector<f64, 6>) -> AllTerms {
+        let r = super::all_terms(&(*q).into(), &(*qd).into());
+        AllTerms {
+            forward_kinematics: pose(&r.forward_kinematics),
+            jacobian: SMatrix::from_fn(|i, j| r.jacobian[i][j]),
+            jacobian_dot_qd: SVector::from(r.jacobian_dot_qd),
+            mass_matrix: SMatrix::from_fn(|i, j| r.mass_matrix[i][j]),
+            bias: SVector::from(r.bias),
+            gravity: SVector::from(r.gravity),
+        }
+    }
+    /// The `f32` functions over nalgebra types.
+    pub mod f32 {
+        #[allow(unused_imports)]
+        use ::nalgebra::{
+            IsometryMatrix3, Matrix3, Rotation3, SMatrix, SVector, Translation3,
+        };
+        /// The row-major homogeneous matrix `[[R, p], [0, 1]]` as an
+        /// isometry: the rotation matrix `R` and translation `p`, unchanged.
+        #[inline]
+        fn pose(t: &[[f32; 4]; 4]) -> IsometryMatrix3<f32> {
+            let rotation = Matrix3::new(
+                t[0][0],
+                t[0][1],
+                t[0][2],
+                t[1][0],
+                t[1][1],
+                t[1][2],
+                t[2][0],
+                t[2][1],
+                t[2][2],
+            );
+            IsometryMatrix3 {
+                rotation: Rotation3::from_matrix_unchecked(rotation),
+                translation: Translation3::new(t[0][3], t[1][3], t[2][3]),
+            }
+        }
+        /// What `all_terms` returns: each field as the function of that name returns it.
+        #[derive(Clone, Copy, Debug, PartialEq)]
+        pub struct AllTerms {
+            /// As `forward_kinematics` returns it.
+            pub forward_kinematics: IsometryMatrix3<f32>,
+            /// As `jacobian` returns it.
+            pub jacobian: SMatrix<f32, 6, 6>,
+            /// As `jacobian_dot_qd` returns it.
+            pub jacobian_dot_qd: SVector<f32, 6>,
+            /// As `mass_matrix` returns it.
+            pub mass_matrix: SMatrix<f32, 6, 6>,
+            /// As `bias` returns it.
+            pub bias: SVector<f32, 6>,
+            /// As `gravity` returns it.
+            pub gravity: SVector<f32, 6>,
+        }
+        /// [`super::super::f32::forward_kinematics`] over nalgebra types: Forward kinematics: the pose of the tip frame in the base frame, `⁰T_tip(q) = ⁰T_1 ⋯`, as a row-major homogeneous matrix (rotation; translation in m). `q` in rad (m for prismatic joints).
+        #[must_use]
+        #[inline]
+        pub fn forward_kinematics(q: &SVector<f32, 6>) -> IsometryMatrix3<f32> {
+            let r = super::super::f32::forward_kinematics(&(*q).into());
+            pose(&r)
+        }
+        /// [`super::super::f32::jacobian`] over nalgebra types: Geometric Jacobian of the tip: rows `[v; ω]` (m/s, rad/s per unit joint rate), origin at the tip, base-frame axes; column j is `[z_j × (p_tip − o_j); z_j]` for a revolute joint, `[z_j; 0]` for a prismatic one.
+        #[must_use]
+        #[inline]
+        pub fn jacobian(q: &SVector<f32, 6>) -> SMatrix<f32, 6, 6> {
+            let r = super::super::f32::jacobian(&(*q).into());
+            SMatrix::from_fn(|i, j| r[i][j])
+        }
+        /// [`super::super::f32::torques`] over nalgebra types: Inverse dynamics: the joint torques `τ = M(q) q̈ + C(q, q̇) q̇ + g(q)` (N·m; N for prismatic joints) that produce accelerations `qdd` (rad/s²) at positions `q` (rad) and velocities `qd` (rad/s).
+        #[must_use]
+        #[inline]
+        pub fn torques(
+            q: &SVector<f32, 6>,
+            qd: &SVector<f32, 6>,
+            qdd: &SVector<f32, 6>,
+        ) -> SVector<f32, 6> {
+            let r = super::super::f32::torques(
+                &(*q).into(),
+                &(*qd).into(),
+                &(*qdd).into(),
+            );
+            SVector::from(r)
+        }
+        /// [`super::super::f32::gravity`] over nalgebra types: Gravity torques `g(q) = τ(q, 0, 0)` (N·m): what holds the arm still at `q` (rad).
+        #[must_use]
+        #[inline]
+        pub fn gravity(q: &SVector<f32, 6>) -> SVector<f32, 6> {
+            let r = super::super::f32::gravity(&(*q).into());
+            SVector::from(r)
+        }
+        /// [`super::super::f32::mass_matrix`] over nalgebra types: The joint-space mass matrix `M(q)` (kg·m²), symmetric positive definite: kinetic energy is `½ q̇ᵀ M q̇`.
+        #[must_use]
+        #[inline]
+        pub fn mass_matrix(q: &SVector<f32, 6>) -> SMatrix<f32, 6, 6> {
+            let r = super::super::f32::mass_matrix(&(*q).into());
+            SMatrix::from_fn(|i, j| r[i][j])
+        }
+        /// [`super::super::f32::bias`] over nalgebra types: The bias torques `b(q, q̇) = C(q, q̇) q̇ + g(q) = τ(q, q̇, 0)` (N·m).
+        #[must_use]
+        #[inline]
+        pub fn bias(q: &SVector<f32, 6>, qd: &SVector<f32, 6>) -> SVector<f32, 6> {
+            let r = super::super::f32::bias(&(*q).into(), &(*qd).into());
+            SVector::from(r)
+        }
+        /// [`super::super::f32::forward_dynamics`] over nalgebra types: Forward dynamics: the joint accelerations `q̈ = M(q)⁻¹ (τ − b(q, q̇))` (rad/s²), by a flat, pivot-free LDLᵀ solve of `M q̈ = τ − b`.
+        #[must_use]
+        #[inline]
+        pub fn forward_dynamics(
+            q: &SVector<f32, 6>,
+            qd: &SVector<f32, 6>,
+            tau: &SVector<f32, 6>,
+        ) -> SVector<f32, 6> {
+            let r = super::super::f32::forward_dynamics(
+                &(*q).into(),
+                &(*qd).into(),
+                &(*tau).into(),
+            );
+            SVector::from(r)
+        }
+        /// [`super::super::f32::torques_derivatives`] over nalgebra types: Inverse dynamics and its exact partial derivatives: `(τ, ∂τ/∂q, ∂τ/∂q̇)`, with `[i][j] = ∂τ_i/∂x_j` (N·m, N·m/rad, N·m·s/rad); `∂τ/∂q̈` is `mass_matrix`. Symbolic derivatives of the Newton–Euler recursion.
+        #[must_use]
+        #[inline]
+        #[allow(clippy::type_complexity)]
+        pub fn torques_derivatives(
+            q: &SVector<f32, 6>,
+            qd: &SVector<f32, 6>,
+            qdd: &SVector<f32, 6>,
+        ) -> (SVector<f32, 6>, SMatrix<f32, 6, 6>, SMatrix<f32, 6, 6>) {
+            let r = super::super::f32::torques_derivatives(
+                &(*q).into(),
+                &(*qd).into(),
+                &(*qdd).into(),
+            );
+            {
+                let (r0, r1, r2) = r;
+                (
+                    SVector::from(r0),
+                    SMatrix::from_fn(|i, j| r1[i][j]),
+                    SMatrix::from_fn(|i, j| r2[i][j]),
+                )
+            }
+        }
+        /// [`super::super::f32::forward_dynamics_derivatives`] over nalgebra types: Forward dynamics and its exact partial derivatives: `(q̈, ∂q̈/∂q, ∂q̈/∂q̇, ∂q̈/∂τ = M⁻¹)`, with `[i][j] = ∂q̈_i/∂x_j`, by Carpentier and Mansard's identity `∂q̈/∂(q, q̇) = −M⁻¹ ∂τ/∂(q, q̇)` at the computed `q̈`.
+        #[must_use]
+        #[inline]
+        #[allow(clippy::type_complexity)]
+        pub fn forward_dynamics_derivatives(
+            q: &SVector<f32, 6>,
+            qd: &SVector<f32, 6>,
+            tau: &SVector<f32, 6>,
+        ) -> (
+            SVector<f32, 6>,
+            SMatrix<f32, 6, 6>,
+            SMatrix<f32, 6, 6>,
+            SMatrix<f32, 6, 6>,
+        ) {
+            let r = super::super::f32::forward_dynamics_derivatives(
+                &(*q).into(),
+                &(*qd).into(),
+                &(*tau).into(),
+            );
+            {
+                let (r0, r1, r2, r3) = r;
+                (
+                    SVector::from(r0),
+                    SMatrix::from_fn(|i, j| r1[i][j]),
+                    SMatrix::from_fn(|i, j| r2[i][j]),
+                    SMatrix::from_fn(|i, j| r3[i][j]),
+                )
+            }
+        }
+        /// [`super::super::f32::mass_matrix_inverse`] over nalgebra types: The inverse mass matrix `M(q)⁻¹` (1/(kg·m²)), exactly symmetric: one pivot-free LDLᵀ factorisation of `M`, then one solve per unit vector.
+        #[must_use]
+        #[inline]
+        pub fn mass_matrix_inverse(q: &SVector<f32, 6>) -> SMatrix<f32, 6, 6> {
+            let r = super::super::f32::mass_matrix_inverse(&(*q).into());
+            SMatrix::from_fn(|i, j| r[i][j])
+        }
+        /// [`super::super::f32::coriolis_matrix`] over nalgebra types: The Coriolis matrix `C(q, q̇)` (N·m·s/rad) from the Christoffel symbols of the first kind, `C_ij = Σ_k ½ (∂M_ij/∂q_k + ∂M_ik/∂q_j − ∂M_jk/∂q_i) q̇_k`: `C q̇ = b − g` and `Ṁ = C + Cᵀ`.
+        #[must_use]
+        #[inline]
+        pub fn coriolis_matrix(
+            q: &SVector<f32, 6>,
+            qd: &SVector<f32, 6>,
+        ) -> SMatrix<f32, 6, 6> {
+            let r = super::super::f32::coriolis_matrix(&(*q).into(), &(*qd).into());
+            SMatrix::from_fn(|i, j| r[i][j])
+        }
+        /// [`super::super::f32::jacobian_dot`] over nalgebra types: The time derivative `J̇(q, q̇) = Σ_k ∂J/∂q_k q̇_k` of `jacobian` along `q̇` (same point, axes and rows `[v; ω]`; m/s and rad/s per unit joint rate, per second).
+        #[must_use]
+        #[inline]
+        pub fn jacobian_dot(
+            q: &SVector<f32, 6>,
+            qd: &SVector<f32, 6>,
+        ) -> SMatrix<f32, 6, 6> {
+            let r = super::super::f32::jacobian_dot(&(*q).into(), &(*qd).into());
+            SMatrix::from_fn(|i, j| r[i][j])
+        }
+        /// [`super::super::f32::jacobian_dot_qd`] over nalgebra types: `J̇ q̇`: the tip's classical acceleration at `q̈ = 0`, base axes: `[p̈; ω̇]` of the tip origin (m/s², rad/s²). Operational-space control uses `ẍ = J q̈ + J̇ q̇`.
+        #[must_use]
+        #[inline]
+        pub fn jacobian_dot_qd(
+            q: &SVector<f32, 6>,
+            qd: &SVector<f32, 6>,
+        ) -> SVector<f32, 6> {
+            let r = super::super::f32::jacobian_dot_qd(&(*q).into(), &(*qd).into());
+            SVector::from(r)
+        }
+        /// [`super::super::f32::all_terms`] over nalgebra types: Everything a computed-torque or operational-space controller needs at one tick, from one trace (each angle's sine and cosine once, subexpressions shared): `forward_kinematics`, `jacobian`, `jacobian_dot_qd`, `mass_matrix`, `bias` and `gravity` of `(q, q̇)`.
+        #[must_use]
+        #[inline]
+        pub fn all_terms(q: &SVector<f32, 6>, qd: &SVector<f32, 6>) -> AllTerms {
+            let r = super::super::f32::all_terms(&(*q).into(), &(*qd).into());
+            AllTerms {
+                forward_kinematics: pose(&r.forward_kinematics),
+                jacobian: SMatrix::from_fn(|i, j| r.jacobian[i][j]),
+                jacobian_dot_qd: SVector::from(r.jacobian_dot_qd),
+                mass_matrix: SMatrix::from_fn(|i, j| r.mass_matrix[i][j]),
+                bias: SVector::from(r.bias),
+                gravity: SVector::from(r.gravity),
+            }
+        }
+    }
+}

@@ -8,6 +8,9 @@
 //! `no_std`, no allocation, no `unsafe`, no panics, no branches. With the
 //! default `std` feature, trigonometry is `std`'s `sin_cos`; without it,
 //! `libm`'s. The [`f32`](mod@f32) module has the same functions in single precision.
+//! With the `nalgebra` feature, `na` (and `na::f32`) has them over nalgebra
+//! types (`SVector`, `SMatrix`, `IsometryMatrix3`), bit for bit the same values;
+//! the default build has no dependency but `libm`.
 //!
 //! ```
 //! let q = [0.0; 6];

@@ -7,8 +7,10 @@
 //! - [`rust`]: a flat, branch-free Rust module built with `quote!`, and
 //!   stage 5, [`rust::format`], which formats it with `prettyplease`.
 //! - [`c`]: the same functions as C99, a header and a source.
+//! - [`nalgebra`]: the Rust module's optional `na` wrappers over nalgebra types.
 
 pub mod c;
+pub mod nalgebra;
 pub mod rust;
 
 /// One moving joint as a module's constants describe it, in the order of

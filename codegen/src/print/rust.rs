@@ -380,6 +380,8 @@ pub struct Layout<'a> {
     pub math: &'a MathBackend,
     /// Wrap everything in `pub mod NAME { … }`.
     pub module: Option<&'a str>,
+    /// Also print `#[cfg(feature = "nalgebra")] pub mod na` ([`super::nalgebra`]).
+    pub nalgebra: bool,
 }
 
 /// The whole module: the [`constants`] of `joints`, the `f64` helpers and
@@ -402,6 +404,9 @@ pub fn module(
                 #items
             }
         });
+    }
+    if layout.nalgebra {
+        tokens.extend(super::nalgebra::module(schedules, layout.f32));
     }
     if let Some(name) = layout.module {
         let name = syn::parse_str::<syn::Ident>(name)?;

@@ -1,0 +1,190 @@
+//! The `na` module of a generated Rust module: the same functions over
+//! [nalgebra](https://nalgebra.org) types, each a thin wrapper that converts
+//! its arguments once, calls the array function and converts the result
+//! once, without changing a value (bit for bit).
+//!
+//! | array function | `na` |
+//! |---|---|
+//! | `&[T; N]` joint vectors | `&SVector<T, N>` |
+//! | `[T; n]` results | `SVector<T, n>` |
+//! | `[[T; C]; R]`, row-major (M, ∂τ/∂q, the 6×N Jacobian, J̇, …) | `SMatrix<T, R, C>`, element `(i, j)` = `[i][j]` |
+//! | the 4×4 pose of `forward_kinematics` (also the `all_terms` field) | `IsometryMatrix3<T>` |
+//!
+//! The matrices are built with `SMatrix::from_fn(|i, j| m[i][j])`, never
+//! with `SMatrix::from([[T; C]; R])`, which reads each inner array as a
+//! *column* and would silently transpose the row-major result.
+//!
+//! The pose is an `IsometryMatrix3` (nalgebra's isometry that stores the
+//! rotation as a `Rotation3` matrix), not an `Isometry3` (which stores a
+//! unit quaternion): converting the rotation matrix to a quaternion
+//! rounds, and the wrappers promise the array function's values. Convert
+//! with `UnitQuaternion::from_rotation_matrix(&pose.rotation)` where a
+//! quaternion is wanted.
+//!
+//! The module is behind `#[cfg(feature = "nalgebra")]`, so the including
+//! crate declares a `nalgebra` feature that enables its `nalgebra`
+//! dependency, and the default build stays dependency-free.
+
+use super::rust::Precision;
+use crate::schedule::Schedule;
+use crate::trace::{Returns, Shape};
+use proc_macro2::{Literal, TokenStream};
+use quote::{format_ident, quote};
+
+/// The name of the function, or struct field, whose 4×4 result is a pose.
+const POSE: &str = "forward_kinematics";
+
+/// The nalgebra type of one result array.
+fn na_type(name: &str, shape: Shape, ty: &TokenStream) -> TokenStream {
+    match shape {
+        Shape::Matrix(4, 4) if name == POSE => quote!(IsometryMatrix3<#ty>),
+        Shape::Vector(n) => {
+            let n = Literal::usize_unsuffixed(n);
+            quote!(SVector<#ty, #n>)
+        }
+        Shape::Matrix(r, c) => {
+            let (r, c) = (Literal::usize_unsuffixed(r), Literal::usize_unsuffixed(c));
+            quote!(SMatrix<#ty, #r, #c>)
+        }
+    }
+}
+
+/// The conversion of one result array `x` to its nalgebra type.
+fn convert(name: &str, shape: Shape, x: TokenStream) -> TokenStream {
+    match shape {
+        Shape::Matrix(4, 4) if name == POSE => quote!(pose(&#x)),
+        Shape::Vector(_) => quote!(SVector::from(#x)),
+        Shape::Matrix(..) => quote!(SMatrix::from_fn(|i, j| #x[i][j])),
+    }
+}
+
+/// One wrapper: `pub fn name(q: &SVector<T, N>, …) -> … { … }`, calling
+/// `#path::name`.
+fn wrapper(schedule: &Schedule, ty: &TokenStream, path: &TokenStream) -> TokenStream {
+    let traced = schedule.traced;
+    let f = traced.function;
+    let n = Literal::usize_unsuffixed(traced.dof);
+    let name = format_ident!("{}", f.name());
+    let args: Vec<_> = f.args().iter().map(|a| format_ident!("{}", a)).collect();
+    let call = quote!(#path::#name(#(&(*#args).into()),*));
+    let (ret_ty, body) = match &traced.shape {
+        Returns::One(shape) => (na_type(f.name(), *shape, ty), convert(f.name(), *shape, quote!(r))),
+        Returns::Tuple(shapes) => {
+            let parts: Vec<_> = (0..shapes.len()).map(|k| format_ident!("r{}", k)).collect();
+            let types = shapes.iter().map(|s| na_type("", *s, ty));
+            let values = shapes.iter().zip(&parts).map(|(s, p)| convert("", *s, quote!(#p)));
+            (quote!((#(#types),*)), quote!({ let (#(#parts),*) = r; (#(#values),*) }))
+        }
+        Returns::Struct { name: st, fields } => {
+            let st = format_ident!("{}", st);
+            let values = fields.iter().map(|(field, s)| {
+                let id = format_ident!("{}", field);
+                let v = convert(field, *s, quote!(r.#id));
+                quote!(#id: #v)
+            });
+            (quote!(#st), quote!(#st { #(#values),* }))
+        }
+    };
+    let doc = format!(" [`{path}::{}`] over nalgebra types: {}", f.name(), f.doc()).replace(" :: ", "::");
+    let tuple_allow = matches!(traced.shape, Returns::Tuple(_)).then(|| quote!(#[allow(clippy::type_complexity)]));
+    quote! {
+        #[doc = #doc]
+        #[must_use]
+        #[inline]
+        #tuple_allow
+        pub fn #name(#(#args: &SVector<#ty, #n>),*) -> #ret_ty {
+            let r = #call;
+            #body
+        }
+    }
+}
+
+/// The items of `na` (or `na::f32`) for one precision, wrapping the
+/// functions at `path`.
+fn items(schedules: &[Schedule], prec: Precision, path: TokenStream) -> TokenStream {
+    let ty = match prec {
+        Precision::F64 => quote!(f64),
+        Precision::F32 => quote!(f32),
+    };
+    let mut out = quote! {
+        #[allow(unused_imports)]
+        use ::nalgebra::{IsometryMatrix3, Matrix3, Rotation3, SMatrix, SVector, Translation3};
+    };
+    let parts = |s: &Schedule| -> Vec<(&'static str, Shape)> {
+        match &s.traced.shape {
+            Returns::One(shape) => vec![(s.traced.function.name(), *shape)],
+            Returns::Tuple(shapes) => shapes.iter().map(|s| ("", *s)).collect(),
+            Returns::Struct { fields, .. } => fields.clone(),
+        }
+    };
+    if schedules.iter().flat_map(parts).any(|(name, shape)| name == POSE && shape == Shape::Matrix(4, 4)) {
+        out.extend(quote! {
+            /// The row-major homogeneous matrix `[[R, p], [0, 1]]` as an
+            /// isometry: the rotation matrix `R` and translation `p`, unchanged.
+            #[inline]
+            fn pose(t: &[[#ty; 4]; 4]) -> IsometryMatrix3<#ty> {
+                let rotation = Matrix3::new(
+                    t[0][0], t[0][1], t[0][2],
+                    t[1][0], t[1][1], t[1][2],
+                    t[2][0], t[2][1], t[2][2],
+                );
+                IsometryMatrix3 {
+                    rotation: Rotation3::from_matrix_unchecked(rotation),
+                    translation: Translation3::new(t[0][3], t[1][3], t[2][3]),
+                }
+            }
+        });
+    }
+    let mut seen: Vec<&str> = Vec::new();
+    for s in schedules {
+        if let Returns::Struct { name, fields } = &s.traced.shape {
+            if seen.contains(name) {
+                continue;
+            }
+            seen.push(name);
+            let ident = format_ident!("{}", name);
+            let doc = format!(
+                " What `{}` returns: each field as the function of that name returns it.",
+                s.traced.function.name()
+            );
+            let fields = fields.iter().map(|(f, shape)| {
+                let (field, t) = (format_ident!("{}", f), na_type(f, *shape, &ty));
+                let doc = format!(" As `{f}` returns it.");
+                quote!(#[doc = #doc] pub #field: #t)
+            });
+            out.extend(quote! {
+                #[doc = #doc]
+                #[derive(Clone, Copy, Debug, PartialEq)]
+                pub struct #ident { #(#fields),* }
+            });
+        }
+    }
+    out.extend(schedules.iter().map(|s| wrapper(s, &ty, &path)));
+    out
+}
+
+/// `#[cfg(feature = "nalgebra")] pub mod na { … }`, with `pub mod f32`
+/// inside when the module has `f32` functions.
+pub fn module(schedules: &[Schedule], f32: bool) -> TokenStream {
+    let f64_items = items(schedules, Precision::F64, quote!(super));
+    let f32_module = f32.then(|| {
+        let items = items(schedules, Precision::F32, quote!(super::super::f32));
+        quote! {
+            /// The `f32` functions over nalgebra types.
+            pub mod f32 {
+                #items
+            }
+        }
+    });
+    quote! {
+        /// The same functions over nalgebra types (`SVector`, `SMatrix`,
+        /// `IsometryMatrix3`), converting once and changing no value:
+        /// matrices are indexed `(row, column)` exactly as the row-major
+        /// arrays `[row][column]`.
+        #[cfg(feature = "nalgebra")]
+        pub mod na {
+            #f64_items
+            #f32_module
+        }
+    }
+}
