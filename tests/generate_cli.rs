@@ -103,3 +103,25 @@ fn functions_names_the_controller_functions_too() {
     assert!(code.contains("-> ([f64; 7], [[f64; 7]; 7], [[f64; 7]; 7])"));
     assert!(!code.contains("pub fn torques("), "only the requested functions");
 }
+
+#[test]
+fn writes_c_header_and_source_into_the_out_directory() {
+    let dir = std::env::temp_dir().join(format!("kanegen-cli-c-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    let out = kanegen(&["generate", "robots/ur10.toml", "--lang", "c", "--out", dir.to_str().unwrap()]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let expected = kanegen::codegen::Config::new(kanegen::codegen::Robot::ur10())
+        .lang(kanegen::codegen::Lang::C)
+        .generate()
+        .unwrap();
+    assert_eq!(std::fs::read_to_string(dir.join("ur10.c")).unwrap(), expected.code);
+    let header = std::fs::read_to_string(dir.join("ur10.h")).unwrap();
+    assert_eq!(Some(&header), expected.header.as_ref());
+    assert!(header
+        .contains("void ur10_torques(const double q[6], const double qd[6], const double qdd[6], double tau[6]);"));
+    std::fs::remove_dir_all(&dir).unwrap();
+    // Two files need a directory: without --out it fails and writes nothing.
+    let out = kanegen(&["generate", "robots/ur10.toml", "--lang", "c"]);
+    assert!(!out.status.success() && out.stdout.is_empty());
+    assert!(String::from_utf8_lossy(&out.stderr).contains("--lang c writes two files"));
+}

@@ -180,7 +180,6 @@ impl Renderer<'_> {
         match self.math {
             CMath::Libm => {
                 self.math_h.set(true);
-                let _ = self.prefix;
                 format!("{f}{}", if self.prec == Precision::F32 { "f" } else { "" })
             }
         }
@@ -444,3 +443,6 @@ pub fn files(robot: &str, joints: &[JointConstants], schedules: &[Schedule], lay
     source.push_str(&bodies);
     CFiles { header, source }
 }
+
+#[cfg(test)]
+mod tests;

@@ -1,0 +1,131 @@
+use super::*;
+use crate::schedule::schedule;
+use crate::sym::parse_sexpr;
+use crate::trace::Traced;
+
+/// Symbols `a`, `b`, `c`, … are `q[0]`, `q[1]`, `q[2]`, … in order of
+/// first use; printed with nothing bound. The same cases as the Rust
+/// printer's tests, with the same parentheses.
+fn prints_as(from: &str, c: &str) {
+    let mut g = Graph::new();
+    let mut names = Vec::new();
+    let id = parse_sexpr(&mut g, &mut names, from).unwrap();
+    let unbound = vec![None; g.nodes().len()];
+    let math_h = Cell::new(false);
+    let r = Renderer {
+        graph: &g,
+        prec: Precision::F64,
+        args: &["q"],
+        names: &unbound,
+        prefix: "robot",
+        math: CMath::Libm,
+        math_h: &math_h,
+    };
+    assert_eq!(r.expr(id).0, c, "`{from}` should print as `{c}`");
+}
+
+macro_rules! rules {
+    ($($name:ident: $from:literal => $to:literal,)*) => {
+        $( #[test] fn $name() { prints_as($from, $to); } )*
+    };
+}
+
+rules! {
+    sub_of_sub_keeps_parens: "(- a (- b c))" => "q[0] - (q[1] - q[2])",
+    sub_then_sub_needs_none: "(- (- a b) c)" => "q[0] - q[1] - q[2]",
+    add_of_add_keeps_parens: "(+ a (+ b c))" => "q[0] + (q[1] + q[2])",
+    sub_of_add_keeps_parens: "(- a (+ b c))" => "q[0] - (q[1] + q[2])",
+    sum_times: "(* (+ a b) c)" => "(q[0] + q[1]) * q[2]",
+    times_sum: "(* a (- b c))" => "q[0] * (q[1] - q[2])",
+    product_plus_needs_none: "(+ (* a b) c)" => "q[0] * q[1] + q[2]",
+    product_of_product_keeps_parens: "(* a (* b c))" => "q[0] * (q[1] * q[2])",
+    div_of_product_keeps_parens: "(/ a (* b c))" => "q[0] / (q[1] * q[2])",
+    product_over_needs_none: "(/ (* a b) c)" => "q[0] * q[1] / q[2]",
+    neg_of_product: "(neg (* a b))" => "-(q[0] * q[1])",
+    neg_of_sum: "(neg (- a b))" => "-(q[0] - q[1])",
+    neg_of_input: "(neg a)" => "-q[0]",
+    negative_constant_factor: "(* -2 a)" => "-2.0 * q[0]",
+    negative_constant_subtrahend: "(- a -0.5)" => "q[0] - -0.5",
+    negative_constant_term: "(+ a -0.5)" => "-0.5 + q[0]",
+    constant: "(* 0.25 a)" => "0.25 * q[0]",
+    times_neg_is_neg_times: "(* a (neg b))" => "-(q[0] * q[1])",
+    lone_cos: "(cos a)" => "cos(q[0])",
+}
+
+#[test]
+fn literals_round_trip() {
+    let m = Cell::new(false);
+    assert_eq!(literal(Precision::F64, 0.1, &m), "0.1");
+    assert_eq!(literal(Precision::F32, 0.1, &m), "0.1f");
+    assert_eq!(literal(Precision::F64, -1.5, &m), "-1.5");
+    assert_eq!(literal(Precision::F64, -0.0, &m), "0.0");
+    assert_eq!(literal(Precision::F64, 1e300, &m), "1e300");
+    assert_eq!(literal(Precision::F64, 1000.0, &m), "1000.0");
+    assert_eq!(literal(Precision::F64, 1.0 / 3.0, &m).parse::<f64>().unwrap(), 1.0 / 3.0);
+    assert!(!m.get(), "finite literals need no <math.h>");
+    assert_eq!(literal(Precision::F32, 1e300, &m), "HUGE_VALF");
+    assert!(m.get());
+    assert_eq!(literal(Precision::F64, f64::NEG_INFINITY, &m), "-HUGE_VAL");
+}
+
+#[test]
+fn identifiers() {
+    assert_eq!(identifier("ur10"), "ur10");
+    assert_eq!(identifier("UR10e-arm v2"), "ur10e_arm_v2");
+    assert_eq!(identifier("6dof"), "robot_6dof");
+    assert_eq!(identifier(""), "robot_");
+}
+
+#[test]
+fn strings_are_escaped() {
+    assert_eq!(string_literal(r#"a"b\c"#), r#""a\"b\\c""#);
+    assert_eq!(string_literal("é"), r#""\303\251""#);
+}
+
+/// A two-joint "robot" with one function of `q` from an s-expression.
+fn traced(src: &str, function: Function, shape: Returns) -> Traced {
+    let mut graph = Graph::new();
+    let mut names = vec!["q0".to_string(), "q1".to_string()];
+    let out = parse_sexpr(&mut graph, &mut names, src).unwrap();
+    let outputs = vec![out; shape.len()];
+    Traced { function, graph, outputs, shape, dof: 2 }
+}
+
+#[test]
+fn layout_of_the_files() {
+    let t = traced("(* (sin q1) (+ (cos q1) q1))", Function::Gravity, Returns::One(Shape::Vector(2)));
+    // An output that depends on no argument: `(void)` silences -Wunused-parameter.
+    let b = traced("(* 1.5 2)", Function::Bias, Returns::One(Shape::Vector(2)));
+    let s = [schedule(&t), schedule(&b)];
+    let joints = [
+        JointConstants { name: "j1", position: [-1.0, 1.0], velocity: 2.0, torque: 3.0 },
+        JointConstants { name: "j2", position: [f64::NEG_INFINITY, f64::INFINITY], velocity: 2.0, torque: 3.0 },
+    ];
+    let layout = CLayout { prefix: "arm", header_file: "arm.h", f32: true, math: CMath::Libm };
+    let files = files("arm", &joints, &s, layout);
+    let h = &files.header;
+    for want in [
+        "#ifndef KANEGEN_ARM_H",
+        "#include <math.h>",
+        "extern \"C\" {",
+        "#define ARM_DOF 2",
+        "static const char *const arm_joint_names[ARM_DOF] = {\"j1\", \"j2\"};",
+        "static const double arm_position_limits[ARM_DOF][2] = {{-1.0, 1.0}, {-HUGE_VAL, HUGE_VAL}};",
+        "void arm_gravity(const double q[2], double g[2]);",
+        "void arm_gravity_f32(const float q[2], float g[2]);",
+    ] {
+        assert!(h.contains(want), "header lacks `{want}`:\n{h}");
+    }
+    let c = &files.source;
+    for want in [
+        "#include \"arm.h\"",
+        "void arm_gravity(const double q[2], double g[2])\n{\n    const double s2 = sin(q[1]);\n    \
+         const double c2 = cos(q[1]);\n    const double x0 = s2 * (q[1] + c2);\n    g[0] = x0;\n    g[1] = x0;\n}",
+        "    const float s2 = sinf(q[1]);",
+        "void arm_bias(const double q[2], const double qd[2], double b[2])\n{\n    (void)q;\n    (void)qd;\n    \
+         b[0] = 3.0;\n",
+        "    b[1] = 3.0f;\n}",
+    ] {
+        assert!(c.contains(want), "source lacks `{want}`:\n{c}");
+    }
+}
