@@ -127,7 +127,6 @@ struct Renderer<'a> {
     prec: Precision,
     args: &'a [&'a str],
     names: &'a [Option<Name>],
-    prefix: &'a str,
     math: CMath,
     /// Whether `<math.h>` is needed.
     math_h: &'a Cell<bool>,
@@ -290,15 +289,7 @@ fn lvalues(s: &Schedule) -> Vec<String> {
 fn definition(s: &Schedule, layout: &CLayout, p: Precision, math_h: &Cell<bool>) -> String {
     let traced = s.traced;
     let args = traced.function.args();
-    let r = Renderer {
-        graph: &traced.graph,
-        prec: p,
-        args,
-        names: &s.names,
-        prefix: layout.prefix,
-        math: layout.math,
-        math_h,
-    };
+    let r = Renderer { graph: &traced.graph, prec: p, args, names: &s.names, math: layout.math, math_h };
     let mut out = format!("{}\n{{\n", prototype(s, layout.prefix, p));
     // An argument no output depends on (a gantry's forward kinematics
     // ignores nothing, but a locked tree may): silence -Wunused-parameter.

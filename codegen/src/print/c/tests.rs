@@ -12,15 +12,8 @@ fn prints_as(from: &str, c: &str) {
     let id = parse_sexpr(&mut g, &mut names, from).unwrap();
     let unbound = vec![None; g.nodes().len()];
     let math_h = Cell::new(false);
-    let r = Renderer {
-        graph: &g,
-        prec: Precision::F64,
-        args: &["q"],
-        names: &unbound,
-        prefix: "robot",
-        math: CMath::Libm,
-        math_h: &math_h,
-    };
+    let r =
+        Renderer { graph: &g, prec: Precision::F64, args: &["q"], names: &unbound, math: CMath::Libm, math_h: &math_h };
     assert_eq!(r.expr(id).0, c, "`{from}` should print as `{c}`");
 }
 
