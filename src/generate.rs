@@ -1,7 +1,7 @@
 //! `kanegen generate ROBOT.{toml,urdf} [--tip LINK] [--lock J=V]… [--out FILE.rs]`
 //! (or `--lang c --out DIR`): the code generator from the command line.
 
-use kanegen_codegen::{Config, Error, Function, Generated, Lang};
+use kanegen_codegen::{Config, Error, Function, Generated, Lang, MathBackend};
 use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
 
@@ -19,6 +19,9 @@ pub struct Request {
     pub out: Option<PathBuf>,
     /// The language to print.
     pub lang: Lang,
+    /// How the generated code computes `sin` and `cos` (the default when `None`:
+    /// kanegen's polynomial).
+    pub math: Option<MathBackend>,
     /// The functions to generate, by name; every default function when empty.
     pub functions: Vec<String>,
 }
@@ -87,6 +90,9 @@ pub fn generate(req: &Request) -> Result<Report, GenerateError> {
     }
     let mut config = Config::from_file(&req.robot);
     config.lang(req.lang);
+    if let Some(math) = &req.math {
+        config.math(math.clone());
+    }
     if let Some(tip) = &req.tip {
         config.tip(tip);
     }

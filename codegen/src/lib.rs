@@ -145,8 +145,8 @@ pub struct Config {
 }
 
 impl Config {
-    /// Every default function ([`Function::ALL`]) in `f64` and `f32`, with `std`'s trigonometry
-    /// when the including crate's `std` feature is on and `libm`'s otherwise.
+    /// Every default function ([`Function::ALL`]) in `f64` and `f32`, with kanegen's own
+    /// branch-free `sin_cos` ([`MathBackend::Poly`]): the module needs no dependency and no feature.
     pub fn new(robot: Robot) -> Self {
         Self::with_source(Source::Robot(robot))
     }
@@ -167,7 +167,7 @@ impl Config {
             options: Options::default(),
             functions: Function::ALL.to_vec(),
             f32: true,
-            math: MathBackend::StdFeature("std".into()),
+            math: MathBackend::Poly,
             module: None,
             lang: Lang::Rust,
             nalgebra: false,
@@ -212,8 +212,9 @@ impl Config {
     }
 
     /// The language to print: Rust (the default) or C99 ([`Lang::C`]: a
-    /// header and a source; [`MathBackend::Libm`], `Std` and `StdFeature` all
-    /// mean `<math.h>`'s `sin`/`cos` in C).
+    /// header and a source; the default [`MathBackend::Poly`] is the same
+    /// polynomial `sin_cos` in C, and `Libm`, `Std` and `StdFeature` all mean
+    /// `<math.h>`'s `sin`/`cos`).
     pub fn lang(&mut self, lang: Lang) -> &mut Self {
         self.lang = lang;
         self
@@ -311,6 +312,7 @@ impl Config {
     /// The C math backend [`Config::math`] asks for.
     fn c_math(&self) -> CMath {
         match self.math {
+            MathBackend::Poly => CMath::Poly,
             MathBackend::Libm | MathBackend::Std | MathBackend::StdFeature(_) => CMath::Libm,
         }
     }

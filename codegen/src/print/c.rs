@@ -16,7 +16,9 @@
 //!   `-ffp-contract=off`, which `-std=c99` implies for GCC) computes the
 //!   same IEEE 754 values as the Rust code with the same `sin`/`cos`.
 //!
-//! `sin`/`cos` come from `<math.h>` ([`CMath::Libm`], link with `-lm`).
+//! `sin`/`cos` are by default kanegen's own branch-free polynomial, the
+//! same as the Rust output's ([`CMath::Poly`], a `static inline` helper in
+//! `NAME.c`: no `-lm`), or `<math.h>`'s ([`CMath::Libm`], link with `-lm`).
 
 use super::JointConstants;
 use crate::print::rust::Precision;
@@ -29,6 +31,10 @@ use std::fmt::Write as _;
 /// How the C output computes `sin` and `cos`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum CMath {
+    /// kanegen's branch-free Cody–Waite reduction and polynomial
+    /// ([`crate::print::trig`]), as the Rust output's `sin_cos`: the same
+    /// values, bit for bit; needs no `-lm`.
+    Poly,
     /// `<math.h>`'s `sin`/`cos` (`sinf`/`cosf`); link with `-lm`.
     Libm,
 }
@@ -127,7 +133,10 @@ struct Renderer<'a> {
     prec: Precision,
     args: &'a [&'a str],
     names: &'a [Option<Name>],
+    prefix: &'a str,
     math: CMath,
+    /// How many `sin_cos` results this function has bound (`sc0`, `sc1`, …).
+    pairs: Cell<usize>,
     /// Whether `<math.h>` is needed.
     math_h: &'a Cell<bool>,
 }
@@ -169,18 +178,20 @@ impl Renderer<'_> {
                 (t, _) => (format!("-({t})"), Prec::Unary),
             },
             // Bound by their sin/cos step; reached only for a lone sin/cos.
-            Node::Sin(a) => (format!("{}({})", self.trig("sin"), self.expr(a).0), Prec::Atom),
-            Node::Cos(a) => (format!("{}({})", self.trig("cos"), self.expr(a).0), Prec::Atom),
+            Node::Sin(a) => (self.trig(self.expr(a).0, "sin", "s"), Prec::Atom),
+            Node::Cos(a) => (self.trig(self.expr(a).0, "cos", "c"), Prec::Atom),
         }
     }
 
-    /// The name of the C function computing `sin` or `cos` alone.
-    fn trig(&self, f: &str) -> String {
+    /// `sin(x)` or `cos(x)` alone: libm's function, or a member of the
+    /// polynomial's result (`NAME_sin_cos(x).s`, as Rust's `sin_cos(x).0`).
+    fn trig(&self, x: String, libm: &str, member: &str) -> String {
         match self.math {
             CMath::Libm => {
                 self.math_h.set(true);
-                format!("{f}{}", if self.prec == Precision::F32 { "f" } else { "" })
+                format!("{libm}{}({x})", if self.prec == Precision::F32 { "f" } else { "" })
             }
+            CMath::Poly => format!("{}_sin_cos{}({x}).{member}", self.prefix, suffix(self.prec)),
         }
     }
 
@@ -194,9 +205,26 @@ impl Renderer<'_> {
             }
             Step::SinCos { arg, sin, cos } => {
                 let x = self.expr(arg).0;
-                for (f, id) in [("sin", sin), ("cos", cos)] {
-                    if let Some(name) = id.and_then(|id| self.names[id.0 as usize]) {
-                        let _ = writeln!(out, "    const {t} {name} = {}({x});", self.trig(f));
+                let name = |id: Option<Id>| id.and_then(|id| self.names[id.0 as usize]);
+                match self.math {
+                    CMath::Libm => {
+                        for (f, member, id) in [("sin", "s", sin), ("cos", "c", cos)] {
+                            if let Some(n) = name(id) {
+                                let _ = writeln!(out, "    const {t} {n} = {};", self.trig(x.clone(), f, member));
+                            }
+                        }
+                    }
+                    CMath::Poly => {
+                        let k = self.pairs.get();
+                        self.pairs.set(k + 1);
+                        let rt = math::result_type(self.prefix, self.prec);
+                        let _ =
+                            writeln!(out, "    const {rt} sc{k} = {}_sin_cos{}({x});", self.prefix, suffix(self.prec));
+                        for (member, id) in [("s", sin), ("c", cos)] {
+                            if let Some(n) = name(id) {
+                                let _ = writeln!(out, "    const {t} {n} = sc{k}.{member};");
+                            }
+                        }
                     }
                 }
             }
@@ -289,7 +317,16 @@ fn lvalues(s: &Schedule) -> Vec<String> {
 fn definition(s: &Schedule, layout: &CLayout, p: Precision, math_h: &Cell<bool>) -> String {
     let traced = s.traced;
     let args = traced.function.args();
-    let r = Renderer { graph: &traced.graph, prec: p, args, names: &s.names, math: layout.math, math_h };
+    let r = Renderer {
+        graph: &traced.graph,
+        prec: p,
+        args,
+        names: &s.names,
+        prefix: layout.prefix,
+        math: layout.math,
+        pairs: Cell::new(0),
+        math_h,
+    };
     let mut out = format!("{}\n{{\n", prototype(s, layout.prefix, p));
     // An argument no output depends on (a gantry's forward kinematics
     // ignores nothing, but a locked tree may): silence -Wunused-parameter.
@@ -391,7 +428,12 @@ pub fn files(robot: &str, joints: &[JointConstants], schedules: &[Schedule], lay
     );
 
     let mut bodies = String::new();
+    let poly = layout.math == CMath::Poly && schedules.iter().any(|s| s.needs.sin_cos);
     for &p in precisions {
+        if poly {
+            bodies.push('\n');
+            bodies.push_str(&math::sin_cos(prefix, p));
+        }
         let mut seen: Vec<&str> = Vec::new();
         for s in schedules {
             if let Returns::Struct { name, fields } = &s.traced.shape {
@@ -431,9 +473,14 @@ pub fn files(robot: &str, joints: &[JointConstants], schedules: &[Schedule], lay
     if source_math.get() {
         source.push_str("#include <math.h>\n");
     }
+    if poly {
+        source.push_str("#include <stdint.h>\n#include <string.h>\n");
+    }
     source.push_str(&bodies);
     CFiles { header, source }
 }
+
+mod math;
 
 #[cfg(test)]
 mod tests;

@@ -12,6 +12,7 @@
 pub mod c;
 pub mod nalgebra;
 pub mod rust;
+pub mod trig;
 
 /// One moving joint as a module's constants describe it, in the order of
 /// every joint vector.

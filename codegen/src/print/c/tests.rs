@@ -12,8 +12,16 @@ fn prints_as(from: &str, c: &str) {
     let id = parse_sexpr(&mut g, &mut names, from).unwrap();
     let unbound = vec![None; g.nodes().len()];
     let math_h = Cell::new(false);
-    let r =
-        Renderer { graph: &g, prec: Precision::F64, args: &["q"], names: &unbound, math: CMath::Libm, math_h: &math_h };
+    let r = Renderer {
+        graph: &g,
+        prec: Precision::F64,
+        args: &["q"],
+        names: &unbound,
+        prefix: "arm",
+        math: CMath::Libm,
+        pairs: Cell::new(0),
+        math_h: &math_h,
+    };
     assert_eq!(r.expr(id).0, c, "`{from}` should print as `{c}`");
 }
 
@@ -96,6 +104,7 @@ fn layout_of_the_files() {
     ];
     let layout = CLayout { prefix: "arm", header_file: "arm.h", f32: true, math: CMath::Libm };
     let files = files("arm", &joints, &s, layout);
+    let poly = super::files("arm", &joints, &s, CLayout { math: CMath::Poly, ..layout });
     let h = &files.header;
     for want in [
         "#ifndef KANEGEN_ARM_H",
@@ -121,4 +130,17 @@ fn layout_of_the_files() {
     ] {
         assert!(c.contains(want), "source lacks `{want}`:\n{c}");
     }
+    assert!(!c.contains("arm_sin_cos"), "the libm build has no polynomial helper");
+    // The default: the polynomial, one helper per precision, no <math.h> in the source.
+    let c = &poly.source;
+    for want in [
+        "#include <stdint.h>\n#include <string.h>\n",
+        "static inline arm_SinCos arm_sin_cos(double x)\n",
+        "static inline arm_SinCos_f32 arm_sin_cos_f32(float x)\n",
+        "    const arm_SinCos sc0 = arm_sin_cos(q[1]);\n    const double s2 = sc0.s;\n    const double c2 = sc0.c;\n",
+        "    const float t = x * 0.63661975f + 12582912.0f;\n",
+    ] {
+        assert!(c.contains(want), "source lacks `{want}`:\n{c}");
+    }
+    assert!(!c.contains("<math.h>"));
 }

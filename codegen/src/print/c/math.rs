@@ -1,0 +1,74 @@
+//! The C `sin_cos` helper: kanegen's branch-free Cody–Waite reduction and
+//! polynomial ([`crate::print::trig`]), printed as a `static inline`
+//! function with the same operations in the same order as the Rust
+//! printer's (`print::rust::math`), so the two agree bit for bit. The bits
+//! of a float move through `memcpy` (defined in C99 and C++ alike; the
+//! compiler turns it into a register move).
+
+use super::{literal, suffix, ty};
+use crate::print::rust::Precision;
+use crate::print::trig::{self, Kernel};
+use std::cell::Cell;
+
+/// `c₀ + z * (c₁ + z * (… + z * cₙ))`, grouped as the Rust printer groups it.
+fn horner(prec: Precision, c: &[f64], math_h: &Cell<bool>) -> String {
+    let lit = |v: f64| literal(prec, v, math_h);
+    let mut it = c.iter().rev();
+    let mut acc = it.next().map(|v| lit(*v)).unwrap_or_else(|| lit(0.0));
+    for (depth, ci) in it.enumerate() {
+        acc = if depth == 0 { format!("{} + z * {acc}", lit(*ci)) } else { format!("{} + z * ({acc})", lit(*ci)) };
+    }
+    acc
+}
+
+/// The struct the helper returns: `PREFIX_SinCos[_f32]`, members `s` and `c`.
+pub(super) fn result_type(prefix: &str, prec: Precision) -> String {
+    format!("{prefix}_SinCos{}", suffix(prec))
+}
+
+/// `static inline PREFIX_SinCos[_f32] PREFIX_sin_cos[_f32](T x)` and its
+/// result type.
+pub(super) fn sin_cos(prefix: &str, prec: Precision) -> String {
+    let (k, bits, one): (&Kernel, &str, &str) = match prec {
+        Precision::F64 => (&trig::F64, "uint64_t", "1.0"),
+        Precision::F32 => (&trig::F32, "uint32_t", "1.0f"),
+    };
+    let unused = Cell::new(false);
+    let lit = |v: f64| literal(prec, v, &unused);
+    let (t, sfx) = (ty(prec), suffix(prec));
+    let (two_over_pi, shift) = (lit(k.two_over_pi), lit(k.shift));
+    let [p1, p2, p3] = k.pio2.map(lit);
+    let (ps, pc, half) = (horner(prec, k.sin, &unused), horner(prec, k.cos, &unused), lit(0.5));
+    let sign = k.sign_bit - 1;
+    let rt = result_type(prefix, prec);
+    format!(
+        "/* (sin x, cos x) of an angle x (rad): kanegen's branch-free Cody-Waite reduction and polynomial\n \
+         * (fdlibm's kernels for double, Cephes' for float), the same operations as the Rust output's\n \
+         * sin_cos. double: max abs error 1.1e-16 for |x| <= 1e5; float: 7.8e-8 for |x| <= 1e4. */\n\
+         typedef struct {rt} {{\n    {t} s;\n    {t} c;\n}} {rt};\n\n\
+         static inline {rt} {prefix}_sin_cos{sfx}({t} x)\n{{\n\
+         \x20   /* Round x*2/pi to the integer k by adding 1.5*2^m; k mod 4 is in t's low bits. */\n\
+         \x20   const {t} t = x * {two_over_pi} + {shift};\n\
+         \x20   const {t} k = t - {shift};\n\
+         \x20   /* Cody-Waite: r = x - k*pi/2 with pi/2 in three pieces, |r| <= pi/4. */\n\
+         \x20   const {t} r = x - k * {p1} - k * {p2} - k * {p3};\n\
+         \x20   const {t} z = r * r;\n\
+         \x20   const {t} s = r + z * r * ({ps});\n\
+         \x20   const {t} hz = {half} * z;\n\
+         \x20   const {t} w = {one} - hz;\n\
+         \x20   const {t} c = w + ({one} - w - hz + z * (z * ({pc})));\n\
+         \x20   /* Quadrant k mod 4: bit 0 swaps sin and cos, bit 1 (of k, of k + 1) flips their signs. */\n\
+         \x20   {bits} n, sb, cb, swap, sin_bits, cos_bits;\n\
+         \x20   {rt} out;\n\
+         \x20   memcpy(&n, &t, sizeof n);\n\
+         \x20   memcpy(&sb, &s, sizeof sb);\n\
+         \x20   memcpy(&cb, &c, sizeof cb);\n\
+         \x20   swap = ({bits})0 - (n & 1u);\n\
+         \x20   sin_bits = ((sb & ~swap) | (cb & swap)) ^ ((n & 2u) << {sign});\n\
+         \x20   cos_bits = ((cb & ~swap) | (sb & swap)) ^ (((n + 1u) & 2u) << {sign});\n\
+         \x20   memcpy(&out.s, &sin_bits, sizeof out.s);\n\
+         \x20   memcpy(&out.c, &cos_bits, sizeof out.c);\n\
+         \x20   return out;\n\
+         }}\n"
+    )
+}
