@@ -47,6 +47,12 @@ pub enum GenerateError {
     /// `--lang c` without `--out DIR`.
     #[error("--lang c writes two files (NAME.h and NAME.c): name their directory with --out DIR")]
     COutNeedsDir,
+    /// A `--lock` value is a number, but not a finite one.
+    #[error("--lock `{0}`: the value `{1}` is not a finite number")]
+    NonFiniteLock(String, String),
+    /// The output path cannot be used.
+    #[error(transparent)]
+    Output(#[from] crate::output::OutputError),
     /// Generation failed.
     #[error(transparent)]
     Generate(#[from] Error),
@@ -75,19 +81,26 @@ pub fn function_names() -> String {
 pub fn parse_lock(arg: &str) -> Result<(String, f64), GenerateError> {
     let bad = || GenerateError::BadLock(arg.to_string());
     let (joint, value) = arg.split_once('=').ok_or_else(bad)?;
-    let value = kanegen_codegen::load::parse_angle(value).filter(|v| v.is_finite()).ok_or_else(bad)?;
     if joint.trim().is_empty() {
         return Err(bad());
     }
+    let value = match kanegen_codegen::load::parse_angle(value) {
+        Some(v) if v.is_finite() => v,
+        Some(_) => return Err(GenerateError::NonFiniteLock(arg.to_string(), value.trim().to_string())),
+        None => return Err(bad()),
+    };
     Ok((joint.trim().to_string(), value))
 }
 
 /// Generates the module for `req.robot`.
 pub fn generate(req: &Request) -> Result<Report, GenerateError> {
-    let start = Instant::now();
-    if req.lang == Lang::C && req.out.is_none() {
-        return Err(GenerateError::COutNeedsDir);
+    match (&req.out, req.lang) {
+        (Some(out), Lang::Rust) => crate::output::check_file(out, Some(&req.robot))?,
+        (Some(out), Lang::C) => crate::output::check_dir(out)?,
+        (None, Lang::C) => return Err(GenerateError::COutNeedsDir),
+        (None, Lang::Rust) => {}
     }
+    let start = Instant::now();
     let mut config = Config::from_file(&req.robot);
     config.lang(req.lang);
     if let Some(math) = &req.math {

@@ -5,7 +5,10 @@
 use crate::description::{Description, DescriptionError, JointSpec, Placement};
 use crate::model::{Convention, DhParams, JointKind, Limits, Link};
 use serde::Deserialize;
+
+mod xml_check;
 use std::path::{Path, PathBuf};
+pub use xml_check::xml_error;
 
 /// A description file could not be used.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
@@ -359,6 +362,11 @@ pub fn parse_urdf(source: &str, file: &Path) -> Result<Description, LoadError> {
         reason,
     };
     let robot = urdf_rs::read_from_string(source).map_err(|e| {
+        // A located XML parser finds where the document is malformed (urdf-rs
+        // does not always say: "No elements found" for a truncated file).
+        if let Some((line, column, reason)) = xml_error(source) {
+            return err(Some(line), "XML".into(), format!("{reason} (column {column})"));
+        }
         let reason = e.to_string();
         // The XML parser reports `Line: N, Column: M`; keep the line.
         let line = reason
