@@ -124,6 +124,13 @@ fn writes_c_header_and_source_into_the_out_directory() {
     assert_eq!(Some(&header), expected.header.as_ref());
     assert!(header
         .contains("void ur10_torques(const double q[6], const double qd[6], const double qdd[6], double tau[6]);"));
+    assert!(!expected.code.contains("<math.h>"), "the default polynomial needs no libm");
+    // --math libm: <math.h>'s sin and cos.
+    let out =
+        kanegen(&["generate", "robots/ur10.toml", "--lang", "c", "--math", "libm", "--out", dir.to_str().unwrap()]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let code = std::fs::read_to_string(dir.join("ur10.c")).unwrap();
+    assert!(code.contains("#include <math.h>") && code.contains("const double s1 = sin(q[0]);"));
     std::fs::remove_dir_all(&dir).unwrap();
     // Two files need a directory: without --out it fails and writes nothing.
     let out = kanegen(&["generate", "robots/ur10.toml", "--lang", "c"]);
