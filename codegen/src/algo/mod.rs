@@ -18,7 +18,9 @@
 //! generated functions take fixed-size arrays, so they cannot.)
 
 mod derivatives;
+mod regroup;
 pub use derivatives::*;
+pub use regroup::{grouped_inertias, unmoved_part};
 
 use crate::inertia::SpatialInertia;
 pub use crate::math::Pose;
@@ -29,24 +31,67 @@ use crate::scalar::Scalar;
 /// `X_parent←body(q)`: the joint's fixed origin, then its motion
 /// `X_J(q + offset)` ([`crate::joint::JointModel::transform`]).
 pub fn joint_transform<S: Scalar>(b: &Body, q: &S) -> Pose<S> {
-    let origin = Pose::constant(&b.origin);
-    let var = if b.offset == 0.0 { q.clone() } else { q.clone() + S::from_f64(b.offset) };
-    origin.then(&b.joint.transform(&var))
+    Pose::constant(&b.origin).then(&joint_motion(b, q))
+}
+
+/// The joint's motion alone, `X_J(q + offset)`.
+fn joint_motion<S: Scalar>(b: &Body, q: &S) -> Pose<S> {
+    b.joint.transform(&joint_variable(b, q))
+}
+
+/// `q + offset`, the argument of the joint's motion.
+fn joint_variable<S: Scalar>(b: &Body, q: &S) -> S {
+    if b.offset == 0.0 {
+        q.clone()
+    } else {
+        q.clone() + S::from_f64(b.offset)
+    }
 }
 
 /// Every body's pose in the base frame: `⁰T_i = ⁰T_parent · X_i(q_i)` (the
-/// paper's eq. 2 over a tree).
+/// paper's eq. 2 over a tree), with the product of a run of parallel
+/// joints taken in the cheaper order.
+///
+/// A run is a chain of revolute joints about one axis with no rotation
+/// between their joint frames (joints 2–4 of the UR10). For the body `i`
+/// of a run that starts at joint `j`, with `⁰F_j = ⁰T_parent(j) · origin_j`
+/// the first joint's frame,
+///
+/// `⁰T_i = ⁰F_j · (X_J(q_j) · X_{j+1}(q_{j+1}) ⋯ X_i(q_i))`:
+///
+/// the product in parentheses is a planar motion about the common axis, so
+/// its rotation is that of the summed angle (two products for its cosine
+/// and sine), and only one dense rotation meets it.
 pub fn body_poses<S: Scalar>(mb: &MultiBody, q: &[S]) -> Vec<Pose<S>> {
     let mut poses: Vec<Pose<S>> = Vec::with_capacity(mb.dof());
+    // Each body's (⁰F_j of its run's first joint, the run's motion so far).
+    let mut runs: Vec<(Pose<S>, Pose<S>)> = Vec::with_capacity(mb.dof());
     for (i, b) in mb.bodies.iter().enumerate() {
-        let x = joint_transform(b, &q[i]);
-        let pose = match b.parent {
-            Some(p) => poses[p].then(&x),
-            None => x,
+        let motion = joint_motion(b, &q[i]);
+        let (frame, local) = match b.parent {
+            Some(p) if continues_run(mb, p, i) => {
+                let (frame, local) = &runs[p];
+                (frame.clone(), local.then(&Pose::constant(&b.origin)).then(&motion))
+            }
+            Some(p) => (poses[p].then(&Pose::constant(&b.origin)), motion),
+            None => (Pose::constant(&b.origin), motion),
         };
-        poses.push(pose);
+        poses.push(frame.then(&local));
+        runs.push((frame, local));
     }
     poses
+}
+
+/// Whether body `i` continues the run of parallel revolute joints of its
+/// parent `p` ([`body_poses`]): both revolute about the same axis, and no
+/// rotation from `p`'s body frame to `i`'s joint frame.
+fn continues_run(mb: &MultiBody, p: usize, i: usize) -> bool {
+    use crate::joint::JointModel::Revolute;
+    let (parent, body) = (&mb.bodies[p], &mb.bodies[i]);
+    match (parent.joint, body.joint) {
+        (Revolute { axis: a }, Revolute { axis: b }) => a == b && body.origin.rot == crate::math::IDENTITY,
+        _ => false,
+    }
 }
 
 /// The pose of each link's named frame (the D-H frame i) in the base frame.
@@ -161,6 +206,15 @@ pub fn local_transforms<S: Scalar>(mb: &MultiBody, q: &[S]) -> Vec<Pose<S>> {
     mb.bodies.iter().zip(q).map(|(b, q)| joint_transform(b, q)).collect()
 }
 
+/// A constant inertia as one of any scalar.
+fn constant_inertia<S: Scalar>(i: &SpatialInertia<f64>) -> SpatialInertia<S> {
+    SpatialInertia {
+        mass: S::from_f64(i.mass),
+        first_moment: Vec3::constant(i.first_moment.0),
+        inertia: Sym3::constant(i.inertia.0),
+    }
+}
+
 fn minus_gravity<S: Scalar>(mb: &MultiBody) -> Vec3<S> {
     Vec3::constant(mb.gravity.map(|g| -g))
 }
@@ -169,7 +223,10 @@ fn minus_gravity<S: Scalar>(mb: &MultiBody) -> Vec3<S> {
 /// Featherstone's RNEA, spatial_v2's `ID.m`): the forward pass, each body's
 /// inertial wrench, then one backward pass
 ///
-/// - `f_i = m_i v̇_ci`, `n_i = I_i ω̇_i + ω_i × (I_i ω_i) + c_i × f_i` ([`crate::Link::newton_euler`], about the body origin)
+/// - `f_i = m_i v̇_i + ω̇_i × h_i + ω_i × (ω_i × h_i)`, `n_i = I_oi ω̇_i + ω_i × (I_oi ω_i) + h_i × v̇_i`
+///   about the body origin, with the first moment `h_i = m_i c_i` and the
+///   inertia about the origin `I_oi` (Khalil's form,
+///   [`SpatialInertia::inertial_wrench`]: no centre-of-mass acceleration)
 /// - `τ_i = S_iᵀ (n_i, f_i)`
 /// - `(n_p, f_p) += X_i* (n_i, f_i)`: `f_p += R_i f_i`, `n_p += R_i n_i + p_i × R_i f_i`.
 ///
@@ -177,14 +234,10 @@ fn minus_gravity<S: Scalar>(mb: &MultiBody) -> Vec3<S> {
 pub fn rnea<S: Scalar>(mb: &MultiBody, q: &[S], qd: &[S], qdd: &[S]) -> Vec<S> {
     let x = local_transforms(mb, q);
     let motion = forward_pass(mb, &x, qd, qdd, minus_gravity(mb));
-    let mut wrench: Vec<(Vec3<S>, Vec3<S>)> = mb
-        .bodies
+    let mut wrench: Vec<(Vec3<S>, Vec3<S>)> = grouped_inertias(mb)
         .iter()
         .zip(&motion)
-        .map(|(b, m)| {
-            let (f, n) = b.link.newton_euler(&m.w, &m.wd, &m.vcd);
-            (n.add(&Vec3::constant(b.link.com).cross(&f)), f)
-        })
+        .map(|(inertia, m)| constant_inertia(inertia).inertial_wrench(&m.w, &m.wd, &m.vd))
         .collect();
     let mut tau = vec![S::zero(); mb.dof()];
     for i in (0..mb.dof()).rev() {
@@ -237,17 +290,22 @@ pub fn bias<S: Scalar>(mb: &MultiBody, q: &[S], qd: &[S]) -> Vec<S> {
 /// The joint-space mass matrix `M(q)` (kg·m²) by the composite-rigid-body
 /// algorithm (Featherstone, Table 6.2; spatial_v2's `HandC.m`):
 ///
-/// - composite inertias, leaves first: `I^c_i = I_i + Σ_children X_cᵀ I^c_c X_c` ([`SpatialInertia::to_parent`]);
+/// - composite inertias, leaves first: `I^c_i = I_i + Σ_children X_cᵀ I^c_c X_c`, each `X_c = origin_c · X_J(q_c)`
+///   applied in two steps: turned into the joint frame ([`crate::JointModel::inertia_to_joint_frame`]),
+///   then moved by the constant origin ([`SpatialInertia::to_parent`]); the body inertias `I_i` are
+///   the grouped ones ([`grouped_inertias`]);
 /// - for each joint i, the wrench of a unit motion `F = I^c_i S_i` gives
 ///   `M_ii = S_iᵀ F`; carried to each ancestor j by `F ← X* F`, it gives
 ///   `M_ji = M_ij = S_jᵀ F`.
 pub fn mass_matrix<S: Scalar>(mb: &MultiBody, q: &[S]) -> Vec<Vec<S>> {
     let n = mb.dof();
     let x = local_transforms(mb, q);
-    let mut composite: Vec<SpatialInertia<S>> = mb.bodies.iter().map(|b| b.link.spatial_inertia()).collect();
+    let mut composite: Vec<SpatialInertia<S>> = grouped_inertias(mb).iter().map(constant_inertia).collect();
     for i in (0..n).rev() {
         if let Some(p) = mb.bodies[i].parent {
-            let moved = composite[i].to_parent(&x[i]);
+            let b = &mb.bodies[i];
+            let turned = b.joint.inertia_to_joint_frame(&composite[i], &joint_variable(b, &q[i]));
+            let moved = turned.to_parent(&Pose::constant(&b.origin));
             composite[p] = composite[p].add(&moved);
         }
     }
