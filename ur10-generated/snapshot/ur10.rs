@@ -7929,6 +7929,7 @@ pub mod f32 {
 /// matrices are indexed `(row, column)` exactly as the row-major
 /// arrays `[row][column]`.
 #[cfg(feature = "nalgebra")]
+#[allow(dead_code)]
 pub mod na {
     #[allow(unused_imports)]
     use ::nalgebra::{

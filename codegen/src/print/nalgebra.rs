@@ -182,6 +182,7 @@ pub fn module(schedules: &[Schedule], f32: bool) -> TokenStream {
         /// matrices are indexed `(row, column)` exactly as the row-major
         /// arrays `[row][column]`.
         #[cfg(feature = "nalgebra")]
+        #[allow(dead_code)]
         pub mod na {
             #f64_items
             #f32_module
