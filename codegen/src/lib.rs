@@ -13,7 +13,9 @@
 //!    `sin`/`cos` pairs, the order and names of the bindings, the helpers
 //!    needed — plain data, no syntax;
 //! 4. **print** ([`print`](mod@print)): print the schedules as a Rust module with
-//!    `quote!` ([`print::rust`]), plus the `@generated` header;
+//!    `quote!` ([`print::rust`], optionally with nalgebra wrappers,
+//!    [`print::nalgebra`]), or as a C99 header and source ([`print::c`],
+//!    [`Config::lang`]), plus the `@generated` header;
 //! 5. **format** ([`print::rust::format`]): format with `prettyplease`.
 //!
 //! The same [`algo`] functions run over `f64` are the recursive reference
