@@ -1,7 +1,7 @@
-//! `kanegen generate ROBOT.{toml,urdf} [--tip LINK] [--lock J=V]… [--out FILE.rs]`:
-//! the code generator from the command line.
+//! `kanegen generate ROBOT.{toml,urdf} [--tip LINK] [--lock J=V]… [--out FILE.rs]`
+//! (or `--lang c --out DIR`): the code generator from the command line.
 
-use kanegen_codegen::{Config, Error, Function, Generated};
+use kanegen_codegen::{Config, Error, Function, Generated, Lang, MathBackend};
 use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
 
@@ -14,8 +14,14 @@ pub struct Request {
     pub tip: Option<String>,
     /// `JOINT=VALUE` locks (value in rad or m; `pi/2` style allowed).
     pub lock: Vec<String>,
-    /// Where to write the module; stdout when `None`.
+    /// Where to write the module (stdout when `None`); for [`Lang::C`], the
+    /// directory that gets `NAME.h` and `NAME.c` (required).
     pub out: Option<PathBuf>,
+    /// The language to print.
+    pub lang: Lang,
+    /// How the generated code computes `sin` and `cos` (the default when `None`:
+    /// kanegen's polynomial).
+    pub math: Option<MathBackend>,
     /// The functions to generate, by name; every default function when empty.
     pub functions: Vec<String>,
 }
@@ -38,6 +44,9 @@ pub enum GenerateError {
     /// A `--lock` argument is not `JOINT=VALUE`.
     #[error("--lock `{0}`: expected JOINT=VALUE, e.g. --lock finger=0.02 or --lock wrist=pi/2")]
     BadLock(String),
+    /// `--lang c` without `--out DIR`.
+    #[error("--lang c writes two files (NAME.h and NAME.c): name their directory with --out DIR")]
+    COutNeedsDir,
     /// A `--lock` value is a number, but not a finite one.
     #[error("--lock `{0}`: the value `{1}` is not a finite number")]
     NonFiniteLock(String, String),
@@ -85,11 +94,18 @@ pub fn parse_lock(arg: &str) -> Result<(String, f64), GenerateError> {
 
 /// Generates the module for `req.robot`.
 pub fn generate(req: &Request) -> Result<Report, GenerateError> {
-    if let Some(out) = &req.out {
-        crate::output::check_file(out, Some(&req.robot))?;
+    match (&req.out, req.lang) {
+        (Some(out), Lang::Rust) => crate::output::check_file(out, Some(&req.robot))?,
+        (Some(out), Lang::C) => crate::output::check_dir(out)?,
+        (None, Lang::C) => return Err(GenerateError::COutNeedsDir),
+        (None, Lang::Rust) => {}
     }
     let start = Instant::now();
     let mut config = Config::from_file(&req.robot);
+    config.lang(req.lang);
+    if let Some(math) = &req.math {
+        config.math(math.clone());
+    }
     if let Some(tip) = &req.tip {
         config.tip(tip);
     }
@@ -110,8 +126,19 @@ pub fn generate(req: &Request) -> Result<Report, GenerateError> {
 }
 
 /// Writes the module to `out` (atomically, by [`kanegen_codegen::write_atomic`],
-/// so a failure never leaves a partial file) or to stdout.
+/// so a failure never leaves a partial file) or to stdout; C's `NAME.h` and
+/// `NAME.c` into the directory `out` (created if needed).
 pub fn write(report: &Report, out: Option<&Path>) -> Result<(), GenerateError> {
+    let generated = &report.generated;
+    if let (Some(header), Some(dir)) = (&generated.header, out) {
+        std::fs::create_dir_all(dir).map_err(|source| GenerateError::Write { path: dir.to_path_buf(), source })?;
+        for (ext, contents) in [("h", header), ("c", &generated.code)] {
+            let path = dir.join(format!("{}.{ext}", generated.name));
+            kanegen_codegen::write_atomic(&path, contents.as_bytes())
+                .map_err(|source| GenerateError::Write { path: path.clone(), source })?;
+        }
+        return Ok(());
+    }
     match out {
         Some(path) => kanegen_codegen::write_atomic(path, report.generated.code.as_bytes())
             .map_err(|source| GenerateError::Write { path: path.to_path_buf(), source }),

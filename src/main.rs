@@ -76,14 +76,62 @@ enum Command {
         /// `--lock wrist=pi/2` (rad or m); repeatable.
         #[arg(long, value_name = "JOINT=VALUE")]
         lock: Vec<String>,
-        /// Write the module to this file instead of stdout.
+        /// Write the module to this file instead of stdout (for `--lang c`:
+        /// the directory that gets NAME.h and NAME.c).
         #[arg(long)]
         out: Option<PathBuf>,
+        /// The language: `rust` (one module) or `c` (C99: NAME.h and NAME.c).
+        #[arg(long, value_enum, default_value_t = LangArg::Rust)]
+        lang: LangArg,
+        /// sin/cos: `poly` (kanegen's branch-free polynomial: no dependency,
+        /// no -lm), `libm` (Rust: the libm crate; C: <math.h>, link with -lm)
+        /// or `std` (Rust's std; C: <math.h>).
+        #[arg(long, value_enum, default_value_t = MathArg::Poly)]
+        math: MathArg,
         /// Generate only these functions, e.g. `--functions torques,gravity`
         /// (default: every default function).
         #[arg(long, value_delimiter = ',')]
         functions: Vec<String>,
     },
+}
+
+/// `--lang`.
+#[derive(Clone, Copy, Debug, clap::ValueEnum)]
+enum LangArg {
+    /// One Rust module.
+    Rust,
+    /// C99: a header and a source.
+    C,
+}
+
+impl From<LangArg> for kanegen::codegen::Lang {
+    fn from(l: LangArg) -> Self {
+        match l {
+            LangArg::Rust => kanegen::codegen::Lang::Rust,
+            LangArg::C => kanegen::codegen::Lang::C,
+        }
+    }
+}
+
+/// `--math`.
+#[derive(Clone, Copy, Debug, clap::ValueEnum)]
+enum MathArg {
+    /// kanegen's polynomial.
+    Poly,
+    /// The libm crate (Rust) or <math.h> (C).
+    Libm,
+    /// Rust's std (C: <math.h>).
+    Std,
+}
+
+impl From<MathArg> for kanegen::codegen::MathBackend {
+    fn from(m: MathArg) -> Self {
+        match m {
+            MathArg::Poly => kanegen::codegen::MathBackend::Poly,
+            MathArg::Libm => kanegen::codegen::MathBackend::Libm,
+            MathArg::Std => kanegen::codegen::MathBackend::Std,
+        }
+    }
 }
 
 fn main() -> ExitCode {
@@ -110,8 +158,16 @@ fn main() -> ExitCode {
             }
         }
         Command::Summary { states, seed } => exit_code(kanegen::summary::run(states, seed).map(|s| print!("{s}"))),
-        Command::Generate { robot, tip, lock, out, functions } => {
-            let request = kanegen::generate::Request { robot, tip, lock, out, functions };
+        Command::Generate { robot, tip, lock, out, lang, math, functions } => {
+            let request = kanegen::generate::Request {
+                robot,
+                tip,
+                lock,
+                out,
+                lang: lang.into(),
+                math: Some(math.into()),
+                functions,
+            };
             exit_code(kanegen::generate::generate(&request).and_then(|report| {
                 kanegen::generate::write(&report, request.out.as_deref())?;
                 eprint!("{}", kanegen::generate::summary(&report, &request.robot));

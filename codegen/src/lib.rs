@@ -13,7 +13,9 @@
 //!    `sin`/`cos` pairs, the order and names of the bindings, the helpers
 //!    needed — plain data, no syntax;
 //! 4. **print** ([`print`](mod@print)): print the schedules as a Rust module with
-//!    `quote!` ([`print::rust`]), plus the `@generated` header;
+//!    `quote!` ([`print::rust`], optionally with nalgebra wrappers,
+//!    [`print::nalgebra`]), or as a C99 header and source ([`print::c`],
+//!    [`Config::lang`]), plus the `@generated` header;
 //! 5. **format** ([`print::rust::format`]): format with `prettyplease`.
 //!
 //! The same [`algo`] functions run over `f64` are the recursive reference
@@ -132,6 +134,7 @@ pub mod scalar;
 pub mod schedule;
 pub mod sym;
 pub mod trace;
+mod write;
 
 pub use description::{Description, DescriptionError, JointSpec, Options, Placement, Problem};
 pub use inertia::{Link, LinkError, SpatialInertia};
@@ -139,10 +142,12 @@ pub use joint::{JointModel, MotionSubspace};
 pub use load::LoadError;
 pub use model::{Convention, DhParams, Fault, Joint, JointKind, LimitError, Limits, ModelError, Robot};
 pub use multibody::{Body, MultiBody};
+pub use print::c::CMath;
 pub use print::rust::{MathBackend, Precision};
 pub use scalar::Scalar;
 pub use sym::OpCount;
 pub use trace::Function;
+pub use write::{write_atomic, write_if_changed};
 
 use std::path::{Path, PathBuf};
 
@@ -186,11 +191,27 @@ impl std::fmt::Debug for Error {
     }
 }
 
-/// The result of a generation: the formatted file and what it costs.
+/// The language [`Config`] prints.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Lang {
+    /// One Rust module ([`print::rust`]).
+    #[default]
+    Rust,
+    /// C99: a header `NAME.h` and a source `NAME.c` ([`print::c`]).
+    C,
+}
+
+/// The result of a generation: the formatted file(s) and what they cost.
 #[derive(Debug)]
 pub struct Generated {
-    /// The formatted Rust source, marked `@generated`.
+    /// The source, marked `@generated`: the Rust module, or for [`Lang::C`] `NAME.c`.
     pub code: String,
+    /// For [`Lang::C`], the header `NAME.h` that [`Generated::code`] includes.
+    pub header: Option<String>,
+    /// The identifier every C function, type and constant starts with (`ur10`):
+    /// the [`Config::module`] name if set, else the robot's name, made a C
+    /// identifier by [`print::c::identifier`]. Also the stem of the C file names.
+    pub name: String,
     /// The operation count of each generated function, in emission order.
     pub op_counts: Vec<(Function, OpCount)>,
     /// Degrees of freedom of the generated functions.
@@ -229,6 +250,8 @@ pub struct Config {
     x4: bool,
     math: MathBackend,
     module: Option<String>,
+    lang: Lang,
+    nalgebra: bool,
 }
 
 impl Config {
@@ -257,6 +280,8 @@ impl Config {
             x4: true,
             math: MathBackend::Poly,
             module: None,
+            lang: Lang::Rust,
+            nalgebra: false,
         }
     }
 
@@ -310,6 +335,25 @@ impl Config {
         self
     }
 
+    /// The language to print: Rust (the default) or C99 ([`Lang::C`]: a
+    /// header and a source; the default [`MathBackend::Poly`] is the same
+    /// polynomial `sin_cos` in C, and `Libm`, `Std` and `StdFeature` all mean
+    /// `<math.h>`'s `sin`/`cos`).
+    pub fn lang(&mut self, lang: Lang) -> &mut Self {
+        self.lang = lang;
+        self
+    }
+
+    /// Also emit `#[cfg(feature = "nalgebra")] pub mod na` (and `na::f32`):
+    /// the same functions over nalgebra's `SVector`, `SMatrix` and
+    /// `IsometryMatrix3`, bit for bit ([`print::nalgebra`]). The including
+    /// crate declares the feature: `nalgebra = ["dep:nalgebra"]`, with an
+    /// optional dependency on nalgebra 0.35.
+    pub fn nalgebra(&mut self, on: bool) -> &mut Self {
+        self.nalgebra = on;
+        self
+    }
+
     /// The robot file, if the robot comes from one.
     pub fn file(&self) -> Option<&Path> {
         match &self.source {
@@ -354,62 +398,49 @@ impl Config {
     }
 
     /// Runs the pipeline — trace, simplify (on insertion), schedule, print,
-    /// format — and returns the module.
+    /// format — and returns the module (for [`Lang::C`], `NAME.c` including `NAME.h`).
     pub fn generate(&self) -> Result<Generated, Error> {
+        self.generate_with_stem(None)
+    }
+
+    /// [`Config::generate`], the C source including `{stem}.h` (`NAME.h` when `None`).
+    fn generate_with_stem(&self, stem: Option<&str>) -> Result<Generated, Error> {
         let mb = self.multibody()?;
         let traced = trace::trace_all(&mb, &self.functions); // 1, 2: trace, simplify
         let schedules: Vec<schedule::Schedule> = traced.iter().map(schedule::schedule).collect(); // 3: schedule
-        let layout =
-            print::rust::Layout { f32: self.f32, math: &self.math, x4: self.x4, module: self.module.as_deref() };
-        let tokens = print::rust::module(&mb.name, &constants(&mb), &schedules, layout)?; // 4: print
-        let body = print::rust::format(tokens)?; // 5: format
         let op_counts: Vec<(Function, OpCount)> = schedules.iter().map(|s| (s.traced.function, s.ops)).collect();
-        let code = print::rust::header(&mb.name, &op_counts) + &body;
-        Ok(Generated { code, op_counts, dof: mb.dof() })
+        let name = print::c::identifier(self.module.as_deref().unwrap_or(&mb.name));
+        let (code, header) = match self.lang {
+            Lang::Rust => {
+                let layout = print::rust::Layout {
+                    f32: self.f32,
+                    math: &self.math,
+                    x4: self.x4,
+                    module: self.module.as_deref(),
+                    nalgebra: self.nalgebra,
+                };
+                let tokens = print::rust::module(&mb.name, &constants(&mb), &schedules, layout)?; // 4: print
+                let body = print::rust::format(tokens)?; // 5: format
+                (print::rust::header(&mb.name, &op_counts) + &body, None)
+            }
+            Lang::C => {
+                let header_file = format!("{}.h", stem.unwrap_or(&name));
+                let layout =
+                    print::c::CLayout { prefix: &name, header_file: &header_file, f32: self.f32, math: self.c_math() };
+                let files = print::c::files(&mb.name, &constants(&mb), &schedules, layout); // 4: print
+                (files.source, Some(files.header))
+            }
+        };
+        Ok(Generated { code, header, name, op_counts, dof: mb.dof() })
     }
 
-    /// Generates into `$OUT_DIR/file_name`, writing only when the contents
-    /// change (so dependants are not rebuilt needlessly), and prints
-    /// `cargo:rerun-if-changed` for the robot file. Returns the path.
-    pub fn write_to_out_dir(&self, file_name: &str) -> Result<PathBuf, Error> {
-        if let Some(file) = self.file() {
-            println!("cargo:rerun-if-changed={}", file.display());
+    /// The C math backend [`Config::math`] asks for.
+    fn c_math(&self) -> CMath {
+        match self.math {
+            MathBackend::Poly => CMath::Poly,
+            MathBackend::Libm | MathBackend::Std | MathBackend::StdFeature(_) => CMath::Libm,
         }
-        let dir = std::env::var_os("OUT_DIR").ok_or(Error::NoOutDir)?;
-        let path = Path::new(&dir).join(file_name);
-        write_if_changed(&path, &self.generate()?.code)?;
-        Ok(path)
     }
-}
-
-/// Writes `contents` to `path` unless the file already holds exactly that
-/// (atomically, by [`write_atomic`]).
-pub fn write_if_changed(path: &Path, contents: &str) -> Result<(), Error> {
-    if std::fs::read_to_string(path).is_ok_and(|old| old == contents) {
-        return Ok(());
-    }
-    write_atomic(path, contents.as_bytes()).map_err(|source| Error::Io { path: path.to_path_buf(), source })
-}
-
-/// Writes `contents` to `path` atomically: into a temporary file in the
-/// same directory, then renamed over `path`, so readers (and a failed run)
-/// never see a partial file.
-pub fn write_atomic(path: &Path, contents: &[u8]) -> std::io::Result<()> {
-    let dir = match path.parent() {
-        Some(d) if !d.as_os_str().is_empty() => d.to_path_buf(),
-        _ => PathBuf::from("."),
-    };
-    // Unique per process and call, so two threads writing one path never
-    // share a temporary file.
-    static CALLS: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(0);
-    let call = CALLS.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
-    let name = path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_else(|| "out".into());
-    let tmp = dir.join(format!(".{name}.tmp-{}-{call}", std::process::id()));
-    let result = std::fs::write(&tmp, contents).and_then(|()| std::fs::rename(&tmp, path));
-    if result.is_err() {
-        let _ = std::fs::remove_file(&tmp);
-    }
-    result
 }
 
 /// The one-call shortcut for a build script: every default function, `f64`

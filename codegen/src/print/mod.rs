@@ -6,7 +6,11 @@
 //!
 //! - [`rust`]: a flat, branch-free Rust module built with `quote!`, and
 //!   stage 5, [`rust::format`], which formats it with `prettyplease`.
+//! - [`c`]: the same functions as C99, a header and a source.
+//! - [`nalgebra`]: the Rust module's optional `na` wrappers over nalgebra types.
 
+pub mod c;
+pub mod nalgebra;
 pub mod rust;
 pub mod trig;
 
