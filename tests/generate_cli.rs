@@ -191,3 +191,24 @@ fn a_function_named_twice_is_generated_once_and_the_module_compiles() {
     assert!(check.status.success(), "{}", String::from_utf8_lossy(&check.stderr));
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn math_chooses_the_rust_trigonometry() {
+    let code = |math: Option<&str>| {
+        let mut args = vec!["generate", "robots/ur10.toml", "--functions", "gravity"];
+        if let Some(m) = math {
+            args.extend(["--math", m]);
+        }
+        let o = kanegen(&args);
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        String::from_utf8(o.stdout).unwrap()
+    };
+    // The default and `poly`: kanegen's own polynomial, needing nothing.
+    let poly = code(None);
+    assert_eq!(poly, code(Some("poly")));
+    assert!(poly.contains("fn sin_cos_quadrant(") && !poly.contains("libm") && !poly.contains("x.sin_cos()"));
+    assert!(code(Some("std")).contains("x.sin_cos()"));
+    assert!(code(Some("libm")).contains("::libm::sincos(x)"));
+    let o = kanegen(&["generate", "robots/ur10.toml", "--math", "fast"]);
+    assert!(!o.status.success() && String::from_utf8_lossy(&o.stderr).contains("--math"));
+}
