@@ -8216,7 +8216,8 @@ pub mod f32 {
 pub mod na {
     #[allow(unused_imports)]
     use ::nalgebra::{
-        IsometryMatrix3, Matrix3, Rotation3, SMatrix, SVector, Translation3,
+        Isometry3, IsometryMatrix3, Matrix3, Rotation3, SMatrix, SVector, Translation3,
+        UnitQuaternion,
     };
     /// The row-major homogeneous matrix `[[R, p], [0, 1]]` as an
     /// isometry: the rotation matrix `R` and translation `p`, unchanged.
@@ -8405,11 +8406,25 @@ pub mod na {
             gravity: SVector::from(r.gravity),
         }
     }
+    /// [`forward_kinematics`] as an `Isometry3` (rotation as a unit quaternion). The
+    /// conversion rounds: the rotation matrix it gives back differs from the exact
+    /// one by a few ulps (within 16·ε, 3.6e-15 for `f64`, tested); use `forward_kinematics`
+    /// where the values must be the array function's bit for bit.
+    #[must_use]
+    #[inline]
+    pub fn forward_kinematics_isometry(q: &SVector<f64, 6>) -> Isometry3<f64> {
+        let pose = forward_kinematics(q);
+        Isometry3::from_parts(
+            pose.translation,
+            UnitQuaternion::from_rotation_matrix(&pose.rotation),
+        )
+    }
     /// The `f32` functions over nalgebra types.
     pub mod f32 {
         #[allow(unused_imports)]
         use ::nalgebra::{
-            IsometryMatrix3, Matrix3, Rotation3, SMatrix, SVector, Translation3,
+            Isometry3, IsometryMatrix3, Matrix3, Rotation3, SMatrix, SVector,
+            Translation3, UnitQuaternion,
         };
         /// The row-major homogeneous matrix `[[R, p], [0, 1]]` as an
         /// isometry: the rotation matrix `R` and translation `p`, unchanged.
@@ -8614,6 +8629,19 @@ pub mod na {
                 bias: SVector::from(r.bias),
                 gravity: SVector::from(r.gravity),
             }
+        }
+        /// [`forward_kinematics`] as an `Isometry3` (rotation as a unit quaternion). The
+        /// conversion rounds: the rotation matrix it gives back differs from the exact
+        /// one by a few ulps (within 16·ε, 3.6e-15 for `f64`, tested); use `forward_kinematics`
+        /// where the values must be the array function's bit for bit.
+        #[must_use]
+        #[inline]
+        pub fn forward_kinematics_isometry(q: &SVector<f32, 6>) -> Isometry3<f32> {
+            let pose = forward_kinematics(q);
+            Isometry3::from_parts(
+                pose.translation,
+                UnitQuaternion::from_rotation_matrix(&pose.rotation),
+            )
         }
     }
 }

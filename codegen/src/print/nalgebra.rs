@@ -27,7 +27,7 @@
 
 use super::rust::Precision;
 use crate::schedule::Schedule;
-use crate::trace::{Returns, Shape};
+use crate::trace::{Function, Returns, Shape};
 use proc_macro2::{Literal, TokenStream};
 use quote::{format_ident, quote};
 
@@ -108,7 +108,7 @@ fn items(schedules: &[Schedule], prec: Precision, path: TokenStream) -> TokenStr
     };
     let mut out = quote! {
         #[allow(unused_imports)]
-        use ::nalgebra::{IsometryMatrix3, Matrix3, Rotation3, SMatrix, SVector, Translation3};
+        use ::nalgebra::{Isometry3, IsometryMatrix3, Matrix3, Rotation3, SMatrix, SVector, Translation3, UnitQuaternion};
     };
     let parts = |s: &Schedule| -> Vec<(&'static str, Shape)> {
         match &s.traced.shape {
@@ -160,6 +160,21 @@ fn items(schedules: &[Schedule], prec: Precision, path: TokenStream) -> TokenStr
         }
     }
     out.extend(schedules.iter().map(|s| wrapper(s, &ty, &path)));
+    if let Some(fk) = schedules.iter().find(|s| s.traced.function == Function::ForwardKinematics) {
+        let n = Literal::usize_unsuffixed(fk.traced.dof);
+        out.extend(quote! {
+            /// [`forward_kinematics`] as an `Isometry3` (rotation as a unit quaternion). The
+            /// conversion rounds: the rotation matrix it gives back differs from the exact
+            /// one by a few ulps (within 16·ε, 3.6e-15 for `f64`, tested); use `forward_kinematics`
+            /// where the values must be the array function's bit for bit.
+            #[must_use]
+            #[inline]
+            pub fn forward_kinematics_isometry(q: &SVector<#ty, #n>) -> Isometry3<#ty> {
+                let pose = forward_kinematics(q);
+                Isometry3::from_parts(pose.translation, UnitQuaternion::from_rotation_matrix(&pose.rotation))
+            }
+        });
+    }
     out
 }
 
