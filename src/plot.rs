@@ -282,15 +282,26 @@ pub fn write(fig: &Figure, dir: &Path, stem: &str) -> Result<[std::path::PathBuf
         move |message: String| PlotError { path: path.clone(), message }
     };
     register_font().map_err(err(&png))?;
+    // Neither file is written in part: the SVG is drawn into memory and
+    // written atomically, the PNG drawn to a temporary file beside it and
+    // renamed (removed on failure).
+    let mut text = String::new();
     {
-        let root = SVGBackend::new(&svg, fig.size).into_drawing_area();
+        let root = SVGBackend::with_string(&mut text, fig.size).into_drawing_area();
         draw::draw(&root, fig).map_err(err(&svg))?;
         root.present().map_err(|e| err(&svg)(e.to_string()))?;
     }
-    {
-        let root = BitMapBackend::new(&png, fig.size).into_drawing_area();
-        draw::draw(&root, fig).map_err(err(&png))?;
-        root.present().map_err(|e| err(&png)(e.to_string()))?;
+    crate::codegen::write_atomic(&svg, text.as_bytes()).map_err(|e| err(&svg)(e.to_string()))?;
+    let tmp = dir.join(format!(".{stem}.tmp-{}.png", std::process::id()));
+    let drawn = (|| {
+        let root = BitMapBackend::new(&tmp, fig.size).into_drawing_area();
+        draw::draw(&root, fig)?;
+        root.present().map_err(|e| e.to_string())
+    })()
+    .and_then(|()| std::fs::rename(&tmp, &png).map_err(|e| e.to_string()));
+    if let Err(e) = drawn {
+        let _ = std::fs::remove_file(&tmp);
+        return Err(err(&png)(e));
     }
     Ok([svg, png])
 }

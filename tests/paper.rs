@@ -398,3 +398,23 @@ fn summary_shows_the_hand_checkable_torques_and_small_deviations() {
     assert_eq!(devs.len(), n, "{s}");
     assert!(devs.iter().all(|d| *d < 1e-12), "{devs:?}");
 }
+
+#[test]
+fn writes_exactly_the_listed_files_and_no_temporary_one() {
+    let mut names: Vec<String> =
+        std::fs::read_dir(&run().dir).unwrap().map(|e| e.unwrap().file_name().to_string_lossy().into_owned()).collect();
+    names.sort();
+    let want = [
+        "fig2_flange_path.csv",
+        "fig2_flange_path.png",
+        "fig2_flange_path.svg",
+        "fig3_torques.csv",
+        "fig3_torques.png",
+        "fig3_torques.svg",
+        "fig5_velocities.csv",
+        "fig5_velocities.png",
+        "fig5_velocities.svg",
+        "fig5_velocities_free.csv",
+    ];
+    assert_eq!(names, want, "the PNGs are drawn to a temporary file and renamed; none may be left");
+}
