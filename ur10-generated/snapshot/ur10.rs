@@ -143,9 +143,9 @@ pub struct AllTerms {
     clippy::many_single_char_names,
     clippy::neg_multiply,
     clippy::suboptimal_flops,
-    unused_variables,
-    dead_code
+    unused_variables
 )]
+#[allow(dead_code)]
 pub fn forward_kinematics(q: &[f64; 6]) -> [[f64; 4]; 4] {
     let (s1, c1) = sin_cos(q[0]);
     let (s2, c2) = sin_cos(q[1]);
@@ -203,9 +203,9 @@ pub fn forward_kinematics(q: &[f64; 6]) -> [[f64; 4]; 4] {
     clippy::many_single_char_names,
     clippy::neg_multiply,
     clippy::suboptimal_flops,
-    unused_variables,
-    dead_code
+    unused_variables
 )]
+#[allow(dead_code)]
 pub fn jacobian(q: &[f64; 6]) -> [[f64; 6]; 6] {
     let (s1, c1) = sin_cos(q[0]);
     let (s2, c2) = sin_cos(q[1]);
@@ -266,9 +266,9 @@ pub fn jacobian(q: &[f64; 6]) -> [[f64; 6]; 6] {
     clippy::many_single_char_names,
     clippy::neg_multiply,
     clippy::suboptimal_flops,
-    unused_variables,
-    dead_code
+    unused_variables
 )]
+#[allow(dead_code)]
 pub fn torques(q: &[f64; 6], qd: &[f64; 6], qdd: &[f64; 6]) -> [f64; 6] {
     let (s2, c2) = sin_cos(q[1]);
     let (s3, c3) = sin_cos(q[2]);
@@ -405,9 +405,9 @@ pub fn torques(q: &[f64; 6], qd: &[f64; 6], qdd: &[f64; 6]) -> [f64; 6] {
     clippy::many_single_char_names,
     clippy::neg_multiply,
     clippy::suboptimal_flops,
-    unused_variables,
-    dead_code
+    unused_variables
 )]
+#[allow(dead_code)]
 pub fn gravity(q: &[f64; 6]) -> [f64; 6] {
     let (s2, c2) = sin_cos(q[1]);
     let (s3, c3) = sin_cos(q[2]);
@@ -447,9 +447,9 @@ pub fn gravity(q: &[f64; 6]) -> [f64; 6] {
     clippy::many_single_char_names,
     clippy::neg_multiply,
     clippy::suboptimal_flops,
-    unused_variables,
-    dead_code
+    unused_variables
 )]
+#[allow(dead_code)]
 pub fn mass_matrix(q: &[f64; 6]) -> [[f64; 6]; 6] {
     let (s2, c2) = sin_cos(q[1]);
     let (s3, c3) = sin_cos(q[2]);
@@ -552,9 +552,9 @@ pub fn mass_matrix(q: &[f64; 6]) -> [[f64; 6]; 6] {
     clippy::many_single_char_names,
     clippy::neg_multiply,
     clippy::suboptimal_flops,
-    unused_variables,
-    dead_code
+    unused_variables
 )]
+#[allow(dead_code)]
 pub fn bias(q: &[f64; 6], qd: &[f64; 6]) -> [f64; 6] {
     let (s2, c2) = sin_cos(q[1]);
     let (s3, c3) = sin_cos(q[2]);
@@ -680,9 +680,9 @@ pub fn bias(q: &[f64; 6], qd: &[f64; 6]) -> [f64; 6] {
     clippy::many_single_char_names,
     clippy::neg_multiply,
     clippy::suboptimal_flops,
-    unused_variables,
-    dead_code
+    unused_variables
 )]
+#[allow(dead_code)]
 pub fn forward_dynamics(q: &[f64; 6], qd: &[f64; 6], tau: &[f64; 6]) -> [f64; 6] {
     let (s2, c2) = sin_cos(q[1]);
     let (s3, c3) = sin_cos(q[2]);
@@ -919,9 +919,9 @@ pub fn forward_dynamics(q: &[f64; 6], qd: &[f64; 6], tau: &[f64; 6]) -> [f64; 6]
     clippy::many_single_char_names,
     clippy::neg_multiply,
     clippy::suboptimal_flops,
-    unused_variables,
-    dead_code
+    unused_variables
 )]
+#[allow(dead_code)]
 #[allow(clippy::type_complexity)]
 pub fn torques_derivatives(
     q: &[f64; 6],
@@ -1537,9 +1537,9 @@ pub fn torques_derivatives(
     clippy::many_single_char_names,
     clippy::neg_multiply,
     clippy::suboptimal_flops,
-    unused_variables,
-    dead_code
+    unused_variables
 )]
+#[allow(dead_code)]
 #[allow(clippy::type_complexity)]
 pub fn forward_dynamics_derivatives(
     q: &[f64; 6],
@@ -2538,9 +2538,9 @@ pub fn forward_dynamics_derivatives(
     clippy::many_single_char_names,
     clippy::neg_multiply,
     clippy::suboptimal_flops,
-    unused_variables,
-    dead_code
+    unused_variables
 )]
+#[allow(dead_code)]
 pub fn mass_matrix_inverse(q: &[f64; 6]) -> [[f64; 6]; 6] {
     let (s2, c2) = sin_cos(q[1]);
     let (s3, c3) = sin_cos(q[2]);
@@ -2694,9 +2694,9 @@ pub fn mass_matrix_inverse(q: &[f64; 6]) -> [[f64; 6]; 6] {
     clippy::many_single_char_names,
     clippy::neg_multiply,
     clippy::suboptimal_flops,
-    unused_variables,
-    dead_code
+    unused_variables
 )]
+#[allow(dead_code)]
 pub fn coriolis_matrix(q: &[f64; 6], qd: &[f64; 6]) -> [[f64; 6]; 6] {
     let (s2, c2) = sin_cos(q[1]);
     let (s3, c3) = sin_cos(q[2]);
@@ -2991,9 +2991,9 @@ pub fn coriolis_matrix(q: &[f64; 6], qd: &[f64; 6]) -> [[f64; 6]; 6] {
     clippy::many_single_char_names,
     clippy::neg_multiply,
     clippy::suboptimal_flops,
-    unused_variables,
-    dead_code
+    unused_variables
 )]
+#[allow(dead_code)]
 pub fn jacobian_dot(q: &[f64; 6], qd: &[f64; 6]) -> [[f64; 6]; 6] {
     let (s1, c1) = sin_cos(q[0]);
     let (s2, c2) = sin_cos(q[1]);
@@ -3101,9 +3101,9 @@ pub fn jacobian_dot(q: &[f64; 6], qd: &[f64; 6]) -> [[f64; 6]; 6] {
     clippy::many_single_char_names,
     clippy::neg_multiply,
     clippy::suboptimal_flops,
-    unused_variables,
-    dead_code
+    unused_variables
 )]
+#[allow(dead_code)]
 pub fn jacobian_dot_qd(q: &[f64; 6], qd: &[f64; 6]) -> [f64; 6] {
     let (s1, c1) = sin_cos(q[0]);
     let (s2, c2) = sin_cos(q[1]);
@@ -3195,9 +3195,9 @@ pub fn jacobian_dot_qd(q: &[f64; 6], qd: &[f64; 6]) -> [f64; 6] {
     clippy::many_single_char_names,
     clippy::neg_multiply,
     clippy::suboptimal_flops,
-    unused_variables,
-    dead_code
+    unused_variables
 )]
+#[allow(dead_code)]
 pub fn all_terms(q: &[f64; 6], qd: &[f64; 6]) -> AllTerms {
     let (s1, c1) = sin_cos(q[0]);
     let (s2, c2) = sin_cos(q[1]);
@@ -3682,10 +3682,9 @@ pub mod x4 {
         clippy::many_single_char_names,
         clippy::neg_multiply,
         clippy::suboptimal_flops,
-        clippy::double_parens,
-        unused_parens,
         unused_variables
     )]
+    #[allow(clippy::double_parens, unused_parens)]
     fn forward_kinematics_lanes<const L: usize>(
         q: &[[f64; L]; 6],
     ) -> [[[f64; L]; 4]; 4] {
@@ -3781,10 +3780,9 @@ pub mod x4 {
         clippy::many_single_char_names,
         clippy::neg_multiply,
         clippy::suboptimal_flops,
-        clippy::double_parens,
-        unused_parens,
         unused_variables
     )]
+    #[allow(clippy::double_parens, unused_parens)]
     fn jacobian_lanes<const L: usize>(q: &[[f64; L]; 6]) -> [[[f64; L]; 6]; 6] {
         let q = a_lanes(q);
         let (s1, c1) = sin_cos(q[0]);
@@ -3916,10 +3914,9 @@ pub mod x4 {
         clippy::many_single_char_names,
         clippy::neg_multiply,
         clippy::suboptimal_flops,
-        clippy::double_parens,
-        unused_parens,
         unused_variables
     )]
+    #[allow(clippy::double_parens, unused_parens)]
     fn torques_lanes<const L: usize>(
         q: &[[f64; L]; 6],
         qd: &[[f64; L]; 6],
@@ -4087,10 +4084,9 @@ pub mod x4 {
         clippy::many_single_char_names,
         clippy::neg_multiply,
         clippy::suboptimal_flops,
-        clippy::double_parens,
-        unused_parens,
         unused_variables
     )]
+    #[allow(clippy::double_parens, unused_parens)]
     fn gravity_lanes<const L: usize>(q: &[[f64; L]; 6]) -> [[f64; L]; 6] {
         let q = a_lanes(q);
         let (s2, c2) = sin_cos(q[1]);
@@ -4145,10 +4141,9 @@ pub mod x4 {
         clippy::many_single_char_names,
         clippy::neg_multiply,
         clippy::suboptimal_flops,
-        clippy::double_parens,
-        unused_parens,
         unused_variables
     )]
+    #[allow(clippy::double_parens, unused_parens)]
     fn mass_matrix_lanes<const L: usize>(q: &[[f64; L]; 6]) -> [[[f64; L]; 6]; 6] {
         let q = a_lanes(q);
         let (s2, c2) = sin_cos(q[1]);
@@ -4320,10 +4315,9 @@ pub mod x4 {
         clippy::many_single_char_names,
         clippy::neg_multiply,
         clippy::suboptimal_flops,
-        clippy::double_parens,
-        unused_parens,
         unused_variables
     )]
+    #[allow(clippy::double_parens, unused_parens)]
     fn bias_lanes<const L: usize>(
         q: &[[f64; L]; 6],
         qd: &[[f64; L]; 6],
@@ -4475,10 +4469,9 @@ pub mod x4 {
         clippy::many_single_char_names,
         clippy::neg_multiply,
         clippy::suboptimal_flops,
-        clippy::double_parens,
-        unused_parens,
         unused_variables
     )]
+    #[allow(clippy::double_parens, unused_parens)]
     fn forward_dynamics_lanes<const L: usize>(
         q: &[[f64; L]; 6],
         qd: &[[f64; L]; 6],
@@ -4810,9 +4803,9 @@ pub mod f32 {
         clippy::many_single_char_names,
         clippy::neg_multiply,
         clippy::suboptimal_flops,
-        unused_variables,
-        dead_code
+        unused_variables
     )]
+    #[allow(dead_code)]
     pub fn forward_kinematics(q: &[f32; 6]) -> [[f32; 4]; 4] {
         let (s1, c1) = sin_cos(q[0]);
         let (s2, c2) = sin_cos(q[1]);
@@ -4870,9 +4863,9 @@ pub mod f32 {
         clippy::many_single_char_names,
         clippy::neg_multiply,
         clippy::suboptimal_flops,
-        unused_variables,
-        dead_code
+        unused_variables
     )]
+    #[allow(dead_code)]
     pub fn jacobian(q: &[f32; 6]) -> [[f32; 6]; 6] {
         let (s1, c1) = sin_cos(q[0]);
         let (s2, c2) = sin_cos(q[1]);
@@ -4933,9 +4926,9 @@ pub mod f32 {
         clippy::many_single_char_names,
         clippy::neg_multiply,
         clippy::suboptimal_flops,
-        unused_variables,
-        dead_code
+        unused_variables
     )]
+    #[allow(dead_code)]
     pub fn torques(q: &[f32; 6], qd: &[f32; 6], qdd: &[f32; 6]) -> [f32; 6] {
         let (s2, c2) = sin_cos(q[1]);
         let (s3, c3) = sin_cos(q[2]);
@@ -5070,9 +5063,9 @@ pub mod f32 {
         clippy::many_single_char_names,
         clippy::neg_multiply,
         clippy::suboptimal_flops,
-        unused_variables,
-        dead_code
+        unused_variables
     )]
+    #[allow(dead_code)]
     pub fn gravity(q: &[f32; 6]) -> [f32; 6] {
         let (s2, c2) = sin_cos(q[1]);
         let (s3, c3) = sin_cos(q[2]);
@@ -5112,9 +5105,9 @@ pub mod f32 {
         clippy::many_single_char_names,
         clippy::neg_multiply,
         clippy::suboptimal_flops,
-        unused_variables,
-        dead_code
+        unused_variables
     )]
+    #[allow(dead_code)]
     pub fn mass_matrix(q: &[f32; 6]) -> [[f32; 6]; 6] {
         let (s2, c2) = sin_cos(q[1]);
         let (s3, c3) = sin_cos(q[2]);
@@ -5218,9 +5211,9 @@ pub mod f32 {
         clippy::many_single_char_names,
         clippy::neg_multiply,
         clippy::suboptimal_flops,
-        unused_variables,
-        dead_code
+        unused_variables
     )]
+    #[allow(dead_code)]
     pub fn bias(q: &[f32; 6], qd: &[f32; 6]) -> [f32; 6] {
         let (s2, c2) = sin_cos(q[1]);
         let (s3, c3) = sin_cos(q[2]);
@@ -5345,9 +5338,9 @@ pub mod f32 {
         clippy::many_single_char_names,
         clippy::neg_multiply,
         clippy::suboptimal_flops,
-        unused_variables,
-        dead_code
+        unused_variables
     )]
+    #[allow(dead_code)]
     pub fn forward_dynamics(q: &[f32; 6], qd: &[f32; 6], tau: &[f32; 6]) -> [f32; 6] {
         let (s2, c2) = sin_cos(q[1]);
         let (s3, c3) = sin_cos(q[2]);
@@ -5583,9 +5576,9 @@ pub mod f32 {
         clippy::many_single_char_names,
         clippy::neg_multiply,
         clippy::suboptimal_flops,
-        unused_variables,
-        dead_code
+        unused_variables
     )]
+    #[allow(dead_code)]
     #[allow(clippy::type_complexity)]
     pub fn torques_derivatives(
         q: &[f32; 6],
@@ -6201,9 +6194,9 @@ pub mod f32 {
         clippy::many_single_char_names,
         clippy::neg_multiply,
         clippy::suboptimal_flops,
-        unused_variables,
-        dead_code
+        unused_variables
     )]
+    #[allow(dead_code)]
     #[allow(clippy::type_complexity)]
     pub fn forward_dynamics_derivatives(
         q: &[f32; 6],
@@ -7210,9 +7203,9 @@ pub mod f32 {
         clippy::many_single_char_names,
         clippy::neg_multiply,
         clippy::suboptimal_flops,
-        unused_variables,
-        dead_code
+        unused_variables
     )]
+    #[allow(dead_code)]
     pub fn mass_matrix_inverse(q: &[f32; 6]) -> [[f32; 6]; 6] {
         let (s2, c2) = sin_cos(q[1]);
         let (s3, c3) = sin_cos(q[2]);
@@ -7374,9 +7367,9 @@ pub mod f32 {
         clippy::many_single_char_names,
         clippy::neg_multiply,
         clippy::suboptimal_flops,
-        unused_variables,
-        dead_code
+        unused_variables
     )]
+    #[allow(dead_code)]
     pub fn coriolis_matrix(q: &[f32; 6], qd: &[f32; 6]) -> [[f32; 6]; 6] {
         let (s2, c2) = sin_cos(q[1]);
         let (s3, c3) = sin_cos(q[2]);
@@ -7682,9 +7675,9 @@ pub mod f32 {
         clippy::many_single_char_names,
         clippy::neg_multiply,
         clippy::suboptimal_flops,
-        unused_variables,
-        dead_code
+        unused_variables
     )]
+    #[allow(dead_code)]
     pub fn jacobian_dot(q: &[f32; 6], qd: &[f32; 6]) -> [[f32; 6]; 6] {
         let (s1, c1) = sin_cos(q[0]);
         let (s2, c2) = sin_cos(q[1]);
@@ -7792,9 +7785,9 @@ pub mod f32 {
         clippy::many_single_char_names,
         clippy::neg_multiply,
         clippy::suboptimal_flops,
-        unused_variables,
-        dead_code
+        unused_variables
     )]
+    #[allow(dead_code)]
     pub fn jacobian_dot_qd(q: &[f32; 6], qd: &[f32; 6]) -> [f32; 6] {
         let (s1, c1) = sin_cos(q[0]);
         let (s2, c2) = sin_cos(q[1]);
@@ -7887,9 +7880,9 @@ pub mod f32 {
         clippy::many_single_char_names,
         clippy::neg_multiply,
         clippy::suboptimal_flops,
-        unused_variables,
-        dead_code
+        unused_variables
     )]
+    #[allow(dead_code)]
     pub fn all_terms(q: &[f32; 6], qd: &[f32; 6]) -> AllTerms {
         let (s1, c1) = sin_cos(q[0]);
         let (s2, c2) = sin_cos(q[1]);

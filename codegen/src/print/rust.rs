@@ -175,6 +175,24 @@ impl<'a> ExprRenderer<'a> {
     }
 }
 
+/// The lints a printed function body allows: its literals are exact
+/// constants, its bindings are many and short-named, and its arithmetic
+/// keeps the traced order (no `mul_add`, no `-x` for `-1 * x`).
+fn function_allows() -> TokenStream {
+    quote! {
+        #[allow(
+            clippy::approx_constant,
+            clippy::excessive_precision,
+            clippy::unreadable_literal,
+            clippy::too_many_lines,
+            clippy::many_single_char_names,
+            clippy::neg_multiply,
+            clippy::suboptimal_flops,
+            unused_variables
+        )]
+    }
+}
+
 /// Prints one scheduled function as a `pub fn`.
 pub fn function(schedule: &Schedule, prec: Precision) -> TokenStream {
     let traced = schedule.traced;
@@ -213,23 +231,15 @@ pub fn function(schedule: &Schedule, prec: Precision) -> TokenStream {
     let cost = format!(" Cost: {} (kanegen op count, after simplification and sharing).", schedule.ops);
     // A tuple of arrays is the documented return type, not a type to name.
     let tuple_allow = matches!(traced.shape, Returns::Tuple(_)).then(|| quote!(#[allow(clippy::type_complexity)]));
+    let allows = function_allows();
     quote! {
         #[doc = #doc]
         #[doc = ""]
         #[doc = #cost]
         #[must_use]
         #[inline]
-        #[allow(
-            clippy::approx_constant,
-            clippy::excessive_precision,
-            clippy::unreadable_literal,
-            clippy::too_many_lines,
-            clippy::many_single_char_names,
-            clippy::neg_multiply,
-            clippy::suboptimal_flops,
-            unused_variables,
-            dead_code
-        )]
+        #allows
+        #[allow(dead_code)]
         #tuple_allow
         pub fn #name(#(#params),*) -> #ret_ty {
             #(#stmts)*

@@ -13,7 +13,7 @@
 //! function's order, so each lane equals the scalar result bit for bit.
 
 use super::math::poly_reduce;
-use super::{array_expr, array_type, ExprRenderer, MathBackend, Precision};
+use super::{array_expr, array_type, function_allows, ExprRenderer, MathBackend, Precision};
 use crate::schedule::Schedule;
 use crate::sym::Node;
 use crate::trace::Shape;
@@ -133,66 +133,46 @@ fn function(schedule: &Schedule) -> TokenStream {
         })
         .collect();
     let n = Literal::usize_unsuffixed(traced.dof);
-    let mut rest = out.as_slice();
-    let parts: Vec<TokenStream> = traced
-        .shape
-        .parts()
-        .iter()
-        .map(|shape| {
-            let (part, tail) = rest.split_at(shape.len());
-            rest = tail;
-            array_expr(*shape, part)
-        })
-        .collect();
     // Batch functions return one array (the table marks only those).
     let [shape] = traced.shape.parts()[..] else { return TokenStream::new() };
+    let ret = array_expr(shape, &out);
     let (ret_l, ret_4) = (array_type(shape, &quote!([f64; L])), array_type(shape, &quote!([f64; 4])));
-    // The four-lane output from the halves `a` and `b`, element by element.
-    let joined = {
-        let elems: Vec<TokenStream> = match shape {
-            Shape::Vector(len) => (0..len)
-                .map(|i| {
-                    let i = Literal::usize_unsuffixed(i);
-                    quote!(join(a[#i], b[#i]))
-                })
-                .collect(),
-            Shape::Matrix(rows, cols) => (0..rows * cols)
-                .map(|k| {
+    // The four-lane output from the halves `a` and `b`, element by element, row-major.
+    let joined: Vec<TokenStream> = (0..shape.len())
+        .map(|k| {
+            let index = match shape {
+                Shape::Vector(_) => {
+                    let i = Literal::usize_unsuffixed(k);
+                    quote!([#i])
+                }
+                Shape::Matrix(_, cols) => {
                     let (i, j) = (Literal::usize_unsuffixed(k / cols), Literal::usize_unsuffixed(k % cols));
-                    quote!(join(a[#i][#j], b[#i][#j]))
-                })
-                .collect(),
-        };
-        array_expr(shape, &elems)
-    };
+                    quote!([#i][#j])
+                }
+            };
+            quote!(join(a #index, b #index))
+        })
+        .collect();
+    let joined = array_expr(shape, &joined);
     let args = &r.args;
     let params_l = args.iter().map(|a| quote!(#a: &[[f64; L]; #n]));
     let params_4 = args.iter().map(|a| quote!(#a: &[[f64; 4]; #n]));
     let lanes = args.iter().map(|a| quote!(let #a = a_lanes(#a);));
     let name = format_ident!("{}", f.name());
     let body = format_ident!("{}_lanes", f.name());
+    let allows = function_allows();
     let doc = format!(
         " [`super::{}`] of four states at once: every joint vector is `[joint][lane]`, every output has the lane innermost.",
         f.name()
     );
     quote! {
         #[inline(never)]
-        #[allow(
-            clippy::approx_constant,
-            clippy::excessive_precision,
-            clippy::unreadable_literal,
-            clippy::too_many_lines,
-            clippy::many_single_char_names,
-            clippy::neg_multiply,
-            clippy::suboptimal_flops,
-            clippy::double_parens,
-            unused_parens,
-            unused_variables
-        )]
+        #allows
+        #[allow(clippy::double_parens, unused_parens)]
         fn #body<const L: usize>(#(#params_l),*) -> #ret_l {
             #(#lanes)*
             #(#stmts)*
-            #(#parts)*
+            #ret
         }
         #[doc = #doc]
         #[must_use]
