@@ -1,6 +1,8 @@
 //! Shared helpers for the integration tests: a seeded RNG and tolerances.
 #![allow(dead_code)]
 
+pub mod torques_cli;
+
 use kanegen::codegen::{Config, MultiBody, Robot};
 
 pub use kanegen::codegen::rng::SplitMix64 as Rng;
