@@ -8,117 +8,22 @@
 //! cargo bench --bench instructions -- --bless      # rewrite the baseline
 //! ```
 //!
-//! Each function is run under callgrind `CALLS` times and 0 times in the
-//! same binary; the difference of the two totals over `CALLS` is its count
+//! Each function is run under callgrind `REPEATS` times and 0 times in the
+//! same binary; the difference of the two totals over `REPEATS` is its count
 //! per call. The baseline is `benches/instructions.baseline`, one
 //! `name count` line per function; `.ci/run` runs `--check`.
-use kanegen::ur10;
+#[path = "../ur10-generated/examples/common/calls.rs"]
+mod calls;
+
 use std::collections::BTreeMap;
-use std::hint::black_box;
 use std::path::Path;
 use std::process::{Command, ExitCode};
 
-const Q: [f64; 6] = [0.3, -1.1, 1.4, -0.7, 0.9, 0.2];
-const QD: [f64; 6] = [0.5, -0.4, 0.8, 1.2, -0.9, 1.5];
-const QDD: [f64; 6] = [1.0, -2.0, 3.0, -1.5, 2.5, -3.0];
-const TAU: [f64; 6] = [20.0, -80.0, -30.0, 5.0, 2.0, 1.0];
-const CALLS: usize = 200;
+/// How many calls the count of one function is taken over.
+const REPEATS: usize = 200;
 /// The growth `--check` tolerates over the baseline.
 const TOLERANCE: f64 = 0.03;
 const BASELINE: &str = "benches/instructions.baseline";
-
-/// One call of a named function, its result kept alive by `black_box`.
-type Call = fn();
-
-fn f32s(x: [f64; 6]) -> [f32; 6] {
-    x.map(|v| v as f32)
-}
-
-/// Four copies of a state, `[joint][lane]`, for the `x4` functions.
-fn lanes(x: [f64; 6]) -> [[f64; 4]; 6] {
-    x.map(|v| [v, v + 0.1, v - 0.2, v * 0.5])
-}
-
-/// Every function the count covers, by the name the baseline uses.
-fn functions() -> Vec<(&'static str, Call)> {
-    vec![
-        ("forward_kinematics", || {
-            black_box(ur10::forward_kinematics(black_box(&Q)));
-        }),
-        ("jacobian", || {
-            black_box(ur10::jacobian(black_box(&Q)));
-        }),
-        ("torques", || {
-            black_box(ur10::torques(black_box(&Q), black_box(&QD), black_box(&QDD)));
-        }),
-        ("gravity", || {
-            black_box(ur10::gravity(black_box(&Q)));
-        }),
-        ("mass_matrix", || {
-            black_box(ur10::mass_matrix(black_box(&Q)));
-        }),
-        ("bias", || {
-            black_box(ur10::bias(black_box(&Q), black_box(&QD)));
-        }),
-        ("forward_dynamics", || {
-            black_box(ur10::forward_dynamics(black_box(&Q), black_box(&QD), black_box(&TAU)));
-        }),
-        ("torques_derivatives", || {
-            black_box(ur10::torques_derivatives(black_box(&Q), black_box(&QD), black_box(&QDD)));
-        }),
-        ("forward_dynamics_derivatives", || {
-            black_box(ur10::forward_dynamics_derivatives(black_box(&Q), black_box(&QD), black_box(&TAU)));
-        }),
-        ("mass_matrix_inverse", || {
-            black_box(ur10::mass_matrix_inverse(black_box(&Q)));
-        }),
-        ("coriolis_matrix", || {
-            black_box(ur10::coriolis_matrix(black_box(&Q), black_box(&QD)));
-        }),
-        ("jacobian_dot", || {
-            black_box(ur10::jacobian_dot(black_box(&Q), black_box(&QD)));
-        }),
-        ("jacobian_dot_qd", || {
-            black_box(ur10::jacobian_dot_qd(black_box(&Q), black_box(&QD)));
-        }),
-        ("all_terms", || {
-            black_box(ur10::all_terms(black_box(&Q), black_box(&QD)));
-        }),
-        ("f32::torques", || {
-            black_box(ur10::f32::torques(black_box(&f32s(Q)), black_box(&f32s(QD)), black_box(&f32s(QDD))));
-        }),
-        ("f32::mass_matrix", || {
-            black_box(ur10::f32::mass_matrix(black_box(&f32s(Q))));
-        }),
-        ("f32::forward_dynamics", || {
-            black_box(ur10::f32::forward_dynamics(black_box(&f32s(Q)), black_box(&f32s(QD)), black_box(&f32s(TAU))));
-        }),
-        ("x4::forward_kinematics", || {
-            black_box(ur10::x4::forward_kinematics(black_box(&lanes(Q))));
-        }),
-        ("x4::jacobian", || {
-            black_box(ur10::x4::jacobian(black_box(&lanes(Q))));
-        }),
-        ("x4::torques", || {
-            black_box(ur10::x4::torques(black_box(&lanes(Q)), black_box(&lanes(QD)), black_box(&lanes(QDD))));
-        }),
-        ("x4::gravity", || {
-            black_box(ur10::x4::gravity(black_box(&lanes(Q))));
-        }),
-        ("x4::mass_matrix", || {
-            black_box(ur10::x4::mass_matrix(black_box(&lanes(Q))));
-        }),
-        ("x4::bias", || {
-            black_box(ur10::x4::bias(black_box(&lanes(Q)), black_box(&lanes(QD))));
-        }),
-        ("x4::forward_dynamics", || {
-            black_box(ur10::x4::forward_dynamics(black_box(&lanes(Q)), black_box(&lanes(QD)), black_box(&lanes(TAU))));
-        }),
-        ("sin_cos", || {
-            black_box(ur10::sin_cos(black_box(Q[1])));
-        }),
-    ]
-}
 
 /// The total instructions callgrind counts for this binary calling
 /// `function` `calls` times.
@@ -144,10 +49,10 @@ fn callgrind_total(function: &str, calls: usize) -> Result<u64, String> {
 /// Instructions per call of every function.
 fn measure() -> Result<Vec<(&'static str, u64)>, String> {
     let mut out = Vec::new();
-    for (name, _) in functions() {
+    for (name, _) in calls::CALLS {
         let base = callgrind_total(name, 0)?;
-        let total = callgrind_total(name, CALLS)?;
-        let per_call = total.saturating_sub(base) as f64 / CALLS as f64;
+        let total = callgrind_total(name, REPEATS)?;
+        let per_call = total.saturating_sub(base) as f64 / REPEATS as f64;
         out.push((name, per_call.round() as u64));
     }
     Ok(out)
@@ -177,8 +82,10 @@ fn run() -> Result<ExitCode, String> {
     if let [flag, name, n] = &args[..] {
         if flag == "--call" {
             let n: usize = n.parse().map_err(|_| format!("bad call count `{n}`"))?;
-            let (_, call) =
-                functions().into_iter().find(|(f, _)| f == name).ok_or_else(|| format!("unknown function `{name}`"))?;
+            let (_, call) = calls::CALLS
+                .into_iter()
+                .find(|(f, _)| f == name)
+                .ok_or_else(|| format!("unknown function `{name}`"))?;
             for _ in 0..n {
                 call();
             }

@@ -47,7 +47,7 @@ done
 echo
 echo "| function | C -O2 (ns) | Rust opt-level 2 (ns) | C -O3 (ns) | Rust opt-level 3 (ns) |"
 echo "|---|---|---|---|---|"
-join -t $'\t' <(cut -f2,3 "$BUILD_DIR/bench-O2.tsv") <(cut -f2,3 "$BUILD_DIR/timing-O2.tsv") \
+join -t $'\t' --nocheck-order <(cut -f2,3 "$BUILD_DIR/bench-O2.tsv") <(cut -f2,3 "$BUILD_DIR/timing-O2.tsv") \
   | join -t $'\t' --nocheck-order - <(cut -f2,3 "$BUILD_DIR/bench-O3.tsv") \
   | join -t $'\t' --nocheck-order - <(cut -f2,3 "$BUILD_DIR/timing-O3.tsv") \
   | awk -F'\t' '{ printf "| `%s` | %s | %s | %s | %s |\n", $1, $2, $3, $4, $5 }'

@@ -9,68 +9,12 @@
 //! Per function: a warm-up of ITERS/10 calls, then REPEATS runs of ITERS
 //! calls; the median and minimum ns per call, tab-separated. Inputs and
 //! outputs pass through `black_box` every call.
-use std::hint::black_box;
+use calls::CALLS as FUNCTIONS;
 use std::process::ExitCode;
 use std::time::Instant;
-use ur10_generated as ur10;
 
-const Q: [f64; 6] = [0.3, -1.1, 1.4, -0.7, 0.9, 0.2];
-const QD: [f64; 6] = [0.5, -0.4, 0.8, 1.2, -0.9, 1.5];
-const QDD: [f64; 6] = [1.0, -2.0, 3.0, -1.5, 2.5, -3.0];
-const TAU: [f64; 6] = [20.0, -80.0, -30.0, 5.0, 2.0, 1.0];
-
-fn f32s(v: [f64; 6]) -> [f32; 6] {
-    v.map(|x| x as f32)
-}
-
-/// One call of each function, by name.
-const FUNCTIONS: [(&str, fn()); 15] = [
-    ("forward_kinematics", || {
-        black_box(ur10::forward_kinematics(black_box(&Q)));
-    }),
-    ("jacobian", || {
-        black_box(ur10::jacobian(black_box(&Q)));
-    }),
-    ("torques", || {
-        black_box(ur10::torques(black_box(&Q), black_box(&QD), black_box(&QDD)));
-    }),
-    ("gravity", || {
-        black_box(ur10::gravity(black_box(&Q)));
-    }),
-    ("mass_matrix", || {
-        black_box(ur10::mass_matrix(black_box(&Q)));
-    }),
-    ("bias", || {
-        black_box(ur10::bias(black_box(&Q), black_box(&QD)));
-    }),
-    ("forward_dynamics", || {
-        black_box(ur10::forward_dynamics(black_box(&Q), black_box(&QD), black_box(&TAU)));
-    }),
-    ("torques_derivatives", || {
-        black_box(ur10::torques_derivatives(black_box(&Q), black_box(&QD), black_box(&QDD)));
-    }),
-    ("forward_dynamics_derivatives", || {
-        black_box(ur10::forward_dynamics_derivatives(black_box(&Q), black_box(&QD), black_box(&TAU)));
-    }),
-    ("mass_matrix_inverse", || {
-        black_box(ur10::mass_matrix_inverse(black_box(&Q)));
-    }),
-    ("coriolis_matrix", || {
-        black_box(ur10::coriolis_matrix(black_box(&Q), black_box(&QD)));
-    }),
-    ("jacobian_dot", || {
-        black_box(ur10::jacobian_dot(black_box(&Q), black_box(&QD)));
-    }),
-    ("jacobian_dot_qd", || {
-        black_box(ur10::jacobian_dot_qd(black_box(&Q), black_box(&QD)));
-    }),
-    ("all_terms", || {
-        black_box(ur10::all_terms(black_box(&Q), black_box(&QD)));
-    }),
-    ("f32::torques", || {
-        black_box(ur10::f32::torques(black_box(&f32s(Q)), black_box(&f32s(QD)), black_box(&f32s(QDD))));
-    }),
-];
+#[path = "common/calls.rs"]
+mod calls;
 
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();

@@ -1,0 +1,103 @@
+//! The UR10 state the benchmarks call the generated functions at, and one
+//! call of each function by name. Shared by `examples/timing.rs` (timed
+//! beside the generated C, `benches/c/run.sh`) and the root crate's
+//! `benches/instructions.rs` (callgrind counts against a baseline).
+#![allow(dead_code)]
+
+use std::hint::black_box;
+use ur10_generated as ur10;
+
+pub const Q: [f64; 6] = [0.3, -1.1, 1.4, -0.7, 0.9, 0.2];
+pub const QD: [f64; 6] = [0.5, -0.4, 0.8, 1.2, -0.9, 1.5];
+pub const QDD: [f64; 6] = [1.0, -2.0, 3.0, -1.5, 2.5, -3.0];
+pub const TAU: [f64; 6] = [20.0, -80.0, -30.0, 5.0, 2.0, 1.0];
+
+/// A state in single precision.
+pub fn f32s(x: [f64; 6]) -> [f32; 6] {
+    x.map(|v| v as f32)
+}
+
+/// Four states, `[joint][lane]`, for the `x4` functions.
+pub fn lanes(x: [f64; 6]) -> [[f64; 4]; 6] {
+    x.map(|v| [v, v + 0.1, v - 0.2, v * 0.5])
+}
+
+/// One call of each function, by name, its result kept alive by `black_box`
+/// (the functions the generated C also has come first, in its order).
+pub const CALLS: [(&str, fn()); 25] = [
+    ("forward_kinematics", || {
+        black_box(ur10::forward_kinematics(black_box(&Q)));
+    }),
+    ("jacobian", || {
+        black_box(ur10::jacobian(black_box(&Q)));
+    }),
+    ("torques", || {
+        black_box(ur10::torques(black_box(&Q), black_box(&QD), black_box(&QDD)));
+    }),
+    ("gravity", || {
+        black_box(ur10::gravity(black_box(&Q)));
+    }),
+    ("mass_matrix", || {
+        black_box(ur10::mass_matrix(black_box(&Q)));
+    }),
+    ("bias", || {
+        black_box(ur10::bias(black_box(&Q), black_box(&QD)));
+    }),
+    ("forward_dynamics", || {
+        black_box(ur10::forward_dynamics(black_box(&Q), black_box(&QD), black_box(&TAU)));
+    }),
+    ("torques_derivatives", || {
+        black_box(ur10::torques_derivatives(black_box(&Q), black_box(&QD), black_box(&QDD)));
+    }),
+    ("forward_dynamics_derivatives", || {
+        black_box(ur10::forward_dynamics_derivatives(black_box(&Q), black_box(&QD), black_box(&TAU)));
+    }),
+    ("mass_matrix_inverse", || {
+        black_box(ur10::mass_matrix_inverse(black_box(&Q)));
+    }),
+    ("coriolis_matrix", || {
+        black_box(ur10::coriolis_matrix(black_box(&Q), black_box(&QD)));
+    }),
+    ("jacobian_dot", || {
+        black_box(ur10::jacobian_dot(black_box(&Q), black_box(&QD)));
+    }),
+    ("jacobian_dot_qd", || {
+        black_box(ur10::jacobian_dot_qd(black_box(&Q), black_box(&QD)));
+    }),
+    ("all_terms", || {
+        black_box(ur10::all_terms(black_box(&Q), black_box(&QD)));
+    }),
+    ("f32::torques", || {
+        black_box(ur10::f32::torques(black_box(&f32s(Q)), black_box(&f32s(QD)), black_box(&f32s(QDD))));
+    }),
+    ("f32::mass_matrix", || {
+        black_box(ur10::f32::mass_matrix(black_box(&f32s(Q))));
+    }),
+    ("f32::forward_dynamics", || {
+        black_box(ur10::f32::forward_dynamics(black_box(&f32s(Q)), black_box(&f32s(QD)), black_box(&f32s(TAU))));
+    }),
+    ("x4::forward_kinematics", || {
+        black_box(ur10::x4::forward_kinematics(black_box(&lanes(Q))));
+    }),
+    ("x4::jacobian", || {
+        black_box(ur10::x4::jacobian(black_box(&lanes(Q))));
+    }),
+    ("x4::torques", || {
+        black_box(ur10::x4::torques(black_box(&lanes(Q)), black_box(&lanes(QD)), black_box(&lanes(QDD))));
+    }),
+    ("x4::gravity", || {
+        black_box(ur10::x4::gravity(black_box(&lanes(Q))));
+    }),
+    ("x4::mass_matrix", || {
+        black_box(ur10::x4::mass_matrix(black_box(&lanes(Q))));
+    }),
+    ("x4::bias", || {
+        black_box(ur10::x4::bias(black_box(&lanes(Q)), black_box(&lanes(QD))));
+    }),
+    ("x4::forward_dynamics", || {
+        black_box(ur10::x4::forward_dynamics(black_box(&lanes(Q)), black_box(&lanes(QD)), black_box(&lanes(TAU))));
+    }),
+    ("sin_cos", || {
+        black_box(ur10::sin_cos(black_box(Q[1])));
+    }),
+];
