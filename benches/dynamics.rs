@@ -6,10 +6,10 @@ use kanegen::codegen::{algo, Config, Robot};
 use kanegen::ur10;
 use std::hint::black_box;
 
-const Q: [f64; 6] = [0.3, -1.1, 1.4, -0.7, 0.9, 0.2];
-const QD: [f64; 6] = [0.5, -0.4, 0.8, 1.2, -0.9, 1.5];
-const QDD: [f64; 6] = [1.0, -2.0, 3.0, -1.5, 2.5, -3.0];
-const TAU: [f64; 6] = [20.0, -80.0, -30.0, 5.0, 2.0, 1.0];
+// The state and the four-lane batch every benchmark uses.
+#[path = "../ur10-generated/examples/common/calls.rs"]
+mod calls;
+use calls::{lanes, Q, QD, QDD, TAU};
 
 fn bench(c: &mut Criterion) {
     let mb = Config::new(Robot::ur10()).multibody().expect("valid model");
@@ -84,7 +84,6 @@ fn bench(c: &mut Criterion) {
         })
     });
     // The x4 batch functions (four states per call) against four scalar calls.
-    let lanes = |x: [f64; 6]| x.map(|v| [v, v + 0.1, v - 0.2, v * 0.5]);
     let lane = |x: &[[f64; 4]; 6], k: usize| x.map(|l| l[k]);
     let (q4, qd4, qdd4, tau4) = (lanes(Q), lanes(QD), lanes(QDD), lanes(TAU));
     macro_rules! batch {
