@@ -176,7 +176,9 @@ mod tests {
             GenerateError::UnknownFunction("inverse".into()).to_string(),
             "--functions: unknown function `inverse` (expected forward_kinematics, jacobian, torques, gravity, \
              mass_matrix, bias, forward_dynamics, torques_derivatives, forward_dynamics_derivatives, \
-             mass_matrix_inverse, coriolis_matrix, jacobian_dot, jacobian_dot_qd, all_terms or kane_torques)"
+             mass_matrix_inverse, coriolis_matrix, jacobian_dot, jacobian_dot_qd, all_terms, regressor, \
+             base_regressor, base_parameters_of, torques_with_payload, gravity_with_payload, \
+             mass_matrix_with_payload, bias_with_payload, forward_dynamics_with_payload or kane_torques)"
         );
     }
 }

@@ -4,6 +4,8 @@
 
 use crate::error::Error;
 use crate::linalg::{flatten, rel_diff as rel, V6};
+use kanegen_codegen::parameters::{box_payload, standard_parameters};
+use kanegen_codegen::trace::Arguments;
 use kanegen_codegen::{Config, Function, MultiBody, Robot};
 use std::f64::consts::{FRAC_PI_2, FRAC_PI_4, PI};
 use std::fmt::Write as _;
@@ -23,10 +25,13 @@ pub fn named_poses() -> Vec<(&'static str, V6)> {
 }
 
 /// The outputs of the generated UR10 function `f`, flat in the order of
-/// [`Function::shape`], at `(q, q̇, q̈)` or `(q, q̇, τ)` (each function
-/// reads the arguments it names).
-pub fn generated(f: Function, q: &V6, qd: &V6, qdd: &V6, tau: &V6) -> Vec<f64> {
+/// [`Function::shape`], at the arguments it names in `a` (joint vectors of
+/// 6, a payload of 10, standard parameters of 60).
+pub fn generated(f: Function, a: &Arguments<f64>) -> Vec<f64> {
     let cat = |parts: &[&[f64]]| parts.concat();
+    let v6 = |x: &[f64]| -> V6 { x.try_into().expect("6 joint values") };
+    let (q, qd, qdd, tau) = (&v6(a.q), &v6(a.qd), &v6(a.qdd), &v6(a.tau));
+    let payload: &[f64; 10] = a.payload.try_into().expect("10 payload parameters");
     match f {
         Function::ForwardKinematics => flatten(&ur10::forward_kinematics(q)),
         Function::Jacobian => flatten(&ur10::jacobian(q)),
@@ -58,6 +63,14 @@ pub fn generated(f: Function, q: &V6, qd: &V6, qdd: &V6, tau: &V6) -> Vec<f64> {
                 &t.gravity,
             ])
         }
+        Function::Regressor => flatten(&ur10::regressor(q, qd, qdd)),
+        Function::BaseRegressor => flatten(&ur10::base_regressor(q, qd, qdd)),
+        Function::BaseParametersOf => ur10::base_parameters_of(a.pi.try_into().expect("60 parameters")).to_vec(),
+        Function::TorquesWithPayload => ur10::torques_with_payload(q, qd, qdd, payload).to_vec(),
+        Function::GravityWithPayload => ur10::gravity_with_payload(q, payload).to_vec(),
+        Function::MassMatrixWithPayload => flatten(&ur10::mass_matrix_with_payload(q, payload)),
+        Function::BiasWithPayload => ur10::bias_with_payload(q, qd, payload).to_vec(),
+        Function::ForwardDynamicsWithPayload => ur10::forward_dynamics_with_payload(q, qd, tau, payload).to_vec(),
         Function::KaneTorques => ur10::torques(q, qd, qdd).to_vec(),
     }
 }
@@ -70,12 +83,27 @@ pub fn deviations(mb: &MultiBody, states: usize, seed: u64) -> Vec<(&'static str
     let mut worst = Function::ALL.map(|f| (f.name(), 0.0_f64));
     for _ in 0..states {
         let (q, qd, qdd, tau) = (rng.vec6(PI), rng.vec6(2.0), rng.vec6(5.0), rng.vec6(50.0));
+        let (payload, pi) = (sample_payload(&mut rng), sample_parameters(mb, &mut rng));
+        let a = Arguments { q: &q, qd: &qd, qdd: &qdd, tau: &tau, payload: &payload, pi: &pi };
         for (f, (_, w)) in Function::ALL.into_iter().zip(worst.iter_mut()) {
-            let want = f.reference(mb, &f.arguments(&q, &qd, &qdd, &tau));
-            *w = w.max(rel(&generated(f, &q, &qd, &qdd, &tau), &want));
+            let want = f.reference(mb, &f.arguments(&a));
+            *w = w.max(rel(&generated(f, &a), &want));
         }
     }
     worst.to_vec()
+}
+
+/// A random rigid payload: a solid box of 0.5–3 kg and 0.02–0.2 m edges,
+/// its centre within 0.1 m of the tip origin; its ten parameters (tip frame).
+pub fn sample_payload(rng: &mut SplitMix64) -> [f64; 10] {
+    let mass = rng.uniform(0.5, 3.0);
+    let size = [rng.uniform(0.02, 0.2), rng.uniform(0.02, 0.2), rng.uniform(0.02, 0.2)];
+    box_payload(mass, size, rng.array(0.1))
+}
+
+/// The model's standard parameters, each scaled by a random factor in [0.8, 1.2).
+pub fn sample_parameters(mb: &MultiBody, rng: &mut SplitMix64) -> Vec<f64> {
+    standard_parameters(mb).iter().map(|p| p * rng.uniform(0.8, 1.2)).collect()
 }
 
 /// The text `kanegen summary` prints.

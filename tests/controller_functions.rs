@@ -12,6 +12,7 @@
 mod common;
 
 use common::*;
+use kanegen::codegen::trace::Arguments;
 use kanegen::codegen::Function;
 use kanegen::summary::generated;
 use kanegen::ur10;
@@ -108,8 +109,9 @@ fn new_functions_match_reference() {
         let (q, qd, qdd) = state(&mut rng);
         let tau = torque(&mut rng);
         let errs = NEW.map(|f| {
-            let want = f.reference(&mb, &f.arguments(&q, &qd, &qdd, &tau));
-            rel_err(&generated(f, &q, &qd, &qdd, &tau), &want, 1.0)
+            let a = Arguments { q: &q, qd: &qd, qdd: &qdd, tau: &tau, payload: &[0.0; 10], pi: &ur10::PARAMETERS };
+            let want = f.reference(&mb, &f.arguments(&a));
+            rel_err(&generated(f, &a), &want, 1.0)
         });
         update(&mut worst, &errs);
     }
@@ -334,7 +336,10 @@ fn f32_new_functions_within_single_precision() {
         let errs: Vec<f64> = NEW
             .iter()
             .zip(&got)
-            .map(|(f, g)| rel_err(g, &f.reference(&mb, &f.arguments(&q, &qd, &qdd, &tau)), 1.0))
+            .map(|(f, g)| {
+                let a = Arguments { q: &q, qd: &qd, qdd: &qdd, tau: &tau, payload: &[0.0; 10], pi: &ur10::PARAMETERS };
+                rel_err(g, &f.reference(&mb, &f.arguments(&a)), 1.0)
+            })
             .collect();
         update(&mut worst, &errs);
     }

@@ -3,7 +3,9 @@
 mod common;
 
 use common::*;
+use kanegen::codegen::trace::Arguments;
 use kanegen::codegen::{algo, trace, Function, Robot};
+use kanegen::summary::{sample_parameters, sample_payload};
 use kanegen::ur10;
 
 const STATES: usize = 10_000;
@@ -97,9 +99,11 @@ fn symbolic_graph_evaluates_to_reference() {
     for _ in 0..500 {
         let (q, qd, qdd) = state(&mut rng);
         for t in &traced {
-            let all: [&[f64]; 3] = [&q, &qd, &qdd];
-            let args = &all[..t.function.args().len()];
-            let (got, want) = (t.eval(args), t.function.reference(&mb, args));
+            let (payload, pi) = (sample_payload(&mut rng), sample_parameters(&mb, &mut rng));
+            // Forward dynamics reads q̈ as τ.
+            let a = Arguments { q: &q, qd: &qd, qdd: &qdd, tau: &qdd, payload: &payload, pi: &pi };
+            let args = t.function.arguments(&a);
+            let (got, want) = (t.eval(&args), t.function.reference(&mb, &args));
             // What goes through the LDLᵀ solve gets the looser bound.
             let tol = if t.function.inverts_mass_matrix() { TOL_FD } else { TOL };
             let e = rel_err(&got, &want, 1.0);

@@ -147,7 +147,11 @@ impl Link {
 /// A rigid body's spatial inertia about a frame's origin (Featherstone
 /// eq. 2.63, Pinocchio's `Inertia`), in that frame's axes: mass `m`, first
 /// moment `h = m c`, and rotational inertia `I_o = I_c + m(|c|²E − c cᵀ)`.
-#[derive(Clone, Debug)]
+///
+/// It is linear in its ten numbers, the standard inertial parameters
+/// `[m, h_x, h_y, h_z, I_xx, I_xy, I_xz, I_yy, I_yz, I_zz]`
+/// ([`SpatialInertia::from_parameters`], [`crate::parameters`]).
+#[derive(Clone, Debug, PartialEq)]
 pub struct SpatialInertia<S> {
     /// Mass `m` (kg).
     pub mass: S,
@@ -158,6 +162,34 @@ pub struct SpatialInertia<S> {
 }
 
 impl<S: Scalar> SpatialInertia<S> {
+    /// The inertia of the ten standard parameters
+    /// `[m, m c_x, m c_y, m c_z, I_xx, I_xy, I_xz, I_yy, I_yz, I_zz]`
+    /// (first moment and inertia about the frame's origin).
+    pub fn from_parameters(p: &[S]) -> SpatialInertia<S> {
+        SpatialInertia {
+            mass: p[0].clone(),
+            first_moment: Vec3([p[1].clone(), p[2].clone(), p[3].clone()]),
+            inertia: Sym3(std::array::from_fn(|k| p[4 + k].clone())),
+        }
+    }
+
+    /// The ten standard parameters, the inverse of [`SpatialInertia::from_parameters`].
+    pub fn parameters(&self) -> [S; 10] {
+        let (h, i) = (&self.first_moment.0, &self.inertia.0);
+        [
+            self.mass.clone(),
+            h[0].clone(),
+            h[1].clone(),
+            h[2].clone(),
+            i[0].clone(),
+            i[1].clone(),
+            i[2].clone(),
+            i[3].clone(),
+            i[4].clone(),
+            i[5].clone(),
+        ]
+    }
+
     /// The same body's inertia about the parent frame's origin, in parent
     /// axes, for the child frame at `x` (`Xᵀ I X` in Featherstone's
     /// notation): `h' = R h + m p` and

@@ -128,6 +128,7 @@ pub mod lower;
 pub mod math;
 pub mod model;
 pub mod multibody;
+pub mod parameters;
 pub mod print;
 pub mod rng;
 pub mod scalar;
@@ -457,8 +458,9 @@ pub fn compile_file(robot_file: impl Into<PathBuf>, file_name: &str) -> Result<P
 }
 
 /// What the module's constants say of each joint: its name and limits.
-fn constants(mb: &MultiBody) -> Vec<print::JointConstants<'_>> {
-    mb.bodies
+fn constants(mb: &MultiBody) -> print::ModelConstants<'_> {
+    let joints = mb
+        .bodies
         .iter()
         .map(|b| print::JointConstants {
             name: &b.name,
@@ -466,5 +468,9 @@ fn constants(mb: &MultiBody) -> Vec<print::JointConstants<'_>> {
             velocity: b.limits.velocity.unwrap_or(f64::INFINITY),
             torque: b.limits.torque.unwrap_or(f64::INFINITY),
         })
-        .collect()
+        .collect();
+    let parameters = parameters::standard_parameters(mb);
+    let base = parameters::base::BaseParameters::of(mb);
+    let base_parameters = base.of_parameters(&parameters);
+    print::ModelConstants { joints, parameters, base_parameters, base_names: base.names }
 }

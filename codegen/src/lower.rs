@@ -124,13 +124,15 @@ impl Description {
             };
             match j.geometry() {
                 Some(g) => {
+                    let link = j.link.transformed(&g.post.rot, g.post.trans);
                     bodies.push(Body {
                         name: j.name.clone(),
                         parent: pbody,
                         origin: pframe.then(&g.pre),
                         joint: g.joint,
                         offset: g.offset,
-                        link: j.link.transformed(&g.post.rot, g.post.trans),
+                        link,
+                        inertia: link.spatial_inertia(),
                         frame: g.post,
                         limits: j.limits,
                     });
@@ -210,6 +212,10 @@ impl Description {
                 return Err(invalid(format!("link `{tip_name}`"), reason));
             }
         };
+        // Every fixed child is merged: the inertial parameters are final.
+        for b in &mut bodies {
+            b.inertia = b.link.spatial_inertia();
+        }
         Ok(MultiBody { name: self.name.clone(), gravity: self.gravity, bodies, tip })
     }
 }

@@ -3,7 +3,7 @@
 //! It is plain data: [`crate::lower`] builds it from a description and
 //! [`crate::algo`] reads it.
 
-use crate::inertia::Link;
+use crate::inertia::{Link, SpatialInertia};
 use crate::joint::JointModel;
 use crate::math::Iso;
 use crate::model::Limits;
@@ -25,8 +25,16 @@ pub struct Body {
     pub joint: JointModel,
     /// Added to `q` before the motion (rad or m).
     pub offset: f64,
-    /// The body's mass properties in its body frame.
+    /// The body's mass properties in its body frame, as described (fixed
+    /// children merged in).
     pub link: Link,
+    /// The body's spatial inertia about its origin in its body frame: the
+    /// inertial parameters every dynamics recursion reads. It is
+    /// `link.spatial_inertia()` unless [`MultiBody::with_parameters`]
+    /// replaced it (with identified parameters, which need not be those of
+    /// any rigid body); only Kane's formulation ([`crate::algo::kane`])
+    /// reads `link`.
+    pub inertia: SpatialInertia<f64>,
     /// Fixed transform from the body frame to the frame the user named for
     /// this link (for a D-H table, frame i); reported by forward kinematics.
     pub frame: Iso,

@@ -207,7 +207,14 @@ mod tests {
         let mut graph = Graph::new();
         let mut names = vec!["q0".to_string(), "q1".to_string()];
         let out = parse_sexpr(&mut graph, &mut names, src).unwrap();
-        Traced { function: Function::Gravity, graph, outputs: vec![out], shape: Returns::One(Shape::Vector(1)), dof: 2 }
+        Traced {
+            function: Function::Gravity,
+            graph,
+            outputs: vec![out],
+            shape: Returns::One(Shape::Vector(1)),
+            dof: 2,
+            arg_lens: vec![2],
+        }
     }
 
     #[test]

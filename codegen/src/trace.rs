@@ -11,6 +11,7 @@
 
 use crate::algo;
 use crate::multibody::MultiBody;
+use crate::parameters::base::BaseParameters;
 use crate::sym::{Graph, Id, OpCount, Sym};
 use std::cell::RefCell;
 use std::rc::Rc;
@@ -78,17 +79,33 @@ impl Returns {
 }
 
 /// `[T; n]`.
-fn vector(n: usize) -> Returns {
-    Returns::One(Shape::Vector(n))
+fn vector(mb: &MultiBody) -> Returns {
+    Returns::One(Shape::Vector(mb.dof()))
 }
 
 /// `[[T; n]; n]`.
-fn square(n: usize) -> Returns {
-    Returns::One(Shape::Matrix(n, n))
+fn square(mb: &MultiBody) -> Returns {
+    Returns::One(Shape::Matrix(mb.dof(), mb.dof()))
+}
+
+/// `[[T; n]; m]` of `(rows, cols)`.
+fn matrix(rows: usize, cols: usize) -> Returns {
+    Returns::One(Shape::Matrix(rows, cols))
+}
+
+/// The length of an argument for `dof` joints, by its name: the payload's
+/// ten parameters, the ten standard parameters of every body (`pi`), or one
+/// value per joint (`q`, `qd`, `qdd`, `tau`).
+pub fn arg_len(arg: &str, dof: usize) -> usize {
+    match arg {
+        "payload" => 10,
+        "pi" => 10 * dof,
+        _ => dof,
+    }
 }
 
 /// A recursion of [`crate::algo`] run over symbols: the robot and one
-/// slice of `N` symbols per argument (in the order of [`Spec::args`]) in,
+/// slice of [`arg_len`] symbols per argument (in the order of [`Spec::args`]) in,
 /// the outputs out, row-major.
 pub type Recursion = fn(&MultiBody, &[&[Sym]]) -> Vec<Sym>;
 
@@ -103,10 +120,10 @@ pub struct Spec {
     pub function: Function,
     /// The Rust name of the generated function (`"torques"`, …).
     pub name: &'static str,
-    /// The argument names, each a vector of `N` joint values.
+    /// The argument names; each is a vector of [`arg_len`] values.
     pub args: &'static [&'static str],
-    /// The output layout for `N` degrees of freedom.
-    pub shape: fn(usize) -> Returns,
+    /// The output layout for the robot.
+    pub shape: fn(&MultiBody) -> Returns,
     /// A one-paragraph doc comment: what it computes, the equation, units.
     pub doc: &'static str,
     /// The recursion traced to build it.
@@ -173,7 +190,7 @@ functions! {
     ForwardKinematics {
         name: "forward_kinematics",
         args: [q],
-        shape: |_| Returns::One(Shape::Matrix(4, 4)),
+        shape: |_| matrix(4, 4),
         default: true,
         batch: true,
         recursion: |mb, a| flat(algo::forward_kinematics(mb, a[0])),
@@ -183,7 +200,7 @@ functions! {
     Jacobian {
         name: "jacobian",
         args: [q],
-        shape: |n| Returns::One(Shape::Matrix(6, n)),
+        shape: |mb| matrix(6, mb.dof()),
         default: true,
         batch: true,
         recursion: |mb, a| flat(algo::jacobian(mb, a[0])),
@@ -241,7 +258,10 @@ functions! {
     TorquesDerivatives {
         name: "torques_derivatives",
         args: [q, qd, qdd],
-        shape: |n| Returns::Tuple(vec![Shape::Vector(n), Shape::Matrix(n, n), Shape::Matrix(n, n)]),
+        shape: |mb| {
+            let n = mb.dof();
+            Returns::Tuple(vec![Shape::Vector(n), Shape::Matrix(n, n), Shape::Matrix(n, n)])
+        },
         default: true,
         recursion: |mb, a| {
             let (tau, dq, dqd) = algo::torques_derivatives(mb, a[0], a[1], a[2]);
@@ -253,7 +273,10 @@ functions! {
     ForwardDynamicsDerivatives {
         name: "forward_dynamics_derivatives",
         args: [q, qd, tau],
-        shape: |n| Returns::Tuple(vec![Shape::Vector(n), Shape::Matrix(n, n), Shape::Matrix(n, n), Shape::Matrix(n, n)]),
+        shape: |mb| {
+            let n = mb.dof();
+            Returns::Tuple(vec![Shape::Vector(n), Shape::Matrix(n, n), Shape::Matrix(n, n), Shape::Matrix(n, n)])
+        },
         default: true,
         inverts_mass_matrix: true,
         recursion: |mb, a| {
@@ -285,7 +308,7 @@ functions! {
     JacobianDot {
         name: "jacobian_dot",
         args: [q, qd],
-        shape: |n| Returns::One(Shape::Matrix(6, n)),
+        shape: |mb| matrix(6, mb.dof()),
         default: true,
         recursion: |mb, a| flat(algo::jacobian_dot(mb, a[0], a[1])),
         doc: "The time derivative `J̇(q, q̇) = Σ_k ∂J/∂q_k q̇_k` of `jacobian` along `q̇` (same point, axes and rows \
@@ -303,7 +326,9 @@ functions! {
     AllTerms {
         name: "all_terms",
         args: [q, qd],
-        shape: |n| Returns::Struct {
+        shape: |mb| {
+            let n = mb.dof();
+            Returns::Struct {
             name: "AllTerms",
             fields: vec![
                 ("forward_kinematics", Shape::Matrix(4, 4)),
@@ -313,7 +338,7 @@ functions! {
                 ("bias", Shape::Vector(n)),
                 ("gravity", Shape::Vector(n)),
             ],
-        },
+        }},
         default: true,
         recursion: |mb, a| {
             let t = algo::all_terms(mb, a[0], a[1]);
@@ -329,6 +354,82 @@ functions! {
         doc: "Everything a computed-torque or operational-space controller needs at one tick, from one trace \
               (each angle's sine and cosine once, subexpressions shared): `forward_kinematics`, `jacobian`, \
               `jacobian_dot_qd`, `mass_matrix`, `bias` and `gravity` of `(q, q̇)`.",
+    }
+    Regressor {
+        name: "regressor",
+        args: [q, qd, qdd],
+        shape: |mb| matrix(mb.dof(), 10 * mb.dof()),
+        default: true,
+        recursion: |mb, a| flat(algo::regressor(mb, a[0], a[1], a[2])),
+        doc: "The joint-torque regressor `Y(q, q̇, q̈)`: `τ = Y π` for the standard inertial parameters `π` \
+              (`PARAMETERS` gives `torques` without friction and armature; any other `π` by linearity), ten per body \
+              `[m, m·cx, m·cy, m·cz, Ixx, Ixy, Ixz, Iyy, Iyz, Izz]` (kg, kg·m, kg·m²) about the origin of the link's \
+              frame, in its axes. Rows: joints; columns: `10 · body + k`.",
+    }
+    BaseRegressor {
+        name: "base_regressor",
+        args: [q, qd, qdd],
+        shape: |mb| matrix(mb.dof(), BaseParameters::of(mb).len()),
+        default: true,
+        recursion: |mb, a| {
+            let base = BaseParameters::of(mb);
+            algo::regressor(mb, a[0], a[1], a[2]).iter().flat_map(|row| base.columns(row)).collect()
+        },
+        doc: "The base regressor `Y_b(q, q̇, q̈)`, the `NUM_BASE_PARAMETERS` independent columns of `regressor`: \
+              `τ = Y_b · base_parameters_of(π)` for every `π` (`BASE_PARAMETERS` for the model's own).",
+    }
+    BaseParametersOf {
+        name: "base_parameters_of",
+        args: [pi],
+        shape: |mb| Returns::One(Shape::Vector(BaseParameters::of(mb).len())),
+        default: true,
+        recursion: |mb, a| BaseParameters::of(mb).project(a[0]),
+        doc: "The base parameters `π_B = K π` of standard parameters `pi` (ten per body, as `regressor` takes \
+              them): each the combination `BASE_PARAMETER_NAMES` names. Equal base parameters give equal torques.",
+    }
+    TorquesWithPayload {
+        name: "torques_with_payload",
+        args: [q, qd, qdd, payload],
+        shape: vector,
+        default: true,
+        recursion: |mb, a| algo::torques_with_payload(mb, a[0], a[1], a[2], a[3]),
+        doc: "`torques` with a rigid payload at the tip: `payload` is its ten parameters `[m, m·cx, m·cy, m·cz, \
+              Ixx, Ixy, Ixz, Iyy, Iyz, Izz]` (kg, kg·m, kg·m²) in the tip frame, about its origin. A zero payload \
+              gives `torques`.",
+    }
+    GravityWithPayload {
+        name: "gravity_with_payload",
+        args: [q, payload],
+        shape: vector,
+        default: true,
+        recursion: |mb, a| algo::gravity_with_payload(mb, a[0], a[1]),
+        doc: "`gravity` with a rigid payload at the tip (ten parameters in the tip frame, as `torques_with_payload`).",
+    }
+    MassMatrixWithPayload {
+        name: "mass_matrix_with_payload",
+        args: [q, payload],
+        shape: square,
+        default: true,
+        recursion: |mb, a| flat(algo::mass_matrix_with_payload(mb, a[0], a[1])),
+        doc: "`mass_matrix` with a rigid payload at the tip (ten parameters in the tip frame, as `torques_with_payload`).",
+    }
+    BiasWithPayload {
+        name: "bias_with_payload",
+        args: [q, qd, payload],
+        shape: vector,
+        default: true,
+        recursion: |mb, a| algo::bias_with_payload(mb, a[0], a[1], a[2]),
+        doc: "`bias` with a rigid payload at the tip (ten parameters in the tip frame, as `torques_with_payload`).",
+    }
+    ForwardDynamicsWithPayload {
+        name: "forward_dynamics_with_payload",
+        args: [q, qd, tau, payload],
+        shape: vector,
+        default: true,
+        inverts_mass_matrix: true,
+        recursion: |mb, a| algo::forward_dynamics_with_payload(mb, a[0], a[1], a[2], a[3]),
+        doc: "`forward_dynamics` with a rigid payload at the tip (ten parameters in the tip frame, as \
+              `torques_with_payload`): `q̈ = M_p(q)⁻¹ (τ − b_p(q, q̇))`.",
     }
     KaneTorques {
         name: "kane_torques",
@@ -415,21 +516,28 @@ impl Function {
         self.spec().batch
     }
 
-    /// The output layout for `dof` degrees of freedom.
-    pub fn shape(self, dof: usize) -> Returns {
-        (self.spec().shape)(dof)
+    /// The output layout for the robot.
+    pub fn shape(self, mb: &MultiBody) -> Returns {
+        (self.spec().shape)(mb)
     }
 
-    /// This function's arguments, picked by name from the joint vectors
-    /// `(q, q̇, q̈, τ)`, in the order of [`Function::args`].
-    pub fn arguments<'a, T>(self, q: &'a [T], qd: &'a [T], qdd: &'a [T], tau: &'a [T]) -> Vec<&'a [T]> {
+    /// The length of each argument for `dof` joints ([`arg_len`]).
+    pub fn arg_lens(self, dof: usize) -> Vec<usize> {
+        self.args().iter().map(|a| arg_len(a, dof)).collect()
+    }
+
+    /// This function's arguments, picked by name from `values`, in the
+    /// order of [`Function::args`].
+    pub fn arguments<'a, T>(self, values: &Arguments<'a, T>) -> Vec<&'a [T]> {
         self.args()
             .iter()
             .map(|a| match *a {
-                "q" => q,
-                "qd" => qd,
-                "qdd" => qdd,
-                _ => tau,
+                "q" => values.q,
+                "qd" => values.qd,
+                "qdd" => values.qdd,
+                "tau" => values.tau,
+                "payload" => values.payload,
+                _ => values.pi,
             })
             .collect()
     }
@@ -440,6 +548,23 @@ impl Function {
     pub fn reference(self, mb: &MultiBody, args: &[&[f64]]) -> Vec<f64> {
         (self.spec().reference)(mb, args)
     }
+}
+
+/// One value of every argument a function may take ([`Function::arguments`]).
+#[derive(Clone, Copy, Debug)]
+pub struct Arguments<'a, T> {
+    /// Joint positions (rad; m).
+    pub q: &'a [T],
+    /// Joint velocities.
+    pub qd: &'a [T],
+    /// Joint accelerations.
+    pub qdd: &'a [T],
+    /// Joint torques (N·m; N).
+    pub tau: &'a [T],
+    /// A payload's ten parameters (tip frame).
+    pub payload: &'a [T],
+    /// Ten standard parameters per body.
+    pub pi: &'a [T],
 }
 
 impl std::fmt::Display for Function {
@@ -459,8 +584,10 @@ pub struct Traced {
     pub outputs: Vec<Id>,
     /// The output layout.
     pub shape: Returns,
-    /// Degrees of freedom (length of every argument).
+    /// Degrees of freedom (the length of a joint vector).
     pub dof: usize,
+    /// The length of each argument ([`arg_len`]).
+    pub arg_lens: Vec<usize>,
 }
 
 impl Traced {
@@ -482,11 +609,15 @@ pub fn trace(mb: &MultiBody, function: Function) -> Traced {
     let spec = function.spec();
     let n = mb.dof();
     let g = Rc::new(RefCell::new(Graph::new()));
-    let args: Vec<Vec<Sym>> =
-        (0..spec.args.len()).map(|arg| (0..n).map(|i| Sym::input(&g, arg as u16, i as u16)).collect()).collect();
+    let arg_lens = function.arg_lens(n);
+    let args: Vec<Vec<Sym>> = arg_lens
+        .iter()
+        .enumerate()
+        .map(|(arg, len)| (0..*len).map(|i| Sym::input(&g, arg as u16, i as u16)).collect())
+        .collect();
     let slices: Vec<&[Sym]> = args.iter().map(Vec::as_slice).collect();
     let values = (spec.recursion)(mb, &slices);
-    let shape = (spec.shape)(n);
+    let shape = (spec.shape)(mb);
     debug_assert_eq!(values.len(), shape.len(), "{}: outputs do not fill its shape", spec.name);
     let outputs = values.iter().map(|v| v.id_in(&g)).collect();
     drop(values);
@@ -495,7 +626,7 @@ pub fn trace(mb: &MultiBody, function: Function) -> Traced {
     // Every symbol is dropped, so the graph has one owner left; clone it
     // otherwise rather than panic.
     let graph = Rc::try_unwrap(g).map_or_else(|g| g.borrow().clone(), RefCell::into_inner);
-    Traced { function, graph, outputs, shape, dof: n }
+    Traced { function, graph, outputs, shape, dof: n, arg_lens }
 }
 
 /// Traces each of `functions`, in order.

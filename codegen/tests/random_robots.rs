@@ -6,6 +6,8 @@
 //! forward dynamics inverts inverse dynamics, and the power balance.
 use kanegen_codegen::description::{Description, JointSpec, Options, Placement};
 use kanegen_codegen::model::{Convention, DhParams, JointKind, Limits, Link};
+use kanegen_codegen::parameters::{box_payload, standard_parameters};
+use kanegen_codegen::trace::Arguments;
 use kanegen_codegen::{algo, trace, Function, MultiBody};
 use proptest::prelude::*;
 
@@ -124,11 +126,14 @@ proptest! {
     fn generated_equals_recursive(seed in any::<u64>(), n in 1usize..=12, tree in any::<bool>()) {
         let mb = random_robot(seed, n, tree);
         let (q, qd, qdd) = state(seed, n);
+        let payload = box_payload(1.5, [0.1, 0.2, 0.05], [0.02, -0.05, 0.1]);
+        let pi: Vec<f64> = standard_parameters(&mb).iter().enumerate().map(|(k, p)| p * (0.9 + 0.02 * (k % 10) as f64)).collect();
+        // Forward dynamics reads q̈ as τ.
+        let a = Arguments { q: &q, qd: &qd, qdd: &qdd, tau: &qdd, payload: &payload, pi: &pi };
         for f in Function::EVERY {
             let t = trace::trace(&mb, f);
-            let all: [&[f64]; 3] = [&q, &qd, &qdd];
-            let args = &all[..f.args().len()];
-            let (got, want) = (t.eval(args), f.reference(&mb, args));
+            let args = f.arguments(&a);
+            let (got, want) = (t.eval(&args), f.reference(&mb, &args));
             // What goes through the LDLᵀ solve gets the looser bound.
             let tol = if f.inverts_mass_matrix() { 1e-8 } else { 1e-11 };
             prop_assert!(rel_err(&got, &want) < tol, "{}: {:e}", f.name(), rel_err(&got, &want));

@@ -99,7 +99,10 @@ fn singular_mass_matrix_only_for_forward_dynamics() {
         assert!(err.contains("the mass matrix is singular"), "{f}: {err}");
     }
     let inverting: Vec<&str> = Function::EVERY.iter().filter(|f| f.inverts_mass_matrix()).map(|f| f.name()).collect();
-    assert_eq!(inverting, ["forward_dynamics", "forward_dynamics_derivatives", "mass_matrix_inverse"]);
+    assert_eq!(
+        inverting,
+        ["forward_dynamics", "forward_dynamics_derivatives", "mass_matrix_inverse", "forward_dynamics_with_payload"]
+    );
 }
 
 #[test]

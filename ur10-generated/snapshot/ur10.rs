@@ -15,6 +15,14 @@
 //   jacobian_dot         134 mul, 92 add, 11 neg, 0 div, 0 sqrt, 5 sin_cos
 //   jacobian_dot_qd      145 mul, 82 add, 0 neg, 0 div, 0 sqrt, 6 sin_cos
 //   all_terms            458 mul, 315 add, 16 neg, 0 div, 0 sqrt, 6 sin_cos
+//   regressor            486 mul, 371 add, 24 neg, 0 div, 0 sqrt, 5 sin_cos
+//   base_regressor       386 mul, 293 add, 20 neg, 0 div, 0 sqrt, 5 sin_cos
+//   base_parameters_of   57 mul, 71 add, 0 neg, 0 div, 0 sqrt, 0 sin_cos
+//   torques_with_payload 306 mul, 255 add, 0 neg, 0 div, 0 sqrt, 5 sin_cos
+//   gravity_with_payload 47 mul, 31 add, 0 neg, 0 div, 0 sqrt, 5 sin_cos
+//   mass_matrix_with_payload 159 mul, 159 add, 1 neg, 0 div, 0 sqrt, 5 sin_cos
+//   bias_with_payload    287 mul, 232 add, 0 neg, 0 div, 0 sqrt, 5 sin_cos
+//   forward_dynamics_with_payload 554 mul, 423 add, 0 neg, 6 div, 0 sqrt, 5 sin_cos
 
 /// Number of moving joints: the length of every joint vector.
 #[allow(dead_code)]
@@ -52,6 +60,167 @@ pub const VELOCITY_LIMITS: [f64; 6] = [
 /// Torque limits, max |τ| (N·m; N); infinite where none is given.
 #[allow(clippy::approx_constant, dead_code)]
 pub const TORQUE_LIMITS: [f64; 6] = [330.0, 330.0, 150.0, 56.0, 56.0, 56.0];
+/// The standard inertial parameters, ten per body in joint order:
+/// `[m, m·cx, m·cy, m·cz, Ixx, Ixy, Ixz, Iyy, Iyz, Izz]` (kg, kg·m, kg·m²),
+/// the first moment and inertia about the origin of the link's frame
+/// (the frame the description gives its mass properties in), in its axes.
+#[allow(
+    clippy::approx_constant,
+    clippy::excessive_precision,
+    clippy::unreadable_literal,
+    dead_code
+)]
+pub const PARAMETERS: [f64; 60] = [
+    7.1,
+    0.1491,
+    0.0,
+    0.19169999999999998,
+    0.039255899999999996,
+    0.00002,
+    -0.0082757,
+    0.043597000000000004,
+    0.00008,
+    0.0246911,
+    12.7,
+    4.826,
+    0.0,
+    2.0065999999999997,
+    0.34518279999999996,
+    0.00005,
+    -0.7781179999999999,
+    2.9216027999999996,
+    0.00002,
+    2.6033099999999996,
+    4.27,
+    1.0248,
+    0.0,
+    0.29036,
+    0.02988448,
+    0.00008,
+    -0.06052639999999998,
+    0.5749764799999999,
+    0.0,
+    0.5524119999999999,
+    2.0,
+    0.0,
+    0.014,
+    0.036,
+    0.003706,
+    -0.00001,
+    0.0,
+    0.002868,
+    -0.000492,
+    0.002678,
+    2.0,
+    0.0,
+    0.014,
+    0.036,
+    0.003706,
+    -0.00001,
+    0.0,
+    0.002868,
+    -0.000492,
+    0.002678,
+    0.365,
+    0.0,
+    0.0,
+    -0.00949,
+    0.00064674,
+    0.0,
+    0.0,
+    0.0006567400000000001,
+    0.0,
+    0.00034,
+];
+/// The number of base parameters: the rank of `regressor`.
+#[allow(dead_code)]
+pub const NUM_BASE_PARAMETERS: usize = 36;
+/// The model's base parameters, `base_parameters_of(&PARAMETERS)`.
+#[allow(
+    clippy::approx_constant,
+    clippy::excessive_precision,
+    clippy::unreadable_literal,
+    dead_code
+)]
+pub const BASE_PARAMETERS: [f64; 36] = [
+    -7.154333177435433,
+    -8.23102,
+    0.0,
+    5.414476239999998,
+    0.00005,
+    1.0741382285800007,
+    0.00002,
+    -5.3875862399999965,
+    -3.917010499999999,
+    0.0,
+    2.283106149149997,
+    0.00008,
+    0.5231981187195002,
+    0.0,
+    -2.275786149150001,
+    0.0,
+    0.29563049999999996,
+    0.032125448849999724,
+    -0.00001,
+    0.0,
+    0.03396544885000013,
+    -0.000492,
+    0.0,
+    0.06016300000000001,
+    0.003037590599999994,
+    -0.00001,
+    0.0,
+    0.004877590600000005,
+    -0.000492,
+    0.0,
+    0.0,
+    -0.000010000000000000026,
+    0.0,
+    0.0,
+    0.0,
+    0.00034,
+];
+/// The combination of standard parameters (`m2`, `mx3`, …, `Izz6`, 1-based
+/// body index) each base parameter stands for.
+#[allow(dead_code)]
+pub const BASE_PARAMETER_NAMES: [&str; 36] = [
+    "Iyy1 - 0.374544*m2 + Iyy2 - 0.702071*m3 + Iyy3 - 0.675195*m4 + 0.327882*my4 + Izz4 - 0.675195*m5 - 0.675195*m6",
+    "mx2 - 0.612*m2 - 0.612*m3 - 0.612*m4 - 0.612*m5 - 0.612*m6",
+    "my2",
+    "Ixx2 + 0.374544*m2 - Iyy2 + 0.374544*m3 + 0.374544*m4 + 0.374544*m5 + 0.374544*m6",
+    "Ixy2",
+    "Ixz2 + 0.612*mz2 + 0.612*mz3 + 0.100332*m4 + 0.612*my4 + 0.100332*m5 + 0.100332*m6",
+    "Iyz2",
+    "Izz2 - 0.374544*m2 - 0.374544*m3 - 0.374544*m4 - 0.374544*m5 - 0.374544*m6",
+    "mx3 - 0.5723*m3 - 0.5723*m4 - 0.5723*m5 - 0.5723*m6",
+    "my3",
+    "Ixx3 + 0.327527*m3 - Iyy3 + 0.327527*m4 + 0.327527*m5 + 0.327527*m6",
+    "Ixy3",
+    "Ixz3 + 0.5723*mz3 + 0.0938234*m4 + 0.5723*my4 + 0.0938234*m5 + 0.0938234*m6",
+    "Iyz3",
+    "Izz3 - 0.327527*m3 - 0.327527*m4 - 0.327527*m5 - 0.327527*m6",
+    "mx4",
+    "mz4 + 0.1157*m5 - my5 + 0.1157*m6",
+    "Ixx4 - Izz4 + 0.0133865*m5 - 0.2314*my5 + Izz5 + 0.0133865*m6",
+    "Ixy4",
+    "Ixz4",
+    "Iyy4 + 0.0133865*m5 - 0.2314*my5 + Izz5 + 0.0133865*m6",
+    "Iyz4",
+    "mx5",
+    "mz5 + 0.0922*m6 + mz6",
+    "Ixx5 - Izz5 + 0.00850084*m6 + 0.1844*mz6 + Iyy6",
+    "Ixy5",
+    "Ixz5",
+    "Iyy5 + 0.00850084*m6 + 0.1844*mz6 + Iyy6",
+    "Iyz5",
+    "mx6",
+    "my6",
+    "Ixx6 - Iyy6",
+    "Ixy6",
+    "Ixz6",
+    "Iyz6",
+    "Izz6",
+];
 /// The quadrant step of [`sin_cos`]: from `t` (whose low bits hold k mod 4) and the
 /// sine `s` and cosine `c` of the reduced angle, `(sin x, cos x)`, without a branch.
 #[inline(always)]
@@ -3505,6 +3674,2031 @@ pub fn all_terms(q: &[f64; 6], qd: &[f64; 6]) -> AllTerms {
             0.0,
         ],
     }
+}
+/// The joint-torque regressor `Y(q, q̇, q̈)`: `τ = Y π` for the standard inertial parameters `π` (`PARAMETERS` gives `torques` without friction and armature; any other `π` by linearity), ten per body `[m, m·cx, m·cy, m·cz, Ixx, Ixy, Ixz, Iyy, Iyz, Izz]` (kg, kg·m, kg·m²) about the origin of the link's frame, in its axes. Rows: joints; columns: `10 · body + k`.
+///
+/// Cost: 486 mul, 371 add, 24 neg, 0 div, 0 sqrt, 5 sin_cos (kanegen op count, after simplification and sharing).
+#[must_use]
+#[inline]
+#[allow(
+    clippy::approx_constant,
+    clippy::excessive_precision,
+    clippy::unreadable_literal,
+    clippy::too_many_lines,
+    clippy::many_single_char_names,
+    clippy::neg_multiply,
+    clippy::suboptimal_flops,
+    unused_variables
+)]
+#[allow(dead_code)]
+pub fn regressor(q: &[f64; 6], qd: &[f64; 6], qdd: &[f64; 6]) -> [[f64; 60]; 6] {
+    let (s2, c2) = sin_cos(q[1]);
+    let (s3, c3) = sin_cos(q[2]);
+    let (s4, c4) = sin_cos(q[3]);
+    let (s5, c5) = sin_cos(q[4]);
+    let (s6, c6) = sin_cos(q[5]);
+    let x0 = qd[0] * s2;
+    let x1 = qd[0] * c2;
+    let x2 = qdd[0] * s2;
+    let x3 = qdd[0] * c2;
+    let x4 = qd[1] * x1;
+    let x5 = qd[1] * x0;
+    let x6 = x2 + x4;
+    let x7 = x3 - x5;
+    let x8 = c3 * x0 + s3 * x1;
+    let x9 = c3 * x1 - s3 * x0;
+    let x10 = -0.612 * qd[1];
+    let x11 = -0.612 * x1;
+    let x12 = 9.81 * s2 - (x1 * x11 + qd[1] * x10);
+    let x13 = 9.81 * c2 - 0.612 * qdd[1] + x0 * x11;
+    let x14 = x0 * x10 + 0.612 * x7;
+    let x15 = c3 * x12 + s3 * x13;
+    let x16 = c3 * x13 - s3 * x12;
+    let x17 = qd[1] + qd[2];
+    let x18 = c3 * x6 + s3 * x7 + qd[2] * x9;
+    let x19 = c3 * x7 - s3 * x6 - qd[2] * x8;
+    let x20 = qdd[1] + qdd[2];
+    let x21 = c4 * x8 + s4 * x9;
+    let x22 = c4 * x9 - s4 * x8;
+    let x23 = 0.163941 * x9;
+    let x24 = -0.5723 * x17;
+    let x25 = x24 - 0.163941 * x8;
+    let x26 = -0.5723 * x9;
+    let x27 = x14 + 0.5723 * x19;
+    let x28 = x9 * x26;
+    let x29 = x8 * x26;
+    let x30 = x15 + 0.163941 * x19 - (x28 + x17 * x25);
+    let x31 = x16 + (-0.5723 * x20 - 0.163941 * x18) + (x17 * x23 + x29);
+    let x32 = x27 + (x8 * x25 - x9 * x23);
+    let x33 = c4 * x30 + s4 * x31;
+    let x34 = c4 * x31 - s4 * x30;
+    let x35 = qd[3] + x17;
+    let x36 = c4 * x18 + s4 * x19 + qd[3] * x22;
+    let x37 = c4 * x19 - s4 * x18 - qd[3] * x21;
+    let x38 = qdd[3] + x20;
+    let x39 = c5 * x21 + s5 * x35;
+    let x40 = c5 * x35 - s5 * x21;
+    let x41 = -0.1157 * x35;
+    let x42 = -0.1157 * x21;
+    let x43 = x33 + 0.1157 * x38 + x22 * x42;
+    let x44 = x34 - (x35 * x41 + x21 * x42);
+    let x45 = x32 - 0.1157 * x36 + x22 * x41;
+    let x46 = c5 * x43 + s5 * x45;
+    let x47 = c5 * x45 - s5 * x43;
+    let x48 = qd[4] - x22;
+    let x49 = c5 * x36 + s5 * x38 + qd[4] * x40;
+    let x50 = c5 * x38 - s5 * x36 - qd[4] * x39;
+    let x51 = qdd[4] - x37;
+    let x52 = c6 * x39 - s6 * x48;
+    let x53 = s6 * x39 + c6 * x48;
+    let x54 = 0.0922 * x48;
+    let x55 = 0.0922 * x39;
+    let x56 = x46 - 0.0922 * x51 + x40 * x55;
+    let x57 = x47 - (x48 * x54 + x39 * x55);
+    let x58 = 0.0922 * x49 - x44 + x40 * x54;
+    let x59 = c6 * x56 - s6 * x58;
+    let x60 = s6 * x56 + c6 * x58;
+    let x61 = qd[5] + x40;
+    let x62 = c6 * x49 - s6 * x51 - qd[5] * x53;
+    let x63 = s6 * x49 + c6 * x51 + qd[5] * x52;
+    let x64 = qdd[5] + x50;
+    let x65 = s2 * c3 + c2 * s3;
+    let x66 = c2 * c3 - s2 * s3;
+    let x67 = -0.612 * c2;
+    let x68 = -0.612 * s3;
+    let x69 = c4 * x65 + s4 * x66;
+    let x70 = c4 * x66 - s4 * x65;
+    let x71 = 0.163941 * x66;
+    let x72 = 0.163941 * x65;
+    let x73 = x67 - 0.5723 * x66;
+    let x74 = c4 * x71 - s4 * x72;
+    let x75 = s4 * x71 + c4 * x72;
+    let x76 = -0.5723 - 0.612 * c3;
+    let x77 = c4 * x68 + s4 * x76;
+    let x78 = c4 * x76 - s4 * x68;
+    let x79 = -0.5723 * s4;
+    let x80 = -0.5723 * c4;
+    let x81 = c5 * x69;
+    let x82 = s5 * x69;
+    let x83 = -0.1157 * x69 - x73;
+    let x84 = c5 * x74 + s5 * x83;
+    let x85 = c5 * x83 - s5 * x74;
+    let x86 = 0.1157 + x77;
+    let x87 = c5 * x86;
+    let x88 = s5 * x86;
+    let x89 = 0.1157 - 0.5723 * s4;
+    let x90 = c5 * x89;
+    let x91 = s5 * x89;
+    let x92 = 0.1157 * c5;
+    let x93 = -0.1157 * s5;
+    let x94 = c6 * x81 + s6 * x70;
+    let x95 = c6 * x70 - s6 * x81;
+    let x96 = x84 + 0.0922 * x70;
+    let x97 = x75 + 0.0922 * x81;
+    let x98 = c6 * x96 - s6 * x97;
+    let x99 = s6 * x96 + c6 * x97;
+    let x100 = s5 * c6;
+    let x101 = s5 * s6;
+    let x102 = 0.0922 * s5;
+    let x103 = x102 - x78;
+    let x104 = c6 * x87 - s6 * x103;
+    let x105 = s6 * x87 + c6 * x103;
+    let x106 = x102 + 0.5723 * c4;
+    let x107 = c6 * x90 - s6 * x106;
+    let x108 = s6 * x90 + c6 * x106;
+    let x109 = c6 * x92 - s6 * x102;
+    let x110 = s6 * x92 + c6 * x102;
+    let x111 = -0.0922 * c6;
+    let x112 = 0.0922 * s6;
+    let x113 = x1 * x1;
+    let x114 = qd[1] * qd[1];
+    let x115 = x0 * x1;
+    let x116 = qdd[1] + x115;
+    let x117 = 2.0 * x5 - x3;
+    let x118 = x0 * x0;
+    let x119 = x2 + 2.0 * x4;
+    let x120 = c2 * x5;
+    let x121 = s2 * x4;
+    let x122 = x15 - (x28 + x17 * x24);
+    let x123 = x29 + (x16 - 0.5723 * x20);
+    let x124 = x27 + x8 * x24;
+    let x125 = x9 * x9;
+    let x126 = x17 * x17;
+    let x127 = x8 * x9;
+    let x128 = -x127;
+    let x129 = x8 * x17;
+    let x130 = x20 + x127;
+    let x131 = x129 - x19;
+    let x132 = x8 * x8;
+    let x133 = x126 + x132;
+    let x134 = x9 * x17;
+    let x135 = x127 - x20;
+    let x136 = x18 + x134;
+    let x137 = x19 + x129;
+    let x138 = x134 - x18;
+    let x139 = x66 * x129;
+    let x140 = x132 - x125;
+    let x141 = -x138;
+    let x142 = x65 * x134;
+    let x143 = x35 * x35;
+    let x144 = x22 * x22;
+    let x145 = x143 + x144;
+    let x146 = x21 * x35;
+    let x147 = x21 * x22;
+    let x148 = -x147;
+    let x149 = x146 - x37;
+    let x150 = x38 + x147;
+    let x151 = x21 * x21;
+    let x152 = x22 * x35;
+    let x153 = x37 + x146;
+    let x154 = x36 - x152;
+    let x155 = x143 + x151;
+    let x156 = x38 - x147;
+    let x157 = x36 + x152;
+    let x158 = x70 * x146;
+    let x159 = x144 - x151;
+    let x160 = x69 * x152;
+    let x161 = -x153;
+    let x162 = x48 * x48;
+    let x163 = x40 * x40;
+    let x164 = x162 + x163;
+    let x165 = x39 * x48;
+    let x166 = x39 * x40;
+    let x167 = x50 - x165;
+    let x168 = x51 + x166;
+    let x169 = c5 * x44;
+    let x170 = x39 * x39;
+    let x171 = x163 + x170;
+    let x172 = x40 * x48;
+    let x173 = x50 + x165;
+    let x174 = x49 - x172;
+    let x175 = s5 * x47 - c5 * x46;
+    let x176 = x162 + x170;
+    let x177 = x166 - x51;
+    let x178 = x49 + x172;
+    let x179 = s5 * x44;
+    let x180 = x70 * x166;
+    let x181 = x82 * x165;
+    let x182 = c5 * x165;
+    let x183 = s5 * x49 + x182;
+    let x184 = x170 - x162;
+    let x185 = c5 * x184 - s5 * x168;
+    let x186 = x163 - x170;
+    let x187 = s5 * x167 + c5 * x178;
+    let x188 = x81 * x172;
+    let x189 = s5 * x172;
+    let x190 = x189 - x182;
+    let x191 = x162 - x163;
+    let x192 = s5 * x191 + c5 * x177;
+    let x193 = c5 * x50 - x189;
+    let x194 = x53 * x53;
+    let x195 = x61 * x61;
+    let x196 = x194 + x195;
+    let x197 = x52 * x53;
+    let x198 = x52 * x61;
+    let x199 = x64 - x197;
+    let x200 = x63 + x198;
+    let x201 = x57 * x101 - c5 * x60;
+    let x202 = x52 * x52;
+    let x203 = x195 + x202;
+    let x204 = x53 * x61;
+    let x205 = x64 + x197;
+    let x206 = x62 - x204;
+    let x207 = x57 * x100 - c5 * x59;
+    let x208 = x194 + x202;
+    let x209 = x198 - x63;
+    let x210 = x62 + x204;
+    let x211 = x60 * x100 - x59 * x101;
+    let x212 = x95 * x198;
+    let x213 = x82 * x197;
+    let x214 = x101 * x198;
+    let x215 = c5 * x197;
+    let x216 = x62 * x100 - x214 + x215;
+    let x217 = c6 * x198;
+    let x218 = x202 - x194;
+    let x219 = c5 * x218 - (x100 * x200 + x101 * x206);
+    let x220 = x195 - x202;
+    let x221 = x100 * x199 - x101 * x220 + c5 * x210;
+    let x222 = x94 * x204;
+    let x223 = x100 * x204;
+    let x224 = x223 + x63 * x101 - x215;
+    let x225 = s6 * x204;
+    let x226 = x194 - x195;
+    let x227 = x100 * x226 - x101 * x205 + c5 * x209;
+    let x228 = x214 - x223 + c5 * x64;
+    [
+        [
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            qdd[0],
+            0.0,
+            0.0,
+            -(x14 * x67),
+            -(c2 * x14 + x67 * x117),
+            s2 * x14 - x67 * x119,
+            c2 * x12 - s2 * x13 + x67 * (x113 + x118),
+            s2 * x6 + x120,
+            c2 * x119 - s2 * x117,
+            s2 * x116 + c2 * (x114 - x118),
+            c2 * x7 - x121,
+            s2 * (x113 - x114) - c2 * (x115 - qdd[1]),
+            x121 - x120,
+            -(x73 * x124),
+            -(x66 * x124 + x73 * x131),
+            x65 * x124 - x73 * x136,
+            x66 * x122 - x65 * x123 + x73 * (x125 + x132),
+            x18 * x65 + x139,
+            x66 * x136 - x65 * x131,
+            x65 * x130 + x66 * (x126 - x132),
+            x19 * x66 - x142,
+            x65 * (x125 - x126) - x66 * x135,
+            x142 - x139,
+            x33 * x74 - x32 * x73 - x34 * x75,
+            -(x32 * x70 + (x74 * x145 + x73 * x149 + x75 * x150)),
+            x33 * x70 - x34 * x69 + (x74 * x153 + x73 * (x144 + x151) + x75 * x154),
+            x74 * x156 + x73 * x157 - x75 * x155 - x32 * x69,
+            x36 * x69 + x158,
+            x69 * x150 - x70 * (x151 - x143),
+            x69 * x149 - x70 * x157,
+            x160 - x158,
+            x69 * (x143 - x144) - x70 * x156,
+            x37 * x70 - x160,
+            x46 * x84 - x44 * x75 + x47 * x85,
+            x85 * x168 - (x84 * x164 + x75 * x167) - (x47 * x70 + x44 * x82),
+            x47 * x81 + x46 * x82 + (x75 * x171 - x84 * x173 + x85 * x174),
+            x46 * x70 - x44 * x81 + (x84 * x177 + x75 * x178 - x85 * x176),
+            x49 * x81 + x180 - x181,
+            x70 * x174 - x81 * x168 - x82 * x184,
+            x81 * x167 + x70 * x186 - x82 * x178,
+            x181 + (x188 - x51 * x70),
+            x81 * x191 + x70 * x173 - x82 * x177,
+            -(x180 + x188 + x50 * x82),
+            x59 * x98 + x60 * x99 + x57 * x85,
+            x60 * x82 - x57 * x95 + (x85 * x200 - (x98 * x196 + x99 * x199)),
+            x57 * x94 + x59 * x82 + (x99 * x203 - x98 * x205 + x85 * x206),
+            x60 * x94 + x59 * x95 + (x98 * x209 + x99 * x210 - x85 * x208),
+            x62 * x94 + x212 - x213,
+            x95 * x206 - x94 * x200 - x82 * x218,
+            x94 * x199 + x95 * x220 - x82 * x210,
+            x213 + (x222 - x63 * x95),
+            x94 * x226 + x95 * x205 - x82 * x209,
+            -(x212 + x222 + x64 * x82),
+        ],
+        [
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            -0.612 * x13,
+            x13 - 0.612 * x116,
+            0.612 * (x114 + x118) - x12,
+            0.612 * x2,
+            -x115,
+            x118 - x113,
+            x2,
+            x115,
+            x3,
+            qdd[1],
+            x68 * x122 + x76 * x123,
+            x123 + (x76 * x130 - x68 * (x125 + x126)),
+            x68 * x135 - x76 * x133 - x122,
+            x68 * x137 + x76 * x138,
+            x128,
+            x140,
+            x141,
+            x127,
+            x137,
+            x20,
+            x33 * x77 + x34 * x78,
+            x34 + (x78 * x150 - x77 * x145),
+            x77 * x153 - x78 * x154,
+            x33 + (x77 * x156 + x78 * x155),
+            x148,
+            x154,
+            x159,
+            x38,
+            x161,
+            x147,
+            x46 * x87 + x44 * x78 - x47 * x88,
+            x169 + (x78 * x167 - x87 * x164 - x88 * x168),
+            x175 - (x87 * x173 + x78 * x171 + x88 * x174),
+            x87 * x177 - x78 * x178 + x88 * x176 - x179,
+            x183,
+            x185,
+            x187,
+            x190,
+            x192,
+            x193,
+            x59 * x104 + x60 * x105 - x57 * x88,
+            x201 - (x104 * x196 + x105 * x199 + x88 * x200),
+            x207 + (x105 * x203 - x104 * x205 - x88 * x206),
+            x211 + (x104 * x209 + x105 * x210 + x88 * x208),
+            x216,
+            x219,
+            x221,
+            x224,
+            x227,
+            x228,
+        ],
+        [
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            -0.5723 * x123,
+            x123 - 0.5723 * x130,
+            0.5723 * x133 - x122,
+            -0.5723 * x138,
+            x128,
+            x140,
+            x141,
+            x127,
+            x137,
+            x20,
+            x33 * x79 + x34 * x80,
+            x34 + (x80 * x150 - x79 * x145),
+            x79 * x153 - x80 * x154,
+            x33 + (x79 * x156 + x80 * x155),
+            x148,
+            x154,
+            x159,
+            x38,
+            x161,
+            x147,
+            x46 * x90 + x44 * x80 - x47 * x91,
+            x169 + (x80 * x167 - x90 * x164 - x91 * x168),
+            x175 - (x90 * x173 + x80 * x171 + x91 * x174),
+            x90 * x177 - x80 * x178 + x91 * x176 - x179,
+            x183,
+            x185,
+            x187,
+            x190,
+            x192,
+            x193,
+            x59 * x107 + x60 * x108 - x57 * x91,
+            x201 - (x107 * x196 + x108 * x199 + x91 * x200),
+            x207 + (x108 * x203 - x107 * x205 - x91 * x206),
+            x211 + (x107 * x209 + x108 * x210 + x91 * x208),
+            x216,
+            x219,
+            x221,
+            x224,
+            x227,
+            x228,
+        ],
+        [
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            x34,
+            0.0,
+            x33,
+            x148,
+            x154,
+            x159,
+            x38,
+            x161,
+            x147,
+            x46 * x92 + x47 * x93,
+            x169 + (x93 * x168 - x92 * x164),
+            x175 + (x93 * x174 - x92 * x173),
+            x92 * x177 - x93 * x176 - x179,
+            x183,
+            x185,
+            x187,
+            x190,
+            x192,
+            x193,
+            x59 * x109 + x60 * x110 + x57 * x93,
+            x201 + (x93 * x200 - (x109 * x196 + x110 * x199)),
+            x207 + (x110 * x203 - x109 * x205 + x93 * x206),
+            x211 + (x109 * x209 + x110 * x210 - x93 * x208),
+            x216,
+            x219,
+            x221,
+            x224,
+            x227,
+            x228,
+        ],
+        [
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            x47,
+            0.0,
+            -x46,
+            -x166,
+            -x174,
+            -x186,
+            x51,
+            -x173,
+            x166,
+            x59 * x111 - x60 * x112,
+            c6 * x57 + (x112 * x199 - x111 * x196),
+            -(s6 * x57 + (x111 * x205 + x112 * x203)),
+            x111 * x209 - x112 * x210 - (s6 * x60 + c6 * x59),
+            -(s6 * x62 + x217),
+            s6 * x200 - c6 * x206,
+            -(s6 * x199 + c6 * x220),
+            c6 * x63 - x225,
+            -(s6 * x226 + c6 * x205),
+            x217 + x225,
+        ],
+        [
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            -x60,
+            -x59,
+            0.0,
+            x197,
+            x218,
+            x210,
+            -x197,
+            x209,
+            x64,
+        ],
+    ]
+}
+/// The base regressor `Y_b(q, q̇, q̈)`, the `NUM_BASE_PARAMETERS` independent columns of `regressor`: `τ = Y_b · base_parameters_of(π)` for every `π` (`BASE_PARAMETERS` for the model's own).
+///
+/// Cost: 386 mul, 293 add, 20 neg, 0 div, 0 sqrt, 5 sin_cos (kanegen op count, after simplification and sharing).
+#[must_use]
+#[inline]
+#[allow(
+    clippy::approx_constant,
+    clippy::excessive_precision,
+    clippy::unreadable_literal,
+    clippy::too_many_lines,
+    clippy::many_single_char_names,
+    clippy::neg_multiply,
+    clippy::suboptimal_flops,
+    unused_variables
+)]
+#[allow(dead_code)]
+pub fn base_regressor(q: &[f64; 6], qd: &[f64; 6], qdd: &[f64; 6]) -> [[f64; 36]; 6] {
+    let (s2, c2) = sin_cos(q[1]);
+    let (s3, c3) = sin_cos(q[2]);
+    let (s4, c4) = sin_cos(q[3]);
+    let (s5, c5) = sin_cos(q[4]);
+    let (s6, c6) = sin_cos(q[5]);
+    let x0 = qd[0] * s2;
+    let x1 = qd[0] * c2;
+    let x2 = qdd[0] * s2;
+    let x3 = qdd[0] * c2;
+    let x4 = qd[1] * x1;
+    let x5 = qd[1] * x0;
+    let x6 = x2 + x4;
+    let x7 = x3 - x5;
+    let x8 = c3 * x0 + s3 * x1;
+    let x9 = c3 * x1 - s3 * x0;
+    let x10 = -0.612 * qd[1];
+    let x11 = -0.612 * x1;
+    let x12 = 9.81 * s2 - (x1 * x11 + qd[1] * x10);
+    let x13 = 9.81 * c2 - 0.612 * qdd[1] + x0 * x11;
+    let x14 = x0 * x10 + 0.612 * x7;
+    let x15 = c3 * x12 + s3 * x13;
+    let x16 = c3 * x13 - s3 * x12;
+    let x17 = qd[1] + qd[2];
+    let x18 = c3 * x6 + s3 * x7 + qd[2] * x9;
+    let x19 = c3 * x7 - s3 * x6 - qd[2] * x8;
+    let x20 = qdd[1] + qdd[2];
+    let x21 = c4 * x8 + s4 * x9;
+    let x22 = c4 * x9 - s4 * x8;
+    let x23 = 0.163941 * x9;
+    let x24 = -0.5723 * x17;
+    let x25 = x24 - 0.163941 * x8;
+    let x26 = -0.5723 * x9;
+    let x27 = x14 + 0.5723 * x19;
+    let x28 = x9 * x26;
+    let x29 = x8 * x26;
+    let x30 = x15 + 0.163941 * x19 - (x28 + x17 * x25);
+    let x31 = x16 + (-0.5723 * x20 - 0.163941 * x18) + (x17 * x23 + x29);
+    let x32 = x27 + (x8 * x25 - x9 * x23);
+    let x33 = c4 * x30 + s4 * x31;
+    let x34 = c4 * x31 - s4 * x30;
+    let x35 = qd[3] + x17;
+    let x36 = c4 * x18 + s4 * x19 + qd[3] * x22;
+    let x37 = c4 * x19 - s4 * x18 - qd[3] * x21;
+    let x38 = qdd[3] + x20;
+    let x39 = c5 * x21 + s5 * x35;
+    let x40 = c5 * x35 - s5 * x21;
+    let x41 = -0.1157 * x35;
+    let x42 = -0.1157 * x21;
+    let x43 = x33 + 0.1157 * x38 + x22 * x42;
+    let x44 = x34 - (x35 * x41 + x21 * x42);
+    let x45 = x32 - 0.1157 * x36 + x22 * x41;
+    let x46 = c5 * x43 + s5 * x45;
+    let x47 = c5 * x45 - s5 * x43;
+    let x48 = qd[4] - x22;
+    let x49 = c5 * x36 + s5 * x38 + qd[4] * x40;
+    let x50 = c5 * x38 - s5 * x36 - qd[4] * x39;
+    let x51 = qdd[4] - x37;
+    let x52 = c6 * x39 - s6 * x48;
+    let x53 = s6 * x39 + c6 * x48;
+    let x54 = 0.0922 * x48;
+    let x55 = 0.0922 * x39;
+    let x56 = x46 - 0.0922 * x51 + x40 * x55;
+    let x57 = x47 - (x48 * x54 + x39 * x55);
+    let x58 = 0.0922 * x49 - x44 + x40 * x54;
+    let x59 = c6 * x56 - s6 * x58;
+    let x60 = s6 * x56 + c6 * x58;
+    let x61 = qd[5] + x40;
+    let x62 = c6 * x49 - s6 * x51 - qd[5] * x53;
+    let x63 = s6 * x49 + c6 * x51 + qd[5] * x52;
+    let x64 = qdd[5] + x50;
+    let x65 = s2 * c3 + c2 * s3;
+    let x66 = c2 * c3 - s2 * s3;
+    let x67 = -0.612 * c2;
+    let x68 = -0.612 * s3;
+    let x69 = c4 * x65 + s4 * x66;
+    let x70 = c4 * x66 - s4 * x65;
+    let x71 = 0.163941 * x66;
+    let x72 = 0.163941 * x65;
+    let x73 = x67 - 0.5723 * x66;
+    let x74 = c4 * x71 - s4 * x72;
+    let x75 = s4 * x71 + c4 * x72;
+    let x76 = -0.5723 - 0.612 * c3;
+    let x77 = c4 * x68 + s4 * x76;
+    let x78 = c4 * x76 - s4 * x68;
+    let x79 = -0.5723 * s4;
+    let x80 = -0.5723 * c4;
+    let x81 = c5 * x69;
+    let x82 = s5 * x69;
+    let x83 = -0.1157 * x69 - x73;
+    let x84 = c5 * x74 + s5 * x83;
+    let x85 = c5 * x83 - s5 * x74;
+    let x86 = 0.1157 + x77;
+    let x87 = c5 * x86;
+    let x88 = s5 * x86;
+    let x89 = 0.1157 - 0.5723 * s4;
+    let x90 = c5 * x89;
+    let x91 = s5 * x89;
+    let x92 = 0.1157 * c5;
+    let x93 = -0.1157 * s5;
+    let x94 = c6 * x81 + s6 * x70;
+    let x95 = c6 * x70 - s6 * x81;
+    let x96 = x84 + 0.0922 * x70;
+    let x97 = x75 + 0.0922 * x81;
+    let x98 = c6 * x96 - s6 * x97;
+    let x99 = s6 * x96 + c6 * x97;
+    let x100 = s5 * c6;
+    let x101 = s5 * s6;
+    let x102 = 0.0922 * s5;
+    let x103 = x102 - x78;
+    let x104 = c6 * x87 - s6 * x103;
+    let x105 = s6 * x87 + c6 * x103;
+    let x106 = x102 + 0.5723 * c4;
+    let x107 = c6 * x90 - s6 * x106;
+    let x108 = s6 * x90 + c6 * x106;
+    let x109 = c6 * x92 - s6 * x102;
+    let x110 = s6 * x92 + c6 * x102;
+    let x111 = -0.0922 * c6;
+    let x112 = 0.0922 * s6;
+    let x113 = x1 * x1;
+    let x114 = qd[1] * qd[1];
+    let x115 = x0 * x1;
+    let x116 = qdd[1] + x115;
+    let x117 = 2.0 * x5 - x3;
+    let x118 = x0 * x0;
+    let x119 = x2 + 2.0 * x4;
+    let x120 = c2 * x5;
+    let x121 = x15 - (x28 + x17 * x24);
+    let x122 = x29 + (x16 - 0.5723 * x20);
+    let x123 = x27 + x8 * x24;
+    let x124 = x9 * x9;
+    let x125 = x17 * x17;
+    let x126 = x8 * x9;
+    let x127 = -x126;
+    let x128 = x8 * x17;
+    let x129 = x20 + x126;
+    let x130 = x128 - x19;
+    let x131 = x8 * x8;
+    let x132 = x125 + x131;
+    let x133 = x9 * x17;
+    let x134 = x126 - x20;
+    let x135 = x18 + x133;
+    let x136 = x19 + x128;
+    let x137 = x66 * x128;
+    let x138 = x131 - x124;
+    let x139 = -(x133 - x18);
+    let x140 = x35 * x35;
+    let x141 = x22 * x22;
+    let x142 = x140 + x141;
+    let x143 = x21 * x35;
+    let x144 = x21 * x22;
+    let x145 = -x144;
+    let x146 = x143 - x37;
+    let x147 = x38 + x144;
+    let x148 = x21 * x21;
+    let x149 = x22 * x35;
+    let x150 = x36 - x149;
+    let x151 = x140 + x148;
+    let x152 = x38 - x144;
+    let x153 = x36 + x149;
+    let x154 = x70 * x143;
+    let x155 = x141 - x148;
+    let x156 = -(x37 + x143);
+    let x157 = x48 * x48;
+    let x158 = x40 * x40;
+    let x159 = x157 + x158;
+    let x160 = x39 * x48;
+    let x161 = x39 * x40;
+    let x162 = x50 - x160;
+    let x163 = x51 + x161;
+    let x164 = c5 * x44;
+    let x165 = x39 * x39;
+    let x166 = x40 * x48;
+    let x167 = x50 + x160;
+    let x168 = x49 - x166;
+    let x169 = x157 + x165;
+    let x170 = x161 - x51;
+    let x171 = x49 + x166;
+    let x172 = s5 * x44;
+    let x173 = x82 * x160;
+    let x174 = c5 * x160;
+    let x175 = s5 * x49 + x174;
+    let x176 = x165 - x157;
+    let x177 = c5 * x176 - s5 * x163;
+    let x178 = x158 - x165;
+    let x179 = s5 * x162 + c5 * x171;
+    let x180 = s5 * x166 - x174;
+    let x181 = x157 - x158;
+    let x182 = s5 * x181 + c5 * x170;
+    let x183 = x53 * x53;
+    let x184 = x61 * x61;
+    let x185 = x183 + x184;
+    let x186 = x52 * x53;
+    let x187 = x52 * x61;
+    let x188 = x64 - x186;
+    let x189 = x63 + x187;
+    let x190 = x57 * x101 - c5 * x60;
+    let x191 = x52 * x52;
+    let x192 = x184 + x191;
+    let x193 = x53 * x61;
+    let x194 = x64 + x186;
+    let x195 = x62 - x193;
+    let x196 = x57 * x100 - c5 * x59;
+    let x197 = x187 - x63;
+    let x198 = x62 + x193;
+    let x199 = x95 * x187;
+    let x200 = x101 * x187;
+    let x201 = x62 * x100 - x200 + c5 * x186;
+    let x202 = c6 * x187;
+    let x203 = x191 - x183;
+    let x204 = c5 * x203 - (x100 * x189 + x101 * x195);
+    let x205 = x184 - x191;
+    let x206 = x100 * x188 - x101 * x205 + c5 * x198;
+    let x207 = x183 - x184;
+    let x208 = x100 * x207 - x101 * x194 + c5 * x197;
+    let x209 = x200 - x100 * x193 + c5 * x64;
+    [
+        [
+            qdd[0],
+            -(c2 * x14 + x67 * x117),
+            s2 * x14 - x67 * x119,
+            s2 * x6 + x120,
+            c2 * x119 - s2 * x117,
+            s2 * x116 + c2 * (x114 - x118),
+            s2 * (x113 - x114) - c2 * (x115 - qdd[1]),
+            s2 * x4 - x120,
+            -(x66 * x123 + x73 * x130),
+            x65 * x123 - x73 * x135,
+            x18 * x65 + x137,
+            x66 * x135 - x65 * x130,
+            x65 * x129 + x66 * (x125 - x131),
+            x65 * (x124 - x125) - x66 * x134,
+            x65 * x133 - x137,
+            -(x32 * x70 + (x74 * x142 + x73 * x146 + x75 * x147)),
+            x74 * x152 + x73 * x153 - x75 * x151 - x32 * x69,
+            x36 * x69 + x154,
+            x69 * x147 - x70 * (x148 - x140),
+            x69 * x146 - x70 * x153,
+            x69 * x149 - x154,
+            x69 * (x140 - x141) - x70 * x152,
+            x85 * x163 - (x84 * x159 + x75 * x162) - (x47 * x70 + x44 * x82),
+            x46 * x70 - x44 * x81 + (x84 * x170 + x75 * x171 - x85 * x169),
+            x49 * x81 + x70 * x161 - x173,
+            x70 * x168 - x81 * x163 - x82 * x176,
+            x81 * x162 + x70 * x178 - x82 * x171,
+            x173 + (x81 * x166 - x51 * x70),
+            x81 * x181 + x70 * x167 - x82 * x170,
+            x60 * x82 - x57 * x95 + (x85 * x189 - (x98 * x185 + x99 * x188)),
+            x57 * x94 + x59 * x82 + (x99 * x192 - x98 * x194 + x85 * x195),
+            x62 * x94 + x199 - x82 * x186,
+            x95 * x195 - x94 * x189 - x82 * x203,
+            x94 * x188 + x95 * x205 - x82 * x198,
+            x94 * x207 + x95 * x194 - x82 * x197,
+            -(x199 + x94 * x193 + x64 * x82),
+        ],
+        [
+            0.0,
+            x13 - 0.612 * x116,
+            0.612 * (x114 + x118) - x12,
+            -x115,
+            x118 - x113,
+            x2,
+            x3,
+            qdd[1],
+            x122 + (x76 * x129 - x68 * (x124 + x125)),
+            x68 * x134 - x76 * x132 - x121,
+            x127,
+            x138,
+            x139,
+            x136,
+            x20,
+            x34 + (x78 * x147 - x77 * x142),
+            x33 + (x77 * x152 + x78 * x151),
+            x145,
+            x150,
+            x155,
+            x38,
+            x156,
+            x164 + (x78 * x162 - x87 * x159 - x88 * x163),
+            x87 * x170 - x78 * x171 + x88 * x169 - x172,
+            x175,
+            x177,
+            x179,
+            x180,
+            x182,
+            x190 - (x104 * x185 + x105 * x188 + x88 * x189),
+            x196 + (x105 * x192 - x104 * x194 - x88 * x195),
+            x201,
+            x204,
+            x206,
+            x208,
+            x209,
+        ],
+        [
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            x122 - 0.5723 * x129,
+            0.5723 * x132 - x121,
+            x127,
+            x138,
+            x139,
+            x136,
+            x20,
+            x34 + (x80 * x147 - x79 * x142),
+            x33 + (x79 * x152 + x80 * x151),
+            x145,
+            x150,
+            x155,
+            x38,
+            x156,
+            x164 + (x80 * x162 - x90 * x159 - x91 * x163),
+            x90 * x170 - x80 * x171 + x91 * x169 - x172,
+            x175,
+            x177,
+            x179,
+            x180,
+            x182,
+            x190 - (x107 * x185 + x108 * x188 + x91 * x189),
+            x196 + (x108 * x192 - x107 * x194 - x91 * x195),
+            x201,
+            x204,
+            x206,
+            x208,
+            x209,
+        ],
+        [
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            x34,
+            x33,
+            x145,
+            x150,
+            x155,
+            x38,
+            x156,
+            x164 + (x93 * x163 - x92 * x159),
+            x92 * x170 - x93 * x169 - x172,
+            x175,
+            x177,
+            x179,
+            x180,
+            x182,
+            x190 + (x93 * x189 - (x109 * x185 + x110 * x188)),
+            x196 + (x110 * x192 - x109 * x194 + x93 * x195),
+            x201,
+            x204,
+            x206,
+            x208,
+            x209,
+        ],
+        [
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            x47,
+            -x46,
+            -x161,
+            -x168,
+            -x178,
+            x51,
+            -x167,
+            c6 * x57 + (x112 * x188 - x111 * x185),
+            -(s6 * x57 + (x111 * x194 + x112 * x192)),
+            -(s6 * x62 + x202),
+            s6 * x189 - c6 * x195,
+            -(s6 * x188 + c6 * x205),
+            -(s6 * x207 + c6 * x194),
+            x202 + s6 * x193,
+        ],
+        [
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            -x60,
+            -x59,
+            x186,
+            x203,
+            x198,
+            x197,
+            x64,
+        ],
+    ]
+}
+/// The base parameters `π_B = K π` of standard parameters `pi` (ten per body, as `regressor` takes them): each the combination `BASE_PARAMETER_NAMES` names. Equal base parameters give equal torques.
+///
+/// Cost: 57 mul, 71 add, 0 neg, 0 div, 0 sqrt, 0 sin_cos (kanegen op count, after simplification and sharing).
+#[must_use]
+#[inline]
+#[allow(
+    clippy::approx_constant,
+    clippy::excessive_precision,
+    clippy::unreadable_literal,
+    clippy::too_many_lines,
+    clippy::many_single_char_names,
+    clippy::neg_multiply,
+    clippy::suboptimal_flops,
+    unused_variables
+)]
+#[allow(dead_code)]
+pub fn base_parameters_of(pi: &[f64; 60]) -> [f64; 36] {
+    [
+        pi[39]
+            + (pi[27]
+                + (pi[17] + (pi[7] - 0.37454399999999993 * pi[10]) - 0.70207129 * pi[20])
+                - 0.6751946385189995 * pi[30] + 0.32788199999999984 * pi[32])
+            - 0.6751946385190001 * pi[40] - 0.6751946385189997 * pi[50],
+        pi[11] - 0.6119999999999999 * pi[10] - 0.612 * pi[20]
+            - 0.6119999999999999 * pi[30] - 0.6120000000000001 * pi[40]
+            - 0.6120000000000001 * pi[50],
+        pi[12],
+        pi[14] + 0.374544 * pi[10] - pi[17] + 0.3745439999999998 * pi[20]
+            + 0.3745439999999998 * pi[30] + 0.37454400000000015 * pi[40]
+            + 0.37454400000000015 * pi[50],
+        pi[15],
+        pi[16] + 0.6120000000000001 * pi[13] + 0.612 * pi[23]
+            + 0.10033189200000016 * pi[30] + 0.6119999999999999 * pi[32]
+            + 0.1003318920000001 * pi[40] + 0.10033189200000008 * pi[50],
+        pi[18],
+        pi[19] - 0.3745439999999997 * pi[10] - 0.37454399999999993 * pi[20]
+            - 0.37454399999999993 * pi[30] - 0.3745440000000008 * pi[40]
+            - 0.37454400000000027 * pi[50],
+        pi[21] - 0.5722999999999999 * pi[20] - 0.5722999999999999 * pi[30]
+            - 0.5722999999999999 * pi[40] - 0.5722999999999998 * pi[50],
+        pi[22],
+        pi[24] + 0.32752728999999975 * pi[20] - pi[27] + 0.32752728999999964 * pi[30]
+            + 0.3275272899999994 * pi[40] + 0.32752728999999897 * pi[50],
+        pi[25],
+        pi[26] + 0.5723 * pi[23] + 0.09382343430000001 * pi[30]
+            + 0.5723000000000003 * pi[32] + 0.09382343430000001 * pi[40]
+            + 0.09382343430000012 * pi[50],
+        pi[28],
+        pi[29] - 0.32752729 * pi[20] - 0.3275272900000001 * pi[30]
+            - 0.3275272900000001 * pi[40] - 0.32752729 * pi[50],
+        pi[31],
+        pi[33] + 0.11569999999999998 * pi[40] - pi[42] + 0.11570000000000003 * pi[50],
+        pi[49]
+            + (pi[34] - pi[39] + 0.013386489999999876 * pi[40]
+                - 0.23139999999999913 * pi[42]) + 0.01338648999999988 * pi[50],
+        pi[35],
+        pi[36],
+        pi[49] + (pi[37] + 0.013386490000000056 * pi[40] - 0.23140000000000008 * pi[42])
+            + 0.013386490000000044 * pi[50],
+        pi[38],
+        pi[41],
+        pi[53] + (pi[43] + 0.09220000000000003 * pi[50]),
+        pi[57]
+            + (pi[44] - pi[49] + 0.008500839999999978 * pi[50]
+                + 0.18439999999999981 * pi[53]),
+        pi[45],
+        pi[46],
+        pi[57] + (pi[47] + 0.00850084000000001 * pi[50] + 0.18439999999999987 * pi[53]),
+        pi[48],
+        pi[51],
+        pi[52],
+        pi[54] - pi[57],
+        pi[55],
+        pi[56],
+        pi[58],
+        pi[59],
+    ]
+}
+/// `torques` with a rigid payload at the tip: `payload` is its ten parameters `[m, m·cx, m·cy, m·cz, Ixx, Ixy, Ixz, Iyy, Iyz, Izz]` (kg, kg·m, kg·m²) in the tip frame, about its origin. A zero payload gives `torques`.
+///
+/// Cost: 306 mul, 255 add, 0 neg, 0 div, 0 sqrt, 5 sin_cos (kanegen op count, after simplification and sharing).
+#[must_use]
+#[inline]
+#[allow(
+    clippy::approx_constant,
+    clippy::excessive_precision,
+    clippy::unreadable_literal,
+    clippy::too_many_lines,
+    clippy::many_single_char_names,
+    clippy::neg_multiply,
+    clippy::suboptimal_flops,
+    unused_variables
+)]
+#[allow(dead_code)]
+pub fn torques_with_payload(
+    q: &[f64; 6],
+    qd: &[f64; 6],
+    qdd: &[f64; 6],
+    payload: &[f64; 10],
+) -> [f64; 6] {
+    let (s2, c2) = sin_cos(q[1]);
+    let (s3, c3) = sin_cos(q[2]);
+    let (s4, c4) = sin_cos(q[3]);
+    let (s5, c5) = sin_cos(q[4]);
+    let (s6, c6) = sin_cos(q[5]);
+    let x0 = 0.00064674 + payload[4];
+    let x1 = 0.00034 + payload[9];
+    let x2 = -0.00949 + payload[3];
+    let x3 = 0.365 + payload[0];
+    let x4 = 0.0006567400000000001 + payload[7] - x0;
+    let x5 = x0 + (0.00850084 * x3 + 0.1844 * x2);
+    let x6 = 0.002868 + x5;
+    let x7 = 0.036 + (x2 + 0.0922 * x3);
+    let x8 = 2.365 + payload[0];
+    let x9 = -0.0010280000000000003 - x5;
+    let x10 = 0.003706 + x5 + (-0.0032396 + 0.01338649 * x8);
+    let x11 = 0.003706 + x10;
+    let x12 = 0.002868 + x10;
+    let x13 = -0.022 - 0.1157 * x8;
+    let x14 = 4.365 + payload[0];
+    let x15 = -0.0010280000000000003 - x10;
+    let x16 = x11 + (0.004590348 + 0.026876651481 * x14);
+    let x17 = 0.02988448 + x16;
+    let x18 = 0.11365882800000002 + 0.09382343430000001 * x14;
+    let x19 = 0.7779674483000001 + 0.32752729 * x14;
+    let x20 = -1.418921 - 0.5723 * x14;
+    let x21 = 8.635 + payload[0];
+    let x22 = 0.8005319283000001 + (x11 + (0.004590348 + 0.354403941481 * x14)) - x17;
+    let x23 = 0.374544 * x21;
+    let x24 = 0.44992119999999997 + 0.612 * (0.30436 + 0.163941 * x14);
+    let x25 = 1.4529948 + x23;
+    let x26 = 1.7712876 + (x17 + x23) - (0.37506727999999995 + x16);
+    let x27 = qd[0] * s2;
+    let x28 = qd[0] * c2;
+    let x29 = 9.81 * c2;
+    let x30 = qdd[0] * s2 + qd[1] * x28;
+    let x31 = qdd[0] * c2 - qd[1] * x27;
+    let x32 = c3 * x27 + s3 * x28;
+    let x33 = c3 * x28 - s3 * x27;
+    let x34 = -0.612 * qd[1];
+    let x35 = -0.612 * x28;
+    let x36 = 9.81 * s2 - (x28 * x35 + qd[1] * x34);
+    let x37 = x29 - 0.612 * qdd[1] + x27 * x35;
+    let x38 = x27 * x34 + 0.612 * x31;
+    let x39 = c3 * x37 - s3 * x36;
+    let x40 = qd[1] + qd[2];
+    let x41 = c3 * x30 + s3 * x31 + qd[2] * x33;
+    let x42 = c3 * x31 - s3 * x30 - qd[2] * x32;
+    let x43 = qdd[1] + qdd[2];
+    let x44 = c4 * x32 + s4 * x33;
+    let x45 = c4 * x33 - s4 * x32;
+    let x46 = 0.163941 * x33;
+    let x47 = -0.5723 * x40 - 0.163941 * x32;
+    let x48 = -0.5723 * x33;
+    let x49 = c3 * x36 + s3 * x37 + 0.163941 * x42 - (x33 * x48 + x40 * x47);
+    let x50 = x39 + (-0.5723 * x43 - 0.163941 * x41) + (x40 * x46 + x32 * x48);
+    let x51 = x38 + 0.5723 * x42 + (x32 * x47 - x33 * x46);
+    let x52 = c4 * x49 + s4 * x50;
+    let x53 = qd[3] + x40;
+    let x54 = c4 * x41 + s4 * x42 + qd[3] * x45;
+    let x55 = c4 * x42 - s4 * x41 - qd[3] * x44;
+    let x56 = qdd[3] + x43;
+    let x57 = c5 * x44 + s5 * x53;
+    let x58 = c5 * x53 - s5 * x44;
+    let x59 = -0.1157 * x53;
+    let x60 = -0.1157 * x44;
+    let x61 = x52 + 0.1157 * x56 + x45 * x60;
+    let x62 = c4 * x50 - s4 * x49 - (x53 * x59 + x44 * x60);
+    let x63 = x51 - 0.1157 * x54 + x45 * x59;
+    let x64 = c5 * x61 + s5 * x63;
+    let x65 = qd[4] - x45;
+    let x66 = c5 * x54 + s5 * x56 + qd[4] * x58;
+    let x67 = c5 * x56 - s5 * x54 - qd[4] * x57;
+    let x68 = qdd[4] - x55;
+    let x69 = c6 * x57 - s6 * x65;
+    let x70 = s6 * x57 + c6 * x65;
+    let x71 = 0.0922 * x65;
+    let x72 = 0.0922 * x57;
+    let x73 = x64 - 0.0922 * x68 + x58 * x72;
+    let x74 = c5 * x63 - s5 * x61 - (x65 * x71 + x57 * x72);
+    let x75 = 0.0922 * x66 - x62 + x58 * x71;
+    let x76 = qd[5] + x58;
+    let x77 = c6 * x66 - s6 * x68 - qd[5] * x70;
+    let x78 = s6 * x66 + c6 * x68 + qd[5] * x69;
+    let x79 = qdd[5] + x67;
+    let x80 = 0.00005 * x28 + qd[1] * x24;
+    let x81 = 0.00005 * x27 + x26 * x28 + 0.00002 * qd[1];
+    let x82 = x24 * x27 + 0.00002 * x28 + qd[1] * x25;
+    let x83 = x20 * x40;
+    let x84 = x20 * x33;
+    let x85 = 0.00008 * x33 + x18 * x40;
+    let x86 = 0.00008 * x32 + x22 * x33;
+    let x87 = x18 * x32 + x19 * x40;
+    let x88 = x13 * x53;
+    let x89 = x13 * x44;
+    let x90 = -0.00001 * x53;
+    let x91 = x15 * x45 + 0.000492 * x53;
+    let x92 = 0.000492 * x45 - 0.00001 * x44 + x12 * x53;
+    let x93 = x7 * x65;
+    let x94 = x7 * x57;
+    let x95 = 0.00001 * x65;
+    let x96 = x9 * x58 + 0.000492 * x65;
+    let x97 = 0.00001 * x57 + 0.000492 * x58 + x6 * x65;
+    let x98 = payload[2] * x76;
+    let x99 = payload[1] * x76;
+    let x100 = payload[2] * x69 + payload[1] * x70;
+    let x101 = payload[2] * x79 + (x70 * x100 + x76 * x99);
+    let x102 = payload[1] * x79 - (x76 * x98 + x69 * x100);
+    let x103 = payload[6] * x76 - payload[5] * x70;
+    let x104 = payload[5] * x69 - x4 * x70 + payload[8] * x76;
+    let x105 = payload[6] * x69 - payload[8] * x70 + x1 * x76;
+    let x106 = payload[6] * x79 - payload[5] * x78 - (x70 * x105 + x76 * x104)
+        + payload[2] * x74;
+    let x107 = payload[5] * x77 - x4 * x78 + payload[8] * x79 + (x76 * x103 - x69 * x105)
+        - payload[1] * x74;
+    let x108 = payload[6] * x77 - payload[8] * x78 + x1 * x79 + (x69 * x104 + x70 * x103)
+        - (payload[1] * (s6 * x73 + c6 * x75) + payload[2] * (c6 * x73 - s6 * x75));
+    let x109 = c6 * x101 + s6 * x102;
+    let x110 = s6 * x101 - c6 * x102;
+    let x111 = x58 * x94 - x7 * x68 - x109;
+    let x112 = payload[2] * x77 + payload[1] * x78 + (x69 * x99 - x70 * x98)
+        - (x65 * x93 + x57 * x94);
+    let x113 = 0.00001 * x68 + (x58 * x97 - x65 * x96) - x7 * x62
+        + (c6 * x106 - s6 * x107 + 0.0922 * x110);
+    let x114 = x9 * x67 + 0.000492 * x68 + (x65 * x95 - x57 * x97) + x108;
+    let x115 = 0.00001 * x66 + 0.000492 * x67 + x6 * x68 + (x57 * x96 - x58 * x95)
+        - x7 * x64 - (s6 * x106 + c6 * x107 - 0.0922 * x109);
+    let x116 = c5 * x111 - s5 * x112;
+    let x117 = s5 * x111 + c5 * x112;
+    let x118 = x45 * x89 - x13 * x56 + x116;
+    let x119 = x53 * x88 + x44 * x89 + (x7 * x66 + x58 * x93 + x110);
+    let x120 = x13 * x54 + x45 * x88 + x117;
+    let x121 = x45 * x92 - x53 * x91 - 0.00001 * x56 + x13 * x51
+        + (c5 * x113 - s5 * x114 - 0.1157 * x117);
+    let x122 = x15 * x55 + 0.000492 * x56 + (x53 * x90 - x44 * x92) - x115;
+    let x123 = 0.000492 * x55 - 0.00001 * x54 + x12 * x56 + (x44 * x91 - x45 * x90)
+        - x13 * x52 + (s5 * x113 + c5 * x114 + 0.1157 * x116);
+    let x124 = c4 * x118 + s4 * x119;
+    let x125 = s4 * x118 - c4 * x119;
+    let x126 = 0.00008 * x42 + x18 * x43 + (x33 * x87 - x40 * x86)
+        + (c4 * x121 - s4 * x122 - 0.163941 * x125);
+    let x127 = 0.00008 * x41 + x22 * x42 + (x40 * x85 - x32 * x87) - x20 * x38
+        + (s4 * x121 + c4 * x122 + (0.163941 * x124 + 0.5723 * x120));
+    let x128 = x18 * x41 + x19 * x43 + (x32 * x86 - x33 * x85) + x20 * x39
+        + (x123 - 0.5723 * x125);
+    [
+        qdd[0] * (0.41866427999999994 + x16)
+            + (s2
+                * (0.00005 * x31 + qdd[1] * x24 + (x28 * x82 - qd[1] * x81)
+                    + (c3 * x126 - s3 * x127))
+                + c2
+                    * (0.00005 * x30 + x26 * x31 + 0.00002 * qdd[1]
+                        + (qd[1] * x80 - x27 * x82)
+                        + (s3 * x126 + c3 * x127
+                            + 0.612 * (x32 * x83 - x20 * x42 + x120)))),
+        x24 * x30 + 0.00002 * x31 + qdd[1] * x25 + (x27 * x81 - x28 * x80)
+            + (-2.9463999999999997 - 0.612 * x21) * x29
+            + (x128
+                - 0.612
+                    * (s3 * (x124 - (x33 * x84 + x40 * x83))
+                        + c3 * (x20 * x43 + x32 * x84 + x125))),
+        x128,
+        x123,
+        x115,
+        x108,
+    ]
+}
+/// `gravity` with a rigid payload at the tip (ten parameters in the tip frame, as `torques_with_payload`).
+///
+/// Cost: 47 mul, 31 add, 0 neg, 0 div, 0 sqrt, 5 sin_cos (kanegen op count, after simplification and sharing).
+#[must_use]
+#[inline]
+#[allow(
+    clippy::approx_constant,
+    clippy::excessive_precision,
+    clippy::unreadable_literal,
+    clippy::too_many_lines,
+    clippy::many_single_char_names,
+    clippy::neg_multiply,
+    clippy::suboptimal_flops,
+    unused_variables
+)]
+#[allow(dead_code)]
+pub fn gravity_with_payload(q: &[f64; 6], payload: &[f64; 10]) -> [f64; 6] {
+    let (s2, c2) = sin_cos(q[1]);
+    let (s3, c3) = sin_cos(q[2]);
+    let (s4, c4) = sin_cos(q[3]);
+    let (s5, c5) = sin_cos(q[4]);
+    let (s6, c6) = sin_cos(q[5]);
+    let x0 = 0.036 + (-0.00949 + payload[3] + 0.0922 * (0.365 + payload[0]));
+    let x1 = 9.81 * s2;
+    let x2 = 9.81 * c2;
+    let x3 = c3 * x1 + s3 * x2;
+    let x4 = c3 * x2 - s3 * x1;
+    let x5 = c4 * x3 + s4 * x4;
+    let x6 = c4 * x4 - s4 * x3;
+    let x7 = c5 * x5;
+    let x8 = s5 * x5;
+    let x9 = payload[2] * x8;
+    let x10 = payload[1] * x8;
+    let x11 = payload[1] * (c6 * x6 - s6 * x7) - payload[2] * (c6 * x7 + s6 * x6);
+    let x12 = x0 * x6 + (c6 * x9 + s6 * x10);
+    let x13 = s6 * x9 - c6 * x10 - x0 * x7;
+    let x14 = c5 * x12 + s5 * x11;
+    let x15 = c5 * x11 - s5 * x12 - (-0.022 - 0.1157 * (2.365 + payload[0])) * x5;
+    let x16 = s4 * x13 - c4 * x14;
+    let x17 = s4 * x14 + c4 * x13;
+    let x18 = (-1.418921 - 0.5723 * (4.365 + payload[0])) * x4 + x15;
+    [
+        s2 * (c3 * x16 + s3 * x17) + c2 * (s3 * x16 - c3 * x17),
+        (-2.9463999999999997 - 0.612 * (8.635 + payload[0])) * x2 + x18,
+        x18,
+        x15,
+        x13,
+        x11,
+    ]
+}
+/// `mass_matrix` with a rigid payload at the tip (ten parameters in the tip frame, as `torques_with_payload`).
+///
+/// Cost: 159 mul, 159 add, 1 neg, 0 div, 0 sqrt, 5 sin_cos (kanegen op count, after simplification and sharing).
+#[must_use]
+#[inline]
+#[allow(
+    clippy::approx_constant,
+    clippy::excessive_precision,
+    clippy::unreadable_literal,
+    clippy::too_many_lines,
+    clippy::many_single_char_names,
+    clippy::neg_multiply,
+    clippy::suboptimal_flops,
+    unused_variables
+)]
+#[allow(dead_code)]
+pub fn mass_matrix_with_payload(q: &[f64; 6], payload: &[f64; 10]) -> [[f64; 6]; 6] {
+    let (s2, c2) = sin_cos(q[1]);
+    let (s3, c3) = sin_cos(q[2]);
+    let (s4, c4) = sin_cos(q[3]);
+    let (s5, c5) = sin_cos(q[4]);
+    let (s6, c6) = sin_cos(q[5]);
+    let x0 = 0.00064674 + payload[4];
+    let x1 = 0.00034 + payload[9];
+    let x2 = -0.00949 + payload[3];
+    let x3 = 0.365 + payload[0];
+    let x4 = 0.0006567400000000001 + payload[7] - x0;
+    let x5 = x0 + (0.00850084 * x3 + 0.1844 * x2);
+    let x6 = 0.036 + (x2 + 0.0922 * x3);
+    let x7 = 2.365 + payload[0];
+    let x8 = 0.003706 + x5 + (-0.0032396 + 0.01338649 * x7);
+    let x9 = 0.003706 + x8;
+    let x10 = 4.365 + payload[0];
+    let x11 = x9 + (0.004590348 + 0.026876651481 * x10);
+    let x12 = 0.02988448 + x11;
+    let x13 = 0.374544 * (8.635 + payload[0]);
+    let x14 = payload[1] * c6 - payload[2] * s6;
+    let x15 = payload[1] * s6 + payload[2] * c6;
+    let x16 = s6 * s6;
+    let x17 = s6 * c6;
+    let x18 = payload[5] * (2.0 * x17) - x4 * x16;
+    let x19 = payload[6] * c6 - payload[8] * s6 - 0.0922 * x14;
+    let x20 = payload[6] * s6 + payload[8] * c6 - 0.0922 * x15;
+    let x21 = -x20;
+    let x22 = 0.00001 - (payload[5] * (1.0 - 2.0 * x16) - x4 * x17);
+    let x23 = x1 + (-0.0010280000000000003 - x5);
+    let x24 = 0.000492 - x20;
+    let x25 = 0.002868 + x5 + (x4 + x18);
+    let x26 = c5 * x14 - x6 * s5;
+    let x27 = s5 * x14 + x6 * c5;
+    let x28 = x18 + x23;
+    let x29 = s5 * s5;
+    let x30 = s5 * c5;
+    let x31 = x19 * (2.0 * x30) - x28 * x29;
+    let x32 = -0.2314 * x15 - (x18 + x31);
+    let x33 = c5 * x22 - s5 * x24 - 0.1157 * x26;
+    let x34 = s5 * x22 + c5 * x24 - 0.1157 * x27;
+    let x35 = -0.00001 + (x19 * (1.0 - 2.0 * x29) - x28 * x30);
+    let x36 = -0.0010280000000000003 - x8 + x25;
+    let x37 = 0.000492 - x34;
+    let x38 = 0.002868 + x8 + (x23 + x31 - 0.2314 * x15);
+    let x39 = -0.022 - 0.1157 * x7 + x15;
+    let x40 = c4 * x26 - s4 * x39;
+    let x41 = s4 * x26 + c4 * x39;
+    let x42 = x32 - x36;
+    let x43 = s4 * s4;
+    let x44 = s4 * c4;
+    let x45 = x42 * x43 - x33 * (2.0 * x44);
+    let x46 = c4 * x35 - s4 * x37;
+    let x47 = 0.327882 * x27;
+    let x48 = 0.163941 * x40;
+    let x49 = 1.1446 * x40;
+    let x50 = x32 - x45 + x47;
+    let x51 = s4 * x35 + c4 * x37 - 0.163941 * x41;
+    let x52 = 0.00008 + (x42 * x44 - x33 * (1.0 - 2.0 * x43) + 0.5723 * x41);
+    let x53 = 0.11365882800000002 + 0.09382343430000001 * x10
+        + (x46 - (x48 - 0.5723 * x27));
+    let x54 = 0.8005319283000001 + (x9 + (0.004590348 + 0.354403941481 * x10)) - x12
+        + (x36 + x45 + (x47 - x49));
+    let x55 = 0.7779674483000001 + 0.32752729 * x10 + (x38 - x49);
+    let x56 = -1.418921 - 0.5723 * x10 + x40;
+    let x57 = s3 * x41;
+    let x58 = c3 * x56 - x57;
+    let x59 = x50 - x54;
+    let x60 = s3 * s3;
+    let x61 = s3 * c3;
+    let x62 = x59 * x60 + x52 * (2.0 * x61);
+    let x63 = s3 * x51;
+    let x64 = c3 * x53 - x63;
+    let x65 = c3 * x51;
+    let x66 = s3 * x53 + x65;
+    let x67 = 1.224 * x58;
+    let x68 = 1.7712876 + (x12 + x13) - (0.37506727999999995 + x11) + (x54 + x62 - x67);
+    let x69 = s2
+        * (0.44992119999999997 + 0.612 * (0.30436 + 0.163941 * x10)
+            + (x64 + 0.612 * x27)) + c2 * (0.00002 + x66);
+    let x70 = x55 - 0.612 * x58;
+    let x71 = s2 * x64 + c2 * x66;
+    let x72 = x46 - x48;
+    let x73 = x38 - 0.5723 * x40;
+    let x74 = x73 - 0.612 * (c3 * x40 - x57);
+    let x75 = s2 * (c3 * x72 - x63) + c2 * (x65 + s3 * x72);
+    let x76 = c4 * x27;
+    let x77 = s4 * x27;
+    let x78 = c4 * x33 + s4 * x25 + 0.163941 * x77;
+    let x79 = s4 * x33 - c4 * x25 + (0.5723 * x26 - 0.163941 * x76);
+    let x80 = x34 + 0.5723 * x77;
+    let x81 = x80 + 0.612 * (s3 * x76 + c3 * x77);
+    let x82 = s2 * (c3 * x78 - s3 * x79) + c2 * (s3 * x78 + c3 * x79 + 0.612 * x26);
+    let x83 = c5 * x15;
+    let x84 = s5 * x15;
+    let x85 = c5 * x19 - x1 * s5 + 0.1157 * x84;
+    let x86 = s5 * x19 + x1 * c5 - 0.1157 * x83;
+    let x87 = c4 * x83 + s4 * x14;
+    let x88 = c4 * x14 - s4 * x83;
+    let x89 = c4 * x85 - s4 * x20 - 0.163941 * x88;
+    let x90 = s4 * x85 + c4 * x20 + (-0.163941 * x87 - 0.5723 * x84);
+    let x91 = x86 - 0.5723 * x88;
+    let x92 = x91 - 0.612 * (c3 * x88 - s3 * x87);
+    let x93 = s2 * (c3 * x89 - s3 * x90) + c2 * (s3 * x89 + c3 * x90 - 0.612 * x84);
+    [
+        [
+            0.41866427999999994 + x11
+                + (x68
+                    + ((x50 - x62 - x68) * (s2 * s2)
+                        + (0.00005
+                            + (x59 * x61 + x52 * (1.0 - 2.0 * x60)
+                                + 0.612 * (s3 * x56 + c3 * x41))) * (2.0 * (s2 * c2)))),
+            x69,
+            x71,
+            x75,
+            x82,
+            x93,
+        ],
+        [x69, 1.4529948 + x13 + (x55 - x67), x70, x74, x81, x92],
+        [x71, x70, x55, x73, x80, x91],
+        [x75, x74, x73, x38, x34, x86],
+        [x82, x81, x80, x34, x25, x21],
+        [x93, x92, x91, x86, x21, x1],
+    ]
+}
+/// `bias` with a rigid payload at the tip (ten parameters in the tip frame, as `torques_with_payload`).
+///
+/// Cost: 287 mul, 232 add, 0 neg, 0 div, 0 sqrt, 5 sin_cos (kanegen op count, after simplification and sharing).
+#[must_use]
+#[inline]
+#[allow(
+    clippy::approx_constant,
+    clippy::excessive_precision,
+    clippy::unreadable_literal,
+    clippy::too_many_lines,
+    clippy::many_single_char_names,
+    clippy::neg_multiply,
+    clippy::suboptimal_flops,
+    unused_variables
+)]
+#[allow(dead_code)]
+pub fn bias_with_payload(q: &[f64; 6], qd: &[f64; 6], payload: &[f64; 10]) -> [f64; 6] {
+    let (s2, c2) = sin_cos(q[1]);
+    let (s3, c3) = sin_cos(q[2]);
+    let (s4, c4) = sin_cos(q[3]);
+    let (s5, c5) = sin_cos(q[4]);
+    let (s6, c6) = sin_cos(q[5]);
+    let x0 = 0.00064674 + payload[4];
+    let x1 = 0.00034 + payload[9];
+    let x2 = -0.00949 + payload[3];
+    let x3 = 0.365 + payload[0];
+    let x4 = 0.0006567400000000001 + payload[7] - x0;
+    let x5 = x0 + (0.00850084 * x3 + 0.1844 * x2);
+    let x6 = 0.002868 + x5;
+    let x7 = 0.036 + (x2 + 0.0922 * x3);
+    let x8 = 2.365 + payload[0];
+    let x9 = -0.0010280000000000003 - x5;
+    let x10 = 0.003706 + x5 + (-0.0032396 + 0.01338649 * x8);
+    let x11 = 0.003706 + x10;
+    let x12 = -0.022 - 0.1157 * x8;
+    let x13 = 4.365 + payload[0];
+    let x14 = -0.0010280000000000003 - x10;
+    let x15 = x11 + (0.004590348 + 0.026876651481 * x13);
+    let x16 = 0.02988448 + x15;
+    let x17 = 0.11365882800000002 + 0.09382343430000001 * x13;
+    let x18 = -1.418921 - 0.5723 * x13;
+    let x19 = 8.635 + payload[0];
+    let x20 = 0.8005319283000001 + (x11 + (0.004590348 + 0.354403941481 * x13)) - x16;
+    let x21 = 0.374544 * x19;
+    let x22 = 0.44992119999999997 + 0.612 * (0.30436 + 0.163941 * x13);
+    let x23 = 1.7712876 + (x16 + x21) - (0.37506727999999995 + x15);
+    let x24 = qd[0] * s2;
+    let x25 = qd[0] * c2;
+    let x26 = 9.81 * c2;
+    let x27 = qd[1] * x25;
+    let x28 = qd[1] * x24;
+    let x29 = c3 * x24 + s3 * x25;
+    let x30 = c3 * x25 - s3 * x24;
+    let x31 = -0.612 * qd[1];
+    let x32 = -0.612 * x25;
+    let x33 = 9.81 * s2 - (x25 * x32 + qd[1] * x31);
+    let x34 = x26 + x24 * x32;
+    let x35 = x24 * x31 - 0.612 * x28;
+    let x36 = c3 * x34 - s3 * x33;
+    let x37 = qd[1] + qd[2];
+    let x38 = c3 * x27 - s3 * x28 + qd[2] * x30;
+    let x39 = s3 * x27 + c3 * x28 + qd[2] * x29;
+    let x40 = c4 * x29 + s4 * x30;
+    let x41 = c4 * x30 - s4 * x29;
+    let x42 = 0.163941 * x30;
+    let x43 = -0.5723 * x37 - 0.163941 * x29;
+    let x44 = -0.5723 * x30;
+    let x45 = c3 * x33 + s3 * x34 - 0.163941 * x39 - (x30 * x44 + x37 * x43);
+    let x46 = x36 - 0.163941 * x38 + (x37 * x42 + x29 * x44);
+    let x47 = x35 - 0.5723 * x39 + (x29 * x43 - x30 * x42);
+    let x48 = c4 * x45 + s4 * x46;
+    let x49 = qd[3] + x37;
+    let x50 = c4 * x38 - s4 * x39 + qd[3] * x41;
+    let x51 = s4 * x38 + c4 * x39 + qd[3] * x40;
+    let x52 = c5 * x40 + s5 * x49;
+    let x53 = c5 * x49 - s5 * x40;
+    let x54 = -0.1157 * x49;
+    let x55 = -0.1157 * x40;
+    let x56 = x48 + x41 * x55;
+    let x57 = c4 * x46 - s4 * x45 - (x49 * x54 + x40 * x55);
+    let x58 = x47 - 0.1157 * x50 + x41 * x54;
+    let x59 = c5 * x56 + s5 * x58;
+    let x60 = qd[4] - x41;
+    let x61 = c5 * x50 + qd[4] * x53;
+    let x62 = s5 * x50 + qd[4] * x52;
+    let x63 = c6 * x52 - s6 * x60;
+    let x64 = s6 * x52 + c6 * x60;
+    let x65 = 0.0922 * x60;
+    let x66 = 0.0922 * x52;
+    let x67 = x59 - 0.0922 * x51 + x53 * x66;
+    let x68 = c5 * x58 - s5 * x56 - (x60 * x65 + x52 * x66);
+    let x69 = 0.0922 * x61 - x57 + x53 * x65;
+    let x70 = qd[5] + x53;
+    let x71 = c6 * x61 - s6 * x51 - qd[5] * x64;
+    let x72 = s6 * x61 + c6 * x51 + qd[5] * x63;
+    let x73 = 0.00005 * x25 + qd[1] * x22;
+    let x74 = 0.00005 * x24 + x23 * x25 + 0.00002 * qd[1];
+    let x75 = x22 * x24 + 0.00002 * x25 + qd[1] * (1.4529948 + x21);
+    let x76 = x18 * x37;
+    let x77 = x18 * x30;
+    let x78 = 0.00008 * x30 + x17 * x37;
+    let x79 = 0.00008 * x29 + x20 * x30;
+    let x80 = x17 * x29 + (0.7779674483000001 + 0.32752729 * x13) * x37;
+    let x81 = x12 * x49;
+    let x82 = x12 * x40;
+    let x83 = 0.000492 * x51;
+    let x84 = -0.00001 * x49;
+    let x85 = x14 * x41 + 0.000492 * x49;
+    let x86 = 0.000492 * x41 - 0.00001 * x40 + (0.002868 + x10) * x49;
+    let x87 = x7 * x60;
+    let x88 = x7 * x52;
+    let x89 = 0.00001 * x60;
+    let x90 = x9 * x53 + 0.000492 * x60;
+    let x91 = 0.00001 * x52 + 0.000492 * x53 + x6 * x60;
+    let x92 = payload[2] * x70;
+    let x93 = payload[1] * x70;
+    let x94 = payload[2] * x63 + payload[1] * x64;
+    let x95 = payload[2] * x62 - (x64 * x94 + x70 * x93);
+    let x96 = payload[1] * x62 + (x70 * x92 + x63 * x94);
+    let x97 = payload[6] * x70 - payload[5] * x64;
+    let x98 = payload[5] * x63 - x4 * x64 + payload[8] * x70;
+    let x99 = payload[6] * x63 - payload[8] * x64 + x1 * x70;
+    let x100 = payload[2] * x68
+        - (payload[5] * x72 + payload[6] * x62 + (x64 * x99 + x70 * x98));
+    let x101 = payload[5] * x71 - x4 * x72 - payload[8] * x62 + (x70 * x97 - x63 * x99)
+        - payload[1] * x68;
+    let x102 = payload[6] * x71 - payload[8] * x72 - x1 * x62 + (x63 * x98 + x64 * x97)
+        - (payload[1] * (s6 * x67 + c6 * x69) + payload[2] * (c6 * x67 - s6 * x69));
+    let x103 = c6 * x95 + s6 * x96;
+    let x104 = c6 * x96 - s6 * x95;
+    let x105 = x53 * x88 - x7 * x51 + x103;
+    let x106 = payload[2] * x71 + payload[1] * x72 + (x63 * x93 - x64 * x92)
+        - (x60 * x87 + x52 * x88);
+    let x107 = 0.00001 * x51 + (x53 * x91 - x60 * x90) - x7 * x57
+        + (c6 * x100 - s6 * x101 + 0.0922 * x104);
+    let x108 = x83 - x9 * x62 + (x60 * x89 - x52 * x91) + x102;
+    let x109 = 0.00001 * x61 - 0.000492 * x62 + x6 * x51 + (x52 * x90 - x53 * x89)
+        - x7 * x59 - (s6 * x100 + c6 * x101 + 0.0922 * x103);
+    let x110 = c5 * x105 - s5 * x106;
+    let x111 = s5 * x105 + c5 * x106;
+    let x112 = x41 * x82 + x110;
+    let x113 = x49 * x81 + x40 * x82 + (x7 * x61 + x53 * x87 + x104);
+    let x114 = x12 * x50 + x41 * x81 + x111;
+    let x115 = x41 * x86 - x49 * x85 + x12 * x47
+        + (c5 * x107 - s5 * x108 - 0.1157 * x111);
+    let x116 = x49 * x84 - x40 * x86 - x14 * x51 - x109;
+    let x117 = -0.00001 * x50 - x83 + (x40 * x85 - x41 * x84) - x12 * x48
+        + (s5 * x107 + c5 * x108 + 0.1157 * x110);
+    let x118 = c4 * x112 + s4 * x113;
+    let x119 = s4 * x112 - c4 * x113;
+    let x120 = x30 * x80 - x37 * x79 - 0.00008 * x39
+        + (c4 * x115 - s4 * x116 - 0.163941 * x119);
+    let x121 = 0.00008 * x38 - x20 * x39 + (x37 * x78 - x29 * x80) - x18 * x35
+        + (s4 * x115 + c4 * x116 + (0.163941 * x118 + 0.5723 * x114));
+    let x122 = x17 * x38 + (x29 * x79 - x30 * x78) + x18 * x36 + (x117 - 0.5723 * x119);
+    [
+        s2 * (x25 * x75 - qd[1] * x74 - 0.00005 * x28 + (c3 * x120 - s3 * x121))
+            + c2
+                * (0.00005 * x27 - x23 * x28 + (qd[1] * x73 - x24 * x75)
+                    + (s3 * x120 + c3 * x121 + 0.612 * (x18 * x39 + x29 * x76 + x114))),
+        x22 * x27 - 0.00002 * x28 + (x24 * x74 - x25 * x73)
+            + (-2.9463999999999997 - 0.612 * x19) * x26
+            + (x122
+                - 0.612
+                    * (s3 * (x118 - (x30 * x77 + x37 * x76)) + c3 * (x29 * x77 + x119))),
+        x122,
+        x117,
+        x109,
+        x102,
+    ]
+}
+/// `forward_dynamics` with a rigid payload at the tip (ten parameters in the tip frame, as `torques_with_payload`): `q̈ = M_p(q)⁻¹ (τ − b_p(q, q̇))`.
+///
+/// Cost: 554 mul, 423 add, 0 neg, 6 div, 0 sqrt, 5 sin_cos (kanegen op count, after simplification and sharing).
+#[must_use]
+#[inline]
+#[allow(
+    clippy::approx_constant,
+    clippy::excessive_precision,
+    clippy::unreadable_literal,
+    clippy::too_many_lines,
+    clippy::many_single_char_names,
+    clippy::neg_multiply,
+    clippy::suboptimal_flops,
+    unused_variables
+)]
+#[allow(dead_code)]
+pub fn forward_dynamics_with_payload(
+    q: &[f64; 6],
+    qd: &[f64; 6],
+    tau: &[f64; 6],
+    payload: &[f64; 10],
+) -> [f64; 6] {
+    let (s2, c2) = sin_cos(q[1]);
+    let (s3, c3) = sin_cos(q[2]);
+    let (s4, c4) = sin_cos(q[3]);
+    let (s5, c5) = sin_cos(q[4]);
+    let (s6, c6) = sin_cos(q[5]);
+    let x0 = 0.00064674 + payload[4];
+    let x1 = 0.00034 + payload[9];
+    let x2 = -0.00949 + payload[3];
+    let x3 = 0.365 + payload[0];
+    let x4 = 0.0006567400000000001 + payload[7] - x0;
+    let x5 = x0 + (0.00850084 * x3 + 0.1844 * x2);
+    let x6 = 0.002868 + x5;
+    let x7 = 0.036 + (x2 + 0.0922 * x3);
+    let x8 = 2.365 + payload[0];
+    let x9 = -0.0010280000000000003 - x5;
+    let x10 = 0.003706 + x5 + (-0.0032396 + 0.01338649 * x8);
+    let x11 = 0.003706 + x10;
+    let x12 = 0.002868 + x10;
+    let x13 = -0.022 - 0.1157 * x8;
+    let x14 = 4.365 + payload[0];
+    let x15 = -0.0010280000000000003 - x10;
+    let x16 = x11 + (0.004590348 + 0.026876651481 * x14);
+    let x17 = 0.02988448 + x16;
+    let x18 = 0.11365882800000002 + 0.09382343430000001 * x14;
+    let x19 = 0.7779674483000001 + 0.32752729 * x14;
+    let x20 = -1.418921 - 0.5723 * x14;
+    let x21 = 8.635 + payload[0];
+    let x22 = 0.8005319283000001 + (x11 + (0.004590348 + 0.354403941481 * x14)) - x17;
+    let x23 = 0.374544 * x21;
+    let x24 = 0.44992119999999997 + 0.612 * (0.30436 + 0.163941 * x14);
+    let x25 = 1.4529948 + x23;
+    let x26 = 1.7712876 + (x17 + x23) - (0.37506727999999995 + x16);
+    let x27 = payload[1] * c6 - payload[2] * s6;
+    let x28 = payload[1] * s6 + payload[2] * c6;
+    let x29 = s6 * s6;
+    let x30 = s6 * c6;
+    let x31 = payload[5] * (2.0 * x30) - x4 * x29;
+    let x32 = payload[6] * c6 - payload[8] * s6 - 0.0922 * x27;
+    let x33 = payload[6] * s6 + payload[8] * c6 - 0.0922 * x28;
+    let x34 = 0.00001 - (payload[5] * (1.0 - 2.0 * x29) - x4 * x30);
+    let x35 = x1 + x9;
+    let x36 = 0.000492 - x33;
+    let x37 = x6 + (x4 + x31);
+    let x38 = c5 * x27 - x7 * s5;
+    let x39 = s5 * x27 + x7 * c5;
+    let x40 = x31 + x35;
+    let x41 = s5 * s5;
+    let x42 = s5 * c5;
+    let x43 = x32 * (2.0 * x42) - x40 * x41;
+    let x44 = -0.2314 * x28 - (x31 + x43);
+    let x45 = c5 * x34 - s5 * x36 - 0.1157 * x38;
+    let x46 = s5 * x34 + c5 * x36 - 0.1157 * x39;
+    let x47 = -0.00001 + (x32 * (1.0 - 2.0 * x41) - x40 * x42);
+    let x48 = x15 + x37;
+    let x49 = 0.000492 - x46;
+    let x50 = x12 + (x35 + x43 - 0.2314 * x28);
+    let x51 = x13 + x28;
+    let x52 = c4 * x38 - s4 * x51;
+    let x53 = s4 * x38 + c4 * x51;
+    let x54 = x44 - x48;
+    let x55 = s4 * s4;
+    let x56 = s4 * c4;
+    let x57 = x54 * x55 - x45 * (2.0 * x56);
+    let x58 = c4 * x47 - s4 * x49;
+    let x59 = 0.327882 * x39;
+    let x60 = 0.163941 * x52;
+    let x61 = 1.1446 * x52;
+    let x62 = x44 - x57 + x59;
+    let x63 = s4 * x47 + c4 * x49 - 0.163941 * x53;
+    let x64 = 0.00008 + (x54 * x56 - x45 * (1.0 - 2.0 * x55) + 0.5723 * x53);
+    let x65 = x18 + (x58 - (x60 - 0.5723 * x39));
+    let x66 = x22 + (x48 + x57 + (x59 - x61));
+    let x67 = x19 + (x50 - x61);
+    let x68 = x20 + x52;
+    let x69 = s3 * x53;
+    let x70 = c3 * x68 - x69;
+    let x71 = x62 - x66;
+    let x72 = s3 * s3;
+    let x73 = s3 * c3;
+    let x74 = x71 * x72 + x64 * (2.0 * x73);
+    let x75 = s3 * x63;
+    let x76 = c3 * x65 - x75;
+    let x77 = c3 * x63;
+    let x78 = s3 * x65 + x77;
+    let x79 = 1.224 * x70;
+    let x80 = x26 + (x66 + x74 - x79);
+    let x81 = 0.41866427999999994 + x16
+        + (x80
+            + ((x62 - x74 - x80) * (s2 * s2)
+                + (0.00005
+                    + (x71 * x73 + x64 * (1.0 - 2.0 * x72)
+                        + 0.612 * (s3 * x68 + c3 * x53))) * (2.0 * (s2 * c2))));
+    let x82 = x58 - x60;
+    let x83 = x50 - 0.5723 * x52;
+    let x84 = c4 * x39;
+    let x85 = s4 * x39;
+    let x86 = c4 * x45 + s4 * x37 + 0.163941 * x85;
+    let x87 = s4 * x45 - c4 * x37 + (0.5723 * x38 - 0.163941 * x84);
+    let x88 = x46 + 0.5723 * x85;
+    let x89 = c5 * x28;
+    let x90 = s5 * x28;
+    let x91 = c5 * x32 - x1 * s5 + 0.1157 * x90;
+    let x92 = s5 * x32 + x1 * c5 - 0.1157 * x89;
+    let x93 = c4 * x89 + s4 * x27;
+    let x94 = c4 * x27 - s4 * x89;
+    let x95 = c4 * x91 - s4 * x33 - 0.163941 * x94;
+    let x96 = s4 * x91 + c4 * x33 + (-0.163941 * x93 - 0.5723 * x90);
+    let x97 = x92 - 0.5723 * x94;
+    let x98 = qd[0] * s2;
+    let x99 = qd[0] * c2;
+    let x100 = 9.81 * c2;
+    let x101 = qd[1] * x99;
+    let x102 = qd[1] * x98;
+    let x103 = c3 * x98 + s3 * x99;
+    let x104 = c3 * x99 - s3 * x98;
+    let x105 = -0.612 * qd[1];
+    let x106 = -0.612 * x99;
+    let x107 = 9.81 * s2 - (x99 * x106 + qd[1] * x105);
+    let x108 = x100 + x98 * x106;
+    let x109 = x98 * x105 - 0.612 * x102;
+    let x110 = c3 * x108 - s3 * x107;
+    let x111 = qd[1] + qd[2];
+    let x112 = c3 * x101 - s3 * x102 + qd[2] * x104;
+    let x113 = s3 * x101 + c3 * x102 + qd[2] * x103;
+    let x114 = c4 * x103 + s4 * x104;
+    let x115 = c4 * x104 - s4 * x103;
+    let x116 = 0.163941 * x104;
+    let x117 = -0.5723 * x111 - 0.163941 * x103;
+    let x118 = -0.5723 * x104;
+    let x119 = c3 * x107 + s3 * x108 - 0.163941 * x113 - (x104 * x118 + x111 * x117);
+    let x120 = x110 - 0.163941 * x112 + (x111 * x116 + x103 * x118);
+    let x121 = x109 - 0.5723 * x113 + (x103 * x117 - x104 * x116);
+    let x122 = c4 * x119 + s4 * x120;
+    let x123 = qd[3] + x111;
+    let x124 = c4 * x112 - s4 * x113 + qd[3] * x115;
+    let x125 = s4 * x112 + c4 * x113 + qd[3] * x114;
+    let x126 = c5 * x114 + s5 * x123;
+    let x127 = c5 * x123 - s5 * x114;
+    let x128 = -0.1157 * x123;
+    let x129 = -0.1157 * x114;
+    let x130 = x122 + x115 * x129;
+    let x131 = c4 * x120 - s4 * x119 - (x123 * x128 + x114 * x129);
+    let x132 = x121 - 0.1157 * x124 + x115 * x128;
+    let x133 = c5 * x130 + s5 * x132;
+    let x134 = qd[4] - x115;
+    let x135 = c5 * x124 + qd[4] * x127;
+    let x136 = s5 * x124 + qd[4] * x126;
+    let x137 = c6 * x126 - s6 * x134;
+    let x138 = s6 * x126 + c6 * x134;
+    let x139 = 0.0922 * x134;
+    let x140 = 0.0922 * x126;
+    let x141 = x133 - 0.0922 * x125 + x127 * x140;
+    let x142 = c5 * x132 - s5 * x130 - (x134 * x139 + x126 * x140);
+    let x143 = 0.0922 * x135 - x131 + x127 * x139;
+    let x144 = qd[5] + x127;
+    let x145 = c6 * x135 - s6 * x125 - qd[5] * x138;
+    let x146 = s6 * x135 + c6 * x125 + qd[5] * x137;
+    let x147 = 0.00005 * x99 + qd[1] * x24;
+    let x148 = 0.00005 * x98 + x26 * x99 + 0.00002 * qd[1];
+    let x149 = x24 * x98 + 0.00002 * x99 + qd[1] * x25;
+    let x150 = x20 * x111;
+    let x151 = x20 * x104;
+    let x152 = 0.00008 * x104 + x18 * x111;
+    let x153 = 0.00008 * x103 + x22 * x104;
+    let x154 = x18 * x103 + x19 * x111;
+    let x155 = x13 * x123;
+    let x156 = x13 * x114;
+    let x157 = 0.000492 * x125;
+    let x158 = -0.00001 * x123;
+    let x159 = x15 * x115 + 0.000492 * x123;
+    let x160 = 0.000492 * x115 - 0.00001 * x114 + x12 * x123;
+    let x161 = x7 * x134;
+    let x162 = x7 * x126;
+    let x163 = 0.00001 * x134;
+    let x164 = x9 * x127 + 0.000492 * x134;
+    let x165 = 0.00001 * x126 + 0.000492 * x127 + x6 * x134;
+    let x166 = payload[2] * x144;
+    let x167 = payload[1] * x144;
+    let x168 = payload[2] * x137 + payload[1] * x138;
+    let x169 = payload[2] * x136 - (x138 * x168 + x144 * x167);
+    let x170 = payload[1] * x136 + (x144 * x166 + x137 * x168);
+    let x171 = payload[6] * x144 - payload[5] * x138;
+    let x172 = payload[5] * x137 - x4 * x138 + payload[8] * x144;
+    let x173 = payload[6] * x137 - payload[8] * x138 + x1 * x144;
+    let x174 = payload[2] * x142
+        - (payload[5] * x146 + payload[6] * x136 + (x138 * x173 + x144 * x172));
+    let x175 = payload[5] * x145 - x4 * x146 - payload[8] * x136
+        + (x144 * x171 - x137 * x173) - payload[1] * x142;
+    let x176 = payload[6] * x145 - payload[8] * x146 - x1 * x136
+        + (x137 * x172 + x138 * x171)
+        - (payload[1] * (s6 * x141 + c6 * x143) + payload[2] * (c6 * x141 - s6 * x143));
+    let x177 = c6 * x169 + s6 * x170;
+    let x178 = c6 * x170 - s6 * x169;
+    let x179 = x127 * x162 - x7 * x125 + x177;
+    let x180 = payload[2] * x145 + payload[1] * x146 + (x137 * x167 - x138 * x166)
+        - (x134 * x161 + x126 * x162);
+    let x181 = 0.00001 * x125 + (x127 * x165 - x134 * x164) - x7 * x131
+        + (c6 * x174 - s6 * x175 + 0.0922 * x178);
+    let x182 = x157 - x9 * x136 + (x134 * x163 - x126 * x165) + x176;
+    let x183 = 0.00001 * x135 - 0.000492 * x136 + x6 * x125 + (x126 * x164 - x127 * x163)
+        - x7 * x133 - (s6 * x174 + c6 * x175 + 0.0922 * x177);
+    let x184 = c5 * x179 - s5 * x180;
+    let x185 = s5 * x179 + c5 * x180;
+    let x186 = x115 * x156 + x184;
+    let x187 = x123 * x155 + x114 * x156 + (x7 * x135 + x127 * x161 + x178);
+    let x188 = x13 * x124 + x115 * x155 + x185;
+    let x189 = x115 * x160 - x123 * x159 + x13 * x121
+        + (c5 * x181 - s5 * x182 - 0.1157 * x185);
+    let x190 = x123 * x158 - x114 * x160 - x15 * x125 - x183;
+    let x191 = -0.00001 * x124 - x157 + (x114 * x159 - x115 * x158) - x13 * x122
+        + (s5 * x181 + c5 * x182 + 0.1157 * x184);
+    let x192 = c4 * x186 + s4 * x187;
+    let x193 = s4 * x186 - c4 * x187;
+    let x194 = x104 * x154 - x111 * x153 - 0.00008 * x113
+        + (c4 * x189 - s4 * x190 - 0.163941 * x193);
+    let x195 = 0.00008 * x112 - x22 * x113 + (x111 * x152 - x103 * x154) - x20 * x109
+        + (s4 * x189 + c4 * x190 + (0.163941 * x192 + 0.5723 * x188));
+    let x196 = x18 * x112 + (x103 * x153 - x104 * x152) + x20 * x110
+        + (x191 - 0.5723 * x193);
+    let x197 = tau[0]
+        - (s2 * (x99 * x149 - qd[1] * x148 - 0.00005 * x102 + (c3 * x194 - s3 * x195))
+            + c2
+                * (0.00005 * x101 - x26 * x102 + (qd[1] * x147 - x98 * x149)
+                    + (s3 * x194 + c3 * x195
+                        + 0.612 * (x20 * x113 + x103 * x150 + x188))));
+    let x198 = 1.0 / x81;
+    let x199 = (s2 * (x24 + (x76 + 0.612 * x39)) + c2 * (0.00002 + x78)) * x198;
+    let x200 = (s2 * x76 + c2 * x78) * x198;
+    let x201 = (s2 * (c3 * x82 - x75) + c2 * (x77 + s3 * x82)) * x198;
+    let x202 = (s2 * (c3 * x86 - s3 * x87) + c2 * (s3 * x86 + c3 * x87 + 0.612 * x38))
+        * x198;
+    let x203 = (s2 * (c3 * x95 - s3 * x96) + c2 * (s3 * x95 + c3 * x96 - 0.612 * x90))
+        * x198;
+    let x204 = x25 + (x67 - x79) - x81 * (x199 * x199);
+    let x205 = 1.0 / x204;
+    let x206 = x205 * (x67 - 0.612 * x70 - x81 * (x199 * x200));
+    let x207 = x205 * (x83 - 0.612 * (c3 * x52 - x69) - x81 * (x199 * x201));
+    let x208 = x205 * (x88 + 0.612 * (s3 * x84 + c3 * x85) - x81 * (x199 * x202));
+    let x209 = x205 * (x97 - 0.612 * (c3 * x94 - s3 * x93) - x81 * (x199 * x203));
+    let x210 = x67 - x81 * (x200 * x200) - x204 * (x206 * x206);
+    let x211 = 1.0 / x210;
+    let x212 = x211 * (x83 - x81 * (x200 * x201) - x204 * (x206 * x207));
+    let x213 = x211 * (x88 - x81 * (x200 * x202) - x204 * (x206 * x208));
+    let x214 = x211 * (x97 - x81 * (x200 * x203) - x204 * (x206 * x209));
+    let x215 = x50 - x81 * (x201 * x201) - x204 * (x207 * x207) - x210 * (x212 * x212);
+    let x216 = 1.0 / x215;
+    let x217 = x216
+        * (x46 - x81 * (x201 * x202) - x204 * (x207 * x208) - x210 * (x212 * x213));
+    let x218 = x216
+        * (x92 - x81 * (x201 * x203) - x204 * (x207 * x209) - x210 * (x212 * x214));
+    let x219 = x37 - x81 * (x202 * x202) - x204 * (x208 * x208) - x210 * (x213 * x213)
+        - x215 * (x217 * x217);
+    let x220 = 1.0 / x219;
+    let x221 = x220
+        * (x33 + x81 * (x202 * x203) + x204 * (x208 * x209) + x210 * (x213 * x214)
+            + x215 * (x217 * x218));
+    let x222 = tau[1]
+        - (x24 * x101 - 0.00002 * x102 + (x98 * x148 - x99 * x147)
+            + (-2.9463999999999997 - 0.612 * x21) * x100
+            + (x196
+                - 0.612
+                    * (s3 * (x192 - (x104 * x151 + x111 * x150))
+                        + c3 * (x103 * x151 + x193)))) - x197 * x199;
+    let x223 = tau[2] - x196 - x197 * x200 - x206 * x222;
+    let x224 = tau[3] - x191 - x197 * x201 - x207 * x222 - x212 * x223;
+    let x225 = tau[4] - x183 - x197 * x202 - x208 * x222 - x213 * x223 - x217 * x224;
+    let x226 = 1.0
+        / (x1 - x81 * (x203 * x203) - x204 * (x209 * x209) - x210 * (x214 * x214)
+            - x215 * (x218 * x218) - x219 * (x221 * x221))
+        * (tau[5] - x176 - x197 * x203 - x209 * x222 - x214 * x223 - x218 * x224
+            + x221 * x225);
+    let x227 = x220 * x225 + x221 * x226;
+    let x228 = x216 * x224 - x217 * x227 - x218 * x226;
+    let x229 = x211 * x223 - x212 * x228 - x213 * x227 - x214 * x226;
+    let x230 = x205 * x222 - x206 * x229 - x207 * x228 - x208 * x227 - x209 * x226;
+    [
+        x197 * x198 - x199 * x230 - x200 * x229 - x201 * x228 - x202 * x227
+            - x203 * x226,
+        x230,
+        x229,
+        x228,
+        x227,
+        x226,
+    ]
 }
 /// The batch functions: four states at once, for sampling-based MPC,
 /// trajectory checks and data generation. Each lane equals the
@@ -8199,6 +10393,2038 @@ pub mod f32 {
             ],
         }
     }
+    /// The joint-torque regressor `Y(q, q̇, q̈)`: `τ = Y π` for the standard inertial parameters `π` (`PARAMETERS` gives `torques` without friction and armature; any other `π` by linearity), ten per body `[m, m·cx, m·cy, m·cz, Ixx, Ixy, Ixz, Iyy, Iyz, Izz]` (kg, kg·m, kg·m²) about the origin of the link's frame, in its axes. Rows: joints; columns: `10 · body + k`.
+    ///
+    /// Cost: 486 mul, 371 add, 24 neg, 0 div, 0 sqrt, 5 sin_cos (kanegen op count, after simplification and sharing).
+    #[must_use]
+    #[inline]
+    #[allow(
+        clippy::approx_constant,
+        clippy::excessive_precision,
+        clippy::unreadable_literal,
+        clippy::too_many_lines,
+        clippy::many_single_char_names,
+        clippy::neg_multiply,
+        clippy::suboptimal_flops,
+        unused_variables
+    )]
+    #[allow(dead_code)]
+    pub fn regressor(q: &[f32; 6], qd: &[f32; 6], qdd: &[f32; 6]) -> [[f32; 60]; 6] {
+        let (s2, c2) = sin_cos(q[1]);
+        let (s3, c3) = sin_cos(q[2]);
+        let (s4, c4) = sin_cos(q[3]);
+        let (s5, c5) = sin_cos(q[4]);
+        let (s6, c6) = sin_cos(q[5]);
+        let x0 = qd[0] * s2;
+        let x1 = qd[0] * c2;
+        let x2 = qdd[0] * s2;
+        let x3 = qdd[0] * c2;
+        let x4 = qd[1] * x1;
+        let x5 = qd[1] * x0;
+        let x6 = x2 + x4;
+        let x7 = x3 - x5;
+        let x8 = c3 * x0 + s3 * x1;
+        let x9 = c3 * x1 - s3 * x0;
+        let x10 = -0.612 * qd[1];
+        let x11 = -0.612 * x1;
+        let x12 = 9.81 * s2 - (x1 * x11 + qd[1] * x10);
+        let x13 = 9.81 * c2 - 0.612 * qdd[1] + x0 * x11;
+        let x14 = x0 * x10 + 0.612 * x7;
+        let x15 = c3 * x12 + s3 * x13;
+        let x16 = c3 * x13 - s3 * x12;
+        let x17 = qd[1] + qd[2];
+        let x18 = c3 * x6 + s3 * x7 + qd[2] * x9;
+        let x19 = c3 * x7 - s3 * x6 - qd[2] * x8;
+        let x20 = qdd[1] + qdd[2];
+        let x21 = c4 * x8 + s4 * x9;
+        let x22 = c4 * x9 - s4 * x8;
+        let x23 = 0.163941 * x9;
+        let x24 = -0.5723 * x17;
+        let x25 = x24 - 0.163941 * x8;
+        let x26 = -0.5723 * x9;
+        let x27 = x14 + 0.5723 * x19;
+        let x28 = x9 * x26;
+        let x29 = x8 * x26;
+        let x30 = x15 + 0.163941 * x19 - (x28 + x17 * x25);
+        let x31 = x16 + (-0.5723 * x20 - 0.163941 * x18) + (x17 * x23 + x29);
+        let x32 = x27 + (x8 * x25 - x9 * x23);
+        let x33 = c4 * x30 + s4 * x31;
+        let x34 = c4 * x31 - s4 * x30;
+        let x35 = qd[3] + x17;
+        let x36 = c4 * x18 + s4 * x19 + qd[3] * x22;
+        let x37 = c4 * x19 - s4 * x18 - qd[3] * x21;
+        let x38 = qdd[3] + x20;
+        let x39 = c5 * x21 + s5 * x35;
+        let x40 = c5 * x35 - s5 * x21;
+        let x41 = -0.1157 * x35;
+        let x42 = -0.1157 * x21;
+        let x43 = x33 + 0.1157 * x38 + x22 * x42;
+        let x44 = x34 - (x35 * x41 + x21 * x42);
+        let x45 = x32 - 0.1157 * x36 + x22 * x41;
+        let x46 = c5 * x43 + s5 * x45;
+        let x47 = c5 * x45 - s5 * x43;
+        let x48 = qd[4] - x22;
+        let x49 = c5 * x36 + s5 * x38 + qd[4] * x40;
+        let x50 = c5 * x38 - s5 * x36 - qd[4] * x39;
+        let x51 = qdd[4] - x37;
+        let x52 = c6 * x39 - s6 * x48;
+        let x53 = s6 * x39 + c6 * x48;
+        let x54 = 0.0922 * x48;
+        let x55 = 0.0922 * x39;
+        let x56 = x46 - 0.0922 * x51 + x40 * x55;
+        let x57 = x47 - (x48 * x54 + x39 * x55);
+        let x58 = 0.0922 * x49 - x44 + x40 * x54;
+        let x59 = c6 * x56 - s6 * x58;
+        let x60 = s6 * x56 + c6 * x58;
+        let x61 = qd[5] + x40;
+        let x62 = c6 * x49 - s6 * x51 - qd[5] * x53;
+        let x63 = s6 * x49 + c6 * x51 + qd[5] * x52;
+        let x64 = qdd[5] + x50;
+        let x65 = s2 * c3 + c2 * s3;
+        let x66 = c2 * c3 - s2 * s3;
+        let x67 = -0.612 * c2;
+        let x68 = -0.612 * s3;
+        let x69 = c4 * x65 + s4 * x66;
+        let x70 = c4 * x66 - s4 * x65;
+        let x71 = 0.163941 * x66;
+        let x72 = 0.163941 * x65;
+        let x73 = x67 - 0.5723 * x66;
+        let x74 = c4 * x71 - s4 * x72;
+        let x75 = s4 * x71 + c4 * x72;
+        let x76 = -0.5723 - 0.612 * c3;
+        let x77 = c4 * x68 + s4 * x76;
+        let x78 = c4 * x76 - s4 * x68;
+        let x79 = -0.5723 * s4;
+        let x80 = -0.5723 * c4;
+        let x81 = c5 * x69;
+        let x82 = s5 * x69;
+        let x83 = -0.1157 * x69 - x73;
+        let x84 = c5 * x74 + s5 * x83;
+        let x85 = c5 * x83 - s5 * x74;
+        let x86 = 0.1157 + x77;
+        let x87 = c5 * x86;
+        let x88 = s5 * x86;
+        let x89 = 0.1157 - 0.5723 * s4;
+        let x90 = c5 * x89;
+        let x91 = s5 * x89;
+        let x92 = 0.1157 * c5;
+        let x93 = -0.1157 * s5;
+        let x94 = c6 * x81 + s6 * x70;
+        let x95 = c6 * x70 - s6 * x81;
+        let x96 = x84 + 0.0922 * x70;
+        let x97 = x75 + 0.0922 * x81;
+        let x98 = c6 * x96 - s6 * x97;
+        let x99 = s6 * x96 + c6 * x97;
+        let x100 = s5 * c6;
+        let x101 = s5 * s6;
+        let x102 = 0.0922 * s5;
+        let x103 = x102 - x78;
+        let x104 = c6 * x87 - s6 * x103;
+        let x105 = s6 * x87 + c6 * x103;
+        let x106 = x102 + 0.5723 * c4;
+        let x107 = c6 * x90 - s6 * x106;
+        let x108 = s6 * x90 + c6 * x106;
+        let x109 = c6 * x92 - s6 * x102;
+        let x110 = s6 * x92 + c6 * x102;
+        let x111 = -0.0922 * c6;
+        let x112 = 0.0922 * s6;
+        let x113 = x1 * x1;
+        let x114 = qd[1] * qd[1];
+        let x115 = x0 * x1;
+        let x116 = qdd[1] + x115;
+        let x117 = 2.0 * x5 - x3;
+        let x118 = x0 * x0;
+        let x119 = x2 + 2.0 * x4;
+        let x120 = c2 * x5;
+        let x121 = s2 * x4;
+        let x122 = x15 - (x28 + x17 * x24);
+        let x123 = x29 + (x16 - 0.5723 * x20);
+        let x124 = x27 + x8 * x24;
+        let x125 = x9 * x9;
+        let x126 = x17 * x17;
+        let x127 = x8 * x9;
+        let x128 = -x127;
+        let x129 = x8 * x17;
+        let x130 = x20 + x127;
+        let x131 = x129 - x19;
+        let x132 = x8 * x8;
+        let x133 = x126 + x132;
+        let x134 = x9 * x17;
+        let x135 = x127 - x20;
+        let x136 = x18 + x134;
+        let x137 = x19 + x129;
+        let x138 = x134 - x18;
+        let x139 = x66 * x129;
+        let x140 = x132 - x125;
+        let x141 = -x138;
+        let x142 = x65 * x134;
+        let x143 = x35 * x35;
+        let x144 = x22 * x22;
+        let x145 = x143 + x144;
+        let x146 = x21 * x35;
+        let x147 = x21 * x22;
+        let x148 = -x147;
+        let x149 = x146 - x37;
+        let x150 = x38 + x147;
+        let x151 = x21 * x21;
+        let x152 = x22 * x35;
+        let x153 = x37 + x146;
+        let x154 = x36 - x152;
+        let x155 = x143 + x151;
+        let x156 = x38 - x147;
+        let x157 = x36 + x152;
+        let x158 = x70 * x146;
+        let x159 = x144 - x151;
+        let x160 = x69 * x152;
+        let x161 = -x153;
+        let x162 = x48 * x48;
+        let x163 = x40 * x40;
+        let x164 = x162 + x163;
+        let x165 = x39 * x48;
+        let x166 = x39 * x40;
+        let x167 = x50 - x165;
+        let x168 = x51 + x166;
+        let x169 = c5 * x44;
+        let x170 = x39 * x39;
+        let x171 = x163 + x170;
+        let x172 = x40 * x48;
+        let x173 = x50 + x165;
+        let x174 = x49 - x172;
+        let x175 = s5 * x47 - c5 * x46;
+        let x176 = x162 + x170;
+        let x177 = x166 - x51;
+        let x178 = x49 + x172;
+        let x179 = s5 * x44;
+        let x180 = x70 * x166;
+        let x181 = x82 * x165;
+        let x182 = c5 * x165;
+        let x183 = s5 * x49 + x182;
+        let x184 = x170 - x162;
+        let x185 = c5 * x184 - s5 * x168;
+        let x186 = x163 - x170;
+        let x187 = s5 * x167 + c5 * x178;
+        let x188 = x81 * x172;
+        let x189 = s5 * x172;
+        let x190 = x189 - x182;
+        let x191 = x162 - x163;
+        let x192 = s5 * x191 + c5 * x177;
+        let x193 = c5 * x50 - x189;
+        let x194 = x53 * x53;
+        let x195 = x61 * x61;
+        let x196 = x194 + x195;
+        let x197 = x52 * x53;
+        let x198 = x52 * x61;
+        let x199 = x64 - x197;
+        let x200 = x63 + x198;
+        let x201 = x57 * x101 - c5 * x60;
+        let x202 = x52 * x52;
+        let x203 = x195 + x202;
+        let x204 = x53 * x61;
+        let x205 = x64 + x197;
+        let x206 = x62 - x204;
+        let x207 = x57 * x100 - c5 * x59;
+        let x208 = x194 + x202;
+        let x209 = x198 - x63;
+        let x210 = x62 + x204;
+        let x211 = x60 * x100 - x59 * x101;
+        let x212 = x95 * x198;
+        let x213 = x82 * x197;
+        let x214 = x101 * x198;
+        let x215 = c5 * x197;
+        let x216 = x62 * x100 - x214 + x215;
+        let x217 = c6 * x198;
+        let x218 = x202 - x194;
+        let x219 = c5 * x218 - (x100 * x200 + x101 * x206);
+        let x220 = x195 - x202;
+        let x221 = x100 * x199 - x101 * x220 + c5 * x210;
+        let x222 = x94 * x204;
+        let x223 = x100 * x204;
+        let x224 = x223 + x63 * x101 - x215;
+        let x225 = s6 * x204;
+        let x226 = x194 - x195;
+        let x227 = x100 * x226 - x101 * x205 + c5 * x209;
+        let x228 = x214 - x223 + c5 * x64;
+        [
+            [
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                qdd[0],
+                0.0,
+                0.0,
+                -(x14 * x67),
+                -(c2 * x14 + x67 * x117),
+                s2 * x14 - x67 * x119,
+                c2 * x12 - s2 * x13 + x67 * (x113 + x118),
+                s2 * x6 + x120,
+                c2 * x119 - s2 * x117,
+                s2 * x116 + c2 * (x114 - x118),
+                c2 * x7 - x121,
+                s2 * (x113 - x114) - c2 * (x115 - qdd[1]),
+                x121 - x120,
+                -(x73 * x124),
+                -(x66 * x124 + x73 * x131),
+                x65 * x124 - x73 * x136,
+                x66 * x122 - x65 * x123 + x73 * (x125 + x132),
+                x18 * x65 + x139,
+                x66 * x136 - x65 * x131,
+                x65 * x130 + x66 * (x126 - x132),
+                x19 * x66 - x142,
+                x65 * (x125 - x126) - x66 * x135,
+                x142 - x139,
+                x33 * x74 - x32 * x73 - x34 * x75,
+                -(x32 * x70 + (x74 * x145 + x73 * x149 + x75 * x150)),
+                x33 * x70 - x34 * x69 + (x74 * x153 + x73 * (x144 + x151) + x75 * x154),
+                x74 * x156 + x73 * x157 - x75 * x155 - x32 * x69,
+                x36 * x69 + x158,
+                x69 * x150 - x70 * (x151 - x143),
+                x69 * x149 - x70 * x157,
+                x160 - x158,
+                x69 * (x143 - x144) - x70 * x156,
+                x37 * x70 - x160,
+                x46 * x84 - x44 * x75 + x47 * x85,
+                x85 * x168 - (x84 * x164 + x75 * x167) - (x47 * x70 + x44 * x82),
+                x47 * x81 + x46 * x82 + (x75 * x171 - x84 * x173 + x85 * x174),
+                x46 * x70 - x44 * x81 + (x84 * x177 + x75 * x178 - x85 * x176),
+                x49 * x81 + x180 - x181,
+                x70 * x174 - x81 * x168 - x82 * x184,
+                x81 * x167 + x70 * x186 - x82 * x178,
+                x181 + (x188 - x51 * x70),
+                x81 * x191 + x70 * x173 - x82 * x177,
+                -(x180 + x188 + x50 * x82),
+                x59 * x98 + x60 * x99 + x57 * x85,
+                x60 * x82 - x57 * x95 + (x85 * x200 - (x98 * x196 + x99 * x199)),
+                x57 * x94 + x59 * x82 + (x99 * x203 - x98 * x205 + x85 * x206),
+                x60 * x94 + x59 * x95 + (x98 * x209 + x99 * x210 - x85 * x208),
+                x62 * x94 + x212 - x213,
+                x95 * x206 - x94 * x200 - x82 * x218,
+                x94 * x199 + x95 * x220 - x82 * x210,
+                x213 + (x222 - x63 * x95),
+                x94 * x226 + x95 * x205 - x82 * x209,
+                -(x212 + x222 + x64 * x82),
+            ],
+            [
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                -0.612 * x13,
+                x13 - 0.612 * x116,
+                0.612 * (x114 + x118) - x12,
+                0.612 * x2,
+                -x115,
+                x118 - x113,
+                x2,
+                x115,
+                x3,
+                qdd[1],
+                x68 * x122 + x76 * x123,
+                x123 + (x76 * x130 - x68 * (x125 + x126)),
+                x68 * x135 - x76 * x133 - x122,
+                x68 * x137 + x76 * x138,
+                x128,
+                x140,
+                x141,
+                x127,
+                x137,
+                x20,
+                x33 * x77 + x34 * x78,
+                x34 + (x78 * x150 - x77 * x145),
+                x77 * x153 - x78 * x154,
+                x33 + (x77 * x156 + x78 * x155),
+                x148,
+                x154,
+                x159,
+                x38,
+                x161,
+                x147,
+                x46 * x87 + x44 * x78 - x47 * x88,
+                x169 + (x78 * x167 - x87 * x164 - x88 * x168),
+                x175 - (x87 * x173 + x78 * x171 + x88 * x174),
+                x87 * x177 - x78 * x178 + x88 * x176 - x179,
+                x183,
+                x185,
+                x187,
+                x190,
+                x192,
+                x193,
+                x59 * x104 + x60 * x105 - x57 * x88,
+                x201 - (x104 * x196 + x105 * x199 + x88 * x200),
+                x207 + (x105 * x203 - x104 * x205 - x88 * x206),
+                x211 + (x104 * x209 + x105 * x210 + x88 * x208),
+                x216,
+                x219,
+                x221,
+                x224,
+                x227,
+                x228,
+            ],
+            [
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                -0.5723 * x123,
+                x123 - 0.5723 * x130,
+                0.5723 * x133 - x122,
+                -0.5723 * x138,
+                x128,
+                x140,
+                x141,
+                x127,
+                x137,
+                x20,
+                x33 * x79 + x34 * x80,
+                x34 + (x80 * x150 - x79 * x145),
+                x79 * x153 - x80 * x154,
+                x33 + (x79 * x156 + x80 * x155),
+                x148,
+                x154,
+                x159,
+                x38,
+                x161,
+                x147,
+                x46 * x90 + x44 * x80 - x47 * x91,
+                x169 + (x80 * x167 - x90 * x164 - x91 * x168),
+                x175 - (x90 * x173 + x80 * x171 + x91 * x174),
+                x90 * x177 - x80 * x178 + x91 * x176 - x179,
+                x183,
+                x185,
+                x187,
+                x190,
+                x192,
+                x193,
+                x59 * x107 + x60 * x108 - x57 * x91,
+                x201 - (x107 * x196 + x108 * x199 + x91 * x200),
+                x207 + (x108 * x203 - x107 * x205 - x91 * x206),
+                x211 + (x107 * x209 + x108 * x210 + x91 * x208),
+                x216,
+                x219,
+                x221,
+                x224,
+                x227,
+                x228,
+            ],
+            [
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                x34,
+                0.0,
+                x33,
+                x148,
+                x154,
+                x159,
+                x38,
+                x161,
+                x147,
+                x46 * x92 + x47 * x93,
+                x169 + (x93 * x168 - x92 * x164),
+                x175 + (x93 * x174 - x92 * x173),
+                x92 * x177 - x93 * x176 - x179,
+                x183,
+                x185,
+                x187,
+                x190,
+                x192,
+                x193,
+                x59 * x109 + x60 * x110 + x57 * x93,
+                x201 + (x93 * x200 - (x109 * x196 + x110 * x199)),
+                x207 + (x110 * x203 - x109 * x205 + x93 * x206),
+                x211 + (x109 * x209 + x110 * x210 - x93 * x208),
+                x216,
+                x219,
+                x221,
+                x224,
+                x227,
+                x228,
+            ],
+            [
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                x47,
+                0.0,
+                -x46,
+                -x166,
+                -x174,
+                -x186,
+                x51,
+                -x173,
+                x166,
+                x59 * x111 - x60 * x112,
+                c6 * x57 + (x112 * x199 - x111 * x196),
+                -(s6 * x57 + (x111 * x205 + x112 * x203)),
+                x111 * x209 - x112 * x210 - (s6 * x60 + c6 * x59),
+                -(s6 * x62 + x217),
+                s6 * x200 - c6 * x206,
+                -(s6 * x199 + c6 * x220),
+                c6 * x63 - x225,
+                -(s6 * x226 + c6 * x205),
+                x217 + x225,
+            ],
+            [
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                -x60,
+                -x59,
+                0.0,
+                x197,
+                x218,
+                x210,
+                -x197,
+                x209,
+                x64,
+            ],
+        ]
+    }
+    /// The base regressor `Y_b(q, q̇, q̈)`, the `NUM_BASE_PARAMETERS` independent columns of `regressor`: `τ = Y_b · base_parameters_of(π)` for every `π` (`BASE_PARAMETERS` for the model's own).
+    ///
+    /// Cost: 386 mul, 293 add, 20 neg, 0 div, 0 sqrt, 5 sin_cos (kanegen op count, after simplification and sharing).
+    #[must_use]
+    #[inline]
+    #[allow(
+        clippy::approx_constant,
+        clippy::excessive_precision,
+        clippy::unreadable_literal,
+        clippy::too_many_lines,
+        clippy::many_single_char_names,
+        clippy::neg_multiply,
+        clippy::suboptimal_flops,
+        unused_variables
+    )]
+    #[allow(dead_code)]
+    pub fn base_regressor(
+        q: &[f32; 6],
+        qd: &[f32; 6],
+        qdd: &[f32; 6],
+    ) -> [[f32; 36]; 6] {
+        let (s2, c2) = sin_cos(q[1]);
+        let (s3, c3) = sin_cos(q[2]);
+        let (s4, c4) = sin_cos(q[3]);
+        let (s5, c5) = sin_cos(q[4]);
+        let (s6, c6) = sin_cos(q[5]);
+        let x0 = qd[0] * s2;
+        let x1 = qd[0] * c2;
+        let x2 = qdd[0] * s2;
+        let x3 = qdd[0] * c2;
+        let x4 = qd[1] * x1;
+        let x5 = qd[1] * x0;
+        let x6 = x2 + x4;
+        let x7 = x3 - x5;
+        let x8 = c3 * x0 + s3 * x1;
+        let x9 = c3 * x1 - s3 * x0;
+        let x10 = -0.612 * qd[1];
+        let x11 = -0.612 * x1;
+        let x12 = 9.81 * s2 - (x1 * x11 + qd[1] * x10);
+        let x13 = 9.81 * c2 - 0.612 * qdd[1] + x0 * x11;
+        let x14 = x0 * x10 + 0.612 * x7;
+        let x15 = c3 * x12 + s3 * x13;
+        let x16 = c3 * x13 - s3 * x12;
+        let x17 = qd[1] + qd[2];
+        let x18 = c3 * x6 + s3 * x7 + qd[2] * x9;
+        let x19 = c3 * x7 - s3 * x6 - qd[2] * x8;
+        let x20 = qdd[1] + qdd[2];
+        let x21 = c4 * x8 + s4 * x9;
+        let x22 = c4 * x9 - s4 * x8;
+        let x23 = 0.163941 * x9;
+        let x24 = -0.5723 * x17;
+        let x25 = x24 - 0.163941 * x8;
+        let x26 = -0.5723 * x9;
+        let x27 = x14 + 0.5723 * x19;
+        let x28 = x9 * x26;
+        let x29 = x8 * x26;
+        let x30 = x15 + 0.163941 * x19 - (x28 + x17 * x25);
+        let x31 = x16 + (-0.5723 * x20 - 0.163941 * x18) + (x17 * x23 + x29);
+        let x32 = x27 + (x8 * x25 - x9 * x23);
+        let x33 = c4 * x30 + s4 * x31;
+        let x34 = c4 * x31 - s4 * x30;
+        let x35 = qd[3] + x17;
+        let x36 = c4 * x18 + s4 * x19 + qd[3] * x22;
+        let x37 = c4 * x19 - s4 * x18 - qd[3] * x21;
+        let x38 = qdd[3] + x20;
+        let x39 = c5 * x21 + s5 * x35;
+        let x40 = c5 * x35 - s5 * x21;
+        let x41 = -0.1157 * x35;
+        let x42 = -0.1157 * x21;
+        let x43 = x33 + 0.1157 * x38 + x22 * x42;
+        let x44 = x34 - (x35 * x41 + x21 * x42);
+        let x45 = x32 - 0.1157 * x36 + x22 * x41;
+        let x46 = c5 * x43 + s5 * x45;
+        let x47 = c5 * x45 - s5 * x43;
+        let x48 = qd[4] - x22;
+        let x49 = c5 * x36 + s5 * x38 + qd[4] * x40;
+        let x50 = c5 * x38 - s5 * x36 - qd[4] * x39;
+        let x51 = qdd[4] - x37;
+        let x52 = c6 * x39 - s6 * x48;
+        let x53 = s6 * x39 + c6 * x48;
+        let x54 = 0.0922 * x48;
+        let x55 = 0.0922 * x39;
+        let x56 = x46 - 0.0922 * x51 + x40 * x55;
+        let x57 = x47 - (x48 * x54 + x39 * x55);
+        let x58 = 0.0922 * x49 - x44 + x40 * x54;
+        let x59 = c6 * x56 - s6 * x58;
+        let x60 = s6 * x56 + c6 * x58;
+        let x61 = qd[5] + x40;
+        let x62 = c6 * x49 - s6 * x51 - qd[5] * x53;
+        let x63 = s6 * x49 + c6 * x51 + qd[5] * x52;
+        let x64 = qdd[5] + x50;
+        let x65 = s2 * c3 + c2 * s3;
+        let x66 = c2 * c3 - s2 * s3;
+        let x67 = -0.612 * c2;
+        let x68 = -0.612 * s3;
+        let x69 = c4 * x65 + s4 * x66;
+        let x70 = c4 * x66 - s4 * x65;
+        let x71 = 0.163941 * x66;
+        let x72 = 0.163941 * x65;
+        let x73 = x67 - 0.5723 * x66;
+        let x74 = c4 * x71 - s4 * x72;
+        let x75 = s4 * x71 + c4 * x72;
+        let x76 = -0.5723 - 0.612 * c3;
+        let x77 = c4 * x68 + s4 * x76;
+        let x78 = c4 * x76 - s4 * x68;
+        let x79 = -0.5723 * s4;
+        let x80 = -0.5723 * c4;
+        let x81 = c5 * x69;
+        let x82 = s5 * x69;
+        let x83 = -0.1157 * x69 - x73;
+        let x84 = c5 * x74 + s5 * x83;
+        let x85 = c5 * x83 - s5 * x74;
+        let x86 = 0.1157 + x77;
+        let x87 = c5 * x86;
+        let x88 = s5 * x86;
+        let x89 = 0.1157 - 0.5723 * s4;
+        let x90 = c5 * x89;
+        let x91 = s5 * x89;
+        let x92 = 0.1157 * c5;
+        let x93 = -0.1157 * s5;
+        let x94 = c6 * x81 + s6 * x70;
+        let x95 = c6 * x70 - s6 * x81;
+        let x96 = x84 + 0.0922 * x70;
+        let x97 = x75 + 0.0922 * x81;
+        let x98 = c6 * x96 - s6 * x97;
+        let x99 = s6 * x96 + c6 * x97;
+        let x100 = s5 * c6;
+        let x101 = s5 * s6;
+        let x102 = 0.0922 * s5;
+        let x103 = x102 - x78;
+        let x104 = c6 * x87 - s6 * x103;
+        let x105 = s6 * x87 + c6 * x103;
+        let x106 = x102 + 0.5723 * c4;
+        let x107 = c6 * x90 - s6 * x106;
+        let x108 = s6 * x90 + c6 * x106;
+        let x109 = c6 * x92 - s6 * x102;
+        let x110 = s6 * x92 + c6 * x102;
+        let x111 = -0.0922 * c6;
+        let x112 = 0.0922 * s6;
+        let x113 = x1 * x1;
+        let x114 = qd[1] * qd[1];
+        let x115 = x0 * x1;
+        let x116 = qdd[1] + x115;
+        let x117 = 2.0 * x5 - x3;
+        let x118 = x0 * x0;
+        let x119 = x2 + 2.0 * x4;
+        let x120 = c2 * x5;
+        let x121 = x15 - (x28 + x17 * x24);
+        let x122 = x29 + (x16 - 0.5723 * x20);
+        let x123 = x27 + x8 * x24;
+        let x124 = x9 * x9;
+        let x125 = x17 * x17;
+        let x126 = x8 * x9;
+        let x127 = -x126;
+        let x128 = x8 * x17;
+        let x129 = x20 + x126;
+        let x130 = x128 - x19;
+        let x131 = x8 * x8;
+        let x132 = x125 + x131;
+        let x133 = x9 * x17;
+        let x134 = x126 - x20;
+        let x135 = x18 + x133;
+        let x136 = x19 + x128;
+        let x137 = x66 * x128;
+        let x138 = x131 - x124;
+        let x139 = -(x133 - x18);
+        let x140 = x35 * x35;
+        let x141 = x22 * x22;
+        let x142 = x140 + x141;
+        let x143 = x21 * x35;
+        let x144 = x21 * x22;
+        let x145 = -x144;
+        let x146 = x143 - x37;
+        let x147 = x38 + x144;
+        let x148 = x21 * x21;
+        let x149 = x22 * x35;
+        let x150 = x36 - x149;
+        let x151 = x140 + x148;
+        let x152 = x38 - x144;
+        let x153 = x36 + x149;
+        let x154 = x70 * x143;
+        let x155 = x141 - x148;
+        let x156 = -(x37 + x143);
+        let x157 = x48 * x48;
+        let x158 = x40 * x40;
+        let x159 = x157 + x158;
+        let x160 = x39 * x48;
+        let x161 = x39 * x40;
+        let x162 = x50 - x160;
+        let x163 = x51 + x161;
+        let x164 = c5 * x44;
+        let x165 = x39 * x39;
+        let x166 = x40 * x48;
+        let x167 = x50 + x160;
+        let x168 = x49 - x166;
+        let x169 = x157 + x165;
+        let x170 = x161 - x51;
+        let x171 = x49 + x166;
+        let x172 = s5 * x44;
+        let x173 = x82 * x160;
+        let x174 = c5 * x160;
+        let x175 = s5 * x49 + x174;
+        let x176 = x165 - x157;
+        let x177 = c5 * x176 - s5 * x163;
+        let x178 = x158 - x165;
+        let x179 = s5 * x162 + c5 * x171;
+        let x180 = s5 * x166 - x174;
+        let x181 = x157 - x158;
+        let x182 = s5 * x181 + c5 * x170;
+        let x183 = x53 * x53;
+        let x184 = x61 * x61;
+        let x185 = x183 + x184;
+        let x186 = x52 * x53;
+        let x187 = x52 * x61;
+        let x188 = x64 - x186;
+        let x189 = x63 + x187;
+        let x190 = x57 * x101 - c5 * x60;
+        let x191 = x52 * x52;
+        let x192 = x184 + x191;
+        let x193 = x53 * x61;
+        let x194 = x64 + x186;
+        let x195 = x62 - x193;
+        let x196 = x57 * x100 - c5 * x59;
+        let x197 = x187 - x63;
+        let x198 = x62 + x193;
+        let x199 = x95 * x187;
+        let x200 = x101 * x187;
+        let x201 = x62 * x100 - x200 + c5 * x186;
+        let x202 = c6 * x187;
+        let x203 = x191 - x183;
+        let x204 = c5 * x203 - (x100 * x189 + x101 * x195);
+        let x205 = x184 - x191;
+        let x206 = x100 * x188 - x101 * x205 + c5 * x198;
+        let x207 = x183 - x184;
+        let x208 = x100 * x207 - x101 * x194 + c5 * x197;
+        let x209 = x200 - x100 * x193 + c5 * x64;
+        [
+            [
+                qdd[0],
+                -(c2 * x14 + x67 * x117),
+                s2 * x14 - x67 * x119,
+                s2 * x6 + x120,
+                c2 * x119 - s2 * x117,
+                s2 * x116 + c2 * (x114 - x118),
+                s2 * (x113 - x114) - c2 * (x115 - qdd[1]),
+                s2 * x4 - x120,
+                -(x66 * x123 + x73 * x130),
+                x65 * x123 - x73 * x135,
+                x18 * x65 + x137,
+                x66 * x135 - x65 * x130,
+                x65 * x129 + x66 * (x125 - x131),
+                x65 * (x124 - x125) - x66 * x134,
+                x65 * x133 - x137,
+                -(x32 * x70 + (x74 * x142 + x73 * x146 + x75 * x147)),
+                x74 * x152 + x73 * x153 - x75 * x151 - x32 * x69,
+                x36 * x69 + x154,
+                x69 * x147 - x70 * (x148 - x140),
+                x69 * x146 - x70 * x153,
+                x69 * x149 - x154,
+                x69 * (x140 - x141) - x70 * x152,
+                x85 * x163 - (x84 * x159 + x75 * x162) - (x47 * x70 + x44 * x82),
+                x46 * x70 - x44 * x81 + (x84 * x170 + x75 * x171 - x85 * x169),
+                x49 * x81 + x70 * x161 - x173,
+                x70 * x168 - x81 * x163 - x82 * x176,
+                x81 * x162 + x70 * x178 - x82 * x171,
+                x173 + (x81 * x166 - x51 * x70),
+                x81 * x181 + x70 * x167 - x82 * x170,
+                x60 * x82 - x57 * x95 + (x85 * x189 - (x98 * x185 + x99 * x188)),
+                x57 * x94 + x59 * x82 + (x99 * x192 - x98 * x194 + x85 * x195),
+                x62 * x94 + x199 - x82 * x186,
+                x95 * x195 - x94 * x189 - x82 * x203,
+                x94 * x188 + x95 * x205 - x82 * x198,
+                x94 * x207 + x95 * x194 - x82 * x197,
+                -(x199 + x94 * x193 + x64 * x82),
+            ],
+            [
+                0.0,
+                x13 - 0.612 * x116,
+                0.612 * (x114 + x118) - x12,
+                -x115,
+                x118 - x113,
+                x2,
+                x3,
+                qdd[1],
+                x122 + (x76 * x129 - x68 * (x124 + x125)),
+                x68 * x134 - x76 * x132 - x121,
+                x127,
+                x138,
+                x139,
+                x136,
+                x20,
+                x34 + (x78 * x147 - x77 * x142),
+                x33 + (x77 * x152 + x78 * x151),
+                x145,
+                x150,
+                x155,
+                x38,
+                x156,
+                x164 + (x78 * x162 - x87 * x159 - x88 * x163),
+                x87 * x170 - x78 * x171 + x88 * x169 - x172,
+                x175,
+                x177,
+                x179,
+                x180,
+                x182,
+                x190 - (x104 * x185 + x105 * x188 + x88 * x189),
+                x196 + (x105 * x192 - x104 * x194 - x88 * x195),
+                x201,
+                x204,
+                x206,
+                x208,
+                x209,
+            ],
+            [
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                x122 - 0.5723 * x129,
+                0.5723 * x132 - x121,
+                x127,
+                x138,
+                x139,
+                x136,
+                x20,
+                x34 + (x80 * x147 - x79 * x142),
+                x33 + (x79 * x152 + x80 * x151),
+                x145,
+                x150,
+                x155,
+                x38,
+                x156,
+                x164 + (x80 * x162 - x90 * x159 - x91 * x163),
+                x90 * x170 - x80 * x171 + x91 * x169 - x172,
+                x175,
+                x177,
+                x179,
+                x180,
+                x182,
+                x190 - (x107 * x185 + x108 * x188 + x91 * x189),
+                x196 + (x108 * x192 - x107 * x194 - x91 * x195),
+                x201,
+                x204,
+                x206,
+                x208,
+                x209,
+            ],
+            [
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                x34,
+                x33,
+                x145,
+                x150,
+                x155,
+                x38,
+                x156,
+                x164 + (x93 * x163 - x92 * x159),
+                x92 * x170 - x93 * x169 - x172,
+                x175,
+                x177,
+                x179,
+                x180,
+                x182,
+                x190 + (x93 * x189 - (x109 * x185 + x110 * x188)),
+                x196 + (x110 * x192 - x109 * x194 + x93 * x195),
+                x201,
+                x204,
+                x206,
+                x208,
+                x209,
+            ],
+            [
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                x47,
+                -x46,
+                -x161,
+                -x168,
+                -x178,
+                x51,
+                -x167,
+                c6 * x57 + (x112 * x188 - x111 * x185),
+                -(s6 * x57 + (x111 * x194 + x112 * x192)),
+                -(s6 * x62 + x202),
+                s6 * x189 - c6 * x195,
+                -(s6 * x188 + c6 * x205),
+                -(s6 * x207 + c6 * x194),
+                x202 + s6 * x193,
+            ],
+            [
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                -x60,
+                -x59,
+                x186,
+                x203,
+                x198,
+                x197,
+                x64,
+            ],
+        ]
+    }
+    /// The base parameters `π_B = K π` of standard parameters `pi` (ten per body, as `regressor` takes them): each the combination `BASE_PARAMETER_NAMES` names. Equal base parameters give equal torques.
+    ///
+    /// Cost: 57 mul, 71 add, 0 neg, 0 div, 0 sqrt, 0 sin_cos (kanegen op count, after simplification and sharing).
+    #[must_use]
+    #[inline]
+    #[allow(
+        clippy::approx_constant,
+        clippy::excessive_precision,
+        clippy::unreadable_literal,
+        clippy::too_many_lines,
+        clippy::many_single_char_names,
+        clippy::neg_multiply,
+        clippy::suboptimal_flops,
+        unused_variables
+    )]
+    #[allow(dead_code)]
+    pub fn base_parameters_of(pi: &[f32; 60]) -> [f32; 36] {
+        [
+            pi[39]
+                + (pi[27] + (pi[17] + (pi[7] - 0.374544 * pi[10]) - 0.7020713 * pi[20])
+                    - 0.6751946 * pi[30] + 0.327882 * pi[32]) - 0.6751946 * pi[40]
+                - 0.6751946 * pi[50],
+            pi[11] - 0.612 * pi[10] - 0.612 * pi[20] - 0.612 * pi[30] - 0.612 * pi[40]
+                - 0.612 * pi[50],
+            pi[12],
+            pi[14] + 0.374544 * pi[10] - pi[17] + 0.374544 * pi[20] + 0.374544 * pi[30]
+                + 0.374544 * pi[40] + 0.374544 * pi[50],
+            pi[15],
+            pi[16] + 0.612 * pi[13] + 0.612 * pi[23] + 0.100331895 * pi[30]
+                + 0.612 * pi[32] + 0.100331895 * pi[40] + 0.100331895 * pi[50],
+            pi[18],
+            pi[19] - 0.374544 * pi[10] - 0.374544 * pi[20] - 0.374544 * pi[30]
+                - 0.374544 * pi[40] - 0.374544 * pi[50],
+            pi[21] - 0.5723 * pi[20] - 0.5723 * pi[30] - 0.5723 * pi[40]
+                - 0.5723 * pi[50],
+            pi[22],
+            pi[24] + 0.32752728 * pi[20] - pi[27] + 0.32752728 * pi[30]
+                + 0.32752728 * pi[40] + 0.32752728 * pi[50],
+            pi[25],
+            pi[26] + 0.5723 * pi[23] + 0.09382343 * pi[30] + 0.5723 * pi[32]
+                + 0.09382343 * pi[40] + 0.09382343 * pi[50],
+            pi[28],
+            pi[29] - 0.32752728 * pi[20] - 0.32752728 * pi[30] - 0.32752728 * pi[40]
+                - 0.32752728 * pi[50],
+            pi[31],
+            pi[33] + 0.1157 * pi[40] - pi[42] + 0.1157 * pi[50],
+            pi[49] + (pi[34] - pi[39] + 0.01338649 * pi[40] - 0.2314 * pi[42])
+                + 0.01338649 * pi[50],
+            pi[35],
+            pi[36],
+            pi[49] + (pi[37] + 0.01338649 * pi[40] - 0.2314 * pi[42])
+                + 0.01338649 * pi[50],
+            pi[38],
+            pi[41],
+            pi[53] + (pi[43] + 0.0922 * pi[50]),
+            pi[57] + (pi[44] - pi[49] + 0.00850084 * pi[50] + 0.1844 * pi[53]),
+            pi[45],
+            pi[46],
+            pi[57] + (pi[47] + 0.00850084 * pi[50] + 0.1844 * pi[53]),
+            pi[48],
+            pi[51],
+            pi[52],
+            pi[54] - pi[57],
+            pi[55],
+            pi[56],
+            pi[58],
+            pi[59],
+        ]
+    }
+    /// `torques` with a rigid payload at the tip: `payload` is its ten parameters `[m, m·cx, m·cy, m·cz, Ixx, Ixy, Ixz, Iyy, Iyz, Izz]` (kg, kg·m, kg·m²) in the tip frame, about its origin. A zero payload gives `torques`.
+    ///
+    /// Cost: 306 mul, 255 add, 0 neg, 0 div, 0 sqrt, 5 sin_cos (kanegen op count, after simplification and sharing).
+    #[must_use]
+    #[inline]
+    #[allow(
+        clippy::approx_constant,
+        clippy::excessive_precision,
+        clippy::unreadable_literal,
+        clippy::too_many_lines,
+        clippy::many_single_char_names,
+        clippy::neg_multiply,
+        clippy::suboptimal_flops,
+        unused_variables
+    )]
+    #[allow(dead_code)]
+    pub fn torques_with_payload(
+        q: &[f32; 6],
+        qd: &[f32; 6],
+        qdd: &[f32; 6],
+        payload: &[f32; 10],
+    ) -> [f32; 6] {
+        let (s2, c2) = sin_cos(q[1]);
+        let (s3, c3) = sin_cos(q[2]);
+        let (s4, c4) = sin_cos(q[3]);
+        let (s5, c5) = sin_cos(q[4]);
+        let (s6, c6) = sin_cos(q[5]);
+        let x0 = 0.00064674 + payload[4];
+        let x1 = 0.00034 + payload[9];
+        let x2 = -0.00949 + payload[3];
+        let x3 = 0.365 + payload[0];
+        let x4 = 0.00065674 + payload[7] - x0;
+        let x5 = x0 + (0.00850084 * x3 + 0.1844 * x2);
+        let x6 = 0.002868 + x5;
+        let x7 = 0.036 + (x2 + 0.0922 * x3);
+        let x8 = 2.365 + payload[0];
+        let x9 = -0.001028 - x5;
+        let x10 = 0.003706 + x5 + (-0.0032396 + 0.01338649 * x8);
+        let x11 = 0.003706 + x10;
+        let x12 = 0.002868 + x10;
+        let x13 = -0.022 - 0.1157 * x8;
+        let x14 = 4.365 + payload[0];
+        let x15 = -0.001028 - x10;
+        let x16 = x11 + (0.004590348 + 0.02687665 * x14);
+        let x17 = 0.02988448 + x16;
+        let x18 = 0.11365883 + 0.09382343 * x14;
+        let x19 = 0.77796745 + 0.32752728 * x14;
+        let x20 = -1.418921 - 0.5723 * x14;
+        let x21 = 8.635 + payload[0];
+        let x22 = 0.8005319 + (x11 + (0.004590348 + 0.35440394 * x14)) - x17;
+        let x23 = 0.374544 * x21;
+        let x24 = 0.4499212 + 0.612 * (0.30436 + 0.163941 * x14);
+        let x25 = 1.4529948 + x23;
+        let x26 = 1.7712876 + (x17 + x23) - (0.3750673 + x16);
+        let x27 = qd[0] * s2;
+        let x28 = qd[0] * c2;
+        let x29 = 9.81 * c2;
+        let x30 = qdd[0] * s2 + qd[1] * x28;
+        let x31 = qdd[0] * c2 - qd[1] * x27;
+        let x32 = c3 * x27 + s3 * x28;
+        let x33 = c3 * x28 - s3 * x27;
+        let x34 = -0.612 * qd[1];
+        let x35 = -0.612 * x28;
+        let x36 = 9.81 * s2 - (x28 * x35 + qd[1] * x34);
+        let x37 = x29 - 0.612 * qdd[1] + x27 * x35;
+        let x38 = x27 * x34 + 0.612 * x31;
+        let x39 = c3 * x37 - s3 * x36;
+        let x40 = qd[1] + qd[2];
+        let x41 = c3 * x30 + s3 * x31 + qd[2] * x33;
+        let x42 = c3 * x31 - s3 * x30 - qd[2] * x32;
+        let x43 = qdd[1] + qdd[2];
+        let x44 = c4 * x32 + s4 * x33;
+        let x45 = c4 * x33 - s4 * x32;
+        let x46 = 0.163941 * x33;
+        let x47 = -0.5723 * x40 - 0.163941 * x32;
+        let x48 = -0.5723 * x33;
+        let x49 = c3 * x36 + s3 * x37 + 0.163941 * x42 - (x33 * x48 + x40 * x47);
+        let x50 = x39 + (-0.5723 * x43 - 0.163941 * x41) + (x40 * x46 + x32 * x48);
+        let x51 = x38 + 0.5723 * x42 + (x32 * x47 - x33 * x46);
+        let x52 = c4 * x49 + s4 * x50;
+        let x53 = qd[3] + x40;
+        let x54 = c4 * x41 + s4 * x42 + qd[3] * x45;
+        let x55 = c4 * x42 - s4 * x41 - qd[3] * x44;
+        let x56 = qdd[3] + x43;
+        let x57 = c5 * x44 + s5 * x53;
+        let x58 = c5 * x53 - s5 * x44;
+        let x59 = -0.1157 * x53;
+        let x60 = -0.1157 * x44;
+        let x61 = x52 + 0.1157 * x56 + x45 * x60;
+        let x62 = c4 * x50 - s4 * x49 - (x53 * x59 + x44 * x60);
+        let x63 = x51 - 0.1157 * x54 + x45 * x59;
+        let x64 = c5 * x61 + s5 * x63;
+        let x65 = qd[4] - x45;
+        let x66 = c5 * x54 + s5 * x56 + qd[4] * x58;
+        let x67 = c5 * x56 - s5 * x54 - qd[4] * x57;
+        let x68 = qdd[4] - x55;
+        let x69 = c6 * x57 - s6 * x65;
+        let x70 = s6 * x57 + c6 * x65;
+        let x71 = 0.0922 * x65;
+        let x72 = 0.0922 * x57;
+        let x73 = x64 - 0.0922 * x68 + x58 * x72;
+        let x74 = c5 * x63 - s5 * x61 - (x65 * x71 + x57 * x72);
+        let x75 = 0.0922 * x66 - x62 + x58 * x71;
+        let x76 = qd[5] + x58;
+        let x77 = c6 * x66 - s6 * x68 - qd[5] * x70;
+        let x78 = s6 * x66 + c6 * x68 + qd[5] * x69;
+        let x79 = qdd[5] + x67;
+        let x80 = 0.00005 * x28 + qd[1] * x24;
+        let x81 = 0.00005 * x27 + x26 * x28 + 0.00002 * qd[1];
+        let x82 = x24 * x27 + 0.00002 * x28 + qd[1] * x25;
+        let x83 = x20 * x40;
+        let x84 = x20 * x33;
+        let x85 = 0.00008 * x33 + x18 * x40;
+        let x86 = 0.00008 * x32 + x22 * x33;
+        let x87 = x18 * x32 + x19 * x40;
+        let x88 = x13 * x53;
+        let x89 = x13 * x44;
+        let x90 = -0.00001 * x53;
+        let x91 = x15 * x45 + 0.000492 * x53;
+        let x92 = 0.000492 * x45 - 0.00001 * x44 + x12 * x53;
+        let x93 = x7 * x65;
+        let x94 = x7 * x57;
+        let x95 = 0.00001 * x65;
+        let x96 = x9 * x58 + 0.000492 * x65;
+        let x97 = 0.00001 * x57 + 0.000492 * x58 + x6 * x65;
+        let x98 = payload[2] * x76;
+        let x99 = payload[1] * x76;
+        let x100 = payload[2] * x69 + payload[1] * x70;
+        let x101 = payload[2] * x79 + (x70 * x100 + x76 * x99);
+        let x102 = payload[1] * x79 - (x76 * x98 + x69 * x100);
+        let x103 = payload[6] * x76 - payload[5] * x70;
+        let x104 = payload[5] * x69 - x4 * x70 + payload[8] * x76;
+        let x105 = payload[6] * x69 - payload[8] * x70 + x1 * x76;
+        let x106 = payload[6] * x79 - payload[5] * x78 - (x70 * x105 + x76 * x104)
+            + payload[2] * x74;
+        let x107 = payload[5] * x77 - x4 * x78 + payload[8] * x79
+            + (x76 * x103 - x69 * x105) - payload[1] * x74;
+        let x108 = payload[6] * x77 - payload[8] * x78 + x1 * x79
+            + (x69 * x104 + x70 * x103)
+            - (payload[1] * (s6 * x73 + c6 * x75) + payload[2] * (c6 * x73 - s6 * x75));
+        let x109 = c6 * x101 + s6 * x102;
+        let x110 = s6 * x101 - c6 * x102;
+        let x111 = x58 * x94 - x7 * x68 - x109;
+        let x112 = payload[2] * x77 + payload[1] * x78 + (x69 * x99 - x70 * x98)
+            - (x65 * x93 + x57 * x94);
+        let x113 = 0.00001 * x68 + (x58 * x97 - x65 * x96) - x7 * x62
+            + (c6 * x106 - s6 * x107 + 0.0922 * x110);
+        let x114 = x9 * x67 + 0.000492 * x68 + (x65 * x95 - x57 * x97) + x108;
+        let x115 = 0.00001 * x66 + 0.000492 * x67 + x6 * x68 + (x57 * x96 - x58 * x95)
+            - x7 * x64 - (s6 * x106 + c6 * x107 - 0.0922 * x109);
+        let x116 = c5 * x111 - s5 * x112;
+        let x117 = s5 * x111 + c5 * x112;
+        let x118 = x45 * x89 - x13 * x56 + x116;
+        let x119 = x53 * x88 + x44 * x89 + (x7 * x66 + x58 * x93 + x110);
+        let x120 = x13 * x54 + x45 * x88 + x117;
+        let x121 = x45 * x92 - x53 * x91 - 0.00001 * x56 + x13 * x51
+            + (c5 * x113 - s5 * x114 - 0.1157 * x117);
+        let x122 = x15 * x55 + 0.000492 * x56 + (x53 * x90 - x44 * x92) - x115;
+        let x123 = 0.000492 * x55 - 0.00001 * x54 + x12 * x56 + (x44 * x91 - x45 * x90)
+            - x13 * x52 + (s5 * x113 + c5 * x114 + 0.1157 * x116);
+        let x124 = c4 * x118 + s4 * x119;
+        let x125 = s4 * x118 - c4 * x119;
+        let x126 = 0.00008 * x42 + x18 * x43 + (x33 * x87 - x40 * x86)
+            + (c4 * x121 - s4 * x122 - 0.163941 * x125);
+        let x127 = 0.00008 * x41 + x22 * x42 + (x40 * x85 - x32 * x87) - x20 * x38
+            + (s4 * x121 + c4 * x122 + (0.163941 * x124 + 0.5723 * x120));
+        let x128 = x18 * x41 + x19 * x43 + (x32 * x86 - x33 * x85) + x20 * x39
+            + (x123 - 0.5723 * x125);
+        [
+            qdd[0] * (0.41866428 + x16)
+                + (s2
+                    * (0.00005 * x31 + qdd[1] * x24 + (x28 * x82 - qd[1] * x81)
+                        + (c3 * x126 - s3 * x127))
+                    + c2
+                        * (0.00005 * x30 + x26 * x31 + 0.00002 * qdd[1]
+                            + (qd[1] * x80 - x27 * x82)
+                            + (s3 * x126 + c3 * x127
+                                + 0.612 * (x32 * x83 - x20 * x42 + x120)))),
+            x24 * x30 + 0.00002 * x31 + qdd[1] * x25 + (x27 * x81 - x28 * x80)
+                + (-2.9464 - 0.612 * x21) * x29
+                + (x128
+                    - 0.612
+                        * (s3 * (x124 - (x33 * x84 + x40 * x83))
+                            + c3 * (x20 * x43 + x32 * x84 + x125))),
+            x128,
+            x123,
+            x115,
+            x108,
+        ]
+    }
+    /// `gravity` with a rigid payload at the tip (ten parameters in the tip frame, as `torques_with_payload`).
+    ///
+    /// Cost: 47 mul, 31 add, 0 neg, 0 div, 0 sqrt, 5 sin_cos (kanegen op count, after simplification and sharing).
+    #[must_use]
+    #[inline]
+    #[allow(
+        clippy::approx_constant,
+        clippy::excessive_precision,
+        clippy::unreadable_literal,
+        clippy::too_many_lines,
+        clippy::many_single_char_names,
+        clippy::neg_multiply,
+        clippy::suboptimal_flops,
+        unused_variables
+    )]
+    #[allow(dead_code)]
+    pub fn gravity_with_payload(q: &[f32; 6], payload: &[f32; 10]) -> [f32; 6] {
+        let (s2, c2) = sin_cos(q[1]);
+        let (s3, c3) = sin_cos(q[2]);
+        let (s4, c4) = sin_cos(q[3]);
+        let (s5, c5) = sin_cos(q[4]);
+        let (s6, c6) = sin_cos(q[5]);
+        let x0 = 0.036 + (-0.00949 + payload[3] + 0.0922 * (0.365 + payload[0]));
+        let x1 = 9.81 * s2;
+        let x2 = 9.81 * c2;
+        let x3 = c3 * x1 + s3 * x2;
+        let x4 = c3 * x2 - s3 * x1;
+        let x5 = c4 * x3 + s4 * x4;
+        let x6 = c4 * x4 - s4 * x3;
+        let x7 = c5 * x5;
+        let x8 = s5 * x5;
+        let x9 = payload[2] * x8;
+        let x10 = payload[1] * x8;
+        let x11 = payload[1] * (c6 * x6 - s6 * x7) - payload[2] * (c6 * x7 + s6 * x6);
+        let x12 = x0 * x6 + (c6 * x9 + s6 * x10);
+        let x13 = s6 * x9 - c6 * x10 - x0 * x7;
+        let x14 = c5 * x12 + s5 * x11;
+        let x15 = c5 * x11 - s5 * x12 - (-0.022 - 0.1157 * (2.365 + payload[0])) * x5;
+        let x16 = s4 * x13 - c4 * x14;
+        let x17 = s4 * x14 + c4 * x13;
+        let x18 = (-1.418921 - 0.5723 * (4.365 + payload[0])) * x4 + x15;
+        [
+            s2 * (c3 * x16 + s3 * x17) + c2 * (s3 * x16 - c3 * x17),
+            (-2.9464 - 0.612 * (8.635 + payload[0])) * x2 + x18,
+            x18,
+            x15,
+            x13,
+            x11,
+        ]
+    }
+    /// `mass_matrix` with a rigid payload at the tip (ten parameters in the tip frame, as `torques_with_payload`).
+    ///
+    /// Cost: 159 mul, 159 add, 1 neg, 0 div, 0 sqrt, 5 sin_cos (kanegen op count, after simplification and sharing).
+    #[must_use]
+    #[inline]
+    #[allow(
+        clippy::approx_constant,
+        clippy::excessive_precision,
+        clippy::unreadable_literal,
+        clippy::too_many_lines,
+        clippy::many_single_char_names,
+        clippy::neg_multiply,
+        clippy::suboptimal_flops,
+        unused_variables
+    )]
+    #[allow(dead_code)]
+    pub fn mass_matrix_with_payload(q: &[f32; 6], payload: &[f32; 10]) -> [[f32; 6]; 6] {
+        let (s2, c2) = sin_cos(q[1]);
+        let (s3, c3) = sin_cos(q[2]);
+        let (s4, c4) = sin_cos(q[3]);
+        let (s5, c5) = sin_cos(q[4]);
+        let (s6, c6) = sin_cos(q[5]);
+        let x0 = 0.00064674 + payload[4];
+        let x1 = 0.00034 + payload[9];
+        let x2 = -0.00949 + payload[3];
+        let x3 = 0.365 + payload[0];
+        let x4 = 0.00065674 + payload[7] - x0;
+        let x5 = x0 + (0.00850084 * x3 + 0.1844 * x2);
+        let x6 = 0.036 + (x2 + 0.0922 * x3);
+        let x7 = 2.365 + payload[0];
+        let x8 = 0.003706 + x5 + (-0.0032396 + 0.01338649 * x7);
+        let x9 = 0.003706 + x8;
+        let x10 = 4.365 + payload[0];
+        let x11 = x9 + (0.004590348 + 0.02687665 * x10);
+        let x12 = 0.02988448 + x11;
+        let x13 = 0.374544 * (8.635 + payload[0]);
+        let x14 = payload[1] * c6 - payload[2] * s6;
+        let x15 = payload[1] * s6 + payload[2] * c6;
+        let x16 = s6 * s6;
+        let x17 = s6 * c6;
+        let x18 = payload[5] * (2.0 * x17) - x4 * x16;
+        let x19 = payload[6] * c6 - payload[8] * s6 - 0.0922 * x14;
+        let x20 = payload[6] * s6 + payload[8] * c6 - 0.0922 * x15;
+        let x21 = -x20;
+        let x22 = 0.00001 - (payload[5] * (1.0 - 2.0 * x16) - x4 * x17);
+        let x23 = x1 + (-0.001028 - x5);
+        let x24 = 0.000492 - x20;
+        let x25 = 0.002868 + x5 + (x4 + x18);
+        let x26 = c5 * x14 - x6 * s5;
+        let x27 = s5 * x14 + x6 * c5;
+        let x28 = x18 + x23;
+        let x29 = s5 * s5;
+        let x30 = s5 * c5;
+        let x31 = x19 * (2.0 * x30) - x28 * x29;
+        let x32 = -0.2314 * x15 - (x18 + x31);
+        let x33 = c5 * x22 - s5 * x24 - 0.1157 * x26;
+        let x34 = s5 * x22 + c5 * x24 - 0.1157 * x27;
+        let x35 = -0.00001 + (x19 * (1.0 - 2.0 * x29) - x28 * x30);
+        let x36 = -0.001028 - x8 + x25;
+        let x37 = 0.000492 - x34;
+        let x38 = 0.002868 + x8 + (x23 + x31 - 0.2314 * x15);
+        let x39 = -0.022 - 0.1157 * x7 + x15;
+        let x40 = c4 * x26 - s4 * x39;
+        let x41 = s4 * x26 + c4 * x39;
+        let x42 = x32 - x36;
+        let x43 = s4 * s4;
+        let x44 = s4 * c4;
+        let x45 = x42 * x43 - x33 * (2.0 * x44);
+        let x46 = c4 * x35 - s4 * x37;
+        let x47 = 0.327882 * x27;
+        let x48 = 0.163941 * x40;
+        let x49 = 1.1446 * x40;
+        let x50 = x32 - x45 + x47;
+        let x51 = s4 * x35 + c4 * x37 - 0.163941 * x41;
+        let x52 = 0.00008 + (x42 * x44 - x33 * (1.0 - 2.0 * x43) + 0.5723 * x41);
+        let x53 = 0.11365883 + 0.09382343 * x10 + (x46 - (x48 - 0.5723 * x27));
+        let x54 = 0.8005319 + (x9 + (0.004590348 + 0.35440394 * x10)) - x12
+            + (x36 + x45 + (x47 - x49));
+        let x55 = 0.77796745 + 0.32752728 * x10 + (x38 - x49);
+        let x56 = -1.418921 - 0.5723 * x10 + x40;
+        let x57 = s3 * x41;
+        let x58 = c3 * x56 - x57;
+        let x59 = x50 - x54;
+        let x60 = s3 * s3;
+        let x61 = s3 * c3;
+        let x62 = x59 * x60 + x52 * (2.0 * x61);
+        let x63 = s3 * x51;
+        let x64 = c3 * x53 - x63;
+        let x65 = c3 * x51;
+        let x66 = s3 * x53 + x65;
+        let x67 = 1.224 * x58;
+        let x68 = 1.7712876 + (x12 + x13) - (0.3750673 + x11) + (x54 + x62 - x67);
+        let x69 = s2
+            * (0.4499212 + 0.612 * (0.30436 + 0.163941 * x10) + (x64 + 0.612 * x27))
+            + c2 * (0.00002 + x66);
+        let x70 = x55 - 0.612 * x58;
+        let x71 = s2 * x64 + c2 * x66;
+        let x72 = x46 - x48;
+        let x73 = x38 - 0.5723 * x40;
+        let x74 = x73 - 0.612 * (c3 * x40 - x57);
+        let x75 = s2 * (c3 * x72 - x63) + c2 * (x65 + s3 * x72);
+        let x76 = c4 * x27;
+        let x77 = s4 * x27;
+        let x78 = c4 * x33 + s4 * x25 + 0.163941 * x77;
+        let x79 = s4 * x33 - c4 * x25 + (0.5723 * x26 - 0.163941 * x76);
+        let x80 = x34 + 0.5723 * x77;
+        let x81 = x80 + 0.612 * (s3 * x76 + c3 * x77);
+        let x82 = s2 * (c3 * x78 - s3 * x79) + c2 * (s3 * x78 + c3 * x79 + 0.612 * x26);
+        let x83 = c5 * x15;
+        let x84 = s5 * x15;
+        let x85 = c5 * x19 - x1 * s5 + 0.1157 * x84;
+        let x86 = s5 * x19 + x1 * c5 - 0.1157 * x83;
+        let x87 = c4 * x83 + s4 * x14;
+        let x88 = c4 * x14 - s4 * x83;
+        let x89 = c4 * x85 - s4 * x20 - 0.163941 * x88;
+        let x90 = s4 * x85 + c4 * x20 + (-0.163941 * x87 - 0.5723 * x84);
+        let x91 = x86 - 0.5723 * x88;
+        let x92 = x91 - 0.612 * (c3 * x88 - s3 * x87);
+        let x93 = s2 * (c3 * x89 - s3 * x90) + c2 * (s3 * x89 + c3 * x90 - 0.612 * x84);
+        [
+            [
+                0.41866428 + x11
+                    + (x68
+                        + ((x50 - x62 - x68) * (s2 * s2)
+                            + (0.00005
+                                + (x59 * x61 + x52 * (1.0 - 2.0 * x60)
+                                    + 0.612 * (s3 * x56 + c3 * x41))) * (2.0 * (s2 * c2)))),
+                x69,
+                x71,
+                x75,
+                x82,
+                x93,
+            ],
+            [x69, 1.4529948 + x13 + (x55 - x67), x70, x74, x81, x92],
+            [x71, x70, x55, x73, x80, x91],
+            [x75, x74, x73, x38, x34, x86],
+            [x82, x81, x80, x34, x25, x21],
+            [x93, x92, x91, x86, x21, x1],
+        ]
+    }
+    /// `bias` with a rigid payload at the tip (ten parameters in the tip frame, as `torques_with_payload`).
+    ///
+    /// Cost: 287 mul, 232 add, 0 neg, 0 div, 0 sqrt, 5 sin_cos (kanegen op count, after simplification and sharing).
+    #[must_use]
+    #[inline]
+    #[allow(
+        clippy::approx_constant,
+        clippy::excessive_precision,
+        clippy::unreadable_literal,
+        clippy::too_many_lines,
+        clippy::many_single_char_names,
+        clippy::neg_multiply,
+        clippy::suboptimal_flops,
+        unused_variables
+    )]
+    #[allow(dead_code)]
+    pub fn bias_with_payload(
+        q: &[f32; 6],
+        qd: &[f32; 6],
+        payload: &[f32; 10],
+    ) -> [f32; 6] {
+        let (s2, c2) = sin_cos(q[1]);
+        let (s3, c3) = sin_cos(q[2]);
+        let (s4, c4) = sin_cos(q[3]);
+        let (s5, c5) = sin_cos(q[4]);
+        let (s6, c6) = sin_cos(q[5]);
+        let x0 = 0.00064674 + payload[4];
+        let x1 = 0.00034 + payload[9];
+        let x2 = -0.00949 + payload[3];
+        let x3 = 0.365 + payload[0];
+        let x4 = 0.00065674 + payload[7] - x0;
+        let x5 = x0 + (0.00850084 * x3 + 0.1844 * x2);
+        let x6 = 0.002868 + x5;
+        let x7 = 0.036 + (x2 + 0.0922 * x3);
+        let x8 = 2.365 + payload[0];
+        let x9 = -0.001028 - x5;
+        let x10 = 0.003706 + x5 + (-0.0032396 + 0.01338649 * x8);
+        let x11 = 0.003706 + x10;
+        let x12 = -0.022 - 0.1157 * x8;
+        let x13 = 4.365 + payload[0];
+        let x14 = -0.001028 - x10;
+        let x15 = x11 + (0.004590348 + 0.02687665 * x13);
+        let x16 = 0.02988448 + x15;
+        let x17 = 0.11365883 + 0.09382343 * x13;
+        let x18 = -1.418921 - 0.5723 * x13;
+        let x19 = 8.635 + payload[0];
+        let x20 = 0.8005319 + (x11 + (0.004590348 + 0.35440394 * x13)) - x16;
+        let x21 = 0.374544 * x19;
+        let x22 = 0.4499212 + 0.612 * (0.30436 + 0.163941 * x13);
+        let x23 = 1.7712876 + (x16 + x21) - (0.3750673 + x15);
+        let x24 = qd[0] * s2;
+        let x25 = qd[0] * c2;
+        let x26 = 9.81 * c2;
+        let x27 = qd[1] * x25;
+        let x28 = qd[1] * x24;
+        let x29 = c3 * x24 + s3 * x25;
+        let x30 = c3 * x25 - s3 * x24;
+        let x31 = -0.612 * qd[1];
+        let x32 = -0.612 * x25;
+        let x33 = 9.81 * s2 - (x25 * x32 + qd[1] * x31);
+        let x34 = x26 + x24 * x32;
+        let x35 = x24 * x31 - 0.612 * x28;
+        let x36 = c3 * x34 - s3 * x33;
+        let x37 = qd[1] + qd[2];
+        let x38 = c3 * x27 - s3 * x28 + qd[2] * x30;
+        let x39 = s3 * x27 + c3 * x28 + qd[2] * x29;
+        let x40 = c4 * x29 + s4 * x30;
+        let x41 = c4 * x30 - s4 * x29;
+        let x42 = 0.163941 * x30;
+        let x43 = -0.5723 * x37 - 0.163941 * x29;
+        let x44 = -0.5723 * x30;
+        let x45 = c3 * x33 + s3 * x34 - 0.163941 * x39 - (x30 * x44 + x37 * x43);
+        let x46 = x36 - 0.163941 * x38 + (x37 * x42 + x29 * x44);
+        let x47 = x35 - 0.5723 * x39 + (x29 * x43 - x30 * x42);
+        let x48 = c4 * x45 + s4 * x46;
+        let x49 = qd[3] + x37;
+        let x50 = c4 * x38 - s4 * x39 + qd[3] * x41;
+        let x51 = s4 * x38 + c4 * x39 + qd[3] * x40;
+        let x52 = c5 * x40 + s5 * x49;
+        let x53 = c5 * x49 - s5 * x40;
+        let x54 = -0.1157 * x49;
+        let x55 = -0.1157 * x40;
+        let x56 = x48 + x41 * x55;
+        let x57 = c4 * x46 - s4 * x45 - (x49 * x54 + x40 * x55);
+        let x58 = x47 - 0.1157 * x50 + x41 * x54;
+        let x59 = c5 * x56 + s5 * x58;
+        let x60 = qd[4] - x41;
+        let x61 = c5 * x50 + qd[4] * x53;
+        let x62 = s5 * x50 + qd[4] * x52;
+        let x63 = c6 * x52 - s6 * x60;
+        let x64 = s6 * x52 + c6 * x60;
+        let x65 = 0.0922 * x60;
+        let x66 = 0.0922 * x52;
+        let x67 = x59 - 0.0922 * x51 + x53 * x66;
+        let x68 = c5 * x58 - s5 * x56 - (x60 * x65 + x52 * x66);
+        let x69 = 0.0922 * x61 - x57 + x53 * x65;
+        let x70 = qd[5] + x53;
+        let x71 = c6 * x61 - s6 * x51 - qd[5] * x64;
+        let x72 = s6 * x61 + c6 * x51 + qd[5] * x63;
+        let x73 = 0.00005 * x25 + qd[1] * x22;
+        let x74 = 0.00005 * x24 + x23 * x25 + 0.00002 * qd[1];
+        let x75 = x22 * x24 + 0.00002 * x25 + qd[1] * (1.4529948 + x21);
+        let x76 = x18 * x37;
+        let x77 = x18 * x30;
+        let x78 = 0.00008 * x30 + x17 * x37;
+        let x79 = 0.00008 * x29 + x20 * x30;
+        let x80 = x17 * x29 + (0.77796745 + 0.32752728 * x13) * x37;
+        let x81 = x12 * x49;
+        let x82 = x12 * x40;
+        let x83 = 0.000492 * x51;
+        let x84 = -0.00001 * x49;
+        let x85 = x14 * x41 + 0.000492 * x49;
+        let x86 = 0.000492 * x41 - 0.00001 * x40 + (0.002868 + x10) * x49;
+        let x87 = x7 * x60;
+        let x88 = x7 * x52;
+        let x89 = 0.00001 * x60;
+        let x90 = x9 * x53 + 0.000492 * x60;
+        let x91 = 0.00001 * x52 + 0.000492 * x53 + x6 * x60;
+        let x92 = payload[2] * x70;
+        let x93 = payload[1] * x70;
+        let x94 = payload[2] * x63 + payload[1] * x64;
+        let x95 = payload[2] * x62 - (x64 * x94 + x70 * x93);
+        let x96 = payload[1] * x62 + (x70 * x92 + x63 * x94);
+        let x97 = payload[6] * x70 - payload[5] * x64;
+        let x98 = payload[5] * x63 - x4 * x64 + payload[8] * x70;
+        let x99 = payload[6] * x63 - payload[8] * x64 + x1 * x70;
+        let x100 = payload[2] * x68
+            - (payload[5] * x72 + payload[6] * x62 + (x64 * x99 + x70 * x98));
+        let x101 = payload[5] * x71 - x4 * x72 - payload[8] * x62
+            + (x70 * x97 - x63 * x99) - payload[1] * x68;
+        let x102 = payload[6] * x71 - payload[8] * x72 - x1 * x62
+            + (x63 * x98 + x64 * x97)
+            - (payload[1] * (s6 * x67 + c6 * x69) + payload[2] * (c6 * x67 - s6 * x69));
+        let x103 = c6 * x95 + s6 * x96;
+        let x104 = c6 * x96 - s6 * x95;
+        let x105 = x53 * x88 - x7 * x51 + x103;
+        let x106 = payload[2] * x71 + payload[1] * x72 + (x63 * x93 - x64 * x92)
+            - (x60 * x87 + x52 * x88);
+        let x107 = 0.00001 * x51 + (x53 * x91 - x60 * x90) - x7 * x57
+            + (c6 * x100 - s6 * x101 + 0.0922 * x104);
+        let x108 = x83 - x9 * x62 + (x60 * x89 - x52 * x91) + x102;
+        let x109 = 0.00001 * x61 - 0.000492 * x62 + x6 * x51 + (x52 * x90 - x53 * x89)
+            - x7 * x59 - (s6 * x100 + c6 * x101 + 0.0922 * x103);
+        let x110 = c5 * x105 - s5 * x106;
+        let x111 = s5 * x105 + c5 * x106;
+        let x112 = x41 * x82 + x110;
+        let x113 = x49 * x81 + x40 * x82 + (x7 * x61 + x53 * x87 + x104);
+        let x114 = x12 * x50 + x41 * x81 + x111;
+        let x115 = x41 * x86 - x49 * x85 + x12 * x47
+            + (c5 * x107 - s5 * x108 - 0.1157 * x111);
+        let x116 = x49 * x84 - x40 * x86 - x14 * x51 - x109;
+        let x117 = -0.00001 * x50 - x83 + (x40 * x85 - x41 * x84) - x12 * x48
+            + (s5 * x107 + c5 * x108 + 0.1157 * x110);
+        let x118 = c4 * x112 + s4 * x113;
+        let x119 = s4 * x112 - c4 * x113;
+        let x120 = x30 * x80 - x37 * x79 - 0.00008 * x39
+            + (c4 * x115 - s4 * x116 - 0.163941 * x119);
+        let x121 = 0.00008 * x38 - x20 * x39 + (x37 * x78 - x29 * x80) - x18 * x35
+            + (s4 * x115 + c4 * x116 + (0.163941 * x118 + 0.5723 * x114));
+        let x122 = x17 * x38 + (x29 * x79 - x30 * x78) + x18 * x36
+            + (x117 - 0.5723 * x119);
+        [
+            s2 * (x25 * x75 - qd[1] * x74 - 0.00005 * x28 + (c3 * x120 - s3 * x121))
+                + c2
+                    * (0.00005 * x27 - x23 * x28 + (qd[1] * x73 - x24 * x75)
+                        + (s3 * x120 + c3 * x121
+                            + 0.612 * (x18 * x39 + x29 * x76 + x114))),
+            x22 * x27 - 0.00002 * x28 + (x24 * x74 - x25 * x73)
+                + (-2.9464 - 0.612 * x19) * x26
+                + (x122
+                    - 0.612
+                        * (s3 * (x118 - (x30 * x77 + x37 * x76))
+                            + c3 * (x29 * x77 + x119))),
+            x122,
+            x117,
+            x109,
+            x102,
+        ]
+    }
+    /// `forward_dynamics` with a rigid payload at the tip (ten parameters in the tip frame, as `torques_with_payload`): `q̈ = M_p(q)⁻¹ (τ − b_p(q, q̇))`.
+    ///
+    /// Cost: 554 mul, 423 add, 0 neg, 6 div, 0 sqrt, 5 sin_cos (kanegen op count, after simplification and sharing).
+    #[must_use]
+    #[inline]
+    #[allow(
+        clippy::approx_constant,
+        clippy::excessive_precision,
+        clippy::unreadable_literal,
+        clippy::too_many_lines,
+        clippy::many_single_char_names,
+        clippy::neg_multiply,
+        clippy::suboptimal_flops,
+        unused_variables
+    )]
+    #[allow(dead_code)]
+    pub fn forward_dynamics_with_payload(
+        q: &[f32; 6],
+        qd: &[f32; 6],
+        tau: &[f32; 6],
+        payload: &[f32; 10],
+    ) -> [f32; 6] {
+        let (s2, c2) = sin_cos(q[1]);
+        let (s3, c3) = sin_cos(q[2]);
+        let (s4, c4) = sin_cos(q[3]);
+        let (s5, c5) = sin_cos(q[4]);
+        let (s6, c6) = sin_cos(q[5]);
+        let x0 = 0.00064674 + payload[4];
+        let x1 = 0.00034 + payload[9];
+        let x2 = -0.00949 + payload[3];
+        let x3 = 0.365 + payload[0];
+        let x4 = 0.00065674 + payload[7] - x0;
+        let x5 = x0 + (0.00850084 * x3 + 0.1844 * x2);
+        let x6 = 0.002868 + x5;
+        let x7 = 0.036 + (x2 + 0.0922 * x3);
+        let x8 = 2.365 + payload[0];
+        let x9 = -0.001028 - x5;
+        let x10 = 0.003706 + x5 + (-0.0032396 + 0.01338649 * x8);
+        let x11 = 0.003706 + x10;
+        let x12 = 0.002868 + x10;
+        let x13 = -0.022 - 0.1157 * x8;
+        let x14 = 4.365 + payload[0];
+        let x15 = -0.001028 - x10;
+        let x16 = x11 + (0.004590348 + 0.02687665 * x14);
+        let x17 = 0.02988448 + x16;
+        let x18 = 0.11365883 + 0.09382343 * x14;
+        let x19 = 0.77796745 + 0.32752728 * x14;
+        let x20 = -1.418921 - 0.5723 * x14;
+        let x21 = 8.635 + payload[0];
+        let x22 = 0.8005319 + (x11 + (0.004590348 + 0.35440394 * x14)) - x17;
+        let x23 = 0.374544 * x21;
+        let x24 = 0.4499212 + 0.612 * (0.30436 + 0.163941 * x14);
+        let x25 = 1.4529948 + x23;
+        let x26 = 1.7712876 + (x17 + x23) - (0.3750673 + x16);
+        let x27 = payload[1] * c6 - payload[2] * s6;
+        let x28 = payload[1] * s6 + payload[2] * c6;
+        let x29 = s6 * s6;
+        let x30 = s6 * c6;
+        let x31 = payload[5] * (2.0 * x30) - x4 * x29;
+        let x32 = payload[6] * c6 - payload[8] * s6 - 0.0922 * x27;
+        let x33 = payload[6] * s6 + payload[8] * c6 - 0.0922 * x28;
+        let x34 = 0.00001 - (payload[5] * (1.0 - 2.0 * x29) - x4 * x30);
+        let x35 = x1 + x9;
+        let x36 = 0.000492 - x33;
+        let x37 = x6 + (x4 + x31);
+        let x38 = c5 * x27 - x7 * s5;
+        let x39 = s5 * x27 + x7 * c5;
+        let x40 = x31 + x35;
+        let x41 = s5 * s5;
+        let x42 = s5 * c5;
+        let x43 = x32 * (2.0 * x42) - x40 * x41;
+        let x44 = -0.2314 * x28 - (x31 + x43);
+        let x45 = c5 * x34 - s5 * x36 - 0.1157 * x38;
+        let x46 = s5 * x34 + c5 * x36 - 0.1157 * x39;
+        let x47 = -0.00001 + (x32 * (1.0 - 2.0 * x41) - x40 * x42);
+        let x48 = x15 + x37;
+        let x49 = 0.000492 - x46;
+        let x50 = x12 + (x35 + x43 - 0.2314 * x28);
+        let x51 = x13 + x28;
+        let x52 = c4 * x38 - s4 * x51;
+        let x53 = s4 * x38 + c4 * x51;
+        let x54 = x44 - x48;
+        let x55 = s4 * s4;
+        let x56 = s4 * c4;
+        let x57 = x54 * x55 - x45 * (2.0 * x56);
+        let x58 = c4 * x47 - s4 * x49;
+        let x59 = 0.327882 * x39;
+        let x60 = 0.163941 * x52;
+        let x61 = 1.1446 * x52;
+        let x62 = x44 - x57 + x59;
+        let x63 = s4 * x47 + c4 * x49 - 0.163941 * x53;
+        let x64 = 0.00008 + (x54 * x56 - x45 * (1.0 - 2.0 * x55) + 0.5723 * x53);
+        let x65 = x18 + (x58 - (x60 - 0.5723 * x39));
+        let x66 = x22 + (x48 + x57 + (x59 - x61));
+        let x67 = x19 + (x50 - x61);
+        let x68 = x20 + x52;
+        let x69 = s3 * x53;
+        let x70 = c3 * x68 - x69;
+        let x71 = x62 - x66;
+        let x72 = s3 * s3;
+        let x73 = s3 * c3;
+        let x74 = x71 * x72 + x64 * (2.0 * x73);
+        let x75 = s3 * x63;
+        let x76 = c3 * x65 - x75;
+        let x77 = c3 * x63;
+        let x78 = s3 * x65 + x77;
+        let x79 = 1.224 * x70;
+        let x80 = x26 + (x66 + x74 - x79);
+        let x81 = 0.41866428 + x16
+            + (x80
+                + ((x62 - x74 - x80) * (s2 * s2)
+                    + (0.00005
+                        + (x71 * x73 + x64 * (1.0 - 2.0 * x72)
+                            + 0.612 * (s3 * x68 + c3 * x53))) * (2.0 * (s2 * c2))));
+        let x82 = x58 - x60;
+        let x83 = x50 - 0.5723 * x52;
+        let x84 = c4 * x39;
+        let x85 = s4 * x39;
+        let x86 = c4 * x45 + s4 * x37 + 0.163941 * x85;
+        let x87 = s4 * x45 - c4 * x37 + (0.5723 * x38 - 0.163941 * x84);
+        let x88 = x46 + 0.5723 * x85;
+        let x89 = c5 * x28;
+        let x90 = s5 * x28;
+        let x91 = c5 * x32 - x1 * s5 + 0.1157 * x90;
+        let x92 = s5 * x32 + x1 * c5 - 0.1157 * x89;
+        let x93 = c4 * x89 + s4 * x27;
+        let x94 = c4 * x27 - s4 * x89;
+        let x95 = c4 * x91 - s4 * x33 - 0.163941 * x94;
+        let x96 = s4 * x91 + c4 * x33 + (-0.163941 * x93 - 0.5723 * x90);
+        let x97 = x92 - 0.5723 * x94;
+        let x98 = qd[0] * s2;
+        let x99 = qd[0] * c2;
+        let x100 = 9.81 * c2;
+        let x101 = qd[1] * x99;
+        let x102 = qd[1] * x98;
+        let x103 = c3 * x98 + s3 * x99;
+        let x104 = c3 * x99 - s3 * x98;
+        let x105 = -0.612 * qd[1];
+        let x106 = -0.612 * x99;
+        let x107 = 9.81 * s2 - (x99 * x106 + qd[1] * x105);
+        let x108 = x100 + x98 * x106;
+        let x109 = x98 * x105 - 0.612 * x102;
+        let x110 = c3 * x108 - s3 * x107;
+        let x111 = qd[1] + qd[2];
+        let x112 = c3 * x101 - s3 * x102 + qd[2] * x104;
+        let x113 = s3 * x101 + c3 * x102 + qd[2] * x103;
+        let x114 = c4 * x103 + s4 * x104;
+        let x115 = c4 * x104 - s4 * x103;
+        let x116 = 0.163941 * x104;
+        let x117 = -0.5723 * x111 - 0.163941 * x103;
+        let x118 = -0.5723 * x104;
+        let x119 = c3 * x107 + s3 * x108 - 0.163941 * x113 - (x104 * x118 + x111 * x117);
+        let x120 = x110 - 0.163941 * x112 + (x111 * x116 + x103 * x118);
+        let x121 = x109 - 0.5723 * x113 + (x103 * x117 - x104 * x116);
+        let x122 = c4 * x119 + s4 * x120;
+        let x123 = qd[3] + x111;
+        let x124 = c4 * x112 - s4 * x113 + qd[3] * x115;
+        let x125 = s4 * x112 + c4 * x113 + qd[3] * x114;
+        let x126 = c5 * x114 + s5 * x123;
+        let x127 = c5 * x123 - s5 * x114;
+        let x128 = -0.1157 * x123;
+        let x129 = -0.1157 * x114;
+        let x130 = x122 + x115 * x129;
+        let x131 = c4 * x120 - s4 * x119 - (x123 * x128 + x114 * x129);
+        let x132 = x121 - 0.1157 * x124 + x115 * x128;
+        let x133 = c5 * x130 + s5 * x132;
+        let x134 = qd[4] - x115;
+        let x135 = c5 * x124 + qd[4] * x127;
+        let x136 = s5 * x124 + qd[4] * x126;
+        let x137 = c6 * x126 - s6 * x134;
+        let x138 = s6 * x126 + c6 * x134;
+        let x139 = 0.0922 * x134;
+        let x140 = 0.0922 * x126;
+        let x141 = x133 - 0.0922 * x125 + x127 * x140;
+        let x142 = c5 * x132 - s5 * x130 - (x134 * x139 + x126 * x140);
+        let x143 = 0.0922 * x135 - x131 + x127 * x139;
+        let x144 = qd[5] + x127;
+        let x145 = c6 * x135 - s6 * x125 - qd[5] * x138;
+        let x146 = s6 * x135 + c6 * x125 + qd[5] * x137;
+        let x147 = 0.00005 * x99 + qd[1] * x24;
+        let x148 = 0.00005 * x98 + x26 * x99 + 0.00002 * qd[1];
+        let x149 = x24 * x98 + 0.00002 * x99 + qd[1] * x25;
+        let x150 = x20 * x111;
+        let x151 = x20 * x104;
+        let x152 = 0.00008 * x104 + x18 * x111;
+        let x153 = 0.00008 * x103 + x22 * x104;
+        let x154 = x18 * x103 + x19 * x111;
+        let x155 = x13 * x123;
+        let x156 = x13 * x114;
+        let x157 = 0.000492 * x125;
+        let x158 = -0.00001 * x123;
+        let x159 = x15 * x115 + 0.000492 * x123;
+        let x160 = 0.000492 * x115 - 0.00001 * x114 + x12 * x123;
+        let x161 = x7 * x134;
+        let x162 = x7 * x126;
+        let x163 = 0.00001 * x134;
+        let x164 = x9 * x127 + 0.000492 * x134;
+        let x165 = 0.00001 * x126 + 0.000492 * x127 + x6 * x134;
+        let x166 = payload[2] * x144;
+        let x167 = payload[1] * x144;
+        let x168 = payload[2] * x137 + payload[1] * x138;
+        let x169 = payload[2] * x136 - (x138 * x168 + x144 * x167);
+        let x170 = payload[1] * x136 + (x144 * x166 + x137 * x168);
+        let x171 = payload[6] * x144 - payload[5] * x138;
+        let x172 = payload[5] * x137 - x4 * x138 + payload[8] * x144;
+        let x173 = payload[6] * x137 - payload[8] * x138 + x1 * x144;
+        let x174 = payload[2] * x142
+            - (payload[5] * x146 + payload[6] * x136 + (x138 * x173 + x144 * x172));
+        let x175 = payload[5] * x145 - x4 * x146 - payload[8] * x136
+            + (x144 * x171 - x137 * x173) - payload[1] * x142;
+        let x176 = payload[6] * x145 - payload[8] * x146 - x1 * x136
+            + (x137 * x172 + x138 * x171)
+            - (payload[1] * (s6 * x141 + c6 * x143)
+                + payload[2] * (c6 * x141 - s6 * x143));
+        let x177 = c6 * x169 + s6 * x170;
+        let x178 = c6 * x170 - s6 * x169;
+        let x179 = x127 * x162 - x7 * x125 + x177;
+        let x180 = payload[2] * x145 + payload[1] * x146 + (x137 * x167 - x138 * x166)
+            - (x134 * x161 + x126 * x162);
+        let x181 = 0.00001 * x125 + (x127 * x165 - x134 * x164) - x7 * x131
+            + (c6 * x174 - s6 * x175 + 0.0922 * x178);
+        let x182 = x157 - x9 * x136 + (x134 * x163 - x126 * x165) + x176;
+        let x183 = 0.00001 * x135 - 0.000492 * x136 + x6 * x125
+            + (x126 * x164 - x127 * x163) - x7 * x133
+            - (s6 * x174 + c6 * x175 + 0.0922 * x177);
+        let x184 = c5 * x179 - s5 * x180;
+        let x185 = s5 * x179 + c5 * x180;
+        let x186 = x115 * x156 + x184;
+        let x187 = x123 * x155 + x114 * x156 + (x7 * x135 + x127 * x161 + x178);
+        let x188 = x13 * x124 + x115 * x155 + x185;
+        let x189 = x115 * x160 - x123 * x159 + x13 * x121
+            + (c5 * x181 - s5 * x182 - 0.1157 * x185);
+        let x190 = x123 * x158 - x114 * x160 - x15 * x125 - x183;
+        let x191 = -0.00001 * x124 - x157 + (x114 * x159 - x115 * x158) - x13 * x122
+            + (s5 * x181 + c5 * x182 + 0.1157 * x184);
+        let x192 = c4 * x186 + s4 * x187;
+        let x193 = s4 * x186 - c4 * x187;
+        let x194 = x104 * x154 - x111 * x153 - 0.00008 * x113
+            + (c4 * x189 - s4 * x190 - 0.163941 * x193);
+        let x195 = 0.00008 * x112 - x22 * x113 + (x111 * x152 - x103 * x154) - x20 * x109
+            + (s4 * x189 + c4 * x190 + (0.163941 * x192 + 0.5723 * x188));
+        let x196 = x18 * x112 + (x103 * x153 - x104 * x152) + x20 * x110
+            + (x191 - 0.5723 * x193);
+        let x197 = tau[0]
+            - (s2
+                * (x99 * x149 - qd[1] * x148 - 0.00005 * x102 + (c3 * x194 - s3 * x195))
+                + c2
+                    * (0.00005 * x101 - x26 * x102 + (qd[1] * x147 - x98 * x149)
+                        + (s3 * x194 + c3 * x195
+                            + 0.612 * (x20 * x113 + x103 * x150 + x188))));
+        let x198 = 1.0 / x81;
+        let x199 = (s2 * (x24 + (x76 + 0.612 * x39)) + c2 * (0.00002 + x78)) * x198;
+        let x200 = (s2 * x76 + c2 * x78) * x198;
+        let x201 = (s2 * (c3 * x82 - x75) + c2 * (x77 + s3 * x82)) * x198;
+        let x202 = (s2 * (c3 * x86 - s3 * x87)
+            + c2 * (s3 * x86 + c3 * x87 + 0.612 * x38)) * x198;
+        let x203 = (s2 * (c3 * x95 - s3 * x96)
+            + c2 * (s3 * x95 + c3 * x96 - 0.612 * x90)) * x198;
+        let x204 = x25 + (x67 - x79) - x81 * (x199 * x199);
+        let x205 = 1.0 / x204;
+        let x206 = x205 * (x67 - 0.612 * x70 - x81 * (x199 * x200));
+        let x207 = x205 * (x83 - 0.612 * (c3 * x52 - x69) - x81 * (x199 * x201));
+        let x208 = x205 * (x88 + 0.612 * (s3 * x84 + c3 * x85) - x81 * (x199 * x202));
+        let x209 = x205 * (x97 - 0.612 * (c3 * x94 - s3 * x93) - x81 * (x199 * x203));
+        let x210 = x67 - x81 * (x200 * x200) - x204 * (x206 * x206);
+        let x211 = 1.0 / x210;
+        let x212 = x211 * (x83 - x81 * (x200 * x201) - x204 * (x206 * x207));
+        let x213 = x211 * (x88 - x81 * (x200 * x202) - x204 * (x206 * x208));
+        let x214 = x211 * (x97 - x81 * (x200 * x203) - x204 * (x206 * x209));
+        let x215 = x50 - x81 * (x201 * x201) - x204 * (x207 * x207)
+            - x210 * (x212 * x212);
+        let x216 = 1.0 / x215;
+        let x217 = x216
+            * (x46 - x81 * (x201 * x202) - x204 * (x207 * x208) - x210 * (x212 * x213));
+        let x218 = x216
+            * (x92 - x81 * (x201 * x203) - x204 * (x207 * x209) - x210 * (x212 * x214));
+        let x219 = x37 - x81 * (x202 * x202) - x204 * (x208 * x208)
+            - x210 * (x213 * x213) - x215 * (x217 * x217);
+        let x220 = 1.0 / x219;
+        let x221 = x220
+            * (x33 + x81 * (x202 * x203) + x204 * (x208 * x209) + x210 * (x213 * x214)
+                + x215 * (x217 * x218));
+        let x222 = tau[1]
+            - (x24 * x101 - 0.00002 * x102 + (x98 * x148 - x99 * x147)
+                + (-2.9464 - 0.612 * x21) * x100
+                + (x196
+                    - 0.612
+                        * (s3 * (x192 - (x104 * x151 + x111 * x150))
+                            + c3 * (x103 * x151 + x193)))) - x197 * x199;
+        let x223 = tau[2] - x196 - x197 * x200 - x206 * x222;
+        let x224 = tau[3] - x191 - x197 * x201 - x207 * x222 - x212 * x223;
+        let x225 = tau[4] - x183 - x197 * x202 - x208 * x222 - x213 * x223 - x217 * x224;
+        let x226 = 1.0
+            / (x1 - x81 * (x203 * x203) - x204 * (x209 * x209) - x210 * (x214 * x214)
+                - x215 * (x218 * x218) - x219 * (x221 * x221))
+            * (tau[5] - x176 - x197 * x203 - x209 * x222 - x214 * x223 - x218 * x224
+                + x221 * x225);
+        let x227 = x220 * x225 + x221 * x226;
+        let x228 = x216 * x224 - x217 * x227 - x218 * x226;
+        let x229 = x211 * x223 - x212 * x228 - x213 * x227 - x214 * x226;
+        let x230 = x205 * x222 - x206 * x229 - x207 * x228 - x208 * x227 - x209 * x226;
+        [
+            x197 * x198 - x199 * x230 - x200 * x229 - x201 * x228 - x202 * x227
+                - x203 * x226,
+            x230,
+            x229,
+            x228,
+            x227,
+            x226,
+        ]
+    }
 }
 /// The same functions over nalgebra types (`SVector`, `SMatrix`,
 /// `IsometryMatrix3`), converting once and changing no value:
@@ -8398,6 +12624,104 @@ pub mod na {
             bias: SVector::from(r.bias),
             gravity: SVector::from(r.gravity),
         }
+    }
+    /// [`super::regressor`] over nalgebra types: The joint-torque regressor `Y(q, q̇, q̈)`: `τ = Y π` for the standard inertial parameters `π` (`PARAMETERS` gives `torques` without friction and armature; any other `π` by linearity), ten per body `[m, m·cx, m·cy, m·cz, Ixx, Ixy, Ixz, Iyy, Iyz, Izz]` (kg, kg·m, kg·m²) about the origin of the link's frame, in its axes. Rows: joints; columns: `10 · body + k`.
+    #[must_use]
+    #[inline]
+    pub fn regressor(
+        q: &SVector<f64, 6>,
+        qd: &SVector<f64, 6>,
+        qdd: &SVector<f64, 6>,
+    ) -> SMatrix<f64, 6, 60> {
+        let r = super::regressor(&(*q).into(), &(*qd).into(), &(*qdd).into());
+        SMatrix::from_fn(|i, j| r[i][j])
+    }
+    /// [`super::base_regressor`] over nalgebra types: The base regressor `Y_b(q, q̇, q̈)`, the `NUM_BASE_PARAMETERS` independent columns of `regressor`: `τ = Y_b · base_parameters_of(π)` for every `π` (`BASE_PARAMETERS` for the model's own).
+    #[must_use]
+    #[inline]
+    pub fn base_regressor(
+        q: &SVector<f64, 6>,
+        qd: &SVector<f64, 6>,
+        qdd: &SVector<f64, 6>,
+    ) -> SMatrix<f64, 6, 36> {
+        let r = super::base_regressor(&(*q).into(), &(*qd).into(), &(*qdd).into());
+        SMatrix::from_fn(|i, j| r[i][j])
+    }
+    /// [`super::base_parameters_of`] over nalgebra types: The base parameters `π_B = K π` of standard parameters `pi` (ten per body, as `regressor` takes them): each the combination `BASE_PARAMETER_NAMES` names. Equal base parameters give equal torques.
+    #[must_use]
+    #[inline]
+    pub fn base_parameters_of(pi: &SVector<f64, 60>) -> SVector<f64, 36> {
+        let r = super::base_parameters_of(&(*pi).into());
+        SVector::from(r)
+    }
+    /// [`super::torques_with_payload`] over nalgebra types: `torques` with a rigid payload at the tip: `payload` is its ten parameters `[m, m·cx, m·cy, m·cz, Ixx, Ixy, Ixz, Iyy, Iyz, Izz]` (kg, kg·m, kg·m²) in the tip frame, about its origin. A zero payload gives `torques`.
+    #[must_use]
+    #[inline]
+    pub fn torques_with_payload(
+        q: &SVector<f64, 6>,
+        qd: &SVector<f64, 6>,
+        qdd: &SVector<f64, 6>,
+        payload: &SVector<f64, 10>,
+    ) -> SVector<f64, 6> {
+        let r = super::torques_with_payload(
+            &(*q).into(),
+            &(*qd).into(),
+            &(*qdd).into(),
+            &(*payload).into(),
+        );
+        SVector::from(r)
+    }
+    /// [`super::gravity_with_payload`] over nalgebra types: `gravity` with a rigid payload at the tip (ten parameters in the tip frame, as `torques_with_payload`).
+    #[must_use]
+    #[inline]
+    pub fn gravity_with_payload(
+        q: &SVector<f64, 6>,
+        payload: &SVector<f64, 10>,
+    ) -> SVector<f64, 6> {
+        let r = super::gravity_with_payload(&(*q).into(), &(*payload).into());
+        SVector::from(r)
+    }
+    /// [`super::mass_matrix_with_payload`] over nalgebra types: `mass_matrix` with a rigid payload at the tip (ten parameters in the tip frame, as `torques_with_payload`).
+    #[must_use]
+    #[inline]
+    pub fn mass_matrix_with_payload(
+        q: &SVector<f64, 6>,
+        payload: &SVector<f64, 10>,
+    ) -> SMatrix<f64, 6, 6> {
+        let r = super::mass_matrix_with_payload(&(*q).into(), &(*payload).into());
+        SMatrix::from_fn(|i, j| r[i][j])
+    }
+    /// [`super::bias_with_payload`] over nalgebra types: `bias` with a rigid payload at the tip (ten parameters in the tip frame, as `torques_with_payload`).
+    #[must_use]
+    #[inline]
+    pub fn bias_with_payload(
+        q: &SVector<f64, 6>,
+        qd: &SVector<f64, 6>,
+        payload: &SVector<f64, 10>,
+    ) -> SVector<f64, 6> {
+        let r = super::bias_with_payload(
+            &(*q).into(),
+            &(*qd).into(),
+            &(*payload).into(),
+        );
+        SVector::from(r)
+    }
+    /// [`super::forward_dynamics_with_payload`] over nalgebra types: `forward_dynamics` with a rigid payload at the tip (ten parameters in the tip frame, as `torques_with_payload`): `q̈ = M_p(q)⁻¹ (τ − b_p(q, q̇))`.
+    #[must_use]
+    #[inline]
+    pub fn forward_dynamics_with_payload(
+        q: &SVector<f64, 6>,
+        qd: &SVector<f64, 6>,
+        tau: &SVector<f64, 6>,
+        payload: &SVector<f64, 10>,
+    ) -> SVector<f64, 6> {
+        let r = super::forward_dynamics_with_payload(
+            &(*q).into(),
+            &(*qd).into(),
+            &(*tau).into(),
+            &(*payload).into(),
+        );
+        SVector::from(r)
     }
     /// [`forward_kinematics`] as an `Isometry3` (rotation as a unit quaternion). The
     /// conversion rounds: the rotation matrix it gives back differs from the exact
@@ -8622,6 +12946,118 @@ pub mod na {
                 bias: SVector::from(r.bias),
                 gravity: SVector::from(r.gravity),
             }
+        }
+        /// [`super::super::f32::regressor`] over nalgebra types: The joint-torque regressor `Y(q, q̇, q̈)`: `τ = Y π` for the standard inertial parameters `π` (`PARAMETERS` gives `torques` without friction and armature; any other `π` by linearity), ten per body `[m, m·cx, m·cy, m·cz, Ixx, Ixy, Ixz, Iyy, Iyz, Izz]` (kg, kg·m, kg·m²) about the origin of the link's frame, in its axes. Rows: joints; columns: `10 · body + k`.
+        #[must_use]
+        #[inline]
+        pub fn regressor(
+            q: &SVector<f32, 6>,
+            qd: &SVector<f32, 6>,
+            qdd: &SVector<f32, 6>,
+        ) -> SMatrix<f32, 6, 60> {
+            let r = super::super::f32::regressor(
+                &(*q).into(),
+                &(*qd).into(),
+                &(*qdd).into(),
+            );
+            SMatrix::from_fn(|i, j| r[i][j])
+        }
+        /// [`super::super::f32::base_regressor`] over nalgebra types: The base regressor `Y_b(q, q̇, q̈)`, the `NUM_BASE_PARAMETERS` independent columns of `regressor`: `τ = Y_b · base_parameters_of(π)` for every `π` (`BASE_PARAMETERS` for the model's own).
+        #[must_use]
+        #[inline]
+        pub fn base_regressor(
+            q: &SVector<f32, 6>,
+            qd: &SVector<f32, 6>,
+            qdd: &SVector<f32, 6>,
+        ) -> SMatrix<f32, 6, 36> {
+            let r = super::super::f32::base_regressor(
+                &(*q).into(),
+                &(*qd).into(),
+                &(*qdd).into(),
+            );
+            SMatrix::from_fn(|i, j| r[i][j])
+        }
+        /// [`super::super::f32::base_parameters_of`] over nalgebra types: The base parameters `π_B = K π` of standard parameters `pi` (ten per body, as `regressor` takes them): each the combination `BASE_PARAMETER_NAMES` names. Equal base parameters give equal torques.
+        #[must_use]
+        #[inline]
+        pub fn base_parameters_of(pi: &SVector<f32, 60>) -> SVector<f32, 36> {
+            let r = super::super::f32::base_parameters_of(&(*pi).into());
+            SVector::from(r)
+        }
+        /// [`super::super::f32::torques_with_payload`] over nalgebra types: `torques` with a rigid payload at the tip: `payload` is its ten parameters `[m, m·cx, m·cy, m·cz, Ixx, Ixy, Ixz, Iyy, Iyz, Izz]` (kg, kg·m, kg·m²) in the tip frame, about its origin. A zero payload gives `torques`.
+        #[must_use]
+        #[inline]
+        pub fn torques_with_payload(
+            q: &SVector<f32, 6>,
+            qd: &SVector<f32, 6>,
+            qdd: &SVector<f32, 6>,
+            payload: &SVector<f32, 10>,
+        ) -> SVector<f32, 6> {
+            let r = super::super::f32::torques_with_payload(
+                &(*q).into(),
+                &(*qd).into(),
+                &(*qdd).into(),
+                &(*payload).into(),
+            );
+            SVector::from(r)
+        }
+        /// [`super::super::f32::gravity_with_payload`] over nalgebra types: `gravity` with a rigid payload at the tip (ten parameters in the tip frame, as `torques_with_payload`).
+        #[must_use]
+        #[inline]
+        pub fn gravity_with_payload(
+            q: &SVector<f32, 6>,
+            payload: &SVector<f32, 10>,
+        ) -> SVector<f32, 6> {
+            let r = super::super::f32::gravity_with_payload(
+                &(*q).into(),
+                &(*payload).into(),
+            );
+            SVector::from(r)
+        }
+        /// [`super::super::f32::mass_matrix_with_payload`] over nalgebra types: `mass_matrix` with a rigid payload at the tip (ten parameters in the tip frame, as `torques_with_payload`).
+        #[must_use]
+        #[inline]
+        pub fn mass_matrix_with_payload(
+            q: &SVector<f32, 6>,
+            payload: &SVector<f32, 10>,
+        ) -> SMatrix<f32, 6, 6> {
+            let r = super::super::f32::mass_matrix_with_payload(
+                &(*q).into(),
+                &(*payload).into(),
+            );
+            SMatrix::from_fn(|i, j| r[i][j])
+        }
+        /// [`super::super::f32::bias_with_payload`] over nalgebra types: `bias` with a rigid payload at the tip (ten parameters in the tip frame, as `torques_with_payload`).
+        #[must_use]
+        #[inline]
+        pub fn bias_with_payload(
+            q: &SVector<f32, 6>,
+            qd: &SVector<f32, 6>,
+            payload: &SVector<f32, 10>,
+        ) -> SVector<f32, 6> {
+            let r = super::super::f32::bias_with_payload(
+                &(*q).into(),
+                &(*qd).into(),
+                &(*payload).into(),
+            );
+            SVector::from(r)
+        }
+        /// [`super::super::f32::forward_dynamics_with_payload`] over nalgebra types: `forward_dynamics` with a rigid payload at the tip (ten parameters in the tip frame, as `torques_with_payload`): `q̈ = M_p(q)⁻¹ (τ − b_p(q, q̇))`.
+        #[must_use]
+        #[inline]
+        pub fn forward_dynamics_with_payload(
+            q: &SVector<f32, 6>,
+            qd: &SVector<f32, 6>,
+            tau: &SVector<f32, 6>,
+            payload: &SVector<f32, 10>,
+        ) -> SVector<f32, 6> {
+            let r = super::super::f32::forward_dynamics_with_payload(
+                &(*q).into(),
+                &(*qd).into(),
+                &(*tau).into(),
+                &(*payload).into(),
+            );
+            SVector::from(r)
         }
         /// [`forward_kinematics`] as an `Isometry3` (rotation as a unit quaternion). The
         /// conversion rounds: the rotation matrix it gives back differs from the exact

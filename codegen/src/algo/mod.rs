@@ -18,9 +18,13 @@
 //! generated functions take fixed-size arrays, so they cannot.)
 
 mod derivatives;
+mod payload;
+mod regressor;
 mod regroup;
 pub use derivatives::*;
-pub use regroup::{grouped_inertias, unmoved_part};
+pub use payload::*;
+pub use regressor::regressor;
+pub use regroup::{grouped, grouped_inertias, unmoved_part};
 
 use crate::inertia::SpatialInertia;
 pub use crate::math::Pose;
@@ -232,13 +236,17 @@ fn minus_gravity<S: Scalar>(mb: &MultiBody) -> Vec3<S> {
 ///
 /// Returns `τ = M(q) q̈ + C(q, q̇) q̇ + g(q)` (N·m or N).
 pub fn rnea<S: Scalar>(mb: &MultiBody, q: &[S], qd: &[S], qdd: &[S]) -> Vec<S> {
+    let inertias: Vec<SpatialInertia<S>> = grouped_inertias(mb).iter().map(constant_inertia).collect();
+    newton_euler(mb, &inertias, q, qd, qdd)
+}
+
+/// [`rnea`] with the body inertias `inertias` (about each body origin, body
+/// axes; grouped or not, [`grouped`]) in place of the model's.
+pub fn newton_euler<S: Scalar>(mb: &MultiBody, inertias: &[SpatialInertia<S>], q: &[S], qd: &[S], qdd: &[S]) -> Vec<S> {
     let x = local_transforms(mb, q);
     let motion = forward_pass(mb, &x, qd, qdd, minus_gravity(mb));
-    let mut wrench: Vec<(Vec3<S>, Vec3<S>)> = grouped_inertias(mb)
-        .iter()
-        .zip(&motion)
-        .map(|(inertia, m)| constant_inertia(inertia).inertial_wrench(&m.w, &m.wd, &m.vd))
-        .collect();
+    let mut wrench: Vec<(Vec3<S>, Vec3<S>)> =
+        inertias.iter().zip(&motion).map(|(inertia, m)| inertia.inertial_wrench(&m.w, &m.wd, &m.vd)).collect();
     let mut tau = vec![S::zero(); mb.dof()];
     for i in (0..mb.dof()).rev() {
         let b = &mb.bodies[i];
@@ -298,9 +306,16 @@ pub fn bias<S: Scalar>(mb: &MultiBody, q: &[S], qd: &[S]) -> Vec<S> {
 ///   `M_ii = S_iᵀ F`; carried to each ancestor j by `F ← X* F`, it gives
 ///   `M_ji = M_ij = S_jᵀ F`.
 pub fn mass_matrix<S: Scalar>(mb: &MultiBody, q: &[S]) -> Vec<Vec<S>> {
+    let inertias: Vec<SpatialInertia<S>> = grouped_inertias(mb).iter().map(constant_inertia).collect();
+    crba(mb, inertias, q)
+}
+
+/// [`mass_matrix`] with the body inertias `inertias` (about each body
+/// origin, body axes; grouped or not) in place of the model's.
+pub fn crba<S: Scalar>(mb: &MultiBody, inertias: Vec<SpatialInertia<S>>, q: &[S]) -> Vec<Vec<S>> {
     let n = mb.dof();
     let x = local_transforms(mb, q);
-    let mut composite: Vec<SpatialInertia<S>> = grouped_inertias(mb).iter().map(constant_inertia).collect();
+    let mut composite = inertias;
     for i in (0..n).rev() {
         if let Some(p) = mb.bodies[i].parent {
             let b = &mb.bodies[i];
@@ -406,24 +421,27 @@ pub fn forward_dynamics<S: Scalar>(mb: &MultiBody, q: &[S], qd: &[S], tau: &[S])
     ldlt_solve(&m, &rhs)
 }
 
-/// Kinetic energy `½ Σ_i (m_i |v_ci|² + ω_iᵀ I_i ω_i)` (J).
+/// Kinetic energy `½ Σ_i (m_i |v_i|² + 2 v_i · (ω_i × h_i) + ω_iᵀ I_oi ω_i)`
+/// (J), from each body's inertia about its origin ([`crate::Body::inertia`]):
+/// `½ (ω, v)ᵀ I (ω, v)`.
 pub fn kinetic_energy<S: Scalar>(mb: &MultiBody, q: &[S], qd: &[S]) -> S {
     let x = local_transforms(mb, q);
     let zeros = vec![S::zero(); mb.dof()];
     let motion = forward_pass(mb, &x, qd, &zeros, Vec3::zero());
     let twice = mb.bodies.iter().zip(&motion).fold(S::zero(), |acc, (b, m)| {
-        let iw = Sym3::constant(b.link.inertia).mul_vec(&m.w);
-        acc + S::from_f64(b.link.mass) * m.vc.dot(&m.vc) + m.w.dot(&iw)
+        let (n, f) = constant_inertia(&b.inertia).apply(&m.w, &m.v);
+        acc + m.w.dot(&n) + m.v.dot(&f)
     });
     S::from_f64(0.5) * twice
 }
 
-/// Potential energy `−Σ_i m_i g · p_ci` (J), zero with every centre of
-/// mass at the base origin's height.
+/// Potential energy `−Σ_i g · (m_i p_i + R_i h_i)` (J), zero with every
+/// centre of mass at the base origin's height.
 pub fn potential_energy<S: Scalar>(mb: &MultiBody, q: &[S]) -> S {
     let g = Vec3::constant(mb.gravity);
     body_poses(mb, q).iter().zip(&mb.bodies).fold(S::zero(), |acc, (pose, b)| {
-        let pc = pose.rot.mul_vec(&Vec3::constant(b.link.com)).add(&pose.trans);
-        acc - S::from_f64(b.link.mass) * g.dot(&pc)
+        let i = constant_inertia::<S>(&b.inertia);
+        let moment = pose.rot.mul_vec(&i.first_moment).add(&pose.trans.scale(&i.mass));
+        acc - g.dot(&moment)
     })
 }

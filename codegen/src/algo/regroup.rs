@@ -27,42 +27,50 @@ use crate::inertia::SpatialInertia;
 use crate::joint::JointModel;
 use crate::math::{Pose, Sym3, Vec3};
 use crate::multibody::MultiBody;
+use crate::scalar::Scalar;
 
 /// The part `P` of `inertia` that `joint` neither moves nor changes, in the
-/// body frame (see the module documentation).
-pub fn unmoved_part(inertia: &SpatialInertia<f64>, joint: &JointModel) -> SpatialInertia<f64> {
+/// body frame (see the module documentation). It is linear in `inertia`.
+pub fn unmoved_part<S: Scalar>(inertia: &SpatialInertia<S>, joint: &JointModel) -> SpatialInertia<S> {
     match *joint {
         JointModel::Revolute { axis: a } => {
-            let along = Vec3(a).dot(&inertia.first_moment);
-            // The moment about the first axis of the turn's plane (x for z).
-            let alpha = joint.coordinate_axis().map_or(0.0, |(k, _)| inertia.inertia.0[[0, 3, 5][(k + 1) % 3]]);
-            let perp: [f64; 6] = {
-                let idx = [(0, 0), (0, 1), (0, 2), (1, 1), (1, 2), (2, 2)];
-                idx.map(|(i, j)| alpha * (if i == j { 1.0 } else { 0.0 } - a[i] * a[j]))
+            let along = Vec3::constant(a).dot(&inertia.first_moment);
+            let idx = [(0, 0), (0, 1), (0, 2), (1, 1), (1, 2), (2, 2)];
+            let perp: [S; 6] = match joint.coordinate_axis() {
+                // The moment about the first axis of the turn's plane (x for z).
+                Some((k, _)) => {
+                    let alpha = &inertia.inertia.0[[0, 3, 5][(k + 1) % 3]];
+                    idx.map(|(i, j)| S::from_f64(if i == j { 1.0 } else { 0.0 } - a[i] * a[j]) * alpha.clone())
+                }
+                None => std::array::from_fn(|_| S::zero()),
             };
-            SpatialInertia { mass: inertia.mass, first_moment: Vec3(a).scale(&along), inertia: Sym3(perp) }
+            SpatialInertia {
+                mass: inertia.mass.clone(),
+                first_moment: Vec3::constant(a).scale(&along),
+                inertia: Sym3(perp),
+            }
         }
         JointModel::Prismatic { .. } => {
-            SpatialInertia { mass: 0.0, first_moment: Vec3::zero(), inertia: inertia.inertia.clone() }
+            SpatialInertia { mass: S::zero(), first_moment: Vec3::zero(), inertia: inertia.inertia.clone() }
         }
     }
 }
 
 /// `a − b`, part by part.
-fn minus(a: &SpatialInertia<f64>, b: &SpatialInertia<f64>) -> SpatialInertia<f64> {
+fn minus<S: Scalar>(a: &SpatialInertia<S>, b: &SpatialInertia<S>) -> SpatialInertia<S> {
     SpatialInertia {
-        mass: a.mass - b.mass,
+        mass: a.mass.clone() - b.mass.clone(),
         first_moment: a.first_moment.sub(&b.first_moment),
-        inertia: Sym3(std::array::from_fn(|k| a.inertia.0[k] - b.inertia.0[k])),
+        inertia: Sym3(std::array::from_fn(|k| a.inertia.0[k].clone() - b.inertia.0[k].clone())),
     }
 }
 
-/// Every body's grouped inertia about its origin, in its body frame: what
+/// Every body's grouped inertia about its origin, in its body frame, from
+/// the bodies' own inertias `inertia` (one per body, body frames): what
 /// [`crate::algo::rnea`] and [`crate::algo::mass_matrix`] use in place of
-/// [`crate::Link::spatial_inertia`]. The torques and the mass matrix they
-/// give are those of the links' own inertias.
-pub fn grouped_inertias(mb: &MultiBody) -> Vec<SpatialInertia<f64>> {
-    let mut inertia: Vec<SpatialInertia<f64>> = mb.bodies.iter().map(|b| b.link.spatial_inertia()).collect();
+/// them. The torques and the mass matrix they give are those of `inertia`.
+/// Grouping is linear, so it runs over symbolic parameters too (a payload).
+pub fn grouped<S: Scalar>(mb: &MultiBody, mut inertia: Vec<SpatialInertia<S>>) -> Vec<SpatialInertia<S>> {
     for i in (0..mb.dof()).rev() {
         let b = &mb.bodies[i];
         let moved = unmoved_part(&inertia[i], &b.joint);
@@ -73,4 +81,9 @@ pub fn grouped_inertias(mb: &MultiBody) -> Vec<SpatialInertia<f64>> {
         }
     }
     inertia
+}
+
+/// [`grouped`] of the model's own inertias ([`crate::Body::inertia`]).
+pub fn grouped_inertias(mb: &MultiBody) -> Vec<SpatialInertia<f64>> {
+    grouped(mb, mb.bodies.iter().map(|b| b.inertia.clone()).collect())
 }

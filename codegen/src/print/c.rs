@@ -20,7 +20,7 @@
 //! same as the Rust output's ([`CMath::Poly`], a `static inline` helper in
 //! `NAME.c`: no `-lm`), or `<math.h>`'s ([`CMath::Libm`], link with `-lm`).
 
-use super::JointConstants;
+use super::ModelConstants;
 use crate::print::rust::Precision;
 use crate::schedule::{Name, Schedule, Step};
 use crate::sym::{Graph, Id, Node, OpCount};
@@ -238,11 +238,14 @@ fn output_names(f: Function, returns: &Returns) -> Vec<String> {
     let names: &[&str] = match f {
         Function::ForwardKinematics => &["t"],
         Function::Jacobian => &["jac"],
-        Function::Torques | Function::KaneTorques => &["tau"],
-        Function::Gravity => &["g"],
-        Function::MassMatrix => &["m"],
-        Function::Bias => &["b"],
-        Function::ForwardDynamics => &["qdd"],
+        Function::Torques | Function::KaneTorques | Function::TorquesWithPayload => &["tau"],
+        Function::Gravity | Function::GravityWithPayload => &["g"],
+        Function::MassMatrix | Function::MassMatrixWithPayload => &["m"],
+        Function::Bias | Function::BiasWithPayload => &["b"],
+        Function::ForwardDynamics | Function::ForwardDynamicsWithPayload => &["qdd"],
+        Function::Regressor => &["y"],
+        Function::BaseRegressor => &["yb"],
+        Function::BaseParametersOf => &["base"],
         Function::TorquesDerivatives => &["tau", "dtau_dq", "dtau_dqd"],
         Function::ForwardDynamicsDerivatives => &["qdd", "dqdd_dq", "dqdd_dqd", "minv"],
         Function::MassMatrixInverse => &["minv"],
@@ -278,8 +281,9 @@ fn struct_type(prefix: &str, name: &str, p: Precision) -> String {
 /// The prototype of one function, without the `;`.
 fn prototype(s: &Schedule, prefix: &str, p: Precision) -> String {
     let f = s.traced.function;
-    let (t, n) = (ty(p), s.traced.dof);
-    let mut params: Vec<String> = f.args().iter().map(|a| format!("const {t} {a}[{n}]")).collect();
+    let t = ty(p);
+    let mut params: Vec<String> =
+        f.args().iter().zip(&s.traced.arg_lens).map(|(a, n)| format!("const {t} {a}[{n}]")).collect();
     let outs = output_names(f, &s.traced.shape);
     match &s.traced.shape {
         Returns::Struct { name, .. } => params.push(format!("{} *{}", struct_type(prefix, name, p), outs[0])),
@@ -392,7 +396,8 @@ fn banner(robot: &str, op_counts: &[(Function, OpCount)]) -> String {
 
 /// The header and source of a module: constants, then per precision the
 /// struct types, prototypes and definitions.
-pub fn files(robot: &str, joints: &[JointConstants], schedules: &[Schedule], layout: CLayout) -> CFiles {
+pub fn files(robot: &str, model: &ModelConstants, schedules: &[Schedule], layout: CLayout) -> CFiles {
+    let joints = &model.joints;
     let prefix = layout.prefix;
     let upper = prefix.to_ascii_uppercase();
     let n = joints.len();
@@ -425,6 +430,23 @@ pub fn files(robot: &str, joints: &[JointConstants], schedules: &[Schedule], lay
         pos.join(", "),
         vel.join(", "),
         tor.join(", ")
+    );
+    let list = |v: &[f64]| v.iter().map(|x| lit(*x)).collect::<Vec<_>>().join(", ");
+    let nb = model.base_parameters.len();
+    let base_names: Vec<String> = model.base_names.iter().map(|b| string_literal(b)).collect();
+    let _ = writeln!(
+        decls,
+        "\n/* The standard inertial parameters, ten per body in joint order: [m, m cx, m cy, m cz, Ixx, Ixy, Ixz, \
+         Iyy, Iyz, Izz] (kg, kg m, kg m^2) about the origin of the link's frame, in its axes. */\n\
+         static const double {prefix}_parameters[10 * {upper}_DOF] = {{{}}};\n\
+         /* The number of base parameters: the rank of the regressor. */\n#define {upper}_NUM_BASE_PARAMETERS {nb}\n\
+         /* The model's base parameters. */\n\
+         static const double {prefix}_base_parameters[{upper}_NUM_BASE_PARAMETERS] = {{{}}};\n\
+         /* The combination of standard parameters each base parameter stands for. */\n\
+         static const char *const {prefix}_base_parameter_names[{upper}_NUM_BASE_PARAMETERS] = {{{}}};",
+        list(&model.parameters),
+        list(&model.base_parameters),
+        base_names.join(", ")
     );
 
     let mut bodies = String::new();

@@ -27,3 +27,17 @@ pub struct JointConstants<'a> {
     /// Torque limit, max |τ| (N·m; N), infinite where none is given.
     pub torque: f64,
 }
+
+/// What a module's constants describe: the joints, and the inertial
+/// parameters ([`crate::parameters`]).
+#[derive(Clone, Debug, PartialEq)]
+pub struct ModelConstants<'a> {
+    /// Every moving joint, in order.
+    pub joints: Vec<JointConstants<'a>>,
+    /// The standard parameters, ten per body (`PARAMETERS`).
+    pub parameters: Vec<f64>,
+    /// The base parameters of the model (`BASE_PARAMETERS`).
+    pub base_parameters: Vec<f64>,
+    /// What each base parameter stands for (`BASE_PARAMETER_NAMES`).
+    pub base_names: Vec<String>,
+}

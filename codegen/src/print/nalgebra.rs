@@ -63,10 +63,10 @@ fn convert(name: &str, shape: Shape, x: TokenStream) -> TokenStream {
 fn wrapper(schedule: &Schedule, ty: &TokenStream, path: &TokenStream) -> TokenStream {
     let traced = schedule.traced;
     let f = traced.function;
-    let n = Literal::usize_unsuffixed(traced.dof);
     let name = format_ident!("{}", f.name());
     let args: Vec<_> = f.args().iter().map(|a| format_ident!("{}", a)).collect();
     let call = quote!(#path::#name(#(&(*#args).into()),*));
+    let lens = traced.arg_lens.iter().map(|l| Literal::usize_unsuffixed(*l));
     let (ret_ty, body) = match &traced.shape {
         Returns::One(shape) => (na_type(f.name(), *shape, ty), convert(f.name(), *shape, quote!(r))),
         Returns::Tuple(shapes) => {
@@ -92,7 +92,7 @@ fn wrapper(schedule: &Schedule, ty: &TokenStream, path: &TokenStream) -> TokenSt
         #[must_use]
         #[inline]
         #tuple_allow
-        pub fn #name(#(#args: &SVector<#ty, #n>),*) -> #ret_ty {
+        pub fn #name(#(#args: &SVector<#ty, #lens>),*) -> #ret_ty {
             let r = #call;
             #body
         }

@@ -8,7 +8,7 @@
 //! their floating-point evaluation order: `a − (b − c)` and `a + (b + c)`
 //! keep theirs, since IEEE 754 sums are not associative.
 
-use super::JointConstants;
+use super::ModelConstants;
 use crate::schedule::{Name, Needs, Schedule, Step};
 use crate::sym::{Graph, Id, Node, OpCount};
 use crate::trace::{Function, Returns, Shape};
@@ -201,7 +201,6 @@ pub fn function(schedule: &Schedule, prec: Precision) -> TokenStream {
     let stmts = schedule.steps.iter().map(|s| r.step(*s));
     let out: Vec<TokenStream> = traced.outputs.iter().map(|o| r.expr(*o).0).collect();
     let ty = prec.ty();
-    let n = Literal::usize_unsuffixed(traced.dof);
     let mut rest = out.as_slice();
     let parts: Vec<TokenStream> = traced
         .shape
@@ -225,7 +224,10 @@ pub fn function(schedule: &Schedule, prec: Precision) -> TokenStream {
             (quote!(#name), quote!(#name { #(#names: #parts),* }))
         }
     };
-    let params = r.args.iter().map(|a| quote!(#a: &[#ty; #n]));
+    let params = r.args.iter().zip(&traced.arg_lens).map(|(a, n)| {
+        let n = Literal::usize_unsuffixed(*n);
+        quote!(#a: &[#ty; #n])
+    });
     let name = format_ident!("{}", f.name());
     let doc = format!(" {}", f.doc());
     let cost = format!(" Cost: {} (kanegen op count, after simplification and sharing).", schedule.ops);
@@ -312,8 +314,9 @@ fn structs(schedules: &[Schedule], prec: Precision) -> TokenStream {
     out
 }
 
-/// `DOF`, `JOINT_NAMES` and the limits as `pub const`s (in `f64`).
-pub fn constants(joints: &[JointConstants]) -> TokenStream {
+/// `DOF`, `JOINT_NAMES`, the limits and the inertial parameters as `pub const`s (in `f64`).
+pub fn constants(model: &ModelConstants) -> TokenStream {
+    let joints = &model.joints;
     let n = Literal::usize_unsuffixed(joints.len());
     let names = joints.iter().map(|j| j.name);
     let lit = |v: f64| Precision::F64.literal_tokens(v);
@@ -323,6 +326,11 @@ pub fn constants(joints: &[JointConstants]) -> TokenStream {
     });
     let vel = joints.iter().map(|j| lit(j.velocity));
     let tor = joints.iter().map(|j| lit(j.torque));
+    let p = Literal::usize_unsuffixed(model.parameters.len());
+    let params = model.parameters.iter().map(|v| lit(*v));
+    let nb = Literal::usize_unsuffixed(model.base_parameters.len());
+    let base = model.base_parameters.iter().map(|v| lit(*v));
+    let base_names = &model.base_names;
     quote! {
         /// Number of moving joints: the length of every joint vector.
         #[allow(dead_code)]
@@ -339,6 +347,22 @@ pub fn constants(joints: &[JointConstants]) -> TokenStream {
         /// Torque limits, max |τ| (N·m; N); infinite where none is given.
         #[allow(clippy::approx_constant, dead_code)]
         pub const TORQUE_LIMITS: [f64; #n] = [#(#tor),*];
+        /// The standard inertial parameters, ten per body in joint order:
+        /// `[m, m·cx, m·cy, m·cz, Ixx, Ixy, Ixz, Iyy, Iyz, Izz]` (kg, kg·m, kg·m²),
+        /// the first moment and inertia about the origin of the link's frame
+        /// (the frame the description gives its mass properties in), in its axes.
+        #[allow(clippy::approx_constant, clippy::excessive_precision, clippy::unreadable_literal, dead_code)]
+        pub const PARAMETERS: [f64; #p] = [#(#params),*];
+        /// The number of base parameters: the rank of `regressor`.
+        #[allow(dead_code)]
+        pub const NUM_BASE_PARAMETERS: usize = #nb;
+        /// The model's base parameters, `base_parameters_of(&PARAMETERS)`.
+        #[allow(clippy::approx_constant, clippy::excessive_precision, clippy::unreadable_literal, dead_code)]
+        pub const BASE_PARAMETERS: [f64; #nb] = [#(#base),*];
+        /// The combination of standard parameters (`m2`, `mx3`, …, `Izz6`, 1-based
+        /// body index) each base parameter stands for.
+        #[allow(dead_code)]
+        pub const BASE_PARAMETER_NAMES: [&str; #nb] = [#(#base_names),*];
     }
 }
 
@@ -371,11 +395,11 @@ pub struct Layout<'a> {
 /// doc names `robot`.
 pub fn module(
     robot: &str,
-    joints: &[JointConstants],
+    model: &ModelConstants,
     schedules: &[Schedule],
     layout: Layout,
 ) -> Result<TokenStream, syn::Error> {
-    let mut tokens = constants(joints);
+    let mut tokens = constants(model);
     tokens.extend(module_items(schedules, Precision::F64, layout.math));
     if layout.x4 {
         tokens.extend(lanes::module(schedules, layout.math));

@@ -23,10 +23,18 @@ fn every_function_is_described_once() {
         "jacobian_dot",
         "jacobian_dot_qd",
         "all_terms",
+        "regressor",
+        "base_regressor",
+        "base_parameters_of",
+        "torques_with_payload",
+        "gravity_with_payload",
+        "mass_matrix_with_payload",
+        "bias_with_payload",
+        "forward_dynamics_with_payload",
     ];
     assert_eq!(names, defaults);
-    assert_eq!(Function::EVERY[..14], Function::ALL);
-    assert_eq!(Function::EVERY[14..], [Function::KaneTorques]);
+    assert_eq!(Function::EVERY[..22], Function::ALL);
+    assert_eq!(Function::EVERY[22..], [Function::KaneTorques]);
     assert_eq!(Function::from_name("inverse"), None);
 }
 
@@ -35,7 +43,7 @@ fn every_recursion_fills_its_shape() {
     let mb = crate::Config::new(crate::Robot::ur10()).multibody().unwrap();
     for f in Function::EVERY {
         let t = trace(&mb, f);
-        assert_eq!(t.outputs.len(), f.shape(6).len(), "{f}");
-        assert_eq!(t.shape, f.shape(6));
+        assert_eq!(t.outputs.len(), f.shape(&mb).len(), "{f}");
+        assert_eq!(t.shape, f.shape(&mb));
     }
 }

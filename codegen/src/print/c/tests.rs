@@ -1,4 +1,5 @@
 use super::*;
+use crate::print::JointConstants;
 use crate::schedule::schedule;
 use crate::sym::parse_sexpr;
 use crate::trace::Traced;
@@ -89,7 +90,7 @@ fn traced(src: &str, function: Function, shape: Returns) -> Traced {
     let mut names = vec!["q0".to_string(), "q1".to_string()];
     let out = parse_sexpr(&mut graph, &mut names, src).unwrap();
     let outputs = vec![out; shape.len()];
-    Traced { function, graph, outputs, shape, dof: 2 }
+    Traced { function, graph, outputs, shape, dof: 2, arg_lens: function.arg_lens(2) }
 }
 
 #[test]
@@ -98,10 +99,15 @@ fn layout_of_the_files() {
     // An output that depends on no argument: `(void)` silences -Wunused-parameter.
     let b = traced("(* 1.5 2)", Function::Bias, Returns::One(Shape::Vector(2)));
     let s = [schedule(&t), schedule(&b)];
-    let joints = [
-        JointConstants { name: "j1", position: [-1.0, 1.0], velocity: 2.0, torque: 3.0 },
-        JointConstants { name: "j2", position: [f64::NEG_INFINITY, f64::INFINITY], velocity: 2.0, torque: 3.0 },
-    ];
+    let joints = ModelConstants {
+        joints: vec![
+            JointConstants { name: "j1", position: [-1.0, 1.0], velocity: 2.0, torque: 3.0 },
+            JointConstants { name: "j2", position: [f64::NEG_INFINITY, f64::INFINITY], velocity: 2.0, torque: 3.0 },
+        ],
+        parameters: vec![1.0; 20],
+        base_parameters: vec![2.0, 0.5],
+        base_names: vec!["Izz1".into(), "m2 + 0.5*mx2".into()],
+    };
     let layout = CLayout { prefix: "arm", header_file: "arm.h", f32: true, math: CMath::Libm };
     let files = files("arm", &joints, &s, layout);
     let poly = super::files("arm", &joints, &s, CLayout { math: CMath::Poly, ..layout });
@@ -111,6 +117,9 @@ fn layout_of_the_files() {
         "#include <math.h>",
         "extern \"C\" {",
         "#define ARM_DOF 2",
+        "#define ARM_NUM_BASE_PARAMETERS 2",
+        "static const double arm_base_parameters[ARM_NUM_BASE_PARAMETERS] = {2.0, 0.5};",
+        "static const char *const arm_base_parameter_names[ARM_NUM_BASE_PARAMETERS] = {\"Izz1\", \"m2 + 0.5*mx2\"};",
         "static const char *const arm_joint_names[ARM_DOF] = {\"j1\", \"j2\"};",
         "static const double arm_position_limits[ARM_DOF][2] = {{-1.0, 1.0}, {-HUGE_VAL, HUGE_VAL}};",
         "void arm_gravity(const double q[2], double g[2]);",

@@ -1,4 +1,5 @@
 use super::*;
+use crate::print::JointConstants;
 use crate::sym::parse_sexpr;
 
 /// Symbols `a`, `b`, `c`, … are `q[0]`, `q[1]`, `q[2]`, … in order of
@@ -44,7 +45,16 @@ rules! {
 #[test]
 fn missing_limits_print_as_infinities() {
     let j = JointConstants { name: "j1", position: [f64::NEG_INFINITY, f64::INFINITY], velocity: 2.5, torque: 1e3 };
-    let text = format(constants(&[j])).unwrap();
+    let model = ModelConstants {
+        joints: vec![j],
+        parameters: vec![0.5; 10],
+        base_parameters: vec![0.25],
+        base_names: vec!["Izz1 + 0.5*m1".into()],
+    };
+    let text = format(constants(&model)).unwrap();
+    assert!(text.contains("pub const NUM_BASE_PARAMETERS: usize = 1;"), "{text}");
+    assert!(text.contains(r#"BASE_PARAMETER_NAMES: [&str; 1] = ["Izz1 + 0.5*m1"];"#), "{text}");
+    assert!(text.contains("BASE_PARAMETERS: [f64; 1] = [0.25];"), "{text}");
     assert!(text.contains("pub const DOF: usize = 1;"), "{text}");
     assert!(text.contains(r#"JOINT_NAMES: [&str; 1] = ["j1"];"#), "{text}");
     assert!(text.contains("[[<f64>::NEG_INFINITY, <f64>::INFINITY]]"), "{text}");
