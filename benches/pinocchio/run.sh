@@ -7,6 +7,8 @@
 # Environment: PYTHON (python3), PIN_VERSION (4.1.0), BUILD_DIR
 # (benches/pinocchio/build), REPEATS (21), ITERS (100000), CXX (g++),
 # NO_INSTALL=1 to skip pip, CPU=n to pin the runs to core n with taskset.
+# After the runs it checks the regressor's parameters in kanegen's convention
+# (check_params.py) and exits 1 if they do not match robots/ur10.toml.
 set -euo pipefail
 
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
@@ -83,6 +85,12 @@ for v in baseline native; do
   echo "== ur10_$v (${FLAGS[$v]}): $REPEATS repeats x $ITERS calls" >&2
   OMP_NUM_THREADS=1 "${pin[@]}" "$BUILD_DIR/ur10_$v" "$URDF" "$REPEATS" "$ITERS" | tee "$BUILD_DIR/$v.out" | grep -v '^BENCH' >&2
 done
+# 5. The regressor's parameters in kanegen's convention against robots/ur10.toml
+# (see check_params.py); a mismatch fails the script after the table.
+checks=0
+for v in baseline native; do
+  "$PYTHON" "$here/check_params.py" "$repo/robots/ur10.toml" "$BUILD_DIR/$v.out" >&2 || checks=1
+done
 
 echo
 echo "Pinocchio $pin_ver (pip pin==$PIN_VERSION), $("$CXX" --version | head -1)"
@@ -96,3 +104,4 @@ join -t $'\t' -j 1 -o 1.2,1.3,1.4,2.3,2.4 \
   awk -F'\t' 'BEGIN { printf "| %-78s | %19s | %19s |\n|%s|%s|%s|\n", "call", "-O3", "-O3 -march=native", \
                       "--------------------------------------------------------------------------------", "---------------------:", "---------------------:" }
               { printf "| %-78s | %8.1f (%8.1f) | %8.1f (%8.1f) |\n", $1, $2, $3, $4, $5 }'
+exit "$checks"
