@@ -16,7 +16,7 @@
 //! `cargo bench --bench generation`.
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
 use kanegen::codegen::description::{Description, JointSpec, Placement};
-use kanegen::codegen::model::{Convention, DhParams, JointKind, Limits, Link};
+use kanegen::codegen::model::{Convention, DhParams, Friction, JointKind, Limits, Link};
 use kanegen::codegen::rng::SplitMix64;
 use kanegen::codegen::{Config, Function, Robot};
 
@@ -46,6 +46,8 @@ fn chain(n: usize) -> Description {
                 inertia: [0.02, 0.001, 0.0, 0.03, 0.002, 0.025],
             },
             mimic: false,
+            friction: Friction::default(),
+            armature: 0.0,
         })
         .collect();
     Description { name: format!("chain{n}"), gravity: [0.0, 0.0, -9.81], base: "base".into(), joints }

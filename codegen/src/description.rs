@@ -5,7 +5,10 @@
 
 use crate::joint::JointModel;
 use crate::math::Iso;
-use crate::model::{check_joint, first_non_finite, gravity_numbers, DhParams, Fault, JointKind, Limits, Link, Robot};
+use crate::model::{
+    check_drive, check_joint, first_non_finite, gravity_numbers, DhParams, Fault, Friction, JointKind, Limits, Link,
+    Robot,
+};
 
 /// Where a joint sits on its parent link.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -50,6 +53,11 @@ pub struct JointSpec {
     pub link: Link,
     /// Whether the joint mimics another (allowed only when locked).
     pub mimic: bool,
+    /// The joint's friction (ignored for a fixed or locked joint).
+    pub friction: Friction,
+    /// The reflected rotor inertia `I_a` (kg·m²; kg for a prismatic joint),
+    /// added to `M_ii` (ignored for a fixed or locked joint).
+    pub armature: f64,
 }
 
 /// A robot as a file describes it: a base link and joints, each naming its
@@ -122,6 +130,8 @@ impl From<&Robot> for Description {
                 limits: j.limits,
                 link: j.link,
                 mimic: false,
+                friction: Friction::default(),
+                armature: 0.0,
             })
             .collect();
         Description { name: r.name.clone(), gravity: r.gravity, base: "(base)".into(), joints }
@@ -163,13 +173,21 @@ impl JointSpec {
             }
         }
         numbers.extend(self.link.numbers());
+        numbers.extend([
+            ("friction.viscous".into(), self.friction.viscous),
+            ("friction.coulomb".into(), self.friction.coulomb),
+            ("armature".into(), self.armature),
+        ]);
         numbers
     }
 
     /// Checks the joint by [`check_joint`] (numbers, the link's mass
-    /// properties, the limits; a link's fault names the link) and its axis.
+    /// properties, the limits; a link's fault names the link), its friction
+    /// and armature by [`check_drive`], and its axis.
     pub fn validate(&self) -> Result<(), DescriptionError> {
-        check_joint(self.numbers(), &self.link, &self.limits).map_err(|fault| {
+        let checks = check_joint(self.numbers(), &self.link, &self.limits)
+            .and_then(|()| check_drive(&self.friction, self.armature));
+        checks.map_err(|fault| {
             let element = match fault {
                 Fault::Link(_) => format!("link `{}`", self.child),
                 _ => self.element(),

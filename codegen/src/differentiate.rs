@@ -81,6 +81,10 @@ impl Scalar for Dual {
     fn cos(&self) -> Self {
         Dual { value: self.value.cos(), tangent: -self.value.sin() * self.tangent }
     }
+    /// `d sign(x)/dx = 0` (away from 0, and taken so at 0).
+    fn sign(&self) -> Self {
+        Dual { value: crate::scalar::sign(self.value), tangent: 0.0 }
+    }
 }
 
 impl Differentiable for f64 {

@@ -140,7 +140,7 @@ pub use description::{Description, DescriptionError, JointSpec, Options, Placeme
 pub use inertia::{Link, LinkError, SpatialInertia};
 pub use joint::{JointModel, MotionSubspace};
 pub use load::LoadError;
-pub use model::{Convention, DhParams, Fault, Joint, JointKind, LimitError, Limits, ModelError, Robot};
+pub use model::{Convention, DhParams, Fault, Friction, Joint, JointKind, LimitError, Limits, ModelError, Robot};
 pub use multibody::{Body, MultiBody};
 pub use print::c::CMath;
 pub use print::rust::{MathBackend, Precision};

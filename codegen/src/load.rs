@@ -3,10 +3,13 @@
 //! the line where it can be found, the element and the reason.
 
 use crate::description::{Description, DescriptionError, JointSpec, Placement};
-use crate::model::{Convention, DhParams, JointKind, Limits, Link};
+use crate::model::{Convention, DhParams, Friction, JointKind, Limits, Link};
 use serde::Deserialize;
 
+mod angle;
 mod xml_check;
+pub use angle::parse_angle;
+use angle::Angle;
 use std::path::{Path, PathBuf};
 pub use xml_check::xml_error;
 
@@ -161,6 +164,10 @@ pub fn parse_toml(source: &str, file: &Path) -> Result<Description, LoadError> {
             },
             link: Link { mass: link.mass, com: link.com, inertia: link.inertia },
             mimic: false,
+            friction: j
+                .friction
+                .map_or_else(Friction::default, |f| Friction { viscous: f.viscous, coulomb: f.coulomb }),
+            armature: j.armature.unwrap_or(0.0),
         });
     }
     Ok(Description { name: doc.name, gravity: doc.gravity.unwrap_or([0.0, 0.0, -9.81]), base, joints })
@@ -189,6 +196,18 @@ struct TomlJoint {
     offset: Option<Angle>,
     limits: Option<TomlLimits>,
     link: Option<TomlLink>,
+    friction: Option<TomlFriction>,
+    armature: Option<f64>,
+}
+
+/// `friction = { viscous, coulomb }`: N·m·s/rad and N·m (N·s/m and N).
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct TomlFriction {
+    #[serde(default)]
+    viscous: f64,
+    #[serde(default)]
+    coulomb: f64,
 }
 
 impl<'de> Deserialize<'de> for JointKind {
@@ -260,56 +279,6 @@ struct TomlLink {
     /// `[Ixx, Ixy, Ixz, Iyy, Iyz, Izz]` about the centre of mass.
     #[serde(default)]
     inertia: [f64; 6],
-}
-
-/// An angle: a number (rad) or a multiple of π written `"pi/2"`, `"-pi/4"`,
-/// `"2*pi"`, `"3*pi/2"`.
-#[derive(Clone, Debug, Deserialize, PartialEq)]
-#[serde(untagged)]
-enum Angle {
-    Number(f64),
-    Text(String),
-}
-
-impl Default for Angle {
-    fn default() -> Self {
-        Angle::Number(0.0)
-    }
-}
-
-impl Angle {
-    fn value(&self) -> Result<f64, String> {
-        match self {
-            Angle::Number(v) => Ok(*v),
-            Angle::Text(t) => parse_angle(t).ok_or_else(|| {
-                format!(
-                    "`{t}` is not an angle: write a number (rad) or a multiple of pi such as \"pi/2\" or \"-3*pi/4\""
-                )
-            }),
-        }
-    }
-}
-
-/// Parses an angle written as a number (rad) or a multiple of π: `"pi/2"`,
-/// `"-pi/4"`, `"2*pi"`, `"3*pi/2"`, `"0.25"`.
-pub fn parse_angle(text: &str) -> Option<f64> {
-    let t: String = text.chars().filter(|c| !c.is_whitespace()).collect();
-    let (sign, t) = match t.strip_prefix('-') {
-        Some(rest) => (-1.0, rest.to_string()),
-        None => (1.0, t),
-    };
-    if let Ok(v) = t.parse::<f64>() {
-        return Some(sign * v);
-    }
-    let (num, den) = match t.split_once('/') {
-        Some((n, d)) => (n.to_string(), d.parse::<f64>().ok()?),
-        None => (t, 1.0),
-    };
-    let factor = match num.as_str() {
-        "pi" => 1.0,
-        _ => num.strip_suffix("*pi")?.parse::<f64>().ok()?,
-    };
-    Some(sign * factor * std::f64::consts::PI / den)
 }
 
 fn line_of(source: &str, byte: usize) -> usize {
@@ -454,6 +423,11 @@ pub fn parse_urdf(source: &str, file: &Path) -> Result<Description, LoadError> {
             let at_com =
                 Link { mass: inertial.mass.value, com: [0.0; 3], inertia: [i.ixx, i.ixy, i.ixz, i.iyy, i.iyz, i.izz] };
             let origin = crate::math::Iso::from_xyz_rpy(inertial.origin.xyz.0, inertial.origin.rpy.0);
+            // `<dynamics damping friction>`: viscous and Coulomb friction (a fixed joint's is dropped).
+            let friction = j
+                .dynamics
+                .as_ref()
+                .map_or_else(Friction::default, |d| Friction { viscous: d.damping, coulomb: d.friction });
             JointSpec {
                 name: j.name.clone(),
                 parent: j.parent.link.clone(),
@@ -464,26 +438,10 @@ pub fn parse_urdf(source: &str, file: &Path) -> Result<Description, LoadError> {
                 limits,
                 link: at_com.transformed(&origin.rot, origin.trans),
                 mimic: j.mimic.is_some(),
+                friction,
+                armature: 0.0,
             }
         })
         .collect();
     Ok(Description { name: robot.name, gravity: [0.0, 0.0, -9.81], base, joints })
-}
-
-#[cfg(test)]
-mod tests {
-    use super::parse_angle;
-    use std::f64::consts::{FRAC_PI_2, FRAC_PI_4, PI};
-
-    #[test]
-    fn angles_as_multiples_of_pi() {
-        assert_eq!(parse_angle("pi/2"), Some(FRAC_PI_2));
-        assert_eq!(parse_angle("-pi/2"), Some(-FRAC_PI_2));
-        assert_eq!(parse_angle("pi"), Some(PI));
-        assert_eq!(parse_angle("-3*pi/4"), Some(-3.0 * PI / 4.0));
-        assert_eq!(parse_angle(" pi / 4 "), Some(FRAC_PI_4));
-        assert_eq!(parse_angle("0.25"), Some(0.25));
-        assert_eq!(parse_angle("tau"), None);
-        assert_eq!(parse_angle("pi/x"), None);
-    }
 }

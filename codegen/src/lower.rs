@@ -133,6 +133,8 @@ impl Description {
                         link: j.link.transformed(&g.post.rot, g.post.trans),
                         frame: g.post,
                         limits: j.limits,
+                        friction: j.friction,
+                        armature: j.armature,
                     });
                     attach
                         .push((j.child.clone(), Attach { body: Some(bodies.len() - 1), frame: g.post, locked: false }));

@@ -64,6 +64,24 @@ pub struct Limits {
     pub torque: Option<f64>,
 }
 
+/// A joint's friction, the torque `F_v q̇ + F_c sign(q̇)` it adds to the
+/// rigid-body dynamics (`sign(0) = 0`: no Coulomb term at rest). Both
+/// default to 0, and both must be ≥ 0.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Friction {
+    /// Viscous friction `F_v` (N·m·s/rad; N·s/m for prismatic joints).
+    pub viscous: f64,
+    /// Coulomb friction `F_c` (N·m; N for prismatic joints).
+    pub coulomb: f64,
+}
+
+impl Friction {
+    /// Whether both coefficients are zero (a rigid joint).
+    pub fn is_zero(&self) -> bool {
+        self.viscous == 0.0 && self.coulomb == 0.0
+    }
+}
+
 /// One joint of a serial D-H arm and the link it moves.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Joint {
@@ -137,6 +155,14 @@ pub enum Fault {
     /// A limit is negative or its bounds are reversed.
     #[error("{0}")]
     Limit(LimitError),
+    /// A friction coefficient or the armature is negative ([`check_drive`]).
+    #[error("{field} must be ≥ 0, got {value}")]
+    Negative {
+        /// `friction.viscous`, `friction.coulomb` or `armature`.
+        field: &'static str,
+        /// The offending value.
+        value: f64,
+    },
 }
 
 impl Fault {
@@ -158,6 +184,20 @@ pub fn check_joint(numbers: Vec<(String, f64)>, link: &Link, limits: &Limits) ->
     }
     link.check().map_err(Fault::Link)?;
     limits.check().map_err(Fault::Limit)
+}
+
+/// Checks a joint's friction and armature (the reflected rotor inertia,
+/// kg·m² or kg): each must be ≥ 0 (NaN is not). Non-finite values are
+/// caught before, with the joint's other numbers ([`check_joint`]).
+pub fn check_drive(friction: &Friction, armature: f64) -> Result<(), Fault> {
+    for (field, value) in
+        [("friction.viscous", friction.viscous), ("friction.coulomb", friction.coulomb), ("armature", armature)]
+    {
+        if !(value >= 0.0) {
+            return Err(Fault::Negative { field, value });
+        }
+    }
+    Ok(())
 }
 
 /// A limit that is negative or has its bounds reversed.

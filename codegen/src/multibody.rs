@@ -6,7 +6,7 @@
 use crate::inertia::Link;
 use crate::joint::JointModel;
 use crate::math::Iso;
-use crate::model::Limits;
+use crate::model::{Friction, Limits};
 
 /// One body of the canonical tree and the joint that moves it.
 ///
@@ -32,6 +32,11 @@ pub struct Body {
     pub frame: Iso,
     /// The joint's limits.
     pub limits: Limits,
+    /// The joint's friction, `F_v q̇ + F_c sign(q̇)` added to its torque.
+    pub friction: Friction,
+    /// The reflected rotor inertia `I_a` (kg·m²; kg for a prismatic joint):
+    /// `I_a q̈` added to its torque, `I_a` to `M_ii`.
+    pub armature: f64,
 }
 
 /// The canonical kinematic tree.

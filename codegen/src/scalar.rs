@@ -4,7 +4,7 @@
 //! [`Scalar`]. Run over `f64` they are the recursive reference
 //! implementation; run over [`crate::sym::Sym`] they trace an expression
 //! graph that is simplified and emitted as Rust. The trait asks only for
-//! arithmetic, `sin`, `cos` and constants, so a symbol type can
+//! arithmetic, `sin`, `cos`, `sign` and constants, so a symbol type can
 //! implement it (nalgebra's `RealField` would demand comparisons a symbol
 //! cannot answer).
 
@@ -23,6 +23,10 @@ pub trait Scalar:
     fn sin(&self) -> Self;
     /// Cosine (argument in radians).
     fn cos(&self) -> Self;
+    /// The sign, without a branch: `1` for `x > 0`, `−1` for `x < 0`, and
+    /// `0` for `±0` and NaN (Coulomb friction `F_c·sign(q̇)` vanishes at
+    /// `q̇ = 0` exactly). Its derivative is taken to be `0` everywhere.
+    fn sign(&self) -> Self;
 
     /// `0`.
     fn zero() -> Self {
@@ -44,6 +48,15 @@ impl Scalar for f64 {
     fn cos(&self) -> Self {
         f64::cos(*self)
     }
+    fn sign(&self) -> Self {
+        sign(*self)
+    }
+}
+
+/// `sign x` as [`Scalar::sign`] defines it, computed as the generated code
+/// computes it: `(x > 0) − (x < 0)`, two comparisons and no branch.
+pub fn sign(x: f64) -> f64 {
+    f64::from(i32::from(x > 0.0) - i32::from(x < 0.0))
 }
 
 /// Sine and cosine of a *structural constant* (a D-H twist, an `rpy` angle),
@@ -70,7 +83,7 @@ pub fn exact_sin_cos(angle: f64) -> (f64, f64) {
 
 #[cfg(test)]
 mod tests {
-    use super::exact_sin_cos;
+    use super::{exact_sin_cos, sign};
     use core::f64::consts::{FRAC_PI_2, PI};
 
     #[test]
@@ -82,5 +95,18 @@ mod tests {
         assert_eq!(exact_sin_cos(3.0 * FRAC_PI_2), (-1.0, 0.0));
         let (s, c) = exact_sin_cos(0.3);
         assert_eq!((s, c), (0.3f64.sin(), 0.3f64.cos()));
+    }
+
+    #[test]
+    fn sign_is_zero_at_zero_and_nan() {
+        let bits = |x: f64| sign(x).to_bits();
+        assert_eq!(bits(0.0), 0.0f64.to_bits());
+        assert_eq!(bits(-0.0), 0.0f64.to_bits());
+        assert_eq!(bits(f64::NAN), 0.0f64.to_bits());
+        assert_eq!(sign(1e-300), 1.0);
+        assert_eq!(sign(-1e-300), -1.0);
+        assert_eq!(sign(f64::INFINITY), 1.0);
+        assert_eq!(sign(f64::NEG_INFINITY), -1.0);
+        assert_eq!(sign(-3.5), -1.0);
     }
 }

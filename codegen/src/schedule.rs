@@ -16,7 +16,7 @@
 //!   their independent, branch-free polynomials. (Printing them as one
 //!   `[q[0], …].map(sin_cos)` cost 34 % more instructions in the UR10's
 //!   `forward_kinematics`: 720 against 537, callgrind);
-//! - which helpers (`sin_cos`) the printed module must provide.
+//! - which helpers (`sin_cos`, `sign`) the printed module must provide.
 //!
 //! It knows no language: names are identifiers valid in Rust and C alike,
 //! and expressions stay nodes of the [`crate::sym::Graph`].
@@ -73,12 +73,14 @@ pub enum Step {
 pub struct Needs {
     /// Calls `sin_cos`.
     pub sin_cos: bool,
+    /// Calls `sign` (Coulomb friction).
+    pub sign: bool,
 }
 
 impl std::ops::BitOr for Needs {
     type Output = Needs;
     fn bitor(self, other: Needs) -> Needs {
-        Needs { sin_cos: self.sin_cos || other.sin_cos }
+        Needs { sin_cos: self.sin_cos || other.sin_cos, sign: self.sign || other.sign }
     }
 }
 
@@ -150,7 +152,8 @@ pub fn schedule(traced: &Traced) -> Schedule<'_> {
     let pairs = trig_pairs(nodes, &live);
     let mut names: Vec<Option<Name>> = vec![None; nodes.len()];
     let mut steps = Vec::new();
-    let mut needs = Needs::default();
+    let mut needs =
+        Needs { sign: nodes.iter().zip(&live).any(|(n, l)| *l && matches!(n, Node::Sign(_))), ..Needs::default() };
     // One counter numbers both the temporaries and the other angles.
     let mut counter = 0usize;
     for (i, node) in nodes.iter().enumerate() {

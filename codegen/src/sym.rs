@@ -56,6 +56,8 @@ pub enum Node {
     Sin(Id),
     /// `cos a`.
     Cos(Id),
+    /// `sign a`: `1`, `−1`, or `0` for `±0` and NaN ([`Scalar::sign`]).
+    Sign(Id),
 }
 
 impl Node {
@@ -71,7 +73,7 @@ impl Node {
         let (a, b) = match *self {
             Node::Const(_) | Node::Input { .. } => (None, None),
             Node::Add(a, b) | Node::Sub(a, b) | Node::Mul(a, b) | Node::Div(a, b) => (Some(a), Some(b)),
-            Node::Neg(a) | Node::Sin(a) | Node::Cos(a) => (Some(a), None),
+            Node::Neg(a) | Node::Sin(a) | Node::Cos(a) | Node::Sign(a) => (Some(a), None),
         };
         a.into_iter().chain(b)
     }
@@ -142,7 +144,7 @@ impl Graph {
     /// Simplifies `node` and inserts it (or finds its equal). The rules,
     /// applied until none fires:
     ///
-    /// - constants fold (`sin`/`cos` exactly at multiples of π/2);
+    /// - constants fold (`sin`/`cos` exactly at multiples of π/2, `sign c`);
     /// - `x + 0 = x`, `x − 0 = x`, `0 − x = −x`, `x − x = 0`, `x·0 = 0`,
     ///   `x·1 = x`, `x·(−1) = −x`, `0/x = 0`, `x/1 = x`, `x/c = (1/c)·x`;
     /// - negation: `−(−x) = x`, `x + (−y) = x − y`, `(−x) + y = y − x`,
@@ -285,6 +287,11 @@ impl Graph {
                 Neg(x) => self.add_node(Cos(x)),
                 _ => self.intern(Cos(a)),
             },
+            // No `sign(−x) = −sign x`: at x = 0 it would print −0.
+            Sign(a) => match k(self, a) {
+                Some(c) => self.constant_node(crate::scalar::sign(c)),
+                None => self.intern(Sign(a)),
+            },
             Const(_) | Input { .. } => self.intern(node),
         }
     }
@@ -330,6 +337,7 @@ impl Graph {
                 Node::Neg(a) => -x(a),
                 Node::Sin(a) => x(a).sin(),
                 Node::Cos(a) => x(a).cos(),
+                Node::Sign(a) => crate::scalar::sign(x(a)),
             };
             v.push(value);
         }
@@ -374,6 +382,7 @@ impl Graph {
                         ops.sin_cos += 1;
                     }
                 }
+                Node::Sign(..) => ops.sign += 1,
                 Node::Const(_) | Node::Input { .. } => {}
             }
         }
@@ -472,5 +481,8 @@ impl Scalar for Sym {
     }
     fn cos(&self) -> Self {
         self.clone().unary(|a| exact_sin_cos(a).1, Node::Cos)
+    }
+    fn sign(&self) -> Self {
+        self.clone().unary(crate::scalar::sign, Node::Sign)
     }
 }

@@ -1,11 +1,13 @@
 //! Property tests on random robots — 1 to 12 joints, both D-H conventions,
 //! random `xyz`/`rpy` origins and axes, revolute and prismatic joints,
-//! chains and trees, fixed joints carrying mass — for the identities of the
-//! core: generated (the traced expression graph, which the emitter prints
-//! node for node) = recursive, M symmetric positive definite, τ = M q̈ + b,
-//! forward dynamics inverts inverse dynamics, and the power balance.
+//! chains and trees, fixed joints carrying mass, with or without joint
+//! friction and armature — for the identities of the core: generated (the
+//! traced expression graph, which the emitter prints node for node) =
+//! recursive, M symmetric positive definite, τ = M q̈ + b, forward dynamics
+//! inverts inverse dynamics, the friction and armature terms against the
+//! same robot without them, and the power balance.
 use kanegen_codegen::description::{Description, JointSpec, Options, Placement};
-use kanegen_codegen::model::{Convention, DhParams, JointKind, Limits, Link};
+use kanegen_codegen::model::{Convention, DhParams, Friction, JointKind, Limits, Link};
 use kanegen_codegen::{algo, trace, Function, MultiBody};
 use proptest::prelude::*;
 
@@ -37,8 +39,14 @@ fn random_link(rng: &mut Rng) -> Link {
     Link { mass, com: rng.vec3(0.2), inertia }
 }
 
-fn random_robot(seed: u64, n: usize, tree: bool) -> MultiBody {
+/// A random robot of `n` moving joints; with `drive`, each joint also has
+/// friction and armature, drawn from a stream of their own so that the
+/// geometry and the links are those of the robot without (`drive = false`).
+fn random_robot(seed: u64, n: usize, tree: bool, drive: bool) -> MultiBody {
     let mut rng = Rng(SplitMix64::new(seed));
+    let mut drives = Rng(SplitMix64::new(seed ^ 0xF21C_7105));
+    // Each coefficient is zero for about a third of the joints.
+    let mut coefficient = move |hi: f64| if drive && drives.next() > 0.3 { drives.range(0.0, hi) } else { 0.0 };
     let mut joints: Vec<JointSpec> = Vec::new();
     let mut moving = 0;
     let mut k = 0;
@@ -96,6 +104,8 @@ fn random_robot(seed: u64, n: usize, tree: bool) -> MultiBody {
             limits: Limits::default(),
             link: random_link(&mut rng),
             mimic: false,
+            friction: Friction { viscous: coefficient(2.0), coulomb: coefficient(3.0) },
+            armature: coefficient(0.5),
         });
         k += 1;
     }
@@ -121,8 +131,8 @@ proptest! {
     #![proptest_config(ProptestConfig { cases: 128, ..ProptestConfig::default() })]
 
     #[test]
-    fn generated_equals_recursive(seed in any::<u64>(), n in 1usize..=12, tree in any::<bool>()) {
-        let mb = random_robot(seed, n, tree);
+    fn generated_equals_recursive(seed in any::<u64>(), n in 1usize..=12, tree in any::<bool>(), drive in any::<bool>()) {
+        let mb = random_robot(seed, n, tree, drive);
         let (q, qd, qdd) = state(seed, n);
         for f in Function::EVERY {
             let t = trace::trace(&mb, f);
@@ -134,7 +144,8 @@ proptest! {
             prop_assert!(rel_err(&got, &want) < tol, "{}: {:e}", f.name(), rel_err(&got, &want));
         }
         // Kane (centre-of-mass form, the links' own inertias) = Newton–Euler
-        // (first moments, grouped inertias) on every random robot too.
+        // (first moments, grouped inertias) on every random robot too, with
+        // the same joint friction and armature terms.
         prop_assert!(rel_err(&algo::kane(&mb, &q, &qd, &qdd), &algo::rnea(&mb, &q, &qd, &qdd)) < 1e-11);
         // body_poses (runs of parallel joints multiplied first) = the plain
         // product ⁰T_i = ⁰T_parent · X_i, left to right.
@@ -151,8 +162,8 @@ proptest! {
     }
 
     #[test]
-    fn dynamics_identities(seed in any::<u64>(), n in 1usize..=12, tree in any::<bool>()) {
-        let mb = random_robot(seed, n, tree);
+    fn dynamics_identities(seed in any::<u64>(), n in 1usize..=12, tree in any::<bool>(), drive in any::<bool>()) {
+        let mb = random_robot(seed, n, tree, drive);
         let (q, qd, qdd) = state(seed, n);
         let m = algo::mass_matrix(&mb, &q);
         // Symmetric positive definite: exact symmetry, positive LDLᵀ pivots.
@@ -186,11 +197,25 @@ proptest! {
         prop_assert!(rel_err(&mqb, &tau) < 1e-11, "τ vs Mq̈ + b: {:e}", rel_err(&mqb, &tau));
         let back = algo::forward_dynamics(&mb, &q, &qd, &tau);
         prop_assert!(rel_err(&back, &qdd) < 1e-7, "FD∘ID: {:e}", rel_err(&back, &qdd));
+        // Against the same robot without friction and armature: τ − τ_rigid =
+        // F_v q̇ + F_c sign(q̇) + I_a q̈ and M − M_rigid = diag(I_a), per joint.
+        let rigid = random_robot(seed, n, tree, false);
+        let tau_rigid = algo::rnea(&rigid, &q, &qd, &qdd);
+        let m_rigid = algo::mass_matrix(&rigid, &q);
+        for (i, b) in mb.bodies.iter().enumerate() {
+            let want = b.friction.viscous * qd[i] + b.friction.coulomb * kanegen_codegen::scalar::sign(qd[i]) + b.armature * qdd[i];
+            let scale = tau[i].abs().max(1.0);
+            prop_assert!((tau[i] - tau_rigid[i] - want).abs() < 1e-12 * scale, "joint {} terms: {} vs {}", i, tau[i] - tau_rigid[i], want);
+            for j in 0..n {
+                let want = if i == j { b.armature } else { 0.0 };
+                prop_assert!((m[i][j] - m_rigid[i][j] - want).abs() < 1e-12 * scale, "M − M_rigid at ({}, {})", i, j);
+            }
+        }
     }
 
     #[test]
-    fn power_balance(seed in any::<u64>(), n in 1usize..=12, tree in any::<bool>()) {
-        let mb = random_robot(seed, n, tree);
+    fn power_balance(seed in any::<u64>(), n in 1usize..=12, tree in any::<bool>(), drive in any::<bool>()) {
+        let mb = random_robot(seed, n, tree, drive);
         let (q0, amp, w) = state(seed, n);
         let at = |t: f64| {
             let q: Vec<f64> = (0..n).map(|i| q0[i] + amp[i] * (w[i] * t).sin()).collect();
@@ -206,7 +231,11 @@ proptest! {
         for k in 0..5 {
             let t = 0.37 * k as f64;
             let (q, qd, qdd) = at(t);
-            let power: f64 = algo::rnea(&mb, &q, &qd, &qdd).iter().zip(&qd).map(|(a, b)| a * b).sum();
+            // The power into the arm and its rotors (energy with ½ I_a q̇²):
+            // what the friction dissipates, q̇ · (F_v q̇ + F_c sign q̇), is not.
+            let lost = algo::joint_terms::friction_torques(&mb, &qd);
+            let power: f64 =
+                algo::rnea(&mb, &q, &qd, &qdd).iter().zip(lost).zip(&qd).map(|((a, f), b)| (a - f) * b).sum();
             let de = (energy(t - 2.0 * h) - 8.0 * energy(t - h) + 8.0 * energy(t + h) - energy(t + 2.0 * h)) / (12.0 * h);
             let scale = power.abs().max(energy(t).abs()).max(1.0);
             prop_assert!((power - de).abs() < 1e-6 * scale, "τ·q̇ = {} vs dE/dt = {}", power, de);
@@ -258,6 +287,11 @@ fn reference_derivatives_and_identities() {
     /// linear in τ, so their central differences are exact (no truncation
     /// term) and only rounding, `ε |f| / h`, is left: a large step is best.
     const H_POLY: f64 = 1.0;
+    /// With Coulomb friction τ is quadratic in q̇ only within each orthant:
+    /// every |q̇_i| is moved to at least `QD_MIN`, and the q̇ step is smaller,
+    /// so that no difference crosses q̇_i = 0.
+    const QD_MIN: f64 = 0.2;
+    const H_QD_DRIVE: f64 = 0.1;
     /// Finite differences vs the exact derivatives, relative (floor 1).
     const TOL_FD: f64 = 1e-6;
     const NAMES: [&str; 11] = [
@@ -267,7 +301,7 @@ fn reference_derivatives_and_identities() {
         "∂q̈/∂q̇ vs FD",
         "∂q̈/∂τ vs FD",
         "Ṁ − 2C skew",
-        "C q̇ vs b − g",
+        "C q̇ vs b − g − friction",
         "M⁻¹ M vs I",
         "J̇ vs FD of J",
         "J̇q̇ vs J̇ · q̇",
@@ -277,20 +311,24 @@ fn reference_derivatives_and_identities() {
     let worst = RefCell::new([0.0f64; 11]);
 
     let mut runner = TestRunner::new(Config { cases: 1024, failure_persistence: None, ..Config::default() });
-    let result = runner.run(&(any::<u64>(), 1usize..=12, any::<bool>()), |(seed, n, tree)| {
-        let mb = random_robot(seed, n, tree);
-        let (q, qd, qdd) = state(seed, n);
+    let result = runner.run(&(any::<u64>(), 1usize..=12, any::<bool>(), any::<bool>()), |(seed, n, tree, drive)| {
+        let mb = random_robot(seed, n, tree, drive);
+        let (q, mut qd, qdd) = state(seed, n);
+        let h_qd = if drive { H_QD_DRIVE } else { H_POLY };
+        if drive {
+            qd = qd.iter().map(|v| v + QD_MIN.copysign(*v)).collect();
+        }
         // τ = ID(q, q̇, q̈), so the forward dynamics is evaluated where q̈ is moderate.
         let tau = algo::rnea(&mb, &q, &qd, &qdd);
         let flat = |m: &[Vec<f64>]| m.concat();
 
         let (_, dq, dqd) = algo::torques_derivatives(&mb, &q, &qd, &qdd);
         let fd_dq = central_jacobian(|x| algo::rnea(&mb, x, &qd, &qdd), &q, H);
-        let fd_dqd = central_jacobian(|x| algo::rnea(&mb, &q, x, &qdd), &qd, H_POLY);
+        let fd_dqd = central_jacobian(|x| algo::rnea(&mb, &q, x, &qdd), &qd, h_qd);
 
         let (_, aq, aqd, at) = algo::forward_dynamics_derivatives(&mb, &q, &qd, &tau);
         let fd_aq = central_jacobian(|x| algo::forward_dynamics(&mb, x, &qd, &tau), &q, H);
-        let fd_aqd = central_jacobian(|x| algo::forward_dynamics(&mb, &q, x, &tau), &qd, H_POLY);
+        let fd_aqd = central_jacobian(|x| algo::forward_dynamics(&mb, &q, x, &tau), &qd, h_qd);
         let fd_at = central_jacobian(|x| algo::forward_dynamics(&mb, &q, &qd, x), &tau, H_POLY);
 
         // Ṁ − 2C skew, Ṁ = (M(q + h q̇) − M(q − h q̇)) / 2h; ‖S + Sᵀ‖ relative to ‖Ṁ‖ (floor 1).
@@ -302,7 +340,14 @@ fn reference_derivatives_and_identities() {
         let md_scale = md.iter().fold(1.0f64, |a, x| a.max(x.abs()));
         let skew = sym.iter().fold(0.0f64, |a, x| a.max(x.abs())) / md_scale;
 
-        let b_g: Vec<f64> = algo::bias(&mb, &q, &qd).iter().zip(algo::gravity(&mb, &q)).map(|(b, g)| b - g).collect();
+        // C is the rigid-body Coriolis matrix: C q̇ = b − g − (F_v q̇ + F_c sign q̇).
+        let friction = algo::joint_terms::friction_torques(&mb, &qd);
+        let b_g: Vec<f64> = algo::bias(&mb, &q, &qd)
+            .iter()
+            .zip(algo::gravity(&mb, &q))
+            .zip(friction)
+            .map(|((b, g), f)| b - g - f)
+            .collect();
         let (m, minv) = (algo::mass_matrix(&mb, &q), algo::mass_matrix_inverse(&mb, &q));
         let minv_m: Vec<f64> = (0..n * n).map(|k| (0..n).map(|l| minv[k / n][l] * m[l][k % n]).sum::<f64>()).collect();
         let eye: Vec<f64> = (0..n * n).map(|k| if k / n == k % n { 1.0 } else { 0.0 }).collect();

@@ -29,7 +29,8 @@ fn mat_mul<S: Scalar>(a: &Matrix<S>, b: &Matrix<S>) -> Matrix<S> {
 }
 
 /// `τ(q, q̇, q̈)` and its partial derivatives `∂τ/∂q`, `∂τ/∂q̇` (row i,
-/// column j: `∂τ_i/∂x_j`; N·m/rad, N·m·s/rad). `∂τ/∂q̈` is `M(q)`.
+/// column j: `∂τ_i/∂x_j`; N·m/rad, N·m·s/rad). `∂τ/∂q̈` is `M(q)`. Friction
+/// adds `F_v` to `∂τ_i/∂q̇_i` (`d sign/dx` is taken to be 0).
 pub fn torques_derivatives<S: Differentiable>(
     mb: &MultiBody,
     q: &[S],
@@ -62,7 +63,10 @@ pub fn forward_dynamics_derivatives<S: Differentiable>(
 
 /// The Coriolis matrix `C(q, q̇)` (N·m·s/rad) from the Christoffel symbols
 /// of the first kind, `C_ij = Σ_k ½ (∂M_ij/∂q_k + ∂M_ik/∂q_j − ∂M_jk/∂q_i) q̇_k`:
-/// so `C q̇ = b − g` and `Ṁ = C + Cᵀ`.
+/// so `C q̇ = b − g` and `Ṁ = C + Cᵀ`. It is the rigid-body `C`: a robot
+/// with friction has `C q̇ = b − g − (F_v q̇ + F_c sign(q̇))`
+/// ([`super::joint_terms::friction_torques`]; the armature is constant and
+/// adds nothing to it).
 pub fn coriolis_matrix<S: Differentiable>(mb: &MultiBody, q: &[S], qd: &[S]) -> Matrix<S> {
     let n = mb.dof();
     let (_, dm) = S::jacobian(|x| mass_matrix(mb, x).concat(), q);

@@ -18,6 +18,7 @@
 //! generated functions take fixed-size arrays, so they cannot.)
 
 mod derivatives;
+pub mod joint_terms;
 mod regroup;
 pub use derivatives::*;
 pub use regroup::{grouped_inertias, unmoved_part};
@@ -230,7 +231,8 @@ fn minus_gravity<S: Scalar>(mb: &MultiBody) -> Vec3<S> {
 /// - `τ_i = S_iᵀ (n_i, f_i)`
 /// - `(n_p, f_p) += X_i* (n_i, f_i)`: `f_p += R_i f_i`, `n_p += R_i n_i + p_i × R_i f_i`.
 ///
-/// Returns `τ = M(q) q̈ + C(q, q̇) q̇ + g(q)` (N·m or N).
+/// Returns `τ = M(q) q̈ + C(q, q̇) q̇ + g(q)` (N·m or N), plus each joint's
+/// friction and armature ([`joint_terms`]).
 pub fn rnea<S: Scalar>(mb: &MultiBody, q: &[S], qd: &[S], qdd: &[S]) -> Vec<S> {
     let x = local_transforms(mb, q);
     let motion = forward_pass(mb, &x, qd, qdd, minus_gravity(mb));
@@ -250,6 +252,7 @@ pub fn rnea<S: Scalar>(mb: &MultiBody, q: &[S], qd: &[S], qdd: &[S]) -> Vec<S> {
             wrench[p] = (wrench[p].0.add(&n), force);
         }
     }
+    joint_terms::add_joint_torques(mb, qd, qdd, &mut tau);
     tau
 }
 
@@ -259,7 +262,8 @@ pub fn rnea<S: Scalar>(mb: &MultiBody, q: &[S], qd: &[S], qdd: &[S]) -> Vec<S> {
 ///
 /// `τ_j = Σ_i [ m_i v̇_ci · ∂v_ci/∂q̇_j + N_i · ∂ω_i/∂q̇_j ]`  (9)–(10)
 ///
-/// with `N_i` from (11) and gravity entering through `v̇_0 = −g`.
+/// with `N_i` from (11) and gravity entering through `v̇_0 = −g`, plus each
+/// joint's friction and armature ([`joint_terms`]).
 pub fn kane<S: Scalar>(mb: &MultiBody, q: &[S], qd: &[S], qdd: &[S]) -> Vec<S> {
     let n = mb.dof();
     let x = local_transforms(mb, q);
@@ -267,22 +271,25 @@ pub fn kane<S: Scalar>(mb: &MultiBody, q: &[S], qd: &[S], qdd: &[S]) -> Vec<S> {
     let inertia_force: Vec<(Vec3<S>, Vec3<S>)> =
         mb.bodies.iter().zip(&motion).map(|(b, m)| b.link.newton_euler(&m.w, &m.wd, &m.vcd)).collect();
     let zeros = vec![S::zero(); n];
-    (0..n)
+    let mut tau: Vec<S> = (0..n)
         .map(|j| {
             let unit: Vec<S> = (0..n).map(|k| S::from_f64(if k == j { 1.0 } else { 0.0 })).collect();
             let partial = forward_pass(mb, &x, &unit, &zeros, Vec3::zero());
             inertia_force.iter().zip(&partial).fold(S::zero(), |acc, ((f, nn), pv)| acc + f.dot(&pv.vc) + nn.dot(&pv.w))
         })
-        .collect()
+        .collect();
+    joint_terms::add_joint_torques(mb, qd, qdd, &mut tau);
+    tau
 }
 
-/// Gravity torques `g(q) = τ(q, 0, 0)` (N·m).
+/// Gravity torques `g(q) = τ(q, 0, 0)` (N·m): no friction, `sign(0) = 0`.
 pub fn gravity<S: Scalar>(mb: &MultiBody, q: &[S]) -> Vec<S> {
     let zeros = vec![S::zero(); mb.dof()];
     rnea(mb, q, &zeros, &zeros)
 }
 
-/// The bias `b(q, q̇) = C(q, q̇) q̇ + g(q) = τ(q, q̇, 0)` (N·m).
+/// The bias `b(q, q̇) = C(q, q̇) q̇ + g(q) = τ(q, q̇, 0)` (N·m), friction
+/// included ([`joint_terms`]).
 pub fn bias<S: Scalar>(mb: &MultiBody, q: &[S], qd: &[S]) -> Vec<S> {
     rnea(mb, q, qd, &vec![S::zero(); mb.dof()])
 }
@@ -296,7 +303,8 @@ pub fn bias<S: Scalar>(mb: &MultiBody, q: &[S], qd: &[S]) -> Vec<S> {
 ///   the grouped ones ([`grouped_inertias`]);
 /// - for each joint i, the wrench of a unit motion `F = I^c_i S_i` gives
 ///   `M_ii = S_iᵀ F`; carried to each ancestor j by `F ← X* F`, it gives
-///   `M_ji = M_ij = S_jᵀ F`.
+///   `M_ji = M_ij = S_jᵀ F`;
+/// - each joint's armature added to `M_ii` ([`joint_terms`]).
 pub fn mass_matrix<S: Scalar>(mb: &MultiBody, q: &[S]) -> Vec<Vec<S>> {
     let n = mb.dof();
     let x = local_transforms(mb, q);
@@ -322,6 +330,7 @@ pub fn mass_matrix<S: Scalar>(mb: &MultiBody, q: &[S]) -> Vec<Vec<S>> {
             m[i][j] = m[j][i].clone();
         }
     }
+    joint_terms::add_armature(mb, &mut m);
     m
 }
 
@@ -406,7 +415,8 @@ pub fn forward_dynamics<S: Scalar>(mb: &MultiBody, q: &[S], qd: &[S], tau: &[S])
     ldlt_solve(&m, &rhs)
 }
 
-/// Kinetic energy `½ Σ_i (m_i |v_ci|² + ω_iᵀ I_i ω_i)` (J).
+/// Kinetic energy `½ Σ_i (m_i |v_ci|² + ω_iᵀ I_i ω_i)` (J), plus the
+/// rotors' `½ Σ_i I_a q̇_i²` ([`joint_terms`]): `½ q̇ᵀ M q̇`.
 pub fn kinetic_energy<S: Scalar>(mb: &MultiBody, q: &[S], qd: &[S]) -> S {
     let x = local_transforms(mb, q);
     let zeros = vec![S::zero(); mb.dof()];
@@ -415,7 +425,7 @@ pub fn kinetic_energy<S: Scalar>(mb: &MultiBody, q: &[S], qd: &[S]) -> S {
         let iw = Sym3::constant(b.link.inertia).mul_vec(&m.w);
         acc + S::from_f64(b.link.mass) * m.vc.dot(&m.vc) + m.w.dot(&iw)
     });
-    S::from_f64(0.5) * twice
+    joint_terms::add_rotor_energy(mb, qd, S::from_f64(0.5) * twice)
 }
 
 /// Potential energy `−Σ_i m_i g · p_ci` (J), zero with every centre of

@@ -180,6 +180,7 @@ impl Renderer<'_> {
             // Bound by their sin/cos step; reached only for a lone sin/cos.
             Node::Sin(a) => (self.trig(self.expr(a).0, "sin", "s"), Prec::Atom),
             Node::Cos(a) => (self.trig(self.expr(a).0, "cos", "c"), Prec::Atom),
+            Node::Sign(a) => (format!("{}_sign{}({})", self.prefix, suffix(self.prec), self.expr(a).0), Prec::Atom),
         }
     }
 
@@ -429,10 +430,15 @@ pub fn files(robot: &str, joints: &[JointConstants], schedules: &[Schedule], lay
 
     let mut bodies = String::new();
     let poly = layout.math == CMath::Poly && schedules.iter().any(|s| s.needs.sin_cos);
+    let sign = schedules.iter().any(|s| s.needs.sign);
     for &p in precisions {
         if poly {
             bodies.push('\n');
             bodies.push_str(&math::sin_cos(prefix, p));
+        }
+        if sign {
+            bodies.push('\n');
+            bodies.push_str(&math::sign(prefix, p));
         }
         let mut seen: Vec<&str> = Vec::new();
         for s in schedules {
@@ -452,6 +458,9 @@ pub fn files(robot: &str, joints: &[JointConstants], schedules: &[Schedule], lay
         for s in schedules {
             decls.push('\n');
             decls.push_str(&comment(s.traced.function.doc(), ""));
+            if s.needs.sign {
+                decls.push_str(&comment(math::SIGN_DOC, ""));
+            }
             let _ = writeln!(decls, "/* Cost: {} (kanegen op count). */\n{};", s.ops, prototype(s, prefix, p));
             bodies.push('\n');
             bodies.push_str(&definition(s, &layout, p, &source_math));

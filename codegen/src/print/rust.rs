@@ -147,6 +147,10 @@ impl<'a> ExprRenderer<'a> {
                 let t = self.expr(a).0;
                 (quote!(sin_cos(#t).1), Prec::Atom)
             }
+            Node::Sign(a) => {
+                let t = self.expr(a).0;
+                (quote!(sign(#t)), Prec::Atom)
+            }
         }
     }
 
@@ -193,6 +197,10 @@ fn function_allows() -> TokenStream {
     }
 }
 
+/// The doc line of a function with Coulomb friction (one that calls `sign`).
+const SIGN_DOC: &str = " Joint friction `F_v q̇ + F_c sign(q̇)` is in it: `sign(0) = 0`, so at `q̇ = 0` exactly \
+                        the Coulomb term is zero (see [`sign`]).";
+
 /// Prints one scheduled function as a `pub fn`.
 pub fn function(schedule: &Schedule, prec: Precision) -> TokenStream {
     let traced = schedule.traced;
@@ -229,6 +237,7 @@ pub fn function(schedule: &Schedule, prec: Precision) -> TokenStream {
     let name = format_ident!("{}", f.name());
     let doc = format!(" {}", f.doc());
     let cost = format!(" Cost: {} (kanegen op count, after simplification and sharing).", schedule.ops);
+    let friction = schedule.needs.sign.then(|| quote!(#[doc = ""] #[doc = #SIGN_DOC]));
     // A tuple of arrays is the documented return type, not a type to name.
     let tuple_allow = matches!(traced.shape, Returns::Tuple(_)).then(|| quote!(#[allow(clippy::type_complexity)]));
     let allows = function_allows();
@@ -236,6 +245,7 @@ pub fn function(schedule: &Schedule, prec: Precision) -> TokenStream {
         #[doc = #doc]
         #[doc = ""]
         #[doc = #cost]
+        #friction
         #[must_use]
         #[inline]
         #allows

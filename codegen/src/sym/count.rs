@@ -15,6 +15,8 @@ pub struct OpCount {
     pub div: usize,
     /// Sine/cosine pairs (or lone sines or cosines).
     pub sin_cos: usize,
+    /// Branch-free signs, `(x > 0) − (x < 0)` (Coulomb friction).
+    pub sign: usize,
 }
 
 impl OpCount {
@@ -24,7 +26,8 @@ impl OpCount {
     }
 }
 
-/// `64 mul, 34 add, 4 neg, 0 div, 0 sqrt, 6 sin_cos`. No recursion takes
+/// `64 mul, 34 add, 4 neg, 0 div, 0 sqrt, 6 sin_cos`, then `, 2 sign` only
+/// when there are signs (a robot with Coulomb friction). No recursion takes
 /// a square root, so the `0 sqrt` column is constant text: it is kept so
 /// that the headers and doc comments of generated files (and the checked-in
 /// snapshot) stay byte-identical; dropping it is a deliberate output change.
@@ -34,6 +37,10 @@ impl std::fmt::Display for OpCount {
             f,
             "{} mul, {} add, {} neg, {} div, 0 sqrt, {} sin_cos",
             self.mul, self.add, self.neg, self.div, self.sin_cos
-        )
+        )?;
+        if self.sign > 0 {
+            write!(f, ", {} sign", self.sign)?;
+        }
+        Ok(())
     }
 }

@@ -29,7 +29,8 @@ impl Graph {
     /// input is held fixed), returns `ṙ = Σ_x ∂r/∂x · ẋ` for each root `r`.
     /// The chain rule, node by node in arena order (children first):
     /// `(a ± b)˙ = ȧ ± ḃ`, `(ab)˙ = ȧb + aḃ`, `(a/b)˙ = (ȧ − (a/b)ḃ)/b`,
-    /// `(−a)˙ = −ȧ`, `(sin a)˙ = cos a · ȧ`, `(cos a)˙ = −sin a · ȧ`.
+    /// `(−a)˙ = −ȧ`, `(sin a)˙ = cos a · ȧ`, `(cos a)˙ = −sin a · ȧ`,
+    /// `(sign a)˙ = 0` (the derivative away from 0, taken so at 0 too).
     pub fn tangent(&mut self, roots: &[Id], seeds: &[(Id, Id)]) -> Vec<Id> {
         debug_assert!(seeds.iter().all(|(x, _)| matches!(self.node(*x), Node::Input { .. })), "seeds must be inputs");
         let end = roots.iter().map(|r| r.0 as usize + 1).max().unwrap_or(0);
@@ -42,7 +43,7 @@ impl Graph {
             let id = Id(i as u32);
             let d = |t: &[Option<Id>], a: Id| t[a.0 as usize];
             t[i] = match self.nodes[i] {
-                Node::Const(_) => None,
+                Node::Const(_) | Node::Sign(_) => None,
                 Node::Input { .. } => seeds.iter().find(|(x, _)| *x == id).map(|(_, v)| *v),
                 Node::Add(a, b) => self.sum(d(&t, a), d(&t, b), false),
                 Node::Sub(a, b) => self.sum(d(&t, a), d(&t, b), true),
@@ -111,6 +112,7 @@ impl Graph {
                 Node::Neg(a) => self.add_node(Node::Neg(m(a))),
                 Node::Sin(a) => self.add_node(Node::Sin(m(a))),
                 Node::Cos(a) => self.add_node(Node::Cos(m(a))),
+                Node::Sign(a) => self.add_node(Node::Sign(m(a))),
             };
         }
         roots.iter().map(|r| new[r.0 as usize]).collect()
@@ -151,6 +153,8 @@ mod tests {
         of_negation: "(neg x)" => "-1",
         of_sine: "(sin x)" => "(cos x)",
         of_cosine: "(cos x)" => "(neg (sin x))",
+        of_sign: "(sign x)" => "0",
+        of_viscous_and_coulomb: "(+ (* 2 x) (* 3 (sign x)))" => "2",
         chain_rule: "(sin (* 2 x))" => "(* (cos (* 2 x)) 2)",
         product_rule_trig: "(* (sin x) (cos x))" => "(- (* (cos x) (cos x)) (* (sin x) (sin x)))",
     }

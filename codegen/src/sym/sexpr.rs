@@ -7,7 +7,7 @@ use super::{Graph, Id, Node};
 /// simplifying constructors: numbers, symbols (`x`, `y`, `z`, … become
 /// inputs of argument 0, numbered in order of first use within `names`),
 /// and `(+ a b)`, `(- a b)`, `(* a b)`, `(/ a b)`, `(neg a)`, `(sin a)`,
-/// `(cos a)`. Used to state simplification rules as one-line
+/// `(cos a)`, `(sign a)`. Used to state simplification rules as one-line
 /// tests: `"(* x 1)" => "x"`.
 pub fn parse_sexpr(graph: &mut Graph, names: &mut Vec<String>, src: &str) -> Result<Id, String> {
     let tokens: Vec<String> =
@@ -51,6 +51,7 @@ fn parse_tokens(g: &mut Graph, names: &mut Vec<String>, t: &[String], pos: &mut 
         ("neg", [a]) => Node::Neg(*a),
         ("sin", [a]) => Node::Sin(*a),
         ("cos", [a]) => Node::Cos(*a),
+        ("sign", [a]) => Node::Sign(*a),
         _ => return Err(format!("unknown form `({op} …)` with {} arguments", args.len())),
     };
     Ok(g.add_node(node))

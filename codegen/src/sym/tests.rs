@@ -102,5 +102,26 @@ fn eval_and_op_count() {
     let want = 0.7f64.sin() * 0.7f64.cos() + 2.0 / -0.7;
     assert!((v[e.0 as usize] - want).abs() < 1e-15);
     let ops = g.op_count(&[e]);
-    assert_eq!(ops, OpCount { add: 1, mul: 1, neg: 1, div: 1, sin_cos: 1 });
+    assert_eq!(ops, OpCount { add: 1, mul: 1, neg: 1, div: 1, sin_cos: 1, sign: 0 });
+    assert_eq!(ops.to_string(), "1 mul, 1 add, 1 neg, 1 div, 0 sqrt, 1 sin_cos");
+}
+
+#[test]
+fn sign_folds_constants_evaluates_branch_free_and_is_counted() {
+    let mut g = Graph::new();
+    let mut names = Vec::new();
+    for (src, want) in [("(sign 2.5)", 1.0), ("(sign -0.1)", -1.0), ("(sign 0)", 0.0)] {
+        let id = parse_sexpr(&mut g, &mut names, src).unwrap();
+        assert_eq!(g.constant(id).map(f64::to_bits), Some(f64::to_bits(want)), "{src}");
+    }
+    let e = parse_sexpr(&mut g, &mut names, "(* 3 (sign x))").unwrap();
+    let again = parse_sexpr(&mut g, &mut names, "(* (sign x) 3)").unwrap();
+    assert_eq!(e, again, "sign x is hash-consed");
+    for (x, want) in [(0.7, 3.0f64), (-2.0, -3.0), (0.0, 0.0), (-0.0, 0.0), (f64::NAN, 0.0)] {
+        let v = g.eval(&[&[x]])[e.0 as usize];
+        assert_eq!(v.to_bits(), want.to_bits(), "3·sign({x})");
+    }
+    let ops = g.op_count(&[e]);
+    assert_eq!(ops, OpCount { mul: 1, sign: 1, ..OpCount::default() });
+    assert_eq!(ops.to_string(), "1 mul, 0 add, 0 neg, 0 div, 0 sqrt, 0 sin_cos, 1 sign");
 }

@@ -1,4 +1,5 @@
-//! The C `sin_cos` helper: kanegen's branch-free Cody–Waite reduction and
+//! The C helpers: `sign` (Coulomb friction, branch-free) and `sin_cos`,
+//! kanegen's branch-free Cody–Waite reduction and
 //! polynomial ([`crate::print::trig`]), printed as a `static inline`
 //! function with the same operations in the same order as the Rust
 //! printer's (`print::rust::math`), so the two agree bit for bit. The bits
@@ -70,5 +71,19 @@ pub(super) fn sin_cos(prefix: &str, prec: Precision) -> String {
          \x20   memcpy(&out.c, &cos_bits, sizeof out.c);\n\
          \x20   return out;\n\
          }}\n"
+    )
+}
+
+/// The comment on a function with Coulomb friction (one that calls `sign`).
+pub(super) const SIGN_DOC: &str = "Joint friction `F_v qd + F_c sign(qd)` is in it: sign(0) = 0, so at qd = 0 \
+                                   exactly the Coulomb term is zero.";
+
+/// `static inline T PREFIX_sign[_f32](T x)`: `(x > 0) - (x < 0)` as an
+/// `int`, then a float; the same values as the Rust output's `sign`.
+pub(super) fn sign(prefix: &str, prec: Precision) -> String {
+    let (t, sfx) = (ty(prec), suffix(prec));
+    format!(
+        "/* The sign of x without a branch: 1 for x > 0, -1 for x < 0, 0 for +-0 and NaN. */\n\
+         static inline {t} {prefix}_sign{sfx}({t} x)\n{{\n    return ({t})((x > 0) - (x < 0));\n}}\n"
     )
 }

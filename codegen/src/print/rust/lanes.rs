@@ -25,7 +25,7 @@ pub const LANES: usize = 4;
 
 /// The `Lanes<L>` type, its arithmetic, the lane-wise `sin_cos`, and the
 /// helpers that split four lanes into two halves and join them again.
-fn lanes_type(sin_cos: bool, math: &MathBackend) -> TokenStream {
+fn lanes_type(sin_cos: bool, sign: bool, math: &MathBackend) -> TokenStream {
     let op = |tr: TokenStream, method: TokenStream, sym: TokenStream| {
         quote! {
             impl<const L: usize> core::ops::#tr for Lanes<L> {
@@ -73,6 +73,15 @@ fn lanes_type(sin_cos: bool, math: &MathBackend) -> TokenStream {
             }
         },
     });
+    let sign = sign.then(|| {
+        quote! {
+            /// The scalar [`super::sign`] of each lane.
+            #[inline(always)]
+            fn sign<const L: usize>(x: Lanes<L>) -> Lanes<L> {
+                Lanes(x.0.map(super::sign))
+            }
+        }
+    });
     quote! {
         /// `L` `f64` lanes with lane-wise arithmetic.
         #[derive(Clone, Copy)]
@@ -87,6 +96,7 @@ fn lanes_type(sin_cos: bool, math: &MathBackend) -> TokenStream {
             fn neg(self) -> Lanes<L> { Lanes(self.0.map(|a| -a)) }
         }
         #trig
+        #sign
         /// A joint vector's lanes as [`Lanes`].
         #[inline(always)]
         fn a_lanes<const L: usize, const N: usize>(x: &[[f64; L]; N]) -> [Lanes<L>; N] {
@@ -199,7 +209,8 @@ pub fn module(schedules: &[Schedule], math: &MathBackend) -> TokenStream {
         return TokenStream::new();
     }
     let sin_cos = batch.iter().any(|s| s.needs.sin_cos);
-    let ty = lanes_type(sin_cos, math);
+    let sign = batch.iter().any(|s| s.needs.sign);
+    let ty = lanes_type(sin_cos, sign, math);
     let functions = batch.iter().map(|s| function(s));
     quote! {
         /// The batch functions: four states at once, for sampling-based MPC,

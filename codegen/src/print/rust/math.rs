@@ -1,5 +1,5 @@
-//! The module-level helper the printed functions call: `sin_cos` in the
-//! chosen [`MathBackend`].
+//! The module-level helpers the printed functions call: `sin_cos` in the
+//! chosen [`MathBackend`], and the branch-free `sign` of Coulomb friction.
 
 use super::Precision;
 use crate::print::trig::{self, Kernel};
@@ -90,7 +90,21 @@ fn quadrant(prec: Precision) -> TokenStream {
     }
 }
 
-/// The `sin_cos` helper a module's functions call.
+/// `sign(x)`, without a branch: `(x > 0) − (x < 0)` as an integer, then a
+/// float (on x86-64, two `cmp`/`set` pairs, a `sub` and a `cvtsi2sd`).
+fn sign(prec: Precision) -> TokenStream {
+    let ty = prec.ty();
+    quote! {
+        /// The sign of `x`, without a branch: `1` for `x > 0`, `-1` for `x < 0`, and `0` for `±0`
+        /// and NaN, so the Coulomb friction `F_c sign(q̇)` is zero at `q̇ = 0` exactly.
+        #[must_use]
+        #[inline(always)]
+        #[allow(dead_code)]
+        pub fn sign(x: #ty) -> #ty { <#ty>::from(i8::from(x > 0.0) - i8::from(x < 0.0)) }
+    }
+}
+
+/// The helpers a module's functions call: `sin_cos`, and `sign` if any needs it.
 pub fn helpers(needs: Needs, prec: Precision, math: &MathBackend) -> TokenStream {
     let ty = prec.ty();
     let libm_sc = match prec {
@@ -127,6 +141,9 @@ pub fn helpers(needs: Needs, prec: Precision, math: &MathBackend) -> TokenStream
             #[allow(clippy::excessive_precision, clippy::unreadable_literal, clippy::approx_constant, dead_code)]
             pub fn sin_cos(x: #ty) -> (#ty, #ty) { #body }
         });
+    }
+    if needs.sign {
+        out.extend(sign(prec));
     }
     out
 }
