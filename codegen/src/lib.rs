@@ -83,9 +83,13 @@
 //! | `offset` | added to the joint variable (rad or m) |
 //! | `limits = { position = [lo, hi], velocity, torque }` | optional; rad, rad/s, N·m (m, m/s, N for prismatic joints) |
 //! | `link = { name, mass, com, inertia }` | the child link: name (default: the joint's), kg, centre of mass in the link frame (m), inertia about the centre of mass `[Ixx, Ixy, Ixz, Iyy, Iyz, Izz]` (kg·m²); omitted: a massless frame |
+//! | `friction = { viscous, coulomb }` | optional joint friction `F_v` (N·m·s/rad; N·s/m for prismatic joints) and `F_c` (N·m; N), default 0: the torque gains `F_v q̇ + F_c sign(q̇)`, with `sign(0) = 0` |
+//! | `armature` | optional reflected rotor inertia `I_a` (kg·m²; kg for prismatic joints), default 0: the torque gains `I_a q̈`, and `M_ii` gains `I_a` |
 //!
 //! Angles are numbers (rad) or multiples of π as strings (`"pi/2"`,
-//! `"-3*pi/4"`); unknown keys are errors. A two-joint planar arm, loaded
+//! `"-3*pi/4"`); unknown keys are errors. Friction and armature must be
+//! finite and ≥ 0; they are ignored on fixed joints and dropped with a
+//! locked joint's motion ([`algo::joint_terms`] has the equations). A two-joint planar arm, loaded
 //! and generated:
 //!
 //! ```

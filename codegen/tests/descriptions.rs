@@ -113,6 +113,64 @@ fn trees_are_numbered_depth_first() {
     assert!(j.iter().any(|row| row[1] != 0.0));
 }
 
+#[test]
+fn urdf_dynamics_are_viscous_and_coulomb_friction() {
+    use kanegen_codegen::{Friction, Options};
+    let link = |name: &str| {
+        format!(
+            "<link name=\"{name}\"><inertial><mass value=\"1\"/>\
+             <inertia ixx=\"0.01\" ixy=\"0\" ixz=\"0\" iyy=\"0.01\" iyz=\"0\" izz=\"0.01\"/></inertial></link>"
+        )
+    };
+    let joint = |name: &str, kind: &str, parent: &str, child: &str, dynamics: &str| {
+        format!(
+            "<joint name=\"{name}\" type=\"{kind}\"><parent link=\"{parent}\"/><child link=\"{child}\"/>\
+             <origin xyz=\"0 0 0.2\"/><axis xyz=\"0 1 0\"/>\
+             <limit lower=\"-1\" upper=\"1\" effort=\"10\" velocity=\"2\"/>{dynamics}</joint>"
+        )
+    };
+    let urdf = [
+        "<?xml version=\"1.0\"?><robot name=\"damped\"><link name=\"base\"/>".to_string(),
+        link("l1"),
+        link("l2"),
+        link("l3"),
+        link("l4"),
+        joint("j1", "revolute", "base", "l1", r#"<dynamics damping="0.7" friction="0.3"/>"#),
+        joint("j2", "continuous", "l1", "l2", ""),
+        // A fixed joint's dynamics is ignored: it has no motion to resist.
+        joint("j3", "fixed", "l2", "l3", r#"<dynamics damping="5" friction="5"/>"#),
+        joint("j4", "prismatic", "l3", "l4", r#"<dynamics friction="12.5"/>"#),
+        "</robot>".to_string(),
+    ]
+    .concat();
+    let d = kanegen_codegen::load::parse_urdf(&urdf, "damped.urdf".as_ref()).unwrap();
+    let mb = d.multibody(&Options::default()).unwrap();
+    let got: Vec<(&str, Friction, f64)> = mb.bodies.iter().map(|b| (b.name.as_str(), b.friction, b.armature)).collect();
+    assert_eq!(
+        got,
+        [
+            ("j1", Friction { viscous: 0.7, coulomb: 0.3 }, 0.0),
+            ("j2", Friction::default(), 0.0),
+            ("j4", Friction { viscous: 0.0, coulomb: 12.5 }, 0.0),
+        ]
+    );
+    // A locked joint is fixed: its friction goes with its motion.
+    let locked = d.multibody(&Options { tip: None, lock: vec![("j1".into(), 0.5)] }).unwrap();
+    let names: Vec<&str> = locked.bodies.iter().map(|b| b.name.as_str()).collect();
+    assert_eq!(names, ["j2", "j4"]);
+    assert_eq!(locked.bodies[1].friction, Friction { viscous: 0.0, coulomb: 12.5 });
+    // τ(q, q̇, q̈) of joint 1 holds 0.7 q̇ + 0.3 sign(q̇) beyond the rigid arm's.
+    let mut rigid = mb.clone();
+    rigid.bodies[0].friction = Friction::default();
+    rigid.bodies[2].friction = Friction::default();
+    let (q, qd, qdd) = ([0.2, -0.4, 0.1], [-1.5, 0.5, 0.0], [0.3, 0.2, -0.1]);
+    let (tau, tau_rigid) = (algo::rnea(&mb, &q, &qd, &qdd), algo::rnea(&rigid, &q, &qd, &qdd));
+    assert!((tau[0] - tau_rigid[0] - (0.7 * -1.5 - 0.3)).abs() < 1e-12, "{} vs {}", tau[0], tau_rigid[0]);
+    // Joint 4 is at rest: its Coulomb friction of 12.5 N adds nothing, sign(0) = 0.
+    assert!((tau[2] - tau_rigid[2]).abs() < 1e-12, "{} vs {}", tau[2], tau_rigid[2]);
+    assert!((tau[1] - tau_rigid[1]).abs() < 1e-12, "{} vs {}", tau[1], tau_rigid[1]);
+}
+
 /// Every identifier, except the `for` of an `impl Trait for Type` header
 /// (the x4 lanes' arithmetic), which is not a loop.
 fn idents(tokens: proc_macro2::TokenStream, out: &mut Vec<String>) {
@@ -141,6 +199,7 @@ fn every_robot_generates_branch_free_code() {
         ("robots/panda.toml", None),
         ("robots/gantry.toml", None),
         ("robots/two_finger_hand.toml", Some("left_tip")),
+        ("robots/friction_arm.toml", None),
     ] {
         let mut c = Config::from_file(repo(file));
         if let Some(t) = tip {

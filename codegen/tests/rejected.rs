@@ -64,6 +64,19 @@ fn bad_mass_properties() {
 }
 
 #[test]
+fn bad_friction_and_armature() {
+    rejects("negative_friction.toml", Some(11), "joint `j2`", "friction.viscous must be ≥ 0, got -1.5");
+    rejects("negative_coulomb.toml", Some(11), "joint `j2`", "friction.coulomb must be ≥ 0, got -0.25");
+    rejects("negative_armature.toml", Some(11), "joint `j2`", "armature must be ≥ 0, got -0.1");
+    rejects("nonfinite_friction.toml", Some(11), "joint `j2`", "friction.coulomb is not finite (NaN)");
+    rejects("nonfinite_armature.toml", Some(11), "joint `j2`", "armature is not finite (inf)");
+    rejects("unknown_friction_key.toml", Some(15), "TOML", "unknown field `stiction`, expected `viscous` or `coulomb`");
+    // URDF `<dynamics damping friction>` are the viscous and Coulomb friction.
+    rejects("negative_damping.urdf", Some(17), "joint `j2`", "friction.viscous must be ≥ 0, got -0.5");
+    rejects("nonfinite_friction.urdf", Some(17), "joint `j2`", "friction.coulomb is not finite (NaN)");
+}
+
+#[test]
 fn zero_length_axis() {
     rejects("zero_axis.urdf", Some(10), "joint `j1`", "axis [0.0, 0.0, 0.0] has zero length");
 }
