@@ -193,7 +193,7 @@ pub fn check_drive(friction: &Friction, armature: f64) -> Result<(), Fault> {
     for (field, value) in
         [("friction.viscous", friction.viscous), ("friction.coulomb", friction.coulomb), ("armature", armature)]
     {
-        if !(value >= 0.0) {
+        if value.is_nan() || value < 0.0 {
             return Err(Fault::Negative { field, value });
         }
     }
