@@ -252,3 +252,45 @@ fn atomic_writes_from_many_threads_never_collide() {
     assert_eq!(std::fs::read_dir(&dir).unwrap().count(), 1);
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+/// The friction arm's `torques` and `forward_dynamics` (scalar, `f32` and
+/// x4), compiled by `rustc -O --emit asm`, have no jump of any kind: the
+/// Coulomb `sign` is two compares and a subtraction (`seta`, `sub`,
+/// `cvtsi2sd`), not a branch. x86-64 only, where the mnemonics are known.
+#[cfg(target_arch = "x86_64")]
+#[test]
+fn coulomb_sign_compiles_without_a_branch() {
+    use kanegen_codegen::Function;
+    let code = Config::from_file(repo("robots/friction_arm.toml"))
+        .functions(&[Function::Torques, Function::ForwardDynamics])
+        .module("arm")
+        .generate()
+        .unwrap()
+        .code;
+    let dir = std::env::temp_dir().join(format!("kanegen-sign-asm-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let exports = r#"
+        #[no_mangle] pub fn t(q: &[f64; 4], v: &[f64; 4], a: &[f64; 4]) -> [f64; 4] { arm::torques(q, v, a) }
+        #[no_mangle] pub fn t32(q: &[f32; 4], v: &[f32; 4], a: &[f32; 4]) -> [f32; 4] { arm::f32::torques(q, v, a) }
+        #[no_mangle] pub fn t4(q: &[[f64; 4]; 4], v: &[[f64; 4]; 4], a: &[[f64; 4]; 4]) -> [[f64; 4]; 4] { arm::x4::torques(q, v, a) }
+        #[no_mangle] pub fn fd(q: &[f64; 4], v: &[f64; 4], t: &[f64; 4]) -> [f64; 4] { arm::forward_dynamics(q, v, t) }
+    "#;
+    let file = dir.join("arm.rs");
+    std::fs::write(&file, format!("{code}\n{exports}")).unwrap();
+    let rustc = std::env::var("RUSTC").unwrap_or_else(|_| "rustc".into());
+    let out = std::process::Command::new(rustc)
+        .args(["--edition", "2021", "--crate-type", "lib", "-O", "--emit=asm", "-o"])
+        .arg(dir.join("arm.s"))
+        .arg(&file)
+        .output()
+        .unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let asm = std::fs::read_to_string(dir.join("arm.s")).unwrap();
+    std::fs::remove_dir_all(&dir).unwrap();
+    let mnemonics: Vec<&str> = asm.lines().filter_map(|l| l.split_whitespace().next()).collect();
+    let jumps: Vec<&&str> = mnemonics.iter().filter(|m| m.starts_with('j')).collect();
+    assert!(jumps.is_empty(), "jumps in the generated code: {jumps:?}");
+    // The signs are there: two `seta` per sign (f64 and f32).
+    assert!(mnemonics.iter().filter(|m| **m == "seta").count() >= 4, "no `seta`: is `sign` still in?");
+    assert!(mnemonics.contains(&"cvtsi2sd") && mnemonics.contains(&"cvtsi2ss"));
+}
