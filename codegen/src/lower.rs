@@ -135,6 +135,8 @@ impl Description {
                         inertia: link.spatial_inertia(),
                         frame: g.post,
                         limits: j.limits,
+                        friction: j.friction,
+                        armature: j.armature,
                     });
                     attach
                         .push((j.child.clone(), Attach { body: Some(bodies.len() - 1), frame: g.post, locked: false }));
