@@ -257,6 +257,8 @@ pub struct Config {
     module: Option<String>,
     lang: Lang,
     nalgebra: bool,
+    parameters: Option<Vec<f64>>,
+    friction: Option<Vec<Friction>>,
 }
 
 impl Config {
@@ -287,7 +289,27 @@ impl Config {
             module: None,
             lang: Lang::Rust,
             nalgebra: false,
+            parameters: None,
+            friction: None,
         }
+    }
+
+    /// Generate from these standard inertial parameters instead of the
+    /// description's: ten per moving body ([`parameters`], e.g.
+    /// [`parameters::base::BaseParameters::standard_of`] of identified base
+    /// parameters). They need not be a rigid body's; every dynamics
+    /// function is linear in them. A vector of the wrong length is an error
+    /// of [`Config::generate`].
+    pub fn parameters(&mut self, pi: Vec<f64>) -> &mut Self {
+        self.parameters = Some(pi);
+        self
+    }
+
+    /// Generate with this friction, one per moving joint in order, instead
+    /// of the description's (identified friction).
+    pub fn friction(&mut self, friction: Vec<Friction>) -> &mut Self {
+        self.friction = Some(friction);
+        self
     }
 
     /// The link whose frame forward kinematics and the Jacobian report
@@ -390,7 +412,31 @@ impl Config {
 
     /// The lowering and check stages.
     fn lower_and_check(&self, description: &Description) -> Result<MultiBody, DescriptionError> {
-        let mb = description.multibody(&self.options)?;
+        let mut mb = description.multibody(&self.options)?;
+        if let Some(pi) = &self.parameters {
+            mb = mb.with_parameters(pi).ok_or_else(|| {
+                description::invalid(
+                    "parameters",
+                    format!(
+                        "{} inertial parameters given, but the robot has {} moving bodies ({} parameters)",
+                        pi.len(),
+                        mb.dof(),
+                        10 * mb.dof()
+                    ),
+                )
+            })?;
+        }
+        if let Some(friction) = &self.friction {
+            if friction.len() != mb.dof() {
+                return Err(description::invalid(
+                    "friction",
+                    format!("{} joints' friction given, but the robot has {} moving joints", friction.len(), mb.dof()),
+                ));
+            }
+            for (b, f) in mb.bodies.iter_mut().zip(friction) {
+                b.friction = *f;
+            }
+        }
         if self.functions.iter().any(|f| f.inverts_mass_matrix()) {
             check::invertible_mass_matrix(&mb)?;
         }
