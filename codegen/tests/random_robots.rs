@@ -8,6 +8,7 @@
 //! same robot without them, and the power balance.
 use kanegen_codegen::description::{Description, JointSpec, Options, Placement};
 use kanegen_codegen::model::{Convention, DhParams, Friction, JointKind, Limits, Link};
+use kanegen_codegen::parameters::base::BaseParameters;
 use kanegen_codegen::parameters::{box_payload, standard_parameters};
 use kanegen_codegen::trace::Arguments;
 use kanegen_codegen::{algo, trace, Function, MultiBody};
@@ -45,6 +46,12 @@ fn random_link(rng: &mut Rng) -> Link {
 /// friction and armature, drawn from a stream of their own so that the
 /// geometry and the links are those of the robot without (`drive = false`).
 fn random_robot(seed: u64, n: usize, tree: bool, drive: bool) -> MultiBody {
+    let (d, options) = random_description(seed, n, tree, drive);
+    d.multibody(&options).expect("random robots are valid")
+}
+
+/// The description [`random_robot`] lowers, and its options (the tip).
+fn random_description(seed: u64, n: usize, tree: bool, drive: bool) -> (Description, Options) {
     let mut rng = Rng(SplitMix64::new(seed));
     let mut drives = Rng(SplitMix64::new(seed ^ 0xF21C_7105));
     // Each coefficient is zero for about a third of the joints.
@@ -113,7 +120,7 @@ fn random_robot(seed: u64, n: usize, tree: bool, drive: bool) -> MultiBody {
     }
     let tip = joints.iter().rev().find(|j| j.kind != JointKind::Fixed).map(|j| j.child.clone());
     let d = Description { name: "random".into(), gravity: [0.0, 0.0, -9.81], base: "base".into(), joints };
-    d.multibody(&Options { tip, lock: vec![] }).expect("random robots are valid")
+    (d, Options { tip, lock: vec![] })
 }
 
 fn rel_err(a: &[f64], b: &[f64]) -> f64 {
@@ -392,5 +399,102 @@ fn reference_derivatives_and_identities() {
     );
     if let Err(e) = result {
         panic!("{e}");
+    }
+}
+
+/// `Y x`.
+fn matvec(y: &[Vec<f64>], x: &[f64]) -> Vec<f64> {
+    y.iter().map(|row| row.iter().zip(x).map(|(a, b)| a * b).sum()).collect()
+}
+
+/// Whether ten parameters per body are those of rigid bodies: mass > 0,
+/// and the inertia about the centre of mass passes [`Link::check`].
+fn physical(pi: &[f64]) -> bool {
+    pi.chunks(10).all(|p| {
+        let m = p[0];
+        if m <= 0.0 {
+            return false;
+        }
+        let c = [p[1] / m, p[2] / m, p[3] / m];
+        let shift =
+            |i: usize, j: usize| m * (if i == j { c[0] * c[0] + c[1] * c[1] + c[2] * c[2] } else { 0.0 } - c[i] * c[j]);
+        let idx = [(0, 0), (0, 1), (0, 2), (1, 1), (1, 2), (2, 2)];
+        let inertia = std::array::from_fn(|k| p[4 + k] - shift(idx[k].0, idx[k].1));
+        Link { mass: m, com: c, inertia }.check().is_ok()
+    })
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 48, ..ProptestConfig::default() })]
+
+    /// τ = Y π and τ = Y_b K π for random parameters; parameters with equal
+    /// base parameters give equal torques; a payload is a rigid link fixed
+    /// at the tip.
+    #[test]
+    fn inertial_parameters_are_data(seed in any::<u64>(), n in 1usize..=8, tree in any::<bool>(), drive in any::<bool>()) {
+        let (description, options) = random_description(seed, n, tree, drive);
+        let mb = description.multibody(&options).unwrap();
+        let mut rigid = mb.clone();
+        for b in &mut rigid.bodies {
+            b.friction = Friction::default();
+            b.armature = 0.0;
+        }
+        let base = BaseParameters::of(&mb);
+        let pi = standard_parameters(&mb);
+        let mut rng = SplitMix64::new(seed ^ 0x9E37);
+        let random: Vec<f64> = (0..10 * n).map(|_| rng.uniform(-1.0, 1.0)).collect();
+        // A direction K cannot see: a dependent parameter, minus what its
+        // base parameters carry of it.
+        let mut unseen = vec![0.0; 10 * n];
+        for (d, _) in (0..10 * n).map(|c| (c, ())).filter(|(c, _)| !base.kept.contains(c)) {
+            unseen[d] += rng.uniform(-1.0, 1.0);
+        }
+        let shadow: Vec<f64> = base.of_parameters(&unseen);
+        for (b, k) in base.kept.iter().enumerate() {
+            unseen[*k] -= shadow[b];
+        }
+        // Small enough that the robot stays physical.
+        let scale = 1e-3 * pi.iter().fold(0.0f64, |a, p| a.max(p.abs()));
+        let moved: Vec<f64> = pi.iter().zip(&unseen).map(|(p, u)| p + scale * u).collect();
+        prop_assume!(physical(&pi) && physical(&moved));
+        let (a, b) = (rigid.with_parameters(&pi).unwrap(), rigid.with_parameters(&moved).unwrap());
+        prop_assert!(rel_err(&base.of_parameters(&moved), &base.of_parameters(&pi)) < 1e-12);
+        // The payload as a link fixed at the tip, merged by the lowering.
+        let payload_link = random_link(&mut Rng(SplitMix64::new(seed ^ 0x51)));
+        let payload = payload_link.spatial_inertia::<f64>().parameters();
+        let mut extended = description.clone();
+        let tip = options.tip.clone().unwrap();
+        extended.joints.push(JointSpec {
+            name: "payload_joint".into(),
+            parent: tip,
+            child: "payload".into(),
+            kind: JointKind::Fixed,
+            placement: Placement::Origin { xyz: [0.0; 3], rpy: [0.0; 3], axis: [0.0, 0.0, 1.0] },
+            offset: 0.0,
+            limits: Limits::default(),
+            link: payload_link,
+            mimic: false,
+            friction: Friction::default(),
+            armature: 0.0,
+        });
+        let with_link = extended.multibody(&options).unwrap();
+        for k in 0..5 {
+            let (q, qd, qdd) = state(seed.wrapping_add(k), n);
+            let tau = algo::rnea(&rigid, &q, &qd, &qdd);
+            let y = algo::regressor(&mb, &q, &qd, &qdd);
+            prop_assert!(rel_err(&matvec(&y, &pi), &tau) < 1e-12);
+            let other = algo::rnea(&rigid.with_parameters(&random).unwrap(), &q, &qd, &qdd);
+            prop_assert!(rel_err(&matvec(&y, &random), &other) < 1e-12);
+            let yb: Vec<Vec<f64>> = y.iter().map(|r| base.columns(r)).collect();
+            prop_assert!(rel_err(&matvec(&yb, &base.of_parameters(&random)), &other) < 1e-10);
+            let (ta, tb) = (algo::rnea(&a, &q, &qd, &qdd), algo::rnea(&b, &q, &qd, &qdd));
+            prop_assert!(rel_err(&ta, &tb) < 1e-10, "equal base parameters, torques differ: {:e}", rel_err(&ta, &tb));
+            let want = algo::rnea(&with_link, &q, &qd, &qdd);
+            let got = algo::torques_with_payload(&mb, &q, &qd, &qdd, &payload);
+            prop_assert!(rel_err(&got, &want) < 1e-12, "payload torques: {:e}", rel_err(&got, &want));
+            let (mp, ml) = (algo::mass_matrix_with_payload(&mb, &q, &payload), algo::mass_matrix(&with_link, &q));
+            prop_assert!(rel_err(&mp.concat(), &ml.concat()) < 1e-12);
+            prop_assert_eq!(algo::torques_with_payload(&mb, &q, &qd, &qdd, &[0.0; 10]), algo::rnea(&mb, &q, &qd, &qdd));
+        }
     }
 }

@@ -18,11 +18,11 @@
 //   regressor            486 mul, 371 add, 24 neg, 0 div, 0 sqrt, 5 sin_cos
 //   base_regressor       386 mul, 293 add, 20 neg, 0 div, 0 sqrt, 5 sin_cos
 //   base_parameters_of   57 mul, 71 add, 0 neg, 0 div, 0 sqrt, 0 sin_cos
-//   torques_with_payload 306 mul, 255 add, 0 neg, 0 div, 0 sqrt, 5 sin_cos
-//   gravity_with_payload 47 mul, 31 add, 0 neg, 0 div, 0 sqrt, 5 sin_cos
-//   mass_matrix_with_payload 159 mul, 159 add, 1 neg, 0 div, 0 sqrt, 5 sin_cos
-//   bias_with_payload    287 mul, 232 add, 0 neg, 0 div, 0 sqrt, 5 sin_cos
-//   forward_dynamics_with_payload 554 mul, 423 add, 0 neg, 6 div, 0 sqrt, 5 sin_cos
+//   torques_with_payload 347 mul, 253 add, 0 neg, 0 div, 0 sqrt, 5 sin_cos
+//   gravity_with_payload 64 mul, 35 add, 0 neg, 0 div, 0 sqrt, 5 sin_cos
+//   mass_matrix_with_payload 242 mul, 212 add, 1 neg, 0 div, 0 sqrt, 5 sin_cos
+//   bias_with_payload    328 mul, 231 add, 0 neg, 0 div, 0 sqrt, 5 sin_cos
+//   forward_dynamics_with_payload 691 mul, 514 add, 0 neg, 6 div, 0 sqrt, 5 sin_cos
 
 /// Number of moving joints: the length of every joint vector.
 #[allow(dead_code)]
@@ -4844,7 +4844,7 @@ pub fn base_parameters_of(pi: &[f64; 60]) -> [f64; 36] {
 }
 /// `torques` with a rigid payload at the tip: `payload` is its ten parameters `[m, m·cx, m·cy, m·cz, Ixx, Ixy, Ixz, Iyy, Iyz, Izz]` (kg, kg·m, kg·m²) in the tip frame, about its origin. A zero payload gives `torques`.
 ///
-/// Cost: 306 mul, 255 add, 0 neg, 0 div, 0 sqrt, 5 sin_cos (kanegen op count, after simplification and sharing).
+/// Cost: 347 mul, 253 add, 0 neg, 0 div, 0 sqrt, 5 sin_cos (kanegen op count, after simplification and sharing).
 #[must_use]
 #[inline]
 #[allow(
@@ -4869,171 +4869,170 @@ pub fn torques_with_payload(
     let (s4, c4) = sin_cos(q[3]);
     let (s5, c5) = sin_cos(q[4]);
     let (s6, c6) = sin_cos(q[5]);
-    let x0 = 0.00064674 + payload[4];
-    let x1 = 0.00034 + payload[9];
-    let x2 = -0.00949 + payload[3];
-    let x3 = 0.365 + payload[0];
-    let x4 = 0.0006567400000000001 + payload[7] - x0;
-    let x5 = x0 + (0.00850084 * x3 + 0.1844 * x2);
-    let x6 = 0.002868 + x5;
-    let x7 = 0.036 + (x2 + 0.0922 * x3);
-    let x8 = 2.365 + payload[0];
-    let x9 = -0.0010280000000000003 - x5;
-    let x10 = 0.003706 + x5 + (-0.0032396 + 0.01338649 * x8);
-    let x11 = 0.003706 + x10;
-    let x12 = 0.002868 + x10;
-    let x13 = -0.022 - 0.1157 * x8;
-    let x14 = 4.365 + payload[0];
-    let x15 = -0.0010280000000000003 - x10;
-    let x16 = x11 + (0.004590348 + 0.026876651481 * x14);
-    let x17 = 0.02988448 + x16;
-    let x18 = 0.11365882800000002 + 0.09382343430000001 * x14;
-    let x19 = 0.7779674483000001 + 0.32752729 * x14;
-    let x20 = -1.418921 - 0.5723 * x14;
-    let x21 = 8.635 + payload[0];
-    let x22 = 0.8005319283000001 + (x11 + (0.004590348 + 0.354403941481 * x14)) - x17;
-    let x23 = 0.374544 * x21;
-    let x24 = 0.44992119999999997 + 0.612 * (0.30436 + 0.163941 * x14);
-    let x25 = 1.4529948 + x23;
-    let x26 = 1.7712876 + (x17 + x23) - (0.37506727999999995 + x16);
-    let x27 = qd[0] * s2;
-    let x28 = qd[0] * c2;
-    let x29 = 9.81 * c2;
-    let x30 = qdd[0] * s2 + qd[1] * x28;
-    let x31 = qdd[0] * c2 - qd[1] * x27;
-    let x32 = c3 * x27 + s3 * x28;
-    let x33 = c3 * x28 - s3 * x27;
-    let x34 = -0.612 * qd[1];
-    let x35 = -0.612 * x28;
-    let x36 = 9.81 * s2 - (x28 * x35 + qd[1] * x34);
-    let x37 = x29 - 0.612 * qdd[1] + x27 * x35;
-    let x38 = x27 * x34 + 0.612 * x31;
-    let x39 = c3 * x37 - s3 * x36;
-    let x40 = qd[1] + qd[2];
-    let x41 = c3 * x30 + s3 * x31 + qd[2] * x33;
-    let x42 = c3 * x31 - s3 * x30 - qd[2] * x32;
-    let x43 = qdd[1] + qdd[2];
-    let x44 = c4 * x32 + s4 * x33;
-    let x45 = c4 * x33 - s4 * x32;
-    let x46 = 0.163941 * x33;
-    let x47 = -0.5723 * x40 - 0.163941 * x32;
-    let x48 = -0.5723 * x33;
-    let x49 = c3 * x36 + s3 * x37 + 0.163941 * x42 - (x33 * x48 + x40 * x47);
-    let x50 = x39 + (-0.5723 * x43 - 0.163941 * x41) + (x40 * x46 + x32 * x48);
-    let x51 = x38 + 0.5723 * x42 + (x32 * x47 - x33 * x46);
-    let x52 = c4 * x49 + s4 * x50;
-    let x53 = qd[3] + x40;
-    let x54 = c4 * x41 + s4 * x42 + qd[3] * x45;
-    let x55 = c4 * x42 - s4 * x41 - qd[3] * x44;
-    let x56 = qdd[3] + x43;
-    let x57 = c5 * x44 + s5 * x53;
-    let x58 = c5 * x53 - s5 * x44;
-    let x59 = -0.1157 * x53;
-    let x60 = -0.1157 * x44;
-    let x61 = x52 + 0.1157 * x56 + x45 * x60;
-    let x62 = c4 * x50 - s4 * x49 - (x53 * x59 + x44 * x60);
-    let x63 = x51 - 0.1157 * x54 + x45 * x59;
-    let x64 = c5 * x61 + s5 * x63;
-    let x65 = qd[4] - x45;
-    let x66 = c5 * x54 + s5 * x56 + qd[4] * x58;
-    let x67 = c5 * x56 - s5 * x54 - qd[4] * x57;
-    let x68 = qdd[4] - x55;
-    let x69 = c6 * x57 - s6 * x65;
-    let x70 = s6 * x57 + c6 * x65;
-    let x71 = 0.0922 * x65;
-    let x72 = 0.0922 * x57;
-    let x73 = x64 - 0.0922 * x68 + x58 * x72;
-    let x74 = c5 * x63 - s5 * x61 - (x65 * x71 + x57 * x72);
-    let x75 = 0.0922 * x66 - x62 + x58 * x71;
-    let x76 = qd[5] + x58;
-    let x77 = c6 * x66 - s6 * x68 - qd[5] * x70;
-    let x78 = s6 * x66 + c6 * x68 + qd[5] * x69;
-    let x79 = qdd[5] + x67;
-    let x80 = 0.00005 * x28 + qd[1] * x24;
-    let x81 = 0.00005 * x27 + x26 * x28 + 0.00002 * qd[1];
-    let x82 = x24 * x27 + 0.00002 * x28 + qd[1] * x25;
-    let x83 = x20 * x40;
-    let x84 = x20 * x33;
-    let x85 = 0.00008 * x33 + x18 * x40;
-    let x86 = 0.00008 * x32 + x22 * x33;
-    let x87 = x18 * x32 + x19 * x40;
-    let x88 = x13 * x53;
-    let x89 = x13 * x44;
-    let x90 = -0.00001 * x53;
-    let x91 = x15 * x45 + 0.000492 * x53;
-    let x92 = 0.000492 * x45 - 0.00001 * x44 + x12 * x53;
-    let x93 = x7 * x65;
-    let x94 = x7 * x57;
-    let x95 = 0.00001 * x65;
-    let x96 = x9 * x58 + 0.000492 * x65;
-    let x97 = 0.00001 * x57 + 0.000492 * x58 + x6 * x65;
-    let x98 = payload[2] * x76;
-    let x99 = payload[1] * x76;
-    let x100 = payload[2] * x69 + payload[1] * x70;
-    let x101 = payload[2] * x79 + (x70 * x100 + x76 * x99);
-    let x102 = payload[1] * x79 - (x76 * x98 + x69 * x100);
-    let x103 = payload[6] * x76 - payload[5] * x70;
-    let x104 = payload[5] * x69 - x4 * x70 + payload[8] * x76;
-    let x105 = payload[6] * x69 - payload[8] * x70 + x1 * x76;
-    let x106 = payload[6] * x79 - payload[5] * x78 - (x70 * x105 + x76 * x104)
-        + payload[2] * x74;
-    let x107 = payload[5] * x77 - x4 * x78 + payload[8] * x79 + (x76 * x103 - x69 * x105)
-        - payload[1] * x74;
-    let x108 = payload[6] * x77 - payload[8] * x78 + x1 * x79 + (x69 * x104 + x70 * x103)
-        - (payload[1] * (s6 * x73 + c6 * x75) + payload[2] * (c6 * x73 - s6 * x75));
-    let x109 = c6 * x101 + s6 * x102;
-    let x110 = s6 * x101 - c6 * x102;
-    let x111 = x58 * x94 - x7 * x68 - x109;
-    let x112 = payload[2] * x77 + payload[1] * x78 + (x69 * x99 - x70 * x98)
-        - (x65 * x93 + x57 * x94);
-    let x113 = 0.00001 * x68 + (x58 * x97 - x65 * x96) - x7 * x62
-        + (c6 * x106 - s6 * x107 + 0.0922 * x110);
-    let x114 = x9 * x67 + 0.000492 * x68 + (x65 * x95 - x57 * x97) + x108;
-    let x115 = 0.00001 * x66 + 0.000492 * x67 + x6 * x68 + (x57 * x96 - x58 * x95)
-        - x7 * x64 - (s6 * x106 + c6 * x107 - 0.0922 * x109);
-    let x116 = c5 * x111 - s5 * x112;
-    let x117 = s5 * x111 + c5 * x112;
-    let x118 = x45 * x89 - x13 * x56 + x116;
-    let x119 = x53 * x88 + x44 * x89 + (x7 * x66 + x58 * x93 + x110);
-    let x120 = x13 * x54 + x45 * x88 + x117;
-    let x121 = x45 * x92 - x53 * x91 - 0.00001 * x56 + x13 * x51
-        + (c5 * x113 - s5 * x114 - 0.1157 * x117);
-    let x122 = x15 * x55 + 0.000492 * x56 + (x53 * x90 - x44 * x92) - x115;
-    let x123 = 0.000492 * x55 - 0.00001 * x54 + x12 * x56 + (x44 * x91 - x45 * x90)
-        - x13 * x52 + (s5 * x113 + c5 * x114 + 0.1157 * x116);
-    let x124 = c4 * x118 + s4 * x119;
-    let x125 = s4 * x118 - c4 * x119;
-    let x126 = 0.00008 * x42 + x18 * x43 + (x33 * x87 - x40 * x86)
-        + (c4 * x121 - s4 * x122 - 0.163941 * x125);
-    let x127 = 0.00008 * x41 + x22 * x42 + (x40 * x85 - x32 * x87) - x20 * x38
-        + (s4 * x121 + c4 * x122 + (0.163941 * x124 + 0.5723 * x120));
-    let x128 = x18 * x41 + x19 * x43 + (x32 * x86 - x33 * x85) + x20 * x39
-        + (x123 - 0.5723 * x125);
+    let x0 = qd[0] * s2;
+    let x1 = qd[0] * c2;
+    let x2 = qdd[0] * s2 + qd[1] * x1;
+    let x3 = qdd[0] * c2 - qd[1] * x0;
+    let x4 = c3 * x0 + s3 * x1;
+    let x5 = c3 * x1 - s3 * x0;
+    let x6 = -0.612 * qd[1];
+    let x7 = -0.612 * x1;
+    let x8 = 9.81 * s2 - (x1 * x7 + qd[1] * x6);
+    let x9 = 9.81 * c2 - 0.612 * qdd[1] + x0 * x7;
+    let x10 = x0 * x6 + 0.612 * x3;
+    let x11 = c3 * x9 - s3 * x8;
+    let x12 = qd[1] + qd[2];
+    let x13 = c3 * x2 + s3 * x3 + qd[2] * x5;
+    let x14 = c3 * x3 - s3 * x2 - qd[2] * x4;
+    let x15 = qdd[1] + qdd[2];
+    let x16 = c4 * x4 + s4 * x5;
+    let x17 = c4 * x5 - s4 * x4;
+    let x18 = 0.163941 * x5;
+    let x19 = -0.5723 * x12 - 0.163941 * x4;
+    let x20 = -0.5723 * x5;
+    let x21 = c3 * x8 + s3 * x9 + 0.163941 * x14 - (x5 * x20 + x12 * x19);
+    let x22 = x11 + (-0.5723 * x15 - 0.163941 * x13) + (x12 * x18 + x4 * x20);
+    let x23 = x10 + 0.5723 * x14 + (x4 * x19 - x5 * x18);
+    let x24 = c4 * x21 + s4 * x22;
+    let x25 = qd[3] + x12;
+    let x26 = c4 * x13 + s4 * x14 + qd[3] * x17;
+    let x27 = c4 * x14 - s4 * x13 - qd[3] * x16;
+    let x28 = qdd[3] + x15;
+    let x29 = c5 * x16 + s5 * x25;
+    let x30 = c5 * x25 - s5 * x16;
+    let x31 = -0.1157 * x25;
+    let x32 = -0.1157 * x16;
+    let x33 = x24 + 0.1157 * x28 + x17 * x32;
+    let x34 = c4 * x22 - s4 * x21 - (x25 * x31 + x16 * x32);
+    let x35 = x23 - 0.1157 * x26 + x17 * x31;
+    let x36 = c5 * x33 + s5 * x35;
+    let x37 = qd[4] - x17;
+    let x38 = c5 * x26 + s5 * x28 + qd[4] * x30;
+    let x39 = c5 * x28 - s5 * x26 - qd[4] * x29;
+    let x40 = qdd[4] - x27;
+    let x41 = c6 * x29 - s6 * x37;
+    let x42 = s6 * x29 + c6 * x37;
+    let x43 = 0.0922 * x37;
+    let x44 = 0.0922 * x29;
+    let x45 = x36 - 0.0922 * x40 + x30 * x44;
+    let x46 = c5 * x35 - s5 * x33 - (x37 * x43 + x29 * x44);
+    let x47 = 0.0922 * x38 - x34 + x30 * x43;
+    let x48 = c6 * x45 - s6 * x47;
+    let x49 = s6 * x45 + c6 * x47;
+    let x50 = qd[5] + x30;
+    let x51 = c6 * x38 - s6 * x40 - qd[5] * x42;
+    let x52 = s6 * x38 + c6 * x40 + qd[5] * x41;
+    let x53 = qdd[5] + x39;
+    let x54 = 0.00005 * x1 + 1.07413822858 * qd[1];
+    let x55 = 0.00005 * x0 + 4.6602922399999995 * x1 + 0.00002 * qd[1];
+    let x56 = 1.07413822858 * x0 + 0.00002 * x1 + 4.687182239999999 * qd[1];
+    let x57 = -3.9170105000000004 * x12;
+    let x58 = -3.9170105000000004 * x5;
+    let x59 = 0.00008 * x5 + 0.5231981187195001 * x12;
+    let x60 = 0.00008 * x4 + 2.2003040691500004 * x5;
+    let x61 = 0.5231981187195001 * x4 + 2.2076240691500004 * x12;
+    let x62 = -0.29563049999999996 * x25;
+    let x63 = -0.29563049999999996 * x16;
+    let x64 = -0.00001 * x25;
+    let x65 = 0.000492 * x25 - 0.03515303945 * x17;
+    let x66 = 0.000492 * x17 - 0.00001 * x16 + 0.03699303945 * x25;
+    let x67 = 0.060163 * x37;
+    let x68 = 0.060163 * x29;
+    let x69 = x37 * x67 + x29 * x68;
+    let x70 = x30 * x68 - 0.060163 * x40;
+    let x71 = 0.00001 * x37;
+    let x72 = 0.000492 * x37 - 0.0030275906000000003 * x30;
+    let x73 = 0.00001 * x29 + 0.000492 * x30 + 0.0048675906 * x37;
+    let x74 = -0.000010000000000000026 * x42;
+    let x75 = 0.00034 * x50;
+    let x76 = x42 * x75 + x50 * x74;
+    let x77 = -0.000010000000000000026 * x52 - x41 * x75;
+    let x78 = 0.00034 * x53 + x41 * x74;
+    let x79 = 0.00001 * x40 + (x30 * x73 - x37 * x72) - 0.060163 * x34
+        - (c6 * x76 + s6 * x77);
+    let x80 = 0.000492 * x40 - 0.0030275906000000003 * x39 + (x37 * x71 - x29 * x73)
+        + x78;
+    let x81 = 0.00001 * x38 + 0.000492 * x39 + 0.0048675906 * x40
+        + (x29 * x72 - x30 * x71) - 0.060163 * x36 + (s6 * x76 - c6 * x77);
+    let x82 = c5 * x70 + s5 * x69;
+    let x83 = s5 * x70 - c5 * x69;
+    let x84 = x17 * x63 + 0.29563049999999996 * x28 + x82;
+    let x85 = x25 * x62 + x16 * x63 + (0.060163 * x38 + x30 * x67);
+    let x86 = x17 * x62 - 0.29563049999999996 * x26 + x83;
+    let x87 = x17 * x66 - x25 * x65 - 0.00001 * x28 - 0.29563049999999996 * x23
+        + (c5 * x79 - s5 * x80 - 0.1157 * x83);
+    let x88 = 0.000492 * x28 - 0.03515303945 * x27 + (x25 * x64 - x16 * x66) - x81;
+    let x89 = 0.000492 * x27 - 0.00001 * x26 + 0.03699303945 * x28
+        + (x16 * x65 - x17 * x64) + 0.29563049999999996 * x24
+        + (s5 * x79 + c5 * x80 + 0.1157 * x82);
+    let x90 = c4 * x84 + s4 * x85;
+    let x91 = s4 * x84 - c4 * x85;
+    let x92 = 0.00008 * x14 + 0.5231981187195001 * x15 + (x5 * x61 - x12 * x60)
+        + (c4 * x87 - s4 * x88 - 0.163941 * x91);
+    let x93 = 0.00008 * x13 + 2.2003040691500004 * x14 + (x12 * x59 - x4 * x61)
+        + 3.9170105000000004 * x10
+        + (s4 * x87 + c4 * x88 + (0.163941 * x90 + 0.5723 * x86));
+    let x94 = 0.5231981187195001 * x13 + 2.2076240691500004 * x15 + (x4 * x60 - x5 * x59)
+        - 3.9170105000000004 * x11 + (x89 - 0.5723 * x91);
+    let x95 = payload[3] * x42 + payload[2] * x50;
+    let x96 = payload[1] * x50 - payload[3] * x41;
+    let x97 = payload[2] * x41 + payload[1] * x42;
+    let x98 = payload[0] * x48 - (payload[3] * x52 + payload[2] * x53)
+        - (x42 * x97 + x50 * x96);
+    let x99 = payload[1] * x53 - payload[3] * x51 - payload[0] * x49
+        - (x50 * x95 + x41 * x97);
+    let x100 = payload[0] * x46 + (payload[2] * x51 + payload[1] * x52)
+        + (x41 * x96 - x42 * x95);
+    let x101 = payload[4] * x41 - payload[5] * x42 + payload[6] * x50;
+    let x102 = payload[5] * x41 - payload[7] * x42 + payload[8] * x50;
+    let x103 = payload[6] * x41 - payload[8] * x42 + payload[9] * x50;
+    let x104 = payload[4] * x51 - payload[5] * x52 + payload[6] * x53
+        - (x42 * x103 + x50 * x102) + (payload[2] * x46 + payload[3] * x49);
+    let x105 = payload[5] * x51 - payload[7] * x52 + payload[8] * x53
+        + (x50 * x101 - x41 * x103) + (payload[3] * x48 - payload[1] * x46);
+    let x106 = payload[6] * x51 - payload[8] * x52 + payload[9] * x53
+        + (x41 * x102 + x42 * x101) - (payload[1] * x49 + payload[2] * x48);
+    let x107 = c6 * x98 - s6 * x99;
+    let x108 = s6 * x98 + c6 * x99;
+    let x109 = c6 * x104 - s6 * x105 - 0.0922 * x108;
+    let x110 = s6 * x104 + c6 * x105 + 0.0922 * x107;
+    let x111 = c5 * x107 - s5 * x100;
+    let x112 = s5 * x107 + c5 * x100;
+    let x113 = c5 * x109 - s5 * x106 - 0.1157 * x112;
+    let x114 = s5 * x109 + c5 * x106 + 0.1157 * x111;
+    let x115 = c4 * x111 - s4 * x108;
+    let x116 = s4 * x111 + c4 * x108;
+    let x117 = c4 * x113 - s4 * x110 - 0.163941 * x116;
+    let x118 = s4 * x113 + c4 * x110 + (0.163941 * x115 + 0.5723 * x112);
+    let x119 = x114 - 0.5723 * x116;
     [
-        qdd[0] * (0.41866427999999994 + x16)
+        0.5784022511645649 * qdd[0]
             + (s2
-                * (0.00005 * x31 + qdd[1] * x24 + (x28 * x82 - qd[1] * x81)
-                    + (c3 * x126 - s3 * x127))
+                * (0.00005 * x3 + 1.07413822858 * qdd[1] + (x1 * x56 - qd[1] * x55)
+                    + (c3 * x92 - s3 * x93))
                 + c2
-                    * (0.00005 * x30 + x26 * x31 + 0.00002 * qdd[1]
-                        + (qd[1] * x80 - x27 * x82)
-                        + (s3 * x126 + c3 * x127
-                            + 0.612 * (x32 * x83 - x20 * x42 + x120)))),
-        x24 * x30 + 0.00002 * x31 + qdd[1] * x25 + (x27 * x81 - x28 * x80)
-            + (-2.9463999999999997 - 0.612 * x21) * x29
-            + (x128
+                    * (0.00005 * x2 + 4.6602922399999995 * x3 + 0.00002 * qdd[1]
+                        + (qd[1] * x54 - x0 * x56)
+                        + (s3 * x92 + c3 * x93
+                            + 0.612 * (x4 * x57 + 3.9170105000000004 * x14 + x86))))
+            + (s2 * (c3 * x117 - s3 * x118)
+                + c2 * (s3 * x117 + c3 * x118 + 0.612 * x112)),
+        1.07413822858 * x2 + 0.00002 * x3 + 4.687182239999999 * qdd[1]
+            + (x0 * x55 - x1 * x54) - 80.74630619999999 * c2
+            + (x94
                 - 0.612
-                    * (s3 * (x124 - (x33 * x84 + x40 * x83))
-                        + c3 * (x20 * x43 + x32 * x84 + x125))),
-        x128,
-        x123,
-        x115,
-        x108,
+                    * (s3 * (x90 - (x5 * x58 + x12 * x57))
+                        + c3 * (x4 * x58 - 3.9170105000000004 * x15 + x91)))
+            + (x119 - 0.612 * (s3 * x115 + c3 * x116)),
+        x94 + x119,
+        x89 + x114,
+        x81 - x110,
+        x78 + x106,
     ]
 }
 /// `gravity` with a rigid payload at the tip (ten parameters in the tip frame, as `torques_with_payload`).
 ///
-/// Cost: 47 mul, 31 add, 0 neg, 0 div, 0 sqrt, 5 sin_cos (kanegen op count, after simplification and sharing).
+/// Cost: 64 mul, 35 add, 0 neg, 0 div, 0 sqrt, 5 sin_cos (kanegen op count, after simplification and sharing).
 #[must_use]
 #[inline]
 #[allow(
@@ -5053,37 +5052,45 @@ pub fn gravity_with_payload(q: &[f64; 6], payload: &[f64; 10]) -> [f64; 6] {
     let (s4, c4) = sin_cos(q[3]);
     let (s5, c5) = sin_cos(q[4]);
     let (s6, c6) = sin_cos(q[5]);
-    let x0 = 0.036 + (-0.00949 + payload[3] + 0.0922 * (0.365 + payload[0]));
-    let x1 = 9.81 * s2;
-    let x2 = 9.81 * c2;
-    let x3 = c3 * x1 + s3 * x2;
-    let x4 = c3 * x2 - s3 * x1;
-    let x5 = c4 * x3 + s4 * x4;
-    let x6 = c4 * x4 - s4 * x3;
-    let x7 = c5 * x5;
-    let x8 = s5 * x5;
-    let x9 = payload[2] * x8;
-    let x10 = payload[1] * x8;
-    let x11 = payload[1] * (c6 * x6 - s6 * x7) - payload[2] * (c6 * x7 + s6 * x6);
-    let x12 = x0 * x6 + (c6 * x9 + s6 * x10);
-    let x13 = s6 * x9 - c6 * x10 - x0 * x7;
-    let x14 = c5 * x12 + s5 * x11;
-    let x15 = c5 * x11 - s5 * x12 - (-0.022 - 0.1157 * (2.365 + payload[0])) * x5;
-    let x16 = s4 * x13 - c4 * x14;
-    let x17 = s4 * x14 + c4 * x13;
-    let x18 = (-1.418921 - 0.5723 * (4.365 + payload[0])) * x4 + x15;
+    let x0 = 9.81 * s2;
+    let x1 = 9.81 * c2;
+    let x2 = c3 * x0 + s3 * x1;
+    let x3 = c3 * x1 - s3 * x0;
+    let x4 = c4 * x2 + s4 * x3;
+    let x5 = c4 * x3 - s4 * x2;
+    let x6 = c5 * x4;
+    let x7 = s5 * x4;
+    let x8 = -0.060163 * x5;
+    let x9 = 0.060163 * x6;
+    let x10 = c5 * x8;
+    let x11 = s5 * x8 + 0.29563049999999996 * x4;
+    let x12 = c4 * x10 - s4 * x9;
+    let x13 = s4 * x10 + c4 * x9;
+    let x14 = x11 - 3.9170105000000004 * x3;
+    let x15 = payload[3] + 0.0922 * payload[0];
+    let x16 = payload[2] * x7;
+    let x17 = payload[1] * x7;
+    let x18 = payload[1] * (c6 * x5 - s6 * x6) - payload[2] * (c6 * x6 + s6 * x5);
+    let x19 = x5 * x15 + (c6 * x16 + s6 * x17);
+    let x20 = s6 * x16 - c6 * x17 - x6 * x15;
+    let x21 = c5 * x19 + s5 * x18;
+    let x22 = c5 * x18 - s5 * x19 - x4 * (-0.1157 * payload[0]);
+    let x23 = s4 * x20 - c4 * x21;
+    let x24 = s4 * x21 + c4 * x20;
+    let x25 = x3 * (-0.5723 * payload[0]) + x22;
     [
-        s2 * (c3 * x16 + s3 * x17) + c2 * (s3 * x16 - c3 * x17),
-        (-2.9463999999999997 - 0.612 * (8.635 + payload[0])) * x2 + x18,
+        s2 * (c3 * x12 - s3 * x13) + c2 * (s3 * x12 + c3 * x13)
+            + (s2 * (c3 * x23 + s3 * x24) + c2 * (s3 * x23 - c3 * x24)),
+        x14 - 80.74630619999999 * c2 + (x1 * (-0.612 * payload[0]) + x25),
+        x14 + x25,
+        x11 + x22,
+        x20 - x9,
         x18,
-        x15,
-        x13,
-        x11,
     ]
 }
 /// `mass_matrix` with a rigid payload at the tip (ten parameters in the tip frame, as `torques_with_payload`).
 ///
-/// Cost: 159 mul, 159 add, 1 neg, 0 div, 0 sqrt, 5 sin_cos (kanegen op count, after simplification and sharing).
+/// Cost: 242 mul, 212 add, 1 neg, 0 div, 0 sqrt, 5 sin_cos (kanegen op count, after simplification and sharing).
 #[must_use]
 #[inline]
 #[allow(
@@ -5103,128 +5110,182 @@ pub fn mass_matrix_with_payload(q: &[f64; 6], payload: &[f64; 10]) -> [[f64; 6];
     let (s4, c4) = sin_cos(q[3]);
     let (s5, c5) = sin_cos(q[4]);
     let (s6, c6) = sin_cos(q[5]);
-    let x0 = 0.00064674 + payload[4];
-    let x1 = 0.00034 + payload[9];
-    let x2 = -0.00949 + payload[3];
-    let x3 = 0.365 + payload[0];
-    let x4 = 0.0006567400000000001 + payload[7] - x0;
-    let x5 = x0 + (0.00850084 * x3 + 0.1844 * x2);
-    let x6 = 0.036 + (x2 + 0.0922 * x3);
-    let x7 = 2.365 + payload[0];
-    let x8 = 0.003706 + x5 + (-0.0032396 + 0.01338649 * x7);
-    let x9 = 0.003706 + x8;
-    let x10 = 4.365 + payload[0];
-    let x11 = x9 + (0.004590348 + 0.026876651481 * x10);
-    let x12 = 0.02988448 + x11;
-    let x13 = 0.374544 * (8.635 + payload[0]);
-    let x14 = payload[1] * c6 - payload[2] * s6;
-    let x15 = payload[1] * s6 + payload[2] * c6;
-    let x16 = s6 * s6;
-    let x17 = s6 * c6;
-    let x18 = payload[5] * (2.0 * x17) - x4 * x16;
-    let x19 = payload[6] * c6 - payload[8] * s6 - 0.0922 * x14;
-    let x20 = payload[6] * s6 + payload[8] * c6 - 0.0922 * x15;
-    let x21 = -x20;
-    let x22 = 0.00001 - (payload[5] * (1.0 - 2.0 * x16) - x4 * x17);
-    let x23 = x1 + (-0.0010280000000000003 - x5);
-    let x24 = 0.000492 - x20;
-    let x25 = 0.002868 + x5 + (x4 + x18);
-    let x26 = c5 * x14 - x6 * s5;
-    let x27 = s5 * x14 + x6 * c5;
-    let x28 = x18 + x23;
-    let x29 = s5 * s5;
-    let x30 = s5 * c5;
-    let x31 = x19 * (2.0 * x30) - x28 * x29;
-    let x32 = -0.2314 * x15 - (x18 + x31);
-    let x33 = c5 * x22 - s5 * x24 - 0.1157 * x26;
-    let x34 = s5 * x22 + c5 * x24 - 0.1157 * x27;
-    let x35 = -0.00001 + (x19 * (1.0 - 2.0 * x29) - x28 * x30);
-    let x36 = -0.0010280000000000003 - x8 + x25;
-    let x37 = 0.000492 - x34;
-    let x38 = 0.002868 + x8 + (x23 + x31 - 0.2314 * x15);
-    let x39 = -0.022 - 0.1157 * x7 + x15;
-    let x40 = c4 * x26 - s4 * x39;
-    let x41 = s4 * x26 + c4 * x39;
-    let x42 = x32 - x36;
-    let x43 = s4 * s4;
-    let x44 = s4 * c4;
-    let x45 = x42 * x43 - x33 * (2.0 * x44);
-    let x46 = c4 * x35 - s4 * x37;
-    let x47 = 0.327882 * x27;
-    let x48 = 0.163941 * x40;
-    let x49 = 1.1446 * x40;
-    let x50 = x32 - x45 + x47;
-    let x51 = s4 * x35 + c4 * x37 - 0.163941 * x41;
-    let x52 = 0.00008 + (x42 * x44 - x33 * (1.0 - 2.0 * x43) + 0.5723 * x41);
-    let x53 = 0.11365882800000002 + 0.09382343430000001 * x10
-        + (x46 - (x48 - 0.5723 * x27));
-    let x54 = 0.8005319283000001 + (x9 + (0.004590348 + 0.354403941481 * x10)) - x12
-        + (x36 + x45 + (x47 - x49));
-    let x55 = 0.7779674483000001 + 0.32752729 * x10 + (x38 - x49);
-    let x56 = -1.418921 - 0.5723 * x10 + x40;
-    let x57 = s3 * x41;
-    let x58 = c3 * x56 - x57;
-    let x59 = x50 - x54;
-    let x60 = s3 * s3;
-    let x61 = s3 * c3;
-    let x62 = x59 * x60 + x52 * (2.0 * x61);
-    let x63 = s3 * x51;
-    let x64 = c3 * x53 - x63;
-    let x65 = c3 * x51;
-    let x66 = s3 * x53 + x65;
-    let x67 = 1.224 * x58;
-    let x68 = 1.7712876 + (x12 + x13) - (0.37506727999999995 + x11) + (x54 + x62 - x67);
-    let x69 = s2
-        * (0.44992119999999997 + 0.612 * (0.30436 + 0.163941 * x10)
-            + (x64 + 0.612 * x27)) + c2 * (0.00002 + x66);
-    let x70 = x55 - 0.612 * x58;
-    let x71 = s2 * x64 + c2 * x66;
-    let x72 = x46 - x48;
-    let x73 = x38 - 0.5723 * x40;
-    let x74 = x73 - 0.612 * (c3 * x40 - x57);
-    let x75 = s2 * (c3 * x72 - x63) + c2 * (x65 + s3 * x72);
-    let x76 = c4 * x27;
-    let x77 = s4 * x27;
-    let x78 = c4 * x33 + s4 * x25 + 0.163941 * x77;
-    let x79 = s4 * x33 - c4 * x25 + (0.5723 * x26 - 0.163941 * x76);
-    let x80 = x34 + 0.5723 * x77;
-    let x81 = x80 + 0.612 * (s3 * x76 + c3 * x77);
-    let x82 = s2 * (c3 * x78 - s3 * x79) + c2 * (s3 * x78 + c3 * x79 + 0.612 * x26);
-    let x83 = c5 * x15;
-    let x84 = s5 * x15;
-    let x85 = c5 * x19 - x1 * s5 + 0.1157 * x84;
-    let x86 = s5 * x19 + x1 * c5 - 0.1157 * x83;
-    let x87 = c4 * x83 + s4 * x14;
-    let x88 = c4 * x14 - s4 * x83;
-    let x89 = c4 * x85 - s4 * x20 - 0.163941 * x88;
-    let x90 = s4 * x85 + c4 * x20 + (-0.163941 * x87 - 0.5723 * x84);
-    let x91 = x86 - 0.5723 * x88;
-    let x92 = x91 - 0.612 * (c3 * x88 - s3 * x87);
-    let x93 = s2 * (c3 * x89 - s3 * x90) + c2 * (s3 * x89 + c3 * x90 - 0.612 * x84);
+    let x0 = s6 * s6;
+    let x1 = s6 * c6;
+    let x2 = 0.000010000000000000026 * x0;
+    let x3 = 0.00001 + 0.000010000000000000026 * x1;
+    let x4 = 0.0048775906 - x2;
+    let x5 = -0.060163 * s5;
+    let x6 = -0.0026875906000000003 - x2;
+    let x7 = s5 * s5;
+    let x8 = s5 * c5;
+    let x9 = x6 * x7;
+    let x10 = x2 + x9;
+    let x11 = c5 * x3 + 0.0064688591 * s5;
+    let x12 = s5 * x3 - 0.0064688591 * c5;
+    let x13 = -0.00001 - x6 * x8;
+    let x14 = -0.030275448849999997 - x2;
+    let x15 = 0.000492 - x12;
+    let x16 = 0.03430544885 - x9;
+    let x17 = c4 * x5 + 0.29563049999999996 * s4;
+    let x18 = s4 * x5 - 0.29563049999999996 * c4;
+    let x19 = x10 - x14;
+    let x20 = s4 * s4;
+    let x21 = s4 * c4;
+    let x22 = 2.0 * x21;
+    let x23 = x19 * x20 - x11 * x22;
+    let x24 = 1.0 - 2.0 * x20;
+    let x25 = c4 * x13 - s4 * x15;
+    let x26 = 0.019726364766 * c5;
+    let x27 = 0.163941 * x17;
+    let x28 = 1.1446 * x17;
+    let x29 = x10 - x23 + x26;
+    let x30 = s4 * x13 + c4 * x15 - 0.163941 * x18;
+    let x31 = 0.00008 + (x19 * x21 - x11 * x24 + 0.5723 * x18);
+    let x32 = 0.5231981187195001 + (x25 - (x27 - 0.034431284900000005 * c5));
+    let x33 = 2.2003040691500004 + (x14 + x23 + (x26 - x28));
+    let x34 = 2.2076240691500004 + (x16 - x28);
+    let x35 = -3.9170105000000004 + x17;
+    let x36 = s3 * x18;
+    let x37 = c3 * x35 - x36;
+    let x38 = x29 - x33;
+    let x39 = s3 * s3;
+    let x40 = s3 * c3;
+    let x41 = 2.0 * x40;
+    let x42 = x38 * x39 + x31 * x41;
+    let x43 = 1.0 - 2.0 * x39;
+    let x44 = s3 * x30;
+    let x45 = c3 * x32 - x44;
+    let x46 = c3 * x30;
+    let x47 = s3 * x32 + x46;
+    let x48 = 1.224 * x37;
+    let x49 = 4.6602922399999995 + (x33 + x42 - x48);
+    let x50 = s2 * s2;
+    let x51 = 2.0 * (s2 * c2);
+    let x52 = x25 - x27;
+    let x53 = x16 - 0.5723 * x17;
+    let x54 = -0.060163 * c5;
+    let x55 = c4 * x54;
+    let x56 = s4 * x54;
+    let x57 = c4 * x11 + s4 * x4 - 0.163941 * x56;
+    let x58 = s4 * x11 - c4 * x4 + (0.163941 * x55 - 0.034431284900000005 * s5);
+    let x59 = x12 - 0.5723 * x56;
+    let x60 = -0.00034 * s5;
+    let x61 = 0.00034 * c5;
+    let x62 = c4 * x60;
+    let x63 = s4 * x60;
+    let x64 = payload[1] * c6 - payload[2] * s6;
+    let x65 = payload[1] * s6 + payload[2] * c6;
+    let x66 = payload[4] - payload[7];
+    let x67 = x0 * x66 + payload[5] * (2.0 * x1);
+    let x68 = x1 * x66 + payload[5] * (1.0 - 2.0 * x0);
+    let x69 = 0.00850084 * payload[0] + 0.1844 * payload[3];
+    let x70 = payload[4] - x67 + x69;
+    let x71 = payload[6] * c6 - payload[8] * s6 - 0.0922 * x64;
+    let x72 = payload[6] * s6 + payload[8] * c6 - 0.0922 * x65;
+    let x73 = -x72;
+    let x74 = payload[7] + x67 + x69;
+    let x75 = payload[3] + 0.0922 * payload[0];
+    let x76 = c5 * x64 - s5 * x75;
+    let x77 = s5 * x64 + c5 * x75;
+    let x78 = x70 - payload[9];
+    let x79 = x7 * x78 + 2.0 * x8 * x71;
+    let x80 = x8 * x78 + (1.0 - 2.0 * x7) * x71;
+    let x81 = 0.01338649 * payload[0] - 0.2314 * x65;
+    let x82 = x70 - x79 + x81;
+    let x83 = s5 * x72 - c5 * x68 - 0.1157 * x76;
+    let x84 = s5 * x68 + c5 * x72 + 0.1157 * x77;
+    let x85 = payload[9] + x79 + x81;
+    let x86 = x65 - 0.1157 * payload[0];
+    let x87 = c4 * x76 - s4 * x86;
+    let x88 = s4 * x76 + c4 * x86;
+    let x89 = x82 - x74;
+    let x90 = x20 * x89 - x22 * x83;
+    let x91 = c4 * x80 - s4 * x84;
+    let x92 = 0.026876651481 * payload[0] + 0.327882 * x77;
+    let x93 = 0.163941 * x87;
+    let x94 = 0.32752729 * payload[0] - 1.1446 * x87;
+    let x95 = x82 - x90 + x92;
+    let x96 = x21 * x89 - x24 * x83 + 0.5723 * x88;
+    let x97 = x91 - (-0.09382343430000001 * payload[0] - 0.5723 * x77 + x93);
+    let x98 = x74 + x90 + (x92 + x94);
+    let x99 = s4 * x80 + c4 * x84 - 0.163941 * x88;
+    let x100 = x85 + x94;
+    let x101 = x87 - 0.5723 * payload[0];
+    let x102 = s3 * x88;
+    let x103 = c3 * x101 - x102;
+    let x104 = x95 - x98;
+    let x105 = x39 * x104 + x41 * x96;
+    let x106 = s3 * x99;
+    let x107 = c3 * x97 - x106;
+    let x108 = c3 * x99;
+    let x109 = 0.374544 * payload[0] - 1.224 * x103;
+    let x110 = x98 + x105 + x109;
+    let x111 = c2 * (s3 * x97 + x108);
+    let x112 = x91 - x93;
+    let x113 = x85 - 0.5723 * x87;
+    let x114 = c4 * x77;
+    let x115 = s4 * x77;
+    let x116 = c4 * x83 + s4 * x74 + 0.163941 * x115;
+    let x117 = s4 * x83 - c4 * x74 + (0.5723 * x76 - 0.163941 * x114);
+    let x118 = 0.5723 * x115 - x84;
+    let x119 = c5 * x65;
+    let x120 = s5 * x65;
+    let x121 = c5 * x71 - payload[9] * s5 + 0.1157 * x120;
+    let x122 = s5 * x71 + payload[9] * c5 - 0.1157 * x119;
+    let x123 = c4 * x119 + s4 * x64;
+    let x124 = c4 * x64 - s4 * x119;
+    let x125 = c4 * x121 - s4 * x72 - 0.163941 * x124;
+    let x126 = s4 * x121 + c4 * x72 + (-0.163941 * x123 - 0.5723 * x120);
+    let x127 = x122 - 0.5723 * x124;
+    let x128 = s2 * (1.07413822858 + (x45 + 0.036819756 * c5)) + c2 * (0.00002 + x47)
+        + (s2 * (x107 + 0.612 * (x77 + 0.163941 * payload[0])) + x111);
+    let x129 = s2 * x45 + c2 * x47 + (x111 + s2 * x107);
+    let x130 = s2 * (c3 * x52 - x44) + c2 * (x46 + s3 * x52)
+        + (s2 * (c3 * x112 - x106) + c2 * (x108 + s3 * x112));
+    let x131 = s2 * (c3 * x57 - s3 * x58) + c2 * (s3 * x57 + c3 * x58 - 0.036819756 * s5)
+        + (s2 * (c3 * x116 - s3 * x117) + c2 * (s3 * x116 + c3 * x117 + 0.612 * x76));
+    let x132 = s2 * (c3 * x62 - s3 * x63) + c2 * (s3 * x62 + c3 * x63)
+        + (s2 * (c3 * x125 - s3 * x126) + c2 * (s3 * x125 + c3 * x126 - 0.612 * x120));
+    let x133 = x34 - 0.612 * x37 + (x100 - 0.612 * x103);
+    let x134 = x53 - 0.612 * (c3 * x17 - x36) + (x113 - 0.612 * (c3 * x87 - x102));
+    let x135 = x59 - 0.612 * (s3 * x55 + c3 * x56)
+        + (x118 + 0.612 * (s3 * x114 + c3 * x115));
+    let x136 = x61 + (x127 - 0.612 * (c3 * x124 - s3 * x123));
+    let x137 = x53 + x113;
+    let x138 = x59 + x118;
+    let x139 = x61 + x127;
+    let x140 = x12 - x84;
+    let x141 = x61 + x122;
     [
         [
-            0.41866427999999994 + x11
-                + (x68
-                    + ((x50 - x62 - x68) * (s2 * s2)
+            0.5784022511645649
+                + (x49
+                    + ((x29 - x42 - x49) * x50
                         + (0.00005
-                            + (x59 * x61 + x52 * (1.0 - 2.0 * x60)
-                                + 0.612 * (s3 * x56 + c3 * x41))) * (2.0 * (s2 * c2)))),
-            x69,
-            x71,
-            x75,
-            x82,
-            x93,
+                            + (x38 * x40 + x31 * x43 + 0.612 * (s3 * x35 + c3 * x18)))
+                            * x51))
+                + (x110
+                    + (x50 * (x95 - x105 - x110)
+                        + x51
+                            * (x40 * x104 + x43 * x96
+                                + 0.612 * (s3 * x101 + c3 * x88)))),
+            x128,
+            x129,
+            x130,
+            x131,
+            x132,
         ],
-        [x69, 1.4529948 + x13 + (x55 - x67), x70, x74, x81, x92],
-        [x71, x70, x55, x73, x80, x91],
-        [x75, x74, x73, x38, x34, x86],
-        [x82, x81, x80, x34, x25, x21],
-        [x93, x92, x91, x86, x21, x1],
+        [x128, 4.687182239999999 + (x34 - x48) + (x100 + x109), x133, x134, x135, x136],
+        [x129, x133, x34 + x100, x137, x138, x139],
+        [x130, x134, x137, x16 + x85, x140, x141],
+        [x131, x135, x138, x140, x4 + x74, x73],
+        [x132, x136, x139, x141, x73, 0.00034 + payload[9]],
     ]
 }
 /// `bias` with a rigid payload at the tip (ten parameters in the tip frame, as `torques_with_payload`).
 ///
-/// Cost: 287 mul, 232 add, 0 neg, 0 div, 0 sqrt, 5 sin_cos (kanegen op count, after simplification and sharing).
+/// Cost: 328 mul, 231 add, 0 neg, 0 div, 0 sqrt, 5 sin_cos (kanegen op count, after simplification and sharing).
 #[must_use]
 #[inline]
 #[allow(
@@ -5244,158 +5305,159 @@ pub fn bias_with_payload(q: &[f64; 6], qd: &[f64; 6], payload: &[f64; 10]) -> [f
     let (s4, c4) = sin_cos(q[3]);
     let (s5, c5) = sin_cos(q[4]);
     let (s6, c6) = sin_cos(q[5]);
-    let x0 = 0.00064674 + payload[4];
-    let x1 = 0.00034 + payload[9];
-    let x2 = -0.00949 + payload[3];
-    let x3 = 0.365 + payload[0];
-    let x4 = 0.0006567400000000001 + payload[7] - x0;
-    let x5 = x0 + (0.00850084 * x3 + 0.1844 * x2);
-    let x6 = 0.002868 + x5;
-    let x7 = 0.036 + (x2 + 0.0922 * x3);
-    let x8 = 2.365 + payload[0];
-    let x9 = -0.0010280000000000003 - x5;
-    let x10 = 0.003706 + x5 + (-0.0032396 + 0.01338649 * x8);
-    let x11 = 0.003706 + x10;
-    let x12 = -0.022 - 0.1157 * x8;
-    let x13 = 4.365 + payload[0];
-    let x14 = -0.0010280000000000003 - x10;
-    let x15 = x11 + (0.004590348 + 0.026876651481 * x13);
-    let x16 = 0.02988448 + x15;
-    let x17 = 0.11365882800000002 + 0.09382343430000001 * x13;
-    let x18 = -1.418921 - 0.5723 * x13;
-    let x19 = 8.635 + payload[0];
-    let x20 = 0.8005319283000001 + (x11 + (0.004590348 + 0.354403941481 * x13)) - x16;
-    let x21 = 0.374544 * x19;
-    let x22 = 0.44992119999999997 + 0.612 * (0.30436 + 0.163941 * x13);
-    let x23 = 1.7712876 + (x16 + x21) - (0.37506727999999995 + x15);
-    let x24 = qd[0] * s2;
-    let x25 = qd[0] * c2;
-    let x26 = 9.81 * c2;
-    let x27 = qd[1] * x25;
-    let x28 = qd[1] * x24;
-    let x29 = c3 * x24 + s3 * x25;
-    let x30 = c3 * x25 - s3 * x24;
-    let x31 = -0.612 * qd[1];
-    let x32 = -0.612 * x25;
-    let x33 = 9.81 * s2 - (x25 * x32 + qd[1] * x31);
-    let x34 = x26 + x24 * x32;
-    let x35 = x24 * x31 - 0.612 * x28;
-    let x36 = c3 * x34 - s3 * x33;
-    let x37 = qd[1] + qd[2];
-    let x38 = c3 * x27 - s3 * x28 + qd[2] * x30;
-    let x39 = s3 * x27 + c3 * x28 + qd[2] * x29;
-    let x40 = c4 * x29 + s4 * x30;
-    let x41 = c4 * x30 - s4 * x29;
-    let x42 = 0.163941 * x30;
-    let x43 = -0.5723 * x37 - 0.163941 * x29;
-    let x44 = -0.5723 * x30;
-    let x45 = c3 * x33 + s3 * x34 - 0.163941 * x39 - (x30 * x44 + x37 * x43);
-    let x46 = x36 - 0.163941 * x38 + (x37 * x42 + x29 * x44);
-    let x47 = x35 - 0.5723 * x39 + (x29 * x43 - x30 * x42);
-    let x48 = c4 * x45 + s4 * x46;
-    let x49 = qd[3] + x37;
-    let x50 = c4 * x38 - s4 * x39 + qd[3] * x41;
-    let x51 = s4 * x38 + c4 * x39 + qd[3] * x40;
-    let x52 = c5 * x40 + s5 * x49;
-    let x53 = c5 * x49 - s5 * x40;
-    let x54 = -0.1157 * x49;
-    let x55 = -0.1157 * x40;
-    let x56 = x48 + x41 * x55;
-    let x57 = c4 * x46 - s4 * x45 - (x49 * x54 + x40 * x55);
-    let x58 = x47 - 0.1157 * x50 + x41 * x54;
-    let x59 = c5 * x56 + s5 * x58;
-    let x60 = qd[4] - x41;
-    let x61 = c5 * x50 + qd[4] * x53;
-    let x62 = s5 * x50 + qd[4] * x52;
-    let x63 = c6 * x52 - s6 * x60;
-    let x64 = s6 * x52 + c6 * x60;
-    let x65 = 0.0922 * x60;
-    let x66 = 0.0922 * x52;
-    let x67 = x59 - 0.0922 * x51 + x53 * x66;
-    let x68 = c5 * x58 - s5 * x56 - (x60 * x65 + x52 * x66);
-    let x69 = 0.0922 * x61 - x57 + x53 * x65;
-    let x70 = qd[5] + x53;
-    let x71 = c6 * x61 - s6 * x51 - qd[5] * x64;
-    let x72 = s6 * x61 + c6 * x51 + qd[5] * x63;
-    let x73 = 0.00005 * x25 + qd[1] * x22;
-    let x74 = 0.00005 * x24 + x23 * x25 + 0.00002 * qd[1];
-    let x75 = x22 * x24 + 0.00002 * x25 + qd[1] * (1.4529948 + x21);
-    let x76 = x18 * x37;
-    let x77 = x18 * x30;
-    let x78 = 0.00008 * x30 + x17 * x37;
-    let x79 = 0.00008 * x29 + x20 * x30;
-    let x80 = x17 * x29 + (0.7779674483000001 + 0.32752729 * x13) * x37;
-    let x81 = x12 * x49;
-    let x82 = x12 * x40;
-    let x83 = 0.000492 * x51;
-    let x84 = -0.00001 * x49;
-    let x85 = x14 * x41 + 0.000492 * x49;
-    let x86 = 0.000492 * x41 - 0.00001 * x40 + (0.002868 + x10) * x49;
-    let x87 = x7 * x60;
-    let x88 = x7 * x52;
-    let x89 = 0.00001 * x60;
-    let x90 = x9 * x53 + 0.000492 * x60;
-    let x91 = 0.00001 * x52 + 0.000492 * x53 + x6 * x60;
-    let x92 = payload[2] * x70;
-    let x93 = payload[1] * x70;
-    let x94 = payload[2] * x63 + payload[1] * x64;
-    let x95 = payload[2] * x62 - (x64 * x94 + x70 * x93);
-    let x96 = payload[1] * x62 + (x70 * x92 + x63 * x94);
-    let x97 = payload[6] * x70 - payload[5] * x64;
-    let x98 = payload[5] * x63 - x4 * x64 + payload[8] * x70;
-    let x99 = payload[6] * x63 - payload[8] * x64 + x1 * x70;
-    let x100 = payload[2] * x68
-        - (payload[5] * x72 + payload[6] * x62 + (x64 * x99 + x70 * x98));
-    let x101 = payload[5] * x71 - x4 * x72 - payload[8] * x62 + (x70 * x97 - x63 * x99)
-        - payload[1] * x68;
-    let x102 = payload[6] * x71 - payload[8] * x72 - x1 * x62 + (x63 * x98 + x64 * x97)
-        - (payload[1] * (s6 * x67 + c6 * x69) + payload[2] * (c6 * x67 - s6 * x69));
-    let x103 = c6 * x95 + s6 * x96;
-    let x104 = c6 * x96 - s6 * x95;
-    let x105 = x53 * x88 - x7 * x51 + x103;
-    let x106 = payload[2] * x71 + payload[1] * x72 + (x63 * x93 - x64 * x92)
-        - (x60 * x87 + x52 * x88);
-    let x107 = 0.00001 * x51 + (x53 * x91 - x60 * x90) - x7 * x57
-        + (c6 * x100 - s6 * x101 + 0.0922 * x104);
-    let x108 = x83 - x9 * x62 + (x60 * x89 - x52 * x91) + x102;
-    let x109 = 0.00001 * x61 - 0.000492 * x62 + x6 * x51 + (x52 * x90 - x53 * x89)
-        - x7 * x59 - (s6 * x100 + c6 * x101 + 0.0922 * x103);
-    let x110 = c5 * x105 - s5 * x106;
-    let x111 = s5 * x105 + c5 * x106;
-    let x112 = x41 * x82 + x110;
-    let x113 = x49 * x81 + x40 * x82 + (x7 * x61 + x53 * x87 + x104);
-    let x114 = x12 * x50 + x41 * x81 + x111;
-    let x115 = x41 * x86 - x49 * x85 + x12 * x47
-        + (c5 * x107 - s5 * x108 - 0.1157 * x111);
-    let x116 = x49 * x84 - x40 * x86 - x14 * x51 - x109;
-    let x117 = -0.00001 * x50 - x83 + (x40 * x85 - x41 * x84) - x12 * x48
-        + (s5 * x107 + c5 * x108 + 0.1157 * x110);
-    let x118 = c4 * x112 + s4 * x113;
-    let x119 = s4 * x112 - c4 * x113;
-    let x120 = x30 * x80 - x37 * x79 - 0.00008 * x39
-        + (c4 * x115 - s4 * x116 - 0.163941 * x119);
-    let x121 = 0.00008 * x38 - x20 * x39 + (x37 * x78 - x29 * x80) - x18 * x35
-        + (s4 * x115 + c4 * x116 + (0.163941 * x118 + 0.5723 * x114));
-    let x122 = x17 * x38 + (x29 * x79 - x30 * x78) + x18 * x36 + (x117 - 0.5723 * x119);
+    let x0 = qd[0] * s2;
+    let x1 = qd[0] * c2;
+    let x2 = qd[1] * x1;
+    let x3 = qd[1] * x0;
+    let x4 = c3 * x0 + s3 * x1;
+    let x5 = c3 * x1 - s3 * x0;
+    let x6 = -0.612 * qd[1];
+    let x7 = -0.612 * x1;
+    let x8 = 9.81 * s2 - (x1 * x7 + qd[1] * x6);
+    let x9 = 9.81 * c2 + x0 * x7;
+    let x10 = x0 * x6 - 0.612 * x3;
+    let x11 = c3 * x9 - s3 * x8;
+    let x12 = qd[1] + qd[2];
+    let x13 = c3 * x2 - s3 * x3 + qd[2] * x5;
+    let x14 = s3 * x2 + c3 * x3 + qd[2] * x4;
+    let x15 = c4 * x4 + s4 * x5;
+    let x16 = c4 * x5 - s4 * x4;
+    let x17 = 0.163941 * x5;
+    let x18 = -0.5723 * x12 - 0.163941 * x4;
+    let x19 = -0.5723 * x5;
+    let x20 = c3 * x8 + s3 * x9 - 0.163941 * x14 - (x5 * x19 + x12 * x18);
+    let x21 = x11 - 0.163941 * x13 + (x12 * x17 + x4 * x19);
+    let x22 = x10 - 0.5723 * x14 + (x4 * x18 - x5 * x17);
+    let x23 = c4 * x20 + s4 * x21;
+    let x24 = qd[3] + x12;
+    let x25 = c4 * x13 - s4 * x14 + qd[3] * x16;
+    let x26 = s4 * x13 + c4 * x14 + qd[3] * x15;
+    let x27 = c5 * x15 + s5 * x24;
+    let x28 = c5 * x24 - s5 * x15;
+    let x29 = -0.1157 * x24;
+    let x30 = -0.1157 * x15;
+    let x31 = x23 + x16 * x30;
+    let x32 = c4 * x21 - s4 * x20 - (x24 * x29 + x15 * x30);
+    let x33 = x22 - 0.1157 * x25 + x16 * x29;
+    let x34 = c5 * x31 + s5 * x33;
+    let x35 = qd[4] - x16;
+    let x36 = c5 * x25 + qd[4] * x28;
+    let x37 = s5 * x25 + qd[4] * x27;
+    let x38 = c6 * x27 - s6 * x35;
+    let x39 = s6 * x27 + c6 * x35;
+    let x40 = 0.0922 * x35;
+    let x41 = 0.0922 * x27;
+    let x42 = x34 - 0.0922 * x26 + x28 * x41;
+    let x43 = c5 * x33 - s5 * x31 - (x35 * x40 + x27 * x41);
+    let x44 = 0.0922 * x36 - x32 + x28 * x40;
+    let x45 = c6 * x42 - s6 * x44;
+    let x46 = s6 * x42 + c6 * x44;
+    let x47 = qd[5] + x28;
+    let x48 = c6 * x36 - s6 * x26 - qd[5] * x39;
+    let x49 = s6 * x36 + c6 * x26 + qd[5] * x38;
+    let x50 = 0.00005 * x1 + 1.07413822858 * qd[1];
+    let x51 = 0.00005 * x0 + 4.6602922399999995 * x1 + 0.00002 * qd[1];
+    let x52 = 1.07413822858 * x0 + 0.00002 * x1 + 4.687182239999999 * qd[1];
+    let x53 = -3.9170105000000004 * x12;
+    let x54 = -3.9170105000000004 * x5;
+    let x55 = 0.00008 * x5 + 0.5231981187195001 * x12;
+    let x56 = 0.00008 * x4 + 2.2003040691500004 * x5;
+    let x57 = 0.5231981187195001 * x4 + 2.2076240691500004 * x12;
+    let x58 = -0.29563049999999996 * x24;
+    let x59 = -0.29563049999999996 * x15;
+    let x60 = 0.000492 * x26;
+    let x61 = -0.00001 * x24;
+    let x62 = 0.000492 * x24 - 0.03515303945 * x16;
+    let x63 = 0.000492 * x16 - 0.00001 * x15 + 0.03699303945 * x24;
+    let x64 = 0.060163 * x35;
+    let x65 = 0.060163 * x27;
+    let x66 = x35 * x64 + x27 * x65;
+    let x67 = x28 * x65 - 0.060163 * x26;
+    let x68 = 0.00001 * x35;
+    let x69 = 0.000492 * x35 - 0.0030275906000000003 * x28;
+    let x70 = 0.00001 * x27 + 0.000492 * x28 + 0.0048675906 * x35;
+    let x71 = -0.000010000000000000026 * x39;
+    let x72 = 0.00034 * x47;
+    let x73 = x39 * x72 + x47 * x71;
+    let x74 = -0.000010000000000000026 * x49 - x38 * x72;
+    let x75 = x38 * x71 - 0.00034 * x37;
+    let x76 = 0.00001 * x26 + (x28 * x70 - x35 * x69) - 0.060163 * x32
+        - (c6 * x73 + s6 * x74);
+    let x77 = x60 + 0.0030275906000000003 * x37 + (x35 * x68 - x27 * x70) + x75;
+    let x78 = 0.00001 * x36 - 0.000492 * x37 + 0.0048675906 * x26
+        + (x27 * x69 - x28 * x68) - 0.060163 * x34 + (s6 * x73 - c6 * x74);
+    let x79 = c5 * x67 + s5 * x66;
+    let x80 = s5 * x67 - c5 * x66;
+    let x81 = x16 * x59 + x79;
+    let x82 = x24 * x58 + x15 * x59 + (0.060163 * x36 + x28 * x64);
+    let x83 = x16 * x58 - 0.29563049999999996 * x25 + x80;
+    let x84 = x16 * x63 - x24 * x62 - 0.29563049999999996 * x22
+        + (c5 * x76 - s5 * x77 - 0.1157 * x80);
+    let x85 = 0.03515303945 * x26 + (x24 * x61 - x15 * x63) - x78;
+    let x86 = -0.00001 * x25 - x60 + (x15 * x62 - x16 * x61) + 0.29563049999999996 * x23
+        + (s5 * x76 + c5 * x77 + 0.1157 * x79);
+    let x87 = c4 * x81 + s4 * x82;
+    let x88 = s4 * x81 - c4 * x82;
+    let x89 = x5 * x57 - x12 * x56 - 0.00008 * x14
+        + (c4 * x84 - s4 * x85 - 0.163941 * x88);
+    let x90 = 0.00008 * x13 - 2.2003040691500004 * x14 + (x12 * x55 - x4 * x57)
+        + 3.9170105000000004 * x10
+        + (s4 * x84 + c4 * x85 + (0.163941 * x87 + 0.5723 * x83));
+    let x91 = 0.5231981187195001 * x13 + (x4 * x56 - x5 * x55) - 3.9170105000000004 * x11
+        + (x86 - 0.5723 * x88);
+    let x92 = payload[3] * x39 + payload[2] * x47;
+    let x93 = payload[1] * x47 - payload[3] * x38;
+    let x94 = payload[2] * x38 + payload[1] * x39;
+    let x95 = payload[0] * x45 + (payload[2] * x37 - payload[3] * x49)
+        - (x39 * x94 + x47 * x93);
+    let x96 = payload[0] * x46 + (payload[1] * x37 + payload[3] * x48)
+        + (x47 * x92 + x38 * x94);
+    let x97 = payload[0] * x43 + (payload[2] * x48 + payload[1] * x49)
+        + (x38 * x93 - x39 * x92);
+    let x98 = payload[4] * x38 - payload[5] * x39 + payload[6] * x47;
+    let x99 = payload[5] * x38 - payload[7] * x39 + payload[8] * x47;
+    let x100 = payload[6] * x38 - payload[8] * x39 + payload[9] * x47;
+    let x101 = payload[4] * x48 - payload[5] * x49 - payload[6] * x37
+        - (x39 * x100 + x47 * x99) + (payload[2] * x43 + payload[3] * x46);
+    let x102 = payload[5] * x48 - payload[7] * x49 - payload[8] * x37
+        + (x47 * x98 - x38 * x100) + (payload[3] * x45 - payload[1] * x43);
+    let x103 = payload[6] * x48 - payload[8] * x49 - payload[9] * x37
+        + (x38 * x99 + x39 * x98) - (payload[1] * x46 + payload[2] * x45);
+    let x104 = c6 * x95 + s6 * x96;
+    let x105 = c6 * x96 - s6 * x95;
+    let x106 = c6 * x101 - s6 * x102 + 0.0922 * x105;
+    let x107 = s6 * x101 + c6 * x102 + 0.0922 * x104;
+    let x108 = c5 * x104 - s5 * x97;
+    let x109 = s5 * x104 + c5 * x97;
+    let x110 = c5 * x106 - s5 * x103 - 0.1157 * x109;
+    let x111 = s5 * x106 + c5 * x103 + 0.1157 * x108;
+    let x112 = c4 * x108 + s4 * x105;
+    let x113 = s4 * x108 - c4 * x105;
+    let x114 = c4 * x110 - s4 * x107 - 0.163941 * x113;
+    let x115 = s4 * x110 + c4 * x107 + (0.163941 * x112 + 0.5723 * x109);
+    let x116 = x111 - 0.5723 * x113;
     [
-        s2 * (x25 * x75 - qd[1] * x74 - 0.00005 * x28 + (c3 * x120 - s3 * x121))
+        s2 * (x1 * x52 - qd[1] * x51 - 0.00005 * x3 + (c3 * x89 - s3 * x90))
             + c2
-                * (0.00005 * x27 - x23 * x28 + (qd[1] * x73 - x24 * x75)
-                    + (s3 * x120 + c3 * x121 + 0.612 * (x18 * x39 + x29 * x76 + x114))),
-        x22 * x27 - 0.00002 * x28 + (x24 * x74 - x25 * x73)
-            + (-2.9463999999999997 - 0.612 * x19) * x26
-            + (x122
-                - 0.612
-                    * (s3 * (x118 - (x30 * x77 + x37 * x76)) + c3 * (x29 * x77 + x119))),
-        x122,
-        x117,
-        x109,
-        x102,
+                * (0.00005 * x2 - 4.6602922399999995 * x3 + (qd[1] * x50 - x0 * x52)
+                    + (s3 * x89 + c3 * x90
+                        + 0.612 * (x4 * x53 - 3.9170105000000004 * x14 + x83)))
+            + (s2 * (c3 * x114 - s3 * x115)
+                + c2 * (s3 * x114 + c3 * x115 + 0.612 * x109)),
+        1.07413822858 * x2 - 0.00002 * x3 + (x0 * x51 - x1 * x50)
+            - 80.74630619999999 * c2
+            + (x91
+                - 0.612 * (s3 * (x87 - (x5 * x54 + x12 * x53)) + c3 * (x4 * x54 + x88)))
+            + (x116 - 0.612 * (s3 * x112 + c3 * x113)),
+        x91 + x116,
+        x86 + x111,
+        x78 - x107,
+        x75 + x103,
     ]
 }
 /// `forward_dynamics` with a rigid payload at the tip (ten parameters in the tip frame, as `torques_with_payload`): `q̈ = M_p(q)⁻¹ (τ − b_p(q, q̇))`.
 ///
-/// Cost: 554 mul, 423 add, 0 neg, 6 div, 0 sqrt, 5 sin_cos (kanegen op count, after simplification and sharing).
+/// Cost: 691 mul, 514 add, 0 neg, 6 div, 0 sqrt, 5 sin_cos (kanegen op count, after simplification and sharing).
 #[must_use]
 #[inline]
 #[allow(
@@ -5420,284 +5482,354 @@ pub fn forward_dynamics_with_payload(
     let (s4, c4) = sin_cos(q[3]);
     let (s5, c5) = sin_cos(q[4]);
     let (s6, c6) = sin_cos(q[5]);
-    let x0 = 0.00064674 + payload[4];
-    let x1 = 0.00034 + payload[9];
-    let x2 = -0.00949 + payload[3];
-    let x3 = 0.365 + payload[0];
-    let x4 = 0.0006567400000000001 + payload[7] - x0;
-    let x5 = x0 + (0.00850084 * x3 + 0.1844 * x2);
-    let x6 = 0.002868 + x5;
-    let x7 = 0.036 + (x2 + 0.0922 * x3);
-    let x8 = 2.365 + payload[0];
-    let x9 = -0.0010280000000000003 - x5;
-    let x10 = 0.003706 + x5 + (-0.0032396 + 0.01338649 * x8);
-    let x11 = 0.003706 + x10;
-    let x12 = 0.002868 + x10;
-    let x13 = -0.022 - 0.1157 * x8;
-    let x14 = 4.365 + payload[0];
-    let x15 = -0.0010280000000000003 - x10;
-    let x16 = x11 + (0.004590348 + 0.026876651481 * x14);
-    let x17 = 0.02988448 + x16;
-    let x18 = 0.11365882800000002 + 0.09382343430000001 * x14;
-    let x19 = 0.7779674483000001 + 0.32752729 * x14;
-    let x20 = -1.418921 - 0.5723 * x14;
-    let x21 = 8.635 + payload[0];
-    let x22 = 0.8005319283000001 + (x11 + (0.004590348 + 0.354403941481 * x14)) - x17;
-    let x23 = 0.374544 * x21;
-    let x24 = 0.44992119999999997 + 0.612 * (0.30436 + 0.163941 * x14);
-    let x25 = 1.4529948 + x23;
-    let x26 = 1.7712876 + (x17 + x23) - (0.37506727999999995 + x16);
-    let x27 = payload[1] * c6 - payload[2] * s6;
-    let x28 = payload[1] * s6 + payload[2] * c6;
-    let x29 = s6 * s6;
-    let x30 = s6 * c6;
-    let x31 = payload[5] * (2.0 * x30) - x4 * x29;
-    let x32 = payload[6] * c6 - payload[8] * s6 - 0.0922 * x27;
-    let x33 = payload[6] * s6 + payload[8] * c6 - 0.0922 * x28;
-    let x34 = 0.00001 - (payload[5] * (1.0 - 2.0 * x29) - x4 * x30);
-    let x35 = x1 + x9;
-    let x36 = 0.000492 - x33;
-    let x37 = x6 + (x4 + x31);
-    let x38 = c5 * x27 - x7 * s5;
-    let x39 = s5 * x27 + x7 * c5;
-    let x40 = x31 + x35;
-    let x41 = s5 * s5;
-    let x42 = s5 * c5;
-    let x43 = x32 * (2.0 * x42) - x40 * x41;
-    let x44 = -0.2314 * x28 - (x31 + x43);
-    let x45 = c5 * x34 - s5 * x36 - 0.1157 * x38;
-    let x46 = s5 * x34 + c5 * x36 - 0.1157 * x39;
-    let x47 = -0.00001 + (x32 * (1.0 - 2.0 * x41) - x40 * x42);
-    let x48 = x15 + x37;
-    let x49 = 0.000492 - x46;
-    let x50 = x12 + (x35 + x43 - 0.2314 * x28);
-    let x51 = x13 + x28;
-    let x52 = c4 * x38 - s4 * x51;
-    let x53 = s4 * x38 + c4 * x51;
-    let x54 = x44 - x48;
-    let x55 = s4 * s4;
-    let x56 = s4 * c4;
-    let x57 = x54 * x55 - x45 * (2.0 * x56);
-    let x58 = c4 * x47 - s4 * x49;
-    let x59 = 0.327882 * x39;
-    let x60 = 0.163941 * x52;
-    let x61 = 1.1446 * x52;
-    let x62 = x44 - x57 + x59;
-    let x63 = s4 * x47 + c4 * x49 - 0.163941 * x53;
-    let x64 = 0.00008 + (x54 * x56 - x45 * (1.0 - 2.0 * x55) + 0.5723 * x53);
-    let x65 = x18 + (x58 - (x60 - 0.5723 * x39));
-    let x66 = x22 + (x48 + x57 + (x59 - x61));
-    let x67 = x19 + (x50 - x61);
-    let x68 = x20 + x52;
-    let x69 = s3 * x53;
-    let x70 = c3 * x68 - x69;
-    let x71 = x62 - x66;
-    let x72 = s3 * s3;
-    let x73 = s3 * c3;
-    let x74 = x71 * x72 + x64 * (2.0 * x73);
-    let x75 = s3 * x63;
-    let x76 = c3 * x65 - x75;
-    let x77 = c3 * x63;
-    let x78 = s3 * x65 + x77;
-    let x79 = 1.224 * x70;
-    let x80 = x26 + (x66 + x74 - x79);
-    let x81 = 0.41866427999999994 + x16
-        + (x80
-            + ((x62 - x74 - x80) * (s2 * s2)
-                + (0.00005
-                    + (x71 * x73 + x64 * (1.0 - 2.0 * x72)
-                        + 0.612 * (s3 * x68 + c3 * x53))) * (2.0 * (s2 * c2))));
-    let x82 = x58 - x60;
-    let x83 = x50 - 0.5723 * x52;
-    let x84 = c4 * x39;
-    let x85 = s4 * x39;
-    let x86 = c4 * x45 + s4 * x37 + 0.163941 * x85;
-    let x87 = s4 * x45 - c4 * x37 + (0.5723 * x38 - 0.163941 * x84);
-    let x88 = x46 + 0.5723 * x85;
-    let x89 = c5 * x28;
-    let x90 = s5 * x28;
-    let x91 = c5 * x32 - x1 * s5 + 0.1157 * x90;
-    let x92 = s5 * x32 + x1 * c5 - 0.1157 * x89;
-    let x93 = c4 * x89 + s4 * x27;
-    let x94 = c4 * x27 - s4 * x89;
-    let x95 = c4 * x91 - s4 * x33 - 0.163941 * x94;
-    let x96 = s4 * x91 + c4 * x33 + (-0.163941 * x93 - 0.5723 * x90);
-    let x97 = x92 - 0.5723 * x94;
-    let x98 = qd[0] * s2;
-    let x99 = qd[0] * c2;
-    let x100 = 9.81 * c2;
-    let x101 = qd[1] * x99;
-    let x102 = qd[1] * x98;
-    let x103 = c3 * x98 + s3 * x99;
-    let x104 = c3 * x99 - s3 * x98;
-    let x105 = -0.612 * qd[1];
-    let x106 = -0.612 * x99;
-    let x107 = 9.81 * s2 - (x99 * x106 + qd[1] * x105);
-    let x108 = x100 + x98 * x106;
-    let x109 = x98 * x105 - 0.612 * x102;
-    let x110 = c3 * x108 - s3 * x107;
-    let x111 = qd[1] + qd[2];
-    let x112 = c3 * x101 - s3 * x102 + qd[2] * x104;
-    let x113 = s3 * x101 + c3 * x102 + qd[2] * x103;
-    let x114 = c4 * x103 + s4 * x104;
-    let x115 = c4 * x104 - s4 * x103;
-    let x116 = 0.163941 * x104;
-    let x117 = -0.5723 * x111 - 0.163941 * x103;
-    let x118 = -0.5723 * x104;
-    let x119 = c3 * x107 + s3 * x108 - 0.163941 * x113 - (x104 * x118 + x111 * x117);
-    let x120 = x110 - 0.163941 * x112 + (x111 * x116 + x103 * x118);
-    let x121 = x109 - 0.5723 * x113 + (x103 * x117 - x104 * x116);
-    let x122 = c4 * x119 + s4 * x120;
-    let x123 = qd[3] + x111;
-    let x124 = c4 * x112 - s4 * x113 + qd[3] * x115;
-    let x125 = s4 * x112 + c4 * x113 + qd[3] * x114;
-    let x126 = c5 * x114 + s5 * x123;
-    let x127 = c5 * x123 - s5 * x114;
-    let x128 = -0.1157 * x123;
-    let x129 = -0.1157 * x114;
-    let x130 = x122 + x115 * x129;
-    let x131 = c4 * x120 - s4 * x119 - (x123 * x128 + x114 * x129);
-    let x132 = x121 - 0.1157 * x124 + x115 * x128;
-    let x133 = c5 * x130 + s5 * x132;
-    let x134 = qd[4] - x115;
-    let x135 = c5 * x124 + qd[4] * x127;
-    let x136 = s5 * x124 + qd[4] * x126;
-    let x137 = c6 * x126 - s6 * x134;
-    let x138 = s6 * x126 + c6 * x134;
-    let x139 = 0.0922 * x134;
-    let x140 = 0.0922 * x126;
-    let x141 = x133 - 0.0922 * x125 + x127 * x140;
-    let x142 = c5 * x132 - s5 * x130 - (x134 * x139 + x126 * x140);
-    let x143 = 0.0922 * x135 - x131 + x127 * x139;
-    let x144 = qd[5] + x127;
-    let x145 = c6 * x135 - s6 * x125 - qd[5] * x138;
-    let x146 = s6 * x135 + c6 * x125 + qd[5] * x137;
-    let x147 = 0.00005 * x99 + qd[1] * x24;
-    let x148 = 0.00005 * x98 + x26 * x99 + 0.00002 * qd[1];
-    let x149 = x24 * x98 + 0.00002 * x99 + qd[1] * x25;
-    let x150 = x20 * x111;
-    let x151 = x20 * x104;
-    let x152 = 0.00008 * x104 + x18 * x111;
-    let x153 = 0.00008 * x103 + x22 * x104;
-    let x154 = x18 * x103 + x19 * x111;
-    let x155 = x13 * x123;
-    let x156 = x13 * x114;
-    let x157 = 0.000492 * x125;
-    let x158 = -0.00001 * x123;
-    let x159 = x15 * x115 + 0.000492 * x123;
-    let x160 = 0.000492 * x115 - 0.00001 * x114 + x12 * x123;
-    let x161 = x7 * x134;
-    let x162 = x7 * x126;
-    let x163 = 0.00001 * x134;
-    let x164 = x9 * x127 + 0.000492 * x134;
-    let x165 = 0.00001 * x126 + 0.000492 * x127 + x6 * x134;
-    let x166 = payload[2] * x144;
-    let x167 = payload[1] * x144;
-    let x168 = payload[2] * x137 + payload[1] * x138;
-    let x169 = payload[2] * x136 - (x138 * x168 + x144 * x167);
-    let x170 = payload[1] * x136 + (x144 * x166 + x137 * x168);
-    let x171 = payload[6] * x144 - payload[5] * x138;
-    let x172 = payload[5] * x137 - x4 * x138 + payload[8] * x144;
-    let x173 = payload[6] * x137 - payload[8] * x138 + x1 * x144;
-    let x174 = payload[2] * x142
-        - (payload[5] * x146 + payload[6] * x136 + (x138 * x173 + x144 * x172));
-    let x175 = payload[5] * x145 - x4 * x146 - payload[8] * x136
-        + (x144 * x171 - x137 * x173) - payload[1] * x142;
-    let x176 = payload[6] * x145 - payload[8] * x146 - x1 * x136
-        + (x137 * x172 + x138 * x171)
-        - (payload[1] * (s6 * x141 + c6 * x143) + payload[2] * (c6 * x141 - s6 * x143));
-    let x177 = c6 * x169 + s6 * x170;
-    let x178 = c6 * x170 - s6 * x169;
-    let x179 = x127 * x162 - x7 * x125 + x177;
-    let x180 = payload[2] * x145 + payload[1] * x146 + (x137 * x167 - x138 * x166)
-        - (x134 * x161 + x126 * x162);
-    let x181 = 0.00001 * x125 + (x127 * x165 - x134 * x164) - x7 * x131
-        + (c6 * x174 - s6 * x175 + 0.0922 * x178);
-    let x182 = x157 - x9 * x136 + (x134 * x163 - x126 * x165) + x176;
-    let x183 = 0.00001 * x135 - 0.000492 * x136 + x6 * x125 + (x126 * x164 - x127 * x163)
-        - x7 * x133 - (s6 * x174 + c6 * x175 + 0.0922 * x177);
-    let x184 = c5 * x179 - s5 * x180;
-    let x185 = s5 * x179 + c5 * x180;
-    let x186 = x115 * x156 + x184;
-    let x187 = x123 * x155 + x114 * x156 + (x7 * x135 + x127 * x161 + x178);
-    let x188 = x13 * x124 + x115 * x155 + x185;
-    let x189 = x115 * x160 - x123 * x159 + x13 * x121
-        + (c5 * x181 - s5 * x182 - 0.1157 * x185);
-    let x190 = x123 * x158 - x114 * x160 - x15 * x125 - x183;
-    let x191 = -0.00001 * x124 - x157 + (x114 * x159 - x115 * x158) - x13 * x122
-        + (s5 * x181 + c5 * x182 + 0.1157 * x184);
-    let x192 = c4 * x186 + s4 * x187;
-    let x193 = s4 * x186 - c4 * x187;
-    let x194 = x104 * x154 - x111 * x153 - 0.00008 * x113
-        + (c4 * x189 - s4 * x190 - 0.163941 * x193);
-    let x195 = 0.00008 * x112 - x22 * x113 + (x111 * x152 - x103 * x154) - x20 * x109
-        + (s4 * x189 + c4 * x190 + (0.163941 * x192 + 0.5723 * x188));
-    let x196 = x18 * x112 + (x103 * x153 - x104 * x152) + x20 * x110
-        + (x191 - 0.5723 * x193);
-    let x197 = tau[0]
-        - (s2 * (x99 * x149 - qd[1] * x148 - 0.00005 * x102 + (c3 * x194 - s3 * x195))
+    let x0 = s6 * s6;
+    let x1 = s6 * c6;
+    let x2 = 0.000010000000000000026 * x0;
+    let x3 = 0.00001 + 0.000010000000000000026 * x1;
+    let x4 = 0.0048775906 - x2;
+    let x5 = -0.060163 * s5;
+    let x6 = -0.0026875906000000003 - x2;
+    let x7 = s5 * s5;
+    let x8 = s5 * c5;
+    let x9 = x6 * x7;
+    let x10 = x2 + x9;
+    let x11 = c5 * x3 + 0.0064688591 * s5;
+    let x12 = s5 * x3 - 0.0064688591 * c5;
+    let x13 = -0.00001 - x6 * x8;
+    let x14 = -0.030275448849999997 - x2;
+    let x15 = 0.000492 - x12;
+    let x16 = 0.03430544885 - x9;
+    let x17 = c4 * x5 + 0.29563049999999996 * s4;
+    let x18 = s4 * x5 - 0.29563049999999996 * c4;
+    let x19 = x10 - x14;
+    let x20 = s4 * s4;
+    let x21 = s4 * c4;
+    let x22 = 2.0 * x21;
+    let x23 = x19 * x20 - x11 * x22;
+    let x24 = 1.0 - 2.0 * x20;
+    let x25 = c4 * x13 - s4 * x15;
+    let x26 = 0.019726364766 * c5;
+    let x27 = 0.163941 * x17;
+    let x28 = 1.1446 * x17;
+    let x29 = x10 - x23 + x26;
+    let x30 = s4 * x13 + c4 * x15 - 0.163941 * x18;
+    let x31 = 0.00008 + (x19 * x21 - x11 * x24 + 0.5723 * x18);
+    let x32 = 0.5231981187195001 + (x25 - (x27 - 0.034431284900000005 * c5));
+    let x33 = 2.2003040691500004 + (x14 + x23 + (x26 - x28));
+    let x34 = 2.2076240691500004 + (x16 - x28);
+    let x35 = -3.9170105000000004 + x17;
+    let x36 = s3 * x18;
+    let x37 = c3 * x35 - x36;
+    let x38 = x29 - x33;
+    let x39 = s3 * s3;
+    let x40 = s3 * c3;
+    let x41 = 2.0 * x40;
+    let x42 = x38 * x39 + x31 * x41;
+    let x43 = 1.0 - 2.0 * x39;
+    let x44 = s3 * x30;
+    let x45 = c3 * x32 - x44;
+    let x46 = c3 * x30;
+    let x47 = s3 * x32 + x46;
+    let x48 = 1.224 * x37;
+    let x49 = 4.6602922399999995 + (x33 + x42 - x48);
+    let x50 = s2 * s2;
+    let x51 = 2.0 * (s2 * c2);
+    let x52 = x25 - x27;
+    let x53 = x16 - 0.5723 * x17;
+    let x54 = -0.060163 * c5;
+    let x55 = c4 * x54;
+    let x56 = s4 * x54;
+    let x57 = c4 * x11 + s4 * x4 - 0.163941 * x56;
+    let x58 = s4 * x11 - c4 * x4 + (0.163941 * x55 - 0.034431284900000005 * s5);
+    let x59 = x12 - 0.5723 * x56;
+    let x60 = -0.00034 * s5;
+    let x61 = 0.00034 * c5;
+    let x62 = c4 * x60;
+    let x63 = s4 * x60;
+    let x64 = payload[1] * c6 - payload[2] * s6;
+    let x65 = payload[1] * s6 + payload[2] * c6;
+    let x66 = payload[4] - payload[7];
+    let x67 = x0 * x66 + payload[5] * (2.0 * x1);
+    let x68 = x1 * x66 + payload[5] * (1.0 - 2.0 * x0);
+    let x69 = 0.00850084 * payload[0] + 0.1844 * payload[3];
+    let x70 = payload[4] - x67 + x69;
+    let x71 = payload[6] * c6 - payload[8] * s6 - 0.0922 * x64;
+    let x72 = payload[6] * s6 + payload[8] * c6 - 0.0922 * x65;
+    let x73 = payload[7] + x67 + x69;
+    let x74 = payload[3] + 0.0922 * payload[0];
+    let x75 = c5 * x64 - s5 * x74;
+    let x76 = s5 * x64 + c5 * x74;
+    let x77 = x70 - payload[9];
+    let x78 = x7 * x77 + 2.0 * x8 * x71;
+    let x79 = x8 * x77 + (1.0 - 2.0 * x7) * x71;
+    let x80 = 0.01338649 * payload[0] - 0.2314 * x65;
+    let x81 = x70 - x78 + x80;
+    let x82 = s5 * x72 - c5 * x68 - 0.1157 * x75;
+    let x83 = s5 * x68 + c5 * x72 + 0.1157 * x76;
+    let x84 = payload[9] + x78 + x80;
+    let x85 = x65 - 0.1157 * payload[0];
+    let x86 = c4 * x75 - s4 * x85;
+    let x87 = s4 * x75 + c4 * x85;
+    let x88 = x81 - x73;
+    let x89 = x20 * x88 - x22 * x82;
+    let x90 = c4 * x79 - s4 * x83;
+    let x91 = 0.026876651481 * payload[0] + 0.327882 * x76;
+    let x92 = 0.163941 * x86;
+    let x93 = 0.32752729 * payload[0] - 1.1446 * x86;
+    let x94 = x81 - x89 + x91;
+    let x95 = x21 * x88 - x24 * x82 + 0.5723 * x87;
+    let x96 = x90 - (-0.09382343430000001 * payload[0] - 0.5723 * x76 + x92);
+    let x97 = x73 + x89 + (x91 + x93);
+    let x98 = s4 * x79 + c4 * x83 - 0.163941 * x87;
+    let x99 = x84 + x93;
+    let x100 = x86 - 0.5723 * payload[0];
+    let x101 = s3 * x87;
+    let x102 = c3 * x100 - x101;
+    let x103 = x94 - x97;
+    let x104 = x39 * x103 + x41 * x95;
+    let x105 = s3 * x98;
+    let x106 = c3 * x96 - x105;
+    let x107 = c3 * x98;
+    let x108 = 0.374544 * payload[0] - 1.224 * x102;
+    let x109 = x97 + x104 + x108;
+    let x110 = c2 * (s3 * x96 + x107);
+    let x111 = x90 - x92;
+    let x112 = x84 - 0.5723 * x86;
+    let x113 = c4 * x76;
+    let x114 = s4 * x76;
+    let x115 = c4 * x82 + s4 * x73 + 0.163941 * x114;
+    let x116 = s4 * x82 - c4 * x73 + (0.5723 * x75 - 0.163941 * x113);
+    let x117 = 0.5723 * x114 - x83;
+    let x118 = c5 * x65;
+    let x119 = s5 * x65;
+    let x120 = c5 * x71 - payload[9] * s5 + 0.1157 * x119;
+    let x121 = s5 * x71 + payload[9] * c5 - 0.1157 * x118;
+    let x122 = c4 * x118 + s4 * x64;
+    let x123 = c4 * x64 - s4 * x118;
+    let x124 = c4 * x120 - s4 * x72 - 0.163941 * x123;
+    let x125 = s4 * x120 + c4 * x72 + (-0.163941 * x122 - 0.5723 * x119);
+    let x126 = x121 - 0.5723 * x123;
+    let x127 = 0.5784022511645649
+        + (x49
+            + ((x29 - x42 - x49) * x50
+                + (0.00005 + (x38 * x40 + x31 * x43 + 0.612 * (s3 * x35 + c3 * x18)))
+                    * x51))
+        + (x109
+            + (x50 * (x94 - x104 - x109)
+                + x51 * (x40 * x103 + x43 * x95 + 0.612 * (s3 * x100 + c3 * x87))));
+    let x128 = qd[0] * s2;
+    let x129 = qd[0] * c2;
+    let x130 = qd[1] * x129;
+    let x131 = qd[1] * x128;
+    let x132 = c3 * x128 + s3 * x129;
+    let x133 = c3 * x129 - s3 * x128;
+    let x134 = -0.612 * qd[1];
+    let x135 = -0.612 * x129;
+    let x136 = 9.81 * s2 - (x129 * x135 + qd[1] * x134);
+    let x137 = 9.81 * c2 + x128 * x135;
+    let x138 = x128 * x134 - 0.612 * x131;
+    let x139 = c3 * x137 - s3 * x136;
+    let x140 = qd[1] + qd[2];
+    let x141 = c3 * x130 - s3 * x131 + qd[2] * x133;
+    let x142 = s3 * x130 + c3 * x131 + qd[2] * x132;
+    let x143 = c4 * x132 + s4 * x133;
+    let x144 = c4 * x133 - s4 * x132;
+    let x145 = 0.163941 * x133;
+    let x146 = -0.5723 * x140 - 0.163941 * x132;
+    let x147 = -0.5723 * x133;
+    let x148 = c3 * x136 + s3 * x137 - 0.163941 * x142 - (x133 * x147 + x140 * x146);
+    let x149 = x139 - 0.163941 * x141 + (x140 * x145 + x132 * x147);
+    let x150 = x138 - 0.5723 * x142 + (x132 * x146 - x133 * x145);
+    let x151 = c4 * x148 + s4 * x149;
+    let x152 = qd[3] + x140;
+    let x153 = c4 * x141 - s4 * x142 + qd[3] * x144;
+    let x154 = s4 * x141 + c4 * x142 + qd[3] * x143;
+    let x155 = c5 * x143 + s5 * x152;
+    let x156 = c5 * x152 - s5 * x143;
+    let x157 = -0.1157 * x152;
+    let x158 = -0.1157 * x143;
+    let x159 = x151 + x144 * x158;
+    let x160 = c4 * x149 - s4 * x148 - (x152 * x157 + x143 * x158);
+    let x161 = x150 - 0.1157 * x153 + x144 * x157;
+    let x162 = c5 * x159 + s5 * x161;
+    let x163 = qd[4] - x144;
+    let x164 = c5 * x153 + qd[4] * x156;
+    let x165 = s5 * x153 + qd[4] * x155;
+    let x166 = c6 * x155 - s6 * x163;
+    let x167 = s6 * x155 + c6 * x163;
+    let x168 = 0.0922 * x163;
+    let x169 = 0.0922 * x155;
+    let x170 = x162 - 0.0922 * x154 + x156 * x169;
+    let x171 = c5 * x161 - s5 * x159 - (x163 * x168 + x155 * x169);
+    let x172 = 0.0922 * x164 - x160 + x156 * x168;
+    let x173 = c6 * x170 - s6 * x172;
+    let x174 = s6 * x170 + c6 * x172;
+    let x175 = qd[5] + x156;
+    let x176 = c6 * x164 - s6 * x154 - qd[5] * x167;
+    let x177 = s6 * x164 + c6 * x154 + qd[5] * x166;
+    let x178 = 0.00005 * x129 + 1.07413822858 * qd[1];
+    let x179 = 0.00005 * x128 + 4.6602922399999995 * x129 + 0.00002 * qd[1];
+    let x180 = 1.07413822858 * x128 + 0.00002 * x129 + 4.687182239999999 * qd[1];
+    let x181 = -3.9170105000000004 * x140;
+    let x182 = -3.9170105000000004 * x133;
+    let x183 = 0.00008 * x133 + 0.5231981187195001 * x140;
+    let x184 = 0.00008 * x132 + 2.2003040691500004 * x133;
+    let x185 = 0.5231981187195001 * x132 + 2.2076240691500004 * x140;
+    let x186 = -0.29563049999999996 * x152;
+    let x187 = -0.29563049999999996 * x143;
+    let x188 = 0.000492 * x154;
+    let x189 = -0.00001 * x152;
+    let x190 = 0.000492 * x152 - 0.03515303945 * x144;
+    let x191 = 0.000492 * x144 - 0.00001 * x143 + 0.03699303945 * x152;
+    let x192 = 0.060163 * x163;
+    let x193 = 0.060163 * x155;
+    let x194 = x163 * x192 + x155 * x193;
+    let x195 = x156 * x193 - 0.060163 * x154;
+    let x196 = 0.00001 * x163;
+    let x197 = 0.000492 * x163 - 0.0030275906000000003 * x156;
+    let x198 = 0.00001 * x155 + 0.000492 * x156 + 0.0048675906 * x163;
+    let x199 = -0.000010000000000000026 * x167;
+    let x200 = 0.00034 * x175;
+    let x201 = x167 * x200 + x175 * x199;
+    let x202 = -0.000010000000000000026 * x177 - x166 * x200;
+    let x203 = x166 * x199 - 0.00034 * x165;
+    let x204 = 0.00001 * x154 + (x156 * x198 - x163 * x197) - 0.060163 * x160
+        - (c6 * x201 + s6 * x202);
+    let x205 = x188 + 0.0030275906000000003 * x165 + (x163 * x196 - x155 * x198) + x203;
+    let x206 = 0.00001 * x164 - 0.000492 * x165 + 0.0048675906 * x154
+        + (x155 * x197 - x156 * x196) - 0.060163 * x162 + (s6 * x201 - c6 * x202);
+    let x207 = c5 * x195 + s5 * x194;
+    let x208 = s5 * x195 - c5 * x194;
+    let x209 = x144 * x187 + x207;
+    let x210 = x152 * x186 + x143 * x187 + (0.060163 * x164 + x156 * x192);
+    let x211 = x144 * x186 - 0.29563049999999996 * x153 + x208;
+    let x212 = x144 * x191 - x152 * x190 - 0.29563049999999996 * x150
+        + (c5 * x204 - s5 * x205 - 0.1157 * x208);
+    let x213 = 0.03515303945 * x154 + (x152 * x189 - x143 * x191) - x206;
+    let x214 = -0.00001 * x153 - x188 + (x143 * x190 - x144 * x189)
+        + 0.29563049999999996 * x151 + (s5 * x204 + c5 * x205 + 0.1157 * x207);
+    let x215 = c4 * x209 + s4 * x210;
+    let x216 = s4 * x209 - c4 * x210;
+    let x217 = x133 * x185 - x140 * x184 - 0.00008 * x142
+        + (c4 * x212 - s4 * x213 - 0.163941 * x216);
+    let x218 = 0.00008 * x141 - 2.2003040691500004 * x142 + (x140 * x183 - x132 * x185)
+        + 3.9170105000000004 * x138
+        + (s4 * x212 + c4 * x213 + (0.163941 * x215 + 0.5723 * x211));
+    let x219 = 0.5231981187195001 * x141 + (x132 * x184 - x133 * x183)
+        - 3.9170105000000004 * x139 + (x214 - 0.5723 * x216);
+    let x220 = payload[3] * x167 + payload[2] * x175;
+    let x221 = payload[1] * x175 - payload[3] * x166;
+    let x222 = payload[2] * x166 + payload[1] * x167;
+    let x223 = payload[0] * x173 + (payload[2] * x165 - payload[3] * x177)
+        - (x167 * x222 + x175 * x221);
+    let x224 = payload[0] * x174 + (payload[1] * x165 + payload[3] * x176)
+        + (x175 * x220 + x166 * x222);
+    let x225 = payload[0] * x171 + (payload[2] * x176 + payload[1] * x177)
+        + (x166 * x221 - x167 * x220);
+    let x226 = payload[4] * x166 - payload[5] * x167 + payload[6] * x175;
+    let x227 = payload[5] * x166 - payload[7] * x167 + payload[8] * x175;
+    let x228 = payload[6] * x166 - payload[8] * x167 + payload[9] * x175;
+    let x229 = payload[4] * x176 - payload[5] * x177 - payload[6] * x165
+        - (x167 * x228 + x175 * x227) + (payload[2] * x171 + payload[3] * x174);
+    let x230 = payload[5] * x176 - payload[7] * x177 - payload[8] * x165
+        + (x175 * x226 - x166 * x228) + (payload[3] * x173 - payload[1] * x171);
+    let x231 = payload[6] * x176 - payload[8] * x177 - payload[9] * x165
+        + (x166 * x227 + x167 * x226) - (payload[1] * x174 + payload[2] * x173);
+    let x232 = c6 * x223 + s6 * x224;
+    let x233 = c6 * x224 - s6 * x223;
+    let x234 = c6 * x229 - s6 * x230 + 0.0922 * x233;
+    let x235 = s6 * x229 + c6 * x230 + 0.0922 * x232;
+    let x236 = c5 * x232 - s5 * x225;
+    let x237 = s5 * x232 + c5 * x225;
+    let x238 = c5 * x234 - s5 * x231 - 0.1157 * x237;
+    let x239 = s5 * x234 + c5 * x231 + 0.1157 * x236;
+    let x240 = c4 * x236 + s4 * x233;
+    let x241 = s4 * x236 - c4 * x233;
+    let x242 = c4 * x238 - s4 * x235 - 0.163941 * x241;
+    let x243 = s4 * x238 + c4 * x235 + (0.163941 * x240 + 0.5723 * x237);
+    let x244 = x239 - 0.5723 * x241;
+    let x245 = tau[0]
+        - (s2 * (x129 * x180 - qd[1] * x179 - 0.00005 * x131 + (c3 * x217 - s3 * x218))
             + c2
-                * (0.00005 * x101 - x26 * x102 + (qd[1] * x147 - x98 * x149)
-                    + (s3 * x194 + c3 * x195
-                        + 0.612 * (x20 * x113 + x103 * x150 + x188))));
-    let x198 = 1.0 / x81;
-    let x199 = (s2 * (x24 + (x76 + 0.612 * x39)) + c2 * (0.00002 + x78)) * x198;
-    let x200 = (s2 * x76 + c2 * x78) * x198;
-    let x201 = (s2 * (c3 * x82 - x75) + c2 * (x77 + s3 * x82)) * x198;
-    let x202 = (s2 * (c3 * x86 - s3 * x87) + c2 * (s3 * x86 + c3 * x87 + 0.612 * x38))
-        * x198;
-    let x203 = (s2 * (c3 * x95 - s3 * x96) + c2 * (s3 * x95 + c3 * x96 - 0.612 * x90))
-        * x198;
-    let x204 = x25 + (x67 - x79) - x81 * (x199 * x199);
-    let x205 = 1.0 / x204;
-    let x206 = x205 * (x67 - 0.612 * x70 - x81 * (x199 * x200));
-    let x207 = x205 * (x83 - 0.612 * (c3 * x52 - x69) - x81 * (x199 * x201));
-    let x208 = x205 * (x88 + 0.612 * (s3 * x84 + c3 * x85) - x81 * (x199 * x202));
-    let x209 = x205 * (x97 - 0.612 * (c3 * x94 - s3 * x93) - x81 * (x199 * x203));
-    let x210 = x67 - x81 * (x200 * x200) - x204 * (x206 * x206);
-    let x211 = 1.0 / x210;
-    let x212 = x211 * (x83 - x81 * (x200 * x201) - x204 * (x206 * x207));
-    let x213 = x211 * (x88 - x81 * (x200 * x202) - x204 * (x206 * x208));
-    let x214 = x211 * (x97 - x81 * (x200 * x203) - x204 * (x206 * x209));
-    let x215 = x50 - x81 * (x201 * x201) - x204 * (x207 * x207) - x210 * (x212 * x212);
-    let x216 = 1.0 / x215;
-    let x217 = x216
-        * (x46 - x81 * (x201 * x202) - x204 * (x207 * x208) - x210 * (x212 * x213));
-    let x218 = x216
-        * (x92 - x81 * (x201 * x203) - x204 * (x207 * x209) - x210 * (x212 * x214));
-    let x219 = x37 - x81 * (x202 * x202) - x204 * (x208 * x208) - x210 * (x213 * x213)
-        - x215 * (x217 * x217);
-    let x220 = 1.0 / x219;
-    let x221 = x220
-        * (x33 + x81 * (x202 * x203) + x204 * (x208 * x209) + x210 * (x213 * x214)
-            + x215 * (x217 * x218));
-    let x222 = tau[1]
-        - (x24 * x101 - 0.00002 * x102 + (x98 * x148 - x99 * x147)
-            + (-2.9463999999999997 - 0.612 * x21) * x100
-            + (x196
+                * (0.00005 * x130 - 4.6602922399999995 * x131
+                    + (qd[1] * x178 - x128 * x180)
+                    + (s3 * x217 + c3 * x218
+                        + 0.612 * (x132 * x181 - 3.9170105000000004 * x142 + x211)))
+            + (s2 * (c3 * x242 - s3 * x243)
+                + c2 * (s3 * x242 + c3 * x243 + 0.612 * x237)));
+    let x246 = 1.0 / x127;
+    let x247 = (s2 * (1.07413822858 + (x45 + 0.036819756 * c5)) + c2 * (0.00002 + x47)
+        + (s2 * (x106 + 0.612 * (x76 + 0.163941 * payload[0])) + x110)) * x246;
+    let x248 = (s2 * x45 + c2 * x47 + (x110 + s2 * x106)) * x246;
+    let x249 = (s2 * (c3 * x52 - x44) + c2 * (x46 + s3 * x52)
+        + (s2 * (c3 * x111 - x105) + c2 * (x107 + s3 * x111))) * x246;
+    let x250 = (s2 * (c3 * x57 - s3 * x58)
+        + c2 * (s3 * x57 + c3 * x58 - 0.036819756 * s5)
+        + (s2 * (c3 * x115 - s3 * x116) + c2 * (s3 * x115 + c3 * x116 + 0.612 * x75)))
+        * x246;
+    let x251 = (s2 * (c3 * x62 - s3 * x63) + c2 * (s3 * x62 + c3 * x63)
+        + (s2 * (c3 * x124 - s3 * x125) + c2 * (s3 * x124 + c3 * x125 - 0.612 * x119)))
+        * x246;
+    let x252 = 4.687182239999999 + (x34 - x48) + (x99 + x108) - x127 * (x247 * x247);
+    let x253 = 1.0 / x252;
+    let x254 = x253 * (x34 - 0.612 * x37 + (x99 - 0.612 * x102) - x127 * (x247 * x248));
+    let x255 = x253
+        * (x53 - 0.612 * (c3 * x17 - x36) + (x112 - 0.612 * (c3 * x86 - x101))
+            - x127 * (x247 * x249));
+    let x256 = x253
+        * (x59 - 0.612 * (s3 * x55 + c3 * x56) + (x117 + 0.612 * (s3 * x113 + c3 * x114))
+            - x127 * (x247 * x250));
+    let x257 = x253
+        * (x61 + (x126 - 0.612 * (c3 * x123 - s3 * x122)) - x127 * (x247 * x251));
+    let x258 = x34 + x99 - x127 * (x248 * x248) - x252 * (x254 * x254);
+    let x259 = 1.0 / x258;
+    let x260 = x259 * (x53 + x112 - x127 * (x248 * x249) - x252 * (x254 * x255));
+    let x261 = x259 * (x59 + x117 - x127 * (x248 * x250) - x252 * (x254 * x256));
+    let x262 = x259 * (x61 + x126 - x127 * (x248 * x251) - x252 * (x254 * x257));
+    let x263 = x16 + x84 - x127 * (x249 * x249) - x252 * (x255 * x255)
+        - x258 * (x260 * x260);
+    let x264 = 1.0 / x263;
+    let x265 = x264
+        * (x12 - x83 - x127 * (x249 * x250) - x252 * (x255 * x256)
+            - x258 * (x260 * x261));
+    let x266 = x264
+        * (x61 + x121 - x127 * (x249 * x251) - x252 * (x255 * x257)
+            - x258 * (x260 * x262));
+    let x267 = x4 + x73 - x127 * (x250 * x250) - x252 * (x256 * x256)
+        - x258 * (x261 * x261) - x263 * (x265 * x265);
+    let x268 = 1.0 / x267;
+    let x269 = x268
+        * (x72 + x127 * (x250 * x251) + x252 * (x256 * x257) + x258 * (x261 * x262)
+            + x263 * (x265 * x266));
+    let x270 = tau[1]
+        - (1.07413822858 * x130 - 0.00002 * x131 + (x128 * x179 - x129 * x178)
+            - 80.74630619999999 * c2
+            + (x219
                 - 0.612
-                    * (s3 * (x192 - (x104 * x151 + x111 * x150))
-                        + c3 * (x103 * x151 + x193)))) - x197 * x199;
-    let x223 = tau[2] - x196 - x197 * x200 - x206 * x222;
-    let x224 = tau[3] - x191 - x197 * x201 - x207 * x222 - x212 * x223;
-    let x225 = tau[4] - x183 - x197 * x202 - x208 * x222 - x213 * x223 - x217 * x224;
-    let x226 = 1.0
-        / (x1 - x81 * (x203 * x203) - x204 * (x209 * x209) - x210 * (x214 * x214)
-            - x215 * (x218 * x218) - x219 * (x221 * x221))
-        * (tau[5] - x176 - x197 * x203 - x209 * x222 - x214 * x223 - x218 * x224
-            + x221 * x225);
-    let x227 = x220 * x225 + x221 * x226;
-    let x228 = x216 * x224 - x217 * x227 - x218 * x226;
-    let x229 = x211 * x223 - x212 * x228 - x213 * x227 - x214 * x226;
-    let x230 = x205 * x222 - x206 * x229 - x207 * x228 - x208 * x227 - x209 * x226;
+                    * (s3 * (x215 - (x133 * x182 + x140 * x181))
+                        + c3 * (x132 * x182 + x216)))
+            + (x244 - 0.612 * (s3 * x240 + c3 * x241))) - x245 * x247;
+    let x271 = tau[2] - (x219 + x244) - x245 * x248 - x254 * x270;
+    let x272 = tau[3] - (x214 + x239) - x245 * x249 - x255 * x270 - x260 * x271;
+    let x273 = tau[4] - (x206 - x235) - x245 * x250 - x256 * x270 - x261 * x271
+        - x265 * x272;
+    let x274 = 1.0
+        / (0.00034 + payload[9] - x127 * (x251 * x251) - x252 * (x257 * x257)
+            - x258 * (x262 * x262) - x263 * (x266 * x266) - x267 * (x269 * x269))
+        * (tau[5] - (x203 + x231) - x245 * x251 - x257 * x270 - x262 * x271 - x266 * x272
+            + x269 * x273);
+    let x275 = x268 * x273 + x269 * x274;
+    let x276 = x264 * x272 - x265 * x275 - x266 * x274;
+    let x277 = x259 * x271 - x260 * x276 - x261 * x275 - x262 * x274;
+    let x278 = x253 * x270 - x254 * x277 - x255 * x276 - x256 * x275 - x257 * x274;
     [
-        x197 * x198 - x199 * x230 - x200 * x229 - x201 * x228 - x202 * x227
-            - x203 * x226,
-        x230,
-        x229,
-        x228,
-        x227,
-        x226,
+        x245 * x246 - x247 * x278 - x248 * x277 - x249 * x276 - x250 * x275
+            - x251 * x274,
+        x278,
+        x277,
+        x276,
+        x275,
+        x274,
     ]
 }
 /// The batch functions: four states at once, for sampling-based MPC,
@@ -11557,7 +11689,7 @@ pub mod f32 {
     }
     /// `torques` with a rigid payload at the tip: `payload` is its ten parameters `[m, m·cx, m·cy, m·cz, Ixx, Ixy, Ixz, Iyy, Iyz, Izz]` (kg, kg·m, kg·m²) in the tip frame, about its origin. A zero payload gives `torques`.
     ///
-    /// Cost: 306 mul, 255 add, 0 neg, 0 div, 0 sqrt, 5 sin_cos (kanegen op count, after simplification and sharing).
+    /// Cost: 347 mul, 253 add, 0 neg, 0 div, 0 sqrt, 5 sin_cos (kanegen op count, after simplification and sharing).
     #[must_use]
     #[inline]
     #[allow(
@@ -11582,172 +11714,168 @@ pub mod f32 {
         let (s4, c4) = sin_cos(q[3]);
         let (s5, c5) = sin_cos(q[4]);
         let (s6, c6) = sin_cos(q[5]);
-        let x0 = 0.00064674 + payload[4];
-        let x1 = 0.00034 + payload[9];
-        let x2 = -0.00949 + payload[3];
-        let x3 = 0.365 + payload[0];
-        let x4 = 0.00065674 + payload[7] - x0;
-        let x5 = x0 + (0.00850084 * x3 + 0.1844 * x2);
-        let x6 = 0.002868 + x5;
-        let x7 = 0.036 + (x2 + 0.0922 * x3);
-        let x8 = 2.365 + payload[0];
-        let x9 = -0.001028 - x5;
-        let x10 = 0.003706 + x5 + (-0.0032396 + 0.01338649 * x8);
-        let x11 = 0.003706 + x10;
-        let x12 = 0.002868 + x10;
-        let x13 = -0.022 - 0.1157 * x8;
-        let x14 = 4.365 + payload[0];
-        let x15 = -0.001028 - x10;
-        let x16 = x11 + (0.004590348 + 0.02687665 * x14);
-        let x17 = 0.02988448 + x16;
-        let x18 = 0.11365883 + 0.09382343 * x14;
-        let x19 = 0.77796745 + 0.32752728 * x14;
-        let x20 = -1.418921 - 0.5723 * x14;
-        let x21 = 8.635 + payload[0];
-        let x22 = 0.8005319 + (x11 + (0.004590348 + 0.35440394 * x14)) - x17;
-        let x23 = 0.374544 * x21;
-        let x24 = 0.4499212 + 0.612 * (0.30436 + 0.163941 * x14);
-        let x25 = 1.4529948 + x23;
-        let x26 = 1.7712876 + (x17 + x23) - (0.3750673 + x16);
-        let x27 = qd[0] * s2;
-        let x28 = qd[0] * c2;
-        let x29 = 9.81 * c2;
-        let x30 = qdd[0] * s2 + qd[1] * x28;
-        let x31 = qdd[0] * c2 - qd[1] * x27;
-        let x32 = c3 * x27 + s3 * x28;
-        let x33 = c3 * x28 - s3 * x27;
-        let x34 = -0.612 * qd[1];
-        let x35 = -0.612 * x28;
-        let x36 = 9.81 * s2 - (x28 * x35 + qd[1] * x34);
-        let x37 = x29 - 0.612 * qdd[1] + x27 * x35;
-        let x38 = x27 * x34 + 0.612 * x31;
-        let x39 = c3 * x37 - s3 * x36;
-        let x40 = qd[1] + qd[2];
-        let x41 = c3 * x30 + s3 * x31 + qd[2] * x33;
-        let x42 = c3 * x31 - s3 * x30 - qd[2] * x32;
-        let x43 = qdd[1] + qdd[2];
-        let x44 = c4 * x32 + s4 * x33;
-        let x45 = c4 * x33 - s4 * x32;
-        let x46 = 0.163941 * x33;
-        let x47 = -0.5723 * x40 - 0.163941 * x32;
-        let x48 = -0.5723 * x33;
-        let x49 = c3 * x36 + s3 * x37 + 0.163941 * x42 - (x33 * x48 + x40 * x47);
-        let x50 = x39 + (-0.5723 * x43 - 0.163941 * x41) + (x40 * x46 + x32 * x48);
-        let x51 = x38 + 0.5723 * x42 + (x32 * x47 - x33 * x46);
-        let x52 = c4 * x49 + s4 * x50;
-        let x53 = qd[3] + x40;
-        let x54 = c4 * x41 + s4 * x42 + qd[3] * x45;
-        let x55 = c4 * x42 - s4 * x41 - qd[3] * x44;
-        let x56 = qdd[3] + x43;
-        let x57 = c5 * x44 + s5 * x53;
-        let x58 = c5 * x53 - s5 * x44;
-        let x59 = -0.1157 * x53;
-        let x60 = -0.1157 * x44;
-        let x61 = x52 + 0.1157 * x56 + x45 * x60;
-        let x62 = c4 * x50 - s4 * x49 - (x53 * x59 + x44 * x60);
-        let x63 = x51 - 0.1157 * x54 + x45 * x59;
-        let x64 = c5 * x61 + s5 * x63;
-        let x65 = qd[4] - x45;
-        let x66 = c5 * x54 + s5 * x56 + qd[4] * x58;
-        let x67 = c5 * x56 - s5 * x54 - qd[4] * x57;
-        let x68 = qdd[4] - x55;
-        let x69 = c6 * x57 - s6 * x65;
-        let x70 = s6 * x57 + c6 * x65;
-        let x71 = 0.0922 * x65;
-        let x72 = 0.0922 * x57;
-        let x73 = x64 - 0.0922 * x68 + x58 * x72;
-        let x74 = c5 * x63 - s5 * x61 - (x65 * x71 + x57 * x72);
-        let x75 = 0.0922 * x66 - x62 + x58 * x71;
-        let x76 = qd[5] + x58;
-        let x77 = c6 * x66 - s6 * x68 - qd[5] * x70;
-        let x78 = s6 * x66 + c6 * x68 + qd[5] * x69;
-        let x79 = qdd[5] + x67;
-        let x80 = 0.00005 * x28 + qd[1] * x24;
-        let x81 = 0.00005 * x27 + x26 * x28 + 0.00002 * qd[1];
-        let x82 = x24 * x27 + 0.00002 * x28 + qd[1] * x25;
-        let x83 = x20 * x40;
-        let x84 = x20 * x33;
-        let x85 = 0.00008 * x33 + x18 * x40;
-        let x86 = 0.00008 * x32 + x22 * x33;
-        let x87 = x18 * x32 + x19 * x40;
-        let x88 = x13 * x53;
-        let x89 = x13 * x44;
-        let x90 = -0.00001 * x53;
-        let x91 = x15 * x45 + 0.000492 * x53;
-        let x92 = 0.000492 * x45 - 0.00001 * x44 + x12 * x53;
-        let x93 = x7 * x65;
-        let x94 = x7 * x57;
-        let x95 = 0.00001 * x65;
-        let x96 = x9 * x58 + 0.000492 * x65;
-        let x97 = 0.00001 * x57 + 0.000492 * x58 + x6 * x65;
-        let x98 = payload[2] * x76;
-        let x99 = payload[1] * x76;
-        let x100 = payload[2] * x69 + payload[1] * x70;
-        let x101 = payload[2] * x79 + (x70 * x100 + x76 * x99);
-        let x102 = payload[1] * x79 - (x76 * x98 + x69 * x100);
-        let x103 = payload[6] * x76 - payload[5] * x70;
-        let x104 = payload[5] * x69 - x4 * x70 + payload[8] * x76;
-        let x105 = payload[6] * x69 - payload[8] * x70 + x1 * x76;
-        let x106 = payload[6] * x79 - payload[5] * x78 - (x70 * x105 + x76 * x104)
-            + payload[2] * x74;
-        let x107 = payload[5] * x77 - x4 * x78 + payload[8] * x79
-            + (x76 * x103 - x69 * x105) - payload[1] * x74;
-        let x108 = payload[6] * x77 - payload[8] * x78 + x1 * x79
-            + (x69 * x104 + x70 * x103)
-            - (payload[1] * (s6 * x73 + c6 * x75) + payload[2] * (c6 * x73 - s6 * x75));
-        let x109 = c6 * x101 + s6 * x102;
-        let x110 = s6 * x101 - c6 * x102;
-        let x111 = x58 * x94 - x7 * x68 - x109;
-        let x112 = payload[2] * x77 + payload[1] * x78 + (x69 * x99 - x70 * x98)
-            - (x65 * x93 + x57 * x94);
-        let x113 = 0.00001 * x68 + (x58 * x97 - x65 * x96) - x7 * x62
-            + (c6 * x106 - s6 * x107 + 0.0922 * x110);
-        let x114 = x9 * x67 + 0.000492 * x68 + (x65 * x95 - x57 * x97) + x108;
-        let x115 = 0.00001 * x66 + 0.000492 * x67 + x6 * x68 + (x57 * x96 - x58 * x95)
-            - x7 * x64 - (s6 * x106 + c6 * x107 - 0.0922 * x109);
-        let x116 = c5 * x111 - s5 * x112;
-        let x117 = s5 * x111 + c5 * x112;
-        let x118 = x45 * x89 - x13 * x56 + x116;
-        let x119 = x53 * x88 + x44 * x89 + (x7 * x66 + x58 * x93 + x110);
-        let x120 = x13 * x54 + x45 * x88 + x117;
-        let x121 = x45 * x92 - x53 * x91 - 0.00001 * x56 + x13 * x51
-            + (c5 * x113 - s5 * x114 - 0.1157 * x117);
-        let x122 = x15 * x55 + 0.000492 * x56 + (x53 * x90 - x44 * x92) - x115;
-        let x123 = 0.000492 * x55 - 0.00001 * x54 + x12 * x56 + (x44 * x91 - x45 * x90)
-            - x13 * x52 + (s5 * x113 + c5 * x114 + 0.1157 * x116);
-        let x124 = c4 * x118 + s4 * x119;
-        let x125 = s4 * x118 - c4 * x119;
-        let x126 = 0.00008 * x42 + x18 * x43 + (x33 * x87 - x40 * x86)
-            + (c4 * x121 - s4 * x122 - 0.163941 * x125);
-        let x127 = 0.00008 * x41 + x22 * x42 + (x40 * x85 - x32 * x87) - x20 * x38
-            + (s4 * x121 + c4 * x122 + (0.163941 * x124 + 0.5723 * x120));
-        let x128 = x18 * x41 + x19 * x43 + (x32 * x86 - x33 * x85) + x20 * x39
-            + (x123 - 0.5723 * x125);
+        let x0 = qd[0] * s2;
+        let x1 = qd[0] * c2;
+        let x2 = qdd[0] * s2 + qd[1] * x1;
+        let x3 = qdd[0] * c2 - qd[1] * x0;
+        let x4 = c3 * x0 + s3 * x1;
+        let x5 = c3 * x1 - s3 * x0;
+        let x6 = -0.612 * qd[1];
+        let x7 = -0.612 * x1;
+        let x8 = 9.81 * s2 - (x1 * x7 + qd[1] * x6);
+        let x9 = 9.81 * c2 - 0.612 * qdd[1] + x0 * x7;
+        let x10 = x0 * x6 + 0.612 * x3;
+        let x11 = c3 * x9 - s3 * x8;
+        let x12 = qd[1] + qd[2];
+        let x13 = c3 * x2 + s3 * x3 + qd[2] * x5;
+        let x14 = c3 * x3 - s3 * x2 - qd[2] * x4;
+        let x15 = qdd[1] + qdd[2];
+        let x16 = c4 * x4 + s4 * x5;
+        let x17 = c4 * x5 - s4 * x4;
+        let x18 = 0.163941 * x5;
+        let x19 = -0.5723 * x12 - 0.163941 * x4;
+        let x20 = -0.5723 * x5;
+        let x21 = c3 * x8 + s3 * x9 + 0.163941 * x14 - (x5 * x20 + x12 * x19);
+        let x22 = x11 + (-0.5723 * x15 - 0.163941 * x13) + (x12 * x18 + x4 * x20);
+        let x23 = x10 + 0.5723 * x14 + (x4 * x19 - x5 * x18);
+        let x24 = c4 * x21 + s4 * x22;
+        let x25 = qd[3] + x12;
+        let x26 = c4 * x13 + s4 * x14 + qd[3] * x17;
+        let x27 = c4 * x14 - s4 * x13 - qd[3] * x16;
+        let x28 = qdd[3] + x15;
+        let x29 = c5 * x16 + s5 * x25;
+        let x30 = c5 * x25 - s5 * x16;
+        let x31 = -0.1157 * x25;
+        let x32 = -0.1157 * x16;
+        let x33 = x24 + 0.1157 * x28 + x17 * x32;
+        let x34 = c4 * x22 - s4 * x21 - (x25 * x31 + x16 * x32);
+        let x35 = x23 - 0.1157 * x26 + x17 * x31;
+        let x36 = c5 * x33 + s5 * x35;
+        let x37 = qd[4] - x17;
+        let x38 = c5 * x26 + s5 * x28 + qd[4] * x30;
+        let x39 = c5 * x28 - s5 * x26 - qd[4] * x29;
+        let x40 = qdd[4] - x27;
+        let x41 = c6 * x29 - s6 * x37;
+        let x42 = s6 * x29 + c6 * x37;
+        let x43 = 0.0922 * x37;
+        let x44 = 0.0922 * x29;
+        let x45 = x36 - 0.0922 * x40 + x30 * x44;
+        let x46 = c5 * x35 - s5 * x33 - (x37 * x43 + x29 * x44);
+        let x47 = 0.0922 * x38 - x34 + x30 * x43;
+        let x48 = c6 * x45 - s6 * x47;
+        let x49 = s6 * x45 + c6 * x47;
+        let x50 = qd[5] + x30;
+        let x51 = c6 * x38 - s6 * x40 - qd[5] * x42;
+        let x52 = s6 * x38 + c6 * x40 + qd[5] * x41;
+        let x53 = qdd[5] + x39;
+        let x54 = 0.00005 * x1 + 1.0741383 * qd[1];
+        let x55 = 0.00005 * x0 + 4.660292 * x1 + 0.00002 * qd[1];
+        let x56 = 1.0741383 * x0 + 0.00002 * x1 + 4.6871824 * qd[1];
+        let x57 = -3.9170105 * x12;
+        let x58 = -3.9170105 * x5;
+        let x59 = 0.00008 * x5 + 0.5231981 * x12;
+        let x60 = 0.00008 * x4 + 2.200304 * x5;
+        let x61 = 0.5231981 * x4 + 2.207624 * x12;
+        let x62 = -0.2956305 * x25;
+        let x63 = -0.2956305 * x16;
+        let x64 = -0.00001 * x25;
+        let x65 = 0.000492 * x25 - 0.03515304 * x17;
+        let x66 = 0.000492 * x17 - 0.00001 * x16 + 0.036993038 * x25;
+        let x67 = 0.060163 * x37;
+        let x68 = 0.060163 * x29;
+        let x69 = x37 * x67 + x29 * x68;
+        let x70 = x30 * x68 - 0.060163 * x40;
+        let x71 = 0.00001 * x37;
+        let x72 = 0.000492 * x37 - 0.0030275907 * x30;
+        let x73 = 0.00001 * x29 + 0.000492 * x30 + 0.0048675905 * x37;
+        let x74 = -0.00001 * x42;
+        let x75 = 0.00034 * x50;
+        let x76 = x42 * x75 + x50 * x74;
+        let x77 = -0.00001 * x52 - x41 * x75;
+        let x78 = 0.00034 * x53 + x41 * x74;
+        let x79 = 0.00001 * x40 + (x30 * x73 - x37 * x72) - 0.060163 * x34
+            - (c6 * x76 + s6 * x77);
+        let x80 = 0.000492 * x40 - 0.0030275907 * x39 + (x37 * x71 - x29 * x73) + x78;
+        let x81 = 0.00001 * x38 + 0.000492 * x39 + 0.0048675905 * x40
+            + (x29 * x72 - x30 * x71) - 0.060163 * x36 + (s6 * x76 - c6 * x77);
+        let x82 = c5 * x70 + s5 * x69;
+        let x83 = s5 * x70 - c5 * x69;
+        let x84 = x17 * x63 + 0.2956305 * x28 + x82;
+        let x85 = x25 * x62 + x16 * x63 + (0.060163 * x38 + x30 * x67);
+        let x86 = x17 * x62 - 0.2956305 * x26 + x83;
+        let x87 = x17 * x66 - x25 * x65 - 0.00001 * x28 - 0.2956305 * x23
+            + (c5 * x79 - s5 * x80 - 0.1157 * x83);
+        let x88 = 0.000492 * x28 - 0.03515304 * x27 + (x25 * x64 - x16 * x66) - x81;
+        let x89 = 0.000492 * x27 - 0.00001 * x26 + 0.036993038 * x28
+            + (x16 * x65 - x17 * x64) + 0.2956305 * x24
+            + (s5 * x79 + c5 * x80 + 0.1157 * x82);
+        let x90 = c4 * x84 + s4 * x85;
+        let x91 = s4 * x84 - c4 * x85;
+        let x92 = 0.00008 * x14 + 0.5231981 * x15 + (x5 * x61 - x12 * x60)
+            + (c4 * x87 - s4 * x88 - 0.163941 * x91);
+        let x93 = 0.00008 * x13 + 2.200304 * x14 + (x12 * x59 - x4 * x61)
+            + 3.9170105 * x10 + (s4 * x87 + c4 * x88 + (0.163941 * x90 + 0.5723 * x86));
+        let x94 = 0.5231981 * x13 + 2.207624 * x15 + (x4 * x60 - x5 * x59)
+            - 3.9170105 * x11 + (x89 - 0.5723 * x91);
+        let x95 = payload[3] * x42 + payload[2] * x50;
+        let x96 = payload[1] * x50 - payload[3] * x41;
+        let x97 = payload[2] * x41 + payload[1] * x42;
+        let x98 = payload[0] * x48 - (payload[3] * x52 + payload[2] * x53)
+            - (x42 * x97 + x50 * x96);
+        let x99 = payload[1] * x53 - payload[3] * x51 - payload[0] * x49
+            - (x50 * x95 + x41 * x97);
+        let x100 = payload[0] * x46 + (payload[2] * x51 + payload[1] * x52)
+            + (x41 * x96 - x42 * x95);
+        let x101 = payload[4] * x41 - payload[5] * x42 + payload[6] * x50;
+        let x102 = payload[5] * x41 - payload[7] * x42 + payload[8] * x50;
+        let x103 = payload[6] * x41 - payload[8] * x42 + payload[9] * x50;
+        let x104 = payload[4] * x51 - payload[5] * x52 + payload[6] * x53
+            - (x42 * x103 + x50 * x102) + (payload[2] * x46 + payload[3] * x49);
+        let x105 = payload[5] * x51 - payload[7] * x52 + payload[8] * x53
+            + (x50 * x101 - x41 * x103) + (payload[3] * x48 - payload[1] * x46);
+        let x106 = payload[6] * x51 - payload[8] * x52 + payload[9] * x53
+            + (x41 * x102 + x42 * x101) - (payload[1] * x49 + payload[2] * x48);
+        let x107 = c6 * x98 - s6 * x99;
+        let x108 = s6 * x98 + c6 * x99;
+        let x109 = c6 * x104 - s6 * x105 - 0.0922 * x108;
+        let x110 = s6 * x104 + c6 * x105 + 0.0922 * x107;
+        let x111 = c5 * x107 - s5 * x100;
+        let x112 = s5 * x107 + c5 * x100;
+        let x113 = c5 * x109 - s5 * x106 - 0.1157 * x112;
+        let x114 = s5 * x109 + c5 * x106 + 0.1157 * x111;
+        let x115 = c4 * x111 - s4 * x108;
+        let x116 = s4 * x111 + c4 * x108;
+        let x117 = c4 * x113 - s4 * x110 - 0.163941 * x116;
+        let x118 = s4 * x113 + c4 * x110 + (0.163941 * x115 + 0.5723 * x112);
+        let x119 = x114 - 0.5723 * x116;
         [
-            qdd[0] * (0.41866428 + x16)
+            0.5784023 * qdd[0]
                 + (s2
-                    * (0.00005 * x31 + qdd[1] * x24 + (x28 * x82 - qd[1] * x81)
-                        + (c3 * x126 - s3 * x127))
+                    * (0.00005 * x3 + 1.0741383 * qdd[1] + (x1 * x56 - qd[1] * x55)
+                        + (c3 * x92 - s3 * x93))
                     + c2
-                        * (0.00005 * x30 + x26 * x31 + 0.00002 * qdd[1]
-                            + (qd[1] * x80 - x27 * x82)
-                            + (s3 * x126 + c3 * x127
-                                + 0.612 * (x32 * x83 - x20 * x42 + x120)))),
-            x24 * x30 + 0.00002 * x31 + qdd[1] * x25 + (x27 * x81 - x28 * x80)
-                + (-2.9464 - 0.612 * x21) * x29
-                + (x128
+                        * (0.00005 * x2 + 4.660292 * x3 + 0.00002 * qdd[1]
+                            + (qd[1] * x54 - x0 * x56)
+                            + (s3 * x92 + c3 * x93
+                                + 0.612 * (x4 * x57 + 3.9170105 * x14 + x86))))
+                + (s2 * (c3 * x117 - s3 * x118)
+                    + c2 * (s3 * x117 + c3 * x118 + 0.612 * x112)),
+            1.0741383 * x2 + 0.00002 * x3 + 4.6871824 * qdd[1] + (x0 * x55 - x1 * x54)
+                - 80.74631 * c2
+                + (x94
                     - 0.612
-                        * (s3 * (x124 - (x33 * x84 + x40 * x83))
-                            + c3 * (x20 * x43 + x32 * x84 + x125))),
-            x128,
-            x123,
-            x115,
-            x108,
+                        * (s3 * (x90 - (x5 * x58 + x12 * x57))
+                            + c3 * (x4 * x58 - 3.9170105 * x15 + x91)))
+                + (x119 - 0.612 * (s3 * x115 + c3 * x116)),
+            x94 + x119,
+            x89 + x114,
+            x81 - x110,
+            x78 + x106,
         ]
     }
     /// `gravity` with a rigid payload at the tip (ten parameters in the tip frame, as `torques_with_payload`).
     ///
-    /// Cost: 47 mul, 31 add, 0 neg, 0 div, 0 sqrt, 5 sin_cos (kanegen op count, after simplification and sharing).
+    /// Cost: 64 mul, 35 add, 0 neg, 0 div, 0 sqrt, 5 sin_cos (kanegen op count, after simplification and sharing).
     #[must_use]
     #[inline]
     #[allow(
@@ -11767,37 +11895,45 @@ pub mod f32 {
         let (s4, c4) = sin_cos(q[3]);
         let (s5, c5) = sin_cos(q[4]);
         let (s6, c6) = sin_cos(q[5]);
-        let x0 = 0.036 + (-0.00949 + payload[3] + 0.0922 * (0.365 + payload[0]));
-        let x1 = 9.81 * s2;
-        let x2 = 9.81 * c2;
-        let x3 = c3 * x1 + s3 * x2;
-        let x4 = c3 * x2 - s3 * x1;
-        let x5 = c4 * x3 + s4 * x4;
-        let x6 = c4 * x4 - s4 * x3;
-        let x7 = c5 * x5;
-        let x8 = s5 * x5;
-        let x9 = payload[2] * x8;
-        let x10 = payload[1] * x8;
-        let x11 = payload[1] * (c6 * x6 - s6 * x7) - payload[2] * (c6 * x7 + s6 * x6);
-        let x12 = x0 * x6 + (c6 * x9 + s6 * x10);
-        let x13 = s6 * x9 - c6 * x10 - x0 * x7;
-        let x14 = c5 * x12 + s5 * x11;
-        let x15 = c5 * x11 - s5 * x12 - (-0.022 - 0.1157 * (2.365 + payload[0])) * x5;
-        let x16 = s4 * x13 - c4 * x14;
-        let x17 = s4 * x14 + c4 * x13;
-        let x18 = (-1.418921 - 0.5723 * (4.365 + payload[0])) * x4 + x15;
+        let x0 = 9.81 * s2;
+        let x1 = 9.81 * c2;
+        let x2 = c3 * x0 + s3 * x1;
+        let x3 = c3 * x1 - s3 * x0;
+        let x4 = c4 * x2 + s4 * x3;
+        let x5 = c4 * x3 - s4 * x2;
+        let x6 = c5 * x4;
+        let x7 = s5 * x4;
+        let x8 = -0.060163 * x5;
+        let x9 = 0.060163 * x6;
+        let x10 = c5 * x8;
+        let x11 = s5 * x8 + 0.2956305 * x4;
+        let x12 = c4 * x10 - s4 * x9;
+        let x13 = s4 * x10 + c4 * x9;
+        let x14 = x11 - 3.9170105 * x3;
+        let x15 = payload[3] + 0.0922 * payload[0];
+        let x16 = payload[2] * x7;
+        let x17 = payload[1] * x7;
+        let x18 = payload[1] * (c6 * x5 - s6 * x6) - payload[2] * (c6 * x6 + s6 * x5);
+        let x19 = x5 * x15 + (c6 * x16 + s6 * x17);
+        let x20 = s6 * x16 - c6 * x17 - x6 * x15;
+        let x21 = c5 * x19 + s5 * x18;
+        let x22 = c5 * x18 - s5 * x19 - x4 * (-0.1157 * payload[0]);
+        let x23 = s4 * x20 - c4 * x21;
+        let x24 = s4 * x21 + c4 * x20;
+        let x25 = x3 * (-0.5723 * payload[0]) + x22;
         [
-            s2 * (c3 * x16 + s3 * x17) + c2 * (s3 * x16 - c3 * x17),
-            (-2.9464 - 0.612 * (8.635 + payload[0])) * x2 + x18,
+            s2 * (c3 * x12 - s3 * x13) + c2 * (s3 * x12 + c3 * x13)
+                + (s2 * (c3 * x23 + s3 * x24) + c2 * (s3 * x23 - c3 * x24)),
+            x14 - 80.74631 * c2 + (x1 * (-0.612 * payload[0]) + x25),
+            x14 + x25,
+            x11 + x22,
+            x20 - x9,
             x18,
-            x15,
-            x13,
-            x11,
         ]
     }
     /// `mass_matrix` with a rigid payload at the tip (ten parameters in the tip frame, as `torques_with_payload`).
     ///
-    /// Cost: 159 mul, 159 add, 1 neg, 0 div, 0 sqrt, 5 sin_cos (kanegen op count, after simplification and sharing).
+    /// Cost: 242 mul, 212 add, 1 neg, 0 div, 0 sqrt, 5 sin_cos (kanegen op count, after simplification and sharing).
     #[must_use]
     #[inline]
     #[allow(
@@ -11817,127 +11953,185 @@ pub mod f32 {
         let (s4, c4) = sin_cos(q[3]);
         let (s5, c5) = sin_cos(q[4]);
         let (s6, c6) = sin_cos(q[5]);
-        let x0 = 0.00064674 + payload[4];
-        let x1 = 0.00034 + payload[9];
-        let x2 = -0.00949 + payload[3];
-        let x3 = 0.365 + payload[0];
-        let x4 = 0.00065674 + payload[7] - x0;
-        let x5 = x0 + (0.00850084 * x3 + 0.1844 * x2);
-        let x6 = 0.036 + (x2 + 0.0922 * x3);
-        let x7 = 2.365 + payload[0];
-        let x8 = 0.003706 + x5 + (-0.0032396 + 0.01338649 * x7);
-        let x9 = 0.003706 + x8;
-        let x10 = 4.365 + payload[0];
-        let x11 = x9 + (0.004590348 + 0.02687665 * x10);
-        let x12 = 0.02988448 + x11;
-        let x13 = 0.374544 * (8.635 + payload[0]);
-        let x14 = payload[1] * c6 - payload[2] * s6;
-        let x15 = payload[1] * s6 + payload[2] * c6;
-        let x16 = s6 * s6;
-        let x17 = s6 * c6;
-        let x18 = payload[5] * (2.0 * x17) - x4 * x16;
-        let x19 = payload[6] * c6 - payload[8] * s6 - 0.0922 * x14;
-        let x20 = payload[6] * s6 + payload[8] * c6 - 0.0922 * x15;
-        let x21 = -x20;
-        let x22 = 0.00001 - (payload[5] * (1.0 - 2.0 * x16) - x4 * x17);
-        let x23 = x1 + (-0.001028 - x5);
-        let x24 = 0.000492 - x20;
-        let x25 = 0.002868 + x5 + (x4 + x18);
-        let x26 = c5 * x14 - x6 * s5;
-        let x27 = s5 * x14 + x6 * c5;
-        let x28 = x18 + x23;
-        let x29 = s5 * s5;
-        let x30 = s5 * c5;
-        let x31 = x19 * (2.0 * x30) - x28 * x29;
-        let x32 = -0.2314 * x15 - (x18 + x31);
-        let x33 = c5 * x22 - s5 * x24 - 0.1157 * x26;
-        let x34 = s5 * x22 + c5 * x24 - 0.1157 * x27;
-        let x35 = -0.00001 + (x19 * (1.0 - 2.0 * x29) - x28 * x30);
-        let x36 = -0.001028 - x8 + x25;
-        let x37 = 0.000492 - x34;
-        let x38 = 0.002868 + x8 + (x23 + x31 - 0.2314 * x15);
-        let x39 = -0.022 - 0.1157 * x7 + x15;
-        let x40 = c4 * x26 - s4 * x39;
-        let x41 = s4 * x26 + c4 * x39;
-        let x42 = x32 - x36;
-        let x43 = s4 * s4;
-        let x44 = s4 * c4;
-        let x45 = x42 * x43 - x33 * (2.0 * x44);
-        let x46 = c4 * x35 - s4 * x37;
-        let x47 = 0.327882 * x27;
-        let x48 = 0.163941 * x40;
-        let x49 = 1.1446 * x40;
-        let x50 = x32 - x45 + x47;
-        let x51 = s4 * x35 + c4 * x37 - 0.163941 * x41;
-        let x52 = 0.00008 + (x42 * x44 - x33 * (1.0 - 2.0 * x43) + 0.5723 * x41);
-        let x53 = 0.11365883 + 0.09382343 * x10 + (x46 - (x48 - 0.5723 * x27));
-        let x54 = 0.8005319 + (x9 + (0.004590348 + 0.35440394 * x10)) - x12
-            + (x36 + x45 + (x47 - x49));
-        let x55 = 0.77796745 + 0.32752728 * x10 + (x38 - x49);
-        let x56 = -1.418921 - 0.5723 * x10 + x40;
-        let x57 = s3 * x41;
-        let x58 = c3 * x56 - x57;
-        let x59 = x50 - x54;
-        let x60 = s3 * s3;
-        let x61 = s3 * c3;
-        let x62 = x59 * x60 + x52 * (2.0 * x61);
-        let x63 = s3 * x51;
-        let x64 = c3 * x53 - x63;
-        let x65 = c3 * x51;
-        let x66 = s3 * x53 + x65;
-        let x67 = 1.224 * x58;
-        let x68 = 1.7712876 + (x12 + x13) - (0.3750673 + x11) + (x54 + x62 - x67);
-        let x69 = s2
-            * (0.4499212 + 0.612 * (0.30436 + 0.163941 * x10) + (x64 + 0.612 * x27))
-            + c2 * (0.00002 + x66);
-        let x70 = x55 - 0.612 * x58;
-        let x71 = s2 * x64 + c2 * x66;
-        let x72 = x46 - x48;
-        let x73 = x38 - 0.5723 * x40;
-        let x74 = x73 - 0.612 * (c3 * x40 - x57);
-        let x75 = s2 * (c3 * x72 - x63) + c2 * (x65 + s3 * x72);
-        let x76 = c4 * x27;
-        let x77 = s4 * x27;
-        let x78 = c4 * x33 + s4 * x25 + 0.163941 * x77;
-        let x79 = s4 * x33 - c4 * x25 + (0.5723 * x26 - 0.163941 * x76);
-        let x80 = x34 + 0.5723 * x77;
-        let x81 = x80 + 0.612 * (s3 * x76 + c3 * x77);
-        let x82 = s2 * (c3 * x78 - s3 * x79) + c2 * (s3 * x78 + c3 * x79 + 0.612 * x26);
-        let x83 = c5 * x15;
-        let x84 = s5 * x15;
-        let x85 = c5 * x19 - x1 * s5 + 0.1157 * x84;
-        let x86 = s5 * x19 + x1 * c5 - 0.1157 * x83;
-        let x87 = c4 * x83 + s4 * x14;
-        let x88 = c4 * x14 - s4 * x83;
-        let x89 = c4 * x85 - s4 * x20 - 0.163941 * x88;
-        let x90 = s4 * x85 + c4 * x20 + (-0.163941 * x87 - 0.5723 * x84);
-        let x91 = x86 - 0.5723 * x88;
-        let x92 = x91 - 0.612 * (c3 * x88 - s3 * x87);
-        let x93 = s2 * (c3 * x89 - s3 * x90) + c2 * (s3 * x89 + c3 * x90 - 0.612 * x84);
+        let x0 = s6 * s6;
+        let x1 = s6 * c6;
+        let x2 = 0.00001 * x0;
+        let x3 = 0.00001 + 0.00001 * x1;
+        let x4 = 0.0048775906 - x2;
+        let x5 = -0.060163 * s5;
+        let x6 = -0.0026875907 - x2;
+        let x7 = s5 * s5;
+        let x8 = s5 * c5;
+        let x9 = x6 * x7;
+        let x10 = x2 + x9;
+        let x11 = c5 * x3 + 0.006468859 * s5;
+        let x12 = s5 * x3 - 0.006468859 * c5;
+        let x13 = -0.00001 - x6 * x8;
+        let x14 = -0.03027545 - x2;
+        let x15 = 0.000492 - x12;
+        let x16 = 0.03430545 - x9;
+        let x17 = c4 * x5 + 0.2956305 * s4;
+        let x18 = s4 * x5 - 0.2956305 * c4;
+        let x19 = x10 - x14;
+        let x20 = s4 * s4;
+        let x21 = s4 * c4;
+        let x22 = 2.0 * x21;
+        let x23 = x19 * x20 - x11 * x22;
+        let x24 = 1.0 - 2.0 * x20;
+        let x25 = c4 * x13 - s4 * x15;
+        let x26 = 0.019726364 * c5;
+        let x27 = 0.163941 * x17;
+        let x28 = 1.1446 * x17;
+        let x29 = x10 - x23 + x26;
+        let x30 = s4 * x13 + c4 * x15 - 0.163941 * x18;
+        let x31 = 0.00008 + (x19 * x21 - x11 * x24 + 0.5723 * x18);
+        let x32 = 0.5231981 + (x25 - (x27 - 0.034431286 * c5));
+        let x33 = 2.200304 + (x14 + x23 + (x26 - x28));
+        let x34 = 2.207624 + (x16 - x28);
+        let x35 = -3.9170105 + x17;
+        let x36 = s3 * x18;
+        let x37 = c3 * x35 - x36;
+        let x38 = x29 - x33;
+        let x39 = s3 * s3;
+        let x40 = s3 * c3;
+        let x41 = 2.0 * x40;
+        let x42 = x38 * x39 + x31 * x41;
+        let x43 = 1.0 - 2.0 * x39;
+        let x44 = s3 * x30;
+        let x45 = c3 * x32 - x44;
+        let x46 = c3 * x30;
+        let x47 = s3 * x32 + x46;
+        let x48 = 1.224 * x37;
+        let x49 = 4.660292 + (x33 + x42 - x48);
+        let x50 = s2 * s2;
+        let x51 = 2.0 * (s2 * c2);
+        let x52 = x25 - x27;
+        let x53 = x16 - 0.5723 * x17;
+        let x54 = -0.060163 * c5;
+        let x55 = c4 * x54;
+        let x56 = s4 * x54;
+        let x57 = c4 * x11 + s4 * x4 - 0.163941 * x56;
+        let x58 = s4 * x11 - c4 * x4 + (0.163941 * x55 - 0.034431286 * s5);
+        let x59 = x12 - 0.5723 * x56;
+        let x60 = -0.00034 * s5;
+        let x61 = 0.00034 * c5;
+        let x62 = c4 * x60;
+        let x63 = s4 * x60;
+        let x64 = payload[1] * c6 - payload[2] * s6;
+        let x65 = payload[1] * s6 + payload[2] * c6;
+        let x66 = payload[4] - payload[7];
+        let x67 = x0 * x66 + payload[5] * (2.0 * x1);
+        let x68 = x1 * x66 + payload[5] * (1.0 - 2.0 * x0);
+        let x69 = 0.00850084 * payload[0] + 0.1844 * payload[3];
+        let x70 = payload[4] - x67 + x69;
+        let x71 = payload[6] * c6 - payload[8] * s6 - 0.0922 * x64;
+        let x72 = payload[6] * s6 + payload[8] * c6 - 0.0922 * x65;
+        let x73 = -x72;
+        let x74 = payload[7] + x67 + x69;
+        let x75 = payload[3] + 0.0922 * payload[0];
+        let x76 = c5 * x64 - s5 * x75;
+        let x77 = s5 * x64 + c5 * x75;
+        let x78 = x70 - payload[9];
+        let x79 = x7 * x78 + 2.0 * x8 * x71;
+        let x80 = x8 * x78 + (1.0 - 2.0 * x7) * x71;
+        let x81 = 0.01338649 * payload[0] - 0.2314 * x65;
+        let x82 = x70 - x79 + x81;
+        let x83 = s5 * x72 - c5 * x68 - 0.1157 * x76;
+        let x84 = s5 * x68 + c5 * x72 + 0.1157 * x77;
+        let x85 = payload[9] + x79 + x81;
+        let x86 = x65 - 0.1157 * payload[0];
+        let x87 = c4 * x76 - s4 * x86;
+        let x88 = s4 * x76 + c4 * x86;
+        let x89 = x82 - x74;
+        let x90 = x20 * x89 - x22 * x83;
+        let x91 = c4 * x80 - s4 * x84;
+        let x92 = 0.02687665 * payload[0] + 0.327882 * x77;
+        let x93 = 0.163941 * x87;
+        let x94 = 0.32752728 * payload[0] - 1.1446 * x87;
+        let x95 = x82 - x90 + x92;
+        let x96 = x21 * x89 - x24 * x83 + 0.5723 * x88;
+        let x97 = x91 - (-0.09382343 * payload[0] - 0.5723 * x77 + x93);
+        let x98 = x74 + x90 + (x92 + x94);
+        let x99 = s4 * x80 + c4 * x84 - 0.163941 * x88;
+        let x100 = x85 + x94;
+        let x101 = x87 - 0.5723 * payload[0];
+        let x102 = s3 * x88;
+        let x103 = c3 * x101 - x102;
+        let x104 = x95 - x98;
+        let x105 = x39 * x104 + x41 * x96;
+        let x106 = s3 * x99;
+        let x107 = c3 * x97 - x106;
+        let x108 = c3 * x99;
+        let x109 = 0.374544 * payload[0] - 1.224 * x103;
+        let x110 = x98 + x105 + x109;
+        let x111 = c2 * (s3 * x97 + x108);
+        let x112 = x91 - x93;
+        let x113 = x85 - 0.5723 * x87;
+        let x114 = c4 * x77;
+        let x115 = s4 * x77;
+        let x116 = c4 * x83 + s4 * x74 + 0.163941 * x115;
+        let x117 = s4 * x83 - c4 * x74 + (0.5723 * x76 - 0.163941 * x114);
+        let x118 = 0.5723 * x115 - x84;
+        let x119 = c5 * x65;
+        let x120 = s5 * x65;
+        let x121 = c5 * x71 - payload[9] * s5 + 0.1157 * x120;
+        let x122 = s5 * x71 + payload[9] * c5 - 0.1157 * x119;
+        let x123 = c4 * x119 + s4 * x64;
+        let x124 = c4 * x64 - s4 * x119;
+        let x125 = c4 * x121 - s4 * x72 - 0.163941 * x124;
+        let x126 = s4 * x121 + c4 * x72 + (-0.163941 * x123 - 0.5723 * x120);
+        let x127 = x122 - 0.5723 * x124;
+        let x128 = s2 * (1.0741383 + (x45 + 0.036819756 * c5)) + c2 * (0.00002 + x47)
+            + (s2 * (x107 + 0.612 * (x77 + 0.163941 * payload[0])) + x111);
+        let x129 = s2 * x45 + c2 * x47 + (x111 + s2 * x107);
+        let x130 = s2 * (c3 * x52 - x44) + c2 * (x46 + s3 * x52)
+            + (s2 * (c3 * x112 - x106) + c2 * (x108 + s3 * x112));
+        let x131 = s2 * (c3 * x57 - s3 * x58)
+            + c2 * (s3 * x57 + c3 * x58 - 0.036819756 * s5)
+            + (s2 * (c3 * x116 - s3 * x117)
+                + c2 * (s3 * x116 + c3 * x117 + 0.612 * x76));
+        let x132 = s2 * (c3 * x62 - s3 * x63) + c2 * (s3 * x62 + c3 * x63)
+            + (s2 * (c3 * x125 - s3 * x126)
+                + c2 * (s3 * x125 + c3 * x126 - 0.612 * x120));
+        let x133 = x34 - 0.612 * x37 + (x100 - 0.612 * x103);
+        let x134 = x53 - 0.612 * (c3 * x17 - x36) + (x113 - 0.612 * (c3 * x87 - x102));
+        let x135 = x59 - 0.612 * (s3 * x55 + c3 * x56)
+            + (x118 + 0.612 * (s3 * x114 + c3 * x115));
+        let x136 = x61 + (x127 - 0.612 * (c3 * x124 - s3 * x123));
+        let x137 = x53 + x113;
+        let x138 = x59 + x118;
+        let x139 = x61 + x127;
+        let x140 = x12 - x84;
+        let x141 = x61 + x122;
         [
             [
-                0.41866428 + x11
-                    + (x68
-                        + ((x50 - x62 - x68) * (s2 * s2)
+                0.5784023
+                    + (x49
+                        + ((x29 - x42 - x49) * x50
                             + (0.00005
-                                + (x59 * x61 + x52 * (1.0 - 2.0 * x60)
-                                    + 0.612 * (s3 * x56 + c3 * x41))) * (2.0 * (s2 * c2)))),
-                x69,
-                x71,
-                x75,
-                x82,
-                x93,
+                                + (x38 * x40 + x31 * x43 + 0.612 * (s3 * x35 + c3 * x18)))
+                                * x51))
+                    + (x110
+                        + (x50 * (x95 - x105 - x110)
+                            + x51
+                                * (x40 * x104 + x43 * x96
+                                    + 0.612 * (s3 * x101 + c3 * x88)))),
+                x128,
+                x129,
+                x130,
+                x131,
+                x132,
             ],
-            [x69, 1.4529948 + x13 + (x55 - x67), x70, x74, x81, x92],
-            [x71, x70, x55, x73, x80, x91],
-            [x75, x74, x73, x38, x34, x86],
-            [x82, x81, x80, x34, x25, x21],
-            [x93, x92, x91, x86, x21, x1],
+            [x128, 4.6871824 + (x34 - x48) + (x100 + x109), x133, x134, x135, x136],
+            [x129, x133, x34 + x100, x137, x138, x139],
+            [x130, x134, x137, x16 + x85, x140, x141],
+            [x131, x135, x138, x140, x4 + x74, x73],
+            [x132, x136, x139, x141, x73, 0.00034 + payload[9]],
         ]
     }
     /// `bias` with a rigid payload at the tip (ten parameters in the tip frame, as `torques_with_payload`).
     ///
-    /// Cost: 287 mul, 232 add, 0 neg, 0 div, 0 sqrt, 5 sin_cos (kanegen op count, after simplification and sharing).
+    /// Cost: 328 mul, 231 add, 0 neg, 0 div, 0 sqrt, 5 sin_cos (kanegen op count, after simplification and sharing).
     #[must_use]
     #[inline]
     #[allow(
@@ -11961,162 +12155,158 @@ pub mod f32 {
         let (s4, c4) = sin_cos(q[3]);
         let (s5, c5) = sin_cos(q[4]);
         let (s6, c6) = sin_cos(q[5]);
-        let x0 = 0.00064674 + payload[4];
-        let x1 = 0.00034 + payload[9];
-        let x2 = -0.00949 + payload[3];
-        let x3 = 0.365 + payload[0];
-        let x4 = 0.00065674 + payload[7] - x0;
-        let x5 = x0 + (0.00850084 * x3 + 0.1844 * x2);
-        let x6 = 0.002868 + x5;
-        let x7 = 0.036 + (x2 + 0.0922 * x3);
-        let x8 = 2.365 + payload[0];
-        let x9 = -0.001028 - x5;
-        let x10 = 0.003706 + x5 + (-0.0032396 + 0.01338649 * x8);
-        let x11 = 0.003706 + x10;
-        let x12 = -0.022 - 0.1157 * x8;
-        let x13 = 4.365 + payload[0];
-        let x14 = -0.001028 - x10;
-        let x15 = x11 + (0.004590348 + 0.02687665 * x13);
-        let x16 = 0.02988448 + x15;
-        let x17 = 0.11365883 + 0.09382343 * x13;
-        let x18 = -1.418921 - 0.5723 * x13;
-        let x19 = 8.635 + payload[0];
-        let x20 = 0.8005319 + (x11 + (0.004590348 + 0.35440394 * x13)) - x16;
-        let x21 = 0.374544 * x19;
-        let x22 = 0.4499212 + 0.612 * (0.30436 + 0.163941 * x13);
-        let x23 = 1.7712876 + (x16 + x21) - (0.3750673 + x15);
-        let x24 = qd[0] * s2;
-        let x25 = qd[0] * c2;
-        let x26 = 9.81 * c2;
-        let x27 = qd[1] * x25;
-        let x28 = qd[1] * x24;
-        let x29 = c3 * x24 + s3 * x25;
-        let x30 = c3 * x25 - s3 * x24;
-        let x31 = -0.612 * qd[1];
-        let x32 = -0.612 * x25;
-        let x33 = 9.81 * s2 - (x25 * x32 + qd[1] * x31);
-        let x34 = x26 + x24 * x32;
-        let x35 = x24 * x31 - 0.612 * x28;
-        let x36 = c3 * x34 - s3 * x33;
-        let x37 = qd[1] + qd[2];
-        let x38 = c3 * x27 - s3 * x28 + qd[2] * x30;
-        let x39 = s3 * x27 + c3 * x28 + qd[2] * x29;
-        let x40 = c4 * x29 + s4 * x30;
-        let x41 = c4 * x30 - s4 * x29;
-        let x42 = 0.163941 * x30;
-        let x43 = -0.5723 * x37 - 0.163941 * x29;
-        let x44 = -0.5723 * x30;
-        let x45 = c3 * x33 + s3 * x34 - 0.163941 * x39 - (x30 * x44 + x37 * x43);
-        let x46 = x36 - 0.163941 * x38 + (x37 * x42 + x29 * x44);
-        let x47 = x35 - 0.5723 * x39 + (x29 * x43 - x30 * x42);
-        let x48 = c4 * x45 + s4 * x46;
-        let x49 = qd[3] + x37;
-        let x50 = c4 * x38 - s4 * x39 + qd[3] * x41;
-        let x51 = s4 * x38 + c4 * x39 + qd[3] * x40;
-        let x52 = c5 * x40 + s5 * x49;
-        let x53 = c5 * x49 - s5 * x40;
-        let x54 = -0.1157 * x49;
-        let x55 = -0.1157 * x40;
-        let x56 = x48 + x41 * x55;
-        let x57 = c4 * x46 - s4 * x45 - (x49 * x54 + x40 * x55);
-        let x58 = x47 - 0.1157 * x50 + x41 * x54;
-        let x59 = c5 * x56 + s5 * x58;
-        let x60 = qd[4] - x41;
-        let x61 = c5 * x50 + qd[4] * x53;
-        let x62 = s5 * x50 + qd[4] * x52;
-        let x63 = c6 * x52 - s6 * x60;
-        let x64 = s6 * x52 + c6 * x60;
-        let x65 = 0.0922 * x60;
-        let x66 = 0.0922 * x52;
-        let x67 = x59 - 0.0922 * x51 + x53 * x66;
-        let x68 = c5 * x58 - s5 * x56 - (x60 * x65 + x52 * x66);
-        let x69 = 0.0922 * x61 - x57 + x53 * x65;
-        let x70 = qd[5] + x53;
-        let x71 = c6 * x61 - s6 * x51 - qd[5] * x64;
-        let x72 = s6 * x61 + c6 * x51 + qd[5] * x63;
-        let x73 = 0.00005 * x25 + qd[1] * x22;
-        let x74 = 0.00005 * x24 + x23 * x25 + 0.00002 * qd[1];
-        let x75 = x22 * x24 + 0.00002 * x25 + qd[1] * (1.4529948 + x21);
-        let x76 = x18 * x37;
-        let x77 = x18 * x30;
-        let x78 = 0.00008 * x30 + x17 * x37;
-        let x79 = 0.00008 * x29 + x20 * x30;
-        let x80 = x17 * x29 + (0.77796745 + 0.32752728 * x13) * x37;
-        let x81 = x12 * x49;
-        let x82 = x12 * x40;
-        let x83 = 0.000492 * x51;
-        let x84 = -0.00001 * x49;
-        let x85 = x14 * x41 + 0.000492 * x49;
-        let x86 = 0.000492 * x41 - 0.00001 * x40 + (0.002868 + x10) * x49;
-        let x87 = x7 * x60;
-        let x88 = x7 * x52;
-        let x89 = 0.00001 * x60;
-        let x90 = x9 * x53 + 0.000492 * x60;
-        let x91 = 0.00001 * x52 + 0.000492 * x53 + x6 * x60;
-        let x92 = payload[2] * x70;
-        let x93 = payload[1] * x70;
-        let x94 = payload[2] * x63 + payload[1] * x64;
-        let x95 = payload[2] * x62 - (x64 * x94 + x70 * x93);
-        let x96 = payload[1] * x62 + (x70 * x92 + x63 * x94);
-        let x97 = payload[6] * x70 - payload[5] * x64;
-        let x98 = payload[5] * x63 - x4 * x64 + payload[8] * x70;
-        let x99 = payload[6] * x63 - payload[8] * x64 + x1 * x70;
-        let x100 = payload[2] * x68
-            - (payload[5] * x72 + payload[6] * x62 + (x64 * x99 + x70 * x98));
-        let x101 = payload[5] * x71 - x4 * x72 - payload[8] * x62
-            + (x70 * x97 - x63 * x99) - payload[1] * x68;
-        let x102 = payload[6] * x71 - payload[8] * x72 - x1 * x62
-            + (x63 * x98 + x64 * x97)
-            - (payload[1] * (s6 * x67 + c6 * x69) + payload[2] * (c6 * x67 - s6 * x69));
-        let x103 = c6 * x95 + s6 * x96;
-        let x104 = c6 * x96 - s6 * x95;
-        let x105 = x53 * x88 - x7 * x51 + x103;
-        let x106 = payload[2] * x71 + payload[1] * x72 + (x63 * x93 - x64 * x92)
-            - (x60 * x87 + x52 * x88);
-        let x107 = 0.00001 * x51 + (x53 * x91 - x60 * x90) - x7 * x57
-            + (c6 * x100 - s6 * x101 + 0.0922 * x104);
-        let x108 = x83 - x9 * x62 + (x60 * x89 - x52 * x91) + x102;
-        let x109 = 0.00001 * x61 - 0.000492 * x62 + x6 * x51 + (x52 * x90 - x53 * x89)
-            - x7 * x59 - (s6 * x100 + c6 * x101 + 0.0922 * x103);
-        let x110 = c5 * x105 - s5 * x106;
-        let x111 = s5 * x105 + c5 * x106;
-        let x112 = x41 * x82 + x110;
-        let x113 = x49 * x81 + x40 * x82 + (x7 * x61 + x53 * x87 + x104);
-        let x114 = x12 * x50 + x41 * x81 + x111;
-        let x115 = x41 * x86 - x49 * x85 + x12 * x47
-            + (c5 * x107 - s5 * x108 - 0.1157 * x111);
-        let x116 = x49 * x84 - x40 * x86 - x14 * x51 - x109;
-        let x117 = -0.00001 * x50 - x83 + (x40 * x85 - x41 * x84) - x12 * x48
-            + (s5 * x107 + c5 * x108 + 0.1157 * x110);
-        let x118 = c4 * x112 + s4 * x113;
-        let x119 = s4 * x112 - c4 * x113;
-        let x120 = x30 * x80 - x37 * x79 - 0.00008 * x39
-            + (c4 * x115 - s4 * x116 - 0.163941 * x119);
-        let x121 = 0.00008 * x38 - x20 * x39 + (x37 * x78 - x29 * x80) - x18 * x35
-            + (s4 * x115 + c4 * x116 + (0.163941 * x118 + 0.5723 * x114));
-        let x122 = x17 * x38 + (x29 * x79 - x30 * x78) + x18 * x36
-            + (x117 - 0.5723 * x119);
+        let x0 = qd[0] * s2;
+        let x1 = qd[0] * c2;
+        let x2 = qd[1] * x1;
+        let x3 = qd[1] * x0;
+        let x4 = c3 * x0 + s3 * x1;
+        let x5 = c3 * x1 - s3 * x0;
+        let x6 = -0.612 * qd[1];
+        let x7 = -0.612 * x1;
+        let x8 = 9.81 * s2 - (x1 * x7 + qd[1] * x6);
+        let x9 = 9.81 * c2 + x0 * x7;
+        let x10 = x0 * x6 - 0.612 * x3;
+        let x11 = c3 * x9 - s3 * x8;
+        let x12 = qd[1] + qd[2];
+        let x13 = c3 * x2 - s3 * x3 + qd[2] * x5;
+        let x14 = s3 * x2 + c3 * x3 + qd[2] * x4;
+        let x15 = c4 * x4 + s4 * x5;
+        let x16 = c4 * x5 - s4 * x4;
+        let x17 = 0.163941 * x5;
+        let x18 = -0.5723 * x12 - 0.163941 * x4;
+        let x19 = -0.5723 * x5;
+        let x20 = c3 * x8 + s3 * x9 - 0.163941 * x14 - (x5 * x19 + x12 * x18);
+        let x21 = x11 - 0.163941 * x13 + (x12 * x17 + x4 * x19);
+        let x22 = x10 - 0.5723 * x14 + (x4 * x18 - x5 * x17);
+        let x23 = c4 * x20 + s4 * x21;
+        let x24 = qd[3] + x12;
+        let x25 = c4 * x13 - s4 * x14 + qd[3] * x16;
+        let x26 = s4 * x13 + c4 * x14 + qd[3] * x15;
+        let x27 = c5 * x15 + s5 * x24;
+        let x28 = c5 * x24 - s5 * x15;
+        let x29 = -0.1157 * x24;
+        let x30 = -0.1157 * x15;
+        let x31 = x23 + x16 * x30;
+        let x32 = c4 * x21 - s4 * x20 - (x24 * x29 + x15 * x30);
+        let x33 = x22 - 0.1157 * x25 + x16 * x29;
+        let x34 = c5 * x31 + s5 * x33;
+        let x35 = qd[4] - x16;
+        let x36 = c5 * x25 + qd[4] * x28;
+        let x37 = s5 * x25 + qd[4] * x27;
+        let x38 = c6 * x27 - s6 * x35;
+        let x39 = s6 * x27 + c6 * x35;
+        let x40 = 0.0922 * x35;
+        let x41 = 0.0922 * x27;
+        let x42 = x34 - 0.0922 * x26 + x28 * x41;
+        let x43 = c5 * x33 - s5 * x31 - (x35 * x40 + x27 * x41);
+        let x44 = 0.0922 * x36 - x32 + x28 * x40;
+        let x45 = c6 * x42 - s6 * x44;
+        let x46 = s6 * x42 + c6 * x44;
+        let x47 = qd[5] + x28;
+        let x48 = c6 * x36 - s6 * x26 - qd[5] * x39;
+        let x49 = s6 * x36 + c6 * x26 + qd[5] * x38;
+        let x50 = 0.00005 * x1 + 1.0741383 * qd[1];
+        let x51 = 0.00005 * x0 + 4.660292 * x1 + 0.00002 * qd[1];
+        let x52 = 1.0741383 * x0 + 0.00002 * x1 + 4.6871824 * qd[1];
+        let x53 = -3.9170105 * x12;
+        let x54 = -3.9170105 * x5;
+        let x55 = 0.00008 * x5 + 0.5231981 * x12;
+        let x56 = 0.00008 * x4 + 2.200304 * x5;
+        let x57 = 0.5231981 * x4 + 2.207624 * x12;
+        let x58 = -0.2956305 * x24;
+        let x59 = -0.2956305 * x15;
+        let x60 = 0.000492 * x26;
+        let x61 = -0.00001 * x24;
+        let x62 = 0.000492 * x24 - 0.03515304 * x16;
+        let x63 = 0.000492 * x16 - 0.00001 * x15 + 0.036993038 * x24;
+        let x64 = 0.060163 * x35;
+        let x65 = 0.060163 * x27;
+        let x66 = x35 * x64 + x27 * x65;
+        let x67 = x28 * x65 - 0.060163 * x26;
+        let x68 = 0.00001 * x35;
+        let x69 = 0.000492 * x35 - 0.0030275907 * x28;
+        let x70 = 0.00001 * x27 + 0.000492 * x28 + 0.0048675905 * x35;
+        let x71 = -0.00001 * x39;
+        let x72 = 0.00034 * x47;
+        let x73 = x39 * x72 + x47 * x71;
+        let x74 = -0.00001 * x49 - x38 * x72;
+        let x75 = x38 * x71 - 0.00034 * x37;
+        let x76 = 0.00001 * x26 + (x28 * x70 - x35 * x69) - 0.060163 * x32
+            - (c6 * x73 + s6 * x74);
+        let x77 = x60 + 0.0030275907 * x37 + (x35 * x68 - x27 * x70) + x75;
+        let x78 = 0.00001 * x36 - 0.000492 * x37 + 0.0048675905 * x26
+            + (x27 * x69 - x28 * x68) - 0.060163 * x34 + (s6 * x73 - c6 * x74);
+        let x79 = c5 * x67 + s5 * x66;
+        let x80 = s5 * x67 - c5 * x66;
+        let x81 = x16 * x59 + x79;
+        let x82 = x24 * x58 + x15 * x59 + (0.060163 * x36 + x28 * x64);
+        let x83 = x16 * x58 - 0.2956305 * x25 + x80;
+        let x84 = x16 * x63 - x24 * x62 - 0.2956305 * x22
+            + (c5 * x76 - s5 * x77 - 0.1157 * x80);
+        let x85 = 0.03515304 * x26 + (x24 * x61 - x15 * x63) - x78;
+        let x86 = -0.00001 * x25 - x60 + (x15 * x62 - x16 * x61) + 0.2956305 * x23
+            + (s5 * x76 + c5 * x77 + 0.1157 * x79);
+        let x87 = c4 * x81 + s4 * x82;
+        let x88 = s4 * x81 - c4 * x82;
+        let x89 = x5 * x57 - x12 * x56 - 0.00008 * x14
+            + (c4 * x84 - s4 * x85 - 0.163941 * x88);
+        let x90 = 0.00008 * x13 - 2.200304 * x14 + (x12 * x55 - x4 * x57)
+            + 3.9170105 * x10 + (s4 * x84 + c4 * x85 + (0.163941 * x87 + 0.5723 * x83));
+        let x91 = 0.5231981 * x13 + (x4 * x56 - x5 * x55) - 3.9170105 * x11
+            + (x86 - 0.5723 * x88);
+        let x92 = payload[3] * x39 + payload[2] * x47;
+        let x93 = payload[1] * x47 - payload[3] * x38;
+        let x94 = payload[2] * x38 + payload[1] * x39;
+        let x95 = payload[0] * x45 + (payload[2] * x37 - payload[3] * x49)
+            - (x39 * x94 + x47 * x93);
+        let x96 = payload[0] * x46 + (payload[1] * x37 + payload[3] * x48)
+            + (x47 * x92 + x38 * x94);
+        let x97 = payload[0] * x43 + (payload[2] * x48 + payload[1] * x49)
+            + (x38 * x93 - x39 * x92);
+        let x98 = payload[4] * x38 - payload[5] * x39 + payload[6] * x47;
+        let x99 = payload[5] * x38 - payload[7] * x39 + payload[8] * x47;
+        let x100 = payload[6] * x38 - payload[8] * x39 + payload[9] * x47;
+        let x101 = payload[4] * x48 - payload[5] * x49 - payload[6] * x37
+            - (x39 * x100 + x47 * x99) + (payload[2] * x43 + payload[3] * x46);
+        let x102 = payload[5] * x48 - payload[7] * x49 - payload[8] * x37
+            + (x47 * x98 - x38 * x100) + (payload[3] * x45 - payload[1] * x43);
+        let x103 = payload[6] * x48 - payload[8] * x49 - payload[9] * x37
+            + (x38 * x99 + x39 * x98) - (payload[1] * x46 + payload[2] * x45);
+        let x104 = c6 * x95 + s6 * x96;
+        let x105 = c6 * x96 - s6 * x95;
+        let x106 = c6 * x101 - s6 * x102 + 0.0922 * x105;
+        let x107 = s6 * x101 + c6 * x102 + 0.0922 * x104;
+        let x108 = c5 * x104 - s5 * x97;
+        let x109 = s5 * x104 + c5 * x97;
+        let x110 = c5 * x106 - s5 * x103 - 0.1157 * x109;
+        let x111 = s5 * x106 + c5 * x103 + 0.1157 * x108;
+        let x112 = c4 * x108 + s4 * x105;
+        let x113 = s4 * x108 - c4 * x105;
+        let x114 = c4 * x110 - s4 * x107 - 0.163941 * x113;
+        let x115 = s4 * x110 + c4 * x107 + (0.163941 * x112 + 0.5723 * x109);
+        let x116 = x111 - 0.5723 * x113;
         [
-            s2 * (x25 * x75 - qd[1] * x74 - 0.00005 * x28 + (c3 * x120 - s3 * x121))
+            s2 * (x1 * x52 - qd[1] * x51 - 0.00005 * x3 + (c3 * x89 - s3 * x90))
                 + c2
-                    * (0.00005 * x27 - x23 * x28 + (qd[1] * x73 - x24 * x75)
-                        + (s3 * x120 + c3 * x121
-                            + 0.612 * (x18 * x39 + x29 * x76 + x114))),
-            x22 * x27 - 0.00002 * x28 + (x24 * x74 - x25 * x73)
-                + (-2.9464 - 0.612 * x19) * x26
-                + (x122
+                    * (0.00005 * x2 - 4.660292 * x3 + (qd[1] * x50 - x0 * x52)
+                        + (s3 * x89 + c3 * x90
+                            + 0.612 * (x4 * x53 - 3.9170105 * x14 + x83)))
+                + (s2 * (c3 * x114 - s3 * x115)
+                    + c2 * (s3 * x114 + c3 * x115 + 0.612 * x109)),
+            1.0741383 * x2 - 0.00002 * x3 + (x0 * x51 - x1 * x50) - 80.74631 * c2
+                + (x91
                     - 0.612
-                        * (s3 * (x118 - (x30 * x77 + x37 * x76))
-                            + c3 * (x29 * x77 + x119))),
-            x122,
-            x117,
-            x109,
-            x102,
+                        * (s3 * (x87 - (x5 * x54 + x12 * x53)) + c3 * (x4 * x54 + x88)))
+                + (x116 - 0.612 * (s3 * x112 + c3 * x113)),
+            x91 + x116,
+            x86 + x111,
+            x78 - x107,
+            x75 + x103,
         ]
     }
     /// `forward_dynamics` with a rigid payload at the tip (ten parameters in the tip frame, as `torques_with_payload`): `q̈ = M_p(q)⁻¹ (τ − b_p(q, q̇))`.
     ///
-    /// Cost: 554 mul, 423 add, 0 neg, 6 div, 0 sqrt, 5 sin_cos (kanegen op count, after simplification and sharing).
+    /// Cost: 691 mul, 514 add, 0 neg, 6 div, 0 sqrt, 5 sin_cos (kanegen op count, after simplification and sharing).
     #[must_use]
     #[inline]
     #[allow(
@@ -12141,288 +12331,355 @@ pub mod f32 {
         let (s4, c4) = sin_cos(q[3]);
         let (s5, c5) = sin_cos(q[4]);
         let (s6, c6) = sin_cos(q[5]);
-        let x0 = 0.00064674 + payload[4];
-        let x1 = 0.00034 + payload[9];
-        let x2 = -0.00949 + payload[3];
-        let x3 = 0.365 + payload[0];
-        let x4 = 0.00065674 + payload[7] - x0;
-        let x5 = x0 + (0.00850084 * x3 + 0.1844 * x2);
-        let x6 = 0.002868 + x5;
-        let x7 = 0.036 + (x2 + 0.0922 * x3);
-        let x8 = 2.365 + payload[0];
-        let x9 = -0.001028 - x5;
-        let x10 = 0.003706 + x5 + (-0.0032396 + 0.01338649 * x8);
-        let x11 = 0.003706 + x10;
-        let x12 = 0.002868 + x10;
-        let x13 = -0.022 - 0.1157 * x8;
-        let x14 = 4.365 + payload[0];
-        let x15 = -0.001028 - x10;
-        let x16 = x11 + (0.004590348 + 0.02687665 * x14);
-        let x17 = 0.02988448 + x16;
-        let x18 = 0.11365883 + 0.09382343 * x14;
-        let x19 = 0.77796745 + 0.32752728 * x14;
-        let x20 = -1.418921 - 0.5723 * x14;
-        let x21 = 8.635 + payload[0];
-        let x22 = 0.8005319 + (x11 + (0.004590348 + 0.35440394 * x14)) - x17;
-        let x23 = 0.374544 * x21;
-        let x24 = 0.4499212 + 0.612 * (0.30436 + 0.163941 * x14);
-        let x25 = 1.4529948 + x23;
-        let x26 = 1.7712876 + (x17 + x23) - (0.3750673 + x16);
-        let x27 = payload[1] * c6 - payload[2] * s6;
-        let x28 = payload[1] * s6 + payload[2] * c6;
-        let x29 = s6 * s6;
-        let x30 = s6 * c6;
-        let x31 = payload[5] * (2.0 * x30) - x4 * x29;
-        let x32 = payload[6] * c6 - payload[8] * s6 - 0.0922 * x27;
-        let x33 = payload[6] * s6 + payload[8] * c6 - 0.0922 * x28;
-        let x34 = 0.00001 - (payload[5] * (1.0 - 2.0 * x29) - x4 * x30);
-        let x35 = x1 + x9;
-        let x36 = 0.000492 - x33;
-        let x37 = x6 + (x4 + x31);
-        let x38 = c5 * x27 - x7 * s5;
-        let x39 = s5 * x27 + x7 * c5;
-        let x40 = x31 + x35;
-        let x41 = s5 * s5;
-        let x42 = s5 * c5;
-        let x43 = x32 * (2.0 * x42) - x40 * x41;
-        let x44 = -0.2314 * x28 - (x31 + x43);
-        let x45 = c5 * x34 - s5 * x36 - 0.1157 * x38;
-        let x46 = s5 * x34 + c5 * x36 - 0.1157 * x39;
-        let x47 = -0.00001 + (x32 * (1.0 - 2.0 * x41) - x40 * x42);
-        let x48 = x15 + x37;
-        let x49 = 0.000492 - x46;
-        let x50 = x12 + (x35 + x43 - 0.2314 * x28);
-        let x51 = x13 + x28;
-        let x52 = c4 * x38 - s4 * x51;
-        let x53 = s4 * x38 + c4 * x51;
-        let x54 = x44 - x48;
-        let x55 = s4 * s4;
-        let x56 = s4 * c4;
-        let x57 = x54 * x55 - x45 * (2.0 * x56);
-        let x58 = c4 * x47 - s4 * x49;
-        let x59 = 0.327882 * x39;
-        let x60 = 0.163941 * x52;
-        let x61 = 1.1446 * x52;
-        let x62 = x44 - x57 + x59;
-        let x63 = s4 * x47 + c4 * x49 - 0.163941 * x53;
-        let x64 = 0.00008 + (x54 * x56 - x45 * (1.0 - 2.0 * x55) + 0.5723 * x53);
-        let x65 = x18 + (x58 - (x60 - 0.5723 * x39));
-        let x66 = x22 + (x48 + x57 + (x59 - x61));
-        let x67 = x19 + (x50 - x61);
-        let x68 = x20 + x52;
-        let x69 = s3 * x53;
-        let x70 = c3 * x68 - x69;
-        let x71 = x62 - x66;
-        let x72 = s3 * s3;
-        let x73 = s3 * c3;
-        let x74 = x71 * x72 + x64 * (2.0 * x73);
-        let x75 = s3 * x63;
-        let x76 = c3 * x65 - x75;
-        let x77 = c3 * x63;
-        let x78 = s3 * x65 + x77;
-        let x79 = 1.224 * x70;
-        let x80 = x26 + (x66 + x74 - x79);
-        let x81 = 0.41866428 + x16
-            + (x80
-                + ((x62 - x74 - x80) * (s2 * s2)
-                    + (0.00005
-                        + (x71 * x73 + x64 * (1.0 - 2.0 * x72)
-                            + 0.612 * (s3 * x68 + c3 * x53))) * (2.0 * (s2 * c2))));
-        let x82 = x58 - x60;
-        let x83 = x50 - 0.5723 * x52;
-        let x84 = c4 * x39;
-        let x85 = s4 * x39;
-        let x86 = c4 * x45 + s4 * x37 + 0.163941 * x85;
-        let x87 = s4 * x45 - c4 * x37 + (0.5723 * x38 - 0.163941 * x84);
-        let x88 = x46 + 0.5723 * x85;
-        let x89 = c5 * x28;
-        let x90 = s5 * x28;
-        let x91 = c5 * x32 - x1 * s5 + 0.1157 * x90;
-        let x92 = s5 * x32 + x1 * c5 - 0.1157 * x89;
-        let x93 = c4 * x89 + s4 * x27;
-        let x94 = c4 * x27 - s4 * x89;
-        let x95 = c4 * x91 - s4 * x33 - 0.163941 * x94;
-        let x96 = s4 * x91 + c4 * x33 + (-0.163941 * x93 - 0.5723 * x90);
-        let x97 = x92 - 0.5723 * x94;
-        let x98 = qd[0] * s2;
-        let x99 = qd[0] * c2;
-        let x100 = 9.81 * c2;
-        let x101 = qd[1] * x99;
-        let x102 = qd[1] * x98;
-        let x103 = c3 * x98 + s3 * x99;
-        let x104 = c3 * x99 - s3 * x98;
-        let x105 = -0.612 * qd[1];
-        let x106 = -0.612 * x99;
-        let x107 = 9.81 * s2 - (x99 * x106 + qd[1] * x105);
-        let x108 = x100 + x98 * x106;
-        let x109 = x98 * x105 - 0.612 * x102;
-        let x110 = c3 * x108 - s3 * x107;
-        let x111 = qd[1] + qd[2];
-        let x112 = c3 * x101 - s3 * x102 + qd[2] * x104;
-        let x113 = s3 * x101 + c3 * x102 + qd[2] * x103;
-        let x114 = c4 * x103 + s4 * x104;
-        let x115 = c4 * x104 - s4 * x103;
-        let x116 = 0.163941 * x104;
-        let x117 = -0.5723 * x111 - 0.163941 * x103;
-        let x118 = -0.5723 * x104;
-        let x119 = c3 * x107 + s3 * x108 - 0.163941 * x113 - (x104 * x118 + x111 * x117);
-        let x120 = x110 - 0.163941 * x112 + (x111 * x116 + x103 * x118);
-        let x121 = x109 - 0.5723 * x113 + (x103 * x117 - x104 * x116);
-        let x122 = c4 * x119 + s4 * x120;
-        let x123 = qd[3] + x111;
-        let x124 = c4 * x112 - s4 * x113 + qd[3] * x115;
-        let x125 = s4 * x112 + c4 * x113 + qd[3] * x114;
-        let x126 = c5 * x114 + s5 * x123;
-        let x127 = c5 * x123 - s5 * x114;
-        let x128 = -0.1157 * x123;
-        let x129 = -0.1157 * x114;
-        let x130 = x122 + x115 * x129;
-        let x131 = c4 * x120 - s4 * x119 - (x123 * x128 + x114 * x129);
-        let x132 = x121 - 0.1157 * x124 + x115 * x128;
-        let x133 = c5 * x130 + s5 * x132;
-        let x134 = qd[4] - x115;
-        let x135 = c5 * x124 + qd[4] * x127;
-        let x136 = s5 * x124 + qd[4] * x126;
-        let x137 = c6 * x126 - s6 * x134;
-        let x138 = s6 * x126 + c6 * x134;
-        let x139 = 0.0922 * x134;
-        let x140 = 0.0922 * x126;
-        let x141 = x133 - 0.0922 * x125 + x127 * x140;
-        let x142 = c5 * x132 - s5 * x130 - (x134 * x139 + x126 * x140);
-        let x143 = 0.0922 * x135 - x131 + x127 * x139;
-        let x144 = qd[5] + x127;
-        let x145 = c6 * x135 - s6 * x125 - qd[5] * x138;
-        let x146 = s6 * x135 + c6 * x125 + qd[5] * x137;
-        let x147 = 0.00005 * x99 + qd[1] * x24;
-        let x148 = 0.00005 * x98 + x26 * x99 + 0.00002 * qd[1];
-        let x149 = x24 * x98 + 0.00002 * x99 + qd[1] * x25;
-        let x150 = x20 * x111;
-        let x151 = x20 * x104;
-        let x152 = 0.00008 * x104 + x18 * x111;
-        let x153 = 0.00008 * x103 + x22 * x104;
-        let x154 = x18 * x103 + x19 * x111;
-        let x155 = x13 * x123;
-        let x156 = x13 * x114;
-        let x157 = 0.000492 * x125;
-        let x158 = -0.00001 * x123;
-        let x159 = x15 * x115 + 0.000492 * x123;
-        let x160 = 0.000492 * x115 - 0.00001 * x114 + x12 * x123;
-        let x161 = x7 * x134;
-        let x162 = x7 * x126;
-        let x163 = 0.00001 * x134;
-        let x164 = x9 * x127 + 0.000492 * x134;
-        let x165 = 0.00001 * x126 + 0.000492 * x127 + x6 * x134;
-        let x166 = payload[2] * x144;
-        let x167 = payload[1] * x144;
-        let x168 = payload[2] * x137 + payload[1] * x138;
-        let x169 = payload[2] * x136 - (x138 * x168 + x144 * x167);
-        let x170 = payload[1] * x136 + (x144 * x166 + x137 * x168);
-        let x171 = payload[6] * x144 - payload[5] * x138;
-        let x172 = payload[5] * x137 - x4 * x138 + payload[8] * x144;
-        let x173 = payload[6] * x137 - payload[8] * x138 + x1 * x144;
-        let x174 = payload[2] * x142
-            - (payload[5] * x146 + payload[6] * x136 + (x138 * x173 + x144 * x172));
-        let x175 = payload[5] * x145 - x4 * x146 - payload[8] * x136
-            + (x144 * x171 - x137 * x173) - payload[1] * x142;
-        let x176 = payload[6] * x145 - payload[8] * x146 - x1 * x136
-            + (x137 * x172 + x138 * x171)
-            - (payload[1] * (s6 * x141 + c6 * x143)
-                + payload[2] * (c6 * x141 - s6 * x143));
-        let x177 = c6 * x169 + s6 * x170;
-        let x178 = c6 * x170 - s6 * x169;
-        let x179 = x127 * x162 - x7 * x125 + x177;
-        let x180 = payload[2] * x145 + payload[1] * x146 + (x137 * x167 - x138 * x166)
-            - (x134 * x161 + x126 * x162);
-        let x181 = 0.00001 * x125 + (x127 * x165 - x134 * x164) - x7 * x131
-            + (c6 * x174 - s6 * x175 + 0.0922 * x178);
-        let x182 = x157 - x9 * x136 + (x134 * x163 - x126 * x165) + x176;
-        let x183 = 0.00001 * x135 - 0.000492 * x136 + x6 * x125
-            + (x126 * x164 - x127 * x163) - x7 * x133
-            - (s6 * x174 + c6 * x175 + 0.0922 * x177);
-        let x184 = c5 * x179 - s5 * x180;
-        let x185 = s5 * x179 + c5 * x180;
-        let x186 = x115 * x156 + x184;
-        let x187 = x123 * x155 + x114 * x156 + (x7 * x135 + x127 * x161 + x178);
-        let x188 = x13 * x124 + x115 * x155 + x185;
-        let x189 = x115 * x160 - x123 * x159 + x13 * x121
-            + (c5 * x181 - s5 * x182 - 0.1157 * x185);
-        let x190 = x123 * x158 - x114 * x160 - x15 * x125 - x183;
-        let x191 = -0.00001 * x124 - x157 + (x114 * x159 - x115 * x158) - x13 * x122
-            + (s5 * x181 + c5 * x182 + 0.1157 * x184);
-        let x192 = c4 * x186 + s4 * x187;
-        let x193 = s4 * x186 - c4 * x187;
-        let x194 = x104 * x154 - x111 * x153 - 0.00008 * x113
-            + (c4 * x189 - s4 * x190 - 0.163941 * x193);
-        let x195 = 0.00008 * x112 - x22 * x113 + (x111 * x152 - x103 * x154) - x20 * x109
-            + (s4 * x189 + c4 * x190 + (0.163941 * x192 + 0.5723 * x188));
-        let x196 = x18 * x112 + (x103 * x153 - x104 * x152) + x20 * x110
-            + (x191 - 0.5723 * x193);
-        let x197 = tau[0]
+        let x0 = s6 * s6;
+        let x1 = s6 * c6;
+        let x2 = 0.00001 * x0;
+        let x3 = 0.00001 + 0.00001 * x1;
+        let x4 = 0.0048775906 - x2;
+        let x5 = -0.060163 * s5;
+        let x6 = -0.0026875907 - x2;
+        let x7 = s5 * s5;
+        let x8 = s5 * c5;
+        let x9 = x6 * x7;
+        let x10 = x2 + x9;
+        let x11 = c5 * x3 + 0.006468859 * s5;
+        let x12 = s5 * x3 - 0.006468859 * c5;
+        let x13 = -0.00001 - x6 * x8;
+        let x14 = -0.03027545 - x2;
+        let x15 = 0.000492 - x12;
+        let x16 = 0.03430545 - x9;
+        let x17 = c4 * x5 + 0.2956305 * s4;
+        let x18 = s4 * x5 - 0.2956305 * c4;
+        let x19 = x10 - x14;
+        let x20 = s4 * s4;
+        let x21 = s4 * c4;
+        let x22 = 2.0 * x21;
+        let x23 = x19 * x20 - x11 * x22;
+        let x24 = 1.0 - 2.0 * x20;
+        let x25 = c4 * x13 - s4 * x15;
+        let x26 = 0.019726364 * c5;
+        let x27 = 0.163941 * x17;
+        let x28 = 1.1446 * x17;
+        let x29 = x10 - x23 + x26;
+        let x30 = s4 * x13 + c4 * x15 - 0.163941 * x18;
+        let x31 = 0.00008 + (x19 * x21 - x11 * x24 + 0.5723 * x18);
+        let x32 = 0.5231981 + (x25 - (x27 - 0.034431286 * c5));
+        let x33 = 2.200304 + (x14 + x23 + (x26 - x28));
+        let x34 = 2.207624 + (x16 - x28);
+        let x35 = -3.9170105 + x17;
+        let x36 = s3 * x18;
+        let x37 = c3 * x35 - x36;
+        let x38 = x29 - x33;
+        let x39 = s3 * s3;
+        let x40 = s3 * c3;
+        let x41 = 2.0 * x40;
+        let x42 = x38 * x39 + x31 * x41;
+        let x43 = 1.0 - 2.0 * x39;
+        let x44 = s3 * x30;
+        let x45 = c3 * x32 - x44;
+        let x46 = c3 * x30;
+        let x47 = s3 * x32 + x46;
+        let x48 = 1.224 * x37;
+        let x49 = 4.660292 + (x33 + x42 - x48);
+        let x50 = s2 * s2;
+        let x51 = 2.0 * (s2 * c2);
+        let x52 = x25 - x27;
+        let x53 = x16 - 0.5723 * x17;
+        let x54 = -0.060163 * c5;
+        let x55 = c4 * x54;
+        let x56 = s4 * x54;
+        let x57 = c4 * x11 + s4 * x4 - 0.163941 * x56;
+        let x58 = s4 * x11 - c4 * x4 + (0.163941 * x55 - 0.034431286 * s5);
+        let x59 = x12 - 0.5723 * x56;
+        let x60 = -0.00034 * s5;
+        let x61 = 0.00034 * c5;
+        let x62 = c4 * x60;
+        let x63 = s4 * x60;
+        let x64 = payload[1] * c6 - payload[2] * s6;
+        let x65 = payload[1] * s6 + payload[2] * c6;
+        let x66 = payload[4] - payload[7];
+        let x67 = x0 * x66 + payload[5] * (2.0 * x1);
+        let x68 = x1 * x66 + payload[5] * (1.0 - 2.0 * x0);
+        let x69 = 0.00850084 * payload[0] + 0.1844 * payload[3];
+        let x70 = payload[4] - x67 + x69;
+        let x71 = payload[6] * c6 - payload[8] * s6 - 0.0922 * x64;
+        let x72 = payload[6] * s6 + payload[8] * c6 - 0.0922 * x65;
+        let x73 = payload[7] + x67 + x69;
+        let x74 = payload[3] + 0.0922 * payload[0];
+        let x75 = c5 * x64 - s5 * x74;
+        let x76 = s5 * x64 + c5 * x74;
+        let x77 = x70 - payload[9];
+        let x78 = x7 * x77 + 2.0 * x8 * x71;
+        let x79 = x8 * x77 + (1.0 - 2.0 * x7) * x71;
+        let x80 = 0.01338649 * payload[0] - 0.2314 * x65;
+        let x81 = x70 - x78 + x80;
+        let x82 = s5 * x72 - c5 * x68 - 0.1157 * x75;
+        let x83 = s5 * x68 + c5 * x72 + 0.1157 * x76;
+        let x84 = payload[9] + x78 + x80;
+        let x85 = x65 - 0.1157 * payload[0];
+        let x86 = c4 * x75 - s4 * x85;
+        let x87 = s4 * x75 + c4 * x85;
+        let x88 = x81 - x73;
+        let x89 = x20 * x88 - x22 * x82;
+        let x90 = c4 * x79 - s4 * x83;
+        let x91 = 0.02687665 * payload[0] + 0.327882 * x76;
+        let x92 = 0.163941 * x86;
+        let x93 = 0.32752728 * payload[0] - 1.1446 * x86;
+        let x94 = x81 - x89 + x91;
+        let x95 = x21 * x88 - x24 * x82 + 0.5723 * x87;
+        let x96 = x90 - (-0.09382343 * payload[0] - 0.5723 * x76 + x92);
+        let x97 = x73 + x89 + (x91 + x93);
+        let x98 = s4 * x79 + c4 * x83 - 0.163941 * x87;
+        let x99 = x84 + x93;
+        let x100 = x86 - 0.5723 * payload[0];
+        let x101 = s3 * x87;
+        let x102 = c3 * x100 - x101;
+        let x103 = x94 - x97;
+        let x104 = x39 * x103 + x41 * x95;
+        let x105 = s3 * x98;
+        let x106 = c3 * x96 - x105;
+        let x107 = c3 * x98;
+        let x108 = 0.374544 * payload[0] - 1.224 * x102;
+        let x109 = x97 + x104 + x108;
+        let x110 = c2 * (s3 * x96 + x107);
+        let x111 = x90 - x92;
+        let x112 = x84 - 0.5723 * x86;
+        let x113 = c4 * x76;
+        let x114 = s4 * x76;
+        let x115 = c4 * x82 + s4 * x73 + 0.163941 * x114;
+        let x116 = s4 * x82 - c4 * x73 + (0.5723 * x75 - 0.163941 * x113);
+        let x117 = 0.5723 * x114 - x83;
+        let x118 = c5 * x65;
+        let x119 = s5 * x65;
+        let x120 = c5 * x71 - payload[9] * s5 + 0.1157 * x119;
+        let x121 = s5 * x71 + payload[9] * c5 - 0.1157 * x118;
+        let x122 = c4 * x118 + s4 * x64;
+        let x123 = c4 * x64 - s4 * x118;
+        let x124 = c4 * x120 - s4 * x72 - 0.163941 * x123;
+        let x125 = s4 * x120 + c4 * x72 + (-0.163941 * x122 - 0.5723 * x119);
+        let x126 = x121 - 0.5723 * x123;
+        let x127 = 0.5784023
+            + (x49
+                + ((x29 - x42 - x49) * x50
+                    + (0.00005 + (x38 * x40 + x31 * x43 + 0.612 * (s3 * x35 + c3 * x18)))
+                        * x51))
+            + (x109
+                + (x50 * (x94 - x104 - x109)
+                    + x51 * (x40 * x103 + x43 * x95 + 0.612 * (s3 * x100 + c3 * x87))));
+        let x128 = qd[0] * s2;
+        let x129 = qd[0] * c2;
+        let x130 = qd[1] * x129;
+        let x131 = qd[1] * x128;
+        let x132 = c3 * x128 + s3 * x129;
+        let x133 = c3 * x129 - s3 * x128;
+        let x134 = -0.612 * qd[1];
+        let x135 = -0.612 * x129;
+        let x136 = 9.81 * s2 - (x129 * x135 + qd[1] * x134);
+        let x137 = 9.81 * c2 + x128 * x135;
+        let x138 = x128 * x134 - 0.612 * x131;
+        let x139 = c3 * x137 - s3 * x136;
+        let x140 = qd[1] + qd[2];
+        let x141 = c3 * x130 - s3 * x131 + qd[2] * x133;
+        let x142 = s3 * x130 + c3 * x131 + qd[2] * x132;
+        let x143 = c4 * x132 + s4 * x133;
+        let x144 = c4 * x133 - s4 * x132;
+        let x145 = 0.163941 * x133;
+        let x146 = -0.5723 * x140 - 0.163941 * x132;
+        let x147 = -0.5723 * x133;
+        let x148 = c3 * x136 + s3 * x137 - 0.163941 * x142 - (x133 * x147 + x140 * x146);
+        let x149 = x139 - 0.163941 * x141 + (x140 * x145 + x132 * x147);
+        let x150 = x138 - 0.5723 * x142 + (x132 * x146 - x133 * x145);
+        let x151 = c4 * x148 + s4 * x149;
+        let x152 = qd[3] + x140;
+        let x153 = c4 * x141 - s4 * x142 + qd[3] * x144;
+        let x154 = s4 * x141 + c4 * x142 + qd[3] * x143;
+        let x155 = c5 * x143 + s5 * x152;
+        let x156 = c5 * x152 - s5 * x143;
+        let x157 = -0.1157 * x152;
+        let x158 = -0.1157 * x143;
+        let x159 = x151 + x144 * x158;
+        let x160 = c4 * x149 - s4 * x148 - (x152 * x157 + x143 * x158);
+        let x161 = x150 - 0.1157 * x153 + x144 * x157;
+        let x162 = c5 * x159 + s5 * x161;
+        let x163 = qd[4] - x144;
+        let x164 = c5 * x153 + qd[4] * x156;
+        let x165 = s5 * x153 + qd[4] * x155;
+        let x166 = c6 * x155 - s6 * x163;
+        let x167 = s6 * x155 + c6 * x163;
+        let x168 = 0.0922 * x163;
+        let x169 = 0.0922 * x155;
+        let x170 = x162 - 0.0922 * x154 + x156 * x169;
+        let x171 = c5 * x161 - s5 * x159 - (x163 * x168 + x155 * x169);
+        let x172 = 0.0922 * x164 - x160 + x156 * x168;
+        let x173 = c6 * x170 - s6 * x172;
+        let x174 = s6 * x170 + c6 * x172;
+        let x175 = qd[5] + x156;
+        let x176 = c6 * x164 - s6 * x154 - qd[5] * x167;
+        let x177 = s6 * x164 + c6 * x154 + qd[5] * x166;
+        let x178 = 0.00005 * x129 + 1.0741383 * qd[1];
+        let x179 = 0.00005 * x128 + 4.660292 * x129 + 0.00002 * qd[1];
+        let x180 = 1.0741383 * x128 + 0.00002 * x129 + 4.6871824 * qd[1];
+        let x181 = -3.9170105 * x140;
+        let x182 = -3.9170105 * x133;
+        let x183 = 0.00008 * x133 + 0.5231981 * x140;
+        let x184 = 0.00008 * x132 + 2.200304 * x133;
+        let x185 = 0.5231981 * x132 + 2.207624 * x140;
+        let x186 = -0.2956305 * x152;
+        let x187 = -0.2956305 * x143;
+        let x188 = 0.000492 * x154;
+        let x189 = -0.00001 * x152;
+        let x190 = 0.000492 * x152 - 0.03515304 * x144;
+        let x191 = 0.000492 * x144 - 0.00001 * x143 + 0.036993038 * x152;
+        let x192 = 0.060163 * x163;
+        let x193 = 0.060163 * x155;
+        let x194 = x163 * x192 + x155 * x193;
+        let x195 = x156 * x193 - 0.060163 * x154;
+        let x196 = 0.00001 * x163;
+        let x197 = 0.000492 * x163 - 0.0030275907 * x156;
+        let x198 = 0.00001 * x155 + 0.000492 * x156 + 0.0048675905 * x163;
+        let x199 = -0.00001 * x167;
+        let x200 = 0.00034 * x175;
+        let x201 = x167 * x200 + x175 * x199;
+        let x202 = -0.00001 * x177 - x166 * x200;
+        let x203 = x166 * x199 - 0.00034 * x165;
+        let x204 = 0.00001 * x154 + (x156 * x198 - x163 * x197) - 0.060163 * x160
+            - (c6 * x201 + s6 * x202);
+        let x205 = x188 + 0.0030275907 * x165 + (x163 * x196 - x155 * x198) + x203;
+        let x206 = 0.00001 * x164 - 0.000492 * x165 + 0.0048675905 * x154
+            + (x155 * x197 - x156 * x196) - 0.060163 * x162 + (s6 * x201 - c6 * x202);
+        let x207 = c5 * x195 + s5 * x194;
+        let x208 = s5 * x195 - c5 * x194;
+        let x209 = x144 * x187 + x207;
+        let x210 = x152 * x186 + x143 * x187 + (0.060163 * x164 + x156 * x192);
+        let x211 = x144 * x186 - 0.2956305 * x153 + x208;
+        let x212 = x144 * x191 - x152 * x190 - 0.2956305 * x150
+            + (c5 * x204 - s5 * x205 - 0.1157 * x208);
+        let x213 = 0.03515304 * x154 + (x152 * x189 - x143 * x191) - x206;
+        let x214 = -0.00001 * x153 - x188 + (x143 * x190 - x144 * x189)
+            + 0.2956305 * x151 + (s5 * x204 + c5 * x205 + 0.1157 * x207);
+        let x215 = c4 * x209 + s4 * x210;
+        let x216 = s4 * x209 - c4 * x210;
+        let x217 = x133 * x185 - x140 * x184 - 0.00008 * x142
+            + (c4 * x212 - s4 * x213 - 0.163941 * x216);
+        let x218 = 0.00008 * x141 - 2.200304 * x142 + (x140 * x183 - x132 * x185)
+            + 3.9170105 * x138
+            + (s4 * x212 + c4 * x213 + (0.163941 * x215 + 0.5723 * x211));
+        let x219 = 0.5231981 * x141 + (x132 * x184 - x133 * x183) - 3.9170105 * x139
+            + (x214 - 0.5723 * x216);
+        let x220 = payload[3] * x167 + payload[2] * x175;
+        let x221 = payload[1] * x175 - payload[3] * x166;
+        let x222 = payload[2] * x166 + payload[1] * x167;
+        let x223 = payload[0] * x173 + (payload[2] * x165 - payload[3] * x177)
+            - (x167 * x222 + x175 * x221);
+        let x224 = payload[0] * x174 + (payload[1] * x165 + payload[3] * x176)
+            + (x175 * x220 + x166 * x222);
+        let x225 = payload[0] * x171 + (payload[2] * x176 + payload[1] * x177)
+            + (x166 * x221 - x167 * x220);
+        let x226 = payload[4] * x166 - payload[5] * x167 + payload[6] * x175;
+        let x227 = payload[5] * x166 - payload[7] * x167 + payload[8] * x175;
+        let x228 = payload[6] * x166 - payload[8] * x167 + payload[9] * x175;
+        let x229 = payload[4] * x176 - payload[5] * x177 - payload[6] * x165
+            - (x167 * x228 + x175 * x227) + (payload[2] * x171 + payload[3] * x174);
+        let x230 = payload[5] * x176 - payload[7] * x177 - payload[8] * x165
+            + (x175 * x226 - x166 * x228) + (payload[3] * x173 - payload[1] * x171);
+        let x231 = payload[6] * x176 - payload[8] * x177 - payload[9] * x165
+            + (x166 * x227 + x167 * x226) - (payload[1] * x174 + payload[2] * x173);
+        let x232 = c6 * x223 + s6 * x224;
+        let x233 = c6 * x224 - s6 * x223;
+        let x234 = c6 * x229 - s6 * x230 + 0.0922 * x233;
+        let x235 = s6 * x229 + c6 * x230 + 0.0922 * x232;
+        let x236 = c5 * x232 - s5 * x225;
+        let x237 = s5 * x232 + c5 * x225;
+        let x238 = c5 * x234 - s5 * x231 - 0.1157 * x237;
+        let x239 = s5 * x234 + c5 * x231 + 0.1157 * x236;
+        let x240 = c4 * x236 + s4 * x233;
+        let x241 = s4 * x236 - c4 * x233;
+        let x242 = c4 * x238 - s4 * x235 - 0.163941 * x241;
+        let x243 = s4 * x238 + c4 * x235 + (0.163941 * x240 + 0.5723 * x237);
+        let x244 = x239 - 0.5723 * x241;
+        let x245 = tau[0]
             - (s2
-                * (x99 * x149 - qd[1] * x148 - 0.00005 * x102 + (c3 * x194 - s3 * x195))
+                * (x129 * x180 - qd[1] * x179 - 0.00005 * x131 + (c3 * x217 - s3 * x218))
                 + c2
-                    * (0.00005 * x101 - x26 * x102 + (qd[1] * x147 - x98 * x149)
-                        + (s3 * x194 + c3 * x195
-                            + 0.612 * (x20 * x113 + x103 * x150 + x188))));
-        let x198 = 1.0 / x81;
-        let x199 = (s2 * (x24 + (x76 + 0.612 * x39)) + c2 * (0.00002 + x78)) * x198;
-        let x200 = (s2 * x76 + c2 * x78) * x198;
-        let x201 = (s2 * (c3 * x82 - x75) + c2 * (x77 + s3 * x82)) * x198;
-        let x202 = (s2 * (c3 * x86 - s3 * x87)
-            + c2 * (s3 * x86 + c3 * x87 + 0.612 * x38)) * x198;
-        let x203 = (s2 * (c3 * x95 - s3 * x96)
-            + c2 * (s3 * x95 + c3 * x96 - 0.612 * x90)) * x198;
-        let x204 = x25 + (x67 - x79) - x81 * (x199 * x199);
-        let x205 = 1.0 / x204;
-        let x206 = x205 * (x67 - 0.612 * x70 - x81 * (x199 * x200));
-        let x207 = x205 * (x83 - 0.612 * (c3 * x52 - x69) - x81 * (x199 * x201));
-        let x208 = x205 * (x88 + 0.612 * (s3 * x84 + c3 * x85) - x81 * (x199 * x202));
-        let x209 = x205 * (x97 - 0.612 * (c3 * x94 - s3 * x93) - x81 * (x199 * x203));
-        let x210 = x67 - x81 * (x200 * x200) - x204 * (x206 * x206);
-        let x211 = 1.0 / x210;
-        let x212 = x211 * (x83 - x81 * (x200 * x201) - x204 * (x206 * x207));
-        let x213 = x211 * (x88 - x81 * (x200 * x202) - x204 * (x206 * x208));
-        let x214 = x211 * (x97 - x81 * (x200 * x203) - x204 * (x206 * x209));
-        let x215 = x50 - x81 * (x201 * x201) - x204 * (x207 * x207)
-            - x210 * (x212 * x212);
-        let x216 = 1.0 / x215;
-        let x217 = x216
-            * (x46 - x81 * (x201 * x202) - x204 * (x207 * x208) - x210 * (x212 * x213));
-        let x218 = x216
-            * (x92 - x81 * (x201 * x203) - x204 * (x207 * x209) - x210 * (x212 * x214));
-        let x219 = x37 - x81 * (x202 * x202) - x204 * (x208 * x208)
-            - x210 * (x213 * x213) - x215 * (x217 * x217);
-        let x220 = 1.0 / x219;
-        let x221 = x220
-            * (x33 + x81 * (x202 * x203) + x204 * (x208 * x209) + x210 * (x213 * x214)
-                + x215 * (x217 * x218));
-        let x222 = tau[1]
-            - (x24 * x101 - 0.00002 * x102 + (x98 * x148 - x99 * x147)
-                + (-2.9464 - 0.612 * x21) * x100
-                + (x196
+                    * (0.00005 * x130 - 4.660292 * x131 + (qd[1] * x178 - x128 * x180)
+                        + (s3 * x217 + c3 * x218
+                            + 0.612 * (x132 * x181 - 3.9170105 * x142 + x211)))
+                + (s2 * (c3 * x242 - s3 * x243)
+                    + c2 * (s3 * x242 + c3 * x243 + 0.612 * x237)));
+        let x246 = 1.0 / x127;
+        let x247 = (s2 * (1.0741383 + (x45 + 0.036819756 * c5)) + c2 * (0.00002 + x47)
+            + (s2 * (x106 + 0.612 * (x76 + 0.163941 * payload[0])) + x110)) * x246;
+        let x248 = (s2 * x45 + c2 * x47 + (x110 + s2 * x106)) * x246;
+        let x249 = (s2 * (c3 * x52 - x44) + c2 * (x46 + s3 * x52)
+            + (s2 * (c3 * x111 - x105) + c2 * (x107 + s3 * x111))) * x246;
+        let x250 = (s2 * (c3 * x57 - s3 * x58)
+            + c2 * (s3 * x57 + c3 * x58 - 0.036819756 * s5)
+            + (s2 * (c3 * x115 - s3 * x116)
+                + c2 * (s3 * x115 + c3 * x116 + 0.612 * x75))) * x246;
+        let x251 = (s2 * (c3 * x62 - s3 * x63) + c2 * (s3 * x62 + c3 * x63)
+            + (s2 * (c3 * x124 - s3 * x125)
+                + c2 * (s3 * x124 + c3 * x125 - 0.612 * x119))) * x246;
+        let x252 = 4.6871824 + (x34 - x48) + (x99 + x108) - x127 * (x247 * x247);
+        let x253 = 1.0 / x252;
+        let x254 = x253
+            * (x34 - 0.612 * x37 + (x99 - 0.612 * x102) - x127 * (x247 * x248));
+        let x255 = x253
+            * (x53 - 0.612 * (c3 * x17 - x36) + (x112 - 0.612 * (c3 * x86 - x101))
+                - x127 * (x247 * x249));
+        let x256 = x253
+            * (x59 - 0.612 * (s3 * x55 + c3 * x56)
+                + (x117 + 0.612 * (s3 * x113 + c3 * x114)) - x127 * (x247 * x250));
+        let x257 = x253
+            * (x61 + (x126 - 0.612 * (c3 * x123 - s3 * x122)) - x127 * (x247 * x251));
+        let x258 = x34 + x99 - x127 * (x248 * x248) - x252 * (x254 * x254);
+        let x259 = 1.0 / x258;
+        let x260 = x259 * (x53 + x112 - x127 * (x248 * x249) - x252 * (x254 * x255));
+        let x261 = x259 * (x59 + x117 - x127 * (x248 * x250) - x252 * (x254 * x256));
+        let x262 = x259 * (x61 + x126 - x127 * (x248 * x251) - x252 * (x254 * x257));
+        let x263 = x16 + x84 - x127 * (x249 * x249) - x252 * (x255 * x255)
+            - x258 * (x260 * x260);
+        let x264 = 1.0 / x263;
+        let x265 = x264
+            * (x12 - x83 - x127 * (x249 * x250) - x252 * (x255 * x256)
+                - x258 * (x260 * x261));
+        let x266 = x264
+            * (x61 + x121 - x127 * (x249 * x251) - x252 * (x255 * x257)
+                - x258 * (x260 * x262));
+        let x267 = x4 + x73 - x127 * (x250 * x250) - x252 * (x256 * x256)
+            - x258 * (x261 * x261) - x263 * (x265 * x265);
+        let x268 = 1.0 / x267;
+        let x269 = x268
+            * (x72 + x127 * (x250 * x251) + x252 * (x256 * x257) + x258 * (x261 * x262)
+                + x263 * (x265 * x266));
+        let x270 = tau[1]
+            - (1.0741383 * x130 - 0.00002 * x131 + (x128 * x179 - x129 * x178)
+                - 80.74631 * c2
+                + (x219
                     - 0.612
-                        * (s3 * (x192 - (x104 * x151 + x111 * x150))
-                            + c3 * (x103 * x151 + x193)))) - x197 * x199;
-        let x223 = tau[2] - x196 - x197 * x200 - x206 * x222;
-        let x224 = tau[3] - x191 - x197 * x201 - x207 * x222 - x212 * x223;
-        let x225 = tau[4] - x183 - x197 * x202 - x208 * x222 - x213 * x223 - x217 * x224;
-        let x226 = 1.0
-            / (x1 - x81 * (x203 * x203) - x204 * (x209 * x209) - x210 * (x214 * x214)
-                - x215 * (x218 * x218) - x219 * (x221 * x221))
-            * (tau[5] - x176 - x197 * x203 - x209 * x222 - x214 * x223 - x218 * x224
-                + x221 * x225);
-        let x227 = x220 * x225 + x221 * x226;
-        let x228 = x216 * x224 - x217 * x227 - x218 * x226;
-        let x229 = x211 * x223 - x212 * x228 - x213 * x227 - x214 * x226;
-        let x230 = x205 * x222 - x206 * x229 - x207 * x228 - x208 * x227 - x209 * x226;
+                        * (s3 * (x215 - (x133 * x182 + x140 * x181))
+                            + c3 * (x132 * x182 + x216)))
+                + (x244 - 0.612 * (s3 * x240 + c3 * x241))) - x245 * x247;
+        let x271 = tau[2] - (x219 + x244) - x245 * x248 - x254 * x270;
+        let x272 = tau[3] - (x214 + x239) - x245 * x249 - x255 * x270 - x260 * x271;
+        let x273 = tau[4] - (x206 - x235) - x245 * x250 - x256 * x270 - x261 * x271
+            - x265 * x272;
+        let x274 = 1.0
+            / (0.00034 + payload[9] - x127 * (x251 * x251) - x252 * (x257 * x257)
+                - x258 * (x262 * x262) - x263 * (x266 * x266) - x267 * (x269 * x269))
+            * (tau[5] - (x203 + x231) - x245 * x251 - x257 * x270 - x262 * x271
+                - x266 * x272 + x269 * x273);
+        let x275 = x268 * x273 + x269 * x274;
+        let x276 = x264 * x272 - x265 * x275 - x266 * x274;
+        let x277 = x259 * x271 - x260 * x276 - x261 * x275 - x262 * x274;
+        let x278 = x253 * x270 - x254 * x277 - x255 * x276 - x256 * x275 - x257 * x274;
         [
-            x197 * x198 - x199 * x230 - x200 * x229 - x201 * x228 - x202 * x227
-                - x203 * x226,
-            x230,
-            x229,
-            x228,
-            x227,
-            x226,
+            x245 * x246 - x247 * x278 - x248 * x277 - x249 * x276 - x250 * x275
+                - x251 * x274,
+            x278,
+            x277,
+            x276,
+            x275,
+            x274,
         ]
     }
 }

@@ -239,11 +239,14 @@ fn minus_gravity<S: Scalar>(mb: &MultiBody) -> Vec3<S> {
 /// friction and armature ([`joint_terms`]).
 pub fn rnea<S: Scalar>(mb: &MultiBody, q: &[S], qd: &[S], qdd: &[S]) -> Vec<S> {
     let inertias: Vec<SpatialInertia<S>> = grouped_inertias(mb).iter().map(constant_inertia).collect();
-    newton_euler(mb, &inertias, q, qd, qdd)
+    let mut tau = newton_euler(mb, &inertias, q, qd, qdd);
+    joint_terms::add_joint_torques(mb, qd, qdd, &mut tau);
+    tau
 }
 
-/// [`rnea`] with the body inertias `inertias` (about each body origin, body
-/// axes; grouped or not, [`grouped`]) in place of the model's.
+/// The rigid-body torques of [`rnea`] (no friction, no armature) with the
+/// body inertias `inertias` (about each body origin, body axes; grouped or
+/// not, [`grouped`]) in place of the model's.
 pub fn newton_euler<S: Scalar>(mb: &MultiBody, inertias: &[SpatialInertia<S>], q: &[S], qd: &[S], qdd: &[S]) -> Vec<S> {
     let x = local_transforms(mb, q);
     let motion = forward_pass(mb, &x, qd, qdd, minus_gravity(mb));
@@ -260,7 +263,6 @@ pub fn newton_euler<S: Scalar>(mb: &MultiBody, inertias: &[SpatialInertia<S>], q
             wrench[p] = (wrench[p].0.add(&n), force);
         }
     }
-    joint_terms::add_joint_torques(mb, qd, qdd, &mut tau);
     tau
 }
 
@@ -315,11 +317,14 @@ pub fn bias<S: Scalar>(mb: &MultiBody, q: &[S], qd: &[S]) -> Vec<S> {
 /// - each joint's armature added to `M_ii` ([`joint_terms`]).
 pub fn mass_matrix<S: Scalar>(mb: &MultiBody, q: &[S]) -> Vec<Vec<S>> {
     let inertias: Vec<SpatialInertia<S>> = grouped_inertias(mb).iter().map(constant_inertia).collect();
-    crba(mb, inertias, q)
+    let mut m = crba(mb, inertias, q);
+    joint_terms::add_armature(mb, &mut m);
+    m
 }
 
-/// [`mass_matrix`] with the body inertias `inertias` (about each body
-/// origin, body axes; grouped or not) in place of the model's.
+/// The rigid-body mass matrix of [`mass_matrix`] (no armature) with the
+/// body inertias `inertias` (about each body origin, body axes; grouped or
+/// not) in place of the model's.
 pub fn crba<S: Scalar>(mb: &MultiBody, inertias: Vec<SpatialInertia<S>>, q: &[S]) -> Vec<Vec<S>> {
     let n = mb.dof();
     let x = local_transforms(mb, q);
@@ -345,7 +350,6 @@ pub fn crba<S: Scalar>(mb: &MultiBody, inertias: Vec<SpatialInertia<S>>, q: &[S]
             m[i][j] = m[j][i].clone();
         }
     }
-    joint_terms::add_armature(mb, &mut m);
     m
 }
 

@@ -1,30 +1,43 @@
 //! The dynamics with a payload given at run time: ten more arguments, the
 //! payload's standard parameters in the tip frame about its origin
-//! ([`crate::parameters`]), added to the tip body's inertia
-//! ([`crate::parameters::with_payload`]) and grouped with the rest
-//! ([`grouped`]). A zero payload gives the plain functions; any payload
-//! gives the robot with that rigid body fixed at the tip.
+//! ([`crate::parameters`]). The dynamics are linear in the inertias, so
+//! each function is the plain one plus the payload's own part: the
+//! rigid-body recursion over a robot whose only inertia is the payload, at
+//! the tip ([`crate::parameters::payload_inertias`], grouped by
+//! [`grouped`]). A zero payload therefore gives the plain functions bit
+//! for bit (`x + 0 = x`), and any payload the robot with that rigid body
+//! fixed at the tip.
 
-use super::{crba, grouped, ldlt_solve, newton_euler};
+use super::{crba, gravity, grouped, ldlt_solve, mass_matrix, newton_euler, rnea};
 use crate::inertia::SpatialInertia;
 use crate::multibody::MultiBody;
-use crate::parameters::with_payload;
+use crate::parameters::payload_inertias;
 use crate::scalar::Scalar;
 
-/// The grouped inertias of the model with `payload` at the tip.
+/// The inertias of a robot whose only mass is `payload` at the tip. Left
+/// ungrouped: grouping the payload spreads it over the tip's ancestors and
+/// costs the UR10's `torques_with_payload` 738 operations against 600 (the
+/// gravity torques alone are the exception, [`gravity_with_payload`]).
 fn inertias<S: Scalar>(mb: &MultiBody, payload: &[S]) -> Vec<SpatialInertia<S>> {
-    grouped(mb, with_payload(mb, payload))
+    payload_inertias(mb, payload)
 }
 
-/// [`super::rnea`] with `payload` at the tip (N·m).
+/// `a + b`, entry by entry.
+fn plus<S: Scalar>(a: Vec<S>, b: Vec<S>) -> Vec<S> {
+    a.into_iter().zip(b).map(|(a, b)| a + b).collect()
+}
+
+/// [`super::rnea`] with `payload` at the tip (N·m): `τ + τ_payload`.
 pub fn torques_with_payload<S: Scalar>(mb: &MultiBody, q: &[S], qd: &[S], qdd: &[S], payload: &[S]) -> Vec<S> {
-    newton_euler(mb, &inertias(mb, payload), q, qd, qdd)
+    plus(rnea(mb, q, qd, qdd), newton_euler(mb, &inertias(mb, payload), q, qd, qdd))
 }
 
-/// [`super::gravity`] with `payload` at the tip (N·m).
+/// [`super::gravity`] with `payload` at the tip (N·m): `g + g_payload`,
+/// the payload's part grouped ([`grouped`]: for the UR10 99 operations
+/// against 132 ungrouped).
 pub fn gravity_with_payload<S: Scalar>(mb: &MultiBody, q: &[S], payload: &[S]) -> Vec<S> {
     let zeros = vec![S::zero(); mb.dof()];
-    torques_with_payload(mb, q, &zeros, &zeros, payload)
+    plus(gravity(mb, q), newton_euler(mb, &grouped(mb, inertias(mb, payload)), q, &zeros, &zeros))
 }
 
 /// [`super::bias`] with `payload` at the tip (N·m).
@@ -32,9 +45,9 @@ pub fn bias_with_payload<S: Scalar>(mb: &MultiBody, q: &[S], qd: &[S], payload: 
     torques_with_payload(mb, q, qd, &vec![S::zero(); mb.dof()], payload)
 }
 
-/// [`super::mass_matrix`] with `payload` at the tip (kg·m²).
+/// [`super::mass_matrix`] with `payload` at the tip (kg·m²): `M + M_payload`.
 pub fn mass_matrix_with_payload<S: Scalar>(mb: &MultiBody, q: &[S], payload: &[S]) -> Vec<Vec<S>> {
-    crba(mb, inertias(mb, payload), q)
+    mass_matrix(mb, q).into_iter().zip(crba(mb, inertias(mb, payload), q)).map(|(a, b)| plus(a, b)).collect()
 }
 
 /// [`super::forward_dynamics`] with `payload` at the tip (rad/s²).
