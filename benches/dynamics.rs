@@ -9,7 +9,7 @@ use std::hint::black_box;
 // The state and the four-lane batch every benchmark uses.
 #[path = "../ur10-generated/examples/common/calls.rs"]
 mod calls;
-use calls::{lanes, Q, QD, QDD, TAU};
+use calls::{lanes, PAYLOAD, Q, QD, QDD, TAU};
 
 fn bench(c: &mut Criterion) {
     let mb = Config::new(Robot::ur10()).multibody().expect("valid model");
@@ -69,6 +69,18 @@ fn bench(c: &mut Criterion) {
         black_box(&Q[..]),
         black_box(&QD[..])
     ));
+    pair!("regressor", || ur10::regressor(black_box(&Q), black_box(&QD), black_box(&QDD)), || algo::regressor(
+        &mb,
+        black_box(&Q[..]),
+        black_box(&QD[..]),
+        black_box(&QDD[..])
+    ));
+    g.bench_function(BenchmarkId::new("base_regressor", "generated"), |b| {
+        b.iter(|| ur10::base_regressor(black_box(&Q), black_box(&QD), black_box(&QDD)))
+    });
+    g.bench_function(BenchmarkId::new("torques_with_payload", "generated"), |b| {
+        b.iter(|| ur10::torques_with_payload(black_box(&Q), black_box(&QD), black_box(&QDD), black_box(&PAYLOAD)))
+    });
     // `all_terms` against the six functions it replaces, called one after another.
     g.bench_function(BenchmarkId::new("all_terms", "separate_calls"), |b| {
         b.iter(|| {

@@ -11,6 +11,8 @@ pub const Q: [f64; 6] = [0.3, -1.1, 1.4, -0.7, 0.9, 0.2];
 pub const QD: [f64; 6] = [0.5, -0.4, 0.8, 1.2, -0.9, 1.5];
 pub const QDD: [f64; 6] = [1.0, -2.0, 3.0, -1.5, 2.5, -3.0];
 pub const TAU: [f64; 6] = [20.0, -80.0, -30.0, 5.0, 2.0, 1.0];
+/// A 2 kg payload: `[m, m·c, I about the tip origin]`, its centre 0.1 m out along the flange's z.
+pub const PAYLOAD: [f64; 10] = [2.0, 0.0, 0.0, 0.2, 0.0283, 0.0, 0.0, 0.0283, 0.0, 0.0083];
 
 /// A state in single precision.
 pub fn f32s(x: [f64; 6]) -> [f32; 6] {
@@ -23,8 +25,9 @@ pub fn lanes(x: [f64; 6]) -> [[f64; 4]; 6] {
 }
 
 /// One call of each function, by name, its result kept alive by `black_box`
-/// (the functions the generated C also has come first, in its order).
-pub const CALLS: [(&str, fn()); 25] = [
+/// (the first fourteen in the generated C's order; the inertial-parameter
+/// functions come last).
+pub const CALLS: [(&str, fn()); 29] = [
     ("forward_kinematics", || {
         black_box(ur10::forward_kinematics(black_box(&Q)));
     }),
@@ -99,5 +102,17 @@ pub const CALLS: [(&str, fn()); 25] = [
     }),
     ("sin_cos", || {
         black_box(ur10::sin_cos(black_box(Q[1])));
+    }),
+    ("regressor", || {
+        black_box(ur10::regressor(black_box(&Q), black_box(&QD), black_box(&QDD)));
+    }),
+    ("base_regressor", || {
+        black_box(ur10::base_regressor(black_box(&Q), black_box(&QD), black_box(&QDD)));
+    }),
+    ("torques_with_payload", || {
+        black_box(ur10::torques_with_payload(black_box(&Q), black_box(&QD), black_box(&QDD), black_box(&PAYLOAD)));
+    }),
+    ("mass_matrix_with_payload", || {
+        black_box(ur10::mass_matrix_with_payload(black_box(&Q), black_box(&PAYLOAD)));
     }),
 ];
