@@ -39,3 +39,48 @@ fn ur10_has_36_base_parameters_and_y_pi_is_tau() {
     println!("UR10: |Yπ − τ| {:.1e}, |Y_b π_b − τ| {:.1e}; names {:?}", worst.0, worst.1, base.names);
     assert!(worst.0 < 1e-13 && worst.1 < 1e-12, "{worst:?}");
 }
+
+/// The fixture robots (`fixtures/robots.rs`): file, tip, locks.
+const FIXTURES: [(&str, Option<&str>, &[(&str, f64)]); 7] = [
+    ("ur10.toml", None, &[]),
+    ("ur10.urdf", Some("tool0"), &[]),
+    ("panda.toml", None, &[]),
+    ("gantry.toml", None, &[]),
+    ("two_finger_hand.toml", Some("left_tip"), &[]),
+    ("two_finger_hand.toml", Some("right_tip"), &[("left_base", 0.4), ("left_tip_joint", -0.2)]),
+    ("friction_arm.toml", None, &[]),
+];
+
+#[test]
+fn fixture_robots_base_parameters() {
+    let mut found = Vec::new();
+    for (file, tip, locks) in FIXTURES {
+        let mut c = Config::from_file(format!("{}/../robots/{file}", env!("CARGO_MANIFEST_DIR")));
+        if let Some(t) = tip {
+            c.tip(t);
+        }
+        for (j, v) in locks {
+            c.lock(j, *v);
+        }
+        let mb = c.multibody().unwrap();
+        let base = BaseParameters::of(&mb);
+        // Exact on fresh states and random (not only the model's) parameters.
+        let mut rng = SplitMix64::new(41);
+        let mut worst = 0.0f64;
+        for _ in 0..200 {
+            let n = mb.dof();
+            let (q, qd, qdd) = (rng.vec(n, 3.0), rng.vec(n, 2.0), rng.vec(n, 5.0));
+            let pi = rng.vec(10 * n, 1.0);
+            let tau = algo::rnea(&mb.with_parameters(&pi).unwrap(), &q, &qd, &qdd);
+            let rigid: Vec<f64> = tau.iter().zip(algo::rnea(&mb.with_parameters(&vec![0.0; 10 * n]).unwrap(), &q, &qd, &qdd)).map(|(a, b)| a - b).collect();
+            let yb: Vec<Vec<f64>> = algo::regressor(&mb, &q, &qd, &qdd).iter().map(|r| base.columns(r)).collect();
+            worst = worst.max(rel_err(&matvec(&yb, &base.of_parameters(&pi)), &rigid));
+        }
+        println!("{file} (tip {tip:?}, {} locked): {} joints, NB = {}, |Y_b K π − τ| ≤ {worst:.1e}", locks.len(), mb.dof(), base.len());
+        assert!(worst < 1e-12, "{file}: {worst:e}");
+        found.push(base.len());
+    }
+    // The UR10 from its D-H table and from its URDF: the same robot, the
+    // same rank; the Panda's 43 is Gaz et al.'s (IEEE RA-L 4(4), 2019).
+    assert_eq!(found, [36, 36, 43, 6, 29, 15, 19]);
+}
