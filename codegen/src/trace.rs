@@ -3,15 +3,13 @@
 //! simplification, happens in [`crate::sym`] as each node is inserted).
 //!
 //! Every generated function is described once, by one row of the
-//! `functions!` table below: its Rust name, its arguments, its output shape
+//! `functions!` table in `trace/table.rs`: its Rust name, its arguments, its output shape
 //! as a function of the degrees of freedom, its doc comment (equation and
 //! units), the recursion to trace, and whether it is in the default set.
 //! [`Function`], [`SPECS`], [`Function::ALL`] and [`Function::EVERY`] are
 //! all derived from that one declaration, so a new function costs one row.
 
-use crate::algo;
 use crate::multibody::MultiBody;
-use crate::parameters::base::BaseParameters;
 use crate::sym::{Graph, Id, OpCount, Sym};
 use std::cell::RefCell;
 use std::rc::Rc;
@@ -78,21 +76,6 @@ impl Returns {
     }
 }
 
-/// `[T; n]`.
-fn vector(mb: &MultiBody) -> Returns {
-    Returns::One(Shape::Vector(mb.dof()))
-}
-
-/// `[[T; n]; n]`.
-fn square(mb: &MultiBody) -> Returns {
-    Returns::One(Shape::Matrix(mb.dof(), mb.dof()))
-}
-
-/// `[[T; n]; m]` of `(rows, cols)`.
-fn matrix(rows: usize, cols: usize) -> Returns {
-    Returns::One(Shape::Matrix(rows, cols))
-}
-
 /// The length of an argument for `dof` joints, by its name: the payload's
 /// ten parameters, the ten standard parameters of every body (`pi`), or one
 /// value per joint (`q`, `qd`, `qdd`, `tau`).
@@ -140,308 +123,6 @@ pub struct Spec {
 }
 
 /// Defines [`Function`] and [`SPECS`] from one row per function.
-macro_rules! functions {
-    ($(
-        $variant:ident {
-            name: $name:literal,
-            args: [$($arg:ident),+],
-            shape: $shape:expr,
-            default: $default:literal,
-            $(inverts_mass_matrix: $inverts:literal,)?
-            $(batch: $batch:literal,)?
-            recursion: $recursion:expr,
-            doc: $doc:literal $(,)?
-        }
-    )*) => {
-        /// The functions kanegen generates, one per row of [`SPECS`].
-        #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
-        pub enum Function {
-            $(
-                #[doc = concat!("`", $name, "(", stringify!($($arg),+), ")`: ", $doc)]
-                #[doc = ""]
-                #[doc = concat!("In the default set [`Function::ALL`]: `", stringify!($default), "`.")]
-                $variant,
-            )*
-        }
-
-        const TABLE: [Spec; [$(stringify!($variant)),*].len()] = [$(
-            Spec {
-                function: Function::$variant,
-                name: $name,
-                args: &[$(stringify!($arg)),+],
-                shape: $shape,
-                doc: $doc,
-                recursion: $recursion,
-                reference: $recursion,
-                default: $default,
-                inverts_mass_matrix: false $(|| $inverts)?,
-                batch: false $(|| $batch)?,
-            },
-        )*];
-    };
-}
-
-/// The outputs of a matrix-valued recursion, row-major.
-fn flat<T, R: IntoIterator<Item = T>>(rows: impl IntoIterator<Item = R>) -> Vec<T> {
-    rows.into_iter().flatten().collect()
-}
-
-functions! {
-    ForwardKinematics {
-        name: "forward_kinematics",
-        args: [q],
-        shape: |_| matrix(4, 4),
-        default: true,
-        batch: true,
-        recursion: |mb, a| flat(algo::forward_kinematics(mb, a[0])),
-        doc: "Forward kinematics: the pose of the tip frame in the base frame, `⁰T_tip(q) = ⁰T_1 ⋯`, \
-              as a row-major homogeneous matrix (rotation; translation in m). `q` in rad (m for prismatic joints).",
-    }
-    Jacobian {
-        name: "jacobian",
-        args: [q],
-        shape: |mb| matrix(6, mb.dof()),
-        default: true,
-        batch: true,
-        recursion: |mb, a| flat(algo::jacobian(mb, a[0])),
-        doc: "Geometric Jacobian of the tip: rows `[v; ω]` (m/s, rad/s per unit joint rate), origin at the tip, \
-              base-frame axes; column j is `[z_j × (p_tip − o_j); z_j]` for a revolute joint, `[z_j; 0]` for a prismatic one.",
-    }
-    Torques {
-        name: "torques",
-        args: [q, qd, qdd],
-        shape: vector,
-        default: true,
-        batch: true,
-        recursion: |mb, a| algo::rnea(mb, a[0], a[1], a[2]),
-        doc: "Inverse dynamics: the joint torques `τ = M(q) q̈ + C(q, q̇) q̇ + g(q)` (N·m; N for prismatic joints) \
-              that produce accelerations `qdd` (rad/s²) at positions `q` (rad) and velocities `qd` (rad/s).",
-    }
-    Gravity {
-        name: "gravity",
-        args: [q],
-        shape: vector,
-        default: true,
-        batch: true,
-        recursion: |mb, a| algo::gravity(mb, a[0]),
-        doc: "Gravity torques `g(q) = τ(q, 0, 0)` (N·m): what holds the arm still at `q` (rad).",
-    }
-    MassMatrix {
-        name: "mass_matrix",
-        args: [q],
-        shape: square,
-        default: true,
-        batch: true,
-        recursion: |mb, a| flat(algo::mass_matrix(mb, a[0])),
-        doc: "The joint-space mass matrix `M(q)` (kg·m²), symmetric positive definite: kinetic energy is `½ q̇ᵀ M q̇`.",
-    }
-    Bias {
-        name: "bias",
-        args: [q, qd],
-        shape: vector,
-        default: true,
-        batch: true,
-        recursion: |mb, a| algo::bias(mb, a[0], a[1]),
-        doc: "The bias torques `b(q, q̇) = C(q, q̇) q̇ + g(q) = τ(q, q̇, 0)` (N·m).",
-    }
-    ForwardDynamics {
-        name: "forward_dynamics",
-        args: [q, qd, tau],
-        shape: vector,
-        default: true,
-        inverts_mass_matrix: true,
-        batch: true,
-        recursion: |mb, a| algo::forward_dynamics(mb, a[0], a[1], a[2]),
-        doc: "Forward dynamics: the joint accelerations `q̈ = M(q)⁻¹ (τ − b(q, q̇))` (rad/s²), by a flat, \
-              pivot-free LDLᵀ solve of `M q̈ = τ − b`.",
-    }
-    TorquesDerivatives {
-        name: "torques_derivatives",
-        args: [q, qd, qdd],
-        shape: |mb| {
-            let n = mb.dof();
-            Returns::Tuple(vec![Shape::Vector(n), Shape::Matrix(n, n), Shape::Matrix(n, n)])
-        },
-        default: true,
-        recursion: |mb, a| {
-            let (tau, dq, dqd) = algo::torques_derivatives(mb, a[0], a[1], a[2]);
-            tau.into_iter().chain(dq.into_iter().flatten()).chain(dqd.into_iter().flatten()).collect()
-        },
-        doc: "Inverse dynamics and its exact partial derivatives: `(τ, ∂τ/∂q, ∂τ/∂q̇)`, with `[i][j] = ∂τ_i/∂x_j` \
-              (N·m, N·m/rad, N·m·s/rad); `∂τ/∂q̈` is `mass_matrix`. Symbolic derivatives of the Newton–Euler recursion.",
-    }
-    ForwardDynamicsDerivatives {
-        name: "forward_dynamics_derivatives",
-        args: [q, qd, tau],
-        shape: |mb| {
-            let n = mb.dof();
-            Returns::Tuple(vec![Shape::Vector(n), Shape::Matrix(n, n), Shape::Matrix(n, n), Shape::Matrix(n, n)])
-        },
-        default: true,
-        inverts_mass_matrix: true,
-        recursion: |mb, a| {
-            let (qdd, dq, dqd, minv) = algo::forward_dynamics_derivatives(mb, a[0], a[1], a[2]);
-            qdd.into_iter().chain(flat(dq)).chain(flat(dqd)).chain(flat(minv)).collect()
-        },
-        doc: "Forward dynamics and its exact partial derivatives: `(q̈, ∂q̈/∂q, ∂q̈/∂q̇, ∂q̈/∂τ = M⁻¹)`, with \
-              `[i][j] = ∂q̈_i/∂x_j`, by Carpentier and Mansard's identity `∂q̈/∂(q, q̇) = −M⁻¹ ∂τ/∂(q, q̇)` at the computed `q̈`.",
-    }
-    MassMatrixInverse {
-        name: "mass_matrix_inverse",
-        args: [q],
-        shape: square,
-        default: true,
-        inverts_mass_matrix: true,
-        recursion: |mb, a| flat(algo::mass_matrix_inverse(mb, a[0])),
-        doc: "The inverse mass matrix `M(q)⁻¹` (1/(kg·m²)), exactly symmetric: one pivot-free LDLᵀ \
-              factorisation of `M`, then one solve per unit vector.",
-    }
-    CoriolisMatrix {
-        name: "coriolis_matrix",
-        args: [q, qd],
-        shape: square,
-        default: true,
-        recursion: |mb, a| flat(algo::coriolis_matrix(mb, a[0], a[1])),
-        doc: "The Coriolis matrix `C(q, q̇)` (N·m·s/rad) from the Christoffel symbols of the first kind, \
-              `C_ij = Σ_k ½ (∂M_ij/∂q_k + ∂M_ik/∂q_j − ∂M_jk/∂q_i) q̇_k`: `C q̇ = b − g` and `Ṁ = C + Cᵀ`.",
-    }
-    JacobianDot {
-        name: "jacobian_dot",
-        args: [q, qd],
-        shape: |mb| matrix(6, mb.dof()),
-        default: true,
-        recursion: |mb, a| flat(algo::jacobian_dot(mb, a[0], a[1])),
-        doc: "The time derivative `J̇(q, q̇) = Σ_k ∂J/∂q_k q̇_k` of `jacobian` along `q̇` (same point, axes and rows \
-              `[v; ω]`; m/s and rad/s per unit joint rate, per second).",
-    }
-    JacobianDotQd {
-        name: "jacobian_dot_qd",
-        args: [q, qd],
-        shape: |_| Returns::One(Shape::Vector(6)),
-        default: true,
-        recursion: |mb, a| algo::jacobian_dot_qd(mb, a[0], a[1]).to_vec(),
-        doc: "`J̇ q̇`: the tip's classical acceleration at `q̈ = 0`, base axes: `[p̈; ω̇]` of the tip origin \
-              (m/s², rad/s²). Operational-space control uses `ẍ = J q̈ + J̇ q̇`.",
-    }
-    AllTerms {
-        name: "all_terms",
-        args: [q, qd],
-        shape: |mb| {
-            let n = mb.dof();
-            Returns::Struct {
-            name: "AllTerms",
-            fields: vec![
-                ("forward_kinematics", Shape::Matrix(4, 4)),
-                ("jacobian", Shape::Matrix(6, n)),
-                ("jacobian_dot_qd", Shape::Vector(6)),
-                ("mass_matrix", Shape::Matrix(n, n)),
-                ("bias", Shape::Vector(n)),
-                ("gravity", Shape::Vector(n)),
-            ],
-        }},
-        default: true,
-        recursion: |mb, a| {
-            let t = algo::all_terms(mb, a[0], a[1]);
-            flat(t.forward_kinematics)
-                .into_iter()
-                .chain(flat(t.jacobian))
-                .chain(t.jacobian_dot_qd)
-                .chain(flat(t.mass_matrix))
-                .chain(t.bias)
-                .chain(t.gravity)
-                .collect()
-        },
-        doc: "Everything a computed-torque or operational-space controller needs at one tick, from one trace \
-              (each angle's sine and cosine once, subexpressions shared): `forward_kinematics`, `jacobian`, \
-              `jacobian_dot_qd`, `mass_matrix`, `bias` and `gravity` of `(q, q̇)`.",
-    }
-    Regressor {
-        name: "regressor",
-        args: [q, qd, qdd],
-        shape: |mb| matrix(mb.dof(), 10 * mb.dof()),
-        default: true,
-        recursion: |mb, a| flat(algo::regressor(mb, a[0], a[1], a[2])),
-        doc: "The joint-torque regressor `Y(q, q̇, q̈)`: `τ = Y π` for the standard inertial parameters `π` \
-              (`PARAMETERS` gives `torques` without friction and armature; any other `π` by linearity), ten per body \
-              `[m, m·cx, m·cy, m·cz, Ixx, Ixy, Ixz, Iyy, Iyz, Izz]` (kg, kg·m, kg·m²) about the origin of the link's \
-              frame, in its axes. Rows: joints; columns: `10 · body + k`.",
-    }
-    BaseRegressor {
-        name: "base_regressor",
-        args: [q, qd, qdd],
-        shape: |mb| matrix(mb.dof(), BaseParameters::of(mb).len()),
-        default: true,
-        recursion: |mb, a| {
-            let base = BaseParameters::of(mb);
-            algo::regressor(mb, a[0], a[1], a[2]).iter().flat_map(|row| base.columns(row)).collect()
-        },
-        doc: "The base regressor `Y_b(q, q̇, q̈)`, the `NUM_BASE_PARAMETERS` independent columns of `regressor`: \
-              `τ = Y_b · base_parameters_of(π)` for every `π` (`BASE_PARAMETERS` for the model's own).",
-    }
-    BaseParametersOf {
-        name: "base_parameters_of",
-        args: [pi],
-        shape: |mb| Returns::One(Shape::Vector(BaseParameters::of(mb).len())),
-        default: true,
-        recursion: |mb, a| BaseParameters::of(mb).project(a[0]),
-        doc: "The base parameters `π_B = K π` of standard parameters `pi` (ten per body, as `regressor` takes \
-              them): each the combination `BASE_PARAMETER_NAMES` names. Equal base parameters give equal torques.",
-    }
-    TorquesWithPayload {
-        name: "torques_with_payload",
-        args: [q, qd, qdd, payload],
-        shape: vector,
-        default: true,
-        recursion: |mb, a| algo::torques_with_payload(mb, a[0], a[1], a[2], a[3]),
-        doc: "`torques` with a rigid payload at the tip: `payload` is its ten parameters `[m, m·cx, m·cy, m·cz, \
-              Ixx, Ixy, Ixz, Iyy, Iyz, Izz]` (kg, kg·m, kg·m²) in the tip frame, about its origin. A zero payload \
-              gives `torques`.",
-    }
-    GravityWithPayload {
-        name: "gravity_with_payload",
-        args: [q, payload],
-        shape: vector,
-        default: true,
-        recursion: |mb, a| algo::gravity_with_payload(mb, a[0], a[1]),
-        doc: "`gravity` with a rigid payload at the tip (ten parameters in the tip frame, as `torques_with_payload`).",
-    }
-    MassMatrixWithPayload {
-        name: "mass_matrix_with_payload",
-        args: [q, payload],
-        shape: square,
-        default: true,
-        recursion: |mb, a| flat(algo::mass_matrix_with_payload(mb, a[0], a[1])),
-        doc: "`mass_matrix` with a rigid payload at the tip (ten parameters in the tip frame, as `torques_with_payload`).",
-    }
-    BiasWithPayload {
-        name: "bias_with_payload",
-        args: [q, qd, payload],
-        shape: vector,
-        default: true,
-        recursion: |mb, a| algo::bias_with_payload(mb, a[0], a[1], a[2]),
-        doc: "`bias` with a rigid payload at the tip (ten parameters in the tip frame, as `torques_with_payload`).",
-    }
-    ForwardDynamicsWithPayload {
-        name: "forward_dynamics_with_payload",
-        args: [q, qd, tau, payload],
-        shape: vector,
-        default: true,
-        inverts_mass_matrix: true,
-        recursion: |mb, a| algo::forward_dynamics_with_payload(mb, a[0], a[1], a[2], a[3]),
-        doc: "`forward_dynamics` with a rigid payload at the tip (ten parameters in the tip frame, as \
-              `torques_with_payload`): `q̈ = M_p(q)⁻¹ (τ − b_p(q, q̇))`.",
-    }
-    KaneTorques {
-        name: "kane_torques",
-        args: [q, qd, qdd],
-        shape: vector,
-        default: false,
-        recursion: |mb, a| algo::kane(mb, a[0], a[1], a[2]),
-        doc: "Inverse dynamics: the joint torques `τ = M(q) q̈ + C(q, q̇) q̇ + g(q)` (N·m; N for prismatic joints) \
-              that produce accelerations `qdd` (rad/s²) at positions `q` (rad) and velocities `qd` (rad/s).",
-    }
-}
-
 /// The description of every function, in the order of [`Function`]'s
 /// variants (`SPECS[f as usize].function == f`).
 pub static SPECS: [Spec; TABLE.len()] = TABLE;
@@ -633,6 +314,10 @@ pub fn trace(mb: &MultiBody, function: Function) -> Traced {
 pub fn trace_all(mb: &MultiBody, functions: &[Function]) -> Vec<Traced> {
     functions.iter().map(|f| trace(mb, *f)).collect()
 }
+
+mod table;
+pub use table::Function;
+use table::TABLE;
 
 #[cfg(test)]
 mod tests;

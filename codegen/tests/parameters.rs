@@ -40,8 +40,11 @@ fn ur10_has_36_base_parameters_and_y_pi_is_tau() {
     assert!(worst.0 < 1e-13 && worst.1 < 1e-12, "{worst:?}");
 }
 
-/// The fixture robots (`fixtures/robots.rs`): file, tip, locks.
-const FIXTURES: [(&str, Option<&str>, &[(&str, f64)]); 7] = [
+/// A fixture robot: file, tip, locks.
+type Fixture = (&'static str, Option<&'static str>, &'static [(&'static str, f64)]);
+
+/// The fixture robots (`fixtures/robots.rs`).
+const FIXTURES: [Fixture; 7] = [
     ("ur10.toml", None, &[]),
     ("ur10.urdf", Some("tool0"), &[]),
     ("panda.toml", None, &[]),
@@ -72,11 +75,20 @@ fn fixture_robots_base_parameters() {
             let (q, qd, qdd) = (rng.vec(n, 3.0), rng.vec(n, 2.0), rng.vec(n, 5.0));
             let pi = rng.vec(10 * n, 1.0);
             let tau = algo::rnea(&mb.with_parameters(&pi).unwrap(), &q, &qd, &qdd);
-            let rigid: Vec<f64> = tau.iter().zip(algo::rnea(&mb.with_parameters(&vec![0.0; 10 * n]).unwrap(), &q, &qd, &qdd)).map(|(a, b)| a - b).collect();
+            let rigid: Vec<f64> = tau
+                .iter()
+                .zip(algo::rnea(&mb.with_parameters(&vec![0.0; 10 * n]).unwrap(), &q, &qd, &qdd))
+                .map(|(a, b)| a - b)
+                .collect();
             let yb: Vec<Vec<f64>> = algo::regressor(&mb, &q, &qd, &qdd).iter().map(|r| base.columns(r)).collect();
             worst = worst.max(rel_err(&matvec(&yb, &base.of_parameters(&pi)), &rigid));
         }
-        println!("{file} (tip {tip:?}, {} locked): {} joints, NB = {}, |Y_b K π − τ| ≤ {worst:.1e}", locks.len(), mb.dof(), base.len());
+        println!(
+            "{file} (tip {tip:?}, {} locked): {} joints, NB = {}, |Y_b K π − τ| ≤ {worst:.1e}",
+            locks.len(),
+            mb.dof(),
+            base.len()
+        );
         assert!(worst < 1e-12, "{file}: {worst:e}");
         found.push(base.len());
     }

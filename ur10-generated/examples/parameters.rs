@@ -20,7 +20,12 @@ fn main() {
     let yb = ur10::base_regressor(&q, &qd, &qdd); // [[f64; 36]; 6]
     let pib = ur10::base_parameters_of(&ur10::PARAMETERS); // = BASE_PARAMETERS
     let t0: f64 = yb[0].iter().zip(pib).map(|(y, p)| y * p).sum();
-    println!("{} base parameters; the first is `{}` = {:.6}", ur10::NUM_BASE_PARAMETERS, ur10::BASE_PARAMETER_NAMES[0], pib[0]);
+    println!(
+        "{} base parameters; the first is `{}` = {:.6}",
+        ur10::NUM_BASE_PARAMETERS,
+        ur10::BASE_PARAMETER_NAMES[0],
+        pib[0]
+    );
     println!("tau1 = {:.6} N·m, Y_b π_B gives {:.6}", tau[0], t0);
 
     // A 2 kg tool at run time: [m, m·c, I about the flange origin] in the flange frame.
