@@ -414,6 +414,13 @@ impl Config {
     fn lower_and_check(&self, description: &Description) -> Result<MultiBody, DescriptionError> {
         let mut mb = description.multibody(&self.options)?;
         if let Some(pi) = &self.parameters {
+            if let Some(k) = pi.iter().position(|p| !p.is_finite()) {
+                let name = &parameters::parameter_names(&mb)[k.min(10 * mb.dof().max(1) - 1)];
+                return Err(description::invalid(
+                    "parameters",
+                    format!("parameter {k} (`{name}`) is not finite ({})", pi[k]),
+                ));
+            }
             mb = mb.with_parameters(pi).ok_or_else(|| {
                 description::invalid(
                     "parameters",
@@ -434,6 +441,12 @@ impl Config {
                 ));
             }
             for (b, f) in mb.bodies.iter_mut().zip(friction) {
+                if !(f.viscous.is_finite() && f.coulomb.is_finite()) {
+                    return Err(description::invalid(
+                        format!("joint `{}`", b.name),
+                        format!("friction {f:?} is not finite"),
+                    ));
+                }
                 b.friction = *f;
             }
         }

@@ -96,3 +96,22 @@ fn fixture_robots_base_parameters() {
     // same rank; the Panda's 43 is Gaz et al.'s (IEEE RA-L 4(4), 2019).
     assert_eq!(found, [36, 36, 43, 6, 29, 15, 19]);
 }
+
+#[test]
+fn other_parameters_are_checked() {
+    let mut c = Config::new(Robot::ur10());
+    c.parameters(vec![1.0; 59]);
+    let e = c.generate().unwrap_err().to_string();
+    assert!(e.contains("59 inertial parameters given, but the robot has 6 moving bodies (60 parameters)"), "{e}");
+    let mut pi = standard_parameters(&ur10());
+    pi[13] = f64::NAN;
+    let e = Config::new(Robot::ur10()).parameters(pi).generate().unwrap_err().to_string();
+    assert!(e.contains("parameter 13 (`mz2`) is not finite"), "{e}");
+    let e = Config::new(Robot::ur10()).friction(vec![Default::default(); 5]).generate().unwrap_err().to_string();
+    assert!(e.contains("5 joints' friction given, but the robot has 6 moving joints"), "{e}");
+    // Other parameters change the generated constants, and the torques with them.
+    let mut doubled = standard_parameters(&ur10());
+    doubled.iter_mut().for_each(|p| *p *= 2.0);
+    let g = Config::new(Robot::ur10()).parameters(doubled.clone()).generate().unwrap();
+    assert!(g.code.contains("pub const PARAMETERS: [f64; 60] = [\n    14.2,\n"), "PARAMETERS not replaced");
+}
