@@ -33,6 +33,12 @@ pub enum Error {
         /// When.
         t: f64,
     },
+    /// Identification failed (too few samples, poor excitation).
+    #[error(transparent)]
+    Identify(#[from] crate::identify::IdentifyError),
+    /// An identified-parameters file cannot be used.
+    #[error(transparent)]
+    Identified(#[from] crate::identified::IdentifiedError),
     /// A command-line option has an unusable value.
     #[error("{0}")]
     Option(String),

@@ -13,6 +13,8 @@ pub mod arm;
 pub mod csv;
 pub mod error;
 pub mod generate;
+pub mod identified;
+pub mod identify;
 pub mod integrate;
 pub mod linalg;
 pub mod output;

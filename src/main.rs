@@ -52,6 +52,34 @@ enum Command {
         #[arg(long)]
         strict: bool,
     },
+    /// Identify an arm's base inertial parameters (and with `--friction`
+    /// its joint friction) from a recorded motion `t,q1..qN,tau1..tauN`
+    /// (optionally `qd*`, `qdd*`), by Gautier's weighted least squares;
+    /// writes `identified.toml` and the figure `identified_fit.{svg,png}`.
+    Identify {
+        /// The robot description: `.toml` or `.urdf`.
+        robot: PathBuf,
+        /// The recording.
+        #[arg(long)]
+        data: PathBuf,
+        /// The tip link (as for `generate`).
+        #[arg(long)]
+        tip: Option<String>,
+        /// Lock a joint at a position (rad or m); repeatable.
+        #[arg(long, value_name = "JOINT=VALUE")]
+        lock: Vec<String>,
+        /// Also identify viscous and Coulomb friction per joint.
+        #[arg(long)]
+        friction: bool,
+        /// The output file (default: `identified.toml` beside the data);
+        /// the figure goes beside it as `<stem>_fit.svg` and `.png`.
+        #[arg(long)]
+        out: Option<PathBuf>,
+        /// Samples in the centred quadratic fit that differentiates q (odd,
+        /// at least 3; default 5).
+        #[arg(long)]
+        window: Option<usize>,
+    },
     /// The generated torques at named poses, each generated function's
     /// operation count, and its deviation from the recursive reference.
     Summary {
@@ -156,6 +184,10 @@ fn main() -> ExitCode {
                 }
                 Err(e) => exit_code(Err(e)),
             }
+        }
+        Command::Identify { robot, data, tip, lock, friction, out, window } => {
+            let request = kanegen::identify::Request { robot, data, tip, lock, friction, out, window };
+            exit_code(kanegen::identify::run(&request).map(|r| print!("{}", r.summary)))
         }
         Command::Summary { states, seed } => exit_code(kanegen::summary::run(states, seed).map(|s| print!("{s}"))),
         Command::Generate { robot, tip, lock, out, lang, math, functions } => {

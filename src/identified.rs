@@ -1,0 +1,266 @@
+//! `identified.toml`: what `kanegen identify` found, read back by
+//! `torques --parameters` and `generate --parameters`.
+//!
+//! # Format
+//!
+//! ```toml
+//! robot = "ur10"                      # the robot's name in its description
+//!
+//! [[base]]                            # every base parameter, in order
+//! name = "Izz1 + Iyy2 + …"            # exactly BaseParameters::names
+//! value = 1.2345                      # kg, kg·m or kg·m² (by its terms)
+//! sigma_percent = 0.12                # relative standard deviation, %
+//!
+//! [[friction]]                        # per moving joint, in order, when
+//! joint = "base"                      # identified with --friction
+//! viscous = 3.1                       # F_v, N·m·s/rad (N·s/m)
+//! coulomb = 7.9                       # F_c, N·m (N)
+//! ```
+//!
+//! The base parameters are those of [`BaseParameters::of`] for the robot as
+//! loaded (with its locks): their names, count and order must match, and
+//! so must the joint names of the friction. [`Identified::model`] turns the
+//! file into standard parameters, `π = BaseParameters::standard_of(π_B)`
+//! (so that `Y π = Y_b π_B` for every state), and the friction.
+
+use kanegen_codegen::parameters::base::BaseParameters;
+use kanegen_codegen::{Friction, MultiBody};
+use serde::{Deserialize, Serialize};
+use std::path::{Path, PathBuf};
+
+/// One base parameter.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct BaseValue {
+    /// Its combination of standard parameters ([`BaseParameters::names`]).
+    pub name: String,
+    /// Its identified value.
+    pub value: f64,
+    /// Its relative standard deviation `100 σ / |value|` (%).
+    pub sigma_percent: f64,
+}
+
+/// One joint's identified friction.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct JointFriction {
+    /// The joint's name.
+    pub joint: String,
+    /// `F_v` (N·m·s/rad; N·s/m).
+    pub viscous: f64,
+    /// `F_c` (N·m; N).
+    pub coulomb: f64,
+}
+
+/// The contents of an `identified.toml`.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Identified {
+    /// The robot's name.
+    pub robot: String,
+    /// The base parameters, in order.
+    pub base: Vec<BaseValue>,
+    /// The friction per joint, when identified.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub friction: Vec<JointFriction>,
+}
+
+/// A robot's model from an identified file.
+#[derive(Clone, Debug)]
+pub struct Model {
+    /// Standard parameters with the identified base parameters
+    /// ([`BaseParameters::standard_of`]).
+    pub standard: Vec<f64>,
+    /// The identified friction per joint, if the file has it.
+    pub friction: Option<Vec<Friction>>,
+}
+
+/// Why an identified file cannot be used.
+#[derive(Debug, thiserror::Error)]
+pub enum IdentifiedError {
+    /// The file could not be read.
+    #[error("{path}: cannot read: {source}")]
+    Io {
+        /// The file.
+        path: PathBuf,
+        /// The cause.
+        source: std::io::Error,
+    },
+    /// The file is not valid TOML of this format.
+    #[error("{path}: {message}")]
+    Syntax {
+        /// The file.
+        path: PathBuf,
+        /// The parser's message (with line and column).
+        message: String,
+    },
+    /// The file does not fit the robot.
+    #[error("{path}: {message}")]
+    Mismatch {
+        /// The file.
+        path: PathBuf,
+        /// What does not fit.
+        message: String,
+    },
+}
+
+impl Identified {
+    /// The TOML text.
+    pub fn to_toml(&self) -> String {
+        // Serialising plain strings, numbers and arrays of tables cannot fail.
+        toml::to_string(self).unwrap_or_default()
+    }
+
+    /// Reads an identified file.
+    pub fn read(path: &Path) -> Result<Identified, IdentifiedError> {
+        let text =
+            std::fs::read_to_string(path).map_err(|source| IdentifiedError::Io { path: path.to_path_buf(), source })?;
+        Identified::parse(path, &text)
+    }
+
+    /// Parses identified-file text (`path` names it in errors).
+    pub fn parse(path: &Path, text: &str) -> Result<Identified, IdentifiedError> {
+        toml::from_str(text).map_err(|e| IdentifiedError::Syntax {
+            path: path.to_path_buf(),
+            message: e.to_string().trim_end().replace('\n', "\n  "),
+        })
+    }
+
+    /// Checks the file against the robot `mb` (its name, the base
+    /// parameters' names in order and count, the friction's joints, every
+    /// value finite) and returns the model it gives.
+    pub fn model(&self, path: &Path, mb: &MultiBody) -> Result<Model, IdentifiedError> {
+        let bad = |message: String| IdentifiedError::Mismatch { path: path.to_path_buf(), message };
+        if self.robot != mb.name {
+            return Err(bad(format!(
+                "identified for the robot `{}`, but the robot given is `{}`",
+                self.robot, mb.name
+            )));
+        }
+        let base = BaseParameters::of(mb);
+        if self.base.len() != base.len() {
+            return Err(bad(format!(
+                "{} base parameters, but the robot `{}` has {} (as loaded, with its locks)",
+                self.base.len(),
+                mb.name,
+                base.len()
+            )));
+        }
+        for (k, (entry, name)) in self.base.iter().zip(&base.names).enumerate() {
+            if entry.name != *name {
+                return Err(bad(format!(
+                    "base parameter {}: the file names it `{}`, the robot's is `{name}`",
+                    k + 1,
+                    entry.name
+                )));
+            }
+            if !entry.value.is_finite() {
+                return Err(bad(format!("base parameter {} (`{name}`): value {} is not finite", k + 1, entry.value)));
+            }
+        }
+        let friction = if self.friction.is_empty() {
+            None
+        } else {
+            if self.friction.len() != mb.dof() {
+                return Err(bad(format!(
+                    "friction of {} joints, but the robot `{}` has {} moving joints",
+                    self.friction.len(),
+                    mb.name,
+                    mb.dof()
+                )));
+            }
+            for (f, b) in self.friction.iter().zip(&mb.bodies) {
+                if f.joint != b.name {
+                    return Err(bad(format!("friction of joint `{}` where the robot has `{}`", f.joint, b.name)));
+                }
+                if !f.viscous.is_finite() || !f.coulomb.is_finite() {
+                    return Err(bad(format!("friction of joint `{}` is not finite", f.joint)));
+                }
+            }
+            Some(self.friction.iter().map(|f| Friction { viscous: f.viscous, coulomb: f.coulomb }).collect())
+        };
+        let values: Vec<f64> = self.base.iter().map(|b| b.value).collect();
+        Ok(Model { standard: base.standard_of(&values), friction })
+    }
+}
+
+/// `mb` with an identified model: its standard parameters and, when given,
+/// its friction (the armature stays the description's).
+pub fn apply(mb: &MultiBody, model: &Model) -> MultiBody {
+    // `standard` has 10 · dof entries by construction (standard_of).
+    let mut out = mb.with_parameters(&model.standard).unwrap_or_else(|| mb.clone());
+    if let Some(friction) = &model.friction {
+        for (b, f) in out.bodies.iter_mut().zip(friction) {
+            b.friction = *f;
+        }
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use kanegen_codegen::{Config, Robot};
+
+    fn ur10_file() -> (MultiBody, Identified) {
+        let mb = Config::new(Robot::ur10()).multibody().unwrap();
+        let base = BaseParameters::of(&mb);
+        let values = base.of_parameters(&kanegen_codegen::parameters::standard_parameters(&mb));
+        let file = Identified {
+            robot: "ur10".into(),
+            base: base
+                .names
+                .iter()
+                .zip(&values)
+                .map(|(n, v)| BaseValue { name: n.clone(), value: *v, sigma_percent: 0.5 })
+                .collect(),
+            friction: mb
+                .bodies
+                .iter()
+                .map(|b| JointFriction { joint: b.name.clone(), viscous: 1.5, coulomb: 2.5 })
+                .collect(),
+        };
+        (mb, file)
+    }
+
+    #[test]
+    fn round_trips_and_gives_the_same_torques() {
+        let (mb, file) = ur10_file();
+        let text = file.to_toml();
+        let back = Identified::parse(Path::new("i.toml"), &text).unwrap();
+        assert_eq!(back, file);
+        let model = back.model(Path::new("i.toml"), &mb).unwrap();
+        let identified = apply(&mb, &model);
+        let (q, qd, qdd) = ([0.3, -1.0, 0.5, 0.2, -0.7, 1.1], [0.4, -0.2, 0.9, -1.0, 0.3, 0.5], [1.0; 6]);
+        let a = kanegen_codegen::algo::rnea(&identified, &q, &qd, &qdd);
+        let b = kanegen_codegen::algo::rnea(&mb, &q, &qd, &qdd);
+        for i in 0..6 {
+            let friction = 1.5 * qd[i] + 2.5 * qd[i].signum();
+            assert!((a[i] - b[i] - friction).abs() < 1e-9 * (1.0 + b[i].abs()), "tau{}: {} vs {}", i + 1, a[i], b[i]);
+        }
+    }
+
+    #[test]
+    fn mismatches_are_named() {
+        let (mb, file) = ur10_file();
+        let p = Path::new("i.toml");
+        let mut other = file.clone();
+        other.robot = "panda".into();
+        let e = other.model(p, &mb).unwrap_err().to_string();
+        assert_eq!(e, "i.toml: identified for the robot `panda`, but the robot given is `ur10`");
+        let mut short = file.clone();
+        short.base.pop();
+        let e = short.model(p, &mb).unwrap_err().to_string();
+        assert_eq!(e, "i.toml: 35 base parameters, but the robot `ur10` has 36 (as loaded, with its locks)");
+        let mut renamed = file.clone();
+        renamed.base[2].name = "m1".into();
+        let e = renamed.model(p, &mb).unwrap_err().to_string();
+        assert!(e.starts_with("i.toml: base parameter 3: the file names it `m1`, the robot's is `"), "{e}");
+        let mut joint = file;
+        joint.friction[4].joint = "knee".into();
+        let e = joint.model(p, &mb).unwrap_err().to_string();
+        assert_eq!(e, "i.toml: friction of joint `knee` where the robot has `wrist2`");
+        let e = Identified::parse(p, "robot = \"ur10\"\nbase = 3\n").unwrap_err();
+        assert!(matches!(e, IdentifiedError::Syntax { .. }), "{e}");
+    }
+}

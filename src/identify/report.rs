@@ -1,0 +1,138 @@
+//! What `identify` prints and draws: the summary table, the figure of
+//! measured against predicted torques, and the progress bar.
+
+use super::solve::{row, Solution};
+use super::Problem;
+use crate::plot::{Figure, Panel, Series, Style};
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicUsize, Ordering};
+
+/// The most samples the figure draws per joint (evenly strided).
+const DRAWN: usize = 2000;
+
+/// Runs `work` with a progress bar over `total` samples on stderr (hidden
+/// when stderr is not a terminal), fed from `done`.
+pub fn with_progress<T: Send>(total: usize, done: &AtomicUsize, work: impl FnOnce() -> T + Send) -> T {
+    let bar = indicatif::ProgressBar::new(total as u64);
+    bar.set_style(
+        indicatif::ProgressStyle::with_template("identify {bar:40} {pos}/{len} samples, {eta} left")
+            .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
+    );
+    let finished = std::sync::atomic::AtomicBool::new(false);
+    let result = std::thread::scope(|s| {
+        s.spawn(|| {
+            while !finished.load(Ordering::Relaxed) {
+                bar.set_position(done.load(Ordering::Relaxed) as u64);
+                std::thread::sleep(std::time::Duration::from_millis(100));
+            }
+        });
+        let r = work();
+        finished.store(true, Ordering::Relaxed);
+        r
+    });
+    bar.finish_and_clear();
+    result
+}
+
+/// The predicted torques `Y_b π_B (+ friction) + known terms` at sample `k`.
+pub fn predicted(pb: &Problem, s: &Solution, k: usize) -> Vec<f64> {
+    let d = &pb.data;
+    let y = kanegen_codegen::algo::regressor(&pb.mb, &d.q[k], &d.qd[k], &d.qdd[k]);
+    let mut phi = vec![0.0; pb.unknowns()];
+    (0..pb.mb.dof())
+        .map(|j| {
+            let rhs = row(pb, &y, j, &d.qd[k], d.tau[k][j], &d.qdd[k], &mut phi);
+            let known = d.tau[k][j] - rhs;
+            known + phi.iter().zip(&s.theta).map(|(a, b)| a * b).sum::<f64>()
+        })
+        .collect()
+}
+
+/// One panel per joint: the measured and the predicted torque over time.
+pub fn figure(pb: &Problem, s: &Solution) -> Figure {
+    let n = pb.mb.dof();
+    let m = pb.data.t.len();
+    let stride = m.div_ceil(DRAWN).max(1);
+    let picks: Vec<usize> = (0..m).step_by(stride).collect();
+    let predictions: Vec<Vec<f64>> = picks.iter().map(|&k| predicted(pb, s, k)).collect();
+    let unit = |j: usize| {
+        if matches!(pb.mb.bodies[j].joint, kanegen_codegen::JointModel::Revolute { .. }) {
+            "N·m"
+        } else {
+            "N"
+        }
+    };
+    let panels = (0..n)
+        .map(|j| {
+            let measured = picks.iter().map(|&k| (pb.data.t[k], pb.data.tau[k][j])).collect();
+            let model = picks.iter().zip(&predictions).map(|(&k, p)| (pb.data.t[k], p[j])).collect();
+            Panel::new(
+                format!("joint {} `{}`", j + 1, pb.mb.bodies[j].name),
+                "t (s)",
+                &format!("τ{} ({})", j + 1, unit(j)),
+                vec![
+                    Series::line("measured", measured, 7).styled(Style::Thin),
+                    Series::line("identified model", model, 3).styled(Style::Thin),
+                ],
+            )
+            .with_note(format!("residual RMS {:.3} {}", s.rms[j], unit(j)))
+        })
+        .collect();
+    let cols = if n > 1 { 2 } else { 1 };
+    let rows = n.div_ceil(cols);
+    Figure {
+        title: format!("{}: measured and identified torques", pb.mb.name),
+        rows,
+        cols,
+        panels,
+        size: (1400, 380 * rows as u32 + 80),
+    }
+}
+
+/// The text printed on success.
+pub fn summary(pb: &Problem, data: &Path, s: &Solution, threads: usize, written: &[PathBuf]) -> String {
+    let d = &pb.data;
+    let nb = pb.base.len();
+    let mut out = String::new();
+    let how = match (d.qd_given, d.qdd_given) {
+        (true, true) => "q̇ and q̈ from the file".to_string(),
+        (true, false) => format!("q̈ from the file's q̇ (quadratic fit, window {})", d.window),
+        _ => format!("q̇ and q̈ from q (centred quadratic fit, window {})", d.window),
+    };
+    let friction = if pb.friction { format!(" + {} friction", 2 * pb.mb.dof()) } else { String::new() };
+    let _ = writeln!(
+        out,
+        "identified `{}` from {}: {} samples, {nb} base parameters{friction}; {how}; {threads} thread(s)",
+        pb.mb.name,
+        data.display(),
+        d.t.len()
+    );
+    let _ = writeln!(out, "condition number of the weighted, column-scaled regressor: {:.1}", s.condition);
+    let _ = writeln!(out, "{:>3} {:>14} {:>9}  base parameter", "#", "value", "%σ");
+    for k in 0..nb {
+        let pct = 100.0 * s.sigma[k] / s.theta[k].abs();
+        let _ = writeln!(out, "{:>3} {:>14.6e} {:>9.3}  {}", k + 1, s.theta[k], pct, pb.base.names[k]);
+    }
+    let _ = writeln!(
+        out,
+        "{:<12} {:>12} {:>10} {:>12} {:>8} {:>12} {:>8}",
+        "joint", "residual RMS", "σ_j", "Fv", "%σ", "Fc", "%σ"
+    );
+    for (j, b) in pb.mb.bodies.iter().enumerate() {
+        let f = |k: usize| {
+            if pb.friction {
+                let i = nb + 2 * j + k;
+                format!("{:>12.5} {:>8.3}", s.theta[i], 100.0 * s.sigma[i] / s.theta[i].abs())
+            } else {
+                let v = if k == 0 { b.friction.viscous } else { b.friction.coulomb };
+                format!("{v:>12.5} {:>8}", "known")
+            }
+        };
+        let _ = writeln!(out, "{:<12} {:>12.4} {:>10.4} {} {}", b.name, s.rms[j], s.sigma_joint[j], f(0), f(1));
+    }
+    for w in written {
+        let _ = writeln!(out, "wrote {}", w.display());
+    }
+    out
+}

@@ -1,0 +1,171 @@
+//! The accumulation and the weighted least squares of [`super`].
+
+use super::lsq::{eigen, Normal};
+use super::{IdentifyError, Problem};
+use kanegen_codegen::algo;
+use std::sync::atomic::{AtomicUsize, Ordering};
+
+/// The relative eigenvalue below which a direction of the scaled normal
+/// matrix counts as unexcited: `λ_k < THRESHOLD · λ_max`, i.e. a condition
+/// number of the scaled regressor above `1/√THRESHOLD = 10⁵`.
+pub const THRESHOLD: f64 = 1e-10;
+
+/// The unknowns' regressor row of joint `j` at one sample, and its
+/// right-hand side `y_j = τ_j − known joint terms`.
+pub fn row(pb: &Problem, y: &[Vec<f64>], j: usize, qd: &[f64], tau: f64, qdd: &[f64], out: &mut [f64]) -> f64 {
+    let nb = pb.base.len();
+    for (o, v) in out[..nb].iter_mut().zip(pb.base.kept.iter().map(|k| y[j][*k])) {
+        *o = v;
+    }
+    out[nb..].iter_mut().for_each(|v| *v = 0.0);
+    let b = &pb.mb.bodies[j];
+    let mut rhs = tau - b.armature * qdd[j];
+    if pb.friction {
+        out[nb + 2 * j] = qd[j];
+        out[nb + 2 * j + 1] = sign(qd[j]);
+    } else {
+        rhs -= b.friction.viscous * qd[j] + b.friction.coulomb * sign(qd[j]);
+    }
+    rhs
+}
+
+/// `sign(x)` with `sign(0) = 0`, as [`kanegen_codegen::Scalar::sign`].
+pub fn sign(x: f64) -> f64 {
+    if x > 0.0 {
+        1.0
+    } else if x < 0.0 {
+        -1.0
+    } else {
+        0.0
+    }
+}
+
+/// The per-joint normal equations over every sample, on `threads` threads
+/// (each sums its own slice of the samples; the sums are added), counting
+/// done samples into `done`.
+pub fn accumulate(pb: &Problem, threads: usize, done: &AtomicUsize) -> Vec<Normal> {
+    let m = pb.data.t.len();
+    let n = pb.mb.dof();
+    let p = pb.unknowns();
+    let chunk = m.div_ceil(threads.max(1)).max(1);
+    let parts: Vec<Vec<Normal>> = std::thread::scope(|s| {
+        let handles: Vec<_> = (0..m)
+            .step_by(chunk)
+            .map(|lo| {
+                s.spawn(move || {
+                    let mut normals = vec![Normal::new(p); n];
+                    let (mut phi, mut scratch) = (vec![0.0; p], Vec::with_capacity(p));
+                    for k in lo..(lo + chunk).min(m) {
+                        let d = &pb.data;
+                        let y = algo::regressor(&pb.mb, &d.q[k], &d.qd[k], &d.qdd[k]);
+                        for j in 0..n {
+                            let rhs = row(pb, &y, j, &d.qd[k], d.tau[k][j], &d.qdd[k], &mut phi);
+                            normals[j].add(&phi, rhs, &mut scratch);
+                        }
+                        if (k - lo) % 4096 == 4095 {
+                            done.fetch_add(4096, Ordering::Relaxed);
+                        }
+                    }
+                    normals
+                })
+            })
+            .collect();
+        handles.into_iter().map(|h| h.join().unwrap_or_else(|e| std::panic::resume_unwind(e))).collect()
+    });
+    let mut total = vec![Normal::new(p); n];
+    for part in &parts {
+        for (t, x) in total.iter_mut().zip(part) {
+            t.merge(x);
+        }
+    }
+    total
+}
+
+/// A solved least squares.
+#[derive(Clone, Debug)]
+pub struct Solution {
+    /// The unknowns: the base parameters, then `F_v, F_c` per joint.
+    pub theta: Vec<f64>,
+    /// Their standard deviations.
+    pub sigma: Vec<f64>,
+    /// The condition number of the weighted, column-scaled regressor.
+    pub condition: f64,
+    /// Each joint's residual RMS (N·m or N) at `theta`.
+    pub rms: Vec<f64>,
+    /// Each joint's noise estimate `σ_j` from the ordinary least squares
+    /// (the weights are `1/σ_j`).
+    pub sigma_joint: Vec<f64>,
+}
+
+/// Solves `Σ_j w_j A_j θ = Σ_j w_j b_j`, in the columns scaled to a unit
+/// diagonal: `S = D A D` with `D = diag(1/√A_kk)`, `θ = D S⁻¹ D b`. Returns
+/// `θ`, `D S⁻¹ D` (the inverse normal matrix) and `√(λ_max/λ_min)` of `S`,
+/// or the unexcited directions (their eigenvector's components
+/// `|v_k| ≥ ½ max|v|`, with the relative eigenvalue) as an error.
+fn weighted(normals: &[Normal], w: &[f64]) -> Result<(Vec<f64>, Vec<Vec<f64>>, f64), Vec<(Vec<usize>, f64)>> {
+    let p = normals[0].p;
+    let mut a = vec![vec![0.0; p]; p];
+    let mut b = vec![0.0; p];
+    for (normal, wj) in normals.iter().zip(w) {
+        for (r, row) in normal.full().iter().enumerate() {
+            for c in 0..p {
+                a[r][c] += wj * row[c];
+            }
+            b[r] += wj * normal.b[r];
+        }
+    }
+    let unexcited: Vec<usize> = (0..p).filter(|k| !(a[*k][*k] > 0.0)).collect();
+    if !unexcited.is_empty() {
+        return Err(unexcited.into_iter().map(|k| (vec![k], 0.0)).collect());
+    }
+    let d: Vec<f64> = (0..p).map(|k| 1.0 / a[k][k].sqrt()).collect();
+    let s: Vec<Vec<f64>> = (0..p).map(|r| (0..p).map(|c| d[r] * a[r][c] * d[c]).collect()).collect();
+    let (values, vectors) = eigen(&s);
+    let largest = values.last().copied().unwrap_or(0.0);
+    let poor: Vec<(Vec<usize>, f64)> = values
+        .iter()
+        .zip(&vectors)
+        .filter(|(l, _)| **l < THRESHOLD * largest)
+        .map(|(l, v)| {
+            let top = v.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
+            ((0..p).filter(|k| v[*k].abs() >= 0.5 * top).collect(), l / largest)
+        })
+        .collect();
+    if !poor.is_empty() {
+        return Err(poor);
+    }
+    // S⁻¹ = V Λ⁻¹ Vᵀ; A⁻¹ = D S⁻¹ D.
+    let inverse: Vec<Vec<f64>> = (0..p)
+        .map(|r| {
+            (0..p)
+                .map(|c| d[r] * d[c] * values.iter().zip(&vectors).map(|(l, v)| v[r] * v[c] / l).sum::<f64>())
+                .collect()
+        })
+        .collect();
+    let theta = (0..p).map(|r| (0..p).map(|c| inverse[r][c] * b[c]).sum()).collect();
+    Ok((theta, inverse, (largest / values[0]).sqrt()))
+}
+
+/// Gautier's weighted least squares: the ordinary least squares first,
+/// each joint's `σ_j² = ‖r_j‖² / (M − P/N)` from its residuals, then the
+/// rows of joint j weighted by `1/σ_j`; the covariance is
+/// `σ_w² (Σ_j A_j/σ_j²)⁻¹` with `σ_w² = Σ_j ‖r_j‖²/σ_j² / (N M − P)`.
+pub fn solve(pb: &Problem, normals: &[Normal]) -> Result<Solution, IdentifyError> {
+    let n = normals.len();
+    let p = pb.unknowns();
+    let m = normals[0].rows as f64;
+    let reject = |poor: Vec<(Vec<usize>, f64)>| pb.poorly_excited(&poor);
+    let (ols, _, _) = weighted(normals, &vec![1.0; n]).map_err(reject)?;
+    let dof_joint = (m - p as f64 / n as f64).max(1.0);
+    let sigma_joint: Vec<f64> = normals.iter().map(|nj| (nj.residual(&ols) / dof_joint).sqrt()).collect();
+    // A joint whose residual is exactly zero (noise-free data) would get an
+    // infinite weight: floor σ_j at 1e-12 of the largest.
+    let floor = sigma_joint.iter().fold(0.0_f64, |a, b| a.max(*b)).max(f64::MIN_POSITIVE) * 1e-12;
+    let w: Vec<f64> = sigma_joint.iter().map(|s| 1.0 / s.max(floor).powi(2)).collect();
+    let (theta, inverse, condition) = weighted(normals, &w).map_err(reject)?;
+    let weighted_ssr: f64 = normals.iter().zip(&w).map(|(nj, wj)| wj * nj.residual(&theta)).sum();
+    let sigma_w2 = weighted_ssr / (n as f64 * m - p as f64).max(1.0);
+    let sigma = (0..p).map(|k| (sigma_w2 * inverse[k][k]).max(0.0).sqrt()).collect();
+    let rms = normals.iter().map(|nj| (nj.residual(&theta) / m).sqrt()).collect();
+    Ok(Solution { theta, sigma, condition, rms, sigma_joint })
+}
