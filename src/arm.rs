@@ -28,6 +28,8 @@ pub struct Arm {
     /// Whether each joint turns (rather than slides).
     pub revolute: Vec<bool>,
     dynamics: Dynamics,
+    /// The identified-parameters file the dynamics come from, if any.
+    pub identified: Option<std::path::PathBuf>,
 }
 
 #[derive(Clone, Debug)]
@@ -50,6 +52,7 @@ impl Arm {
             torque_limits: ur10::TORQUE_LIMITS.to_vec(),
             revolute: vec![true; ur10::DOF],
             dynamics: Dynamics::GeneratedUr10,
+            identified: None,
         }
     }
 
@@ -83,7 +86,14 @@ impl Arm {
             torque_limits: b.iter().map(|b| b.limits.torque.unwrap_or(f64::INFINITY)).collect(),
             revolute: b.iter().map(|b| matches!(b.joint, JointModel::Revolute { .. })).collect(),
             dynamics: Dynamics::Reference(Box::new(mb)),
+            identified: None,
         }
+    }
+
+    /// The same arm, its parameters marked as identified from `file`.
+    pub fn identified_from(mut self, file: &Path) -> Arm {
+        self.identified = Some(file.to_path_buf());
+        self
     }
 
     /// The number of moving joints.

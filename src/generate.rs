@@ -24,6 +24,9 @@ pub struct Request {
     pub math: Option<MathBackend>,
     /// The functions to generate, by name; every default function when empty.
     pub functions: Vec<String>,
+    /// An `identified.toml` ([`crate::identified`]): generate from its base
+    /// parameters (`BaseParameters::standard_of`) and friction.
+    pub parameters: Option<PathBuf>,
 }
 
 /// The generated module and how long it took.
@@ -50,6 +53,15 @@ pub enum GenerateError {
     /// A `--lock` value is a number, but not a finite one.
     #[error("--lock `{0}`: the value `{1}` is not a finite number")]
     NonFiniteLock(String, String),
+    /// The identified file does not fit the robot.
+    #[error(transparent)]
+    Identified(#[from] crate::identified::IdentifiedError),
+    /// `kane_torques` reads the described links, not parameters.
+    #[error(
+        "--parameters: `kane_torques` is computed from the described links, not from inertial parameters; \
+         generate `torques` instead"
+    )]
+    KaneWithParameters,
     /// The output path cannot be used.
     #[error(transparent)]
     Output(#[from] crate::output::OutputError),
@@ -119,7 +131,18 @@ pub fn generate(req: &Request) -> Result<Report, GenerateError> {
             .iter()
             .map(|n| Function::from_name(n.trim()).ok_or_else(|| GenerateError::UnknownFunction(n.clone())))
             .collect::<Result<Vec<_>, _>>()?;
+        if req.parameters.is_some() && functions.contains(&Function::KaneTorques) {
+            return Err(GenerateError::KaneWithParameters);
+        }
         config.functions(&functions);
+    }
+    if let Some(file) = &req.parameters {
+        let mb = config.multibody()?;
+        let model = crate::identified::Identified::read(file)?.model(file, &mb)?;
+        config.parameters(model.standard);
+        if let Some(friction) = model.friction {
+            config.friction(friction);
+        }
     }
     let generated = config.generate()?;
     Ok(Report { generated, elapsed: start.elapsed() })

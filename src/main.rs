@@ -47,6 +47,10 @@ enum Command {
         /// With `--robot`: lock a joint at a position (rad or m); repeatable.
         #[arg(long, value_name = "JOINT=VALUE")]
         lock: Vec<String>,
+        /// Predict with identified parameters: an `identified.toml` of
+        /// `kanegen identify` for the robot (the UR10 without `--robot`).
+        #[arg(long)]
+        parameters: Option<PathBuf>,
         /// Exit with status 2 when any sample violates a limit (the output
         /// file is still written).
         #[arg(long)]
@@ -120,6 +124,10 @@ enum Command {
         /// (default: every default function).
         #[arg(long, value_delimiter = ',')]
         functions: Vec<String>,
+        /// Generate from identified parameters: an `identified.toml` of
+        /// `kanegen identify` for this robot (its base parameters and friction).
+        #[arg(long)]
+        parameters: Option<PathBuf>,
     },
 }
 
@@ -166,8 +174,8 @@ fn main() -> ExitCode {
     let cli = Cli::parse();
     match cli.command {
         Command::Paper { out } => exit_code(kanegen::paper::run(&out).map(|r| print!("{}", r.summary()))),
-        Command::Torques { trajectory, out, window, robot, tip, lock, strict } => {
-            let request = kanegen::trajectory::Request { trajectory, out, window, robot, tip, lock };
+        Command::Torques { trajectory, out, window, robot, tip, lock, parameters, strict } => {
+            let request = kanegen::trajectory::Request { trajectory, out, window, robot, tip, lock, parameters };
             match kanegen::trajectory::run(&request) {
                 Ok(report) => {
                     print!("{}", report.summary);
@@ -190,7 +198,7 @@ fn main() -> ExitCode {
             exit_code(kanegen::identify::run(&request).map(|r| print!("{}", r.summary)))
         }
         Command::Summary { states, seed } => exit_code(kanegen::summary::run(states, seed).map(|s| print!("{s}"))),
-        Command::Generate { robot, tip, lock, out, lang, math, functions } => {
+        Command::Generate { robot, tip, lock, out, lang, math, functions, parameters } => {
             let request = kanegen::generate::Request {
                 robot,
                 tip,
@@ -199,6 +207,7 @@ fn main() -> ExitCode {
                 lang: lang.into(),
                 math: Some(math.into()),
                 functions,
+                parameters,
             };
             exit_code(kanegen::generate::generate(&request).and_then(|report| {
                 kanegen::generate::write(&report, request.out.as_deref())?;

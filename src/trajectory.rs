@@ -116,6 +116,8 @@ pub struct Request {
     pub tip: Option<String>,
     /// `JOINT=VALUE` locks (with `robot`).
     pub lock: Vec<String>,
+    /// An `identified.toml` to predict with ([`crate::identified`]).
+    pub parameters: Option<PathBuf>,
 }
 
 /// The default differentiation window.
@@ -342,6 +344,14 @@ pub fn arm(req: &Request) -> Result<Arm, Error> {
         .iter()
         .map(|l| crate::generate::parse_lock(l).map_err(|e| Error::Option(e.to_string())))
         .collect::<Result<Vec<_>, _>>()?;
+    if let Some(file) = &req.parameters {
+        let mb = match &req.robot {
+            Some(path) => crate::identify::robot(path, req.tip.as_deref(), &req.lock)?,
+            None => kanegen_codegen::Config::new(kanegen_codegen::Robot::ur10()).multibody()?,
+        };
+        let model = crate::identified::Identified::read(file)?.model(file, &mb)?;
+        return Ok(Arm::from_multibody(crate::identified::apply(&mb, &model)).identified_from(file));
+    }
     match &req.robot {
         Some(path) => Ok(Arm::from_file(path, req.tip.as_deref(), &locks)?),
         None if req.tip.is_some() || !locks.is_empty() => {

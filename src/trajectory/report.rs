@@ -44,6 +44,9 @@ pub(super) fn summarise(arm: &Arm, table: &Table, tr: &Trajectory, samples: &[Sa
     let n = tr.t.len();
     let _ = writeln!(s, "{}: {n} samples, t = {} .. {} s", table.path.display(), tr.t[0], tr.t[n - 1]);
     let _ = writeln!(s, "  robot: {} ({} moving joints), torques from {}", arm.name, arm.dof(), arm.method());
+    if let Some(file) = &arm.identified {
+        let _ = writeln!(s, "  with the identified parameters of {}", file.display());
+    }
     let how = |given: bool| {
         if given {
             "from the file".to_string()
