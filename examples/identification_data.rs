@@ -4,9 +4,9 @@
 //! excitation trajectory (5 harmonics of 0.1 Hz, |q̇| ≤ 1.5 rad/s) sampled
 //! at 1 kHz, with Gaussian torque noise of 1 % of each joint's peak torque.
 //!
-//! `cargo run --release --example identification_data -- SAMPLES OUT.csv [--hold J,J…] [--seed S] [--full-state]`
+//! `cargo run --release --example identification_data -- SAMPLES OUT.csv [--hold J,J…] [--seed S] [--dt H] [--full-state]`
 //!
-//! `--hold` keeps the listed joints (1-based) still; `--full-state` writes
+//! `--dt` sets the time step (default 0.001 s); `--hold` keeps the listed joints (1-based) still; `--full-state` writes
 //! `qd*` and `qdd*` too. The end-to-end test (`tests/identify_end_to_end.rs`)
 //! uses the same model; this writes files of any size, e.g. the 10⁶ rows
 //! of the README's timing, and the poorly excited test files.
@@ -16,7 +16,7 @@ use std::io::Write;
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let args: Vec<String> = std::env::args().skip(1).collect();
-    let usage = "usage: identification_data SAMPLES OUT.csv [--hold J,J…] [--seed S] [--full-state]";
+    let usage = "usage: identification_data SAMPLES OUT.csv [--hold J,J…] [--seed S] [--dt H] [--full-state]";
     let samples: usize = args.first().ok_or(usage)?.parse()?;
     let out = args.get(1).ok_or(usage)?;
     let value = |flag: &str| args.iter().position(|a| a == flag).and_then(|i| args.get(i + 1));
@@ -32,7 +32,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         mb: &mb,
         trajectory: &trajectory,
         samples,
-        dt: 1e-3,
+        dt: value("--dt").map_or(Ok(1e-3), |s| s.parse())?,
         noise,
         seed: seed + 200,
         full_state: args.iter().any(|a| a == "--full-state"),

@@ -4,15 +4,24 @@
 use super::Problem;
 use std::fmt::Write as _;
 
-/// The joint whose motion an unknown needs: a base parameter's body's
-/// joint (the body of its first, kept standard parameter), or a friction
-/// coefficient's joint.
-fn joint_of(pb: &Problem, k: usize) -> usize {
+/// The joints whose motion an unknown needs. Its body (a base
+/// parameter's first, kept standard parameter's body; a friction
+/// coefficient's joint) is moved by the joints from the base to it: those
+/// of them that barely move in the data (RMS `q̇` below 5 % of the
+/// liveliest joint's), or if none, the body's own joint.
+fn joints_of(pb: &Problem, k: usize) -> Vec<usize> {
     let nb = pb.base.len();
-    if k < nb {
-        pb.base.kept[k] / 10
+    let body = if k < nb { pb.base.kept[k] / 10 } else { (k - nb) / 2 };
+    let liveliest = (0..pb.mb.dof()).map(|j| motion(pb, j).1).fold(0.0, f64::max);
+    let mut path = vec![body];
+    while let Some(parent) = pb.mb.bodies[*path.last().unwrap_or(&body)].parent {
+        path.push(parent);
+    }
+    let still: Vec<usize> = path.iter().copied().filter(|j| motion(pb, *j).1 < 0.05 * liveliest).collect();
+    if still.is_empty() {
+        vec![body]
     } else {
-        (k - nb) / 2
+        still
     }
 }
 
@@ -32,12 +41,12 @@ pub fn poorly_excited_message(pb: &Problem, poor: &[(Vec<usize>, f64)]) -> Strin
     for (unknowns, lambda) in poor {
         let names: Vec<String> = unknowns.iter().map(|k| format!("`{}`", pb.unknown_name(*k))).collect();
         let what = if *lambda == 0.0 {
-            "never moves a torque".to_string()
+            "zero in every row: the data never move it".to_string()
         } else {
             format!("relative eigenvalue {lambda:.1e} of the scaled normal matrix")
         };
         let _ = writeln!(out, "  - {} ({what})", names.join(" mixed with "));
-        joints.extend(unknowns.iter().map(|k| joint_of(pb, *k)));
+        joints.extend(unknowns.iter().flat_map(|k| joints_of(pb, *k)));
     }
     joints.sort_unstable();
     joints.dedup();

@@ -114,23 +114,19 @@ fn weighted(normals: &[Normal], w: &[f64]) -> Result<(Vec<f64>, Vec<Vec<f64>>, f
             b[r] += wj * normal.b[r];
         }
     }
-    let unexcited: Vec<usize> = (0..p).filter(|k| !(a[*k][*k] > 0.0)).collect();
-    if !unexcited.is_empty() {
-        return Err(unexcited.into_iter().map(|k| (vec![k], 0.0)).collect());
-    }
-    let d: Vec<f64> = (0..p).map(|k| 1.0 / a[k][k].sqrt()).collect();
-    let s: Vec<Vec<f64>> = (0..p).map(|r| (0..p).map(|c| d[r] * a[r][c] * d[c]).collect()).collect();
+    // A column that is zero in every row is unexcited outright; the others
+    // are judged by the eigenvalues of their scaled normal matrix.
+    let live: Vec<usize> = (0..p).filter(|k| a[*k][*k] > 0.0).collect();
+    let mut poor: Vec<(Vec<usize>, f64)> = (0..p).filter(|k| !live.contains(k)).map(|k| (vec![k], 0.0)).collect();
+    let d: Vec<f64> = live.iter().map(|&k| 1.0 / a[k][k].sqrt()).collect();
+    let s: Vec<Vec<f64>> =
+        (0..live.len()).map(|r| (0..live.len()).map(|c| d[r] * a[live[r]][live[c]] * d[c]).collect()).collect();
     let (values, vectors) = eigen(&s);
     let largest = values.last().copied().unwrap_or(0.0);
-    let poor: Vec<(Vec<usize>, f64)> = values
-        .iter()
-        .zip(&vectors)
-        .filter(|(l, _)| **l < THRESHOLD * largest)
-        .map(|(l, v)| {
-            let top = v.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
-            ((0..p).filter(|k| v[*k].abs() >= 0.5 * top).collect(), l / largest)
-        })
-        .collect();
+    poor.extend(values.iter().zip(&vectors).filter(|(l, _)| **l < THRESHOLD * largest).map(|(l, v)| {
+        let top = v.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
+        ((0..live.len()).filter(|k| v[*k].abs() >= 0.5 * top).map(|k| live[k]).collect(), l / largest)
+    }));
     if !poor.is_empty() {
         return Err(poor);
     }
