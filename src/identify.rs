@@ -180,7 +180,7 @@ impl Problem {
 
     /// The error for the unexcited directions `poor` (unknowns, relative
     /// eigenvalue).
-    pub fn poorly_excited(&self, poor: &[(Vec<usize>, f64)]) -> IdentifyError {
+    pub fn poorly_excited(&self, poor: &[solve::Unexcited]) -> IdentifyError {
         IdentifyError::PoorExcitation { path: self.path.clone(), message: poorly_excited_message(self, poor) }
     }
 }

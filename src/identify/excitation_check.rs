@@ -35,7 +35,7 @@ fn motion(pb: &Problem, j: usize) -> (f64, f64) {
 
 /// Lists each unexcited direction (its unknowns and relative eigenvalue,
 /// 0 for a column that is zero in every row), then the joints to move.
-pub fn poorly_excited_message(pb: &Problem, poor: &[(Vec<usize>, f64)]) -> String {
+pub fn poorly_excited_message(pb: &Problem, poor: &[super::solve::Unexcited]) -> String {
     let mut out = String::new();
     let mut joints: Vec<usize> = Vec::new();
     for (unknowns, lambda) in poor {

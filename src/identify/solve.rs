@@ -97,12 +97,19 @@ pub struct Solution {
     pub sigma_joint: Vec<f64>,
 }
 
+/// An unexcited direction: the unknowns it mixes, and its eigenvalue
+/// relative to the largest (0 for a column that is zero in every row).
+pub type Unexcited = (Vec<usize>, f64);
+
+/// A weighted solve: `θ`, the inverse normal matrix, the condition number.
+type Weighted = (Vec<f64>, Vec<Vec<f64>>, f64);
+
 /// Solves `Σ_j w_j A_j θ = Σ_j w_j b_j`, in the columns scaled to a unit
 /// diagonal: `S = D A D` with `D = diag(1/√A_kk)`, `θ = D S⁻¹ D b`. Returns
 /// `θ`, `D S⁻¹ D` (the inverse normal matrix) and `√(λ_max/λ_min)` of `S`,
 /// or the unexcited directions (their eigenvector's components
 /// `|v_k| ≥ ½ max|v|`, with the relative eigenvalue) as an error.
-fn weighted(normals: &[Normal], w: &[f64]) -> Result<(Vec<f64>, Vec<Vec<f64>>, f64), Vec<(Vec<usize>, f64)>> {
+fn weighted(normals: &[Normal], w: &[f64]) -> Result<Weighted, Vec<Unexcited>> {
     let p = normals[0].p;
     let mut a = vec![vec![0.0; p]; p];
     let mut b = vec![0.0; p];
@@ -117,7 +124,7 @@ fn weighted(normals: &[Normal], w: &[f64]) -> Result<(Vec<f64>, Vec<Vec<f64>>, f
     // A column that is zero in every row is unexcited outright; the others
     // are judged by the eigenvalues of their scaled normal matrix.
     let live: Vec<usize> = (0..p).filter(|k| a[*k][*k] > 0.0).collect();
-    let mut poor: Vec<(Vec<usize>, f64)> = (0..p).filter(|k| !live.contains(k)).map(|k| (vec![k], 0.0)).collect();
+    let mut poor: Vec<Unexcited> = (0..p).filter(|k| !live.contains(k)).map(|k| (vec![k], 0.0)).collect();
     let d: Vec<f64> = live.iter().map(|&k| 1.0 / a[k][k].sqrt()).collect();
     let s: Vec<Vec<f64>> =
         (0..live.len()).map(|r| (0..live.len()).map(|c| d[r] * a[live[r]][live[c]] * d[c]).collect()).collect();
@@ -150,7 +157,7 @@ pub fn solve(pb: &Problem, normals: &[Normal]) -> Result<Solution, IdentifyError
     let n = normals.len();
     let p = pb.unknowns();
     let m = normals[0].rows as f64;
-    let reject = |poor: Vec<(Vec<usize>, f64)>| pb.poorly_excited(&poor);
+    let reject = |poor: Vec<Unexcited>| pb.poorly_excited(&poor);
     let (ols, _, _) = weighted(normals, &vec![1.0; n]).map_err(reject)?;
     let dof_joint = (m - p as f64 / n as f64).max(1.0);
     let sigma_joint: Vec<f64> = normals.iter().map(|nj| (nj.residual(&ols) / dof_joint).sqrt()).collect();
