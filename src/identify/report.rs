@@ -10,6 +10,9 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 
 /// The most samples the figure draws per joint (evenly strided).
 const DRAWN: usize = 2000;
+/// The figure shows the first this many samples (all of a shorter file),
+/// so that single periods stay readable on long recordings.
+const SHOWN: usize = 10_000;
 
 /// Runs `work` with a progress bar over `total` samples on stderr (hidden
 /// when stderr is not a terminal), fed from `done`.
@@ -53,8 +56,9 @@ pub fn predicted(pb: &Problem, s: &Solution, k: usize) -> Vec<f64> {
 pub fn figure(pb: &Problem, s: &Solution) -> Figure {
     let n = pb.mb.dof();
     let m = pb.data.t.len();
-    let stride = m.div_ceil(DRAWN).max(1);
-    let picks: Vec<usize> = (0..m).step_by(stride).collect();
+    let shown = m.min(SHOWN);
+    let stride = shown.div_ceil(DRAWN).max(1);
+    let picks: Vec<usize> = (0..shown).step_by(stride).collect();
     let predictions: Vec<Vec<f64>> = picks.iter().map(|&k| predicted(pb, s, k)).collect();
     let unit = |j: usize| {
         if matches!(pb.mb.bodies[j].joint, kanegen_codegen::JointModel::Revolute { .. }) {
@@ -82,7 +86,11 @@ pub fn figure(pb: &Problem, s: &Solution) -> Figure {
     let cols = if n > 1 { 2 } else { 1 };
     let rows = n.div_ceil(cols);
     Figure {
-        title: format!("{}: measured and identified torques", pb.mb.name),
+        title: if shown < m {
+            format!("{}: measured and identified torques (the first {shown} of {m} samples)", pb.mb.name)
+        } else {
+            format!("{}: measured and identified torques", pb.mb.name)
+        },
         rows,
         cols,
         panels,
