@@ -70,3 +70,42 @@ fn the_example_main_builds_without_a_warning() {
     assert!(out.status.success() && stderr.trim().is_empty(), "rustc:\n{stderr}");
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+/// The "Identifying an arm" workflow, line for line: the README's `sh`
+/// block that runs `identify`, each `cargo run --release --` line run as
+/// the kanegen binary (from the repository root) and the example's line
+/// through the function the example wraps, with `/tmp/` replaced by a
+/// scratch directory. Every step must succeed and write its file.
+#[test]
+fn the_identification_workflow_runs_as_written() {
+    let root = env!("CARGO_MANIFEST_DIR");
+    let readme = std::fs::read_to_string(Path::new(root).join("README.md")).unwrap();
+    let block = blocks(&readme, "sh").into_iter().find(|b| b.contains(" identify ")).expect("the workflow block");
+    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("readme-identify-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let scratch = format!("{}/", dir.display());
+    let lines: Vec<&str> = block.lines().filter(|l| !l.trim().is_empty()).collect();
+    assert_eq!(lines.len(), 4, "{block}");
+    for line in lines {
+        let args: Vec<String> = line.split_whitespace().map(|a| a.replace("/tmp/", &scratch)).collect();
+        if let Some(rest) = line.strip_prefix("cargo run --release --example identification_data -- ") {
+            assert_eq!(args.len(), 6 + rest.split_whitespace().count(), "{line}");
+            kanegen::identify::excitation::simulate_command(&args[6..]).unwrap();
+        } else {
+            assert!(line.starts_with("cargo run --release -- "), "{line}");
+            let out = Command::new(env!("CARGO_BIN_EXE_kanegen")).args(&args[4..]).current_dir(root).output().unwrap();
+            assert!(out.status.success(), "{line}: {}", String::from_utf8_lossy(&out.stderr));
+        }
+    }
+    for f in [
+        "recorded.csv",
+        "identified.toml",
+        "identified_fit.svg",
+        "identified_fit.png",
+        "predicted.csv",
+        "ur10_identified.rs",
+    ] {
+        assert!(dir.join(f).is_file(), "{f} not written");
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}
