@@ -170,26 +170,6 @@ pub fn record(rec: &Recording, out: &mut impl Write) -> std::io::Result<()> {
     Ok(())
 }
 
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn the_derivatives_are_those_of_q() {
-        let f = Fourier::random(3, 5, 0.6, 1.5, 0.5, 7, &[2]);
-        let (t, h) = (1.3, 1e-5);
-        let (q, qd, qdd) = f.state(t);
-        let (qp, qdp, _) = f.state(t + h);
-        let (qm, qdm, _) = f.state(t - h);
-        for i in 0..3 {
-            assert!(((qp[i] - qm[i]) / (2.0 * h) - qd[i]).abs() < 1e-8, "qd{i}");
-            assert!(((qdp[i] - qdm[i]) / (2.0 * h) - qdd[i]).abs() < 1e-8, "qdd{i}");
-        }
-        assert_eq!((qd[2], qdd[2]), (0.0, 0.0));
-        assert_eq!(q[2], f.q0[2]);
-    }
-}
-
 /// `identification_data SAMPLES OUT.csv [--hold J,J…] [--seed S] [--dt H]
 /// [--full-state]` (`examples/identification_data.rs`; the README's
 /// workflow test runs it through here): writes a recording of
@@ -227,4 +207,24 @@ pub fn simulate_command(args: &[String]) -> Result<(), String> {
     let mut file = std::io::BufWriter::new(std::fs::File::create(out).map_err(io)?);
     record(&rec, &mut file).map_err(io)?;
     file.flush().map_err(io)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_derivatives_are_those_of_q() {
+        let f = Fourier::random(3, 5, 0.6, 1.5, 0.5, 7, &[2]);
+        let (t, h) = (1.3, 1e-5);
+        let (q, qd, qdd) = f.state(t);
+        let (qp, qdp, _) = f.state(t + h);
+        let (qm, qdm, _) = f.state(t - h);
+        for i in 0..3 {
+            assert!(((qp[i] - qm[i]) / (2.0 * h) - qd[i]).abs() < 1e-8, "qd{i}");
+            assert!(((qdp[i] - qdm[i]) / (2.0 * h) - qdd[i]).abs() < 1e-8, "qdd{i}");
+        }
+        assert_eq!((qd[2], qdd[2]), (0.0, 0.0));
+        assert_eq!(q[2], f.q0[2]);
+    }
 }
