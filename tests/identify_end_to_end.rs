@@ -167,3 +167,55 @@ fn identify_then_predict_another_trajectory() {
     }
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+/// Noise-free data of a robot with known friction and armature
+/// (`robots/friction_arm.toml`, a prismatic joint among its four), with
+/// `q̇` and `q̈` in the file: without `--friction` its friction and armature
+/// are subtracted and every base parameter comes out as `K π` of the
+/// description to 1e-10 (relative to the largest); with `--friction` the
+/// friction is identified to 1e-10 as well.
+#[test]
+fn noise_free_data_give_the_described_parameters() {
+    let dir = scratch("identify-exact");
+    let robot = concat!(env!("CARGO_MANIFEST_DIR"), "/robots/friction_arm.toml");
+    let mb = Config::from_file(robot).multibody().unwrap();
+    let n = mb.dof();
+    let motion = Fourier::random(n, 5, std::f64::consts::TAU * 0.1, 3.0, 1.5, 11, &[]);
+    let data = dir.join("exact.csv");
+    let rec = Recording {
+        mb: &mb,
+        trajectory: &motion,
+        samples: 4_000,
+        dt: 5e-3,
+        noise: vec![0.0; n],
+        seed: 0,
+        full_state: true,
+    };
+    write(&rec, &data);
+    let base = BaseParameters::of(&mb);
+    let truth = base.of_parameters(&standard_parameters(&mb));
+    let scale = truth.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
+    for friction in [false, true] {
+        let out = dir.join(format!("identified_{friction}.toml"));
+        let mut args = vec!["identify", robot, "--data", path(&data), "--out", path(&out)];
+        if friction {
+            args.push("--friction");
+        }
+        let o = kanegen(&args);
+        assert!(o.status.success(), "identify failed: {}", String::from_utf8_lossy(&o.stderr));
+        let file = Identified::read(&out).unwrap();
+        assert_eq!(file.base.len(), base.len());
+        let worst = file.base.iter().zip(&truth).map(|(b, t)| (b.value - t).abs()).fold(0.0, f64::max) / scale;
+        println!(
+            "friction_arm, --friction {friction}: NB = {}, worst base error {worst:.2e} of the largest",
+            base.len()
+        );
+        assert!(worst < 1e-10, "worst base parameter error {worst:e}");
+        assert_eq!(file.friction.is_empty(), !friction);
+        for (f, b) in file.friction.iter().zip(&mb.bodies) {
+            let e = (f.viscous - b.friction.viscous).abs().max((f.coulomb - b.friction.coulomb).abs());
+            assert!(e < 1e-10 * (1.0 + b.friction.viscous.max(b.friction.coulomb)), "friction of {}: {f:?}", f.joint);
+        }
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}

@@ -150,8 +150,8 @@ fn weighted(normals: &[Normal], w: &[f64]) -> Result<Weighted, Vec<Unexcited>> {
 }
 
 /// Gautier's weighted least squares: the ordinary least squares first,
-/// each joint's `σ_j² = ‖r_j‖² / (M − P/N)` from its residuals, then the
-/// rows of joint j weighted by `1/σ_j`; the covariance is
+/// each joint's `σ_j² = ‖r_j‖² / (M − P/N)` from its residuals (floored,
+/// see the code), then the rows of joint j weighted by `1/σ_j`; the covariance is
 /// `σ_w² (Σ_j A_j/σ_j²)⁻¹` with `σ_w² = Σ_j ‖r_j‖²/σ_j² / (N M − P)`.
 pub fn solve(pb: &Problem, normals: &[Normal]) -> Result<Solution, IdentifyError> {
     let n = normals.len();
@@ -160,11 +160,15 @@ pub fn solve(pb: &Problem, normals: &[Normal]) -> Result<Solution, IdentifyError
     let reject = |poor: Vec<Unexcited>| pb.poorly_excited(&poor);
     let (ols, _, _) = weighted(normals, &vec![1.0; n]).map_err(reject)?;
     let dof_joint = (m - p as f64 / n as f64).max(1.0);
-    let sigma_joint: Vec<f64> = normals.iter().map(|nj| (nj.residual(&ols) / dof_joint).sqrt()).collect();
-    // A joint whose residual is exactly zero (noise-free data) would get an
-    // infinite weight: floor σ_j at 1e-12 of the largest.
-    let floor = sigma_joint.iter().fold(0.0_f64, |a, b| a.max(*b)).max(f64::MIN_POSITIVE) * 1e-12;
-    let w: Vec<f64> = sigma_joint.iter().map(|s| 1.0 / s.max(floor).powi(2)).collect();
+    // The residual from the normal equations, `c − 2 θᵀb + θᵀAθ`, cannot
+    // resolve less than about 1e-12 of `c = Σ y²`: σ_j is floored there (an
+    // RMS of 1e-6 of the joint's torque), and at 1e-4 of the largest σ_j,
+    // so that no joint's rows weigh 1e8 times another's and drown it in
+    // rounding (noise-free data would otherwise get arbitrary weights).
+    let sigma_joint: Vec<f64> =
+        normals.iter().map(|nj| (nj.residual(&ols).max(1e-12 * nj.c) / dof_joint).sqrt()).collect();
+    let largest = sigma_joint.iter().fold(0.0_f64, |a, b| a.max(*b)).max(f64::MIN_POSITIVE);
+    let w: Vec<f64> = sigma_joint.iter().map(|s| 1.0 / s.max(1e-4 * largest).powi(2)).collect();
     let (theta, inverse, condition) = weighted(normals, &w).map_err(reject)?;
     let weighted_ssr: f64 = normals.iter().zip(&w).map(|(nj, wj)| wj * nj.residual(&theta)).sum();
     let sigma_w2 = weighted_ssr / (n as f64 * m - p as f64).max(1.0);
