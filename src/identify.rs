@@ -91,6 +91,16 @@ pub enum IdentifyError {
         /// The unknowns.
         unknowns: usize,
     },
+    /// The robot has no parameter that moves a torque (no moving joint).
+    #[error(
+        "{robot}: no inertial parameter moves a joint torque (the robot has {dof} moving joints): nothing to identify"
+    )]
+    NothingToIdentify {
+        /// The robot's name.
+        robot: String,
+        /// Its moving joints.
+        dof: usize,
+    },
     /// The motion does not excite some unknowns.
     #[error("{path}: excitation too poor to identify every parameter:\n{message}")]
     PoorExcitation {
@@ -221,6 +231,9 @@ pub fn run(req: &Request) -> Result<Report, Error> {
     let base = BaseParameters::of(&mb);
     let pb = Problem { mb, base, friction: req.friction, data, path: req.data.clone() };
     let samples = pb.data.t.len();
+    if pb.unknowns() == 0 {
+        return Err(IdentifyError::NothingToIdentify { robot: pb.mb.name.clone(), dof: pb.mb.dof() }.into());
+    }
     if samples < pb.unknowns() {
         return Err(IdentifyError::TooFewSamples { path: req.data.clone(), samples, unknowns: pb.unknowns() }.into());
     }
