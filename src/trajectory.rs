@@ -2,7 +2,11 @@
 //! the torques it needs, the tip path, and each joint's margin to its
 //! position, velocity and torque limits, with every violating sample
 //! flagged. The robot is the generated UR10 unless `--robot` names a file
-//! ([`crate::arm`]).
+//! ([`crate::arm`]). With `--parameters identified.toml` (of `kanegen
+//! identify`, [`crate::identified`]) the torques are the identified model's,
+//! `τ = Y_b π_B + F_v q̇ + F_c sign(q̇) + I_a q̈`, through the recursive
+//! reference with `BaseParameters::standard_of(π_B)` and the identified
+//! friction (the description's when the file has none).
 //!
 //! # Input
 //!

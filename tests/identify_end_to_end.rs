@@ -73,17 +73,26 @@ fn identify_then_predict_another_trajectory() {
     assert_eq!(file.base.len(), 36);
     let mut well = 0;
     let mut worst: f64 = 0.0;
+    let mut worst_sigmas: f64 = 0.0;
     println!("{:>3} {:>13} {:>13} {:>8} {:>8}  name", "#", "identified", "true", "%σ", "error %");
     for (k, (b, t)) in file.base.iter().zip(&true_base).enumerate() {
         let error = 100.0 * (b.value - t).abs() / t.abs();
         println!("{:>3} {:>13.6} {:>13.6} {:>8.3} {:>8.3}  {}", k + 1, b.value, t, b.sigma_percent, error, b.name);
+        // The reported σ is honest: every error, well excited or not, is
+        // within 4 σ (the differentiated q̈ adds a small bias the noise
+        // model does not know of).
+        let sigmas = (b.value - t).abs() / (b.sigma_percent / 100.0 * b.value.abs());
+        worst_sigmas = worst_sigmas.max(sigmas);
+        assert!(sigmas < 4.0, "base parameter {} `{}`: error {sigmas:.2} σ", k + 1, b.name);
         if b.sigma_percent < 1.0 {
             well += 1;
             worst = worst.max(error);
             assert!(error < 2.0, "base parameter {} `{}`: {} vs {t} ({error:.3} %)", k + 1, b.name, b.value);
         }
     }
-    println!("{well} well-excited base parameters (%σ < 1), worst error {worst:.3} %");
+    println!(
+        "{well} well-excited base parameters (%σ < 1), worst error {worst:.3} %; worst error in σ {worst_sigmas:.2}"
+    );
     assert!(well >= 8, "only {well} base parameters with %σ < 1");
     for (f, b) in file.friction.iter().zip(&truth.bodies) {
         let (ev, ec) = (
