@@ -47,10 +47,42 @@ enum Command {
         /// With `--robot`: lock a joint at a position (rad or m); repeatable.
         #[arg(long, value_name = "JOINT=VALUE")]
         lock: Vec<String>,
+        /// Predict with identified parameters: an `identified.toml` of
+        /// `kanegen identify` for the robot (the UR10 without `--robot`).
+        #[arg(long)]
+        parameters: Option<PathBuf>,
         /// Exit with status 2 when any sample violates a limit (the output
         /// file is still written).
         #[arg(long)]
         strict: bool,
+    },
+    /// Identify an arm's base inertial parameters (and with `--friction`
+    /// its joint friction) from a recorded motion `t,q1..qN,tau1..tauN`
+    /// (optionally `qd*`, `qdd*`), by Gautier's weighted least squares;
+    /// writes `identified.toml` and the figure `identified_fit.{svg,png}`.
+    Identify {
+        /// The robot description: `.toml` or `.urdf`.
+        robot: PathBuf,
+        /// The recording.
+        #[arg(long)]
+        data: PathBuf,
+        /// The tip link (as for `generate`).
+        #[arg(long)]
+        tip: Option<String>,
+        /// Lock a joint at a position (rad or m); repeatable.
+        #[arg(long, value_name = "JOINT=VALUE")]
+        lock: Vec<String>,
+        /// Also identify viscous and Coulomb friction per joint.
+        #[arg(long)]
+        friction: bool,
+        /// The output file (default: `identified.toml` beside the data);
+        /// the figure goes beside it as `<stem>_fit.svg` and `.png`.
+        #[arg(long)]
+        out: Option<PathBuf>,
+        /// Samples in the centred quadratic fit that differentiates q (odd,
+        /// at least 3; default 5).
+        #[arg(long)]
+        window: Option<usize>,
     },
     /// The generated torques at named poses, each generated function's
     /// operation count, and its deviation from the recursive reference.
@@ -92,6 +124,10 @@ enum Command {
         /// (default: every default function).
         #[arg(long, value_delimiter = ',')]
         functions: Vec<String>,
+        /// Generate from identified parameters: an `identified.toml` of
+        /// `kanegen identify` for this robot (its base parameters and friction).
+        #[arg(long)]
+        parameters: Option<PathBuf>,
     },
 }
 
@@ -138,8 +174,8 @@ fn main() -> ExitCode {
     let cli = Cli::parse();
     match cli.command {
         Command::Paper { out } => exit_code(kanegen::paper::run(&out).map(|r| print!("{}", r.summary()))),
-        Command::Torques { trajectory, out, window, robot, tip, lock, strict } => {
-            let request = kanegen::trajectory::Request { trajectory, out, window, robot, tip, lock };
+        Command::Torques { trajectory, out, window, robot, tip, lock, parameters, strict } => {
+            let request = kanegen::trajectory::Request { trajectory, out, window, robot, tip, lock, parameters };
             match kanegen::trajectory::run(&request) {
                 Ok(report) => {
                     print!("{}", report.summary);
@@ -157,8 +193,12 @@ fn main() -> ExitCode {
                 Err(e) => exit_code(Err(e)),
             }
         }
+        Command::Identify { robot, data, tip, lock, friction, out, window } => {
+            let request = kanegen::identify::Request { robot, data, tip, lock, friction, out, window };
+            exit_code(kanegen::identify::run(&request).map(|r| print!("{}", r.summary)))
+        }
         Command::Summary { states, seed } => exit_code(kanegen::summary::run(states, seed).map(|s| print!("{s}"))),
-        Command::Generate { robot, tip, lock, out, lang, math, functions } => {
+        Command::Generate { robot, tip, lock, out, lang, math, functions, parameters } => {
             let request = kanegen::generate::Request {
                 robot,
                 tip,
@@ -167,6 +207,7 @@ fn main() -> ExitCode {
                 lang: lang.into(),
                 math: Some(math.into()),
                 functions,
+                parameters,
             };
             exit_code(kanegen::generate::generate(&request).and_then(|report| {
                 kanegen::generate::write(&report, request.out.as_deref())?;
