@@ -106,9 +106,8 @@ pub enum IdentifiedError {
 
 impl Identified {
     /// The TOML text.
-    pub fn to_toml(&self) -> String {
-        // Serialising plain strings, numbers and arrays of tables cannot fail.
-        toml::to_string(self).unwrap_or_default()
+    pub fn to_toml(&self) -> Result<String, toml::ser::Error> {
+        toml::to_string(self)
     }
 
     /// Reads an identified file.
@@ -226,7 +225,7 @@ mod tests {
     #[test]
     fn round_trips_and_gives_the_same_torques() {
         let (mb, file) = ur10_file();
-        let text = file.to_toml();
+        let text = file.to_toml().unwrap();
         let back = Identified::parse(Path::new("i.toml"), &text).unwrap();
         assert_eq!(back, file);
         let model = back.model(Path::new("i.toml"), &mb).unwrap();

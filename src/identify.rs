@@ -101,6 +101,14 @@ pub enum IdentifyError {
         /// Its moving joints.
         dof: usize,
     },
+    /// The result could not be written as TOML.
+    #[error("{path}: cannot write the result as TOML: {message}")]
+    Serialize {
+        /// The output file.
+        path: PathBuf,
+        /// Why.
+        message: String,
+    },
     /// The motion does not excite some unknowns.
     #[error("{path}: excitation too poor to identify every parameter:\n{message}")]
     PoorExcitation {
@@ -139,6 +147,10 @@ fn tau_column(name: &str) -> Option<usize> {
         .then(|| rest.parse().ok())?
 }
 
+/// A joint whose positions span less than this (relative to their size,
+/// at least 1 rad or m) never moved: its fitted rates are set to zero.
+pub const STILL: f64 = 1e-12;
+
 /// Reads a recording for a robot of `dof` joints named `robot`.
 pub fn read_data(path: &Path, window: Option<usize>, dof: usize, robot: &str) -> Result<Data, CsvError> {
     let table = csv::read_selected(path, |c| trajectory::is_trajectory_column(c) || tau_column(c).is_some())?;
@@ -153,7 +165,20 @@ pub fn read_data(path: &Path, window: Option<usize>, dof: usize, robot: &str) ->
     let tau: Vec<Vec<f64>> = table.rows.iter().map(|r| itau.iter().map(|i| r[*i]).collect()).collect();
     let tr = trajectory::from_table(&table, window, dof, robot)?;
     drop(table);
-    let trajectory::Trajectory { t, q, qd, qdd, qd_given, qdd_given, window } = tr;
+    let trajectory::Trajectory { t, q, mut qd, mut qdd, qd_given, qdd_given, window } = tr;
+    // A joint whose position never changes has q̇ = q̈ = 0 exactly, not the
+    // fit's rounding noise (whose sign would make a Coulomb column of ±1).
+    for j in 0..dof {
+        let (lo, hi) = q.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), x| (lo.min(x[j]), hi.max(x[j])));
+        if hi - lo <= STILL * hi.abs().max(lo.abs()).max(1.0) {
+            if !qd_given {
+                qd.iter_mut().for_each(|x| x[j] = 0.0);
+            }
+            if !qdd_given {
+                qdd.iter_mut().for_each(|x| x[j] = 0.0);
+            }
+        }
+    }
     Ok(Data { qd_given, qdd_given, window, t, q, qd, qdd, tau })
 }
 
@@ -238,7 +263,9 @@ pub fn run(req: &Request) -> Result<Report, Error> {
         return Err(IdentifyError::TooFewSamples { path: req.data.clone(), samples, unknowns: pb.unknowns() }.into());
     }
     let done = std::sync::atomic::AtomicUsize::new(0);
-    let threads = std::thread::available_parallelism().map_or(1, |n| n.get()).min(8);
+    // A fixed number of slices, whatever the machine's cores: the sums, and
+    // so the identified values, are the same everywhere.
+    let threads = solve::SLICES;
     let normals = if samples >= 1_000_000 {
         report::with_progress(samples, &done, || solve::accumulate(&pb, threads, &done))
     } else {
@@ -249,8 +276,17 @@ pub fn run(req: &Request) -> Result<Report, Error> {
     let figure = report::figure(&pb, &solution);
     let stem = out.file_stem().map_or_else(|| "identified".into(), |s| s.to_string_lossy().into_owned());
     let dir = out.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));
-    let mut written: Vec<PathBuf> = crate::plot::write(&figure, dir, &format!("{stem}_fit"))?.to_vec();
-    kanegen_codegen::write_atomic(&out, identified.to_toml().as_bytes()).map_err(Error::io(&out))?;
+    let text =
+        identified.to_toml().map_err(|e| IdentifyError::Serialize { path: out.clone(), message: e.to_string() })?;
+    kanegen_codegen::write_atomic(&out, text.as_bytes()).map_err(Error::io(&out))?;
+    // The figure after the result; if it cannot be written, neither is kept.
+    let mut written: Vec<PathBuf> = match crate::plot::write(&figure, dir, &format!("{stem}_fit")) {
+        Ok(files) => files.to_vec(),
+        Err(e) => {
+            let _ = std::fs::remove_file(&out);
+            return Err(e.into());
+        }
+    };
     written.push(out);
     let summary = report::summary(&pb, &req.data, &solution, threads, &written);
     Ok(Report { identified, solution, summary, written })

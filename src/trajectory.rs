@@ -348,6 +348,9 @@ pub fn arm(req: &Request) -> Result<Arm, Error> {
         .iter()
         .map(|l| crate::generate::parse_lock(l).map_err(|e| Error::Option(e.to_string())))
         .collect::<Result<Vec<_>, _>>()?;
+    if req.robot.is_none() && (req.tip.is_some() || !locks.is_empty()) {
+        return Err(Error::Option("--tip and --lock need --robot ROBOT.{toml,urdf}".into()));
+    }
     if let Some(file) = &req.parameters {
         let mb = match &req.robot {
             Some(path) => crate::identify::robot(path, req.tip.as_deref(), &req.lock)?,
@@ -358,9 +361,6 @@ pub fn arm(req: &Request) -> Result<Arm, Error> {
     }
     match &req.robot {
         Some(path) => Ok(Arm::from_file(path, req.tip.as_deref(), &locks)?),
-        None if req.tip.is_some() || !locks.is_empty() => {
-            Err(Error::Option("--tip and --lock need --robot ROBOT.{toml,urdf}".into()))
-        }
         None => Ok(Arm::ur10()),
     }
 }

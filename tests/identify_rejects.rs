@@ -69,6 +69,18 @@ fn a_still_joint_is_named_with_the_parameters_it_leaves_unexcited() {
 }
 
 #[test]
+fn a_still_joint_is_caught_when_its_rates_come_from_the_fit() {
+    // The same recording with only q and τ: the fit's q̇ of a constant q
+    // must not be rounding noise whose sign fills a Coulomb column.
+    let e = identify("base-still-q", "base_still_q_only.csv", &["--friction"]);
+    assert!(e.contains("base_still_q_only.csv: excitation too poor to identify every parameter"), "{e}");
+    assert!(e.contains("- `Fv(base)`") && e.contains("- `Fc(base)`"), "{e}");
+    assert!(e.contains("move joint `base` (q1: range 0.000 rad, RMS q̇ 0.000 rad/s) more"), "{e}");
+    let e = identify("still-q", "still_q_only.csv", &[]);
+    assert!(e.contains("31 of the 36 unknowns' directions are not excited"), "{e}");
+}
+
+#[test]
 fn a_robot_at_rest_names_every_joint() {
     let e = identify("still", "still.csv", &[]);
     assert!(e.contains("excitation too poor"), "{e}");

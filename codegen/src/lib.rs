@@ -415,7 +415,8 @@ impl Config {
         let mut mb = description.multibody(&self.options)?;
         if let Some(pi) = &self.parameters {
             if let Some(k) = pi.iter().position(|p| !p.is_finite()) {
-                let name = &parameters::parameter_names(&mb)[k.min(10 * mb.dof().max(1) - 1)];
+                let names = parameters::parameter_names(&mb);
+                let name = names.get(k).map_or("beyond the robot's", String::as_str);
                 return Err(description::invalid(
                     "parameters",
                     format!("parameter {k} (`{name}`) is not finite ({})", pi[k]),

@@ -10,6 +10,11 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 /// number of the scaled regressor above `1/√THRESHOLD = 10⁵`.
 pub const THRESHOLD: f64 = 1e-10;
 
+/// The samples are summed in this many slices, one thread each, whatever
+/// the machine: the rounding of the sums, and so the result, does not
+/// depend on the number of cores.
+pub const SLICES: usize = 4;
+
 /// The unknowns' regressor row of joint `j` at one sample, and its
 /// right-hand side `y_j = τ_j − known joint terms`.
 pub fn row(pb: &Problem, y: &[Vec<f64>], j: usize, qd: &[f64], tau: f64, qdd: &[f64], out: &mut [f64]) -> f64 {

@@ -22,8 +22,9 @@
 //! The decision is numerical but stable: the states are drawn from a fixed
 //! seed, twice as many rows as columns, and the stacked columns are
 //! orthogonalised by modified Gram–Schmidt with one re-orthogonalisation.
-//! `tests/base_parameters.rs` checks `Y π = Y_b K π` at fresh states and
-//! random `π` on the UR10 and the fixture robots.
+//! `codegen/tests/parameters.rs` checks `Y π = Y_b K π` at fresh states and
+//! random `π` on the UR10 and the fixture robots, and
+//! `codegen/tests/random_robots.rs` on random ones.
 
 use crate::algo::regressor;
 use crate::multibody::MultiBody;
@@ -73,6 +74,9 @@ impl BaseParameters {
     pub fn of(mb: &MultiBody) -> BaseParameters {
         let n = mb.dof();
         let p = 10 * n;
+        if n == 0 {
+            return BaseParameters { kept: Vec::new(), combination: Vec::new(), names: Vec::new() };
+        }
         let mut rng = SplitMix64::new(0x0001_de47_1f1c_a7e5);
         // Columns of the stacked regressor W, rows = samples × joints.
         let samples = (2 * p).div_ceil(n).max(4);
