@@ -138,7 +138,9 @@ pub fn generate(req: &Request) -> Result<Report, GenerateError> {
     }
     if let Some(file) = &req.parameters {
         let mb = config.multibody()?;
-        let model = crate::identified::Identified::read(file)?.model(file, &mb)?;
+        let identified = crate::identified::Identified::read(file)?;
+        identified.check_options(file, req.tip.as_deref(), &req.lock)?;
+        let model = identified.model(file, &mb)?;
         config.parameters(model.standard);
         if let Some(friction) = model.friction {
             config.friction(friction);

@@ -5,6 +5,8 @@
 //!
 //! ```toml
 //! robot = "ur10"                      # the robot's name in its description
+//! tip = "tool0"                       # only if identified with --tip
+//! lock = ["gripper=0.0"]              # only if identified with --lock
 //!
 //! [[base]]                            # every base parameter, in order
 //! name = "Izz1 + Iyy2 + …"            # exactly BaseParameters::names
@@ -58,6 +60,12 @@ pub struct JointFriction {
 pub struct Identified {
     /// The robot's name.
     pub robot: String,
+    /// The `--tip` it was identified with, if any.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub tip: Option<String>,
+    /// The `--lock JOINT=VALUE`s it was identified with, in order.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub lock: Vec<String>,
     /// The base parameters, in order.
     pub base: Vec<BaseValue>,
     /// The friction per joint, when identified.
@@ -105,6 +113,32 @@ pub enum IdentifiedError {
 }
 
 impl Identified {
+    /// Checks that the file is used with the `--tip` and `--lock`s it was
+    /// identified with (locks compared as joint and value): a joint locked
+    /// elsewhere moves the base parameters' values even when their names
+    /// agree.
+    pub fn check_options(&self, path: &Path, tip: Option<&str>, lock: &[String]) -> Result<(), IdentifiedError> {
+        let mismatch = |message: String| IdentifiedError::Mismatch { path: path.to_path_buf(), message };
+        if self.tip.as_deref() != tip {
+            return Err(mismatch(format!(
+                "identified with tip {}, but used with tip {}",
+                self.tip.as_deref().map_or("(none)".to_string(), |t| format!("`{t}`")),
+                tip.map_or("(none)".to_string(), |t| format!("`{t}`"))
+            )));
+        }
+        let parse = |ls: &[String]| -> Vec<Option<(String, f64)>> {
+            ls.iter().map(|l| crate::generate::parse_lock(l).ok()).collect()
+        };
+        if parse(&self.lock) != parse(lock) {
+            return Err(mismatch(format!(
+                "identified with locks [{}], but used with [{}]",
+                self.lock.join(", "),
+                lock.join(", ")
+            )));
+        }
+        Ok(())
+    }
+
     /// The TOML text.
     pub fn to_toml(&self) -> Result<String, toml::ser::Error> {
         toml::to_string(self)
@@ -206,6 +240,8 @@ mod tests {
         let base = BaseParameters::of(&mb);
         let values = base.of_parameters(&kanegen_codegen::parameters::standard_parameters(&mb));
         let file = Identified {
+            tip: None,
+            lock: Vec::new(),
             robot: "ur10".into(),
             base: base
                 .names
@@ -220,6 +256,21 @@ mod tests {
                 .collect(),
         };
         (mb, file)
+    }
+
+    #[test]
+    fn the_tip_and_locks_must_be_those_identified_with() {
+        let (_, mut file) = ur10_file();
+        file.tip = Some("tool0".into());
+        file.lock = vec!["wrist3=0.5".into()];
+        let p = Path::new("i.toml");
+        assert!(file.check_options(p, Some("tool0"), &["wrist3=0.5".into()]).is_ok());
+        let e = file.check_options(p, Some("tool0"), &["wrist3=0.25".into()]).unwrap_err().to_string();
+        assert_eq!(e, "i.toml: identified with locks [wrist3=0.5], but used with [wrist3=0.25]");
+        let e = file.check_options(p, None, &["wrist3=0.5".into()]).unwrap_err().to_string();
+        assert_eq!(e, "i.toml: identified with tip `tool0`, but used with tip (none)");
+        let back = Identified::parse(p, &file.to_toml().unwrap()).unwrap();
+        assert_eq!(back, file, "tip and locks round-trip");
     }
 
     #[test]

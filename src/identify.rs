@@ -194,6 +194,10 @@ pub struct Problem {
     pub data: Data,
     /// The data's file.
     pub path: PathBuf,
+    /// The `--tip` of the request.
+    pub tip: Option<String>,
+    /// The `--lock`s of the request.
+    pub lock: Vec<String>,
 }
 
 impl Problem {
@@ -254,7 +258,15 @@ pub fn run(req: &Request) -> Result<Report, Error> {
     let mb = robot(&req.robot, req.tip.as_deref(), &req.lock)?;
     let data = read_data(&req.data, req.window, mb.dof(), &mb.name)?;
     let base = BaseParameters::of(&mb);
-    let pb = Problem { mb, base, friction: req.friction, data, path: req.data.clone() };
+    let pb = Problem {
+        mb,
+        base,
+        friction: req.friction,
+        data,
+        path: req.data.clone(),
+        tip: req.tip.clone(),
+        lock: req.lock.clone(),
+    };
     let samples = pb.data.t.len();
     if pb.unknowns() == 0 {
         return Err(IdentifyError::NothingToIdentify { robot: pb.mb.name.clone(), dof: pb.mb.dof() }.into());
@@ -298,6 +310,8 @@ fn identified(pb: &Problem, s: &solve::Solution) -> Identified {
     let percent = |k: usize| 100.0 * s.sigma[k] / s.theta[k].abs();
     Identified {
         robot: pb.mb.name.clone(),
+        tip: pb.tip.clone(),
+        lock: pb.lock.clone(),
         base: (0..nb)
             .map(|k| BaseValue { name: pb.base.names[k].clone(), value: s.theta[k], sigma_percent: percent(k) })
             .collect(),

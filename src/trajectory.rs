@@ -356,7 +356,9 @@ pub fn arm(req: &Request) -> Result<Arm, Error> {
             Some(path) => crate::identify::robot(path, req.tip.as_deref(), &req.lock)?,
             None => kanegen_codegen::Config::new(kanegen_codegen::Robot::ur10()).multibody()?,
         };
-        let model = crate::identified::Identified::read(file)?.model(file, &mb)?;
+        let identified = crate::identified::Identified::read(file)?;
+        identified.check_options(file, req.tip.as_deref(), &req.lock)?;
+        let model = identified.model(file, &mb)?;
         return Ok(Arm::from_multibody(crate::identified::apply(&mb, &model)).identified_from(file));
     }
     match &req.robot {
