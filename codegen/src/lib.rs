@@ -448,6 +448,13 @@ impl Config {
                         format!("friction {f:?} is not finite"),
                     ));
                 }
+                // The rule of the descriptions: friction only takes energy out.
+                if f.viscous < 0.0 || f.coulomb < 0.0 {
+                    return Err(description::invalid(
+                        format!("joint `{}`", b.name),
+                        format!("friction must be ≥ 0, got viscous {} and coulomb {}", f.viscous, f.coulomb),
+                    ));
+                }
                 b.friction = *f;
             }
         }

@@ -4,7 +4,7 @@
 use kanegen_codegen::parameters::base::BaseParameters;
 use kanegen_codegen::parameters::standard_parameters;
 use kanegen_codegen::rng::SplitMix64;
-use kanegen_codegen::{algo, Config, MultiBody, Robot};
+use kanegen_codegen::{algo, Config, Friction, MultiBody, Robot};
 
 fn ur10() -> MultiBody {
     Config::new(Robot::ur10()).multibody().unwrap()
@@ -84,11 +84,15 @@ fn fixture_robots_base_parameters() {
             worst = worst.max(rel_err(&matvec(&yb, &base.of_parameters(&pi)), &rigid));
         }
         println!(
-            "{file} (tip {tip:?}, {} locked): {} joints, NB = {}, |Y_b K π − τ| ≤ {worst:.1e}",
+            "{file} (tip {tip:?}, {} locked): {} joints, NB = {}, |Y_b K π − τ| ≤ {worst:.1e}, kept ≥ {:.1e}, dependent ≤ {:.1e}",
             locks.len(),
             mb.dof(),
-            base.len()
+            base.len(),
+            base.margin.0,
+            base.margin.1
         );
+        // The rank decision is nowhere near its 1e-9 threshold.
+        assert!(base.margin.0 > 1e-3 && base.margin.1 < 1e-13, "{file}: margin {:?}", base.margin);
         assert!(worst < 1e-12, "{file}: {worst:e}");
         found.push(base.len());
     }
@@ -109,6 +113,10 @@ fn other_parameters_are_checked() {
     assert!(e.contains("parameter 13 (`mz2`) is not finite"), "{e}");
     let e = Config::new(Robot::ur10()).friction(vec![Default::default(); 5]).generate().unwrap_err().to_string();
     assert!(e.contains("5 joints' friction given, but the robot has 6 moving joints"), "{e}");
+    let mut negative = vec![Friction::default(); 6];
+    negative[2] = Friction { viscous: -0.5, coulomb: 1.0 };
+    let e = Config::new(Robot::ur10()).friction(negative).generate().unwrap_err().to_string();
+    assert!(e.contains("joint `elbow`: friction must be ≥ 0, got viscous -0.5 and coulomb 1"), "{e}");
     // Other parameters change the generated constants, and the torques with them.
     let mut doubled = standard_parameters(&ur10());
     doubled.iter_mut().for_each(|p| *p *= 2.0);

@@ -67,6 +67,11 @@ pub struct BaseParameters {
     pub combination: Vec<Vec<f64>>,
     /// Each base parameter's name: its combination of standard parameters.
     pub names: Vec<String>,
+    /// How clear the rank decision was: the smallest relative residual of
+    /// a kept column and the largest of a dependent one (not counting
+    /// columns that are zero). A wide gap between them (the UR10: ≥ 0.5
+    /// against ≤ 4e-16) means the thresholds decided nothing close.
+    pub margin: (f64, f64),
 }
 
 impl BaseParameters {
@@ -75,7 +80,7 @@ impl BaseParameters {
         let n = mb.dof();
         let p = 10 * n;
         if n == 0 {
-            return BaseParameters { kept: Vec::new(), combination: Vec::new(), names: Vec::new() };
+            return BaseParameters { kept: Vec::new(), combination: Vec::new(), names: Vec::new(), margin: (1.0, 0.0) };
         }
         let mut rng = SplitMix64::new(0x0001_de47_1f1c_a7e5);
         // Columns of the stacked regressor W, rows = samples × joints.
@@ -98,6 +103,7 @@ impl BaseParameters {
         let mut kept: Vec<usize> = Vec::new();
         let mut dependent: Vec<(usize, Vec<f64>)> = Vec::new(); // (column, its coordinates on Q)
         let largest = columns.iter().map(|c| l2(c)).fold(0.0, f64::max);
+        let mut margin = (f64::INFINITY, 0.0f64);
         for c in (0..n).flat_map(|body| ORDER.map(|k| 10 * body + k)) {
             let column = &columns[c];
             let norm = l2(column);
@@ -111,9 +117,13 @@ impl BaseParameters {
                 }
             }
             let left = l2(&rest);
-            if norm <= ZERO * largest || left <= DEPENDENT * norm {
+            if norm <= ZERO * largest {
+                dependent.push((c, coords));
+            } else if left <= DEPENDENT * norm {
+                margin.1 = margin.1.max(left / norm);
                 dependent.push((c, coords));
             } else {
+                margin.0 = margin.0.min(left / norm);
                 coords.push(left);
                 basis.push(rest.iter().map(|x| x / left).collect());
                 r.push(coords);
@@ -146,7 +156,7 @@ impl BaseParameters {
         let combination: Vec<Vec<f64>> = order.iter().map(|b| combination[*b].clone()).collect();
         let standard = parameter_names(mb);
         let names = combination.iter().zip(&kept).map(|(row, k)| name(row, *k, &standard)).collect();
-        BaseParameters { kept, combination, names }
+        BaseParameters { kept, combination, names, margin }
     }
 
     /// `NB`, the number of base parameters (the rank of the regressor).
