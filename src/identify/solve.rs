@@ -3,6 +3,8 @@
 use super::lsq::{eigen, Normal};
 use super::{IdentifyError, Problem};
 use kanegen_codegen::algo;
+// `sign(0) = 0`, exactly as the generated code and the recursions compute it.
+use kanegen_codegen::scalar::sign;
 use std::sync::atomic::{AtomicUsize, Ordering};
 
 /// The relative eigenvalue below which a direction of the scaled normal
@@ -32,17 +34,6 @@ pub fn row(pb: &Problem, y: &[Vec<f64>], j: usize, qd: &[f64], tau: f64, qdd: &[
         rhs -= b.friction.viscous * qd[j] + b.friction.coulomb * sign(qd[j]);
     }
     rhs
-}
-
-/// `sign(x)` with `sign(0) = 0`, as [`kanegen_codegen::Scalar::sign`].
-pub fn sign(x: f64) -> f64 {
-    if x > 0.0 {
-        1.0
-    } else if x < 0.0 {
-        -1.0
-    } else {
-        0.0
-    }
 }
 
 /// The per-joint normal equations over every sample, on `threads` threads
