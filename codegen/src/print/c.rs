@@ -20,7 +20,7 @@
 //! same as the Rust output's ([`CMath::Poly`], a `static inline` helper in
 //! `NAME.c`: no `-lm`), or `<math.h>`'s ([`CMath::Libm`], link with `-lm`).
 
-use super::ModelConstants;
+use super::{ModelConstants, Prec};
 use crate::print::rust::Precision;
 use crate::schedule::{Name, Schedule, Step};
 use crate::sym::{Graph, Id, Node, OpCount};
@@ -115,15 +115,6 @@ fn literal(p: Precision, v: f64, math_h: &Cell<bool>) -> String {
         Precision::F64 => format!("{sign}{:?}", v.abs()),
         Precision::F32 => format!("{sign}{:?}f", (v as f32).abs()),
     }
-}
-
-/// Precedence of a printed expression, as in the Rust printer.
-#[derive(Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
-enum Prec {
-    Sum = 1,
-    Product = 2,
-    Unary = 3,
-    Atom = 4,
 }
 
 /// Renders nodes as C expressions: a bound node by its name, any other

@@ -14,6 +14,16 @@ pub mod nalgebra;
 pub mod rust;
 pub mod trig;
 
+/// Precedence of a printed expression, for minimal parentheses: the Rust
+/// and the C printers parenthesise alike.
+#[derive(Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
+enum Prec {
+    Sum = 1,
+    Product = 2,
+    Unary = 3,
+    Atom = 4,
+}
+
 /// One moving joint as a module's constants describe it, in the order of
 /// every joint vector.
 #[derive(Clone, Copy, Debug, PartialEq)]

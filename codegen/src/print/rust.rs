@@ -8,7 +8,7 @@
 //! their floating-point evaluation order: `a − (b − c)` and `a + (b + c)`
 //! keep theirs, since IEEE 754 sums are not associative.
 
-use super::ModelConstants;
+use super::{ModelConstants, Prec};
 use crate::schedule::{Name, Needs, Schedule, Step};
 use crate::sym::{Graph, Id, Node, OpCount};
 use crate::trace::{Function, Returns, Shape};
@@ -63,15 +63,6 @@ impl Precision {
             quote!(#lit)
         }
     }
-}
-
-/// Precedence of a printed expression, for minimal parentheses.
-#[derive(Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
-enum Prec {
-    Sum = 1,
-    Product = 2,
-    Unary = 3,
-    Atom = 4,
 }
 
 /// Renders nodes as Rust expressions: a bound node by its name, any other
