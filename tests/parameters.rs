@@ -7,8 +7,8 @@ mod common;
 
 use common::*;
 use kanegen::codegen::load;
-use kanegen::codegen::parameters::{base::BaseParameters, box_payload, standard_parameters};
-use kanegen::codegen::{algo, Friction, JointKind, JointSpec, Limits, Link, Options, Placement};
+use kanegen::codegen::parameters::{base::BaseParameters, box_link, box_payload, standard_parameters};
+use kanegen::codegen::{algo, Friction, JointKind, JointSpec, Limits, Options, Placement};
 use kanegen::ur10;
 
 fn matvec<const C: usize>(y: &[[f64; C]], x: &[f64]) -> Vec<f64> {
@@ -68,9 +68,6 @@ fn payload_is_a_link_fixed_at_the_tip() {
     let mut description = load::load(path.as_ref()).unwrap().description;
     let tip = description.joints.last().unwrap().child.clone();
     let (mass, size, com) = (2.0, [0.08, 0.12, 0.2], [0.01, -0.02, 0.1]);
-    let [x, y, z] = size;
-    let inertia =
-        [mass * (y * y + z * z) / 12.0, 0.0, 0.0, mass * (x * x + z * z) / 12.0, 0.0, mass * (x * x + y * y) / 12.0];
     description.joints.push(JointSpec {
         name: "tool_joint".into(),
         parent: tip,
@@ -79,7 +76,7 @@ fn payload_is_a_link_fixed_at_the_tip() {
         placement: Placement::Origin { xyz: [0.0; 3], rpy: [0.0; 3], axis: [0.0, 0.0, 1.0] },
         offset: 0.0,
         limits: Limits::default(),
-        link: Link { mass, com, inertia },
+        link: box_link(mass, size, com),
         mimic: false,
         friction: Friction::default(),
         armature: 0.0,

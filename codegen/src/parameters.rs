@@ -110,9 +110,15 @@ pub fn payload_inertias<S: Scalar>(mb: &MultiBody, payload: &[S]) -> Vec<Spatial
 /// lengths `size` (m, along the tip frame's axes), its centre at `com` (m,
 /// tip frame): `[m, m c, I_c + m(|c|²E − c cᵀ)]`.
 pub fn box_payload(mass: f64, size: [f64; 3], com: [f64; 3]) -> [f64; 10] {
+    box_link(mass, size, com).spatial_inertia::<f64>().parameters()
+}
+
+/// A solid box of `mass` (kg) and edge lengths `size` (m, along the frame's
+/// axes), its centre at `com` (m): its mass properties as a [`crate::Link`].
+pub fn box_link(mass: f64, size: [f64; 3], com: [f64; 3]) -> crate::Link {
     let [x, y, z] = size;
     let diag = [mass * (y * y + z * z) / 12.0, mass * (x * x + z * z) / 12.0, mass * (x * x + y * y) / 12.0];
-    crate::Link { mass, com, inertia: [diag[0], 0.0, 0.0, diag[1], 0.0, diag[2]] }.spatial_inertia::<f64>().parameters()
+    crate::Link { mass, com, inertia: [diag[0], 0.0, 0.0, diag[1], 0.0, diag[2]] }
 }
 
 impl MultiBody {
