@@ -449,7 +449,7 @@ impl Config {
                     ));
                 }
                 // The rule of the descriptions: friction only takes energy out.
-                if f.viscous < 0.0 || f.coulomb < 0.0 {
+                if model::check_drive(f, 0.0).is_err() {
                     return Err(description::invalid(
                         format!("joint `{}`", b.name),
                         format!("friction must be ≥ 0, got viscous {} and coulomb {}", f.viscous, f.coulomb),
