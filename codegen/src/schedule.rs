@@ -11,11 +11,10 @@
 //! - `sin a` and `cos a` of one argument are bound together by one
 //!   `sin_cos(a)` call, named `s{i+1}`, `c{i+1}` for joint variable `q[i]`
 //!   (as in the paper) and `sa{k}`, `ca{k}` otherwise;
-//! - the `sin_cos` steps of the joint variables themselves come first,
-//!   side by side: they depend on nothing, and the compiler interleaves
-//!   their independent, branch-free polynomials. (Printing them as one
-//!   `[q[0], …].map(sin_cos)` cost 34 % more instructions in the UR10's
-//!   `forward_kinematics`: 720 against 537, callgrind);
+//! - the `sin_cos` steps of the arguments themselves come first, side by
+//!   side ([`Schedule::argument_angles`] counts them): they depend on
+//!   nothing, so a printer may compute them together, in SIMD lanes (the
+//!   Rust printer does; see `print::rust::function`);
 //! - which helpers (`sin_cos`, `sign`) the printed module must provide.
 //!
 //! It knows no language: names are identifiers valid in Rust and C alike,
@@ -108,6 +107,17 @@ impl Schedule<'_> {
     /// The name of `id`, if it is bound.
     pub fn name(&self, id: Id) -> Option<Name> {
         self.names[id.0 as usize]
+    }
+
+    /// How many of the first [`steps`](Self::steps) are `sin_cos` of an
+    /// argument (a joint variable): independent of each other and of
+    /// everything else, so they can be computed together.
+    pub fn argument_angles(&self) -> usize {
+        let graph = &self.traced.graph;
+        self.steps
+            .iter()
+            .take_while(|s| matches!(s, Step::SinCos { arg, .. } if matches!(graph.node(*arg), Node::Input { .. })))
+            .count()
     }
 }
 
@@ -243,6 +253,16 @@ mod tests {
         ));
         assert!(s.needs.sin_cos);
         assert_eq!(s.ops.sin_cos, 2);
+        // Only `sin_cos(q1)` is of an argument; `cos(q0·q1)` is of a product.
+        assert_eq!(s.argument_angles(), 1);
+    }
+
+    #[test]
+    fn the_angles_of_arguments_come_first_and_are_counted() {
+        let t = traced("(+ (cos (* q0 q1)) (* (sin q1) (cos q0)))");
+        let s = schedule(&t);
+        assert_eq!(s.argument_angles(), 2);
+        assert!(matches!(s.steps[2], Step::SinCos { sin: None, .. }));
     }
 
     #[test]

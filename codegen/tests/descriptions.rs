@@ -172,15 +172,22 @@ fn urdf_dynamics_are_viscous_and_coulomb_friction() {
 }
 
 /// Every identifier, except the `for` of an `impl Trait for Type` header
-/// (the x4 lanes' arithmetic), which is not a loop.
+/// (the x4 lanes' arithmetic), which is not a loop, and the body of
+/// `sin_cos_all`, whose loop over at most eight angles the compiler
+/// unrolls (`generated_functions_compile_without_a_branch` checks it).
 fn idents(tokens: proc_macro2::TokenStream, out: &mut Vec<String>) {
     let mut impl_header = false;
+    let mut unrolled = false;
     for t in tokens {
         match t {
             proc_macro2::TokenTree::Ident(i) if impl_header && i == "for" => {}
             proc_macro2::TokenTree::Ident(i) => {
                 impl_header |= i == "impl";
+                unrolled |= i == "sin_cos_all" && out.last().is_some_and(|w| w == "fn");
                 out.push(i.to_string());
+            }
+            proc_macro2::TokenTree::Group(g) if unrolled && g.delimiter() == proc_macro2::Delimiter::Brace => {
+                unrolled = false;
             }
             proc_macro2::TokenTree::Group(g) => {
                 impl_header &= g.delimiter() != proc_macro2::Delimiter::Brace;
@@ -253,6 +260,72 @@ fn atomic_writes_from_many_threads_never_collide() {
     std::fs::remove_dir_all(&dir).unwrap();
 }
 
+/// Compiles `code` and `exports` (`#[no_mangle]` wrappers, so that the
+/// `#[inline]` functions are emitted) with `rustc -O --emit asm` and returns
+/// the assembly's mnemonics.
+#[cfg(target_arch = "x86_64")]
+fn mnemonics(name: &str, code: &str, exports: &str) -> Vec<String> {
+    let dir = std::env::temp_dir().join(format!("kanegen-{name}-asm-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = dir.join("module.rs");
+    std::fs::write(&file, format!("{code}\n{exports}")).unwrap();
+    let rustc = std::env::var("RUSTC").unwrap_or_else(|_| "rustc".into());
+    let out = std::process::Command::new(rustc)
+        .args(["--edition", "2021", "--crate-type", "lib", "-O", "--emit=asm", "-o"])
+        .arg(dir.join("module.s"))
+        .arg(&file)
+        .output()
+        .unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let asm = std::fs::read_to_string(dir.join("module.s")).unwrap();
+    std::fs::remove_dir_all(&dir).unwrap();
+    asm.lines().filter_map(|l| l.split_whitespace().next()).filter(|m| !m.ends_with(':')).map(String::from).collect()
+}
+
+/// The UR10's and the Panda's (7 joints: 8 lanes of angles) functions,
+/// scalar, `f32` and x4, compiled by `rustc -O`, have no jump of any kind:
+/// `sin_cos_all`'s loop over the joint angles is unrolled, and nothing
+/// else branches. x86-64 only, where the mnemonics are known.
+#[cfg(target_arch = "x86_64")]
+#[test]
+fn generated_functions_compile_without_a_branch() {
+    use kanegen_codegen::Function;
+    for (robot, n) in [("robots/ur10.toml", 6), ("robots/panda.toml", 7)] {
+        let code = Config::from_file(repo(robot))
+            .functions(&[
+                Function::ForwardKinematics,
+                Function::Torques,
+                Function::MassMatrix,
+                Function::ForwardDynamics,
+            ])
+            .module("arm")
+            .generate()
+            .unwrap()
+            .code;
+        let exports = format!(
+            r#"
+            #[no_mangle] pub fn fk(q: &[f64; {n}]) -> [[f64; 4]; 4] {{ arm::forward_kinematics(q) }}
+            #[no_mangle] pub fn fk32(q: &[f32; {n}]) -> [[f32; 4]; 4] {{ arm::f32::forward_kinematics(q) }}
+            #[no_mangle] pub fn t(q: &[f64; {n}], v: &[f64; {n}], a: &[f64; {n}]) -> [f64; {n}] {{ arm::torques(q, v, a) }}
+            #[no_mangle] pub fn t32(q: &[f32; {n}], v: &[f32; {n}], a: &[f32; {n}]) -> [f32; {n}] {{ arm::f32::torques(q, v, a) }}
+            #[no_mangle] pub fn t4(q: &[[f64; 4]; {n}], v: &[[f64; 4]; {n}], a: &[[f64; 4]; {n}]) -> [[f64; 4]; {n}] {{ arm::x4::torques(q, v, a) }}
+            #[no_mangle] pub fn m(q: &[f64; {n}]) -> [[f64; {n}]; {n}] {{ arm::mass_matrix(q) }}
+            #[no_mangle] pub fn fd(q: &[f64; {n}], v: &[f64; {n}], t: &[f64; {n}]) -> [f64; {n}] {{ arm::forward_dynamics(q, v, t) }}
+            #[no_mangle] pub fn fd32(q: &[f32; {n}], v: &[f32; {n}], t: &[f32; {n}]) -> [f32; {n}] {{ arm::f32::forward_dynamics(q, v, t) }}
+            "#
+        );
+        let mnemonics = mnemonics("branches", &code, &exports);
+        let jumps: Vec<&String> = mnemonics.iter().filter(|m| m.starts_with('j')).collect();
+        assert!(jumps.is_empty(), "{robot}: jumps in the generated code: {jumps:?}");
+        // The angles are computed two to an SSE register: packed multiplies.
+        assert!(mnemonics.iter().any(|m| m == "mulpd") && mnemonics.iter().any(|m| m == "mulps"), "{robot}");
+        assert!(
+            mnemonics.iter().filter(|m| m.starts_with("ret")).count() >= 8,
+            "{robot}: not every function was compiled"
+        );
+    }
+}
+
 /// The friction arm's `torques` and `forward_dynamics` (scalar, `f32` and
 /// x4), compiled by `rustc -O --emit asm`, have no jump of any kind: the
 /// Coulomb `sign` is two compares and a subtraction (`seta`, `sub`,
@@ -267,30 +340,16 @@ fn coulomb_sign_compiles_without_a_branch() {
         .generate()
         .unwrap()
         .code;
-    let dir = std::env::temp_dir().join(format!("kanegen-sign-asm-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
     let exports = r#"
         #[no_mangle] pub fn t(q: &[f64; 4], v: &[f64; 4], a: &[f64; 4]) -> [f64; 4] { arm::torques(q, v, a) }
         #[no_mangle] pub fn t32(q: &[f32; 4], v: &[f32; 4], a: &[f32; 4]) -> [f32; 4] { arm::f32::torques(q, v, a) }
         #[no_mangle] pub fn t4(q: &[[f64; 4]; 4], v: &[[f64; 4]; 4], a: &[[f64; 4]; 4]) -> [[f64; 4]; 4] { arm::x4::torques(q, v, a) }
         #[no_mangle] pub fn fd(q: &[f64; 4], v: &[f64; 4], t: &[f64; 4]) -> [f64; 4] { arm::forward_dynamics(q, v, t) }
     "#;
-    let file = dir.join("arm.rs");
-    std::fs::write(&file, format!("{code}\n{exports}")).unwrap();
-    let rustc = std::env::var("RUSTC").unwrap_or_else(|_| "rustc".into());
-    let out = std::process::Command::new(rustc)
-        .args(["--edition", "2021", "--crate-type", "lib", "-O", "--emit=asm", "-o"])
-        .arg(dir.join("arm.s"))
-        .arg(&file)
-        .output()
-        .unwrap();
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
-    let asm = std::fs::read_to_string(dir.join("arm.s")).unwrap();
-    std::fs::remove_dir_all(&dir).unwrap();
-    let mnemonics: Vec<&str> = asm.lines().filter_map(|l| l.split_whitespace().next()).collect();
-    let jumps: Vec<&&str> = mnemonics.iter().filter(|m| m.starts_with('j')).collect();
+    let mnemonics = mnemonics("sign", &code, exports);
+    let jumps: Vec<&String> = mnemonics.iter().filter(|m| m.starts_with('j')).collect();
     assert!(jumps.is_empty(), "jumps in the generated code: {jumps:?}");
     // The signs are there: two `seta` per sign (f64 and f32).
-    assert!(mnemonics.iter().filter(|m| **m == "seta").count() >= 4, "no `seta`: is `sign` still in?");
-    assert!(mnemonics.contains(&"cvtsi2sd") && mnemonics.contains(&"cvtsi2ss"));
+    assert!(mnemonics.iter().filter(|m| *m == "seta").count() >= 4, "no `seta`: is `sign` still in?");
+    assert!(mnemonics.iter().any(|m| m == "cvtsi2sd") && mnemonics.iter().any(|m| m == "cvtsi2ss"));
 }

@@ -282,6 +282,18 @@ pub fn sin_cos(x: f64) -> (f64, f64) {
                                                         + z * -0.000000000011359647557788195)))))));
     sin_cos_quadrant(t, s, c)
 }
+/// [`sin_cos`] of each of `x`'s angles, side by side: the compiler unrolls the loop and
+/// evaluates the polynomials in SIMD lanes. The values are `sin_cos`'s, bit for bit.
+#[must_use]
+#[inline(always)]
+#[allow(dead_code)]
+fn sin_cos_all<const N: usize>(x: [f64; N]) -> ([f64; N], [f64; N]) {
+    let (mut s, mut c) = ([0.0; N], [0.0; N]);
+    for ((x, s), c) in x.iter().zip(&mut s).zip(&mut c) {
+        (*s, *c) = sin_cos(*x);
+    }
+    (s, c)
+}
 /// What `all_terms` returns: each field as the function of that name returns it.
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[allow(dead_code)]
@@ -316,12 +328,14 @@ pub struct AllTerms {
 )]
 #[allow(dead_code)]
 pub fn forward_kinematics(q: &[f64; 6]) -> [[f64; 4]; 4] {
-    let (s1, c1) = sin_cos(q[0]);
-    let (s2, c2) = sin_cos(q[1]);
-    let (s3, c3) = sin_cos(q[2]);
-    let (s4, c4) = sin_cos(q[3]);
-    let (s5, c5) = sin_cos(q[4]);
-    let (s6, c6) = sin_cos(q[5]);
+    let ([s1, s2, s3, s4, s5, s6], [c1, c2, c3, c4, c5, c6]) = sin_cos_all([
+        q[0],
+        q[1],
+        q[2],
+        q[3],
+        q[4],
+        q[5],
+    ]);
     let x0 = c2 * c3 - s2 * s3;
     let x1 = c2 * s3 + s2 * c3;
     let x2 = -0.5723 * x0 - 0.612 * c2;
@@ -376,11 +390,14 @@ pub fn forward_kinematics(q: &[f64; 6]) -> [[f64; 4]; 4] {
 )]
 #[allow(dead_code)]
 pub fn jacobian(q: &[f64; 6]) -> [[f64; 6]; 6] {
-    let (s1, c1) = sin_cos(q[0]);
-    let (s2, c2) = sin_cos(q[1]);
-    let (s3, c3) = sin_cos(q[2]);
-    let (s4, c4) = sin_cos(q[3]);
-    let (s5, c5) = sin_cos(q[4]);
+    let ([s1, s2, s3, s4, s5, _], [c1, c2, c3, c4, c5, _]) = sin_cos_all([
+        q[0],
+        q[1],
+        q[2],
+        q[3],
+        q[4],
+        0.0,
+    ]);
     let x0 = -c1;
     let x1 = -0.612 * c2;
     let x2 = c2 * c3 - s2 * s3;
@@ -439,11 +456,14 @@ pub fn jacobian(q: &[f64; 6]) -> [[f64; 6]; 6] {
 )]
 #[allow(dead_code)]
 pub fn torques(q: &[f64; 6], qd: &[f64; 6], qdd: &[f64; 6]) -> [f64; 6] {
-    let (s2, c2) = sin_cos(q[1]);
-    let (s3, c3) = sin_cos(q[2]);
-    let (s4, c4) = sin_cos(q[3]);
-    let (s5, c5) = sin_cos(q[4]);
-    let (s6, c6) = sin_cos(q[5]);
+    let ([s2, s3, s4, s5, s6, _], [c2, c3, c4, c5, c6, _]) = sin_cos_all([
+        q[1],
+        q[2],
+        q[3],
+        q[4],
+        q[5],
+        0.0,
+    ]);
     let x0 = qd[0] * s2;
     let x1 = qd[0] * c2;
     let x2 = qdd[0] * s2 + qd[1] * x1;
@@ -578,10 +598,7 @@ pub fn torques(q: &[f64; 6], qd: &[f64; 6], qdd: &[f64; 6]) -> [f64; 6] {
 )]
 #[allow(dead_code)]
 pub fn gravity(q: &[f64; 6]) -> [f64; 6] {
-    let (s2, c2) = sin_cos(q[1]);
-    let (s3, c3) = sin_cos(q[2]);
-    let (s4, c4) = sin_cos(q[3]);
-    let (s5, c5) = sin_cos(q[4]);
+    let ([s2, s3, s4, s5], [c2, c3, c4, c5]) = sin_cos_all([q[1], q[2], q[3], q[4]]);
     let x0 = 9.81 * s2;
     let x1 = 9.81 * c2;
     let x2 = c3 * x0 + s3 * x1;
@@ -620,11 +637,14 @@ pub fn gravity(q: &[f64; 6]) -> [f64; 6] {
 )]
 #[allow(dead_code)]
 pub fn mass_matrix(q: &[f64; 6]) -> [[f64; 6]; 6] {
-    let (s2, c2) = sin_cos(q[1]);
-    let (s3, c3) = sin_cos(q[2]);
-    let (s4, c4) = sin_cos(q[3]);
-    let (s5, c5) = sin_cos(q[4]);
-    let (s6, c6) = sin_cos(q[5]);
+    let ([s2, s3, s4, s5, s6, _], [c2, c3, c4, c5, c6, _]) = sin_cos_all([
+        q[1],
+        q[2],
+        q[3],
+        q[4],
+        q[5],
+        0.0,
+    ]);
     let x0 = 0.000010000000000000026 * (s6 * s6);
     let x1 = 0.00001 + 0.000010000000000000026 * (s6 * c6);
     let x2 = 0.0048775906 - x0;
@@ -725,11 +745,14 @@ pub fn mass_matrix(q: &[f64; 6]) -> [[f64; 6]; 6] {
 )]
 #[allow(dead_code)]
 pub fn bias(q: &[f64; 6], qd: &[f64; 6]) -> [f64; 6] {
-    let (s2, c2) = sin_cos(q[1]);
-    let (s3, c3) = sin_cos(q[2]);
-    let (s4, c4) = sin_cos(q[3]);
-    let (s5, c5) = sin_cos(q[4]);
-    let (s6, c6) = sin_cos(q[5]);
+    let ([s2, s3, s4, s5, s6, _], [c2, c3, c4, c5, c6, _]) = sin_cos_all([
+        q[1],
+        q[2],
+        q[3],
+        q[4],
+        q[5],
+        0.0,
+    ]);
     let x0 = qd[0] * s2;
     let x1 = qd[0] * c2;
     let x2 = qd[1] * x1;
@@ -853,11 +876,14 @@ pub fn bias(q: &[f64; 6], qd: &[f64; 6]) -> [f64; 6] {
 )]
 #[allow(dead_code)]
 pub fn forward_dynamics(q: &[f64; 6], qd: &[f64; 6], tau: &[f64; 6]) -> [f64; 6] {
-    let (s2, c2) = sin_cos(q[1]);
-    let (s3, c3) = sin_cos(q[2]);
-    let (s4, c4) = sin_cos(q[3]);
-    let (s5, c5) = sin_cos(q[4]);
-    let (s6, c6) = sin_cos(q[5]);
+    let ([s2, s3, s4, s5, s6, _], [c2, c3, c4, c5, c6, _]) = sin_cos_all([
+        q[1],
+        q[2],
+        q[3],
+        q[4],
+        q[5],
+        0.0,
+    ]);
     let x0 = 0.000010000000000000026 * (s6 * s6);
     let x1 = 0.00001 + 0.000010000000000000026 * (s6 * c6);
     let x2 = 0.0048775906 - x0;
@@ -1097,11 +1123,14 @@ pub fn torques_derivatives(
     qd: &[f64; 6],
     qdd: &[f64; 6],
 ) -> ([f64; 6], [[f64; 6]; 6], [[f64; 6]; 6]) {
-    let (s2, c2) = sin_cos(q[1]);
-    let (s3, c3) = sin_cos(q[2]);
-    let (s4, c4) = sin_cos(q[3]);
-    let (s5, c5) = sin_cos(q[4]);
-    let (s6, c6) = sin_cos(q[5]);
+    let ([s2, s3, s4, s5, s6, _], [c2, c3, c4, c5, c6, _]) = sin_cos_all([
+        q[1],
+        q[2],
+        q[3],
+        q[4],
+        q[5],
+        0.0,
+    ]);
     let x0 = -0.612 * qd[1];
     let x1 = qd[1] + qd[2];
     let x2 = qdd[1] + qdd[2];
@@ -1715,11 +1744,14 @@ pub fn forward_dynamics_derivatives(
     qd: &[f64; 6],
     tau: &[f64; 6],
 ) -> ([f64; 6], [[f64; 6]; 6], [[f64; 6]; 6], [[f64; 6]; 6]) {
-    let (s2, c2) = sin_cos(q[1]);
-    let (s3, c3) = sin_cos(q[2]);
-    let (s4, c4) = sin_cos(q[3]);
-    let (s5, c5) = sin_cos(q[4]);
-    let (s6, c6) = sin_cos(q[5]);
+    let ([s2, s3, s4, s5, s6, _], [c2, c3, c4, c5, c6, _]) = sin_cos_all([
+        q[1],
+        q[2],
+        q[3],
+        q[4],
+        q[5],
+        0.0,
+    ]);
     let x0 = 0.000010000000000000026 * (s6 * s6);
     let x1 = 0.00001 + 0.000010000000000000026 * (s6 * c6);
     let x2 = 0.0048775906 - x0;
@@ -2711,11 +2743,14 @@ pub fn forward_dynamics_derivatives(
 )]
 #[allow(dead_code)]
 pub fn mass_matrix_inverse(q: &[f64; 6]) -> [[f64; 6]; 6] {
-    let (s2, c2) = sin_cos(q[1]);
-    let (s3, c3) = sin_cos(q[2]);
-    let (s4, c4) = sin_cos(q[3]);
-    let (s5, c5) = sin_cos(q[4]);
-    let (s6, c6) = sin_cos(q[5]);
+    let ([s2, s3, s4, s5, s6, _], [c2, c3, c4, c5, c6, _]) = sin_cos_all([
+        q[1],
+        q[2],
+        q[3],
+        q[4],
+        q[5],
+        0.0,
+    ]);
     let x0 = 0.000010000000000000026 * (s6 * s6);
     let x1 = 0.00001 + 0.000010000000000000026 * (s6 * c6);
     let x2 = 0.0048775906 - x0;
@@ -2867,11 +2902,14 @@ pub fn mass_matrix_inverse(q: &[f64; 6]) -> [[f64; 6]; 6] {
 )]
 #[allow(dead_code)]
 pub fn coriolis_matrix(q: &[f64; 6], qd: &[f64; 6]) -> [[f64; 6]; 6] {
-    let (s2, c2) = sin_cos(q[1]);
-    let (s3, c3) = sin_cos(q[2]);
-    let (s4, c4) = sin_cos(q[3]);
-    let (s5, c5) = sin_cos(q[4]);
-    let (s6, c6) = sin_cos(q[5]);
+    let ([s2, s3, s4, s5, s6, _], [c2, c3, c4, c5, c6, _]) = sin_cos_all([
+        q[1],
+        q[2],
+        q[3],
+        q[4],
+        q[5],
+        0.0,
+    ]);
     let x0 = s6 * s6;
     let x1 = s6 * c6;
     let x2 = 0.000010000000000000026 * x0;
@@ -3164,11 +3202,14 @@ pub fn coriolis_matrix(q: &[f64; 6], qd: &[f64; 6]) -> [[f64; 6]; 6] {
 )]
 #[allow(dead_code)]
 pub fn jacobian_dot(q: &[f64; 6], qd: &[f64; 6]) -> [[f64; 6]; 6] {
-    let (s1, c1) = sin_cos(q[0]);
-    let (s2, c2) = sin_cos(q[1]);
-    let (s3, c3) = sin_cos(q[2]);
-    let (s4, c4) = sin_cos(q[3]);
-    let (s5, c5) = sin_cos(q[4]);
+    let ([s1, s2, s3, s4, s5, _], [c1, c2, c3, c4, c5, _]) = sin_cos_all([
+        q[0],
+        q[1],
+        q[2],
+        q[3],
+        q[4],
+        0.0,
+    ]);
     let x0 = -0.612 * c2;
     let x1 = c2 * c3 - s2 * s3;
     let x2 = c2 * s3 + s2 * c3;
@@ -3274,12 +3315,14 @@ pub fn jacobian_dot(q: &[f64; 6], qd: &[f64; 6]) -> [[f64; 6]; 6] {
 )]
 #[allow(dead_code)]
 pub fn jacobian_dot_qd(q: &[f64; 6], qd: &[f64; 6]) -> [f64; 6] {
-    let (s1, c1) = sin_cos(q[0]);
-    let (s2, c2) = sin_cos(q[1]);
-    let (s3, c3) = sin_cos(q[2]);
-    let (s4, c4) = sin_cos(q[3]);
-    let (s5, c5) = sin_cos(q[4]);
-    let (s6, c6) = sin_cos(q[5]);
+    let ([s1, s2, s3, s4, s5, s6], [c1, c2, c3, c4, c5, c6]) = sin_cos_all([
+        q[0],
+        q[1],
+        q[2],
+        q[3],
+        q[4],
+        q[5],
+    ]);
     let x0 = qd[0] * s2;
     let x1 = qd[0] * c2;
     let x2 = qd[1] * x1;
@@ -3368,12 +3411,14 @@ pub fn jacobian_dot_qd(q: &[f64; 6], qd: &[f64; 6]) -> [f64; 6] {
 )]
 #[allow(dead_code)]
 pub fn all_terms(q: &[f64; 6], qd: &[f64; 6]) -> AllTerms {
-    let (s1, c1) = sin_cos(q[0]);
-    let (s2, c2) = sin_cos(q[1]);
-    let (s3, c3) = sin_cos(q[2]);
-    let (s4, c4) = sin_cos(q[3]);
-    let (s5, c5) = sin_cos(q[4]);
-    let (s6, c6) = sin_cos(q[5]);
+    let ([s1, s2, s3, s4, s5, s6], [c1, c2, c3, c4, c5, c6]) = sin_cos_all([
+        q[0],
+        q[1],
+        q[2],
+        q[3],
+        q[4],
+        q[5],
+    ]);
     let x0 = -c1;
     let x1 = -0.612 * c2;
     let x2 = c2 * c3 - s2 * s3;
@@ -3692,11 +3737,14 @@ pub fn all_terms(q: &[f64; 6], qd: &[f64; 6]) -> AllTerms {
 )]
 #[allow(dead_code)]
 pub fn regressor(q: &[f64; 6], qd: &[f64; 6], qdd: &[f64; 6]) -> [[f64; 60]; 6] {
-    let (s2, c2) = sin_cos(q[1]);
-    let (s3, c3) = sin_cos(q[2]);
-    let (s4, c4) = sin_cos(q[3]);
-    let (s5, c5) = sin_cos(q[4]);
-    let (s6, c6) = sin_cos(q[5]);
+    let ([s2, s3, s4, s5, s6, _], [c2, c3, c4, c5, c6, _]) = sin_cos_all([
+        q[1],
+        q[2],
+        q[3],
+        q[4],
+        q[5],
+        0.0,
+    ]);
     let x0 = qd[0] * s2;
     let x1 = qd[0] * c2;
     let x2 = qdd[0] * s2;
@@ -4318,11 +4366,14 @@ pub fn regressor(q: &[f64; 6], qd: &[f64; 6], qdd: &[f64; 6]) -> [[f64; 60]; 6] 
 )]
 #[allow(dead_code)]
 pub fn base_regressor(q: &[f64; 6], qd: &[f64; 6], qdd: &[f64; 6]) -> [[f64; 36]; 6] {
-    let (s2, c2) = sin_cos(q[1]);
-    let (s3, c3) = sin_cos(q[2]);
-    let (s4, c4) = sin_cos(q[3]);
-    let (s5, c5) = sin_cos(q[4]);
-    let (s6, c6) = sin_cos(q[5]);
+    let ([s2, s3, s4, s5, s6, _], [c2, c3, c4, c5, c6, _]) = sin_cos_all([
+        q[1],
+        q[2],
+        q[3],
+        q[4],
+        q[5],
+        0.0,
+    ]);
     let x0 = qd[0] * s2;
     let x1 = qd[0] * c2;
     let x2 = qdd[0] * s2;
@@ -4864,11 +4915,14 @@ pub fn torques_with_payload(
     qdd: &[f64; 6],
     payload: &[f64; 10],
 ) -> [f64; 6] {
-    let (s2, c2) = sin_cos(q[1]);
-    let (s3, c3) = sin_cos(q[2]);
-    let (s4, c4) = sin_cos(q[3]);
-    let (s5, c5) = sin_cos(q[4]);
-    let (s6, c6) = sin_cos(q[5]);
+    let ([s2, s3, s4, s5, s6, _], [c2, c3, c4, c5, c6, _]) = sin_cos_all([
+        q[1],
+        q[2],
+        q[3],
+        q[4],
+        q[5],
+        0.0,
+    ]);
     let x0 = qd[0] * s2;
     let x1 = qd[0] * c2;
     let x2 = qdd[0] * s2 + qd[1] * x1;
@@ -5047,11 +5101,14 @@ pub fn torques_with_payload(
 )]
 #[allow(dead_code)]
 pub fn gravity_with_payload(q: &[f64; 6], payload: &[f64; 10]) -> [f64; 6] {
-    let (s2, c2) = sin_cos(q[1]);
-    let (s3, c3) = sin_cos(q[2]);
-    let (s4, c4) = sin_cos(q[3]);
-    let (s5, c5) = sin_cos(q[4]);
-    let (s6, c6) = sin_cos(q[5]);
+    let ([s2, s3, s4, s5, s6, _], [c2, c3, c4, c5, c6, _]) = sin_cos_all([
+        q[1],
+        q[2],
+        q[3],
+        q[4],
+        q[5],
+        0.0,
+    ]);
     let x0 = 9.81 * s2;
     let x1 = 9.81 * c2;
     let x2 = c3 * x0 + s3 * x1;
@@ -5105,11 +5162,14 @@ pub fn gravity_with_payload(q: &[f64; 6], payload: &[f64; 10]) -> [f64; 6] {
 )]
 #[allow(dead_code)]
 pub fn mass_matrix_with_payload(q: &[f64; 6], payload: &[f64; 10]) -> [[f64; 6]; 6] {
-    let (s2, c2) = sin_cos(q[1]);
-    let (s3, c3) = sin_cos(q[2]);
-    let (s4, c4) = sin_cos(q[3]);
-    let (s5, c5) = sin_cos(q[4]);
-    let (s6, c6) = sin_cos(q[5]);
+    let ([s2, s3, s4, s5, s6, _], [c2, c3, c4, c5, c6, _]) = sin_cos_all([
+        q[1],
+        q[2],
+        q[3],
+        q[4],
+        q[5],
+        0.0,
+    ]);
     let x0 = s6 * s6;
     let x1 = s6 * c6;
     let x2 = 0.000010000000000000026 * x0;
@@ -5300,11 +5360,14 @@ pub fn mass_matrix_with_payload(q: &[f64; 6], payload: &[f64; 10]) -> [[f64; 6];
 )]
 #[allow(dead_code)]
 pub fn bias_with_payload(q: &[f64; 6], qd: &[f64; 6], payload: &[f64; 10]) -> [f64; 6] {
-    let (s2, c2) = sin_cos(q[1]);
-    let (s3, c3) = sin_cos(q[2]);
-    let (s4, c4) = sin_cos(q[3]);
-    let (s5, c5) = sin_cos(q[4]);
-    let (s6, c6) = sin_cos(q[5]);
+    let ([s2, s3, s4, s5, s6, _], [c2, c3, c4, c5, c6, _]) = sin_cos_all([
+        q[1],
+        q[2],
+        q[3],
+        q[4],
+        q[5],
+        0.0,
+    ]);
     let x0 = qd[0] * s2;
     let x1 = qd[0] * c2;
     let x2 = qd[1] * x1;
@@ -5477,11 +5540,14 @@ pub fn forward_dynamics_with_payload(
     tau: &[f64; 6],
     payload: &[f64; 10],
 ) -> [f64; 6] {
-    let (s2, c2) = sin_cos(q[1]);
-    let (s3, c3) = sin_cos(q[2]);
-    let (s4, c4) = sin_cos(q[3]);
-    let (s5, c5) = sin_cos(q[4]);
-    let (s6, c6) = sin_cos(q[5]);
+    let ([s2, s3, s4, s5, s6, _], [c2, c3, c4, c5, c6, _]) = sin_cos_all([
+        q[1],
+        q[2],
+        q[3],
+        q[4],
+        q[5],
+        0.0,
+    ]);
     let x0 = s6 * s6;
     let x1 = s6 * c6;
     let x2 = 0.000010000000000000026 * x0;
@@ -7099,6 +7165,18 @@ pub mod f32 {
                 + z * (z * (0.041666646 + z * (-0.0013887316 + z * 0.000024433157))));
         sin_cos_quadrant(t, s, c)
     }
+    /// [`sin_cos`] of each of `x`'s angles, side by side: the compiler unrolls the loop and
+    /// evaluates the polynomials in SIMD lanes. The values are `sin_cos`'s, bit for bit.
+    #[must_use]
+    #[inline(always)]
+    #[allow(dead_code)]
+    fn sin_cos_all<const N: usize>(x: [f32; N]) -> ([f32; N], [f32; N]) {
+        let (mut s, mut c) = ([0.0; N], [0.0; N]);
+        for ((x, s), c) in x.iter().zip(&mut s).zip(&mut c) {
+            (*s, *c) = sin_cos(*x);
+        }
+        (s, c)
+    }
     /// What `all_terms` returns: each field as the function of that name returns it.
     #[derive(Clone, Copy, Debug, PartialEq)]
     #[allow(dead_code)]
@@ -7133,12 +7211,16 @@ pub mod f32 {
     )]
     #[allow(dead_code)]
     pub fn forward_kinematics(q: &[f32; 6]) -> [[f32; 4]; 4] {
-        let (s1, c1) = sin_cos(q[0]);
-        let (s2, c2) = sin_cos(q[1]);
-        let (s3, c3) = sin_cos(q[2]);
-        let (s4, c4) = sin_cos(q[3]);
-        let (s5, c5) = sin_cos(q[4]);
-        let (s6, c6) = sin_cos(q[5]);
+        let ([s1, s2, s3, s4, s5, s6, _, _], [c1, c2, c3, c4, c5, c6, _, _]) = sin_cos_all([
+            q[0],
+            q[1],
+            q[2],
+            q[3],
+            q[4],
+            q[5],
+            0.0,
+            0.0,
+        ]);
         let x0 = c2 * c3 - s2 * s3;
         let x1 = c2 * s3 + s2 * c3;
         let x2 = -0.5723 * x0 - 0.612 * c2;
@@ -7193,11 +7275,16 @@ pub mod f32 {
     )]
     #[allow(dead_code)]
     pub fn jacobian(q: &[f32; 6]) -> [[f32; 6]; 6] {
-        let (s1, c1) = sin_cos(q[0]);
-        let (s2, c2) = sin_cos(q[1]);
-        let (s3, c3) = sin_cos(q[2]);
-        let (s4, c4) = sin_cos(q[3]);
-        let (s5, c5) = sin_cos(q[4]);
+        let ([s1, s2, s3, s4, s5, _, _, _], [c1, c2, c3, c4, c5, _, _, _]) = sin_cos_all([
+            q[0],
+            q[1],
+            q[2],
+            q[3],
+            q[4],
+            0.0,
+            0.0,
+            0.0,
+        ]);
         let x0 = -c1;
         let x1 = -0.612 * c2;
         let x2 = c2 * c3 - s2 * s3;
@@ -7256,11 +7343,16 @@ pub mod f32 {
     )]
     #[allow(dead_code)]
     pub fn torques(q: &[f32; 6], qd: &[f32; 6], qdd: &[f32; 6]) -> [f32; 6] {
-        let (s2, c2) = sin_cos(q[1]);
-        let (s3, c3) = sin_cos(q[2]);
-        let (s4, c4) = sin_cos(q[3]);
-        let (s5, c5) = sin_cos(q[4]);
-        let (s6, c6) = sin_cos(q[5]);
+        let ([s2, s3, s4, s5, s6, _, _, _], [c2, c3, c4, c5, c6, _, _, _]) = sin_cos_all([
+            q[1],
+            q[2],
+            q[3],
+            q[4],
+            q[5],
+            0.0,
+            0.0,
+            0.0,
+        ]);
         let x0 = qd[0] * s2;
         let x1 = qd[0] * c2;
         let x2 = qdd[0] * s2 + qd[1] * x1;
@@ -7393,10 +7485,7 @@ pub mod f32 {
     )]
     #[allow(dead_code)]
     pub fn gravity(q: &[f32; 6]) -> [f32; 6] {
-        let (s2, c2) = sin_cos(q[1]);
-        let (s3, c3) = sin_cos(q[2]);
-        let (s4, c4) = sin_cos(q[3]);
-        let (s5, c5) = sin_cos(q[4]);
+        let ([s2, s3, s4, s5], [c2, c3, c4, c5]) = sin_cos_all([q[1], q[2], q[3], q[4]]);
         let x0 = 9.81 * s2;
         let x1 = 9.81 * c2;
         let x2 = c3 * x0 + s3 * x1;
@@ -7435,11 +7524,16 @@ pub mod f32 {
     )]
     #[allow(dead_code)]
     pub fn mass_matrix(q: &[f32; 6]) -> [[f32; 6]; 6] {
-        let (s2, c2) = sin_cos(q[1]);
-        let (s3, c3) = sin_cos(q[2]);
-        let (s4, c4) = sin_cos(q[3]);
-        let (s5, c5) = sin_cos(q[4]);
-        let (s6, c6) = sin_cos(q[5]);
+        let ([s2, s3, s4, s5, s6, _, _, _], [c2, c3, c4, c5, c6, _, _, _]) = sin_cos_all([
+            q[1],
+            q[2],
+            q[3],
+            q[4],
+            q[5],
+            0.0,
+            0.0,
+            0.0,
+        ]);
         let x0 = 0.00001 * (s6 * s6);
         let x1 = 0.00001 + 0.00001 * (s6 * c6);
         let x2 = 0.0048775906 - x0;
@@ -7541,11 +7635,16 @@ pub mod f32 {
     )]
     #[allow(dead_code)]
     pub fn bias(q: &[f32; 6], qd: &[f32; 6]) -> [f32; 6] {
-        let (s2, c2) = sin_cos(q[1]);
-        let (s3, c3) = sin_cos(q[2]);
-        let (s4, c4) = sin_cos(q[3]);
-        let (s5, c5) = sin_cos(q[4]);
-        let (s6, c6) = sin_cos(q[5]);
+        let ([s2, s3, s4, s5, s6, _, _, _], [c2, c3, c4, c5, c6, _, _, _]) = sin_cos_all([
+            q[1],
+            q[2],
+            q[3],
+            q[4],
+            q[5],
+            0.0,
+            0.0,
+            0.0,
+        ]);
         let x0 = qd[0] * s2;
         let x1 = qd[0] * c2;
         let x2 = qd[1] * x1;
@@ -7668,11 +7767,16 @@ pub mod f32 {
     )]
     #[allow(dead_code)]
     pub fn forward_dynamics(q: &[f32; 6], qd: &[f32; 6], tau: &[f32; 6]) -> [f32; 6] {
-        let (s2, c2) = sin_cos(q[1]);
-        let (s3, c3) = sin_cos(q[2]);
-        let (s4, c4) = sin_cos(q[3]);
-        let (s5, c5) = sin_cos(q[4]);
-        let (s6, c6) = sin_cos(q[5]);
+        let ([s2, s3, s4, s5, s6, _, _, _], [c2, c3, c4, c5, c6, _, _, _]) = sin_cos_all([
+            q[1],
+            q[2],
+            q[3],
+            q[4],
+            q[5],
+            0.0,
+            0.0,
+            0.0,
+        ]);
         let x0 = 0.00001 * (s6 * s6);
         let x1 = 0.00001 + 0.00001 * (s6 * c6);
         let x2 = 0.0048775906 - x0;
@@ -7911,11 +8015,16 @@ pub mod f32 {
         qd: &[f32; 6],
         qdd: &[f32; 6],
     ) -> ([f32; 6], [[f32; 6]; 6], [[f32; 6]; 6]) {
-        let (s2, c2) = sin_cos(q[1]);
-        let (s3, c3) = sin_cos(q[2]);
-        let (s4, c4) = sin_cos(q[3]);
-        let (s5, c5) = sin_cos(q[4]);
-        let (s6, c6) = sin_cos(q[5]);
+        let ([s2, s3, s4, s5, s6, _, _, _], [c2, c3, c4, c5, c6, _, _, _]) = sin_cos_all([
+            q[1],
+            q[2],
+            q[3],
+            q[4],
+            q[5],
+            0.0,
+            0.0,
+            0.0,
+        ]);
         let x0 = -0.612 * qd[1];
         let x1 = qd[1] + qd[2];
         let x2 = qdd[1] + qdd[2];
@@ -8529,11 +8638,16 @@ pub mod f32 {
         qd: &[f32; 6],
         tau: &[f32; 6],
     ) -> ([f32; 6], [[f32; 6]; 6], [[f32; 6]; 6], [[f32; 6]; 6]) {
-        let (s2, c2) = sin_cos(q[1]);
-        let (s3, c3) = sin_cos(q[2]);
-        let (s4, c4) = sin_cos(q[3]);
-        let (s5, c5) = sin_cos(q[4]);
-        let (s6, c6) = sin_cos(q[5]);
+        let ([s2, s3, s4, s5, s6, _, _, _], [c2, c3, c4, c5, c6, _, _, _]) = sin_cos_all([
+            q[1],
+            q[2],
+            q[3],
+            q[4],
+            q[5],
+            0.0,
+            0.0,
+            0.0,
+        ]);
         let x0 = 0.00001 * (s6 * s6);
         let x1 = 0.00001 + 0.00001 * (s6 * c6);
         let x2 = 0.0048775906 - x0;
@@ -9533,11 +9647,16 @@ pub mod f32 {
     )]
     #[allow(dead_code)]
     pub fn mass_matrix_inverse(q: &[f32; 6]) -> [[f32; 6]; 6] {
-        let (s2, c2) = sin_cos(q[1]);
-        let (s3, c3) = sin_cos(q[2]);
-        let (s4, c4) = sin_cos(q[3]);
-        let (s5, c5) = sin_cos(q[4]);
-        let (s6, c6) = sin_cos(q[5]);
+        let ([s2, s3, s4, s5, s6, _, _, _], [c2, c3, c4, c5, c6, _, _, _]) = sin_cos_all([
+            q[1],
+            q[2],
+            q[3],
+            q[4],
+            q[5],
+            0.0,
+            0.0,
+            0.0,
+        ]);
         let x0 = 0.00001 * (s6 * s6);
         let x1 = 0.00001 + 0.00001 * (s6 * c6);
         let x2 = 0.0048775906 - x0;
@@ -9697,11 +9816,16 @@ pub mod f32 {
     )]
     #[allow(dead_code)]
     pub fn coriolis_matrix(q: &[f32; 6], qd: &[f32; 6]) -> [[f32; 6]; 6] {
-        let (s2, c2) = sin_cos(q[1]);
-        let (s3, c3) = sin_cos(q[2]);
-        let (s4, c4) = sin_cos(q[3]);
-        let (s5, c5) = sin_cos(q[4]);
-        let (s6, c6) = sin_cos(q[5]);
+        let ([s2, s3, s4, s5, s6, _, _, _], [c2, c3, c4, c5, c6, _, _, _]) = sin_cos_all([
+            q[1],
+            q[2],
+            q[3],
+            q[4],
+            q[5],
+            0.0,
+            0.0,
+            0.0,
+        ]);
         let x0 = s6 * s6;
         let x1 = s6 * c6;
         let x2 = 0.00001 * x0;
@@ -10005,11 +10129,16 @@ pub mod f32 {
     )]
     #[allow(dead_code)]
     pub fn jacobian_dot(q: &[f32; 6], qd: &[f32; 6]) -> [[f32; 6]; 6] {
-        let (s1, c1) = sin_cos(q[0]);
-        let (s2, c2) = sin_cos(q[1]);
-        let (s3, c3) = sin_cos(q[2]);
-        let (s4, c4) = sin_cos(q[3]);
-        let (s5, c5) = sin_cos(q[4]);
+        let ([s1, s2, s3, s4, s5, _, _, _], [c1, c2, c3, c4, c5, _, _, _]) = sin_cos_all([
+            q[0],
+            q[1],
+            q[2],
+            q[3],
+            q[4],
+            0.0,
+            0.0,
+            0.0,
+        ]);
         let x0 = -0.612 * c2;
         let x1 = c2 * c3 - s2 * s3;
         let x2 = c2 * s3 + s2 * c3;
@@ -10115,12 +10244,16 @@ pub mod f32 {
     )]
     #[allow(dead_code)]
     pub fn jacobian_dot_qd(q: &[f32; 6], qd: &[f32; 6]) -> [f32; 6] {
-        let (s1, c1) = sin_cos(q[0]);
-        let (s2, c2) = sin_cos(q[1]);
-        let (s3, c3) = sin_cos(q[2]);
-        let (s4, c4) = sin_cos(q[3]);
-        let (s5, c5) = sin_cos(q[4]);
-        let (s6, c6) = sin_cos(q[5]);
+        let ([s1, s2, s3, s4, s5, s6, _, _], [c1, c2, c3, c4, c5, c6, _, _]) = sin_cos_all([
+            q[0],
+            q[1],
+            q[2],
+            q[3],
+            q[4],
+            q[5],
+            0.0,
+            0.0,
+        ]);
         let x0 = qd[0] * s2;
         let x1 = qd[0] * c2;
         let x2 = qd[1] * x1;
@@ -10210,12 +10343,16 @@ pub mod f32 {
     )]
     #[allow(dead_code)]
     pub fn all_terms(q: &[f32; 6], qd: &[f32; 6]) -> AllTerms {
-        let (s1, c1) = sin_cos(q[0]);
-        let (s2, c2) = sin_cos(q[1]);
-        let (s3, c3) = sin_cos(q[2]);
-        let (s4, c4) = sin_cos(q[3]);
-        let (s5, c5) = sin_cos(q[4]);
-        let (s6, c6) = sin_cos(q[5]);
+        let ([s1, s2, s3, s4, s5, s6, _, _], [c1, c2, c3, c4, c5, c6, _, _]) = sin_cos_all([
+            q[0],
+            q[1],
+            q[2],
+            q[3],
+            q[4],
+            q[5],
+            0.0,
+            0.0,
+        ]);
         let x0 = -c1;
         let x1 = -0.612 * c2;
         let x2 = c2 * c3 - s2 * s3;
@@ -10542,11 +10679,16 @@ pub mod f32 {
     )]
     #[allow(dead_code)]
     pub fn regressor(q: &[f32; 6], qd: &[f32; 6], qdd: &[f32; 6]) -> [[f32; 60]; 6] {
-        let (s2, c2) = sin_cos(q[1]);
-        let (s3, c3) = sin_cos(q[2]);
-        let (s4, c4) = sin_cos(q[3]);
-        let (s5, c5) = sin_cos(q[4]);
-        let (s6, c6) = sin_cos(q[5]);
+        let ([s2, s3, s4, s5, s6, _, _, _], [c2, c3, c4, c5, c6, _, _, _]) = sin_cos_all([
+            q[1],
+            q[2],
+            q[3],
+            q[4],
+            q[5],
+            0.0,
+            0.0,
+            0.0,
+        ]);
         let x0 = qd[0] * s2;
         let x1 = qd[0] * c2;
         let x2 = qdd[0] * s2;
@@ -11172,11 +11314,16 @@ pub mod f32 {
         qd: &[f32; 6],
         qdd: &[f32; 6],
     ) -> [[f32; 36]; 6] {
-        let (s2, c2) = sin_cos(q[1]);
-        let (s3, c3) = sin_cos(q[2]);
-        let (s4, c4) = sin_cos(q[3]);
-        let (s5, c5) = sin_cos(q[4]);
-        let (s6, c6) = sin_cos(q[5]);
+        let ([s2, s3, s4, s5, s6, _, _, _], [c2, c3, c4, c5, c6, _, _, _]) = sin_cos_all([
+            q[1],
+            q[2],
+            q[3],
+            q[4],
+            q[5],
+            0.0,
+            0.0,
+            0.0,
+        ]);
         let x0 = qd[0] * s2;
         let x1 = qd[0] * c2;
         let x2 = qdd[0] * s2;
@@ -11709,11 +11856,16 @@ pub mod f32 {
         qdd: &[f32; 6],
         payload: &[f32; 10],
     ) -> [f32; 6] {
-        let (s2, c2) = sin_cos(q[1]);
-        let (s3, c3) = sin_cos(q[2]);
-        let (s4, c4) = sin_cos(q[3]);
-        let (s5, c5) = sin_cos(q[4]);
-        let (s6, c6) = sin_cos(q[5]);
+        let ([s2, s3, s4, s5, s6, _, _, _], [c2, c3, c4, c5, c6, _, _, _]) = sin_cos_all([
+            q[1],
+            q[2],
+            q[3],
+            q[4],
+            q[5],
+            0.0,
+            0.0,
+            0.0,
+        ]);
         let x0 = qd[0] * s2;
         let x1 = qd[0] * c2;
         let x2 = qdd[0] * s2 + qd[1] * x1;
@@ -11890,11 +12042,16 @@ pub mod f32 {
     )]
     #[allow(dead_code)]
     pub fn gravity_with_payload(q: &[f32; 6], payload: &[f32; 10]) -> [f32; 6] {
-        let (s2, c2) = sin_cos(q[1]);
-        let (s3, c3) = sin_cos(q[2]);
-        let (s4, c4) = sin_cos(q[3]);
-        let (s5, c5) = sin_cos(q[4]);
-        let (s6, c6) = sin_cos(q[5]);
+        let ([s2, s3, s4, s5, s6, _, _, _], [c2, c3, c4, c5, c6, _, _, _]) = sin_cos_all([
+            q[1],
+            q[2],
+            q[3],
+            q[4],
+            q[5],
+            0.0,
+            0.0,
+            0.0,
+        ]);
         let x0 = 9.81 * s2;
         let x1 = 9.81 * c2;
         let x2 = c3 * x0 + s3 * x1;
@@ -11948,11 +12105,16 @@ pub mod f32 {
     )]
     #[allow(dead_code)]
     pub fn mass_matrix_with_payload(q: &[f32; 6], payload: &[f32; 10]) -> [[f32; 6]; 6] {
-        let (s2, c2) = sin_cos(q[1]);
-        let (s3, c3) = sin_cos(q[2]);
-        let (s4, c4) = sin_cos(q[3]);
-        let (s5, c5) = sin_cos(q[4]);
-        let (s6, c6) = sin_cos(q[5]);
+        let ([s2, s3, s4, s5, s6, _, _, _], [c2, c3, c4, c5, c6, _, _, _]) = sin_cos_all([
+            q[1],
+            q[2],
+            q[3],
+            q[4],
+            q[5],
+            0.0,
+            0.0,
+            0.0,
+        ]);
         let x0 = s6 * s6;
         let x1 = s6 * c6;
         let x2 = 0.00001 * x0;
@@ -12150,11 +12312,16 @@ pub mod f32 {
         qd: &[f32; 6],
         payload: &[f32; 10],
     ) -> [f32; 6] {
-        let (s2, c2) = sin_cos(q[1]);
-        let (s3, c3) = sin_cos(q[2]);
-        let (s4, c4) = sin_cos(q[3]);
-        let (s5, c5) = sin_cos(q[4]);
-        let (s6, c6) = sin_cos(q[5]);
+        let ([s2, s3, s4, s5, s6, _, _, _], [c2, c3, c4, c5, c6, _, _, _]) = sin_cos_all([
+            q[1],
+            q[2],
+            q[3],
+            q[4],
+            q[5],
+            0.0,
+            0.0,
+            0.0,
+        ]);
         let x0 = qd[0] * s2;
         let x1 = qd[0] * c2;
         let x2 = qd[1] * x1;
@@ -12326,11 +12493,16 @@ pub mod f32 {
         tau: &[f32; 6],
         payload: &[f32; 10],
     ) -> [f32; 6] {
-        let (s2, c2) = sin_cos(q[1]);
-        let (s3, c3) = sin_cos(q[2]);
-        let (s4, c4) = sin_cos(q[3]);
-        let (s5, c5) = sin_cos(q[4]);
-        let (s6, c6) = sin_cos(q[5]);
+        let ([s2, s3, s4, s5, s6, _, _, _], [c2, c3, c4, c5, c6, _, _, _]) = sin_cos_all([
+            q[1],
+            q[2],
+            q[3],
+            q[4],
+            q[5],
+            0.0,
+            0.0,
+            0.0,
+        ]);
         let x0 = s6 * s6;
         let x1 = s6 * c6;
         let x2 = 0.00001 * x0;

@@ -29,6 +29,14 @@ pub enum Precision {
 }
 
 impl Precision {
+    /// How many values of this type an SSE register holds.
+    fn sse_lanes(self) -> usize {
+        match self {
+            Precision::F64 => 2,
+            Precision::F32 => 4,
+        }
+    }
+
     fn ty(self) -> TokenStream {
         match self {
             Precision::F64 => quote!(f64),
@@ -153,6 +161,26 @@ impl<'a> ExprRenderer<'a> {
         }
     }
 
+    /// `let ([s1, s2, _], [c1, c2, _]) = sin_cos_all([q[0], q[1], 0.0]);`:
+    /// the `sin_cos` steps `steps`, padded with zero angles to a multiple
+    /// of `lanes`.
+    fn angles(&self, steps: &[Step], lanes: usize) -> TokenStream {
+        let (mut args, mut sins, mut coss) = (Vec::new(), Vec::new(), Vec::new());
+        for step in steps {
+            if let Step::SinCos { arg, sin, cos } = *step {
+                args.push(self.expr(arg).0);
+                sins.push(self.bound(sin));
+                coss.push(self.bound(cos));
+            }
+        }
+        while args.len() % lanes != 0 {
+            args.push(self.prec.literal_tokens(0.0));
+            sins.push(quote!(_));
+            coss.push(quote!(_));
+        }
+        quote!(let ([#(#sins),*], [#(#coss),*]) = sin_cos_all([#(#args),*]);)
+    }
+
     /// One binding: `let x3 = …;` or `let (s1, c1) = sin_cos(q[0]);`.
     fn step(&self, step: Step) -> TokenStream {
         match step {
@@ -192,12 +220,28 @@ fn function_allows() -> TokenStream {
 const SIGN_DOC: &str = " Joint friction `F_v q̇ + F_c sign(q̇)` is in it: `sign(0) = 0`, so at `q̇ = 0` exactly \
                         the Coulomb term is zero (see [`sign`]).";
 
-/// Prints one scheduled function as a `pub fn`.
-pub fn function(schedule: &Schedule, prec: Precision) -> TokenStream {
+/// At most this many angles go to one `sin_cos_all` call, so that its
+/// loop is always unrolled (checked in the compiled code by
+/// `codegen/tests/descriptions.rs`): a robot with more joints makes
+/// several calls.
+const ANGLES_PER_CALL: usize = 8;
+
+/// Prints one scheduled function as a `pub fn`. With `batch_angles`, the
+/// `sin_cos` of its joint variables are `sin_cos_all` calls of up to
+/// [`ANGLES_PER_CALL`] angles, padded with zero angles to whole SSE
+/// registers: the polynomials then run two (`f64`) or four (`f32`) at a
+/// time. In the UR10's `forward_kinematics`
+/// this took 479 instructions per call to 407, in `mass_matrix` 757 to 682
+/// and in `torques` 1,151 to 1,058 (callgrind, baseline x86-64); unpadded,
+/// five angles became a loop, and pairs of calls cost more than they saved.
+pub fn function(schedule: &Schedule, prec: Precision, batch_angles: bool) -> TokenStream {
     let traced = schedule.traced;
     let f = traced.function;
     let r = ExprRenderer::new(&traced.graph, prec, f.args(), &schedule.names);
-    let stmts = schedule.steps.iter().map(|s| r.step(*s));
+    let angles = if batch_angles { schedule.argument_angles() } else { 0 };
+    let (batched, single) = schedule.steps.split_at(if angles >= 2 { angles } else { 0 });
+    let batch = batched.chunks(ANGLES_PER_CALL).map(|chunk| r.angles(chunk, prec.sse_lanes()));
+    let stmts = batch.chain(single.iter().map(|s| r.step(*s)));
     let out: Vec<TokenStream> = traced.outputs.iter().map(|o| r.expr(*o).0).collect();
     let ty = prec.ty();
     let mut rest = out.as_slice();
@@ -372,7 +416,7 @@ pub fn module_items(schedules: &[Schedule], prec: Precision, math: &MathBackend)
     let needs = schedules.iter().fold(Needs::default(), |n, s| n | s.needs);
     let mut out = helpers(needs, prec, math);
     out.extend(structs(schedules, prec));
-    out.extend(schedules.iter().map(|s| function(s, prec)));
+    out.extend(schedules.iter().map(|s| function(s, prec, *math == MathBackend::Poly)));
     out
 }
 

@@ -142,10 +142,34 @@ pub fn helpers(needs: Needs, prec: Precision, math: &MathBackend) -> TokenStream
             pub fn sin_cos(x: #ty) -> (#ty, #ty) { #body }
         });
     }
+    if needs.sin_cos && *math == MathBackend::Poly {
+        out.extend(sin_cos_all(prec));
+    }
     if needs.sign {
         out.extend(sign(prec));
     }
     out
+}
+
+/// `sin_cos_all(x)`: [`sin_cos`] of several angles side by side, which
+/// the compiler unrolls and evaluates two (`f64`) or four (`f32`) to an
+/// SSE register. Each lane is `sin_cos` of its angle, bit for bit.
+fn sin_cos_all(prec: Precision) -> TokenStream {
+    let ty = prec.ty();
+    quote! {
+        /// [`sin_cos`] of each of `x`'s angles, side by side: the compiler unrolls the loop and
+        /// evaluates the polynomials in SIMD lanes. The values are `sin_cos`'s, bit for bit.
+        #[must_use]
+        #[inline(always)]
+        #[allow(dead_code)]
+        fn sin_cos_all<const N: usize>(x: [#ty; N]) -> ([#ty; N], [#ty; N]) {
+            let (mut s, mut c) = ([0.0; N], [0.0; N]);
+            for ((x, s), c) in x.iter().zip(&mut s).zip(&mut c) {
+                (*s, *c) = sin_cos(*x);
+            }
+            (s, c)
+        }
+    }
 }
 
 /// The doc line of the polynomial `sin_cos`.
