@@ -11,13 +11,27 @@ use std::hint::black_box;
 mod calls;
 use calls::{lanes, PAYLOAD, Q, QD, QDD, TAU};
 
+/// `f` as a routine for `b.iter` that keeps its result where `f` wrote it
+/// and hands only its address to `black_box`. `b.iter(f)` would pass the
+/// value itself, which moves it on every iteration: for `mass_matrix` a
+/// 288-byte `memcpy` call right after the function's stores to the same
+/// bytes, which made the measured time 75.5 ns where the function takes
+/// 51.5 (criterion, 2026-12-16, same build). Pinocchio's benchmark, like a
+/// caller, uses the result where it is (`data.M`).
+fn in_place<T>(mut f: impl FnMut() -> T) -> impl FnMut() {
+    move || {
+        let out = f();
+        black_box(&out);
+    }
+}
+
 fn bench(c: &mut Criterion) {
     let mb = Config::new(Robot::ur10()).multibody().expect("valid model");
     let mut g = c.benchmark_group("ur10");
     macro_rules! pair {
         ($name:literal, $gen:expr, $rec:expr) => {
-            g.bench_function(BenchmarkId::new($name, "generated"), |b| b.iter($gen));
-            g.bench_function(BenchmarkId::new($name, "recursive"), |b| b.iter($rec));
+            g.bench_function(BenchmarkId::new($name, "generated"), |b| b.iter(in_place($gen)));
+            g.bench_function(BenchmarkId::new($name, "recursive"), |b| b.iter(in_place($rec)));
         };
     }
     pair!("forward_kinematics", || ur10::forward_kinematics(black_box(&Q)), || algo::forward_kinematics(
@@ -76,14 +90,16 @@ fn bench(c: &mut Criterion) {
         black_box(&QDD[..])
     ));
     g.bench_function(BenchmarkId::new("base_regressor", "generated"), |b| {
-        b.iter(|| ur10::base_regressor(black_box(&Q), black_box(&QD), black_box(&QDD)))
+        b.iter(in_place(|| ur10::base_regressor(black_box(&Q), black_box(&QD), black_box(&QDD))))
     });
     g.bench_function(BenchmarkId::new("torques_with_payload", "generated"), |b| {
-        b.iter(|| ur10::torques_with_payload(black_box(&Q), black_box(&QD), black_box(&QDD), black_box(&PAYLOAD)))
+        b.iter(in_place(|| {
+            ur10::torques_with_payload(black_box(&Q), black_box(&QD), black_box(&QDD), black_box(&PAYLOAD))
+        }))
     });
     // `all_terms` against the six functions it replaces, called one after another.
     g.bench_function(BenchmarkId::new("all_terms", "separate_calls"), |b| {
-        b.iter(|| {
+        b.iter(in_place(|| {
             let (q, qd) = (black_box(&Q), black_box(&QD));
             (
                 ur10::forward_kinematics(q),
@@ -93,15 +109,15 @@ fn bench(c: &mut Criterion) {
                 ur10::bias(q, qd),
                 ur10::gravity(q),
             )
-        })
+        }))
     });
     // The x4 batch functions (four states per call) against four scalar calls.
     let lane = |x: &[[f64; 4]; 6], k: usize| x.map(|l| l[k]);
     let (q4, qd4, qdd4, tau4) = (lanes(Q), lanes(QD), lanes(QDD), lanes(TAU));
     macro_rules! batch {
         ($name:literal, $x4:expr, $scalar:expr) => {
-            g.bench_function(BenchmarkId::new($name, "x4"), |b| b.iter($x4));
-            g.bench_function(BenchmarkId::new($name, "scalar_x4"), |b| b.iter(|| [0, 1, 2, 3].map($scalar)));
+            g.bench_function(BenchmarkId::new($name, "x4"), |b| b.iter(in_place($x4)));
+            g.bench_function(BenchmarkId::new($name, "scalar_x4"), |b| b.iter(in_place(|| [0, 1, 2, 3].map($scalar))));
         };
     }
     batch!("torques", || ur10::x4::torques(black_box(&q4), black_box(&qd4), black_box(&qdd4)), |k| ur10::torques(
@@ -118,7 +134,7 @@ fn bench(c: &mut Criterion) {
     ));
     let (qf, qdf, qddf) = (Q.map(|x| x as f32), QD.map(|x| x as f32), QDD.map(|x| x as f32));
     g.bench_function(BenchmarkId::new("torques", "generated_f32"), |b| {
-        b.iter(|| ur10::f32::torques(black_box(&qf), black_box(&qdf), black_box(&qddf)))
+        b.iter(in_place(|| ur10::f32::torques(black_box(&qf), black_box(&qdf), black_box(&qddf))))
     });
     g.finish();
 }
