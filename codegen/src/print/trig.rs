@@ -9,22 +9,31 @@
 //!    without a rounding instruction (`m` is the mantissa width: 52 for
 //!    `f64`, 23 for `f32`; `f64::round` is a library call on baseline
 //!    x86-64), and `k = t − 1.5·2^m`. The low bits of `t` are `k mod 4`.
-//! 2. Cody–Waite: `r = ((x − k·P₁) − k·P₂) − k·P₃` with `P₁ + P₂ + P₃ = π/2`
-//!    split so that `k·P₁` and `k·P₂` are exact for the stated range; then
-//!    |r| ≤ π/4.
-//! 3. With `z = r²`: `sin r = r + z·r·(S₁ + z·(S₂ + …))` and
-//!    `cos r = w + (((1 − w) − z/2) + z·(z·(C₁ + z·(C₂ + …))))`,
-//!    `w = 1 − z/2` (fdlibm's `__kernel_sin`/`__kernel_cos` for `f64`;
-//!    Cephes' `sinf`/`cosf` for `f32`).
+//! 2. Cody–Waite: `r = (x − k·P₁) − k·P₂ …` with `P₁ + P₂ … = π/2`, `P₁`
+//!    short enough that `k·P₁` is exact for the stated range, so that
+//!    `x − k·P₁` is exact too; then |r| ≤ π/4. `f64`: two pieces, fdlibm's
+//!    `pio2_1` (33 bits) and `pio2_1t` (the rest, to 3.5e-27); `f32`: three.
+//! 3. With `z = r²`: `sin r = r + z·r·S(z)` and
+//!    `cos r = w + (((1 − w) − z/2) + z²·C(z))`, `w = 1 − z/2`, where
+//!    `S(z) = S₁ + z·S₂ + …` and `C(z) = C₁ + z·C₂ + …` (fdlibm's
+//!    `__kernel_sin`/`__kernel_cos` for `f64`; Cephes' `sinf`/`cosf` for
+//!    `f32`). Each polynomial is evaluated as two halves, `low(z) +
+//!    z^m·high(z)` with `m` = the low half's length, each half by Horner
+//!    ([`halves`]): as many operations as one Horner chain (the powers
+//!    `z²`, `z^m` are shared), but half its latency. With the two-piece
+//!    reduction this took the UR10's `forward_kinematics`, which waits on
+//!    its angles, from 38.6 to 35.1 ns, `mass_matrix` from 49.3 to 45.8 and
+//!    `torques` from 69.5 to 68.2 (alternating runs, 2026-12-16), for 6, 10
+//!    and 15 more instructions per call (callgrind).
 //! 4. The quadrant `k mod 4` swaps sin and cos (bit 0) and flips signs
 //!    (bit 1 for sin, bit 1 of `k + 1` for cos) by masks on the bits: no
 //!    branch, no table.
 //!
-//! Accuracy against `std` (measured by `tests/sin_cos.rs` over 10⁷ points
-//! each): `f64` max abs error 1.1e-16 for |x| ≤ 1e5 (and 1e6); `f32`
-//! 7.8e-8 against the exact sine of the `f32` input for |x| ≤ 1e4.
+//! Accuracy against `std` (over 10⁷ points per range, as `tests/sin_cos.rs`
+//! draws them): `f64` max abs error 1.1e-16 for |x| ≤ 1e5 (and 1e6); `f32`
+//! 6.6e-8 against the exact sine of the `f32` input for |x| ≤ 1e4.
 //! Beyond that the error grows in proportion to |x|, as `k·P₁` stops being
-//! exact (`f64`: 7e-9 at 1e8, 1e-6 at 1e10; `f32`: 1e-6 at 1e5), and past
+//! exact (`f64`: 6.1e-9 at 1e8, 1.3e-7 at 1e10; `f32`: 9.6e-7 at 1e5), and past
 //! |x| ≈ 2^(m−1)·π/2 (3.5e15 for `f64`, 6.6e6 for `f32`) the rounding trick
 //! fails and the result is meaningless (possibly infinite). NaN and ±∞ give
 //! NaN; `sin(−0)` gives `+0`.
@@ -36,8 +45,9 @@ pub struct Kernel {
     pub two_over_pi: f64,
     /// 1.5·2^m, m the mantissa width: adding it rounds to an integer.
     pub shift: f64,
-    /// π/2 = P₁ + P₂ + P₃, each exact in the precision.
-    pub pio2: [f64; 3],
+    /// π/2 = P₁ + P₂ + …, each exact in the precision; `k·P₁` is exact
+    /// for the stated range.
+    pub pio2: &'static [f64],
     /// S₁, S₂, …: `sin r = r + z·r·(S₁ + z·(S₂ + …))`.
     pub sin: &'static [f64],
     /// C₁, C₂, …: `cos r = 1 − z/2 + z²·(C₁ + z·(C₂ + …))`.
@@ -47,11 +57,11 @@ pub struct Kernel {
 }
 
 /// The `f64` kernel: fdlibm's coefficients (max error < 1 ulp on |r| ≤ π/4),
-/// π/2 in three 33-bit pieces (fdlibm's `pio2_1`, `pio2_2`, `pio2_3`).
+/// π/2 in fdlibm's two pieces `pio2_1` (33 bits) and `pio2_1t`.
 pub const F64: Kernel = Kernel {
     two_over_pi: std::f64::consts::FRAC_2_PI,
     shift: 6_755_399_441_055_744.0,
-    pio2: [1.570_796_326_734_125_6, 6.077_100_506_303_966e-11, 2.022_266_248_711_166_5e-21],
+    pio2: &[1.570_796_326_734_125_6, 6.077_100_506_506_192e-11],
     sin: &[
         -1.666_666_666_666_663_2e-1,
         8.333_333_333_322_49e-3,
@@ -76,11 +86,26 @@ pub const F64: Kernel = Kernel {
 pub const F32: Kernel = Kernel {
     two_over_pi: std::f32::consts::FRAC_2_PI as f64,
     shift: 12_582_912.0,
-    pio2: [1.570_312_5, 4.837_512_969_970_703e-4, 7.549_789_954_891_882e-8],
+    pio2: &[1.570_312_5, 4.837_512_969_970_703e-4, 7.549_789_954_891_882e-8],
     sin: &[-1.666_665_461_1e-1, 8.332_160_873_6e-3, -1.951_529_589_1e-4],
     cos: &[4.166_664_568_298_827e-2, -1.388_731_625_493_765e-3, 2.443_315_711_809_948e-5],
     sign_bit: 31,
 };
+
+/// A polynomial's coefficients split as it is evaluated: `low(z) +
+/// z^m·high(z)`, `m = low.len()`, the low half the longer one.
+pub fn halves(c: &[f64]) -> (&[f64], &[f64]) {
+    c.split_at(c.len().div_ceil(2))
+}
+
+/// How the printed kernels name `z^m`, the power of `z = r²` that joins a
+/// polynomial's halves, and the products that bind it: `z` and `z2` are
+/// always bound; `z3 = z * z2`, `z4 = z * z3`, … as needed.
+pub fn power_of_z(m: usize) -> (String, Vec<(String, String, String)>) {
+    let name = |i: usize| if i == 1 { "z".to_string() } else { format!("z{i}") };
+    let steps = (3..=m).map(|i| (name(i), name(1), name(i - 1))).collect();
+    (name(m.max(1)), steps)
+}
 
 #[cfg(test)]
 mod tests {
@@ -91,13 +116,18 @@ mod tests {
         let k = &F64;
         let t = x * k.two_over_pi + k.shift;
         let n = t - k.shift;
-        let r = ((x - n * k.pio2[0]) - n * k.pio2[1]) - n * k.pio2[2];
+        let r = (x - n * k.pio2[0]) - n * k.pio2[1];
         let z = r * r;
+        let (z2, z3) = (z * z, z * (z * z));
         let horner = |c: &[f64]| c.iter().rev().copied().reduce(|acc, ci| ci + z * acc).unwrap_or(0.0);
-        let s = r + z * r * horner(k.sin);
+        let split = |c: &[f64]| {
+            let (low, high) = halves(c);
+            horner(low) + z3 * horner(high)
+        };
+        let s = r + z * r * split(k.sin);
         let hz = 0.5 * z;
         let w = 1.0 - hz;
-        let c = w + (((1.0 - w) - hz) + z * (z * horner(k.cos)));
+        let c = w + (((1.0 - w) - hz) + z2 * split(k.cos));
         let bits = t.to_bits();
         let swap = (bits & 1).wrapping_neg();
         let (sb, cb) = (s.to_bits(), c.to_bits());
@@ -107,8 +137,22 @@ mod tests {
     }
 
     #[test]
+    fn polynomials_split_in_halves_joined_by_a_power_of_z() {
+        assert_eq!(halves(F64.sin), (&F64.sin[..3], &F64.sin[3..]));
+        assert_eq!(halves(F32.cos), (&F32.cos[..2], &F32.cos[2..]));
+        // The printers join sin's and cos's halves by one power of z.
+        for k in [F64, F32] {
+            assert_eq!(halves(k.sin).0.len(), halves(k.cos).0.len());
+        }
+        assert_eq!(power_of_z(2), ("z2".to_string(), vec![]));
+        let (z4, steps) = power_of_z(4);
+        assert_eq!(z4, "z4");
+        assert_eq!(steps, [("z3".into(), "z".into(), "z2".into()), ("z4".into(), "z".into(), "z3".into())]);
+    }
+
+    #[test]
     fn the_pieces_of_pi_over_2_add_up() {
-        let sum = F64.pio2[0] + F64.pio2[1] + F64.pio2[2];
+        let sum = F64.pio2[0] + F64.pio2[1];
         assert_eq!(sum, std::f64::consts::FRAC_PI_2);
         let sum32 = (F32.pio2[0] as f32) + (F32.pio2[1] as f32) + (F32.pio2[2] as f32);
         assert_eq!(sum32, std::f32::consts::FRAC_PI_2);
@@ -116,9 +160,9 @@ mod tests {
 
     #[test]
     fn the_first_pieces_are_short_enough_for_exact_products() {
-        // k·P₁ and k·P₂ are exact when k has at most 53 − bits(P) bits.
+        // k·P is exact when k has at most 53 − bits(P) bits (24 − bits(P) in f32).
         let bits = |v: f64| 53 - v.to_bits().trailing_zeros().min(52);
-        assert!(bits(F64.pio2[0]) <= 33 && bits(F64.pio2[1]) <= 33);
+        assert!(bits(F64.pio2[0]) <= 33);
         let bits32 = |v: f64| 24 - (v as f32).to_bits().trailing_zeros().min(23);
         assert!(bits32(F32.pio2[0]) <= 8 && bits32(F32.pio2[1]) <= 11);
     }

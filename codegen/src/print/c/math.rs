@@ -38,26 +38,35 @@ pub(super) fn sin_cos(prefix: &str, prec: Precision) -> String {
     let lit = |v: f64| literal(prec, v, &unused);
     let (t, sfx) = (ty(prec), suffix(prec));
     let (two_over_pi, shift) = (lit(k.two_over_pi), lit(k.shift));
-    let [p1, p2, p3] = k.pio2.map(lit);
-    let (ps, pc, half) = (horner(prec, k.sin, &unused), horner(prec, k.cos, &unused), lit(0.5));
+    let pieces: String = k.pio2.iter().map(|p| format!(" - k * {}", lit(*p))).collect();
+    let (zm, power) = trig::power_of_z(trig::halves(k.sin).0.len());
+    let power: String = power.iter().map(|(p, a, b)| format!("    const {t} {p} = {a} * {b};\n")).collect();
+    let split = |c: &[f64]| {
+        let (low, high) = trig::halves(c);
+        format!("({}) + {zm} * ({})", horner(prec, low, &unused), horner(prec, high, &unused))
+    };
+    let (ps, pc, half) = (split(k.sin), split(k.cos), lit(0.5));
     let sign = k.sign_bit - 1;
     let rt = result_type(prefix, prec);
     format!(
         "/* (sin x, cos x) of an angle x (rad): kanegen's branch-free Cody-Waite reduction and polynomial\n \
          * (fdlibm's kernels for double, Cephes' for float), the same operations as the Rust output's\n \
-         * sin_cos. double: max abs error 1.1e-16 for |x| <= 1e5; float: 7.8e-8 for |x| <= 1e4. */\n\
+         * sin_cos. double: max abs error 1.1e-16 for |x| <= 1e5; float: 6.6e-8 for |x| <= 1e4. */\n\
          typedef struct {rt} {{\n    {t} s;\n    {t} c;\n}} {rt};\n\n\
          static inline {rt} {prefix}_sin_cos{sfx}({t} x)\n{{\n\
          \x20   /* Round x*2/pi to the integer k by adding 1.5*2^m; k mod 4 is in t's low bits. */\n\
          \x20   const {t} t = x * {two_over_pi} + {shift};\n\
          \x20   const {t} k = t - {shift};\n\
-         \x20   /* Cody-Waite: r = x - k*pi/2 with pi/2 in three pieces, |r| <= pi/4. */\n\
-         \x20   const {t} r = x - k * {p1} - k * {p2} - k * {p3};\n\
+         \x20   /* Cody-Waite: r = x - k*pi/2 with pi/2 in pieces, |r| <= pi/4. */\n\
+         \x20   const {t} r = x{pieces};\n\
          \x20   const {t} z = r * r;\n\
+         \x20   const {t} z2 = z * z;\n\
+         {power}\
+         \x20   /* Each polynomial as two Horner halves, low(z) + z^m * high(z). */\n\
          \x20   const {t} s = r + z * r * ({ps});\n\
          \x20   const {t} hz = {half} * z;\n\
          \x20   const {t} w = {one} - hz;\n\
-         \x20   const {t} c = w + ({one} - w - hz + z * (z * ({pc})));\n\
+         \x20   const {t} c = w + ({one} - w - hz + z2 * ({pc}));\n\
          \x20   /* Quadrant k mod 4: bit 0 swaps sin and cos, bit 1 (of k, of k + 1) flips their signs. */\n\
          \x20   {bits} n, sb, cb, swap, sin_bits, cos_bits;\n\
          \x20   {rt} out;\n\

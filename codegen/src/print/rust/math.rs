@@ -5,14 +5,14 @@ use super::Precision;
 use crate::print::trig::{self, Kernel};
 use crate::schedule::Needs;
 use proc_macro2::{Literal, TokenStream};
-use quote::quote;
+use quote::{format_ident, quote};
 
 /// How generated code computes `sin` and `cos`.
 #[derive(Clone, Debug, Default, PartialEq, Eq)]
 pub enum MathBackend {
     /// kanegen's own branch-free reduction and polynomial
     /// ([`crate::print::trig`]): no dependency, no feature, no `std`.
-    /// `f64` max abs error 1.1e-16 for |x| ≤ 1e5; `f32` 7.8e-8 for
+    /// `f64` max abs error 1.1e-16 for |x| ≤ 1e5; `f32` 6.6e-8 for
     /// |x| ≤ 1e4.
     #[default]
     Poly,
@@ -36,7 +36,8 @@ fn kernel(prec: Precision) -> (&'static Kernel, TokenStream) {
 
 /// Statements binding `t` (x·2/π + 1.5·2^m), `s` and `c` (sine and cosine
 /// of the reduced angle) from `x`, in any type with `+ − ×` against the
-/// precision's constants: the scalar, or the x4 lanes.
+/// precision's constants: the scalar, or the x4 lanes. The C printer
+/// (`print::c::math`) prints the same operations in the same order.
 pub(super) fn poly_reduce(prec: Precision) -> TokenStream {
     let (k, _) = kernel(prec);
     let lit = |v: f64| prec.literal_tokens(v);
@@ -51,19 +52,36 @@ pub(super) fn poly_reduce(prec: Precision) -> TokenStream {
         acc
     };
     let (two_over_pi, shift) = (lit(k.two_over_pi), lit(k.shift));
-    let [p1, p2, p3] = k.pio2.map(lit);
-    let (ps, pc) = (horner(k.sin), horner(k.cos));
+    let pieces = k.pio2.iter().map(|p| {
+        let p = lit(*p);
+        quote!(- k * #p)
+    });
+    let (zm, power) = trig::power_of_z(trig::halves(k.sin).0.len());
+    let zm = format_ident!("{}", zm);
+    let power = power.iter().map(|(p, a, b)| {
+        let (p, a, b) = (format_ident!("{}", p), format_ident!("{}", a), format_ident!("{}", b));
+        quote!(let #p = #a * #b;)
+    });
+    let split = |c: &[f64]| {
+        let (low, high) = trig::halves(c);
+        let (low, high) = (horner(low), horner(high));
+        quote!((#low) + #zm * (#high))
+    };
+    let (ps, pc) = (split(k.sin), split(k.cos));
     quote! {
         // Round x·2/π to the integer k by adding 1.5·2^m; k mod 4 is in t's low bits.
         let t = x * #two_over_pi + #shift;
         let k = t - #shift;
-        // Cody–Waite: r = x − k·π/2 with π/2 in three pieces, |r| ≤ π/4.
-        let r = x - k * #p1 - k * #p2 - k * #p3;
+        // Cody–Waite: r = x − k·π/2 with π/2 in pieces, |r| ≤ π/4.
+        let r = x #(#pieces)*;
         let z = r * r;
+        let z2 = z * z;
+        #(#power)*
+        // Each polynomial as two Horner halves, low(z) + zᵐ·high(z).
         let s = r + z * r * (#ps);
         let hz = 0.5 * z;
         let w = 1.0 - hz;
-        let c = w + (1.0 - w - hz + z * (z * (#pc)));
+        let c = w + (1.0 - w - hz + z2 * (#pc));
     }
 }
 
@@ -178,7 +196,7 @@ fn poly_doc(prec: Precision) -> String {
         Precision::F64 => " kanegen's branch-free Cody–Waite reduction and polynomial, max abs error 1.1e-16 \
                            for |x| ≤ 1e5 (measured against `std` at 10⁷ points); NaN for NaN or ±∞."
             .to_string(),
-        Precision::F32 => " kanegen's branch-free Cody–Waite reduction and polynomial, max abs error 7.8e-8 \
+        Precision::F32 => " kanegen's branch-free Cody–Waite reduction and polynomial, max abs error 6.6e-8 \
                            for |x| ≤ 1e4 (measured against the exact sine at 10⁷ points); NaN for NaN or ±∞."
             .to_string(),
     }
