@@ -32,10 +32,37 @@ pub enum Name {
     SinQ(u16),
     /// `cos q[i]`: `c{i+1}`.
     CosQ(u16),
+    /// `sin(q[i] + q[j] + …)`, joint variables `i < j < …` as the bits of
+    /// the mask: `s23` for `q[1] + q[2]` (the paper's `S23`), or `s2_3`
+    /// when the robot has more than nine joints (`s23` is then joint 23's).
+    SinSum(u64, bool),
+    /// `cos(q[i] + q[j] + …)`: `c23` (or `c2_3`).
+    CosSum(u64, bool),
     /// The sine of the `k`-th other angle: `sa{k}`.
     Sin(usize),
     /// The cosine of the `k`-th other angle: `ca{k}`.
     Cos(usize),
+}
+
+impl Name {
+    /// `q[i] + q[j] + …`'s joints `i < j < …`, each once, as the bits of a
+    /// mask, if `id` is such a sum.
+    fn joint_sum(graph: &crate::sym::Graph, id: Id) -> Option<u64> {
+        match graph.node(id) {
+            Node::Input { arg: 0, index } if index < 64 => Some(1 << index),
+            Node::Add(a, b) => {
+                let (a, b) = (Self::joint_sum(graph, a)?, Self::joint_sum(graph, b)?);
+                (a & b == 0).then_some(a | b)
+            }
+            _ => None,
+        }
+    }
+}
+
+/// The 1-based joints of a mask: `23`, or `2_3` if not `compact`.
+fn joints(mask: u64, compact: bool) -> String {
+    let joints: Vec<String> = (0..64).filter(|i| mask >> i & 1 == 1).map(|i| (i + 1).to_string()).collect();
+    joints.join(if compact { "" } else { "_" })
 }
 
 impl std::fmt::Display for Name {
@@ -44,6 +71,8 @@ impl std::fmt::Display for Name {
             Name::Temp(k) => write!(f, "x{k}"),
             Name::SinQ(i) => write!(f, "s{}", i + 1),
             Name::CosQ(i) => write!(f, "c{}", i + 1),
+            Name::SinSum(mask, compact) => write!(f, "s{}", joints(mask, compact)),
+            Name::CosSum(mask, compact) => write!(f, "c{}", joints(mask, compact)),
             Name::Sin(k) => write!(f, "sa{k}"),
             Name::Cos(k) => write!(f, "ca{k}"),
         }
@@ -109,15 +138,28 @@ impl Schedule<'_> {
         self.names[id.0 as usize]
     }
 
-    /// How many of the first [`steps`](Self::steps) are `sin_cos` of an
-    /// argument (a joint variable): independent of each other and of
-    /// everything else, so they can be computed together.
-    pub fn argument_angles(&self) -> usize {
+    /// The [`steps`](Self::steps) that are `sin_cos` of an argument, or of
+    /// a sum or difference of arguments (`q₂ + q₃`, from
+    /// [`Graph::fuse_angle_sums`](crate::sym::Graph::fuse_angle_sums)):
+    /// independent of each other and of everything but the bindings of
+    /// those sums, which come before them, so they can be computed together.
+    pub fn argument_angles(&self) -> std::ops::Range<usize> {
         let graph = &self.traced.graph;
-        self.steps
+        let start = self.steps.iter().take_while(|s| matches!(s, Step::Let(id) if of_arguments(graph, *id))).count();
+        let len = self.steps[start..]
             .iter()
-            .take_while(|s| matches!(s, Step::SinCos { arg, .. } if matches!(graph.node(*arg), Node::Input { .. })))
-            .count()
+            .take_while(|s| matches!(s, Step::SinCos { arg, .. } if of_arguments(graph, *arg)))
+            .count();
+        start..start + len
+    }
+}
+
+/// Whether `id` is an argument, or a sum or difference of arguments.
+fn of_arguments(graph: &crate::sym::Graph, id: Id) -> bool {
+    match graph.node(id) {
+        Node::Input { .. } => true,
+        Node::Add(a, b) | Node::Sub(a, b) => of_arguments(graph, a) && of_arguments(graph, b),
+        _ => false,
     }
 }
 
@@ -141,6 +183,15 @@ fn trig_pairs(nodes: &[Node], live: &[bool]) -> Vec<(Id, Option<Id>, Option<Id>)
         }
     }
     pairs
+}
+
+/// Marks `id` and the sums and differences below it.
+fn mark_sums(graph: &crate::sym::Graph, id: Id, marked: &mut [bool]) {
+    if let Node::Add(a, b) | Node::Sub(a, b) = graph.node(id) {
+        marked[id.0 as usize] = true;
+        mark_sums(graph, a, marked);
+        mark_sums(graph, b, marked);
+    }
 }
 
 /// Schedules one traced function.
@@ -179,8 +230,9 @@ pub fn schedule(traced: &Traced) -> Schedule<'_> {
         if let Node::Sin(a) | Node::Cos(a) = node {
             needs.sin_cos = true;
             let (_, sin, cos) = pairs.iter().find(|(arg, _, _)| arg == a).copied().unwrap_or((*a, None, None));
-            let (sn, cn) = match graph.node(*a) {
-                Node::Input { arg: 0, index } => (Name::SinQ(index), Name::CosQ(index)),
+            let (sn, cn) = match (graph.node(*a), Name::joint_sum(graph, *a)) {
+                (Node::Input { arg: 0, index }, _) => (Name::SinQ(index), Name::CosQ(index)),
+                (_, Some(mask)) => (Name::SinSum(mask, traced.dof <= 9), Name::CosSum(mask, traced.dof <= 9)),
                 _ => {
                     counter += 1;
                     (Name::Sin(counter - 1), Name::Cos(counter - 1))
@@ -199,11 +251,21 @@ pub fn schedule(traced: &Traced) -> Schedule<'_> {
         counter += 1;
         steps.push(Step::Let(Id(i as u32)));
     }
-    // The angles that are arguments depend on nothing: compute them first, side by side.
-    let of_argument =
-        |s: &Step| matches!(s, Step::SinCos { arg, .. } if matches!(graph.node(*arg), Node::Input { .. }));
-    let (mut steps, rest): (Vec<Step>, Vec<Step>) = steps.into_iter().partition(of_argument);
-    steps.extend(rest);
+    // The angles of arguments depend on nothing but the bound sums among
+    // them: those sums first, then the angles, side by side.
+    let angle = |s: &Step| matches!(s, Step::SinCos { arg, .. } if of_arguments(graph, *arg));
+    let mut needed = vec![false; nodes.len()];
+    for step in steps.iter().filter(|s| angle(s)) {
+        if let Step::SinCos { arg, .. } = step {
+            mark_sums(graph, *arg, &mut needed);
+        }
+    }
+    let sum = |s: &Step| matches!(s, Step::Let(id) if needed[id.0 as usize]);
+    let (mut front, rest): (Vec<Step>, Vec<Step>) = steps.into_iter().partition(sum);
+    let (angles, rest): (Vec<Step>, Vec<Step>) = rest.into_iter().partition(angle);
+    front.extend(angles);
+    front.extend(rest);
+    let steps = front;
     let ops = graph.op_count_of_live(&live);
     Schedule { traced, live, uses, steps, names, needs, ops }
 }
@@ -254,15 +316,36 @@ mod tests {
         assert!(s.needs.sin_cos);
         assert_eq!(s.ops.sin_cos, 2);
         // Only `sin_cos(q1)` is of an argument; `cos(q0·q1)` is of a product.
-        assert_eq!(s.argument_angles(), 1);
+        assert_eq!(s.argument_angles(), 0..1);
     }
 
     #[test]
     fn the_angles_of_arguments_come_first_and_are_counted() {
         let t = traced("(+ (cos (* q0 q1)) (* (sin q1) (cos q0)))");
         let s = schedule(&t);
-        assert_eq!(s.argument_angles(), 2);
+        assert_eq!(s.argument_angles(), 0..2);
         assert!(matches!(s.steps[2], Step::SinCos { sin: None, .. }));
+    }
+
+    #[test]
+    fn sums_of_arguments_are_angles_after_their_bindings() {
+        let t = traced("(* (* (sin (+ q0 q1)) (cos (+ q0 q1))) (+ (sin (* q0 q1)) (cos (- (+ q0 q1) q0))))");
+        let s = schedule(&t);
+        // `let x0 = q0 + q1;`, then sin_cos of q0 + q1 and of x0 − q0, then the product's.
+        assert!(matches!(s.steps[0], Step::Let(_)));
+        assert_eq!(s.argument_angles(), 1..3);
+        assert!(matches!(s.steps[3], Step::SinCos { .. }));
+        let names: Vec<String> = s.names.iter().flatten().map(Name::to_string).collect();
+        assert!(names.contains(&"s12".to_string()) && names.contains(&"c12".to_string()), "{names:?}");
+    }
+
+    #[test]
+    fn sums_of_joints_are_named_by_their_joints() {
+        assert_eq!(Name::SinSum(0b110, true).to_string(), "s23");
+        assert_eq!(Name::CosSum(0b1110, true).to_string(), "c234");
+        // With 23 joints or more, `s23` is joint 23's.
+        assert_eq!(Name::SinSum(0b110, false).to_string(), "s2_3");
+        assert_eq!(Name::SinSum(1 << 1 | 1 << 9, false).to_string(), "s2_10");
     }
 
     #[test]

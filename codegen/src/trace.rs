@@ -300,14 +300,48 @@ pub fn trace(mb: &MultiBody, function: Function) -> Traced {
     let values = (spec.recursion)(mb, &slices);
     let shape = (spec.shape)(mb);
     debug_assert_eq!(values.len(), shape.len(), "{}: outputs do not fill its shape", spec.name);
-    let outputs = values.iter().map(|v| v.id_in(&g)).collect();
+    let outputs: Vec<Id> = values.iter().map(|v| v.id_in(&g)).collect();
     drop(values);
     drop(slices);
     drop(args);
     // Every symbol is dropped, so the graph has one owner left; clone it
     // otherwise rather than panic.
-    let graph = Rc::try_unwrap(g).map_or_else(|g| g.borrow().clone(), RefCell::into_inner);
-    Traced { function, graph, outputs, shape, dof: n, arg_lens }
+    let mut graph = Rc::try_unwrap(g).map_or_else(|g| g.borrow().clone(), RefCell::into_inner);
+    // Each field of a struct is decided alone, as the function of its name
+    // is, so that `all_terms` stays bit for bit the functions it combines.
+    let parts: Vec<usize> = match &shape {
+        Returns::Struct { .. } => shape.parts().iter().map(|p| p.len()).collect(),
+        _ => vec![outputs.len()],
+    };
+    let mut rest = outputs.as_slice();
+    let mut fused = Vec::with_capacity(outputs.len());
+    for len in parts {
+        let (part, tail) = rest.split_at(len.min(rest.len()));
+        rest = tail;
+        fused.extend(fuse_angle_sums_if_cheaper(&mut graph, part.to_vec()));
+    }
+    fused.extend_from_slice(rest);
+    Traced { function, graph, outputs: fused, shape, dof: n, arg_lens }
+}
+
+/// What one `sin_cos` costs against one arithmetic operation, for the
+/// choice below: a pair of angles in one SSE register costs about 80
+/// instructions, an operation about two.
+const SIN_COS_COST: usize = 20;
+
+/// `outputs` with the angle sums fused ([`Graph::fuse_angle_sums`]) where
+/// that costs less, counting a `sin_cos` as [`SIN_COS_COST`] operations:
+/// in the UR10's `forward_kinematics` three rotation products become two
+/// angle sums, with the same six angles; in `torques` the single angles are
+/// needed anyway, and the sums would only add angles.
+fn fuse_angle_sums_if_cheaper(graph: &mut Graph, outputs: Vec<Id>) -> Vec<Id> {
+    let cost = |ops: crate::sym::OpCount| ops.arithmetic() + SIN_COS_COST * ops.sin_cos;
+    let fused = graph.fuse_angle_sums(&outputs);
+    if cost(graph.op_count(&fused)) < cost(graph.op_count(&outputs)) {
+        fused
+    } else {
+        outputs
+    }
 }
 
 /// Traces each of `functions`, in order.

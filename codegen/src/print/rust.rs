@@ -238,10 +238,13 @@ pub fn function(schedule: &Schedule, prec: Precision, batch_angles: bool) -> Tok
     let traced = schedule.traced;
     let f = traced.function;
     let r = ExprRenderer::new(&traced.graph, prec, f.args(), &schedule.names);
-    let angles = if batch_angles { schedule.argument_angles() } else { 0 };
-    let (batched, single) = schedule.steps.split_at(if angles >= 2 { angles } else { 0 });
-    let batch = batched.chunks(ANGLES_PER_CALL).map(|chunk| r.angles(chunk, prec.sse_lanes()));
-    let stmts = batch.chain(single.iter().map(|s| r.step(*s)));
+    let angles = schedule.argument_angles();
+    let angles = if batch_angles && angles.len() >= 2 { angles } else { 0..0 };
+    let steps = &schedule.steps;
+    let batch = steps[angles.clone()].chunks(ANGLES_PER_CALL).map(|chunk| r.angles(chunk, prec.sse_lanes()));
+    let before = steps[..angles.start].iter().map(|s| r.step(*s));
+    let after = steps[angles.end..].iter().map(|s| r.step(*s));
+    let stmts = before.chain(batch).chain(after);
     let out: Vec<TokenStream> = traced.outputs.iter().map(|o| r.expr(*o).0).collect();
     let ty = prec.ty();
     let mut rest = out.as_slice();
