@@ -1,6 +1,8 @@
 //! Stage 1 of the pipeline: run a recursion of [`crate::algo`] over
 //! [`Sym`] inputs and record the expression graph of its outputs (stage 2,
-//! simplification, happens in [`crate::sym`] as each node is inserted).
+//! simplification, happens in [`crate::sym`] as each node is inserted),
+//! then fuse its angle sums where that costs less
+//! ([`Graph::fuse_angle_sums`]).
 //!
 //! Every generated function is described once, by one row of the
 //! `functions!` table in `trace/table.rs`: its Rust name, its arguments, its output shape
@@ -331,9 +333,11 @@ const SIN_COS_COST: usize = 20;
 
 /// `outputs` with the angle sums fused ([`Graph::fuse_angle_sums`]) where
 /// that costs less, counting a `sin_cos` as [`SIN_COS_COST`] operations:
-/// in the UR10's `forward_kinematics` three rotation products become two
-/// angle sums, with the same six angles; in `torques` the single angles are
-/// needed anyway, and the sums would only add angles.
+/// in the UR10's `forward_kinematics` the products of the parallel joints
+/// 2–4 become two angle sums, with the same six angles. The recursions
+/// (`torques`, `mass_matrix`, …) turn vectors one joint at a time and never
+/// form the pattern; where a function needs the single angles as well, the
+/// sums would only add angles, and the cost keeps it unfused.
 fn fuse_angle_sums_if_cheaper(graph: &mut Graph, outputs: Vec<Id>) -> Vec<Id> {
     let cost = |ops: crate::sym::OpCount| ops.arithmetic() + SIN_COS_COST * ops.sin_cos;
     let fused = graph.fuse_angle_sums(&outputs);

@@ -13,7 +13,7 @@ use std::path::Path;
 pub const DEGREES_SUSPECT_RAD: f64 = 2.0 * std::f64::consts::TAU;
 
 /// A hint that the joint columns may be in degrees, when a revolute joint's
-/// |q| exceeds [`DEGREES_SUSPECT_RAD`] or when most samples (more than
+/// |q| exceeds `DEGREES_SUSPECT_RAD` or when most samples (more than
 /// half) violate a limit; `None` otherwise.
 pub fn degrees_hint(arm: &Arm, tr: &Trajectory, violating: usize) -> Option<String> {
     let n = tr.t.len();

@@ -31,7 +31,7 @@ fn motion_to_child<S: Scalar>(x: &Pose<S>, w: &Vec3<S>, v: &Vec3<S>) -> (Vec3<S>
 /// `Y_{i, j} = (X_{j←i} S_i)ᵀ A_j` for every body j in the subtree of i,
 ///
 /// where `X_{j←i} S_i` is joint i's motion axis seen from body j's link
-/// frame (carried down the path by [`motion_to_child`]) and column `k` of
+/// frame (carried down the path by `motion_to_child`) and column `k` of
 /// `A_j` is the wrench of the unit parameter `e_k` in the link frame
 /// ([`SpatialInertia::inertial_wrench`], Khalil's form about the origin),
 /// from the link frame's motion. Entries for bodies outside the subtree are zero.

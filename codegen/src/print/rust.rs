@@ -228,12 +228,12 @@ const ANGLES_PER_CALL: usize = 8;
 
 /// Prints one scheduled function as a `pub fn`. With `batch_angles`, the
 /// `sin_cos` of its joint variables are `sin_cos_all` calls of up to
-/// [`ANGLES_PER_CALL`] angles, padded with zero angles to whole SSE
+/// `ANGLES_PER_CALL` (8) angles, padded with zero angles to whole SSE
 /// registers: the polynomials then run two (`f64`) or four (`f32`) at a
-/// time. In the UR10's `forward_kinematics`
-/// this took 479 instructions per call to 407, in `mass_matrix` 757 to 682
-/// and in `torques` 1,151 to 1,058 (callgrind, baseline x86-64); unpadded,
-/// five angles became a loop, and pairs of calls cost more than they saved.
+/// time. In the UR10's `forward_kinematics` this took 451 instructions per
+/// call to 386, in `mass_matrix` 667 to 603 and in `torques` 1,148 to 1,040
+/// (`cargo bench --bench instructions`, baseline x86-64); unpadded, five
+/// angles became a loop, and pairs of calls cost more than they saved.
 pub fn function(schedule: &Schedule, prec: Precision, batch_angles: bool) -> TokenStream {
     let traced = schedule.traced;
     let f = traced.function;

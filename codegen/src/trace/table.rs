@@ -35,7 +35,7 @@ macro_rules! functions {
             doc: $doc:literal $(,)?
         }
     )*) => {
-        /// The functions kanegen generates, one per row of [`SPECS`].
+        /// The functions kanegen generates, one per row of `trace::SPECS`.
         #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
         pub enum Function {
             $(
