@@ -7,14 +7,18 @@
 //! - dead-code elimination: only nodes reachable from the outputs are live;
 //! - use counts: a live node used once is inlined into its one user, a node
 //!   used more than once is bound to a name (`let x3 = …` in Rust);
-//! - children before parents: bindings follow the order of the arena;
+//! - children before parents: bindings follow the order of the arena,
+//!   except that the angles below come first;
 //! - `sin a` and `cos a` of one argument are bound together by one
 //!   `sin_cos(a)` call, named `s{i+1}`, `c{i+1}` for joint variable `q[i]`
-//!   (as in the paper) and `sa{k}`, `ca{k}` otherwise;
-//! - the `sin_cos` steps of the arguments themselves come first, side by
-//!   side ([`Schedule::argument_angles`] counts them): they depend on
-//!   nothing, so a printer may compute them together, in SIMD lanes (the
-//!   Rust printer does; see `print::rust::function`);
+//!   (as in the paper), `s23`, `c23` for the first sum of `q[1]` and
+//!   `q[2]` (`s2_3` with more than nine joints), and `sa{k}`, `ca{k}`
+//!   otherwise;
+//! - the `sin_cos` steps of the arguments and of their sums and
+//!   differences come first, side by side, after the bindings of those
+//!   sums ([`Schedule::argument_angles`] is their range): they depend on
+//!   nothing else, so a printer may compute them together, in SIMD lanes
+//!   (the Rust printer does; see `print::rust::function`);
 //! - which helpers (`sin_cos`, `sign`) the printed module must provide.
 //!
 //! It knows no language: names are identifiers valid in Rust and C alike,
@@ -217,6 +221,9 @@ pub fn schedule(traced: &Traced) -> Schedule<'_> {
         Needs { sign: nodes.iter().zip(&live).any(|(n, l)| *l && matches!(n, Node::Sign(_))), ..Needs::default() };
     // One counter numbers both the temporaries and the other angles.
     let mut counter = 0usize;
+    // The joint sets named so far: a second sum of the same joints (another
+    // grouping, so other bits) gets an `sa{k}` name.
+    let mut sums: Vec<u64> = Vec::new();
     for (i, node) in nodes.iter().enumerate() {
         let bind = live[i]
             && match node {
@@ -232,7 +239,10 @@ pub fn schedule(traced: &Traced) -> Schedule<'_> {
             let (_, sin, cos) = pairs.iter().find(|(arg, _, _)| arg == a).copied().unwrap_or((*a, None, None));
             let (sn, cn) = match (graph.node(*a), Name::joint_sum(graph, *a)) {
                 (Node::Input { arg: 0, index }, _) => (Name::SinQ(index), Name::CosQ(index)),
-                (_, Some(mask)) => (Name::SinSum(mask, traced.dof <= 9), Name::CosSum(mask, traced.dof <= 9)),
+                (_, Some(mask)) if !sums.contains(&mask) => {
+                    sums.push(mask);
+                    (Name::SinSum(mask, traced.dof <= 9), Name::CosSum(mask, traced.dof <= 9))
+                }
                 _ => {
                     counter += 1;
                     (Name::Sin(counter - 1), Name::Cos(counter - 1))
@@ -329,14 +339,41 @@ mod tests {
 
     #[test]
     fn sums_of_arguments_are_angles_after_their_bindings() {
-        let t = traced("(* (* (sin (+ q0 q1)) (cos (+ q0 q1))) (+ (sin (* q0 q1)) (cos (- (+ q0 q1) q0))))");
+        let t = traced("(* (* (sin (+ q0 q1)) (cos (+ q0 q1))) (+ (sin (* q0 q1)) (cos (+ (+ q0 q1) (* q0 q1)))))");
         let s = schedule(&t);
-        // `let x0 = q0 + q1;`, then sin_cos of q0 + q1 and of x0 − q0, then the product's.
+        // `let x0 = q0 + q1;`, then sin_cos of x0; not of x0 + q0·q1 (a
+        // product is in it) nor of q0·q1, ...
         assert!(matches!(s.steps[0], Step::Let(_)));
-        assert_eq!(s.argument_angles(), 1..3);
-        assert!(matches!(s.steps[3], Step::SinCos { .. }));
+        assert_eq!(s.argument_angles(), 1..2);
         let names: Vec<String> = s.names.iter().flatten().map(Name::to_string).collect();
         assert!(names.contains(&"s12".to_string()) && names.contains(&"c12".to_string()), "{names:?}");
+        // ... while a difference of arguments is an argument angle, named `sa{k}`.
+        let t = traced("(* (sin (+ q0 q1)) (cos (- q0 q1)))");
+        let s = schedule(&t);
+        assert_eq!(s.argument_angles(), 0..2);
+        let names: Vec<String> = s.names.iter().flatten().map(Name::to_string).collect();
+        assert_eq!(names, ["s12", "ca0"]);
+    }
+
+    #[test]
+    fn two_groupings_of_the_same_joints_get_different_names() {
+        // q0 + (q1 + q2) and (q0 + q1) + q2: other nodes, other bits.
+        let mut graph = Graph::new();
+        let mut names = vec!["q0".to_string(), "q1".to_string(), "q2".to_string()];
+        let out = parse_sexpr(&mut graph, &mut names, "(* (sin (+ q0 (+ q1 q2))) (sin (+ (+ q0 q1) q2)))").unwrap();
+        let t = Traced {
+            function: Function::Gravity,
+            graph,
+            outputs: vec![out],
+            shape: Returns::One(Shape::Vector(1)),
+            dof: 3,
+            arg_lens: vec![3],
+        };
+        let s = schedule(&t);
+        let names: Vec<String> = s.names.iter().flatten().map(Name::to_string).collect();
+        assert_eq!(names.len(), 2);
+        assert_ne!(names[0], names[1], "{names:?}");
+        assert!(names.contains(&"s123".to_string()), "{names:?}");
     }
 
     #[test]

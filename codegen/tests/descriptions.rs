@@ -317,8 +317,8 @@ fn generated_functions_compile_without_a_branch() {
         let mnemonics = mnemonics("branches", &code, &exports);
         let jumps: Vec<&String> = mnemonics.iter().filter(|m| m.starts_with('j')).collect();
         assert!(jumps.is_empty(), "{robot}: jumps in the generated code: {jumps:?}");
-        // The angles are computed two to an SSE register: packed multiplies.
-        assert!(mnemonics.iter().any(|m| m == "mulpd") && mnemonics.iter().any(|m| m == "mulps"), "{robot}");
+        // Each of the four functions, f64 and f32, computes its angles in one call.
+        assert_eq!(code.matches("= sin_cos_all(").count(), 8, "{robot}");
         assert!(
             mnemonics.iter().filter(|m| m.starts_with("ret")).count() >= 8,
             "{robot}: not every function was compiled"

@@ -33,10 +33,10 @@
 //! draws them): `f64` max abs error 1.1e-16 for |x| ≤ 1e5 (and 1e6); `f32`
 //! 6.6e-8 against the exact sine of the `f32` input for |x| ≤ 1e4.
 //! Beyond that the error grows in proportion to |x|, as `k·P₁` stops being
-//! exact (`f64`: 6.1e-9 at 1e8, 1.3e-7 at 1e10; `f32`: 9.6e-7 at 1e5), and past
-//! |x| ≈ 2^(m−1)·π/2 (3.5e15 for `f64`, 6.6e6 for `f32`) the rounding trick
-//! fails and the result is meaningless (possibly infinite). NaN and ±∞ give
-//! NaN; `sin(−0)` gives `+0`.
+//! exact (`f64`: 7.5e-9 for |x| ≤ 1e8, 9.5e-7 for |x| ≤ 1e10; `f32`: 9.6e-7
+//! for |x| ≤ 1e5), and past |x| ≈ 2^(m−1)·π/2 (3.5e15 for `f64`, 6.6e6 for
+//! `f32`) the rounding trick fails and the result is meaningless (possibly
+//! infinite). NaN and ±∞ give NaN; `sin(−0)` gives `+0`.
 
 /// One precision's reduction constants and polynomial coefficients.
 #[derive(Clone, Copy, Debug, PartialEq)]

@@ -140,7 +140,15 @@ mod tests {
     }
 
     #[test]
+    fn the_difference_takes_its_sign_from_the_pattern() {
+        // cos a·sin b − sin a·cos b = sin(b − a), not sin(a − b).
+        fuses_to("(- (* (cos a) (sin b)) (* (sin a) (cos b)))", "(sin (- b a))");
+    }
+
+    #[test]
     fn other_products_are_left_alone() {
+        // sin a·sin b − cos a·cos b is −cos(a + b): no rule makes it.
+        fuses_to("(- (* (sin a) (sin b)) (* (cos a) (cos b)))", "(- (* (sin a) (sin b)) (* (cos a) (cos b)))");
         fuses_to("(- (* (cos a) (cos b)) (* (sin a) (sin c)))", "(- (* (cos a) (cos b)) (* (sin a) (sin c)))");
         fuses_to("(- (* (cos a) (cos b)) (* (sin a) b))", "(- (* (cos a) (cos b)) (* (sin a) b))");
     }
