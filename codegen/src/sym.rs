@@ -78,6 +78,21 @@ impl Node {
         };
         a.into_iter().chain(b)
     }
+
+    /// The same operation over the children `f` maps them to.
+    pub fn with_children(self, f: impl Fn(Id) -> Id) -> Node {
+        match self {
+            Node::Const(_) | Node::Input { .. } => self,
+            Node::Add(a, b) => Node::Add(f(a), f(b)),
+            Node::Sub(a, b) => Node::Sub(f(a), f(b)),
+            Node::Mul(a, b) => Node::Mul(f(a), f(b)),
+            Node::Div(a, b) => Node::Div(f(a), f(b)),
+            Node::Neg(a) => Node::Neg(f(a)),
+            Node::Sin(a) => Node::Sin(f(a)),
+            Node::Cos(a) => Node::Cos(f(a)),
+            Node::Sign(a) => Node::Sign(f(a)),
+        }
+    }
 }
 
 fn konst(v: f64) -> Node {

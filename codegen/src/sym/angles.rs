@@ -73,31 +73,10 @@ impl Graph {
     /// the module doc applied (so a rebuilt `cos(a + b)` takes part in the
     /// next one up the chain).
     pub fn fuse_angle_sums(&mut self, roots: &[Id]) -> Vec<Id> {
-        let end = roots.iter().map(|r| r.0 as usize + 1).max().unwrap_or(0);
-        let live = self.live(roots);
-        let mut new: Vec<Id> = (0..end as u32).map(Id).collect();
-        for i in 0..end {
-            if !live[i] {
-                continue;
-            }
-            let m = |a: Id| new[a.0 as usize];
-            let node = match self.nodes[i] {
-                Node::Const(_) | Node::Input { .. } => continue,
-                Node::Add(a, b) => Node::Add(m(a), m(b)),
-                Node::Sub(a, b) => Node::Sub(m(a), m(b)),
-                Node::Mul(a, b) => Node::Mul(m(a), m(b)),
-                Node::Div(a, b) => Node::Div(m(a), m(b)),
-                Node::Neg(a) => Node::Neg(m(a)),
-                Node::Sin(a) => Node::Sin(m(a)),
-                Node::Cos(a) => Node::Cos(m(a)),
-                Node::Sign(a) => Node::Sign(m(a)),
-            };
-            new[i] = match self.angle_sum(node) {
-                Some(fused) => fused,
-                None => self.add_node(node),
-            };
-        }
-        roots.iter().map(|r| new[r.0 as usize]).collect()
+        self.rebuild(roots, |g, old, node| match node {
+            Node::Const(_) | Node::Input { .. } => old,
+            _ => g.angle_sum(node).unwrap_or_else(|| g.add_node(node)),
+        })
     }
 }
 

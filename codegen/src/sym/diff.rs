@@ -94,26 +94,26 @@ impl Graph {
     /// every pair of `map`, rebuilt through the simplifying constructors.
     pub fn substitute(&mut self, roots: &[Id], map: &[(Id, Id)]) -> Vec<Id> {
         debug_assert!(map.iter().all(|(x, _)| matches!(self.node(*x), Node::Input { .. })), "only inputs are replaced");
+        self.rebuild(roots, |g, old, node| match node {
+            Node::Const(_) => old,
+            Node::Input { .. } => map.iter().find(|(x, _)| *x == old).map_or(old, |(_, to)| *to),
+            _ => g.add_node(node),
+        })
+    }
+
+    /// `roots` rebuilt children first: `build` gets each live node's old id
+    /// and the node over its children's new ids, and returns its new id.
+    /// The graph-to-graph passes ([`Graph::substitute`],
+    /// [`Graph::fuse_angle_sums`]) are this with their own `build`.
+    pub(crate) fn rebuild(&mut self, roots: &[Id], mut build: impl FnMut(&mut Graph, Id, Node) -> Id) -> Vec<Id> {
         let end = roots.iter().map(|r| r.0 as usize + 1).max().unwrap_or(0);
         let live = self.live(roots);
         let mut new: Vec<Id> = (0..end as u32).map(Id).collect();
         for i in 0..end {
-            if !live[i] {
-                continue;
+            if live[i] {
+                let node = self.nodes[i].with_children(|a| new[a.0 as usize]);
+                new[i] = build(self, Id(i as u32), node);
             }
-            let m = |a: Id| new[a.0 as usize];
-            new[i] = match self.nodes[i] {
-                Node::Const(_) => Id(i as u32),
-                Node::Input { .. } => map.iter().find(|(x, _)| x.0 as usize == i).map_or(Id(i as u32), |(_, to)| *to),
-                Node::Add(a, b) => self.add_node(Node::Add(m(a), m(b))),
-                Node::Sub(a, b) => self.add_node(Node::Sub(m(a), m(b))),
-                Node::Mul(a, b) => self.add_node(Node::Mul(m(a), m(b))),
-                Node::Div(a, b) => self.add_node(Node::Div(m(a), m(b))),
-                Node::Neg(a) => self.add_node(Node::Neg(m(a))),
-                Node::Sin(a) => self.add_node(Node::Sin(m(a))),
-                Node::Cos(a) => self.add_node(Node::Cos(m(a))),
-                Node::Sign(a) => self.add_node(Node::Sign(m(a))),
-            };
         }
         roots.iter().map(|r| new[r.0 as usize]).collect()
     }
