@@ -4,7 +4,9 @@
 //! branches or loops. `KANEGEN_BLESS=1 cargo test --test snapshot`
 //! rewrites the snapshot after a deliberate change.
 use kanegen::codegen::{Config, Robot};
-use proc_macro2::{TokenStream, TokenTree};
+
+#[path = "../codegen/tests/common/generated_code.rs"]
+mod generated_code;
 
 const SNAPSHOT: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/ur10-generated/snapshot/ur10.rs");
 
@@ -22,39 +24,11 @@ fn snapshot_matches_fresh_generation() {
     );
 }
 
-/// Every identifier, except the `for` of an `impl Trait for Type` header
-/// (the x4 lanes' arithmetic), which is not a loop, and the body of
-/// `sin_cos_all`: its loop over at most eight angles is unrolled by the
-/// compiler, which `codegen/tests/descriptions.rs` checks in the compiled
-/// code (no jump at all).
-fn idents(tokens: TokenStream, out: &mut Vec<String>) {
-    let mut impl_header = false;
-    let mut unrolled = false;
-    for t in tokens {
-        match t {
-            TokenTree::Ident(i) if impl_header && i == "for" => {}
-            TokenTree::Ident(i) => {
-                impl_header |= i == "impl";
-                unrolled |= i == "sin_cos_all" && out.last().is_some_and(|w| w == "fn");
-                out.push(i.to_string());
-            }
-            TokenTree::Group(g) if unrolled && g.delimiter() == proc_macro2::Delimiter::Brace => unrolled = false,
-            TokenTree::Group(g) => {
-                impl_header &= g.delimiter() != proc_macro2::Delimiter::Brace;
-                idents(g.stream(), out);
-            }
-            _ => {}
-        }
-    }
-}
-
 #[test]
 fn generated_code_has_no_branches_or_loops() {
     let code = Config::new(Robot::ur10()).generate().unwrap().code;
-    let tokens: TokenStream = code.parse().unwrap();
-    let mut words = Vec::new();
-    idents(tokens, &mut words);
-    for keyword in ["if", "match", "for", "while", "loop", "unsafe", "panic", "unwrap", "Vec", "Box"] {
+    let words = generated_code::words(&code);
+    for keyword in generated_code::FORBIDDEN {
         assert!(!words.iter().any(|w| w == keyword), "generated code contains `{keyword}`");
     }
     // Sanity: the scan does see the code, and the functions call `sin_cos_all`.

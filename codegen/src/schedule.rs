@@ -287,18 +287,18 @@ mod tests {
     use crate::trace::Function;
     use crate::trace::{Returns, Shape, Traced};
 
-    /// A one-output "function" of `q` from an s-expression.
+    /// A one-output "function" of `q` (`q0`, `q1`, `q2`) from an s-expression.
     fn traced(src: &str) -> Traced {
         let mut graph = Graph::new();
-        let mut names = vec!["q0".to_string(), "q1".to_string()];
+        let mut names = vec!["q0".to_string(), "q1".to_string(), "q2".to_string()];
         let out = parse_sexpr(&mut graph, &mut names, src).unwrap();
         Traced {
             function: Function::Gravity,
             graph,
             outputs: vec![out],
             shape: Returns::One(Shape::Vector(1)),
-            dof: 2,
-            arg_lens: vec![2],
+            dof: 3,
+            arg_lens: vec![3],
         }
     }
 
@@ -358,17 +358,7 @@ mod tests {
     #[test]
     fn two_groupings_of_the_same_joints_get_different_names() {
         // q0 + (q1 + q2) and (q0 + q1) + q2: other nodes, other bits.
-        let mut graph = Graph::new();
-        let mut names = vec!["q0".to_string(), "q1".to_string(), "q2".to_string()];
-        let out = parse_sexpr(&mut graph, &mut names, "(* (sin (+ q0 (+ q1 q2))) (sin (+ (+ q0 q1) q2)))").unwrap();
-        let t = Traced {
-            function: Function::Gravity,
-            graph,
-            outputs: vec![out],
-            shape: Returns::One(Shape::Vector(1)),
-            dof: 3,
-            arg_lens: vec![3],
-        };
+        let t = traced("(* (sin (+ q0 (+ q1 q2))) (sin (+ (+ q0 q1) q2)))");
         let s = schedule(&t);
         let names: Vec<String> = s.names.iter().flatten().map(Name::to_string).collect();
         assert_eq!(names.len(), 2);

@@ -11,6 +11,9 @@ fn repo(path: &str) -> PathBuf {
 
 use kanegen_codegen::rng::SplitMix64 as Rng;
 
+#[path = "common/generated_code.rs"]
+mod generated_code;
+
 fn rel_err(a: &[f64], b: &[f64]) -> f64 {
     let d = a.iter().zip(b).map(|(x, y)| (x - y).abs()).fold(0.0, f64::max);
     d / b.iter().map(|y| y.abs()).fold(1.0, f64::max)
@@ -171,33 +174,6 @@ fn urdf_dynamics_are_viscous_and_coulomb_friction() {
     assert!((tau[1] - tau_rigid[1]).abs() < 1e-12, "{} vs {}", tau[1], tau_rigid[1]);
 }
 
-/// Every identifier, except the `for` of an `impl Trait for Type` header
-/// (the x4 lanes' arithmetic), which is not a loop, and the body of
-/// `sin_cos_all`, whose loop over at most eight angles the compiler
-/// unrolls (`generated_functions_compile_without_a_branch` checks it).
-fn idents(tokens: proc_macro2::TokenStream, out: &mut Vec<String>) {
-    let mut impl_header = false;
-    let mut unrolled = false;
-    for t in tokens {
-        match t {
-            proc_macro2::TokenTree::Ident(i) if impl_header && i == "for" => {}
-            proc_macro2::TokenTree::Ident(i) => {
-                impl_header |= i == "impl";
-                unrolled |= i == "sin_cos_all" && out.last().is_some_and(|w| w == "fn");
-                out.push(i.to_string());
-            }
-            proc_macro2::TokenTree::Group(g) if unrolled && g.delimiter() == proc_macro2::Delimiter::Brace => {
-                unrolled = false;
-            }
-            proc_macro2::TokenTree::Group(g) => {
-                impl_header &= g.delimiter() != proc_macro2::Delimiter::Brace;
-                idents(g.stream(), out);
-            }
-            _ => {}
-        }
-    }
-}
-
 #[test]
 fn every_robot_generates_branch_free_code() {
     for (file, tip) in [
@@ -214,9 +190,8 @@ fn every_robot_generates_branch_free_code() {
         }
         let code = c.generate().unwrap().code;
         assert_eq!(code, c.generate().unwrap().code, "{file}: generation is not deterministic");
-        let mut words = Vec::new();
-        idents(code.parse().unwrap(), &mut words);
-        for keyword in ["if", "match", "for", "while", "loop", "unsafe", "panic", "unwrap", "Vec", "Box"] {
+        let words = generated_code::words(&code);
+        for keyword in generated_code::FORBIDDEN {
             assert!(!words.iter().any(|w| w == keyword), "{file}: generated code contains `{keyword}`");
         }
         assert!(words.iter().filter(|w| *w == "fn").count() >= 14, "{file}");
@@ -260,28 +235,6 @@ fn atomic_writes_from_many_threads_never_collide() {
     std::fs::remove_dir_all(&dir).unwrap();
 }
 
-/// Compiles `code` and `exports` (`#[no_mangle]` wrappers, so that the
-/// `#[inline]` functions are emitted) with `rustc -O --emit asm` and returns
-/// the assembly's mnemonics.
-#[cfg(target_arch = "x86_64")]
-fn mnemonics(name: &str, code: &str, exports: &str) -> Vec<String> {
-    let dir = std::env::temp_dir().join(format!("kanegen-{name}-asm-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    let file = dir.join("module.rs");
-    std::fs::write(&file, format!("{code}\n{exports}")).unwrap();
-    let rustc = std::env::var("RUSTC").unwrap_or_else(|_| "rustc".into());
-    let out = std::process::Command::new(rustc)
-        .args(["--edition", "2021", "--crate-type", "lib", "-O", "--emit=asm", "-o"])
-        .arg(dir.join("module.s"))
-        .arg(&file)
-        .output()
-        .unwrap();
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
-    let asm = std::fs::read_to_string(dir.join("module.s")).unwrap();
-    std::fs::remove_dir_all(&dir).unwrap();
-    asm.lines().filter_map(|l| l.split_whitespace().next()).filter(|m| !m.ends_with(':')).map(String::from).collect()
-}
-
 /// The UR10's and the Panda's (7 joints: 8 lanes of angles) functions,
 /// scalar, `f32` and x4, compiled by `rustc -O`, have no jump of any kind:
 /// `sin_cos_all`'s loop over the joint angles is unrolled, and nothing
@@ -314,7 +267,7 @@ fn generated_functions_compile_without_a_branch() {
             #[no_mangle] pub fn fd32(q: &[f32; {n}], v: &[f32; {n}], t: &[f32; {n}]) -> [f32; {n}] {{ arm::f32::forward_dynamics(q, v, t) }}
             "#
         );
-        let mnemonics = mnemonics("branches", &code, &exports);
+        let mnemonics = generated_code::mnemonics("branches", &code, &exports);
         let jumps: Vec<&String> = mnemonics.iter().filter(|m| m.starts_with('j')).collect();
         assert!(jumps.is_empty(), "{robot}: jumps in the generated code: {jumps:?}");
         // Each of the four functions, f64 and f32, computes its angles in one call.
@@ -346,7 +299,7 @@ fn coulomb_sign_compiles_without_a_branch() {
         #[no_mangle] pub fn t4(q: &[[f64; 4]; 4], v: &[[f64; 4]; 4], a: &[[f64; 4]; 4]) -> [[f64; 4]; 4] { arm::x4::torques(q, v, a) }
         #[no_mangle] pub fn fd(q: &[f64; 4], v: &[f64; 4], t: &[f64; 4]) -> [f64; 4] { arm::forward_dynamics(q, v, t) }
     "#;
-    let mnemonics = mnemonics("sign", &code, exports);
+    let mnemonics = generated_code::mnemonics("sign", &code, exports);
     let jumps: Vec<&String> = mnemonics.iter().filter(|m| m.starts_with('j')).collect();
     assert!(jumps.is_empty(), "jumps in the generated code: {jumps:?}");
     // The signs are there: two `seta` per sign (f64 and f32).

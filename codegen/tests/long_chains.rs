@@ -3,11 +3,15 @@
 //! the robot has more than nine joints), generated, compiled by `rustc -O`
 //! and run: its values equal the recursive reference, and the compiled
 //! functions have no jump.
+use generated_code::{rustc, scratch};
 use kanegen_codegen::rng::SplitMix64;
 use kanegen_codegen::{
     algo, Config, Convention, Description, DhParams, Friction, Function, JointKind, JointSpec, Limits, Link, Placement,
 };
 use std::f64::consts::FRAC_PI_2;
+
+#[path = "common/generated_code.rs"]
+mod generated_code;
 
 const JOINTS: usize = 12;
 
@@ -41,28 +45,6 @@ fn chain() -> Description {
         })
         .collect();
     Description { name: "chain12".into(), gravity: [0.0, 0.0, -9.81], base: "base".into(), joints }
-}
-
-/// A temporary directory of this test's own.
-fn scratch(name: &str) -> std::path::PathBuf {
-    let dir = std::env::temp_dir().join(format!("kanegen-{name}-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
-}
-
-/// Compiles `source` with `rustc -O` (as `--emit` says) into `dir`.
-fn rustc(dir: &std::path::Path, source: &str, args: &[&str]) {
-    let file = dir.join("main.rs");
-    std::fs::write(&file, source).unwrap();
-    let rustc = std::env::var("RUSTC").unwrap_or_else(|_| "rustc".into());
-    let out = std::process::Command::new(rustc)
-        .args(["--edition", "2021", "-O"])
-        .args(args)
-        .arg(&file)
-        .current_dir(dir)
-        .output()
-        .unwrap();
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
 }
 
 #[test]
@@ -131,13 +113,8 @@ fn a_twelve_joint_chain_compiles_without_a_branch() {
          #[no_mangle] pub fn t(q: &[f64; {n}], v: &[f64; {n}], a: &[f64; {n}]) -> [f64; {n}] {{ arm::torques(q, v, a) }}\n\
          #[no_mangle] pub fn m(q: &[f64; {n}]) -> [[f64; {n}]; {n}] {{ arm::mass_matrix(q) }}\n"
     );
-    let dir = scratch("chain12-asm");
-    rustc(&dir, &format!("{code}\n{exports}"), &["--crate-type", "lib", "--emit=asm", "-o", "chain12.s"]);
-    let asm = std::fs::read_to_string(dir.join("chain12.s")).unwrap();
-    std::fs::remove_dir_all(&dir).unwrap();
-    let mnemonics: Vec<&str> =
-        asm.lines().filter_map(|l| l.split_whitespace().next()).filter(|m| !m.ends_with(':')).collect();
-    let jumps: Vec<&&str> = mnemonics.iter().filter(|m| m.starts_with('j')).collect();
+    let mnemonics = generated_code::mnemonics("chain12", &code, &exports);
+    let jumps: Vec<&String> = mnemonics.iter().filter(|m| m.starts_with('j')).collect();
     assert!(jumps.is_empty(), "jumps in the generated code: {jumps:?}");
     assert!(mnemonics.iter().filter(|m| m.starts_with("ret")).count() >= 4, "not every function was compiled");
     // Eleven or twelve angles per function: two calls each, f64 and f32.

@@ -1,0 +1,76 @@
+//! Looking at generated code from the tests: the identifiers it is made
+//! of, and the mnemonics `rustc -O` compiles it to. Shared by
+//! `codegen/tests/descriptions.rs`, `codegen/tests/long_chains.rs` and the
+//! root `tests/snapshot.rs` (each includes this file with `#[path]`).
+#![allow(dead_code)]
+
+use proc_macro2::{Delimiter, TokenStream, TokenTree};
+use std::path::Path;
+
+/// Words that would mean a branch, a loop, a panic or an allocation.
+pub const FORBIDDEN: [&str; 10] = ["if", "match", "for", "while", "loop", "unsafe", "panic", "unwrap", "Vec", "Box"];
+
+/// Every identifier of `code`, except the `for` of an `impl Trait for Type`
+/// header (the x4 lanes' arithmetic), which is not a loop, and the body of
+/// `sin_cos_all`, whose loop over at most eight angles the compiler unrolls
+/// (the assembly checks of `codegen/tests/descriptions.rs` find no jump).
+pub fn words(code: &str) -> Vec<String> {
+    let mut out = Vec::new();
+    idents(code.parse().expect("generated code is Rust tokens"), &mut out);
+    out
+}
+
+fn idents(tokens: TokenStream, out: &mut Vec<String>) {
+    let mut impl_header = false;
+    let mut unrolled = false;
+    for t in tokens {
+        match t {
+            TokenTree::Ident(i) if impl_header && i == "for" => {}
+            TokenTree::Ident(i) => {
+                impl_header |= i == "impl";
+                unrolled |= i == "sin_cos_all" && out.last().is_some_and(|w| w == "fn");
+                out.push(i.to_string());
+            }
+            TokenTree::Group(g) if unrolled && g.delimiter() == Delimiter::Brace => unrolled = false,
+            TokenTree::Group(g) => {
+                impl_header &= g.delimiter() != Delimiter::Brace;
+                idents(g.stream(), out);
+            }
+            _ => {}
+        }
+    }
+}
+
+/// A fresh temporary directory of this test process, named after `name`.
+pub fn scratch(name: &str) -> std::path::PathBuf {
+    let dir = std::env::temp_dir().join(format!("kanegen-{name}-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+/// Compiles `source` (as `dir/main.rs`) with `rustc --edition 2021 -O` and
+/// `args`, in `dir`; fails the test with rustc's message if it fails.
+pub fn rustc(dir: &Path, source: &str, args: &[&str]) {
+    let file = dir.join("main.rs");
+    std::fs::write(&file, source).unwrap();
+    let rustc = std::env::var("RUSTC").unwrap_or_else(|_| "rustc".into());
+    let out = std::process::Command::new(rustc)
+        .args(["--edition", "2021", "-O"])
+        .args(args)
+        .arg(&file)
+        .current_dir(dir)
+        .output()
+        .unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+}
+
+/// Compiles `code` and `exports` (`#[no_mangle]` wrappers, so that the
+/// `#[inline]` functions are emitted) with `rustc -O --emit asm` and returns
+/// the assembly's mnemonics.
+pub fn mnemonics(name: &str, code: &str, exports: &str) -> Vec<String> {
+    let dir = scratch(&format!("{name}-asm"));
+    rustc(&dir, &format!("{code}\n{exports}"), &["--crate-type", "lib", "--emit=asm", "-o", "module.s"]);
+    let asm = std::fs::read_to_string(dir.join("module.s")).unwrap();
+    std::fs::remove_dir_all(&dir).unwrap();
+    asm.lines().filter_map(|l| l.split_whitespace().next()).filter(|m| !m.ends_with(':')).map(String::from).collect()
+}
