@@ -134,6 +134,8 @@ pub struct Schedule<'t> {
     pub needs: Needs,
     /// The operations the function costs.
     pub ops: OpCount,
+    /// Which steps are the angles of arguments ([`Schedule::argument_angles`]).
+    angles: std::ops::Range<usize>,
 }
 
 impl Schedule<'_> {
@@ -148,13 +150,7 @@ impl Schedule<'_> {
     /// independent of each other and of everything but the bindings of
     /// those sums, which come before them, so they can be computed together.
     pub fn argument_angles(&self) -> std::ops::Range<usize> {
-        let graph = &self.traced.graph;
-        let start = self.steps.iter().take_while(|s| matches!(s, Step::Let(id) if of_arguments(graph, *id))).count();
-        let len = self.steps[start..]
-            .iter()
-            .take_while(|s| matches!(s, Step::SinCos { arg, .. } if of_arguments(graph, *arg)))
-            .count();
-        start..start + len
+        self.angles.clone()
     }
 }
 
@@ -271,13 +267,12 @@ pub fn schedule(traced: &Traced) -> Schedule<'_> {
         }
     }
     let sum = |s: &Step| matches!(s, Step::Let(id) if needed[id.0 as usize]);
-    let (mut front, rest): (Vec<Step>, Vec<Step>) = steps.into_iter().partition(sum);
-    let (angles, rest): (Vec<Step>, Vec<Step>) = rest.into_iter().partition(angle);
-    front.extend(angles);
-    front.extend(rest);
-    let steps = front;
+    let (sums, rest): (Vec<Step>, Vec<Step>) = steps.into_iter().partition(sum);
+    let (angle_steps, rest): (Vec<Step>, Vec<Step>) = rest.into_iter().partition(angle);
+    let angles = sums.len()..sums.len() + angle_steps.len();
+    let steps: Vec<Step> = sums.into_iter().chain(angle_steps).chain(rest).collect();
     let ops = graph.op_count_of_live(&live);
-    Schedule { traced, live, uses, steps, names, needs, ops }
+    Schedule { traced, live, uses, steps, names, needs, ops, angles }
 }
 
 #[cfg(test)]
