@@ -237,7 +237,7 @@ fn sin_cos_quadrant(t: f64, s: f64, c: f64) -> (f64, f64) {
     )
 }
 /// `(sin x, cos x)` of an angle `x` (rad), as this module's functions compute them:
-/// kanegen's branch-free Cody–Waite reduction and polynomial, max abs error 1.1e-16 for |x| ≤ 1e5 (measured against `std` at 10⁷ points); NaN for NaN or ±∞.
+/// kanegen's branch-free Cody–Waite reduction and polynomial, max abs error 2.2e-16 for |x| ≤ 1e5 (measured against `std` at 10⁷ points); NaN for NaN or ±∞.
 #[must_use]
 #[inline(always)]
 #[allow(
@@ -252,28 +252,20 @@ pub fn sin_cos(x: f64) -> (f64, f64) {
     let r = x - k * 1.5707963267341256 - k * 0.00000000006077100506506192;
     let z = r * r;
     let z2 = z * z;
-    let z3 = z * z2;
+    let z4 = z2 * z2;
     let s = r
         + z * r
-            * ((-0.16666666666666632
-                + z * (0.00833333333332249 + z * -0.0001984126982985795))
-                + z3
-                    * (0.000002755731370707007
-                        + z
-                            * (-0.000000025050760253406863
-                                + z * 0.000000000158969099521155)));
+            * (((-0.16666666666666632 + z * 0.00833333333332249)
+                + z2 * (-0.0001984126982985795 + z * 0.000002755731370707007))
+                + z4 * (-0.000000025050760253406863 + z * 0.000000000158969099521155));
     let hz = 0.5 * z;
     let w = 1.0 - hz;
     let c = w
-        + (1.0 - w - hz
-            + z2
-                * ((0.0416666666666666
-                    + z * (-0.001388888888887411 + z * 0.00002480158728947673))
-                    + z3
-                        * (-0.00000027557314351390663
-                            + z
-                                * (0.000000002087572321298175
-                                    + z * -0.000000000011359647557788195))));
+        + z2
+            * (((0.0416666666666666 + z * -0.001388888888887411)
+                + z2 * (0.00002480158728947673 + z * -0.00000027557314351390663))
+                + z4
+                    * (0.000000002087572321298175 + z * -0.000000000011359647557788195));
     sin_cos_quadrant(t, s, c)
 }
 /// [`sin_cos`] of each of `x`'s angles, side by side: the compiler unrolls the loop and
@@ -6032,28 +6024,23 @@ pub mod x4 {
         let r = x - k * 1.5707963267341256 - k * 0.00000000006077100506506192;
         let z = r * r;
         let z2 = z * z;
-        let z3 = z * z2;
+        let z4 = z2 * z2;
         let s = r
             + z * r
-                * ((-0.16666666666666632
-                    + z * (0.00833333333332249 + z * -0.0001984126982985795))
-                    + z3
-                        * (0.000002755731370707007
-                            + z
-                                * (-0.000000025050760253406863
-                                    + z * 0.000000000158969099521155)));
+                * (((-0.16666666666666632 + z * 0.00833333333332249)
+                    + z2 * (-0.0001984126982985795 + z * 0.000002755731370707007))
+                    + z4
+                        * (-0.000000025050760253406863
+                            + z * 0.000000000158969099521155));
         let hz = 0.5 * z;
         let w = 1.0 - hz;
         let c = w
-            + (1.0 - w - hz
-                + z2
-                    * ((0.0416666666666666
-                        + z * (-0.001388888888887411 + z * 0.00002480158728947673))
-                        + z3
-                            * (-0.00000027557314351390663
-                                + z
-                                    * (0.000000002087572321298175
-                                        + z * -0.000000000011359647557788195))));
+            + z2
+                * (((0.0416666666666666 + z * -0.001388888888887411)
+                    + z2 * (0.00002480158728947673 + z * -0.00000027557314351390663))
+                    + z4
+                        * (0.000000002087572321298175
+                            + z * -0.000000000011359647557788195));
         let sc: [(f64, f64); L] = core::array::from_fn(|i| super::sin_cos_quadrant(
             t.0[i],
             s.0[i],
@@ -7155,7 +7142,7 @@ pub mod f32 {
         )
     }
     /// `(sin x, cos x)` of an angle `x` (rad), as this module's functions compute them:
-    /// kanegen's branch-free Cody–Waite reduction and polynomial, max abs error 6.6e-8 for |x| ≤ 1e4 (measured against the exact sine at 10⁷ points); NaN for NaN or ±∞.
+    /// kanegen's branch-free Cody–Waite reduction and polynomial, max abs error 9.4e-8 for |x| ≤ 1e4 (measured against the exact sine at 10⁷ points); NaN for NaN or ±∞.
     #[must_use]
     #[inline(always)]
     #[allow(
@@ -7170,12 +7157,10 @@ pub mod f32 {
         let r = x - k * 1.5703125 - k * 0.0004837513 - k * 0.0000000754979;
         let z = r * r;
         let z2 = z * z;
-        let s = r + z * r * ((-0.16666655 + z * 0.008332161) + z2 * (-0.00019515296));
+        let s = r + z * r * ((-0.16666655 + z * 0.008332161) + z2 * -0.00019515296);
         let hz = 0.5 * z;
         let w = 1.0 - hz;
-        let c = w
-            + (1.0 - w - hz
-                + z2 * ((0.041666646 + z * -0.0013887316) + z2 * (0.000024433157)));
+        let c = w + z2 * ((0.041666646 + z * -0.0013887316) + z2 * 0.000024433157);
         sin_cos_quadrant(t, s, c)
     }
     /// [`sin_cos`] of each of `x`'s angles, side by side: the compiler unrolls the loop and

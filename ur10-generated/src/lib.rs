@@ -7,7 +7,7 @@
 //!
 //! `no_std`, no allocation, no `unsafe`, no panics, no branches, no
 //! dependencies: trigonometry is kanegen's own branch-free [`sin_cos`]
-//! (max abs error 1.1e-16 for |x| ≤ 1e5). The [`f32`](mod@f32) module has
+//! (max abs error 2.2e-16 for |x| ≤ 1e5). The [`f32`](mod@f32) module has
 //! the same functions in single precision. With the `nalgebra` feature,
 //! `na` (and `na::f32`) has them over nalgebra types (`SVector`, `SMatrix`,
 //! `IsometryMatrix3`), bit for bit the same values; the default build has

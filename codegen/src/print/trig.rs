@@ -13,25 +13,33 @@
 //!    short enough that `k·P₁` is exact for the stated range, so that
 //!    `x − k·P₁` is exact too; then |r| ≤ π/4. `f64`: two pieces, fdlibm's
 //!    `pio2_1` (33 bits) and `pio2_1t` (the rest, to 3.5e-27); `f32`: three.
-//! 3. With `z = r²`: `sin r = r + z·r·S(z)` and
-//!    `cos r = w + (((1 − w) − z/2) + z²·C(z))`, `w = 1 − z/2`, where
-//!    `S(z) = S₁ + z·S₂ + …` and `C(z) = C₁ + z·C₂ + …` (fdlibm's
-//!    `__kernel_sin`/`__kernel_cos` for `f64`; Cephes' `sinf`/`cosf` for
-//!    `f32`). Each polynomial is evaluated as two halves, `low(z) +
-//!    z^m·high(z)` with `m` = the low half's length, each half by Horner
-//!    ([`halves`]): as many operations as one Horner chain (the powers
-//!    `z²`, `z^m` are shared), but half its latency. With the two-piece
-//!    reduction this took the UR10's `forward_kinematics`, which waits on
-//!    its angles, from 38.6 to 35.1 ns, `mass_matrix` from 49.3 to 45.8 and
-//!    `torques` from 69.5 to 68.2 (alternating runs, 2026-12-16), for 6, 10
-//!    and 15 more instructions per call (callgrind).
+//! 3. With `z = r²`: `sin r = r + z·r·S(z)` and `cos r = (1 − z/2) +
+//!    z²·C(z)`, where `S(z) = S₁ + z·S₂ + …` and `C(z) = C₁ + z·C₂ + …`
+//!    (fdlibm's `__kernel_sin`/`__kernel_cos` for `f64`; Cephes'
+//!    `sinf`/`cosf` for `f32`). Each polynomial is evaluated by Estrin's
+//!    scheme ([`estrin`]): pairs `c₀ + z·c₁`, joined in pairs by `z²`, those
+//!    by `z⁴`, … As many operations as Horner's rule (the powers `z²`, `z⁴`
+//!    are shared by the two polynomials), but a dependency chain about
+//!    log₂ n multiply–adds deep instead of n. The UR10's functions wait on
+//!    their angles, so this latency is their time: the 6 `sin_cos` of the
+//!    UR10's `forward_kinematics` take 20 of its 30 ns (measured by
+//!    replacing them with two operations).
+//!
+//!    fdlibm adds `(1 − w) − z/2` to `w = 1 − z/2`, the rounding error of
+//!    `w`, before `z²·C(z)`; kanegen does not. Dropping it costs at most
+//!    half an ulp of `w ∈ [0.69, 1]` (5.6e-17) and takes one addition off
+//!    the end of the chain. Together with Estrin's scheme (the two halves
+//!    of Horner's rule before) it took `forward_kinematics` from 30.9 to
+//!    27.6 ns and `mass_matrix` from 44.8 to 41.5 (alternating runs,
+//!    2026-12-16), and the max error from 1.1e-16 to 2.2e-16 (`f32`: from
+//!    6.6e-8 to 9.4e-8).
 //! 4. The quadrant `k mod 4` swaps sin and cos (bit 0) and flips signs
 //!    (bit 1 for sin, bit 1 of `k + 1` for cos) by masks on the bits: no
 //!    branch, no table.
 //!
 //! Accuracy against `std` (over 10⁷ points per range, as `tests/sin_cos.rs`
-//! draws them): `f64` max abs error 1.1e-16 for |x| ≤ 1e5 (and 1e6); `f32`
-//! 6.6e-8 against the exact sine of the `f32` input for |x| ≤ 1e4.
+//! draws them): `f64` max abs error 2.2e-16 for |x| ≤ 1e5 (and 1e6); `f32`
+//! 9.4e-8 against the exact sine of the `f32` input for |x| ≤ 1e4.
 //! Beyond that the error grows in proportion to |x|, as `k·P₁` stops being
 //! exact (`f64`: 7.5e-9 for |x| ≤ 1e8, 9.5e-7 for |x| ≤ 1e10; `f32`: 9.6e-7
 //! for |x| ≤ 1e5), and past |x| ≈ 2^(m−1)·π/2 (3.5e15 for `f64`, 6.6e6 for
@@ -50,7 +58,7 @@ pub struct Kernel {
     pub pio2: &'static [f64],
     /// S₁, S₂, …: `sin r = r + z·r·(S₁ + z·(S₂ + …))`.
     pub sin: &'static [f64],
-    /// C₁, C₂, …: `cos r = 1 − z/2 + z²·(C₁ + z·(C₂ + …))`.
+    /// C₁, C₂, …: `cos r = (1 − z/2) + z²·(C₁ + z·(C₂ + …))`.
     pub cos: &'static [f64],
     /// The position of the sign bit (63 or 31).
     pub sign_bit: u32,
@@ -92,19 +100,74 @@ pub const F32: Kernel = Kernel {
     sign_bit: 31,
 };
 
-/// A polynomial's coefficients split as it is evaluated: `low(z) +
-/// z^m·high(z)`, `m = low.len()`, the low half the longer one.
-pub fn halves(c: &[f64]) -> (&[f64], &[f64]) {
-    c.split_at(c.len().div_ceil(2))
+/// A polynomial in `z` as the printers evaluate it: a coefficient, or
+/// `low + z^power·high` ([`estrin`]).
+#[derive(Clone, Debug, PartialEq)]
+pub enum Term {
+    /// A constant coefficient.
+    Coef(f64),
+    /// `low + z^power·high`, `power` a power of two.
+    Join {
+        /// The terms of the lower powers.
+        low: Box<Term>,
+        /// The power of `z` that multiplies `high`.
+        power: u32,
+        /// The terms of the higher powers, divided by `z^power`.
+        high: Box<Term>,
+    },
 }
 
-/// How the printed kernels name `z^m`, the power of `z = r²` that joins a
-/// polynomial's halves, and the products that bind it: `z` and `z2` are
-/// always bound; `z3 = z * z2`, `z4 = z * z3`, … as needed.
-pub fn power_of_z(m: usize) -> (String, Vec<(String, String, String)>) {
-    let name = |i: usize| if i == 1 { "z".to_string() } else { format!("z{i}") };
-    let steps = (3..=m).map(|i| (name(i), name(1), name(i - 1))).collect();
-    (name(m.max(1)), steps)
+impl Term {
+    /// The highest power of `z` the evaluation multiplies by (1 for a
+    /// single pair, 0 for a constant).
+    pub fn max_power(&self) -> u32 {
+        match self {
+            Term::Coef(_) => 0,
+            Term::Join { low, power, high } => (*power).max(low.max_power()).max(high.max_power()),
+        }
+    }
+}
+
+/// Estrin's scheme for `c₀ + c₁·z + c₂·z² + …`: adjacent terms joined in
+/// pairs, `c₀ + z·c₁`, `c₂ + z·c₃`, …; those pairs joined by `z²`, then by
+/// `z⁴`, until one term is left. An odd term out is carried up unchanged.
+/// An empty polynomial is the coefficient 0.
+pub fn estrin(c: &[f64]) -> Term {
+    let mut level: Vec<Term> = c.iter().map(|v| Term::Coef(*v)).collect();
+    let mut power = 1;
+    while level.len() > 1 {
+        let mut next = Vec::with_capacity(level.len().div_ceil(2));
+        let mut it = level.into_iter();
+        while let Some(low) = it.next() {
+            next.push(match it.next() {
+                Some(high) => Term::Join { low: Box::new(low), power, high: Box::new(high) },
+                None => low,
+            });
+        }
+        level = next;
+        power *= 2;
+    }
+    level.pop().unwrap_or(Term::Coef(0.0))
+}
+
+/// The name the printed kernels give `z^power`: `z`, `z2`, `z4`, …
+pub fn power_name(power: u32) -> String {
+    if power == 1 {
+        "z".to_string()
+    } else {
+        format!("z{power}")
+    }
+}
+
+/// The powers of `z` a kernel binds beyond `z` and `z2` (always bound),
+/// each the square of the one before: `[("z4", "z2"), ("z8", "z4"), …]` up
+/// to the highest power `sin` and `cos` use.
+pub fn higher_powers(k: &Kernel) -> Vec<(String, String)> {
+    let top = estrin(k.sin).max_power().max(estrin(k.cos).max_power());
+    std::iter::successors(Some(4u32), |p| Some(p * 2))
+        .take_while(|p| *p <= top)
+        .map(|p| (power_name(p), power_name(p / 2)))
+        .collect()
 }
 
 #[cfg(test)]
@@ -118,16 +181,18 @@ mod tests {
         let n = t - k.shift;
         let r = (x - n * k.pio2[0]) - n * k.pio2[1];
         let z = r * r;
-        let (z2, z3) = (z * z, z * (z * z));
-        let horner = |c: &[f64]| c.iter().rev().copied().reduce(|acc, ci| ci + z * acc).unwrap_or(0.0);
-        let split = |c: &[f64]| {
-            let (low, high) = halves(c);
-            horner(low) + z3 * horner(high)
-        };
-        let s = r + z * r * split(k.sin);
-        let hz = 0.5 * z;
-        let w = 1.0 - hz;
-        let c = w + (((1.0 - w) - hz) + z2 * split(k.cos));
+        let (z2, z4) = (z * z, (z * z) * (z * z));
+        fn eval(t: &Term, z: [f64; 3]) -> f64 {
+            match t {
+                Term::Coef(v) => *v,
+                Term::Join { low, power, high } => {
+                    let p = z[power.trailing_zeros() as usize];
+                    eval(low, z) + p * eval(high, z)
+                }
+            }
+        }
+        let s = r + z * r * eval(&estrin(k.sin), [z, z2, z4]);
+        let c = (1.0 - 0.5 * z) + z2 * eval(&estrin(k.cos), [z, z2, z4]);
         let bits = t.to_bits();
         let swap = (bits & 1).wrapping_neg();
         let (sb, cb) = (s.to_bits(), c.to_bits());
@@ -137,17 +202,20 @@ mod tests {
     }
 
     #[test]
-    fn polynomials_split_in_halves_joined_by_a_power_of_z() {
-        assert_eq!(halves(F64.sin), (&F64.sin[..3], &F64.sin[3..]));
-        assert_eq!(halves(F32.cos), (&F32.cos[..2], &F32.cos[2..]));
-        // The printers join sin's and cos's halves by one power of z.
-        for k in [F64, F32] {
-            assert_eq!(halves(k.sin).0.len(), halves(k.cos).0.len());
-        }
-        assert_eq!(power_of_z(2), ("z2".to_string(), vec![]));
-        let (z4, steps) = power_of_z(4);
-        assert_eq!(z4, "z4");
-        assert_eq!(steps, [("z3".into(), "z".into(), "z2".into()), ("z4".into(), "z".into(), "z3".into())]);
+    fn estrin_joins_pairs_by_z_then_z2_then_z4() {
+        let c = |v: f64| Box::new(Term::Coef(v));
+        let join = |low, power, high| Box::new(Term::Join { low, power, high });
+        // (1 + z·2) + z²·(3 + z·4) + z⁴·(5 + z·6)
+        let six = join(join(join(c(1.0), 1, c(2.0)), 2, join(c(3.0), 1, c(4.0))), 4, join(c(5.0), 1, c(6.0)));
+        assert_eq!(estrin(&[1.0, 2.0, 3.0, 4.0, 5.0, 6.0]), *six);
+        // An odd term is carried up: (1 + z·2) + z²·3.
+        assert_eq!(estrin(&[1.0, 2.0, 3.0]), *join(join(c(1.0), 1, c(2.0)), 2, c(3.0)));
+        assert_eq!(estrin(&[7.0]), Term::Coef(7.0));
+        assert_eq!(estrin(&[]), Term::Coef(0.0));
+        assert_eq!(six.max_power(), 4);
+        assert_eq!(higher_powers(&F64), [("z4".to_string(), "z2".to_string())]);
+        assert!(higher_powers(&F32).is_empty());
+        assert_eq!((power_name(1), power_name(8)), ("z".to_string(), "z8".to_string()));
     }
 
     #[test]
@@ -168,11 +236,11 @@ mod tests {
     }
 
     #[test]
-    fn the_reference_evaluation_matches_std_within_one_ulp() {
+    fn the_reference_evaluation_matches_std_within_one_ulp_of_one() {
         for i in -2000..=2000 {
             let x = f64::from(i) * 0.0137;
             let (s, c) = sin_cos_f64(x);
-            assert!((s - x.sin()).abs() <= 1.2e-16 && (c - x.cos()).abs() <= 1.2e-16, "x = {x}");
+            assert!((s - x.sin()).abs() <= 2.3e-16 && (c - x.cos()).abs() <= 2.3e-16, "x = {x}");
         }
         let (s, c) = sin_cos_f64(f64::NAN);
         assert!(s.is_nan() && c.is_nan());

@@ -11,15 +11,19 @@ use crate::print::rust::Precision;
 use crate::print::trig::{self, Kernel};
 use std::cell::Cell;
 
-/// `c₀ + z * (c₁ + z * (… + z * cₙ))`, grouped as the Rust printer groups it.
-fn horner(prec: Precision, c: &[f64], math_h: &Cell<bool>) -> String {
-    let lit = |v: f64| literal(prec, v, math_h);
-    let mut it = c.iter().rev();
-    let mut acc = it.next().map(|v| lit(*v)).unwrap_or_else(|| lit(0.0));
-    for (depth, ci) in it.enumerate() {
-        acc = if depth == 0 { format!("{} + z * {acc}", lit(*ci)) } else { format!("{} + z * ({acc})", lit(*ci)) };
+/// `term` as an expression, `low + zP * high`, grouped as the Rust printer
+/// groups it: each side in parentheses unless it is a coefficient.
+fn estrin(prec: Precision, term: &trig::Term, math_h: &Cell<bool>) -> String {
+    match term {
+        trig::Term::Coef(v) => literal(prec, *v, math_h),
+        trig::Term::Join { low, power, high } => {
+            let side = |t: &trig::Term| match t {
+                trig::Term::Coef(_) => estrin(prec, t, math_h),
+                trig::Term::Join { .. } => format!("({})", estrin(prec, t, math_h)),
+            };
+            format!("{} + {} * {}", side(low), trig::power_name(*power), side(high))
+        }
     }
-    acc
 }
 
 /// The struct the helper returns: `PREFIX_SinCos[_f32]`, members `s` and `c`.
@@ -39,19 +43,17 @@ pub(super) fn sin_cos(prefix: &str, prec: Precision) -> String {
     let (t, sfx) = (ty(prec), suffix(prec));
     let (two_over_pi, shift) = (lit(k.two_over_pi), lit(k.shift));
     let pieces: String = k.pio2.iter().map(|p| format!(" - k * {}", lit(*p))).collect();
-    let (zm, power) = trig::power_of_z(trig::halves(k.sin).0.len());
-    let power: String = power.iter().map(|(p, a, b)| format!("    const {t} {p} = {a} * {b};\n")).collect();
-    let split = |c: &[f64]| {
-        let (low, high) = trig::halves(c);
-        format!("({}) + {zm} * ({})", horner(prec, low, &unused), horner(prec, high, &unused))
-    };
-    let (ps, pc, half) = (split(k.sin), split(k.cos), lit(0.5));
+    let power: String =
+        trig::higher_powers(k).iter().map(|(p, root)| format!("    const {t} {p} = {root} * {root};\n")).collect();
+    let ps = estrin(prec, &trig::estrin(k.sin), &unused);
+    let pc = estrin(prec, &trig::estrin(k.cos), &unused);
+    let half = lit(0.5);
     let sign = k.sign_bit - 1;
     let rt = result_type(prefix, prec);
     format!(
         "/* (sin x, cos x) of an angle x (rad): kanegen's branch-free Cody-Waite reduction and polynomial\n \
          * (fdlibm's kernels for double, Cephes' for float), the same operations as the Rust output's\n \
-         * sin_cos. double: max abs error 1.1e-16 for |x| <= 1e5; float: 6.6e-8 for |x| <= 1e4. */\n\
+         * sin_cos. double: max abs error 2.2e-16 for |x| <= 1e5; float: 9.4e-8 for |x| <= 1e4. */\n\
          typedef struct {rt} {{\n    {t} s;\n    {t} c;\n}} {rt};\n\n\
          static inline {rt} {prefix}_sin_cos{sfx}({t} x)\n{{\n\
          \x20   /* Round x*2/pi to the integer k by adding 1.5*2^m; k mod 4 is in t's low bits. */\n\
@@ -62,11 +64,11 @@ pub(super) fn sin_cos(prefix: &str, prec: Precision) -> String {
          \x20   const {t} z = r * r;\n\
          \x20   const {t} z2 = z * z;\n\
          {power}\
-         \x20   /* Each polynomial as two Horner halves, low(z) + z^m * high(z). */\n\
+         \x20   /* Each polynomial by Estrin's scheme: pairs c0 + z*c1, joined by z^2, z^4. */\n\
          \x20   const {t} s = r + z * r * ({ps});\n\
          \x20   const {t} hz = {half} * z;\n\
          \x20   const {t} w = {one} - hz;\n\
-         \x20   const {t} c = w + ({one} - w - hz + z2 * ({pc}));\n\
+         \x20   const {t} c = w + z2 * ({pc});\n\
          \x20   /* Quadrant k mod 4: bit 0 swaps sin and cos, bit 1 (of k, of k + 1) flips their signs. */\n\
          \x20   {bits} n, sb, cb, swap, sin_bits, cos_bits;\n\
          \x20   {rt} out;\n\

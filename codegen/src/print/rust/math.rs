@@ -12,7 +12,7 @@ use quote::{format_ident, quote};
 pub enum MathBackend {
     /// kanegen's own branch-free reduction and polynomial
     /// ([`crate::print::trig`]): no dependency, no feature, no `std`.
-    /// `f64` max abs error 1.1e-16 for |x| ≤ 1e5; `f32` 6.6e-8 for
+    /// `f64` max abs error 2.2e-16 for |x| ≤ 1e5; `f32` 9.4e-8 for
     /// |x| ≤ 1e4.
     #[default]
     Poly,
@@ -41,33 +41,16 @@ fn kernel(prec: Precision) -> (&'static Kernel, TokenStream) {
 pub(super) fn poly_reduce(prec: Precision) -> TokenStream {
     let (k, _) = kernel(prec);
     let lit = |v: f64| prec.literal_tokens(v);
-    // c₀ + z·(c₁ + z·(… + z·cₙ)), innermost first.
-    let horner = |c: &[f64]| {
-        let mut it = c.iter().rev();
-        let mut acc = it.next().map(|v| lit(*v)).unwrap_or_else(|| lit(0.0));
-        for (depth, ci) in it.enumerate() {
-            let ci = lit(*ci);
-            acc = if depth == 0 { quote!(#ci + z * #acc) } else { quote!(#ci + z * (#acc)) };
-        }
-        acc
-    };
     let (two_over_pi, shift) = (lit(k.two_over_pi), lit(k.shift));
     let pieces = k.pio2.iter().map(|p| {
         let p = lit(*p);
         quote!(- k * #p)
     });
-    let (zm, power) = trig::power_of_z(trig::halves(k.sin).0.len());
-    let zm = format_ident!("{}", zm);
-    let power = power.iter().map(|(p, a, b)| {
-        let (p, a, b) = (format_ident!("{}", p), format_ident!("{}", a), format_ident!("{}", b));
-        quote!(let #p = #a * #b;)
+    let power = trig::higher_powers(k).into_iter().map(|(p, root)| {
+        let (p, root) = (format_ident!("{}", p), format_ident!("{}", root));
+        quote!(let #p = #root * #root;)
     });
-    let split = |c: &[f64]| {
-        let (low, high) = trig::halves(c);
-        let (low, high) = (horner(low), horner(high));
-        quote!((#low) + #zm * (#high))
-    };
-    let (ps, pc) = (split(k.sin), split(k.cos));
+    let (ps, pc) = (estrin(&trig::estrin(k.sin), &lit), estrin(&trig::estrin(k.cos), &lit));
     quote! {
         // Round x·2/π to the integer k by adding 1.5·2^m; k mod 4 is in t's low bits.
         let t = x * #two_over_pi + #shift;
@@ -77,11 +60,31 @@ pub(super) fn poly_reduce(prec: Precision) -> TokenStream {
         let z = r * r;
         let z2 = z * z;
         #(#power)*
-        // Each polynomial as two Horner halves, low(z) + zᵐ·high(z).
+        // Each polynomial by Estrin's scheme: pairs c₀ + z·c₁, joined by z², z⁴.
         let s = r + z * r * (#ps);
         let hz = 0.5 * z;
         let w = 1.0 - hz;
-        let c = w + (1.0 - w - hz + z2 * (#pc));
+        let c = w + z2 * (#pc);
+    }
+}
+
+/// `term` as an expression: `low + zᵖ * high`, each side in parentheses
+/// unless it is a coefficient.
+fn estrin(term: &trig::Term, lit: &dyn Fn(f64) -> TokenStream) -> TokenStream {
+    match term {
+        trig::Term::Coef(v) => lit(*v),
+        trig::Term::Join { low, power, high } => {
+            let p = format_ident!("{}", trig::power_name(*power));
+            let side = |t: &trig::Term| match t {
+                trig::Term::Coef(_) => estrin(t, lit),
+                trig::Term::Join { .. } => {
+                    let e = estrin(t, lit);
+                    quote!((#e))
+                }
+            };
+            let (low, high) = (side(low), side(high));
+            quote!(#low + #p * #high)
+        }
     }
 }
 
@@ -193,10 +196,10 @@ fn sin_cos_all(prec: Precision) -> TokenStream {
 /// The doc line of the polynomial `sin_cos`.
 fn poly_doc(prec: Precision) -> String {
     match prec {
-        Precision::F64 => " kanegen's branch-free Cody–Waite reduction and polynomial, max abs error 1.1e-16 \
+        Precision::F64 => " kanegen's branch-free Cody–Waite reduction and polynomial, max abs error 2.2e-16 \
                            for |x| ≤ 1e5 (measured against `std` at 10⁷ points); NaN for NaN or ±∞."
             .to_string(),
-        Precision::F32 => " kanegen's branch-free Cody–Waite reduction and polynomial, max abs error 6.6e-8 \
+        Precision::F32 => " kanegen's branch-free Cody–Waite reduction and polynomial, max abs error 9.4e-8 \
                            for |x| ≤ 1e4 (measured against the exact sine at 10⁷ points); NaN for NaN or ±∞."
             .to_string(),
     }
