@@ -229,12 +229,9 @@ fn sin_cos_quadrant(t: f64, s: f64, c: f64) -> (f64, f64) {
     let n: u64 = t.to_bits();
     let swap = (n & 1).wrapping_neg();
     let (sb, cb) = (s.to_bits(), c.to_bits());
-    let sin = (sb & !swap) | (cb & swap);
-    let cos = (cb & !swap) | (sb & swap);
-    (
-        <f64>::from_bits(sin ^ ((n & 2) << 62)),
-        <f64>::from_bits(cos ^ ((n.wrapping_add(1) & 2) << 62)),
-    )
+    let m = (sb ^ cb) & swap;
+    let flip = (n & 2) << 62;
+    (<f64>::from_bits(sb ^ m ^ flip), <f64>::from_bits(cb ^ m ^ flip ^ (n << 63)))
 }
 /// `(sin x, cos x)` of an angle `x` (rad), as this module's functions compute them:
 /// kanegen's branch-free Cody–Waite reduction and polynomial, max abs error 2.2e-16 for |x| ≤ 1e5 (measured against `std` at 10⁷ points); NaN for NaN or ±∞.
@@ -7134,12 +7131,9 @@ pub mod f32 {
         let n: u32 = t.to_bits();
         let swap = (n & 1).wrapping_neg();
         let (sb, cb) = (s.to_bits(), c.to_bits());
-        let sin = (sb & !swap) | (cb & swap);
-        let cos = (cb & !swap) | (sb & swap);
-        (
-            <f32>::from_bits(sin ^ ((n & 2) << 30)),
-            <f32>::from_bits(cos ^ ((n.wrapping_add(1) & 2) << 30)),
-        )
+        let m = (sb ^ cb) & swap;
+        let flip = (n & 2) << 30;
+        (<f32>::from_bits(sb ^ m ^ flip), <f32>::from_bits(cb ^ m ^ flip ^ (n << 31)))
     }
     /// `(sin x, cos x)` of an angle `x` (rad), as this module's functions compute them:
     /// kanegen's branch-free Cody–Waite reduction and polynomial, max abs error 9.4e-8 for |x| ≤ 1e4 (measured against the exact sine at 10⁷ points); NaN for NaN or ±∞.

@@ -33,9 +33,10 @@
 //!    27.6 ns and `mass_matrix` from 44.8 to 41.5 (alternating runs,
 //!    2026-12-16), and the max error from 1.1e-16 to 2.2e-16 (`f32`: from
 //!    6.6e-8 to 9.4e-8).
-//! 4. The quadrant `k mod 4` swaps sin and cos (bit 0) and flips signs
-//!    (bit 1 for sin, bit 1 of `k + 1` for cos) by masks on the bits: no
-//!    branch, no table.
+//! 4. The quadrant `k mod 4` swaps sin and cos (bit 0: xor each with
+//!    the bits in which they differ) and flips signs (bit 1 for sin, bit 1
+//!    of `k + 1`, which is bit 1 xor bit 0, for cos) by masks on the bits:
+//!    no branch, no table.
 //!
 //! Accuracy against `std` (over 10⁷ points per range, as `tests/sin_cos.rs`
 //! draws them): `f64` max abs error 2.2e-16 for |x| ≤ 1e5 (and 1e6); `f32`
@@ -196,6 +197,7 @@ mod tests {
         let bits = t.to_bits();
         let swap = (bits & 1).wrapping_neg();
         let (sb, cb) = (s.to_bits(), c.to_bits());
+        // The blend by and/andnot/or and k + 1 that the xor form of the printers replaces.
         let sin = (sb & !swap) | (cb & swap);
         let cos = (cb & !swap) | (sb & swap);
         (f64::from_bits(sin ^ ((bits & 2) << 62)), f64::from_bits(cos ^ ((bits.wrapping_add(1) & 2) << 62)))

@@ -48,7 +48,7 @@ pub(super) fn sin_cos(prefix: &str, prec: Precision) -> String {
     let ps = estrin(prec, &trig::estrin(k.sin), &unused);
     let pc = estrin(prec, &trig::estrin(k.cos), &unused);
     let half = lit(0.5);
-    let sign = k.sign_bit - 1;
+    let (sign, top) = (k.sign_bit - 1, k.sign_bit);
     let rt = result_type(prefix, prec);
     format!(
         "/* (sin x, cos x) of an angle x (rad): kanegen's branch-free Cody-Waite reduction and polynomial\n \
@@ -69,15 +69,17 @@ pub(super) fn sin_cos(prefix: &str, prec: Precision) -> String {
          \x20   const {t} hz = {half} * z;\n\
          \x20   const {t} w = {one} - hz;\n\
          \x20   const {t} c = w + z2 * ({pc});\n\
-         \x20   /* Quadrant k mod 4: bit 0 swaps sin and cos, bit 1 (of k, of k + 1) flips their signs. */\n\
-         \x20   {bits} n, sb, cb, swap, sin_bits, cos_bits;\n\
+         \x20   /* Quadrant k mod 4: bit 0 swaps sin and cos (xor with their differing bits), bit 1 of k (of k + 1:\n     * bit 1 xor bit 0) flips the sign of sin (of cos). */\n\
+         \x20   {bits} n, sb, cb, swap, m, flip, sin_bits, cos_bits;\n\
          \x20   {rt} out;\n\
          \x20   memcpy(&n, &t, sizeof n);\n\
          \x20   memcpy(&sb, &s, sizeof sb);\n\
          \x20   memcpy(&cb, &c, sizeof cb);\n\
          \x20   swap = ({bits})0 - (n & 1u);\n\
-         \x20   sin_bits = ((sb & ~swap) | (cb & swap)) ^ ((n & 2u) << {sign});\n\
-         \x20   cos_bits = ((cb & ~swap) | (sb & swap)) ^ (((n + 1u) & 2u) << {sign});\n\
+         \x20   m = (sb ^ cb) & swap;\n\
+         \x20   flip = (n & 2u) << {sign};\n\
+         \x20   sin_bits = sb ^ m ^ flip;\n\
+         \x20   cos_bits = cb ^ m ^ flip ^ (n << {top});\n\
          \x20   memcpy(&out.s, &sin_bits, sizeof out.s);\n\
          \x20   memcpy(&out.c, &cos_bits, sizeof out.c);\n\
          \x20   return out;\n\
