@@ -18,7 +18,16 @@
 //!   differences come first, side by side, after the bindings of those
 //!   sums ([`Schedule::argument_angles`] is their range): they depend on
 //!   nothing else, so a printer may compute them together, in SIMD lanes
-//!   (the Rust printer does; see `print::rust::function`);
+//!   (the Rust printer does; see `print::rust::function`). They are in the
+//!   order the rest of the body first reads them, so that in pairs the
+//!   angles needed first share a register and a lone last one (an odd
+//!   count, padded) is the one needed last. The UR10's `mass_matrix` runs
+//!   the CRBA from the tip and reads its angles `q₆, q₅, q₄, q₃, q₂`: in
+//!   the registers `[q₅, q₆], [q₃, q₄], [q₂, 0]` (joint order within a
+//!   register, `print::rust`) instead of `[q₂, q₃], [q₄, q₅], [q₆, 0]` it
+//!   took 39.4 instead of 43.4 ns, and `jacobian_dot_qd` 44.3 instead of
+//!   52.1; `jacobian` became slower, 30.4 instead of 29.1, and the other
+//!   functions moved within the noise (alternating runs, 2026-12-16);
 //! - which helpers (`sin_cos`, `sign`) the printed module must provide.
 //!
 //! It knows no language: names are identifiers valid in Rust and C alike,
@@ -194,6 +203,30 @@ fn mark_sums(graph: &crate::sym::Graph, id: Id, marked: &mut [bool]) {
     }
 }
 
+/// For each bound node, the position in `steps` of the first step that
+/// reads it, directly or through the nodes inlined into that step
+/// (`steps.len()` for the outputs, `usize::MAX` if none does).
+fn first_reads(graph: &crate::sym::Graph, names: &[Option<Name>], steps: &[Step], outputs: &[Id]) -> Vec<usize> {
+    let mut first = vec![usize::MAX; graph.nodes().len()];
+    let mut stack: Vec<(usize, Id)> = Vec::new();
+    for (k, step) in steps.iter().enumerate() {
+        match *step {
+            Step::Let(id) => stack.extend(graph.node(id).children().map(|c| (k, c))),
+            Step::SinCos { arg, .. } => stack.push((k, arg)),
+        }
+    }
+    stack.extend(outputs.iter().map(|o| (steps.len(), *o)));
+    // Each unbound node is inlined into one reader, so it is walked once.
+    while let Some((k, id)) = stack.pop() {
+        if names[id.0 as usize].is_some() {
+            first[id.0 as usize] = first[id.0 as usize].min(k);
+        } else {
+            stack.extend(graph.node(id).children().map(|c| (k, c)));
+        }
+    }
+    first
+}
+
 /// Schedules one traced function.
 pub fn schedule(traced: &Traced) -> Schedule<'_> {
     let graph = &traced.graph;
@@ -268,7 +301,14 @@ pub fn schedule(traced: &Traced) -> Schedule<'_> {
     }
     let sum = |s: &Step| matches!(s, Step::Let(id) if needed[id.0 as usize]);
     let (sums, rest): (Vec<Step>, Vec<Step>) = steps.into_iter().partition(sum);
-    let (angle_steps, rest): (Vec<Step>, Vec<Step>) = rest.into_iter().partition(angle);
+    let (mut angle_steps, rest): (Vec<Step>, Vec<Step>) = rest.into_iter().partition(angle);
+    // Needed first, computed first: in pairs, the angles read earliest share
+    // a register, and a lone last one is the one read last.
+    let first = first_reads(graph, &names, &rest, &traced.outputs);
+    angle_steps.sort_by_key(|s| match s {
+        Step::SinCos { sin, cos, .. } => [sin, cos].into_iter().flatten().map(|id| first[id.0 as usize]).min(),
+        Step::Let(_) => None,
+    });
     let angles = sums.len()..sums.len() + angle_steps.len();
     let steps: Vec<Step> = sums.into_iter().chain(angle_steps).chain(rest).collect();
     let ops = graph.op_count_of_live(&live);
@@ -348,6 +388,35 @@ mod tests {
         assert_eq!(s.argument_angles(), 0..2);
         let names: Vec<String> = s.names.iter().flatten().map(Name::to_string).collect();
         assert_eq!(names, ["s12", "ca0"]);
+    }
+
+    #[test]
+    fn the_angles_are_in_the_order_the_body_first_reads_them() {
+        // sin q0 is made first, but only the output reads it; the shared
+        // sum bound before it reads sin q1.
+        let t = traced("(+ (sin q0) (* (+ (sin q1) q2) (+ (sin q1) q2)))");
+        let s = schedule(&t);
+        assert_eq!(s.argument_angles(), 0..2);
+        let args: Vec<Node> = s.steps[..2]
+            .iter()
+            .map(|step| match step {
+                Step::SinCos { arg, .. } => t.graph.node(*arg),
+                Step::Let(_) => panic!("a Let among the angles"),
+            })
+            .collect();
+        assert_eq!(args, [Node::Input { arg: 0, index: 1 }, Node::Input { arg: 0, index: 0 }]);
+        // Each angle's first reader: the sum's binding (step 0 after the
+        // angles) for sin q1, the output for sin q0.
+        let rest = &s.steps[2..];
+        let first = first_reads(&t.graph, &s.names, rest, &t.outputs);
+        let sin = |i: u16| {
+            t.graph
+                .nodes()
+                .iter()
+                .position(|n| matches!(n, Node::Sin(a) if t.graph.node(*a) == Node::Input { arg: 0, index: i }))
+                .unwrap()
+        };
+        assert_eq!((first[sin(1)], first[sin(0)]), (0, rest.len()));
     }
 
     #[test]

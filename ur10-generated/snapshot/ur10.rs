@@ -313,13 +313,13 @@ pub struct AllTerms {
 pub fn forward_kinematics(q: &[f64; 6]) -> [[f64; 4]; 4] {
     let x0 = q[1] + q[2];
     let x2 = q[3] + x0;
-    let ([s1, s2, s5, s6, s23, s234], [c1, c2, c5, c6, c23, c234]) = sin_cos_all([
-        q[0],
+    let ([s2, s23, s1, s234, s5, s6], [c2, c23, c1, c234, c5, c6]) = sin_cos_all([
         q[1],
+        x0,
+        q[0],
+        x2,
         q[4],
         q[5],
-        x0,
-        x2,
     ]);
     let x1 = -0.5723 * c23 - 0.612 * c2;
     let x3 = c1 * c234;
@@ -373,12 +373,12 @@ pub fn forward_kinematics(q: &[f64; 6]) -> [[f64; 4]; 4] {
 pub fn jacobian(q: &[f64; 6]) -> [[f64; 6]; 6] {
     let x3 = q[1] + q[2];
     let x5 = q[3] + x3;
-    let ([s1, s2, s5, s23, s234, _], [c1, c2, c5, c23, c234, _]) = sin_cos_all([
+    let ([s1, s2, s23, s234, s5, _], [c1, c2, c23, c234, c5, _]) = sin_cos_all([
         q[0],
         q[1],
-        q[4],
         x3,
         x5,
+        q[4],
         0.0,
     ]);
     let x0 = -c1;
@@ -616,12 +616,12 @@ pub fn gravity(q: &[f64; 6]) -> [f64; 6] {
 )]
 #[allow(dead_code)]
 pub fn mass_matrix(q: &[f64; 6]) -> [[f64; 6]; 6] {
-    let ([s2, s3, s4, s5, s6, _], [c2, c3, c4, c5, c6, _]) = sin_cos_all([
-        q[1],
-        q[2],
-        q[3],
+    let ([s5, s6, s3, s4, s2, _], [c5, c6, c3, c4, c2, _]) = sin_cos_all([
         q[4],
         q[5],
+        q[2],
+        q[3],
+        q[1],
         0.0,
     ]);
     let x0 = 0.000010000000000000026 * (s6 * s6);
@@ -855,12 +855,12 @@ pub fn bias(q: &[f64; 6], qd: &[f64; 6]) -> [f64; 6] {
 )]
 #[allow(dead_code)]
 pub fn forward_dynamics(q: &[f64; 6], qd: &[f64; 6], tau: &[f64; 6]) -> [f64; 6] {
-    let ([s2, s3, s4, s5, s6, _], [c2, c3, c4, c5, c6, _]) = sin_cos_all([
-        q[1],
-        q[2],
-        q[3],
+    let ([s5, s6, s3, s4, s2, _], [c5, c6, c3, c4, c2, _]) = sin_cos_all([
         q[4],
         q[5],
+        q[2],
+        q[3],
+        q[1],
         0.0,
     ]);
     let x0 = 0.000010000000000000026 * (s6 * s6);
@@ -1723,12 +1723,12 @@ pub fn forward_dynamics_derivatives(
     qd: &[f64; 6],
     tau: &[f64; 6],
 ) -> ([f64; 6], [[f64; 6]; 6], [[f64; 6]; 6], [[f64; 6]; 6]) {
-    let ([s2, s3, s4, s5, s6, _], [c2, c3, c4, c5, c6, _]) = sin_cos_all([
-        q[1],
-        q[2],
-        q[3],
+    let ([s5, s6, s3, s4, s2, _], [c5, c6, c3, c4, c2, _]) = sin_cos_all([
         q[4],
         q[5],
+        q[2],
+        q[3],
+        q[1],
         0.0,
     ]);
     let x0 = 0.000010000000000000026 * (s6 * s6);
@@ -2722,12 +2722,12 @@ pub fn forward_dynamics_derivatives(
 )]
 #[allow(dead_code)]
 pub fn mass_matrix_inverse(q: &[f64; 6]) -> [[f64; 6]; 6] {
-    let ([s2, s3, s4, s5, s6, _], [c2, c3, c4, c5, c6, _]) = sin_cos_all([
-        q[1],
-        q[2],
-        q[3],
+    let ([s5, s6, s3, s4, s2, _], [c5, c6, c3, c4, c2, _]) = sin_cos_all([
         q[4],
         q[5],
+        q[2],
+        q[3],
+        q[1],
         0.0,
     ]);
     let x0 = 0.000010000000000000026 * (s6 * s6);
@@ -2881,12 +2881,12 @@ pub fn mass_matrix_inverse(q: &[f64; 6]) -> [[f64; 6]; 6] {
 )]
 #[allow(dead_code)]
 pub fn coriolis_matrix(q: &[f64; 6], qd: &[f64; 6]) -> [[f64; 6]; 6] {
-    let ([s2, s3, s4, s5, s6, _], [c2, c3, c4, c5, c6, _]) = sin_cos_all([
-        q[1],
-        q[2],
-        q[3],
+    let ([s5, s6, s3, s4, s2, _], [c5, c6, c3, c4, c2, _]) = sin_cos_all([
         q[4],
         q[5],
+        q[2],
+        q[3],
+        q[1],
         0.0,
     ]);
     let x0 = s6 * s6;
@@ -3181,10 +3181,10 @@ pub fn coriolis_matrix(q: &[f64; 6], qd: &[f64; 6]) -> [[f64; 6]; 6] {
 )]
 #[allow(dead_code)]
 pub fn jacobian_dot(q: &[f64; 6], qd: &[f64; 6]) -> [[f64; 6]; 6] {
-    let ([s1, s2, s3, s4, s5, _], [c1, c2, c3, c4, c5, _]) = sin_cos_all([
-        q[0],
+    let ([s2, s3, s1, s4, s5, _], [c2, c3, c1, c4, c5, _]) = sin_cos_all([
         q[1],
         q[2],
+        q[0],
         q[3],
         q[4],
         0.0,
@@ -3294,12 +3294,12 @@ pub fn jacobian_dot(q: &[f64; 6], qd: &[f64; 6]) -> [[f64; 6]; 6] {
 )]
 #[allow(dead_code)]
 pub fn jacobian_dot_qd(q: &[f64; 6], qd: &[f64; 6]) -> [f64; 6] {
-    let ([s1, s2, s3, s4, s5, s6], [c1, c2, c3, c4, c5, c6]) = sin_cos_all([
-        q[0],
+    let ([s2, s3, s4, s5, s1, s6], [c2, c3, c4, c5, c1, c6]) = sin_cos_all([
         q[1],
         q[2],
         q[3],
         q[4],
+        q[0],
         q[5],
     ]);
     let x0 = qd[0] * s2;
@@ -5173,12 +5173,12 @@ pub fn gravity_with_payload(q: &[f64; 6], payload: &[f64; 10]) -> [f64; 6] {
 )]
 #[allow(dead_code)]
 pub fn mass_matrix_with_payload(q: &[f64; 6], payload: &[f64; 10]) -> [[f64; 6]; 6] {
-    let ([s2, s3, s4, s5, s6, _], [c2, c3, c4, c5, c6, _]) = sin_cos_all([
-        q[1],
-        q[2],
-        q[3],
+    let ([s5, s6, s3, s4, s2, _], [c5, c6, c3, c4, c2, _]) = sin_cos_all([
         q[4],
         q[5],
+        q[2],
+        q[3],
+        q[1],
         0.0,
     ]);
     let x0 = s6 * s6;
@@ -5551,12 +5551,12 @@ pub fn forward_dynamics_with_payload(
     tau: &[f64; 6],
     payload: &[f64; 10],
 ) -> [f64; 6] {
-    let ([s2, s3, s4, s5, s6, _], [c2, c3, c4, c5, c6, _]) = sin_cos_all([
-        q[1],
-        q[2],
-        q[3],
+    let ([s5, s6, s3, s4, s2, _], [c5, c6, c3, c4, c2, _]) = sin_cos_all([
         q[4],
         q[5],
+        q[2],
+        q[3],
+        q[1],
         0.0,
     ]);
     let x0 = s6 * s6;
@@ -6083,12 +6083,12 @@ pub mod x4 {
         let q = a_lanes(q);
         let x0 = q[1] + q[2];
         let x2 = q[3] + x0;
-        let (s1, c1) = sin_cos(q[0]);
         let (s2, c2) = sin_cos(q[1]);
+        let (s23, c23) = sin_cos(x0);
+        let (s1, c1) = sin_cos(q[0]);
+        let (s234, c234) = sin_cos(x2);
         let (s5, c5) = sin_cos(q[4]);
         let (s6, c6) = sin_cos(q[5]);
-        let (s23, c23) = sin_cos(x0);
-        let (s234, c234) = sin_cos(x2);
         let x1 = -0.5723 * c23 - 0.612 * c2;
         let x3 = c1 * c234;
         let x4 = c1 * s234;
@@ -6179,9 +6179,9 @@ pub mod x4 {
         let x5 = q[3] + x3;
         let (s1, c1) = sin_cos(q[0]);
         let (s2, c2) = sin_cos(q[1]);
-        let (s5, c5) = sin_cos(q[4]);
         let (s23, c23) = sin_cos(x3);
         let (s234, c234) = sin_cos(x5);
+        let (s5, c5) = sin_cos(q[4]);
         let x0 = -c1;
         let x1 = -0.612 * c2;
         let x2 = 0.612 * s2;
@@ -6534,11 +6534,11 @@ pub mod x4 {
     #[allow(clippy::double_parens, unused_parens)]
     fn mass_matrix_lanes<const L: usize>(q: &[[f64; L]; 6]) -> [[[f64; L]; 6]; 6] {
         let q = a_lanes(q);
-        let (s2, c2) = sin_cos(q[1]);
-        let (s3, c3) = sin_cos(q[2]);
-        let (s4, c4) = sin_cos(q[3]);
-        let (s5, c5) = sin_cos(q[4]);
         let (s6, c6) = sin_cos(q[5]);
+        let (s5, c5) = sin_cos(q[4]);
+        let (s4, c4) = sin_cos(q[3]);
+        let (s3, c3) = sin_cos(q[2]);
+        let (s2, c2) = sin_cos(q[1]);
         let x0 = 0.000010000000000000026 * (s6 * s6);
         let x1 = 0.00001 + 0.000010000000000000026 * (s6 * c6);
         let x2 = 0.0048775906 - x0;
@@ -6868,11 +6868,11 @@ pub mod x4 {
         let q = a_lanes(q);
         let qd = a_lanes(qd);
         let tau = a_lanes(tau);
-        let (s2, c2) = sin_cos(q[1]);
-        let (s3, c3) = sin_cos(q[2]);
-        let (s4, c4) = sin_cos(q[3]);
-        let (s5, c5) = sin_cos(q[4]);
         let (s6, c6) = sin_cos(q[5]);
+        let (s5, c5) = sin_cos(q[4]);
+        let (s4, c4) = sin_cos(q[3]);
+        let (s3, c3) = sin_cos(q[2]);
+        let (s2, c2) = sin_cos(q[1]);
         let x0 = 0.000010000000000000026 * (s6 * s6);
         let x1 = 0.00001 + 0.000010000000000000026 * (s6 * c6);
         let x2 = 0.0048775906 - x0;
@@ -7205,13 +7205,13 @@ pub mod f32 {
     pub fn forward_kinematics(q: &[f32; 6]) -> [[f32; 4]; 4] {
         let x0 = q[1] + q[2];
         let x2 = q[3] + x0;
-        let ([s1, s2, s5, s6, s23, s234, _, _], [c1, c2, c5, c6, c23, c234, _, _]) = sin_cos_all([
+        let ([s1, s2, s23, s234, s5, s6, _, _], [c1, c2, c23, c234, c5, c6, _, _]) = sin_cos_all([
             q[0],
             q[1],
-            q[4],
-            q[5],
             x0,
             x2,
+            q[4],
+            q[5],
             0.0,
             0.0,
         ]);
@@ -7267,12 +7267,12 @@ pub mod f32 {
     pub fn jacobian(q: &[f32; 6]) -> [[f32; 6]; 6] {
         let x3 = q[1] + q[2];
         let x5 = q[3] + x3;
-        let ([s1, s2, s5, s23, s234, _, _, _], [c1, c2, c5, c23, c234, _, _, _]) = sin_cos_all([
+        let ([s1, s2, s23, s234, s5, _, _, _], [c1, c2, c23, c234, c5, _, _, _]) = sin_cos_all([
             q[0],
             q[1],
-            q[4],
             x3,
             x5,
+            q[4],
             0.0,
             0.0,
             0.0,
@@ -7512,12 +7512,12 @@ pub mod f32 {
     )]
     #[allow(dead_code)]
     pub fn mass_matrix(q: &[f32; 6]) -> [[f32; 6]; 6] {
-        let ([s2, s3, s4, s5, s6, _, _, _], [c2, c3, c4, c5, c6, _, _, _]) = sin_cos_all([
-            q[1],
+        let ([s3, s4, s5, s6, s2, _, _, _], [c3, c4, c5, c6, c2, _, _, _]) = sin_cos_all([
             q[2],
             q[3],
             q[4],
             q[5],
+            q[1],
             0.0,
             0.0,
             0.0,
@@ -7755,12 +7755,12 @@ pub mod f32 {
     )]
     #[allow(dead_code)]
     pub fn forward_dynamics(q: &[f32; 6], qd: &[f32; 6], tau: &[f32; 6]) -> [f32; 6] {
-        let ([s2, s3, s4, s5, s6, _, _, _], [c2, c3, c4, c5, c6, _, _, _]) = sin_cos_all([
-            q[1],
+        let ([s3, s4, s5, s6, s2, _, _, _], [c3, c4, c5, c6, c2, _, _, _]) = sin_cos_all([
             q[2],
             q[3],
             q[4],
             q[5],
+            q[1],
             0.0,
             0.0,
             0.0,
@@ -8626,12 +8626,12 @@ pub mod f32 {
         qd: &[f32; 6],
         tau: &[f32; 6],
     ) -> ([f32; 6], [[f32; 6]; 6], [[f32; 6]; 6], [[f32; 6]; 6]) {
-        let ([s2, s3, s4, s5, s6, _, _, _], [c2, c3, c4, c5, c6, _, _, _]) = sin_cos_all([
-            q[1],
+        let ([s3, s4, s5, s6, s2, _, _, _], [c3, c4, c5, c6, c2, _, _, _]) = sin_cos_all([
             q[2],
             q[3],
             q[4],
             q[5],
+            q[1],
             0.0,
             0.0,
             0.0,
@@ -9635,12 +9635,12 @@ pub mod f32 {
     )]
     #[allow(dead_code)]
     pub fn mass_matrix_inverse(q: &[f32; 6]) -> [[f32; 6]; 6] {
-        let ([s2, s3, s4, s5, s6, _, _, _], [c2, c3, c4, c5, c6, _, _, _]) = sin_cos_all([
-            q[1],
+        let ([s3, s4, s5, s6, s2, _, _, _], [c3, c4, c5, c6, c2, _, _, _]) = sin_cos_all([
             q[2],
             q[3],
             q[4],
             q[5],
+            q[1],
             0.0,
             0.0,
             0.0,
@@ -9804,12 +9804,12 @@ pub mod f32 {
     )]
     #[allow(dead_code)]
     pub fn coriolis_matrix(q: &[f32; 6], qd: &[f32; 6]) -> [[f32; 6]; 6] {
-        let ([s2, s3, s4, s5, s6, _, _, _], [c2, c3, c4, c5, c6, _, _, _]) = sin_cos_all([
-            q[1],
+        let ([s3, s4, s5, s6, s2, _, _, _], [c3, c4, c5, c6, c2, _, _, _]) = sin_cos_all([
             q[2],
             q[3],
             q[4],
             q[5],
+            q[1],
             0.0,
             0.0,
             0.0,
@@ -10232,12 +10232,12 @@ pub mod f32 {
     )]
     #[allow(dead_code)]
     pub fn jacobian_dot_qd(q: &[f32; 6], qd: &[f32; 6]) -> [f32; 6] {
-        let ([s1, s2, s3, s4, s5, s6, _, _], [c1, c2, c3, c4, c5, c6, _, _]) = sin_cos_all([
-            q[0],
+        let ([s2, s3, s4, s5, s1, s6, _, _], [c2, c3, c4, c5, c1, c6, _, _]) = sin_cos_all([
             q[1],
             q[2],
             q[3],
             q[4],
+            q[0],
             q[5],
             0.0,
             0.0,
@@ -12116,12 +12116,12 @@ pub mod f32 {
     )]
     #[allow(dead_code)]
     pub fn mass_matrix_with_payload(q: &[f32; 6], payload: &[f32; 10]) -> [[f32; 6]; 6] {
-        let ([s2, s3, s4, s5, s6, _, _, _], [c2, c3, c4, c5, c6, _, _, _]) = sin_cos_all([
-            q[1],
+        let ([s3, s4, s5, s6, s2, _, _, _], [c3, c4, c5, c6, c2, _, _, _]) = sin_cos_all([
             q[2],
             q[3],
             q[4],
             q[5],
+            q[1],
             0.0,
             0.0,
             0.0,
@@ -12504,12 +12504,12 @@ pub mod f32 {
         tau: &[f32; 6],
         payload: &[f32; 10],
     ) -> [f32; 6] {
-        let ([s2, s3, s4, s5, s6, _, _, _], [c2, c3, c4, c5, c6, _, _, _]) = sin_cos_all([
-            q[1],
+        let ([s3, s4, s5, s6, s2, _, _, _], [c3, c4, c5, c6, c2, _, _, _]) = sin_cos_all([
             q[2],
             q[3],
             q[4],
             q[5],
+            q[1],
             0.0,
             0.0,
             0.0,

@@ -163,10 +163,25 @@ impl<'a> ExprRenderer<'a> {
 
     /// `let ([s1, s2, _], [c1, c2, _]) = sin_cos_all([q[0], q[1], 0.0]);`:
     /// the `sin_cos` steps `steps`, padded with zero angles to a multiple
-    /// of `lanes`.
+    /// of `lanes`. The steps come in the order they are first read (see
+    /// [`crate::schedule`]), which decides which angles share a register;
+    /// within each register they are put back in the graph's order (the
+    /// joints'), which measured faster: the UR10's `mass_matrix` with
+    /// `[q₅, q₆], [q₃, q₄], [q₂, 0]` took 39.0 ns, with `[q₆, q₅], [q₄, q₃],
+    /// [q₂, 0]` 44.0, and with `[q₂, q₃], [q₄, q₅], [q₆, 0]` 43.4 (one
+    /// process, best of 15 × 200,000 calls, 2026-12-16). Why the lanes'
+    /// order matters this much is the compiler's choice of which of the
+    /// body's operations to pair; it is measured, not derived.
     fn angles(&self, steps: &[Step], lanes: usize) -> TokenStream {
+        let mut steps = steps.to_vec();
+        for register in steps.chunks_mut(lanes) {
+            register.sort_by_key(|s| match s {
+                Step::SinCos { arg, .. } => arg.0,
+                Step::Let(id) => id.0,
+            });
+        }
         let (mut args, mut sins, mut coss) = (Vec::new(), Vec::new(), Vec::new());
-        for step in steps {
+        for step in &steps {
             if let Step::SinCos { arg, sin, cos } = *step {
                 args.push(self.expr(arg).0);
                 sins.push(self.bound(sin));
