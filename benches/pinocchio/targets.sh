@@ -1,0 +1,73 @@
+#!/usr/bin/env bash
+# The speed targets side by side: ROUNDS rounds, each Pinocchio's baseline
+# (-O3) build and then kanegen's criterion benches of the same functions,
+# one after the other on the same machine; prints each round's ratios and
+# their median. The machines here are noisy, so a ratio from one round is
+# a sample, not a result.
+#
+#   benches/pinocchio/run.sh               # once: install and build Pinocchio's benchmark
+#   benches/pinocchio/targets.sh           # 3 rounds, about 4 minutes
+#   ROUNDS=5 benches/pinocchio/targets.sh
+#
+# Environment: ROUNDS (3), REPEATS (11), ITERS (100000), BUILD_DIR
+# (benches/pinocchio/build), PYTHON (python3).
+set -euo pipefail
+
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
+repo="$(cd "$here/../.." && pwd)"
+BUILD_DIR="${BUILD_DIR:-$here/build}"
+ROUNDS="${ROUNDS:-3}"
+REPEATS="${REPEATS:-11}"
+ITERS="${ITERS:-100000}"
+PYTHON="${PYTHON:-python3}"
+exe="$BUILD_DIR/ur10_baseline"
+[[ -x "$exe" ]] || { echo "no $exe: run benches/pinocchio/run.sh first" >&2; exit 1; }
+
+out="$(mktemp -d)"
+trap 'rm -rf "$out"' EXIT
+filter='ur10/(forward_kinematics|torques|mass_matrix|forward_dynamics)/(generated|x4)$'
+(cd "$repo" && cargo bench --bench dynamics --no-run >/dev/null 2>&1)
+for r in $(seq 1 "$ROUNDS"); do
+  echo "== round $r of $ROUNDS: Pinocchio ($REPEATS x $ITERS calls), then kanegen (criterion) at $(date -u +%H:%M:%S) UTC" >&2
+  OMP_NUM_THREADS=1 "$exe" "$repo/robots/ur10.urdf" "$REPEATS" "$ITERS" > "$out/pinocchio.$r"
+  (cd "$repo" && cargo bench --bench dynamics -- "$filter") > "$out/kanegen.$r" 2>&1
+done
+echo "load average after the runs:$(uptime | sed 's/.*load average://')" >&2
+
+"$PYTHON" - "$out" "$ROUNDS" <<'EOF'
+import re, statistics, sys
+out, rounds = sys.argv[1], int(sys.argv[2])
+# (kanegen bench, states per call, Pinocchio call, target ratio)
+targets = [
+    ("ur10/torques/generated", 1, "rnea", 10),
+    ("ur10/mass_matrix/generated", 1, "crba + symmetrise", 7),
+    ("ur10/forward_dynamics/generated", 1, "aba (default Convention::LOCAL)", 10),
+    ("ur10/forward_kinematics/generated", 1, "forwardKinematics(q) + updateFramePlacement(tool0)", 6),
+    ("ur10/torques/x4", 4, "rnea", 30),
+]
+units = {"ps": 1e-3, "ns": 1.0, "µs": 1e3, "us": 1e3, "ms": 1e6}
+ratios = {t[0]: [] for t in targets}
+for r in range(1, rounds + 1):
+    pin = {}
+    for line in open(f"{out}/pinocchio.{r}"):
+        f = line.rstrip("\n").split("\t")
+        if f[0] == "BENCH":
+            pin[f[1]] = float(f[2])
+    text = open(f"{out}/kanegen.{r}").read()
+    kg = {}
+    for m in re.finditer(r"(ur10/\S+)\s+time:\s+\[\S+ \S+ (\S+) (\S+)", text):
+        kg[m.group(1)] = float(m.group(2)) * units[m.group(3)]
+    print(f"round {r}:")
+    for bench, states, call, target in targets:
+        k, p = kg[bench] / states, pin[call]
+        ratios[bench].append(p / k)
+        print(f"  {bench:36} {k:8.1f} ns{' per state' if states > 1 else '          '}  {call[:24]:24} {p:8.1f} ns  {p / k:5.1f}x")
+print()
+print(f"| function | target | ratio per round | median | |")
+print(f"|---|---|---|---|---|")
+for bench, states, call, target in targets:
+    rs = ratios[bench]
+    med = statistics.median(rs)
+    name = bench.split("/")[1] + (" (x4, per state)" if states > 1 else "")
+    print(f"| {name} | {target}x `{call.split(' (')[0]}` | {' / '.join(f'{x:.1f}x' for x in rs)} | {med:.1f}x | {'met' if med >= target else 'missed'} |")
+EOF
