@@ -30,7 +30,8 @@
 //!    half an ulp of `w ∈ [0.69, 1]` (5.6e-17) and takes one addition off
 //!    the end of the chain. Together with Estrin's scheme (the two halves
 //!    of Horner's rule before) it took `forward_kinematics` from 30.9 to
-//!    27.6 ns and `mass_matrix` from 44.8 to 41.5 (alternating runs,
+//!    27.6 ns and `mass_matrix` from 44.8 to 41.5 inlined into the timing
+//!    loop, from 31 to 29.5 and from 45.3 to 43.5 called (alternating runs,
 //!    2026-12-16), and the max error from 1.1e-16 to 2.2e-16 (`f32`: from
 //!    6.6e-8 to 9.4e-8).
 //! 4. The quadrant `k mod 4` swaps sin and cos (bit 0: xor each with
