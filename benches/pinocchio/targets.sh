@@ -6,11 +6,12 @@
 # a sample, not a result.
 #
 #   benches/pinocchio/run.sh               # once: install and build Pinocchio's benchmark
-#   benches/pinocchio/targets.sh           # 3 rounds, about 4 minutes
+#   benches/pinocchio/targets.sh           # 3 rounds, about 40 s each
 #   ROUNDS=5 benches/pinocchio/targets.sh
 #
 # Environment: ROUNDS (3), REPEATS (11), ITERS (100000), BUILD_DIR
-# (benches/pinocchio/build), PYTHON (python3).
+# (benches/pinocchio/build), PYTHON (python3), CPU=n to pin both to core n
+# with taskset. A failed run prints the end of its log and keeps the logs.
 set -euo pipefail
 
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
@@ -22,19 +23,30 @@ ITERS="${ITERS:-100000}"
 PYTHON="${PYTHON:-python3}"
 exe="$BUILD_DIR/ur10_baseline"
 [[ -x "$exe" ]] || { echo "no $exe: run benches/pinocchio/run.sh first" >&2; exit 1; }
+[[ "$ROUNDS" =~ ^[1-9][0-9]*$ ]] || { echo "ROUNDS must be a positive integer, not '$ROUNDS'" >&2; exit 1; }
+pin=()
+[[ -n "${CPU:-}" ]] && pin=(taskset -c "$CPU")
 
 out="$(mktemp -d)"
-trap 'rm -rf "$out"' EXIT
+# Runs "$@" with its output in the log $1; on failure, shows the log's end.
+logged() {
+  local log="$1"; shift
+  if ! "$@" > "$log" 2>&1; then
+    echo "failed: $* (log: $log)" >&2
+    tail -20 "$log" >&2
+    exit 1
+  fi
+}
 filter='ur10/(forward_kinematics|torques|mass_matrix|forward_dynamics)/(generated|x4)$'
-(cd "$repo" && cargo bench --bench dynamics --no-run >/dev/null 2>&1)
+(cd "$repo" && logged "$out/build" cargo bench --bench dynamics --no-run)
 for r in $(seq 1 "$ROUNDS"); do
   echo "== round $r of $ROUNDS: Pinocchio ($REPEATS x $ITERS calls), then kanegen (criterion) at $(date -u +%H:%M:%S) UTC" >&2
-  OMP_NUM_THREADS=1 "$exe" "$repo/robots/ur10.urdf" "$REPEATS" "$ITERS" > "$out/pinocchio.$r"
-  (cd "$repo" && cargo bench --bench dynamics -- "$filter") > "$out/kanegen.$r" 2>&1
+  logged "$out/pinocchio.$r" env OMP_NUM_THREADS=1 "${pin[@]}" "$exe" "$repo/robots/ur10.urdf" "$REPEATS" "$ITERS"
+  (cd "$repo" && logged "$out/kanegen.$r" "${pin[@]}" cargo bench --bench dynamics -- "$filter")
 done
 echo "load average after the runs:$(uptime | sed 's/.*load average://')" >&2
 
-"$PYTHON" - "$out" "$ROUNDS" <<'EOF'
+"$PYTHON" - "$out" "$ROUNDS" <<'EOF' || { echo "the logs are in $out" >&2; exit 1; }
 import re, statistics, sys
 out, rounds = sys.argv[1], int(sys.argv[2])
 # (kanegen bench, states per call, Pinocchio call, target ratio)
@@ -45,20 +57,22 @@ targets = [
     ("ur10/forward_kinematics/generated", 1, "forwardKinematics(q) + updateFramePlacement(tool0)", 6),
     ("ur10/torques/x4", 4, "rnea", 30),
 ]
-units = {"ps": 1e-3, "ns": 1.0, "µs": 1e3, "us": 1e3, "ms": 1e6}
+units = {"ps": 1e-3, "ns": 1.0, "µs": 1e3, "us": 1e3, "ms": 1e6, "s": 1e9}
 ratios = {t[0]: [] for t in targets}
 for r in range(1, rounds + 1):
     pin = {}
-    for line in open(f"{out}/pinocchio.{r}"):
+    for line in open(f"{out}/pinocchio.{r}", encoding="utf-8"):
         f = line.rstrip("\n").split("\t")
         if f[0] == "BENCH":
             pin[f[1]] = float(f[2])
-    text = open(f"{out}/kanegen.{r}").read()
+    text = open(f"{out}/kanegen.{r}", encoding="utf-8").read()
     kg = {}
     for m in re.finditer(r"(ur10/\S+)\s+time:\s+\[\S+ \S+ (\S+) (\S+)", text):
         kg[m.group(1)] = float(m.group(2)) * units[m.group(3)]
     print(f"round {r}:")
     for bench, states, call, target in targets:
+        if bench not in kg or call not in pin:
+            sys.exit(f"round {r}: no time for {bench if bench not in kg else call!r} in the output")
         k, p = kg[bench] / states, pin[call]
         ratios[bench].append(p / k)
         print(f"  {bench:36} {k:8.1f} ns{' per state' if states > 1 else '          '}  {call[:24]:24} {p:8.1f} ns  {p / k:5.1f}x")
@@ -71,3 +85,4 @@ for bench, states, call, target in targets:
     name = bench.split("/")[1] + (" (x4, per state)" if states > 1 else "")
     print(f"| {name} | {target}x `{call.split(' (')[0]}` | {' / '.join(f'{x:.1f}x' for x in rs)} | {med:.1f}x | {'met' if med >= target else 'missed'} |")
 EOF
+rm -rf "$out"

@@ -27,7 +27,8 @@
 //!   register, `print::rust`) instead of `[q₂, q₃], [q₄, q₅], [q₆, 0]` it
 //!   took 39.4 instead of 43.4 ns, and `jacobian_dot_qd` 44.3 instead of
 //!   52.1; `jacobian` became slower, 30.4 instead of 29.1, and the other
-//!   functions moved within the noise (alternating runs, 2026-12-16);
+//!   functions moved within the noise (one process, alternating, best of
+//!   15 × 200,000 calls, 2026-12-16);
 //! - which helpers (`sin_cos`, `sign`) the printed module must provide.
 //!
 //! It knows no language: names are identifiers valid in Rust and C alike,

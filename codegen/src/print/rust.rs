@@ -169,7 +169,8 @@ impl<'a> ExprRenderer<'a> {
     /// joints'), which measured faster: the UR10's `mass_matrix` with
     /// `[q₅, q₆], [q₃, q₄], [q₂, 0]` took 39.0 ns, with `[q₆, q₅], [q₄, q₃],
     /// [q₂, 0]` 44.0, and with `[q₂, q₃], [q₄, q₅], [q₆, 0]` 43.4 (one
-    /// process, best of 15 × 200,000 calls, 2026-12-16). Why the lanes'
+    /// process, alternating, best of 15 × 200,000 calls in each of four
+    /// rounds, 2026-12-16). Why the lanes'
     /// order matters this much is the compiler's choice of which of the
     /// body's operations to pair; it is measured, not derived.
     fn angles(&self, steps: &[Step], lanes: usize) -> TokenStream {

@@ -20,7 +20,9 @@
 //!    scheme ([`estrin`]): pairs `c₀ + z·c₁`, joined in pairs by `z²`, those
 //!    by `z⁴`, … As many operations as Horner's rule (the powers `z²`, `z⁴`
 //!    are shared by the two polynomials), but a dependency chain about
-//!    log₂ n multiply–adds deep instead of n. The UR10's functions wait on
+//!    log₂ n multiply–adds deep instead of n; for `f64`'s six coefficients
+//!    it finishes one multiply–add before the two Horner halves it
+//!    replaced (for `f32`'s three the two are the same tree). The UR10's functions wait on
 //!    their angles, so this latency is their time: the 6 `sin_cos` of the
 //!    UR10's `forward_kinematics` take 20 of its 30 ns (measured by
 //!    replacing them with two operations).
@@ -176,7 +178,9 @@ pub fn higher_powers(k: &Kernel) -> Vec<(String, String)> {
 mod tests {
     use super::*;
 
-    /// The `f64` kernel evaluated as the printed code evaluates it.
+    /// The `f64` kernel evaluated as the printed code evaluates it, except
+    /// the quadrant, taken by the blend that the printers' xor replaces
+    /// (the two give the same bits).
     fn sin_cos_f64(x: f64) -> (f64, f64) {
         let k = &F64;
         let t = x * k.two_over_pi + k.shift;

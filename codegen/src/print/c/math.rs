@@ -48,6 +48,9 @@ pub(super) fn sin_cos(prefix: &str, prec: Precision) -> String {
     let ps = estrin(prec, &trig::estrin(k.sin), &unused);
     let pc = estrin(prec, &trig::estrin(k.cos), &unused);
     let half = lit(0.5);
+    let joins: Vec<String> =
+        std::iter::once("z2".to_string()).chain(trig::higher_powers(k).into_iter().map(|(p, _)| p)).collect();
+    let joins = joins.join(", ");
     let (sign, top) = (k.sign_bit - 1, k.sign_bit);
     let rt = result_type(prefix, prec);
     format!(
@@ -64,7 +67,7 @@ pub(super) fn sin_cos(prefix: &str, prec: Precision) -> String {
          \x20   const {t} z = r * r;\n\
          \x20   const {t} z2 = z * z;\n\
          {power}\
-         \x20   /* Each polynomial by Estrin's scheme: pairs c0 + z*c1, joined by z^2, z^4. */\n\
+         \x20   /* Each polynomial by Estrin's scheme: pairs c0 + z*c1, joined by {joins}. */\n\
          \x20   const {t} s = r + z * r * ({ps});\n\
          \x20   const {t} hz = {half} * z;\n\
          \x20   const {t} w = {one} - hz;\n\
