@@ -266,14 +266,20 @@ pub fn sin_cos(x: f64) -> (f64, f64) {
     sin_cos_quadrant(t, s, c)
 }
 /// [`sin_cos`] of each of `x`'s angles, side by side: the compiler unrolls the loop and
-/// evaluates the polynomials in SIMD lanes. The values are `sin_cos`'s, bit for bit.
+/// evaluates the polynomials in SIMD lanes, two angles per step. The values are
+/// `sin_cos`'s, bit for bit.
 #[must_use]
 #[inline(always)]
-#[allow(dead_code)]
+#[allow(dead_code, clippy::identity_op, clippy::erasing_op)]
 fn sin_cos_all<const N: usize>(x: [f64; N]) -> ([f64; N], [f64; N]) {
     let (mut s, mut c) = ([0.0; N], [0.0; N]);
-    for ((x, s), c) in x.iter().zip(&mut s).zip(&mut c) {
-        (*s, *c) = sin_cos(*x);
+    for k in 0..N / 2 {
+        let (s0, c0) = sin_cos(x[2 * k + 0]);
+        let (s1, c1) = sin_cos(x[2 * k + 1]);
+        s[2 * k + 0] = s0;
+        c[2 * k + 0] = c0;
+        s[2 * k + 1] = s1;
+        c[2 * k + 1] = c1;
     }
     (s, c)
 }
@@ -7158,14 +7164,20 @@ pub mod f32 {
         sin_cos_quadrant(t, s, c)
     }
     /// [`sin_cos`] of each of `x`'s angles, side by side: the compiler unrolls the loop and
-    /// evaluates the polynomials in SIMD lanes. The values are `sin_cos`'s, bit for bit.
+    /// evaluates the polynomials in SIMD lanes, two angles per step. The values are
+    /// `sin_cos`'s, bit for bit.
     #[must_use]
     #[inline(always)]
-    #[allow(dead_code)]
+    #[allow(dead_code, clippy::identity_op, clippy::erasing_op)]
     fn sin_cos_all<const N: usize>(x: [f32; N]) -> ([f32; N], [f32; N]) {
         let (mut s, mut c) = ([0.0; N], [0.0; N]);
-        for ((x, s), c) in x.iter().zip(&mut s).zip(&mut c) {
-            (*s, *c) = sin_cos(*x);
+        for k in 0..N / 2 {
+            let (s0, c0) = sin_cos(x[2 * k + 0]);
+            let (s1, c1) = sin_cos(x[2 * k + 1]);
+            s[2 * k + 0] = s0;
+            c[2 * k + 0] = c0;
+            s[2 * k + 1] = s1;
+            c[2 * k + 1] = c1;
         }
         (s, c)
     }

@@ -182,18 +182,44 @@ pub fn helpers(needs: Needs, prec: Precision, math: &MathBackend) -> TokenStream
 /// `sin_cos_all(x)`: [`sin_cos`] of several angles side by side, which
 /// the compiler unrolls and evaluates two (`f64`) or four (`f32`) to an
 /// SSE register. Each lane is `sin_cos` of its angle, bit for bit.
+///
+/// Each step of its loop computes two angles, as two calls (`x.len()` is
+/// even: the printer pads to whole registers). A plain loop over the
+/// angles measured the same on baseline x86-64, but with AVX (`-C
+/// target-cpu=native`) the compiler vectorised it four angles at a time
+/// from a stack copy of `x`, which its stores could not forward to the
+/// wide load: the UR10's `forward_kinematics` took 40.8 instead of 30.6
+/// ns, `mass_matrix` 51.6 instead of 45.8 and `torques` 71.6 instead of
+/// 64.8 (alternating runs, 2026-12-16). Four calls per step (an `f32`
+/// register's worth) cost the `f32` functions 9–28 % more instructions;
+/// two cost them within ±0.4 %.
 fn sin_cos_all(prec: Precision) -> TokenStream {
     let ty = prec.ty();
+    // Two angles per step, for f32 as for f64 (see above).
+    let lanes = 2;
+    let l = Literal::usize_unsuffixed(lanes);
+    let calls = (0..lanes).map(|i| {
+        let (s, c) = (format_ident!("s{}", i), format_ident!("c{}", i));
+        let i = Literal::usize_unsuffixed(i);
+        quote!(let (#s, #c) = sin_cos(x[#l * k + #i]);)
+    });
+    let stores = (0..lanes).map(|i| {
+        let (si, ci) = (format_ident!("s{}", i), format_ident!("c{}", i));
+        let i = Literal::usize_unsuffixed(i);
+        quote!(s[#l * k + #i] = #si; c[#l * k + #i] = #ci;)
+    });
     quote! {
         /// [`sin_cos`] of each of `x`'s angles, side by side: the compiler unrolls the loop and
-        /// evaluates the polynomials in SIMD lanes. The values are `sin_cos`'s, bit for bit.
+        /// evaluates the polynomials in SIMD lanes, two angles per step. The values are
+        /// `sin_cos`'s, bit for bit.
         #[must_use]
         #[inline(always)]
-        #[allow(dead_code)]
+        #[allow(dead_code, clippy::identity_op, clippy::erasing_op)]
         fn sin_cos_all<const N: usize>(x: [#ty; N]) -> ([#ty; N], [#ty; N]) {
             let (mut s, mut c) = ([0.0; N], [0.0; N]);
-            for ((x, s), c) in x.iter().zip(&mut s).zip(&mut c) {
-                (*s, *c) = sin_cos(*x);
+            for k in 0..N / #l {
+                #(#calls)*
+                #(#stores)*
             }
             (s, c)
         }
