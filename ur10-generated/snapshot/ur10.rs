@@ -270,16 +270,13 @@ pub fn sin_cos(x: f64) -> (f64, f64) {
 /// `sin_cos`'s, bit for bit.
 #[must_use]
 #[inline(always)]
-#[allow(dead_code, clippy::identity_op, clippy::erasing_op)]
+#[allow(dead_code)]
 fn sin_cos_all<const N: usize>(x: [f64; N]) -> ([f64; N], [f64; N]) {
     let (mut s, mut c) = ([0.0; N], [0.0; N]);
     for k in 0..N / 2 {
-        let (s0, c0) = sin_cos(x[2 * k + 0]);
+        let (s0, c0) = sin_cos(x[2 * k]);
         let (s1, c1) = sin_cos(x[2 * k + 1]);
-        s[2 * k + 0] = s0;
-        c[2 * k + 0] = c0;
-        s[2 * k + 1] = s1;
-        c[2 * k + 1] = c1;
+        (s[2 * k], c[2 * k], s[2 * k + 1], c[2 * k + 1]) = (s0, c0, s1, c1);
     }
     (s, c)
 }
@@ -7168,16 +7165,13 @@ pub mod f32 {
     /// `sin_cos`'s, bit for bit.
     #[must_use]
     #[inline(always)]
-    #[allow(dead_code, clippy::identity_op, clippy::erasing_op)]
+    #[allow(dead_code)]
     fn sin_cos_all<const N: usize>(x: [f32; N]) -> ([f32; N], [f32; N]) {
         let (mut s, mut c) = ([0.0; N], [0.0; N]);
         for k in 0..N / 2 {
-            let (s0, c0) = sin_cos(x[2 * k + 0]);
+            let (s0, c0) = sin_cos(x[2 * k]);
             let (s1, c1) = sin_cos(x[2 * k + 1]);
-            s[2 * k + 0] = s0;
-            c[2 * k + 0] = c0;
-            s[2 * k + 1] = s1;
-            c[2 * k + 1] = c1;
+            (s[2 * k], c[2 * k], s[2 * k + 1], c[2 * k + 1]) = (s0, c0, s1, c1);
         }
         (s, c)
     }

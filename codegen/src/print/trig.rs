@@ -130,6 +130,24 @@ impl Term {
             Term::Join { low, power, high } => (*power).max(low.max_power()).max(high.max_power()),
         }
     }
+
+    /// The term built bottom-up: `coef(c)` for a coefficient and
+    /// `join(low, power, high)` for `low + z^power·high`, where a side that
+    /// is itself a join is first passed through `group` (parentheses, in
+    /// the printers). One grouping for every printer, so that the Rust and
+    /// C kernels add in the same order and agree bit for bit.
+    pub fn render<T>(&self, coef: &dyn Fn(f64) -> T, join: &dyn Fn(T, u32, T) -> T, group: &dyn Fn(T) -> T) -> T {
+        match self {
+            Term::Coef(v) => coef(*v),
+            Term::Join { low, power, high } => {
+                let side = |t: &Term| match t {
+                    Term::Coef(_) => t.render(coef, join, group),
+                    Term::Join { .. } => group(t.render(coef, join, group)),
+                };
+                join(side(low), *power, side(high))
+            }
+        }
+    }
 }
 
 /// Estrin's scheme for `c₀ + c₁·z + c₂·z² + …`: adjacent terms joined in
@@ -188,17 +206,12 @@ mod tests {
         let r = (x - n * k.pio2[0]) - n * k.pio2[1];
         let z = r * r;
         let (z2, z4) = (z * z, (z * z) * (z * z));
-        fn eval(t: &Term, z: [f64; 3]) -> f64 {
-            match t {
-                Term::Coef(v) => *v,
-                Term::Join { low, power, high } => {
-                    let p = z[power.trailing_zeros() as usize];
-                    eval(low, z) + p * eval(high, z)
-                }
-            }
-        }
-        let s = r + z * r * eval(&estrin(k.sin), [z, z2, z4]);
-        let c = (1.0 - 0.5 * z) + z2 * eval(&estrin(k.cos), [z, z2, z4]);
+        let powers = [z, z2, z4];
+        let eval = |t: &Term| {
+            t.render(&|v| v, &|low, power, high| low + powers[power.trailing_zeros() as usize] * high, &|e| e)
+        };
+        let s = r + z * r * eval(&estrin(k.sin));
+        let c = (1.0 - 0.5 * z) + z2 * eval(&estrin(k.cos));
         let bits = t.to_bits();
         let swap = (bits & 1).wrapping_neg();
         let (sb, cb) = (s.to_bits(), c.to_bits());

@@ -11,19 +11,14 @@ use crate::print::rust::Precision;
 use crate::print::trig::{self, Kernel};
 use std::cell::Cell;
 
-/// `term` as an expression, `low + zP * high`, grouped as the Rust printer
-/// groups it: each side in parentheses unless it is a coefficient.
+/// `term` as an expression, `low + zP * high`, grouped by
+/// [`trig::Term::render`] (as the Rust printer groups it).
 fn estrin(prec: Precision, term: &trig::Term, math_h: &Cell<bool>) -> String {
-    match term {
-        trig::Term::Coef(v) => literal(prec, *v, math_h),
-        trig::Term::Join { low, power, high } => {
-            let side = |t: &trig::Term| match t {
-                trig::Term::Coef(_) => estrin(prec, t, math_h),
-                trig::Term::Join { .. } => format!("({})", estrin(prec, t, math_h)),
-            };
-            format!("{} + {} * {}", side(low), trig::power_name(*power), side(high))
-        }
-    }
+    term.render(
+        &|v| literal(prec, v, math_h),
+        &|low, power, high| format!("{low} + {} * {high}", trig::power_name(power)),
+        &|e| format!("({e})"),
+    )
 }
 
 /// The struct the helper returns: `PREFIX_SinCos[_f32]`, members `s` and `c`.
@@ -43,13 +38,12 @@ pub(super) fn sin_cos(prefix: &str, prec: Precision) -> String {
     let (t, sfx) = (ty(prec), suffix(prec));
     let (two_over_pi, shift) = (lit(k.two_over_pi), lit(k.shift));
     let pieces: String = k.pio2.iter().map(|p| format!(" - k * {}", lit(*p))).collect();
-    let power: String =
-        trig::higher_powers(k).iter().map(|(p, root)| format!("    const {t} {p} = {root} * {root};\n")).collect();
+    let higher = trig::higher_powers(k);
+    let power: String = higher.iter().map(|(p, root)| format!("    const {t} {p} = {root} * {root};\n")).collect();
     let ps = estrin(prec, &trig::estrin(k.sin), &unused);
     let pc = estrin(prec, &trig::estrin(k.cos), &unused);
     let half = lit(0.5);
-    let joins: Vec<String> =
-        std::iter::once("z2".to_string()).chain(trig::higher_powers(k).into_iter().map(|(p, _)| p)).collect();
+    let joins: Vec<&str> = std::iter::once("z2").chain(higher.iter().map(|(p, _)| p.as_str())).collect();
     let joins = joins.join(", ");
     let (sign, top) = (k.sign_bit - 1, k.sign_bit);
     let rt = result_type(prefix, prec);

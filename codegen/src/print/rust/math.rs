@@ -60,7 +60,7 @@ pub(super) fn poly_reduce(prec: Precision) -> TokenStream {
         let z = r * r;
         let z2 = z * z;
         #(#power)*
-        // Each polynomial by Estrin's scheme: pairs c₀ + z·c₁, joined by z², z⁴.
+        // Each polynomial by Estrin's scheme: pairs c₀ + z·c₁, joined by z², z⁴, ….
         let s = r + z * r * (#ps);
         let hz = 0.5 * z;
         let w = 1.0 - hz;
@@ -68,24 +68,17 @@ pub(super) fn poly_reduce(prec: Precision) -> TokenStream {
     }
 }
 
-/// `term` as an expression: `low + zᵖ * high`, each side in parentheses
-/// unless it is a coefficient.
+/// `term` as an expression: `low + zᵖ * high`, grouped by
+/// [`trig::Term::render`] (as the C printer groups it).
 fn estrin(term: &trig::Term, lit: &dyn Fn(f64) -> TokenStream) -> TokenStream {
-    match term {
-        trig::Term::Coef(v) => lit(*v),
-        trig::Term::Join { low, power, high } => {
-            let p = format_ident!("{}", trig::power_name(*power));
-            let side = |t: &trig::Term| match t {
-                trig::Term::Coef(_) => estrin(t, lit),
-                trig::Term::Join { .. } => {
-                    let e = estrin(t, lit);
-                    quote!((#e))
-                }
-            };
-            let (low, high) = (side(low), side(high));
+    term.render(
+        lit,
+        &|low, power, high| {
+            let p = format_ident!("{}", trig::power_name(power));
             quote!(#low + #p * #high)
-        }
-    }
+        },
+        &|e| quote!((#e)),
+    )
 }
 
 /// `sin_cos_quadrant(t, s, c)`: the quadrant k mod 4, read from `t`'s low
@@ -195,31 +188,19 @@ pub fn helpers(needs: Needs, prec: Precision, math: &MathBackend) -> TokenStream
 /// two cost them within ±0.4 %.
 fn sin_cos_all(prec: Precision) -> TokenStream {
     let ty = prec.ty();
-    // Two angles per step, for f32 as for f64 (see above).
-    let lanes = 2;
-    let l = Literal::usize_unsuffixed(lanes);
-    let calls = (0..lanes).map(|i| {
-        let (s, c) = (format_ident!("s{}", i), format_ident!("c{}", i));
-        let i = Literal::usize_unsuffixed(i);
-        quote!(let (#s, #c) = sin_cos(x[#l * k + #i]);)
-    });
-    let stores = (0..lanes).map(|i| {
-        let (si, ci) = (format_ident!("s{}", i), format_ident!("c{}", i));
-        let i = Literal::usize_unsuffixed(i);
-        quote!(s[#l * k + #i] = #si; c[#l * k + #i] = #ci;)
-    });
     quote! {
         /// [`sin_cos`] of each of `x`'s angles, side by side: the compiler unrolls the loop and
         /// evaluates the polynomials in SIMD lanes, two angles per step. The values are
         /// `sin_cos`'s, bit for bit.
         #[must_use]
         #[inline(always)]
-        #[allow(dead_code, clippy::identity_op, clippy::erasing_op)]
+        #[allow(dead_code)]
         fn sin_cos_all<const N: usize>(x: [#ty; N]) -> ([#ty; N], [#ty; N]) {
             let (mut s, mut c) = ([0.0; N], [0.0; N]);
-            for k in 0..N / #l {
-                #(#calls)*
-                #(#stores)*
+            for k in 0..N / 2 {
+                let (s0, c0) = sin_cos(x[2 * k]);
+                let (s1, c1) = sin_cos(x[2 * k + 1]);
+                (s[2 * k], c[2 * k], s[2 * k + 1], c[2 * k + 1]) = (s0, c0, s1, c1);
             }
             (s, c)
         }
