@@ -98,16 +98,30 @@ impl std::fmt::Display for Name {
 pub enum Step {
     /// Bind this node to its name ([`Schedule::names`]).
     Let(Id),
-    /// Bind `sin arg` and `cos arg` with one call; either may be unused
-    /// (`None`), and each used one has its name in [`Schedule::names`].
-    SinCos {
-        /// The angle.
-        arg: Id,
-        /// The `sin` node, if live.
-        sin: Option<Id>,
-        /// The `cos` node, if live.
-        cos: Option<Id>,
-    },
+    /// Bind `sin arg` and `cos arg` with one call.
+    SinCos(SinCos),
+}
+
+impl Step {
+    /// The `sin_cos` this step binds, if it binds one.
+    pub fn as_sin_cos(&self) -> Option<SinCos> {
+        match *self {
+            Step::SinCos(a) => Some(a),
+            Step::Let(_) => None,
+        }
+    }
+}
+
+/// One `sin_cos(arg)` call's bindings: either result may be unused
+/// (`None`), and each used one has its name in [`Schedule::names`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct SinCos {
+    /// The angle.
+    pub arg: Id,
+    /// The `sin` node, if live.
+    pub sin: Option<Id>,
+    /// The `cos` node, if live.
+    pub cos: Option<Id>,
 }
 
 /// What a function needs from the module around it.
@@ -162,7 +176,61 @@ impl Schedule<'_> {
     pub fn argument_angles(&self) -> std::ops::Range<usize> {
         self.angles.clone()
     }
+
+    /// The [argument angles](Self::argument_angles) as the calls that
+    /// compute them side by side (`sin_cos_all` in Rust and C), the same
+    /// for every printer: at most [`ANGLES_PER_CALL`] angles per call, in
+    /// registers of `lanes` angles, the last one padded with `None` (a
+    /// zero angle whose results are unused). Which angles share a register
+    /// is the steps' order (first read first); within each register they
+    /// are put back in the graph's order (the joints'), which measured
+    /// faster: the UR10's `mass_matrix` with `[q₅, q₆], [q₃, q₄], [q₂, 0]`
+    /// took 39.0 ns, with `[q₆, q₅], [q₄, q₃], [q₂, 0]` 44.0, and with
+    /// `[q₂, q₃], [q₄, q₅], [q₆, 0]` 43.4 (Rust, one process, alternating,
+    /// best of 15 × 200,000 calls in each of four rounds, 2026-12-16). Why
+    /// the lanes' order matters this much is the compiler's choice of which
+    /// of the body's operations to pair; it is measured, not derived.
+    pub fn angle_calls(&self, lanes: usize) -> Vec<AngleCall> {
+        let lanes = lanes.max(1);
+        let angles: Vec<SinCos> = self.steps[self.angles.clone()].iter().filter_map(Step::as_sin_cos).collect();
+        angles
+            .chunks(ANGLES_PER_CALL)
+            .map(|call| {
+                let mut call = call.to_vec();
+                for register in call.chunks_mut(lanes) {
+                    register.sort_by_key(|a| a.arg.0);
+                }
+                let mut call: Vec<Option<SinCos>> = call.into_iter().map(Some).collect();
+                call.resize(call.len().div_ceil(lanes) * lanes, None);
+                call
+            })
+            .collect()
+    }
+
+    /// The body as a printer that computes the argument angles side by
+    /// side prints it: the steps before the angles, the angles'
+    /// [calls](Self::angle_calls), the steps after. With fewer than two
+    /// such angles, or unless `batch`, there is nothing to batch: all the
+    /// steps, no call.
+    pub fn batched(&self, batch: bool, lanes: usize) -> (&[Step], Vec<AngleCall>, &[Step]) {
+        let angles = self.angles.clone();
+        if batch && angles.len() >= 2 {
+            (&self.steps[..angles.start], self.angle_calls(lanes), &self.steps[angles.end..])
+        } else {
+            (&self.steps, Vec::new(), &[])
+        }
+    }
 }
+
+/// The angles of one `sin_cos_all` call ([`Schedule::angle_calls`]): a
+/// `None` is a padding zero angle whose results are unused.
+pub type AngleCall = Vec<Option<SinCos>>;
+
+/// At most this many angles go to one `sin_cos_all` call, so that its
+/// loop is always unrolled (checked in the Rust compiled code by
+/// `codegen/tests/descriptions.rs`): a robot with more joints makes
+/// several calls.
+pub const ANGLES_PER_CALL: usize = 8;
 
 /// Whether `id` is an argument, or a sum or difference of arguments.
 fn of_arguments(graph: &crate::sym::Graph, id: Id) -> bool {
@@ -213,7 +281,7 @@ fn first_reads(graph: &crate::sym::Graph, names: &[Option<Name>], steps: &[Step]
     for (k, step) in steps.iter().enumerate() {
         match *step {
             Step::Let(id) => stack.extend(graph.node(id).children().map(|c| (k, c))),
-            Step::SinCos { arg, .. } => stack.push((k, arg)),
+            Step::SinCos(a) => stack.push((k, a.arg)),
         }
     }
     stack.extend(outputs.iter().map(|o| (steps.len(), *o)));
@@ -284,7 +352,7 @@ pub fn schedule(traced: &Traced) -> Schedule<'_> {
             if let Some(cid) = cos {
                 names[cid.0 as usize] = Some(cn);
             }
-            steps.push(Step::SinCos { arg: *a, sin, cos });
+            steps.push(Step::SinCos(SinCos { arg: *a, sin, cos }));
             continue;
         }
         names[i] = Some(Name::Temp(counter));
@@ -293,25 +361,21 @@ pub fn schedule(traced: &Traced) -> Schedule<'_> {
     }
     // The angles of arguments depend on nothing but the bound sums among
     // them: those sums first, then the angles, side by side.
-    let angle = |s: &Step| matches!(s, Step::SinCos { arg, .. } if of_arguments(graph, *arg));
+    let angle = |s: &Step| s.as_sin_cos().filter(|a| of_arguments(graph, a.arg));
     let mut needed = vec![false; nodes.len()];
-    for step in steps.iter().filter(|s| angle(s)) {
-        if let Step::SinCos { arg, .. } = step {
-            mark_sums(graph, *arg, &mut needed);
-        }
+    for a in steps.iter().filter_map(angle) {
+        mark_sums(graph, a.arg, &mut needed);
     }
     let sum = |s: &Step| matches!(s, Step::Let(id) if needed[id.0 as usize]);
     let (sums, rest): (Vec<Step>, Vec<Step>) = steps.into_iter().partition(sum);
-    let (mut angle_steps, rest): (Vec<Step>, Vec<Step>) = rest.into_iter().partition(angle);
+    let mut angle_steps: Vec<SinCos> = rest.iter().filter_map(angle).collect();
+    let rest: Vec<Step> = rest.into_iter().filter(|s| angle(s).is_none()).collect();
     // Needed first, computed first: in pairs, the angles read earliest share
     // a register, and a lone last one is the one read last.
     let first = first_reads(graph, &names, &rest, &traced.outputs);
-    angle_steps.sort_by_key(|s| match s {
-        Step::SinCos { sin, cos, .. } => [sin, cos].into_iter().flatten().map(|id| first[id.0 as usize]).min(),
-        Step::Let(_) => None,
-    });
+    angle_steps.sort_by_key(|a| [a.sin, a.cos].into_iter().flatten().map(|id| first[id.0 as usize]).min());
     let angles = sums.len()..sums.len() + angle_steps.len();
-    let steps: Vec<Step> = sums.into_iter().chain(angle_steps).chain(rest).collect();
+    let steps: Vec<Step> = sums.into_iter().chain(angle_steps.into_iter().map(Step::SinCos)).chain(rest).collect();
     let ops = graph.op_count_of_live(&live);
     Schedule { traced, live, uses, steps, names, needs, ops, angles }
 }
@@ -357,7 +421,7 @@ mod tests {
         assert_eq!(names, ["s2", "c2", "ca0"]);
         assert!(matches!(
             s.steps[..],
-            [Step::SinCos { sin: Some(_), cos: Some(_), .. }, Step::SinCos { sin: None, .. }]
+            [Step::SinCos(SinCos { sin: Some(_), cos: Some(_), .. }), Step::SinCos(SinCos { sin: None, .. })]
         ));
         assert!(s.needs.sin_cos);
         assert_eq!(s.ops.sin_cos, 2);
@@ -370,7 +434,7 @@ mod tests {
         let t = traced("(+ (cos (* q0 q1)) (* (sin q1) (cos q0)))");
         let s = schedule(&t);
         assert_eq!(s.argument_angles(), 0..2);
-        assert!(matches!(s.steps[2], Step::SinCos { sin: None, .. }));
+        assert!(matches!(s.steps[2], Step::SinCos(SinCos { sin: None, .. })));
     }
 
     #[test]
@@ -398,13 +462,7 @@ mod tests {
         let t = traced("(+ (sin q0) (* (+ (sin q1) q2) (+ (sin q1) q2)))");
         let s = schedule(&t);
         assert_eq!(s.argument_angles(), 0..2);
-        let args: Vec<Node> = s.steps[..2]
-            .iter()
-            .map(|step| match step {
-                Step::SinCos { arg, .. } => t.graph.node(*arg),
-                Step::Let(_) => panic!("a Let among the angles"),
-            })
-            .collect();
+        let args: Vec<Node> = s.steps[..2].iter().filter_map(Step::as_sin_cos).map(|a| t.graph.node(a.arg)).collect();
         assert_eq!(args, [Node::Input { arg: 0, index: 1 }, Node::Input { arg: 0, index: 0 }]);
         // Each angle's first reader: the sum's binding (step 0 after the
         // angles) for sin q1, the output for sin q0.
@@ -418,6 +476,23 @@ mod tests {
                 .unwrap()
         };
         assert_eq!((first[sin(1)], first[sin(0)]), (0, rest.len()));
+    }
+
+    #[test]
+    fn angle_calls_pad_the_last_register_and_keep_joint_order_within_each() {
+        // Read first: sin q2 (by the bound sum), then sin q0 and sin q1 (by the output).
+        let t = traced("(+ (+ (sin q0) (sin q1)) (* (+ (sin q2) q0) (+ (sin q2) q0)))");
+        let s = schedule(&t);
+        let args = |call: &[Option<SinCos>]| -> Vec<Option<Node>> {
+            call.iter().map(|a| a.map(|a| t.graph.node(a.arg))).collect()
+        };
+        let q = |index| Some(Node::Input { arg: 0, index });
+        let calls = s.angle_calls(2);
+        assert_eq!(calls.len(), 1);
+        // Steps q2, q0, q1 (first read first); in registers [q0, q2], [q1, pad].
+        assert_eq!(args(&calls[0]), [q(0), q(2), q(1), None]);
+        assert_eq!(args(&s.angle_calls(4)[0]), [q(0), q(1), q(2), None]);
+        assert_eq!(args(&s.angle_calls(1)[0]), [q(2), q(0), q(1)]);
     }
 
     #[test]

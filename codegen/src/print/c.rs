@@ -22,7 +22,7 @@
 
 use super::{ModelConstants, Prec};
 use crate::print::rust::Precision;
-use crate::schedule::{Name, Schedule, Step};
+use crate::schedule::{Name, Schedule, SinCos, Step};
 use crate::sym::{Graph, Id, Node, OpCount};
 use crate::trace::{Function, Returns, Shape};
 use std::cell::Cell;
@@ -126,7 +126,8 @@ struct Renderer<'a> {
     names: &'a [Option<Name>],
     prefix: &'a str,
     math: CMath,
-    /// How many `sin_cos` results this function has bound (`sc0`, `sc1`, …).
+    /// How many `sin_cos` results (`sc0`, `sc1`, …) and `sin_cos_all`
+    /// calls (`angles0`, `sin0`, `cos0`, …) this function has bound.
     pairs: Cell<usize>,
     /// Whether `<math.h>` is needed.
     math_h: &'a Cell<bool>,
@@ -187,6 +188,28 @@ impl Renderer<'_> {
         }
     }
 
+    /// One call of [`Schedule::angle_calls`], a `None` as a zero angle:
+    /// `const double angles0[2] = {q[0], q[1]}; double sin0[2], cos0[2];
+    /// NAME_sin_cos_all(2, angles0, sin0, cos0);`, then `const double s1 =
+    /// sin0[0];` for each used result.
+    fn angles(&self, call: &[Option<SinCos>], out: &mut String) {
+        let (t, n) = (ty(self.prec), call.len());
+        let k = self.pairs.get();
+        self.pairs.set(k + 1);
+        let zero = literal(self.prec, 0.0, self.math_h);
+        let args: Vec<String> = call.iter().map(|a| a.map_or_else(|| zero.clone(), |a| self.expr(a.arg).0)).collect();
+        let _ = writeln!(out, "    const {t} angles{k}[{n}] = {{{}}};", args.join(", "));
+        let _ = writeln!(out, "    {t} sin{k}[{n}], cos{k}[{n}];");
+        let _ = writeln!(out, "    {}_sin_cos_all{}({n}, angles{k}, sin{k}, cos{k});", self.prefix, suffix(self.prec));
+        for (i, a) in call.iter().enumerate() {
+            for (array, id) in a.iter().flat_map(|a| [("sin", a.sin), ("cos", a.cos)]) {
+                if let Some(name) = id.and_then(|id| self.names[id.0 as usize]) {
+                    let _ = writeln!(out, "    const {t} {name} = {array}{k}[{i}];");
+                }
+            }
+        }
+    }
+
     /// The statements of one step, indented.
     fn step(&self, step: Step, out: &mut String) {
         let t = ty(self.prec);
@@ -195,7 +218,7 @@ impl Renderer<'_> {
                 let name = self.names[id.0 as usize].map(|n| n.to_string()).unwrap_or_default();
                 let _ = writeln!(out, "    const {t} {name} = {};", self.definition(id).0);
             }
-            Step::SinCos { arg, sin, cos } => {
+            Step::SinCos(SinCos { arg, sin, cos }) => {
                 let x = self.expr(arg).0;
                 let name = |id: Option<Id>| id.and_then(|id| self.names[id.0 as usize]);
                 match self.math {
@@ -337,7 +360,16 @@ fn definition(s: &Schedule, layout: &CLayout, p: Precision, math_h: &Cell<bool>)
             let _ = writeln!(out, "    (void){a};");
         }
     }
-    for step in &s.steps {
+    // With the polynomial, the angles of the arguments are computed side
+    // by side, as in the Rust output ([`crate::print::rust::function`]).
+    let (before, calls, after) = s.batched(layout.math == CMath::Poly, p.sse_lanes());
+    for step in before {
+        r.step(*step, &mut out);
+    }
+    for call in &calls {
+        r.angles(call, &mut out);
+    }
+    for step in after {
         r.step(*step, &mut out);
     }
     for (lv, o) in lvalues(s).iter().zip(&traced.outputs) {
@@ -448,6 +480,8 @@ pub fn files(robot: &str, model: &ModelConstants, schedules: &[Schedule], layout
         if poly {
             bodies.push('\n');
             bodies.push_str(&math::sin_cos(prefix, p));
+            bodies.push('\n');
+            bodies.push_str(&math::sin_cos_all(prefix, p));
         }
         if sign {
             bodies.push('\n');

@@ -9,7 +9,7 @@
 //! keep theirs, since IEEE 754 sums are not associative.
 
 use super::{ModelConstants, Prec};
-use crate::schedule::{Name, Needs, Schedule, Step};
+use crate::schedule::{Name, Needs, Schedule, SinCos, Step};
 use crate::sym::{Graph, Id, Node, OpCount};
 use crate::trace::{Function, Returns, Shape};
 use proc_macro2::{Ident, Literal, TokenStream};
@@ -30,7 +30,7 @@ pub enum Precision {
 
 impl Precision {
     /// How many values of this type an SSE register holds.
-    fn sse_lanes(self) -> usize {
+    pub(crate) fn sse_lanes(self) -> usize {
         match self {
             Precision::F64 => 2,
             Precision::F32 => 4,
@@ -162,37 +162,22 @@ impl<'a> ExprRenderer<'a> {
     }
 
     /// `let ([s1, s2, _], [c1, c2, _]) = sin_cos_all([q[0], q[1], 0.0]);`:
-    /// the `sin_cos` steps `steps`, padded with zero angles to a multiple
-    /// of `lanes`. The steps come in the order they are first read (see
-    /// [`crate::schedule`]), which decides which angles share a register;
-    /// within each register they are put back in the graph's order (the
-    /// joints'), which measured faster: the UR10's `mass_matrix` with
-    /// `[q₅, q₆], [q₃, q₄], [q₂, 0]` took 39.0 ns, with `[q₆, q₅], [q₄, q₃],
-    /// [q₂, 0]` 44.0, and with `[q₂, q₃], [q₄, q₅], [q₆, 0]` 43.4 (one
-    /// process, alternating, best of 15 × 200,000 calls in each of four
-    /// rounds, 2026-12-16). Why the lanes'
-    /// order matters this much is the compiler's choice of which of the
-    /// body's operations to pair; it is measured, not derived.
-    fn angles(&self, steps: &[Step], lanes: usize) -> TokenStream {
-        let mut steps = steps.to_vec();
-        for register in steps.chunks_mut(lanes) {
-            register.sort_by_key(|s| match s {
-                Step::SinCos { arg, .. } => arg.0,
-                Step::Let(id) => id.0,
-            });
-        }
+    /// one call of [`Schedule::angle_calls`], a `None` as a zero angle.
+    fn angles(&self, call: &[Option<SinCos>]) -> TokenStream {
         let (mut args, mut sins, mut coss) = (Vec::new(), Vec::new(), Vec::new());
-        for step in &steps {
-            if let Step::SinCos { arg, sin, cos } = *step {
-                args.push(self.expr(arg).0);
-                sins.push(self.bound(sin));
-                coss.push(self.bound(cos));
+        for angle in call {
+            match angle {
+                Some(a) => {
+                    args.push(self.expr(a.arg).0);
+                    sins.push(self.bound(a.sin));
+                    coss.push(self.bound(a.cos));
+                }
+                None => {
+                    args.push(self.prec.literal_tokens(0.0));
+                    sins.push(quote!(_));
+                    coss.push(quote!(_));
+                }
             }
-        }
-        while args.len() % lanes != 0 {
-            args.push(self.prec.literal_tokens(0.0));
-            sins.push(quote!(_));
-            coss.push(quote!(_));
         }
         quote!(let ([#(#sins),*], [#(#coss),*]) = sin_cos_all([#(#args),*]);)
     }
@@ -205,9 +190,9 @@ impl<'a> ExprRenderer<'a> {
                 let e = self.definition(id).0;
                 quote!(let #name = #e;)
             }
-            Step::SinCos { arg, sin, cos } => {
-                let arg = self.expr(arg).0;
-                let (s, c) = (self.bound(sin), self.bound(cos));
+            Step::SinCos(a) => {
+                let arg = self.expr(a.arg).0;
+                let (s, c) = (self.bound(a.sin), self.bound(a.cos));
                 quote!(let (#s, #c) = sin_cos(#arg);)
             }
         }
@@ -236,15 +221,9 @@ fn function_allows() -> TokenStream {
 const SIGN_DOC: &str = " Joint friction `F_v q̇ + F_c sign(q̇)` is in it: `sign(0) = 0`, so at `q̇ = 0` exactly \
                         the Coulomb term is zero (see [`sign`]).";
 
-/// At most this many angles go to one `sin_cos_all` call, so that its
-/// loop is always unrolled (checked in the compiled code by
-/// `codegen/tests/descriptions.rs`): a robot with more joints makes
-/// several calls.
-const ANGLES_PER_CALL: usize = 8;
-
 /// Prints one scheduled function as a `pub fn`. With `batch_angles`, the
 /// `sin_cos` of its joint variables are `sin_cos_all` calls of up to
-/// `ANGLES_PER_CALL` (8) angles, padded with zero angles to whole SSE
+/// [`ANGLES_PER_CALL`](crate::schedule::ANGLES_PER_CALL) (8) angles, padded with zero angles to whole SSE
 /// registers: the polynomials then run two (`f64`) or four (`f32`) at a
 /// time. In the UR10's `forward_kinematics` this took 451 instructions per
 /// call to 386, in `mass_matrix` 667 to 603 and in `torques` 1,148 to 1,040
@@ -254,12 +233,10 @@ pub fn function(schedule: &Schedule, prec: Precision, batch_angles: bool) -> Tok
     let traced = schedule.traced;
     let f = traced.function;
     let r = ExprRenderer::new(&traced.graph, prec, f.args(), &schedule.names);
-    let angles = schedule.argument_angles();
-    let angles = if batch_angles && angles.len() >= 2 { angles } else { 0..0 };
-    let steps = &schedule.steps;
-    let batch = steps[angles.clone()].chunks(ANGLES_PER_CALL).map(|chunk| r.angles(chunk, prec.sse_lanes()));
-    let before = steps[..angles.start].iter().map(|s| r.step(*s));
-    let after = steps[angles.end..].iter().map(|s| r.step(*s));
+    let (before, calls, after) = schedule.batched(batch_angles, prec.sse_lanes());
+    let before = before.iter().map(|s| r.step(*s));
+    let batch = calls.iter().map(|call| r.angles(call));
+    let after = after.iter().map(|s| r.step(*s));
     let stmts = before.chain(batch).chain(after);
     let out: Vec<TokenStream> = traced.outputs.iter().map(|o| r.expr(*o).0).collect();
     let ty = prec.ty();

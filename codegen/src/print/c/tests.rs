@@ -153,3 +153,36 @@ fn layout_of_the_files() {
     }
     assert!(!c.contains("<math.h>"));
 }
+
+#[test]
+fn the_angles_of_arguments_are_one_batched_call() {
+    // sin q1 is read first (by the shared product), cos q0 by the output.
+    let t =
+        traced("(+ (cos q0) (* (* (sin q1) q0) (* (sin q1) q0)))", Function::Gravity, Returns::One(Shape::Vector(2)));
+    let s = [schedule(&t)];
+    let joints = ModelConstants {
+        joints: vec![
+            JointConstants { name: "j1", position: [-1.0, 1.0], velocity: 2.0, torque: 3.0 },
+            JointConstants { name: "j2", position: [-1.0, 1.0], velocity: 2.0, torque: 3.0 },
+        ],
+        parameters: vec![1.0; 20],
+        base_parameters: vec![2.0],
+        base_names: vec!["Izz1".into()],
+    };
+    let layout = CLayout { prefix: "arm", header_file: "arm.h", f32: true, math: CMath::Poly };
+    let c = files("arm", &joints, &s, layout).source;
+    for want in [
+        "static inline void arm_sin_cos_all(int n, const double *x, double *s, double *c)\n",
+        "static inline void arm_sin_cos_all_f32(int n, const float *x, float *s, float *c)\n",
+        // One register of two, in joint order; only the used results bound.
+        "    const double angles0[2] = {q[0], q[1]};\n    double sin0[2], cos0[2];\n    \
+         arm_sin_cos_all(2, angles0, sin0, cos0);\n    const double c1 = cos0[0];\n    const double s2 = sin0[1];\n",
+        // Four floats to a register: padded with zero angles.
+        "    const float angles0[4] = {q[0], q[1], 0.0f, 0.0f};\n",
+    ] {
+        assert!(c.contains(want), "source lacks `{want}`:\n{c}");
+    }
+    // With libm, one call per function, no batch.
+    let libm = files("arm", &joints, &s, CLayout { math: CMath::Libm, ..layout }).source;
+    assert!(!libm.contains("sin_cos_all") && libm.contains("    const double c1 = cos(q[0]);\n"), "{libm}");
+}
