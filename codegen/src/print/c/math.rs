@@ -88,9 +88,10 @@ pub(super) fn sin_cos(prefix: &str, prec: Precision) -> String {
 /// *c)`: [`sin_cos`] of each of the `n` angles, side by side. The printer
 /// pads `n` to a multiple of the SSE lanes (2 `double`, 4 `float`), so the
 /// compiler's vectoriser evaluates the polynomials in SIMD lanes without a
-/// remainder loop: GCC 12 at `-O2` took the UR10's `forward_kinematics`
-/// from 594 to 398 instructions per call and 40.6 to 29.7 ns (2026-12-16).
-/// The values are [`sin_cos`]'s, bit for bit.
+/// remainder loop: with GCC 12 at `-O2` the UR10's `forward_kinematics`
+/// took 400 instructions per call instead of 595 with one call per angle
+/// (`benches/c/run.sh`, 2026-12-16). The values are [`sin_cos`]'s, bit
+/// for bit.
 pub(super) fn sin_cos_all(prefix: &str, prec: Precision) -> String {
     let (t, sfx) = (ty(prec), suffix(prec));
     let rt = result_type(prefix, prec);
