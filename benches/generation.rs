@@ -15,42 +15,17 @@
 //!
 //! `cargo bench --bench generation`.
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
-use kanegen::codegen::description::{Description, JointSpec, Placement};
-use kanegen::codegen::model::{Convention, DhParams, Friction, JointKind, Limits, Link};
-use kanegen::codegen::rng::SplitMix64;
+use kanegen::codegen::description::Description;
 use kanegen::codegen::{Config, Function, Robot};
 
+#[path = "../codegen/tests/common/dh_chain.rs"]
+mod dh_chain;
+
 /// A deterministic pseudo-random D-H chain of `n` revolute joints (the
-/// same seed for every `n`).
+/// same seed for every `n`), α cycling 0, π/2, −π/2.
 fn chain(n: usize) -> Description {
-    let mut rng = SplitMix64::new(0x2545_F491_4F6C_DD1D);
-    let mut r = move || rng.unit();
-    let joints = (0..n)
-        .map(|i| JointSpec {
-            name: format!("j{i}"),
-            parent: if i == 0 { "base".into() } else { format!("l{}", i - 1) },
-            child: format!("l{i}"),
-            kind: JointKind::Revolute,
-            placement: Placement::Dh(DhParams {
-                convention: Convention::Standard,
-                a: 0.3 * r(),
-                alpha: [0.0, std::f64::consts::FRAC_PI_2, -std::f64::consts::FRAC_PI_2][i % 3],
-                d: 0.2 * r(),
-                theta: 0.0,
-            }),
-            offset: 0.0,
-            limits: Limits::default(),
-            link: Link {
-                mass: 1.0 + r(),
-                com: [0.1 * r(), 0.05 * r(), 0.02 * r()],
-                inertia: [0.02, 0.001, 0.0, 0.03, 0.002, 0.025],
-            },
-            mimic: false,
-            friction: Friction::default(),
-            armature: 0.0,
-        })
-        .collect();
-    Description { name: format!("chain{n}"), gravity: [0.0, 0.0, -9.81], base: "base".into(), joints }
+    let alpha = [0.0, std::f64::consts::FRAC_PI_2, -std::f64::consts::FRAC_PI_2];
+    dh_chain::dh_chain(n, 0x2545_F491_4F6C_DD1D, 0.0, |i| alpha[i % 3])
 }
 
 fn bench(c: &mut Criterion) {

@@ -3,48 +3,23 @@
 //! the robot has more than nine joints), generated, compiled by `rustc -O`
 //! and run: its values equal the recursive reference, and the compiled
 //! functions have no jump.
+use dh_chain::dh_chain;
 use generated_code::{rustc, scratch};
 use kanegen_codegen::rng::SplitMix64;
-use kanegen_codegen::{
-    algo, Config, Convention, Description, DhParams, Friction, Function, JointKind, JointSpec, Limits, Link, Placement,
-};
+use kanegen_codegen::{algo, Config, Description, Function};
 use std::f64::consts::FRAC_PI_2;
 
 #[path = "common/generated_code.rs"]
 mod generated_code;
 
+#[path = "common/dh_chain.rs"]
+mod dh_chain;
+
 const JOINTS: usize = 12;
 
 /// Twelve revolute joints, parallel in runs of four (α = π/2 after each run).
 fn chain() -> Description {
-    let mut rng = SplitMix64::new(0x00c0_ffee);
-    let mut r = move || rng.unit();
-    let joints = (0..JOINTS)
-        .map(|i| JointSpec {
-            name: format!("j{i}"),
-            parent: if i == 0 { "base".into() } else { format!("l{}", i - 1) },
-            child: format!("l{i}"),
-            kind: JointKind::Revolute,
-            placement: Placement::Dh(DhParams {
-                convention: Convention::Standard,
-                a: 0.1 + 0.3 * r(),
-                alpha: if i % 4 == 3 { FRAC_PI_2 } else { 0.0 },
-                d: 0.2 * r(),
-                theta: 0.0,
-            }),
-            offset: 0.0,
-            limits: Limits::default(),
-            link: Link {
-                mass: 1.0 + r(),
-                com: [0.1 * r(), 0.05 * r(), 0.02 * r()],
-                inertia: [0.02, 0.001, 0.0, 0.03, 0.002, 0.025],
-            },
-            mimic: false,
-            friction: Friction::default(),
-            armature: 0.0,
-        })
-        .collect();
-    Description { name: "chain12".into(), gravity: [0.0, 0.0, -9.81], base: "base".into(), joints }
+    dh_chain(JOINTS, 0x00c0_ffee, 0.1, |i| if i % 4 == 3 { FRAC_PI_2 } else { 0.0 })
 }
 
 #[test]
