@@ -18,13 +18,13 @@
 //!   differences come first, side by side, after the bindings of those
 //!   sums ([`Schedule::argument_angles`] is their range): they depend on
 //!   nothing else, so a printer may compute them together, in SIMD lanes
-//!   (the Rust printer does; see `print::rust::function`). They are in the
+//!   (both printers do, grouped by [`Schedule::angle_calls`]). They are in the
 //!   order the rest of the body first reads them, so that in pairs the
 //!   angles needed first share a register and a lone last one (an odd
 //!   count, padded) is the one needed last. The UR10's `mass_matrix` runs
 //!   the CRBA from the tip and reads its angles `q₆, q₅, q₄, q₃, q₂`: in
 //!   the registers `[q₅, q₆], [q₃, q₄], [q₂, 0]` (joint order within a
-//!   register, `print::rust`) instead of `[q₂, q₃], [q₄, q₅], [q₆, 0]` it
+//!   register, [`Schedule::angle_calls`]) instead of `[q₂, q₃], [q₄, q₅], [q₆, 0]` it
 //!   took 39.4 instead of 43.4 ns, and `jacobian_dot_qd` 44.3 instead of
 //!   52.1; `jacobian` became slower, 30.4 instead of 29.1, and the other
 //!   functions moved within the noise (one process, alternating, best of
@@ -207,6 +207,12 @@ impl Schedule<'_> {
             .collect()
     }
 
+    /// Whether a printer that computes the argument angles side by side
+    /// has any to batch: two or more.
+    pub fn batches_angles(&self) -> bool {
+        self.angles.len() >= 2
+    }
+
     /// The body as a printer that computes the argument angles side by
     /// side prints it: the steps before the angles, the angles'
     /// [calls](Self::angle_calls), the steps after. With fewer than two
@@ -214,7 +220,7 @@ impl Schedule<'_> {
     /// steps, no call.
     pub fn batched(&self, batch: bool, lanes: usize) -> (&[Step], Vec<AngleCall>, &[Step]) {
         let angles = self.angles.clone();
-        if batch && angles.len() >= 2 {
+        if batch && self.batches_angles() {
             (&self.steps[..angles.start], self.angle_calls(lanes), &self.steps[angles.end..])
         } else {
             (&self.steps, Vec::new(), &[])
@@ -226,10 +232,10 @@ impl Schedule<'_> {
 /// `None` is a padding zero angle whose results are unused.
 pub type AngleCall = Vec<Option<SinCos>>;
 
-/// At most this many angles go to one `sin_cos_all` call, so that its
-/// loop is always unrolled (checked in the Rust compiled code by
-/// `codegen/tests/descriptions.rs`): a robot with more joints makes
-/// several calls.
+/// At most this many angles go to one call ([`Schedule::angle_calls`]),
+/// so that the Rust `sin_cos_all`'s loop is always unrolled (checked in
+/// the compiled code by `codegen/tests/descriptions.rs`): a robot with more
+/// joints makes several calls. The C takes the same groups.
 pub const ANGLES_PER_CALL: usize = 8;
 
 /// Whether `id` is an argument, or a sum or difference of arguments.
@@ -493,6 +499,20 @@ mod tests {
         assert_eq!(args(&calls[0]), [q(0), q(2), q(1), None]);
         assert_eq!(args(&s.angle_calls(4)[0]), [q(0), q(1), q(2), None]);
         assert_eq!(args(&s.angle_calls(1)[0]), [q(2), q(0), q(1)]);
+    }
+
+    #[test]
+    fn angle_calls_hold_at_most_eight_angles() {
+        // Nine angles of arguments: q0, q1, q2 and six sums and differences.
+        let angles = ["q0", "q1", "q2", "(+ q0 q1)", "(- q0 q1)", "(+ q1 q2)", "(- q1 q2)", "(+ q0 q2)", "(- q0 q2)"];
+        let sum = angles.iter().fold("0".to_string(), |acc, a| format!("(+ {acc} (sin {a}))"));
+        let t = traced(&sum);
+        let s = schedule(&t);
+        assert_eq!(s.argument_angles().len(), 9);
+        let lens = |lanes| s.angle_calls(lanes).iter().map(Vec::len).collect::<Vec<_>>();
+        assert_eq!(lens(2), [8, 2]);
+        assert_eq!(lens(4), [8, 4]);
+        assert_eq!(s.angle_calls(2).concat().iter().flatten().count(), 9);
     }
 
     #[test]

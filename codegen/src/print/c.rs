@@ -8,8 +8,9 @@
 //!   return (`all_terms`) becomes one pointer to a C struct with the same
 //!   fields (`NAME_AllTerms *terms`), so one call fills every field.
 //! - `float` variants are suffixed `_f32`.
-//! - No allocation, no branches, no written globals: `const` locals,
-//!   stores to the outputs.
+//! - No allocation, no branches, no written globals: `const` locals, the
+//!   angles' small local arrays (filled by the `sin_cos` helper), stores to
+//!   the outputs.
 //! - Expressions keep the Rust printer's evaluation order and grouping
 //!   (the same minimal parentheses: `a − (b − c)` keeps its own), so a C
 //!   compiler that does not contract or reassociate (no `-ffast-math`,
@@ -17,8 +18,10 @@
 //!   same IEEE 754 values as the Rust code with the same `sin`/`cos`.
 //!
 //! `sin`/`cos` are by default kanegen's own branch-free polynomial, the
-//! same as the Rust output's ([`CMath::Poly`], a `static inline` helper in
-//! `NAME.c`: no `-lm`), or `<math.h>`'s ([`CMath::Libm`], link with `-lm`).
+//! same as the Rust output's ([`CMath::Poly`], `static inline` helpers in
+//! `NAME.c`: `NAME_sin_cos`, and `NAME_sin_cos_lanes` for the angles of
+//! one SSE register side by side; no `-lm`), or `<math.h>`'s
+//! ([`CMath::Libm`], link with `-lm`).
 
 use super::{ModelConstants, Prec};
 use crate::print::rust::Precision;
@@ -126,7 +129,7 @@ struct Renderer<'a> {
     names: &'a [Option<Name>],
     prefix: &'a str,
     math: CMath,
-    /// How many `sin_cos` results (`sc0`, `sc1`, …) and `sin_cos_all`
+    /// How many `sin_cos` results (`sc0`, `sc1`, …) and angle
     /// calls (`angles0`, `sin0`, `cos0`, …) this function has bound.
     pairs: Cell<usize>,
     /// Whether `<math.h>` is needed.
@@ -189,18 +192,24 @@ impl Renderer<'_> {
     }
 
     /// One call of [`Schedule::angle_calls`], a `None` as a zero angle:
-    /// `const double angles0[2] = {q[0], q[1]}; double sin0[2], cos0[2];
-    /// NAME_sin_cos_all(2, angles0, sin0, cos0);`, then `const double s1 =
-    /// sin0[0];` for each used result.
+    /// `const double angles0[4] = {q[0], q[1], q[2], 0.0}; double sin0[4],
+    /// cos0[4];`, one `NAME_sin_cos_lanes(angles0 + i, sin0 + i, cos0 + i);`
+    /// per register, then `const double s1 = sin0[0];` for each used result.
     fn angles(&self, call: &[Option<SinCos>], out: &mut String) {
-        let (t, n) = (ty(self.prec), call.len());
+        let (t, n, lanes) = (ty(self.prec), call.len(), self.prec.sse_lanes());
         let k = self.pairs.get();
         self.pairs.set(k + 1);
         let zero = literal(self.prec, 0.0, self.math_h);
         let args: Vec<String> = call.iter().map(|a| a.map_or_else(|| zero.clone(), |a| self.expr(a.arg).0)).collect();
         let _ = writeln!(out, "    const {t} angles{k}[{n}] = {{{}}};", args.join(", "));
         let _ = writeln!(out, "    {t} sin{k}[{n}], cos{k}[{n}];");
-        let _ = writeln!(out, "    {}_sin_cos_all{}({n}, angles{k}, sin{k}, cos{k});", self.prefix, suffix(self.prec));
+        let helper = format!("{}_sin_cos_lanes{}", self.prefix, suffix(self.prec));
+        for i in (0..n).step_by(lanes) {
+            let _ = match i {
+                0 => writeln!(out, "    {helper}(angles{k}, sin{k}, cos{k});"),
+                i => writeln!(out, "    {helper}(angles{k} + {i}, sin{k} + {i}, cos{k} + {i});"),
+            };
+        }
         for (i, a) in call.iter().enumerate() {
             for (array, id) in a.iter().flat_map(|a| [("sin", a.sin), ("cos", a.cos)]) {
                 if let Some(name) = id.and_then(|id| self.names[id.0 as usize]) {
@@ -475,13 +484,17 @@ pub fn files(robot: &str, model: &ModelConstants, schedules: &[Schedule], layout
 
     let mut bodies = String::new();
     let poly = layout.math == CMath::Poly && schedules.iter().any(|s| s.needs.sin_cos);
+    // Only if called: clang warns of an unused `static inline` function.
+    let lanes = layout.math == CMath::Poly && schedules.iter().any(Schedule::batches_angles);
     let sign = schedules.iter().any(|s| s.needs.sign);
     for &p in precisions {
         if poly {
             bodies.push('\n');
             bodies.push_str(&math::sin_cos(prefix, p));
+        }
+        if lanes {
             bodies.push('\n');
-            bodies.push_str(&math::sin_cos_all(prefix, p));
+            bodies.push_str(&math::sin_cos_lanes(prefix, p));
         }
         if sign {
             bodies.push('\n');

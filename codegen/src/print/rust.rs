@@ -161,7 +161,7 @@ impl<'a> ExprRenderer<'a> {
         }
     }
 
-    /// `let ([s1, s2, _], [c1, c2, _]) = sin_cos_all([q[0], q[1], 0.0]);`:
+    /// `let ([s1, s2, s3, _], [c1, c2, c3, _]) = sin_cos_all([q[0], q[1], q[2], 0.0]);`:
     /// one call of [`Schedule::angle_calls`], a `None` as a zero angle.
     fn angles(&self, call: &[Option<SinCos>]) -> TokenStream {
         let (mut args, mut sins, mut coss) = (Vec::new(), Vec::new(), Vec::new());

@@ -84,23 +84,22 @@ pub(super) fn sin_cos(prefix: &str, prec: Precision) -> String {
     )
 }
 
-/// `static inline void PREFIX_sin_cos_all[_f32](int n, const T *x, T *s, T
-/// *c)`: [`sin_cos`] of each of the `n` angles, side by side. The printer
-/// pads `n` to a multiple of the SSE lanes (2 `double`, 4 `float`), so the
-/// compiler's vectoriser evaluates the polynomials in SIMD lanes without a
-/// remainder loop: with GCC 12 at `-O2` the UR10's `forward_kinematics`
-/// took 400 instructions per call instead of 595 with one call per angle
-/// (`benches/c/run.sh`, 2026-12-16). The values are [`sin_cos`]'s, bit
-/// for bit.
-pub(super) fn sin_cos_all(prefix: &str, prec: Precision) -> String {
-    let (t, sfx) = (ty(prec), suffix(prec));
+/// `static inline void PREFIX_sin_cos_lanes[_f32](const T x[L], T s[L], T
+/// c[L])`: [`sin_cos`] of the `L` angles of one SSE register (2 `double`s,
+/// 4 `float`s), side by side. The loop's count is a constant, so the
+/// compiler unrolls it and evaluates the polynomials in one vector
+/// register, with no branch left: GCC 12 vectorises it at `-O2` and `-O3`
+/// alike (a helper over `n` angles stayed a loop at `-O2`, and two plain
+/// calls are not vectorised). The values are [`sin_cos`]'s, bit for bit.
+pub(super) fn sin_cos_lanes(prefix: &str, prec: Precision) -> String {
+    let (t, sfx, lanes) = (ty(prec), suffix(prec), prec.sse_lanes());
     let rt = result_type(prefix, prec);
     format!(
-        "/* {prefix}_sin_cos{sfx} of each of the n angles x, side by side: n is a multiple of the SIMD lanes, so the\n \
-         * compiler evaluates the polynomials in vector registers. The values are {prefix}_sin_cos{sfx}'s, bit for bit. */\n\
-         static inline void {prefix}_sin_cos_all{sfx}(int n, const {t} *x, {t} *s, {t} *c)\n{{\n\
+        "/* {prefix}_sin_cos{sfx} of the {lanes} angles of one SSE register, side by side: the compiler unrolls the loop\n \
+         * and evaluates the polynomials in one vector register. The values are {prefix}_sin_cos{sfx}'s, bit for bit. */\n\
+         static inline void {prefix}_sin_cos_lanes{sfx}(const {t} x[{lanes}], {t} s[{lanes}], {t} c[{lanes}])\n{{\n\
          \x20   int i;\n\
-         \x20   for (i = 0; i < n; ++i) {{\n\
+         \x20   for (i = 0; i < {lanes}; ++i) {{\n\
          \x20       const {rt} sc = {prefix}_sin_cos{sfx}(x[i]);\n\
          \x20       s[i] = sc.s;\n\
          \x20       c[i] = sc.c;\n\

@@ -151,6 +151,8 @@ fn layout_of_the_files() {
     ] {
         assert!(c.contains(want), "source lacks `{want}`:\n{c}");
     }
+    // One angle: nothing to batch, so no (unused) batch helper.
+    assert!(!c.contains("sin_cos_lanes"), "{c}");
     assert!(!c.contains("<math.h>"));
 }
 
@@ -172,17 +174,51 @@ fn the_angles_of_arguments_are_one_batched_call() {
     let layout = CLayout { prefix: "arm", header_file: "arm.h", f32: true, math: CMath::Poly };
     let c = files("arm", &joints, &s, layout).source;
     for want in [
-        "static inline void arm_sin_cos_all(int n, const double *x, double *s, double *c)\n",
-        "static inline void arm_sin_cos_all_f32(int n, const float *x, float *s, float *c)\n",
+        "static inline void arm_sin_cos_lanes(const double x[2], double s[2], double c[2])\n",
+        "static inline void arm_sin_cos_lanes_f32(const float x[4], float s[4], float c[4])\n",
+        "    for (i = 0; i < 2; ++i) {\n",
         // One register of two, in joint order; only the used results bound.
         "    const double angles0[2] = {q[0], q[1]};\n    double sin0[2], cos0[2];\n    \
-         arm_sin_cos_all(2, angles0, sin0, cos0);\n    const double c1 = cos0[0];\n    const double s2 = sin0[1];\n",
+         arm_sin_cos_lanes(angles0, sin0, cos0);\n    const double c1 = cos0[0];\n    const double s2 = sin0[1];\n",
         // Four floats to a register: padded with zero angles.
         "    const float angles0[4] = {q[0], q[1], 0.0f, 0.0f};\n",
     ] {
         assert!(c.contains(want), "source lacks `{want}`:\n{c}");
     }
-    // With libm, one call per function, no batch.
+    // With libm, one call per used result, no batch.
     let libm = files("arm", &joints, &s, CLayout { math: CMath::Libm, ..layout }).source;
-    assert!(!libm.contains("sin_cos_all") && libm.contains("    const double c1 = cos(q[0]);\n"), "{libm}");
+    assert!(!libm.contains("sin_cos_lanes") && libm.contains("    const double c1 = cos(q[0]);\n"), "{libm}");
+}
+
+#[test]
+fn more_than_eight_angles_make_two_calls() {
+    // Three joints, nine angles of arguments: q0, q1, q2 and six sums and differences.
+    let angles = ["q0", "q1", "q2", "(+ q0 q1)", "(- q0 q1)", "(+ q1 q2)", "(- q1 q2)", "(+ q0 q2)", "(- q0 q2)"];
+    let sum = angles.iter().fold("0".to_string(), |acc, a| format!("(+ {acc} (sin {a}))"));
+    let mut graph = Graph::new();
+    let mut names = vec!["q0".to_string(), "q1".to_string(), "q2".to_string()];
+    let out = parse_sexpr(&mut graph, &mut names, &sum).unwrap();
+    let function = Function::Gravity;
+    let shape = Returns::One(Shape::Vector(3));
+    let t = Traced { function, graph, outputs: vec![out; 3], shape, dof: 3, arg_lens: function.arg_lens(3) };
+    let s = [schedule(&t)];
+    assert_eq!(s[0].argument_angles().len(), 9, "nine angles of arguments");
+    let joint = |name| JointConstants { name, position: [-1.0, 1.0], velocity: 2.0, torque: 3.0 };
+    let joints = ModelConstants {
+        joints: vec![joint("j1"), joint("j2"), joint("j3")],
+        parameters: vec![1.0; 30],
+        base_parameters: vec![2.0],
+        base_names: vec!["Izz1".into()],
+    };
+    let layout = CLayout { prefix: "arm", header_file: "arm.h", f32: true, math: CMath::Poly };
+    let c = files("arm", &joints, &s, layout).source;
+    for want in [
+        "    double sin0[8], cos0[8];\n",
+        "    arm_sin_cos_lanes(angles0 + 6, sin0 + 6, cos0 + 6);\n",
+        "    double sin1[2], cos1[2];\n    arm_sin_cos_lanes(angles1, sin1, cos1);\n",
+        "    float sin1[4], cos1[4];\n    arm_sin_cos_lanes_f32(angles1, sin1, cos1);\n",
+    ] {
+        assert!(c.contains(want), "source lacks `{want}`:\n{c}");
+    }
+    assert!(!c.contains("angles0 + 8"), "{c}");
 }
