@@ -191,14 +191,25 @@ impl Renderer<'_> {
         }
     }
 
+    /// The number of the next `sc{k}` result or `angles{k}` call.
+    fn next_binding(&self) -> usize {
+        let k = self.pairs.get();
+        self.pairs.set(k + 1);
+        k
+    }
+
+    /// The name of a `sin_cos` result, if it is used.
+    fn bound(&self, id: Option<Id>) -> Option<Name> {
+        id.and_then(|id| self.names[id.0 as usize])
+    }
+
     /// One call of [`Schedule::angle_calls`], a `None` as a zero angle:
     /// `const double angles0[4] = {q[0], q[1], q[2], 0.0}; double sin0[4],
     /// cos0[4];`, one `NAME_sin_cos_lanes(angles0 + i, sin0 + i, cos0 + i);`
     /// per register, then `const double s1 = sin0[0];` for each used result.
     fn angles(&self, call: &[Option<SinCos>], out: &mut String) {
         let (t, n, lanes) = (ty(self.prec), call.len(), self.prec.sse_lanes());
-        let k = self.pairs.get();
-        self.pairs.set(k + 1);
+        let k = self.next_binding();
         let zero = literal(self.prec, 0.0, self.math_h);
         let args: Vec<String> = call.iter().map(|a| a.map_or_else(|| zero.clone(), |a| self.expr(a.arg).0)).collect();
         let _ = writeln!(out, "    const {t} angles{k}[{n}] = {{{}}};", args.join(", "));
@@ -212,7 +223,7 @@ impl Renderer<'_> {
         }
         for (i, a) in call.iter().enumerate() {
             for (array, id) in a.iter().flat_map(|a| [("sin", a.sin), ("cos", a.cos)]) {
-                if let Some(name) = id.and_then(|id| self.names[id.0 as usize]) {
+                if let Some(name) = self.bound(id) {
                     let _ = writeln!(out, "    const {t} {name} = {array}{k}[{i}];");
                 }
             }
@@ -229,23 +240,21 @@ impl Renderer<'_> {
             }
             Step::SinCos(SinCos { arg, sin, cos }) => {
                 let x = self.expr(arg).0;
-                let name = |id: Option<Id>| id.and_then(|id| self.names[id.0 as usize]);
                 match self.math {
                     CMath::Libm => {
                         for (f, member, id) in [("sin", "s", sin), ("cos", "c", cos)] {
-                            if let Some(n) = name(id) {
+                            if let Some(n) = self.bound(id) {
                                 let _ = writeln!(out, "    const {t} {n} = {};", self.trig(x.clone(), f, member));
                             }
                         }
                     }
                     CMath::Poly => {
-                        let k = self.pairs.get();
-                        self.pairs.set(k + 1);
+                        let k = self.next_binding();
                         let rt = math::result_type(self.prefix, self.prec);
                         let _ =
                             writeln!(out, "    const {rt} sc{k} = {}_sin_cos{}({x});", self.prefix, suffix(self.prec));
                         for (member, id) in [("s", sin), ("c", cos)] {
-                            if let Some(n) = name(id) {
+                            if let Some(n) = self.bound(id) {
                                 let _ = writeln!(out, "    const {t} {n} = sc{k}.{member};");
                             }
                         }

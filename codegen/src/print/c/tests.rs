@@ -86,11 +86,34 @@ fn strings_are_escaped() {
 
 /// A two-joint "robot" with one function of `q` from an s-expression.
 fn traced(src: &str, function: Function, shape: Returns) -> Traced {
+    traced_dof(src, function, shape, 2)
+}
+
+/// [`traced`] with `dof` joints, `q0` … `q{dof-1}`.
+fn traced_dof(src: &str, function: Function, shape: Returns, dof: usize) -> Traced {
     let mut graph = Graph::new();
-    let mut names = vec!["q0".to_string(), "q1".to_string()];
+    let mut names: Vec<String> = (0..dof).map(|i| format!("q{i}")).collect();
     let out = parse_sexpr(&mut graph, &mut names, src).unwrap();
     let outputs = vec![out; shape.len()];
-    Traced { function, graph, outputs, shape, dof: 2, arg_lens: function.arg_lens(2) }
+    Traced { function, graph, outputs, shape, dof, arg_lens: function.arg_lens(dof) }
+}
+
+/// The C source with `math`, `double` and `float`, of `t` for a robot of
+/// its joints (limits ±1, one base parameter).
+fn source(t: &Traced, math: CMath) -> String {
+    const NAMES: [&str; 3] = ["j1", "j2", "j3"];
+    let joints = NAMES[..t.dof]
+        .iter()
+        .map(|name| JointConstants { name, position: [-1.0, 1.0], velocity: 2.0, torque: 3.0 })
+        .collect();
+    let model = ModelConstants {
+        joints,
+        parameters: vec![1.0; 10 * t.dof],
+        base_parameters: vec![2.0],
+        base_names: vec!["Izz1".into()],
+    };
+    let layout = CLayout { prefix: "arm", header_file: "arm.h", f32: true, math };
+    files("arm", &model, &[schedule(t)], layout).source
 }
 
 #[test]
@@ -161,18 +184,7 @@ fn the_angles_of_arguments_are_one_batched_call() {
     // sin q1 is read first (by the shared product), cos q0 by the output.
     let t =
         traced("(+ (cos q0) (* (* (sin q1) q0) (* (sin q1) q0)))", Function::Gravity, Returns::One(Shape::Vector(2)));
-    let s = [schedule(&t)];
-    let joints = ModelConstants {
-        joints: vec![
-            JointConstants { name: "j1", position: [-1.0, 1.0], velocity: 2.0, torque: 3.0 },
-            JointConstants { name: "j2", position: [-1.0, 1.0], velocity: 2.0, torque: 3.0 },
-        ],
-        parameters: vec![1.0; 20],
-        base_parameters: vec![2.0],
-        base_names: vec!["Izz1".into()],
-    };
-    let layout = CLayout { prefix: "arm", header_file: "arm.h", f32: true, math: CMath::Poly };
-    let c = files("arm", &joints, &s, layout).source;
+    let c = source(&t, CMath::Poly);
     for want in [
         "static inline void arm_sin_cos_lanes(const double x[2], double s[2], double c[2])\n",
         "static inline void arm_sin_cos_lanes_f32(const float x[4], float s[4], float c[4])\n",
@@ -186,7 +198,7 @@ fn the_angles_of_arguments_are_one_batched_call() {
         assert!(c.contains(want), "source lacks `{want}`:\n{c}");
     }
     // With libm, one call per used result, no batch.
-    let libm = files("arm", &joints, &s, CLayout { math: CMath::Libm, ..layout }).source;
+    let libm = source(&t, CMath::Libm);
     assert!(!libm.contains("sin_cos_lanes") && libm.contains("    const double c1 = cos(q[0]);\n"), "{libm}");
 }
 
@@ -195,23 +207,9 @@ fn more_than_eight_angles_make_two_calls() {
     // Three joints, nine angles of arguments: q0, q1, q2 and six sums and differences.
     let angles = ["q0", "q1", "q2", "(+ q0 q1)", "(- q0 q1)", "(+ q1 q2)", "(- q1 q2)", "(+ q0 q2)", "(- q0 q2)"];
     let sum = angles.iter().fold("0".to_string(), |acc, a| format!("(+ {acc} (sin {a}))"));
-    let mut graph = Graph::new();
-    let mut names = vec!["q0".to_string(), "q1".to_string(), "q2".to_string()];
-    let out = parse_sexpr(&mut graph, &mut names, &sum).unwrap();
-    let function = Function::Gravity;
-    let shape = Returns::One(Shape::Vector(3));
-    let t = Traced { function, graph, outputs: vec![out; 3], shape, dof: 3, arg_lens: function.arg_lens(3) };
-    let s = [schedule(&t)];
-    assert_eq!(s[0].argument_angles().len(), 9, "nine angles of arguments");
-    let joint = |name| JointConstants { name, position: [-1.0, 1.0], velocity: 2.0, torque: 3.0 };
-    let joints = ModelConstants {
-        joints: vec![joint("j1"), joint("j2"), joint("j3")],
-        parameters: vec![1.0; 30],
-        base_parameters: vec![2.0],
-        base_names: vec!["Izz1".into()],
-    };
-    let layout = CLayout { prefix: "arm", header_file: "arm.h", f32: true, math: CMath::Poly };
-    let c = files("arm", &joints, &s, layout).source;
+    let t = traced_dof(&sum, Function::Gravity, Returns::One(Shape::Vector(3)), 3);
+    assert_eq!(schedule(&t).argument_angles().len(), 9, "nine angles of arguments");
+    let c = source(&t, CMath::Poly);
     for want in [
         "    double sin0[8], cos0[8];\n",
         "    arm_sin_cos_lanes(angles0 + 6, sin0 + 6, cos0 + 6);\n",
