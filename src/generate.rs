@@ -27,6 +27,8 @@ pub struct Request {
     /// An `identified.toml` ([`crate::identified`]): generate from its base
     /// parameters (`BaseParameters::standard_of`) and friction.
     pub parameters: Option<PathBuf>,
+    /// Use `parameters` even if no physical robot has them (with a warning).
+    pub allow_inconsistent: bool,
 }
 
 /// The generated module and how long it took.
@@ -138,9 +140,7 @@ pub fn generate(req: &Request) -> Result<Report, GenerateError> {
     }
     if let Some(file) = &req.parameters {
         let mb = config.multibody()?;
-        let identified = crate::identified::Identified::read(file)?;
-        identified.check_options(file, req.tip.as_deref(), &req.lock)?;
-        let model = identified.model(file, &mb)?;
+        let (_, model) = crate::identified::load(file, &mb, req.tip.as_deref(), &req.lock, req.allow_inconsistent)?;
         config.parameters(model.standard);
         if let Some(friction) = model.friction {
             config.friction(friction);

@@ -7,11 +7,18 @@
 //! robot = "ur10"                      # the robot's name in its description
 //! tip = "tool0"                       # only if identified with --tip
 //! lock = ["gripper=0.0"]              # only if identified with --lock
+//! fit = "consistent"                  # or "unconstrained" (--unconstrained)
 //!
 //! [[base]]                            # every base parameter, in order
 //! name = "Izz1 + Iyy2 + …"            # exactly BaseParameters::names
 //! value = 1.2345                      # kg, kg·m or kg·m² (by its terms)
 //! sigma_percent = 0.12                # relative standard deviation, %
+//!
+//! [[body]]                            # per moving joint's body, in order,
+//! joint = "base"                      # with fit = "consistent": its full
+//! mass = 7.3                          # standard parameters, kg
+//! first_moment = [0.15, 0.0, 0.19]    # m·c, kg·m, in its link frame
+//! inertia = [0.1, 0.0, -0.01, 0.1, 0.0, 0.03]  # Ixx Ixy Ixz Iyy Iyz Izz, kg·m², about the frame's origin
 //!
 //! [[friction]]                        # per moving joint, in order, when
 //! joint = "base"                      # identified with --friction
@@ -21,10 +28,24 @@
 //!
 //! The base parameters are those of [`BaseParameters::of`] for the robot as
 //! loaded (with its locks): their names, count and order must match, and
-//! so must the joint names of the friction. [`Identified::model`] turns the
-//! file into standard parameters, `π = BaseParameters::standard_of(π_B)`
-//! (so that `Y π = Y_b π_B` for every state), and the friction.
+//! so must the joint names of the bodies and the friction. With `[[body]]`
+//! entries the file's model is those bodies (whose base parameters must be
+//! the `[[base]]` values, `K π = π_B`, to 1e-9); without them,
+//! [`Identified::model`] turns the base parameters into standard
+//! parameters, `π = BaseParameters::standard_of(π_B)` (so that `Y π = Y_b
+//! π_B` for every state).
+//!
+//! # Checks before use
+//!
+//! [`load`] refuses a model that no physical robot has
+//! ([`crate::consistency`]): with `[[body]]` entries, a body whose
+//! pseudo-inertia is not positive semi-definite (named); without them, a
+//! mass matrix that is not positive definite at one of 1,000 seeded poses
+//! within the limits (named, with its smallest eigenvalue; necessary, not
+//! sufficient); and a negative friction or armature (the joint named).
+//! `--allow-inconsistent` uses it anyway, with a warning on stderr.
 
+use crate::consistency::{self, Inconsistency};
 use kanegen_codegen::parameters::base::BaseParameters;
 use kanegen_codegen::{Friction, MultiBody};
 use serde::{Deserialize, Serialize};
@@ -54,6 +75,38 @@ pub struct JointFriction {
     pub coulomb: f64,
 }
 
+/// One body's ten standard parameters ([`kanegen_codegen::parameters`]).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct BodyParameters {
+    /// The body's joint.
+    pub joint: String,
+    /// `m` (kg).
+    pub mass: f64,
+    /// `m·c` (kg·m), in the body's link frame.
+    pub first_moment: [f64; 3],
+    /// `[Ixx, Ixy, Ixz, Iyy, Iyz, Izz]` (kg·m²) about the link frame's origin.
+    pub inertia: [f64; 6],
+}
+
+impl BodyParameters {
+    /// The body's ten parameters `[m, mx, my, mz, Ixx, Ixy, Ixz, Iyy, Iyz, Izz]`.
+    pub fn parameters(&self) -> [f64; 10] {
+        let (h, i) = (self.first_moment, self.inertia);
+        [self.mass, h[0], h[1], h[2], i[0], i[1], i[2], i[3], i[4], i[5]]
+    }
+
+    /// The entry of the body of joint `joint` with parameters `p`.
+    pub fn of(joint: &str, p: &[f64]) -> BodyParameters {
+        BodyParameters {
+            joint: joint.to_string(),
+            mass: p[0],
+            first_moment: [p[1], p[2], p[3]],
+            inertia: [p[4], p[5], p[6], p[7], p[8], p[9]],
+        }
+    }
+}
+
 /// The contents of an `identified.toml`.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -66,8 +119,16 @@ pub struct Identified {
     /// The `--lock JOINT=VALUE`s it was identified with, in order.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub lock: Vec<String>,
+    /// How the parameters were fitted: `consistent` (with `[[body]]`
+    /// entries) or `unconstrained` (base parameters only); absent in files
+    /// from before the consistent fit.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub fit: Option<String>,
     /// The base parameters, in order.
     pub base: Vec<BaseValue>,
+    /// Every body's full standard parameters, from the consistent fit.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub body: Vec<BodyParameters>,
     /// The friction per joint, when identified.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub friction: Vec<JointFriction>,
@@ -81,6 +142,9 @@ pub struct Model {
     pub standard: Vec<f64>,
     /// The identified friction per joint, if the file has it.
     pub friction: Option<Vec<Friction>>,
+    /// Whether `standard` is the file's own full parameters (`[[body]]`),
+    /// rather than standard parameters made from base parameters.
+    pub full: bool,
 }
 
 /// Why an identified file cannot be used.
@@ -109,6 +173,14 @@ pub enum IdentifiedError {
         path: PathBuf,
         /// What does not fit.
         message: String,
+    },
+    /// The parameters are not a physical robot's.
+    #[error("{path}: {source}; refused (--allow-inconsistent uses it anyway)")]
+    Inconsistent {
+        /// The file.
+        path: PathBuf,
+        /// What is impossible.
+        source: Inconsistency,
     },
 }
 
@@ -139,9 +211,9 @@ impl Identified {
         Ok(())
     }
 
-    /// The TOML text.
+    /// The TOML text, after a comment block that gives the units.
     pub fn to_toml(&self) -> Result<String, toml::ser::Error> {
-        toml::to_string(self)
+        Ok(format!("{HEADER}{}", toml::to_string(self)?))
     }
 
     /// Reads an identified file.
@@ -213,7 +285,80 @@ impl Identified {
             Some(self.friction.iter().map(|f| Friction { viscous: f.viscous, coulomb: f.coulomb }).collect())
         };
         let values: Vec<f64> = self.base.iter().map(|b| b.value).collect();
-        Ok(Model { standard: base.standard_of(&values), friction })
+        if self.body.is_empty() {
+            return Ok(Model { standard: base.standard_of(&values), friction, full: false });
+        }
+        if self.body.len() != mb.dof() {
+            return Err(bad(format!(
+                "{} [[body]] entries, but the robot `{}` has {} moving joints",
+                self.body.len(),
+                mb.name,
+                mb.dof()
+            )));
+        }
+        for (entry, b) in self.body.iter().zip(&mb.bodies) {
+            if entry.joint != b.name {
+                return Err(bad(format!("[[body]] of joint `{}` where the robot has `{}`", entry.joint, b.name)));
+            }
+        }
+        let standard: Vec<f64> = self.body.iter().flat_map(|b| b.parameters()).collect();
+        // The bodies must give the file's base parameters.
+        for (k, (row, v)) in base.combination.iter().zip(&values).enumerate() {
+            let (sum, size) =
+                row.iter().zip(&standard).fold((0.0, 0.0_f64), |(s, m), (c, p)| (s + c * p, m.max((c * p).abs())));
+            if sum.is_finite() && (sum - v).abs() > 1e-9 * size.max(v.abs()).max(f64::MIN_POSITIVE) {
+                return Err(bad(format!(
+                    "base parameter {} (`{}`) is {v:e}, but the [[body]] entries give {sum:e}",
+                    k + 1,
+                    base.names[k]
+                )));
+            }
+        }
+        Ok(Model { standard, friction, full: true })
+    }
+}
+
+/// The comment block at the head of every `identified.toml`.
+pub const HEADER: &str = "\
+# Identified by `kanegen identify`. Units: kg, m, s; N·m and rad for revolute
+# joints, N and m for prismatic ones. [[base]]: the base parameters, each
+# named by the standard parameters it combines (value in kg, kg·m or kg·m²
+# by its terms; sigma_percent its relative standard deviation, %).
+# [[body]] (fit = \"consistent\"): each body's mass (kg), first moment m·c
+# (kg·m) in its link frame, and inertia [Ixx, Ixy, Ixz, Iyy, Iyz, Izz]
+# (kg·m²) about the frame's origin. [[friction]]: viscous (N·m·s/rad) and
+# Coulomb (N·m) friction per joint.
+";
+
+/// Reads the identified file `path` for the robot `mb` (as loaded, with
+/// `tip` and `lock`), checks it ([`Identified::check_options`],
+/// [`Identified::model`], then [`crate::consistency`]) and returns `mb`
+/// with its model. With `allow_inconsistent`, an impossible model is used
+/// with a warning on stderr instead of refused.
+pub fn load(
+    path: &Path,
+    mb: &MultiBody,
+    tip: Option<&str>,
+    lock: &[String],
+    allow_inconsistent: bool,
+) -> Result<(MultiBody, Model), IdentifiedError> {
+    let identified = Identified::read(path)?;
+    identified.check_options(path, tip, lock)?;
+    let model = identified.model(path, mb)?;
+    let applied = apply(mb, &model);
+    let checked = if model.full {
+        consistency::check_bodies(mb, &model.standard)
+    } else {
+        consistency::check_mass_matrix(&applied)
+    }
+    .and_then(|()| consistency::check_drives(&applied));
+    match checked {
+        Ok(()) => Ok((applied, model)),
+        Err(source) if allow_inconsistent => {
+            eprintln!("warning: {}: {source}; used anyway (--allow-inconsistent)", path.display());
+            Ok((applied, model))
+        }
+        Err(source) => Err(IdentifiedError::Inconsistent { path: path.to_path_buf(), source }),
     }
 }
 
@@ -243,6 +388,8 @@ mod tests {
             tip: None,
             lock: Vec::new(),
             robot: "ur10".into(),
+            fit: None,
+            body: Vec::new(),
             base: base
                 .names
                 .iter()

@@ -43,15 +43,18 @@
 //! data are rejected and the unknowns it mixes are named, with the joints
 //! whose motion would excite them.
 
+pub mod consistent;
 pub mod excitation;
 mod excitation_check;
+mod hints;
+pub mod log_cholesky;
 pub mod lsq;
 mod report;
 pub mod solve;
 
 use crate::csv::{self, CsvError};
 use crate::error::Error;
-use crate::identified::{BaseValue, Identified, JointFriction};
+use crate::identified::{BaseValue, BodyParameters, Identified, JointFriction};
 use crate::trajectory;
 use kanegen_codegen::parameters::base::BaseParameters;
 use kanegen_codegen::MultiBody;
@@ -72,6 +75,9 @@ pub struct Request {
     pub lock: Vec<String>,
     /// Identify `F_v`, `F_c` per joint.
     pub friction: bool,
+    /// Only the weighted least squares on the base parameters (no
+    /// consistent fit).
+    pub unconstrained: bool,
     /// The output file (default `identified.toml` beside the data).
     pub out: Option<PathBuf>,
     /// The differentiation window (default [`trajectory::DEFAULT_WINDOW`]).
@@ -100,6 +106,12 @@ pub enum IdentifyError {
         robot: String,
         /// Its moving joints.
         dof: usize,
+    },
+    /// The output is not a `.toml` file.
+    #[error("--out {path}: the identified parameters are written as TOML: give a file ending in .toml")]
+    NotToml {
+        /// The output given.
+        path: PathBuf,
     },
     /// The result could not be written as TOML.
     #[error("{path}: cannot write the result as TOML: {message}")]
@@ -206,6 +218,12 @@ impl Problem {
         self.base.len() + if self.friction { 2 * self.mb.dof() } else { 0 }
     }
 
+    /// The columns summed: the base parameters and `q̇_j`, `sign(q̇_j)` per
+    /// joint, whether or not friction is identified (the hints use them).
+    pub fn columns(&self) -> usize {
+        self.base.len() + 2 * self.mb.dof()
+    }
+
     /// An unknown's name: a base parameter's, or `Fv(joint)` / `Fc(joint)`.
     pub fn unknown_name(&self, k: usize) -> String {
         let nb = self.base.len();
@@ -229,8 +247,10 @@ impl Problem {
 pub struct Report {
     /// The file written.
     pub identified: Identified,
-    /// The solution.
+    /// The weighted least-squares solution.
     pub solution: solve::Solution,
+    /// The consistent fit (unless `--unconstrained`).
+    pub consistent: Option<consistent::Consistent>,
     /// The text printed.
     pub summary: String,
     /// Every file written.
@@ -254,6 +274,9 @@ pub fn robot(path: &Path, tip: Option<&str>, lock: &[String]) -> Result<MultiBod
 /// Runs `identify`: nothing is written unless every check passes.
 pub fn run(req: &Request) -> Result<Report, Error> {
     let out = req.out.clone().unwrap_or_else(|| req.data.with_file_name("identified.toml"));
+    if out.extension().is_none_or(|e| e != "toml") {
+        return Err(IdentifyError::NotToml { path: out }.into());
+    }
     crate::output::check_file(&out, Some(&req.data))?;
     let mb = robot(&req.robot, req.tip.as_deref(), &req.lock)?;
     let data = read_data(&req.data, req.window, mb.dof(), &mb.name)?;
@@ -278,14 +301,20 @@ pub fn run(req: &Request) -> Result<Report, Error> {
     // A fixed number of slices, whatever the machine's cores: the sums, and
     // so the identified values, are the same everywhere.
     let threads = solve::SLICES;
-    let normals = if samples >= 1_000_000 {
+    let all = if samples >= 1_000_000 {
         report::with_progress(samples, &done, || solve::accumulate(&pb, threads, &done))
     } else {
         solve::accumulate(&pb, threads, &done)
     };
+    let normals: Vec<lsq::Normal> = all.iter().map(|n| n.leading(pb.unknowns())).collect();
     let solution = solve::solve(&pb, &normals)?;
-    let identified = identified(&pb, &solution);
-    let figure = report::figure(&pb, &solution);
+    let consistent = (!req.unconstrained).then(|| consistent::fit(&pb, &normals, &solution.weights, &solution.theta));
+    let identified = identified(&pb, &solution, consistent.as_ref());
+    let shown = match &consistent {
+        Some(c) => solve::Solution { theta: c.theta.clone(), rms: c.rms.clone(), ..solution.clone() },
+        None => solution.clone(),
+    };
+    let figure = report::figure(&pb, &shown);
     let stem = out.file_stem().map_or_else(|| "identified".into(), |s| s.to_string_lossy().into_owned());
     let dir = out.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));
     let text =
@@ -300,21 +329,32 @@ pub fn run(req: &Request) -> Result<Report, Error> {
         }
     };
     written.push(out);
-    let summary = report::summary(&pb, &req.data, &solution, threads, &written);
-    Ok(Report { identified, solution, summary, written })
+    let mut summary = report::summary(&pb, &req.data, &solution, threads, &written);
+    summary.push_str(&report::comparison(&pb, &solution, consistent.as_ref()));
+    if !pb.friction {
+        summary.push_str(&hints::friction(&pb, &all, &solution.theta));
+    }
+    Ok(Report { identified, solution, consistent, summary, written })
 }
 
-/// The file's contents from a solution.
-fn identified(pb: &Problem, s: &solve::Solution) -> Identified {
+/// The file's contents: the consistent fit's base parameters, bodies and
+/// friction when there is one (with the least squares' %σ), else the
+/// least squares'.
+fn identified(pb: &Problem, s: &solve::Solution, c: Option<&consistent::Consistent>) -> Identified {
     let nb = pb.base.len();
-    let percent = |k: usize| 100.0 * s.sigma[k] / s.theta[k].abs();
+    let theta = c.map_or(&s.theta, |c| &c.theta);
+    let percent = |k: usize| 100.0 * s.sigma[k] / theta[k].abs();
     Identified {
         robot: pb.mb.name.clone(),
         tip: pb.tip.clone(),
         lock: pb.lock.clone(),
+        fit: Some(if c.is_some() { "consistent" } else { "unconstrained" }.to_string()),
         base: (0..nb)
-            .map(|k| BaseValue { name: pb.base.names[k].clone(), value: s.theta[k], sigma_percent: percent(k) })
+            .map(|k| BaseValue { name: pb.base.names[k].clone(), value: theta[k], sigma_percent: percent(k) })
             .collect(),
+        body: c.map_or_else(Vec::new, |c| {
+            pb.mb.bodies.iter().zip(c.pi.chunks(10)).map(|(b, p)| BodyParameters::of(&b.name, p)).collect()
+        }),
         friction: if pb.friction {
             pb.mb
                 .bodies
@@ -322,8 +362,8 @@ fn identified(pb: &Problem, s: &solve::Solution) -> Identified {
                 .enumerate()
                 .map(|(j, b)| JointFriction {
                     joint: b.name.clone(),
-                    viscous: s.theta[nb + 2 * j],
-                    coulomb: s.theta[nb + 2 * j + 1],
+                    viscous: theta[nb + 2 * j],
+                    coulomb: theta[nb + 2 * j + 1],
                 })
                 .collect()
         } else {

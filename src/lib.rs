@@ -10,8 +10,10 @@ pub use kanegen_codegen as codegen;
 pub use ur10_generated as ur10;
 
 pub mod arm;
+pub mod consistency;
 pub mod csv;
 pub mod error;
+pub mod excite;
 pub mod generate;
 pub mod identified;
 pub mod identify;
@@ -20,5 +22,6 @@ pub mod linalg;
 pub mod output;
 pub mod paper;
 pub mod plot;
+pub mod simulate;
 pub mod summary;
 pub mod trajectory;

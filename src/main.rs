@@ -51,6 +51,11 @@ enum Command {
         /// `kanegen identify` for the robot (the UR10 without `--robot`).
         #[arg(long)]
         parameters: Option<PathBuf>,
+        /// Use `--parameters` even if they fail the consistency checks (a
+        /// body that is no rigid body's, a mass matrix that is not positive
+        /// definite, negative friction), with a warning.
+        #[arg(long)]
+        allow_inconsistent: bool,
         /// Exit with status 2 when any sample violates a limit (the output
         /// file is still written).
         #[arg(long)]
@@ -75,6 +80,10 @@ enum Command {
         /// Also identify viscous and Coulomb friction per joint.
         #[arg(long)]
         friction: bool,
+        /// Only the ordinary (weighted) least squares on the base
+        /// parameters, without the physically consistent fit.
+        #[arg(long)]
+        unconstrained: bool,
         /// The output file (default: `identified.toml` beside the data);
         /// the figure goes beside it as `<stem>_fit.svg` and `.png`.
         #[arg(long)]
@@ -128,7 +137,19 @@ enum Command {
         /// `kanegen identify` for this robot (its base parameters and friction).
         #[arg(long)]
         parameters: Option<PathBuf>,
+        /// Use `--parameters` even if they fail the consistency checks, with a warning.
+        #[arg(long)]
+        allow_inconsistent: bool,
     },
+    /// Write a periodic Fourier excitation trajectory for identification
+    /// (`t,q1..qN,qd1..qdN,qdd1..qddN`) within the joint position, velocity
+    /// and acceleration limits, optimised for the condition number of the
+    /// base regressor.
+    Excite(kanegen::excite::Args),
+    /// Turn a trajectory into a synthetic recording (`t,q..,qd..,qdd..,tau..`)
+    /// of any robot: its description's parameters, optionally perturbed,
+    /// plus a payload, friction and torque noise.
+    SimulateRecording(kanegen::simulate::Args),
 }
 
 /// `--lang`.
@@ -174,8 +195,17 @@ fn main() -> ExitCode {
     let cli = Cli::parse();
     match cli.command {
         Command::Paper { out } => exit_code(kanegen::paper::run(&out).map(|r| print!("{}", r.summary()))),
-        Command::Torques { trajectory, out, window, robot, tip, lock, parameters, strict } => {
-            let request = kanegen::trajectory::Request { trajectory, out, window, robot, tip, lock, parameters };
+        Command::Torques { trajectory, out, window, robot, tip, lock, parameters, allow_inconsistent, strict } => {
+            let request = kanegen::trajectory::Request {
+                trajectory,
+                out,
+                window,
+                robot,
+                tip,
+                lock,
+                parameters,
+                allow_inconsistent,
+            };
             match kanegen::trajectory::run(&request) {
                 Ok(report) => {
                     print!("{}", report.summary);
@@ -193,12 +223,14 @@ fn main() -> ExitCode {
                 Err(e) => exit_code(Err(e)),
             }
         }
-        Command::Identify { robot, data, tip, lock, friction, out, window } => {
-            let request = kanegen::identify::Request { robot, data, tip, lock, friction, out, window };
+        Command::Identify { robot, data, tip, lock, friction, unconstrained, out, window } => {
+            let request = kanegen::identify::Request { robot, data, tip, lock, friction, unconstrained, out, window };
             exit_code(kanegen::identify::run(&request).map(|r| print!("{}", r.summary)))
         }
         Command::Summary { states, seed } => exit_code(kanegen::summary::run(states, seed).map(|s| print!("{s}"))),
-        Command::Generate { robot, tip, lock, out, lang, math, functions, parameters } => {
+        Command::Excite(args) => exit_code(kanegen::excite::run(&args).map(|s| print!("{s}"))),
+        Command::SimulateRecording(args) => exit_code(kanegen::simulate::run(&args).map(|s| print!("{s}"))),
+        Command::Generate { robot, tip, lock, out, lang, math, functions, parameters, allow_inconsistent } => {
             let request = kanegen::generate::Request {
                 robot,
                 tip,
@@ -208,6 +240,7 @@ fn main() -> ExitCode {
                 math: Some(math.into()),
                 functions,
                 parameters,
+                allow_inconsistent,
             };
             exit_code(kanegen::generate::generate(&request).and_then(|report| {
                 kanegen::generate::write(&report, request.out.as_deref())?;

@@ -122,6 +122,8 @@ pub struct Request {
     pub lock: Vec<String>,
     /// An `identified.toml` to predict with ([`crate::identified`]).
     pub parameters: Option<PathBuf>,
+    /// Use `parameters` even if no physical robot has them (with a warning).
+    pub allow_inconsistent: bool,
 }
 
 /// The default differentiation window.
@@ -356,10 +358,8 @@ pub fn arm(req: &Request) -> Result<Arm, Error> {
             Some(path) => crate::identify::robot(path, req.tip.as_deref(), &req.lock)?,
             None => kanegen_codegen::Config::new(kanegen_codegen::Robot::ur10()).multibody()?,
         };
-        let identified = crate::identified::Identified::read(file)?;
-        identified.check_options(file, req.tip.as_deref(), &req.lock)?;
-        let model = identified.model(file, &mb)?;
-        return Ok(Arm::from_multibody(crate::identified::apply(&mb, &model)).identified_from(file));
+        let (applied, _) = crate::identified::load(file, &mb, req.tip.as_deref(), &req.lock, req.allow_inconsistent)?;
+        return Ok(Arm::from_multibody(applied).identified_from(file));
     }
     match &req.robot {
         Some(path) => Ok(Arm::from_file(path, req.tip.as_deref(), &locks)?),

@@ -50,6 +50,16 @@ impl Normal {
         self.rows += other.rows;
     }
 
+    /// The normal equations of the first `p` unknowns alone (the others
+    /// held at zero): the leading block of `A` and `b`.
+    pub fn leading(&self, p: usize) -> Normal {
+        let mut a = vec![0.0; p * p];
+        for r in 0..p {
+            a[r * p..(r + 1) * p].copy_from_slice(&self.a[r * self.p..r * self.p + p]);
+        }
+        Normal { p, a, b: self.b[..p].to_vec(), c: self.c, rows: self.rows }
+    }
+
     /// `A` with both triangles, as rows.
     pub fn full(&self) -> Vec<Vec<f64>> {
         let p = self.p;

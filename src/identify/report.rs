@@ -42,7 +42,7 @@ pub fn with_progress<T: Send>(total: usize, done: &AtomicUsize, work: impl FnOnc
 pub fn predicted(pb: &Problem, s: &Solution, k: usize) -> Vec<f64> {
     let d = &pb.data;
     let y = kanegen_codegen::algo::regressor(&pb.mb, &d.q[k], &d.qd[k], &d.qdd[k]);
-    let mut phi = vec![0.0; pb.unknowns()];
+    let mut phi = vec![0.0; pb.columns()];
     (0..pb.mb.dof())
         .map(|j| {
             let rhs = row(pb, &y, j, &d.qd[k], d.tau[k][j], &d.qdd[k], &mut phi);
@@ -141,6 +141,67 @@ pub fn summary(pb: &Problem, data: &Path, s: &Solution, threads: usize, written:
     }
     for w in written {
         let _ = writeln!(out, "wrote {}", w.display());
+    }
+    out
+}
+
+/// The consistent fit beside the least squares: the residual RMS per
+/// joint, how far the base parameters moved (in σ), each body's smallest
+/// scaled pseudo-inertia eigenvalue and the active constraints; and
+/// whether the least squares' mass matrix is positive definite at the
+/// checks' seeded poses.
+pub fn comparison(pb: &Problem, s: &Solution, c: Option<&super::consistent::Consistent>) -> String {
+    use crate::consistency;
+    let mut out = String::new();
+    let nb = pb.base.len();
+    let ls = pb.mb.with_parameters(&pb.base.standard_of(&s.theta[..nb])).unwrap_or_else(|| pb.mb.clone());
+    let bad = consistency::indefinite_poses(&ls, consistency::POSES, consistency::SEED);
+    let _ = writeln!(
+        out,
+        "least squares: M(q) is not positive definite at {} of {} seeded poses within the limits{}",
+        bad.len(),
+        consistency::POSES,
+        if bad.is_empty() { "" } else { " (generate --parameters and torques --parameters refuse such a file)" }
+    );
+    let Some(c) = c else {
+        return out;
+    };
+    let _ = writeln!(
+        out,
+        "consistent fit (log-Cholesky, Levenberg–Marquardt): {} iterations, {:.1} ms; weighted residual {:+.4} % over the least squares",
+        c.iterations,
+        1e3 * c.seconds,
+        100.0 * c.excess
+    );
+    let _ = writeln!(out, "{:<12} {:>16} {:>16}", "joint", "RMS least sq.", "RMS consistent");
+    for (j, b) in pb.mb.bodies.iter().enumerate() {
+        let _ = writeln!(out, "{:<12} {:>16.5} {:>16.5}", b.name, s.rms[j], c.rms[j]);
+    }
+    let moved = (0..c.theta.len())
+        .map(|k| ((c.theta[k] - s.theta[k]).abs() / s.sigma[k].max(f64::MIN_POSITIVE), k))
+        .fold((0.0_f64, 0), |a, b| if b.0 > a.0 { b } else { a });
+    let _ = writeln!(
+        out,
+        "largest move from the least squares: {:.3} σ ({} `{}`)",
+        moved.0,
+        moved.1 + 1,
+        pb.unknown_name(moved.1)
+    );
+    let eig: Vec<String> = pb.mb.bodies.iter().zip(&c.smallest).map(|(b, e)| format!("{} {e:.2e}", b.name)).collect();
+    let _ = writeln!(out, "smallest scaled pseudo-inertia eigenvalue per body (margin 1e-6): {}", eig.join(", "));
+    let names = |idx: &[usize]| idx.iter().map(|i| format!("`{}`", pb.mb.bodies[*i].name)).collect::<Vec<_>>();
+    let margin = names(&c.at_margin);
+    let zero: Vec<String> = c.at_zero.iter().map(|k| format!("`{}`", pb.unknown_name(*k))).collect();
+    let active: Vec<String> =
+        margin.iter().map(|b| format!("{b} at the margin")).chain(zero.iter().map(|z| format!("{z} = 0"))).collect();
+    let _ =
+        writeln!(out, "active constraints: {}", if active.is_empty() { "none".to_string() } else { active.join(", ") });
+    if !c.raised.is_empty() {
+        let _ = writeln!(
+            out,
+            "note: the description's bodies {} are not themselves consistent; the fit started from the nearest consistent ones",
+            names(&c.raised).join(", ")
+        );
     }
     out
 }

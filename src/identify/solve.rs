@@ -17,8 +17,11 @@ pub const THRESHOLD: f64 = 1e-10;
 /// depend on the number of cores.
 pub const SLICES: usize = 4;
 
-/// The unknowns' regressor row of joint `j` at one sample, and its
-/// right-hand side `y_j = τ_j − known joint terms`.
+/// The regressor row of joint `j` at one sample over every column
+/// ([`Problem::columns`]: the base parameters, then `q̇_j`, `sign(q̇_j)` per
+/// joint, filled whether or not friction is identified), and its
+/// right-hand side `y_j = τ_j − known joint terms` (the description's
+/// friction is known unless it is identified).
 pub fn row(pb: &Problem, y: &[Vec<f64>], j: usize, qd: &[f64], tau: f64, qdd: &[f64], out: &mut [f64]) -> f64 {
     let nb = pb.base.len();
     for (o, v) in out[..nb].iter_mut().zip(pb.base.kept.iter().map(|k| y[j][*k])) {
@@ -27,10 +30,9 @@ pub fn row(pb: &Problem, y: &[Vec<f64>], j: usize, qd: &[f64], tau: f64, qdd: &[
     out[nb..].iter_mut().for_each(|v| *v = 0.0);
     let b = &pb.mb.bodies[j];
     let mut rhs = tau - b.armature * qdd[j];
-    if pb.friction {
-        out[nb + 2 * j] = qd[j];
-        out[nb + 2 * j + 1] = sign(qd[j]);
-    } else {
+    out[nb + 2 * j] = qd[j];
+    out[nb + 2 * j + 1] = sign(qd[j]);
+    if !pb.friction {
         rhs -= b.friction.viscous * qd[j] + b.friction.coulomb * sign(qd[j]);
     }
     rhs
@@ -42,7 +44,7 @@ pub fn row(pb: &Problem, y: &[Vec<f64>], j: usize, qd: &[f64], tau: f64, qdd: &[
 pub fn accumulate(pb: &Problem, threads: usize, done: &AtomicUsize) -> Vec<Normal> {
     let m = pb.data.t.len();
     let n = pb.mb.dof();
-    let p = pb.unknowns();
+    let p = pb.columns();
     let chunk = m.div_ceil(threads.max(1)).max(1);
     let parts: Vec<Vec<Normal>> = std::thread::scope(|s| {
         let handles: Vec<_> = (0..m)
@@ -91,6 +93,8 @@ pub struct Solution {
     /// Each joint's noise estimate `σ_j` from the ordinary least squares
     /// (the weights are `1/σ_j`).
     pub sigma_joint: Vec<f64>,
+    /// The joint weights `w_j = 1/σ_j²` of the weighted solve (σ_j floored).
+    pub weights: Vec<f64>,
 }
 
 /// An unexcited direction: the unknowns it mixes, and its eigenvalue
@@ -170,5 +174,5 @@ pub fn solve(pb: &Problem, normals: &[Normal]) -> Result<Solution, IdentifyError
     let sigma_w2 = weighted_ssr / (n as f64 * m - p as f64).max(1.0);
     let sigma = (0..p).map(|k| (sigma_w2 * inverse[k][k]).max(0.0).sqrt()).collect();
     let rms = normals.iter().map(|nj| (nj.residual(&theta) / m).sqrt()).collect();
-    Ok(Solution { theta, sigma, condition, rms, sigma_joint })
+    Ok(Solution { theta, sigma, condition, rms, sigma_joint, weights: w })
 }
