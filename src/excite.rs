@@ -167,7 +167,7 @@ pub fn condition(mb: &MultiBody, base: &BaseParameters, f: &Fourier) -> f64 {
             a[r][c] = a[c][r];
         }
     }
-    if (0..p).any(|k| !(a[k][k] > 0.0)) {
+    if (0..p).any(|k| a[k][k].is_nan() || a[k][k] <= 0.0) {
         return f64::INFINITY;
     }
     let d: Vec<f64> = (0..p).map(|k| 1.0 / a[k][k].sqrt()).collect();

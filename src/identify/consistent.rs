@@ -44,7 +44,7 @@ use kanegen_codegen::parameters::standard_parameters;
 use nalgebra::{DMatrix, DVector, Matrix4};
 
 /// The largest number of Levenberg–Marquardt iterations.
-pub const MAX_ITERATIONS: usize = 500;
+pub const MAX_ITERATIONS: usize = 2000;
 
 /// The weight of the regularisation (see the module docs): 1, a prior of
 /// one body scale.
@@ -229,10 +229,12 @@ pub fn fit(pb: &Problem, normals: &[Normal], w: &[f64], theta_ls: &[f64]) -> Con
     x.extend(theta_ls[nb..].iter().map(|f| f.max(0.0)));
     let n = x.len();
     let bounded = |k: usize| k >= 10 * bodies;
-    // Stop when a step lowers the cost by less than this: 1e-9 of the least
-    // squares' χ² (about N M), a change no statistic can see.
+    // Stop when a step lowers the cost by less than this, in the units of
+    // χ² (each weighted residual has unit variance): a change no statistic
+    // can see (the convergence toward a body on the margin is linear, so
+    // the cost left is about ten such steps).
     let ls_cost: f64 = normals.iter().zip(w).map(|(nj, wj)| wj * nj.residual(theta_ls)).sum();
-    let tolerance = 1e-9 * ls_cost.max(1.0);
+    let tolerance = 1e-3;
     let mut cost = fit.cost(&x);
     let mut mu = 1e-3;
     let mut iterations = 0;

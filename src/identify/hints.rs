@@ -95,7 +95,7 @@ mod tests {
         assert!((correlation(&n, &[2.0], 1) - 1.0).abs() < 1e-12);
         let mut clean = Normal::new(2);
         for u in [1.0, -1.0, 1.0, -1.0] {
-            clean.add(&[1.0, u], 2.0 + if u > 0.0 { 1e-3 } else { 1e-3 }, &mut scratch);
+            clean.add(&[1.0, u], 2.001, &mut scratch);
         }
         assert!(correlation(&clean, &[2.0], 1).abs() < 1e-9);
     }

@@ -107,10 +107,10 @@ pub fn coordinates(p: &[f64], d: &Matrix4<f64>) -> ([f64; 10], bool) {
     let finite: Vec<f64> = p.iter().map(|x| if x.is_finite() { *x } else { 0.0 }).collect();
     let mut jhat = dinv * pseudo_inertia(&finite) * dinv - Matrix4::identity() * MARGIN;
     let lowest = nalgebra::SymmetricEigen::new(jhat).eigenvalues.min();
-    let moved = !(lowest >= MARGIN) || finite.iter().zip(p).any(|(a, b)| a != b);
+    let moved = lowest.is_nan() || lowest < MARGIN || finite.iter().zip(p).any(|(a, b)| a != b);
     if moved {
-        jhat +=
-            Matrix4::identity() * (MARGIN - lowest.min(0.0).max(-1e12) + if lowest.is_finite() { 0.0 } else { 1.0 });
+        let shift = if lowest.is_finite() { MARGIN - lowest.clamp(-1e12, 0.0) } else { 1.0 };
+        jhat += Matrix4::identity() * shift;
     }
     let u = reverse_cholesky(&jhat);
     let alpha = u[(3, 3)].ln();

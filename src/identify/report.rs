@@ -173,6 +173,13 @@ pub fn comparison(pb: &Problem, s: &Solution, c: Option<&super::consistent::Cons
         1e3 * c.seconds,
         100.0 * c.excess
     );
+    if c.iterations >= super::consistent::MAX_ITERATIONS {
+        let _ = writeln!(
+            out,
+            "warning: the consistent fit stopped at its {} iterations before the cost settled",
+            super::consistent::MAX_ITERATIONS
+        );
+    }
     let _ = writeln!(out, "{:<12} {:>16} {:>16}", "joint", "RMS least sq.", "RMS consistent");
     for (j, b) in pb.mb.bodies.iter().enumerate() {
         let _ = writeln!(out, "{:<12} {:>16.5} {:>16.5}", b.name, s.rms[j], c.rms[j]);
