@@ -73,39 +73,58 @@ fn the_example_main_builds_without_a_warning() {
 
 /// The "Identifying an arm" workflow, line for line: the README's `sh`
 /// block that runs `identify`, each `cargo run --release --` line run as
-/// the kanegen binary (from the repository root) and the example's line
-/// through the function the example wraps, with `/tmp/` replaced by a
-/// scratch directory. Every step must succeed and write its file.
+/// the kanegen binary (from the repository root), with `/tmp/` replaced by
+/// a scratch directory; then the same block for the Panda (its robot file,
+/// its trajectory and output names). Every step must succeed and write its
+/// file.
 #[test]
-fn the_identification_workflow_runs_as_written() {
+fn the_identification_workflow_runs_as_written_for_the_ur10_and_the_panda() {
     let root = env!("CARGO_MANIFEST_DIR");
     let readme = std::fs::read_to_string(Path::new(root).join("README.md")).unwrap();
     let block = blocks(&readme, "sh").into_iter().find(|b| b.contains(" identify ")).expect("the workflow block");
-    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("readme-identify-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    let scratch = format!("{}/", dir.display());
-    let lines: Vec<&str> = block.lines().filter(|l| !l.trim().is_empty()).collect();
-    assert_eq!(lines.len(), 4, "{block}");
-    for line in lines {
-        let args: Vec<String> = line.split_whitespace().map(|a| a.replace("/tmp/", &scratch)).collect();
-        if let Some(rest) = line.strip_prefix("cargo run --release --example identification_data -- ") {
-            assert_eq!(args.len(), 6 + rest.split_whitespace().count(), "{line}");
-            kanegen::identify::excitation::simulate_command(&args[6..]).unwrap();
-        } else {
+    for robot in ["ur10", "panda"] {
+        let dir =
+            Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("readme-identify-{robot}-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let scratch = format!("{}/", dir.display());
+        let lines: Vec<&str> = block.lines().filter(|l| !l.trim().is_empty()).collect();
+        assert_eq!(lines.len(), 5, "{block}");
+        for line in lines {
+            let line = if robot == "panda" {
+                line.replace("robots/ur10.toml", "robots/panda.toml")
+                    .replace("tests/data/full_state.csv", "tests/data/panda_full_state.csv")
+                    .replace("ur10_identified", "panda_identified")
+            } else {
+                line.to_string()
+            };
             assert!(line.starts_with("cargo run --release -- "), "{line}");
+            let args: Vec<String> = line.split_whitespace().map(|a| a.replace("/tmp/", &scratch)).collect();
             let out = Command::new(env!("CARGO_BIN_EXE_kanegen")).args(&args[4..]).current_dir(root).output().unwrap();
             assert!(out.status.success(), "{line}: {}", String::from_utf8_lossy(&out.stderr));
         }
+        for f in [
+            "excitation.csv",
+            "recorded.csv",
+            "truth.toml",
+            "identified.toml",
+            "identified_fit.svg",
+            "identified_fit.png",
+            "predicted.csv",
+            &format!("{robot}_identified.rs"),
+        ] {
+            assert!(dir.join(f).is_file(), "{robot}: {f} not written");
+        }
+        if robot == "ur10" {
+            // The README's copy of identified.toml is the file written:
+            // its lines, but for the `# …` cuts, in the file's order.
+            let shown =
+                blocks(&readme, "text").into_iter().find(|b| b.starts_with("# Identified by")).expect("the file");
+            let written = std::fs::read_to_string(dir.join("identified.toml")).unwrap();
+            let mut lines = written.lines();
+            for line in shown.lines().filter(|l| !l.starts_with("# …")) {
+                assert!(lines.any(|w| w == line), "the README shows a line identified.toml does not have: {line}");
+            }
+        }
+        std::fs::remove_dir_all(&dir).unwrap();
     }
-    for f in [
-        "recorded.csv",
-        "identified.toml",
-        "identified_fit.svg",
-        "identified_fit.png",
-        "predicted.csv",
-        "ur10_identified.rs",
-    ] {
-        assert!(dir.join(f).is_file(), "{f} not written");
-    }
-    std::fs::remove_dir_all(&dir).unwrap();
 }

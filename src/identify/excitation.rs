@@ -1,5 +1,6 @@
-//! Excitation trajectories and simulated recordings, for the end-to-end
-//! test and the timing data (`examples/identification_data.rs`): a finite
+//! Excitation trajectories and simulated recordings, for `kanegen excite`
+//! ([`crate::excite`]), `kanegen simulate-recording` ([`crate::simulate`])
+//! and the identification tests: a finite
 //! Fourier series per joint (Swevers et al., *IEEE Trans. Robot. Autom.*
 //! 13(5), 1997),
 //!
@@ -168,45 +169,6 @@ pub fn record(rec: &Recording, out: &mut impl Write) -> std::io::Result<()> {
         writeln!(out, "{line}")?;
     }
     Ok(())
-}
-
-/// `identification_data SAMPLES OUT.csv [--hold J,J…] [--seed S] [--dt H]
-/// [--full-state]` (`examples/identification_data.rs`; the README's
-/// workflow test runs it through here): writes a recording of
-/// [`perturbed_ur10`]`(S)` (default seed 1) on a [`Fourier`] excitation of
-/// 5 harmonics of 0.1 Hz, `|q̇| ≤ 1.5 rad/s`, offsets within ±0.8 rad, at
-/// step `H` (default 0.001 s), with Gaussian torque noise of 1 % of each
-/// joint's peak torque; `--hold` keeps the listed joints (1-based) still.
-pub fn simulate_command(args: &[String]) -> Result<(), String> {
-    let usage = "usage: identification_data SAMPLES OUT.csv [--hold J,J…] [--seed S] [--dt H] [--full-state]";
-    let samples: usize = args.first().ok_or(usage)?.parse().map_err(|e| format!("SAMPLES: {e}"))?;
-    let out = args.get(1).ok_or(usage)?;
-    let value = |flag: &str| args.iter().position(|a| a == flag).and_then(|i| args.get(i + 1));
-    let hold: Vec<usize> = match value("--hold") {
-        Some(list) => list
-            .split(',')
-            .map(|j| j.trim().parse::<usize>().ok().filter(|j| *j >= 1).map(|j| j - 1).ok_or(format!("--hold: `{j}`")))
-            .collect::<Result<_, _>>()?,
-        None => Vec::new(),
-    };
-    let seed: u64 = value("--seed").map_or(Ok(1), |s| s.parse()).map_err(|e| format!("--seed: {e}"))?;
-    let dt: f64 = value("--dt").map_or(Ok(1e-3), |s| s.parse()).map_err(|e| format!("--dt: {e}"))?;
-    let mb = perturbed_ur10(seed).map_err(|e| e.to_string())?;
-    let trajectory = Fourier::random(mb.dof(), 5, std::f64::consts::TAU * 0.1, 1.5, 0.8, seed + 100, &hold);
-    let noise: Vec<f64> = peak_torques(&mb, &trajectory, 10.0, 2000).iter().map(|p| 0.01 * p).collect();
-    let rec = Recording {
-        mb: &mb,
-        trajectory: &trajectory,
-        samples,
-        dt,
-        noise,
-        seed: seed + 200,
-        full_state: args.iter().any(|a| a == "--full-state"),
-    };
-    let io = |e: std::io::Error| format!("{out}: {e}");
-    let mut file = std::io::BufWriter::new(std::fs::File::create(out).map_err(io)?);
-    record(&rec, &mut file).map_err(io)?;
-    file.flush().map_err(io)
 }
 
 #[cfg(test)]
