@@ -50,6 +50,9 @@ pub enum Style {
     Thin,
     /// A dashed line, 2 px, with the pattern `DASHES[i % 4]` (limits).
     Dashed(usize),
+    /// A thin solid line, 1 px, at 55 % opacity (data drawn over a model
+    /// line that must stay visible under it).
+    Faint,
     /// A filled circle at each point.
     Marker,
 }
@@ -79,6 +82,22 @@ pub enum Scale {
     Linear,
     /// Logarithmic, ticks at the decades; values ≤ 0 are left out.
     Log,
+    /// Symmetric logarithmic with the linear part `|y| ≤ c = 10ᵏ` (`k` the
+    /// field): drawn as `y / c` there and as `sign(y) (1 + log₁₀(|y| / c))`
+    /// beyond, so that values of different decades, zero and negative ones
+    /// included, are all visible ([`symlog`]); ticks at 0 and ±10ᵉ, e ≥ k.
+    SymLog(i32),
+}
+
+/// `y` on a symmetric log axis with the linear part `|y| ≤ 10ᵏ`
+/// ([`Scale::SymLog`]): continuous and increasing, `±10ᵉ ↦ ±(1 + e − k)`.
+pub fn symlog(y: f64, k: i32) -> f64 {
+    let c = 10f64.powi(k);
+    if y.abs() <= c {
+        y / c
+    } else {
+        y.signum() * (1.0 + (y.abs() / c).log10())
+    }
 }
 
 /// One line of a chart.
@@ -193,17 +212,32 @@ impl Panel {
         self
     }
 
+    /// With a symmetric logarithmic y axis, linear for `|y| ≤ 10ᵏ`
+    /// ([`Scale::SymLog`]).
+    pub fn with_symlog_y(mut self, k: i32) -> Self {
+        self.y_scale = Scale::SymLog(k);
+        self
+    }
+
     /// The points as drawn: `(x, log₁₀ y)` on a log axis (points with
-    /// y ≤ 0 left out), else as given.
+    /// y ≤ 0 left out), `(x, symlog(y))` on a symmetric log axis
+    /// ([`symlog`]), else as given.
     pub fn drawn_points<'a>(&self, s: &'a Series) -> impl Iterator<Item = (f64, f64)> + 'a {
-        let log = self.y_scale == Scale::Log;
-        s.points.iter().filter(move |p| !log || p.1 > 0.0).map(move |p| if log { (p.0, p.1.log10()) } else { *p })
+        let scale = self.y_scale;
+        s.points.iter().filter(move |p| scale != Scale::Log || p.1 > 0.0).map(move |p| match scale {
+            Scale::Linear => *p,
+            Scale::Log => (p.0, p.1.log10()),
+            Scale::SymLog(k) => (p.0, symlog(p.1, k)),
+        })
     }
 
     /// The axis range drawn (in drawn coordinates, so `log₁₀ y` on a log
     /// axis): the data's range over all series, the y axis padded by 5 %
-    /// of it, the x axis exact (paths in space, `equal_aspect`, padded too);
-    /// a flat range is widened by half its value (or ±0.5e-3).
+    /// of it, the x axis exact but for an end within 2 % of the span of the
+    /// next tick, which is moved onto it so that the last tick is labelled
+    /// (a 0…9.999 s record is drawn over 0…10 s); paths in space
+    /// (`equal_aspect`) are padded on both axes. A flat range is widened by
+    /// half its value (or ±0.5e-3).
     pub fn range(&self, axis: usize) -> (f64, f64) {
         let vals =
             self.series.iter().flat_map(|s| self.drawn_points(s).map(move |p| if axis == 0 { p.0 } else { p.1 }));
@@ -213,9 +247,13 @@ impl Panel {
         }
         let span = hi - lo;
         let pad = if span > 1e-9 * hi.abs().max(lo.abs()).max(1e-12) { 0.05 * span } else { 0.5 * hi.abs().max(1e-3) };
-        // Time axes run exactly over the data; paths in space get a margin.
+        // Time axes run over the data, to the ticks next to its ends when
+        // they are near; paths in space get a margin.
         if axis == 0 && span > 0.0 && !self.equal_aspect {
-            (lo, hi)
+            let step = ticks::nice_step(span, draw::MAX_TICKS.0);
+            let (a, b) = ((lo / step).floor() * step, (hi / step).ceil() * step);
+            let near = |gap: f64| gap <= 0.02 * span;
+            (if near(lo - a) { a } else { lo }, if near(b - hi) { b } else { hi })
         } else {
             (lo - pad, hi + pad)
         }
@@ -327,5 +365,30 @@ mod tests {
         assert_eq!(p.drawn_points(&p.series[0]).collect::<Vec<_>>(), [(1.0, 0.0), (2.0, 4.0)]);
         assert_eq!(p.range(1), (-0.2, 4.2));
         assert_eq!(p.range(0), (1.0, 2.0));
+    }
+
+    #[test]
+    fn a_time_axis_ends_on_its_last_tick_when_the_data_end_near_it() {
+        let line = |t1: f64| Panel::new("p", "t (s)", "v", vec![Series::line("a", vec![(0.0, 0.0), (t1, 1.0)], 0)]);
+        // 10,000 samples at 1 kHz end at 9.999 s: drawn to 10 (step 2).
+        assert_eq!(line(9.999).range(0), (0.0, 10.0));
+        assert_eq!(line(6.0).range(0), (0.0, 6.0));
+        // 9.5 s is 0.5 s (5.3 %) short of the tick: kept.
+        assert_eq!(line(9.5).range(0), (0.0, 9.5));
+    }
+
+    #[test]
+    fn a_symlog_axis_is_linear_near_zero_and_logarithmic_beyond() {
+        assert_eq!(symlog(0.0, 0), 0.0);
+        assert_eq!(symlog(0.5, 0), 0.5);
+        assert_eq!(symlog(-1.0, 0), -1.0);
+        assert!((symlog(50.0, 0) - (1.0 + 50f64.log10())).abs() < 1e-15);
+        assert!((symlog(-1000.0, -1) + 5.0).abs() < 1e-15);
+        // Continuous at the threshold and increasing.
+        assert!((symlog(1.0 + 1e-12, 0) - 1.0).abs() < 1e-11);
+        let ys: Vec<f64> = (-300..=300).map(|i| symlog(f64::from(i) * 0.37, 0)).collect();
+        assert!(ys.windows(2).all(|w| w[0] < w[1]));
+        let p = Panel::new("p", "t", "v", vec![Series::line("a", vec![(0.0, 0.0), (1.0, 50.0)], 0)]).with_symlog_y(0);
+        assert_eq!(p.drawn_points(&p.series[0]).count(), 2, "0 is drawn on a symlog axis");
     }
 }

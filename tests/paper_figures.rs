@@ -1,11 +1,16 @@
 //! The pictures of `kanegen paper`, checked in their SVG: readable text and
-//! clean tick labels (all figures), Fig. 3's torque panels scaled to their
-//! data with the limits stated, and Fig. 5 (B) drawn so that each joint can
-//! be told apart.
+//! clean tick labels without markup (all figures), Fig. 2's path with its
+//! start and end marked, Fig. 3's torque panels scaled to their data with
+//! the limits stated, Fig. 5 (A)'s wrists apart on a symmetric log axis
+//! under their drawn velocity limit, and Fig. 5 (B) drawn so that each
+//! joint can be told apart.
 //!
 //! The experiments run once in-process ([`paper::run`], about 3 s in a
 //! release build); every test reads the files it wrote.
 
+mod common;
+
+use common::svg::{circles, color, polylines, texts, tick_value, Polyline, Text};
 use kanegen::paper::{self, Report};
 use kanegen::plot::{self, Style};
 use std::collections::BTreeMap;
@@ -29,95 +34,6 @@ fn run() -> &'static Run {
 
 fn svg(stem: &str) -> String {
     std::fs::read_to_string(run().dir.join(format!("{stem}.svg"))).unwrap()
-}
-
-/// A `<text>` element of the SVG.
-#[derive(Debug)]
-struct Text {
-    x: f64,
-    y: f64,
-    size: f64,
-    anchor: String,
-    rotated: bool,
-    content: String,
-}
-
-/// A `<polyline>` element of the SVG.
-#[derive(Debug)]
-struct Polyline {
-    stroke: String,
-    width: f64,
-    points: Vec<(f64, f64)>,
-}
-
-fn attr<'a>(tag: &'a str, name: &str) -> Option<&'a str> {
-    let start = tag.find(&format!(" {name}=\""))? + name.len() + 3;
-    Some(&tag[start..start + tag[start..].find('"')?])
-}
-
-fn number(tag: &str, name: &str) -> f64 {
-    attr(tag, name).unwrap_or_else(|| panic!("no {name} in {tag}")).parse().unwrap()
-}
-
-fn texts(svg: &str) -> Vec<Text> {
-    svg.split("<text")
-        .skip(1)
-        .map(|chunk| {
-            let (tag, rest) = chunk.split_once('>').unwrap();
-            let content = rest.split("</text>").next().unwrap().trim();
-            Text {
-                x: number(tag, "x"),
-                y: number(tag, "y"),
-                size: number(tag, "font-size"),
-                anchor: attr(tag, "text-anchor").unwrap_or("").to_string(),
-                rotated: attr(tag, "transform").is_some(),
-                content: content.replace("&lt;", "<").replace("&gt;", ">").replace("&amp;", "&"),
-            }
-        })
-        .collect()
-}
-
-fn polylines(svg: &str) -> Vec<Polyline> {
-    svg.split("<polyline")
-        .skip(1)
-        .map(|chunk| {
-            let tag = chunk.split("/>").next().unwrap();
-            let points = attr(tag, "points")
-                .unwrap()
-                .split_whitespace()
-                .map(|p| {
-                    let (x, y) = p.split_once(',').unwrap();
-                    (x.parse().unwrap(), y.parse().unwrap())
-                })
-                .collect();
-            Polyline { stroke: attr(tag, "stroke").unwrap().to_string(), width: number(tag, "stroke-width"), points }
-        })
-        .collect()
-}
-
-/// The SVG colour of palette entry `i` (the joints' colours, `src/plot.rs`).
-fn color(i: usize) -> &'static str {
-    ["#1F77B4", "#FF7F0E", "#2CA02C", "#D62728", "#9467BD", "#8C564B", "#E377C2", "#505050"][i]
-}
-
-/// A tick label's value: `−12.5` (with a true minus, U+2212) or `10⁻³`;
-/// `None` for other text, a hyphen-minus included.
-fn tick_value(s: &str) -> Option<f64> {
-    if let Some(exp) = s.strip_prefix("10").filter(|e| !e.is_empty() && e.chars().all(|c| "⁻⁰¹²³⁴⁵⁶⁷⁸⁹".contains(c)))
-    {
-        let digits: String = exp
-            .chars()
-            .map(|c| match c {
-                '⁻' => '-',
-                c => char::from(b'0' + "⁰¹²³⁴⁵⁶⁷⁸⁹".chars().position(|d| d == c).unwrap() as u8),
-            })
-            .collect();
-        return Some(10f64.powi(digits.parse().ok()?));
-    }
-    let plain = s.strip_prefix('\u{2212}').map(|a| format!("-{a}")).unwrap_or_else(|| s.to_string());
-    (plain.chars().all(|c| c.is_ascii_digit() || c == '.' || c == '-') && !s.starts_with('-'))
-        .then(|| plain.parse().ok())
-        .flatten()
 }
 
 /// Which of the 2×2 panels a pixel lies in: (row, column). The panels
@@ -353,4 +269,95 @@ fn fig5_b_envelope_bounds_the_samples_and_follows_the_wrist() {
     let last = free.speed_envelope(5, w).last().unwrap().1;
     let sample = free.qd[6000][5].abs();
     assert!(last >= sample && last < 1.005 * sample, "{last} vs {sample}");
+}
+
+#[test]
+fn no_text_shows_markup() {
+    // `τ_paper` showed its underscore; captions must not carry Markdown.
+    for (stem, _) in FIGURES {
+        for t in texts(&svg(stem)) {
+            assert!(!t.content.contains(['_', '`']), "{stem}: `{}`", t.content);
+        }
+    }
+}
+
+#[test]
+fn fig2_marks_the_start_and_the_end_of_the_path() {
+    let size = FIGURES[0].1;
+    let text = svg("fig2_flange_path");
+    let (lines, dots) = (polylines(&text), circles(&text));
+    let fig2 = &run().report.fig2;
+    // The three projections: the path (joint colour 0, the longest line of
+    // the panel), a green dot on its first point and a red one on its last.
+    for panel in [(0, 0), (0, 1), (1, 0)] {
+        let path = curves(&lines, &[color(0)], panel, size);
+        assert_eq!(path.len(), 1, "panel {panel:?}");
+        let (first, last) = (path[0].points[0], path[0].points[path[0].points.len() - 1]);
+        for (end, fill) in [(first, color(2)), (last, color(3))] {
+            let on = dots.iter().filter(|c| c.fill == fill && (c.x - end.0).abs() <= 1.5 && (c.y - end.1).abs() <= 1.5);
+            assert_eq!(on.count(), 1, "panel {panel:?}: no {fill} dot at {end:?}");
+        }
+        // The two ends are apart (the path is 0.53 m long).
+        assert!((first.0 - last.0).hypot(first.1 - last.1) > 20.0, "panel {panel:?}");
+    }
+    let all: String = texts(&text).iter().map(|t| t.content.as_str()).collect::<Vec<_>>().join("\n");
+    assert_eq!(all.matches("end (t = 6 s)").count(), 3, "{all}");
+    assert_eq!(fig2.t[fig2.t.len() - 1], 6.0);
+}
+
+#[test]
+fn fig5_a_wrists_are_apart_on_a_symlog_axis_with_their_limit_drawn() {
+    let size = FIGURES[2].1;
+    let text = svg("fig5_velocities");
+    let (texts, lines) = (texts(&text), polylines(&text));
+    let panel = (0, 1);
+    let ys = &y_ticks(&texts, size)[&panel];
+    let labels: Vec<&str> = ys.iter().map(|(l, _)| l.as_str()).collect();
+    assert_eq!(labels, ["0", "10⁻¹", "10⁰", "10¹"]);
+    // Pixel y of a speed: linear in symlog(v) through the outer tick labels.
+    let k = paper::WRIST_SYMLOG_DECADE;
+    let at = |i: usize| (plot::symlog(tick_value(&ys[i].0).unwrap(), k), ys[i].1);
+    let ((d0, p0), (d1, p1)) = (at(0), at(ys.len() - 1));
+    let px = |v: f64| p0 + (plot::symlog(v, k) - d0) * (p1 - p0) / (d1 - d0);
+    // Each wrist at its settled speed (the mean over t ≥ 2 s of the run's
+    // samples: about 1, 5 and 50 rad/s).
+    let damped = &run().report.fig5;
+    let mut heights = Vec::new();
+    for j in 3..6 {
+        let drawn = curves(&lines, &[color(j)], panel, size);
+        assert_eq!(drawn.len(), 1, "joint {}", j + 1);
+        let tail = &drawn[0].points[drawn[0].points.len() / 3..];
+        let mean_px = tail.iter().map(|p| p.1).sum::<f64>() / tail.len() as f64;
+        let settled = damped.qd[2000..].iter().map(|v| v[j]).sum::<f64>() / (damped.qd.len() - 2000) as f64;
+        eprintln!("joint {}: {settled:.3} rad/s drawn at {mean_px:.1} px (expected {:.1})", j + 1, px(settled));
+        assert!((mean_px - px(settled)).abs() <= 3.0, "joint {}", j + 1);
+        heights.push((format!("joint {}", j + 1), mean_px));
+    }
+    // The π rad/s limit (all three wrists'), grey dashes across the panel.
+    let limit = std::f64::consts::PI;
+    let dashes = lines
+        .iter()
+        .filter(|l| l.stroke == color(7) && l.points.len() == 2 && l.points[0].1 == l.points[1].1)
+        .filter(|l| panel_of(l.points[0], size) == panel && (l.points[0].1 - px(limit)).abs() <= 1.5)
+        .count();
+    assert!(dashes > 20, "{dashes} dashes at π rad/s");
+    heights.push(("the limit".into(), px(limit)));
+    for a in 0..heights.len() {
+        for b in a + 1..heights.len() {
+            assert!(
+                (heights[a].1 - heights[b].1).abs() >= 15.0,
+                "{} and {} overlap: {heights:?}",
+                heights[a].0,
+                heights[b].0
+            );
+        }
+    }
+    let all: String = texts.iter().map(|t| t.content.as_str()).collect::<Vec<_>>().join("\n");
+    for needle in [
+        "joints 5, 6 exceed the π rad/s limit (peaks 5.1, 50.0 rad/s)",
+        "π rad/s limit (joints 4, 5, 6)",
+        "limits off scale: 2.094 rad/s (joints 1, 2), π rad/s (joint 3)",
+    ] {
+        assert!(all.contains(needle), "no `{needle}` in\n{all}");
+    }
 }

@@ -52,7 +52,10 @@ pub fn predicted(pb: &Problem, s: &Solution, k: usize) -> Vec<f64> {
         .collect()
 }
 
-/// One panel per joint: the measured and the predicted torque over time.
+/// Two panels per joint, side by side: the measured torque (thin and
+/// translucent, drawn over the model so that both stay visible) and the
+/// identified model's prediction over time, and the residual, measured −
+/// predicted, with its RMS over all samples in the caption.
 pub fn figure(pb: &Problem, s: &Solution) -> Figure {
     let n = pb.mb.dof();
     let m = pb.data.t.len();
@@ -68,33 +71,43 @@ pub fn figure(pb: &Problem, s: &Solution) -> Figure {
         }
     };
     let panels = (0..n)
-        .map(|j| {
-            let measured = picks.iter().map(|&k| (pb.data.t[k], pb.data.tau[k][j])).collect();
-            let model = picks.iter().zip(&predictions).map(|(&k, p)| (pb.data.t[k], p[j])).collect();
-            Panel::new(
-                format!("joint {} `{}`", j + 1, pb.mb.bodies[j].name),
+        .flat_map(|j| {
+            let name = format!("joint {} ({})", j + 1, pb.mb.bodies[j].name);
+            let at = |f: &dyn Fn(usize, &[f64]) -> f64| -> Vec<(f64, f64)> {
+                picks.iter().zip(&predictions).map(|(&k, p)| (pb.data.t[k], f(k, p))).collect()
+            };
+            let measured = at(&|k, _| pb.data.tau[k][j]);
+            let model = at(&|_, p| p[j]);
+            let residual = at(&|k, p| pb.data.tau[k][j] - p[j]);
+            let torques = Panel::new(
+                name.as_str(),
                 "t (s)",
                 &format!("τ{} ({})", j + 1, unit(j)),
                 vec![
-                    Series::line("measured", measured, 7).styled(Style::Thin),
-                    Series::line("identified model", model, 3).styled(Style::Thin),
+                    Series::line("identified model", model, 3),
+                    Series::line("measured", measured, 7).styled(Style::Faint),
                 ],
-            )
-            .with_note(format!("residual RMS {:.3} {}", s.rms[j], unit(j)))
+            );
+            let rms = format!("{:.3} {}", s.rms[j], unit(j));
+            let residual = Panel::new(
+                format!("{name}: residual, RMS {rms}"),
+                "t (s)",
+                &format!("Δτ{} ({})", j + 1, unit(j)),
+                vec![Series::line("measured − model", residual, 7).styled(Style::Thin).unlabelled()],
+            );
+            [torques, residual]
         })
         .collect();
-    let cols = if n > 1 { 2 } else { 1 };
-    let rows = n.div_ceil(cols);
     Figure {
         title: if shown < m {
             format!("{}: measured and identified torques (the first {shown} of {m} samples)", pb.mb.name)
         } else {
             format!("{}: measured and identified torques", pb.mb.name)
         },
-        rows,
-        cols,
+        rows: n,
+        cols: 2,
         panels,
-        size: (1400, 380 * rows as u32 + 80),
+        size: (1400, 380 * n as u32 + 80),
     }
 }
 

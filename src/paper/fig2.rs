@@ -66,12 +66,17 @@ impl Fig2 {
         self.p.windows(2).map(|w| (0..3).map(|i| (w[1][i] - w[0][i]).powi(2)).sum::<f64>().sqrt()).sum()
     }
 
-    /// The picture: three projections and x, y, z against time.
+    /// The picture: three projections, each with the path's start (green)
+    /// and end (red) marked, and x, y, z against time.
     pub fn figure(&self) -> Figure {
         let proj = |a: usize, b: usize, title: &str, xl: &str, yl: &str| {
             let pts = self.p.iter().map(|p| (p[a], p[b])).collect::<Vec<_>>();
-            let start = pts[0];
-            let series = vec![Series::line("flange path", pts, 0), Series::marker("start (t = 0)", start, 3)];
+            let (start, end) = (pts[0], pts[pts.len() - 1]);
+            let series = vec![
+                Series::line("flange path", pts, 0),
+                Series::marker("start (t = 0)", start, 2),
+                Series::marker(format!("end (t = {} s)", self.t[self.t.len() - 1]), end, 3),
+            ];
             Panel::new(title, xl, yl, series).with_equal_aspect()
         };
         let axis = ["x", "y", "z"];

@@ -298,7 +298,7 @@ pub fn limit_line_fits(y: f64, (lo, hi): (f64, f64)) -> bool {
 
 /// The distinct limits of `(joint, limit)` pairs in first-seen order, each
 /// with its joints (0-based).
-fn limit_groups(limits: impl Iterator<Item = (usize, f64)>) -> Vec<(f64, Vec<usize>)> {
+pub(super) fn limit_groups(limits: impl Iterator<Item = (usize, f64)>) -> Vec<(f64, Vec<usize>)> {
     let mut groups: Vec<(f64, Vec<usize>)> = Vec::new();
     for (i, lim) in limits {
         match groups.iter_mut().find(|g| g.0 == lim) {
@@ -310,7 +310,7 @@ fn limit_groups(limits: impl Iterator<Item = (usize, f64)>) -> Vec<(f64, Vec<usi
 }
 
 /// "joint 3", "joints 1, 2" (numbered from 1).
-fn joint_list(joints: &[usize]) -> String {
+pub(super) fn joint_list(joints: &[usize]) -> String {
     let n: Vec<String> = joints.iter().map(|i| (i + 1).to_string()).collect();
     format!("joint{} {}", if n.len() == 1 { "" } else { "s" }, n.join(", "))
 }

@@ -1,5 +1,6 @@
 //! Fig. 5, forward dynamics: joint velocities under the paper's constant torques ([`fig5`]).
 
+use super::fig3::{joint_list, limit_groups};
 use super::{start_pose, time, RATE, SAMPLES};
 use crate::csv;
 use crate::error::Error;
@@ -291,23 +292,84 @@ impl Fig5 {
 /// The window of Fig. 5 (B)'s speed envelope (samples of 1 ms).
 pub const ENVELOPE_WINDOW: usize = 50;
 
+/// The symmetric log axis of Fig. 5 (A), joints 4–6: linear for
+/// |q̇| ≤ 10⁻¹ rad/s, logarithmic beyond ([`crate::plot::Scale::SymLog`]),
+/// so that wrists 1, 2 and 3, settling near 1, 5 and 50 rad/s, are each
+/// apart from the others and from their π rad/s limit, and the decade
+/// below wrist 1 leaves room for the legend.
+pub const WRIST_SYMLOG_DECADE: i32 = -1;
+
+/// The velocity limits of `joints` against the largest |q̇| of each in
+/// `run`: a dashed line per distinct limit that lies within the data's
+/// range (in one colour when the limit is one joint's, grey when shared),
+/// and a note that names the joints that exceed it, or the limits off the
+/// scale.
+fn velocity_limits(run: &Fig5, joints: std::ops::Range<usize>) -> (Vec<Series>, String) {
+    let peak = run.peak_velocities();
+    let top = joints.clone().map(|i| peak[i]).fold(0.0, f64::max);
+    let (t0, t1) = (run.t[0], run.t[run.t.len() - 1]);
+    let groups = limit_groups(joints.map(|i| (i, ur10::VELOCITY_LIMITS[i])));
+    let (mut lines, mut notes, mut off) = (Vec::new(), Vec::new(), Vec::new());
+    for (dash, (lim, group)) in groups.iter().enumerate() {
+        let names = joint_list(group);
+        let value = rad_per_s(*lim);
+        if *lim <= top {
+            let colour = if group.len() == 1 { group[0] } else { 7 };
+            lines.push(Series::hline(format!("{value} limit ({names})"), *lim, (t0, t1), colour, dash));
+            let over: Vec<usize> = group.iter().copied().filter(|i| peak[*i] >= *lim).collect();
+            let peaks: Vec<String> = over.iter().map(|i| format!("{:.1}", peak[*i])).collect();
+            if !over.is_empty() {
+                let verb = if over.len() == 1 { "exceeds" } else { "exceed" };
+                let (list, peaks) = (joint_list(&over), peaks.join(", "));
+                notes.push(format!("{list} {verb} the {value} limit (peaks {peaks} rad/s)"));
+            }
+        } else {
+            off.push(format!("{value} ({names})"));
+        }
+    }
+    if !off.is_empty() {
+        notes.push(format!("limits off scale: {}", off.join(", ")));
+    }
+    (lines, notes.join("\n"))
+}
+
+/// `v` rad/s, written `π rad/s` when it is π.
+fn rad_per_s(v: f64) -> String {
+    if (v - std::f64::consts::PI).abs() < 1e-9 {
+        "π rad/s".into()
+    } else {
+        format!("{v:.3} rad/s")
+    }
+}
+
 /// Fig. 5's picture: joints 1–3 and 4–6 of the damped run (A), their
-/// velocities at the 1 kHz samples, and of the free run (B), whose wrist 3
-/// turns at up to 14 kHz so that its 1 kHz samples alias: there the
-/// envelope of |q̇| ([`Fig5::speed_envelope`], [`ENVELOPE_WINDOW`]) from
-/// every 5 µs RK4 step, on a log scale.
+/// velocities at the 1 kHz samples (joints 4–6 on a symmetric log axis,
+/// [`WRIST_SYMLOG_DECADE`], with their π rad/s limit drawn and the joints
+/// that exceed it named), and of the free run (B), whose wrist 3 turns at
+/// up to 14 kHz so that its 1 kHz samples alias: there the envelope of
+/// |q̇| ([`Fig5::speed_envelope`], [`ENVELOPE_WINDOW`]) from every 5 µs RK4
+/// step, on a log scale.
 pub fn fig5_figure(damped: &Fig5, free: &Fig5) -> Figure {
     let label = |i: usize| format!("joint {} ({})", i + 1, ur10::JOINT_NAMES[i]);
     let a = |joints: std::ops::Range<usize>| {
-        let title = format!("(A) τ = τ_paper + g(q) − B·dq/dt, gravity: joints {}–{}", joints.start + 1, joints.end);
-        let lines = joints
+        let title = format!("(A) τ = τₚₐₚₑᵣ + g(q) − B·dq/dt, gravity: joints {}–{}", joints.start + 1, joints.end);
+        let (limits, note) = velocity_limits(damped, joints.clone());
+        let mut lines: Vec<Series> = joints
+            .clone()
             .map(|i| Series::line(label(i), damped.t.iter().zip(&damped.qd).map(|(t, v)| (*t, v[i])).collect(), i))
             .collect();
-        Panel::new(title, "t (s)", "joint velocity dq/dt (rad/s)", lines)
+        lines.extend(limits);
+        if joints.start >= 3 {
+            Panel::new(title, "t (s)", "dq/dt (rad/s), log scale above 0.1", lines)
+                .with_note(note)
+                .with_symlog_y(WRIST_SYMLOG_DECADE)
+        } else {
+            Panel::new(title, "t (s)", "joint velocity dq/dt (rad/s)", lines).with_note(note)
+        }
     };
     let step_us = 1e6 / (RATE * free.substeps as f64);
     let b = |joints: std::ops::Range<usize>| {
-        let title = format!("(B) τ = τ_paper, no gravity, no damping: joints {}–{}", joints.start + 1, joints.end);
+        let title = format!("(B) τ = τₚₐₚₑᵣ, no gravity, no damping: joints {}–{}", joints.start + 1, joints.end);
         let lines =
             joints.map(|i| Series::line(label(i), free.speed_envelope(i, ENVELOPE_WINDOW), i)).collect::<Vec<_>>();
         Panel::new(title, "t (s)", "peak |dq/dt| (rad/s), log scale", lines)

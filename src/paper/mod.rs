@@ -26,6 +26,7 @@ pub use fig2::{fig2, Fig2, DRINKING_VELOCITIES_DEG};
 pub use fig3::{fig3, lift_profile, limit_line_fits, Fig3, LIFT_HEIGHT, LIMIT_LINE_FACTOR};
 pub use fig5::{
     fig5, fig5_figure, EnergyBalance, Fig5, Fig5Case, DAMPING, ENVELOPE_WINDOW, FREE_SUBSTEPS, PAPER_TORQUES,
+    WRIST_SYMLOG_DECADE,
 };
 pub use report::{run, Report};
 

@@ -20,7 +20,7 @@ pub(super) fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, fig: &Figu
 }
 
 /// Most labelled ticks on the x and the y axis.
-const MAX_TICKS: (usize, usize) = (8, 8);
+pub(super) const MAX_TICKS: (usize, usize) = (8, 8);
 
 /// Space around a panel's chart (px).
 const MARGIN: u32 = 10;
@@ -30,6 +30,7 @@ fn axis_ticks((lo, hi): (f64, f64), scale: Scale, max: usize) -> ticks::Ticks {
     match scale {
         Scale::Linear => ticks::linear(lo, hi, max),
         Scale::Log => ticks::log(lo, hi, max),
+        Scale::SymLog(k) => ticks::symlog(lo, hi, k, max),
     }
 }
 
@@ -138,6 +139,7 @@ fn draw_panel<DB: DrawingBackend>(
             }
             Style::Line => chart.draw_series(LineSeries::new(pts, color.stroke_width(2)))?,
             Style::Thin => chart.draw_series(LineSeries::new(pts, color.stroke_width(1)))?,
+            Style::Faint => chart.draw_series(LineSeries::new(pts, color.mix(0.55).stroke_width(1)))?,
             Style::Marker => chart.draw_series(pts.map(|p| Circle::new(p, 6, color.filled())))?,
         };
         if s.hide_in_legend {
@@ -158,10 +160,14 @@ fn draw_panel<DB: DrawingBackend>(
                         + PathElement::new(vec![(segs[1].0, y), (segs[1].1, y)], color.stroke_width(2))
                 })
             }
-            Style::Line | Style::Thin => {
+            Style::Line | Style::Thin | Style::Faint => {
                 drawn.legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 30, y)], color.stroke_width(3)))
             }
         };
+    }
+    // No legend box for a panel whose series are all unlabelled.
+    if panel.series.iter().all(|s| s.hide_in_legend) {
+        return Ok(());
     }
     let position = match panel.legend {
         Legend::UpperRight => SeriesLabelPosition::UpperRight,

@@ -9,6 +9,7 @@
 //!
 //! A log axis is drawn as a linear axis over `log₁₀ y`; its ticks sit at
 //! the integer decades `e` and are labelled `10ᵉ` in superscript digits.
+//! A symmetric log axis ([`super::Scale::SymLog`]) gets 0 and ±10ᵉ.
 
 /// The ticks of one axis, in axis coordinates.
 #[derive(Clone, Debug, PartialEq)]
@@ -104,6 +105,40 @@ pub fn log(lo: f64, hi: f64, max: usize) -> Ticks {
     Ticks { major, minor, labels }
 }
 
+/// Ticks of a symmetric log axis with the linear part `|y| ≤ 10ᵏ`, drawn
+/// over `[lo, hi]` in [`super::symlog`] coordinates: 0 and ±10ᵉ (e ≥ k,
+/// at `±(1 + e − k)`; every second or fifth decade when there would be more
+/// than `max`), labelled `0`, `10ᵉ` and `−10ᵉ`; light lines at 2…9 × 10ᵉ
+/// and at the fifths of the linear part.
+pub fn symlog(lo: f64, hi: f64, k: i32, max: usize) -> Ticks {
+    if hi <= lo || !(hi - lo).is_finite() {
+        return linear(lo, hi, max);
+    }
+    let inside = |v: &f64| *v >= lo - 1e-9 && *v <= hi + 1e-9;
+    // Drawn positions of the decades beyond the linear part, 1 = 10ᵏ.
+    let decades = (hi.abs().max(lo.abs()) - 1.0 + 1e-9).floor().max(0.0) as i32;
+    let every = [1, 2, 5, 10].into_iter().find(|n| (2 * (decades / n + 1) + 1) as usize <= max.max(3)).unwrap_or(10);
+    let mut major = vec![(0.0, "0".to_string())];
+    for d in (0..=decades).filter(|d| d % every == 0) {
+        let pos = f64::from(1 + d);
+        major.push((pos, power_of_ten(k + d)));
+        major.push((-pos, format!("\u{2212}{}", power_of_ten(k + d))));
+    }
+    major.retain(|(v, _)| inside(v));
+    major.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let mut minor: Vec<f64> = (1..5).flat_map(|i| [0.2 * f64::from(i), -0.2 * f64::from(i)]).collect();
+    for d in 0..=decades {
+        for m in 2..10 {
+            let pos = f64::from(1 + d) + f64::from(m).log10();
+            minor.extend([pos, -pos]);
+        }
+    }
+    minor.retain(inside);
+    minor.sort_by(f64::total_cmp);
+    let (major, labels) = major.into_iter().unzip();
+    Ticks { major, minor, labels }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -154,5 +189,23 @@ mod tests {
         assert_eq!(log(-6.0, 6.0, 8).major, [-6.0, -4.0, -2.0, 0.0, 2.0, 4.0, 6.0]);
         // Less than a decade: linear ticks of log₁₀ y.
         assert_eq!(log(1.1, 1.9, 7), linear(1.1, 1.9, 7));
+    }
+
+    #[test]
+    fn symlog_axes_are_labelled_zero_and_powers_of_ten() {
+        // 0…50 rad/s linear below 1: drawn over −0.14…2.84.
+        let (lo, hi) = (-0.14, 1.0 + 50f64.log10() + 0.14);
+        let t = symlog(lo, hi, 0, 8);
+        assert_eq!(t.labels, ["0", "10⁰", "10¹"]);
+        assert_eq!(t.major, [0.0, 1.0, 2.0]);
+        // Light lines: the linear part's fifths, then 2…9 and 20…50.
+        assert_eq!(t.minor.iter().filter(|v| **v > 0.0 && **v < 1.0).count(), 4);
+        assert!((t.minor.iter().find(|v| **v > 2.0).unwrap() - (1.0 + 20f64.log10())).abs() < 1e-12);
+        assert!(t.minor.iter().all(|v| *v >= lo && *v <= hi));
+        // Both signs, and every second decade when there are many.
+        let t = symlog(-3.2, 3.2, -1, 8);
+        assert_eq!(t.labels, ["\u{2212}10¹", "\u{2212}10⁰", "\u{2212}10⁻¹", "0", "10⁻¹", "10⁰", "10¹"]);
+        // Seven decades each side would be 15 ticks: every fifth one.
+        assert_eq!(symlog(-7.5, 7.5, 0, 8).major, [-6.0, -1.0, 0.0, 1.0, 6.0]);
     }
 }

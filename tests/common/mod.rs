@@ -1,6 +1,7 @@
 //! Shared helpers for the integration tests: a seeded RNG and tolerances.
 #![allow(dead_code)]
 
+pub mod svg;
 pub mod torques_cli;
 
 use kanegen::codegen::{Config, MultiBody, Robot};
