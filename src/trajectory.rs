@@ -33,12 +33,8 @@
 //!
 //! # Output
 //!
-//! One row per input sample: `t`, `tau1..tauN` (N·m or N), `x,y,z` (tip
-//! position in the base frame, m; the flange for the UR10), `qd1..qdN` and
-//! `qdd1..qddN` as used, then `pos_margin1..N` (rad or m to the nearer
-//! position limit), `vel_margin1..N`, `tau_margin1..N` — negative means
-//! violated, `inf` means the joint has no such limit — and `violations`,
-//! the violated limits of that sample (`q2 qd5 tau1`; empty when none).
+//! One row per input sample; `docs/cli.md` ("Output columns") describes
+//! every column, its unit and the margins' signs.
 //! The whole file is built in memory and written to a temporary file that
 //! is renamed into place, so an error never leaves a partial output.
 
