@@ -14,11 +14,28 @@ use std::process::Command;
 fn the_fit_figure_shows_measured_over_model_and_the_residuals() {
     let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("identify-figure-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
-    // 10 s at 1 kHz of the README's simulated UR10 (it ends at 9.999 s).
+    // 10 s at 1 kHz of a simulated, perturbed UR10 (it ends at 9.999 s).
     let data = dir.join("recorded.csv");
-    kanegen::identify::excitation::simulate_command(&["10000".into(), data.display().to_string()]).unwrap();
-    let out = dir.join("identified.toml");
+    let excitation = dir.join("excitation.csv");
     let ur10 = concat!(env!("CARGO_MANIFEST_DIR"), "/robots/ur10.toml");
+    let run = |args: &[&str]| {
+        let o = Command::new(env!("CARGO_BIN_EXE_kanegen")).args(args).output().unwrap();
+        assert!(o.status.success(), "{args:?}: {}", String::from_utf8_lossy(&o.stderr));
+    };
+    run(&["excite", ur10, "--duration", "10", "--evaluations", "1", "--out", excitation.to_str().unwrap()]);
+    run(&[
+        "simulate-recording",
+        ur10,
+        "--trajectory",
+        excitation.to_str().unwrap(),
+        "--perturb",
+        "20",
+        "--friction",
+        "3,5",
+        "--out",
+        data.to_str().unwrap(),
+    ]);
+    let out = dir.join("identified.toml");
     let o = Command::new(env!("CARGO_BIN_EXE_kanegen"))
         .args(["identify", ur10, "--data"])
         .arg(&data)
