@@ -12,7 +12,9 @@
 //! `fraction` of the joint's position range, of its velocity limit, and of
 //! its acceleration limit (the description has none: `--max-acceleration`,
 //! default twice the velocity limit per second). The offset centres the
-//! motion in the position range. A joint without position limits gets
+//! motion in the position range. Every joint starts, and being periodic
+//! ends, at rest (`q̇ = q̈ = 0` at `t = 0`, [`at_rest`]): move the arm to
+//! the first row's `q` before running it. A joint without position limits gets
 //! `±π`, without a velocity limit 1 rad/s (m/s). Self-collision is not
 //! checked.
 //!
@@ -38,6 +40,9 @@ use std::path::PathBuf;
 
 /// The times of the period at which the regressor is stacked.
 pub const POINTS: usize = 200;
+
+/// The most samples `excite` writes (about 4 GB of CSV).
+pub const MAX_SAMPLES: usize = 10_000_000;
 
 /// `kanegen excite`'s options.
 #[derive(Clone, Debug, clap::Args)]
@@ -106,6 +111,24 @@ pub fn bounds(mb: &MultiBody, max_acceleration: Option<f64>) -> Vec<Bounds> {
 pub fn times(duration: f64, dt: f64) -> Vec<f64> {
     let n = (duration / dt).round().max(1.0) as usize;
     (0..n).map(|k| k as f64 * dt).collect()
+}
+
+/// `f` with `q̇(0) = q̈(0) = 0` on every joint: `Σ_l a_l = 0` (the mean of
+/// the `a_l` taken out) and `Σ_l l b_l = 0` (the component along `l`
+/// taken out). The motion then starts, and being periodic ends, at rest.
+pub fn at_rest(f: &Fourier) -> Fourier {
+    let mut out = f.clone();
+    for (a, b) in out.a.iter_mut().zip(out.b.iter_mut()) {
+        let k = a.len() as f64;
+        let mean = a.iter().sum::<f64>() / k;
+        a.iter_mut().for_each(|c| *c -= mean);
+        let (lb, ll) = b.iter().enumerate().fold((0.0, 0.0), |(lb, ll), (l, c)| {
+            let l = (l + 1) as f64;
+            (lb + l * c, ll + l * l)
+        });
+        b.iter_mut().enumerate().for_each(|(l, c)| *c -= lb / ll * (l + 1) as f64);
+    }
+    out
 }
 
 /// `f` scaled joint by joint to use `fraction` of the tightest limit at the
@@ -204,7 +227,7 @@ pub fn optimise(mb: &MultiBody, args: &Args) -> Excitation {
     let k = args.harmonics.max(1);
     let mut rng = SplitMix64::new(args.seed);
     let judge = |f: &Fourier| {
-        let fitted = fit_to_limits(f, &limits, args.fraction, &t);
+        let fitted = fit_to_limits(&at_rest(f), &limits, args.fraction, &t);
         let c = condition(mb, &base, &fitted);
         (fitted, c)
     };
@@ -273,9 +296,34 @@ pub fn run(args: &Args) -> Result<String, crate::error::Error> {
     if args.harmonics == 0 || args.harmonics > 100 {
         return Err(Error::Option(format!("--harmonics must be 1..=100, not {}", args.harmonics)));
     }
+    if args.duration / args.dt > MAX_SAMPLES as f64 {
+        return Err(Error::Option(format!(
+            "--duration {} at --dt {} is {:.3e} samples; at most {MAX_SAMPLES:e}",
+            args.duration,
+            args.dt,
+            args.duration / args.dt
+        )));
+    }
     crate::output::check_file(&args.out, None)?;
     let mb = crate::identify::robot(&args.robot, args.tip.as_deref(), &args.lock)?;
     let e = optimise(&mb, args);
+    if !e.condition.is_finite() {
+        let still: Vec<String> = bounds(&mb, args.max_acceleration)
+            .iter()
+            .zip(&mb.bodies)
+            .filter(|(l, _)| !(l.position[1] > l.position[0] && l.velocity > 0.0 && l.acceleration > 0.0))
+            .map(|(_, b)| format!("`{}`", b.name))
+            .collect();
+        return Err(Error::Option(format!(
+            "{}: no trajectory within the limits excites every base parameter{}",
+            args.robot.display(),
+            if still.is_empty() {
+                String::new()
+            } else {
+                format!(" (joints {} have no room to move)", still.join(", "))
+            }
+        )));
+    }
     let t = times(args.duration, args.dt);
     kanegen_codegen::write_atomic(&args.out, csv_text(&e.trajectory, &t).as_bytes()).map_err(Error::io(&args.out))?;
     let limits = bounds(&mb, args.max_acceleration);

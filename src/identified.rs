@@ -39,10 +39,11 @@
 //!
 //! [`load`] refuses a model that no physical robot has
 //! ([`crate::consistency`]): with `[[body]]` entries, a body whose
-//! pseudo-inertia is not positive semi-definite (named); without them, a
+//! pseudo-inertia is not positive semi-definite (named); for every file, a
 //! mass matrix that is not positive definite at one of 1,000 seeded poses
-//! within the limits (named, with its smallest eigenvalue; necessary, not
-//! sufficient); and a negative friction or armature (the joint named).
+//! within the limits (named, with its smallest eigenvalue; for a file of
+//! base parameters only this is necessary, not sufficient); and a negative
+//! friction or armature (the joint named).
 //! `--allow-inconsistent` uses it anyway, with a warning on stderr.
 
 use crate::consistency::{self, Inconsistency};
@@ -346,12 +347,11 @@ pub fn load(
     identified.check_options(path, tip, lock)?;
     let model = identified.model(path, mb)?;
     let applied = apply(mb, &model);
-    let checked = if model.full {
-        consistency::check_bodies(mb, &model.standard)
-    } else {
-        consistency::check_mass_matrix(&applied)
-    }
-    .and_then(|()| consistency::check_drives(&applied));
+    // Every body of a full file, then (for every file) M(q) at the seeded
+    // poses, which also catches a zero body at the tip; then the drives.
+    let checked = if model.full { consistency::check_bodies(mb, &model.standard) } else { Ok(()) }
+        .and_then(|()| consistency::check_mass_matrix(&applied))
+        .and_then(|()| consistency::check_drives(&applied));
     match checked {
         Ok(()) => Ok((applied, model)),
         Err(source) if allow_inconsistent => {

@@ -89,7 +89,16 @@ pub fn payload(values: &[f64]) -> Result<Option<[f64; 10]>, Error> {
                 m * (cx * cx + cy * cy),
             ]))
         }
-        _ if values.len() == 10 => Ok(Some(std::array::from_fn(|k| values[k]))),
+        _ if values.len() == 10 => {
+            let p: [f64; 10] = std::array::from_fn(|k| values[k]);
+            let d = crate::consistency::scaling(crate::consistency::scale(&p, 1e-6));
+            match crate::consistency::smallest_scaled_eigenvalue(&crate::consistency::pseudo_inertia(&p), &d) {
+                Some(e) if e >= -crate::consistency::TOLERANCE && p[0] >= 0.0 => Ok(Some(p)),
+                _ => Err(Error::Option(format!(
+                    "--payload {values:?}: no rigid body has these parameters (its pseudo-inertia is not positive semi-definite)"
+                ))),
+            }
+        }
         _ => Err(Error::Option(format!(
             "--payload takes 4 numbers (m,cx,cy,cz) or 10 standard parameters, not {}",
             values.len()
@@ -118,12 +127,12 @@ pub fn truth(mb: &MultiBody, args: &Args) -> Result<MultiBody, Error> {
     }
     match *args.friction {
         [] => {}
-        [fv, fc] if fv >= 0.0 && fc >= 0.0 => {
+        [fv, fc] if fv.is_finite() && fc.is_finite() && fv >= 0.0 && fc >= 0.0 => {
             out.bodies.iter_mut().for_each(|b| b.friction = Friction { viscous: fv, coulomb: fc });
         }
         _ => {
             return Err(Error::Option(format!(
-                "--friction takes two numbers ≥ 0, FV,FC (N·m·s/rad, N·m), not {:?}",
+                "--friction takes two finite numbers ≥ 0, FV,FC (N·m·s/rad, N·m), not {:?}",
                 args.friction
             )))
         }
@@ -205,13 +214,17 @@ pub fn run(args: &Args) -> Result<String, Error> {
         }
         text.push('\n');
     }
+    kanegen_codegen::write_atomic(&args.out, text.as_bytes()).map_err(Error::io(&args.out))?;
+    // The truth after the recording; if it cannot be written, neither is kept.
     if let Some(path) = &args.truth {
         let body = truth_file(&truth, args)
             .to_toml()
             .map_err(|e| Error::Option(format!("{}: cannot write the truth as TOML: {e}", path.display())))?;
-        kanegen_codegen::write_atomic(path, body.as_bytes()).map_err(Error::io(path))?;
+        if let Err(e) = kanegen_codegen::write_atomic(path, body.as_bytes()) {
+            let _ = std::fs::remove_file(&args.out);
+            return Err(Error::io(path)(e));
+        }
     }
-    kanegen_codegen::write_atomic(&args.out, text.as_bytes()).map_err(Error::io(&args.out))?;
     let mut s = String::new();
     let _ = writeln!(
         s,

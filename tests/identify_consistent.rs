@@ -280,8 +280,20 @@ fn generate_refuses_an_impossible_file_and_allow_inconsistent_overrides() {
         "--out",
         csv_out.to_str().unwrap(),
     ]);
-    assert_eq!(o.status.code(), Some(1));
+    let stderr = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(1), "{stderr}");
+    assert!(stderr.contains("the mass matrix is not positive definite at q = ["), "{stderr}");
     assert!(!csv_out.exists());
+    // A negative friction is refused, naming the joint.
+    let mut negative = kanegen::simulate::truth_file(&nominal, &sim);
+    negative.friction[3].coulomb = -1.0;
+    let friction_file = dir.join("negative_friction.toml");
+    std::fs::write(&friction_file, negative.to_toml().unwrap()).unwrap();
+    let o =
+        kanegen(&["generate", UR10, "--parameters", friction_file.to_str().unwrap(), "--out", out.to_str().unwrap()]);
+    let stderr = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(1), "{stderr}");
+    assert!(stderr.contains("joint `wrist1`: Coulomb friction -1.0000e0 is negative"), "{stderr}");
     // --allow-inconsistent generates anyway, with a warning.
     let o = kanegen(&[
         "generate",
@@ -363,6 +375,10 @@ fn excite_stays_within_every_limit_and_beats_random_trajectories() {
     let limits = kanegen::excite::bounds(&nominal, None);
     let table = kanegen::csv::read(&out).unwrap();
     assert_eq!(table.rows.len(), 10_000, "10 s at 1 kHz");
+    // It starts at rest.
+    for j in 0..6 {
+        assert!(table.rows[0][7 + j].abs() < 1e-12 && table.rows[0][13 + j].abs() < 1e-12, "joint {}", j + 1);
+    }
     for row in &table.rows {
         for (j, l) in limits.iter().enumerate() {
             let (q, qd, qdd) = (row[1 + j], row[7 + j], row[13 + j]);

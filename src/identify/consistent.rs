@@ -31,8 +31,10 @@
 //! not), with the bound `F ≥ 0` kept by projection: a friction at zero
 //! whose gradient points below zero is held there for the step. The cost is
 //! a convex quadratic over the convex set of consistent bodies, and the
-//! coordinates map onto that set one-to-one, so the minimum found is the
-//! minimum. It starts from the description's parameters (a body outside
+//! coordinates map onto that set one-to-one, so it converges to the
+//! minimum (toward a body on the margin only linearly: the stopping rule
+//! is a gain below 1e-3 per step, in χ² units while no joint's σ_j is at
+//! the least squares' floor). It starts from the description's parameters (a body outside
 //! the set is first raised into it) and the least-squares friction clipped
 //! at zero.
 

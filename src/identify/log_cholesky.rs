@@ -100,16 +100,18 @@ pub fn curvature(x: &[f64; 10], d: &Matrix4<f64>, w: &[f64]) -> [[f64; 10]; 10] 
 
 /// The coordinates of the body with parameters `p`, or of the nearest body
 /// with the margin: the scaled `D⁻¹ J D⁻¹ − ε 1₄` is raised by a multiple of
-/// `1₄` until its smallest eigenvalue is at least `ε` (a start for a fit,
-/// not a projection). Returns the coordinates and whether `p` was moved.
+/// `1₄` until its smallest eigenvalue is `10⁻³ ε` (a start for a fit, not a
+/// projection). A body already within the margin is not moved. Returns the coordinates and whether `p` was moved.
 pub fn coordinates(p: &[f64], d: &Matrix4<f64>) -> ([f64; 10], bool) {
     let dinv = Matrix4::from_diagonal(&d.diagonal().map(|x| 1.0 / x));
     let finite: Vec<f64> = p.iter().map(|x| if x.is_finite() { *x } else { 0.0 }).collect();
     let mut jhat = dinv * pseudo_inertia(&finite) * dinv - Matrix4::identity() * MARGIN;
     let lowest = nalgebra::SymmetricEigen::new(jhat).eigenvalues.min();
-    let moved = lowest.is_nan() || lowest < MARGIN || finite.iter().zip(p).any(|(a, b)| a != b);
+    // `lowest` is λ_min(D⁻¹ J D⁻¹) − ε: a body with the margin has it > 0.
+    let floor = 1e-3 * MARGIN;
+    let moved = lowest.is_nan() || lowest < floor || finite.iter().zip(p).any(|(a, b)| a != b);
     if moved {
-        let shift = if lowest.is_finite() { MARGIN - lowest.clamp(-1e12, 0.0) } else { 1.0 };
+        let shift = if lowest.is_finite() { floor - lowest.max(-1e12) } else { 1.0 };
         jhat += Matrix4::identity() * shift;
     }
     let u = reverse_cholesky(&jhat);

@@ -219,7 +219,7 @@ pub fn comparison(pb: &Problem, s: &Solution, c: Option<&super::consistent::Cons
     if !c.raised.is_empty() {
         let _ = writeln!(
             out,
-            "note: the description's bodies {} are not themselves consistent; the fit started from the nearest consistent ones",
+            "note: the description's bodies {} are at or below the margin (scaled pseudo-inertia eigenvalue < 1e-6); the fit started from them raised to it",
             names(&c.raised).join(", ")
         );
     }
