@@ -124,6 +124,7 @@
 pub mod algo;
 pub mod check;
 pub mod description;
+mod diagnostics;
 pub mod differentiate;
 pub mod inertia;
 pub mod joint;
@@ -144,7 +145,7 @@ mod write;
 pub use description::{Description, DescriptionError, JointSpec, Options, Placement, Problem};
 pub use inertia::{Link, LinkError, SpatialInertia};
 pub use joint::{JointModel, MotionSubspace};
-pub use load::LoadError;
+pub use load::{LoadError, Warning};
 pub use model::{Convention, DhParams, Fault, Friction, Joint, JointKind, LimitError, Limits, ModelError, Robot};
 pub use multibody::{Body, MultiBody};
 pub use print::c::CMath;
@@ -259,6 +260,7 @@ pub struct Config {
     nalgebra: bool,
     parameters: Option<Vec<f64>>,
     friction: Option<Vec<Friction>>,
+    checks: diagnostics::Checks,
 }
 
 impl Config {
@@ -291,6 +293,7 @@ impl Config {
             nalgebra: false,
             parameters: None,
             friction: None,
+            checks: diagnostics::Checks::default(),
         }
     }
 
@@ -403,7 +406,7 @@ impl Config {
             }
             Source::Description(d) => d.clone(),
             Source::File(path) => {
-                let loaded = load::load(path)?;
+                let loaded = self.load_file(path)?;
                 return self.lower_and_check(&loaded.description).map_err(|e| loaded.locate(&e).into());
             }
         };
@@ -461,7 +464,7 @@ impl Config {
         if self.functions.iter().any(|f| f.inverts_mass_matrix()) {
             check::invertible_mass_matrix(&mb)?;
         }
-        Ok(mb)
+        Ok(self.without_friction(mb))
     }
 
     /// Traces every requested function of the robot (stages 1 and 2).

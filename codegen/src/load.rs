@@ -7,10 +7,14 @@ use crate::model::{Convention, DhParams, Friction, JointKind, Limits, Link};
 use serde::Deserialize;
 
 mod angle;
+mod urdf;
+mod urdf_scan;
+mod warning;
 mod xml_check;
 pub use angle::parse_angle;
 use angle::Angle;
 use std::path::{Path, PathBuf};
+pub use warning::{Warning, WarningKind, DEGREES_THRESHOLD};
 pub use xml_check::xml_error;
 
 /// A description file could not be used.
@@ -54,6 +58,8 @@ pub struct Loaded {
     pub description: Description,
     /// The file it came from.
     pub file: PathBuf,
+    /// What the file holds that kanegen ignores or doubts ([`Warning`]).
+    pub warnings: Vec<Warning>,
     source: String,
     format: Format,
 }
@@ -82,15 +88,26 @@ pub fn load(path: &Path) -> Result<Loaded, LoadError> {
     let format = Format::of(path)
         .ok_or_else(|| err("file", "unknown format: the file name must end in .toml or .urdf".into()))?;
     let source = std::fs::read_to_string(path).map_err(|e| err("file", e.to_string()))?;
-    let description = match format {
-        Format::Toml => parse_toml(&source, path)?,
-        Format::Urdf => parse_urdf(&source, path)?,
+    let (description, warnings) = match format {
+        Format::Toml => toml_with_warnings(&source, path)?,
+        Format::Urdf => urdf::parse_urdf(&source, path)?,
     };
-    Ok(Loaded { description, file: path.to_path_buf(), source, format })
+    Ok(Loaded { description, file: path.to_path_buf(), warnings, source, format })
 }
 
-/// Parses kanegen's TOML format (see the README).
+/// Parses a URDF document (its warnings are dropped: [`load`] keeps them).
+pub fn parse_urdf(source: &str, file: &Path) -> Result<Description, LoadError> {
+    urdf::parse_urdf(source, file).map(|(d, _)| d)
+}
+
+/// Parses kanegen's TOML format (see the README); its warnings are
+/// dropped ([`load`] keeps them).
 pub fn parse_toml(source: &str, file: &Path) -> Result<Description, LoadError> {
+    toml_with_warnings(source, file).map(|(d, _)| d)
+}
+
+/// Parses kanegen's TOML format, with a warning for each angle that looks like degrees.
+fn toml_with_warnings(source: &str, file: &Path) -> Result<(Description, Vec<Warning>), LoadError> {
     let doc: TomlRobot = toml::from_str(source).map_err(|e| LoadError {
         file: file.to_path_buf(),
         line: e.span().map(|s| line_of(source, s.start)),
@@ -104,7 +121,8 @@ pub fn parse_toml(source: &str, file: &Path) -> Result<Description, LoadError> {
         reason,
     };
     let base = doc.base.unwrap_or_else(|| "base".into());
-    let mut joints = Vec::with_capacity(doc.joint.len());
+    let mut joints: Vec<JointSpec> = Vec::with_capacity(doc.joint.len());
+    let mut warnings = Vec::new();
     let mut previous = base.clone();
     for spanned in doc.joint {
         let span = spanned.span();
@@ -169,8 +187,10 @@ pub fn parse_toml(source: &str, file: &Path) -> Result<Description, LoadError> {
                 .map_or_else(Friction::default, |f| Friction { viscous: f.viscous, coulomb: f.coulomb }),
             armature: j.armature.unwrap_or(0.0),
         });
+        warnings.extend(degree_warnings(source, file, span, joints.last().expect("just pushed")));
     }
-    Ok(Description { name: doc.name, gravity: doc.gravity.unwrap_or([0.0, 0.0, -9.81]), base, joints })
+    let description = Description { name: doc.name, gravity: doc.gravity.unwrap_or([0.0, 0.0, -9.81]), base, joints };
+    Ok((description, warnings))
 }
 
 #[derive(Deserialize)]
@@ -281,6 +301,38 @@ struct TomlLink {
     inertia: [f64; 6],
 }
 
+/// A warning for each angle of a TOML joint that looks like degrees
+/// ([`warning::DEGREES_THRESHOLD`]), at the line of its key in the joint's table.
+fn degree_warnings(source: &str, file: &Path, span: std::ops::Range<usize>, j: &JointSpec) -> Vec<Warning> {
+    let mut angles: Vec<(&str, f64)> = match j.placement {
+        Placement::Dh(dh) => vec![("alpha", dh.alpha), ("theta", dh.theta)],
+        Placement::Origin { rpy, .. } => rpy.iter().map(|r| ("rpy", *r)).collect(),
+        Placement::Transform(_) => Vec::new(),
+    };
+    if j.kind == JointKind::Revolute {
+        angles.push(("offset", j.offset));
+        if let Some([lo, hi]) = j.limits.position {
+            angles.extend([("position", lo), ("position", hi)]);
+        }
+    }
+    let mut warnings: Vec<Warning> = Vec::new();
+    for (key, value) in angles {
+        let Some(message) = warning::degrees(&format!("`{key}`"), value) else { continue };
+        if warnings.iter().any(|w| w.message.starts_with(&format!("`{key}`"))) {
+            continue;
+        }
+        // The key's line inside the joint's table, else the table's.
+        let text = source.get(span.clone()).unwrap_or_default();
+        let at = text
+            .match_indices(key)
+            .find(|(i, _)| text[i + key.len()..].trim_start().starts_with('='))
+            .map_or(span.start, |(i, _)| span.start + i);
+        let (element, kind) = (j.element(), WarningKind::LikelyDegrees);
+        warnings.push(Warning { file: file.to_path_buf(), line: Some(line_of(source, at)), element, message, kind });
+    }
+    warnings
+}
+
 fn line_of(source: &str, byte: usize) -> usize {
     // Bytes, not `str` slicing: a span need not fall on a character boundary.
     source.as_bytes()[..byte.min(source.len())].iter().filter(|b| **b == b'\n').count() + 1
@@ -288,6 +340,12 @@ fn line_of(source: &str, byte: usize) -> usize {
 
 /// The line of ``joint `x` `` / ``link `y` `` in the source.
 fn find_element(source: &str, format: Format, element: &str) -> Option<usize> {
+    if element == "robot" {
+        return match format {
+            Format::Urdf => source.find("<robot").map(|i| line_of(source, i)),
+            Format::Toml => source.lines().position(|l| l.trim_start().starts_with("name")).map(|i| i + 1),
+        };
+    }
     if element == "gravity" && format == Format::Toml {
         return source.lines().position(|l| l.trim_start().starts_with("gravity")).map(|i| i + 1);
     }
@@ -320,128 +378,4 @@ fn find_element(source: &str, format: Format, element: &str) -> Option<usize> {
                 .map(|i| i + 1)
         }
     }
-}
-
-/// Parses a URDF document.
-pub fn parse_urdf(source: &str, file: &Path) -> Result<Description, LoadError> {
-    let err = |line: Option<usize>, element: String, reason: String| LoadError {
-        file: file.to_path_buf(),
-        line,
-        element,
-        reason,
-    };
-    let robot = urdf_rs::read_from_string(source).map_err(|e| {
-        // A located XML parser finds where the document is malformed (urdf-rs
-        // does not always say: "No elements found" for a truncated file).
-        if let Some((line, column, reason)) = xml_error(source) {
-            return err(Some(line), "XML".into(), format!("{reason} (column {column})"));
-        }
-        let reason = e.to_string();
-        // The XML parser reports `Line: N, Column: M`; keep the line.
-        let line = reason
-            .split_once("Line: ")
-            .and_then(|(_, rest)| rest.split(|c: char| !c.is_ascii_digit()).next())
-            .and_then(|n| n.parse::<usize>().ok());
-        err(line, "XML".into(), reason)
-    })?;
-    let joint_line = |name: &str| find_element(source, Format::Urdf, &format!("joint `{name}`"));
-    for (i, l) in robot.links.iter().enumerate() {
-        if robot.links[..i].iter().any(|o| o.name == l.name) {
-            let element = format!("link `{}`", l.name);
-            return Err(err(
-                find_element(source, Format::Urdf, &element),
-                element,
-                "the link name is used twice".into(),
-            ));
-        }
-    }
-    let links: Vec<&urdf_rs::Link> = robot.links.iter().collect();
-    let link = |name: &str| links.iter().find(|l| l.name == name).copied();
-    for j in &robot.joints {
-        let element = format!("joint `{}`", j.name);
-        use urdf_rs::JointType as T;
-        if matches!(j.joint_type, T::Floating | T::Planar | T::Spherical) {
-            let kind = format!("{:?}", j.joint_type).to_lowercase();
-            return Err(err(
-                joint_line(&j.name),
-                element,
-                format!("{kind} joints are not supported (only revolute, continuous, prismatic and fixed)"),
-            ));
-        }
-        for (role, name) in [("parent", &j.parent.link), ("child", &j.child.link)] {
-            if link(name).is_none() {
-                return Err(err(joint_line(&j.name), element, format!("names a missing {role} link `{name}`")));
-            }
-        }
-    }
-    let roots: Vec<&str> = robot
-        .links
-        .iter()
-        .map(|l| l.name.as_str())
-        .filter(|n| !robot.joints.iter().any(|j| j.child.link == *n))
-        .collect();
-    let base = match roots.as_slice() {
-        [one] => one.to_string(),
-        [] => return Err(err(None, "robot".into(), "every link is some joint's child: the links form a loop".into())),
-        many => {
-            return Err(err(
-                find_element(source, Format::Urdf, &format!("link `{}`", many[1])),
-                format!("link `{}`", many[1]),
-                format!("the tree has several roots {many:?}: a robot must have exactly one base link"),
-            ))
-        }
-    };
-    let joints = robot
-        .joints
-        .iter()
-        .map(|j| {
-            use urdf_rs::JointType as T;
-            let kind = match j.joint_type {
-                T::Revolute | T::Continuous => JointKind::Revolute,
-                T::Prismatic => JointKind::Prismatic,
-                _ => JointKind::Fixed,
-            };
-            let l = &j.limit;
-            let limits = match j.joint_type {
-                T::Revolute | T::Prismatic => Limits {
-                    position: (l.lower.is_finite() && l.upper.is_finite() && l.lower < l.upper)
-                        .then_some([l.lower, l.upper]),
-                    velocity: (l.velocity.is_finite() && l.velocity > 0.0).then_some(l.velocity),
-                    torque: (l.effort.is_finite() && l.effort > 0.0).then_some(l.effort),
-                },
-                T::Continuous => Limits {
-                    position: None,
-                    velocity: (l.velocity.is_finite() && l.velocity > 0.0).then_some(l.velocity),
-                    torque: (l.effort.is_finite() && l.effort > 0.0).then_some(l.effort),
-                },
-                _ => Limits::default(),
-            };
-            let inertial = &link(&j.child.link).map(|l| l.inertial.clone()).unwrap_or_default();
-            let i = &inertial.inertia;
-            // URDF gives the inertia about the centre of mass in the axes of
-            // `<inertial><origin>`; the link's frame holds that origin.
-            let at_com =
-                Link { mass: inertial.mass.value, com: [0.0; 3], inertia: [i.ixx, i.ixy, i.ixz, i.iyy, i.iyz, i.izz] };
-            let origin = crate::math::Iso::from_xyz_rpy(inertial.origin.xyz.0, inertial.origin.rpy.0);
-            // `<dynamics damping friction>`: viscous and Coulomb friction (a fixed joint's is dropped).
-            let friction = j
-                .dynamics
-                .as_ref()
-                .map_or_else(Friction::default, |d| Friction { viscous: d.damping, coulomb: d.friction });
-            JointSpec {
-                name: j.name.clone(),
-                parent: j.parent.link.clone(),
-                child: j.child.link.clone(),
-                kind,
-                placement: Placement::Origin { xyz: j.origin.xyz.0, rpy: j.origin.rpy.0, axis: j.axis.xyz.0 },
-                offset: 0.0,
-                limits,
-                link: at_com.transformed(&origin.rot, origin.trans),
-                mimic: j.mimic.is_some(),
-                friction,
-                armature: 0.0,
-            }
-        })
-        .collect();
-    Ok(Description { name: robot.name, gravity: [0.0, 0.0, -9.81], base, joints })
 }

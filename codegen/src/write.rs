@@ -29,12 +29,17 @@ impl Config {
 
     /// Generates into `$OUT_DIR/file_name`, writing only when the contents
     /// change (so dependants are not rebuilt needlessly), and prints
-    /// `cargo:rerun-if-changed` for the robot file. Returns the path.
+    /// `cargo:rerun-if-changed` for the robot file and `cargo:warning=` for each of
+    /// [`Config::warnings`]. Returns the path.
     /// For [`Lang::C`](crate::Lang::C), `file_name` names the source (`arm.c`) and the
     /// header is written beside it with the same stem (`arm.h`).
     pub fn write_to_out_dir(&self, file_name: &str) -> Result<PathBuf, Error> {
         if let Some(file) = self.file() {
             println!("cargo:rerun-if-changed={}", file.display());
+        }
+        // Before generating, so that a failure's cause (an `<inertail>`) is shown too.
+        for w in self.warnings() {
+            println!("cargo:warning={}: {w}", w.label());
         }
         let dir = std::env::var_os("OUT_DIR").ok_or(Error::NoOutDir)?;
         let path = Path::new(&dir).join(file_name);

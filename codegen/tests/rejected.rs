@@ -40,7 +40,7 @@ fn mimic_joints_unless_locked() {
 
 #[test]
 fn loops_several_roots_and_missing_links() {
-    rejects("loop.urdf", None, "robot", "the links form a loop");
+    rejects("loop.urdf", Some(2), "robot", "the links form a loop");
     rejects("several_roots.urdf", Some(7), "link `other_root`", "several roots");
     rejects("duplicate_link.urdf", Some(4), "link `l1`", "the link name is used twice");
     rejects("missing_link.urdf", Some(17), "joint `j2`", "names a missing child link `l3`");
@@ -73,7 +73,7 @@ fn bad_friction_and_armature() {
     rejects("unknown_friction_key.toml", Some(15), "TOML", "unknown field `stiction`, expected `viscous` or `coulomb`");
     // URDF `<dynamics damping friction>` are the viscous and Coulomb friction.
     rejects("negative_damping.urdf", Some(17), "joint `j2`", "friction.viscous must be ≥ 0, got -0.5");
-    rejects("nonfinite_friction.urdf", Some(17), "joint `j2`", "friction.coulomb is not finite (NaN)");
+    rejects("nonfinite_friction.urdf", Some(23), "joint `j2`", "`<dynamics friction>` is not finite (NaN)");
 }
 
 #[test]

@@ -1,0 +1,96 @@
+//! What loading a description reports without refusing it: elements it
+//! does not know, numbers that look like degrees, and the URDF friction it
+//! takes. [`crate::Config::warnings`] hands them out; the CLI prints them on
+//! stderr and [`crate::Config::write_to_out_dir`] as `cargo:warning=`.
+
+use super::LoadError;
+use std::path::PathBuf;
+
+/// What a [`Warning`] is about.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum WarningKind {
+    /// An element or attribute URDF does not define inside `<joint>`,
+    /// `<link>` or `<inertial>` (a typo such as `<axsi>` or `<inertail>`):
+    /// it is ignored. [`crate::Config::strict`] refuses it.
+    Unknown,
+    /// An angle (a D-H `alpha` or `theta`, an `rpy`, an offset, a revolute
+    /// position limit) beyond 2π + 10⁻³ rad in magnitude: likely degrees.
+    /// [`crate::Config::strict`] refuses it.
+    LikelyDegrees,
+    /// A notice: a URDF `<dynamics damping friction>` taken as joint
+    /// friction (Pinocchio, RBDL and KDL leave it out of inverse dynamics;
+    /// [`crate::Config::joint_friction`] can too). Never refused.
+    FrictionTaken,
+}
+
+/// One warning (or notice) about a description, located like a [`LoadError`]:
+/// displayed as `FILE:LINE: ELEMENT: MESSAGE`.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+#[error("{}{}: {element}: {message}", file.display(), line.map(|l| format!(":{l}")).unwrap_or_default())]
+pub struct Warning {
+    /// The file.
+    pub file: PathBuf,
+    /// The 1-based line of the element, where known.
+    pub line: Option<usize>,
+    /// The element: ``joint `elbow` ``, ``link `tool0` ``.
+    pub element: String,
+    /// What was found, and what kanegen does with it.
+    pub message: String,
+    /// What the warning is about.
+    pub kind: WarningKind,
+}
+
+/// The magnitude beyond which an angle is taken for degrees (rad): a full
+/// turn and a little, so that the ±6.28318530718 of UR's files pass.
+pub const DEGREES_THRESHOLD: f64 = 2.0 * core::f64::consts::PI + 1e-3;
+
+impl Warning {
+    /// Whether [`crate::Config::strict`] turns this warning into an error
+    /// (every kind but the friction notice).
+    pub fn refused_when_strict(&self) -> bool {
+        self.kind != WarningKind::FrictionTaken
+    }
+
+    /// The word a command-line tool prints before it: `warning` or `note`.
+    pub fn label(&self) -> &'static str {
+        match self.kind {
+            WarningKind::FrictionTaken => "note",
+            _ => "warning",
+        }
+    }
+
+    /// The warning as the error strict mode makes of it.
+    pub fn into_error(self) -> LoadError {
+        LoadError {
+            file: self.file,
+            line: self.line,
+            element: self.element,
+            reason: format!("{} (refused in strict mode)", self.message),
+        }
+    }
+}
+
+/// A [`WarningKind::LikelyDegrees`] message for `what` = `value` rad, or
+/// `None` when the value is within a turn.
+pub(crate) fn degrees(what: &str, value: f64) -> Option<String> {
+    (value.abs() > DEGREES_THRESHOLD).then(|| {
+        format!(
+            "{what} = {value} rad is more than a full turn (2π rad) in magnitude: is it in degrees? \
+             ({} rad if so)",
+            short(value.to_radians())
+        )
+    })
+}
+
+/// `v` to 4 significant figures, in scientific notation when large or small.
+pub(crate) fn short(v: f64) -> String {
+    if v == 0.0 || !v.is_finite() {
+        return format!("{v}");
+    }
+    if (1e-3..1e4).contains(&v.abs()) {
+        let digits = (3 - v.abs().log10().floor() as i32).clamp(0, 6) as usize;
+        format!("{v:.digits$}")
+    } else {
+        format!("{v:.3e}")
+    }
+}
