@@ -27,6 +27,10 @@ pub struct Request {
     /// An `identified.toml` ([`crate::identified`]): generate from its base
     /// parameters (`BaseParameters::standard_of`) and friction.
     pub parameters: Option<PathBuf>,
+    /// `--strict-urdf`: the robot file's warnings are errors ([`Config::strict`]).
+    pub strict_urdf: bool,
+    /// `--no-friction`: no joint friction ([`Config::joint_friction`]).
+    pub no_friction: bool,
 }
 
 /// The generated module and how long it took.
@@ -114,7 +118,7 @@ pub fn generate(req: &Request) -> Result<Report, GenerateError> {
     }
     let start = Instant::now();
     let mut config = Config::from_file(&req.robot);
-    config.lang(req.lang);
+    config.lang(req.lang).strict(req.strict_urdf).joint_friction(!req.no_friction);
     if let Some(math) = &req.math {
         config.math(math.clone());
     }
@@ -145,6 +149,10 @@ pub fn generate(req: &Request) -> Result<Report, GenerateError> {
         if let Some(friction) = model.friction {
             config.friction(friction);
         }
+    }
+    // On stderr before generating, so that a failure's cause (an `<inertail>`) shows too.
+    for w in config.warnings() {
+        eprintln!("{}: {w}", w.label());
     }
     let generated = config.generate()?;
     Ok(Report { generated, elapsed: start.elapsed() })

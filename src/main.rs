@@ -128,6 +128,14 @@ enum Command {
         /// `kanegen identify` for this robot (its base parameters and friction).
         #[arg(long)]
         parameters: Option<PathBuf>,
+        /// Refuse the robot file's warnings (unknown URDF elements or
+        /// attributes, angles that look like degrees) instead of printing them.
+        #[arg(long)]
+        strict_urdf: bool,
+        /// Leave joint friction out of the dynamics (a URDF's `<dynamics
+        /// damping friction>`, a TOML `friction`, identified friction).
+        #[arg(long)]
+        no_friction: bool,
     },
 }
 
@@ -198,7 +206,7 @@ fn main() -> ExitCode {
             exit_code(kanegen::identify::run(&request).map(|r| print!("{}", r.summary)))
         }
         Command::Summary { states, seed } => exit_code(kanegen::summary::run(states, seed).map(|s| print!("{s}"))),
-        Command::Generate { robot, tip, lock, out, lang, math, functions, parameters } => {
+        Command::Generate { robot, tip, lock, out, lang, math, functions, parameters, strict_urdf, no_friction } => {
             let request = kanegen::generate::Request {
                 robot,
                 tip,
@@ -208,6 +216,8 @@ fn main() -> ExitCode {
                 math: Some(math.into()),
                 functions,
                 parameters,
+                strict_urdf,
+                no_friction,
             };
             exit_code(kanegen::generate::generate(&request).and_then(|report| {
                 kanegen::generate::write(&report, request.out.as_deref())?;

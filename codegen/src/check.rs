@@ -4,8 +4,9 @@
 //! model never imports them.
 
 use crate::algo;
-use crate::description::{invalid, DescriptionError};
+use crate::description::{invalid, DescriptionError, Problem};
 use crate::multibody::MultiBody;
+use crate::schedule::Schedule;
 
 /// Checks that `M(q)` is invertible, as every function that divides by it
 /// needs (forward dynamics, its derivatives, `M⁻¹`: the rows of
@@ -31,6 +32,25 @@ pub fn invertible_mass_matrix(mb: &MultiBody) -> Result<(), DescriptionError> {
             format!("joint `{}`", mb.bodies[j].name),
             "has nothing massive beyond it: the mass matrix is singular, so forward dynamics cannot be generated",
         ));
+    }
+    Ok(())
+}
+
+/// Checks that every live constant of `schedules` that is finite in `f64`
+/// is finite in `f32` too, as the `f32` module prints each as an `f32`
+/// literal (an overflow would print `<f32>::INFINITY`). Names the function
+/// and the constant.
+pub fn f32_range(schedules: &[Schedule]) -> Result<(), DescriptionError> {
+    for s in schedules {
+        let nodes = s.traced.graph.nodes();
+        let constants = nodes.iter().zip(&s.live).filter(|(_, live)| **live).filter_map(|(n, _)| n.constant());
+        if let Some(value) = constants.into_iter().find(|v| v.is_finite() && !(*v as f32).is_finite()) {
+            let function = s.traced.function.name();
+            return Err(DescriptionError {
+                element: "f32 module".into(),
+                problem: Problem::F32Overflow { function, value },
+            });
+        }
     }
     Ok(())
 }

@@ -106,6 +106,19 @@ pub enum Problem {
     /// a bad lock or tip, a singular mass matrix, …
     #[error("{0}")]
     Structure(String),
+    /// A constant of a generated function is finite in `f64` but beyond
+    /// `f32::MAX` (3.4e38), so the `f32` module would hold an infinity
+    /// ([`crate::check::f32_range`]).
+    #[error(
+        "cannot hold the constant {value:e} of `{function}` (beyond f32::MAX = 3.4e38): \
+         check the description's numbers, or generate without it (Config::f32(false))"
+    )]
+    F32Overflow {
+        /// The generated function that holds it.
+        function: &'static str,
+        /// The constant.
+        value: f64,
+    },
 }
 
 pub(crate) fn invalid(element: impl Into<String>, reason: impl Into<String>) -> DescriptionError {
@@ -190,6 +203,7 @@ impl JointSpec {
         checks.map_err(|fault| {
             let element = match fault {
                 Fault::Link(_) => format!("link `{}`", self.child),
+                Fault::Implausible { ref field, .. } if field.starts_with("link.") => format!("link `{}`", self.child),
                 _ => self.element(),
             };
             DescriptionError { element, problem: Problem::Invalid(fault) }

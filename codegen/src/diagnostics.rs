@@ -1,8 +1,11 @@
-//! What [`Config`] does with a robot file's [`Warning`]s (strict mode
-//! refuses them) and with joint friction ([`Config::joint_friction`]).
+//! The checks [`Config`] adds to the pipeline: what it does with a robot
+//! file's [`Warning`]s (strict mode refuses them), with joint friction
+//! ([`Config::joint_friction`]), and the `f32` range of the constants.
 
-use crate::load::{self, Loaded, Warning, WarningKind};
-use crate::{Config, Error, Friction, MultiBody};
+use crate::load::{self, LoadError, Loaded, Warning, WarningKind};
+use crate::schedule::{self, Schedule};
+use crate::trace::Traced;
+use crate::{check, Config, Error, Friction, MultiBody};
 use std::path::Path;
 
 /// The choices of [`Config::strict`] and [`Config::joint_friction`].
@@ -73,5 +76,21 @@ impl Config {
             }
         }
         mb
+    }
+
+    /// Stage 3, schedule, then (with the `f32` module) [`check::f32_range`];
+    /// for a file the error names it.
+    pub(crate) fn scheduled<'t>(&self, traced: &'t [Traced]) -> Result<Vec<Schedule<'t>>, Error> {
+        let schedules: Vec<Schedule> = traced.iter().map(schedule::schedule).collect();
+        if self.f32 {
+            check::f32_range(&schedules).map_err(|e| match self.file() {
+                Some(file) => {
+                    LoadError { file: file.into(), line: None, element: e.element, reason: e.problem.to_string() }
+                        .into()
+                }
+                None => Error::from(e),
+            })?;
+        }
+        Ok(schedules)
     }
 }

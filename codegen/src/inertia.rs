@@ -39,7 +39,26 @@ pub enum LinkError {
 
 /// The principal moments (eigenvalues, ascending) of a symmetric 3×3 tensor
 /// `[xx, xy, xz, yy, yz, zz]`, by the closed-form trigonometric method.
+///
+/// The tensor is first scaled by a power of two near its largest entry
+/// (exact, so the moments are the same bit for bit where nothing
+/// overflows), so that squaring entries as large as 1e308 cannot overflow.
 pub fn principal_moments(i: [f64; 6]) -> [f64; 3] {
+    let scale = power_of_two_scale(i);
+    unscaled_moments(i.map(|v| v / scale)).map(|m| m * scale)
+}
+
+/// A power of two near the largest |entry| of `i` (1 for a zero or
+/// non-finite tensor): dividing by it is exact.
+fn power_of_two_scale(i: [f64; 6]) -> f64 {
+    let max = i.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    if max == 0.0 || !max.is_finite() {
+        return 1.0;
+    }
+    2f64.powi(max.log2().floor() as i32)
+}
+
+fn unscaled_moments(i: [f64; 6]) -> [f64; 3] {
     let [a, b, c, d, e, f] = i;
     let p1 = b * b + c * c + e * e;
     let q = (a + d + f) / 3.0;
@@ -81,13 +100,15 @@ impl Link {
         if self.mass < 0.0 {
             return Err(LinkError::NegativeMass(self.mass));
         }
-        let m = principal_moments(self.inertia);
+        // Compared scaled (the moments of a tensor of 1e308 overflow), reported as given.
+        let scale = power_of_two_scale(self.inertia);
+        let m = principal_moments(self.inertia.map(|v| v / scale));
         let tol = 1e-9 * m[2].abs().max(f64::MIN_POSITIVE);
         if m[0] < -tol {
-            return Err(LinkError::NotPositiveSemiDefinite(m));
+            return Err(LinkError::NotPositiveSemiDefinite(m.map(|x| x * scale)));
         }
         if m[0] + m[1] < m[2] - tol {
-            return Err(LinkError::TriangleInequality(m));
+            return Err(LinkError::TriangleInequality(m.map(|x| x * scale)));
         }
         Ok(())
     }
@@ -267,6 +288,24 @@ mod tests {
         for (got, want) in m.iter().zip([1.0, 2.0, 3.0]) {
             assert!((got - want).abs() < 1e-12, "{m:?}");
         }
+    }
+
+    #[test]
+    fn scaling_keeps_the_moments_and_survives_overflow() {
+        // The power-of-two scaling is exact: the UR10's moments are unchanged bit for bit.
+        for link in crate::Robot::ur10().joints.iter().map(|j| j.link) {
+            assert_eq!(principal_moments(link.inertia), unscaled_moments(link.inertia));
+        }
+        // Unscaled, squaring 1e308 overflows to inf and the test is lost.
+        let huge = [0.01, 1e308, 0.0, 0.01, 0.0, 0.01];
+        assert!(unscaled_moments(huge).iter().any(|m| !m.is_finite()));
+        let ok = Link { mass: 1.0, com: [0.0; 3], inertia: huge };
+        assert!(matches!(ok.check(), Err(LinkError::NotPositiveSemiDefinite(_))), "{:?}", ok.check());
+        // A large but possible tensor passes, and a large rod breaks the triangle inequality.
+        let big = Link { inertia: [1e300, 0.0, 0.0, 1e300, 0.0, 1e300], ..ok };
+        assert_eq!(big.check(), Ok(()));
+        let rod = Link { inertia: [1e300, 0.0, 0.0, 1e300, 0.0, 1e301], ..ok };
+        assert!(matches!(rod.check(), Err(LinkError::TriangleInequality(_))));
     }
 
     #[test]

@@ -482,7 +482,7 @@ impl Config {
     fn generate_with_stem(&self, stem: Option<&str>) -> Result<Generated, Error> {
         let mb = self.multibody()?;
         let traced = trace::trace_all(&mb, &self.functions); // 1, 2: trace, simplify
-        let schedules: Vec<schedule::Schedule> = traced.iter().map(schedule::schedule).collect(); // 3: schedule
+        let schedules = self.scheduled(&traced)?; // 3: schedule (and the f32 range)
         let op_counts: Vec<(Function, OpCount)> = schedules.iter().map(|s| (s.traced.function, s.ops)).collect();
         let name = print::c::identifier(self.module.as_deref().unwrap_or(&mb.name));
         let (code, header) = match self.lang {

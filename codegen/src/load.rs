@@ -321,8 +321,10 @@ fn degree_warnings(source: &str, file: &Path, span: std::ops::Range<usize>, j: &
         if warnings.iter().any(|w| w.message.starts_with(&format!("`{key}`"))) {
             continue;
         }
-        // The key's line inside the joint's table, else the table's.
-        let text = source.get(span.clone()).unwrap_or_default();
+        // The key's line inside the joint's table (its span is the
+        // `[[joint]]` header: up to the next table), else the table's.
+        let rest = source.get(span.start..).unwrap_or_default();
+        let text = rest.get(1..).and_then(|r| r.find("\n[").map(|e| &rest[..e + 1])).unwrap_or(rest);
         let at = text
             .match_indices(key)
             .find(|(i, _)| text[i + key.len()..].trim_start().starts_with('='))

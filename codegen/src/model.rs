@@ -155,6 +155,20 @@ pub enum Fault {
     /// A limit is negative or its bounds are reversed.
     #[error("{0}")]
     Limit(LimitError),
+    /// A length, mass or inertia beyond kanegen's plausibility bounds for a
+    /// robot ([`MAX_LENGTH`], [`MAX_MASS`], [`MAX_INERTIA`]): a unit or
+    /// typing mistake, and numbers whose dynamics overflow.
+    #[error("{field} = {value:e} {unit} is beyond the plausibility bound of {bound:e} {unit}")]
+    Implausible {
+        /// The field, e.g. `link.mass` or `origin.xyz[2]`.
+        field: String,
+        /// The offending value.
+        value: f64,
+        /// The bound on its magnitude.
+        bound: f64,
+        /// The unit of both.
+        unit: &'static str,
+    },
     /// A friction coefficient or the armature is negative ([`check_drive`]).
     #[error("{field} must be ≥ 0, got {value}")]
     Negative {
@@ -175,14 +189,46 @@ impl Fault {
     }
 }
 
-/// The one validator of a joint of any description: every number finite,
-/// the link's mass properties possible ([`Link::check`]), the limits
-/// consistent ([`Limits::check`]).
+/// The largest |length| kanegen accepts in a description (m): a joint
+/// origin, a D-H `a` or `d`, a centre of mass. A kilometre is no arm; a
+/// description in millimetres (1000 for 1 m) still passes, so check units.
+pub const MAX_LENGTH: f64 = 1e3;
+/// The largest link mass kanegen accepts (kg): a thousand tonnes.
+pub const MAX_MASS: f64 = 1e6;
+/// The largest |inertia| entry kanegen accepts (kg·m²): [`MAX_MASS`] at [`MAX_LENGTH`].
+pub const MAX_INERTIA: f64 = MAX_MASS * MAX_LENGTH * MAX_LENGTH;
+
+/// The plausibility bound of a field of [`check_joint`]'s numbers and its unit.
+fn bound_of(field: &str) -> Option<(f64, &'static str)> {
+    let length = ["origin.xyz", "link.com", "transform"].iter().any(|p| field.starts_with(p));
+    if field == "link.mass" {
+        Some((MAX_MASS, "kg"))
+    } else if field.starts_with("link.inertia") {
+        Some((MAX_INERTIA, "kg·m²"))
+    } else if length || field == "dh.a" || field == "dh.d" {
+        Some((MAX_LENGTH, "m"))
+    } else {
+        None
+    }
+}
+
+/// The one validator of a joint of any description: every number finite
+/// and lengths, masses and inertias within the plausibility bounds
+/// ([`MAX_LENGTH`], [`MAX_MASS`], [`MAX_INERTIA`]), the link's mass
+/// properties possible ([`Link::check`]), the limits consistent and finite
+/// ([`Limits::check`]).
 pub fn check_joint(numbers: Vec<(String, f64)>, link: &Link, limits: &Limits) -> Result<(), Fault> {
+    let implausible = numbers.iter().find_map(|(field, value)| {
+        let (bound, unit) = bound_of(field)?;
+        (value.abs() > bound).then(|| Fault::Implausible { field: field.clone(), value: *value, bound, unit })
+    });
     if let Some((field, value)) = first_non_finite(numbers) {
         return Err(Fault::NonFinite { field, value });
     }
     link.check().map_err(Fault::Link)?;
+    if let Some(fault) = implausible {
+        return Err(fault);
+    }
     limits.check().map_err(Fault::Limit)
 }
 
@@ -344,9 +390,17 @@ impl Joint {
 }
 
 impl Limits {
-    /// Checks the limits: `lower ≤ upper`, velocity and torque ≥ 0, none NaN.
+    /// Checks the limits: each finite (an absent limit is `None`),
+    /// `lower ≤ upper`, velocity and torque ≥ 0.
     pub fn check(&self) -> Result<(), LimitError> {
         let bad = |field, why: String| LimitError { field, why };
+        let values = self.position.into_iter().flatten().map(|v| ("position", v));
+        let values = values.chain(self.velocity.map(|v| ("velocity", v))).chain(self.torque.map(|v| ("torque", v)));
+        for (field, v) in values {
+            if !v.is_finite() {
+                return Err(bad(field, format!("{v} is not finite (leave the limit out for none)")));
+            }
+        }
         if let Some([lo, hi]) = self.position {
             if lo.is_nan() || hi.is_nan() || lo > hi {
                 return Err(bad("position", format!("lower {lo} must be ≤ upper {hi}")));

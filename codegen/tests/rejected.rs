@@ -96,6 +96,69 @@ fn malformed_files_name_the_line() {
 }
 
 #[test]
+fn urdf_serde_errors_name_the_line_and_element() {
+    // What urdf-rs reports as `missing field 'mass'`, `duplicate field`,
+    // `invalid float literal`, `Wrong vector element count`, without a line.
+    rejects("misspelt_mass.urdf", Some(5), "link `l1`", "`<inertial>` has no `<mass>`");
+    rejects("missing_child.urdf", Some(17), "joint `j2`", "`<joint>` has no `<child>`");
+    rejects("duplicate_child.urdf", Some(20), "joint `j2`", "`<child>` is given twice in `<joint>`");
+    rejects("bad_float.urdf", Some(5), "link `l1`", "`<mass value>`: `1.0kg` is not a number");
+    rejects("vector_count.urdf", Some(20), "joint `j2`", "`<origin xyz>`: expected 3 numbers, found 2 in `0 0.2`");
+    // Only the joint types kanegen accepts are listed.
+    let types = "unknown joint type `revolutee`: expected `revolute`, `continuous`, `prismatic` or `fixed`";
+    rejects("unknown_joint_type.urdf", Some(17), "joint `j2`", types);
+}
+
+#[test]
+fn unknown_urdf_elements_are_refused_in_strict_mode() {
+    let err = Config::from_file(bad("unknown_element.urdf")).strict(true).generate().unwrap_err();
+    let Error::Load(e) = &err else { panic!("{err:?}") };
+    assert_eq!((e.line, e.element.as_str()), (Some(21), "joint `j2`"), "{err}");
+    assert!(
+        e.reason.starts_with("unknown element `<axsi>` in `<joint>` (a joint holds origin, parent, child, axis"),
+        "{err}"
+    );
+    assert!(e.reason.ends_with("(refused in strict mode)"), "{err}");
+    // Without strict mode it is a warning, and the robot generates.
+    let config = Config::from_file(bad("unknown_element.urdf"));
+    assert_eq!(config.warnings().len(), 1);
+    assert!(config.generate().is_ok());
+}
+
+#[test]
+fn non_finite_and_implausible_numbers() {
+    rejects("nonfinite_limit.urdf", Some(22), "joint `j2`", "`<limit lower>` is not finite (NaN)");
+    rejects("infinite_limit.urdf", Some(15), "joint `j1`", "`<limit upper>` is not finite (inf)");
+    rejects("nonfinite_limit.toml", Some(10), "joint `j2`", "velocity limit is invalid: inf is not finite");
+    // Squared, 1e308 overflows: the check scales the tensor first.
+    rejects("huge_product_of_inertia.urdf", Some(4), "link `l1`", "inertia is not positive semi-definite");
+    rejects("huge_mass.urdf", Some(4), "link `l1`", "link.mass = 1e308 kg is beyond the plausibility bound of 1e6 kg");
+    rejects("huge_mass.toml", Some(4), "link `j1`", "link.mass = 1e7 kg is beyond the plausibility bound of 1e6 kg");
+    rejects(
+        "far_origin.urdf",
+        Some(17),
+        "joint `j2`",
+        "origin.xyz[2] = 1e308 m is beyond the plausibility bound of 1e3 m",
+    );
+}
+
+#[test]
+fn constants_that_overflow_f32() {
+    // Viscous friction of 1e39 N·m·s/rad is finite in f64 but not in f32.
+    let reason = "cannot hold the constant 1e39 of `torques` (beyond f32::MAX = 3.4e38)";
+    rejects("f32_overflow.toml", None, "f32 module", reason);
+    // Without the f32 module the same robot generates.
+    let code = Config::from_file(bad("f32_overflow.toml")).f32(false).generate().unwrap().code;
+    assert!(code.contains(" 1000000000000000000000000000000000000000.0 * qd[1]"), "the f64 code holds 1e39");
+    // A robot built in code gets the typed problem.
+    use kanegen_codegen::{load::load, Problem};
+    let description = load(&bad("f32_overflow.toml")).unwrap().description;
+    let err = Config::from_description(description).generate().unwrap_err();
+    let Error::Description(d) = &err else { panic!("{err:?}") };
+    assert_eq!(d.problem, Problem::F32Overflow { function: "torques", value: 1e39 });
+}
+
+#[test]
 fn singular_mass_matrix_only_for_forward_dynamics() {
     rejects("singular.urdf", Some(15), "joint `j2`", "the mass matrix is singular");
     // Without forward dynamics the same robot is fine.

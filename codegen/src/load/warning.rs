@@ -65,7 +65,7 @@ impl Warning {
             file: self.file,
             line: self.line,
             element: self.element,
-            reason: format!("{} (refused in strict mode)", self.message),
+            reason: format!("{} (refused in strict mode)", self.message.replace(": ignored", "")),
         }
     }
 }
