@@ -263,9 +263,15 @@ impl JointSpec {
     }
 }
 
-/// The Euclidean length of a 3-vector.
+/// The Euclidean length of a 3-vector; scaled where the squares overflow
+/// or underflow (an axis of `0 0 1e308` is z, not zero).
 fn norm(v: [f64; 3]) -> f64 {
-    v.iter().map(|a| a * a).sum::<f64>().sqrt()
+    let plain = v.iter().map(|a| a * a).sum::<f64>().sqrt();
+    let max = v.iter().fold(0.0f64, |m, a| m.max(a.abs()));
+    if (plain.is_finite() && plain > 1e-150) || max == 0.0 || !max.is_finite() {
+        return plain;
+    }
+    max * v.iter().map(|a| (a / max) * (a / max)).sum::<f64>().sqrt()
 }
 
 impl Description {

@@ -155,8 +155,8 @@ pub enum Fault {
     /// A limit is negative or its bounds are reversed.
     #[error("{0}")]
     Limit(LimitError),
-    /// A length, mass or inertia beyond kanegen's plausibility bounds for a
-    /// robot ([`MAX_LENGTH`], [`MAX_MASS`], [`MAX_INERTIA`]): a unit or
+    /// A length, mass, inertia or angle beyond kanegen's plausibility bounds
+    /// for a robot ([`MAX_LENGTH`], [`MAX_MASS`], [`MAX_INERTIA`], [`MAX_ANGLE`]): a unit or
     /// typing mistake, and numbers whose dynamics overflow.
     #[error("{field} = {value:e} {unit} is beyond the plausibility bound of {bound:e} {unit}")]
     Implausible {
@@ -197,6 +197,10 @@ pub const MAX_LENGTH: f64 = 1e3;
 pub const MAX_MASS: f64 = 1e6;
 /// The largest |inertia| entry kanegen accepts (kg·m²): [`MAX_MASS`] at [`MAX_LENGTH`].
 pub const MAX_INERTIA: f64 = MAX_MASS * MAX_LENGTH * MAX_LENGTH;
+/// The largest |angle| kanegen accepts in a placement or offset (rad): an
+/// `rpy`, a D-H `alpha` or `theta`. Angles in degrees pass (with a warning,
+/// [`crate::load::DEGREES_THRESHOLD`]); 1e308 rad has lost every digit of its turn.
+pub const MAX_ANGLE: f64 = 1e3;
 
 /// The plausibility bound of a field of [`check_joint`]'s numbers and its unit.
 fn bound_of(field: &str) -> Option<(f64, &'static str)> {
@@ -207,14 +211,18 @@ fn bound_of(field: &str) -> Option<(f64, &'static str)> {
         Some((MAX_INERTIA, "kg·m²"))
     } else if length || field == "dh.a" || field == "dh.d" {
         Some((MAX_LENGTH, "m"))
+    } else if field.starts_with("origin.rpy") || field == "dh.alpha" || field == "dh.theta" {
+        Some((MAX_ANGLE, "rad"))
+    } else if field == "offset" {
+        Some((MAX_ANGLE.min(MAX_LENGTH), "rad or m"))
     } else {
         None
     }
 }
 
 /// The one validator of a joint of any description: every number finite
-/// and lengths, masses and inertias within the plausibility bounds
-/// ([`MAX_LENGTH`], [`MAX_MASS`], [`MAX_INERTIA`]), the link's mass
+/// and lengths, masses, inertias and angles within the plausibility bounds
+/// ([`MAX_LENGTH`], [`MAX_MASS`], [`MAX_INERTIA`], [`MAX_ANGLE`]), the link's mass
 /// properties possible ([`Link::check`]), the limits consistent and finite
 /// ([`Limits::check`]).
 pub fn check_joint(numbers: Vec<(String, f64)>, link: &Link, limits: &Limits) -> Result<(), Fault> {

@@ -117,6 +117,19 @@ fn trees_are_numbered_depth_first() {
 }
 
 #[test]
+fn a_huge_axis_is_normalised_not_zeroed() {
+    // |axis|² overflows for `0 0 1e308`; the axis is still z.
+    let urdf = std::fs::read_to_string(repo("robots/ur10.urdf")).unwrap();
+    let huge = urdf.replacen("<axis xyz=\"0 0 1\"/>", "<axis xyz=\"0 0 1e308\"/>", 1);
+    assert_ne!(huge, urdf);
+    use kanegen_codegen::load::parse_urdf;
+    use std::path::Path;
+    let a = parse_urdf(&urdf, Path::new("ur10.urdf")).unwrap().multibody(&Default::default()).unwrap();
+    let b = parse_urdf(&huge, Path::new("huge.urdf")).unwrap().multibody(&Default::default()).unwrap();
+    assert_eq!(format!("{:?}", a.bodies), format!("{:?}", b.bodies));
+}
+
+#[test]
 fn urdf_dynamics_are_viscous_and_coulomb_friction() {
     use kanegen_codegen::{Friction, Options};
     let link = |name: &str| {

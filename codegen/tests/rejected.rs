@@ -140,6 +140,8 @@ fn non_finite_and_implausible_numbers() {
         "joint `j2`",
         "origin.xyz[2] = 1e308 m is beyond the plausibility bound of 1e3 m",
     );
+    let reason = "origin.rpy[1] = 1e308 rad is beyond the plausibility bound of 1e3 rad";
+    rejects("huge_rpy.urdf", Some(17), "joint `j2`", reason);
 }
 
 #[test]
