@@ -342,11 +342,9 @@ fn line_of(source: &str, byte: usize) -> usize {
 
 /// The line of ``joint `x` `` / ``link `y` `` in the source.
 fn find_element(source: &str, format: Format, element: &str) -> Option<usize> {
-    if element == "robot" {
-        return match format {
-            Format::Urdf => source.find("<robot").map(|i| line_of(source, i)),
-            Format::Toml => source.lines().position(|l| l.trim_start().starts_with("name")).map(|i| i + 1),
-        };
+    if element == "robot" && format == Format::Urdf {
+        // A loop, or no moving joint left: the `<robot>` element.
+        return source.find("<robot").map(|i| line_of(source, i));
     }
     if element == "gravity" && format == Format::Toml {
         return source.lines().position(|l| l.trim_start().starts_with("gravity")).map(|i| i + 1);
