@@ -29,6 +29,10 @@ pub struct Request {
     pub parameters: Option<PathBuf>,
     /// Use `parameters` even if no physical robot has them (with a warning).
     pub allow_inconsistent: bool,
+    /// `--strict-urdf`: the robot file's warnings are errors ([`Config::strict`]).
+    pub strict_urdf: bool,
+    /// `--no-friction`: no joint friction ([`Config::joint_friction`]).
+    pub no_friction: bool,
 }
 
 /// The generated module and how long it took.
@@ -116,7 +120,7 @@ pub fn generate(req: &Request) -> Result<Report, GenerateError> {
     }
     let start = Instant::now();
     let mut config = Config::from_file(&req.robot);
-    config.lang(req.lang);
+    config.lang(req.lang).strict(req.strict_urdf).joint_friction(!req.no_friction);
     if let Some(math) = &req.math {
         config.math(math.clone());
     }
@@ -145,6 +149,10 @@ pub fn generate(req: &Request) -> Result<Report, GenerateError> {
         if let Some(friction) = model.friction {
             config.friction(friction);
         }
+    }
+    // On stderr before generating, so that a failure's cause (an `<inertail>`) shows too.
+    for w in config.warnings() {
+        eprintln!("{}: {w}", w.label());
     }
     let generated = config.generate()?;
     Ok(Report { generated, elapsed: start.elapsed() })

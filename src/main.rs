@@ -140,6 +140,14 @@ enum Command {
         /// Use `--parameters` even if they fail the consistency checks, with a warning.
         #[arg(long)]
         allow_inconsistent: bool,
+        /// Refuse the robot file's warnings (unknown URDF elements or
+        /// attributes, angles that look like degrees) instead of printing them.
+        #[arg(long)]
+        strict_urdf: bool,
+        /// Leave joint friction out of the dynamics (a URDF's `<dynamics
+        /// damping friction>`, a TOML `friction`, identified friction).
+        #[arg(long)]
+        no_friction: bool,
     },
     /// Write a periodic Fourier excitation trajectory for identification
     /// (`t,q1..qN,qd1..qdN,qdd1..qddN`) within the joint position, velocity
@@ -230,7 +238,19 @@ fn main() -> ExitCode {
         Command::Summary { states, seed } => exit_code(kanegen::summary::run(states, seed).map(|s| print!("{s}"))),
         Command::Excite(args) => exit_code(kanegen::excite::run(&args).map(|s| print!("{s}"))),
         Command::SimulateRecording(args) => exit_code(kanegen::simulate::run(&args).map(|s| print!("{s}"))),
-        Command::Generate { robot, tip, lock, out, lang, math, functions, parameters, allow_inconsistent } => {
+        Command::Generate {
+            robot,
+            tip,
+            lock,
+            out,
+            lang,
+            math,
+            functions,
+            parameters,
+            allow_inconsistent,
+            strict_urdf,
+            no_friction,
+        } => {
             let request = kanegen::generate::Request {
                 robot,
                 tip,
@@ -241,6 +261,8 @@ fn main() -> ExitCode {
                 functions,
                 parameters,
                 allow_inconsistent,
+                strict_urdf,
+                no_friction,
             };
             exit_code(kanegen::generate::generate(&request).and_then(|report| {
                 kanegen::generate::write(&report, request.out.as_deref())?;

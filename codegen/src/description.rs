@@ -106,6 +106,19 @@ pub enum Problem {
     /// a bad lock or tip, a singular mass matrix, …
     #[error("{0}")]
     Structure(String),
+    /// A constant of a generated function is finite in `f64` but beyond
+    /// `f32::MAX` (3.4e38), so the `f32` module would hold an infinity
+    /// ([`crate::check::f32_range`]).
+    #[error(
+        "cannot hold the constant {value:e} of `{function}` (beyond f32::MAX = 3.4e38): \
+         check the description's numbers, or generate without it (Config::f32(false))"
+    )]
+    F32Overflow {
+        /// The generated function that holds it.
+        function: &'static str,
+        /// The constant.
+        value: f64,
+    },
 }
 
 pub(crate) fn invalid(element: impl Into<String>, reason: impl Into<String>) -> DescriptionError {
@@ -190,6 +203,7 @@ impl JointSpec {
         checks.map_err(|fault| {
             let element = match fault {
                 Fault::Link(_) => format!("link `{}`", self.child),
+                Fault::Implausible { ref field, .. } if field.starts_with("link.") => format!("link `{}`", self.child),
                 _ => self.element(),
             };
             DescriptionError { element, problem: Problem::Invalid(fault) }
@@ -249,9 +263,15 @@ impl JointSpec {
     }
 }
 
-/// The Euclidean length of a 3-vector.
+/// The Euclidean length of a 3-vector; scaled where the squares overflow
+/// or underflow (an axis of `0 0 1e308` is z, not zero).
 fn norm(v: [f64; 3]) -> f64 {
-    v.iter().map(|a| a * a).sum::<f64>().sqrt()
+    let plain = v.iter().map(|a| a * a).sum::<f64>().sqrt();
+    let max = v.iter().fold(0.0f64, |m, a| m.max(a.abs()));
+    if (plain.is_finite() && plain > 1e-150) || max == 0.0 || !max.is_finite() {
+        return plain;
+    }
+    max * v.iter().map(|a| (a / max) * (a / max)).sum::<f64>().sqrt()
 }
 
 impl Description {
