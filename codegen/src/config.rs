@@ -1,0 +1,350 @@
+//! The [`Config`] builder: what to generate (the robot, the functions, the
+//! precisions, the language and its names), and the pipeline it runs,
+//! stage by stage ([the crate docs](crate)), into a [`Generated`].
+
+use crate::description::{self, Description, DescriptionError, Options};
+use crate::model::{self, Friction, Robot};
+use crate::multibody::MultiBody;
+use crate::print::c::CMath;
+use crate::print::rust::MathBackend;
+use crate::sym::OpCount;
+use crate::trace::{self, Function};
+use crate::{check, load, parameters, print, schedule, Error};
+use std::path::{Path, PathBuf};
+
+/// The language [`Config`] prints.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Lang {
+    /// One Rust module ([`print::rust`]).
+    #[default]
+    Rust,
+    /// C99: a header `NAME.h` and a source `NAME.c` ([`print::c`]).
+    C,
+}
+
+/// The result of a generation: the formatted file(s) and what they cost.
+#[derive(Debug)]
+pub struct Generated {
+    /// The source, marked `@generated`: the Rust module, or for [`Lang::C`] `NAME.c`.
+    pub code: String,
+    /// For [`Lang::C`], the header `NAME.h` that [`Generated::code`] includes.
+    pub header: Option<String>,
+    /// The identifier every C function, type and constant starts with (`ur10`):
+    /// the [`Config::module`] name if set, else the robot's name, made a C
+    /// identifier by [`print::c::identifier`]. Also the stem of the C file names.
+    pub name: String,
+    /// The operation count of each generated function, in emission order.
+    pub op_counts: Vec<(Function, OpCount)>,
+    /// Degrees of freedom of the generated functions.
+    pub dof: usize,
+}
+
+#[derive(Clone, Debug)]
+enum Source {
+    Robot(Robot),
+    Description(Description),
+    File(PathBuf),
+}
+
+/// What to generate, in the style of `prost-build`'s `Config`: build it,
+/// adjust it, then call [`Config::generate`] or [`Config::write_to_out_dir`].
+///
+/// ```no_run
+/// // build.rs
+/// fn main() {
+///     let result = kanegen_codegen::Config::from_file("robots/arm.urdf")
+///         .tip("tool0")
+///         .lock("gripper_finger_joint", 0.0)
+///         .write_to_out_dir("arm.rs");
+///     if let Err(e) = result {
+///         println!("cargo:warning={e}"); // `robots/arm.urdf:12: joint `j2`: …`
+///         std::process::exit(1);
+///     }
+/// }
+/// ```
+#[derive(Clone, Debug)]
+pub struct Config {
+    source: Source,
+    options: Options,
+    functions: Vec<Function>,
+    f32: bool,
+    x4: bool,
+    math: MathBackend,
+    module: Option<String>,
+    lang: Lang,
+    nalgebra: bool,
+    parameters: Option<Vec<f64>>,
+    friction: Option<Vec<Friction>>,
+}
+
+impl Config {
+    /// Every default function ([`Function::ALL`]) in `f64` and `f32`, with kanegen's own
+    /// branch-free `sin_cos` ([`MathBackend::Poly`]): the module needs no dependency and no feature.
+    pub fn new(robot: Robot) -> Self {
+        Self::with_source(Source::Robot(robot))
+    }
+
+    /// A robot from a `.toml` (kanegen's format) or `.urdf` file.
+    pub fn from_file(path: impl Into<PathBuf>) -> Self {
+        Self::with_source(Source::File(path.into()))
+    }
+
+    /// A robot from a [`Description`] built in code.
+    pub fn from_description(description: Description) -> Self {
+        Self::with_source(Source::Description(description))
+    }
+
+    fn with_source(source: Source) -> Self {
+        Config {
+            source,
+            options: Options::default(),
+            functions: Function::ALL.to_vec(),
+            f32: true,
+            x4: true,
+            math: MathBackend::Poly,
+            module: None,
+            lang: Lang::Rust,
+            nalgebra: false,
+            parameters: None,
+            friction: None,
+        }
+    }
+
+    /// Generate from these standard inertial parameters instead of the
+    /// description's: ten per moving body ([`parameters`], e.g.
+    /// [`parameters::base::BaseParameters::standard_of`] of identified base
+    /// parameters). They need not be a rigid body's; every dynamics
+    /// function is linear in them. A vector of the wrong length is an error
+    /// of [`Config::generate`].
+    pub fn parameters(&mut self, pi: Vec<f64>) -> &mut Self {
+        self.parameters = Some(pi);
+        self
+    }
+
+    /// Generate with this friction, one per moving joint in order, instead
+    /// of the description's (identified friction).
+    pub fn friction(&mut self, friction: Vec<Friction>) -> &mut Self {
+        self.friction = Some(friction);
+        self
+    }
+
+    /// The link whose frame forward kinematics and the Jacobian report
+    /// (required when the tree has more than one moving leaf).
+    pub fn tip(&mut self, link: &str) -> &mut Self {
+        self.options.tip = Some(link.to_string());
+        self
+    }
+
+    /// Turns `joint` into a fixed joint at `position` (rad or m).
+    pub fn lock(&mut self, joint: &str, position: f64) -> &mut Self {
+        self.options.lock.push((joint.to_string(), position));
+        self
+    }
+
+    /// Generate only these functions (in this order; a function named
+    /// twice is generated once, where it first appears).
+    pub fn functions(&mut self, functions: &[Function]) -> &mut Self {
+        self.functions.clear();
+        for f in functions {
+            if !self.functions.contains(f) {
+                self.functions.push(*f);
+            }
+        }
+        self
+    }
+
+    /// Also emit `pub mod f32` with the same functions in single precision.
+    pub fn f32(&mut self, on: bool) -> &mut Self {
+        self.f32 = on;
+        self
+    }
+
+    /// Also emit `pub mod x4` with the batch functions (on by default):
+    /// those of [`Function::batch`] for four states at once.
+    pub fn x4(&mut self, on: bool) -> &mut Self {
+        self.x4 = on;
+        self
+    }
+
+    /// How the generated code computes `sin` and `cos`.
+    pub fn math(&mut self, math: MathBackend) -> &mut Self {
+        self.math = math;
+        self
+    }
+
+    /// Wrap everything in `pub mod NAME { … }`.
+    pub fn module(&mut self, name: &str) -> &mut Self {
+        self.module = Some(name.to_string());
+        self
+    }
+
+    /// The language to print: Rust (the default) or C99 ([`Lang::C`]: a
+    /// header and a source; the default [`MathBackend::Poly`] is the same
+    /// polynomial `sin_cos` in C, and `Libm`, `Std` and `StdFeature` all mean
+    /// `<math.h>`'s `sin`/`cos`).
+    pub fn lang(&mut self, lang: Lang) -> &mut Self {
+        self.lang = lang;
+        self
+    }
+
+    /// Also emit `#[cfg(feature = "nalgebra")] pub mod na` (and `na::f32`):
+    /// the same functions over nalgebra's `SVector`, `SMatrix` and
+    /// `IsometryMatrix3`, bit for bit ([`print::nalgebra`]). The including
+    /// crate declares the feature: `nalgebra = ["dep:nalgebra"]`, with an
+    /// optional dependency on nalgebra 0.35.
+    pub fn nalgebra(&mut self, on: bool) -> &mut Self {
+        self.nalgebra = on;
+        self
+    }
+
+    /// The robot file, if the robot comes from one.
+    pub fn file(&self) -> Option<&Path> {
+        match &self.source {
+            Source::File(p) => Some(p),
+            _ => None,
+        }
+    }
+
+    /// The canonical tree of the configured robot: the description is
+    /// loaded, validated and lowered ([`Description::multibody`], the one
+    /// path from any description to a [`MultiBody`]), then checked
+    /// ([`check::invertible_mass_matrix`] when a requested function divides
+    /// by the mass matrix: forward dynamics, its derivatives, `M⁻¹`).
+    /// Errors about a file name its line.
+    pub fn multibody(&self) -> Result<MultiBody, Error> {
+        let description = match &self.source {
+            Source::Robot(r) => {
+                r.validate()?;
+                Description::from(r)
+            }
+            Source::Description(d) => d.clone(),
+            Source::File(path) => {
+                let loaded = load::load(path)?;
+                return self.lower_and_check(&loaded.description).map_err(|e| loaded.locate(&e).into());
+            }
+        };
+        Ok(self.lower_and_check(&description)?)
+    }
+
+    /// The lowering and check stages.
+    fn lower_and_check(&self, description: &Description) -> Result<MultiBody, DescriptionError> {
+        let mut mb = description.multibody(&self.options)?;
+        if let Some(pi) = &self.parameters {
+            if let Some(k) = pi.iter().position(|p| !p.is_finite()) {
+                let names = parameters::parameter_names(&mb);
+                let name = names.get(k).map_or("beyond the robot's", String::as_str);
+                return Err(description::invalid(
+                    "parameters",
+                    format!("parameter {k} (`{name}`) is not finite ({})", pi[k]),
+                ));
+            }
+            mb = mb.with_parameters(pi).ok_or_else(|| {
+                description::invalid(
+                    "parameters",
+                    format!(
+                        "{} inertial parameters given, but the robot has {} moving bodies ({} parameters)",
+                        pi.len(),
+                        mb.dof(),
+                        10 * mb.dof()
+                    ),
+                )
+            })?;
+        }
+        if let Some(friction) = &self.friction {
+            if friction.len() != mb.dof() {
+                return Err(description::invalid(
+                    "friction",
+                    format!("{} joints' friction given, but the robot has {} moving joints", friction.len(), mb.dof()),
+                ));
+            }
+            for (b, f) in mb.bodies.iter_mut().zip(friction) {
+                if !(f.viscous.is_finite() && f.coulomb.is_finite()) {
+                    return Err(description::invalid(
+                        format!("joint `{}`", b.name),
+                        format!("friction {f:?} is not finite"),
+                    ));
+                }
+                // The rule of the descriptions: friction only takes energy out.
+                if model::check_drive(f, 0.0).is_err() {
+                    return Err(description::invalid(
+                        format!("joint `{}`", b.name),
+                        format!("friction must be ≥ 0, got viscous {} and coulomb {}", f.viscous, f.coulomb),
+                    ));
+                }
+                b.friction = *f;
+            }
+        }
+        if self.functions.iter().any(|f| f.inverts_mass_matrix()) {
+            check::invertible_mass_matrix(&mb)?;
+        }
+        Ok(mb)
+    }
+
+    /// Traces every requested function of the robot (stages 1 and 2).
+    pub fn trace(&self) -> Result<Vec<trace::Traced>, Error> {
+        Ok(trace::trace_all(&self.multibody()?, &self.functions))
+    }
+
+    /// Runs the pipeline — trace, simplify (on insertion), schedule, print,
+    /// format — and returns the module (for [`Lang::C`], `NAME.c` including `NAME.h`).
+    pub fn generate(&self) -> Result<Generated, Error> {
+        self.generate_with_stem(None)
+    }
+
+    /// [`Config::generate`], the C source including `{stem}.h` (`NAME.h` when `None`).
+    pub(crate) fn generate_with_stem(&self, stem: Option<&str>) -> Result<Generated, Error> {
+        let mb = self.multibody()?;
+        let traced = trace::trace_all(&mb, &self.functions); // 1, 2: trace, simplify
+        let schedules: Vec<schedule::Schedule> = traced.iter().map(schedule::schedule).collect(); // 3: schedule
+        let op_counts: Vec<(Function, OpCount)> = schedules.iter().map(|s| (s.traced.function, s.ops)).collect();
+        let name = print::c::identifier(self.module.as_deref().unwrap_or(&mb.name));
+        let (code, header) = match self.lang {
+            Lang::Rust => {
+                let layout = print::rust::Layout {
+                    f32: self.f32,
+                    math: &self.math,
+                    x4: self.x4,
+                    module: self.module.as_deref(),
+                    nalgebra: self.nalgebra,
+                };
+                let tokens = print::rust::module(&mb.name, &constants(&mb), &schedules, layout)?; // 4: print
+                let body = print::rust::format(tokens)?; // 5: format
+                (print::rust::header(&mb.name, &op_counts) + &body, None)
+            }
+            Lang::C => {
+                let header_file = format!("{}.h", stem.unwrap_or(&name));
+                let layout =
+                    print::c::CLayout { prefix: &name, header_file: &header_file, f32: self.f32, math: self.c_math() };
+                let files = print::c::files(&mb.name, &constants(&mb), &schedules, layout); // 4: print
+                (files.source, Some(files.header))
+            }
+        };
+        Ok(Generated { code, header, name, op_counts, dof: mb.dof() })
+    }
+
+    /// The C math backend [`Config::math`] asks for.
+    fn c_math(&self) -> CMath {
+        match self.math {
+            MathBackend::Poly => CMath::Poly,
+            MathBackend::Libm | MathBackend::Std | MathBackend::StdFeature(_) => CMath::Libm,
+        }
+    }
+}
+
+/// What the module's constants say of each joint: its name and limits.
+fn constants(mb: &MultiBody) -> print::ModelConstants<'_> {
+    let joints = mb
+        .bodies
+        .iter()
+        .map(|b| print::JointConstants {
+            name: &b.name,
+            position: b.limits.position.unwrap_or([f64::NEG_INFINITY, f64::INFINITY]),
+            velocity: b.limits.velocity.unwrap_or(f64::INFINITY),
+            torque: b.limits.torque.unwrap_or(f64::INFINITY),
+        })
+        .collect();
+    let parameters = parameters::standard_parameters(mb);
+    let base = parameters::base::BaseParameters::of(mb);
+    let base_parameters = base.of_parameters(&parameters);
+    print::ModelConstants { joints, parameters, base_parameters, base_names: base.names }
+}
