@@ -59,16 +59,15 @@ impl Arm {
     /// A robot file with an optional tip link and locked joints, as
     /// [`Config`] loads it; errors name the file and line.
     pub fn from_file(path: &Path, tip: Option<&str>, locks: &[(String, f64)]) -> Result<Arm, kanegen_codegen::Error> {
-        let mut config = Config::from_file(path);
-        if let Some(tip) = tip {
-            config.tip(tip);
-        }
-        for (joint, value) in locks {
-            config.lock(joint, value.to_owned());
-        }
         // Only inverse dynamics and the tip are needed: a robot whose mass
         // matrix is singular is fine.
-        config.functions(&[Function::Torques, Function::ForwardKinematics]);
+        let mut config = Config::from_file(path).functions(&[Function::Torques, Function::ForwardKinematics]);
+        if let Some(tip) = tip {
+            config = config.tip(tip);
+        }
+        for (joint, value) in locks {
+            config = config.lock(joint, *value);
+        }
         Ok(Arm::from_multibody(config.multibody()?))
     }
 

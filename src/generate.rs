@@ -113,17 +113,16 @@ pub fn generate(req: &Request) -> Result<Report, GenerateError> {
         (None, Lang::Rust) => {}
     }
     let start = Instant::now();
-    let mut config = Config::from_file(&req.robot);
-    config.lang(req.lang);
+    let mut config = Config::from_file(&req.robot).lang(req.lang);
     if let Some(math) = &req.math {
-        config.math(math.clone());
+        config = config.math(math.clone());
     }
     if let Some(tip) = &req.tip {
-        config.tip(tip);
+        config = config.tip(tip);
     }
     for l in &req.lock {
         let (joint, value) = parse_lock(l)?;
-        config.lock(&joint, value);
+        config = config.lock(&joint, value);
     }
     if !req.functions.is_empty() {
         let functions = req
@@ -134,16 +133,16 @@ pub fn generate(req: &Request) -> Result<Report, GenerateError> {
         if req.parameters.is_some() && functions.contains(&Function::KaneTorques) {
             return Err(GenerateError::KaneWithParameters);
         }
-        config.functions(&functions);
+        config = config.functions(&functions);
     }
     if let Some(file) = &req.parameters {
         let mb = config.multibody()?;
         let identified = crate::identified::Identified::read(file)?;
         identified.check_options(file, req.tip.as_deref(), &req.lock)?;
         let model = identified.model(file, &mb)?;
-        config.parameters(model.standard);
+        config = config.parameters(model.standard);
         if let Some(friction) = model.friction {
-            config.friction(friction);
+            config = config.friction(friction);
         }
     }
     let generated = config.generate()?;

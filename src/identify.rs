@@ -239,15 +239,14 @@ pub struct Report {
 
 /// The robot of a request, loaded with its tip and locks.
 pub fn robot(path: &Path, tip: Option<&str>, lock: &[String]) -> Result<MultiBody, Error> {
-    let mut config = kanegen_codegen::Config::from_file(path);
+    let mut config = kanegen_codegen::Config::from_file(path).functions(&[kanegen_codegen::Function::Torques]);
     if let Some(tip) = tip {
-        config.tip(tip);
+        config = config.tip(tip);
     }
     for l in lock {
         let (joint, value) = crate::generate::parse_lock(l).map_err(|e| Error::Option(e.to_string()))?;
-        config.lock(&joint, value);
+        config = config.lock(&joint, value);
     }
-    config.functions(&[kanegen_codegen::Function::Torques]);
     Ok(config.multibody()?)
 }
 

@@ -2,7 +2,7 @@
 //! (with the `na` module, compiled with the crate's `nalgebra` feature).
 fn main() {
     println!("cargo:rerun-if-changed=build.rs");
-    let config = kanegen_codegen::Config::new(kanegen_codegen::Robot::ur10()).nalgebra(true).clone();
+    let config = kanegen_codegen::Config::new(kanegen_codegen::Robot::ur10()).nalgebra(true);
     if let Err(e) = config.write_to_out_dir("ur10.rs") {
         println!("cargo:warning=kanegen: {e}");
         std::process::exit(1);

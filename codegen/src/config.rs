@@ -46,8 +46,13 @@ enum Source {
     File(PathBuf),
 }
 
-/// What to generate, in the style of `prost-build`'s `Config`: build it,
-/// adjust it, then call [`Config::generate`] or [`Config::write_to_out_dir`].
+/// What to generate: build it, adjust it, then call [`Config::generate`] or
+/// [`Config::write_to_out_dir`]. Each setter takes the `Config` by value
+/// and returns it changed, as `bindgen::Builder`'s do, so a `Config` can
+/// be chained in one expression or kept in a variable and adjusted step by
+/// step (a setter's result must be used: `#[must_use]`).
+///
+/// Chained, in a build script:
 ///
 /// ```no_run
 /// // build.rs
@@ -61,6 +66,45 @@ enum Source {
 ///         std::process::exit(1);
 ///     }
 /// }
+/// ```
+///
+/// Kept in a variable, and adjusted where a choice is made:
+///
+/// ```no_run
+/// // build.rs
+/// fn main() {
+///     let c = kanegen_codegen::Config::from_file("robots/arm.urdf").tip("tool0");
+///     let c = if std::env::var_os("CARGO_FEATURE_NALGEBRA").is_some() { c.nalgebra(true) } else { c };
+///     if let Err(e) = c.write_to_out_dir("arm.rs") {
+///         println!("cargo:warning={e}");
+///         std::process::exit(1);
+///     }
+/// }
+/// ```
+///
+/// Both give the same code:
+///
+/// ```
+/// use kanegen_codegen::{Config, Function, Robot};
+/// let chained = Config::new(Robot::ur10()).functions(&[Function::Gravity]).f32(false).generate().unwrap();
+///
+/// let mut config = Config::new(Robot::ur10());
+/// for f in [Function::Gravity] {
+///     config = config.functions(&[f]);
+/// }
+/// let config = config.f32(false);
+/// let stored = config.generate().unwrap();
+/// assert_eq!(stored.code, chained.code);
+/// assert!(stored.code.contains("pub fn gravity(") && !stored.code.contains("pub mod f32"));
+/// ```
+///
+/// A setter's result left unused is a warning (here denied), since the
+/// `Config` it was called on has moved into it:
+///
+/// ```compile_fail
+/// #![deny(unused_must_use)]
+/// let config = kanegen_codegen::Config::new(kanegen_codegen::Robot::ur10());
+/// config.f32(false);
 /// ```
 #[derive(Clone, Debug)]
 pub struct Config {
@@ -116,34 +160,39 @@ impl Config {
     /// parameters). They need not be a rigid body's; every dynamics
     /// function is linear in them. A vector of the wrong length is an error
     /// of [`Config::generate`].
-    pub fn parameters(&mut self, pi: Vec<f64>) -> &mut Self {
+    #[must_use = "the changed Config is returned, not kept in place"]
+    pub fn parameters(mut self, pi: Vec<f64>) -> Self {
         self.parameters = Some(pi);
         self
     }
 
     /// Generate with this friction, one per moving joint in order, instead
     /// of the description's (identified friction).
-    pub fn friction(&mut self, friction: Vec<Friction>) -> &mut Self {
+    #[must_use = "the changed Config is returned, not kept in place"]
+    pub fn friction(mut self, friction: Vec<Friction>) -> Self {
         self.friction = Some(friction);
         self
     }
 
     /// The link whose frame forward kinematics and the Jacobian report
     /// (required when the tree has more than one moving leaf).
-    pub fn tip(&mut self, link: &str) -> &mut Self {
+    #[must_use = "the changed Config is returned, not kept in place"]
+    pub fn tip(mut self, link: &str) -> Self {
         self.options.tip = Some(link.to_string());
         self
     }
 
     /// Turns `joint` into a fixed joint at `position` (rad or m).
-    pub fn lock(&mut self, joint: &str, position: f64) -> &mut Self {
+    #[must_use = "the changed Config is returned, not kept in place"]
+    pub fn lock(mut self, joint: &str, position: f64) -> Self {
         self.options.lock.push((joint.to_string(), position));
         self
     }
 
     /// Generate only these functions (in this order; a function named
     /// twice is generated once, where it first appears).
-    pub fn functions(&mut self, functions: &[Function]) -> &mut Self {
+    #[must_use = "the changed Config is returned, not kept in place"]
+    pub fn functions(mut self, functions: &[Function]) -> Self {
         self.functions.clear();
         for f in functions {
             if !self.functions.contains(f) {
@@ -154,26 +203,30 @@ impl Config {
     }
 
     /// Also emit `pub mod f32` with the same functions in single precision.
-    pub fn f32(&mut self, on: bool) -> &mut Self {
+    #[must_use = "the changed Config is returned, not kept in place"]
+    pub fn f32(mut self, on: bool) -> Self {
         self.f32 = on;
         self
     }
 
     /// Also emit `pub mod x4` with the batch functions (on by default):
     /// those of [`Function::batch`] for four states at once.
-    pub fn x4(&mut self, on: bool) -> &mut Self {
+    #[must_use = "the changed Config is returned, not kept in place"]
+    pub fn x4(mut self, on: bool) -> Self {
         self.x4 = on;
         self
     }
 
     /// How the generated code computes `sin` and `cos`.
-    pub fn math(&mut self, math: MathBackend) -> &mut Self {
+    #[must_use = "the changed Config is returned, not kept in place"]
+    pub fn math(mut self, math: MathBackend) -> Self {
         self.math = math;
         self
     }
 
     /// Wrap everything in `pub mod NAME { … }`.
-    pub fn module(&mut self, name: &str) -> &mut Self {
+    #[must_use = "the changed Config is returned, not kept in place"]
+    pub fn module(mut self, name: &str) -> Self {
         self.module = Some(name.to_string());
         self
     }
@@ -182,7 +235,8 @@ impl Config {
     /// header and a source; the default [`MathBackend::Poly`] is the same
     /// polynomial `sin_cos` in C, and `Libm`, `Std` and `StdFeature` all mean
     /// `<math.h>`'s `sin`/`cos`).
-    pub fn lang(&mut self, lang: Lang) -> &mut Self {
+    #[must_use = "the changed Config is returned, not kept in place"]
+    pub fn lang(mut self, lang: Lang) -> Self {
         self.lang = lang;
         self
     }
@@ -192,7 +246,8 @@ impl Config {
     /// `IsometryMatrix3`, bit for bit ([`print::nalgebra`]). The including
     /// crate declares the feature: `nalgebra = ["dep:nalgebra"]`, with an
     /// optional dependency on nalgebra 0.35.
-    pub fn nalgebra(&mut self, on: bool) -> &mut Self {
+    #[must_use = "the changed Config is returned, not kept in place"]
+    pub fn nalgebra(mut self, on: bool) -> Self {
         self.nalgebra = on;
         self
     }

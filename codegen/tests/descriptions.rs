@@ -186,7 +186,7 @@ fn every_robot_generates_branch_free_code() {
     ] {
         let mut c = Config::from_file(repo(file));
         if let Some(t) = tip {
-            c.tip(t);
+            c = c.tip(t);
         }
         let code = c.generate().unwrap().code;
         assert_eq!(code, c.generate().unwrap().code, "{file}: generation is not deterministic");

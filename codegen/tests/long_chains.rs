@@ -25,7 +25,7 @@ fn chain() -> Description {
 #[test]
 fn a_twelve_joint_chain_compiles_runs_and_equals_the_reference() {
     let functions = [Function::ForwardKinematics, Function::Torques, Function::MassMatrix];
-    let config = Config::from_description(chain()).functions(&functions).module("arm").clone();
+    let config = Config::from_description(chain()).functions(&functions).module("arm");
     let code = config.generate().unwrap().code;
     // Two calls for twelve angles (8 + 4), and the sums named with separators.
     let fk = &code[code.find("pub fn forward_kinematics").unwrap()..];

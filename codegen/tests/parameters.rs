@@ -60,10 +60,10 @@ fn fixture_robots_base_parameters() {
     for (file, tip, locks) in FIXTURES {
         let mut c = Config::from_file(format!("{}/../robots/{file}", env!("CARGO_MANIFEST_DIR")));
         if let Some(t) = tip {
-            c.tip(t);
+            c = c.tip(t);
         }
         for (j, v) in locks {
-            c.lock(j, *v);
+            c = c.lock(j, *v);
         }
         let mb = c.multibody().unwrap();
         let base = BaseParameters::of(&mb);
@@ -103,8 +103,7 @@ fn fixture_robots_base_parameters() {
 
 #[test]
 fn other_parameters_are_checked() {
-    let mut c = Config::new(Robot::ur10());
-    c.parameters(vec![1.0; 59]);
+    let c = Config::new(Robot::ur10()).parameters(vec![1.0; 59]);
     let e = c.generate().unwrap_err().to_string();
     assert!(e.contains("59 inertial parameters given, but the robot has 6 moving bodies (60 parameters)"), "{e}");
     let mut pi = standard_parameters(&ur10());
