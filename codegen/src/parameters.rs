@@ -25,6 +25,7 @@
 
 pub mod base;
 
+use crate::algo::payload_inertias;
 use crate::inertia::SpatialInertia;
 use crate::math::Pose;
 use crate::multibody::MultiBody;
@@ -85,25 +86,9 @@ pub fn constant<S: Scalar>(i: &SpatialInertia<f64>) -> SpatialInertia<S> {
 
 /// The model's inertias with a rigid payload fixed at the tip: its ten
 /// parameters `payload` (tip frame, about its origin) carried into the tip
-/// body's frame and added to that body's inertia.
+/// body's frame ([`payload_inertias`]) and added to that body's inertia.
 pub fn with_payload<S: Scalar>(mb: &MultiBody, payload: &[S]) -> Vec<SpatialInertia<S>> {
     model_inertias(mb).iter().zip(payload_inertias(mb, payload)).map(|(a, b)| a.add(&b)).collect()
-}
-
-/// The inertias of a robot whose only mass is the payload: zero, but the
-/// tip body's, which is `payload` carried from the tip frame into it.
-pub fn payload_inertias<S: Scalar>(mb: &MultiBody, payload: &[S]) -> Vec<SpatialInertia<S>> {
-    let zero = vec![S::zero(); 10];
-    let (body, frame) = &mb.tip;
-    (0..mb.dof())
-        .map(|i| {
-            if i == *body {
-                SpatialInertia::from_parameters(payload).to_parent(&Pose::constant(frame))
-            } else {
-                SpatialInertia::from_parameters(&zero)
-            }
-        })
-        .collect()
 }
 
 /// The ten parameters of a solid box payload of `mass` (kg) and edge

@@ -23,8 +23,7 @@
 //! one SSE register side by side; no `-lm`), or `<math.h>`'s
 //! ([`CMath::Libm`], link with `-lm`).
 
-use super::{ModelConstants, Prec};
-use crate::print::rust::Precision;
+use super::{ModelConstants, Prec, Precision};
 use crate::schedule::{Name, Schedule, SinCos, Step};
 use crate::sym::{Graph, Id, Node, OpCount};
 use crate::trace::{Function, Returns, Shape};

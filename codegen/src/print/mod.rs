@@ -14,6 +14,26 @@ pub mod nalgebra;
 pub mod rust;
 pub mod trig;
 
+/// The floating-point type of a generated module (Rust) or of a set of
+/// functions (C: `double`, and `float` suffixed `_f32`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Precision {
+    /// `f64` (`double`).
+    F64,
+    /// `f32` (`float`), for single-precision FPUs.
+    F32,
+}
+
+impl Precision {
+    /// How many values of this type an SSE register holds.
+    pub(crate) fn sse_lanes(self) -> usize {
+        match self {
+            Precision::F64 => 2,
+            Precision::F32 => 4,
+        }
+    }
+}
+
 /// Precedence of a printed expression, for minimal parentheses: the Rust
 /// and the C printers parenthesise alike.
 #[derive(Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]

@@ -25,7 +25,7 @@
 //! crate declares a `nalgebra` feature that enables its `nalgebra`
 //! dependency, and the default build stays dependency-free.
 
-use super::rust::Precision;
+use super::Precision;
 use crate::schedule::Schedule;
 use crate::trace::{Function, Returns, Shape};
 use proc_macro2::{Literal, TokenStream};

@@ -8,7 +8,7 @@
 //! their floating-point evaluation order: `a − (b − c)` and `a + (b + c)`
 //! keep theirs, since IEEE 754 sums are not associative.
 
-use super::{ModelConstants, Prec};
+use super::{ModelConstants, Prec, Precision};
 use crate::schedule::{Name, Needs, Schedule, SinCos, Step};
 use crate::sym::{Graph, Id, Node, OpCount};
 use crate::trace::{Function, Returns, Shape};
@@ -19,24 +19,8 @@ pub mod lanes;
 mod math;
 pub use math::{helpers, MathBackend};
 
-/// The floating-point type of a generated module.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Precision {
-    /// `f64`.
-    F64,
-    /// `f32`, for single-precision FPUs.
-    F32,
-}
-
+/// [`Precision`] in Rust's words.
 impl Precision {
-    /// How many values of this type an SSE register holds.
-    pub(crate) fn sse_lanes(self) -> usize {
-        match self {
-            Precision::F64 => 2,
-            Precision::F32 => 4,
-        }
-    }
-
     fn ty(self) -> TokenStream {
         match self {
             Precision::F64 => quote!(f64),

@@ -7,8 +7,8 @@
 //! compiler turns it into a register move).
 
 use super::{literal, suffix, ty};
-use crate::print::rust::Precision;
 use crate::print::trig::{self, Kernel};
+use crate::print::Precision;
 use std::cell::Cell;
 
 /// `term` as an expression, `low + zP * high`, grouped by
