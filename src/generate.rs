@@ -1,5 +1,6 @@
 //! `kanegen generate ROBOT.{toml,urdf} [--tip LINK] [--lock J=V]… [--out FILE.rs]`
-//! (or `--lang c --out DIR`): the code generator from the command line.
+//! (or `--lang c --out DIR [--prefix NAME] [--unicode-comments]`): the code
+//! generator from the command line.
 
 use kanegen_codegen::{Config, Error, Function, Generated, Lang, MathBackend};
 use std::path::{Path, PathBuf};
@@ -27,6 +28,12 @@ pub struct Request {
     /// An `identified.toml` ([`crate::identified`]): generate from its base
     /// parameters (`BaseParameters::standard_of`) and friction.
     pub parameters: Option<PathBuf>,
+    /// For [`Lang::C`]: the identifier prefix and file stem instead of the
+    /// robot's name ([`Config::prefix`]).
+    pub prefix: Option<String>,
+    /// For [`Lang::C`]: keep the UTF-8 maths in the comments instead of
+    /// ASCII ([`Config::ascii_comments`]).
+    pub unicode_comments: bool,
 }
 
 /// The generated module and how long it took.
@@ -47,6 +54,9 @@ pub enum GenerateError {
     /// A `--lock` argument is not `JOINT=VALUE`.
     #[error("--lock `{0}`: expected JOINT=VALUE, e.g. --lock finger=0.02 or --lock wrist=pi/2")]
     BadLock(String),
+    /// A C-only option with `--lang rust`.
+    #[error("{0} applies to --lang c only (a Rust module is named by the `mod` that includes it)")]
+    COnly(&'static str),
     /// `--lang c` without `--out DIR`.
     #[error("--lang c writes two files (NAME.h and NAME.c): name their directory with --out DIR")]
     COutNeedsDir,
@@ -112,8 +122,18 @@ pub fn generate(req: &Request) -> Result<Report, GenerateError> {
         (None, Lang::C) => return Err(GenerateError::COutNeedsDir),
         (None, Lang::Rust) => {}
     }
+    if req.lang == Lang::Rust {
+        match (&req.prefix, req.unicode_comments) {
+            (Some(_), _) => return Err(GenerateError::COnly("--prefix")),
+            (None, true) => return Err(GenerateError::COnly("--unicode-comments")),
+            (None, false) => {}
+        }
+    }
     let start = Instant::now();
-    let mut config = Config::from_file(&req.robot).lang(req.lang);
+    let mut config = Config::from_file(&req.robot).lang(req.lang).ascii_comments(!req.unicode_comments);
+    if let Some(prefix) = &req.prefix {
+        config = config.prefix(prefix);
+    }
     if let Some(math) = &req.math {
         config = config.math(math.clone());
     }

@@ -128,6 +128,16 @@ enum Command {
         /// `kanegen identify` for this robot (its base parameters and friction).
         #[arg(long)]
         parameters: Option<PathBuf>,
+        /// C only: the prefix of every function, type and constant and the
+        /// files' stem (default: the robot's name), e.g. `--prefix ur10_urdf`
+        /// gives ur10_urdf_torques, UR10_URDF_DOF and ur10_urdf.h, so two
+        /// robots of one name link into one program.
+        #[arg(long, value_name = "NAME")]
+        prefix: Option<String>,
+        /// C only: keep the Unicode maths (τ, q̈) in comments; by default the
+        /// C files are pure ASCII.
+        #[arg(long)]
+        unicode_comments: bool,
     },
 }
 
@@ -198,7 +208,7 @@ fn main() -> ExitCode {
             exit_code(kanegen::identify::run(&request).map(|r| print!("{}", r.summary)))
         }
         Command::Summary { states, seed } => exit_code(kanegen::summary::run(states, seed).map(|s| print!("{s}"))),
-        Command::Generate { robot, tip, lock, out, lang, math, functions, parameters } => {
+        Command::Generate { robot, tip, lock, out, lang, math, functions, parameters, prefix, unicode_comments } => {
             let request = kanegen::generate::Request {
                 robot,
                 tip,
@@ -208,6 +218,8 @@ fn main() -> ExitCode {
                 math: Some(math.into()),
                 functions,
                 parameters,
+                prefix,
+                unicode_comments,
             };
             exit_code(kanegen::generate::generate(&request).and_then(|report| {
                 kanegen::generate::write(&report, request.out.as_deref())?;

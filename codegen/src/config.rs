@@ -30,8 +30,9 @@ pub struct Generated {
     /// For [`Lang::C`], the header `NAME.h` that [`Generated::code`] includes.
     pub header: Option<String>,
     /// The identifier every C function, type and constant starts with (`ur10`):
-    /// the [`Config::module`] name if set, else the robot's name, made a C
-    /// identifier by [`print::c::identifier`]. Also the stem of the C file names.
+    /// the [`Config::prefix`] if set, else the [`Config::module`] name if
+    /// set, else the robot's name, made a C identifier by
+    /// [`print::c::identifier`]. Also the stem of the file names.
     pub name: String,
     /// The operation count of each generated function, in emission order.
     pub op_counts: Vec<(Function, OpCount)>,
@@ -115,6 +116,8 @@ pub struct Config {
     x4: bool,
     math: MathBackend,
     module: Option<String>,
+    prefix: Option<String>,
+    ascii: bool,
     lang: Lang,
     nalgebra: bool,
     parameters: Option<Vec<f64>>,
@@ -147,6 +150,8 @@ impl Config {
             x4: true,
             math: MathBackend::Poly,
             module: None,
+            prefix: None,
+            ascii: true,
             lang: Lang::Rust,
             nalgebra: false,
             parameters: None,
@@ -221,6 +226,33 @@ impl Config {
     #[must_use = "the changed Config is returned, not kept in place"]
     pub fn math(mut self, math: MathBackend) -> Self {
         self.math = math;
+        self
+    }
+
+    /// For [`Lang::C`]: the identifier prefix of every function, type and
+    /// constant (`ur10_arm_torques`, `UR10_ARM_DOF`), of the header guard
+    /// (`KANEGEN_UR10_ARM_H`) and the stem of the file names
+    /// ([`Generated::name`]), instead of the [`Config::module`] name or
+    /// the robot's. Two robots of one name (a UR10 from TOML and one from
+    /// URDF) then link into one program. It must be a C identifier that
+    /// the C standard does not reserve: ASCII letters, digits and `_`, not
+    /// starting with a digit or `_` (else [`Config::generate`] fails with
+    /// [`Error::Prefix`]). For [`Lang::Rust`] it names only the file that
+    /// [`Config::write_to_dir`] writes (`NAME.rs`).
+    #[must_use = "the changed Config is returned, not kept in place"]
+    pub fn prefix(mut self, name: &str) -> Self {
+        self.prefix = Some(name.to_string());
+        self
+    }
+
+    /// For [`Lang::C`]: comments in ASCII only (on by default), the Rust
+    /// docs' maths spelt out (`τ` → `tau`, `q̈` → `qdd`, `⁰T` → `^0T`,
+    /// `kg·m²` → `kg m^2`; [`print::c::ascii`]), so the files are pure
+    /// ASCII. Off, the comments keep the UTF-8 maths of the Rust docs. The
+    /// Rust output's docs are always UTF-8.
+    #[must_use = "the changed Config is returned, not kept in place"]
+    pub fn ascii_comments(mut self, on: bool) -> Self {
+        self.ascii = on;
         self
     }
 
@@ -352,7 +384,10 @@ impl Config {
         let traced = trace::trace_all(&mb, &self.functions); // 1, 2: trace, simplify
         let schedules: Vec<schedule::Schedule> = traced.iter().map(schedule::schedule).collect(); // 3: schedule
         let op_counts: Vec<(Function, OpCount)> = schedules.iter().map(|s| (s.traced.function, s.ops)).collect();
-        let name = print::c::identifier(self.module.as_deref().unwrap_or(&mb.name));
+        let name = match &self.prefix {
+            Some(prefix) => checked_prefix(prefix)?,
+            None => print::c::identifier(self.module.as_deref().unwrap_or(&mb.name)),
+        };
         let (code, header) = match self.lang {
             Lang::Rust => {
                 let layout = print::rust::Layout {
@@ -368,8 +403,13 @@ impl Config {
             }
             Lang::C => {
                 let header_file = format!("{}.h", stem.unwrap_or(&name));
-                let layout =
-                    print::c::CLayout { prefix: &name, header_file: &header_file, f32: self.f32, math: self.c_math() };
+                let layout = print::c::CLayout {
+                    prefix: &name,
+                    header_file: &header_file,
+                    f32: self.f32,
+                    math: self.c_math(),
+                    ascii: self.ascii,
+                };
                 let files = print::c::files(&mb.name, &constants(&mb), &schedules, layout); // 4: print
                 (files.source, Some(files.header))
             }
@@ -383,6 +423,21 @@ impl Config {
             MathBackend::Poly => CMath::Poly,
             MathBackend::Libm | MathBackend::Std | MathBackend::StdFeature(_) => CMath::Libm,
         }
+    }
+}
+
+/// `prefix` if it is a C identifier that the C standard does not reserve
+/// (`[A-Za-z][A-Za-z0-9_]*`), else [`Error::Prefix`] saying why.
+fn checked_prefix(prefix: &str) -> Result<String, Error> {
+    let bad = |reason: &str| Error::Prefix { prefix: prefix.to_string(), reason: reason.to_string() };
+    match prefix.chars().next() {
+        None => Err(bad("it is empty")),
+        Some(c) if c.is_ascii_digit() => Err(bad("it starts with a digit")),
+        Some('_') => Err(bad("it starts with `_` (reserved in C at file scope)")),
+        _ => match prefix.chars().find(|c| !(c.is_ascii_alphanumeric() || *c == '_')) {
+            Some(c) => Err(bad(&format!("`{c}` is not an ASCII letter, digit or `_`"))),
+            None => Ok(prefix.to_string()),
+        },
     }
 }
 

@@ -191,6 +191,14 @@ pub enum Error {
     /// `OUT_DIR` is not set (not running inside a build script).
     #[error("OUT_DIR is not set: write_to_out_dir must run in a build script")]
     NoOutDir,
+    /// [`Config::prefix`] is not a C identifier that C leaves to programs.
+    #[error("C prefix `{prefix}`: {reason}; use ASCII letters, digits and `_`, starting with a letter")]
+    Prefix {
+        /// The prefix given.
+        prefix: String,
+        /// What is wrong with it.
+        reason: String,
+    },
 }
 
 impl std::fmt::Debug for Error {

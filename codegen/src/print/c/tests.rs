@@ -1,3 +1,4 @@
+use super::comments::string_literal;
 use super::*;
 use crate::print::JointConstants;
 use crate::schedule::schedule;
@@ -101,6 +102,11 @@ fn traced_dof(src: &str, function: Function, shape: Returns, dof: usize) -> Trac
 /// The C source with `math`, `double` and `float`, of `t` for a robot of
 /// its joints (limits ±1, one base parameter).
 fn source(t: &Traced, math: CMath) -> String {
+    c_files(t, math).source
+}
+
+/// The C files of [`source`].
+fn c_files(t: &Traced, math: CMath) -> CFiles {
     const NAMES: [&str; 3] = ["j1", "j2", "j3"];
     let joints = NAMES[..t.dof]
         .iter()
@@ -112,8 +118,8 @@ fn source(t: &Traced, math: CMath) -> String {
         base_parameters: vec![2.0],
         base_names: vec!["Izz1".into()],
     };
-    let layout = CLayout { prefix: "arm", header_file: "arm.h", f32: true, math };
-    files("arm", &model, &[schedule(t)], layout).source
+    let layout = CLayout { prefix: "arm", header_file: "arm.h", f32: true, math, ascii: true };
+    files("arm", &model, &[schedule(t)], layout)
 }
 
 #[test]
@@ -131,7 +137,7 @@ fn layout_of_the_files() {
         base_parameters: vec![2.0, 0.5],
         base_names: vec!["Izz1".into(), "m2 + 0.5*mx2".into()],
     };
-    let layout = CLayout { prefix: "arm", header_file: "arm.h", f32: true, math: CMath::Libm };
+    let layout = CLayout { prefix: "arm", header_file: "arm.h", f32: true, math: CMath::Libm, ascii: true };
     let files = files("arm", &joints, &s, layout);
     let poly = super::files("arm", &joints, &s, CLayout { math: CMath::Poly, ..layout });
     let h = &files.header;
@@ -219,4 +225,43 @@ fn more_than_eight_angles_make_two_calls() {
         assert!(c.contains(want), "source lacks `{want}`:\n{c}");
     }
     assert!(!c.contains("angles0 + 8"), "{c}");
+}
+
+#[test]
+fn comments_are_spelt_in_ascii() {
+    assert_eq!(ascii("τ = M(q) q̈ + C(q, q̇) q̇"), "tau = M(q) qdd + C(q, qd) qd");
+    assert_eq!(ascii("⁰T_tip = ⁰T_1 ⋯, M⁻¹, LDLᵀ"), "^0T_tip = ^0T_1 ..., M^-1, LDL^T");
+    assert_eq!(ascii("N·m·s/rad, kg·m², Y_b · π"), "N m s/rad, kg m^2, Y_b * pi");
+    assert_eq!(ascii("J̇ q̇, [p̈; ω̇], ẍ, Ṁ"), "Jdot qd, [pddot; omega_dot], xddot, Mdot");
+    assert_eq!(ascii("½ ∂τ/∂q, Σ_k, −1, Newton–Euler"), "1/2 dtau/dq, sum_k, -1, Newton-Euler");
+    // A character of no doc: its code point, so the output stays ASCII.
+    assert_eq!(ascii("bras_é"), "bras_U+00E9");
+    // Every character of every doc has a spelling of its own.
+    let docs = Function::EVERY.iter().map(|f| f.doc()).chain([math::SIGN_DOC]);
+    for doc in docs {
+        let spelt = ascii(doc);
+        assert!(spelt.is_ascii() && !spelt.contains("U+"), "{doc}\n-> {spelt}");
+    }
+}
+
+#[test]
+fn comments_use_c_names() {
+    let words = comments::Words { prefix: "arm", ascii: false };
+    let doc = "`PARAMETERS` gives `torques`; `NUM_BASE_PARAMETERS` columns of `regressor`: `τ = Y_b · \
+               base_parameters_of(π)`, `DOF`, `q`, `JOINT_NAMES`, `BASE_PARAMETER_NAMES`, torques";
+    assert_eq!(
+        words.doc(doc, Precision::F64),
+        "`arm_parameters` gives `arm_torques`; `ARM_NUM_BASE_PARAMETERS` columns of `arm_regressor`: `τ = Y_b · \
+         arm_base_parameters_of(π)`, `ARM_DOF`, `q`, `arm_joint_names`, `arm_base_parameter_names`, torques"
+    );
+    let ascii_words = comments::Words { ascii: true, ..words };
+    assert_eq!(ascii_words.doc("`torques` is `τ`", Precision::F32), "`arm_torques_f32` is `tau`");
+    // The names the comments use are the ones the header declares.
+    let t = traced("(* (sin q1) q0)", Function::Gravity, Returns::One(Shape::Vector(2)));
+    let header = c_files(&t, CMath::Poly).header;
+    for (rust, _) in comments::CONSTANTS {
+        let c = words.constant(rust).unwrap();
+        let declared = header.contains(&format!(" {c}[")) || header.contains(&format!("#define {c} "));
+        assert!(declared, "{rust}: `{c}` is not declared:\n{header}");
+    }
 }

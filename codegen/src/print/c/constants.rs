@@ -1,0 +1,59 @@
+//! The C header's constants: the joints' names and limits and the
+//! inertial parameters, as the Rust module's constants.
+
+use super::comments::string_literal;
+use super::{literal, ModelConstants, Precision};
+use std::cell::Cell;
+use std::fmt::Write as _;
+
+/// The constants' declarations, each after its comment; sets `math_h` if a
+/// value needs `<math.h>` (`HUGE_VAL`).
+pub(super) fn declarations(model: &ModelConstants, prefix: &str, math_h: &Cell<bool>) -> String {
+    let joints = &model.joints;
+    let upper = prefix.to_ascii_uppercase();
+    let n = joints.len();
+    let mut decls = String::new();
+    let _ =
+        writeln!(decls, "/* Number of moving joints: the length of every joint vector. */\n#define {upper}_DOF {n}\n");
+    let names: Vec<String> = joints.iter().map(|j| string_literal(j.name)).collect();
+    let _ = writeln!(
+    decls,
+    "/* The joint names, in the order of every joint vector. */\nstatic const char *const {prefix}_joint_names[{upper}_DOF] = {{{}}};",
+    names.join(", ")
+);
+    let lit = |v: f64| literal(Precision::F64, v, math_h);
+    let pos: Vec<String> =
+        joints.iter().map(|j| format!("{{{}, {}}}", lit(j.position[0]), lit(j.position[1]))).collect();
+    let vel: Vec<String> = joints.iter().map(|j| lit(j.velocity)).collect();
+    let tor: Vec<String> = joints.iter().map(|j| lit(j.torque)).collect();
+    let _ = writeln!(
+        decls,
+        "/* Position limits [lower, upper] (rad; m for prismatic joints); infinite where none is given. */\n\
+     static const double {prefix}_position_limits[{upper}_DOF][2] = {{{}}};\n\
+     /* Velocity limits, max |qd| (rad/s; m/s); infinite where none is given. */\n\
+     static const double {prefix}_velocity_limits[{upper}_DOF] = {{{}}};\n\
+     /* Torque limits, max |tau| (N m; N); infinite where none is given. */\n\
+     static const double {prefix}_torque_limits[{upper}_DOF] = {{{}}};",
+        pos.join(", "),
+        vel.join(", "),
+        tor.join(", ")
+    );
+    let list = |v: &[f64]| v.iter().map(|x| lit(*x)).collect::<Vec<_>>().join(", ");
+    let nb = model.base_parameters.len();
+    let base_names: Vec<String> = model.base_names.iter().map(|b| string_literal(b)).collect();
+    let _ = writeln!(
+        decls,
+        "\n/* The standard inertial parameters, ten per body in joint order: [m, m cx, m cy, m cz, Ixx, Ixy, Ixz, \
+     Iyy, Iyz, Izz] (kg, kg m, kg m^2) about the origin of the link's frame, in its axes. */\n\
+     static const double {prefix}_parameters[10 * {upper}_DOF] = {{{}}};\n\
+     /* The number of base parameters: the rank of the regressor. */\n#define {upper}_NUM_BASE_PARAMETERS {nb}\n\
+     /* The model's base parameters. */\n\
+     static const double {prefix}_base_parameters[{upper}_NUM_BASE_PARAMETERS] = {{{}}};\n\
+     /* The combination of standard parameters each base parameter stands for. */\n\
+     static const char *const {prefix}_base_parameter_names[{upper}_NUM_BASE_PARAMETERS] = {{{}}};",
+        list(&model.parameters),
+        list(&model.base_parameters),
+        base_names.join(", ")
+    );
+    decls
+}
