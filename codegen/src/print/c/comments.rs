@@ -146,8 +146,10 @@ fn spelling(c: char) -> Option<&'static str> {
     })
 }
 
-/// `text` in ASCII: each character of [`spelling`]'s table in its ASCII
-/// spelling (`a · b` with spaces around is `a * b`); a letter with a
+/// `text` in ASCII: each character of kanegen's docs in its ASCII spelling
+/// (`τ` → `tau`, `π` → `pi`, `ω` → `omega`, `Σ` → `sum`, `∂` → `d`, `·` →
+/// ` `, but `a · b` with spaces around is `a * b`, `²` → `^2`, `⁻¹` → `^-1`,
+/// `ᵀ` → `^T`, `½` → `1/2`, `×` → `x`, `−` and `–` → `-`, `⋯` → `...`); a letter with a
 /// combining dot (U+0307) or diaeresis (U+0308), a time derivative, as
 /// `qd`/`qdd` for `q` (the C arguments' names), `Xdot`/`Xddot` for another
 /// letter and `omega_dot` for a spelt-out one; any other character as `U+XXXX`.
