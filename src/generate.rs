@@ -1,5 +1,6 @@
 //! `kanegen generate ROBOT.{toml,urdf} [--tip LINK] [--lock J=V]… [--out FILE.rs]`
-//! (or `--lang c --out DIR`): the code generator from the command line.
+//! (or `--lang c --out DIR [--prefix NAME] [--unicode-comments]`): the code
+//! generator from the command line.
 
 use kanegen_codegen::{Config, Error, Function, Generated, Lang, MathBackend};
 use std::path::{Path, PathBuf};
@@ -33,6 +34,12 @@ pub struct Request {
     pub strict_urdf: bool,
     /// `--no-friction`: no joint friction ([`Config::joint_friction`]).
     pub no_friction: bool,
+    /// For [`Lang::C`]: the identifier prefix and file stem instead of the
+    /// robot's name ([`Config::prefix`]).
+    pub prefix: Option<String>,
+    /// For [`Lang::C`]: keep the UTF-8 maths in the comments instead of
+    /// ASCII ([`Config::ascii_comments`]).
+    pub unicode_comments: bool,
 }
 
 /// The generated module and how long it took.
@@ -53,6 +60,9 @@ pub enum GenerateError {
     /// A `--lock` argument is not `JOINT=VALUE`.
     #[error("--lock `{0}`: expected JOINT=VALUE, e.g. --lock finger=0.02 or --lock wrist=pi/2")]
     BadLock(String),
+    /// A C-only option with `--lang rust`.
+    #[error("{0} applies to --lang c only (a Rust module is named by the `mod` that includes it)")]
+    COnly(&'static str),
     /// `--lang c` without `--out DIR`.
     #[error("--lang c writes two files (NAME.h and NAME.c): name their directory with --out DIR")]
     COutNeedsDir,
@@ -118,18 +128,31 @@ pub fn generate(req: &Request) -> Result<Report, GenerateError> {
         (None, Lang::C) => return Err(GenerateError::COutNeedsDir),
         (None, Lang::Rust) => {}
     }
+    if req.lang == Lang::Rust {
+        match (&req.prefix, req.unicode_comments) {
+            (Some(_), _) => return Err(GenerateError::COnly("--prefix")),
+            (None, true) => return Err(GenerateError::COnly("--unicode-comments")),
+            (None, false) => {}
+        }
+    }
     let start = Instant::now();
-    let mut config = Config::from_file(&req.robot);
-    config.lang(req.lang).strict(req.strict_urdf).joint_friction(!req.no_friction);
+    let mut config = Config::from_file(&req.robot)
+        .lang(req.lang)
+        .ascii_comments(!req.unicode_comments)
+        .strict(req.strict_urdf)
+        .joint_friction(!req.no_friction);
+    if let Some(prefix) = &req.prefix {
+        config = config.prefix(prefix);
+    }
     if let Some(math) = &req.math {
-        config.math(math.clone());
+        config = config.math(math.clone());
     }
     if let Some(tip) = &req.tip {
-        config.tip(tip);
+        config = config.tip(tip);
     }
     for l in &req.lock {
         let (joint, value) = parse_lock(l)?;
-        config.lock(&joint, value);
+        config = config.lock(&joint, value);
     }
     if !req.functions.is_empty() {
         let functions = req
@@ -140,14 +163,14 @@ pub fn generate(req: &Request) -> Result<Report, GenerateError> {
         if req.parameters.is_some() && functions.contains(&Function::KaneTorques) {
             return Err(GenerateError::KaneWithParameters);
         }
-        config.functions(&functions);
+        config = config.functions(&functions);
     }
     if let Some(file) = &req.parameters {
         let mb = config.multibody()?;
         let (_, model) = crate::identified::load(file, &mb, req.tip.as_deref(), &req.lock, req.allow_inconsistent)?;
-        config.parameters(model.standard);
+        config = config.parameters(model.standard);
         if let Some(friction) = model.friction {
-            config.friction(friction);
+            config = config.friction(friction);
         }
     }
     // On stderr before generating, so that a failure's cause (an `<inertail>`) shows too.

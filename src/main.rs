@@ -148,6 +148,16 @@ enum Command {
         /// damping friction>`, a TOML `friction`, identified friction).
         #[arg(long)]
         no_friction: bool,
+        /// C only: the prefix of every function, type and constant and the
+        /// files' stem (default: the robot's name), e.g. `--prefix ur10_urdf`
+        /// gives ur10_urdf_torques, UR10_URDF_DOF and ur10_urdf.h, so two
+        /// robots of one name link into one program.
+        #[arg(long, value_name = "NAME")]
+        prefix: Option<String>,
+        /// C only: keep the Unicode maths (τ, q̈) in comments; by default the
+        /// C files are pure ASCII.
+        #[arg(long)]
+        unicode_comments: bool,
     },
     /// Write a periodic Fourier excitation trajectory for identification
     /// (`t,q1..qN,qd1..qdN,qdd1..qddN`) within the joint position, velocity
@@ -250,6 +260,8 @@ fn main() -> ExitCode {
             allow_inconsistent,
             strict_urdf,
             no_friction,
+            prefix,
+            unicode_comments,
         } => {
             let request = kanegen::generate::Request {
                 robot,
@@ -263,6 +275,8 @@ fn main() -> ExitCode {
                 allow_inconsistent,
                 strict_urdf,
                 no_friction,
+                prefix,
+                unicode_comments,
             };
             exit_code(kanegen::generate::generate(&request).and_then(|report| {
                 kanegen::generate::write(&report, request.out.as_deref())?;

@@ -22,7 +22,8 @@ impl Config {
     /// ([`Config::warnings`]: unknown URDF elements and attributes, angles
     /// that look like degrees) is an error instead. The friction notice is
     /// not refused. Off by default.
-    pub fn strict(&mut self, on: bool) -> &mut Self {
+    #[must_use = "the changed Config is returned, not kept in place"]
+    pub fn strict(mut self, on: bool) -> Self {
         self.checks.strict = on;
         self
     }
@@ -32,7 +33,8 @@ impl Config {
     /// friction>`) and any given by [`Config::friction`]. Off, the torques
     /// are rigid-body ones, as Pinocchio's, RBDL's and KDL's inverse
     /// dynamics compute them.
-    pub fn joint_friction(&mut self, on: bool) -> &mut Self {
+    #[must_use = "the changed Config is returned, not kept in place"]
+    pub fn joint_friction(mut self, on: bool) -> Self {
         self.checks.no_friction = !on;
         self
     }
