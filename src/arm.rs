@@ -12,6 +12,15 @@ use kanegen_codegen::{algo, Config, Function, JointModel, MultiBody};
 use std::path::Path;
 use ur10_generated as ur10;
 
+/// The largest joint position |q| the command line accepts, in a trajectory
+/// or a `--lock` (rad for a revolute joint, m for a prismatic one): 10⁴ rad
+/// is about 1,600 turns, beyond the travel of any arm even with continuous
+/// joints, and 10⁴ m is beyond any slide. Below it q keeps a resolution of
+/// 2·10⁻¹² (the spacing of `f64` near 10⁴) and sin/cos reduce their
+/// argument accurately; far beyond it they do not (at 10³⁰⁰ every digit of
+/// the angle is lost and torques come out NaN).
+pub const MAX_ABS_POSITION: f64 = 1e4;
+
 /// A robot's joints, limits and dynamics.
 #[derive(Clone, Debug)]
 pub struct Arm {

@@ -1,8 +1,6 @@
-//! Minimal CSV: writing tables of `f64` at full precision (Rust's `{}`, the
-//! shortest text that parses back to the same number) and reading numeric
-//! tables with errors that name the file, line and column.
-
-use std::fmt::Write as _;
+//! Minimal CSV: writing tables of `f64` at full precision (the shortest
+//! text that parses back to the same number, [`crate::number::exact`]) and
+//! reading numeric tables with errors that name the file, line and column.
 use std::path::{Path, PathBuf};
 
 /// Why reading a CSV file failed; every variant names the file, and all but
@@ -55,6 +53,20 @@ pub enum CsvError {
         header: String,
         /// `` `;` `` or `a tab`.
         separator: &'static str,
+    },
+    /// No column of the header is one the reader wants: the file is not a
+    /// table of this kind (a README, a robot file).
+    #[error(
+        "{path}:{line}: not a CSV: no header with t, q1… (the first line that is neither blank nor a `#` comment \
+         reads `{header}`)"
+    )]
+    NoHeader {
+        /// The file.
+        path: PathBuf,
+        /// The line taken for the header.
+        line: usize,
+        /// Its text, cut to 60 characters.
+        header: String,
     },
     /// A column name appears twice.
     #[error("{path}:{line}: column `{column}` appears twice in the header")]
@@ -208,7 +220,8 @@ pub fn parse(path: &Path, text: &str) -> Result<Table, CsvError> {
 
 /// Like [`parse`], but only the columns whose names pass `keep` are parsed
 /// and kept; the others may hold any text (without commas). Every row
-/// must still have as many fields as the header.
+/// must still have as many fields as the header, and a header none of
+/// whose names pass `keep` is not a header ([`CsvError::NoHeader`]).
 pub fn parse_selected(path: &Path, text: &str, keep: impl Fn(&str) -> bool) -> Result<Table, CsvError> {
     let path_buf = path.to_path_buf();
     let mut lines = text
@@ -235,6 +248,13 @@ pub fn parse_selected(path: &Path, text: &str, keep: impl Fn(&str) -> bool) -> R
         }
     }
     let kept: Vec<bool> = all.iter().map(|c| keep(c)).collect();
+    if !kept.contains(&true) {
+        let mut shown: String = header.chars().take(60).collect();
+        if shown.len() < header.len() {
+            shown.push('…');
+        }
+        return Err(CsvError::NoHeader { path: path_buf, line: header_line, header: shown });
+    }
     let columns: Vec<String> = all.iter().zip(&kept).filter(|(_, k)| **k).map(|(c, _)| c.clone()).collect();
     let mut rows = Vec::new();
     let mut row_lines = Vec::new();
@@ -265,8 +285,8 @@ pub fn parse_selected(path: &Path, text: &str, keep: impl Fn(&str) -> bool) -> R
     Ok(Table { path: path_buf, header_line, columns, rows, lines: row_lines })
 }
 
-/// Formats a table: the header, then one line per row, every number with
-/// `{}` (the shortest representation that round-trips).
+/// Formats a table: the header, then one line per row, every number as
+/// the shortest text that round-trips ([`crate::number::exact`]).
 pub fn format(columns: &[String], rows: &[Vec<f64>]) -> String {
     let mut out = String::with_capacity(rows.len() * columns.len() * 20 + 64);
     out.push_str(&columns.join(","));
@@ -276,8 +296,7 @@ pub fn format(columns: &[String], rows: &[Vec<f64>]) -> String {
             if i > 0 {
                 out.push(',');
             }
-            // Writing to a String cannot fail.
-            let _ = write!(out, "{v}");
+            crate::number::exact(&mut out, *v);
         }
         out.push('\n');
     }
@@ -335,5 +354,12 @@ mod tests {
         assert!(parse(Path::new("x.csv"), text).is_err());
         let e = parse_selected(Path::new("x.csv"), "note,t\na,b,0\n", |c| c != "note").unwrap_err();
         assert!(matches!(e, CsvError::FieldCount { line: 2, expected: 2, found: 3, .. }), "{e}");
+        // Prose, not a table: said so, with the line taken for the header.
+        let e = parse_selected(Path::new("R.md"), "# Title\n\nA tool, for arms\n", |c| c == "t").unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "R.md:3: not a CSV: no header with t, q1… (the first line that is neither blank nor a `#` comment \
+             reads `A tool, for arms`)"
+        );
     }
 }

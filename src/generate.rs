@@ -1,6 +1,7 @@
 //! `kanegen generate ROBOT.{toml,urdf} [--tip LINK] [--lock J=V]… [--out FILE.rs]`
 //! (or `--lang c --out DIR`): the code generator from the command line.
 
+use crate::arm::MAX_ABS_POSITION;
 use kanegen_codegen::{Config, Error, Function, Generated, Lang, MathBackend};
 use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
@@ -50,9 +51,30 @@ pub enum GenerateError {
     /// `--lang c` without `--out DIR`.
     #[error("--lang c writes two files (NAME.h and NAME.c): name their directory with --out DIR")]
     COutNeedsDir,
+    /// `--lang c --out` names a source file rather than a directory.
+    #[error(
+        "--out {}: with --lang c, --out names the directory that gets NAME.h and NAME.c (NAME: the robot's \
+         name), not a file: e.g. --out {}",
+        .0.display(),
+        .0.with_extension("").display()
+    )]
+    COutIsAFile(PathBuf),
+    /// `--lang rust --out` names a C file.
+    #[error(
+        "--out {}: a C file name, but --lang rust (the default) writes one Rust module: add --lang c (with --out \
+         DIR) or name a .rs file",
+        .0.display()
+    )]
+    RustOutIsC(PathBuf),
     /// A `--lock` value is a number, but not a finite one.
     #[error("--lock `{0}`: the value `{1}` is not a finite number")]
     NonFiniteLock(String, String),
+    /// A `--lock` value is beyond [`MAX_ABS_POSITION`].
+    #[error(
+        "--lock `{0}`: {value} is beyond the bound |q| <= {MAX_ABS_POSITION:e} (rad or m) of a joint position",
+        value = crate::number::sig4(*.1)
+    )]
+    LockTooLarge(String, f64),
     /// The identified file does not fit the robot.
     #[error(transparent)]
     Identified(#[from] crate::identified::IdentifiedError),
@@ -101,12 +123,24 @@ pub fn parse_lock(arg: &str) -> Result<(String, f64), GenerateError> {
         Some(_) => return Err(GenerateError::NonFiniteLock(arg.to_string(), value.trim().to_string())),
         None => return Err(bad()),
     };
+    if value.abs() > MAX_ABS_POSITION {
+        return Err(GenerateError::LockTooLarge(joint.trim().to_string(), value));
+    }
     Ok((joint.trim().to_string(), value))
 }
 
+/// Endings of source-file names, which `--lang c --out` (a directory)
+/// refuses unless such a directory exists.
+const SOURCE_EXTENSIONS: [&str; 9] = ["c", "h", "rs", "cc", "cpp", "cxx", "hh", "hpp", "hxx"];
+
 /// Generates the module for `req.robot`.
 pub fn generate(req: &Request) -> Result<Report, GenerateError> {
+    let ext = req.out.as_deref().and_then(Path::extension).and_then(|e| e.to_str()).unwrap_or("");
     match (&req.out, req.lang) {
+        (Some(out), Lang::Rust) if ["c", "h"].contains(&ext) => return Err(GenerateError::RustOutIsC(out.clone())),
+        (Some(out), Lang::C) if SOURCE_EXTENSIONS.contains(&ext) && !out.is_dir() => {
+            return Err(GenerateError::COutIsAFile(out.clone()))
+        }
         (Some(out), Lang::Rust) => crate::output::check_file(out, Some(&req.robot))?,
         (Some(out), Lang::C) => crate::output::check_dir(out)?,
         (None, Lang::C) => return Err(GenerateError::COutNeedsDir),
@@ -152,17 +186,13 @@ pub fn generate(req: &Request) -> Result<Report, GenerateError> {
 
 /// Writes the module to `out` (atomically, by [`kanegen_codegen::write_atomic`],
 /// so a failure never leaves a partial file) or to stdout; C's `NAME.h` and
-/// `NAME.c` into the directory `out` (created if needed).
+/// `NAME.c` into the directory `out` (created if needed), both or neither.
 pub fn write(report: &Report, out: Option<&Path>) -> Result<(), GenerateError> {
     let generated = &report.generated;
     if let (Some(header), Some(dir)) = (&generated.header, out) {
-        std::fs::create_dir_all(dir).map_err(|source| GenerateError::Write { path: dir.to_path_buf(), source })?;
-        for (ext, contents) in [("h", header), ("c", &generated.code)] {
-            let path = dir.join(format!("{}.{ext}", generated.name));
-            kanegen_codegen::write_atomic(&path, contents.as_bytes())
-                .map_err(|source| GenerateError::Write { path: path.clone(), source })?;
-        }
-        return Ok(());
+        let files =
+            [("h", header), ("c", &generated.code)].map(|(ext, text)| (format!("{}.{ext}", generated.name), text));
+        return write_pair(dir, &files);
     }
     match out {
         Some(path) => kanegen_codegen::write_atomic(path, report.generated.code.as_bytes())
@@ -175,6 +205,44 @@ pub fn write(report: &Report, out: Option<&Path>) -> Result<(), GenerateError> {
                 .map_err(|source| GenerateError::Write { path: "<stdout>".into(), source })
         }
     }
+}
+
+/// Writes C's two files into `dir` (created if needed) all or nothing:
+/// both go to temporary files first, which are renamed into place only
+/// when both are written; on a failure the temporary files, and `dir` if
+/// this call created it, are removed.
+fn write_pair(dir: &Path, files: &[(String, &String); 2]) -> Result<(), GenerateError> {
+    let fail = |path: &Path| {
+        let path = path.to_path_buf();
+        move |source| GenerateError::Write { path, source }
+    };
+    let created = !dir.exists();
+    std::fs::create_dir_all(dir).map_err(fail(dir))?;
+    let tmp = |name: &str| dir.join(format!(".{name}.tmp-{}", std::process::id()));
+    let mut written = Vec::new();
+    let mut result = Ok(());
+    for (name, text) in files {
+        let path = tmp(name);
+        result = std::fs::write(&path, text.as_bytes()).map_err(fail(&dir.join(name)));
+        written.push(path);
+        if result.is_err() {
+            break;
+        }
+    }
+    if result.is_ok() {
+        result = files
+            .iter()
+            .try_for_each(|(name, _)| std::fs::rename(tmp(name), dir.join(name)).map_err(fail(&dir.join(name))));
+    }
+    if result.is_err() {
+        for path in &written {
+            let _ = std::fs::remove_file(path);
+        }
+        if created {
+            let _ = std::fs::remove_dir(dir);
+        }
+    }
+    result
 }
 
 /// The op-count and timing summary printed on stderr.

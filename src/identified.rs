@@ -94,8 +94,12 @@ pub enum IdentifiedError {
         /// The cause.
         source: std::io::Error,
     },
-    /// The file is not valid TOML of this format.
-    #[error("{path}: {message}")]
+    /// The file is not valid TOML of this format (a robot description
+    /// given by mistake, say): the message says which file was expected.
+    #[error(
+        "{path}: {message}\n  expected the identified.toml that `kanegen identify` writes (robot = \"NAME\", then \
+         [[base]] entries of name, value and sigma_percent), not a robot description"
+    )]
     Syntax {
         /// The file.
         path: PathBuf,

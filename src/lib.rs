@@ -17,6 +17,7 @@ pub mod identified;
 pub mod identify;
 pub mod integrate;
 pub mod linalg;
+pub mod number;
 pub mod output;
 pub mod paper;
 pub mod plot;

@@ -1,5 +1,14 @@
-//! The kanegen command line: the paper's experiments, the trajectory tool,
-//! a summary of the generated UR10 code, and the code generator for any robot.
+//! The kanegen command line: the code generator for any robot, the
+//! trajectory tool, identification, the paper's experiments and a summary
+//! of the generated UR10 code.
+//!
+//! # Exit status
+//!
+//! The same for every subcommand: 0 success; 1 an input or option value
+//! that cannot be used, or a failure while running (the message names the
+//! file and line); 2 a command line that does not parse (clap's usage
+//! errors: an unknown option or value, a missing argument); 3 a limit
+//! violation under `torques --strict` (the output is still written).
 #![forbid(unsafe_code)]
 
 use clap::{Parser, Subcommand};
@@ -7,7 +16,13 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 
 #[derive(Parser)]
-#[command(name = "kanegen", version, about = "UR10 kinematics and dynamics from generated, branch-free Rust")]
+#[command(
+    name = "kanegen",
+    version,
+    about = "Kinematics and dynamics of any robot arm (TOML or URDF), generated as flat, branch-free Rust or C",
+    after_help = "Exit status: 0 success, 1 bad input or a runtime error, 2 a usage error, 3 a limit violation \
+                  under `torques --strict`."
+)]
 struct Cli {
     #[command(subcommand)]
     command: Command,
@@ -51,7 +66,7 @@ enum Command {
         /// `kanegen identify` for the robot (the UR10 without `--robot`).
         #[arg(long)]
         parameters: Option<PathBuf>,
-        /// Exit with status 2 when any sample violates a limit (the output
+        /// Exit with status 3 when any sample violates a limit (the output
         /// file is still written).
         #[arg(long)]
         strict: bool,
@@ -109,7 +124,8 @@ enum Command {
         #[arg(long, value_name = "JOINT=VALUE")]
         lock: Vec<String>,
         /// Write the module to this file instead of stdout (for `--lang c`:
-        /// the directory that gets NAME.h and NAME.c).
+        /// the directory that gets NAME.h and NAME.c; a name ending in `.c`
+        /// or `.h` is refused).
         #[arg(long)]
         out: Option<PathBuf>,
         /// The language: `rust` (one module) or `c` (C99: NAME.h and NAME.c).
@@ -170,15 +186,21 @@ impl From<MathArg> for kanegen::codegen::MathBackend {
     }
 }
 
+/// The exit status of `torques --strict` when a sample violates a limit
+/// (2 is clap's, for usage errors).
+const LIMIT_VIOLATION: u8 = 3;
+
 fn main() -> ExitCode {
     let cli = Cli::parse();
     match cli.command {
-        Command::Paper { out } => exit_code(kanegen::paper::run(&out).map(|r| print!("{}", r.summary()))),
+        Command::Paper { out } => exit_code(kanegen::paper::run(&out).and_then(|r| print_stdout(&r.summary()))),
         Command::Torques { trajectory, out, window, robot, tip, lock, parameters, strict } => {
             let request = kanegen::trajectory::Request { trajectory, out, window, robot, tip, lock, parameters };
             match kanegen::trajectory::run(&request) {
                 Ok(report) => {
-                    print!("{}", report.summary);
+                    if let Err(e) = print_stdout(&report.summary) {
+                        return exit_code(Err(e));
+                    }
                     if strict && report.violating > 0 {
                         eprintln!(
                             "error: --strict: {} of {} samples violate a limit (see {})",
@@ -186,7 +208,7 @@ fn main() -> ExitCode {
                             report.samples.len(),
                             report.out.display()
                         );
-                        return ExitCode::from(2);
+                        return ExitCode::from(LIMIT_VIOLATION);
                     }
                     ExitCode::SUCCESS
                 }
@@ -195,9 +217,11 @@ fn main() -> ExitCode {
         }
         Command::Identify { robot, data, tip, lock, friction, out, window } => {
             let request = kanegen::identify::Request { robot, data, tip, lock, friction, out, window };
-            exit_code(kanegen::identify::run(&request).map(|r| print!("{}", r.summary)))
+            exit_code(kanegen::identify::run(&request).and_then(|r| print_stdout(&r.summary)))
         }
-        Command::Summary { states, seed } => exit_code(kanegen::summary::run(states, seed).map(|s| print!("{s}"))),
+        Command::Summary { states, seed } => {
+            exit_code(kanegen::summary::run(states, seed).and_then(|s| print_stdout(&s)))
+        }
         Command::Generate { robot, tip, lock, out, lang, math, functions, parameters } => {
             let request = kanegen::generate::Request {
                 robot,
@@ -218,7 +242,15 @@ fn main() -> ExitCode {
     }
 }
 
-/// Success, or the error on stderr and a failing exit code.
+/// Writes a command's report to stdout: a closed pipe (`| head`) is an
+/// error of status 1, where `print!` would panic (status 101).
+fn print_stdout(text: &str) -> Result<(), kanegen::error::Error> {
+    use std::io::Write;
+    let mut stdout = std::io::stdout().lock();
+    stdout.write_all(text.as_bytes()).and_then(|()| stdout.flush()).map_err(kanegen::error::Error::io("<stdout>"))
+}
+
+/// Success, or the error on stderr and a failing exit code (1).
 fn exit_code(result: Result<(), impl std::fmt::Display>) -> ExitCode {
     match result {
         Ok(()) => ExitCode::SUCCESS,

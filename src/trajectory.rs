@@ -46,11 +46,11 @@ mod report;
 
 pub use report::degrees_hint;
 
-use crate::arm::Arm;
+use crate::arm::{Arm, MAX_ABS_POSITION};
 use crate::csv::{self, CsvError, Table};
 use crate::error::Error;
 use crate::linalg::Lu;
-use std::fmt::Write as _;
+use crate::number::{exact, sig4};
 use std::path::{Path, PathBuf};
 
 /// A trajectory read from a file.
@@ -181,6 +181,18 @@ pub fn from_table(table: &Table, window: Option<usize>, dof: usize, robot: &str)
     let pick =
         |idx: &[usize]| -> Vec<Vec<f64>> { table.rows.iter().map(|r| idx.iter().map(|&i| r[i]).collect()).collect() };
     let q = pick(&iq);
+    for (k, qk) in q.iter().enumerate() {
+        if let Some(i) = qk.iter().position(|x| x.abs() > MAX_ABS_POSITION) {
+            return Err(invalid(
+                table.lines[k],
+                format!(
+                    "q{} = {}: beyond the bound |q| <= {MAX_ABS_POSITION:e} (rad or m) of a joint position",
+                    i + 1,
+                    sig4(qk[i])
+                ),
+            ));
+        }
+    }
     let needs_fit = iqd.is_none() || iqdd.is_none();
     let asked = window.unwrap_or(DEFAULT_WINDOW);
     if asked < 3 || asked % 2 == 0 {
@@ -298,6 +310,28 @@ pub fn evaluate(arm: &Arm, q: &[f64], qd: &[f64], qdd: &[f64]) -> Sample {
     Sample { p: arm.tip_position(q), tau, pos_margin, vel_margin, tau_margin, violations }
 }
 
+/// Refuses a sample whose torques or tip position are not finite (NaN or
+/// infinite: velocities or accelerations too large for `f64`), naming its
+/// line, rather than writing NaN to the output.
+pub fn check_finite(table: &Table, tr: &Trajectory, samples: &[Sample]) -> Result<(), CsvError> {
+    for (k, s) in samples.iter().enumerate() {
+        let named = s.tau.iter().enumerate().map(|(i, v)| (format!("tau{}", i + 1), *v));
+        let tip = ["x", "y", "z"].iter().zip(&s.p).map(|(n, v)| (n.to_string(), *v));
+        if let Some((name, v)) = named.chain(tip).find(|(_, v)| !v.is_finite()) {
+            return Err(CsvError::Invalid {
+                path: table.path.clone(),
+                line: table.lines[k],
+                message: format!(
+                    "{name} is {v} at t = {} s: the model gives no finite result for this sample (are q, qd or \
+                     qdd far too large?)",
+                    sig4(tr.t[k])
+                ),
+            });
+        }
+    }
+    Ok(())
+}
+
 /// The output CSV text.
 pub fn format_output(tr: &Trajectory, samples: &[Sample]) -> String {
     let dof = tr.q.first().map_or(0, Vec::len);
@@ -319,8 +353,9 @@ pub fn format_output(tr: &Trajectory, samples: &[Sample]) -> String {
             .chain(&s.pos_margin)
             .chain(&s.vel_margin)
             .chain(&s.tau_margin);
-        for v in nums {
-            let _ = write!(out, "{v},");
+        for &v in nums {
+            exact(&mut out, v);
+            out.push(',');
         }
         out.push_str(&s.violations.join(" "));
         out.push('\n');
@@ -380,6 +415,7 @@ pub fn run(req: &Request) -> Result<Report, Error> {
     crate::output::check_file(&out, Some(input))?;
     let tr = from_table(&table, req.window, arm.dof(), &arm.name)?;
     let samples: Vec<Sample> = (0..tr.t.len()).map(|k| evaluate(&arm, &tr.q[k], &tr.qd[k], &tr.qdd[k])).collect();
+    check_finite(&table, &tr, &samples)?;
     let text = format_output(&tr, &samples);
     kanegen_codegen::write_atomic(&out, text.as_bytes()).map_err(Error::io(&out))?;
     let summary = report::summarise(&arm, &table, &tr, &samples, &out);

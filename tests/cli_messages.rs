@@ -41,6 +41,85 @@ fn a_non_finite_lock_value_says_so() {
 }
 
 #[test]
+fn a_huge_lock_value_is_refused_in_four_figures() {
+    // The bound on joint positions (rad or m), not the 309 digits of 1e308.
+    generate_fails(
+        &["robots/ur10.toml", "--lock", "wrist3=1e308"],
+        "--lock `wrist3`: 1.000e308 is beyond the bound |q| <= 1e4 (rad or m) of a joint position",
+    );
+    generate_fails(
+        &["robots/ur10.toml", "--lock", "wrist3=-12345.678"],
+        "--lock `wrist3`: -1.235e4 is beyond the bound |q| <= 1e4 (rad or m) of a joint position",
+    );
+}
+
+#[test]
+fn a_c_file_name_as_out_is_refused_and_nothing_is_written() {
+    let dir = scratch("c-out");
+    for name in ["ur10.c", "ur10.h"] {
+        let out = dir.join(name);
+        generate_fails(
+            &["robots/ur10.toml", "--lang", "c", "--out", out.to_str().unwrap()],
+            &format!(
+                "--out {}: with --lang c, --out names the directory that gets NAME.h and NAME.c (NAME: the robot's \
+                 name), not a file: e.g. --out {}",
+                out.display(),
+                dir.join("ur10").display()
+            ),
+        );
+    }
+    // Rust into a file named like C: most likely a forgotten --lang c.
+    let out = dir.join("ur10.c");
+    generate_fails(
+        &["robots/ur10.toml", "--out", out.to_str().unwrap()],
+        &format!(
+            "--out {}: a C file name, but --lang rust (the default) writes one Rust module: add --lang c (with \
+             --out DIR) or name a .rs file",
+            out.display()
+        ),
+    );
+    // A robot that fails to generate creates no directory for its C.
+    let new = dir.join("generated");
+    let (code, _, stderr) =
+        kanegen(&["generate", "robots/ur10.toml", "--lang", "c", "--tip", "nowhere", "--out", new.to_str().unwrap()]);
+    assert_eq!(code, Some(1), "{stderr}");
+    assert_eq!(std::fs::read_dir(&dir).unwrap().count(), 0, "nothing written");
+}
+
+#[test]
+fn a_file_of_another_kind_is_named_for_what_it_is_not() {
+    // Prose, not a trajectory.
+    let (code, stdout, stderr) = kanegen(&["torques", "--trajectory", "README.md", "--out", "/nonexistent/x.csv"]);
+    assert_eq!(code, Some(1), "{stderr}");
+    assert!(stderr.starts_with("error: README.md:"), "{stderr}");
+    assert!(
+        stderr.contains(": not a CSV: no header with t, q1… (the first line that is neither blank nor"),
+        "{stderr}"
+    );
+    assert!(stdout.is_empty());
+    // A robot description where the identified parameters go.
+    let (code, _, stderr) = kanegen(&["generate", "robots/ur10.toml", "--parameters", "robots/ur10.toml"]);
+    assert_eq!(code, Some(1), "{stderr}");
+    assert!(stderr.starts_with("error: robots/ur10.toml: TOML parse error"), "{stderr}");
+    assert!(
+        stderr.ends_with(
+            "\n  expected the identified.toml that `kanegen identify` writes (robot = \"NAME\", then [[base]] \
+             entries of name, value and sigma_percent), not a robot description\n"
+        ),
+        "{stderr}"
+    );
+}
+
+#[test]
+fn the_help_describes_the_tool_for_any_arm() {
+    let (code, stdout, _) = kanegen(&["--help"]);
+    assert_eq!(code, Some(0));
+    assert!(stdout.starts_with("Kinematics and dynamics of any robot arm (TOML or URDF)"), "{stdout}");
+    assert!(!stdout.contains("UR10 kinematics"), "{stdout}");
+    assert!(stdout.contains("Exit status: 0 success, 1 bad input or a runtime error, 2 a usage error, 3"), "{stdout}");
+}
+
+#[test]
 fn a_lock_outside_the_joints_limits_names_them() {
     generate_fails(
         &["robots/two_finger_hand.toml", "--tip", "right_tip", "--lock", "left_base=-5"],

@@ -131,6 +131,11 @@ fn writes_c_header_and_source_into_the_out_directory() {
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
     let code = std::fs::read_to_string(dir.join("ur10.c")).unwrap();
     assert!(code.contains("#include <math.h>") && code.contains("const double s1 = sin(q[0]);"));
+    // The two files and no temporary left beside them.
+    let mut names: Vec<String> =
+        std::fs::read_dir(&dir).unwrap().map(|e| e.unwrap().file_name().to_string_lossy().into_owned()).collect();
+    names.sort();
+    assert_eq!(names, ["ur10.c", "ur10.h"]);
     std::fs::remove_dir_all(&dir).unwrap();
     // Two files need a directory: without --out it fails and writes nothing.
     let out = kanegen(&["generate", "robots/ur10.toml", "--lang", "c"]);

@@ -1,6 +1,6 @@
 //! `kanegen torques` options: `--robot` (any robot file, its own joint
 //! count and limits, through the recursive reference), `--strict` (exit
-//! status 2), the degrees hint, `--window` larger than the trajectory,
+//! status 3), the degrees hint, `--window` larger than the trajectory,
 //! `--lock` outside the limits, and messages that say what to do.
 
 use kanegen::codegen::{algo, Config};
@@ -140,11 +140,11 @@ fn joint_columns_that_do_not_match_the_robot_are_an_error_naming_both_counts() {
 }
 
 #[test]
-fn strict_fails_with_status_2_when_a_limit_is_exceeded() {
+fn strict_fails_with_status_3_when_a_limit_is_exceeded() {
     let dir = scratch("strict");
     let out = dir.join("fast_torques.csv");
     let (code, stdout, stderr) = run(&data("too_fast.csv"), &out, &["--strict"]);
-    assert_eq!(code, Some(2), "{stderr}");
+    assert_eq!(code, Some(3), "{stderr}");
     assert!(stdout.contains("LIMITS VIOLATED at 3 of 5 samples"), "{stdout}");
     assert_eq!(stderr, format!("error: --strict: 3 of 5 samples violate a limit (see {})\n", out.display()));
     // The report is written in full all the same.

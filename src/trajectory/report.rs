@@ -5,6 +5,7 @@
 use super::{Sample, Trajectory};
 use crate::arm::Arm;
 use crate::csv::Table;
+use crate::number::{fixed, max_or_nan, min_or_nan, sig4};
 use std::fmt::Write as _;
 use std::path::Path;
 
@@ -19,14 +20,15 @@ pub fn degrees_hint(arm: &Arm, tr: &Trajectory, violating: usize) -> Option<Stri
     let n = tr.t.len();
     let peak = (0..arm.dof())
         .filter(|&i| arm.revolute[i])
-        .map(|i| (i, tr.q.iter().map(|q| q[i].abs()).fold(0.0, f64::max)))
+        .map(|i| (i, max_or_nan(tr.q.iter().map(|q| q[i].abs()))))
         .max_by(|a, b| a.1.total_cmp(&b.1));
     match peak {
         Some((i, p)) if p > DEGREES_SUSPECT_RAD => Some(format!(
-            "hint: |q{}| reaches {p} rad ({:.0} turns): are the joint columns in degrees? kanegen reads radians \
+            "hint: |q{}| reaches {} rad ({} turns): are the joint columns in degrees? kanegen reads radians \
              (multiply degrees by pi/180)",
             i + 1,
-            p / std::f64::consts::TAU
+            sig4(p),
+            sig4((p / std::f64::consts::TAU).round())
         )),
         _ if 2 * violating > n => Some(format!(
             "hint: {violating} of {n} samples violate a limit: are the joint columns in degrees, or in the \
@@ -42,7 +44,7 @@ pub fn degrees_hint(arm: &Arm, tr: &Trajectory, violating: usize) -> Option<Stri
 pub(super) fn summarise(arm: &Arm, table: &Table, tr: &Trajectory, samples: &[Sample], out: &Path) -> String {
     let mut s = String::new();
     let n = tr.t.len();
-    let _ = writeln!(s, "{}: {n} samples, t = {} .. {} s", table.path.display(), tr.t[0], tr.t[n - 1]);
+    let _ = writeln!(s, "{}: {n} samples, t = {} .. {} s", table.path.display(), sig4(tr.t[0]), sig4(tr.t[n - 1]));
     let _ = writeln!(s, "  robot: {} ({} moving joints), torques from {}", arm.name, arm.dof(), arm.method());
     if let Some(file) = &arm.identified {
         let _ = writeln!(s, "  with the identified parameters of {}", file.display());
@@ -62,17 +64,18 @@ pub(super) fn summarise(arm: &Arm, table: &Table, tr: &Trajectory, samples: &[Sa
         "name"
     );
     for i in 0..arm.dof() {
-        let peak = samples.iter().map(|x| x.tau[i].abs()).fold(0.0, f64::max);
-        let min = |f: &dyn Fn(&Sample) -> f64| samples.iter().map(f).fold(f64::INFINITY, f64::min);
+        // NaN stays NaN through these folds: never a safe-looking margin.
+        let peak = max_or_nan(samples.iter().map(|x| x.tau[i].abs()));
+        let min = |f: &dyn Fn(&Sample) -> f64| min_or_nan(samples.iter().map(f));
         let _ = writeln!(
             s,
-            "  {:<5}  {:<width$}  {:>16.3}  {:>16.3}  {:>20.4}  {:>22.4}",
+            "  {:<5}  {:<width$}  {:>16}  {:>16}  {:>20}  {:>22}",
             i + 1,
             arm.joint_names[i],
-            peak,
-            min(&|x| x.tau_margin[i]),
-            min(&|x| x.pos_margin[i]),
-            min(&|x| x.vel_margin[i])
+            fixed(peak, 3),
+            fixed(min(&|x| x.tau_margin[i]), 3),
+            fixed(min(&|x| x.pos_margin[i]), 4),
+            fixed(min(&|x| x.vel_margin[i]), 4)
         );
     }
     let flagged: Vec<usize> = (0..n).filter(|&k| !samples[k].violations.is_empty()).collect();
@@ -85,7 +88,7 @@ pub(super) fn summarise(arm: &Arm, table: &Table, tr: &Trajectory, samples: &[Sa
                 s,
                 "  LIMITS VIOLATED at {} of {n} samples; first at t = {} s (line {}): {}",
                 flagged.len(),
-                tr.t[k],
+                sig4(tr.t[k]),
                 table.lines[k],
                 samples[k].violations.join(" ")
             );
@@ -96,4 +99,52 @@ pub(super) fn summarise(arm: &Arm, table: &Table, tr: &Trajectory, samples: &[Sa
     }
     let _ = writeln!(s, "  wrote {}", out.display());
     s
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::path::PathBuf;
+
+    #[test]
+    fn a_nan_result_is_reported_as_nan_not_as_a_margin() {
+        let arm = Arm::ur10();
+        let q = vec![vec![0.1; 6]; 2];
+        let tr = Trajectory {
+            t: vec![0.0, 0.1],
+            q: q.clone(),
+            qd: vec![vec![0.0; 6]; 2],
+            qdd: vec![vec![0.0; 6]; 2],
+            qd_given: true,
+            qdd_given: true,
+            window: 5,
+        };
+        let mut samples: Vec<Sample> =
+            q.iter().map(|q| super::super::evaluate(&arm, q, &[0.0; 6], &[0.0; 6])).collect();
+        // A NaN in the second sample only: folds with f64::max/min would
+        // drop it and show the first sample's values.
+        samples[1].tau[2] = f64::NAN;
+        samples[1].tau_margin[2] = f64::NAN;
+        samples[1].pos_margin[3] = f64::NAN;
+        samples[1].vel_margin[4] = f64::NAN;
+        // `evaluate` flags a NaN margin as a violation.
+        let nan = super::super::evaluate(&arm, &q[1], &[0.0, 0.0, 0.0, 0.0, 0.0, f64::NAN], &[0.0; 6]);
+        assert!(nan.violations.contains(&"qd6".to_string()), "{:?}", nan.violations);
+        samples[1].violations = nan.violations;
+        let table = Table {
+            path: PathBuf::from("t.csv"),
+            header_line: 1,
+            columns: Vec::new(),
+            rows: Vec::new(),
+            lines: vec![2, 3],
+        };
+        let s = summarise(&arm, &table, &tr, &samples, Path::new("o.csv"));
+        let row = |j: usize| s.lines().find(|l| l.trim_start().starts_with(&format!("{j} "))).unwrap().to_string();
+        let cells = |j: usize| row(j).split_whitespace().skip(2).map(String::from).collect::<Vec<_>>();
+        assert_eq!(cells(3)[..2], ["NaN", "NaN"], "{s}");
+        assert_eq!(cells(4)[2], "NaN", "{s}");
+        assert_eq!(cells(5)[3], "NaN", "{s}");
+        assert!(!cells(1).contains(&"NaN".to_string()), "{s}");
+        assert!(s.contains("first at t = 0.1 s (line 3)"), "{s}");
+    }
 }
