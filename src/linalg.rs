@@ -3,6 +3,8 @@
 //! for any `N × N` matrix, giving both the solve and the determinant, and
 //! the few vector helpers the experiments share.
 
+use crate::number::max_or_nan;
+
 /// A 6-vector.
 pub type V6 = [f64; 6];
 /// A 6×6 matrix, row-major.
@@ -147,20 +149,20 @@ pub fn norm(x: &[f64]) -> f64 {
 }
 
 /// The largest absolute entry `‖x‖∞ = maxᵢ |xᵢ|` (0 for an empty `x`; NaN
-/// entries are ignored).
+/// if any entry is NaN, so that a NaN never passes for a small value).
 pub fn max_abs(x: &[f64]) -> f64 {
-    x.iter().fold(0.0, |m, v| m.max(v.abs()))
+    max_or_nan(std::iter::once(0.0).chain(x.iter().map(|v| v.abs())))
 }
 
-/// The largest absolute difference `‖a − b‖∞ = maxᵢ |aᵢ − bᵢ|` (NaN
-/// differences are ignored).
+/// The largest absolute difference `‖a − b‖∞ = maxᵢ |aᵢ − bᵢ|` (NaN if any
+/// difference is NaN).
 ///
 /// # Panics
 ///
 /// When `a` and `b` differ in length.
 pub fn max_abs_diff(a: &[f64], b: &[f64]) -> f64 {
     assert_eq!(a.len(), b.len(), "max_abs_diff of slices of different lengths");
-    a.iter().zip(b).fold(0.0, |m, (x, y)| m.max((x - y).abs()))
+    max_abs(&a.iter().zip(b).map(|(x, y)| x - y).collect::<Vec<_>>())
 }
 
 /// The norm-wise relative difference `‖a − b‖∞ / ‖b‖∞`, or the absolute
@@ -184,9 +186,9 @@ pub fn flatten<const R: usize, const C: usize>(m: &[[f64; C]; R]) -> Vec<f64> {
 }
 
 /// Each component's largest absolute value over a series of 6-vectors,
-/// `maxₖ |xₖᵢ|` (0 for an empty series; NaN entries are ignored).
+/// `maxₖ |xₖᵢ|` (0 for an empty series; NaN for a component with a NaN).
 pub fn peak_abs<'a>(series: impl IntoIterator<Item = &'a V6>) -> V6 {
-    series.into_iter().fold([0.0; 6], |m, x| std::array::from_fn(|i| m[i].max(x[i].abs())))
+    series.into_iter().fold([0.0; 6], |m, x| std::array::from_fn(|i| max_or_nan([m[i], x[i].abs()])))
 }
 
 #[cfg(test)]
@@ -248,5 +250,16 @@ mod tests {
         assert_eq!(norm(&[3.0, 4.0]), 5.0);
         let series = [[1.0, -2.0, 0.0, 0.0, 0.0, 0.0], [-3.0, 1.0, 0.0, 0.0, 0.0, 0.5]];
         assert_eq!(peak_abs(&series), [3.0, 2.0, 0.0, 0.0, 0.0, 0.5]);
+        assert_eq!(max_abs(&[]), 0.0);
+    }
+
+    #[test]
+    fn a_nan_is_never_a_small_deviation() {
+        assert!(max_abs(&[1e-20, f64::NAN, 0.0]).is_nan());
+        assert!(max_abs_diff(&[0.0, f64::NAN], &[0.0, 1.0]).is_nan());
+        assert!(rel_diff(&[f64::NAN], &[1.0]).is_nan());
+        let series = [[0.0; 6], [f64::NAN, 1.0, 0.0, 0.0, 0.0, 0.0], [2.0; 6]];
+        let peak = peak_abs(&series);
+        assert!(peak[0].is_nan() && peak[1..] == [2.0; 5], "{peak:?}");
     }
 }

@@ -87,7 +87,8 @@ pub fn deviations(mb: &MultiBody, states: usize, seed: u64) -> Vec<(&'static str
         let a = Arguments { q: &q, qd: &qd, qdd: &qdd, tau: &tau, payload: &payload, pi: &pi };
         for (f, (_, w)) in Function::ALL.into_iter().zip(worst.iter_mut()) {
             let want = f.reference(mb, &f.arguments(&a));
-            *w = w.max(rel(&generated(f, &a), &want));
+            // A NaN deviation stays NaN (f64::max would drop it).
+            *w = crate::number::max_or_nan([*w, rel(&generated(f, &a), &want)]);
         }
     }
     worst.to_vec()
