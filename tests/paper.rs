@@ -56,7 +56,13 @@ fn every_number_is_written_at_full_precision() {
         for line in text.lines().skip(1).step_by(37) {
             for f in line.split(',') {
                 let v: f64 = f.parse().unwrap();
-                assert_eq!(format!("{v}"), f, "{name}: `{f}` is not Rust's shortest round-trip form");
+                // Rust's shortest round-trip form: `{}`, or `{:e}` for
+                // magnitudes outside [1e-5, 1e16) (8.3e-17, not 33 digits).
+                let mut shortest = String::new();
+                kanegen::number::exact(&mut shortest, v);
+                assert_eq!(shortest, f, "{name}: `{f}` is not the shortest round-trip form");
+                let e = v.abs() != 0.0 && !(1e-5..1e16).contains(&v.abs());
+                assert_eq!(f.contains('e'), e, "{name}: `{f}`");
                 fields += 1;
             }
         }
