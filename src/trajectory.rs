@@ -33,12 +33,8 @@
 //!
 //! # Output
 //!
-//! One row per input sample: `t`, `tau1..tauN` (N·m or N), `x,y,z` (tip
-//! position in the base frame, m; the flange for the UR10), `qd1..qdN` and
-//! `qdd1..qddN` as used, then `pos_margin1..N` (rad or m to the nearer
-//! position limit), `vel_margin1..N`, `tau_margin1..N` — negative means
-//! violated, `inf` means the joint has no such limit — and `violations`,
-//! the violated limits of that sample (`q2 qd5 tau1`; empty when none).
+//! One row per input sample; `docs/cli.md` ("Output columns") describes
+//! every column, its unit and the margins' signs.
 //! The whole file is built in memory and written to a temporary file that
 //! is renamed into place, so an error never leaves a partial output.
 
@@ -122,6 +118,8 @@ pub struct Request {
     pub lock: Vec<String>,
     /// An `identified.toml` to predict with ([`crate::identified`]).
     pub parameters: Option<PathBuf>,
+    /// Use `parameters` even if no physical robot has them (with a warning).
+    pub allow_inconsistent: bool,
 }
 
 /// The default differentiation window.
@@ -391,10 +389,8 @@ pub fn arm(req: &Request) -> Result<Arm, Error> {
             Some(path) => crate::identify::robot(path, req.tip.as_deref(), &req.lock)?,
             None => kanegen_codegen::Config::new(kanegen_codegen::Robot::ur10()).multibody()?,
         };
-        let identified = crate::identified::Identified::read(file)?;
-        identified.check_options(file, req.tip.as_deref(), &req.lock)?;
-        let model = identified.model(file, &mb)?;
-        return Ok(Arm::from_multibody(crate::identified::apply(&mb, &model)).identified_from(file));
+        let (applied, _) = crate::identified::load(file, &mb, req.tip.as_deref(), &req.lock, req.allow_inconsistent)?;
+        return Ok(Arm::from_multibody(applied).identified_from(file));
     }
     match &req.robot {
         Some(path) => Ok(Arm::from_file(path, req.tip.as_deref(), &locks)?),

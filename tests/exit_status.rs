@@ -22,8 +22,10 @@ fn scratch(name: &str) -> String {
 
 #[test]
 fn usage_errors_exit_2_in_every_subcommand() {
-    let cases: [&[&str]; 9] = [
+    let cases: [&[&str]; 11] = [
         &[],
+        &["excite", "robots/ur10.toml", "--harmonics", "few"],
+        &["simulate-recording", "robots/ur10.toml"],
         &["no-such-command"],
         &["paper", "--bogus"],
         &["torques", "--trajectory", "tests/data/full_state.csv", "--windw", "5"],
@@ -44,8 +46,10 @@ fn usage_errors_exit_2_in_every_subcommand() {
 fn bad_input_exits_1_in_every_subcommand() {
     let file = scratch("a-file");
     std::fs::write(&file, "x").unwrap();
-    let cases: [&[&str]; 6] = [
+    let cases: [&[&str]; 8] = [
         &["paper", "--out", &file],
+        &["excite", "robots/no-such-robot.toml", "--out", &scratch("e.csv")],
+        &["simulate-recording", "robots/ur10.toml", "--trajectory", "tests/data/nan.csv", "--out", &scratch("r.csv")],
         &["torques", "--trajectory", "tests/data/nan.csv", "--out", &scratch("nan_torques.csv")],
         &["torques", "--trajectory", "tests/data/full_state.csv", "--window", "4"],
         &["identify", "robots/ur10.toml", "--data", "tests/data/identify/nan.csv", "--out", &scratch("i.toml")],

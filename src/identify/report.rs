@@ -42,7 +42,7 @@ pub fn with_progress<T: Send>(total: usize, done: &AtomicUsize, work: impl FnOnc
 pub fn predicted(pb: &Problem, s: &Solution, k: usize) -> Vec<f64> {
     let d = &pb.data;
     let y = kanegen_codegen::algo::regressor(&pb.mb, &d.q[k], &d.qd[k], &d.qdd[k]);
-    let mut phi = vec![0.0; pb.unknowns()];
+    let mut phi = vec![0.0; pb.columns()];
     (0..pb.mb.dof())
         .map(|j| {
             let rhs = row(pb, &y, j, &d.qd[k], d.tau[k][j], &d.qdd[k], &mut phi);
@@ -52,7 +52,10 @@ pub fn predicted(pb: &Problem, s: &Solution, k: usize) -> Vec<f64> {
         .collect()
 }
 
-/// One panel per joint: the measured and the predicted torque over time.
+/// Two panels per joint, side by side: the measured torque (thin and
+/// translucent, drawn over the model so that both stay visible) and the
+/// identified model's prediction over time, and the residual, measured −
+/// predicted, with its RMS over all samples in the caption.
 pub fn figure(pb: &Problem, s: &Solution) -> Figure {
     let n = pb.mb.dof();
     let m = pb.data.t.len();
@@ -68,33 +71,43 @@ pub fn figure(pb: &Problem, s: &Solution) -> Figure {
         }
     };
     let panels = (0..n)
-        .map(|j| {
-            let measured = picks.iter().map(|&k| (pb.data.t[k], pb.data.tau[k][j])).collect();
-            let model = picks.iter().zip(&predictions).map(|(&k, p)| (pb.data.t[k], p[j])).collect();
-            Panel::new(
-                format!("joint {} `{}`", j + 1, pb.mb.bodies[j].name),
+        .flat_map(|j| {
+            let name = format!("joint {} ({})", j + 1, pb.mb.bodies[j].name);
+            let at = |f: &dyn Fn(usize, &[f64]) -> f64| -> Vec<(f64, f64)> {
+                picks.iter().zip(&predictions).map(|(&k, p)| (pb.data.t[k], f(k, p))).collect()
+            };
+            let measured = at(&|k, _| pb.data.tau[k][j]);
+            let model = at(&|_, p| p[j]);
+            let residual = at(&|k, p| pb.data.tau[k][j] - p[j]);
+            let torques = Panel::new(
+                name.as_str(),
                 "t (s)",
                 &format!("τ{} ({})", j + 1, unit(j)),
                 vec![
-                    Series::line("measured", measured, 7).styled(Style::Thin),
-                    Series::line("identified model", model, 3).styled(Style::Thin),
+                    Series::line("identified model", model, 3),
+                    Series::line("measured", measured, 7).styled(Style::Faint),
                 ],
-            )
-            .with_note(format!("residual RMS {:.3} {}", s.rms[j], unit(j)))
+            );
+            let rms = format!("{:.3} {}", s.rms[j], unit(j));
+            let residual = Panel::new(
+                format!("{name}: residual, RMS {rms}"),
+                "t (s)",
+                &format!("Δτ{} ({})", j + 1, unit(j)),
+                vec![Series::line("measured − model", residual, 7).styled(Style::Thin).unlabelled()],
+            );
+            [torques, residual]
         })
         .collect();
-    let cols = if n > 1 { 2 } else { 1 };
-    let rows = n.div_ceil(cols);
     Figure {
         title: if shown < m {
             format!("{}: measured and identified torques (the first {shown} of {m} samples)", pb.mb.name)
         } else {
             format!("{}: measured and identified torques", pb.mb.name)
         },
-        rows,
-        cols,
+        rows: n,
+        cols: 2,
         panels,
-        size: (1400, 380 * rows as u32 + 80),
+        size: (1400, 380 * n as u32 + 80),
     }
 }
 
@@ -141,6 +154,74 @@ pub fn summary(pb: &Problem, data: &Path, s: &Solution, threads: usize, written:
     }
     for w in written {
         let _ = writeln!(out, "wrote {}", w.display());
+    }
+    out
+}
+
+/// The consistent fit beside the least squares: the residual RMS per
+/// joint, how far the base parameters moved (in σ), each body's smallest
+/// scaled pseudo-inertia eigenvalue and the active constraints; and
+/// whether the least squares' mass matrix is positive definite at the
+/// checks' seeded poses.
+pub fn comparison(pb: &Problem, s: &Solution, c: Option<&super::consistent::Consistent>) -> String {
+    use crate::consistency;
+    let mut out = String::new();
+    let nb = pb.base.len();
+    let ls = pb.mb.with_parameters(&pb.base.standard_of(&s.theta[..nb])).unwrap_or_else(|| pb.mb.clone());
+    let bad = consistency::indefinite_poses(&ls, consistency::POSES, consistency::SEED);
+    let _ = writeln!(
+        out,
+        "least squares: M(q) is not positive definite at {} of {} seeded poses within the limits{}",
+        bad.len(),
+        consistency::POSES,
+        if bad.is_empty() { "" } else { " (generate --parameters and torques --parameters refuse such a file)" }
+    );
+    let Some(c) = c else {
+        return out;
+    };
+    let _ = writeln!(
+        out,
+        "consistent fit (log-Cholesky, Levenberg–Marquardt): {} iterations, {:.1} ms; weighted residual {:+.4} % over the least squares",
+        c.iterations,
+        1e3 * c.seconds,
+        100.0 * c.excess
+    );
+    if c.iterations >= super::consistent::MAX_ITERATIONS {
+        let _ = writeln!(
+            out,
+            "warning: the consistent fit stopped at its {} iterations before the cost settled",
+            super::consistent::MAX_ITERATIONS
+        );
+    }
+    let _ = writeln!(out, "{:<12} {:>16} {:>16}", "joint", "RMS least sq.", "RMS consistent");
+    for (j, b) in pb.mb.bodies.iter().enumerate() {
+        let _ = writeln!(out, "{:<12} {:>16.5} {:>16.5}", b.name, s.rms[j], c.rms[j]);
+    }
+    let moved = (0..c.theta.len())
+        .map(|k| ((c.theta[k] - s.theta[k]).abs() / s.sigma[k].max(f64::MIN_POSITIVE), k))
+        .fold((0.0_f64, 0), |a, b| if b.0 > a.0 { b } else { a });
+    let _ = writeln!(
+        out,
+        "largest move from the least squares: {:.3} σ ({} `{}`)",
+        moved.0,
+        moved.1 + 1,
+        pb.unknown_name(moved.1)
+    );
+    let eig: Vec<String> = pb.mb.bodies.iter().zip(&c.smallest).map(|(b, e)| format!("{} {e:.2e}", b.name)).collect();
+    let _ = writeln!(out, "smallest scaled pseudo-inertia eigenvalue per body (margin 1e-6): {}", eig.join(", "));
+    let names = |idx: &[usize]| idx.iter().map(|i| format!("`{}`", pb.mb.bodies[*i].name)).collect::<Vec<_>>();
+    let margin = names(&c.at_margin);
+    let zero: Vec<String> = c.at_zero.iter().map(|k| format!("`{}`", pb.unknown_name(*k))).collect();
+    let active: Vec<String> =
+        margin.iter().map(|b| format!("{b} at the margin")).chain(zero.iter().map(|z| format!("{z} = 0"))).collect();
+    let _ =
+        writeln!(out, "active constraints: {}", if active.is_empty() { "none".to_string() } else { active.join(", ") });
+    if !c.raised.is_empty() {
+        let _ = writeln!(
+            out,
+            "note: the description's bodies {} are at or below the margin (scaled pseudo-inertia eigenvalue < 1e-6); the fit started from them raised to it",
+            names(&c.raised).join(", ")
+        );
     }
     out
 }
