@@ -127,10 +127,9 @@ fn mutated_ur10_urdfs_are_refused_with_a_line_or_generated_whole() {
         std::fs::write(&file, &text).unwrap();
         let functions = [Function::ForwardKinematics, Function::Torques, Function::ForwardDynamics];
         let result = std::panic::catch_unwind(|| {
-            let mut config = Config::from_file(&file);
             // The tip as the UR10's users name it: a tree that a mutant gives
             // a second moving leaf is then no refusal about an option (`tip`).
-            config.functions(&functions).x4(false).tip("tool0");
+            let config = Config::from_file(&file).functions(&functions).x4(false).tip("tool0");
             (config.warnings(), config.write_to_dir(&out))
         });
         let Ok((_warnings, result)) = result else { panic!("case {case} ({what}) panicked") };

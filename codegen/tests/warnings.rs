@@ -95,13 +95,11 @@ fn urdf_friction_is_announced_and_can_be_left_out() {
     let with = Config::from_file(data("warn/friction.urdf")).generate().unwrap().code;
     let without = Config::from_file(data("warn/no_friction.urdf")).generate().unwrap().code;
     assert_ne!(with, without);
-    let mut config = Config::from_file(data("warn/friction.urdf"));
-    config.joint_friction(false);
+    let config = Config::from_file(data("warn/friction.urdf")).joint_friction(false);
     assert!(config.warnings().is_empty(), "no notice when friction is left out");
     assert_eq!(config.generate().unwrap().code, without);
     // A locked joint's friction is not taken either.
-    let mut locked = Config::from_file(data("warn/friction.urdf"));
-    locked.lock("j2", 0.0);
+    let locked = Config::from_file(data("warn/friction.urdf")).lock("j2", 0.0);
     assert!(locked.warnings().is_empty());
 }
 
