@@ -35,7 +35,7 @@ pub enum Error {
     },
     /// Identification failed (too few samples, poor excitation).
     #[error(transparent)]
-    Identify(#[from] crate::identify::IdentifyError),
+    Identify(#[from] crate::identify::failure::IdentifyError),
     /// An identified-parameters file cannot be used.
     #[error(transparent)]
     Identified(#[from] crate::identified::IdentifiedError),

@@ -305,7 +305,7 @@ pub fn run(args: &Args) -> Result<String, crate::error::Error> {
         )));
     }
     crate::output::check_file(&args.out, None)?;
-    let mb = crate::identify::robot(&args.robot, args.tip.as_deref(), &args.lock)?;
+    let mb = crate::robot::load(&args.robot, args.tip.as_deref(), &args.lock)?;
     let e = optimise(&mb, args);
     if !e.condition.is_finite() {
         let still: Vec<String> = bounds(&mb, args.max_acceleration)

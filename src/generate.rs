@@ -2,7 +2,6 @@
 //! (or `--lang c --out DIR [--prefix NAME] [--unicode-comments]`): the code
 //! generator from the command line.
 
-use crate::arm::MAX_ABS_POSITION;
 use kanegen_codegen::{Config, Error, Function, Generated, Lang, MathBackend};
 use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
@@ -58,9 +57,9 @@ pub enum GenerateError {
     /// A `--functions` name is not one kanegen generates.
     #[error("--functions: unknown function `{0}` (expected {expected})", expected = function_names())]
     UnknownFunction(String),
-    /// A `--lock` argument is not `JOINT=VALUE`.
-    #[error("--lock `{0}`: expected JOINT=VALUE, e.g. --lock finger=0.02 or --lock wrist=pi/2")]
-    BadLock(String),
+    /// A `--lock` argument is unusable.
+    #[error(transparent)]
+    Lock(#[from] crate::lock::LockError),
     /// A C-only option with `--lang rust`.
     #[error("{0} applies to --lang c only (a Rust module is named by the `mod` that includes it)")]
     COnly(&'static str),
@@ -82,15 +81,6 @@ pub enum GenerateError {
         .0.display()
     )]
     RustOutIsC(PathBuf),
-    /// A `--lock` value is a number, but not a finite one.
-    #[error("--lock `{0}`: the value `{1}` is not a finite number")]
-    NonFiniteLock(String, String),
-    /// A `--lock` value is beyond [`MAX_ABS_POSITION`].
-    #[error(
-        "--lock `{0}`: {value} is beyond the bound |q| <= {MAX_ABS_POSITION:e} (rad or m) of a joint position",
-        value = crate::number::sig4(*.1)
-    )]
-    LockTooLarge(String, f64),
     /// The identified file does not fit the robot.
     #[error(transparent)]
     Identified(#[from] crate::identified::IdentifiedError),
@@ -125,24 +115,6 @@ pub fn function_names() -> String {
         Some((last, rest)) => format!("{} or {last}", rest.join(", ")),
         None => String::new(),
     }
-}
-
-/// Parses `JOINT=VALUE`.
-pub fn parse_lock(arg: &str) -> Result<(String, f64), GenerateError> {
-    let bad = || GenerateError::BadLock(arg.to_string());
-    let (joint, value) = arg.split_once('=').ok_or_else(bad)?;
-    if joint.trim().is_empty() {
-        return Err(bad());
-    }
-    let value = match kanegen_codegen::load::parse_angle(value) {
-        Some(v) if v.is_finite() => v,
-        Some(_) => return Err(GenerateError::NonFiniteLock(arg.to_string(), value.trim().to_string())),
-        None => return Err(bad()),
-    };
-    if value.abs() > MAX_ABS_POSITION {
-        return Err(GenerateError::LockTooLarge(joint.trim().to_string(), value));
-    }
-    Ok((joint.trim().to_string(), value))
 }
 
 /// Endings of source-file names, which `--lang c --out` (a directory)
@@ -185,7 +157,7 @@ pub fn generate(req: &Request) -> Result<Report, GenerateError> {
         config = config.tip(tip);
     }
     for l in &req.lock {
-        let (joint, value) = parse_lock(l)?;
+        let (joint, value) = crate::lock::parse_lock(l)?;
         config = config.lock(&joint, value);
     }
     if !req.functions.is_empty() {

@@ -204,7 +204,7 @@ impl Identified {
             )));
         }
         let parse = |ls: &[String]| -> Vec<Option<(String, f64)>> {
-            ls.iter().map(|l| crate::generate::parse_lock(l).ok()).collect()
+            ls.iter().map(|l| crate::lock::parse_lock(l).ok()).collect()
         };
         if parse(&self.lock) != parse(lock) {
             return Err(mismatch(format!(

@@ -46,6 +46,7 @@
 pub mod consistent;
 pub mod excitation;
 mod excitation_check;
+pub mod failure;
 mod hints;
 pub mod log_cholesky;
 pub mod lsq;
@@ -60,7 +61,9 @@ use kanegen_codegen::parameters::base::BaseParameters;
 use kanegen_codegen::MultiBody;
 use std::path::{Path, PathBuf};
 
+pub use crate::robot::load as robot;
 pub use excitation_check::poorly_excited_message;
+pub use failure::IdentifyError;
 
 /// What `kanegen identify` was asked to do.
 #[derive(Clone, Debug, Default)]
@@ -82,53 +85,6 @@ pub struct Request {
     pub out: Option<PathBuf>,
     /// The differentiation window (default [`trajectory::DEFAULT_WINDOW`]).
     pub window: Option<usize>,
-}
-
-/// Why identification failed (besides the CLI's [`Error`]s).
-#[derive(Debug, thiserror::Error)]
-pub enum IdentifyError {
-    /// Too few samples for the unknowns.
-    #[error("{path}: {samples} samples, but identifying {unknowns} unknowns needs at least {unknowns}")]
-    TooFewSamples {
-        /// The data file.
-        path: PathBuf,
-        /// Its samples.
-        samples: usize,
-        /// The unknowns.
-        unknowns: usize,
-    },
-    /// The robot has no parameter that moves a torque (no moving joint).
-    #[error(
-        "{robot}: no inertial parameter moves a joint torque (the robot has {dof} moving joints): nothing to identify"
-    )]
-    NothingToIdentify {
-        /// The robot's name.
-        robot: String,
-        /// Its moving joints.
-        dof: usize,
-    },
-    /// The output is not a `.toml` file.
-    #[error("--out {path}: the identified parameters are written as TOML: give a file ending in .toml")]
-    NotToml {
-        /// The output given.
-        path: PathBuf,
-    },
-    /// The result could not be written as TOML.
-    #[error("{path}: cannot write the result as TOML: {message}")]
-    Serialize {
-        /// The output file.
-        path: PathBuf,
-        /// Why.
-        message: String,
-    },
-    /// The motion does not excite some unknowns.
-    #[error("{path}: excitation too poor to identify every parameter:\n{message}")]
-    PoorExcitation {
-        /// The data file.
-        path: PathBuf,
-        /// The unknowns and the joints that need more motion.
-        message: String,
-    },
 }
 
 /// A recorded motion.
@@ -255,19 +211,6 @@ pub struct Report {
     pub summary: String,
     /// Every file written.
     pub written: Vec<PathBuf>,
-}
-
-/// The robot of a request, loaded with its tip and locks.
-pub fn robot(path: &Path, tip: Option<&str>, lock: &[String]) -> Result<MultiBody, Error> {
-    let mut config = kanegen_codegen::Config::from_file(path).functions(&[kanegen_codegen::Function::Torques]);
-    if let Some(tip) = tip {
-        config = config.tip(tip);
-    }
-    for l in lock {
-        let (joint, value) = crate::generate::parse_lock(l).map_err(|e| Error::Option(e.to_string()))?;
-        config = config.lock(&joint, value);
-    }
-    Ok(config.multibody()?)
 }
 
 /// Runs `identify`: nothing is written unless every check passes.

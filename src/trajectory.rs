@@ -379,14 +379,14 @@ pub fn arm(req: &Request) -> Result<Arm, Error> {
     let locks = req
         .lock
         .iter()
-        .map(|l| crate::generate::parse_lock(l).map_err(|e| Error::Option(e.to_string())))
+        .map(|l| crate::lock::parse_lock(l).map_err(|e| Error::Option(e.to_string())))
         .collect::<Result<Vec<_>, _>>()?;
     if req.robot.is_none() && (req.tip.is_some() || !locks.is_empty()) {
         return Err(Error::Option("--tip and --lock need --robot ROBOT.{toml,urdf}".into()));
     }
     if let Some(file) = &req.parameters {
         let mb = match &req.robot {
-            Some(path) => crate::identify::robot(path, req.tip.as_deref(), &req.lock)?,
+            Some(path) => crate::robot::load(path, req.tip.as_deref(), &req.lock)?,
             None => kanegen_codegen::Config::new(kanegen_codegen::Robot::ur10()).multibody()?,
         };
         let (applied, _) = crate::identified::load(file, &mb, req.tip.as_deref(), &req.lock, req.allow_inconsistent)?;
