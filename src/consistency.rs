@@ -203,15 +203,25 @@ pub fn poses(mb: &MultiBody, count: usize, seed: u64) -> Vec<Vec<f64>> {
         .collect()
 }
 
-/// M(q)'s smallest eigenvalue (kg·m² or kg), `−∞` if M is not finite.
-pub fn smallest_mass_eigenvalue(mb: &MultiBody, q: &[f64]) -> f64 {
+/// M(q) of `mb`, symmetrised.
+fn mass_matrix(mb: &MultiBody, q: &[f64]) -> DMatrix<f64> {
     let m = algo::mass_matrix(mb, q);
     let n = m.len();
-    if m.iter().flatten().any(|x| !x.is_finite()) {
+    DMatrix::from_fn(n, n, |i, j| 0.5 * (m[i][j] + m[j][i]))
+}
+
+/// The smallest eigenvalue of a mass matrix `m` (kg·m² or kg), `−∞` if it
+/// is not finite.
+fn smallest_eigenvalue(m: DMatrix<f64>) -> f64 {
+    if m.iter().any(|x| !x.is_finite()) {
         return f64::NEG_INFINITY;
     }
-    let dm = DMatrix::from_fn(n, n, |i, j| 0.5 * (m[i][j] + m[j][i]));
-    SymmetricEigen::new(dm).eigenvalues.min()
+    SymmetricEigen::new(m).eigenvalues.min()
+}
+
+/// M(q)'s smallest eigenvalue (kg·m² or kg), `−∞` if M is not finite.
+pub fn smallest_mass_eigenvalue(mb: &MultiBody, q: &[f64]) -> f64 {
+    smallest_eigenvalue(mass_matrix(mb, q))
 }
 
 /// The poses of [`poses`]`(mb, count, seed)` at which M(q) is not
@@ -222,14 +232,10 @@ pub fn indefinite_poses(mb: &MultiBody, count: usize, seed: u64) -> Vec<(usize, 
         .into_iter()
         .enumerate()
         .filter_map(|(k, q)| {
-            let m = algo::mass_matrix(mb, &q);
-            let n = m.len();
-            let dm = DMatrix::from_fn(n, n, |i, j| 0.5 * (m[i][j] + m[j][i]));
-            let definite = dm.iter().all(|x| x.is_finite()) && dm.cholesky().is_some();
-            (!definite).then(|| {
-                let e = smallest_mass_eigenvalue(mb, &q);
-                (k + 1, q, e)
-            })
+            // One M per pose: factorised, and only on failure decomposed.
+            let m = mass_matrix(mb, &q);
+            let definite = m.iter().all(|x| x.is_finite()) && m.clone().cholesky().is_some();
+            (!definite).then(|| (k + 1, q, smallest_eigenvalue(m)))
         })
         .collect()
 }

@@ -131,24 +131,44 @@ pub fn at_rest(f: &Fourier) -> Fourier {
     out
 }
 
+/// Each joint's extremes along a trajectory at some times.
+pub struct Extremes {
+    /// The smallest `q`.
+    pub lo: Vec<f64>,
+    /// The largest `q`.
+    pub hi: Vec<f64>,
+    /// The largest `|q̇|`.
+    pub velocity: Vec<f64>,
+    /// The largest `|q̈|`.
+    pub acceleration: Vec<f64>,
+}
+
+/// The [`Extremes`] of `f` at the times `t`.
+pub fn extremes(f: &Fourier, t: &[f64]) -> Extremes {
+    let n = f.q0.len();
+    let mut e = Extremes {
+        lo: vec![f64::INFINITY; n],
+        hi: vec![f64::NEG_INFINITY; n],
+        velocity: vec![0.0; n],
+        acceleration: vec![0.0; n],
+    };
+    for &tk in t {
+        let (q, qd, qdd) = f.state(tk);
+        for i in 0..n {
+            e.lo[i] = e.lo[i].min(q[i]);
+            e.hi[i] = e.hi[i].max(q[i]);
+            e.velocity[i] = e.velocity[i].max(qd[i].abs());
+            e.acceleration[i] = e.acceleration[i].max(qdd[i].abs());
+        }
+    }
+    e
+}
+
 /// `f` scaled joint by joint to use `fraction` of the tightest limit at the
 /// times `t`, centred in each position range (see the module docs).
 pub fn fit_to_limits(f: &Fourier, limits: &[Bounds], fraction: f64, t: &[f64]) -> Fourier {
     let n = f.q0.len();
-    let zero = Fourier { q0: vec![0.0; n], ..f.clone() };
-    let mut lo = vec![f64::INFINITY; n];
-    let mut hi = vec![f64::NEG_INFINITY; n];
-    let mut v = vec![0.0_f64; n];
-    let mut a = vec![0.0_f64; n];
-    for &tk in t {
-        let (q, qd, qdd) = zero.state(tk);
-        for i in 0..n {
-            lo[i] = lo[i].min(q[i]);
-            hi[i] = hi[i].max(q[i]);
-            v[i] = v[i].max(qd[i].abs());
-            a[i] = a[i].max(qdd[i].abs());
-        }
-    }
+    let Extremes { lo, hi, velocity: v, acceleration: a } = extremes(&Fourier { q0: vec![0.0; n], ..f.clone() }, t);
     let mut out = f.clone();
     for i in 0..n {
         let [pl, pu] = limits[i].position;
@@ -346,21 +366,7 @@ pub fn run(args: &Args) -> Result<String, crate::error::Error> {
         "{:<12} {:>22} {:>18} {:>18}",
         "joint", "q range (limits)", "max |qd| (limit)", "max |qdd| (limit)"
     );
-    let (mut lo, mut hi, mut v, mut a) = (
-        vec![f64::INFINITY; mb.dof()],
-        vec![f64::NEG_INFINITY; mb.dof()],
-        vec![0.0_f64; mb.dof()],
-        vec![0.0_f64; mb.dof()],
-    );
-    for &tk in &t {
-        let (q, qd, qdd) = e.trajectory.state(tk);
-        for i in 0..mb.dof() {
-            lo[i] = lo[i].min(q[i]);
-            hi[i] = hi[i].max(q[i]);
-            v[i] = v[i].max(qd[i].abs());
-            a[i] = a[i].max(qdd[i].abs());
-        }
-    }
+    let Extremes { lo, hi, velocity: v, acceleration: a } = extremes(&e.trajectory, &t);
     for (i, b) in mb.bodies.iter().enumerate() {
         let l = limits[i];
         let _ = writeln!(
