@@ -85,6 +85,17 @@ impl Scalar for Dual {
     fn sign(&self) -> Self {
         Dual { value: crate::scalar::sign(self.value), tangent: 0.0 }
     }
+    /// `d atan2(y, x) = (x dy − y dx)/(x² + y²)` (0 at the origin).
+    fn atan2(&self, x: &Self) -> Self {
+        let r2 = x.value * x.value + self.value * self.value;
+        let num = x.value * self.tangent - self.value * x.tangent;
+        Dual { value: crate::scalar::atan2(self.value, x.value), tangent: if r2 == 0.0 { 0.0 } else { num / r2 } }
+    }
+    /// `d√x = dx/(2√x)` (0 where `x ≤ 0`).
+    fn sqrt(&self) -> Self {
+        let value = crate::scalar::sqrt_positive(self.value);
+        Dual { value, tangent: if value > 0.0 { self.tangent / (2.0 * value) } else { 0.0 } }
+    }
 }
 
 impl Differentiable for f64 {

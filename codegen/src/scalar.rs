@@ -27,6 +27,14 @@ pub trait Scalar:
     /// `0` for `±0` and NaN (Coulomb friction `F_c·sign(q̇)` vanishes at
     /// `q̇ = 0` exactly). Its derivative is taken to be `0` everywhere.
     fn sign(&self) -> Self;
+    /// The four-quadrant arc tangent `atan2(self, x)` of `self = y` (rad, in
+    /// `[−π, π]`), with `atan2(±0, ±0) = ±0` (a free angle at a singular pose
+    /// is taken to be 0, never π; [`atan2`]). Used by inverse kinematics only.
+    fn atan2(&self, x: &Self) -> Self;
+    /// The square root of the positive part, `√max(x, 0)` ([`sqrt_positive`]):
+    /// `0` for `x < 0` (a discriminant just below zero by rounding), NaN for
+    /// NaN. Used by inverse kinematics only.
+    fn sqrt(&self) -> Self;
 
     /// `0`.
     fn zero() -> Self {
@@ -50,6 +58,31 @@ impl Scalar for f64 {
     }
     fn sign(&self) -> Self {
         sign(*self)
+    }
+    fn atan2(&self, x: &Self) -> Self {
+        atan2(*self, *x)
+    }
+    fn sqrt(&self) -> Self {
+        sqrt_positive(*self)
+    }
+}
+
+/// `atan2(y, x)` as [`Scalar::atan2`] defines it: `f64::atan2`, except that
+/// `atan2(±0, ±0)` is `±0` (`f64::atan2(0, −0)` is π).
+pub fn atan2(y: f64, x: f64) -> f64 {
+    if x == 0.0 && y == 0.0 {
+        y
+    } else {
+        y.atan2(x)
+    }
+}
+
+/// `√max(x, 0)` as [`Scalar::sqrt`] defines it: `0` for `x < 0`, NaN for NaN.
+pub fn sqrt_positive(x: f64) -> f64 {
+    if x < 0.0 {
+        0.0
+    } else {
+        x.sqrt()
     }
 }
 
@@ -83,7 +116,7 @@ pub fn exact_sin_cos(angle: f64) -> (f64, f64) {
 
 #[cfg(test)]
 mod tests {
-    use super::{exact_sin_cos, sign};
+    use super::{atan2, exact_sin_cos, sign, sqrt_positive};
     use core::f64::consts::{FRAC_PI_2, PI};
 
     #[test]
@@ -108,5 +141,16 @@ mod tests {
         assert_eq!(sign(f64::INFINITY), 1.0);
         assert_eq!(sign(f64::NEG_INFINITY), -1.0);
         assert_eq!(sign(-3.5), -1.0);
+    }
+
+    #[test]
+    fn atan2_is_zero_at_the_origin_and_sqrt_clamps() {
+        assert_eq!(atan2(0.0, -0.0).to_bits(), 0.0f64.to_bits());
+        assert_eq!(atan2(-0.0, -0.0).to_bits(), (-0.0f64).to_bits());
+        assert_eq!(atan2(0.0, -1.0), PI);
+        assert_eq!(atan2(1.0, 1.0), 1.0f64.atan2(1.0));
+        assert_eq!(sqrt_positive(-1e-18), 0.0);
+        assert_eq!(sqrt_positive(4.0), 2.0);
+        assert!(sqrt_positive(f64::NAN).is_nan());
     }
 }

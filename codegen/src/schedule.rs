@@ -131,12 +131,18 @@ pub struct Needs {
     pub sin_cos: bool,
     /// Calls `sign` (Coulomb friction).
     pub sign: bool,
+    /// Calls `atan2` and `sqrt` (inverse kinematics).
+    pub atan2_sqrt: bool,
 }
 
 impl std::ops::BitOr for Needs {
     type Output = Needs;
     fn bitor(self, other: Needs) -> Needs {
-        Needs { sin_cos: self.sin_cos || other.sin_cos, sign: self.sign || other.sign }
+        Needs {
+            sin_cos: self.sin_cos || other.sin_cos,
+            sign: self.sign || other.sign,
+            atan2_sqrt: self.atan2_sqrt || other.atan2_sqrt,
+        }
     }
 }
 
@@ -321,8 +327,12 @@ pub fn schedule(traced: &Traced) -> Schedule<'_> {
     let pairs = trig_pairs(nodes, &live);
     let mut names: Vec<Option<Name>> = vec![None; nodes.len()];
     let mut steps = Vec::new();
-    let mut needs =
-        Needs { sign: nodes.iter().zip(&live).any(|(n, l)| *l && matches!(n, Node::Sign(_))), ..Needs::default() };
+    let uses_node = |f: fn(&Node) -> bool| nodes.iter().zip(&live).any(|(n, l)| *l && f(n));
+    let mut needs = Needs {
+        sign: uses_node(|n| matches!(n, Node::Sign(_))),
+        atan2_sqrt: uses_node(|n| matches!(n, Node::Atan2(..) | Node::Sqrt(_))),
+        ..Needs::default()
+    };
     // One counter numbers both the temporaries and the other angles.
     let mut counter = 0usize;
     // The joint sets named so far: a second sum of the same joints (another

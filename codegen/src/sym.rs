@@ -11,21 +11,21 @@
 //!
 //! [`Sym`] is the [`Scalar`] that traces the recursions into a graph.
 
-use crate::scalar::{exact_sin_cos, Scalar};
-use std::cell::RefCell;
+use crate::scalar::exact_sin_cos;
 use std::collections::HashMap;
-use std::rc::Rc;
 
 mod angles;
 mod collect;
 mod count;
 mod diff;
 mod sexpr;
+mod symbol;
 #[cfg(test)]
 mod tests;
 
 pub use count::OpCount;
 pub use sexpr::parse_sexpr;
+pub use symbol::Sym;
 
 /// Index of a node in a [`Graph`].
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
@@ -59,6 +59,10 @@ pub enum Node {
     Cos(Id),
     /// `sign a`: `1`, `−1`, or `0` for `±0` and NaN ([`Scalar::sign`]).
     Sign(Id),
+    /// `atan2(y, x)` of `(y, x)`, with `atan2(±0, ±0) = ±0` ([`Scalar::atan2`]).
+    Atan2(Id, Id),
+    /// `√max(a, 0)` ([`Scalar::sqrt`]).
+    Sqrt(Id),
 }
 
 impl Node {
@@ -73,8 +77,10 @@ impl Node {
     pub fn children(&self) -> impl Iterator<Item = Id> {
         let (a, b) = match *self {
             Node::Const(_) | Node::Input { .. } => (None, None),
-            Node::Add(a, b) | Node::Sub(a, b) | Node::Mul(a, b) | Node::Div(a, b) => (Some(a), Some(b)),
-            Node::Neg(a) | Node::Sin(a) | Node::Cos(a) | Node::Sign(a) => (Some(a), None),
+            Node::Add(a, b) | Node::Sub(a, b) | Node::Mul(a, b) | Node::Div(a, b) | Node::Atan2(a, b) => {
+                (Some(a), Some(b))
+            }
+            Node::Neg(a) | Node::Sin(a) | Node::Cos(a) | Node::Sign(a) | Node::Sqrt(a) => (Some(a), None),
         };
         a.into_iter().chain(b)
     }
@@ -91,6 +97,8 @@ impl Node {
             Node::Sin(a) => Node::Sin(f(a)),
             Node::Cos(a) => Node::Cos(f(a)),
             Node::Sign(a) => Node::Sign(f(a)),
+            Node::Atan2(a, b) => Node::Atan2(f(a), f(b)),
+            Node::Sqrt(a) => Node::Sqrt(f(a)),
         }
     }
 }
@@ -160,7 +168,8 @@ impl Graph {
     /// Simplifies `node` and inserts it (or finds its equal). The rules,
     /// applied until none fires:
     ///
-    /// - constants fold (`sin`/`cos` exactly at multiples of π/2, `sign c`);
+    /// - constants fold (`sin`/`cos` exactly at multiples of π/2, `sign c`,
+    ///   `atan2`, `√`);
     /// - `x + 0 = x`, `x − 0 = x`, `0 − x = −x`, `x − x = 0`, `x·0 = 0`,
     ///   `x·1 = x`, `x·(−1) = −x`, `0/x = 0`, `x/1 = x`, `x/c = (1/c)·x`;
     /// - negation: `−(−x) = x`, `x + (−y) = x − y`, `(−x) + y = y − x`,
@@ -308,6 +317,15 @@ impl Graph {
                 Some(c) => self.constant_node(crate::scalar::sign(c)),
                 None => self.intern(Sign(a)),
             },
+            // No `atan2(−y, x) = −atan2(y, x)`: at y = ±0, x < 0 it would swap ±π.
+            Atan2(y, x) => match (k(self, y), k(self, x)) {
+                (Some(a), Some(b)) => self.constant_node(crate::scalar::atan2(a, b)),
+                _ => self.intern(Atan2(y, x)),
+            },
+            Sqrt(a) => match k(self, a) {
+                Some(c) => self.constant_node(crate::scalar::sqrt_positive(c)),
+                None => self.intern(Sqrt(a)),
+            },
             Const(_) | Input { .. } => self.intern(node),
         }
     }
@@ -354,6 +372,8 @@ impl Graph {
                 Node::Sin(a) => x(a).sin(),
                 Node::Cos(a) => x(a).cos(),
                 Node::Sign(a) => crate::scalar::sign(x(a)),
+                Node::Atan2(a, b) => crate::scalar::atan2(x(a), x(b)),
+                Node::Sqrt(a) => crate::scalar::sqrt_positive(x(a)),
             };
             v.push(value);
         }
@@ -399,106 +419,11 @@ impl Graph {
                     }
                 }
                 Node::Sign(..) => ops.sign += 1,
+                Node::Atan2(..) => ops.atan2 += 1,
+                Node::Sqrt(..) => ops.sqrt += 1,
                 Node::Const(_) | Node::Input { .. } => {}
             }
         }
         ops
-    }
-}
-
-/// A symbolic scalar: a free constant, or a node of a shared graph.
-#[derive(Clone, Debug)]
-pub enum Sym {
-    /// A constant not yet in any graph.
-    Const(f64),
-    /// A node of the graph it points to.
-    Node(Id, Rc<RefCell<Graph>>),
-}
-
-impl Sym {
-    /// Input `index` of argument `arg` of `graph`.
-    pub fn input(graph: &Rc<RefCell<Graph>>, arg: u16, index: u16) -> Sym {
-        let id = graph.borrow_mut().input(arg, index);
-        Sym::Node(id, graph.clone())
-    }
-
-    /// This value's node in `graph` (inserting a free constant).
-    pub fn id_in(&self, graph: &Rc<RefCell<Graph>>) -> Id {
-        match self {
-            Sym::Const(c) => graph.borrow_mut().constant_node(*c),
-            Sym::Node(id, _) => *id,
-        }
-    }
-
-    pub(crate) fn graph(&self) -> Option<&Rc<RefCell<Graph>>> {
-        match self {
-            Sym::Const(_) => None,
-            Sym::Node(_, g) => Some(g),
-        }
-    }
-
-    fn binary(self, o: Sym, f: fn(f64, f64) -> f64, make: fn(Id, Id) -> Node) -> Sym {
-        if let (Sym::Const(a), Sym::Const(b)) = (&self, &o) {
-            return Sym::Const(f(*a, *b));
-        }
-        let g = self.graph().or(o.graph()).cloned().unwrap_or_default();
-        let (a, b) = (self.id_in(&g), o.id_in(&g));
-        let id = g.borrow_mut().add_node(make(a, b));
-        Sym::from_id(id, g)
-    }
-
-    fn unary(self, f: fn(f64) -> f64, make: fn(Id) -> Node) -> Sym {
-        match self {
-            Sym::Const(a) => Sym::Const(f(a)),
-            Sym::Node(a, g) => {
-                let id = g.borrow_mut().add_node(make(a));
-                Sym::from_id(id, g)
-            }
-        }
-    }
-
-    pub(crate) fn from_id(id: Id, g: Rc<RefCell<Graph>>) -> Sym {
-        let c = g.borrow().constant(id);
-        match c {
-            Some(c) => Sym::Const(c),
-            None => Sym::Node(id, g),
-        }
-    }
-}
-
-macro_rules! sym_op {
-    ($trait:ident, $method:ident, $op:tt, $node:ident) => {
-        impl core::ops::$trait for Sym {
-            type Output = Sym;
-            fn $method(self, o: Sym) -> Sym {
-                self.binary(o, |a, b| a $op b, Node::$node)
-            }
-        }
-    };
-}
-sym_op!(Add, add, +, Add);
-sym_op!(Sub, sub, -, Sub);
-sym_op!(Mul, mul, *, Mul);
-sym_op!(Div, div, /, Div);
-
-impl core::ops::Neg for Sym {
-    type Output = Sym;
-    fn neg(self) -> Sym {
-        self.unary(|a| -a, Node::Neg)
-    }
-}
-
-impl Scalar for Sym {
-    fn from_f64(value: f64) -> Self {
-        Sym::Const(value)
-    }
-    fn sin(&self) -> Self {
-        self.clone().unary(|a| exact_sin_cos(a).0, Node::Sin)
-    }
-    fn cos(&self) -> Self {
-        self.clone().unary(|a| exact_sin_cos(a).1, Node::Cos)
-    }
-    fn sign(&self) -> Self {
-        self.clone().unary(crate::scalar::sign, Node::Sign)
     }
 }

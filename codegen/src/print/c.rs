@@ -179,6 +179,11 @@ impl Renderer<'_> {
             Node::Sin(a) => (self.trig(self.expr(a).0, "sin", "s"), Prec::Atom),
             Node::Cos(a) => (self.trig(self.expr(a).0, "cos", "c"), Prec::Atom),
             Node::Sign(a) => (format!("{}_sign{}({})", self.prefix, suffix(self.prec), self.expr(a).0), Prec::Atom),
+            Node::Atan2(y, x) => (
+                format!("{}_atan2{}({}, {})", self.prefix, suffix(self.prec), self.expr(y).0, self.expr(x).0),
+                Prec::Atom,
+            ),
+            Node::Sqrt(a) => (format!("{}_sqrt{}({})", self.prefix, suffix(self.prec), self.expr(a).0), Prec::Atom),
         }
     }
 

@@ -134,6 +134,14 @@ impl<'a> ExprRenderer<'a> {
                 let t = self.expr(a).0;
                 (quote!(sign(#t)), Prec::Atom)
             }
+            Node::Atan2(y, x) => {
+                let (y, x) = (self.expr(y).0, self.expr(x).0);
+                (quote!(atan2(#y, #x)), Prec::Atom)
+            }
+            Node::Sqrt(a) => {
+                let t = self.expr(a).0;
+                (quote!(sqrt(#t)), Prec::Atom)
+            }
         }
     }
 

@@ -17,6 +17,10 @@ pub struct OpCount {
     pub sin_cos: usize,
     /// Branch-free signs, `(x > 0) − (x < 0)` (Coulomb friction).
     pub sign: usize,
+    /// Square roots (inverse kinematics).
+    pub sqrt: usize,
+    /// Arc tangents `atan2` (inverse kinematics).
+    pub atan2: usize,
 }
 
 impl OpCount {
@@ -27,19 +31,20 @@ impl OpCount {
 }
 
 /// `64 mul, 34 add, 4 neg, 0 div, 0 sqrt, 6 sin_cos`, then `, 2 sign` only
-/// when there are signs (a robot with Coulomb friction). No recursion takes
-/// a square root, so the `0 sqrt` column is constant text: it is kept so
-/// that the headers and doc comments of generated files (and the checked-in
-/// snapshot) stay byte-identical; dropping it is a deliberate output change.
+/// when there are signs (a robot with Coulomb friction) and `, 8 atan2`
+/// only when there are arc tangents (inverse kinematics).
 impl std::fmt::Display for OpCount {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         write!(
             f,
-            "{} mul, {} add, {} neg, {} div, 0 sqrt, {} sin_cos",
-            self.mul, self.add, self.neg, self.div, self.sin_cos
+            "{} mul, {} add, {} neg, {} div, {} sqrt, {} sin_cos",
+            self.mul, self.add, self.neg, self.div, self.sqrt, self.sin_cos
         )?;
         if self.sign > 0 {
             write!(f, ", {} sign", self.sign)?;
+        }
+        if self.atan2 > 0 {
+            write!(f, ", {} atan2", self.atan2)?;
         }
         Ok(())
     }

@@ -30,7 +30,8 @@ impl Graph {
     /// The chain rule, node by node in arena order (children first):
     /// `(a ± b)˙ = ȧ ± ḃ`, `(ab)˙ = ȧb + aḃ`, `(a/b)˙ = (ȧ − (a/b)ḃ)/b`,
     /// `(−a)˙ = −ȧ`, `(sin a)˙ = cos a · ȧ`, `(cos a)˙ = −sin a · ȧ`,
-    /// `(sign a)˙ = 0` (the derivative away from 0, taken so at 0 too).
+    /// `(sign a)˙ = 0` (the derivative away from 0, taken so at 0 too),
+    /// `(atan2(y, x))˙ = (x ẏ − y ẋ)/(x² + y²)`, `(√a)˙ = ȧ/(2√a)`.
     pub fn tangent(&mut self, roots: &[Id], seeds: &[(Id, Id)]) -> Vec<Id> {
         debug_assert!(seeds.iter().all(|(x, _)| matches!(self.node(*x), Node::Input { .. })), "seeds must be inputs");
         let end = roots.iter().map(|r| r.0 as usize + 1).max().unwrap_or(0);
@@ -65,6 +66,20 @@ impl Graph {
                     let s = self.add_node(Node::Sin(a));
                     let m = self.add_node(Node::Mul(s, da));
                     self.add_node(Node::Neg(m))
+                }),
+                Node::Atan2(y, x) => {
+                    let dy = d(&t, y).map(|dy| self.add_node(Node::Mul(x, dy)));
+                    let dx = d(&t, x).map(|dx| self.add_node(Node::Mul(y, dx)));
+                    self.sum(dy, dx, true).map(|n| {
+                        let (xx, yy) = (self.add_node(Node::Mul(x, x)), self.add_node(Node::Mul(y, y)));
+                        let r2 = self.add_node(Node::Add(xx, yy));
+                        self.add_node(Node::Div(n, r2))
+                    })
+                }
+                Node::Sqrt(a) => d(&t, a).map(|da| {
+                    let two = self.constant_node(2.0);
+                    let den = self.add_node(Node::Mul(two, id));
+                    self.add_node(Node::Div(da, den))
                 }),
             };
         }

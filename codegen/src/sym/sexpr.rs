@@ -52,6 +52,8 @@ fn parse_tokens(g: &mut Graph, names: &mut Vec<String>, t: &[String], pos: &mut 
         ("sin", [a]) => Node::Sin(*a),
         ("cos", [a]) => Node::Cos(*a),
         ("sign", [a]) => Node::Sign(*a),
+        ("atan2", [y, x]) => Node::Atan2(*y, *x),
+        ("sqrt", [a]) => Node::Sqrt(*a),
         _ => return Err(format!("unknown form `({op} …)` with {} arguments", args.len())),
     };
     Ok(g.add_node(node))
