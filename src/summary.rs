@@ -72,6 +72,7 @@ pub fn generated(f: Function, a: &Arguments<f64>) -> Vec<f64> {
         Function::BiasWithPayload => ur10::bias_with_payload(q, qd, payload).to_vec(),
         Function::ForwardDynamicsWithPayload => ur10::forward_dynamics_with_payload(q, qd, tau, payload).to_vec(),
         Function::KaneTorques => ur10::torques(q, qd, qdd).to_vec(),
+        Function::InverseKinematics => Vec::new(), // TEMPORARY until the closed form merges
     }
 }
 
@@ -84,7 +85,7 @@ pub fn deviations(mb: &MultiBody, states: usize, seed: u64) -> Vec<(&'static str
     for _ in 0..states {
         let (q, qd, qdd, tau) = (rng.vec6(PI), rng.vec6(2.0), rng.vec6(5.0), rng.vec6(50.0));
         let (payload, pi) = (sample_payload(&mut rng), sample_parameters(mb, &mut rng));
-        let a = Arguments { q: &q, qd: &qd, qdd: &qdd, tau: &tau, payload: &payload, pi: &pi };
+        let a = Arguments { q: &q, qd: &qd, qdd: &qdd, tau: &tau, payload: &payload, pi: &pi, pose: &[] };
         for (f, (_, w)) in Function::ALL.into_iter().zip(worst.iter_mut()) {
             let want = f.reference(mb, &f.arguments(&a));
             // A NaN deviation stays NaN (f64::max would drop it).

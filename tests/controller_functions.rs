@@ -109,7 +109,15 @@ fn new_functions_match_reference() {
         let (q, qd, qdd) = state(&mut rng);
         let tau = torque(&mut rng);
         let errs = NEW.map(|f| {
-            let a = Arguments { q: &q, qd: &qd, qdd: &qdd, tau: &tau, payload: &[0.0; 10], pi: &ur10::PARAMETERS };
+            let a = Arguments {
+                q: &q,
+                qd: &qd,
+                qdd: &qdd,
+                tau: &tau,
+                payload: &[0.0; 10],
+                pi: &ur10::PARAMETERS,
+                pose: &[],
+            };
             let want = f.reference(&mb, &f.arguments(&a));
             rel_err(&generated(f, &a), &want, 1.0)
         });
@@ -337,7 +345,15 @@ fn f32_new_functions_within_single_precision() {
             .iter()
             .zip(&got)
             .map(|(f, g)| {
-                let a = Arguments { q: &q, qd: &qd, qdd: &qdd, tau: &tau, payload: &[0.0; 10], pi: &ur10::PARAMETERS };
+                let a = Arguments {
+                    q: &q,
+                    qd: &qd,
+                    qdd: &qdd,
+                    tau: &tau,
+                    payload: &[0.0; 10],
+                    pi: &ur10::PARAMETERS,
+                    pose: &[],
+                };
                 rel_err(g, &f.reference(&mb, &f.arguments(&a)), 1.0)
             })
             .collect();

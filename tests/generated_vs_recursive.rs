@@ -101,7 +101,7 @@ fn symbolic_graph_evaluates_to_reference() {
         for t in &traced {
             let (payload, pi) = (sample_payload(&mut rng), sample_parameters(&mb, &mut rng));
             // Forward dynamics reads q̈ as τ.
-            let a = Arguments { q: &q, qd: &qd, qdd: &qdd, tau: &qdd, payload: &payload, pi: &pi };
+            let a = Arguments { q: &q, qd: &qd, qdd: &qdd, tau: &qdd, payload: &payload, pi: &pi, pose: &[] };
             let args = t.function.arguments(&a);
             let (got, want) = (t.eval(&args), t.function.reference(&mb, &args));
             // What goes through the LDLᵀ solve gets the looser bound.

@@ -38,6 +38,9 @@ pub struct Generated {
     pub op_counts: Vec<(Function, OpCount)>,
     /// Degrees of freedom of the generated functions.
     pub dof: usize,
+    /// The inverse kinematics kanegen found (the family and how it is
+    /// solved, one line for stderr), if the module has it.
+    pub inverse_kinematics: Option<String>,
 }
 
 #[derive(Clone, Debug)]
@@ -123,6 +126,7 @@ pub struct Config {
     parameters: Option<Vec<f64>>,
     pub(crate) friction: Option<Vec<Friction>>,
     pub(crate) checks: crate::diagnostics::Checks,
+    inverse_kinematics: bool,
 }
 
 impl Config {
@@ -158,7 +162,18 @@ impl Config {
             parameters: None,
             friction: None,
             checks: crate::diagnostics::Checks::default(),
+            inverse_kinematics: true,
         }
+    }
+
+    /// Inverse kinematics (on by default): `inverse_kinematics_near` for
+    /// every arm whose module has `forward_kinematics` and `jacobian`, and
+    /// `inverse_kinematics` (every solution) for the arms of a closed-form
+    /// family ([`crate::ik::classify`]).
+    #[must_use = "the changed Config is returned, not kept in place"]
+    pub fn inverse_kinematics(mut self, on: bool) -> Self {
+        self.inverse_kinematics = on;
+        self
     }
 
     /// Generate from these standard inertial parameters instead of the
@@ -383,7 +398,8 @@ impl Config {
     /// [`Config::generate`], the C source including `{stem}.h` (`NAME.h` when `None`).
     pub(crate) fn generate_with_stem(&self, stem: Option<&str>) -> Result<Generated, Error> {
         let mb = self.multibody()?;
-        let traced = trace::trace_all(&mb, &self.functions); // 1, 2: trace, simplify
+        let (functions, ik) = self.with_inverse_kinematics(&mb)?;
+        let traced = trace::trace_all(&mb, &functions); // 1, 2: trace, simplify
         let schedules = self.scheduled(&traced)?; // 3: schedule (and the f32 range)
         let op_counts: Vec<(Function, OpCount)> = schedules.iter().map(|s| (s.traced.function, s.ops)).collect();
         let name = match &self.prefix {
@@ -399,7 +415,7 @@ impl Config {
                     module: self.module.as_deref(),
                     nalgebra: self.nalgebra,
                 };
-                let tokens = print::rust::module(&mb.name, &constants(&mb), &schedules, layout)?; // 4: print
+                let tokens = print::rust::module(&mb.name, &constants(&mb, ik.clone()), &schedules, layout)?; // 4: print
                 let body = print::rust::format(tokens)?; // 5: format
                 (print::rust::header(&mb.name, &op_counts) + &body, None)
             }
@@ -412,11 +428,38 @@ impl Config {
                     math: self.c_math(),
                     ascii: self.ascii,
                 };
-                let files = print::c::files(&mb.name, &constants(&mb), &schedules, layout); // 4: print
+                let files = print::c::files(&mb.name, &constants(&mb, ik.clone()), &schedules, layout); // 4: print
                 (files.source, Some(files.header))
             }
         };
-        Ok(Generated { code, header, name, op_counts, dof: mb.dof() })
+        let inverse_kinematics = ik.map(|ik| ik.summary);
+        Ok(Generated { code, header, name, op_counts, dof: mb.dof(), inverse_kinematics })
+    }
+
+    /// The functions to generate with `inverse_kinematics` added where the
+    /// arm has a closed form and the IK is on, and what the module says of
+    /// its IK; an `inverse_kinematics` asked for by name of an arm without a
+    /// closed form is an error naming the reason.
+    fn with_inverse_kinematics(&self, mb: &MultiBody) -> Result<(Vec<Function>, Option<print::IkConstants>), Error> {
+        let mut functions = self.functions.clone();
+        let asked = functions.contains(&Function::InverseKinematics);
+        if !self.inverse_kinematics && !asked {
+            return Ok((functions, None));
+        }
+        let c = crate::ik::classify(mb);
+        let closed = c.geometry().is_some();
+        if asked && !closed {
+            return Err(description::invalid(
+                "functions",
+                format!("`inverse_kinematics` needs a closed-form arm; {} (`inverse_kinematics_near` solves it numerically)", c.summary()),
+            )
+            .into());
+        }
+        if closed && !asked && functions.contains(&Function::ForwardKinematics) {
+            functions.push(Function::InverseKinematics);
+        }
+        let ik = print::IkConstants { family: c.name(), summary: c.summary(), slots: c.slot_doc() };
+        Ok((functions, Some(ik)))
     }
 
     /// The C math backend [`Config::math`] asks for.
@@ -444,7 +487,7 @@ fn checked_prefix(prefix: &str) -> Result<String, Error> {
 }
 
 /// What the module's constants say of each joint: its name and limits.
-fn constants(mb: &MultiBody) -> print::ModelConstants<'_> {
+fn constants(mb: &MultiBody, ik: Option<print::IkConstants>) -> print::ModelConstants<'_> {
     let joints = mb
         .bodies
         .iter()
@@ -453,10 +496,11 @@ fn constants(mb: &MultiBody) -> print::ModelConstants<'_> {
             position: b.limits.position.unwrap_or([f64::NEG_INFINITY, f64::INFINITY]),
             velocity: b.limits.velocity.unwrap_or(f64::INFINITY),
             torque: b.limits.torque.unwrap_or(f64::INFINITY),
+            revolute: matches!(b.joint, crate::joint::JointModel::Revolute { .. }),
         })
         .collect();
     let parameters = parameters::standard_parameters(mb);
     let base = parameters::base::BaseParameters::of(mb);
     let base_parameters = base.of_parameters(&parameters);
-    print::ModelConstants { joints, parameters, base_parameters, base_names: base.names }
+    print::ModelConstants { joints, parameters, base_parameters, base_names: base.names, ik }
 }

@@ -79,11 +79,13 @@ impl Returns {
 }
 
 /// The length of an argument for `dof` joints, by its name: the payload's
-/// ten parameters, the ten standard parameters of every body (`pi`), or one
-/// value per joint (`q`, `qd`, `qdd`, `tau`).
+/// ten parameters, the ten standard parameters of every body (`pi`), a
+/// pose's 16 (a row-major 4×4 matrix, `&[[T; 4]; 4]` in the printed code),
+/// or one value per joint (`q`, `qd`, `qdd`, `tau`).
 pub fn arg_len(arg: &str, dof: usize) -> usize {
     match arg {
         "payload" => 10,
+        "pose" => 16,
         "pi" => 10 * dof,
         _ => dof,
     }
@@ -122,6 +124,9 @@ pub struct Spec {
     pub inverts_mass_matrix: bool,
     /// Whether the module's `x4` batch (four states at once) has it too.
     pub batch: bool,
+    /// Whether a robot can have it (inverse kinematics in closed form only
+    /// for the arms of a closed-form family).
+    pub available: fn(&MultiBody) -> bool,
 }
 
 /// Defines [`Function`] and [`SPECS`] from one row per function.
@@ -174,6 +179,17 @@ impl Function {
         self.spec().name
     }
 
+    /// The name its traced code is printed under: [`Function::name`], except
+    /// for `inverse_kinematics`, whose traced closed form (the slots' angles
+    /// and reach flags) is `inverse_kinematics_closed_form`, wrapped by the
+    /// printed `inverse_kinematics` (limits, statuses).
+    pub fn printed_name(self) -> &'static str {
+        match self {
+            Function::InverseKinematics => "inverse_kinematics_closed_form",
+            _ => self.name(),
+        }
+    }
+
     /// The function with this Rust name (`"torques"`, `"mass_matrix"`, …).
     pub fn from_name(name: &str) -> Option<Function> {
         SPECS.iter().find(|s| s.name == name).map(|s| s.function)
@@ -199,6 +215,11 @@ impl Function {
         self.spec().batch
     }
 
+    /// Whether `mb` can have it (see [`Spec::available`]).
+    pub fn available(self, mb: &MultiBody) -> bool {
+        (self.spec().available)(mb)
+    }
+
     /// The output layout for the robot.
     pub fn shape(self, mb: &MultiBody) -> Returns {
         (self.spec().shape)(mb)
@@ -220,6 +241,7 @@ impl Function {
                 "qdd" => values.qdd,
                 "tau" => values.tau,
                 "payload" => values.payload,
+                "pose" => values.pose,
                 _ => values.pi,
             })
             .collect()
@@ -248,6 +270,8 @@ pub struct Arguments<'a, T> {
     pub payload: &'a [T],
     /// Ten standard parameters per body.
     pub pi: &'a [T],
+    /// A pose, the 16 entries of a row-major 4×4 matrix.
+    pub pose: &'a [T],
 }
 
 impl std::fmt::Display for Function {

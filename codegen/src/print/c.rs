@@ -294,6 +294,7 @@ fn output_names(f: Function, returns: &Returns) -> Vec<String> {
         Function::JacobianDot => &["jdot"],
         Function::JacobianDotQd => &["jdot_qd"],
         Function::AllTerms => &["terms"],
+        Function::InverseKinematics => &["q", "reach"],
     };
     let wanted = match returns {
         Returns::Struct { .. } => 1,
@@ -422,6 +423,7 @@ pub fn files(robot: &str, model: &ModelConstants, schedules: &[Schedule], layout
     // Only if called: clang warns of an unused `static inline` function.
     let lanes = layout.math == CMath::Poly && schedules.iter().any(Schedule::batches_angles);
     let sign = schedules.iter().any(|s| s.needs.sign);
+    let atan2_sqrt = schedules.iter().any(|s| s.needs.atan2_sqrt);
     for &p in precisions {
         if poly {
             bodies.push('\n');
@@ -434,6 +436,10 @@ pub fn files(robot: &str, model: &ModelConstants, schedules: &[Schedule], layout
         if sign {
             bodies.push('\n');
             bodies.push_str(&math::sign(prefix, p));
+        }
+        if atan2_sqrt {
+            bodies.push('\n');
+            bodies.push_str(&math::atan2_sqrt(prefix, p));
         }
         let mut seen: Vec<&str> = Vec::new();
         for s in schedules {

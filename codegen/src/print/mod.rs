@@ -9,6 +9,7 @@
 //! - [`c`]: the same functions as C99, a header and a source.
 //! - [`nalgebra`]: the Rust module's optional `na` wrappers over nalgebra types.
 
+pub mod atan2_sqrt;
 pub mod c;
 pub mod nalgebra;
 pub mod rust;
@@ -56,6 +57,19 @@ pub struct JointConstants<'a> {
     pub velocity: f64,
     /// Torque limit, max |τ| (N·m; N), infinite where none is given.
     pub torque: f64,
+    /// Whether the joint is revolute (rad) rather than prismatic (m).
+    pub revolute: bool,
+}
+
+/// What a module says of its inverse kinematics ([`crate::ik::classify`]).
+#[derive(Clone, Debug, PartialEq)]
+pub struct IkConstants {
+    /// The family's short name (`IK_FAMILY`): `"three_parallel"`, …, `"numeric"`.
+    pub family: &'static str,
+    /// One line: the family, the axes that make it, how it is solved.
+    pub summary: String,
+    /// What each slot of a closed form holds.
+    pub slots: String,
 }
 
 /// What a module's constants describe: the joints, and the inertial
@@ -70,4 +84,6 @@ pub struct ModelConstants<'a> {
     pub base_parameters: Vec<f64>,
     /// What each base parameter stands for (`BASE_PARAMETER_NAMES`).
     pub base_names: Vec<String>,
+    /// The inverse kinematics, if the module has it.
+    pub ik: Option<IkConstants>,
 }

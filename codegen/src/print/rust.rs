@@ -15,6 +15,7 @@ use crate::trace::{Function, Returns, Shape};
 use proc_macro2::{Ident, Literal, TokenStream};
 use quote::{format_ident, quote};
 
+mod ik;
 pub mod lanes;
 mod math;
 pub use math::{helpers, MathBackend};
@@ -107,6 +108,11 @@ impl<'a> ExprRenderer<'a> {
             }
             Node::Input { arg, index } => {
                 let a = &self.args[arg as usize];
+                if a == "pose" {
+                    let (r, c) =
+                        (Literal::usize_unsuffixed(index as usize / 4), Literal::usize_unsuffixed(index as usize % 4));
+                    return (quote!(#a[#r][#c]), Prec::Atom);
+                }
                 let i = Literal::usize_unsuffixed(index as usize);
                 (quote!(#a[#i]), Prec::Atom)
             }
@@ -256,10 +262,13 @@ pub fn function(schedule: &Schedule, prec: Precision, batch_angles: bool) -> Tok
         }
     };
     let params = r.args.iter().zip(&traced.arg_lens).map(|(a, n)| {
+        if a == "pose" {
+            return quote!(#a: &[[#ty; 4]; 4]);
+        }
         let n = Literal::usize_unsuffixed(*n);
         quote!(#a: &[#ty; #n])
     });
-    let name = format_ident!("{}", f.name());
+    let name = format_ident!("{}", f.printed_name());
     let doc = format!(" {}", f.doc());
     let cost = format!(" Cost: {} (kanegen op count, after simplification and sharing).", schedule.ops);
     let friction = schedule.needs.sign.then(|| quote!(#[doc = ""] #[doc = #SIGN_DOC]));
@@ -400,11 +409,19 @@ pub fn constants(model: &ModelConstants) -> TokenStream {
 }
 
 /// A module's helpers and functions for one precision.
-pub fn module_items(schedules: &[Schedule], prec: Precision, math: &MathBackend) -> TokenStream {
-    let needs = schedules.iter().fold(Needs::default(), |n, s| n | s.needs);
+pub fn module_items(
+    model: &ModelConstants,
+    schedules: &[Schedule],
+    prec: Precision,
+    math: &MathBackend,
+) -> TokenStream {
+    let mut needs = schedules.iter().fold(Needs::default(), |n, s| n | s.needs);
+    let ik = ik::items(model, schedules, prec);
+    needs.atan2_sqrt |= !ik.is_empty();
     let mut out = helpers(needs, prec, math);
     out.extend(structs(schedules, prec));
     out.extend(schedules.iter().map(|s| function(s, prec, *math == MathBackend::Poly)));
+    out.extend(ik);
     out
 }
 
@@ -433,12 +450,12 @@ pub fn module(
     layout: Layout,
 ) -> Result<TokenStream, syn::Error> {
     let mut tokens = constants(model);
-    tokens.extend(module_items(schedules, Precision::F64, layout.math));
+    tokens.extend(module_items(model, schedules, Precision::F64, layout.math));
     if layout.x4 {
         tokens.extend(lanes::module(schedules, layout.math));
     }
     if layout.f32 {
-        let items = module_items(schedules, Precision::F32, layout.math);
+        let items = module_items(model, schedules, Precision::F32, layout.math);
         tokens.extend(quote! {
             /// The same functions in single precision, for microcontrollers
             /// with a single-precision FPU.

@@ -4,6 +4,7 @@
 
 use super::{Returns, Shape, Spec};
 use crate::algo;
+use crate::ik;
 use crate::multibody::MultiBody;
 use crate::parameters::base::BaseParameters;
 
@@ -22,6 +23,21 @@ fn matrix(rows: usize, cols: usize) -> Returns {
     Returns::One(Shape::Matrix(rows, cols))
 }
 
+/// Every robot has the function.
+fn always(_: &MultiBody) -> bool {
+    true
+}
+
+/// A row's `available`, [`always`] when the row does not say.
+macro_rules! available {
+    () => {
+        always
+    };
+    ($f:expr) => {
+        $f
+    };
+}
+
 macro_rules! functions {
     ($(
         $variant:ident {
@@ -31,6 +47,7 @@ macro_rules! functions {
             default: $default:literal,
             $(inverts_mass_matrix: $inverts:literal,)?
             $(batch: $batch:literal,)?
+            $(available: $available:expr,)?
             recursion: $recursion:expr,
             doc: $doc:literal $(,)?
         }
@@ -58,6 +75,7 @@ macro_rules! functions {
                 default: $default,
                 inverts_mass_matrix: false $(|| $inverts)?,
                 batch: false $(|| $batch)?,
+                available: available!($($available)?),
             },
         )*];
     };
@@ -312,6 +330,20 @@ functions! {
         recursion: |mb, a| algo::forward_dynamics_with_payload(mb, a[0], a[1], a[2], a[3]),
         doc: "`forward_dynamics` with a rigid payload at the tip (ten parameters in the tip frame, as \
               `torques_with_payload`): `q̈ = M_p(q)⁻¹ (τ − b_p(q, q̇))`.",
+    }
+    InverseKinematics {
+        name: "inverse_kinematics",
+        args: [pose],
+        shape: |mb| Returns::Tuple(vec![Shape::Matrix(ik::SLOTS, mb.dof()), Shape::Vector(ik::SLOTS)]),
+        default: false,
+        available: |mb| ik::classify(mb).geometry().is_some(),
+        recursion: |mb, a| match ik::classify(mb).geometry() {
+            Some(geometry) => ik::closed_form(geometry, a[0]),
+            None => Vec::new(),
+        },
+        doc: "Inverse kinematics in closed form: every joint vector that puts the tip at `pose` (the tip frame in \
+              the base frame, as `forward_kinematics` returns it: row-major, rotation and translation in m), one \
+              fixed branch per slot, from the arm's geometry classified at generation time (`IK_FAMILY`).",
     }
     KaneTorques {
         name: "kane_torques",

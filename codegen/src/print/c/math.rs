@@ -121,3 +121,100 @@ pub(super) fn sign(prefix: &str, prec: Precision) -> String {
          static inline {t} {prefix}_sign{sfx}({t} x)\n{{\n    return ({t})((x > 0) - (x < 0));\n}}\n"
     )
 }
+
+/// `static inline T PREFIX_atan2[_f32](T y, T x)` and `PREFIX_sqrt[_f32](T
+/// x)` ([`crate::print::atan2_sqrt`]): the same operations, in the same
+/// order, as the Rust output's `atan2` and `sqrt`.
+pub(super) fn atan2_sqrt(prefix: &str, prec: Precision) -> String {
+    use crate::print::atan2_sqrt::{ATAN_F32, ATAN_F64, SQRT_F32, SQRT_F64};
+    let (atan, root, bits, top, magic) = match prec {
+        Precision::F64 => (&ATAN_F64, &SQRT_F64, "uint64_t", 63, format!("0x{:x}u", SQRT_F64.magic)),
+        Precision::F32 => (&ATAN_F32, &SQRT_F32, "uint32_t", 31, format!("0x{:x}u", SQRT_F32.magic)),
+    };
+    let unused = Cell::new(false);
+    let lit = |v: f64| literal(prec, v, &unused);
+    let (t, sfx) = (ty(prec), suffix(prec));
+    // Horner's rule, highest power first; a monic polynomial starts at `z + c0`.
+    let horner = |coefs: &[f64], monic: bool| {
+        let mut it = coefs.iter();
+        let first = lit(*it.next().unwrap_or(&0.0));
+        let mut e = if monic { format!("z + {first}") } else { first };
+        for c in it {
+            e = format!("({e}) * z + {}", lit(*c));
+        }
+        e
+    };
+    let p = horner(atan.p, false);
+    let kernel = if atan.q.is_empty() {
+        format!("r + r * (z * ({p}))")
+    } else {
+        format!("r + r * (z * ({p}) / ({}))", horner(atan.q, true))
+    };
+    let (one, two, half, onehalf, zero) = (lit(1.0), lit(2.0), lit(0.5), lit(1.5), lit(0.0));
+    let split = lit(atan.split);
+    let (pio2, more) = (lit(atan.pio2.0), lit(atan.pio2.1));
+    let (pio4, half_more) = (lit(atan.pio2.0 / 2.0), lit(atan.pio2.1 / 2.0));
+    let (pi, twice_more) = (lit(atan.pio2.0 * 2.0), lit(atan.pio2.1 * 2.0));
+    let steps: String = (0..root.steps)
+        .map(|k| {
+            format!(
+                "    const {t} h{k} = x0 * y{k};\n    const {t} y{} = y{k} * ({onehalf} - {half} * h{k} * y{k});\n",
+                k + 1
+            )
+        })
+        .collect();
+    let last = root.steps;
+    format!(
+        "/* The four-quadrant arc tangent of y/x (rad, in [-pi, pi]) without a branch: Cephes' reduction\n \
+         * and kernel, the same operations as the Rust output's atan2. atan2(+-0, +-0) = +-0 (a free angle\n \
+         * at a singular pose is 0, never pi); max abs error 4.4e-16 (double), 2.9e-7 (float). */\n\
+         static inline {t} {prefix}_atan2{sfx}({t} y, {t} x)\n{{\n\
+         \x20   const {bits} sign = ({bits})1 << {top};\n\
+         \x20   {bits} xb, yb, ab;\n\
+         \x20   {t} ax, ay, a;\n\
+         \x20   memcpy(&xb, &x, sizeof xb);\n\
+         \x20   memcpy(&yb, &y, sizeof yb);\n\
+         \x20   xb &= ~sign;\n\
+         \x20   memcpy(&ax, &xb, sizeof ax);\n\
+         \x20   ab = yb & ~sign;\n\
+         \x20   memcpy(&ay, &ab, sizeof ay);\n\
+         \x20   {{\n\
+         \x20       /* t = min(|x|, |y|) / max(|x|, |y|), by multiplications with 0 and 1; 0/0 is 0. */\n\
+         \x20       const {t} swap = ({t})(ay > ax);\n\
+         \x20       const {t} num = swap * ax + ({one} - swap) * ay;\n\
+         \x20       const {t} den = swap * ay + ({one} - swap) * ax;\n\
+         \x20       const {t} t = num / (den + ({t})(den == {zero}));\n\
+         \x20       /* Beyond the split, atan t = pi/4 + atan((t - 1)/(t + 1)). */\n\
+         \x20       const {t} m = ({t})(t > {split});\n\
+         \x20       const {t} r = (t - m) / ({one} + m * t);\n\
+         \x20       const {t} z = r * r;\n\
+         \x20       const {t} a0 = {kernel};\n\
+         \x20       const {t} a1 = m * {pio4} + (a0 + m * {half_more});\n\
+         \x20       /* pi/2 - a where swapped, pi - a where x < 0 (pi's rounding error added back), then y's sign. */\n\
+         \x20       const {t} a2 = swap * {pio2} + (({one} - {two} * swap) * a1 + swap * {more});\n\
+         \x20       const {t} neg = ({t})(x < {zero});\n\
+         \x20       a = neg * {pi} + (({one} - {two} * neg) * a2 + neg * {twice_more});\n\
+         \x20   }}\n\
+         \x20   memcpy(&ab, &a, sizeof ab);\n\
+         \x20   ab |= yb & sign;\n\
+         \x20   memcpy(&a, &ab, sizeof a);\n\
+         \x20   return a;\n\
+         }}\n\n\
+         /* sqrt(max(x, 0)) without a branch: 0 for x < 0 (a discriminant a rounding below zero), NaN for NaN.\n \
+         * 1/sqrt(x) from the bits and Newton's steps, then one on sqrt(x): the same operations as the Rust\n \
+         * output's sqrt; max relative error 2.2e-16 (double), 8.8e-8 (float) for normal x. */\n\
+         static inline {t} {prefix}_sqrt{sfx}({t} x)\n{{\n\
+         \x20   const {t} x0 = x * ({t})(!(x < {zero}));\n\
+         \x20   {bits} b;\n\
+         \x20   {t} y0;\n\
+         \x20   memcpy(&b, &x0, sizeof b);\n\
+         \x20   b = {magic} - (b >> 1);\n\
+         \x20   memcpy(&y0, &b, sizeof y0);\n\
+         {steps}\
+         \x20   {{\n\
+         \x20       const {t} s = x0 * y{last};\n\
+         \x20       return s + {half} * y{last} * (x0 - s * s) + {zero};\n\
+         \x20   }}\n\
+         }}\n"
+    )
+}

@@ -169,7 +169,90 @@ pub fn helpers(needs: Needs, prec: Precision, math: &MathBackend) -> TokenStream
     if needs.sign {
         out.extend(sign(prec));
     }
+    if needs.atan2_sqrt {
+        out.extend(atan2_sqrt(prec));
+    }
     out
+}
+
+/// `atan2(y, x)` and `sqrt(x)` ([`crate::print::atan2_sqrt`]), in every
+/// backend: the operations the C printer prints, in the same order.
+fn atan2_sqrt(prec: Precision) -> TokenStream {
+    use crate::print::atan2_sqrt::{ATAN2_DOC, ATAN_F32, ATAN_F64, SQRT_DOC, SQRT_F32, SQRT_F64};
+    let ty = prec.ty();
+    let lit = |v: f64| prec.literal_tokens(v);
+    let (atan, root, bits, sign_bit) = match prec {
+        Precision::F64 => (&ATAN_F64, &SQRT_F64, quote!(u64), 63u32),
+        Precision::F32 => (&ATAN_F32, &SQRT_F32, quote!(u32), 31u32),
+    };
+    let magic = match prec {
+        Precision::F64 => Literal::u64_unsuffixed(root.magic),
+        Precision::F32 => Literal::u32_unsuffixed(root.magic as u32),
+    };
+    let steps = (0..root.steps).map(|_| quote!(let h = x * y; let y = y * (1.5 - 0.5 * h * y);));
+    // Horner's rule, highest power first; a monic polynomial starts at `z + c₀`.
+    let horner = |coefs: &[f64], monic: bool| {
+        let mut it = coefs.iter();
+        let first = lit(*it.next().unwrap_or(&0.0));
+        let mut e = if monic { quote!(z + #first) } else { first };
+        for c in it {
+            let c = lit(*c);
+            e = quote!((#e) * z + #c);
+        }
+        e
+    };
+    let p = horner(atan.p, false);
+    let kernel = if atan.q.is_empty() {
+        quote!(let a = r + r * (z * (#p));)
+    } else {
+        let q = horner(atan.q, true);
+        quote!(let a = r + r * (z * (#p) / (#q));)
+    };
+    let (split, pio2, more) = (lit(atan.split), lit(atan.pio2.0), lit(atan.pio2.1));
+    let (pio4, half_more, pi, twice_more) =
+        (lit(atan.pio2.0 / 2.0), lit(atan.pio2.1 / 2.0), lit(atan.pio2.0 * 2.0), lit(atan.pio2.1 * 2.0));
+    let top = Literal::u32_unsuffixed(sign_bit);
+    quote! {
+        #[doc = #ATAN2_DOC]
+        #[must_use]
+        #[inline]
+        #[allow(clippy::excessive_precision, clippy::unreadable_literal, clippy::approx_constant, dead_code)]
+        pub fn atan2(y: #ty, x: #ty) -> #ty {
+            let sign: #bits = 1 << #top;
+            let (ax, ay) = (<#ty>::from_bits(x.to_bits() & !sign), <#ty>::from_bits(y.to_bits() & !sign));
+            // t = min(|x|, |y|) / max(|x|, |y|), by multiplications with 0 and 1; 0/0 is 0.
+            let swap = <#ty>::from(u8::from(ay > ax));
+            let num = swap * ax + (1.0 - swap) * ay;
+            let den = swap * ay + (1.0 - swap) * ax;
+            let t = num / (den + <#ty>::from(u8::from(den == 0.0)));
+            // Beyond the split, atan t = π/4 + atan((t − 1)/(t + 1)).
+            let m = <#ty>::from(u8::from(t > #split));
+            let r = (t - m) / (1.0 + m * t);
+            let z = r * r;
+            #kernel
+            let a = m * #pio4 + (a + m * #half_more);
+            // π/2 − a where swapped, π − a where x < 0 (π's rounding error added back), then y's sign.
+            let a = swap * #pio2 + ((1.0 - 2.0 * swap) * a + swap * #more);
+            let neg = <#ty>::from(u8::from(x < 0.0));
+            let a = neg * #pi + ((1.0 - 2.0 * neg) * a + neg * #twice_more);
+            <#ty>::from_bits(a.to_bits() | (y.to_bits() & sign))
+        }
+
+        #[doc = #SQRT_DOC]
+        #[must_use]
+        #[inline]
+        #[allow(clippy::neg_cmp_op_on_partial_ord, clippy::unreadable_literal, dead_code)]
+        pub fn sqrt(x: #ty) -> #ty {
+            // x < 0 becomes (−)0; NaN stays NaN.
+            let x = x * <#ty>::from(u8::from(!(x < 0.0)));
+            // 1/√x from the bits, then Newton's steps y ← y (3/2 − (x y) y / 2).
+            let y = <#ty>::from_bits(#magic - (x.to_bits() >> 1));
+            #(#steps)*
+            // √x = x/√x, one Newton step on it, and −0 made +0.
+            let s = x * y;
+            s + 0.5 * y * (x - s * s) + 0.0
+        }
+    }
 }
 
 /// `sin_cos_all(x)`: [`sin_cos`] of several angles side by side, which
