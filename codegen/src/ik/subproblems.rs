@@ -1,0 +1,178 @@
+//! The geometric subproblems of IK-Geo (Elias & Wen, "IK-Geo: Unified
+//! robot inverse kinematics using subproblem decomposition", arXiv
+//! 2211.05737, §III), generic over [`Scalar`] and free of value-dependent
+//! branches: every root is an `atan2`, every square root is
+//! [`Scalar::sqrt`] (`√max(x, 0)`), so an unreachable case stays finite and
+//! gives the closest approach. The rotation axis `k` is a structural
+//! constant of the arm (a unit vector); `rot(k, θ)` turns by θ about it.
+//!
+//! Each subproblem that can fail returns its discriminant and the scale
+//! it is compared at ([`reached`]).
+
+use crate::math::Vec3;
+use crate::scalar::Scalar;
+
+/// How far below zero a discriminant may fall, relative to its scale, and
+/// still count as reached: `disc ≥ −REACH_EPSILON · scale`. Rounding puts
+/// a pose on the boundary of the workspace (a straight elbow, computed by
+/// forward kinematics) about 1e-16 of the scale to either side; 1e-10
+/// accepts that with room, and a pose that far beyond the boundary is
+/// missed by about `REACH_EPSILON / 4` of the lengths involved (0.03 nm
+/// at 1 m), the closest approach the clamped square root gives.
+pub const REACH_EPSILON: f64 = 1e-10;
+
+/// A subproblem's two solutions `θ±` (rad, in `[−π, π]`), its discriminant
+/// and the discriminant's scale.
+#[derive(Clone, Debug)]
+pub struct Pair<S> {
+    /// `[θ+, θ−]`.
+    pub theta: [S; 2],
+    /// The discriminant: ≥ 0 where there is an exact solution.
+    pub disc: S,
+    /// The scale [`reached`] compares the discriminant at.
+    pub scale: S,
+}
+
+/// `1` if `disc ≥ −REACH_EPSILON · scale`, else `0`, exactly, from
+/// [`Scalar::sign`] alone: with `s = sign(disc + ε·scale)`,
+/// `1 − (s² − s)/2` is 1 for `s ∈ {0, 1}` and 0 for `s = −1` (NaN gives
+/// `s = 0`, so 1: a NaN input shows in the angles, not here).
+pub fn reached<S: Scalar>(disc: &S, scale: &S) -> S {
+    let s = (disc.clone() + S::from_f64(REACH_EPSILON) * scale.clone()).sign();
+    S::one() - (s.clone() * s.clone() - s) * S::from_f64(0.5)
+}
+
+/// A constant vector.
+pub fn c<S: Scalar>(v: [f64; 3]) -> Vec3<S> {
+    Vec3::constant(v)
+}
+
+/// Subproblem 1 (IK-Geo eq. 3, its least-squares form): the θ that turns
+/// `p1` about `k` closest to `p2`,
+///
+/// `θ = atan2(kᵀ(p1 × p2), p1ᵀp2 − (kᵀp1)(kᵀp2))`.
+///
+/// Exact when `‖p1‖ = ‖p2‖` and `kᵀp1 = kᵀp2`; 0 when either vector lies
+/// on the axis (`atan2(0, 0) = 0`).
+pub fn sp1<S: Scalar>(k: [f64; 3], p1: &Vec3<S>, p2: &Vec3<S>) -> S {
+    let k = c::<S>(k);
+    let y = k.dot(&p1.cross(p2));
+    let x = p1.dot(p2) - k.dot(p1) * k.dot(p2);
+    y.atan2(&x)
+}
+
+/// Subproblem 4 (IK-Geo eq. 8–10): the θ with `hᵀ rot(k, θ) p = d`.
+///
+/// With `rot(k, θ) p = k kᵀp + cos θ (p − k kᵀp) + sin θ (k × p)`:
+/// `A cos θ + B sin θ = e`, `A = hᵀp − (hᵀk)(kᵀp)`, `B = hᵀ(k × p)`,
+/// `e = d − (hᵀk)(kᵀp)`; so `θ = atan2(B, A) ± atan2(√(A² + B² − e²), e)`,
+/// computed as one `atan2` each (the angle sum by its sine and cosine
+/// times `A² + B²`), in `[−π, π]`. The discriminant is `A² + B² − e²`, at
+/// scale `A² + B² + e²`; below zero the root is 0 and θ the closest
+/// approach, `atan2(B, A)` or that plus π.
+pub fn sp4<S: Scalar>(h: &Vec3<S>, k: [f64; 3], p: &Vec3<S>, d: &S) -> Pair<S> {
+    let kc = c::<S>(k);
+    let hk_kp = h.dot(&kc) * kc.dot(p);
+    let a = h.dot(p) - hk_kp.clone();
+    let b = h.dot(&kc.cross(p));
+    let e = d.clone() - hk_kp;
+    let (aa, ee) = (a.clone() * a.clone() + b.clone() * b.clone(), e.clone() * e.clone());
+    let disc = aa.clone() - ee.clone();
+    let root = disc.sqrt();
+    Pair { theta: angle_pair(&a, &b, &e, &root), disc, scale: aa + ee }
+}
+
+/// Subproblem 4 when the root `√(A² + B² − e²)` is known better than by
+/// the difference (see [`super::parts::wrist`]): no discriminant.
+pub fn sp4_with_root<S: Scalar>(h: &Vec3<S>, k: [f64; 3], p: &Vec3<S>, d: &S, root: &S) -> [S; 2] {
+    let kc = c::<S>(k);
+    let hk_kp = h.dot(&kc) * kc.dot(p);
+    let a = h.dot(p) - hk_kp.clone();
+    let b = h.dot(&kc.cross(p));
+    let e = d.clone() - hk_kp;
+    angle_pair(&a, &b, &e, root)
+}
+
+/// `atan2(B, A) ± atan2(root, e)` as one `atan2` each:
+/// `atan2(B e ± A root, A e ∓ B root)`.
+fn angle_pair<S: Scalar>(a: &S, b: &S, e: &S, root: &S) -> [S; 2] {
+    let (be, ar) = (b.clone() * e.clone(), a.clone() * root.clone());
+    let (ae, br) = (a.clone() * e.clone(), b.clone() * root.clone());
+    [(be.clone() + ar.clone()).atan2(&(ae.clone() - br.clone())), (be - ar).atan2(&(ae + br))]
+}
+
+/// Subproblem 3 (IK-Geo eq. 7), `‖rot(k, θ) p1 − p2‖ = d`, given `d²`:
+/// with `‖rot(k, θ)p1 − p2‖² = ‖p1‖² + ‖p2‖² − 2 p2ᵀ rot(k, θ) p1`, it is
+/// subproblem 4 with `h = p2`, `p = p1`, `d' = (‖p1‖² + ‖p2‖² − d²)/2`.
+pub fn sp3<S: Scalar>(k: [f64; 3], p1: &Vec3<S>, p2: &Vec3<S>, d_squared: &S) -> Pair<S> {
+    let d = (p1.dot(p1) + p2.dot(p2) - d_squared.clone()) * S::from_f64(0.5);
+    sp4(p2, k, p1, &d)
+}
+
+/// `x` wrapped into `[−π, π]` without a branch: `atan2(sin x, cos x)`.
+pub fn wrap<S: Scalar>(x: &S) -> S {
+    x.sin().atan2(&x.cos())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::ik::geometry::{dot, mat_vec, normalize, rotation};
+    use crate::rng::SplitMix64;
+
+    fn v(a: [f64; 3]) -> Vec3<f64> {
+        Vec3(a)
+    }
+
+    #[test]
+    fn sp1_recovers_the_angle() {
+        let mut rng = SplitMix64::new(1);
+        for _ in 0..1000 {
+            let k = normalize(rng.array(1.0));
+            let p1 = rng.array(1.0);
+            let theta = rng.uniform(-3.1, 3.1);
+            let p2 = mat_vec(&rotation(k, theta), p1);
+            let got = sp1(k, &v(p1), &v(p2));
+            assert!((got - theta).abs() < 1e-12, "{got} vs {theta}");
+        }
+    }
+
+    #[test]
+    fn sp4_and_sp3_find_both_roots_and_flag_the_unreachable() {
+        let mut rng = SplitMix64::new(2);
+        for _ in 0..1000 {
+            let (k, h, p) = (normalize(rng.array(1.0)), rng.array(1.0), rng.array(1.0));
+            let theta = rng.uniform(-3.1, 3.1);
+            let d = dot(h, mat_vec(&rotation(k, theta), p));
+            let pair = sp4(&v(h), k, &v(p), &d);
+            assert_eq!(reached(&pair.disc, &pair.scale), 1.0);
+            for t in &pair.theta {
+                let back = dot(h, mat_vec(&rotation(k, *t), p));
+                assert!((back - d).abs() < 1e-12, "{back} vs {d}");
+            }
+            assert!(pair.theta.iter().any(|t| (t - theta).abs() < 1e-6));
+            // SP3 with the same data.
+            let (p1, p2) = (p, h);
+            let dist2 = {
+                let x = mat_vec(&rotation(k, theta), p1);
+                (0..3).map(|i| (x[i] - p2[i]).powi(2)).sum::<f64>()
+            };
+            let pair = sp3(k, &v(p1), &v(p2), &dist2);
+            assert!(pair.theta.iter().any(|t| (t - theta).abs() < 1e-6));
+            // Beyond reach: flagged, finite, the closest approach.
+            let far = sp4(&v(h), k, &v(p), &(d.abs() + 10.0));
+            assert_eq!(reached(&far.disc, &far.scale), 0.0);
+            assert!(far.theta.iter().all(|t| t.is_finite()));
+        }
+    }
+
+    #[test]
+    fn reached_is_exactly_zero_or_one() {
+        assert_eq!(reached(&0.0, &1.0), 1.0);
+        assert_eq!(reached(&-0.5e-10, &1.0), 1.0);
+        assert_eq!(reached(&-2e-10, &1.0), 0.0);
+        assert_eq!(reached(&3.0, &1.0), 1.0);
+        assert_eq!(reached(&0.0, &0.0), 1.0);
+        assert!((wrap(&(3.0 * std::f64::consts::PI / 2.0)) + std::f64::consts::FRAC_PI_2).abs() < 1e-15);
+    }
+}
