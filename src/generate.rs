@@ -184,6 +184,9 @@ pub fn generate(req: &Request) -> Result<Report, GenerateError> {
         eprintln!("{}: {w}", w.label());
     }
     let generated = config.generate()?;
+    if let Some(ik) = &generated.inverse_kinematics {
+        eprintln!("{ik}");
+    }
     Ok(Report { generated, elapsed: start.elapsed() })
 }
 

@@ -72,7 +72,12 @@ pub fn generated(f: Function, a: &Arguments<f64>) -> Vec<f64> {
         Function::BiasWithPayload => ur10::bias_with_payload(q, qd, payload).to_vec(),
         Function::ForwardDynamicsWithPayload => ur10::forward_dynamics_with_payload(q, qd, tau, payload).to_vec(),
         Function::KaneTorques => ur10::torques(q, qd, qdd).to_vec(),
-        Function::InverseKinematics => Vec::new(), // TEMPORARY until the closed form merges
+        Function::InverseKinematics => {
+            let pose: [[f64; 4]; 4] =
+                std::array::from_fn(|r| std::array::from_fn(|c| a.pose.get(4 * r + c).copied().unwrap_or(f64::NAN)));
+            let (q, reach) = ur10::inverse_kinematics_closed_form(&pose);
+            cat(&[&flatten(&q), &reach])
+        }
     }
 }
 

@@ -99,9 +99,59 @@ fn wrapper(schedule: &Schedule, ty: &TokenStream, path: &TokenStream) -> TokenSt
     }
 }
 
+/// With the module's inverse kinematics on (`ik`), `inverse_kinematics_near`
+/// and (for a closed form) `inverse_kinematics` over an `IsometryMatrix3`
+/// pose, converted to the row-major matrix unchanged.
+fn inverse_kinematics(schedules: &[Schedule], ik: bool, ty: &TokenStream, path: &TokenStream) -> TokenStream {
+    let has = |f: Function| schedules.iter().find(|s| s.traced.function == f);
+    let closed = has(Function::InverseKinematics).is_some();
+    let Some(fk) = has(Function::ForwardKinematics) else { return TokenStream::new() };
+    if !ik || !(closed || has(Function::Jacobian).is_some()) {
+        return TokenStream::new();
+    }
+    let n = Literal::usize_unsuffixed(fk.traced.dof);
+    let doc = |f: &str, what: &str| format!(" [`{path}::{f}`] {what}.").replace(" :: ", "::");
+    let (near_doc, all_doc) = (
+        doc("inverse_kinematics_near", "over nalgebra types"),
+        doc("inverse_kinematics", "of an `IsometryMatrix3` pose"),
+    );
+    let mut out = quote! {
+        /// The row-major homogeneous matrix of an isometry: `[[R, p], [0, 1]]`, unchanged.
+        #[inline]
+        fn matrix(t: &IsometryMatrix3<#ty>) -> [[#ty; 4]; 4] {
+            let (r, p) = (t.rotation.matrix(), &t.translation.vector);
+            [
+                [r[(0, 0)], r[(0, 1)], r[(0, 2)], p[0]],
+                [r[(1, 0)], r[(1, 1)], r[(1, 2)], p[1]],
+                [r[(2, 0)], r[(2, 1)], r[(2, 2)], p[2]],
+                [0.0, 0.0, 0.0, 1.0],
+            ]
+        }
+
+        #[doc = #near_doc]
+        #[must_use]
+        #[inline]
+        pub fn inverse_kinematics_near(pose: &IsometryMatrix3<#ty>, q: &SVector<#ty, #n>) -> (SVector<#ty, #n>, bool) {
+            let (q, found) = #path::inverse_kinematics_near(&matrix(pose), &(*q).into());
+            (SVector::from(q), found)
+        }
+    };
+    if closed {
+        out.extend(quote! {
+            #[doc = #all_doc]
+            #[must_use]
+            #[inline]
+            pub fn inverse_kinematics(pose: &IsometryMatrix3<#ty>) -> #path::IkSolutions {
+                #path::inverse_kinematics(&matrix(pose))
+            }
+        });
+    }
+    out
+}
+
 /// The items of `na` (or `na::f32`) for one precision, wrapping the
 /// functions at `path`.
-fn items(schedules: &[Schedule], prec: Precision, path: TokenStream) -> TokenStream {
+fn items(schedules: &[Schedule], ik: bool, prec: Precision, path: TokenStream) -> TokenStream {
     let ty = match prec {
         Precision::F64 => quote!(f64),
         Precision::F32 => quote!(f32),
@@ -159,7 +209,9 @@ fn items(schedules: &[Schedule], prec: Precision, path: TokenStream) -> TokenStr
             });
         }
     }
-    out.extend(schedules.iter().map(|s| wrapper(s, &ty, &path)));
+    let traced = schedules.iter().filter(|s| s.traced.function != Function::InverseKinematics);
+    out.extend(traced.map(|s| wrapper(s, &ty, &path)));
+    out.extend(inverse_kinematics(schedules, ik, &ty, &path));
     if let Some(fk) = schedules.iter().find(|s| s.traced.function == Function::ForwardKinematics) {
         let n = Literal::usize_unsuffixed(fk.traced.dof);
         out.extend(quote! {
@@ -180,10 +232,10 @@ fn items(schedules: &[Schedule], prec: Precision, path: TokenStream) -> TokenStr
 
 /// `#[cfg(feature = "nalgebra")] pub mod na { … }`, with `pub mod f32`
 /// inside when the module has `f32` functions.
-pub fn module(schedules: &[Schedule], f32: bool) -> TokenStream {
-    let f64_items = items(schedules, Precision::F64, quote!(super));
+pub fn module(schedules: &[Schedule], ik: bool, f32: bool) -> TokenStream {
+    let f64_items = items(schedules, ik, Precision::F64, quote!(super));
     let f32_module = f32.then(|| {
-        let items = items(schedules, Precision::F32, quote!(super::super::f32));
+        let items = items(schedules, ik, Precision::F32, quote!(super::super::f32));
         quote! {
             /// The `f32` functions over nalgebra types.
             pub mod f32 {

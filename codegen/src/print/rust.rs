@@ -466,7 +466,7 @@ pub fn module(
         });
     }
     if layout.nalgebra {
-        tokens.extend(super::nalgebra::module(schedules, layout.f32));
+        tokens.extend(super::nalgebra::module(schedules, model.ik.is_some(), layout.f32));
     }
     if let Some(name) = layout.module {
         let name = syn::parse_str::<syn::Ident>(name)?;

@@ -6,7 +6,7 @@
 //! squares), which are printed into the module as `mod ik_kernel`.
 
 use super::Precision;
-use crate::ik::kernel::{DUPLICATE_TOLERANCE, KERNEL_SOURCE};
+use crate::ik::kernel::KERNEL_SOURCE;
 use crate::print::ModelConstants;
 use crate::schedule::Schedule;
 use crate::trace::Function;
@@ -65,7 +65,6 @@ pub(super) fn items(model: &ModelConstants, schedules: &[Schedule], prec: Precis
         }
     };
     if closed {
-        let tol = lit(DUPLICATE_TOLERANCE);
         let slots = format!(" {}", ik.slots);
         out.extend(quote! {
             /// What one slot of [`IkSolutions`] holds.
@@ -110,7 +109,14 @@ pub(super) fn items(model: &ModelConstants, schedules: &[Schedule], prec: Precis
                 let (mut q, reach) = inverse_kinematics_closed_form(pose);
                 let mut codes = [0u8; 8];
                 ik_kernel::statuses(
-                    q.as_flattened_mut(), #n, &reach, &IK_LOWER, &IK_UPPER, &IK_REVOLUTE, #tol, &mut codes,
+                    q.as_flattened_mut(),
+                    #n,
+                    &reach,
+                    &IK_LOWER,
+                    &IK_UPPER,
+                    &IK_REVOLUTE,
+                    ik_kernel::IK_DUPLICATE_TOLERANCE,
+                    &mut codes,
                 );
                 let status = codes.map(|c| match c {
                     0 => IkStatus::Valid,
@@ -164,7 +170,15 @@ pub(super) fn items(model: &ModelConstants, schedules: &[Schedule], prec: Precis
                 let mut x = *q;
                 let mut work = [0.0; 6 * #n];
                 let r = ik_kernel::damped_least_squares(
-                    &fk, &jac, pose, &mut x, &IK_LOWER, &IK_UPPER, &mut work, &ik_kernel::DlsSettings::DEFAULT,
+                    &fk,
+                    &jac,
+                    pose,
+                    &mut x,
+                    &IK_LOWER,
+                    &IK_UPPER,
+                    &IK_REVOLUTE,
+                    &mut work,
+                    &ik_kernel::DlsSettings::DEFAULT,
                 );
                 (x, r.converged)
             }
