@@ -127,6 +127,7 @@ mod config;
 pub mod description;
 mod diagnostics;
 pub mod differentiate;
+pub mod ik;
 pub mod inertia;
 pub mod joint;
 pub mod load;

@@ -1,0 +1,3 @@
+//! Inverse kinematics.
+
+pub mod kernel;
