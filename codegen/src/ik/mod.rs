@@ -1,3 +1,4 @@
 //! Inverse kinematics.
 
 pub mod kernel;
+pub mod numeric;
