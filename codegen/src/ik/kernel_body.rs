@@ -21,12 +21,15 @@ pub const IK_SLOTS: usize = 8;
 /// elbow) into two branches about √ε apart.
 pub const IK_DUPLICATE_TOLERANCE: Real = if Real::EPSILON > 1e-10 { 1e-3 } else { 1e-7 };
 
-/// π (rad), rounded to `Real`.
+/// π (rad), rounded to `Real` (`core::f64::consts` would name the type;
+/// for `f32` the digits beyond its precision round away).
+#[allow(clippy::approx_constant, clippy::excessive_precision)]
 const PI: Real = 3.141592653589793;
 /// 2π (rad), one turn, rounded to `Real` (exactly twice [`PI`]).
+#[allow(clippy::approx_constant, clippy::excessive_precision)]
 const TAU: Real = 6.283185307179586;
 
-/// `|x|`, by clearing the sign bit (`abs` needs std before Rust 1.85).
+/// `|x|`, by clearing the sign bit (so no float `abs` of std is needed).
 fn abs(x: Real) -> Real {
     Real::from_bits(x.to_bits() << 1 >> 1)
 }
@@ -62,7 +65,7 @@ fn clamp(x: Real, lower: Real, upper: Real) -> Real {
 /// itself when it is already there. NaN and ±∞ come back unchanged; so, in
 /// effect, do angles beyond 2⁶³ turns, which hold no angle.
 pub fn wrap_to_pi(x: Real) -> Real {
-    if -PI <= x && x <= PI {
+    if (-PI..=PI).contains(&x) {
         x
     } else {
         x - TAU * round(x / TAU)
@@ -132,13 +135,11 @@ fn slot(q: &[Real], n: usize, k: usize) -> Option<&[Real]> {
 /// Whether two slots hold the same joint values to `tolerance` (rad or m),
 /// revolute differences taken modulo 2π (wrapped into `[−π, π]`).
 fn same(a: &[Real], b: &[Real], revolute: &[bool], tolerance: Real) -> bool {
-    let mut i = 0;
-    for (x, y) in a.iter().zip(b) {
+    for (i, (x, y)) in a.iter().zip(b).enumerate() {
         let d = if revolute.get(i).copied().unwrap_or(false) { wrap_to_pi(*x - *y) } else { *x - *y };
-        if !(abs(d) <= tolerance) {
+        if abs(d) > tolerance || d.is_nan() {
             return false;
         }
-        i += 1;
     }
     true
 }
@@ -255,9 +256,8 @@ pub fn nearest(
             let (c, s) = candidate(i, *x);
             distance += (c - s) * (c - s);
         }
-        match best {
-            Some((_, d)) if !(distance < d) => {}
-            _ => best = Some((k, distance)),
+        if best.is_none_or(|(_, d)| distance < d) {
+            best = Some((k, distance));
         }
     }
     match best.and_then(|(k, _)| slot(q, n, k)) {
@@ -379,7 +379,7 @@ fn cholesky_solve(a: &[[Real; 6]; 6], b: &[Real; 6]) -> Option<[Real; 6]> {
         for k in 0..j {
             d -= l[j][k] * l[j][k];
         }
-        if !(d > 0.0) {
+        if d <= 0.0 || d.is_nan() {
             return None;
         }
         l[j][j] = sqrt(d);
@@ -455,7 +455,7 @@ fn step(j: &[Real], n: usize, i: usize, y: &[Real; 6]) -> Real {
 /// never a finite-looking number. A non-finite seed entry starts at 0
 /// (clamped). `work` needs `6·n` values, else no step is taken; missing
 /// limits are infinite, missing `revolute` flags false.
-#[allow(clippy::too_many_arguments)]
+#[allow(clippy::too_many_arguments, clippy::type_complexity)]
 pub fn damped_least_squares(
     forward_kinematics: &dyn Fn(&[Real], &mut [[Real; 4]; 4]),
     jacobian: &dyn Fn(&[Real], &mut [Real]),

@@ -24,6 +24,7 @@
 pub mod classify;
 pub mod geometry;
 pub mod kernel;
+pub mod numeric;
 mod parts;
 pub mod spherical_wrist;
 pub mod subproblems;

@@ -34,7 +34,7 @@ fn every_function_is_described_once() {
     ];
     assert_eq!(names, defaults);
     assert_eq!(Function::EVERY[..22], Function::ALL);
-    assert_eq!(Function::EVERY[22..], [Function::KaneTorques]);
+    assert_eq!(Function::EVERY[22..], [Function::InverseKinematics, Function::KaneTorques]);
     assert_eq!(Function::from_name("inverse"), None);
 }
 

@@ -14,6 +14,12 @@ pub const FORBIDDEN: [&str; 10] = ["if", "match", "for", "while", "loop", "unsaf
 /// header (the x4 lanes' arithmetic), which is not a loop, and the body of
 /// `sin_cos_all`, whose loop over at most eight angles the compiler unrolls
 /// (the assembly checks of `codegen/tests/descriptions.rs` find no jump).
+/// Also skipped: the loops of inverse kinematics, which are loops by nature
+/// (`mod ik_kernel`: limits, statuses, damped least squares; and the bodies
+/// of `inverse_kinematics` and `inverse_kinematics_near`, which call it);
+/// their own tests (`codegen/tests/ik_numeric.rs`, `tests/inverse_kinematics.rs`)
+/// check them. The closed form itself, `inverse_kinematics_closed_form`, is
+/// checked here like every other function.
 pub fn words(code: &str) -> Vec<String> {
     let mut out = Vec::new();
     idents(code.parse().expect("generated code is Rust tokens"), &mut out);
@@ -28,7 +34,10 @@ fn idents(tokens: TokenStream, out: &mut Vec<String>) {
             TokenTree::Ident(i) if impl_header && i == "for" => {}
             TokenTree::Ident(i) => {
                 impl_header |= i == "impl";
-                unrolled |= i == "sin_cos_all" && out.last().is_some_and(|w| w == "fn");
+                let after = |w: &str| out.last().is_some_and(|l| l == w);
+                unrolled |= i == "sin_cos_all" && after("fn");
+                unrolled |= i == "ik_kernel" && after("mod");
+                unrolled |= (i == "inverse_kinematics" || i == "inverse_kinematics_near") && after("fn");
                 out.push(i.to_string());
             }
             TokenTree::Group(g) if unrolled && g.delimiter() == Delimiter::Brace => unrolled = false,

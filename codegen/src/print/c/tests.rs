@@ -110,13 +110,14 @@ fn c_files(t: &Traced, math: CMath) -> CFiles {
     const NAMES: [&str; 3] = ["j1", "j2", "j3"];
     let joints = NAMES[..t.dof]
         .iter()
-        .map(|name| JointConstants { name, position: [-1.0, 1.0], velocity: 2.0, torque: 3.0 })
+        .map(|name| JointConstants { name, position: [-1.0, 1.0], velocity: 2.0, torque: 3.0, revolute: true })
         .collect();
     let model = ModelConstants {
         joints,
         parameters: vec![1.0; 10 * t.dof],
         base_parameters: vec![2.0],
         base_names: vec!["Izz1".into()],
+        ik: None,
     };
     let layout = CLayout { prefix: "arm", header_file: "arm.h", f32: true, math, ascii: true };
     files("arm", &model, &[schedule(t)], layout)
@@ -130,12 +131,19 @@ fn layout_of_the_files() {
     let s = [schedule(&t), schedule(&b)];
     let joints = ModelConstants {
         joints: vec![
-            JointConstants { name: "j1", position: [-1.0, 1.0], velocity: 2.0, torque: 3.0 },
-            JointConstants { name: "j2", position: [f64::NEG_INFINITY, f64::INFINITY], velocity: 2.0, torque: 3.0 },
+            JointConstants { name: "j1", position: [-1.0, 1.0], velocity: 2.0, torque: 3.0, revolute: true },
+            JointConstants {
+                name: "j2",
+                position: [f64::NEG_INFINITY, f64::INFINITY],
+                velocity: 2.0,
+                torque: 3.0,
+                revolute: true,
+            },
         ],
         parameters: vec![1.0; 20],
         base_parameters: vec![2.0, 0.5],
         base_names: vec!["Izz1".into(), "m2 + 0.5*mx2".into()],
+        ik: None,
     };
     let layout = CLayout { prefix: "arm", header_file: "arm.h", f32: true, math: CMath::Libm, ascii: true };
     let files = files("arm", &joints, &s, layout);

@@ -34,10 +34,16 @@ pub(super) fn items(model: &ModelConstants, schedules: &[Schedule], prec: Precis
     let lower = model.joints.iter().map(|j| lit(j.position[0]));
     let upper = model.joints.iter().map(|j| lit(j.position[1]));
     let revolute = model.joints.iter().map(|j| j.revolute);
-    let kernel: syn::File = match syn::parse_str(KERNEL_SOURCE) {
+    let mut kernel: syn::File = match syn::parse_str(KERNEL_SOURCE) {
         Ok(file) => file,
         Err(_) => return TokenStream::new(),
     };
+    // `#[inline]`, as every generated function: compiled where it is called.
+    for item in &mut kernel.items {
+        if let syn::Item::Fn(f) = item {
+            f.attrs.push(syn::parse_quote!(#[inline]));
+        }
+    }
     let kernel_items = &kernel.items;
     let family = ik.family;
     let summary = format!(" {}", ik.summary);
@@ -104,6 +110,7 @@ pub(super) fn items(model: &ModelConstants, schedules: &[Schedule], prec: Precis
             /// ([`IkSolutions`]). No branch in the solution, no allocation, no panic; a rotation
             /// that is not orthonormal is used as given.
             #[must_use]
+            #[inline]
             #[allow(dead_code)]
             pub fn inverse_kinematics(pose: &[[#ty; 4]; 4]) -> IkSolutions {
                 let (mut q, reach) = inverse_kinematics_closed_form(pose);
@@ -131,6 +138,7 @@ pub(super) fn items(model: &ModelConstants, schedules: &[Schedule], prec: Precis
             /// angle shifted by a multiple of 2π to lie nearest `q`'s within its limits, and
             /// whether there is one (`q` itself if not).
             #[must_use]
+            #[inline]
             #[allow(dead_code)]
             pub fn inverse_kinematics_near(pose: &[[#ty; 4]; 4], q: &[#ty; #n]) -> ([#ty; #n], bool) {
                 let s = inverse_kinematics(pose);
@@ -149,6 +157,7 @@ pub(super) fn items(model: &ModelConstants, schedules: &[Schedule], prec: Precis
             /// the limits, and whether its residual is within the tolerance (this arm has no
             /// closed form: see `IK_FAMILY`). A fixed iteration cap, no allocation, no panic.
             #[must_use]
+            #[inline]
             #[allow(dead_code)]
             pub fn inverse_kinematics_near(pose: &[[#ty; 4]; 4], q: &[#ty; #n]) -> ([#ty; #n], bool) {
                 let fk = |x: &[#ty], out: &mut [[#ty; 4]; 4]| {

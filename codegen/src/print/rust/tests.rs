@@ -44,12 +44,19 @@ rules! {
 
 #[test]
 fn missing_limits_print_as_infinities() {
-    let j = JointConstants { name: "j1", position: [f64::NEG_INFINITY, f64::INFINITY], velocity: 2.5, torque: 1e3 };
+    let j = JointConstants {
+        name: "j1",
+        position: [f64::NEG_INFINITY, f64::INFINITY],
+        velocity: 2.5,
+        torque: 1e3,
+        revolute: true,
+    };
     let model = ModelConstants {
         joints: vec![j],
         parameters: vec![0.5; 10],
         base_parameters: vec![0.25],
         base_names: vec!["Izz1 + 0.5*m1".into()],
+        ik: None,
     };
     let text = format(constants(&model)).unwrap();
     assert!(text.contains("pub const NUM_BASE_PARAMETERS: usize = 1;"), "{text}");
