@@ -9,7 +9,7 @@
 //! subexpression exists once. The `HashMap` is only ever looked up, never
 //! iterated, so everything built from the graph is deterministic.
 //!
-//! [`Sym`] is the [`Scalar`] that traces the recursions into a graph.
+//! [`Sym`] is the [`Scalar`](crate::scalar::Scalar) that traces the recursions into a graph.
 
 use crate::scalar::exact_sin_cos;
 use std::collections::HashMap;
@@ -57,11 +57,11 @@ pub enum Node {
     Sin(Id),
     /// `cos a`.
     Cos(Id),
-    /// `sign a`: `1`, `−1`, or `0` for `±0` and NaN ([`Scalar::sign`]).
+    /// `sign a`: `1`, `−1`, or `0` for `±0` and NaN ([`Scalar::sign`](crate::scalar::Scalar::sign)).
     Sign(Id),
-    /// `atan2(y, x)` of `(y, x)`, with `atan2(±0, ±0) = ±0` ([`Scalar::atan2`]).
+    /// `atan2(y, x)` of `(y, x)`, with `atan2(±0, ±0) = ±0` ([`Scalar::atan2`](crate::scalar::Scalar::atan2)).
     Atan2(Id, Id),
-    /// `√max(a, 0)` ([`Scalar::sqrt`]).
+    /// `√max(a, 0)` ([`Scalar::sqrt`](crate::scalar::Scalar::sqrt)).
     Sqrt(Id),
 }
 

@@ -166,7 +166,10 @@ impl Renderer<'_> {
                 let p = if v.is_sign_negative() && v != 0.0 { Prec::Unary } else { Prec::Atom };
                 (literal(self.prec, v, self.math_h), p)
             }
-            Node::Input { arg, index } => (format!("{}[{index}]", self.args[arg as usize]), Prec::Atom),
+            Node::Input { arg, index } => match self.args[arg as usize] {
+                "pose" => (format!("pose[{}][{}]", index / 4, index % 4), Prec::Atom),
+                a => (format!("{a}[{index}]"), Prec::Atom),
+            },
             Node::Add(a, b) => bin(a, b, "+", Prec::Sum),
             Node::Sub(a, b) => bin(a, b, "-", Prec::Sum),
             Node::Mul(a, b) => bin(a, b, "*", Prec::Product),
@@ -324,14 +327,17 @@ fn struct_type(prefix: &str, name: &str, p: Precision) -> String {
 fn prototype(s: &Schedule, prefix: &str, p: Precision) -> String {
     let f = s.traced.function;
     let t = ty(p);
-    let mut params: Vec<String> =
-        f.args().iter().zip(&s.traced.arg_lens).map(|(a, n)| format!("const {t} {a}[{n}]")).collect();
+    let param = |(a, n): (&&str, &usize)| match *a {
+        "pose" => format!("const {t} pose[4][4]"),
+        a => format!("const {t} {a}[{n}]"),
+    };
+    let mut params: Vec<String> = f.args().iter().zip(&s.traced.arg_lens).map(param).collect();
     let outs = output_names(f, &s.traced.shape);
     match &s.traced.shape {
         Returns::Struct { name, .. } => params.push(format!("{} *{}", struct_type(prefix, name, p), outs[0])),
         r => params.extend(r.parts().iter().zip(&outs).map(|(shape, o)| format!("{t} {}", declarator(o, *shape)))),
     }
-    format!("void {prefix}_{}{}({})", f.name(), suffix(p), params.join(", "))
+    format!("void {prefix}_{}{}({})", f.printed_name(), suffix(p), params.join(", "))
 }
 
 /// The lvalue of each scalar output, row-major, in the order of the
@@ -466,6 +472,14 @@ pub fn files(robot: &str, model: &ModelConstants, schedules: &[Schedule], layout
             bodies.push('\n');
             bodies.push_str(&definition(s, &layout, p, &source_math));
         }
+        if let (Some(ik), true) = (&model.ik, schedules.iter().any(|s| s.traced.function == Function::InverseKinematics)) {
+            let n = model.joints.len();
+            decls.push('\n');
+            decls.push_str(&words.comment(&ik::doc(&ik.slots), p));
+            let _ = writeln!(decls, "{};", ik::prototype(prefix, n, p));
+            bodies.push('\n');
+            bodies.push_str(&ik::definition(prefix, model, p, &source_math));
+        }
     }
 
     let guard = format!("KANEGEN_{upper}_H");
@@ -491,6 +505,7 @@ pub fn files(robot: &str, model: &ModelConstants, schedules: &[Schedule], layout
 }
 
 mod comments;
+mod ik;
 mod constants;
 mod math;
 
