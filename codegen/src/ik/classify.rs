@@ -111,7 +111,7 @@ impl Classification {
 /// Classifies the arm from its structure: the path from the base to the
 /// tip, its axes at home, which are parallel and which meet.
 pub fn classify(mb: &MultiBody) -> Classification {
-    let raw = match geometry::read(mb) {
+    let raw = match geometry::read(mb, ANGLE_TOLERANCE) {
         Ok(g) => g,
         Err(reason) => return numeric(reason, vec![]),
     };

@@ -82,15 +82,45 @@ impl Geometry {
         }
         (mat_mul(&r, &self.tip_rotation), p)
     }
+
+    /// How far joint positions `q` (rad) are from the closed form's elbow
+    /// and wrist singularities, as sines (1 far, 0 singular): the elbow's
+    /// is the sine of the angle between the two links across the parallel
+    /// axes 2 and 3 (0 when the elbow is straight or folded: two slots
+    /// coincide); the wrist's is `‖h_a × rot(h_5, θ_5) h_6‖`, with `h_a`
+    /// the first axis of the wrist's triple (`h_2` for the UR family, `h_4`
+    /// for the spherical wrist), 0 when joint 6 turns about the same line
+    /// as the triple's first joint. `None` without a solver.
+    pub fn singularity_sines(&self, q: &[f64]) -> Option<[f64; 2]> {
+        let first = match self.solver? {
+            Solver::ThreeParallel => 2,
+            Solver::SphericalWrist => 4,
+        };
+        let theta = |i: usize| q[i - 1] + self.offsets[i - 1];
+        let (h2, h3) = (self.h(2), self.h(3));
+        let a = perpendicular(self.link(3), h2);
+        let b = mat_vec(&rotation(h3, theta(3)), perpendicular(self.link(4), h2));
+        let elbow = dot(h2, cross(a, b)).abs() / (norm(a) * norm(b));
+        let w = mat_vec(&rotation(self.h(5), theta(5)), self.h(6));
+        Some([elbow, norm(cross(self.h(first), w))])
+    }
 }
 
 /// Why an arm has no [`Geometry`] of a closed-form family.
 pub type Reason = String;
 
-/// The geometry of the serial chain from the base to the tip at home,
-/// before any snapping, or why there is none: a joint off the path, a
-/// prismatic joint.
-pub fn read(mb: &MultiBody) -> Result<Geometry, Reason> {
+/// The geometry of the serial chain from the base to the tip at home, or
+/// why there is none: a joint off the path, a prismatic joint.
+///
+/// Each fixed rotation of the chain (a joint's origin, the tip's frame) and
+/// each joint axis, in its own frame, is snapped first: entries within
+/// `tol` (rad) of 0 become 0 ([`snap_rotation`], [`snap_axis`]). That is
+/// where a URDF's `1.570796325` enters, so the chain composed from the
+/// snapped pieces is the chain of the exact angle, to the last bit, and
+/// its positions with it. The solver then solves that exact arm; forward
+/// kinematics of the file as written differs from it by the rounding the
+/// file made (1.8e-9 rad for `1.570796325`, 2e-9 m at 1 m).
+pub fn read(mb: &MultiBody, tol: f64) -> Result<Geometry, Reason> {
     let path = mb.path_to(mb.tip.0);
     if let Some(off) = (0..mb.dof()).find(|i| !path.contains(i)) {
         return Err(format!("joint `{}` is not on the path from the base to the tip", mb.bodies[off].name));
@@ -105,17 +135,19 @@ pub fn read(mb: &MultiBody) -> Result<Geometry, Reason> {
             }
         };
         // At home the motion is the identity: the body frame is the joint frame.
+        let origin = Iso { rot: snap_rotation(b.origin.rot, tol), trans: b.origin.trans };
         let frame = match b.parent {
-            Some(p) => frames[p].then(&b.origin),
-            None => b.origin,
+            Some(p) => frames[p].then(&origin),
+            None => origin,
         };
-        axes.push(normalize(frame.rotate(axis)));
+        axes.push(normalize(frame.rotate(snap_axis(axis, tol))));
         points.push(frame.trans);
         offsets.push(b.offset);
         names.push(b.name.clone());
         frames.push(frame);
     }
-    let tip = frames.get(mb.tip.0).map_or(Iso::IDENTITY, |f| f.then(&mb.tip.1));
+    let tip_frame = Iso { rot: snap_rotation(mb.tip.1.rot, tol), trans: mb.tip.1.trans };
+    let tip = frames.get(mb.tip.0).map_or(Iso::IDENTITY, |f| f.then(&tip_frame));
     let mut length = 0.0;
     for i in 1..points.len() {
         length += norm(sub(points[i], points[i - 1]));

@@ -1,47 +1,243 @@
-//! Classification and closed-form unit tests.
+//! Classification and closed-form unit tests; the long round trips are in
+//! `codegen/tests/ik_round_trip.rs`.
 
 use super::*;
 use crate::algo::forward_kinematics;
 use crate::rng::SplitMix64;
+use crate::sym::{Graph, Sym};
 use crate::{Config, MultiBody, Robot};
+use std::cell::RefCell;
+use std::f64::consts::PI;
+use std::rc::Rc;
+
+fn robot(file: &str) -> String {
+    format!("{}/../robots/{file}", env!("CARGO_MANIFEST_DIR"))
+}
 
 fn ur10() -> MultiBody {
     Config::new(Robot::ur10()).multibody().unwrap()
+}
+
+fn ur10_urdf_text() -> String {
+    std::fs::read_to_string(robot("ur10.urdf")).unwrap()
+}
+
+/// The UR10 URDF, edited, loaded with the tip `tool0`.
+fn urdf_from(text: &str) -> MultiBody {
+    let dir = std::env::temp_dir().join(format!("kanegen-ik-{}-{}", std::process::id(), text.len()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = dir.join("arm.urdf");
+    std::fs::write(&file, text).unwrap();
+    let mb = Config::from_file(&file).tip("tool0").multibody().unwrap();
+    std::fs::remove_dir_all(&dir).ok();
+    mb
 }
 
 fn flat(m: [[f64; 4]; 4]) -> Vec<f64> {
     m.iter().flatten().copied().collect()
 }
 
+fn family(mb: &MultiBody) -> Family {
+    classify(mb).family
+}
+
+/// Largest |difference| of two poses' 16 entries (m; rotation entries).
+fn pose_error(a: &[f64], b: &[f64]) -> f64 {
+    a.iter().zip(b).map(|(x, y)| (x - y).abs()).fold(0.0, f64::max)
+}
+
+/// |a − b| modulo 2π.
+fn angle_distance(a: f64, b: f64) -> f64 {
+    ((a - b + PI).rem_euclid(2.0 * PI) - PI).abs()
+}
+
+#[test]
+fn ur10_toml_is_three_parallel() {
+    assert_eq!(family(&Config::from_file(robot("ur10.toml")).multibody().unwrap()), Family::ThreeParallel);
+}
+
+#[test]
+fn ur10_urdf_is_three_parallel() {
+    assert_eq!(family(&urdf_from(&ur10_urdf_text())), Family::ThreeParallel);
+}
+
+#[test]
+fn panda_is_numeric_with_a_seven_joint_reason() {
+    let c = classify(&Config::from_file(robot("panda.toml")).multibody().unwrap());
+    assert!(matches!(&c.family, Family::Numeric { reason } if reason.starts_with("7 joints: redundant")), "{c:?}");
+    assert_eq!((c.name(), c.geometry()), ("numeric", None));
+}
+
+#[test]
+fn an_axis_tilted_by_a_microradian_is_not_three_parallel() {
+    let text = ur10_urdf_text();
+    let tilted =
+        text.replacen(r#"<origin xyz="-0.612 0 0" rpy="0 0 0"/>"#, r#"<origin xyz="-0.612 0 0" rpy="1e-6 0 0"/>"#, 1);
+    assert_ne!(tilted, text);
+    let c = classify(&urdf_from(&tilted));
+    assert!(
+        matches!(&c.family, Family::Numeric { reason } if reason.contains("axes 2, 3, 4 are not parallel")),
+        "{c:?}"
+    );
+}
+
+#[test]
+fn z1_is_three_parallel_once_its_gripper_is_locked_and_numeric_before() {
+    let c = Config::from_file(robot("z1.urdf")).tip("gripperTip");
+    assert_eq!(family(&c.clone().lock("jointGripper", 0.0).multibody().unwrap()), Family::ThreeParallel);
+    let open = classify(&c.multibody().unwrap());
+    assert!(
+        matches!(&open.family, Family::Numeric { reason } if reason.contains("`jointGripper` is not on the path")),
+        "{open:?}"
+    );
+}
+
+#[test]
+fn kinova_j2s6s200_has_a_spherical_wrist() {
+    let mb = Config::from_file(robot("j2s6s200.urdf")).tip("j2s6s200_end_effector").multibody().unwrap();
+    let c = classify(&mb);
+    assert_eq!((c.family.clone(), c.name()), (Family::SphericalWrist, "spherical_wrist"), "{}", c.summary());
+}
+
+#[test]
+fn the_other_robots_are_numeric_for_their_reasons() {
+    let reason = |file: &str, tip: Option<&str>| {
+        let mut c = Config::from_file(robot(file));
+        if let Some(t) = tip {
+            c = c.tip(t);
+        }
+        match classify(&c.multibody().unwrap()).family {
+            Family::Numeric { reason } => reason,
+            f => panic!("{file}: {f:?}"),
+        }
+    };
+    assert_eq!(reason("gantry.toml", None), "joint 1 (`x`) is prismatic");
+    assert_eq!(reason("friction_arm.toml", None), "joint 3 (`slide`) is prismatic");
+    assert!(reason("two_finger_hand.toml", Some("left_tip")).contains("`right_base` is not on the path"));
+}
+
+#[test]
+fn consecutive_axes_of_the_ur10_are_reported() {
+    use Relation::*;
+    let c = classify(&ur10());
+    assert_eq!(c.consecutive, [Intersecting, Parallel, Parallel, Intersecting, Intersecting]);
+    assert!(c.summary().starts_with("inverse kinematics: UR family (axes 2, 3, 4 parallel"));
+    assert!(c.slot_doc().contains("Slot k = shoulder + 2·elbow + 4·wrist"));
+}
+
+/// `1.570796325` for π/2 (1.8e-9 rad off) gives the same snapped geometry,
+/// so the same solutions to 1e-12, as the exact angle.
+#[test]
+fn rounded_right_angles_get_the_solver_of_exact_ones() {
+    let text = ur10_urdf_text();
+    let rounded = text.replace("1.5707963267948966", "1.570796325");
+    assert_ne!(rounded, text);
+    let (exact, near) = (urdf_from(&text), urdf_from(&rounded));
+    let (ce, cn) = (classify(&exact), classify(&near));
+    assert_eq!(cn.family, Family::ThreeParallel);
+    let (ge, gn) = (ce.geometry().unwrap(), cn.geometry().unwrap());
+    let mut rng = SplitMix64::new(11);
+    let mut worst: f64 = 0.0;
+    for _ in 0..200 {
+        let pose = flat(forward_kinematics(&exact, &rng.vec(6, PI)));
+        let (a, b) = (closed_form(ge, &pose), closed_form(gn, &pose));
+        worst = a.iter().zip(&b).map(|(x, y)| angle_distance(*x, *y)).fold(worst, f64::max);
+    }
+    assert!(worst <= 1e-12, "{worst:e}");
+}
+
 #[test]
 fn ur10_round_trip_every_reached_slot_and_q_among_them() {
     let mb = ur10();
-    let c = classify(&mb);
-    assert_eq!(c.family, Family::ThreeParallel, "{}", c.summary());
-    let g = c.geometry().unwrap();
+    let g = classify(&mb).geometry().cloned().unwrap();
     let mut rng = SplitMix64::new(3);
-    for _ in 0..100 {
+    for _ in 0..200 {
         let q = rng.vec(6, 3.0);
         let pose = flat(forward_kinematics(&mb, &q));
-        let out = closed_form(g, &pose);
-        let mut best = f64::INFINITY;
-        for k in 0..SLOTS {
+        let out = closed_form(&g, &pose);
+        let mut nearest = f64::INFINITY;
+        for k in (0..SLOTS).filter(|k| out[48 + k] == 1.0) {
             let qk = &out[6 * k..6 * k + 6];
-            let back = flat(forward_kinematics(&mb, qk));
-            let err = back.iter().zip(&pose).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
-            if out[48 + k] == 1.0 {
-                assert!(err < 1e-12, "slot {k}: {err:e} q={q:?} got {qk:?}");
-            }
-            let dq = qk
-                .iter()
-                .zip(&q)
-                .map(|(a, b)| {
-                    (a - b + std::f64::consts::PI).rem_euclid(2.0 * std::f64::consts::PI) - std::f64::consts::PI
-                })
-                .map(f64::abs)
-                .fold(0.0, f64::max);
-            best = best.min(dq);
+            let err = pose_error(&flat(forward_kinematics(&mb, qk)), &pose);
+            assert!(err < 1e-12, "slot {k}: {err:e}");
+            nearest = nearest.min(qk.iter().zip(&q).map(|(a, b)| angle_distance(*a, *b)).fold(0.0, f64::max));
         }
-        assert!(best < 1e-9, "{best:e}");
+        assert!(nearest < 1e-9, "{nearest:e}");
+    }
+}
+
+#[test]
+fn an_unreachable_pose_is_flagged_and_finite() {
+    let g = classify(&ur10()).geometry().cloned().unwrap();
+    let mut pose = flat(forward_kinematics(&ur10(), &[0.1, -0.5, 0.7, 0.2, 0.3, 0.4]));
+    pose[3] += 5.0; // 5 m further than the arm reaches
+    let out = closed_form(&g, &pose);
+    assert!(out.iter().all(|x| x.is_finite()));
+    assert_eq!(out[48..], [0.0; 8]);
+}
+
+/// Offsets (`q + offset` before the motion) are undone in the angles.
+#[test]
+fn joint_offsets_are_taken_out() {
+    let mut robot = Robot::ur10();
+    for (j, t) in robot.joints.iter_mut().zip([0.3, -1.0, 0.5, 2.0, -0.7, 3.0]) {
+        j.dh.theta = t;
+    }
+    let mb = Config::new(robot).multibody().unwrap();
+    let g = classify(&mb).geometry().cloned().unwrap();
+    let q = [0.4, -1.2, 1.1, -0.3, 0.8, -2.0];
+    let pose = flat(forward_kinematics(&mb, &q));
+    let out = closed_form(&g, &pose);
+    let found = (0..SLOTS).any(|k| (0..6).all(|i| angle_distance(out[6 * k + i], q[i]) < 1e-9));
+    assert!(found, "{out:?}");
+}
+
+/// Traces the closed form over symbols: the pose is argument 0.
+fn trace(g: &Geometry) -> (Graph, Vec<crate::sym::Id>) {
+    let graph = Rc::new(RefCell::new(Graph::new()));
+    let pose: Vec<Sym> = (0..16).map(|i| Sym::input(&graph, 0, i)).collect();
+    let outputs: Vec<_> = closed_form(g, &pose).iter().map(|s| s.id_in(&graph)).collect();
+    drop(pose);
+    let graph = Rc::try_unwrap(graph).map(RefCell::into_inner).unwrap_or_else(|g| g.borrow().clone());
+    (graph, outputs)
+}
+
+/// The traced graph is the f64 function: no value was branched on.
+#[test]
+fn the_traced_closed_form_is_the_reference() {
+    let arms = [
+        ur10(),
+        Config::from_file(robot("j2s6s200.urdf")).tip("j2s6s200_end_effector").multibody().unwrap(),
+        Config::from_file(robot("z1.urdf")).tip("gripperTip").lock("jointGripper", 0.0).multibody().unwrap(),
+    ];
+    for mb in arms {
+        let start = std::time::Instant::now();
+        let g = classify(&mb).geometry().cloned().unwrap();
+        let (graph, outputs) = trace(&g);
+        let elapsed = start.elapsed();
+        eprintln!(
+            "{}: {} ({:.1} ms to classify and trace)",
+            mb.name,
+            graph.op_count(&outputs),
+            elapsed.as_secs_f64() * 1e3
+        );
+        let mut rng = SplitMix64::new(5);
+        let mut compared = 0;
+        while compared < 200 {
+            // Away from singularities, where the angles are well conditioned:
+            // near one, two orders of rounding legitimately differ by more.
+            let q = rng.vec(6, PI);
+            if g.singularity_sines(&q).unwrap().iter().any(|s| *s < 0.1) {
+                continue;
+            }
+            compared += 1;
+            let pose = flat(forward_kinematics(&mb, &q));
+            let values = graph.eval(&[&pose]);
+            let reference = closed_form(&g, &pose);
+            for (o, r) in outputs.iter().zip(&reference) {
+                let v = values[o.0 as usize];
+                assert!((v - r).abs() <= 1e-13 || angle_distance(v, *r) <= 1e-13, "{}: {v} vs {r}", mb.name);
+            }
+        }
     }
 }
