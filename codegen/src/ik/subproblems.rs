@@ -50,15 +50,18 @@ pub fn c<S: Scalar>(v: [f64; 3]) -> Vec3<S> {
 /// Subproblem 1 (IK-Geo eq. 3, its least-squares form): the θ that turns
 /// `p1` about `k` closest to `p2`,
 ///
-/// `θ = atan2(kᵀ(p1 × p2), p1ᵀp2 − (kᵀp1)(kᵀp2))`.
+/// `θ = atan2(kᵀ(p1⊥ × p2⊥), p1⊥ᵀp2⊥)`, with `p⊥ = p − k (kᵀp)` the part
+/// perpendicular to `k` (IK-Geo writes `p1ᵀp2 − (kᵀp1)(kᵀp2)`, the same
+/// number; projected first, a vector nearly along `k`, as at a wrist
+/// singularity, keeps its small perpendicular part to full relative
+/// precision instead of losing it in `1 − 1`).
 ///
-/// Exact when `‖p1‖ = ‖p2‖` and `kᵀp1 = kᵀp2`; 0 when either vector lies
-/// on the axis (`atan2(0, 0) = 0`).
+/// Exact when `‖p1⊥‖ = ‖p2⊥‖`; 0 when either vector lies on the axis
+/// (`atan2(0, 0) = 0`).
 pub fn sp1<S: Scalar>(k: [f64; 3], p1: &Vec3<S>, p2: &Vec3<S>) -> S {
-    let k = c::<S>(k);
-    let y = k.dot(&p1.cross(p2));
-    let x = p1.dot(p2) - k.dot(p1) * k.dot(p2);
-    y.atan2(&x)
+    let kc = c::<S>(k);
+    let (a, b) = (p1.sub(&kc.scale(&kc.dot(p1))), p2.sub(&kc.scale(&kc.dot(p2))));
+    kc.dot(&a.cross(&b)).atan2(&a.dot(&b))
 }
 
 /// Subproblem 4 (IK-Geo eq. 8–10): the θ with `hᵀ rot(k, θ) p = d`.
