@@ -5,7 +5,7 @@
 //! form](super::geometry).
 
 use super::geometry::{any_perpendicular, dot, perpendicular, scale, transpose, Geometry};
-use super::subproblems::{c, reached, sp1, sp3, sp4, sp4_with_root, wrap, Pair};
+use super::subproblems::{c, reached, sp1, sp1_args, sp3, sp4, sp4_with_root, wrap, Pair};
 use super::ANGLE_TOLERANCE;
 use crate::math::{Mat3, Vec3};
 use crate::scalar::Scalar;
@@ -48,15 +48,21 @@ pub fn first_joint<S: Scalar>(h1: [f64; 3], h2: [f64; 3], x: &Vec3<S>, d: f64) -
 /// perpendicular to `h_2`. Subproblem 3 gives θ₃ (`‖a + rot(h_3, θ_3) b‖ =
 /// ‖v‖` with `a`, `b`, `v` the parts of `p_23`, `p_34`, `v` perpendicular
 /// to `h_2`), subproblem 1 then θ₂ for each. Returns θ₃'s pair (the elbow
-/// branch) and the θ₂ of each.
-pub fn elbow<S: Scalar>(h2: [f64; 3], h3: [f64; 3], p23: [f64; 3], p34: [f64; 3], v: &Vec3<S>) -> (Pair<S>, [S; 2]) {
+/// branch) and the `(y, x)` of each θ₂ = `atan2(y, x)` ([`sp1_args`]).
+pub fn elbow<S: Scalar>(
+    h2: [f64; 3],
+    h3: [f64; 3],
+    p23: [f64; 3],
+    p34: [f64; 3],
+    v: &Vec3<S>,
+) -> (Pair<S>, [(S, S); 2]) {
     let (a, b) = (perpendicular(p23, h2), perpendicular(p34, h2));
     let hv = c::<S>(h2).dot(v);
     let v_perp = v.sub(&c::<S>(h2).scale(&hv));
     let elbow = sp3(h3, &c(b), &c(scale(a, -1.0)), &v_perp.dot(&v_perp));
     let theta2 = elbow.theta.clone().map(|t3| {
         let arm = c::<S>(a).add(&rot(h3, &t3, 1.0).mul_vec(&c(b)));
-        sp1(h2, &arm, &v_perp)
+        sp1_args(h2, &arm, &v_perp)
     });
     (elbow, theta2)
 }
@@ -108,6 +114,13 @@ pub fn joint_angle<S: Scalar>(theta: S, offset: f64) -> S {
     } else {
         wrap(&(theta - S::from_f64(offset)))
     }
+}
+
+/// `(a + ib)(c + id)`: angles added as `(cos, sin)` pairs of any positive
+/// scale, `(x, y)`.
+pub fn turn<S: Scalar>(a: &(S, S), b: &(S, S)) -> (S, S) {
+    let ((ax, ay), (bx, by)) = (a.clone(), b.clone());
+    (ax.clone() * bx.clone() - ay.clone() * by.clone(), ax * by + ay * bx)
 }
 
 /// 1 if every pair's discriminant is reached ([`reached`]), else 0.

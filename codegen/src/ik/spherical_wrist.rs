@@ -34,7 +34,8 @@ pub fn solve<S: Scalar>(g: &Geometry, pose: &[S]) -> Vec<S> {
         let v = undo1.mul_vec(&t.from_o1).sub(&c(p12));
         let (elbow, theta2) = parts::elbow(h(2), h(3), p23, p34, &v);
         for b1 in 0..2 {
-            let (theta2, theta3) = (theta2[b1].clone(), elbow.theta[b1].clone());
+            let (y2, x2) = theta2[b1].clone();
+            let (theta2, theta3) = (y2.atan2(&x2), elbow.theta[b1].clone());
             let undo3 = rot(h(3), &theta3, -1.0).mul(&rot(h(2), &theta2, -1.0)).mul(&undo1);
             let r36 = undo3.mul(&t.r06);
             let (wrists, wrist_pair) = parts::wrist(h(4), h(5), h(6), &r36);

@@ -59,9 +59,17 @@ pub fn c<S: Scalar>(v: [f64; 3]) -> Vec3<S> {
 /// Exact when `‖p1⊥‖ = ‖p2⊥‖`; 0 when either vector lies on the axis
 /// (`atan2(0, 0) = 0`).
 pub fn sp1<S: Scalar>(k: [f64; 3], p1: &Vec3<S>, p2: &Vec3<S>) -> S {
+    let (y, x) = sp1_args(k, p1, p2);
+    y.atan2(&x)
+}
+
+/// The arguments `(y, x)` of subproblem 1's `atan2` ([`sp1`]):
+/// `(sin θ, cos θ)` times `‖p1⊥‖ ‖p2⊥‖ ≥ 0`, for combining θ with other
+/// angles without a `sin`/`cos` of it.
+pub fn sp1_args<S: Scalar>(k: [f64; 3], p1: &Vec3<S>, p2: &Vec3<S>) -> (S, S) {
     let kc = c::<S>(k);
     let (a, b) = (p1.sub(&kc.scale(&kc.dot(p1))), p2.sub(&kc.scale(&kc.dot(p2))));
-    kc.dot(&a.cross(&b)).atan2(&a.dot(&b))
+    (kc.dot(&a.cross(&b)), a.dot(&b))
 }
 
 /// Subproblem 4 (IK-Geo eq. 8–10): the θ with `hᵀ rot(k, θ) p = d`.

@@ -13,10 +13,12 @@
 //!    ([`parts::wrist`]);
 //! 3. θ₃ (elbow, bit 1), θ₂: `rot(h_1, −θ_1) x − rot(h_2, θ_14) p_45 =
 //!    rot(h_2, θ_2)(p_23 + rot(h_3, θ_3) p_34)` ([`parts::elbow`]);
-//! 4. θ₄ = ±(θ₁₄ − θ₂ ∓ θ₃), wrapped.
+//! 4. θ₄ = ±(θ₁₄ − θ₂ ∓ θ₃), as one `atan2` of the product of their
+//!    `(cos, sin)` pairs ([`parts::turn`]): in `[−π, π]`, and no `sin`,
+//!    `cos` of θ₂ or of the sum.
 
 use super::geometry::{dot, Geometry};
-use super::parts::{self, all_reached, joint_angle, rot};
+use super::parts::{self, all_reached, joint_angle, rot, turn};
 use super::subproblems::c;
 use super::SLOTS;
 use crate::scalar::Scalar;
@@ -43,14 +45,19 @@ pub fn solve<S: Scalar>(g: &Geometry, pose: &[S]) -> Vec<S> {
             let (elbow, theta2) = parts::elbow(h(2), h(3), p23, p34, &v);
             for b1 in 0..2 {
                 let k = b0 + 2 * b1 + 4 * b2;
-                let (theta2, theta3) = (theta2[b1].clone(), elbow.theta[b1].clone());
-                let sum = theta14.clone() - theta2.clone() - S::from_f64(s3) * theta3.clone();
-                let theta4 = S::from_f64(s4) * sum - S::from_f64(g.offsets[3]);
+                let ((y2, x2), theta3) = (theta2[b1].clone(), elbow.theta[b1].clone());
+                // e^{iθ₄} = (e^{iθ₁₄} e^{−iθ₂} e^{∓iθ₃})^{±1} e^{−i offset₄}.
+                let rest = turn(
+                    &turn(&(theta14.cos(), theta14.sin()), &(x2.clone(), -y2.clone())),
+                    &(theta3.cos(), -(S::from_f64(s3) * theta3.sin())),
+                );
+                let (c, s) = (g.offsets[3].cos(), g.offsets[3].sin());
+                let (x4, y4) = turn(&(rest.0, S::from_f64(s4) * rest.1), &(S::from_f64(c), S::from_f64(-s)));
                 let angles = [
                     joint_angle(theta1.clone(), g.offsets[0]),
-                    joint_angle(theta2, g.offsets[1]),
+                    joint_angle(y2.atan2(&x2), g.offsets[1]),
                     joint_angle(theta3, g.offsets[2]),
-                    super::subproblems::wrap(&theta4),
+                    y4.atan2(&x4),
                     joint_angle(theta5.clone(), g.offsets[4]),
                     joint_angle(theta6.clone(), g.offsets[5]),
                 ];
