@@ -205,24 +205,24 @@ fn trace(g: &Geometry) -> (Graph, Vec<crate::sym::Id>) {
 /// The traced graph is the f64 function: no value was branched on.
 #[test]
 fn the_traced_closed_form_is_the_reference() {
+    // Random twists and lengths: less well conditioned, so 1e-13 in the
+    // angles is too tight for two orders of rounding; the reach
+    // indicators must still be equal.
+    let mut rng = SplitMix64::new(4);
     let arms = [
-        ur10(),
-        Config::from_file(robot("j2s6s200.urdf")).tip("j2s6s200_end_effector").multibody().unwrap(),
-        Config::from_file(robot("z1.urdf")).tip("gripperTip").lock("jointGripper", 0.0).multibody().unwrap(),
+        (random_arm(&mut rng, true), 1e-10),
+        (random_arm(&mut rng, false), 1e-10),
+        (ur10(), 1e-13),
+        (Config::from_file(robot("j2s6s200.urdf")).tip("j2s6s200_end_effector").multibody().unwrap(), 1e-13),
+        (Config::from_file(robot("z1.urdf")).tip("gripperTip").lock("jointGripper", 0.0).multibody().unwrap(), 1e-13),
     ];
-    for mb in arms {
+    for (mb, tolerance) in arms {
         let start = std::time::Instant::now();
         let g = classify(&mb).geometry().cloned().unwrap();
         let (graph, outputs) = trace(&g);
         let elapsed = start.elapsed();
-        eprintln!(
-            "{}: {} ({:.1} ms to classify and trace)",
-            mb.name,
-            graph.op_count(&outputs),
-            elapsed.as_secs_f64() * 1e3
-        );
         let mut rng = SplitMix64::new(5);
-        let mut compared = 0;
+        let (mut compared, mut worst) = (0, 0.0f64);
         while compared < 200 {
             // Away from singularities, where the angles are well conditioned:
             // near one, two orders of rounding legitimately differ by more.
@@ -234,10 +234,90 @@ fn the_traced_closed_form_is_the_reference() {
             let pose = flat(forward_kinematics(&mb, &q));
             let values = graph.eval(&[&pose]);
             let reference = closed_form(&g, &pose);
-            for (o, r) in outputs.iter().zip(&reference) {
+            for (i, (o, r)) in outputs.iter().zip(&reference).enumerate() {
                 let v = values[o.0 as usize];
-                assert!((v - r).abs() <= 1e-13 || angle_distance(v, *r) <= 1e-13, "{}: {v} vs {r}", mb.name);
+                if i >= 6 * SLOTS {
+                    assert_eq!(v, *r, "{}: reach of slot {}", mb.name, i - 6 * SLOTS);
+                }
+                let d = (v - r).abs().min(angle_distance(v, *r));
+                assert!(d <= tolerance, "{}: output {i}: {v} vs {r}", mb.name);
+                worst = worst.max(d);
             }
         }
+        eprintln!(
+            "{}: {} ({:.2} ms to classify and trace); traced against f64: worst {worst:.1e}",
+            mb.name,
+            graph.op_count(&outputs),
+            elapsed.as_secs_f64() * 1e3
+        );
     }
+}
+
+/// A random standard D-H arm of a family's structure, with random twists
+/// (not right angles, so the wrist takes subproblem 4's general root) and
+/// offsets; `three_parallel` picks the UR structure, else the spherical wrist.
+fn random_arm(rng: &mut SplitMix64, three_parallel: bool) -> MultiBody {
+    use crate::model::{Convention, DhParams, Joint, JointKind, Limits};
+    let mut twist = || rng.uniform(0.3, 1.3) * if rng.unit() < 0.5 { -1.0 } else { 1.0 };
+    let alpha = if three_parallel {
+        [twist(), 0.0, 0.0, twist(), twist(), 0.0]
+    } else {
+        [twist(), 0.0, twist(), twist(), twist(), 0.0]
+    };
+    let mut len = |zero: bool| if zero { 0.0 } else { rng.uniform(0.05, 0.5) };
+    // UR: a1 = 0 (axes 1, 2 meet), a5 = 0 (5, 6 meet). Wrist: a4 = a5 = d5 = 0.
+    let a = if three_parallel {
+        [len(true), len(false), len(false), len(false), len(true), len(false)]
+    } else {
+        [len(false), len(false), len(false), len(true), len(true), len(false)]
+    };
+    let d: Vec<f64> = (0..6).map(|i| if !three_parallel && i == 4 { 0.0 } else { len(false) }).collect();
+    let joints = (0..6)
+        .map(|i| Joint {
+            name: format!("j{}", i + 1),
+            kind: JointKind::Revolute,
+            dh: DhParams {
+                convention: Convention::Standard,
+                a: a[i],
+                alpha: alpha[i],
+                d: d[i],
+                theta: rng.uniform(-PI, PI),
+            },
+            link: crate::Link { mass: 1.0, com: [0.0; 3], inertia: [0.01, 0.0, 0.0, 0.01, 0.0, 0.01] },
+            limits: Limits::default(),
+        })
+        .collect();
+    Config::new(Robot::new("random", [0.0, 0.0, -9.81], joints).unwrap()).multibody().unwrap()
+}
+
+#[test]
+fn random_arms_of_both_families_round_trip() {
+    let mut rng = SplitMix64::new(17);
+    let mut compared = 0;
+    for arm in 0..60 {
+        let three_parallel = arm % 2 == 0;
+        let mb = random_arm(&mut rng, three_parallel);
+        let c = classify(&mb);
+        let want = if three_parallel { Family::ThreeParallel } else { Family::SphericalWrist };
+        assert_eq!(c.family, want, "arm {arm}: {}", c.summary());
+        let g = c.geometry().unwrap();
+        for _ in 0..50 {
+            let q = rng.vec(6, PI);
+            if g.singularity_sines(&q).unwrap().iter().any(|s| *s < 1e-2) {
+                continue;
+            }
+            compared += 1;
+            let pose = flat(forward_kinematics(&mb, &q));
+            let out = closed_form(g, &pose);
+            let mut nearest = f64::INFINITY;
+            for k in (0..SLOTS).filter(|k| out[48 + k] == 1.0) {
+                let qk = &out[6 * k..6 * k + 6];
+                let err = pose_error(&flat(forward_kinematics(&mb, qk)), &pose);
+                assert!(err < 1e-12, "arm {arm}, slot {k}: {err:e}");
+                nearest = nearest.min(qk.iter().zip(&q).map(|(a, b)| angle_distance(*a, *b)).fold(0.0, f64::max));
+            }
+            assert!(nearest < 1e-9, "arm {arm}: q {q:?} is {nearest:e} from every reached slot");
+        }
+    }
+    assert!(compared > 2000, "only {compared} draws away from singularities");
 }
