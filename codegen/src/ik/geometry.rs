@@ -12,7 +12,7 @@
 //! `p_0T = o_1 + R_01 p_12 + R_02 p_23 + ⋯ + R_0N p_NT` with
 //! `p_{i−1,i} = o_i − o_{i−1}`, `p_NT = p_M − o_N` and
 //! `R_0i = rot(h_1, θ_1) ⋯ rot(h_i, θ_i)`. The points `o_i` are free along
-//! each axis; the classification ([`super::classify`]) moves them to where
+//! each axis; the classification ([`super::classify()`]) moves them to where
 //! axes meet, so that `p_12 = 0`, `p_56 = 0`, … hold exactly.
 
 use crate::joint::JointModel;

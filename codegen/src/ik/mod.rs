@@ -1,5 +1,5 @@
 //! Analytic inverse kinematics: which closed form an arm has
-//! ([`classify`]), and every solution of it for a pose ([`closed_form`]),
+//! ([`classify()`]), and every solution of it for a pose ([`closed_form`]),
 //! written once over [`Scalar`] with no branch on a value, so that it runs
 //! over `f64` as the reference and traces over [`crate::sym::Sym`] into
 //! flat generated code.
@@ -23,7 +23,7 @@
 
 pub mod classify;
 pub mod geometry;
-mod parts;
+pub mod parts;
 pub mod spherical_wrist;
 pub mod subproblems;
 #[cfg(test)]

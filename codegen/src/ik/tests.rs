@@ -321,3 +321,61 @@ fn random_arms_of_both_families_round_trip() {
     }
     assert!(compared > 2000, "only {compared} draws away from singularities");
 }
+
+/// A vertical arm with a spherical wrist and no shoulder offset: at q = 0
+/// the wrist centre is on axis 1, the elbow straight and axes 4, 6 in line.
+const UPRIGHT: &str = r#"
+name = "upright"
+[[joint]]
+name = "j1"
+type = "revolute"
+origin = { xyz = [0.0, 0.0, 0.3] }
+[[joint]]
+name = "j2"
+type = "revolute"
+origin = { xyz = [0.0, 0.0, 0.0] }
+axis = [0.0, 1.0, 0.0]
+[[joint]]
+name = "j3"
+type = "revolute"
+origin = { xyz = [0.0, 0.0, 0.4] }
+axis = [0.0, 1.0, 0.0]
+[[joint]]
+name = "j4"
+type = "revolute"
+origin = { xyz = [0.0, 0.0, 0.1] }
+[[joint]]
+name = "j5"
+type = "revolute"
+origin = { xyz = [0.0, 0.0, 0.3] }
+axis = [0.0, 1.0, 0.0]
+[[joint]]
+name = "j6"
+type = "revolute"
+origin = { xyz = [0.0, 0.0, 0.1] }
+"#;
+
+/// Exact data at the singularities gives the documented zeros: joint 6 at a
+/// wrist singularity, joint 1 with the wrist centre on axis 1.
+#[test]
+fn exact_singular_poses_give_zero_for_the_free_joints() {
+    let description = crate::load::parse_toml(UPRIGHT, "upright.toml".as_ref()).unwrap();
+    let upright =
+        Config::from_description(description).functions(&[crate::Function::ForwardKinematics]).multibody().unwrap();
+    for (mb, family) in [(upright, Family::SphericalWrist), (ur10(), Family::ThreeParallel)] {
+        let c = classify(&mb);
+        assert_eq!(c.family, family, "{}", mb.name);
+        let pose = flat(forward_kinematics(&mb, &[0.0; 6]));
+        let out = closed_form(c.geometry().unwrap(), &pose);
+        assert!(out.iter().all(|x| x.is_finite()));
+        // Slot 0 is q = 0: joints 1 and 6 exactly (free, atan2(0, 0) = 0),
+        // the others to the 1e-8 a straight elbow leaves (the distance is
+        // stationary in θ₃ there, so the pose keeps every digit).
+        assert_eq!((out[0], out[5]), (0.0, 0.0), "{}: {:?}", mb.name, &out[..6]);
+        assert!(out[..6].iter().all(|x| x.abs() < 1e-7), "{}: {:?}", mb.name, &out[..6]);
+        for k in (0..SLOTS).filter(|k| out[48 + k] == 1.0) {
+            let err = pose_error(&flat(forward_kinematics(&mb, &out[6 * k..6 * k + 6])), &pose);
+            assert!(err < 1e-15, "{} slot {k}: {err:e}", mb.name);
+        }
+    }
+}
