@@ -124,8 +124,19 @@ fn a_lock_outside_the_joints_limits_names_them() {
     generate_fails(
         &["robots/two_finger_hand.toml", "--tip", "right_tip", "--lock", "left_base=-5"],
         "robots/two_finger_hand.toml:15: joint `left_base`: cannot be locked at -5: outside its position limits \
-         [-1.5707963267948966, 1.5707963267948966]",
+         [-1.571, 1.571]",
     );
+    // Four significant figures, the TOML and the URDF alike (the CLI's own
+    // bound of 1e4 refuses 1e308 before codegen sees it).
+    for (robot, joint) in [("robots/ur10.toml", "wrist3"), ("robots/ur10.urdf", "wrist_3_joint")] {
+        let lock = format!("{joint}=7.123456789");
+        let (code, _, stderr) = kanegen(&["generate", robot, "--lock", &lock, "--out", "/dev/null"]);
+        assert_eq!(code, Some(1), "{stderr}");
+        assert!(
+            stderr.contains("cannot be locked at 7.123: outside its position limits [-6.283, 6.283]\n"),
+            "{robot}: {stderr}"
+        );
+    }
     // At the limit is inside.
     let (code, _, stderr) =
         kanegen(&["generate", "robots/two_finger_hand.toml", "--tip", "right_tip", "--lock", "left_base=-pi/2"]);

@@ -211,9 +211,7 @@ fn locks_outside_the_limits_and_options_without_a_robot_are_refused() {
     let (code, _, stderr) = run(&input, &out, &[&base[..], &["--lock", "left_base=-5"]].concat());
     assert_eq!(code, Some(1), "{stderr}");
     assert!(
-        stderr.contains(
-            "joint `left_base`: cannot be locked at -5: outside its position limits [-1.5707963267948966, 1.5707963267948966]"
-        ),
+        stderr.contains("joint `left_base`: cannot be locked at -5: outside its position limits [-1.571, 1.571]"),
         "{stderr}"
     );
     let (code, stdout, stderr) = run(&input, &out, &[&base[..], &["--lock", "left_base=pi/4"]].concat());

@@ -14,6 +14,7 @@ mod xml_check;
 pub use angle::parse_angle;
 use angle::Angle;
 use std::path::{Path, PathBuf};
+pub(crate) use warning::short;
 pub use warning::{Warning, WarningKind, DEGREES_THRESHOLD};
 pub use xml_check::xml_error;
 

@@ -5,6 +5,7 @@
 //! the one path from any description to a `MultiBody`.
 
 use crate::description::{invalid, Description, DescriptionError, JointSpec, Options, Placement};
+use crate::load::short;
 use crate::math::Iso;
 use crate::model::JointKind;
 use crate::multibody::{Body, MultiBody};
@@ -64,7 +65,12 @@ impl Description {
             if let Some([lo, hi]) = j.limits.position.filter(|[lo, hi]| !(lo..=hi).contains(&value)) {
                 return Err(invalid(
                     j.element(),
-                    format!("cannot be locked at {value}: outside its position limits [{lo}, {hi}]"),
+                    format!(
+                        "cannot be locked at {}: outside its position limits [{}, {}]",
+                        short(*value),
+                        short(lo),
+                        short(hi)
+                    ),
                 ));
             }
             j.kind = JointKind::Fixed;

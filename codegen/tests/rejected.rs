@@ -201,6 +201,18 @@ fn bad_lock_and_tip() {
 }
 
 #[test]
+fn a_lock_outside_the_limits_prints_four_figures() {
+    let robots = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../robots");
+    for (file, joint, line) in [("ur10.toml", "wrist3", 45), ("ur10.urdf", "wrist_3_joint", 96)] {
+        let err = Config::from_file(robots.join(file)).lock(joint, 1e308).generate().unwrap_err();
+        let Error::Load(e) = &err else { panic!("{file}: expected a LoadError, got {err:?}") };
+        assert_eq!(e.line, Some(line), "{file}: {err}");
+        assert_eq!(e.element, format!("joint `{joint}`"));
+        assert_eq!(e.reason, "cannot be locked at 1.000e308: outside its position limits [-6.283, 6.283]", "{file}");
+    }
+}
+
+#[test]
 fn description_errors_are_typed() {
     use kanegen_codegen::{DescriptionError, Fault, LinkError, Problem};
     let mut d = kanegen_codegen::Description::from(&kanegen_codegen::Robot::ur10());

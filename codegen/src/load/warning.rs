@@ -82,15 +82,49 @@ pub(crate) fn degrees(what: &str, value: f64) -> Option<String> {
     })
 }
 
-/// `v` to 4 significant figures, in scientific notation when large or small.
+/// `v` to 4 significant figures, in scientific notation from 10⁴ up and
+/// below 10⁻³ (`1.000e308`, `2.500e-5`), trailing zeros dropped otherwise
+/// (`6.283`, `-5`, `0.12`); `NaN`, `inf` and `0` as such. The same rule as
+/// the command line's `number::sig4`.
 pub(crate) fn short(v: f64) -> String {
     if v == 0.0 || !v.is_finite() {
         return format!("{v}");
     }
-    if (1e-3..1e4).contains(&v.abs()) {
-        let digits = (3 - v.abs().log10().floor() as i32).clamp(0, 6) as usize;
-        format!("{v:.digits$}")
+    // Rounding to four figures can carry into a fifth (9999.6 → 1.000e4).
+    let rounded: f64 = format!("{v:.3e}").parse().unwrap_or(v);
+    if !(1e-3..1e4).contains(&rounded.abs()) {
+        return format!("{v:.3e}");
+    }
+    let digits = (3 - rounded.abs().log10().floor() as i32).clamp(0, 6) as usize;
+    let s = format!("{rounded:.digits$}");
+    if s.contains('.') {
+        s.trim_end_matches('0').trim_end_matches('.').to_string()
     } else {
-        format!("{v:.3e}")
+        s
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::short;
+
+    #[test]
+    fn four_significant_figures() {
+        let cases = [
+            (6.283185307179586, "6.283"),
+            (-1.5707963267948966, "-1.571"),
+            (1e308, "1.000e308"),
+            (-5.0, "-5"),
+            (0.12, "0.12"),
+            (2.5e-5, "2.500e-5"),
+            (9999.6, "1.000e4"),
+            (1000.0, "1000"),
+            (f64::NAN, "NaN"),
+            (f64::NEG_INFINITY, "-inf"),
+            (0.0, "0"),
+        ];
+        for (v, want) in cases {
+            assert_eq!(short(v), want, "{v:e}");
+        }
     }
 }
