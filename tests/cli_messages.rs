@@ -191,15 +191,15 @@ fn locked_links_are_not_moving_leaves() {
     // Both fingers moving: two leaves to choose from.
     generate_fails(
         &["robots/two_finger_hand.toml"],
-        "robots/two_finger_hand.toml: tip: the tree has 2 moving leaf links [\"left_tip\", \"right_tip\"]: name one \
-         as the tip",
+        "robots/two_finger_hand.toml:61: link `right_tip`: is one of 2 moving leaf links [\"left_tip\", \"right_tip\"]: \
+         name one as the tip (`--tip LINK`, `Config::tip`)",
     );
     // The left fingertip joint locked: its links are part of the proximal
     // link, which the list now names.
     generate_fails(
         &["robots/two_finger_hand.toml", "--lock", "left_tip_joint=0"],
-        "robots/two_finger_hand.toml: tip: the tree has 2 moving leaf links [\"left_proximal\", \"right_tip\"]: \
-         name one as the tip",
+        "robots/two_finger_hand.toml:61: link `right_tip`: is one of 2 moving leaf links [\"left_proximal\", \
+         \"right_tip\"]: name one as the tip (`--tip LINK`, `Config::tip`)",
     );
     // The left finger locked: only the right one is left, and it is the tip.
     let (code, _, stderr) = kanegen(&[

@@ -9,6 +9,7 @@ use serde::Deserialize;
 mod angle;
 mod urdf;
 mod urdf_scan;
+mod urdf_spec;
 mod warning;
 mod xml_check;
 pub use angle::parse_angle;
@@ -368,15 +369,17 @@ fn find_element(source: &str, format: Format, element: &str) -> Option<usize> {
             None
         }
         Format::Toml => {
-            // `name = "x"` of a joint, or of a link table.
+            // `link = { name = "x", … }` of a link, else `name = "x"` of a
+            // joint or of a link table.
             let quoted = format!("\"{name}\"");
-            source
-                .lines()
-                .position(|l| {
-                    let l = l.trim();
-                    l.starts_with("name") && l.contains(&quoted)
+            let named = |l: &str| {
+                l.split_once("name").is_some_and(|(_, r)| {
+                    r.trim_start().strip_prefix('=').is_some_and(|r| r.trim_start().starts_with(&quoted))
                 })
-                .map(|i| i + 1)
+            };
+            let line = |keep: &dyn Fn(&str) -> bool| source.lines().position(|l| keep(l.trim())).map(|i| i + 1);
+            let inline = (kind == "link").then(|| line(&|l| l.starts_with("link") && named(l))).flatten();
+            inline.or_else(|| line(&|l| l.starts_with("name") && l.contains(&quoted)))
         }
     }
 }

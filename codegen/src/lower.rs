@@ -191,17 +191,22 @@ impl Description {
                 // before the lock, e.g. a gripper's locked fingers as part of
                 // the hand: one leaf left is the tip, else the list says which
                 // leaves remain.
-                let mut leaves = leaf_links(&attach, joints, false);
-                if leaves.len() > 1 {
-                    leaves = leaf_links(&attach, joints, true);
-                }
+                let all = leaf_links(&attach, joints, false);
+                let leaves = if all.len() > 1 { leaf_links(&attach, joints, true) } else { all.clone() };
                 match leaves.as_slice() {
                     [one] => one.to_string(),
                     _ => {
+                        // Located at the second leaf (the first is a tip as
+                        // likely as any), so that the refusal names a line.
+                        let at = leaves.get(1).or(all.get(1)).or(all.first()).copied().unwrap_or(&self.base);
                         return Err(invalid(
-                            "tip",
-                            format!("the tree has {} moving leaf links {leaves:?}: name one as the tip", leaves.len()),
-                        ))
+                            format!("link `{at}`"),
+                            format!(
+                                "is one of {} moving leaf links {leaves:?}: name one as the tip (`--tip LINK`, \
+                                 `Config::tip`)",
+                                leaves.len()
+                            ),
+                        ));
                     }
                 }
             }

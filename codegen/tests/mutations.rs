@@ -1,5 +1,6 @@
-//! A seeded, time-bounded mutation trial of a real URDF (`robots/ur10.urdf`),
-//! as issue 26 ran it by hand: numbers replaced by NaN, ±inf, ±1e308 or
+//! A seeded, time-bounded mutation trial of a real URDF (`robots/ur10.urdf`,
+//! given visuals, collisions and a material as real files have them), as
+//! issue 26 ran it by hand: numbers replaced by NaN, ±inf, ±1e308 or
 //! garbage; lines deleted, duplicated or swapped; tags and attributes
 //! misspelt; the file truncated. Each mutant is generated into an empty
 //! directory. No mutant may panic; a refusal must be a located [`LoadError`]
@@ -19,6 +20,24 @@ const BUDGET: Duration = Duration::from_secs(20);
 /// Fewer than this many mutants in the budget would make the trial a token
 /// one (a debug build gets through fewer).
 const AT_LEAST: usize = if cfg!(debug_assertions) { 5 } else { 40 };
+
+/// The UR10 with what real URDFs also hold and the dynamics never use: a
+/// `<material>` in `<robot>`, and a `<visual>` and a `<collision>` in every
+/// link with inertia, so that mutants break those too.
+fn with_geometry(urdf: &str) -> String {
+    const GEOMETRY: &str = r#"</inertial>
+    <visual>
+      <origin xyz="0 0 0.05" rpy="0 0 1.5707963267948966"/>
+      <geometry><mesh filename="package://ur_description/meshes/ur10/visual/link.dae" scale="1 1 1"/></geometry>
+      <material name="grey"><color rgba="0.7 0.7 0.7 1"/></material>
+    </visual>
+    <collision>
+      <origin xyz="0 0 0.05" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.075" length="0.2"/></geometry>
+    </collision>"#;
+    let material = "<robot name=\"ur10\">\n  <material name=\"grey\"><color rgba=\"0.7 0.7 0.7 1\"/></material>";
+    urdf.replace("</inertial>", GEOMETRY).replacen("<robot name=\"ur10\">", material, 1)
+}
 
 fn pick<'a, T>(rng: &mut SplitMix64, items: &'a [T]) -> &'a T {
     &items[(rng.next_u64() % items.len() as u64) as usize]
@@ -115,11 +134,18 @@ fn mutated_ur10_urdfs_are_refused_with_a_line_or_generated_whole() {
     let seed = std::env::var("KANEGEN_MUTATION_SEED").ok().and_then(|s| s.parse().ok()).unwrap_or(26);
     let mut rng = SplitMix64::new(seed);
     let (mut refused, mut accepted, mut ran) = (0, 0, 0);
+    let original = with_geometry(UR10_URDF);
+    // Unmutated, the file generates, without a warning.
+    std::fs::create_dir_all(&root).unwrap();
+    let file = root.join("ur10.urdf");
+    std::fs::write(&file, &original).unwrap();
+    assert_eq!(Config::from_file(&file).warnings(), []);
+    assert_eq!(Config::from_file(&file).multibody().unwrap().dof(), 6);
     for case in 0..CASES {
         if start.elapsed() > BUDGET {
             break;
         }
-        let (text, what) = mutate(&mut rng, UR10_URDF);
+        let (text, what) = mutate(&mut rng, &original);
         let dir = root.join(format!("case{case}"));
         let out = dir.join("out");
         std::fs::create_dir_all(&out).unwrap();
@@ -127,9 +153,9 @@ fn mutated_ur10_urdfs_are_refused_with_a_line_or_generated_whole() {
         std::fs::write(&file, &text).unwrap();
         let functions = [Function::ForwardKinematics, Function::Torques, Function::ForwardDynamics];
         let result = std::panic::catch_unwind(|| {
-            // The tip as the UR10's users name it: a tree that a mutant gives
-            // a second moving leaf is then no refusal about an option (`tip`).
-            let config = Config::from_file(&file).functions(&functions).x4(false).tip("tool0");
+            // No tip named: a mutant with a second moving leaf is refused at
+            // that leaf's line, like every other refusal.
+            let config = Config::from_file(&file).functions(&functions).x4(false);
             (config.warnings(), config.write_to_dir(&out))
         });
         let Ok((_warnings, result)) = result else { panic!("case {case} ({what}) panicked") };

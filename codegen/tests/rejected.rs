@@ -110,6 +110,31 @@ fn urdf_serde_errors_name_the_line_and_element() {
 }
 
 #[test]
+fn visual_and_collision_errors_name_the_line_and_link() {
+    // urdf-rs reads `<visual>`, `<collision>` and `<material>` too, and
+    // refused these without a line (`Wrong vector element count`, `invalid
+    // float literal`, `missing field`, an enum's `Expected token`).
+    rejects("visual_box_count.urdf", Some(6), "link `l1`", "`<box size>`: expected 3 numbers, found 2 in `1 2`");
+    rejects("visual_bad_float.urdf", Some(6), "link `l1`", "`<origin xyz>`: `0,5` is not a number");
+    let no_shape = "`<geometry>` holds no shape: expected one of box, cylinder, capsule, sphere or mesh";
+    rejects("visual_no_shape.urdf", Some(7), "link `l1`", no_shape);
+    rejects("visual_cylinder.urdf", Some(6), "link `l1`", "`<cylinder>` has no `length`");
+    rejects("material_rgba.urdf", Some(5), "robot", "`<color rgba>`: expected 4 numbers, found 3 in `0 0 1`");
+}
+
+#[test]
+fn several_moving_leaves_are_refused_at_a_leaf() {
+    let leaves = "is one of 2 moving leaf links [\"l2\", \"l3\"]: name one as the tip (`--tip LINK`, `Config::tip`)";
+    rejects("two_leaves.urdf", Some(10), "link `l3`", leaves);
+    assert_eq!(Config::from_file(bad("two_leaves.urdf")).tip("l3").multibody().unwrap().dof(), 3);
+    // A TOML link named in its joint's `link = { name = … }` is found there.
+    let hand = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../robots/two_finger_hand.toml");
+    let err = Config::from_file(hand).generate().unwrap_err();
+    let Error::Load(e) = &err else { panic!("{err:?}") };
+    assert_eq!((e.line, e.element.as_str()), (Some(61), "link `right_tip`"), "{err}");
+}
+
+#[test]
 fn unknown_urdf_elements_are_refused_in_strict_mode() {
     let err = Config::from_file(bad("unknown_element.urdf")).strict(true).generate().unwrap_err();
     let Error::Load(e) = &err else { panic!("{err:?}") };

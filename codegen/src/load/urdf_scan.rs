@@ -5,114 +5,20 @@
 //! This pass, by `xml-rs` (which knows where each element starts), checks
 //! what `urdf-rs` needs of `<joint>`, `<link>` and `<inertial>` — required
 //! attributes and elements, each given once, numbers that parse and, where
-//! physical, are finite, known joint types — and returns the first problem
-//! as a [`LoadError`] with its line, or the [`Warning`]s: unknown elements
-//! and attributes, angles that look like degrees, and the friction taken
-//! from `<dynamics>`.
+//! physical, are finite, known joint types — and of `<visual>`,
+//! `<collision>` and `<material>` (one shape per `<geometry>`, vectors of
+//! the right length), and returns the first problem as a [`LoadError`] with
+//! its line, or the [`Warning`]s: unknown elements and attributes (outside
+//! the display geometry), angles that look like degrees, and the friction
+//! taken from `<dynamics>`. What each element holds is in
+//! [`super::urdf_spec`].
 
+use super::urdf_spec::{attributes, context, required_children, Attr, Ctx, Kind, JOINT_CHILDREN, SHAPES};
 use super::warning::{degrees, Warning, WarningKind};
 use super::LoadError;
 use std::path::Path;
 use xml::attribute::OwnedAttribute;
 use xml::name::OwnedName;
-
-/// Where an element sits, which decides what it may hold.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-enum Ctx {
-    Robot,
-    Joint,
-    Link,
-    Inertial,
-    /// A known element with attributes only (`<origin>`, `<mass>`, …).
-    Leaf,
-    /// Not checked: `<visual>`, `<collision>`, `<gazebo>`, … and what is inside.
-    Skip,
-}
-
-/// How an attribute's text is read.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-enum Kind {
-    Text,
-    /// A number; physical ones must be finite.
-    Number {
-        physical: bool,
-    },
-    /// `n` numbers separated by spaces, physical.
-    Vector(usize),
-}
-
-const PHYSICAL: Kind = Kind::Number { physical: true };
-const NUMBER: Kind = Kind::Number { physical: false };
-/// `(name, kind, required)`.
-type Attr = (&'static str, Kind, bool);
-const ORIGIN: &[Attr] =
-    &[("xyz", Kind::Vector(3), false), ("rpy", Kind::Vector(3), false), ("quat_xyzw", Kind::Vector(4), false)];
-const JOINT_CHILDREN: &str = "origin, parent, child, axis, limit, dynamics, mimic, calibration, safety_controller";
-
-/// The attributes of `tag` inside `parent`, `None` for an unknown element.
-fn attributes(parent: Ctx, tag: &str, v1_2: bool) -> Option<&'static [Attr]> {
-    Some(match (parent, tag) {
-        (Ctx::Robot, "joint") => &[("name", Kind::Text, true), ("type", Kind::Text, true)],
-        (Ctx::Robot, "link") => &[("name", Kind::Text, true)],
-        (Ctx::Link, "inertial") => &[],
-        (Ctx::Joint | Ctx::Inertial, "origin") => ORIGIN,
-        (Ctx::Joint, "parent" | "child") => &[("link", Kind::Text, true)],
-        (Ctx::Joint, "axis") => &[("xyz", Kind::Vector(3), true)],
-        (Ctx::Joint, "limit") => {
-            const LIMIT: [Attr; 7] = [
-                ("lower", PHYSICAL, false),
-                ("upper", PHYSICAL, false),
-                ("effort", PHYSICAL, false),
-                ("velocity", PHYSICAL, true),
-                ("acceleration", NUMBER, false),
-                ("deceleration", NUMBER, false),
-                ("jerk", NUMBER, false),
-            ];
-            const LIMIT_1_2: [Attr; 7] = {
-                let mut l = LIMIT;
-                l[3].2 = false; // URDF 1.2: an omitted velocity limit is none
-                l
-            };
-            if v1_2 {
-                &LIMIT_1_2
-            } else {
-                &LIMIT
-            }
-        }
-        (Ctx::Joint, "dynamics") => &[("damping", PHYSICAL, false), ("friction", PHYSICAL, false)],
-        (Ctx::Joint, "mimic") => {
-            &[("joint", Kind::Text, true), ("multiplier", NUMBER, false), ("offset", NUMBER, false)]
-        }
-        (Ctx::Joint, "calibration") => &[("rising", NUMBER, false), ("falling", NUMBER, false)],
-        (Ctx::Joint, "safety_controller") => &[
-            ("soft_lower_limit", NUMBER, false),
-            ("soft_upper_limit", NUMBER, false),
-            ("k_position", NUMBER, false),
-            ("k_velocity", NUMBER, true),
-        ],
-        (Ctx::Inertial, "mass") => &[("value", PHYSICAL, true)],
-        (Ctx::Inertial, "inertia") => &[
-            ("ixx", PHYSICAL, true),
-            ("ixy", PHYSICAL, true),
-            ("ixz", PHYSICAL, true),
-            ("iyy", PHYSICAL, true),
-            ("iyz", PHYSICAL, true),
-            ("izz", PHYSICAL, true),
-        ],
-        _ => return None,
-    })
-}
-
-/// The context of a known `tag` inside `parent`.
-fn context(parent: Ctx, tag: &str) -> Ctx {
-    match (parent, tag) {
-        (Ctx::Robot, "joint") => Ctx::Joint,
-        (Ctx::Robot, "link") => Ctx::Link,
-        (Ctx::Link, "inertial") => Ctx::Inertial,
-        (Ctx::Link, "visual" | "collision") | (Ctx::Robot, _) | (Ctx::Skip, _) => Ctx::Skip,
-        _ => Ctx::Leaf,
-    }
-}
 
 struct Frame {
     ctx: Ctx,
@@ -150,6 +56,7 @@ pub(super) fn scan(source: &str, file: &Path) -> Result<Vec<Warning>, LoadError>
                 s.start(&name, &attributes, reader.position().row as usize + 1)?
             }
             Ok(XmlEvent::EndElement { .. }) => s.end()?,
+            Ok(XmlEvent::Characters(text)) => s.text(&text, reader.position().row as usize + 1)?,
             Ok(XmlEvent::EndDocument) => return Ok(s.warnings),
             Ok(_) => {}
             Err(e) => {
@@ -199,7 +106,11 @@ impl Scanner<'_> {
         let known = if name.prefix.is_none() { attributes(parent, &tag, self.version >= (1, 2)) } else { None };
         let ctx = match known {
             Some(_) => context(parent, &tag),
-            None if matches!(parent, Ctx::Robot | Ctx::Skip) => Ctx::Skip,
+            None if parent == Ctx::Geometry => {
+                let reason = format!("unknown shape `<{tag}>` in `<geometry>`: expected {SHAPES}");
+                return Err(self.error(line, self.element("robot"), reason));
+            }
+            None if matches!(parent, Ctx::Robot | Ctx::Skip) || parent.is_geometry() => Ctx::Skip,
             None => {
                 let inside = &self.stack.last().map_or("", |f| f.tag.as_str()).to_string();
                 let expected = match parent {
@@ -221,7 +132,9 @@ impl Scanner<'_> {
                 self.begin_owner(ctx, &tag, attrs, line)?;
             }
             let frame = self.stack.last_mut().expect("a parent frame");
-            if frame.seen.contains(&tag) && ctx != Ctx::Joint && ctx != Ctx::Link {
+            // Joints, links, visuals, collisions and the robot's materials repeat.
+            let repeats = matches!(ctx, Ctx::Joint | Ctx::Link | Ctx::Visual | Ctx::Collision) || parent == Ctx::Robot;
+            if frame.seen.contains(&tag) && !repeats {
                 let inside = frame.tag.clone();
                 return Err(self.error(
                     line,
@@ -229,8 +142,12 @@ impl Scanner<'_> {
                     format!("`<{tag}>` is given twice in `<{inside}>`"),
                 ));
             }
+            if parent == Ctx::Geometry && !frame.seen.is_empty() {
+                let reason = format!("`<geometry>` holds `<{}>` and `<{tag}>`: give one shape", frame.seen[0]);
+                return Err(self.error(line, self.element("robot"), reason));
+            }
             frame.seen.push(tag.clone());
-            self.check_attributes(&tag, spec, attrs, line, parent)?;
+            self.check_attributes(&tag, spec, attrs, line, parent, ctx.is_geometry())?;
         }
         self.stack.push(Frame { ctx, tag, line, seen: Vec::new() });
         Ok(())
@@ -277,8 +194,9 @@ impl Scanner<'_> {
         attrs: &[OwnedAttribute],
         line: usize,
         parent: Ctx,
+        display: bool,
     ) -> Result<(), LoadError> {
-        for a in attrs.iter().filter(|a| a.name.prefix.is_none()) {
+        for a in attrs.iter().filter(|a| a.name.prefix.is_none() && !display) {
             if !spec.iter().any(|(n, ..)| *n == a.name.local_name) {
                 let expected: Vec<&str> = spec.iter().map(|(n, ..)| *n).collect();
                 let expected = if expected.is_empty() { "none".into() } else { expected.join(", ") };
@@ -298,24 +216,20 @@ impl Scanner<'_> {
                 }
                 continue;
             };
-            let count = match kind {
-                Kind::Text => continue,
-                Kind::Number { .. } => 1,
-                Kind::Vector(n) => n,
-            };
+            let Kind::Numbers { n: count, physical } = kind else { continue };
             if name == "quat_xyzw" && self.version < (1, 1) {
                 continue; // ignored before URDF 1.1, as by urdfdom
             }
             let values = numbers(&a.value, count)
                 .map_err(|r| self.error(line, self.element("robot"), format!("{what}: {r}")))?;
-            if kind != NUMBER {
+            if physical {
                 if let Some(v) = values.iter().find(|v| !v.is_finite()) {
                     let reason = format!("{what} is not finite ({v}): a physical number must be finite");
                     return Err(self.error(line, self.element("robot"), reason));
                 }
             }
             match (tag, name) {
-                ("origin", "rpy") => {
+                ("origin", "rpy") if !display => {
                     if let Some(m) = values.iter().find_map(|v| degrees(&what, *v)) {
                         self.warn(line, WarningKind::LikelyDegrees, m);
                     }
@@ -368,15 +282,27 @@ impl Scanner<'_> {
         Ok(())
     }
 
+    /// Text inside an element: `urdf-rs` takes text in `<geometry>` for the
+    /// name of a shape.
+    fn text(&self, text: &str, line: usize) -> Result<(), LoadError> {
+        match self.stack.last() {
+            Some(f) if f.ctx == Ctx::Geometry && !text.trim().is_empty() => {
+                let reason = format!("text `{}` in `<geometry>`: expected one of {SHAPES}", text.trim());
+                Err(self.error(line, self.element("robot"), reason))
+            }
+            _ => Ok(()),
+        }
+    }
+
     fn end(&mut self) -> Result<(), LoadError> {
         let Some(frame) = self.stack.pop() else { return Ok(()) };
-        let required: &[&str] = match frame.ctx {
-            Ctx::Joint => &["parent", "child"],
-            Ctx::Inertial => &["mass", "inertia"],
-            _ => &[],
-        };
+        let required = required_children(frame.ctx);
         if let Some(missing) = required.iter().find(|r| !frame.seen.iter().any(|s| s == *r)) {
             let reason = format!("`<{}>` has no `<{missing}>`", frame.tag);
+            return Err(self.error(frame.line, self.element("robot"), reason));
+        }
+        if frame.ctx == Ctx::Geometry && frame.seen.is_empty() {
+            let reason = format!("`<geometry>` holds no shape: expected one of {SHAPES}");
             return Err(self.error(frame.line, self.element("robot"), reason));
         }
         if matches!(frame.ctx, Ctx::Joint | Ctx::Link) {
