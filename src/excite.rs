@@ -325,7 +325,8 @@ pub fn run(args: &Args) -> Result<String, crate::error::Error> {
         )));
     }
     crate::output::check_file(&args.out, None)?;
-    let mb = crate::robot::load(&args.robot, args.tip.as_deref(), &args.lock)?;
+    // The trajectory does not depend on friction: no friction notice.
+    let mb = crate::robot::load(&args.robot, args.tip.as_deref(), &args.lock, crate::robot::Shown::NoFriction)?;
     let e = optimise(&mb, args);
     if !e.condition.is_finite() {
         let still: Vec<String> = bounds(&mb, args.max_acceleration)

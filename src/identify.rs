@@ -220,7 +220,9 @@ pub fn run(req: &Request) -> Result<Report, Error> {
         return Err(IdentifyError::NotToml { path: out }.into());
     }
     crate::output::check_file(&out, Some(&req.data))?;
-    let mb = robot(&req.robot, req.tip.as_deref(), &req.lock)?;
+    // The description's friction is subtracted unless `--friction` identifies it.
+    let shown = if req.friction { crate::robot::Shown::NoFriction } else { crate::robot::Shown::All };
+    let mb = robot(&req.robot, req.tip.as_deref(), &req.lock, shown)?;
     let data = read_data(&req.data, req.window, mb.dof(), &mb.name)?;
     let base = BaseParameters::of(&mb);
     let pb = Problem {

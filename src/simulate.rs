@@ -177,7 +177,8 @@ pub fn run(args: &Args) -> Result<String, Error> {
         }
         crate::output::check_file(t, Some(&args.trajectory))?;
     }
-    let mb = crate::robot::load(&args.robot, args.tip.as_deref(), &args.lock)?;
+    let shown = if args.friction.is_empty() { crate::robot::Shown::All } else { crate::robot::Shown::NoFriction };
+    let mb = crate::robot::load(&args.robot, args.tip.as_deref(), &args.lock, shown)?;
     let truth = truth(&mb, args)?;
     let table = crate::csv::read_selected(&args.trajectory, crate::trajectory::is_trajectory_column)?;
     let tr = crate::trajectory::from_table(&table, None, mb.dof(), &mb.name)?;

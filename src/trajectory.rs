@@ -386,14 +386,22 @@ pub fn arm(req: &Request) -> Result<Arm, Error> {
     }
     if let Some(file) = &req.parameters {
         let mb = match &req.robot {
-            Some(path) => crate::robot::load(path, req.tip.as_deref(), &req.lock)?,
+            Some(path) => crate::robot::load(path, req.tip.as_deref(), &req.lock, crate::robot::Shown::NoFriction)?,
             None => kanegen_codegen::Config::new(kanegen_codegen::Robot::ur10()).multibody()?,
         };
-        let (applied, _) = crate::identified::load(file, &mb, req.tip.as_deref(), &req.lock, req.allow_inconsistent)?;
+        let (applied, model) =
+            crate::identified::load(file, &mb, req.tip.as_deref(), &req.lock, req.allow_inconsistent)?;
+        // The description's friction stays unless the file identified it.
+        if let (Some(path), None) = (&req.robot, &model.friction) {
+            crate::robot::print_warnings(path, &req.lock, crate::robot::Shown::OnlyFriction);
+        }
         return Ok(Arm::from_multibody(applied).identified_from(file));
     }
     match &req.robot {
-        Some(path) => Ok(Arm::from_file(path, req.tip.as_deref(), &locks)?),
+        Some(path) => {
+            crate::robot::print_warnings(path, &req.lock, crate::robot::Shown::All);
+            Ok(Arm::from_file(path, req.tip.as_deref(), &locks)?)
+        }
         None => Ok(Arm::ur10()),
     }
 }
