@@ -20,6 +20,7 @@ mod angles;
 mod collect;
 mod count;
 mod diff;
+mod hasher;
 mod sexpr;
 #[cfg(test)]
 mod tests;
@@ -104,7 +105,7 @@ fn konst(v: f64) -> Node {
 #[derive(Clone, Debug, Default)]
 pub struct Graph {
     nodes: Vec<Node>,
-    memo: HashMap<Node, Id>,
+    memo: HashMap<Node, Id, hasher::FxBuild>,
     /// Fresh arguments handed out so far ([`Graph::fresh_arg`]).
     fresh: u16,
 }
