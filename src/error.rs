@@ -39,6 +39,9 @@ pub enum Error {
     /// An identified-parameters file cannot be used.
     #[error(transparent)]
     Identified(#[from] crate::identified::IdentifiedError),
+    /// `kanegen ik` refused its poses or its seed, or a pose is unreachable.
+    #[error(transparent)]
+    Ik(#[from] crate::ik::IkError),
     /// A command-line option has an unusable value.
     #[error("{0}")]
     Option(String),

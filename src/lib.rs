@@ -17,6 +17,7 @@ pub mod excite;
 pub mod generate;
 pub mod identified;
 pub mod identify;
+pub mod ik;
 pub mod integrate;
 pub mod linalg;
 pub mod lock;

@@ -175,6 +175,32 @@ enum Command {
         #[arg(long)]
         unicode_comments: bool,
     },
+    /// Inverse kinematics along a Cartesian path: a poses CSV
+    /// (`t,x,y,z,qx,qy,qz,qw` or `t,x,y,z,r11..r33`, the tip in the base
+    /// frame) to the joint trajectory `t,q1..qN` that `torques
+    /// --trajectory` reads, each sample's solution the one nearest the
+    /// previous sample's.
+    Ik {
+        /// The robot description: `.toml` or `.urdf`.
+        robot: PathBuf,
+        /// The poses file.
+        #[arg(long)]
+        poses: PathBuf,
+        /// The link whose frame the poses give (as for `generate`).
+        #[arg(long)]
+        tip: Option<String>,
+        /// Lock a joint at a position (rad or m); repeatable.
+        #[arg(long, value_name = "JOINT=VALUE")]
+        lock: Vec<String>,
+        /// The joints the first sample's solution is nearest, e.g.
+        /// `--seed 0,-2*pi/3,-pi/2,-pi,-2.775,0` (rad or m; default: the
+        /// middle of each joint's limits).
+        #[arg(long, value_name = "Q1,..,QN", allow_hyphen_values = true)]
+        seed: Option<String>,
+        /// The output joint trajectory CSV.
+        #[arg(long)]
+        out: PathBuf,
+    },
     /// Write a periodic Fourier excitation trajectory for identification
     /// (`t,q1..qN,qd1..qdN,qdd1..qddN`) within the joint position, velocity
     /// and acceleration limits, optimised for the condition number of the
@@ -269,6 +295,12 @@ fn main() -> ExitCode {
         }
         Command::Summary { states, seed } => {
             exit_code(kanegen::summary::run(states, seed).and_then(|s| print_stdout(&s)))
+        }
+        Command::Ik { robot, poses, tip, lock, seed, out } => {
+            let request = kanegen::ik::Request { robot, poses, tip, lock, seed, out };
+            exit_code(
+                kanegen::ik::run(&request, &mut std::io::stderr()).and_then(|report| print_stdout(&report.summary)),
+            )
         }
         Command::Excite(args) => exit_code(kanegen::excite::run(&args).and_then(|s| print_stdout(&s))),
         Command::SimulateRecording(args) => exit_code(kanegen::simulate::run(&args).and_then(|s| print_stdout(&s))),
