@@ -51,7 +51,9 @@ pub const SLOTS: usize = 8;
 /// then slot 1's, …), each in `[−π, π]` (rad), followed by 8 reach
 /// indicators: exactly 1 where every discriminant of the slot is `≥
 /// −REACH_EPSILON · scale` ([`subproblems::reached`]), else exactly 0 (the
-/// slot then holds the closest approach, finite). What slot k means:
+/// slot then holds the closest approach, finite; for a NaN in the pose's
+/// rotation or position the indicators are 0). The bottom row of the pose
+/// is not read. What slot k means:
 /// [`Classification::slot_doc`].
 ///
 /// The rotation is used as given, even if it is not orthonormal: the

@@ -33,14 +33,19 @@ pub struct Pair<S> {
     pub scale: S,
 }
 
-/// `1` if `disc ≥ −REACH_EPSILON · scale`, else `0`, exactly, from
-/// [`Scalar::sign`] alone: with `s = sign(disc + ε·scale)`,
-/// `1 − (s² − s)/2` is 1 for `s ∈ {0, 1}` and 0 for `s = −1` (NaN gives
-/// `s = 0`, so 1: a NaN input shows in the angles, not here).
+/// `1` if `disc ≥ −REACH_EPSILON · scale`, else `0`, exactly, and `0` for
+/// NaN, from [`Scalar::sign`] alone: with `s = sign(disc + ε·scale + τ)`,
+/// `(s² + s)/2` is 1 for `s = 1` and 0 for `s ∈ {0, −1}` (NaN gives
+/// `s = 0`). `τ` = [`TINY`] makes a boundary `disc + ε·scale = 0` (a free
+/// angle: every coefficient 0) count as reached.
 pub fn reached<S: Scalar>(disc: &S, scale: &S) -> S {
-    let s = (disc.clone() + S::from_f64(REACH_EPSILON) * scale.clone()).sign();
-    S::one() - (s.clone() * s.clone() - s) * S::from_f64(0.5)
+    let s = (disc.clone() + S::from_f64(REACH_EPSILON) * scale.clone() + S::from_f64(TINY)).sign();
+    (s.clone() * s.clone() + s) * S::from_f64(0.5)
 }
+
+/// A positive number below any discriminant that matters and a normal
+/// number in `f32` too (`f32::MIN_POSITIVE` is 1.2e-38).
+pub const TINY: f64 = 1e-37;
 
 /// A constant vector.
 pub fn c<S: Scalar>(v: [f64; 3]) -> Vec3<S> {
@@ -184,6 +189,7 @@ mod tests {
         assert_eq!(reached(&-2e-10, &1.0), 0.0);
         assert_eq!(reached(&3.0, &1.0), 1.0);
         assert_eq!(reached(&0.0, &0.0), 1.0);
+        assert_eq!(reached(&f64::NAN, &1.0), 0.0);
         assert!((wrap(&(3.0 * std::f64::consts::PI / 2.0)) + std::f64::consts::FRAC_PI_2).abs() < 1e-15);
     }
 }

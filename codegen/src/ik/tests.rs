@@ -176,6 +176,47 @@ fn an_unreachable_pose_is_flagged_and_finite() {
     assert_eq!(out[48..], [0.0; 8]);
 }
 
+/// A NaN anywhere in the rotation or position marks every slot unreached.
+#[test]
+fn a_nan_in_the_pose_is_never_reached() {
+    let mb = Config::from_file(robot("j2s6s200.urdf")).tip("j2s6s200_end_effector").multibody().unwrap();
+    for mb in [ur10(), mb] {
+        let g = classify(&mb).geometry().cloned().unwrap();
+        let pose = flat(forward_kinematics(&mb, &[0.1, 1.5, 2.0, 0.2, 1.3, 0.4]));
+        for i in 0..12 {
+            let mut bad = pose.clone();
+            bad[i] = f64::NAN;
+            assert_eq!(closed_form(&g, &bad)[48..], [0.0; 8], "{}: entry {i}", mb.name);
+        }
+    }
+}
+
+/// A rotation off orthonormal by δ is used as given: finite angles, within
+/// O(δ) of those of the rotation it approximates.
+#[test]
+fn a_rotation_off_by_delta_gives_angles_off_by_order_delta() {
+    let mb = ur10();
+    let g = classify(&mb).geometry().cloned().unwrap();
+    let mut rng = SplitMix64::new(8);
+    for _ in 0..100 {
+        let pose = flat(forward_kinematics(&mb, &rng.vec(6, PI)));
+        let mut bent = pose.clone();
+        for r in 0..3 {
+            for c in 0..3 {
+                bent[4 * r + c] += rng.uniform(-1e-6, 1e-6);
+            }
+        }
+        let (a, b) = (closed_form(&g, &pose), closed_form(&g, &bent));
+        assert!(b.iter().all(|x| x.is_finite()));
+        for k in (0..SLOTS).filter(|k| a[48 + k] == 1.0 && b[48 + k] == 1.0) {
+            let sines = g.singularity_sines(&a[6 * k..6 * k + 6]).unwrap();
+            let d = (0..6).map(|i| angle_distance(a[6 * k + i], b[6 * k + i])).fold(0.0, f64::max);
+            // The angles' sensitivity grows as 1/sine near a singularity.
+            assert!(d <= 1e-4 / sines[0].min(sines[1]), "slot {k}: {d:e} at sines {sines:?}");
+        }
+    }
+}
+
 /// Offsets (`q + offset` before the motion) are undone in the angles.
 #[test]
 fn joint_offsets_are_taken_out() {
