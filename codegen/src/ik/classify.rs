@@ -102,8 +102,10 @@ impl Classification {
              root is 0 and the slot holds the closest approach, with reach 0. At a wrist singularity (axis 6 turned \
              onto the first axis of its triple, joint 6 free) θ₆ is the atan2 of rounding noise, exactly 0 for \
              exact data, and joint 4 (or the sum θ₂ + θ₃ + θ₄) takes the rest; at a shoulder singularity (the point \
-             joint 1 positions on axis 1) θ₁ is 0 likewise. At a straight elbow or an upright wrist two slots \
-             coincide."
+             joint 1 positions on axis 1) θ₁ is 0 likewise. Slots that differ in one bit coincide where that \
+             branch's root is 0: bit 1 at a straight or folded elbow, bit 0 where the point joint 1 positions is \
+             on the boundary of its reach (the cylinder of the shoulder offset about axis 1), bit 2 at a wrist \
+             singularity (θ₅ then agrees, θ₄ and θ₆ may not)."
         )
     }
 }
