@@ -218,7 +218,7 @@ fn jumps(mb: &MultiBody, poses: &Poses, q: &[Vec<f64>]) -> Vec<String> {
 /// atomically (nothing on an error) and returns the report; the family line
 /// and the warnings go to `stderr`.
 pub fn run(req: &Request, stderr: &mut dyn Write) -> Result<Report, Error> {
-    let mb = crate::robot::load(&req.robot, req.tip.as_deref(), &req.lock)?;
+    let mb = crate::robot::load(&req.robot, req.tip.as_deref(), &req.lock, crate::robot::Shown::NoFriction)?;
     let first = seed(&mb, req.seed.as_deref())?;
     let poses = poses::read(&req.poses).map_err(IkError::from)?;
     crate::output::check_file(&req.out, Some(&req.poses))?;
