@@ -59,7 +59,7 @@ impl Classification {
             Family::SphericalWrist => "inverse kinematics: spherical wrist (axes 4, 5, 6 meet in a point; 2, 3 \
                  parallel), closed form, 8 solutions: slots k = shoulder + 2·elbow + 4·wrist"
                 .to_string(),
-            Family::Numeric { reason } => format!("inverse kinematics: numeric ({reason})"),
+            Family::Numeric { reason } => format!("inverse kinematics: numeric ({reason}): no closed form; `inverse_kinematics_near` solves by damped least squares"),
         }
     }
 
