@@ -193,6 +193,33 @@ fn a_jump_between_samples_is_warned_about_with_its_line_and_joint() {
     assert!((last[0] - b[0]).abs() < 1e-9, "{last:?}");
 }
 
+/// The README's two commands (its `sh` block with ` ik `), line by line as
+/// the binary from the repository root, `/tmp/` replaced by a scratch
+/// directory: both succeed, and the joints are the paper's.
+#[test]
+fn the_readme_walk_through_runs_as_written() {
+    let readme = std::fs::read_to_string(Path::new(ROOT).join("README.md")).unwrap();
+    let block = readme.split("```sh\n").skip(1).map(|b| &b[..b.find("```").unwrap()]).find(|b| b.contains(" ik "));
+    let block = block.expect("the README's `ik` block");
+    let dir = scratch("readme");
+    let lines: Vec<&str> = block.lines().filter(|l| !l.trim().is_empty()).collect();
+    assert_eq!(lines.len(), 2, "{block}");
+    for line in lines {
+        assert!(line.starts_with("cargo run --release -- "), "{line}");
+        let args: Vec<String> =
+            line.split_whitespace().map(|a| a.replace("/tmp/", &format!("{}/", dir.display()))).collect();
+        let (code, _, stderr) = kanegen(&args[4..].iter().map(String::as_str).collect::<Vec<_>>());
+        assert_eq!(code, Some(0), "{line}: {stderr}");
+    }
+    let table = joints(&dir.join("drinking_joints.csv"));
+    let (_, q_paper) = drinking();
+    for (row, want) in table.rows.iter().zip(&q_paper) {
+        let q = q_of(&table, row, 6);
+        assert!(q.iter().zip(want).all(|(a, b)| (a - b).abs() < 1e-9), "{q:?} vs {want:?}");
+    }
+    assert_eq!(csv_with_text(&dir.join("drinking_torques.csv")).rows.len(), 121);
+}
+
 /// Writes `text` as a poses file, runs `ik` on it (and `extra`), and checks
 /// status 1, `error: FILE:message` and no output.
 fn refused(name: &str, text: &str, extra: &[&str], message: &str) {
