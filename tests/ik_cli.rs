@@ -1,7 +1,8 @@
 //! `kanegen ik ROBOT --poses FILE.csv --out joints.csv`, run as the binary:
 //! the paper's drinking-water motion as a Cartesian path back to its joints
 //! and through `torques` (the UR10, closed form); a short Panda path (the
-//! numeric solver, the rotation-matrix form); a jump warned about; and every
+//! numeric solver, the rotation-matrix form); `--tip` and `--lock` (the UR10
+//! URDF's `tool0`, a locked Panda); a jump warned about; and every
 //! bad input refused with status 1, the file and line, and no output file.
 
 use kanegen::codegen::{algo, MultiBody};
@@ -223,10 +224,15 @@ fn the_readme_walk_through_runs_as_written() {
 /// Writes `text` as a poses file, runs `ik` on it (and `extra`), and checks
 /// status 1, `error: FILE:message` and no output.
 fn refused(name: &str, text: &str, extra: &[&str], message: &str) {
+    refused_by("robots/ur10.toml", name, text, extra, message);
+}
+
+/// [`refused`] for another robot file.
+fn refused_by(robot: &str, name: &str, text: &str, extra: &[&str], message: &str) {
     let dir = scratch(&format!("bad-{name}"));
     let (input, out): (PathBuf, PathBuf) = (dir.join(format!("{name}.csv")), dir.join("out.csv"));
     std::fs::write(&input, text).unwrap();
-    let args = ["ik", "robots/ur10.toml", "--poses", input.to_str().unwrap(), "--out", out.to_str().unwrap()];
+    let args = ["ik", robot, "--poses", input.to_str().unwrap(), "--out", out.to_str().unwrap()];
     let (code, stdout, stderr) = kanegen(&[&args[..], extra].concat());
     assert_eq!(code, Some(1), "{name}: {stderr}");
     let want = if message.starts_with("--") {
@@ -326,4 +332,48 @@ fn bad_poses_are_refused_with_the_line_and_no_file() {
         &["--seed", "0,0,x,0,0,0"],
         "--seed `0,0,x,0,0,0`: `x` is not a finite number",
     );
+    // The numeric solver (the Panda) out of reach: not converged, named.
+    refused_by(
+        "robots/panda.toml",
+        "panda_far",
+        &format!("{head}0,3,0,0.4,0,1,0,0\n"),
+        &[],
+        "2: t = 0 s: no joint angles reach this pose: the numeric solver did not converge from the previous joints",
+    );
+}
+
+#[test]
+fn tip_and_lock_reach_the_model() {
+    let dir = scratch("urdf");
+    let (a, b) = (dir.join("toml.csv"), dir.join("urdf.csv"));
+    let seed = "0,-2.094,-1.571,-3.142,-2.775,0";
+    for (robot, tip, out) in [("robots/ur10.toml", None, &a), ("robots/ur10.urdf", Some("tool0"), &b)] {
+        let mut args = vec!["ik", robot, "--poses", EXAMPLE, "--seed", seed, "--out", out.to_str().unwrap()];
+        args.extend(tip.map(|t| ["--tip", t]).into_iter().flatten());
+        let (code, _, stderr) = kanegen(&args);
+        assert_eq!(code, Some(0), "{robot}: {stderr}");
+        assert!(stderr.contains("UR family"), "{robot}: {stderr}");
+    }
+    // The URDF's joints reproduce the poses through its own tool0 frame.
+    let urdf = kanegen::robot::load(&Path::new(ROOT).join("robots/ur10.urdf"), Some("tool0"), &[]).unwrap();
+    let tb = joints(&b);
+    let q: Vec<Vec<f64>> = tb.rows.iter().map(|r| q_of(&tb, r, 6)).collect();
+    let worst = round_trip(&urdf, &q, &poses::read(&Path::new(ROOT).join(EXAMPLE)).unwrap().pose);
+    assert!(worst < 1e-9, "the URDF's FK(IK) off by {worst:e}");
+    assert_eq!(joints(&a).rows.len(), q.len());
+    // A lock: the locked Panda has 6 moving joints, so a 7-value seed is refused.
+    let (code, _, stderr) = kanegen(&[
+        "ik",
+        "robots/panda.toml",
+        "--lock",
+        "panda_joint7=0",
+        "--poses",
+        EXAMPLE,
+        "--seed",
+        "0,0,0,-1.5,0,1.5,0",
+        "--out",
+        dir.join("p.csv").to_str().unwrap(),
+    ]);
+    assert_eq!(code, Some(1));
+    assert!(stderr.contains("7 values, but the robot `panda` has 6 moving joints"), "{stderr}");
 }
