@@ -5,7 +5,7 @@
 //!
 //! # Solving
 //!
-//! The arm is classified once ([`kanegen_codegen::ik::classify`]; the
+//! The arm is classified once ([`kanegen_codegen::ik::classify()`]; the
 //! family line goes to stderr). At each sample:
 //!
 //! * an arm of a closed-form family gets all 8 closed-form slots
