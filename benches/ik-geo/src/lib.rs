@@ -226,3 +226,24 @@ pub fn angle_distance(a: &Joints, b: &Joints) -> f64 {
 pub fn solve_all_ik_geo(solver: &IkGeoUr10, poses: &[Pose]) -> usize {
     poses.iter().map(|p| solver.solve(p).iter().filter(|(_, ls)| !ls).count()).sum()
 }
+
+/// The benchmark's unit of work for kanegen's `inverse_kinematics`
+/// (closed form, then limits and statuses): every slot of every pose.
+/// Returns the number of valid slots.
+#[inline(never)]
+#[must_use]
+pub fn solve_all_kanegen(poses: &[Pose]) -> usize {
+    poses.iter().map(|p| ur10_generated::inverse_kinematics(p).valid.iter().filter(|v| **v).count()).sum()
+}
+
+/// The same for the raw `inverse_kinematics_closed_form` (the 8 slots and
+/// their reach flags, before limits and statuses). Returns the number of
+/// reached slots (flag ≥ 0.5, as `inverse_kinematics` reads them).
+#[inline(never)]
+#[must_use]
+pub fn solve_all_kanegen_closed_form(poses: &[Pose]) -> usize {
+    poses
+        .iter()
+        .map(|p| ur10_generated::inverse_kinematics_closed_form(p).1.iter().filter(|r| **r >= 0.5).count())
+        .sum()
+}
