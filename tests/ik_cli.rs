@@ -26,7 +26,7 @@ fn kanegen(args: &[&str]) -> (Option<i32>, String, String) {
 }
 
 fn robot(file: &str) -> MultiBody {
-    kanegen::robot::load(&Path::new(ROOT).join(file), None, &[]).unwrap()
+    kanegen::robot::load(&Path::new(ROOT).join(file), None, &[], kanegen::robot::Shown::NoFriction).unwrap()
 }
 
 /// The paper's drinking-water motion (Fig. 2, `q(t) = q0 + ω t`), one
@@ -355,7 +355,13 @@ fn tip_and_lock_reach_the_model() {
         assert!(stderr.contains("UR family"), "{robot}: {stderr}");
     }
     // The URDF's joints reproduce the poses through its own tool0 frame.
-    let urdf = kanegen::robot::load(&Path::new(ROOT).join("robots/ur10.urdf"), Some("tool0"), &[]).unwrap();
+    let urdf = kanegen::robot::load(
+        &Path::new(ROOT).join("robots/ur10.urdf"),
+        Some("tool0"),
+        &[],
+        kanegen::robot::Shown::NoFriction,
+    )
+    .unwrap();
     let tb = joints(&b);
     let q: Vec<Vec<f64>> = tb.rows.iter().map(|r| q_of(&tb, r, 6)).collect();
     let worst = round_trip(&urdf, &q, &poses::read(&Path::new(ROOT).join(EXAMPLE)).unwrap().pose);

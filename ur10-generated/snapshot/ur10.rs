@@ -23,6 +23,7 @@
 //   mass_matrix_with_payload 242 mul, 212 add, 1 neg, 0 div, 0 sqrt, 5 sin_cos
 //   bias_with_payload    328 mul, 231 add, 0 neg, 0 div, 0 sqrt, 5 sin_cos
 //   forward_dynamics_with_payload 691 mul, 514 add, 0 neg, 6 div, 0 sqrt, 5 sin_cos
+//   inverse_kinematics   244 mul, 138 add, 18 neg, 0 div, 7 sqrt, 22 sin_cos, 5 sign, 38 atan2
 
 /// Number of moving joints: the length of every joint vector.
 #[allow(dead_code)]
@@ -279,6 +280,69 @@ fn sin_cos_all<const N: usize>(x: [f64; N]) -> ([f64; N], [f64; N]) {
         (s[2 * k], c[2 * k], s[2 * k + 1], c[2 * k + 1]) = (s0, c0, s1, c1);
     }
     (s, c)
+}
+/// The sign of `x`, without a branch: `1` for `x > 0`, `-1` for `x < 0`, and `0` for `±0`
+/// and NaN, so the Coulomb friction `F_c sign(q̇)` is zero at `q̇ = 0` exactly.
+#[must_use]
+#[inline(always)]
+#[allow(dead_code)]
+pub fn sign(x: f64) -> f64 {
+    <f64>::from(i8::from(x > 0.0) - i8::from(x < 0.0))
+}
+///The four-quadrant arc tangent of `y/x` (rad, in [−π, π]), without a branch: Cephes' reduction and kernel. `atan2(±0, ±0) = ±0` (a free angle at a singular pose is 0, never π); max abs error 4.4e-16 (`f64`), 2.9e-7 (`f32`); NaN for NaN.
+#[must_use]
+#[inline]
+#[allow(
+    clippy::excessive_precision,
+    clippy::unreadable_literal,
+    clippy::approx_constant,
+    dead_code
+)]
+pub fn atan2(y: f64, x: f64) -> f64 {
+    let sign: u64 = 1 << 63;
+    let (ax, ay) = (
+        <f64>::from_bits(x.to_bits() & !sign),
+        <f64>::from_bits(y.to_bits() & !sign),
+    );
+    let swap = <f64>::from(u8::from(ay > ax));
+    let num = swap * ax + (1.0 - swap) * ay;
+    let den = swap * ay + (1.0 - swap) * ax;
+    let t = num / (den + <f64>::from(u8::from(den == 0.0)));
+    let m = <f64>::from(u8::from(t > 0.66));
+    let r = (t - m) / (1.0 + m * t);
+    let z = r * r;
+    let a = r
+        + r
+            * (z
+                * (((((-0.8750608600031904) * z + -16.15753718733365) * z
+                    + -75.00855792314705) * z + -122.88666844901363) * z
+                    + -64.85021904942025)
+                / (((((z + 24.858464901423062) * z + 165.02700983169885) * z
+                    + 432.8810604912903) * z + 485.3903996359137) * z
+                    + 194.5506571482614));
+    let a = m * 0.7853981633974483 + (a + m * 0.00000000000000003061616997868383);
+    let a = swap * 1.5707963267948966
+        + ((1.0 - 2.0 * swap) * a + swap * 0.00000000000000006123233995736766);
+    let neg = <f64>::from(u8::from(x < 0.0));
+    let a = neg * 3.141592653589793
+        + ((1.0 - 2.0 * neg) * a + neg * 0.00000000000000012246467991473532);
+    <f64>::from_bits(a.to_bits() | (y.to_bits() & sign))
+}
+///`√max(x, 0)` without a branch: `0` for `x < 0` (a discriminant a rounding below zero), NaN for NaN. `1/√x` from the bits and Newton's steps, then one on `√x`: max relative error 2.2e-16 (`f64`), 8.8e-8 (`f32`) for normal `x`.
+#[must_use]
+#[inline]
+#[allow(clippy::neg_cmp_op_on_partial_ord, clippy::unreadable_literal, dead_code)]
+pub fn sqrt(x: f64) -> f64 {
+    let x = x * <f64>::from(u8::from(!(x < 0.0)));
+    let y = <f64>::from_bits(6910469410427058089 - (x.to_bits() >> 1));
+    let h = x * y;
+    let y = y * (1.5 - 0.5 * h * y);
+    let h = x * y;
+    let y = y * (1.5 - 0.5 * h * y);
+    let h = x * y;
+    let y = y * (1.5 - 0.5 * h * y);
+    let s = x * y;
+    s + 0.5 * y * (x - s * s) + 0.0
 }
 /// What `all_terms` returns: each field as the function of that name returns it.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -5912,6 +5976,1000 @@ pub fn forward_dynamics_with_payload(
         x274,
     ]
 }
+/// Inverse kinematics in closed form: every joint vector that puts the tip at `pose` (the tip frame in the base frame, as `forward_kinematics` returns it: row-major, rotation and translation in m), one fixed branch per slot, from the arm's geometry classified at generation time (`IK_FAMILY`).
+///
+/// Cost: 244 mul, 138 add, 18 neg, 0 div, 7 sqrt, 22 sin_cos, 5 sign, 38 atan2 (kanegen op count, after simplification and sharing).
+///
+/// Joint friction `F_v q̇ + F_c sign(q̇)` is in it: `sign(0) = 0`, so at `q̇ = 0` exactly the Coulomb term is zero (see [`sign`]).
+#[must_use]
+#[inline]
+#[allow(
+    clippy::approx_constant,
+    clippy::excessive_precision,
+    clippy::unreadable_literal,
+    clippy::too_many_lines,
+    clippy::many_single_char_names,
+    clippy::neg_multiply,
+    clippy::suboptimal_flops,
+    unused_variables
+)]
+#[allow(dead_code)]
+#[allow(clippy::type_complexity)]
+pub fn inverse_kinematics_closed_form(
+    pose: &[[f64; 4]; 4],
+) -> ([[f64; 6]; 8], [f64; 8]) {
+    let x0 = pose[0][3] - 0.0922 * pose[0][2];
+    let x1 = pose[1][3] - 0.0922 * pose[1][2];
+    let x2 = pose[2][3] - 0.1273 - 0.0922 * pose[2][2];
+    let x3 = x1 * x1 + x0 * x0;
+    let x4 = x3 - 0.026876651481;
+    let x5 = sqrt(x4);
+    let x6 = 0.163941 * x0;
+    let x7 = x1 * x5;
+    let x8 = x0 * x5;
+    let x9 = atan2(x6 - x7, -0.163941 * x1 - x8);
+    let x10 = atan2(x6 + x7, x8 - 0.163941 * x1);
+    let (sa11, ca11) = sin_cos(x9);
+    let x12 = pose[0][0] * ca11 + pose[1][0] * sa11;
+    let x13 = pose[0][2] * ca11 + pose[1][2] * sa11;
+    let x14 = pose[0][1] * ca11 + pose[1][1] * sa11;
+    let x15 = pose[1][0] * ca11 - pose[0][0] * sa11;
+    let x16 = pose[0][2] * sa11 - pose[1][2] * ca11;
+    let x17 = pose[1][1] * ca11 - pose[0][1] * sa11;
+    let x18 = x0 * ca11 + x1 * sa11;
+    let x19 = pose[2][2] * pose[2][2];
+    let x20 = sqrt(x19 + x13 * x13);
+    let x21 = atan2(x20, x16);
+    let x22 = atan2(-x20, x16);
+    let (sa23, ca23) = sin_cos(x21);
+    let x24 = atan2(x17 * sa23, -(x15 * sa23));
+    let (sa25, ca25) = sin_cos(x24);
+    let x26 = ca23 * ca25;
+    let x27 = ca23 * sa25;
+    let x28 = atan2(
+        pose[2][0] * x26 - pose[2][2] * sa23 - pose[2][1] * x27,
+        x12 * x26 - x13 * sa23 - x14 * x27,
+    );
+    let (sa29, ca29) = sin_cos(x22);
+    let x30 = atan2(x17 * sa29, -(x15 * sa29));
+    let (sa31, ca31) = sin_cos(x30);
+    let x32 = ca29 * ca31;
+    let x33 = ca29 * sa31;
+    let x34 = atan2(
+        pose[2][0] * x32 - pose[2][2] * sa29 - pose[2][1] * x33,
+        x12 * x32 - x13 * sa29 - x14 * x33,
+    );
+    let (sa35, ca35) = sin_cos(x28);
+    let x36 = x18 - 0.1157 * sa35;
+    let x37 = x2 + 0.1157 * ca35;
+    let x38 = 0.7020712899999999 - (x36 * x36 + x37 * x37);
+    let x39 = 0.5 * x38;
+    let x40 = x39 * x39;
+    let x41 = 0.12267338130575996 - x40;
+    let x42 = -0.35024759999999994 * sqrt(x41);
+    let x43 = -0.17512379999999997 * x38;
+    let x44 = atan2(x42, x43);
+    let x45 = atan2(-x42, x43);
+    let (sa46, ca46) = sin_cos(x44);
+    let x47 = -0.5722999999999999 * sa46;
+    let x48 = -0.612 - 0.5722999999999999 * ca46;
+    let x49 = x36 * x47 - x37 * x48;
+    let x50 = x36 * x48 + x37 * x47;
+    let (sa51, ca51) = sin_cos(x45);
+    let x52 = -0.5722999999999999 * sa51;
+    let x53 = -0.612 - 0.5722999999999999 * ca51;
+    let x54 = x36 * x52 - x37 * x53;
+    let x55 = x36 * x53 + x37 * x52;
+    let x56 = ca35 * x50 - sa35 * x49;
+    let x57 = ca35 * x49 + sa35 * x50;
+    let x58 = sign(
+        0.0000000000000000000000000000000000001
+            + (x4 + 0.0000000001 * (0.026876651481 + x3)),
+    );
+    let x59 = 0.5 * (x58 + x58 * x58);
+    let x60 = sign(
+        0.0000000000000000000000000000000000001
+            + (x41 + 0.0000000001 * (0.12267338130575996 + x40)),
+    );
+    let x61 = x59 * (0.5 * (x60 + x60 * x60));
+    let x62 = ca35 * x55 - sa35 * x54;
+    let x63 = ca35 * x54 + sa35 * x55;
+    let (sa64, ca64) = sin_cos(x34);
+    let x65 = x18 - 0.1157 * sa64;
+    let x66 = x2 + 0.1157 * ca64;
+    let x67 = 0.7020712899999999 - (x65 * x65 + x66 * x66);
+    let x68 = 0.5 * x67;
+    let x69 = x68 * x68;
+    let x70 = 0.12267338130575996 - x69;
+    let x71 = -0.35024759999999994 * sqrt(x70);
+    let x72 = -0.17512379999999997 * x67;
+    let x73 = atan2(x71, x72);
+    let x74 = atan2(-x71, x72);
+    let (sa75, ca75) = sin_cos(x73);
+    let x76 = -0.5722999999999999 * sa75;
+    let x77 = -0.612 - 0.5722999999999999 * ca75;
+    let x78 = x65 * x76 - x66 * x77;
+    let x79 = x65 * x77 + x66 * x76;
+    let (sa80, ca80) = sin_cos(x74);
+    let x81 = -0.5722999999999999 * sa80;
+    let x82 = -0.612 - 0.5722999999999999 * ca80;
+    let x83 = x65 * x81 - x66 * x82;
+    let x84 = x65 * x82 + x66 * x81;
+    let x85 = ca64 * x79 - sa64 * x78;
+    let x86 = ca64 * x78 + sa64 * x79;
+    let x87 = sign(
+        0.0000000000000000000000000000000000001
+            + (x70 + 0.0000000001 * (0.12267338130575996 + x69)),
+    );
+    let x88 = x59 * (0.5 * (x87 + x87 * x87));
+    let x89 = ca64 * x84 - sa64 * x83;
+    let x90 = ca64 * x83 + sa64 * x84;
+    let (sa91, ca91) = sin_cos(x10);
+    let x92 = pose[0][0] * ca91 + pose[1][0] * sa91;
+    let x93 = pose[0][2] * ca91 + pose[1][2] * sa91;
+    let x94 = pose[0][1] * ca91 + pose[1][1] * sa91;
+    let x95 = pose[1][0] * ca91 - pose[0][0] * sa91;
+    let x96 = pose[0][2] * sa91 - pose[1][2] * ca91;
+    let x97 = pose[1][1] * ca91 - pose[0][1] * sa91;
+    let x98 = x0 * ca91 + x1 * sa91;
+    let x99 = sqrt(x19 + x93 * x93);
+    let x100 = atan2(x99, x96);
+    let x101 = atan2(-x99, x96);
+    let (sa102, ca102) = sin_cos(x100);
+    let x103 = atan2(x97 * sa102, -(x95 * sa102));
+    let (sa104, ca104) = sin_cos(x103);
+    let x105 = ca102 * ca104;
+    let x106 = ca102 * sa104;
+    let x107 = atan2(
+        pose[2][0] * x105 - pose[2][2] * sa102 - pose[2][1] * x106,
+        x92 * x105 - x93 * sa102 - x94 * x106,
+    );
+    let (sa108, ca108) = sin_cos(x101);
+    let x109 = atan2(x97 * sa108, -(x95 * sa108));
+    let (sa110, ca110) = sin_cos(x109);
+    let x111 = ca108 * ca110;
+    let x112 = ca108 * sa110;
+    let x113 = atan2(
+        pose[2][0] * x111 - pose[2][2] * sa108 - pose[2][1] * x112,
+        x92 * x111 - x93 * sa108 - x94 * x112,
+    );
+    let (sa114, ca114) = sin_cos(x107);
+    let x115 = x98 - 0.1157 * sa114;
+    let x116 = x2 + 0.1157 * ca114;
+    let x117 = 0.7020712899999999 - (x115 * x115 + x116 * x116);
+    let x118 = 0.5 * x117;
+    let x119 = x118 * x118;
+    let x120 = 0.12267338130575996 - x119;
+    let x121 = -0.35024759999999994 * sqrt(x120);
+    let x122 = -0.17512379999999997 * x117;
+    let x123 = atan2(x121, x122);
+    let x124 = atan2(-x121, x122);
+    let (sa125, ca125) = sin_cos(x123);
+    let x126 = -0.5722999999999999 * sa125;
+    let x127 = -0.612 - 0.5722999999999999 * ca125;
+    let x128 = x115 * x126 - x116 * x127;
+    let x129 = x115 * x127 + x116 * x126;
+    let (sa130, ca130) = sin_cos(x124);
+    let x131 = -0.5722999999999999 * sa130;
+    let x132 = -0.612 - 0.5722999999999999 * ca130;
+    let x133 = x115 * x131 - x116 * x132;
+    let x134 = x115 * x132 + x116 * x131;
+    let x135 = ca114 * x129 - sa114 * x128;
+    let x136 = ca114 * x128 + sa114 * x129;
+    let x137 = sign(
+        0.0000000000000000000000000000000000001
+            + (x120 + 0.0000000001 * (0.12267338130575996 + x119)),
+    );
+    let x138 = x59 * (0.5 * (x137 + x137 * x137));
+    let x139 = ca114 * x134 - sa114 * x133;
+    let x140 = ca114 * x133 + sa114 * x134;
+    let (sa141, ca141) = sin_cos(x113);
+    let x142 = x98 - 0.1157 * sa141;
+    let x143 = x2 + 0.1157 * ca141;
+    let x144 = 0.7020712899999999 - (x142 * x142 + x143 * x143);
+    let x145 = 0.5 * x144;
+    let x146 = x145 * x145;
+    let x147 = 0.12267338130575996 - x146;
+    let x148 = -0.35024759999999994 * sqrt(x147);
+    let x149 = -0.17512379999999997 * x144;
+    let x150 = atan2(x148, x149);
+    let x151 = atan2(-x148, x149);
+    let (sa152, ca152) = sin_cos(x150);
+    let x153 = -0.5722999999999999 * sa152;
+    let x154 = -0.612 - 0.5722999999999999 * ca152;
+    let x155 = x142 * x153 - x143 * x154;
+    let x156 = x142 * x154 + x143 * x153;
+    let (sa157, ca157) = sin_cos(x151);
+    let x158 = -0.5722999999999999 * sa157;
+    let x159 = -0.612 - 0.5722999999999999 * ca157;
+    let x160 = x142 * x158 - x143 * x159;
+    let x161 = x142 * x159 + x143 * x158;
+    let x162 = ca141 * x156 - sa141 * x155;
+    let x163 = ca141 * x155 + sa141 * x156;
+    let x164 = sign(
+        0.0000000000000000000000000000000000001
+            + (x147 + 0.0000000001 * (0.12267338130575996 + x146)),
+    );
+    let x165 = x59 * (0.5 * (x164 + x164 * x164));
+    let x166 = ca141 * x161 - sa141 * x160;
+    let x167 = ca141 * x160 + sa141 * x161;
+    (
+        [
+            [
+                x9,
+                atan2(-x49, x50),
+                x44,
+                atan2(ca46 * x57 - sa46 * x56, ca46 * x56 + sa46 * x57),
+                x21,
+                x24,
+            ],
+            [
+                x10,
+                atan2(-x128, x129),
+                x123,
+                atan2(ca125 * x136 - sa125 * x135, ca125 * x135 + sa125 * x136),
+                x100,
+                x103,
+            ],
+            [
+                x9,
+                atan2(-x54, x55),
+                x45,
+                atan2(ca51 * x63 - sa51 * x62, ca51 * x62 + sa51 * x63),
+                x21,
+                x24,
+            ],
+            [
+                x10,
+                atan2(-x133, x134),
+                x124,
+                atan2(ca130 * x140 - sa130 * x139, ca130 * x139 + sa130 * x140),
+                x100,
+                x103,
+            ],
+            [
+                x9,
+                atan2(-x78, x79),
+                x73,
+                atan2(ca75 * x86 - sa75 * x85, ca75 * x85 + sa75 * x86),
+                x22,
+                x30,
+            ],
+            [
+                x10,
+                atan2(-x155, x156),
+                x150,
+                atan2(ca152 * x163 - sa152 * x162, ca152 * x162 + sa152 * x163),
+                x101,
+                x109,
+            ],
+            [
+                x9,
+                atan2(-x83, x84),
+                x74,
+                atan2(ca80 * x90 - sa80 * x89, ca80 * x89 + sa80 * x90),
+                x22,
+                x30,
+            ],
+            [
+                x10,
+                atan2(-x160, x161),
+                x151,
+                atan2(ca157 * x167 - sa157 * x166, ca157 * x166 + sa157 * x167),
+                x101,
+                x109,
+            ],
+        ],
+        [x61, x138, x61, x138, x88, x165, x88, x165],
+    )
+}
+/// The inverse-kinematics family kanegen found for this arm, and so how
+/// `inverse_kinematics_near` solves (`"numeric"`: damped least squares).
+#[allow(dead_code)]
+pub const IK_FAMILY: &str = "three_parallel";
+/// Lower position limits (rad; m), as `POSITION_LIMITS`, in this precision.
+#[allow(clippy::approx_constant, clippy::excessive_precision, dead_code)]
+const IK_LOWER: [f64; 6] = [
+    -6.283185307179586,
+    -6.283185307179586,
+    -6.283185307179586,
+    -6.283185307179586,
+    -6.283185307179586,
+    -6.283185307179586,
+];
+/// Upper position limits (rad; m), as `POSITION_LIMITS`, in this precision.
+#[allow(clippy::approx_constant, clippy::excessive_precision, dead_code)]
+const IK_UPPER: [f64; 6] = [
+    6.283185307179586,
+    6.283185307179586,
+    6.283185307179586,
+    6.283185307179586,
+    6.283185307179586,
+    6.283185307179586,
+];
+/// Which joints are revolute (shifted by 2π into their limits) and which prismatic.
+#[allow(dead_code)]
+const IK_REVOLUTE: [bool; 6] = [true, true, true, true, true, true];
+/// The loops of inverse kinematics (kanegen's `ik/kernel_body.rs`): limits,
+/// statuses, the nearest solution and damped least squares.
+#[allow(dead_code, clippy::all)]
+mod ik_kernel {
+    use super::sqrt;
+    type Real = f64;
+    /// Slot status: a solution within the joint limits (`IkStatus::Valid`).
+    pub const IK_VALID: u8 = 0;
+    /// Slot status: the pose is out of reach on this branch (`IkStatus::Unreachable`).
+    pub const IK_UNREACHABLE: u8 = 1;
+    /// Slot status: some joint fits its limits by no multiple of 2π (`IkStatus::OutsideLimits`).
+    pub const IK_OUTSIDE_LIMITS: u8 = 2;
+    /// Slot status: the same angles as an earlier valid slot (`IkStatus::Duplicate`).
+    pub const IK_DUPLICATE: u8 = 3;
+    /// The number of solution slots of the closed-form solvers.
+    pub const IK_SLOTS: usize = 8;
+    /// The tolerance of [`IK_DUPLICATE`] (rad or m): 1e-7 for `f64`, 1e-3 for
+    /// `f32`, a few times √ε, since rounding splits a double root (a straight
+    /// elbow) into two branches about √ε apart.
+    pub const IK_DUPLICATE_TOLERANCE: Real = if Real::EPSILON > 1e-10 {
+        1e-3
+    } else {
+        1e-7
+    };
+    /// π (rad), rounded to `Real` (`core::f64::consts` would name the type;
+    /// for `f32` the digits beyond its precision round away).
+    #[allow(clippy::approx_constant, clippy::excessive_precision)]
+    const PI: Real = 3.141592653589793;
+    /// 2π (rad), one turn, rounded to `Real` (exactly twice [`PI`]).
+    #[allow(clippy::approx_constant, clippy::excessive_precision)]
+    const TAU: Real = 6.283185307179586;
+    /// `|x|`, by clearing the sign bit (so no float `abs` of std is needed).
+    #[inline]
+    fn abs(x: Real) -> Real {
+        Real::from_bits(x.to_bits() << 1 >> 1)
+    }
+    /// `x` rounded toward zero to a whole number, through `i64`: saturating
+    /// beyond ±2⁶³, 0 for NaN (Rust's `as` casts never panic).
+    #[inline]
+    fn trunc(x: Real) -> Real {
+        (x as i64) as Real
+    }
+    /// `x` rounded to the nearest whole number, halves away from zero.
+    #[inline]
+    fn round(x: Real) -> Real {
+        trunc(if x < 0.0 { x - 0.5 } else { x + 0.5 })
+    }
+    /// The smallest whole number ≥ `x`.
+    #[inline]
+    fn ceil(x: Real) -> Real {
+        trunc(x) + if trunc(x) < x { 1.0 } else { 0.0 }
+    }
+    /// `x` clamped into `[lower, upper]` (unchanged if NaN).
+    #[inline]
+    fn clamp(x: Real, lower: Real, upper: Real) -> Real {
+        if x < lower { lower } else if x > upper { upper } else { x }
+    }
+    /// An angle (rad) wrapped into `[−π, π]`: `x − 2π·round(x / 2π)`, and `x`
+    /// itself when it is already there. NaN and ±∞ come back unchanged; so, in
+    /// effect, do angles beyond 2⁶³ turns, which hold no angle.
+    #[inline]
+    pub fn wrap_to_pi(x: Real) -> Real {
+        if (-PI..=PI).contains(&x) { x } else { x - TAU * round(x / TAU) }
+    }
+    /// `(lower[i], upper[i])`, infinite where the slices are too short.
+    #[inline]
+    fn limits_of(lower: &[Real], upper: &[Real], i: usize) -> (Real, Real) {
+        (
+            lower.get(i).copied().unwrap_or(-Real::INFINITY),
+            upper.get(i).copied().unwrap_or(Real::INFINITY),
+        )
+    }
+    /// One revolute angle `x` (rad) shifted by the multiple `2πm` of smallest
+    /// `|m|` that puts it in `[lower, upper]`, and `true`; or `x` wrapped into
+    /// `[−π, π]` and `false` if no multiple fits. Since the limits are an
+    /// interval, only one direction can help: up by `m = ⌈(lower − x)/2π⌉`
+    /// turns when `x < lower`, down by `⌈(x − upper)/2π⌉` when `x > upper`; the
+    /// neighbours `m − 1` and `m + 1` are tried too against rounding.
+    #[inline]
+    fn shift_angle(x: Real, lower: Real, upper: Real) -> (Real, bool) {
+        let fits = |c: Real| lower <= c && c <= upper;
+        if fits(x) {
+            return (x, true);
+        }
+        let (gap, direction) = if x < lower {
+            (lower - x, 1.0)
+        } else {
+            (x - upper, -1.0)
+        };
+        let m = ceil(gap / TAU);
+        for turns in [m - 1.0, m, m + 1.0] {
+            let c = x + direction * TAU * turns;
+            if turns >= 1.0 && fits(c) {
+                return (c, true);
+            }
+        }
+        (wrap_to_pi(x), false)
+    }
+    /// Shifts each revolute angle `q[i]` (rad) by the multiple of 2π nearest
+    /// zero that puts it in `[lower[i], upper[i]]`; an angle that no multiple
+    /// fits is wrapped into `[−π, π]` instead. Prismatic joints
+    /// (`revolute[i] == false`, or no flag given) are never moved. Limits may be
+    /// infinite; missing limits count as infinite.
+    ///
+    /// Returns whether every joint ended within its limits (a NaN is not).
+    #[inline]
+    pub fn shift_into_limits(
+        q: &mut [Real],
+        lower: &[Real],
+        upper: &[Real],
+        revolute: &[bool],
+    ) -> bool {
+        let mut inside = true;
+        for (i, x) in q.iter_mut().enumerate() {
+            let (lo, hi) = limits_of(lower, upper, i);
+            if revolute.get(i).copied().unwrap_or(false) {
+                let (shifted, fits) = shift_angle(*x, lo, hi);
+                *x = shifted;
+                inside &= fits;
+            } else {
+                inside &= lo <= *x && *x <= hi;
+            }
+        }
+        inside
+    }
+    /// The index range of slot `k` of `n` values (slot-major), saturating.
+    #[inline]
+    fn slot_range(n: usize, k: usize) -> core::ops::Range<usize> {
+        n.saturating_mul(k)..n.saturating_mul(k).saturating_add(n)
+    }
+    /// Slot `k` of `n` values of `q`, if `q` holds it.
+    #[inline]
+    fn slot(q: &[Real], n: usize, k: usize) -> Option<&[Real]> {
+        q.get(slot_range(n, k))
+    }
+    /// Whether two slots hold the same joint values to `tolerance` (rad or m),
+    /// revolute differences taken modulo 2π (wrapped into `[−π, π]`).
+    #[inline]
+    fn same(a: &[Real], b: &[Real], revolute: &[bool], tolerance: Real) -> bool {
+        for (i, (x, y)) in a.iter().zip(b).enumerate() {
+            let d = if revolute.get(i).copied().unwrap_or(false) {
+                wrap_to_pi(*x - *y)
+            } else {
+                *x - *y
+            };
+            if abs(d) > tolerance || d.is_nan() {
+                return false;
+            }
+        }
+        true
+    }
+    /// The statuses of the [`IK_SLOTS`] solution slots of a closed-form solver.
+    ///
+    /// `q` holds `8·n` joint values, slot-major (slot `k` is `q[k·n..(k+1)·n]`);
+    /// `reach[k]` is 1 if slot `k`'s branch reaches the pose and 0 if not. For
+    /// each slot, in place:
+    /// 1. a non-finite value is replaced by 0 and the slot is unreachable (so
+    ///    every slot holds finite values);
+    /// 2. its angles are shifted into the limits ([`shift_into_limits`]);
+    /// 3. `status[k]` is [`IK_UNREACHABLE`] if `reach[k] < 0.5` (or NaN, or
+    ///    missing, or step 1 replaced a value), else [`IK_OUTSIDE_LIMITS`] if
+    ///    some joint fits no multiple of 2π, else [`IK_VALID`];
+    /// 4. a valid slot whose values equal an earlier valid slot's to
+    ///    `tolerance` (rad or m; revolute differences modulo 2π) becomes
+    ///    [`IK_DUPLICATE`] — only the later one.
+    ///
+    /// Slots that `q` does not hold whole are unreachable; statuses beyond
+    /// `status.len()` are not written.
+    #[allow(clippy::too_many_arguments)]
+    #[inline]
+    pub fn statuses(
+        q: &mut [Real],
+        n: usize,
+        reach: &[Real],
+        lower: &[Real],
+        upper: &[Real],
+        revolute: &[bool],
+        tolerance: Real,
+        status: &mut [u8],
+    ) {
+        for k in 0..IK_SLOTS {
+            let reachable = reach.get(k).is_some_and(|r| *r >= 0.5);
+            let mut s = IK_UNREACHABLE;
+            if let Some(values) = q.get_mut(slot_range(n, k)) {
+                let mut finite = true;
+                for x in values.iter_mut().filter(|x| !x.is_finite()) {
+                    (*x, finite) = (0.0, false);
+                }
+                let inside = shift_into_limits(values, lower, upper, revolute);
+                if reachable && finite {
+                    s = if inside { IK_VALID } else { IK_OUTSIDE_LIMITS };
+                }
+            }
+            if let Some(st) = status.get_mut(k) {
+                *st = s;
+            }
+        }
+        let valid = |status: &[u8], k: usize| status.get(k) == Some(&IK_VALID);
+        for k in 1..IK_SLOTS {
+            let (Some(a), true) = (slot(q, n, k), valid(status, k)) else { continue };
+            let duplicate = (0..k)
+                .any(|j| {
+                    valid(status, j)
+                        && slot(q, n, j).is_some_and(|b| same(a, b, revolute, tolerance))
+                });
+            if let (true, Some(st)) = (duplicate, status.get_mut(k)) {
+                *st = IK_DUPLICATE;
+            }
+        }
+    }
+    /// The value `x + 2πm` (revolute joints) nearest `seed` among those in
+    /// `[lower, upper]`; `x` itself for a prismatic joint, a non-finite seed, or
+    /// when no shift fits. The seed is clamped into the limits first: a fitting
+    /// value nearest the clamped seed is nearest the seed too, and it is within
+    /// one turn of `round((seed − x)/2π)`.
+    #[inline]
+    fn near_seed(x: Real, seed: Real, lower: Real, upper: Real, revolute: bool) -> Real {
+        if !revolute || !seed.is_finite() {
+            return x;
+        }
+        let target = clamp(seed, lower, upper);
+        let m = round((target - x) / TAU);
+        let mut best = x;
+        let mut best_distance = if lower <= x && x <= upper {
+            abs(x - target)
+        } else {
+            Real::INFINITY
+        };
+        for turns in [m - 1.0, m, m + 1.0] {
+            let c = x + TAU * turns;
+            if lower <= c && c <= upper && abs(c - target) < best_distance {
+                best = c;
+                best_distance = abs(c - target);
+            }
+        }
+        best
+    }
+    /// The valid slot nearest `seed`, written to `out`; returns `true`.
+    ///
+    /// Each revolute angle of each valid slot (`status[k] == IK_VALID`; `q` as
+    /// in [`statuses`]) is first shifted by the multiple of 2π that brings it
+    /// nearest `seed[i]` while staying within `[lower[i], upper[i]]` (the UR's
+    /// ±2π: with limits ±2π an angle has two representatives); then the slot of
+    /// least `Σᵢ (qᵢ − seedᵢ)²` (rad², m²) wins, the earliest on a tie (and the
+    /// earliest valid slot if the seed holds NaN). With no valid slot, `out` is
+    /// the seed and the result `false`. `out` gets `min(n, out.len())` values.
+    #[allow(clippy::too_many_arguments)]
+    #[inline]
+    pub fn nearest(
+        q: &[Real],
+        n: usize,
+        status: &[u8],
+        seed: &[Real],
+        lower: &[Real],
+        upper: &[Real],
+        revolute: &[bool],
+        out: &mut [Real],
+    ) -> bool {
+        let candidate = |i: usize, x: Real| {
+            let (lo, hi) = limits_of(lower, upper, i);
+            let s = seed.get(i).copied().unwrap_or(x);
+            (near_seed(x, s, lo, hi, revolute.get(i).copied().unwrap_or(false)), s)
+        };
+        let mut best: Option<(usize, Real)> = None;
+        for k in 0..IK_SLOTS {
+            let (Some(values), Some(&IK_VALID)) = (slot(q, n, k), status.get(k)) else {
+                continue
+            };
+            let mut distance = 0.0;
+            for (i, x) in values.iter().enumerate() {
+                let (c, s) = candidate(i, *x);
+                distance += (c - s) * (c - s);
+            }
+            if best.is_none_or(|(_, d)| distance < d) {
+                best = Some((k, distance));
+            }
+        }
+        match best.and_then(|(k, _)| slot(q, n, k)) {
+            Some(values) => {
+                for (i, (o, x)) in out.iter_mut().zip(values).enumerate() {
+                    *o = candidate(i, *x).0;
+                }
+                true
+            }
+            None => {
+                for (o, s) in out.iter_mut().zip(seed) {
+                    *o = *s;
+                }
+                false
+            }
+        }
+    }
+    /// The default [`DlsSettings::tolerance`]: 1e-10 (m, and rad × the length
+    /// scale) for `f64`; 1e-5 for `f32`, whose forward kinematics rounds at
+    /// about 1e-7 m on a 1 m arm.
+    pub const DLS_TOLERANCE: Real = if Real::EPSILON > 1e-10 { 1e-5 } else { 1e-10 };
+    /// The settings of [`damped_least_squares`].
+    #[derive(Clone, Copy, Debug, PartialEq)]
+    pub struct DlsSettings {
+        /// The most steps (each one forward kinematics, one Jacobian and a 6×6
+        /// Cholesky solve); the default is 100.
+        pub max_iterations: u32,
+        /// Converged when the weighted residual `‖e‖` is at most this (m; the
+        /// default is [`DLS_TOLERANCE`]).
+        pub tolerance: Real,
+        /// `L` (m/rad): a rotation error of 1 rad weighs as much as a position
+        /// error of `L` m; the default is 1 (so the residual is in m and rad).
+        pub length_scale: Real,
+        /// `λ₀²` (m²), the damping floor: `λ² = ‖e‖² + λ₀²` (the default 1e-9).
+        pub damping: Real,
+    }
+    impl DlsSettings {
+        /// 100 steps, [`DLS_TOLERANCE`], `L` = 1 m/rad, `λ₀²` = 1e-9 m².
+        pub const DEFAULT: DlsSettings = DlsSettings {
+            max_iterations: 100,
+            tolerance: DLS_TOLERANCE,
+            length_scale: 1.0,
+            damping: 1e-9,
+        };
+    }
+    impl Default for DlsSettings {
+        fn default() -> Self {
+            DlsSettings::DEFAULT
+        }
+    }
+    /// What [`damped_least_squares`] reached.
+    #[derive(Clone, Copy, Debug, PartialEq)]
+    pub struct DlsResult {
+        /// Whether the residual reached the tolerance.
+        pub converged: bool,
+        /// The weighted residual `‖e‖` at the returned q (m); NaN or ∞ if the
+        /// pose (or the forward kinematics) is not finite.
+        pub residual: Real,
+        /// The steps taken.
+        pub iterations: u32,
+    }
+    /// The weighted pose error `e = [p* − p; L·ω]` (m) of the tip pose `t`
+    /// against the target `target` (both row-major 4×4, base frame), and the
+    /// squared residual `‖p* − p‖² + L²·½‖R*Rᵀ − I‖²_F` (m²).
+    ///
+    /// `ω` is the rotation taking `R` to `R*`, `R*Rᵀ = Rot(a, θ)`, as
+    /// `2 sin(θ/2)·a` (rad, θ to third order): `v/cos(θ/2)` with
+    /// `v = vee(R*Rᵀ − R Rᵀ*)/2 = sin θ·a` for θ ≤ 120°, and beyond, where `v`
+    /// vanishes at θ = π, the axis from the symmetric part
+    /// `(R*Rᵀ + RR*ᵀ)/2 = cos θ·I + (1 − cos θ)·aaᵀ` (its column of largest
+    /// diagonal, signed along `v`) with `2 sin(θ/2) = √(3 − tr R*Rᵀ)`. For a
+    /// rotation `½‖R*Rᵀ − I‖²_F = 4 sin²(θ/2) = ‖ω‖²`, computed without the
+    /// cancellation of `3 − tr` at small θ; a target `R*` that is not
+    /// orthonormal is used as given and then no `R` brings it to zero.
+    #[inline]
+    fn pose_error(
+        target: &[[Real; 4]; 4],
+        t: &[[Real; 4]; 4],
+        length_scale: Real,
+    ) -> ([Real; 6], Real) {
+        let mut r = [[0.0; 3]; 3];
+        let mut e = [0.0; 6];
+        let (mut position, mut defect) = (0.0, 0.0);
+        for i in 0..3 {
+            for j in 0..3 {
+                r[i][j] = target[i][0] * t[j][0] + target[i][1] * t[j][1]
+                    + target[i][2] * t[j][2];
+                let d = if i == j { r[i][j] - 1.0 } else { r[i][j] };
+                defect += d * d;
+            }
+            e[i] = target[i][3] - t[i][3];
+            position += e[i] * e[i];
+        }
+        let v = [
+            0.5 * (r[2][1] - r[1][2]),
+            0.5 * (r[0][2] - r[2][0]),
+            0.5 * (r[1][0] - r[0][1]),
+        ];
+        let trace = r[0][0] + r[1][1] + r[2][2];
+        let cos_half = 0.5 * sqrt(1.0 + trace);
+        let omega = if cos_half >= 0.5 {
+            [v[0] / cos_half, v[1] / cos_half, v[2] / cos_half]
+        } else {
+            let c = 0.5 * (trace - 1.0);
+            let k = if r[0][0] >= r[1][1] && r[0][0] >= r[2][2] {
+                0
+            } else if r[1][1] >= r[2][2] {
+                1
+            } else {
+                2
+            };
+            let mut column = [
+                0.5 * (r[0][k] + r[k][0]),
+                0.5 * (r[1][k] + r[k][1]),
+                0.5 * (r[2][k] + r[k][2]),
+            ];
+            column[k] -= c;
+            let norm = sqrt(
+                column[0] * column[0] + column[1] * column[1] + column[2] * column[2],
+            );
+            let along = column[0] * v[0] + column[1] * v[1] + column[2] * v[2];
+            let gain = if norm > 0.0 { sqrt(3.0 - trace) / norm } else { 0.0 };
+            let gain = if along < 0.0 { -gain } else { gain };
+            [column[0] * gain, column[1] * gain, column[2] * gain]
+        };
+        for i in 0..3 {
+            e[i + 3] = length_scale * omega[i];
+        }
+        (e, position + length_scale * length_scale * 0.5 * defect)
+    }
+    /// Solves `A y = b` for a symmetric positive definite 6×6 `A` (its lower
+    /// triangle is read) by Cholesky, `A = LLᵀ` (Golub and Van Loan, §4.2);
+    /// `None` if a pivot is not positive (or NaN).
+    #[inline]
+    fn cholesky_solve(a: &[[Real; 6]; 6], b: &[Real; 6]) -> Option<[Real; 6]> {
+        let mut l = [[0.0; 6]; 6];
+        for j in 0..6 {
+            let mut d = a[j][j];
+            for k in 0..j {
+                d -= l[j][k] * l[j][k];
+            }
+            if d <= 0.0 || d.is_nan() {
+                return None;
+            }
+            l[j][j] = sqrt(d);
+            for i in j + 1..6 {
+                let mut s = a[i][j];
+                for k in 0..j {
+                    s -= l[i][k] * l[j][k];
+                }
+                l[i][j] = s / l[j][j];
+            }
+        }
+        let mut y = [0.0; 6];
+        for i in 0..6 {
+            let mut s = b[i];
+            for k in 0..i {
+                s -= l[i][k] * y[k];
+            }
+            y[i] = s / l[i][i];
+        }
+        for i in (0..6).rev() {
+            let mut s = y[i];
+            for k in i + 1..6 {
+                s -= l[k][i] * y[k];
+            }
+            y[i] = s / l[i][i];
+        }
+        Some(y)
+    }
+    /// `j[k]`, read without a panic path (0 beyond the end, which the callers
+    /// never reach: `k < 6·n = j.len()`), so the compiled kernel has none.
+    #[inline]
+    fn at(j: &[Real], k: usize) -> Real {
+        j.get(k).copied().unwrap_or(0.0)
+    }
+    /// `Δqᵢ = Σ_r J[r][i]·y[r]`, joint i's share of the step `Jᵀy` (`J` row-major, 6·n).
+    #[inline]
+    fn step(j: &[Real], n: usize, i: usize, y: &[Real; 6]) -> Real {
+        let mut d = 0.0;
+        for r in 0..6 {
+            d += at(j, r * n + i) * y[r];
+        }
+        d
+    }
+    /// Numeric inverse kinematics by damped least squares (Levenberg–Marquardt):
+    /// joint values `q` (rad or m; the seed in, the answer out) within
+    /// `[lower, upper]` that put the tip at `pose` (row-major 4×4, base frame).
+    ///
+    /// Each step, from the error `e = [p* − p; L·ω]` (m; `pose_error`) and the
+    /// Jacobian `J` that `jacobian` writes into `work` (row-major, `6·n`, rows
+    /// `[v; ω]` at the tip origin in base axes; its ω rows are scaled by `L`), is
+    ///
+    /// `Δq = Jᵀ (J Jᵀ + λ² I)⁻¹ e`,  `λ² = ‖e‖² + λ₀²`:
+    ///
+    /// the damped least-squares step (Wampler, IEEE T-SMC 16(1), 1986; Buss,
+    /// *Introduction to inverse kinematics with Jacobian transpose, pseudoinverse
+    /// and damped least squares methods*, 2004) with Sugihara's damping, large
+    /// far from the pose and `λ₀²` near it, where the convergence becomes
+    /// Gauss–Newton's (*Solvability-unconcerned inverse kinematics by the
+    /// Levenberg–Marquardt method*, IEEE T-RO 27(5), 2011). The 6×6 system is
+    /// solved by Cholesky (positive definite since `λ² > 0`). A joint at a limit
+    /// that the step would push beyond it is frozen (its column zeroed) and the
+    /// step solved again. Then `q ← q + Δq` clamped into the limits; a revolute
+    /// angle that leaves them but fits shifted by 2π (limits wider than a turn,
+    /// as the UR's ±2π) is shifted instead. Every iterate respects the limits.
+    /// The redundancy of an arm of more than six joints is resolved toward the
+    /// seed by the step itself, the least-norm change of q for its error
+    /// reduction (it minimises `‖JΔq − e‖² + λ²‖Δq‖²`); no null-space term.
+    ///
+    /// It stops when `‖e‖ ≤ tolerance` (converged), after `max_iterations`
+    /// steps, when no joint can move, or when the residual or a step is not
+    /// finite (a NaN or infinite pose): `q` is then the last, finite iterate and the residual NaN or ∞,
+    /// never a finite-looking number. A non-finite seed entry starts at 0
+    /// (clamped). `work` needs `6·n` values, else no step is taken; missing
+    /// limits are infinite, missing `revolute` flags false.
+    #[allow(clippy::too_many_arguments, clippy::type_complexity)]
+    #[inline]
+    pub fn damped_least_squares(
+        forward_kinematics: &dyn Fn(&[Real], &mut [[Real; 4]; 4]),
+        jacobian: &dyn Fn(&[Real], &mut [Real]),
+        pose: &[[Real; 4]; 4],
+        q: &mut [Real],
+        lower: &[Real],
+        upper: &[Real],
+        revolute: &[bool],
+        work: &mut [Real],
+        settings: &DlsSettings,
+    ) -> DlsResult {
+        let n = q.len();
+        let positive = |x: Real| x > 0.0 && x.is_finite();
+        let scale = if positive(settings.length_scale) {
+            settings.length_scale
+        } else {
+            1.0
+        };
+        let damping = if positive(settings.damping) {
+            settings.damping
+        } else {
+            DlsSettings::DEFAULT.damping
+        };
+        for (i, x) in q.iter_mut().enumerate() {
+            let (lo, hi) = limits_of(lower, upper, i);
+            *x = clamp(if x.is_finite() { *x } else { 0.0 }, lo, hi);
+        }
+        let mut jac = work.get_mut(..n.saturating_mul(6));
+        let mut t = [[0.0; 4]; 4];
+        let mut iterations = 0;
+        loop {
+            forward_kinematics(q, &mut t);
+            let (e, r2) = pose_error(pose, &t, scale);
+            let residual = if r2.is_nan() { r2 } else { sqrt(r2) };
+            let result = DlsResult {
+                converged: residual <= settings.tolerance,
+                residual,
+                iterations,
+            };
+            if result.converged || !residual.is_finite()
+                || iterations >= settings.max_iterations
+            {
+                return result;
+            }
+            let Some(j) = jac.as_deref_mut() else { return result };
+            jacobian(q, j);
+            for x in j.iter_mut().skip(3 * n) {
+                *x *= scale;
+            }
+            let mut y = [0.0; 6];
+            for _ in 0..=n {
+                let mut a = [[0.0; 6]; 6];
+                for r in 0..6 {
+                    for c in 0..=r {
+                        let mut s = 0.0;
+                        for i in 0..n {
+                            s += at(j, r * n + i) * at(j, c * n + i);
+                        }
+                        a[r][c] = s;
+                    }
+                    a[r][r] += r2 + damping;
+                }
+                let Some(solved) = cholesky_solve(&a, &e) else { return result };
+                y = solved;
+                let mut frozen = false;
+                for i in 0..n {
+                    let (lo, hi) = limits_of(lower, upper, i);
+                    let d = step(j, n, i, &y);
+                    let wraps = revolute.get(i).copied().unwrap_or(false)
+                        && shift_angle(q[i] + d, lo, hi).1;
+                    if ((q[i] <= lo && d < 0.0) || (q[i] >= hi && d > 0.0)) && !wraps {
+                        for r in 0..6 {
+                            if let Some(x) = j.get_mut(r * n + i) {
+                                *x = 0.0;
+                            }
+                        }
+                        frozen = true;
+                    }
+                }
+                if !frozen {
+                    break;
+                }
+            }
+            if !(0..n).all(|i| step(j, n, i, &y).is_finite())
+                || (0..n).all(|i| step(j, n, i, &y) == 0.0)
+            {
+                return result;
+            }
+            for i in 0..n {
+                let (lo, hi) = limits_of(lower, upper, i);
+                let x = q[i] + step(j, n, i, &y);
+                let (shifted, fits) = shift_angle(x, lo, hi);
+                q[i] = if fits && revolute.get(i).copied().unwrap_or(false) {
+                    shifted
+                } else {
+                    clamp(x, lo, hi)
+                };
+            }
+            iterations += 1;
+        }
+    }
+}
+/// What one slot of [`IkSolutions`] holds.
+#[repr(u8)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[allow(dead_code)]
+pub enum IkStatus {
+    /// A solution within the limits.
+    Valid = 0,
+    /// The pose is out of this branch's reach: the angles are its closest approach (finite).
+    Unreachable = 1,
+    /// A solution, but some angle fits no 2π shift into its limits (it is in [−π, π]).
+    OutsideLimits = 2,
+    /// The same angles as an earlier valid slot (a straight elbow, a wrist at 0).
+    Duplicate = 3,
+}
+/// Every solution of [`inverse_kinematics`], one fixed branch per slot.
+///
+/// inverse kinematics: UR family (axes 2, 3, 4 parallel; 1–2 and 5–6 intersect), closed form, 8 solutions: slots k = shoulder + 2·elbow + 4·wrist
+///
+/// UR family: θ₁ from the offset of the plane axes 2–4 move in (subproblem 4), then θ₅ and θ₆ and the sum θ₂ + θ₃ + θ₄ from the rotation, then θ₃ and θ₂ from the position (subproblems 3 and 1), θ₄ last. Slot k = shoulder + 2·elbow + 4·wrist, each bit the branch of one square root: bit 0 (shoulder) takes θ₁ = φ + ψ (0) or φ − ψ (1) of subproblem 4's θ = atan2(B, A) ± atan2(√(A² + B² − e²), e); bit 1 (elbow) likewise θ₃; bit 2 (wrist) likewise θ₅. A slot keeps its branch from pose to pose. Angles are in [−π, π]. Where a root's argument is negative (the pose is out of reach) the root is 0 and the slot holds the closest approach, with reach 0. At a wrist singularity (axis 6 turned onto the first axis of its triple, joint 6 free) θ₆ is the atan2 of rounding noise, exactly 0 for exact data, and joint 4 (or the sum θ₂ + θ₃ + θ₄) takes the rest; at a shoulder singularity (the point joint 1 positions on axis 1) θ₁ is 0 likewise. Slots that differ in one bit coincide where that branch's root is 0: bit 1 at a straight or folded elbow, bit 0 where the point joint 1 positions is on the boundary of its reach (the cylinder of the shoulder offset about axis 1), bit 2 at a wrist singularity (θ₅ then agrees, θ₄ and θ₆ may not).
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[allow(dead_code)]
+pub struct IkSolutions {
+    /// The joint angles of each slot (rad; m), each revolute one shifted by the
+    /// multiple of 2π nearest 0 that puts it within its limits.
+    pub q: [[f64; 6]; 8],
+    /// `valid[k] == (status[k] == IkStatus::Valid)`.
+    pub valid: [bool; 8],
+    /// What each slot holds.
+    pub status: [IkStatus; 8],
+}
+/// Inverse kinematics in closed form: every joint vector that puts the tip at `pose`
+/// (row-major, as `forward_kinematics` returns it; m), one fixed branch per slot
+/// ([`IkSolutions`]). No branch in the solution, no allocation, no panic; a rotation
+/// that is not orthonormal is used as given.
+#[must_use]
+#[inline]
+#[allow(dead_code)]
+pub fn inverse_kinematics(pose: &[[f64; 4]; 4]) -> IkSolutions {
+    let (mut q, reach) = inverse_kinematics_closed_form(pose);
+    let mut codes = [0u8; 8];
+    ik_kernel::statuses(
+        q.as_flattened_mut(),
+        6,
+        &reach,
+        &IK_LOWER,
+        &IK_UPPER,
+        &IK_REVOLUTE,
+        ik_kernel::IK_DUPLICATE_TOLERANCE,
+        &mut codes,
+    );
+    let status = codes
+        .map(|c| match c {
+            0 => IkStatus::Valid,
+            1 => IkStatus::Unreachable,
+            2 => IkStatus::OutsideLimits,
+            _ => IkStatus::Duplicate,
+        });
+    IkSolutions {
+        q,
+        valid: status.map(|s| s == IkStatus::Valid),
+        status,
+    }
+}
+/// The valid solution of [`inverse_kinematics`] nearest `q` (rad; m), each revolute
+/// angle shifted by a multiple of 2π to lie nearest `q`'s within its limits, and
+/// whether there is one (`q` itself if not).
+#[must_use]
+#[inline]
+#[allow(dead_code)]
+pub fn inverse_kinematics_near(pose: &[[f64; 4]; 4], q: &[f64; 6]) -> ([f64; 6], bool) {
+    let s = inverse_kinematics(pose);
+    let codes = s.status.map(|c| c as u8);
+    let mut out = *q;
+    let found = ik_kernel::nearest(
+        s.q.as_flattened(),
+        6,
+        &codes,
+        q,
+        &IK_LOWER,
+        &IK_UPPER,
+        &IK_REVOLUTE,
+        &mut out,
+    );
+    (out, found)
+}
 /// The batch functions: four states at once, for sampling-based MPC,
 /// trajectory checks and data generation. Each lane equals the
 /// scalar function bit for bit.
@@ -7174,6 +8232,61 @@ pub mod f32 {
             (s[2 * k], c[2 * k], s[2 * k + 1], c[2 * k + 1]) = (s0, c0, s1, c1);
         }
         (s, c)
+    }
+    /// The sign of `x`, without a branch: `1` for `x > 0`, `-1` for `x < 0`, and `0` for `±0`
+    /// and NaN, so the Coulomb friction `F_c sign(q̇)` is zero at `q̇ = 0` exactly.
+    #[must_use]
+    #[inline(always)]
+    #[allow(dead_code)]
+    pub fn sign(x: f32) -> f32 {
+        <f32>::from(i8::from(x > 0.0) - i8::from(x < 0.0))
+    }
+    ///The four-quadrant arc tangent of `y/x` (rad, in [−π, π]), without a branch: Cephes' reduction and kernel. `atan2(±0, ±0) = ±0` (a free angle at a singular pose is 0, never π); max abs error 4.4e-16 (`f64`), 2.9e-7 (`f32`); NaN for NaN.
+    #[must_use]
+    #[inline]
+    #[allow(
+        clippy::excessive_precision,
+        clippy::unreadable_literal,
+        clippy::approx_constant,
+        dead_code
+    )]
+    pub fn atan2(y: f32, x: f32) -> f32 {
+        let sign: u32 = 1 << 31;
+        let (ax, ay) = (
+            <f32>::from_bits(x.to_bits() & !sign),
+            <f32>::from_bits(y.to_bits() & !sign),
+        );
+        let swap = <f32>::from(u8::from(ay > ax));
+        let num = swap * ax + (1.0 - swap) * ay;
+        let den = swap * ay + (1.0 - swap) * ax;
+        let t = num / (den + <f32>::from(u8::from(den == 0.0)));
+        let m = <f32>::from(u8::from(t > 0.41421357));
+        let r = (t - m) / (1.0 + m * t);
+        let z = r * r;
+        let a = r
+            + r
+                * (z
+                    * ((((0.080537446) * z + -0.13877685) * z + 0.19977711) * z
+                        + -0.3333295));
+        let a = m * 0.7853982 + (a + m * -0.000000021855694);
+        let a = swap * 1.5707964 + ((1.0 - 2.0 * swap) * a + swap * -0.00000004371139);
+        let neg = <f32>::from(u8::from(x < 0.0));
+        let a = neg * 3.1415927 + ((1.0 - 2.0 * neg) * a + neg * -0.00000008742278);
+        <f32>::from_bits(a.to_bits() | (y.to_bits() & sign))
+    }
+    ///`√max(x, 0)` without a branch: `0` for `x < 0` (a discriminant a rounding below zero), NaN for NaN. `1/√x` from the bits and Newton's steps, then one on `√x`: max relative error 2.2e-16 (`f64`), 8.8e-8 (`f32`) for normal `x`.
+    #[must_use]
+    #[inline]
+    #[allow(clippy::neg_cmp_op_on_partial_ord, clippy::unreadable_literal, dead_code)]
+    pub fn sqrt(x: f32) -> f32 {
+        let x = x * <f32>::from(u8::from(!(x < 0.0)));
+        let y = <f32>::from_bits(1597463174 - (x.to_bits() >> 1));
+        let h = x * y;
+        let y = y * (1.5 - 0.5 * h * y);
+        let h = x * y;
+        let y = y * (1.5 - 0.5 * h * y);
+        let s = x * y;
+        s + 0.5 * y * (x - s * s) + 0.0
     }
     /// What `all_terms` returns: each field as the function of that name returns it.
     #[derive(Clone, Copy, Debug, PartialEq)]
@@ -12871,6 +13984,1012 @@ pub mod f32 {
             x274,
         ]
     }
+    /// Inverse kinematics in closed form: every joint vector that puts the tip at `pose` (the tip frame in the base frame, as `forward_kinematics` returns it: row-major, rotation and translation in m), one fixed branch per slot, from the arm's geometry classified at generation time (`IK_FAMILY`).
+    ///
+    /// Cost: 244 mul, 138 add, 18 neg, 0 div, 7 sqrt, 22 sin_cos, 5 sign, 38 atan2 (kanegen op count, after simplification and sharing).
+    ///
+    /// Joint friction `F_v q̇ + F_c sign(q̇)` is in it: `sign(0) = 0`, so at `q̇ = 0` exactly the Coulomb term is zero (see [`sign`]).
+    #[must_use]
+    #[inline]
+    #[allow(
+        clippy::approx_constant,
+        clippy::excessive_precision,
+        clippy::unreadable_literal,
+        clippy::too_many_lines,
+        clippy::many_single_char_names,
+        clippy::neg_multiply,
+        clippy::suboptimal_flops,
+        unused_variables
+    )]
+    #[allow(dead_code)]
+    #[allow(clippy::type_complexity)]
+    pub fn inverse_kinematics_closed_form(
+        pose: &[[f32; 4]; 4],
+    ) -> ([[f32; 6]; 8], [f32; 8]) {
+        let x0 = pose[0][3] - 0.0922 * pose[0][2];
+        let x1 = pose[1][3] - 0.0922 * pose[1][2];
+        let x2 = pose[2][3] - 0.1273 - 0.0922 * pose[2][2];
+        let x3 = x1 * x1 + x0 * x0;
+        let x4 = x3 - 0.02687665;
+        let x5 = sqrt(x4);
+        let x6 = 0.163941 * x0;
+        let x7 = x1 * x5;
+        let x8 = x0 * x5;
+        let x9 = atan2(x6 - x7, -0.163941 * x1 - x8);
+        let x10 = atan2(x6 + x7, x8 - 0.163941 * x1);
+        let (sa11, ca11) = sin_cos(x9);
+        let x12 = pose[0][0] * ca11 + pose[1][0] * sa11;
+        let x13 = pose[0][2] * ca11 + pose[1][2] * sa11;
+        let x14 = pose[0][1] * ca11 + pose[1][1] * sa11;
+        let x15 = pose[1][0] * ca11 - pose[0][0] * sa11;
+        let x16 = pose[0][2] * sa11 - pose[1][2] * ca11;
+        let x17 = pose[1][1] * ca11 - pose[0][1] * sa11;
+        let x18 = x0 * ca11 + x1 * sa11;
+        let x19 = pose[2][2] * pose[2][2];
+        let x20 = sqrt(x19 + x13 * x13);
+        let x21 = atan2(x20, x16);
+        let x22 = atan2(-x20, x16);
+        let (sa23, ca23) = sin_cos(x21);
+        let x24 = atan2(x17 * sa23, -(x15 * sa23));
+        let (sa25, ca25) = sin_cos(x24);
+        let x26 = ca23 * ca25;
+        let x27 = ca23 * sa25;
+        let x28 = atan2(
+            pose[2][0] * x26 - pose[2][2] * sa23 - pose[2][1] * x27,
+            x12 * x26 - x13 * sa23 - x14 * x27,
+        );
+        let (sa29, ca29) = sin_cos(x22);
+        let x30 = atan2(x17 * sa29, -(x15 * sa29));
+        let (sa31, ca31) = sin_cos(x30);
+        let x32 = ca29 * ca31;
+        let x33 = ca29 * sa31;
+        let x34 = atan2(
+            pose[2][0] * x32 - pose[2][2] * sa29 - pose[2][1] * x33,
+            x12 * x32 - x13 * sa29 - x14 * x33,
+        );
+        let (sa35, ca35) = sin_cos(x28);
+        let x36 = x18 - 0.1157 * sa35;
+        let x37 = x2 + 0.1157 * ca35;
+        let x38 = 0.7020713 - (x36 * x36 + x37 * x37);
+        let x39 = 0.5 * x38;
+        let x40 = x39 * x39;
+        let x41 = 0.122673385 - x40;
+        let x42 = -0.3502476 * sqrt(x41);
+        let x43 = -0.1751238 * x38;
+        let x44 = atan2(x42, x43);
+        let x45 = atan2(-x42, x43);
+        let (sa46, ca46) = sin_cos(x44);
+        let x47 = -0.5723 * sa46;
+        let x48 = -0.612 - 0.5723 * ca46;
+        let x49 = x36 * x47 - x37 * x48;
+        let x50 = x36 * x48 + x37 * x47;
+        let (sa51, ca51) = sin_cos(x45);
+        let x52 = -0.5723 * sa51;
+        let x53 = -0.612 - 0.5723 * ca51;
+        let x54 = x36 * x52 - x37 * x53;
+        let x55 = x36 * x53 + x37 * x52;
+        let x56 = ca35 * x50 - sa35 * x49;
+        let x57 = ca35 * x49 + sa35 * x50;
+        let x58 = sign(
+            0.0000000000000000000000000000000000001
+                + (x4 + 0.0000000001 * (0.02687665 + x3)),
+        );
+        let x59 = 0.5 * (x58 + x58 * x58);
+        let x60 = sign(
+            0.0000000000000000000000000000000000001
+                + (x41 + 0.0000000001 * (0.122673385 + x40)),
+        );
+        let x61 = x59 * (0.5 * (x60 + x60 * x60));
+        let x62 = ca35 * x55 - sa35 * x54;
+        let x63 = ca35 * x54 + sa35 * x55;
+        let (sa64, ca64) = sin_cos(x34);
+        let x65 = x18 - 0.1157 * sa64;
+        let x66 = x2 + 0.1157 * ca64;
+        let x67 = 0.7020713 - (x65 * x65 + x66 * x66);
+        let x68 = 0.5 * x67;
+        let x69 = x68 * x68;
+        let x70 = 0.122673385 - x69;
+        let x71 = -0.3502476 * sqrt(x70);
+        let x72 = -0.1751238 * x67;
+        let x73 = atan2(x71, x72);
+        let x74 = atan2(-x71, x72);
+        let (sa75, ca75) = sin_cos(x73);
+        let x76 = -0.5723 * sa75;
+        let x77 = -0.612 - 0.5723 * ca75;
+        let x78 = x65 * x76 - x66 * x77;
+        let x79 = x65 * x77 + x66 * x76;
+        let (sa80, ca80) = sin_cos(x74);
+        let x81 = -0.5723 * sa80;
+        let x82 = -0.612 - 0.5723 * ca80;
+        let x83 = x65 * x81 - x66 * x82;
+        let x84 = x65 * x82 + x66 * x81;
+        let x85 = ca64 * x79 - sa64 * x78;
+        let x86 = ca64 * x78 + sa64 * x79;
+        let x87 = sign(
+            0.0000000000000000000000000000000000001
+                + (x70 + 0.0000000001 * (0.122673385 + x69)),
+        );
+        let x88 = x59 * (0.5 * (x87 + x87 * x87));
+        let x89 = ca64 * x84 - sa64 * x83;
+        let x90 = ca64 * x83 + sa64 * x84;
+        let (sa91, ca91) = sin_cos(x10);
+        let x92 = pose[0][0] * ca91 + pose[1][0] * sa91;
+        let x93 = pose[0][2] * ca91 + pose[1][2] * sa91;
+        let x94 = pose[0][1] * ca91 + pose[1][1] * sa91;
+        let x95 = pose[1][0] * ca91 - pose[0][0] * sa91;
+        let x96 = pose[0][2] * sa91 - pose[1][2] * ca91;
+        let x97 = pose[1][1] * ca91 - pose[0][1] * sa91;
+        let x98 = x0 * ca91 + x1 * sa91;
+        let x99 = sqrt(x19 + x93 * x93);
+        let x100 = atan2(x99, x96);
+        let x101 = atan2(-x99, x96);
+        let (sa102, ca102) = sin_cos(x100);
+        let x103 = atan2(x97 * sa102, -(x95 * sa102));
+        let (sa104, ca104) = sin_cos(x103);
+        let x105 = ca102 * ca104;
+        let x106 = ca102 * sa104;
+        let x107 = atan2(
+            pose[2][0] * x105 - pose[2][2] * sa102 - pose[2][1] * x106,
+            x92 * x105 - x93 * sa102 - x94 * x106,
+        );
+        let (sa108, ca108) = sin_cos(x101);
+        let x109 = atan2(x97 * sa108, -(x95 * sa108));
+        let (sa110, ca110) = sin_cos(x109);
+        let x111 = ca108 * ca110;
+        let x112 = ca108 * sa110;
+        let x113 = atan2(
+            pose[2][0] * x111 - pose[2][2] * sa108 - pose[2][1] * x112,
+            x92 * x111 - x93 * sa108 - x94 * x112,
+        );
+        let (sa114, ca114) = sin_cos(x107);
+        let x115 = x98 - 0.1157 * sa114;
+        let x116 = x2 + 0.1157 * ca114;
+        let x117 = 0.7020713 - (x115 * x115 + x116 * x116);
+        let x118 = 0.5 * x117;
+        let x119 = x118 * x118;
+        let x120 = 0.122673385 - x119;
+        let x121 = -0.3502476 * sqrt(x120);
+        let x122 = -0.1751238 * x117;
+        let x123 = atan2(x121, x122);
+        let x124 = atan2(-x121, x122);
+        let (sa125, ca125) = sin_cos(x123);
+        let x126 = -0.5723 * sa125;
+        let x127 = -0.612 - 0.5723 * ca125;
+        let x128 = x115 * x126 - x116 * x127;
+        let x129 = x115 * x127 + x116 * x126;
+        let (sa130, ca130) = sin_cos(x124);
+        let x131 = -0.5723 * sa130;
+        let x132 = -0.612 - 0.5723 * ca130;
+        let x133 = x115 * x131 - x116 * x132;
+        let x134 = x115 * x132 + x116 * x131;
+        let x135 = ca114 * x129 - sa114 * x128;
+        let x136 = ca114 * x128 + sa114 * x129;
+        let x137 = sign(
+            0.0000000000000000000000000000000000001
+                + (x120 + 0.0000000001 * (0.122673385 + x119)),
+        );
+        let x138 = x59 * (0.5 * (x137 + x137 * x137));
+        let x139 = ca114 * x134 - sa114 * x133;
+        let x140 = ca114 * x133 + sa114 * x134;
+        let (sa141, ca141) = sin_cos(x113);
+        let x142 = x98 - 0.1157 * sa141;
+        let x143 = x2 + 0.1157 * ca141;
+        let x144 = 0.7020713 - (x142 * x142 + x143 * x143);
+        let x145 = 0.5 * x144;
+        let x146 = x145 * x145;
+        let x147 = 0.122673385 - x146;
+        let x148 = -0.3502476 * sqrt(x147);
+        let x149 = -0.1751238 * x144;
+        let x150 = atan2(x148, x149);
+        let x151 = atan2(-x148, x149);
+        let (sa152, ca152) = sin_cos(x150);
+        let x153 = -0.5723 * sa152;
+        let x154 = -0.612 - 0.5723 * ca152;
+        let x155 = x142 * x153 - x143 * x154;
+        let x156 = x142 * x154 + x143 * x153;
+        let (sa157, ca157) = sin_cos(x151);
+        let x158 = -0.5723 * sa157;
+        let x159 = -0.612 - 0.5723 * ca157;
+        let x160 = x142 * x158 - x143 * x159;
+        let x161 = x142 * x159 + x143 * x158;
+        let x162 = ca141 * x156 - sa141 * x155;
+        let x163 = ca141 * x155 + sa141 * x156;
+        let x164 = sign(
+            0.0000000000000000000000000000000000001
+                + (x147 + 0.0000000001 * (0.122673385 + x146)),
+        );
+        let x165 = x59 * (0.5 * (x164 + x164 * x164));
+        let x166 = ca141 * x161 - sa141 * x160;
+        let x167 = ca141 * x160 + sa141 * x161;
+        (
+            [
+                [
+                    x9,
+                    atan2(-x49, x50),
+                    x44,
+                    atan2(ca46 * x57 - sa46 * x56, ca46 * x56 + sa46 * x57),
+                    x21,
+                    x24,
+                ],
+                [
+                    x10,
+                    atan2(-x128, x129),
+                    x123,
+                    atan2(ca125 * x136 - sa125 * x135, ca125 * x135 + sa125 * x136),
+                    x100,
+                    x103,
+                ],
+                [
+                    x9,
+                    atan2(-x54, x55),
+                    x45,
+                    atan2(ca51 * x63 - sa51 * x62, ca51 * x62 + sa51 * x63),
+                    x21,
+                    x24,
+                ],
+                [
+                    x10,
+                    atan2(-x133, x134),
+                    x124,
+                    atan2(ca130 * x140 - sa130 * x139, ca130 * x139 + sa130 * x140),
+                    x100,
+                    x103,
+                ],
+                [
+                    x9,
+                    atan2(-x78, x79),
+                    x73,
+                    atan2(ca75 * x86 - sa75 * x85, ca75 * x85 + sa75 * x86),
+                    x22,
+                    x30,
+                ],
+                [
+                    x10,
+                    atan2(-x155, x156),
+                    x150,
+                    atan2(ca152 * x163 - sa152 * x162, ca152 * x162 + sa152 * x163),
+                    x101,
+                    x109,
+                ],
+                [
+                    x9,
+                    atan2(-x83, x84),
+                    x74,
+                    atan2(ca80 * x90 - sa80 * x89, ca80 * x89 + sa80 * x90),
+                    x22,
+                    x30,
+                ],
+                [
+                    x10,
+                    atan2(-x160, x161),
+                    x151,
+                    atan2(ca157 * x167 - sa157 * x166, ca157 * x166 + sa157 * x167),
+                    x101,
+                    x109,
+                ],
+            ],
+            [x61, x138, x61, x138, x88, x165, x88, x165],
+        )
+    }
+    /// The inverse-kinematics family kanegen found for this arm, and so how
+    /// `inverse_kinematics_near` solves (`"numeric"`: damped least squares).
+    #[allow(dead_code)]
+    pub const IK_FAMILY: &str = "three_parallel";
+    /// Lower position limits (rad; m), as `POSITION_LIMITS`, in this precision.
+    #[allow(clippy::approx_constant, clippy::excessive_precision, dead_code)]
+    const IK_LOWER: [f32; 6] = [
+        -6.2831855,
+        -6.2831855,
+        -6.2831855,
+        -6.2831855,
+        -6.2831855,
+        -6.2831855,
+    ];
+    /// Upper position limits (rad; m), as `POSITION_LIMITS`, in this precision.
+    #[allow(clippy::approx_constant, clippy::excessive_precision, dead_code)]
+    const IK_UPPER: [f32; 6] = [
+        6.2831855,
+        6.2831855,
+        6.2831855,
+        6.2831855,
+        6.2831855,
+        6.2831855,
+    ];
+    /// Which joints are revolute (shifted by 2π into their limits) and which prismatic.
+    #[allow(dead_code)]
+    const IK_REVOLUTE: [bool; 6] = [true, true, true, true, true, true];
+    /// The loops of inverse kinematics (kanegen's `ik/kernel_body.rs`): limits,
+    /// statuses, the nearest solution and damped least squares.
+    #[allow(dead_code, clippy::all)]
+    mod ik_kernel {
+        use super::sqrt;
+        type Real = f32;
+        /// Slot status: a solution within the joint limits (`IkStatus::Valid`).
+        pub const IK_VALID: u8 = 0;
+        /// Slot status: the pose is out of reach on this branch (`IkStatus::Unreachable`).
+        pub const IK_UNREACHABLE: u8 = 1;
+        /// Slot status: some joint fits its limits by no multiple of 2π (`IkStatus::OutsideLimits`).
+        pub const IK_OUTSIDE_LIMITS: u8 = 2;
+        /// Slot status: the same angles as an earlier valid slot (`IkStatus::Duplicate`).
+        pub const IK_DUPLICATE: u8 = 3;
+        /// The number of solution slots of the closed-form solvers.
+        pub const IK_SLOTS: usize = 8;
+        /// The tolerance of [`IK_DUPLICATE`] (rad or m): 1e-7 for `f64`, 1e-3 for
+        /// `f32`, a few times √ε, since rounding splits a double root (a straight
+        /// elbow) into two branches about √ε apart.
+        pub const IK_DUPLICATE_TOLERANCE: Real = if Real::EPSILON > 1e-10 {
+            1e-3
+        } else {
+            1e-7
+        };
+        /// π (rad), rounded to `Real` (`core::f64::consts` would name the type;
+        /// for `f32` the digits beyond its precision round away).
+        #[allow(clippy::approx_constant, clippy::excessive_precision)]
+        const PI: Real = 3.141592653589793;
+        /// 2π (rad), one turn, rounded to `Real` (exactly twice [`PI`]).
+        #[allow(clippy::approx_constant, clippy::excessive_precision)]
+        const TAU: Real = 6.283185307179586;
+        /// `|x|`, by clearing the sign bit (so no float `abs` of std is needed).
+        #[inline]
+        fn abs(x: Real) -> Real {
+            Real::from_bits(x.to_bits() << 1 >> 1)
+        }
+        /// `x` rounded toward zero to a whole number, through `i64`: saturating
+        /// beyond ±2⁶³, 0 for NaN (Rust's `as` casts never panic).
+        #[inline]
+        fn trunc(x: Real) -> Real {
+            (x as i64) as Real
+        }
+        /// `x` rounded to the nearest whole number, halves away from zero.
+        #[inline]
+        fn round(x: Real) -> Real {
+            trunc(if x < 0.0 { x - 0.5 } else { x + 0.5 })
+        }
+        /// The smallest whole number ≥ `x`.
+        #[inline]
+        fn ceil(x: Real) -> Real {
+            trunc(x) + if trunc(x) < x { 1.0 } else { 0.0 }
+        }
+        /// `x` clamped into `[lower, upper]` (unchanged if NaN).
+        #[inline]
+        fn clamp(x: Real, lower: Real, upper: Real) -> Real {
+            if x < lower { lower } else if x > upper { upper } else { x }
+        }
+        /// An angle (rad) wrapped into `[−π, π]`: `x − 2π·round(x / 2π)`, and `x`
+        /// itself when it is already there. NaN and ±∞ come back unchanged; so, in
+        /// effect, do angles beyond 2⁶³ turns, which hold no angle.
+        #[inline]
+        pub fn wrap_to_pi(x: Real) -> Real {
+            if (-PI..=PI).contains(&x) { x } else { x - TAU * round(x / TAU) }
+        }
+        /// `(lower[i], upper[i])`, infinite where the slices are too short.
+        #[inline]
+        fn limits_of(lower: &[Real], upper: &[Real], i: usize) -> (Real, Real) {
+            (
+                lower.get(i).copied().unwrap_or(-Real::INFINITY),
+                upper.get(i).copied().unwrap_or(Real::INFINITY),
+            )
+        }
+        /// One revolute angle `x` (rad) shifted by the multiple `2πm` of smallest
+        /// `|m|` that puts it in `[lower, upper]`, and `true`; or `x` wrapped into
+        /// `[−π, π]` and `false` if no multiple fits. Since the limits are an
+        /// interval, only one direction can help: up by `m = ⌈(lower − x)/2π⌉`
+        /// turns when `x < lower`, down by `⌈(x − upper)/2π⌉` when `x > upper`; the
+        /// neighbours `m − 1` and `m + 1` are tried too against rounding.
+        #[inline]
+        fn shift_angle(x: Real, lower: Real, upper: Real) -> (Real, bool) {
+            let fits = |c: Real| lower <= c && c <= upper;
+            if fits(x) {
+                return (x, true);
+            }
+            let (gap, direction) = if x < lower {
+                (lower - x, 1.0)
+            } else {
+                (x - upper, -1.0)
+            };
+            let m = ceil(gap / TAU);
+            for turns in [m - 1.0, m, m + 1.0] {
+                let c = x + direction * TAU * turns;
+                if turns >= 1.0 && fits(c) {
+                    return (c, true);
+                }
+            }
+            (wrap_to_pi(x), false)
+        }
+        /// Shifts each revolute angle `q[i]` (rad) by the multiple of 2π nearest
+        /// zero that puts it in `[lower[i], upper[i]]`; an angle that no multiple
+        /// fits is wrapped into `[−π, π]` instead. Prismatic joints
+        /// (`revolute[i] == false`, or no flag given) are never moved. Limits may be
+        /// infinite; missing limits count as infinite.
+        ///
+        /// Returns whether every joint ended within its limits (a NaN is not).
+        #[inline]
+        pub fn shift_into_limits(
+            q: &mut [Real],
+            lower: &[Real],
+            upper: &[Real],
+            revolute: &[bool],
+        ) -> bool {
+            let mut inside = true;
+            for (i, x) in q.iter_mut().enumerate() {
+                let (lo, hi) = limits_of(lower, upper, i);
+                if revolute.get(i).copied().unwrap_or(false) {
+                    let (shifted, fits) = shift_angle(*x, lo, hi);
+                    *x = shifted;
+                    inside &= fits;
+                } else {
+                    inside &= lo <= *x && *x <= hi;
+                }
+            }
+            inside
+        }
+        /// The index range of slot `k` of `n` values (slot-major), saturating.
+        #[inline]
+        fn slot_range(n: usize, k: usize) -> core::ops::Range<usize> {
+            n.saturating_mul(k)..n.saturating_mul(k).saturating_add(n)
+        }
+        /// Slot `k` of `n` values of `q`, if `q` holds it.
+        #[inline]
+        fn slot(q: &[Real], n: usize, k: usize) -> Option<&[Real]> {
+            q.get(slot_range(n, k))
+        }
+        /// Whether two slots hold the same joint values to `tolerance` (rad or m),
+        /// revolute differences taken modulo 2π (wrapped into `[−π, π]`).
+        #[inline]
+        fn same(a: &[Real], b: &[Real], revolute: &[bool], tolerance: Real) -> bool {
+            for (i, (x, y)) in a.iter().zip(b).enumerate() {
+                let d = if revolute.get(i).copied().unwrap_or(false) {
+                    wrap_to_pi(*x - *y)
+                } else {
+                    *x - *y
+                };
+                if abs(d) > tolerance || d.is_nan() {
+                    return false;
+                }
+            }
+            true
+        }
+        /// The statuses of the [`IK_SLOTS`] solution slots of a closed-form solver.
+        ///
+        /// `q` holds `8·n` joint values, slot-major (slot `k` is `q[k·n..(k+1)·n]`);
+        /// `reach[k]` is 1 if slot `k`'s branch reaches the pose and 0 if not. For
+        /// each slot, in place:
+        /// 1. a non-finite value is replaced by 0 and the slot is unreachable (so
+        ///    every slot holds finite values);
+        /// 2. its angles are shifted into the limits ([`shift_into_limits`]);
+        /// 3. `status[k]` is [`IK_UNREACHABLE`] if `reach[k] < 0.5` (or NaN, or
+        ///    missing, or step 1 replaced a value), else [`IK_OUTSIDE_LIMITS`] if
+        ///    some joint fits no multiple of 2π, else [`IK_VALID`];
+        /// 4. a valid slot whose values equal an earlier valid slot's to
+        ///    `tolerance` (rad or m; revolute differences modulo 2π) becomes
+        ///    [`IK_DUPLICATE`] — only the later one.
+        ///
+        /// Slots that `q` does not hold whole are unreachable; statuses beyond
+        /// `status.len()` are not written.
+        #[allow(clippy::too_many_arguments)]
+        #[inline]
+        pub fn statuses(
+            q: &mut [Real],
+            n: usize,
+            reach: &[Real],
+            lower: &[Real],
+            upper: &[Real],
+            revolute: &[bool],
+            tolerance: Real,
+            status: &mut [u8],
+        ) {
+            for k in 0..IK_SLOTS {
+                let reachable = reach.get(k).is_some_and(|r| *r >= 0.5);
+                let mut s = IK_UNREACHABLE;
+                if let Some(values) = q.get_mut(slot_range(n, k)) {
+                    let mut finite = true;
+                    for x in values.iter_mut().filter(|x| !x.is_finite()) {
+                        (*x, finite) = (0.0, false);
+                    }
+                    let inside = shift_into_limits(values, lower, upper, revolute);
+                    if reachable && finite {
+                        s = if inside { IK_VALID } else { IK_OUTSIDE_LIMITS };
+                    }
+                }
+                if let Some(st) = status.get_mut(k) {
+                    *st = s;
+                }
+            }
+            let valid = |status: &[u8], k: usize| status.get(k) == Some(&IK_VALID);
+            for k in 1..IK_SLOTS {
+                let (Some(a), true) = (slot(q, n, k), valid(status, k)) else {
+                    continue
+                };
+                let duplicate = (0..k)
+                    .any(|j| {
+                        valid(status, j)
+                            && slot(q, n, j)
+                                .is_some_and(|b| same(a, b, revolute, tolerance))
+                    });
+                if let (true, Some(st)) = (duplicate, status.get_mut(k)) {
+                    *st = IK_DUPLICATE;
+                }
+            }
+        }
+        /// The value `x + 2πm` (revolute joints) nearest `seed` among those in
+        /// `[lower, upper]`; `x` itself for a prismatic joint, a non-finite seed, or
+        /// when no shift fits. The seed is clamped into the limits first: a fitting
+        /// value nearest the clamped seed is nearest the seed too, and it is within
+        /// one turn of `round((seed − x)/2π)`.
+        #[inline]
+        fn near_seed(
+            x: Real,
+            seed: Real,
+            lower: Real,
+            upper: Real,
+            revolute: bool,
+        ) -> Real {
+            if !revolute || !seed.is_finite() {
+                return x;
+            }
+            let target = clamp(seed, lower, upper);
+            let m = round((target - x) / TAU);
+            let mut best = x;
+            let mut best_distance = if lower <= x && x <= upper {
+                abs(x - target)
+            } else {
+                Real::INFINITY
+            };
+            for turns in [m - 1.0, m, m + 1.0] {
+                let c = x + TAU * turns;
+                if lower <= c && c <= upper && abs(c - target) < best_distance {
+                    best = c;
+                    best_distance = abs(c - target);
+                }
+            }
+            best
+        }
+        /// The valid slot nearest `seed`, written to `out`; returns `true`.
+        ///
+        /// Each revolute angle of each valid slot (`status[k] == IK_VALID`; `q` as
+        /// in [`statuses`]) is first shifted by the multiple of 2π that brings it
+        /// nearest `seed[i]` while staying within `[lower[i], upper[i]]` (the UR's
+        /// ±2π: with limits ±2π an angle has two representatives); then the slot of
+        /// least `Σᵢ (qᵢ − seedᵢ)²` (rad², m²) wins, the earliest on a tie (and the
+        /// earliest valid slot if the seed holds NaN). With no valid slot, `out` is
+        /// the seed and the result `false`. `out` gets `min(n, out.len())` values.
+        #[allow(clippy::too_many_arguments)]
+        #[inline]
+        pub fn nearest(
+            q: &[Real],
+            n: usize,
+            status: &[u8],
+            seed: &[Real],
+            lower: &[Real],
+            upper: &[Real],
+            revolute: &[bool],
+            out: &mut [Real],
+        ) -> bool {
+            let candidate = |i: usize, x: Real| {
+                let (lo, hi) = limits_of(lower, upper, i);
+                let s = seed.get(i).copied().unwrap_or(x);
+                (near_seed(x, s, lo, hi, revolute.get(i).copied().unwrap_or(false)), s)
+            };
+            let mut best: Option<(usize, Real)> = None;
+            for k in 0..IK_SLOTS {
+                let (Some(values), Some(&IK_VALID)) = (slot(q, n, k), status.get(k))
+                else { continue };
+                let mut distance = 0.0;
+                for (i, x) in values.iter().enumerate() {
+                    let (c, s) = candidate(i, *x);
+                    distance += (c - s) * (c - s);
+                }
+                if best.is_none_or(|(_, d)| distance < d) {
+                    best = Some((k, distance));
+                }
+            }
+            match best.and_then(|(k, _)| slot(q, n, k)) {
+                Some(values) => {
+                    for (i, (o, x)) in out.iter_mut().zip(values).enumerate() {
+                        *o = candidate(i, *x).0;
+                    }
+                    true
+                }
+                None => {
+                    for (o, s) in out.iter_mut().zip(seed) {
+                        *o = *s;
+                    }
+                    false
+                }
+            }
+        }
+        /// The default [`DlsSettings::tolerance`]: 1e-10 (m, and rad × the length
+        /// scale) for `f64`; 1e-5 for `f32`, whose forward kinematics rounds at
+        /// about 1e-7 m on a 1 m arm.
+        pub const DLS_TOLERANCE: Real = if Real::EPSILON > 1e-10 { 1e-5 } else { 1e-10 };
+        /// The settings of [`damped_least_squares`].
+        #[derive(Clone, Copy, Debug, PartialEq)]
+        pub struct DlsSettings {
+            /// The most steps (each one forward kinematics, one Jacobian and a 6×6
+            /// Cholesky solve); the default is 100.
+            pub max_iterations: u32,
+            /// Converged when the weighted residual `‖e‖` is at most this (m; the
+            /// default is [`DLS_TOLERANCE`]).
+            pub tolerance: Real,
+            /// `L` (m/rad): a rotation error of 1 rad weighs as much as a position
+            /// error of `L` m; the default is 1 (so the residual is in m and rad).
+            pub length_scale: Real,
+            /// `λ₀²` (m²), the damping floor: `λ² = ‖e‖² + λ₀²` (the default 1e-9).
+            pub damping: Real,
+        }
+        impl DlsSettings {
+            /// 100 steps, [`DLS_TOLERANCE`], `L` = 1 m/rad, `λ₀²` = 1e-9 m².
+            pub const DEFAULT: DlsSettings = DlsSettings {
+                max_iterations: 100,
+                tolerance: DLS_TOLERANCE,
+                length_scale: 1.0,
+                damping: 1e-9,
+            };
+        }
+        impl Default for DlsSettings {
+            fn default() -> Self {
+                DlsSettings::DEFAULT
+            }
+        }
+        /// What [`damped_least_squares`] reached.
+        #[derive(Clone, Copy, Debug, PartialEq)]
+        pub struct DlsResult {
+            /// Whether the residual reached the tolerance.
+            pub converged: bool,
+            /// The weighted residual `‖e‖` at the returned q (m); NaN or ∞ if the
+            /// pose (or the forward kinematics) is not finite.
+            pub residual: Real,
+            /// The steps taken.
+            pub iterations: u32,
+        }
+        /// The weighted pose error `e = [p* − p; L·ω]` (m) of the tip pose `t`
+        /// against the target `target` (both row-major 4×4, base frame), and the
+        /// squared residual `‖p* − p‖² + L²·½‖R*Rᵀ − I‖²_F` (m²).
+        ///
+        /// `ω` is the rotation taking `R` to `R*`, `R*Rᵀ = Rot(a, θ)`, as
+        /// `2 sin(θ/2)·a` (rad, θ to third order): `v/cos(θ/2)` with
+        /// `v = vee(R*Rᵀ − R Rᵀ*)/2 = sin θ·a` for θ ≤ 120°, and beyond, where `v`
+        /// vanishes at θ = π, the axis from the symmetric part
+        /// `(R*Rᵀ + RR*ᵀ)/2 = cos θ·I + (1 − cos θ)·aaᵀ` (its column of largest
+        /// diagonal, signed along `v`) with `2 sin(θ/2) = √(3 − tr R*Rᵀ)`. For a
+        /// rotation `½‖R*Rᵀ − I‖²_F = 4 sin²(θ/2) = ‖ω‖²`, computed without the
+        /// cancellation of `3 − tr` at small θ; a target `R*` that is not
+        /// orthonormal is used as given and then no `R` brings it to zero.
+        #[inline]
+        fn pose_error(
+            target: &[[Real; 4]; 4],
+            t: &[[Real; 4]; 4],
+            length_scale: Real,
+        ) -> ([Real; 6], Real) {
+            let mut r = [[0.0; 3]; 3];
+            let mut e = [0.0; 6];
+            let (mut position, mut defect) = (0.0, 0.0);
+            for i in 0..3 {
+                for j in 0..3 {
+                    r[i][j] = target[i][0] * t[j][0] + target[i][1] * t[j][1]
+                        + target[i][2] * t[j][2];
+                    let d = if i == j { r[i][j] - 1.0 } else { r[i][j] };
+                    defect += d * d;
+                }
+                e[i] = target[i][3] - t[i][3];
+                position += e[i] * e[i];
+            }
+            let v = [
+                0.5 * (r[2][1] - r[1][2]),
+                0.5 * (r[0][2] - r[2][0]),
+                0.5 * (r[1][0] - r[0][1]),
+            ];
+            let trace = r[0][0] + r[1][1] + r[2][2];
+            let cos_half = 0.5 * sqrt(1.0 + trace);
+            let omega = if cos_half >= 0.5 {
+                [v[0] / cos_half, v[1] / cos_half, v[2] / cos_half]
+            } else {
+                let c = 0.5 * (trace - 1.0);
+                let k = if r[0][0] >= r[1][1] && r[0][0] >= r[2][2] {
+                    0
+                } else if r[1][1] >= r[2][2] {
+                    1
+                } else {
+                    2
+                };
+                let mut column = [
+                    0.5 * (r[0][k] + r[k][0]),
+                    0.5 * (r[1][k] + r[k][1]),
+                    0.5 * (r[2][k] + r[k][2]),
+                ];
+                column[k] -= c;
+                let norm = sqrt(
+                    column[0] * column[0] + column[1] * column[1] + column[2] * column[2],
+                );
+                let along = column[0] * v[0] + column[1] * v[1] + column[2] * v[2];
+                let gain = if norm > 0.0 { sqrt(3.0 - trace) / norm } else { 0.0 };
+                let gain = if along < 0.0 { -gain } else { gain };
+                [column[0] * gain, column[1] * gain, column[2] * gain]
+            };
+            for i in 0..3 {
+                e[i + 3] = length_scale * omega[i];
+            }
+            (e, position + length_scale * length_scale * 0.5 * defect)
+        }
+        /// Solves `A y = b` for a symmetric positive definite 6×6 `A` (its lower
+        /// triangle is read) by Cholesky, `A = LLᵀ` (Golub and Van Loan, §4.2);
+        /// `None` if a pivot is not positive (or NaN).
+        #[inline]
+        fn cholesky_solve(a: &[[Real; 6]; 6], b: &[Real; 6]) -> Option<[Real; 6]> {
+            let mut l = [[0.0; 6]; 6];
+            for j in 0..6 {
+                let mut d = a[j][j];
+                for k in 0..j {
+                    d -= l[j][k] * l[j][k];
+                }
+                if d <= 0.0 || d.is_nan() {
+                    return None;
+                }
+                l[j][j] = sqrt(d);
+                for i in j + 1..6 {
+                    let mut s = a[i][j];
+                    for k in 0..j {
+                        s -= l[i][k] * l[j][k];
+                    }
+                    l[i][j] = s / l[j][j];
+                }
+            }
+            let mut y = [0.0; 6];
+            for i in 0..6 {
+                let mut s = b[i];
+                for k in 0..i {
+                    s -= l[i][k] * y[k];
+                }
+                y[i] = s / l[i][i];
+            }
+            for i in (0..6).rev() {
+                let mut s = y[i];
+                for k in i + 1..6 {
+                    s -= l[k][i] * y[k];
+                }
+                y[i] = s / l[i][i];
+            }
+            Some(y)
+        }
+        /// `j[k]`, read without a panic path (0 beyond the end, which the callers
+        /// never reach: `k < 6·n = j.len()`), so the compiled kernel has none.
+        #[inline]
+        fn at(j: &[Real], k: usize) -> Real {
+            j.get(k).copied().unwrap_or(0.0)
+        }
+        /// `Δqᵢ = Σ_r J[r][i]·y[r]`, joint i's share of the step `Jᵀy` (`J` row-major, 6·n).
+        #[inline]
+        fn step(j: &[Real], n: usize, i: usize, y: &[Real; 6]) -> Real {
+            let mut d = 0.0;
+            for r in 0..6 {
+                d += at(j, r * n + i) * y[r];
+            }
+            d
+        }
+        /// Numeric inverse kinematics by damped least squares (Levenberg–Marquardt):
+        /// joint values `q` (rad or m; the seed in, the answer out) within
+        /// `[lower, upper]` that put the tip at `pose` (row-major 4×4, base frame).
+        ///
+        /// Each step, from the error `e = [p* − p; L·ω]` (m; `pose_error`) and the
+        /// Jacobian `J` that `jacobian` writes into `work` (row-major, `6·n`, rows
+        /// `[v; ω]` at the tip origin in base axes; its ω rows are scaled by `L`), is
+        ///
+        /// `Δq = Jᵀ (J Jᵀ + λ² I)⁻¹ e`,  `λ² = ‖e‖² + λ₀²`:
+        ///
+        /// the damped least-squares step (Wampler, IEEE T-SMC 16(1), 1986; Buss,
+        /// *Introduction to inverse kinematics with Jacobian transpose, pseudoinverse
+        /// and damped least squares methods*, 2004) with Sugihara's damping, large
+        /// far from the pose and `λ₀²` near it, where the convergence becomes
+        /// Gauss–Newton's (*Solvability-unconcerned inverse kinematics by the
+        /// Levenberg–Marquardt method*, IEEE T-RO 27(5), 2011). The 6×6 system is
+        /// solved by Cholesky (positive definite since `λ² > 0`). A joint at a limit
+        /// that the step would push beyond it is frozen (its column zeroed) and the
+        /// step solved again. Then `q ← q + Δq` clamped into the limits; a revolute
+        /// angle that leaves them but fits shifted by 2π (limits wider than a turn,
+        /// as the UR's ±2π) is shifted instead. Every iterate respects the limits.
+        /// The redundancy of an arm of more than six joints is resolved toward the
+        /// seed by the step itself, the least-norm change of q for its error
+        /// reduction (it minimises `‖JΔq − e‖² + λ²‖Δq‖²`); no null-space term.
+        ///
+        /// It stops when `‖e‖ ≤ tolerance` (converged), after `max_iterations`
+        /// steps, when no joint can move, or when the residual or a step is not
+        /// finite (a NaN or infinite pose): `q` is then the last, finite iterate and the residual NaN or ∞,
+        /// never a finite-looking number. A non-finite seed entry starts at 0
+        /// (clamped). `work` needs `6·n` values, else no step is taken; missing
+        /// limits are infinite, missing `revolute` flags false.
+        #[allow(clippy::too_many_arguments, clippy::type_complexity)]
+        #[inline]
+        pub fn damped_least_squares(
+            forward_kinematics: &dyn Fn(&[Real], &mut [[Real; 4]; 4]),
+            jacobian: &dyn Fn(&[Real], &mut [Real]),
+            pose: &[[Real; 4]; 4],
+            q: &mut [Real],
+            lower: &[Real],
+            upper: &[Real],
+            revolute: &[bool],
+            work: &mut [Real],
+            settings: &DlsSettings,
+        ) -> DlsResult {
+            let n = q.len();
+            let positive = |x: Real| x > 0.0 && x.is_finite();
+            let scale = if positive(settings.length_scale) {
+                settings.length_scale
+            } else {
+                1.0
+            };
+            let damping = if positive(settings.damping) {
+                settings.damping
+            } else {
+                DlsSettings::DEFAULT.damping
+            };
+            for (i, x) in q.iter_mut().enumerate() {
+                let (lo, hi) = limits_of(lower, upper, i);
+                *x = clamp(if x.is_finite() { *x } else { 0.0 }, lo, hi);
+            }
+            let mut jac = work.get_mut(..n.saturating_mul(6));
+            let mut t = [[0.0; 4]; 4];
+            let mut iterations = 0;
+            loop {
+                forward_kinematics(q, &mut t);
+                let (e, r2) = pose_error(pose, &t, scale);
+                let residual = if r2.is_nan() { r2 } else { sqrt(r2) };
+                let result = DlsResult {
+                    converged: residual <= settings.tolerance,
+                    residual,
+                    iterations,
+                };
+                if result.converged || !residual.is_finite()
+                    || iterations >= settings.max_iterations
+                {
+                    return result;
+                }
+                let Some(j) = jac.as_deref_mut() else { return result };
+                jacobian(q, j);
+                for x in j.iter_mut().skip(3 * n) {
+                    *x *= scale;
+                }
+                let mut y = [0.0; 6];
+                for _ in 0..=n {
+                    let mut a = [[0.0; 6]; 6];
+                    for r in 0..6 {
+                        for c in 0..=r {
+                            let mut s = 0.0;
+                            for i in 0..n {
+                                s += at(j, r * n + i) * at(j, c * n + i);
+                            }
+                            a[r][c] = s;
+                        }
+                        a[r][r] += r2 + damping;
+                    }
+                    let Some(solved) = cholesky_solve(&a, &e) else { return result };
+                    y = solved;
+                    let mut frozen = false;
+                    for i in 0..n {
+                        let (lo, hi) = limits_of(lower, upper, i);
+                        let d = step(j, n, i, &y);
+                        let wraps = revolute.get(i).copied().unwrap_or(false)
+                            && shift_angle(q[i] + d, lo, hi).1;
+                        if ((q[i] <= lo && d < 0.0) || (q[i] >= hi && d > 0.0)) && !wraps
+                        {
+                            for r in 0..6 {
+                                if let Some(x) = j.get_mut(r * n + i) {
+                                    *x = 0.0;
+                                }
+                            }
+                            frozen = true;
+                        }
+                    }
+                    if !frozen {
+                        break;
+                    }
+                }
+                if !(0..n).all(|i| step(j, n, i, &y).is_finite())
+                    || (0..n).all(|i| step(j, n, i, &y) == 0.0)
+                {
+                    return result;
+                }
+                for i in 0..n {
+                    let (lo, hi) = limits_of(lower, upper, i);
+                    let x = q[i] + step(j, n, i, &y);
+                    let (shifted, fits) = shift_angle(x, lo, hi);
+                    q[i] = if fits && revolute.get(i).copied().unwrap_or(false) {
+                        shifted
+                    } else {
+                        clamp(x, lo, hi)
+                    };
+                }
+                iterations += 1;
+            }
+        }
+    }
+    /// What one slot of [`IkSolutions`] holds.
+    #[repr(u8)]
+    #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+    #[allow(dead_code)]
+    pub enum IkStatus {
+        /// A solution within the limits.
+        Valid = 0,
+        /// The pose is out of this branch's reach: the angles are its closest approach (finite).
+        Unreachable = 1,
+        /// A solution, but some angle fits no 2π shift into its limits (it is in [−π, π]).
+        OutsideLimits = 2,
+        /// The same angles as an earlier valid slot (a straight elbow, a wrist at 0).
+        Duplicate = 3,
+    }
+    /// Every solution of [`inverse_kinematics`], one fixed branch per slot.
+    ///
+    /// inverse kinematics: UR family (axes 2, 3, 4 parallel; 1–2 and 5–6 intersect), closed form, 8 solutions: slots k = shoulder + 2·elbow + 4·wrist
+    ///
+    /// UR family: θ₁ from the offset of the plane axes 2–4 move in (subproblem 4), then θ₅ and θ₆ and the sum θ₂ + θ₃ + θ₄ from the rotation, then θ₃ and θ₂ from the position (subproblems 3 and 1), θ₄ last. Slot k = shoulder + 2·elbow + 4·wrist, each bit the branch of one square root: bit 0 (shoulder) takes θ₁ = φ + ψ (0) or φ − ψ (1) of subproblem 4's θ = atan2(B, A) ± atan2(√(A² + B² − e²), e); bit 1 (elbow) likewise θ₃; bit 2 (wrist) likewise θ₅. A slot keeps its branch from pose to pose. Angles are in [−π, π]. Where a root's argument is negative (the pose is out of reach) the root is 0 and the slot holds the closest approach, with reach 0. At a wrist singularity (axis 6 turned onto the first axis of its triple, joint 6 free) θ₆ is the atan2 of rounding noise, exactly 0 for exact data, and joint 4 (or the sum θ₂ + θ₃ + θ₄) takes the rest; at a shoulder singularity (the point joint 1 positions on axis 1) θ₁ is 0 likewise. Slots that differ in one bit coincide where that branch's root is 0: bit 1 at a straight or folded elbow, bit 0 where the point joint 1 positions is on the boundary of its reach (the cylinder of the shoulder offset about axis 1), bit 2 at a wrist singularity (θ₅ then agrees, θ₄ and θ₆ may not).
+    #[derive(Clone, Copy, Debug, PartialEq)]
+    #[allow(dead_code)]
+    pub struct IkSolutions {
+        /// The joint angles of each slot (rad; m), each revolute one shifted by the
+        /// multiple of 2π nearest 0 that puts it within its limits.
+        pub q: [[f32; 6]; 8],
+        /// `valid[k] == (status[k] == IkStatus::Valid)`.
+        pub valid: [bool; 8],
+        /// What each slot holds.
+        pub status: [IkStatus; 8],
+    }
+    /// Inverse kinematics in closed form: every joint vector that puts the tip at `pose`
+    /// (row-major, as `forward_kinematics` returns it; m), one fixed branch per slot
+    /// ([`IkSolutions`]). No branch in the solution, no allocation, no panic; a rotation
+    /// that is not orthonormal is used as given.
+    #[must_use]
+    #[inline]
+    #[allow(dead_code)]
+    pub fn inverse_kinematics(pose: &[[f32; 4]; 4]) -> IkSolutions {
+        let (mut q, reach) = inverse_kinematics_closed_form(pose);
+        let mut codes = [0u8; 8];
+        ik_kernel::statuses(
+            q.as_flattened_mut(),
+            6,
+            &reach,
+            &IK_LOWER,
+            &IK_UPPER,
+            &IK_REVOLUTE,
+            ik_kernel::IK_DUPLICATE_TOLERANCE,
+            &mut codes,
+        );
+        let status = codes
+            .map(|c| match c {
+                0 => IkStatus::Valid,
+                1 => IkStatus::Unreachable,
+                2 => IkStatus::OutsideLimits,
+                _ => IkStatus::Duplicate,
+            });
+        IkSolutions {
+            q,
+            valid: status.map(|s| s == IkStatus::Valid),
+            status,
+        }
+    }
+    /// The valid solution of [`inverse_kinematics`] nearest `q` (rad; m), each revolute
+    /// angle shifted by a multiple of 2π to lie nearest `q`'s within its limits, and
+    /// whether there is one (`q` itself if not).
+    #[must_use]
+    #[inline]
+    #[allow(dead_code)]
+    pub fn inverse_kinematics_near(
+        pose: &[[f32; 4]; 4],
+        q: &[f32; 6],
+    ) -> ([f32; 6], bool) {
+        let s = inverse_kinematics(pose);
+        let codes = s.status.map(|c| c as u8);
+        let mut out = *q;
+        let found = ik_kernel::nearest(
+            s.q.as_flattened(),
+            6,
+            &codes,
+            q,
+            &IK_LOWER,
+            &IK_UPPER,
+            &IK_REVOLUTE,
+            &mut out,
+        );
+        (out, found)
+    }
 }
 /// The same functions over nalgebra types (`SVector`, `SMatrix`,
 /// `IsometryMatrix3`), converting once and changing no value:
@@ -13168,6 +15287,33 @@ pub mod na {
             &(*payload).into(),
         );
         SVector::from(r)
+    }
+    /// The row-major homogeneous matrix of an isometry: `[[R, p], [0, 1]]`, unchanged.
+    #[inline]
+    fn matrix(t: &IsometryMatrix3<f64>) -> [[f64; 4]; 4] {
+        let (r, p) = (t.rotation.matrix(), &t.translation.vector);
+        [
+            [r[(0, 0)], r[(0, 1)], r[(0, 2)], p[0]],
+            [r[(1, 0)], r[(1, 1)], r[(1, 2)], p[1]],
+            [r[(2, 0)], r[(2, 1)], r[(2, 2)], p[2]],
+            [0.0, 0.0, 0.0, 1.0],
+        ]
+    }
+    /// [`super::inverse_kinematics_near`] over nalgebra types.
+    #[must_use]
+    #[inline]
+    pub fn inverse_kinematics_near(
+        pose: &IsometryMatrix3<f64>,
+        q: &SVector<f64, 6>,
+    ) -> (SVector<f64, 6>, bool) {
+        let (q, found) = super::inverse_kinematics_near(&matrix(pose), &(*q).into());
+        (SVector::from(q), found)
+    }
+    /// [`super::inverse_kinematics`] of an `IsometryMatrix3` pose.
+    #[must_use]
+    #[inline]
+    pub fn inverse_kinematics(pose: &IsometryMatrix3<f64>) -> super::IkSolutions {
+        super::inverse_kinematics(&matrix(pose))
     }
     /// [`forward_kinematics`] as an `Isometry3` (rotation as a unit quaternion). The
     /// conversion rounds: the rotation matrix it gives back differs from the exact
@@ -13504,6 +15650,38 @@ pub mod na {
                 &(*payload).into(),
             );
             SVector::from(r)
+        }
+        /// The row-major homogeneous matrix of an isometry: `[[R, p], [0, 1]]`, unchanged.
+        #[inline]
+        fn matrix(t: &IsometryMatrix3<f32>) -> [[f32; 4]; 4] {
+            let (r, p) = (t.rotation.matrix(), &t.translation.vector);
+            [
+                [r[(0, 0)], r[(0, 1)], r[(0, 2)], p[0]],
+                [r[(1, 0)], r[(1, 1)], r[(1, 2)], p[1]],
+                [r[(2, 0)], r[(2, 1)], r[(2, 2)], p[2]],
+                [0.0, 0.0, 0.0, 1.0],
+            ]
+        }
+        /// [`super::super::f32::inverse_kinematics_near`] over nalgebra types.
+        #[must_use]
+        #[inline]
+        pub fn inverse_kinematics_near(
+            pose: &IsometryMatrix3<f32>,
+            q: &SVector<f32, 6>,
+        ) -> (SVector<f32, 6>, bool) {
+            let (q, found) = super::super::f32::inverse_kinematics_near(
+                &matrix(pose),
+                &(*q).into(),
+            );
+            (SVector::from(q), found)
+        }
+        /// [`super::super::f32::inverse_kinematics`] of an `IsometryMatrix3` pose.
+        #[must_use]
+        #[inline]
+        pub fn inverse_kinematics(
+            pose: &IsometryMatrix3<f32>,
+        ) -> super::super::f32::IkSolutions {
+            super::super::f32::inverse_kinematics(&matrix(pose))
         }
         /// [`forward_kinematics`] as an `Isometry3` (rotation as a unit quaternion). The
         /// conversion rounds: the rotation matrix it gives back differs from the exact

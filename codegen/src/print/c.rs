@@ -472,7 +472,9 @@ pub fn files(robot: &str, model: &ModelConstants, schedules: &[Schedule], layout
             bodies.push('\n');
             bodies.push_str(&definition(s, &layout, p, &source_math));
         }
-        if let (Some(ik), true) = (&model.ik, schedules.iter().any(|s| s.traced.function == Function::InverseKinematics)) {
+        if let (Some(ik), true) =
+            (&model.ik, schedules.iter().any(|s| s.traced.function == Function::InverseKinematics))
+        {
             let n = model.joints.len();
             decls.push('\n');
             decls.push_str(&words.comment(&ik::doc(&ik.slots), p));
@@ -505,8 +507,8 @@ pub fn files(robot: &str, model: &ModelConstants, schedules: &[Schedule], layout
 }
 
 mod comments;
-mod ik;
 mod constants;
+mod ik;
 mod math;
 
 #[cfg(test)]
