@@ -169,7 +169,7 @@ impl Config {
     /// Inverse kinematics (on by default): `inverse_kinematics_near` for
     /// every arm whose module has `forward_kinematics` and `jacobian`, and
     /// `inverse_kinematics` (every solution) for the arms of a closed-form
-    /// family ([`crate::ik::classify`]).
+    /// family ([`crate::ik::classify()`]).
     #[must_use = "the changed Config is returned, not kept in place"]
     pub fn inverse_kinematics(mut self, on: bool) -> Self {
         self.inverse_kinematics = on;

@@ -61,7 +61,7 @@ pub struct JointConstants<'a> {
     pub revolute: bool,
 }
 
-/// What a module says of its inverse kinematics ([`crate::ik::classify`]).
+/// What a module says of its inverse kinematics ([`crate::ik::classify()`]).
 #[derive(Clone, Debug, PartialEq)]
 pub struct IkConstants {
     /// The family's short name (`IK_FAMILY`): `"three_parallel"`, …, `"numeric"`.
