@@ -328,7 +328,8 @@ fn prototype(s: &Schedule, prefix: &str, p: Precision) -> String {
     let f = s.traced.function;
     let t = ty(p);
     let param = |(a, n): (&&str, &usize)| match *a {
-        "pose" => format!("const {t} pose[4][4]"),
+        // Not `const`: C before C23 does not convert `double (*)[4]` to `const double (*)[4]`.
+        "pose" => format!("{t} pose[4][4]"),
         a => format!("const {t} {a}[{n}]"),
     };
     let mut params: Vec<String> = f.args().iter().zip(&s.traced.arg_lens).map(param).collect();
@@ -499,7 +500,7 @@ pub fn files(robot: &str, model: &ModelConstants, schedules: &[Schedule], layout
     if source_math.get() {
         source.push_str("#include <math.h>\n");
     }
-    if poly {
+    if poly || atan2_sqrt {
         source.push_str("#include <stdint.h>\n#include <string.h>\n");
     }
     source.push_str(&bodies);

@@ -16,14 +16,16 @@ use std::fmt::Write;
 /// The wrapper's prototype, without the `;`.
 pub(super) fn prototype(prefix: &str, n: usize, p: Precision) -> String {
     let (t, sfx) = (ty(p), suffix(p));
-    format!("void {prefix}_inverse_kinematics{sfx}(const {t} pose[4][4], {t} q[8][{n}], int valid[8], int status[8])")
+    // `pose` is not modified, but not `const`: C before C23 does not convert `double (*)[4]` to
+    // `const double (*)[4]`, so a caller's array would need a cast.
+    format!("void {prefix}_inverse_kinematics{sfx}({t} pose[4][4], {t} q[8][{n}], int valid[8], int status[8])")
 }
 
 /// The comment over the prototype in the header.
 pub(super) fn doc(slots: &str) -> String {
     format!(
         "Inverse kinematics in closed form: every joint vector that puts the tip at `pose` (row-major, as \
-         forward_kinematics fills it; m), one fixed branch per slot. status[k]: 0 valid, 1 unreachable (the angles \
+         forward_kinematics fills it; m; read, not written), one fixed branch per slot. status[k]: 0 valid, 1 unreachable (the angles \
          are the branch's closest approach, finite), 2 outside the limits (some angle fits no 2*pi shift; it is in \
          [-pi, pi]), 3 a duplicate of an earlier valid slot; valid[k] = (status[k] == 0). Each revolute angle is \
          shifted by the multiple of 2*pi nearest 0 into its limits. {slots}"
