@@ -41,7 +41,7 @@ pub enum Error {
     Identified(#[from] crate::identified::IdentifiedError),
     /// `kanegen ik` refused its poses or its seed, or a pose is unreachable.
     #[error(transparent)]
-    Ik(#[from] crate::ik::IkError),
+    Ik(#[from] crate::ik::failure::IkError),
     /// A command-line option has an unusable value.
     #[error("{0}")]
     Option(String),

@@ -33,14 +33,16 @@
 //! taken, the worst forward-kinematics residual of the answers, and the
 //! largest step.
 
+pub mod failure;
 pub mod poses;
+pub use failure::IkError;
 
 use crate::error::Error;
 use kanegen_codegen::ik::kernel::DlsSettings;
 use kanegen_codegen::ik::numeric::{finish, limits, nearest_of, solve_numeric};
 use kanegen_codegen::ik::{classify, closed_form, Geometry};
 use kanegen_codegen::{algo, MultiBody};
-use poses::{Poses, PosesError};
+use poses::Poses;
 use std::io::Write;
 use std::path::PathBuf;
 
@@ -66,37 +68,6 @@ pub struct Request {
     pub seed: Option<String>,
     /// The output CSV.
     pub out: PathBuf,
-}
-
-/// Why `kanegen ik` refused its input (beyond the robot and the file's
-/// format, which [`Error`] and [`PosesError`] cover).
-#[derive(Debug, thiserror::Error)]
-pub enum IkError {
-    /// The poses file is malformed.
-    #[error(transparent)]
-    Poses(#[from] PosesError),
-    /// A pose has no valid solution.
-    #[error("{path}:{line}: t = {t} s: no joint angles reach this pose: {why}{others}; no file written")]
-    Unreachable {
-        /// The poses file.
-        path: PathBuf,
-        /// The first unreachable sample's line.
-        line: usize,
-        /// Its time (s, four significant figures).
-        t: String,
-        /// Why the solver found none.
-        why: String,
-        /// The other unreachable lines, if any.
-        others: String,
-    },
-    /// `--seed` is unusable.
-    #[error("--seed `{text}`: {why}")]
-    Seed {
-        /// The argument.
-        text: String,
-        /// What is wrong.
-        why: String,
-    },
 }
 
 /// What `kanegen ik` produced.
