@@ -307,9 +307,9 @@ pub fn atan2(y: f64, x: f64) -> f64 {
     let swap = <f64>::from(u8::from(ay > ax));
     let num = swap * ax + (1.0 - swap) * ay;
     let den = swap * ay + (1.0 - swap) * ax;
-    let den = den + <f64>::from(u8::from(den == 0.0));
-    let m = <f64>::from(u8::from(num > 0.66 * den));
-    let r = (num - m * den) / (den + m * num);
+    let t = num / (den + <f64>::from(u8::from(den == 0.0)));
+    let m = <f64>::from(u8::from(t > 0.66));
+    let r = (t - m) / (1.0 + m * t);
     let z = r * r;
     let a = r
         + r
@@ -8259,9 +8259,9 @@ pub mod f32 {
         let swap = <f32>::from(u8::from(ay > ax));
         let num = swap * ax + (1.0 - swap) * ay;
         let den = swap * ay + (1.0 - swap) * ax;
-        let den = den + <f32>::from(u8::from(den == 0.0));
-        let m = <f32>::from(u8::from(num > 0.41421357 * den));
-        let r = (num - m * den) / (den + m * num);
+        let t = num / (den + <f32>::from(u8::from(den == 0.0)));
+        let m = <f32>::from(u8::from(t > 0.41421357));
+        let r = (t - m) / (1.0 + m * t);
         let z = r * r;
         let a = r
             + r

@@ -25,8 +25,9 @@
 //! 1. `t = min(|x|, |y|)/max(|x|, |y|)` ∈ [0, 1] by multiplications with
 //!    `swap = (|y| > |x|)` (a denominator of 0 becomes 1, so 0/0 is 0);
 //! 2. Cephes' reduction: beyond `split`, `atan t = π/4 + atan r` with
-//!    `r = (t − 1)/(t + 1)`; `r = (num − m·den)/(den + m·num)` for `m` = 0
-//!    or 1, one division (`t` itself is never formed);
+//!    `r = (t − 1)/(t + 1)`; `r = (t − m)/(1 + m·t)` for `m` = 0 or 1
+//!    (the one-division form `(num − m·den)/(den + m·num)` made LLVM emit a
+//!    `jne` in the UR10's closed form, 2026-12-20, so it is not used);
 //! 3. `atan r = r + r·z·P(z)/Q(z)`, `z = r²` (Cephes' `atan`, `f64`), or
 //!    `r + r·z·P(z)` (Cephes' `atanf`, `f32`), by Horner's rule;
 //! 4. `π/2 − a` where swapped, `π − a` where `x < 0` (each with π's

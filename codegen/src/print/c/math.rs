@@ -183,10 +183,10 @@ pub(super) fn atan2_sqrt(prefix: &str, prec: Precision) -> String {
          \x20       const {t} swap = ({t})(ay > ax);\n\
          \x20       const {t} num = swap * ax + ({one} - swap) * ay;\n\
          \x20       const {t} den = swap * ay + ({one} - swap) * ax;\n\
-         \x20       const {t} d = den + ({t})(den == {zero});\n\
-         \x20       /* Beyond the split (t = num/d), atan t = pi/4 + atan((t - 1)/(t + 1)), one division. */\n\
-         \x20       const {t} m = ({t})(num > {split} * d);\n\
-         \x20       const {t} r = (num - m * d) / (d + m * num);\n\
+         \x20       const {t} t = num / (den + ({t})(den == {zero}));\n\
+         \x20       /* Beyond the split, atan t = pi/4 + atan((t - 1)/(t + 1)). */\n\
+         \x20       const {t} m = ({t})(t > {split});\n\
+         \x20       const {t} r = (t - m) / ({one} + m * t);\n\
          \x20       const {t} z = r * r;\n\
          \x20       const {t} a0 = {kernel};\n\
          \x20       const {t} a1 = m * {pio4} + (a0 + m * {half_more});\n\

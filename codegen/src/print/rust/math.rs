@@ -224,10 +224,10 @@ fn atan2_sqrt(prec: Precision) -> TokenStream {
             let swap = <#ty>::from(u8::from(ay > ax));
             let num = swap * ax + (1.0 - swap) * ay;
             let den = swap * ay + (1.0 - swap) * ax;
-            let den = den + <#ty>::from(u8::from(den == 0.0));
-            // Beyond the split (t = num/den), atan t = π/4 + atan((t − 1)/(t + 1)), one division.
-            let m = <#ty>::from(u8::from(num > #split * den));
-            let r = (num - m * den) / (den + m * num);
+            let t = num / (den + <#ty>::from(u8::from(den == 0.0)));
+            // Beyond the split, atan t = π/4 + atan((t − 1)/(t + 1)).
+            let m = <#ty>::from(u8::from(t > #split));
+            let r = (t - m) / (1.0 + m * t);
             let z = r * r;
             #kernel
             let a = m * #pio4 + (a + m * #half_more);
