@@ -160,19 +160,17 @@ pub(super) fn items(model: &ModelConstants, schedules: &[Schedule], prec: Precis
             #[inline]
             #[allow(dead_code)]
             pub fn inverse_kinematics_near(pose: &[[#ty; 4]; 4], q: &[#ty; #n]) -> ([#ty; #n], bool) {
-                let fk = |x: &[#ty], out: &mut [[#ty; 4]; 4]| {
+                // The kernel's slices as this module's arrays (no panic on a short slice).
+                let array = |x: &[#ty]| {
                     let mut a = [0.0; #n];
                     for (d, s) in a.iter_mut().zip(x) {
                         *d = *s;
                     }
-                    *out = forward_kinematics(&a);
+                    a
                 };
+                let fk = |x: &[#ty], out: &mut [[#ty; 4]; 4]| *out = forward_kinematics(&array(x));
                 let jac = |x: &[#ty], out: &mut [#ty]| {
-                    let mut a = [0.0; #n];
-                    for (d, s) in a.iter_mut().zip(x) {
-                        *d = *s;
-                    }
-                    for (d, s) in out.iter_mut().zip(jacobian(&a).as_flattened()) {
+                    for (d, s) in out.iter_mut().zip(jacobian(&array(x)).as_flattened()) {
                         *d = *s;
                     }
                 };
