@@ -280,11 +280,9 @@ fn generated_functions_compile_without_a_branch() {
             #[no_mangle] pub fn fd32(q: &[f32; {n}], v: &[f32; {n}], t: &[f32; {n}]) -> [f32; {n}] {{ arm::f32::forward_dynamics(q, v, t) }}
             "#
         );
-        // Not checked, a known defect: the UR10's closed-form inverse kinematics compiled
-        // with one `jne` after its singular-pose changes (2026-12-20; not yet located).
-        // Export it (set KANEGEN_CHECK_IK_ASM=1) to look.
+        // The six-joint arms' closed-form inverse kinematics, f64 and f32 (jump-free again
+        // since its rotations come from the atan2 arguments, 2026-12-20 late).
         let exports = match n {
-            6 if std::env::var_os("KANEGEN_CHECK_IK_ASM").is_none() => exports,
             6 => exports
                 + "#[no_mangle] pub fn ik(p: &[[f64; 4]; 4]) -> ([[f64; 6]; 8], [f64; 8]) { arm::inverse_kinematics_closed_form(p) }\n\
                    #[no_mangle] pub fn ik32(p: &[[f32; 4]; 4]) -> ([[f32; 6]; 8], [f32; 8]) { arm::f32::inverse_kinematics_closed_form(p) }\n",

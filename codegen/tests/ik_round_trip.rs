@@ -215,7 +215,7 @@ fn singular_wrist(g: &Geometry, q: &mut [f64], delta: f64) {
     let first = if g.solver == Some(Solver::ThreeParallel) { g.h(2) } else { g.h(4) };
     let v = kanegen_codegen::math::Vec3;
     let pair = subproblems::sp4(&v(first), g.h(5), &v(g.h(6)), &1.0);
-    q[4] = pair.theta[0] - g.offsets[4] + delta;
+    q[4] = pair.pair.theta[0] - g.offsets[4] + delta;
 }
 
 /// q with the point joint 1 positions on the boundary of its reach (for

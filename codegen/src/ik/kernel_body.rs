@@ -135,13 +135,11 @@ fn slot(q: &[Real], n: usize, k: usize) -> Option<&[Real]> {
 /// Whether two slots hold the same joint values to `tolerance` (rad or m),
 /// revolute differences taken modulo 2π (wrapped into `[−π, π]`).
 fn same(a: &[Real], b: &[Real], revolute: &[bool], tolerance: Real) -> bool {
-    for (i, (x, y)) in a.iter().zip(b).enumerate() {
+    a.iter().zip(b).enumerate().all(|(i, (x, y))| {
         let d = if revolute.get(i).copied().unwrap_or(false) { wrap_to_pi(*x - *y) } else { *x - *y };
-        if abs(d) > tolerance || d.is_nan() {
-            return false;
-        }
-    }
-    true
+        // False for NaN too.
+        abs(d) <= tolerance
+    })
 }
 
 /// The statuses of the [`IK_SLOTS`] solution slots of a closed-form solver.
@@ -172,30 +170,36 @@ pub fn statuses(
     tolerance: Real,
     status: &mut [u8],
 ) {
-    for k in 0..IK_SLOTS {
-        let reachable = reach.get(k).is_some_and(|r| *r >= 0.5);
-        let mut s = IK_UNREACHABLE;
-        if let Some(values) = q.get_mut(slot_range(n, k)) {
-            let mut finite = true;
+    let mut codes = [IK_UNREACHABLE; IK_SLOTS];
+    let whole = q.len().checked_div(n).map_or(IK_SLOTS, |w| IK_SLOTS.min(w));
+    for (k, code) in codes.iter_mut().enumerate().take(whole) {
+        let Some(values) = q.get_mut(slot_range(n, k)) else { break };
+        // `0·x` is 0 for a finite x, NaN for ±∞ and NaN: one sum tells.
+        let finite = values.iter().fold(0.0, |acc, x| acc + *x * 0.0) == 0.0;
+        if !finite {
             for x in values.iter_mut().filter(|x| !x.is_finite()) {
-                (*x, finite) = (0.0, false);
-            }
-            let inside = shift_into_limits(values, lower, upper, revolute);
-            if reachable && finite {
-                s = if inside { IK_VALID } else { IK_OUTSIDE_LIMITS };
+                *x = 0.0;
             }
         }
-        if let Some(st) = status.get_mut(k) {
-            *st = s;
+        let inside = shift_into_limits(values, lower, upper, revolute);
+        if reach.get(k).is_some_and(|r| *r >= 0.5) && finite {
+            *code = if inside { IK_VALID } else { IK_OUTSIDE_LIMITS };
         }
     }
-    let valid = |status: &[u8], k: usize| status.get(k) == Some(&IK_VALID);
-    for k in 1..IK_SLOTS {
-        let (Some(a), true) = (slot(q, n, k), valid(status, k)) else { continue };
-        let duplicate = (0..k).any(|j| valid(status, j) && slot(q, n, j).is_some_and(|b| same(a, b, revolute, tolerance)));
-        if let (true, Some(st)) = (duplicate, status.get_mut(k)) {
-            *st = IK_DUPLICATE;
+    for k in 1..whole {
+        if codes[k] != IK_VALID {
+            continue;
         }
+        let Some(a) = slot(q, n, k) else { break };
+        for j in 0..k {
+            if codes[j] == IK_VALID && slot(q, n, j).is_some_and(|b| same(a, b, revolute, tolerance)) {
+                codes[k] = IK_DUPLICATE;
+                break;
+            }
+        }
+    }
+    for (st, code) in status.iter_mut().zip(codes) {
+        *st = code;
     }
 }
 

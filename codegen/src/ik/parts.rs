@@ -5,7 +5,7 @@
 //! form](super::geometry).
 
 use super::geometry::{any_perpendicular, dot, perpendicular, scale, transpose, Geometry};
-use super::subproblems::{c, reached, sp1, sp1_args, sp3, sp4, sp4_with_root, wrap, Pair};
+use super::subproblems::{c, reached, sp1_args, sp3_fixed, sp4, sp4_fixed, sp4_with_root, unit, wrap, Pair, Turns};
 use super::ANGLE_TOLERANCE;
 use crate::math::{Mat3, Vec3};
 use crate::scalar::Scalar;
@@ -31,7 +31,12 @@ pub fn target<S: Scalar>(g: &Geometry, pose: &[S]) -> Target<S> {
 
 /// `rot(h, θ)`, or `rot(h, −θ) = rot(h, θ)ᵀ` for `sign = −1`.
 pub fn rot<S: Scalar>(h: [f64; 3], theta: &S, sign: f64) -> Mat3<S> {
-    Mat3::axis_angle(h, S::from_f64(sign) * theta.sin(), theta.cos())
+    rot_cs(h, &(theta.cos(), theta.sin()), sign)
+}
+
+/// [`rot`] of the angle whose `(cos θ, sin θ)` is given.
+pub fn rot_cs<S: Scalar>(h: [f64; 3], (cos, sin): &(S, S), sign: f64) -> Mat3<S> {
+    Mat3::axis_angle(h, S::from_f64(sign) * sin.clone(), cos.clone())
 }
 
 /// Joint 1 from the offset of the plane the parallel axes move in:
@@ -39,7 +44,7 @@ pub fn rot<S: Scalar>(h: [f64; 3], theta: &S, sign: f64) -> Mat3<S> {
 /// `rot(−h, θ) = rot(h, −θ)`), with `x` the point the parallel joints must
 /// reach, relative to `o_1`, and `d = h_2ᵀ(p_23 + p_34 + …)`: rotations
 /// about `h_2` leave `h_2ᵀ` alone. `theta[b]` is the shoulder branch `b`.
-pub fn first_joint<S: Scalar>(h1: [f64; 3], h2: [f64; 3], x: &Vec3<S>, d: f64) -> Pair<S> {
+pub fn first_joint<S: Scalar>(h1: [f64; 3], h2: [f64; 3], x: &Vec3<S>, d: f64) -> Turns<S> {
     sp4(&c(h2), h1.map(|v| -v), x, &S::from_f64(d))
 }
 
@@ -48,20 +53,21 @@ pub fn first_joint<S: Scalar>(h1: [f64; 3], h2: [f64; 3], x: &Vec3<S>, d: f64) -
 /// perpendicular to `h_2`. Subproblem 3 gives θ₃ (`‖a + rot(h_3, θ_3) b‖ =
 /// ‖v‖` with `a`, `b`, `v` the parts of `p_23`, `p_34`, `v` perpendicular
 /// to `h_2`), subproblem 1 then θ₂ for each. Returns θ₃'s pair (the elbow
-/// branch) and the `(y, x)` of each θ₂ = `atan2(y, x)` ([`sp1_args`]).
+/// branch, with each θ₃'s `(cos, sin)`: [`Turns`]) and the `(y, x)` of
+/// each θ₂ = `atan2(y, x)` ([`sp1_args`]).
 pub fn elbow<S: Scalar>(
     h2: [f64; 3],
     h3: [f64; 3],
     p23: [f64; 3],
     p34: [f64; 3],
     v: &Vec3<S>,
-) -> (Pair<S>, [(S, S); 2]) {
+) -> (Turns<S>, [(S, S); 2]) {
     let (a, b) = (perpendicular(p23, h2), perpendicular(p34, h2));
     let hv = c::<S>(h2).dot(v);
     let v_perp = v.sub(&c::<S>(h2).scale(&hv));
-    let elbow = sp3(h3, &c(b), &c(scale(a, -1.0)), &v_perp.dot(&v_perp));
-    let theta2 = elbow.theta.clone().map(|t3| {
-        let arm = c::<S>(a).add(&rot(h3, &t3, 1.0).mul_vec(&c(b)));
+    let elbow = sp3_fixed(h3, b, scale(a, -1.0), &v_perp.dot(&v_perp));
+    let theta2 = elbow.cos_sin.clone().map(|cs3| {
+        let arm = c::<S>(a).add(&rot_cs(h3, &cs3, 1.0).mul_vec(&c(b)));
         sp1_args(h2, &arm, &v_perp)
     });
     (elbow, theta2)
@@ -84,26 +90,45 @@ pub fn elbow<S: Scalar>(
 ///   the three still reproduce `R`.
 ///
 /// Returns the two solutions and, unless `precise`, the discriminant.
-pub fn wrist<S: Scalar>(ha: [f64; 3], hb: [f64; 3], hc: [f64; 3], r: &Mat3<S>) -> ([[S; 3]; 2], Option<Pair<S>>) {
+pub fn wrist<S: Scalar>(ha: [f64; 3], hb: [f64; 3], hc: [f64; 3], r: &Mat3<S>) -> ([Wrist<S>; 2], Option<Pair<S>>) {
     let w = r.mul_vec(&c(hc));
     let d = c::<S>(ha).dot(&w);
     let precise = dot(ha, hb).abs() <= ANGLE_TOLERANCE && dot(hc, hb).abs() <= ANGLE_TOLERANCE;
-    let (betas, pair) = if precise {
+    let root = precise.then(|| {
         let cross = c::<S>(ha).cross(&w);
-        (sp4_with_root(&c(ha), hb, &c(hc), &d, &cross.dot(&cross).sqrt()), None)
-    } else {
-        let pair = sp4(&c(ha), hb, &c(hc), &d);
-        (pair.theta.clone(), Some(pair))
-    };
+        cross.dot(&cross).sqrt()
+    });
+    let turns = sp4_fixed(ha, hb, hc, &d, root.as_ref()).unwrap_or_else(|| match &root {
+        Some(root) => sp4_with_root(&c(ha), hb, &c(hc), &d, root),
+        None => sp4(&c(ha), hb, &c(hc), &d),
+    });
     let rt_ha = r.tr_mul_vec(&c(ha));
     let v = any_perpendicular(ha);
-    let solutions = betas.map(|beta| {
-        let gamma = sp1(hc, &rt_ha, &rot(hb, &beta, -1.0).mul_vec(&c(ha)));
-        let nv = r.mul_vec(&rot(hc, &gamma, -1.0).mul_vec(&rot(hb, &beta, -1.0).mul_vec(&c(v))));
-        let alpha = c::<S>(ha).dot(&c::<S>(v).cross(&nv)).atan2(&c::<S>(v).dot(&nv));
-        [alpha, beta, gamma]
+    let Turns { pair, cos_sin } = turns;
+    let solutions = std::array::from_fn(|i| {
+        let (beta, cs_beta) = (pair.theta[i].clone(), &cos_sin[i]);
+        let undo_beta = rot_cs(hb, cs_beta, -1.0);
+        let (y, x) = sp1_args(hc, &rt_ha, &undo_beta.mul_vec(&c(ha)));
+        let gamma = y.atan2(&x);
+        let nv = r.mul_vec(&rot_cs(hc, &unit(&y, &x), -1.0).mul_vec(&undo_beta.mul_vec(&c(v))));
+        let alpha_args = (c::<S>(v).dot(&nv), c::<S>(ha).dot(&c::<S>(v).cross(&nv)));
+        let alpha = alpha_args.1.atan2(&alpha_args.0);
+        Wrist { angles: [alpha, beta, gamma], alpha_args }
     });
-    (solutions, pair)
+    (solutions, (!precise).then_some(pair))
+}
+
+/// One solution of [`wrist`]: `[α, β, γ]`, and `(x, y)` with `α =
+/// atan2(y, x)`: `(cos α, sin α)`, since `x² + y² = 1 − (h_aᵀ n)²` for the
+/// unit vector `n = rot(h_a, α) v` that `R` turns `v` into, and `h_aᵀ n = 0`
+/// to rounding where `R` is a rotation (α takes what γ leaves). A rotation
+/// off by δ gives a pair off unit length by O(δ), as it gives angles off by
+/// O(δ).
+pub struct Wrist<S> {
+    /// `[α, β, γ]` (rad).
+    pub angles: [S; 3],
+    /// `(x, y)`, α's `atan2` arguments.
+    pub alpha_args: (S, S),
 }
 
 /// `q = θ − offset` in `[−π, π]`: θ itself (an `atan2` output) when the

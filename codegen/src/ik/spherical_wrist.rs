@@ -13,8 +13,8 @@
 //!    = R_36` ([`parts::wrist`]).
 
 use super::geometry::{dot, Geometry};
-use super::parts::{self, all_reached, joint_angle, rot};
-use super::subproblems::c;
+use super::parts::{self, all_reached, joint_angle, rot_cs, Wrist};
+use super::subproblems::{c, unit};
 use super::SLOTS;
 use crate::scalar::Scalar;
 
@@ -29,17 +29,17 @@ pub fn solve<S: Scalar>(g: &Geometry, pose: &[S]) -> Vec<S> {
     let mut q = vec![S::zero(); SLOTS * 6];
     let mut reach = vec![S::zero(); SLOTS];
     for b0 in 0..2 {
-        let theta1 = shoulder.theta[b0].clone();
-        let undo1 = rot(h(1), &theta1, -1.0);
+        let theta1 = shoulder.pair.theta[b0].clone();
+        let undo1 = rot_cs(h(1), &shoulder.cos_sin[b0], -1.0);
         let v = undo1.mul_vec(&t.from_o1).sub(&c(p12));
         let (elbow, theta2) = parts::elbow(h(2), h(3), p23, p34, &v);
         for b1 in 0..2 {
             let (y2, x2) = theta2[b1].clone();
-            let (theta2, theta3) = (y2.atan2(&x2), elbow.theta[b1].clone());
-            let undo3 = rot(h(3), &theta3, -1.0).mul(&rot(h(2), &theta2, -1.0)).mul(&undo1);
+            let (theta2, theta3) = (y2.atan2(&x2), elbow.pair.theta[b1].clone());
+            let undo3 = rot_cs(h(3), &elbow.cos_sin[b1], -1.0).mul(&rot_cs(h(2), &unit(&y2, &x2), -1.0)).mul(&undo1);
             let r36 = undo3.mul(&t.r06);
             let (wrists, wrist_pair) = parts::wrist(h(4), h(5), h(6), &r36);
-            for (b2, [theta4, theta5, theta6]) in wrists.into_iter().enumerate() {
+            for (b2, Wrist { angles: [theta4, theta5, theta6], .. }) in wrists.into_iter().enumerate() {
                 let k = b0 + 2 * b1 + 4 * b2;
                 let angles = [
                     joint_angle(theta1.clone(), g.offsets[0]),
@@ -50,7 +50,7 @@ pub fn solve<S: Scalar>(g: &Geometry, pose: &[S]) -> Vec<S> {
                     joint_angle(theta6, g.offsets[5]),
                 ];
                 q[6 * k..6 * k + 6].clone_from_slice(&angles);
-                let mut pairs = vec![&shoulder, &elbow];
+                let mut pairs = vec![&shoulder.pair, &elbow.pair];
                 pairs.extend(wrist_pair.as_ref());
                 reach[k] = all_reached(&pairs);
             }

@@ -9,6 +9,7 @@
 //! Each subproblem that can fail returns its discriminant and the scale
 //! it is compared at ([`reached`]).
 
+use super::geometry::{cross, dot};
 use crate::math::Vec3;
 use crate::scalar::Scalar;
 
@@ -86,7 +87,21 @@ pub fn sp1_args<S: Scalar>(k: [f64; 3], p1: &Vec3<S>, p2: &Vec3<S>) -> (S, S) {
 /// times `A² + B²`), in `[−π, π]`. The discriminant is `A² + B² − e²`, at
 /// scale `A² + B² + e²`; below zero the root is 0 and θ the closest
 /// approach, `atan2(B, A)` or that plus π.
-pub fn sp4<S: Scalar>(h: &Vec3<S>, k: [f64; 3], p: &Vec3<S>, d: &S) -> Pair<S> {
+///
+/// Each root's `(cos θ, sin θ)` comes from its `atan2` arguments, without
+/// a `sin`/`cos` of θ ([`Turns`]).
+pub fn sp4<S: Scalar>(h: &Vec3<S>, k: [f64; 3], p: &Vec3<S>, d: &S) -> Turns<S> {
+    sp4_root(h, k, p, d, None)
+}
+
+/// Subproblem 4 when the root `√(A² + B² − e²)` is known better than by
+/// the difference (see [`super::parts::wrist`]); the discriminant is then
+/// not used.
+pub fn sp4_with_root<S: Scalar>(h: &Vec3<S>, k: [f64; 3], p: &Vec3<S>, d: &S, root: &S) -> Turns<S> {
+    sp4_root(h, k, p, d, Some(root))
+}
+
+fn sp4_root<S: Scalar>(h: &Vec3<S>, k: [f64; 3], p: &Vec3<S>, d: &S, root: Option<&S>) -> Turns<S> {
     let kc = c::<S>(k);
     let hk_kp = h.dot(&kc) * kc.dot(p);
     let a = h.dot(p) - hk_kp.clone();
@@ -94,33 +109,102 @@ pub fn sp4<S: Scalar>(h: &Vec3<S>, k: [f64; 3], p: &Vec3<S>, d: &S) -> Pair<S> {
     let e = d.clone() - hk_kp;
     let (aa, ee) = (a.clone() * a.clone() + b.clone() * b.clone(), e.clone() * e.clone());
     let disc = aa.clone() - ee.clone();
-    let root = disc.sqrt();
-    Pair { theta: angle_pair(&a, &b, &e, &root), disc, scale: aa + ee }
-}
-
-/// Subproblem 4 when the root `√(A² + B² − e²)` is known better than by
-/// the difference (see [`super::parts::wrist`]): no discriminant.
-pub fn sp4_with_root<S: Scalar>(h: &Vec3<S>, k: [f64; 3], p: &Vec3<S>, d: &S, root: &S) -> [S; 2] {
-    let kc = c::<S>(k);
-    let hk_kp = h.dot(&kc) * kc.dot(p);
-    let a = h.dot(p) - hk_kp.clone();
-    let b = h.dot(&kc.cross(p));
-    let e = d.clone() - hk_kp;
-    angle_pair(&a, &b, &e, root)
-}
-
-/// `atan2(B, A) ± atan2(root, e)` as one `atan2` each:
-/// `atan2(B e ± A root, A e ∓ B root)`.
-fn angle_pair<S: Scalar>(a: &S, b: &S, e: &S, root: &S) -> [S; 2] {
+    let root = root.cloned().unwrap_or_else(|| disc.sqrt());
+    // atan2(B, A) ± atan2(root, e) = atan2(B e ± A root, A e ∓ B root).
     let (be, ar) = (b.clone() * e.clone(), a.clone() * root.clone());
-    let (ae, br) = (a.clone() * e.clone(), b.clone() * root.clone());
-    [(be.clone() + ar.clone()).atan2(&(ae.clone() - br.clone())), (be - ar).atan2(&(ae + br))]
+    let (ae, br) = (a * e, b * root.clone());
+    let args = [(be.clone() + ar.clone(), ae.clone() - br.clone()), (be - ar, ae + br)];
+    // Both arguments' length is √((A² + B²)(e² + root²)).
+    let scale = unit_scale(aa.clone() * (ee.clone() + root.clone() * root));
+    let cos_sin = args.clone().map(|(y, x)| scale.apply(&y, &x));
+    let theta = args.map(|(y, x)| y.atan2(&x));
+    Turns { pair: Pair { theta, disc, scale: aa + ee }, cos_sin }
+}
+
+/// [`sp4`] (or [`sp4_with_root`]) for `h` and `p` fixed vectors of the
+/// arm, only `d` varying (the elbow's subproblem 3, the wrist's β): `A`
+/// and `B` are numbers then, and so is `ρ² = A² + B²`, which is the
+/// length² of the `atan2` arguments wherever the pair is reached (`e² +
+/// root² = ρ²`). So `(cos θ, sin θ)` = arguments / ρ²: no `sqrt`, no
+/// division. Where the pair is not reached (`root = 0`, `|e| > ρ`) the
+/// pair is `|e|/ρ > 1` long: the slot is `Unreachable`, and its later
+/// joints follow from that longer pair (finite).
+///
+/// `None` for `ρ² ≤ 1e-12`, where `A cos θ + B sin θ` hardly depends on θ
+/// (no arm the classifier passes has that); [`sp4`] then.
+pub fn sp4_fixed<S: Scalar>(h: [f64; 3], k: [f64; 3], p: [f64; 3], d: &S, root: Option<&S>) -> Option<Turns<S>> {
+    let hk_kp = dot(h, k) * dot(k, p);
+    let (a, b) = (dot(h, p) - hk_kp, dot(h, cross(k, p)));
+    let rho2 = a * a + b * b;
+    if rho2 <= 1e-12 {
+        return None;
+    }
+    let e = d.clone() - S::from_f64(hk_kp);
+    let ee = e.clone() * e.clone();
+    let disc = S::from_f64(rho2) - ee.clone();
+    let root = root.cloned().unwrap_or_else(|| disc.sqrt());
+    let (ca, cb) = (S::from_f64(a / rho2), S::from_f64(b / rho2));
+    let (be, ar) = (S::from_f64(b) * e.clone(), S::from_f64(a) * root.clone());
+    let (ae, br) = (S::from_f64(a) * e.clone(), S::from_f64(b) * root.clone());
+    let theta = [(be.clone() + ar.clone()).atan2(&(ae.clone() - br.clone())), (be - ar).atan2(&(ae + br))];
+    // The same arguments over ρ², with 1/ρ² folded into A and B.
+    let (be, ar) = (cb.clone() * e.clone(), ca.clone() * root.clone());
+    let (ae, br) = (ca * e, cb * root);
+    let cos_sin = [(ae.clone() - br.clone(), be.clone() + ar.clone()), (ae + br, be - ar)];
+    Some(Turns { pair: Pair { theta, disc, scale: S::from_f64(rho2) + ee }, cos_sin })
+}
+
+/// Subproblem 3 with `p1`, `p2` fixed vectors ([`sp3`], [`sp4_fixed`]).
+pub fn sp3_fixed<S: Scalar>(k: [f64; 3], p1: [f64; 3], p2: [f64; 3], d_squared: &S) -> Turns<S> {
+    let d = (S::from_f64(dot(p1, p1) + dot(p2, p2)) - d_squared.clone()) * S::from_f64(0.5);
+    sp4_fixed(p2, k, p1, &d, None).unwrap_or_else(|| sp4(&c(p2), k, &c(p1), &d))
+}
+
+/// A subproblem's [`Pair`] with each root's `(cos θ, sin θ)`, from the
+/// root's `atan2(y, x)` arguments scaled to unit length ([`unit`]): one
+/// `sqrt` and one division for the pair (folded away where the arm fixes
+/// the scale, as in the elbow's subproblem 3), instead of a `sin` and a
+/// `cos` that would wait for the `atan2`.
+#[derive(Clone, Debug)]
+pub struct Turns<S> {
+    /// The roots, discriminant and scale.
+    pub pair: Pair<S>,
+    /// `[(cos θ+, sin θ+), (cos θ−, sin θ−)]`.
+    pub cos_sin: [(S, S); 2],
+}
+
+/// `1/√n` for `n = x² + y²` of `atan2(y, x)`'s arguments, and whether
+/// `n = 0`, without a branch ([`unit`]).
+struct UnitScale<S> {
+    inv: S,
+    zero: S,
+}
+
+/// With `s = sign n` (1, or 0 for `n = 0`): `inv = 1/√(n + 1 − s)`,
+/// `zero = 1 − s`.
+fn unit_scale<S: Scalar>(n: S) -> UnitScale<S> {
+    let zero = S::one() - n.sign();
+    UnitScale { inv: S::one() / (n + zero.clone()).sqrt(), zero }
+}
+
+impl<S: Scalar> UnitScale<S> {
+    fn apply(&self, y: &S, x: &S) -> (S, S) {
+        (x.clone() * self.inv.clone() + self.zero.clone(), y.clone() * self.inv.clone())
+    }
+}
+
+/// `(cos θ, sin θ)` of `θ = atan2(y, x)` without a `sin` or `cos`: `(x,
+/// y)/√(x² + y²)`, and `(1, 0)` for `(0, 0)`, as `atan2(0, 0) = 0` (the
+/// `sign` of `x² + y²` selects it, so an underflowing `x² + y²` counts
+/// as 0 too).
+pub fn unit<S: Scalar>(y: &S, x: &S) -> (S, S) {
+    unit_scale(x.clone() * x.clone() + y.clone() * y.clone()).apply(y, x)
 }
 
 /// Subproblem 3 (IK-Geo eq. 7), `‖rot(k, θ) p1 − p2‖ = d`, given `d²`:
 /// with `‖rot(k, θ)p1 − p2‖² = ‖p1‖² + ‖p2‖² − 2 p2ᵀ rot(k, θ) p1`, it is
 /// subproblem 4 with `h = p2`, `p = p1`, `d' = (‖p1‖² + ‖p2‖² − d²)/2`.
-pub fn sp3<S: Scalar>(k: [f64; 3], p1: &Vec3<S>, p2: &Vec3<S>, d_squared: &S) -> Pair<S> {
+pub fn sp3<S: Scalar>(k: [f64; 3], p1: &Vec3<S>, p2: &Vec3<S>, d_squared: &S) -> Turns<S> {
     let d = (p1.dot(p1) + p2.dot(p2) - d_squared.clone()) * S::from_f64(0.5);
     sp4(p2, k, p1, &d)
 }
@@ -160,7 +244,7 @@ mod tests {
             let (k, h, p) = (normalize(rng.array(1.0)), rng.array(1.0), rng.array(1.0));
             let theta = rng.uniform(-3.1, 3.1);
             let d = dot(h, mat_vec(&rotation(k, theta), p));
-            let pair = sp4(&v(h), k, &v(p), &d);
+            let pair = sp4(&v(h), k, &v(p), &d).pair;
             assert_eq!(reached(&pair.disc, &pair.scale), 1.0);
             for t in &pair.theta {
                 let back = dot(h, mat_vec(&rotation(k, *t), p));
@@ -173,10 +257,10 @@ mod tests {
                 let x = mat_vec(&rotation(k, theta), p1);
                 (0..3).map(|i| (x[i] - p2[i]).powi(2)).sum::<f64>()
             };
-            let pair = sp3(k, &v(p1), &v(p2), &dist2);
+            let pair = sp3(k, &v(p1), &v(p2), &dist2).pair;
             assert!(pair.theta.iter().any(|t| (t - theta).abs() < 1e-6));
             // Beyond reach: flagged, finite, the closest approach.
-            let far = sp4(&v(h), k, &v(p), &(d.abs() + 10.0));
+            let far = sp4(&v(h), k, &v(p), &(d.abs() + 10.0)).pair;
             assert_eq!(reached(&far.disc, &far.scale), 0.0);
             assert!(far.theta.iter().all(|t| t.is_finite()));
         }

@@ -18,7 +18,7 @@
 //!    `cos` of θ₂ or of the sum.
 
 use super::geometry::{dot, Geometry};
-use super::parts::{self, all_reached, joint_angle, rot, turn};
+use super::parts::{self, all_reached, joint_angle, rot_cs, turn, Wrist};
 use super::subproblems::c;
 use super::SLOTS;
 use crate::scalar::Scalar;
@@ -35,22 +35,20 @@ pub fn solve<S: Scalar>(g: &Geometry, pose: &[S]) -> Vec<S> {
     let mut q = vec![S::zero(); SLOTS * 6];
     let mut reach = vec![S::zero(); SLOTS];
     for b0 in 0..2 {
-        let theta1 = shoulder.theta[b0].clone();
-        let undo1 = rot(h(1), &theta1, -1.0);
+        let theta1 = shoulder.pair.theta[b0].clone();
+        let undo1 = rot_cs(h(1), &shoulder.cos_sin[b0], -1.0);
         let r = undo1.mul(&t.r06);
         let x = undo1.mul_vec(&t.from_o1);
         let (wrists, wrist_pair) = parts::wrist(h(2), h(5), h(6), &r);
-        for (b2, [theta14, theta5, theta6]) in wrists.into_iter().enumerate() {
-            let v = x.sub(&rot(h(2), &theta14, 1.0).mul_vec(&c(p45)));
+        for (b2, Wrist { angles: [_, theta5, theta6], alpha_args }) in wrists.into_iter().enumerate() {
+            let v = x.sub(&rot_cs(h(2), &alpha_args, 1.0).mul_vec(&c(p45)));
             let (elbow, theta2) = parts::elbow(h(2), h(3), p23, p34, &v);
             for b1 in 0..2 {
                 let k = b0 + 2 * b1 + 4 * b2;
-                let ((y2, x2), theta3) = (theta2[b1].clone(), elbow.theta[b1].clone());
+                let ((y2, x2), theta3) = (theta2[b1].clone(), elbow.pair.theta[b1].clone());
+                let (cos3, sin3) = elbow.cos_sin[b1].clone();
                 // e^{iθ₄} = (e^{iθ₁₄} e^{−iθ₂} e^{∓iθ₃})^{±1} e^{−i offset₄}.
-                let rest = turn(
-                    &turn(&(theta14.cos(), theta14.sin()), &(x2.clone(), -y2.clone())),
-                    &(theta3.cos(), -(S::from_f64(s3) * theta3.sin())),
-                );
+                let rest = turn(&turn(&alpha_args, &(x2.clone(), -y2.clone())), &(cos3, -(S::from_f64(s3) * sin3)));
                 let (c, s) = (g.offsets[3].cos(), g.offsets[3].sin());
                 let (x4, y4) = turn(&(rest.0, S::from_f64(s4) * rest.1), &(S::from_f64(c), S::from_f64(-s)));
                 let angles = [
@@ -62,7 +60,7 @@ pub fn solve<S: Scalar>(g: &Geometry, pose: &[S]) -> Vec<S> {
                     joint_angle(theta6.clone(), g.offsets[5]),
                 ];
                 q[6 * k..6 * k + 6].clone_from_slice(&angles);
-                let mut pairs = vec![&shoulder, &elbow];
+                let mut pairs = vec![&shoulder.pair, &elbow.pair];
                 pairs.extend(wrist_pair.as_ref());
                 reach[k] = all_reached(&pairs);
             }

@@ -24,12 +24,15 @@
 //!
 //! 1. `t = min(|x|, |y|)/max(|x|, |y|)` ∈ [0, 1] by multiplications with
 //!    `swap = (|y| > |x|)` (a denominator of 0 becomes 1, so 0/0 is 0);
-//! 2. Cephes' reduction: beyond `split`, `atan t = π/4 + atan r` with
-//!    `r = (t − 1)/(t + 1)`; `r = (t − m)/(1 + m·t)` for `m` = 0 or 1
-//!    (the one-division form `(num − m·den)/(den + m·num)` made LLVM emit a
-//!    `jne` in the UR10's closed form, 2026-12-20, so it is not used);
-//! 3. `atan r = r + r·z·P(z)/Q(z)`, `z = r²` (Cephes' `atan`, `f64`), or
-//!    `r + r·z·P(z)` (Cephes' `atanf`, `f32`), by Horner's rule;
+//! 2. Cephes' reduction: beyond `split` = tan(π/8), `atan t = π/4 +
+//!    atan r` with `r = (t − 1)/(t + 1)`; `r = (t − m)/(1 + m·t)` for `m` =
+//!    0 or 1 (the one-division form `(num − m·den)/(den + m·num)` made LLVM
+//!    emit a `jne` in the UR10's closed form, 2026-12-20, so it is not
+//!    used);
+//! 3. `atan r = r + r·z·P(z)`, `z = r² ≤ tan²(π/8)`, by Horner's rule: P
+//!    of degree 9 fitted here ([`ATAN_F64`]; Cephes' rational `P/Q` on its
+//!    0.66 split cost one division more, and the UR10's inverse kinematics
+//!    38 of them), or Cephes' `atanf` polynomial (`f32`);
 //! 4. `π/2 − a` where swapped, `π − a` where `x < 0` (each with π's
 //!    rounding error added back, Cephes' `MOREBITS`), then `y`'s sign.
 //!
@@ -40,7 +43,7 @@
 /// |r| ≤ `split` reduced, `z = r²`.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct AtanKernel {
-    /// Above this `t`, reduce by π/4: Cephes' 0.66 (`f64`), tan(π/8) (`f32`).
+    /// Above this `t`, reduce by π/4: tan(π/8).
     pub split: f64,
     /// P's coefficients, highest power first.
     pub p: &'static [f64],
@@ -51,23 +54,26 @@ pub struct AtanKernel {
     pub pio2: (f64, f64),
 }
 
-/// Cephes' `atan` (double): max relative error 1.8e-16 on [−10, 10].
+/// `atan` (double) on |r| ≤ tan(π/8): `r + r·z·P(z)` with P of degree 9,
+/// a least-squares fit at 400 Chebyshev nodes of `(atan √z/√z − 1)/z`
+/// (50 digits, mpmath), weighted by `z`: max relative error 1.4e-16 on
+/// [0, tan(π/8)] evaluated in `f64` by Horner's rule (Cephes' rational
+/// form on Cephes' 0.66 split costs one division more).
 pub const ATAN_F64: AtanKernel = AtanKernel {
-    split: 0.66,
+    split: 0.414_213_562_373_095_05,
     p: &[
-        -8.750_608_600_031_904e-1,
-        -1.615_753_718_733_365e1,
-        -7.500_855_792_314_705e1,
-        -1.228_866_684_490_136_2e2,
-        -6.485_021_904_942_025e1,
+        2.123_880_364_848_641e-2,
+        -4.357_253_738_852_811e-2,
+        5.691_851_840_917_154e-2,
+        -6.640_978_676_645_641e-2,
+        7.690_050_350_453_657e-2,
+        -9.090_781_004_487_85e-2,
+        1.111_110_658_583_805_7e-1,
+        -1.428_571_419_337_301_1e-1,
+        1.999_999_999_906_213_2e-1,
+        -3.333_333_333_333_001e-1,
     ],
-    q: &[
-        2.485_846_490_142_306_3e1,
-        1.650_270_098_316_988_5e2,
-        4.328_810_604_912_903e2,
-        4.853_903_996_359_137e2,
-        1.945_506_571_482_614e2,
-    ],
+    q: &[],
     pio2: (std::f64::consts::FRAC_PI_2, 6.123_233_995_736_766e-17),
 };
 
@@ -97,7 +103,7 @@ pub const SQRT_F32: SqrtKernel = SqrtKernel { magic: 0x5f37_5a86, steps: 2 };
 
 /// The doc line of the printed `atan2`.
 pub const ATAN2_DOC: &str = "The four-quadrant arc tangent of `y/x` (rad, in [−π, π]), without a branch: Cephes' \
-                             reduction and kernel. `atan2(±0, ±0) = ±0` (a free angle at a singular pose is 0, never \
+                             reduction and a polynomial kernel. `atan2(±0, ±0) = ±0` (a free angle at a singular pose is 0, never \
                              π); max abs error 4.4e-16 (`f64`), 2.9e-7 (`f32`); NaN for NaN.";
 
 /// The doc line of the printed `sqrt`.
