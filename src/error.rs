@@ -42,6 +42,9 @@ pub enum Error {
     /// `kanegen ik` refused its poses or its seed, or a pose is unreachable.
     #[error(transparent)]
     Ik(#[from] crate::ik::failure::IkError),
+    /// `kanegen rehab` failed (a duration out of range, a singular pose).
+    #[error(transparent)]
+    Rehab(#[from] crate::rehab::RehabError),
     /// A command-line option has an unusable value.
     #[error("{0}")]
     Option(String),

@@ -25,6 +25,7 @@ pub mod number;
 pub mod output;
 pub mod paper;
 pub mod plot;
+pub mod rehab;
 pub mod robot;
 pub mod simulate;
 pub mod summary;

@@ -37,6 +37,15 @@ enum Command {
         #[arg(long, default_value = "out")]
         out: PathBuf,
     },
+    /// The drinking motion with a patient on the flange, the UR10 under
+    /// Cartesian impedance control: three patients (nominal, passive,
+    /// resisting), CSV, SVG and PNG, and a summary (also written to
+    /// `rehab_summary.txt`).
+    Rehab {
+        /// Directory for the output files (created if needed).
+        #[arg(long, default_value = "out")]
+        out: PathBuf,
+    },
     /// Joint torques, tip path and limit margins for a joint trajectory
     /// CSV (`t,q1..qN`, optionally `qd1..qdN`, `qdd1..qddN`), for the UR10
     /// or the robot of `--robot`.
@@ -259,6 +268,9 @@ fn main() -> ExitCode {
     let cli = Cli::parse();
     match cli.command {
         Command::Paper { out } => exit_code(kanegen::paper::run(&out).and_then(|r| print_stdout(&r.summary()))),
+        Command::Rehab { out } => exit_code(
+            kanegen::rehab::run(&out, &kanegen::rehab::Settings::default()).and_then(|r| print_stdout(&r.summary())),
+        ),
         Command::Torques { trajectory, out, window, robot, tip, lock, parameters, allow_inconsistent, strict } => {
             let request = kanegen::trajectory::Request {
                 trajectory,
