@@ -22,12 +22,13 @@ fn scratch(name: &str) -> String {
 
 #[test]
 fn usage_errors_exit_2_in_every_subcommand() {
-    let cases: [&[&str]; 11] = [
+    let cases: [&[&str]; 12] = [
         &[],
         &["excite", "robots/ur10.toml", "--harmonics", "few"],
         &["simulate-recording", "robots/ur10.toml"],
         &["no-such-command"],
         &["paper", "--bogus"],
+        &["rehab", "--bogus"],
         &["torques", "--trajectory", "tests/data/full_state.csv", "--windw", "5"],
         &["torques", "--trajectory", "tests/data/full_state.csv", "--window", "five"],
         &["identify", "robots/ur10.toml"],
@@ -46,8 +47,9 @@ fn usage_errors_exit_2_in_every_subcommand() {
 fn bad_input_exits_1_in_every_subcommand() {
     let file = scratch("a-file");
     std::fs::write(&file, "x").unwrap();
-    let cases: [&[&str]; 8] = [
+    let cases: [&[&str]; 9] = [
         &["paper", "--out", &file],
+        &["rehab", "--out", &file],
         &["excite", "robots/no-such-robot.toml", "--out", &scratch("e.csv")],
         &["simulate-recording", "robots/ur10.toml", "--trajectory", "tests/data/nan.csv", "--out", &scratch("r.csv")],
         &["torques", "--trajectory", "tests/data/nan.csv", "--out", &scratch("nan_torques.csv")],

@@ -81,7 +81,7 @@ pub fn figure(runs: &[Run]) -> Figure {
                 .with_note(format!("max residual / work (work {} J):\n{}", scale.join(", "), rel.join(", "))),
             Panel::new("flange paths, side view (x–z)", "x (m)", "z (m)", paths)
                 .with_equal_aspect()
-                .with_legend(Legend::LowerRight)
+                .with_legend(Legend::UpperLeft)
                 .with_note(format!("preferred = reference + {PREFERRED_OFFSET:?} m")),
         ],
         size: (1400, 1575),

@@ -108,6 +108,11 @@ impl Report {
             writeln!(s, "UR10 under Cartesian impedance control along the drinking motion ({dur} s, {RATE} Hz RK4)");
         let _ = writeln!(
             s,
+            "  reference: the flange pose along the paper's drinking motion q0 + w t (w = 2, 3, 3, 7, 23, 4 deg/s), \
+             generated forward kinematics"
+        );
+        let _ = writeln!(
+            s,
             "  K = {TRANSLATIONAL_STIFFNESS} N/m, {ROTATIONAL_STIFFNESS} N·m/rad; D: double diagonalisation of \
              (Λ, K), ζ = {DAMPING_RATIO}; null-space torque 0 (6 joints)"
         );
