@@ -48,8 +48,9 @@ fn the_energy_balance_closes_and_every_term_counts() {
         } else {
             assert!(r.work_patient[n].abs() > 1.0 && r.work_patient[n].abs() > 1e6 * e.residual, "{:?}", r.case);
         }
-        // The UR10 model has no joint friction: b − C q̇ − g is rounding.
-        assert!(r.friction[n].abs() < 1e-9, "{:?}: friction {:e} J", r.case, r.friction[n]);
+        // The UR10 model has no joint friction: b − C q̇ − g is rounding
+        // (measured 7e-17 J at most).
+        assert!(r.friction.iter().all(|d| d.abs() < 1e-12), "{:?}: friction {:e} J", r.case, r.friction[n]);
     }
 }
 

@@ -3,7 +3,7 @@
 //! damping from the double diagonalisation of (Λ, K), the pose error and
 //! the commanded wrench.
 
-use super::task_space::TaskSpaceTerms;
+use super::TaskSpaceTerms;
 use nalgebra::{Matrix6, SymmetricEigen, Vector6};
 
 /// Translational stiffness K_t (N/m), the same along x, y and z.

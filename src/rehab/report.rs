@@ -38,7 +38,7 @@ pub fn csv_name(case: Case) -> String {
 /// partial file.
 pub fn run(out: &Path, settings: &Settings) -> Result<Report, Error> {
     crate::output::check_dir(out)?;
-    let mb = super::super::paper::model()?;
+    let mb = crate::paper::model()?;
     let runs = Case::ALL.iter().map(|c| simulate(&mb, *c, settings)).collect::<Result<Vec<_>, _>>()?;
     let fig = figure(&runs);
     std::fs::create_dir_all(out).map_err(Error::io(out))?;

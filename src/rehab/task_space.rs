@@ -6,9 +6,10 @@
 //! **Temporary adapter.** Every use in [`crate::rehab`] goes through
 //! [`task_space_terms`], and [`TaskSpaceTerms`] has the fields, names and
 //! meanings the generated struct will have, so swapping this module for the
-//! generated function is one line: `use ur10_generated::{task_space_terms,
-//! TaskSpaceTerms};` in `src/rehab/mod.rs` in place of `use
-//! task_space::{task_space_terms, TaskSpaceTerms};`.
+//! generated function is one line: `pub use ur10_generated::{task_space_terms,
+//! TaskSpaceTerms};` in `src/rehab/mod.rs` in place of `pub use
+//! task_space::{task_space_terms, TaskSpaceTerms};` (and this module
+//! removed). Nothing else names this module.
 //!
 //! Conventions are the generated `jacobian`'s: J's rows are `[v; ω]` of the
 //! tip frame's origin, in base axes (m/s, rad/s per rad/s); forces are
