@@ -10,6 +10,10 @@ use std::hint::black_box;
 #[path = "../ur10-generated/examples/common/calls.rs"]
 mod calls;
 use calls::{lanes, PAYLOAD, Q, QD, QDD, TAU};
+// Task-space terms assembled by hand from the existing functions (issue 22's
+// interim reference; benches/pinocchio/targets.sh compares it with Pinocchio).
+#[path = "pinocchio/task_space_hand.rs"]
+mod task_space_hand;
 
 /// `f` as a routine for `b.iter` that keeps its result where `f` wrote it
 /// and hands only its address to `black_box`. `b.iter(f)` would pass the
@@ -109,6 +113,22 @@ fn bench(c: &mut Criterion) {
                 ur10::bias(q, qd),
                 ur10::gravity(q),
             )
+        }))
+    });
+    // What a user writes today for operational-space control: the full
+    // task-space set, and Λ alone, from all_terms (or jacobian) plus
+    // mass_matrix_inverse and 6×6 products and a Cholesky inverse in Rust.
+    g.bench_function(BenchmarkId::new("task_space_terms", "hand"), |b| {
+        b.iter(in_place(|| {
+            let (q, qd) = (black_box(&Q), black_box(&QD));
+            let t = ur10::all_terms(q, qd);
+            task_space_hand::terms(&ur10::mass_matrix_inverse(q), &t.jacobian, &t.bias, &t.gravity, &t.jacobian_dot_qd)
+        }))
+    });
+    g.bench_function(BenchmarkId::new("task_space_inertia", "hand"), |b| {
+        b.iter(in_place(|| {
+            let q = black_box(&Q);
+            task_space_hand::inertia(&ur10::mass_matrix_inverse(q), &ur10::jacobian(q)).0
         }))
     });
     // The x4 batch functions (four states per call) against four scalar calls.

@@ -3,7 +3,11 @@
 # (-O3) build and then kanegen's criterion benches of the same functions,
 # one after the other on the same machine; prints each round's ratios and
 # their median. The machines here are noisy, so a ratio from one round is
-# a sample, not a result.
+# a sample, not a result. The task-space targets (issue 22: task_space_terms
+# 5x route A's full set, task_space_inertia 8x the fastest Lambda route of
+# task_space.hpp) are reported once benches/dynamics.rs times
+# `ur10/task_space_*/generated`; until then the hand-assembled
+# `ur10/task_space_*/hand` gives an interim ratio.
 #
 #   benches/pinocchio/run.sh               # once: install and build Pinocchio's benchmark
 #   benches/pinocchio/targets.sh           # 3 rounds, about 40 s each
@@ -37,7 +41,7 @@ logged() {
     exit 1
   fi
 }
-filter='ur10/(forward_kinematics|torques|mass_matrix|forward_dynamics)/(generated|x4)$'
+filter='ur10/((forward_kinematics|torques|mass_matrix|forward_dynamics)/(generated|x4)|task_space_(terms|inertia)/(generated|hand))$'
 (cd "$repo" && logged "$out/build" cargo bench --bench dynamics --no-run)
 for r in $(seq 1 "$ROUNDS"); do
   echo "== round $r of $ROUNDS: Pinocchio ($REPEATS x $ITERS calls), then kanegen (criterion) at $(date -u +%H:%M:%S) UTC" >&2
@@ -49,14 +53,33 @@ echo "load average after the runs:$(uptime | sed 's/.*load average://')" >&2
 "$PYTHON" - "$out" "$ROUNDS" <<'EOF' || { echo "the logs are in $out" >&2; exit 1; }
 import re, statistics, sys
 out, rounds = sys.argv[1], int(sys.argv[2])
-# (kanegen bench, states per call, Pinocchio call, target ratio)
+# Pinocchio's routes to the task-space inertia Lambda (task_space.hpp); the
+# inertia target is against the fastest of them in each round.
+LAMBDA_ROUTES = (
+    "task space A: computeMinverse + computeFrameJacobian + J M^-1 J^T + LLT -> Lambda",
+    "task space B: crba(WORLD) + calc + ConstraintCholesky compute + getOSIM -> Lambda",
+    "task space B: as above, compute(.., false, false): factor only -> Lambda",
+    "task space C: computeDelassusMatrix + LLT + rotate to LWA -> Lambda",
+)
+TERMS_ROUTE = "task space A full set: Lambda, Jbar, P, bias, gravity (+ nle, g, classical acc)"
+# (kanegen bench, states per call, Pinocchio call or calls (the fastest
+# counts), target ratio, optional: the bench may be missing)
 targets = [
-    ("ur10/torques/generated", 1, "rnea", 10),
-    ("ur10/mass_matrix/generated", 1, "crba + symmetrise", 7),
-    ("ur10/forward_dynamics/generated", 1, "aba (default Convention::LOCAL)", 10),
-    ("ur10/forward_kinematics/generated", 1, "forwardKinematics(q) + updateFramePlacement(tool0)", 6),
-    ("ur10/torques/x4", 4, "rnea", 30),
+    ("ur10/torques/generated", 1, "rnea", 10, False),
+    ("ur10/mass_matrix/generated", 1, "crba + symmetrise", 7, False),
+    ("ur10/forward_dynamics/generated", 1, "aba (default Convention::LOCAL)", 10, False),
+    ("ur10/forward_kinematics/generated", 1, "forwardKinematics(q) + updateFramePlacement(tool0)", 6, False),
+    ("ur10/torques/x4", 4, "rnea", 30, False),
+    # Issue 22. `generated` once ur10_generated has the functions and
+    # benches/dynamics.rs times them; `hand` (all_terms or jacobian, plus
+    # mass_matrix_inverse and a hand 6x6 in Rust) is the interim figure.
+    ("ur10/task_space_terms/generated", 1, TERMS_ROUTE, 5, True),
+    ("ur10/task_space_inertia/generated", 1, LAMBDA_ROUTES, 8, True),
+    ("ur10/task_space_terms/hand", 1, TERMS_ROUTE, 5, True),
+    ("ur10/task_space_inertia/hand", 1, LAMBDA_ROUTES, 8, True),
 ]
+def label(call):
+    return "fastest Lambda route" if isinstance(call, tuple) else call
 units = {"ps": 1e-3, "ns": 1.0, "µs": 1e3, "us": 1e3, "ms": 1e6, "s": 1e9}
 ratios = {t[0]: [] for t in targets}
 for r in range(1, rounds + 1):
@@ -70,19 +93,29 @@ for r in range(1, rounds + 1):
     for m in re.finditer(r"(ur10/\S+)\s+time:\s+\[\S+ \S+ (\S+) (\S+)", text):
         kg[m.group(1)] = float(m.group(2)) * units[m.group(3)]
     print(f"round {r}:")
-    for bench, states, call, target in targets:
-        if bench not in kg or call not in pin:
-            sys.exit(f"round {r}: no time for {bench if bench not in kg else call!r} in the output")
-        k, p = kg[bench] / states, pin[call]
+    for bench, states, call, target, optional in targets:
+        calls = call if isinstance(call, tuple) else (call,)
+        missing = [c for c in calls if c not in pin]
+        if missing:
+            sys.exit(f"round {r}: no time for {missing[0]!r} in Pinocchio's output (rebuild: run.sh)")
+        if bench not in kg:
+            if optional:
+                continue
+            sys.exit(f"round {r}: no time for {bench} in criterion's output")
+        fastest = min(calls, key=lambda c: pin[c])
+        k, p = kg[bench] / states, pin[fastest]
         ratios[bench].append(p / k)
-        print(f"  {bench:36} {k:8.1f} ns{' per state' if states > 1 else '          '}  {call[:24]:24} {p:8.1f} ns  {p / k:5.1f}x")
+        print(f"  {bench:36} {k:8.1f} ns{' per state' if states > 1 else '          '}  {fastest[:24]:24} {p:8.1f} ns  {p / k:5.1f}x")
 print()
 print(f"| function | target | ratio per round | median | |")
 print(f"|---|---|---|---|---|")
-for bench, states, call, target in targets:
+for bench, states, call, target, optional in targets:
     rs = ratios[bench]
+    name = bench.split("/")[1] + (" (x4, per state)" if states > 1 else "") + (" (hand, interim)" if bench.endswith("/hand") else "")
+    if not rs:
+        print(f"| {name} | {target}x {label(call)} | not benchmarked yet: no `{bench}` in benches/dynamics.rs | | |")
+        continue
     med = statistics.median(rs)
-    name = bench.split("/")[1] + (" (x4, per state)" if states > 1 else "")
-    print(f"| {name} | {target}x `{call.split(' (')[0]}` | {' / '.join(f'{x:.1f}x' for x in rs)} | {med:.1f}x | {'met' if med >= target else 'missed'} |")
+    print(f"| {name} | {target}x `{label(call).split(' (')[0]}` | {' / '.join(f'{x:.1f}x' for x in rs)} | {med:.1f}x | {'met' if med >= target else 'missed'} |")
 EOF
 rm -rf "$out"

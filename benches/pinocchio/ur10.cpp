@@ -28,68 +28,12 @@
 #include "pinocchio/algorithm/rnea-derivatives.hpp"
 #include "pinocchio/serialization.hpp"
 
+#include "bench.hpp"
+#include "task_space.hpp"
+
 std::string load_urdf_as_text(const std::string & path); // loader.cpp
 
 using namespace pinocchio;
-
-// Make `p` (and everything reachable from it) observable / possibly modified.
-template<typename T>
-inline void escape(const T * p)
-{
-  asm volatile("" : : "g"(p) : "memory");
-}
-inline void clobber()
-{
-  asm volatile("" : : : "memory");
-}
-
-static double median(std::vector<double> v)
-{
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
-
-static int g_repeats = 21;
-static long g_iters = 100000;
-
-template<typename F>
-static void bench(const char * name, F && f)
-{
-  for (long i = 0; i < g_iters / 10; ++i) // warm-up
-  {
-    f();
-    clobber();
-  }
-  std::vector<double> ns;
-  for (int r = 0; r < g_repeats; ++r)
-  {
-    auto t0 = std::chrono::steady_clock::now();
-    for (long i = 0; i < g_iters; ++i)
-    {
-      f();
-      clobber();
-    }
-    auto t1 = std::chrono::steady_clock::now();
-    ns.push_back(std::chrono::duration<double, std::nano>(t1 - t0).count() / double(g_iters));
-  }
-  // Tab-separated so run.sh can join the builds into one table.
-  std::printf(
-    "BENCH\t%s\t%.1f\t%.1f\n", name, median(ns), *std::min_element(ns.begin(), ns.end()));
-  std::fflush(stdout);
-}
-
-static void print_vec(const char * name, const Eigen::VectorXd & v)
-{
-  std::printf("%-28s [", name);
-  for (Eigen::Index i = 0; i < v.size(); ++i)
-    std::printf("%s% .12e", i ? ", " : "", v[i]);
-  std::printf("]\n");
-}
-
-static void print_row(const char * name, const Eigen::MatrixXd & m, Eigen::Index r)
-{
-  print_vec(name, m.row(r).transpose());
-}
 
 // ---- kanegen's parameter convention (for comparing the regressors) ----
 //
@@ -260,6 +204,8 @@ int main(int argc, char ** argv)
     print_vec("pi_kg (D-H frames)", pikg);
     print_row("Y_kg row 1", Ykg, 0);
   }
+  // ---- task space (issue 22): routes A, B, C against each other ----
+  task_space::check(model, data, tool0, q, qd);
   std::fflush(stdout);
 
   // ---- timings ----
@@ -310,5 +256,6 @@ int main(int argc, char ** argv)
   bench("computeJointTorqueRegressor", [&] {
     escape(computeJointTorqueRegressor(model, data, q, qd, qdd).data());
   });
+  task_space::benches(model, data, tool0, q, qd);
   return 0;
 }
