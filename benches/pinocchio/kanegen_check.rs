@@ -113,7 +113,11 @@ fn check(path: &str) -> Result<bool, String> {
             rows.push(("gravity (generated)", vec_to_pin(&g.gravity, true), false));
             rows.push(("Jbar (generated)", to_pin(&g.dynamically_consistent_inverse, false, true), false));
             rows.push(("P (generated)", to_pin(&g.nullspace_projector, false, false), true));
-            rows.push(("Lambda (generated task_space_inertia)", to_pin(&ur10::task_space_inertia(&q), true, true), false));
+            rows.push((
+                "Lambda (generated task_space_inertia)",
+                to_pin(&ur10::task_space_inertia(&q), true, true),
+                false,
+            ));
         }
         let mut line = format!("check kanegen vs Pinocchio route A, state {k}:");
         for (name, kg, absolute) in &rows {

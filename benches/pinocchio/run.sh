@@ -80,7 +80,7 @@ for v in baseline native; do
     "$here/ur10.cpp" -o "$exe" -L"$BUILD_DIR" -Wl,-rpath,"$BUILD_DIR" -lur10loader
     "${RPATH[@]}" -lboost_serialization)
   if stale "$exe" "${cmd[*]}" "$here/ur10.cpp" "$here/bench.hpp" "$here/task_space.hpp"; then
-    echo "building ur10_$v (${FLAGS[$v]}) ... (4-5 minutes each on 2 cores: Pinocchio is heavy to compile)" >&2
+    echo "building ur10_$v (${FLAGS[$v]}) ... (4-5 minutes each on 2 idle cores, 35 minutes for both with PARALLEL=1 at load 7: Pinocchio is heavy to compile)" >&2
     if [[ "${PARALLEL:-0}" == 1 ]]; then
       ( "${cmd[@]}" && echo "${cmd[*]}" > "$exe.cmd" ) &
       pids+=("$!")
