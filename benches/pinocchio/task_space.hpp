@@ -133,7 +133,7 @@ namespace task_space
   };
 
   // Route C: Lambda^-1 by computeDelassusMatrix (marked "the API will change"
-  // in 4.1; it expresses the constraint in the tip's LOCAL frame), a 6x6 LLT
+  // in 4.1; it works in the constraint's LOCAL axes), a 6x6 LLT
   // inverse, then Lambda turned into world axes: X Lambda_local X^T with
   // X = diag(R, R), R = the tip's rotation.
   struct RouteC
