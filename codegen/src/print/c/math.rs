@@ -165,8 +165,18 @@ pub(super) fn atan2_sqrt(prefix: &str, prec: Precision) -> String {
         .collect();
     let last = root.steps;
     format!(
-        "/* The four-quadrant arc tangent of y/x (rad, in [-pi, pi]) without a branch: Cephes' reduction\n \
-         * and kernel, the same operations as the Rust output's atan2. atan2(+-0, +-0) = +-0 (a free angle\n \
+        "/* 1 if c, else 0, by a mask of the bits of 1: GCC 12 -O2 compiles a plain (T)(a > b) with a jbe. */\n\
+         static inline {t} {prefix}_one_if{sfx}(int c)\n{{\n\
+         \x20   const {t} one = {one};\n\
+         \x20   {bits} b;\n\
+         \x20   {t} r;\n\
+         \x20   memcpy(&b, &one, sizeof b);\n\
+         \x20   b &= -({bits})c;\n\
+         \x20   memcpy(&r, &b, sizeof r);\n\
+         \x20   return r;\n\
+         }}\n\n\
+         /* The four-quadrant arc tangent of y/x (rad, in [-pi, pi]) without a branch: Cephes' reduction\n \
+         * and a polynomial kernel, the same operations as the Rust output's atan2. atan2(+-0, +-0) = +-0 (a free angle\n \
          * at a singular pose is 0, never pi); max abs error 4.4e-16 (double), 2.9e-7 (float). */\n\
          static inline {t} {prefix}_atan2{sfx}({t} y, {t} x)\n{{\n\
          \x20   const {bits} sign = ({bits})1 << {top};\n\
@@ -180,19 +190,19 @@ pub(super) fn atan2_sqrt(prefix: &str, prec: Precision) -> String {
          \x20   memcpy(&ay, &ab, sizeof ay);\n\
          \x20   {{\n\
          \x20       /* t = min(|x|, |y|) / max(|x|, |y|), by multiplications with 0 and 1; 0/0 is 0. */\n\
-         \x20       const {t} swap = ({t})(ay > ax);\n\
+         \x20       const {t} swap = {prefix}_one_if{sfx}(ay > ax);\n\
          \x20       const {t} num = swap * ax + ({one} - swap) * ay;\n\
          \x20       const {t} den = swap * ay + ({one} - swap) * ax;\n\
-         \x20       const {t} t = num / (den + ({t})(den == {zero}));\n\
+         \x20       const {t} t = num / (den + {prefix}_one_if{sfx}(den == {zero}));\n\
          \x20       /* Beyond the split, atan t = pi/4 + atan((t - 1)/(t + 1)). */\n\
-         \x20       const {t} m = ({t})(t > {split});\n\
+         \x20       const {t} m = {prefix}_one_if{sfx}(t > {split});\n\
          \x20       const {t} r = (t - m) / ({one} + m * t);\n\
          \x20       const {t} z = r * r;\n\
          \x20       const {t} a0 = {kernel};\n\
          \x20       const {t} a1 = m * {pio4} + (a0 + m * {half_more});\n\
          \x20       /* pi/2 - a where swapped, pi - a where x < 0 (pi's rounding error added back), then y's sign. */\n\
          \x20       const {t} a2 = swap * {pio2} + (({one} - {two} * swap) * a1 + swap * {more});\n\
-         \x20       const {t} neg = ({t})(x < {zero});\n\
+         \x20       const {t} neg = {prefix}_one_if{sfx}(x < {zero});\n\
          \x20       a = neg * {pi} + (({one} - {two} * neg) * a2 + neg * {twice_more});\n\
          \x20   }}\n\
          \x20   memcpy(&ab, &a, sizeof ab);\n\
@@ -204,7 +214,7 @@ pub(super) fn atan2_sqrt(prefix: &str, prec: Precision) -> String {
          * 1/sqrt(x) from the bits and Newton's steps, then one on sqrt(x): the same operations as the Rust\n \
          * output's sqrt; max relative error 2.2e-16 (double), 8.8e-8 (float) for normal x. */\n\
          static inline {t} {prefix}_sqrt{sfx}({t} x)\n{{\n\
-         \x20   const {t} x0 = x * ({t})(!(x < {zero}));\n\
+         \x20   const {t} x0 = x * {prefix}_one_if{sfx}(!(x < {zero}));\n\
          \x20   {bits} b;\n\
          \x20   {t} y0;\n\
          \x20   memcpy(&b, &x0, sizeof b);\n\
