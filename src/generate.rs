@@ -187,6 +187,9 @@ pub fn generate(req: &Request) -> Result<Report, GenerateError> {
     if let Some(ik) = &generated.inverse_kinematics {
         eprintln!("{ik}");
     }
+    if let Some(left_out) = &generated.left_out {
+        eprintln!("{left_out}");
+    }
     Ok(Report { generated, elapsed: start.elapsed() })
 }
 

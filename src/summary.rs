@@ -71,6 +71,25 @@ pub fn generated(f: Function, a: &Arguments<f64>) -> Vec<f64> {
         Function::MassMatrixWithPayload => flatten(&ur10::mass_matrix_with_payload(q, payload)),
         Function::BiasWithPayload => ur10::bias_with_payload(q, qd, payload).to_vec(),
         Function::ForwardDynamicsWithPayload => ur10::forward_dynamics_with_payload(q, qd, tau, payload).to_vec(),
+        Function::TaskSpaceInertia => flatten(&ur10::task_space_inertia(q)),
+        Function::TaskSpaceInertiaDamped => {
+            flatten(&ur10::task_space_inertia_damped(q, a.lambda.first().copied().unwrap_or(0.0)))
+        }
+        Function::TaskSpaceTerms => {
+            let t = ur10::task_space_terms(q, qd);
+            cat(&[
+                &flatten(&t.inertia),
+                &t.bias,
+                &t.gravity,
+                &flatten(&t.dynamically_consistent_inverse),
+                &flatten(&t.nullspace_projector),
+                &flatten(&t.jacobian),
+            ])
+        }
+        Function::Manipulability => {
+            let (w, ratio) = ur10::manipulability(q);
+            vec![w, ratio]
+        }
         Function::KaneTorques => ur10::torques(q, qd, qdd).to_vec(),
         Function::InverseKinematics => {
             let pose: [[f64; 4]; 4] =
@@ -90,7 +109,8 @@ pub fn deviations(mb: &MultiBody, states: usize, seed: u64) -> Vec<(&'static str
     for _ in 0..states {
         let (q, qd, qdd, tau) = (rng.vec6(PI), rng.vec6(2.0), rng.vec6(5.0), rng.vec6(50.0));
         let (payload, pi) = (sample_payload(&mut rng), sample_parameters(mb, &mut rng));
-        let a = Arguments { q: &q, qd: &qd, qdd: &qdd, tau: &tau, payload: &payload, pi: &pi, pose: &[] };
+        let lambda = [rng.uniform(0.01, 0.2)];
+        let a = Arguments { q: &q, qd: &qd, qdd: &qdd, tau: &tau, payload: &payload, pi: &pi, pose: &[], lambda: &lambda };
         for (f, (_, w)) in Function::ALL.into_iter().zip(worst.iter_mut()) {
             let want = f.reference(mb, &f.arguments(&a));
             // A NaN deviation stays NaN (f64::max would drop it).

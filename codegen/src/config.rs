@@ -41,6 +41,10 @@ pub struct Generated {
     /// The inverse kinematics kanegen found (the family and how it is
     /// solved, one line for stderr), if the module has it.
     pub inverse_kinematics: Option<String>,
+    /// Why default functions the robot cannot have were left out (one line
+    /// for stderr), if any were: the undamped task-space functions of an arm
+    /// whose tip Jacobian does not have rank 6.
+    pub left_out: Option<String>,
 }
 
 #[derive(Clone, Debug)]
@@ -127,6 +131,9 @@ pub struct Config {
     pub(crate) friction: Option<Vec<Friction>>,
     pub(crate) checks: crate::diagnostics::Checks,
     inverse_kinematics: bool,
+    /// Whether [`Config::functions`] named the functions (so that one the
+    /// robot cannot have is an error rather than left out).
+    named: bool,
 }
 
 impl Config {
@@ -163,6 +170,7 @@ impl Config {
             friction: None,
             checks: crate::diagnostics::Checks::default(),
             inverse_kinematics: true,
+            named: false,
         }
     }
 
@@ -215,6 +223,7 @@ impl Config {
     /// twice is generated once, where it first appears).
     #[must_use = "the changed Config is returned, not kept in place"]
     pub fn functions(mut self, functions: &[Function]) -> Self {
+        self.named = true;
         self.functions.clear();
         for f in functions {
             if !self.functions.contains(f) {
@@ -386,7 +395,9 @@ impl Config {
 
     /// Traces every requested function of the robot (stages 1 and 2).
     pub fn trace(&self) -> Result<Vec<trace::Traced>, Error> {
-        Ok(trace::trace_all(&self.multibody()?, &self.functions))
+        let mb = self.multibody()?;
+        let (functions, _) = self.available(&mb, self.functions.clone())?;
+        Ok(trace::trace_all(&mb, &functions))
     }
 
     /// Runs the pipeline — trace, simplify (on insertion), schedule, print,
@@ -399,6 +410,7 @@ impl Config {
     pub(crate) fn generate_with_stem(&self, stem: Option<&str>) -> Result<Generated, Error> {
         let mb = self.multibody()?;
         let (functions, ik) = self.with_inverse_kinematics(&mb)?;
+        let (functions, left_out) = self.available(&mb, functions)?;
         let traced = trace::trace_all(&mb, &functions); // 1, 2: trace, simplify
         let schedules = self.scheduled(&traced)?; // 3: schedule (and the f32 range)
         let op_counts: Vec<(Function, OpCount)> = schedules.iter().map(|s| (s.traced.function, s.ops)).collect();
@@ -433,7 +445,32 @@ impl Config {
             }
         };
         let inverse_kinematics = ik.map(|ik| ik.summary);
-        Ok(Generated { code, header, name, op_counts, dof: mb.dof(), inverse_kinematics })
+        Ok(Generated { code, header, name, op_counts, dof: mb.dof(), inverse_kinematics, left_out })
+    }
+
+    /// `functions` without those `mb` cannot have ([`Function::available`];
+    /// inverse kinematics is [`Config::with_inverse_kinematics`]' to decide),
+    /// and the line that says which were left out and why. One that
+    /// [`Config::functions`] named is an error naming the reason instead.
+    fn available(&self, mb: &MultiBody, functions: Vec<Function>) -> Result<(Vec<Function>, Option<String>), Error> {
+        let (kept, out): (Vec<Function>, Vec<Function>) =
+            functions.into_iter().partition(|f| *f == Function::InverseKinematics || f.available(mb));
+        if out.is_empty() {
+            return Ok((kept, None));
+        }
+        let names: Vec<&str> = out.iter().map(|f| f.name()).collect();
+        let joints = mb.path_to(mb.tip.0).len();
+        let why = format!(
+            "the tip Jacobian of `{}` does not have rank 6 ({joints} joint{} move{} the tip), so Λ = (J M⁻¹ Jᵀ)⁻¹ \
+             does not exist; `task_space_inertia_damped` is defined for every arm",
+            mb.name,
+            if joints == 1 { "" } else { "s" },
+            if joints == 1 { "s" } else { "" },
+        );
+        if self.named {
+            return Err(description::invalid("functions", format!("`{}`: {why}", names.join("`, `"))).into());
+        }
+        Ok((kept, Some(format!("kanegen: left out {}: {why}", names.join(", ")))))
     }
 
     /// The functions to generate with `inverse_kinematics` added where the

@@ -23,6 +23,8 @@ pub enum Shape {
     Vector(usize),
     /// `[[T; cols]; rows]`, row-major.
     Matrix(usize, usize),
+    /// One `T` (`manipulability`'s two figures).
+    Scalar,
 }
 
 impl Shape {
@@ -31,6 +33,7 @@ impl Shape {
         match self {
             Shape::Vector(n) => n,
             Shape::Matrix(rows, cols) => rows * cols,
+            Shape::Scalar => 1,
         }
     }
 
@@ -81,11 +84,13 @@ impl Returns {
 /// The length of an argument for `dof` joints, by its name: the payload's
 /// ten parameters, the ten standard parameters of every body (`pi`), a
 /// pose's 16 (a row-major 4×4 matrix, `&[[T; 4]; 4]` in the printed code),
-/// or one value per joint (`q`, `qd`, `qdd`, `tau`).
+/// one scalar (`lambda`, a plain `T` in the printed code), or one value per
+/// joint (`q`, `qd`, `qdd`, `tau`).
 pub fn arg_len(arg: &str, dof: usize) -> usize {
     match arg {
         "payload" => 10,
         "pose" => 16,
+        "lambda" => 1,
         "pi" => 10 * dof,
         _ => dof,
     }
@@ -242,6 +247,7 @@ impl Function {
                 "tau" => values.tau,
                 "payload" => values.payload,
                 "pose" => values.pose,
+                "lambda" => values.lambda,
                 _ => values.pi,
             })
             .collect()
@@ -272,6 +278,8 @@ pub struct Arguments<'a, T> {
     pub pi: &'a [T],
     /// A pose, the 16 entries of a row-major 4×4 matrix.
     pub pose: &'a [T],
+    /// A damping `λ` (one value; `task_space_inertia_damped`).
+    pub lambda: &'a [T],
 }
 
 impl std::fmt::Display for Function {

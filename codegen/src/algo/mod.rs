@@ -19,10 +19,14 @@
 
 mod derivatives;
 pub mod joint_terms;
+pub mod manipulability;
 mod payload;
 mod regressor;
 mod regroup;
+mod task_space;
 pub use derivatives::*;
+pub use manipulability::manipulability;
+pub use task_space::{task_space_inertia, task_space_inertia_damped, task_space_terms, TaskSpaceTerms};
 pub use payload::*;
 pub use regressor::regressor;
 pub use regroup::{grouped, grouped_inertias, unmoved_part};

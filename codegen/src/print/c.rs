@@ -168,6 +168,7 @@ impl Renderer<'_> {
             }
             Node::Input { arg, index } => match self.args[arg as usize] {
                 "pose" => (format!("pose[{}][{}]", index / 4, index % 4), Prec::Atom),
+                "lambda" => ("lambda".to_string(), Prec::Atom),
                 a => (format!("{a}[{index}]"), Prec::Atom),
             },
             Node::Add(a, b) => bin(a, b, "+", Prec::Sum),
@@ -298,6 +299,9 @@ fn output_names(f: Function, returns: &Returns) -> Vec<String> {
         Function::JacobianDotQd => &["jdot_qd"],
         Function::AllTerms => &["terms"],
         Function::InverseKinematics => &["q", "reach"],
+        Function::TaskSpaceInertia | Function::TaskSpaceInertiaDamped => &["inertia"],
+        Function::TaskSpaceTerms => &["terms"],
+        Function::Manipulability => &["w", "ratio"],
     };
     let wanted = match returns {
         Returns::Struct { .. } => 1,
@@ -315,6 +319,7 @@ fn declarator(name: &str, shape: Shape) -> String {
     match shape {
         Shape::Vector(n) => format!("{name}[{n}]"),
         Shape::Matrix(r, c) => format!("{name}[{r}][{c}]"),
+        Shape::Scalar => format!("*{name}"),
     }
 }
 
@@ -330,6 +335,7 @@ fn prototype(s: &Schedule, prefix: &str, p: Precision) -> String {
     let param = |(a, n): (&&str, &usize)| match *a {
         // Not `const`: C before C23 does not convert `double (*)[4]` to `const double (*)[4]`.
         "pose" => format!("{t} pose[4][4]"),
+        "lambda" => format!("{t} lambda"),
         a => format!("const {t} {a}[{n}]"),
     };
     let mut params: Vec<String> = f.args().iter().zip(&s.traced.arg_lens).map(param).collect();
@@ -348,6 +354,7 @@ fn lvalues(s: &Schedule) -> Vec<String> {
     let element = |base: &str, shape: Shape, k: usize| match shape {
         Shape::Vector(_) => format!("{base}[{k}]"),
         Shape::Matrix(_, c) => format!("{base}[{}][{}]", k / c, k % c),
+        Shape::Scalar => format!("*{base}"),
     };
     match &s.traced.shape {
         Returns::Struct { fields, .. } => fields

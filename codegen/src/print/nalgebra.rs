@@ -38,6 +38,7 @@ const POSE: &str = "forward_kinematics";
 fn na_type(name: &str, shape: Shape, ty: &TokenStream) -> TokenStream {
     match shape {
         Shape::Matrix(4, 4) if name == POSE => quote!(IsometryMatrix3<#ty>),
+        Shape::Scalar => quote!(#ty),
         Shape::Vector(n) => {
             let n = Literal::usize_unsuffixed(n);
             quote!(SVector<#ty, #n>)
@@ -53,6 +54,7 @@ fn na_type(name: &str, shape: Shape, ty: &TokenStream) -> TokenStream {
 fn convert(name: &str, shape: Shape, x: TokenStream) -> TokenStream {
     match shape {
         Shape::Matrix(4, 4) if name == POSE => quote!(pose(&#x)),
+        Shape::Scalar => x,
         Shape::Vector(_) => quote!(SVector::from(#x)),
         Shape::Matrix(..) => quote!(SMatrix::from_fn(|i, j| #x[i][j])),
     }
@@ -65,8 +67,17 @@ fn wrapper(schedule: &Schedule, ty: &TokenStream, path: &TokenStream) -> TokenSt
     let f = traced.function;
     let name = format_ident!("{}", f.name());
     let args: Vec<_> = f.args().iter().map(|a| format_ident!("{}", a)).collect();
-    let call = quote!(#path::#name(#(&(*#args).into()),*));
-    let lens = traced.arg_lens.iter().map(|l| Literal::usize_unsuffixed(*l));
+    // A scalar argument (`lambda`) is passed as it is, a vector converted.
+    let values = args.iter().map(|a| if a == "lambda" { quote!(#a) } else { quote!(&(*#a).into()) });
+    let call = quote!(#path::#name(#(#values),*));
+    let params = args.iter().zip(&traced.arg_lens).map(|(a, l)| {
+        let l = Literal::usize_unsuffixed(*l);
+        if a == "lambda" {
+            quote!(#a: #ty)
+        } else {
+            quote!(#a: &SVector<#ty, #l>)
+        }
+    });
     let (ret_ty, body) = match &traced.shape {
         Returns::One(shape) => (na_type(f.name(), *shape, ty), convert(f.name(), *shape, quote!(r))),
         Returns::Tuple(shapes) => {
@@ -92,7 +103,7 @@ fn wrapper(schedule: &Schedule, ty: &TokenStream, path: &TokenStream) -> TokenSt
         #[must_use]
         #[inline]
         #tuple_allow
-        pub fn #name(#(#args: &SVector<#ty, #lens>),*) -> #ret_ty {
+        pub fn #name(#(#params),*) -> #ret_ty {
             let r = #call;
             #body
         }

@@ -108,6 +108,9 @@ impl<'a> ExprRenderer<'a> {
             }
             Node::Input { arg, index } => {
                 let a = &self.args[arg as usize];
+                if a == "lambda" {
+                    return (quote!(#a), Prec::Atom);
+                }
                 if a == "pose" {
                     let (r, c) =
                         (Literal::usize_unsuffixed(index as usize / 4), Literal::usize_unsuffixed(index as usize % 4));
@@ -265,6 +268,9 @@ pub fn function(schedule: &Schedule, prec: Precision, batch_angles: bool) -> Tok
         if a == "pose" {
             return quote!(#a: &[[#ty; 4]; 4]);
         }
+        if a == "lambda" {
+            return quote!(#a: #ty);
+        }
         let n = Literal::usize_unsuffixed(*n);
         quote!(#a: &[#ty; #n])
     });
@@ -303,6 +309,7 @@ fn array_type(shape: Shape, ty: &TokenStream) -> TokenStream {
             let (r, c) = (Literal::usize_unsuffixed(rows), Literal::usize_unsuffixed(cols));
             quote!([[#ty; #c]; #r])
         }
+        Shape::Scalar => quote!(#ty),
     }
 }
 
@@ -310,6 +317,7 @@ fn array_type(shape: Shape, ty: &TokenStream) -> TokenStream {
 fn array_expr(shape: Shape, out: &[TokenStream]) -> TokenStream {
     match shape {
         Shape::Vector(_) => quote!([#(#out),*]),
+        Shape::Scalar => quote!(#(#out)*),
         Shape::Matrix(_, cols) => {
             let rows: Vec<TokenStream> = out.chunks(cols.max(1)).map(|row| quote!([#(#row),*])).collect();
             quote!([#(#rows),*])

@@ -331,6 +331,87 @@ functions! {
         doc: "`forward_dynamics` with a rigid payload at the tip (ten parameters in the tip frame, as \
               `torques_with_payload`): `q̈ = M_p(q)⁻¹ (τ − b_p(q, q̇))`.",
     }
+    TaskSpaceInertia {
+        name: "task_space_inertia",
+        args: [q],
+        shape: |_| matrix(6, 6),
+        default: true,
+        inverts_mass_matrix: true,
+        batch: true,
+        available: algo::manipulability::full_task_rank,
+        recursion: |mb, a| flat(algo::task_space_inertia(mb, a[0])),
+        doc: "The task-space (operational-space) inertia at the tip, `Λ(q) = (J M⁻¹ Jᵀ)⁻¹` (Khatib 1987), in \
+              `jacobian`'s point, axes and rows `[v; ω]`: kg in the force rows of linear motion, kg·m² in the \
+              moment rows, kg·m across; exactly symmetric. One pivot-free LDLᵀ of `M`, `Y = L⁻¹ Jᵀ`, \
+              `Λ⁻¹ = Yᵀ D⁻¹ Y`, one LDLᵀ of the 6×6 `Λ⁻¹`. Infinite or NaN at a singular pose, inaccurate near \
+              one (error about `1e-16 / (σ_min/σ_max)²` of the scaled Jacobian, see `manipulability`): use \
+              `task_space_inertia_damped` there. Only for arms whose tip Jacobian has rank 6.",
+    }
+    TaskSpaceInertiaDamped {
+        name: "task_space_inertia_damped",
+        args: [q, lambda],
+        shape: |_| matrix(6, 6),
+        default: true,
+        inverts_mass_matrix: true,
+        recursion: |mb, a| flat(algo::task_space_inertia_damped(mb, a[0], &a[1][0])),
+        doc: "The damped task-space inertia `(J M⁻¹ Jᵀ + λ² I)⁻¹` at the tip (units as `task_space_inertia`; \
+              `λ²` in the units of `J M⁻¹ Jᵀ`, 1/kg, 1/(kg·m²)): symmetric positive definite, so finite, for \
+              every `lambda ≠ 0`, at singular poses and for arms of fewer than six joints too; `lambda = 0` gives \
+              `task_space_inertia`.",
+    }
+    TaskSpaceTerms {
+        name: "task_space_terms",
+        args: [q, qd],
+        shape: |mb| {
+            let n = mb.dof();
+            Returns::Struct {
+            name: "TaskSpaceTerms",
+            fields: vec![
+                ("inertia", Shape::Matrix(6, 6)),
+                ("bias", Shape::Vector(6)),
+                ("gravity", Shape::Vector(6)),
+                ("dynamically_consistent_inverse", Shape::Matrix(n, 6)),
+                ("nullspace_projector", Shape::Matrix(n, n)),
+                ("jacobian", Shape::Matrix(6, n)),
+            ],
+        }},
+        default: true,
+        inverts_mass_matrix: true,
+        available: algo::manipulability::full_task_rank,
+        recursion: |mb, a| {
+            let t = algo::task_space_terms(mb, a[0], a[1]);
+            flat(t.inertia)
+                .into_iter()
+                .chain(t.bias)
+                .chain(t.gravity)
+                .chain(flat(t.dynamically_consistent_inverse))
+                .chain(flat(t.nullspace_projector))
+                .chain(flat(t.jacobian))
+                .collect()
+        },
+        doc: "Everything an operational-space or Cartesian impedance controller needs at one tick (Khatib 1987), \
+              from one trace with `all_terms`' work and one LDLᵀ of `M`: `inertia` `Λ = (J M⁻¹ Jᵀ)⁻¹` (as \
+              `task_space_inertia`); `bias` `Λ (J M⁻¹ b − J̇ q̇)` (N, N·m; `b` as `bias` returns it, friction \
+              included); `gravity` `Λ J M⁻¹ g` (N, N·m); `dynamically_consistent_inverse` `J̄ = M⁻¹ Jᵀ Λ` \
+              (N×6, `J J̄ = I`); `nullspace_projector` `I − Jᵀ J̄ᵀ` (N×N); `jacobian` `J`. Then \
+              `τ = Jᵀ F + nullspace_projector · τ₀` gives the tip the acceleration of `F` whatever `τ₀`.",
+    }
+    Manipulability {
+        name: "manipulability",
+        args: [q],
+        shape: |_| Returns::Tuple(vec![Shape::Scalar, Shape::Scalar]),
+        default: true,
+        available: algo::manipulability::full_task_rank,
+        recursion: |mb, a| {
+            let (w, ratio) = algo::manipulability(mb, a[0]);
+            vec![w, ratio]
+        },
+        doc: "How far the tip is from a singular pose: `(w, σ_min/σ_max)`, Yoshikawa's `w = √det(J Jᵀ)` (m³) \
+              and the inverse condition number of the scaled Jacobian `diag(I₃/L, I₃) · J`, `L` the arm's reach \
+              (the sum of its link lengths, m), so that it does not depend on the unit of length: 1 at an \
+              isotropic pose, 0 at a singular one. From the eigenvalues of the 6×6 scaled `J Jᵀ` by a fixed six \
+              cyclic Jacobi sweeps, branch-free: eigenvalues to 1e-13 of the largest.",
+    }
     InverseKinematics {
         name: "inverse_kinematics",
         args: [pose],

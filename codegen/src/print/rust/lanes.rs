@@ -151,6 +151,7 @@ fn function(schedule: &Schedule) -> TokenStream {
     let joined: Vec<TokenStream> = (0..shape.len())
         .map(|k| {
             let index = match shape {
+                Shape::Scalar => quote!(),
                 Shape::Vector(_) => {
                     let i = Literal::usize_unsuffixed(k);
                     quote!([#i])
