@@ -102,7 +102,10 @@ pub fn generated(f: Function, a: &Arguments<f64>) -> Vec<f64> {
 
 /// The largest relative deviation, generated against recursive, of each
 /// generated function over `states` random states: q ∈ [−π, π), q̇ ∈
-/// [−2, 2) rad/s, q̈ ∈ [−5, 5) rad/s², τ ∈ [−50, 50) N·m.
+/// [−2, 2) rad/s, q̈ ∈ [−5, 5) rad/s², τ ∈ [−50, 50) N·m, λ ∈ [0.01, 0.2);
+/// the task-space functions only at the states away from singular poses
+/// (σ_min/σ_max of the scaled Jacobian ≥ 0.1), as their rounding grows as
+/// `1/(σ_min/σ_max)²` (docs/task-space.md).
 pub fn deviations(mb: &MultiBody, states: usize, seed: u64) -> Vec<(&'static str, f64)> {
     let mut rng = SplitMix64::new(seed);
     let mut worst = Function::ALL.map(|f| (f.name(), 0.0_f64));
@@ -111,7 +114,8 @@ pub fn deviations(mb: &MultiBody, states: usize, seed: u64) -> Vec<(&'static str
         let (payload, pi) = (sample_payload(&mut rng), sample_parameters(mb, &mut rng));
         let lambda = [rng.uniform(0.01, 0.2)];
         let a = Arguments { q: &q, qd: &qd, qdd: &qdd, tau: &tau, payload: &payload, pi: &pi, pose: &[], lambda: &lambda };
-        for (f, (_, w)) in Function::ALL.into_iter().zip(worst.iter_mut()) {
+        let regular = kanegen_codegen::algo::manipulability(mb, &q).1 >= 0.1;
+        for (f, (_, w)) in Function::ALL.into_iter().zip(worst.iter_mut()).filter(|(f, _)| regular || !f.task_space()) {
             let want = f.reference(mb, &f.arguments(&a));
             // A NaN deviation stays NaN (f64::max would drop it).
             *w = crate::number::max_or_nan([*w, rel(&generated(f, &a), &want)]);

@@ -117,6 +117,7 @@ fn new_functions_match_reference() {
                 payload: &[0.0; 10],
                 pi: &ur10::PARAMETERS,
                 pose: &[],
+                    lambda: &[0.1],
             };
             let want = f.reference(&mb, &f.arguments(&a));
             rel_err(&generated(f, &a), &want, 1.0)
@@ -353,6 +354,7 @@ fn f32_new_functions_within_single_precision() {
                     payload: &[0.0; 10],
                     pi: &ur10::PARAMETERS,
                     pose: &[],
+                    lambda: &[0.1],
                 };
                 rel_err(g, &f.reference(&mb, &f.arguments(&a)), 1.0)
             })

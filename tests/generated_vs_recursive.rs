@@ -101,11 +101,13 @@ fn symbolic_graph_evaluates_to_reference() {
         // Inverse kinematics is left out: at a ±π branch cut a signed zero the
         // simplifier folds differently flips an angle by 2π (both right); its
         // trace is checked against f64 in `codegen/src/ik/tests.rs`.
-        for t in traced.iter().filter(|t| t.function != Function::InverseKinematics) {
+        // The task-space functions, conditioned by the pose, are weighed by it
+        // in `codegen/tests/task_space.rs` and `fixtures/tests/task_space.rs`.
+        for t in traced.iter().filter(|t| t.function != Function::InverseKinematics && !t.function.task_space()) {
             let (payload, pi) = (sample_payload(&mut rng), sample_parameters(&mb, &mut rng));
             // Forward dynamics reads q̈ as τ; inverse kinematics the pose at q.
             let pose: Vec<f64> = kanegen::codegen::algo::forward_kinematics(&mb, &q).into_iter().flatten().collect();
-            let a = Arguments { q: &q, qd: &qd, qdd: &qdd, tau: &qdd, payload: &payload, pi: &pi, pose: &pose };
+            let a = Arguments { q: &q, qd: &qd, qdd: &qdd, tau: &qdd, payload: &payload, pi: &pi, pose: &pose, lambda: &[0.1] };
             let args = t.function.arguments(&a);
             let (got, want) = (t.eval(&args), t.function.reference(&mb, &args));
             // What goes through the LDLᵀ solve gets the looser bound.

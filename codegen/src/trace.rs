@@ -215,6 +215,20 @@ impl Function {
         self.spec().inverts_mass_matrix
     }
 
+    /// Whether it is one of the task-space functions (`task_space_*`,
+    /// `manipulability`), whose rounding grows as `1/r²` near a singular
+    /// pose (`r` = σ_min/σ_max of the scaled Jacobian, `docs/task-space.md`),
+    /// so that a comparison at random poses must weigh it.
+    pub fn task_space(self) -> bool {
+        matches!(
+            self,
+            Function::TaskSpaceInertia
+                | Function::TaskSpaceInertiaDamped
+                | Function::TaskSpaceTerms
+                | Function::Manipulability
+        )
+    }
+
     /// Whether the module's `x4` batch has it (four states at once).
     pub fn batch(self) -> bool {
         self.spec().batch

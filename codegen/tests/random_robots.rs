@@ -146,8 +146,10 @@ proptest! {
         let payload = box_payload(1.5, [0.1, 0.2, 0.05], [0.02, -0.05, 0.1]);
         let pi: Vec<f64> = standard_parameters(&mb).iter().enumerate().map(|(k, p)| p * (0.9 + 0.02 * (k % 10) as f64)).collect();
         // Forward dynamics reads q̈ as τ.
-        let a = Arguments { q: &q, qd: &qd, qdd: &qdd, tau: &qdd, payload: &payload, pi: &pi, pose: &[] };
-        for f in Function::EVERY {
+        let a = Arguments { q: &q, qd: &qd, qdd: &qdd, tau: &qdd, payload: &payload, pi: &pi, pose: &[], lambda: &[0.1] };
+        // The task-space functions, conditioned by the pose, have their own
+        // tests (codegen/tests/task_space.rs).
+        for f in Function::EVERY.into_iter().filter(|f| !f.task_space()) {
             let t = trace::trace(&mb, f);
             let args = f.arguments(&a);
             let (got, want) = (t.eval(&args), f.reference(&mb, &args));
