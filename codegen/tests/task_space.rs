@@ -380,3 +380,35 @@ fn planar6() -> String {
     };
     format!("name = \"planar6\"\n{}", (0..6).map(joint).collect::<String>())
 }
+
+/// What one trace saves: `task_space_terms` against `all_terms` and
+/// `task_space_inertia` called apart plus the products that only
+/// `task_space_terms` has (J̄, the forces, the projector: its op count beyond
+/// its `inertia` and `jacobian` fields), which would recompute M, J, b, g,
+/// J̇q̇ and the LDLᵀ of M.
+#[test]
+fn one_trace_shares_the_work() {
+    for (name, mb) in [("ur10", robot("ur10.toml")), ("panda", robot("panda.toml"))] {
+        let ops = |f: Function| trace::trace(&mb, f).op_count();
+        let total = |o: kanegen_codegen::OpCount| o.arithmetic() + o.sqrt;
+        let terms = trace::trace(&mb, Function::TaskSpaceTerms);
+        let n = mb.dof();
+        // Fields in order: inertia 36, bias 6, gravity 6, J̄ 6n, N n², J 6n.
+        let (lambda, rest) = terms.outputs.split_at(36);
+        let jac = &rest[12 + 6 * n + n * n..];
+        let core = terms.graph.op_count(&[lambda, jac].concat());
+        let marginal = total(terms.op_count()) - total(core);
+        let apart = total(ops(Function::AllTerms)) + total(ops(Function::TaskSpaceInertia)) + marginal;
+        eprintln!(
+            "{name}: task_space_terms {} ({} ops); apart: all_terms {} + task_space_inertia {} + products {marginal} = {apart} ops; \
+             task_space_inertia_damped {}; manipulability {}",
+            terms.op_count(),
+            total(terms.op_count()),
+            ops(Function::AllTerms),
+            ops(Function::TaskSpaceInertia),
+            ops(Function::TaskSpaceInertiaDamped),
+            ops(Function::Manipulability),
+        );
+        assert!(total(terms.op_count()) < apart, "{name}: one trace costs more than the parts");
+    }
+}

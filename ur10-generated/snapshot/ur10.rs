@@ -23,6 +23,10 @@
 //   mass_matrix_with_payload 242 mul, 212 add, 1 neg, 0 div, 0 sqrt, 5 sin_cos
 //   bias_with_payload    328 mul, 231 add, 0 neg, 0 div, 0 sqrt, 5 sin_cos
 //   forward_dynamics_with_payload 691 mul, 514 add, 0 neg, 6 div, 0 sqrt, 5 sin_cos
+//   task_space_inertia   604 mul, 395 add, 5 neg, 12 div, 0 sqrt, 6 sin_cos
+//   task_space_inertia_damped 605 mul, 401 add, 5 neg, 12 div, 0 sqrt, 6 sin_cos
+//   task_space_terms     1519 mul, 1145 add, 48 neg, 12 div, 0 sqrt, 8 sin_cos
+//   manipulability       2226 mul, 1424 add, 0 neg, 180 div, 181 sqrt, 5 sin_cos, 99 sign
 //   inverse_kinematics   244 mul, 138 add, 18 neg, 0 div, 7 sqrt, 22 sin_cos, 5 sign, 38 atan2
 
 /// Number of moving joints: the length of every joint vector.
@@ -360,6 +364,23 @@ pub struct AllTerms {
     pub bias: [f64; 6],
     /// As `gravity` returns it.
     pub gravity: [f64; 6],
+}
+/// What `task_space_terms` returns: each field as the function of that name returns it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[allow(dead_code)]
+pub struct TaskSpaceTerms {
+    /// As `inertia` returns it.
+    pub inertia: [[f64; 6]; 6],
+    /// As `bias` returns it.
+    pub bias: [f64; 6],
+    /// As `gravity` returns it.
+    pub gravity: [f64; 6],
+    /// As `dynamically_consistent_inverse` returns it.
+    pub dynamically_consistent_inverse: [[f64; 6]; 6],
+    /// As `nullspace_projector` returns it.
+    pub nullspace_projector: [[f64; 6]; 6],
+    /// As `jacobian` returns it.
+    pub jacobian: [[f64; 6]; 6],
 }
 /// Forward kinematics: the pose of the tip frame in the base frame, `⁰T_tip(q) = ⁰T_1 ⋯`, as a row-major homogeneous matrix (rotation; translation in m). `q` in rad (m for prismatic joints).
 ///
@@ -5976,6 +5997,3041 @@ pub fn forward_dynamics_with_payload(
         x274,
     ]
 }
+/// The task-space (operational-space) inertia at the tip, `Λ(q) = (J M⁻¹ Jᵀ)⁻¹` (Khatib 1987), in `jacobian`'s point, axes and rows `[v; ω]`: kg in the force rows of linear motion, kg·m² in the moment rows, kg·m across; exactly symmetric. One pivot-free LDLᵀ of `M`, `Y = L⁻¹ Jᵀ`, `Λ⁻¹ = Yᵀ D⁻¹ Y`, one LDLᵀ of the 6×6 `Λ⁻¹`. Infinite or NaN at a singular pose, inaccurate near one (error about `1e-16 / (σ_min/σ_max)²` of the scaled Jacobian, see `manipulability`): use `task_space_inertia_damped` there. Only for arms whose tip Jacobian has rank 6.
+///
+/// Cost: 604 mul, 395 add, 5 neg, 12 div, 0 sqrt, 6 sin_cos (kanegen op count, after simplification and sharing).
+#[must_use]
+#[inline]
+#[allow(
+    clippy::approx_constant,
+    clippy::excessive_precision,
+    clippy::unreadable_literal,
+    clippy::too_many_lines,
+    clippy::many_single_char_names,
+    clippy::neg_multiply,
+    clippy::suboptimal_flops,
+    unused_variables
+)]
+#[allow(dead_code)]
+pub fn task_space_inertia(q: &[f64; 6]) -> [[f64; 6]; 6] {
+    let ([s5, s6, s3, s4, s1, s2], [c5, c6, c3, c4, c1, c2]) = sin_cos_all([
+        q[4],
+        q[5],
+        q[2],
+        q[3],
+        q[0],
+        q[1],
+    ]);
+    let x0 = 0.000010000000000000026 * (s6 * s6);
+    let x1 = 0.00001 + 0.000010000000000000026 * (s6 * c6);
+    let x2 = 0.0048775906 - x0;
+    let x3 = -0.060163 * s5;
+    let x4 = -0.0026875906000000003 - x0;
+    let x5 = x4 * (s5 * s5);
+    let x6 = x0 + x5;
+    let x7 = c5 * x1 + 0.0064688591 * s5;
+    let x8 = s5 * x1 - 0.0064688591 * c5;
+    let x9 = -0.00001 - x4 * (s5 * c5);
+    let x10 = -0.030275448849999997 - x0;
+    let x11 = 0.000492 - x8;
+    let x12 = 0.03430544885 - x5;
+    let x13 = c4 * x3 + 0.29563049999999996 * s4;
+    let x14 = s4 * x3 - 0.29563049999999996 * c4;
+    let x15 = x6 - x10;
+    let x16 = s4 * s4;
+    let x17 = s4 * c4;
+    let x18 = x15 * x16 - x7 * (2.0 * x17);
+    let x19 = c4 * x9 - s4 * x11;
+    let x20 = 0.019726364766 * c5;
+    let x21 = 0.163941 * x13;
+    let x22 = 1.1446 * x13;
+    let x23 = x6 - x18 + x20;
+    let x24 = s4 * x9 + c4 * x11 - 0.163941 * x14;
+    let x25 = 0.00008 + (x15 * x17 - x7 * (1.0 - 2.0 * x16) + 0.5723 * x14);
+    let x26 = 0.5231981187195001 + (x19 - (x21 - 0.034431284900000005 * c5));
+    let x27 = 2.2003040691500004 + (x10 + x18 + (x20 - x22));
+    let x28 = 2.2076240691500004 + (x12 - x22);
+    let x29 = -3.9170105000000004 + x13;
+    let x30 = s3 * x14;
+    let x31 = c3 * x29 - x30;
+    let x32 = x23 - x27;
+    let x33 = s3 * s3;
+    let x34 = s3 * c3;
+    let x35 = x32 * x33 + x25 * (2.0 * x34);
+    let x36 = s3 * x24;
+    let x37 = c3 * x26 - x36;
+    let x38 = c3 * x24;
+    let x39 = s3 * x26 + x38;
+    let x40 = 1.224 * x31;
+    let x41 = 4.6602922399999995 + (x27 + x35 - x40);
+    let x42 = 0.5784022511645649
+        + (x41
+            + ((x23 - x35 - x41) * (s2 * s2)
+                + (0.00005
+                    + (x32 * x34 + x25 * (1.0 - 2.0 * x33)
+                        + 0.612 * (s3 * x29 + c3 * x14))) * (2.0 * (s2 * c2))));
+    let x43 = x19 - x21;
+    let x44 = x12 - 0.5723 * x13;
+    let x45 = -0.060163 * c5;
+    let x46 = c4 * x45;
+    let x47 = s4 * x45;
+    let x48 = c4 * x7 + s4 * x2 - 0.163941 * x47;
+    let x49 = s4 * x7 - c4 * x2 + (0.163941 * x46 - 0.034431284900000005 * s5);
+    let x50 = x8 - 0.5723 * x47;
+    let x51 = -0.00034 * s5;
+    let x52 = 0.00034 * c5;
+    let x53 = c4 * x51;
+    let x54 = s4 * x51;
+    let x55 = -0.612 * c2;
+    let x56 = c2 * c3 - s2 * s3;
+    let x57 = c2 * s3 + s2 * c3;
+    let x58 = 0.612 * s2;
+    let x59 = -0.5723 * x56 - 0.612 * c2;
+    let x60 = c4 * x56 - s4 * x57;
+    let x61 = s4 * x56 + c4 * x57;
+    let x62 = c1 * x61;
+    let x63 = s1 * x61;
+    let x64 = c1 * x59 + 0.163941 * s1;
+    let x65 = s1 * x59 - 0.163941 * c1;
+    let x66 = 0.1273 + (-0.5723 * x57 - x58);
+    let x67 = s1 * c5 - s5 * (c1 * x60);
+    let x68 = s5 * (s1 * x60) + c1 * c5;
+    let x69 = s5 * x61;
+    let x70 = 0.0922 * x67;
+    let x71 = x64 + 0.1157 * x62 + x70;
+    let x72 = 0.0922 * x68;
+    let x73 = x65 + 0.1157 * x63 - x72;
+    let x74 = 0.0922 * x69;
+    let x75 = x66 - 0.1157 * x60 - x74;
+    let x76 = x75 - 0.1273;
+    let x77 = s1 * x73 + c1 * x71;
+    let x78 = x75 - (0.1273 - x58);
+    let x79 = x75 - x66;
+    let x80 = 1.0 / x42;
+    let x81 = (s2 * (1.07413822858 + (x37 + 0.036819756 * c5)) + c2 * (0.00002 + x39))
+        * x80;
+    let x82 = (s2 * x37 + c2 * x39) * x80;
+    let x83 = (s2 * (c3 * x43 - x36) + c2 * (x38 + s3 * x43)) * x80;
+    let x84 = (s2 * (c3 * x48 - s3 * x49)
+        + c2 * (s3 * x48 + c3 * x49 - 0.036819756 * s5)) * x80;
+    let x85 = (s2 * (c3 * x53 - s3 * x54) + c2 * (s3 * x53 + c3 * x54)) * x80;
+    let x86 = 4.687182239999999 + (x28 - x40) - x42 * (x81 * x81);
+    let x87 = 1.0 / x86;
+    let x88 = x87 * (x28 - 0.612 * x31 - x42 * (x81 * x82));
+    let x89 = x87 * (x44 - 0.612 * (c3 * x13 - x30) - x42 * (x81 * x83));
+    let x90 = x87 * (x50 - 0.612 * (s3 * x46 + c3 * x47) - x42 * (x81 * x84));
+    let x91 = x87 * (x52 - x42 * (x81 * x85));
+    let x92 = x28 - x42 * (x82 * x82) - x86 * (x88 * x88);
+    let x93 = 1.0 / x92;
+    let x94 = x93 * (x44 - x42 * (x82 * x83) - x86 * (x88 * x89));
+    let x95 = x93 * (x50 - x42 * (x82 * x84) - x86 * (x88 * x90));
+    let x96 = x93 * (x52 - x42 * (x82 * x85) - x86 * (x88 * x91));
+    let x97 = x12 - x42 * (x83 * x83) - x86 * (x89 * x89) - x92 * (x94 * x94);
+    let x98 = 1.0 / x97;
+    let x99 = x98 * (x8 - x42 * (x83 * x84) - x86 * (x89 * x90) - x92 * (x94 * x95));
+    let x100 = x98 * (x52 - x42 * (x83 * x85) - x86 * (x89 * x91) - x92 * (x94 * x96));
+    let x101 = x2 - x42 * (x84 * x84) - x86 * (x90 * x90) - x92 * (x95 * x95)
+        - x97 * (x99 * x99);
+    let x102 = 1.0 / x101;
+    let x103 = x102
+        * (x42 * (x84 * x85) + x86 * (x90 * x91) + x92 * (x95 * x96)
+            + x97 * (x99 * x100));
+    let x104 = 1.0
+        / (0.00034 - x42 * (x85 * x85) - x86 * (x91 * x91) - x92 * (x96 * x96)
+            - x97 * (x100 * x100) - x101 * (x103 * x103));
+    let x105 = x73 * x81 - c1 * x76;
+    let x106 = x73 * x82 - c1 * x78 - x88 * x105;
+    let x107 = x73 * x83 - c1 * x79 - x89 * x105 - x94 * x106;
+    let x108 = x73 * x84 - (x63 * x74 + x60 * x72) - x90 * x105 - x95 * x106
+        - x99 * x107;
+    let x109 = x73 * x85 - x91 * x105 - x96 * x106 - x100 * x107 + x103 * x108;
+    let x110 = s1 * x76 + x71 * x81;
+    let x111 = x88 * x110 - (s1 * x78 + x71 * x82);
+    let x112 = x89 * x110 - (s1 * x79 + x71 * x83) - x94 * x111;
+    let x113 = x62 * x74 - x60 * x70 - x71 * x84 + x90 * x110 - x95 * x111 - x99 * x112;
+    let x114 = x91 * x110 - x71 * x85 - x96 * x111 - x100 * x112 + x103 * x113;
+    let x115 = s1 * (x73 - s1 * x55) + c1 * (x71 - c1 * x55) - x77 * x88;
+    let x116 = s1 * (x73 - x65) + c1 * (x71 - x64) - x77 * x89 - x94 * x115;
+    let x117 = x62 * x72 + x63 * x70 + x77 * x90 + x95 * x115 + x99 * x116;
+    let x118 = x77 * x91 + x96 * x115 + x100 * x116 + x103 * x117;
+    let x119 = s1 - s1 * x88;
+    let x120 = s1 - s1 * x89 - x94 * x119;
+    let x121 = x62 - s1 * x90 - x95 * x119 - x99 * x120;
+    let x122 = x67 - s1 * x91 - x96 * x119 - x100 * x120 + x103 * x121;
+    let x123 = c1 * x88 - c1;
+    let x124 = c1 * x89 - c1 - x94 * x123;
+    let x125 = x63 + c1 * x90 - x95 * x123 - x99 * x124;
+    let x126 = c1 * x91 - x68 - x96 * x123 - x100 * x124 + x103 * x125;
+    let x127 = x81 * x88 - x82;
+    let x128 = x81 * x89 - x83 - x94 * x127;
+    let x129 = x81 * x90 - (x60 + x84) - x95 * x127 - x99 * x128;
+    let x130 = x81 * x91 - (x69 + x85) - x96 * x127 - x100 * x128 + x103 * x129;
+    let x131 = x73 * x80;
+    let x132 = x73 * x131 + x105 * (x87 * x105) + x106 * (x93 * x106)
+        + x107 * (x98 * x107) + x108 * (x102 * x108) + x109 * (x104 * x109);
+    let x133 = x71 * x80;
+    let x134 = x87 * x110;
+    let x135 = x93 * x111;
+    let x136 = x98 * x112;
+    let x137 = x102 * x113;
+    let x138 = x104 * x114;
+    let x139 = x77 * x87;
+    let x140 = x93 * x115;
+    let x141 = x98 * x116;
+    let x142 = x102 * x117;
+    let x143 = x104 * x118;
+    let x144 = s1 * x87;
+    let x145 = x93 * x119;
+    let x146 = x98 * x120;
+    let x147 = x102 * x121;
+    let x148 = x104 * x122;
+    let x149 = c1 * x87;
+    let x150 = x93 * x123;
+    let x151 = x98 * x124;
+    let x152 = x102 * x125;
+    let x153 = x104 * x126;
+    let x154 = x81 * x87;
+    let x155 = x93 * x127;
+    let x156 = x98 * x128;
+    let x157 = x102 * x129;
+    let x158 = x104 * x130;
+    let x159 = 1.0 / x132;
+    let x160 = (x106 * x135 - (x73 * x133 + x105 * x134) + x107 * x136 + x108 * x137
+        + x109 * x138) * x159;
+    let x161 = (x105 * x139 + x106 * x140 + x107 * x141 - x108 * x142 - x109 * x143)
+        * x159;
+    let x162 = (x105 * x144 + x106 * x145 + x107 * x146 + x108 * x147 + x109 * x148)
+        * x159;
+    let x163 = (x106 * x150 - x105 * x149 + x107 * x151 + x108 * x152 + x109 * x153)
+        * x159;
+    let x164 = (x106 * x155 - (x131 + x105 * x154) + x107 * x156 + x108 * x157
+        + x109 * x158) * x159;
+    let x165 = x71 * x133 + x110 * x134 + x111 * x135 + x112 * x136 + x113 * x137
+        + x114 * x138 - x132 * (x160 * x160);
+    let x166 = 1.0 / x165;
+    let x167 = x166
+        * (x111 * x140 - x110 * x139 + x112 * x141 - x113 * x142 - x114 * x143
+            - x132 * (x160 * x161));
+    let x168 = x166
+        * (x111 * x145 - x110 * x144 + x112 * x146 + x113 * x147 + x114 * x148
+            - x132 * (x160 * x162));
+    let x169 = x166
+        * (x110 * x149 + x111 * x150 + x112 * x151 + x113 * x152 + x114 * x153
+            - x132 * (x160 * x163));
+    let x170 = x166
+        * (x133 + x110 * x154 + x111 * x155 + x112 * x156 + x113 * x157 + x114 * x158
+            - x132 * (x160 * x164));
+    let x171 = x77 * x139 + x115 * x140 + x116 * x141 + x117 * x142 + x118 * x143
+        - x132 * (x161 * x161) - x165 * (x167 * x167);
+    let x172 = 1.0 / x171;
+    let x173 = x172
+        * (x77 * x144 + x115 * x145 + x116 * x146 - x117 * x147 - x118 * x148
+            - x132 * (x161 * x162) - x165 * (x167 * x168));
+    let x174 = x172
+        * (x115 * x150 - x77 * x149 + x116 * x151 - x117 * x152 - x118 * x153
+            - x132 * (x161 * x163) - x165 * (x167 * x169));
+    let x175 = x172
+        * (x115 * x155 - x77 * x154 + x116 * x156 - x117 * x157 - x118 * x158
+            - x132 * (x161 * x164) - x165 * (x167 * x170));
+    let x176 = s1 * x144 + x119 * x145 + x120 * x146 + x121 * x147 + x122 * x148
+        - x132 * (x162 * x162) - x165 * (x168 * x168) - x171 * (x173 * x173);
+    let x177 = 1.0 / x176;
+    let x178 = x177
+        * (x119 * x150 - s1 * x149 + x120 * x151 + x121 * x152 + x122 * x153
+            - x132 * (x162 * x163) - x165 * (x168 * x169) - x171 * (x173 * x174));
+    let x179 = x177
+        * (x119 * x155 - s1 * x154 + x120 * x156 + x121 * x157 + x122 * x158
+            - x132 * (x162 * x164) - x165 * (x168 * x170) - x171 * (x173 * x175));
+    let x180 = c1 * x149 + x123 * x150 + x124 * x151 + x125 * x152 + x126 * x153
+        - x132 * (x163 * x163) - x165 * (x169 * x169) - x171 * (x174 * x174)
+        - x176 * (x178 * x178);
+    let x181 = 1.0 / x180;
+    let x182 = x181
+        * (c1 * x154 + x123 * x155 + x124 * x156 + x125 * x157 + x126 * x158
+            - x132 * (x163 * x164) - x165 * (x169 * x170) - x171 * (x174 * x175)
+            - x176 * (x178 * x179));
+    let x183 = 1.0
+        / (x80 + x81 * x154 + x127 * x155 + x128 * x156 + x129 * x157 + x130 * x158
+            - x132 * (x164 * x164) - x165 * (x170 * x170) - x171 * (x175 * x175)
+            - x176 * (x179 * x179) - x180 * (x182 * x182));
+    let x184 = x160 * x167 - x161;
+    let x185 = x160 * x168 - x162 - x173 * x184;
+    let x186 = x160 * x169 - x163 - x174 * x184 - x178 * x185;
+    let x187 = x183 * (x160 * x170 - x164 - x175 * x184 - x179 * x185 - x182 * x186);
+    let x188 = x181 * x186 - x182 * x187;
+    let x189 = x177 * x185 - x178 * x188 - x179 * x187;
+    let x190 = x172 * x184 - x173 * x189 - x174 * x188 - x175 * x187;
+    let x191 = x160 * x166 + x167 * x190 + x168 * x189 + x169 * x188 + x170 * x187;
+    let x192 = -x191;
+    let x193 = x167 * x173 - x168;
+    let x194 = x167 * x174 - x169 - x178 * x193;
+    let x195 = x183 * (x167 * x175 - x170 - x179 * x193 - x182 * x194);
+    let x196 = x181 * x194 - x182 * x195;
+    let x197 = x177 * x193 - x178 * x196 - x179 * x195;
+    let x198 = x167 * x172 + x173 * x197 + x174 * x196 + x175 * x195;
+    let x199 = -x198;
+    let x200 = x173 * x178 - x174;
+    let x201 = x183 * (x173 * x179 - x175 - x182 * x200);
+    let x202 = x181 * x200 - x182 * x201;
+    let x203 = x173 * x177 + x178 * x202 + x179 * x201;
+    let x204 = -x203;
+    let x205 = x183 * (x178 * x182 - x179);
+    let x206 = x178 * x181 + x182 * x205;
+    let x207 = -x206;
+    let x208 = x182 * x183;
+    let x209 = -x208;
+    [
+        [
+            x159 + x160 * x191 - x161 * x190 - x162 * x189 - x163 * x188 - x164 * x187,
+            x192,
+            x190,
+            x189,
+            x188,
+            x187,
+        ],
+        [
+            x192,
+            x166 + x167 * x198 - x168 * x197 - x169 * x196 - x170 * x195,
+            x199,
+            x197,
+            x196,
+            x195,
+        ],
+        [x190, x199, x172 + x173 * x203 - x174 * x202 - x175 * x201, x204, x202, x201],
+        [x189, x197, x204, x177 + x178 * x206 - x179 * x205, x207, x205],
+        [x188, x196, x202, x207, x181 + x182 * x208, x209],
+        [x187, x195, x201, x205, x209, x183],
+    ]
+}
+/// The damped task-space inertia `(J M⁻¹ Jᵀ + λ² I)⁻¹` at the tip (units as `task_space_inertia`; `λ²` in the units of `J M⁻¹ Jᵀ`, 1/kg, 1/(kg·m²)): symmetric positive definite, so finite, for every `lambda ≠ 0`, at singular poses and for arms of fewer than six joints too; `lambda = 0` gives `task_space_inertia`.
+///
+/// Cost: 605 mul, 401 add, 5 neg, 12 div, 0 sqrt, 6 sin_cos (kanegen op count, after simplification and sharing).
+#[must_use]
+#[inline]
+#[allow(
+    clippy::approx_constant,
+    clippy::excessive_precision,
+    clippy::unreadable_literal,
+    clippy::too_many_lines,
+    clippy::many_single_char_names,
+    clippy::neg_multiply,
+    clippy::suboptimal_flops,
+    unused_variables
+)]
+#[allow(dead_code)]
+pub fn task_space_inertia_damped(q: &[f64; 6], lambda: f64) -> [[f64; 6]; 6] {
+    let ([s5, s6, s3, s4, s1, s2], [c5, c6, c3, c4, c1, c2]) = sin_cos_all([
+        q[4],
+        q[5],
+        q[2],
+        q[3],
+        q[0],
+        q[1],
+    ]);
+    let x0 = 0.000010000000000000026 * (s6 * s6);
+    let x1 = 0.00001 + 0.000010000000000000026 * (s6 * c6);
+    let x2 = 0.0048775906 - x0;
+    let x3 = -0.060163 * s5;
+    let x4 = -0.0026875906000000003 - x0;
+    let x5 = x4 * (s5 * s5);
+    let x6 = x0 + x5;
+    let x7 = c5 * x1 + 0.0064688591 * s5;
+    let x8 = s5 * x1 - 0.0064688591 * c5;
+    let x9 = -0.00001 - x4 * (s5 * c5);
+    let x10 = -0.030275448849999997 - x0;
+    let x11 = 0.000492 - x8;
+    let x12 = 0.03430544885 - x5;
+    let x13 = c4 * x3 + 0.29563049999999996 * s4;
+    let x14 = s4 * x3 - 0.29563049999999996 * c4;
+    let x15 = x6 - x10;
+    let x16 = s4 * s4;
+    let x17 = s4 * c4;
+    let x18 = x15 * x16 - x7 * (2.0 * x17);
+    let x19 = c4 * x9 - s4 * x11;
+    let x20 = 0.019726364766 * c5;
+    let x21 = 0.163941 * x13;
+    let x22 = 1.1446 * x13;
+    let x23 = x6 - x18 + x20;
+    let x24 = s4 * x9 + c4 * x11 - 0.163941 * x14;
+    let x25 = 0.00008 + (x15 * x17 - x7 * (1.0 - 2.0 * x16) + 0.5723 * x14);
+    let x26 = 0.5231981187195001 + (x19 - (x21 - 0.034431284900000005 * c5));
+    let x27 = 2.2003040691500004 + (x10 + x18 + (x20 - x22));
+    let x28 = 2.2076240691500004 + (x12 - x22);
+    let x29 = -3.9170105000000004 + x13;
+    let x30 = s3 * x14;
+    let x31 = c3 * x29 - x30;
+    let x32 = x23 - x27;
+    let x33 = s3 * s3;
+    let x34 = s3 * c3;
+    let x35 = x32 * x33 + x25 * (2.0 * x34);
+    let x36 = s3 * x24;
+    let x37 = c3 * x26 - x36;
+    let x38 = c3 * x24;
+    let x39 = s3 * x26 + x38;
+    let x40 = 1.224 * x31;
+    let x41 = 4.6602922399999995 + (x27 + x35 - x40);
+    let x42 = 0.5784022511645649
+        + (x41
+            + ((x23 - x35 - x41) * (s2 * s2)
+                + (0.00005
+                    + (x32 * x34 + x25 * (1.0 - 2.0 * x33)
+                        + 0.612 * (s3 * x29 + c3 * x14))) * (2.0 * (s2 * c2))));
+    let x43 = x19 - x21;
+    let x44 = x12 - 0.5723 * x13;
+    let x45 = -0.060163 * c5;
+    let x46 = c4 * x45;
+    let x47 = s4 * x45;
+    let x48 = c4 * x7 + s4 * x2 - 0.163941 * x47;
+    let x49 = s4 * x7 - c4 * x2 + (0.163941 * x46 - 0.034431284900000005 * s5);
+    let x50 = x8 - 0.5723 * x47;
+    let x51 = -0.00034 * s5;
+    let x52 = 0.00034 * c5;
+    let x53 = c4 * x51;
+    let x54 = s4 * x51;
+    let x55 = -0.612 * c2;
+    let x56 = c2 * c3 - s2 * s3;
+    let x57 = c2 * s3 + s2 * c3;
+    let x58 = 0.612 * s2;
+    let x59 = -0.5723 * x56 - 0.612 * c2;
+    let x60 = c4 * x56 - s4 * x57;
+    let x61 = s4 * x56 + c4 * x57;
+    let x62 = c1 * x61;
+    let x63 = s1 * x61;
+    let x64 = c1 * x59 + 0.163941 * s1;
+    let x65 = s1 * x59 - 0.163941 * c1;
+    let x66 = 0.1273 + (-0.5723 * x57 - x58);
+    let x67 = s1 * c5 - s5 * (c1 * x60);
+    let x68 = s5 * (s1 * x60) + c1 * c5;
+    let x69 = s5 * x61;
+    let x70 = 0.0922 * x67;
+    let x71 = x64 + 0.1157 * x62 + x70;
+    let x72 = 0.0922 * x68;
+    let x73 = x65 + 0.1157 * x63 - x72;
+    let x74 = 0.0922 * x69;
+    let x75 = x66 - 0.1157 * x60 - x74;
+    let x76 = x75 - 0.1273;
+    let x77 = s1 * x73 + c1 * x71;
+    let x78 = x75 - (0.1273 - x58);
+    let x79 = x75 - x66;
+    let x80 = 1.0 / x42;
+    let x81 = (s2 * (1.07413822858 + (x37 + 0.036819756 * c5)) + c2 * (0.00002 + x39))
+        * x80;
+    let x82 = (s2 * x37 + c2 * x39) * x80;
+    let x83 = (s2 * (c3 * x43 - x36) + c2 * (x38 + s3 * x43)) * x80;
+    let x84 = (s2 * (c3 * x48 - s3 * x49)
+        + c2 * (s3 * x48 + c3 * x49 - 0.036819756 * s5)) * x80;
+    let x85 = (s2 * (c3 * x53 - s3 * x54) + c2 * (s3 * x53 + c3 * x54)) * x80;
+    let x86 = 4.687182239999999 + (x28 - x40) - x42 * (x81 * x81);
+    let x87 = 1.0 / x86;
+    let x88 = x87 * (x28 - 0.612 * x31 - x42 * (x81 * x82));
+    let x89 = x87 * (x44 - 0.612 * (c3 * x13 - x30) - x42 * (x81 * x83));
+    let x90 = x87 * (x50 - 0.612 * (s3 * x46 + c3 * x47) - x42 * (x81 * x84));
+    let x91 = x87 * (x52 - x42 * (x81 * x85));
+    let x92 = x28 - x42 * (x82 * x82) - x86 * (x88 * x88);
+    let x93 = 1.0 / x92;
+    let x94 = x93 * (x44 - x42 * (x82 * x83) - x86 * (x88 * x89));
+    let x95 = x93 * (x50 - x42 * (x82 * x84) - x86 * (x88 * x90));
+    let x96 = x93 * (x52 - x42 * (x82 * x85) - x86 * (x88 * x91));
+    let x97 = x12 - x42 * (x83 * x83) - x86 * (x89 * x89) - x92 * (x94 * x94);
+    let x98 = 1.0 / x97;
+    let x99 = x98 * (x8 - x42 * (x83 * x84) - x86 * (x89 * x90) - x92 * (x94 * x95));
+    let x100 = x98 * (x52 - x42 * (x83 * x85) - x86 * (x89 * x91) - x92 * (x94 * x96));
+    let x101 = x2 - x42 * (x84 * x84) - x86 * (x90 * x90) - x92 * (x95 * x95)
+        - x97 * (x99 * x99);
+    let x102 = 1.0 / x101;
+    let x103 = x102
+        * (x42 * (x84 * x85) + x86 * (x90 * x91) + x92 * (x95 * x96)
+            + x97 * (x99 * x100));
+    let x104 = 1.0
+        / (0.00034 - x42 * (x85 * x85) - x86 * (x91 * x91) - x92 * (x96 * x96)
+            - x97 * (x100 * x100) - x101 * (x103 * x103));
+    let x105 = x73 * x81 - c1 * x76;
+    let x106 = x73 * x82 - c1 * x78 - x88 * x105;
+    let x107 = x73 * x83 - c1 * x79 - x89 * x105 - x94 * x106;
+    let x108 = x73 * x84 - (x63 * x74 + x60 * x72) - x90 * x105 - x95 * x106
+        - x99 * x107;
+    let x109 = x73 * x85 - x91 * x105 - x96 * x106 - x100 * x107 + x103 * x108;
+    let x110 = s1 * x76 + x71 * x81;
+    let x111 = x88 * x110 - (s1 * x78 + x71 * x82);
+    let x112 = x89 * x110 - (s1 * x79 + x71 * x83) - x94 * x111;
+    let x113 = x62 * x74 - x60 * x70 - x71 * x84 + x90 * x110 - x95 * x111 - x99 * x112;
+    let x114 = x91 * x110 - x71 * x85 - x96 * x111 - x100 * x112 + x103 * x113;
+    let x115 = s1 * (x73 - s1 * x55) + c1 * (x71 - c1 * x55) - x77 * x88;
+    let x116 = s1 * (x73 - x65) + c1 * (x71 - x64) - x77 * x89 - x94 * x115;
+    let x117 = x62 * x72 + x63 * x70 + x77 * x90 + x95 * x115 + x99 * x116;
+    let x118 = x77 * x91 + x96 * x115 + x100 * x116 + x103 * x117;
+    let x119 = s1 - s1 * x88;
+    let x120 = s1 - s1 * x89 - x94 * x119;
+    let x121 = x62 - s1 * x90 - x95 * x119 - x99 * x120;
+    let x122 = x67 - s1 * x91 - x96 * x119 - x100 * x120 + x103 * x121;
+    let x123 = c1 * x88 - c1;
+    let x124 = c1 * x89 - c1 - x94 * x123;
+    let x125 = x63 + c1 * x90 - x95 * x123 - x99 * x124;
+    let x126 = c1 * x91 - x68 - x96 * x123 - x100 * x124 + x103 * x125;
+    let x127 = x81 * x88 - x82;
+    let x128 = x81 * x89 - x83 - x94 * x127;
+    let x129 = x81 * x90 - (x60 + x84) - x95 * x127 - x99 * x128;
+    let x130 = x81 * x91 - (x69 + x85) - x96 * x127 - x100 * x128 + x103 * x129;
+    let x131 = lambda * lambda;
+    let x132 = x73 * x80;
+    let x133 = x131
+        + (x73 * x132 + x105 * (x87 * x105) + x106 * (x93 * x106) + x107 * (x98 * x107)
+            + x108 * (x102 * x108) + x109 * (x104 * x109));
+    let x134 = x71 * x80;
+    let x135 = x87 * x110;
+    let x136 = x93 * x111;
+    let x137 = x98 * x112;
+    let x138 = x102 * x113;
+    let x139 = x104 * x114;
+    let x140 = x77 * x87;
+    let x141 = x93 * x115;
+    let x142 = x98 * x116;
+    let x143 = x102 * x117;
+    let x144 = x104 * x118;
+    let x145 = s1 * x87;
+    let x146 = x93 * x119;
+    let x147 = x98 * x120;
+    let x148 = x102 * x121;
+    let x149 = x104 * x122;
+    let x150 = c1 * x87;
+    let x151 = x93 * x123;
+    let x152 = x98 * x124;
+    let x153 = x102 * x125;
+    let x154 = x104 * x126;
+    let x155 = x81 * x87;
+    let x156 = x93 * x127;
+    let x157 = x98 * x128;
+    let x158 = x102 * x129;
+    let x159 = x104 * x130;
+    let x160 = 1.0 / x133;
+    let x161 = (x106 * x136 - (x73 * x134 + x105 * x135) + x107 * x137 + x108 * x138
+        + x109 * x139) * x160;
+    let x162 = (x105 * x140 + x106 * x141 + x107 * x142 - x108 * x143 - x109 * x144)
+        * x160;
+    let x163 = (x105 * x145 + x106 * x146 + x107 * x147 + x108 * x148 + x109 * x149)
+        * x160;
+    let x164 = (x106 * x151 - x105 * x150 + x107 * x152 + x108 * x153 + x109 * x154)
+        * x160;
+    let x165 = (x106 * x156 - (x132 + x105 * x155) + x107 * x157 + x108 * x158
+        + x109 * x159) * x160;
+    let x166 = x131
+        + (x71 * x134 + x110 * x135 + x111 * x136 + x112 * x137 + x113 * x138
+            + x114 * x139) - x133 * (x161 * x161);
+    let x167 = 1.0 / x166;
+    let x168 = x167
+        * (x111 * x141 - x110 * x140 + x112 * x142 - x113 * x143 - x114 * x144
+            - x133 * (x161 * x162));
+    let x169 = x167
+        * (x111 * x146 - x110 * x145 + x112 * x147 + x113 * x148 + x114 * x149
+            - x133 * (x161 * x163));
+    let x170 = x167
+        * (x110 * x150 + x111 * x151 + x112 * x152 + x113 * x153 + x114 * x154
+            - x133 * (x161 * x164));
+    let x171 = x167
+        * (x134 + x110 * x155 + x111 * x156 + x112 * x157 + x113 * x158 + x114 * x159
+            - x133 * (x161 * x165));
+    let x172 = x131
+        + (x77 * x140 + x115 * x141 + x116 * x142 + x117 * x143 + x118 * x144)
+        - x133 * (x162 * x162) - x166 * (x168 * x168);
+    let x173 = 1.0 / x172;
+    let x174 = x173
+        * (x77 * x145 + x115 * x146 + x116 * x147 - x117 * x148 - x118 * x149
+            - x133 * (x162 * x163) - x166 * (x168 * x169));
+    let x175 = x173
+        * (x115 * x151 - x77 * x150 + x116 * x152 - x117 * x153 - x118 * x154
+            - x133 * (x162 * x164) - x166 * (x168 * x170));
+    let x176 = x173
+        * (x115 * x156 - x77 * x155 + x116 * x157 - x117 * x158 - x118 * x159
+            - x133 * (x162 * x165) - x166 * (x168 * x171));
+    let x177 = x131 + (s1 * x145 + x119 * x146 + x120 * x147 + x121 * x148 + x122 * x149)
+        - x133 * (x163 * x163) - x166 * (x169 * x169) - x172 * (x174 * x174);
+    let x178 = 1.0 / x177;
+    let x179 = x178
+        * (x119 * x151 - s1 * x150 + x120 * x152 + x121 * x153 + x122 * x154
+            - x133 * (x163 * x164) - x166 * (x169 * x170) - x172 * (x174 * x175));
+    let x180 = x178
+        * (x119 * x156 - s1 * x155 + x120 * x157 + x121 * x158 + x122 * x159
+            - x133 * (x163 * x165) - x166 * (x169 * x171) - x172 * (x174 * x176));
+    let x181 = x131 + (c1 * x150 + x123 * x151 + x124 * x152 + x125 * x153 + x126 * x154)
+        - x133 * (x164 * x164) - x166 * (x170 * x170) - x172 * (x175 * x175)
+        - x177 * (x179 * x179);
+    let x182 = 1.0 / x181;
+    let x183 = x182
+        * (c1 * x155 + x123 * x156 + x124 * x157 + x125 * x158 + x126 * x159
+            - x133 * (x164 * x165) - x166 * (x170 * x171) - x172 * (x175 * x176)
+            - x177 * (x179 * x180));
+    let x184 = 1.0
+        / (x131
+            + (x80 + x81 * x155 + x127 * x156 + x128 * x157 + x129 * x158 + x130 * x159)
+            - x133 * (x165 * x165) - x166 * (x171 * x171) - x172 * (x176 * x176)
+            - x177 * (x180 * x180) - x181 * (x183 * x183));
+    let x185 = x161 * x168 - x162;
+    let x186 = x161 * x169 - x163 - x174 * x185;
+    let x187 = x161 * x170 - x164 - x175 * x185 - x179 * x186;
+    let x188 = x184 * (x161 * x171 - x165 - x176 * x185 - x180 * x186 - x183 * x187);
+    let x189 = x182 * x187 - x183 * x188;
+    let x190 = x178 * x186 - x179 * x189 - x180 * x188;
+    let x191 = x173 * x185 - x174 * x190 - x175 * x189 - x176 * x188;
+    let x192 = x161 * x167 + x168 * x191 + x169 * x190 + x170 * x189 + x171 * x188;
+    let x193 = -x192;
+    let x194 = x168 * x174 - x169;
+    let x195 = x168 * x175 - x170 - x179 * x194;
+    let x196 = x184 * (x168 * x176 - x171 - x180 * x194 - x183 * x195);
+    let x197 = x182 * x195 - x183 * x196;
+    let x198 = x178 * x194 - x179 * x197 - x180 * x196;
+    let x199 = x168 * x173 + x174 * x198 + x175 * x197 + x176 * x196;
+    let x200 = -x199;
+    let x201 = x174 * x179 - x175;
+    let x202 = x184 * (x174 * x180 - x176 - x183 * x201);
+    let x203 = x182 * x201 - x183 * x202;
+    let x204 = x174 * x178 + x179 * x203 + x180 * x202;
+    let x205 = -x204;
+    let x206 = x184 * (x179 * x183 - x180);
+    let x207 = x179 * x182 + x183 * x206;
+    let x208 = -x207;
+    let x209 = x183 * x184;
+    let x210 = -x209;
+    [
+        [
+            x160 + x161 * x192 - x162 * x191 - x163 * x190 - x164 * x189 - x165 * x188,
+            x193,
+            x191,
+            x190,
+            x189,
+            x188,
+        ],
+        [
+            x193,
+            x167 + x168 * x199 - x169 * x198 - x170 * x197 - x171 * x196,
+            x200,
+            x198,
+            x197,
+            x196,
+        ],
+        [x191, x200, x173 + x174 * x204 - x175 * x203 - x176 * x202, x205, x203, x202],
+        [x190, x198, x205, x178 + x179 * x207 - x180 * x206, x208, x206],
+        [x189, x197, x203, x208, x182 + x183 * x209, x210],
+        [x188, x196, x202, x206, x210, x184],
+    ]
+}
+/// Everything an operational-space or Cartesian impedance controller needs at one tick (Khatib 1987), from one trace with `all_terms`' work and one LDLᵀ of `M`: `inertia` `Λ = (J M⁻¹ Jᵀ)⁻¹` (as `task_space_inertia`); `bias` `Λ (J M⁻¹ b − J̇ q̇)` (N, N·m; `b` as `bias` returns it, friction included); `gravity` `Λ J M⁻¹ g` (N, N·m); `dynamically_consistent_inverse` `J̄ = M⁻¹ Jᵀ Λ` (N×6, `J J̄ = I`); `nullspace_projector` `I − Jᵀ J̄ᵀ` (N×N); `jacobian` `J`. Then `τ = Jᵀ F + nullspace_projector · τ₀` gives the tip the acceleration of `F` whatever `τ₀`.
+///
+/// Cost: 1519 mul, 1145 add, 48 neg, 12 div, 0 sqrt, 8 sin_cos (kanegen op count, after simplification and sharing).
+#[must_use]
+#[inline]
+#[allow(
+    clippy::approx_constant,
+    clippy::excessive_precision,
+    clippy::unreadable_literal,
+    clippy::too_many_lines,
+    clippy::many_single_char_names,
+    clippy::neg_multiply,
+    clippy::suboptimal_flops,
+    unused_variables
+)]
+#[allow(dead_code)]
+pub fn task_space_terms(q: &[f64; 6], qd: &[f64; 6]) -> TaskSpaceTerms {
+    let x459 = q[1] + q[2];
+    let x461 = q[3] + x459;
+    let ([s1, s2, s3, s4, s5, s6, s23, s234], [c1, c2, c3, c4, c5, c6, c23, c234]) = sin_cos_all([
+        q[0],
+        q[1],
+        q[2],
+        q[3],
+        q[4],
+        q[5],
+        x459,
+        x461,
+    ]);
+    let x0 = -c1;
+    let x1 = -0.612 * c2;
+    let x2 = c2 * c3 - s2 * s3;
+    let x3 = c2 * s3 + s2 * c3;
+    let x4 = c1 * x1;
+    let x5 = s1 * x1;
+    let x6 = 0.612 * s2;
+    let x7 = 0.1273 - x6;
+    let x8 = 0.612 * c2;
+    let x9 = -0.5723 * x2 - x8;
+    let x10 = x2 * c4 - x3 * s4;
+    let x11 = x2 * s4 + x3 * c4;
+    let x12 = c1 * x10;
+    let x13 = c1 * x11;
+    let x14 = s1 * x10;
+    let x15 = s1 * x11;
+    let x16 = 0.163941 * s1;
+    let x17 = c1 * x9 + x16;
+    let x18 = 0.163941 * c1;
+    let x19 = s1 * x9 - x18;
+    let x20 = 0.1273 + (-0.5723 * x3 - x6);
+    let x21 = x12 * c5 + s1 * s5;
+    let x22 = s1 * c5;
+    let x23 = x22 - x12 * s5;
+    let x24 = x14 * c5 - c1 * s5;
+    let x25 = c1 * c5;
+    let x26 = x14 * s5 + x25;
+    let x27 = x11 * c5;
+    let x28 = x11 * s5;
+    let x29 = 0.0922 * x23;
+    let x30 = x17 + 0.1157 * x13 + x29;
+    let x31 = 0.0922 * x26;
+    let x32 = x19 + 0.1157 * x15 - x31;
+    let x33 = 0.0922 * x28;
+    let x34 = x20 - 0.1157 * x10 - x33;
+    let x35 = x21 * c6 - x13 * s6;
+    let x36 = x21 * s6 + x13 * c6;
+    let x37 = x24 * c6 - x15 * s6;
+    let x38 = x24 * s6 + x15 * c6;
+    let x39 = x27 * c6 + x10 * s6;
+    let x40 = x10 * c6 - x27 * s6;
+    let x41 = x34 - 0.1273;
+    let x42 = c1 * x41;
+    let x43 = s1 * x41;
+    let x44 = s1 * x32 + c1 * x30;
+    let x45 = x34 - x7;
+    let x46 = c1 * x45;
+    let x47 = s1 * x45;
+    let x48 = s1 * (x32 - x5) + c1 * (x30 - x4);
+    let x49 = x34 - x20;
+    let x50 = c1 * x49;
+    let x51 = s1 * x49;
+    let x52 = s1 * (x32 - x19) + c1 * (x30 - x17);
+    let x53 = x15 * x33 + x10 * x31;
+    let x54 = x13 * x33 - x10 * x29;
+    let x55 = x13 * x31 + x15 * x29;
+    let x56 = qd[0] * s2;
+    let x57 = qd[0] * c2;
+    let x58 = qd[1] * x57;
+    let x59 = qd[1] * x56;
+    let x60 = c3 * x56 + s3 * x57;
+    let x61 = c3 * x57 - s3 * x56;
+    let x62 = -0.612 * qd[1];
+    let x63 = -0.612 * x57;
+    let x64 = x57 * x63 + qd[1] * x62;
+    let x65 = x56 * x63;
+    let x66 = x56 * x62 - 0.612 * x59;
+    let x67 = qd[1] + qd[2];
+    let x68 = c3 * x58 - s3 * x59 + qd[2] * x61;
+    let x69 = s3 * x58 + c3 * x59 + qd[2] * x60;
+    let x70 = c4 * x60 + s4 * x61;
+    let x71 = c4 * x61 - s4 * x60;
+    let x72 = 0.163941 * x61;
+    let x73 = -0.5723 * x67 - 0.163941 * x60;
+    let x74 = -0.5723 * x61;
+    let x75 = 0.163941 * x68;
+    let x76 = 0.163941 * x69;
+    let x77 = x61 * x74 + x67 * x73;
+    let x78 = x67 * x72 + x60 * x74;
+    let x79 = s3 * x65 - c3 * x64 - x76 - x77;
+    let x80 = s3 * x64 + c3 * x65 - x75 + x78;
+    let x81 = x66 - 0.5723 * x69 + (x60 * x73 - x61 * x72);
+    let x82 = qd[3] + x67;
+    let x83 = c4 * x68 - s4 * x69 + qd[3] * x71;
+    let x84 = s4 * x68 + c4 * x69 + qd[3] * x70;
+    let x85 = c5 * x70 + s5 * x82;
+    let x86 = c5 * x82 - s5 * x70;
+    let x87 = -0.1157 * x82;
+    let x88 = -0.1157 * x70;
+    let x89 = x71 * x88;
+    let x90 = x82 * x87 + x70 * x88;
+    let x91 = c4 * x79 + s4 * x80 + x89;
+    let x92 = x81 - 0.1157 * x83 + x71 * x87;
+    let x93 = s5 * x92;
+    let x94 = qd[4] - x71;
+    let x95 = c5 * x83 + qd[4] * x86;
+    let x96 = s5 * x83 + qd[4] * x85;
+    let x97 = c6 * x85 - s6 * x94;
+    let x98 = s6 * x85 + c6 * x94;
+    let x99 = 0.0922 * x94;
+    let x100 = 0.0922 * x85;
+    let x101 = c5 * x91 + x93 - 0.0922 * x84 + x86 * x100;
+    let x102 = c5 * x92 - s5 * x91 - (x94 * x99 + x85 * x100);
+    let x103 = 0.0922 * x95 - (c4 * x80 - s4 * x79 - x90) + x86 * x99;
+    let x104 = c6 * x101 - s6 * x103;
+    let x105 = s6 * x101 + c6 * x103;
+    let x106 = qd[5] + x86;
+    let x107 = c6 * x95 - s6 * x84 - qd[5] * x98;
+    let x108 = s6 * x95 + c6 * x84 + qd[5] * x97;
+    let x109 = 0.000010000000000000026 * (s6 * s6);
+    let x110 = 0.00001 + 0.000010000000000000026 * (s6 * c6);
+    let x111 = 0.0048775906 - x109;
+    let x112 = -0.060163 * s5;
+    let x113 = -0.0026875906000000003 - x109;
+    let x114 = x113 * (s5 * s5);
+    let x115 = x109 + x114;
+    let x116 = c5 * x110 + 0.0064688591 * s5;
+    let x117 = s5 * x110 - 0.0064688591 * c5;
+    let x118 = -0.00001 - x113 * (s5 * c5);
+    let x119 = -0.030275448849999997 - x109;
+    let x120 = 0.000492 - x117;
+    let x121 = 0.03430544885 - x114;
+    let x122 = c4 * x112 + 0.29563049999999996 * s4;
+    let x123 = s4 * x112 - 0.29563049999999996 * c4;
+    let x124 = x115 - x119;
+    let x125 = s4 * s4;
+    let x126 = s4 * c4;
+    let x127 = x124 * x125 - x116 * (2.0 * x126);
+    let x128 = c4 * x118 - s4 * x120;
+    let x129 = 0.019726364766 * c5;
+    let x130 = 0.163941 * x122;
+    let x131 = 1.1446 * x122;
+    let x132 = x115 - x127 + x129;
+    let x133 = s4 * x118 + c4 * x120 - 0.163941 * x123;
+    let x134 = 0.00008 + (x124 * x126 - x116 * (1.0 - 2.0 * x125) + 0.5723 * x123);
+    let x135 = 0.5231981187195001 + (x128 - (x130 - 0.034431284900000005 * c5));
+    let x136 = 2.2003040691500004 + (x119 + x127 + (x129 - x131));
+    let x137 = 2.2076240691500004 + (x121 - x131);
+    let x138 = -3.9170105000000004 + x122;
+    let x139 = s3 * x123;
+    let x140 = c3 * x138 - x139;
+    let x141 = x132 - x136;
+    let x142 = s3 * s3;
+    let x143 = s3 * c3;
+    let x144 = x141 * x142 + x134 * (2.0 * x143);
+    let x145 = s3 * x133;
+    let x146 = c3 * x135 - x145;
+    let x147 = c3 * x133;
+    let x148 = s3 * x135 + x147;
+    let x149 = 1.224 * x140;
+    let x150 = 4.6602922399999995 + (x136 + x144 - x149);
+    let x151 = 0.5784022511645649
+        + (x150
+            + ((x132 - x144 - x150) * (s2 * s2)
+                + (0.00005
+                    + (x141 * x143 + x134 * (1.0 - 2.0 * x142)
+                        + 0.612 * (s3 * x138 + c3 * x123))) * (2.0 * (s2 * c2))));
+    let x152 = x128 - x130;
+    let x153 = x121 - 0.5723 * x122;
+    let x154 = -0.060163 * c5;
+    let x155 = c4 * x154;
+    let x156 = s4 * x154;
+    let x157 = c4 * x116 + s4 * x111 - 0.163941 * x156;
+    let x158 = s4 * x116 - c4 * x111 + (0.163941 * x155 - 0.034431284900000005 * s5);
+    let x159 = x117 - 0.5723 * x156;
+    let x160 = -0.00034 * s5;
+    let x161 = 0.00034 * c5;
+    let x162 = c4 * x160;
+    let x163 = s4 * x160;
+    let x164 = 9.81 * s2;
+    let x165 = 9.81 * c2;
+    let x166 = x164 - x64;
+    let x167 = x65 + x165;
+    let x168 = c3 * x167 - s3 * x166;
+    let x169 = c3 * x166 + s3 * x167 - x76 - x77;
+    let x170 = x78 + (x168 - x75);
+    let x171 = c4 * x169 + s4 * x170;
+    let x172 = 0.00005 * x57 + 1.07413822858 * qd[1];
+    let x173 = 0.00005 * x56 + 4.6602922399999995 * x57 + 0.00002 * qd[1];
+    let x174 = 1.07413822858 * x56 + 0.00002 * x57 + 4.687182239999999 * qd[1];
+    let x175 = 80.74630619999999 * c2;
+    let x176 = -3.9170105000000004 * x67;
+    let x177 = -3.9170105000000004 * x61;
+    let x178 = 0.00008 * x61 + 0.5231981187195001 * x67;
+    let x179 = 0.00008 * x60 + 2.2003040691500004 * x61;
+    let x180 = 0.5231981187195001 * x60 + 2.2076240691500004 * x67;
+    let x181 = -0.29563049999999996 * x82;
+    let x182 = -0.29563049999999996 * x70;
+    let x183 = 0.000492 * x84;
+    let x184 = -0.00001 * x82;
+    let x185 = 0.000492 * x82 - 0.03515303945 * x71;
+    let x186 = 0.000492 * x71 - 0.00001 * x70 + 0.03699303945 * x82;
+    let x187 = 0.060163 * x94;
+    let x188 = 0.060163 * x85;
+    let x189 = x94 * x187 + x85 * x188;
+    let x190 = x86 * x188 - 0.060163 * x84;
+    let x191 = 0.00001 * x94;
+    let x192 = 0.000492 * x94 - 0.0030275906000000003 * x86;
+    let x193 = 0.00001 * x85 + 0.000492 * x86 + 0.0048675906 * x94;
+    let x194 = -0.000010000000000000026 * x98;
+    let x195 = 0.00034 * x106;
+    let x196 = x98 * x195 + x106 * x194;
+    let x197 = -0.000010000000000000026 * x108 - x97 * x195;
+    let x198 = x97 * x194 - 0.00034 * x96;
+    let x199 = 0.00001 * x84 + (x86 * x193 - x94 * x192)
+        - 0.060163 * (c4 * x170 - s4 * x169 - x90) - (c6 * x196 + s6 * x197);
+    let x200 = x183 + 0.0030275906000000003 * x96 + (x94 * x191 - x85 * x193) + x198;
+    let x201 = 0.00001 * x95 - 0.000492 * x96 + 0.0048675906 * x84
+        + (x85 * x192 - x86 * x191) - 0.060163 * (x93 + c5 * (x89 + x171))
+        + (s6 * x196 - c6 * x197);
+    let x202 = c5 * x190 + s5 * x189;
+    let x203 = s5 * x190 - c5 * x189;
+    let x204 = x71 * x182 + x202;
+    let x205 = x82 * x181 + x70 * x182 + (0.060163 * x95 + x86 * x187);
+    let x206 = x71 * x181 - 0.29563049999999996 * x83 + x203;
+    let x207 = x71 * x186 - x82 * x185 - 0.29563049999999996 * x81
+        + (c5 * x199 - s5 * x200 - 0.1157 * x203);
+    let x208 = 0.03515303945 * x84 + (x82 * x184 - x70 * x186) - x201;
+    let x209 = -0.00001 * x83 - x183 + (x70 * x185 - x71 * x184)
+        + 0.29563049999999996 * x171 + (s5 * x199 + c5 * x200 + 0.1157 * x202);
+    let x210 = c4 * x204 + s4 * x205;
+    let x211 = s4 * x204 - c4 * x205;
+    let x212 = x61 * x180 - x67 * x179 - 0.00008 * x69
+        + (c4 * x207 - s4 * x208 - 0.163941 * x211);
+    let x213 = 0.00008 * x68 - 2.2003040691500004 * x69 + (x67 * x178 - x60 * x180)
+        + 3.9170105000000004 * x66
+        + (s4 * x207 + c4 * x208 + (0.163941 * x210 + 0.5723 * x206));
+    let x214 = 0.5231981187195001 * x68 + (x60 * x179 - x61 * x178)
+        - 3.9170105000000004 * x168 + (x209 - 0.5723 * x211);
+    let x215 = 1.07413822858 * x58 - 0.00002 * x59 + (x56 * x173 - x57 * x172) - x175
+        + (x214
+            - 0.612
+                * (s3 * (x210 - (x61 * x177 + x67 * x176)) + c3 * (x60 * x177 + x211)));
+    let x216 = s2 * (x57 * x174 - qd[1] * x173 - 0.00005 * x59 + (c3 * x212 - s3 * x213))
+        + c2
+            * (0.00005 * x58 - 4.6602922399999995 * x59 + (qd[1] * x172 - x56 * x174)
+                + (s3 * x212 + c3 * x213
+                    + 0.612 * (x60 * x176 - 3.9170105000000004 * x69 + x206)));
+    let x217 = c3 * x164 + s3 * x165;
+    let x218 = c3 * x165 - s3 * x164;
+    let x219 = c4 * x217 + s4 * x218;
+    let x220 = -0.060163 * (c4 * x218 - s4 * x217);
+    let x221 = 0.060163 * (c5 * x219);
+    let x222 = c5 * x220;
+    let x223 = s5 * x220 + 0.29563049999999996 * x219;
+    let x224 = c4 * x222 - s4 * x221;
+    let x225 = s4 * x222 + c4 * x221;
+    let x226 = x223 - 3.9170105000000004 * x218;
+    let x227 = x226 - x175;
+    let x228 = s2 * (c3 * x224 - s3 * x225) + c2 * (s3 * x224 + c3 * x225);
+    let x229 = 1.0 / x151;
+    let x230 = (s2 * (1.07413822858 + (x146 + 0.036819756 * c5)) + c2 * (0.00002 + x148))
+        * x229;
+    let x231 = (s2 * x146 + c2 * x148) * x229;
+    let x232 = (s2 * (c3 * x152 - x145) + c2 * (x147 + s3 * x152)) * x229;
+    let x233 = (s2 * (c3 * x157 - s3 * x158)
+        + c2 * (s3 * x157 + c3 * x158 - 0.036819756 * s5)) * x229;
+    let x234 = (s2 * (c3 * x162 - s3 * x163) + c2 * (s3 * x162 + c3 * x163)) * x229;
+    let x235 = 4.687182239999999 + (x137 - x149) - x151 * (x230 * x230);
+    let x236 = 1.0 / x235;
+    let x237 = x236 * (x137 - 0.612 * x140 - x151 * (x230 * x231));
+    let x238 = x236 * (x153 - 0.612 * (c3 * x122 - x139) - x151 * (x230 * x232));
+    let x239 = x236 * (x159 - 0.612 * (s3 * x155 + c3 * x156) - x151 * (x230 * x233));
+    let x240 = x236 * (x161 - x151 * (x230 * x234));
+    let x241 = x137 - x151 * (x231 * x231) - x235 * (x237 * x237);
+    let x242 = 1.0 / x241;
+    let x243 = x242 * (x153 - x151 * (x231 * x232) - x235 * (x237 * x238));
+    let x244 = x242 * (x159 - x151 * (x231 * x233) - x235 * (x237 * x239));
+    let x245 = x242 * (x161 - x151 * (x231 * x234) - x235 * (x237 * x240));
+    let x246 = x121 - x151 * (x232 * x232) - x235 * (x238 * x238) - x241 * (x243 * x243);
+    let x247 = 1.0 / x246;
+    let x248 = x247
+        * (x117 - x151 * (x232 * x233) - x235 * (x238 * x239) - x241 * (x243 * x244));
+    let x249 = x247
+        * (x161 - x151 * (x232 * x234) - x235 * (x238 * x240) - x241 * (x243 * x245));
+    let x250 = x111 - x151 * (x233 * x233) - x235 * (x239 * x239) - x241 * (x244 * x244)
+        - x246 * (x248 * x248);
+    let x251 = 1.0 / x250;
+    let x252 = x251
+        * (x151 * (x233 * x234) + x235 * (x239 * x240) + x241 * (x244 * x245)
+            + x246 * (x248 * x249));
+    let x253 = 1.0
+        / (0.00034 - x151 * (x234 * x234) - x235 * (x240 * x240) - x241 * (x245 * x245)
+            - x246 * (x249 * x249) - x250 * (x252 * x252));
+    let x254 = x32 * x230 - x42;
+    let x255 = x32 * x231 - x46 - x237 * x254;
+    let x256 = x32 * x232 - x50 - x238 * x254 - x243 * x255;
+    let x257 = x32 * x233 - x53 - x239 * x254 - x244 * x255 - x248 * x256;
+    let x258 = x32 * x234 - x240 * x254 - x245 * x255 - x249 * x256 + x252 * x257;
+    let x259 = x43 + x30 * x230;
+    let x260 = x237 * x259 - (x47 + x30 * x231);
+    let x261 = x238 * x259 - (x51 + x30 * x232) - x243 * x260;
+    let x262 = x54 - x30 * x233 + x239 * x259 - x244 * x260 - x248 * x261;
+    let x263 = x240 * x259 - x30 * x234 - x245 * x260 - x249 * x261 + x252 * x262;
+    let x264 = x48 - x44 * x237;
+    let x265 = x52 - x44 * x238 - x243 * x264;
+    let x266 = x55 + x44 * x239 + x244 * x264 + x248 * x265;
+    let x267 = x44 * x240 + x245 * x264 + x249 * x265 + x252 * x266;
+    let x268 = s1 - s1 * x237;
+    let x269 = s1 - s1 * x238 - x243 * x268;
+    let x270 = x13 - s1 * x239 - x244 * x268 - x248 * x269;
+    let x271 = x23 - s1 * x240 - x245 * x268 - x249 * x269 + x252 * x270;
+    let x272 = c1 * x237 - c1;
+    let x273 = c1 * x238 - c1 - x243 * x272;
+    let x274 = x15 + c1 * x239 - x244 * x272 - x248 * x273;
+    let x275 = c1 * x240 - x26 - x245 * x272 - x249 * x273 + x252 * x274;
+    let x276 = x230 * x237 - x231;
+    let x277 = x230 * x238 - x232 - x243 * x276;
+    let x278 = x230 * x239 - (x10 + x233) - x244 * x276 - x248 * x277;
+    let x279 = x230 * x240 - (x28 + x234) - x245 * x276 - x249 * x277 + x252 * x278;
+    let x280 = x32 * x229;
+    let x281 = x236 * x254;
+    let x282 = x242 * x255;
+    let x283 = x247 * x256;
+    let x284 = x251 * x257;
+    let x285 = x253 * x258;
+    let x286 = x32 * x280 + x254 * x281 + x255 * x282 + x256 * x283 + x257 * x284
+        + x258 * x285;
+    let x287 = x30 * x229;
+    let x288 = x236 * x259;
+    let x289 = x242 * x260;
+    let x290 = x247 * x261;
+    let x291 = x251 * x262;
+    let x292 = x253 * x263;
+    let x293 = x44 * x236;
+    let x294 = x242 * x264;
+    let x295 = x247 * x265;
+    let x296 = x251 * x266;
+    let x297 = x253 * x267;
+    let x298 = s1 * x236;
+    let x299 = x242 * x268;
+    let x300 = x247 * x269;
+    let x301 = x251 * x270;
+    let x302 = x253 * x271;
+    let x303 = c1 * x236;
+    let x304 = x242 * x272;
+    let x305 = x247 * x273;
+    let x306 = x251 * x274;
+    let x307 = x253 * x275;
+    let x308 = x230 * x236;
+    let x309 = x242 * x276;
+    let x310 = x247 * x277;
+    let x311 = x251 * x278;
+    let x312 = x253 * x279;
+    let x313 = 1.0 / x286;
+    let x314 = (x255 * x289 - (x32 * x287 + x254 * x288) + x256 * x290 + x257 * x291
+        + x258 * x292) * x313;
+    let x315 = (x254 * x293 + x255 * x294 + x256 * x295 - x257 * x296 - x258 * x297)
+        * x313;
+    let x316 = (x254 * x298 + x255 * x299 + x256 * x300 + x257 * x301 + x258 * x302)
+        * x313;
+    let x317 = (x255 * x304 - x254 * x303 + x256 * x305 + x257 * x306 + x258 * x307)
+        * x313;
+    let x318 = (x255 * x309 - (x280 + x254 * x308) + x256 * x310 + x257 * x311
+        + x258 * x312) * x313;
+    let x319 = x30 * x287 + x259 * x288 + x260 * x289 + x261 * x290 + x262 * x291
+        + x263 * x292 - x286 * (x314 * x314);
+    let x320 = 1.0 / x319;
+    let x321 = x320
+        * (x260 * x294 - x259 * x293 + x261 * x295 - x262 * x296 - x263 * x297
+            - x286 * (x314 * x315));
+    let x322 = x320
+        * (x260 * x299 - x259 * x298 + x261 * x300 + x262 * x301 + x263 * x302
+            - x286 * (x314 * x316));
+    let x323 = x320
+        * (x259 * x303 + x260 * x304 + x261 * x305 + x262 * x306 + x263 * x307
+            - x286 * (x314 * x317));
+    let x324 = x320
+        * (x287 + x259 * x308 + x260 * x309 + x261 * x310 + x262 * x311 + x263 * x312
+            - x286 * (x314 * x318));
+    let x325 = x44 * x293 + x264 * x294 + x265 * x295 + x266 * x296 + x267 * x297
+        - x286 * (x315 * x315) - x319 * (x321 * x321);
+    let x326 = 1.0 / x325;
+    let x327 = x326
+        * (x44 * x298 + x264 * x299 + x265 * x300 - x266 * x301 - x267 * x302
+            - x286 * (x315 * x316) - x319 * (x321 * x322));
+    let x328 = x326
+        * (x264 * x304 - x44 * x303 + x265 * x305 - x266 * x306 - x267 * x307
+            - x286 * (x315 * x317) - x319 * (x321 * x323));
+    let x329 = x326
+        * (x264 * x309 - x44 * x308 + x265 * x310 - x266 * x311 - x267 * x312
+            - x286 * (x315 * x318) - x319 * (x321 * x324));
+    let x330 = s1 * x298 + x268 * x299 + x269 * x300 + x270 * x301 + x271 * x302
+        - x286 * (x316 * x316) - x319 * (x322 * x322) - x325 * (x327 * x327);
+    let x331 = 1.0 / x330;
+    let x332 = x331
+        * (x268 * x304 - s1 * x303 + x269 * x305 + x270 * x306 + x271 * x307
+            - x286 * (x316 * x317) - x319 * (x322 * x323) - x325 * (x327 * x328));
+    let x333 = x331
+        * (x268 * x309 - s1 * x308 + x269 * x310 + x270 * x311 + x271 * x312
+            - x286 * (x316 * x318) - x319 * (x322 * x324) - x325 * (x327 * x329));
+    let x334 = c1 * x303 + x272 * x304 + x273 * x305 + x274 * x306 + x275 * x307
+        - x286 * (x317 * x317) - x319 * (x323 * x323) - x325 * (x328 * x328)
+        - x330 * (x332 * x332);
+    let x335 = 1.0 / x334;
+    let x336 = x335
+        * (c1 * x308 + x272 * x309 + x273 * x310 + x274 * x311 + x275 * x312
+            - x286 * (x317 * x318) - x319 * (x323 * x324) - x325 * (x328 * x329)
+            - x330 * (x332 * x333));
+    let x337 = 1.0
+        / (x229 + x230 * x308 + x276 * x309 + x277 * x310 + x278 * x311 + x279 * x312
+            - x286 * (x318 * x318) - x319 * (x324 * x324) - x325 * (x329 * x329)
+            - x330 * (x333 * x333) - x334 * (x336 * x336));
+    let x338 = x314 * x321 - x315;
+    let x339 = x314 * x322 - x316 - x327 * x338;
+    let x340 = x314 * x323 - x317 - x328 * x338 - x332 * x339;
+    let x341 = x337 * (x314 * x324 - x318 - x329 * x338 - x333 * x339 - x336 * x340);
+    let x342 = x335 * x340 - x336 * x341;
+    let x343 = x331 * x339 - x332 * x342 - x333 * x341;
+    let x344 = x326 * x338 - x327 * x343 - x328 * x342 - x329 * x341;
+    let x345 = x314 * x320 + x321 * x344 + x322 * x343 + x323 * x342 + x324 * x341;
+    let x346 = -x345;
+    let x347 = x313 + x314 * x345 - x315 * x344 - x316 * x343 - x317 * x342
+        - x318 * x341;
+    let x348 = x321 * x327 - x322;
+    let x349 = x321 * x328 - x323 - x332 * x348;
+    let x350 = x337 * (x321 * x329 - x324 - x333 * x348 - x336 * x349);
+    let x351 = x335 * x349 - x336 * x350;
+    let x352 = x331 * x348 - x332 * x351 - x333 * x350;
+    let x353 = x321 * x326 + x327 * x352 + x328 * x351 + x329 * x350;
+    let x354 = -x353;
+    let x355 = x320 + x321 * x353 - x322 * x352 - x323 * x351 - x324 * x350;
+    let x356 = x327 * x332 - x328;
+    let x357 = x337 * (x327 * x333 - x329 - x336 * x356);
+    let x358 = x335 * x356 - x336 * x357;
+    let x359 = x327 * x331 + x332 * x358 + x333 * x357;
+    let x360 = -x359;
+    let x361 = x326 + x327 * x359 - x328 * x358 - x329 * x357;
+    let x362 = x337 * (x332 * x336 - x333);
+    let x363 = x332 * x335 + x336 * x362;
+    let x364 = -x363;
+    let x365 = x331 + x332 * x363 - x333 * x362;
+    let x366 = x336 * x337;
+    let x367 = -x366;
+    let x368 = x335 + x336 * x366;
+    let x369 = x284 + x252 * x285;
+    let x370 = x283 - x248 * x369 - x249 * x285;
+    let x371 = x282 - x243 * x370 - x244 * x369 - x245 * x285;
+    let x372 = x281 - x237 * x371 - x238 * x370 - x239 * x369 - x240 * x285;
+    let x373 = x280 + x230 * x372 + x231 * x371 + x232 * x370 + x233 * x369
+        + x234 * x285;
+    let x374 = x291 + x252 * x292;
+    let x375 = x290 - x248 * x374 - x249 * x292;
+    let x376 = x289 - x243 * x375 - x244 * x374 - x245 * x292;
+    let x377 = x288 + x237 * x376 + x238 * x375 + x239 * x374 + x240 * x292;
+    let x378 = x287 + x230 * x377 - x231 * x376 - x232 * x375 - x233 * x374
+        - x234 * x292;
+    let x379 = x296 + x252 * x297;
+    let x380 = x295 + x248 * x379 + x249 * x297;
+    let x381 = x294 - x243 * x380 + x244 * x379 + x245 * x297;
+    let x382 = x293 - x237 * x381 - x238 * x380 + x239 * x379 + x240 * x297;
+    let x383 = x233 * x379 - (x230 * x382 + x231 * x381 + x232 * x380) + x234 * x297;
+    let x384 = x301 + x252 * x302;
+    let x385 = x300 - x248 * x384 - x249 * x302;
+    let x386 = x299 - x243 * x385 - x244 * x384 - x245 * x302;
+    let x387 = x298 - x237 * x386 - x238 * x385 - x239 * x384 - x240 * x302;
+    let x388 = x230 * x387 + x231 * x386 + x232 * x385 + x233 * x384 + x234 * x302;
+    let x389 = x306 + x252 * x307;
+    let x390 = x305 - x248 * x389 - x249 * x307;
+    let x391 = x304 - x243 * x390 - x244 * x389 - x245 * x307;
+    let x392 = x303 + x237 * x391 + x238 * x390 + x239 * x389 + x240 * x307;
+    let x393 = x230 * x392 - x231 * x391 - x232 * x390 - x233 * x389 - x234 * x307;
+    let x394 = x311 + x252 * x312;
+    let x395 = x310 - x248 * x394 - x249 * x312;
+    let x396 = x309 - x243 * x395 - x244 * x394 - x245 * x312;
+    let x397 = x308 + x237 * x396 + x238 * x395 + x239 * x394 + x240 * x312;
+    let x398 = x229 + x230 * x397 - x231 * x396 - x232 * x395 - x233 * x394
+        - x234 * x312;
+    let x399 = x344 * x383 - (x347 * x373 + x345 * x378) - x343 * x388 + x342 * x393
+        + x341 * x398;
+    let x400 = x345 * x373 + x355 * x378 - x353 * x383 - x352 * x388 + x351 * x393
+        + x350 * x398;
+    let x401 = x361 * x383 - (x344 * x373 + x353 * x378) + x359 * x388 + x358 * x393
+        + x357 * x398;
+    let x402 = x352 * x378 - x343 * x373 - x359 * x383 - x365 * x388 - x363 * x393
+        + x362 * x398;
+    let x403 = x351 * x378 - x342 * x373 + x358 * x383 + x363 * x388 + x368 * x393
+        - x366 * x398;
+    let x404 = x350 * x378 - x341 * x373 + x357 * x383 - x362 * x388 - x366 * x393
+        + x337 * x398;
+    let x405 = x347 * x372 + x345 * x377 + x344 * x382 + x343 * x387 - x342 * x392
+        - x341 * x397;
+    let x406 = x352 * x387 - (x345 * x372 + x355 * x377 + x353 * x382) - x351 * x392
+        - x350 * x397;
+    let x407 = x344 * x372 + x353 * x377 + x361 * x382 - x359 * x387 - x358 * x392
+        - x357 * x397;
+    let x408 = x343 * x372 - x352 * x377 - x359 * x382 + x365 * x387 + x363 * x392
+        - x362 * x397;
+    let x409 = x342 * x372 - x351 * x377 + x358 * x382 - x363 * x387 - x368 * x392
+        + x366 * x397;
+    let x410 = x341 * x372 - x350 * x377 + x357 * x382 + x362 * x387 + x366 * x392
+        - x337 * x397;
+    let x411 = x347 * x371 - x345 * x376 + x344 * x381 + x343 * x386 + x342 * x391
+        + x341 * x396;
+    let x412 = x355 * x376 - x345 * x371 - x353 * x381 + x352 * x386 + x351 * x391
+        + x350 * x396;
+    let x413 = x344 * x371 - x353 * x376 + x361 * x381 - x359 * x386 + x358 * x391
+        + x357 * x396;
+    let x414 = x343 * x371 + x352 * x376 - x359 * x381 + x365 * x386 - x363 * x391
+        + x362 * x396;
+    let x415 = x342 * x371 + x351 * x376 + x358 * x381 - x363 * x386 + x368 * x391
+        - x366 * x396;
+    let x416 = x341 * x371 + x350 * x376 + x357 * x381 + x362 * x386 - x366 * x391
+        + x337 * x396;
+    let x417 = x347 * x370 - x345 * x375 + x344 * x380 + x343 * x385 + x342 * x390
+        + x341 * x395;
+    let x418 = x355 * x375 - x345 * x370 - x353 * x380 + x352 * x385 + x351 * x390
+        + x350 * x395;
+    let x419 = x344 * x370 - x353 * x375 + x361 * x380 - x359 * x385 + x358 * x390
+        + x357 * x395;
+    let x420 = x343 * x370 + x352 * x375 - x359 * x380 + x365 * x385 - x363 * x390
+        + x362 * x395;
+    let x421 = x342 * x370 + x351 * x375 + x358 * x380 - x363 * x385 + x368 * x390
+        - x366 * x395;
+    let x422 = x341 * x370 + x350 * x375 + x357 * x380 + x362 * x385 - x366 * x390
+        + x337 * x395;
+    let x423 = x347 * x369 - x345 * x374 - x344 * x379 + x343 * x384 + x342 * x389
+        + x341 * x394;
+    let x424 = x355 * x374 - x345 * x369 + x353 * x379 + x352 * x384 + x351 * x389
+        + x350 * x394;
+    let x425 = x344 * x369 - x353 * x374 - x361 * x379 - x359 * x384 + x358 * x389
+        + x357 * x394;
+    let x426 = x343 * x369 + x352 * x374 + x359 * x379 + x365 * x384 - x363 * x389
+        + x362 * x394;
+    let x427 = x342 * x369 + x351 * x374 - x358 * x379 - x363 * x384 + x368 * x389
+        - x366 * x394;
+    let x428 = x341 * x369 + x350 * x374 - x357 * x379 + x362 * x384 - x366 * x389
+        + x337 * x394;
+    let x429 = x285 * x347 - x292 * x345 - x297 * x344 + x302 * x343 + x307 * x342
+        + x312 * x341;
+    let x430 = x292 * x355 - x285 * x345 + x297 * x353 + x302 * x352 + x307 * x351
+        + x312 * x350;
+    let x431 = x285 * x344 - x292 * x353 - x297 * x361 - x302 * x359 + x307 * x358
+        + x312 * x357;
+    let x432 = x285 * x343 + x292 * x352 + x297 * x359 + x302 * x365 - x307 * x363
+        + x312 * x362;
+    let x433 = x285 * x342 + x292 * x351 - x297 * x358 - x302 * x363 + x307 * x368
+        - x312 * x366;
+    let x434 = x285 * x341 + x292 * x350 - x297 * x357 + x302 * x362 - x307 * x366
+        + x312 * x337;
+    let x435 = x215 * x372 - x216 * x373 + x214 * x371 + x209 * x370 + x201 * x369
+        + x198 * x285 - (x35 * x104 + x36 * x105 + x23 * x102);
+    let x436 = x216 * x378 - x215 * x377 + x214 * x376 + x209 * x375 + x201 * x374
+        + x198 * x292 - (x37 * x104 + x38 * x105 - x26 * x102);
+    let x437 = x216 * x383 + x215 * x382 + x214 * x381 + x209 * x380 - x201 * x379
+        - x198 * x297 - (x39 * x104 - x40 * x105 - x28 * x102);
+    let x438 = x215 * x387 - x216 * x388 + x214 * x386 + x209 * x385 + x201 * x384
+        + x198 * x302 - (x35 * x107 + x36 * x108 - x23 * x96);
+    let x439 = x216 * x393 - x215 * x392 + x214 * x391 + x209 * x390 + x201 * x389
+        + x198 * x307 - (x37 * x107 + x38 * x108 + x26 * x96);
+    let x440 = x216 * x398 - x215 * x397 + x214 * x396 + x209 * x395 + x201 * x394
+        + x198 * x312 - (x39 * x107 - x40 * x108 + x28 * x96);
+    let x441 = x227 * x372 - x228 * x373 + x226 * x371 + x223 * x370 - x221 * x369;
+    let x442 = x228 * x378 - x227 * x377 + x226 * x376 + x223 * x375 - x221 * x374;
+    let x443 = x228 * x383 + x227 * x382 + x226 * x381 + x223 * x380 + x221 * x379;
+    let x444 = x227 * x387 - x228 * x388 + x226 * x386 + x223 * x385 - x221 * x384;
+    let x445 = x228 * x393 - x227 * x392 + x226 * x391 + x223 * x390 - x221 * x389;
+    let x446 = x228 * x398 - x227 * x397 + x226 * x396 + x223 * x395 - x221 * x394;
+    let x447 = s1 * x402;
+    let x448 = c1 * x403;
+    let x449 = s1 * x408;
+    let x450 = c1 * x409;
+    let x451 = s1 * x414;
+    let x452 = c1 * x415;
+    let x453 = s1 * x420;
+    let x454 = c1 * x421;
+    let x455 = s1 * x426;
+    let x456 = c1 * x427;
+    let x457 = s1 * x432;
+    let x458 = c1 * x433;
+    let x460 = -0.5723 * c23 - x8;
+    let x462 = c1 * s234;
+    let x463 = s1 * s234;
+    let x464 = x16 + c1 * x460;
+    let x465 = s1 * x460 - x18;
+    let x466 = 0.1273 + (-0.5723 * s23 - x6);
+    let x467 = x22 - s5 * (c1 * c234);
+    let x468 = x25 + s5 * (s1 * c234);
+    let x469 = s5 * s234;
+    let x470 = 0.0922 * x467;
+    let x471 = x464 + 0.1157 * x462 + x470;
+    let x472 = 0.0922 * x468;
+    let x473 = x465 + 0.1157 * x463 - x472;
+    let x474 = 0.0922 * x469;
+    let x475 = x466 - 0.1157 * c234 - x474;
+    let x476 = x475 - 0.1273;
+    let x477 = x475 - x7;
+    let x478 = x475 - x466;
+    TaskSpaceTerms {
+        inertia: [
+            [x347, x346, x344, x343, x342, x341],
+            [x346, x355, x354, x352, x351, x350],
+            [x344, x354, x361, x360, x358, x357],
+            [x343, x352, x360, x365, x364, x362],
+            [x342, x351, x358, x364, x368, x367],
+            [x341, x350, x357, x362, x367, x337],
+        ],
+        bias: [
+            x347 * x435 - x345 * x436 + x344 * x437 + x343 * x438 + x342 * x439
+                + x341 * x440,
+            x355 * x436 - x345 * x435 - x353 * x437 + x352 * x438 + x351 * x439
+                + x350 * x440,
+            x344 * x435 - x353 * x436 + x361 * x437 - x359 * x438 + x358 * x439
+                + x357 * x440,
+            x343 * x435 + x352 * x436 - x359 * x437 + x365 * x438 - x363 * x439
+                + x362 * x440,
+            x342 * x435 + x351 * x436 + x358 * x437 - x363 * x438 + x368 * x439
+                - x366 * x440,
+            x341 * x435 + x350 * x436 + x357 * x437 + x362 * x438 - x366 * x439
+                + x337 * x440,
+        ],
+        gravity: [
+            x347 * x441 - x345 * x442 + x344 * x443 + x343 * x444 + x342 * x445
+                + x341 * x446,
+            x355 * x442 - x345 * x441 - x353 * x443 + x352 * x444 + x351 * x445
+                + x350 * x446,
+            x344 * x441 - x353 * x442 + x361 * x443 - x359 * x444 + x358 * x445
+                + x357 * x446,
+            x343 * x441 + x352 * x442 - x359 * x443 + x365 * x444 - x363 * x445
+                + x362 * x446,
+            x342 * x441 + x351 * x442 + x358 * x443 - x363 * x444 + x368 * x445
+                - x366 * x446,
+            x341 * x441 + x350 * x442 + x357 * x443 + x362 * x444 - x366 * x445
+                + x337 * x446,
+        ],
+        dynamically_consistent_inverse: [
+            [x399, x400, x401, x402, x403, x404],
+            [x405, x406, x407, x408, x409, x410],
+            [x411, x412, x413, x414, x415, x416],
+            [x417, x418, x419, x420, x421, x422],
+            [x423, x424, x425, x426, x427, x428],
+            [x429, x430, x431, x432, x433, x434],
+        ],
+        nullspace_projector: [
+            [
+                1.0 - (x404 + (x30 * x400 - x32 * x399)),
+                -(x410 + (x30 * x406 - x32 * x405)),
+                -(x416 + (x30 * x412 - x32 * x411)),
+                -(x422 + (x30 * x418 - x32 * x417)),
+                -(x428 + (x30 * x424 - x32 * x423)),
+                -(x434 + (x30 * x430 - x32 * x429)),
+            ],
+            [
+                -(x44 * x401 - (x42 * x399 + x43 * x400) + x447 - x448),
+                1.0 - (x44 * x407 - (x42 * x405 + x43 * x406) + x449 - x450),
+                -(x44 * x413 - (x42 * x411 + x43 * x412) + x451 - x452),
+                -(x44 * x419 - (x42 * x417 + x43 * x418) + x453 - x454),
+                -(x44 * x425 - (x42 * x423 + x43 * x424) + x455 - x456),
+                -(x44 * x431 - (x42 * x429 + x43 * x430) + x457 - x458),
+            ],
+            [
+                -(x447 + (x48 * x401 - (x46 * x399 + x47 * x400)) - x448),
+                -(x449 + (x48 * x407 - (x46 * x405 + x47 * x406)) - x450),
+                1.0 - (x451 + (x48 * x413 - (x46 * x411 + x47 * x412)) - x452),
+                -(x453 + (x48 * x419 - (x46 * x417 + x47 * x418)) - x454),
+                -(x455 + (x48 * x425 - (x46 * x423 + x47 * x424)) - x456),
+                -(x457 + (x48 * x431 - (x46 * x429 + x47 * x430)) - x458),
+            ],
+            [
+                -(x447 + (x52 * x401 - (x50 * x399 + x51 * x400)) - x448),
+                -(x449 + (x52 * x407 - (x50 * x405 + x51 * x406)) - x450),
+                -(x451 + (x52 * x413 - (x50 * x411 + x51 * x412)) - x452),
+                1.0 - (x453 + (x52 * x419 - (x50 * x417 + x51 * x418)) - x454),
+                -(x455 + (x52 * x425 - (x50 * x423 + x51 * x424)) - x456),
+                -(x457 + (x52 * x431 - (x50 * x429 + x51 * x430)) - x458),
+            ],
+            [
+                -(x54 * x400 - x53 * x399 - x55 * x401 + x13 * x402 + x15 * x403
+                    - x10 * x404),
+                -(x54 * x406 - x53 * x405 - x55 * x407 + x13 * x408 + x15 * x409
+                    - x10 * x410),
+                -(x54 * x412 - x53 * x411 - x55 * x413 + x13 * x414 + x15 * x415
+                    - x10 * x416),
+                -(x54 * x418 - x53 * x417 - x55 * x419 + x13 * x420 + x15 * x421
+                    - x10 * x422),
+                1.0
+                    - (x54 * x424 - x53 * x423 - x55 * x425 + x13 * x426 + x15 * x427
+                        - x10 * x428),
+                -(x54 * x430 - x53 * x429 - x55 * x431 + x13 * x432 + x15 * x433
+                    - x10 * x434),
+            ],
+            [
+                -(x23 * x402 - x26 * x403 - x28 * x404),
+                -(x23 * x408 - x26 * x409 - x28 * x410),
+                -(x23 * x414 - x26 * x415 - x28 * x416),
+                -(x23 * x420 - x26 * x421 - x28 * x422),
+                -(x23 * x426 - x26 * x427 - x28 * x428),
+                1.0 - (x23 * x432 - x26 * x433 - x28 * x434),
+            ],
+        ],
+        jacobian: [
+            [
+                -x473,
+                -(c1 * x476),
+                -(c1 * x477),
+                -(c1 * x478),
+                -(x463 * x474 + c234 * x472),
+                0.0,
+            ],
+            [
+                x471,
+                -(s1 * x476),
+                -(s1 * x477),
+                -(s1 * x478),
+                x462 * x474 - c234 * x470,
+                0.0,
+            ],
+            [
+                0.0,
+                s1 * x473 + c1 * x471,
+                s1 * (x473 - x5) + c1 * (x471 - x4),
+                s1 * (x473 - x465) + c1 * (x471 - x464),
+                -(x462 * x472 + x463 * x470),
+                0.0,
+            ],
+            [0.0, s1, s1, s1, x462, x467],
+            [0.0, x0, x0, x0, x463, -x468],
+            [1.0, 0.0, 0.0, 0.0, -c234, -x469],
+        ],
+    }
+}
+/// How far the tip is from a singular pose: `(w, σ_min/σ_max)`, Yoshikawa's `w = √det(J Jᵀ)` (m³) and the inverse condition number of the scaled Jacobian `diag(I₃/L, I₃) · J`, `L` the arm's reach (the sum of its link lengths, m), so that it does not depend on the unit of length: 1 at an isotropic pose, 0 at a singular one. From the eigenvalues of the 6×6 scaled `J Jᵀ` by a fixed six cyclic Jacobi sweeps, branch-free: eigenvalues to 1e-13 of the largest.
+///
+/// Cost: 2226 mul, 1424 add, 0 neg, 180 div, 181 sqrt, 5 sin_cos, 99 sign (kanegen op count, after simplification and sharing).
+///
+/// Joint friction `F_v q̇ + F_c sign(q̇)` is in it: `sign(0) = 0`, so at `q̇ = 0` exactly the Coulomb term is zero (see [`sign`]).
+#[must_use]
+#[inline]
+#[allow(
+    clippy::approx_constant,
+    clippy::excessive_precision,
+    clippy::unreadable_literal,
+    clippy::too_many_lines,
+    clippy::many_single_char_names,
+    clippy::neg_multiply,
+    clippy::suboptimal_flops,
+    unused_variables
+)]
+#[allow(dead_code)]
+#[allow(clippy::type_complexity)]
+pub fn manipulability(q: &[f64; 6]) -> (f64, f64) {
+    let x5 = q[1] + q[2];
+    let x7 = q[3] + x5;
+    let ([s1, s2, s23, s234, s5, _], [c1, c2, c23, c234, c5, _]) = sin_cos_all([
+        q[0],
+        q[1],
+        x5,
+        x7,
+        q[4],
+        0.0,
+    ]);
+    let x0 = -0.612 * c2;
+    let x1 = 0.612 * s2;
+    let x2 = s1 * s1;
+    let x3 = s1 * c1;
+    let x4 = c1 * c1;
+    let x6 = -0.5723 * c23 - 0.612 * c2;
+    let x8 = c1 * s234;
+    let x9 = s1 * s234;
+    let x10 = 0.163941 * s1 + c1 * x6;
+    let x11 = s1 * x6 - 0.163941 * c1;
+    let x12 = 0.1273 + (-0.5723 * s23 - x1);
+    let x13 = s1 * c5 - s5 * (c1 * c234);
+    let x14 = c1 * c5 + s5 * (s1 * c234);
+    let x15 = s5 * s234;
+    let x16 = 0.0922 * x13;
+    let x17 = x10 + 0.1157 * x8 + x16;
+    let x18 = 0.0922 * x14;
+    let x19 = x11 + 0.1157 * x9 - x18;
+    let x20 = 0.0922 * x15;
+    let x21 = x12 - 0.1157 * c234 - x20;
+    let x22 = x21 - 0.1273;
+    let x23 = x21 - (0.1273 - x1);
+    let x24 = x21 - x12;
+    let x25 = -0.7066047425425008 * x19;
+    let x26 = -0.7066047425425008 * (c1 * x22);
+    let x27 = -0.7066047425425008 * (c1 * x23);
+    let x28 = -0.7066047425425008 * (c1 * x24);
+    let x29 = -0.7066047425425008 * (x9 * x20 + c234 * x18);
+    let x30 = 0.7066047425425008 * x17;
+    let x31 = -0.7066047425425008 * (s1 * x22);
+    let x32 = -0.7066047425425008 * (s1 * x23);
+    let x33 = -0.7066047425425008 * (s1 * x24);
+    let x34 = 0.7066047425425008 * (x8 * x20 - c234 * x16);
+    let x35 = 0.7066047425425008 * (s1 * x19 + c1 * x17);
+    let x36 = 0.7066047425425008 * (s1 * (x19 - s1 * x0) + c1 * (x17 - c1 * x0));
+    let x37 = 0.7066047425425008 * (s1 * (x19 - x11) + c1 * (x17 - x10));
+    let x38 = -0.7066047425425008 * (x8 * x18 + x9 * x16);
+    let x39 = x25 * x25 + x26 * x26 + x27 * x27 + x28 * x28 + x29 * x29;
+    let x40 = x25 * x30 + x26 * x31 + x27 * x32 + x28 * x33 + x29 * x34;
+    let x41 = x26 * x35 + x27 * x36 + x28 * x37 + x29 * x38;
+    let x42 = s1 * x26 + s1 * x27 + s1 * x28 + x8 * x29;
+    let x43 = x9 * x29 - (c1 * x26 + c1 * x27 + c1 * x28);
+    let x44 = x25 - c234 * x29;
+    let x45 = x30 * x30 + x31 * x31 + x32 * x32 + x33 * x33 + x34 * x34;
+    let x46 = x31 * x35 + x32 * x36 + x33 * x37 + x34 * x38;
+    let x47 = s1 * x31 + s1 * x32 + s1 * x33 + x8 * x34;
+    let x48 = x9 * x34 - (c1 * x31 + c1 * x32 + c1 * x33);
+    let x49 = x30 - c234 * x34;
+    let x50 = x35 * x35 + x36 * x36 + x37 * x37 + x38 * x38;
+    let x51 = s1 * x35 + s1 * x36 + s1 * x37 + x8 * x38;
+    let x52 = x9 * x38 - (c1 * x35 + c1 * x36 + c1 * x37);
+    let x53 = c234 * x38;
+    let x54 = x2 + 2.0 * x2 + x8 * x8 + x13 * x13;
+    let x55 = x8 * x9 - (x3 + 2.0 * x3) - x13 * x14;
+    let x56 = c234 * x8 + x13 * x15;
+    let x57 = x4 + 2.0 * x4 + x9 * x9 + x14 * x14;
+    let x58 = x14 * x15 - c234 * x9;
+    let x59 = 1.0 + c234 * c234 + x15 * x15;
+    let x60 = x45 - x39;
+    let x61 = sign(x60);
+    let x62 = (x61 + (1.0 - x61 * x61)) * (2.0 * x40)
+        / (0.000000000000000000000000000000000000011754943508222875
+            + (sqrt(x60 * x60 + x40 * (4.0 * x40)) + x60 * x61));
+    let x63 = 1.0 / sqrt(1.0 + x62 * x62);
+    let x64 = x62 * x63;
+    let x65 = x40 * x62;
+    let x66 = x39 - x65;
+    let x67 = x45 + x65;
+    let x68 = x41 * x63 - x46 * x64;
+    let x69 = x41 * x64 + x46 * x63;
+    let x70 = x42 * x63 - x47 * x64;
+    let x71 = x42 * x64 + x47 * x63;
+    let x72 = x43 * x63 - x48 * x64;
+    let x73 = x43 * x64 + x48 * x63;
+    let x74 = x44 * x63 - x49 * x64;
+    let x75 = x44 * x64 + x49 * x63;
+    let x76 = x50 - x66;
+    let x77 = sign(x76);
+    let x78 = (x77 + (1.0 - x77 * x77)) * (2.0 * x68)
+        / (0.000000000000000000000000000000000000011754943508222875
+            + (sqrt(x76 * x76 + x68 * (4.0 * x68)) + x76 * x77));
+    let x79 = 1.0 / sqrt(1.0 + x78 * x78);
+    let x80 = x78 * x79;
+    let x81 = x68 * x78;
+    let x82 = x66 - x81;
+    let x83 = x50 + x81;
+    let x84 = x69 * x80;
+    let x85 = x69 * x79;
+    let x86 = x70 * x79 - x51 * x80;
+    let x87 = x70 * x80 + x51 * x79;
+    let x88 = x72 * x79 - x52 * x80;
+    let x89 = x72 * x80 + x52 * x79;
+    let x90 = x74 * x79 + x53 * x80;
+    let x91 = x74 * x80 - x53 * x79;
+    let x92 = x54 - x82;
+    let x93 = sign(x92);
+    let x94 = (x93 + (1.0 - x93 * x93)) * (2.0 * x86)
+        / (0.000000000000000000000000000000000000011754943508222875
+            + (sqrt(x92 * x92 + x86 * (4.0 * x86)) + x92 * x93));
+    let x95 = 1.0 / sqrt(1.0 + x94 * x94);
+    let x96 = x94 * x95;
+    let x97 = x86 * x94;
+    let x98 = x82 - x97;
+    let x99 = x54 + x97;
+    let x100 = x84 * x95 + x71 * x96;
+    let x101 = x71 * x95 - x84 * x96;
+    let x102 = x87 * x96;
+    let x103 = x87 * x95;
+    let x104 = x88 * x95 - x55 * x96;
+    let x105 = x88 * x96 + x55 * x95;
+    let x106 = x90 * x95 + x56 * x96;
+    let x107 = x90 * x96 - x56 * x95;
+    let x108 = x57 - x98;
+    let x109 = sign(x108);
+    let x110 = (x109 + (1.0 - x109 * x109)) * (2.0 * x104)
+        / (0.000000000000000000000000000000000000011754943508222875
+            + (sqrt(x108 * x108 + x104 * (4.0 * x104)) + x108 * x109));
+    let x111 = 1.0 / sqrt(1.0 + x110 * x110);
+    let x112 = x110 * x111;
+    let x113 = x104 * x110;
+    let x114 = x98 - x113;
+    let x115 = x57 + x113;
+    let x116 = x100 * x111 + x73 * x112;
+    let x117 = x73 * x111 - x100 * x112;
+    let x118 = x102 * x111 + x89 * x112;
+    let x119 = x89 * x111 - x102 * x112;
+    let x120 = x105 * x112;
+    let x121 = x105 * x111;
+    let x122 = x106 * x111 - x58 * x112;
+    let x123 = x106 * x112 + x58 * x111;
+    let x124 = x59 - x114;
+    let x125 = sign(x124);
+    let x126 = (x125 + (1.0 - x125 * x125)) * (2.0 * x122)
+        / (0.000000000000000000000000000000000000011754943508222875
+            + (sqrt(x124 * x124 + x122 * (4.0 * x122)) + x124 * x125));
+    let x127 = 1.0 / sqrt(1.0 + x126 * x126);
+    let x128 = x126 * x127;
+    let x129 = x122 * x126;
+    let x130 = x114 - x129;
+    let x131 = x59 + x129;
+    let x132 = x116 * x127 + x75 * x128;
+    let x133 = x75 * x127 - x116 * x128;
+    let x134 = x118 * x127 + x91 * x128;
+    let x135 = x91 * x127 - x118 * x128;
+    let x136 = x120 * x127 + x107 * x128;
+    let x137 = x107 * x127 - x120 * x128;
+    let x138 = x123 * x128;
+    let x139 = x123 * x127;
+    let x140 = x83 - x67;
+    let x141 = sign(x140);
+    let x142 = (x141 + (1.0 - x141 * x141)) * (2.0 * x85)
+        / (0.000000000000000000000000000000000000011754943508222875
+            + (sqrt(x140 * x140 + x85 * (4.0 * x85)) + x140 * x141));
+    let x143 = 1.0 / sqrt(1.0 + x142 * x142);
+    let x144 = x142 * x143;
+    let x145 = x85 * x142;
+    let x146 = x67 - x145;
+    let x147 = x83 + x145;
+    let x148 = x134 * x144 - x132 * x143;
+    let x149 = x132 * x144 + x134 * x143;
+    let x150 = x101 * x143 - x103 * x144;
+    let x151 = x101 * x144 + x103 * x143;
+    let x152 = x117 * x143 - x119 * x144;
+    let x153 = x117 * x144 + x119 * x143;
+    let x154 = x133 * x143 - x135 * x144;
+    let x155 = x133 * x144 + x135 * x143;
+    let x156 = x99 - x146;
+    let x157 = sign(x156);
+    let x158 = (x157 + (1.0 - x157 * x157)) * (2.0 * x150)
+        / (0.000000000000000000000000000000000000011754943508222875
+            + (sqrt(x156 * x156 + x150 * (4.0 * x150)) + x156 * x157));
+    let x159 = 1.0 / sqrt(1.0 + x158 * x158);
+    let x160 = x158 * x159;
+    let x161 = x150 * x158;
+    let x162 = x146 - x161;
+    let x163 = x99 + x161;
+    let x164 = x148 * x159 + x136 * x160;
+    let x165 = x148 * x160 - x136 * x159;
+    let x166 = x151 * x160;
+    let x167 = x151 * x159;
+    let x168 = x152 * x159 - x121 * x160;
+    let x169 = x152 * x160 + x121 * x159;
+    let x170 = x154 * x159 - x137 * x160;
+    let x171 = x154 * x160 + x137 * x159;
+    let x172 = x115 - x162;
+    let x173 = sign(x172);
+    let x174 = (x173 + (1.0 - x173 * x173)) * (2.0 * x168)
+        / (0.000000000000000000000000000000000000011754943508222875
+            + (sqrt(x172 * x172 + x168 * (4.0 * x168)) + x172 * x173));
+    let x175 = 1.0 / sqrt(1.0 + x174 * x174);
+    let x176 = x174 * x175;
+    let x177 = x168 * x174;
+    let x178 = x162 - x177;
+    let x179 = x115 + x177;
+    let x180 = x164 * x175 + x138 * x176;
+    let x181 = x164 * x176 - x138 * x175;
+    let x182 = x166 * x175 + x153 * x176;
+    let x183 = x153 * x175 - x166 * x176;
+    let x184 = x169 * x176;
+    let x185 = x169 * x175;
+    let x186 = x170 * x175 - x139 * x176;
+    let x187 = x170 * x176 + x139 * x175;
+    let x188 = x131 - x178;
+    let x189 = sign(x188);
+    let x190 = (x189 + (1.0 - x189 * x189)) * (2.0 * x186)
+        / (0.000000000000000000000000000000000000011754943508222875
+            + (sqrt(x188 * x188 + x186 * (4.0 * x186)) + x188 * x189));
+    let x191 = 1.0 / sqrt(1.0 + x190 * x190);
+    let x192 = x190 * x191;
+    let x193 = x186 * x190;
+    let x194 = x178 - x193;
+    let x195 = x131 + x193;
+    let x196 = x180 * x191;
+    let x197 = x180 * x192;
+    let x198 = x182 * x191 + x155 * x192;
+    let x199 = x155 * x191 - x182 * x192;
+    let x200 = x184 * x191 + x171 * x192;
+    let x201 = x171 * x191 - x184 * x192;
+    let x202 = x187 * x192;
+    let x203 = x187 * x191;
+    let x204 = x163 - x147;
+    let x205 = sign(x204);
+    let x206 = (x205 + (1.0 - x205 * x205)) * (2.0 * x167)
+        / (0.000000000000000000000000000000000000011754943508222875
+            + (sqrt(x204 * x204 + x167 * (4.0 * x167)) + x204 * x205));
+    let x207 = 1.0 / sqrt(1.0 + x206 * x206);
+    let x208 = x206 * x207;
+    let x209 = x167 * x206;
+    let x210 = x147 - x209;
+    let x211 = x163 + x209;
+    let x212 = x149 * x207 + x165 * x208;
+    let x213 = x165 * x207 - x149 * x208;
+    let x214 = x200 * x208 - x198 * x207;
+    let x215 = x198 * x208 + x200 * x207;
+    let x216 = x183 * x207 - x185 * x208;
+    let x217 = x183 * x208 + x185 * x207;
+    let x218 = x199 * x207 - x201 * x208;
+    let x219 = x199 * x208 + x201 * x207;
+    let x220 = x179 - x210;
+    let x221 = sign(x220);
+    let x222 = (x221 + (1.0 - x221 * x221)) * (2.0 * x216)
+        / (0.000000000000000000000000000000000000011754943508222875
+            + (sqrt(x220 * x220 + x216 * (4.0 * x216)) + x220 * x221));
+    let x223 = 1.0 / sqrt(1.0 + x222 * x222);
+    let x224 = x222 * x223;
+    let x225 = x216 * x222;
+    let x226 = x210 - x225;
+    let x227 = x179 + x225;
+    let x228 = x212 * x223 + x181 * x224;
+    let x229 = x181 * x223 - x212 * x224;
+    let x230 = x214 * x223 + x202 * x224;
+    let x231 = x214 * x224 - x202 * x223;
+    let x232 = x217 * x224;
+    let x233 = x217 * x223;
+    let x234 = x218 * x223 - x203 * x224;
+    let x235 = x218 * x224 + x203 * x223;
+    let x236 = x195 - x226;
+    let x237 = sign(x236);
+    let x238 = (x237 + (1.0 - x237 * x237)) * (2.0 * x234)
+        / (0.000000000000000000000000000000000000011754943508222875
+            + (sqrt(x236 * x236 + x234 * (4.0 * x234)) + x236 * x237));
+    let x239 = 1.0 / sqrt(1.0 + x238 * x238);
+    let x240 = x238 * x239;
+    let x241 = x234 * x238;
+    let x242 = x226 - x241;
+    let x243 = x195 + x241;
+    let x244 = x228 * x239 + x197 * x240;
+    let x245 = x197 * x239 - x228 * x240;
+    let x246 = x230 * x239;
+    let x247 = x230 * x240;
+    let x248 = x232 * x239 + x219 * x240;
+    let x249 = x219 * x239 - x232 * x240;
+    let x250 = x235 * x240;
+    let x251 = x235 * x239;
+    let x252 = x227 - x211;
+    let x253 = sign(x252);
+    let x254 = (x253 + (1.0 - x253 * x253)) * (2.0 * x233)
+        / (0.000000000000000000000000000000000000011754943508222875
+            + (sqrt(x252 * x252 + x233 * (4.0 * x233)) + x252 * x253));
+    let x255 = 1.0 / sqrt(1.0 + x254 * x254);
+    let x256 = x254 * x255;
+    let x257 = x233 * x254;
+    let x258 = x211 - x257;
+    let x259 = x227 + x257;
+    let x260 = x213 * x255 - x229 * x256;
+    let x261 = x213 * x256 + x229 * x255;
+    let x262 = x215 * x255 + x231 * x256;
+    let x263 = x231 * x255 - x215 * x256;
+    let x264 = x250 * x256 - x248 * x255;
+    let x265 = x248 * x256 + x250 * x255;
+    let x266 = x249 * x255 - x251 * x256;
+    let x267 = x249 * x256 + x251 * x255;
+    let x268 = x243 - x258;
+    let x269 = sign(x268);
+    let x270 = (x269 + (1.0 - x269 * x269)) * (2.0 * x266)
+        / (0.000000000000000000000000000000000000011754943508222875
+            + (sqrt(x268 * x268 + x266 * (4.0 * x266)) + x268 * x269));
+    let x271 = 1.0 / sqrt(1.0 + x270 * x270);
+    let x272 = x270 * x271;
+    let x273 = x266 * x270;
+    let x274 = x258 - x273;
+    let x275 = x243 + x273;
+    let x276 = x260 * x271 - x245 * x272;
+    let x277 = x260 * x272 + x245 * x271;
+    let x278 = x262 * x271 + x247 * x272;
+    let x279 = x247 * x271 - x262 * x272;
+    let x280 = x264 * x271;
+    let x281 = x264 * x272;
+    let x282 = x267 * x272;
+    let x283 = x267 * x271;
+    let x284 = x275 - x259;
+    let x285 = sign(x284);
+    let x286 = (x285 + (1.0 - x285 * x285)) * (2.0 * x283)
+        / (0.000000000000000000000000000000000000011754943508222875
+            + (sqrt(x284 * x284 + x283 * (4.0 * x283)) + x284 * x285));
+    let x287 = 1.0 / sqrt(1.0 + x286 * x286);
+    let x288 = x286 * x287;
+    let x289 = x283 * x286;
+    let x290 = x259 - x289;
+    let x291 = x275 + x289;
+    let x292 = x261 * x287 - x277 * x288;
+    let x293 = x261 * x288 + x277 * x287;
+    let x294 = x263 * x287 - x279 * x288;
+    let x295 = x263 * x288 + x279 * x287;
+    let x296 = x265 * x287 + x281 * x288;
+    let x297 = x281 * x287 - x265 * x288;
+    let x298 = x282 * x287;
+    let x299 = x282 * x288;
+    let x300 = x194 - x130;
+    let x301 = sign(x300);
+    let x302 = (x301 + (1.0 - x301 * x301)) * (2.0 * x196)
+        / (0.000000000000000000000000000000000000011754943508222875
+            + (sqrt(x300 * x300 + x196 * (4.0 * x196)) + x300 * x301));
+    let x303 = 1.0 / sqrt(1.0 + x302 * x302);
+    let x304 = x302 * x303;
+    let x305 = x196 * x302;
+    let x306 = x130 - x305;
+    let x307 = x194 + x305;
+    let x308 = x244 * x303 + x246 * x304;
+    let x309 = x246 * x303 - x244 * x304;
+    let x310 = x276 * x303 + x278 * x304;
+    let x311 = x276 * x304 - x278 * x303;
+    let x312 = x292 * x303 - x294 * x304;
+    let x313 = x292 * x304 + x294 * x303;
+    let x314 = x293 * x303 - x295 * x304;
+    let x315 = x293 * x304 + x295 * x303;
+    let x316 = x242 - x306;
+    let x317 = sign(x316);
+    let x318 = (x317 + (1.0 - x317 * x317)) * (-2.0 * x308)
+        / (0.000000000000000000000000000000000000011754943508222875
+            + (sqrt(x316 * x316 - x308 * (-4.0 * x308)) + x316 * x317));
+    let x319 = 1.0 / sqrt(1.0 + x318 * x318);
+    let x320 = x318 * x319;
+    let x321 = x308 * x318;
+    let x322 = x306 + x321;
+    let x323 = x242 - x321;
+    let x324 = x309 * x320;
+    let x325 = x309 * x319;
+    let x326 = x310 * x319 - x280 * x320;
+    let x327 = x310 * x320 + x280 * x319;
+    let x328 = x312 * x319 + x296 * x320;
+    let x329 = x312 * x320 - x296 * x319;
+    let x330 = x314 * x319 - x297 * x320;
+    let x331 = x314 * x320 + x297 * x319;
+    let x332 = x274 - x322;
+    let x333 = sign(x332);
+    let x334 = (x333 + (1.0 - x333 * x333)) * (2.0 * x326)
+        / (0.000000000000000000000000000000000000011754943508222875
+            + (sqrt(x332 * x332 + x326 * (4.0 * x326)) + x332 * x333));
+    let x335 = 1.0 / sqrt(1.0 + x334 * x334);
+    let x336 = x334 * x335;
+    let x337 = x326 * x334;
+    let x338 = x322 - x337;
+    let x339 = x274 + x337;
+    let x340 = x324 * x335 + x311 * x336;
+    let x341 = x311 * x335 - x324 * x336;
+    let x342 = x327 * x336;
+    let x343 = x327 * x335;
+    let x344 = x328 * x335 + x298 * x336;
+    let x345 = x328 * x336 - x298 * x335;
+    let x346 = x330 * x335 + x299 * x336;
+    let x347 = x330 * x336 - x299 * x335;
+    let x348 = x290 - x338;
+    let x349 = sign(x348);
+    let x350 = (x349 + (1.0 - x349 * x349)) * (2.0 * x344)
+        / (0.000000000000000000000000000000000000011754943508222875
+            + (sqrt(x348 * x348 + x344 * (4.0 * x344)) + x348 * x349));
+    let x351 = 1.0 / sqrt(1.0 + x350 * x350);
+    let x352 = x350 * x351;
+    let x353 = x344 * x350;
+    let x354 = x338 - x353;
+    let x355 = x290 + x353;
+    let x356 = x340 * x351 + x313 * x352;
+    let x357 = x313 * x351 - x340 * x352;
+    let x358 = x342 * x351 + x329 * x352;
+    let x359 = x329 * x351 - x342 * x352;
+    let x360 = x345 * x352;
+    let x361 = x345 * x351;
+    let x362 = x346 * x351;
+    let x363 = x346 * x352;
+    let x364 = x291 - x354;
+    let x365 = sign(x364);
+    let x366 = (x365 + (1.0 - x365 * x365)) * (2.0 * x362)
+        / (0.000000000000000000000000000000000000011754943508222875
+            + (sqrt(x364 * x364 + x362 * (4.0 * x362)) + x364 * x365));
+    let x367 = 1.0 / sqrt(1.0 + x366 * x366);
+    let x368 = x366 * x367;
+    let x369 = x362 * x366;
+    let x370 = x354 - x369;
+    let x371 = x291 + x369;
+    let x372 = x356 * x367 + x315 * x368;
+    let x373 = x315 * x367 - x356 * x368;
+    let x374 = x358 * x367 + x331 * x368;
+    let x375 = x331 * x367 - x358 * x368;
+    let x376 = x360 * x367 + x347 * x368;
+    let x377 = x347 * x367 - x360 * x368;
+    let x378 = x363 * x368;
+    let x379 = x363 * x367;
+    let x380 = x323 - x307;
+    let x381 = sign(x380);
+    let x382 = (x381 + (1.0 - x381 * x381)) * (2.0 * x325)
+        / (0.000000000000000000000000000000000000011754943508222875
+            + (sqrt(x380 * x380 + x325 * (4.0 * x325)) + x380 * x381));
+    let x383 = 1.0 / sqrt(1.0 + x382 * x382);
+    let x384 = x382 * x383;
+    let x385 = x325 * x382;
+    let x386 = x307 - x385;
+    let x387 = x323 + x385;
+    let x388 = x374 * x384 - x372 * x383;
+    let x389 = x372 * x384 + x374 * x383;
+    let x390 = x341 * x383 - x343 * x384;
+    let x391 = x341 * x384 + x343 * x383;
+    let x392 = x357 * x383 - x359 * x384;
+    let x393 = x357 * x384 + x359 * x383;
+    let x394 = x373 * x383 - x375 * x384;
+    let x395 = x373 * x384 + x375 * x383;
+    let x396 = x339 - x386;
+    let x397 = sign(x396);
+    let x398 = (x397 + (1.0 - x397 * x397)) * (2.0 * x390)
+        / (0.000000000000000000000000000000000000011754943508222875
+            + (sqrt(x396 * x396 + x390 * (4.0 * x390)) + x396 * x397));
+    let x399 = 1.0 / sqrt(1.0 + x398 * x398);
+    let x400 = x398 * x399;
+    let x401 = x390 * x398;
+    let x402 = x386 - x401;
+    let x403 = x339 + x401;
+    let x404 = x388 * x399 + x376 * x400;
+    let x405 = x388 * x400 - x376 * x399;
+    let x406 = x391 * x400;
+    let x407 = x391 * x399;
+    let x408 = x392 * x399 - x361 * x400;
+    let x409 = x392 * x400 + x361 * x399;
+    let x410 = x394 * x399 - x377 * x400;
+    let x411 = x394 * x400 + x377 * x399;
+    let x412 = x355 - x402;
+    let x413 = sign(x412);
+    let x414 = (x413 + (1.0 - x413 * x413)) * (2.0 * x408)
+        / (0.000000000000000000000000000000000000011754943508222875
+            + (sqrt(x412 * x412 + x408 * (4.0 * x408)) + x412 * x413));
+    let x415 = 1.0 / sqrt(1.0 + x414 * x414);
+    let x416 = x414 * x415;
+    let x417 = x408 * x414;
+    let x418 = x402 - x417;
+    let x419 = x355 + x417;
+    let x420 = x404 * x415 + x378 * x416;
+    let x421 = x404 * x416 - x378 * x415;
+    let x422 = x406 * x415 + x393 * x416;
+    let x423 = x393 * x415 - x406 * x416;
+    let x424 = x409 * x416;
+    let x425 = x409 * x415;
+    let x426 = x410 * x415 - x379 * x416;
+    let x427 = x410 * x416 + x379 * x415;
+    let x428 = x371 - x418;
+    let x429 = sign(x428);
+    let x430 = (x429 + (1.0 - x429 * x429)) * (2.0 * x426)
+        / (0.000000000000000000000000000000000000011754943508222875
+            + (sqrt(x428 * x428 + x426 * (4.0 * x426)) + x428 * x429));
+    let x431 = 1.0 / sqrt(1.0 + x430 * x430);
+    let x432 = x430 * x431;
+    let x433 = x426 * x430;
+    let x434 = x418 - x433;
+    let x435 = x371 + x433;
+    let x436 = x420 * x431;
+    let x437 = x420 * x432;
+    let x438 = x422 * x431 + x395 * x432;
+    let x439 = x395 * x431 - x422 * x432;
+    let x440 = x424 * x431 + x411 * x432;
+    let x441 = x411 * x431 - x424 * x432;
+    let x442 = x427 * x432;
+    let x443 = x427 * x431;
+    let x444 = x403 - x387;
+    let x445 = sign(x444);
+    let x446 = (x445 + (1.0 - x445 * x445)) * (2.0 * x407)
+        / (0.000000000000000000000000000000000000011754943508222875
+            + (sqrt(x444 * x444 + x407 * (4.0 * x407)) + x444 * x445));
+    let x447 = 1.0 / sqrt(1.0 + x446 * x446);
+    let x448 = x446 * x447;
+    let x449 = x407 * x446;
+    let x450 = x387 - x449;
+    let x451 = x403 + x449;
+    let x452 = x389 * x447 + x405 * x448;
+    let x453 = x405 * x447 - x389 * x448;
+    let x454 = x440 * x448 - x438 * x447;
+    let x455 = x438 * x448 + x440 * x447;
+    let x456 = x423 * x447 - x425 * x448;
+    let x457 = x423 * x448 + x425 * x447;
+    let x458 = x439 * x447 - x441 * x448;
+    let x459 = x439 * x448 + x441 * x447;
+    let x460 = x419 - x450;
+    let x461 = sign(x460);
+    let x462 = (x461 + (1.0 - x461 * x461)) * (2.0 * x456)
+        / (0.000000000000000000000000000000000000011754943508222875
+            + (sqrt(x460 * x460 + x456 * (4.0 * x456)) + x460 * x461));
+    let x463 = 1.0 / sqrt(1.0 + x462 * x462);
+    let x464 = x462 * x463;
+    let x465 = x456 * x462;
+    let x466 = x450 - x465;
+    let x467 = x419 + x465;
+    let x468 = x452 * x463 + x421 * x464;
+    let x469 = x421 * x463 - x452 * x464;
+    let x470 = x454 * x463 + x442 * x464;
+    let x471 = x454 * x464 - x442 * x463;
+    let x472 = x457 * x464;
+    let x473 = x457 * x463;
+    let x474 = x458 * x463 - x443 * x464;
+    let x475 = x458 * x464 + x443 * x463;
+    let x476 = x435 - x466;
+    let x477 = sign(x476);
+    let x478 = (x477 + (1.0 - x477 * x477)) * (2.0 * x474)
+        / (0.000000000000000000000000000000000000011754943508222875
+            + (sqrt(x476 * x476 + x474 * (4.0 * x474)) + x476 * x477));
+    let x479 = 1.0 / sqrt(1.0 + x478 * x478);
+    let x480 = x478 * x479;
+    let x481 = x474 * x478;
+    let x482 = x466 - x481;
+    let x483 = x435 + x481;
+    let x484 = x468 * x479 + x437 * x480;
+    let x485 = x437 * x479 - x468 * x480;
+    let x486 = x470 * x479;
+    let x487 = x470 * x480;
+    let x488 = x472 * x479 + x459 * x480;
+    let x489 = x459 * x479 - x472 * x480;
+    let x490 = x475 * x480;
+    let x491 = x475 * x479;
+    let x492 = x467 - x451;
+    let x493 = sign(x492);
+    let x494 = (x493 + (1.0 - x493 * x493)) * (2.0 * x473)
+        / (0.000000000000000000000000000000000000011754943508222875
+            + (sqrt(x492 * x492 + x473 * (4.0 * x473)) + x492 * x493));
+    let x495 = 1.0 / sqrt(1.0 + x494 * x494);
+    let x496 = x494 * x495;
+    let x497 = x473 * x494;
+    let x498 = x451 - x497;
+    let x499 = x467 + x497;
+    let x500 = x453 * x495 - x469 * x496;
+    let x501 = x453 * x496 + x469 * x495;
+    let x502 = x455 * x495 + x471 * x496;
+    let x503 = x471 * x495 - x455 * x496;
+    let x504 = x490 * x496 - x488 * x495;
+    let x505 = x488 * x496 + x490 * x495;
+    let x506 = x489 * x495 - x491 * x496;
+    let x507 = x489 * x496 + x491 * x495;
+    let x508 = x483 - x498;
+    let x509 = sign(x508);
+    let x510 = (x509 + (1.0 - x509 * x509)) * (2.0 * x506)
+        / (0.000000000000000000000000000000000000011754943508222875
+            + (sqrt(x508 * x508 + x506 * (4.0 * x506)) + x508 * x509));
+    let x511 = 1.0 / sqrt(1.0 + x510 * x510);
+    let x512 = x510 * x511;
+    let x513 = x506 * x510;
+    let x514 = x498 - x513;
+    let x515 = x483 + x513;
+    let x516 = x500 * x511 - x485 * x512;
+    let x517 = x500 * x512 + x485 * x511;
+    let x518 = x502 * x511 + x487 * x512;
+    let x519 = x487 * x511 - x502 * x512;
+    let x520 = x504 * x511;
+    let x521 = x504 * x512;
+    let x522 = x507 * x512;
+    let x523 = x507 * x511;
+    let x524 = x515 - x499;
+    let x525 = sign(x524);
+    let x526 = (x525 + (1.0 - x525 * x525)) * (2.0 * x523)
+        / (0.000000000000000000000000000000000000011754943508222875
+            + (sqrt(x524 * x524 + x523 * (4.0 * x523)) + x524 * x525));
+    let x527 = 1.0 / sqrt(1.0 + x526 * x526);
+    let x528 = x526 * x527;
+    let x529 = x523 * x526;
+    let x530 = x499 - x529;
+    let x531 = x515 + x529;
+    let x532 = x501 * x527 - x517 * x528;
+    let x533 = x501 * x528 + x517 * x527;
+    let x534 = x503 * x527 - x519 * x528;
+    let x535 = x503 * x528 + x519 * x527;
+    let x536 = x505 * x527 + x521 * x528;
+    let x537 = x521 * x527 - x505 * x528;
+    let x538 = x522 * x527;
+    let x539 = x522 * x528;
+    let x540 = x434 - x370;
+    let x541 = sign(x540);
+    let x542 = (x541 + (1.0 - x541 * x541)) * (2.0 * x436)
+        / (0.000000000000000000000000000000000000011754943508222875
+            + (sqrt(x540 * x540 + x436 * (4.0 * x436)) + x540 * x541));
+    let x543 = 1.0 / sqrt(1.0 + x542 * x542);
+    let x544 = x542 * x543;
+    let x545 = x436 * x542;
+    let x546 = x370 - x545;
+    let x547 = x434 + x545;
+    let x548 = x484 * x543 + x486 * x544;
+    let x549 = x486 * x543 - x484 * x544;
+    let x550 = x516 * x543 + x518 * x544;
+    let x551 = x516 * x544 - x518 * x543;
+    let x552 = x532 * x543 - x534 * x544;
+    let x553 = x532 * x544 + x534 * x543;
+    let x554 = x533 * x543 - x535 * x544;
+    let x555 = x533 * x544 + x535 * x543;
+    let x556 = x482 - x546;
+    let x557 = sign(x556);
+    let x558 = (x557 + (1.0 - x557 * x557)) * (-2.0 * x548)
+        / (0.000000000000000000000000000000000000011754943508222875
+            + (sqrt(x556 * x556 - x548 * (-4.0 * x548)) + x556 * x557));
+    let x559 = 1.0 / sqrt(1.0 + x558 * x558);
+    let x560 = x558 * x559;
+    let x561 = x548 * x558;
+    let x562 = x546 + x561;
+    let x563 = x482 - x561;
+    let x564 = x549 * x560;
+    let x565 = x549 * x559;
+    let x566 = x550 * x559 - x520 * x560;
+    let x567 = x550 * x560 + x520 * x559;
+    let x568 = x552 * x559 + x536 * x560;
+    let x569 = x552 * x560 - x536 * x559;
+    let x570 = x554 * x559 - x537 * x560;
+    let x571 = x554 * x560 + x537 * x559;
+    let x572 = x514 - x562;
+    let x573 = sign(x572);
+    let x574 = (x573 + (1.0 - x573 * x573)) * (2.0 * x566)
+        / (0.000000000000000000000000000000000000011754943508222875
+            + (sqrt(x572 * x572 + x566 * (4.0 * x566)) + x572 * x573));
+    let x575 = 1.0 / sqrt(1.0 + x574 * x574);
+    let x576 = x574 * x575;
+    let x577 = x566 * x574;
+    let x578 = x562 - x577;
+    let x579 = x514 + x577;
+    let x580 = x564 * x575 + x551 * x576;
+    let x581 = x551 * x575 - x564 * x576;
+    let x582 = x567 * x576;
+    let x583 = x567 * x575;
+    let x584 = x568 * x575 + x538 * x576;
+    let x585 = x568 * x576 - x538 * x575;
+    let x586 = x570 * x575 + x539 * x576;
+    let x587 = x570 * x576 - x539 * x575;
+    let x588 = x530 - x578;
+    let x589 = sign(x588);
+    let x590 = (x589 + (1.0 - x589 * x589)) * (2.0 * x584)
+        / (0.000000000000000000000000000000000000011754943508222875
+            + (sqrt(x588 * x588 + x584 * (4.0 * x584)) + x588 * x589));
+    let x591 = 1.0 / sqrt(1.0 + x590 * x590);
+    let x592 = x590 * x591;
+    let x593 = x584 * x590;
+    let x594 = x578 - x593;
+    let x595 = x530 + x593;
+    let x596 = x580 * x591 + x553 * x592;
+    let x597 = x553 * x591 - x580 * x592;
+    let x598 = x582 * x591 + x569 * x592;
+    let x599 = x569 * x591 - x582 * x592;
+    let x600 = x585 * x592;
+    let x601 = x585 * x591;
+    let x602 = x586 * x591;
+    let x603 = x586 * x592;
+    let x604 = x531 - x594;
+    let x605 = sign(x604);
+    let x606 = (x605 + (1.0 - x605 * x605)) * (2.0 * x602)
+        / (0.000000000000000000000000000000000000011754943508222875
+            + (sqrt(x604 * x604 + x602 * (4.0 * x602)) + x604 * x605));
+    let x607 = 1.0 / sqrt(1.0 + x606 * x606);
+    let x608 = x606 * x607;
+    let x609 = x602 * x606;
+    let x610 = x594 - x609;
+    let x611 = x531 + x609;
+    let x612 = x596 * x607 + x555 * x608;
+    let x613 = x555 * x607 - x596 * x608;
+    let x614 = x598 * x607 + x571 * x608;
+    let x615 = x571 * x607 - x598 * x608;
+    let x616 = x600 * x607 + x587 * x608;
+    let x617 = x587 * x607 - x600 * x608;
+    let x618 = x603 * x608;
+    let x619 = x603 * x607;
+    let x620 = x563 - x547;
+    let x621 = sign(x620);
+    let x622 = (x621 + (1.0 - x621 * x621)) * (2.0 * x565)
+        / (0.000000000000000000000000000000000000011754943508222875
+            + (sqrt(x620 * x620 + x565 * (4.0 * x565)) + x620 * x621));
+    let x623 = 1.0 / sqrt(1.0 + x622 * x622);
+    let x624 = x622 * x623;
+    let x625 = x565 * x622;
+    let x626 = x547 - x625;
+    let x627 = x563 + x625;
+    let x628 = x614 * x624 - x612 * x623;
+    let x629 = x612 * x624 + x614 * x623;
+    let x630 = x581 * x623 - x583 * x624;
+    let x631 = x581 * x624 + x583 * x623;
+    let x632 = x597 * x623 - x599 * x624;
+    let x633 = x597 * x624 + x599 * x623;
+    let x634 = x613 * x623 - x615 * x624;
+    let x635 = x613 * x624 + x615 * x623;
+    let x636 = x579 - x626;
+    let x637 = sign(x636);
+    let x638 = (x637 + (1.0 - x637 * x637)) * (2.0 * x630)
+        / (0.000000000000000000000000000000000000011754943508222875
+            + (sqrt(x636 * x636 + x630 * (4.0 * x630)) + x636 * x637));
+    let x639 = 1.0 / sqrt(1.0 + x638 * x638);
+    let x640 = x638 * x639;
+    let x641 = x630 * x638;
+    let x642 = x626 - x641;
+    let x643 = x579 + x641;
+    let x644 = x628 * x639 + x616 * x640;
+    let x645 = x628 * x640 - x616 * x639;
+    let x646 = x631 * x640;
+    let x647 = x631 * x639;
+    let x648 = x632 * x639 - x601 * x640;
+    let x649 = x632 * x640 + x601 * x639;
+    let x650 = x634 * x639 - x617 * x640;
+    let x651 = x634 * x640 + x617 * x639;
+    let x652 = x595 - x642;
+    let x653 = sign(x652);
+    let x654 = (x653 + (1.0 - x653 * x653)) * (2.0 * x648)
+        / (0.000000000000000000000000000000000000011754943508222875
+            + (sqrt(x652 * x652 + x648 * (4.0 * x648)) + x652 * x653));
+    let x655 = 1.0 / sqrt(1.0 + x654 * x654);
+    let x656 = x654 * x655;
+    let x657 = x648 * x654;
+    let x658 = x642 - x657;
+    let x659 = x595 + x657;
+    let x660 = x644 * x655 + x618 * x656;
+    let x661 = x644 * x656 - x618 * x655;
+    let x662 = x646 * x655 + x633 * x656;
+    let x663 = x633 * x655 - x646 * x656;
+    let x664 = x649 * x656;
+    let x665 = x649 * x655;
+    let x666 = x650 * x655 - x619 * x656;
+    let x667 = x650 * x656 + x619 * x655;
+    let x668 = x611 - x658;
+    let x669 = sign(x668);
+    let x670 = (x669 + (1.0 - x669 * x669)) * (2.0 * x666)
+        / (0.000000000000000000000000000000000000011754943508222875
+            + (sqrt(x668 * x668 + x666 * (4.0 * x666)) + x668 * x669));
+    let x671 = 1.0 / sqrt(1.0 + x670 * x670);
+    let x672 = x670 * x671;
+    let x673 = x666 * x670;
+    let x674 = x658 - x673;
+    let x675 = x611 + x673;
+    let x676 = x660 * x671;
+    let x677 = x660 * x672;
+    let x678 = x662 * x671 + x635 * x672;
+    let x679 = x635 * x671 - x662 * x672;
+    let x680 = x664 * x671 + x651 * x672;
+    let x681 = x651 * x671 - x664 * x672;
+    let x682 = x667 * x672;
+    let x683 = x667 * x671;
+    let x684 = x643 - x627;
+    let x685 = sign(x684);
+    let x686 = (x685 + (1.0 - x685 * x685)) * (2.0 * x647)
+        / (0.000000000000000000000000000000000000011754943508222875
+            + (sqrt(x684 * x684 + x647 * (4.0 * x647)) + x684 * x685));
+    let x687 = 1.0 / sqrt(1.0 + x686 * x686);
+    let x688 = x686 * x687;
+    let x689 = x647 * x686;
+    let x690 = x627 - x689;
+    let x691 = x643 + x689;
+    let x692 = x629 * x687 + x645 * x688;
+    let x693 = x645 * x687 - x629 * x688;
+    let x694 = x680 * x688 - x678 * x687;
+    let x695 = x678 * x688 + x680 * x687;
+    let x696 = x663 * x687 - x665 * x688;
+    let x697 = x663 * x688 + x665 * x687;
+    let x698 = x679 * x687 - x681 * x688;
+    let x699 = x679 * x688 + x681 * x687;
+    let x700 = x659 - x690;
+    let x701 = sign(x700);
+    let x702 = (x701 + (1.0 - x701 * x701)) * (2.0 * x696)
+        / (0.000000000000000000000000000000000000011754943508222875
+            + (sqrt(x700 * x700 + x696 * (4.0 * x696)) + x700 * x701));
+    let x703 = 1.0 / sqrt(1.0 + x702 * x702);
+    let x704 = x702 * x703;
+    let x705 = x696 * x702;
+    let x706 = x690 - x705;
+    let x707 = x659 + x705;
+    let x708 = x692 * x703 + x661 * x704;
+    let x709 = x661 * x703 - x692 * x704;
+    let x710 = x694 * x703 + x682 * x704;
+    let x711 = x694 * x704 - x682 * x703;
+    let x712 = x697 * x704;
+    let x713 = x697 * x703;
+    let x714 = x698 * x703 - x683 * x704;
+    let x715 = x698 * x704 + x683 * x703;
+    let x716 = x675 - x706;
+    let x717 = sign(x716);
+    let x718 = (x717 + (1.0 - x717 * x717)) * (2.0 * x714)
+        / (0.000000000000000000000000000000000000011754943508222875
+            + (sqrt(x716 * x716 + x714 * (4.0 * x714)) + x716 * x717));
+    let x719 = 1.0 / sqrt(1.0 + x718 * x718);
+    let x720 = x718 * x719;
+    let x721 = x714 * x718;
+    let x722 = x706 - x721;
+    let x723 = x675 + x721;
+    let x724 = x708 * x719 + x677 * x720;
+    let x725 = x677 * x719 - x708 * x720;
+    let x726 = x710 * x719;
+    let x727 = x710 * x720;
+    let x728 = x712 * x719 + x699 * x720;
+    let x729 = x699 * x719 - x712 * x720;
+    let x730 = x715 * x720;
+    let x731 = x715 * x719;
+    let x732 = x707 - x691;
+    let x733 = sign(x732);
+    let x734 = (x733 + (1.0 - x733 * x733)) * (2.0 * x713)
+        / (0.000000000000000000000000000000000000011754943508222875
+            + (sqrt(x732 * x732 + x713 * (4.0 * x713)) + x732 * x733));
+    let x735 = 1.0 / sqrt(1.0 + x734 * x734);
+    let x736 = x734 * x735;
+    let x737 = x713 * x734;
+    let x738 = x691 - x737;
+    let x739 = x707 + x737;
+    let x740 = x693 * x735 - x709 * x736;
+    let x741 = x693 * x736 + x709 * x735;
+    let x742 = x695 * x735 + x711 * x736;
+    let x743 = x711 * x735 - x695 * x736;
+    let x744 = x730 * x736 - x728 * x735;
+    let x745 = x728 * x736 + x730 * x735;
+    let x746 = x729 * x735 - x731 * x736;
+    let x747 = x729 * x736 + x731 * x735;
+    let x748 = x723 - x738;
+    let x749 = sign(x748);
+    let x750 = (x749 + (1.0 - x749 * x749)) * (2.0 * x746)
+        / (0.000000000000000000000000000000000000011754943508222875
+            + (sqrt(x748 * x748 + x746 * (4.0 * x746)) + x748 * x749));
+    let x751 = 1.0 / sqrt(1.0 + x750 * x750);
+    let x752 = x750 * x751;
+    let x753 = x746 * x750;
+    let x754 = x738 - x753;
+    let x755 = x723 + x753;
+    let x756 = x740 * x751 - x725 * x752;
+    let x757 = x740 * x752 + x725 * x751;
+    let x758 = x742 * x751 + x727 * x752;
+    let x759 = x727 * x751 - x742 * x752;
+    let x760 = x744 * x751;
+    let x761 = x744 * x752;
+    let x762 = x747 * x752;
+    let x763 = x747 * x751;
+    let x764 = x755 - x739;
+    let x765 = sign(x764);
+    let x766 = (x765 + (1.0 - x765 * x765)) * (2.0 * x763)
+        / (0.000000000000000000000000000000000000011754943508222875
+            + (sqrt(x764 * x764 + x763 * (4.0 * x763)) + x764 * x765));
+    let x767 = 1.0 / sqrt(1.0 + x766 * x766);
+    let x768 = x766 * x767;
+    let x769 = x763 * x766;
+    let x770 = x739 - x769;
+    let x771 = x755 + x769;
+    let x772 = x741 * x767 - x757 * x768;
+    let x773 = x741 * x768 + x757 * x767;
+    let x774 = x743 * x767 - x759 * x768;
+    let x775 = x743 * x768 + x759 * x767;
+    let x776 = x745 * x767 + x761 * x768;
+    let x777 = x761 * x767 - x745 * x768;
+    let x778 = x762 * x767;
+    let x779 = x762 * x768;
+    let x780 = x674 - x610;
+    let x781 = sign(x780);
+    let x782 = (x781 + (1.0 - x781 * x781)) * (2.0 * x676)
+        / (0.000000000000000000000000000000000000011754943508222875
+            + (sqrt(x780 * x780 + x676 * (4.0 * x676)) + x780 * x781));
+    let x783 = 1.0 / sqrt(1.0 + x782 * x782);
+    let x784 = x782 * x783;
+    let x785 = x676 * x782;
+    let x786 = x610 - x785;
+    let x787 = x674 + x785;
+    let x788 = x724 * x783 + x726 * x784;
+    let x789 = x726 * x783 - x724 * x784;
+    let x790 = x756 * x783 + x758 * x784;
+    let x791 = x756 * x784 - x758 * x783;
+    let x792 = x772 * x783 - x774 * x784;
+    let x793 = x772 * x784 + x774 * x783;
+    let x794 = x773 * x783 - x775 * x784;
+    let x795 = x773 * x784 + x775 * x783;
+    let x796 = x722 - x786;
+    let x797 = sign(x796);
+    let x798 = (x797 + (1.0 - x797 * x797)) * (-2.0 * x788)
+        / (0.000000000000000000000000000000000000011754943508222875
+            + (sqrt(x796 * x796 - x788 * (-4.0 * x788)) + x796 * x797));
+    let x799 = 1.0 / sqrt(1.0 + x798 * x798);
+    let x800 = x798 * x799;
+    let x801 = x788 * x798;
+    let x802 = x786 + x801;
+    let x803 = x722 - x801;
+    let x804 = x789 * x800;
+    let x805 = x789 * x799;
+    let x806 = x790 * x799 - x760 * x800;
+    let x807 = x790 * x800 + x760 * x799;
+    let x808 = x792 * x799 + x776 * x800;
+    let x809 = x792 * x800 - x776 * x799;
+    let x810 = x794 * x799 - x777 * x800;
+    let x811 = x794 * x800 + x777 * x799;
+    let x812 = x754 - x802;
+    let x813 = sign(x812);
+    let x814 = (x813 + (1.0 - x813 * x813)) * (2.0 * x806)
+        / (0.000000000000000000000000000000000000011754943508222875
+            + (sqrt(x812 * x812 + x806 * (4.0 * x806)) + x812 * x813));
+    let x815 = 1.0 / sqrt(1.0 + x814 * x814);
+    let x816 = x814 * x815;
+    let x817 = x806 * x814;
+    let x818 = x802 - x817;
+    let x819 = x754 + x817;
+    let x820 = x804 * x815 + x791 * x816;
+    let x821 = x791 * x815 - x804 * x816;
+    let x822 = x807 * x816;
+    let x823 = x807 * x815;
+    let x824 = x808 * x815 + x778 * x816;
+    let x825 = x808 * x816 - x778 * x815;
+    let x826 = x810 * x815 + x779 * x816;
+    let x827 = x810 * x816 - x779 * x815;
+    let x828 = x770 - x818;
+    let x829 = sign(x828);
+    let x830 = (x829 + (1.0 - x829 * x829)) * (2.0 * x824)
+        / (0.000000000000000000000000000000000000011754943508222875
+            + (sqrt(x828 * x828 + x824 * (4.0 * x824)) + x828 * x829));
+    let x831 = 1.0 / sqrt(1.0 + x830 * x830);
+    let x832 = x830 * x831;
+    let x833 = x824 * x830;
+    let x834 = x818 - x833;
+    let x835 = x770 + x833;
+    let x836 = x820 * x831 + x793 * x832;
+    let x837 = x793 * x831 - x820 * x832;
+    let x838 = x822 * x831 + x809 * x832;
+    let x839 = x809 * x831 - x822 * x832;
+    let x840 = x825 * x832;
+    let x841 = x825 * x831;
+    let x842 = x826 * x831;
+    let x843 = x826 * x832;
+    let x844 = x771 - x834;
+    let x845 = sign(x844);
+    let x846 = (x845 + (1.0 - x845 * x845)) * (2.0 * x842)
+        / (0.000000000000000000000000000000000000011754943508222875
+            + (sqrt(x844 * x844 + x842 * (4.0 * x842)) + x844 * x845));
+    let x847 = 1.0 / sqrt(1.0 + x846 * x846);
+    let x848 = x846 * x847;
+    let x849 = x842 * x846;
+    let x850 = x834 - x849;
+    let x851 = x771 + x849;
+    let x852 = x836 * x847 + x795 * x848;
+    let x853 = x795 * x847 - x836 * x848;
+    let x854 = x838 * x847 + x811 * x848;
+    let x855 = x811 * x847 - x838 * x848;
+    let x856 = x840 * x847 + x827 * x848;
+    let x857 = x827 * x847 - x840 * x848;
+    let x858 = x843 * x848;
+    let x859 = x843 * x847;
+    let x860 = x803 - x787;
+    let x861 = sign(x860);
+    let x862 = (x861 + (1.0 - x861 * x861)) * (2.0 * x805)
+        / (0.000000000000000000000000000000000000011754943508222875
+            + (sqrt(x860 * x860 + x805 * (4.0 * x805)) + x860 * x861));
+    let x863 = 1.0 / sqrt(1.0 + x862 * x862);
+    let x864 = x862 * x863;
+    let x865 = x805 * x862;
+    let x866 = x787 - x865;
+    let x867 = x803 + x865;
+    let x868 = x854 * x864 - x852 * x863;
+    let x869 = x852 * x864 + x854 * x863;
+    let x870 = x821 * x863 - x823 * x864;
+    let x871 = x821 * x864 + x823 * x863;
+    let x872 = x837 * x863 - x839 * x864;
+    let x873 = x837 * x864 + x839 * x863;
+    let x874 = x853 * x863 - x855 * x864;
+    let x875 = x853 * x864 + x855 * x863;
+    let x876 = x819 - x866;
+    let x877 = sign(x876);
+    let x878 = (x877 + (1.0 - x877 * x877)) * (2.0 * x870)
+        / (0.000000000000000000000000000000000000011754943508222875
+            + (sqrt(x876 * x876 + x870 * (4.0 * x870)) + x876 * x877));
+    let x879 = 1.0 / sqrt(1.0 + x878 * x878);
+    let x880 = x878 * x879;
+    let x881 = x870 * x878;
+    let x882 = x866 - x881;
+    let x883 = x819 + x881;
+    let x884 = x868 * x879 + x856 * x880;
+    let x885 = x868 * x880 - x856 * x879;
+    let x886 = x871 * x880;
+    let x887 = x871 * x879;
+    let x888 = x872 * x879 - x841 * x880;
+    let x889 = x872 * x880 + x841 * x879;
+    let x890 = x874 * x879 - x857 * x880;
+    let x891 = x874 * x880 + x857 * x879;
+    let x892 = x835 - x882;
+    let x893 = sign(x892);
+    let x894 = (x893 + (1.0 - x893 * x893)) * (2.0 * x888)
+        / (0.000000000000000000000000000000000000011754943508222875
+            + (sqrt(x892 * x892 + x888 * (4.0 * x888)) + x892 * x893));
+    let x895 = 1.0 / sqrt(1.0 + x894 * x894);
+    let x896 = x894 * x895;
+    let x897 = x888 * x894;
+    let x898 = x882 - x897;
+    let x899 = x835 + x897;
+    let x900 = x884 * x895 + x858 * x896;
+    let x901 = x884 * x896 - x858 * x895;
+    let x902 = x886 * x895 + x873 * x896;
+    let x903 = x873 * x895 - x886 * x896;
+    let x904 = x889 * x896;
+    let x905 = x889 * x895;
+    let x906 = x890 * x895 - x859 * x896;
+    let x907 = x890 * x896 + x859 * x895;
+    let x908 = x851 - x898;
+    let x909 = sign(x908);
+    let x910 = (x909 + (1.0 - x909 * x909)) * (2.0 * x906)
+        / (0.000000000000000000000000000000000000011754943508222875
+            + (sqrt(x908 * x908 + x906 * (4.0 * x906)) + x908 * x909));
+    let x911 = 1.0 / sqrt(1.0 + x910 * x910);
+    let x912 = x910 * x911;
+    let x913 = x906 * x910;
+    let x914 = x898 - x913;
+    let x915 = x851 + x913;
+    let x916 = x900 * x911;
+    let x917 = x900 * x912;
+    let x918 = x902 * x911 + x875 * x912;
+    let x919 = x875 * x911 - x902 * x912;
+    let x920 = x904 * x911 + x891 * x912;
+    let x921 = x891 * x911 - x904 * x912;
+    let x922 = x907 * x912;
+    let x923 = x907 * x911;
+    let x924 = x883 - x867;
+    let x925 = sign(x924);
+    let x926 = (x925 + (1.0 - x925 * x925)) * (2.0 * x887)
+        / (0.000000000000000000000000000000000000011754943508222875
+            + (sqrt(x924 * x924 + x887 * (4.0 * x887)) + x924 * x925));
+    let x927 = 1.0 / sqrt(1.0 + x926 * x926);
+    let x928 = x926 * x927;
+    let x929 = x887 * x926;
+    let x930 = x867 - x929;
+    let x931 = x883 + x929;
+    let x932 = x869 * x927 + x885 * x928;
+    let x933 = x885 * x927 - x869 * x928;
+    let x934 = x920 * x928 - x918 * x927;
+    let x935 = x918 * x928 + x920 * x927;
+    let x936 = x903 * x927 - x905 * x928;
+    let x937 = x903 * x928 + x905 * x927;
+    let x938 = x919 * x927 - x921 * x928;
+    let x939 = x919 * x928 + x921 * x927;
+    let x940 = x899 - x930;
+    let x941 = sign(x940);
+    let x942 = (x941 + (1.0 - x941 * x941)) * (2.0 * x936)
+        / (0.000000000000000000000000000000000000011754943508222875
+            + (sqrt(x940 * x940 + x936 * (4.0 * x936)) + x940 * x941));
+    let x943 = 1.0 / sqrt(1.0 + x942 * x942);
+    let x944 = x942 * x943;
+    let x945 = x936 * x942;
+    let x946 = x930 - x945;
+    let x947 = x899 + x945;
+    let x948 = x932 * x943 + x901 * x944;
+    let x949 = x901 * x943 - x932 * x944;
+    let x950 = x934 * x943 + x922 * x944;
+    let x951 = x934 * x944 - x922 * x943;
+    let x952 = x937 * x944;
+    let x953 = x937 * x943;
+    let x954 = x938 * x943 - x923 * x944;
+    let x955 = x938 * x944 + x923 * x943;
+    let x956 = x915 - x946;
+    let x957 = sign(x956);
+    let x958 = (x957 + (1.0 - x957 * x957)) * (2.0 * x954)
+        / (0.000000000000000000000000000000000000011754943508222875
+            + (sqrt(x956 * x956 + x954 * (4.0 * x954)) + x956 * x957));
+    let x959 = 1.0 / sqrt(1.0 + x958 * x958);
+    let x960 = x958 * x959;
+    let x961 = x954 * x958;
+    let x962 = x946 - x961;
+    let x963 = x915 + x961;
+    let x964 = x948 * x959 + x917 * x960;
+    let x965 = x917 * x959 - x948 * x960;
+    let x966 = x950 * x959;
+    let x967 = x950 * x960;
+    let x968 = x952 * x959 + x939 * x960;
+    let x969 = x939 * x959 - x952 * x960;
+    let x970 = x955 * x960;
+    let x971 = x955 * x959;
+    let x972 = x947 - x931;
+    let x973 = sign(x972);
+    let x974 = (x973 + (1.0 - x973 * x973)) * (2.0 * x953)
+        / (0.000000000000000000000000000000000000011754943508222875
+            + (sqrt(x972 * x972 + x953 * (4.0 * x953)) + x972 * x973));
+    let x975 = 1.0 / sqrt(1.0 + x974 * x974);
+    let x976 = x974 * x975;
+    let x977 = x953 * x974;
+    let x978 = x931 - x977;
+    let x979 = x947 + x977;
+    let x980 = x933 * x975 - x949 * x976;
+    let x981 = x933 * x976 + x949 * x975;
+    let x982 = x935 * x975 + x951 * x976;
+    let x983 = x951 * x975 - x935 * x976;
+    let x984 = x970 * x976 - x968 * x975;
+    let x985 = x968 * x976 + x970 * x975;
+    let x986 = x969 * x975 - x971 * x976;
+    let x987 = x969 * x976 + x971 * x975;
+    let x988 = x963 - x978;
+    let x989 = sign(x988);
+    let x990 = (x989 + (1.0 - x989 * x989)) * (2.0 * x986)
+        / (0.000000000000000000000000000000000000011754943508222875
+            + (sqrt(x988 * x988 + x986 * (4.0 * x986)) + x988 * x989));
+    let x991 = 1.0 / sqrt(1.0 + x990 * x990);
+    let x992 = x990 * x991;
+    let x993 = x986 * x990;
+    let x994 = x978 - x993;
+    let x995 = x963 + x993;
+    let x996 = x980 * x991 - x965 * x992;
+    let x997 = x980 * x992 + x965 * x991;
+    let x998 = x982 * x991 + x967 * x992;
+    let x999 = x967 * x991 - x982 * x992;
+    let x1000 = x984 * x991;
+    let x1001 = x984 * x992;
+    let x1002 = x987 * x992;
+    let x1003 = x987 * x991;
+    let x1004 = x995 - x979;
+    let x1005 = sign(x1004);
+    let x1006 = (x1005 + (1.0 - x1005 * x1005)) * (2.0 * x1003)
+        / (0.000000000000000000000000000000000000011754943508222875
+            + (sqrt(x1004 * x1004 + x1003 * (4.0 * x1003)) + x1004 * x1005));
+    let x1007 = 1.0 / sqrt(1.0 + x1006 * x1006);
+    let x1008 = x1006 * x1007;
+    let x1009 = x1003 * x1006;
+    let x1010 = x979 - x1009;
+    let x1011 = x995 + x1009;
+    let x1012 = x981 * x1007 - x997 * x1008;
+    let x1013 = x981 * x1008 + x997 * x1007;
+    let x1014 = x983 * x1007 - x999 * x1008;
+    let x1015 = x983 * x1008 + x999 * x1007;
+    let x1016 = x985 * x1007 + x1001 * x1008;
+    let x1017 = x1001 * x1007 - x985 * x1008;
+    let x1018 = x1002 * x1007;
+    let x1019 = x1002 * x1008;
+    let x1020 = x914 - x850;
+    let x1021 = sign(x1020);
+    let x1022 = (x1021 + (1.0 - x1021 * x1021)) * (2.0 * x916)
+        / (0.000000000000000000000000000000000000011754943508222875
+            + (sqrt(x1020 * x1020 + x916 * (4.0 * x916)) + x1020 * x1021));
+    let x1023 = 1.0 / sqrt(1.0 + x1022 * x1022);
+    let x1024 = x1022 * x1023;
+    let x1025 = x916 * x1022;
+    let x1026 = x850 - x1025;
+    let x1027 = x914 + x1025;
+    let x1028 = x964 * x1023 + x966 * x1024;
+    let x1029 = x966 * x1023 - x964 * x1024;
+    let x1030 = x996 * x1023 + x998 * x1024;
+    let x1031 = x996 * x1024 - x998 * x1023;
+    let x1032 = x1012 * x1023 - x1014 * x1024;
+    let x1033 = x1012 * x1024 + x1014 * x1023;
+    let x1034 = x1013 * x1023 - x1015 * x1024;
+    let x1035 = x1013 * x1024 + x1015 * x1023;
+    let x1036 = x962 - x1026;
+    let x1037 = sign(x1036);
+    let x1038 = (x1037 + (1.0 - x1037 * x1037)) * (-2.0 * x1028)
+        / (0.000000000000000000000000000000000000011754943508222875
+            + (sqrt(x1036 * x1036 - x1028 * (-4.0 * x1028)) + x1036 * x1037));
+    let x1039 = 1.0 / sqrt(1.0 + x1038 * x1038);
+    let x1040 = x1038 * x1039;
+    let x1041 = x1028 * x1038;
+    let x1042 = x1026 + x1041;
+    let x1043 = x962 - x1041;
+    let x1044 = x1029 * x1040;
+    let x1045 = x1029 * x1039;
+    let x1046 = x1030 * x1039 - x1000 * x1040;
+    let x1047 = x1030 * x1040 + x1000 * x1039;
+    let x1048 = x1032 * x1039 + x1016 * x1040;
+    let x1049 = x1032 * x1040 - x1016 * x1039;
+    let x1050 = x1034 * x1039 - x1017 * x1040;
+    let x1051 = x1034 * x1040 + x1017 * x1039;
+    let x1052 = x994 - x1042;
+    let x1053 = sign(x1052);
+    let x1054 = (x1053 + (1.0 - x1053 * x1053)) * (2.0 * x1046)
+        / (0.000000000000000000000000000000000000011754943508222875
+            + (sqrt(x1052 * x1052 + x1046 * (4.0 * x1046)) + x1052 * x1053));
+    let x1055 = 1.0 / sqrt(1.0 + x1054 * x1054);
+    let x1056 = x1054 * x1055;
+    let x1057 = x1046 * x1054;
+    let x1058 = x1042 - x1057;
+    let x1059 = x994 + x1057;
+    let x1060 = x1044 * x1055 + x1031 * x1056;
+    let x1061 = x1031 * x1055 - x1044 * x1056;
+    let x1062 = x1047 * x1056;
+    let x1063 = x1047 * x1055;
+    let x1064 = x1048 * x1055 + x1018 * x1056;
+    let x1065 = x1048 * x1056 - x1018 * x1055;
+    let x1066 = x1050 * x1055 + x1019 * x1056;
+    let x1067 = x1050 * x1056 - x1019 * x1055;
+    let x1068 = x1010 - x1058;
+    let x1069 = sign(x1068);
+    let x1070 = (x1069 + (1.0 - x1069 * x1069)) * (2.0 * x1064)
+        / (0.000000000000000000000000000000000000011754943508222875
+            + (sqrt(x1068 * x1068 + x1064 * (4.0 * x1064)) + x1068 * x1069));
+    let x1071 = 1.0 / sqrt(1.0 + x1070 * x1070);
+    let x1072 = x1070 * x1071;
+    let x1073 = x1064 * x1070;
+    let x1074 = x1058 - x1073;
+    let x1075 = x1010 + x1073;
+    let x1076 = x1060 * x1071 + x1033 * x1072;
+    let x1077 = x1033 * x1071 - x1060 * x1072;
+    let x1078 = x1062 * x1071 + x1049 * x1072;
+    let x1079 = x1049 * x1071 - x1062 * x1072;
+    let x1080 = x1065 * x1072;
+    let x1081 = x1065 * x1071;
+    let x1082 = x1066 * x1071;
+    let x1083 = x1066 * x1072;
+    let x1084 = x1011 - x1074;
+    let x1085 = sign(x1084);
+    let x1086 = (x1085 + (1.0 - x1085 * x1085)) * (2.0 * x1082)
+        / (0.000000000000000000000000000000000000011754943508222875
+            + (sqrt(x1084 * x1084 + x1082 * (4.0 * x1082)) + x1084 * x1085));
+    let x1087 = 1.0 / sqrt(1.0 + x1086 * x1086);
+    let x1088 = x1086 * x1087;
+    let x1089 = x1082 * x1086;
+    let x1090 = x1074 - x1089;
+    let x1091 = x1011 + x1089;
+    let x1092 = x1076 * x1087 + x1035 * x1088;
+    let x1093 = x1035 * x1087 - x1076 * x1088;
+    let x1094 = x1078 * x1087 + x1051 * x1088;
+    let x1095 = x1051 * x1087 - x1078 * x1088;
+    let x1096 = x1080 * x1087 + x1067 * x1088;
+    let x1097 = x1067 * x1087 - x1080 * x1088;
+    let x1098 = x1083 * x1088;
+    let x1099 = x1083 * x1087;
+    let x1100 = x1043 - x1027;
+    let x1101 = sign(x1100);
+    let x1102 = (x1101 + (1.0 - x1101 * x1101)) * (2.0 * x1045)
+        / (0.000000000000000000000000000000000000011754943508222875
+            + (sqrt(x1100 * x1100 + x1045 * (4.0 * x1045)) + x1100 * x1101));
+    let x1103 = 1.0 / sqrt(1.0 + x1102 * x1102);
+    let x1104 = x1102 * x1103;
+    let x1105 = x1045 * x1102;
+    let x1106 = x1027 - x1105;
+    let x1107 = x1043 + x1105;
+    let x1108 = x1094 * x1104 - x1092 * x1103;
+    let x1109 = x1092 * x1104 + x1094 * x1103;
+    let x1110 = x1061 * x1103 - x1063 * x1104;
+    let x1111 = x1061 * x1104 + x1063 * x1103;
+    let x1112 = x1077 * x1103 - x1079 * x1104;
+    let x1113 = x1077 * x1104 + x1079 * x1103;
+    let x1114 = x1093 * x1103 - x1095 * x1104;
+    let x1115 = x1093 * x1104 + x1095 * x1103;
+    let x1116 = x1059 - x1106;
+    let x1117 = sign(x1116);
+    let x1118 = (x1117 + (1.0 - x1117 * x1117)) * (2.0 * x1110)
+        / (0.000000000000000000000000000000000000011754943508222875
+            + (sqrt(x1116 * x1116 + x1110 * (4.0 * x1110)) + x1116 * x1117));
+    let x1119 = 1.0 / sqrt(1.0 + x1118 * x1118);
+    let x1120 = x1118 * x1119;
+    let x1121 = x1110 * x1118;
+    let x1122 = x1106 - x1121;
+    let x1123 = x1059 + x1121;
+    let x1124 = x1108 * x1119 + x1096 * x1120;
+    let x1125 = x1108 * x1120 - x1096 * x1119;
+    let x1126 = x1111 * x1120;
+    let x1127 = x1111 * x1119;
+    let x1128 = x1112 * x1119 - x1081 * x1120;
+    let x1129 = x1112 * x1120 + x1081 * x1119;
+    let x1130 = x1114 * x1119 - x1097 * x1120;
+    let x1131 = x1114 * x1120 + x1097 * x1119;
+    let x1132 = x1075 - x1122;
+    let x1133 = sign(x1132);
+    let x1134 = (x1133 + (1.0 - x1133 * x1133)) * (2.0 * x1128)
+        / (0.000000000000000000000000000000000000011754943508222875
+            + (sqrt(x1132 * x1132 + x1128 * (4.0 * x1128)) + x1132 * x1133));
+    let x1135 = 1.0 / sqrt(1.0 + x1134 * x1134);
+    let x1136 = x1134 * x1135;
+    let x1137 = x1128 * x1134;
+    let x1138 = x1122 - x1137;
+    let x1139 = x1075 + x1137;
+    let x1140 = x1124 * x1135 + x1098 * x1136;
+    let x1141 = x1124 * x1136 - x1098 * x1135;
+    let x1142 = x1126 * x1135 + x1113 * x1136;
+    let x1143 = x1113 * x1135 - x1126 * x1136;
+    let x1144 = x1129 * x1136;
+    let x1145 = x1129 * x1135;
+    let x1146 = x1130 * x1135 - x1099 * x1136;
+    let x1147 = x1130 * x1136 + x1099 * x1135;
+    let x1148 = x1091 - x1138;
+    let x1149 = sign(x1148);
+    let x1150 = (x1149 + (1.0 - x1149 * x1149)) * (2.0 * x1146)
+        / (0.000000000000000000000000000000000000011754943508222875
+            + (sqrt(x1148 * x1148 + x1146 * (4.0 * x1146)) + x1148 * x1149));
+    let x1151 = 1.0 / sqrt(1.0 + x1150 * x1150);
+    let x1152 = x1150 * x1151;
+    let x1153 = x1146 * x1150;
+    let x1154 = x1138 - x1153;
+    let x1155 = x1091 + x1153;
+    let x1156 = x1140 * x1151;
+    let x1157 = x1140 * x1152;
+    let x1158 = x1142 * x1151 + x1115 * x1152;
+    let x1159 = x1115 * x1151 - x1142 * x1152;
+    let x1160 = x1144 * x1151 + x1131 * x1152;
+    let x1161 = x1131 * x1151 - x1144 * x1152;
+    let x1162 = x1147 * x1152;
+    let x1163 = x1147 * x1151;
+    let x1164 = x1123 - x1107;
+    let x1165 = sign(x1164);
+    let x1166 = (x1165 + (1.0 - x1165 * x1165)) * (2.0 * x1127)
+        / (0.000000000000000000000000000000000000011754943508222875
+            + (sqrt(x1164 * x1164 + x1127 * (4.0 * x1127)) + x1164 * x1165));
+    let x1167 = 1.0 / sqrt(1.0 + x1166 * x1166);
+    let x1168 = x1166 * x1167;
+    let x1169 = x1127 * x1166;
+    let x1170 = x1107 - x1169;
+    let x1171 = x1123 + x1169;
+    let x1172 = x1109 * x1167 + x1125 * x1168;
+    let x1173 = x1125 * x1167 - x1109 * x1168;
+    let x1174 = x1160 * x1168 - x1158 * x1167;
+    let x1175 = x1158 * x1168 + x1160 * x1167;
+    let x1176 = x1143 * x1167 - x1145 * x1168;
+    let x1177 = x1143 * x1168 + x1145 * x1167;
+    let x1178 = x1159 * x1167 - x1161 * x1168;
+    let x1179 = x1159 * x1168 + x1161 * x1167;
+    let x1180 = x1139 - x1170;
+    let x1181 = sign(x1180);
+    let x1182 = (x1181 + (1.0 - x1181 * x1181)) * (2.0 * x1176)
+        / (0.000000000000000000000000000000000000011754943508222875
+            + (sqrt(x1180 * x1180 + x1176 * (4.0 * x1176)) + x1180 * x1181));
+    let x1183 = 1.0 / sqrt(1.0 + x1182 * x1182);
+    let x1184 = x1182 * x1183;
+    let x1185 = x1176 * x1182;
+    let x1186 = x1170 - x1185;
+    let x1187 = x1139 + x1185;
+    let x1188 = x1172 * x1183 + x1141 * x1184;
+    let x1189 = x1141 * x1183 - x1172 * x1184;
+    let x1190 = x1174 * x1183 + x1162 * x1184;
+    let x1191 = x1174 * x1184 - x1162 * x1183;
+    let x1192 = x1177 * x1184;
+    let x1193 = x1177 * x1183;
+    let x1194 = x1178 * x1183 - x1163 * x1184;
+    let x1195 = x1178 * x1184 + x1163 * x1183;
+    let x1196 = x1155 - x1186;
+    let x1197 = sign(x1196);
+    let x1198 = (x1197 + (1.0 - x1197 * x1197)) * (2.0 * x1194)
+        / (0.000000000000000000000000000000000000011754943508222875
+            + (sqrt(x1196 * x1196 + x1194 * (4.0 * x1194)) + x1196 * x1197));
+    let x1199 = 1.0 / sqrt(1.0 + x1198 * x1198);
+    let x1200 = x1198 * x1199;
+    let x1201 = x1194 * x1198;
+    let x1202 = x1186 - x1201;
+    let x1203 = x1155 + x1201;
+    let x1204 = x1188 * x1199 + x1157 * x1200;
+    let x1205 = x1157 * x1199 - x1188 * x1200;
+    let x1206 = x1190 * x1199;
+    let x1207 = x1190 * x1200;
+    let x1208 = x1192 * x1199 + x1179 * x1200;
+    let x1209 = x1179 * x1199 - x1192 * x1200;
+    let x1210 = x1195 * x1200;
+    let x1211 = x1195 * x1199;
+    let x1212 = x1187 - x1171;
+    let x1213 = sign(x1212);
+    let x1214 = (x1213 + (1.0 - x1213 * x1213)) * (2.0 * x1193)
+        / (0.000000000000000000000000000000000000011754943508222875
+            + (sqrt(x1212 * x1212 + x1193 * (4.0 * x1193)) + x1212 * x1213));
+    let x1215 = 1.0 / sqrt(1.0 + x1214 * x1214);
+    let x1216 = x1214 * x1215;
+    let x1217 = x1193 * x1214;
+    let x1218 = x1171 - x1217;
+    let x1219 = x1187 + x1217;
+    let x1220 = x1173 * x1215 - x1189 * x1216;
+    let x1221 = x1173 * x1216 + x1189 * x1215;
+    let x1222 = x1175 * x1215 + x1191 * x1216;
+    let x1223 = x1191 * x1215 - x1175 * x1216;
+    let x1224 = x1210 * x1216 - x1208 * x1215;
+    let x1225 = x1208 * x1216 + x1210 * x1215;
+    let x1226 = x1209 * x1215 - x1211 * x1216;
+    let x1227 = x1209 * x1216 + x1211 * x1215;
+    let x1228 = x1203 - x1218;
+    let x1229 = sign(x1228);
+    let x1230 = (x1229 + (1.0 - x1229 * x1229)) * (2.0 * x1226)
+        / (0.000000000000000000000000000000000000011754943508222875
+            + (sqrt(x1228 * x1228 + x1226 * (4.0 * x1226)) + x1228 * x1229));
+    let x1231 = 1.0 / sqrt(1.0 + x1230 * x1230);
+    let x1232 = x1230 * x1231;
+    let x1233 = x1226 * x1230;
+    let x1234 = x1218 - x1233;
+    let x1235 = x1203 + x1233;
+    let x1236 = x1220 * x1231 - x1205 * x1232;
+    let x1237 = x1220 * x1232 + x1205 * x1231;
+    let x1238 = x1222 * x1231 + x1207 * x1232;
+    let x1239 = x1207 * x1231 - x1222 * x1232;
+    let x1240 = x1224 * x1231;
+    let x1241 = x1224 * x1232;
+    let x1242 = x1227 * x1232;
+    let x1243 = x1227 * x1231;
+    let x1244 = x1235 - x1219;
+    let x1245 = sign(x1244);
+    let x1246 = (x1245 + (1.0 - x1245 * x1245)) * (2.0 * x1243)
+        / (0.000000000000000000000000000000000000011754943508222875
+            + (sqrt(x1244 * x1244 + x1243 * (4.0 * x1243)) + x1244 * x1245));
+    let x1247 = 1.0 / sqrt(1.0 + x1246 * x1246);
+    let x1248 = x1246 * x1247;
+    let x1249 = x1243 * x1246;
+    let x1250 = x1219 - x1249;
+    let x1251 = x1235 + x1249;
+    let x1252 = x1221 * x1247 - x1237 * x1248;
+    let x1253 = x1221 * x1248 + x1237 * x1247;
+    let x1254 = x1223 * x1247 - x1239 * x1248;
+    let x1255 = x1223 * x1248 + x1239 * x1247;
+    let x1256 = x1225 * x1247 + x1241 * x1248;
+    let x1257 = x1241 * x1247 - x1225 * x1248;
+    let x1258 = x1242 * x1247;
+    let x1259 = x1242 * x1248;
+    let x1260 = x1154 - x1090;
+    let x1261 = sign(x1260);
+    let x1262 = (x1261 + (1.0 - x1261 * x1261)) * (2.0 * x1156)
+        / (0.000000000000000000000000000000000000011754943508222875
+            + (sqrt(x1260 * x1260 + x1156 * (4.0 * x1156)) + x1260 * x1261));
+    let x1263 = 1.0 / sqrt(1.0 + x1262 * x1262);
+    let x1264 = x1262 * x1263;
+    let x1265 = x1156 * x1262;
+    let x1266 = x1090 - x1265;
+    let x1267 = x1154 + x1265;
+    let x1268 = x1204 * x1263 + x1206 * x1264;
+    let x1269 = x1206 * x1263 - x1204 * x1264;
+    let x1270 = x1236 * x1263 + x1238 * x1264;
+    let x1271 = x1236 * x1264 - x1238 * x1263;
+    let x1272 = x1252 * x1263 - x1254 * x1264;
+    let x1273 = x1252 * x1264 + x1254 * x1263;
+    let x1274 = x1253 * x1263 - x1255 * x1264;
+    let x1275 = x1202 - x1266;
+    let x1276 = sign(x1275);
+    let x1277 = (x1276 + (1.0 - x1276 * x1276)) * (-2.0 * x1268)
+        / (0.000000000000000000000000000000000000011754943508222875
+            + (sqrt(x1275 * x1275 - x1268 * (-4.0 * x1268)) + x1275 * x1276));
+    let x1278 = 1.0 / sqrt(1.0 + x1277 * x1277);
+    let x1279 = x1277 * x1278;
+    let x1280 = x1268 * x1277;
+    let x1281 = x1266 + x1280;
+    let x1282 = x1202 - x1280;
+    let x1283 = x1269 * x1279;
+    let x1284 = x1269 * x1278;
+    let x1285 = x1270 * x1278 - x1240 * x1279;
+    let x1286 = x1270 * x1279 + x1240 * x1278;
+    let x1287 = x1272 * x1278 + x1256 * x1279;
+    let x1288 = x1272 * x1279 - x1256 * x1278;
+    let x1289 = x1274 * x1278 - x1257 * x1279;
+    let x1290 = x1234 - x1281;
+    let x1291 = sign(x1290);
+    let x1292 = (x1291 + (1.0 - x1291 * x1291)) * (2.0 * x1285)
+        / (0.000000000000000000000000000000000000011754943508222875
+            + (sqrt(x1290 * x1290 + x1285 * (4.0 * x1285)) + x1290 * x1291));
+    let x1293 = 1.0 / sqrt(1.0 + x1292 * x1292);
+    let x1294 = x1292 * x1293;
+    let x1295 = x1285 * x1292;
+    let x1296 = x1281 - x1295;
+    let x1297 = x1234 + x1295;
+    let x1298 = x1283 * x1293 + x1271 * x1294;
+    let x1299 = x1271 * x1293 - x1283 * x1294;
+    let x1300 = x1286 * x1294;
+    let x1301 = x1286 * x1293;
+    let x1302 = x1287 * x1293 + x1258 * x1294;
+    let x1303 = x1287 * x1294 - x1258 * x1293;
+    let x1304 = x1289 * x1293 + x1259 * x1294;
+    let x1305 = x1250 - x1296;
+    let x1306 = sign(x1305);
+    let x1307 = (x1306 + (1.0 - x1306 * x1306)) * (2.0 * x1302)
+        / (0.000000000000000000000000000000000000011754943508222875
+            + (sqrt(x1305 * x1305 + x1302 * (4.0 * x1302)) + x1305 * x1306));
+    let x1308 = 1.0 / sqrt(1.0 + x1307 * x1307);
+    let x1309 = x1307 * x1308;
+    let x1310 = x1302 * x1307;
+    let x1311 = x1296 - x1310;
+    let x1312 = x1250 + x1310;
+    let x1313 = x1273 * x1308 - x1298 * x1309;
+    let x1314 = x1288 * x1308 - x1300 * x1309;
+    let x1315 = x1303 * x1308;
+    let x1316 = x1304 * x1308;
+    let x1317 = x1251 - x1311;
+    let x1318 = sign(x1317);
+    let x1319 = (x1318 + (1.0 - x1318 * x1318)) * (2.0 * x1316)
+        / (0.000000000000000000000000000000000000011754943508222875
+            + (sqrt(x1317 * x1317 + x1316 * (4.0 * x1316)) + x1317 * x1318));
+    let x1320 = 1.0 / sqrt(1.0 + x1319 * x1319);
+    let x1321 = x1319 * x1320;
+    let x1322 = x1316 * x1319;
+    let x1323 = x1311 - x1322;
+    let x1324 = x1251 + x1322;
+    let x1325 = (x1253 * x1264 + x1255 * x1263) * x1320
+        - (x1298 * x1308 + x1273 * x1309) * x1321;
+    let x1326 = (x1274 * x1279 + x1257 * x1278) * x1320
+        - (x1300 * x1308 + x1288 * x1309) * x1321;
+    let x1327 = (x1289 * x1294 - x1259 * x1293) * x1320 - x1303 * x1309 * x1321;
+    let x1328 = x1304 * x1309 * x1320;
+    let x1329 = x1282 - x1267;
+    let x1330 = sign(x1329);
+    let x1331 = (x1330 + (1.0 - x1330 * x1330)) * (2.0 * x1284)
+        / (0.000000000000000000000000000000000000011754943508222875
+            + (sqrt(x1329 * x1329 + x1284 * (4.0 * x1284)) + x1329 * x1330));
+    let x1332 = 1.0 / sqrt(1.0 + x1331 * x1331);
+    let x1333 = x1331 * x1332;
+    let x1334 = x1284 * x1331;
+    let x1335 = x1267 - x1334;
+    let x1336 = x1282 + x1334;
+    let x1337 = x1299 * x1332 - x1301 * x1333;
+    let x1338 = x1299 * x1333 + x1301 * x1332;
+    let x1339 = x1313 * x1332 - x1314 * x1333;
+    let x1340 = x1313 * x1333 + x1314 * x1332;
+    let x1341 = x1325 * x1332 - x1326 * x1333;
+    let x1342 = x1297 - x1335;
+    let x1343 = sign(x1342);
+    let x1344 = (x1343 + (1.0 - x1343 * x1343)) * (2.0 * x1337)
+        / (0.000000000000000000000000000000000000011754943508222875
+            + (sqrt(x1342 * x1342 + x1337 * (4.0 * x1337)) + x1342 * x1343));
+    let x1345 = 1.0 / sqrt(1.0 + x1344 * x1344);
+    let x1346 = x1344 * x1345;
+    let x1347 = x1337 * x1344;
+    let x1348 = x1335 - x1347;
+    let x1349 = x1297 + x1347;
+    let x1350 = x1338 * x1346;
+    let x1351 = x1338 * x1345;
+    let x1352 = x1339 * x1345 - x1315 * x1346;
+    let x1353 = x1339 * x1346 + x1315 * x1345;
+    let x1354 = x1341 * x1345 - x1327 * x1346;
+    let x1355 = x1312 - x1348;
+    let x1356 = sign(x1355);
+    let x1357 = (x1356 + (1.0 - x1356 * x1356)) * (2.0 * x1352)
+        / (0.000000000000000000000000000000000000011754943508222875
+            + (sqrt(x1355 * x1355 + x1352 * (4.0 * x1352)) + x1355 * x1356));
+    let x1358 = 1.0 / sqrt(1.0 + x1357 * x1357);
+    let x1359 = x1357 * x1358;
+    let x1360 = x1352 * x1357;
+    let x1361 = x1348 - x1360;
+    let x1362 = x1312 + x1360;
+    let x1363 = x1340 * x1358 - x1350 * x1359;
+    let x1364 = x1353 * x1358;
+    let x1365 = x1354 * x1358 - x1328 * x1359;
+    let x1366 = x1324 - x1361;
+    let x1367 = sign(x1366);
+    let x1368 = (x1367 + (1.0 - x1367 * x1367)) * (2.0 * x1365)
+        / (0.000000000000000000000000000000000000011754943508222875
+            + (sqrt(x1366 * x1366 + x1365 * (4.0 * x1365)) + x1366 * x1367));
+    let x1369 = 1.0 / sqrt(1.0 + x1368 * x1368);
+    let x1370 = x1368 * x1369;
+    let x1371 = x1365 * x1368;
+    let x1372 = x1361 - x1371;
+    let x1373 = x1324 + x1371;
+    let x1374 = (x1325 * x1333 + x1326 * x1332) * x1369
+        - (x1350 * x1358 + x1340 * x1359) * x1370;
+    let x1375 = (x1341 * x1346 + x1327 * x1345) * x1369 - x1353 * x1359 * x1370;
+    let x1376 = (x1354 * x1359 + x1328 * x1358) * x1369;
+    let x1377 = x1349 - x1336;
+    let x1378 = sign(x1377);
+    let x1379 = (x1378 + (1.0 - x1378 * x1378)) * (2.0 * x1351)
+        / (0.000000000000000000000000000000000000011754943508222875
+            + (sqrt(x1377 * x1377 + x1351 * (4.0 * x1351)) + x1377 * x1378));
+    let x1380 = 1.0 / sqrt(1.0 + x1379 * x1379);
+    let x1381 = x1379 * x1380;
+    let x1382 = x1351 * x1379;
+    let x1383 = x1336 - x1382;
+    let x1384 = x1349 + x1382;
+    let x1385 = x1363 * x1380 - x1364 * x1381;
+    let x1386 = x1363 * x1381 + x1364 * x1380;
+    let x1387 = x1374 * x1380 - x1375 * x1381;
+    let x1388 = x1362 - x1383;
+    let x1389 = sign(x1388);
+    let x1390 = (x1389 + (1.0 - x1389 * x1389)) * (2.0 * x1385)
+        / (0.000000000000000000000000000000000000011754943508222875
+            + (sqrt(x1388 * x1388 + x1385 * (4.0 * x1385)) + x1388 * x1389));
+    let x1391 = 1.0 / sqrt(1.0 + x1390 * x1390);
+    let x1392 = x1390 * x1391;
+    let x1393 = x1385 * x1390;
+    let x1394 = x1383 - x1393;
+    let x1395 = x1362 + x1393;
+    let x1396 = x1386 * x1391;
+    let x1397 = x1387 * x1391 - x1376 * x1392;
+    let x1398 = x1373 - x1394;
+    let x1399 = sign(x1398);
+    let x1400 = (x1399 + (1.0 - x1399 * x1399)) * (2.0 * x1397)
+        / (0.000000000000000000000000000000000000011754943508222875
+            + (sqrt(x1398 * x1398 + x1397 * (4.0 * x1397)) + x1398 * x1399));
+    let x1401 = 1.0 / sqrt(1.0 + x1400 * x1400);
+    let x1402 = x1397 * x1400;
+    let x1403 = x1394 - x1402;
+    let x1404 = x1373 + x1402;
+    let x1405 = (x1374 * x1381 + x1375 * x1380) * x1401
+        - x1386 * x1392 * (x1400 * x1401);
+    let x1406 = (x1387 * x1392 + x1376 * x1391) * x1401;
+    let x1407 = x1395 - x1384;
+    let x1408 = sign(x1407);
+    let x1409 = (x1408 + (1.0 - x1408 * x1408)) * (2.0 * x1396)
+        / (0.000000000000000000000000000000000000011754943508222875
+            + (sqrt(x1407 * x1407 + x1396 * (4.0 * x1396)) + x1407 * x1408));
+    let x1410 = 1.0 / sqrt(1.0 + x1409 * x1409);
+    let x1411 = x1409 * x1410;
+    let x1412 = x1396 * x1409;
+    let x1413 = x1384 - x1412;
+    let x1414 = x1395 + x1412;
+    let x1415 = x1405 * x1410 - x1406 * x1411;
+    let x1416 = x1404 - x1413;
+    let x1417 = sign(x1416);
+    let x1418 = (x1417 + (1.0 - x1417 * x1417)) * (2.0 * x1415)
+        / (0.000000000000000000000000000000000000011754943508222875
+            + (sqrt(x1416 * x1416 + x1415 * (4.0 * x1415)) + x1416 * x1417));
+    let x1419 = x1415 * x1418;
+    let x1420 = x1413 - x1419;
+    let x1421 = x1404 + x1419;
+    let x1422 = (x1405 * x1411 + x1406 * x1410) * (1.0 / sqrt(1.0 + x1418 * x1418));
+    let x1423 = x1421 - x1414;
+    let x1424 = sign(x1423);
+    let x1425 = x1422
+        * ((x1424 + (1.0 - x1424 * x1424)) * (2.0 * x1422)
+            / (0.000000000000000000000000000000000000011754943508222875
+                + (sqrt(x1423 * x1423 + x1422 * (4.0 * x1422)) + x1423 * x1424)));
+    let x1426 = x1414 - x1425;
+    let x1427 = x1421 + x1425;
+    let x1428 = x1323 + x1372;
+    let x1429 = x1323 - x1372;
+    let x1430 = x1429 * sign(x1429);
+    let x1431 = 0.5 * (x1428 - x1430);
+    let x1432 = x1431 - x1403;
+    let x1433 = 0.5 * (x1403 + x1431 - x1432 * sign(x1432));
+    let x1434 = x1433 - x1420;
+    let x1435 = 0.5 * (x1420 + x1433 - x1434 * sign(x1434));
+    let x1436 = x1435 - x1426;
+    let x1437 = 0.5 * (x1426 + x1435 - x1436 * sign(x1436));
+    let x1438 = x1437 - x1427;
+    let x1439 = 0.5 * (x1428 + x1430);
+    let x1440 = x1439 - x1403;
+    let x1441 = 0.5 * (x1403 + x1439 + x1440 * sign(x1440));
+    let x1442 = x1441 - x1420;
+    let x1443 = 0.5 * (x1420 + x1441 + x1442 * sign(x1442));
+    let x1444 = x1443 - x1426;
+    let x1445 = 0.5 * (x1426 + x1443 + x1444 * sign(x1444));
+    let x1446 = x1445 - x1427;
+    (
+        2.834460153224669 * sqrt(x1427 * (x1426 * (x1420 * (x1403 * (x1323 * x1372))))),
+        sqrt(
+            0.5 * (x1427 + x1437 - x1438 * sign(x1438))
+                / (0.5 * (x1427 + x1445 + x1446 * sign(x1446))),
+        ),
+    )
+}
 /// Inverse kinematics in closed form: every joint vector that puts the tip at `pose` (the tip frame in the base frame, as `forward_kinematics` returns it: row-major, rotation and translation in m), one fixed branch per slot, from the arm's geometry classified at generation time (`IK_FAMILY`).
 ///
 /// Cost: 244 mul, 138 add, 18 neg, 0 div, 7 sqrt, 22 sin_cos, 5 sign, 38 atan2 (kanegen op count, after simplification and sharing).
@@ -8179,6 +11235,390 @@ pub mod x4 {
             ]
         }
     }
+    #[inline(never)]
+    #[allow(
+        clippy::approx_constant,
+        clippy::excessive_precision,
+        clippy::unreadable_literal,
+        clippy::too_many_lines,
+        clippy::many_single_char_names,
+        clippy::neg_multiply,
+        clippy::suboptimal_flops,
+        unused_variables
+    )]
+    #[allow(clippy::double_parens, unused_parens)]
+    fn task_space_inertia_lanes<const L: usize>(
+        q: &[[f64; L]; 6],
+    ) -> [[[f64; L]; 6]; 6] {
+        let q = a_lanes(q);
+        let (s6, c6) = sin_cos(q[5]);
+        let (s5, c5) = sin_cos(q[4]);
+        let (s4, c4) = sin_cos(q[3]);
+        let (s3, c3) = sin_cos(q[2]);
+        let (s2, c2) = sin_cos(q[1]);
+        let (s1, c1) = sin_cos(q[0]);
+        let x0 = 0.000010000000000000026 * (s6 * s6);
+        let x1 = 0.00001 + 0.000010000000000000026 * (s6 * c6);
+        let x2 = 0.0048775906 - x0;
+        let x3 = -0.060163 * s5;
+        let x4 = -0.0026875906000000003 - x0;
+        let x5 = x4 * (s5 * s5);
+        let x6 = x0 + x5;
+        let x7 = c5 * x1 + 0.0064688591 * s5;
+        let x8 = s5 * x1 - 0.0064688591 * c5;
+        let x9 = -0.00001 - x4 * (s5 * c5);
+        let x10 = -0.030275448849999997 - x0;
+        let x11 = 0.000492 - x8;
+        let x12 = 0.03430544885 - x5;
+        let x13 = c4 * x3 + 0.29563049999999996 * s4;
+        let x14 = s4 * x3 - 0.29563049999999996 * c4;
+        let x15 = x6 - x10;
+        let x16 = s4 * s4;
+        let x17 = s4 * c4;
+        let x18 = x15 * x16 - x7 * (2.0 * x17);
+        let x19 = c4 * x9 - s4 * x11;
+        let x20 = 0.019726364766 * c5;
+        let x21 = 0.163941 * x13;
+        let x22 = 1.1446 * x13;
+        let x23 = x6 - x18 + x20;
+        let x24 = s4 * x9 + c4 * x11 - 0.163941 * x14;
+        let x25 = 0.00008 + (x15 * x17 - x7 * (1.0 - 2.0 * x16) + 0.5723 * x14);
+        let x26 = 0.5231981187195001 + (x19 - (x21 - 0.034431284900000005 * c5));
+        let x27 = 2.2003040691500004 + (x10 + x18 + (x20 - x22));
+        let x28 = 2.2076240691500004 + (x12 - x22);
+        let x29 = -3.9170105000000004 + x13;
+        let x30 = s3 * x14;
+        let x31 = c3 * x29 - x30;
+        let x32 = x23 - x27;
+        let x33 = s3 * s3;
+        let x34 = s3 * c3;
+        let x35 = x32 * x33 + x25 * (2.0 * x34);
+        let x36 = s3 * x24;
+        let x37 = c3 * x26 - x36;
+        let x38 = c3 * x24;
+        let x39 = s3 * x26 + x38;
+        let x40 = 1.224 * x31;
+        let x41 = 4.6602922399999995 + (x27 + x35 - x40);
+        let x42 = 0.5784022511645649
+            + (x41
+                + ((x23 - x35 - x41) * (s2 * s2)
+                    + (0.00005
+                        + (x32 * x34 + x25 * (1.0 - 2.0 * x33)
+                            + 0.612 * (s3 * x29 + c3 * x14))) * (2.0 * (s2 * c2))));
+        let x43 = x19 - x21;
+        let x44 = x12 - 0.5723 * x13;
+        let x45 = -0.060163 * c5;
+        let x46 = c4 * x45;
+        let x47 = s4 * x45;
+        let x48 = c4 * x7 + s4 * x2 - 0.163941 * x47;
+        let x49 = s4 * x7 - c4 * x2 + (0.163941 * x46 - 0.034431284900000005 * s5);
+        let x50 = x8 - 0.5723 * x47;
+        let x51 = -0.00034 * s5;
+        let x52 = 0.00034 * c5;
+        let x53 = c4 * x51;
+        let x54 = s4 * x51;
+        let x55 = -0.612 * c2;
+        let x56 = c2 * c3 - s2 * s3;
+        let x57 = c2 * s3 + s2 * c3;
+        let x58 = 0.612 * s2;
+        let x59 = -0.5723 * x56 - 0.612 * c2;
+        let x60 = c4 * x56 - s4 * x57;
+        let x61 = s4 * x56 + c4 * x57;
+        let x62 = c1 * x61;
+        let x63 = s1 * x61;
+        let x64 = c1 * x59 + 0.163941 * s1;
+        let x65 = s1 * x59 - 0.163941 * c1;
+        let x66 = 0.1273 + (-0.5723 * x57 - x58);
+        let x67 = s1 * c5 - s5 * (c1 * x60);
+        let x68 = s5 * (s1 * x60) + c1 * c5;
+        let x69 = s5 * x61;
+        let x70 = 0.0922 * x67;
+        let x71 = x64 + 0.1157 * x62 + x70;
+        let x72 = 0.0922 * x68;
+        let x73 = x65 + 0.1157 * x63 - x72;
+        let x74 = 0.0922 * x69;
+        let x75 = x66 - 0.1157 * x60 - x74;
+        let x76 = x75 - 0.1273;
+        let x77 = s1 * x73 + c1 * x71;
+        let x78 = x75 - (0.1273 - x58);
+        let x79 = x75 - x66;
+        let x80 = 1.0 / x42;
+        let x81 = (s2 * (1.07413822858 + (x37 + 0.036819756 * c5))
+            + c2 * (0.00002 + x39)) * x80;
+        let x82 = (s2 * x37 + c2 * x39) * x80;
+        let x83 = (s2 * (c3 * x43 - x36) + c2 * (x38 + s3 * x43)) * x80;
+        let x84 = (s2 * (c3 * x48 - s3 * x49)
+            + c2 * (s3 * x48 + c3 * x49 - 0.036819756 * s5)) * x80;
+        let x85 = (s2 * (c3 * x53 - s3 * x54) + c2 * (s3 * x53 + c3 * x54)) * x80;
+        let x86 = 4.687182239999999 + (x28 - x40) - x42 * (x81 * x81);
+        let x87 = 1.0 / x86;
+        let x88 = x87 * (x28 - 0.612 * x31 - x42 * (x81 * x82));
+        let x89 = x87 * (x44 - 0.612 * (c3 * x13 - x30) - x42 * (x81 * x83));
+        let x90 = x87 * (x50 - 0.612 * (s3 * x46 + c3 * x47) - x42 * (x81 * x84));
+        let x91 = x87 * (x52 - x42 * (x81 * x85));
+        let x92 = x28 - x42 * (x82 * x82) - x86 * (x88 * x88);
+        let x93 = 1.0 / x92;
+        let x94 = x93 * (x44 - x42 * (x82 * x83) - x86 * (x88 * x89));
+        let x95 = x93 * (x50 - x42 * (x82 * x84) - x86 * (x88 * x90));
+        let x96 = x93 * (x52 - x42 * (x82 * x85) - x86 * (x88 * x91));
+        let x97 = x12 - x42 * (x83 * x83) - x86 * (x89 * x89) - x92 * (x94 * x94);
+        let x98 = 1.0 / x97;
+        let x99 = x98 * (x8 - x42 * (x83 * x84) - x86 * (x89 * x90) - x92 * (x94 * x95));
+        let x100 = x98
+            * (x52 - x42 * (x83 * x85) - x86 * (x89 * x91) - x92 * (x94 * x96));
+        let x101 = x2 - x42 * (x84 * x84) - x86 * (x90 * x90) - x92 * (x95 * x95)
+            - x97 * (x99 * x99);
+        let x102 = 1.0 / x101;
+        let x103 = x102
+            * (x42 * (x84 * x85) + x86 * (x90 * x91) + x92 * (x95 * x96)
+                + x97 * (x99 * x100));
+        let x104 = 1.0
+            / (0.00034 - x42 * (x85 * x85) - x86 * (x91 * x91) - x92 * (x96 * x96)
+                - x97 * (x100 * x100) - x101 * (x103 * x103));
+        let x105 = x73 * x81 - c1 * x76;
+        let x106 = x73 * x82 - c1 * x78 - x88 * x105;
+        let x107 = x73 * x83 - c1 * x79 - x89 * x105 - x94 * x106;
+        let x108 = x73 * x84 - (x63 * x74 + x60 * x72) - x90 * x105 - x95 * x106
+            - x99 * x107;
+        let x109 = x73 * x85 - x91 * x105 - x96 * x106 - x100 * x107 + x103 * x108;
+        let x110 = s1 * x76 + x71 * x81;
+        let x111 = x88 * x110 - (s1 * x78 + x71 * x82);
+        let x112 = x89 * x110 - (s1 * x79 + x71 * x83) - x94 * x111;
+        let x113 = x62 * x74 - x60 * x70 - x71 * x84 + x90 * x110 - x95 * x111
+            - x99 * x112;
+        let x114 = x91 * x110 - x71 * x85 - x96 * x111 - x100 * x112 + x103 * x113;
+        let x115 = s1 * (x73 - s1 * x55) + c1 * (x71 - c1 * x55) - x77 * x88;
+        let x116 = s1 * (x73 - x65) + c1 * (x71 - x64) - x77 * x89 - x94 * x115;
+        let x117 = x62 * x72 + x63 * x70 + x77 * x90 + x95 * x115 + x99 * x116;
+        let x118 = x77 * x91 + x96 * x115 + x100 * x116 + x103 * x117;
+        let x119 = s1 - s1 * x88;
+        let x120 = s1 - s1 * x89 - x94 * x119;
+        let x121 = x62 - s1 * x90 - x95 * x119 - x99 * x120;
+        let x122 = x67 - s1 * x91 - x96 * x119 - x100 * x120 + x103 * x121;
+        let x123 = c1 * x88 - c1;
+        let x124 = c1 * x89 - c1 - x94 * x123;
+        let x125 = x63 + c1 * x90 - x95 * x123 - x99 * x124;
+        let x126 = c1 * x91 - x68 - x96 * x123 - x100 * x124 + x103 * x125;
+        let x127 = x81 * x88 - x82;
+        let x128 = x81 * x89 - x83 - x94 * x127;
+        let x129 = x81 * x90 - (x60 + x84) - x95 * x127 - x99 * x128;
+        let x130 = x81 * x91 - (x69 + x85) - x96 * x127 - x100 * x128 + x103 * x129;
+        let x131 = x73 * x80;
+        let x132 = x73 * x131 + x105 * (x87 * x105) + x106 * (x93 * x106)
+            + x107 * (x98 * x107) + x108 * (x102 * x108) + x109 * (x104 * x109);
+        let x133 = x71 * x80;
+        let x134 = x87 * x110;
+        let x135 = x93 * x111;
+        let x136 = x98 * x112;
+        let x137 = x102 * x113;
+        let x138 = x104 * x114;
+        let x139 = x77 * x87;
+        let x140 = x93 * x115;
+        let x141 = x98 * x116;
+        let x142 = x102 * x117;
+        let x143 = x104 * x118;
+        let x144 = s1 * x87;
+        let x145 = x93 * x119;
+        let x146 = x98 * x120;
+        let x147 = x102 * x121;
+        let x148 = x104 * x122;
+        let x149 = c1 * x87;
+        let x150 = x93 * x123;
+        let x151 = x98 * x124;
+        let x152 = x102 * x125;
+        let x153 = x104 * x126;
+        let x154 = x81 * x87;
+        let x155 = x93 * x127;
+        let x156 = x98 * x128;
+        let x157 = x102 * x129;
+        let x158 = x104 * x130;
+        let x159 = 1.0 / x132;
+        let x160 = (x106 * x135 - (x73 * x133 + x105 * x134) + x107 * x136 + x108 * x137
+            + x109 * x138) * x159;
+        let x161 = (x105 * x139 + x106 * x140 + x107 * x141 - x108 * x142 - x109 * x143)
+            * x159;
+        let x162 = (x105 * x144 + x106 * x145 + x107 * x146 + x108 * x147 + x109 * x148)
+            * x159;
+        let x163 = (x106 * x150 - x105 * x149 + x107 * x151 + x108 * x152 + x109 * x153)
+            * x159;
+        let x164 = (x106 * x155 - (x131 + x105 * x154) + x107 * x156 + x108 * x157
+            + x109 * x158) * x159;
+        let x165 = x71 * x133 + x110 * x134 + x111 * x135 + x112 * x136 + x113 * x137
+            + x114 * x138 - x132 * (x160 * x160);
+        let x166 = 1.0 / x165;
+        let x167 = x166
+            * (x111 * x140 - x110 * x139 + x112 * x141 - x113 * x142 - x114 * x143
+                - x132 * (x160 * x161));
+        let x168 = x166
+            * (x111 * x145 - x110 * x144 + x112 * x146 + x113 * x147 + x114 * x148
+                - x132 * (x160 * x162));
+        let x169 = x166
+            * (x110 * x149 + x111 * x150 + x112 * x151 + x113 * x152 + x114 * x153
+                - x132 * (x160 * x163));
+        let x170 = x166
+            * (x133 + x110 * x154 + x111 * x155 + x112 * x156 + x113 * x157 + x114 * x158
+                - x132 * (x160 * x164));
+        let x171 = x77 * x139 + x115 * x140 + x116 * x141 + x117 * x142 + x118 * x143
+            - x132 * (x161 * x161) - x165 * (x167 * x167);
+        let x172 = 1.0 / x171;
+        let x173 = x172
+            * (x77 * x144 + x115 * x145 + x116 * x146 - x117 * x147 - x118 * x148
+                - x132 * (x161 * x162) - x165 * (x167 * x168));
+        let x174 = x172
+            * (x115 * x150 - x77 * x149 + x116 * x151 - x117 * x152 - x118 * x153
+                - x132 * (x161 * x163) - x165 * (x167 * x169));
+        let x175 = x172
+            * (x115 * x155 - x77 * x154 + x116 * x156 - x117 * x157 - x118 * x158
+                - x132 * (x161 * x164) - x165 * (x167 * x170));
+        let x176 = s1 * x144 + x119 * x145 + x120 * x146 + x121 * x147 + x122 * x148
+            - x132 * (x162 * x162) - x165 * (x168 * x168) - x171 * (x173 * x173);
+        let x177 = 1.0 / x176;
+        let x178 = x177
+            * (x119 * x150 - s1 * x149 + x120 * x151 + x121 * x152 + x122 * x153
+                - x132 * (x162 * x163) - x165 * (x168 * x169) - x171 * (x173 * x174));
+        let x179 = x177
+            * (x119 * x155 - s1 * x154 + x120 * x156 + x121 * x157 + x122 * x158
+                - x132 * (x162 * x164) - x165 * (x168 * x170) - x171 * (x173 * x175));
+        let x180 = c1 * x149 + x123 * x150 + x124 * x151 + x125 * x152 + x126 * x153
+            - x132 * (x163 * x163) - x165 * (x169 * x169) - x171 * (x174 * x174)
+            - x176 * (x178 * x178);
+        let x181 = 1.0 / x180;
+        let x182 = x181
+            * (c1 * x154 + x123 * x155 + x124 * x156 + x125 * x157 + x126 * x158
+                - x132 * (x163 * x164) - x165 * (x169 * x170) - x171 * (x174 * x175)
+                - x176 * (x178 * x179));
+        let x183 = 1.0
+            / (x80 + x81 * x154 + x127 * x155 + x128 * x156 + x129 * x157 + x130 * x158
+                - x132 * (x164 * x164) - x165 * (x170 * x170) - x171 * (x175 * x175)
+                - x176 * (x179 * x179) - x180 * (x182 * x182));
+        let x184 = x160 * x167 - x161;
+        let x185 = x160 * x168 - x162 - x173 * x184;
+        let x186 = x160 * x169 - x163 - x174 * x184 - x178 * x185;
+        let x187 = x183 * (x160 * x170 - x164 - x175 * x184 - x179 * x185 - x182 * x186);
+        let x188 = x181 * x186 - x182 * x187;
+        let x189 = x177 * x185 - x178 * x188 - x179 * x187;
+        let x190 = x172 * x184 - x173 * x189 - x174 * x188 - x175 * x187;
+        let x191 = x160 * x166 + x167 * x190 + x168 * x189 + x169 * x188 + x170 * x187;
+        let x192 = -x191;
+        let x193 = x167 * x173 - x168;
+        let x194 = x167 * x174 - x169 - x178 * x193;
+        let x195 = x183 * (x167 * x175 - x170 - x179 * x193 - x182 * x194);
+        let x196 = x181 * x194 - x182 * x195;
+        let x197 = x177 * x193 - x178 * x196 - x179 * x195;
+        let x198 = x167 * x172 + x173 * x197 + x174 * x196 + x175 * x195;
+        let x199 = -x198;
+        let x200 = x173 * x178 - x174;
+        let x201 = x183 * (x173 * x179 - x175 - x182 * x200);
+        let x202 = x181 * x200 - x182 * x201;
+        let x203 = x173 * x177 + x178 * x202 + x179 * x201;
+        let x204 = -x203;
+        let x205 = x183 * (x178 * x182 - x179);
+        let x206 = x178 * x181 + x182 * x205;
+        let x207 = -x206;
+        let x208 = x182 * x183;
+        let x209 = -x208;
+        [
+            [
+                (x159 + x160 * x191 - x161 * x190 - x162 * x189 - x163 * x188
+                    - x164 * x187)
+                    .0,
+                (x192).0,
+                (x190).0,
+                (x189).0,
+                (x188).0,
+                (x187).0,
+            ],
+            [
+                (x192).0,
+                (x166 + x167 * x198 - x168 * x197 - x169 * x196 - x170 * x195).0,
+                (x199).0,
+                (x197).0,
+                (x196).0,
+                (x195).0,
+            ],
+            [
+                (x190).0,
+                (x199).0,
+                (x172 + x173 * x203 - x174 * x202 - x175 * x201).0,
+                (x204).0,
+                (x202).0,
+                (x201).0,
+            ],
+            [
+                (x189).0,
+                (x197).0,
+                (x204).0,
+                (x177 + x178 * x206 - x179 * x205).0,
+                (x207).0,
+                (x205).0,
+            ],
+            [(x188).0, (x196).0, (x202).0, (x207).0, (x181 + x182 * x208).0, (x209).0],
+            [(x187).0, (x195).0, (x201).0, (x205).0, (x209).0, (x183).0],
+        ]
+    }
+    /// [`super::task_space_inertia`] of four states at once: every joint vector is `[joint][lane]`, every output has the lane innermost.
+    #[must_use]
+    #[inline]
+    pub fn task_space_inertia(q: &[[f64; 4]; 6]) -> [[[f64; 4]; 6]; 6] {
+        #[cfg(target_feature = "avx")] { task_space_inertia_lanes::<4>(q) }
+        #[cfg(not(target_feature = "avx"))]
+        {
+            let (a, b) = (
+                task_space_inertia_lanes::<2>(&low(q)),
+                task_space_inertia_lanes::<2>(&high(q)),
+            );
+            [
+                [
+                    join(a[0][0], b[0][0]),
+                    join(a[0][1], b[0][1]),
+                    join(a[0][2], b[0][2]),
+                    join(a[0][3], b[0][3]),
+                    join(a[0][4], b[0][4]),
+                    join(a[0][5], b[0][5]),
+                ],
+                [
+                    join(a[1][0], b[1][0]),
+                    join(a[1][1], b[1][1]),
+                    join(a[1][2], b[1][2]),
+                    join(a[1][3], b[1][3]),
+                    join(a[1][4], b[1][4]),
+                    join(a[1][5], b[1][5]),
+                ],
+                [
+                    join(a[2][0], b[2][0]),
+                    join(a[2][1], b[2][1]),
+                    join(a[2][2], b[2][2]),
+                    join(a[2][3], b[2][3]),
+                    join(a[2][4], b[2][4]),
+                    join(a[2][5], b[2][5]),
+                ],
+                [
+                    join(a[3][0], b[3][0]),
+                    join(a[3][1], b[3][1]),
+                    join(a[3][2], b[3][2]),
+                    join(a[3][3], b[3][3]),
+                    join(a[3][4], b[3][4]),
+                    join(a[3][5], b[3][5]),
+                ],
+                [
+                    join(a[4][0], b[4][0]),
+                    join(a[4][1], b[4][1]),
+                    join(a[4][2], b[4][2]),
+                    join(a[4][3], b[4][3]),
+                    join(a[4][4], b[4][4]),
+                    join(a[4][5], b[4][5]),
+                ],
+                [
+                    join(a[5][0], b[5][0]),
+                    join(a[5][1], b[5][1]),
+                    join(a[5][2], b[5][2]),
+                    join(a[5][3], b[5][3]),
+                    join(a[5][4], b[5][4]),
+                    join(a[5][5], b[5][5]),
+                ],
+            ]
+        }
+    }
 }
 /// The same functions in single precision, for microcontrollers
 /// with a single-precision FPU.
@@ -8304,6 +11744,23 @@ pub mod f32 {
         pub bias: [f32; 6],
         /// As `gravity` returns it.
         pub gravity: [f32; 6],
+    }
+    /// What `task_space_terms` returns: each field as the function of that name returns it.
+    #[derive(Clone, Copy, Debug, PartialEq)]
+    #[allow(dead_code)]
+    pub struct TaskSpaceTerms {
+        /// As `inertia` returns it.
+        pub inertia: [[f32; 6]; 6],
+        /// As `bias` returns it.
+        pub bias: [f32; 6],
+        /// As `gravity` returns it.
+        pub gravity: [f32; 6],
+        /// As `dynamically_consistent_inverse` returns it.
+        pub dynamically_consistent_inverse: [[f32; 6]; 6],
+        /// As `nullspace_projector` returns it.
+        pub nullspace_projector: [[f32; 6]; 6],
+        /// As `jacobian` returns it.
+        pub jacobian: [[f32; 6]; 6],
     }
     /// Forward kinematics: the pose of the tip frame in the base frame, `⁰T_tip(q) = ⁰T_1 ⋯`, as a row-major homogeneous matrix (rotation; translation in m). `q` in rad (m for prismatic joints).
     ///
@@ -13984,6 +17441,3075 @@ pub mod f32 {
             x274,
         ]
     }
+    /// The task-space (operational-space) inertia at the tip, `Λ(q) = (J M⁻¹ Jᵀ)⁻¹` (Khatib 1987), in `jacobian`'s point, axes and rows `[v; ω]`: kg in the force rows of linear motion, kg·m² in the moment rows, kg·m across; exactly symmetric. One pivot-free LDLᵀ of `M`, `Y = L⁻¹ Jᵀ`, `Λ⁻¹ = Yᵀ D⁻¹ Y`, one LDLᵀ of the 6×6 `Λ⁻¹`. Infinite or NaN at a singular pose, inaccurate near one (error about `1e-16 / (σ_min/σ_max)²` of the scaled Jacobian, see `manipulability`): use `task_space_inertia_damped` there. Only for arms whose tip Jacobian has rank 6.
+    ///
+    /// Cost: 604 mul, 395 add, 5 neg, 12 div, 0 sqrt, 6 sin_cos (kanegen op count, after simplification and sharing).
+    #[must_use]
+    #[inline]
+    #[allow(
+        clippy::approx_constant,
+        clippy::excessive_precision,
+        clippy::unreadable_literal,
+        clippy::too_many_lines,
+        clippy::many_single_char_names,
+        clippy::neg_multiply,
+        clippy::suboptimal_flops,
+        unused_variables
+    )]
+    #[allow(dead_code)]
+    pub fn task_space_inertia(q: &[f32; 6]) -> [[f32; 6]; 6] {
+        let ([s3, s4, s5, s6, s1, s2, _, _], [c3, c4, c5, c6, c1, c2, _, _]) = sin_cos_all([
+            q[2],
+            q[3],
+            q[4],
+            q[5],
+            q[0],
+            q[1],
+            0.0,
+            0.0,
+        ]);
+        let x0 = 0.00001 * (s6 * s6);
+        let x1 = 0.00001 + 0.00001 * (s6 * c6);
+        let x2 = 0.0048775906 - x0;
+        let x3 = -0.060163 * s5;
+        let x4 = -0.0026875907 - x0;
+        let x5 = x4 * (s5 * s5);
+        let x6 = x0 + x5;
+        let x7 = c5 * x1 + 0.006468859 * s5;
+        let x8 = s5 * x1 - 0.006468859 * c5;
+        let x9 = -0.00001 - x4 * (s5 * c5);
+        let x10 = -0.03027545 - x0;
+        let x11 = 0.000492 - x8;
+        let x12 = 0.03430545 - x5;
+        let x13 = c4 * x3 + 0.2956305 * s4;
+        let x14 = s4 * x3 - 0.2956305 * c4;
+        let x15 = x6 - x10;
+        let x16 = s4 * s4;
+        let x17 = s4 * c4;
+        let x18 = x15 * x16 - x7 * (2.0 * x17);
+        let x19 = c4 * x9 - s4 * x11;
+        let x20 = 0.019726364 * c5;
+        let x21 = 0.163941 * x13;
+        let x22 = 1.1446 * x13;
+        let x23 = x6 - x18 + x20;
+        let x24 = s4 * x9 + c4 * x11 - 0.163941 * x14;
+        let x25 = 0.00008 + (x15 * x17 - x7 * (1.0 - 2.0 * x16) + 0.5723 * x14);
+        let x26 = 0.5231981 + (x19 - (x21 - 0.034431286 * c5));
+        let x27 = 2.200304 + (x10 + x18 + (x20 - x22));
+        let x28 = 2.207624 + (x12 - x22);
+        let x29 = -3.9170105 + x13;
+        let x30 = s3 * x14;
+        let x31 = c3 * x29 - x30;
+        let x32 = x23 - x27;
+        let x33 = s3 * s3;
+        let x34 = s3 * c3;
+        let x35 = x32 * x33 + x25 * (2.0 * x34);
+        let x36 = s3 * x24;
+        let x37 = c3 * x26 - x36;
+        let x38 = c3 * x24;
+        let x39 = s3 * x26 + x38;
+        let x40 = 1.224 * x31;
+        let x41 = 4.660292 + (x27 + x35 - x40);
+        let x42 = 0.5784023
+            + (x41
+                + ((x23 - x35 - x41) * (s2 * s2)
+                    + (0.00005
+                        + (x32 * x34 + x25 * (1.0 - 2.0 * x33)
+                            + 0.612 * (s3 * x29 + c3 * x14))) * (2.0 * (s2 * c2))));
+        let x43 = x19 - x21;
+        let x44 = x12 - 0.5723 * x13;
+        let x45 = -0.060163 * c5;
+        let x46 = c4 * x45;
+        let x47 = s4 * x45;
+        let x48 = c4 * x7 + s4 * x2 - 0.163941 * x47;
+        let x49 = s4 * x7 - c4 * x2 + (0.163941 * x46 - 0.034431286 * s5);
+        let x50 = x8 - 0.5723 * x47;
+        let x51 = -0.00034 * s5;
+        let x52 = 0.00034 * c5;
+        let x53 = c4 * x51;
+        let x54 = s4 * x51;
+        let x55 = -0.612 * c2;
+        let x56 = c2 * c3 - s2 * s3;
+        let x57 = c2 * s3 + s2 * c3;
+        let x58 = 0.612 * s2;
+        let x59 = -0.5723 * x56 - 0.612 * c2;
+        let x60 = c4 * x56 - s4 * x57;
+        let x61 = s4 * x56 + c4 * x57;
+        let x62 = c1 * x61;
+        let x63 = s1 * x61;
+        let x64 = c1 * x59 + 0.163941 * s1;
+        let x65 = s1 * x59 - 0.163941 * c1;
+        let x66 = 0.1273 + (-0.5723 * x57 - x58);
+        let x67 = s1 * c5 - s5 * (c1 * x60);
+        let x68 = s5 * (s1 * x60) + c1 * c5;
+        let x69 = s5 * x61;
+        let x70 = 0.0922 * x67;
+        let x71 = x64 + 0.1157 * x62 + x70;
+        let x72 = 0.0922 * x68;
+        let x73 = x65 + 0.1157 * x63 - x72;
+        let x74 = 0.0922 * x69;
+        let x75 = x66 - 0.1157 * x60 - x74;
+        let x76 = x75 - 0.1273;
+        let x77 = s1 * x73 + c1 * x71;
+        let x78 = x75 - (0.1273 - x58);
+        let x79 = x75 - x66;
+        let x80 = 1.0 / x42;
+        let x81 = (s2 * (1.0741383 + (x37 + 0.036819756 * c5)) + c2 * (0.00002 + x39))
+            * x80;
+        let x82 = (s2 * x37 + c2 * x39) * x80;
+        let x83 = (s2 * (c3 * x43 - x36) + c2 * (x38 + s3 * x43)) * x80;
+        let x84 = (s2 * (c3 * x48 - s3 * x49)
+            + c2 * (s3 * x48 + c3 * x49 - 0.036819756 * s5)) * x80;
+        let x85 = (s2 * (c3 * x53 - s3 * x54) + c2 * (s3 * x53 + c3 * x54)) * x80;
+        let x86 = 4.6871824 + (x28 - x40) - x42 * (x81 * x81);
+        let x87 = 1.0 / x86;
+        let x88 = x87 * (x28 - 0.612 * x31 - x42 * (x81 * x82));
+        let x89 = x87 * (x44 - 0.612 * (c3 * x13 - x30) - x42 * (x81 * x83));
+        let x90 = x87 * (x50 - 0.612 * (s3 * x46 + c3 * x47) - x42 * (x81 * x84));
+        let x91 = x87 * (x52 - x42 * (x81 * x85));
+        let x92 = x28 - x42 * (x82 * x82) - x86 * (x88 * x88);
+        let x93 = 1.0 / x92;
+        let x94 = x93 * (x44 - x42 * (x82 * x83) - x86 * (x88 * x89));
+        let x95 = x93 * (x50 - x42 * (x82 * x84) - x86 * (x88 * x90));
+        let x96 = x93 * (x52 - x42 * (x82 * x85) - x86 * (x88 * x91));
+        let x97 = x12 - x42 * (x83 * x83) - x86 * (x89 * x89) - x92 * (x94 * x94);
+        let x98 = 1.0 / x97;
+        let x99 = x98 * (x8 - x42 * (x83 * x84) - x86 * (x89 * x90) - x92 * (x94 * x95));
+        let x100 = x98
+            * (x52 - x42 * (x83 * x85) - x86 * (x89 * x91) - x92 * (x94 * x96));
+        let x101 = x2 - x42 * (x84 * x84) - x86 * (x90 * x90) - x92 * (x95 * x95)
+            - x97 * (x99 * x99);
+        let x102 = 1.0 / x101;
+        let x103 = x102
+            * (x42 * (x84 * x85) + x86 * (x90 * x91) + x92 * (x95 * x96)
+                + x97 * (x99 * x100));
+        let x104 = 1.0
+            / (0.00034 - x42 * (x85 * x85) - x86 * (x91 * x91) - x92 * (x96 * x96)
+                - x97 * (x100 * x100) - x101 * (x103 * x103));
+        let x105 = x73 * x81 - c1 * x76;
+        let x106 = x73 * x82 - c1 * x78 - x88 * x105;
+        let x107 = x73 * x83 - c1 * x79 - x89 * x105 - x94 * x106;
+        let x108 = x73 * x84 - (x63 * x74 + x60 * x72) - x90 * x105 - x95 * x106
+            - x99 * x107;
+        let x109 = x73 * x85 - x91 * x105 - x96 * x106 - x100 * x107 + x103 * x108;
+        let x110 = s1 * x76 + x71 * x81;
+        let x111 = x88 * x110 - (s1 * x78 + x71 * x82);
+        let x112 = x89 * x110 - (s1 * x79 + x71 * x83) - x94 * x111;
+        let x113 = x62 * x74 - x60 * x70 - x71 * x84 + x90 * x110 - x95 * x111
+            - x99 * x112;
+        let x114 = x91 * x110 - x71 * x85 - x96 * x111 - x100 * x112 + x103 * x113;
+        let x115 = s1 * (x73 - s1 * x55) + c1 * (x71 - c1 * x55) - x77 * x88;
+        let x116 = s1 * (x73 - x65) + c1 * (x71 - x64) - x77 * x89 - x94 * x115;
+        let x117 = x62 * x72 + x63 * x70 + x77 * x90 + x95 * x115 + x99 * x116;
+        let x118 = x77 * x91 + x96 * x115 + x100 * x116 + x103 * x117;
+        let x119 = s1 - s1 * x88;
+        let x120 = s1 - s1 * x89 - x94 * x119;
+        let x121 = x62 - s1 * x90 - x95 * x119 - x99 * x120;
+        let x122 = x67 - s1 * x91 - x96 * x119 - x100 * x120 + x103 * x121;
+        let x123 = c1 * x88 - c1;
+        let x124 = c1 * x89 - c1 - x94 * x123;
+        let x125 = x63 + c1 * x90 - x95 * x123 - x99 * x124;
+        let x126 = c1 * x91 - x68 - x96 * x123 - x100 * x124 + x103 * x125;
+        let x127 = x81 * x88 - x82;
+        let x128 = x81 * x89 - x83 - x94 * x127;
+        let x129 = x81 * x90 - (x60 + x84) - x95 * x127 - x99 * x128;
+        let x130 = x81 * x91 - (x69 + x85) - x96 * x127 - x100 * x128 + x103 * x129;
+        let x131 = x73 * x80;
+        let x132 = x73 * x131 + x105 * (x87 * x105) + x106 * (x93 * x106)
+            + x107 * (x98 * x107) + x108 * (x102 * x108) + x109 * (x104 * x109);
+        let x133 = x71 * x80;
+        let x134 = x87 * x110;
+        let x135 = x93 * x111;
+        let x136 = x98 * x112;
+        let x137 = x102 * x113;
+        let x138 = x104 * x114;
+        let x139 = x77 * x87;
+        let x140 = x93 * x115;
+        let x141 = x98 * x116;
+        let x142 = x102 * x117;
+        let x143 = x104 * x118;
+        let x144 = s1 * x87;
+        let x145 = x93 * x119;
+        let x146 = x98 * x120;
+        let x147 = x102 * x121;
+        let x148 = x104 * x122;
+        let x149 = c1 * x87;
+        let x150 = x93 * x123;
+        let x151 = x98 * x124;
+        let x152 = x102 * x125;
+        let x153 = x104 * x126;
+        let x154 = x81 * x87;
+        let x155 = x93 * x127;
+        let x156 = x98 * x128;
+        let x157 = x102 * x129;
+        let x158 = x104 * x130;
+        let x159 = 1.0 / x132;
+        let x160 = (x106 * x135 - (x73 * x133 + x105 * x134) + x107 * x136 + x108 * x137
+            + x109 * x138) * x159;
+        let x161 = (x105 * x139 + x106 * x140 + x107 * x141 - x108 * x142 - x109 * x143)
+            * x159;
+        let x162 = (x105 * x144 + x106 * x145 + x107 * x146 + x108 * x147 + x109 * x148)
+            * x159;
+        let x163 = (x106 * x150 - x105 * x149 + x107 * x151 + x108 * x152 + x109 * x153)
+            * x159;
+        let x164 = (x106 * x155 - (x131 + x105 * x154) + x107 * x156 + x108 * x157
+            + x109 * x158) * x159;
+        let x165 = x71 * x133 + x110 * x134 + x111 * x135 + x112 * x136 + x113 * x137
+            + x114 * x138 - x132 * (x160 * x160);
+        let x166 = 1.0 / x165;
+        let x167 = x166
+            * (x111 * x140 - x110 * x139 + x112 * x141 - x113 * x142 - x114 * x143
+                - x132 * (x160 * x161));
+        let x168 = x166
+            * (x111 * x145 - x110 * x144 + x112 * x146 + x113 * x147 + x114 * x148
+                - x132 * (x160 * x162));
+        let x169 = x166
+            * (x110 * x149 + x111 * x150 + x112 * x151 + x113 * x152 + x114 * x153
+                - x132 * (x160 * x163));
+        let x170 = x166
+            * (x133 + x110 * x154 + x111 * x155 + x112 * x156 + x113 * x157 + x114 * x158
+                - x132 * (x160 * x164));
+        let x171 = x77 * x139 + x115 * x140 + x116 * x141 + x117 * x142 + x118 * x143
+            - x132 * (x161 * x161) - x165 * (x167 * x167);
+        let x172 = 1.0 / x171;
+        let x173 = x172
+            * (x77 * x144 + x115 * x145 + x116 * x146 - x117 * x147 - x118 * x148
+                - x132 * (x161 * x162) - x165 * (x167 * x168));
+        let x174 = x172
+            * (x115 * x150 - x77 * x149 + x116 * x151 - x117 * x152 - x118 * x153
+                - x132 * (x161 * x163) - x165 * (x167 * x169));
+        let x175 = x172
+            * (x115 * x155 - x77 * x154 + x116 * x156 - x117 * x157 - x118 * x158
+                - x132 * (x161 * x164) - x165 * (x167 * x170));
+        let x176 = s1 * x144 + x119 * x145 + x120 * x146 + x121 * x147 + x122 * x148
+            - x132 * (x162 * x162) - x165 * (x168 * x168) - x171 * (x173 * x173);
+        let x177 = 1.0 / x176;
+        let x178 = x177
+            * (x119 * x150 - s1 * x149 + x120 * x151 + x121 * x152 + x122 * x153
+                - x132 * (x162 * x163) - x165 * (x168 * x169) - x171 * (x173 * x174));
+        let x179 = x177
+            * (x119 * x155 - s1 * x154 + x120 * x156 + x121 * x157 + x122 * x158
+                - x132 * (x162 * x164) - x165 * (x168 * x170) - x171 * (x173 * x175));
+        let x180 = c1 * x149 + x123 * x150 + x124 * x151 + x125 * x152 + x126 * x153
+            - x132 * (x163 * x163) - x165 * (x169 * x169) - x171 * (x174 * x174)
+            - x176 * (x178 * x178);
+        let x181 = 1.0 / x180;
+        let x182 = x181
+            * (c1 * x154 + x123 * x155 + x124 * x156 + x125 * x157 + x126 * x158
+                - x132 * (x163 * x164) - x165 * (x169 * x170) - x171 * (x174 * x175)
+                - x176 * (x178 * x179));
+        let x183 = 1.0
+            / (x80 + x81 * x154 + x127 * x155 + x128 * x156 + x129 * x157 + x130 * x158
+                - x132 * (x164 * x164) - x165 * (x170 * x170) - x171 * (x175 * x175)
+                - x176 * (x179 * x179) - x180 * (x182 * x182));
+        let x184 = x160 * x167 - x161;
+        let x185 = x160 * x168 - x162 - x173 * x184;
+        let x186 = x160 * x169 - x163 - x174 * x184 - x178 * x185;
+        let x187 = x183 * (x160 * x170 - x164 - x175 * x184 - x179 * x185 - x182 * x186);
+        let x188 = x181 * x186 - x182 * x187;
+        let x189 = x177 * x185 - x178 * x188 - x179 * x187;
+        let x190 = x172 * x184 - x173 * x189 - x174 * x188 - x175 * x187;
+        let x191 = x160 * x166 + x167 * x190 + x168 * x189 + x169 * x188 + x170 * x187;
+        let x192 = -x191;
+        let x193 = x167 * x173 - x168;
+        let x194 = x167 * x174 - x169 - x178 * x193;
+        let x195 = x183 * (x167 * x175 - x170 - x179 * x193 - x182 * x194);
+        let x196 = x181 * x194 - x182 * x195;
+        let x197 = x177 * x193 - x178 * x196 - x179 * x195;
+        let x198 = x167 * x172 + x173 * x197 + x174 * x196 + x175 * x195;
+        let x199 = -x198;
+        let x200 = x173 * x178 - x174;
+        let x201 = x183 * (x173 * x179 - x175 - x182 * x200);
+        let x202 = x181 * x200 - x182 * x201;
+        let x203 = x173 * x177 + x178 * x202 + x179 * x201;
+        let x204 = -x203;
+        let x205 = x183 * (x178 * x182 - x179);
+        let x206 = x178 * x181 + x182 * x205;
+        let x207 = -x206;
+        let x208 = x182 * x183;
+        let x209 = -x208;
+        [
+            [
+                x159 + x160 * x191 - x161 * x190 - x162 * x189 - x163 * x188
+                    - x164 * x187,
+                x192,
+                x190,
+                x189,
+                x188,
+                x187,
+            ],
+            [
+                x192,
+                x166 + x167 * x198 - x168 * x197 - x169 * x196 - x170 * x195,
+                x199,
+                x197,
+                x196,
+                x195,
+            ],
+            [
+                x190,
+                x199,
+                x172 + x173 * x203 - x174 * x202 - x175 * x201,
+                x204,
+                x202,
+                x201,
+            ],
+            [x189, x197, x204, x177 + x178 * x206 - x179 * x205, x207, x205],
+            [x188, x196, x202, x207, x181 + x182 * x208, x209],
+            [x187, x195, x201, x205, x209, x183],
+        ]
+    }
+    /// The damped task-space inertia `(J M⁻¹ Jᵀ + λ² I)⁻¹` at the tip (units as `task_space_inertia`; `λ²` in the units of `J M⁻¹ Jᵀ`, 1/kg, 1/(kg·m²)): symmetric positive definite, so finite, for every `lambda ≠ 0`, at singular poses and for arms of fewer than six joints too; `lambda = 0` gives `task_space_inertia`.
+    ///
+    /// Cost: 605 mul, 401 add, 5 neg, 12 div, 0 sqrt, 6 sin_cos (kanegen op count, after simplification and sharing).
+    #[must_use]
+    #[inline]
+    #[allow(
+        clippy::approx_constant,
+        clippy::excessive_precision,
+        clippy::unreadable_literal,
+        clippy::too_many_lines,
+        clippy::many_single_char_names,
+        clippy::neg_multiply,
+        clippy::suboptimal_flops,
+        unused_variables
+    )]
+    #[allow(dead_code)]
+    pub fn task_space_inertia_damped(q: &[f32; 6], lambda: f32) -> [[f32; 6]; 6] {
+        let ([s3, s4, s5, s6, s1, s2, _, _], [c3, c4, c5, c6, c1, c2, _, _]) = sin_cos_all([
+            q[2],
+            q[3],
+            q[4],
+            q[5],
+            q[0],
+            q[1],
+            0.0,
+            0.0,
+        ]);
+        let x0 = 0.00001 * (s6 * s6);
+        let x1 = 0.00001 + 0.00001 * (s6 * c6);
+        let x2 = 0.0048775906 - x0;
+        let x3 = -0.060163 * s5;
+        let x4 = -0.0026875907 - x0;
+        let x5 = x4 * (s5 * s5);
+        let x6 = x0 + x5;
+        let x7 = c5 * x1 + 0.006468859 * s5;
+        let x8 = s5 * x1 - 0.006468859 * c5;
+        let x9 = -0.00001 - x4 * (s5 * c5);
+        let x10 = -0.03027545 - x0;
+        let x11 = 0.000492 - x8;
+        let x12 = 0.03430545 - x5;
+        let x13 = c4 * x3 + 0.2956305 * s4;
+        let x14 = s4 * x3 - 0.2956305 * c4;
+        let x15 = x6 - x10;
+        let x16 = s4 * s4;
+        let x17 = s4 * c4;
+        let x18 = x15 * x16 - x7 * (2.0 * x17);
+        let x19 = c4 * x9 - s4 * x11;
+        let x20 = 0.019726364 * c5;
+        let x21 = 0.163941 * x13;
+        let x22 = 1.1446 * x13;
+        let x23 = x6 - x18 + x20;
+        let x24 = s4 * x9 + c4 * x11 - 0.163941 * x14;
+        let x25 = 0.00008 + (x15 * x17 - x7 * (1.0 - 2.0 * x16) + 0.5723 * x14);
+        let x26 = 0.5231981 + (x19 - (x21 - 0.034431286 * c5));
+        let x27 = 2.200304 + (x10 + x18 + (x20 - x22));
+        let x28 = 2.207624 + (x12 - x22);
+        let x29 = -3.9170105 + x13;
+        let x30 = s3 * x14;
+        let x31 = c3 * x29 - x30;
+        let x32 = x23 - x27;
+        let x33 = s3 * s3;
+        let x34 = s3 * c3;
+        let x35 = x32 * x33 + x25 * (2.0 * x34);
+        let x36 = s3 * x24;
+        let x37 = c3 * x26 - x36;
+        let x38 = c3 * x24;
+        let x39 = s3 * x26 + x38;
+        let x40 = 1.224 * x31;
+        let x41 = 4.660292 + (x27 + x35 - x40);
+        let x42 = 0.5784023
+            + (x41
+                + ((x23 - x35 - x41) * (s2 * s2)
+                    + (0.00005
+                        + (x32 * x34 + x25 * (1.0 - 2.0 * x33)
+                            + 0.612 * (s3 * x29 + c3 * x14))) * (2.0 * (s2 * c2))));
+        let x43 = x19 - x21;
+        let x44 = x12 - 0.5723 * x13;
+        let x45 = -0.060163 * c5;
+        let x46 = c4 * x45;
+        let x47 = s4 * x45;
+        let x48 = c4 * x7 + s4 * x2 - 0.163941 * x47;
+        let x49 = s4 * x7 - c4 * x2 + (0.163941 * x46 - 0.034431286 * s5);
+        let x50 = x8 - 0.5723 * x47;
+        let x51 = -0.00034 * s5;
+        let x52 = 0.00034 * c5;
+        let x53 = c4 * x51;
+        let x54 = s4 * x51;
+        let x55 = -0.612 * c2;
+        let x56 = c2 * c3 - s2 * s3;
+        let x57 = c2 * s3 + s2 * c3;
+        let x58 = 0.612 * s2;
+        let x59 = -0.5723 * x56 - 0.612 * c2;
+        let x60 = c4 * x56 - s4 * x57;
+        let x61 = s4 * x56 + c4 * x57;
+        let x62 = c1 * x61;
+        let x63 = s1 * x61;
+        let x64 = c1 * x59 + 0.163941 * s1;
+        let x65 = s1 * x59 - 0.163941 * c1;
+        let x66 = 0.1273 + (-0.5723 * x57 - x58);
+        let x67 = s1 * c5 - s5 * (c1 * x60);
+        let x68 = s5 * (s1 * x60) + c1 * c5;
+        let x69 = s5 * x61;
+        let x70 = 0.0922 * x67;
+        let x71 = x64 + 0.1157 * x62 + x70;
+        let x72 = 0.0922 * x68;
+        let x73 = x65 + 0.1157 * x63 - x72;
+        let x74 = 0.0922 * x69;
+        let x75 = x66 - 0.1157 * x60 - x74;
+        let x76 = x75 - 0.1273;
+        let x77 = s1 * x73 + c1 * x71;
+        let x78 = x75 - (0.1273 - x58);
+        let x79 = x75 - x66;
+        let x80 = 1.0 / x42;
+        let x81 = (s2 * (1.0741383 + (x37 + 0.036819756 * c5)) + c2 * (0.00002 + x39))
+            * x80;
+        let x82 = (s2 * x37 + c2 * x39) * x80;
+        let x83 = (s2 * (c3 * x43 - x36) + c2 * (x38 + s3 * x43)) * x80;
+        let x84 = (s2 * (c3 * x48 - s3 * x49)
+            + c2 * (s3 * x48 + c3 * x49 - 0.036819756 * s5)) * x80;
+        let x85 = (s2 * (c3 * x53 - s3 * x54) + c2 * (s3 * x53 + c3 * x54)) * x80;
+        let x86 = 4.6871824 + (x28 - x40) - x42 * (x81 * x81);
+        let x87 = 1.0 / x86;
+        let x88 = x87 * (x28 - 0.612 * x31 - x42 * (x81 * x82));
+        let x89 = x87 * (x44 - 0.612 * (c3 * x13 - x30) - x42 * (x81 * x83));
+        let x90 = x87 * (x50 - 0.612 * (s3 * x46 + c3 * x47) - x42 * (x81 * x84));
+        let x91 = x87 * (x52 - x42 * (x81 * x85));
+        let x92 = x28 - x42 * (x82 * x82) - x86 * (x88 * x88);
+        let x93 = 1.0 / x92;
+        let x94 = x93 * (x44 - x42 * (x82 * x83) - x86 * (x88 * x89));
+        let x95 = x93 * (x50 - x42 * (x82 * x84) - x86 * (x88 * x90));
+        let x96 = x93 * (x52 - x42 * (x82 * x85) - x86 * (x88 * x91));
+        let x97 = x12 - x42 * (x83 * x83) - x86 * (x89 * x89) - x92 * (x94 * x94);
+        let x98 = 1.0 / x97;
+        let x99 = x98 * (x8 - x42 * (x83 * x84) - x86 * (x89 * x90) - x92 * (x94 * x95));
+        let x100 = x98
+            * (x52 - x42 * (x83 * x85) - x86 * (x89 * x91) - x92 * (x94 * x96));
+        let x101 = x2 - x42 * (x84 * x84) - x86 * (x90 * x90) - x92 * (x95 * x95)
+            - x97 * (x99 * x99);
+        let x102 = 1.0 / x101;
+        let x103 = x102
+            * (x42 * (x84 * x85) + x86 * (x90 * x91) + x92 * (x95 * x96)
+                + x97 * (x99 * x100));
+        let x104 = 1.0
+            / (0.00034 - x42 * (x85 * x85) - x86 * (x91 * x91) - x92 * (x96 * x96)
+                - x97 * (x100 * x100) - x101 * (x103 * x103));
+        let x105 = x73 * x81 - c1 * x76;
+        let x106 = x73 * x82 - c1 * x78 - x88 * x105;
+        let x107 = x73 * x83 - c1 * x79 - x89 * x105 - x94 * x106;
+        let x108 = x73 * x84 - (x63 * x74 + x60 * x72) - x90 * x105 - x95 * x106
+            - x99 * x107;
+        let x109 = x73 * x85 - x91 * x105 - x96 * x106 - x100 * x107 + x103 * x108;
+        let x110 = s1 * x76 + x71 * x81;
+        let x111 = x88 * x110 - (s1 * x78 + x71 * x82);
+        let x112 = x89 * x110 - (s1 * x79 + x71 * x83) - x94 * x111;
+        let x113 = x62 * x74 - x60 * x70 - x71 * x84 + x90 * x110 - x95 * x111
+            - x99 * x112;
+        let x114 = x91 * x110 - x71 * x85 - x96 * x111 - x100 * x112 + x103 * x113;
+        let x115 = s1 * (x73 - s1 * x55) + c1 * (x71 - c1 * x55) - x77 * x88;
+        let x116 = s1 * (x73 - x65) + c1 * (x71 - x64) - x77 * x89 - x94 * x115;
+        let x117 = x62 * x72 + x63 * x70 + x77 * x90 + x95 * x115 + x99 * x116;
+        let x118 = x77 * x91 + x96 * x115 + x100 * x116 + x103 * x117;
+        let x119 = s1 - s1 * x88;
+        let x120 = s1 - s1 * x89 - x94 * x119;
+        let x121 = x62 - s1 * x90 - x95 * x119 - x99 * x120;
+        let x122 = x67 - s1 * x91 - x96 * x119 - x100 * x120 + x103 * x121;
+        let x123 = c1 * x88 - c1;
+        let x124 = c1 * x89 - c1 - x94 * x123;
+        let x125 = x63 + c1 * x90 - x95 * x123 - x99 * x124;
+        let x126 = c1 * x91 - x68 - x96 * x123 - x100 * x124 + x103 * x125;
+        let x127 = x81 * x88 - x82;
+        let x128 = x81 * x89 - x83 - x94 * x127;
+        let x129 = x81 * x90 - (x60 + x84) - x95 * x127 - x99 * x128;
+        let x130 = x81 * x91 - (x69 + x85) - x96 * x127 - x100 * x128 + x103 * x129;
+        let x131 = lambda * lambda;
+        let x132 = x73 * x80;
+        let x133 = x131
+            + (x73 * x132 + x105 * (x87 * x105) + x106 * (x93 * x106)
+                + x107 * (x98 * x107) + x108 * (x102 * x108) + x109 * (x104 * x109));
+        let x134 = x71 * x80;
+        let x135 = x87 * x110;
+        let x136 = x93 * x111;
+        let x137 = x98 * x112;
+        let x138 = x102 * x113;
+        let x139 = x104 * x114;
+        let x140 = x77 * x87;
+        let x141 = x93 * x115;
+        let x142 = x98 * x116;
+        let x143 = x102 * x117;
+        let x144 = x104 * x118;
+        let x145 = s1 * x87;
+        let x146 = x93 * x119;
+        let x147 = x98 * x120;
+        let x148 = x102 * x121;
+        let x149 = x104 * x122;
+        let x150 = c1 * x87;
+        let x151 = x93 * x123;
+        let x152 = x98 * x124;
+        let x153 = x102 * x125;
+        let x154 = x104 * x126;
+        let x155 = x81 * x87;
+        let x156 = x93 * x127;
+        let x157 = x98 * x128;
+        let x158 = x102 * x129;
+        let x159 = x104 * x130;
+        let x160 = 1.0 / x133;
+        let x161 = (x106 * x136 - (x73 * x134 + x105 * x135) + x107 * x137 + x108 * x138
+            + x109 * x139) * x160;
+        let x162 = (x105 * x140 + x106 * x141 + x107 * x142 - x108 * x143 - x109 * x144)
+            * x160;
+        let x163 = (x105 * x145 + x106 * x146 + x107 * x147 + x108 * x148 + x109 * x149)
+            * x160;
+        let x164 = (x106 * x151 - x105 * x150 + x107 * x152 + x108 * x153 + x109 * x154)
+            * x160;
+        let x165 = (x106 * x156 - (x132 + x105 * x155) + x107 * x157 + x108 * x158
+            + x109 * x159) * x160;
+        let x166 = x131
+            + (x71 * x134 + x110 * x135 + x111 * x136 + x112 * x137 + x113 * x138
+                + x114 * x139) - x133 * (x161 * x161);
+        let x167 = 1.0 / x166;
+        let x168 = x167
+            * (x111 * x141 - x110 * x140 + x112 * x142 - x113 * x143 - x114 * x144
+                - x133 * (x161 * x162));
+        let x169 = x167
+            * (x111 * x146 - x110 * x145 + x112 * x147 + x113 * x148 + x114 * x149
+                - x133 * (x161 * x163));
+        let x170 = x167
+            * (x110 * x150 + x111 * x151 + x112 * x152 + x113 * x153 + x114 * x154
+                - x133 * (x161 * x164));
+        let x171 = x167
+            * (x134 + x110 * x155 + x111 * x156 + x112 * x157 + x113 * x158 + x114 * x159
+                - x133 * (x161 * x165));
+        let x172 = x131
+            + (x77 * x140 + x115 * x141 + x116 * x142 + x117 * x143 + x118 * x144)
+            - x133 * (x162 * x162) - x166 * (x168 * x168);
+        let x173 = 1.0 / x172;
+        let x174 = x173
+            * (x77 * x145 + x115 * x146 + x116 * x147 - x117 * x148 - x118 * x149
+                - x133 * (x162 * x163) - x166 * (x168 * x169));
+        let x175 = x173
+            * (x115 * x151 - x77 * x150 + x116 * x152 - x117 * x153 - x118 * x154
+                - x133 * (x162 * x164) - x166 * (x168 * x170));
+        let x176 = x173
+            * (x115 * x156 - x77 * x155 + x116 * x157 - x117 * x158 - x118 * x159
+                - x133 * (x162 * x165) - x166 * (x168 * x171));
+        let x177 = x131
+            + (s1 * x145 + x119 * x146 + x120 * x147 + x121 * x148 + x122 * x149)
+            - x133 * (x163 * x163) - x166 * (x169 * x169) - x172 * (x174 * x174);
+        let x178 = 1.0 / x177;
+        let x179 = x178
+            * (x119 * x151 - s1 * x150 + x120 * x152 + x121 * x153 + x122 * x154
+                - x133 * (x163 * x164) - x166 * (x169 * x170) - x172 * (x174 * x175));
+        let x180 = x178
+            * (x119 * x156 - s1 * x155 + x120 * x157 + x121 * x158 + x122 * x159
+                - x133 * (x163 * x165) - x166 * (x169 * x171) - x172 * (x174 * x176));
+        let x181 = x131
+            + (c1 * x150 + x123 * x151 + x124 * x152 + x125 * x153 + x126 * x154)
+            - x133 * (x164 * x164) - x166 * (x170 * x170) - x172 * (x175 * x175)
+            - x177 * (x179 * x179);
+        let x182 = 1.0 / x181;
+        let x183 = x182
+            * (c1 * x155 + x123 * x156 + x124 * x157 + x125 * x158 + x126 * x159
+                - x133 * (x164 * x165) - x166 * (x170 * x171) - x172 * (x175 * x176)
+                - x177 * (x179 * x180));
+        let x184 = 1.0
+            / (x131
+                + (x80 + x81 * x155 + x127 * x156 + x128 * x157 + x129 * x158
+                    + x130 * x159) - x133 * (x165 * x165) - x166 * (x171 * x171)
+                - x172 * (x176 * x176) - x177 * (x180 * x180) - x181 * (x183 * x183));
+        let x185 = x161 * x168 - x162;
+        let x186 = x161 * x169 - x163 - x174 * x185;
+        let x187 = x161 * x170 - x164 - x175 * x185 - x179 * x186;
+        let x188 = x184 * (x161 * x171 - x165 - x176 * x185 - x180 * x186 - x183 * x187);
+        let x189 = x182 * x187 - x183 * x188;
+        let x190 = x178 * x186 - x179 * x189 - x180 * x188;
+        let x191 = x173 * x185 - x174 * x190 - x175 * x189 - x176 * x188;
+        let x192 = x161 * x167 + x168 * x191 + x169 * x190 + x170 * x189 + x171 * x188;
+        let x193 = -x192;
+        let x194 = x168 * x174 - x169;
+        let x195 = x168 * x175 - x170 - x179 * x194;
+        let x196 = x184 * (x168 * x176 - x171 - x180 * x194 - x183 * x195);
+        let x197 = x182 * x195 - x183 * x196;
+        let x198 = x178 * x194 - x179 * x197 - x180 * x196;
+        let x199 = x168 * x173 + x174 * x198 + x175 * x197 + x176 * x196;
+        let x200 = -x199;
+        let x201 = x174 * x179 - x175;
+        let x202 = x184 * (x174 * x180 - x176 - x183 * x201);
+        let x203 = x182 * x201 - x183 * x202;
+        let x204 = x174 * x178 + x179 * x203 + x180 * x202;
+        let x205 = -x204;
+        let x206 = x184 * (x179 * x183 - x180);
+        let x207 = x179 * x182 + x183 * x206;
+        let x208 = -x207;
+        let x209 = x183 * x184;
+        let x210 = -x209;
+        [
+            [
+                x160 + x161 * x192 - x162 * x191 - x163 * x190 - x164 * x189
+                    - x165 * x188,
+                x193,
+                x191,
+                x190,
+                x189,
+                x188,
+            ],
+            [
+                x193,
+                x167 + x168 * x199 - x169 * x198 - x170 * x197 - x171 * x196,
+                x200,
+                x198,
+                x197,
+                x196,
+            ],
+            [
+                x191,
+                x200,
+                x173 + x174 * x204 - x175 * x203 - x176 * x202,
+                x205,
+                x203,
+                x202,
+            ],
+            [x190, x198, x205, x178 + x179 * x207 - x180 * x206, x208, x206],
+            [x189, x197, x203, x208, x182 + x183 * x209, x210],
+            [x188, x196, x202, x206, x210, x184],
+        ]
+    }
+    /// Everything an operational-space or Cartesian impedance controller needs at one tick (Khatib 1987), from one trace with `all_terms`' work and one LDLᵀ of `M`: `inertia` `Λ = (J M⁻¹ Jᵀ)⁻¹` (as `task_space_inertia`); `bias` `Λ (J M⁻¹ b − J̇ q̇)` (N, N·m; `b` as `bias` returns it, friction included); `gravity` `Λ J M⁻¹ g` (N, N·m); `dynamically_consistent_inverse` `J̄ = M⁻¹ Jᵀ Λ` (N×6, `J J̄ = I`); `nullspace_projector` `I − Jᵀ J̄ᵀ` (N×N); `jacobian` `J`. Then `τ = Jᵀ F + nullspace_projector · τ₀` gives the tip the acceleration of `F` whatever `τ₀`.
+    ///
+    /// Cost: 1519 mul, 1145 add, 48 neg, 12 div, 0 sqrt, 8 sin_cos (kanegen op count, after simplification and sharing).
+    #[must_use]
+    #[inline]
+    #[allow(
+        clippy::approx_constant,
+        clippy::excessive_precision,
+        clippy::unreadable_literal,
+        clippy::too_many_lines,
+        clippy::many_single_char_names,
+        clippy::neg_multiply,
+        clippy::suboptimal_flops,
+        unused_variables
+    )]
+    #[allow(dead_code)]
+    pub fn task_space_terms(q: &[f32; 6], qd: &[f32; 6]) -> TaskSpaceTerms {
+        let x459 = q[1] + q[2];
+        let x461 = q[3] + x459;
+        let ([s1, s2, s3, s4, s5, s6, s23, s234], [c1, c2, c3, c4, c5, c6, c23, c234]) = sin_cos_all([
+            q[0],
+            q[1],
+            q[2],
+            q[3],
+            q[4],
+            q[5],
+            x459,
+            x461,
+        ]);
+        let x0 = -c1;
+        let x1 = -0.612 * c2;
+        let x2 = c2 * c3 - s2 * s3;
+        let x3 = c2 * s3 + s2 * c3;
+        let x4 = c1 * x1;
+        let x5 = s1 * x1;
+        let x6 = 0.612 * s2;
+        let x7 = 0.1273 - x6;
+        let x8 = 0.612 * c2;
+        let x9 = -0.5723 * x2 - x8;
+        let x10 = x2 * c4 - x3 * s4;
+        let x11 = x2 * s4 + x3 * c4;
+        let x12 = c1 * x10;
+        let x13 = c1 * x11;
+        let x14 = s1 * x10;
+        let x15 = s1 * x11;
+        let x16 = 0.163941 * s1;
+        let x17 = c1 * x9 + x16;
+        let x18 = 0.163941 * c1;
+        let x19 = s1 * x9 - x18;
+        let x20 = 0.1273 + (-0.5723 * x3 - x6);
+        let x21 = x12 * c5 + s1 * s5;
+        let x22 = s1 * c5;
+        let x23 = x22 - x12 * s5;
+        let x24 = x14 * c5 - c1 * s5;
+        let x25 = c1 * c5;
+        let x26 = x14 * s5 + x25;
+        let x27 = x11 * c5;
+        let x28 = x11 * s5;
+        let x29 = 0.0922 * x23;
+        let x30 = x17 + 0.1157 * x13 + x29;
+        let x31 = 0.0922 * x26;
+        let x32 = x19 + 0.1157 * x15 - x31;
+        let x33 = 0.0922 * x28;
+        let x34 = x20 - 0.1157 * x10 - x33;
+        let x35 = x21 * c6 - x13 * s6;
+        let x36 = x21 * s6 + x13 * c6;
+        let x37 = x24 * c6 - x15 * s6;
+        let x38 = x24 * s6 + x15 * c6;
+        let x39 = x27 * c6 + x10 * s6;
+        let x40 = x10 * c6 - x27 * s6;
+        let x41 = x34 - 0.1273;
+        let x42 = c1 * x41;
+        let x43 = s1 * x41;
+        let x44 = s1 * x32 + c1 * x30;
+        let x45 = x34 - x7;
+        let x46 = c1 * x45;
+        let x47 = s1 * x45;
+        let x48 = s1 * (x32 - x5) + c1 * (x30 - x4);
+        let x49 = x34 - x20;
+        let x50 = c1 * x49;
+        let x51 = s1 * x49;
+        let x52 = s1 * (x32 - x19) + c1 * (x30 - x17);
+        let x53 = x15 * x33 + x10 * x31;
+        let x54 = x13 * x33 - x10 * x29;
+        let x55 = x13 * x31 + x15 * x29;
+        let x56 = qd[0] * s2;
+        let x57 = qd[0] * c2;
+        let x58 = qd[1] * x57;
+        let x59 = qd[1] * x56;
+        let x60 = c3 * x56 + s3 * x57;
+        let x61 = c3 * x57 - s3 * x56;
+        let x62 = -0.612 * qd[1];
+        let x63 = -0.612 * x57;
+        let x64 = x57 * x63 + qd[1] * x62;
+        let x65 = x56 * x63;
+        let x66 = x56 * x62 - 0.612 * x59;
+        let x67 = qd[1] + qd[2];
+        let x68 = c3 * x58 - s3 * x59 + qd[2] * x61;
+        let x69 = s3 * x58 + c3 * x59 + qd[2] * x60;
+        let x70 = c4 * x60 + s4 * x61;
+        let x71 = c4 * x61 - s4 * x60;
+        let x72 = 0.163941 * x61;
+        let x73 = -0.5723 * x67 - 0.163941 * x60;
+        let x74 = -0.5723 * x61;
+        let x75 = 0.163941 * x68;
+        let x76 = 0.163941 * x69;
+        let x77 = x61 * x74 + x67 * x73;
+        let x78 = x67 * x72 + x60 * x74;
+        let x79 = s3 * x65 - c3 * x64 - x76 - x77;
+        let x80 = s3 * x64 + c3 * x65 - x75 + x78;
+        let x81 = x66 - 0.5723 * x69 + (x60 * x73 - x61 * x72);
+        let x82 = qd[3] + x67;
+        let x83 = c4 * x68 - s4 * x69 + qd[3] * x71;
+        let x84 = s4 * x68 + c4 * x69 + qd[3] * x70;
+        let x85 = c5 * x70 + s5 * x82;
+        let x86 = c5 * x82 - s5 * x70;
+        let x87 = -0.1157 * x82;
+        let x88 = -0.1157 * x70;
+        let x89 = x71 * x88;
+        let x90 = x82 * x87 + x70 * x88;
+        let x91 = c4 * x79 + s4 * x80 + x89;
+        let x92 = x81 - 0.1157 * x83 + x71 * x87;
+        let x93 = s5 * x92;
+        let x94 = qd[4] - x71;
+        let x95 = c5 * x83 + qd[4] * x86;
+        let x96 = s5 * x83 + qd[4] * x85;
+        let x97 = c6 * x85 - s6 * x94;
+        let x98 = s6 * x85 + c6 * x94;
+        let x99 = 0.0922 * x94;
+        let x100 = 0.0922 * x85;
+        let x101 = c5 * x91 + x93 - 0.0922 * x84 + x86 * x100;
+        let x102 = c5 * x92 - s5 * x91 - (x94 * x99 + x85 * x100);
+        let x103 = 0.0922 * x95 - (c4 * x80 - s4 * x79 - x90) + x86 * x99;
+        let x104 = c6 * x101 - s6 * x103;
+        let x105 = s6 * x101 + c6 * x103;
+        let x106 = qd[5] + x86;
+        let x107 = c6 * x95 - s6 * x84 - qd[5] * x98;
+        let x108 = s6 * x95 + c6 * x84 + qd[5] * x97;
+        let x109 = 0.00001 * (s6 * s6);
+        let x110 = 0.00001 + 0.00001 * (s6 * c6);
+        let x111 = 0.0048775906 - x109;
+        let x112 = -0.060163 * s5;
+        let x113 = -0.0026875907 - x109;
+        let x114 = x113 * (s5 * s5);
+        let x115 = x109 + x114;
+        let x116 = c5 * x110 + 0.006468859 * s5;
+        let x117 = s5 * x110 - 0.006468859 * c5;
+        let x118 = -0.00001 - x113 * (s5 * c5);
+        let x119 = -0.03027545 - x109;
+        let x120 = 0.000492 - x117;
+        let x121 = 0.03430545 - x114;
+        let x122 = c4 * x112 + 0.2956305 * s4;
+        let x123 = s4 * x112 - 0.2956305 * c4;
+        let x124 = x115 - x119;
+        let x125 = s4 * s4;
+        let x126 = s4 * c4;
+        let x127 = x124 * x125 - x116 * (2.0 * x126);
+        let x128 = c4 * x118 - s4 * x120;
+        let x129 = 0.019726364 * c5;
+        let x130 = 0.163941 * x122;
+        let x131 = 1.1446 * x122;
+        let x132 = x115 - x127 + x129;
+        let x133 = s4 * x118 + c4 * x120 - 0.163941 * x123;
+        let x134 = 0.00008 + (x124 * x126 - x116 * (1.0 - 2.0 * x125) + 0.5723 * x123);
+        let x135 = 0.5231981 + (x128 - (x130 - 0.034431286 * c5));
+        let x136 = 2.200304 + (x119 + x127 + (x129 - x131));
+        let x137 = 2.207624 + (x121 - x131);
+        let x138 = -3.9170105 + x122;
+        let x139 = s3 * x123;
+        let x140 = c3 * x138 - x139;
+        let x141 = x132 - x136;
+        let x142 = s3 * s3;
+        let x143 = s3 * c3;
+        let x144 = x141 * x142 + x134 * (2.0 * x143);
+        let x145 = s3 * x133;
+        let x146 = c3 * x135 - x145;
+        let x147 = c3 * x133;
+        let x148 = s3 * x135 + x147;
+        let x149 = 1.224 * x140;
+        let x150 = 4.660292 + (x136 + x144 - x149);
+        let x151 = 0.5784023
+            + (x150
+                + ((x132 - x144 - x150) * (s2 * s2)
+                    + (0.00005
+                        + (x141 * x143 + x134 * (1.0 - 2.0 * x142)
+                            + 0.612 * (s3 * x138 + c3 * x123))) * (2.0 * (s2 * c2))));
+        let x152 = x128 - x130;
+        let x153 = x121 - 0.5723 * x122;
+        let x154 = -0.060163 * c5;
+        let x155 = c4 * x154;
+        let x156 = s4 * x154;
+        let x157 = c4 * x116 + s4 * x111 - 0.163941 * x156;
+        let x158 = s4 * x116 - c4 * x111 + (0.163941 * x155 - 0.034431286 * s5);
+        let x159 = x117 - 0.5723 * x156;
+        let x160 = -0.00034 * s5;
+        let x161 = 0.00034 * c5;
+        let x162 = c4 * x160;
+        let x163 = s4 * x160;
+        let x164 = 9.81 * s2;
+        let x165 = 9.81 * c2;
+        let x166 = x164 - x64;
+        let x167 = x65 + x165;
+        let x168 = c3 * x167 - s3 * x166;
+        let x169 = c3 * x166 + s3 * x167 - x76 - x77;
+        let x170 = x78 + (x168 - x75);
+        let x171 = c4 * x169 + s4 * x170;
+        let x172 = 0.00005 * x57 + 1.0741383 * qd[1];
+        let x173 = 0.00005 * x56 + 4.660292 * x57 + 0.00002 * qd[1];
+        let x174 = 1.0741383 * x56 + 0.00002 * x57 + 4.6871824 * qd[1];
+        let x175 = 80.74631 * c2;
+        let x176 = -3.9170105 * x67;
+        let x177 = -3.9170105 * x61;
+        let x178 = 0.00008 * x61 + 0.5231981 * x67;
+        let x179 = 0.00008 * x60 + 2.200304 * x61;
+        let x180 = 0.5231981 * x60 + 2.207624 * x67;
+        let x181 = -0.2956305 * x82;
+        let x182 = -0.2956305 * x70;
+        let x183 = 0.000492 * x84;
+        let x184 = -0.00001 * x82;
+        let x185 = 0.000492 * x82 - 0.03515304 * x71;
+        let x186 = 0.000492 * x71 - 0.00001 * x70 + 0.036993038 * x82;
+        let x187 = 0.060163 * x94;
+        let x188 = 0.060163 * x85;
+        let x189 = x94 * x187 + x85 * x188;
+        let x190 = x86 * x188 - 0.060163 * x84;
+        let x191 = 0.00001 * x94;
+        let x192 = 0.000492 * x94 - 0.0030275907 * x86;
+        let x193 = 0.00001 * x85 + 0.000492 * x86 + 0.0048675905 * x94;
+        let x194 = -0.00001 * x98;
+        let x195 = 0.00034 * x106;
+        let x196 = x98 * x195 + x106 * x194;
+        let x197 = -0.00001 * x108 - x97 * x195;
+        let x198 = x97 * x194 - 0.00034 * x96;
+        let x199 = 0.00001 * x84 + (x86 * x193 - x94 * x192)
+            - 0.060163 * (c4 * x170 - s4 * x169 - x90) - (c6 * x196 + s6 * x197);
+        let x200 = x183 + 0.0030275907 * x96 + (x94 * x191 - x85 * x193) + x198;
+        let x201 = 0.00001 * x95 - 0.000492 * x96 + 0.0048675905 * x84
+            + (x85 * x192 - x86 * x191) - 0.060163 * (x93 + c5 * (x89 + x171))
+            + (s6 * x196 - c6 * x197);
+        let x202 = c5 * x190 + s5 * x189;
+        let x203 = s5 * x190 - c5 * x189;
+        let x204 = x71 * x182 + x202;
+        let x205 = x82 * x181 + x70 * x182 + (0.060163 * x95 + x86 * x187);
+        let x206 = x71 * x181 - 0.2956305 * x83 + x203;
+        let x207 = x71 * x186 - x82 * x185 - 0.2956305 * x81
+            + (c5 * x199 - s5 * x200 - 0.1157 * x203);
+        let x208 = 0.03515304 * x84 + (x82 * x184 - x70 * x186) - x201;
+        let x209 = -0.00001 * x83 - x183 + (x70 * x185 - x71 * x184) + 0.2956305 * x171
+            + (s5 * x199 + c5 * x200 + 0.1157 * x202);
+        let x210 = c4 * x204 + s4 * x205;
+        let x211 = s4 * x204 - c4 * x205;
+        let x212 = x61 * x180 - x67 * x179 - 0.00008 * x69
+            + (c4 * x207 - s4 * x208 - 0.163941 * x211);
+        let x213 = 0.00008 * x68 - 2.200304 * x69 + (x67 * x178 - x60 * x180)
+            + 3.9170105 * x66
+            + (s4 * x207 + c4 * x208 + (0.163941 * x210 + 0.5723 * x206));
+        let x214 = 0.5231981 * x68 + (x60 * x179 - x61 * x178) - 3.9170105 * x168
+            + (x209 - 0.5723 * x211);
+        let x215 = 1.0741383 * x58 - 0.00002 * x59 + (x56 * x173 - x57 * x172) - x175
+            + (x214
+                - 0.612
+                    * (s3 * (x210 - (x61 * x177 + x67 * x176))
+                        + c3 * (x60 * x177 + x211)));
+        let x216 = s2
+            * (x57 * x174 - qd[1] * x173 - 0.00005 * x59 + (c3 * x212 - s3 * x213))
+            + c2
+                * (0.00005 * x58 - 4.660292 * x59 + (qd[1] * x172 - x56 * x174)
+                    + (s3 * x212 + c3 * x213
+                        + 0.612 * (x60 * x176 - 3.9170105 * x69 + x206)));
+        let x217 = c3 * x164 + s3 * x165;
+        let x218 = c3 * x165 - s3 * x164;
+        let x219 = c4 * x217 + s4 * x218;
+        let x220 = -0.060163 * (c4 * x218 - s4 * x217);
+        let x221 = 0.060163 * (c5 * x219);
+        let x222 = c5 * x220;
+        let x223 = s5 * x220 + 0.2956305 * x219;
+        let x224 = c4 * x222 - s4 * x221;
+        let x225 = s4 * x222 + c4 * x221;
+        let x226 = x223 - 3.9170105 * x218;
+        let x227 = x226 - x175;
+        let x228 = s2 * (c3 * x224 - s3 * x225) + c2 * (s3 * x224 + c3 * x225);
+        let x229 = 1.0 / x151;
+        let x230 = (s2 * (1.0741383 + (x146 + 0.036819756 * c5)) + c2 * (0.00002 + x148))
+            * x229;
+        let x231 = (s2 * x146 + c2 * x148) * x229;
+        let x232 = (s2 * (c3 * x152 - x145) + c2 * (x147 + s3 * x152)) * x229;
+        let x233 = (s2 * (c3 * x157 - s3 * x158)
+            + c2 * (s3 * x157 + c3 * x158 - 0.036819756 * s5)) * x229;
+        let x234 = (s2 * (c3 * x162 - s3 * x163) + c2 * (s3 * x162 + c3 * x163)) * x229;
+        let x235 = 4.6871824 + (x137 - x149) - x151 * (x230 * x230);
+        let x236 = 1.0 / x235;
+        let x237 = x236 * (x137 - 0.612 * x140 - x151 * (x230 * x231));
+        let x238 = x236 * (x153 - 0.612 * (c3 * x122 - x139) - x151 * (x230 * x232));
+        let x239 = x236
+            * (x159 - 0.612 * (s3 * x155 + c3 * x156) - x151 * (x230 * x233));
+        let x240 = x236 * (x161 - x151 * (x230 * x234));
+        let x241 = x137 - x151 * (x231 * x231) - x235 * (x237 * x237);
+        let x242 = 1.0 / x241;
+        let x243 = x242 * (x153 - x151 * (x231 * x232) - x235 * (x237 * x238));
+        let x244 = x242 * (x159 - x151 * (x231 * x233) - x235 * (x237 * x239));
+        let x245 = x242 * (x161 - x151 * (x231 * x234) - x235 * (x237 * x240));
+        let x246 = x121 - x151 * (x232 * x232) - x235 * (x238 * x238)
+            - x241 * (x243 * x243);
+        let x247 = 1.0 / x246;
+        let x248 = x247
+            * (x117 - x151 * (x232 * x233) - x235 * (x238 * x239)
+                - x241 * (x243 * x244));
+        let x249 = x247
+            * (x161 - x151 * (x232 * x234) - x235 * (x238 * x240)
+                - x241 * (x243 * x245));
+        let x250 = x111 - x151 * (x233 * x233) - x235 * (x239 * x239)
+            - x241 * (x244 * x244) - x246 * (x248 * x248);
+        let x251 = 1.0 / x250;
+        let x252 = x251
+            * (x151 * (x233 * x234) + x235 * (x239 * x240) + x241 * (x244 * x245)
+                + x246 * (x248 * x249));
+        let x253 = 1.0
+            / (0.00034 - x151 * (x234 * x234) - x235 * (x240 * x240)
+                - x241 * (x245 * x245) - x246 * (x249 * x249) - x250 * (x252 * x252));
+        let x254 = x32 * x230 - x42;
+        let x255 = x32 * x231 - x46 - x237 * x254;
+        let x256 = x32 * x232 - x50 - x238 * x254 - x243 * x255;
+        let x257 = x32 * x233 - x53 - x239 * x254 - x244 * x255 - x248 * x256;
+        let x258 = x32 * x234 - x240 * x254 - x245 * x255 - x249 * x256 + x252 * x257;
+        let x259 = x43 + x30 * x230;
+        let x260 = x237 * x259 - (x47 + x30 * x231);
+        let x261 = x238 * x259 - (x51 + x30 * x232) - x243 * x260;
+        let x262 = x54 - x30 * x233 + x239 * x259 - x244 * x260 - x248 * x261;
+        let x263 = x240 * x259 - x30 * x234 - x245 * x260 - x249 * x261 + x252 * x262;
+        let x264 = x48 - x44 * x237;
+        let x265 = x52 - x44 * x238 - x243 * x264;
+        let x266 = x55 + x44 * x239 + x244 * x264 + x248 * x265;
+        let x267 = x44 * x240 + x245 * x264 + x249 * x265 + x252 * x266;
+        let x268 = s1 - s1 * x237;
+        let x269 = s1 - s1 * x238 - x243 * x268;
+        let x270 = x13 - s1 * x239 - x244 * x268 - x248 * x269;
+        let x271 = x23 - s1 * x240 - x245 * x268 - x249 * x269 + x252 * x270;
+        let x272 = c1 * x237 - c1;
+        let x273 = c1 * x238 - c1 - x243 * x272;
+        let x274 = x15 + c1 * x239 - x244 * x272 - x248 * x273;
+        let x275 = c1 * x240 - x26 - x245 * x272 - x249 * x273 + x252 * x274;
+        let x276 = x230 * x237 - x231;
+        let x277 = x230 * x238 - x232 - x243 * x276;
+        let x278 = x230 * x239 - (x10 + x233) - x244 * x276 - x248 * x277;
+        let x279 = x230 * x240 - (x28 + x234) - x245 * x276 - x249 * x277 + x252 * x278;
+        let x280 = x32 * x229;
+        let x281 = x236 * x254;
+        let x282 = x242 * x255;
+        let x283 = x247 * x256;
+        let x284 = x251 * x257;
+        let x285 = x253 * x258;
+        let x286 = x32 * x280 + x254 * x281 + x255 * x282 + x256 * x283 + x257 * x284
+            + x258 * x285;
+        let x287 = x30 * x229;
+        let x288 = x236 * x259;
+        let x289 = x242 * x260;
+        let x290 = x247 * x261;
+        let x291 = x251 * x262;
+        let x292 = x253 * x263;
+        let x293 = x44 * x236;
+        let x294 = x242 * x264;
+        let x295 = x247 * x265;
+        let x296 = x251 * x266;
+        let x297 = x253 * x267;
+        let x298 = s1 * x236;
+        let x299 = x242 * x268;
+        let x300 = x247 * x269;
+        let x301 = x251 * x270;
+        let x302 = x253 * x271;
+        let x303 = c1 * x236;
+        let x304 = x242 * x272;
+        let x305 = x247 * x273;
+        let x306 = x251 * x274;
+        let x307 = x253 * x275;
+        let x308 = x230 * x236;
+        let x309 = x242 * x276;
+        let x310 = x247 * x277;
+        let x311 = x251 * x278;
+        let x312 = x253 * x279;
+        let x313 = 1.0 / x286;
+        let x314 = (x255 * x289 - (x32 * x287 + x254 * x288) + x256 * x290 + x257 * x291
+            + x258 * x292) * x313;
+        let x315 = (x254 * x293 + x255 * x294 + x256 * x295 - x257 * x296 - x258 * x297)
+            * x313;
+        let x316 = (x254 * x298 + x255 * x299 + x256 * x300 + x257 * x301 + x258 * x302)
+            * x313;
+        let x317 = (x255 * x304 - x254 * x303 + x256 * x305 + x257 * x306 + x258 * x307)
+            * x313;
+        let x318 = (x255 * x309 - (x280 + x254 * x308) + x256 * x310 + x257 * x311
+            + x258 * x312) * x313;
+        let x319 = x30 * x287 + x259 * x288 + x260 * x289 + x261 * x290 + x262 * x291
+            + x263 * x292 - x286 * (x314 * x314);
+        let x320 = 1.0 / x319;
+        let x321 = x320
+            * (x260 * x294 - x259 * x293 + x261 * x295 - x262 * x296 - x263 * x297
+                - x286 * (x314 * x315));
+        let x322 = x320
+            * (x260 * x299 - x259 * x298 + x261 * x300 + x262 * x301 + x263 * x302
+                - x286 * (x314 * x316));
+        let x323 = x320
+            * (x259 * x303 + x260 * x304 + x261 * x305 + x262 * x306 + x263 * x307
+                - x286 * (x314 * x317));
+        let x324 = x320
+            * (x287 + x259 * x308 + x260 * x309 + x261 * x310 + x262 * x311 + x263 * x312
+                - x286 * (x314 * x318));
+        let x325 = x44 * x293 + x264 * x294 + x265 * x295 + x266 * x296 + x267 * x297
+            - x286 * (x315 * x315) - x319 * (x321 * x321);
+        let x326 = 1.0 / x325;
+        let x327 = x326
+            * (x44 * x298 + x264 * x299 + x265 * x300 - x266 * x301 - x267 * x302
+                - x286 * (x315 * x316) - x319 * (x321 * x322));
+        let x328 = x326
+            * (x264 * x304 - x44 * x303 + x265 * x305 - x266 * x306 - x267 * x307
+                - x286 * (x315 * x317) - x319 * (x321 * x323));
+        let x329 = x326
+            * (x264 * x309 - x44 * x308 + x265 * x310 - x266 * x311 - x267 * x312
+                - x286 * (x315 * x318) - x319 * (x321 * x324));
+        let x330 = s1 * x298 + x268 * x299 + x269 * x300 + x270 * x301 + x271 * x302
+            - x286 * (x316 * x316) - x319 * (x322 * x322) - x325 * (x327 * x327);
+        let x331 = 1.0 / x330;
+        let x332 = x331
+            * (x268 * x304 - s1 * x303 + x269 * x305 + x270 * x306 + x271 * x307
+                - x286 * (x316 * x317) - x319 * (x322 * x323) - x325 * (x327 * x328));
+        let x333 = x331
+            * (x268 * x309 - s1 * x308 + x269 * x310 + x270 * x311 + x271 * x312
+                - x286 * (x316 * x318) - x319 * (x322 * x324) - x325 * (x327 * x329));
+        let x334 = c1 * x303 + x272 * x304 + x273 * x305 + x274 * x306 + x275 * x307
+            - x286 * (x317 * x317) - x319 * (x323 * x323) - x325 * (x328 * x328)
+            - x330 * (x332 * x332);
+        let x335 = 1.0 / x334;
+        let x336 = x335
+            * (c1 * x308 + x272 * x309 + x273 * x310 + x274 * x311 + x275 * x312
+                - x286 * (x317 * x318) - x319 * (x323 * x324) - x325 * (x328 * x329)
+                - x330 * (x332 * x333));
+        let x337 = 1.0
+            / (x229 + x230 * x308 + x276 * x309 + x277 * x310 + x278 * x311 + x279 * x312
+                - x286 * (x318 * x318) - x319 * (x324 * x324) - x325 * (x329 * x329)
+                - x330 * (x333 * x333) - x334 * (x336 * x336));
+        let x338 = x314 * x321 - x315;
+        let x339 = x314 * x322 - x316 - x327 * x338;
+        let x340 = x314 * x323 - x317 - x328 * x338 - x332 * x339;
+        let x341 = x337 * (x314 * x324 - x318 - x329 * x338 - x333 * x339 - x336 * x340);
+        let x342 = x335 * x340 - x336 * x341;
+        let x343 = x331 * x339 - x332 * x342 - x333 * x341;
+        let x344 = x326 * x338 - x327 * x343 - x328 * x342 - x329 * x341;
+        let x345 = x314 * x320 + x321 * x344 + x322 * x343 + x323 * x342 + x324 * x341;
+        let x346 = -x345;
+        let x347 = x313 + x314 * x345 - x315 * x344 - x316 * x343 - x317 * x342
+            - x318 * x341;
+        let x348 = x321 * x327 - x322;
+        let x349 = x321 * x328 - x323 - x332 * x348;
+        let x350 = x337 * (x321 * x329 - x324 - x333 * x348 - x336 * x349);
+        let x351 = x335 * x349 - x336 * x350;
+        let x352 = x331 * x348 - x332 * x351 - x333 * x350;
+        let x353 = x321 * x326 + x327 * x352 + x328 * x351 + x329 * x350;
+        let x354 = -x353;
+        let x355 = x320 + x321 * x353 - x322 * x352 - x323 * x351 - x324 * x350;
+        let x356 = x327 * x332 - x328;
+        let x357 = x337 * (x327 * x333 - x329 - x336 * x356);
+        let x358 = x335 * x356 - x336 * x357;
+        let x359 = x327 * x331 + x332 * x358 + x333 * x357;
+        let x360 = -x359;
+        let x361 = x326 + x327 * x359 - x328 * x358 - x329 * x357;
+        let x362 = x337 * (x332 * x336 - x333);
+        let x363 = x332 * x335 + x336 * x362;
+        let x364 = -x363;
+        let x365 = x331 + x332 * x363 - x333 * x362;
+        let x366 = x336 * x337;
+        let x367 = -x366;
+        let x368 = x335 + x336 * x366;
+        let x369 = x284 + x252 * x285;
+        let x370 = x283 - x248 * x369 - x249 * x285;
+        let x371 = x282 - x243 * x370 - x244 * x369 - x245 * x285;
+        let x372 = x281 - x237 * x371 - x238 * x370 - x239 * x369 - x240 * x285;
+        let x373 = x280 + x230 * x372 + x231 * x371 + x232 * x370 + x233 * x369
+            + x234 * x285;
+        let x374 = x291 + x252 * x292;
+        let x375 = x290 - x248 * x374 - x249 * x292;
+        let x376 = x289 - x243 * x375 - x244 * x374 - x245 * x292;
+        let x377 = x288 + x237 * x376 + x238 * x375 + x239 * x374 + x240 * x292;
+        let x378 = x287 + x230 * x377 - x231 * x376 - x232 * x375 - x233 * x374
+            - x234 * x292;
+        let x379 = x296 + x252 * x297;
+        let x380 = x295 + x248 * x379 + x249 * x297;
+        let x381 = x294 - x243 * x380 + x244 * x379 + x245 * x297;
+        let x382 = x293 - x237 * x381 - x238 * x380 + x239 * x379 + x240 * x297;
+        let x383 = x233 * x379 - (x230 * x382 + x231 * x381 + x232 * x380) + x234 * x297;
+        let x384 = x301 + x252 * x302;
+        let x385 = x300 - x248 * x384 - x249 * x302;
+        let x386 = x299 - x243 * x385 - x244 * x384 - x245 * x302;
+        let x387 = x298 - x237 * x386 - x238 * x385 - x239 * x384 - x240 * x302;
+        let x388 = x230 * x387 + x231 * x386 + x232 * x385 + x233 * x384 + x234 * x302;
+        let x389 = x306 + x252 * x307;
+        let x390 = x305 - x248 * x389 - x249 * x307;
+        let x391 = x304 - x243 * x390 - x244 * x389 - x245 * x307;
+        let x392 = x303 + x237 * x391 + x238 * x390 + x239 * x389 + x240 * x307;
+        let x393 = x230 * x392 - x231 * x391 - x232 * x390 - x233 * x389 - x234 * x307;
+        let x394 = x311 + x252 * x312;
+        let x395 = x310 - x248 * x394 - x249 * x312;
+        let x396 = x309 - x243 * x395 - x244 * x394 - x245 * x312;
+        let x397 = x308 + x237 * x396 + x238 * x395 + x239 * x394 + x240 * x312;
+        let x398 = x229 + x230 * x397 - x231 * x396 - x232 * x395 - x233 * x394
+            - x234 * x312;
+        let x399 = x344 * x383 - (x347 * x373 + x345 * x378) - x343 * x388 + x342 * x393
+            + x341 * x398;
+        let x400 = x345 * x373 + x355 * x378 - x353 * x383 - x352 * x388 + x351 * x393
+            + x350 * x398;
+        let x401 = x361 * x383 - (x344 * x373 + x353 * x378) + x359 * x388 + x358 * x393
+            + x357 * x398;
+        let x402 = x352 * x378 - x343 * x373 - x359 * x383 - x365 * x388 - x363 * x393
+            + x362 * x398;
+        let x403 = x351 * x378 - x342 * x373 + x358 * x383 + x363 * x388 + x368 * x393
+            - x366 * x398;
+        let x404 = x350 * x378 - x341 * x373 + x357 * x383 - x362 * x388 - x366 * x393
+            + x337 * x398;
+        let x405 = x347 * x372 + x345 * x377 + x344 * x382 + x343 * x387 - x342 * x392
+            - x341 * x397;
+        let x406 = x352 * x387 - (x345 * x372 + x355 * x377 + x353 * x382) - x351 * x392
+            - x350 * x397;
+        let x407 = x344 * x372 + x353 * x377 + x361 * x382 - x359 * x387 - x358 * x392
+            - x357 * x397;
+        let x408 = x343 * x372 - x352 * x377 - x359 * x382 + x365 * x387 + x363 * x392
+            - x362 * x397;
+        let x409 = x342 * x372 - x351 * x377 + x358 * x382 - x363 * x387 - x368 * x392
+            + x366 * x397;
+        let x410 = x341 * x372 - x350 * x377 + x357 * x382 + x362 * x387 + x366 * x392
+            - x337 * x397;
+        let x411 = x347 * x371 - x345 * x376 + x344 * x381 + x343 * x386 + x342 * x391
+            + x341 * x396;
+        let x412 = x355 * x376 - x345 * x371 - x353 * x381 + x352 * x386 + x351 * x391
+            + x350 * x396;
+        let x413 = x344 * x371 - x353 * x376 + x361 * x381 - x359 * x386 + x358 * x391
+            + x357 * x396;
+        let x414 = x343 * x371 + x352 * x376 - x359 * x381 + x365 * x386 - x363 * x391
+            + x362 * x396;
+        let x415 = x342 * x371 + x351 * x376 + x358 * x381 - x363 * x386 + x368 * x391
+            - x366 * x396;
+        let x416 = x341 * x371 + x350 * x376 + x357 * x381 + x362 * x386 - x366 * x391
+            + x337 * x396;
+        let x417 = x347 * x370 - x345 * x375 + x344 * x380 + x343 * x385 + x342 * x390
+            + x341 * x395;
+        let x418 = x355 * x375 - x345 * x370 - x353 * x380 + x352 * x385 + x351 * x390
+            + x350 * x395;
+        let x419 = x344 * x370 - x353 * x375 + x361 * x380 - x359 * x385 + x358 * x390
+            + x357 * x395;
+        let x420 = x343 * x370 + x352 * x375 - x359 * x380 + x365 * x385 - x363 * x390
+            + x362 * x395;
+        let x421 = x342 * x370 + x351 * x375 + x358 * x380 - x363 * x385 + x368 * x390
+            - x366 * x395;
+        let x422 = x341 * x370 + x350 * x375 + x357 * x380 + x362 * x385 - x366 * x390
+            + x337 * x395;
+        let x423 = x347 * x369 - x345 * x374 - x344 * x379 + x343 * x384 + x342 * x389
+            + x341 * x394;
+        let x424 = x355 * x374 - x345 * x369 + x353 * x379 + x352 * x384 + x351 * x389
+            + x350 * x394;
+        let x425 = x344 * x369 - x353 * x374 - x361 * x379 - x359 * x384 + x358 * x389
+            + x357 * x394;
+        let x426 = x343 * x369 + x352 * x374 + x359 * x379 + x365 * x384 - x363 * x389
+            + x362 * x394;
+        let x427 = x342 * x369 + x351 * x374 - x358 * x379 - x363 * x384 + x368 * x389
+            - x366 * x394;
+        let x428 = x341 * x369 + x350 * x374 - x357 * x379 + x362 * x384 - x366 * x389
+            + x337 * x394;
+        let x429 = x285 * x347 - x292 * x345 - x297 * x344 + x302 * x343 + x307 * x342
+            + x312 * x341;
+        let x430 = x292 * x355 - x285 * x345 + x297 * x353 + x302 * x352 + x307 * x351
+            + x312 * x350;
+        let x431 = x285 * x344 - x292 * x353 - x297 * x361 - x302 * x359 + x307 * x358
+            + x312 * x357;
+        let x432 = x285 * x343 + x292 * x352 + x297 * x359 + x302 * x365 - x307 * x363
+            + x312 * x362;
+        let x433 = x285 * x342 + x292 * x351 - x297 * x358 - x302 * x363 + x307 * x368
+            - x312 * x366;
+        let x434 = x285 * x341 + x292 * x350 - x297 * x357 + x302 * x362 - x307 * x366
+            + x312 * x337;
+        let x435 = x215 * x372 - x216 * x373 + x214 * x371 + x209 * x370 + x201 * x369
+            + x198 * x285 - (x35 * x104 + x36 * x105 + x23 * x102);
+        let x436 = x216 * x378 - x215 * x377 + x214 * x376 + x209 * x375 + x201 * x374
+            + x198 * x292 - (x37 * x104 + x38 * x105 - x26 * x102);
+        let x437 = x216 * x383 + x215 * x382 + x214 * x381 + x209 * x380 - x201 * x379
+            - x198 * x297 - (x39 * x104 - x40 * x105 - x28 * x102);
+        let x438 = x215 * x387 - x216 * x388 + x214 * x386 + x209 * x385 + x201 * x384
+            + x198 * x302 - (x35 * x107 + x36 * x108 - x23 * x96);
+        let x439 = x216 * x393 - x215 * x392 + x214 * x391 + x209 * x390 + x201 * x389
+            + x198 * x307 - (x37 * x107 + x38 * x108 + x26 * x96);
+        let x440 = x216 * x398 - x215 * x397 + x214 * x396 + x209 * x395 + x201 * x394
+            + x198 * x312 - (x39 * x107 - x40 * x108 + x28 * x96);
+        let x441 = x227 * x372 - x228 * x373 + x226 * x371 + x223 * x370 - x221 * x369;
+        let x442 = x228 * x378 - x227 * x377 + x226 * x376 + x223 * x375 - x221 * x374;
+        let x443 = x228 * x383 + x227 * x382 + x226 * x381 + x223 * x380 + x221 * x379;
+        let x444 = x227 * x387 - x228 * x388 + x226 * x386 + x223 * x385 - x221 * x384;
+        let x445 = x228 * x393 - x227 * x392 + x226 * x391 + x223 * x390 - x221 * x389;
+        let x446 = x228 * x398 - x227 * x397 + x226 * x396 + x223 * x395 - x221 * x394;
+        let x447 = s1 * x402;
+        let x448 = c1 * x403;
+        let x449 = s1 * x408;
+        let x450 = c1 * x409;
+        let x451 = s1 * x414;
+        let x452 = c1 * x415;
+        let x453 = s1 * x420;
+        let x454 = c1 * x421;
+        let x455 = s1 * x426;
+        let x456 = c1 * x427;
+        let x457 = s1 * x432;
+        let x458 = c1 * x433;
+        let x460 = -0.5723 * c23 - x8;
+        let x462 = c1 * s234;
+        let x463 = s1 * s234;
+        let x464 = x16 + c1 * x460;
+        let x465 = s1 * x460 - x18;
+        let x466 = 0.1273 + (-0.5723 * s23 - x6);
+        let x467 = x22 - s5 * (c1 * c234);
+        let x468 = x25 + s5 * (s1 * c234);
+        let x469 = s5 * s234;
+        let x470 = 0.0922 * x467;
+        let x471 = x464 + 0.1157 * x462 + x470;
+        let x472 = 0.0922 * x468;
+        let x473 = x465 + 0.1157 * x463 - x472;
+        let x474 = 0.0922 * x469;
+        let x475 = x466 - 0.1157 * c234 - x474;
+        let x476 = x475 - 0.1273;
+        let x477 = x475 - x7;
+        let x478 = x475 - x466;
+        TaskSpaceTerms {
+            inertia: [
+                [x347, x346, x344, x343, x342, x341],
+                [x346, x355, x354, x352, x351, x350],
+                [x344, x354, x361, x360, x358, x357],
+                [x343, x352, x360, x365, x364, x362],
+                [x342, x351, x358, x364, x368, x367],
+                [x341, x350, x357, x362, x367, x337],
+            ],
+            bias: [
+                x347 * x435 - x345 * x436 + x344 * x437 + x343 * x438 + x342 * x439
+                    + x341 * x440,
+                x355 * x436 - x345 * x435 - x353 * x437 + x352 * x438 + x351 * x439
+                    + x350 * x440,
+                x344 * x435 - x353 * x436 + x361 * x437 - x359 * x438 + x358 * x439
+                    + x357 * x440,
+                x343 * x435 + x352 * x436 - x359 * x437 + x365 * x438 - x363 * x439
+                    + x362 * x440,
+                x342 * x435 + x351 * x436 + x358 * x437 - x363 * x438 + x368 * x439
+                    - x366 * x440,
+                x341 * x435 + x350 * x436 + x357 * x437 + x362 * x438 - x366 * x439
+                    + x337 * x440,
+            ],
+            gravity: [
+                x347 * x441 - x345 * x442 + x344 * x443 + x343 * x444 + x342 * x445
+                    + x341 * x446,
+                x355 * x442 - x345 * x441 - x353 * x443 + x352 * x444 + x351 * x445
+                    + x350 * x446,
+                x344 * x441 - x353 * x442 + x361 * x443 - x359 * x444 + x358 * x445
+                    + x357 * x446,
+                x343 * x441 + x352 * x442 - x359 * x443 + x365 * x444 - x363 * x445
+                    + x362 * x446,
+                x342 * x441 + x351 * x442 + x358 * x443 - x363 * x444 + x368 * x445
+                    - x366 * x446,
+                x341 * x441 + x350 * x442 + x357 * x443 + x362 * x444 - x366 * x445
+                    + x337 * x446,
+            ],
+            dynamically_consistent_inverse: [
+                [x399, x400, x401, x402, x403, x404],
+                [x405, x406, x407, x408, x409, x410],
+                [x411, x412, x413, x414, x415, x416],
+                [x417, x418, x419, x420, x421, x422],
+                [x423, x424, x425, x426, x427, x428],
+                [x429, x430, x431, x432, x433, x434],
+            ],
+            nullspace_projector: [
+                [
+                    1.0 - (x404 + (x30 * x400 - x32 * x399)),
+                    -(x410 + (x30 * x406 - x32 * x405)),
+                    -(x416 + (x30 * x412 - x32 * x411)),
+                    -(x422 + (x30 * x418 - x32 * x417)),
+                    -(x428 + (x30 * x424 - x32 * x423)),
+                    -(x434 + (x30 * x430 - x32 * x429)),
+                ],
+                [
+                    -(x44 * x401 - (x42 * x399 + x43 * x400) + x447 - x448),
+                    1.0 - (x44 * x407 - (x42 * x405 + x43 * x406) + x449 - x450),
+                    -(x44 * x413 - (x42 * x411 + x43 * x412) + x451 - x452),
+                    -(x44 * x419 - (x42 * x417 + x43 * x418) + x453 - x454),
+                    -(x44 * x425 - (x42 * x423 + x43 * x424) + x455 - x456),
+                    -(x44 * x431 - (x42 * x429 + x43 * x430) + x457 - x458),
+                ],
+                [
+                    -(x447 + (x48 * x401 - (x46 * x399 + x47 * x400)) - x448),
+                    -(x449 + (x48 * x407 - (x46 * x405 + x47 * x406)) - x450),
+                    1.0 - (x451 + (x48 * x413 - (x46 * x411 + x47 * x412)) - x452),
+                    -(x453 + (x48 * x419 - (x46 * x417 + x47 * x418)) - x454),
+                    -(x455 + (x48 * x425 - (x46 * x423 + x47 * x424)) - x456),
+                    -(x457 + (x48 * x431 - (x46 * x429 + x47 * x430)) - x458),
+                ],
+                [
+                    -(x447 + (x52 * x401 - (x50 * x399 + x51 * x400)) - x448),
+                    -(x449 + (x52 * x407 - (x50 * x405 + x51 * x406)) - x450),
+                    -(x451 + (x52 * x413 - (x50 * x411 + x51 * x412)) - x452),
+                    1.0 - (x453 + (x52 * x419 - (x50 * x417 + x51 * x418)) - x454),
+                    -(x455 + (x52 * x425 - (x50 * x423 + x51 * x424)) - x456),
+                    -(x457 + (x52 * x431 - (x50 * x429 + x51 * x430)) - x458),
+                ],
+                [
+                    -(x54 * x400 - x53 * x399 - x55 * x401 + x13 * x402 + x15 * x403
+                        - x10 * x404),
+                    -(x54 * x406 - x53 * x405 - x55 * x407 + x13 * x408 + x15 * x409
+                        - x10 * x410),
+                    -(x54 * x412 - x53 * x411 - x55 * x413 + x13 * x414 + x15 * x415
+                        - x10 * x416),
+                    -(x54 * x418 - x53 * x417 - x55 * x419 + x13 * x420 + x15 * x421
+                        - x10 * x422),
+                    1.0
+                        - (x54 * x424 - x53 * x423 - x55 * x425 + x13 * x426 + x15 * x427
+                            - x10 * x428),
+                    -(x54 * x430 - x53 * x429 - x55 * x431 + x13 * x432 + x15 * x433
+                        - x10 * x434),
+                ],
+                [
+                    -(x23 * x402 - x26 * x403 - x28 * x404),
+                    -(x23 * x408 - x26 * x409 - x28 * x410),
+                    -(x23 * x414 - x26 * x415 - x28 * x416),
+                    -(x23 * x420 - x26 * x421 - x28 * x422),
+                    -(x23 * x426 - x26 * x427 - x28 * x428),
+                    1.0 - (x23 * x432 - x26 * x433 - x28 * x434),
+                ],
+            ],
+            jacobian: [
+                [
+                    -x473,
+                    -(c1 * x476),
+                    -(c1 * x477),
+                    -(c1 * x478),
+                    -(x463 * x474 + c234 * x472),
+                    0.0,
+                ],
+                [
+                    x471,
+                    -(s1 * x476),
+                    -(s1 * x477),
+                    -(s1 * x478),
+                    x462 * x474 - c234 * x470,
+                    0.0,
+                ],
+                [
+                    0.0,
+                    s1 * x473 + c1 * x471,
+                    s1 * (x473 - x5) + c1 * (x471 - x4),
+                    s1 * (x473 - x465) + c1 * (x471 - x464),
+                    -(x462 * x472 + x463 * x470),
+                    0.0,
+                ],
+                [0.0, s1, s1, s1, x462, x467],
+                [0.0, x0, x0, x0, x463, -x468],
+                [1.0, 0.0, 0.0, 0.0, -c234, -x469],
+            ],
+        }
+    }
+    /// How far the tip is from a singular pose: `(w, σ_min/σ_max)`, Yoshikawa's `w = √det(J Jᵀ)` (m³) and the inverse condition number of the scaled Jacobian `diag(I₃/L, I₃) · J`, `L` the arm's reach (the sum of its link lengths, m), so that it does not depend on the unit of length: 1 at an isotropic pose, 0 at a singular one. From the eigenvalues of the 6×6 scaled `J Jᵀ` by a fixed six cyclic Jacobi sweeps, branch-free: eigenvalues to 1e-13 of the largest.
+    ///
+    /// Cost: 2226 mul, 1424 add, 0 neg, 180 div, 181 sqrt, 5 sin_cos, 99 sign (kanegen op count, after simplification and sharing).
+    ///
+    /// Joint friction `F_v q̇ + F_c sign(q̇)` is in it: `sign(0) = 0`, so at `q̇ = 0` exactly the Coulomb term is zero (see [`sign`]).
+    #[must_use]
+    #[inline]
+    #[allow(
+        clippy::approx_constant,
+        clippy::excessive_precision,
+        clippy::unreadable_literal,
+        clippy::too_many_lines,
+        clippy::many_single_char_names,
+        clippy::neg_multiply,
+        clippy::suboptimal_flops,
+        unused_variables
+    )]
+    #[allow(dead_code)]
+    #[allow(clippy::type_complexity)]
+    pub fn manipulability(q: &[f32; 6]) -> (f32, f32) {
+        let x5 = q[1] + q[2];
+        let x7 = q[3] + x5;
+        let ([s1, s2, s23, s234, s5, _, _, _], [c1, c2, c23, c234, c5, _, _, _]) = sin_cos_all([
+            q[0],
+            q[1],
+            x5,
+            x7,
+            q[4],
+            0.0,
+            0.0,
+            0.0,
+        ]);
+        let x0 = -0.612 * c2;
+        let x1 = 0.612 * s2;
+        let x2 = s1 * s1;
+        let x3 = s1 * c1;
+        let x4 = c1 * c1;
+        let x6 = -0.5723 * c23 - 0.612 * c2;
+        let x8 = c1 * s234;
+        let x9 = s1 * s234;
+        let x10 = 0.163941 * s1 + c1 * x6;
+        let x11 = s1 * x6 - 0.163941 * c1;
+        let x12 = 0.1273 + (-0.5723 * s23 - x1);
+        let x13 = s1 * c5 - s5 * (c1 * c234);
+        let x14 = c1 * c5 + s5 * (s1 * c234);
+        let x15 = s5 * s234;
+        let x16 = 0.0922 * x13;
+        let x17 = x10 + 0.1157 * x8 + x16;
+        let x18 = 0.0922 * x14;
+        let x19 = x11 + 0.1157 * x9 - x18;
+        let x20 = 0.0922 * x15;
+        let x21 = x12 - 0.1157 * c234 - x20;
+        let x22 = x21 - 0.1273;
+        let x23 = x21 - (0.1273 - x1);
+        let x24 = x21 - x12;
+        let x25 = -0.7066047 * x19;
+        let x26 = -0.7066047 * (c1 * x22);
+        let x27 = -0.7066047 * (c1 * x23);
+        let x28 = -0.7066047 * (c1 * x24);
+        let x29 = -0.7066047 * (x9 * x20 + c234 * x18);
+        let x30 = 0.7066047 * x17;
+        let x31 = -0.7066047 * (s1 * x22);
+        let x32 = -0.7066047 * (s1 * x23);
+        let x33 = -0.7066047 * (s1 * x24);
+        let x34 = 0.7066047 * (x8 * x20 - c234 * x16);
+        let x35 = 0.7066047 * (s1 * x19 + c1 * x17);
+        let x36 = 0.7066047 * (s1 * (x19 - s1 * x0) + c1 * (x17 - c1 * x0));
+        let x37 = 0.7066047 * (s1 * (x19 - x11) + c1 * (x17 - x10));
+        let x38 = -0.7066047 * (x8 * x18 + x9 * x16);
+        let x39 = x25 * x25 + x26 * x26 + x27 * x27 + x28 * x28 + x29 * x29;
+        let x40 = x25 * x30 + x26 * x31 + x27 * x32 + x28 * x33 + x29 * x34;
+        let x41 = x26 * x35 + x27 * x36 + x28 * x37 + x29 * x38;
+        let x42 = s1 * x26 + s1 * x27 + s1 * x28 + x8 * x29;
+        let x43 = x9 * x29 - (c1 * x26 + c1 * x27 + c1 * x28);
+        let x44 = x25 - c234 * x29;
+        let x45 = x30 * x30 + x31 * x31 + x32 * x32 + x33 * x33 + x34 * x34;
+        let x46 = x31 * x35 + x32 * x36 + x33 * x37 + x34 * x38;
+        let x47 = s1 * x31 + s1 * x32 + s1 * x33 + x8 * x34;
+        let x48 = x9 * x34 - (c1 * x31 + c1 * x32 + c1 * x33);
+        let x49 = x30 - c234 * x34;
+        let x50 = x35 * x35 + x36 * x36 + x37 * x37 + x38 * x38;
+        let x51 = s1 * x35 + s1 * x36 + s1 * x37 + x8 * x38;
+        let x52 = x9 * x38 - (c1 * x35 + c1 * x36 + c1 * x37);
+        let x53 = c234 * x38;
+        let x54 = x2 + 2.0 * x2 + x8 * x8 + x13 * x13;
+        let x55 = x8 * x9 - (x3 + 2.0 * x3) - x13 * x14;
+        let x56 = c234 * x8 + x13 * x15;
+        let x57 = x4 + 2.0 * x4 + x9 * x9 + x14 * x14;
+        let x58 = x14 * x15 - c234 * x9;
+        let x59 = 1.0 + c234 * c234 + x15 * x15;
+        let x60 = x45 - x39;
+        let x61 = sign(x60);
+        let x62 = (x61 + (1.0 - x61 * x61)) * (2.0 * x40)
+            / (0.000000000000000000000000000000000000011754944
+                + (sqrt(x60 * x60 + x40 * (4.0 * x40)) + x60 * x61));
+        let x63 = 1.0 / sqrt(1.0 + x62 * x62);
+        let x64 = x62 * x63;
+        let x65 = x40 * x62;
+        let x66 = x39 - x65;
+        let x67 = x45 + x65;
+        let x68 = x41 * x63 - x46 * x64;
+        let x69 = x41 * x64 + x46 * x63;
+        let x70 = x42 * x63 - x47 * x64;
+        let x71 = x42 * x64 + x47 * x63;
+        let x72 = x43 * x63 - x48 * x64;
+        let x73 = x43 * x64 + x48 * x63;
+        let x74 = x44 * x63 - x49 * x64;
+        let x75 = x44 * x64 + x49 * x63;
+        let x76 = x50 - x66;
+        let x77 = sign(x76);
+        let x78 = (x77 + (1.0 - x77 * x77)) * (2.0 * x68)
+            / (0.000000000000000000000000000000000000011754944
+                + (sqrt(x76 * x76 + x68 * (4.0 * x68)) + x76 * x77));
+        let x79 = 1.0 / sqrt(1.0 + x78 * x78);
+        let x80 = x78 * x79;
+        let x81 = x68 * x78;
+        let x82 = x66 - x81;
+        let x83 = x50 + x81;
+        let x84 = x69 * x80;
+        let x85 = x69 * x79;
+        let x86 = x70 * x79 - x51 * x80;
+        let x87 = x70 * x80 + x51 * x79;
+        let x88 = x72 * x79 - x52 * x80;
+        let x89 = x72 * x80 + x52 * x79;
+        let x90 = x74 * x79 + x53 * x80;
+        let x91 = x74 * x80 - x53 * x79;
+        let x92 = x54 - x82;
+        let x93 = sign(x92);
+        let x94 = (x93 + (1.0 - x93 * x93)) * (2.0 * x86)
+            / (0.000000000000000000000000000000000000011754944
+                + (sqrt(x92 * x92 + x86 * (4.0 * x86)) + x92 * x93));
+        let x95 = 1.0 / sqrt(1.0 + x94 * x94);
+        let x96 = x94 * x95;
+        let x97 = x86 * x94;
+        let x98 = x82 - x97;
+        let x99 = x54 + x97;
+        let x100 = x84 * x95 + x71 * x96;
+        let x101 = x71 * x95 - x84 * x96;
+        let x102 = x87 * x96;
+        let x103 = x87 * x95;
+        let x104 = x88 * x95 - x55 * x96;
+        let x105 = x88 * x96 + x55 * x95;
+        let x106 = x90 * x95 + x56 * x96;
+        let x107 = x90 * x96 - x56 * x95;
+        let x108 = x57 - x98;
+        let x109 = sign(x108);
+        let x110 = (x109 + (1.0 - x109 * x109)) * (2.0 * x104)
+            / (0.000000000000000000000000000000000000011754944
+                + (sqrt(x108 * x108 + x104 * (4.0 * x104)) + x108 * x109));
+        let x111 = 1.0 / sqrt(1.0 + x110 * x110);
+        let x112 = x110 * x111;
+        let x113 = x104 * x110;
+        let x114 = x98 - x113;
+        let x115 = x57 + x113;
+        let x116 = x100 * x111 + x73 * x112;
+        let x117 = x73 * x111 - x100 * x112;
+        let x118 = x102 * x111 + x89 * x112;
+        let x119 = x89 * x111 - x102 * x112;
+        let x120 = x105 * x112;
+        let x121 = x105 * x111;
+        let x122 = x106 * x111 - x58 * x112;
+        let x123 = x106 * x112 + x58 * x111;
+        let x124 = x59 - x114;
+        let x125 = sign(x124);
+        let x126 = (x125 + (1.0 - x125 * x125)) * (2.0 * x122)
+            / (0.000000000000000000000000000000000000011754944
+                + (sqrt(x124 * x124 + x122 * (4.0 * x122)) + x124 * x125));
+        let x127 = 1.0 / sqrt(1.0 + x126 * x126);
+        let x128 = x126 * x127;
+        let x129 = x122 * x126;
+        let x130 = x114 - x129;
+        let x131 = x59 + x129;
+        let x132 = x116 * x127 + x75 * x128;
+        let x133 = x75 * x127 - x116 * x128;
+        let x134 = x118 * x127 + x91 * x128;
+        let x135 = x91 * x127 - x118 * x128;
+        let x136 = x120 * x127 + x107 * x128;
+        let x137 = x107 * x127 - x120 * x128;
+        let x138 = x123 * x128;
+        let x139 = x123 * x127;
+        let x140 = x83 - x67;
+        let x141 = sign(x140);
+        let x142 = (x141 + (1.0 - x141 * x141)) * (2.0 * x85)
+            / (0.000000000000000000000000000000000000011754944
+                + (sqrt(x140 * x140 + x85 * (4.0 * x85)) + x140 * x141));
+        let x143 = 1.0 / sqrt(1.0 + x142 * x142);
+        let x144 = x142 * x143;
+        let x145 = x85 * x142;
+        let x146 = x67 - x145;
+        let x147 = x83 + x145;
+        let x148 = x134 * x144 - x132 * x143;
+        let x149 = x132 * x144 + x134 * x143;
+        let x150 = x101 * x143 - x103 * x144;
+        let x151 = x101 * x144 + x103 * x143;
+        let x152 = x117 * x143 - x119 * x144;
+        let x153 = x117 * x144 + x119 * x143;
+        let x154 = x133 * x143 - x135 * x144;
+        let x155 = x133 * x144 + x135 * x143;
+        let x156 = x99 - x146;
+        let x157 = sign(x156);
+        let x158 = (x157 + (1.0 - x157 * x157)) * (2.0 * x150)
+            / (0.000000000000000000000000000000000000011754944
+                + (sqrt(x156 * x156 + x150 * (4.0 * x150)) + x156 * x157));
+        let x159 = 1.0 / sqrt(1.0 + x158 * x158);
+        let x160 = x158 * x159;
+        let x161 = x150 * x158;
+        let x162 = x146 - x161;
+        let x163 = x99 + x161;
+        let x164 = x148 * x159 + x136 * x160;
+        let x165 = x148 * x160 - x136 * x159;
+        let x166 = x151 * x160;
+        let x167 = x151 * x159;
+        let x168 = x152 * x159 - x121 * x160;
+        let x169 = x152 * x160 + x121 * x159;
+        let x170 = x154 * x159 - x137 * x160;
+        let x171 = x154 * x160 + x137 * x159;
+        let x172 = x115 - x162;
+        let x173 = sign(x172);
+        let x174 = (x173 + (1.0 - x173 * x173)) * (2.0 * x168)
+            / (0.000000000000000000000000000000000000011754944
+                + (sqrt(x172 * x172 + x168 * (4.0 * x168)) + x172 * x173));
+        let x175 = 1.0 / sqrt(1.0 + x174 * x174);
+        let x176 = x174 * x175;
+        let x177 = x168 * x174;
+        let x178 = x162 - x177;
+        let x179 = x115 + x177;
+        let x180 = x164 * x175 + x138 * x176;
+        let x181 = x164 * x176 - x138 * x175;
+        let x182 = x166 * x175 + x153 * x176;
+        let x183 = x153 * x175 - x166 * x176;
+        let x184 = x169 * x176;
+        let x185 = x169 * x175;
+        let x186 = x170 * x175 - x139 * x176;
+        let x187 = x170 * x176 + x139 * x175;
+        let x188 = x131 - x178;
+        let x189 = sign(x188);
+        let x190 = (x189 + (1.0 - x189 * x189)) * (2.0 * x186)
+            / (0.000000000000000000000000000000000000011754944
+                + (sqrt(x188 * x188 + x186 * (4.0 * x186)) + x188 * x189));
+        let x191 = 1.0 / sqrt(1.0 + x190 * x190);
+        let x192 = x190 * x191;
+        let x193 = x186 * x190;
+        let x194 = x178 - x193;
+        let x195 = x131 + x193;
+        let x196 = x180 * x191;
+        let x197 = x180 * x192;
+        let x198 = x182 * x191 + x155 * x192;
+        let x199 = x155 * x191 - x182 * x192;
+        let x200 = x184 * x191 + x171 * x192;
+        let x201 = x171 * x191 - x184 * x192;
+        let x202 = x187 * x192;
+        let x203 = x187 * x191;
+        let x204 = x163 - x147;
+        let x205 = sign(x204);
+        let x206 = (x205 + (1.0 - x205 * x205)) * (2.0 * x167)
+            / (0.000000000000000000000000000000000000011754944
+                + (sqrt(x204 * x204 + x167 * (4.0 * x167)) + x204 * x205));
+        let x207 = 1.0 / sqrt(1.0 + x206 * x206);
+        let x208 = x206 * x207;
+        let x209 = x167 * x206;
+        let x210 = x147 - x209;
+        let x211 = x163 + x209;
+        let x212 = x149 * x207 + x165 * x208;
+        let x213 = x165 * x207 - x149 * x208;
+        let x214 = x200 * x208 - x198 * x207;
+        let x215 = x198 * x208 + x200 * x207;
+        let x216 = x183 * x207 - x185 * x208;
+        let x217 = x183 * x208 + x185 * x207;
+        let x218 = x199 * x207 - x201 * x208;
+        let x219 = x199 * x208 + x201 * x207;
+        let x220 = x179 - x210;
+        let x221 = sign(x220);
+        let x222 = (x221 + (1.0 - x221 * x221)) * (2.0 * x216)
+            / (0.000000000000000000000000000000000000011754944
+                + (sqrt(x220 * x220 + x216 * (4.0 * x216)) + x220 * x221));
+        let x223 = 1.0 / sqrt(1.0 + x222 * x222);
+        let x224 = x222 * x223;
+        let x225 = x216 * x222;
+        let x226 = x210 - x225;
+        let x227 = x179 + x225;
+        let x228 = x212 * x223 + x181 * x224;
+        let x229 = x181 * x223 - x212 * x224;
+        let x230 = x214 * x223 + x202 * x224;
+        let x231 = x214 * x224 - x202 * x223;
+        let x232 = x217 * x224;
+        let x233 = x217 * x223;
+        let x234 = x218 * x223 - x203 * x224;
+        let x235 = x218 * x224 + x203 * x223;
+        let x236 = x195 - x226;
+        let x237 = sign(x236);
+        let x238 = (x237 + (1.0 - x237 * x237)) * (2.0 * x234)
+            / (0.000000000000000000000000000000000000011754944
+                + (sqrt(x236 * x236 + x234 * (4.0 * x234)) + x236 * x237));
+        let x239 = 1.0 / sqrt(1.0 + x238 * x238);
+        let x240 = x238 * x239;
+        let x241 = x234 * x238;
+        let x242 = x226 - x241;
+        let x243 = x195 + x241;
+        let x244 = x228 * x239 + x197 * x240;
+        let x245 = x197 * x239 - x228 * x240;
+        let x246 = x230 * x239;
+        let x247 = x230 * x240;
+        let x248 = x232 * x239 + x219 * x240;
+        let x249 = x219 * x239 - x232 * x240;
+        let x250 = x235 * x240;
+        let x251 = x235 * x239;
+        let x252 = x227 - x211;
+        let x253 = sign(x252);
+        let x254 = (x253 + (1.0 - x253 * x253)) * (2.0 * x233)
+            / (0.000000000000000000000000000000000000011754944
+                + (sqrt(x252 * x252 + x233 * (4.0 * x233)) + x252 * x253));
+        let x255 = 1.0 / sqrt(1.0 + x254 * x254);
+        let x256 = x254 * x255;
+        let x257 = x233 * x254;
+        let x258 = x211 - x257;
+        let x259 = x227 + x257;
+        let x260 = x213 * x255 - x229 * x256;
+        let x261 = x213 * x256 + x229 * x255;
+        let x262 = x215 * x255 + x231 * x256;
+        let x263 = x231 * x255 - x215 * x256;
+        let x264 = x250 * x256 - x248 * x255;
+        let x265 = x248 * x256 + x250 * x255;
+        let x266 = x249 * x255 - x251 * x256;
+        let x267 = x249 * x256 + x251 * x255;
+        let x268 = x243 - x258;
+        let x269 = sign(x268);
+        let x270 = (x269 + (1.0 - x269 * x269)) * (2.0 * x266)
+            / (0.000000000000000000000000000000000000011754944
+                + (sqrt(x268 * x268 + x266 * (4.0 * x266)) + x268 * x269));
+        let x271 = 1.0 / sqrt(1.0 + x270 * x270);
+        let x272 = x270 * x271;
+        let x273 = x266 * x270;
+        let x274 = x258 - x273;
+        let x275 = x243 + x273;
+        let x276 = x260 * x271 - x245 * x272;
+        let x277 = x260 * x272 + x245 * x271;
+        let x278 = x262 * x271 + x247 * x272;
+        let x279 = x247 * x271 - x262 * x272;
+        let x280 = x264 * x271;
+        let x281 = x264 * x272;
+        let x282 = x267 * x272;
+        let x283 = x267 * x271;
+        let x284 = x275 - x259;
+        let x285 = sign(x284);
+        let x286 = (x285 + (1.0 - x285 * x285)) * (2.0 * x283)
+            / (0.000000000000000000000000000000000000011754944
+                + (sqrt(x284 * x284 + x283 * (4.0 * x283)) + x284 * x285));
+        let x287 = 1.0 / sqrt(1.0 + x286 * x286);
+        let x288 = x286 * x287;
+        let x289 = x283 * x286;
+        let x290 = x259 - x289;
+        let x291 = x275 + x289;
+        let x292 = x261 * x287 - x277 * x288;
+        let x293 = x261 * x288 + x277 * x287;
+        let x294 = x263 * x287 - x279 * x288;
+        let x295 = x263 * x288 + x279 * x287;
+        let x296 = x265 * x287 + x281 * x288;
+        let x297 = x281 * x287 - x265 * x288;
+        let x298 = x282 * x287;
+        let x299 = x282 * x288;
+        let x300 = x194 - x130;
+        let x301 = sign(x300);
+        let x302 = (x301 + (1.0 - x301 * x301)) * (2.0 * x196)
+            / (0.000000000000000000000000000000000000011754944
+                + (sqrt(x300 * x300 + x196 * (4.0 * x196)) + x300 * x301));
+        let x303 = 1.0 / sqrt(1.0 + x302 * x302);
+        let x304 = x302 * x303;
+        let x305 = x196 * x302;
+        let x306 = x130 - x305;
+        let x307 = x194 + x305;
+        let x308 = x244 * x303 + x246 * x304;
+        let x309 = x246 * x303 - x244 * x304;
+        let x310 = x276 * x303 + x278 * x304;
+        let x311 = x276 * x304 - x278 * x303;
+        let x312 = x292 * x303 - x294 * x304;
+        let x313 = x292 * x304 + x294 * x303;
+        let x314 = x293 * x303 - x295 * x304;
+        let x315 = x293 * x304 + x295 * x303;
+        let x316 = x242 - x306;
+        let x317 = sign(x316);
+        let x318 = (x317 + (1.0 - x317 * x317)) * (-2.0 * x308)
+            / (0.000000000000000000000000000000000000011754944
+                + (sqrt(x316 * x316 - x308 * (-4.0 * x308)) + x316 * x317));
+        let x319 = 1.0 / sqrt(1.0 + x318 * x318);
+        let x320 = x318 * x319;
+        let x321 = x308 * x318;
+        let x322 = x306 + x321;
+        let x323 = x242 - x321;
+        let x324 = x309 * x320;
+        let x325 = x309 * x319;
+        let x326 = x310 * x319 - x280 * x320;
+        let x327 = x310 * x320 + x280 * x319;
+        let x328 = x312 * x319 + x296 * x320;
+        let x329 = x312 * x320 - x296 * x319;
+        let x330 = x314 * x319 - x297 * x320;
+        let x331 = x314 * x320 + x297 * x319;
+        let x332 = x274 - x322;
+        let x333 = sign(x332);
+        let x334 = (x333 + (1.0 - x333 * x333)) * (2.0 * x326)
+            / (0.000000000000000000000000000000000000011754944
+                + (sqrt(x332 * x332 + x326 * (4.0 * x326)) + x332 * x333));
+        let x335 = 1.0 / sqrt(1.0 + x334 * x334);
+        let x336 = x334 * x335;
+        let x337 = x326 * x334;
+        let x338 = x322 - x337;
+        let x339 = x274 + x337;
+        let x340 = x324 * x335 + x311 * x336;
+        let x341 = x311 * x335 - x324 * x336;
+        let x342 = x327 * x336;
+        let x343 = x327 * x335;
+        let x344 = x328 * x335 + x298 * x336;
+        let x345 = x328 * x336 - x298 * x335;
+        let x346 = x330 * x335 + x299 * x336;
+        let x347 = x330 * x336 - x299 * x335;
+        let x348 = x290 - x338;
+        let x349 = sign(x348);
+        let x350 = (x349 + (1.0 - x349 * x349)) * (2.0 * x344)
+            / (0.000000000000000000000000000000000000011754944
+                + (sqrt(x348 * x348 + x344 * (4.0 * x344)) + x348 * x349));
+        let x351 = 1.0 / sqrt(1.0 + x350 * x350);
+        let x352 = x350 * x351;
+        let x353 = x344 * x350;
+        let x354 = x338 - x353;
+        let x355 = x290 + x353;
+        let x356 = x340 * x351 + x313 * x352;
+        let x357 = x313 * x351 - x340 * x352;
+        let x358 = x342 * x351 + x329 * x352;
+        let x359 = x329 * x351 - x342 * x352;
+        let x360 = x345 * x352;
+        let x361 = x345 * x351;
+        let x362 = x346 * x351;
+        let x363 = x346 * x352;
+        let x364 = x291 - x354;
+        let x365 = sign(x364);
+        let x366 = (x365 + (1.0 - x365 * x365)) * (2.0 * x362)
+            / (0.000000000000000000000000000000000000011754944
+                + (sqrt(x364 * x364 + x362 * (4.0 * x362)) + x364 * x365));
+        let x367 = 1.0 / sqrt(1.0 + x366 * x366);
+        let x368 = x366 * x367;
+        let x369 = x362 * x366;
+        let x370 = x354 - x369;
+        let x371 = x291 + x369;
+        let x372 = x356 * x367 + x315 * x368;
+        let x373 = x315 * x367 - x356 * x368;
+        let x374 = x358 * x367 + x331 * x368;
+        let x375 = x331 * x367 - x358 * x368;
+        let x376 = x360 * x367 + x347 * x368;
+        let x377 = x347 * x367 - x360 * x368;
+        let x378 = x363 * x368;
+        let x379 = x363 * x367;
+        let x380 = x323 - x307;
+        let x381 = sign(x380);
+        let x382 = (x381 + (1.0 - x381 * x381)) * (2.0 * x325)
+            / (0.000000000000000000000000000000000000011754944
+                + (sqrt(x380 * x380 + x325 * (4.0 * x325)) + x380 * x381));
+        let x383 = 1.0 / sqrt(1.0 + x382 * x382);
+        let x384 = x382 * x383;
+        let x385 = x325 * x382;
+        let x386 = x307 - x385;
+        let x387 = x323 + x385;
+        let x388 = x374 * x384 - x372 * x383;
+        let x389 = x372 * x384 + x374 * x383;
+        let x390 = x341 * x383 - x343 * x384;
+        let x391 = x341 * x384 + x343 * x383;
+        let x392 = x357 * x383 - x359 * x384;
+        let x393 = x357 * x384 + x359 * x383;
+        let x394 = x373 * x383 - x375 * x384;
+        let x395 = x373 * x384 + x375 * x383;
+        let x396 = x339 - x386;
+        let x397 = sign(x396);
+        let x398 = (x397 + (1.0 - x397 * x397)) * (2.0 * x390)
+            / (0.000000000000000000000000000000000000011754944
+                + (sqrt(x396 * x396 + x390 * (4.0 * x390)) + x396 * x397));
+        let x399 = 1.0 / sqrt(1.0 + x398 * x398);
+        let x400 = x398 * x399;
+        let x401 = x390 * x398;
+        let x402 = x386 - x401;
+        let x403 = x339 + x401;
+        let x404 = x388 * x399 + x376 * x400;
+        let x405 = x388 * x400 - x376 * x399;
+        let x406 = x391 * x400;
+        let x407 = x391 * x399;
+        let x408 = x392 * x399 - x361 * x400;
+        let x409 = x392 * x400 + x361 * x399;
+        let x410 = x394 * x399 - x377 * x400;
+        let x411 = x394 * x400 + x377 * x399;
+        let x412 = x355 - x402;
+        let x413 = sign(x412);
+        let x414 = (x413 + (1.0 - x413 * x413)) * (2.0 * x408)
+            / (0.000000000000000000000000000000000000011754944
+                + (sqrt(x412 * x412 + x408 * (4.0 * x408)) + x412 * x413));
+        let x415 = 1.0 / sqrt(1.0 + x414 * x414);
+        let x416 = x414 * x415;
+        let x417 = x408 * x414;
+        let x418 = x402 - x417;
+        let x419 = x355 + x417;
+        let x420 = x404 * x415 + x378 * x416;
+        let x421 = x404 * x416 - x378 * x415;
+        let x422 = x406 * x415 + x393 * x416;
+        let x423 = x393 * x415 - x406 * x416;
+        let x424 = x409 * x416;
+        let x425 = x409 * x415;
+        let x426 = x410 * x415 - x379 * x416;
+        let x427 = x410 * x416 + x379 * x415;
+        let x428 = x371 - x418;
+        let x429 = sign(x428);
+        let x430 = (x429 + (1.0 - x429 * x429)) * (2.0 * x426)
+            / (0.000000000000000000000000000000000000011754944
+                + (sqrt(x428 * x428 + x426 * (4.0 * x426)) + x428 * x429));
+        let x431 = 1.0 / sqrt(1.0 + x430 * x430);
+        let x432 = x430 * x431;
+        let x433 = x426 * x430;
+        let x434 = x418 - x433;
+        let x435 = x371 + x433;
+        let x436 = x420 * x431;
+        let x437 = x420 * x432;
+        let x438 = x422 * x431 + x395 * x432;
+        let x439 = x395 * x431 - x422 * x432;
+        let x440 = x424 * x431 + x411 * x432;
+        let x441 = x411 * x431 - x424 * x432;
+        let x442 = x427 * x432;
+        let x443 = x427 * x431;
+        let x444 = x403 - x387;
+        let x445 = sign(x444);
+        let x446 = (x445 + (1.0 - x445 * x445)) * (2.0 * x407)
+            / (0.000000000000000000000000000000000000011754944
+                + (sqrt(x444 * x444 + x407 * (4.0 * x407)) + x444 * x445));
+        let x447 = 1.0 / sqrt(1.0 + x446 * x446);
+        let x448 = x446 * x447;
+        let x449 = x407 * x446;
+        let x450 = x387 - x449;
+        let x451 = x403 + x449;
+        let x452 = x389 * x447 + x405 * x448;
+        let x453 = x405 * x447 - x389 * x448;
+        let x454 = x440 * x448 - x438 * x447;
+        let x455 = x438 * x448 + x440 * x447;
+        let x456 = x423 * x447 - x425 * x448;
+        let x457 = x423 * x448 + x425 * x447;
+        let x458 = x439 * x447 - x441 * x448;
+        let x459 = x439 * x448 + x441 * x447;
+        let x460 = x419 - x450;
+        let x461 = sign(x460);
+        let x462 = (x461 + (1.0 - x461 * x461)) * (2.0 * x456)
+            / (0.000000000000000000000000000000000000011754944
+                + (sqrt(x460 * x460 + x456 * (4.0 * x456)) + x460 * x461));
+        let x463 = 1.0 / sqrt(1.0 + x462 * x462);
+        let x464 = x462 * x463;
+        let x465 = x456 * x462;
+        let x466 = x450 - x465;
+        let x467 = x419 + x465;
+        let x468 = x452 * x463 + x421 * x464;
+        let x469 = x421 * x463 - x452 * x464;
+        let x470 = x454 * x463 + x442 * x464;
+        let x471 = x454 * x464 - x442 * x463;
+        let x472 = x457 * x464;
+        let x473 = x457 * x463;
+        let x474 = x458 * x463 - x443 * x464;
+        let x475 = x458 * x464 + x443 * x463;
+        let x476 = x435 - x466;
+        let x477 = sign(x476);
+        let x478 = (x477 + (1.0 - x477 * x477)) * (2.0 * x474)
+            / (0.000000000000000000000000000000000000011754944
+                + (sqrt(x476 * x476 + x474 * (4.0 * x474)) + x476 * x477));
+        let x479 = 1.0 / sqrt(1.0 + x478 * x478);
+        let x480 = x478 * x479;
+        let x481 = x474 * x478;
+        let x482 = x466 - x481;
+        let x483 = x435 + x481;
+        let x484 = x468 * x479 + x437 * x480;
+        let x485 = x437 * x479 - x468 * x480;
+        let x486 = x470 * x479;
+        let x487 = x470 * x480;
+        let x488 = x472 * x479 + x459 * x480;
+        let x489 = x459 * x479 - x472 * x480;
+        let x490 = x475 * x480;
+        let x491 = x475 * x479;
+        let x492 = x467 - x451;
+        let x493 = sign(x492);
+        let x494 = (x493 + (1.0 - x493 * x493)) * (2.0 * x473)
+            / (0.000000000000000000000000000000000000011754944
+                + (sqrt(x492 * x492 + x473 * (4.0 * x473)) + x492 * x493));
+        let x495 = 1.0 / sqrt(1.0 + x494 * x494);
+        let x496 = x494 * x495;
+        let x497 = x473 * x494;
+        let x498 = x451 - x497;
+        let x499 = x467 + x497;
+        let x500 = x453 * x495 - x469 * x496;
+        let x501 = x453 * x496 + x469 * x495;
+        let x502 = x455 * x495 + x471 * x496;
+        let x503 = x471 * x495 - x455 * x496;
+        let x504 = x490 * x496 - x488 * x495;
+        let x505 = x488 * x496 + x490 * x495;
+        let x506 = x489 * x495 - x491 * x496;
+        let x507 = x489 * x496 + x491 * x495;
+        let x508 = x483 - x498;
+        let x509 = sign(x508);
+        let x510 = (x509 + (1.0 - x509 * x509)) * (2.0 * x506)
+            / (0.000000000000000000000000000000000000011754944
+                + (sqrt(x508 * x508 + x506 * (4.0 * x506)) + x508 * x509));
+        let x511 = 1.0 / sqrt(1.0 + x510 * x510);
+        let x512 = x510 * x511;
+        let x513 = x506 * x510;
+        let x514 = x498 - x513;
+        let x515 = x483 + x513;
+        let x516 = x500 * x511 - x485 * x512;
+        let x517 = x500 * x512 + x485 * x511;
+        let x518 = x502 * x511 + x487 * x512;
+        let x519 = x487 * x511 - x502 * x512;
+        let x520 = x504 * x511;
+        let x521 = x504 * x512;
+        let x522 = x507 * x512;
+        let x523 = x507 * x511;
+        let x524 = x515 - x499;
+        let x525 = sign(x524);
+        let x526 = (x525 + (1.0 - x525 * x525)) * (2.0 * x523)
+            / (0.000000000000000000000000000000000000011754944
+                + (sqrt(x524 * x524 + x523 * (4.0 * x523)) + x524 * x525));
+        let x527 = 1.0 / sqrt(1.0 + x526 * x526);
+        let x528 = x526 * x527;
+        let x529 = x523 * x526;
+        let x530 = x499 - x529;
+        let x531 = x515 + x529;
+        let x532 = x501 * x527 - x517 * x528;
+        let x533 = x501 * x528 + x517 * x527;
+        let x534 = x503 * x527 - x519 * x528;
+        let x535 = x503 * x528 + x519 * x527;
+        let x536 = x505 * x527 + x521 * x528;
+        let x537 = x521 * x527 - x505 * x528;
+        let x538 = x522 * x527;
+        let x539 = x522 * x528;
+        let x540 = x434 - x370;
+        let x541 = sign(x540);
+        let x542 = (x541 + (1.0 - x541 * x541)) * (2.0 * x436)
+            / (0.000000000000000000000000000000000000011754944
+                + (sqrt(x540 * x540 + x436 * (4.0 * x436)) + x540 * x541));
+        let x543 = 1.0 / sqrt(1.0 + x542 * x542);
+        let x544 = x542 * x543;
+        let x545 = x436 * x542;
+        let x546 = x370 - x545;
+        let x547 = x434 + x545;
+        let x548 = x484 * x543 + x486 * x544;
+        let x549 = x486 * x543 - x484 * x544;
+        let x550 = x516 * x543 + x518 * x544;
+        let x551 = x516 * x544 - x518 * x543;
+        let x552 = x532 * x543 - x534 * x544;
+        let x553 = x532 * x544 + x534 * x543;
+        let x554 = x533 * x543 - x535 * x544;
+        let x555 = x533 * x544 + x535 * x543;
+        let x556 = x482 - x546;
+        let x557 = sign(x556);
+        let x558 = (x557 + (1.0 - x557 * x557)) * (-2.0 * x548)
+            / (0.000000000000000000000000000000000000011754944
+                + (sqrt(x556 * x556 - x548 * (-4.0 * x548)) + x556 * x557));
+        let x559 = 1.0 / sqrt(1.0 + x558 * x558);
+        let x560 = x558 * x559;
+        let x561 = x548 * x558;
+        let x562 = x546 + x561;
+        let x563 = x482 - x561;
+        let x564 = x549 * x560;
+        let x565 = x549 * x559;
+        let x566 = x550 * x559 - x520 * x560;
+        let x567 = x550 * x560 + x520 * x559;
+        let x568 = x552 * x559 + x536 * x560;
+        let x569 = x552 * x560 - x536 * x559;
+        let x570 = x554 * x559 - x537 * x560;
+        let x571 = x554 * x560 + x537 * x559;
+        let x572 = x514 - x562;
+        let x573 = sign(x572);
+        let x574 = (x573 + (1.0 - x573 * x573)) * (2.0 * x566)
+            / (0.000000000000000000000000000000000000011754944
+                + (sqrt(x572 * x572 + x566 * (4.0 * x566)) + x572 * x573));
+        let x575 = 1.0 / sqrt(1.0 + x574 * x574);
+        let x576 = x574 * x575;
+        let x577 = x566 * x574;
+        let x578 = x562 - x577;
+        let x579 = x514 + x577;
+        let x580 = x564 * x575 + x551 * x576;
+        let x581 = x551 * x575 - x564 * x576;
+        let x582 = x567 * x576;
+        let x583 = x567 * x575;
+        let x584 = x568 * x575 + x538 * x576;
+        let x585 = x568 * x576 - x538 * x575;
+        let x586 = x570 * x575 + x539 * x576;
+        let x587 = x570 * x576 - x539 * x575;
+        let x588 = x530 - x578;
+        let x589 = sign(x588);
+        let x590 = (x589 + (1.0 - x589 * x589)) * (2.0 * x584)
+            / (0.000000000000000000000000000000000000011754944
+                + (sqrt(x588 * x588 + x584 * (4.0 * x584)) + x588 * x589));
+        let x591 = 1.0 / sqrt(1.0 + x590 * x590);
+        let x592 = x590 * x591;
+        let x593 = x584 * x590;
+        let x594 = x578 - x593;
+        let x595 = x530 + x593;
+        let x596 = x580 * x591 + x553 * x592;
+        let x597 = x553 * x591 - x580 * x592;
+        let x598 = x582 * x591 + x569 * x592;
+        let x599 = x569 * x591 - x582 * x592;
+        let x600 = x585 * x592;
+        let x601 = x585 * x591;
+        let x602 = x586 * x591;
+        let x603 = x586 * x592;
+        let x604 = x531 - x594;
+        let x605 = sign(x604);
+        let x606 = (x605 + (1.0 - x605 * x605)) * (2.0 * x602)
+            / (0.000000000000000000000000000000000000011754944
+                + (sqrt(x604 * x604 + x602 * (4.0 * x602)) + x604 * x605));
+        let x607 = 1.0 / sqrt(1.0 + x606 * x606);
+        let x608 = x606 * x607;
+        let x609 = x602 * x606;
+        let x610 = x594 - x609;
+        let x611 = x531 + x609;
+        let x612 = x596 * x607 + x555 * x608;
+        let x613 = x555 * x607 - x596 * x608;
+        let x614 = x598 * x607 + x571 * x608;
+        let x615 = x571 * x607 - x598 * x608;
+        let x616 = x600 * x607 + x587 * x608;
+        let x617 = x587 * x607 - x600 * x608;
+        let x618 = x603 * x608;
+        let x619 = x603 * x607;
+        let x620 = x563 - x547;
+        let x621 = sign(x620);
+        let x622 = (x621 + (1.0 - x621 * x621)) * (2.0 * x565)
+            / (0.000000000000000000000000000000000000011754944
+                + (sqrt(x620 * x620 + x565 * (4.0 * x565)) + x620 * x621));
+        let x623 = 1.0 / sqrt(1.0 + x622 * x622);
+        let x624 = x622 * x623;
+        let x625 = x565 * x622;
+        let x626 = x547 - x625;
+        let x627 = x563 + x625;
+        let x628 = x614 * x624 - x612 * x623;
+        let x629 = x612 * x624 + x614 * x623;
+        let x630 = x581 * x623 - x583 * x624;
+        let x631 = x581 * x624 + x583 * x623;
+        let x632 = x597 * x623 - x599 * x624;
+        let x633 = x597 * x624 + x599 * x623;
+        let x634 = x613 * x623 - x615 * x624;
+        let x635 = x613 * x624 + x615 * x623;
+        let x636 = x579 - x626;
+        let x637 = sign(x636);
+        let x638 = (x637 + (1.0 - x637 * x637)) * (2.0 * x630)
+            / (0.000000000000000000000000000000000000011754944
+                + (sqrt(x636 * x636 + x630 * (4.0 * x630)) + x636 * x637));
+        let x639 = 1.0 / sqrt(1.0 + x638 * x638);
+        let x640 = x638 * x639;
+        let x641 = x630 * x638;
+        let x642 = x626 - x641;
+        let x643 = x579 + x641;
+        let x644 = x628 * x639 + x616 * x640;
+        let x645 = x628 * x640 - x616 * x639;
+        let x646 = x631 * x640;
+        let x647 = x631 * x639;
+        let x648 = x632 * x639 - x601 * x640;
+        let x649 = x632 * x640 + x601 * x639;
+        let x650 = x634 * x639 - x617 * x640;
+        let x651 = x634 * x640 + x617 * x639;
+        let x652 = x595 - x642;
+        let x653 = sign(x652);
+        let x654 = (x653 + (1.0 - x653 * x653)) * (2.0 * x648)
+            / (0.000000000000000000000000000000000000011754944
+                + (sqrt(x652 * x652 + x648 * (4.0 * x648)) + x652 * x653));
+        let x655 = 1.0 / sqrt(1.0 + x654 * x654);
+        let x656 = x654 * x655;
+        let x657 = x648 * x654;
+        let x658 = x642 - x657;
+        let x659 = x595 + x657;
+        let x660 = x644 * x655 + x618 * x656;
+        let x661 = x644 * x656 - x618 * x655;
+        let x662 = x646 * x655 + x633 * x656;
+        let x663 = x633 * x655 - x646 * x656;
+        let x664 = x649 * x656;
+        let x665 = x649 * x655;
+        let x666 = x650 * x655 - x619 * x656;
+        let x667 = x650 * x656 + x619 * x655;
+        let x668 = x611 - x658;
+        let x669 = sign(x668);
+        let x670 = (x669 + (1.0 - x669 * x669)) * (2.0 * x666)
+            / (0.000000000000000000000000000000000000011754944
+                + (sqrt(x668 * x668 + x666 * (4.0 * x666)) + x668 * x669));
+        let x671 = 1.0 / sqrt(1.0 + x670 * x670);
+        let x672 = x670 * x671;
+        let x673 = x666 * x670;
+        let x674 = x658 - x673;
+        let x675 = x611 + x673;
+        let x676 = x660 * x671;
+        let x677 = x660 * x672;
+        let x678 = x662 * x671 + x635 * x672;
+        let x679 = x635 * x671 - x662 * x672;
+        let x680 = x664 * x671 + x651 * x672;
+        let x681 = x651 * x671 - x664 * x672;
+        let x682 = x667 * x672;
+        let x683 = x667 * x671;
+        let x684 = x643 - x627;
+        let x685 = sign(x684);
+        let x686 = (x685 + (1.0 - x685 * x685)) * (2.0 * x647)
+            / (0.000000000000000000000000000000000000011754944
+                + (sqrt(x684 * x684 + x647 * (4.0 * x647)) + x684 * x685));
+        let x687 = 1.0 / sqrt(1.0 + x686 * x686);
+        let x688 = x686 * x687;
+        let x689 = x647 * x686;
+        let x690 = x627 - x689;
+        let x691 = x643 + x689;
+        let x692 = x629 * x687 + x645 * x688;
+        let x693 = x645 * x687 - x629 * x688;
+        let x694 = x680 * x688 - x678 * x687;
+        let x695 = x678 * x688 + x680 * x687;
+        let x696 = x663 * x687 - x665 * x688;
+        let x697 = x663 * x688 + x665 * x687;
+        let x698 = x679 * x687 - x681 * x688;
+        let x699 = x679 * x688 + x681 * x687;
+        let x700 = x659 - x690;
+        let x701 = sign(x700);
+        let x702 = (x701 + (1.0 - x701 * x701)) * (2.0 * x696)
+            / (0.000000000000000000000000000000000000011754944
+                + (sqrt(x700 * x700 + x696 * (4.0 * x696)) + x700 * x701));
+        let x703 = 1.0 / sqrt(1.0 + x702 * x702);
+        let x704 = x702 * x703;
+        let x705 = x696 * x702;
+        let x706 = x690 - x705;
+        let x707 = x659 + x705;
+        let x708 = x692 * x703 + x661 * x704;
+        let x709 = x661 * x703 - x692 * x704;
+        let x710 = x694 * x703 + x682 * x704;
+        let x711 = x694 * x704 - x682 * x703;
+        let x712 = x697 * x704;
+        let x713 = x697 * x703;
+        let x714 = x698 * x703 - x683 * x704;
+        let x715 = x698 * x704 + x683 * x703;
+        let x716 = x675 - x706;
+        let x717 = sign(x716);
+        let x718 = (x717 + (1.0 - x717 * x717)) * (2.0 * x714)
+            / (0.000000000000000000000000000000000000011754944
+                + (sqrt(x716 * x716 + x714 * (4.0 * x714)) + x716 * x717));
+        let x719 = 1.0 / sqrt(1.0 + x718 * x718);
+        let x720 = x718 * x719;
+        let x721 = x714 * x718;
+        let x722 = x706 - x721;
+        let x723 = x675 + x721;
+        let x724 = x708 * x719 + x677 * x720;
+        let x725 = x677 * x719 - x708 * x720;
+        let x726 = x710 * x719;
+        let x727 = x710 * x720;
+        let x728 = x712 * x719 + x699 * x720;
+        let x729 = x699 * x719 - x712 * x720;
+        let x730 = x715 * x720;
+        let x731 = x715 * x719;
+        let x732 = x707 - x691;
+        let x733 = sign(x732);
+        let x734 = (x733 + (1.0 - x733 * x733)) * (2.0 * x713)
+            / (0.000000000000000000000000000000000000011754944
+                + (sqrt(x732 * x732 + x713 * (4.0 * x713)) + x732 * x733));
+        let x735 = 1.0 / sqrt(1.0 + x734 * x734);
+        let x736 = x734 * x735;
+        let x737 = x713 * x734;
+        let x738 = x691 - x737;
+        let x739 = x707 + x737;
+        let x740 = x693 * x735 - x709 * x736;
+        let x741 = x693 * x736 + x709 * x735;
+        let x742 = x695 * x735 + x711 * x736;
+        let x743 = x711 * x735 - x695 * x736;
+        let x744 = x730 * x736 - x728 * x735;
+        let x745 = x728 * x736 + x730 * x735;
+        let x746 = x729 * x735 - x731 * x736;
+        let x747 = x729 * x736 + x731 * x735;
+        let x748 = x723 - x738;
+        let x749 = sign(x748);
+        let x750 = (x749 + (1.0 - x749 * x749)) * (2.0 * x746)
+            / (0.000000000000000000000000000000000000011754944
+                + (sqrt(x748 * x748 + x746 * (4.0 * x746)) + x748 * x749));
+        let x751 = 1.0 / sqrt(1.0 + x750 * x750);
+        let x752 = x750 * x751;
+        let x753 = x746 * x750;
+        let x754 = x738 - x753;
+        let x755 = x723 + x753;
+        let x756 = x740 * x751 - x725 * x752;
+        let x757 = x740 * x752 + x725 * x751;
+        let x758 = x742 * x751 + x727 * x752;
+        let x759 = x727 * x751 - x742 * x752;
+        let x760 = x744 * x751;
+        let x761 = x744 * x752;
+        let x762 = x747 * x752;
+        let x763 = x747 * x751;
+        let x764 = x755 - x739;
+        let x765 = sign(x764);
+        let x766 = (x765 + (1.0 - x765 * x765)) * (2.0 * x763)
+            / (0.000000000000000000000000000000000000011754944
+                + (sqrt(x764 * x764 + x763 * (4.0 * x763)) + x764 * x765));
+        let x767 = 1.0 / sqrt(1.0 + x766 * x766);
+        let x768 = x766 * x767;
+        let x769 = x763 * x766;
+        let x770 = x739 - x769;
+        let x771 = x755 + x769;
+        let x772 = x741 * x767 - x757 * x768;
+        let x773 = x741 * x768 + x757 * x767;
+        let x774 = x743 * x767 - x759 * x768;
+        let x775 = x743 * x768 + x759 * x767;
+        let x776 = x745 * x767 + x761 * x768;
+        let x777 = x761 * x767 - x745 * x768;
+        let x778 = x762 * x767;
+        let x779 = x762 * x768;
+        let x780 = x674 - x610;
+        let x781 = sign(x780);
+        let x782 = (x781 + (1.0 - x781 * x781)) * (2.0 * x676)
+            / (0.000000000000000000000000000000000000011754944
+                + (sqrt(x780 * x780 + x676 * (4.0 * x676)) + x780 * x781));
+        let x783 = 1.0 / sqrt(1.0 + x782 * x782);
+        let x784 = x782 * x783;
+        let x785 = x676 * x782;
+        let x786 = x610 - x785;
+        let x787 = x674 + x785;
+        let x788 = x724 * x783 + x726 * x784;
+        let x789 = x726 * x783 - x724 * x784;
+        let x790 = x756 * x783 + x758 * x784;
+        let x791 = x756 * x784 - x758 * x783;
+        let x792 = x772 * x783 - x774 * x784;
+        let x793 = x772 * x784 + x774 * x783;
+        let x794 = x773 * x783 - x775 * x784;
+        let x795 = x773 * x784 + x775 * x783;
+        let x796 = x722 - x786;
+        let x797 = sign(x796);
+        let x798 = (x797 + (1.0 - x797 * x797)) * (-2.0 * x788)
+            / (0.000000000000000000000000000000000000011754944
+                + (sqrt(x796 * x796 - x788 * (-4.0 * x788)) + x796 * x797));
+        let x799 = 1.0 / sqrt(1.0 + x798 * x798);
+        let x800 = x798 * x799;
+        let x801 = x788 * x798;
+        let x802 = x786 + x801;
+        let x803 = x722 - x801;
+        let x804 = x789 * x800;
+        let x805 = x789 * x799;
+        let x806 = x790 * x799 - x760 * x800;
+        let x807 = x790 * x800 + x760 * x799;
+        let x808 = x792 * x799 + x776 * x800;
+        let x809 = x792 * x800 - x776 * x799;
+        let x810 = x794 * x799 - x777 * x800;
+        let x811 = x794 * x800 + x777 * x799;
+        let x812 = x754 - x802;
+        let x813 = sign(x812);
+        let x814 = (x813 + (1.0 - x813 * x813)) * (2.0 * x806)
+            / (0.000000000000000000000000000000000000011754944
+                + (sqrt(x812 * x812 + x806 * (4.0 * x806)) + x812 * x813));
+        let x815 = 1.0 / sqrt(1.0 + x814 * x814);
+        let x816 = x814 * x815;
+        let x817 = x806 * x814;
+        let x818 = x802 - x817;
+        let x819 = x754 + x817;
+        let x820 = x804 * x815 + x791 * x816;
+        let x821 = x791 * x815 - x804 * x816;
+        let x822 = x807 * x816;
+        let x823 = x807 * x815;
+        let x824 = x808 * x815 + x778 * x816;
+        let x825 = x808 * x816 - x778 * x815;
+        let x826 = x810 * x815 + x779 * x816;
+        let x827 = x810 * x816 - x779 * x815;
+        let x828 = x770 - x818;
+        let x829 = sign(x828);
+        let x830 = (x829 + (1.0 - x829 * x829)) * (2.0 * x824)
+            / (0.000000000000000000000000000000000000011754944
+                + (sqrt(x828 * x828 + x824 * (4.0 * x824)) + x828 * x829));
+        let x831 = 1.0 / sqrt(1.0 + x830 * x830);
+        let x832 = x830 * x831;
+        let x833 = x824 * x830;
+        let x834 = x818 - x833;
+        let x835 = x770 + x833;
+        let x836 = x820 * x831 + x793 * x832;
+        let x837 = x793 * x831 - x820 * x832;
+        let x838 = x822 * x831 + x809 * x832;
+        let x839 = x809 * x831 - x822 * x832;
+        let x840 = x825 * x832;
+        let x841 = x825 * x831;
+        let x842 = x826 * x831;
+        let x843 = x826 * x832;
+        let x844 = x771 - x834;
+        let x845 = sign(x844);
+        let x846 = (x845 + (1.0 - x845 * x845)) * (2.0 * x842)
+            / (0.000000000000000000000000000000000000011754944
+                + (sqrt(x844 * x844 + x842 * (4.0 * x842)) + x844 * x845));
+        let x847 = 1.0 / sqrt(1.0 + x846 * x846);
+        let x848 = x846 * x847;
+        let x849 = x842 * x846;
+        let x850 = x834 - x849;
+        let x851 = x771 + x849;
+        let x852 = x836 * x847 + x795 * x848;
+        let x853 = x795 * x847 - x836 * x848;
+        let x854 = x838 * x847 + x811 * x848;
+        let x855 = x811 * x847 - x838 * x848;
+        let x856 = x840 * x847 + x827 * x848;
+        let x857 = x827 * x847 - x840 * x848;
+        let x858 = x843 * x848;
+        let x859 = x843 * x847;
+        let x860 = x803 - x787;
+        let x861 = sign(x860);
+        let x862 = (x861 + (1.0 - x861 * x861)) * (2.0 * x805)
+            / (0.000000000000000000000000000000000000011754944
+                + (sqrt(x860 * x860 + x805 * (4.0 * x805)) + x860 * x861));
+        let x863 = 1.0 / sqrt(1.0 + x862 * x862);
+        let x864 = x862 * x863;
+        let x865 = x805 * x862;
+        let x866 = x787 - x865;
+        let x867 = x803 + x865;
+        let x868 = x854 * x864 - x852 * x863;
+        let x869 = x852 * x864 + x854 * x863;
+        let x870 = x821 * x863 - x823 * x864;
+        let x871 = x821 * x864 + x823 * x863;
+        let x872 = x837 * x863 - x839 * x864;
+        let x873 = x837 * x864 + x839 * x863;
+        let x874 = x853 * x863 - x855 * x864;
+        let x875 = x853 * x864 + x855 * x863;
+        let x876 = x819 - x866;
+        let x877 = sign(x876);
+        let x878 = (x877 + (1.0 - x877 * x877)) * (2.0 * x870)
+            / (0.000000000000000000000000000000000000011754944
+                + (sqrt(x876 * x876 + x870 * (4.0 * x870)) + x876 * x877));
+        let x879 = 1.0 / sqrt(1.0 + x878 * x878);
+        let x880 = x878 * x879;
+        let x881 = x870 * x878;
+        let x882 = x866 - x881;
+        let x883 = x819 + x881;
+        let x884 = x868 * x879 + x856 * x880;
+        let x885 = x868 * x880 - x856 * x879;
+        let x886 = x871 * x880;
+        let x887 = x871 * x879;
+        let x888 = x872 * x879 - x841 * x880;
+        let x889 = x872 * x880 + x841 * x879;
+        let x890 = x874 * x879 - x857 * x880;
+        let x891 = x874 * x880 + x857 * x879;
+        let x892 = x835 - x882;
+        let x893 = sign(x892);
+        let x894 = (x893 + (1.0 - x893 * x893)) * (2.0 * x888)
+            / (0.000000000000000000000000000000000000011754944
+                + (sqrt(x892 * x892 + x888 * (4.0 * x888)) + x892 * x893));
+        let x895 = 1.0 / sqrt(1.0 + x894 * x894);
+        let x896 = x894 * x895;
+        let x897 = x888 * x894;
+        let x898 = x882 - x897;
+        let x899 = x835 + x897;
+        let x900 = x884 * x895 + x858 * x896;
+        let x901 = x884 * x896 - x858 * x895;
+        let x902 = x886 * x895 + x873 * x896;
+        let x903 = x873 * x895 - x886 * x896;
+        let x904 = x889 * x896;
+        let x905 = x889 * x895;
+        let x906 = x890 * x895 - x859 * x896;
+        let x907 = x890 * x896 + x859 * x895;
+        let x908 = x851 - x898;
+        let x909 = sign(x908);
+        let x910 = (x909 + (1.0 - x909 * x909)) * (2.0 * x906)
+            / (0.000000000000000000000000000000000000011754944
+                + (sqrt(x908 * x908 + x906 * (4.0 * x906)) + x908 * x909));
+        let x911 = 1.0 / sqrt(1.0 + x910 * x910);
+        let x912 = x910 * x911;
+        let x913 = x906 * x910;
+        let x914 = x898 - x913;
+        let x915 = x851 + x913;
+        let x916 = x900 * x911;
+        let x917 = x900 * x912;
+        let x918 = x902 * x911 + x875 * x912;
+        let x919 = x875 * x911 - x902 * x912;
+        let x920 = x904 * x911 + x891 * x912;
+        let x921 = x891 * x911 - x904 * x912;
+        let x922 = x907 * x912;
+        let x923 = x907 * x911;
+        let x924 = x883 - x867;
+        let x925 = sign(x924);
+        let x926 = (x925 + (1.0 - x925 * x925)) * (2.0 * x887)
+            / (0.000000000000000000000000000000000000011754944
+                + (sqrt(x924 * x924 + x887 * (4.0 * x887)) + x924 * x925));
+        let x927 = 1.0 / sqrt(1.0 + x926 * x926);
+        let x928 = x926 * x927;
+        let x929 = x887 * x926;
+        let x930 = x867 - x929;
+        let x931 = x883 + x929;
+        let x932 = x869 * x927 + x885 * x928;
+        let x933 = x885 * x927 - x869 * x928;
+        let x934 = x920 * x928 - x918 * x927;
+        let x935 = x918 * x928 + x920 * x927;
+        let x936 = x903 * x927 - x905 * x928;
+        let x937 = x903 * x928 + x905 * x927;
+        let x938 = x919 * x927 - x921 * x928;
+        let x939 = x919 * x928 + x921 * x927;
+        let x940 = x899 - x930;
+        let x941 = sign(x940);
+        let x942 = (x941 + (1.0 - x941 * x941)) * (2.0 * x936)
+            / (0.000000000000000000000000000000000000011754944
+                + (sqrt(x940 * x940 + x936 * (4.0 * x936)) + x940 * x941));
+        let x943 = 1.0 / sqrt(1.0 + x942 * x942);
+        let x944 = x942 * x943;
+        let x945 = x936 * x942;
+        let x946 = x930 - x945;
+        let x947 = x899 + x945;
+        let x948 = x932 * x943 + x901 * x944;
+        let x949 = x901 * x943 - x932 * x944;
+        let x950 = x934 * x943 + x922 * x944;
+        let x951 = x934 * x944 - x922 * x943;
+        let x952 = x937 * x944;
+        let x953 = x937 * x943;
+        let x954 = x938 * x943 - x923 * x944;
+        let x955 = x938 * x944 + x923 * x943;
+        let x956 = x915 - x946;
+        let x957 = sign(x956);
+        let x958 = (x957 + (1.0 - x957 * x957)) * (2.0 * x954)
+            / (0.000000000000000000000000000000000000011754944
+                + (sqrt(x956 * x956 + x954 * (4.0 * x954)) + x956 * x957));
+        let x959 = 1.0 / sqrt(1.0 + x958 * x958);
+        let x960 = x958 * x959;
+        let x961 = x954 * x958;
+        let x962 = x946 - x961;
+        let x963 = x915 + x961;
+        let x964 = x948 * x959 + x917 * x960;
+        let x965 = x917 * x959 - x948 * x960;
+        let x966 = x950 * x959;
+        let x967 = x950 * x960;
+        let x968 = x952 * x959 + x939 * x960;
+        let x969 = x939 * x959 - x952 * x960;
+        let x970 = x955 * x960;
+        let x971 = x955 * x959;
+        let x972 = x947 - x931;
+        let x973 = sign(x972);
+        let x974 = (x973 + (1.0 - x973 * x973)) * (2.0 * x953)
+            / (0.000000000000000000000000000000000000011754944
+                + (sqrt(x972 * x972 + x953 * (4.0 * x953)) + x972 * x973));
+        let x975 = 1.0 / sqrt(1.0 + x974 * x974);
+        let x976 = x974 * x975;
+        let x977 = x953 * x974;
+        let x978 = x931 - x977;
+        let x979 = x947 + x977;
+        let x980 = x933 * x975 - x949 * x976;
+        let x981 = x933 * x976 + x949 * x975;
+        let x982 = x935 * x975 + x951 * x976;
+        let x983 = x951 * x975 - x935 * x976;
+        let x984 = x970 * x976 - x968 * x975;
+        let x985 = x968 * x976 + x970 * x975;
+        let x986 = x969 * x975 - x971 * x976;
+        let x987 = x969 * x976 + x971 * x975;
+        let x988 = x963 - x978;
+        let x989 = sign(x988);
+        let x990 = (x989 + (1.0 - x989 * x989)) * (2.0 * x986)
+            / (0.000000000000000000000000000000000000011754944
+                + (sqrt(x988 * x988 + x986 * (4.0 * x986)) + x988 * x989));
+        let x991 = 1.0 / sqrt(1.0 + x990 * x990);
+        let x992 = x990 * x991;
+        let x993 = x986 * x990;
+        let x994 = x978 - x993;
+        let x995 = x963 + x993;
+        let x996 = x980 * x991 - x965 * x992;
+        let x997 = x980 * x992 + x965 * x991;
+        let x998 = x982 * x991 + x967 * x992;
+        let x999 = x967 * x991 - x982 * x992;
+        let x1000 = x984 * x991;
+        let x1001 = x984 * x992;
+        let x1002 = x987 * x992;
+        let x1003 = x987 * x991;
+        let x1004 = x995 - x979;
+        let x1005 = sign(x1004);
+        let x1006 = (x1005 + (1.0 - x1005 * x1005)) * (2.0 * x1003)
+            / (0.000000000000000000000000000000000000011754944
+                + (sqrt(x1004 * x1004 + x1003 * (4.0 * x1003)) + x1004 * x1005));
+        let x1007 = 1.0 / sqrt(1.0 + x1006 * x1006);
+        let x1008 = x1006 * x1007;
+        let x1009 = x1003 * x1006;
+        let x1010 = x979 - x1009;
+        let x1011 = x995 + x1009;
+        let x1012 = x981 * x1007 - x997 * x1008;
+        let x1013 = x981 * x1008 + x997 * x1007;
+        let x1014 = x983 * x1007 - x999 * x1008;
+        let x1015 = x983 * x1008 + x999 * x1007;
+        let x1016 = x985 * x1007 + x1001 * x1008;
+        let x1017 = x1001 * x1007 - x985 * x1008;
+        let x1018 = x1002 * x1007;
+        let x1019 = x1002 * x1008;
+        let x1020 = x914 - x850;
+        let x1021 = sign(x1020);
+        let x1022 = (x1021 + (1.0 - x1021 * x1021)) * (2.0 * x916)
+            / (0.000000000000000000000000000000000000011754944
+                + (sqrt(x1020 * x1020 + x916 * (4.0 * x916)) + x1020 * x1021));
+        let x1023 = 1.0 / sqrt(1.0 + x1022 * x1022);
+        let x1024 = x1022 * x1023;
+        let x1025 = x916 * x1022;
+        let x1026 = x850 - x1025;
+        let x1027 = x914 + x1025;
+        let x1028 = x964 * x1023 + x966 * x1024;
+        let x1029 = x966 * x1023 - x964 * x1024;
+        let x1030 = x996 * x1023 + x998 * x1024;
+        let x1031 = x996 * x1024 - x998 * x1023;
+        let x1032 = x1012 * x1023 - x1014 * x1024;
+        let x1033 = x1012 * x1024 + x1014 * x1023;
+        let x1034 = x1013 * x1023 - x1015 * x1024;
+        let x1035 = x1013 * x1024 + x1015 * x1023;
+        let x1036 = x962 - x1026;
+        let x1037 = sign(x1036);
+        let x1038 = (x1037 + (1.0 - x1037 * x1037)) * (-2.0 * x1028)
+            / (0.000000000000000000000000000000000000011754944
+                + (sqrt(x1036 * x1036 - x1028 * (-4.0 * x1028)) + x1036 * x1037));
+        let x1039 = 1.0 / sqrt(1.0 + x1038 * x1038);
+        let x1040 = x1038 * x1039;
+        let x1041 = x1028 * x1038;
+        let x1042 = x1026 + x1041;
+        let x1043 = x962 - x1041;
+        let x1044 = x1029 * x1040;
+        let x1045 = x1029 * x1039;
+        let x1046 = x1030 * x1039 - x1000 * x1040;
+        let x1047 = x1030 * x1040 + x1000 * x1039;
+        let x1048 = x1032 * x1039 + x1016 * x1040;
+        let x1049 = x1032 * x1040 - x1016 * x1039;
+        let x1050 = x1034 * x1039 - x1017 * x1040;
+        let x1051 = x1034 * x1040 + x1017 * x1039;
+        let x1052 = x994 - x1042;
+        let x1053 = sign(x1052);
+        let x1054 = (x1053 + (1.0 - x1053 * x1053)) * (2.0 * x1046)
+            / (0.000000000000000000000000000000000000011754944
+                + (sqrt(x1052 * x1052 + x1046 * (4.0 * x1046)) + x1052 * x1053));
+        let x1055 = 1.0 / sqrt(1.0 + x1054 * x1054);
+        let x1056 = x1054 * x1055;
+        let x1057 = x1046 * x1054;
+        let x1058 = x1042 - x1057;
+        let x1059 = x994 + x1057;
+        let x1060 = x1044 * x1055 + x1031 * x1056;
+        let x1061 = x1031 * x1055 - x1044 * x1056;
+        let x1062 = x1047 * x1056;
+        let x1063 = x1047 * x1055;
+        let x1064 = x1048 * x1055 + x1018 * x1056;
+        let x1065 = x1048 * x1056 - x1018 * x1055;
+        let x1066 = x1050 * x1055 + x1019 * x1056;
+        let x1067 = x1050 * x1056 - x1019 * x1055;
+        let x1068 = x1010 - x1058;
+        let x1069 = sign(x1068);
+        let x1070 = (x1069 + (1.0 - x1069 * x1069)) * (2.0 * x1064)
+            / (0.000000000000000000000000000000000000011754944
+                + (sqrt(x1068 * x1068 + x1064 * (4.0 * x1064)) + x1068 * x1069));
+        let x1071 = 1.0 / sqrt(1.0 + x1070 * x1070);
+        let x1072 = x1070 * x1071;
+        let x1073 = x1064 * x1070;
+        let x1074 = x1058 - x1073;
+        let x1075 = x1010 + x1073;
+        let x1076 = x1060 * x1071 + x1033 * x1072;
+        let x1077 = x1033 * x1071 - x1060 * x1072;
+        let x1078 = x1062 * x1071 + x1049 * x1072;
+        let x1079 = x1049 * x1071 - x1062 * x1072;
+        let x1080 = x1065 * x1072;
+        let x1081 = x1065 * x1071;
+        let x1082 = x1066 * x1071;
+        let x1083 = x1066 * x1072;
+        let x1084 = x1011 - x1074;
+        let x1085 = sign(x1084);
+        let x1086 = (x1085 + (1.0 - x1085 * x1085)) * (2.0 * x1082)
+            / (0.000000000000000000000000000000000000011754944
+                + (sqrt(x1084 * x1084 + x1082 * (4.0 * x1082)) + x1084 * x1085));
+        let x1087 = 1.0 / sqrt(1.0 + x1086 * x1086);
+        let x1088 = x1086 * x1087;
+        let x1089 = x1082 * x1086;
+        let x1090 = x1074 - x1089;
+        let x1091 = x1011 + x1089;
+        let x1092 = x1076 * x1087 + x1035 * x1088;
+        let x1093 = x1035 * x1087 - x1076 * x1088;
+        let x1094 = x1078 * x1087 + x1051 * x1088;
+        let x1095 = x1051 * x1087 - x1078 * x1088;
+        let x1096 = x1080 * x1087 + x1067 * x1088;
+        let x1097 = x1067 * x1087 - x1080 * x1088;
+        let x1098 = x1083 * x1088;
+        let x1099 = x1083 * x1087;
+        let x1100 = x1043 - x1027;
+        let x1101 = sign(x1100);
+        let x1102 = (x1101 + (1.0 - x1101 * x1101)) * (2.0 * x1045)
+            / (0.000000000000000000000000000000000000011754944
+                + (sqrt(x1100 * x1100 + x1045 * (4.0 * x1045)) + x1100 * x1101));
+        let x1103 = 1.0 / sqrt(1.0 + x1102 * x1102);
+        let x1104 = x1102 * x1103;
+        let x1105 = x1045 * x1102;
+        let x1106 = x1027 - x1105;
+        let x1107 = x1043 + x1105;
+        let x1108 = x1094 * x1104 - x1092 * x1103;
+        let x1109 = x1092 * x1104 + x1094 * x1103;
+        let x1110 = x1061 * x1103 - x1063 * x1104;
+        let x1111 = x1061 * x1104 + x1063 * x1103;
+        let x1112 = x1077 * x1103 - x1079 * x1104;
+        let x1113 = x1077 * x1104 + x1079 * x1103;
+        let x1114 = x1093 * x1103 - x1095 * x1104;
+        let x1115 = x1093 * x1104 + x1095 * x1103;
+        let x1116 = x1059 - x1106;
+        let x1117 = sign(x1116);
+        let x1118 = (x1117 + (1.0 - x1117 * x1117)) * (2.0 * x1110)
+            / (0.000000000000000000000000000000000000011754944
+                + (sqrt(x1116 * x1116 + x1110 * (4.0 * x1110)) + x1116 * x1117));
+        let x1119 = 1.0 / sqrt(1.0 + x1118 * x1118);
+        let x1120 = x1118 * x1119;
+        let x1121 = x1110 * x1118;
+        let x1122 = x1106 - x1121;
+        let x1123 = x1059 + x1121;
+        let x1124 = x1108 * x1119 + x1096 * x1120;
+        let x1125 = x1108 * x1120 - x1096 * x1119;
+        let x1126 = x1111 * x1120;
+        let x1127 = x1111 * x1119;
+        let x1128 = x1112 * x1119 - x1081 * x1120;
+        let x1129 = x1112 * x1120 + x1081 * x1119;
+        let x1130 = x1114 * x1119 - x1097 * x1120;
+        let x1131 = x1114 * x1120 + x1097 * x1119;
+        let x1132 = x1075 - x1122;
+        let x1133 = sign(x1132);
+        let x1134 = (x1133 + (1.0 - x1133 * x1133)) * (2.0 * x1128)
+            / (0.000000000000000000000000000000000000011754944
+                + (sqrt(x1132 * x1132 + x1128 * (4.0 * x1128)) + x1132 * x1133));
+        let x1135 = 1.0 / sqrt(1.0 + x1134 * x1134);
+        let x1136 = x1134 * x1135;
+        let x1137 = x1128 * x1134;
+        let x1138 = x1122 - x1137;
+        let x1139 = x1075 + x1137;
+        let x1140 = x1124 * x1135 + x1098 * x1136;
+        let x1141 = x1124 * x1136 - x1098 * x1135;
+        let x1142 = x1126 * x1135 + x1113 * x1136;
+        let x1143 = x1113 * x1135 - x1126 * x1136;
+        let x1144 = x1129 * x1136;
+        let x1145 = x1129 * x1135;
+        let x1146 = x1130 * x1135 - x1099 * x1136;
+        let x1147 = x1130 * x1136 + x1099 * x1135;
+        let x1148 = x1091 - x1138;
+        let x1149 = sign(x1148);
+        let x1150 = (x1149 + (1.0 - x1149 * x1149)) * (2.0 * x1146)
+            / (0.000000000000000000000000000000000000011754944
+                + (sqrt(x1148 * x1148 + x1146 * (4.0 * x1146)) + x1148 * x1149));
+        let x1151 = 1.0 / sqrt(1.0 + x1150 * x1150);
+        let x1152 = x1150 * x1151;
+        let x1153 = x1146 * x1150;
+        let x1154 = x1138 - x1153;
+        let x1155 = x1091 + x1153;
+        let x1156 = x1140 * x1151;
+        let x1157 = x1140 * x1152;
+        let x1158 = x1142 * x1151 + x1115 * x1152;
+        let x1159 = x1115 * x1151 - x1142 * x1152;
+        let x1160 = x1144 * x1151 + x1131 * x1152;
+        let x1161 = x1131 * x1151 - x1144 * x1152;
+        let x1162 = x1147 * x1152;
+        let x1163 = x1147 * x1151;
+        let x1164 = x1123 - x1107;
+        let x1165 = sign(x1164);
+        let x1166 = (x1165 + (1.0 - x1165 * x1165)) * (2.0 * x1127)
+            / (0.000000000000000000000000000000000000011754944
+                + (sqrt(x1164 * x1164 + x1127 * (4.0 * x1127)) + x1164 * x1165));
+        let x1167 = 1.0 / sqrt(1.0 + x1166 * x1166);
+        let x1168 = x1166 * x1167;
+        let x1169 = x1127 * x1166;
+        let x1170 = x1107 - x1169;
+        let x1171 = x1123 + x1169;
+        let x1172 = x1109 * x1167 + x1125 * x1168;
+        let x1173 = x1125 * x1167 - x1109 * x1168;
+        let x1174 = x1160 * x1168 - x1158 * x1167;
+        let x1175 = x1158 * x1168 + x1160 * x1167;
+        let x1176 = x1143 * x1167 - x1145 * x1168;
+        let x1177 = x1143 * x1168 + x1145 * x1167;
+        let x1178 = x1159 * x1167 - x1161 * x1168;
+        let x1179 = x1159 * x1168 + x1161 * x1167;
+        let x1180 = x1139 - x1170;
+        let x1181 = sign(x1180);
+        let x1182 = (x1181 + (1.0 - x1181 * x1181)) * (2.0 * x1176)
+            / (0.000000000000000000000000000000000000011754944
+                + (sqrt(x1180 * x1180 + x1176 * (4.0 * x1176)) + x1180 * x1181));
+        let x1183 = 1.0 / sqrt(1.0 + x1182 * x1182);
+        let x1184 = x1182 * x1183;
+        let x1185 = x1176 * x1182;
+        let x1186 = x1170 - x1185;
+        let x1187 = x1139 + x1185;
+        let x1188 = x1172 * x1183 + x1141 * x1184;
+        let x1189 = x1141 * x1183 - x1172 * x1184;
+        let x1190 = x1174 * x1183 + x1162 * x1184;
+        let x1191 = x1174 * x1184 - x1162 * x1183;
+        let x1192 = x1177 * x1184;
+        let x1193 = x1177 * x1183;
+        let x1194 = x1178 * x1183 - x1163 * x1184;
+        let x1195 = x1178 * x1184 + x1163 * x1183;
+        let x1196 = x1155 - x1186;
+        let x1197 = sign(x1196);
+        let x1198 = (x1197 + (1.0 - x1197 * x1197)) * (2.0 * x1194)
+            / (0.000000000000000000000000000000000000011754944
+                + (sqrt(x1196 * x1196 + x1194 * (4.0 * x1194)) + x1196 * x1197));
+        let x1199 = 1.0 / sqrt(1.0 + x1198 * x1198);
+        let x1200 = x1198 * x1199;
+        let x1201 = x1194 * x1198;
+        let x1202 = x1186 - x1201;
+        let x1203 = x1155 + x1201;
+        let x1204 = x1188 * x1199 + x1157 * x1200;
+        let x1205 = x1157 * x1199 - x1188 * x1200;
+        let x1206 = x1190 * x1199;
+        let x1207 = x1190 * x1200;
+        let x1208 = x1192 * x1199 + x1179 * x1200;
+        let x1209 = x1179 * x1199 - x1192 * x1200;
+        let x1210 = x1195 * x1200;
+        let x1211 = x1195 * x1199;
+        let x1212 = x1187 - x1171;
+        let x1213 = sign(x1212);
+        let x1214 = (x1213 + (1.0 - x1213 * x1213)) * (2.0 * x1193)
+            / (0.000000000000000000000000000000000000011754944
+                + (sqrt(x1212 * x1212 + x1193 * (4.0 * x1193)) + x1212 * x1213));
+        let x1215 = 1.0 / sqrt(1.0 + x1214 * x1214);
+        let x1216 = x1214 * x1215;
+        let x1217 = x1193 * x1214;
+        let x1218 = x1171 - x1217;
+        let x1219 = x1187 + x1217;
+        let x1220 = x1173 * x1215 - x1189 * x1216;
+        let x1221 = x1173 * x1216 + x1189 * x1215;
+        let x1222 = x1175 * x1215 + x1191 * x1216;
+        let x1223 = x1191 * x1215 - x1175 * x1216;
+        let x1224 = x1210 * x1216 - x1208 * x1215;
+        let x1225 = x1208 * x1216 + x1210 * x1215;
+        let x1226 = x1209 * x1215 - x1211 * x1216;
+        let x1227 = x1209 * x1216 + x1211 * x1215;
+        let x1228 = x1203 - x1218;
+        let x1229 = sign(x1228);
+        let x1230 = (x1229 + (1.0 - x1229 * x1229)) * (2.0 * x1226)
+            / (0.000000000000000000000000000000000000011754944
+                + (sqrt(x1228 * x1228 + x1226 * (4.0 * x1226)) + x1228 * x1229));
+        let x1231 = 1.0 / sqrt(1.0 + x1230 * x1230);
+        let x1232 = x1230 * x1231;
+        let x1233 = x1226 * x1230;
+        let x1234 = x1218 - x1233;
+        let x1235 = x1203 + x1233;
+        let x1236 = x1220 * x1231 - x1205 * x1232;
+        let x1237 = x1220 * x1232 + x1205 * x1231;
+        let x1238 = x1222 * x1231 + x1207 * x1232;
+        let x1239 = x1207 * x1231 - x1222 * x1232;
+        let x1240 = x1224 * x1231;
+        let x1241 = x1224 * x1232;
+        let x1242 = x1227 * x1232;
+        let x1243 = x1227 * x1231;
+        let x1244 = x1235 - x1219;
+        let x1245 = sign(x1244);
+        let x1246 = (x1245 + (1.0 - x1245 * x1245)) * (2.0 * x1243)
+            / (0.000000000000000000000000000000000000011754944
+                + (sqrt(x1244 * x1244 + x1243 * (4.0 * x1243)) + x1244 * x1245));
+        let x1247 = 1.0 / sqrt(1.0 + x1246 * x1246);
+        let x1248 = x1246 * x1247;
+        let x1249 = x1243 * x1246;
+        let x1250 = x1219 - x1249;
+        let x1251 = x1235 + x1249;
+        let x1252 = x1221 * x1247 - x1237 * x1248;
+        let x1253 = x1221 * x1248 + x1237 * x1247;
+        let x1254 = x1223 * x1247 - x1239 * x1248;
+        let x1255 = x1223 * x1248 + x1239 * x1247;
+        let x1256 = x1225 * x1247 + x1241 * x1248;
+        let x1257 = x1241 * x1247 - x1225 * x1248;
+        let x1258 = x1242 * x1247;
+        let x1259 = x1242 * x1248;
+        let x1260 = x1154 - x1090;
+        let x1261 = sign(x1260);
+        let x1262 = (x1261 + (1.0 - x1261 * x1261)) * (2.0 * x1156)
+            / (0.000000000000000000000000000000000000011754944
+                + (sqrt(x1260 * x1260 + x1156 * (4.0 * x1156)) + x1260 * x1261));
+        let x1263 = 1.0 / sqrt(1.0 + x1262 * x1262);
+        let x1264 = x1262 * x1263;
+        let x1265 = x1156 * x1262;
+        let x1266 = x1090 - x1265;
+        let x1267 = x1154 + x1265;
+        let x1268 = x1204 * x1263 + x1206 * x1264;
+        let x1269 = x1206 * x1263 - x1204 * x1264;
+        let x1270 = x1236 * x1263 + x1238 * x1264;
+        let x1271 = x1236 * x1264 - x1238 * x1263;
+        let x1272 = x1252 * x1263 - x1254 * x1264;
+        let x1273 = x1252 * x1264 + x1254 * x1263;
+        let x1274 = x1253 * x1263 - x1255 * x1264;
+        let x1275 = x1202 - x1266;
+        let x1276 = sign(x1275);
+        let x1277 = (x1276 + (1.0 - x1276 * x1276)) * (-2.0 * x1268)
+            / (0.000000000000000000000000000000000000011754944
+                + (sqrt(x1275 * x1275 - x1268 * (-4.0 * x1268)) + x1275 * x1276));
+        let x1278 = 1.0 / sqrt(1.0 + x1277 * x1277);
+        let x1279 = x1277 * x1278;
+        let x1280 = x1268 * x1277;
+        let x1281 = x1266 + x1280;
+        let x1282 = x1202 - x1280;
+        let x1283 = x1269 * x1279;
+        let x1284 = x1269 * x1278;
+        let x1285 = x1270 * x1278 - x1240 * x1279;
+        let x1286 = x1270 * x1279 + x1240 * x1278;
+        let x1287 = x1272 * x1278 + x1256 * x1279;
+        let x1288 = x1272 * x1279 - x1256 * x1278;
+        let x1289 = x1274 * x1278 - x1257 * x1279;
+        let x1290 = x1234 - x1281;
+        let x1291 = sign(x1290);
+        let x1292 = (x1291 + (1.0 - x1291 * x1291)) * (2.0 * x1285)
+            / (0.000000000000000000000000000000000000011754944
+                + (sqrt(x1290 * x1290 + x1285 * (4.0 * x1285)) + x1290 * x1291));
+        let x1293 = 1.0 / sqrt(1.0 + x1292 * x1292);
+        let x1294 = x1292 * x1293;
+        let x1295 = x1285 * x1292;
+        let x1296 = x1281 - x1295;
+        let x1297 = x1234 + x1295;
+        let x1298 = x1283 * x1293 + x1271 * x1294;
+        let x1299 = x1271 * x1293 - x1283 * x1294;
+        let x1300 = x1286 * x1294;
+        let x1301 = x1286 * x1293;
+        let x1302 = x1287 * x1293 + x1258 * x1294;
+        let x1303 = x1287 * x1294 - x1258 * x1293;
+        let x1304 = x1289 * x1293 + x1259 * x1294;
+        let x1305 = x1250 - x1296;
+        let x1306 = sign(x1305);
+        let x1307 = (x1306 + (1.0 - x1306 * x1306)) * (2.0 * x1302)
+            / (0.000000000000000000000000000000000000011754944
+                + (sqrt(x1305 * x1305 + x1302 * (4.0 * x1302)) + x1305 * x1306));
+        let x1308 = 1.0 / sqrt(1.0 + x1307 * x1307);
+        let x1309 = x1307 * x1308;
+        let x1310 = x1302 * x1307;
+        let x1311 = x1296 - x1310;
+        let x1312 = x1250 + x1310;
+        let x1313 = x1273 * x1308 - x1298 * x1309;
+        let x1314 = x1288 * x1308 - x1300 * x1309;
+        let x1315 = x1303 * x1308;
+        let x1316 = x1304 * x1308;
+        let x1317 = x1251 - x1311;
+        let x1318 = sign(x1317);
+        let x1319 = (x1318 + (1.0 - x1318 * x1318)) * (2.0 * x1316)
+            / (0.000000000000000000000000000000000000011754944
+                + (sqrt(x1317 * x1317 + x1316 * (4.0 * x1316)) + x1317 * x1318));
+        let x1320 = 1.0 / sqrt(1.0 + x1319 * x1319);
+        let x1321 = x1319 * x1320;
+        let x1322 = x1316 * x1319;
+        let x1323 = x1311 - x1322;
+        let x1324 = x1251 + x1322;
+        let x1325 = (x1253 * x1264 + x1255 * x1263) * x1320
+            - (x1298 * x1308 + x1273 * x1309) * x1321;
+        let x1326 = (x1274 * x1279 + x1257 * x1278) * x1320
+            - (x1300 * x1308 + x1288 * x1309) * x1321;
+        let x1327 = (x1289 * x1294 - x1259 * x1293) * x1320 - x1303 * x1309 * x1321;
+        let x1328 = x1304 * x1309 * x1320;
+        let x1329 = x1282 - x1267;
+        let x1330 = sign(x1329);
+        let x1331 = (x1330 + (1.0 - x1330 * x1330)) * (2.0 * x1284)
+            / (0.000000000000000000000000000000000000011754944
+                + (sqrt(x1329 * x1329 + x1284 * (4.0 * x1284)) + x1329 * x1330));
+        let x1332 = 1.0 / sqrt(1.0 + x1331 * x1331);
+        let x1333 = x1331 * x1332;
+        let x1334 = x1284 * x1331;
+        let x1335 = x1267 - x1334;
+        let x1336 = x1282 + x1334;
+        let x1337 = x1299 * x1332 - x1301 * x1333;
+        let x1338 = x1299 * x1333 + x1301 * x1332;
+        let x1339 = x1313 * x1332 - x1314 * x1333;
+        let x1340 = x1313 * x1333 + x1314 * x1332;
+        let x1341 = x1325 * x1332 - x1326 * x1333;
+        let x1342 = x1297 - x1335;
+        let x1343 = sign(x1342);
+        let x1344 = (x1343 + (1.0 - x1343 * x1343)) * (2.0 * x1337)
+            / (0.000000000000000000000000000000000000011754944
+                + (sqrt(x1342 * x1342 + x1337 * (4.0 * x1337)) + x1342 * x1343));
+        let x1345 = 1.0 / sqrt(1.0 + x1344 * x1344);
+        let x1346 = x1344 * x1345;
+        let x1347 = x1337 * x1344;
+        let x1348 = x1335 - x1347;
+        let x1349 = x1297 + x1347;
+        let x1350 = x1338 * x1346;
+        let x1351 = x1338 * x1345;
+        let x1352 = x1339 * x1345 - x1315 * x1346;
+        let x1353 = x1339 * x1346 + x1315 * x1345;
+        let x1354 = x1341 * x1345 - x1327 * x1346;
+        let x1355 = x1312 - x1348;
+        let x1356 = sign(x1355);
+        let x1357 = (x1356 + (1.0 - x1356 * x1356)) * (2.0 * x1352)
+            / (0.000000000000000000000000000000000000011754944
+                + (sqrt(x1355 * x1355 + x1352 * (4.0 * x1352)) + x1355 * x1356));
+        let x1358 = 1.0 / sqrt(1.0 + x1357 * x1357);
+        let x1359 = x1357 * x1358;
+        let x1360 = x1352 * x1357;
+        let x1361 = x1348 - x1360;
+        let x1362 = x1312 + x1360;
+        let x1363 = x1340 * x1358 - x1350 * x1359;
+        let x1364 = x1353 * x1358;
+        let x1365 = x1354 * x1358 - x1328 * x1359;
+        let x1366 = x1324 - x1361;
+        let x1367 = sign(x1366);
+        let x1368 = (x1367 + (1.0 - x1367 * x1367)) * (2.0 * x1365)
+            / (0.000000000000000000000000000000000000011754944
+                + (sqrt(x1366 * x1366 + x1365 * (4.0 * x1365)) + x1366 * x1367));
+        let x1369 = 1.0 / sqrt(1.0 + x1368 * x1368);
+        let x1370 = x1368 * x1369;
+        let x1371 = x1365 * x1368;
+        let x1372 = x1361 - x1371;
+        let x1373 = x1324 + x1371;
+        let x1374 = (x1325 * x1333 + x1326 * x1332) * x1369
+            - (x1350 * x1358 + x1340 * x1359) * x1370;
+        let x1375 = (x1341 * x1346 + x1327 * x1345) * x1369 - x1353 * x1359 * x1370;
+        let x1376 = (x1354 * x1359 + x1328 * x1358) * x1369;
+        let x1377 = x1349 - x1336;
+        let x1378 = sign(x1377);
+        let x1379 = (x1378 + (1.0 - x1378 * x1378)) * (2.0 * x1351)
+            / (0.000000000000000000000000000000000000011754944
+                + (sqrt(x1377 * x1377 + x1351 * (4.0 * x1351)) + x1377 * x1378));
+        let x1380 = 1.0 / sqrt(1.0 + x1379 * x1379);
+        let x1381 = x1379 * x1380;
+        let x1382 = x1351 * x1379;
+        let x1383 = x1336 - x1382;
+        let x1384 = x1349 + x1382;
+        let x1385 = x1363 * x1380 - x1364 * x1381;
+        let x1386 = x1363 * x1381 + x1364 * x1380;
+        let x1387 = x1374 * x1380 - x1375 * x1381;
+        let x1388 = x1362 - x1383;
+        let x1389 = sign(x1388);
+        let x1390 = (x1389 + (1.0 - x1389 * x1389)) * (2.0 * x1385)
+            / (0.000000000000000000000000000000000000011754944
+                + (sqrt(x1388 * x1388 + x1385 * (4.0 * x1385)) + x1388 * x1389));
+        let x1391 = 1.0 / sqrt(1.0 + x1390 * x1390);
+        let x1392 = x1390 * x1391;
+        let x1393 = x1385 * x1390;
+        let x1394 = x1383 - x1393;
+        let x1395 = x1362 + x1393;
+        let x1396 = x1386 * x1391;
+        let x1397 = x1387 * x1391 - x1376 * x1392;
+        let x1398 = x1373 - x1394;
+        let x1399 = sign(x1398);
+        let x1400 = (x1399 + (1.0 - x1399 * x1399)) * (2.0 * x1397)
+            / (0.000000000000000000000000000000000000011754944
+                + (sqrt(x1398 * x1398 + x1397 * (4.0 * x1397)) + x1398 * x1399));
+        let x1401 = 1.0 / sqrt(1.0 + x1400 * x1400);
+        let x1402 = x1397 * x1400;
+        let x1403 = x1394 - x1402;
+        let x1404 = x1373 + x1402;
+        let x1405 = (x1374 * x1381 + x1375 * x1380) * x1401
+            - x1386 * x1392 * (x1400 * x1401);
+        let x1406 = (x1387 * x1392 + x1376 * x1391) * x1401;
+        let x1407 = x1395 - x1384;
+        let x1408 = sign(x1407);
+        let x1409 = (x1408 + (1.0 - x1408 * x1408)) * (2.0 * x1396)
+            / (0.000000000000000000000000000000000000011754944
+                + (sqrt(x1407 * x1407 + x1396 * (4.0 * x1396)) + x1407 * x1408));
+        let x1410 = 1.0 / sqrt(1.0 + x1409 * x1409);
+        let x1411 = x1409 * x1410;
+        let x1412 = x1396 * x1409;
+        let x1413 = x1384 - x1412;
+        let x1414 = x1395 + x1412;
+        let x1415 = x1405 * x1410 - x1406 * x1411;
+        let x1416 = x1404 - x1413;
+        let x1417 = sign(x1416);
+        let x1418 = (x1417 + (1.0 - x1417 * x1417)) * (2.0 * x1415)
+            / (0.000000000000000000000000000000000000011754944
+                + (sqrt(x1416 * x1416 + x1415 * (4.0 * x1415)) + x1416 * x1417));
+        let x1419 = x1415 * x1418;
+        let x1420 = x1413 - x1419;
+        let x1421 = x1404 + x1419;
+        let x1422 = (x1405 * x1411 + x1406 * x1410) * (1.0 / sqrt(1.0 + x1418 * x1418));
+        let x1423 = x1421 - x1414;
+        let x1424 = sign(x1423);
+        let x1425 = x1422
+            * ((x1424 + (1.0 - x1424 * x1424)) * (2.0 * x1422)
+                / (0.000000000000000000000000000000000000011754944
+                    + (sqrt(x1423 * x1423 + x1422 * (4.0 * x1422)) + x1423 * x1424)));
+        let x1426 = x1414 - x1425;
+        let x1427 = x1421 + x1425;
+        let x1428 = x1323 + x1372;
+        let x1429 = x1323 - x1372;
+        let x1430 = x1429 * sign(x1429);
+        let x1431 = 0.5 * (x1428 - x1430);
+        let x1432 = x1431 - x1403;
+        let x1433 = 0.5 * (x1403 + x1431 - x1432 * sign(x1432));
+        let x1434 = x1433 - x1420;
+        let x1435 = 0.5 * (x1420 + x1433 - x1434 * sign(x1434));
+        let x1436 = x1435 - x1426;
+        let x1437 = 0.5 * (x1426 + x1435 - x1436 * sign(x1436));
+        let x1438 = x1437 - x1427;
+        let x1439 = 0.5 * (x1428 + x1430);
+        let x1440 = x1439 - x1403;
+        let x1441 = 0.5 * (x1403 + x1439 + x1440 * sign(x1440));
+        let x1442 = x1441 - x1420;
+        let x1443 = 0.5 * (x1420 + x1441 + x1442 * sign(x1442));
+        let x1444 = x1443 - x1426;
+        let x1445 = 0.5 * (x1426 + x1443 + x1444 * sign(x1444));
+        let x1446 = x1445 - x1427;
+        (
+            2.8344603 * sqrt(x1427 * (x1426 * (x1420 * (x1403 * (x1323 * x1372))))),
+            sqrt(
+                0.5 * (x1427 + x1437 - x1438 * sign(x1438))
+                    / (0.5 * (x1427 + x1445 + x1446 * sign(x1446))),
+            ),
+        )
+    }
     /// Inverse kinematics in closed form: every joint vector that puts the tip at `pose` (the tip frame in the base frame, as `forward_kinematics` returns it: row-major, rotation and translation in m), one fixed branch per slot, from the arm's geometry classified at generation time (`IK_FAMILY`).
     ///
     /// Cost: 244 mul, 138 add, 18 neg, 0 div, 7 sqrt, 22 sin_cos, 5 sign, 38 atan2 (kanegen op count, after simplification and sharing).
@@ -15039,6 +21565,22 @@ pub mod na {
         /// As `gravity` returns it.
         pub gravity: SVector<f64, 6>,
     }
+    /// What `task_space_terms` returns: each field as the function of that name returns it.
+    #[derive(Clone, Copy, Debug, PartialEq)]
+    pub struct TaskSpaceTerms {
+        /// As `inertia` returns it.
+        pub inertia: SMatrix<f64, 6, 6>,
+        /// As `bias` returns it.
+        pub bias: SVector<f64, 6>,
+        /// As `gravity` returns it.
+        pub gravity: SVector<f64, 6>,
+        /// As `dynamically_consistent_inverse` returns it.
+        pub dynamically_consistent_inverse: SMatrix<f64, 6, 6>,
+        /// As `nullspace_projector` returns it.
+        pub nullspace_projector: SMatrix<f64, 6, 6>,
+        /// As `jacobian` returns it.
+        pub jacobian: SMatrix<f64, 6, 6>,
+    }
     /// [`super::forward_kinematics`] over nalgebra types: Forward kinematics: the pose of the tip frame in the base frame, `⁰T_tip(q) = ⁰T_1 ⋯`, as a row-major homogeneous matrix (rotation; translation in m). `q` in rad (m for prismatic joints).
     #[must_use]
     #[inline]
@@ -15288,6 +21830,53 @@ pub mod na {
         );
         SVector::from(r)
     }
+    /// [`super::task_space_inertia`] over nalgebra types: The task-space (operational-space) inertia at the tip, `Λ(q) = (J M⁻¹ Jᵀ)⁻¹` (Khatib 1987), in `jacobian`'s point, axes and rows `[v; ω]`: kg in the force rows of linear motion, kg·m² in the moment rows, kg·m across; exactly symmetric. One pivot-free LDLᵀ of `M`, `Y = L⁻¹ Jᵀ`, `Λ⁻¹ = Yᵀ D⁻¹ Y`, one LDLᵀ of the 6×6 `Λ⁻¹`. Infinite or NaN at a singular pose, inaccurate near one (error about `1e-16 / (σ_min/σ_max)²` of the scaled Jacobian, see `manipulability`): use `task_space_inertia_damped` there. Only for arms whose tip Jacobian has rank 6.
+    #[must_use]
+    #[inline]
+    pub fn task_space_inertia(q: &SVector<f64, 6>) -> SMatrix<f64, 6, 6> {
+        let r = super::task_space_inertia(&(*q).into());
+        SMatrix::from_fn(|i, j| r[i][j])
+    }
+    /// [`super::task_space_inertia_damped`] over nalgebra types: The damped task-space inertia `(J M⁻¹ Jᵀ + λ² I)⁻¹` at the tip (units as `task_space_inertia`; `λ²` in the units of `J M⁻¹ Jᵀ`, 1/kg, 1/(kg·m²)): symmetric positive definite, so finite, for every `lambda ≠ 0`, at singular poses and for arms of fewer than six joints too; `lambda = 0` gives `task_space_inertia`.
+    #[must_use]
+    #[inline]
+    pub fn task_space_inertia_damped(
+        q: &SVector<f64, 6>,
+        lambda: f64,
+    ) -> SMatrix<f64, 6, 6> {
+        let r = super::task_space_inertia_damped(&(*q).into(), lambda);
+        SMatrix::from_fn(|i, j| r[i][j])
+    }
+    /// [`super::task_space_terms`] over nalgebra types: Everything an operational-space or Cartesian impedance controller needs at one tick (Khatib 1987), from one trace with `all_terms`' work and one LDLᵀ of `M`: `inertia` `Λ = (J M⁻¹ Jᵀ)⁻¹` (as `task_space_inertia`); `bias` `Λ (J M⁻¹ b − J̇ q̇)` (N, N·m; `b` as `bias` returns it, friction included); `gravity` `Λ J M⁻¹ g` (N, N·m); `dynamically_consistent_inverse` `J̄ = M⁻¹ Jᵀ Λ` (N×6, `J J̄ = I`); `nullspace_projector` `I − Jᵀ J̄ᵀ` (N×N); `jacobian` `J`. Then `τ = Jᵀ F + nullspace_projector · τ₀` gives the tip the acceleration of `F` whatever `τ₀`.
+    #[must_use]
+    #[inline]
+    pub fn task_space_terms(
+        q: &SVector<f64, 6>,
+        qd: &SVector<f64, 6>,
+    ) -> TaskSpaceTerms {
+        let r = super::task_space_terms(&(*q).into(), &(*qd).into());
+        TaskSpaceTerms {
+            inertia: SMatrix::from_fn(|i, j| r.inertia[i][j]),
+            bias: SVector::from(r.bias),
+            gravity: SVector::from(r.gravity),
+            dynamically_consistent_inverse: SMatrix::from_fn(|i, j| {
+                r.dynamically_consistent_inverse[i][j]
+            }),
+            nullspace_projector: SMatrix::from_fn(|i, j| r.nullspace_projector[i][j]),
+            jacobian: SMatrix::from_fn(|i, j| r.jacobian[i][j]),
+        }
+    }
+    /// [`super::manipulability`] over nalgebra types: How far the tip is from a singular pose: `(w, σ_min/σ_max)`, Yoshikawa's `w = √det(J Jᵀ)` (m³) and the inverse condition number of the scaled Jacobian `diag(I₃/L, I₃) · J`, `L` the arm's reach (the sum of its link lengths, m), so that it does not depend on the unit of length: 1 at an isotropic pose, 0 at a singular one. From the eigenvalues of the 6×6 scaled `J Jᵀ` by a fixed six cyclic Jacobi sweeps, branch-free: eigenvalues to 1e-13 of the largest.
+    #[must_use]
+    #[inline]
+    #[allow(clippy::type_complexity)]
+    pub fn manipulability(q: &SVector<f64, 6>) -> (f64, f64) {
+        let r = super::manipulability(&(*q).into());
+        {
+            let (r0, r1) = r;
+            (r0, r1)
+        }
+    }
     /// The row-major homogeneous matrix of an isometry: `[[R, p], [0, 1]]`, unchanged.
     #[inline]
     fn matrix(t: &IsometryMatrix3<f64>) -> [[f64; 4]; 4] {
@@ -15370,6 +21959,22 @@ pub mod na {
             pub bias: SVector<f32, 6>,
             /// As `gravity` returns it.
             pub gravity: SVector<f32, 6>,
+        }
+        /// What `task_space_terms` returns: each field as the function of that name returns it.
+        #[derive(Clone, Copy, Debug, PartialEq)]
+        pub struct TaskSpaceTerms {
+            /// As `inertia` returns it.
+            pub inertia: SMatrix<f32, 6, 6>,
+            /// As `bias` returns it.
+            pub bias: SVector<f32, 6>,
+            /// As `gravity` returns it.
+            pub gravity: SVector<f32, 6>,
+            /// As `dynamically_consistent_inverse` returns it.
+            pub dynamically_consistent_inverse: SMatrix<f32, 6, 6>,
+            /// As `nullspace_projector` returns it.
+            pub nullspace_projector: SMatrix<f32, 6, 6>,
+            /// As `jacobian` returns it.
+            pub jacobian: SMatrix<f32, 6, 6>,
         }
         /// [`super::super::f32::forward_kinematics`] over nalgebra types: Forward kinematics: the pose of the tip frame in the base frame, `⁰T_tip(q) = ⁰T_1 ⋯`, as a row-major homogeneous matrix (rotation; translation in m). `q` in rad (m for prismatic joints).
         #[must_use]
@@ -15650,6 +22255,55 @@ pub mod na {
                 &(*payload).into(),
             );
             SVector::from(r)
+        }
+        /// [`super::super::f32::task_space_inertia`] over nalgebra types: The task-space (operational-space) inertia at the tip, `Λ(q) = (J M⁻¹ Jᵀ)⁻¹` (Khatib 1987), in `jacobian`'s point, axes and rows `[v; ω]`: kg in the force rows of linear motion, kg·m² in the moment rows, kg·m across; exactly symmetric. One pivot-free LDLᵀ of `M`, `Y = L⁻¹ Jᵀ`, `Λ⁻¹ = Yᵀ D⁻¹ Y`, one LDLᵀ of the 6×6 `Λ⁻¹`. Infinite or NaN at a singular pose, inaccurate near one (error about `1e-16 / (σ_min/σ_max)²` of the scaled Jacobian, see `manipulability`): use `task_space_inertia_damped` there. Only for arms whose tip Jacobian has rank 6.
+        #[must_use]
+        #[inline]
+        pub fn task_space_inertia(q: &SVector<f32, 6>) -> SMatrix<f32, 6, 6> {
+            let r = super::super::f32::task_space_inertia(&(*q).into());
+            SMatrix::from_fn(|i, j| r[i][j])
+        }
+        /// [`super::super::f32::task_space_inertia_damped`] over nalgebra types: The damped task-space inertia `(J M⁻¹ Jᵀ + λ² I)⁻¹` at the tip (units as `task_space_inertia`; `λ²` in the units of `J M⁻¹ Jᵀ`, 1/kg, 1/(kg·m²)): symmetric positive definite, so finite, for every `lambda ≠ 0`, at singular poses and for arms of fewer than six joints too; `lambda = 0` gives `task_space_inertia`.
+        #[must_use]
+        #[inline]
+        pub fn task_space_inertia_damped(
+            q: &SVector<f32, 6>,
+            lambda: f32,
+        ) -> SMatrix<f32, 6, 6> {
+            let r = super::super::f32::task_space_inertia_damped(&(*q).into(), lambda);
+            SMatrix::from_fn(|i, j| r[i][j])
+        }
+        /// [`super::super::f32::task_space_terms`] over nalgebra types: Everything an operational-space or Cartesian impedance controller needs at one tick (Khatib 1987), from one trace with `all_terms`' work and one LDLᵀ of `M`: `inertia` `Λ = (J M⁻¹ Jᵀ)⁻¹` (as `task_space_inertia`); `bias` `Λ (J M⁻¹ b − J̇ q̇)` (N, N·m; `b` as `bias` returns it, friction included); `gravity` `Λ J M⁻¹ g` (N, N·m); `dynamically_consistent_inverse` `J̄ = M⁻¹ Jᵀ Λ` (N×6, `J J̄ = I`); `nullspace_projector` `I − Jᵀ J̄ᵀ` (N×N); `jacobian` `J`. Then `τ = Jᵀ F + nullspace_projector · τ₀` gives the tip the acceleration of `F` whatever `τ₀`.
+        #[must_use]
+        #[inline]
+        pub fn task_space_terms(
+            q: &SVector<f32, 6>,
+            qd: &SVector<f32, 6>,
+        ) -> TaskSpaceTerms {
+            let r = super::super::f32::task_space_terms(&(*q).into(), &(*qd).into());
+            TaskSpaceTerms {
+                inertia: SMatrix::from_fn(|i, j| r.inertia[i][j]),
+                bias: SVector::from(r.bias),
+                gravity: SVector::from(r.gravity),
+                dynamically_consistent_inverse: SMatrix::from_fn(|i, j| {
+                    r.dynamically_consistent_inverse[i][j]
+                }),
+                nullspace_projector: SMatrix::from_fn(|i, j| {
+                    r.nullspace_projector[i][j]
+                }),
+                jacobian: SMatrix::from_fn(|i, j| r.jacobian[i][j]),
+            }
+        }
+        /// [`super::super::f32::manipulability`] over nalgebra types: How far the tip is from a singular pose: `(w, σ_min/σ_max)`, Yoshikawa's `w = √det(J Jᵀ)` (m³) and the inverse condition number of the scaled Jacobian `diag(I₃/L, I₃) · J`, `L` the arm's reach (the sum of its link lengths, m), so that it does not depend on the unit of length: 1 at an isotropic pose, 0 at a singular one. From the eigenvalues of the 6×6 scaled `J Jᵀ` by a fixed six cyclic Jacobi sweeps, branch-free: eigenvalues to 1e-13 of the largest.
+        #[must_use]
+        #[inline]
+        #[allow(clippy::type_complexity)]
+        pub fn manipulability(q: &SVector<f32, 6>) -> (f32, f32) {
+            let r = super::super::f32::manipulability(&(*q).into());
+            {
+                let (r0, r1) = r;
+                (r0, r1)
+            }
         }
         /// The row-major homogeneous matrix of an isometry: `[[R, p], [0, 1]]`, unchanged.
         #[inline]

@@ -14,6 +14,9 @@ pub const TAU: [f64; 6] = [20.0, -80.0, -30.0, 5.0, 2.0, 1.0];
 /// A 2 kg payload: `[m, m·c, I about the tip origin]`, its centre 0.1 m out along the flange's z.
 pub const PAYLOAD: [f64; 10] = [2.0, 0.0, 0.0, 0.2, 0.0283, 0.0, 0.0, 0.0283, 0.0, 0.0083];
 
+/// The damping of `task_space_inertia_damped` (units of `J M⁻¹ Jᵀ`, see its doc).
+pub const LAMBDA: f64 = 0.05;
+
 /// A state in single precision.
 pub fn f32s(x: [f64; 6]) -> [f32; 6] {
     x.map(|v| v as f32)
@@ -26,8 +29,8 @@ pub fn lanes(x: [f64; 6]) -> [[f64; 4]; 6] {
 
 /// One call of each function, by name, its result kept alive by `black_box`
 /// (the first fourteen in the generated C's order; the inertial-parameter
-/// functions come last).
-pub const CALLS: [(&str, fn()); 29] = [
+/// functions, then the task-space ones, come last).
+pub const CALLS: [(&str, fn()); 34] = [
     ("forward_kinematics", || {
         black_box(ur10::forward_kinematics(black_box(&Q)));
     }),
@@ -114,5 +117,20 @@ pub const CALLS: [(&str, fn()); 29] = [
     }),
     ("mass_matrix_with_payload", || {
         black_box(ur10::mass_matrix_with_payload(black_box(&Q), black_box(&PAYLOAD)));
+    }),
+    ("task_space_inertia", || {
+        black_box(ur10::task_space_inertia(black_box(&Q)));
+    }),
+    ("task_space_inertia_damped", || {
+        black_box(ur10::task_space_inertia_damped(black_box(&Q), black_box(LAMBDA)));
+    }),
+    ("task_space_terms", || {
+        black_box(ur10::task_space_terms(black_box(&Q), black_box(&QD)));
+    }),
+    ("manipulability", || {
+        black_box(ur10::manipulability(black_box(&Q)));
+    }),
+    ("x4::task_space_inertia", || {
+        black_box(ur10::x4::task_space_inertia(black_box(&lanes(Q))));
     }),
 ];
