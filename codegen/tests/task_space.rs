@@ -11,6 +11,9 @@ use kanegen_codegen::rng::SplitMix64;
 use kanegen_codegen::trace::Arguments;
 use kanegen_codegen::{algo, trace, Config, Function, MultiBody};
 
+#[path = "common/generated_code.rs"]
+mod generated_code;
+
 type M = Vec<Vec<f64>>;
 
 fn robot(file: &str) -> MultiBody {
@@ -410,5 +413,48 @@ fn one_trace_shares_the_work() {
             ops(Function::Manipulability),
         );
         assert!(total(terms.op_count()) < apart, "{name}: one trace costs more than the parts");
+    }
+}
+
+/// The four task-space functions of the UR10 and the Panda (`f64`, `f32`,
+/// the `x4` inertia), compiled by `rustc -O --emit asm`, have no jump: the
+/// Jacobi rotations' `sign` and `sqrt` are selects, not branches. x86-64
+/// only, where the mnemonics are known.
+#[cfg(target_arch = "x86_64")]
+#[test]
+fn task_space_functions_compile_without_a_branch() {
+    for (robot, n) in [("ur10.toml", 6), ("panda.toml", 7)] {
+        let code = Config::from_file(format!("{}/../robots/{robot}", env!("CARGO_MANIFEST_DIR")))
+            .functions(&[
+                Function::TaskSpaceInertia,
+                Function::TaskSpaceInertiaDamped,
+                Function::TaskSpaceTerms,
+                Function::Manipulability,
+            ])
+            .inverse_kinematics(false)
+            .module("arm")
+            .generate()
+            .unwrap()
+            .code;
+        let words = generated_code::words(&code);
+        for keyword in generated_code::FORBIDDEN {
+            assert!(!words.iter().any(|w| w == keyword), "{robot}: generated code contains `{keyword}`");
+        }
+        let exports = format!(
+            r#"
+            #[no_mangle] pub fn l(q: &[f64; {n}]) -> [[f64; 6]; 6] {{ arm::task_space_inertia(q) }}
+            #[no_mangle] pub fn l32(q: &[f32; {n}]) -> [[f32; 6]; 6] {{ arm::f32::task_space_inertia(q) }}
+            #[no_mangle] pub fn l4(q: &[[f64; 4]; {n}]) -> [[[f64; 4]; 6]; 6] {{ arm::x4::task_space_inertia(q) }}
+            #[no_mangle] pub fn ld(q: &[f64; {n}], lambda: f64) -> [[f64; 6]; 6] {{ arm::task_space_inertia_damped(q, lambda) }}
+            #[no_mangle] pub fn t(q: &[f64; {n}], v: &[f64; {n}]) -> arm::TaskSpaceTerms {{ arm::task_space_terms(q, v) }}
+            #[no_mangle] pub fn t32(q: &[f32; {n}], v: &[f32; {n}]) -> arm::f32::TaskSpaceTerms {{ arm::f32::task_space_terms(q, v) }}
+            #[no_mangle] pub fn w(q: &[f64; {n}]) -> (f64, f64) {{ arm::manipulability(q) }}
+            #[no_mangle] pub fn w32(q: &[f32; {n}]) -> (f32, f32) {{ arm::f32::manipulability(q) }}
+            "#
+        );
+        let mnemonics = generated_code::mnemonics("task-space", &code, &exports);
+        let jumps: Vec<&String> = mnemonics.iter().filter(|m| m.starts_with('j')).collect();
+        assert!(jumps.is_empty(), "{robot}: jumps in the generated code: {jumps:?}");
+        assert!(mnemonics.iter().filter(|m| m.starts_with("ret")).count() >= 8, "{robot}: not every function was compiled");
     }
 }
