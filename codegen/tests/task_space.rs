@@ -440,16 +440,18 @@ fn task_space_functions_compile_without_a_branch() {
         for keyword in generated_code::FORBIDDEN {
             assert!(!words.iter().any(|w| w == keyword), "{robot}: generated code contains `{keyword}`");
         }
+        // Each result through `black_box`, so that no export ends in a tail call (`jmp`).
         let exports = format!(
             r#"
-            #[no_mangle] pub fn l(q: &[f64; {n}]) -> [[f64; 6]; 6] {{ arm::task_space_inertia(q) }}
-            #[no_mangle] pub fn l32(q: &[f32; {n}]) -> [[f32; 6]; 6] {{ arm::f32::task_space_inertia(q) }}
-            #[no_mangle] pub fn l4(q: &[[f64; 4]; {n}]) -> [[[f64; 4]; 6]; 6] {{ arm::x4::task_space_inertia(q) }}
-            #[no_mangle] pub fn ld(q: &[f64; {n}], lambda: f64) -> [[f64; 6]; 6] {{ arm::task_space_inertia_damped(q, lambda) }}
-            #[no_mangle] pub fn t(q: &[f64; {n}], v: &[f64; {n}]) -> arm::TaskSpaceTerms {{ arm::task_space_terms(q, v) }}
-            #[no_mangle] pub fn t32(q: &[f32; {n}], v: &[f32; {n}]) -> arm::f32::TaskSpaceTerms {{ arm::f32::task_space_terms(q, v) }}
-            #[no_mangle] pub fn w(q: &[f64; {n}]) -> (f64, f64) {{ arm::manipulability(q) }}
-            #[no_mangle] pub fn w32(q: &[f32; {n}]) -> (f32, f32) {{ arm::f32::manipulability(q) }}
+            use core::hint::black_box as bb;
+            #[no_mangle] pub fn l(q: &[f64; {n}]) -> [[f64; 6]; 6] {{ bb(arm::task_space_inertia(q)) }}
+            #[no_mangle] pub fn l32(q: &[f32; {n}]) -> [[f32; 6]; 6] {{ bb(arm::f32::task_space_inertia(q)) }}
+            #[no_mangle] pub fn l4(q: &[[f64; 4]; {n}]) -> [[[f64; 4]; 6]; 6] {{ bb(arm::x4::task_space_inertia(q)) }}
+            #[no_mangle] pub fn ld(q: &[f64; {n}], lambda: f64) -> [[f64; 6]; 6] {{ bb(arm::task_space_inertia_damped(q, lambda)) }}
+            #[no_mangle] pub fn t(q: &[f64; {n}], v: &[f64; {n}]) -> arm::TaskSpaceTerms {{ bb(arm::task_space_terms(q, v)) }}
+            #[no_mangle] pub fn t32(q: &[f32; {n}], v: &[f32; {n}]) -> arm::f32::TaskSpaceTerms {{ bb(arm::f32::task_space_terms(q, v)) }}
+            #[no_mangle] pub fn w(q: &[f64; {n}]) -> (f64, f64) {{ bb(arm::manipulability(q)) }}
+            #[no_mangle] pub fn w32(q: &[f32; {n}]) -> (f32, f32) {{ bb(arm::f32::manipulability(q)) }}
             "#
         );
         let mnemonics = generated_code::mnemonics("task-space", &code, &exports);
