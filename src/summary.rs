@@ -113,7 +113,8 @@ pub fn deviations(mb: &MultiBody, states: usize, seed: u64) -> Vec<(&'static str
         let (q, qd, qdd, tau) = (rng.vec6(PI), rng.vec6(2.0), rng.vec6(5.0), rng.vec6(50.0));
         let (payload, pi) = (sample_payload(&mut rng), sample_parameters(mb, &mut rng));
         let lambda = [rng.uniform(0.01, 0.2)];
-        let a = Arguments { q: &q, qd: &qd, qdd: &qdd, tau: &tau, payload: &payload, pi: &pi, pose: &[], lambda: &lambda };
+        let a =
+            Arguments { q: &q, qd: &qd, qdd: &qdd, tau: &tau, payload: &payload, pi: &pi, pose: &[], lambda: &lambda };
         let regular = kanegen_codegen::algo::manipulability(mb, &q).1 >= 0.1;
         for (f, (_, w)) in Function::ALL.into_iter().zip(worst.iter_mut()).filter(|(f, _)| regular || !f.task_space()) {
             let want = f.reference(mb, &f.arguments(&a));

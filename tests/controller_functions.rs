@@ -117,7 +117,7 @@ fn new_functions_match_reference() {
                 payload: &[0.0; 10],
                 pi: &ur10::PARAMETERS,
                 pose: &[],
-                    lambda: &[0.1],
+                lambda: &[0.1],
             };
             let want = f.reference(&mb, &f.arguments(&a));
             rel_err(&generated(f, &a), &want, 1.0)

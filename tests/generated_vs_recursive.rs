@@ -107,7 +107,16 @@ fn symbolic_graph_evaluates_to_reference() {
             let (payload, pi) = (sample_payload(&mut rng), sample_parameters(&mb, &mut rng));
             // Forward dynamics reads q̈ as τ; inverse kinematics the pose at q.
             let pose: Vec<f64> = kanegen::codegen::algo::forward_kinematics(&mb, &q).into_iter().flatten().collect();
-            let a = Arguments { q: &q, qd: &qd, qdd: &qdd, tau: &qdd, payload: &payload, pi: &pi, pose: &pose, lambda: &[0.1] };
+            let a = Arguments {
+                q: &q,
+                qd: &qd,
+                qdd: &qdd,
+                tau: &qdd,
+                payload: &payload,
+                pi: &pi,
+                pose: &pose,
+                lambda: &[0.1],
+            };
             let args = t.function.arguments(&a);
             let (got, want) = (t.eval(&args), t.function.reference(&mb, &args));
             // What goes through the LDLᵀ solve gets the looser bound.

@@ -120,7 +120,8 @@ fn mat_vec(a: &M, x: &[f64]) -> Vec<f64> {
 
 /// max |a − b| / max(1, max |b|).
 fn rel(a: &[f64], b: &[f64]) -> f64 {
-    let d = a.iter().zip(b).map(|(x, y)| (x - y).abs()).fold(0.0, |m: f64, d| if d.is_nan() { f64::NAN } else { m.max(d) });
+    let d =
+        a.iter().zip(b).map(|(x, y)| (x - y).abs()).fold(0.0, |m: f64, d| if d.is_nan() { f64::NAN } else { m.max(d) });
     d / b.iter().fold(1.0f64, |m, y| m.max(y.abs()))
 }
 
@@ -248,7 +249,12 @@ fn khatib_identities_on_random_arms() {
 /// The traced graph of each task-space function = its recursive reference,
 /// each error weighed by `min(1, (r/0.1)²)`.
 fn traced_equals_recursive(mb: &MultiBody, seed: u64) -> [f64; 4] {
-    let fs = [Function::TaskSpaceInertia, Function::TaskSpaceInertiaDamped, Function::TaskSpaceTerms, Function::Manipulability];
+    let fs = [
+        Function::TaskSpaceInertia,
+        Function::TaskSpaceInertiaDamped,
+        Function::TaskSpaceTerms,
+        Function::Manipulability,
+    ];
     let traced: Vec<_> = fs.iter().map(|f| trace::trace(mb, *f)).collect();
     let n = mb.dof();
     let mut rng = SplitMix64::new(seed);
@@ -275,7 +281,12 @@ fn traced_equals_recursive(mb: &MultiBody, seed: u64) -> [f64; 4] {
 
 #[test]
 fn traced_equals_recursive_on_the_four_robots() {
-    for (name, mb) in [("ur10", robot("ur10.toml")), ("panda", robot("panda.toml")), ("cartesian6", prismatic()), ("random7", random_arm(5, 7))] {
+    for (name, mb) in [
+        ("ur10", robot("ur10.toml")),
+        ("panda", robot("panda.toml")),
+        ("cartesian6", prismatic()),
+        ("random7", random_arm(5, 7)),
+    ] {
         let w = traced_equals_recursive(&mb, 7);
         eprintln!("{name}: traced vs recursive (inertia, damped, terms, manipulability): {w:?}");
         for e in w {
@@ -283,7 +294,6 @@ fn traced_equals_recursive_on_the_four_robots() {
         }
     }
 }
-
 
 /// Near the UR10's wrist (q5 → 0) and elbow (q3 → 0) singularities: the
 /// undamped Λ's residual `Λ J M⁻¹ Jᵀ − I` stays within the documented
@@ -345,7 +355,7 @@ fn six_jacobi_sweeps_converge() {
         for _ in 0..2000 {
             let q = rng.vec(mb.dof(), 3.0);
             let a = scaled_gram(&algo::jacobian(&mb, &q), reach(&mb));
-            
+
             let (six, thirty) = (jacobi_eigenvalues(a.clone(), SWEEPS), jacobi_eigenvalues(a, 30));
             let top = thirty.iter().fold(0.0f64, |m, x| m.max(x.abs()));
             worst = worst.max(six.iter().zip(&thirty).map(|(x, y)| (x - y).abs()).fold(0.0, f64::max) / top);
@@ -457,6 +467,9 @@ fn task_space_functions_compile_without_a_branch() {
         let mnemonics = generated_code::mnemonics("task-space", &code, &exports);
         let jumps: Vec<&String> = mnemonics.iter().filter(|m| m.starts_with('j')).collect();
         assert!(jumps.is_empty(), "{robot}: jumps in the generated code: {jumps:?}");
-        assert!(mnemonics.iter().filter(|m| m.starts_with("ret")).count() >= 8, "{robot}: not every function was compiled");
+        assert!(
+            mnemonics.iter().filter(|m| m.starts_with("ret")).count() >= 8,
+            "{robot}: not every function was compiled"
+        );
     }
 }

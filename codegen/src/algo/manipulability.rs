@@ -104,10 +104,17 @@ pub fn jacobi_eigenvalues<S: Scalar>(mut a: Vec<Vec<S>>, sweeps: usize) -> Vec<S
 /// `A = J_s J_sᵀ` (6×6) of the scaled Jacobian `diag(I₃/L, I₃) · J`.
 pub fn scaled_gram<S: Scalar>(jac: &[Vec<S>; 6], length: f64) -> Vec<Vec<S>> {
     let scale = S::from_f64(1.0 / length);
-    let rows: Vec<Vec<S>> =
-        jac.iter().enumerate().map(|(r, row)| if r < 3 { row.iter().map(|x| x.clone() * scale.clone()).collect() } else { row.clone() }).collect();
+    let rows: Vec<Vec<S>> = jac
+        .iter()
+        .enumerate()
+        .map(|(r, row)| if r < 3 { row.iter().map(|x| x.clone() * scale.clone()).collect() } else { row.clone() })
+        .collect();
     (0..6)
-        .map(|a| (0..6).map(|b| rows[a].iter().zip(&rows[b]).fold(S::zero(), |acc, (x, y)| acc + x.clone() * y.clone())).collect())
+        .map(|a| {
+            (0..6)
+                .map(|b| rows[a].iter().zip(&rows[b]).fold(S::zero(), |acc, (x, y)| acc + x.clone() * y.clone()))
+                .collect()
+        })
         .collect()
 }
 

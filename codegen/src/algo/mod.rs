@@ -26,10 +26,10 @@ mod regroup;
 mod task_space;
 pub use derivatives::*;
 pub use manipulability::manipulability;
-pub use task_space::{task_space_inertia, task_space_inertia_damped, task_space_terms, TaskSpaceTerms};
 pub use payload::*;
 pub use regressor::regressor;
 pub use regroup::{grouped, grouped_inertias, unmoved_part};
+pub use task_space::{task_space_inertia, task_space_inertia_damped, task_space_terms, TaskSpaceTerms};
 
 use crate::inertia::SpatialInertia;
 pub use crate::math::Pose;

@@ -89,9 +89,8 @@ fn inverse_inertia<S: Scalar>(f: &Factored<S>, damping: Option<&S>) -> Vec<Vec<S
     let mut a: Vec<Vec<S>> = vec![vec![S::zero(); 6]; 6];
     for r in 0..6 {
         for c in 0..=r {
-            let dot = (0..f.inv.len()).fold(S::zero(), |acc, k| {
-                acc + f.y[r][k].clone() * f.inv[k].clone() * f.y[c][k].clone()
-            });
+            let dot = (0..f.inv.len())
+                .fold(S::zero(), |acc, k| acc + f.y[r][k].clone() * f.inv[k].clone() * f.y[c][k].clone());
             a[r][c] = match (r == c, damping) {
                 (true, Some(d)) => dot + d.clone(),
                 _ => dot,
@@ -107,7 +106,9 @@ fn inverse_inertia<S: Scalar>(f: &Factored<S>, damping: Option<&S>) -> Vec<Vec<S
 fn symmetric_inverse<S: Scalar>(a: &[Vec<S>]) -> [[S; 6]; 6] {
     let (l, _, inv) = ldlt(a);
     let columns: Vec<Vec<S>> = (0..6)
-        .map(|j| ldlt_substitute(&l, &inv, &(0..6).map(|k| S::from_f64(f64::from(u8::from(k == j)))).collect::<Vec<_>>()))
+        .map(|j| {
+            ldlt_substitute(&l, &inv, &(0..6).map(|k| S::from_f64(f64::from(u8::from(k == j)))).collect::<Vec<_>>())
+        })
         .collect();
     std::array::from_fn(|i| std::array::from_fn(|j| columns[i.min(j)][i.max(j)].clone()))
 }
@@ -134,27 +135,28 @@ pub fn task_space_terms<S: Scalar>(mb: &MultiBody, q: &[S], qd: &[S]) -> TaskSpa
     let f = factor(&t.mass_matrix, &t.jacobian);
     let lambda = symmetric_inverse(&inverse_inertia(&f, None));
     // M⁻¹ Jᵀ, one column per task row: z_a = L⁻ᵀ D⁻¹ y_a.
-    let z: Vec<Vec<S>> = f
-        .y
-        .iter()
-        .map(|y| {
-            let mut x = vec![S::zero(); n];
-            for i in (0..n).rev() {
-                let mut s = y[i].clone() * f.inv[i].clone();
-                for k in (i + 1)..n {
-                    s = s - f.l[k][i].clone() * x[k].clone();
+    let z: Vec<Vec<S>> =
+        f.y.iter()
+            .map(|y| {
+                let mut x = vec![S::zero(); n];
+                for i in (0..n).rev() {
+                    let mut s = y[i].clone() * f.inv[i].clone();
+                    for k in (i + 1)..n {
+                        s = s - f.l[k][i].clone() * x[k].clone();
+                    }
+                    x[i] = s;
                 }
-                x[i] = s;
-            }
-            x
-        })
-        .collect();
+                x
+            })
+            .collect();
     // J̄ = (M⁻¹ Jᵀ) Λ.
     let jbar: Vec<[S; 6]> = (0..n)
         .map(|i| std::array::from_fn(|a| (0..6).fold(S::zero(), |acc, c| acc + z[c][i].clone() * lambda[c][a].clone())))
         .collect();
     // J M⁻¹ v = Zᵀ v, then Λ times it.
-    let task = |v: &[S]| -> [S; 6] { std::array::from_fn(|a| (0..n).fold(S::zero(), |acc, i| acc + z[a][i].clone() * v[i].clone())) };
+    let task = |v: &[S]| -> [S; 6] {
+        std::array::from_fn(|a| (0..n).fold(S::zero(), |acc, i| acc + z[a][i].clone() * v[i].clone()))
+    };
     let times_lambda = |v: &[S; 6]| -> [S; 6] {
         std::array::from_fn(|a| (0..6).fold(S::zero(), |acc, c| acc + lambda[a][c].clone() * v[c].clone()))
     };
