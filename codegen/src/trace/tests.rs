@@ -31,10 +31,14 @@ fn every_function_is_described_once() {
         "mass_matrix_with_payload",
         "bias_with_payload",
         "forward_dynamics_with_payload",
+        "task_space_inertia",
+        "task_space_inertia_damped",
+        "task_space_terms",
+        "manipulability",
     ];
     assert_eq!(names, defaults);
-    assert_eq!(Function::EVERY[..22], Function::ALL);
-    assert_eq!(Function::EVERY[22..], [Function::InverseKinematics, Function::KaneTorques]);
+    assert_eq!(Function::EVERY[..26], Function::ALL);
+    assert_eq!(Function::EVERY[26..], [Function::InverseKinematics, Function::KaneTorques]);
     assert_eq!(Function::from_name("inverse"), None);
 }
 

@@ -142,6 +142,15 @@ fn spelling(c: char) -> Option<&'static str> {
         '≥' => ">=",
         '≤' => "<=",
         '→' => "->",
+        'Λ' => "Lambda",
+        'λ' => "lambda",
+        'σ' => "sigma",
+        'ε' => "eps",
+        '√' => "sqrt",
+        '≠' => "!=",
+        '³' => "^3",
+        '₀' => "0",
+        '₃' => "3",
         _ => return None,
     })
 }
@@ -152,7 +161,8 @@ fn spelling(c: char) -> Option<&'static str> {
 /// `ᵀ` → `^T`, `½` → `1/2`, `×` → `x`, `−` and `–` → `-`, `⋯` → `...`); a letter with a
 /// combining dot (U+0307) or diaeresis (U+0308), a time derivative, as
 /// `qd`/`qdd` for `q` (the C arguments' names), `Xdot`/`Xddot` for another
-/// letter and `omega_dot` for a spelt-out one; any other character as `U+XXXX`.
+/// letter and `omega_dot` for a spelt-out one; a letter with a combining
+/// macron (U+0304) as `Xbar` (`J̄` → `Jbar`); any other character as `U+XXXX`.
 pub fn ascii(text: &str) -> String {
     let chars: Vec<char> = text.chars().collect();
     let mut out = String::with_capacity(text.len());
@@ -160,10 +170,11 @@ pub fn ascii(text: &str) -> String {
         let dots = match chars.get(i + 1) {
             Some('\u{307}') => 1,
             Some('\u{308}') => 2,
+            Some('\u{304}') => 3,
             _ => 0,
         };
         let base = match c {
-            '\u{307}' | '\u{308}' => continue,
+            '\u{307}' | '\u{308}' | '\u{304}' => continue,
             c if c.is_ascii() => c.to_string(),
             '·' if i > 0 && chars[i - 1] == ' ' => "*".to_string(),
             c => spelling(c).map_or_else(|| format!("U+{:04X}", c as u32), str::to_string),
@@ -171,6 +182,7 @@ pub fn ascii(text: &str) -> String {
         out.push_str(&base);
         match (dots, base.as_str()) {
             (0, _) => {}
+            (3, _) => out.push_str("bar"),
             (1, "q") => out.push('d'),
             (2, "q") => out.push_str("dd"),
             (1, b) if b.len() == 1 => out.push_str("dot"),

@@ -242,6 +242,10 @@ fn comments_are_spelt_in_ascii() {
     assert_eq!(ascii("N·m·s/rad, kg·m², Y_b · π"), "N m s/rad, kg m^2, Y_b * pi");
     assert_eq!(ascii("J̇ q̇, [p̈; ω̇], ẍ, Ṁ"), "Jdot qd, [pddot; omega_dot], xddot, Mdot");
     assert_eq!(ascii("½ ∂τ/∂q, Σ_k, −1, Newton–Euler"), "1/2 dtau/dq, sum_k, -1, Newton-Euler");
+    assert_eq!(
+        ascii("Λ, J̄ = M⁻¹ Jᵀ Λ, λ² ≠ 0, σ_min, √, τ₀, I₃, m³"),
+        "Lambda, Jbar = M^-1 J^T Lambda, lambda^2 != 0, sigma_min, sqrt, tau0, I3, m^3"
+    );
     // A character of no doc: its code point, so the output stays ASCII.
     assert_eq!(ascii("bras_é"), "bras_U+00E9");
     // Every character of every doc has a spelling of its own.
