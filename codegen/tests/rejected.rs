@@ -204,7 +204,15 @@ fn singular_mass_matrix_only_for_forward_dynamics() {
     let inverting: Vec<&str> = Function::EVERY.iter().filter(|f| f.inverts_mass_matrix()).map(|f| f.name()).collect();
     assert_eq!(
         inverting,
-        ["forward_dynamics", "forward_dynamics_derivatives", "mass_matrix_inverse", "forward_dynamics_with_payload"]
+        [
+            "forward_dynamics",
+            "forward_dynamics_derivatives",
+            "mass_matrix_inverse",
+            "forward_dynamics_with_payload",
+            "task_space_inertia",
+            "task_space_inertia_damped",
+            "task_space_terms"
+        ]
     );
 }
 
