@@ -131,6 +131,14 @@ fn bench(c: &mut Criterion) {
             task_space_hand::inertia(&ur10::mass_matrix_inverse(q), &ur10::jacobian(q)).0
         }))
     });
+    // Issue 22's generated task-space functions (benches/pinocchio/targets.sh:
+    // 5x Pinocchio's route A full set, 8x its fastest Lambda route).
+    g.bench_function(BenchmarkId::new("task_space_terms", "generated"), |b| {
+        b.iter(in_place(|| ur10::task_space_terms(black_box(&Q), black_box(&QD))))
+    });
+    g.bench_function(BenchmarkId::new("task_space_inertia", "generated"), |b| {
+        b.iter(in_place(|| ur10::task_space_inertia(black_box(&Q))))
+    });
     // The x4 batch functions (four states per call) against four scalar calls.
     let lane = |x: &[[f64; 4]; 6], k: usize| x.map(|l| l[k]);
     let (q4, qd4, qdd4, tau4) = (lanes(Q), lanes(QD), lanes(QDD), lanes(TAU));

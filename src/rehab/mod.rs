@@ -25,13 +25,12 @@ mod figure;
 pub mod impedance;
 mod report;
 pub mod simulation;
-pub mod task_space;
 
 pub use impedance::{DAMPING_RATIO, ROTATIONAL_STIFFNESS, TRANSLATIONAL_STIFFNESS};
 pub use report::{csv_name, run, Report, FIGURE_STEM, SUMMARY_FILE};
 pub use simulation::{simulate, EnergyAccount, Run};
-// The one place to swap in the generated `ur10_generated::task_space_terms`.
-pub use task_space::{task_space_terms, TaskSpaceTerms};
+// The generated task-space terms (Λ, bias, J̄, the projector, J) of the UR10.
+pub use crate::ur10::{task_space_terms, TaskSpaceTerms};
 
 pub use crate::paper::{start_pose, DRINKING_VELOCITIES_DEG};
 

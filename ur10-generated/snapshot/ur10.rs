@@ -27,7 +27,7 @@
 //   task_space_inertia_damped 605 mul, 401 add, 5 neg, 12 div, 0 sqrt, 6 sin_cos
 //   task_space_terms     1519 mul, 1145 add, 48 neg, 12 div, 0 sqrt, 8 sin_cos
 //   manipulability       2226 mul, 1424 add, 0 neg, 180 div, 181 sqrt, 5 sin_cos, 99 sign
-//   inverse_kinematics   244 mul, 138 add, 18 neg, 0 div, 7 sqrt, 22 sin_cos, 5 sign, 38 atan2
+//   inverse_kinematics   240 mul, 149 add, 18 neg, 3 div, 10 sqrt, 0 sin_cos, 8 sign, 34 atan2
 
 /// Number of moving joints: the length of every joint vector.
 #[allow(dead_code)]
@@ -293,7 +293,7 @@ fn sin_cos_all<const N: usize>(x: [f64; N]) -> ([f64; N], [f64; N]) {
 pub fn sign(x: f64) -> f64 {
     <f64>::from(i8::from(x > 0.0) - i8::from(x < 0.0))
 }
-///The four-quadrant arc tangent of `y/x` (rad, in [−π, π]), without a branch: Cephes' reduction and kernel. `atan2(±0, ±0) = ±0` (a free angle at a singular pose is 0, never π); max abs error 4.4e-16 (`f64`), 2.9e-7 (`f32`); NaN for NaN.
+///The four-quadrant arc tangent of `y/x` (rad, in [−π, π]), without a branch: Cephes' reduction and a polynomial kernel. `atan2(±0, ±0) = ±0` (a free angle at a singular pose is 0, never π); max abs error 4.4e-16 (`f64`), 2.9e-7 (`f32`); NaN for NaN.
 #[must_use]
 #[inline]
 #[allow(
@@ -312,18 +312,17 @@ pub fn atan2(y: f64, x: f64) -> f64 {
     let num = swap * ax + (1.0 - swap) * ay;
     let den = swap * ay + (1.0 - swap) * ax;
     let t = num / (den + <f64>::from(u8::from(den == 0.0)));
-    let m = <f64>::from(u8::from(t > 0.66));
+    let m = <f64>::from(u8::from(t > 0.41421356237309503));
     let r = (t - m) / (1.0 + m * t);
     let z = r * r;
     let a = r
         + r
             * (z
-                * (((((-0.8750608600031904) * z + -16.15753718733365) * z
-                    + -75.00855792314705) * z + -122.88666844901363) * z
-                    + -64.85021904942025)
-                / (((((z + 24.858464901423062) * z + 165.02700983169885) * z
-                    + 432.8810604912903) * z + 485.3903996359137) * z
-                    + 194.5506571482614));
+                * ((((((((((0.02123880364848641) * z + -0.04357253738852811) * z
+                    + 0.05691851840917154) * z + -0.06640978676645641) * z
+                    + 0.07690050350453657) * z + -0.0909078100448785) * z
+                    + 0.11111106585838057) * z + -0.14285714193373011) * z
+                    + 0.19999999999062132) * z + -0.3333333333333001));
     let a = m * 0.7853981633974483 + (a + m * 0.00000000000000003061616997868383);
     let a = swap * 1.5707963267948966
         + ((1.0 - 2.0 * swap) * a + swap * 0.00000000000000006123233995736766);
@@ -9034,7 +9033,7 @@ pub fn manipulability(q: &[f64; 6]) -> (f64, f64) {
 }
 /// Inverse kinematics in closed form: every joint vector that puts the tip at `pose` (the tip frame in the base frame, as `forward_kinematics` returns it: row-major, rotation and translation in m), one fixed branch per slot, from the arm's geometry classified at generation time (`IK_FAMILY`).
 ///
-/// Cost: 244 mul, 138 add, 18 neg, 0 div, 7 sqrt, 22 sin_cos, 5 sign, 38 atan2 (kanegen op count, after simplification and sharing).
+/// Cost: 240 mul, 149 add, 18 neg, 3 div, 10 sqrt, 0 sin_cos, 8 sign, 34 atan2 (kanegen op count, after simplification and sharing).
 ///
 /// Joint friction `F_v q̇ + F_c sign(q̇)` is in it: `sign(0) = 0`, so at `q̇ = 0` exactly the Coulomb term is zero (see [`sign`]).
 #[must_use]
@@ -9063,260 +9062,261 @@ pub fn inverse_kinematics_closed_form(
     let x6 = 0.163941 * x0;
     let x7 = x1 * x5;
     let x8 = x0 * x5;
-    let x9 = atan2(x6 - x7, -0.163941 * x1 - x8);
-    let x10 = atan2(x6 + x7, x8 - 0.163941 * x1);
-    let (sa11, ca11) = sin_cos(x9);
-    let x12 = pose[0][0] * ca11 + pose[1][0] * sa11;
-    let x13 = pose[0][2] * ca11 + pose[1][2] * sa11;
-    let x14 = pose[0][1] * ca11 + pose[1][1] * sa11;
-    let x15 = pose[1][0] * ca11 - pose[0][0] * sa11;
-    let x16 = pose[0][2] * sa11 - pose[1][2] * ca11;
-    let x17 = pose[1][1] * ca11 - pose[0][1] * sa11;
-    let x18 = x0 * ca11 + x1 * sa11;
-    let x19 = pose[2][2] * pose[2][2];
-    let x20 = sqrt(x19 + x13 * x13);
-    let x21 = atan2(x20, x16);
-    let x22 = atan2(-x20, x16);
-    let (sa23, ca23) = sin_cos(x21);
-    let x24 = atan2(x17 * sa23, -(x15 * sa23));
-    let (sa25, ca25) = sin_cos(x24);
-    let x26 = ca23 * ca25;
-    let x27 = ca23 * sa25;
-    let x28 = atan2(
-        pose[2][0] * x26 - pose[2][2] * sa23 - pose[2][1] * x27,
-        x12 * x26 - x13 * sa23 - x14 * x27,
-    );
-    let (sa29, ca29) = sin_cos(x22);
-    let x30 = atan2(x17 * sa29, -(x15 * sa29));
-    let (sa31, ca31) = sin_cos(x30);
-    let x32 = ca29 * ca31;
-    let x33 = ca29 * sa31;
-    let x34 = atan2(
-        pose[2][0] * x32 - pose[2][2] * sa29 - pose[2][1] * x33,
-        x12 * x32 - x13 * sa29 - x14 * x33,
-    );
-    let (sa35, ca35) = sin_cos(x28);
-    let x36 = x18 - 0.1157 * sa35;
-    let x37 = x2 + 0.1157 * ca35;
-    let x38 = 0.7020712899999999 - (x36 * x36 + x37 * x37);
-    let x39 = 0.5 * x38;
-    let x40 = x39 * x39;
-    let x41 = 0.12267338130575996 - x40;
-    let x42 = -0.35024759999999994 * sqrt(x41);
-    let x43 = -0.17512379999999997 * x38;
-    let x44 = atan2(x42, x43);
-    let x45 = atan2(-x42, x43);
-    let (sa46, ca46) = sin_cos(x44);
-    let x47 = -0.5722999999999999 * sa46;
-    let x48 = -0.612 - 0.5722999999999999 * ca46;
-    let x49 = x36 * x47 - x37 * x48;
-    let x50 = x36 * x48 + x37 * x47;
-    let (sa51, ca51) = sin_cos(x45);
-    let x52 = -0.5722999999999999 * sa51;
-    let x53 = -0.612 - 0.5722999999999999 * ca51;
-    let x54 = x36 * x52 - x37 * x53;
-    let x55 = x36 * x53 + x37 * x52;
-    let x56 = ca35 * x50 - sa35 * x49;
-    let x57 = ca35 * x49 + sa35 * x50;
-    let x58 = sign(
+    let x9 = x6 - x7;
+    let x10 = -0.163941 * x1 - x8;
+    let x11 = x6 + x7;
+    let x12 = x8 - 0.163941 * x1;
+    let x13 = x3 * (0.026876651481 + x5 * x5);
+    let x14 = 1.0 - sign(x13);
+    let x15 = 1.0 / sqrt(x13 + x14);
+    let x16 = x14 + x10 * x15;
+    let x17 = x9 * x15;
+    let x18 = x14 + x12 * x15;
+    let x19 = x11 * x15;
+    let x20 = atan2(x9, x10);
+    let x21 = atan2(x11, x12);
+    let x22 = pose[0][0] * x16 + pose[1][0] * x17;
+    let x23 = pose[0][2] * x16 + pose[1][2] * x17;
+    let x24 = pose[0][2] * x17 - pose[1][2] * x16;
+    let x25 = x0 * x16 + x1 * x17;
+    let x26 = pose[2][2] * pose[2][2];
+    let x27 = sqrt(x26 + x23 * x23);
+    let x28 = atan2(x27, x24);
+    let x29 = atan2(-x27, x24);
+    let x30 = (pose[1][1] * x16 - pose[0][1] * x17) * x27;
+    let x31 = (pose[1][0] * x16 - pose[0][0] * x17) * x27;
+    let x32 = atan2(x30, -x31);
+    let x33 = x31 * x31 + x30 * x30;
+    let x34 = 1.0 - sign(x33);
+    let x35 = 1.0 / sqrt(x33 + x34);
+    let x36 = x31 * x35;
+    let x37 = x24 * (x34 - x36);
+    let x38 = x24 * (x30 * x35);
+    let x39 = x23 * x27;
+    let x40 = (pose[0][1] * x16 + pose[1][1] * x17) * x38;
+    let x41 = x22 * x37 - x39 - x40;
+    let x42 = pose[2][2] * x27;
+    let x43 = pose[2][1] * x38;
+    let x44 = pose[2][0] * x37 - x42 - x43;
+    let x45 = atan2(-x30, x31);
+    let x46 = x24 * (x34 + x36);
+    let x47 = x40 + (x39 + x22 * x46);
+    let x48 = x43 + (x42 + pose[2][0] * x46);
+    let x49 = x25 - 0.1157 * x44;
+    let x50 = x2 + 0.1157 * x41;
+    let x51 = 0.7020712899999999 - (x49 * x49 + x50 * x50);
+    let x52 = 0.5 * x51;
+    let x53 = x52 * x52;
+    let x54 = 0.12267338130575996 - x53;
+    let x55 = sqrt(x54);
+    let x56 = -0.35024759999999994 * x55;
+    let x57 = -0.17512379999999997 * x51;
+    let x58 = -2.855123061514198 * x55;
+    let x59 = -1.427561530757099 * x51;
+    let x60 = 1.6339869281045754 * x55;
+    let x61 = -0.612 + 0.8169934640522877 * x51;
+    let x62 = x50 * x61;
+    let x63 = x49 * x60 - x62;
+    let x64 = x49 * x61;
+    let x65 = x64 + x50 * x60;
+    let x66 = -1.6339869281045754 * x55;
+    let x67 = x49 * x66 - x62;
+    let x68 = x64 + x50 * x66;
+    let x69 = x41 * x65 - x44 * x63;
+    let x70 = x41 * x63 + x44 * x65;
+    let x71 = sign(
         0.0000000000000000000000000000000000001
             + (x4 + 0.0000000001 * (0.026876651481 + x3)),
     );
-    let x59 = 0.5 * (x58 + x58 * x58);
-    let x60 = sign(
+    let x72 = 0.5 * (x71 + x71 * x71);
+    let x73 = sign(
         0.0000000000000000000000000000000000001
-            + (x41 + 0.0000000001 * (0.12267338130575996 + x40)),
+            + (x54 + 0.0000000001 * (0.12267338130575996 + x53)),
     );
-    let x61 = x59 * (0.5 * (x60 + x60 * x60));
-    let x62 = ca35 * x55 - sa35 * x54;
-    let x63 = ca35 * x54 + sa35 * x55;
-    let (sa64, ca64) = sin_cos(x34);
-    let x65 = x18 - 0.1157 * sa64;
-    let x66 = x2 + 0.1157 * ca64;
-    let x67 = 0.7020712899999999 - (x65 * x65 + x66 * x66);
-    let x68 = 0.5 * x67;
-    let x69 = x68 * x68;
-    let x70 = 0.12267338130575996 - x69;
-    let x71 = -0.35024759999999994 * sqrt(x70);
-    let x72 = -0.17512379999999997 * x67;
-    let x73 = atan2(x71, x72);
-    let x74 = atan2(-x71, x72);
-    let (sa75, ca75) = sin_cos(x73);
-    let x76 = -0.5722999999999999 * sa75;
-    let x77 = -0.612 - 0.5722999999999999 * ca75;
-    let x78 = x65 * x76 - x66 * x77;
-    let x79 = x65 * x77 + x66 * x76;
-    let (sa80, ca80) = sin_cos(x74);
-    let x81 = -0.5722999999999999 * sa80;
-    let x82 = -0.612 - 0.5722999999999999 * ca80;
-    let x83 = x65 * x81 - x66 * x82;
-    let x84 = x65 * x82 + x66 * x81;
-    let x85 = ca64 * x79 - sa64 * x78;
-    let x86 = ca64 * x78 + sa64 * x79;
-    let x87 = sign(
+    let x74 = x72 * (0.5 * (x73 + x73 * x73));
+    let x75 = x41 * x68 - x44 * x67;
+    let x76 = x41 * x67 + x44 * x68;
+    let x77 = x25 - 0.1157 * x48;
+    let x78 = x2 + 0.1157 * x47;
+    let x79 = 0.7020712899999999 - (x77 * x77 + x78 * x78);
+    let x80 = 0.5 * x79;
+    let x81 = x80 * x80;
+    let x82 = 0.12267338130575996 - x81;
+    let x83 = sqrt(x82);
+    let x84 = -0.35024759999999994 * x83;
+    let x85 = -0.17512379999999997 * x79;
+    let x86 = -2.855123061514198 * x83;
+    let x87 = -1.427561530757099 * x79;
+    let x88 = 1.6339869281045754 * x83;
+    let x89 = -0.612 + 0.8169934640522877 * x79;
+    let x90 = x78 * x89;
+    let x91 = x77 * x88 - x90;
+    let x92 = x77 * x89;
+    let x93 = x92 + x78 * x88;
+    let x94 = -1.6339869281045754 * x83;
+    let x95 = x77 * x94 - x90;
+    let x96 = x92 + x78 * x94;
+    let x97 = x47 * x93 - x48 * x91;
+    let x98 = x47 * x91 + x48 * x93;
+    let x99 = sign(
         0.0000000000000000000000000000000000001
-            + (x70 + 0.0000000001 * (0.12267338130575996 + x69)),
+            + (x82 + 0.0000000001 * (0.12267338130575996 + x81)),
     );
-    let x88 = x59 * (0.5 * (x87 + x87 * x87));
-    let x89 = ca64 * x84 - sa64 * x83;
-    let x90 = ca64 * x83 + sa64 * x84;
-    let (sa91, ca91) = sin_cos(x10);
-    let x92 = pose[0][0] * ca91 + pose[1][0] * sa91;
-    let x93 = pose[0][2] * ca91 + pose[1][2] * sa91;
-    let x94 = pose[0][1] * ca91 + pose[1][1] * sa91;
-    let x95 = pose[1][0] * ca91 - pose[0][0] * sa91;
-    let x96 = pose[0][2] * sa91 - pose[1][2] * ca91;
-    let x97 = pose[1][1] * ca91 - pose[0][1] * sa91;
-    let x98 = x0 * ca91 + x1 * sa91;
-    let x99 = sqrt(x19 + x93 * x93);
-    let x100 = atan2(x99, x96);
-    let x101 = atan2(-x99, x96);
-    let (sa102, ca102) = sin_cos(x100);
-    let x103 = atan2(x97 * sa102, -(x95 * sa102));
-    let (sa104, ca104) = sin_cos(x103);
-    let x105 = ca102 * ca104;
-    let x106 = ca102 * sa104;
-    let x107 = atan2(
-        pose[2][0] * x105 - pose[2][2] * sa102 - pose[2][1] * x106,
-        x92 * x105 - x93 * sa102 - x94 * x106,
-    );
-    let (sa108, ca108) = sin_cos(x101);
-    let x109 = atan2(x97 * sa108, -(x95 * sa108));
-    let (sa110, ca110) = sin_cos(x109);
-    let x111 = ca108 * ca110;
-    let x112 = ca108 * sa110;
-    let x113 = atan2(
-        pose[2][0] * x111 - pose[2][2] * sa108 - pose[2][1] * x112,
-        x92 * x111 - x93 * sa108 - x94 * x112,
-    );
-    let (sa114, ca114) = sin_cos(x107);
-    let x115 = x98 - 0.1157 * sa114;
-    let x116 = x2 + 0.1157 * ca114;
-    let x117 = 0.7020712899999999 - (x115 * x115 + x116 * x116);
-    let x118 = 0.5 * x117;
-    let x119 = x118 * x118;
-    let x120 = 0.12267338130575996 - x119;
-    let x121 = -0.35024759999999994 * sqrt(x120);
-    let x122 = -0.17512379999999997 * x117;
-    let x123 = atan2(x121, x122);
-    let x124 = atan2(-x121, x122);
-    let (sa125, ca125) = sin_cos(x123);
-    let x126 = -0.5722999999999999 * sa125;
-    let x127 = -0.612 - 0.5722999999999999 * ca125;
-    let x128 = x115 * x126 - x116 * x127;
-    let x129 = x115 * x127 + x116 * x126;
-    let (sa130, ca130) = sin_cos(x124);
-    let x131 = -0.5722999999999999 * sa130;
-    let x132 = -0.612 - 0.5722999999999999 * ca130;
-    let x133 = x115 * x131 - x116 * x132;
-    let x134 = x115 * x132 + x116 * x131;
-    let x135 = ca114 * x129 - sa114 * x128;
-    let x136 = ca114 * x128 + sa114 * x129;
-    let x137 = sign(
+    let x100 = x72 * (0.5 * (x99 + x99 * x99));
+    let x101 = x47 * x96 - x48 * x95;
+    let x102 = x47 * x95 + x48 * x96;
+    let x103 = pose[0][0] * x18 + pose[1][0] * x19;
+    let x104 = pose[0][2] * x18 + pose[1][2] * x19;
+    let x105 = pose[0][2] * x19 - pose[1][2] * x18;
+    let x106 = x0 * x18 + x1 * x19;
+    let x107 = sqrt(x26 + x104 * x104);
+    let x108 = atan2(x107, x105);
+    let x109 = atan2(-x107, x105);
+    let x110 = (pose[1][1] * x18 - pose[0][1] * x19) * x107;
+    let x111 = (pose[1][0] * x18 - pose[0][0] * x19) * x107;
+    let x112 = atan2(x110, -x111);
+    let x113 = x111 * x111 + x110 * x110;
+    let x114 = 1.0 - sign(x113);
+    let x115 = 1.0 / sqrt(x113 + x114);
+    let x116 = x111 * x115;
+    let x117 = x105 * (x114 - x116);
+    let x118 = x105 * (x110 * x115);
+    let x119 = x104 * x107;
+    let x120 = (pose[0][1] * x18 + pose[1][1] * x19) * x118;
+    let x121 = x103 * x117 - x119 - x120;
+    let x122 = pose[2][2] * x107;
+    let x123 = pose[2][1] * x118;
+    let x124 = pose[2][0] * x117 - x122 - x123;
+    let x125 = atan2(-x110, x111);
+    let x126 = x105 * (x114 + x116);
+    let x127 = x120 + (x119 + x103 * x126);
+    let x128 = x123 + (x122 + pose[2][0] * x126);
+    let x129 = x106 - 0.1157 * x124;
+    let x130 = x2 + 0.1157 * x121;
+    let x131 = 0.7020712899999999 - (x129 * x129 + x130 * x130);
+    let x132 = 0.5 * x131;
+    let x133 = x132 * x132;
+    let x134 = 0.12267338130575996 - x133;
+    let x135 = sqrt(x134);
+    let x136 = -0.35024759999999994 * x135;
+    let x137 = -0.17512379999999997 * x131;
+    let x138 = -2.855123061514198 * x135;
+    let x139 = -1.427561530757099 * x131;
+    let x140 = 1.6339869281045754 * x135;
+    let x141 = -0.612 + 0.8169934640522877 * x131;
+    let x142 = x130 * x141;
+    let x143 = x129 * x140 - x142;
+    let x144 = x129 * x141;
+    let x145 = x144 + x130 * x140;
+    let x146 = -1.6339869281045754 * x135;
+    let x147 = x129 * x146 - x142;
+    let x148 = x144 + x130 * x146;
+    let x149 = x121 * x145 - x124 * x143;
+    let x150 = x121 * x143 + x124 * x145;
+    let x151 = sign(
         0.0000000000000000000000000000000000001
-            + (x120 + 0.0000000001 * (0.12267338130575996 + x119)),
+            + (x134 + 0.0000000001 * (0.12267338130575996 + x133)),
     );
-    let x138 = x59 * (0.5 * (x137 + x137 * x137));
-    let x139 = ca114 * x134 - sa114 * x133;
-    let x140 = ca114 * x133 + sa114 * x134;
-    let (sa141, ca141) = sin_cos(x113);
-    let x142 = x98 - 0.1157 * sa141;
-    let x143 = x2 + 0.1157 * ca141;
-    let x144 = 0.7020712899999999 - (x142 * x142 + x143 * x143);
-    let x145 = 0.5 * x144;
-    let x146 = x145 * x145;
-    let x147 = 0.12267338130575996 - x146;
-    let x148 = -0.35024759999999994 * sqrt(x147);
-    let x149 = -0.17512379999999997 * x144;
-    let x150 = atan2(x148, x149);
-    let x151 = atan2(-x148, x149);
-    let (sa152, ca152) = sin_cos(x150);
-    let x153 = -0.5722999999999999 * sa152;
-    let x154 = -0.612 - 0.5722999999999999 * ca152;
-    let x155 = x142 * x153 - x143 * x154;
-    let x156 = x142 * x154 + x143 * x153;
-    let (sa157, ca157) = sin_cos(x151);
-    let x158 = -0.5722999999999999 * sa157;
-    let x159 = -0.612 - 0.5722999999999999 * ca157;
-    let x160 = x142 * x158 - x143 * x159;
-    let x161 = x142 * x159 + x143 * x158;
-    let x162 = ca141 * x156 - sa141 * x155;
-    let x163 = ca141 * x155 + sa141 * x156;
-    let x164 = sign(
+    let x152 = x72 * (0.5 * (x151 + x151 * x151));
+    let x153 = x121 * x148 - x124 * x147;
+    let x154 = x121 * x147 + x124 * x148;
+    let x155 = x106 - 0.1157 * x128;
+    let x156 = x2 + 0.1157 * x127;
+    let x157 = 0.7020712899999999 - (x155 * x155 + x156 * x156);
+    let x158 = 0.5 * x157;
+    let x159 = x158 * x158;
+    let x160 = 0.12267338130575996 - x159;
+    let x161 = sqrt(x160);
+    let x162 = -0.35024759999999994 * x161;
+    let x163 = -0.17512379999999997 * x157;
+    let x164 = -2.855123061514198 * x161;
+    let x165 = -1.427561530757099 * x157;
+    let x166 = 1.6339869281045754 * x161;
+    let x167 = -0.612 + 0.8169934640522877 * x157;
+    let x168 = x156 * x167;
+    let x169 = x155 * x166 - x168;
+    let x170 = x155 * x167;
+    let x171 = x170 + x156 * x166;
+    let x172 = -1.6339869281045754 * x161;
+    let x173 = x155 * x172 - x168;
+    let x174 = x170 + x156 * x172;
+    let x175 = x127 * x171 - x128 * x169;
+    let x176 = x127 * x169 + x128 * x171;
+    let x177 = sign(
         0.0000000000000000000000000000000000001
-            + (x147 + 0.0000000001 * (0.12267338130575996 + x146)),
+            + (x160 + 0.0000000001 * (0.12267338130575996 + x159)),
     );
-    let x165 = x59 * (0.5 * (x164 + x164 * x164));
-    let x166 = ca141 * x161 - sa141 * x160;
-    let x167 = ca141 * x160 + sa141 * x161;
+    let x178 = x72 * (0.5 * (x177 + x177 * x177));
+    let x179 = x127 * x174 - x128 * x173;
+    let x180 = x127 * x173 + x128 * x174;
     (
         [
             [
-                x9,
-                atan2(-x49, x50),
-                x44,
-                atan2(ca46 * x57 - sa46 * x56, ca46 * x56 + sa46 * x57),
+                x20,
+                atan2(-x63, x65),
+                atan2(x56, x57),
+                atan2(x59 * x70 - x58 * x69, x59 * x69 + x58 * x70),
+                x28,
+                x32,
+            ],
+            [
                 x21,
-                x24,
+                atan2(-x143, x145),
+                atan2(x136, x137),
+                atan2(x139 * x150 - x138 * x149, x139 * x149 + x138 * x150),
+                x108,
+                x112,
             ],
             [
-                x10,
-                atan2(-x128, x129),
-                x123,
-                atan2(ca125 * x136 - sa125 * x135, ca125 * x135 + sa125 * x136),
-                x100,
-                x103,
+                x20,
+                atan2(-x67, x68),
+                atan2(-x56, x57),
+                atan2(x58 * x75 + x59 * x76, x59 * x75 - x58 * x76),
+                x28,
+                x32,
             ],
             [
-                x9,
-                atan2(-x54, x55),
+                x21,
+                atan2(-x147, x148),
+                atan2(-x136, x137),
+                atan2(x138 * x153 + x139 * x154, x139 * x153 - x138 * x154),
+                x108,
+                x112,
+            ],
+            [
+                x20,
+                atan2(-x91, x93),
+                atan2(x84, x85),
+                atan2(x87 * x98 - x86 * x97, x87 * x97 + x86 * x98),
+                x29,
                 x45,
-                atan2(ca51 * x63 - sa51 * x62, ca51 * x62 + sa51 * x63),
+            ],
+            [
                 x21,
-                x24,
-            ],
-            [
-                x10,
-                atan2(-x133, x134),
-                x124,
-                atan2(ca130 * x140 - sa130 * x139, ca130 * x139 + sa130 * x140),
-                x100,
-                x103,
-            ],
-            [
-                x9,
-                atan2(-x78, x79),
-                x73,
-                atan2(ca75 * x86 - sa75 * x85, ca75 * x85 + sa75 * x86),
-                x22,
-                x30,
-            ],
-            [
-                x10,
-                atan2(-x155, x156),
-                x150,
-                atan2(ca152 * x163 - sa152 * x162, ca152 * x162 + sa152 * x163),
-                x101,
+                atan2(-x169, x171),
+                atan2(x162, x163),
+                atan2(x165 * x176 - x164 * x175, x165 * x175 + x164 * x176),
                 x109,
+                x125,
             ],
             [
-                x9,
-                atan2(-x83, x84),
-                x74,
-                atan2(ca80 * x90 - sa80 * x89, ca80 * x89 + sa80 * x90),
-                x22,
-                x30,
+                x20,
+                atan2(-x95, x96),
+                atan2(-x84, x85),
+                atan2(x86 * x101 + x87 * x102, x87 * x101 - x86 * x102),
+                x29,
+                x45,
             ],
             [
-                x10,
-                atan2(-x160, x161),
-                x151,
-                atan2(ca157 * x167 - sa157 * x166, ca157 * x166 + sa157 * x167),
-                x101,
+                x21,
+                atan2(-x173, x174),
+                atan2(-x162, x163),
+                atan2(x164 * x179 + x165 * x180, x165 * x179 - x164 * x180),
                 x109,
+                x125,
             ],
         ],
-        [x61, x138, x61, x138, x88, x165, x88, x165],
+        [x74, x152, x74, x152, x100, x178, x100, x178],
     )
 }
 /// The inverse-kinematics family kanegen found for this arm, and so how
@@ -9485,17 +9485,17 @@ mod ik_kernel {
     /// revolute differences taken modulo 2π (wrapped into `[−π, π]`).
     #[inline]
     fn same(a: &[Real], b: &[Real], revolute: &[bool], tolerance: Real) -> bool {
-        for (i, (x, y)) in a.iter().zip(b).enumerate() {
-            let d = if revolute.get(i).copied().unwrap_or(false) {
-                wrap_to_pi(*x - *y)
-            } else {
-                *x - *y
-            };
-            if abs(d) > tolerance || d.is_nan() {
-                return false;
-            }
-        }
-        true
+        a.iter()
+            .zip(b)
+            .enumerate()
+            .all(|(i, (x, y))| {
+                let d = if revolute.get(i).copied().unwrap_or(false) {
+                    wrap_to_pi(*x - *y)
+                } else {
+                    *x - *y
+                };
+                abs(d) <= tolerance
+            })
     }
     /// The statuses of the [`IK_SLOTS`] solution slots of a closed-form solver.
     ///
@@ -9526,34 +9526,37 @@ mod ik_kernel {
         tolerance: Real,
         status: &mut [u8],
     ) {
-        for k in 0..IK_SLOTS {
-            let reachable = reach.get(k).is_some_and(|r| *r >= 0.5);
-            let mut s = IK_UNREACHABLE;
-            if let Some(values) = q.get_mut(slot_range(n, k)) {
-                let mut finite = true;
+        let mut codes = [IK_UNREACHABLE; IK_SLOTS];
+        let whole = q.len().checked_div(n).map_or(IK_SLOTS, |w| IK_SLOTS.min(w));
+        for (k, code) in codes.iter_mut().enumerate().take(whole) {
+            let Some(values) = q.get_mut(slot_range(n, k)) else { break };
+            let finite = values.iter().fold(0.0, |acc, x| acc + *x * 0.0) == 0.0;
+            if !finite {
                 for x in values.iter_mut().filter(|x| !x.is_finite()) {
-                    (*x, finite) = (0.0, false);
-                }
-                let inside = shift_into_limits(values, lower, upper, revolute);
-                if reachable && finite {
-                    s = if inside { IK_VALID } else { IK_OUTSIDE_LIMITS };
+                    *x = 0.0;
                 }
             }
-            if let Some(st) = status.get_mut(k) {
-                *st = s;
+            let inside = shift_into_limits(values, lower, upper, revolute);
+            if reach.get(k).is_some_and(|r| *r >= 0.5) && finite {
+                *code = if inside { IK_VALID } else { IK_OUTSIDE_LIMITS };
             }
         }
-        let valid = |status: &[u8], k: usize| status.get(k) == Some(&IK_VALID);
-        for k in 1..IK_SLOTS {
-            let (Some(a), true) = (slot(q, n, k), valid(status, k)) else { continue };
-            let duplicate = (0..k)
-                .any(|j| {
-                    valid(status, j)
-                        && slot(q, n, j).is_some_and(|b| same(a, b, revolute, tolerance))
-                });
-            if let (true, Some(st)) = (duplicate, status.get_mut(k)) {
-                *st = IK_DUPLICATE;
+        for k in 1..whole {
+            if codes[k] != IK_VALID {
+                continue;
             }
+            let Some(a) = slot(q, n, k) else { break };
+            for j in 0..k {
+                if codes[j] == IK_VALID
+                    && slot(q, n, j).is_some_and(|b| same(a, b, revolute, tolerance))
+                {
+                    codes[k] = IK_DUPLICATE;
+                    break;
+                }
+            }
+        }
+        for (st, code) in status.iter_mut().zip(codes) {
+            *st = code;
         }
     }
     /// The value `x + 2πm` (revolute joints) nearest `seed` among those in
@@ -11681,7 +11684,7 @@ pub mod f32 {
     pub fn sign(x: f32) -> f32 {
         <f32>::from(i8::from(x > 0.0) - i8::from(x < 0.0))
     }
-    ///The four-quadrant arc tangent of `y/x` (rad, in [−π, π]), without a branch: Cephes' reduction and kernel. `atan2(±0, ±0) = ±0` (a free angle at a singular pose is 0, never π); max abs error 4.4e-16 (`f64`), 2.9e-7 (`f32`); NaN for NaN.
+    ///The four-quadrant arc tangent of `y/x` (rad, in [−π, π]), without a branch: Cephes' reduction and a polynomial kernel. `atan2(±0, ±0) = ±0` (a free angle at a singular pose is 0, never π); max abs error 4.4e-16 (`f64`), 2.9e-7 (`f32`); NaN for NaN.
     #[must_use]
     #[inline]
     #[allow(
@@ -20512,7 +20515,7 @@ pub mod f32 {
     }
     /// Inverse kinematics in closed form: every joint vector that puts the tip at `pose` (the tip frame in the base frame, as `forward_kinematics` returns it: row-major, rotation and translation in m), one fixed branch per slot, from the arm's geometry classified at generation time (`IK_FAMILY`).
     ///
-    /// Cost: 244 mul, 138 add, 18 neg, 0 div, 7 sqrt, 22 sin_cos, 5 sign, 38 atan2 (kanegen op count, after simplification and sharing).
+    /// Cost: 240 mul, 149 add, 18 neg, 3 div, 10 sqrt, 0 sin_cos, 8 sign, 34 atan2 (kanegen op count, after simplification and sharing).
     ///
     /// Joint friction `F_v q̇ + F_c sign(q̇)` is in it: `sign(0) = 0`, so at `q̇ = 0` exactly the Coulomb term is zero (see [`sign`]).
     #[must_use]
@@ -20541,260 +20544,261 @@ pub mod f32 {
         let x6 = 0.163941 * x0;
         let x7 = x1 * x5;
         let x8 = x0 * x5;
-        let x9 = atan2(x6 - x7, -0.163941 * x1 - x8);
-        let x10 = atan2(x6 + x7, x8 - 0.163941 * x1);
-        let (sa11, ca11) = sin_cos(x9);
-        let x12 = pose[0][0] * ca11 + pose[1][0] * sa11;
-        let x13 = pose[0][2] * ca11 + pose[1][2] * sa11;
-        let x14 = pose[0][1] * ca11 + pose[1][1] * sa11;
-        let x15 = pose[1][0] * ca11 - pose[0][0] * sa11;
-        let x16 = pose[0][2] * sa11 - pose[1][2] * ca11;
-        let x17 = pose[1][1] * ca11 - pose[0][1] * sa11;
-        let x18 = x0 * ca11 + x1 * sa11;
-        let x19 = pose[2][2] * pose[2][2];
-        let x20 = sqrt(x19 + x13 * x13);
-        let x21 = atan2(x20, x16);
-        let x22 = atan2(-x20, x16);
-        let (sa23, ca23) = sin_cos(x21);
-        let x24 = atan2(x17 * sa23, -(x15 * sa23));
-        let (sa25, ca25) = sin_cos(x24);
-        let x26 = ca23 * ca25;
-        let x27 = ca23 * sa25;
-        let x28 = atan2(
-            pose[2][0] * x26 - pose[2][2] * sa23 - pose[2][1] * x27,
-            x12 * x26 - x13 * sa23 - x14 * x27,
-        );
-        let (sa29, ca29) = sin_cos(x22);
-        let x30 = atan2(x17 * sa29, -(x15 * sa29));
-        let (sa31, ca31) = sin_cos(x30);
-        let x32 = ca29 * ca31;
-        let x33 = ca29 * sa31;
-        let x34 = atan2(
-            pose[2][0] * x32 - pose[2][2] * sa29 - pose[2][1] * x33,
-            x12 * x32 - x13 * sa29 - x14 * x33,
-        );
-        let (sa35, ca35) = sin_cos(x28);
-        let x36 = x18 - 0.1157 * sa35;
-        let x37 = x2 + 0.1157 * ca35;
-        let x38 = 0.7020713 - (x36 * x36 + x37 * x37);
-        let x39 = 0.5 * x38;
-        let x40 = x39 * x39;
-        let x41 = 0.122673385 - x40;
-        let x42 = -0.3502476 * sqrt(x41);
-        let x43 = -0.1751238 * x38;
-        let x44 = atan2(x42, x43);
-        let x45 = atan2(-x42, x43);
-        let (sa46, ca46) = sin_cos(x44);
-        let x47 = -0.5723 * sa46;
-        let x48 = -0.612 - 0.5723 * ca46;
-        let x49 = x36 * x47 - x37 * x48;
-        let x50 = x36 * x48 + x37 * x47;
-        let (sa51, ca51) = sin_cos(x45);
-        let x52 = -0.5723 * sa51;
-        let x53 = -0.612 - 0.5723 * ca51;
-        let x54 = x36 * x52 - x37 * x53;
-        let x55 = x36 * x53 + x37 * x52;
-        let x56 = ca35 * x50 - sa35 * x49;
-        let x57 = ca35 * x49 + sa35 * x50;
-        let x58 = sign(
+        let x9 = x6 - x7;
+        let x10 = -0.163941 * x1 - x8;
+        let x11 = x6 + x7;
+        let x12 = x8 - 0.163941 * x1;
+        let x13 = x3 * (0.02687665 + x5 * x5);
+        let x14 = 1.0 - sign(x13);
+        let x15 = 1.0 / sqrt(x13 + x14);
+        let x16 = x14 + x10 * x15;
+        let x17 = x9 * x15;
+        let x18 = x14 + x12 * x15;
+        let x19 = x11 * x15;
+        let x20 = atan2(x9, x10);
+        let x21 = atan2(x11, x12);
+        let x22 = pose[0][0] * x16 + pose[1][0] * x17;
+        let x23 = pose[0][2] * x16 + pose[1][2] * x17;
+        let x24 = pose[0][2] * x17 - pose[1][2] * x16;
+        let x25 = x0 * x16 + x1 * x17;
+        let x26 = pose[2][2] * pose[2][2];
+        let x27 = sqrt(x26 + x23 * x23);
+        let x28 = atan2(x27, x24);
+        let x29 = atan2(-x27, x24);
+        let x30 = (pose[1][1] * x16 - pose[0][1] * x17) * x27;
+        let x31 = (pose[1][0] * x16 - pose[0][0] * x17) * x27;
+        let x32 = atan2(x30, -x31);
+        let x33 = x31 * x31 + x30 * x30;
+        let x34 = 1.0 - sign(x33);
+        let x35 = 1.0 / sqrt(x33 + x34);
+        let x36 = x31 * x35;
+        let x37 = x24 * (x34 - x36);
+        let x38 = x24 * (x30 * x35);
+        let x39 = x23 * x27;
+        let x40 = (pose[0][1] * x16 + pose[1][1] * x17) * x38;
+        let x41 = x22 * x37 - x39 - x40;
+        let x42 = pose[2][2] * x27;
+        let x43 = pose[2][1] * x38;
+        let x44 = pose[2][0] * x37 - x42 - x43;
+        let x45 = atan2(-x30, x31);
+        let x46 = x24 * (x34 + x36);
+        let x47 = x40 + (x39 + x22 * x46);
+        let x48 = x43 + (x42 + pose[2][0] * x46);
+        let x49 = x25 - 0.1157 * x44;
+        let x50 = x2 + 0.1157 * x41;
+        let x51 = 0.7020713 - (x49 * x49 + x50 * x50);
+        let x52 = 0.5 * x51;
+        let x53 = x52 * x52;
+        let x54 = 0.122673385 - x53;
+        let x55 = sqrt(x54);
+        let x56 = -0.3502476 * x55;
+        let x57 = -0.1751238 * x51;
+        let x58 = -2.855123 * x55;
+        let x59 = -1.4275615 * x51;
+        let x60 = 1.633987 * x55;
+        let x61 = -0.612 + 0.8169935 * x51;
+        let x62 = x50 * x61;
+        let x63 = x49 * x60 - x62;
+        let x64 = x49 * x61;
+        let x65 = x64 + x50 * x60;
+        let x66 = -1.633987 * x55;
+        let x67 = x49 * x66 - x62;
+        let x68 = x64 + x50 * x66;
+        let x69 = x41 * x65 - x44 * x63;
+        let x70 = x41 * x63 + x44 * x65;
+        let x71 = sign(
             0.0000000000000000000000000000000000001
                 + (x4 + 0.0000000001 * (0.02687665 + x3)),
         );
-        let x59 = 0.5 * (x58 + x58 * x58);
-        let x60 = sign(
+        let x72 = 0.5 * (x71 + x71 * x71);
+        let x73 = sign(
             0.0000000000000000000000000000000000001
-                + (x41 + 0.0000000001 * (0.122673385 + x40)),
+                + (x54 + 0.0000000001 * (0.122673385 + x53)),
         );
-        let x61 = x59 * (0.5 * (x60 + x60 * x60));
-        let x62 = ca35 * x55 - sa35 * x54;
-        let x63 = ca35 * x54 + sa35 * x55;
-        let (sa64, ca64) = sin_cos(x34);
-        let x65 = x18 - 0.1157 * sa64;
-        let x66 = x2 + 0.1157 * ca64;
-        let x67 = 0.7020713 - (x65 * x65 + x66 * x66);
-        let x68 = 0.5 * x67;
-        let x69 = x68 * x68;
-        let x70 = 0.122673385 - x69;
-        let x71 = -0.3502476 * sqrt(x70);
-        let x72 = -0.1751238 * x67;
-        let x73 = atan2(x71, x72);
-        let x74 = atan2(-x71, x72);
-        let (sa75, ca75) = sin_cos(x73);
-        let x76 = -0.5723 * sa75;
-        let x77 = -0.612 - 0.5723 * ca75;
-        let x78 = x65 * x76 - x66 * x77;
-        let x79 = x65 * x77 + x66 * x76;
-        let (sa80, ca80) = sin_cos(x74);
-        let x81 = -0.5723 * sa80;
-        let x82 = -0.612 - 0.5723 * ca80;
-        let x83 = x65 * x81 - x66 * x82;
-        let x84 = x65 * x82 + x66 * x81;
-        let x85 = ca64 * x79 - sa64 * x78;
-        let x86 = ca64 * x78 + sa64 * x79;
-        let x87 = sign(
+        let x74 = x72 * (0.5 * (x73 + x73 * x73));
+        let x75 = x41 * x68 - x44 * x67;
+        let x76 = x41 * x67 + x44 * x68;
+        let x77 = x25 - 0.1157 * x48;
+        let x78 = x2 + 0.1157 * x47;
+        let x79 = 0.7020713 - (x77 * x77 + x78 * x78);
+        let x80 = 0.5 * x79;
+        let x81 = x80 * x80;
+        let x82 = 0.122673385 - x81;
+        let x83 = sqrt(x82);
+        let x84 = -0.3502476 * x83;
+        let x85 = -0.1751238 * x79;
+        let x86 = -2.855123 * x83;
+        let x87 = -1.4275615 * x79;
+        let x88 = 1.633987 * x83;
+        let x89 = -0.612 + 0.8169935 * x79;
+        let x90 = x78 * x89;
+        let x91 = x77 * x88 - x90;
+        let x92 = x77 * x89;
+        let x93 = x92 + x78 * x88;
+        let x94 = -1.633987 * x83;
+        let x95 = x77 * x94 - x90;
+        let x96 = x92 + x78 * x94;
+        let x97 = x47 * x93 - x48 * x91;
+        let x98 = x47 * x91 + x48 * x93;
+        let x99 = sign(
             0.0000000000000000000000000000000000001
-                + (x70 + 0.0000000001 * (0.122673385 + x69)),
+                + (x82 + 0.0000000001 * (0.122673385 + x81)),
         );
-        let x88 = x59 * (0.5 * (x87 + x87 * x87));
-        let x89 = ca64 * x84 - sa64 * x83;
-        let x90 = ca64 * x83 + sa64 * x84;
-        let (sa91, ca91) = sin_cos(x10);
-        let x92 = pose[0][0] * ca91 + pose[1][0] * sa91;
-        let x93 = pose[0][2] * ca91 + pose[1][2] * sa91;
-        let x94 = pose[0][1] * ca91 + pose[1][1] * sa91;
-        let x95 = pose[1][0] * ca91 - pose[0][0] * sa91;
-        let x96 = pose[0][2] * sa91 - pose[1][2] * ca91;
-        let x97 = pose[1][1] * ca91 - pose[0][1] * sa91;
-        let x98 = x0 * ca91 + x1 * sa91;
-        let x99 = sqrt(x19 + x93 * x93);
-        let x100 = atan2(x99, x96);
-        let x101 = atan2(-x99, x96);
-        let (sa102, ca102) = sin_cos(x100);
-        let x103 = atan2(x97 * sa102, -(x95 * sa102));
-        let (sa104, ca104) = sin_cos(x103);
-        let x105 = ca102 * ca104;
-        let x106 = ca102 * sa104;
-        let x107 = atan2(
-            pose[2][0] * x105 - pose[2][2] * sa102 - pose[2][1] * x106,
-            x92 * x105 - x93 * sa102 - x94 * x106,
-        );
-        let (sa108, ca108) = sin_cos(x101);
-        let x109 = atan2(x97 * sa108, -(x95 * sa108));
-        let (sa110, ca110) = sin_cos(x109);
-        let x111 = ca108 * ca110;
-        let x112 = ca108 * sa110;
-        let x113 = atan2(
-            pose[2][0] * x111 - pose[2][2] * sa108 - pose[2][1] * x112,
-            x92 * x111 - x93 * sa108 - x94 * x112,
-        );
-        let (sa114, ca114) = sin_cos(x107);
-        let x115 = x98 - 0.1157 * sa114;
-        let x116 = x2 + 0.1157 * ca114;
-        let x117 = 0.7020713 - (x115 * x115 + x116 * x116);
-        let x118 = 0.5 * x117;
-        let x119 = x118 * x118;
-        let x120 = 0.122673385 - x119;
-        let x121 = -0.3502476 * sqrt(x120);
-        let x122 = -0.1751238 * x117;
-        let x123 = atan2(x121, x122);
-        let x124 = atan2(-x121, x122);
-        let (sa125, ca125) = sin_cos(x123);
-        let x126 = -0.5723 * sa125;
-        let x127 = -0.612 - 0.5723 * ca125;
-        let x128 = x115 * x126 - x116 * x127;
-        let x129 = x115 * x127 + x116 * x126;
-        let (sa130, ca130) = sin_cos(x124);
-        let x131 = -0.5723 * sa130;
-        let x132 = -0.612 - 0.5723 * ca130;
-        let x133 = x115 * x131 - x116 * x132;
-        let x134 = x115 * x132 + x116 * x131;
-        let x135 = ca114 * x129 - sa114 * x128;
-        let x136 = ca114 * x128 + sa114 * x129;
-        let x137 = sign(
+        let x100 = x72 * (0.5 * (x99 + x99 * x99));
+        let x101 = x47 * x96 - x48 * x95;
+        let x102 = x47 * x95 + x48 * x96;
+        let x103 = pose[0][0] * x18 + pose[1][0] * x19;
+        let x104 = pose[0][2] * x18 + pose[1][2] * x19;
+        let x105 = pose[0][2] * x19 - pose[1][2] * x18;
+        let x106 = x0 * x18 + x1 * x19;
+        let x107 = sqrt(x26 + x104 * x104);
+        let x108 = atan2(x107, x105);
+        let x109 = atan2(-x107, x105);
+        let x110 = (pose[1][1] * x18 - pose[0][1] * x19) * x107;
+        let x111 = (pose[1][0] * x18 - pose[0][0] * x19) * x107;
+        let x112 = atan2(x110, -x111);
+        let x113 = x111 * x111 + x110 * x110;
+        let x114 = 1.0 - sign(x113);
+        let x115 = 1.0 / sqrt(x113 + x114);
+        let x116 = x111 * x115;
+        let x117 = x105 * (x114 - x116);
+        let x118 = x105 * (x110 * x115);
+        let x119 = x104 * x107;
+        let x120 = (pose[0][1] * x18 + pose[1][1] * x19) * x118;
+        let x121 = x103 * x117 - x119 - x120;
+        let x122 = pose[2][2] * x107;
+        let x123 = pose[2][1] * x118;
+        let x124 = pose[2][0] * x117 - x122 - x123;
+        let x125 = atan2(-x110, x111);
+        let x126 = x105 * (x114 + x116);
+        let x127 = x120 + (x119 + x103 * x126);
+        let x128 = x123 + (x122 + pose[2][0] * x126);
+        let x129 = x106 - 0.1157 * x124;
+        let x130 = x2 + 0.1157 * x121;
+        let x131 = 0.7020713 - (x129 * x129 + x130 * x130);
+        let x132 = 0.5 * x131;
+        let x133 = x132 * x132;
+        let x134 = 0.122673385 - x133;
+        let x135 = sqrt(x134);
+        let x136 = -0.3502476 * x135;
+        let x137 = -0.1751238 * x131;
+        let x138 = -2.855123 * x135;
+        let x139 = -1.4275615 * x131;
+        let x140 = 1.633987 * x135;
+        let x141 = -0.612 + 0.8169935 * x131;
+        let x142 = x130 * x141;
+        let x143 = x129 * x140 - x142;
+        let x144 = x129 * x141;
+        let x145 = x144 + x130 * x140;
+        let x146 = -1.633987 * x135;
+        let x147 = x129 * x146 - x142;
+        let x148 = x144 + x130 * x146;
+        let x149 = x121 * x145 - x124 * x143;
+        let x150 = x121 * x143 + x124 * x145;
+        let x151 = sign(
             0.0000000000000000000000000000000000001
-                + (x120 + 0.0000000001 * (0.122673385 + x119)),
+                + (x134 + 0.0000000001 * (0.122673385 + x133)),
         );
-        let x138 = x59 * (0.5 * (x137 + x137 * x137));
-        let x139 = ca114 * x134 - sa114 * x133;
-        let x140 = ca114 * x133 + sa114 * x134;
-        let (sa141, ca141) = sin_cos(x113);
-        let x142 = x98 - 0.1157 * sa141;
-        let x143 = x2 + 0.1157 * ca141;
-        let x144 = 0.7020713 - (x142 * x142 + x143 * x143);
-        let x145 = 0.5 * x144;
-        let x146 = x145 * x145;
-        let x147 = 0.122673385 - x146;
-        let x148 = -0.3502476 * sqrt(x147);
-        let x149 = -0.1751238 * x144;
-        let x150 = atan2(x148, x149);
-        let x151 = atan2(-x148, x149);
-        let (sa152, ca152) = sin_cos(x150);
-        let x153 = -0.5723 * sa152;
-        let x154 = -0.612 - 0.5723 * ca152;
-        let x155 = x142 * x153 - x143 * x154;
-        let x156 = x142 * x154 + x143 * x153;
-        let (sa157, ca157) = sin_cos(x151);
-        let x158 = -0.5723 * sa157;
-        let x159 = -0.612 - 0.5723 * ca157;
-        let x160 = x142 * x158 - x143 * x159;
-        let x161 = x142 * x159 + x143 * x158;
-        let x162 = ca141 * x156 - sa141 * x155;
-        let x163 = ca141 * x155 + sa141 * x156;
-        let x164 = sign(
+        let x152 = x72 * (0.5 * (x151 + x151 * x151));
+        let x153 = x121 * x148 - x124 * x147;
+        let x154 = x121 * x147 + x124 * x148;
+        let x155 = x106 - 0.1157 * x128;
+        let x156 = x2 + 0.1157 * x127;
+        let x157 = 0.7020713 - (x155 * x155 + x156 * x156);
+        let x158 = 0.5 * x157;
+        let x159 = x158 * x158;
+        let x160 = 0.122673385 - x159;
+        let x161 = sqrt(x160);
+        let x162 = -0.3502476 * x161;
+        let x163 = -0.1751238 * x157;
+        let x164 = -2.855123 * x161;
+        let x165 = -1.4275615 * x157;
+        let x166 = 1.633987 * x161;
+        let x167 = -0.612 + 0.8169935 * x157;
+        let x168 = x156 * x167;
+        let x169 = x155 * x166 - x168;
+        let x170 = x155 * x167;
+        let x171 = x170 + x156 * x166;
+        let x172 = -1.633987 * x161;
+        let x173 = x155 * x172 - x168;
+        let x174 = x170 + x156 * x172;
+        let x175 = x127 * x171 - x128 * x169;
+        let x176 = x127 * x169 + x128 * x171;
+        let x177 = sign(
             0.0000000000000000000000000000000000001
-                + (x147 + 0.0000000001 * (0.122673385 + x146)),
+                + (x160 + 0.0000000001 * (0.122673385 + x159)),
         );
-        let x165 = x59 * (0.5 * (x164 + x164 * x164));
-        let x166 = ca141 * x161 - sa141 * x160;
-        let x167 = ca141 * x160 + sa141 * x161;
+        let x178 = x72 * (0.5 * (x177 + x177 * x177));
+        let x179 = x127 * x174 - x128 * x173;
+        let x180 = x127 * x173 + x128 * x174;
         (
             [
                 [
-                    x9,
-                    atan2(-x49, x50),
-                    x44,
-                    atan2(ca46 * x57 - sa46 * x56, ca46 * x56 + sa46 * x57),
+                    x20,
+                    atan2(-x63, x65),
+                    atan2(x56, x57),
+                    atan2(x59 * x70 - x58 * x69, x59 * x69 + x58 * x70),
+                    x28,
+                    x32,
+                ],
+                [
                     x21,
-                    x24,
+                    atan2(-x143, x145),
+                    atan2(x136, x137),
+                    atan2(x139 * x150 - x138 * x149, x139 * x149 + x138 * x150),
+                    x108,
+                    x112,
                 ],
                 [
-                    x10,
-                    atan2(-x128, x129),
-                    x123,
-                    atan2(ca125 * x136 - sa125 * x135, ca125 * x135 + sa125 * x136),
-                    x100,
-                    x103,
+                    x20,
+                    atan2(-x67, x68),
+                    atan2(-x56, x57),
+                    atan2(x58 * x75 + x59 * x76, x59 * x75 - x58 * x76),
+                    x28,
+                    x32,
                 ],
                 [
-                    x9,
-                    atan2(-x54, x55),
+                    x21,
+                    atan2(-x147, x148),
+                    atan2(-x136, x137),
+                    atan2(x138 * x153 + x139 * x154, x139 * x153 - x138 * x154),
+                    x108,
+                    x112,
+                ],
+                [
+                    x20,
+                    atan2(-x91, x93),
+                    atan2(x84, x85),
+                    atan2(x87 * x98 - x86 * x97, x87 * x97 + x86 * x98),
+                    x29,
                     x45,
-                    atan2(ca51 * x63 - sa51 * x62, ca51 * x62 + sa51 * x63),
+                ],
+                [
                     x21,
-                    x24,
-                ],
-                [
-                    x10,
-                    atan2(-x133, x134),
-                    x124,
-                    atan2(ca130 * x140 - sa130 * x139, ca130 * x139 + sa130 * x140),
-                    x100,
-                    x103,
-                ],
-                [
-                    x9,
-                    atan2(-x78, x79),
-                    x73,
-                    atan2(ca75 * x86 - sa75 * x85, ca75 * x85 + sa75 * x86),
-                    x22,
-                    x30,
-                ],
-                [
-                    x10,
-                    atan2(-x155, x156),
-                    x150,
-                    atan2(ca152 * x163 - sa152 * x162, ca152 * x162 + sa152 * x163),
-                    x101,
+                    atan2(-x169, x171),
+                    atan2(x162, x163),
+                    atan2(x165 * x176 - x164 * x175, x165 * x175 + x164 * x176),
                     x109,
+                    x125,
                 ],
                 [
-                    x9,
-                    atan2(-x83, x84),
-                    x74,
-                    atan2(ca80 * x90 - sa80 * x89, ca80 * x89 + sa80 * x90),
-                    x22,
-                    x30,
+                    x20,
+                    atan2(-x95, x96),
+                    atan2(-x84, x85),
+                    atan2(x86 * x101 + x87 * x102, x87 * x101 - x86 * x102),
+                    x29,
+                    x45,
                 ],
                 [
-                    x10,
-                    atan2(-x160, x161),
-                    x151,
-                    atan2(ca157 * x167 - sa157 * x166, ca157 * x166 + sa157 * x167),
-                    x101,
+                    x21,
+                    atan2(-x173, x174),
+                    atan2(-x162, x163),
+                    atan2(x164 * x179 + x165 * x180, x165 * x179 - x164 * x180),
                     x109,
+                    x125,
                 ],
             ],
-            [x61, x138, x61, x138, x88, x165, x88, x165],
+            [x74, x152, x74, x152, x100, x178, x100, x178],
         )
     }
     /// The inverse-kinematics family kanegen found for this arm, and so how
@@ -20963,17 +20967,17 @@ pub mod f32 {
         /// revolute differences taken modulo 2π (wrapped into `[−π, π]`).
         #[inline]
         fn same(a: &[Real], b: &[Real], revolute: &[bool], tolerance: Real) -> bool {
-            for (i, (x, y)) in a.iter().zip(b).enumerate() {
-                let d = if revolute.get(i).copied().unwrap_or(false) {
-                    wrap_to_pi(*x - *y)
-                } else {
-                    *x - *y
-                };
-                if abs(d) > tolerance || d.is_nan() {
-                    return false;
-                }
-            }
-            true
+            a.iter()
+                .zip(b)
+                .enumerate()
+                .all(|(i, (x, y))| {
+                    let d = if revolute.get(i).copied().unwrap_or(false) {
+                        wrap_to_pi(*x - *y)
+                    } else {
+                        *x - *y
+                    };
+                    abs(d) <= tolerance
+                })
         }
         /// The statuses of the [`IK_SLOTS`] solution slots of a closed-form solver.
         ///
@@ -21004,37 +21008,37 @@ pub mod f32 {
             tolerance: Real,
             status: &mut [u8],
         ) {
-            for k in 0..IK_SLOTS {
-                let reachable = reach.get(k).is_some_and(|r| *r >= 0.5);
-                let mut s = IK_UNREACHABLE;
-                if let Some(values) = q.get_mut(slot_range(n, k)) {
-                    let mut finite = true;
+            let mut codes = [IK_UNREACHABLE; IK_SLOTS];
+            let whole = q.len().checked_div(n).map_or(IK_SLOTS, |w| IK_SLOTS.min(w));
+            for (k, code) in codes.iter_mut().enumerate().take(whole) {
+                let Some(values) = q.get_mut(slot_range(n, k)) else { break };
+                let finite = values.iter().fold(0.0, |acc, x| acc + *x * 0.0) == 0.0;
+                if !finite {
                     for x in values.iter_mut().filter(|x| !x.is_finite()) {
-                        (*x, finite) = (0.0, false);
-                    }
-                    let inside = shift_into_limits(values, lower, upper, revolute);
-                    if reachable && finite {
-                        s = if inside { IK_VALID } else { IK_OUTSIDE_LIMITS };
+                        *x = 0.0;
                     }
                 }
-                if let Some(st) = status.get_mut(k) {
-                    *st = s;
+                let inside = shift_into_limits(values, lower, upper, revolute);
+                if reach.get(k).is_some_and(|r| *r >= 0.5) && finite {
+                    *code = if inside { IK_VALID } else { IK_OUTSIDE_LIMITS };
                 }
             }
-            let valid = |status: &[u8], k: usize| status.get(k) == Some(&IK_VALID);
-            for k in 1..IK_SLOTS {
-                let (Some(a), true) = (slot(q, n, k), valid(status, k)) else {
-                    continue
-                };
-                let duplicate = (0..k)
-                    .any(|j| {
-                        valid(status, j)
-                            && slot(q, n, j)
-                                .is_some_and(|b| same(a, b, revolute, tolerance))
-                    });
-                if let (true, Some(st)) = (duplicate, status.get_mut(k)) {
-                    *st = IK_DUPLICATE;
+            for k in 1..whole {
+                if codes[k] != IK_VALID {
+                    continue;
                 }
+                let Some(a) = slot(q, n, k) else { break };
+                for j in 0..k {
+                    if codes[j] == IK_VALID
+                        && slot(q, n, j).is_some_and(|b| same(a, b, revolute, tolerance))
+                    {
+                        codes[k] = IK_DUPLICATE;
+                        break;
+                    }
+                }
+            }
+            for (st, code) in status.iter_mut().zip(codes) {
+                *st = code;
             }
         }
         /// The value `x + 2πm` (revolute joints) nearest `seed` among those in
