@@ -161,7 +161,7 @@ pub fn sp3_fixed<S: Scalar>(k: [f64; 3], p1: [f64; 3], p2: [f64; 3], d_squared: 
 }
 
 /// A subproblem's [`Pair`] with each root's `(cos θ, sin θ)`, from the
-/// root's `atan2(y, x)` arguments scaled to unit length ([`unit`]): one
+/// root's `atan2(y, x)` arguments scaled to unit length ([`unit()`]): one
 /// `sqrt` and one division for the pair (folded away where the arm fixes
 /// the scale, as in the elbow's subproblem 3), instead of a `sin` and a
 /// `cos` that would wait for the `atan2`.
@@ -174,7 +174,7 @@ pub struct Turns<S> {
 }
 
 /// `1/√n` for `n = x² + y²` of `atan2(y, x)`'s arguments, and whether
-/// `n = 0`, without a branch ([`unit`]).
+/// `n = 0`, without a branch ([`unit()`]).
 struct UnitScale<S> {
     inv: S,
     zero: S,
