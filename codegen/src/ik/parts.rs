@@ -98,10 +98,8 @@ pub fn wrist<S: Scalar>(ha: [f64; 3], hb: [f64; 3], hc: [f64; 3], r: &Mat3<S>) -
         let cross = c::<S>(ha).cross(&w);
         cross.dot(&cross).sqrt()
     });
-    let turns = sp4_fixed(ha, hb, hc, &d, root.as_ref()).unwrap_or_else(|| match &root {
-        Some(root) => sp4_with_root(&c(ha), hb, &c(hc), &d, root),
-        None => sp4(&c(ha), hb, &c(hc), &d),
-    });
+    let turns = sp4_fixed(ha, hb, hc, &d, root.as_ref())
+        .unwrap_or_else(|| sp4_with_root(&c(ha), hb, &c(hc), &d, root.as_ref()));
     let rt_ha = r.tr_mul_vec(&c(ha));
     let v = any_perpendicular(ha);
     let Turns { pair, cos_sin } = turns;

@@ -91,17 +91,13 @@ pub fn sp1_args<S: Scalar>(k: [f64; 3], p1: &Vec3<S>, p2: &Vec3<S>) -> (S, S) {
 /// Each root's `(cos θ, sin θ)` comes from its `atan2` arguments, without
 /// a `sin`/`cos` of θ ([`Turns`]).
 pub fn sp4<S: Scalar>(h: &Vec3<S>, k: [f64; 3], p: &Vec3<S>, d: &S) -> Turns<S> {
-    sp4_root(h, k, p, d, None)
+    sp4_with_root(h, k, p, d, None)
 }
 
-/// Subproblem 4 when the root `√(A² + B² − e²)` is known better than by
-/// the difference (see [`super::parts::wrist`]); the discriminant is then
-/// not used.
-pub fn sp4_with_root<S: Scalar>(h: &Vec3<S>, k: [f64; 3], p: &Vec3<S>, d: &S, root: &S) -> Turns<S> {
-    sp4_root(h, k, p, d, Some(root))
-}
-
-fn sp4_root<S: Scalar>(h: &Vec3<S>, k: [f64; 3], p: &Vec3<S>, d: &S, root: Option<&S>) -> Turns<S> {
+/// Subproblem 4, with the root `√(A² + B² − e²)` given where it is known
+/// better than by the difference (see [`super::parts::wrist`]; the
+/// discriminant is then not used), else [`sp4`].
+pub fn sp4_with_root<S: Scalar>(h: &Vec3<S>, k: [f64; 3], p: &Vec3<S>, d: &S, root: Option<&S>) -> Turns<S> {
     let kc = c::<S>(k);
     let hk_kp = h.dot(&kc) * kc.dot(p);
     let a = h.dot(p) - hk_kp.clone();
@@ -110,15 +106,20 @@ fn sp4_root<S: Scalar>(h: &Vec3<S>, k: [f64; 3], p: &Vec3<S>, d: &S, root: Optio
     let (aa, ee) = (a.clone() * a.clone() + b.clone() * b.clone(), e.clone() * e.clone());
     let disc = aa.clone() - ee.clone();
     let root = root.cloned().unwrap_or_else(|| disc.sqrt());
-    // atan2(B, A) ± atan2(root, e) = atan2(B e ± A root, A e ∓ B root).
-    let (be, ar) = (b.clone() * e.clone(), a.clone() * root.clone());
-    let (ae, br) = (a * e, b * root.clone());
-    let args = [(be.clone() + ar.clone(), ae.clone() - br.clone()), (be - ar, ae + br)];
+    let args = angle_args(&a, &b, &e, &root);
     // Both arguments' length is √((A² + B²)(e² + root²)).
     let scale = unit_scale(aa.clone() * (ee.clone() + root.clone() * root));
     let cos_sin = args.clone().map(|(y, x)| scale.apply(&y, &x));
     let theta = args.map(|(y, x)| y.atan2(&x));
     Turns { pair: Pair { theta, disc, scale: aa + ee }, cos_sin }
+}
+
+/// `atan2(B, A) ± atan2(root, e) = atan2(B e ± A root, A e ∓ B root)`: the
+/// `(y, x)` arguments of both roots of subproblem 4.
+fn angle_args<S: Scalar>(a: &S, b: &S, e: &S, root: &S) -> [(S, S); 2] {
+    let (be, ar) = (b.clone() * e.clone(), a.clone() * root.clone());
+    let (ae, br) = (a.clone() * e.clone(), b.clone() * root.clone());
+    [(be.clone() + ar.clone(), ae.clone() - br.clone()), (be - ar, ae + br)]
 }
 
 /// [`sp4`] (or [`sp4_with_root`]) for `h` and `p` fixed vectors of the
@@ -143,14 +144,9 @@ pub fn sp4_fixed<S: Scalar>(h: [f64; 3], k: [f64; 3], p: [f64; 3], d: &S, root: 
     let ee = e.clone() * e.clone();
     let disc = S::from_f64(rho2) - ee.clone();
     let root = root.cloned().unwrap_or_else(|| disc.sqrt());
-    let (ca, cb) = (S::from_f64(a / rho2), S::from_f64(b / rho2));
-    let (be, ar) = (S::from_f64(b) * e.clone(), S::from_f64(a) * root.clone());
-    let (ae, br) = (S::from_f64(a) * e.clone(), S::from_f64(b) * root.clone());
-    let theta = [(be.clone() + ar.clone()).atan2(&(ae.clone() - br.clone())), (be - ar).atan2(&(ae + br))];
+    let theta = angle_args(&S::from_f64(a), &S::from_f64(b), &e, &root).map(|(y, x)| y.atan2(&x));
     // The same arguments over ρ², with 1/ρ² folded into A and B.
-    let (be, ar) = (cb.clone() * e.clone(), ca.clone() * root.clone());
-    let (ae, br) = (ca * e, cb * root);
-    let cos_sin = [(ae.clone() - br.clone(), be.clone() + ar.clone()), (ae + br, be - ar)];
+    let cos_sin = angle_args(&S::from_f64(a / rho2), &S::from_f64(b / rho2), &e, &root).map(|(y, x)| (x, y));
     Some(Turns { pair: Pair { theta, disc, scale: S::from_f64(rho2) + ee }, cos_sin })
 }
 
