@@ -1,0 +1,113 @@
+"""Side by side: kanegen's Python package and Pinocchio's Python bindings on
+the UR10 (robots/ur10.urdf for both), per call, best of 5 loops.
+
+    pip install pin==4.1.0        # Pinocchio 4.1's Python bindings
+    python python/bench/bench.py  # from the repository root
+
+Prints one table (µs per call or per state, and the ratios), and the
+compile step's time for the UR10 and the Panda in a fresh cache.
+"""
+
+import os
+import sys
+import tempfile
+import time
+
+import numpy as np
+
+import kanegen
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+URDF = os.path.join(ROOT, "robots", "ur10.urdf")
+LOOPS, CALLS, BATCH = 5, int(os.environ.get("CALLS", 20000)), int(os.environ.get("BATCH", 100000))
+
+
+def best(f, *args, n=CALLS):
+    """Best of LOOPS loops of n calls, µs per call."""
+    out = []
+    for _ in range(LOOPS):
+        start = time.perf_counter()
+        for _ in range(n):
+            f(*args)
+        out.append((time.perf_counter() - start) / n * 1e6)
+    return min(out)
+
+
+def best_once(f, *args, loops=LOOPS):
+    out = []
+    for _ in range(loops):
+        start = time.perf_counter()
+        f(*args)
+        out.append(time.perf_counter() - start)
+    return min(out)
+
+
+def main():
+    rng = np.random.default_rng(1)
+    q, qd, qdd = (rng.uniform(-1, 1, 6) for _ in range(3))
+    cache = tempfile.mkdtemp(prefix="kanegen-bench-")
+    os.environ["KANEGEN_CACHE_DIR"] = cache
+    compile_times = {}
+    for name, path in [("ur10", URDF), ("panda", os.path.join(ROOT, "robots", "panda.toml"))]:
+        start = time.perf_counter()
+        kanegen.Robot(path, compile=True)
+        cold = time.perf_counter() - start
+        start = time.perf_counter()
+        warm = kanegen.Robot(path, compile=True)
+        compile_times[name] = (cold, time.perf_counter() - start, warm.engine_info["compiled"])
+    ref = kanegen.Robot(URDF)
+    fast = kanegen.Robot(URDF, compile=True)
+    rows = []
+    try:
+        import pinocchio as pin
+    except ImportError:
+        pin = None
+        print("pinocchio not installed (pip install pin==4.1.0): kanegen's figures only", file=sys.stderr)
+    if pin is not None:
+        model = pin.buildModelFromUrdf(URDF)
+        data = model.createData()
+        tau = pin.rnea(model, data, q, qd, qdd)
+        pin_fns = {
+            "torques": ("rnea", lambda: pin.rnea(model, data, q, qd, qdd)),
+            "mass_matrix": ("crba", lambda: pin.crba(model, data, q)),
+            "forward_dynamics": ("aba", lambda: pin.aba(model, data, q, qd, tau)),
+            "torques_derivatives": (
+                "computeRNEADerivatives",
+                lambda: pin.computeRNEADerivatives(model, data, q, qd, qdd),
+            ),
+        }
+    else:
+        tau = fast.torques(q, qd, qdd)
+        pin_fns = {}
+    args = {"torques": (q, qd, qdd), "mass_matrix": (q,), "forward_dynamics": (q, qd, tau),
+            "torques_derivatives": (q, qd, qdd)}
+    for name, a in args.items():
+        k_ref = best(getattr(ref, name), *a)
+        k_fast = best(getattr(fast, name), *a)
+        p = best(pin_fns[name][1]) if name in pin_fns else float("nan")
+        rows.append((name, pin_fns.get(name, ("-",))[0], p, k_ref, k_fast))
+    print(f"single call, µs (best of {LOOPS} loops of {CALLS} calls)")
+    print(f"| function | Pinocchio | Pinocchio µs | kanegen reference µs | kanegen compiled µs | compiled / Pinocchio |")
+    print("|---|---|---|---|---|---|")
+    for name, pname, p, r, c in rows:
+        print(f"| `{name}` | `{pname}` | {p:.2f} | {r:.2f} | {c:.3f} | {p / c:.2f}× |")
+    # Batches.
+    Q, QD, QDD = (rng.uniform(-1, 1, (BATCH, 6)) for _ in range(3))
+    k_batch = best_once(fast.torques, Q, QD, QDD) / BATCH * 1e9
+    r_batch = best_once(ref.torques, Q[: BATCH // 10], QD[: BATCH // 10], QDD[: BATCH // 10], loops=2) / (BATCH // 10) * 1e9
+    print(f"\nbatch of {BATCH} states, ns per state (best of {LOOPS})")
+    line = f"kanegen compiled torques: {k_batch:.1f} ns; reference: {r_batch:.0f} ns"
+    if pin is not None:
+        def loop():
+            for k in range(BATCH):
+                pin.rnea(model, data, Q[k], QD[k], QDD[k])
+        p_batch = best_once(loop, loops=3) / BATCH * 1e9
+        line += f"; Pinocchio Python loop of rnea: {p_batch:.0f} ns ({p_batch / k_batch:.1f}×)"
+    print(line)
+    print("\ncompile step (fresh cache, then a second start)")
+    for name, (cold, warm, recompiled) in compile_times.items():
+        print(f"{name}: {cold:.1f} s cold, {warm * 1e3:.0f} ms warm (recompiled: {recompiled})")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,420 @@
+//! `kanegen.Robot`: a robot file loaded once, its generated functions as
+//! methods under their Rust names, on the reference or the compiled engine.
+
+use crate::args::{self, Argument};
+use crate::compiled::{self, Library};
+use crate::engine::Engine;
+use crate::layout::{Layout, MAX_ARGS};
+use crate::output;
+use crate::KanegenError;
+use kanegen_codegen::{ik, Config, Function, MultiBody};
+use numpy::ndarray::Array2;
+use numpy::IntoPyArray;
+use pyo3::exceptions::{PyAttributeError, PyValueError};
+use pyo3::prelude::*;
+use pyo3::types::PyDict;
+use std::path::PathBuf;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::{Arc, OnceLock};
+
+/// The longest output of one state kept on the stack (values).
+const STACK_OUTPUTS: usize = 1024;
+
+/// Said once per process: no compiler was found.
+static NO_COMPILER_SAID: AtomicBool = AtomicBool::new(false);
+
+/// A robot: its model, the functions it has, and the engine that computes them.
+#[pyclass(module = "kanegen", frozen)]
+pub struct Robot {
+    pub(crate) config: Config,
+    pub(crate) mb: Arc<MultiBody>,
+    /// The functions the robot has, in table order.
+    functions: Vec<Function>,
+    /// Each function's layout, by [`Function`] (`None`: the robot does not have it).
+    layouts: Vec<Option<Layout>>,
+    /// The file, if loaded from one.
+    pub(crate) path: Option<PathBuf>,
+    /// `JOINT=VALUE` locks, as the command line writes them.
+    pub(crate) lock: Vec<String>,
+    /// The tip asked for.
+    pub(crate) tip: Option<String>,
+    /// What the generated source depends on ([`compiled::Inputs::identity`]).
+    identity: Vec<u8>,
+    /// The compiled library, once compiled.
+    library: OnceLock<Arc<Library>>,
+}
+
+/// The error of a failed load, with the command line's message.
+fn failed(e: impl std::fmt::Display) -> PyErr {
+    KanegenError::new_err(e.to_string())
+}
+
+/// The functions `mb` has (`kane_torques` only from the described links).
+fn functions_of(mb: &MultiBody, parameters: bool) -> Vec<Function> {
+    let closed = ik::classify(mb).geometry().is_some();
+    Function::EVERY
+        .iter()
+        .copied()
+        .filter(|f| match f {
+            Function::InverseKinematics => closed,
+            Function::KaneTorques => !parameters,
+            _ => f.available(mb),
+        })
+        .collect()
+}
+
+impl Robot {
+    #[allow(clippy::too_many_arguments)]
+    fn build(
+        py: Python<'_>,
+        config: Config,
+        path: Option<PathBuf>,
+        tip: Option<String>,
+        lock: Vec<String>,
+        identity: Vec<u8>,
+        parameters: bool,
+    ) -> PyResult<Robot> {
+        let warnings = py.import("warnings")?;
+        for w in config.warnings() {
+            warnings.call_method1("warn", (format!("{}: {w}", w.label()),))?;
+        }
+        let mb = config.multibody().map_err(failed)?;
+        let functions = functions_of(&mb, parameters);
+        let mut layouts = vec![None; Function::EVERY.len()];
+        for &f in &functions {
+            layouts[f as usize] = Some(Layout::of(f, &mb));
+        }
+        Ok(Robot { config, mb: Arc::new(mb), functions, layouts, path, lock, tip, identity, library: OnceLock::new() })
+    }
+
+    fn current_engine(&self) -> Engine {
+        match self.library.get() {
+            Some(lib) => Engine::Compiled(lib.clone()),
+            None => Engine::Reference,
+        }
+    }
+
+    /// Calls `f` on the Python arguments `objs` (in the order of [`Function::args`]).
+    pub(crate) fn call<'py>(&self, py: Python<'py>, f: Function, objs: &[&Bound<'py, PyAny>]) -> PyResult<Bound<'py, PyAny>> {
+        let Some(Some(layout)) = self.layouts.get(f as usize) else {
+            return Err(PyAttributeError::new_err(format!("{}: {}", f.name(), self.why_not(f))));
+        };
+        let name = f.name();
+        let mut read: [Option<Argument<'_, 'py>>; MAX_ARGS] = [None, None, None, None];
+        for (k, (arg, obj)) in layout.args.iter().zip(objs).enumerate().take(MAX_ARGS) {
+            read[k] = Some(args::read(name, arg.name, &arg.dims, obj)?);
+        }
+        let read = &read[..layout.args.len().min(MAX_ARGS)];
+        let batch = args::states(name, read.iter().flatten())?;
+        let mut slices: [&[f64]; MAX_ARGS] = [&[]; MAX_ARGS];
+        for (s, a) in slices.iter_mut().zip(read.iter().flatten()) {
+            *s = a.values.slice();
+        }
+        let slices = &slices[..read.len()];
+        let engine = self.current_engine();
+        let mb: &MultiBody = &self.mb;
+        let out_len = layout.out_len;
+        if batch.is_none() && out_len <= STACK_OUTPUTS {
+            // One state: the outputs on the stack, straight into numpy's arrays.
+            let mut out = [0.0; STACK_OUTPUTS];
+            engine.eval(mb, f, slices, &mut out[..out_len]);
+            output::check_finite(name, None, out_len, &out[..out_len])?;
+            return output::build_one(py, layout, &out[..out_len]);
+        }
+        let lens: Vec<usize> = layout.args.iter().map(|a| a.len).collect();
+        let out = self.run(py, batch, &lens, slices, out_len, |engine, mb, x, out| engine.eval(mb, f, x, out));
+        output::check_finite(name, batch, out_len, &out)?;
+        output::build(py, layout, batch, out)
+    }
+
+    /// Runs `eval` on every state (releasing the GIL for a batch).
+    fn run(
+        &self,
+        py: Python<'_>,
+        batch: Option<usize>,
+        lens: &[usize],
+        slices: &[&[f64]],
+        out_len: usize,
+        eval: impl Fn(&Engine, &MultiBody, &[&[f64]], &mut [f64]) + Send + Sync,
+    ) -> Vec<f64> {
+        let engine = self.current_engine();
+        let mb: &MultiBody = &self.mb;
+        match batch {
+            None => {
+                let mut out = vec![0.0; out_len];
+                eval(&engine, mb, slices, &mut out);
+                out
+            }
+            Some(b) => py.detach(|| {
+                let mut out = vec![0.0; b * out_len];
+                let mut state: Vec<&[f64]> = slices.to_vec();
+                for (k, chunk) in out.chunks_exact_mut(out_len.max(1)).enumerate().take(b) {
+                    for (s, (all, len)) in state.iter_mut().zip(slices.iter().zip(lens)) {
+                        *s = &all[k * len..(k + 1) * len];
+                    }
+                    eval(&engine, mb, &state, chunk);
+                }
+                out
+            }),
+        }
+    }
+
+    fn why_not(&self, f: Function) -> String {
+        match f {
+            Function::InverseKinematics => format!(
+                "{}; `inverse_kinematics_near` solves it numerically",
+                ik::classify(&self.mb).summary()
+            ),
+            Function::KaneTorques => "computed from the described links, not from identified parameters".into(),
+            _ => format!("the robot `{}` does not have it (see `Robot.functions`)", self.mb.name),
+        }
+    }
+}
+
+/// The bytes that name what a robot's source is generated from.
+fn identity(py: Python<'_>, source: &str, tip: &Option<String>, lock: &[String], extra: &str) -> PyResult<Vec<u8>> {
+    let module = py.import("kanegen._kanegen")?;
+    let file: String = module.getattr("__file__")?.extract()?;
+    // The extension's path, size and modification time: any rebuild or
+    // reinstall changes them (so its generator's output is never assumed),
+    // and reading them costs nothing at start.
+    let meta = std::fs::metadata(&file).map_err(|e| failed(format!("{file}: {e}")))?;
+    let modified = meta.modified().ok().and_then(|t| t.duration_since(std::time::UNIX_EPOCH).ok());
+    let mut id = format!("extension={file}\nsize={}\nmodified={modified:?}\n", meta.len()).into_bytes();
+    id.extend_from_slice(source.as_bytes());
+    id.extend_from_slice(format!("\ntip={tip:?}\nlock={lock:?}\n{extra}").as_bytes());
+    Ok(id)
+}
+
+#[pymethods]
+impl Robot {
+    /// A robot from a `.toml` or `.urdf` file: `tip` (the link whose
+    /// frame forward kinematics and the Jacobian report), `lock` (joint →
+    /// position, rad or m: turned into fixed joints; a mimic joint must be
+    /// locked), `parameters` (an `identified.toml` of `kanegen.identify`),
+    /// `friction` (False leaves joint friction out), `strict` (URDF
+    /// warnings become errors), `compile` (compile the generated C now).
+    #[new]
+    #[pyo3(signature = (path, tip=None, lock=None, parameters=None, friction=true, strict=false, compile=false))]
+    #[allow(clippy::too_many_arguments)]
+    fn new(
+        py: Python<'_>,
+        path: PathBuf,
+        tip: Option<String>,
+        lock: Option<Bound<'_, PyDict>>,
+        parameters: Option<PathBuf>,
+        friction: bool,
+        strict: bool,
+        compile: bool,
+    ) -> PyResult<Robot> {
+        let mut config = Config::from_file(&path).strict(strict).joint_friction(friction);
+        if let Some(tip) = &tip {
+            config = config.tip(tip);
+        }
+        let mut locks = Vec::new();
+        if let Some(lock) = lock {
+            for (joint, value) in lock.iter() {
+                let joint: String = joint.extract()?;
+                let text = match value.extract::<f64>() {
+                    Ok(v) => format!("{joint}={v:?}"),
+                    Err(_) => format!("{joint}={}", value.extract::<String>()?),
+                };
+                let (j, v) = kanegen::lock::parse_lock(&text).map_err(failed)?;
+                config = config.lock(&j, v);
+                locks.push(text);
+            }
+        }
+        let bytes = std::fs::read(&path).unwrap_or_default();
+        let mut extra = format!("friction={friction}\nstrict={strict}\n");
+        if let Some(file) = &parameters {
+            let mb = config.multibody().map_err(failed)?;
+            let (_, model) =
+                kanegen::identified::load(file, &mb, tip.as_deref(), &locks, false).map_err(failed)?;
+            config = config.parameters(model.standard.clone());
+            if let Some(f) = model.friction {
+                config = config.friction(f);
+            }
+            extra.push_str(&format!("parameters={:?}\n", model.standard));
+        }
+        let id = identity(py, &String::from_utf8_lossy(&bytes), &tip, &locks, &extra)?;
+        let robot = Robot::build(py, config, Some(path), tip, locks, id, parameters.is_some())?;
+        if compile {
+            robot.compile_now(py)?;
+        }
+        Ok(robot)
+    }
+
+    /// The UR10 of the paper (D-H, `docs/ur10-model.md`).
+    #[staticmethod]
+    #[pyo3(signature = (compile=false))]
+    fn ur10(py: Python<'_>, compile: bool) -> PyResult<Robot> {
+        let config = Config::new(kanegen_codegen::Robot::ur10());
+        let id = identity(py, "builtin ur10", &None, &[], "")?;
+        let robot = Robot::build(py, config, None, None, Vec::new(), id, false)?;
+        if compile {
+            robot.compile_now(py)?;
+        }
+        Ok(robot)
+    }
+
+    /// Generates the robot's C, compiles it into a shared library in the
+    /// user cache (or takes it from there) and computes with it from now
+    /// on. Without a C compiler, warns once and stays on the reference
+    /// engine. Returns `self.engine_info`.
+    fn compile<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        self.compile_now(py)?;
+        self.engine_info(py)
+    }
+
+    /// `"reference"` or `"compiled"`.
+    #[getter]
+    fn engine(&self) -> &'static str {
+        self.current_engine().name()
+    }
+
+    /// The engine: its name, and for the compiled one the library, whether
+    /// this start compiled it, the seconds it took and the compiler.
+    #[getter]
+    fn engine_info<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        let d = PyDict::new(py);
+        d.set_item("engine", self.current_engine().name())?;
+        if let Some(lib) = self.library.get() {
+            d.set_item("library", lib.path.display().to_string())?;
+            d.set_item("compiled", lib.compiled)?;
+            d.set_item("seconds", lib.seconds)?;
+            d.set_item("compiler", lib.compiler.clone())?;
+        }
+        Ok(d)
+    }
+
+    /// The robot's name.
+    #[getter]
+    fn name(&self) -> String {
+        self.mb.name.clone()
+    }
+
+    /// The number of moving joints.
+    #[getter]
+    fn dof(&self) -> usize {
+        self.mb.dof()
+    }
+
+    /// The moving joints' names, in order.
+    #[getter]
+    fn joint_names(&self) -> Vec<String> {
+        self.mb.bodies.iter().map(|b| b.name.clone()).collect()
+    }
+
+    /// `(N, 2)`: each joint's lower and upper position limit (rad; m), ±inf where none.
+    #[getter]
+    fn position_limits<'py>(&self, py: Python<'py>) -> Bound<'py, numpy::PyArray2<f64>> {
+        let (lo, hi) = ik::numeric::limits(&self.mb);
+        let flat: Vec<f64> = lo.iter().zip(&hi).flat_map(|(l, h)| [*l, *h]).collect();
+        Array2::from_shape_vec((self.mb.dof(), 2), flat).unwrap_or_default().into_pyarray(py)
+    }
+
+    /// `(N,)`: each joint's velocity limit (rad/s; m/s), inf where none.
+    #[getter]
+    fn velocity_limits<'py>(&self, py: Python<'py>) -> Bound<'py, numpy::PyArray1<f64>> {
+        let v: Vec<f64> = self.mb.bodies.iter().map(|b| b.limits.velocity.unwrap_or(f64::INFINITY)).collect();
+        numpy::PyArray1::from_vec(py, v)
+    }
+
+    /// `(N,)`: each joint's torque limit (N·m; N), inf where none.
+    #[getter]
+    fn torque_limits<'py>(&self, py: Python<'py>) -> Bound<'py, numpy::PyArray1<f64>> {
+        let v: Vec<f64> = self.mb.bodies.iter().map(|b| b.limits.torque.unwrap_or(f64::INFINITY)).collect();
+        numpy::PyArray1::from_vec(py, v)
+    }
+
+    /// The number of base parameters (the columns of `base_regressor`).
+    #[getter]
+    fn num_base_parameters(&self) -> usize {
+        kanegen_codegen::parameters::base::BaseParameters::of(&self.mb).len()
+    }
+
+    /// The base parameters' names (each a combination of standard parameters).
+    #[getter]
+    fn base_parameter_names(&self) -> Vec<String> {
+        kanegen_codegen::parameters::base::BaseParameters::of(&self.mb).names
+    }
+
+    /// The inverse-kinematics family (`IK_FAMILY` of the generated module).
+    #[getter]
+    fn ik_family(&self) -> &'static str {
+        ik::classify(&self.mb).name()
+    }
+
+    /// How its inverse kinematics is solved, in words.
+    #[getter]
+    fn ik_summary(&self) -> String {
+        ik::classify(&self.mb).summary()
+    }
+
+    /// The functions this robot has, in the generator's table order.
+    #[getter]
+    fn functions(&self) -> Vec<&'static str> {
+        self.functions.iter().map(|f| f.name()).collect()
+    }
+
+    /// The doc of a function: what it computes, the equation, units.
+    fn doc(&self, function: &str) -> PyResult<&'static str> {
+        Function::from_name(function)
+            .map(Function::doc)
+            .ok_or_else(|| PyValueError::new_err(format!("no function `{function}`")))
+    }
+
+    /// The valid joint vector nearest `q` that puts the tip at `pose`, and
+    /// whether there is one (`q` itself if not): the nearest closed-form
+    /// solution, or damped least squares from `q` for an arm without a
+    /// closed form, as the generated `inverse_kinematics_near`.
+    fn inverse_kinematics_near<'py>(
+        &self,
+        py: Python<'py>,
+        pose: &Bound<'py, PyAny>,
+        q: &Bound<'py, PyAny>,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let n = self.mb.dof();
+        let name = "inverse_kinematics_near";
+        let read = [args::read(name, "pose", &[4, 4], pose)?, args::read(name, "q", &[n], q)?];
+        let batch = args::states(name, &read)?;
+        let slices: Vec<&[f64]> = read.iter().map(|a| a.values.slice()).collect();
+        let out = self.run(py, batch, &[16, n], &slices, n + 1, |engine, mb, x, out| {
+            let (q, found) = out.split_at_mut(n);
+            found[0] = f64::from(u8::from(engine.near(mb, x[0], x[1], q)));
+        });
+        output::near(py, n, batch, out)
+    }
+
+    fn __repr__(&self) -> String {
+        let from = self.path.as_ref().map_or_else(|| "built in".to_string(), |p| p.display().to_string());
+        format!("Robot({:?}, dof={}, from {from}, engine={})", self.mb.name, self.mb.dof(), self.current_engine().name())
+    }
+}
+
+impl Robot {
+    fn compile_now(&self, py: Python<'_>) -> PyResult<()> {
+        if self.library.get().is_some() {
+            return Ok(());
+        }
+        let inputs = compiled::Inputs {
+            config: &self.config,
+            mb: &self.mb,
+            functions: &self.functions,
+            identity: self.identity.clone(),
+        };
+        match py.detach(|| compiled::load_or_compile(&inputs)) {
+            Ok(lib) => {
+                let _ = self.library.set(Arc::new(lib));
+                Ok(())
+            }
+            Err(e @ compiled::CompileError::NoCompiler(_)) => {
+                if !NO_COMPILER_SAID.swap(true, Ordering::Relaxed) {
+                    py.import("warnings")?.call_method1("warn", (format!("kanegen: {e}"),))?;
+                }
+                Ok(())
+            }
+            Err(e) => Err(KanegenError::new_err(format!("compile: {e}"))),
+        }
+    }
+}
