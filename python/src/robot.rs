@@ -327,6 +327,15 @@ impl Robot {
         numpy::PyArray1::from_vec(py, v)
     }
 
+    /// `(10 N,)`: the standard inertial parameters of every moving body, ten
+    /// per body (`[m, m c_x, m c_y, m c_z, Ixx, Ixy, Ixz, Iyy, Iyz, Izz]`, kg,
+    /// kg·m, kg·m² about the body frame's origin): `regressor(q, qd, qdd) @
+    /// parameters == torques(q, qd, qdd)` without friction and armature.
+    #[getter]
+    fn parameters<'py>(&self, py: Python<'py>) -> Bound<'py, numpy::PyArray1<f64>> {
+        numpy::PyArray1::from_vec(py, kanegen_codegen::parameters::standard_parameters(&self.mb))
+    }
+
     /// The number of base parameters (the columns of `base_regressor`).
     #[getter]
     fn num_base_parameters(&self) -> usize {
