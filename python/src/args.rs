@@ -29,7 +29,7 @@ impl Values<'_, '_> {
     pub fn slice(&self) -> &[f64] {
         match self {
             Values::Slice(s) => s,
-            // `read` only keeps a borrowed array that is contiguous.
+            // `read` only keeps a borrowed array that is C-contiguous.
             Values::Borrowed(a) => a.as_slice().unwrap_or(&[]),
             Values::Owned(v) => v,
         }
@@ -90,7 +90,10 @@ pub fn read<'a, 'py>(
         }
     }
     if let Ok(array) = obj.cast::<PyArrayDyn<f64>>() {
-        if array.shape() == dims {
+        // C order only: numpy's "contiguous" includes Fortran order, whose
+        // memory is not row-major.
+        let c_order = array.is_c_contiguous();
+        if array.shape() == dims && c_order {
             // One state: read in place, without the borrow tracking a
             // batch needs (it is read with the GIL released).
             // SAFETY: one state is computed with the GIL held and no
@@ -102,7 +105,7 @@ pub fn read<'a, 'py>(
         }
         let shape = array.shape().to_vec();
         let readonly = array.try_readonly().map_err(|e| PyValueError::new_err(format!("{function}: `{name}`: {e}")))?;
-        let values = if readonly.as_slice().is_ok() {
+        let values = if c_order && readonly.as_slice().is_ok() {
             Values::Borrowed(readonly)
         } else {
             Values::Owned(readonly.as_array().iter().copied().collect())
