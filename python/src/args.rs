@@ -113,9 +113,9 @@ pub fn read<'a, 'py>(
         return finish(function, name, dims, &shape, values);
     }
     let numpy = py.import("numpy")?;
-    let array = numpy.call_method1("asarray", (obj,)).map_err(|e| {
-        PyTypeError::new_err(format!("{function}: `{name}` does not convert to a float64 array: {e}"))
-    })?;
+    let array = numpy
+        .call_method1("asarray", (obj,))
+        .map_err(|e| PyTypeError::new_err(format!("{function}: `{name}` does not convert to a float64 array: {e}")))?;
     let array = array
         .cast_into::<numpy::PyUntypedArray>()
         .map_err(|_| PyTypeError::new_err(format!("{function}: `{name}` does not convert to a float64 array")))?;

@@ -136,7 +136,8 @@ pub fn identify(
     add("qd", qd.as_ref())?;
     add("qdd", qdd.as_ref())?;
     add("tau", Some(&tau))?;
-    let dir = tempfile::tempdir().map_err(|e| KanegenError::new_err(format!("identify: a temporary directory: {e}")))?;
+    let dir =
+        tempfile::tempdir().map_err(|e| KanegenError::new_err(format!("identify: a temporary directory: {e}")))?;
     let data = dir.path().join("recording.csv");
     let mut csv = columns.iter().map(|(c, _)| c.as_str()).collect::<Vec<_>>().join(",");
     csv.push('\n');

@@ -76,11 +76,15 @@ methods! {
     kane_torques(q, qd, qdd) => KaneTorques;
 }
 
+/// Functions as `(name, argument names)`.
+type Signatures = Vec<(&'static str, Vec<&'static str>)>;
+
 /// The generator's table: `(name, arguments)` of every function, and the
 /// methods of `Robot` made for them (the same pairs, if none is missing).
 #[pyfunction]
-fn function_table() -> (Vec<(&'static str, Vec<&'static str>)>, Vec<(&'static str, Vec<&'static str>)>) {
-    let table = Function::EVERY.iter().map(|f| (f.name(), f.args().iter().map(|a| layout::python_name(a)).collect())).collect();
+fn function_table() -> (Signatures, Signatures) {
+    let table =
+        Function::EVERY.iter().map(|f| (f.name(), f.args().iter().map(|a| layout::python_name(a)).collect())).collect();
     let methods = METHODS.iter().map(|(n, a)| (*n, a.to_vec())).collect();
     (table, methods)
 }
@@ -100,9 +104,7 @@ fn generate(robot: &Robot, lang: &str, functions: Option<Vec<String>>) -> PyResu
     if let Some(names) = functions {
         let fs = names
             .iter()
-            .map(|n| {
-                Function::from_name(n.trim()).ok_or_else(|| KanegenError::new_err(format!("no function `{n}`")))
-            })
+            .map(|n| Function::from_name(n.trim()).ok_or_else(|| KanegenError::new_err(format!("no function `{n}`"))))
             .collect::<PyResult<Vec<_>>>()?;
         config = config.functions(&fs);
     }

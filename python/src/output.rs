@@ -57,7 +57,12 @@ fn one<'py>(py: Python<'py>, dims: &[usize], values: &[f64]) -> Bound<'py, PyAny
 }
 
 /// A batch's part: `values` holds `b × len` values, moved into the array.
-fn many<'py, T: numpy::Element>(py: Python<'py>, b: usize, dims: &[usize], values: Vec<T>) -> PyResult<Bound<'py, PyAny>> {
+fn many<'py, T: numpy::Element>(
+    py: Python<'py>,
+    b: usize,
+    dims: &[usize],
+    values: Vec<T>,
+) -> PyResult<Bound<'py, PyAny>> {
     let mut shape = vec![b];
     shape.extend_from_slice(dims);
     let a = ArrayD::from_shape_vec(IxDyn(&shape), values).map_err(|e| PyValueError::new_err(e.to_string()))?;
@@ -108,7 +113,8 @@ pub fn build<'py>(py: Python<'py>, l: &Layout, batch: Option<usize>, out: Vec<f6
             Ok(PyTuple::new(py, items)?.into_any())
         }
         Kind::Struct | Kind::Ik => {
-            let items = l.parts.iter().map(|p| Ok((p.name, part(py, l, p, batch, &out)?))).collect::<PyResult<Vec<_>>>()?;
+            let items =
+                l.parts.iter().map(|p| Ok((p.name, part(py, l, p, batch, &out)?))).collect::<PyResult<Vec<_>>>()?;
             namespace(py, &items)
         }
     }

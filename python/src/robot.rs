@@ -95,7 +95,12 @@ impl Robot {
     }
 
     /// Calls `f` on the Python arguments `objs` (in the order of [`Function::args`]).
-    pub(crate) fn call<'py>(&self, py: Python<'py>, f: Function, objs: &[&Bound<'py, PyAny>]) -> PyResult<Bound<'py, PyAny>> {
+    pub(crate) fn call<'py>(
+        &self,
+        py: Python<'py>,
+        f: Function,
+        objs: &[&Bound<'py, PyAny>],
+    ) -> PyResult<Bound<'py, PyAny>> {
         let Some(Some(layout)) = self.layouts.get(f as usize) else {
             return Err(PyAttributeError::new_err(format!("{}: {}", f.name(), self.why_not(f))));
         };
@@ -161,10 +166,9 @@ impl Robot {
 
     fn why_not(&self, f: Function) -> String {
         match f {
-            Function::InverseKinematics => format!(
-                "{}; `inverse_kinematics_near` solves it numerically",
-                ik::classify(&self.mb).summary()
-            ),
+            Function::InverseKinematics => {
+                format!("{}; `inverse_kinematics_near` solves it numerically", ik::classify(&self.mb).summary())
+            }
             Function::KaneTorques => "computed from the described links, not from identified parameters".into(),
             _ => format!("the robot `{}` does not have it (see `Robot.functions`)", self.mb.name),
         }
@@ -228,8 +232,7 @@ impl Robot {
         let mut extra = format!("friction={friction}\nstrict={strict}\n");
         if let Some(file) = &parameters {
             let mb = config.multibody().map_err(failed)?;
-            let (_, model) =
-                kanegen::identified::load(file, &mb, tip.as_deref(), &locks, false).map_err(failed)?;
+            let (_, model) = kanegen::identified::load(file, &mb, tip.as_deref(), &locks, false).map_err(failed)?;
             config = config.parameters(model.standard.clone());
             if let Some(f) = model.friction {
                 config = config.friction(f);
@@ -397,7 +400,12 @@ impl Robot {
 
     fn __repr__(&self) -> String {
         let from = self.path.as_ref().map_or_else(|| "built in".to_string(), |p| p.display().to_string());
-        format!("Robot({:?}, dof={}, from {from}, engine={})", self.mb.name, self.mb.dof(), self.current_engine().name())
+        format!(
+            "Robot({:?}, dof={}, from {from}, engine={})",
+            self.mb.name,
+            self.mb.dof(),
+            self.current_engine().name()
+        )
     }
 }
 
