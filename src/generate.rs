@@ -1,6 +1,7 @@
 //! `kanegen generate ROBOT.{toml,urdf} [--tip LINK] [--lock J=V]… [--out FILE.rs]`
-//! (or `--lang c --out DIR [--prefix NAME] [--unicode-comments]`): the code
-//! generator from the command line.
+//! (or `--lang c --out DIR [--prefix NAME] [--unicode-comments]`;
+//! `--snap-angles TOL` or `--exact-angles`): the code generator from the
+//! command line.
 
 use kanegen_codegen::{Config, Error, Function, Generated, Lang, MathBackend};
 use std::path::{Path, PathBuf};
@@ -40,6 +41,11 @@ pub struct Request {
     /// For [`Lang::C`]: keep the UTF-8 maths in the comments instead of
     /// ASCII ([`Config::ascii_comments`]).
     pub unicode_comments: bool,
+    /// `--snap-angles TOL`: the angle-snapping tolerance (rad) instead of
+    /// the default 1e-8 ([`Config::snap_angles`]).
+    pub snap_angles: Option<f64>,
+    /// `--exact-angles`: the file's angles as written ([`Config::exact_angles`]).
+    pub exact_angles: bool,
 }
 
 /// The generated module and how long it took.
@@ -146,7 +152,11 @@ pub fn generate(req: &Request) -> Result<Report, GenerateError> {
         .lang(req.lang)
         .ascii_comments(!req.unicode_comments)
         .strict(req.strict_urdf)
-        .joint_friction(!req.no_friction);
+        .joint_friction(!req.no_friction)
+        .exact_angles(req.exact_angles);
+    if let Some(tolerance) = req.snap_angles {
+        config = config.snap_angles(tolerance);
+    }
     if let Some(prefix) = &req.prefix {
         config = config.prefix(prefix);
     }

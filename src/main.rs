@@ -183,6 +183,17 @@ enum Command {
         /// C files are pure ASCII.
         #[arg(long)]
         unicode_comments: bool,
+        /// Snap the file's rotation angles (rpy, D-H alpha and theta) within
+        /// TOL rad of a multiple of π/2 to it, and its axes within TOL of a
+        /// coordinate axis to that axis (default 1e-8; 0 to 0.1), e.g.
+        /// `--snap-angles 1e-5` for a file that writes π/2 as `1.5708`. What
+        /// is snapped is noted on stderr.
+        #[arg(long, value_name = "TOL", allow_negative_numbers = true, conflicts_with = "exact_angles")]
+        snap_angles: Option<f64>,
+        /// Keep the file's angles and axes exactly as written (no snapping;
+        /// ROS decimals such as 1.57079632679 then cost operations).
+        #[arg(long)]
+        exact_angles: bool,
     },
     /// Inverse kinematics along a Cartesian path: a poses CSV
     /// (`t,x,y,z,qx,qy,qz,qw` or `t,x,y,z,r11..r33`, the tip in the base
@@ -330,6 +341,8 @@ fn main() -> ExitCode {
             no_friction,
             prefix,
             unicode_comments,
+            snap_angles,
+            exact_angles,
         } => {
             let request = kanegen::generate::Request {
                 robot,
@@ -345,6 +358,8 @@ fn main() -> ExitCode {
                 no_friction,
                 prefix,
                 unicode_comments,
+                snap_angles,
+                exact_angles,
             };
             exit_code(kanegen::generate::generate(&request).and_then(|report| {
                 kanegen::generate::write(&report, request.out.as_deref())?;

@@ -325,6 +325,7 @@ impl Config {
     /// by the mass matrix: forward dynamics, its derivatives, `M⁻¹`).
     /// Errors about a file name its line.
     pub fn multibody(&self) -> Result<MultiBody, Error> {
+        self.angles()?; // a bad tolerance is an error for any robot
         let description = match &self.source {
             Source::Robot(r) => {
                 r.validate()?;

@@ -179,6 +179,9 @@ pub enum Error {
     /// A description file is invalid (names the file, line and element).
     #[error(transparent)]
     Load(#[from] LoadError),
+    /// [`Config::snap_angles`] was given a tolerance it cannot use.
+    #[error(transparent)]
+    SnapTolerance(#[from] load::SnapToleranceError),
     /// The emitted tokens did not parse (a kanegen bug).
     #[error("generated code does not parse: {0}")]
     Syntax(#[from] syn::Error),

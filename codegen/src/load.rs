@@ -7,6 +7,7 @@ use crate::model::{Convention, DhParams, Friction, JointKind, Limits, Link};
 use serde::Deserialize;
 
 mod angle;
+mod snap;
 mod urdf;
 mod urdf_scan;
 mod urdf_spec;
@@ -14,6 +15,7 @@ mod warning;
 mod xml_check;
 pub use angle::parse_angle;
 use angle::Angle;
+pub use snap::{Angles, SnapToleranceError, MAX_SNAP_TOLERANCE, ROUNDED_RIGHT_ANGLE};
 use std::path::{Path, PathBuf};
 pub(crate) use warning::short;
 pub use warning::{Warning, WarningKind, DEGREES_THRESHOLD};
@@ -79,8 +81,18 @@ impl Loaded {
     }
 }
 
-/// Reads a `.toml` or `.urdf` file.
+/// Reads a `.toml` or `.urdf` file, its right angles snapped at the default
+/// tolerance ([`Angles::default`]).
 pub fn load(path: &Path) -> Result<Loaded, LoadError> {
+    load_with(path, Angles::default())
+}
+
+/// Reads a `.toml` or `.urdf` file, its angles read as `angles` says: the
+/// one place a robot file is read ([`crate::Config`] reads through it).
+/// Snapping adds a [`WarningKind::Snapped`] notice per joint it changed and
+/// a [`WarningKind::RoundedRightAngle`] warning per value it did not snap
+/// that looks like a rounded right angle (`1.5708`).
+pub fn load_with(path: &Path, angles: Angles) -> Result<Loaded, LoadError> {
     let err = |element: &str, reason: String| LoadError {
         file: path.to_path_buf(),
         line: None,
@@ -94,16 +106,21 @@ pub fn load(path: &Path) -> Result<Loaded, LoadError> {
         Format::Toml => toml_with_warnings(&source, path)?,
         Format::Urdf => urdf::parse_urdf(&source, path)?,
     };
-    Ok(Loaded { description, file: path.to_path_buf(), warnings, source, format })
+    let mut loaded = Loaded { description, file: path.to_path_buf(), warnings, source, format };
+    if let Angles::Snap(tolerance) = angles {
+        snap::apply(&mut loaded, tolerance);
+    }
+    Ok(loaded)
 }
 
-/// Parses a URDF document (its warnings are dropped: [`load`] keeps them).
+/// Parses a URDF document, its numbers as written (its warnings are
+/// dropped and its angles not snapped: [`load`] does both).
 pub fn parse_urdf(source: &str, file: &Path) -> Result<Description, LoadError> {
     urdf::parse_urdf(source, file).map(|(d, _)| d)
 }
 
-/// Parses kanegen's TOML format (see the README); its warnings are
-/// dropped ([`load`] keeps them).
+/// Parses kanegen's TOML format (see the README), its numbers as written;
+/// its warnings are dropped and its angles not snapped ([`load`] does both).
 pub fn parse_toml(source: &str, file: &Path) -> Result<Description, LoadError> {
     toml_with_warnings(source, file).map(|(d, _)| d)
 }

@@ -92,13 +92,32 @@ pub fn sign(x: f64) -> f64 {
     f64::from(i32::from(x > 0.0) - i32::from(x < 0.0))
 }
 
-/// Sine and cosine of a *structural constant* (a D-H twist, an `rpy` angle),
-/// exact at multiples of π/2.
+/// The structural angle tolerance (rad), one for the whole generator: a
+/// robot file's rotation angle within it of a multiple of π/2, or axis
+/// within it of a coordinate axis, is snapped to the exact value when the
+/// file is loaded ([`crate::load::Angles`]), and inverse kinematics
+/// classifies axes by it ([`crate::ik#tolerance`]; times the arm's reach
+/// for lengths).
+///
+/// Why 1e-8 rad: it is far below anything physical (an arm 1 m long turned
+/// by 1e-8 rad moves its tip 10 nm; machined arms are good to microns, and
+/// their URDFs to 0.1 mm), and far above `f64` rounding (`π/2` in `f64` is
+/// 6.1e-17 off). It catches the decimals ROS files write for right angles:
+/// `1.57079632679` (4.9e-12 rad off π/2), `-1.570796327` (2.1e-10),
+/// `1.570796325` (1.8e-9), `3.14159265359` (2.1e-13); not `1.5708`
+/// (3.7e-6), which the loader warns about instead.
+pub const ANGLE_TOLERANCE: f64 = 1e-8;
+
+/// Sine and cosine of a *structural constant* (a D-H twist, an `rpy` angle,
+/// a locked joint's position), exact at multiples of π/2.
 ///
 /// `f64::cos(π/2)` is `6.1e-17`, not `0`; in a symbolic expansion that
 /// turns every structural zero of the model into work. An angle within
 /// `1e-12` rad of a multiple of π/2 is taken to be exactly that multiple,
-/// so its sine and cosine are exactly `0` or `±1`.
+/// so its sine and cosine are exactly `0` or `±1`. This tolerance is only
+/// that of rounding (`3*pi/2` computed in `f64`); a file's decimals are
+/// snapped, at [`ANGLE_TOLERANCE`], when it is loaded, or kept as written
+/// ([`crate::Config::exact_angles`]).
 pub fn exact_sin_cos(angle: f64) -> (f64, f64) {
     let quarter = angle / core::f64::consts::FRAC_PI_2;
     let k = quarter.round();

@@ -19,7 +19,9 @@
 //! that close meet). It is far below anything physical (a machined arm is
 //! good to microns), and far above rounding: it catches URDF decimals
 //! such as `1.570796325` (1.8e-9 rad from π/2) and `1.57079632679`
-//! (9.0e-12), so such a file gets the solver of the exact angle.
+//! (4.9e-12), so such a file gets the solver of the exact angle. It is
+//! [`crate::scalar::ANGLE_TOLERANCE`], the tolerance the loader snaps a
+//! file's right angles with, so the two agree on what is exact.
 
 pub mod classify;
 pub mod geometry;
@@ -38,9 +40,10 @@ pub use subproblems::REACH_EPSILON;
 
 use crate::scalar::Scalar;
 
-/// The structural tolerance (rad; times the arm's reach, m, for lengths).
+/// The structural tolerance (rad; times the arm's reach, m, for lengths),
+/// the one the loader snaps a file's angles with.
 /// See [the module docs](self#tolerance).
-pub const ANGLE_TOLERANCE: f64 = 1e-8;
+pub use crate::scalar::ANGLE_TOLERANCE;
 
 /// The number of solution slots of every closed form.
 pub const SLOTS: usize = 8;

@@ -21,6 +21,17 @@ pub enum WarningKind {
     /// friction (Pinocchio, RBDL and KDL leave it out of inverse dynamics;
     /// [`crate::Config::joint_friction`] can too). Never refused.
     FrictionTaken,
+    /// A notice: rotation angles or axes of a joint within the snapping
+    /// tolerance of a right angle or a coordinate axis were made exact
+    /// ([`crate::load::Angles`]), each listed with how far it moved. Never
+    /// refused.
+    Snapped,
+    /// A rotation angle or axis just beyond the snapping tolerance of a
+    /// right angle (`1.5708`, 3.7e-6 rad from π/2), kept as written; the
+    /// message names the tolerance that would snap it
+    /// ([`crate::Config::snap_angles`]). Never refused: it may be a
+    /// calibrated angle.
+    RoundedRightAngle,
 }
 
 /// One warning (or notice) about a description, located like a [`LoadError`]:
@@ -46,15 +57,15 @@ pub const DEGREES_THRESHOLD: f64 = 2.0 * core::f64::consts::PI + 1e-3;
 
 impl Warning {
     /// Whether [`crate::Config::strict`] turns this warning into an error
-    /// (every kind but the friction notice).
+    /// (an unknown element, an angle that looks like degrees).
     pub fn refused_when_strict(&self) -> bool {
-        self.kind != WarningKind::FrictionTaken
+        matches!(self.kind, WarningKind::Unknown | WarningKind::LikelyDegrees)
     }
 
     /// The word a command-line tool prints before it: `warning` or `note`.
     pub fn label(&self) -> &'static str {
         match self.kind {
-            WarningKind::FrictionTaken => "note",
+            WarningKind::FrictionTaken | WarningKind::Snapped => "note",
             _ => "warning",
         }
     }
