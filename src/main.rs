@@ -188,7 +188,7 @@ enum Command {
         /// coordinate axis to that axis (default 1e-8; 0 to 0.1), e.g.
         /// `--snap-angles 1e-5` for a file that writes π/2 as `1.5708`. What
         /// is snapped is noted on stderr.
-        #[arg(long, value_name = "TOL", allow_negative_numbers = true, conflicts_with = "exact_angles")]
+        #[arg(long, value_name = "TOL", allow_hyphen_values = true, conflicts_with = "exact_angles")]
         snap_angles: Option<f64>,
         /// Keep the file's angles and axes exactly as written (no snapping;
         /// ROS decimals such as 1.57079632679 then cost operations).

@@ -48,8 +48,9 @@ impl Default for Angles {
 /// A snapping tolerance that cannot be used.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 #[error(
-    "angle-snapping tolerance (--snap-angles, Config::snap_angles) {value} rad: {reason}; give a number of \
-     radians from 0 to {MAX_SNAP_TOLERANCE} (the default is {ANGLE_TOLERANCE:e})"
+    "angle-snapping tolerance (--snap-angles, Config::snap_angles) {} rad: {reason}; give a number of \
+     radians from 0 to {MAX_SNAP_TOLERANCE} (the default is {ANGLE_TOLERANCE:e})",
+    short(*.value)
 )]
 pub struct SnapToleranceError {
     /// The tolerance given (rad).
