@@ -22,9 +22,10 @@ const Q_TOLERANCE: f64 = 1e-9;
 const AWAY: f64 = 1e-3;
 /// At a singularity: every reached slot reproduces the pose to this.
 const SINGULAR_POSE_TOLERANCE: f64 = 1e-9;
-/// The Kinova file as written rounds π/2 to `1.57079632679` (9.0e-12 rad
-/// off) and π to `3.14159265359` (2.1e-13): the solver solves the exact arm
-/// those stand for (the classification snaps them), so forward kinematics
+/// The Kinova file as written rounds π/2 to `1.57079632679` (4.9e-12 rad
+/// off) and π to `3.14159265359` (2.1e-13). Loaded as written
+/// (`exact_angles`; by default the loader snaps them), the solver solves
+/// the exact arm those stand for (the classification snaps them), so forward kinematics
 /// of the file as written misses by that rounding times the lengths, ~1e-11,
 /// and q by that over the conditioning (≥ 1e-3 here).
 const ROUNDED_FILE_POSE_TOLERANCE: f64 = 1e-10;
@@ -57,7 +58,7 @@ fn arms() -> Vec<(&'static str, MultiBody, [f64; 2])> {
         ("j2s6s200.urdf, exact angles", kinova_exact, [POSE_TOLERANCE, Q_TOLERANCE]),
         (
             "j2s6s200.urdf as written",
-            load("j2s6s200.urdf", "j2s6s200_end_effector").multibody().unwrap(),
+            load("j2s6s200.urdf", "j2s6s200_end_effector").exact_angles(true).multibody().unwrap(),
             [ROUNDED_FILE_POSE_TOLERANCE, ROUNDED_FILE_Q_TOLERANCE],
         ),
     ]

@@ -24,11 +24,16 @@ fn ur10_urdf_text() -> String {
 
 /// The UR10 URDF, edited, loaded with the tip `tool0`.
 fn urdf_from(text: &str) -> MultiBody {
+    urdf_with(text, false)
+}
+
+/// The arm of a URDF text, its angles snapped at load or (`exact_angles`) as written.
+fn urdf_with(text: &str, exact_angles: bool) -> MultiBody {
     let dir = std::env::temp_dir().join(format!("kanegen-ik-{}-{}", std::process::id(), text.len()));
     std::fs::create_dir_all(&dir).unwrap();
     let file = dir.join("arm.urdf");
     std::fs::write(&file, text).unwrap();
-    let mb = Config::from_file(&file).tip("tool0").multibody().unwrap();
+    let mb = Config::from_file(&file).tip("tool0").exact_angles(exact_angles).multibody().unwrap();
     std::fs::remove_dir_all(&dir).ok();
     mb
 }
@@ -125,14 +130,16 @@ fn consecutive_axes_of_the_ur10_are_reported() {
     assert!(c.slot_doc().contains("Slot k = shoulder + 2·elbow + 4·wrist"));
 }
 
-/// `1.570796325` for π/2 (1.8e-9 rad off) gives the same snapped geometry,
-/// so the same solutions to 1e-12, as the exact angle.
+/// `1.570796325` for π/2 (1.8e-9 rad off), kept as written (the loader
+/// would snap it), gives the same snapped geometry, so the same solutions
+/// to 1e-12, as the exact angle.
 #[test]
 fn rounded_right_angles_get_the_solver_of_exact_ones() {
     let text = ur10_urdf_text();
     let rounded = text.replace("1.5707963267948966", "1.570796325");
     assert_ne!(rounded, text);
-    let (exact, near) = (urdf_from(&text), urdf_from(&rounded));
+    let (exact, near) = (urdf_from(&text), urdf_with(&rounded, true));
+    assert_ne!(exact, near, "kept as written");
     let (ce, cn) = (classify(&exact), classify(&near));
     assert_eq!(cn.family, Family::ThreeParallel);
     let (ge, gn) = (ce.geometry().unwrap(), cn.geometry().unwrap());
