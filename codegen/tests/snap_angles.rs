@@ -4,6 +4,7 @@
 //! angles; what was snapped is reported by joint and line; `1.5708` is
 //! warned about; `exact_angles` keeps the numbers; a bad tolerance is a
 //! typed error.
+#![allow(clippy::approx_constant)] // the rounded right angles are the point
 use kanegen_codegen::load::WarningKind;
 use kanegen_codegen::{Config, Error, Function, OpCount, Robot};
 use std::path::{Path, PathBuf};
@@ -32,8 +33,11 @@ fn exact_copy(file: &Path) -> PathBuf {
     copy
 }
 
-/// The four arms of the target: file, tip and locks.
-fn arms() -> Vec<(PathBuf, &'static str, Vec<(&'static str, f64)>)> {
+/// An arm: its file, tip and locks.
+type Arm = (PathBuf, &'static str, Vec<(&'static str, f64)>);
+
+/// The four arms of the target.
+fn arms() -> Vec<Arm> {
     let robots = Path::new(env!("CARGO_MANIFEST_DIR")).join("../robots");
     vec![
         (data("ur10_ros.urdf"), "tool0", vec![]),

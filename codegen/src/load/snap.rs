@@ -281,6 +281,7 @@ fn key_line(source: &str, format: Format, joint_line: usize, key: &str) -> usize
 }
 
 #[cfg(test)]
+#[allow(clippy::approx_constant)] // the rounded right angles are the point
 mod tests {
     use super::*;
     use core::f64::consts::PI;
