@@ -197,9 +197,12 @@ impl Robot {
     /// position, rad or m: turned into fixed joints; a mimic joint must be
     /// locked), `parameters` (an `identified.toml` of `kanegen.identify`),
     /// `friction` (False leaves joint friction out), `strict` (URDF
-    /// warnings become errors), `compile` (compile the generated C now).
+    /// warnings become errors), `snap_angles` (the tolerance, rad, within
+    /// which an angle is snapped to a multiple of π/2; default 1e-8),
+    /// `exact_angles` (keep the file's numbers as written), `compile`
+    /// (compile the generated C now).
     #[new]
-    #[pyo3(signature = (path, tip=None, lock=None, parameters=None, friction=true, strict=false, compile=false))]
+    #[pyo3(signature = (path, tip=None, lock=None, parameters=None, friction=true, strict=false, snap_angles=None, exact_angles=false, compile=false))]
     #[allow(clippy::too_many_arguments)]
     fn new(
         py: Python<'_>,
@@ -209,9 +212,14 @@ impl Robot {
         parameters: Option<PathBuf>,
         friction: bool,
         strict: bool,
+        snap_angles: Option<f64>,
+        exact_angles: bool,
         compile: bool,
     ) -> PyResult<Robot> {
-        let mut config = Config::from_file(&path).strict(strict).joint_friction(friction);
+        let mut config = Config::from_file(&path).strict(strict).joint_friction(friction).exact_angles(exact_angles);
+        if let Some(tolerance) = snap_angles {
+            config = config.snap_angles(tolerance);
+        }
         if let Some(tip) = &tip {
             config = config.tip(tip);
         }
@@ -229,7 +237,8 @@ impl Robot {
             }
         }
         let bytes = std::fs::read(&path).unwrap_or_default();
-        let mut extra = format!("friction={friction}\nstrict={strict}\n");
+        let mut extra =
+            format!("friction={friction}\nstrict={strict}\nsnap_angles={snap_angles:?}\nexact_angles={exact_angles}\n");
         if let Some(file) = &parameters {
             let mb = config.multibody().map_err(failed)?;
             let (_, model) = kanegen::identified::load(file, &mb, tip.as_deref(), &locks, false).map_err(failed)?;

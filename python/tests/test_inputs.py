@@ -166,3 +166,20 @@ def test_unknown_lock_joint_and_bad_lock_value():
         kanegen.Robot(path, lock={"nosuchjoint": 0.0})
     with pytest.raises(kanegen.KanegenError):
         kanegen.Robot(path, lock={"elbow": "notanumber"})
+
+
+def test_snapped_angles(recwarn):
+    """The Panda URDF's ROS decimals are snapped (a note each) unless exact_angles; the
+    models agree to rounding; a bad tolerance is refused."""
+    import warnings
+    path = str(pathlib.Path(__file__).parent / "data" / "panda.urdf")
+    lock = {"panda_finger_joint1": 0.02, "panda_finger_joint2": 0.02}
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        snapped = kanegen.Robot(path, tip="panda_hand", lock=lock)
+    assert any("panda.urdf:" in str(w.message) and "snapped" in str(w.message) for w in caught)
+    exact = kanegen.Robot(path, tip="panda_hand", lock=lock, exact_angles=True)
+    q = np.linspace(-1, 1, 7)
+    assert np.abs(snapped.mass_matrix(q) - exact.mass_matrix(q)).max() < 1e-9
+    with pytest.raises(kanegen.KanegenError, match=r"snap"):
+        kanegen.Robot(path, tip="panda_hand", lock=lock, snap_angles=-1.0)
