@@ -95,19 +95,13 @@ def test_regressors(robot):
     pi = robot.parameters
     base = robot.base_parameters_of(pi)
     assert base.shape == (robot.num_base_parameters,)
+    # None of the three test robots has friction or armature, so τ = Y π holds exactly.
     for q, qd, qdd in each(robot, 2):
-        tau = robot.torques(q, qd, qdd) if not has_friction(robot) else None
         Y = robot.regressor(q, qd, qdd)
         assert Y.shape == (robot.dof, 10 * robot.dof)
         Yb = robot.base_regressor(q, qd, qdd)
         assert_close(Yb @ base, Y @ pi, 1e-9, "Yb piB = Y pi")
-        if tau is not None:
-            assert_close(Y @ pi, tau, 1e-9, "Y pi = tau")
-
-
-def has_friction(robot):
-    # None of the three test robots has friction or armature; τ = Y π must then hold.
-    return False
+        assert_close(Y @ pi, robot.torques(q, qd, qdd), 1e-9, "Y pi = tau")
 
 
 def test_payload(robot):
