@@ -270,9 +270,10 @@ pub fn sin_cos(x: f64) -> (f64, f64) {
                     * (0.000000002087572321298175 + z * -0.000000000011359647557788195));
     sin_cos_quadrant(t, s, c)
 }
-/// [`sin_cos`] of each of `x`'s angles, side by side: the compiler unrolls the loop and
-/// evaluates the polynomials in SIMD lanes, two angles per step. The values are
-/// `sin_cos`'s, bit for bit.
+/// [`sin_cos`] of each of `x`'s angles (an even number), side by side: the compiler
+/// unrolls the loop and evaluates the polynomials in SIMD lanes, two angles per step.
+/// The values are `sin_cos`'s, bit for bit.
+#[cfg(target_arch = "x86_64")]
 #[must_use]
 #[inline(always)]
 #[allow(dead_code)]
@@ -282,6 +283,39 @@ fn sin_cos_all<const N: usize>(x: [f64; N]) -> ([f64; N], [f64; N]) {
         let (s0, c0) = sin_cos(x[2 * k]);
         let (s1, c1) = sin_cos(x[2 * k + 1]);
         (s[2 * k], c[2 * k], s[2 * k + 1], c[2 * k + 1]) = (s0, c0, s1, c1);
+    }
+    (s, c)
+}
+/// [`sin_cos`] of each of `x`'s angles (an even number, at most eight), two per step,
+/// the steps unrolled: each `if` is on the constant `N`, decided at compile time, so
+/// that targets without SIMD (a Cortex-M4F) keep no loop. The values are
+/// `sin_cos`'s, bit for bit.
+#[cfg(not(target_arch = "x86_64"))]
+#[must_use]
+#[inline(always)]
+#[allow(dead_code)]
+fn sin_cos_all<const N: usize>(x: [f64; N]) -> ([f64; N], [f64; N]) {
+    const { assert!(N % 2 == 0 && N <= 8) };
+    let (mut s, mut c) = ([0.0; N], [0.0; N]);
+    if 1 < N {
+        let (s0, c0) = sin_cos(x[0]);
+        let (s1, c1) = sin_cos(x[1]);
+        (s[0], c[0], s[1], c[1]) = (s0, c0, s1, c1);
+    }
+    if 3 < N {
+        let (s0, c0) = sin_cos(x[2]);
+        let (s1, c1) = sin_cos(x[3]);
+        (s[2], c[2], s[3], c[3]) = (s0, c0, s1, c1);
+    }
+    if 5 < N {
+        let (s0, c0) = sin_cos(x[4]);
+        let (s1, c1) = sin_cos(x[5]);
+        (s[4], c[4], s[5], c[5]) = (s0, c0, s1, c1);
+    }
+    if 7 < N {
+        let (s0, c0) = sin_cos(x[6]);
+        let (s1, c1) = sin_cos(x[7]);
+        (s[6], c[6], s[7], c[7]) = (s0, c0, s1, c1);
     }
     (s, c)
 }
@@ -11661,9 +11695,10 @@ pub mod f32 {
         let c = w + z2 * ((0.041666646 + z * -0.0013887316) + z2 * 0.000024433157);
         sin_cos_quadrant(t, s, c)
     }
-    /// [`sin_cos`] of each of `x`'s angles, side by side: the compiler unrolls the loop and
-    /// evaluates the polynomials in SIMD lanes, two angles per step. The values are
-    /// `sin_cos`'s, bit for bit.
+    /// [`sin_cos`] of each of `x`'s angles (an even number), side by side: the compiler
+    /// unrolls the loop and evaluates the polynomials in SIMD lanes, two angles per step.
+    /// The values are `sin_cos`'s, bit for bit.
+    #[cfg(target_arch = "x86_64")]
     #[must_use]
     #[inline(always)]
     #[allow(dead_code)]
@@ -11673,6 +11708,39 @@ pub mod f32 {
             let (s0, c0) = sin_cos(x[2 * k]);
             let (s1, c1) = sin_cos(x[2 * k + 1]);
             (s[2 * k], c[2 * k], s[2 * k + 1], c[2 * k + 1]) = (s0, c0, s1, c1);
+        }
+        (s, c)
+    }
+    /// [`sin_cos`] of each of `x`'s angles (an even number, at most eight), two per step,
+    /// the steps unrolled: each `if` is on the constant `N`, decided at compile time, so
+    /// that targets without SIMD (a Cortex-M4F) keep no loop. The values are
+    /// `sin_cos`'s, bit for bit.
+    #[cfg(not(target_arch = "x86_64"))]
+    #[must_use]
+    #[inline(always)]
+    #[allow(dead_code)]
+    fn sin_cos_all<const N: usize>(x: [f32; N]) -> ([f32; N], [f32; N]) {
+        const { assert!(N % 2 == 0 && N <= 8) };
+        let (mut s, mut c) = ([0.0; N], [0.0; N]);
+        if 1 < N {
+            let (s0, c0) = sin_cos(x[0]);
+            let (s1, c1) = sin_cos(x[1]);
+            (s[0], c[0], s[1], c[1]) = (s0, c0, s1, c1);
+        }
+        if 3 < N {
+            let (s0, c0) = sin_cos(x[2]);
+            let (s1, c1) = sin_cos(x[3]);
+            (s[2], c[2], s[3], c[3]) = (s0, c0, s1, c1);
+        }
+        if 5 < N {
+            let (s0, c0) = sin_cos(x[4]);
+            let (s1, c1) = sin_cos(x[5]);
+            (s[4], c[4], s[5], c[5]) = (s0, c0, s1, c1);
+        }
+        if 7 < N {
+            let (s0, c0) = sin_cos(x[6]);
+            let (s1, c1) = sin_cos(x[7]);
+            (s[6], c[6], s[7], c[7]) = (s0, c0, s1, c1);
         }
         (s, c)
     }

@@ -256,25 +256,51 @@ fn atan2_sqrt(prec: Precision) -> TokenStream {
 }
 
 /// `sin_cos_all(x)`: [`sin_cos`] of several angles side by side, which
-/// the compiler unrolls and evaluates two (`f64`) or four (`f32`) to an
-/// SSE register. Each lane is `sin_cos` of its angle, bit for bit.
+/// the compiler evaluates two (`f64`) or four (`f32`) to an SSE register.
+/// Each lane is `sin_cos` of its angle, bit for bit.
 ///
-/// Each step of its loop computes two angles, as two calls (`x.len()` is
-/// even: the printer pads to whole registers). A plain loop over the
-/// angles measured the same on baseline x86-64, but with AVX (`-C
-/// target-cpu=native`) the compiler vectorised it four angles at a time
-/// from a stack copy of `x`, which its stores could not forward to the
-/// wide load: the UR10's `forward_kinematics` took 40.8 instead of 30.6
-/// ns, `mass_matrix` 51.6 instead of 45.8 and `torques` 71.6 instead of
-/// 64.8 (alternating runs, 2026-12-16). Four calls per step (an `f32`
-/// register's worth) cost the `f32` functions 9–28 % more instructions;
-/// two cost them within ±0.4 %.
+/// Each step computes two angles, as two calls (`x.len()` is even: the
+/// printer pads to whole registers). A plain loop over the angles measured
+/// the same on baseline x86-64, but with AVX (`-C target-cpu=native`) the
+/// compiler vectorised it four angles at a time from a stack copy of `x`,
+/// which its stores could not forward to the wide load: the UR10's
+/// `forward_kinematics` took 40.8 instead of 30.6 ns, `mass_matrix` 51.6
+/// instead of 45.8 and `torques` 71.6 instead of 64.8 (alternating runs,
+/// 2026-12-16). Four calls per step (an `f32` register's worth) cost the
+/// `f32` functions 9–28 % more instructions; two cost them within ±0.4 %.
+///
+/// On x86-64 the printed `sin_cos_all` is that loop: LLVM vectorises its
+/// body (seeded by the stores to `s` and `c`) and then unrolls it. On
+/// other targets it is the same steps printed unrolled, one per pair of
+/// the [`ANGLES_PER_CALL`](crate::schedule::ANGLES_PER_CALL) angles, each
+/// under `if 2k + 1 < N`, a constant of the instance that the compiler
+/// folds: on `thumbv7em-none-eabihf` (Cortex-M4F, no SIMD, so nothing
+/// shrinks the body) LLVM kept the loop, a backward branch in every `f32`
+/// function that computes angles (`benches/thumbv7em.rs` checks the
+/// compiled code). The unrolled steps on x86-64 instead gave the arrays
+/// to SROA before the vectoriser saw a store: `forward_kinematics` took
+/// 512 instructions per call instead of 344, `torques` 1,191 instead of
+/// 1,025, `f32::mass_matrix` 691 instead of 481 (`cargo bench --bench
+/// instructions`, 2026-12-21).
 fn sin_cos_all(prec: Precision) -> TokenStream {
     let ty = prec.ty();
+    let most = crate::schedule::ANGLES_PER_CALL;
+    let steps = (0..most / 2).map(|k| {
+        let (a, b) = (Literal::usize_unsuffixed(2 * k), Literal::usize_unsuffixed(2 * k + 1));
+        quote! {
+            if #b < N {
+                let (s0, c0) = sin_cos(x[#a]);
+                let (s1, c1) = sin_cos(x[#b]);
+                (s[#a], c[#a], s[#b], c[#b]) = (s0, c0, s1, c1);
+            }
+        }
+    });
+    let most = Literal::usize_unsuffixed(most);
     quote! {
-        /// [`sin_cos`] of each of `x`'s angles, side by side: the compiler unrolls the loop and
-        /// evaluates the polynomials in SIMD lanes, two angles per step. The values are
-        /// `sin_cos`'s, bit for bit.
+        /// [`sin_cos`] of each of `x`'s angles (an even number), side by side: the compiler
+        /// unrolls the loop and evaluates the polynomials in SIMD lanes, two angles per step.
+        /// The values are `sin_cos`'s, bit for bit.
+        #[cfg(target_arch = "x86_64")]
         #[must_use]
         #[inline(always)]
         #[allow(dead_code)]
@@ -285,6 +311,21 @@ fn sin_cos_all(prec: Precision) -> TokenStream {
                 let (s1, c1) = sin_cos(x[2 * k + 1]);
                 (s[2 * k], c[2 * k], s[2 * k + 1], c[2 * k + 1]) = (s0, c0, s1, c1);
             }
+            (s, c)
+        }
+
+        /// [`sin_cos`] of each of `x`'s angles (an even number, at most eight), two per step,
+        /// the steps unrolled: each `if` is on the constant `N`, decided at compile time, so
+        /// that targets without SIMD (a Cortex-M4F) keep no loop. The values are
+        /// `sin_cos`'s, bit for bit.
+        #[cfg(not(target_arch = "x86_64"))]
+        #[must_use]
+        #[inline(always)]
+        #[allow(dead_code)]
+        fn sin_cos_all<const N: usize>(x: [#ty; N]) -> ([#ty; N], [#ty; N]) {
+            const { assert!(N % 2 == 0 && N <= #most) };
+            let (mut s, mut c) = ([0.0; N], [0.0; N]);
+            #(#steps)*
             (s, c)
         }
     }
