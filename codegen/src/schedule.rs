@@ -220,9 +220,11 @@ impl Schedule<'_> {
 pub type AngleCall = Vec<Option<SinCos>>;
 
 /// At most this many angles go to one call ([`Schedule::angle_calls`]),
-/// so that the Rust `sin_cos_all`'s loop is always unrolled (checked in
-/// the compiled code by `codegen/tests/descriptions.rs`): a robot with more
-/// joints makes several calls. The C takes the same groups.
+/// so that the Rust `sin_cos_all`'s loop is always unrolled on x86-64
+/// (checked in the compiled code by `codegen/tests/descriptions.rs`), and
+/// its unrolled steps elsewhere cover every call (`benches/thumbv7em.rs`
+/// checks a Cortex-M4F): a robot with more joints makes several calls. The
+/// C takes the same groups.
 pub const ANGLES_PER_CALL: usize = 8;
 
 /// Whether `id` is an argument, or a sum or difference of arguments.

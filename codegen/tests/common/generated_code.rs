@@ -11,9 +11,12 @@ use std::path::Path;
 pub const FORBIDDEN: [&str; 10] = ["if", "match", "for", "while", "loop", "unsafe", "panic", "unwrap", "Vec", "Box"];
 
 /// Every identifier of `code`, except the `for` of an `impl Trait for Type`
-/// header (the x4 lanes' arithmetic), which is not a loop, and the body of
-/// `sin_cos_all`, whose loop over at most eight angles the compiler unrolls
-/// (the assembly checks of `codegen/tests/descriptions.rs` find no jump).
+/// header (the x4 lanes' arithmetic), which is not a loop, and the bodies
+/// of `sin_cos_all`: on x86-64 a loop over at most eight angles that the
+/// compiler unrolls (the assembly checks of `codegen/tests/descriptions.rs`
+/// find no jump), elsewhere the same steps unrolled under `if`s on the
+/// constant `N` (`benches/thumbv7em.rs` and `tests/thumbv7em_analysis.rs`
+/// find no branch on a Cortex-M4F).
 /// Also skipped: the loops of inverse kinematics, which are loops by nature
 /// (`mod ik_kernel`: limits, statuses, damped least squares; and the bodies
 /// of `inverse_kinematics` and `inverse_kinematics_near`, which call it);
