@@ -1,5 +1,8 @@
 """Side by side: kanegen's Python package and Pinocchio's Python bindings on
-the UR10 (robots/ur10.urdf for both), per call, best of 5 loops.
+the UR10 (robots/ur10.urdf for both), per call. The machines here drift by
+tens of percent within a minute, so each figure is measured in ROUNDS
+rounds that alternate the two (each the best of 3 loops of CALLS calls),
+and the table gives the medians and each ratio's median and range.
 
     pip install pin==4.1.0        # Pinocchio 4.1's Python bindings
     python python/bench/bench.py  # from the repository root
@@ -19,7 +22,8 @@ import kanegen
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 URDF = os.path.join(ROOT, "robots", "ur10.urdf")
-LOOPS, CALLS, BATCH = 5, int(os.environ.get("CALLS", 20000)), int(os.environ.get("BATCH", 100000))
+LOOPS, CALLS, BATCH = 3, int(os.environ.get("CALLS", 20000)), int(os.environ.get("BATCH", 100000))
+ROUNDS = int(os.environ.get("ROUNDS", 5))
 
 
 def best(f, *args, n=CALLS):
@@ -81,28 +85,39 @@ def main():
         pin_fns = {}
     args = {"torques": (q, qd, qdd), "mass_matrix": (q,), "forward_dynamics": (q, qd, tau),
             "torques_derivatives": (q, qd, qdd)}
+    med = lambda xs: float(np.median(xs))  # noqa: E731
     for name, a in args.items():
-        k_ref = best(getattr(ref, name), *a)
-        k_fast = best(getattr(fast, name), *a)
-        p = best(pin_fns[name][1]) if name in pin_fns else float("nan")
-        rows.append((name, pin_fns.get(name, ("-",))[0], p, k_ref, k_fast))
-    print(f"single call, µs (best of {LOOPS} loops of {CALLS} calls)")
-    print(f"| function | Pinocchio | Pinocchio µs | kanegen reference µs | kanegen compiled µs | compiled / Pinocchio |")
+        p, r, c = [], [], []
+        for _ in range(ROUNDS):
+            if name in pin_fns:
+                p.append(best(pin_fns[name][1]))
+            c.append(best(getattr(fast, name), *a))
+            r.append(best(getattr(ref, name), *a, n=CALLS // 4))
+        ratios = [x / y for x, y in zip(p, c)] or [float("nan")]
+        rows.append((name, pin_fns.get(name, ("-",))[0], med(p) if p else float("nan"), med(r), med(c), ratios))
+    print(f"single call, µs: medians of {ROUNDS} alternating rounds, each the best of {LOOPS} loops of {CALLS} calls")
+    print("| function | Pinocchio | Pinocchio µs | kanegen reference µs | kanegen compiled µs | compiled / Pinocchio (median, range) |")
     print("|---|---|---|---|---|---|")
-    for name, pname, p, r, c in rows:
-        print(f"| `{name}` | `{pname}` | {p:.2f} | {r:.2f} | {c:.3f} | {p / c:.2f}× |")
+    for name, pname, p, r, c, ratios in rows:
+        print(f"| `{name}` | `{pname}` | {p:.2f} | {r:.2f} | {c:.3f} | {med(ratios):.2f}× ({min(ratios):.2f}–{max(ratios):.2f}) |")
     # Batches.
     Q, QD, QDD = (rng.uniform(-1, 1, (BATCH, 6)) for _ in range(3))
-    k_batch = best_once(fast.torques, Q, QD, QDD) / BATCH * 1e9
-    r_batch = best_once(ref.torques, Q[: BATCH // 10], QD[: BATCH // 10], QDD[: BATCH // 10], loops=2) / (BATCH // 10) * 1e9
-    print(f"\nbatch of {BATCH} states, ns per state (best of {LOOPS})")
-    line = f"kanegen compiled torques: {k_batch:.1f} ns; reference: {r_batch:.0f} ns"
-    if pin is not None:
-        def loop():
-            for k in range(BATCH):
-                pin.rnea(model, data, Q[k], QD[k], QDD[k])
-        p_batch = best_once(loop, loops=3) / BATCH * 1e9
-        line += f"; Pinocchio Python loop of rnea: {p_batch:.0f} ns ({p_batch / k_batch:.1f}×)"
+    small = BATCH // 10
+    k_batch, p_batch, r_batch = [], [], []
+    for _ in range(ROUNDS):
+        k_batch.append(best_once(fast.torques, Q, QD, QDD) / BATCH * 1e9)
+        r_batch.append(best_once(ref.torques, Q[:small], QD[:small], QDD[:small], loops=1) / small * 1e9)
+        if pin is not None:
+            def loop():
+                for k in range(small):
+                    pin.rnea(model, data, Q[k], QD[k], QDD[k])
+            p_batch.append(best_once(loop, loops=1) / small * 1e9)
+    print(f"\nbatch of {BATCH} states of `torques`, ns per state (medians of {ROUNDS} rounds)")
+    line = f"kanegen compiled: {med(k_batch):.1f} ns; reference: {med(r_batch):.0f} ns"
+    if p_batch:
+        ratios = [x / y for x, y in zip(p_batch, k_batch)]
+        line += (f"; a Python loop of Pinocchio's rnea: {med(p_batch):.0f} ns "
+                 f"({med(ratios):.1f}×, range {min(ratios):.1f}–{max(ratios):.1f}×)")
     print(line)
     print("\ncompile step (fresh cache, then a second start)")
     for name, (cold, warm, recompiled) in compile_times.items():

@@ -25,6 +25,13 @@ pyo3::create_exception!(
     "A robot file, option or identification that kanegen refuses; the message is the command line's (file:line: element: reason)."
 );
 
+pyo3::create_exception!(
+    kanegen,
+    KanegenNote,
+    pyo3::exceptions::PyUserWarning,
+    "A note about a robot file (an angle snapped to an exact right angle, a URDF joint friction taken), a UserWarning; `warnings.filterwarnings(\"ignore\", category=kanegen.KanegenNote)` silences them."
+);
+
 /// One method per row of the generator's table, under its Rust name, with
 /// the row's arguments (`lambda` is `lambda_`, a keyword in Python).
 /// `function_table()` lists the rows, so a test checks that none is missing.
@@ -120,6 +127,7 @@ fn _kanegen(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<Robot>()?;
     m.add_class::<identify::Identification>()?;
     m.add("KanegenError", m.py().get_type::<KanegenError>())?;
+    m.add("KanegenNote", m.py().get_type::<KanegenNote>())?;
     m.add_function(wrap_pyfunction!(function_table, m)?)?;
     m.add_function(wrap_pyfunction!(generate, m)?)?;
     m.add_function(wrap_pyfunction!(identify::identify, m)?)?;

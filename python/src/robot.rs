@@ -78,7 +78,12 @@ impl Robot {
     ) -> PyResult<Robot> {
         let warnings = py.import("warnings")?;
         for w in config.warnings() {
-            warnings.call_method1("warn", (format!("{}: {w}", w.label()),))?;
+            let text = format!("{}: {w}", w.label());
+            if w.label() == "note" {
+                warnings.call_method1("warn", (text, py.get_type::<crate::KanegenNote>()))?;
+            } else {
+                warnings.call_method1("warn", (text,))?;
+            }
         }
         let mb = config.multibody().map_err(failed)?;
         let functions = functions_of(&mb, parameters);

@@ -177,7 +177,8 @@ def test_snapped_angles(recwarn):
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
         snapped = kanegen.Robot(path, tip="panda_hand", lock=lock)
-    assert any("panda.urdf:" in str(w.message) and "snapped" in str(w.message) for w in caught)
+    notes = [w for w in caught if issubclass(w.category, kanegen.KanegenNote)]
+    assert any("panda.urdf:" in str(w.message) and "snapped" in str(w.message) for w in notes)
     exact = kanegen.Robot(path, tip="panda_hand", lock=lock, exact_angles=True)
     q = np.linspace(-1, 1, 7)
     assert np.abs(snapped.mass_matrix(q) - exact.mass_matrix(q)).max() < 1e-9
