@@ -1,7 +1,7 @@
 //! `kanegen.identify(robot, t, q, tau, ...)`: the command line's
 //! identification (`kanegen identify`) on numpy arrays. The arrays are
-//! written to a CSV in a temporary directory at full precision (17
-//! significant digits, which read back to the same doubles), the command's
+//! written to a CSV in a temporary directory by the command line's table
+//! writer (each number the shortest text that reads back to it), the command's
 //! own code runs on it, and the result is the `identified.toml` it writes,
 //! so the values are those of the CLI on the same data.
 
@@ -11,7 +11,6 @@ use kanegen::identified::Identified;
 use numpy::{PyReadonlyArray1, PyReadonlyArray2};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
-use std::fmt::Write;
 use std::path::PathBuf;
 
 /// What `identify` found: the base parameters (`names`, `values`,
@@ -117,9 +116,12 @@ pub fn identify(
     let n = robot.mb.dof();
     let t = t.as_array();
     let samples = t.len();
-    let mut columns: Vec<(String, Vec<f64>)> = vec![("t".into(), t.to_vec())];
-    let mut add = |prefix: &str, a: Option<&PyReadonlyArray2<'_, f64>>| -> PyResult<()> {
-        let Some(a) = a else { return Ok(()) };
+    // The recording as `kanegen identify` reads it: `t`, then each block of
+    // joint columns, by the command line's own table writer.
+    let mut columns = vec!["t".to_string()];
+    let mut blocks: Vec<numpy::ndarray::ArrayView2<'_, f64>> = Vec::new();
+    for (prefix, a) in [("q", Some(&q)), ("qd", qd.as_ref()), ("qdd", qdd.as_ref()), ("tau", Some(&tau))] {
+        let Some(a) = a else { continue };
         let a = a.as_array();
         if a.shape() != [samples, n] {
             return Err(PyValueError::new_err(format!(
@@ -127,24 +129,16 @@ pub fn identify(
                 a.shape()
             )));
         }
-        for j in 0..n {
-            columns.push((format!("{prefix}{}", j + 1), a.column(j).to_vec()));
-        }
-        Ok(())
-    };
-    add("q", Some(&q))?;
-    add("qd", qd.as_ref())?;
-    add("qdd", qdd.as_ref())?;
-    add("tau", Some(&tau))?;
+        columns.extend(kanegen::csv::numbered(prefix, n));
+        blocks.push(a);
+    }
+    let rows: Vec<Vec<f64>> = (0..samples)
+        .map(|k| std::iter::once(t[k]).chain(blocks.iter().flat_map(|b| b.row(k).to_vec())).collect())
+        .collect();
     let dir =
         tempfile::tempdir().map_err(|e| KanegenError::new_err(format!("identify: a temporary directory: {e}")))?;
     let data = dir.path().join("recording.csv");
-    let mut csv = columns.iter().map(|(c, _)| c.as_str()).collect::<Vec<_>>().join(",");
-    csv.push('\n');
-    for k in 0..samples {
-        let row: Vec<String> = columns.iter().map(|(_, v)| format!("{:?}", v[k])).collect();
-        let _ = writeln!(csv, "{}", row.join(","));
-    }
+    let csv = kanegen::csv::format(&columns, &rows);
     std::fs::write(&data, csv).map_err(|e| KanegenError::new_err(format!("identify: {}: {e}", data.display())))?;
     let request = kanegen::identify::Request {
         robot: path,
