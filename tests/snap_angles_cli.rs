@@ -6,11 +6,14 @@ use std::process::Command;
 const UR10: &str = "codegen/tests/data/snap/ur10_ros.urdf";
 
 fn kanegen(args: &[&str]) -> (i32, String) {
-    let out = std::env::temp_dir().join(format!("kanegen-snap-cli-{}.rs", std::process::id()));
+    static CALLS: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
+    let call = CALLS.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+    let out = std::env::temp_dir().join(format!("kanegen-snap-cli-{}-{call}.rs", std::process::id()));
     let mut all = vec!["generate", "--functions", "forward_kinematics", "--out", out.to_str().unwrap()];
     all.extend(args);
     let run = Command::new(env!("CARGO_BIN_EXE_kanegen")).args(&all).current_dir(env!("CARGO_MANIFEST_DIR")).output();
     let run = run.unwrap();
+    let _ = std::fs::remove_file(&out);
     (run.status.code().unwrap_or(-1), String::from_utf8(run.stderr).unwrap())
 }
 

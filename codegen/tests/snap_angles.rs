@@ -21,15 +21,43 @@ fn exact_text(text: &str) -> String {
         .fold(text.replace("3.14159265359", &std::f64::consts::PI.to_string()), |t, (from, to)| t.replace(from, to))
 }
 
-/// A copy of `file` with exact right angles, in a directory of its own.
-fn exact_copy(file: &Path) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("kanegen-snap-{}", std::process::id()));
+/// A copy of a robot file in a directory of its own, removed when dropped.
+struct TempCopy {
+    dir: PathBuf,
+    file: PathBuf,
+}
+
+impl std::ops::Deref for TempCopy {
+    type Target = Path;
+    fn deref(&self) -> &Path {
+        &self.file
+    }
+}
+
+impl AsRef<Path> for TempCopy {
+    fn as_ref(&self) -> &Path {
+        &self.file
+    }
+}
+
+impl Drop for TempCopy {
+    fn drop(&mut self) {
+        let _ = std::fs::remove_dir_all(&self.dir);
+    }
+}
+
+/// A copy of `file` with exact right angles, in a directory of its own
+/// (one per call: the tests run in parallel).
+fn exact_copy(file: &Path) -> TempCopy {
+    static CALLS: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
+    let call = CALLS.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+    let dir = std::env::temp_dir().join(format!("kanegen-snap-{}-{call}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
-    let copy = dir.join(file.file_name().unwrap());
+    let copy = TempCopy { file: dir.join(file.file_name().unwrap()), dir };
     let text = std::fs::read_to_string(file).unwrap();
     let exact = exact_text(&text);
     assert_ne!(exact, text, "{}: no ROS decimal to replace", file.display());
-    std::fs::write(&copy, exact).unwrap();
+    std::fs::write(&copy.file, exact).unwrap();
     copy
 }
 
@@ -154,7 +182,7 @@ fn toml_angles_and_axes_snap_and_1_5708_is_warned_about() {
     let exact_file = exact_copy(&file);
     let exact_text = std::fs::read_to_string(&exact_file).unwrap().replace("1.5708,", "\"pi/2\",");
     std::fs::write(&exact_file, exact_text.replace("1e-9", "0.0")).unwrap();
-    let exact = Config::from_file(&exact_file).multibody().unwrap();
+    let exact = Config::from_file(&*exact_file).multibody().unwrap();
     assert_eq!(wide.multibody().unwrap(), exact);
     assert_ne!(Config::from_file(&file).multibody().unwrap(), exact, "1.5708 kept by default");
 }

@@ -2,8 +2,10 @@
 and a tree (two fingers on a wrist), each on the reference engine and compiled (once per
 session, into a cache directory of the session's own)."""
 
+import atexit
 import os
 import pathlib
+import shutil
 import tempfile
 
 import numpy as np
@@ -12,8 +14,10 @@ import pytest
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 DATA = pathlib.Path(__file__).resolve().parent / "data"
 
-# A cache of this session's own, set before kanegen compiles anything.
+# A cache of this session's own, set before kanegen compiles anything, and removed at exit
+# (the loaded libraries stay mapped).
 os.environ["KANEGEN_CACHE_DIR"] = tempfile.mkdtemp(prefix="kanegen-pytest-cache-")
+atexit.register(shutil.rmtree, os.environ["KANEGEN_CACHE_DIR"], ignore_errors=True)
 
 import kanegen  # noqa: E402
 
