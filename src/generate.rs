@@ -1,4 +1,4 @@
-//! `kanegen generate ROBOT.{toml,urdf} [--tip LINK] [--lock J=V]… [--out FILE.rs]`
+//! `kanegen generate ROBOT.{toml,urdf} [--tip LINK] [--frames L1,L2,…] [--lock J=V]… [--out FILE.rs]`
 //! (or `--lang c --out DIR [--prefix NAME] [--unicode-comments]`;
 //! `--snap-angles TOL` or `--exact-angles`): the code generator from the
 //! command line.
@@ -14,6 +14,8 @@ pub struct Request {
     pub robot: PathBuf,
     /// The tip link, if the tree needs one named.
     pub tip: Option<String>,
+    /// `--frames`: the links of the frame functions, in order ([`Config::frames`]).
+    pub frames: Vec<String>,
     /// `JOINT=VALUE` locks (value in rad or m; `pi/2` style allowed).
     pub lock: Vec<String>,
     /// Where to write the module (stdout when `None`); for [`Lang::C`], the
@@ -165,6 +167,10 @@ pub fn generate(req: &Request) -> Result<Report, GenerateError> {
     }
     if let Some(tip) = &req.tip {
         config = config.tip(tip);
+    }
+    if !req.frames.is_empty() {
+        let frames: Vec<&str> = req.frames.iter().map(String::as_str).collect();
+        config = config.frames(&frames);
     }
     for l in &req.lock {
         let (joint, value) = crate::lock::parse_lock(l)?;

@@ -137,6 +137,11 @@ enum Command {
         /// (required when the tree has more than one moving leaf).
         #[arg(long)]
         tip: Option<String>,
+        /// Also generate `frame_placements`, `frame_jacobians` and
+        /// `frame_jacobians_dot_v` for these links, in this order, e.g.
+        /// `--frames forearm_link,wrist_3_link` (any link; docs/frames.md).
+        #[arg(long, value_delimiter = ',', value_name = "LINK,...")]
+        frames: Vec<String>,
         /// Lock a joint at a position, e.g. `--lock finger=0.02` or
         /// `--lock wrist=pi/2` (rad or m); repeatable.
         #[arg(long, value_name = "JOINT=VALUE")]
@@ -330,6 +335,7 @@ fn main() -> ExitCode {
         Command::Generate {
             robot,
             tip,
+            frames,
             lock,
             out,
             lang,
@@ -347,6 +353,7 @@ fn main() -> ExitCode {
             let request = kanegen::generate::Request {
                 robot,
                 tip,
+                frames,
                 lock,
                 out,
                 lang: lang.into(),

@@ -91,6 +91,8 @@ pub fn generated(f: Function, a: &Arguments<f64>) -> Vec<f64> {
             vec![w, ratio]
         }
         Function::KaneTorques => ur10::torques(q, qd, qdd).to_vec(),
+        // The generated UR10 has no frames (`Config::frames`): no outputs, as its `MultiBody` has none.
+        Function::FramePlacements | Function::FrameJacobians | Function::FrameJacobiansDotV => Vec::new(),
         Function::InverseKinematics => {
             let pose: [[f64; 4]; 4] =
                 std::array::from_fn(|r| std::array::from_fn(|c| a.pose.get(4 * r + c).copied().unwrap_or(f64::NAN)));

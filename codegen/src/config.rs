@@ -12,6 +12,8 @@ use crate::trace::{self, Function};
 use crate::{check, parameters, print, Error};
 use std::path::{Path, PathBuf};
 
+mod select;
+
 /// The language [`Config`] prints.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub enum Lang {
@@ -212,6 +214,29 @@ impl Config {
         self
     }
 
+    /// The links whose frames `frame_placements`, `frame_jacobians` and
+    /// `frame_jacobians_dot_v` report, in this order (K = `links.len()`):
+    /// any link, on a moving body (a fixed child merged into its body keeps
+    /// its fixed offset) or fixed to the base (a constant placement, zero
+    /// Jacobian). With frames, the three functions are added to those
+    /// generated, unless [`Config::functions`] names one of them (then only
+    /// those named are). An empty list means no frames, as without this
+    /// call; an empty name, a name given twice or one that names no link is
+    /// an error of [`Config::generate`] naming it. The single
+    /// [`Config::tip`] is unchanged.
+    ///
+    /// ```
+    /// use kanegen_codegen::{Config, Function, Robot};
+    /// let g = Config::new(Robot::ur10()).frames(&["elbow", "wrist3"]).generate().unwrap();
+    /// assert!(g.code.contains("pub const FRAME_NAMES: [&str; 2] = [\"elbow\", \"wrist3\"];"));
+    /// assert!(g.op_counts.iter().any(|(f, _)| *f == Function::FrameJacobians));
+    /// ```
+    #[must_use = "the changed Config is returned, not kept in place"]
+    pub fn frames(mut self, links: &[&str]) -> Self {
+        self.options.frames = links.iter().map(|l| l.to_string()).collect();
+        self
+    }
+
     /// Turns `joint` into a fixed joint at `position` (rad or m).
     #[must_use = "the changed Config is returned, not kept in place"]
     pub fn lock(mut self, joint: &str, position: f64) -> Self {
@@ -397,7 +422,7 @@ impl Config {
     /// Traces every requested function of the robot (stages 1 and 2).
     pub fn trace(&self) -> Result<Vec<trace::Traced>, Error> {
         let mb = self.multibody()?;
-        let (functions, _) = self.available(&mb, self.functions.clone())?;
+        let (functions, _) = self.available(&mb, self.with_frames(&mb, self.functions.clone())?)?;
         Ok(trace::trace_all(&mb, &functions))
     }
 
@@ -411,6 +436,7 @@ impl Config {
     pub(crate) fn generate_with_stem(&self, stem: Option<&str>) -> Result<Generated, Error> {
         let mb = self.multibody()?;
         let (functions, ik) = self.with_inverse_kinematics(&mb)?;
+        let functions = self.with_frames(&mb, functions)?;
         let (functions, left_out) = self.available(&mb, functions)?;
         let traced = trace::trace_all(&mb, &functions); // 1, 2: trace, simplify
         let schedules = self.scheduled(&traced)?; // 3: schedule (and the f32 range)
@@ -474,32 +500,6 @@ impl Config {
         Ok((kept, Some(format!("kanegen: left out {}: {why}", names.join(", ")))))
     }
 
-    /// The functions to generate with `inverse_kinematics` added where the
-    /// arm has a closed form and the IK is on, and what the module says of
-    /// its IK; an `inverse_kinematics` asked for by name of an arm without a
-    /// closed form is an error naming the reason.
-    fn with_inverse_kinematics(&self, mb: &MultiBody) -> Result<(Vec<Function>, Option<print::IkConstants>), Error> {
-        let mut functions = self.functions.clone();
-        let asked = functions.contains(&Function::InverseKinematics);
-        if !self.inverse_kinematics && !asked {
-            return Ok((functions, None));
-        }
-        let c = crate::ik::classify(mb);
-        let closed = c.geometry().is_some();
-        if asked && !closed {
-            return Err(description::invalid(
-                "functions",
-                format!("`inverse_kinematics` needs a closed-form arm; {} (`inverse_kinematics_near` solves it numerically)", c.summary()),
-            )
-            .into());
-        }
-        if closed && !asked && functions.contains(&Function::ForwardKinematics) {
-            functions.push(Function::InverseKinematics);
-        }
-        let ik = print::IkConstants { family: c.name(), summary: c.summary(), slots: c.slot_doc() };
-        Ok((functions, Some(ik)))
-    }
-
     /// The C math backend [`Config::math`] asks for.
     fn c_math(&self) -> CMath {
         match self.math {
@@ -540,5 +540,6 @@ fn constants(mb: &MultiBody, ik: Option<print::IkConstants>) -> print::ModelCons
     let parameters = parameters::standard_parameters(mb);
     let base = parameters::base::BaseParameters::of(mb);
     let base_parameters = base.of_parameters(&parameters);
-    print::ModelConstants { joints, parameters, base_parameters, base_names: base.names, ik }
+    let frames = mb.frames.iter().map(|f| f.name.as_str()).collect();
+    print::ModelConstants { joints, parameters, base_parameters, base_names: base.names, ik, frames }
 }

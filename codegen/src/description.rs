@@ -82,6 +82,9 @@ pub struct Options {
     pub tip: Option<String>,
     /// Joints to turn into fixed ones at the given position (rad or m).
     pub lock: Vec<(String, f64)>,
+    /// The links whose frames the frame functions report, in order
+    /// ([`crate::Config::frames`]); empty for none.
+    pub frames: Vec<String>,
 }
 
 /// What is wrong with a description, naming the element.

@@ -8,7 +8,7 @@ use crate::description::{invalid, Description, DescriptionError, JointSpec, Opti
 use crate::load::short;
 use crate::math::Iso;
 use crate::model::JointKind;
-use crate::multibody::{Body, MultiBody};
+use crate::multibody::{Body, Frame, MultiBody};
 
 /// Where a link sits in the canonical tree.
 struct Attach {
@@ -229,8 +229,37 @@ impl Description {
         for b in &mut bodies {
             b.inertia = b.link.spatial_inertia();
         }
-        Ok(MultiBody { name: self.name.clone(), gravity: self.gravity, bodies, tip })
+        let frames = frames(&attach, joints, &options.frames)?;
+        Ok(MultiBody { name: self.name.clone(), gravity: self.gravity, bodies, tip, frames })
     }
+}
+
+/// The frames of `names` ([`Options::frames`]), in order: any link, on a
+/// moving body (a merged fixed child keeps its fixed offset) or fixed to
+/// the base. An empty name, a name given twice, a joint's name or one that
+/// names no link is an error naming it.
+fn frames(attach: &[(String, Attach)], joints: &[JointSpec], names: &[String]) -> Result<Vec<Frame>, DescriptionError> {
+    let mut frames: Vec<Frame> = Vec::with_capacity(names.len());
+    for (k, name) in names.iter().enumerate() {
+        if name.is_empty() {
+            return Err(invalid("frames", format!("frame {} of {} is an empty link name", k + 1, names.len())));
+        }
+        if frames.iter().any(|f| f.name == *name) {
+            return Err(invalid(format!("link `{name}`"), "is named twice as a frame: name each frame once"));
+        }
+        let Some((_, a)) = attach.iter().find(|(n, _)| n == name) else {
+            let reason = match joints.iter().find(|j| j.name == *name) {
+                Some(j) => format!(
+                    "cannot be a frame: `{name}` is a joint, and a frame is a link; its child link is `{}`",
+                    j.child
+                ),
+                None => "cannot be a frame: no link has this name".to_string(),
+            };
+            return Err(invalid(format!("link `{name}`"), reason));
+        };
+        frames.push(Frame { name: name.clone(), body: a.body, placement: a.frame });
+    }
+    Ok(frames)
 }
 
 #[cfg(test)]

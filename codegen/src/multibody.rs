@@ -59,6 +59,23 @@ pub struct MultiBody {
     /// The tip frame for forward kinematics and the Jacobian: a body and a
     /// fixed transform from its body frame.
     pub tip: (usize, Iso),
+    /// The frames of `frame_placements`, `frame_jacobians` and
+    /// `frame_jacobians_dot_v` ([`crate::Config::frames`]), in the order
+    /// given; empty unless frames were asked for.
+    pub frames: Vec<Frame>,
+}
+
+/// One named frame of [`MultiBody::frames`]: a link's frame, on a moving
+/// body or fixed to the base.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Frame {
+    /// The link's name.
+    pub name: String,
+    /// The body it is part of; `None` for a link fixed to the base.
+    pub body: Option<usize>,
+    /// Its frame in that body's frame (in the base frame when `body` is
+    /// `None`), fixed offsets of merged links included.
+    pub placement: Iso,
 }
 
 impl MultiBody {

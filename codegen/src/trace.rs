@@ -25,6 +25,9 @@ pub enum Shape {
     Matrix(usize, usize),
     /// One `T` (`manipulability`'s two figures).
     Scalar,
+    /// `[[[T; cols]; rows]; count]`: `count` matrices, each row-major (one
+    /// per frame of `frame_placements` and `frame_jacobians`).
+    Stack(usize, usize, usize),
 }
 
 impl Shape {
@@ -34,6 +37,7 @@ impl Shape {
             Shape::Vector(n) => n,
             Shape::Matrix(rows, cols) => rows * cols,
             Shape::Scalar => 1,
+            Shape::Stack(count, rows, cols) => count * rows * cols,
         }
     }
 

@@ -120,7 +120,7 @@ fn random_description(seed: u64, n: usize, tree: bool, drive: bool) -> (Descript
     }
     let tip = joints.iter().rev().find(|j| j.kind != JointKind::Fixed).map(|j| j.child.clone());
     let d = Description { name: "random".into(), gravity: [0.0, 0.0, -9.81], base: "base".into(), joints };
-    (d, Options { tip, lock: vec![] })
+    (d, Options { tip, lock: vec![], ..Options::default() })
 }
 
 fn rel_err(a: &[f64], b: &[f64]) -> f64 {

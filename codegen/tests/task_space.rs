@@ -99,7 +99,7 @@ fn random_arm(seed: u64, n: usize) -> MultiBody {
         })
         .collect();
     let d = Description { name: format!("random{n}"), gravity: [0.0, 0.0, -9.81], base: "base".into(), joints };
-    d.multibody(&Options { tip: Some(format!("l{}", n - 1)), lock: vec![] }).unwrap()
+    d.multibody(&Options { tip: Some(format!("l{}", n - 1)), lock: vec![], ..Options::default() }).unwrap()
 }
 
 fn mul(a: &M, b: &M) -> M {

@@ -104,12 +104,8 @@ pub fn jacobian_dot_qd<S: Scalar>(mb: &MultiBody, q: &[S], qd: &[S]) -> [S; 6] {
     let zeros = vec![S::zero(); mb.dof()];
     let motion = forward_pass(mb, &x, qd, &zeros, Vec3::zero());
     let (body, frame) = mb.tip;
-    let m = &motion[body];
-    let r = Vec3::constant(frame.trans);
-    let linear = m.vd.add(&m.wd.cross(&r)).add(&m.w.cross(&m.w.cross(&r)));
-    let rot = &body_poses(mb, q)[body].rot;
-    let (lin, ang) = (rot.mul_vec(&linear), rot.mul_vec(&m.wd));
-    std::array::from_fn(|k| if k < 3 { lin.0[k].clone() } else { ang.0[k - 3].clone() })
+    let linear = super::frames::point_acceleration(&motion[body], frame.trans);
+    super::frames::in_base_axes(&motion[body], &linear, &body_poses(mb, q)[body].rot)
 }
 
 /// Everything a computed-torque or operational-space controller needs at

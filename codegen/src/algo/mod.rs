@@ -18,6 +18,7 @@
 //! generated functions take fixed-size arrays, so they cannot.)
 
 mod derivatives;
+pub mod frames;
 pub mod joint_terms;
 pub mod manipulability;
 mod payload;
@@ -25,6 +26,7 @@ mod regressor;
 mod regroup;
 mod task_space;
 pub use derivatives::*;
+pub use frames::{frame_jacobians, frame_jacobians_dot_v, frame_placements};
 pub use manipulability::manipulability;
 pub use payload::*;
 pub use regressor::regressor;
@@ -128,17 +130,7 @@ fn tip_pose<S: Scalar>(mb: &MultiBody, poses: &[Pose<S>]) -> Pose<S> {
 pub fn jacobian<S: Scalar>(mb: &MultiBody, q: &[S]) -> [Vec<S>; 6] {
     let poses = body_poses(mb, q);
     let tip = tip_pose(mb, &poses).trans;
-    let mut jac: [Vec<S>; 6] = std::array::from_fn(|_| vec![S::zero(); mb.dof()]);
-    for j in mb.path_to(mb.tip.0) {
-        let s = mb.bodies[j].joint.subspace();
-        let ang = poses[j].rot.mul_vec(&s.angular());
-        let lin = poses[j].rot.mul_vec(&s.linear()).add(&ang.cross(&tip.sub(&poses[j].trans)));
-        for k in 0..3 {
-            jac[k][j] = lin.0[k].clone();
-            jac[k + 3][j] = ang.0[k].clone();
-        }
-    }
-    jac
+    frames::jacobian_at(mb, &poses, mb.tip.0, &tip)
 }
 
 /// The velocities and accelerations of one body, in its own frame.

@@ -297,6 +297,9 @@ fn output_names(f: Function, returns: &Returns) -> Vec<String> {
         Function::CoriolisMatrix => &["c"],
         Function::JacobianDot => &["jdot"],
         Function::JacobianDotQd => &["jdot_qd"],
+        Function::FramePlacements => &["t"],
+        Function::FrameJacobians => &["jac"],
+        Function::FrameJacobiansDotV => &["jdot_v"],
         Function::AllTerms => &["terms"],
         Function::InverseKinematics => &["q", "reach"],
         Function::TaskSpaceInertia | Function::TaskSpaceInertiaDamped => &["inertia"],
@@ -319,6 +322,7 @@ fn declarator(name: &str, shape: Shape) -> String {
     match shape {
         Shape::Vector(n) => format!("{name}[{n}]"),
         Shape::Matrix(r, c) => format!("{name}[{r}][{c}]"),
+        Shape::Stack(k, r, c) => format!("{name}[{k}][{r}][{c}]"),
         Shape::Scalar => format!("*{name}"),
     }
 }
@@ -354,6 +358,7 @@ fn lvalues(s: &Schedule) -> Vec<String> {
     let element = |base: &str, shape: Shape, k: usize| match shape {
         Shape::Vector(_) => format!("{base}[{k}]"),
         Shape::Matrix(_, c) => format!("{base}[{}][{}]", k / c, k % c),
+        Shape::Stack(_, r, c) => format!("{base}[{}][{}][{}]", k / (r * c), (k % (r * c)) / c, k % c),
         Shape::Scalar => format!("*{base}"),
     };
     match &s.traced.shape {

@@ -86,4 +86,7 @@ pub struct ModelConstants<'a> {
     pub base_names: Vec<String>,
     /// The inverse kinematics, if the module has it.
     pub ik: Option<IkConstants>,
+    /// The links of the frame functions, in order (`FRAME_NAMES`; no
+    /// constant when empty).
+    pub frames: Vec<&'a str>,
 }

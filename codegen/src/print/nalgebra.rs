@@ -34,6 +34,14 @@ use quote::{format_ident, quote};
 /// The name of the function, or struct field, whose 4×4 result is a pose.
 const POSE: &str = "forward_kinematics";
 
+/// The name of the function whose stack of 4×4 results are poses.
+const POSES: &str = "frame_placements";
+
+/// Whether the result array `shape` of `name` is, or holds, poses.
+fn is_pose(name: &str, shape: Shape) -> bool {
+    matches!((name, shape), (POSE, Shape::Matrix(4, 4)) | (POSES, Shape::Stack(_, 4, 4)))
+}
+
 /// The nalgebra type of one result array.
 fn na_type(name: &str, shape: Shape, ty: &TokenStream) -> TokenStream {
     match shape {
@@ -47,6 +55,14 @@ fn na_type(name: &str, shape: Shape, ty: &TokenStream) -> TokenStream {
             let (r, c) = (Literal::usize_unsuffixed(r), Literal::usize_unsuffixed(c));
             quote!(SMatrix<#ty, #r, #c>)
         }
+        Shape::Stack(k, 4, 4) if name == POSES => {
+            let k = Literal::usize_unsuffixed(k);
+            quote!([IsometryMatrix3<#ty>; #k])
+        }
+        Shape::Stack(k, r, c) => {
+            let (k, r, c) = (Literal::usize_unsuffixed(k), Literal::usize_unsuffixed(r), Literal::usize_unsuffixed(c));
+            quote!([SMatrix<#ty, #r, #c>; #k])
+        }
     }
 }
 
@@ -57,6 +73,8 @@ fn convert(name: &str, shape: Shape, x: TokenStream) -> TokenStream {
         Shape::Scalar => x,
         Shape::Vector(_) => quote!(SVector::from(#x)),
         Shape::Matrix(..) => quote!(SMatrix::from_fn(|i, j| #x[i][j])),
+        Shape::Stack(_, 4, 4) if name == POSES => quote!(#x.map(|t| pose(&t))),
+        Shape::Stack(..) => quote!(#x.map(|m| SMatrix::from_fn(|i, j| m[i][j]))),
     }
 }
 
@@ -178,7 +196,7 @@ fn items(schedules: &[Schedule], ik: bool, prec: Precision, path: TokenStream) -
             Returns::Struct { fields, .. } => fields.clone(),
         }
     };
-    if schedules.iter().flat_map(parts).any(|(name, shape)| name == POSE && shape == Shape::Matrix(4, 4)) {
+    if schedules.iter().flat_map(parts).any(|(name, shape)| is_pose(name, shape)) {
         out.extend(quote! {
             /// The row-major homogeneous matrix `[[R, p], [0, 1]]` as an
             /// isometry: the rotation matrix `R` and translation `p`, unchanged.

@@ -309,6 +309,11 @@ fn array_type(shape: Shape, ty: &TokenStream) -> TokenStream {
             let (r, c) = (Literal::usize_unsuffixed(rows), Literal::usize_unsuffixed(cols));
             quote!([[#ty; #c]; #r])
         }
+        Shape::Stack(count, rows, cols) => {
+            let (k, r, c) =
+                (Literal::usize_unsuffixed(count), Literal::usize_unsuffixed(rows), Literal::usize_unsuffixed(cols));
+            quote!([[[#ty; #c]; #r]; #k])
+        }
         Shape::Scalar => quote!(#ty),
     }
 }
@@ -321,6 +326,11 @@ fn array_expr(shape: Shape, out: &[TokenStream]) -> TokenStream {
         Shape::Matrix(_, cols) => {
             let rows: Vec<TokenStream> = out.chunks(cols.max(1)).map(|row| quote!([#(#row),*])).collect();
             quote!([#(#rows),*])
+        }
+        Shape::Stack(_, rows, cols) => {
+            let each = (rows * cols).max(1);
+            let mats: Vec<TokenStream> = out.chunks(each).map(|m| array_expr(Shape::Matrix(rows, cols), m)).collect();
+            quote!([#(#mats),*])
         }
     }
 }
@@ -381,6 +391,7 @@ pub fn constants(model: &ModelConstants) -> TokenStream {
     let nb = Literal::usize_unsuffixed(model.base_parameters.len());
     let base = model.base_parameters.iter().map(|v| lit(*v));
     let base_names = &model.base_names;
+    let frames = frame_constants(&model.frames);
     quote! {
         /// Number of moving joints: the length of every joint vector.
         #[allow(dead_code)]
@@ -413,6 +424,24 @@ pub fn constants(model: &ModelConstants) -> TokenStream {
         /// body index) each base parameter stands for.
         #[allow(dead_code)]
         pub const BASE_PARAMETER_NAMES: [&str; #nb] = [#(#base_names),*];
+        #frames
+    }
+}
+
+/// `NUM_FRAMES` and `FRAME_NAMES`, for a module with frames (nothing otherwise).
+fn frame_constants(frames: &[&str]) -> TokenStream {
+    if frames.is_empty() {
+        return TokenStream::new();
+    }
+    let k = Literal::usize_unsuffixed(frames.len());
+    quote! {
+        /// The number of frames of `frame_placements`, `frame_jacobians` and `frame_jacobians_dot_v`.
+        #[allow(dead_code)]
+        pub const NUM_FRAMES: usize = #k;
+        /// The links whose frames `frame_placements`, `frame_jacobians` and
+        /// `frame_jacobians_dot_v` report, in the order of their results.
+        #[allow(dead_code)]
+        pub const FRAME_NAMES: [&str; #k] = [#(#frames),*];
     }
 }
 

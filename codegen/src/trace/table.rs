@@ -23,6 +23,16 @@ fn matrix(rows: usize, cols: usize) -> Returns {
     Returns::One(Shape::Matrix(rows, cols))
 }
 
+/// The number of frames of the frame functions ([`MultiBody::frames`]).
+fn frames(mb: &MultiBody) -> usize {
+    mb.frames.len()
+}
+
+/// Whether frames were asked for ([`crate::Config::frames`]).
+fn has_frames(mb: &MultiBody) -> bool {
+    !mb.frames.is_empty()
+}
+
 /// Every robot has the function.
 fn always(_: &MultiBody) -> bool {
     true
@@ -434,5 +444,38 @@ functions! {
         recursion: |mb, a| algo::kane(mb, a[0], a[1], a[2]),
         doc: "Inverse dynamics: the joint torques `τ = M(q) q̈ + C(q, q̇) q̇ + g(q)` (N·m; N for prismatic joints) \
               that produce accelerations `qdd` (rad/s²) at positions `q` (rad) and velocities `qd` (rad/s).",
+    }
+    FramePlacements {
+        name: "frame_placements",
+        args: [q],
+        shape: |mb| Returns::One(Shape::Stack(frames(mb), 4, 4)),
+        default: false,
+        available: has_frames,
+        recursion: |mb, a| algo::frame_placements(mb, a[0]).into_iter().flat_map(flat).collect(),
+        doc: "The pose of each frame of `FRAME_NAMES` (`--frames`, `Config::frames`) in the base frame, in that \
+              order, each as `forward_kinematics` returns the tip's: a row-major homogeneous matrix (rotation; \
+              translation in m). `q` in rad (m for prismatic joints).",
+    }
+    FrameJacobians {
+        name: "frame_jacobians",
+        args: [q],
+        shape: |mb| Returns::One(Shape::Stack(frames(mb), 6, mb.dof())),
+        default: false,
+        available: has_frames,
+        recursion: |mb, a| algo::frame_jacobians(mb, a[0]).into_iter().flat_map(flat).collect(),
+        doc: "The geometric Jacobian of each frame of `FRAME_NAMES`, in that order, with `jacobian`'s convention: \
+              rows `[v; ω]` (m/s, rad/s per unit joint rate), origin at the frame's origin, base-frame axes; zero \
+              columns for the joints that do not move the frame (all zero for a link fixed to the base).",
+    }
+    FrameJacobiansDotV {
+        name: "frame_jacobians_dot_v",
+        args: [q, qd],
+        shape: |mb| matrix(frames(mb), 6),
+        default: false,
+        available: has_frames,
+        recursion: |mb, a| algo::frame_jacobians_dot_v(mb, a[0], a[1]).into_iter().flatten().collect(),
+        doc: "`J̇ q̇` of each frame of `FRAME_NAMES`, in that order, as `jacobian_dot_qd` gives the tip's: the \
+              classical acceleration `[p̈; ω̇]` of the frame's origin at `q̈ = 0`, base axes, without gravity \
+              (m/s², rad/s²), so that `[p̈; ω̇] = J q̈ + J̇ q̇` with `J` from `frame_jacobians`.",
     }
 }

@@ -38,14 +38,25 @@ fn every_function_is_described_once() {
     ];
     assert_eq!(names, defaults);
     assert_eq!(Function::EVERY[..26], Function::ALL);
-    assert_eq!(Function::EVERY[26..], [Function::InverseKinematics, Function::KaneTorques]);
+    assert_eq!(
+        Function::EVERY[26..],
+        [
+            Function::InverseKinematics,
+            Function::KaneTorques,
+            Function::FramePlacements,
+            Function::FrameJacobians,
+            Function::FrameJacobiansDotV
+        ]
+    );
     assert_eq!(Function::from_name("inverse"), None);
 }
 
 #[test]
 fn every_recursion_fills_its_shape() {
-    let mb = crate::Config::new(crate::Robot::ur10()).multibody().unwrap();
-    for f in Function::EVERY {
+    let plain = crate::Config::new(crate::Robot::ur10()).multibody().unwrap();
+    let framed = crate::Config::new(crate::Robot::ur10()).frames(&["elbow", "(base)", "wrist3"]).multibody().unwrap();
+    assert_eq!(framed.frames.len(), 3);
+    for (mb, f) in Function::EVERY.into_iter().flat_map(|f| [(&plain, f), (&framed, f)]) {
         let t = trace(&mb, f);
         assert_eq!(t.outputs.len(), f.shape(&mb).len(), "{f}");
         assert_eq!(t.shape, f.shape(&mb));

@@ -17,7 +17,7 @@ use std::fmt::Write as _;
 
 /// The module constants of the Rust output, and whether C's is a macro
 /// (`UR10_DOF`) rather than an array (`ur10_joint_names`).
-pub(super) const CONSTANTS: [(&str, bool); 9] = [
+pub(super) const CONSTANTS: [(&str, bool); 11] = [
     ("DOF", true),
     ("JOINT_NAMES", false),
     ("POSITION_LIMITS", false),
@@ -27,6 +27,8 @@ pub(super) const CONSTANTS: [(&str, bool); 9] = [
     ("NUM_BASE_PARAMETERS", true),
     ("BASE_PARAMETERS", false),
     ("BASE_PARAMETER_NAMES", false),
+    ("NUM_FRAMES", true),
+    ("FRAME_NAMES", false),
 ];
 
 /// How the C files name things and spell their comments.

@@ -55,5 +55,16 @@ pub(super) fn declarations(model: &ModelConstants, prefix: &str, math_h: &Cell<b
         list(&model.base_parameters),
         base_names.join(", ")
     );
+    if !model.frames.is_empty() {
+        let names: Vec<String> = model.frames.iter().map(|f| string_literal(f)).collect();
+        let _ = writeln!(
+            decls,
+            "\n/* The number of frames of the frame functions. */\n#define {upper}_NUM_FRAMES {}\n\
+             /* The links whose frames the frame functions report, in the order of their results. */\n\
+             static const char *const {prefix}_frame_names[{upper}_NUM_FRAMES] = {{{}}};",
+            names.len(),
+            names.join(", ")
+        );
+    }
     decls
 }

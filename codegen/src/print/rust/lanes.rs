@@ -160,6 +160,13 @@ fn function(schedule: &Schedule) -> TokenStream {
                     let (i, j) = (Literal::usize_unsuffixed(k / cols), Literal::usize_unsuffixed(k % cols));
                     quote!([#i][#j])
                 }
+                Shape::Stack(_, rows, cols) => {
+                    let each = rows * cols;
+                    let (m, i, j) = (k / each, (k % each) / cols, k % cols);
+                    let (m, i, j) =
+                        (Literal::usize_unsuffixed(m), Literal::usize_unsuffixed(i), Literal::usize_unsuffixed(j));
+                    quote!([#m][#i][#j])
+                }
             };
             quote!(join(a #index, b #index))
         })
