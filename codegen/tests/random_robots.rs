@@ -120,7 +120,10 @@ fn random_description(seed: u64, n: usize, tree: bool, drive: bool) -> (Descript
     }
     let tip = joints.iter().rev().find(|j| j.kind != JointKind::Fixed).map(|j| j.child.clone());
     let d = Description { name: "random".into(), gravity: [0.0, 0.0, -9.81], base: "base".into(), joints };
-    (d, Options { tip, lock: vec![], ..Options::default() })
+    // Every link a frame, the last first, and the base: on moving bodies,
+    // merged fixed children and links fixed to the base.
+    let frames = d.joints.iter().rev().map(|j| j.child.clone()).chain(["base".to_string()]).collect();
+    (d, Options { tip, lock: vec![], frames })
 }
 
 fn rel_err(a: &[f64], b: &[f64]) -> f64 {
@@ -172,6 +175,28 @@ proptest! {
         for (got, want) in algo::body_poses(&mb, &q).iter().zip(&plain) {
             let flat = |p: &algo::Pose<f64>| p.to_rows().concat();
             prop_assert!(rel_err(&flat(got), &flat(want)) < 1e-13, "body_poses: {:e}", rel_err(&flat(got), &flat(want)));
+        }
+    }
+
+    #[test]
+    fn each_frame_is_the_tip_of_its_own(seed in any::<u64>(), n in 1usize..=12, tree in any::<bool>()) {
+        let (d, options) = random_description(seed, n, tree, false);
+        let mb = d.multibody(&options).expect("random robots are valid");
+        let (q, qd, _) = state(seed, n);
+        let (place, jac) = (algo::frame_placements(&mb, &q), algo::frame_jacobians(&mb, &q));
+        let acc = algo::frame_jacobians_dot_v(&mb, &q, &qd);
+        prop_assert_eq!(mb.frames.len(), d.joints.len() + 1);
+        for (k, f) in mb.frames.iter().enumerate() {
+            if f.body.is_none() {
+                prop_assert!(jac[k].iter().flatten().chain(&acc[k]).all(|x| *x == 0.0), "{} moves", f.name);
+                continue;
+            }
+            let tip = d.multibody(&Options { tip: Some(f.name.clone()), ..options.clone() }).unwrap();
+            prop_assert!(rel_err(&place[k].concat(), &algo::forward_kinematics(&tip, &q).concat()) < 1e-13);
+            prop_assert!(rel_err(&jac[k].concat(), &algo::jacobian(&tip, &q).concat()) < 1e-13);
+            // J̇ q̇ of the forward pass = the dual-number J̇ of the Jacobian, times q̇.
+            let jdot_qd = mat_vec(&algo::jacobian_dot(&tip, &q, &qd), &qd);
+            prop_assert!(rel_err(&acc[k], &jdot_qd) < 1e-11, "{}: {:e}", f.name, rel_err(&acc[k], &jdot_qd));
         }
     }
 
