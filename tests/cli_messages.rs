@@ -153,6 +153,31 @@ fn a_tip_that_names_a_joint_names_its_child_link() {
 }
 
 #[test]
+fn a_bad_frame_names_the_link_and_the_file() {
+    generate_fails(
+        &["robots/two_finger_hand.toml", "--tip", "left_tip", "--frames", "left_tip,nowhere"],
+        "robots/two_finger_hand.toml: link `nowhere`: cannot be a frame: no link has this name",
+    );
+    generate_fails(
+        &["robots/two_finger_hand.toml", "--tip", "left_tip", "--frames", "palm,left_tip,palm"],
+        "robots/two_finger_hand.toml:12: link `palm`: is named twice as a frame: name each frame once",
+    );
+    generate_fails(
+        &["robots/two_finger_hand.toml", "--tip", "left_tip", "--frames", "palm,,left_tip"],
+        "robots/two_finger_hand.toml: frames: frame 2 of 3 is an empty link name",
+    );
+    generate_fails(
+        &["robots/two_finger_hand.toml", "--tip", "left_tip", "--frames", "left_tip_fixed"],
+        "robots/two_finger_hand.toml:50: link `left_tip_fixed`: cannot be a frame: `left_tip_fixed` is a joint, and a \
+         frame is a link; its child link is `left_tip`",
+    );
+    generate_fails(
+        &["robots/ur10.toml", "--functions", "frame_jacobians"],
+        "functions: `frame_jacobians` needs frames: name their links with `--frames LINK,…` or `Config::frames`",
+    );
+}
+
+#[test]
 fn locking_every_joint_says_so() {
     let mut args = vec!["robots/two_finger_hand.toml"];
     for l in ["wrist=0", "left_base=0", "right_base=0", "left_tip_joint=0", "right_tip_joint=0"] {

@@ -47,7 +47,7 @@ fn usage_errors_exit_2_in_every_subcommand() {
 fn bad_input_exits_1_in_every_subcommand() {
     let file = scratch("a-file");
     std::fs::write(&file, "x").unwrap();
-    let cases: [&[&str]; 9] = [
+    let cases: [&[&str]; 10] = [
         &["paper", "--out", &file],
         &["rehab", "--out", &file],
         &["excite", "robots/no-such-robot.toml", "--out", &scratch("e.csv")],
@@ -57,6 +57,7 @@ fn bad_input_exits_1_in_every_subcommand() {
         &["identify", "robots/ur10.toml", "--data", "tests/data/identify/nan.csv", "--out", &scratch("i.toml")],
         &["generate", "robots/no-such-robot.toml"],
         &["generate", "robots/ur10.toml", "--lang", "c", "--out", "ur10.c"],
+        &["generate", "robots/ur10.urdf", "--frames", "forearm_link,wrist_9_link"],
     ];
     for args in cases {
         let (code, stderr) = status(args);
