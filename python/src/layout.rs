@@ -74,6 +74,7 @@ fn dims(shape: Shape) -> Vec<usize> {
         Shape::Vector(n) => vec![n],
         Shape::Matrix(r, c) => vec![r, c],
         Shape::Scalar => vec![],
+        Shape::Stack(k, r, c) => vec![k, r, c],
     }
 }
 

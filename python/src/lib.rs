@@ -81,6 +81,9 @@ methods! {
     manipulability(q) => Manipulability;
     inverse_kinematics(pose) => InverseKinematics;
     kane_torques(q, qd, qdd) => KaneTorques;
+    frame_placements(q) => FramePlacements;
+    frame_jacobians(q) => FrameJacobians;
+    frame_jacobians_dot_v(q, qd) => FrameJacobiansDotV;
 }
 
 /// Functions as `(name, argument names)`.

@@ -177,6 +177,9 @@ impl Robot {
                 format!("{}; `inverse_kinematics_near` solves it numerically", ik::classify(&self.mb).summary())
             }
             Function::KaneTorques => "computed from the described links, not from identified parameters".into(),
+            Function::FramePlacements | Function::FrameJacobians | Function::FrameJacobiansDotV => {
+                "the robot was loaded without frames: `Robot(path, frames=[\"link\", …])`".into()
+            }
             _ => format!("the robot `{}` does not have it (see `Robot.functions`)", self.mb.name),
         }
     }
@@ -207,9 +210,11 @@ impl Robot {
     /// warnings become errors), `snap_angles` (the tolerance, rad, within
     /// which an angle is snapped to a multiple of π/2; default 1e-8),
     /// `exact_angles` (keep the file's numbers as written), `compile`
-    /// (compile the generated C now).
+    /// (compile the generated C now), `frames` (links whose placements,
+    /// Jacobians and `J̇ q̇` `frame_placements`, `frame_jacobians` and
+    /// `frame_jacobians_dot_v` return, in order).
     #[new]
-    #[pyo3(signature = (path, tip=None, lock=None, parameters=None, friction=true, strict=false, snap_angles=None, exact_angles=false, compile=false))]
+    #[pyo3(signature = (path, tip=None, lock=None, parameters=None, friction=true, strict=false, snap_angles=None, exact_angles=false, compile=false, frames=None))]
     #[allow(clippy::too_many_arguments)]
     fn new(
         py: Python<'_>,
@@ -222,8 +227,11 @@ impl Robot {
         snap_angles: Option<f64>,
         exact_angles: bool,
         compile: bool,
+        frames: Option<Vec<String>>,
     ) -> PyResult<Robot> {
         let mut config = Config::from_file(&path).strict(strict).joint_friction(friction).exact_angles(exact_angles);
+        let frames = frames.unwrap_or_default();
+        config = config.frames(&frames.iter().map(String::as_str).collect::<Vec<_>>());
         if let Some(tolerance) = snap_angles {
             config = config.snap_angles(tolerance);
         }
@@ -246,6 +254,9 @@ impl Robot {
         let bytes = std::fs::read(&path).unwrap_or_default();
         let mut extra =
             format!("friction={friction}\nstrict={strict}\nsnap_angles={snap_angles:?}\nexact_angles={exact_angles}\n");
+        if !frames.is_empty() {
+            extra.push_str(&format!("frames={frames:?}\n"));
+        }
         if let Some(file) = &parameters {
             let mb = config.multibody().map_err(failed)?;
             let (_, model) = kanegen::identified::load(file, &mb, tip.as_deref(), &locks, false).map_err(failed)?;

@@ -16,6 +16,7 @@ use std::fmt::Write;
 fn part(shape: Shape, offset: usize) -> String {
     match shape {
         Shape::Matrix(_, cols) => format!("(double (*)[{cols}])(out + {offset})"),
+        Shape::Stack(_, rows, cols) => format!("(double (*)[{rows}][{cols}])(out + {offset})"),
         Shape::Vector(_) | Shape::Scalar => format!("out + {offset}"),
     }
 }

@@ -13,12 +13,18 @@ use crate::math::{Mat3, Vec3};
 use crate::multibody::MultiBody;
 use crate::scalar::Scalar;
 
+/// The number of columns of every Jacobian, [`super::jacobian`]'s and
+/// [`frame_jacobians`]' (one per joint rate).
+pub fn jacobian_columns(mb: &MultiBody) -> usize {
+    mb.dof()
+}
+
 /// The geometric Jacobian of the point `point` (base-frame coordinates, m)
 /// of body `body`, with `poses` the bodies' poses ([`body_poses`]): rows
 /// `[v; ω]`, base-frame axes; column j is `[y + z × (point − o_j); z]` for
 /// each joint j on the path to `body` (zero for the others).
 pub fn jacobian_at<S: Scalar>(mb: &MultiBody, poses: &[Pose<S>], body: usize, point: &Vec3<S>) -> [Vec<S>; 6] {
-    let mut jac: [Vec<S>; 6] = std::array::from_fn(|_| vec![S::zero(); mb.dof()]);
+    let mut jac: [Vec<S>; 6] = std::array::from_fn(|_| vec![S::zero(); jacobian_columns(mb)]);
     for j in mb.path_to(body) {
         let s = mb.bodies[j].joint.subspace();
         let ang = poses[j].rot.mul_vec(&s.angular());
@@ -75,7 +81,7 @@ pub fn frame_jacobians<S: Scalar>(mb: &MultiBody, q: &[S]) -> Vec<[Vec<S>; 6]> {
         .zip(frame_poses(mb, &poses))
         .map(|(f, pose)| match f.body {
             Some(b) => jacobian_at(mb, &poses, b, &pose.trans),
-            None => std::array::from_fn(|_| vec![S::zero(); mb.dof()]),
+            None => std::array::from_fn(|_| vec![S::zero(); jacobian_columns(mb)]),
         })
         .collect()
 }

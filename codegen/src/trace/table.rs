@@ -459,7 +459,7 @@ functions! {
     FrameJacobians {
         name: "frame_jacobians",
         args: [q],
-        shape: |mb| Returns::One(Shape::Stack(frames(mb), 6, mb.dof())),
+        shape: |mb| Returns::One(Shape::Stack(frames(mb), 6, algo::frames::jacobian_columns(mb))),
         default: false,
         available: has_frames,
         recursion: |mb, a| algo::frame_jacobians(mb, a[0]).into_iter().flat_map(flat).collect(),
