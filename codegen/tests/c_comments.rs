@@ -2,9 +2,11 @@
 //! names under `Config::prefix`.
 use kanegen_codegen::{Config, Function, Lang, Robot};
 
-/// The UR10's C files with every function, `double` and `float`.
+/// The UR10's C files with every function, `double` and `float` (with two
+/// frames, so that the frame functions are among them).
 fn ur10_c(config: impl FnOnce(Config) -> Config) -> (String, String) {
-    let generated = config(Config::new(Robot::ur10()).lang(Lang::C).functions(&Function::EVERY)).generate().unwrap();
+    let ur10 = Config::new(Robot::ur10()).lang(Lang::C).frames(&["elbow", "wrist3"]);
+    let generated = config(ur10.functions(&Function::EVERY)).generate().unwrap();
     (generated.header.unwrap(), generated.code)
 }
 
@@ -21,6 +23,9 @@ fn the_default_c_output_is_pure_ascii() {
         assert!(bad.is_empty(), "{file}: {} lines not ASCII, e.g. {:?}", bad.len(), bad.first());
     }
     assert!(header.contains("`tau = M(q) qdd + C(q, qd) qd + g(q)` (N m; N for prismatic joints)"), "{header}");
+    // The frame functions' docs name the C constant of the frames.
+    assert!(header.contains("#define UR10_NUM_FRAMES 2"), "{header}");
+    assert!(header.contains("each frame of `ur10_frame_names`"), "{header}");
     // Asked for, the comments keep the Rust docs' maths; only comments change.
     let (unicode, unicode_source) = ur10_c(|c| c.ascii_comments(false));
     let non_ascii = comments(&unicode).iter().filter(|l| !l.is_ascii()).count();
