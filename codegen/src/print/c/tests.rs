@@ -107,6 +107,11 @@ fn source(t: &Traced, math: CMath) -> String {
 
 /// The C files of [`source`].
 fn c_files(t: &Traced, math: CMath) -> CFiles {
+    c_files_with_frames(t, math, &[])
+}
+
+/// [`c_files`] of a robot with the frames `frames`.
+fn c_files_with_frames(t: &Traced, math: CMath, frames: &[&'static str]) -> CFiles {
     const NAMES: [&str; 3] = ["j1", "j2", "j3"];
     let joints = NAMES[..t.dof]
         .iter()
@@ -118,7 +123,7 @@ fn c_files(t: &Traced, math: CMath) -> CFiles {
         base_parameters: vec![2.0],
         base_names: vec!["Izz1".into()],
         ik: None,
-        frames: vec![],
+        frames: frames.to_vec(),
     };
     let layout = CLayout { prefix: "arm", header_file: "arm.h", f32: true, math, ascii: true };
     files("arm", &model, &[schedule(t)], layout)
@@ -272,7 +277,9 @@ fn comments_use_c_names() {
     assert_eq!(ascii_words.doc("`torques` is `τ`", Precision::F32), "`arm_torques_f32` is `tau`");
     // The names the comments use are the ones the header declares.
     let t = traced("(* (sin q1) q0)", Function::Gravity, Returns::One(Shape::Vector(2)));
-    let header = c_files(&t, CMath::Poly).header;
+    let header = c_files_with_frames(&t, CMath::Poly, &["palm", "tip"]).header;
+    assert!(header.contains("static const char *const arm_frame_names[ARM_NUM_FRAMES] = {\"palm\", \"tip\"};"));
+    assert!(!c_files(&t, CMath::Poly).header.contains("FRAMES"), "no frames, no frame constants");
     for (rust, _) in comments::CONSTANTS {
         let c = words.constant(rust).unwrap();
         let declared = header.contains(&format!(" {c}[")) || header.contains(&format!("#define {c} "));
