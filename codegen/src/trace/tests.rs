@@ -57,8 +57,8 @@ fn every_recursion_fills_its_shape() {
     let framed = crate::Config::new(crate::Robot::ur10()).frames(&["elbow", "(base)", "wrist3"]).multibody().unwrap();
     assert_eq!(framed.frames.len(), 3);
     for (mb, f) in Function::EVERY.into_iter().flat_map(|f| [(&plain, f), (&framed, f)]) {
-        let t = trace(&mb, f);
-        assert_eq!(t.outputs.len(), f.shape(&mb).len(), "{f}");
-        assert_eq!(t.shape, f.shape(&mb));
+        let t = trace(mb, f);
+        assert_eq!(t.outputs.len(), f.shape(mb).len(), "{f}");
+        assert_eq!(t.shape, f.shape(mb));
     }
 }
