@@ -297,7 +297,8 @@ mod tests {
              mass_matrix_inverse, coriolis_matrix, jacobian_dot, jacobian_dot_qd, all_terms, regressor, \
              base_regressor, base_parameters_of, torques_with_payload, gravity_with_payload, \
              mass_matrix_with_payload, bias_with_payload, forward_dynamics_with_payload, task_space_inertia, \
-             task_space_inertia_damped, task_space_terms, manipulability, inverse_kinematics or kane_torques)"
+             task_space_inertia_damped, task_space_terms, manipulability, inverse_kinematics, kane_torques, \
+             frame_placements, frame_jacobians or frame_jacobians_dot_v)"
         );
     }
 }
