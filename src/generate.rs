@@ -1,4 +1,4 @@
-//! `kanegen generate ROBOT.{toml,urdf} [--tip LINK] [--lock J=V]… [--out FILE.rs]`
+//! `kanegen generate ROBOT.{toml,urdf} [--tip LINK] [--frames L1,L2,…] [--lock J=V]… [--out FILE.rs]`
 //! (or `--lang c --out DIR [--prefix NAME] [--unicode-comments]`;
 //! `--snap-angles TOL` or `--exact-angles`): the code generator from the
 //! command line.
@@ -14,6 +14,8 @@ pub struct Request {
     pub robot: PathBuf,
     /// The tip link, if the tree needs one named.
     pub tip: Option<String>,
+    /// `--frames`: the links of the frame functions, in order ([`Config::frames`]).
+    pub frames: Vec<String>,
     /// `JOINT=VALUE` locks (value in rad or m; `pi/2` style allowed).
     pub lock: Vec<String>,
     /// Where to write the module (stdout when `None`); for [`Lang::C`], the
@@ -166,6 +168,10 @@ pub fn generate(req: &Request) -> Result<Report, GenerateError> {
     if let Some(tip) = &req.tip {
         config = config.tip(tip);
     }
+    if !req.frames.is_empty() {
+        let frames: Vec<&str> = req.frames.iter().map(String::as_str).collect();
+        config = config.frames(&frames);
+    }
     for l in &req.lock {
         let (joint, value) = crate::lock::parse_lock(l)?;
         config = config.lock(&joint, value);
@@ -291,7 +297,8 @@ mod tests {
              mass_matrix_inverse, coriolis_matrix, jacobian_dot, jacobian_dot_qd, all_terms, regressor, \
              base_regressor, base_parameters_of, torques_with_payload, gravity_with_payload, \
              mass_matrix_with_payload, bias_with_payload, forward_dynamics_with_payload, task_space_inertia, \
-             task_space_inertia_damped, task_space_terms, manipulability, inverse_kinematics or kane_torques)"
+             task_space_inertia_damped, task_space_terms, manipulability, inverse_kinematics, kane_torques, \
+             frame_placements, frame_jacobians or frame_jacobians_dot_v)"
         );
     }
 }
