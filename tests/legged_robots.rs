@@ -6,7 +6,8 @@
 //! equals Pinocchio 4.1's `crba` on the same URDF at seeded q.
 //!
 //! Pinocchio's values are committed in
-//! `benches/pinocchio/data/fixed_base_crba.toml`, written by
+//! `benches/pinocchio/data/fixed_base_crba.toml` and
+//! `benches/pinocchio/data/solo12_free_flyer.toml`, written by
 //! `benches/pinocchio/quadruped_reference.py`: no Python at test time.
 mod common;
 
@@ -30,23 +31,28 @@ fn load(file: &str, tip: &str) -> MultiBody {
         .unwrap_or_else(|e| panic!("robots/{file}: {e}"))
 }
 
-/// The robot's states in the reference file: (q, the whole M row by row).
-fn reference(robot: &str) -> Vec<(Vec<f64>, Vec<f64>)> {
-    let path: PathBuf = root().join("benches/pinocchio/data/fixed_base_crba.toml");
+/// The states `[[key]]` of a reference file: (q, the whole M row by row).
+fn reference_in(file: &str, key: &str) -> Vec<(Vec<f64>, Vec<f64>)> {
+    let path: PathBuf = root().join("benches/pinocchio/data").join(file);
     let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
     let table: toml::Table = toml::from_str(&text).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
     let floats = |v: &toml::Value| -> Vec<f64> {
         v.as_array().expect("an array").iter().map(|x| x.as_float().expect("a float")).collect()
     };
-    table[robot]
+    table[key]
         .as_array()
-        .unwrap_or_else(|| panic!("no [[{robot}]] in {}", path.display()))
+        .unwrap_or_else(|| panic!("no [[{key}]] in {}", path.display()))
         .iter()
         .map(|s| {
             let rows = s["mass_matrix"].as_array().expect("mass_matrix rows");
             (floats(&s["q"]), rows.iter().flat_map(floats).collect())
         })
         .collect()
+}
+
+/// The fixed-base states of a robot: (q, M).
+fn reference(robot: &str) -> Vec<(Vec<f64>, Vec<f64>)> {
+    reference_in("fixed_base_crba.toml", robot)
 }
 
 /// Moving mass: every body's mass after fixed links are merged (links
@@ -130,4 +136,23 @@ fn g1_mass_matrix_matches_pinocchio_crba() {
     let (rec, traced) = compare(&load("g1.urdf", "left_ankle_roll_link"), "g1");
     assert!(rec < TOL, "recursive: {rec:e}");
     assert!(traced < TOL, "traced: {traced:e}");
+}
+
+/// The joint block of the free-flyer mass matrix (rows and columns 6..18 of
+/// Pinocchio's 18 × 18, at q = [base pose, joints]) does not depend on the
+/// base pose: it is the fixed-base mass matrix at the same joint angles.
+#[test]
+fn solo12_mass_matrix_is_the_joint_block_of_pinocchio_free_flyer_crba() {
+    let mb = load("solo12.urdf", "FL_FOOT");
+    let states = reference_in("solo12_free_flyer.toml", "state");
+    assert!(states.len() >= 3, "only {} free-flyer states", states.len());
+    let mut worst = 0.0f64;
+    for (q, m) in &states {
+        assert_eq!((q.len(), m.len()), (19, 18 * 18), "q = [x y z qx qy qz qw, 12 joints], M 18 × 18");
+        let block: Vec<f64> = (6..18).flat_map(|i| (6..18).map(move |j| m[18 * i + j])).collect();
+        let ours: Vec<f64> = algo::mass_matrix(&mb, &q[7..]).into_iter().flatten().collect();
+        worst = worst.max(rel_err(&ours, &block, 0.0));
+    }
+    eprintln!("solo12: fixed-base M vs the free-flyer joint block, {} states: {worst:.2e}", states.len());
+    assert!(worst < TOL, "{worst:e}");
 }
