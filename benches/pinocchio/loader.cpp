@@ -22,3 +22,13 @@ __attribute__((visibility("default"))) std::string load_urdf_as_text(const std::
   pinocchio::urdf::buildModel(path, model);
   return model.saveToString();
 }
+
+// The same with a free-flyer root joint (JointModelFreeFlyer) above the
+// URDF's root link: q = [x y z qx qy qz qw, joints], v = [v; w] in the root
+// link's frame, then the joint rates (quadruped.cpp).
+__attribute__((visibility("default"))) std::string load_urdf_free_flyer_as_text(const std::string & path)
+{
+  pinocchio::Model model;
+  pinocchio::urdf::buildModel(path, pinocchio::JointModelFreeFlyer(), model);
+  return model.saveToString();
+}
