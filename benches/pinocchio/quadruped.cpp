@@ -195,7 +195,7 @@ int main(int argc, char ** argv)
     escape(&data.hg);
   });
   bench("dccrba(q, v): dA_G (and A_G)", [&] { escape(dccrba(model, data, q, v).data()); });
-  bench("J_c, gamma: forwardKinematics(q,v,0) + computeJointJacobians + getFrame* (4 feet)",
+  bench("J_c, gamma: forwardKinematics(q,v,0) + computeJointJacobians + getFrame* per contact",
         [&] {
           sc.compute(model, data, q, v, zero);
           escape(sc.J.data());
@@ -210,7 +210,7 @@ int main(int argc, char ** argv)
     escape(forwardDynamics(model, data, q, v, tau, sc.J, sc.gamma).data());
     escape(data.lambda_c.data());
   });
-  bench("constraintDynamics(4 x CONTACT_3D, LOCAL_WORLD_ALIGNED)", [&] {
+  bench("constraintDynamics(CONTACT_3D per contact, LOCAL_WORLD_ALIGNED)", [&] {
     escape(constraintDynamics(model, data, q, v, tau, cmodels, cdatas, prox).data());
     escape(data.lambda_c.data());
   });

@@ -3,7 +3,8 @@
 # robots/solo12.urdf under JointModelFreeFlyer (quadruped.cpp), its four
 # feet as 3-D point contacts. ROUNDS rounds, each the -O3 build and then the
 # -O3 -march=native build, one after the other; each row's per-round median
-# (of REPEATS x ITERS calls) and the median and range of those over rounds.
+# (of REPEATS x ITERS calls), the median and range of those over rounds, and
+# the fastest repeat of all rounds (the better estimate at high load).
 #
 #   benches/pinocchio/quadruped.sh                       # install, build, 5 rounds
 #   NO_INSTALL=1 ROUNDS=3 REPEATS=11 benches/pinocchio/quadruped.sh
@@ -64,7 +65,7 @@ echo
 echo "Pinocchio $pin_ver (pip pin==$PIN_VERSION), $("$CXX" --version | head -1)"
 echo "CPU: $(lscpu | sed -n 's/^Model name: *//p'), $(nproc) cores visible; load average after the runs:$(uptime | sed 's/.*load average://')"
 echo "robot: ${URDF#"$repo"/} under JointModelFreeFlyer, contacts $FEET"
-echo "ns per call: median over $ROUNDS rounds of each round's median of $REPEATS x $ITERS calls [range of the round medians]"
+echo "ns per call: median over $ROUNDS rounds of each round's median of $REPEATS x $ITERS calls [range of the round medians] (fastest repeat of all)"
 echo
 "$PYTHON" - "$out" "$ROUNDS" <<'PY'
 import re, statistics, sys
@@ -74,16 +75,18 @@ for v in ("baseline", "native"):
     for r in range(1, rounds + 1):
         for line in open(f"{out}/{v}.{r}.out"):
             if line.startswith("BENCH\t"):
-                _, name, med, _ = line.rstrip("\n").split("\t")
-                rows.setdefault(name, {}).setdefault(v, []).append(float(med))
+                _, name, med, fastest = line.rstrip("\n").split("\t")
+                rows.setdefault(name, {}).setdefault(v, []).append((float(med), float(fastest)))
             m = re.match(r"check (.*) = ([-+0-9.e]+)", line)
             if m and float(m.group(2)) > 1e-9:
                 bad.append(f"{v}.{r}: {line.strip()}")
-cell = lambda xs: f"{statistics.median(xs):8.1f} [{min(xs):.0f}-{max(xs):.0f}]"
-print(f"| {'call':<84} | {'-O3':>20} | {'-O3 -march=native':>20} |")
-print(f"|{'-' * 86}|{'-' * 21}:|{'-' * 21}:|")
+def cell(runs):
+    meds = [m for m, _ in runs]
+    return f"{statistics.median(meds):.0f} [{min(meds):.0f}-{max(meds):.0f}] ({min(f for _, f in runs):.0f})"
+print(f"| {'call':<84} | {'-O3':>26} | {'-O3 -march=native':>26} |")
+print(f"|{'-' * 86}|{'-' * 27}:|{'-' * 27}:|")
 for name, by in rows.items():
-    print(f"| {name:<84} | {cell(by['baseline']):>20} | {cell(by['native']):>20} |")
+    print(f"| {name:<84} | {cell(by['baseline']):>26} | {cell(by['native']):>26} |")
 for b in bad:
     print("check failed:", b, file=sys.stderr)
 sys.exit(1 if bad else 0)
