@@ -15,23 +15,36 @@ use crate::schedule::Schedule;
 /// (by [`algo::ldlt`], the factorisation the generated solve traces) at a
 /// generic configuration and names the first joint whose pivot vanishes
 /// (relative to the largest diagonal entry).
+///
+/// For a floating base ([`crate::multibody::Root::Free`]) `M` is `NV × NV`
+/// at the identity base pose, and a pivot of the base's six names the
+/// floating base (a robot with too little mass or inertia as a whole).
 pub fn invertible_mass_matrix(mb: &MultiBody) -> Result<(), DescriptionError> {
-    let q: Vec<f64> = (0..mb.dof()).map(|i| 0.31 + 0.57 * i as f64).collect();
-    let m = algo::mass_matrix(mb, &q);
+    let joints = (0..mb.dof()).map(|i| 0.31 + 0.57 * i as f64);
+    let (q, base): (Vec<f64>, usize) = if mb.is_floating() {
+        ([0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0].into_iter().chain(joints).collect(), 6)
+    } else {
+        (joints.collect(), 0)
+    };
+    let element = |k: usize| match k.checked_sub(base) {
+        Some(j) => format!("joint `{}`", mb.bodies[j].name),
+        None => "the floating base".to_string(),
+    };
+    let m = algo::root::mass_matrix(mb, &q);
+    let nv = m.len();
     if let Some(k) = m.iter().flatten().position(|x| !x.is_finite()) {
-        let j = k / mb.dof();
-        return Err(invalid(
-            format!("joint `{}`", mb.bodies[j].name),
-            "the mass matrix is not finite (are the masses or inertias too large?)",
-        ));
+        return Err(invalid(element(k / nv), "the mass matrix is not finite (are the masses or inertias too large?)"));
     }
-    let scale = (0..mb.dof()).map(|i| m[i][i].abs()).fold(0.0, f64::max);
+    let scale = (0..nv).map(|i| m[i][i].abs()).fold(0.0, f64::max);
     let (_, d, _) = algo::ldlt(&m);
     if let Some(j) = d.iter().position(|dj| dj.is_nan() || *dj <= 1e-12 * scale.max(f64::MIN_POSITIVE)) {
-        return Err(invalid(
-            format!("joint `{}`", mb.bodies[j].name),
-            "has nothing massive beyond it: the mass matrix is singular, so forward dynamics cannot be generated",
-        ));
+        let why = if j < base {
+            "has too little mass or inertia as a whole: the mass matrix is singular, so forward dynamics cannot be \
+             generated"
+        } else {
+            "has nothing massive beyond it: the mass matrix is singular, so forward dynamics cannot be generated"
+        };
+        return Err(invalid(element(j), why));
     }
     Ok(())
 }

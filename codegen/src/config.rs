@@ -12,6 +12,8 @@ use crate::trace::{self, Function};
 use crate::{check, parameters, print, Error};
 use std::path::{Path, PathBuf};
 
+mod floating;
+
 /// The language [`Config`] prints.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub enum Lang {
@@ -424,7 +426,7 @@ impl Config {
                 let layout = print::rust::Layout {
                     f32: self.f32,
                     math: &self.math,
-                    x4: self.x4,
+                    x4: self.x4 && !mb.is_floating(),
                     module: self.module.as_deref(),
                     nalgebra: self.nalgebra,
                 };
@@ -460,14 +462,7 @@ impl Config {
             return Ok((kept, None));
         }
         let names: Vec<&str> = out.iter().map(|f| f.name()).collect();
-        let joints = mb.path_to(mb.tip.0).len();
-        let why = format!(
-            "the tip Jacobian of `{}` does not have rank 6 ({joints} joint{} move{} the tip), so Λ = (J M⁻¹ Jᵀ)⁻¹ \
-             does not exist; `task_space_inertia_damped` is defined for every arm",
-            mb.name,
-            if joints == 1 { "" } else { "s" },
-            if joints == 1 { "s" } else { "" },
-        );
+        let why = floating::why_unavailable(mb, &out);
         if self.named {
             return Err(description::invalid("functions", format!("`{}`: {why}", names.join("`, `"))).into());
         }
@@ -480,6 +475,9 @@ impl Config {
     /// closed form is an error naming the reason.
     fn with_inverse_kinematics(&self, mb: &MultiBody) -> Result<(Vec<Function>, Option<print::IkConstants>), Error> {
         let mut functions = self.functions.clone();
+        if mb.is_floating() {
+            return Ok((floating::floating_functions(functions, self.named)?, None));
+        }
         let asked = functions.contains(&Function::InverseKinematics);
         if !self.inverse_kinematics && !asked {
             return Ok((functions, None));
@@ -540,5 +538,6 @@ fn constants(mb: &MultiBody, ik: Option<print::IkConstants>) -> print::ModelCons
     let parameters = parameters::standard_parameters(mb);
     let base = parameters::base::BaseParameters::of(mb);
     let base_parameters = base.of_parameters(&parameters);
-    print::ModelConstants { joints, parameters, base_parameters, base_names: base.names, ik }
+    let floating_base = mb.is_floating();
+    print::ModelConstants { joints, parameters, base_parameters, base_names: base.names, ik, floating_base }
 }

@@ -72,6 +72,13 @@ pub struct Description {
     pub base: String,
     /// The joints, in file order.
     pub joints: Vec<JointSpec>,
+    /// The base link's own mass properties, in its frame: the floating base
+    /// body's (fixed children are merged in on lowering); ignored, as the
+    /// world is, for a fixed base.
+    pub base_link: Link,
+    /// Whether the file makes the root free (a URDF `floating` joint from a
+    /// root link to the base link); [`Options::floating_base`] does too.
+    pub floating: bool,
 }
 
 /// Choices made when reducing a description to a [`crate::MultiBody`].
@@ -82,6 +89,10 @@ pub struct Options {
     pub tip: Option<String>,
     /// Joints to turn into fixed ones at the given position (rad or m).
     pub lock: Vec<(String, f64)>,
+    /// A floating base: the base link becomes a free body
+    /// ([`crate::multibody::Root::Free`]), as if a URDF `floating` joint
+    /// held it (`--floating-base`, [`crate::Config::floating_base`]).
+    pub floating_base: bool,
 }
 
 /// What is wrong with a description, naming the element.
@@ -147,7 +158,14 @@ impl From<&Robot> for Description {
                 armature: 0.0,
             })
             .collect();
-        Description { name: r.name.clone(), gravity: r.gravity, base: "(base)".into(), joints }
+        Description {
+            name: r.name.clone(),
+            gravity: r.gravity,
+            base: "(base)".into(),
+            joints,
+            base_link: Link::default(),
+            floating: false,
+        }
     }
 }
 

@@ -208,7 +208,14 @@ fn toml_with_warnings(source: &str, file: &Path) -> Result<(Description, Vec<War
         });
         warnings.extend(degree_warnings(source, file, span, joints.last().expect("just pushed")));
     }
-    let description = Description { name: doc.name, gravity: doc.gravity.unwrap_or([0.0, 0.0, -9.81]), base, joints };
+    let description = Description {
+        name: doc.name,
+        gravity: doc.gravity.unwrap_or([0.0, 0.0, -9.81]),
+        base,
+        joints,
+        base_link: Default::default(),
+        floating: false,
+    };
     Ok((description, warnings))
 }
 

@@ -8,7 +8,7 @@ use crate::description::{invalid, Description, DescriptionError, JointSpec, Opti
 use crate::load::short;
 use crate::math::Iso;
 use crate::model::JointKind;
-use crate::multibody::{Body, MultiBody};
+use crate::multibody::{Body, MultiBody, Root};
 
 /// Where a link sits in the canonical tree.
 struct Attach {
@@ -119,6 +119,9 @@ impl Description {
             vec![(self.base.clone(), Attach { body: None, frame: Iso::IDENTITY, locked: false })];
         let mut bodies: Vec<Body> = Vec::new();
         let mut visited = vec![false; joints.len()];
+        // The base link and what is fixed to it: the floating base body.
+        let mut base_link = self.base_link;
+        let floating = self.floating || options.floating_base;
         let mut stack: Vec<usize> =
             joints.iter().enumerate().rev().filter(|(_, j)| j.parent == self.base).map(|(i, _)| i).collect();
         while let Some(i) = stack.pop() {
@@ -149,9 +152,10 @@ impl Description {
                 }
                 None => {
                     let frame = pframe.then(&j.fixed_transform());
-                    if let Some(b) = pbody {
-                        let link = j.link.transformed(&frame.rot, frame.trans);
-                        bodies[b].link = bodies[b].link.merged(&link);
+                    let link = j.link.transformed(&frame.rot, frame.trans);
+                    match pbody {
+                        Some(b) => bodies[b].link = bodies[b].link.merged(&link),
+                        None => base_link = base_link.merged(&link),
                     }
                     let locked = plocked || options.lock.iter().any(|(name, _)| *name == j.name);
                     attach.push((j.child.clone(), Attach { body: pbody, frame, locked }));
@@ -195,6 +199,9 @@ impl Description {
                 let leaves = if all.len() > 1 { leaf_links(&attach, joints, true) } else { all.clone() };
                 match leaves.as_slice() {
                     [one] => one.to_string(),
+                    // A floating base's tip is not used yet (no forward
+                    // kinematics for it): the first leaf.
+                    [first, ..] if floating => first.to_string(),
                     _ => {
                         // Located at the second leaf (the first is a tip as
                         // likely as any), so that the refusal names a line.
@@ -229,7 +236,8 @@ impl Description {
         for b in &mut bodies {
             b.inertia = b.link.spatial_inertia();
         }
-        Ok(MultiBody { name: self.name.clone(), gravity: self.gravity, bodies, tip })
+        let root = if floating { Root::Free { link: base_link } } else { Root::Fixed };
+        Ok(MultiBody { name: self.name.clone(), gravity: self.gravity, bodies, tip, root })
     }
 }
 

@@ -59,12 +59,52 @@ pub struct MultiBody {
     /// The tip frame for forward kinematics and the Jacobian: a body and a
     /// fixed transform from its body frame.
     pub tip: (usize, Iso),
+    /// How the root (the base link) moves: fixed to the world, or free.
+    pub root: Root,
+}
+
+/// How the root of the tree moves.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub enum Root {
+    /// The base link is the world: `q`, `q̇` and `τ` have one entry per
+    /// moving joint.
+    #[default]
+    Fixed,
+    /// A floating base (Pinocchio's `JointModelFreeFlyer`): the base link is
+    /// a free rigid body. `q = [x, y, z, qx, qy, qz, qw, joints…]` (its
+    /// position in the world, m, and its orientation as a quaternion, then
+    /// the joints; `NQ = 7 + N`), `v = [v; ω, joint rates…]` (its twist in
+    /// its own axes, `NV = 6 + N`); the actuated joints are `NU = N`.
+    Free {
+        /// The base link's mass properties in its frame, its fixed children
+        /// merged in.
+        link: Link,
+    },
 }
 
 impl MultiBody {
     /// Number of moving joints.
     pub fn dof(&self) -> usize {
         self.bodies.len()
+    }
+    /// Whether the root is free ([`Root::Free`]).
+    pub fn is_floating(&self) -> bool {
+        matches!(self.root, Root::Free { .. })
+    }
+    /// The length of a configuration `q`: [`MultiBody::dof`], plus 7 for a
+    /// floating base (its position and quaternion).
+    pub fn nq(&self) -> usize {
+        self.dof() + if self.is_floating() { 7 } else { 0 }
+    }
+    /// The length of a velocity, an acceleration, and of `torques`' result:
+    /// [`MultiBody::dof`], plus 6 for a floating base (its twist).
+    pub fn nv(&self) -> usize {
+        self.dof() + if self.is_floating() { 6 } else { 0 }
+    }
+    /// The number of actuated joints, the length of `forward_dynamics`'
+    /// `tau`: [`MultiBody::dof`].
+    pub fn nu(&self) -> usize {
+        self.dof()
     }
     /// The children of each body, in order.
     pub fn children(&self) -> Vec<Vec<usize>> {

@@ -90,10 +90,31 @@ pub fn arg_len(arg: &str, dof: usize) -> usize {
     match arg {
         "payload" => 10,
         "pose" => 16,
-        "lambda" => 1,
+        "lambda" | "dt" => 1,
         "pi" => 10 * dof,
         _ => dof,
     }
+}
+
+/// The length of an argument of `mb`'s functions: [`arg_len`] with the
+/// sizes of a floating base ([`crate::multibody::Root`]): a configuration
+/// (`q`, `q0`, `q1`) has [`MultiBody::nq`] values, a velocity or an
+/// acceleration (`qd`, `qdd`) [`MultiBody::nv`], the actuated joints' `tau`
+/// [`MultiBody::nu`], `dt` one. For a fixed base all are `mb.dof()`.
+pub fn model_arg_len(arg: &str, mb: &MultiBody) -> usize {
+    match arg {
+        "q" | "q0" | "q1" => mb.nq(),
+        "qd" | "qdd" => mb.nv(),
+        "tau" => mb.nu(),
+        "dt" => 1,
+        _ => arg_len(arg, mb.dof()),
+    }
+}
+
+/// Whether an argument is one scalar, a plain `T` in the printed code
+/// (`lambda`, `dt`), rather than an array.
+pub fn is_scalar_arg(arg: &str) -> bool {
+    matches!(arg, "lambda" | "dt")
 }
 
 /// A recursion of [`crate::algo`] run over symbols: the robot and one
@@ -249,6 +270,11 @@ impl Function {
         self.args().iter().map(|a| arg_len(a, dof)).collect()
     }
 
+    /// The length of each argument for the robot `mb` ([`model_arg_len`]).
+    pub fn arg_lens_of(self, mb: &MultiBody) -> Vec<usize> {
+        self.args().iter().map(|a| model_arg_len(a, mb)).collect()
+    }
+
     /// This function's arguments, picked by name from `values`, in the
     /// order of [`Function::args`].
     pub fn arguments<'a, T>(self, values: &Arguments<'a, T>) -> Vec<&'a [T]> {
@@ -261,7 +287,9 @@ impl Function {
                 "tau" => values.tau,
                 "payload" => values.payload,
                 "pose" => values.pose,
-                "lambda" => values.lambda,
+                "lambda" | "dt" => values.lambda,
+                // One configuration: `difference` is given it twice.
+                "q0" | "q1" => values.q,
                 _ => values.pi,
             })
             .collect()
@@ -338,7 +366,7 @@ pub fn trace(mb: &MultiBody, function: Function) -> Traced {
     let spec = function.spec();
     let n = mb.dof();
     let g = Rc::new(RefCell::new(Graph::new()));
-    let arg_lens = function.arg_lens(n);
+    let arg_lens = function.arg_lens_of(mb);
     let args: Vec<Vec<Sym>> = arg_lens
         .iter()
         .enumerate()

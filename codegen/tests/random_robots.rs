@@ -119,7 +119,14 @@ fn random_description(seed: u64, n: usize, tree: bool, drive: bool) -> (Descript
         k += 1;
     }
     let tip = joints.iter().rev().find(|j| j.kind != JointKind::Fixed).map(|j| j.child.clone());
-    let d = Description { name: "random".into(), gravity: [0.0, 0.0, -9.81], base: "base".into(), joints };
+    let d = Description {
+        name: "random".into(),
+        gravity: [0.0, 0.0, -9.81],
+        base: "base".into(),
+        joints,
+        base_link: Default::default(),
+        floating: false,
+    };
     (d, Options { tip, lock: vec![] })
 }
 

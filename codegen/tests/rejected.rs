@@ -26,7 +26,14 @@ fn rejects(file: &str, line: Option<usize>, element: &str, reason: &str) {
 
 #[test]
 fn floating_planar_and_spherical_joints() {
-    rejects("floating.urdf", Some(10), "joint `j1`", "floating joints are not supported");
+    // A `floating` joint is the floating base only at the root, with a zero origin.
+    rejects(
+        "floating.urdf",
+        Some(10),
+        "joint `j1`",
+        "supported only at the root, as the floating base: its `<origin>` must be zero",
+    );
+    rejects("floating_not_root.urdf", Some(17), "joint `j2`", "its parent link `l1` is itself moved by a joint");
     rejects("planar.urdf", Some(10), "joint `j1`", "planar joints are not supported");
     rejects("spherical.urdf", Some(10), "joint `j1`", "spherical joints are not supported");
 }
@@ -272,6 +279,6 @@ fn the_debug_form_is_the_message_so_unwrap_in_a_build_script_reads_well() {
     let panic = std::panic::catch_unwind(|| Config::from_file(bad("floating.urdf")).generate().unwrap()).unwrap_err();
     let msg = panic.downcast_ref::<String>().expect("a formatted panic message");
     assert!(msg.starts_with("called `Result::unwrap()` on an `Err` value: "), "{msg}");
-    assert!(msg.contains("floating.urdf:10: joint `j1`: floating joints are not supported"), "{msg}");
+    assert!(msg.contains("floating.urdf:10: joint `j1`: a `floating` joint is supported only at the root"), "{msg}");
     assert!(!msg.contains("LoadError") && !msg.contains("line: Some"), "{msg}");
 }

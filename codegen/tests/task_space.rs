@@ -98,7 +98,14 @@ fn random_arm(seed: u64, n: usize) -> MultiBody {
             }
         })
         .collect();
-    let d = Description { name: format!("random{n}"), gravity: [0.0, 0.0, -9.81], base: "base".into(), joints };
+    let d = Description {
+        name: format!("random{n}"),
+        gravity: [0.0, 0.0, -9.81],
+        base: "base".into(),
+        joints,
+        base_link: Default::default(),
+        floating: false,
+    };
     d.multibody(&Options { tip: Some(format!("l{}", n - 1)), lock: vec![] }).unwrap()
 }
 

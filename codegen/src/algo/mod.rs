@@ -18,11 +18,14 @@
 //! generated functions take fixed-size arrays, so they cannot.)
 
 mod derivatives;
+pub mod floating;
 pub mod joint_terms;
 pub mod manipulability;
 mod payload;
 mod regressor;
 mod regroup;
+pub mod root;
+mod se3;
 mod task_space;
 pub use derivatives::*;
 pub use manipulability::manipulability;
@@ -186,9 +189,21 @@ pub fn forward_pass<S: Scalar>(
         vc: Vec3::zero(),
         vcd: Vec3::zero(),
     };
+    forward_pass_from(mb, x, qd, qdd, &base)
+}
+
+/// [`forward_pass`] from a moving base: the bodies attached to the base
+/// take `base` (a floating base's motion, [`floating`]) as their parent's.
+pub fn forward_pass_from<S: Scalar>(
+    mb: &MultiBody,
+    x: &[Pose<S>],
+    qd: &[S],
+    qdd: &[S],
+    base: &BodyMotion<S>,
+) -> Vec<BodyMotion<S>> {
     let mut out: Vec<BodyMotion<S>> = Vec::with_capacity(mb.dof());
     for (i, b) in mb.bodies.iter().enumerate() {
-        let parent = b.parent.map_or(&base, |p| &out[p]);
+        let parent = b.parent.map_or(base, |p| &out[p]);
         let (r, p) = (&x[i].rot, &x[i].trans);
         let s = b.joint.subspace();
         let (a, l) = (s.angular(), s.linear());
@@ -420,8 +435,14 @@ pub fn ldlt_substitute<S: Scalar>(l: &[Vec<S>], inv: &[S], r: &[S]) -> Vec<S> {
 /// unit column `e_j`, keeping the lower triangle and mirroring it, so the
 /// result is exactly symmetric.
 pub fn mass_matrix_inverse<S: Scalar>(mb: &MultiBody, q: &[S]) -> Vec<Vec<S>> {
-    let n = mb.dof();
-    let (l, _, inv) = ldlt(&mass_matrix(mb, q));
+    spd_inverse(&mass_matrix(mb, q))
+}
+
+/// The inverse of a symmetric positive definite matrix as
+/// [`mass_matrix_inverse`] computes it, exactly symmetric.
+pub fn spd_inverse<S: Scalar>(m: &[Vec<S>]) -> Vec<Vec<S>> {
+    let n = m.len();
+    let (l, _, inv) = ldlt(m);
     let columns: Vec<Vec<S>> = (0..n)
         .map(|j| {
             ldlt_substitute(&l, &inv, &(0..n).map(|k| S::from_f64(if k == j { 1.0 } else { 0.0 })).collect::<Vec<_>>())

@@ -43,7 +43,11 @@ pub(super) fn parse_urdf(source: &str, file: &Path) -> Result<(Description, Vec<
     for j in &robot.joints {
         let element = format!("joint `{}`", j.name);
         use urdf_rs::JointType as T;
-        if matches!(j.joint_type, T::Floating | T::Planar | T::Spherical) {
+        if j.joint_type == T::Floating {
+            if let Some(reason) = misplaced_floating(&robot, j) {
+                return Err(err(joint_line(&j.name), element, reason));
+            }
+        } else if matches!(j.joint_type, T::Planar | T::Spherical) {
             let kind = format!("{:?}", j.joint_type).to_lowercase();
             return Err(err(
                 joint_line(&j.name),
@@ -80,9 +84,15 @@ pub(super) fn parse_urdf(source: &str, file: &Path) -> Result<(Description, Vec<
             ))
         }
     };
+    // A `floating` joint at the root (checked above): its child is the
+    // floating base, and the root link (the world) is dropped.
+    let free = robot.joints.iter().find(|j| j.joint_type == urdf_rs::JointType::Floating);
+    let base = free.map_or(base, |j| j.child.link.clone());
+    let base_link = link(&base).map_or_else(Link::default, |l| mass_properties(&l.inertial));
     let joints = robot
         .joints
         .iter()
+        .filter(|j| j.joint_type != urdf_rs::JointType::Floating)
         .map(|j| {
             use urdf_rs::JointType as T;
             let kind = match j.joint_type {
@@ -106,12 +116,6 @@ pub(super) fn parse_urdf(source: &str, file: &Path) -> Result<(Description, Vec<
                 _ => Limits::default(),
             };
             let inertial = &link(&j.child.link).map(|l| l.inertial.clone()).unwrap_or_default();
-            let i = &inertial.inertia;
-            // URDF gives the inertia about the centre of mass in the axes of
-            // `<inertial><origin>`; the link's frame holds that origin.
-            let at_com =
-                Link { mass: inertial.mass.value, com: [0.0; 3], inertia: [i.ixx, i.ixy, i.ixz, i.iyy, i.iyz, i.izz] };
-            let origin = crate::math::Iso::from_xyz_rpy(inertial.origin.xyz.0, inertial.origin.rpy.0);
             // `<dynamics damping friction>`: viscous and Coulomb friction (a fixed joint's is dropped).
             let friction = j
                 .dynamics
@@ -125,12 +129,42 @@ pub(super) fn parse_urdf(source: &str, file: &Path) -> Result<(Description, Vec<
                 placement: Placement::Origin { xyz: j.origin.xyz.0, rpy: j.origin.rpy.0, axis: j.axis.xyz.0 },
                 offset: 0.0,
                 limits,
-                link: at_com.transformed(&origin.rot, origin.trans),
+                link: mass_properties(inertial),
                 mimic: j.mimic.is_some(),
                 friction,
                 armature: 0.0,
             }
         })
         .collect();
-    Ok((Description { name: robot.name, gravity: [0.0, 0.0, -9.81], base, joints }, warnings))
+    let floating = free.is_some();
+    Ok((Description { name: robot.name, gravity: [0.0, 0.0, -9.81], base, joints, base_link, floating }, warnings))
+}
+
+/// A link's `<inertial>` as mass properties in the link's frame. URDF gives
+/// the inertia about the centre of mass in the axes of `<inertial><origin>`;
+/// the link's frame holds that origin.
+fn mass_properties(inertial: &urdf_rs::Inertial) -> Link {
+    let i = &inertial.inertia;
+    let at_com = Link { mass: inertial.mass.value, com: [0.0; 3], inertia: [i.ixx, i.ixy, i.ixz, i.iyy, i.iyz, i.izz] };
+    let origin = crate::math::Iso::from_xyz_rpy(inertial.origin.xyz.0, inertial.origin.rpy.0);
+    at_com.transformed(&origin.rot, origin.trans)
+}
+
+/// Why the `floating` joint `j` cannot be the floating base, if it cannot:
+/// it must be the one joint of the root link (the world, a link no joint
+/// moves), with a zero `<origin>`, so that `q` is the base link's pose in
+/// the world (Pinocchio's `JointModelFreeFlyer` at the root).
+fn misplaced_floating(robot: &urdf_rs::Robot, j: &urdf_rs::Joint) -> Option<String> {
+    let parent = &j.parent.link;
+    let at = "a `floating` joint is supported only at the root, as the floating base";
+    if robot.joints.iter().any(|o| o.child.link == *parent) {
+        return Some(format!("{at}: its parent link `{parent}` is itself moved by a joint"));
+    }
+    if let Some(o) = robot.joints.iter().find(|o| o.parent.link == *parent && o.name != j.name) {
+        return Some(format!("{at}: the root link `{parent}` also has the joint `{}`", o.name));
+    }
+    if j.origin.xyz.0 != [0.0; 3] || j.origin.rpy.0 != [0.0; 3] {
+        return Some(format!("{at}: its `<origin>` must be zero (the base pose is `q`)"));
+    }
+    None
 }

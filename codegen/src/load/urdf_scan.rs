@@ -166,8 +166,9 @@ impl Scanner<'_> {
                     return Err(self.error(line, element, "`<joint>` has no `type`".into()));
                 };
                 match t.value.as_str() {
-                    "revolute" | "continuous" | "prismatic" | "fixed" => {}
-                    kind @ ("floating" | "planar" | "spherical") => {
+                    // A `floating` joint is checked where it sits ([`super::urdf`]).
+                    "revolute" | "continuous" | "prismatic" | "fixed" | "floating" => {}
+                    kind @ ("planar" | "spherical") => {
                         let reason =
                             format!("{kind} joints are not supported (only revolute, continuous, prismatic and fixed)");
                         return Err(self.error(line, element, reason));

@@ -168,7 +168,7 @@ impl Renderer<'_> {
             }
             Node::Input { arg, index } => match self.args[arg as usize] {
                 "pose" => (format!("pose[{}][{}]", index / 4, index % 4), Prec::Atom),
-                "lambda" => ("lambda".to_string(), Prec::Atom),
+                a if crate::trace::is_scalar_arg(a) => (a.to_string(), Prec::Atom),
                 a => (format!("{a}[{index}]"), Prec::Atom),
             },
             Node::Add(a, b) => bin(a, b, "+", Prec::Sum),
@@ -302,6 +302,8 @@ fn output_names(f: Function, returns: &Returns) -> Vec<String> {
         Function::TaskSpaceInertia | Function::TaskSpaceInertiaDamped => &["inertia"],
         Function::TaskSpaceTerms => &["terms"],
         Function::Manipulability => &["w", "ratio"],
+        Function::Integrate => &["q_next"],
+        Function::Difference => &["v"],
     };
     let wanted = match returns {
         Returns::Struct { .. } => 1,
@@ -335,7 +337,7 @@ fn prototype(s: &Schedule, prefix: &str, p: Precision) -> String {
     let param = |(a, n): (&&str, &usize)| match *a {
         // Not `const`: C before C23 does not convert `double (*)[4]` to `const double (*)[4]`.
         "pose" => format!("{t} pose[4][4]"),
-        "lambda" => format!("{t} lambda"),
+        a if crate::trace::is_scalar_arg(a) => format!("{t} {a}"),
         a => format!("const {t} {a}[{n}]"),
     };
     let mut params: Vec<String> = f.args().iter().zip(&s.traced.arg_lens).map(param).collect();

@@ -86,4 +86,7 @@ pub struct ModelConstants<'a> {
     pub base_names: Vec<String>,
     /// The inverse kinematics, if the module has it.
     pub ik: Option<IkConstants>,
+    /// Whether the robot has a floating base (`NQ`, `NV`, `NU` are then
+    /// `7 + N`, `6 + N`, `N`; [`crate::multibody::Root`]).
+    pub floating_base: bool,
 }

@@ -68,11 +68,13 @@ fn wrapper(schedule: &Schedule, ty: &TokenStream, path: &TokenStream) -> TokenSt
     let name = format_ident!("{}", f.name());
     let args: Vec<_> = f.args().iter().map(|a| format_ident!("{}", a)).collect();
     // A scalar argument (`lambda`) is passed as it is, a vector converted.
-    let values = args.iter().map(|a| if a == "lambda" { quote!(#a) } else { quote!(&(*#a).into()) });
+    let values =
+        args.iter()
+            .map(|a| if crate::trace::is_scalar_arg(&a.to_string()) { quote!(#a) } else { quote!(&(*#a).into()) });
     let call = quote!(#path::#name(#(#values),*));
     let params = args.iter().zip(&traced.arg_lens).map(|(a, l)| {
         let l = Literal::usize_unsuffixed(*l);
-        if a == "lambda" {
+        if crate::trace::is_scalar_arg(&a.to_string()) {
             quote!(#a: #ty)
         } else {
             quote!(#a: &SVector<#ty, #l>)

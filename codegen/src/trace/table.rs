@@ -8,14 +8,14 @@ use crate::ik;
 use crate::multibody::MultiBody;
 use crate::parameters::base::BaseParameters;
 
-/// `[T; n]`.
+/// `[T; NV]` (`NV = N` for a fixed base).
 fn vector(mb: &MultiBody) -> Returns {
-    Returns::One(Shape::Vector(mb.dof()))
+    Returns::One(Shape::Vector(mb.nv()))
 }
 
-/// `[[T; n]; n]`.
+/// `[[T; NV]; NV]`.
 fn square(mb: &MultiBody) -> Returns {
-    Returns::One(Shape::Matrix(mb.dof(), mb.dof()))
+    Returns::One(Shape::Matrix(mb.nv(), mb.nv()))
 }
 
 /// `[[T; n]; m]` of `(rows, cols)`.
@@ -23,15 +23,26 @@ fn matrix(rows: usize, cols: usize) -> Returns {
     Returns::One(Shape::Matrix(rows, cols))
 }
 
-/// Every robot has the function.
+/// Every robot has the function, a floating base too.
 fn always(_: &MultiBody) -> bool {
     true
 }
 
-/// A row's `available`, [`always`] when the row does not say.
+/// Only a fixed-base robot has the function: it is not written for a
+/// floating base yet ([`crate::multibody::Root`]).
+pub(super) fn fixed_base(mb: &MultiBody) -> bool {
+    !mb.is_floating()
+}
+
+/// Only a floating-base robot has it (`integrate`, `difference`).
+fn floating_base(mb: &MultiBody) -> bool {
+    mb.is_floating()
+}
+
+/// A row's `available`, [`fixed_base`] when the row does not say.
 macro_rules! available {
     () => {
-        always
+        fixed_base
     };
     ($f:expr) => {
         $f
@@ -113,7 +124,8 @@ functions! {
         shape: vector,
         default: true,
         batch: true,
-        recursion: |mb, a| algo::rnea(mb, a[0], a[1], a[2]),
+        available: always,
+        recursion: |mb, a| algo::root::torques(mb, a[0], a[1], a[2]),
         doc: "Inverse dynamics: the joint torques `τ = M(q) q̈ + C(q, q̇) q̇ + g(q)` (N·m; N for prismatic joints) \
               that produce accelerations `qdd` (rad/s²) at positions `q` (rad) and velocities `qd` (rad/s).",
     }
@@ -123,7 +135,8 @@ functions! {
         shape: vector,
         default: true,
         batch: true,
-        recursion: |mb, a| algo::gravity(mb, a[0]),
+        available: always,
+        recursion: |mb, a| algo::root::gravity(mb, a[0]),
         doc: "Gravity torques `g(q) = τ(q, 0, 0)` (N·m): what holds the arm still at `q` (rad).",
     }
     MassMatrix {
@@ -132,7 +145,8 @@ functions! {
         shape: square,
         default: true,
         batch: true,
-        recursion: |mb, a| flat(algo::mass_matrix(mb, a[0])),
+        available: always,
+        recursion: |mb, a| flat(algo::root::mass_matrix(mb, a[0])),
         doc: "The joint-space mass matrix `M(q)` (kg·m²), symmetric positive definite: kinetic energy is `½ q̇ᵀ M q̇`.",
     }
     Bias {
@@ -141,7 +155,8 @@ functions! {
         shape: vector,
         default: true,
         batch: true,
-        recursion: |mb, a| algo::bias(mb, a[0], a[1]),
+        available: always,
+        recursion: |mb, a| algo::root::bias(mb, a[0], a[1]),
         doc: "The bias torques `b(q, q̇) = C(q, q̇) q̇ + g(q) = τ(q, q̇, 0)` (N·m).",
     }
     ForwardDynamics {
@@ -151,7 +166,8 @@ functions! {
         default: true,
         inverts_mass_matrix: true,
         batch: true,
-        recursion: |mb, a| algo::forward_dynamics(mb, a[0], a[1], a[2]),
+        available: always,
+        recursion: |mb, a| algo::root::forward_dynamics(mb, a[0], a[1], a[2]),
         doc: "Forward dynamics: the joint accelerations `q̈ = M(q)⁻¹ (τ − b(q, q̇))` (rad/s²), by a flat, \
               pivot-free LDLᵀ solve of `M q̈ = τ − b`.",
     }
@@ -192,7 +208,8 @@ functions! {
         shape: square,
         default: true,
         inverts_mass_matrix: true,
-        recursion: |mb, a| flat(algo::mass_matrix_inverse(mb, a[0])),
+        available: always,
+        recursion: |mb, a| flat(algo::root::mass_matrix_inverse(mb, a[0])),
         doc: "The inverse mass matrix `M(q)⁻¹` (1/(kg·m²)), exactly symmetric: one pivot-free LDLᵀ \
               factorisation of `M`, then one solve per unit vector.",
     }
@@ -338,7 +355,7 @@ functions! {
         default: true,
         inverts_mass_matrix: true,
         batch: true,
-        available: algo::manipulability::full_task_rank,
+        available: |mb| fixed_base(mb) && algo::manipulability::full_task_rank(mb),
         recursion: |mb, a| flat(algo::task_space_inertia(mb, a[0])),
         doc: "The task-space (operational-space) inertia at the tip, `Λ(q) = (J M⁻¹ Jᵀ)⁻¹` (Khatib 1987), in \
               `jacobian`'s point, axes and rows `[v; ω]`: kg in the force rows of linear motion, kg·m² in the \
@@ -377,7 +394,7 @@ functions! {
         }},
         default: true,
         inverts_mass_matrix: true,
-        available: algo::manipulability::full_task_rank,
+        available: |mb| fixed_base(mb) && algo::manipulability::full_task_rank(mb),
         recursion: |mb, a| {
             let t = algo::task_space_terms(mb, a[0], a[1]);
             flat(t.inertia)
@@ -401,7 +418,7 @@ functions! {
         args: [q],
         shape: |_| Returns::Tuple(vec![Shape::Scalar, Shape::Scalar]),
         default: true,
-        available: algo::manipulability::full_task_rank,
+        available: |mb| fixed_base(mb) && algo::manipulability::full_task_rank(mb),
         recursion: |mb, a| {
             let (w, ratio) = algo::manipulability(mb, a[0]);
             vec![w, ratio]
@@ -417,7 +434,7 @@ functions! {
         args: [pose],
         shape: |mb| Returns::Tuple(vec![Shape::Matrix(ik::SLOTS, mb.dof()), Shape::Vector(ik::SLOTS)]),
         default: false,
-        available: |mb| ik::classify(mb).geometry().is_some(),
+        available: |mb| fixed_base(mb) && ik::classify(mb).geometry().is_some(),
         recursion: |mb, a| match ik::classify(mb).geometry() {
             Some(geometry) => ik::closed_form(geometry, a[0]),
             None => Vec::new(),
@@ -434,5 +451,34 @@ functions! {
         recursion: |mb, a| algo::kane(mb, a[0], a[1], a[2]),
         doc: "Inverse dynamics: the joint torques `τ = M(q) q̈ + C(q, q̇) q̇ + g(q)` (N·m; N for prismatic joints) \
               that produce accelerations `qdd` (rad/s²) at positions `q` (rad) and velocities `qd` (rad/s).",
+    }    Integrate {
+        name: "integrate",
+        args: [q, qd, dt],
+        shape: |mb| Returns::One(Shape::Vector(if mb.is_floating() { mb.nq() } else { 0 })),
+        default: false,
+        available: floating_base,
+        recursion: |mb, a| match mb.is_floating() {
+            true => algo::floating::integrate(a[0], a[1], &a[2][0]),
+            false => Vec::new(),
+        },
+        doc: "A floating base's configuration after moving with the velocity `qd` for `dt` seconds, Pinocchio's \
+              `integrate(q, v·dt)`: the base pose `q[..7]` (position in the world, m; quaternion `[qx, qy, qz, qw]`) \
+              composed on the right with the SE(3) exponential of the base twist `qd[..6]` (`[v; ω]` in base axes, \
+              m/s, rad/s) times `dt`, the joints `q + q̇ dt`. The quaternion keeps the norm it had (no renormalisation). \
+              Branch-free, exact at `ω = 0`.",
+    }
+    Difference {
+        name: "difference",
+        args: [q0, q1],
+        shape: |mb| Returns::One(Shape::Vector(if mb.is_floating() { mb.nv() } else { 0 })),
+        default: false,
+        available: floating_base,
+        recursion: |mb, a| match mb.is_floating() {
+            true => algo::floating::difference(a[0], a[1]),
+            false => Vec::new(),
+        },
+        doc: "The velocity that `integrate` over unit time takes from `q0` to `q1`, Pinocchio's `difference`: the \
+              SE(3) logarithm of `M(q0)⁻¹ M(q1)` (the base twist `[v; ω]` in the base axes of `q0`, m, rad, rotation \
+              angle in `[0, π]`), then the joints `q1 − q0`. Branch-free, exact at `q0 = q1`.",
     }
 }

@@ -37,5 +37,12 @@ pub fn dh_chain(n: usize, seed: u64, a_min: f64, alpha: impl Fn(usize) -> f64) -
             armature: 0.0,
         })
         .collect();
-    Description { name: format!("chain{n}"), gravity: [0.0, 0.0, -9.81], base: "base".into(), joints }
+    Description {
+        name: format!("chain{n}"),
+        gravity: [0.0, 0.0, -9.81],
+        base: "base".into(),
+        joints,
+        base_link: Default::default(),
+        floating: false,
+    }
 }

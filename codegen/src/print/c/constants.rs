@@ -15,6 +15,17 @@ pub(super) fn declarations(model: &ModelConstants, prefix: &str, math_h: &Cell<b
     let mut decls = String::new();
     let _ =
         writeln!(decls, "/* Number of moving joints: the length of every joint vector. */\n#define {upper}_DOF {n}\n");
+    if model.floating_base {
+        let _ = writeln!(
+            decls,
+            "/* A floating base (Pinocchio's free-flyer conventions): q = [x, y, z, qx, qy, qz, qw, joints...], the \
+             base origin in the world (m), its unit quaternion (not normalised), the joints; v = [v; w, joint rates], \
+             the base twist in base axes; torques give the base wrench [f; n] in base axes first. */\n\
+             #define {upper}_NQ {}\n#define {upper}_NV {}\n#define {upper}_NU {n}\n",
+            n + 7,
+            n + 6
+        );
+    }
     let names: Vec<String> = joints.iter().map(|j| string_literal(j.name)).collect();
     let _ = writeln!(
     decls,

@@ -118,6 +118,7 @@ fn c_files(t: &Traced, math: CMath) -> CFiles {
         base_parameters: vec![2.0],
         base_names: vec!["Izz1".into()],
         ik: None,
+        floating_base: false,
     };
     let layout = CLayout { prefix: "arm", header_file: "arm.h", f32: true, math, ascii: true };
     files("arm", &model, &[schedule(t)], layout)
@@ -144,6 +145,7 @@ fn layout_of_the_files() {
         base_parameters: vec![2.0, 0.5],
         base_names: vec!["Izz1".into(), "m2 + 0.5*mx2".into()],
         ik: None,
+        floating_base: false,
     };
     let layout = CLayout { prefix: "arm", header_file: "arm.h", f32: true, math: CMath::Libm, ascii: true };
     let files = files("arm", &joints, &s, layout);

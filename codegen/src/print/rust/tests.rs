@@ -57,6 +57,7 @@ fn missing_limits_print_as_infinities() {
         base_parameters: vec![0.25],
         base_names: vec!["Izz1 + 0.5*m1".into()],
         ik: None,
+        floating_base: false,
     };
     let text = format(constants(&model)).unwrap();
     assert!(text.contains("pub const NUM_BASE_PARAMETERS: usize = 1;"), "{text}");

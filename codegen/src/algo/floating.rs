@@ -1,0 +1,248 @@
+//! The dynamics of a floating base (Featherstone, *Rigid Body Dynamics
+//! Algorithms*, 2008, ch. 9; Pinocchio's `JointModelFreeFlyer`): the base
+//! link is a free rigid body, body 0 of the recursions, with the joints'
+//! tree hanging from it.
+//!
+//! Conventions (Pinocchio's, `NQ = 7 + N`, `NV = 6 + N`):
+//!
+//! - `q = [x, y, z, qx, qy, qz, qw, joints…]`: the base origin in the world
+//!   (m) and the base orientation as a quaternion, `x_world = R(q) x_base + p`;
+//! - `v = [v; ω, joint rates…]`: the base twist in base axes, the velocity
+//!   of the base origin (m/s) and the angular velocity (rad/s);
+//! - accelerations the same layout, the base part the *spatial*
+//!   acceleration `(v̇, ω̇)` in base axes: the classical acceleration of the
+//!   base origin is `v̇ + ω × v`;
+//! - `torques` first the base wrench `[f; n]` (N, N·m) about the base
+//!   origin in base axes, the dual of `v`, then the joint torques;
+//! - gravity [`MultiBody::gravity`] is given in the *world* frame.
+//!
+//! `R(q)` is the rotation matrix of the quaternion by Eigen's
+//! `toRotationMatrix` formula (`R = I + 2 w [u]× + 2 [u]×²`, `u = (qx, qy,
+//! qz)`, with `|q| = 1` assumed), with no normalisation: for a quaternion of
+//! norm `r ≠ 1` it is not a rotation (`Rᵀ R ≠ I`; the results are those of
+//! a base deformed by it). Keep `q` unit (normalise it after integrating
+//! with another scheme than [`integrate`], which keeps the norm).
+//!
+//! # Panics
+//!
+//! `q` must have [`MultiBody::nq`] elements, `v` and `a`
+//! [`MultiBody::nv`], `tau` [`MultiBody::nu`].
+
+use super::{joint_terms, joint_variable, ldlt_solve, local_transforms, BodyMotion};
+use crate::inertia::SpatialInertia;
+use crate::math::{Mat3, Pose, Sym3, Vec3};
+use crate::multibody::{MultiBody, Root};
+use crate::scalar::Scalar;
+
+/// The base orientation `R(q)` of the quaternion `(qx, qy, qz, qw) =
+/// q[3..7]`: Eigen's `Quaternion::toRotationMatrix`, no normalisation.
+pub fn base_rotation<S: Scalar>(q: &[S]) -> Mat3<S> {
+    let (x, y, z, w) = (&q[3], &q[4], &q[5], &q[6]);
+    let two = S::from_f64(2.0);
+    let (tx, ty, tz) = (two.clone() * x.clone(), two.clone() * y.clone(), two * z.clone());
+    let (twx, twy, twz) = (tx.clone() * w.clone(), ty.clone() * w.clone(), tz.clone() * w.clone());
+    let (txx, txy, txz) = (tx.clone() * x.clone(), ty.clone() * x.clone(), tz.clone() * x.clone());
+    let (tyy, tyz, tzz) = (ty.clone() * y.clone(), tz.clone() * y.clone(), tz * z.clone());
+    let one = S::one;
+    Mat3([
+        [one() - (tyy.clone() + tzz.clone()), txy.clone() - twz.clone(), txz.clone() + twy.clone()],
+        [txy + twz, one() - (txx.clone() + tzz), tyz.clone() - twx.clone()],
+        [txz - twy, tyz + twx, one() - (txx + tyy)],
+    ])
+}
+
+/// The base pose in the world, `(R(q), p)` ([`base_rotation`]).
+pub fn base_pose<S: Scalar>(q: &[S]) -> Pose<S> {
+    Pose { rot: base_rotation(q), trans: vec3(&q[..3]) }
+}
+
+fn vec3<S: Scalar>(v: &[S]) -> Vec3<S> {
+    Vec3([v[0].clone(), v[1].clone(), v[2].clone()])
+}
+
+fn constant<S: Scalar>(i: &SpatialInertia<f64>) -> SpatialInertia<S> {
+    SpatialInertia {
+        mass: S::from_f64(i.mass),
+        first_moment: Vec3::constant(i.first_moment.0),
+        inertia: Sym3::constant(i.inertia.0),
+    }
+}
+
+/// The grouped body inertias ([`super::grouped`]) and the base body's
+/// inertia, which takes the parts the grouping moves onto the base (for a
+/// fixed base they are dropped; here the base moves them).
+pub fn grouped_with_base(mb: &MultiBody) -> (Vec<SpatialInertia<f64>>, SpatialInertia<f64>) {
+    let mut base = match &mb.root {
+        Root::Free { link } => link.spatial_inertia(),
+        Root::Fixed => crate::inertia::Link::default().spatial_inertia(),
+    };
+    let mut inertia: Vec<SpatialInertia<f64>> = mb.bodies.iter().map(|b| b.inertia.clone()).collect();
+    for i in (0..mb.dof()).rev() {
+        let b = &mb.bodies[i];
+        let moved = super::unmoved_part(&inertia[i], &b.joint);
+        let kept = &inertia[i];
+        inertia[i] = SpatialInertia {
+            mass: kept.mass - moved.mass,
+            first_moment: kept.first_moment.sub(&moved.first_moment),
+            inertia: Sym3(std::array::from_fn(|k| kept.inertia.0[k] - moved.inertia.0[k])),
+        };
+        let up = moved.to_parent(&Pose::constant(&b.origin));
+        match b.parent {
+            Some(p) => inertia[p] = inertia[p].add(&up),
+            None => base = base.add(&up),
+        }
+    }
+    (inertia, base)
+}
+
+/// Inverse dynamics of the floating base by recursive Newton–Euler
+/// (Featherstone §9.3, Table 9.? "RNEA with a floating base" in the form of
+/// Pinocchio's `rnea`, which is given the base acceleration): the base is
+/// body 0 with twist `(ω, v)` and spatial acceleration `(ω̇, v̇)`; gravity
+/// enters as the base acceleration `−Rᵀ g` (Rᵀ g, the world's gravity in
+/// base axes), so the classical acceleration of the base origin is
+/// `v̇ + ω × v − Rᵀ g`; the joints' forward pass ([`super::forward_pass_from`])
+/// starts from it, each body's inertial wrench
+/// ([`SpatialInertia::inertial_wrench`]) is carried down to its parent and
+/// the root's children's to the base, and the base wrench is
+/// `f_0 = I_0 a_0 + v_0 ×* I_0 v_0 + Σ X* f_children`. Returns
+/// `[f; n; τ_joints]` (N, N·m), each joint's friction and armature added.
+pub fn rnea<S: Scalar>(mb: &MultiBody, q: &[S], v: &[S], a: &[S]) -> Vec<S> {
+    let (inertias, base) = grouped_with_base(mb);
+    let inertias: Vec<SpatialInertia<S>> = inertias.iter().map(constant).collect();
+    let base_inertia: SpatialInertia<S> = constant(&base);
+    let (qj, vj, aj) = (&q[7..], &v[6..], &a[6..]);
+    let x = local_transforms(mb, qj);
+    let g = base_rotation(q).tr_mul_vec(&Vec3::constant(mb.gravity));
+    let (lin, ang) = (vec3(&v[..3]), vec3(&v[3..6]));
+    let wd = vec3(&a[3..6]);
+    let vd = vec3(&a[..3]).add(&ang.cross(&lin)).sub(&g);
+    let c = Vec3::constant(match &mb.root {
+        Root::Free { link } => link.com,
+        Root::Fixed => [0.0; 3],
+    });
+    let vc = lin.add(&ang.cross(&c));
+    let vcd = vd.add(&wd.cross(&c)).add(&ang.cross(&ang.cross(&c)));
+    let root = BodyMotion { w: ang, wd, v: lin, vd, vc, vcd };
+    let motion = super::forward_pass_from(mb, &x, vj, aj, &root);
+    let mut wrench: Vec<(Vec3<S>, Vec3<S>)> =
+        inertias.iter().zip(&motion).map(|(inertia, m)| inertia.inertial_wrench(&m.w, &m.wd, &m.vd)).collect();
+    let mut base_wrench = base_inertia.inertial_wrench(&root.w, &root.wd, &root.vd);
+    let mut tau = vec![S::zero(); mb.nv()];
+    for i in (0..mb.dof()).rev() {
+        let b = &mb.bodies[i];
+        let (n, f) = &wrench[i];
+        tau[6 + i] = b.joint.subspace().project(n, f);
+        let (n, f) = x[i].wrench_to_parent(n, f);
+        let to = match b.parent {
+            Some(p) => &mut wrench[p],
+            None => &mut base_wrench,
+        };
+        *to = (to.0.add(&n), to.1.add(&f));
+    }
+    let (n, f) = base_wrench;
+    for k in 0..3 {
+        tau[k] = f.0[k].clone();
+        tau[3 + k] = n.0[k].clone();
+    }
+    joint_terms::add_joint_torques(mb, vj, aj, &mut tau[6..]);
+    tau
+}
+
+/// `g(q) = τ(q, 0, 0)`: the base wrench and joint torques that hold the
+/// robot still against gravity (N, N·m).
+pub fn gravity<S: Scalar>(mb: &MultiBody, q: &[S]) -> Vec<S> {
+    let zeros = vec![S::zero(); mb.nv()];
+    rnea(mb, q, &zeros, &zeros)
+}
+
+/// `b(q, v) = τ(q, v, 0)` (N, N·m), friction included.
+pub fn bias<S: Scalar>(mb: &MultiBody, q: &[S], v: &[S]) -> Vec<S> {
+    rnea(mb, q, v, &vec![S::zero(); mb.nv()])
+}
+
+/// The `NV × NV` mass matrix by the composite-rigid-body algorithm with
+/// the base as a 6-dof body (Featherstone §9.4, eq. 9.? with Table 6.2):
+/// the composite inertias are accumulated leaves first as in
+/// [`super::crba`], the root's children's onto the base, so that
+///
+/// - `M_bb = I^c_0`, the whole robot's inertia about the base origin in
+///   base axes, rows and columns `[linear; angular]`;
+/// - `M_bj = M_jbᵀ` is the wrench `[f; n]` of joint j's unit motion
+///   `I^c_j S_j` carried to the base (`X*` along the path);
+/// - `M_jj'` the fixed-base mass matrix of the joints, each armature on
+///   its diagonal. It does not depend on the base pose.
+pub fn mass_matrix<S: Scalar>(mb: &MultiBody, q: &[S]) -> Vec<Vec<S>> {
+    let (inertias, base) = grouped_with_base(mb);
+    let n = mb.dof();
+    let qj = &q[7..];
+    let x = local_transforms(mb, qj);
+    let mut composite: Vec<SpatialInertia<S>> = inertias.iter().map(constant).collect();
+    let mut root: SpatialInertia<S> = constant(&base);
+    for i in (0..n).rev() {
+        let b = &mb.bodies[i];
+        let turned = b.joint.inertia_to_joint_frame(&composite[i], &joint_variable(b, &qj[i]));
+        let moved = turned.to_parent(&Pose::constant(&b.origin));
+        match b.parent {
+            Some(p) => composite[p] = composite[p].add(&moved),
+            None => root = root.add(&moved),
+        }
+    }
+    let mut m = vec![vec![S::zero(); n + 6]; n + 6];
+    for k in 0..6 {
+        let unit = Vec3::constant(std::array::from_fn(|r| if r == k % 3 { 1.0 } else { 0.0 }));
+        let (moment, force) = if k < 3 { root.apply(&Vec3::zero(), &unit) } else { root.apply(&unit, &Vec3::zero()) };
+        for r in 0..3 {
+            m[r][k] = force.0[r].clone();
+            m[3 + r][k] = moment.0[r].clone();
+        }
+    }
+    for i in 0..n {
+        let s = mb.bodies[i].joint.subspace();
+        let (mut moment, mut force) = composite[i].apply(&s.angular(), &s.linear());
+        m[6 + i][6 + i] = s.project(&moment, &force);
+        let mut j = i;
+        loop {
+            (moment, force) = x[j].wrench_to_parent(&moment, &force);
+            match mb.bodies[j].parent {
+                Some(p) => {
+                    j = p;
+                    m[6 + j][6 + i] = mb.bodies[j].joint.subspace().project(&moment, &force);
+                    m[6 + i][6 + j] = m[6 + j][6 + i].clone();
+                }
+                None => break,
+            }
+        }
+        for r in 0..3 {
+            m[r][6 + i] = force.0[r].clone();
+            m[3 + r][6 + i] = moment.0[r].clone();
+            m[6 + i][r] = force.0[r].clone();
+            m[6 + i][3 + r] = moment.0[r].clone();
+        }
+    }
+    for (i, b) in mb.bodies.iter().enumerate() {
+        if b.armature != 0.0 {
+            m[6 + i][6 + i] = m[6 + i][6 + i].clone() + S::from_f64(b.armature);
+        }
+    }
+    m
+}
+
+/// Forward dynamics with the base unactuated: `v̇` solving
+/// `M(q) v̇ = [0; τ] − b(q, v)` (Featherstone §9.4, the floating-base
+/// equation of motion solved densely) by the pivot-free LDLᵀ of
+/// [`super::ldlt_solve`] over `NV`: the base's spatial acceleration in
+/// base axes (m/s², rad/s²), then the joints'.
+pub fn forward_dynamics<S: Scalar>(mb: &MultiBody, q: &[S], v: &[S], tau: &[S]) -> Vec<S> {
+    let m = mass_matrix(mb, q);
+    let b = bias(mb, q, v);
+    let rhs: Vec<S> = b.into_iter().enumerate().map(|(k, b)| if k < 6 { -b } else { tau[k - 6].clone() - b }).collect();
+    ldlt_solve(&m, &rhs)
+}
+
+/// `M(q)⁻¹`, `NV × NV`, exactly symmetric ([`super::spd_inverse`]).
+pub fn mass_matrix_inverse<S: Scalar>(mb: &MultiBody, q: &[S]) -> Vec<Vec<S>> {
+    super::spd_inverse(&mass_matrix(mb, q))
+}
+
+pub use super::se3::{difference, integrate};

@@ -1,0 +1,63 @@
+//! The dynamics functions of either root ([`crate::multibody::Root`]): the
+//! fixed-base recursions of [`super`] for a fixed base, those of
+//! [`super::floating`] for a floating one. The choice is the model's
+//! structure, made once per trace, never a scalar's value.
+
+use crate::multibody::MultiBody;
+use crate::scalar::Scalar;
+
+/// `torques`: [`super::rnea`] or [`super::floating::rnea`].
+pub fn torques<S: Scalar>(mb: &MultiBody, q: &[S], v: &[S], a: &[S]) -> Vec<S> {
+    if mb.is_floating() {
+        super::floating::rnea(mb, q, v, a)
+    } else {
+        super::rnea(mb, q, v, a)
+    }
+}
+
+/// `gravity`: [`super::gravity`] or [`super::floating::gravity`].
+pub fn gravity<S: Scalar>(mb: &MultiBody, q: &[S]) -> Vec<S> {
+    if mb.is_floating() {
+        super::floating::gravity(mb, q)
+    } else {
+        super::gravity(mb, q)
+    }
+}
+
+/// `bias`: [`super::bias`] or [`super::floating::bias`].
+pub fn bias<S: Scalar>(mb: &MultiBody, q: &[S], v: &[S]) -> Vec<S> {
+    if mb.is_floating() {
+        super::floating::bias(mb, q, v)
+    } else {
+        super::bias(mb, q, v)
+    }
+}
+
+/// `mass_matrix`: [`super::mass_matrix`] or [`super::floating::mass_matrix`].
+pub fn mass_matrix<S: Scalar>(mb: &MultiBody, q: &[S]) -> Vec<Vec<S>> {
+    if mb.is_floating() {
+        super::floating::mass_matrix(mb, q)
+    } else {
+        super::mass_matrix(mb, q)
+    }
+}
+
+/// `mass_matrix_inverse`: [`super::mass_matrix_inverse`] or
+/// [`super::floating::mass_matrix_inverse`].
+pub fn mass_matrix_inverse<S: Scalar>(mb: &MultiBody, q: &[S]) -> Vec<Vec<S>> {
+    if mb.is_floating() {
+        super::floating::mass_matrix_inverse(mb, q)
+    } else {
+        super::mass_matrix_inverse(mb, q)
+    }
+}
+
+/// `forward_dynamics`: [`super::forward_dynamics`] or
+/// [`super::floating::forward_dynamics`] (`tau` the actuated joints only).
+pub fn forward_dynamics<S: Scalar>(mb: &MultiBody, q: &[S], v: &[S], tau: &[S]) -> Vec<S> {
+    if mb.is_floating() {
+        super::floating::forward_dynamics(mb, q, v, tau)
+    } else {
+        super::forward_dynamics(mb, q, v, tau)
+    }
+}
