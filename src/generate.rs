@@ -46,6 +46,8 @@ pub struct Request {
     pub snap_angles: Option<f64>,
     /// `--exact-angles`: the file's angles as written ([`Config::exact_angles`]).
     pub exact_angles: bool,
+    /// `--floating-base`: the root link is a free body ([`Config::floating_base`]).
+    pub floating_base: bool,
 }
 
 /// The generated module and how long it took.
@@ -153,7 +155,8 @@ pub fn generate(req: &Request) -> Result<Report, GenerateError> {
         .ascii_comments(!req.unicode_comments)
         .strict(req.strict_urdf)
         .joint_friction(!req.no_friction)
-        .exact_angles(req.exact_angles);
+        .exact_angles(req.exact_angles)
+        .floating_base(req.floating_base);
     if let Some(tolerance) = req.snap_angles {
         config = config.snap_angles(tolerance);
     }
@@ -291,7 +294,8 @@ mod tests {
              mass_matrix_inverse, coriolis_matrix, jacobian_dot, jacobian_dot_qd, all_terms, regressor, \
              base_regressor, base_parameters_of, torques_with_payload, gravity_with_payload, \
              mass_matrix_with_payload, bias_with_payload, forward_dynamics_with_payload, task_space_inertia, \
-             task_space_inertia_damped, task_space_terms, manipulability, inverse_kinematics or kane_torques)"
+             task_space_inertia_damped, task_space_terms, manipulability, inverse_kinematics, kane_torques, \
+             integrate or difference)"
         );
     }
 }

@@ -194,6 +194,15 @@ enum Command {
         /// ROS decimals such as 1.57079632679 then cost operations).
         #[arg(long)]
         exact_angles: bool,
+        /// A floating base: the root link is a free body (as a URDF
+        /// `floating` joint at the root makes it). q = [x, y, z, qx, qy, qz,
+        /// qw, joints] (NQ = 7 + N), velocities [v; w] of the base in base
+        /// axes then the joints (NV = 6 + N), torques' first six entries the
+        /// base wrench [f; n]. It gets torques, gravity, bias, mass_matrix,
+        /// mass_matrix_inverse, forward_dynamics, integrate and difference;
+        /// the other functions are not for a floating base yet.
+        #[arg(long)]
+        floating_base: bool,
     },
     /// Inverse kinematics along a Cartesian path: a poses CSV
     /// (`t,x,y,z,qx,qy,qz,qw` or `t,x,y,z,r11..r33`, the tip in the base
@@ -343,6 +352,7 @@ fn main() -> ExitCode {
             unicode_comments,
             snap_angles,
             exact_angles,
+            floating_base,
         } => {
             let request = kanegen::generate::Request {
                 robot,
@@ -360,6 +370,7 @@ fn main() -> ExitCode {
                 unicode_comments,
                 snap_angles,
                 exact_angles,
+                floating_base,
             };
             exit_code(kanegen::generate::generate(&request).and_then(|report| {
                 kanegen::generate::write(&report, request.out.as_deref())?;

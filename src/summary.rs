@@ -91,6 +91,8 @@ pub fn generated(f: Function, a: &Arguments<f64>) -> Vec<f64> {
             vec![w, ratio]
         }
         Function::KaneTorques => ur10::torques(q, qd, qdd).to_vec(),
+        // The UR10 has a fixed base: the floating base's functions have no outputs.
+        Function::Integrate | Function::Difference => Vec::new(),
         Function::InverseKinematics => {
             let pose: [[f64; 4]; 4] =
                 std::array::from_fn(|r| std::array::from_fn(|c| a.pose.get(4 * r + c).copied().unwrap_or(f64::NAN)));

@@ -86,6 +86,13 @@ impl Robot {
             }
         }
         let mb = config.multibody().map_err(failed)?;
+        if mb.is_floating() {
+            return Err(failed(format!(
+                "robot `{}` has a floating base (a URDF `floating` joint at its root): the Python bindings do not \
+                 support a floating base yet; generate it with `kanegen generate --floating-base`",
+                mb.name
+            )));
+        }
         let functions = functions_of(&mb, parameters);
         let mut layouts = vec![None; Function::EVERY.len()];
         for &f in &functions {

@@ -146,6 +146,14 @@ def test_bad_robot_files_give_the_cli_message(tmp_path):
             kanegen.Robot(str(case), strict=True)
 
 
+def test_a_floating_base_is_refused_for_now():
+    # A URDF `floating` joint at the root makes a floating base, which the
+    # bindings do not support yet (`kanegen generate --floating-base` does).
+    tree = ROOT / "codegen" / "tests" / "data" / "floating" / "tree_world.urdf"
+    with pytest.raises(kanegen.KanegenError, match=r"floating_tree.*floating base.*not support a floating base yet"):
+        kanegen.Robot(str(tree))
+
+
 def test_strict_turns_warnings_into_errors(tmp_path):
     urdf = tmp_path / "axis.urdf"
     urdf.write_text(

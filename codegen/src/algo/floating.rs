@@ -96,7 +96,7 @@ pub fn grouped_with_base(mb: &MultiBody) -> (Vec<SpatialInertia<f64>>, SpatialIn
 }
 
 /// Inverse dynamics of the floating base by recursive Newton–Euler
-/// (Featherstone §9.3, Table 9.? "RNEA with a floating base" in the form of
+/// (Featherstone §9.3, the floating-base RNEA, in the form of
 /// Pinocchio's `rnea`, which is given the base acceleration): the base is
 /// body 0 with twist `(ω, v)` and spatial acceleration `(ω̇, v̇)`; gravity
 /// enters as the base acceleration `−Rᵀ g` (Rᵀ g, the world's gravity in
@@ -162,7 +162,7 @@ pub fn bias<S: Scalar>(mb: &MultiBody, q: &[S], v: &[S]) -> Vec<S> {
 }
 
 /// The `NV × NV` mass matrix by the composite-rigid-body algorithm with
-/// the base as a 6-dof body (Featherstone §9.4, eq. 9.? with Table 6.2):
+/// the base as a 6-dof body (Featherstone §9.4, with Table 6.2):
 /// the composite inertias are accumulated leaves first as in
 /// [`super::crba`], the root's children's onto the base, so that
 ///
@@ -230,19 +230,36 @@ pub fn mass_matrix<S: Scalar>(mb: &MultiBody, q: &[S]) -> Vec<Vec<S>> {
 
 /// Forward dynamics with the base unactuated: `v̇` solving
 /// `M(q) v̇ = [0; τ] − b(q, v)` (Featherstone §9.4, the floating-base
-/// equation of motion solved densely) by the pivot-free LDLᵀ of
-/// [`super::ldlt_solve`] over `NV`: the base's spatial acceleration in
-/// base axes (m/s², rad/s²), then the joints'.
+/// equation of motion) by the pivot-free LDLᵀ of [`super::ldlt_solve`]
+/// over `NV` in the reversed order ([`reversed`]): the base's spatial
+/// acceleration in base axes (m/s², rad/s²), then the joints'.
 pub fn forward_dynamics<S: Scalar>(mb: &MultiBody, q: &[S], v: &[S], tau: &[S]) -> Vec<S> {
     let m = mass_matrix(mb, q);
     let b = bias(mb, q, v);
-    let rhs: Vec<S> = b.into_iter().enumerate().map(|(k, b)| if k < 6 { -b } else { tau[k - 6].clone() - b }).collect();
-    ldlt_solve(&m, &rhs)
+    let mut rhs: Vec<S> =
+        b.into_iter().enumerate().map(|(k, b)| if k < 6 { -b } else { tau[k - 6].clone() - b }).collect();
+    rhs.reverse();
+    let mut vd = ldlt_solve(&reversed(&m), &rhs);
+    vd.reverse();
+    vd
 }
 
-/// `M(q)⁻¹`, `NV × NV`, exactly symmetric ([`super::spd_inverse`]).
+/// `M` with its rows and columns in the reverse order: every joint after
+/// its descendants, and the base last. `M_ij` is zero unless one of `i`,
+/// `j` is an ancestor of the other (the base is everyone's), so the LDLᵀ
+/// of the reversed `M` has no fill-in (Featherstone §6.5, the LTDL
+/// factorisation of a branched tree): its work grows with the depth of
+/// the tree rather than as `NV³`, as the simplifier drops every product
+/// of a structural zero. It is a symmetric permutation: the same solution.
+fn reversed<S: Scalar>(m: &[Vec<S>]) -> Vec<Vec<S>> {
+    let n = m.len();
+    (0..n).map(|i| (0..n).map(|j| m[n - 1 - i][n - 1 - j].clone()).collect()).collect()
+}
+
+/// `M(q)⁻¹`, `NV × NV`, exactly symmetric: [`super::spd_inverse`] of the
+/// reversed `M` ([`reversed`]), reversed back.
 pub fn mass_matrix_inverse<S: Scalar>(mb: &MultiBody, q: &[S]) -> Vec<Vec<S>> {
-    super::spd_inverse(&mass_matrix(mb, q))
+    reversed(&super::spd_inverse(&reversed(&mass_matrix(mb, q))))
 }
 
 pub use super::se3::{difference, integrate};

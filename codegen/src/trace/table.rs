@@ -451,7 +451,8 @@ functions! {
         recursion: |mb, a| algo::kane(mb, a[0], a[1], a[2]),
         doc: "Inverse dynamics: the joint torques `τ = M(q) q̈ + C(q, q̇) q̇ + g(q)` (N·m; N for prismatic joints) \
               that produce accelerations `qdd` (rad/s²) at positions `q` (rad) and velocities `qd` (rad/s).",
-    }    Integrate {
+    }
+    Integrate {
         name: "integrate",
         args: [q, qd, dt],
         shape: |mb| Returns::One(Shape::Vector(if mb.is_floating() { mb.nq() } else { 0 })),

@@ -1,0 +1,28 @@
+//! The constants of a floating base's module (`NQ`, `NV`, `NU`) and the
+//! conventions they document ([`crate::algo::floating`]).
+
+use proc_macro2::{Literal, TokenStream};
+use quote::quote;
+
+/// A floating base's `NQ`, `NV` and `NU`, with the conventions.
+pub(super) fn sizes(n: usize) -> TokenStream {
+    let (nq, nv, nu) =
+        (Literal::usize_unsuffixed(n + 7), Literal::usize_unsuffixed(n + 6), Literal::usize_unsuffixed(n));
+    quote! {
+        /// A floating base (Pinocchio's `JointModelFreeFlyer` conventions): the length of a configuration
+        /// `q = [x, y, z, qx, qy, qz, qw, joints…]`, the base origin in the world (m), the base orientation as
+        /// a quaternion (`x_world = R x_base + p`; `R` by Eigen's `toRotationMatrix` formula, not normalised:
+        /// keep it unit, a non-unit one deforms the base), then the joints (rad; m).
+        #[allow(dead_code)]
+        pub const NQ: usize = #nq;
+        /// The length of a velocity `[v; ω, joint rates…]` (the base twist in base axes: m/s, rad/s), of an
+        /// acceleration (the base's spatial acceleration in base axes, m/s², rad/s²: its origin's classical
+        /// acceleration is `v̇ + ω × v`) and of `torques`, `bias` and `gravity` (the base wrench `[f; n]` about
+        /// the base origin in base axes, N, N·m, then the joint torques), with `mass_matrix` `NV × NV`.
+        #[allow(dead_code)]
+        pub const NV: usize = #nv;
+        /// The number of actuated joints, the length of `forward_dynamics`' `tau` (the base is unactuated).
+        #[allow(dead_code)]
+        pub const NU: usize = #nu;
+    }
+}

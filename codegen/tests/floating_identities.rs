@@ -1,0 +1,259 @@
+//! The floating base's identities on `tests/data/floating/tree.urdf` and on
+//! seeded random floating trees (1 to 12 joints, revolute and prismatic,
+//! rotated origins and skew axes, fixed joints carrying mass, some onto
+//! the base, joint friction and armature): generated (the traced graph,
+//! which the printer prints node for node) = recursive, τ = M v̇ + b,
+//! forward ∘ inverse = identity, M symmetric positive definite and
+//! independent of the base pose, the free fall, and `integrate` /
+//! `difference` round trips. (`Ṁ − 2C` skew is not checked: there is no
+//! `coriolis_matrix` for a floating base yet.) Also the ways to load a
+//! floating base and the errors for what it does not have.
+
+use kanegen_codegen::description::{Description, JointSpec, Options, Placement};
+use kanegen_codegen::model::{Friction, JointKind, Limits, Link};
+use kanegen_codegen::rng::SplitMix64;
+use kanegen_codegen::{algo, trace, Config, Error, Function, MultiBody};
+
+const TREE: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data/floating/tree.urdf");
+const TREE_WORLD: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data/floating/tree_world.urdf");
+/// The floating-base functions and the tolerance of each against the reference.
+const FUNCTIONS: [(Function, f64); 8] = [
+    (Function::Torques, 1e-12),
+    (Function::Gravity, 1e-12),
+    (Function::Bias, 1e-12),
+    (Function::MassMatrix, 1e-12),
+    (Function::MassMatrixInverse, 1e-9),
+    (Function::ForwardDynamics, 1e-9),
+    (Function::Integrate, 1e-12),
+    (Function::Difference, 1e-12),
+];
+
+fn link(rng: &mut SplitMix64) -> Link {
+    let mass = rng.uniform(0.3, 4.0);
+    let [x, y, z] = [rng.uniform(0.02, 0.3), rng.uniform(0.02, 0.3), rng.uniform(0.02, 0.3)];
+    let diag = [mass * (y * y + z * z) / 12.0, mass * (x * x + z * z) / 12.0, mass * (x * x + y * y) / 12.0];
+    let r = kanegen_codegen::math::Iso::from_xyz_rpy([0.0; 3], rng.array(3.0)).rot;
+    let inertia = kanegen_codegen::math::rotate_inertia(&r, [diag[0], 0.0, 0.0, diag[1], 0.0, diag[2]]);
+    Link { mass, com: rng.array(0.2), inertia }
+}
+
+/// A random floating tree of `n` moving joints.
+fn random_tree(seed: u64, n: usize) -> MultiBody {
+    let mut rng = SplitMix64::new(seed);
+    let mut joints: Vec<JointSpec> = Vec::new();
+    let (mut moving, mut k) = (0, 0);
+    while moving < n {
+        let p = (rng.unit() * (joints.len() + 1) as f64) as usize;
+        let parent = joints.get(p).map_or("base".to_string(), |j: &JointSpec| j.child.clone());
+        let u = rng.unit();
+        let kind = if k > 0 && u < 0.15 {
+            JointKind::Fixed
+        } else if u < 0.35 {
+            JointKind::Prismatic
+        } else {
+            JointKind::Revolute
+        };
+        let axis =
+            if rng.unit() < 0.5 { [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]][k % 3] } else { rng.array(1.0) };
+        moving += usize::from(kind != JointKind::Fixed);
+        let coefficient = |rng: &mut SplitMix64, hi: f64| if rng.unit() < 0.5 { rng.uniform(0.0, hi) } else { 0.0 };
+        joints.push(JointSpec {
+            name: format!("j{k}"),
+            parent,
+            child: format!("l{k}"),
+            kind,
+            placement: Placement::Origin { xyz: rng.array(0.3), rpy: rng.array(3.0), axis },
+            offset: 0.0,
+            limits: Limits::default(),
+            link: link(&mut rng),
+            mimic: false,
+            friction: Friction { viscous: coefficient(&mut rng, 2.0), coulomb: 0.0 },
+            armature: coefficient(&mut rng, 0.5),
+        });
+        k += 1;
+    }
+    let base_link = link(&mut rng);
+    let d = Description {
+        name: "random".into(),
+        gravity: [0.1, -0.3, -9.81],
+        base: "base".into(),
+        joints,
+        base_link,
+        floating: true,
+    };
+    d.multibody(&Options::default()).expect("random floating trees are valid")
+}
+
+/// A random state: `q` with a unit quaternion, `v`, `a` (NV), `tau` (NU).
+fn state(mb: &MultiBody, seed: u64) -> (Vec<f64>, Vec<f64>, Vec<f64>, Vec<f64>) {
+    let mut rng = SplitMix64::new(seed ^ 0x5EED);
+    let quat: [f64; 4] = rng.array(1.0);
+    let norm = quat.iter().map(|x| x * x).sum::<f64>().sqrt();
+    let mut q: Vec<f64> = rng.array::<3>(1.0).to_vec();
+    q.extend(quat.map(|x| x / norm));
+    q.extend(rng.vec(mb.dof(), 1.5));
+    (q, rng.vec(mb.nv(), 1.0), rng.vec(mb.nv(), 3.0), rng.vec(mb.nu(), 10.0))
+}
+
+#[track_caller]
+fn rel_err(a: &[f64], b: &[f64]) -> f64 {
+    assert_eq!(a.len(), b.len());
+    let d =
+        a.iter().zip(b).map(|(x, y)| (x - y).abs()).fold(0.0, |m: f64, d| if d.is_nan() { f64::NAN } else { m.max(d) });
+    d / b.iter().map(|y| y.abs()).fold(1.0, f64::max)
+}
+
+fn mat_vec(m: &[Vec<f64>], v: &[f64]) -> Vec<f64> {
+    m.iter().map(|r| r.iter().zip(v).map(|(a, b)| a * b).sum()).collect()
+}
+
+/// Every identity at one robot and state.
+fn check(mb: &MultiBody, seed: u64) {
+    let (q, v, a, tau) = state(mb, seed);
+    let nv = mb.nv();
+    // Generated (the graph) = recursive.
+    let dt = [0.3];
+    let (q1, ..) = state(mb, seed ^ 1);
+    for (f, tol) in FUNCTIONS {
+        let args: Vec<&[f64]> = f
+            .args()
+            .iter()
+            .map(|n| match *n {
+                "q" | "q0" => q.as_slice(),
+                "q1" => q1.as_slice(),
+                "qd" => v.as_slice(),
+                "qdd" => a.as_slice(),
+                "tau" => tau.as_slice(),
+                _ => dt.as_slice(),
+            })
+            .collect();
+        let t = trace::trace(mb, f);
+        let (got, want) = (t.eval(&args), f.reference(mb, &args));
+        assert_eq!(got.len(), want.len(), "{}", f.name());
+        assert!(rel_err(&got, &want) < tol, "seed {seed}: {}: {:e}", f.name(), rel_err(&got, &want));
+    }
+    let m = algo::floating::mass_matrix(mb, &q);
+    let b = algo::floating::bias(mb, &q, &v);
+    let t = algo::floating::rnea(mb, &q, &v, &a);
+    // τ = M v̇ + b.
+    let mab: Vec<f64> = mat_vec(&m, &a).iter().zip(&b).map(|(x, y)| x + y).collect();
+    assert!(rel_err(&t, &mab) < 1e-11, "seed {seed}: τ = M v̇ + b: {:e}", rel_err(&t, &mab));
+    // M: symmetric, positive definite, the inertia RNEA sees, and
+    // independent of the base pose.
+    let (_, d, _) = algo::ldlt(&m);
+    assert!(d.iter().all(|d| *d > 0.0), "seed {seed}: pivots {d:?}");
+    let zeros = vec![0.0; nv];
+    let g = algo::floating::gravity(mb, &q);
+    let mut moved = q.clone();
+    moved[..7].copy_from_slice(&[3.0, -2.0, 1.0, 0.5, 0.5, -0.5, 0.5]);
+    let m_moved = algo::floating::mass_matrix(mb, &moved);
+    for j in 0..nv {
+        let e: Vec<f64> = (0..nv).map(|k| f64::from(u8::from(k == j))).collect();
+        let col: Vec<f64> = algo::floating::rnea(mb, &q, &zeros, &e).iter().zip(&g).map(|(t, g)| t - g).collect();
+        let mj: Vec<f64> = m.iter().map(|r| r[j]).collect();
+        assert!(rel_err(&col, &mj) < 1e-12, "seed {seed}: column {j} of M against RNEA");
+        for i in 0..nv {
+            assert_eq!(m[i][j], m[j][i], "seed {seed}: M symmetric at ({i}, {j})");
+            assert!((m_moved[i][j] - m[i][j]).abs() < 1e-12 * m[0][0], "seed {seed}: M depends on the base pose");
+        }
+    }
+    // Forward ∘ inverse = identity: the accelerations of τ give back [0; τ].
+    let vd = algo::floating::forward_dynamics(mb, &q, &v, &tau);
+    let back = algo::floating::rnea(mb, &q, &v, &vd);
+    let want: Vec<f64> = [0.0; 6].into_iter().chain(tau.iter().copied()).collect();
+    assert!(rel_err(&back, &want) < 1e-9, "seed {seed}: rnea(forward_dynamics) {:e}", rel_err(&back, &want));
+    // Free fall: at rest with τ = 0 every body falls with g, the base's
+    // spatial acceleration is Rᵀ g, the joints' zero.
+    let fall = algo::floating::forward_dynamics(mb, &q, &zeros, &vec![0.0; mb.nu()]);
+    let r = algo::floating::base_rotation(&q);
+    let rtg: Vec<f64> = (0..3).map(|k| (0..3).map(|i| r.0[i][k] * mb.gravity[i]).sum()).collect();
+    let expected: Vec<f64> = rtg.into_iter().chain(std::iter::repeat_n(0.0, nv - 3)).collect();
+    assert!(rel_err(&fall, &expected) < 1e-9, "seed {seed}: free fall {fall:?}");
+    // integrate / difference.
+    let step = algo::floating::integrate(&q, &v, &1.0);
+    let back = algo::floating::difference(&q, &step);
+    assert!(rel_err(&back, &v) < 1e-12, "seed {seed}: difference(q, integrate(q, v)) = v: {:e}", rel_err(&back, &v));
+    assert_eq!(algo::floating::integrate(&q, &zeros, &0.7), q, "integrate(q, 0) = q");
+    assert!(algo::floating::difference(&q, &q).iter().all(|x| x.abs() < 1e-15), "difference(q, q) = 0");
+    let there = algo::floating::integrate(&q, &algo::floating::difference(&q, &q1), &1.0);
+    // The quaternion up to its sign.
+    let sign = if there[6] * q1[6] < 0.0 { -1.0 } else { 1.0 };
+    let there: Vec<f64> =
+        there.iter().enumerate().map(|(k, x)| if (3..7).contains(&k) { sign * x } else { *x }).collect();
+    assert!(
+        rel_err(&there, &q1) < 1e-12,
+        "seed {seed}: integrate(q, difference(q, q1)) = q1: {:e}",
+        rel_err(&there, &q1)
+    );
+}
+
+#[test]
+fn identities_on_the_tree() {
+    let mb = Config::from_file(TREE).floating_base(true).multibody().unwrap();
+    for seed in 0..20 {
+        check(&mb, seed);
+    }
+    // The base body is the base link with its fixed IMU: 5 + 0.3 kg, and
+    // M's top-left entry is the whole robot's mass.
+    let total: f64 = 5.3 + mb.bodies.iter().map(|b| b.link.mass).sum::<f64>();
+    let (q, ..) = state(&mb, 0);
+    assert!((algo::floating::mass_matrix(&mb, &q)[0][0] - total).abs() < 1e-12);
+}
+
+#[test]
+fn identities_on_random_floating_trees() {
+    for seed in 0..48u64 {
+        let n = 1 + (seed % 12) as usize;
+        check(&random_tree(seed, n), seed);
+    }
+}
+
+#[test]
+fn a_floating_joint_at_the_root_is_the_flag() {
+    let flag = Config::from_file(TREE).floating_base(true).multibody().unwrap();
+    let joint = Config::from_file(TREE_WORLD).multibody().unwrap();
+    assert!(joint.is_floating());
+    assert_eq!(joint.bodies, flag.bodies);
+    assert_eq!(joint.root, flag.root);
+    // Without the flag the tree is fixed, as before, and its base link's mass ignored.
+    let fixed = Config::from_file(TREE).tip("shank_a").multibody().unwrap();
+    assert!(!fixed.is_floating() && fixed.nq() == 5 && fixed.nv() == 5);
+}
+
+#[test]
+fn a_floating_base_generates_its_functions_and_names_the_others() {
+    let g = Config::from_file(TREE).floating_base(true).generate().unwrap();
+    let names: Vec<&str> = g.op_counts.iter().map(|(f, _)| f.name()).collect();
+    assert_eq!(
+        names,
+        [
+            "torques",
+            "gravity",
+            "mass_matrix",
+            "bias",
+            "forward_dynamics",
+            "mass_matrix_inverse",
+            "integrate",
+            "difference"
+        ]
+    );
+    let left_out = g.left_out.unwrap();
+    assert!(left_out.contains("coriolis_matrix") && left_out.contains("not for a floating base yet"), "{left_out}");
+    assert!(g.code.contains("pub fn torques(q: &[f64; 12], qd: &[f64; 11], qdd: &[f64; 11]) -> [f64; 11]"));
+    assert!(g.code.contains("pub fn forward_dynamics(q: &[f64; 12], qd: &[f64; 11], tau: &[f64; 5]) -> [f64; 11]"));
+    assert!(g.code.contains("pub fn integrate(q: &[f64; 12], qd: &[f64; 11], dt: f64) -> [f64; 12]"));
+    assert!(g.code.contains("pub const NU: usize = 5;"));
+    for f in [Function::CoriolisMatrix, Function::Jacobian, Function::InverseKinematics, Function::KaneTorques] {
+        let err = Config::from_file(TREE).floating_base(true).functions(&[f]).generate().unwrap_err();
+        assert!(matches!(err, Error::Description(_)), "{err}");
+        let msg = err.to_string();
+        assert!(msg.contains(f.name()) && msg.contains("not for a floating base yet"), "{msg}");
+    }
+    let err = Config::from_file(TREE).tip("shank_a").functions(&[Function::Integrate]).generate().unwrap_err();
+    assert!(err.to_string().contains("`integrate`: only for a floating base"), "{err}");
+    // C: the sizes and the scalar `dt`.
+    let c = Config::from_file(TREE).floating_base(true).lang(kanegen_codegen::Lang::C).generate().unwrap();
+    let h = c.header.unwrap();
+    assert!(h.contains("#define FLOATING_TREE_NQ 12") && h.contains("#define FLOATING_TREE_NV 11"), "{h}");
+    assert!(h.contains("const double qd[11], double dt, double q_next[12]"), "{h}");
+}
