@@ -198,7 +198,8 @@ enum Command {
         /// `floating` joint at the root makes it). q = [x, y, z, qx, qy, qz,
         /// qw, joints] (NQ = 7 + N), velocities [v; w] of the base in base
         /// axes then the joints (NV = 6 + N), torques' first six entries the
-        /// base wrench [f; n]. It gets torques, gravity, bias, mass_matrix,
+        /// base wrench [f; n]. It gets forward_kinematics and jacobian (the
+        /// tip in the world), torques, gravity, bias, mass_matrix,
         /// mass_matrix_inverse, forward_dynamics, integrate and difference;
         /// the other functions are not for a floating base yet.
         #[arg(long)]

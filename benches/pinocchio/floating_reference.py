@@ -4,7 +4,8 @@
 Loads a URDF with `pinocchio.buildModelFromUrdf(path, JointModelFreeFlyer())`
 and, at a few seeded states, writes Pinocchio's `rnea`, `crba` (made
 symmetric), `nonLinearEffects`, `computeGeneralizedGravity`, `aba`,
-`integrate` and `difference` to a TOML file that
+`integrate`, `difference`, and the placement and `LOCAL_WORLD_ALIGNED`
+Jacobian of the frame `TIP` to a TOML file that
 `codegen/tests/floating_pinocchio.rs` compares kanegen's recursive
 reference and generated code with (to 1e-9 relative).
 
@@ -32,8 +33,12 @@ def row(values):
     return "[" + ", ".join(repr(float(v)) for v in values) + "]"
 
 
+TIP = "shank_b"
+
+
 def main(urdf, out):
     model = pin.buildModelFromUrdf(urdf, pin.JointModelFreeFlyer())
+    tip = model.getFrameId(TIP)
     data = model.createData()
     rng = np.random.default_rng(SEED)
     n = model.nv - 6
@@ -43,6 +48,7 @@ def main(urdf, out):
         f"urdf = {urdf!r}".replace("'", '"'),
         f"joints = [{', '.join(repr(str(name)).replace(chr(39), chr(34)) for name in model.names[2:])}]",
         f"gravity = {row(model.gravity.linear)}",
+        f'tip = "{TIP}"',
         "",
     ]
     for _ in range(STATES):
@@ -56,6 +62,10 @@ def main(urdf, out):
         quat1 = rng.normal(size=4)
         quat1 /= np.linalg.norm(quat1)
         q1 = np.concatenate([rng.uniform(-1, 1, 3), quat1, rng.uniform(-1.5, 1.5, n)])
+        pin.computeJointJacobians(model, data, q)
+        pin.updateFramePlacements(model, data)
+        fk = data.oMf[tip].homogeneous
+        jac = pin.getFrameJacobian(model, data, tip, pin.ReferenceFrame.LOCAL_WORLD_ALIGNED)
         m = pin.crba(model, data, q).copy()
         m = np.triu(m) + np.triu(m, 1).T
         lines += [
@@ -73,6 +83,8 @@ def main(urdf, out):
             f"integrate = {row(pin.integrate(model, q, v * dt))}",
             f"difference = {row(pin.difference(model, q, q1))}",
             "crba = [" + ", ".join(row(r) for r in m) + "]",
+            "forward_kinematics = [" + ", ".join(row(r) for r in fk) + "]",
+            "jacobian = [" + ", ".join(row(r) for r in jac) + "]",
             "",
         ]
     with open(out, "w", encoding="utf-8") as f:

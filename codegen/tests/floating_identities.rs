@@ -4,8 +4,9 @@
 //! the base, joint friction and armature): generated (the traced graph,
 //! which the printer prints node for node) = recursive, τ = M v̇ + b,
 //! forward ∘ inverse = identity, M symmetric positive definite and
-//! independent of the base pose, the free fall, and `integrate` /
-//! `difference` round trips. (`Ṁ − 2C` skew is not checked: there is no
+//! independent of the base pose, the free fall, `integrate` /
+//! `difference` round trips, and `jacobian` against central differences of
+//! `forward_kinematics` along `integrate`. (`Ṁ − 2C` skew is not checked: there is no
 //! `coriolis_matrix` for a floating base yet.) Also the ways to load a
 //! floating base and the errors for what it does not have.
 
@@ -17,7 +18,9 @@ use kanegen_codegen::{algo, trace, Config, Error, Function, MultiBody};
 const TREE: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data/floating/tree.urdf");
 const TREE_WORLD: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data/floating/tree_world.urdf");
 /// The floating-base functions and the tolerance of each against the reference.
-const FUNCTIONS: [(Function, f64); 8] = [
+const FUNCTIONS: [(Function, f64); 10] = [
+    (Function::ForwardKinematics, 1e-12),
+    (Function::Jacobian, 1e-12),
     (Function::Torques, 1e-12),
     (Function::Gravity, 1e-12),
     (Function::Bias, 1e-12),
@@ -169,6 +172,19 @@ fn check(mb: &MultiBody, seed: u64) {
     let rtg: Vec<f64> = (0..3).map(|k| (0..3).map(|i| r.0[i][k] * mb.gravity[i]).sum()).collect();
     let expected: Vec<f64> = rtg.into_iter().chain(std::iter::repeat_n(0.0, nv - 3)).collect();
     assert!(rel_err(&fall, &expected) < 1e-9, "seed {seed}: free fall {fall:?}");
+    // The Jacobian moves the tip as `forward_kinematics` along `integrate`
+    // does: central differences of the tip position and orientation.
+    let h = 1e-6;
+    let fk = |t: f64| algo::floating::forward_kinematics(mb, &algo::floating::integrate(&q, &v, &t));
+    let (plus, minus, now) = (fk(h), fk(-h), fk(0.0));
+    let jac = algo::floating::jacobian(mb, &q);
+    let jv: Vec<f64> = jac.iter().map(|row| row.iter().zip(&v).map(|(a, b)| a * b).sum()).collect();
+    // ω× = Ṙ Rᵀ.
+    let rdot = |i: usize, j: usize| (plus[i][j] - minus[i][j]) / (2.0 * h);
+    let w = |i: usize, j: usize| (0..3).map(|k| rdot(i, k) * now[j][k]).sum::<f64>();
+    let numeric: Vec<f64> =
+        (0..3).map(|i| (plus[i][3] - minus[i][3]) / (2.0 * h)).chain([w(2, 1), w(0, 2), w(1, 0)]).collect();
+    assert!(rel_err(&jv, &numeric) < 1e-7, "seed {seed}: J v against FK: {:e}", rel_err(&jv, &numeric));
     // integrate / difference.
     let step = algo::floating::integrate(&q, &v, &1.0);
     let back = algo::floating::difference(&q, &step);
@@ -227,6 +243,8 @@ fn a_floating_base_generates_its_functions_and_names_the_others() {
     assert_eq!(
         names,
         [
+            "forward_kinematics",
+            "jacobian",
             "torques",
             "gravity",
             "mass_matrix",
@@ -243,7 +261,9 @@ fn a_floating_base_generates_its_functions_and_names_the_others() {
     assert!(g.code.contains("pub fn forward_dynamics(q: &[f64; 12], qd: &[f64; 11], tau: &[f64; 5]) -> [f64; 11]"));
     assert!(g.code.contains("pub fn integrate(q: &[f64; 12], qd: &[f64; 11], dt: f64) -> [f64; 12]"));
     assert!(g.code.contains("pub const NU: usize = 5;"));
-    for f in [Function::CoriolisMatrix, Function::Jacobian, Function::InverseKinematics, Function::KaneTorques] {
+    for f in
+        [Function::CoriolisMatrix, Function::TorquesDerivatives, Function::InverseKinematics, Function::KaneTorques]
+    {
         let err = Config::from_file(TREE).floating_base(true).functions(&[f]).generate().unwrap_err();
         assert!(matches!(err, Error::Description(_)), "{err}");
         let msg = err.to_string();

@@ -3,7 +3,8 @@
 //! `tests/data/floating/tree.urdf` (`buildModelFromUrdf(path,
 //! JointModelFreeFlyer())`) at five seeded states — `rnea`, `crba`,
 //! `nonLinearEffects`, `computeGeneralizedGravity`, `aba`, `integrate`,
-//! `difference` — against kanegen's recursive reference, its traced graph,
+//! `difference`, and the placement and `LOCAL_WORLD_ALIGNED` Jacobian of
+//! the frame `shank_b` — against kanegen's recursive reference, its traced graph,
 //! and the generated Rust module compiled with `rustc -O`, each to 1e-9
 //! relative (to the largest entry of the vector, or 1).
 
@@ -14,12 +15,17 @@ use kanegen_codegen::{trace, Config, Function, MultiBody};
 use std::fmt::Write as _;
 
 const TOL: f64 = 1e-9;
+/// The link whose frame `forward_kinematics` and `jacobian` report (the
+/// leg with the skew axis), as the script's `TIP`.
+const TIP: &str = "shank_b";
 const URDF: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data/floating/tree.urdf");
 const VALUES: &str = include_str!("data/floating/tree_pinocchio.toml");
 
 /// The functions compared, the Pinocchio key of each, and its arguments'
 /// keys (`tau` is `forward_dynamics`' joint torques).
-const CASES: [(Function, &str, &[&str]); 7] = [
+const CASES: [(Function, &str, &[&str]); 9] = [
+    (Function::ForwardKinematics, "forward_kinematics", &["q"]),
+    (Function::Jacobian, "jacobian", &["q"]),
     (Function::Torques, "rnea", &["q", "v", "a"]),
     (Function::MassMatrix, "crba", &["q"]),
     (Function::Bias, "bias", &["q", "v"]),
@@ -30,7 +36,7 @@ const CASES: [(Function, &str, &[&str]); 7] = [
 ];
 
 fn robot() -> MultiBody {
-    Config::from_file(URDF).floating_base(true).multibody().expect("the floating tree loads")
+    Config::from_file(URDF).floating_base(true).tip(TIP).multibody().expect("the floating tree loads")
 }
 
 /// The states: each key's values, flat (a matrix row-major, `dt` one value).
@@ -100,6 +106,7 @@ fn generated_code_equals_pinocchio() {
     let functions: Vec<Function> = CASES.iter().map(|c| c.0).collect();
     let generated = Config::from_file(URDF)
         .floating_base(true)
+        .tip(TIP)
         .functions(&functions)
         .f32(false)
         .module("robot")
@@ -117,7 +124,8 @@ fn generated_code_equals_pinocchio() {
         for (f, _, args) in CASES {
             let call: Vec<String> =
                 args.iter().map(|a| if *a == "dt" { format!("dt{k}") } else { format!("&{a}{k}") }).collect();
-            let flatten = if f == Function::MassMatrix { ".concat()" } else { ".to_vec()" };
+            let matrix = matches!(f, Function::MassMatrix | Function::ForwardKinematics | Function::Jacobian);
+            let flatten = if matrix { ".concat()" } else { ".to_vec()" };
             let _ = writeln!(main, "    println!(\"{{:?}}\", robot::{}({}){flatten});", f.name(), call.join(", "));
         }
     }

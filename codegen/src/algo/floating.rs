@@ -263,3 +263,47 @@ pub fn mass_matrix_inverse<S: Scalar>(mb: &MultiBody, q: &[S]) -> Vec<Vec<S>> {
 }
 
 pub use super::se3::{difference, integrate};
+
+/// Forward kinematics of a floating base: the tip frame in the *world*,
+/// `ᵂT_tip = ᵂT_base(q) · ᵇT_tip(q_joints)` (the base pose of
+/// [`base_pose`] times the fixed-base [`super::forward_kinematics`]), as a
+/// row-major homogeneous matrix (m).
+pub fn forward_kinematics<S: Scalar>(mb: &MultiBody, q: &[S]) -> [[S; 4]; 4] {
+    let poses = super::body_poses(mb, &q[7..]);
+    base_pose(q).then(&super::tip_pose(mb, &poses)).to_rows()
+}
+
+/// The tip's geometric Jacobian of a floating base, `6 × NV`: rows
+/// `[v; ω]` of the tip origin in world axes (Pinocchio's
+/// `LOCAL_WORLD_ALIGNED`), columns in the order of `v`. In base axes, the
+/// base's linear velocity moves the tip as it is (`[I; 0]`), its angular
+/// velocity as `[−[p]×; I]` (`p` the tip origin in the base frame), and
+/// the joints as the fixed-base [`super::jacobian`]; every column is then
+/// turned into the world by `R(q)`.
+pub fn jacobian<S: Scalar>(mb: &MultiBody, q: &[S]) -> [Vec<S>; 6] {
+    let qj = &q[7..];
+    let p = super::tip_pose(mb, &super::body_poses(mb, qj)).trans;
+    let joints = super::jacobian(mb, qj);
+    let r = base_rotation(q);
+    let mut jac: [Vec<S>; 6] = std::array::from_fn(|_| Vec::with_capacity(mb.nv()));
+    for k in 0..mb.nv() {
+        let (lin, ang) = match k {
+            0..=2 => (unit(k), Vec3::zero()),
+            3..=5 => (unit(k - 3).cross(&p), unit(k - 3)),
+            _ => {
+                let column = |rows: [usize; 3]| vec3(&rows.map(|row| joints[row][k - 6].clone()));
+                (column([0, 1, 2]), column([3, 4, 5]))
+            }
+        };
+        let (lin, ang) = (r.mul_vec(&lin), r.mul_vec(&ang));
+        for i in 0..3 {
+            jac[i].push(lin.0[i].clone());
+            jac[3 + i].push(ang.0[i].clone());
+        }
+    }
+    jac
+}
+
+fn unit<S: Scalar>(k: usize) -> Vec3<S> {
+    Vec3::constant(std::array::from_fn(|i| if i == k { 1.0 } else { 0.0 }))
+}

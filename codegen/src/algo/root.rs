@@ -61,3 +61,22 @@ pub fn forward_dynamics<S: Scalar>(mb: &MultiBody, q: &[S], v: &[S], tau: &[S]) 
         super::forward_dynamics(mb, q, v, tau)
     }
 }
+
+/// `forward_kinematics`: [`super::forward_kinematics`] (in the base frame)
+/// or [`super::floating::forward_kinematics`] (in the world).
+pub fn forward_kinematics<S: Scalar>(mb: &MultiBody, q: &[S]) -> [[S; 4]; 4] {
+    if mb.is_floating() {
+        super::floating::forward_kinematics(mb, q)
+    } else {
+        super::forward_kinematics(mb, q)
+    }
+}
+
+/// `jacobian`: [`super::jacobian`] or [`super::floating::jacobian`] (`NV` columns).
+pub fn jacobian<S: Scalar>(mb: &MultiBody, q: &[S]) -> [Vec<S>; 6] {
+    if mb.is_floating() {
+        super::floating::jacobian(mb, q)
+    } else {
+        super::jacobian(mb, q)
+    }
+}

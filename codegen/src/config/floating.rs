@@ -17,7 +17,8 @@ impl Config {
     /// velocities and accelerations `[T; NV]` (`NV = 6 + N`: base twist
     /// `[v; ω]` in base axes, joint rates) and returns the base wrench
     /// `[f; n]` before the joint torques; see [`crate::algo::floating`].
-    /// It has `torques`, `gravity`, `bias`, `mass_matrix`,
+    /// It has `forward_kinematics` and `jacobian` (the tip in the world,
+    /// `NV` columns), `torques`, `gravity`, `bias`, `mass_matrix`,
     /// `mass_matrix_inverse`, `forward_dynamics`, `integrate` and
     /// `difference`; the other functions are not written for a floating
     /// base yet (naming one in [`Config::functions`] is an error). A TOML

@@ -226,7 +226,7 @@ fn items(schedules: &[Schedule], ik: bool, prec: Precision, path: TokenStream) -
     out.extend(traced.map(|s| wrapper(s, &ty, &path)));
     out.extend(inverse_kinematics(schedules, ik, &ty, &path));
     if let Some(fk) = schedules.iter().find(|s| s.traced.function == Function::ForwardKinematics) {
-        let n = Literal::usize_unsuffixed(fk.traced.dof);
+        let n = Literal::usize_unsuffixed(fk.traced.arg_lens[0]);
         out.extend(quote! {
             /// [`forward_kinematics`] as an `Isometry3` (rotation as a unit quaternion). The
             /// conversion rounds: the rotation matrix it gives back differs from the exact

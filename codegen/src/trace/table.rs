@@ -104,17 +104,19 @@ functions! {
         shape: |_| matrix(4, 4),
         default: true,
         batch: true,
-        recursion: |mb, a| flat(algo::forward_kinematics(mb, a[0])),
+        available: always,
+        recursion: |mb, a| flat(algo::root::forward_kinematics(mb, a[0])),
         doc: "Forward kinematics: the pose of the tip frame in the base frame, `⁰T_tip(q) = ⁰T_1 ⋯`, \
               as a row-major homogeneous matrix (rotation; translation in m). `q` in rad (m for prismatic joints).",
     }
     Jacobian {
         name: "jacobian",
         args: [q],
-        shape: |mb| matrix(6, mb.dof()),
+        shape: |mb| matrix(6, mb.nv()),
         default: true,
         batch: true,
-        recursion: |mb, a| flat(algo::jacobian(mb, a[0])),
+        available: always,
+        recursion: |mb, a| flat(algo::root::jacobian(mb, a[0])),
         doc: "Geometric Jacobian of the tip: rows `[v; ω]` (m/s, rad/s per unit joint rate), origin at the tip, \
               base-frame axes; column j is `[z_j × (p_tip − o_j); z_j]` for a revolute joint, `[z_j; 0]` for a prismatic one.",
     }
@@ -463,7 +465,7 @@ functions! {
             false => Vec::new(),
         },
         doc: "A floating base's configuration after moving with the velocity `qd` for `dt` seconds, Pinocchio's \
-              `integrate(q, v·dt)`: the base pose `q[..7]` (position in the world, m; quaternion `[qx, qy, qz, qw]`) \
+              integrate of `v·dt`: the base pose `q[..7]` (position in the world, m; quaternion `[qx, qy, qz, qw]`) \
               composed on the right with the SE(3) exponential of the base twist `qd[..6]` (`[v; ω]` in base axes, \
               m/s, rad/s) times `dt`, the joints `q + q̇ dt`. The quaternion keeps the norm it had (no renormalisation). \
               Branch-free, exact at `ω = 0`.",
@@ -478,7 +480,7 @@ functions! {
             true => algo::floating::difference(a[0], a[1]),
             false => Vec::new(),
         },
-        doc: "The velocity that `integrate` over unit time takes from `q0` to `q1`, Pinocchio's `difference`: the \
+        doc: "The velocity that `integrate` over unit time takes from `q0` to `q1`, Pinocchio's difference: the \
               SE(3) logarithm of `M(q0)⁻¹ M(q1)` (the base twist `[v; ω]` in the base axes of `q0`, m, rad, rotation \
               angle in `[0, π]`), then the joints `q1 − q0`. Branch-free, exact at `q0 = q1`.",
     }

@@ -19,6 +19,7 @@ pub(super) fn sizes(n: usize) -> TokenStream {
         /// acceleration (the base's spatial acceleration in base axes, m/s², rad/s²: its origin's classical
         /// acceleration is `v̇ + ω × v`) and of `torques`, `bias` and `gravity` (the base wrench `[f; n]` about
         /// the base origin in base axes, N, N·m, then the joint torques), with `mass_matrix` `NV × NV`.
+        /// `forward_kinematics` and `jacobian` (`NV` columns) give the tip in the world frame.
         #[allow(dead_code)]
         pub const NV: usize = #nv;
         /// The number of actuated joints, the length of `forward_dynamics`' `tau` (the base is unactuated).
