@@ -4,10 +4,10 @@
 //! from the root in the order they appear (as Pinocchio and KDL do). This is
 //! the one path from any description to a `MultiBody`.
 
-use crate::description::{invalid, Description, DescriptionError, JointSpec, Options, Placement};
+use crate::description::{invalid, Description, DescriptionError, JointSpec, Options, Placement, Problem};
 use crate::load::short;
 use crate::math::Iso;
-use crate::model::JointKind;
+use crate::model::{Fault, JointKind};
 use crate::multibody::{Body, MultiBody, Root};
 
 /// Where a link sits in the canonical tree.
@@ -119,9 +119,16 @@ impl Description {
             vec![(self.base.clone(), Attach { body: None, frame: Iso::IDENTITY, locked: false })];
         let mut bodies: Vec<Body> = Vec::new();
         let mut visited = vec![false; joints.len()];
-        // The base link and what is fixed to it: the floating base body.
+        // The base link and what is fixed to it: the floating base body,
+        // whose own mass properties must then be a rigid body's.
         let mut base_link = self.base_link;
         let floating = self.floating || options.floating_base;
+        if floating {
+            base_link.check().map_err(|e| DescriptionError {
+                element: format!("link `{}`", self.base),
+                problem: Problem::Invalid(Fault::Link(e)),
+            })?;
+        }
         let mut stack: Vec<usize> =
             joints.iter().enumerate().rev().filter(|(_, j)| j.parent == self.base).map(|(i, _)| i).collect();
         while let Some(i) = stack.pop() {
@@ -199,8 +206,8 @@ impl Description {
                 let leaves = if all.len() > 1 { leaf_links(&attach, joints, true) } else { all.clone() };
                 match leaves.as_slice() {
                     [one] => one.to_string(),
-                    // A floating base's tip is not used yet (no forward
-                    // kinematics for it): the first leaf.
+                    // A floating tree of several leaves (a quadruped's
+                    // feet) needs no tip named: the first leaf.
                     [first, ..] if floating => first.to_string(),
                     _ => {
                         // Located at the second leaf (the first is a tip as

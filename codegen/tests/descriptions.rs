@@ -171,7 +171,7 @@ fn urdf_dynamics_are_viscous_and_coulomb_friction() {
         ]
     );
     // A locked joint is fixed: its friction goes with its motion.
-    let locked = d.multibody(&Options { tip: None, lock: vec![("j1".into(), 0.5)] }).unwrap();
+    let locked = d.multibody(&Options { tip: None, lock: vec![("j1".into(), 0.5)], floating_base: false }).unwrap();
     let names: Vec<&str> = locked.bodies.iter().map(|b| b.name.as_str()).collect();
     assert_eq!(names, ["j2", "j4"]);
     assert_eq!(locked.bodies[1].friction, Friction { viscous: 0.0, coulomb: 12.5 });

@@ -231,6 +231,10 @@ fn a_floating_joint_at_the_root_is_the_flag() {
     assert!(joint.is_floating());
     assert_eq!(joint.bodies, flag.bodies);
     assert_eq!(joint.root, flag.root);
+    // A floating base body must be a rigid body: the error names the file, line and link.
+    let bad = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data/floating/bad_base_mass.urdf");
+    let msg = Config::from_file(bad).multibody().unwrap_err().to_string();
+    assert!(msg.ends_with("bad_base_mass.urdf:8: link `base`: mass must be ≥ 0 kg, got -2"), "{msg}");
     // Without the flag the tree is fixed, as before, and its base link's mass ignored.
     let fixed = Config::from_file(TREE).tip("shank_a").multibody().unwrap();
     assert!(!fixed.is_floating() && fixed.nq() == 5 && fixed.nv() == 5);

@@ -25,7 +25,11 @@ fn mutate(text: &str, at: usize, len: usize, with: &str) -> String {
 fn reduce_toml(text: &str) {
     if let Ok(d) = parse_toml(text, Path::new("fuzz.toml")) {
         let _ = d.multibody(&Options::default());
-        let _ = d.multibody(&Options { tip: Some("left_tip".into()), lock: vec![("wrist".into(), 0.5)] });
+        let _ = d.multibody(&Options {
+            tip: Some("left_tip".into()),
+            lock: vec![("wrist".into(), 0.5)],
+            floating_base: false,
+        });
     }
 }
 

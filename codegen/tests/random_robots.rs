@@ -127,7 +127,7 @@ fn random_description(seed: u64, n: usize, tree: bool, drive: bool) -> (Descript
         base_link: Default::default(),
         floating: false,
     };
-    (d, Options { tip, lock: vec![] })
+    (d, Options { tip, lock: vec![], floating_base: false })
 }
 
 fn rel_err(a: &[f64], b: &[f64]) -> f64 {

@@ -106,7 +106,7 @@ fn random_arm(seed: u64, n: usize) -> MultiBody {
         base_link: Default::default(),
         floating: false,
     };
-    d.multibody(&Options { tip: Some(format!("l{}", n - 1)), lock: vec![] }).unwrap()
+    d.multibody(&Options { tip: Some(format!("l{}", n - 1)), lock: vec![], floating_base: false }).unwrap()
 }
 
 fn mul(a: &M, b: &M) -> M {

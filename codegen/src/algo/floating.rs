@@ -141,10 +141,8 @@ pub fn rnea<S: Scalar>(mb: &MultiBody, q: &[S], v: &[S], a: &[S]) -> Vec<S> {
         *to = (to.0.add(&n), to.1.add(&f));
     }
     let (n, f) = base_wrench;
-    for k in 0..3 {
-        tau[k] = f.0[k].clone();
-        tau[3 + k] = n.0[k].clone();
-    }
+    tau[..3].clone_from_slice(&f.0);
+    tau[3..6].clone_from_slice(&n.0);
     joint_terms::add_joint_torques(mb, vj, aj, &mut tau[6..]);
     tau
 }
