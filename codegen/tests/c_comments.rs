@@ -2,9 +2,11 @@
 //! names under `Config::prefix`.
 use kanegen_codegen::{Config, Function, Lang, Robot};
 
-/// The UR10's C files with every function, `double` and `float`.
+/// The UR10's C files with every function a fixed base has, `double` and `float`.
 fn ur10_c(config: impl FnOnce(Config) -> Config) -> (String, String) {
-    let generated = config(Config::new(Robot::ur10()).lang(Lang::C).functions(&Function::EVERY)).generate().unwrap();
+    let every: Vec<Function> =
+        Function::EVERY.into_iter().filter(|f| !matches!(f, Function::Integrate | Function::Difference)).collect();
+    let generated = config(Config::new(Robot::ur10()).lang(Lang::C).functions(&every)).generate().unwrap();
     (generated.header.unwrap(), generated.code)
 }
 

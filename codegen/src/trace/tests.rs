@@ -38,7 +38,10 @@ fn every_function_is_described_once() {
     ];
     assert_eq!(names, defaults);
     assert_eq!(Function::EVERY[..26], Function::ALL);
-    assert_eq!(Function::EVERY[26..], [Function::InverseKinematics, Function::KaneTorques]);
+    assert_eq!(
+        Function::EVERY[26..],
+        [Function::InverseKinematics, Function::KaneTorques, Function::Integrate, Function::Difference]
+    );
     assert_eq!(Function::from_name("inverse"), None);
 }
 
