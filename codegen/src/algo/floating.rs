@@ -249,7 +249,7 @@ pub fn forward_dynamics<S: Scalar>(mb: &MultiBody, q: &[S], v: &[S], tau: &[S]) 
 /// factorisation of a branched tree): its work grows with the depth of
 /// the tree rather than as `NV³`, as the simplifier drops every product
 /// of a structural zero. It is a symmetric permutation: the same solution.
-fn reversed<S: Scalar>(m: &[Vec<S>]) -> Vec<Vec<S>> {
+pub fn reversed<S: Scalar>(m: &[Vec<S>]) -> Vec<Vec<S>> {
     let n = m.len();
     (0..n).map(|i| (0..n).map(|j| m[n - 1 - i][n - 1 - j].clone()).collect()).collect()
 }
