@@ -65,7 +65,7 @@ fn bad_input_fails_with_location_and_no_output_file() {
         (
             "codegen/tests/data/bad/floating.urdf",
             &[][..],
-            "floating.urdf:10: joint `j1`: floating joints are not supported",
+            "floating.urdf:10: joint `j1`: a `floating` joint is supported only at the root",
         ),
         ("codegen/tests/data/bad/malformed.toml", &[][..], "malformed.toml:11: TOML:"),
         (
