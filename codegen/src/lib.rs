@@ -42,7 +42,7 @@
 //!
 //! `build.rs` — print a failure with `{}` (Display), which names the file,
 //! the line, the element and the reason, e.g. ``arm.urdf:10: joint `j1`:
-//! floating joints are not supported``; `.unwrap()` or `expect` would
+//! spherical joints are not supported``; `.unwrap()` or `expect` would
 //! print the error's `Debug` form instead:
 //!
 //! ```no_run
