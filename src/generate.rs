@@ -48,6 +48,8 @@ pub struct Request {
     pub snap_angles: Option<f64>,
     /// `--exact-angles`: the file's angles as written ([`Config::exact_angles`]).
     pub exact_angles: bool,
+    /// `--floating-base`: the root link is a free body ([`Config::floating_base`]).
+    pub floating_base: bool,
 }
 
 /// The generated module and how long it took.
@@ -155,7 +157,8 @@ pub fn generate(req: &Request) -> Result<Report, GenerateError> {
         .ascii_comments(!req.unicode_comments)
         .strict(req.strict_urdf)
         .joint_friction(!req.no_friction)
-        .exact_angles(req.exact_angles);
+        .exact_angles(req.exact_angles)
+        .floating_base(req.floating_base);
     if let Some(tolerance) = req.snap_angles {
         config = config.snap_angles(tolerance);
     }
@@ -298,7 +301,7 @@ mod tests {
              base_regressor, base_parameters_of, torques_with_payload, gravity_with_payload, \
              mass_matrix_with_payload, bias_with_payload, forward_dynamics_with_payload, task_space_inertia, \
              task_space_inertia_damped, task_space_terms, manipulability, inverse_kinematics, kane_torques, \
-             frame_placements, frame_jacobians or frame_jacobians_dot_v)"
+             frame_placements, frame_jacobians, frame_jacobians_dot_v, integrate or difference)"
         );
     }
 }

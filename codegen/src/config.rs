@@ -12,6 +12,7 @@ use crate::trace::{self, Function};
 use crate::{check, parameters, print, Error};
 use std::path::{Path, PathBuf};
 
+mod floating;
 mod select;
 
 /// The language [`Config`] prints.
@@ -450,7 +451,7 @@ impl Config {
                 let layout = print::rust::Layout {
                     f32: self.f32,
                     math: &self.math,
-                    x4: self.x4,
+                    x4: self.x4 && !mb.is_floating(),
                     module: self.module.as_deref(),
                     nalgebra: self.nalgebra,
                 };
@@ -486,14 +487,7 @@ impl Config {
             return Ok((kept, None));
         }
         let names: Vec<&str> = out.iter().map(|f| f.name()).collect();
-        let joints = mb.path_to(mb.tip.0).len();
-        let why = format!(
-            "the tip Jacobian of `{}` does not have rank 6 ({joints} joint{} move{} the tip), so Λ = (J M⁻¹ Jᵀ)⁻¹ \
-             does not exist; `task_space_inertia_damped` is defined for every arm",
-            mb.name,
-            if joints == 1 { "" } else { "s" },
-            if joints == 1 { "s" } else { "" },
-        );
+        let why = floating::why_unavailable(mb, &out);
         if self.named {
             return Err(description::invalid("functions", format!("`{}`: {why}", names.join("`, `"))).into());
         }
@@ -541,5 +535,6 @@ fn constants(mb: &MultiBody, ik: Option<print::IkConstants>) -> print::ModelCons
     let base = parameters::base::BaseParameters::of(mb);
     let base_parameters = base.of_parameters(&parameters);
     let frames = mb.frames.iter().map(|f| f.name.as_str()).collect();
-    print::ModelConstants { joints, parameters, base_parameters, base_names: base.names, ik, frames }
+    let floating_base = mb.is_floating();
+    print::ModelConstants { joints, parameters, base_parameters, base_names: base.names, ik, frames, floating_base }
 }

@@ -119,11 +119,18 @@ fn random_description(seed: u64, n: usize, tree: bool, drive: bool) -> (Descript
         k += 1;
     }
     let tip = joints.iter().rev().find(|j| j.kind != JointKind::Fixed).map(|j| j.child.clone());
-    let d = Description { name: "random".into(), gravity: [0.0, 0.0, -9.81], base: "base".into(), joints };
+    let d = Description {
+        name: "random".into(),
+        gravity: [0.0, 0.0, -9.81],
+        base: "base".into(),
+        joints,
+        base_link: Default::default(),
+        floating: false,
+    };
     // Every link a frame, the last first, and the base: on moving bodies,
     // merged fixed children and links fixed to the base.
     let frames = d.joints.iter().rev().map(|j| j.child.clone()).chain(["base".to_string()]).collect();
-    (d, Options { tip, lock: vec![], frames })
+    (d, Options { tip, lock: vec![], frames, floating_base: false })
 }
 
 fn rel_err(a: &[f64], b: &[f64]) -> f64 {

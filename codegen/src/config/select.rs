@@ -17,6 +17,9 @@ impl Config {
         mb: &MultiBody,
     ) -> Result<(Vec<Function>, Option<print::IkConstants>), Error> {
         let mut functions = self.functions.clone();
+        if mb.is_floating() {
+            return Ok((super::floating::floating_functions(functions, self.named)?, None));
+        }
         let asked = functions.contains(&Function::InverseKinematics);
         if !self.inverse_kinematics && !asked {
             return Ok((functions, None));

@@ -89,4 +89,7 @@ pub struct ModelConstants<'a> {
     /// The links of the frame functions, in order (`FRAME_NAMES`; no
     /// constant when empty).
     pub frames: Vec<&'a str>,
+    /// Whether the robot has a floating base (`NQ`, `NV`, `NU` are then
+    /// `7 + N`, `6 + N`, `N`; [`crate::multibody::Root`]).
+    pub floating_base: bool,
 }

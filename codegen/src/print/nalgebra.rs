@@ -86,11 +86,13 @@ fn wrapper(schedule: &Schedule, ty: &TokenStream, path: &TokenStream) -> TokenSt
     let name = format_ident!("{}", f.name());
     let args: Vec<_> = f.args().iter().map(|a| format_ident!("{}", a)).collect();
     // A scalar argument (`lambda`) is passed as it is, a vector converted.
-    let values = args.iter().map(|a| if a == "lambda" { quote!(#a) } else { quote!(&(*#a).into()) });
+    let values =
+        args.iter()
+            .map(|a| if crate::trace::is_scalar_arg(&a.to_string()) { quote!(#a) } else { quote!(&(*#a).into()) });
     let call = quote!(#path::#name(#(#values),*));
     let params = args.iter().zip(&traced.arg_lens).map(|(a, l)| {
         let l = Literal::usize_unsuffixed(*l);
-        if a == "lambda" {
+        if crate::trace::is_scalar_arg(&a.to_string()) {
             quote!(#a: #ty)
         } else {
             quote!(#a: &SVector<#ty, #l>)
@@ -242,7 +244,7 @@ fn items(schedules: &[Schedule], ik: bool, prec: Precision, path: TokenStream) -
     out.extend(traced.map(|s| wrapper(s, &ty, &path)));
     out.extend(inverse_kinematics(schedules, ik, &ty, &path));
     if let Some(fk) = schedules.iter().find(|s| s.traced.function == Function::ForwardKinematics) {
-        let n = Literal::usize_unsuffixed(fk.traced.dof);
+        let n = Literal::usize_unsuffixed(fk.traced.arg_lens[0]);
         out.extend(quote! {
             /// [`forward_kinematics`] as an `Isometry3` (rotation as a unit quaternion). The
             /// conversion rounds: the rotation matrix it gives back differs from the exact

@@ -15,6 +15,7 @@ use crate::trace::{Function, Returns, Shape};
 use proc_macro2::{Ident, Literal, TokenStream};
 use quote::{format_ident, quote};
 
+mod floating;
 mod ik;
 pub mod lanes;
 mod math;
@@ -108,7 +109,7 @@ impl<'a> ExprRenderer<'a> {
             }
             Node::Input { arg, index } => {
                 let a = &self.args[arg as usize];
-                if a == "lambda" {
+                if crate::trace::is_scalar_arg(&a.to_string()) {
                     return (quote!(#a), Prec::Atom);
                 }
                 if a == "pose" {
@@ -268,7 +269,7 @@ pub fn function(schedule: &Schedule, prec: Precision, batch_angles: bool) -> Tok
         if a == "pose" {
             return quote!(#a: &[[#ty; 4]; 4]);
         }
-        if a == "lambda" {
+        if crate::trace::is_scalar_arg(&a.to_string()) {
             return quote!(#a: #ty);
         }
         let n = Literal::usize_unsuffixed(*n);
@@ -392,10 +393,12 @@ pub fn constants(model: &ModelConstants) -> TokenStream {
     let base = model.base_parameters.iter().map(|v| lit(*v));
     let base_names = &model.base_names;
     let frames = frame_constants(&model.frames);
+    let sizes = model.floating_base.then(|| floating::sizes(joints.len()));
     quote! {
         /// Number of moving joints: the length of every joint vector.
         #[allow(dead_code)]
         pub const DOF: usize = #n;
+        #sizes
         /// The joint names, in the order of every joint vector.
         #[allow(dead_code)]
         pub const JOINT_NAMES: [&str; #n] = [#(#names),*];

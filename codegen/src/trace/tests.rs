@@ -45,7 +45,9 @@ fn every_function_is_described_once() {
             Function::KaneTorques,
             Function::FramePlacements,
             Function::FrameJacobians,
-            Function::FrameJacobiansDotV
+            Function::FrameJacobiansDotV,
+            Function::Integrate,
+            Function::Difference
         ]
     );
     assert_eq!(Function::from_name("inverse"), None);

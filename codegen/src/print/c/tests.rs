@@ -124,6 +124,7 @@ fn c_files_with_frames(t: &Traced, math: CMath, frames: &[&'static str]) -> CFil
         base_names: vec!["Izz1".into()],
         ik: None,
         frames: frames.to_vec(),
+        floating_base: false,
     };
     let layout = CLayout { prefix: "arm", header_file: "arm.h", f32: true, math, ascii: true };
     files("arm", &model, &[schedule(t)], layout)
@@ -151,6 +152,7 @@ fn layout_of_the_files() {
         base_names: vec!["Izz1".into(), "m2 + 0.5*mx2".into()],
         ik: None,
         frames: vec![],
+        floating_base: false,
     };
     let layout = CLayout { prefix: "arm", header_file: "arm.h", f32: true, math: CMath::Libm, ascii: true };
     let files = files("arm", &joints, &s, layout);
