@@ -84,6 +84,8 @@ methods! {
     frame_placements(q) => FramePlacements;
     frame_jacobians(q) => FrameJacobians;
     frame_jacobians_dot_v(q, qd) => FrameJacobiansDotV;
+    integrate(q, qd, dt) => Integrate;
+    difference(q0, q1) => Difference;
 }
 
 /// Functions as `(name, argument names)`.

@@ -187,6 +187,9 @@ impl Robot {
             Function::FramePlacements | Function::FrameJacobians | Function::FrameJacobiansDotV => {
                 "the robot was loaded without frames: `Robot(path, frames=[\"link\", …])`".into()
             }
+            Function::Integrate | Function::Difference => {
+                "only for a floating base, which the Python package does not load yet (docs/floating-base.md)".into()
+            }
             _ => format!("the robot `{}` does not have it (see `Robot.functions`)", self.mb.name),
         }
     }

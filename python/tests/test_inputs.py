@@ -154,6 +154,15 @@ def test_a_floating_base_is_refused_for_now():
         kanegen.Robot(str(tree))
 
 
+def test_integrate_and_difference_are_only_for_a_floating_base():
+    ur10 = kanegen.Robot.ur10()
+    assert "integrate" not in ur10.functions and "difference" not in ur10.functions
+    with pytest.raises(AttributeError, match=r"integrate: only for a floating base"):
+        ur10.integrate(np.zeros(6), np.zeros(6), 0.01)
+    with pytest.raises(AttributeError, match=r"difference: only for a floating base"):
+        ur10.difference(np.zeros(6), np.zeros(6))
+
+
 def test_strict_turns_warnings_into_errors(tmp_path):
     urdf = tmp_path / "axis.urdf"
     urdf.write_text(
