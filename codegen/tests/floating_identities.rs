@@ -136,7 +136,7 @@ fn check(mb: &MultiBody, seed: u64) {
         assert!(rel_err(&got, &want) < tol, "seed {seed}: {}: {:e}", f.name(), rel_err(&got, &want));
     }
     let m = algo::floating::mass_matrix(mb, &q);
-    let b = algo::floating::bias(mb, &q, &v);
+    let b = algo::root::bias(mb, &q, &v);
     let t = algo::floating::rnea(mb, &q, &v, &a);
     // τ = M v̇ + b.
     let mab: Vec<f64> = mat_vec(&m, &a).iter().zip(&b).map(|(x, y)| x + y).collect();
@@ -146,7 +146,7 @@ fn check(mb: &MultiBody, seed: u64) {
     let (_, d, _) = algo::ldlt(&m);
     assert!(d.iter().all(|d| *d > 0.0), "seed {seed}: pivots {d:?}");
     let zeros = vec![0.0; nv];
-    let g = algo::floating::gravity(mb, &q);
+    let g = algo::root::gravity(mb, &q);
     let mut moved = q.clone();
     moved[..7].copy_from_slice(&[3.0, -2.0, 1.0, 0.5, 0.5, -0.5, 0.5]);
     let m_moved = algo::floating::mass_matrix(mb, &moved);

@@ -147,18 +147,6 @@ pub fn rnea<S: Scalar>(mb: &MultiBody, q: &[S], v: &[S], a: &[S]) -> Vec<S> {
     tau
 }
 
-/// `g(q) = τ(q, 0, 0)`: the base wrench and joint torques that hold the
-/// robot still against gravity (N, N·m).
-pub fn gravity<S: Scalar>(mb: &MultiBody, q: &[S]) -> Vec<S> {
-    let zeros = vec![S::zero(); mb.nv()];
-    rnea(mb, q, &zeros, &zeros)
-}
-
-/// `b(q, v) = τ(q, v, 0)` (N, N·m), friction included.
-pub fn bias<S: Scalar>(mb: &MultiBody, q: &[S], v: &[S]) -> Vec<S> {
-    rnea(mb, q, v, &vec![S::zero(); mb.nv()])
-}
-
 /// The `NV × NV` mass matrix by the composite-rigid-body algorithm with
 /// the base as a 6-dof body (Featherstone §9.4, with Table 6.2):
 /// the composite inertias are accumulated leaves first as in
@@ -233,7 +221,7 @@ pub fn mass_matrix<S: Scalar>(mb: &MultiBody, q: &[S]) -> Vec<Vec<S>> {
 /// acceleration in base axes (m/s², rad/s²), then the joints'.
 pub fn forward_dynamics<S: Scalar>(mb: &MultiBody, q: &[S], v: &[S], tau: &[S]) -> Vec<S> {
     let m = mass_matrix(mb, q);
-    let b = bias(mb, q, v);
+    let b = super::root::bias(mb, q, v);
     let mut rhs: Vec<S> =
         b.into_iter().enumerate().map(|(k, b)| if k < 6 { -b } else { tau[k - 6].clone() - b }).collect();
     rhs.reverse();

@@ -15,22 +15,18 @@ pub fn torques<S: Scalar>(mb: &MultiBody, q: &[S], v: &[S], a: &[S]) -> Vec<S> {
     }
 }
 
-/// `gravity`: [`super::gravity`] or [`super::floating::gravity`].
+/// `gravity`: `g(q) = τ(q, 0, 0)` of either root ([`torques`]); for a
+/// floating base the base wrench and joint torques that hold the robot
+/// still against gravity (N, N·m).
 pub fn gravity<S: Scalar>(mb: &MultiBody, q: &[S]) -> Vec<S> {
-    if mb.is_floating() {
-        super::floating::gravity(mb, q)
-    } else {
-        super::gravity(mb, q)
-    }
+    let zeros = vec![S::zero(); mb.nv()];
+    torques(mb, q, &zeros, &zeros)
 }
 
-/// `bias`: [`super::bias`] or [`super::floating::bias`].
+/// `bias`: `b(q, v) = τ(q, v, 0)` of either root ([`torques`]), friction
+/// included (N, N·m).
 pub fn bias<S: Scalar>(mb: &MultiBody, q: &[S], v: &[S]) -> Vec<S> {
-    if mb.is_floating() {
-        super::floating::bias(mb, q, v)
-    } else {
-        super::bias(mb, q, v)
-    }
+    torques(mb, q, v, &vec![S::zero(); mb.nv()])
 }
 
 /// `mass_matrix`: [`super::mass_matrix`] or [`super::floating::mass_matrix`].
