@@ -8,8 +8,8 @@
 //! module within single precision.
 //!
 //! Every test prints its worst errors (`cargo test --release --test
-//! controller_functions -- --nocapture`).
-mod common;
+//! suite controller_functions:: -- --nocapture`).
+use crate::common;
 
 use common::*;
 use kanegen::codegen::trace::Arguments;

@@ -1,6 +1,6 @@
 //! Generated code = recursive `f64` reference = evaluated symbolic graph,
 //! Kane = Newton–Euler, and the `f32` module, on seeded random states.
-mod common;
+use crate::common;
 
 use common::*;
 use kanegen::codegen::trace::Arguments;

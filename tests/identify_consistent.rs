@@ -10,7 +10,7 @@
 //! within 3 σ of the truth and friction within 5 % (F_v) and 2 % (F_c).
 //! `-- --nocapture` prints the figures.
 
-mod common;
+use crate::common;
 
 use common::torques_cli::scratch;
 use kanegen::codegen::parameters::base::BaseParameters;

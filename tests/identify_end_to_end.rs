@@ -11,7 +11,7 @@
 //! below 1 % — within 2 % of the truth, `K π_true` (payload included).
 //! Run with `-- --nocapture` to see the errors.
 
-mod common;
+use crate::common;
 
 use common::torques_cli::{csv_with_text, scratch};
 use kanegen::codegen::parameters::base::BaseParameters;

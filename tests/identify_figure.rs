@@ -4,7 +4,7 @@
 //! it with its RMS in the caption, the time axis labelled to its last tick,
 //! and no Markdown in the captions.
 
-mod common;
+use crate::common;
 
 use common::svg::{color, polylines, texts};
 use std::path::Path;

@@ -2,7 +2,7 @@
 //! `tests/data/identify` each: a non-zero exit, a message naming the file
 //! and what is wrong, and nothing written.
 
-mod common;
+use crate::common;
 
 use common::torques_cli::scratch;
 use std::path::{Path, PathBuf};

@@ -1,7 +1,7 @@
 //! Physics identities of the generated UR10 functions on seeded random
 //! states: M symmetric positive definite, τ = M q̈ + b, ∂τ/∂q̈ = M,
 //! g = ∇V, τ(q, 0, 0) = g(q), power balance, forward ∘ inverse = id.
-mod common;
+use crate::common;
 
 use common::*;
 use kanegen::codegen::algo;

@@ -11,7 +11,7 @@ use kanegen::ik::poses;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-mod common;
+use crate::common;
 use common::torques_cli::{csv_with_text, scratch};
 
 const ROOT: &str = env!("CARGO_MANIFEST_DIR");
@@ -45,7 +45,7 @@ fn example_text() -> String {
     let header = "# The paper's drinking-water motion (Fig. 2: q(t) = q0 + w t, w = 2, 3, 3, 7, 23, 4 deg/s from\n\
                   # q0 = (0, -120, -90, -180, -159, 0) deg) as a Cartesian path: the UR10 flange pose in the base\n\
                   # frame every 50 ms (m; unit quaternion [x, y, z, w]), forward kinematics of robots/ur10.toml.\n\
-                  # Regenerate: KANEGEN_BLESS=1 cargo test --release --test ik_cli\n";
+                  # Regenerate: KANEGEN_BLESS=1 cargo test --release --test suite ik_cli::\n";
     format!("{header}{}", poses::format(&t, &fk))
 }
 
@@ -79,7 +79,7 @@ fn the_example_poses_file_is_the_papers_drinking_motion() {
         std::fs::write(&path, &want).unwrap();
     }
     let have = std::fs::read_to_string(&path).unwrap();
-    assert!(have == want, "{EXAMPLE} is stale: KANEGEN_BLESS=1 cargo test --release --test ik_cli");
+    assert!(have == want, "{EXAMPLE} is stale: KANEGEN_BLESS=1 cargo test --release --test suite ik_cli::");
     assert!(have.lines().count() < 200);
 }
 

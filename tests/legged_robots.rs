@@ -9,7 +9,7 @@
 //! `benches/pinocchio/data/fixed_base_crba.toml` and
 //! `benches/pinocchio/data/solo12_free_flyer.toml`, written by
 //! `benches/pinocchio/quadruped_reference.py`: no Python at test time.
-mod common;
+use crate::common;
 
 use std::path::{Path, PathBuf};
 

@@ -7,7 +7,7 @@
 use kanegen::arm::MAX_ABS_POSITION;
 use std::path::Path;
 
-mod common;
+use crate::common;
 use common::torques_cli::{csv_with_text, scratch, torques};
 
 /// A UR10 trajectory of five samples 0.1 s apart, all at `q`, `qd`, zero

@@ -8,7 +8,7 @@
 //! The experiments run once in-process ([`paper::run`], about 3 s in a
 //! release build); every test reads the files it wrote.
 
-mod common;
+use crate::common;
 
 use common::svg::{circles, color, polylines, texts, tick_value, Polyline, Text};
 use kanegen::paper::{self, Report};

@@ -3,7 +3,7 @@
 //! reference with random parameters, and the payload functions (a zero
 //! payload is the plain functions bit for bit; a payload is a link fixed at
 //! the tip).
-mod common;
+use crate::common;
 
 use common::*;
 use kanegen::codegen::load;

@@ -1,12 +1,11 @@
 //! The checked-in generated UR10 code (`ur10-generated/snapshot/ur10.rs`, as
 //! `ur10-generated/build.rs` configures it, with the `na` module,
 //! for review) must equal a fresh generation byte for byte, and contain no
-//! branches or loops. `KANEGEN_BLESS=1 cargo test --test snapshot`
+//! branches or loops. `KANEGEN_BLESS=1 cargo test --test suite snapshot::`
 //! rewrites the snapshot after a deliberate change.
 use kanegen::codegen::{Config, Robot};
 
-#[path = "../codegen/tests/common/generated_code.rs"]
-mod generated_code;
+use crate::generated_code;
 
 const SNAPSHOT: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/ur10-generated/snapshot/ur10.rs");
 
@@ -20,7 +19,7 @@ fn snapshot_matches_fresh_generation() {
     assert!(
         checked_in == fresh,
         "ur10-generated/snapshot/ur10.rs is stale: review the change and run \
-         `KANEGEN_BLESS=1 cargo test --release --test snapshot`"
+         `KANEGEN_BLESS=1 cargo test --release --test suite snapshot::`"
     );
 }
 

@@ -6,8 +6,7 @@
 //! standard library is installed, have no branch.
 #[path = "../benches/thumbv7em/analysis.rs"]
 mod analysis;
-#[path = "../codegen/tests/common/generated_code.rs"]
-mod generated_code;
+use crate::generated_code;
 
 use analysis::{analyse, cycles, elf32_function_sizes};
 

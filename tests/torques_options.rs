@@ -7,7 +7,7 @@ use kanegen::codegen::{algo, Config};
 use kanegen::csv::{self, Table};
 use std::path::Path;
 
-mod common;
+use crate::common;
 use common::torques_cli::{data, ok, scratch, torques, violations};
 
 /// The repository's robot files.

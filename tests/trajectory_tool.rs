@@ -8,7 +8,7 @@ use kanegen::codegen::{algo, Config, Robot};
 use kanegen::csv::{self, Table};
 use std::process::Command;
 
-mod common;
+use crate::common;
 use common::torques_cli::{csv_with_text, data, ok, scratch, torques, violations};
 
 fn get6(t: &Table, row: &[f64], prefix: &str) -> [f64; 6] {

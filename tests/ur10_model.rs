@@ -1,7 +1,7 @@
 //! The UR10 against values anyone can check by hand, against an
 //! independent kinematics library (`k`), its structure (no dependence on
 //! q1), and the typed errors for bad models.
-mod common;
+use crate::common;
 
 use common::*;
 use kanegen::codegen::{algo, trace, Config, Fault, Function, LinkError, ModelError, Robot};

@@ -12,8 +12,7 @@
 use kanegen::codegen::{Config, Function, Robot};
 use kanegen::ur10;
 
-#[path = "../codegen/tests/common/generated_code.rs"]
-mod generated_code;
+use crate::generated_code;
 
 /// Batches of four states each.
 const BATCHES: usize = 64;
