@@ -123,6 +123,12 @@ impl MultiBody {
     pub fn nu(&self) -> usize {
         self.dof()
     }
+    /// Whether the tree branches: some body, or the base, carries two moving
+    /// bodies or more (a chain does not).
+    pub fn branches(&self) -> bool {
+        let roots = self.bodies.iter().filter(|b| b.parent.is_none()).count();
+        roots > 1 || self.children().iter().any(|c| c.len() > 1)
+    }
     /// The children of each body, in order.
     pub fn children(&self) -> Vec<Vec<usize>> {
         let mut c = vec![Vec::new(); self.bodies.len()];

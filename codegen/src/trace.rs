@@ -145,6 +145,10 @@ pub struct Spec {
     pub doc: &'static str,
     /// The recursion traced to build it.
     pub recursion: Recursion,
+    /// Other recursions of the same function (the same outputs by another
+    /// algorithm): [`trace`] traces each and keeps the cheapest graph for
+    /// the robot, the first on a tie.
+    pub alternatives: &'static [Recursion],
     /// The same recursion over `f64`: the recursive reference.
     pub reference: Reference,
     /// Whether it is in the default set, [`Function::ALL`].
@@ -365,28 +369,26 @@ impl Traced {
     }
 }
 
-/// Runs `function`'s recursion over symbols.
+/// Runs `function`'s recursion over symbols (the cheapest of its
+/// [`Spec::alternatives`], if it has others).
 pub fn trace(mb: &MultiBody, function: Function) -> Traced {
     let spec = function.spec();
     let n = mb.dof();
-    let g = Rc::new(RefCell::new(Graph::new()));
     let arg_lens = function.arg_lens_of(mb);
-    let args: Vec<Vec<Sym>> = arg_lens
-        .iter()
-        .enumerate()
-        .map(|(arg, len)| (0..*len).map(|i| Sym::input(&g, arg as u16, i as u16)).collect())
-        .collect();
-    let slices: Vec<&[Sym]> = args.iter().map(Vec::as_slice).collect();
-    let values = (spec.recursion)(mb, &slices);
     let shape = (spec.shape)(mb);
-    debug_assert_eq!(values.len(), shape.len(), "{}: outputs do not fill its shape", spec.name);
-    let outputs: Vec<Id> = values.iter().map(|v| v.id_in(&g)).collect();
-    drop(values);
-    drop(slices);
-    drop(args);
-    // Every symbol is dropped, so the graph has one owner left; clone it
-    // otherwise rather than panic.
-    let mut graph = Rc::try_unwrap(g).map_or_else(|g| g.borrow().clone(), RefCell::into_inner);
+    let cost = |(graph, outputs): &(Graph, Vec<Id>)| {
+        let ops = graph.op_count(outputs);
+        ops.arithmetic() + SIN_COS_COST * ops.sin_cos
+    };
+    let mut best = trace_recursion(mb, spec.recursion, &arg_lens);
+    for recursion in spec.alternatives {
+        let other = trace_recursion(mb, *recursion, &arg_lens);
+        if cost(&other) < cost(&best) {
+            best = other;
+        }
+    }
+    let (mut graph, outputs) = best;
+    debug_assert_eq!(outputs.len(), shape.len(), "{}: outputs do not fill its shape", spec.name);
     // Each field of a struct is decided alone, as the function of its name
     // is, so that `all_terms` stays bit for bit the functions it combines.
     let parts: Vec<usize> = match &shape {
@@ -402,6 +404,27 @@ pub fn trace(mb: &MultiBody, function: Function) -> Traced {
     }
     fused.extend_from_slice(rest);
     Traced { function, graph, outputs: fused, shape, dof: n, arg_lens }
+}
+
+/// One recursion traced over symbols of the lengths `arg_lens`: its graph
+/// and output nodes.
+fn trace_recursion(mb: &MultiBody, recursion: Recursion, arg_lens: &[usize]) -> (Graph, Vec<Id>) {
+    let g = Rc::new(RefCell::new(Graph::new()));
+    let args: Vec<Vec<Sym>> = arg_lens
+        .iter()
+        .enumerate()
+        .map(|(arg, len)| (0..*len).map(|i| Sym::input(&g, arg as u16, i as u16)).collect())
+        .collect();
+    let slices: Vec<&[Sym]> = args.iter().map(Vec::as_slice).collect();
+    let values = recursion(mb, &slices);
+    let outputs: Vec<Id> = values.iter().map(|v| v.id_in(&g)).collect();
+    drop(values);
+    drop(slices);
+    drop(args);
+    // Every symbol is dropped, so the graph has one owner left; clone it
+    // otherwise rather than panic.
+    let graph = Rc::try_unwrap(g).map_or_else(|g| g.borrow().clone(), RefCell::into_inner);
+    (graph, outputs)
 }
 
 /// What one `sin_cos` costs against one arithmetic operation, for the

@@ -5,16 +5,19 @@
 //! prismatic joints, skew axes, rotated origins, fixed joints carrying
 //! mass, viscous friction and armature).
 
+#[path = "common/dh_chain.rs"]
+mod dh_chain;
 #[path = "common/random_tree.rs"]
 mod random_tree;
 
-use random_tree::{random_tree, state};
 use kanegen_codegen::algo;
+use random_tree::{random_tree, state};
 
 /// `max |a − b| / max(1, max |b|)`, NaN if any entry is NaN.
 fn rel_err(a: &[f64], b: &[f64]) -> f64 {
     assert_eq!(a.len(), b.len());
-    let d = a.iter().zip(b).map(|(x, y)| (x - y).abs()).fold(0.0, |m: f64, d| if d.is_nan() { f64::NAN } else { m.max(d) });
+    let d =
+        a.iter().zip(b).map(|(x, y)| (x - y).abs()).fold(0.0, |m: f64, d| if d.is_nan() { f64::NAN } else { m.max(d) });
     d / b.iter().map(|y| y.abs()).fold(1.0, f64::max)
 }
 
@@ -50,5 +53,26 @@ fn floating_base_aba_equals_crba_and_inverts_rnea() {
             let want: Vec<f64> = [0.0; 6].iter().copied().chain(tau.iter().copied()).collect();
             assert!(rel_err(&back, &want) < 1e-9, "n {n} seed {seed}: rnea∘aba {:e}", rel_err(&back, &want));
         }
+    }
+}
+
+/// `forward_dynamics` keeps the cheaper of CRBA + LDLᵀ and ABA for each
+/// robot (measured 2026-12-21, arithmetic ops): a 30-joint D-H chain takes
+/// ABA (11,056 against 28,363), the UR10-sized 6-joint chain keeps CRBA
+/// (995); either way the generated graph equals the recursive reference.
+#[test]
+fn forward_dynamics_keeps_the_cheaper_algorithm() {
+    use kanegen_codegen::description::Options;
+    use kanegen_codegen::{trace, Function};
+    let alpha = [0.0, std::f64::consts::FRAC_PI_2, -std::f64::consts::FRAC_PI_2];
+    for (n, most) in [(6, 1000), (30, 11_100)] {
+        let d = dh_chain::dh_chain(n, 0x2545_F491_4F6C_DD1D, 0.0, |i| alpha[i % 3]);
+        let mb = d.multibody(&Options::default()).expect("a valid chain");
+        let t = trace::trace(&mb, Function::ForwardDynamics);
+        let ops = t.op_count().arithmetic();
+        assert!(ops <= most, "{n} joints: {ops} ops");
+        let (q, v, _, tau) = state(&mb, 3);
+        let (got, want) = (t.eval(&[&q, &v, &tau]), Function::ForwardDynamics.reference(&mb, &[&q, &v, &tau]));
+        assert!(rel_err(&got, &want) < 1e-9, "{n} joints: {:e}", rel_err(&got, &want));
     }
 }

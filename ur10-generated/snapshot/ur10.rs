@@ -959,7 +959,7 @@ pub fn bias(q: &[f64; 6], qd: &[f64; 6]) -> [f64; 6] {
         x62,
     ]
 }
-/// Forward dynamics: the joint accelerations `q̈ = M(q)⁻¹ (τ − b(q, q̇))` (rad/s²), by a flat, pivot-free LDLᵀ solve of `M q̈ = τ − b`.
+/// Forward dynamics: the joint accelerations `q̈ = M(q)⁻¹ (τ − b(q, q̇))` (rad/s²), by a flat, pivot-free LDLᵀ solve of `M q̈ = τ − b`, or by the articulated-body algorithm where that is cheaper.
 ///
 /// Cost: 441 mul, 300 add, 0 neg, 6 div, 0 sqrt, 5 sin_cos (kanegen op count, after simplification and sharing).
 #[must_use]
@@ -12385,7 +12385,7 @@ pub mod f32 {
             x62,
         ]
     }
-    /// Forward dynamics: the joint accelerations `q̈ = M(q)⁻¹ (τ − b(q, q̇))` (rad/s²), by a flat, pivot-free LDLᵀ solve of `M q̈ = τ − b`.
+    /// Forward dynamics: the joint accelerations `q̈ = M(q)⁻¹ (τ − b(q, q̇))` (rad/s²), by a flat, pivot-free LDLᵀ solve of `M q̈ = τ − b`, or by the articulated-body algorithm where that is cheaper.
     ///
     /// Cost: 441 mul, 300 add, 0 neg, 6 div, 0 sqrt, 5 sin_cos (kanegen op count, after simplification and sharing).
     #[must_use]
@@ -21699,7 +21699,7 @@ pub mod na {
         let r = super::bias(&(*q).into(), &(*qd).into());
         SVector::from(r)
     }
-    /// [`super::forward_dynamics`] over nalgebra types: Forward dynamics: the joint accelerations `q̈ = M(q)⁻¹ (τ − b(q, q̇))` (rad/s²), by a flat, pivot-free LDLᵀ solve of `M q̈ = τ − b`.
+    /// [`super::forward_dynamics`] over nalgebra types: Forward dynamics: the joint accelerations `q̈ = M(q)⁻¹ (τ − b(q, q̇))` (rad/s²), by a flat, pivot-free LDLᵀ solve of `M q̈ = τ − b`, or by the articulated-body algorithm where that is cheaper.
     #[must_use]
     #[inline]
     pub fn forward_dynamics(
@@ -22098,7 +22098,7 @@ pub mod na {
             let r = super::super::f32::bias(&(*q).into(), &(*qd).into());
             SVector::from(r)
         }
-        /// [`super::super::f32::forward_dynamics`] over nalgebra types: Forward dynamics: the joint accelerations `q̈ = M(q)⁻¹ (τ − b(q, q̇))` (rad/s²), by a flat, pivot-free LDLᵀ solve of `M q̈ = τ − b`.
+        /// [`super::super::f32::forward_dynamics`] over nalgebra types: Forward dynamics: the joint accelerations `q̈ = M(q)⁻¹ (τ − b(q, q̇))` (rad/s²), by a flat, pivot-free LDLᵀ solve of `M q̈ = τ − b`, or by the articulated-body algorithm where that is cheaper.
         #[must_use]
         #[inline]
         pub fn forward_dynamics(

@@ -50,7 +50,6 @@ fn cross_matrix<S: Scalar>(h: &Vec3<S>) -> Mat3<S> {
     Mat3([[S::zero(), -z.clone(), y.clone()], [z, S::zero(), -x.clone()], [-y, x, S::zero()]])
 }
 
-
 fn sym_full<S: Scalar>(s: &Sym3<S>) -> Mat3<S> {
     let e = &s.0;
     Mat3([
@@ -93,7 +92,9 @@ impl<S: Scalar> Articulated<S> {
     /// `I − U Uᵀ / D` for `U = (u_n, u_f)` and `inv = 1/D`.
     fn minus_outer(&self, (un, uf): &Spatial<S>, inv: &S) -> Self {
         let (sn, sf) = (un.scale(inv), uf.scale(inv));
-        let outer = |x: &Vec3<S>, y: &Vec3<S>| Mat3(std::array::from_fn(|i| std::array::from_fn(|j| x.0[i].clone() * y.0[j].clone())));
+        let outer = |x: &Vec3<S>, y: &Vec3<S>| {
+            Mat3(std::array::from_fn(|i| std::array::from_fn(|j| x.0[i].clone() * y.0[j].clone())))
+        };
         let sym_outer = |x: &Vec3<S>, y: &Vec3<S>| {
             let e = |i: usize, j: usize| x.0[i].clone() * y.0[j].clone();
             Sym3([e(0, 0), e(0, 1), e(0, 2), e(1, 1), e(1, 2), e(2, 2)])
@@ -125,6 +126,28 @@ impl<S: Scalar> Articulated<S> {
             a.0[k].clone() - twist.0[i][j].clone() - pcp.0[i][j].clone()
         }));
         Articulated { a, b: add3(&b, &pc), c }
+    }
+}
+
+impl<S: Scalar> Articulated<S> {
+    /// The inertia in body `b`'s joint frame (`X_J* I X_J⁻¹`): a turn about
+    /// a coordinate axis by [`Sym3::rotate_about`] for the symmetric blocks,
+    /// any other motion by [`Articulated::to_parent`].
+    fn to_joint_frame(&self, b: &crate::multibody::Body, q: &S) -> Self {
+        let motion = joint_motion(b, q);
+        match (b.joint, b.joint.coordinate_axis()) {
+            (crate::joint::JointModel::Revolute { .. }, Some((k, sign))) => {
+                let angle = super::joint_variable(b, q);
+                let (s, c) = (S::from_f64(sign) * angle.sin(), angle.cos());
+                let r = &motion.rot;
+                Articulated {
+                    a: self.a.rotate_about(k, &s, &c),
+                    b: r.mul(&self.b).mul(&r.transpose()),
+                    c: self.c.rotate_about(k, &s, &c),
+                }
+            }
+            _ => self.to_parent(&motion),
+        }
     }
 }
 
@@ -213,11 +236,13 @@ fn articulated<S: Scalar>(
             u = u - S::from_f64(b.friction.coulomb) * qd[i].sign();
         }
         let reduced = ia[i].minus_outer(&u_vec, &inv_d);
-        let bias = add6(&add6(&pa[i], &reduced.apply(&c[i])), &(u_vec.0.scale(&(u.clone() * inv_d.clone())), u_vec.1.scale(&(u.clone() * inv_d.clone()))));
+        let bias = add6(
+            &add6(&pa[i], &reduced.apply(&c[i])),
+            &(u_vec.0.scale(&(u.clone() * inv_d.clone())), u_vec.1.scale(&(u.clone() * inv_d.clone()))),
+        );
         // To the parent in two steps: the joint's motion, then its fixed origin.
-        let motion = joint_motion(b, &q[i]);
         let origin = Pose::constant(&b.origin);
-        let up = reduced.to_parent(&motion).to_parent(&origin);
+        let up = reduced.to_joint_frame(b, &q[i]).to_parent(&origin);
         let (bn, bf) = x[i].wrench_to_parent(&bias.0, &bias.1);
         match b.parent {
             Some(p) => {
@@ -295,4 +320,13 @@ pub fn floating_forward_dynamics<S: Scalar>(mb: &MultiBody, q: &[S], v: &[S], ta
         });
     let lin = lin.add(&g);
     lin.0.into_iter().chain(alpha.0).chain(qdd).collect()
+}
+
+/// [`forward_dynamics`] or [`floating_forward_dynamics`], by the model's root.
+pub fn forward_dynamics_of_either_root<S: Scalar>(mb: &MultiBody, q: &[S], v: &[S], tau: &[S]) -> Vec<S> {
+    if mb.is_floating() {
+        floating_forward_dynamics(mb, q, v, tau)
+    } else {
+        forward_dynamics(mb, q, v, tau)
+    }
 }

@@ -427,8 +427,17 @@ pub fn ldlt_substitute<S: Scalar>(l: &[Vec<S>], inv: &[S], r: &[S]) -> Vec<S> {
 /// `M(q)⁻¹` (1/(kg·m²)): [`ldlt`] once, then one [`ldlt_substitute`] per
 /// unit column `e_j`, keeping the lower triangle and mirroring it, so the
 /// result is exactly symmetric.
+///
+/// A branched tree is factorised in the reversed order
+/// ([`floating::reversed`]: every joint after its descendants), which has
+/// no fill-in; a chain's `M` is dense either way and keeps the natural one.
 pub fn mass_matrix_inverse<S: Scalar>(mb: &MultiBody, q: &[S]) -> Vec<Vec<S>> {
-    spd_inverse(&mass_matrix(mb, q))
+    let m = mass_matrix(mb, q);
+    if mb.branches() {
+        floating::reversed(&spd_inverse(&floating::reversed(&m)))
+    } else {
+        spd_inverse(&m)
+    }
 }
 
 /// The inverse of a symmetric positive definite matrix as
@@ -444,12 +453,20 @@ pub fn spd_inverse<S: Scalar>(m: &[Vec<S>]) -> Vec<Vec<S>> {
     (0..n).map(|i| (0..n).map(|j| columns[i.min(j)][i.max(j)].clone()).collect()).collect()
 }
 
-/// Forward dynamics `q̈ = M(q)⁻¹ (τ − b(q, q̇))` (rad/s²).
+/// Forward dynamics `q̈ = M(q)⁻¹ (τ − b(q, q̇))` (rad/s²), by [`ldlt_solve`];
+/// a branched tree in the reversed order, without fill-in
+/// ([`mass_matrix_inverse`]).
 pub fn forward_dynamics<S: Scalar>(mb: &MultiBody, q: &[S], qd: &[S], tau: &[S]) -> Vec<S> {
     let m = mass_matrix(mb, q);
     let b = bias(mb, q, qd);
-    let rhs: Vec<S> = tau.iter().zip(b).map(|(t, b)| t.clone() - b).collect();
-    ldlt_solve(&m, &rhs)
+    let mut rhs: Vec<S> = tau.iter().zip(b).map(|(t, b)| t.clone() - b).collect();
+    if !mb.branches() {
+        return ldlt_solve(&m, &rhs);
+    }
+    rhs.reverse();
+    let mut qdd = ldlt_solve(&floating::reversed(&m), &rhs);
+    qdd.reverse();
+    qdd
 }
 
 /// Kinetic energy `½ Σ_i (m_i |v_i|² + 2 v_i · (ω_i × h_i) + ω_iᵀ I_oi ω_i)`

@@ -71,6 +71,7 @@ macro_rules! functions {
             $(batch: $batch:literal,)?
             $(available: $available:expr,)?
             recursion: $recursion:expr,
+            $(alternative: $alternative:expr,)?
             doc: $doc:literal $(,)?
         }
     )*) => {
@@ -93,6 +94,7 @@ macro_rules! functions {
                 shape: $shape,
                 doc: $doc,
                 recursion: $recursion,
+                alternatives: &[$($alternative)?],
                 reference: $recursion,
                 default: $default,
                 inverts_mass_matrix: false $(|| $inverts)?,
@@ -181,8 +183,9 @@ functions! {
         batch: true,
         available: always,
         recursion: |mb, a| algo::root::forward_dynamics(mb, a[0], a[1], a[2]),
+        alternative: |mb, a| algo::aba::forward_dynamics_of_either_root(mb, a[0], a[1], a[2]),
         doc: "Forward dynamics: the joint accelerations `q̈ = M(q)⁻¹ (τ − b(q, q̇))` (rad/s²), by a flat, \
-              pivot-free LDLᵀ solve of `M q̈ = τ − b`.",
+              pivot-free LDLᵀ solve of `M q̈ = τ − b`, or by the articulated-body algorithm where that is cheaper.",
     }
     TorquesDerivatives {
         name: "torques_derivatives",
