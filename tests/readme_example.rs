@@ -76,7 +76,8 @@ fn the_example_main_builds_without_a_warning() {
 /// the kanegen binary (from the repository root), with `/tmp/` replaced by
 /// a scratch directory; then the same block for the Panda (its robot file,
 /// its trajectory and output names). Every step must succeed and write its
-/// file.
+/// file; docs/identification.md's copy of `identified.toml` must be the
+/// file written.
 #[test]
 fn the_identification_workflow_runs_as_written_for_the_ur10_and_the_panda() {
     let root = env!("CARGO_MANIFEST_DIR");
@@ -115,10 +116,11 @@ fn the_identification_workflow_runs_as_written_for_the_ur10_and_the_panda() {
             assert!(dir.join(f).is_file(), "{robot}: {f} not written");
         }
         if robot == "ur10" {
-            // The README's copy of identified.toml is the file written:
-            // its lines, but for the `# …` cuts, in the file's order.
+            // docs/identification.md's copy of identified.toml is the file
+            // written: its lines, but for the `# …` cuts, in the file's order.
+            let page = std::fs::read_to_string(Path::new(root).join("docs/identification.md")).unwrap();
             let shown =
-                blocks(&readme, "text").into_iter().find(|b| b.starts_with("# Identified by")).expect("the file");
+                blocks(&page, "text").into_iter().find(|b| b.starts_with("# Identified by")).expect("the file");
             let written = std::fs::read_to_string(dir.join("identified.toml")).unwrap();
             let mut lines = written.lines();
             for line in shown.lines().filter(|l| !l.starts_with("# …")) {
