@@ -23,6 +23,18 @@ pub trait Differentiable: Scalar {
     fn jacobian<F: Fn(&[Self::Tangent]) -> Vec<Self::Tangent>>(f: F, x: &[Self]) -> (Vec<Self>, Vec<Vec<Self>>);
     /// `f(x)` and its directional derivative `(∂f/∂x) v`.
     fn jvp<F: Fn(&[Self::Tangent]) -> Vec<Self::Tangent>>(f: F, x: &[Self], v: &[Self]) -> (Vec<Self>, Vec<Self>);
+    /// `f(x)` and its derivatives along each of `directions` (each of
+    /// `x.len()` values): a row per output, a column per direction,
+    /// `(∂f/∂x) d_k` in column `k`. With the unit vectors it is
+    /// [`Differentiable::jacobian`]; with the columns of a chart's tangent
+    /// map it is the Jacobian in the chart's coordinates (the tangent space
+    /// of a floating base, [`crate::algo::floating::tangent_directions`]).
+    /// `f` is evaluated once.
+    fn jacobian_along<F: Fn(&[Self::Tangent]) -> Vec<Self::Tangent>>(
+        f: F,
+        x: &[Self],
+        directions: &[Vec<Self>],
+    ) -> (Vec<Self>, Vec<Vec<Self>>);
 }
 
 /// Lifts every element (see [`Differentiable::lift`]).
@@ -119,6 +131,19 @@ impl Differentiable for f64 {
         let y = f(&x.iter().zip(v).map(|(x, v)| Dual { value: *x, tangent: *v }).collect::<Vec<_>>());
         (y.iter().map(|d| d.value).collect(), y.iter().map(|d| d.tangent).collect())
     }
+    fn jacobian_along<F: Fn(&[Dual]) -> Vec<Dual>>(
+        f: F,
+        x: &[f64],
+        directions: &[Vec<f64>],
+    ) -> (Vec<f64>, Vec<Vec<f64>>) {
+        let columns: Vec<(Vec<f64>, Vec<f64>)> = directions.iter().map(|d| Self::jvp(&f, x, d)).collect();
+        let value: Vec<f64> = match columns.first() {
+            Some((value, _)) => value.clone(),
+            None => f(&lift(x)).iter().map(|d| d.value).collect(),
+        };
+        let rows = (0..value.len()).map(|r| columns.iter().map(|(_, c)| c[r]).collect()).collect();
+        (value, rows)
+    }
 }
 
 /// The graph the symbols live in (a new one if all are constants).
@@ -163,6 +188,30 @@ impl Differentiable for Sym {
         let seeds: Vec<(Id, Id)> = fresh.iter().zip(v).map(|(f, v)| (*f, v.id_in(&g))).collect();
         let d = g.borrow_mut().tangent(&y, &seeds);
         (substituted(&g, &y, &fresh, &x_ids), substituted(&g, &d, &fresh, &x_ids))
+    }
+    fn jacobian_along<F: Fn(&[Sym]) -> Vec<Sym>>(
+        f: F,
+        x: &[Sym],
+        directions: &[Vec<Sym>],
+    ) -> (Vec<Sym>, Vec<Vec<Sym>>) {
+        let (g, fresh, x_ids, y) = on_fresh_inputs(f, x);
+        let columns: Vec<Vec<Sym>> = directions
+            .iter()
+            .map(|dir| {
+                // A zero entry of the direction seeds nothing.
+                let seeds: Vec<(Id, Id)> = fresh
+                    .iter()
+                    .zip(dir)
+                    .filter(|(_, d)| !matches!(d, Sym::Const(c) if *c == 0.0))
+                    .map(|(f, d)| (*f, d.id_in(&g)))
+                    .collect();
+                let d = g.borrow_mut().tangent(&y, &seeds);
+                substituted(&g, &d, &fresh, &x_ids)
+            })
+            .collect();
+        let value = substituted(&g, &y, &fresh, &x_ids);
+        let rows = (0..value.len()).map(|r| columns.iter().map(|c| c[r].clone()).collect()).collect();
+        (value, rows)
     }
 }
 

@@ -5,8 +5,7 @@
 //! reference, over [`crate::sym::Sym`] the derivative pass traces it.
 
 use super::{
-    bias, body_poses, forward_dynamics, forward_kinematics, forward_pass, gravity, jacobian, local_transforms,
-    mass_matrix, mass_matrix_inverse, rnea,
+    body_poses, forward_dynamics, forward_pass, jacobian, local_transforms, mass_matrix, mass_matrix_inverse, rnea,
 };
 use crate::differentiate::{lift, Differentiable};
 use crate::math::Vec3;
@@ -112,29 +111,32 @@ pub fn jacobian_dot_qd<S: Scalar>(mb: &MultiBody, q: &[S], qd: &[S]) -> [S; 6] {
 /// one tick.
 #[derive(Clone, Debug, PartialEq)]
 pub struct AllTerms<S> {
-    /// [`forward_kinematics`].
+    /// [`super::root::forward_kinematics`].
     pub forward_kinematics: [[S; 4]; 4],
-    /// [`jacobian`].
+    /// [`super::root::jacobian`].
     pub jacobian: [Vec<S>; 6],
-    /// [`jacobian_dot_qd`].
+    /// [`super::root::jacobian_dot_qd`].
     pub jacobian_dot_qd: [S; 6],
-    /// [`mass_matrix`].
+    /// [`super::root::mass_matrix`].
     pub mass_matrix: Matrix<S>,
-    /// [`bias`].
+    /// [`super::root::bias`].
     pub bias: Vec<S>,
-    /// [`gravity`].
+    /// [`super::root::gravity`].
     pub gravity: Vec<S>,
 }
 
 /// [`AllTerms`] at `(q, q̇)`: traced once, so every angle's sine and cosine
-/// is computed once and subexpressions are shared across the terms.
+/// is computed once and subexpressions are shared across the terms. Of
+/// either root ([`super::root`]): for a floating base the tip in the
+/// world, `NV` columns, `NV` torques (`q` of `NQ` values, `q̇` of `NV`).
 pub fn all_terms<S: Scalar>(mb: &MultiBody, q: &[S], qd: &[S]) -> AllTerms<S> {
+    use super::root;
     AllTerms {
-        forward_kinematics: forward_kinematics(mb, q),
-        jacobian: jacobian(mb, q),
-        jacobian_dot_qd: jacobian_dot_qd(mb, q, qd),
-        mass_matrix: mass_matrix(mb, q),
-        bias: bias(mb, q, qd),
-        gravity: gravity(mb, q),
+        forward_kinematics: root::forward_kinematics(mb, q),
+        jacobian: root::jacobian(mb, q),
+        jacobian_dot_qd: root::jacobian_dot_qd(mb, q, qd),
+        mass_matrix: root::mass_matrix(mb, q),
+        bias: root::bias(mb, q, qd),
+        gravity: root::gravity(mb, q),
     }
 }

@@ -248,7 +248,7 @@ pub fn mass_matrix_inverse<S: Scalar>(mb: &MultiBody, q: &[S]) -> Vec<Vec<S>> {
     reversed(&super::spd_inverse(&reversed(&mass_matrix(mb, q))))
 }
 
-pub use super::se3::{difference, integrate};
+pub use super::se3::{difference, integrate, tangent_directions, tangent_vector};
 
 /// Forward kinematics of a floating base: the tip frame in the *world*,
 /// `ᵂT_tip = ᵂT_base(q) · ᵇT_tip(q_joints)` (the base pose of

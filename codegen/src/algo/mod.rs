@@ -19,6 +19,8 @@
 
 mod derivatives;
 pub mod floating;
+pub mod floating_coriolis;
+pub mod floating_derivatives;
 pub mod frames;
 pub mod joint_terms;
 pub mod manipulability;

@@ -3,6 +3,8 @@
 //! [`super::floating`] for a floating one. The choice is the model's
 //! structure, made once per trace, never a scalar's value.
 
+use super::derivatives::Matrix;
+use crate::differentiate::Differentiable;
 use crate::multibody::MultiBody;
 use crate::scalar::Scalar;
 
@@ -74,5 +76,65 @@ pub fn jacobian<S: Scalar>(mb: &MultiBody, q: &[S]) -> [Vec<S>; 6] {
         super::floating::jacobian(mb, q)
     } else {
         super::jacobian(mb, q)
+    }
+}
+
+/// `torques_derivatives`: [`super::torques_derivatives`] or
+/// [`super::floating_derivatives::torques_derivatives`] (`∂/∂q` in the
+/// tangent space, `NV` columns).
+pub fn torques_derivatives<S: Differentiable>(mb: &MultiBody, q: &[S], v: &[S], a: &[S]) -> Derivatives<S> {
+    if mb.is_floating() {
+        super::floating_derivatives::torques_derivatives(mb, q, v, a)
+    } else {
+        super::torques_derivatives(mb, q, v, a)
+    }
+}
+
+/// `(τ, ∂τ/∂q, ∂τ/∂v)`, each matrix as rows.
+pub type Derivatives<S> = (Vec<S>, Matrix<S>, Matrix<S>);
+
+/// `forward_dynamics_derivatives`: [`super::forward_dynamics_derivatives`]
+/// or [`super::floating_derivatives::forward_dynamics_derivatives`]
+/// (`∂v̇/∂τ` `NV × NU`).
+pub fn forward_dynamics_derivatives<S: Differentiable>(
+    mb: &MultiBody,
+    q: &[S],
+    v: &[S],
+    tau: &[S],
+) -> (Vec<S>, Matrix<S>, Matrix<S>, Matrix<S>) {
+    if mb.is_floating() {
+        super::floating_derivatives::forward_dynamics_derivatives(mb, q, v, tau)
+    } else {
+        super::forward_dynamics_derivatives(mb, q, v, tau)
+    }
+}
+
+/// `coriolis_matrix`: [`super::coriolis_matrix`] (Christoffel symbols) or
+/// [`super::floating_coriolis::coriolis_matrix`] (Pinocchio's).
+pub fn coriolis_matrix<S: Differentiable>(mb: &MultiBody, q: &[S], v: &[S]) -> Matrix<S> {
+    if mb.is_floating() {
+        super::floating_coriolis::coriolis_matrix(mb, q, v)
+    } else {
+        super::coriolis_matrix(mb, q, v)
+    }
+}
+
+/// `jacobian_dot`: [`super::jacobian_dot`] or
+/// [`super::floating_derivatives::jacobian_dot`] (`NV` columns).
+pub fn jacobian_dot<S: Differentiable>(mb: &MultiBody, q: &[S], v: &[S]) -> [Vec<S>; 6] {
+    if mb.is_floating() {
+        super::floating_derivatives::jacobian_dot(mb, q, v)
+    } else {
+        super::jacobian_dot(mb, q, v)
+    }
+}
+
+/// `jacobian_dot_qd`: [`super::jacobian_dot_qd`] (base axes) or
+/// [`super::floating_derivatives::jacobian_dot_qd`] (world axes).
+pub fn jacobian_dot_qd<S: Scalar>(mb: &MultiBody, q: &[S], v: &[S]) -> [S; 6] {
+    if mb.is_floating() {
+        super::floating_derivatives::jacobian_dot_qd(mb, q, v)
+    } else {
+        super::jacobian_dot_qd(mb, q, v)
     }
 }

@@ -96,3 +96,33 @@ pub fn difference<S: Scalar>(q0: &[S], q1: &[S]) -> Vec<S> {
     out.extend(q1[7..].iter().zip(&q0[7..]).map(|(a, b)| a.clone() - b.clone()));
     out
 }
+
+/// The tangent map of the configuration at `q`, `∂(q ⊕ δ)/∂δ` at `δ = 0`
+/// (`NQ × NV`, as columns): column `k` is `d/dε integrate(q, ε e_k, 1)` at
+/// `ε = 0`, what Pinocchio's derivatives with respect to `q` are taken
+/// along (`NV` columns, the tangent space). The base's linear columns move
+/// the position by `R(q) e_k` (the twist is in base axes), its angular
+/// ones the quaternion by `½ q ⊗ [e_k, 0]`, the joints' their coordinate.
+/// A derivative with respect to `q` along these columns
+/// ([`crate::differentiate::Differentiable::jacobian_along`]) is the
+/// derivative along `integrate` without differentiating its exponential
+/// (whose branch-free form has no derivative at `ω = 0`).
+pub fn tangent_directions<S: Scalar>(q: &[S]) -> Vec<Vec<S>> {
+    let nv = q.len() - 1;
+    (0..nv)
+        .map(|k| tangent_vector(q, &(0..nv).map(|i| S::from_f64(f64::from(u8::from(i == k)))).collect::<Vec<_>>()))
+        .collect()
+}
+
+/// `d/dε integrate(q, ε v, 1)` at `ε = 0` (`NQ` values), the rate of the
+/// configuration of the velocity `v`: the position `R(q) v_b`, the
+/// quaternion `½ q ⊗ [ω, 0]`, the joints `q̇`. Derivatives along it are
+/// time derivatives along the motion ([`tangent_directions`]).
+pub fn tangent_vector<S: Scalar>(q: &[S], v: &[S]) -> Vec<S> {
+    let p = base_rotation(q).mul_vec(&vec3(&v[..3]));
+    let half = S::from_f64(0.5);
+    let w = vec3(&v[3..6]).scale(&half);
+    let [wx, wy, wz] = w.0;
+    let quat = quat_mul(&[q[3].clone(), q[4].clone(), q[5].clone(), q[6].clone()], &[wx, wy, wz, S::zero()]);
+    p.0.into_iter().chain(quat).chain(v[6..].iter().cloned()).collect()
+}

@@ -188,12 +188,13 @@ functions! {
         name: "torques_derivatives",
         args: [q, qd, qdd],
         shape: |mb| {
-            let n = mb.dof();
+            let n = mb.nv();
             Returns::Tuple(vec![Shape::Vector(n), Shape::Matrix(n, n), Shape::Matrix(n, n)])
         },
         default: true,
+        available: always,
         recursion: |mb, a| {
-            let (tau, dq, dqd) = algo::torques_derivatives(mb, a[0], a[1], a[2]);
+            let (tau, dq, dqd) = algo::root::torques_derivatives(mb, a[0], a[1], a[2]);
             tau.into_iter().chain(dq.into_iter().flatten()).chain(dqd.into_iter().flatten()).collect()
         },
         doc: "Inverse dynamics and its exact partial derivatives: `(τ, ∂τ/∂q, ∂τ/∂q̇)`, with `[i][j] = ∂τ_i/∂x_j` \
@@ -203,13 +204,14 @@ functions! {
         name: "forward_dynamics_derivatives",
         args: [q, qd, tau],
         shape: |mb| {
-            let n = mb.dof();
-            Returns::Tuple(vec![Shape::Vector(n), Shape::Matrix(n, n), Shape::Matrix(n, n), Shape::Matrix(n, n)])
+            let (n, u) = (mb.nv(), mb.nu());
+            Returns::Tuple(vec![Shape::Vector(n), Shape::Matrix(n, n), Shape::Matrix(n, n), Shape::Matrix(n, u)])
         },
         default: true,
         inverts_mass_matrix: true,
+        available: always,
         recursion: |mb, a| {
-            let (qdd, dq, dqd, minv) = algo::forward_dynamics_derivatives(mb, a[0], a[1], a[2]);
+            let (qdd, dq, dqd, minv) = algo::root::forward_dynamics_derivatives(mb, a[0], a[1], a[2]);
             qdd.into_iter().chain(flat(dq)).chain(flat(dqd)).chain(flat(minv)).collect()
         },
         doc: "Forward dynamics and its exact partial derivatives: `(q̈, ∂q̈/∂q, ∂q̈/∂q̇, ∂q̈/∂τ = M⁻¹)`, with \
@@ -231,16 +233,18 @@ functions! {
         args: [q, qd],
         shape: square,
         default: true,
-        recursion: |mb, a| flat(algo::coriolis_matrix(mb, a[0], a[1])),
+        available: always,
+        recursion: |mb, a| flat(algo::root::coriolis_matrix(mb, a[0], a[1])),
         doc: "The Coriolis matrix `C(q, q̇)` (N·m·s/rad) from the Christoffel symbols of the first kind, \
               `C_ij = Σ_k ½ (∂M_ij/∂q_k + ∂M_ik/∂q_j − ∂M_jk/∂q_i) q̇_k`: `C q̇ = b − g` and `Ṁ = C + Cᵀ`.",
     }
     JacobianDot {
         name: "jacobian_dot",
         args: [q, qd],
-        shape: |mb| matrix(6, mb.dof()),
+        shape: |mb| matrix(6, mb.nv()),
         default: true,
-        recursion: |mb, a| flat(algo::jacobian_dot(mb, a[0], a[1])),
+        available: always,
+        recursion: |mb, a| flat(algo::root::jacobian_dot(mb, a[0], a[1])),
         doc: "The time derivative `J̇(q, q̇) = Σ_k ∂J/∂q_k q̇_k` of `jacobian` along `q̇` (same point, axes and rows \
               `[v; ω]`; m/s and rad/s per unit joint rate, per second).",
     }
@@ -249,7 +253,8 @@ functions! {
         args: [q, qd],
         shape: |_| Returns::One(Shape::Vector(6)),
         default: true,
-        recursion: |mb, a| algo::jacobian_dot_qd(mb, a[0], a[1]).to_vec(),
+        available: always,
+        recursion: |mb, a| algo::root::jacobian_dot_qd(mb, a[0], a[1]).to_vec(),
         doc: "`J̇ q̇`: the tip's classical acceleration at `q̈ = 0`, base axes: `[p̈; ω̇]` of the tip origin \
               (m/s², rad/s²). Operational-space control uses `ẍ = J q̈ + J̇ q̇`.",
     }
@@ -257,7 +262,7 @@ functions! {
         name: "all_terms",
         args: [q, qd],
         shape: |mb| {
-            let n = mb.dof();
+            let n = mb.nv();
             Returns::Struct {
             name: "AllTerms",
             fields: vec![
@@ -270,6 +275,7 @@ functions! {
             ],
         }},
         default: true,
+        available: always,
         recursion: |mb, a| {
             let t = algo::all_terms(mb, a[0], a[1]);
             flat(t.forward_kinematics)

@@ -20,7 +20,11 @@ pub(super) fn declarations(model: &ModelConstants, prefix: &str, math_h: &Cell<b
             decls,
             "/* A floating base (Pinocchio's free-flyer conventions): q = [x, y, z, qx, qy, qz, qw, joints...], the \
              base origin in the world (m), its unit quaternion (not normalised), the joints; v = [v; w, joint rates], \
-             the base twist in base axes; torques give the base wrench [f; n] in base axes first. */\n\
+             the base twist in base axes; torques give the base wrench [f; n] in base axes first. Derivatives with respect \
+             to q are in the tangent space (NV columns, column j = d/de f(integrate(q, e e_j, 1)) at e = 0, as \
+             Pinocchio's); forward_dynamics_derivatives' minv is dvdot/dtau, the NU joint columns of M^-1 (NV x NU); \
+             coriolis_matrix is Pinocchio's computeCoriolisMatrix; jacobian_dot and jacobian_dot_qd are along the \
+             motion, world axes, without gravity. */\n\
              #define {upper}_NQ {}\n#define {upper}_NV {}\n#define {upper}_NU {n}\n",
             n + 7,
             n + 6

@@ -20,6 +20,14 @@ pub(super) fn sizes(n: usize) -> TokenStream {
         /// acceleration is `v̇ + ω × v`) and of `torques`, `bias` and `gravity` (the base wrench `[f; n]` about
         /// the base origin in base axes, N, N·m, then the joint torques), with `mass_matrix` `NV × NV`.
         /// `forward_kinematics` and `jacobian` (`NV` columns) give the tip in the world frame.
+        ///
+        /// Derivatives with respect to `q` (`torques_derivatives`, `forward_dynamics_derivatives`) are in the
+        /// tangent space, as Pinocchio's: `NV` columns, column j is `d/dε f(integrate(q, ε e_j, 1))` at `ε = 0`
+        /// (the base's in base axes); the last part of `forward_dynamics_derivatives` is `∂v̇/∂τ`, the `NU` joint
+        /// columns of `M⁻¹` (`[[T; NU]; NV]`). `coriolis_matrix` is Pinocchio's `computeCoriolisMatrix`
+        /// (`C v = b − g` without friction, `Ṁ − 2C` skew); `jacobian_dot` is the derivative of `jacobian` along
+        /// the motion and `jacobian_dot_qd` the tip's classical acceleration at `v̇ = 0` without gravity, both in
+        /// world axes; `all_terms` has these shapes.
         #[allow(dead_code)]
         pub const NV: usize = #nv;
         /// The number of actuated joints, the length of `forward_dynamics`' `tau` (the base is unactuated).

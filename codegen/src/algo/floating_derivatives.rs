@@ -1,0 +1,114 @@
+//! The derivatives of a floating base's dynamics and kinematics, with
+//! respect to `q` in the tangent space (Pinocchio's
+//! `computeRNEADerivatives`, `computeABADerivatives`,
+//! `getFrameJacobianTimeVariation`; conventions of [`super::floating`]).
+//!
+//! A derivative with respect to `q` is taken along the tangent map of
+//! the configuration, [`tangent_directions`]: column `j` of `∂f/∂q` is
+//! `d/dε f(integrate(q, ε e_j, 1))` at `ε = 0`, `NV` columns, the base's
+//! six in base axes (`∂/∂q` of the twist `[v; ω]`'s directions). A time
+//! derivative along the motion is the derivative along
+//! [`tangent_vector`]`(q, v)`. Both are the forward-mode derivatives of
+//! [`Differentiable`]: exact, branch-free, the same code over `f64`
+//! (dual numbers, the reference) and over symbols (the generated code).
+
+use super::derivatives::Matrix;
+use super::floating::{self, base_rotation, reversed, tangent_directions, tangent_vector};
+use super::{body_poses, frames, ldlt, ldlt_substitute, local_transforms, BodyMotion};
+use crate::differentiate::{lift, Differentiable};
+use crate::math::Vec3;
+use crate::multibody::MultiBody;
+use crate::scalar::Scalar;
+
+/// `(τ, ∂τ/∂q, ∂τ/∂v)` of [`floating::rnea`] (`[T; NV]`, `[[T; NV]; NV]`
+/// twice; row i, column j: `∂τ_i/∂x_j`): `∂τ/∂q` in the tangent space
+/// ([`tangent_directions`]; its base columns are those of the base
+/// orientation only, as `τ` does not depend on the base position, N·m/rad
+/// and N/rad in the angular ones), `∂τ/∂v` (N·s/m, N·m·s/rad). `∂τ/∂v̇` is
+/// the mass matrix. Pinocchio's `computeRNEADerivatives`.
+pub fn torques_derivatives<S: Differentiable>(
+    mb: &MultiBody,
+    q: &[S],
+    v: &[S],
+    a: &[S],
+) -> (Vec<S>, Matrix<S>, Matrix<S>) {
+    let (q_t, v_t, a_t) = (lift(q), lift(v), lift(a));
+    let (tau, dq) = S::jacobian_along(|x| floating::rnea(mb, x, &v_t, &a_t), q, &tangent_directions(q));
+    let (_, dv) = S::jacobian(|x| floating::rnea(mb, &q_t, x, &a_t), v);
+    (tau, dq, dv)
+}
+
+/// `(v̇, ∂v̇/∂q, ∂v̇/∂v, ∂v̇/∂τ)` of [`floating::forward_dynamics`]
+/// (`[T; NV]`, `[[T; NV]; NV]` twice, `[[T; NU]; NV]`): by Carpentier &
+/// Mansard's identity (RSS 2018) at the computed `v̇`, differentiating
+/// `[0; τ] = ID(q, v, v̇)`: `∂v̇/∂q = −M⁻¹ ∂ID/∂q` (tangent space, as
+/// [`torques_derivatives`]), `∂v̇/∂v = −M⁻¹ ∂ID/∂v`, and `∂v̇/∂τ` the
+/// joints' `NU` columns of `M⁻¹` (the base is not actuated; Pinocchio's
+/// `computeABADerivatives` returns all `NV` columns of `M⁻¹`). Each
+/// column is one solve with the LDLᵀ of the reversed `M` of
+/// [`floating::forward_dynamics`] (no fill-in on a tree), not a product
+/// with a dense `M⁻¹`.
+pub fn forward_dynamics_derivatives<S: Differentiable>(
+    mb: &MultiBody,
+    q: &[S],
+    v: &[S],
+    tau: &[S],
+) -> (Vec<S>, Matrix<S>, Matrix<S>, Matrix<S>) {
+    let vd = floating::forward_dynamics(mb, q, v, tau);
+    let (_, dq, dv) = torques_derivatives(mb, q, v, &vd);
+    let (l, _, inv) = ldlt(&reversed(&floating::mass_matrix(mb, q)));
+    // M⁻¹ r, in the reversed order of the factors.
+    let solve = |mut r: Vec<S>| {
+        r.reverse();
+        let mut x = ldlt_substitute(&l, &inv, &r);
+        x.reverse();
+        x
+    };
+    let nv = mb.nv();
+    let minus_solved = |m: &Matrix<S>| -> Matrix<S> {
+        let columns: Vec<Vec<S>> = (0..nv).map(|j| solve(m.iter().map(|row| -row[j].clone()).collect())).collect();
+        rows_of(&columns, nv)
+    };
+    let unit = |k: usize| (0..nv).map(|i| S::from_f64(f64::from(u8::from(i == k)))).collect::<Vec<S>>();
+    let dtau: Vec<Vec<S>> = (nv - mb.nu()..nv).map(|k| solve(unit(k))).collect();
+    (vd, minus_solved(&dq), minus_solved(&dv), rows_of(&dtau, nv))
+}
+
+/// The matrix whose columns are `columns` (each of `rows` values).
+fn rows_of<S: Scalar>(columns: &[Vec<S>], rows: usize) -> Matrix<S> {
+    (0..rows).map(|i| columns.iter().map(|c| c[i].clone()).collect()).collect()
+}
+
+/// `J̇(q, v)`: the time derivative of the floating [`floating::jacobian`]
+/// (`6 × NV`, rows `[v; ω]` of the tip origin in world axes) along the
+/// motion, `d/dε J(integrate(q, ε v, 1))` at `ε = 0`, so that the tip's
+/// classical acceleration is `J v̇ + J̇ v` (m/s², rad/s²). Pinocchio's
+/// `getFrameJacobianTimeVariation` in `LOCAL_WORLD_ALIGNED`.
+pub fn jacobian_dot<S: Differentiable>(mb: &MultiBody, q: &[S], v: &[S]) -> [Vec<S>; 6] {
+    let nv = mb.nv();
+    let (_, d) = S::jvp(|x| floating::jacobian(mb, x).concat(), q, &tangent_vector(q, v));
+    std::array::from_fn(|r| d[r * nv..(r + 1) * nv].to_vec())
+}
+
+/// `J̇ v`: the tip's classical acceleration at `v̇ = 0` without gravity,
+/// world axes, `[p̈; ω̇]` of the tip origin (m/s², rad/s²), Pinocchio's
+/// `getFrameClassicalAcceleration` in `LOCAL_WORLD_ALIGNED` at `a = 0`.
+/// From the forward pass whose root is the base at zero spatial
+/// acceleration (its origin's classical acceleration `ω × v`), as
+/// [`super::jacobian_dot_qd`] for a fixed base, turned into the world by
+/// `R(q)`.
+pub fn jacobian_dot_qd<S: Scalar>(mb: &MultiBody, q: &[S], v: &[S]) -> [S; 6] {
+    let qj = &q[7..];
+    let x = local_transforms(mb, qj);
+    let vec3 = |s: &[S]| Vec3([s[0].clone(), s[1].clone(), s[2].clone()]);
+    let (lin, ang) = (vec3(&v[..3]), vec3(&v[3..6]));
+    let vd = ang.cross(&lin);
+    let root = BodyMotion { w: ang, wd: Vec3::zero(), v: lin, vd, vc: Vec3::zero(), vcd: Vec3::zero() };
+    let motion = super::forward_pass_from(mb, &x, &v[6..], &vec![S::zero(); mb.dof()], &root);
+    let (body, frame) = mb.tip;
+    let linear = frames::point_acceleration(&motion[body], frame.trans);
+    let in_base = frames::in_base_axes(&motion[body], &linear, &body_poses(mb, qj)[body].rot);
+    let r = base_rotation(q);
+    let (lin, ang) = (r.mul_vec(&vec3(&in_base[..3])), r.mul_vec(&vec3(&in_base[3..])));
+    std::array::from_fn(|k| if k < 3 { lin.0[k].clone() } else { ang.0[k - 3].clone() })
+}
