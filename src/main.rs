@@ -205,8 +205,11 @@ enum Command {
         /// axes then the joints (NV = 6 + N), torques' first six entries the
         /// base wrench [f; n]. It gets forward_kinematics and jacobian (the
         /// tip in the world), torques, gravity, bias, mass_matrix,
-        /// mass_matrix_inverse, forward_dynamics, integrate and difference;
-        /// the other functions are not for a floating base yet.
+        /// mass_matrix_inverse, forward_dynamics, torques_derivatives and
+        /// forward_dynamics_derivatives (d/dq in the tangent space, NV
+        /// columns), coriolis_matrix, jacobian_dot, jacobian_dot_qd,
+        /// all_terms, integrate and difference; the regressors, payload,
+        /// task-space and IK functions are not for a floating base yet.
         #[arg(long)]
         floating_base: bool,
     },

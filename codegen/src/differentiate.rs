@@ -195,23 +195,24 @@ impl Differentiable for Sym {
         directions: &[Vec<Sym>],
     ) -> (Vec<Sym>, Vec<Vec<Sym>>) {
         let (g, fresh, x_ids, y) = on_fresh_inputs(f, x);
-        let columns: Vec<Vec<Sym>> = directions
-            .iter()
-            .map(|dir| {
-                // A zero entry of the direction seeds nothing.
-                let seeds: Vec<(Id, Id)> = fresh
-                    .iter()
-                    .zip(dir)
-                    .filter(|(_, d)| !matches!(d, Sym::Const(c) if *c == 0.0))
-                    .map(|(f, d)| (*f, d.id_in(&g)))
-                    .collect();
-                let d = g.borrow_mut().tangent(&y, &seeds);
-                substituted(&g, &d, &fresh, &x_ids)
-            })
-            .collect();
-        let value = substituted(&g, &y, &fresh, &x_ids);
-        let rows = (0..value.len()).map(|r| columns.iter().map(|c| c[r].clone()).collect()).collect();
-        (value, rows)
+        let mut all = y.clone();
+        for dir in directions {
+            // A zero entry of the direction seeds nothing.
+            let seeds: Vec<(Id, Id)> = fresh
+                .iter()
+                .zip(dir)
+                .filter(|(_, d)| !matches!(d, Sym::Const(c) if *c == 0.0))
+                .map(|(f, d)| (*f, d.id_in(&g)))
+                .collect();
+            let d = g.borrow_mut().tangent(&y, &seeds);
+            all.extend(d);
+        }
+        // One substitution for the values and every column.
+        let all = substituted(&g, &all, &fresh, &x_ids);
+        let (value, columns) = all.split_at(y.len());
+        let rows =
+            (0..y.len()).map(|r| (0..directions.len()).map(|k| columns[k * y.len() + r].clone()).collect()).collect();
+        (value.to_vec(), rows)
     }
 }
 
@@ -257,5 +258,32 @@ mod tests {
             assert!((vals[ids[k].0 as usize] - w).abs() < 1e-14, "output {k}");
         }
         assert!((vals[ids[6].0 as usize] - (0.7f64.cos() * 1.9 + 1.0 / 1.9)).abs() < 1e-15);
+    }
+
+    #[test]
+    fn derivatives_along_directions_are_the_jacobian_times_them() {
+        let at = [0.7f64, 1.9];
+        let dirs = [vec![1.0, 0.0], vec![0.5, -2.0], vec![0.0, 0.0]];
+        let (value, jac) = f64::jacobian(f, &at);
+        let (v, along) = f64::jacobian_along(f, &at, &dirs);
+        assert_eq!(v, value);
+        for r in 0..2 {
+            for (k, d) in dirs.iter().enumerate() {
+                let want = jac[r][0] * d[0] + jac[r][1] * d[1];
+                assert!((along[r][k] - want).abs() < 1e-15, "({r}, {k})");
+            }
+        }
+        // Over symbols, with a symbolic direction: the same numbers.
+        let g = Rc::new(RefCell::new(Graph::new()));
+        let (x, y) = (Sym::input(&g, 0, 0), Sym::input(&g, 0, 1));
+        let sym_dirs = vec![vec![Sym::Const(1.0), Sym::Const(0.0)], vec![y.clone(), x.clone() * y.clone()]];
+        let (_, rows) = Sym::jacobian_along(f, &[x, y], &sym_dirs);
+        let ids: Vec<Id> = rows.iter().flatten().map(|s| s.id_in(&g)).collect();
+        let vals = g.borrow().eval(&[&at]);
+        let num_dirs = [vec![1.0, 0.0], vec![at[1], at[0] * at[1]]];
+        let (_, want) = f64::jacobian_along(f, &at, &num_dirs);
+        for (id, w) in ids.iter().zip(want.iter().flatten()) {
+            assert!((vals[id.0 as usize] - w).abs() < 1e-14);
+        }
     }
 }

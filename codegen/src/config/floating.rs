@@ -19,9 +19,14 @@ impl Config {
     /// `[f; n]` before the joint torques; see [`crate::algo::floating`].
     /// It has `forward_kinematics` and `jacobian` (the tip in the world,
     /// `NV` columns), `torques`, `gravity`, `bias`, `mass_matrix`,
-    /// `mass_matrix_inverse`, `forward_dynamics`, `integrate` and
-    /// `difference`; the other functions are not written for a floating
-    /// base yet (naming one in [`Config::functions`] is an error). A TOML
+    /// `mass_matrix_inverse`, `forward_dynamics`, `torques_derivatives` and
+    /// `forward_dynamics_derivatives` (`∂/∂q` in the tangent space, `NV`
+    /// columns; `∂v̇/∂τ` `NV × NU`; [`crate::algo::floating_derivatives`]),
+    /// `coriolis_matrix` (Pinocchio's, [`crate::algo::floating_coriolis`]),
+    /// `jacobian_dot`, `jacobian_dot_qd`, `all_terms`, `integrate` and
+    /// `difference`; the regressors, the payload, task-space and inverse
+    /// kinematics functions and `kane_torques` are not written for a
+    /// floating base yet (naming one in [`Config::functions`] is an error). A TOML
     /// file has no base link mass, so its floating base is massless and the
     /// tree alone gives the base inertia.
     #[must_use = "the changed Config is returned, not kept in place"]
