@@ -23,6 +23,18 @@ pub trait Differentiable: Scalar {
     fn jacobian<F: Fn(&[Self::Tangent]) -> Vec<Self::Tangent>>(f: F, x: &[Self]) -> (Vec<Self>, Vec<Vec<Self>>);
     /// `f(x)` and its directional derivative `(∂f/∂x) v`.
     fn jvp<F: Fn(&[Self::Tangent]) -> Vec<Self::Tangent>>(f: F, x: &[Self], v: &[Self]) -> (Vec<Self>, Vec<Self>);
+    /// `f(x)` and its derivatives along each of `directions` (each of
+    /// `x.len()` values): a row per output, a column per direction,
+    /// `(∂f/∂x) d_k` in column `k`. With the unit vectors it is
+    /// [`Differentiable::jacobian`]; with the columns of a chart's tangent
+    /// map it is the Jacobian in the chart's coordinates (the tangent space
+    /// of a floating base, [`crate::algo::floating::tangent_directions`]).
+    /// `f` is evaluated once.
+    fn jacobian_along<F: Fn(&[Self::Tangent]) -> Vec<Self::Tangent>>(
+        f: F,
+        x: &[Self],
+        directions: &[Vec<Self>],
+    ) -> (Vec<Self>, Vec<Vec<Self>>);
 }
 
 /// Lifts every element (see [`Differentiable::lift`]).
@@ -119,6 +131,19 @@ impl Differentiable for f64 {
         let y = f(&x.iter().zip(v).map(|(x, v)| Dual { value: *x, tangent: *v }).collect::<Vec<_>>());
         (y.iter().map(|d| d.value).collect(), y.iter().map(|d| d.tangent).collect())
     }
+    fn jacobian_along<F: Fn(&[Dual]) -> Vec<Dual>>(
+        f: F,
+        x: &[f64],
+        directions: &[Vec<f64>],
+    ) -> (Vec<f64>, Vec<Vec<f64>>) {
+        let columns: Vec<(Vec<f64>, Vec<f64>)> = directions.iter().map(|d| Self::jvp(&f, x, d)).collect();
+        let value: Vec<f64> = match columns.first() {
+            Some((value, _)) => value.clone(),
+            None => f(&lift(x)).iter().map(|d| d.value).collect(),
+        };
+        let rows = (0..value.len()).map(|r| columns.iter().map(|(_, c)| c[r]).collect()).collect();
+        (value, rows)
+    }
 }
 
 /// The graph the symbols live in (a new one if all are constants).
@@ -164,6 +189,31 @@ impl Differentiable for Sym {
         let d = g.borrow_mut().tangent(&y, &seeds);
         (substituted(&g, &y, &fresh, &x_ids), substituted(&g, &d, &fresh, &x_ids))
     }
+    fn jacobian_along<F: Fn(&[Sym]) -> Vec<Sym>>(
+        f: F,
+        x: &[Sym],
+        directions: &[Vec<Sym>],
+    ) -> (Vec<Sym>, Vec<Vec<Sym>>) {
+        let (g, fresh, x_ids, y) = on_fresh_inputs(f, x);
+        let mut all = y.clone();
+        for dir in directions {
+            // A zero entry of the direction seeds nothing.
+            let seeds: Vec<(Id, Id)> = fresh
+                .iter()
+                .zip(dir)
+                .filter(|(_, d)| !matches!(d, Sym::Const(c) if *c == 0.0))
+                .map(|(f, d)| (*f, d.id_in(&g)))
+                .collect();
+            let d = g.borrow_mut().tangent(&y, &seeds);
+            all.extend(d);
+        }
+        // One substitution for the values and every column.
+        let all = substituted(&g, &all, &fresh, &x_ids);
+        let (value, columns) = all.split_at(y.len());
+        let rows =
+            (0..y.len()).map(|r| (0..directions.len()).map(|k| columns[k * y.len() + r].clone()).collect()).collect();
+        (value.to_vec(), rows)
+    }
 }
 
 #[cfg(test)]
@@ -208,5 +258,32 @@ mod tests {
             assert!((vals[ids[k].0 as usize] - w).abs() < 1e-14, "output {k}");
         }
         assert!((vals[ids[6].0 as usize] - (0.7f64.cos() * 1.9 + 1.0 / 1.9)).abs() < 1e-15);
+    }
+
+    #[test]
+    fn derivatives_along_directions_are_the_jacobian_times_them() {
+        let at = [0.7f64, 1.9];
+        let dirs = [vec![1.0, 0.0], vec![0.5, -2.0], vec![0.0, 0.0]];
+        let (value, jac) = f64::jacobian(f, &at);
+        let (v, along) = f64::jacobian_along(f, &at, &dirs);
+        assert_eq!(v, value);
+        for r in 0..2 {
+            for (k, d) in dirs.iter().enumerate() {
+                let want = jac[r][0] * d[0] + jac[r][1] * d[1];
+                assert!((along[r][k] - want).abs() < 1e-15, "({r}, {k})");
+            }
+        }
+        // Over symbols, with a symbolic direction: the same numbers.
+        let g = Rc::new(RefCell::new(Graph::new()));
+        let (x, y) = (Sym::input(&g, 0, 0), Sym::input(&g, 0, 1));
+        let sym_dirs = vec![vec![Sym::Const(1.0), Sym::Const(0.0)], vec![y.clone(), x.clone() * y.clone()]];
+        let (_, rows) = Sym::jacobian_along(f, &[x, y], &sym_dirs);
+        let ids: Vec<Id> = rows.iter().flatten().map(|s| s.id_in(&g)).collect();
+        let vals = g.borrow().eval(&[&at]);
+        let num_dirs = [vec![1.0, 0.0], vec![at[1], at[0] * at[1]]];
+        let (_, want) = f64::jacobian_along(f, &at, &num_dirs);
+        for (id, w) in ids.iter().zip(want.iter().flatten()) {
+            assert!((vals[id.0 as usize] - w).abs() < 1e-14);
+        }
     }
 }

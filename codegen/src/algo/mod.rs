@@ -20,6 +20,8 @@
 pub mod aba;
 mod derivatives;
 pub mod floating;
+pub mod floating_coriolis;
+pub mod floating_derivatives;
 pub mod frames;
 pub mod joint_terms;
 pub mod manipulability;
