@@ -95,6 +95,11 @@ pub fn generated(f: Function, a: &Arguments<f64>) -> Vec<f64> {
         Function::FramePlacements | Function::FrameJacobians | Function::FrameJacobiansDotV => Vec::new(),
         // The UR10 has a fixed base: the floating base's functions have no outputs.
         Function::Integrate | Function::Difference => Vec::new(),
+        // Not in the default set, so not in the generated UR10 (only `Function::ALL` is compared).
+        Function::CenterOfMass
+        | Function::CenterOfMassJacobian
+        | Function::CentroidalMomentumMatrix
+        | Function::CentroidalMomentumMatrixDotV => Vec::new(),
         Function::InverseKinematics => {
             let pose: [[f64; 4]; 4] =
                 std::array::from_fn(|r| std::array::from_fn(|c| a.pose.get(4 * r + c).copied().unwrap_or(f64::NAN)));

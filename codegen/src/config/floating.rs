@@ -50,11 +50,20 @@ fn not_for_floating(names: &[&str]) -> Error {
     description::invalid("functions", format!("`{}`: not for a floating base yet", names.join("`, `"))).into()
 }
 
-/// Why `mb` cannot have the functions `out` ([`Function::available`]): a
-/// floating base that they are not written for, `integrate` and
+/// Why `mb` cannot have the functions `out` ([`Function::available`]): no
+/// mass for the centroidal functions, a floating base that they are not written for, `integrate` and
 /// `difference` that are for a floating base only, or a tip Jacobian of
 /// rank below 6 (the undamped task-space functions).
 pub(super) fn why_unavailable(mb: &MultiBody, out: &[Function]) -> String {
+    let centroidal = [
+        Function::CenterOfMass,
+        Function::CenterOfMassJacobian,
+        Function::CentroidalMomentumMatrix,
+        Function::CentroidalMomentumMatrixDotV,
+    ];
+    if out.iter().any(|f| centroidal.contains(f)) && !crate::algo::centroidal::has_mass(mb) {
+        return format!("robot `{}` has no mass, so no centre of mass", mb.name);
+    }
     if mb.is_floating() {
         return format!("not for a floating base yet (robot `{}`)", mb.name);
     }

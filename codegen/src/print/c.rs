@@ -307,6 +307,10 @@ fn output_names(f: Function, returns: &Returns) -> Vec<String> {
         Function::Manipulability => &["w", "ratio"],
         Function::Integrate => &["q_next"],
         Function::Difference => &["v"],
+        Function::CenterOfMass => &["com"],
+        Function::CenterOfMassJacobian => &["jac_com"],
+        Function::CentroidalMomentumMatrix => &["ag"],
+        Function::CentroidalMomentumMatrixDotV => &["ag_dot_v"],
     };
     let wanted = match returns {
         Returns::Struct { .. } => 1,

@@ -528,4 +528,43 @@ functions! {
               SE(3) logarithm of `M(q0)⁻¹ M(q1)` (the base twist `[v; ω]` in the base axes of `q0`, m, rad, rotation \
               angle in `[0, π]`), then the joints `q1 − q0`. Branch-free, exact at `q0 = q1`.",
     }
+    CenterOfMass {
+        name: "center_of_mass",
+        args: [q],
+        shape: |_| Returns::One(Shape::Vector(3)),
+        default: false,
+        batch: true,
+        available: algo::centroidal::has_mass,
+        recursion: |mb, a| algo::centroidal::center_of_mass(mb, a[0]).to_vec(),
+        doc: "The centre of mass `c(q)` (m) in the world (for a fixed base the base frame, its base link not counted).",
+    }
+    CenterOfMassJacobian {
+        name: "center_of_mass_jacobian",
+        args: [q],
+        shape: |mb| matrix(3, mb.nv()),
+        default: false,
+        available: algo::centroidal::has_mass,
+        recursion: |mb, a| flat(algo::centroidal::center_of_mass_jacobian(mb, a[0])),
+        doc: "The centre of mass's Jacobian `J_com(q)`, `ċ = J_com q̇` (m/s per unit rate), world axes.",
+    }
+    CentroidalMomentumMatrix {
+        name: "centroidal_momentum_matrix",
+        args: [q],
+        shape: |mb| matrix(6, mb.nv()),
+        default: false,
+        batch: true,
+        available: algo::centroidal::has_mass,
+        recursion: |mb, a| flat(algo::centroidal::centroidal_momentum_matrix(mb, a[0])),
+        doc: "The centroidal momentum matrix `A_G(q)` (Orin, Goswami & Lee 2013; Pinocchio's `ccrba`): \
+              `h_G = A_G q̇ = [m ċ; k_G]` (kg·m/s, kg·m²/s), world axes, about the centre of mass.",
+    }
+    CentroidalMomentumMatrixDotV {
+        name: "centroidal_momentum_matrix_dot_v",
+        args: [q, qd],
+        shape: |_| Returns::One(Shape::Vector(6)),
+        default: false,
+        available: algo::centroidal::has_mass,
+        recursion: |mb, a| algo::centroidal::centroidal_momentum_matrix_dot_v(mb, a[0], a[1]).to_vec(),
+        doc: "`Ȧ_G q̇` (N, N·m), world axes about the centre of mass: `ḣ_G = A_G q̈ + Ȧ_G q̇`.",
+    }
 }

@@ -47,7 +47,11 @@ fn every_function_is_described_once() {
             Function::FrameJacobians,
             Function::FrameJacobiansDotV,
             Function::Integrate,
-            Function::Difference
+            Function::Difference,
+            Function::CenterOfMass,
+            Function::CenterOfMassJacobian,
+            Function::CentroidalMomentumMatrix,
+            Function::CentroidalMomentumMatrixDotV
         ]
     );
     assert_eq!(Function::from_name("inverse"), None);
