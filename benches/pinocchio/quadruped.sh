@@ -12,9 +12,17 @@
 #
 # Environment: as run.sh (PYTHON, PIN_VERSION, BUILD_DIR, CXX, NO_INSTALL,
 # CPU=n, PARALLEL=1), plus ROUNDS (5), REPEATS (11), ITERS (20000), URDF
-# (robots/solo12.urdf), FEET (FL_FOOT,FR_FOOT,HL_FOOT,HR_FOOT). Exits 1 if
-# Pinocchio's own checks (aba after rnea, the contact constraint, the two
-# contact routes) are off by more than 1e-9.
+# (robots/solo12.urdf), FEET (FL_FOOT,FR_FOOT,HL_FOOT,HR_FOOT), KANEGEN (1:
+# also kanegen's side, below; 0 skips it). Exits 1 if Pinocchio's own checks
+# (aba after rnea, the contact constraint, the two contact routes), or
+# kanegen's h_G = A_G v and centre of mass against Pinocchio's at the state,
+# are off by more than 1e-9.
+#
+# kanegen's side: `kanegen generate URDF --floating-base` of the centroidal
+# rows (the CLI built by cargo in this repository), compiled into
+# quadruped_kanegen.rs by rustc -O (with the -O3 build) and rustc -O -C
+# target-cpu=native (with the native one), and run right after Pinocchio in
+# each round; the table gets its "kanegen ..." rows and the ratios.
 set -euo pipefail
 
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
@@ -48,6 +56,21 @@ for v in baseline native; do
 done
 for p in "${pids[@]}"; do wait "$p"; done
 
+KANEGEN="${KANEGEN:-1}"
+declare -A RFLAGS=([baseline]="-O" [native]="-O -C target-cpu=native")
+if [[ "$KANEGEN" == 1 ]]; then
+  (cd "$repo" && cargo build --release --quiet --bin kanegen)
+  gen="$BUILD_DIR/quadruped_floating.rs"
+  "$repo/target/release/kanegen" generate "$URDF" --floating-base --tip "${FEET%%,*}" \
+    --functions center_of_mass,center_of_mass_jacobian,centroidal_momentum_matrix,centroidal_momentum_matrix_dot_v \
+    --out "$gen" 2>&1 | grep -v '^warning:' >&2
+  for v in baseline native; do
+    # shellcheck disable=SC2086
+    KANEGEN_FLOATING_RS="$gen" rustc --edition 2021 ${RFLAGS[$v]} "$here/quadruped_kanegen.rs" \
+      -o "$BUILD_DIR/quadruped_kanegen_$v"
+  done
+fi
+
 pin=()
 [[ -n "${CPU:-}" ]] && pin=(taskset -c "$CPU")
 out="$BUILD_DIR/quadruped"
@@ -57,6 +80,9 @@ for r in $(seq 1 "$ROUNDS"); do
   for v in baseline native; do
     echo "== round $r of $ROUNDS: quadruped_$v (${FLAGS[$v]}), $REPEATS x $ITERS calls, $(date -u +%H:%M:%S) UTC" >&2
     OMP_NUM_THREADS=1 "${pin[@]}" "$BUILD_DIR/quadruped_$v" "$URDF" "$REPEATS" "$ITERS" "$FEET" > "$out/$v.$r.out"
+    if [[ "$KANEGEN" == 1 ]]; then
+      "${pin[@]}" "$BUILD_DIR/quadruped_kanegen_$v" "$REPEATS" "$ITERS" >> "$out/$v.$r.out"
+    fi
   done
 done
 grep -v $'^BENCH\t' "$out/native.1.out" >&2
@@ -71,8 +97,11 @@ echo
 import re, statistics, sys
 out, rounds = sys.argv[1], int(sys.argv[2])
 rows, bad = {}, []
+def values(line):
+    return [float(x) for x in line.split("[", 1)[1].rstrip("]\n").split(",")]
 for v in ("baseline", "native"):
     for r in range(1, rounds + 1):
+        printed = {}
         for line in open(f"{out}/{v}.{r}.out"):
             if line.startswith("BENCH\t"):
                 _, name, med, fastest = line.rstrip("\n").split("\t")
@@ -80,6 +109,19 @@ for v in ("baseline", "native"):
             m = re.match(r"check (.*) = ([-+0-9.e]+)", line)
             if m and float(m.group(2)) > 1e-9:
                 bad.append(f"{v}.{r}: {line.strip()}")
+            for key in ("h_G = A_G v", "com"):
+                for who in ("", "kanegen "):
+                    if line.startswith(who + key + " "):
+                        printed[who + key] = values(line)
+        # kanegen's values at the state against Pinocchio's (relative to the largest entry, or 1).
+        for key in ("h_G = A_G v", "com"):
+            if "kanegen " + key in printed:
+                a, b = printed["kanegen " + key], printed[key]
+                err = max(abs(x - y) for x, y in zip(a, b)) / max([1.0] + [abs(y) for y in b])
+                if v == "native" and r == 1:
+                    print(f"check kanegen {key} against Pinocchio at the state = {err:.1e}", file=sys.stderr)
+                if err > 1e-9 or len(a) != len(b):
+                    bad.append(f"{v}.{r}: kanegen {key} differs from Pinocchio's by {err:e}")
 def cell(runs):
     meds = [m for m, _ in runs]
     return f"{statistics.median(meds):.0f} [{min(meds):.0f}-{max(meds):.0f}] ({min(f for _, f in runs):.0f})"
@@ -87,6 +129,22 @@ print(f"| {'call':<84} | {'-O3':>26} | {'-O3 -march=native':>26} |")
 print(f"|{'-' * 86}|{'-' * 27}:|{'-' * 27}:|")
 for name, by in rows.items():
     print(f"| {name:<84} | {cell(by['baseline']):>26} | {cell(by['native']):>26} |")
+# Pinocchio's time over kanegen's, per build: of the round medians' medians (of the fastest repeats).
+pairs = [("centerOfMass(q)", "kanegen center_of_mass"),
+         ("jacobianCenterOfMass(q)", "kanegen center_of_mass_jacobian"),
+         ("ccrba(q, v): A_G and h_G", "kanegen centroidal_momentum_matrix + A_G v"),
+         ("dccrba(q, v): dA_G (and A_G)", "kanegen centroidal_momentum_matrix_dot_v")]
+if any(k in rows for _, k in pairs):
+    print()
+    print("| Pinocchio / kanegen | -O3 / -O | -O3 -march=native / -O -C target-cpu=native |")
+    print("|---|---:|---:|")
+for p, k in pairs:
+    if p in rows and k in rows:
+        def ratio(v):
+            med = statistics.median(m for m, _ in rows[p][v]) / statistics.median(m for m, _ in rows[k][v])
+            fast = min(f for _, f in rows[p][v]) / min(f for _, f in rows[k][v])
+            return f"{med:.1f}x ({fast:.1f}x)"
+        print(f"| {p} / {k[len('kanegen '):]} | {ratio('baseline')} | {ratio('native')} |")
 for b in bad:
     print("check failed:", b, file=sys.stderr)
 sys.exit(1 if bad else 0)

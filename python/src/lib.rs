@@ -86,6 +86,10 @@ methods! {
     frame_jacobians_dot_v(q, qd) => FrameJacobiansDotV;
     integrate(q, qd, dt) => Integrate;
     difference(q0, q1) => Difference;
+    center_of_mass(q) => CenterOfMass;
+    center_of_mass_jacobian(q) => CenterOfMassJacobian;
+    centroidal_momentum_matrix(q) => CentroidalMomentumMatrix;
+    centroidal_momentum_matrix_dot_v(q, qd) => CentroidalMomentumMatrixDotV;
 }
 
 /// Functions as `(name, argument names)`.

@@ -157,11 +157,17 @@ impl<S: Scalar> Centroid<S> {
 /// The columns of `A_G` as `[f; n]` about the centre of mass in world axes,
 /// one per unit velocity `e_k`, `k < NV`: for a floating base the base's six
 /// from `I^c_0` ([`Centroid::at_com`] of `I^c_0 e_k`, the base rows of the
-/// floating mass matrix), then each joint's `I^c_i S_i`, carried by `X*` up
-/// to the body `k` at the top of its branch (a child of the base) and from
-/// there to the centre of mass in one step, `X*_{G←k} = (R R_k, R (p_k − c_b))`
-/// (composed once per branch; carrying to the base and then to `G` would
-/// turn every column twice).
+/// floating mass matrix), then each joint's `I^c_i S_i` taken to the centre
+/// of mass by `X*`, in either of two ways ([`composes_poses`]):
+///
+/// - carried along the path up to the body `k` at the top of its branch (a
+///   child of the base), then to the centre of mass in one step,
+///   `X*_{G←k} = (R R_k, R (p_k − c_b))`, composed once per branch (carrying
+///   to the base and then to `G` would turn every column twice): `Σ_i d_i`
+///   wrench transforms, `d_i` the depth of body `i`;
+/// - or with every body's `X*_{G←i} = X*_{G←parent} X*_i` composed once,
+///   one transform per column: `n` transforms and `n − r` pose products
+///   (`r` bodies on the base), cheaper for deep chains.
 fn momentum_columns<S: Scalar>(
     mb: &MultiBody,
     qj: &[S],
@@ -178,14 +184,22 @@ fn momentum_columns<S: Scalar>(
         }
     }
     let x = local_transforms(mb, qj);
+    let composed = composes_poses(mb);
     let mut to_com: Vec<Option<Pose<S>>> = vec![None; mb.dof()];
     for i in 0..mb.dof() {
         let s = mb.bodies[i].joint.subspace();
         let (mut n, mut f) = composite[i].apply(&s.angular(), &s.linear());
         let mut k = i;
-        while let Some(p) = mb.bodies[k].parent {
-            (n, f) = x[k].wrench_to_parent(&n, &f);
-            k = p;
+        if composed {
+            to_com[i] = Some(match mb.bodies[i].parent {
+                Some(p) => to_com[p].as_ref().map_or_else(Pose::identity, |t| t.then(&x[i])),
+                None => centroid.body_to_com(&x[i]),
+            });
+        } else {
+            while let Some(p) = mb.bodies[k].parent {
+                (n, f) = x[k].wrench_to_parent(&n, &f);
+                k = p;
+            }
         }
         let top = to_com[k].get_or_insert_with(|| centroid.body_to_com(&x[k]));
         let (n, f) = top.wrench_to_parent(&n, &f);
@@ -194,6 +208,20 @@ fn momentum_columns<S: Scalar>(
         columns.push([a, b, c, d, e, g]);
     }
     columns
+}
+
+/// Whether [`momentum_columns`] composes every body's pose to the centre of
+/// mass rather than carrying each column up its branch: when the bodies sit
+/// on average more than four levels below the top of their branch,
+/// `Σ_i (d_i − 1) > 4 (n − r)`. Measured (operations of
+/// `centroidal_momentum_matrix`, carried / composed): Solo12 floating
+/// (ratio 1.5) 1,159 / 1,247, Solo12 fixed 554 / 634, the UR10 (3.0)
+/// 358 / 370, the Unitree G1 floating (4.5) 5,415 / 3,848.
+pub fn composes_poses(mb: &MultiBody) -> bool {
+    let depth = |i: usize| mb.path_to(i).len();
+    let below: usize = (0..mb.dof()).map(|i| depth(i) - 1).sum();
+    let roots = mb.bodies.iter().filter(|b| b.parent.is_none()).count();
+    below > 4 * (mb.dof() - roots)
 }
 
 /// The centre of mass `c(q)` in the world (m): `R c_b + p` for a floating

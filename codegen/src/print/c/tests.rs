@@ -250,6 +250,7 @@ fn comments_are_spelt_in_ascii() {
     assert_eq!(ascii("⁰T_tip = ⁰T_1 ⋯, M⁻¹, LDLᵀ"), "^0T_tip = ^0T_1 ..., M^-1, LDL^T");
     assert_eq!(ascii("N·m·s/rad, kg·m², Y_b · π"), "N m s/rad, kg m^2, Y_b * pi");
     assert_eq!(ascii("J̇ q̇, [p̈; ω̇], ẍ, Ṁ"), "Jdot qd, [pddot; omega_dot], xddot, Mdot");
+    assert_eq!(ascii("ċ = J_com q̇, ḣ_G = Ȧ_G q̇"), "cdot = J_com qd, hdot_G = Adot_G qd");
     assert_eq!(ascii("½ ∂τ/∂q, Σ_k, −1, Newton–Euler"), "1/2 dtau/dq, sum_k, -1, Newton-Euler");
     assert_eq!(
         ascii("Λ, J̄ = M⁻¹ Jᵀ Λ, λ² ≠ 0, σ_min, √, τ₀, I₃, m³"),
