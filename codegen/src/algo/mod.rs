@@ -18,6 +18,7 @@
 //! generated functions take fixed-size arrays, so they cannot.)
 
 pub mod aba;
+pub mod centroidal;
 mod derivatives;
 pub mod floating;
 pub mod floating_coriolis;

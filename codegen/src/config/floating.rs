@@ -24,9 +24,11 @@ impl Config {
     /// columns; `∂v̇/∂τ` `NV × NU`; [`crate::algo::floating_derivatives`]),
     /// `coriolis_matrix` (Pinocchio's, [`crate::algo::floating_coriolis`]),
     /// `jacobian_dot`, `jacobian_dot_qd`, `all_terms`, `integrate` and
-    /// `difference`; the regressors, the payload, task-space and inverse
-    /// kinematics functions and `kane_torques` are not written for a
-    /// floating base yet (naming one in [`Config::functions`] is an error). A TOML
+    /// `difference`, and when named the centroidal functions
+    /// ([`crate::algo::centroidal`]); the regressors, the payload, task-space
+    /// and inverse kinematics functions and `kane_torques` are not written
+    /// for a floating base yet (naming one in [`Config::functions`] is an
+    /// error). A TOML
     /// file has no base link mass, so its floating base is massless and the
     /// tree alone gives the base inertia.
     #[must_use = "the changed Config is returned, not kept in place"]
@@ -55,11 +57,20 @@ fn not_for_floating(names: &[&str]) -> Error {
     description::invalid("functions", format!("`{}`: not for a floating base yet", names.join("`, `"))).into()
 }
 
-/// Why `mb` cannot have the functions `out` ([`Function::available`]): a
-/// floating base that they are not written for, `integrate` and
+/// Why `mb` cannot have the functions `out` ([`Function::available`]): no
+/// mass for the centroidal functions, a floating base that they are not written for, `integrate` and
 /// `difference` that are for a floating base only, or a tip Jacobian of
 /// rank below 6 (the undamped task-space functions).
 pub(super) fn why_unavailable(mb: &MultiBody, out: &[Function]) -> String {
+    let centroidal = [
+        Function::CenterOfMass,
+        Function::CenterOfMassJacobian,
+        Function::CentroidalMomentumMatrix,
+        Function::CentroidalMomentumMatrixDotV,
+    ];
+    if out.iter().any(|f| centroidal.contains(f)) && !crate::algo::centroidal::has_mass(mb) {
+        return format!("robot `{}` has no mass, so no centre of mass", mb.name);
+    }
     if mb.is_floating() {
         return format!("not for a floating base yet (robot `{}`)", mb.name);
     }
