@@ -1,4 +1,4 @@
-//! `kanegen generate ROBOT.{toml,urdf} [--tip LINK] [--frames L1,L2,…] [--lock J=V]… [--out FILE.rs]`
+//! `kanegen generate ROBOT.{toml,urdf} [--tip LINK] [--frames L1,L2,…] [--contacts L1,…] [--lock J=V]… [--out FILE.rs]`
 //! (or `--lang c --out DIR [--prefix NAME] [--unicode-comments]`;
 //! `--snap-angles TOL` or `--exact-angles`): the code generator from the
 //! command line.
@@ -50,6 +50,10 @@ pub struct Request {
     pub exact_angles: bool,
     /// `--floating-base`: the root link is a free body ([`Config::floating_base`]).
     pub floating_base: bool,
+    /// `--contacts`: the links of `contact_dynamics`' point contacts, in order ([`Config::contacts`]).
+    pub contacts: Vec<String>,
+    /// `--baumgarte KD`: the contacts' Baumgarte velocity gain (1/s, [`Config::baumgarte`]).
+    pub baumgarte: Option<f64>,
 }
 
 /// The generated module and how long it took.
@@ -174,6 +178,13 @@ pub fn generate(req: &Request) -> Result<Report, GenerateError> {
     if !req.frames.is_empty() {
         let frames: Vec<&str> = req.frames.iter().map(String::as_str).collect();
         config = config.frames(&frames);
+    }
+    if !req.contacts.is_empty() {
+        let contacts: Vec<&str> = req.contacts.iter().map(String::as_str).collect();
+        config = config.contacts(&contacts);
+    }
+    if let Some(kd) = req.baumgarte {
+        config = config.baumgarte(kd);
     }
     for l in &req.lock {
         let (joint, value) = crate::lock::parse_lock(l)?;

@@ -205,10 +205,20 @@ enum Command {
         /// axes then the joints (NV = 6 + N), torques' first six entries the
         /// base wrench [f; n]. It gets forward_kinematics and jacobian (the
         /// tip in the world), torques, gravity, bias, mass_matrix,
-        /// mass_matrix_inverse, forward_dynamics, integrate and difference;
-        /// the other functions are not for a floating base yet.
+        /// mass_matrix_inverse, forward_dynamics, integrate and difference,
+        /// the frame functions (--frames, in the world) and contact_dynamics
+        /// (--contacts); the other functions are not for a floating base yet.
         #[arg(long)]
         floating_base: bool,
+        /// Point contacts at these links' frame origins (a floating base
+        /// only), for `contact_dynamics`, e.g. `--contacts
+        /// FL_FOOT,FR_FOOT,HL_FOOT,HR_FOOT` (docs/contacts.md).
+        #[arg(long, value_delimiter = ',', value_name = "LINK,...")]
+        contacts: Vec<String>,
+        /// The contacts' Baumgarte velocity gain K_d (1/s, ≥ 0; default 0):
+        /// `contact_dynamics` solves J_c v̇ + J̇_c v = −K_d J_c v.
+        #[arg(long, value_name = "KD")]
+        baumgarte: Option<f64>,
     },
     /// Inverse kinematics along a Cartesian path: a poses CSV
     /// (`t,x,y,z,qx,qy,qz,qw` or `t,x,y,z,r11..r33`, the tip in the base
@@ -360,6 +370,8 @@ fn main() -> ExitCode {
             snap_angles,
             exact_angles,
             floating_base,
+            contacts,
+            baumgarte,
         } => {
             let request = kanegen::generate::Request {
                 robot,
@@ -379,6 +391,8 @@ fn main() -> ExitCode {
                 snap_angles,
                 exact_angles,
                 floating_base,
+                contacts,
+                baumgarte,
             };
             exit_code(kanegen::generate::generate(&request).and_then(|report| {
                 kanegen::generate::write(&report, request.out.as_deref())?;

@@ -94,7 +94,7 @@ pub fn generated(f: Function, a: &Arguments<f64>) -> Vec<f64> {
         // The generated UR10 has no frames (`Config::frames`): no outputs, as its `MultiBody` has none.
         Function::FramePlacements | Function::FrameJacobians | Function::FrameJacobiansDotV => Vec::new(),
         // The UR10 has a fixed base: the floating base's functions have no outputs.
-        Function::Integrate | Function::Difference => Vec::new(),
+        Function::Integrate | Function::Difference | Function::ContactDynamics => Vec::new(),
         Function::InverseKinematics => {
             let pose: [[f64; 4]; 4] =
                 std::array::from_fn(|r| std::array::from_fn(|c| a.pose.get(4 * r + c).copied().unwrap_or(f64::NAN)));

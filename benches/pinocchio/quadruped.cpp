@@ -16,6 +16,12 @@
 // joint k (0-based) at 0.3 sin(1.3 k + 0.4) rad; v_i = 0.5 cos(0.7 i + 0.1)
 // (base twist [v; w] in the base frame first), a_i = sin(0.9 i + 0.2),
 // joint torque k = 0.2 cos(1.1 k) N m (zero base wrench).
+//
+// With -DKANEGEN_CONTACTS (quadruped.sh does it unless KANEGEN=0), kanegen's
+// generated C `kg_contact_dynamics` for the same robot and contacts
+// (kanegen generate --lang c --prefix kg, compiled with the same flags and
+// linked in) is checked against forwardDynamics(J_c, gamma) at the state
+// and timed in the same loop.
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -41,6 +47,11 @@
 #include "pinocchio/serialization.hpp"
 
 #include "bench.hpp"
+#ifdef KANEGEN_CONTACTS
+extern "C" {
+#include "kg.h"
+}
+#endif
 
 std::string load_urdf_free_flyer_as_text(const std::string & path); // loader.cpp
 
@@ -168,6 +179,24 @@ int main(int argc, char ** argv)
   const Eigen::VectorXd ddq_cd = constraintDynamics(model, data, q, v, tau, cmodels, cdatas, prox);
   std::printf("check |constraintDynamics - forwardDynamics(J_c, gamma)|_inf = %.3e (ddq)\n",
               (ddq_cd - ddq_c).lpNorm<Eigen::Infinity>());
+#ifdef KANEGEN_CONTACTS
+  if (KG_NV != nv || 3 * KG_NUM_CONTACTS != (int)sc.J.rows())
+  {
+    std::fprintf(stderr, "kanegen's module has NV %d and %d contacts; the model %d and %d\n", KG_NV,
+                 KG_NUM_CONTACTS, nv, (int)feet.size());
+    return 2;
+  }
+  static double kg_vd[KG_NV], kg_f[KG_NUM_CONTACTS][3];
+  kg_contact_dynamics(q.data(), v.data(), tau.data() + 6, kg_vd, kg_f);
+  {
+    const Eigen::Map<const Eigen::VectorXd> vd(kg_vd, KG_NV), f(&kg_f[0][0], 3 * KG_NUM_CONTACTS);
+    std::printf("check kanegen contact_dynamics ddq: |vd - forwardDynamics ddq|_inf / max(1, |ddq|_inf) = %.3e\n",
+                (vd - ddq_c).lpNorm<Eigen::Infinity>() / std::max(1.0, ddq_c.lpNorm<Eigen::Infinity>()));
+    std::printf("check kanegen contact_dynamics forces: |f - lambda_c|_inf / max(1, |lambda_c|_inf) = %.3e\n",
+                (f - data.lambda_c).lpNorm<Eigen::Infinity>() /
+                  std::max(1.0, data.lambda_c.lpNorm<Eigen::Infinity>()));
+  }
+#endif
   std::fflush(stdout);
 
   // ---- timings ----
@@ -214,6 +243,13 @@ int main(int argc, char ** argv)
     escape(constraintDynamics(model, data, q, v, tau, cmodels, cdatas, prox).data());
     escape(data.lambda_c.data());
   });
+#ifdef KANEGEN_CONTACTS
+  bench("kanegen contact_dynamics (generated C, same flags)", [&] {
+    kg_contact_dynamics(q.data(), v.data(), tau.data() + 6, kg_vd, kg_f);
+    escape(kg_vd);
+    escape(kg_f);
+  });
+#endif
   bench("computeRNEADerivatives", [&] {
     computeRNEADerivatives(model, data, q, v, a);
     escape(data.dtau_dq.data());

@@ -12,9 +12,13 @@
 #
 # Environment: as run.sh (PYTHON, PIN_VERSION, BUILD_DIR, CXX, NO_INSTALL,
 # CPU=n, PARALLEL=1), plus ROUNDS (5), REPEATS (11), ITERS (20000), URDF
-# (robots/solo12.urdf), FEET (FL_FOOT,FR_FOOT,HL_FOOT,HR_FOOT). Exits 1 if
+# (robots/solo12.urdf), FEET (FL_FOOT,FR_FOOT,HL_FOOT,HR_FOOT), KANEGEN (1:
+# also generate kanegen's contact_dynamics for URDF and FEET as C with
+# `cargo run --release -p kanegen -- generate --lang c --prefix kg`, compile
+# it with each build's flags by CC (gcc), check it against forwardDynamics
+# and time it in the same binary; 0: Pinocchio only). Exits 1 if
 # Pinocchio's own checks (aba after rnea, the contact constraint, the two
-# contact routes) are off by more than 1e-9.
+# contact routes) or kanegen's are off by more than 1e-9.
 set -euo pipefail
 
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
@@ -28,14 +32,26 @@ URDF="${URDF:-$repo/robots/solo12.urdf}"
 [[ "$ROUNDS" =~ ^[1-9][0-9]*$ ]] || { echo "ROUNDS must be a positive integer, not '$ROUNDS'" >&2; exit 1; }
 
 declare -A FLAGS=([baseline]="-O3" [native]="-O3 -march=native")
+kdir="$BUILD_DIR/kanegen_contacts"
+if [[ "${KANEGEN:-1}" == 1 ]]; then
+  echo "generating kanegen's contact_dynamics (C) for ${URDF#"$repo"/}, contacts $FEET ..." >&2
+  (cd "$repo" && cargo run --release -q -p kanegen -- generate "$URDF" --floating-base --tip "${FEET%%,*}" \
+    --contacts "$FEET" --functions contact_dynamics --lang c --prefix kg --out "$kdir")
+fi
 pids=()
 for v in baseline native; do
   exe="$BUILD_DIR/quadruped_$v"
+  kg=()
+  if [[ "${KANEGEN:-1}" == 1 ]]; then
+    # shellcheck disable=SC2086
+    "${CC:-gcc}" -std=c99 ${FLAGS[$v]} -c "$kdir/kg.c" -I"$kdir" -o "$BUILD_DIR/kg_$v.o"
+    kg=(-DKANEGEN_CONTACTS -I"$kdir" "$BUILD_DIR/kg_$v.o")
+  fi
   # shellcheck disable=SC2206
   cmd=("$CXX" ${FLAGS[$v]} -fvisibility=hidden -fvisibility-inlines-hidden "${COMMON[@]}"
-    "$here/quadruped.cpp" -o "$exe" -L"$BUILD_DIR" -Wl,-rpath,"$BUILD_DIR" -lur10loader
+    "$here/quadruped.cpp" "${kg[@]}" -o "$exe" -L"$BUILD_DIR" -Wl,-rpath,"$BUILD_DIR" -lur10loader
     "${RPATH[@]}" -lboost_serialization)
-  if stale "$exe" "${cmd[*]}" "$here/quadruped.cpp" "$here/bench.hpp"; then
+  if stale "$exe" "${cmd[*]}" "$here/quadruped.cpp" "$here/bench.hpp" "${kg[@]:2}"; then
     echo "building quadruped_$v (${FLAGS[$v]}) ... (several minutes: Pinocchio is heavy to compile)" >&2
     if [[ "${PARALLEL:-0}" == 1 ]]; then
       ( "${cmd[@]}" && echo "${cmd[*]}" > "$exe.cmd" ) &

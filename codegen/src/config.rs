@@ -12,7 +12,10 @@ use crate::trace::{self, Function};
 use crate::{check, parameters, print, Error};
 use std::path::{Path, PathBuf};
 
+mod constants;
+mod contacts;
 mod floating;
+use constants::constants;
 mod select;
 
 /// The language [`Config`] prints.
@@ -516,25 +519,4 @@ fn checked_prefix(prefix: &str) -> Result<String, Error> {
             None => Ok(prefix.to_string()),
         },
     }
-}
-
-/// What the module's constants say of each joint: its name and limits.
-fn constants(mb: &MultiBody, ik: Option<print::IkConstants>) -> print::ModelConstants<'_> {
-    let joints = mb
-        .bodies
-        .iter()
-        .map(|b| print::JointConstants {
-            name: &b.name,
-            position: b.limits.position.unwrap_or([f64::NEG_INFINITY, f64::INFINITY]),
-            velocity: b.limits.velocity.unwrap_or(f64::INFINITY),
-            torque: b.limits.torque.unwrap_or(f64::INFINITY),
-            revolute: matches!(b.joint, crate::joint::JointModel::Revolute { .. }),
-        })
-        .collect();
-    let parameters = parameters::standard_parameters(mb);
-    let base = parameters::base::BaseParameters::of(mb);
-    let base_parameters = base.of_parameters(&parameters);
-    let frames = mb.frames.iter().map(|f| f.name.as_str()).collect();
-    let floating_base = mb.is_floating();
-    print::ModelConstants { joints, parameters, base_parameters, base_names: base.names, ik, frames, floating_base }
 }

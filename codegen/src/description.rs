@@ -96,6 +96,12 @@ pub struct Options {
     /// ([`crate::multibody::Root::Free`]), as if a URDF `floating` joint
     /// held it (`--floating-base`, [`crate::Config::floating_base`]).
     pub floating_base: bool,
+    /// The links of the point contacts of `contact_dynamics`, in order
+    /// ([`crate::Config::contacts`]); empty for none. A floating base only.
+    pub contacts: Vec<String>,
+    /// The Baumgarte velocity gain `K_d` of the contacts (1/s, finite, ≥ 0;
+    /// [`crate::Config::baumgarte`]).
+    pub contact_damping: f64,
 }
 
 /// What is wrong with a description, naming the element.

@@ -243,32 +243,63 @@ impl Description {
         for b in &mut bodies {
             b.inertia = b.link.spatial_inertia();
         }
-        let frames = frames(&attach, joints, &options.frames)?;
+        let frames = frames_of(&attach, joints, &options.frames, "frame")?;
+        let contacts = frames_of(&attach, joints, &options.contacts, "contact")?;
+        if let (Some(c), false) = (contacts.first(), floating) {
+            return Err(invalid(
+                format!("link `{}`", c.name),
+                format!(
+                    "cannot be a contact: robot `{}` has a fixed base, and contacts are for a floating one \
+                     (`--floating-base`, `Config::floating_base`)",
+                    self.name
+                ),
+            ));
+        }
+        let contact_damping = options.contact_damping;
+        if !(contact_damping.is_finite() && contact_damping >= 0.0) {
+            return Err(invalid(
+                "baumgarte",
+                format!("the gain K_d must be finite and ≥ 0 (1/s), got {contact_damping}"),
+            ));
+        }
         let root = if floating { Root::Free { link: base_link } } else { Root::Fixed };
-        Ok(MultiBody { name: self.name.clone(), gravity: self.gravity, bodies, tip, frames, root })
+        let name = self.name.clone();
+        Ok(MultiBody { name, gravity: self.gravity, bodies, tip, frames, contacts, contact_damping, root })
     }
 }
 
-/// The frames of `names` ([`Options::frames`]), in order: any link, on a
-/// moving body (a merged fixed child keeps its fixed offset) or fixed to
+/// The frames of `names` ([`Options::frames`], or the contacts of
+/// [`Options::contacts`] with `what` = `"contact"`), in order: any link, on
+/// a moving body (a merged fixed child keeps its fixed offset) or fixed to
 /// the base. An empty name, a name given twice, a joint's name or one that
 /// names no link is an error naming it.
-fn frames(attach: &[(String, Attach)], joints: &[JointSpec], names: &[String]) -> Result<Vec<Frame>, DescriptionError> {
+fn frames_of(
+    attach: &[(String, Attach)],
+    joints: &[JointSpec],
+    names: &[String],
+    what: &str,
+) -> Result<Vec<Frame>, DescriptionError> {
     let mut frames: Vec<Frame> = Vec::with_capacity(names.len());
     for (k, name) in names.iter().enumerate() {
         if name.is_empty() {
-            return Err(invalid("frames", format!("frame {} of {} is an empty link name", k + 1, names.len())));
+            return Err(invalid(
+                format!("{what}s"),
+                format!("{what} {} of {} is an empty link name", k + 1, names.len()),
+            ));
         }
         if frames.iter().any(|f| f.name == *name) {
-            return Err(invalid(format!("link `{name}`"), "is named twice as a frame: name each frame once"));
+            return Err(invalid(
+                format!("link `{name}`"),
+                format!("is named twice as a {what}: name each {what} once"),
+            ));
         }
         let Some((_, a)) = attach.iter().find(|(n, _)| n == name) else {
             let reason = match joints.iter().find(|j| j.name == *name) {
                 Some(j) => format!(
-                    "cannot be a frame: `{name}` is a joint, and a frame is a link; its child link is `{}`",
+                    "cannot be a {what}: `{name}` is a joint, and a {what} is a link; its child link is `{}`",
                     j.child
                 ),
-                None => "cannot be a frame: no link has this name".to_string(),
+                None => format!("cannot be a {what}: no link has this name"),
             };
             return Err(invalid(format!("link `{name}`"), reason));
         };

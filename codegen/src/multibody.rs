@@ -63,6 +63,13 @@ pub struct MultiBody {
     /// `frame_jacobians_dot_v` ([`crate::Config::frames`]), in the order
     /// given; empty unless frames were asked for.
     pub frames: Vec<Frame>,
+    /// The point contacts of `contact_dynamics` ([`crate::Config::contacts`]),
+    /// in the order given; empty unless contacts were asked for (a floating
+    /// base only).
+    pub contacts: Vec<Frame>,
+    /// The Baumgarte velocity gain `K_d` (1/s) of `contact_dynamics`
+    /// ([`crate::Config::baumgarte`]): `J_c v̇ + J̇_c v = −K_d J_c v`; 0 by default.
+    pub contact_damping: f64,
     /// How the root (the base link) moves: fixed to the world, or free.
     pub root: Root,
 }

@@ -5,8 +5,10 @@ use kanegen_codegen::{Config, Function, Lang, Robot};
 /// The UR10's C files with every function a fixed base has, `double` and
 /// `float` (with two frames, so that the frame functions are among them).
 fn ur10_c(config: impl FnOnce(Config) -> Config) -> (String, String) {
-    let every: Vec<Function> =
-        Function::EVERY.into_iter().filter(|f| !matches!(f, Function::Integrate | Function::Difference)).collect();
+    let every: Vec<Function> = Function::EVERY
+        .into_iter()
+        .filter(|f| !matches!(f, Function::Integrate | Function::Difference | Function::ContactDynamics))
+        .collect();
     let ur10 = Config::new(Robot::ur10()).lang(Lang::C).frames(&["elbow", "wrist3"]);
     let generated = config(ur10.functions(&every)).generate().unwrap();
     (generated.header.unwrap(), generated.code)

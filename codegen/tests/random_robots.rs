@@ -130,7 +130,7 @@ fn random_description(seed: u64, n: usize, tree: bool, drive: bool) -> (Descript
     // Every link a frame, the last first, and the base: on moving bodies,
     // merged fixed children and links fixed to the base.
     let frames = d.joints.iter().rev().map(|j| j.child.clone()).chain(["base".to_string()]).collect();
-    (d, Options { tip, lock: vec![], frames, floating_base: false })
+    (d, Options { tip, lock: vec![], frames, ..Options::default() })
 }
 
 fn rel_err(a: &[f64], b: &[f64]) -> f64 {

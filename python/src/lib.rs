@@ -86,6 +86,7 @@ methods! {
     frame_jacobians_dot_v(q, qd) => FrameJacobiansDotV;
     integrate(q, qd, dt) => Integrate;
     difference(q0, q1) => Difference;
+    contact_dynamics(q, qd, tau) => ContactDynamics;
 }
 
 /// Functions as `(name, argument names)`.

@@ -161,6 +161,9 @@ def test_integrate_and_difference_are_only_for_a_floating_base():
         ur10.integrate(np.zeros(6), np.zeros(6), 0.01)
     with pytest.raises(AttributeError, match=r"difference: only for a floating base"):
         ur10.difference(np.zeros(6), np.zeros(6))
+    assert "contact_dynamics" not in ur10.functions
+    with pytest.raises(AttributeError, match=r"contact_dynamics: only for a floating base with contacts"):
+        ur10.contact_dynamics(np.zeros(6), np.zeros(6), np.zeros(6))
 
 
 def test_strict_turns_warnings_into_errors(tmp_path):

@@ -17,6 +17,7 @@
 //! elements; a shorter slice panics on indexing, as slices do. (The
 //! generated functions take fixed-size arrays, so they cannot.)
 
+pub mod contact;
 mod derivatives;
 pub mod floating;
 pub mod frames;

@@ -27,9 +27,10 @@ fn vec3<S: Scalar>(v: &[S]) -> Vec3<S> {
 }
 
 /// `x` where it is positive, 1 at zero (`x ≥ 0`): a divisor that is safe
-/// where the quotient multiplies a zero vector.
+/// where the quotient multiplies a zero vector. `x + (1 − sign x)`, not
+/// `(x + 1) − sign x`, which rounds a positive `x` below 1e-16 to 0.
 fn nonzero<S: Scalar>(x: &S) -> S {
-    x.clone() + S::one() - x.sign()
+    x.clone() + (S::one() - x.sign())
 }
 
 /// The Hamilton product `a ⊗ b` of quaternions `[x, y, z, w]` (Eigen's).

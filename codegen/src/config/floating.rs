@@ -20,7 +20,8 @@ impl Config {
     /// It has `forward_kinematics` and `jacobian` (the tip in the world,
     /// `NV` columns), `torques`, `gravity`, `bias`, `mass_matrix`,
     /// `mass_matrix_inverse`, `forward_dynamics`, `integrate` and
-    /// `difference`; the other functions are not written for a floating
+    /// `difference`, the frame functions ([`Config::frames`], in the world)
+    /// and `contact_dynamics` ([`Config::contacts`]); the other functions are not written for a floating
     /// base yet (naming one in [`Config::functions`] is an error). A TOML
     /// file has no base link mass, so its floating base is massless and the
     /// tree alone gives the base inertia.

@@ -41,20 +41,34 @@ impl Config {
     }
 
     /// `functions` with the frame functions ([`Config::frames`]) appended
-    /// when the robot has frames and none of them is named; naming one of a
-    /// robot without frames is an error saying how to give them.
+    /// when the robot has frames and none of them is named, and
+    /// `contact_dynamics` when it has contacts ([`Config::contacts`]) and it
+    /// is not named; naming one of a robot without frames (contacts) is an
+    /// error saying how to give them.
     pub(super) fn with_frames(&self, mb: &MultiBody, mut functions: Vec<Function>) -> Result<Vec<Function>, Error> {
         const FRAMES: [Function; 3] =
             [Function::FramePlacements, Function::FrameJacobians, Function::FrameJacobiansDotV];
         let named = functions.iter().find(|f| FRAMES.contains(f));
         match (mb.frames.is_empty(), named) {
-            (true, Some(f)) => Err(description::invalid(
+            (true, Some(f)) => {
+                return Err(description::invalid(
+                    "functions",
+                    format!("`{f}` needs frames: name their links with `--frames LINK,…` or `Config::frames`"),
+                )
+                .into())
+            }
+            (false, None) => functions.extend(FRAMES),
+            _ => {}
+        }
+        let dynamics = functions.contains(&Function::ContactDynamics);
+        match (mb.contacts.is_empty(), dynamics) {
+            (true, true) => Err(description::invalid(
                 "functions",
-                format!("`{f}` needs frames: name their links with `--frames LINK,…` or `Config::frames`"),
+                "`contact_dynamics` needs contacts: name their links with `--contacts LINK,…` or `Config::contacts`",
             )
             .into()),
-            (false, None) => {
-                functions.extend(FRAMES);
+            (false, false) => {
+                functions.push(Function::ContactDynamics);
                 Ok(functions)
             }
             _ => Ok(functions),

@@ -307,6 +307,7 @@ fn output_names(f: Function, returns: &Returns) -> Vec<String> {
         Function::Manipulability => &["w", "ratio"],
         Function::Integrate => &["q_next"],
         Function::Difference => &["v"],
+        Function::ContactDynamics => &["vd", "forces"],
     };
     let wanted = match returns {
         Returns::Struct { .. } => 1,

@@ -92,4 +92,9 @@ pub struct ModelConstants<'a> {
     /// Whether the robot has a floating base (`NQ`, `NV`, `NU` are then
     /// `7 + N`, `6 + N`, `N`; [`crate::multibody::Root`]).
     pub floating_base: bool,
+    /// The links of `contact_dynamics`' point contacts, in order
+    /// (`CONTACT_NAMES`; no constant when empty).
+    pub contacts: Vec<&'a str>,
+    /// The contacts' Baumgarte velocity gain `K_d` (1/s, `BAUMGARTE_KD`).
+    pub baumgarte_kd: f64,
 }

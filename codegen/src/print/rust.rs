@@ -393,7 +393,7 @@ pub fn constants(model: &ModelConstants) -> TokenStream {
     let base = model.base_parameters.iter().map(|v| lit(*v));
     let base_names = &model.base_names;
     let frames = frame_constants(&model.frames);
-    let sizes = model.floating_base.then(|| floating::sizes(joints.len()));
+    let sizes = model.floating_base.then(|| floating::sizes(joints.len(), &model.contacts, model.baumgarte_kd));
     quote! {
         /// Number of moving joints: the length of every joint vector.
         #[allow(dead_code)]

@@ -28,10 +28,9 @@ fn frames(mb: &MultiBody) -> usize {
     mb.frames.len()
 }
 
-/// Whether frames were asked for ([`crate::Config::frames`]), on a fixed
-/// base (a floating base's frame Jacobians would need its six columns).
+/// Whether frames were asked for ([`crate::Config::frames`]), on either root.
 fn has_frames(mb: &MultiBody) -> bool {
-    !mb.frames.is_empty() && !mb.is_floating()
+    !mb.frames.is_empty()
 }
 
 /// Every robot has the function, a floating base too.
@@ -472,9 +471,9 @@ functions! {
         default: false,
         available: has_frames,
         recursion: |mb, a| algo::frame_placements(mb, a[0]).into_iter().flat_map(flat).collect(),
-        doc: "The pose of each frame of `FRAME_NAMES` (`--frames`, `Config::frames`) in the base frame, in that \
-              order, each as `forward_kinematics` returns the tip's: a row-major homogeneous matrix (rotation; \
-              translation in m). `q` in rad (m for prismatic joints).",
+        doc: "The pose of each frame of `FRAME_NAMES` (`--frames`, `Config::frames`) in the base frame (in the \
+              world for a floating base), in that order, each as `forward_kinematics` returns the tip's: a \
+              row-major homogeneous matrix (rotation; translation in m). `q` in rad (m for prismatic joints).",
     }
     FrameJacobians {
         name: "frame_jacobians",
@@ -485,7 +484,8 @@ functions! {
         recursion: |mb, a| algo::frame_jacobians(mb, a[0]).into_iter().flat_map(flat).collect(),
         doc: "The geometric Jacobian of each frame of `FRAME_NAMES`, in that order, with `jacobian`'s convention: \
               rows `[v; ω]` (m/s, rad/s per unit joint rate), origin at the frame's origin, base-frame axes; zero \
-              columns for the joints that do not move the frame (all zero for a link fixed to the base).",
+              columns for the joints that do not move the frame (all zero for a link fixed to the base). For a \
+              floating base: world axes, `NV` columns, the base twist's six (in base axes) first.",
     }
     FrameJacobiansDotV {
         name: "frame_jacobians_dot_v",
@@ -495,8 +495,9 @@ functions! {
         available: has_frames,
         recursion: |mb, a| algo::frame_jacobians_dot_v(mb, a[0], a[1]).into_iter().flatten().collect(),
         doc: "`J̇ q̇` of each frame of `FRAME_NAMES`, in that order, as `jacobian_dot_qd` gives the tip's: the \
-              classical acceleration `[p̈; ω̇]` of the frame's origin at `q̈ = 0`, base axes, without gravity \
-              (m/s², rad/s²), so that `[p̈; ω̇] = J q̈ + J̇ q̇` with `J` from `frame_jacobians`.",
+              classical acceleration `[p̈; ω̇]` of the frame's origin at `q̈ = 0`, base axes (world axes for a \
+              floating base), without gravity (m/s², rad/s²), so that `[p̈; ω̇] = J q̈ + J̇ q̇` with `J` from \
+              `frame_jacobians`.",
     }
     Integrate {
         name: "integrate",
@@ -527,5 +528,21 @@ functions! {
         doc: "The velocity that `integrate` over unit time takes from `q0` to `q1`, Pinocchio's difference: the \
               SE(3) logarithm of `M(q0)⁻¹ M(q1)` (the base twist `[v; ω]` in the base axes of `q0`, m, rad, rotation \
               angle in `[0, π]`), then the joints `q1 − q0`. Branch-free, exact at `q0 = q1`.",
+    }
+    ContactDynamics {
+        name: "contact_dynamics",
+        args: [q, qd, tau],
+        shape: |mb| {
+            let [nv, c] = algo::contact::sizes(mb);
+            Returns::Tuple(vec![Shape::Vector(nv), Shape::Matrix(c, 3)])
+        },
+        default: false,
+        inverts_mass_matrix: true,
+        available: |mb| !mb.contacts.is_empty(),
+        recursion: |mb, a| algo::contact::outputs(mb, a[0], a[1], a[2]),
+        doc: "Forward dynamics with point contacts at `CONTACT_NAMES` (`--contacts`, `Config::contacts`): `(v̇, f)`, \
+              the accelerations (layout of `qd`) and each contact's force on the robot (world axes, N), solving \
+              `M v̇ + b = Sᵀ τ + J_cᵀ f` and `J_c v̇ + J̇_c v = −K_d J_c v` (`K_d = BAUMGARTE_KD`, 1/s), as \
+              Pinocchio's forwardDynamics with the stacked contact Jacobian: LDLᵀ of `M`, then of `J_c M⁻¹ J_cᵀ`.",
     }
 }

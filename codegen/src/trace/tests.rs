@@ -47,7 +47,8 @@ fn every_function_is_described_once() {
             Function::FrameJacobians,
             Function::FrameJacobiansDotV,
             Function::Integrate,
-            Function::Difference
+            Function::Difference,
+            Function::ContactDynamics
         ]
     );
     assert_eq!(Function::from_name("inverse"), None);

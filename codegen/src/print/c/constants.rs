@@ -77,5 +77,20 @@ pub(super) fn declarations(model: &ModelConstants, prefix: &str, math_h: &Cell<b
             names.join(", ")
         );
     }
+    if !model.contacts.is_empty() {
+        let names: Vec<String> = model.contacts.iter().map(|f| string_literal(f)).collect();
+        let _ = writeln!(
+            decls,
+            "\n/* The number of point contacts of contact_dynamics (its forces are [C][3], world axes, N). */\n\
+             #define {upper}_NUM_CONTACTS {}\n\
+             /* The links at whose frame origins contact_dynamics holds a point contact, in the order of its forces. */\n\
+             static const char *const {prefix}_contact_names[{upper}_NUM_CONTACTS] = {{{}}};\n\
+             /* The Baumgarte velocity gain K_d (1/s) of contact_dynamics: J_c vd + Jdot_c v = -K_d J_c v. */\n\
+             #define {upper}_BAUMGARTE_KD {}",
+            names.len(),
+            names.join(", "),
+            literal(Precision::F64, model.baumgarte_kd, math_h)
+        );
+    }
     decls
 }

@@ -125,6 +125,8 @@ fn c_files_with_frames(t: &Traced, math: CMath, frames: &[&'static str]) -> CFil
         ik: None,
         frames: frames.to_vec(),
         floating_base: false,
+        contacts: vec![],
+        baumgarte_kd: 0.0,
     };
     let layout = CLayout { prefix: "arm", header_file: "arm.h", f32: true, math, ascii: true };
     files("arm", &model, &[schedule(t)], layout)
@@ -153,6 +155,8 @@ fn layout_of_the_files() {
         ik: None,
         frames: vec![],
         floating_base: false,
+        contacts: vec![],
+        baumgarte_kd: 0.0,
     };
     let layout = CLayout { prefix: "arm", header_file: "arm.h", f32: true, math: CMath::Libm, ascii: true };
     let files = files("arm", &joints, &s, layout);

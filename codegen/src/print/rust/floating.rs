@@ -4,8 +4,10 @@
 use proc_macro2::{Literal, TokenStream};
 use quote::quote;
 
-/// A floating base's `NQ`, `NV` and `NU`, with the conventions.
-pub(super) fn sizes(n: usize) -> TokenStream {
+/// A floating base's `NQ`, `NV` and `NU`, with the conventions, and its
+/// contacts' constants ([`contact_constants`]).
+pub(super) fn sizes(n: usize, contacts: &[&str], kd: f64) -> TokenStream {
+    let contacts = contact_constants(contacts, kd);
     let (nq, nv, nu) =
         (Literal::usize_unsuffixed(n + 7), Literal::usize_unsuffixed(n + 6), Literal::usize_unsuffixed(n));
     quote! {
@@ -25,5 +27,27 @@ pub(super) fn sizes(n: usize) -> TokenStream {
         /// The number of actuated joints, the length of `forward_dynamics`' `tau` (the base is unactuated).
         #[allow(dead_code)]
         pub const NU: usize = #nu;
+        #contacts
+    }
+}
+
+/// `NUM_CONTACTS`, `CONTACT_NAMES` and `BAUMGARTE_KD`, for a module with
+/// contacts (nothing otherwise).
+fn contact_constants(contacts: &[&str], kd: f64) -> TokenStream {
+    if contacts.is_empty() {
+        return TokenStream::new();
+    }
+    let c = Literal::usize_unsuffixed(contacts.len());
+    let kd = Literal::f64_suffixed(kd);
+    quote! {
+        /// The number of point contacts of `contact_dynamics` (C: its forces are `[[T; 3]; C]`).
+        #[allow(dead_code)]
+        pub const NUM_CONTACTS: usize = #c;
+        /// The links at whose frame origins `contact_dynamics` holds a point contact, in the order of its forces.
+        #[allow(dead_code)]
+        pub const CONTACT_NAMES: [&str; #c] = [#(#contacts),*];
+        /// The Baumgarte velocity gain `K_d` (1/s) of `contact_dynamics`: `J_c v̇ + J̇_c v = −K_d J_c v`.
+        #[allow(dead_code)]
+        pub const BAUMGARTE_KD: f64 = #kd;
     }
 }

@@ -59,6 +59,8 @@ fn missing_limits_print_as_infinities() {
         ik: None,
         frames: vec![],
         floating_base: false,
+        contacts: vec![],
+        baumgarte_kd: 0.0,
     };
     let text = format(constants(&model)).unwrap();
     assert!(text.contains("pub const NUM_BASE_PARAMETERS: usize = 1;"), "{text}");

@@ -1,0 +1,54 @@
+//! Solo12 on a floating base with its four feet as frames and point
+//! contacts, and Pinocchio's values of `benches/pinocchio/data/solo12_contacts.toml`
+//! (written by `benches/pinocchio/contact_reference.py`).
+#![allow(dead_code)]
+
+use kanegen_codegen::{Config, MultiBody};
+
+pub const SOLO: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../robots/solo12.urdf");
+pub const FEET: [&str; 4] = ["FL_FOOT", "FR_FOOT", "HL_FOOT", "HR_FOOT"];
+pub const VALUES: &str = include_str!("../../../benches/pinocchio/data/solo12_contacts.toml");
+
+/// Solo12 floating, the feet as frames and contacts, Baumgarte gain `kd` (1/s).
+pub fn config(kd: f64) -> Config {
+    Config::from_file(SOLO).floating_base(true).tip("FL_FOOT").frames(&FEET).contacts(&FEET).baumgarte(kd)
+}
+
+pub fn robot(kd: f64) -> MultiBody {
+    config(kd).multibody().expect("Solo12 loads floating with its feet")
+}
+
+/// The states: each key's values, flat (a matrix row-major).
+pub fn states() -> Vec<toml::Table> {
+    let doc: toml::Table = VALUES.parse().expect("the values parse");
+    doc["state"].as_array().unwrap().iter().map(|s| s.as_table().unwrap().clone()).collect()
+}
+
+pub fn total_mass() -> f64 {
+    let doc: toml::Table = VALUES.parse().unwrap();
+    doc["total_mass"].as_float().unwrap()
+}
+
+pub fn flat(v: &toml::Value) -> Vec<f64> {
+    match v {
+        toml::Value::Float(x) => vec![*x],
+        toml::Value::Array(a) => a.iter().flat_map(flat).collect(),
+        other => panic!("not a number: {other}"),
+    }
+}
+
+/// The largest difference, relative to the largest entry of `want` (or 1).
+pub fn rel_err(got: &[f64], want: &[f64]) -> f64 {
+    assert_eq!(got.len(), want.len());
+    let d = got
+        .iter()
+        .zip(want)
+        .map(|(a, b)| (a - b).abs())
+        .fold(0.0, |m: f64, d| if d.is_nan() { f64::NAN } else { m.max(d) });
+    d / want.iter().map(|x| x.abs()).fold(1.0, f64::max)
+}
+
+/// The largest absolute entry.
+pub fn max_abs(x: &[f64]) -> f64 {
+    x.iter().fold(0.0, |m: f64, v| if v.is_nan() { f64::NAN } else { m.max(v.abs()) })
+}
