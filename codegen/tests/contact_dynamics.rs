@@ -144,6 +144,9 @@ fn the_generated_module_has_the_contact_constants_in_rust_and_c() {
     ] {
         assert!(g.code.contains(needle), "no `{needle}` in the Rust module");
     }
+    let na = solo12::config(5.0).functions(&[Function::ContactDynamics]).f32(false).nalgebra(true).generate().unwrap();
+    let na = &na.code[na.code.find("pub mod na").expect("an na module")..];
+    assert!(na.contains("pub fn contact_dynamics("), "no contact_dynamics in the na module");
     let c =
         solo12::config(5.0).functions(&[Function::ContactDynamics]).lang(kanegen_codegen::Lang::C).generate().unwrap();
     let header = c.header.unwrap();
