@@ -89,7 +89,7 @@ fn weighted_dot<S: Scalar>(a: &[S], b: &[S], d: &[S]) -> S {
 /// `v`: the base's spatial acceleration in base axes, then the joints') and
 /// the `C` contact forces (`3` each, world axes, N) of the module docs, for
 /// the actuated joints' torques `tau` (`NU`).
-/// Nothing for a robot without contacts ([`shape`]).
+/// Nothing for a robot without contacts ([`sizes`]).
 pub fn contact_dynamics<S: Scalar>(mb: &MultiBody, q: &[S], v: &[S], tau: &[S]) -> (Vec<S>, Vec<[S; 3]>) {
     if mb.contacts.is_empty() {
         return (Vec::new(), Vec::new());
