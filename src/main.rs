@@ -208,10 +208,21 @@ enum Command {
         /// mass_matrix_inverse, forward_dynamics, torques_derivatives and
         /// forward_dynamics_derivatives (d/dq in the tangent space, NV
         /// columns), coriolis_matrix, jacobian_dot, jacobian_dot_qd,
-        /// all_terms, integrate and difference; the regressors, payload,
-        /// task-space and IK functions are not for a floating base yet.
+        /// all_terms, integrate and difference, the frame functions
+        /// (--frames, in the world), contact_dynamics (--contacts) and the
+        /// centroidal functions; the regressors, payload, task-space and IK
+        /// functions are not for a floating base yet.
         #[arg(long)]
         floating_base: bool,
+        /// Point contacts at these links' frame origins (a floating base
+        /// only), for `contact_dynamics`, e.g. `--contacts
+        /// FL_FOOT,FR_FOOT,HL_FOOT,HR_FOOT` (docs/contacts.md).
+        #[arg(long, value_delimiter = ',', value_name = "LINK,...")]
+        contacts: Vec<String>,
+        /// The contacts' Baumgarte velocity gain K_d (1/s, ≥ 0; default 0):
+        /// `contact_dynamics` solves J_c v̇ + J̇_c v = −K_d J_c v.
+        #[arg(long, value_name = "KD")]
+        baumgarte: Option<f64>,
     },
     /// Inverse kinematics along a Cartesian path: a poses CSV
     /// (`t,x,y,z,qx,qy,qz,qw` or `t,x,y,z,r11..r33`, the tip in the base
@@ -363,6 +374,8 @@ fn main() -> ExitCode {
             snap_angles,
             exact_angles,
             floating_base,
+            contacts,
+            baumgarte,
         } => {
             let request = kanegen::generate::Request {
                 robot,
@@ -382,6 +395,8 @@ fn main() -> ExitCode {
                 snap_angles,
                 exact_angles,
                 floating_base,
+                contacts,
+                baumgarte,
             };
             exit_code(kanegen::generate::generate(&request).and_then(|report| {
                 kanegen::generate::write(&report, request.out.as_deref())?;

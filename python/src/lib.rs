@@ -90,6 +90,7 @@ methods! {
     center_of_mass_jacobian(q) => CenterOfMassJacobian;
     centroidal_momentum_matrix(q) => CentroidalMomentumMatrix;
     centroidal_momentum_matrix_dot_v(q, qd) => CentroidalMomentumMatrixDotV;
+    contact_dynamics(q, qd, tau) => ContactDynamics;
 }
 
 /// Functions as `(name, argument names)`.

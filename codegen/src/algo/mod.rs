@@ -19,6 +19,7 @@
 
 pub mod aba;
 pub mod centroidal;
+pub mod contact;
 mod derivatives;
 pub mod floating;
 pub mod floating_coriolis;

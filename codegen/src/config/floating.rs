@@ -24,11 +24,12 @@ impl Config {
     /// columns; `∂v̇/∂τ` `NV × NU`; [`crate::algo::floating_derivatives`]),
     /// `coriolis_matrix` (Pinocchio's, [`crate::algo::floating_coriolis`]),
     /// `jacobian_dot`, `jacobian_dot_qd`, `all_terms`, `integrate` and
-    /// `difference`, and when named the centroidal functions
-    /// ([`crate::algo::centroidal`]); the regressors, the payload, task-space
-    /// and inverse kinematics functions and `kane_torques` are not written
-    /// for a floating base yet (naming one in [`Config::functions`] is an
-    /// error). A TOML
+    /// `difference`, the frame functions ([`Config::frames`], in the world),
+    /// `contact_dynamics` ([`Config::contacts`]), and when named the
+    /// centroidal functions ([`crate::algo::centroidal`]); the regressors,
+    /// the payload, task-space and inverse kinematics functions and
+    /// `kane_torques` are not written for a floating base yet (naming one in
+    /// [`Config::functions`] is an error). A TOML
     /// file has no base link mass, so its floating base is massless and the
     /// tree alone gives the base inertia.
     #[must_use = "the changed Config is returned, not kept in place"]

@@ -311,6 +311,7 @@ fn output_names(f: Function, returns: &Returns) -> Vec<String> {
         Function::CenterOfMassJacobian => &["jac_com"],
         Function::CentroidalMomentumMatrix => &["ag"],
         Function::CentroidalMomentumMatrixDotV => &["ag_dot_v"],
+        Function::ContactDynamics => &["vd", "forces"],
     };
     let wanted = match returns {
         Returns::Struct { .. } => 1,

@@ -51,7 +51,8 @@ fn every_function_is_described_once() {
             Function::CenterOfMass,
             Function::CenterOfMassJacobian,
             Function::CentroidalMomentumMatrix,
-            Function::CentroidalMomentumMatrixDotV
+            Function::CentroidalMomentumMatrixDotV,
+            Function::ContactDynamics
         ]
     );
     assert_eq!(Function::from_name("inverse"), None);
