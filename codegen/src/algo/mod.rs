@@ -18,8 +18,12 @@
 //! generated functions take fixed-size arrays, so they cannot.)
 
 pub mod aba;
+pub mod centroidal;
+pub mod contact;
 mod derivatives;
 pub mod floating;
+pub mod floating_coriolis;
+pub mod floating_derivatives;
 pub mod frames;
 pub mod joint_terms;
 pub mod manipulability;

@@ -307,6 +307,11 @@ fn output_names(f: Function, returns: &Returns) -> Vec<String> {
         Function::Manipulability => &["w", "ratio"],
         Function::Integrate => &["q_next"],
         Function::Difference => &["v"],
+        Function::CenterOfMass => &["com"],
+        Function::CenterOfMassJacobian => &["jac_com"],
+        Function::CentroidalMomentumMatrix => &["ag"],
+        Function::CentroidalMomentumMatrixDotV => &["ag_dot_v"],
+        Function::ContactDynamics => &["vd", "forces"],
     };
     let wanted = match returns {
         Returns::Struct { .. } => 1,

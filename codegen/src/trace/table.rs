@@ -28,10 +28,9 @@ fn frames(mb: &MultiBody) -> usize {
     mb.frames.len()
 }
 
-/// Whether frames were asked for ([`crate::Config::frames`]), on a fixed
-/// base (a floating base's frame Jacobians would need its six columns).
+/// Whether frames were asked for ([`crate::Config::frames`]), on either root.
 fn has_frames(mb: &MultiBody) -> bool {
-    !mb.frames.is_empty() && !mb.is_floating()
+    !mb.frames.is_empty()
 }
 
 /// Every robot has the function, a floating base too.
@@ -191,12 +190,13 @@ functions! {
         name: "torques_derivatives",
         args: [q, qd, qdd],
         shape: |mb| {
-            let n = mb.dof();
+            let n = mb.nv();
             Returns::Tuple(vec![Shape::Vector(n), Shape::Matrix(n, n), Shape::Matrix(n, n)])
         },
         default: true,
+        available: always,
         recursion: |mb, a| {
-            let (tau, dq, dqd) = algo::torques_derivatives(mb, a[0], a[1], a[2]);
+            let (tau, dq, dqd) = algo::root::torques_derivatives(mb, a[0], a[1], a[2]);
             tau.into_iter().chain(dq.into_iter().flatten()).chain(dqd.into_iter().flatten()).collect()
         },
         doc: "Inverse dynamics and its exact partial derivatives: `(τ, ∂τ/∂q, ∂τ/∂q̇)`, with `[i][j] = ∂τ_i/∂x_j` \
@@ -206,13 +206,14 @@ functions! {
         name: "forward_dynamics_derivatives",
         args: [q, qd, tau],
         shape: |mb| {
-            let n = mb.dof();
-            Returns::Tuple(vec![Shape::Vector(n), Shape::Matrix(n, n), Shape::Matrix(n, n), Shape::Matrix(n, n)])
+            let (n, u) = (mb.nv(), mb.nu());
+            Returns::Tuple(vec![Shape::Vector(n), Shape::Matrix(n, n), Shape::Matrix(n, n), Shape::Matrix(n, u)])
         },
         default: true,
         inverts_mass_matrix: true,
+        available: always,
         recursion: |mb, a| {
-            let (qdd, dq, dqd, minv) = algo::forward_dynamics_derivatives(mb, a[0], a[1], a[2]);
+            let (qdd, dq, dqd, minv) = algo::root::forward_dynamics_derivatives(mb, a[0], a[1], a[2]);
             qdd.into_iter().chain(flat(dq)).chain(flat(dqd)).chain(flat(minv)).collect()
         },
         doc: "Forward dynamics and its exact partial derivatives: `(q̈, ∂q̈/∂q, ∂q̈/∂q̇, ∂q̈/∂τ = M⁻¹)`, with \
@@ -234,16 +235,18 @@ functions! {
         args: [q, qd],
         shape: square,
         default: true,
-        recursion: |mb, a| flat(algo::coriolis_matrix(mb, a[0], a[1])),
+        available: always,
+        recursion: |mb, a| flat(algo::root::coriolis_matrix(mb, a[0], a[1])),
         doc: "The Coriolis matrix `C(q, q̇)` (N·m·s/rad) from the Christoffel symbols of the first kind, \
               `C_ij = Σ_k ½ (∂M_ij/∂q_k + ∂M_ik/∂q_j − ∂M_jk/∂q_i) q̇_k`: `C q̇ = b − g` and `Ṁ = C + Cᵀ`.",
     }
     JacobianDot {
         name: "jacobian_dot",
         args: [q, qd],
-        shape: |mb| matrix(6, mb.dof()),
+        shape: |mb| matrix(6, mb.nv()),
         default: true,
-        recursion: |mb, a| flat(algo::jacobian_dot(mb, a[0], a[1])),
+        available: always,
+        recursion: |mb, a| flat(algo::root::jacobian_dot(mb, a[0], a[1])),
         doc: "The time derivative `J̇(q, q̇) = Σ_k ∂J/∂q_k q̇_k` of `jacobian` along `q̇` (same point, axes and rows \
               `[v; ω]`; m/s and rad/s per unit joint rate, per second).",
     }
@@ -252,7 +255,8 @@ functions! {
         args: [q, qd],
         shape: |_| Returns::One(Shape::Vector(6)),
         default: true,
-        recursion: |mb, a| algo::jacobian_dot_qd(mb, a[0], a[1]).to_vec(),
+        available: always,
+        recursion: |mb, a| algo::root::jacobian_dot_qd(mb, a[0], a[1]).to_vec(),
         doc: "`J̇ q̇`: the tip's classical acceleration at `q̈ = 0`, base axes: `[p̈; ω̇]` of the tip origin \
               (m/s², rad/s²). Operational-space control uses `ẍ = J q̈ + J̇ q̇`.",
     }
@@ -260,7 +264,7 @@ functions! {
         name: "all_terms",
         args: [q, qd],
         shape: |mb| {
-            let n = mb.dof();
+            let n = mb.nv();
             Returns::Struct {
             name: "AllTerms",
             fields: vec![
@@ -273,6 +277,7 @@ functions! {
             ],
         }},
         default: true,
+        available: always,
         recursion: |mb, a| {
             let t = algo::all_terms(mb, a[0], a[1]);
             flat(t.forward_kinematics)
@@ -475,9 +480,9 @@ functions! {
         default: false,
         available: has_frames,
         recursion: |mb, a| algo::frame_placements(mb, a[0]).into_iter().flat_map(flat).collect(),
-        doc: "The pose of each frame of `FRAME_NAMES` (`--frames`, `Config::frames`) in the base frame, in that \
-              order, each as `forward_kinematics` returns the tip's: a row-major homogeneous matrix (rotation; \
-              translation in m). `q` in rad (m for prismatic joints).",
+        doc: "The pose of each frame of `FRAME_NAMES` (`--frames`, `Config::frames`) in the base frame (in the \
+              world for a floating base), in that order, each as `forward_kinematics` returns the tip's: a \
+              row-major homogeneous matrix (rotation; translation in m). `q` in rad (m for prismatic joints).",
     }
     FrameJacobians {
         name: "frame_jacobians",
@@ -488,7 +493,8 @@ functions! {
         recursion: |mb, a| algo::frame_jacobians(mb, a[0]).into_iter().flat_map(flat).collect(),
         doc: "The geometric Jacobian of each frame of `FRAME_NAMES`, in that order, with `jacobian`'s convention: \
               rows `[v; ω]` (m/s, rad/s per unit joint rate), origin at the frame's origin, base-frame axes; zero \
-              columns for the joints that do not move the frame (all zero for a link fixed to the base).",
+              columns for the joints that do not move the frame (all zero for a link fixed to the base). For a \
+              floating base: world axes, `NV` columns, the base twist's six (in base axes) first.",
     }
     FrameJacobiansDotV {
         name: "frame_jacobians_dot_v",
@@ -498,8 +504,9 @@ functions! {
         available: has_frames,
         recursion: |mb, a| algo::frame_jacobians_dot_v(mb, a[0], a[1]).into_iter().flatten().collect(),
         doc: "`J̇ q̇` of each frame of `FRAME_NAMES`, in that order, as `jacobian_dot_qd` gives the tip's: the \
-              classical acceleration `[p̈; ω̇]` of the frame's origin at `q̈ = 0`, base axes, without gravity \
-              (m/s², rad/s²), so that `[p̈; ω̇] = J q̈ + J̇ q̇` with `J` from `frame_jacobians`.",
+              classical acceleration `[p̈; ω̇]` of the frame's origin at `q̈ = 0`, base axes (world axes for a \
+              floating base), without gravity (m/s², rad/s²), so that `[p̈; ω̇] = J q̈ + J̇ q̇` with `J` from \
+              `frame_jacobians`.",
     }
     Integrate {
         name: "integrate",
@@ -530,5 +537,60 @@ functions! {
         doc: "The velocity that `integrate` over unit time takes from `q0` to `q1`, Pinocchio's difference: the \
               SE(3) logarithm of `M(q0)⁻¹ M(q1)` (the base twist `[v; ω]` in the base axes of `q0`, m, rad, rotation \
               angle in `[0, π]`), then the joints `q1 − q0`. Branch-free, exact at `q0 = q1`.",
+    }
+    CenterOfMass {
+        name: "center_of_mass",
+        args: [q],
+        shape: |_| Returns::One(Shape::Vector(3)),
+        default: false,
+        batch: true,
+        available: algo::centroidal::has_mass,
+        recursion: |mb, a| algo::centroidal::center_of_mass(mb, a[0]).to_vec(),
+        doc: "The centre of mass `c(q)` (m) in the world (for a fixed base the base frame, its base link not counted).",
+    }
+    CenterOfMassJacobian {
+        name: "center_of_mass_jacobian",
+        args: [q],
+        shape: |mb| matrix(3, mb.nv()),
+        default: false,
+        available: algo::centroidal::has_mass,
+        recursion: |mb, a| flat(algo::centroidal::center_of_mass_jacobian(mb, a[0])),
+        doc: "The centre of mass's Jacobian `J_com(q)`, `ċ = J_com q̇` (m/s per unit rate), world axes.",
+    }
+    CentroidalMomentumMatrix {
+        name: "centroidal_momentum_matrix",
+        args: [q],
+        shape: |mb| matrix(6, mb.nv()),
+        default: false,
+        batch: true,
+        available: algo::centroidal::has_mass,
+        recursion: |mb, a| flat(algo::centroidal::centroidal_momentum_matrix(mb, a[0])),
+        doc: "The centroidal momentum matrix `A_G(q)` (Orin, Goswami & Lee 2013; Pinocchio's `ccrba`): \
+              `h_G = A_G q̇ = [m ċ; k_G]` (kg·m/s, kg·m²/s), world axes, about the centre of mass.",
+    }
+    CentroidalMomentumMatrixDotV {
+        name: "centroidal_momentum_matrix_dot_v",
+        args: [q, qd],
+        shape: |_| Returns::One(Shape::Vector(6)),
+        default: false,
+        available: algo::centroidal::has_mass,
+        recursion: |mb, a| algo::centroidal::centroidal_momentum_matrix_dot_v(mb, a[0], a[1]).to_vec(),
+        doc: "`Ȧ_G q̇` (N, N·m), world axes about the centre of mass: `ḣ_G = A_G q̈ + Ȧ_G q̇`.",
+    }
+    ContactDynamics {
+        name: "contact_dynamics",
+        args: [q, qd, tau],
+        shape: |mb| {
+            let [nv, c] = algo::contact::sizes(mb);
+            Returns::Tuple(vec![Shape::Vector(nv), Shape::Matrix(c, 3)])
+        },
+        default: false,
+        inverts_mass_matrix: true,
+        available: |mb| !mb.contacts.is_empty(),
+        recursion: |mb, a| algo::contact::outputs(mb, a[0], a[1], a[2]),
+        doc: "Forward dynamics with point contacts at `CONTACT_NAMES` (`--contacts`, `Config::contacts`): `(v̇, f)`, \
+              the accelerations (layout of `qd`) and each contact's force on the robot (world axes, N), solving \
+              `M v̇ + b = Sᵀ τ + J_cᵀ f` and `J_c v̇ + J̇_c v = −K_d J_c v` (`K_d = BAUMGARTE_KD`, 1/s), as \
+              Pinocchio's forwardDynamics with the stacked contact Jacobian: LDLᵀ of `M`, then of `J_c M⁻¹ J_cᵀ`.",
     }
 }

@@ -20,7 +20,11 @@ pub(super) fn declarations(model: &ModelConstants, prefix: &str, math_h: &Cell<b
             decls,
             "/* A floating base (Pinocchio's free-flyer conventions): q = [x, y, z, qx, qy, qz, qw, joints...], the \
              base origin in the world (m), its unit quaternion (not normalised), the joints; v = [v; w, joint rates], \
-             the base twist in base axes; torques give the base wrench [f; n] in base axes first. */\n\
+             the base twist in base axes; torques give the base wrench [f; n] in base axes first. Derivatives with respect \
+             to q are in the tangent space (NV columns, column j = d/de f(integrate(q, e e_j, 1)) at e = 0, as \
+             Pinocchio's); forward_dynamics_derivatives' minv is dvdot/dtau, the NU joint columns of M^-1 (NV x NU); \
+             coriolis_matrix is Pinocchio's computeCoriolisMatrix; jacobian_dot and jacobian_dot_qd are along the \
+             motion, world axes, without gravity. */\n\
              #define {upper}_NQ {}\n#define {upper}_NV {}\n#define {upper}_NU {n}\n",
             n + 7,
             n + 6
@@ -75,6 +79,21 @@ pub(super) fn declarations(model: &ModelConstants, prefix: &str, math_h: &Cell<b
              static const char *const {prefix}_frame_names[{upper}_NUM_FRAMES] = {{{}}};",
             names.len(),
             names.join(", ")
+        );
+    }
+    if !model.contacts.is_empty() {
+        let names: Vec<String> = model.contacts.iter().map(|f| string_literal(f)).collect();
+        let _ = writeln!(
+            decls,
+            "\n/* The number of point contacts of contact_dynamics (its forces are [C][3], world axes, N). */\n\
+             #define {upper}_NUM_CONTACTS {}\n\
+             /* The links at whose frame origins contact_dynamics holds a point contact, in the order of its forces. */\n\
+             static const char *const {prefix}_contact_names[{upper}_NUM_CONTACTS] = {{{}}};\n\
+             /* The Baumgarte velocity gain K_d (1/s) of contact_dynamics: J_c vd + Jdot_c v = -K_d J_c v. */\n\
+             #define {upper}_BAUMGARTE_KD {}",
+            names.len(),
+            names.join(", "),
+            literal(Precision::F64, model.baumgarte_kd, math_h)
         );
     }
     decls
