@@ -119,8 +119,7 @@ fn the_identification_workflow_runs_as_written_for_the_ur10_and_the_panda() {
             // docs/identification.md's copy of identified.toml is the file
             // written: its lines, but for the `# …` cuts, in the file's order.
             let page = std::fs::read_to_string(Path::new(root).join("docs/identification.md")).unwrap();
-            let shown =
-                blocks(&page, "text").into_iter().find(|b| b.starts_with("# Identified by")).expect("the file");
+            let shown = blocks(&page, "text").into_iter().find(|b| b.starts_with("# Identified by")).expect("the file");
             let written = std::fs::read_to_string(dir.join("identified.toml")).unwrap();
             let mut lines = written.lines();
             for line in shown.lines().filter(|l| !l.starts_with("# …")) {
