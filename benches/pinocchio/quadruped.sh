@@ -77,7 +77,7 @@ if [[ "$KANEGEN" == 1 ]]; then
   (cd "$repo" && cargo build --release --quiet --bin kanegen)
   gen="$BUILD_DIR/quadruped_floating.rs"
   "$repo/target/release/kanegen" generate "$URDF" --floating-base --tip "${FEET%%,*}" \
-    --functions center_of_mass,center_of_mass_jacobian,centroidal_momentum_matrix,centroidal_momentum_matrix_dot_v \
+    --functions torques,mass_matrix,forward_dynamics,torques_derivatives,forward_dynamics_derivatives,center_of_mass,center_of_mass_jacobian,centroidal_momentum_matrix,centroidal_momentum_matrix_dot_v \
     --out "$gen" 2>&1 | grep -v '^warning:' >&2
   for v in baseline native; do
     # shellcheck disable=SC2086
@@ -124,12 +124,12 @@ for v in ("baseline", "native"):
             m = re.match(r"check (.*) = ([-+0-9.e]+)", line)
             if m and float(m.group(2)) > 1e-9:
                 bad.append(f"{v}.{r}: {line.strip()}")
-            for key in ("h_G = A_G v", "com"):
+            for key in ("h_G = A_G v", "com", "rnea(q,v,a)", "aba(q,v,tau)"):
                 for who in ("", "kanegen "):
                     if line.startswith(who + key + " "):
                         printed[who + key] = values(line)
         # kanegen's values at the state against Pinocchio's (relative to the largest entry, or 1).
-        for key in ("h_G = A_G v", "com"):
+        for key in ("h_G = A_G v", "com", "rnea(q,v,a)", "aba(q,v,tau)"):
             if "kanegen " + key in printed:
                 a, b = printed["kanegen " + key], printed[key]
                 err = max(abs(x - y) for x, y in zip(a, b)) / max([1.0] + [abs(y) for y in b])
@@ -145,10 +145,17 @@ print(f"|{'-' * 86}|{'-' * 27}:|{'-' * 27}:|")
 for name, by in rows.items():
     print(f"| {name:<84} | {cell(by['baseline']):>26} | {cell(by['native']):>26} |")
 # Pinocchio's time over kanegen's, per build: of the round medians' medians (of the fastest repeats).
-pairs = [("centerOfMass(q)", "kanegen center_of_mass"),
+pairs = [("rnea", "kanegen torques"),
+         ("crba + symmetrise", "kanegen mass_matrix"),
+         ("aba (default Convention::LOCAL)", "kanegen forward_dynamics"),
+         ("computeRNEADerivatives", "kanegen torques_derivatives"),
+         ("computeABADerivatives", "kanegen forward_dynamics_derivatives"),
+         ("centerOfMass(q)", "kanegen center_of_mass"),
          ("jacobianCenterOfMass(q)", "kanegen center_of_mass_jacobian"),
          ("ccrba(q, v): A_G and h_G", "kanegen centroidal_momentum_matrix + A_G v"),
-         ("dccrba(q, v): dA_G (and A_G)", "kanegen centroidal_momentum_matrix_dot_v")]
+         ("dccrba(q, v): dA_G (and A_G)", "kanegen centroidal_momentum_matrix_dot_v"),
+         ("contact dynamics, stacked: J_c, gamma + forwardDynamics(q, v, tau, J_c, gamma)",
+          "kanegen contact_dynamics (generated C, same flags)")]
 if any(k in rows for _, k in pairs):
     print()
     print("| Pinocchio / kanegen | -O3 / -O | -O3 -march=native / -O -C target-cpu=native |")

@@ -10,8 +10,9 @@
 //!   rustc --edition 2021 -O [-C target-cpu=native] quadruped_kanegen.rs   # with KANEGEN_FLOATING_RS set
 //!   quadruped_kanegen [repeats] [iters]
 //!
-//! It also prints h_G = A_G v and the centre of mass at the state, in
-//! quadruped.cpp's format, for quadruped.sh to compare with Pinocchio's.
+//! It also prints h_G = A_G v, the centre of mass, `torques` (rnea) and
+//! `forward_dynamics` (aba) at the state, in quadruped.cpp's format, for
+//! quadruped.sh to compare with Pinocchio's.
 
 #[allow(clippy::all, dead_code, unused)]
 mod robot {
@@ -58,14 +59,28 @@ fn main() {
     for k in 0..robot::NU {
         q[7 + k] = 0.3 * (1.3 * k as f64 + 0.4).sin();
     }
-    for (i, vi) in v.iter_mut().enumerate() {
-        *vi = 0.5 * (0.7 * i as f64 + 0.1).cos();
+    let mut a = [0.0; robot::NV];
+    let tau: [f64; robot::NU] = std::array::from_fn(|k| 0.2 * (1.1 * k as f64).cos());
+    for i in 0..robot::NV {
+        v[i] = 0.5 * (0.7 * i as f64 + 0.1).cos();
+        a[i] = (0.9 * i as f64 + 0.2).sin();
     }
     let ag = robot::centroidal_momentum_matrix(&q);
     let hg: Vec<f64> = ag.iter().map(|row| row.iter().zip(&v).map(|(a, b)| a * b).sum()).collect();
     print_vec("kanegen h_G = A_G v", &hg);
     print_vec("kanegen com", &robot::center_of_mass(&q));
+    print_vec("kanegen rnea(q,v,a)", &robot::torques(&q, &v, &a));
+    print_vec("kanegen aba(q,v,tau)", &robot::forward_dynamics(&q, &v, &tau));
     std::io::Write::flush(&mut std::io::stdout()).unwrap();
+    bench("torques", repeats, iters, || robot::torques(black_box(&q), black_box(&v), black_box(&a)));
+    bench("mass_matrix", repeats, iters, || robot::mass_matrix(black_box(&q)));
+    bench("forward_dynamics", repeats, iters, || robot::forward_dynamics(black_box(&q), black_box(&v), black_box(&tau)));
+    bench("torques_derivatives", repeats, iters, || {
+        robot::torques_derivatives(black_box(&q), black_box(&v), black_box(&a))
+    });
+    bench("forward_dynamics_derivatives", repeats, iters, || {
+        robot::forward_dynamics_derivatives(black_box(&q), black_box(&v), black_box(&tau))
+    });
     bench("center_of_mass", repeats, iters, || robot::center_of_mass(black_box(&q)));
     bench("center_of_mass_jacobian", repeats, iters, || robot::center_of_mass_jacobian(black_box(&q)));
     bench("centroidal_momentum_matrix", repeats, iters, || robot::centroidal_momentum_matrix(black_box(&q)));

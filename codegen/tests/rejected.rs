@@ -218,7 +218,8 @@ fn singular_mass_matrix_only_for_forward_dynamics() {
             "forward_dynamics_with_payload",
             "task_space_inertia",
             "task_space_inertia_damped",
-            "task_space_terms"
+            "task_space_terms",
+            "contact_dynamics"
         ]
     );
 }
