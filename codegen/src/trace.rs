@@ -454,6 +454,9 @@ pub fn trace_all(mb: &MultiBody, functions: &[Function]) -> Vec<Traced> {
     functions.iter().map(|f| trace(mb, *f)).collect()
 }
 
+#[macro_use]
+mod row_macro;
+mod shapes;
 mod table;
 pub use table::Function;
 use table::TABLE;

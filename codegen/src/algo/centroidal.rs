@@ -210,7 +210,7 @@ fn momentum_columns<S: Scalar>(
     columns
 }
 
-/// Whether [`momentum_columns`] composes every body's pose to the centre of
+/// Whether `momentum_columns` composes every body's pose to the centre of
 /// mass rather than carrying each column up its branch: when the bodies sit
 /// on average more than four levels below the top of their branch,
 /// `Σ_i (d_i − 1) > 4 (n − r)`. Measured (operations of

@@ -2,112 +2,11 @@
 //! [`Function`], [`super::SPECS`], [`Function::ALL`] and
 //! [`Function::EVERY`] are derived (see [`super`]).
 
+use super::shapes::{always, fixed_base, flat, floating_base, frames, has_frames, matrix, square, vector};
 use super::{Returns, Shape, Spec};
 use crate::algo;
 use crate::ik;
-use crate::multibody::MultiBody;
 use crate::parameters::base::BaseParameters;
-
-/// `[T; NV]` (`NV = N` for a fixed base).
-fn vector(mb: &MultiBody) -> Returns {
-    Returns::One(Shape::Vector(mb.nv()))
-}
-
-/// `[[T; NV]; NV]`.
-fn square(mb: &MultiBody) -> Returns {
-    Returns::One(Shape::Matrix(mb.nv(), mb.nv()))
-}
-
-/// `[[T; n]; m]` of `(rows, cols)`.
-fn matrix(rows: usize, cols: usize) -> Returns {
-    Returns::One(Shape::Matrix(rows, cols))
-}
-
-/// The number of frames of the frame functions ([`MultiBody::frames`]).
-fn frames(mb: &MultiBody) -> usize {
-    mb.frames.len()
-}
-
-/// Whether frames were asked for ([`crate::Config::frames`]), on either root.
-fn has_frames(mb: &MultiBody) -> bool {
-    !mb.frames.is_empty()
-}
-
-/// Every robot has the function, a floating base too.
-fn always(_: &MultiBody) -> bool {
-    true
-}
-
-/// Only a fixed-base robot has the function: it is not written for a
-/// floating base yet ([`crate::multibody::Root`]).
-pub(super) fn fixed_base(mb: &MultiBody) -> bool {
-    !mb.is_floating()
-}
-
-/// Only a floating-base robot has it (`integrate`, `difference`).
-fn floating_base(mb: &MultiBody) -> bool {
-    mb.is_floating()
-}
-
-/// A row's `available`, [`fixed_base`] when the row does not say.
-macro_rules! available {
-    () => {
-        fixed_base
-    };
-    ($f:expr) => {
-        $f
-    };
-}
-
-macro_rules! functions {
-    ($(
-        $variant:ident {
-            name: $name:literal,
-            args: [$($arg:ident),+],
-            shape: $shape:expr,
-            default: $default:literal,
-            $(inverts_mass_matrix: $inverts:literal,)?
-            $(batch: $batch:literal,)?
-            $(available: $available:expr,)?
-            recursion: $recursion:expr,
-            $(alternative: $alternative:expr,)?
-            doc: $doc:literal $(,)?
-        }
-    )*) => {
-        /// The functions kanegen generates, one per row of `trace::SPECS`.
-        #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
-        pub enum Function {
-            $(
-                #[doc = concat!("`", $name, "(", stringify!($($arg),+), ")`: ", $doc)]
-                #[doc = ""]
-                #[doc = concat!("In the default set [`Function::ALL`]: `", stringify!($default), "`.")]
-                $variant,
-            )*
-        }
-
-        pub(super) const TABLE: [Spec; [$(stringify!($variant)),*].len()] = [$(
-            Spec {
-                function: Function::$variant,
-                name: $name,
-                args: &[$(stringify!($arg)),+],
-                shape: $shape,
-                doc: $doc,
-                recursion: $recursion,
-                alternatives: &[$($alternative)?],
-                reference: $recursion,
-                default: $default,
-                inverts_mass_matrix: false $(|| $inverts)?,
-                batch: false $(|| $batch)?,
-                available: available!($($available)?),
-            },
-        )*];
-    };
-}
-
-/// The outputs of a matrix-valued recursion, row-major.
-fn flat<T, R: IntoIterator<Item = T>>(rows: impl IntoIterator<Item = R>) -> Vec<T> {
-    rows.into_iter().flatten().collect()
-}
 
 functions! {
     ForwardKinematics {
