@@ -22,12 +22,13 @@
 
 #[path = "common/generated_code.rs"]
 mod generated_code;
+#[path = "common/random_tree.rs"]
+mod random_tree;
 
-use kanegen_codegen::description::{Description, JointSpec, Options, Placement};
 use kanegen_codegen::math::{Mat3, Vec3};
-use kanegen_codegen::model::{Friction, JointKind, Limits, Link};
 use kanegen_codegen::rng::SplitMix64;
 use kanegen_codegen::{algo, trace, Config, Function, MultiBody};
+use random_tree::random_tree;
 use std::fmt::Write as _;
 
 const SOLO12: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../robots/solo12.urdf");
@@ -181,64 +182,6 @@ fn generated_code_equals_pinocchio() {
     }
     eprintln!("generated centroidal rows against Pinocchio: max relative error {worst:.1e}");
     let _ = std::fs::remove_dir_all(&dir);
-}
-
-fn link(rng: &mut SplitMix64) -> Link {
-    let mass = rng.uniform(0.3, 4.0);
-    let [x, y, z] = [rng.uniform(0.02, 0.3), rng.uniform(0.02, 0.3), rng.uniform(0.02, 0.3)];
-    let diag = [mass * (y * y + z * z) / 12.0, mass * (x * x + z * z) / 12.0, mass * (x * x + y * y) / 12.0];
-    let r = kanegen_codegen::math::Iso::from_xyz_rpy([0.0; 3], rng.array(3.0)).rot;
-    let inertia = kanegen_codegen::math::rotate_inertia(&r, [diag[0], 0.0, 0.0, diag[1], 0.0, diag[2]]);
-    Link { mass, com: rng.array(0.2), inertia }
-}
-
-/// A random tree of `n` moving joints (revolute and prismatic, skew axes,
-/// rotated origins, fixed joints carrying mass, friction and armature),
-/// with a floating or a fixed base.
-fn random_tree(seed: u64, n: usize, floating: bool) -> MultiBody {
-    let mut rng = SplitMix64::new(seed);
-    let mut joints: Vec<JointSpec> = Vec::new();
-    let (mut moving, mut k) = (0, 0);
-    while moving < n {
-        let p = (rng.unit() * (joints.len() + 1) as f64) as usize;
-        let parent = joints.get(p).map_or("base".to_string(), |j: &JointSpec| j.child.clone());
-        let u = rng.unit();
-        let kind = match u {
-            _ if k > 0 && u < 0.15 => JointKind::Fixed,
-            _ if u < 0.35 => JointKind::Prismatic,
-            _ => JointKind::Revolute,
-        };
-        let axis =
-            if rng.unit() < 0.5 { [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]][k % 3] } else { rng.array(1.0) };
-        moving += usize::from(kind != JointKind::Fixed);
-        let coefficient = |rng: &mut SplitMix64, hi: f64| if rng.unit() < 0.5 { rng.uniform(0.0, hi) } else { 0.0 };
-        joints.push(JointSpec {
-            name: format!("j{k}"),
-            parent,
-            child: format!("l{k}"),
-            kind,
-            placement: Placement::Origin { xyz: rng.array(0.3), rpy: rng.array(3.0), axis },
-            offset: 0.0,
-            limits: Limits::default(),
-            link: link(&mut rng),
-            mimic: false,
-            friction: Friction { viscous: coefficient(&mut rng, 2.0), coulomb: 0.0 },
-            armature: coefficient(&mut rng, 0.5),
-        });
-        k += 1;
-    }
-    let base_link = link(&mut rng);
-    let d = Description {
-        name: "random".into(),
-        gravity: [0.1, -0.3, -9.81],
-        base: "base".into(),
-        joints,
-        base_link,
-        floating,
-    };
-    // The last link as the tip (a fixed base with several leaves needs one).
-    let tip = Some(format!("l{}", k - 1));
-    d.multibody(&Options { tip, ..Options::default() }).expect("random trees are valid")
 }
 
 /// A random state: `q` (a unit quaternion for a floating base), `v`, `a`.

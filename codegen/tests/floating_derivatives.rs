@@ -20,12 +20,17 @@
 //!
 //! Pinocchio's values: `floating_derivatives_pinocchio.rs`.
 
-#[path = "common/random_floating.rs"]
-mod random_floating;
+#[path = "common/random_tree.rs"]
+mod random_tree;
 
 use kanegen_codegen::differentiate::Differentiable;
 use kanegen_codegen::{algo, trace, Config, Function, MultiBody};
-use random_floating::{random_tree, rel_err, state};
+use random_tree::{rel_err, state};
+
+/// A random floating tree of `n` moving joints ([`random_tree::random_tree`]).
+fn random_tree(seed: u64, n: usize) -> MultiBody {
+    random_tree::random_tree(seed, n, true)
+}
 
 const TREE: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data/floating/tree.urdf");
 const SOLO12: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../robots/solo12.urdf");

@@ -10,11 +10,16 @@
 //! skew: `floating_derivatives.rs`). Also the ways to load a floating base
 //! and the errors for what it does not have.
 
-#[path = "common/random_floating.rs"]
-mod random_floating;
+#[path = "common/random_tree.rs"]
+mod random_tree;
 
 use kanegen_codegen::{algo, trace, Config, Error, Function, MultiBody};
-use random_floating::{random_tree, rel_err, state};
+use random_tree::{rel_err, state};
+
+/// A random floating tree of `n` moving joints ([`random_tree::random_tree`]).
+fn random_tree(seed: u64, n: usize) -> MultiBody {
+    random_tree::random_tree(seed, n, true)
+}
 
 const TREE: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data/floating/tree.urdf");
 const TREE_WORLD: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data/floating/tree_world.urdf");

@@ -1,4 +1,8 @@
-//! Seeded random trees for the recursion tests, fixed or floating.
+//! Seeded random trees and states for the recursion tests, fixed or
+//! floating (`articulated_body.rs`, `centroidal.rs`, `floating_identities.rs`,
+//! `floating_derivatives.rs`): revolute and prismatic joints, rotated origins
+//! and skew axes, fixed joints carrying mass (some onto the base), joint
+//! friction and armature.
 #![allow(dead_code)]
 
 use kanegen_codegen::description::{Description, JointSpec, Options, Placement};
@@ -6,6 +10,7 @@ use kanegen_codegen::model::{Friction, JointKind, Limits, Link};
 use kanegen_codegen::rng::SplitMix64;
 use kanegen_codegen::MultiBody;
 
+/// A random link: 0.3–4 kg, a box's inertia turned at random, its centre of mass within 0.2 m.
 pub fn link(rng: &mut SplitMix64) -> Link {
     let mass = rng.uniform(0.3, 4.0);
     let [x, y, z] = [rng.uniform(0.02, 0.3), rng.uniform(0.02, 0.3), rng.uniform(0.02, 0.3)];
@@ -79,4 +84,13 @@ pub fn state(mb: &MultiBody, seed: u64) -> (Vec<f64>, Vec<f64>, Vec<f64>, Vec<f6
     }
     q.extend(rng.vec(mb.dof(), 1.5));
     (q, rng.vec(mb.nv(), 1.0), rng.vec(mb.nv(), 3.0), rng.vec(mb.nu(), 10.0))
+}
+
+/// The largest difference over the largest magnitude of `b` (or 1).
+#[track_caller]
+pub fn rel_err(a: &[f64], b: &[f64]) -> f64 {
+    assert_eq!(a.len(), b.len());
+    let d =
+        a.iter().zip(b).map(|(x, y)| (x - y).abs()).fold(0.0, |m: f64, d| if d.is_nan() { f64::NAN } else { m.max(d) });
+    d / b.iter().map(|y| y.abs()).fold(1.0, f64::max)
 }
