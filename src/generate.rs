@@ -313,7 +313,7 @@ mod tests {
              mass_matrix_with_payload, bias_with_payload, forward_dynamics_with_payload, task_space_inertia, \
              task_space_inertia_damped, task_space_terms, manipulability, inverse_kinematics, kane_torques, \
              frame_placements, frame_jacobians, frame_jacobians_dot_v, integrate, difference, center_of_mass, \
-             center_of_mass_jacobian, centroidal_momentum_matrix, centroidal_momentum_matrix_dot_v or contact_dynamics)"
+             center_of_mass_jacobian, centroidal_momentum_matrix, centroidal_momentum_matrix_dot_v, contact_dynamics or impulse_dynamics)"
         );
     }
 }

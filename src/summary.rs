@@ -94,7 +94,9 @@ pub fn generated(f: Function, a: &Arguments<f64>) -> Vec<f64> {
         // The generated UR10 has no frames (`Config::frames`): no outputs, as its `MultiBody` has none.
         Function::FramePlacements | Function::FrameJacobians | Function::FrameJacobiansDotV => Vec::new(),
         // The UR10 has a fixed base: the floating base's functions have no outputs.
-        Function::Integrate | Function::Difference | Function::ContactDynamics => Vec::new(),
+        Function::Integrate | Function::Difference | Function::ContactDynamics | Function::ImpulseDynamics => {
+            Vec::new()
+        }
         // Not in the default set, so not in the generated UR10 (only `Function::ALL` is compared).
         Function::CenterOfMass
         | Function::CenterOfMassJacobian

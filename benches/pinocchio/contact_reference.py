@@ -22,7 +22,11 @@ shortest repr that round-trips the double:
   most states): `ddq` (v-dot) and `lambda_c` (each foot's force exerted on the
   robot, world axes, N), solving M v-dot + b = S^T tau + J_c^T f,
   J_c v-dot + gamma = 0. Checked here against `constraintDynamics` with four
-  3D `RigidConstraintModel`s (LOCAL_WORLD_ALIGNED) at kd = 0.
+  3D `RigidConstraintModel`s (LOCAL_WORLD_ALIGNED) at kd = 0;
+- impulse_dynamics: `impulseDynamics(model, data, q, v, J_c, 0.0)`, a
+  perfectly inelastic impact of the four feet: `dq_after` (v+) and
+  `impulse_c` (each foot's impulse on the robot, world axes, N s), solving
+  M (v+ - v) = J_c^T impulse, J_c v+ = 0.
 """
 import pathlib
 import sys
@@ -101,11 +105,16 @@ def main(out):
             vdot2 = pin.constraintDynamics(model, data, q, v, tau_full, cms, cds)
             assert np.abs(vdot2 - vdot).max() < 1e-8 * max(1.0, np.abs(vdot).max()), (vdot2, vdot)
             assert np.abs(data.lambda_c - forces).max() < 1e-8 * max(1.0, np.abs(forces).max())
+        v_after = pin.impulseDynamics(model, data, q, v, jc, 0.0, 0.0).copy()
+        impulses = data.impulse_c.copy()
+        assert np.abs(mass @ (v_after - v) - jc.T @ impulses).max() < 1e-9
+        assert np.abs(jc @ v_after).max() < 1e-9
         lines += ["[[state]]", f"q = {vec(q)}", f"v = {vec(v)}", f"tau = {vec(tau)}",
                   f"baumgarte_kd = {num(KD[k])}",
                   f"frame_placements = {stack(placements)}", f"frame_jacobians = {stack(jacs)}",
                   f"frame_jacobians_dot_v = {mat(acc)}",
-                  f"contact_accelerations = {vec(vdot)}", f"contact_forces = {mat(forces.reshape(4, 3))}", ""]
+                  f"contact_accelerations = {vec(vdot)}", f"contact_forces = {mat(forces.reshape(4, 3))}",
+                  f"impulse_velocities = {vec(v_after)}", f"impulses = {mat(impulses.reshape(4, 3))}", ""]
     (out / "solo12_contacts.toml").write_text("\n".join(lines))
 
 

@@ -20,11 +20,12 @@ fn call(mb: &MultiBody, f: Function, args: &[&[f64]]) -> Vec<f64> {
 
 #[test]
 fn frames_and_contact_dynamics_equal_pinocchio() {
-    let cases: [(Function, &[&str], &[&str]); 4] = [
+    let cases: [(Function, &[&str], &[&str]); 5] = [
         (Function::FramePlacements, &["q"], &["frame_placements"]),
         (Function::FrameJacobians, &["q"], &["frame_jacobians"]),
         (Function::FrameJacobiansDotV, &["q", "v"], &["frame_jacobians_dot_v"]),
         (Function::ContactDynamics, &["q", "v", "tau"], &["contact_accelerations", "contact_forces"]),
+        (Function::ImpulseDynamics, &["q", "v"], &["impulse_velocities", "impulses"]),
     ];
     let mut worst = Vec::new();
     for (f, args, keys) in cases {
@@ -130,9 +131,38 @@ fn contact_dynamics_holds_the_contacts_and_the_equations_of_motion() {
     }
 }
 
+/// A landing: `J_c v⁺ = 0` and `M (v⁺ − v) = J_cᵀ Λ`, at the seeded states,
+/// on the recursion and the graph; and the impact takes kinetic energy,
+/// never gives it (`½ v⁺ᵀ M v⁺ ≤ ½ vᵀ M v`).
+#[test]
+fn impulse_dynamics_stops_the_feet_and_conserves_momentum_through_them() {
+    let mb = robot(0.0);
+    let nv = mb.nv();
+    let traced = trace::trace(&mb, Function::ImpulseDynamics);
+    for s in states() {
+        let (q, v) = (flat(&s["q"]), flat(&s["v"]));
+        for out in [call(&mb, Function::ImpulseDynamics, &[&q, &v]), traced.eval(&[&q, &v])] {
+            let (after, impulses) = out.split_at(nv);
+            let (jc, _) = contact_rows(&mb, &q, &v);
+            let feet: Vec<f64> = jc.iter().map(|row| row.iter().zip(after).map(|(a, b)| a * b).sum()).collect();
+            assert!(max_abs(&feet) < 1e-10, "J_c v⁺ = {:e}", max_abs(&feet));
+            let m = call(&mb, Function::MassMatrix, &[&q]);
+            let jtl: Vec<f64> = (0..nv).map(|k| (0..12).map(|i| jc[i][k] * impulses[i]).sum()).collect();
+            let momentum: Vec<f64> =
+                (0..nv).map(|i| (0..nv).map(|j| m[i * nv + j] * (after[j] - v[j])).sum::<f64>() - jtl[i]).collect();
+            let scale = max_abs(&jtl).max(1.0);
+            assert!(max_abs(&momentum) < 1e-10 * scale, "M (v⁺ − v) − J_cᵀ Λ = {:e}", max_abs(&momentum));
+            let energy =
+                |x: &[f64]| (0..nv).map(|i| (0..nv).map(|j| x[i] * m[i * nv + j] * x[j]).sum::<f64>()).sum::<f64>();
+            assert!(energy(after) <= energy(&v) * (1.0 + 1e-12), "the impact gave energy");
+        }
+    }
+}
+
 #[test]
 fn the_generated_module_has_the_contact_constants_in_rust_and_c() {
-    let g = solo12::config(5.0).functions(&[Function::ContactDynamics]).f32(false).generate().unwrap();
+    let both = [Function::ContactDynamics, Function::ImpulseDynamics];
+    let g = solo12::config(5.0).functions(&both).f32(false).generate().unwrap();
     for needle in [
         "pub const NUM_CONTACTS: usize = 4;",
         r#"pub const CONTACT_NAMES: [&str; 4] = ["FL_FOOT", "FR_FOOT", "HL_FOOT", "HR_FOOT"];"#,
@@ -141,16 +171,24 @@ fn the_generated_module_has_the_contact_constants_in_rust_and_c() {
         "pub const NU: usize = 12;",
         "pub fn contact_dynamics(",
         "-> ([f64; 18], [[f64; 3]; 4])",
+        "pub fn impulse_dynamics(q: &[f64; 19], qd: &[f64; 18]) -> ([f64; 18], [[f64; 3]; 4])",
     ] {
         assert!(g.code.contains(needle), "no `{needle}` in the Rust module");
     }
     let na = solo12::config(5.0).functions(&[Function::ContactDynamics]).f32(false).nalgebra(true).generate().unwrap();
     let na = &na.code[na.code.find("pub mod na").expect("an na module")..];
     assert!(na.contains("pub fn contact_dynamics("), "no contact_dynamics in the na module");
-    let c =
-        solo12::config(5.0).functions(&[Function::ContactDynamics]).lang(kanegen_codegen::Lang::C).generate().unwrap();
+    let c = solo12::config(5.0).functions(&both).lang(kanegen_codegen::Lang::C).generate().unwrap();
     let header = c.header.unwrap();
-    for needle in ["_NUM_CONTACTS 4", "_contact_names[", "_BAUMGARTE_KD 5.0", "contact_dynamics(", "forces[4][3]"] {
+    for needle in [
+        "_NUM_CONTACTS 4",
+        "_contact_names[",
+        "_BAUMGARTE_KD 5.0",
+        "contact_dynamics(",
+        "forces[4][3]",
+        "impulse_dynamics(",
+        "impulses[4][3]",
+    ] {
         assert!(header.contains(needle), "no `{needle}` in the C header");
     }
 }
@@ -174,6 +212,8 @@ fn bad_contacts_are_errors_naming_the_link() {
     assert!(e.contains("baumgarte") && e.contains("-1"), "{e}");
     let e = problem(floating().contacts(&FEET).baumgarte(f64::NAN));
     assert!(e.contains("baumgarte"), "{e}");
+    let e = problem(floating().functions(&[Function::ImpulseDynamics]));
+    assert!(e.contains("`impulse_dynamics` needs contacts") && e.contains("--contacts"), "{e}");
     let e = problem(floating().functions(&[Function::ContactDynamics]));
     assert!(e.contains("needs contacts") && e.contains("--contacts"), "{e}");
 }

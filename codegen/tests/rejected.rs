@@ -219,7 +219,8 @@ fn singular_mass_matrix_only_for_forward_dynamics() {
             "task_space_inertia",
             "task_space_inertia_damped",
             "task_space_terms",
-            "contact_dynamics"
+            "contact_dynamics",
+            "impulse_dynamics"
         ]
     );
 }

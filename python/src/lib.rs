@@ -91,6 +91,7 @@ methods! {
     centroidal_momentum_matrix(q) => CentroidalMomentumMatrix;
     centroidal_momentum_matrix_dot_v(q, qd) => CentroidalMomentumMatrixDotV;
     contact_dynamics(q, qd, tau) => ContactDynamics;
+    impulse_dynamics(q, qd) => ImpulseDynamics;
 }
 
 /// Functions as `(name, argument names)`.

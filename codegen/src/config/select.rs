@@ -60,6 +60,13 @@ impl Config {
             (false, None) => functions.extend(FRAMES),
             _ => {}
         }
+        if mb.contacts.is_empty() && functions.contains(&Function::ImpulseDynamics) {
+            return Err(description::invalid(
+                "functions",
+                "`impulse_dynamics` needs contacts: name their links with `--contacts LINK,…` or `Config::contacts`",
+            )
+            .into());
+        }
         let dynamics = functions.contains(&Function::ContactDynamics);
         match (mb.contacts.is_empty(), dynamics) {
             (true, true) => Err(description::invalid(

@@ -312,6 +312,7 @@ fn output_names(f: Function, returns: &Returns) -> Vec<String> {
         Function::CentroidalMomentumMatrix => &["ag"],
         Function::CentroidalMomentumMatrixDotV => &["ag_dot_v"],
         Function::ContactDynamics => &["vd", "forces"],
+        Function::ImpulseDynamics => &["v_after", "impulses"],
     };
     let wanted = match returns {
         Returns::Struct { .. } => 1,

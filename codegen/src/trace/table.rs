@@ -492,4 +492,20 @@ functions! {
               `M v̇ + b = Sᵀ τ + J_cᵀ f` and `J_c v̇ + J̇_c v = −K_d J_c v` (`K_d = BAUMGARTE_KD`, 1/s), as \
               Pinocchio's forwardDynamics with the stacked contact Jacobian: LDLᵀ of `M`, then of `J_c M⁻¹ J_cᵀ`.",
     }
+    ImpulseDynamics {
+        name: "impulse_dynamics",
+        args: [q, qd],
+        shape: |mb| {
+            let [nv, c] = algo::contact::sizes(mb);
+            Returns::Tuple(vec![Shape::Vector(nv), Shape::Matrix(c, 3)])
+        },
+        default: false,
+        inverts_mass_matrix: true,
+        available: |mb| !mb.contacts.is_empty(),
+        recursion: |mb, a| algo::contact::impulse_outputs(mb, a[0], a[1]),
+        doc: "A landing at `CONTACT_NAMES`: `(v⁺, Λ)`, the velocity just after the contacts close in a perfectly \
+              inelastic impact (layout of `qd`) and each contact's impulse on the robot (world axes, N·s), solving \
+              `M (v⁺ − q̇) = J_cᵀ Λ` and `J_c v⁺ = 0` with `contact_dynamics`' factorisation, as Pinocchio's \
+              impulseDynamics with restitution 0.",
+    }
 }

@@ -52,7 +52,8 @@ fn every_function_is_described_once() {
             Function::CenterOfMassJacobian,
             Function::CentroidalMomentumMatrix,
             Function::CentroidalMomentumMatrixDotV,
-            Function::ContactDynamics
+            Function::ContactDynamics,
+            Function::ImpulseDynamics
         ]
     );
     assert_eq!(Function::from_name("inverse"), None);

@@ -17,7 +17,7 @@ use std::fmt::Write as _;
 
 /// The module constants of the Rust output, and whether C's is a macro
 /// (`UR10_DOF`) rather than an array (`ur10_joint_names`).
-pub(super) const CONSTANTS: [(&str, bool); 11] = [
+pub(super) const CONSTANTS: [(&str, bool); 14] = [
     ("DOF", true),
     ("JOINT_NAMES", false),
     ("POSITION_LIMITS", false),
@@ -29,6 +29,9 @@ pub(super) const CONSTANTS: [(&str, bool); 11] = [
     ("BASE_PARAMETER_NAMES", false),
     ("NUM_FRAMES", true),
     ("FRAME_NAMES", false),
+    ("NUM_CONTACTS", true),
+    ("CONTACT_NAMES", false),
+    ("BAUMGARTE_KD", true),
 ];
 
 /// How the C files name things and spell their comments.
@@ -138,6 +141,7 @@ fn spelling(c: char) -> Option<&'static str> {
         '¹' => "1",
         '⁰' => "^0",
         '⁻' => "^-",
+        '⁺' => "^+",
         'ᵀ' => "^T",
         'Ṁ' => "Mdot",
         'ċ' => "cdot",

@@ -287,7 +287,9 @@ fn comments_use_c_names() {
     let header = c_files_with_frames(&t, CMath::Poly, &["palm", "tip"]).header;
     assert!(header.contains("static const char *const arm_frame_names[ARM_NUM_FRAMES] = {\"palm\", \"tip\"};"));
     assert!(!c_files(&t, CMath::Poly).header.contains("FRAMES"), "no frames, no frame constants");
-    for (rust, _) in comments::CONSTANTS {
+    // (The contact constants are declared with contacts only: codegen/tests/contact_dynamics.rs checks them.)
+    let contact = ["NUM_CONTACTS", "CONTACT_NAMES", "BAUMGARTE_KD"];
+    for (rust, _) in comments::CONSTANTS.into_iter().filter(|(r, _)| !contact.contains(r)) {
         let c = words.constant(rust).unwrap();
         let declared = header.contains(&format!(" {c}[")) || header.contains(&format!("#define {c} "));
         assert!(declared, "{rust}: `{c}` is not declared:\n{header}");
