@@ -5,10 +5,8 @@
 //! prismatic joints, skew axes, rotated origins, fixed joints carrying
 //! mass, viscous friction and armature).
 
-#[path = "common/dh_chain.rs"]
-mod dh_chain;
-#[path = "common/random_tree.rs"]
-mod random_tree;
+use crate::common::dh_chain;
+use crate::common::random_tree;
 
 use kanegen_codegen::algo;
 use random_tree::{random_tree, state};

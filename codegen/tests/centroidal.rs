@@ -20,10 +20,8 @@
 //! - without gravity and with zero joint torques, the free-floating motion
 //!   conserves `h_G` (RK4 of `forward_dynamics` and `integrate`).
 
-#[path = "common/generated_code.rs"]
-mod generated_code;
-#[path = "common/random_tree.rs"]
-mod random_tree;
+use crate::common::generated_code;
+use crate::common::random_tree;
 
 use kanegen_codegen::math::{Mat3, Vec3};
 use kanegen_codegen::rng::SplitMix64;

@@ -6,8 +6,7 @@
 //! against central differences along `integrate`, the KKT equations to
 //! 1e-10, and the errors of bad contacts.
 
-#[path = "common/solo12.rs"]
-mod solo12;
+use crate::common::solo12;
 
 use kanegen_codegen::{trace, Config, Function, MultiBody};
 use solo12::{flat, max_abs, rel_err, robot, states, FEET, SOLO};

@@ -7,10 +7,8 @@
 //! `g_b(q) = J_{c,b}ᵀ λ` (`J_{c,b}` the 12 × 6 base columns of the feet's
 //! stacked linear Jacobian), `τ = g_j(q) − J_{c,j}ᵀ λ`.
 
-#[path = "common/generated_code.rs"]
-mod generated_code;
-#[path = "common/solo12.rs"]
-mod solo12;
+use crate::common::generated_code;
+use crate::common::solo12;
 
 use kanegen_codegen::{trace, Function, MultiBody};
 use solo12::{flat, max_abs, rel_err, robot, states, total_mass};

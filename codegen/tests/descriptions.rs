@@ -11,8 +11,7 @@ fn repo(path: &str) -> PathBuf {
 
 use kanegen_codegen::rng::SplitMix64 as Rng;
 
-#[path = "common/generated_code.rs"]
-mod generated_code;
+use crate::common::generated_code;
 
 fn rel_err(a: &[f64], b: &[f64]) -> f64 {
     let d = a.iter().zip(b).map(|(x, y)| (x - y).abs()).fold(0.0, f64::max);

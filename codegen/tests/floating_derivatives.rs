@@ -20,8 +20,7 @@
 //!
 //! Pinocchio's values: `floating_derivatives_pinocchio.rs`.
 
-#[path = "common/random_tree.rs"]
-mod random_tree;
+use crate::common::random_tree;
 
 use kanegen_codegen::differentiate::Differentiable;
 use kanegen_codegen::{algo, trace, Config, Function, MultiBody};

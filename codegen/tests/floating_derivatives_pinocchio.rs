@@ -9,8 +9,7 @@
 //! module compiled with `rustc -O`, each to 1e-9 relative (to the largest
 //! entry of the whole output, or 1).
 
-#[path = "common/generated_code.rs"]
-mod generated_code;
+use crate::common::generated_code;
 
 use kanegen_codegen::{trace, Config, Function, MultiBody};
 use std::fmt::Write as _;

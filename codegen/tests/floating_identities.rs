@@ -10,8 +10,7 @@
 //! skew: `floating_derivatives.rs`). Also the ways to load a floating base
 //! and the errors for what it does not have.
 
-#[path = "common/random_tree.rs"]
-mod random_tree;
+use crate::common::random_tree;
 
 use kanegen_codegen::{algo, trace, Config, Error, Function, MultiBody};
 use random_tree::{rel_err, state};

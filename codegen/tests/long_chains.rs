@@ -9,11 +9,9 @@ use kanegen_codegen::rng::SplitMix64;
 use kanegen_codegen::{algo, Config, Description, Function};
 use std::f64::consts::FRAC_PI_2;
 
-#[path = "common/generated_code.rs"]
-mod generated_code;
+use crate::common::generated_code;
 
-#[path = "common/dh_chain.rs"]
-mod dh_chain;
+use crate::common::dh_chain;
 
 const JOINTS: usize = 12;
 

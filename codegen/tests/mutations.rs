@@ -130,7 +130,7 @@ fn files_in(dir: &Path) -> Vec<String> {
 fn mutated_ur10_urdfs_are_refused_with_a_line_or_generated_whole() {
     let root = std::env::temp_dir().join(format!("kanegen-mutations-{}", std::process::id()));
     let start = Instant::now();
-    // Another seed explores further: KANEGEN_MUTATION_SEED=7 cargo test --release --test mutations
+    // Another seed explores further: KANEGEN_MUTATION_SEED=7 cargo test --release -p kanegen-codegen --test suite mutations::
     let seed = std::env::var("KANEGEN_MUTATION_SEED").ok().and_then(|s| s.parse().ok()).unwrap_or(26);
     let mut rng = SplitMix64::new(seed);
     let (mut refused, mut accepted, mut ran) = (0, 0, 0);

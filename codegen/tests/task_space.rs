@@ -11,8 +11,7 @@ use kanegen_codegen::rng::SplitMix64;
 use kanegen_codegen::trace::Arguments;
 use kanegen_codegen::{algo, trace, Config, Function, MultiBody};
 
-#[path = "common/generated_code.rs"]
-mod generated_code;
+use crate::common::generated_code;
 
 type M = Vec<Vec<f64>>;
 
