@@ -7,7 +7,12 @@ use kanegen_codegen::{Config, Function, Lang, Robot};
 fn ur10_c(config: impl FnOnce(Config) -> Config) -> (String, String) {
     let every: Vec<Function> = Function::EVERY
         .into_iter()
-        .filter(|f| !matches!(f, Function::Integrate | Function::Difference | Function::ContactDynamics))
+        .filter(|f| {
+            !matches!(
+                f,
+                Function::Integrate | Function::Difference | Function::ContactDynamics | Function::ImpulseDynamics
+            )
+        })
         .collect();
     let ur10 = Config::new(Robot::ur10()).lang(Lang::C).frames(&["elbow", "wrist3"]);
     let generated = config(ur10.functions(&every)).generate().unwrap();
