@@ -190,9 +190,11 @@ impl Robot {
             Function::Integrate | Function::Difference => {
                 "only for a floating base, which the Python package does not load yet (docs/floating-base.md)".into()
             }
-            Function::ContactDynamics | Function::ImpulseDynamics => "only for a floating base with contacts (`--contacts`), which the Python \
-                                          package does not load yet (docs/contacts.md)"
-                .into(),
+            Function::ContactDynamics | Function::ImpulseDynamics => {
+                "only for a floating base with contacts (`--contacts`), which the Python package does not load yet \
+                 (docs/contacts.md)"
+                    .into()
+            }
             _ => format!("the robot `{}` does not have it (see `Robot.functions`)", self.mb.name),
         }
     }
