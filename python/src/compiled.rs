@@ -19,7 +19,7 @@
 //! what the source is generated from (this extension module's own bytes,
 //! the robot file's bytes and the options) and the compiler to `KEY`.
 
-use crate::engine::output_len;
+use crate::layout::output_len;
 use crate::shim;
 use kanegen_codegen::{Config, Function, Lang, MultiBody};
 use sha2::{Digest, Sha256};

@@ -5,6 +5,7 @@
 //! (row-major), so that the Python face is the same for both.
 
 use crate::compiled::Library;
+use crate::layout::output_len;
 use kanegen_codegen::ik::{self, kernel};
 use kanegen_codegen::{Function, MultiBody};
 use std::sync::Arc;
@@ -16,16 +17,6 @@ pub enum Engine {
     Reference,
     /// The generated C, compiled and loaded.
     Compiled(Arc<Library>),
-}
-
-/// The number of `f64` outputs of `f` per state: its parts, and for
-/// `inverse_kinematics` the 8 slots' angles, then 8 valid flags and 8
-/// status codes.
-pub fn output_len(f: Function, mb: &MultiBody) -> usize {
-    match f {
-        Function::InverseKinematics => ik::SLOTS * mb.dof() + 2 * ik::SLOTS,
-        _ => f.shape(mb).len(),
-    }
 }
 
 impl Engine {

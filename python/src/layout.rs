@@ -3,9 +3,18 @@
 //! and the parts of the flat output (their shapes and where they start).
 
 use crate::args::state_dims;
-use crate::engine::output_len;
 use kanegen_codegen::trace::{Returns, Shape};
 use kanegen_codegen::{ik, Function, MultiBody};
+
+/// The number of `f64` outputs of `f` per state: its parts, and for
+/// `inverse_kinematics` the 8 slots' angles, then 8 valid flags and 8
+/// status codes.
+pub fn output_len(f: Function, mb: &MultiBody) -> usize {
+    match f {
+        Function::InverseKinematics => ik::SLOTS * mb.dof() + 2 * ik::SLOTS,
+        _ => f.shape(mb).len(),
+    }
+}
 
 /// The most arguments a function takes.
 pub const MAX_ARGS: usize = 4;

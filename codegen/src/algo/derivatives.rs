@@ -6,14 +6,12 @@
 
 use super::{
     body_poses, forward_dynamics, forward_pass, jacobian, local_transforms, mass_matrix, mass_matrix_inverse, rnea,
+    Matrix,
 };
 use crate::differentiate::{lift, Differentiable};
 use crate::math::Vec3;
 use crate::multibody::MultiBody;
 use crate::scalar::Scalar;
-
-/// A matrix as rows.
-pub type Matrix<S> = Vec<Vec<S>>;
 
 /// `a · b` of two matrices.
 fn mat_mul<S: Scalar>(a: &Matrix<S>, b: &Matrix<S>) -> Matrix<S> {

@@ -221,7 +221,8 @@ pub fn mass_matrix<S: Scalar>(mb: &MultiBody, q: &[S]) -> Vec<Vec<S>> {
 /// acceleration in base axes (m/s², rad/s²), then the joints'.
 pub fn forward_dynamics<S: Scalar>(mb: &MultiBody, q: &[S], v: &[S], tau: &[S]) -> Vec<S> {
     let m = mass_matrix(mb, q);
-    let b = super::root::bias(mb, q, v);
+    // The bias b(q, v) = τ(q, v, 0), friction included.
+    let b = rnea(mb, q, v, &vec![S::zero(); mb.nv()]);
     let mut rhs: Vec<S> =
         b.into_iter().enumerate().map(|(k, b)| if k < 6 { -b } else { tau[k - 6].clone() - b }).collect();
     rhs.reverse();

@@ -20,7 +20,7 @@
 //! In body axes `J_k` depends on the joints only, so `J̇_k` is its
 //! derivative along the joint rates ([`Differentiable::jvp`]).
 
-use super::derivatives::Matrix;
+use super::Matrix;
 use super::{forward_pass_from, local_transforms, BodyMotion};
 use crate::differentiate::Differentiable;
 use crate::inertia::SpatialInertia;

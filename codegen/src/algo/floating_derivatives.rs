@@ -12,8 +12,8 @@
 //! [`Differentiable`]: exact, branch-free, the same code over `f64`
 //! (dual numbers, the reference) and over symbols (the generated code).
 
-use super::derivatives::Matrix;
 use super::floating::{self, base_rotation, reversed, tangent_directions, tangent_vector};
+use super::Matrix;
 use super::{body_poses, frames, ldlt, ldlt_substitute, local_transforms, BodyMotion};
 use crate::differentiate::{lift, Differentiable};
 use crate::math::Vec3;

@@ -17,6 +17,9 @@
 //! elements; a shorter slice panics on indexing, as slices do. (The
 //! generated functions take fixed-size arrays, so they cannot.)
 
+/// A matrix as rows.
+pub type Matrix<S> = Vec<Vec<S>>;
+
 pub mod aba;
 pub mod centroidal;
 pub mod contact;

@@ -3,7 +3,7 @@
 //! [`super::floating`] for a floating one. The choice is the model's
 //! structure, made once per trace, never a scalar's value.
 
-use super::derivatives::Matrix;
+use super::Matrix;
 use crate::differentiate::Differentiable;
 use crate::multibody::MultiBody;
 use crate::scalar::Scalar;
