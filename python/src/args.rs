@@ -61,7 +61,7 @@ pub fn shape_text(dims: &[usize]) -> String {
 pub fn state_dims(name: &str, len: usize) -> Vec<usize> {
     match name {
         "pose" => vec![4, 4],
-        "lambda" => vec![],
+        "lambda" | "dt" => vec![],
         _ => vec![len],
     }
 }

@@ -93,7 +93,7 @@ impl Layout {
         let args = f
             .args()
             .iter()
-            .zip(f.arg_lens(mb.dof()))
+            .map(|a| (a, kanegen_codegen::trace::model_arg_len(a, mb)))
             .map(|(a, len)| Arg { name: python_name(a), dims: state_dims(a, len), len })
             .collect();
         let mut start = 0;

@@ -32,6 +32,8 @@ pub struct Robot {
     pub(crate) mb: Arc<MultiBody>,
     /// The functions the robot has, in table order.
     functions: Vec<Function>,
+    /// Whether `functions` is the subset asked for by `Robot(…, functions=[…])`.
+    chosen: bool,
     /// Each function's layout, by [`Function`] (`None`: the robot does not have it).
     layouts: Vec<Option<Layout>>,
     /// The file, if loaded from one.
@@ -51,6 +53,24 @@ fn failed(e: impl std::fmt::Display) -> PyErr {
     KanegenError::new_err(e.to_string())
 }
 
+/// `available` narrowed to the functions named in `only` (in table order),
+/// or all of them; an unknown or unavailable name is an error naming it.
+fn chosen_functions(mb: &MultiBody, available: Vec<Function>, only: Option<&[String]>) -> PyResult<Vec<Function>> {
+    let Some(names) = only else { return Ok(available) };
+    let mut wanted = Vec::new();
+    for name in names {
+        let f = Function::from_name(name).ok_or_else(|| {
+            let every: Vec<&str> = available.iter().map(|f| f.name()).collect();
+            failed(format!("functions: unknown function `{name}` (robot `{}` has {})", mb.name, every.join(", ")))
+        })?;
+        if !available.contains(&f) {
+            return Err(failed(format!("functions: robot `{}` does not have `{name}`", mb.name)));
+        }
+        wanted.push(f);
+    }
+    Ok(available.into_iter().filter(|f| wanted.contains(f)).collect())
+}
+
 /// The functions `mb` has (`kane_torques` only from the described links).
 fn functions_of(mb: &MultiBody, parameters: bool) -> Vec<Function> {
     let closed = ik::classify(mb).geometry().is_some();
@@ -58,8 +78,8 @@ fn functions_of(mb: &MultiBody, parameters: bool) -> Vec<Function> {
         .iter()
         .copied()
         .filter(|f| match f {
-            Function::InverseKinematics => closed,
-            Function::KaneTorques => !parameters,
+            Function::InverseKinematics => closed && f.available(mb),
+            Function::KaneTorques => !parameters && f.available(mb),
             _ => f.available(mb),
         })
         .collect()
@@ -75,6 +95,7 @@ impl Robot {
         lock: Vec<String>,
         identity: Vec<u8>,
         parameters: bool,
+        only: Option<&[String]>,
     ) -> PyResult<Robot> {
         let warnings = py.import("warnings")?;
         for w in config.warnings() {
@@ -86,19 +107,24 @@ impl Robot {
             }
         }
         let mb = config.multibody().map_err(failed)?;
-        if mb.is_floating() {
-            return Err(failed(format!(
-                "robot `{}` has a floating base (a URDF `floating` joint at its root): the Python bindings do not \
-                 support a floating base yet; generate it with `kanegen generate --floating-base`",
-                mb.name
-            )));
-        }
-        let functions = functions_of(&mb, parameters);
+        let functions = chosen_functions(&mb, functions_of(&mb, parameters), only)?;
+        let chosen = only.is_some();
         let mut layouts = vec![None; Function::EVERY.len()];
         for &f in &functions {
             layouts[f as usize] = Some(Layout::of(f, &mb));
         }
-        Ok(Robot { config, mb: Arc::new(mb), functions, layouts, path, lock, tip, identity, library: OnceLock::new() })
+        Ok(Robot {
+            config,
+            mb: Arc::new(mb),
+            functions,
+            chosen,
+            layouts,
+            path,
+            lock,
+            tip,
+            identity,
+            library: OnceLock::new(),
+        })
     }
 
     fn current_engine(&self) -> Engine {
@@ -179,6 +205,9 @@ impl Robot {
     }
 
     fn why_not(&self, f: Function) -> String {
+        if self.chosen && functions_of(&self.mb, false).contains(&f) {
+            return "not among the functions the robot was loaded with (`Robot(…, functions=[…])`)".into();
+        }
         match f {
             Function::InverseKinematics => {
                 format!("{}; `inverse_kinematics_near` solves it numerically", ik::classify(&self.mb).summary())
@@ -188,10 +217,10 @@ impl Robot {
                 "the robot was loaded without frames: `Robot(path, frames=[\"link\", …])`".into()
             }
             Function::Integrate | Function::Difference => {
-                "only for a floating base, which the Python package does not load yet (docs/floating-base.md)".into()
+                "only for a floating base: `Robot(path, floating_base=True)` (docs/floating-base.md)".into()
             }
             Function::ContactDynamics | Function::ImpulseDynamics => {
-                "only for a floating base with contacts (`--contacts`), which the Python package does not load yet \
+                "only for a floating base with contacts: `Robot(path, floating_base=True, contacts=[\"foot\", …])` \
                  (docs/contacts.md)"
                     .into()
             }
@@ -227,9 +256,16 @@ impl Robot {
     /// `exact_angles` (keep the file's numbers as written), `compile`
     /// (compile the generated C now), `frames` (links whose placements,
     /// Jacobians and `J̇ q̇` `frame_placements`, `frame_jacobians` and
-    /// `frame_jacobians_dot_v` return, in order).
+    /// `frame_jacobians_dot_v` return, in order), `floating_base` (the
+    /// base floats: `q` is `[x, y, z, qx, qy, qz, qw, joints…]`, `qd` the
+    /// base twist in base axes then the joint rates, docs/floating-base.md),
+    /// `contacts` (links whose origins are point contacts, for
+    /// `contact_dynamics` and `impulse_dynamics`; a floating base only) and
+    /// `baumgarte` (the contacts' velocity gain K_d, 1/s, default 0), and
+    /// `functions` (names: only these, so that `compile` compiles only
+    /// them; default every function the robot has).
     #[new]
-    #[pyo3(signature = (path, tip=None, lock=None, parameters=None, friction=true, strict=false, snap_angles=None, exact_angles=false, compile=false, frames=None))]
+    #[pyo3(signature = (path, tip=None, lock=None, parameters=None, friction=true, strict=false, snap_angles=None, exact_angles=false, compile=false, frames=None, floating_base=false, contacts=None, baumgarte=None, functions=None))]
     #[allow(clippy::too_many_arguments)]
     fn new(
         py: Python<'_>,
@@ -243,10 +279,25 @@ impl Robot {
         exact_angles: bool,
         compile: bool,
         frames: Option<Vec<String>>,
+        floating_base: bool,
+        contacts: Option<Vec<String>>,
+        baumgarte: Option<f64>,
+        functions: Option<Vec<String>>,
     ) -> PyResult<Robot> {
-        let mut config = Config::from_file(&path).strict(strict).joint_friction(friction).exact_angles(exact_angles);
+        let mut config = Config::from_file(&path)
+            .strict(strict)
+            .joint_friction(friction)
+            .exact_angles(exact_angles)
+            .floating_base(floating_base);
         let frames = frames.unwrap_or_default();
         config = config.frames(&frames.iter().map(String::as_str).collect::<Vec<_>>());
+        let contacts = contacts.unwrap_or_default();
+        if !contacts.is_empty() {
+            config = config.contacts(&contacts.iter().map(String::as_str).collect::<Vec<_>>());
+        }
+        if let Some(kd) = baumgarte {
+            config = config.baumgarte(kd);
+        }
         if let Some(tolerance) = snap_angles {
             config = config.snap_angles(tolerance);
         }
@@ -272,6 +323,9 @@ impl Robot {
         if !frames.is_empty() {
             extra.push_str(&format!("frames={frames:?}\n"));
         }
+        extra.push_str(&format!(
+            "floating_base={floating_base}\ncontacts={contacts:?}\nbaumgarte={baumgarte:?}\nfunctions={functions:?}\n"
+        ));
         if let Some(file) = &parameters {
             let mb = config.multibody().map_err(failed)?;
             let (_, model) = kanegen::identified::load(file, &mb, tip.as_deref(), &locks, false).map_err(failed)?;
@@ -282,7 +336,7 @@ impl Robot {
             extra.push_str(&format!("parameters={:?}\n", model.standard));
         }
         let id = identity(py, &String::from_utf8_lossy(&bytes), &tip, &locks, &extra)?;
-        let robot = Robot::build(py, config, Some(path), tip, locks, id, parameters.is_some())?;
+        let robot = Robot::build(py, config, Some(path), tip, locks, id, parameters.is_some(), functions.as_deref())?;
         if compile {
             robot.compile_now(py)?;
         }
@@ -295,7 +349,7 @@ impl Robot {
     fn ur10(py: Python<'_>, compile: bool) -> PyResult<Robot> {
         let config = Config::new(kanegen_codegen::Robot::ur10());
         let id = identity(py, "builtin ur10", &None, &[], "")?;
-        let robot = Robot::build(py, config, None, None, Vec::new(), id, false)?;
+        let robot = Robot::build(py, config, None, None, Vec::new(), id, false, None)?;
         if compile {
             robot.compile_now(py)?;
         }
@@ -342,6 +396,36 @@ impl Robot {
     #[getter]
     fn dof(&self) -> usize {
         self.mb.dof()
+    }
+
+    /// Whether the base floats (`Robot(path, floating_base=True)`).
+    #[getter]
+    fn floating_base(&self) -> bool {
+        self.mb.is_floating()
+    }
+
+    /// The length of `q`: `7 + dof` for a floating base, else `dof`.
+    #[getter]
+    fn nq(&self) -> usize {
+        self.mb.nq()
+    }
+
+    /// The length of `qd`, `qdd` and `torques`: `6 + dof` for a floating base, else `dof`.
+    #[getter]
+    fn nv(&self) -> usize {
+        self.mb.nv()
+    }
+
+    /// The length of `tau` in `forward_dynamics`: the actuated joints, `dof`.
+    #[getter]
+    fn nu(&self) -> usize {
+        self.mb.nu()
+    }
+
+    /// The contacts' link names (`Robot(…, contacts=[…])`), in order.
+    #[getter]
+    fn contact_names(&self) -> Vec<String> {
+        self.mb.contacts.iter().map(|c| c.name.clone()).collect()
     }
 
     /// The moving joints' names, in order.

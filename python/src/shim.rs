@@ -27,7 +27,7 @@ fn arguments(f: Function) -> Vec<String> {
         .iter()
         .enumerate()
         .map(|(k, a)| match *a {
-            "lambda" => format!("in[{k}][0]"),
+            "lambda" | "dt" => format!("in[{k}][0]"),
             "pose" => format!("(double (*)[4])in[{k}]"),
             _ => format!("in[{k}]"),
         })

@@ -146,18 +146,21 @@ def test_bad_robot_files_give_the_cli_message(tmp_path):
             kanegen.Robot(str(case), strict=True)
 
 
-def test_a_floating_base_is_refused_for_now():
-    # A URDF `floating` joint at the root makes a floating base, which the
-    # bindings do not support yet (`kanegen generate --floating-base` does).
+def test_a_floating_joint_at_the_root_is_a_floating_base():
+    # A URDF `floating` joint at the root makes a floating base, as `floating_base=True` does
+    # (test_floating.py has the values).
     tree = ROOT / "codegen" / "tests" / "data" / "floating" / "tree_world.urdf"
-    with pytest.raises(kanegen.KanegenError, match=r"floating_tree.*floating base.*not support a floating base yet"):
-        kanegen.Robot(str(tree))
+    robot = kanegen.Robot(str(tree))
+    assert robot.floating_base and robot.nq == robot.dof + 7 and robot.nv == robot.dof + 6
+    q = np.zeros(robot.nq)
+    q[6] = 1.0
+    assert robot.torques(q, np.zeros(robot.nv), np.zeros(robot.nv)).shape == (robot.nv,)
 
 
 def test_integrate_and_difference_are_only_for_a_floating_base():
     ur10 = kanegen.Robot.ur10()
     assert "integrate" not in ur10.functions and "difference" not in ur10.functions
-    with pytest.raises(AttributeError, match=r"integrate: only for a floating base"):
+    with pytest.raises(AttributeError, match=r"integrate: only for a floating base: `Robot\(path, floating_base=True\)`"):
         ur10.integrate(np.zeros(6), np.zeros(6), 0.01)
     with pytest.raises(AttributeError, match=r"difference: only for a floating base"):
         ur10.difference(np.zeros(6), np.zeros(6))
