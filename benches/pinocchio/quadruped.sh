@@ -43,15 +43,27 @@ kdir="$BUILD_DIR/kanegen_contacts"
 if [[ "${KANEGEN:-1}" == 1 ]]; then
   echo "generating kanegen's contact_dynamics (C) for ${URDF#"$repo"/}, contacts $FEET ..." >&2
   (cd "$repo" && cargo run --release -q -p kanegen -- generate "$URDF" --floating-base --tip "${FEET%%,*}" \
-    --contacts "$FEET" --functions contact_dynamics --lang c --prefix kg --out "$kdir")
+    --contacts "$FEET" --functions contact_dynamics --lang c --prefix kg --out "$kdir.new")
+  # Replaced only when the generated files change, so that an unchanged kg.c rebuilds nothing
+  # (the two Pinocchio builds take minutes).
+  mkdir -p "$kdir"
+  for f in kg.c kg.h; do
+    cmp -s "$kdir.new/$f" "$kdir/$f" || mv "$kdir.new/$f" "$kdir/$f"
+  done
+  rm -rf "$kdir.new"
 fi
 pids=()
 for v in baseline native; do
   exe="$BUILD_DIR/quadruped_$v"
   kg=()
   if [[ "${KANEGEN:-1}" == 1 ]]; then
-    # shellcheck disable=SC2086
-    "${CC:-gcc}" -std=c99 ${FLAGS[$v]} -c "$kdir/kg.c" -I"$kdir" -o "$BUILD_DIR/kg_$v.o"
+    obj="$BUILD_DIR/kg_$v.o"
+    # shellcheck disable=SC2206
+    ccmd=("${CC:-gcc}" -std=c99 ${FLAGS[$v]} -c "$kdir/kg.c" -I"$kdir" -o "$obj")
+    if stale "$obj" "${ccmd[*]}" "$kdir/kg.c" "$kdir/kg.h"; then
+      "${ccmd[@]}"
+      echo "${ccmd[*]}" > "$obj.cmd"
+    fi
     kg=(-DKANEGEN_CONTACTS -I"$kdir" "$BUILD_DIR/kg_$v.o")
   fi
   # shellcheck disable=SC2206
