@@ -45,7 +45,7 @@
 //!
 //! `q` must have [`MultiBody::nq`] elements and `v` [`MultiBody::nv`].
 
-use super::{constant_inertia, floating, joint_variable, local_transforms, BodyMotion};
+use super::{constant_inertia, floating, local_transforms, BodyMotion};
 use crate::inertia::SpatialInertia;
 use crate::math::{Mat3, Pose, Vec3};
 use crate::multibody::MultiBody;
@@ -79,27 +79,6 @@ fn joint_rates<'a, S>(mb: &MultiBody, v: &'a [S]) -> &'a [S] {
     } else {
         v
     }
-}
-
-/// The composite inertias of the CRBA's pass, leaves first, from the
-/// grouped inertias ([`floating::grouped_with_base`], which keeps the parts
-/// grouped onto the base): each subtree's `I^c_i` about body `i`'s origin
-/// in its axes, and the whole robot's `I^c_0` about the base origin in base
-/// axes (for a fixed base, the moving bodies'; the base link is not in it).
-pub fn composites<S: Scalar>(mb: &MultiBody, qj: &[S]) -> (Vec<SpatialInertia<S>>, SpatialInertia<S>) {
-    let (inertias, base) = floating::grouped_with_base(mb);
-    let mut composite: Vec<SpatialInertia<S>> = inertias.iter().map(constant_inertia).collect();
-    let mut root: SpatialInertia<S> = constant_inertia(&base);
-    for i in (0..mb.dof()).rev() {
-        let b = &mb.bodies[i];
-        let turned = b.joint.inertia_to_joint_frame(&composite[i], &joint_variable(b, &qj[i]));
-        let moved = turned.to_parent(&Pose::constant(&b.origin));
-        match b.parent {
-            Some(p) => composite[p] = composite[p].add(&moved),
-            None => root = root.add(&moved),
-        }
-    }
-    (composite, root)
 }
 
 /// Where the base frame is in the world, and the centre of mass in it.
@@ -227,7 +206,7 @@ pub fn composes_poses(mb: &MultiBody) -> bool {
 /// The centre of mass `c(q)` in the world (m): `R c_b + p` for a floating
 /// base, `c_b` for a fixed one.
 pub fn center_of_mass<S: Scalar>(mb: &MultiBody, q: &[S]) -> [S; 3] {
-    let (_, root) = composites(mb, joints(mb, q));
+    let (_, root) = floating::composites(mb, joints(mb, q));
     Centroid::new(mb, q, &root).world_com().0
 }
 
@@ -236,7 +215,7 @@ pub fn center_of_mass<S: Scalar>(mb: &MultiBody, q: &[S]) -> [S; 3] {
 /// centre of mass (see the module documentation).
 pub fn centroidal_momentum_matrix<S: Scalar>(mb: &MultiBody, q: &[S]) -> [Vec<S>; 6] {
     let qj = joints(mb, q);
-    let (composite, root) = composites(mb, qj);
+    let (composite, root) = floating::composites(mb, qj);
     let centroid = Centroid::new(mb, q, &root);
     let mut ag: [Vec<S>; 6] = std::array::from_fn(|_| Vec::with_capacity(mb.nv()));
     for column in momentum_columns(mb, qj, &composite, &root, &centroid) {
@@ -260,7 +239,7 @@ pub fn center_of_mass_jacobian<S: Scalar>(mb: &MultiBody, q: &[S]) -> [Vec<S>; 3
 /// of mass: the rate of change of the centroidal momentum at `v̇ = 0`
 /// without gravity ([`bias_wrench`] carried to the centre of mass).
 pub fn centroidal_momentum_matrix_dot_v<S: Scalar>(mb: &MultiBody, q: &[S], v: &[S]) -> [S; 6] {
-    let (_, root) = composites(mb, joints(mb, q));
+    let (_, root) = floating::composites(mb, joints(mb, q));
     Centroid::new(mb, q, &root).at_com(&bias_wrench(mb, q, v))
 }
 

@@ -27,7 +27,7 @@
 //! configuration the forces are infinite or NaN.
 
 use super::frames::{floating_jacobians, floating_jacobians_dot_v};
-use super::{floating, ldlt};
+use super::{back_substitute, floating, forward_substitute, ldlt};
 use crate::multibody::MultiBody;
 use crate::scalar::Scalar;
 
@@ -51,33 +51,6 @@ pub fn contact_jacobian<S: Scalar>(mb: &MultiBody, q: &[S], v: &[S]) -> (Vec<Vec
     let jac: Vec<Vec<S>> = floating_jacobians(&framed, q).into_iter().flat_map(|j| j.into_iter().take(3)).collect();
     let drift = floating_jacobians_dot_v(&framed, q, v).into_iter().flat_map(|a| a.into_iter().take(3)).collect();
     (jac, drift)
-}
-
-/// `y = L⁻¹ r` for the unit lower-triangular `L` of [`ldlt`].
-fn forward_substitute<S: Scalar>(l: &[Vec<S>], r: &[S]) -> Vec<S> {
-    let mut y: Vec<S> = Vec::with_capacity(r.len());
-    for i in 0..r.len() {
-        let mut s = r[i].clone();
-        for (k, yk) in y.iter().enumerate() {
-            s = s - l[i][k].clone() * yk.clone();
-        }
-        y.push(s);
-    }
-    y
-}
-
-/// `x = L⁻ᵀ D⁻¹ y` (`inv` the pivots' reciprocals of [`ldlt`]).
-fn back_substitute<S: Scalar>(l: &[Vec<S>], inv: &[S], y: &[S]) -> Vec<S> {
-    let n = y.len();
-    let mut x = vec![S::zero(); n];
-    for i in (0..n).rev() {
-        let mut s = y[i].clone() * inv[i].clone();
-        for k in (i + 1)..n {
-            s = s - l[k][i].clone() * x[k].clone();
-        }
-        x[i] = s;
-    }
-    x
 }
 
 /// `Σ_k a_k b_k d_k`.

@@ -28,7 +28,7 @@
 //! `q` must have [`MultiBody::nq`] elements, `v` and `a`
 //! [`MultiBody::nv`], `tau` [`MultiBody::nu`].
 
-use super::{joint_terms, joint_variable, ldlt_solve, local_transforms, BodyMotion};
+use super::{constant_inertia, joint_terms, joint_variable, ldlt_solve, local_transforms, BodyMotion};
 use crate::inertia::SpatialInertia;
 use crate::math::{Mat3, Pose, Sym3, Vec3};
 use crate::multibody::{MultiBody, Root};
@@ -58,14 +58,6 @@ pub fn base_pose<S: Scalar>(q: &[S]) -> Pose<S> {
 
 fn vec3<S: Scalar>(v: &[S]) -> Vec3<S> {
     Vec3([v[0].clone(), v[1].clone(), v[2].clone()])
-}
-
-fn constant<S: Scalar>(i: &SpatialInertia<f64>) -> SpatialInertia<S> {
-    SpatialInertia {
-        mass: S::from_f64(i.mass),
-        first_moment: Vec3::constant(i.first_moment.0),
-        inertia: Sym3::constant(i.inertia.0),
-    }
 }
 
 /// The grouped body inertias ([`super::grouped`]) and the base body's
@@ -109,8 +101,8 @@ pub fn grouped_with_base(mb: &MultiBody) -> (Vec<SpatialInertia<f64>>, SpatialIn
 /// `[f; n; τ_joints]` (N, N·m), each joint's friction and armature added.
 pub fn rnea<S: Scalar>(mb: &MultiBody, q: &[S], v: &[S], a: &[S]) -> Vec<S> {
     let (inertias, base) = grouped_with_base(mb);
-    let inertias: Vec<SpatialInertia<S>> = inertias.iter().map(constant).collect();
-    let base_inertia: SpatialInertia<S> = constant(&base);
+    let inertias: Vec<SpatialInertia<S>> = inertias.iter().map(constant_inertia).collect();
+    let base_inertia: SpatialInertia<S> = constant_inertia(&base);
     let (qj, vj, aj) = (&q[7..], &v[6..], &a[6..]);
     let x = local_transforms(mb, qj);
     let g = base_rotation(q).tr_mul_vec(&Vec3::constant(mb.gravity));
@@ -147,6 +139,27 @@ pub fn rnea<S: Scalar>(mb: &MultiBody, q: &[S], v: &[S], a: &[S]) -> Vec<S> {
     tau
 }
 
+/// The composite inertias of the CRBA's pass, leaves first, from the
+/// grouped inertias ([`grouped_with_base`], which keeps the parts
+/// grouped onto the base): each subtree's `I^c_i` about body `i`'s origin
+/// in its axes, and the whole robot's `I^c_0` about the base origin in base
+/// axes (for a fixed base, the moving bodies'; the base link is not in it).
+pub fn composites<S: Scalar>(mb: &MultiBody, qj: &[S]) -> (Vec<SpatialInertia<S>>, SpatialInertia<S>) {
+    let (inertias, base) = grouped_with_base(mb);
+    let mut composite: Vec<SpatialInertia<S>> = inertias.iter().map(constant_inertia).collect();
+    let mut root: SpatialInertia<S> = constant_inertia(&base);
+    for i in (0..mb.dof()).rev() {
+        let b = &mb.bodies[i];
+        let turned = b.joint.inertia_to_joint_frame(&composite[i], &joint_variable(b, &qj[i]));
+        let moved = turned.to_parent(&Pose::constant(&b.origin));
+        match b.parent {
+            Some(p) => composite[p] = composite[p].add(&moved),
+            None => root = root.add(&moved),
+        }
+    }
+    (composite, root)
+}
+
 /// The `NV × NV` mass matrix by the composite-rigid-body algorithm with
 /// the base as a 6-dof body (Featherstone §9.4, with Table 6.2):
 /// the composite inertias are accumulated leaves first as in
@@ -159,21 +172,10 @@ pub fn rnea<S: Scalar>(mb: &MultiBody, q: &[S], v: &[S], a: &[S]) -> Vec<S> {
 /// - `M_jj'` the fixed-base mass matrix of the joints, each armature on
 ///   its diagonal. It does not depend on the base pose.
 pub fn mass_matrix<S: Scalar>(mb: &MultiBody, q: &[S]) -> Vec<Vec<S>> {
-    let (inertias, base) = grouped_with_base(mb);
     let n = mb.dof();
     let qj = &q[7..];
     let x = local_transforms(mb, qj);
-    let mut composite: Vec<SpatialInertia<S>> = inertias.iter().map(constant).collect();
-    let mut root: SpatialInertia<S> = constant(&base);
-    for i in (0..n).rev() {
-        let b = &mb.bodies[i];
-        let turned = b.joint.inertia_to_joint_frame(&composite[i], &joint_variable(b, &qj[i]));
-        let moved = turned.to_parent(&Pose::constant(&b.origin));
-        match b.parent {
-            Some(p) => composite[p] = composite[p].add(&moved),
-            None => root = root.add(&moved),
-        }
-    }
+    let (composite, root) = composites(mb, qj);
     let mut m = vec![vec![S::zero(); n + 6]; n + 6];
     for k in 0..6 {
         let unit = Vec3::constant(std::array::from_fn(|r| if r == k % 3 { 1.0 } else { 0.0 }));

@@ -21,10 +21,10 @@
 //! derivative along the joint rates ([`Differentiable::jvp`]).
 
 use super::Matrix;
-use super::{forward_pass_from, local_transforms, BodyMotion};
+use super::{constant_inertia, forward_pass_from, local_transforms, BodyMotion};
 use crate::differentiate::Differentiable;
 use crate::inertia::SpatialInertia;
-use crate::math::{Sym3, Vec3};
+use crate::math::Vec3;
 use crate::multibody::{MultiBody, Root};
 use crate::scalar::Scalar;
 
@@ -52,14 +52,6 @@ fn apply<S: Scalar>(i: &SpatialInertia<S>, u: &Pair<S>) -> Pair<S> {
 
 fn dot<S: Scalar>(a: &Pair<S>, b: &Pair<S>) -> S {
     a.0.dot(&b.0) + a.1.dot(&b.1)
-}
-
-fn constant<S: Scalar>(i: &SpatialInertia<f64>) -> SpatialInertia<S> {
-    SpatialInertia {
-        mass: S::from_f64(i.mass),
-        first_moment: Vec3::constant(i.first_moment.0),
-        inertia: Sym3::constant(i.inertia.0),
-    }
 }
 
 /// The body-frame Jacobians of the moving bodies, flat: for body k and
@@ -113,10 +105,10 @@ pub fn coriolis_matrix<S: Differentiable>(mb: &MultiBody, q: &[S], v: &[S]) -> M
     };
     let vec3 = |s: &[S]| Vec3([s[0].clone(), s[1].clone(), s[2].clone()]);
     let v0 = (vec3(&v[3..6]), vec3(&v[..3]));
-    let bodies = std::iter::once((constant(&base), (0..6).collect::<Vec<usize>>(), None)).chain(
+    let bodies = std::iter::once((constant_inertia(&base), (0..6).collect::<Vec<usize>>(), None)).chain(
         mb.bodies.iter().enumerate().map(|(k, b)| {
             let support: Vec<usize> = (0..6).chain(mb.path_to(k).into_iter().map(|j| 6 + j)).collect();
-            (constant(&b.inertia), support, Some(k))
+            (constant_inertia(&b.inertia), support, Some(k))
         }),
     );
     for (inertia, support, body) in bodies {

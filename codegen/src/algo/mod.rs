@@ -411,15 +411,25 @@ pub fn ldlt_solve<S: Scalar>(m: &[Vec<S>], r: &[S]) -> Vec<S> {
 /// Solves `L D Lᵀ x = r` for the factors of [`ldlt`]: forward substitution
 /// `y = L⁻¹ r`, then back substitution `x = L⁻ᵀ D⁻¹ y`.
 pub fn ldlt_substitute<S: Scalar>(l: &[Vec<S>], inv: &[S], r: &[S]) -> Vec<S> {
-    let n = r.len();
-    let mut y: Vec<S> = Vec::with_capacity(n);
-    for i in 0..n {
+    back_substitute(l, inv, &forward_substitute(l, r))
+}
+
+/// `y = L⁻¹ r` for the unit lower-triangular `L` of [`ldlt`].
+pub(crate) fn forward_substitute<S: Scalar>(l: &[Vec<S>], r: &[S]) -> Vec<S> {
+    let mut y: Vec<S> = Vec::with_capacity(r.len());
+    for i in 0..r.len() {
         let mut s = r[i].clone();
         for (k, yk) in y.iter().enumerate() {
             s = s - l[i][k].clone() * yk.clone();
         }
         y.push(s);
     }
+    y
+}
+
+/// `x = L⁻ᵀ D⁻¹ y` (`inv` the pivots' reciprocals of [`ldlt`]).
+pub(crate) fn back_substitute<S: Scalar>(l: &[Vec<S>], inv: &[S], y: &[S]) -> Vec<S> {
+    let n = y.len();
     let mut x = vec![S::zero(); n];
     for i in (0..n).rev() {
         let mut s = y[i].clone() * inv[i].clone();
