@@ -9,15 +9,7 @@ use crate::common::dh_chain;
 use crate::common::random_tree;
 
 use kanegen_codegen::algo;
-use random_tree::{random_tree, state};
-
-/// `max |a − b| / max(1, max |b|)`, NaN if any entry is NaN.
-fn rel_err(a: &[f64], b: &[f64]) -> f64 {
-    assert_eq!(a.len(), b.len());
-    let d =
-        a.iter().zip(b).map(|(x, y)| (x - y).abs()).fold(0.0, |m: f64, d| if d.is_nan() { f64::NAN } else { m.max(d) });
-    d / b.iter().map(|y| y.abs()).fold(1.0, f64::max)
-}
+use random_tree::{random_tree, rel_err, state};
 
 const SIZES: [usize; 9] = [1, 2, 3, 5, 8, 12, 17, 23, 30];
 

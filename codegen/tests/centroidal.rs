@@ -23,6 +23,7 @@
 use crate::common::generated_code;
 use crate::common::random_tree;
 
+use crate::common::reference_values::{flat, rel_err};
 use kanegen_codegen::math::{Mat3, Vec3};
 use kanegen_codegen::rng::SplitMix64;
 use kanegen_codegen::{algo, trace, Config, Function, MultiBody};
@@ -43,22 +44,6 @@ const TOL_PINOCCHIO: f64 = 1e-9;
 
 fn solo12(floating: bool) -> MultiBody {
     Config::from_file(SOLO12).floating_base(floating).tip("FL_FOOT").multibody().unwrap()
-}
-
-fn flat(v: &toml::Value) -> Vec<f64> {
-    match v {
-        toml::Value::Float(x) => vec![*x],
-        toml::Value::Array(a) => a.iter().flat_map(flat).collect(),
-        other => panic!("not a number: {other}"),
-    }
-}
-
-#[track_caller]
-fn rel_err(a: &[f64], b: &[f64]) -> f64 {
-    assert_eq!(a.len(), b.len());
-    let d =
-        a.iter().zip(b).map(|(x, y)| (x - y).abs()).fold(0.0, |m: f64, d| if d.is_nan() { f64::NAN } else { m.max(d) });
-    d / b.iter().map(|y| y.abs()).fold(1.0, f64::max)
 }
 
 fn mat_vec(m: &[Vec<f64>], v: &[f64]) -> Vec<f64> {

@@ -10,6 +10,7 @@
 //! entry of the whole output, or 1).
 
 use crate::common::generated_code;
+use crate::common::reference_values::{flat, rel_err, states_in};
 
 use kanegen_codegen::{trace, Config, Function, MultiBody};
 use std::fmt::Write as _;
@@ -49,26 +50,7 @@ fn load(r: &Robot) -> MultiBody {
 }
 
 fn states(r: &Robot) -> Vec<toml::Table> {
-    let doc: toml::Table = r.values.parse().expect("the values parse");
-    doc["state"].as_array().unwrap().iter().map(|s| s.as_table().unwrap().clone()).collect()
-}
-
-fn flat(v: &toml::Value) -> Vec<f64> {
-    match v {
-        toml::Value::Float(x) => vec![*x],
-        toml::Value::Array(a) => a.iter().flat_map(flat).collect(),
-        other => panic!("not a number: {other}"),
-    }
-}
-
-fn rel_err(got: &[f64], want: &[f64]) -> f64 {
-    assert_eq!(got.len(), want.len());
-    let d = got
-        .iter()
-        .zip(want)
-        .map(|(a, b)| (a - b).abs())
-        .fold(0.0, |m: f64, d| if d.is_nan() { f64::NAN } else { m.max(d) });
-    d / want.iter().map(|x| x.abs()).fold(1.0, f64::max)
+    states_in(r.values)
 }
 
 /// Pinocchio's outputs of one case at one state, flat in kanegen's order.

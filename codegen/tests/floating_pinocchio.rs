@@ -9,6 +9,7 @@
 //! relative (to the largest entry of the vector, or 1).
 
 use crate::common::generated_code;
+use crate::common::reference_values::{flat, rel_err, states_in};
 
 use kanegen_codegen::{trace, Config, Function, MultiBody};
 use std::fmt::Write as _;
@@ -40,26 +41,7 @@ fn robot() -> MultiBody {
 
 /// The states: each key's values, flat (a matrix row-major, `dt` one value).
 fn states() -> Vec<toml::Table> {
-    let doc: toml::Table = VALUES.parse().expect("the values parse");
-    doc["state"].as_array().unwrap().iter().map(|s| s.as_table().unwrap().clone()).collect()
-}
-
-fn flat(v: &toml::Value) -> Vec<f64> {
-    match v {
-        toml::Value::Float(x) => vec![*x],
-        toml::Value::Array(a) => a.iter().flat_map(flat).collect(),
-        other => panic!("not a number: {other}"),
-    }
-}
-
-fn rel_err(got: &[f64], want: &[f64]) -> f64 {
-    assert_eq!(got.len(), want.len());
-    let d = got
-        .iter()
-        .zip(want)
-        .map(|(a, b)| (a - b).abs())
-        .fold(0.0, |m: f64, d| if d.is_nan() { f64::NAN } else { m.max(d) });
-    d / want.iter().map(|x| x.abs()).fold(1.0, f64::max)
+    states_in(VALUES)
 }
 
 #[test]

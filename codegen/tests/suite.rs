@@ -10,6 +10,7 @@ mod common {
     pub mod dh_chain;
     pub mod generated_code;
     pub mod random_tree;
+    pub mod reference_values;
     pub mod solo12;
 }
 

@@ -5,6 +5,7 @@
 //! friction and armature.
 #![allow(dead_code)]
 
+pub use super::reference_values::rel_err;
 use kanegen_codegen::description::{Description, JointSpec, Options, Placement};
 use kanegen_codegen::model::{Friction, JointKind, Limits, Link};
 use kanegen_codegen::rng::SplitMix64;
@@ -84,13 +85,4 @@ pub fn state(mb: &MultiBody, seed: u64) -> (Vec<f64>, Vec<f64>, Vec<f64>, Vec<f6
     }
     q.extend(rng.vec(mb.dof(), 1.5));
     (q, rng.vec(mb.nv(), 1.0), rng.vec(mb.nv(), 3.0), rng.vec(mb.nu(), 10.0))
-}
-
-/// The largest difference over the largest magnitude of `b` (or 1).
-#[track_caller]
-pub fn rel_err(a: &[f64], b: &[f64]) -> f64 {
-    assert_eq!(a.len(), b.len());
-    let d =
-        a.iter().zip(b).map(|(x, y)| (x - y).abs()).fold(0.0, |m: f64, d| if d.is_nan() { f64::NAN } else { m.max(d) });
-    d / b.iter().map(|y| y.abs()).fold(1.0, f64::max)
 }

@@ -3,6 +3,8 @@
 //! (written by `benches/pinocchio/contact_reference.py`).
 #![allow(dead_code)]
 
+use super::reference_values::states_in;
+pub use super::reference_values::{flat, rel_err};
 use kanegen_codegen::{Config, MultiBody};
 
 pub const SOLO: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../robots/solo12.urdf");
@@ -20,32 +22,12 @@ pub fn robot(kd: f64) -> MultiBody {
 
 /// The states: each key's values, flat (a matrix row-major).
 pub fn states() -> Vec<toml::Table> {
-    let doc: toml::Table = VALUES.parse().expect("the values parse");
-    doc["state"].as_array().unwrap().iter().map(|s| s.as_table().unwrap().clone()).collect()
+    states_in(VALUES)
 }
 
 pub fn total_mass() -> f64 {
     let doc: toml::Table = VALUES.parse().unwrap();
     doc["total_mass"].as_float().unwrap()
-}
-
-pub fn flat(v: &toml::Value) -> Vec<f64> {
-    match v {
-        toml::Value::Float(x) => vec![*x],
-        toml::Value::Array(a) => a.iter().flat_map(flat).collect(),
-        other => panic!("not a number: {other}"),
-    }
-}
-
-/// The largest difference, relative to the largest entry of `want` (or 1).
-pub fn rel_err(got: &[f64], want: &[f64]) -> f64 {
-    assert_eq!(got.len(), want.len());
-    let d = got
-        .iter()
-        .zip(want)
-        .map(|(a, b)| (a - b).abs())
-        .fold(0.0, |m: f64, d| if d.is_nan() { f64::NAN } else { m.max(d) });
-    d / want.iter().map(|x| x.abs()).fold(1.0, f64::max)
 }
 
 /// The largest absolute entry.

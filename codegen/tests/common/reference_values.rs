@@ -1,0 +1,30 @@
+//! Reading reference values (the TOML files the Pinocchio scripts of
+//! `benches/pinocchio` write) and comparing against them.
+#![allow(dead_code)]
+
+/// The `[[state]]` tables of a values file's text.
+pub fn states_in(text: &str) -> Vec<toml::Table> {
+    let doc: toml::Table = text.parse().expect("the values parse");
+    doc["state"].as_array().unwrap().iter().map(|s| s.as_table().unwrap().clone()).collect()
+}
+
+/// A number or a (nested) array of numbers, flat (a matrix row-major).
+pub fn flat(v: &toml::Value) -> Vec<f64> {
+    match v {
+        toml::Value::Float(x) => vec![*x],
+        toml::Value::Array(a) => a.iter().flat_map(flat).collect(),
+        other => panic!("not a number: {other}"),
+    }
+}
+
+/// `max |got − want| / max(1, max |want|)`, NaN if any difference is NaN.
+#[track_caller]
+pub fn rel_err(got: &[f64], want: &[f64]) -> f64 {
+    assert_eq!(got.len(), want.len());
+    let d = got
+        .iter()
+        .zip(want)
+        .map(|(a, b)| (a - b).abs())
+        .fold(0.0, |m: f64, d| if d.is_nan() { f64::NAN } else { m.max(d) });
+    d / want.iter().map(|x| x.abs()).fold(1.0, f64::max)
+}
