@@ -438,6 +438,12 @@ impl Config {
 
     /// [`Config::generate`], the C source including `{stem}.h` (`NAME.h` when `None`).
     pub(crate) fn generate_with_stem(&self, stem: Option<&str>) -> Result<Generated, Error> {
+        self.generate_printed(stem, true)
+    }
+
+    /// [`Config::generate_with_stem`]; without `text_bodies`, every Rust
+    /// statement goes through the formatter ([`print::rust::Layout::text_bodies`]).
+    pub(crate) fn generate_printed(&self, stem: Option<&str>, text_bodies: bool) -> Result<Generated, Error> {
         let mb = self.multibody()?;
         let (functions, ik) = self.with_inverse_kinematics(&mb)?;
         let functions = self.with_frames(&mb, functions)?;
@@ -457,9 +463,10 @@ impl Config {
                     x4: self.x4 && !mb.is_floating(),
                     module: self.module.as_deref(),
                     nalgebra: self.nalgebra,
+                    text_bodies,
                 };
-                let tokens = print::rust::module(&mb.name, &constants(&mb, ik.clone()), &schedules, layout)?; // 4: print
-                let body = print::rust::format(tokens)?; // 5: format
+                let printed = print::rust::module(&mb.name, &constants(&mb, ik.clone()), &schedules, layout)?; // 4: print
+                let body = print::rust::format(printed)?; // 5: format
                 (print::rust::header(&mb.name, &op_counts) + &body, None)
             }
             Lang::C => {

@@ -16,7 +16,8 @@
 //!    `quote!` ([`print::rust`], optionally with nalgebra wrappers,
 //!    [`print::nalgebra`]), or as a C99 header and source ([`print::c`],
 //!    [`Config::lang`]), plus the `@generated` header;
-//! 5. **format** ([`print::rust::format`]): format with `prettyplease`.
+//! 5. **format** ([`print::rust::format`]): format with `prettyplease`,
+//!    the statements that fit on a line written as text past it.
 //!
 //! The same [`algo`] functions run over `f64` are the recursive reference
 //! implementation the generated code is tested against.

@@ -5,7 +5,8 @@
 //! printers for other targets are siblings of [`rust`].
 //!
 //! - [`rust`]: a flat, branch-free Rust module built with `quote!`, and
-//!   stage 5, [`rust::format`], which formats it with `prettyplease`.
+//!   stage 5, [`rust::format`], which formats it with `prettyplease`
+//!   (the statements that fit on a line are written as text, past it).
 //! - [`c`]: the same functions as C99, a header and a source.
 //! - [`nalgebra`]: the Rust module's optional `na` wrappers over nalgebra types.
 

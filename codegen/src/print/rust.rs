@@ -1,24 +1,27 @@
 //! Stage 4 for Rust: print each [`Schedule`] as a flat, branch-free
-//! `pub fn` with `quote!` (bindings as `let`, the outputs as an array
-//! literal), add the private helpers the functions call, lay out the module
-//! (`pub mod f32`, an optional wrapping module, the `@generated` header),
-//! and stage 5: [`format`](fn@format) the tokens with `prettyplease`.
-//!
-//! Expressions get the fewest parentheses that keep their meaning *and*
-//! their floating-point evaluation order: `a − (b − c)` and `a + (b + c)`
-//! keep theirs, since IEEE 754 sums are not associative.
+//! `pub fn` with `quote!` (bindings as `let`, written as text by
+//! [`expr`], the outputs as an array literal), add the private helpers the
+//! functions call, lay out the module (`pub mod f32`, an optional wrapping
+//! module, the `@generated` header), and stage 5: [`format`](fn@format)
+//! the tokens with `prettyplease`, the short statements past it
+//! ([`body`]).
 
 use super::{ModelConstants, Prec, Precision};
-use crate::schedule::{Name, Needs, Schedule, SinCos, Step};
-use crate::sym::{Graph, Id, Node, OpCount};
+use crate::schedule::{Needs, Schedule};
+use crate::sym::OpCount;
 use crate::trace::{Function, Returns, Shape};
-use proc_macro2::{Ident, Literal, TokenStream};
+use proc_macro2::{Literal, TokenStream};
 use quote::{format_ident, quote};
 
+mod body;
+mod expr;
 mod floating;
 mod ik;
 pub mod lanes;
 mod math;
+use body::Nest;
+pub use body::Texts;
+use expr::ExprRenderer;
 pub use math::{helpers, MathBackend};
 
 /// [`Precision`] in Rust's words.
@@ -30,172 +33,15 @@ impl Precision {
         }
     }
 
-    /// A literal that round-trips: the shortest decimal that reads back
-    /// as the same `f64` (or the same `f32` after rounding).
+    /// [`Self::literal`] as tokens: `0.25`, `-2.0`, `<f64>::NAN`.
     pub fn literal_tokens(self, v: f64) -> TokenStream {
         let ty = self.ty();
-        let (finite, negative) = match self {
-            Precision::F64 => (v.is_finite(), v.is_sign_negative()),
-            Precision::F32 => ((v as f32).is_finite(), (v as f32).is_sign_negative()),
-        };
-        if !finite {
-            return if v.is_nan() {
-                quote!(<#ty>::NAN)
-            } else if negative {
-                quote!(<#ty>::NEG_INFINITY)
-            } else {
-                quote!(<#ty>::INFINITY)
-            };
-        }
-        let lit = match self {
-            Precision::F64 => Literal::f64_unsuffixed(v.abs()),
-            Precision::F32 => Literal::f32_unsuffixed((v as f32).abs()),
-        };
-        if negative && v != 0.0 {
-            quote!(-#lit)
-        } else {
-            quote!(#lit)
-        }
-    }
-}
-
-/// Renders nodes as Rust expressions: a bound node by its name, any other
-/// node inlined.
-struct ExprRenderer<'a> {
-    graph: &'a Graph,
-    prec: Precision,
-    args: Vec<Ident>,
-    names: Vec<Option<Ident>>,
-}
-
-impl<'a> ExprRenderer<'a> {
-    fn new(graph: &'a Graph, prec: Precision, args: &[&str], names: &[Option<Name>]) -> Self {
-        let args = args.iter().map(|a| format_ident!("{}", a)).collect();
-        let names = names.iter().map(|n| n.map(|n| format_ident!("{}", n.to_string()))).collect();
-        ExprRenderer { graph, prec, args, names }
-    }
-
-    /// The name bound to `id`.
-    fn name(&self, id: Id) -> Option<&Ident> {
-        self.names[id.0 as usize].as_ref()
-    }
-
-    /// The expression computing `id` (its name, if bound), and its precedence.
-    fn expr(&self, id: Id) -> (TokenStream, Prec) {
-        match self.name(id) {
-            Some(name) => (quote!(#name), Prec::Atom),
-            None => self.definition(id),
-        }
-    }
-
-    /// The expression computing `id` from its children, and its precedence.
-    fn definition(&self, id: Id) -> (TokenStream, Prec) {
-        let paren = |(t, p): (TokenStream, Prec), min: Prec| if p < min { quote!((#t)) } else { t };
-        let bin = |a: Id, b: Id, op: TokenStream, p: Prec| {
-            let l = paren(self.expr(a), p);
-            // The right operand keeps its own grouping at equal precedence:
-            // floating-point `a − (b − c)` and `a + (b + c)` are not `a − b − c`.
-            let r = match self.expr(b) {
-                (t, q) if q <= p => quote!((#t)),
-                (t, _) => t,
-            };
-            (quote!(#l #op #r), p)
-        };
-        match self.graph.node(id) {
-            Node::Const(bits) => {
-                let v = f64::from_bits(bits);
-                let p = if v.is_sign_negative() && v != 0.0 { Prec::Unary } else { Prec::Atom };
-                (self.prec.literal_tokens(v), p)
-            }
-            Node::Input { arg, index } => {
-                let a = &self.args[arg as usize];
-                if crate::trace::is_scalar_arg(&a.to_string()) {
-                    return (quote!(#a), Prec::Atom);
-                }
-                if a == "pose" {
-                    let (r, c) =
-                        (Literal::usize_unsuffixed(index as usize / 4), Literal::usize_unsuffixed(index as usize % 4));
-                    return (quote!(#a[#r][#c]), Prec::Atom);
-                }
-                let i = Literal::usize_unsuffixed(index as usize);
-                (quote!(#a[#i]), Prec::Atom)
-            }
-            Node::Add(a, b) => bin(a, b, quote!(+), Prec::Sum),
-            Node::Sub(a, b) => bin(a, b, quote!(-), Prec::Sum),
-            Node::Mul(a, b) => bin(a, b, quote!(*), Prec::Product),
-            Node::Div(a, b) => bin(a, b, quote!(/), Prec::Product),
-            Node::Neg(a) => {
-                let t = match self.expr(a) {
-                    (t, Prec::Atom) => t,
-                    (t, _) => quote!((#t)),
-                };
-                (quote!(-#t), Prec::Unary)
-            }
-            // Bound by their `sin_cos` let; reached only for a lone sin/cos.
-            Node::Sin(a) => {
-                let t = self.expr(a).0;
-                (quote!(sin_cos(#t).0), Prec::Atom)
-            }
-            Node::Cos(a) => {
-                let t = self.expr(a).0;
-                (quote!(sin_cos(#t).1), Prec::Atom)
-            }
-            Node::Sign(a) => {
-                let t = self.expr(a).0;
-                (quote!(sign(#t)), Prec::Atom)
-            }
-            Node::Atan2(y, x) => {
-                let (y, x) = (self.expr(y).0, self.expr(x).0);
-                (quote!(atan2(#y, #x)), Prec::Atom)
-            }
-            Node::Sqrt(a) => {
-                let t = self.expr(a).0;
-                (quote!(sqrt(#t)), Prec::Atom)
-            }
-        }
-    }
-
-    /// The name bound to a `sin`/`cos` node, or `_` if it is unused.
-    fn bound(&self, id: Option<Id>) -> TokenStream {
-        match id.and_then(|id| self.name(id)) {
-            Some(name) => quote!(#name),
-            None => quote!(_),
-        }
-    }
-
-    /// `let ([s1, s2, s3, _], [c1, c2, c3, _]) = sin_cos_all([q[0], q[1], q[2], 0.0]);`:
-    /// one call of [`Schedule::angle_calls`], a `None` as a zero angle.
-    fn angles(&self, call: &[Option<SinCos>]) -> TokenStream {
-        let (mut args, mut sins, mut coss) = (Vec::new(), Vec::new(), Vec::new());
-        for angle in call {
-            match angle {
-                Some(a) => {
-                    args.push(self.expr(a.arg).0);
-                    sins.push(self.bound(a.sin));
-                    coss.push(self.bound(a.cos));
-                }
-                None => {
-                    args.push(self.prec.literal_tokens(0.0));
-                    sins.push(quote!(_));
-                    coss.push(quote!(_));
-                }
-            }
-        }
-        quote!(let ([#(#sins),*], [#(#coss),*]) = sin_cos_all([#(#args),*]);)
-    }
-
-    /// One binding: `let x3 = …;` or `let (s1, c1) = sin_cos(q[0]);`.
-    fn step(&self, step: Step) -> TokenStream {
-        match step {
-            Step::Let(id) => {
-                let name = self.name(id);
-                let e = self.definition(id).0;
-                quote!(let #name = #e;)
-            }
-            Step::SinCos(a) => {
-                let arg = self.expr(a.arg).0;
-                let (s, c) = (self.bound(a.sin), self.bound(a.cos));
-                quote!(let (#s, #c) = sin_cos(#arg);)
+        match self.literal(v) {
+            Ok((lit, true)) => quote!(-#lit),
+            Ok((lit, false)) => quote!(#lit),
+            Err(name) => {
+                let name = format_ident!("{name}");
+                quote!(<#ty>::#name)
             }
         }
     }
@@ -231,7 +77,12 @@ const SIGN_DOC: &str = " Joint friction `F_v q̇ + F_c sign(q̇)` is in it: `sig
 /// call to 386, in `mass_matrix` 667 to 603 and in `torques` 1,148 to 1,040
 /// (`cargo bench --bench instructions`, baseline x86-64); unpadded, five
 /// angles became a loop, and pairs of calls cost more than they saved.
-pub fn function(schedule: &Schedule, prec: Precision, batch_angles: bool) -> TokenStream {
+pub fn function(
+    schedule: &Schedule,
+    prec: Precision,
+    batch_angles: bool,
+    texts: &mut Texts,
+) -> Result<TokenStream, syn::Error> {
     let traced = schedule.traced;
     let f = traced.function;
     let r = ExprRenderer::new(&traced.graph, prec, f.args(), &schedule.names);
@@ -239,33 +90,46 @@ pub fn function(schedule: &Schedule, prec: Precision, batch_angles: bool) -> Tok
     let before = before.iter().map(|s| r.step(*s));
     let batch = calls.iter().map(|call| r.angles(call));
     let after = after.iter().map(|s| r.step(*s));
-    let stmts = before.chain(batch).chain(after);
-    let out: Vec<TokenStream> = traced.outputs.iter().map(|o| r.expr(*o).0).collect();
+    let out: Vec<String> = traced.outputs.iter().map(|o| r.expr(*o)).collect();
     let ty = prec.ty();
     let mut rest = out.as_slice();
-    let parts: Vec<TokenStream> = traced
+    let mut parts: Vec<Nest> = traced
         .shape
         .parts()
         .iter()
         .map(|shape| {
             let (part, tail) = rest.split_at(shape.len());
             rest = tail;
-            array_expr(*shape, part)
+            array_nest(*shape, part)
         })
         .collect();
-    let (ret_ty, ret) = match &traced.shape {
-        Returns::One(shape) => (array_type(*shape, &ty), quote!(#(#parts)*)),
+    let mut body = texts.body();
+    for stmt in before.chain(batch).chain(after) {
+        body.statement(&stmt)?;
+    }
+    let ret_ty = match &traced.shape {
+        Returns::One(shape) => {
+            let ret = parts.pop().unwrap_or(Nest::Array(Vec::new()));
+            body.tail(&ret, || ret.tokens())?;
+            array_type(*shape, &ty)
+        }
         Returns::Tuple(shapes) => {
+            let ret = Nest::Tuple(parts);
+            body.tail(&ret, || ret.tokens())?;
             let types = shapes.iter().map(|s| array_type(*s, &ty));
-            (quote!((#(#types),*)), quote!((#(#parts),*)))
+            quote!((#(#types),*))
         }
         Returns::Struct { name, fields } => {
             let name = format_ident!("{}", name);
             let names = fields.iter().map(|(f, _)| format_ident!("{}", f));
-            (quote!(#name), quote!(#name { #(#names: #parts),* }))
+            let parts = parts.iter().map(Nest::tokens).collect::<Result<Vec<_>, _>>()?;
+            body.tokens(quote!(#name { #(#names: #parts),* }));
+            quote!(#name)
         }
     };
+    let body = body.finish();
     let params = r.args.iter().zip(&traced.arg_lens).map(|(a, n)| {
+        let a = format_ident!("{a}");
         if a == "pose" {
             return quote!(#a: &[[#ty; 4]; 4]);
         }
@@ -282,7 +146,7 @@ pub fn function(schedule: &Schedule, prec: Precision, batch_angles: bool) -> Tok
     // A tuple of arrays is the documented return type, not a type to name.
     let tuple_allow = matches!(traced.shape, Returns::Tuple(_)).then(|| quote!(#[allow(clippy::type_complexity)]));
     let allows = function_allows();
-    quote! {
+    Ok(quote! {
         #[doc = #doc]
         #[doc = ""]
         #[doc = #cost]
@@ -293,10 +157,9 @@ pub fn function(schedule: &Schedule, prec: Precision, batch_angles: bool) -> Tok
         #[allow(dead_code)]
         #tuple_allow
         pub fn #name(#(#params),*) -> #ret_ty {
-            #(#stmts)*
-            #ret
+            #body
         }
-    }
+    })
 }
 
 /// The type of one output array: `[T; n]` or `[[T; cols]; rows]`.
@@ -320,18 +183,15 @@ fn array_type(shape: Shape, ty: &TokenStream) -> TokenStream {
 }
 
 /// The array literal of one output, row-major.
-fn array_expr(shape: Shape, out: &[TokenStream]) -> TokenStream {
+fn array_nest(shape: Shape, out: &[String]) -> Nest {
+    let leaves = |out: &[String]| Nest::Array(out.iter().map(|e| Nest::Leaf(e.clone())).collect());
     match shape {
-        Shape::Vector(_) => quote!([#(#out),*]),
-        Shape::Scalar => quote!(#(#out)*),
-        Shape::Matrix(_, cols) => {
-            let rows: Vec<TokenStream> = out.chunks(cols.max(1)).map(|row| quote!([#(#row),*])).collect();
-            quote!([#(#rows),*])
-        }
+        Shape::Vector(_) => leaves(out),
+        Shape::Scalar => Nest::Leaf(out.concat()),
+        Shape::Matrix(_, cols) => Nest::Array(out.chunks(cols.max(1)).map(leaves).collect()),
         Shape::Stack(_, rows, cols) => {
             let each = (rows * cols).max(1);
-            let mats: Vec<TokenStream> = out.chunks(each).map(|m| array_expr(Shape::Matrix(rows, cols), m)).collect();
-            quote!([#(#mats),*])
+            Nest::Array(out.chunks(each).map(|m| array_nest(Shape::Matrix(rows, cols), m)).collect())
         }
     }
 }
@@ -454,15 +314,18 @@ pub fn module_items(
     schedules: &[Schedule],
     prec: Precision,
     math: &MathBackend,
-) -> TokenStream {
+    texts: &mut Texts,
+) -> Result<TokenStream, syn::Error> {
     let mut needs = schedules.iter().fold(Needs::default(), |n, s| n | s.needs);
     let ik = ik::items(model, schedules, prec);
     needs.atan2_sqrt |= !ik.is_empty();
     let mut out = helpers(needs, prec, math);
     out.extend(structs(schedules, prec));
-    out.extend(schedules.iter().map(|s| function(s, prec, *math == MathBackend::Poly)));
+    for s in schedules {
+        out.extend(function(s, prec, *math == MathBackend::Poly, texts)?);
+    }
     out.extend(ik);
-    out
+    Ok(out)
 }
 
 /// How a generated Rust file is laid out around its functions.
@@ -478,6 +341,10 @@ pub struct Layout<'a> {
     pub module: Option<&'a str>,
     /// Also print `#[cfg(feature = "nalgebra")] pub mod na` ([`super::nalgebra`]).
     pub nalgebra: bool,
+    /// Write the statements that fit on a line as text, past the parser and
+    /// the formatter ([`body`]): the same file, several times faster. Off,
+    /// every statement is formatted (the reference it is tested against).
+    pub text_bodies: bool,
 }
 
 /// The whole module: the [`constants`] of `joints`, the `f64` helpers and
@@ -488,14 +355,19 @@ pub fn module(
     model: &ModelConstants,
     schedules: &[Schedule],
     layout: Layout,
-) -> Result<TokenStream, syn::Error> {
+) -> Result<Printed, syn::Error> {
+    let mut texts = if layout.text_bodies { Texts::default() } else { Texts::formatted_only() };
+    // A function body's depth: in the wrapping module, if any, then in `pub mod f32` or `x4`.
+    let depth = 1 + usize::from(layout.module.is_some());
+    texts.at_depth(depth);
     let mut tokens = constants(model);
-    tokens.extend(module_items(model, schedules, Precision::F64, layout.math));
+    tokens.extend(module_items(model, schedules, Precision::F64, layout.math, &mut texts)?);
+    texts.at_depth(depth + 1);
     if layout.x4 {
-        tokens.extend(lanes::module(schedules, layout.math));
+        tokens.extend(lanes::module(schedules, layout.math, &mut texts)?);
     }
     if layout.f32 {
-        let items = module_items(model, schedules, Precision::F32, layout.math);
+        let items = module_items(model, schedules, Precision::F32, layout.math, &mut texts)?;
         tokens.extend(quote! {
             /// The same functions in single precision, for microcontrollers
             /// with a single-precision FPU.
@@ -518,7 +390,16 @@ pub fn module(
             }
         };
     }
-    Ok(tokens)
+    Ok(Printed { tokens, texts })
+}
+
+/// A printed module: its tokens, and the statements written as text that
+/// their placeholders stand for ([`body`]).
+#[derive(Debug)]
+pub struct Printed {
+    /// The module's items.
+    pub tokens: TokenStream,
+    texts: Texts,
 }
 
 /// The `@generated` header: the version, the robot, each function's cost.
@@ -535,10 +416,11 @@ pub fn header(robot: &str, op_counts: &[(Function, OpCount)]) -> String {
     code
 }
 
-/// Stage 5: formats tokens as a Rust file with `prettyplease`.
-pub fn format(tokens: TokenStream) -> Result<String, syn::Error> {
-    let file: syn::File = syn::parse2(tokens)?;
-    Ok(prettyplease::unparse(&file))
+/// Stage 5: formats the module as a Rust file with `prettyplease`, and
+/// writes the statements kept as text in their placeholders' places.
+pub fn format(printed: Printed) -> Result<String, syn::Error> {
+    let file: syn::File = syn::parse2(printed.tokens)?;
+    Ok(printed.texts.splice(&prettyplease::unparse(&file)))
 }
 
 #[cfg(test)]

@@ -13,11 +13,11 @@
 //! function's order, so each lane equals the scalar result bit for bit.
 
 use super::math::poly_reduce;
-use super::{array_expr, array_type, function_allows, ExprRenderer, MathBackend, Precision};
+use super::{array_nest, array_type, function_allows, ExprRenderer, MathBackend, Precision, Texts};
 use crate::schedule::Schedule;
 use crate::sym::Node;
 use crate::trace::Shape;
-use proc_macro2::{Literal, TokenStream};
+use proc_macro2::{Ident, Literal, TokenStream};
 use quote::{format_ident, quote};
 
 /// The number of states a batch function evaluates at once.
@@ -122,60 +122,52 @@ fn lanes_type(sin_cos: bool, sign: bool, math: &MathBackend) -> TokenStream {
 
 /// One scheduled function: the body generic over the lane count, and the
 /// public four-lane function.
-fn function(schedule: &Schedule) -> TokenStream {
+fn function(schedule: &Schedule, texts: &mut Texts) -> Result<TokenStream, syn::Error> {
     let traced = schedule.traced;
     let f = traced.function;
     let r = ExprRenderer::new(&traced.graph, Precision::F64, f.args(), &schedule.names);
-    let stmts = schedule.steps.iter().map(|s| r.step(*s));
     // An output is a bound or inlined `Lanes` expression, or a constant (every lane the same).
-    let out: Vec<TokenStream> = traced
+    let out: Vec<String> = traced
         .outputs
         .iter()
         .map(|o| match traced.graph.node(*o) {
-            Node::Const(bits) => {
-                let c = Precision::F64.literal_tokens(f64::from_bits(bits));
-                quote!([#c; L])
-            }
-            _ => {
-                let e = r.expr(*o).0;
-                quote!((#e).0)
-            }
+            Node::Const(bits) => format!("[{}; L]", Precision::F64.literal_text(f64::from_bits(bits))),
+            _ => format!("({}).0", r.expr(*o)),
         })
         .collect();
     let n = Literal::usize_unsuffixed(traced.dof);
     // Batch functions return one array (the table marks only those).
-    let [shape] = traced.shape.parts()[..] else { return TokenStream::new() };
-    let ret = array_expr(shape, &out);
+    let [shape] = traced.shape.parts()[..] else { return Ok(TokenStream::new()) };
+    let args: Vec<Ident> = r.args.iter().map(|a| format_ident!("{a}")).collect();
+    let lanes = args.iter().map(|a| quote!(let #a = a_lanes(#a);));
+    let mut lines = texts.body();
+    lines.tokens(quote!(#(#lanes)*));
+    for step in &schedule.steps {
+        lines.statement(&r.step(*step))?;
+    }
+    let ret = array_nest(shape, &out);
+    lines.tail(&ret, || ret.tokens())?;
+    let lines = lines.finish();
     let (ret_l, ret_4) = (array_type(shape, &quote!([f64; L])), array_type(shape, &quote!([f64; 4])));
     // The four-lane output from the halves `a` and `b`, element by element, row-major.
-    let joined: Vec<TokenStream> = (0..shape.len())
+    let joined: Vec<String> = (0..shape.len())
         .map(|k| {
             let index = match shape {
-                Shape::Scalar => quote!(),
-                Shape::Vector(_) => {
-                    let i = Literal::usize_unsuffixed(k);
-                    quote!([#i])
-                }
-                Shape::Matrix(_, cols) => {
-                    let (i, j) = (Literal::usize_unsuffixed(k / cols), Literal::usize_unsuffixed(k % cols));
-                    quote!([#i][#j])
-                }
+                Shape::Scalar => String::new(),
+                Shape::Vector(_) => format!("[{k}]"),
+                Shape::Matrix(_, cols) => format!("[{}][{}]", k / cols, k % cols),
                 Shape::Stack(_, rows, cols) => {
                     let each = rows * cols;
-                    let (m, i, j) = (k / each, (k % each) / cols, k % cols);
-                    let (m, i, j) =
-                        (Literal::usize_unsuffixed(m), Literal::usize_unsuffixed(i), Literal::usize_unsuffixed(j));
-                    quote!([#m][#i][#j])
+                    format!("[{}][{}][{}]", k / each, (k % each) / cols, k % cols)
                 }
             };
-            quote!(join(a #index, b #index))
+            format!("join(a{index}, b{index})")
         })
         .collect();
-    let joined = array_expr(shape, &joined);
-    let args = &r.args;
+    let joined = array_nest(shape, &joined).tokens()?;
+    let args = &args;
     let params_l = args.iter().map(|a| quote!(#a: &[[f64; L]; #n]));
     let params_4 = args.iter().map(|a| quote!(#a: &[[f64; 4]; #n]));
-    let lanes = args.iter().map(|a| quote!(let #a = a_lanes(#a);));
     let name = format_ident!("{}", f.name());
     let body = format_ident!("{}_lanes", f.name());
     let allows = function_allows();
@@ -183,14 +175,12 @@ fn function(schedule: &Schedule) -> TokenStream {
         " [`super::{}`] of four states at once: every joint vector is `[joint][lane]`, every output has the lane innermost.",
         f.name()
     );
-    quote! {
+    Ok(quote! {
         #[inline(never)]
         #allows
         #[allow(clippy::double_parens, unused_parens)]
         fn #body<const L: usize>(#(#params_l),*) -> #ret_l {
-            #(#lanes)*
-            #(#stmts)*
-            #ret
+            #lines
         }
         #[doc = #doc]
         #[must_use]
@@ -206,21 +196,21 @@ fn function(schedule: &Schedule) -> TokenStream {
                 #joined
             }
         }
-    }
+    })
 }
 
 /// `pub mod x4` for the schedules whose function is marked `batch`, or
 /// nothing if there are none.
-pub fn module(schedules: &[Schedule], math: &MathBackend) -> TokenStream {
+pub fn module(schedules: &[Schedule], math: &MathBackend, texts: &mut Texts) -> Result<TokenStream, syn::Error> {
     let batch: Vec<&Schedule> = schedules.iter().filter(|s| s.traced.function.batch()).collect();
     if batch.is_empty() {
-        return TokenStream::new();
+        return Ok(TokenStream::new());
     }
     let sin_cos = batch.iter().any(|s| s.needs.sin_cos);
     let sign = batch.iter().any(|s| s.needs.sign);
     let ty = lanes_type(sin_cos, sign, math);
-    let functions = batch.iter().map(|s| function(s));
-    quote! {
+    let functions = batch.iter().map(|s| function(s, texts)).collect::<Result<Vec<_>, _>>()?;
+    Ok(quote! {
         /// The batch functions: four states at once, for sampling-based MPC,
         /// trajectory checks and data generation. Each lane equals the
         /// scalar function bit for bit.
@@ -229,5 +219,5 @@ pub fn module(schedules: &[Schedule], math: &MathBackend) -> TokenStream {
             #ty
             #(#functions)*
         }
-    }
+    })
 }
