@@ -460,7 +460,7 @@ impl Config {
                 let layout = print::rust::Layout {
                     f32: self.f32,
                     math: &self.math,
-                    x4: self.x4 && !mb.is_floating(),
+                    x4: self.x4,
                     module: self.module.as_deref(),
                     nalgebra: self.nalgebra,
                     text_bodies,

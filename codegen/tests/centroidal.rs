@@ -130,6 +130,7 @@ fn generated_code_equals_pinocchio() {
             .tip(tip)
             .functions(&ROWS)
             .f32(false)
+            .x4(false)
             .module("robot")
             .generate()
             .expect("the centroidal rows generate");

@@ -159,7 +159,7 @@ fn array(values: &[f64]) -> String {
 fn generated_contact_dynamics_equals_the_recursion_and_stands() {
     let mb = robot(KD);
     let functions = [Function::ContactDynamics, Function::Integrate];
-    let generated = solo12::config(KD).functions(&functions).f32(false).module("solo").generate().unwrap();
+    let generated = solo12::config(KD).functions(&functions).f32(false).x4(false).module("solo").generate().unwrap();
     let q0 = standing_pose(&mb);
     let (tau0, _) = standing_torques(&mb, &q0);
     let mut main = String::from("fn main() {\n");

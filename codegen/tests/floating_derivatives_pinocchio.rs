@@ -111,6 +111,7 @@ fn generated_code_equals_pinocchio() {
         .tip(TREE.tip)
         .functions(&functions)
         .f32(false)
+        .x4(false)
         .module("robot")
         .generate()
         .expect("the floating tree generates");

@@ -90,6 +90,7 @@ fn generated_code_equals_pinocchio() {
         .tip(TIP)
         .functions(&functions)
         .f32(false)
+        .x4(false)
         .module("robot")
         .generate()
         .expect("the floating tree generates");

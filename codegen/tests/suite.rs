@@ -24,6 +24,7 @@ mod floating_derivatives;
 mod floating_derivatives_pinocchio;
 mod floating_identities;
 mod floating_pinocchio;
+mod floating_x4;
 mod ik_numeric;
 mod ik_round_trip;
 mod long_chains;

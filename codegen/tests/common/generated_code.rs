@@ -63,11 +63,21 @@ pub fn scratch(name: &str) -> std::path::PathBuf {
 /// Compiles `source` (as `dir/main.rs`) with `rustc --edition 2021 -O` and
 /// `args`, in `dir`; fails the test with rustc's message if it fails.
 pub fn rustc(dir: &Path, source: &str, args: &[&str]) {
+    rustc_with(dir, source, "-O", args);
+}
+
+/// [`rustc`] at `-C opt-level=1`: values do not depend on the level (Rust
+/// does not reassociate floating point at any), compile time does.
+pub fn rustc_opt1(dir: &Path, source: &str, args: &[&str]) {
+    rustc_with(dir, source, "-Copt-level=1", args);
+}
+
+fn rustc_with(dir: &Path, source: &str, opt: &str, args: &[&str]) {
     let file = dir.join("main.rs");
     std::fs::write(&file, source).unwrap();
     let rustc = std::env::var("RUSTC").unwrap_or_else(|_| "rustc".into());
     let out = std::process::Command::new(rustc)
-        .args(["--edition", "2021", "-O"])
+        .args(["--edition", "2021", opt])
         .args(args)
         .arg(&file)
         .current_dir(dir)

@@ -135,7 +135,6 @@ fn function(schedule: &Schedule, texts: &mut Texts) -> Result<TokenStream, syn::
             _ => format!("({}).0", r.expr(*o)),
         })
         .collect();
-    let n = Literal::usize_unsuffixed(traced.dof);
     // Batch functions return one array (the table marks only those).
     let [shape] = traced.shape.parts()[..] else { return Ok(TokenStream::new()) };
     let args: Vec<Ident> = r.args.iter().map(|a| format_ident!("{a}")).collect();
@@ -166,8 +165,10 @@ fn function(schedule: &Schedule, texts: &mut Texts) -> Result<TokenStream, syn::
         .collect();
     let joined = array_nest(shape, &joined).tokens()?;
     let args = &args;
-    let params_l = args.iter().map(|a| quote!(#a: &[[f64; L]; #n]));
-    let params_4 = args.iter().map(|a| quote!(#a: &[[f64; 4]; #n]));
+    // Each argument's length: N, or NQ and NV on a floating base.
+    let lens: Vec<Literal> = traced.arg_lens.iter().map(|n| Literal::usize_unsuffixed(*n)).collect();
+    let params_l = args.iter().zip(&lens).map(|(a, n)| quote!(#a: &[[f64; L]; #n]));
+    let params_4 = args.iter().zip(&lens).map(|(a, n)| quote!(#a: &[[f64; 4]; #n]));
     let name = format_ident!("{}", f.name());
     let body = format_ident!("{}_lanes", f.name());
     let allows = function_allows();
