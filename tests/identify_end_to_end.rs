@@ -13,6 +13,7 @@
 
 use crate::common;
 
+use crate::common::nan_max;
 use common::torques_cli::{csv_with_text, scratch};
 use kanegen::codegen::parameters::base::BaseParameters;
 use kanegen::codegen::parameters::standard_parameters;
@@ -214,7 +215,7 @@ fn noise_free_data_give_the_described_parameters() {
         assert!(o.status.success(), "identify failed: {}", String::from_utf8_lossy(&o.stderr));
         let file = Identified::read(&out).unwrap();
         assert_eq!(file.base.len(), base.len());
-        let worst = file.base.iter().zip(&truth).map(|(b, t)| (b.value - t).abs()).fold(0.0, f64::max) / scale;
+        let worst = file.base.iter().zip(&truth).map(|(b, t)| (b.value - t).abs()).fold(0.0, nan_max) / scale;
         println!(
             "friction_arm, --friction {friction}: NB = {}, worst base error {worst:.2e} of the largest",
             base.len()

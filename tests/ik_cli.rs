@@ -12,6 +12,7 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 
 use crate::common;
+use crate::common::nan_max;
 use common::torques_cli::{csv_with_text, scratch};
 
 const ROOT: &str = env!("CARGO_MANIFEST_DIR");
@@ -101,7 +102,7 @@ fn the_drinking_motion_goes_from_poses_to_joints_to_the_same_torques() {
     let table = joints(&out);
     assert_eq!(table.columns, ["t", "q1", "q2", "q3", "q4", "q5", "q6"]);
     let q: Vec<Vec<f64>> = table.rows.iter().map(|r| q_of(&table, r, 6)).collect();
-    let dq = q.iter().flatten().zip(q_paper.iter().flatten()).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
+    let dq = q.iter().flatten().zip(q_paper.iter().flatten()).map(|(a, b)| (a - b).abs()).fold(0.0, nan_max);
     let given = poses::read(&Path::new(ROOT).join(EXAMPLE)).unwrap();
     assert_eq!(table.rows.iter().map(|r| r[0]).collect::<Vec<_>>(), t);
     let fk = round_trip(&robot("robots/ur10.toml"), &q, &given.pose);
@@ -124,7 +125,7 @@ fn the_drinking_motion_goes_from_poses_to_joints_to_the_same_torques() {
     };
     let (a, b): (Vec<Vec<f64>>, Vec<Vec<f64>>) = (torques(&out, "ik_tau.csv"), torques(&original, "paper_tau.csv"));
     assert_eq!(a.len(), 121);
-    let dtau = a.iter().flatten().zip(b.iter().flatten()).map(|(x, y)| (x - y).abs()).fold(0.0, f64::max);
+    let dtau = a.iter().flatten().zip(b.iter().flatten()).map(|(x, y)| (x - y).abs()).fold(0.0, nan_max);
     let peak = b.iter().flatten().fold(0.0_f64, |m, x| m.max(x.abs()));
     eprintln!("drinking: torques through ik differ by {dtau:.1e} N·m (peak |tau| {peak:.1} N·m)");
     assert!(dtau < 1e-6, "torques differ by {dtau:e} N·m");

@@ -2,6 +2,7 @@
 //! UR family) on seeded random poses: FK(IK(FK(q))) = FK(q), q among the
 //! valid slots, `_near` returns q from a nearby seed, `f32` to 1e-4 m, and
 //! finite output at singular poses.
+use crate::common::nan_max;
 use kanegen::codegen::rng::SplitMix64;
 use kanegen::ur10;
 use std::f64::consts::PI;
@@ -9,12 +10,12 @@ use std::f64::consts::PI;
 /// The largest entry difference of two poses (m for the translation,
 /// dimensionless for the rotation entries).
 fn pose_error(a: &[[f64; 4]; 4], b: &[[f64; 4]; 4]) -> f64 {
-    (0..3).flat_map(|r| (0..4).map(move |c| (r, c))).map(|(r, c)| (a[r][c] - b[r][c]).abs()).fold(0.0, f64::max)
+    (0..3).flat_map(|r| (0..4).map(move |c| (r, c))).map(|(r, c)| (a[r][c] - b[r][c]).abs()).fold(0.0, nan_max)
 }
 
 /// The largest joint difference, modulo 2π.
 fn angle_error(a: &[f64; 6], b: &[f64; 6]) -> f64 {
-    a.iter().zip(b).map(|(x, y)| (x - y + PI).rem_euclid(2.0 * PI) - PI).map(f64::abs).fold(0.0, f64::max)
+    a.iter().zip(b).map(|(x, y)| (x - y + PI).rem_euclid(2.0 * PI) - PI).map(f64::abs).fold(0.0, nan_max)
 }
 
 /// A pose away from the UR10's singularities: the sines of the elbow (q3)
@@ -101,7 +102,7 @@ fn f32_round_trip_to_1e_4_m() {
         let s = ur10::f32::inverse_kinematics(&pose);
         for k in (0..8).filter(|k| s.valid[*k]) {
             let back = ur10::f32::forward_kinematics(&s.q[k]);
-            let e = (0..3).map(|r| (f64::from(back[r][3]) - f64::from(pose[r][3])).abs()).fold(0.0, f64::max);
+            let e = (0..3).map(|r| (f64::from(back[r][3]) - f64::from(pose[r][3])).abs()).fold(0.0, nan_max);
             worst = worst.max(e);
         }
     }

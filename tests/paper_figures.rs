@@ -10,6 +10,7 @@
 
 use crate::common;
 
+use crate::common::nan_max;
 use common::svg::{circles, color, polylines, texts, tick_value, Polyline, Text};
 use kanegen::paper::{self, Report};
 use kanegen::plot::{self, Style};
@@ -139,7 +140,7 @@ fn fig3_torque_panels_are_scaled_to_their_data_and_state_the_limits() {
             .filter(|l| l.stroke == "#000000" && l.points.len() == 2 && l.points[0].0 == l.points[1].0)
             .filter(|l| panel_of(l.points[0], size) == panel && l.points[0].0 < x_left && l.points[0].0 > x_left - 5.0)
             .map(|l| (l.points[1].1 - l.points[0].1).abs())
-            .fold(0.0, f64::max);
+            .fold(0.0, nan_max);
         let fill = (bottom - top) / axis;
         eprintln!("panel {panel:?}: τ {lo:.3}…{hi:.3} N·m fills {:.1} % of the {axis} px axis", 100.0 * fill);
         // A limit line may shrink the data to 1/1.5 of the span, and the
@@ -259,7 +260,7 @@ fn fig5_b_envelope_bounds_the_samples_and_follows_the_wrist() {
         // Each window's value is at least every sampled |q̇| in it (the
         // samples are RK4 states too), held over the window's 50 ms.
         for (n, pair) in e.chunks(2).enumerate() {
-            let sampled = (n * w + 1..=(n + 1) * w).map(|k| free.qd[k][j].abs()).fold(0.0, f64::max);
+            let sampled = (n * w + 1..=(n + 1) * w).map(|k| free.qd[k][j].abs()).fold(0.0, nan_max);
             assert!(pair[0].1 >= sampled && pair[0].1 == pair[1].1, "joint {} window {n}", j + 1);
             assert_eq!((pair[0].0, pair[1].0), (paper::time(n * w), paper::time((n + 1) * w)));
         }

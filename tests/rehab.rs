@@ -3,6 +3,7 @@
 //! deflects the flange by K⁻¹ F, and the command writes files that parse.
 //! The whole 6 s motion runs (about 0.1 s per case in a release build).
 
+use crate::common::nan_max;
 use kanegen::codegen::{Config, MultiBody, Robot};
 use kanegen::csv;
 use kanegen::rehab::{self, Case, Run, Settings};
@@ -71,7 +72,7 @@ fn a_passive_patient_is_tracked_within_the_bound_of_its_weight_over_the_stiffnes
     // The arm's weight acts at the flange origin, so it has no moment
     // there: once the start transient has decayed (2 s) the orientation
     // is held to 0.1 mrad (measured 2.3e-5 rad).
-    let late = (2000..r.t.len()).map(|k| r.orientation_error(k)).fold(0.0, f64::max);
+    let late = (2000..r.t.len()).map(|k| r.orientation_error(k)).fold(0.0, nan_max);
     assert!(late < 1e-4, "orientation error after 2 s: {late} rad");
 }
 
@@ -122,7 +123,7 @@ fn the_command_writes_csv_svg_png_and_the_summary() {
             assert_eq!(t.rows[k][col("tau2")], r.tau[k][1]);
             assert_eq!(t.rows[k][col("imbalance")], r.imbalance(k));
         }
-        let worst = t.rows.iter().map(|row| row[col("imbalance")].abs()).fold(0.0, f64::max);
+        let worst = t.rows.iter().map(|row| row[col("imbalance")].abs()).fold(0.0, nan_max);
         assert!(worst < ENERGY_TOLERANCE * r.energy().work, "{c:?}");
     }
     let svg = std::fs::read_to_string(dir.join(format!("{}.svg", rehab::FIGURE_STEM))).unwrap();

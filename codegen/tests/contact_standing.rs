@@ -10,6 +10,7 @@
 use crate::common::generated_code;
 use crate::common::solo12;
 
+use crate::common::reference_values::nan_max;
 use kanegen_codegen::{trace, Function, MultiBody};
 use solo12::{flat, max_abs, rel_err, robot, states, total_mass};
 use std::fmt::Write as _;
@@ -114,9 +115,9 @@ struct Drift {
 fn drift(mb: &MultiBody, q0: &[f64], q: &[f64], v: &[f64]) -> Drift {
     let d = call(mb, Function::Difference, &[q0, q]);
     let (f0, f) = (feet(mb, q0), feet(mb, q));
-    let feet = f0.iter().zip(&f).flat_map(|(a, b)| (0..3).map(move |k| (a[k] - b[k]).abs())).fold(0.0, f64::max);
+    let feet = f0.iter().zip(&f).flat_map(|(a, b)| (0..3).map(move |k| (a[k] - b[k]).abs())).fold(0.0, nan_max);
     Drift {
-        base: (0..3).map(|k| (q[k] - q0[k]).abs()).fold(0.0, f64::max),
+        base: (0..3).map(|k| (q[k] - q0[k]).abs()).fold(0.0, nan_max),
         rotation: (d[3] * d[3] + d[4] * d[4] + d[5] * d[5]).sqrt(),
         feet,
         speed: max_abs(v),

@@ -12,11 +12,7 @@ fn repo(path: &str) -> PathBuf {
 use kanegen_codegen::rng::SplitMix64 as Rng;
 
 use crate::common::generated_code;
-
-fn rel_err(a: &[f64], b: &[f64]) -> f64 {
-    let d = a.iter().zip(b).map(|(x, y)| (x - y).abs()).fold(0.0, f64::max);
-    d / b.iter().map(|y| y.abs()).fold(1.0, f64::max)
-}
+use crate::common::reference_values::rel_err;
 
 #[test]
 fn ur10_toml_generates_the_same_code_as_the_built_in_model() {

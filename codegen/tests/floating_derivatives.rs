@@ -22,6 +22,7 @@
 
 use crate::common::random_tree;
 
+use crate::common::reference_values::nan_max;
 use kanegen_codegen::differentiate::Differentiable;
 use kanegen_codegen::{algo, trace, Config, Function, MultiBody};
 use random_tree::{rel_err, state};
@@ -169,7 +170,7 @@ fn check(mb: &MultiBody, seed: u64, worst: &mut Worst) {
             let n = |i: usize, j: usize| mdot[i * nv + j] - 2.0 * c[i][j];
             (n(i, j) + n(j, i)).abs() / scale
         })
-        .fold(0.0, f64::max);
+        .fold(0.0, nan_max);
     assert!(skew < 1e-11, "{s}: Ṁ − 2C not skew: {skew:e}");
     worst.skew = worst.skew.max(skew);
     let friction = algo::joint_terms::friction_torques(mb, &v[6..]);

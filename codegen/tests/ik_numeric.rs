@@ -3,6 +3,7 @@
 //! the UR10, non-finite poses, and the kernel source compiled `no_std`
 //! for a Cortex-M target in `f32` and `f64`.
 
+use crate::common::reference_values::nan_max;
 use kanegen_codegen::ik::kernel::DlsSettings;
 use kanegen_codegen::ik::kernel::{IK_DUPLICATE, IK_OUTSIDE_LIMITS, IK_UNREACHABLE, IK_VALID};
 use kanegen_codegen::ik::numeric::{finish, limits, nearest_of, revolute, solve_numeric};
@@ -22,7 +23,7 @@ fn panda() -> MultiBody {
 /// rotation entries, i.e. rad for small errors).
 fn pose_error(mb: &MultiBody, q: &[f64], pose: &[[f64; 4]; 4]) -> f64 {
     let t = algo::forward_kinematics(mb, q);
-    (0..3).flat_map(|i| (0..4).map(move |j| (i, j))).map(|(i, j)| (t[i][j] - pose[i][j]).abs()).fold(0.0, f64::max)
+    (0..3).flat_map(|i| (0..4).map(move |j| (i, j))).map(|(i, j)| (t[i][j] - pose[i][j]).abs()).fold(0.0, nan_max)
 }
 
 /// A joint vector uniform within the limits.

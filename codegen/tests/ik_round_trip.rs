@@ -7,6 +7,7 @@
 //! ik_round_trip -- --nocapture` is the 10⁵ run, about 25 s); `--nocapture`
 //! prints the worst and median errors.
 
+use crate::common::reference_values::nan_max;
 use kanegen_codegen::algo::{forward_kinematics, jacobian};
 use kanegen_codegen::ik::{classify, closed_form, subproblems, Geometry, Solver, SLOTS};
 use kanegen_codegen::rng::SplitMix64;
@@ -74,7 +75,7 @@ fn flat(m: [[f64; 4]; 4]) -> Vec<f64> {
 }
 
 fn pose_error(a: &[f64], b: &[f64]) -> f64 {
-    a.iter().zip(b).map(|(x, y)| (x - y).abs()).fold(0.0, f64::max)
+    a.iter().zip(b).map(|(x, y)| (x - y).abs()).fold(0.0, nan_max)
 }
 
 fn angle_distance(a: f64, b: f64) -> f64 {
@@ -82,7 +83,7 @@ fn angle_distance(a: f64, b: f64) -> f64 {
 }
 
 fn q_distance(a: &[f64], b: &[f64]) -> f64 {
-    a.iter().zip(b).map(|(x, y)| angle_distance(*x, *y)).fold(0.0, f64::max)
+    a.iter().zip(b).map(|(x, y)| angle_distance(*x, *y)).fold(0.0, nan_max)
 }
 
 /// Each joint's range to draw from: its limits, or ±π where they are wider

@@ -1,6 +1,7 @@
 //! The inertial parameters as data on the UR10: `τ = Y π` for the model's
 //! and for random parameters, the base parameters span the torques, and a
 //! payload is an extra rigid link at the tip.
+use crate::common::reference_values::rel_err;
 use kanegen_codegen::parameters::base::BaseParameters;
 use kanegen_codegen::parameters::standard_parameters;
 use kanegen_codegen::rng::SplitMix64;
@@ -12,11 +13,6 @@ fn ur10() -> MultiBody {
 
 fn matvec(y: &[Vec<f64>], pi: &[f64]) -> Vec<f64> {
     y.iter().map(|row| row.iter().zip(pi).map(|(a, b)| a * b).sum()).collect()
-}
-
-fn rel_err(a: &[f64], b: &[f64]) -> f64 {
-    let d = a.iter().zip(b).map(|(x, y)| (x - y).abs()).fold(0.0, f64::max);
-    d / b.iter().map(|y| y.abs()).fold(1.0, f64::max)
 }
 
 #[test]

@@ -12,6 +12,7 @@ use kanegen_codegen::trace::Arguments;
 use kanegen_codegen::{algo, trace, Config, Function, MultiBody};
 
 use crate::common::generated_code;
+use crate::common::reference_values::nan_max;
 
 type M = Vec<Vec<f64>>;
 
@@ -364,7 +365,7 @@ fn six_jacobi_sweeps_converge() {
 
             let (six, thirty) = (jacobi_eigenvalues(a.clone(), SWEEPS), jacobi_eigenvalues(a, 30));
             let top = thirty.iter().fold(0.0f64, |m, x| m.max(x.abs()));
-            worst = worst.max(six.iter().zip(&thirty).map(|(x, y)| (x - y).abs()).fold(0.0, f64::max) / top);
+            worst = worst.max(six.iter().zip(&thirty).map(|(x, y)| (x - y).abs()).fold(0.0, nan_max) / top);
         }
         eprintln!("{name}: {SWEEPS} sweeps vs 30: max eigenvalue error {worst:.1e} of the largest");
         assert!(worst < 1e-13, "{name}: {worst:e}");

@@ -17,12 +17,21 @@ pub fn ur10() -> MultiBody {
     Config::new(Robot::ur10()).multibody().expect("the built-in UR10 is valid")
 }
 
+/// `max(m, x)`, NaN if either is: a fold of errors with it is NaN when
+/// any error is, so that `e < tol` fails (`f64::max` drops a NaN).
+pub fn nan_max(m: f64, x: f64) -> f64 {
+    if m.is_nan() || x.is_nan() {
+        f64::NAN
+    } else {
+        m.max(x)
+    }
+}
+
 /// `‖a − b‖∞ / max(‖b‖∞, floor)`: the norm-wise relative error.
 pub fn rel_err(a: &[f64], b: &[f64], floor: f64) -> f64 {
     assert_eq!(a.len(), b.len());
     // NaN anywhere makes the error NaN, so that `e < tol` fails.
-    let max = |m: f64, d: f64| if m.is_nan() || d.is_nan() { f64::NAN } else { m.max(d) };
-    let diff = a.iter().zip(b).map(|(x, y)| (x - y).abs()).fold(0.0, max);
+    let diff = a.iter().zip(b).map(|(x, y)| (x - y).abs()).fold(0.0, nan_max);
     let scale = b.iter().map(|y| y.abs()).fold(floor, f64::max);
     diff / scale
 }

@@ -21,10 +21,16 @@ pub fn flat(v: &toml::Value) -> Vec<f64> {
 #[track_caller]
 pub fn rel_err(got: &[f64], want: &[f64]) -> f64 {
     assert_eq!(got.len(), want.len());
-    let d = got
-        .iter()
-        .zip(want)
-        .map(|(a, b)| (a - b).abs())
-        .fold(0.0, |m: f64, d| if d.is_nan() { f64::NAN } else { m.max(d) });
+    let d = got.iter().zip(want).map(|(a, b)| (a - b).abs()).fold(0.0, nan_max);
     d / want.iter().map(|x| x.abs()).fold(1.0, f64::max)
+}
+
+/// `max(m, x)`, NaN if either is: a fold of errors with it is NaN when
+/// any error is, so that `e < tol` fails (`f64::max` drops a NaN).
+pub fn nan_max(m: f64, x: f64) -> f64 {
+    if m.is_nan() || x.is_nan() {
+        f64::NAN
+    } else {
+        m.max(x)
+    }
 }

@@ -32,5 +32,5 @@ pub fn total_mass() -> f64 {
 
 /// The largest absolute entry.
 pub fn max_abs(x: &[f64]) -> f64 {
-    x.iter().fold(0.0, |m: f64, v| if v.is_nan() { f64::NAN } else { m.max(v.abs()) })
+    x.iter().map(|v| v.abs()).fold(0.0, super::reference_values::nan_max)
 }
