@@ -451,6 +451,7 @@ pub fn files(robot: &str, model: &ModelConstants, schedules: &[Schedule], layout
     let lanes = layout.math == CMath::Poly && schedules.iter().any(Schedule::batches_angles);
     let sign = schedules.iter().any(|s| s.needs.sign);
     let atan2_sqrt = schedules.iter().any(|s| s.needs.atan2_sqrt);
+    let near = ik_near::near(model, schedules);
     for &p in precisions {
         if poly {
             bodies.push('\n');
@@ -464,9 +465,9 @@ pub fn files(robot: &str, model: &ModelConstants, schedules: &[Schedule], layout
             bodies.push('\n');
             bodies.push_str(&math::sign(prefix, p));
         }
-        if atan2_sqrt {
+        if atan2_sqrt || near == Some(ik_near::Near::Numeric) {
             bodies.push('\n');
-            bodies.push_str(&math::atan2_sqrt(prefix, p));
+            bodies.push_str(&math::atan2_sqrt(prefix, p, atan2_sqrt));
         }
         let mut seen: Vec<&str> = Vec::new();
         for s in schedules {
@@ -493,15 +494,8 @@ pub fn files(robot: &str, model: &ModelConstants, schedules: &[Schedule], layout
             bodies.push('\n');
             bodies.push_str(&definition(s, &layout, p, &source_math));
         }
-        if let (Some(ik), true) =
-            (&model.ik, schedules.iter().any(|s| s.traced.function == Function::InverseKinematics))
-        {
-            let n = model.joints.len();
-            decls.push('\n');
-            decls.push_str(&words.comment(&ik::doc(&ik.slots), p));
-            let _ = writeln!(decls, "{};", ik::prototype(prefix, n, p));
-            bodies.push('\n');
-            bodies.push_str(&ik::definition(prefix, model, p, &source_math));
+        if let Some(how) = near {
+            ik_near::print(model, how, &words, p, (&mut decls, &mut bodies), &source_math);
         }
     }
 
@@ -520,7 +514,7 @@ pub fn files(robot: &str, model: &ModelConstants, schedules: &[Schedule], layout
     if source_math.get() {
         source.push_str("#include <math.h>\n");
     }
-    if poly || atan2_sqrt {
+    if poly || atan2_sqrt || near == Some(ik_near::Near::Numeric) {
         source.push_str("#include <stdint.h>\n#include <string.h>\n");
     }
     source.push_str(&bodies);
@@ -530,6 +524,7 @@ pub fn files(robot: &str, model: &ModelConstants, schedules: &[Schedule], layout
 mod comments;
 mod constants;
 mod ik;
+mod ik_near;
 mod math;
 
 #[cfg(test)]

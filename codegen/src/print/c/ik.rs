@@ -6,7 +6,9 @@
 //! nearest 0 into its limits (else wrapped into [−π, π] and the slot is
 //! outside the limits), and a valid slot equal to an earlier valid one
 //! (revolute differences modulo 2π, to the kernel's tolerance) is a
-//! duplicate. The values and statuses are the Rust output's.
+//! duplicate. The values and statuses are the Rust output's. Its helpers
+//! (`PREFIX_ik_shift`, `PREFIX_ik_wrap`, …) are printed before it by
+//! [`super::ik_near::helpers`], which `_near` shares.
 
 use super::{literal, suffix, ty, ModelConstants};
 use crate::print::Precision;
@@ -32,7 +34,7 @@ pub(super) fn doc(slots: &str) -> String {
     )
 }
 
-/// The static helpers and the wrapper's definition.
+/// The wrapper's definition (after [`super::ik_near::helpers`]).
 pub(super) fn definition(prefix: &str, model: &ModelConstants, p: Precision, math_h: &Cell<bool>) -> String {
     let (t, sfx) = (ty(p), suffix(p));
     let n = model.joints.len();
@@ -41,8 +43,7 @@ pub(super) fn definition(prefix: &str, model: &ModelConstants, p: Precision, mat
     let lower = list(&|i| lit(model.joints[i].position[0]));
     let upper = list(&|i| lit(model.joints[i].position[1]));
     let revolute = list(&|i| i32::from(model.joints[i].revolute).to_string());
-    let (pi, tau) = (lit(std::f64::consts::PI), lit(std::f64::consts::TAU));
-    let (half, one, zero) = (lit(0.5), lit(1.0), lit(0.0));
+    let (half, zero) = (lit(0.5), lit(0.0));
     let tolerance = lit(match p {
         Precision::F64 => 1e-7,
         Precision::F32 => 1e-3,
@@ -50,26 +51,7 @@ pub(super) fn definition(prefix: &str, model: &ModelConstants, p: Precision, mat
     let mut out = String::new();
     let _ = write!(
         out,
-        "/* x rounded to the nearest whole number, halves away from zero, through long long (C99). */\n\
-         static {t} {prefix}_ik_round{sfx}({t} x)\n{{\n    return ({t})(long long)(x < {zero} ? x - {half} : x + {half});\n}}\n\n\
-         /* An angle (rad) wrapped into [-pi, pi]. */\n\
-         static {t} {prefix}_ik_wrap{sfx}({t} x)\n{{\n\
-         \x20   return (x >= -{pi} && x <= {pi}) ? x : x - {tau} * {prefix}_ik_round{sfx}(x / {tau});\n}}\n\n\
-         /* x shifted by the multiple of 2*pi of least |m| into [lo, hi]: 1, or x wrapped into [-pi, pi]: 0. */\n\
-         static int {prefix}_ik_shift{sfx}({t} *x, {t} lo, {t} hi)\n{{\n\
-         \x20   {t} gap, direction, m, c;\n\
-         \x20   int k;\n\
-         \x20   if (*x >= lo && *x <= hi) return 1;\n\
-         \x20   if (*x < lo) {{ gap = lo - *x; direction = {one}; }} else {{ gap = *x - hi; direction = -{one}; }}\n\
-         \x20   m = ({t})(long long)(gap / {tau});\n\
-         \x20   if (m < gap / {tau}) m += {one};\n\
-         \x20   for (k = -1; k <= 1; ++k) {{\n\
-         \x20       c = *x + direction * {tau} * (m + ({t})k);\n\
-         \x20       if (m + ({t})k >= {one} && c >= lo && c <= hi) {{ *x = c; return 1; }}\n\
-         \x20   }}\n\
-         \x20   *x = {prefix}_ik_wrap{sfx}(*x);\n\
-         \x20   return 0;\n}}\n\n\
-         {proto}\n{{\n\
+        "{proto}\n{{\n\
          \x20   static const {t} lower[{n}] = {{{lower}}};\n\
          \x20   static const {t} upper[{n}] = {{{upper}}};\n\
          \x20   static const int revolute[{n}] = {{{revolute}}};\n\

@@ -122,10 +122,13 @@ pub(super) fn sign(prefix: &str, prec: Precision) -> String {
     )
 }
 
-/// `static inline T PREFIX_atan2[_f32](T y, T x)` and `PREFIX_sqrt[_f32](T
-/// x)` ([`crate::print::atan2_sqrt`]): the same operations, in the same
-/// order, as the Rust output's `atan2` and `sqrt`.
-pub(super) fn atan2_sqrt(prefix: &str, prec: Precision) -> String {
+/// `static inline T PREFIX_atan2[_f32](T y, T x)` (if `with_atan2`) and
+/// `PREFIX_sqrt[_f32](T x)` ([`crate::print::atan2_sqrt`]), with their
+/// `PREFIX_one_if[_f32]`: the same operations, in the same order, as the
+/// Rust output's `atan2` and `sqrt`. Without `with_atan2` (an arm whose
+/// only use of them is `inverse_kinematics_near`'s damped least squares)
+/// no `atan2` is printed, which clang would warn of as unused.
+pub(super) fn atan2_sqrt(prefix: &str, prec: Precision, with_atan2: bool) -> String {
     use crate::print::atan2_sqrt::{ATAN_F32, ATAN_F64, SQRT_F32, SQRT_F64};
     let (atan, root, bits, top, magic) = match prec {
         Precision::F64 => (&ATAN_F64, &SQRT_F64, "uint64_t", 63, format!("0x{:x}u", SQRT_F64.magic)),
@@ -164,7 +167,7 @@ pub(super) fn atan2_sqrt(prefix: &str, prec: Precision) -> String {
         })
         .collect();
     let last = root.steps;
-    format!(
+    let one_if = format!(
         "/* 1 if c, else 0, by a mask of the bits of 1: GCC 12 -O2 compiles a plain (T)(a > b) with a jbe. */\n\
          static inline {t} {prefix}_one_if{sfx}(int c)\n{{\n\
          \x20   const {t} one = {one};\n\
@@ -174,8 +177,10 @@ pub(super) fn atan2_sqrt(prefix: &str, prec: Precision) -> String {
          \x20   b &= -({bits})c;\n\
          \x20   memcpy(&r, &b, sizeof r);\n\
          \x20   return r;\n\
-         }}\n\n\
-         /* The four-quadrant arc tangent of y/x (rad, in [-pi, pi]) without a branch: Cephes' reduction\n \
+         }}\n\n"
+    );
+    let atan2 = format!(
+        "/* The four-quadrant arc tangent of y/x (rad, in [-pi, pi]) without a branch: Cephes' reduction\n \
          * and a polynomial kernel, the same operations as the Rust output's atan2. atan2(+-0, +-0) = +-0 (a free angle\n \
          * at a singular pose is 0, never pi); max abs error 4.4e-16 (double), 2.9e-7 (float). */\n\
          static inline {t} {prefix}_atan2{sfx}({t} y, {t} x)\n{{\n\
@@ -209,8 +214,10 @@ pub(super) fn atan2_sqrt(prefix: &str, prec: Precision) -> String {
          \x20   ab |= yb & sign;\n\
          \x20   memcpy(&a, &ab, sizeof a);\n\
          \x20   return a;\n\
-         }}\n\n\
-         /* sqrt(max(x, 0)) without a branch: 0 for x < 0 (a discriminant a rounding below zero), NaN for NaN.\n \
+         }}\n\n"
+    );
+    let sqrt = format!(
+        "/* sqrt(max(x, 0)) without a branch: 0 for x < 0 (a discriminant a rounding below zero), NaN for NaN.\n \
          * 1/sqrt(x) from the bits and Newton's steps, then one on sqrt(x): the same operations as the Rust\n \
          * output's sqrt; max relative error 2.2e-16 (double), 8.8e-8 (float) for normal x. */\n\
          static inline {t} {prefix}_sqrt{sfx}({t} x)\n{{\n\
@@ -226,5 +233,10 @@ pub(super) fn atan2_sqrt(prefix: &str, prec: Precision) -> String {
          \x20       return s + {half} * y{last} * (x0 - s * s) + {zero};\n\
          \x20   }}\n\
          }}\n"
-    )
+    );
+    if with_atan2 {
+        one_if + &atan2 + &sqrt
+    } else {
+        one_if + &sqrt
+    }
 }
