@@ -295,3 +295,45 @@ fn comments_use_c_names() {
         assert!(declared, "{rust}: `{c}` is not declared:\n{header}");
     }
 }
+
+#[test]
+fn inverse_kinematics_near_is_declared_where_the_rust_module_has_it() {
+    use crate::{Config, Lang, Robot};
+    let c = |config: Config| config.lang(Lang::C).generate().unwrap();
+    let ur10 = c(Config::new(Robot::ur10()));
+    let header = ur10.header.unwrap();
+    for want in [
+        "void ur10_inverse_kinematics(double pose[4][4], double q[8][6], int valid[8], int status[8]);",
+        "int ur10_inverse_kinematics_near(double pose[4][4], const double seed[6], double q[6]);",
+        "int ur10_inverse_kinematics_near_f32(float pose[4][4], const float seed[6], float q[6]);",
+        "/* The valid solution of `ur10_inverse_kinematics` nearest `seed`",
+        "/* The valid solution of `ur10_inverse_kinematics_f32` nearest `seed`",
+    ] {
+        assert!(header.contains(want), "the UR10 header lacks {want:?}");
+    }
+    assert!(ur10
+        .code
+        .contains("int ur10_inverse_kinematics_near(double pose[4][4], const double seed[6], double q[6])\n{"));
+    // No closed form: damped least squares on the C forward kinematics and Jacobian.
+    let panda = concat!(env!("CARGO_MANIFEST_DIR"), "/../robots/panda.toml");
+    let numeric = c(Config::from_file(panda));
+    let header = numeric.header.unwrap();
+    for want in [
+        "int panda_inverse_kinematics_near(double pose[4][4], const double seed[7], double q[7]);",
+        "int panda_inverse_kinematics_near_f32(float pose[4][4], const float seed[7], float q[7]);",
+        "/* Inverse kinematics by damped least squares on `panda_forward_kinematics` and `panda_jacobian`",
+        "is at most 1e-10;",
+        "is at most 1e-5;",
+    ] {
+        assert!(header.contains(want), "the Panda header lacks {want:?}");
+    }
+    assert!(!header.contains("panda_inverse_kinematics("), "the Panda has no closed form");
+    for want in ["    const double scale = 1.0, damping = 1e-9;\n", "iterations >= 100) return converged;"] {
+        assert!(numeric.code.contains(want), "the Panda source lacks {want:?}");
+    }
+    // As in Rust: without forward kinematics and Jacobian, or without IK, no `_near`.
+    let bare = c(Config::from_file(panda).functions(&[Function::Torques]));
+    assert!(!bare.header.unwrap().contains("inverse_kinematics"));
+    let off = c(Config::new(Robot::ur10()).inverse_kinematics(false));
+    assert!(!off.header.unwrap().contains("inverse_kinematics"));
+}
