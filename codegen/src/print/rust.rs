@@ -1,10 +1,10 @@
 //! Stage 4 for Rust: print each [`Schedule`] as a flat, branch-free
 //! `pub fn` with `quote!` (bindings as `let`, written as text by
-//! [`expr`], the outputs as an array literal), add the private helpers the
+//! `expr.rs`, the outputs as an array literal), add the private helpers the
 //! functions call, lay out the module (`pub mod f32`, an optional wrapping
 //! module, the `@generated` header), and stage 5: [`format`](fn@format)
 //! the tokens with `prettyplease`, the short statements past it
-//! ([`body`]).
+//! (`body.rs`).
 
 use super::{ModelConstants, Prec, Precision};
 use crate::schedule::{Needs, Schedule};
@@ -33,7 +33,8 @@ impl Precision {
         }
     }
 
-    /// [`Self::literal`] as tokens: `0.25`, `-2.0`, `<f64>::NAN`.
+    /// The literal of `v` as tokens: `0.25`, `-2.0`, `<f64>::NAN` (the shortest
+    /// decimal that reads back as the same value in this precision).
     pub fn literal_tokens(self, v: f64) -> TokenStream {
         let ty = self.ty();
         match self.literal(v) {
@@ -342,7 +343,7 @@ pub struct Layout<'a> {
     /// Also print `#[cfg(feature = "nalgebra")] pub mod na` ([`super::nalgebra`]).
     pub nalgebra: bool,
     /// Write the statements that fit on a line as text, past the parser and
-    /// the formatter ([`body`]): the same file, several times faster. Off,
+    /// the formatter (`print/rust/body.rs`): the same file, several times faster. Off,
     /// every statement is formatted (the reference it is tested against).
     pub text_bodies: bool,
 }
@@ -394,7 +395,7 @@ pub fn module(
 }
 
 /// A printed module: its tokens, and the statements written as text that
-/// their placeholders stand for ([`body`]).
+/// their placeholders stand for (`print/rust/body.rs`).
 #[derive(Debug)]
 pub struct Printed {
     /// The module's items.

@@ -47,7 +47,8 @@ impl Precision {
         Ok((lit, negative && v != 0.0))
     }
 
-    /// [`Self::literal`] as text: `0.25`, `-2.0`, `<f64>::NAN`.
+    /// The literal of `v` as text: `0.25`, `-2.0`, `<f64>::NAN` (the shortest
+    /// decimal that reads back as the same value in this precision).
     pub fn literal_text(self, v: f64) -> String {
         match self.literal(v) {
             Ok((lit, true)) => format!("-{lit}"),
