@@ -111,15 +111,21 @@ pub fn shift_into_limits(q: &mut [Real], lower: &[Real], upper: &[Real], revolut
     let mut inside = true;
     for (i, x) in q.iter_mut().enumerate() {
         let (lo, hi) = limits_of(lower, upper, i);
-        if revolute.get(i).copied().unwrap_or(false) {
-            let (shifted, fits) = shift_angle(*x, lo, hi);
-            *x = shifted;
-            inside &= fits;
-        } else {
-            inside &= lo <= *x && *x <= hi;
-        }
+        inside &= shift_joint(x, lo, hi, revolute.get(i).copied().unwrap_or(false));
     }
     inside
+}
+
+/// One joint of [`shift_into_limits`]: a revolute `x` shifted in place
+/// ([`shift_angle`]), a prismatic one left; whether it is within `[lo, hi]`.
+fn shift_joint(x: &mut Real, lo: Real, hi: Real, revolute: bool) -> bool {
+    if revolute {
+        let (shifted, fits) = shift_angle(*x, lo, hi);
+        *x = shifted;
+        fits
+    } else {
+        lo <= *x && *x <= hi
+    }
 }
 
 /// The index range of slot `k` of `n` values (slot-major), saturating.
@@ -140,6 +146,20 @@ fn same(a: &[Real], b: &[Real], revolute: &[bool], tolerance: Real) -> bool {
         // False for NaN too.
         abs(d) <= tolerance
     })
+}
+
+/// [`same`], with a test without branches of the first two joints first
+/// (where the slots of different branches mostly differ): a joint whose
+/// difference is over `tolerance` but at most π (where the wrap changes
+/// nothing), or over `tolerance` for a prismatic joint, tells the slots
+/// apart. Only the pairs that neither tells apart go through [`same`].
+fn same_of<const N: usize>(a: &[Real; N], b: &[Real; N], revolute: &[bool; N], tolerance: Real) -> bool {
+    let mut apart = false;
+    for i in 0..N.min(2) {
+        let d = abs(a[i] - b[i]);
+        apart |= (d > tolerance) & (!revolute[i] | (d <= PI));
+    }
+    !apart && same(a, b, revolute, tolerance)
 }
 
 /// The statuses of the [`IK_SLOTS`] solution slots of a closed-form solver.
@@ -174,17 +194,9 @@ pub fn statuses(
     let whole = q.len().checked_div(n).map_or(IK_SLOTS, |w| IK_SLOTS.min(w));
     for (k, code) in codes.iter_mut().enumerate().take(whole) {
         let Some(values) = q.get_mut(slot_range(n, k)) else { break };
-        // `0·x` is 0 for a finite x, NaN for ±∞ and NaN: one sum tells.
-        let finite = values.iter().fold(0.0, |acc, x| acc + *x * 0.0) == 0.0;
-        if !finite {
-            for x in values.iter_mut().filter(|x| !x.is_finite()) {
-                *x = 0.0;
-            }
-        }
+        let finite = make_finite(values);
         let inside = shift_into_limits(values, lower, upper, revolute);
-        if reach.get(k).is_some_and(|r| *r >= 0.5) && finite {
-            *code = if inside { IK_VALID } else { IK_OUTSIDE_LIMITS };
-        }
+        *code = code_of(reach.get(k).is_some_and(|r| *r >= 0.5) && finite, inside);
     }
     for k in 1..whole {
         if codes[k] != IK_VALID {
@@ -200,6 +212,71 @@ pub fn statuses(
     }
     for (st, code) in status.iter_mut().zip(codes) {
         *st = code;
+    }
+}
+
+/// [`statuses`] of `N` joints held in arrays: the same shifts and statuses,
+/// value for value, over loops whose lengths the compiler knows (no index
+/// checks, unrolled), which is what the generated modules call.
+pub fn statuses_of<const N: usize>(
+    q: &mut [[Real; N]; IK_SLOTS],
+    reach: &[Real; IK_SLOTS],
+    lower: &[Real; N],
+    upper: &[Real; N],
+    revolute: &[bool; N],
+    tolerance: Real,
+) -> [u8; IK_SLOTS] {
+    let mut codes = [IK_UNREACHABLE; IK_SLOTS];
+    for (k, code) in codes.iter_mut().enumerate() {
+        let values = &mut q[k];
+        // The common case first, tested without branches: every value finite
+        // and within its limits, where steps 1 and 2 change nothing (a value
+        // within finite limits is finite; `0·x` is 0 only for a finite x).
+        let mut fits = true;
+        for i in 0..N {
+            let x = values[i];
+            let bounded = lower[i] > -Real::INFINITY && upper[i] < Real::INFINITY;
+            fits &= (lower[i] <= x) & (x <= upper[i]) & (bounded | (x * 0.0 == 0.0));
+        }
+        *code = if fits {
+            code_of(reach[k] >= 0.5, true)
+        } else {
+            let finite = make_finite(values);
+            let mut inside = true;
+            for i in 0..N {
+                inside &= shift_joint(&mut values[i], lower[i], upper[i], revolute[i]);
+            }
+            code_of(reach[k] >= 0.5 && finite, inside)
+        };
+    }
+    for k in 1..IK_SLOTS {
+        if codes[k] == IK_VALID && (0..k).any(|j| codes[j] == IK_VALID && same_of(&q[k], &q[j], revolute, tolerance)) {
+            codes[k] = IK_DUPLICATE;
+        }
+    }
+    codes
+}
+
+/// Step 1 of [`statuses`]: whether every value is finite; if not, the
+/// non-finite ones are replaced by 0.
+fn make_finite(values: &mut [Real]) -> bool {
+    // `0·x` is 0 for a finite x, NaN for ±∞ and NaN: one sum tells.
+    let finite = values.iter().fold(0.0, |acc, x| acc + *x * 0.0) == 0.0;
+    if !finite {
+        for x in values.iter_mut().filter(|x| !x.is_finite()) {
+            *x = 0.0;
+        }
+    }
+    finite
+}
+
+/// Step 3 of [`statuses`]: the status of a slot that reaches the pose with
+/// finite values (`reached`) and ends `inside` its limits.
+fn code_of(reached: bool, inside: bool) -> u8 {
+    match (reached, inside) {
+        (false, _) => IK_UNREACHABLE,
+        (true, true) => IK_VALID,
+        (true, false) => IK_OUTSIDE_LIMITS,
     }
 }
 

@@ -129,6 +129,61 @@ fn statuses_mark_unreachable_outside_and_duplicate_slots() {
     assert_eq!(status[7], D);
 }
 
+/// `statuses_of` (arrays, what generated modules call) gives the values and
+/// statuses of `statuses` (slices), bit for bit, on 20,000 random slot sets
+/// built to hit every branch: values within, below and above the limits by
+/// whole turns, NaN and ±∞, infinite limits, prismatic joints, and pairs of
+/// slots equal or a turn apart up to a few tolerances, with differences near
+/// ±π and ±2π.
+#[test]
+fn statuses_of_arrays_equal_statuses_of_slices() {
+    const N: usize = 3;
+    let mut rng = crate::rng::SplitMix64::new(11);
+    let limit_sets: [([f64; N], [f64; N], [bool; N]); 3] = [
+        ([-TAU64, -TAU64, -1.0], [TAU64, TAU64, 1.0], [true, true, false]),
+        ([-1.0, f64::NEG_INFINITY, 0.0], [2.5, f64::INFINITY, 7.0], [true, true, true]),
+        ([-PI64, -0.5, f64::NEG_INFINITY], [PI64, 0.5, f64::INFINITY], [true, false, false]),
+    ];
+    let (mut slots_apart, mut duplicates) = (0, 0);
+    for case in 0..20_000 {
+        let (lower, upper, revolute) = &limit_sets[case % 3];
+        let tolerance = [IK_DUPLICATE_TOLERANCE, 1e-3, 0.5][case % 5 % 3];
+        let mut q = [[0.0; N]; IK_SLOTS];
+        for k in 0..IK_SLOTS {
+            // Often an earlier slot, each value a whole number of turns and up
+            // to a few tolerances off (or exactly equal).
+            let like = (k > 0 && rng.next_u64() % 2 == 0).then(|| (rng.next_u64() % k as u64) as usize);
+            for i in 0..N {
+                q[k][i] = match (like, rng.next_u64() % 10) {
+                    (Some(j), r) => {
+                        let turns = [0.0, 0.0, 1.0, -1.0, 2.0][(rng.next_u64() % 5) as usize];
+                        let off = if r < 5 { 0.0 } else { rng.uniform(-2.0, 2.0) * tolerance };
+                        q[j][i] + turns * TAU64 + off
+                    }
+                    (None, 0..=3) => rng.uniform(-PI64, PI64),
+                    (None, 4..=5) => rng.uniform(-4.0, 4.0) * TAU64 + rng.uniform(-PI64, PI64),
+                    (None, 6..=7) => [PI64, -PI64, TAU64, -TAU64, 3.0 * PI64][(rng.next_u64() % 5) as usize],
+                    (None, 8) => [f64::NAN, f64::INFINITY, f64::NEG_INFINITY][(rng.next_u64() % 3) as usize],
+                    (None, _) => rng.uniform(-1e-7, 1e-7),
+                };
+            }
+        }
+        let reach: [f64; IK_SLOTS] =
+            std::array::from_fn(|_| [1.0, 1.0, 1.0, 0.0, f64::NAN][(rng.next_u64() % 5) as usize]);
+        let mut flat: Vec<f64> = q.iter().flatten().copied().collect();
+        let mut expected = [9u8; IK_SLOTS];
+        statuses(&mut flat, N, &reach, lower, upper, revolute, tolerance, &mut expected);
+        let codes = statuses_of(&mut q, &reach, lower, upper, revolute, tolerance);
+        assert_eq!(codes, expected, "case {case}");
+        let bits: Vec<u64> = q.iter().flatten().map(|x| x.to_bits()).collect();
+        assert_eq!(bits, flat.iter().map(|x| x.to_bits()).collect::<Vec<_>>(), "case {case}");
+        slots_apart += codes.iter().filter(|c| **c == IK_VALID).count();
+        duplicates += codes.iter().filter(|c| **c == IK_DUPLICATE).count();
+    }
+    // The cases reach both outcomes of the duplicate test often.
+    assert!(slots_apart > 10_000 && duplicates > 1_000, "{slots_apart} valid, {duplicates} duplicates");
+}
+
 #[test]
 fn statuses_of_prismatic_joints_and_short_inputs() {
     // One prismatic joint within [0, 7] m: 0.5 and 0.5 + 2π are different positions.

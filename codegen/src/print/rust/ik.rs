@@ -114,16 +114,13 @@ pub(super) fn items(model: &ModelConstants, schedules: &[Schedule], prec: Precis
             #[allow(dead_code)]
             pub fn inverse_kinematics(pose: &[[#ty; 4]; 4]) -> IkSolutions {
                 let (mut q, reach) = inverse_kinematics_closed_form(pose);
-                let mut codes = [0u8; 8];
-                ik_kernel::statuses(
-                    q.as_flattened_mut(),
-                    #n,
+                let codes = ik_kernel::statuses_of(
+                    &mut q,
                     &reach,
                     &IK_LOWER,
                     &IK_UPPER,
                     &IK_REVOLUTE,
                     ik_kernel::IK_DUPLICATE_TOLERANCE,
-                    &mut codes,
                 );
                 let status = codes.map(|c| match c {
                     0 => IkStatus::Valid,
