@@ -103,9 +103,13 @@ def main():
     # Batches.
     Q, QD, QDD = (rng.uniform(-1, 1, (BATCH, 6)) for _ in range(3))
     small = BATCH // 10
-    k_batch, p_batch, r_batch = [], [], []
+    k_batch, k1_batch, p_batch, r_batch = [], [], [], []
+    cores = kanegen.threads()
     for _ in range(ROUNDS):
         k_batch.append(best_once(fast.torques, Q, QD, QDD) / BATCH * 1e9)
+        kanegen.set_threads(1)
+        k1_batch.append(best_once(fast.torques, Q, QD, QDD) / BATCH * 1e9)
+        kanegen.set_threads(None)
         r_batch.append(best_once(ref.torques, Q[:small], QD[:small], QDD[:small], loops=1) / small * 1e9)
         if pin is not None:
             def loop():
@@ -113,12 +117,13 @@ def main():
                     pin.rnea(model, data, Q[k], QD[k], QDD[k])
             p_batch.append(best_once(loop, loops=1) / small * 1e9)
     print(f"\nbatch of {BATCH} states of `torques`, ns per state (medians of {ROUNDS} rounds)")
-    line = f"kanegen compiled: {med(k_batch):.1f} ns; reference: {med(r_batch):.0f} ns"
+    print(f"kanegen compiled: {med(k_batch):.1f} ns on {cores} threads, {med(k1_batch):.1f} ns on 1; "
+          f"reference: {med(r_batch):.0f} ns on {cores} threads")
     if p_batch:
-        ratios = [x / y for x, y in zip(p_batch, k_batch)]
-        line += (f"; a Python loop of Pinocchio's rnea: {med(p_batch):.0f} ns "
-                 f"({med(ratios):.1f}×, range {min(ratios):.1f}–{max(ratios):.1f}×)")
-    print(line)
+        for label, ks in ((f"{cores} threads", k_batch), ("1 thread", k1_batch)):
+            ratios = [x / y for x, y in zip(p_batch, ks)]
+            print(f"a Python loop of Pinocchio's rnea: {med(p_batch):.0f} ns; compiled on {label}: "
+                  f"{med(ratios):.1f}× (range {min(ratios):.1f}–{max(ratios):.1f}×)")
     print("\ncompile step (fresh cache, then a second start)")
     for name, (cold, warm, recompiled) in compile_times.items():
         print(f"{name}: {cold:.1f} s cold, {warm * 1e3:.0f} ms warm (recompiled: {recompiled})")

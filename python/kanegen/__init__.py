@@ -11,6 +11,17 @@ name (`robot.functions` lists them), taking `(N,)` arrays for one state or
 computes with the robot's generated C, compiled once and cached.
 """
 
-from ._kanegen import IK_STATUS, Identification, KanegenError, KanegenNote, Robot, function_table, generate, identify
+from ._kanegen import (
+    IK_STATUS,
+    Identification,
+    KanegenError,
+    KanegenNote,
+    Robot,
+    function_table,
+    generate,
+    identify,
+    set_threads,
+    threads,
+)
 
-__all__ = ["Robot", "Identification", "KanegenError", "KanegenNote", "IK_STATUS", "generate", "identify", "function_table"]
+__all__ = ["Robot", "Identification", "KanegenError", "KanegenNote", "IK_STATUS", "generate", "identify", "function_table", "set_threads", "threads"]

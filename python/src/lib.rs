@@ -13,6 +13,7 @@ mod layout;
 mod output;
 mod robot;
 mod shim;
+mod threads;
 
 use kanegen_codegen::{Function, Lang};
 use pyo3::prelude::*;
@@ -142,6 +143,8 @@ fn _kanegen(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(function_table, m)?)?;
     m.add_function(wrap_pyfunction!(generate, m)?)?;
     m.add_function(wrap_pyfunction!(identify::identify, m)?)?;
+    m.add_function(wrap_pyfunction!(threads::set_threads, m)?)?;
+    m.add_function(wrap_pyfunction!(threads::threads, m)?)?;
     m.add("IK_STATUS", ("valid", "unreachable", "outside_limits", "duplicate"))?;
     Ok(())
 }

@@ -192,13 +192,25 @@ impl Robot {
             }
             Some(b) => py.detach(|| {
                 let mut out = vec![0.0; b * out_len];
-                let mut state: Vec<&[f64]> = slices.to_vec();
-                for (k, chunk) in out.chunks_exact_mut(out_len.max(1)).enumerate().take(b) {
-                    for (s, (all, len)) in state.iter_mut().zip(slices.iter().zip(lens)) {
-                        *s = &all[k * len..(k + 1) * len];
+                // Consecutive blocks of states, taken in turn by this thread and
+                // the others; each state is computed as its single call computes
+                // it, so the bits do not depend on the number of threads.
+                let threads = crate::threads::for_batch(b);
+                let per_block = b.div_ceil(threads);
+                let one = |x: &[&[f64]], o: &mut [f64]| eval(&engine, mb, x, o);
+                let blocks = std::sync::Mutex::new(out.chunks_mut((per_block * out_len).max(1)).enumerate());
+                let drain = || loop {
+                    let next = blocks.lock().unwrap_or_else(std::sync::PoisonError::into_inner).next();
+                    let Some((t, block)) = next else { break };
+                    eval_block(block, t * per_block, slices, lens, out_len, &one);
+                };
+                std::thread::scope(|scope| {
+                    for _ in 1..threads {
+                        // A thread the system refuses leaves its blocks to the others.
+                        let _ = std::thread::Builder::new().spawn_scoped(scope, drain);
                     }
-                    eval(&engine, mb, &state, chunk);
-                }
+                    drain();
+                });
                 out
             }),
         }
@@ -226,6 +238,26 @@ impl Robot {
             }
             _ => format!("the robot `{}` does not have it (see `Robot.functions`)", self.mb.name),
         }
+    }
+}
+
+/// `eval` on the states `first..` of a batch, one per `out_len` values of
+/// `block`: each argument's state `k` is `all[k·len..(k+1)·len]`.
+fn eval_block(
+    block: &mut [f64],
+    first: usize,
+    slices: &[&[f64]],
+    lens: &[usize],
+    out_len: usize,
+    eval: &(impl Fn(&[&[f64]], &mut [f64]) + Sync),
+) {
+    let mut state: Vec<&[f64]> = slices.to_vec();
+    for (i, chunk) in block.chunks_exact_mut(out_len.max(1)).enumerate() {
+        let k = first + i;
+        for (s, (all, len)) in state.iter_mut().zip(slices.iter().zip(lens)) {
+            *s = &all[k * len..(k + 1) * len];
+        }
+        eval(&state, chunk);
     }
 }
 

@@ -83,6 +83,41 @@ def test_batch_is_its_single_calls(pair):
                     assert np.array_equal(x[k], y), f"{robot.engine} {name} state {k}"
 
 
+def test_threads_do_not_change_a_batch(pair):
+    """A batch large enough for several threads (3 × 2,048 + 5 states, blocks of unequal
+    length) gives the same bits on 1, 2 and 3 threads, on both engines; `set_threads`
+    refuses n < 1; `set_threads(None)` restores one per core."""
+    count = 3 * 2048 + 5
+    default = kanegen.threads()
+    try:
+        for robot in pair[:2]:
+            for name in ("torques", "mass_matrix", "forward_dynamics_derivatives"):
+                args = arguments(robot, name, count)
+                results = []
+                for n in (1, 2, 3):
+                    kanegen.set_threads(n)
+                    assert kanegen.threads() == n
+                    results.append(parts(getattr(robot, name)(*args)))
+                for other in results[1:]:
+                    for x, y in zip(results[0], other):
+                        assert np.array_equal(x, y), f"{robot.engine} {name}"
+                # And each state is its single call.
+                for k in (0, 2048, count - 1):
+                    single = parts(getattr(robot, name)(*[a[k] for a in args]))
+                    for x, y in zip(results[2], single):
+                        assert np.array_equal(x[k], y), f"{robot.engine} {name} state {k}"
+    finally:
+        kanegen.set_threads(None)
+    assert kanegen.threads() == default >= 1
+    for bad in (0, -1):
+        try:
+            kanegen.set_threads(bad)
+        except ValueError as e:
+            assert "set_threads" in str(e) and str(bad) in str(e)
+        else:
+            raise AssertionError(f"set_threads({bad}) was accepted")
+
+
 def test_warm_start_does_not_compile(pair):
     _, fast, name = pair
     again = load(name, compile=True)
