@@ -103,12 +103,16 @@ def main():
     # Batches.
     Q, QD, QDD = (rng.uniform(-1, 1, (BATCH, 6)) for _ in range(3))
     small = BATCH // 10
-    k_batch, k1_batch, p_batch, r_batch = [], [], [], []
+    k_batch, k1_batch, ko_batch, ko1_batch, p_batch, r_batch = [], [], [], [], [], []
     cores = kanegen.threads()
+    out = np.empty((BATCH, 6))
+    into = lambda: fast.torques(Q, QD, QDD, out=out)  # noqa: E731
     for _ in range(ROUNDS):
         k_batch.append(best_once(fast.torques, Q, QD, QDD) / BATCH * 1e9)
+        ko_batch.append(best_once(into) / BATCH * 1e9)
         kanegen.set_threads(1)
         k1_batch.append(best_once(fast.torques, Q, QD, QDD) / BATCH * 1e9)
+        ko1_batch.append(best_once(into) / BATCH * 1e9)
         kanegen.set_threads(None)
         r_batch.append(best_once(ref.torques, Q[:small], QD[:small], QDD[:small], loops=1) / small * 1e9)
         if pin is not None:
@@ -119,8 +123,10 @@ def main():
     print(f"\nbatch of {BATCH} states of `torques`, ns per state (medians of {ROUNDS} rounds)")
     print(f"kanegen compiled: {med(k_batch):.1f} ns on {cores} threads, {med(k1_batch):.1f} ns on 1; "
           f"reference: {med(r_batch):.0f} ns on {cores} threads")
+    print(f"into an existing array (out=): {med(ko_batch):.1f} ns on {cores} threads, {med(ko1_batch):.1f} ns on 1")
     if p_batch:
-        for label, ks in ((f"{cores} threads", k_batch), ("1 thread", k1_batch)):
+        for label, ks in ((f"{cores} threads", k_batch), ("1 thread", k1_batch),
+                          (f"{cores} threads, out=", ko_batch), ("1 thread, out=", ko1_batch)):
             ratios = [x / y for x, y in zip(p_batch, ks)]
             print(f"a Python loop of Pinocchio's rnea: {med(p_batch):.0f} ns; compiled on {label}: "
                   f"{med(ratios):.1f}× (range {min(ratios):.1f}–{max(ratios):.1f}×)")

@@ -34,16 +34,22 @@ pyo3::create_exception!(
 );
 
 /// One method per row of the generator's table, under its Rust name, with
-/// the row's arguments (`lambda` is `lambda_`, a keyword in Python).
+/// the row's arguments (`lambda` is `lambda_`, a keyword in Python), and
+/// `out=` for the functions that return one array ([`robot::Robot::call`]).
 /// `function_table()` lists the rows, so a test checks that none is missing.
 macro_rules! methods {
     ($($name:ident($($arg:ident),*) => $f:ident;)*) => {
         #[pymethods]
         impl Robot {
             $(
-                #[pyo3(signature = ($($arg),*))]
-                fn $name<'py>(&self, py: Python<'py>, $($arg: &Bound<'py, PyAny>),*) -> PyResult<Bound<'py, PyAny>> {
-                    self.call(py, Function::$f, &[$($arg),*])
+                #[pyo3(signature = ($($arg),*, *, out = None))]
+                fn $name<'py>(
+                    &self,
+                    py: Python<'py>,
+                    $($arg: &Bound<'py, PyAny>,)*
+                    out: Option<&Bound<'py, PyAny>>,
+                ) -> PyResult<Bound<'py, PyAny>> {
+                    self.call(py, Function::$f, &[$($arg),*], out)
                 }
             )*
         }

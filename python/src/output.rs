@@ -5,8 +5,8 @@
 
 use crate::layout::{Kind, Layout, Part};
 use numpy::ndarray::{ArrayD, IxDyn};
-use numpy::{IntoPyArray, PyArrayMethods};
-use pyo3::exceptions::PyValueError;
+use numpy::{IntoPyArray, PyArrayMethods, PyUntypedArrayMethods};
+use pyo3::exceptions::{PyTypeError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::sync::PyOnceLock;
 use pyo3::types::{PyDict, PyFloat, PyTuple};
@@ -131,4 +131,65 @@ pub fn near<'py>(py: Python<'py>, n: usize, batch: Option<usize>, out: Vec<f64>)
         Some(b) => (many(py, b, &[n], gather(&out, n + 1, &q_part))?, many(py, b, &[], found)?),
     };
     Ok(PyTuple::new(py, [q, found])?.into_any())
+}
+
+/// A caller's array that a function of one array writes its result into
+/// (`out=`), borrowed for writing for the call (numpy's borrow checking
+/// refuses one that shares memory with a batch argument).
+pub struct Target<'py> {
+    array: numpy::PyReadwriteArrayDyn<'py, f64>,
+}
+
+impl<'py> Target<'py> {
+    /// `obj` as the target of function `name` (layout `l`, `batch` states):
+    /// a float64 numpy array of exactly the result's shape, C-contiguous
+    /// and writeable; anything else is a `TypeError` (not such an array, or
+    /// a function of several parts) or a `ValueError` (shape, order,
+    /// read-only or shared memory), naming the function.
+    pub fn of(name: &str, l: &Layout, batch: Option<usize>, obj: &Bound<'py, PyAny>) -> PyResult<Self> {
+        let returns = match l.kind {
+            Kind::One => None,
+            Kind::Tuple => Some("a tuple"),
+            Kind::Struct | Kind::Ik => Some("an object of several arrays"),
+        };
+        if let Some(returns) = returns {
+            return Err(PyTypeError::new_err(format!(
+                "{name}: `out` is only for functions that return one array; {name} returns {returns}"
+            )));
+        }
+        let array = obj
+            .cast::<numpy::PyArrayDyn<f64>>()
+            .map_err(|_| PyTypeError::new_err(format!("{name}: `out` must be a numpy array of dtype float64")))?;
+        let mut shape: Vec<usize> = batch.into_iter().collect();
+        shape.extend_from_slice(&l.parts[0].dims);
+        if array.shape() != shape.as_slice() {
+            return Err(PyValueError::new_err(format!(
+                "{name}: `out` has shape {}; expected {}",
+                crate::args::shape_text(array.shape()),
+                crate::args::shape_text(&shape)
+            )));
+        }
+        if !array.is_c_contiguous() {
+            return Err(PyValueError::new_err(format!("{name}: `out` must be C-contiguous")));
+        }
+        let array = array.try_readwrite().map_err(|e| {
+            PyValueError::new_err(format!(
+                "{name}: `out` cannot be written ({e}): it must be writeable and share no memory with an argument"
+            ))
+        })?;
+        Ok(Target { array })
+    }
+
+    /// The array's values, row-major.
+    pub fn values(&mut self) -> &mut [f64] {
+        // `of` checked that the array is C-contiguous.
+        self.array.as_slice_mut().unwrap_or_default()
+    }
+
+    /// The array itself, returned to Python (its write borrow released).
+    pub fn into_any(self) -> Bound<'py, PyAny> {
+        let array: Bound<'py, numpy::PyArrayDyn<f64>> = (**self.array).clone();
+        drop(self.array);
+        array.into_any()
+    }
 }

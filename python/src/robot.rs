@@ -134,12 +134,16 @@ impl Robot {
         }
     }
 
-    /// Calls `f` on the Python arguments `objs` (in the order of [`Function::args`]).
+    /// Calls `f` on the Python arguments `objs` (in the order of
+    /// [`Function::args`]); with `out` (a function of one array only), the
+    /// result is written into that C-contiguous, writeable float64 array of
+    /// the result's shape, and `out` is returned.
     pub(crate) fn call<'py>(
         &self,
         py: Python<'py>,
         f: Function,
         objs: &[&Bound<'py, PyAny>],
+        out: Option<&Bound<'py, PyAny>>,
     ) -> PyResult<Bound<'py, PyAny>> {
         let Some(Some(layout)) = self.layouts.get(f as usize) else {
             return Err(PyAttributeError::new_err(format!("{}: {}", f.name(), self.why_not(f))));
@@ -159,15 +163,37 @@ impl Robot {
         let engine = self.current_engine();
         let mb: &MultiBody = &self.mb;
         let out_len = layout.out_len;
+        let lens: Vec<usize> = layout.args.iter().map(|a| a.len).collect();
+        let eval = |engine: &Engine, mb: &MultiBody, x: &[&[f64]], out: &mut [f64]| engine.eval(mb, f, x, out);
+        if let Some(target) = out {
+            let mut target = output::Target::of(name, layout, batch, target)?;
+            let values = target.values();
+            match batch {
+                // Into a buffer first: one state's arguments are read in place,
+                // and `out` may be one of them.
+                None if out_len <= STACK_OUTPUTS => {
+                    let mut one = [0.0; STACK_OUTPUTS];
+                    engine.eval(mb, f, slices, &mut one[..out_len]);
+                    values.copy_from_slice(&one[..out_len]);
+                }
+                None => {
+                    let mut one = vec![0.0; out_len];
+                    engine.eval(mb, f, slices, &mut one);
+                    values.copy_from_slice(&one);
+                }
+                Some(b) => py.detach(|| run_batch(&engine, mb, b, &lens, slices, out_len, values, eval)),
+            }
+            output::check_finite(name, batch, out_len, values)?;
+            return Ok(target.into_any());
+        }
         if batch.is_none() && out_len <= STACK_OUTPUTS {
             // One state: the outputs on the stack, straight into numpy's arrays.
-            let mut out = [0.0; STACK_OUTPUTS];
-            engine.eval(mb, f, slices, &mut out[..out_len]);
-            output::check_finite(name, None, out_len, &out[..out_len])?;
-            return output::build_one(py, layout, &out[..out_len]);
+            let mut one = [0.0; STACK_OUTPUTS];
+            engine.eval(mb, f, slices, &mut one[..out_len]);
+            output::check_finite(name, None, out_len, &one[..out_len])?;
+            return output::build_one(py, layout, &one[..out_len]);
         }
-        let lens: Vec<usize> = layout.args.iter().map(|a| a.len).collect();
-        let out = self.run(py, batch, &lens, slices, out_len, |engine, mb, x, out| engine.eval(mb, f, x, out));
+        let out = self.run(py, batch, &lens, slices, out_len, eval);
         output::check_finite(name, batch, out_len, &out)?;
         output::build(py, layout, batch, out)
     }
@@ -192,25 +218,7 @@ impl Robot {
             }
             Some(b) => py.detach(|| {
                 let mut out = vec![0.0; b * out_len];
-                // Consecutive blocks of states, taken in turn by this thread and
-                // the others; each state is computed as its single call computes
-                // it, so the bits do not depend on the number of threads.
-                let threads = crate::threads::for_batch(b);
-                let per_block = b.div_ceil(threads);
-                let one = |x: &[&[f64]], o: &mut [f64]| eval(&engine, mb, x, o);
-                let blocks = std::sync::Mutex::new(out.chunks_mut((per_block * out_len).max(1)).enumerate());
-                let drain = || loop {
-                    let next = blocks.lock().unwrap_or_else(std::sync::PoisonError::into_inner).next();
-                    let Some((t, block)) = next else { break };
-                    eval_block(block, t * per_block, slices, lens, out_len, &one);
-                };
-                std::thread::scope(|scope| {
-                    for _ in 1..threads {
-                        // A thread the system refuses leaves its blocks to the others.
-                        let _ = std::thread::Builder::new().spawn_scoped(scope, drain);
-                    }
-                    drain();
-                });
+                run_batch(&engine, mb, b, lens, slices, out_len, &mut out, eval);
                 out
             }),
         }
@@ -239,6 +247,40 @@ impl Robot {
             _ => format!("the robot `{}` does not have it (see `Robot.functions`)", self.mb.name),
         }
     }
+}
+
+/// `eval` on every state of a batch of `b` into `out` (`b × out_len`
+/// values): consecutive blocks of states, taken in turn by this thread and
+/// the others ([`crate::threads::for_batch`]); each state is computed as its
+/// single call computes it, so the bits do not depend on the number of
+/// threads.
+#[allow(clippy::too_many_arguments)]
+fn run_batch(
+    engine: &Engine,
+    mb: &MultiBody,
+    b: usize,
+    lens: &[usize],
+    slices: &[&[f64]],
+    out_len: usize,
+    out: &mut [f64],
+    eval: impl Fn(&Engine, &MultiBody, &[&[f64]], &mut [f64]) + Send + Sync,
+) {
+    let threads = crate::threads::for_batch(b);
+    let per_block = b.div_ceil(threads);
+    let one = |x: &[&[f64]], o: &mut [f64]| eval(engine, mb, x, o);
+    let blocks = std::sync::Mutex::new(out.chunks_mut((per_block * out_len).max(1)).enumerate());
+    let drain = || loop {
+        let next = blocks.lock().unwrap_or_else(std::sync::PoisonError::into_inner).next();
+        let Some((t, block)) = next else { break };
+        eval_block(block, t * per_block, slices, lens, out_len, &one);
+    };
+    std::thread::scope(|scope| {
+        for _ in 1..threads {
+            // A thread the system refuses leaves its blocks to the others.
+            let _ = std::thread::Builder::new().spawn_scoped(scope, drain);
+        }
+        drain();
+    });
 }
 
 /// `eval` on the states `first..` of a batch, one per `out_len` values of

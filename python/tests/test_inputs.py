@@ -207,3 +207,46 @@ def test_snapped_angles(recwarn):
     assert np.abs(snapped.mass_matrix(q) - exact.mass_matrix(q)).max() < 1e-9
     with pytest.raises(kanegen.KanegenError, match=r"snap"):
         kanegen.Robot(path, tip="panda_hand", lock=lock, snap_angles=-1.0)
+
+
+def test_out_writes_the_result_in_place(pair):
+    """`out=`: the result written into the caller's array, which is returned, with the bits
+    of the call without it, for one state and a batch, on both engines; one state may write
+    over its own argument (it is computed first)."""
+    for robot in pair[:2]:
+        rng = np.random.default_rng(3)
+        n = robot.dof
+        for shape in ((), (5,), (2 * 2048 + 3,)):
+            q, qd, qdd = (rng.uniform(-1, 1, shape + (n,)) for _ in range(3))
+            for name, args in (("torques", (q, qd, qdd)), ("mass_matrix", (q,)), ("jacobian", (q,)),
+                               ("forward_kinematics", (q,))):
+                want = getattr(robot, name)(*args)
+                out = np.full(want.shape, np.nan)
+                got = getattr(robot, name)(*args, out=out)
+                assert got is out, name
+                assert np.array_equal(out, want), f"{robot.engine} {name} {shape}"
+        q = rng.uniform(-1, 1, n)
+        want = robot.gravity(q)
+        assert np.array_equal(robot.gravity(q, out=q), want) and np.array_equal(q, want)
+
+
+def test_out_refuses_what_it_cannot_write(ur10):
+    q = np.zeros((3, 6))
+    cases = [
+        (lambda: ur10.torques(q, q, q, out=np.zeros((3, 6), np.float32)), TypeError, "float64"),
+        (lambda: ur10.torques(q, q, q, out=[0.0] * 18), TypeError, "float64"),
+        (lambda: ur10.torques(q, q, q, out=np.zeros((3, 7))), ValueError, "expected (3, 6)"),
+        (lambda: ur10.torques(q[0], q[0], q[0], out=np.zeros((1, 6))), ValueError, "expected (6,)"),
+        (lambda: ur10.mass_matrix(q, out=np.zeros((3, 6, 6), order="F")), ValueError, "C-contiguous"),
+        (lambda: ur10.torques(q, q, q, out=np.zeros((3, 12))[:, ::2]), ValueError, "C-contiguous"),
+        (lambda: ur10.torques_derivatives(q, q, q, out=np.zeros((3, 6))), TypeError, "returns a tuple"),
+        (lambda: ur10.task_space_terms(q, q, out=np.zeros((3, 6))), TypeError, "one array"),
+        (lambda: ur10.gravity(q, out=q), ValueError, "share no memory"),
+    ]
+    readonly = np.zeros((3, 6))
+    readonly.flags.writeable = False
+    cases.append((lambda: ur10.torques(q, q, q, out=readonly), ValueError, "writeable"))
+    for call, error, words in cases:
+        with pytest.raises(error) as e:
+            call()
+        assert words in str(e.value), str(e.value)
