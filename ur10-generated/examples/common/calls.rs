@@ -14,6 +14,14 @@ pub const TAU: [f64; 6] = [20.0, -80.0, -30.0, 5.0, 2.0, 1.0];
 /// A 2 kg payload: `[m, m·c, I about the tip origin]`, its centre 0.1 m out along the flange's z.
 pub const PAYLOAD: [f64; 10] = [2.0, 0.0, 0.0, 0.2, 0.0283, 0.0, 0.0, 0.0283, 0.0, 0.0083];
 
+/// `forward_kinematics(&Q)` (row-major, m), the pose the inverse kinematics solves.
+pub const POSE: [[f64; 4]; 4] = [
+    [0.8368506844399115, 0.20995408999910373, -0.5055691960999009, -0.8287309430339744],
+    [-0.5447360614431372, 0.22784506974564583, -0.8070621088590519, -0.4879539135506759],
+    [-0.05425454189162782, 0.9507922508546492, 0.30504186663289284, 0.4251507931827328],
+    [0.0, 0.0, 0.0, 1.0],
+];
+
 /// The damping of `task_space_inertia_damped` (units of `J M⁻¹ Jᵀ`, see its doc).
 pub const LAMBDA: f64 = 0.05;
 
@@ -29,8 +37,8 @@ pub fn lanes(x: [f64; 6]) -> [[f64; 4]; 6] {
 
 /// One call of each function, by name, its result kept alive by `black_box`
 /// (the first fourteen in the generated C's order; the inertial-parameter
-/// functions, then the task-space ones, come last).
-pub const CALLS: [(&str, fn()); 34] = [
+/// functions, then the task-space ones and the inverse kinematics, come last).
+pub const CALLS: [(&str, fn()); 37] = [
     ("forward_kinematics", || {
         black_box(ur10::forward_kinematics(black_box(&Q)));
     }),
@@ -132,5 +140,14 @@ pub const CALLS: [(&str, fn()); 34] = [
     }),
     ("x4::task_space_inertia", || {
         black_box(ur10::x4::task_space_inertia(black_box(&lanes(Q))));
+    }),
+    ("inverse_kinematics", || {
+        black_box(ur10::inverse_kinematics(black_box(&POSE)));
+    }),
+    ("inverse_kinematics_closed_form", || {
+        black_box(ur10::inverse_kinematics_closed_form(black_box(&POSE)));
+    }),
+    ("inverse_kinematics_near", || {
+        black_box(ur10::inverse_kinematics_near(black_box(&POSE), black_box(&Q)));
     }),
 ];
