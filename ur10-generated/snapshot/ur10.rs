@@ -9684,12 +9684,19 @@ mod ik_kernel {
     /// when no shift fits. The seed is clamped into the limits first: a fitting
     /// value nearest the clamped seed is nearest the seed too, and it is within
     /// one turn of `round((seed − x)/2π)`.
+    ///
+    /// The common case first: an `x` within the limits and at most 3 rad from
+    /// the clamped seed is the answer, since every other turn of it is at least
+    /// 2π − 3 > 3 away (for `|x| ≤ 10⁴`, where rounding is far below the gap).
     #[inline]
     fn near_seed(x: Real, seed: Real, lower: Real, upper: Real, revolute: bool) -> Real {
         if !revolute || !seed.is_finite() {
             return x;
         }
         let target = clamp(seed, lower, upper);
+        if lower <= x && x <= upper && abs(x - target) <= 3.0 && abs(x) <= 1e4 {
+            return x;
+        }
         let m = round((target - x) / TAU);
         let mut best = x;
         let mut best_distance = if lower <= x && x <= upper {
@@ -21295,6 +21302,10 @@ pub mod f32 {
         /// when no shift fits. The seed is clamped into the limits first: a fitting
         /// value nearest the clamped seed is nearest the seed too, and it is within
         /// one turn of `round((seed − x)/2π)`.
+        ///
+        /// The common case first: an `x` within the limits and at most 3 rad from
+        /// the clamped seed is the answer, since every other turn of it is at least
+        /// 2π − 3 > 3 away (for `|x| ≤ 10⁴`, where rounding is far below the gap).
         #[inline]
         fn near_seed(
             x: Real,
@@ -21307,6 +21318,9 @@ pub mod f32 {
                 return x;
             }
             let target = clamp(seed, lower, upper);
+            if lower <= x && x <= upper && abs(x - target) <= 3.0 && abs(x) <= 1e4 {
+                return x;
+            }
             let m = round((target - x) / TAU);
             let mut best = x;
             let mut best_distance = if lower <= x && x <= upper {

@@ -184,6 +184,56 @@ fn statuses_of_arrays_equal_statuses_of_slices() {
     assert!(slots_apart > 10_000 && duplicates > 1_000, "{slots_apart} valid, {duplicates} duplicates");
 }
 
+/// `near_seed` with its common case taken first gives what the search over
+/// the turns alone gives (the function as it was), bit for bit, on 200,000
+/// random angles, seeds and limits: within and beyond a turn, huge, ±∞ limits.
+#[test]
+fn near_seed_common_case_equals_the_search() {
+    fn search(x: f64, seed: f64, lower: f64, upper: f64, revolute: bool) -> f64 {
+        if !revolute || !seed.is_finite() {
+            return x;
+        }
+        let target = clamp(seed, lower, upper);
+        let m = round((target - x) / TAU);
+        let mut best = x;
+        let mut best_distance = if lower <= x && x <= upper { abs(x - target) } else { f64::INFINITY };
+        for turns in [m - 1.0, m, m + 1.0] {
+            let c = x + TAU * turns;
+            if lower <= c && c <= upper && abs(c - target) < best_distance {
+                best = c;
+                best_distance = abs(c - target);
+            }
+        }
+        best
+    }
+    let mut rng = crate::rng::SplitMix64::new(17);
+    let mut fast = 0;
+    for case in 0..200_000 {
+        let scale = [1.0, 4.0, 20.0, 1e4, 1e9][case % 5];
+        let x = rng.uniform(-scale, scale);
+        let seed = match case % 7 {
+            0 => x + rng.uniform(-3.2, 3.2),
+            1 => x + [3.0, -3.0, PI64, -PI64][(rng.next_u64() % 4) as usize],
+            2 => f64::NAN,
+            _ => rng.uniform(-scale, scale),
+        };
+        let (lower, upper) = match case % 3 {
+            0 => (-TAU64, TAU64),
+            1 => (f64::NEG_INFINITY, f64::INFINITY),
+            _ => {
+                let a = rng.uniform(-10.0, 10.0);
+                (a, a + rng.uniform(0.0, 8.0))
+            }
+        };
+        let revolute = case % 11 != 0;
+        let want = search(x, seed, lower, upper, revolute);
+        let got = near_seed(x, seed, lower, upper, revolute);
+        assert_eq!(got.to_bits(), want.to_bits(), "case {case}: x {x}, seed {seed}, [{lower}, {upper}]");
+        fast += usize::from(got == x && seed.is_finite() && revolute && (x - clamp(seed, lower, upper)).abs() <= 3.0);
+    }
+    assert!(fast > 20_000, "the common case was taken {fast} times");
+}
+
 #[test]
 fn statuses_of_prismatic_joints_and_short_inputs() {
     // One prismatic joint within [0, 7] m: 0.5 and 0.5 + 2π are different positions.
