@@ -9697,6 +9697,13 @@ mod ik_kernel {
         if lower <= x && x <= upper && abs(x - target) <= 3.0 && abs(x) <= 1e4 {
             return x;
         }
+        nearest_turn(x, target, lower, upper)
+    }
+    /// The search of [`near_seed`]: of `x` and its turns `x + 2πm` for the
+    /// three `m` around `round((target − x)/2π)`, the one in `[lower, upper]`
+    /// nearest `target` (`x` itself, if within, on a tie; `x` if none is within).
+    #[inline]
+    fn nearest_turn(x: Real, target: Real, lower: Real, upper: Real) -> Real {
         let m = round((target - x) / TAU);
         let mut best = x;
         let mut best_distance = if lower <= x && x <= upper {
@@ -21321,6 +21328,13 @@ pub mod f32 {
             if lower <= x && x <= upper && abs(x - target) <= 3.0 && abs(x) <= 1e4 {
                 return x;
             }
+            nearest_turn(x, target, lower, upper)
+        }
+        /// The search of [`near_seed`]: of `x` and its turns `x + 2πm` for the
+        /// three `m` around `round((target − x)/2π)`, the one in `[lower, upper]`
+        /// nearest `target` (`x` itself, if within, on a tie; `x` if none is within).
+        #[inline]
+        fn nearest_turn(x: Real, target: Real, lower: Real, upper: Real) -> Real {
             let m = round((target - x) / TAU);
             let mut best = x;
             let mut best_distance = if lower <= x && x <= upper {

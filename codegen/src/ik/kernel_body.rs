@@ -297,6 +297,13 @@ fn near_seed(x: Real, seed: Real, lower: Real, upper: Real, revolute: bool) -> R
     if lower <= x && x <= upper && abs(x - target) <= 3.0 && abs(x) <= 1e4 {
         return x;
     }
+    nearest_turn(x, target, lower, upper)
+}
+
+/// The search of [`near_seed`]: of `x` and its turns `x + 2πm` for the
+/// three `m` around `round((target − x)/2π)`, the one in `[lower, upper]`
+/// nearest `target` (`x` itself, if within, on a tie; `x` if none is within).
+fn nearest_turn(x: Real, target: Real, lower: Real, upper: Real) -> Real {
     let m = round((target - x) / TAU);
     let mut best = x;
     let mut best_distance = if lower <= x && x <= upper { abs(x - target) } else { Real::INFINITY };

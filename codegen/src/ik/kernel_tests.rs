@@ -185,27 +185,17 @@ fn statuses_of_arrays_equal_statuses_of_slices() {
 }
 
 /// `near_seed` with its common case taken first gives what the search over
-/// the turns alone gives (the function as it was), bit for bit, on 200,000
-/// random angles, seeds and limits: within and beyond a turn, huge, ±∞ limits.
+/// the turns alone (`nearest_turn`, the function as it was) gives, bit for
+/// bit, on 200,000 random angles, seeds and limits: within and beyond a
+/// turn, huge, ±∞ limits.
 #[test]
 fn near_seed_common_case_equals_the_search() {
-    fn search(x: f64, seed: f64, lower: f64, upper: f64, revolute: bool) -> f64 {
+    let search = |x: f64, seed: f64, lower: f64, upper: f64, revolute: bool| {
         if !revolute || !seed.is_finite() {
             return x;
         }
-        let target = clamp(seed, lower, upper);
-        let m = round((target - x) / TAU);
-        let mut best = x;
-        let mut best_distance = if lower <= x && x <= upper { abs(x - target) } else { f64::INFINITY };
-        for turns in [m - 1.0, m, m + 1.0] {
-            let c = x + TAU * turns;
-            if lower <= c && c <= upper && abs(c - target) < best_distance {
-                best = c;
-                best_distance = abs(c - target);
-            }
-        }
-        best
-    }
+        nearest_turn(x, clamp(seed, lower, upper), lower, upper)
+    };
     let mut rng = crate::rng::SplitMix64::new(17);
     let mut fast = 0;
     for case in 0..200_000 {
