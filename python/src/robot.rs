@@ -163,39 +163,47 @@ impl Robot {
         let engine = self.current_engine();
         let mb: &MultiBody = &self.mb;
         let out_len = layout.out_len;
-        let lens: Vec<usize> = layout.args.iter().map(|a| a.len).collect();
-        let eval = |engine: &Engine, mb: &MultiBody, x: &[&[f64]], out: &mut [f64]| engine.eval(mb, f, x, out);
-        if let Some(target) = out {
-            let mut target = output::Target::of(name, layout, batch, target)?;
-            let values = target.values();
-            match batch {
-                // Into a buffer first: one state's arguments are read in place,
-                // and `out` may be one of them.
-                None if out_len <= STACK_OUTPUTS => {
-                    let mut one = [0.0; STACK_OUTPUTS];
-                    engine.eval(mb, f, slices, &mut one[..out_len]);
-                    values.copy_from_slice(&one[..out_len]);
+        let target = out.map(|t| output::Target::of(name, layout, batch, t)).transpose()?;
+        let Some(b) = batch else {
+            // One state: the outputs on the stack (on the heap past
+            // STACK_OUTPUTS), then into numpy's arrays, or copied into `out`
+            // (written last: one state's arguments are read in place, and
+            // `out` may be one of them).
+            let (mut stack, mut heap) = ([0.0; STACK_OUTPUTS], Vec::new());
+            let one: &mut [f64] = if out_len <= STACK_OUTPUTS {
+                &mut stack[..out_len]
+            } else {
+                heap.resize(out_len, 0.0);
+                &mut heap
+            };
+            engine.eval(mb, f, slices, one);
+            return match target {
+                Some(mut target) => {
+                    target.values().copy_from_slice(one);
+                    output::check_finite(name, None, out_len, one)?;
+                    Ok(target.into_any())
                 }
                 None => {
-                    let mut one = vec![0.0; out_len];
-                    engine.eval(mb, f, slices, &mut one);
-                    values.copy_from_slice(&one);
+                    output::check_finite(name, None, out_len, one)?;
+                    output::build_one(py, layout, one)
                 }
-                Some(b) => py.detach(|| run_batch(&engine, mb, b, &lens, slices, out_len, values, eval)),
+            };
+        };
+        let lens: Vec<usize> = layout.args.iter().map(|a| a.len).collect();
+        let eval = |engine: &Engine, mb: &MultiBody, x: &[&[f64]], out: &mut [f64]| engine.eval(mb, f, x, out);
+        match target {
+            Some(mut target) => {
+                let values = target.values();
+                py.detach(|| run_batch(&engine, mb, b, &lens, slices, out_len, values, eval));
+                output::check_finite(name, batch, out_len, values)?;
+                Ok(target.into_any())
             }
-            output::check_finite(name, batch, out_len, values)?;
-            return Ok(target.into_any());
+            None => {
+                let out = self.run(py, batch, &lens, slices, out_len, eval);
+                output::check_finite(name, batch, out_len, &out)?;
+                output::build(py, layout, batch, out)
+            }
         }
-        if batch.is_none() && out_len <= STACK_OUTPUTS {
-            // One state: the outputs on the stack, straight into numpy's arrays.
-            let mut one = [0.0; STACK_OUTPUTS];
-            engine.eval(mb, f, slices, &mut one[..out_len]);
-            output::check_finite(name, None, out_len, &one[..out_len])?;
-            return output::build_one(py, layout, &one[..out_len]);
-        }
-        let out = self.run(py, batch, &lens, slices, out_len, eval);
-        output::check_finite(name, batch, out_len, &out)?;
-        output::build(py, layout, batch, out)
     }
 
     /// Runs `eval` on every state (releasing the GIL for a batch).
