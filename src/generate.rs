@@ -26,6 +26,8 @@ pub struct Request {
     /// How the generated code computes `sin` and `cos` (the default when `None`:
     /// kanegen's polynomial).
     pub math: Option<MathBackend>,
+    /// `--fma`: fused multiply–adds ([`Config::fused_multiply_add`]).
+    pub fma: bool,
     /// The functions to generate, by name; every default function when empty.
     pub functions: Vec<String>,
     /// An `identified.toml` ([`crate::identified`]): generate from its base
@@ -162,6 +164,7 @@ pub fn generate(req: &Request) -> Result<Report, GenerateError> {
         .strict(req.strict_urdf)
         .joint_friction(!req.no_friction)
         .exact_angles(req.exact_angles)
+        .fused_multiply_add(req.fma)
         .floating_base(req.floating_base);
     if let Some(tolerance) = req.snap_angles {
         config = config.snap_angles(tolerance);

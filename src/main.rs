@@ -159,6 +159,14 @@ enum Command {
         /// or `std` (Rust's std; C: <math.h>).
         #[arg(long, value_enum, default_value_t = MathArg::Poly)]
         math: MathArg,
+        /// Write each a*b + c whose product is used once as one fused
+        /// multiply-add (Rust `mul_add`, C `fma`), rounded once: fewer
+        /// instructions on a CPU with FMA (build with `-C
+        /// target-cpu=x86-64-v3` or native; C: `-mfma`), a slow software
+        /// call without. Results differ from the default's in the last bits;
+        /// the Rust module then needs std (or `--math libm`).
+        #[arg(long)]
+        fma: bool,
         /// Generate only these functions, e.g. `--functions torques,gravity`
         /// (default: every default function).
         #[arg(long, value_delimiter = ',')]
@@ -364,6 +372,7 @@ fn main() -> ExitCode {
             out,
             lang,
             math,
+            fma,
             functions,
             parameters,
             allow_inconsistent,
@@ -385,6 +394,7 @@ fn main() -> ExitCode {
                 out,
                 lang: lang.into(),
                 math: Some(math.into()),
+                fma,
                 functions,
                 parameters,
                 allow_inconsistent,

@@ -128,6 +128,7 @@ pub struct Config {
     pub(crate) f32: bool,
     x4: bool,
     math: MathBackend,
+    pub(crate) fma: bool,
     module: Option<String>,
     prefix: Option<String>,
     ascii: bool,
@@ -167,6 +168,7 @@ impl Config {
             f32: true,
             x4: true,
             math: MathBackend::Poly,
+            fma: false,
             module: None,
             prefix: None,
             ascii: true,
@@ -281,6 +283,23 @@ impl Config {
     #[must_use = "the changed Config is returned, not kept in place"]
     pub fn math(mut self, math: MathBackend) -> Self {
         self.math = math;
+        self
+    }
+
+    /// Write each sum `a · b ± c` whose product is used once as one fused
+    /// multiply–add, rounded once (off by default; the rule is
+    /// [`crate::schedule::fused`]). On a target with FMA (`-C
+    /// target-cpu=x86-64-v3` or `native` on x86-64, AArch64) it halves the
+    /// instructions of those pairs; without, each is a slow software call.
+    /// Results then differ from the default's in the last bits (rounded
+    /// once where the default rounds twice), and are the same on every
+    /// target. The Rust module calls `std`'s `mul_add` (with
+    /// [`MathBackend::Libm`] or [`MathBackend::StdFeature`], `libm`'s `fma`
+    /// without `std`), so with the default [`MathBackend::Poly`] it needs
+    /// `std`; C calls `<math.h>`'s `fma` (link with `-lm`).
+    #[must_use = "the changed Config is returned, not kept in place"]
+    pub fn fused_multiply_add(mut self, on: bool) -> Self {
+        self.fma = on;
         self
     }
 
@@ -461,6 +480,7 @@ impl Config {
                     f32: self.f32,
                     math: &self.math,
                     x4: self.x4,
+                    fma: self.fma,
                     module: self.module.as_deref(),
                     nalgebra: self.nalgebra,
                     text_bodies,
@@ -476,6 +496,7 @@ impl Config {
                     header_file: &header_file,
                     f32: self.f32,
                     math: self.c_math(),
+                    fma: self.fma,
                     ascii: self.ascii,
                 };
                 let files = print::c::files(&mb.name, &constants(&mb, ik.clone()), &schedules, layout); // 4: print

@@ -127,7 +127,12 @@ impl Config {
     /// Stage 3, schedule, then (with the `f32` module) [`check::f32_range`];
     /// for a file the error names it.
     pub(crate) fn scheduled<'t>(&self, traced: &'t [Traced]) -> Result<Vec<Schedule<'t>>, Error> {
-        let schedules: Vec<Schedule> = traced.iter().map(schedule::schedule).collect();
+        let mut schedules: Vec<Schedule> = traced.iter().map(schedule::schedule).collect();
+        if self.fma {
+            for s in &mut schedules {
+                s.ops.fma = schedule::fused::count(s);
+            }
+        }
         if self.f32 {
             check::f32_range(&schedules).map_err(|e| match self.file() {
                 Some(file) => {

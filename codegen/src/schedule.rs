@@ -37,6 +37,7 @@
 use crate::sym::{Id, Node, OpCount};
 use crate::trace::Traced;
 
+pub mod fused;
 mod needs;
 pub use needs::Needs;
 

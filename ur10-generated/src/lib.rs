@@ -5,7 +5,7 @@
 //! (parameters and conventions: standard D-H, gravity `(0, 0, −9.81)` m/s²
 //! in the base frame, SI units; see the repository's README).
 //!
-//! `no_std`, no allocation, no `unsafe`, no panics, no branches, no
+//! `no_std` (`std` with the `fma` feature), no allocation, no `unsafe`, no panics, no branches, no
 //! dependencies: trigonometry is kanegen's own branch-free [`sin_cos`]
 //! (max abs error 2.2e-16 for |x| ≤ 1e5). The [`f32`](mod@f32) module has
 //! the same functions in single precision. With the `nalgebra` feature,
@@ -18,7 +18,7 @@
 //! let g = ur10_generated::gravity(&q);
 //! assert!((g[1] + 119.172).abs() < 1e-3);
 //! ```
-#![no_std]
+#![cfg_attr(not(feature = "fma"), no_std)]
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]
 

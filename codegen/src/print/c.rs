@@ -24,6 +24,7 @@
 //! ([`CMath::Libm`], link with `-lm`).
 
 use super::{ModelConstants, Prec, Precision};
+use crate::schedule::fused::{self, MulAdd};
 use crate::schedule::{Name, Schedule, SinCos, Step};
 use crate::sym::{Graph, Id, Node, OpCount};
 use crate::trace::{Function, Returns, Shape};
@@ -54,6 +55,8 @@ pub struct CLayout<'a> {
     pub f32: bool,
     /// How `sin` and `cos` are computed.
     pub math: CMath,
+    /// Write `a · b ± c` as `<math.h>`'s `fma(a, b, c)` ([`crate::schedule::fused`]).
+    pub fma: bool,
     /// Comments in ASCII only ([`ascii`]); else the Rust docs' UTF-8 maths (`τ`, `q̈`, `⁰T`).
     pub ascii: bool,
 }
@@ -132,6 +135,8 @@ struct Renderer<'a> {
     names: &'a [Option<Name>],
     prefix: &'a str,
     math: CMath,
+    /// Whether sums with an inlined product are `fma(a, b, c)`.
+    fma: bool,
     /// How many `sin_cos` results (`sc0`, `sc1`, …) and angle
     /// calls (`angles0`, `sin0`, `cos0`, …) this function has bound.
     pairs: Cell<usize>,
@@ -147,7 +152,30 @@ impl Renderer<'_> {
         }
     }
 
+    /// `−x`: a constant as its negated literal.
+    fn negated(&self, id: Id) -> String {
+        match (self.names[id.0 as usize], self.graph.node(id)) {
+            (None, Node::Const(bits)) => literal(self.prec, -f64::from_bits(bits), self.math_h),
+            _ => match self.expr(id) {
+                (t, Prec::Atom) => format!("-{t}"),
+                (t, _) => format!("-({t})"),
+            },
+        }
+    }
+
+    /// `fma(±a, b, ±c)` (`fmaf` in `float`), as the Rust printer's `mul_add`.
+    fn mul_add(&self, m: MulAdd) -> String {
+        self.math_h.set(true);
+        let a = if m.negate_product { self.negated(m.a) } else { self.expr(m.a).0 };
+        let c = if m.negate_addend { self.negated(m.c) } else { self.expr(m.c).0 };
+        let f = if self.prec == Precision::F32 { "fmaf" } else { "fma" };
+        format!("{f}({a}, {}, {c})", self.expr(m.b).0)
+    }
+
     fn definition(&self, id: Id) -> (String, Prec) {
+        if let Some(m) = self.fma.then(|| fused::mul_add(self.graph, self.names, id)).flatten() {
+            return (self.mul_add(m), Prec::Atom);
+        }
         let bin = |a: Id, b: Id, op: &str, p: Prec| {
             let l = match self.expr(a) {
                 (t, q) if q < p => format!("({t})"),
@@ -397,6 +425,7 @@ fn definition(s: &Schedule, layout: &CLayout, p: Precision, math_h: &Cell<bool>)
         names: &s.names,
         prefix: layout.prefix,
         math: layout.math,
+        fma: layout.fma,
         pairs: Cell::new(0),
         math_h,
     };

@@ -82,11 +82,12 @@ pub fn function(
     schedule: &Schedule,
     prec: Precision,
     batch_angles: bool,
+    fma: bool,
     texts: &mut Texts,
 ) -> Result<TokenStream, syn::Error> {
     let traced = schedule.traced;
     let f = traced.function;
-    let r = ExprRenderer::new(&traced.graph, prec, f.args(), &schedule.names);
+    let r = ExprRenderer::new(&traced.graph, prec, f.args(), &schedule.names).fused(fma);
     let (before, calls, after) = schedule.batched(batch_angles, prec.sse_lanes());
     let before = before.iter().map(|s| r.step(*s));
     let batch = calls.iter().map(|call| r.angles(call));
@@ -315,15 +316,19 @@ pub fn module_items(
     schedules: &[Schedule],
     prec: Precision,
     math: &MathBackend,
+    fma: bool,
     texts: &mut Texts,
 ) -> Result<TokenStream, syn::Error> {
     let mut needs = schedules.iter().fold(Needs::default(), |n, s| n | s.needs);
     let ik = ik::items(model, schedules, prec);
     needs.atan2_sqrt |= !ik.is_empty();
     let mut out = helpers(needs, prec, math);
+    if fma {
+        out.extend(math::mul_add(prec, math));
+    }
     out.extend(structs(schedules, prec));
     for s in schedules {
-        out.extend(function(s, prec, *math == MathBackend::Poly, texts)?);
+        out.extend(function(s, prec, *math == MathBackend::Poly, fma, texts)?);
     }
     out.extend(ik);
     Ok(out)
@@ -338,6 +343,9 @@ pub struct Layout<'a> {
     pub math: &'a MathBackend,
     /// Also print `pub mod x4` with the batch functions (four states at once).
     pub x4: bool,
+    /// Write `a · b ± c` as one fused multiply–add, `mul_add(a, b, c)`
+    /// ([`crate::schedule::fused`]).
+    pub fma: bool,
     /// Wrap everything in `pub mod NAME { … }`.
     pub module: Option<&'a str>,
     /// Also print `#[cfg(feature = "nalgebra")] pub mod na` ([`super::nalgebra`]).
@@ -362,13 +370,13 @@ pub fn module(
     let depth = 1 + usize::from(layout.module.is_some());
     texts.at_depth(depth);
     let mut tokens = constants(model);
-    tokens.extend(module_items(model, schedules, Precision::F64, layout.math, &mut texts)?);
+    tokens.extend(module_items(model, schedules, Precision::F64, layout.math, layout.fma, &mut texts)?);
     texts.at_depth(depth + 1);
     if layout.x4 {
-        tokens.extend(lanes::module(schedules, layout.math, &mut texts)?);
+        tokens.extend(lanes::module(schedules, layout.math, layout.fma, &mut texts)?);
     }
     if layout.f32 {
-        let items = module_items(model, schedules, Precision::F32, layout.math, &mut texts)?;
+        let items = module_items(model, schedules, Precision::F32, layout.math, layout.fma, &mut texts)?;
         tokens.extend(quote! {
             /// The same functions in single precision, for microcontrollers
             /// with a single-precision FPU.

@@ -21,6 +21,10 @@ pub struct OpCount {
     pub sqrt: usize,
     /// Arc tangents `atan2` (inverse kinematics).
     pub atan2: usize,
+    /// How many of the `mul` and `add` pairs are printed as one fused
+    /// multiply–add (each is counted in both): 0 unless
+    /// [`Config::fused_multiply_add`](crate::Config::fused_multiply_add).
+    pub fma: usize,
 }
 
 impl OpCount {
@@ -32,7 +36,8 @@ impl OpCount {
 
 /// `64 mul, 34 add, 4 neg, 0 div, 0 sqrt, 6 sin_cos`, then `, 2 sign` only
 /// when there are signs (a robot with Coulomb friction) and `, 8 atan2`
-/// only when there are arc tangents (inverse kinematics).
+/// only when there are arc tangents (inverse kinematics), and `(141 mul +
+/// add pairs fused)` only with fused multiply–adds.
 impl std::fmt::Display for OpCount {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         write!(
@@ -45,6 +50,9 @@ impl std::fmt::Display for OpCount {
         }
         if self.atan2 > 0 {
             write!(f, ", {} atan2", self.atan2)?;
+        }
+        if self.fma > 0 {
+            write!(f, " ({} mul + add pairs fused)", self.fma)?;
         }
         Ok(())
     }

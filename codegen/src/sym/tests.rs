@@ -102,7 +102,7 @@ fn eval_and_op_count() {
     let want = 0.7f64.sin() * 0.7f64.cos() + 2.0 / -0.7;
     assert!((v[e.0 as usize] - want).abs() < 1e-15);
     let ops = g.op_count(&[e]);
-    assert_eq!(ops, OpCount { add: 1, mul: 1, neg: 1, div: 1, sin_cos: 1, sign: 0, sqrt: 0, atan2: 0 });
+    assert_eq!(ops, OpCount { add: 1, mul: 1, neg: 1, div: 1, sin_cos: 1, sign: 0, sqrt: 0, atan2: 0, fma: 0 });
     assert_eq!(ops.to_string(), "1 mul, 1 add, 1 neg, 1 div, 0 sqrt, 1 sin_cos");
 }
 

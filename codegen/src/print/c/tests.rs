@@ -9,6 +9,15 @@ use crate::trace::Traced;
 /// first use; printed with nothing bound. The same cases as the Rust
 /// printer's tests, with the same parentheses.
 fn prints_as(from: &str, c: &str) {
+    printed(from, c, false);
+}
+
+/// As [`prints_as`], with fused multiply–adds on: the Rust printer's cases.
+fn prints_fused_as(from: &str, c: &str) {
+    printed(from, c, true);
+}
+
+fn printed(from: &str, c: &str, fma: bool) {
     let mut g = Graph::new();
     let mut names = Vec::new();
     let id = parse_sexpr(&mut g, &mut names, from).unwrap();
@@ -21,6 +30,7 @@ fn prints_as(from: &str, c: &str) {
         names: &unbound,
         prefix: "arm",
         math: CMath::Libm,
+        fma,
         pairs: Cell::new(0),
         math_h: &math_h,
     };
@@ -31,6 +41,24 @@ macro_rules! rules {
     ($($name:ident: $from:literal => $to:literal,)*) => {
         $( #[test] fn $name() { prints_as($from, $to); } )*
     };
+}
+
+macro_rules! fused_rules {
+    ($($name:ident: $from:literal => $to:literal,)*) => {
+        $( #[test] fn $name() { prints_fused_as($from, $to); } )*
+    };
+}
+
+fused_rules! {
+    fused_product_plus: "(+ (* a b) c)" => "fma(q[0], q[1], q[2])",
+    fused_plus_product: "(+ c (* a b))" => "fma(q[1], q[2], q[0])",
+    fused_product_minus: "(- (* a b) c)" => "fma(q[0], q[1], -q[2])",
+    fused_minus_product: "(- c (* a b))" => "fma(-q[1], q[2], q[0])",
+    fused_minus_constant: "(- (* a b) 0.5)" => "fma(q[0], q[1], -0.5)",
+    fused_constant_minus: "(- 2 (* 3 a))" => "fma(-3.0, q[0], 2.0)",
+    fused_nested: "(+ (* a b) (* c (+ (* a c) b)))" => "fma(q[0], q[1], q[2] * fma(q[0], q[2], q[1]))",
+    fused_minus_sum: "(- (* a b) (+ c a))" => "fma(q[0], q[1], -(q[0] + q[2]))",
+    fused_off_without_product: "(+ (/ a b) c)" => "q[0] / q[1] + q[2]",
 }
 
 rules! {
@@ -128,7 +156,7 @@ fn c_files_with_frames(t: &Traced, math: CMath, frames: &[&'static str]) -> CFil
         contacts: vec![],
         baumgarte_kd: 0.0,
     };
-    let layout = CLayout { prefix: "arm", header_file: "arm.h", f32: true, math, ascii: true };
+    let layout = CLayout { prefix: "arm", header_file: "arm.h", f32: true, math, fma: false, ascii: true };
     files("arm", &model, &[schedule(t)], layout)
 }
 
@@ -158,7 +186,7 @@ fn layout_of_the_files() {
         contacts: vec![],
         baumgarte_kd: 0.0,
     };
-    let layout = CLayout { prefix: "arm", header_file: "arm.h", f32: true, math: CMath::Libm, ascii: true };
+    let layout = CLayout { prefix: "arm", header_file: "arm.h", f32: true, math: CMath::Libm, fma: false, ascii: true };
     let files = files("arm", &joints, &s, layout);
     let poly = super::files("arm", &joints, &s, CLayout { math: CMath::Poly, ..layout });
     let h = &files.header;

@@ -8,6 +8,7 @@
 //! keep theirs, since IEEE 754 sums are not associative.
 
 use super::{Prec, Precision};
+use crate::schedule::fused::{self, MulAdd};
 use crate::schedule::{Name, SinCos, Step};
 use crate::sym::{Graph, Id, Node};
 use proc_macro2::Literal;
@@ -66,13 +67,30 @@ pub(super) struct ExprRenderer<'a> {
     /// The function's argument names, in order.
     pub args: Vec<String>,
     names: Vec<Option<String>>,
+    bound: &'a [Option<Name>],
+    /// Whether sums with an inlined product are written `mul_add(a, b, c)`
+    /// ([`crate::schedule::fused`]).
+    fma: bool,
 }
 
 impl<'a> ExprRenderer<'a> {
-    pub fn new(graph: &'a Graph, prec: Precision, args: &[&str], names: &[Option<Name>]) -> Self {
+    pub fn new(graph: &'a Graph, prec: Precision, args: &[&str], names: &'a [Option<Name>]) -> Self {
         let args = args.iter().map(|a| a.to_string()).collect();
-        let names = names.iter().map(|n| n.map(|n| n.to_string())).collect();
-        ExprRenderer { graph, prec, args, names }
+        ExprRenderer {
+            graph,
+            prec,
+            args,
+            names: names.iter().map(|n| n.map(|n| n.to_string())).collect(),
+            bound: names,
+            fma: false,
+        }
+    }
+
+    /// Writes the sums that [`crate::schedule::fused`] fuses as
+    /// `mul_add(a, b, c)` if `on`.
+    pub fn fused(mut self, on: bool) -> Self {
+        self.fma = on;
+        self
     }
 
     /// The name bound to `id`.
@@ -82,7 +100,7 @@ impl<'a> ExprRenderer<'a> {
 
     /// The precedence of `id`'s expression as [`Self::write`] writes it.
     fn precedence(&self, id: Id) -> Prec {
-        if self.name(id).is_some() {
+        if self.name(id).is_some() || self.mul_add(id).is_some() {
             return Prec::Atom;
         }
         match self.graph.node(id) {
@@ -140,8 +158,49 @@ impl<'a> ExprRenderer<'a> {
         out.push(')');
     }
 
+    /// The fused form of `id`, if fused multiply–adds are on and it has one.
+    fn mul_add(&self, id: Id) -> Option<MulAdd> {
+        if !self.fma {
+            return None;
+        }
+        fused::mul_add(self.graph, self.bound, id)
+    }
+
+    /// Writes `−x`: a constant as its negated literal.
+    fn write_negated(&self, id: Id, out: &mut String) {
+        match (self.name(id), self.graph.node(id)) {
+            (None, Node::Const(bits)) => out.push_str(&self.prec.literal_text(-f64::from_bits(bits))),
+            _ => {
+                out.push('-');
+                self.write_grouped(id, self.precedence(id) != Prec::Atom, out);
+            }
+        }
+    }
+
+    /// Writes `mul_add(±a, b, ±c)`.
+    fn write_mul_add(&self, m: MulAdd, out: &mut String) {
+        out.push_str("mul_add(");
+        if m.negate_product {
+            self.write_negated(m.a, out);
+        } else {
+            self.write(m.a, out);
+        }
+        out.push_str(", ");
+        self.write(m.b, out);
+        out.push_str(", ");
+        if m.negate_addend {
+            self.write_negated(m.c, out);
+        } else {
+            self.write(m.c, out);
+        }
+        out.push(')');
+    }
+
     /// Writes the expression computing `id` from its children.
     fn write_definition(&self, id: Id, out: &mut String) {
+        if let Some(m) = self.mul_add(id) {
+            return self.write_mul_add(m, out);
+        }
         let bin = |a: Id, b: Id, op: &str, p: Prec, out: &mut String| {
             self.write_grouped(a, self.precedence(a) < p, out);
             out.push_str(op);

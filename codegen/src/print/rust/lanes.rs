@@ -120,12 +120,38 @@ fn lanes_type(sin_cos: bool, sign: bool, math: &MathBackend) -> TokenStream {
     }
 }
 
+/// `mul_add` over lanes: the scalar [`super::mul_add`] of each lane, for
+/// any mix of lanes and `f64` constants.
+fn lanes_mul_add() -> TokenStream {
+    quote! {
+        /// A [`Lanes`] or an `f64` constant (the same in every lane).
+        trait Lane<const L: usize>: Copy {
+            /// The value in each lane.
+            fn lanes(self) -> Lanes<L>;
+        }
+        impl<const L: usize> Lane<L> for Lanes<L> {
+            #[inline(always)]
+            fn lanes(self) -> Lanes<L> { self }
+        }
+        impl<const L: usize> Lane<L> for f64 {
+            #[inline(always)]
+            fn lanes(self) -> Lanes<L> { Lanes([self; L]) }
+        }
+        /// [`super::mul_add`] of each lane: `a · b + c` rounded once.
+        #[inline(always)]
+        fn mul_add<const L: usize>(a: impl Lane<L>, b: impl Lane<L>, c: impl Lane<L>) -> Lanes<L> {
+            let (a, b, c) = (a.lanes(), b.lanes(), c.lanes());
+            Lanes(core::array::from_fn(|i| super::mul_add(a.0[i], b.0[i], c.0[i])))
+        }
+    }
+}
+
 /// One scheduled function: the body generic over the lane count, and the
 /// public four-lane function.
-fn function(schedule: &Schedule, texts: &mut Texts) -> Result<TokenStream, syn::Error> {
+fn function(schedule: &Schedule, fma: bool, texts: &mut Texts) -> Result<TokenStream, syn::Error> {
     let traced = schedule.traced;
     let f = traced.function;
-    let r = ExprRenderer::new(&traced.graph, Precision::F64, f.args(), &schedule.names);
+    let r = ExprRenderer::new(&traced.graph, Precision::F64, f.args(), &schedule.names).fused(fma);
     // An output is a bound or inlined `Lanes` expression, or a constant (every lane the same).
     let out: Vec<String> = traced
         .outputs
@@ -202,15 +228,23 @@ fn function(schedule: &Schedule, texts: &mut Texts) -> Result<TokenStream, syn::
 
 /// `pub mod x4` for the schedules whose function is marked `batch`, or
 /// nothing if there are none.
-pub fn module(schedules: &[Schedule], math: &MathBackend, texts: &mut Texts) -> Result<TokenStream, syn::Error> {
+pub fn module(
+    schedules: &[Schedule],
+    math: &MathBackend,
+    fma: bool,
+    texts: &mut Texts,
+) -> Result<TokenStream, syn::Error> {
     let batch: Vec<&Schedule> = schedules.iter().filter(|s| s.traced.function.batch()).collect();
     if batch.is_empty() {
         return Ok(TokenStream::new());
     }
     let sin_cos = batch.iter().any(|s| s.needs.sin_cos);
     let sign = batch.iter().any(|s| s.needs.sign);
-    let ty = lanes_type(sin_cos, sign, math);
-    let functions = batch.iter().map(|s| function(s, texts)).collect::<Result<Vec<_>, _>>()?;
+    let mut ty = lanes_type(sin_cos, sign, math);
+    if fma {
+        ty.extend(lanes_mul_add());
+    }
+    let functions = batch.iter().map(|s| function(s, fma, texts)).collect::<Result<Vec<_>, _>>()?;
     Ok(quote! {
         /// The batch functions: four states at once, for sampling-based MPC,
         /// trajectory checks and data generation. Each lane equals the

@@ -175,6 +175,40 @@ pub fn helpers(needs: Needs, prec: Precision, math: &MathBackend) -> TokenStream
     out
 }
 
+/// `mul_add(a, b, c)`, `a · b + c` rounded once, which the functions call
+/// with fused multiply–adds on ([`crate::schedule::fused`]): `std`'s
+/// `mul_add` (`libm`'s `fma` in the `libm` backends without `std`). It is
+/// one instruction only where the target has FMA (`-C target-cpu=x86-64-v3`,
+/// AArch64, a Cortex-M4F's `vfma` for `f32`); elsewhere a software routine.
+pub(super) fn mul_add(prec: Precision, math: &MathBackend) -> TokenStream {
+    let ty = prec.ty();
+    let libm = match prec {
+        Precision::F64 => quote!(::libm::fma),
+        Precision::F32 => quote!(::libm::fmaf),
+    };
+    let (body, doc) = match math {
+        MathBackend::Poly | MathBackend::Std => (quote!(a.mul_add(b, c)), " `std`'s `mul_add`.".to_string()),
+        MathBackend::Libm => (quote!(#libm(a, b, c)), " `libm`'s `fma`.".to_string()),
+        MathBackend::StdFeature(feature) => (
+            quote! {
+                #[cfg(feature = #feature)]
+                { a.mul_add(b, c) }
+                #[cfg(not(feature = #feature))]
+                { #libm(a, b, c) }
+            },
+            format!(" `std`'s `mul_add` with the crate feature `{feature}`, `libm`'s `fma` without."),
+        ),
+    };
+    quote! {
+        /// `a · b + c` rounded once (IEEE 754 fused multiply–add), as this module's functions compute it:
+        #[doc = #doc]
+        #[must_use]
+        #[inline(always)]
+        #[allow(dead_code)]
+        fn mul_add(a: #ty, b: #ty, c: #ty) -> #ty { #body }
+    }
+}
+
 /// `atan2(y, x)` and `sqrt(x)` ([`crate::print::atan2_sqrt`]), in every
 /// backend: the operations the C printer prints, in the same order.
 fn atan2_sqrt(prec: Precision) -> TokenStream {

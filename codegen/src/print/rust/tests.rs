@@ -7,10 +7,20 @@ use crate::sym::Graph;
 /// first use; the expression is built through the simplifying
 /// constructors, then printed with nothing bound.
 fn prints_as(from: &str, rust: &str) {
+    printed(from, rust, false);
+}
+
+/// As [`prints_as`], with fused multiply–adds on.
+fn prints_fused_as(from: &str, rust: &str) {
+    printed(from, rust, true);
+}
+
+fn printed(from: &str, rust: &str, fma: bool) {
     let mut g = Graph::new();
     let mut names = Vec::new();
     let id = parse_sexpr(&mut g, &mut names, from).unwrap();
-    let r = ExprRenderer::new(&g, Precision::F64, &["q"], &vec![None; g.nodes().len()]);
+    let bound = vec![None; g.nodes().len()];
+    let r = ExprRenderer::new(&g, Precision::F64, &["q"], &bound).fused(fma);
     assert_eq!(r.expr(id), rust, "`{from}` should print as `{rust}`");
 }
 
@@ -18,6 +28,24 @@ macro_rules! rules {
     ($($name:ident: $from:literal => $to:literal,)*) => {
         $( #[test] fn $name() { prints_as($from, $to); } )*
     };
+}
+
+macro_rules! fused_rules {
+    ($($name:ident: $from:literal => $to:literal,)*) => {
+        $( #[test] fn $name() { prints_fused_as($from, $to); } )*
+    };
+}
+
+fused_rules! {
+    fused_product_plus: "(+ (* a b) c)" => "mul_add(q[0], q[1], q[2])",
+    fused_plus_product: "(+ c (* a b))" => "mul_add(q[1], q[2], q[0])",
+    fused_product_minus: "(- (* a b) c)" => "mul_add(q[0], q[1], -q[2])",
+    fused_minus_product: "(- c (* a b))" => "mul_add(-q[1], q[2], q[0])",
+    fused_minus_constant: "(- (* a b) 0.5)" => "mul_add(q[0], q[1], -0.5)",
+    fused_constant_minus: "(- 2 (* 3 a))" => "mul_add(-3.0, q[0], 2.0)",
+    fused_nested: "(+ (* a b) (* c (+ (* a c) b)))" => "mul_add(q[0], q[1], q[2] * mul_add(q[0], q[2], q[1]))",
+    fused_minus_sum: "(- (* a b) (+ c a))" => "mul_add(q[0], q[1], -(q[0] + q[2]))",
+    fused_off_without_product: "(+ (/ a b) c)" => "q[0] / q[1] + q[2]",
 }
 
 rules! {
