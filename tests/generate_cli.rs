@@ -217,3 +217,26 @@ fn math_chooses_the_rust_trigonometry() {
     let o = kanegen(&["generate", "robots/ur10.toml", "--math", "fast"]);
     assert!(!o.status.success() && String::from_utf8_lossy(&o.stderr).contains("--math"));
 }
+
+#[test]
+fn fma_fuses_the_products_and_says_how_many() {
+    let run = |extra: &[&str]| {
+        let mut args = vec!["generate", "robots/ur10.toml", "--functions", "torques,gravity", "--math", "libm"];
+        args.extend(extra);
+        let o = kanegen(&args);
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        (String::from_utf8(o.stdout).unwrap(), String::from_utf8(o.stderr).unwrap())
+    };
+    let (plain, plain_err) = run(&[]);
+    let (fused, fused_err) = run(&["--fma"]);
+    assert!(!plain.contains("mul_add(") && !plain_err.contains("fused"), "{plain_err}");
+    // With `--math libm`, the module's `mul_add` is libm's `fma` (no std).
+    assert!(fused.contains("fn mul_add(a: f64, b: f64, c: f64) -> f64 {") && fused.contains("::libm::fma(a, b, c)"));
+    assert!(fused.contains("fn mul_add(a: f32, b: f32, c: f32) -> f32 {") && fused.contains("::libm::fmaf(a, b, c)"));
+    // The same operations, and the stderr line says how many pairs fuse.
+    let line = |err: &str, f: &str| err.lines().find(|l| l.trim_start().starts_with(f)).unwrap().to_string();
+    let torques = line(&fused_err, "torques");
+    assert!(torques.starts_with(&line(&plain_err, "torques")), "{torques}");
+    assert!(torques.ends_with("(129 mul + add pairs fused)"), "{torques}");
+    assert!(fused.matches("mul_add(").count() > 129);
+}
