@@ -116,16 +116,17 @@ fn function_table() -> (Signatures, Signatures) {
 
 /// The generated code of `robot` as a string: `lang="rust"` one module,
 /// `lang="c"` the header then the source; `functions` a list of names
-/// (default: every default function).
+/// (default: every default function); `fma=True` fused multiply–adds
+/// (`Config::fused_multiply_add`).
 #[pyfunction]
-#[pyo3(signature = (robot, lang="rust", functions=None))]
-fn generate(robot: &Robot, lang: &str, functions: Option<Vec<String>>) -> PyResult<String> {
+#[pyo3(signature = (robot, lang="rust", functions=None, *, fma=false))]
+fn generate(robot: &Robot, lang: &str, functions: Option<Vec<String>>, fma: bool) -> PyResult<String> {
     let lang = match lang {
         "rust" => Lang::Rust,
         "c" => Lang::C,
         other => return Err(KanegenError::new_err(format!("lang `{other}`: expected \"rust\" or \"c\""))),
     };
-    let mut config = robot.config.clone().lang(lang);
+    let mut config = robot.config.clone().lang(lang).fused_multiply_add(fma);
     if let Some(names) = functions {
         let fs = names
             .iter()

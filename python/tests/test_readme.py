@@ -29,6 +29,9 @@ def test_generate():
     assert "void ur10_torques(const double q[6], const double qd[6], const double qdd[6], double tau[6])" in c
     assert "ur10_mass_matrix" not in c
     assert kanegen.generate(robot) == rust  # deterministic
+    fused = kanegen.generate(robot, lang="c", functions=["torques"], fma=True)
+    assert "fma(" in fused and "fma(" not in c
+    assert "(129 mul + add pairs fused)" in fused
     with pytest.raises(kanegen.KanegenError, match=r"lang `cpp`"):
         kanegen.generate(robot, lang="cpp")
     with pytest.raises(kanegen.KanegenError, match=r"no function `torque`"):
