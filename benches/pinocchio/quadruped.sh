@@ -13,7 +13,8 @@
 # Environment: as run.sh (PYTHON, PIN_VERSION, BUILD_DIR, CXX, NO_INSTALL,
 # CPU=n, PARALLEL=1), plus ROUNDS (5), REPEATS (11), ITERS (20000), URDF
 # (robots/solo12.urdf), FEET (FL_FOOT,FR_FOOT,HL_FOOT,HR_FOOT), KANEGEN (1:
-# also kanegen's side, below; 0: Pinocchio only). Exits 1 if Pinocchio's own
+# also kanegen's side, below; 0: Pinocchio only), FMA (1: kanegen's native
+# Rust generated with --fma, fused multiply-adds as g++ -march=native makes). Exits 1 if Pinocchio's own
 # checks (aba after rnea, the contact constraint, the two contact routes),
 # kanegen's contact_dynamics against forwardDynamics, or kanegen's
 # h_G = A_G v and centre of mass against Pinocchio's at the state, are off by
@@ -91,9 +92,19 @@ if [[ "$KANEGEN" == 1 ]]; then
   "$repo/target/release/kanegen" generate "$URDF" --floating-base --tip "${FEET%%,*}" \
     --functions torques,mass_matrix,forward_dynamics,torques_derivatives,forward_dynamics_derivatives,center_of_mass,center_of_mass_jacobian,centroidal_momentum_matrix,centroidal_momentum_matrix_dot_v \
     --out "$gen" 2>&1 | grep -v '^warning:' >&2
+  # FMA=1: the native side generated with --fma as well, since g++ contracts a*b + c into FMAs
+  # at -O3 -march=native (C++ defaults to -ffp-contract=fast) and rustc never does.
+  gen_native="$gen"
+  if [[ "${FMA:-0}" == 1 ]]; then
+    gen_native="$BUILD_DIR/quadruped_floating_fma.rs"
+    "$repo/target/release/kanegen" generate "$URDF" --floating-base --tip "${FEET%%,*}" --fma \
+      --functions torques,mass_matrix,forward_dynamics,torques_derivatives,forward_dynamics_derivatives,center_of_mass,center_of_mass_jacobian,centroidal_momentum_matrix,centroidal_momentum_matrix_dot_v \
+      --out "$gen_native" 2>&1 | grep -v '^warning:' >&2
+  fi
+  declare -A GEN=([baseline]="$gen" [native]="$gen_native")
   for v in baseline native; do
     # shellcheck disable=SC2086
-    KANEGEN_FLOATING_RS="$gen" rustc --edition 2021 ${RFLAGS[$v]} "$here/quadruped_kanegen.rs" \
+    KANEGEN_FLOATING_RS="${GEN[$v]}" rustc --edition 2021 ${RFLAGS[$v]} "$here/quadruped_kanegen.rs" \
       -o "$BUILD_DIR/quadruped_kanegen_$v"
   done
 fi
