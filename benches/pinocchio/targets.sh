@@ -3,11 +3,9 @@
 # (-O3) build and then kanegen's criterion benches of the same functions,
 # one after the other on the same machine; prints each round's ratios and
 # their median. The machines here are noisy, so a ratio from one round is
-# a sample, not a result. The task-space targets (issue 22: task_space_terms
+# a sample, not a result. The task-space targets (issue 22): task_space_terms
 # 5x route A's full set, task_space_inertia 8x the fastest Lambda route of
-# task_space.hpp) are reported once benches/dynamics.rs times
-# `ur10/task_space_*/generated`; until then the hand-assembled
-# `ur10/task_space_*/hand` gives an interim ratio.
+# task_space.hpp.
 #
 #   benches/pinocchio/run.sh               # once: install and build Pinocchio's benchmark
 #   benches/pinocchio/targets.sh           # 3 rounds, about 40 s each
@@ -41,7 +39,7 @@ logged() {
     exit 1
   fi
 }
-filter='ur10/((forward_kinematics|torques|mass_matrix|forward_dynamics)/(generated|x4)|task_space_(terms|inertia)/(generated|hand))$'
+filter='ur10/((forward_kinematics|torques|mass_matrix|forward_dynamics)/(generated|x4)|task_space_(terms|inertia)/generated)$'
 (cd "$repo" && logged "$out/build" cargo bench --bench dynamics --no-run)
 for r in $(seq 1 "$ROUNDS"); do
   echo "== round $r of $ROUNDS: Pinocchio ($REPEATS x $ITERS calls), then kanegen (criterion) at $(date -u +%H:%M:%S) UTC" >&2
@@ -70,13 +68,9 @@ targets = [
     ("ur10/forward_dynamics/generated", 1, "aba (default Convention::LOCAL)", 10, False),
     ("ur10/forward_kinematics/generated", 1, "forwardKinematics(q) + updateFramePlacement(tool0)", 6, False),
     ("ur10/torques/x4", 4, "rnea", 30, False),
-    # Issue 22. `generated` once ur10_generated has the functions and
-    # benches/dynamics.rs times them; `hand` (all_terms or jacobian, plus
-    # mass_matrix_inverse and a hand 6x6 in Rust) is the interim figure.
-    ("ur10/task_space_terms/generated", 1, TERMS_ROUTE, 5, True),
-    ("ur10/task_space_inertia/generated", 1, LAMBDA_ROUTES, 8, True),
-    ("ur10/task_space_terms/hand", 1, TERMS_ROUTE, 5, True),
-    ("ur10/task_space_inertia/hand", 1, LAMBDA_ROUTES, 8, True),
+    # Issue 22.
+    ("ur10/task_space_terms/generated", 1, TERMS_ROUTE, 5, False),
+    ("ur10/task_space_inertia/generated", 1, LAMBDA_ROUTES, 8, False),
 ]
 def label(call):
     return "fastest Lambda route" if isinstance(call, tuple) else call
@@ -111,7 +105,7 @@ print(f"| function | target | ratio per round | median | |")
 print(f"|---|---|---|---|---|")
 for bench, states, call, target, optional in targets:
     rs = ratios[bench]
-    name = bench.split("/")[1] + (" (x4, per state)" if states > 1 else "") + (" (hand, interim)" if bench.endswith("/hand") else "")
+    name = bench.split("/")[1] + (" (x4, per state)" if states > 1 else "")
     if not rs:
         print(f"| {name} | {target}x {label(call)} | not benchmarked yet: no `{bench}` in benches/dynamics.rs | | |")
         continue
