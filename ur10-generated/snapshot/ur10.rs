@@ -9775,6 +9775,56 @@ mod ik_kernel {
             }
         }
     }
+    /// [`nearest`] of `N` joints held in arrays, which the generated modules
+    /// call: the same slot and values, bit for bit, over loops of known length
+    /// (no index checks), each slot's shifted values kept rather than computed
+    /// again for the winner. `(seed, false)` with no valid slot.
+    #[inline]
+    pub fn nearest_of<const N: usize>(
+        q: &[[Real; N]; IK_SLOTS],
+        status: &[u8; IK_SLOTS],
+        seed: &[Real; N],
+        lower: &[Real; N],
+        upper: &[Real; N],
+        revolute: &[bool; N],
+    ) -> ([Real; N], bool) {
+        let mut best: Option<(Real, [Real; N])> = None;
+        for k in 0..IK_SLOTS {
+            if status[k] != IK_VALID {
+                continue;
+            }
+            let mut moved = q[k];
+            let mut kept = true;
+            for i in 0..N {
+                let (x, s) = (moved[i], seed[i]);
+                let near = (lower[i] <= x) & (x <= upper[i])
+                    & (abs(x - clamp(s, lower[i], upper[i])) <= 3.0);
+                kept &= !revolute[i] | (s - s != 0.0) | (near & (abs(x) <= 1e4));
+            }
+            if !kept {
+                for i in 0..N {
+                    moved[i] = near_seed(
+                        moved[i],
+                        seed[i],
+                        lower[i],
+                        upper[i],
+                        revolute[i],
+                    );
+                }
+            }
+            let mut distance = 0.0;
+            for i in 0..N {
+                distance += (moved[i] - seed[i]) * (moved[i] - seed[i]);
+            }
+            if best.is_none_or(|(d, _)| distance < d) {
+                best = Some((distance, moved));
+            }
+        }
+        match best {
+            Some((_, moved)) => (moved, true),
+            None => (*seed, false),
+        }
+    }
     /// The default [`DlsSettings::tolerance`]: 1e-10 (m, and rad × the length
     /// scale) for `f64`; 1e-5 for `f32`, whose forward kinematics rounds at
     /// about 1e-7 m on a 1 m arm.
@@ -10147,18 +10197,7 @@ pub fn inverse_kinematics(pose: &[[f64; 4]; 4]) -> IkSolutions {
 pub fn inverse_kinematics_near(pose: &[[f64; 4]; 4], q: &[f64; 6]) -> ([f64; 6], bool) {
     let s = inverse_kinematics(pose);
     let codes = s.status.map(|c| c as u8);
-    let mut out = *q;
-    let found = ik_kernel::nearest(
-        s.q.as_flattened(),
-        6,
-        &codes,
-        q,
-        &IK_LOWER,
-        &IK_UPPER,
-        &IK_REVOLUTE,
-        &mut out,
-    );
-    (out, found)
+    ik_kernel::nearest_of(&s.q, &codes, q, &IK_LOWER, &IK_UPPER, &IK_REVOLUTE)
 }
 /// The batch functions: four states at once, for sampling-based MPC,
 /// trajectory checks and data generation. Each lane equals the
@@ -21405,6 +21444,56 @@ pub mod f32 {
                 }
             }
         }
+        /// [`nearest`] of `N` joints held in arrays, which the generated modules
+        /// call: the same slot and values, bit for bit, over loops of known length
+        /// (no index checks), each slot's shifted values kept rather than computed
+        /// again for the winner. `(seed, false)` with no valid slot.
+        #[inline]
+        pub fn nearest_of<const N: usize>(
+            q: &[[Real; N]; IK_SLOTS],
+            status: &[u8; IK_SLOTS],
+            seed: &[Real; N],
+            lower: &[Real; N],
+            upper: &[Real; N],
+            revolute: &[bool; N],
+        ) -> ([Real; N], bool) {
+            let mut best: Option<(Real, [Real; N])> = None;
+            for k in 0..IK_SLOTS {
+                if status[k] != IK_VALID {
+                    continue;
+                }
+                let mut moved = q[k];
+                let mut kept = true;
+                for i in 0..N {
+                    let (x, s) = (moved[i], seed[i]);
+                    let near = (lower[i] <= x) & (x <= upper[i])
+                        & (abs(x - clamp(s, lower[i], upper[i])) <= 3.0);
+                    kept &= !revolute[i] | (s - s != 0.0) | (near & (abs(x) <= 1e4));
+                }
+                if !kept {
+                    for i in 0..N {
+                        moved[i] = near_seed(
+                            moved[i],
+                            seed[i],
+                            lower[i],
+                            upper[i],
+                            revolute[i],
+                        );
+                    }
+                }
+                let mut distance = 0.0;
+                for i in 0..N {
+                    distance += (moved[i] - seed[i]) * (moved[i] - seed[i]);
+                }
+                if best.is_none_or(|(d, _)| distance < d) {
+                    best = Some((distance, moved));
+                }
+            }
+            match best {
+                Some((_, moved)) => (moved, true),
+                None => (*seed, false),
+            }
+        }
         /// The default [`DlsSettings::tolerance`]: 1e-10 (m, and rad × the length
         /// scale) for `f64`; 1e-5 for `f32`, whose forward kinematics rounds at
         /// about 1e-7 m on a 1 m arm.
@@ -21781,18 +21870,7 @@ pub mod f32 {
     ) -> ([f32; 6], bool) {
         let s = inverse_kinematics(pose);
         let codes = s.status.map(|c| c as u8);
-        let mut out = *q;
-        let found = ik_kernel::nearest(
-            s.q.as_flattened(),
-            6,
-            &codes,
-            q,
-            &IK_LOWER,
-            &IK_UPPER,
-            &IK_REVOLUTE,
-            &mut out,
-        );
-        (out, found)
+        ik_kernel::nearest_of(&s.q, &codes, q, &IK_LOWER, &IK_UPPER, &IK_REVOLUTE)
     }
 }
 /// The same functions over nalgebra types (`SVector`, `SMatrix`,

@@ -371,6 +371,52 @@ pub fn nearest(
     }
 }
 
+/// [`nearest`] of `N` joints held in arrays, which the generated modules
+/// call: the same slot and values, bit for bit, over loops of known length
+/// (no index checks), each slot's shifted values kept rather than computed
+/// again for the winner. `(seed, false)` with no valid slot.
+pub fn nearest_of<const N: usize>(
+    q: &[[Real; N]; IK_SLOTS],
+    status: &[u8; IK_SLOTS],
+    seed: &[Real; N],
+    lower: &[Real; N],
+    upper: &[Real; N],
+    revolute: &[bool; N],
+) -> ([Real; N], bool) {
+    let mut best: Option<(Real, [Real; N])> = None;
+    for k in 0..IK_SLOTS {
+        if status[k] != IK_VALID {
+            continue;
+        }
+        // The common case first, tested without branches: every value is
+        // its own nearest turn (the conditions under which `near_seed`
+        // returns `x`: `s − s == 0` is `s` finite).
+        let mut moved = q[k];
+        let mut kept = true;
+        for i in 0..N {
+            let (x, s) = (moved[i], seed[i]);
+            let near = (lower[i] <= x) & (x <= upper[i]) & (abs(x - clamp(s, lower[i], upper[i])) <= 3.0);
+            kept &= !revolute[i] | (s - s != 0.0) | (near & (abs(x) <= 1e4));
+        }
+        if !kept {
+            for i in 0..N {
+                moved[i] = near_seed(moved[i], seed[i], lower[i], upper[i], revolute[i]);
+            }
+        }
+        let mut distance = 0.0;
+        for i in 0..N {
+            distance += (moved[i] - seed[i]) * (moved[i] - seed[i]);
+        }
+        if best.is_none_or(|(d, _)| distance < d) {
+            best = Some((distance, moved));
+        }
+    }
+    match best {
+        Some((_, moved)) => (moved, true),
+        None => (*seed, false),
+    }
+}
+
 /// The default [`DlsSettings::tolerance`]: 1e-10 (m, and rad × the length
 /// scale) for `f64`; 1e-5 for `f32`, whose forward kinematics rounds at
 /// about 1e-7 m on a 1 m arm.

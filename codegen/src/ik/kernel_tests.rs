@@ -184,6 +184,41 @@ fn statuses_of_arrays_equal_statuses_of_slices() {
     assert!(slots_apart > 10_000 && duplicates > 1_000, "{slots_apart} valid, {duplicates} duplicates");
 }
 
+/// `nearest_of` (arrays) chooses the slot and the values `nearest`
+/// (slices) does, bit for bit, on 20,000 random slot sets: statuses of
+/// every kind, seeds within and beyond the limits, NaN seeds, turns apart.
+#[test]
+fn nearest_of_arrays_equals_nearest_of_slices() {
+    const N: usize = 3;
+    let mut rng = crate::rng::SplitMix64::new(23);
+    let limit_sets: [([f64; N], [f64; N], [bool; N]); 3] = [
+        ([-TAU64, -TAU64, -1.0], [TAU64, TAU64, 1.0], [true, true, false]),
+        ([-1.0, f64::NEG_INFINITY, 0.0], [2.5, f64::INFINITY, 7.0], [true, true, true]),
+        ([-PI64, -0.5, f64::NEG_INFINITY], [PI64, 0.5, f64::INFINITY], [true, false, false]),
+    ];
+    let (mut found, mut shifted) = (0, 0);
+    for case in 0..20_000 {
+        let (lower, upper, revolute) = &limit_sets[case % 3];
+        let q: [[f64; N]; IK_SLOTS] = std::array::from_fn(|_| std::array::from_fn(|_| rng.uniform(-7.0, 7.0)));
+        let status: [u8; IK_SLOTS] = std::array::from_fn(|_| (rng.next_u64() % 6).saturating_sub(2) as u8);
+        let seed: [f64; N] = std::array::from_fn(|_| match rng.next_u64() % 8 {
+            0 => f64::NAN,
+            1 => rng.uniform(-30.0, 30.0),
+            _ => rng.uniform(-7.0, 7.0),
+        });
+        let flat: Vec<f64> = q.iter().flatten().copied().collect();
+        let mut out = [0.0; N];
+        let expected = nearest(&flat, N, &status, &seed, lower, upper, revolute, &mut out);
+        let (got, ok) = nearest_of(&q, &status, &seed, lower, upper, revolute);
+        assert_eq!(ok, expected, "case {case}");
+        assert_eq!(got.map(f64::to_bits), out.map(f64::to_bits), "case {case}");
+        found += usize::from(ok);
+        shifted += usize::from(ok && !q.iter().any(|slot| slot.map(f64::to_bits) == got.map(f64::to_bits)));
+    }
+    // Both outcomes, and answers that are a shifted slot rather than one as given.
+    assert!(found > 15_000 && found < 20_000 && shifted > 1_000, "{found} found, {shifted} shifted");
+}
+
 /// `near_seed` with its common case taken first gives what the search over
 /// the turns alone (`nearest_turn`, the function as it was) gives, bit for
 /// bit, on 200,000 random angles, seeds and limits: within and beyond a

@@ -140,11 +140,7 @@ pub(super) fn items(model: &ModelConstants, schedules: &[Schedule], prec: Precis
             pub fn inverse_kinematics_near(pose: &[[#ty; 4]; 4], q: &[#ty; #n]) -> ([#ty; #n], bool) {
                 let s = inverse_kinematics(pose);
                 let codes = s.status.map(|c| c as u8);
-                let mut out = *q;
-                let found = ik_kernel::nearest(
-                    s.q.as_flattened(), #n, &codes, q, &IK_LOWER, &IK_UPPER, &IK_REVOLUTE, &mut out,
-                );
-                (out, found)
+                ik_kernel::nearest_of(&s.q, &codes, q, &IK_LOWER, &IK_UPPER, &IK_REVOLUTE)
             }
         });
     } else {
