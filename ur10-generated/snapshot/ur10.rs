@@ -9799,7 +9799,7 @@ mod ik_kernel {
                 let (x, s) = (moved[i], seed[i]);
                 let near = (lower[i] <= x) & (x <= upper[i])
                     & (abs(x - clamp(s, lower[i], upper[i])) <= 3.0);
-                kept &= !revolute[i] | (s - s != 0.0) | (near & (abs(x) <= 1e4));
+                kept &= !revolute[i] | !s.is_finite() | (near & (abs(x) <= 1e4));
             }
             if !kept {
                 for i in 0..N {
@@ -21468,7 +21468,7 @@ pub mod f32 {
                     let (x, s) = (moved[i], seed[i]);
                     let near = (lower[i] <= x) & (x <= upper[i])
                         & (abs(x - clamp(s, lower[i], upper[i])) <= 3.0);
-                    kept &= !revolute[i] | (s - s != 0.0) | (near & (abs(x) <= 1e4));
+                    kept &= !revolute[i] | !s.is_finite() | (near & (abs(x) <= 1e4));
                 }
                 if !kept {
                     for i in 0..N {

@@ -390,13 +390,13 @@ pub fn nearest_of<const N: usize>(
         }
         // The common case first, tested without branches: every value is
         // its own nearest turn (the conditions under which `near_seed`
-        // returns `x`: `s − s == 0` is `s` finite).
+        // returns `x`).
         let mut moved = q[k];
         let mut kept = true;
         for i in 0..N {
             let (x, s) = (moved[i], seed[i]);
             let near = (lower[i] <= x) & (x <= upper[i]) & (abs(x - clamp(s, lower[i], upper[i])) <= 3.0);
-            kept &= !revolute[i] | (s - s != 0.0) | (near & (abs(x) <= 1e4));
+            kept &= !revolute[i] | !s.is_finite() | (near & (abs(x) <= 1e4));
         }
         if !kept {
             for i in 0..N {
