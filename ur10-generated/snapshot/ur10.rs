@@ -9690,14 +9690,25 @@ mod ik_kernel {
     /// 2π − 3 > 3 away (for `|x| ≤ 10⁴`, where rounding is far below the gap).
     #[inline]
     fn near_seed(x: Real, seed: Real, lower: Real, upper: Real, revolute: bool) -> Real {
-        if !revolute || !seed.is_finite() {
+        if is_own_turn(x, seed, lower, upper, revolute) {
             return x;
         }
-        let target = clamp(seed, lower, upper);
-        if lower <= x && x <= upper && abs(x - target) <= 3.0 && abs(x) <= 1e4 {
-            return x;
-        }
-        nearest_turn(x, target, lower, upper)
+        nearest_turn(x, clamp(seed, lower, upper), lower, upper)
+    }
+    /// Whether `x` is [`near_seed`]'s answer without the search: a prismatic
+    /// joint, a non-finite seed, or the common case. Tested without branches
+    /// (`&`, `|`), so that [`nearest_of`] tests all the joints of a slot at once.
+    #[inline]
+    fn is_own_turn(
+        x: Real,
+        seed: Real,
+        lower: Real,
+        upper: Real,
+        revolute: bool,
+    ) -> bool {
+        let near = (lower <= x) & (x <= upper)
+            & (abs(x - clamp(seed, lower, upper)) <= 3.0) & (abs(x) <= 1e4);
+        !revolute | !seed.is_finite() | near
     }
     /// The search of [`near_seed`]: of `x` and its turns `x + 2πm` for the
     /// three `m` around `round((target − x)/2π)`, the one in `[lower, upper]`
@@ -9794,22 +9805,22 @@ mod ik_kernel {
                 continue;
             }
             let mut moved = q[k];
+            let mut own = [true; N];
             let mut kept = true;
             for i in 0..N {
-                let (x, s) = (moved[i], seed[i]);
-                let near = (lower[i] <= x) & (x <= upper[i])
-                    & (abs(x - clamp(s, lower[i], upper[i])) <= 3.0);
-                kept &= !revolute[i] | !s.is_finite() | (near & (abs(x) <= 1e4));
+                own[i] = is_own_turn(moved[i], seed[i], lower[i], upper[i], revolute[i]);
+                kept &= own[i];
             }
             if !kept {
                 for i in 0..N {
-                    moved[i] = near_seed(
-                        moved[i],
-                        seed[i],
-                        lower[i],
-                        upper[i],
-                        revolute[i],
-                    );
+                    if !own[i] {
+                        moved[i] = nearest_turn(
+                            moved[i],
+                            clamp(seed[i], lower[i], upper[i]),
+                            lower[i],
+                            upper[i],
+                        );
+                    }
                 }
             }
             let mut distance = 0.0;
@@ -21360,14 +21371,25 @@ pub mod f32 {
             upper: Real,
             revolute: bool,
         ) -> Real {
-            if !revolute || !seed.is_finite() {
+            if is_own_turn(x, seed, lower, upper, revolute) {
                 return x;
             }
-            let target = clamp(seed, lower, upper);
-            if lower <= x && x <= upper && abs(x - target) <= 3.0 && abs(x) <= 1e4 {
-                return x;
-            }
-            nearest_turn(x, target, lower, upper)
+            nearest_turn(x, clamp(seed, lower, upper), lower, upper)
+        }
+        /// Whether `x` is [`near_seed`]'s answer without the search: a prismatic
+        /// joint, a non-finite seed, or the common case. Tested without branches
+        /// (`&`, `|`), so that [`nearest_of`] tests all the joints of a slot at once.
+        #[inline]
+        fn is_own_turn(
+            x: Real,
+            seed: Real,
+            lower: Real,
+            upper: Real,
+            revolute: bool,
+        ) -> bool {
+            let near = (lower <= x) & (x <= upper)
+                & (abs(x - clamp(seed, lower, upper)) <= 3.0) & (abs(x) <= 1e4);
+            !revolute | !seed.is_finite() | near
         }
         /// The search of [`near_seed`]: of `x` and its turns `x + 2πm` for the
         /// three `m` around `round((target − x)/2π)`, the one in `[lower, upper]`
@@ -21463,22 +21485,28 @@ pub mod f32 {
                     continue;
                 }
                 let mut moved = q[k];
+                let mut own = [true; N];
                 let mut kept = true;
                 for i in 0..N {
-                    let (x, s) = (moved[i], seed[i]);
-                    let near = (lower[i] <= x) & (x <= upper[i])
-                        & (abs(x - clamp(s, lower[i], upper[i])) <= 3.0);
-                    kept &= !revolute[i] | !s.is_finite() | (near & (abs(x) <= 1e4));
+                    own[i] = is_own_turn(
+                        moved[i],
+                        seed[i],
+                        lower[i],
+                        upper[i],
+                        revolute[i],
+                    );
+                    kept &= own[i];
                 }
                 if !kept {
                     for i in 0..N {
-                        moved[i] = near_seed(
-                            moved[i],
-                            seed[i],
-                            lower[i],
-                            upper[i],
-                            revolute[i],
-                        );
+                        if !own[i] {
+                            moved[i] = nearest_turn(
+                                moved[i],
+                                clamp(seed[i], lower[i], upper[i]),
+                                lower[i],
+                                upper[i],
+                            );
+                        }
                     }
                 }
                 let mut distance = 0.0;

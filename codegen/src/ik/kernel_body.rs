@@ -290,14 +290,18 @@ fn code_of(reached: bool, inside: bool) -> u8 {
 /// the clamped seed is the answer, since every other turn of it is at least
 /// 2π − 3 > 3 away (for `|x| ≤ 10⁴`, where rounding is far below the gap).
 fn near_seed(x: Real, seed: Real, lower: Real, upper: Real, revolute: bool) -> Real {
-    if !revolute || !seed.is_finite() {
+    if is_own_turn(x, seed, lower, upper, revolute) {
         return x;
     }
-    let target = clamp(seed, lower, upper);
-    if lower <= x && x <= upper && abs(x - target) <= 3.0 && abs(x) <= 1e4 {
-        return x;
-    }
-    nearest_turn(x, target, lower, upper)
+    nearest_turn(x, clamp(seed, lower, upper), lower, upper)
+}
+
+/// Whether `x` is [`near_seed`]'s answer without the search: a prismatic
+/// joint, a non-finite seed, or the common case. Tested without branches
+/// (`&`, `|`), so that [`nearest_of`] tests all the joints of a slot at once.
+fn is_own_turn(x: Real, seed: Real, lower: Real, upper: Real, revolute: bool) -> bool {
+    let near = (lower <= x) & (x <= upper) & (abs(x - clamp(seed, lower, upper)) <= 3.0) & (abs(x) <= 1e4);
+    !revolute | !seed.is_finite() | near
 }
 
 /// The search of [`near_seed`]: of `x` and its turns `x + 2πm` for the
@@ -389,18 +393,19 @@ pub fn nearest_of<const N: usize>(
             continue;
         }
         // The common case first, tested without branches: every value is
-        // its own nearest turn (the conditions under which `near_seed`
-        // returns `x`).
+        // its own nearest turn.
         let mut moved = q[k];
+        let mut own = [true; N];
         let mut kept = true;
         for i in 0..N {
-            let (x, s) = (moved[i], seed[i]);
-            let near = (lower[i] <= x) & (x <= upper[i]) & (abs(x - clamp(s, lower[i], upper[i])) <= 3.0);
-            kept &= !revolute[i] | !s.is_finite() | (near & (abs(x) <= 1e4));
+            own[i] = is_own_turn(moved[i], seed[i], lower[i], upper[i], revolute[i]);
+            kept &= own[i];
         }
         if !kept {
             for i in 0..N {
-                moved[i] = near_seed(moved[i], seed[i], lower[i], upper[i], revolute[i]);
+                if !own[i] {
+                    moved[i] = nearest_turn(moved[i], clamp(seed[i], lower[i], upper[i]), lower[i], upper[i]);
+                }
             }
         }
         let mut distance = 0.0;
