@@ -97,29 +97,37 @@ fn states() -> Vec<[[[f64; 4]; 6]; 4]> {
     (0..BATCHES).map(|_| scales.map(|s| std::array::from_fn(|_| std::array::from_fn(|_| rng.next(s))))).collect()
 }
 
-/// The bits [`program`]'s `source` prints for `states`, compiled with
+/// The bits [`program`]`(fma)` prints for `states`, compiled with
 /// `rustc -O -C target-cpu=CPU`.
-fn run(source: &str, cpu: &str, states: &[[[[f64; 4]; 6]; 4]]) -> Vec<u64> {
+fn run(fma: bool, cpu: &str, states: &[[[[f64; 4]; 6]; 4]]) -> Vec<u64> {
     // One directory per program and target: the tests run side by side.
-    let fused = if source.contains("fn mul_add") { "-fma" } else { "" };
-    let dir = generated_code::scratch(&format!("lanes-{cpu}{fused}"));
-    generated_code::rustc(&dir, source, &["-C", &format!("target-cpu={cpu}"), "-o", "lanes"]);
+    let dir = generated_code::scratch(&format!("lanes-{cpu}{}", if fma { "-fma" } else { "" }));
+    generated_code::rustc(&dir, &program(fma), &["-C", &format!("target-cpu={cpu}"), "-o", "lanes"]);
+    let got = printed_bits(&dir.join("lanes"), states);
+    std::fs::remove_dir_all(&dir).unwrap();
+    // 16 + 36 + 6 + 6 + 36 + 6 + 6, then 6 + 36 + 6 values per lane.
+    assert_eq!(got.len(), BATCHES * 4 * 160);
+    got
+}
+
+/// The `u64` bits, one a line in hex, that `exe` prints when it reads
+/// `states` the same way on stdin.
+fn printed_bits(exe: &std::path::Path, states: &[[[[f64; 4]; 6]; 4]]) -> Vec<u64> {
     let input: String =
         states.iter().flatten().flatten().flatten().map(|x| format!("{:016x}\n", x.to_bits())).collect();
-    let mut child = std::process::Command::new(dir.join("lanes"))
+    let mut child = std::process::Command::new(exe)
         .stdin(std::process::Stdio::piped())
         .stdout(std::process::Stdio::piped())
         .spawn()
         .unwrap();
-    std::io::Write::write_all(&mut child.stdin.take().unwrap(), input.as_bytes()).unwrap();
+    // Written from another thread: the C driver prints as it reads, and its
+    // output outgrows a pipe's buffer before it has read all its input.
+    let mut stdin = child.stdin.take().unwrap();
+    let writer = std::thread::spawn(move || std::io::Write::write_all(&mut stdin, input.as_bytes()));
     let out = child.wait_with_output().unwrap();
-    std::fs::remove_dir_all(&dir).unwrap();
-    assert!(out.status.success());
-    let got: Vec<u64> =
-        String::from_utf8(out.stdout).unwrap().lines().map(|l| u64::from_str_radix(l, 16).unwrap()).collect();
-    // 16 + 36 + 6 + 6 + 36 + 6 + 6, then 6 + 36 + 6 values per lane.
-    assert_eq!(got.len(), BATCHES * 4 * 160);
-    got
+    writer.join().unwrap().unwrap();
+    assert!(out.status.success(), "{} failed", exe.display());
+    String::from_utf8(out.stdout).unwrap().lines().map(|l| u64::from_str_radix(l, 16).unwrap()).collect()
 }
 
 /// Whether this CPU runs x86-64-v3 code (AVX2 and FMA).
@@ -134,7 +142,7 @@ fn x4_lanes_built_for_x86_64_v3_equal_the_baseline_scalar_functions() {
         return;
     }
     let states = states();
-    let got = run(&program(false), "x86-64-v3", &states);
+    let got = run(false, "x86-64-v3", &states);
     // The same outputs from this (baseline x86-64) build's scalar functions.
     let bits = |xs: &[f64]| xs.iter().map(|x| x.to_bits()).collect::<Vec<u64>>();
     let mut expected = Vec::new();
@@ -174,9 +182,9 @@ fn x4_lanes_built_for_x86_64_v3_equal_the_baseline_scalar_functions() {
 #[test]
 fn fused_multiply_adds_give_the_same_bits_on_every_target_near_the_default() {
     let states = states();
-    let baseline = run(&program(true), "x86-64", &states);
+    let baseline = run(true, "x86-64", &states);
     if has_v3() {
-        let v3 = run(&program(true), "x86-64-v3", &states);
+        let v3 = run(true, "x86-64-v3", &states);
         let differing = v3.iter().zip(&baseline).filter(|(a, b)| a != b).count();
         assert_eq!(differing, 0, "{differing} values differ between the x86-64-v3 and the baseline FMA builds");
     } else {
@@ -296,20 +304,7 @@ int main(void) {{
         Err(_) => return None,
     };
     assert!(built.status.success(), "{cc} failed:\n{}", String::from_utf8_lossy(&built.stderr));
-    let input: String =
-        states.iter().flatten().flatten().flatten().map(|x| format!("{:016x}\n", x.to_bits())).collect();
-    let mut child = std::process::Command::new(dir.join("driver"))
-        .stdin(std::process::Stdio::piped())
-        .stdout(std::process::Stdio::piped())
-        .spawn()
-        .unwrap();
-    // Written from another thread: the driver prints as it reads, and its
-    // output outgrows a pipe's buffer before it has read all its input.
-    let mut stdin = child.stdin.take().unwrap();
-    let writer = std::thread::spawn(move || std::io::Write::write_all(&mut stdin, input.as_bytes()));
-    let out = child.wait_with_output().unwrap();
-    writer.join().unwrap().unwrap();
+    let bits = printed_bits(&dir.join("driver"), states);
     std::fs::remove_dir_all(&dir).unwrap();
-    assert!(out.status.success());
-    Some(String::from_utf8(out.stdout).unwrap().lines().map(|l| u64::from_str_radix(l, 16).unwrap()).collect())
+    Some(bits)
 }

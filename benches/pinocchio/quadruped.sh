@@ -88,20 +88,20 @@ KANEGEN="${KANEGEN:-1}"
 declare -A RFLAGS=([baseline]="-O" [native]="-O -C target-cpu=native")
 if [[ "$KANEGEN" == 1 ]]; then
   (cd "$repo" && cargo build --release --quiet --bin kanegen)
-  gen="$BUILD_DIR/quadruped_floating.rs"
-  "$repo/target/release/kanegen" generate "$URDF" --floating-base --tip "${FEET%%,*}" \
-    --functions torques,mass_matrix,forward_dynamics,torques_derivatives,forward_dynamics_derivatives,center_of_mass,center_of_mass_jacobian,centroidal_momentum_matrix,centroidal_momentum_matrix_dot_v \
-    --out "$gen" 2>&1 | grep -v '^warning:' >&2
+  # Generates the Rust rows into $1, with the further options "${@:2}".
+  generate_rows() {
+    "$repo/target/release/kanegen" generate "$URDF" --floating-base --tip "${FEET%%,*}" "${@:2}" \
+      --functions torques,mass_matrix,forward_dynamics,torques_derivatives,forward_dynamics_derivatives,center_of_mass,center_of_mass_jacobian,centroidal_momentum_matrix,centroidal_momentum_matrix_dot_v \
+      --out "$1" 2>&1 | grep -v '^warning:' >&2
+  }
+  declare -A GEN=([baseline]="$BUILD_DIR/quadruped_floating.rs" [native]="$BUILD_DIR/quadruped_floating.rs")
+  generate_rows "${GEN[baseline]}"
   # FMA=1: the native side generated with --fma as well, since g++ contracts a*b + c into FMAs
   # at -O3 -march=native (C++ defaults to -ffp-contract=fast) and rustc never does.
-  gen_native="$gen"
   if [[ "${FMA:-0}" == 1 ]]; then
-    gen_native="$BUILD_DIR/quadruped_floating_fma.rs"
-    "$repo/target/release/kanegen" generate "$URDF" --floating-base --tip "${FEET%%,*}" --fma \
-      --functions torques,mass_matrix,forward_dynamics,torques_derivatives,forward_dynamics_derivatives,center_of_mass,center_of_mass_jacobian,centroidal_momentum_matrix,centroidal_momentum_matrix_dot_v \
-      --out "$gen_native" 2>&1 | grep -v '^warning:' >&2
+    GEN[native]="$BUILD_DIR/quadruped_floating_fma.rs"
+    generate_rows "${GEN[native]}" --fma
   fi
-  declare -A GEN=([baseline]="$gen" [native]="$gen_native")
   for v in baseline native; do
     # shellcheck disable=SC2086
     KANEGEN_FLOATING_RS="${GEN[$v]}" rustc --edition 2021 ${RFLAGS[$v]} "$here/quadruped_kanegen.rs" \
