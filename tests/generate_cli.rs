@@ -237,6 +237,6 @@ fn fma_fuses_the_products_and_says_how_many() {
     let line = |err: &str, f: &str| err.lines().find(|l| l.trim_start().starts_with(f)).unwrap().to_string();
     let torques = line(&fused_err, "torques");
     assert!(torques.starts_with(&line(&plain_err, "torques")), "{torques}");
-    assert!(torques.ends_with("(129 mul + add pairs fused)"), "{torques}");
-    assert!(fused.matches("mul_add(").count() > 129);
+    assert!(torques.ends_with("(130 mul + add pairs fused)"), "{torques}");
+    assert!(fused.matches("mul_add(").count() > 130);
 }

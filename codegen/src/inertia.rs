@@ -234,10 +234,12 @@ impl<S: Scalar> SpatialInertia<S> {
     ///
     /// It equals `f = m v̇_c`, `n = I_c ω̇ + ω × (I_c ω) + c × f` (the
     /// centre-of-mass form of [`Link::newton_euler`]) without computing the
-    /// centre of mass's acceleration. Returns `(n, f)`.
+    /// centre of mass's acceleration. `ω̇ × h + ω × (ω × h)` is `U h`, with
+    /// the `U` the forward pass already formed for the body's children
+    /// ([`Mat3::rigid_acceleration`]). Returns `(n, f)`.
     pub fn inertial_wrench(&self, w: &Vec3<S>, wd: &Vec3<S>, vd: &Vec3<S>) -> (Vec3<S>, Vec3<S>) {
         let h = &self.first_moment;
-        let f = vd.scale(&self.mass).add(&wd.cross(h)).add(&w.cross(&w.cross(h)));
+        let f = vd.scale(&self.mass).add(&Mat3::rigid_acceleration(w, wd).mul_vec(h));
         let n = self.inertia.mul_vec(wd).add(&w.cross(&self.inertia.mul_vec(w))).add(&h.cross(vd));
         (n, f)
     }

@@ -87,6 +87,27 @@ impl<S: Scalar> Mat3<S> {
         Mat3(std::array::from_fn(|i| std::array::from_fn(|j| Vec3(self.0[i].clone()).dot(&Vec3(ot.0[j].clone())))))
     }
 
+    /// Khalil's `U = [ω̇]× + [ω]×[ω]×` of a body turning at `w` (rad/s)
+    /// with angular acceleration `wd` (rad/s²): `U p = ω̇ × p + ω × (ω × p)`
+    /// is the acceleration (m/s²) of a point `p` fixed in the body relative
+    /// to its origin's (Khalil & Dombre, *Modeling, Identification and
+    /// Control of Robots*, ch. 9, the customised Newton–Euler). With
+    /// `[ω]×[ω]× = ω ωᵀ − |ω|² E` its entries are the six products
+    /// `ω_i ω_j` and `ω̇`, so one body's `U` serves every point of it: its
+    /// children's origins in the forward pass and its first moment in the
+    /// inertial force ([`crate::SpatialInertia::inertial_wrench`]).
+    pub fn rigid_acceleration(w: &Vec3<S>, wd: &Vec3<S>) -> Self {
+        let [x, y, z] = &w.0;
+        let [a, b, c] = &wd.0;
+        let (xx, yy, zz) = (x.clone() * x.clone(), y.clone() * y.clone(), z.clone() * z.clone());
+        let (xy, xz, yz) = (x.clone() * y.clone(), x.clone() * z.clone(), y.clone() * z.clone());
+        Mat3([
+            [-(yy.clone() + zz.clone()), xy.clone() - c.clone(), xz.clone() + b.clone()],
+            [xy + c.clone(), -(xx.clone() + zz), yz.clone() - a.clone()],
+            [xz - b.clone(), yz + a.clone(), -(xx + yy)],
+        ])
+    }
+
     /// The rotation about a unit `axis` by the angle whose sine and cosine
     /// are `s` and `c`: exact coordinate rotations for `±x`, `±y`, `±z` (the
     /// common case, branching on the model's structure), Rodrigues' formula

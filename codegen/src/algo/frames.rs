@@ -53,7 +53,7 @@ pub fn jacobian_at<S: Scalar>(mb: &MultiBody, poses: &[Pose<S>], body: usize, po
 /// (body axes).
 pub fn point_acceleration<S: Scalar>(m: &BodyMotion<S>, r: [f64; 3]) -> Vec3<S> {
     let r = Vec3::constant(r);
-    m.vd.add(&m.wd.cross(&r)).add(&m.w.cross(&m.w.cross(&r)))
+    m.vd.add(&Mat3::rigid_acceleration(&m.w, &m.wd).mul_vec(&r))
 }
 
 /// `[R p̈; R ω̇]`: a body's point acceleration `linear` ([`point_acceleration`])

@@ -46,7 +46,7 @@ pub use task_space::{task_space_inertia, task_space_inertia_damped, task_space_t
 
 use crate::inertia::SpatialInertia;
 pub use crate::math::Pose;
-use crate::math::{Sym3, Vec3};
+use crate::math::{Mat3, Sym3, Vec3};
 use crate::multibody::{Body, MultiBody};
 use crate::scalar::Scalar;
 
@@ -169,7 +169,8 @@ pub struct BodyMotion<S> {
 /// - (3) `ω_i = ω_i⁻ + a_i q̇_i`
 /// - (4) `ω̇_i = R_iᵀ ω̇_p + ω_i⁻ × a_i q̇_i + a_i q̈_i`
 /// - (5) `v_i = R_iᵀ (v_p + ω_p × p_i) + l_i q̇_i`
-/// - (6) `v̇_i = R_iᵀ [v̇_p + ω̇_p × p_i + ω_p × (ω_p × p_i)] + 2 ω_i⁻ × l_i q̇_i + l_i q̈_i`
+/// - (6) `v̇_i = R_iᵀ [v̇_p + ω̇_p × p_i + ω_p × (ω_p × p_i)] + 2 ω_i⁻ × l_i q̇_i + l_i q̈_i`,
+///   with `ω̇_p × p_i + ω_p × (ω_p × p_i) = U_p p_i` ([`Mat3::rigid_acceleration`])
 /// - (7) `v_ci = v_i + ω_i × c_i`
 /// - (8) `v̇_ci = v̇_i + ω̇_i × c_i + ω_i × (ω_i × c_i)`
 ///
@@ -212,14 +213,14 @@ pub fn forward_pass_from<S: Scalar>(
         let wd_p = r.tr_mul_vec(&parent.wd);
         let v = r.tr_mul_vec(&parent.v.add(&parent.w.cross(p))).add(&l.scale(&qd[i]));
         let vd = r
-            .tr_mul_vec(&parent.vd.add(&parent.wd.cross(p)).add(&parent.w.cross(&parent.w.cross(p))))
+            .tr_mul_vec(&parent.vd.add(&Mat3::rigid_acceleration(&parent.w, &parent.wd).mul_vec(p)))
             .add(&w_p.cross(&l.scale(&qd[i])).scale(&S::from_f64(2.0)))
             .add(&l.scale(&qdd[i]));
         let aq = a.scale(&qd[i]);
         let w = w_p.add(&aq);
         let wd = wd_p.add(&w_p.cross(&aq)).add(&a.scale(&qdd[i]));
         let vc = v.add(&w.cross(&c));
-        let vcd = vd.add(&wd.cross(&c)).add(&w.cross(&w.cross(&c)));
+        let vcd = vd.add(&Mat3::rigid_acceleration(&w, &wd).mul_vec(&c));
         out.push(BodyMotion { w, wd, v, vd, vc, vcd });
     }
     out
