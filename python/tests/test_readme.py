@@ -31,7 +31,7 @@ def test_generate():
     assert kanegen.generate(robot) == rust  # deterministic
     fused = kanegen.generate(robot, lang="c", functions=["torques"], fma=True)
     assert "fma(" in fused and "fma(" not in c
-    assert "(129 mul + add pairs fused)" in fused
+    assert "(130 mul + add pairs fused)" in fused
     with pytest.raises(kanegen.KanegenError, match=r"lang `cpp`"):
         kanegen.generate(robot, lang="cpp")
     with pytest.raises(kanegen.KanegenError, match=r"no function `torque`"):
