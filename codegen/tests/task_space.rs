@@ -144,7 +144,7 @@ fn off_identity(a: &M) -> f64 {
 }
 
 /// The worst of each identity over `states` poses with σ_min/σ_max ≥ 1e-3
-/// (each weighed by `min(1, (r/1e-2)²)`, see [`identities`]), and how many
+/// (each weighed by `min(1, (r/2e-2)²)`, see [`identities`]), and how many
 /// draws were below it (redrawn).
 #[derive(Debug, Default)]
 struct Worst {
@@ -170,9 +170,11 @@ fn identities(mb: &MultiBody, seed: u64, states: usize) -> Worst {
         }
         done += 1;
         // The rounding of Λ grows as 1/r² (docs/task-space.md): each error is
-        // weighed by min(1, (r/1e-2)²), so 1e-10 means 1e-10 for r ≥ 1e-2
-        // and 1e-14/r² below.
-        let weight = (r / 1e-2).powi(2).min(1.0);
+        // weighed by min(1, (r/2e-2)²), so 1e-10 means 1e-10 for r ≥ 2e-2
+        // and 4e-14/r² below. Over 20,000 UR10 draws the worst `e·r²` is
+        // 2.1e-14 (docs/task-space.md): 1e-2 in place of 2e-2 would put
+        // the bound at the tail of the rounding, crossed by 1 draw in 4,000.
+        let weight = (r / 2e-2).powi(2).min(1.0);
         let t = algo::task_space_terms(mb, &q, &qd);
         let j: M = t.jacobian.to_vec();
         let minv = algo::mass_matrix_inverse(mb, &q);

@@ -375,25 +375,31 @@ pub fn crba<S: Scalar>(mb: &MultiBody, inertias: Vec<SpatialInertia<S>>, q: &[S]
 
 /// The square-root-free Cholesky (LDLᵀ) factorisation of a symmetric
 /// positive definite `M`, with no pivoting and so no branches:
-/// `D_j = M_jj − Σ_k L_jk² D_k`, `L_ij = (M_ij − Σ_k L_ik L_jk D_k) / D_j`.
-/// Returns `(L, D, 1/D)`, each `1/D_j` computed once; `L` is unit lower
-/// triangular with its diagonal and upper part left at zero.
+/// `D_j = M_jj − Σ_k L_jk² D_k`, `L_ij = (M_ij − Σ_k L_ik L_jk D_k) / D_j`,
+/// each `L_ik D_k` taken as the `W_ik = M_ik − Σ …` it was divided from
+/// (Golub & Van Loan, *Matrix Computations*, Algorithm 4.1.2), so that a
+/// term costs one multiplication. Returns `(L, D, 1/D)`, each `1/D_j`
+/// computed once; `L` is unit lower triangular with its diagonal and upper
+/// part left at zero.
 pub fn ldlt<S: Scalar>(m: &[Vec<S>]) -> (Vec<Vec<S>>, Vec<S>, Vec<S>) {
     let n = m.len();
     let mut l = vec![vec![S::zero(); n]; n];
+    // w[i][k] = L_ik D_k, below the diagonal.
+    let mut w = vec![vec![S::zero(); n]; n];
     let mut d: Vec<S> = Vec::with_capacity(n);
     let mut inv: Vec<S> = Vec::with_capacity(n);
     for j in 0..n {
         let mut dj = m[j][j].clone();
         for k in 0..j {
-            dj = dj - l[j][k].clone() * l[j][k].clone() * d[k].clone();
+            dj = dj - w[j][k].clone() * l[j][k].clone();
         }
         let ij = S::one() / dj.clone();
         for i in (j + 1)..n {
             let mut s = m[i][j].clone();
             for k in 0..j {
-                s = s - l[i][k].clone() * l[j][k].clone() * d[k].clone();
+                s = s - w[i][k].clone() * l[j][k].clone();
             }
+            w[i][j] = s.clone();
             l[i][j] = s * ij.clone();
         }
         d.push(dj);
