@@ -114,7 +114,7 @@ pub fn rnea<S: Scalar>(mb: &MultiBody, q: &[S], v: &[S], a: &[S]) -> Vec<S> {
         Root::Fixed => [0.0; 3],
     });
     let vc = lin.add(&ang.cross(&c));
-    let vcd = vd.add(&Mat3::rigid_acceleration(&ang, &wd).mul_vec(&c));
+    let vcd = super::point_acceleration_of(&ang, &wd, &vd, &c);
     let root = BodyMotion { w: ang, wd, v: lin, vd, vc, vcd };
     let motion = super::forward_pass_from(mb, &x, vj, aj, &root);
     let mut wrench: Vec<(Vec3<S>, Vec3<S>)> =

@@ -52,8 +52,7 @@ pub fn jacobian_at<S: Scalar>(mb: &MultiBody, poses: &[Pose<S>], body: usize, po
 /// axes) of the point `r` (m, in the body frame) of a body with motion `m`
 /// (body axes).
 pub fn point_acceleration<S: Scalar>(m: &BodyMotion<S>, r: [f64; 3]) -> Vec3<S> {
-    let r = Vec3::constant(r);
-    m.vd.add(&Mat3::rigid_acceleration(&m.w, &m.wd).mul_vec(&r))
+    super::point_acceleration_of(&m.w, &m.wd, &m.vd, &Vec3::constant(r))
 }
 
 /// `[R p̈; R ω̇]`: a body's point acceleration `linear` ([`point_acceleration`])

@@ -144,6 +144,14 @@ pub fn jacobian<S: Scalar>(mb: &MultiBody, q: &[S]) -> [Vec<S>; 6] {
     frames::jacobian_at(mb, &poses, mb.tip.0, &tip)
 }
 
+/// The classical acceleration `v̇ + ω̇ × r + ω × (ω × r) = v̇ + U r` (m/s²)
+/// of the point `r` (m) fixed in a body turning at `w` with angular
+/// acceleration `wd`, whose origin accelerates at `vd`, all in one frame's
+/// axes (`U`: [`Mat3::rigid_acceleration`]).
+pub fn point_acceleration_of<S: Scalar>(w: &Vec3<S>, wd: &Vec3<S>, vd: &Vec3<S>, r: &Vec3<S>) -> Vec3<S> {
+    vd.add(&Mat3::rigid_acceleration(w, wd).mul_vec(r))
+}
+
 /// The velocities and accelerations of one body, in its own frame.
 #[derive(Clone, Debug)]
 pub struct BodyMotion<S> {
@@ -170,7 +178,7 @@ pub struct BodyMotion<S> {
 /// - (4) `ω̇_i = R_iᵀ ω̇_p + ω_i⁻ × a_i q̇_i + a_i q̈_i`
 /// - (5) `v_i = R_iᵀ (v_p + ω_p × p_i) + l_i q̇_i`
 /// - (6) `v̇_i = R_iᵀ [v̇_p + ω̇_p × p_i + ω_p × (ω_p × p_i)] + 2 ω_i⁻ × l_i q̇_i + l_i q̈_i`,
-///   with `ω̇_p × p_i + ω_p × (ω_p × p_i) = U_p p_i` ([`Mat3::rigid_acceleration`])
+///   with `ω̇_p × p_i + ω_p × (ω_p × p_i) = U_p p_i` ([`point_acceleration_of`])
 /// - (7) `v_ci = v_i + ω_i × c_i`
 /// - (8) `v̇_ci = v̇_i + ω̇_i × c_i + ω_i × (ω_i × c_i)`
 ///
@@ -213,14 +221,14 @@ pub fn forward_pass_from<S: Scalar>(
         let wd_p = r.tr_mul_vec(&parent.wd);
         let v = r.tr_mul_vec(&parent.v.add(&parent.w.cross(p))).add(&l.scale(&qd[i]));
         let vd = r
-            .tr_mul_vec(&parent.vd.add(&Mat3::rigid_acceleration(&parent.w, &parent.wd).mul_vec(p)))
+            .tr_mul_vec(&point_acceleration_of(&parent.w, &parent.wd, &parent.vd, p))
             .add(&w_p.cross(&l.scale(&qd[i])).scale(&S::from_f64(2.0)))
             .add(&l.scale(&qdd[i]));
         let aq = a.scale(&qd[i]);
         let w = w_p.add(&aq);
         let wd = wd_p.add(&w_p.cross(&aq)).add(&a.scale(&qdd[i]));
         let vc = v.add(&w.cross(&c));
-        let vcd = vd.add(&Mat3::rigid_acceleration(&w, &wd).mul_vec(&c));
+        let vcd = point_acceleration_of(&w, &wd, &vd, &c);
         out.push(BodyMotion { w, wd, v, vd, vc, vcd });
     }
     out

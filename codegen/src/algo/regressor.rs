@@ -6,7 +6,7 @@
 
 use super::{forward_pass, local_transforms, minus_gravity, Pose};
 use crate::inertia::SpatialInertia;
-use crate::math::{Mat3, Vec3};
+use crate::math::Vec3;
 use crate::multibody::MultiBody;
 use crate::scalar::Scalar;
 
@@ -63,7 +63,7 @@ pub fn regressor<S: Scalar>(mb: &MultiBody, q: &[S], qd: &[S], qdd: &[S]) -> Vec
         let m = &motion[j];
         let (w, wd) = (frame.rot.tr_mul_vec(&m.w), frame.rot.tr_mul_vec(&m.wd));
         let p = &frame.trans;
-        let vd = frame.rot.tr_mul_vec(&m.vd.add(&Mat3::rigid_acceleration(&m.w, &m.wd).mul_vec(p)));
+        let vd = frame.rot.tr_mul_vec(&super::point_acceleration_of(&m.w, &m.wd, &m.vd, p));
         let seen: Vec<Axis<S>> = axes[j]
             .iter()
             .map(|(i, a, l)| {
