@@ -9,7 +9,7 @@ use std::hint::black_box;
 // The state and the four-lane batch every benchmark uses.
 #[path = "../ur10-generated/examples/common/calls.rs"]
 mod calls;
-use calls::{lanes, PAYLOAD, Q, QD, QDD, TAU};
+use calls::{lanes, lanes8, PAYLOAD, Q, QD, QDD, TAU};
 // Task-space terms assembled by hand from the existing functions (issue 22's
 // interim reference; benches/pinocchio/targets.sh compares it with Pinocchio).
 #[path = "pinocchio/task_space_hand.rs"]
@@ -164,6 +164,40 @@ fn bench(c: &mut Criterion) {
     g.bench_function(BenchmarkId::new("torques", "generated_f32"), |b| {
         b.iter(in_place(|| ur10::f32::torques(black_box(&qf), black_box(&qdf), black_box(&qddf))))
     });
+    // The eight-lane f32 batch against eight scalar f32 calls and two x4
+    // calls (the same eight states).
+    let (q8, qd8, qdd8, tau8) = (lanes8(Q), lanes8(QD), lanes8(QDD), lanes8(TAU));
+    let lane8 = |x: &[[f32; 8]; 6], k: usize| x.map(|l| l[k]);
+    // The same states as two f64 batches of four, converted before timing.
+    let halves = |x: &[[f32; 8]; 6]| -> [[[f64; 4]; 6]; 2] {
+        std::array::from_fn(|h| x.map(|l| std::array::from_fn(|k| f64::from(l[4 * h + k]))))
+    };
+    let (q4s, qd4s, qdd4s, tau4s) = (halves(&q8), halves(&qd8), halves(&qdd8), halves(&tau8));
+    macro_rules! batch8 {
+        ($name:literal, $x8:expr, $scalar:expr, $x4:expr) => {
+            g.bench_function(BenchmarkId::new($name, "x8"), |b| b.iter(in_place($x8)));
+            g.bench_function(BenchmarkId::new($name, "scalar_f32_x8"), |b| {
+                b.iter(in_place(|| [0, 1, 2, 3, 4, 5, 6, 7].map($scalar)))
+            });
+            g.bench_function(BenchmarkId::new($name, "x4_x2"), |b| b.iter(in_place(|| [0, 1].map($x4))));
+        };
+    }
+    batch8!(
+        "torques",
+        || ur10::f32::x8::torques(black_box(&q8), black_box(&qd8), black_box(&qdd8)),
+        |k| ur10::f32::torques(black_box(&lane8(&q8, k)), black_box(&lane8(&qd8, k)), black_box(&lane8(&qdd8, k))),
+        |h| ur10::x4::torques(black_box(&q4s[h]), black_box(&qd4s[h]), black_box(&qdd4s[h]))
+    );
+    batch8!(
+        "forward_dynamics",
+        || ur10::f32::x8::forward_dynamics(black_box(&q8), black_box(&qd8), black_box(&tau8)),
+        |k| ur10::f32::forward_dynamics(
+            black_box(&lane8(&q8, k)),
+            black_box(&lane8(&qd8, k)),
+            black_box(&lane8(&tau8, k))
+        ),
+        |h| ur10::x4::forward_dynamics(black_box(&q4s[h]), black_box(&qd4s[h]), black_box(&tau4s[h]))
+    );
     g.finish();
 }
 

@@ -28,6 +28,8 @@ pub struct Request {
     pub math: Option<MathBackend>,
     /// `--fma`: fused multiply–adds ([`Config::fused_multiply_add`]).
     pub fma: bool,
+    /// `--x8`: also the eight-lane `f32` batch module ([`Config::x8`]).
+    pub x8: bool,
     /// The functions to generate, by name; every default function when empty.
     pub functions: Vec<String>,
     /// An `identified.toml` ([`crate::identified`]): generate from its base
@@ -165,6 +167,7 @@ pub fn generate(req: &Request) -> Result<Report, GenerateError> {
         .joint_friction(!req.no_friction)
         .exact_angles(req.exact_angles)
         .fused_multiply_add(req.fma)
+        .x8(req.x8)
         .floating_base(req.floating_base);
     if let Some(tolerance) = req.snap_angles {
         config = config.snap_angles(tolerance);

@@ -167,6 +167,11 @@ enum Command {
         /// the Rust module then needs std (or `--math libm`).
         #[arg(long)]
         fma: bool,
+        /// Also generate `f32::x8`: the batch functions (torques, dynamics,
+        /// kinematics) for eight f32 states at once, one AVX register's
+        /// worth, each lane the scalar f32 result bit for bit.
+        #[arg(long)]
+        x8: bool,
         /// Generate only these functions, e.g. `--functions torques,gravity`
         /// (default: every default function).
         #[arg(long, value_delimiter = ',')]
@@ -373,6 +378,7 @@ fn main() -> ExitCode {
             lang,
             math,
             fma,
+            x8,
             functions,
             parameters,
             allow_inconsistent,
@@ -395,6 +401,7 @@ fn main() -> ExitCode {
                 lang: lang.into(),
                 math: Some(math.into()),
                 fma,
+                x8,
                 functions,
                 parameters,
                 allow_inconsistent,

@@ -198,6 +198,35 @@ fn a_function_named_twice_is_generated_once_and_the_module_compiles() {
 }
 
 #[test]
+fn x8_adds_the_eight_lane_f32_batch_and_the_module_compiles() {
+    let dir = std::env::temp_dir().join(format!("kanegen-cli-x8-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = dir.join("x8.rs");
+    let args = ["generate", "robots/ur10.toml", "--functions", "torques,forward_dynamics,jacobian,inverse_kinematics"];
+    let without = kanegen(&args);
+    assert!(without.status.success(), "{}", String::from_utf8_lossy(&without.stderr));
+    assert!(!String::from_utf8(without.stdout).unwrap().contains("pub mod x8"));
+    let o = kanegen(&[&args[..], &["--x8", "--out", file.to_str().unwrap()]].concat());
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let code = std::fs::read_to_string(&file).unwrap();
+    // In f64, f32, x4 and f32::x8 (the batch has no inverse kinematics).
+    assert_eq!(code.matches("pub fn torques(").count(), 4);
+    assert_eq!(code.matches("pub fn inverse_kinematics(").count(), 2);
+    assert!(code.contains("pub mod x8") && code.contains("struct Lanes<const L: usize>([f32; L]);"));
+    assert!(code.contains("q: &[[f32; 8]; 6]"), "the x8 functions take eight f32 lanes");
+    let rustc = std::env::var("RUSTC").unwrap_or_else(|_| "rustc".into());
+    let check = Command::new(rustc)
+        .args(["--edition", "2021", "--crate-type", "lib", "--emit=metadata"])
+        .arg("--out-dir")
+        .arg(&dir)
+        .arg(&file)
+        .output()
+        .unwrap();
+    assert!(check.status.success(), "{}", String::from_utf8_lossy(&check.stderr));
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
 fn math_chooses_the_rust_trigonometry() {
     let code = |math: Option<&str>| {
         let mut args = vec!["generate", "robots/ur10.toml", "--functions", "gravity"];

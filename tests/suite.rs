@@ -41,3 +41,4 @@ mod torques_options;
 mod trajectory_tool;
 mod ur10_model;
 mod x86_64_v3_lanes;
+mod x8_lanes;

@@ -39,7 +39,7 @@ logged() {
     exit 1
   fi
 }
-filter='ur10/((forward_kinematics|torques|mass_matrix|forward_dynamics)/(generated|x4)|task_space_(terms|inertia)/generated)$'
+filter='ur10/((forward_kinematics|torques|mass_matrix|forward_dynamics)/(generated|x4)|torques/x8|task_space_(terms|inertia)/generated)$'
 (cd "$repo" && logged "$out/build" cargo bench --bench dynamics --no-run)
 for r in $(seq 1 "$ROUNDS"); do
   echo "== round $r of $ROUNDS: Pinocchio ($REPEATS x $ITERS calls), then kanegen (criterion) at $(date -u +%H:%M:%S) UTC" >&2
@@ -61,13 +61,16 @@ LAMBDA_ROUTES = (
 )
 TERMS_ROUTE = "task space A full set: Lambda, Jbar, P, bias, gravity (+ nle, g, classical acc)"
 # (kanegen bench, states per call, Pinocchio call or calls (the fastest
-# counts), target ratio, optional: the bench may be missing)
+# counts), target ratio or None, optional: the bench may be missing)
 targets = [
     ("ur10/torques/generated", 1, "rnea", 10, False),
     ("ur10/mass_matrix/generated", 1, "crba + symmetrise", 7, False),
     ("ur10/forward_dynamics/generated", 1, "aba (default Convention::LOCAL)", 10, False),
     ("ur10/forward_kinematics/generated", 1, "forwardKinematics(q) + updateFramePlacement(tool0)", 6, False),
     ("ur10/torques/x4", 4, "rnea", 30, False),
+    # Issue 24: the f32 batch, eight states a call (no target; f32 against
+    # Pinocchio's f64).
+    ("ur10/torques/x8", 8, "rnea", None, True),
     # Issue 22.
     ("ur10/task_space_terms/generated", 1, TERMS_ROUTE, 5, False),
     ("ur10/task_space_inertia/generated", 1, LAMBDA_ROUTES, 8, False),
@@ -105,11 +108,13 @@ print(f"| function | target | ratio per round | median | |")
 print(f"|---|---|---|---|---|")
 for bench, states, call, target, optional in targets:
     rs = ratios[bench]
-    name = bench.split("/")[1] + (" (x4, per state)" if states > 1 else "")
+    name = bench.split("/")[1] + (f" ({bench.split('/')[2]}, per state)" if states > 1 else "")
     if not rs:
-        print(f"| {name} | {target}x {label(call)} | not benchmarked yet: no `{bench}` in benches/dynamics.rs | | |")
+        print(f"| {name} | {f"{target}x" if target else "no target,"} {label(call)} | not benchmarked yet: no `{bench}` in benches/dynamics.rs | | |")
         continue
     med = statistics.median(rs)
-    print(f"| {name} | {target}x `{label(call).split(' (')[0]}` | {' / '.join(f'{x:.1f}x' for x in rs)} | {med:.1f}x | {'met' if med >= target else 'missed'} |")
+    goal = f"{target}x" if target else "none,"
+    verdict = "" if target is None else ("met" if med >= target else "missed")
+    print(f"| {name} | {goal} `{label(call).split(' (')[0]}` | {' / '.join(f'{x:.1f}x' for x in rs)} | {med:.1f}x | {verdict} |")
 EOF
 rm -rf "$out"

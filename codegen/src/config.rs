@@ -127,6 +127,7 @@ pub struct Config {
     functions: Vec<Function>,
     pub(crate) f32: bool,
     x4: bool,
+    x8: bool,
     math: MathBackend,
     pub(crate) fma: bool,
     module: Option<String>,
@@ -167,6 +168,7 @@ impl Config {
             functions: Function::ALL.to_vec(),
             f32: true,
             x4: true,
+            x8: false,
             math: MathBackend::Poly,
             fma: false,
             module: None,
@@ -276,6 +278,17 @@ impl Config {
     #[must_use = "the changed Config is returned, not kept in place"]
     pub fn x4(mut self, on: bool) -> Self {
         self.x4 = on;
+        self
+    }
+
+    /// Also emit `pub mod x8` inside `pub mod f32` (off by default; nothing
+    /// without [`Config::f32`]): the batch functions of [`Function::batch`]
+    /// for eight `f32` states at once, one AVX register's worth, each lane
+    /// bit for bit the scalar `f32` function. For sampling-based MPC that
+    /// can live with single precision.
+    #[must_use = "the changed Config is returned, not kept in place"]
+    pub fn x8(mut self, on: bool) -> Self {
+        self.x8 = on;
         self
     }
 
@@ -480,6 +493,7 @@ impl Config {
                     f32: self.f32,
                     math: &self.math,
                     x4: self.x4,
+                    x8: self.x8,
                     fma: self.fma,
                     module: self.module.as_deref(),
                     nalgebra: self.nalgebra,

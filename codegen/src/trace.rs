@@ -258,7 +258,8 @@ impl Function {
         )
     }
 
-    /// Whether the module's `x4` batch has it (four states at once).
+    /// Whether the batch modules have it (`x4`: four `f64` states at once;
+    /// `f32::x8`: eight `f32` states).
     pub fn batch(self) -> bool {
         self.spec().batch
     }

@@ -21796,6 +21796,1598 @@ pub mod f32 {
         let codes = s.status.map(|c| c as u8);
         ik_kernel::nearest_of(&s.q, &codes, q, &IK_LOWER, &IK_UPPER, &IK_REVOLUTE)
     }
+    /// The batch functions in single precision: eight states at once (one
+    /// AVX register), for sampling-based MPC and data generation. Each lane
+    /// equals the scalar `f32` function bit for bit.
+    #[allow(dead_code)]
+    pub mod x8 {
+        /// `L` `f32` lanes with lane-wise arithmetic.
+        #[derive(Clone, Copy)]
+        struct Lanes<const L: usize>([f32; L]);
+        impl<const L: usize> core::ops::Add for Lanes<L> {
+            type Output = Lanes<L>;
+            #[inline(always)]
+            fn add(self, b: Lanes<L>) -> Lanes<L> {
+                Lanes(core::array::from_fn(|i| self.0[i] + b.0[i]))
+            }
+        }
+        impl<const L: usize> core::ops::Add<f32> for Lanes<L> {
+            type Output = Lanes<L>;
+            #[inline(always)]
+            fn add(self, b: f32) -> Lanes<L> {
+                Lanes(self.0.map(|a| a + b))
+            }
+        }
+        impl<const L: usize> core::ops::Add<Lanes<L>> for f32 {
+            type Output = Lanes<L>;
+            #[inline(always)]
+            fn add(self, b: Lanes<L>) -> Lanes<L> {
+                Lanes(b.0.map(|b| self + b))
+            }
+        }
+        impl<const L: usize> core::ops::Sub for Lanes<L> {
+            type Output = Lanes<L>;
+            #[inline(always)]
+            fn sub(self, b: Lanes<L>) -> Lanes<L> {
+                Lanes(core::array::from_fn(|i| self.0[i] - b.0[i]))
+            }
+        }
+        impl<const L: usize> core::ops::Sub<f32> for Lanes<L> {
+            type Output = Lanes<L>;
+            #[inline(always)]
+            fn sub(self, b: f32) -> Lanes<L> {
+                Lanes(self.0.map(|a| a - b))
+            }
+        }
+        impl<const L: usize> core::ops::Sub<Lanes<L>> for f32 {
+            type Output = Lanes<L>;
+            #[inline(always)]
+            fn sub(self, b: Lanes<L>) -> Lanes<L> {
+                Lanes(b.0.map(|b| self - b))
+            }
+        }
+        impl<const L: usize> core::ops::Mul for Lanes<L> {
+            type Output = Lanes<L>;
+            #[inline(always)]
+            fn mul(self, b: Lanes<L>) -> Lanes<L> {
+                Lanes(core::array::from_fn(|i| self.0[i] * b.0[i]))
+            }
+        }
+        impl<const L: usize> core::ops::Mul<f32> for Lanes<L> {
+            type Output = Lanes<L>;
+            #[inline(always)]
+            fn mul(self, b: f32) -> Lanes<L> {
+                Lanes(self.0.map(|a| a * b))
+            }
+        }
+        impl<const L: usize> core::ops::Mul<Lanes<L>> for f32 {
+            type Output = Lanes<L>;
+            #[inline(always)]
+            fn mul(self, b: Lanes<L>) -> Lanes<L> {
+                Lanes(b.0.map(|b| self * b))
+            }
+        }
+        impl<const L: usize> core::ops::Div for Lanes<L> {
+            type Output = Lanes<L>;
+            #[inline(always)]
+            fn div(self, b: Lanes<L>) -> Lanes<L> {
+                Lanes(core::array::from_fn(|i| self.0[i] / b.0[i]))
+            }
+        }
+        impl<const L: usize> core::ops::Div<f32> for Lanes<L> {
+            type Output = Lanes<L>;
+            #[inline(always)]
+            fn div(self, b: f32) -> Lanes<L> {
+                Lanes(self.0.map(|a| a / b))
+            }
+        }
+        impl<const L: usize> core::ops::Div<Lanes<L>> for f32 {
+            type Output = Lanes<L>;
+            #[inline(always)]
+            fn div(self, b: Lanes<L>) -> Lanes<L> {
+                Lanes(b.0.map(|b| self / b))
+            }
+        }
+        impl<const L: usize> core::ops::Neg for Lanes<L> {
+            type Output = Lanes<L>;
+            #[inline(always)]
+            fn neg(self) -> Lanes<L> {
+                Lanes(self.0.map(|a| -a))
+            }
+        }
+        /// [`super::sin_cos`] of each lane: its reduction and polynomial over the lanes.
+        #[inline(always)]
+        #[allow(
+            clippy::excessive_precision,
+            clippy::unreadable_literal,
+            clippy::approx_constant
+        )]
+        fn sin_cos<const L: usize>(x: Lanes<L>) -> (Lanes<L>, Lanes<L>) {
+            let t = x * 0.63661975 + 12582912.0;
+            let k = t - 12582912.0;
+            let r = x - k * 1.5703125 - k * 0.0004837513 - k * 0.0000000754979;
+            let z = r * r;
+            let z2 = z * z;
+            let s = r + z * r * ((-0.16666655 + z * 0.008332161) + z2 * -0.00019515296);
+            let hz = 0.5 * z;
+            let w = 1.0 - hz;
+            let c = w + z2 * ((0.041666646 + z * -0.0013887316) + z2 * 0.000024433157);
+            let sc: [(f32, f32); L] = core::array::from_fn(|i| super::sin_cos_quadrant(
+                t.0[i],
+                s.0[i],
+                c.0[i],
+            ));
+            (Lanes(sc.map(|p| p.0)), Lanes(sc.map(|p| p.1)))
+        }
+        /// A joint vector's lanes as [`Lanes`].
+        #[inline(always)]
+        fn a_lanes<const L: usize, const N: usize>(x: &[[f32; L]; N]) -> [Lanes<L>; N] {
+            (*x).map(Lanes)
+        }
+        /// Lanes 0 to 3 of a joint vector.
+        #[inline(always)]
+        fn low<const N: usize>(x: &[[f32; 8]; N]) -> [[f32; 4]; N] {
+            x.map(|l| [l[0], l[1], l[2], l[3]])
+        }
+        /// Lanes 4 to 7 of a joint vector.
+        #[inline(always)]
+        fn high<const N: usize>(x: &[[f32; 8]; N]) -> [[f32; 4]; N] {
+            x.map(|l| [l[4], l[5], l[6], l[7]])
+        }
+        /// Lanes 0 to 3 of `low` and 4 to 7 of `high` as eight lanes.
+        #[inline(always)]
+        fn join(low: [f32; 4], high: [f32; 4]) -> [f32; 8] {
+            [low[0], low[1], low[2], low[3], high[0], high[1], high[2], high[3]]
+        }
+        #[inline(never)]
+        #[allow(
+            clippy::approx_constant,
+            clippy::excessive_precision,
+            clippy::unreadable_literal,
+            clippy::too_many_lines,
+            clippy::many_single_char_names,
+            clippy::neg_multiply,
+            clippy::suboptimal_flops,
+            unused_variables
+        )]
+        #[allow(clippy::double_parens, unused_parens)]
+        fn forward_kinematics_lanes<const L: usize>(
+            q: &[[f32; L]; 6],
+        ) -> [[[f32; L]; 4]; 4] {
+            let q = a_lanes(q);
+            let x0 = q[1] + q[2];
+            let x2 = q[3] + x0;
+            let (s2, c2) = sin_cos(q[1]);
+            let (s23, c23) = sin_cos(x0);
+            let (s1, c1) = sin_cos(q[0]);
+            let (s234, c234) = sin_cos(x2);
+            let (s5, c5) = sin_cos(q[4]);
+            let (s6, c6) = sin_cos(q[5]);
+            let x1 = -0.5723 * c23 - 0.612 * c2;
+            let x3 = c1 * c234;
+            let x4 = c1 * s234;
+            let x5 = s1 * c234;
+            let x6 = s1 * s234;
+            let x7 = s1 * s5 + c5 * x3;
+            let x8 = s1 * c5 - s5 * x3;
+            let x9 = c5 * x5 - c1 * s5;
+            let x10 = c1 * c5 + s5 * x5;
+            let x11 = c5 * s234;
+            let x12 = s5 * s234;
+            [
+                [
+                    (c6 * x7 - s6 * x4).0,
+                    (-(s6 * x7 + c6 * x4)).0,
+                    (x8).0,
+                    (0.163941 * s1 + c1 * x1 + 0.1157 * x4 + 0.0922 * x8).0,
+                ],
+                [
+                    (c6 * x9 - s6 * x6).0,
+                    (-(s6 * x9 + c6 * x6)).0,
+                    (-x10).0,
+                    (s1 * x1 - 0.163941 * c1 + 0.1157 * x6 - 0.0922 * x10).0,
+                ],
+                [
+                    (c6 * x11 + s6 * c234).0,
+                    (c6 * c234 - s6 * x11).0,
+                    (-x12).0,
+                    (0.1273 + (-0.5723 * s23 - 0.612 * s2) - 0.1157 * c234
+                        - 0.0922 * x12)
+                        .0,
+                ],
+                [[0.0; L], [0.0; L], [0.0; L], [1.0; L]],
+            ]
+        }
+        /// [`super::forward_kinematics`] of eight states at once: every joint vector is `[joint][lane]`, every output has the lane innermost.
+        #[must_use]
+        #[inline]
+        pub fn forward_kinematics(q: &[[f32; 8]; 6]) -> [[[f32; 8]; 4]; 4] {
+            #[cfg(target_feature = "avx")] { forward_kinematics_lanes::<8>(q) }
+            #[cfg(not(target_feature = "avx"))]
+            {
+                let (a, b) = (
+                    forward_kinematics_lanes::<4>(&low(q)),
+                    forward_kinematics_lanes::<4>(&high(q)),
+                );
+                [
+                    [
+                        join(a[0][0], b[0][0]),
+                        join(a[0][1], b[0][1]),
+                        join(a[0][2], b[0][2]),
+                        join(a[0][3], b[0][3]),
+                    ],
+                    [
+                        join(a[1][0], b[1][0]),
+                        join(a[1][1], b[1][1]),
+                        join(a[1][2], b[1][2]),
+                        join(a[1][3], b[1][3]),
+                    ],
+                    [
+                        join(a[2][0], b[2][0]),
+                        join(a[2][1], b[2][1]),
+                        join(a[2][2], b[2][2]),
+                        join(a[2][3], b[2][3]),
+                    ],
+                    [
+                        join(a[3][0], b[3][0]),
+                        join(a[3][1], b[3][1]),
+                        join(a[3][2], b[3][2]),
+                        join(a[3][3], b[3][3]),
+                    ],
+                ]
+            }
+        }
+        #[inline(never)]
+        #[allow(
+            clippy::approx_constant,
+            clippy::excessive_precision,
+            clippy::unreadable_literal,
+            clippy::too_many_lines,
+            clippy::many_single_char_names,
+            clippy::neg_multiply,
+            clippy::suboptimal_flops,
+            unused_variables
+        )]
+        #[allow(clippy::double_parens, unused_parens)]
+        fn jacobian_lanes<const L: usize>(q: &[[f32; L]; 6]) -> [[[f32; L]; 6]; 6] {
+            let q = a_lanes(q);
+            let x3 = q[1] + q[2];
+            let x5 = q[3] + x3;
+            let (s1, c1) = sin_cos(q[0]);
+            let (s2, c2) = sin_cos(q[1]);
+            let (s23, c23) = sin_cos(x3);
+            let (s234, c234) = sin_cos(x5);
+            let (s5, c5) = sin_cos(q[4]);
+            let x0 = -c1;
+            let x1 = -0.612 * c2;
+            let x2 = 0.612 * s2;
+            let x4 = -0.5723 * c23 - 0.612 * c2;
+            let x6 = c1 * s234;
+            let x7 = s1 * s234;
+            let x8 = 0.163941 * s1 + c1 * x4;
+            let x9 = s1 * x4 - 0.163941 * c1;
+            let x10 = 0.1273 + (-0.5723 * s23 - x2);
+            let x11 = s1 * c5 - s5 * (c1 * c234);
+            let x12 = c1 * c5 + s5 * (s1 * c234);
+            let x13 = s5 * s234;
+            let x14 = 0.0922 * x11;
+            let x15 = x8 + 0.1157 * x6 + x14;
+            let x16 = 0.0922 * x12;
+            let x17 = x9 + 0.1157 * x7 - x16;
+            let x18 = 0.0922 * x13;
+            let x19 = x10 - 0.1157 * c234 - x18;
+            let x20 = x19 - 0.1273;
+            let x21 = x19 - (0.1273 - x2);
+            let x22 = x19 - x10;
+            [
+                [
+                    (-x17).0,
+                    (-(c1 * x20)).0,
+                    (-(c1 * x21)).0,
+                    (-(c1 * x22)).0,
+                    (-(x7 * x18 + c234 * x16)).0,
+                    [0.0; L],
+                ],
+                [
+                    (x15).0,
+                    (-(s1 * x20)).0,
+                    (-(s1 * x21)).0,
+                    (-(s1 * x22)).0,
+                    (x6 * x18 - c234 * x14).0,
+                    [0.0; L],
+                ],
+                [
+                    [0.0; L],
+                    (s1 * x17 + c1 * x15).0,
+                    (s1 * (x17 - s1 * x1) + c1 * (x15 - c1 * x1)).0,
+                    (s1 * (x17 - x9) + c1 * (x15 - x8)).0,
+                    (-(x6 * x16 + x7 * x14)).0,
+                    [0.0; L],
+                ],
+                [[0.0; L], (s1).0, (s1).0, (s1).0, (x6).0, (x11).0],
+                [[0.0; L], (x0).0, (x0).0, (x0).0, (x7).0, (-x12).0],
+                [[1.0; L], [0.0; L], [0.0; L], [0.0; L], (-c234).0, (-x13).0],
+            ]
+        }
+        /// [`super::jacobian`] of eight states at once: every joint vector is `[joint][lane]`, every output has the lane innermost.
+        #[must_use]
+        #[inline]
+        pub fn jacobian(q: &[[f32; 8]; 6]) -> [[[f32; 8]; 6]; 6] {
+            #[cfg(target_feature = "avx")] { jacobian_lanes::<8>(q) }
+            #[cfg(not(target_feature = "avx"))]
+            {
+                let (a, b) = (
+                    jacobian_lanes::<4>(&low(q)),
+                    jacobian_lanes::<4>(&high(q)),
+                );
+                [
+                    [
+                        join(a[0][0], b[0][0]),
+                        join(a[0][1], b[0][1]),
+                        join(a[0][2], b[0][2]),
+                        join(a[0][3], b[0][3]),
+                        join(a[0][4], b[0][4]),
+                        join(a[0][5], b[0][5]),
+                    ],
+                    [
+                        join(a[1][0], b[1][0]),
+                        join(a[1][1], b[1][1]),
+                        join(a[1][2], b[1][2]),
+                        join(a[1][3], b[1][3]),
+                        join(a[1][4], b[1][4]),
+                        join(a[1][5], b[1][5]),
+                    ],
+                    [
+                        join(a[2][0], b[2][0]),
+                        join(a[2][1], b[2][1]),
+                        join(a[2][2], b[2][2]),
+                        join(a[2][3], b[2][3]),
+                        join(a[2][4], b[2][4]),
+                        join(a[2][5], b[2][5]),
+                    ],
+                    [
+                        join(a[3][0], b[3][0]),
+                        join(a[3][1], b[3][1]),
+                        join(a[3][2], b[3][2]),
+                        join(a[3][3], b[3][3]),
+                        join(a[3][4], b[3][4]),
+                        join(a[3][5], b[3][5]),
+                    ],
+                    [
+                        join(a[4][0], b[4][0]),
+                        join(a[4][1], b[4][1]),
+                        join(a[4][2], b[4][2]),
+                        join(a[4][3], b[4][3]),
+                        join(a[4][4], b[4][4]),
+                        join(a[4][5], b[4][5]),
+                    ],
+                    [
+                        join(a[5][0], b[5][0]),
+                        join(a[5][1], b[5][1]),
+                        join(a[5][2], b[5][2]),
+                        join(a[5][3], b[5][3]),
+                        join(a[5][4], b[5][4]),
+                        join(a[5][5], b[5][5]),
+                    ],
+                ]
+            }
+        }
+        #[inline(never)]
+        #[allow(
+            clippy::approx_constant,
+            clippy::excessive_precision,
+            clippy::unreadable_literal,
+            clippy::too_many_lines,
+            clippy::many_single_char_names,
+            clippy::neg_multiply,
+            clippy::suboptimal_flops,
+            unused_variables
+        )]
+        #[allow(clippy::double_parens, unused_parens)]
+        fn torques_lanes<const L: usize>(
+            q: &[[f32; L]; 6],
+            qd: &[[f32; L]; 6],
+            qdd: &[[f32; L]; 6],
+        ) -> [[f32; L]; 6] {
+            let q = a_lanes(q);
+            let qd = a_lanes(qd);
+            let qdd = a_lanes(qdd);
+            let (s2, c2) = sin_cos(q[1]);
+            let (s3, c3) = sin_cos(q[2]);
+            let (s4, c4) = sin_cos(q[3]);
+            let (s5, c5) = sin_cos(q[4]);
+            let (s6, c6) = sin_cos(q[5]);
+            let x0 = qd[0] * s2;
+            let x1 = qd[0] * c2;
+            let x2 = qdd[0] * c2;
+            let x3 = qd[1] * x0;
+            let x4 = qdd[0] * s2 + qd[1] * x1;
+            let x5 = x2 - x3;
+            let x6 = 2.0 * x3 - x2;
+            let x7 = c3 * x0 + s3 * x1;
+            let x8 = c3 * x1 - s3 * x0;
+            let x9 = 9.81 * s2 + 0.612 * (x1 * x1 + qd[1] * qd[1]);
+            let x10 = 9.81 * c2 - 0.612 * (qdd[1] + x0 * x1);
+            let x11 = c3 * x10 - s3 * x9;
+            let x12 = qd[1] + qd[2];
+            let x13 = c3 * x4 + s3 * x5 + qd[2] * x8;
+            let x14 = c3 * x5 - s3 * x4 - qd[2] * x7;
+            let x15 = qdd[1] + qdd[2];
+            let x16 = x8 * x8;
+            let x17 = x7 * x12;
+            let x18 = x16 + x12 * x12;
+            let x19 = x15 + x7 * x8;
+            let x20 = x17 - x14;
+            let x21 = c4 * x7 + s4 * x8;
+            let x22 = c4 * x8 - s4 * x7;
+            let x23 = c3 * x9 + s3 * x10 + (0.5723 * x18 + 0.163941 * (x14 + x17));
+            let x24 = x11 + (0.163941 * (x8 * x12 - x13) - 0.5723 * x19);
+            let x25 = -0.5723 * x20 - 0.163941 * (x7 * x7 + x16) - 0.612 * x6;
+            let x26 = c4 * x23 + s4 * x24;
+            let x27 = qd[3] + x12;
+            let x28 = c4 * x13 + s4 * x14 + qd[3] * x22;
+            let x29 = c4 * x14 - s4 * x13 - qd[3] * x21;
+            let x30 = qdd[3] + x15;
+            let x31 = x21 * x22 - x30;
+            let x32 = x21 * x21 + x27 * x27;
+            let x33 = x28 + x22 * x27;
+            let x34 = c5 * x21 + s5 * x27;
+            let x35 = c5 * x27 - s5 * x21;
+            let x36 = qd[4] - x22;
+            let x37 = c5 * x28 + s5 * x30 + qd[4] * x35;
+            let x38 = c5 * x30 - s5 * x28 - qd[4] * x34;
+            let x39 = qdd[4] - x29;
+            let x40 = c6 * x34 - s6 * x36;
+            let x41 = s6 * x34 + c6 * x36;
+            let x42 = qd[5] + x35;
+            let x43 = 0.00005 * x1 + 1.0741383 * qd[1];
+            let x44 = 0.00005 * x0 + 4.660292 * x1 + 0.00002 * qd[1];
+            let x45 = 1.0741383 * x0 + 0.00002 * x1 + 4.6871824 * qd[1];
+            let x46 = 0.00008 * x8 + 0.5231981 * x12;
+            let x47 = 0.00008 * x7 + 2.200304 * x8;
+            let x48 = 0.5231981 * x7 + 2.207624 * x12;
+            let x49 = -0.00001 * x27;
+            let x50 = 0.000492 * x27 - 0.03515304 * x22;
+            let x51 = 0.000492 * x22 - 0.00001 * x21 + 0.036993038 * x27;
+            let x52 = 0.060163 * (x34 * x35 - x39);
+            let x53 = -0.060163 * (x34 * x34 + x36 * x36);
+            let x54 = 0.00001 * x36;
+            let x55 = 0.000492 * x36 - 0.0030275907 * x35;
+            let x56 = 0.00001 * x34 + 0.000492 * x35 + 0.0048675905 * x36;
+            let x57 = -0.00001 * x41;
+            let x58 = 0.00034 * x42;
+            let x59 = x41 * x58 + x42 * x57;
+            let x60 = -0.00001 * (s6 * x37 + c6 * x39 + qd[5] * x40) - x40 * x58;
+            let x61 = 0.00034 * (qdd[5] + x38) + x40 * x57;
+            let x62 = 0.00001 * x39 + (x35 * x56 - x36 * x55)
+                - 0.060163 * (c4 * x24 - s4 * x23 + 0.1157 * x32)
+                - (c6 * x59 + s6 * x60);
+            let x63 = 0.000492 * x39 - 0.0030275907 * x38 + (x36 * x54 - x34 * x56)
+                + x61;
+            let x64 = 0.00001 * x37 + 0.000492 * x38 + 0.0048675905 * x39
+                + (x34 * x55 - x35 * x54)
+                - 0.060163 * (c5 * (x26 - 0.1157 * x31) + s5 * (x25 - 0.1157 * x33))
+                + (s6 * x59 - c6 * x60);
+            let x65 = c5 * x52 - s5 * x53;
+            let x66 = s5 * x52 + c5 * x53;
+            let x67 = x65 - 0.2956305 * x31;
+            let x68 = 0.2956305 * x32 - 0.060163 * (x37 + x35 * x36);
+            let x69 = x66 - 0.2956305 * x33;
+            let x70 = x22 * x51 - x27 * x50 - 0.00001 * x30 - 0.2956305 * x25
+                + (c5 * x62 - s5 * x63 - 0.1157 * x66);
+            let x71 = 0.000492 * x30 - 0.03515304 * x29 + (x27 * x49 - x21 * x51) - x64;
+            let x72 = 0.000492 * x29 - 0.00001 * x28 + 0.036993038 * x30
+                + (x21 * x50 - x22 * x49) + 0.2956305 * x26
+                + (s5 * x62 + c5 * x63 + 0.1157 * x65);
+            let x73 = c4 * x67 - s4 * x68;
+            let x74 = s4 * x67 + c4 * x68;
+            let x75 = 0.00008 * x14 + 0.5231981 * x15 + (x8 * x48 - x12 * x47)
+                + (c4 * x70 - s4 * x71 - 0.163941 * x74);
+            let x76 = 0.00008 * x13 + 2.200304 * x14 + (x12 * x46 - x7 * x48)
+                - 2.3972104 * x6
+                + (s4 * x70 + c4 * x71 + (0.163941 * x73 + 0.5723 * x69));
+            let x77 = 0.5231981 * x13 + 2.207624 * x15 + (x7 * x47 - x8 * x46)
+                - 3.9170105 * x11 + (x72 - 0.5723 * x74);
+            [
+                (0.5784023 * qdd[0]
+                    + (s2
+                        * (0.00005 * x5 + 1.0741383 * qdd[1] + (x1 * x45 - qd[1] * x44)
+                            + (c3 * x75 - s3 * x76))
+                        + c2
+                            * (0.00005 * x4 + 4.660292 * x5 + 0.00002 * qdd[1]
+                                + (qd[1] * x43 - x0 * x45)
+                                + (s3 * x75 + c3 * x76 + 0.612 * (x69 - 3.9170105 * x20)))))
+                    .0,
+                (1.0741383 * x4 + 0.00002 * x5 + 4.6871824 * qdd[1]
+                    + (x0 * x44 - x1 * x43) - 80.74631 * c2
+                    + (x77
+                        - 0.612
+                            * (s3 * (3.9170105 * x18 + x73)
+                                + c3 * (x74 - 3.9170105 * x19))))
+                    .0,
+                (x77).0,
+                (x72).0,
+                (x64).0,
+                (x61).0,
+            ]
+        }
+        /// [`super::torques`] of eight states at once: every joint vector is `[joint][lane]`, every output has the lane innermost.
+        #[must_use]
+        #[inline]
+        pub fn torques(
+            q: &[[f32; 8]; 6],
+            qd: &[[f32; 8]; 6],
+            qdd: &[[f32; 8]; 6],
+        ) -> [[f32; 8]; 6] {
+            #[cfg(target_feature = "avx")] { torques_lanes::<8>(q, qd, qdd) }
+            #[cfg(not(target_feature = "avx"))]
+            {
+                let (a, b) = (
+                    torques_lanes::<4>(&low(q), &low(qd), &low(qdd)),
+                    torques_lanes::<4>(&high(q), &high(qd), &high(qdd)),
+                );
+                [
+                    join(a[0], b[0]),
+                    join(a[1], b[1]),
+                    join(a[2], b[2]),
+                    join(a[3], b[3]),
+                    join(a[4], b[4]),
+                    join(a[5], b[5]),
+                ]
+            }
+        }
+        #[inline(never)]
+        #[allow(
+            clippy::approx_constant,
+            clippy::excessive_precision,
+            clippy::unreadable_literal,
+            clippy::too_many_lines,
+            clippy::many_single_char_names,
+            clippy::neg_multiply,
+            clippy::suboptimal_flops,
+            unused_variables
+        )]
+        #[allow(clippy::double_parens, unused_parens)]
+        fn gravity_lanes<const L: usize>(q: &[[f32; L]; 6]) -> [[f32; L]; 6] {
+            let q = a_lanes(q);
+            let (s2, c2) = sin_cos(q[1]);
+            let (s3, c3) = sin_cos(q[2]);
+            let (s4, c4) = sin_cos(q[3]);
+            let (s5, c5) = sin_cos(q[4]);
+            let x0 = 9.81 * s2;
+            let x1 = 9.81 * c2;
+            let x2 = c3 * x0 + s3 * x1;
+            let x3 = c3 * x1 - s3 * x0;
+            let x4 = c4 * x2 + s4 * x3;
+            let x5 = -0.060163 * (c4 * x3 - s4 * x2);
+            let x6 = 0.060163 * (c5 * x4);
+            let x7 = c5 * x5;
+            let x8 = s5 * x5 + 0.2956305 * x4;
+            let x9 = c4 * x7 - s4 * x6;
+            let x10 = s4 * x7 + c4 * x6;
+            let x11 = x8 - 3.9170105 * x3;
+            [
+                (s2 * (c3 * x9 - s3 * x10) + c2 * (s3 * x9 + c3 * x10)).0,
+                (x11 - 80.74631 * c2).0,
+                (x11).0,
+                (x8).0,
+                (-x6).0,
+                [0.0; L],
+            ]
+        }
+        /// [`super::gravity`] of eight states at once: every joint vector is `[joint][lane]`, every output has the lane innermost.
+        #[must_use]
+        #[inline]
+        pub fn gravity(q: &[[f32; 8]; 6]) -> [[f32; 8]; 6] {
+            #[cfg(target_feature = "avx")] { gravity_lanes::<8>(q) }
+            #[cfg(not(target_feature = "avx"))]
+            {
+                let (a, b) = (gravity_lanes::<4>(&low(q)), gravity_lanes::<4>(&high(q)));
+                [
+                    join(a[0], b[0]),
+                    join(a[1], b[1]),
+                    join(a[2], b[2]),
+                    join(a[3], b[3]),
+                    join(a[4], b[4]),
+                    join(a[5], b[5]),
+                ]
+            }
+        }
+        #[inline(never)]
+        #[allow(
+            clippy::approx_constant,
+            clippy::excessive_precision,
+            clippy::unreadable_literal,
+            clippy::too_many_lines,
+            clippy::many_single_char_names,
+            clippy::neg_multiply,
+            clippy::suboptimal_flops,
+            unused_variables
+        )]
+        #[allow(clippy::double_parens, unused_parens)]
+        fn mass_matrix_lanes<const L: usize>(q: &[[f32; L]; 6]) -> [[[f32; L]; 6]; 6] {
+            let q = a_lanes(q);
+            let (s6, c6) = sin_cos(q[5]);
+            let (s5, c5) = sin_cos(q[4]);
+            let (s4, c4) = sin_cos(q[3]);
+            let (s3, c3) = sin_cos(q[2]);
+            let (s2, c2) = sin_cos(q[1]);
+            let x0 = 0.00001 * (s6 * s6);
+            let x1 = 0.00001 + 0.00001 * (s6 * c6);
+            let x2 = 0.0048775906 - x0;
+            let x3 = -0.060163 * s5;
+            let x4 = -0.0026875907 - x0;
+            let x5 = x4 * (s5 * s5);
+            let x6 = x0 + x5;
+            let x7 = c5 * x1 + 0.006468859 * s5;
+            let x8 = s5 * x1 - 0.006468859 * c5;
+            let x9 = -0.00001 - x4 * (s5 * c5);
+            let x10 = -0.03027545 - x0;
+            let x11 = 0.000492 - x8;
+            let x12 = 0.03430545 - x5;
+            let x13 = c4 * x3 + 0.2956305 * s4;
+            let x14 = s4 * x3 - 0.2956305 * c4;
+            let x15 = x6 - x10;
+            let x16 = s4 * s4;
+            let x17 = s4 * c4;
+            let x18 = x15 * x16 - x7 * (2.0 * x17);
+            let x19 = c4 * x9 - s4 * x11;
+            let x20 = 0.019726364 * c5;
+            let x21 = 0.163941 * x13;
+            let x22 = 1.1446 * x13;
+            let x23 = x6 - x18 + x20;
+            let x24 = s4 * x9 + c4 * x11 - 0.163941 * x14;
+            let x25 = 0.00008 + (x15 * x17 - x7 * (1.0 - 2.0 * x16) + 0.5723 * x14);
+            let x26 = 0.5231981 + (x19 - (x21 - 0.034431286 * c5));
+            let x27 = 2.200304 + (x10 + x18 + (x20 - x22));
+            let x28 = 2.207624 + (x12 - x22);
+            let x29 = -3.9170105 + x13;
+            let x30 = s3 * x14;
+            let x31 = c3 * x29 - x30;
+            let x32 = x23 - x27;
+            let x33 = s3 * s3;
+            let x34 = s3 * c3;
+            let x35 = x32 * x33 + x25 * (2.0 * x34);
+            let x36 = s3 * x24;
+            let x37 = c3 * x26 - x36;
+            let x38 = c3 * x24;
+            let x39 = s3 * x26 + x38;
+            let x40 = 1.224 * x31;
+            let x41 = 4.660292 + (x27 + x35 - x40);
+            let x42 = s2 * (1.0741383 + (x37 + 0.036819756 * c5)) + c2 * (0.00002 + x39);
+            let x43 = x28 - 0.612 * x31;
+            let x44 = s2 * x37 + c2 * x39;
+            let x45 = x19 - x21;
+            let x46 = x12 - 0.5723 * x13;
+            let x47 = x46 - 0.612 * (c3 * x13 - x30);
+            let x48 = s2 * (c3 * x45 - x36) + c2 * (x38 + s3 * x45);
+            let x49 = -0.060163 * c5;
+            let x50 = c4 * x49;
+            let x51 = s4 * x49;
+            let x52 = c4 * x7 + s4 * x2 - 0.163941 * x51;
+            let x53 = s4 * x7 - c4 * x2 + (0.163941 * x50 - 0.034431286 * s5);
+            let x54 = x8 - 0.5723 * x51;
+            let x55 = x54 - 0.612 * (s3 * x50 + c3 * x51);
+            let x56 = s2 * (c3 * x52 - s3 * x53)
+                + c2 * (s3 * x52 + c3 * x53 - 0.036819756 * s5);
+            let x57 = -0.00034 * s5;
+            let x58 = 0.00034 * c5;
+            let x59 = c4 * x57;
+            let x60 = s4 * x57;
+            let x61 = s2 * (c3 * x59 - s3 * x60) + c2 * (s3 * x59 + c3 * x60);
+            [
+                [
+                    (0.5784023
+                        + (x41
+                            + ((x23 - x35 - x41) * (s2 * s2)
+                                + (0.00005
+                                    + (x32 * x34 + x25 * (1.0 - 2.0 * x33)
+                                        + 0.612 * (s3 * x29 + c3 * x14))) * (2.0 * (s2 * c2)))))
+                        .0,
+                    (x42).0,
+                    (x44).0,
+                    (x48).0,
+                    (x56).0,
+                    (x61).0,
+                ],
+                [
+                    (x42).0,
+                    (4.6871824 + (x28 - x40)).0,
+                    (x43).0,
+                    (x47).0,
+                    (x55).0,
+                    (x58).0,
+                ],
+                [(x44).0, (x43).0, (x28).0, (x46).0, (x54).0, (x58).0],
+                [(x48).0, (x47).0, (x46).0, (x12).0, (x8).0, (x58).0],
+                [(x56).0, (x55).0, (x54).0, (x8).0, (x2).0, [0.0; L]],
+                [(x61).0, (x58).0, (x58).0, (x58).0, [0.0; L], [0.00034; L]],
+            ]
+        }
+        /// [`super::mass_matrix`] of eight states at once: every joint vector is `[joint][lane]`, every output has the lane innermost.
+        #[must_use]
+        #[inline]
+        pub fn mass_matrix(q: &[[f32; 8]; 6]) -> [[[f32; 8]; 6]; 6] {
+            #[cfg(target_feature = "avx")] { mass_matrix_lanes::<8>(q) }
+            #[cfg(not(target_feature = "avx"))]
+            {
+                let (a, b) = (
+                    mass_matrix_lanes::<4>(&low(q)),
+                    mass_matrix_lanes::<4>(&high(q)),
+                );
+                [
+                    [
+                        join(a[0][0], b[0][0]),
+                        join(a[0][1], b[0][1]),
+                        join(a[0][2], b[0][2]),
+                        join(a[0][3], b[0][3]),
+                        join(a[0][4], b[0][4]),
+                        join(a[0][5], b[0][5]),
+                    ],
+                    [
+                        join(a[1][0], b[1][0]),
+                        join(a[1][1], b[1][1]),
+                        join(a[1][2], b[1][2]),
+                        join(a[1][3], b[1][3]),
+                        join(a[1][4], b[1][4]),
+                        join(a[1][5], b[1][5]),
+                    ],
+                    [
+                        join(a[2][0], b[2][0]),
+                        join(a[2][1], b[2][1]),
+                        join(a[2][2], b[2][2]),
+                        join(a[2][3], b[2][3]),
+                        join(a[2][4], b[2][4]),
+                        join(a[2][5], b[2][5]),
+                    ],
+                    [
+                        join(a[3][0], b[3][0]),
+                        join(a[3][1], b[3][1]),
+                        join(a[3][2], b[3][2]),
+                        join(a[3][3], b[3][3]),
+                        join(a[3][4], b[3][4]),
+                        join(a[3][5], b[3][5]),
+                    ],
+                    [
+                        join(a[4][0], b[4][0]),
+                        join(a[4][1], b[4][1]),
+                        join(a[4][2], b[4][2]),
+                        join(a[4][3], b[4][3]),
+                        join(a[4][4], b[4][4]),
+                        join(a[4][5], b[4][5]),
+                    ],
+                    [
+                        join(a[5][0], b[5][0]),
+                        join(a[5][1], b[5][1]),
+                        join(a[5][2], b[5][2]),
+                        join(a[5][3], b[5][3]),
+                        join(a[5][4], b[5][4]),
+                        join(a[5][5], b[5][5]),
+                    ],
+                ]
+            }
+        }
+        #[inline(never)]
+        #[allow(
+            clippy::approx_constant,
+            clippy::excessive_precision,
+            clippy::unreadable_literal,
+            clippy::too_many_lines,
+            clippy::many_single_char_names,
+            clippy::neg_multiply,
+            clippy::suboptimal_flops,
+            unused_variables
+        )]
+        #[allow(clippy::double_parens, unused_parens)]
+        fn bias_lanes<const L: usize>(
+            q: &[[f32; L]; 6],
+            qd: &[[f32; L]; 6],
+        ) -> [[f32; L]; 6] {
+            let q = a_lanes(q);
+            let qd = a_lanes(qd);
+            let (s2, c2) = sin_cos(q[1]);
+            let (s3, c3) = sin_cos(q[2]);
+            let (s4, c4) = sin_cos(q[3]);
+            let (s5, c5) = sin_cos(q[4]);
+            let (s6, c6) = sin_cos(q[5]);
+            let x0 = qd[0] * s2;
+            let x1 = qd[0] * c2;
+            let x2 = qd[1] * x1;
+            let x3 = qd[1] * x0;
+            let x4 = x3 + x3;
+            let x5 = c3 * x0 + s3 * x1;
+            let x6 = c3 * x1 - s3 * x0;
+            let x7 = 9.81 * s2 + 0.612 * (x1 * x1 + qd[1] * qd[1]);
+            let x8 = 9.81 * c2 - 0.612 * (x0 * x1);
+            let x9 = c3 * x8 - s3 * x7;
+            let x10 = qd[1] + qd[2];
+            let x11 = c3 * x2 - s3 * x3 + qd[2] * x6;
+            let x12 = s3 * x2 + c3 * x3 + qd[2] * x5;
+            let x13 = x6 * x6;
+            let x14 = x5 * x6;
+            let x15 = x5 * x10;
+            let x16 = x13 + x10 * x10;
+            let x17 = x12 + x15;
+            let x18 = c4 * x5 + s4 * x6;
+            let x19 = c4 * x6 - s4 * x5;
+            let x20 = c3 * x7 + s3 * x8 + (0.5723 * x16 + 0.163941 * (x15 - x12));
+            let x21 = x9 + (0.163941 * (x6 * x10 - x11) - 0.5723 * x14);
+            let x22 = -0.5723 * x17 - 0.163941 * (x5 * x5 + x13) - 0.612 * x4;
+            let x23 = c4 * x20 + s4 * x21;
+            let x24 = qd[3] + x10;
+            let x25 = c4 * x11 - s4 * x12 + qd[3] * x19;
+            let x26 = s4 * x11 + c4 * x12 + qd[3] * x18;
+            let x27 = x18 * x19;
+            let x28 = x18 * x18 + x24 * x24;
+            let x29 = x25 + x19 * x24;
+            let x30 = c5 * x18 + s5 * x24;
+            let x31 = c5 * x24 - s5 * x18;
+            let x32 = qd[4] - x19;
+            let x33 = c5 * x25 + qd[4] * x31;
+            let x34 = s5 * x25 + qd[4] * x30;
+            let x35 = c6 * x30 - s6 * x32;
+            let x36 = s6 * x30 + c6 * x32;
+            let x37 = qd[5] + x31;
+            let x38 = 0.00005 * x1 + 1.0741383 * qd[1];
+            let x39 = 0.00005 * x0 + 4.660292 * x1 + 0.00002 * qd[1];
+            let x40 = 1.0741383 * x0 + 0.00002 * x1 + 4.6871824 * qd[1];
+            let x41 = 0.00008 * x6 + 0.5231981 * x10;
+            let x42 = 0.00008 * x5 + 2.200304 * x6;
+            let x43 = 0.5231981 * x5 + 2.207624 * x10;
+            let x44 = 0.000492 * x26;
+            let x45 = -0.00001 * x24;
+            let x46 = 0.000492 * x24 - 0.03515304 * x19;
+            let x47 = 0.000492 * x19 - 0.00001 * x18 + 0.036993038 * x24;
+            let x48 = 0.060163 * (x30 * x31 - x26);
+            let x49 = -0.060163 * (x30 * x30 + x32 * x32);
+            let x50 = 0.00001 * x32;
+            let x51 = 0.000492 * x32 - 0.0030275907 * x31;
+            let x52 = 0.00001 * x30 + 0.000492 * x31 + 0.0048675905 * x32;
+            let x53 = -0.00001 * x36;
+            let x54 = 0.00034 * x37;
+            let x55 = x36 * x54 + x37 * x53;
+            let x56 = -0.00001 * (s6 * x33 + c6 * x26 + qd[5] * x35) - x35 * x54;
+            let x57 = x35 * x53 - 0.00034 * x34;
+            let x58 = 0.00001 * x26 + (x31 * x52 - x32 * x51)
+                - 0.060163 * (c4 * x21 - s4 * x20 + 0.1157 * x28)
+                - (c6 * x55 + s6 * x56);
+            let x59 = x44 + 0.0030275907 * x34 + (x32 * x50 - x30 * x52) + x57;
+            let x60 = 0.00001 * x33 - 0.000492 * x34 + 0.0048675905 * x26
+                + (x30 * x51 - x31 * x50)
+                - 0.060163 * (c5 * (x23 - 0.1157 * x27) + s5 * (x22 - 0.1157 * x29))
+                + (s6 * x55 - c6 * x56);
+            let x61 = c5 * x48 - s5 * x49;
+            let x62 = s5 * x48 + c5 * x49;
+            let x63 = x61 - 0.2956305 * x27;
+            let x64 = 0.2956305 * x28 - 0.060163 * (x33 + x31 * x32);
+            let x65 = x62 - 0.2956305 * x29;
+            let x66 = x19 * x47 - x24 * x46 - 0.2956305 * x22
+                + (c5 * x58 - s5 * x59 - 0.1157 * x62);
+            let x67 = 0.03515304 * x26 + (x24 * x45 - x18 * x47) - x60;
+            let x68 = -0.00001 * x25 - x44 + (x18 * x46 - x19 * x45) + 0.2956305 * x23
+                + (s5 * x58 + c5 * x59 + 0.1157 * x61);
+            let x69 = c4 * x63 - s4 * x64;
+            let x70 = s4 * x63 + c4 * x64;
+            let x71 = x6 * x43 - x10 * x42 - 0.00008 * x12
+                + (c4 * x66 - s4 * x67 - 0.163941 * x70);
+            let x72 = 0.00008 * x11 - 2.200304 * x12 + (x10 * x41 - x5 * x43)
+                - 2.3972104 * x4
+                + (s4 * x66 + c4 * x67 + (0.163941 * x69 + 0.5723 * x65));
+            let x73 = 0.5231981 * x11 + (x5 * x42 - x6 * x41) - 3.9170105 * x9
+                + (x68 - 0.5723 * x70);
+            [
+                (s2 * (x1 * x40 - qd[1] * x39 - 0.00005 * x3 + (c3 * x71 - s3 * x72))
+                    + c2
+                        * (0.00005 * x2 - 4.660292 * x3 + (qd[1] * x38 - x0 * x40)
+                            + (s3 * x71 + c3 * x72 + 0.612 * (x65 - 3.9170105 * x17))))
+                    .0,
+                (1.0741383 * x2 - 0.00002 * x3 + (x0 * x39 - x1 * x38) - 80.74631 * c2
+                    + (x73
+                        - 0.612
+                            * (s3 * (3.9170105 * x16 + x69)
+                                + c3 * (x70 - 3.9170105 * x14))))
+                    .0,
+                (x73).0,
+                (x68).0,
+                (x60).0,
+                (x57).0,
+            ]
+        }
+        /// [`super::bias`] of eight states at once: every joint vector is `[joint][lane]`, every output has the lane innermost.
+        #[must_use]
+        #[inline]
+        pub fn bias(q: &[[f32; 8]; 6], qd: &[[f32; 8]; 6]) -> [[f32; 8]; 6] {
+            #[cfg(target_feature = "avx")] { bias_lanes::<8>(q, qd) }
+            #[cfg(not(target_feature = "avx"))]
+            {
+                let (a, b) = (
+                    bias_lanes::<4>(&low(q), &low(qd)),
+                    bias_lanes::<4>(&high(q), &high(qd)),
+                );
+                [
+                    join(a[0], b[0]),
+                    join(a[1], b[1]),
+                    join(a[2], b[2]),
+                    join(a[3], b[3]),
+                    join(a[4], b[4]),
+                    join(a[5], b[5]),
+                ]
+            }
+        }
+        #[inline(never)]
+        #[allow(
+            clippy::approx_constant,
+            clippy::excessive_precision,
+            clippy::unreadable_literal,
+            clippy::too_many_lines,
+            clippy::many_single_char_names,
+            clippy::neg_multiply,
+            clippy::suboptimal_flops,
+            unused_variables
+        )]
+        #[allow(clippy::double_parens, unused_parens)]
+        fn forward_dynamics_lanes<const L: usize>(
+            q: &[[f32; L]; 6],
+            qd: &[[f32; L]; 6],
+            tau: &[[f32; L]; 6],
+        ) -> [[f32; L]; 6] {
+            let q = a_lanes(q);
+            let qd = a_lanes(qd);
+            let tau = a_lanes(tau);
+            let (s6, c6) = sin_cos(q[5]);
+            let (s5, c5) = sin_cos(q[4]);
+            let (s4, c4) = sin_cos(q[3]);
+            let (s3, c3) = sin_cos(q[2]);
+            let (s2, c2) = sin_cos(q[1]);
+            let x0 = 0.00001 * (s6 * s6);
+            let x1 = 0.00001 + 0.00001 * (s6 * c6);
+            let x2 = 0.0048775906 - x0;
+            let x3 = -0.060163 * s5;
+            let x4 = -0.0026875907 - x0;
+            let x5 = x4 * (s5 * s5);
+            let x6 = x0 + x5;
+            let x7 = c5 * x1 + 0.006468859 * s5;
+            let x8 = s5 * x1 - 0.006468859 * c5;
+            let x9 = -0.00001 - x4 * (s5 * c5);
+            let x10 = -0.03027545 - x0;
+            let x11 = 0.000492 - x8;
+            let x12 = 0.03430545 - x5;
+            let x13 = c4 * x3 + 0.2956305 * s4;
+            let x14 = s4 * x3 - 0.2956305 * c4;
+            let x15 = x6 - x10;
+            let x16 = s4 * s4;
+            let x17 = s4 * c4;
+            let x18 = x15 * x16 - x7 * (2.0 * x17);
+            let x19 = c4 * x9 - s4 * x11;
+            let x20 = 0.019726364 * c5;
+            let x21 = 0.163941 * x13;
+            let x22 = 1.1446 * x13;
+            let x23 = x6 - x18 + x20;
+            let x24 = s4 * x9 + c4 * x11 - 0.163941 * x14;
+            let x25 = 0.00008 + (x15 * x17 - x7 * (1.0 - 2.0 * x16) + 0.5723 * x14);
+            let x26 = 0.5231981 + (x19 - (x21 - 0.034431286 * c5));
+            let x27 = 2.200304 + (x10 + x18 + (x20 - x22));
+            let x28 = 2.207624 + (x12 - x22);
+            let x29 = -3.9170105 + x13;
+            let x30 = s3 * x14;
+            let x31 = c3 * x29 - x30;
+            let x32 = x23 - x27;
+            let x33 = s3 * s3;
+            let x34 = s3 * c3;
+            let x35 = x32 * x33 + x25 * (2.0 * x34);
+            let x36 = s3 * x24;
+            let x37 = c3 * x26 - x36;
+            let x38 = c3 * x24;
+            let x39 = s3 * x26 + x38;
+            let x40 = 1.224 * x31;
+            let x41 = 4.660292 + (x27 + x35 - x40);
+            let x42 = s2 * (1.0741383 + (x37 + 0.036819756 * c5)) + c2 * (0.00002 + x39);
+            let x43 = s2 * x37 + c2 * x39;
+            let x44 = x19 - x21;
+            let x45 = x12 - 0.5723 * x13;
+            let x46 = s2 * (c3 * x44 - x36) + c2 * (x38 + s3 * x44);
+            let x47 = -0.060163 * c5;
+            let x48 = c4 * x47;
+            let x49 = s4 * x47;
+            let x50 = c4 * x7 + s4 * x2 - 0.163941 * x49;
+            let x51 = s4 * x7 - c4 * x2 + (0.163941 * x48 - 0.034431286 * s5);
+            let x52 = x8 - 0.5723 * x49;
+            let x53 = s2 * (c3 * x50 - s3 * x51)
+                + c2 * (s3 * x50 + c3 * x51 - 0.036819756 * s5);
+            let x54 = -0.00034 * s5;
+            let x55 = 0.00034 * c5;
+            let x56 = c4 * x54;
+            let x57 = s4 * x54;
+            let x58 = s2 * (c3 * x56 - s3 * x57) + c2 * (s3 * x56 + c3 * x57);
+            let x59 = qd[0] * s2;
+            let x60 = qd[0] * c2;
+            let x61 = qd[1] * x60;
+            let x62 = qd[1] * x59;
+            let x63 = x62 + x62;
+            let x64 = c3 * x59 + s3 * x60;
+            let x65 = c3 * x60 - s3 * x59;
+            let x66 = 9.81 * s2 + 0.612 * (x60 * x60 + qd[1] * qd[1]);
+            let x67 = 9.81 * c2 - 0.612 * (x59 * x60);
+            let x68 = c3 * x67 - s3 * x66;
+            let x69 = qd[1] + qd[2];
+            let x70 = c3 * x61 - s3 * x62 + qd[2] * x65;
+            let x71 = s3 * x61 + c3 * x62 + qd[2] * x64;
+            let x72 = x65 * x65;
+            let x73 = x64 * x65;
+            let x74 = x64 * x69;
+            let x75 = x72 + x69 * x69;
+            let x76 = x71 + x74;
+            let x77 = c4 * x64 + s4 * x65;
+            let x78 = c4 * x65 - s4 * x64;
+            let x79 = c3 * x66 + s3 * x67 + (0.5723 * x75 + 0.163941 * (x74 - x71));
+            let x80 = x68 + (0.163941 * (x65 * x69 - x70) - 0.5723 * x73);
+            let x81 = -0.5723 * x76 - 0.163941 * (x64 * x64 + x72) - 0.612 * x63;
+            let x82 = c4 * x79 + s4 * x80;
+            let x83 = qd[3] + x69;
+            let x84 = c4 * x70 - s4 * x71 + qd[3] * x78;
+            let x85 = s4 * x70 + c4 * x71 + qd[3] * x77;
+            let x86 = x77 * x78;
+            let x87 = x77 * x77 + x83 * x83;
+            let x88 = x84 + x78 * x83;
+            let x89 = c5 * x77 + s5 * x83;
+            let x90 = c5 * x83 - s5 * x77;
+            let x91 = qd[4] - x78;
+            let x92 = c5 * x84 + qd[4] * x90;
+            let x93 = s5 * x84 + qd[4] * x89;
+            let x94 = c6 * x89 - s6 * x91;
+            let x95 = s6 * x89 + c6 * x91;
+            let x96 = qd[5] + x90;
+            let x97 = 0.00005 * x60 + 1.0741383 * qd[1];
+            let x98 = 0.00005 * x59 + 4.660292 * x60 + 0.00002 * qd[1];
+            let x99 = 1.0741383 * x59 + 0.00002 * x60 + 4.6871824 * qd[1];
+            let x100 = 0.00008 * x65 + 0.5231981 * x69;
+            let x101 = 0.00008 * x64 + 2.200304 * x65;
+            let x102 = 0.5231981 * x64 + 2.207624 * x69;
+            let x103 = 0.000492 * x85;
+            let x104 = -0.00001 * x83;
+            let x105 = 0.000492 * x83 - 0.03515304 * x78;
+            let x106 = 0.000492 * x78 - 0.00001 * x77 + 0.036993038 * x83;
+            let x107 = 0.060163 * (x89 * x90 - x85);
+            let x108 = -0.060163 * (x89 * x89 + x91 * x91);
+            let x109 = 0.00001 * x91;
+            let x110 = 0.000492 * x91 - 0.0030275907 * x90;
+            let x111 = 0.00001 * x89 + 0.000492 * x90 + 0.0048675905 * x91;
+            let x112 = -0.00001 * x95;
+            let x113 = 0.00034 * x96;
+            let x114 = x95 * x113 + x96 * x112;
+            let x115 = -0.00001 * (s6 * x92 + c6 * x85 + qd[5] * x94) - x94 * x113;
+            let x116 = x94 * x112 - 0.00034 * x93;
+            let x117 = 0.00001 * x85 + (x90 * x111 - x91 * x110)
+                - 0.060163 * (c4 * x80 - s4 * x79 + 0.1157 * x87)
+                - (c6 * x114 + s6 * x115);
+            let x118 = x103 + 0.0030275907 * x93 + (x91 * x109 - x89 * x111) + x116;
+            let x119 = 0.00001 * x92 - 0.000492 * x93 + 0.0048675905 * x85
+                + (x89 * x110 - x90 * x109)
+                - 0.060163 * (c5 * (x82 - 0.1157 * x86) + s5 * (x81 - 0.1157 * x88))
+                + (s6 * x114 - c6 * x115);
+            let x120 = c5 * x107 - s5 * x108;
+            let x121 = s5 * x107 + c5 * x108;
+            let x122 = x120 - 0.2956305 * x86;
+            let x123 = 0.2956305 * x87 - 0.060163 * (x92 + x90 * x91);
+            let x124 = x121 - 0.2956305 * x88;
+            let x125 = x78 * x106 - x83 * x105 - 0.2956305 * x81
+                + (c5 * x117 - s5 * x118 - 0.1157 * x121);
+            let x126 = 0.03515304 * x85 + (x83 * x104 - x77 * x106) - x119;
+            let x127 = -0.00001 * x84 - x103 + (x77 * x105 - x78 * x104)
+                + 0.2956305 * x82 + (s5 * x117 + c5 * x118 + 0.1157 * x120);
+            let x128 = c4 * x122 - s4 * x123;
+            let x129 = s4 * x122 + c4 * x123;
+            let x130 = x65 * x102 - x69 * x101 - 0.00008 * x71
+                + (c4 * x125 - s4 * x126 - 0.163941 * x129);
+            let x131 = 0.00008 * x70 - 2.200304 * x71 + (x69 * x100 - x64 * x102)
+                - 2.3972104 * x63
+                + (s4 * x125 + c4 * x126 + (0.163941 * x128 + 0.5723 * x124));
+            let x132 = 0.5231981 * x70 + (x64 * x101 - x65 * x100) - 3.9170105 * x68
+                + (x127 - 0.5723 * x129);
+            let x133 = tau[0]
+                - (s2
+                    * (x60 * x99 - qd[1] * x98 - 0.00005 * x62 + (c3 * x130 - s3 * x131))
+                    + c2
+                        * (0.00005 * x61 - 4.660292 * x62 + (qd[1] * x97 - x59 * x99)
+                            + (s3 * x130 + c3 * x131
+                                + 0.612 * (x124 - 3.9170105 * x76))));
+            let x134 = 1.0
+                / (0.5784023
+                    + (x41
+                        + ((x23 - x35 - x41) * (s2 * s2)
+                            + (0.00005
+                                + (x32 * x34 + x25 * (1.0 - 2.0 * x33)
+                                    + 0.612 * (s3 * x29 + c3 * x14))) * (2.0 * (s2 * c2)))));
+            let x135 = x42 * x134;
+            let x136 = x43 * x134;
+            let x137 = x46 * x134;
+            let x138 = x53 * x134;
+            let x139 = x58 * x134;
+            let x140 = 1.0 / (4.6871824 + (x28 - x40) - x42 * x135);
+            let x141 = x28 - 0.612 * x31 - x43 * x135;
+            let x142 = x140 * x141;
+            let x143 = x45 - 0.612 * (c3 * x13 - x30) - x46 * x135;
+            let x144 = x140 * x143;
+            let x145 = x52 - 0.612 * (s3 * x48 + c3 * x49) - x53 * x135;
+            let x146 = x140 * x145;
+            let x147 = x55 - x58 * x135;
+            let x148 = x140 * x147;
+            let x149 = 1.0 / (x28 - x43 * x136 - x141 * x142);
+            let x150 = x45 - x46 * x136 - x142 * x143;
+            let x151 = x149 * x150;
+            let x152 = x52 - x53 * x136 - x142 * x145;
+            let x153 = x149 * x152;
+            let x154 = x55 - x58 * x136 - x142 * x147;
+            let x155 = x149 * x154;
+            let x156 = 1.0 / (x12 - x46 * x137 - x143 * x144 - x150 * x151);
+            let x157 = x8 - x53 * x137 - x144 * x145 - x151 * x152;
+            let x158 = x156 * x157;
+            let x159 = x55 - x58 * x137 - x144 * x147 - x151 * x154;
+            let x160 = x156 * x159;
+            let x161 = 1.0 / (x2 - x53 * x138 - x145 * x146 - x152 * x153 - x157 * x158);
+            let x162 = x58 * x138 + x146 * x147 + x153 * x154 + x158 * x159;
+            let x163 = x161 * x162;
+            let x164 = tau[1]
+                - (1.0741383 * x61 - 0.00002 * x62 + (x59 * x98 - x60 * x97)
+                    - 80.74631 * c2
+                    + (x132
+                        - 0.612
+                            * (s3 * (3.9170105 * x75 + x128)
+                                + c3 * (x129 - 3.9170105 * x73)))) - x133 * x135;
+            let x165 = tau[2] - x132 - x133 * x136 - x142 * x164;
+            let x166 = tau[3] - x127 - x133 * x137 - x144 * x164 - x151 * x165;
+            let x167 = tau[4] - x119 - x133 * x138 - x146 * x164 - x153 * x165
+                - x158 * x166;
+            let x168 = 1.0
+                / (0.00034 - x58 * x139 - x147 * x148 - x154 * x155 - x159 * x160
+                    - x162 * x163)
+                * (tau[5] - x116 - x133 * x139 - x148 * x164 - x155 * x165 - x160 * x166
+                    + x163 * x167);
+            let x169 = x161 * x167 + x163 * x168;
+            let x170 = x156 * x166 - x158 * x169 - x160 * x168;
+            let x171 = x149 * x165 - x151 * x170 - x153 * x169 - x155 * x168;
+            let x172 = x140 * x164 - x142 * x171 - x144 * x170 - x146 * x169
+                - x148 * x168;
+            [
+                (x133 * x134 - x135 * x172 - x136 * x171 - x137 * x170 - x138 * x169
+                    - x139 * x168)
+                    .0,
+                (x172).0,
+                (x171).0,
+                (x170).0,
+                (x169).0,
+                (x168).0,
+            ]
+        }
+        /// [`super::forward_dynamics`] of eight states at once: every joint vector is `[joint][lane]`, every output has the lane innermost.
+        #[must_use]
+        #[inline]
+        pub fn forward_dynamics(
+            q: &[[f32; 8]; 6],
+            qd: &[[f32; 8]; 6],
+            tau: &[[f32; 8]; 6],
+        ) -> [[f32; 8]; 6] {
+            #[cfg(target_feature = "avx")] { forward_dynamics_lanes::<8>(q, qd, tau) }
+            #[cfg(not(target_feature = "avx"))]
+            {
+                let (a, b) = (
+                    forward_dynamics_lanes::<4>(&low(q), &low(qd), &low(tau)),
+                    forward_dynamics_lanes::<4>(&high(q), &high(qd), &high(tau)),
+                );
+                [
+                    join(a[0], b[0]),
+                    join(a[1], b[1]),
+                    join(a[2], b[2]),
+                    join(a[3], b[3]),
+                    join(a[4], b[4]),
+                    join(a[5], b[5]),
+                ]
+            }
+        }
+        #[inline(never)]
+        #[allow(
+            clippy::approx_constant,
+            clippy::excessive_precision,
+            clippy::unreadable_literal,
+            clippy::too_many_lines,
+            clippy::many_single_char_names,
+            clippy::neg_multiply,
+            clippy::suboptimal_flops,
+            unused_variables
+        )]
+        #[allow(clippy::double_parens, unused_parens)]
+        fn task_space_inertia_lanes<const L: usize>(
+            q: &[[f32; L]; 6],
+        ) -> [[[f32; L]; 6]; 6] {
+            let q = a_lanes(q);
+            let (s6, c6) = sin_cos(q[5]);
+            let (s5, c5) = sin_cos(q[4]);
+            let (s4, c4) = sin_cos(q[3]);
+            let (s3, c3) = sin_cos(q[2]);
+            let (s2, c2) = sin_cos(q[1]);
+            let (s1, c1) = sin_cos(q[0]);
+            let x0 = 0.00001 * (s6 * s6);
+            let x1 = 0.00001 + 0.00001 * (s6 * c6);
+            let x2 = 0.0048775906 - x0;
+            let x3 = -0.060163 * s5;
+            let x4 = -0.0026875907 - x0;
+            let x5 = x4 * (s5 * s5);
+            let x6 = x0 + x5;
+            let x7 = c5 * x1 + 0.006468859 * s5;
+            let x8 = s5 * x1 - 0.006468859 * c5;
+            let x9 = -0.00001 - x4 * (s5 * c5);
+            let x10 = -0.03027545 - x0;
+            let x11 = 0.000492 - x8;
+            let x12 = 0.03430545 - x5;
+            let x13 = c4 * x3 + 0.2956305 * s4;
+            let x14 = s4 * x3 - 0.2956305 * c4;
+            let x15 = x6 - x10;
+            let x16 = s4 * s4;
+            let x17 = s4 * c4;
+            let x18 = x15 * x16 - x7 * (2.0 * x17);
+            let x19 = c4 * x9 - s4 * x11;
+            let x20 = 0.019726364 * c5;
+            let x21 = 0.163941 * x13;
+            let x22 = 1.1446 * x13;
+            let x23 = x6 - x18 + x20;
+            let x24 = s4 * x9 + c4 * x11 - 0.163941 * x14;
+            let x25 = 0.00008 + (x15 * x17 - x7 * (1.0 - 2.0 * x16) + 0.5723 * x14);
+            let x26 = 0.5231981 + (x19 - (x21 - 0.034431286 * c5));
+            let x27 = 2.200304 + (x10 + x18 + (x20 - x22));
+            let x28 = 2.207624 + (x12 - x22);
+            let x29 = -3.9170105 + x13;
+            let x30 = s3 * x14;
+            let x31 = c3 * x29 - x30;
+            let x32 = x23 - x27;
+            let x33 = s3 * s3;
+            let x34 = s3 * c3;
+            let x35 = x32 * x33 + x25 * (2.0 * x34);
+            let x36 = s3 * x24;
+            let x37 = c3 * x26 - x36;
+            let x38 = c3 * x24;
+            let x39 = s3 * x26 + x38;
+            let x40 = 1.224 * x31;
+            let x41 = 4.660292 + (x27 + x35 - x40);
+            let x42 = s2 * (1.0741383 + (x37 + 0.036819756 * c5)) + c2 * (0.00002 + x39);
+            let x43 = s2 * x37 + c2 * x39;
+            let x44 = x19 - x21;
+            let x45 = x12 - 0.5723 * x13;
+            let x46 = s2 * (c3 * x44 - x36) + c2 * (x38 + s3 * x44);
+            let x47 = -0.060163 * c5;
+            let x48 = c4 * x47;
+            let x49 = s4 * x47;
+            let x50 = c4 * x7 + s4 * x2 - 0.163941 * x49;
+            let x51 = s4 * x7 - c4 * x2 + (0.163941 * x48 - 0.034431286 * s5);
+            let x52 = x8 - 0.5723 * x49;
+            let x53 = s2 * (c3 * x50 - s3 * x51)
+                + c2 * (s3 * x50 + c3 * x51 - 0.036819756 * s5);
+            let x54 = -0.00034 * s5;
+            let x55 = 0.00034 * c5;
+            let x56 = c4 * x54;
+            let x57 = s4 * x54;
+            let x58 = s2 * (c3 * x56 - s3 * x57) + c2 * (s3 * x56 + c3 * x57);
+            let x59 = -0.612 * c2;
+            let x60 = c2 * c3 - s2 * s3;
+            let x61 = c2 * s3 + s2 * c3;
+            let x62 = 0.612 * s2;
+            let x63 = -0.5723 * x60 - 0.612 * c2;
+            let x64 = c4 * x60 - s4 * x61;
+            let x65 = s4 * x60 + c4 * x61;
+            let x66 = c1 * x65;
+            let x67 = s1 * x65;
+            let x68 = c1 * x63 + 0.163941 * s1;
+            let x69 = s1 * x63 - 0.163941 * c1;
+            let x70 = 0.1273 + (-0.5723 * x61 - x62);
+            let x71 = s1 * c5 - s5 * (c1 * x64);
+            let x72 = s5 * (s1 * x64) + c1 * c5;
+            let x73 = s5 * x65;
+            let x74 = 0.0922 * x71;
+            let x75 = x68 + 0.1157 * x66 + x74;
+            let x76 = 0.0922 * x72;
+            let x77 = x69 + 0.1157 * x67 - x76;
+            let x78 = 0.0922 * x73;
+            let x79 = x70 - 0.1157 * x64 - x78;
+            let x80 = x79 - 0.1273;
+            let x81 = s1 * x77 + c1 * x75;
+            let x82 = x79 - (0.1273 - x62);
+            let x83 = x79 - x70;
+            let x84 = 1.0
+                / (0.5784023
+                    + (x41
+                        + ((x23 - x35 - x41) * (s2 * s2)
+                            + (0.00005
+                                + (x32 * x34 + x25 * (1.0 - 2.0 * x33)
+                                    + 0.612 * (s3 * x29 + c3 * x14))) * (2.0 * (s2 * c2)))));
+            let x85 = x42 * x84;
+            let x86 = x43 * x84;
+            let x87 = x46 * x84;
+            let x88 = x53 * x84;
+            let x89 = x58 * x84;
+            let x90 = 1.0 / (4.6871824 + (x28 - x40) - x42 * x85);
+            let x91 = x28 - 0.612 * x31 - x43 * x85;
+            let x92 = x90 * x91;
+            let x93 = x45 - 0.612 * (c3 * x13 - x30) - x46 * x85;
+            let x94 = x90 * x93;
+            let x95 = x52 - 0.612 * (s3 * x48 + c3 * x49) - x53 * x85;
+            let x96 = x90 * x95;
+            let x97 = x55 - x58 * x85;
+            let x98 = x90 * x97;
+            let x99 = 1.0 / (x28 - x43 * x86 - x91 * x92);
+            let x100 = x45 - x46 * x86 - x92 * x93;
+            let x101 = x99 * x100;
+            let x102 = x52 - x53 * x86 - x92 * x95;
+            let x103 = x99 * x102;
+            let x104 = x55 - x58 * x86 - x92 * x97;
+            let x105 = x99 * x104;
+            let x106 = 1.0 / (x12 - x46 * x87 - x93 * x94 - x100 * x101);
+            let x107 = x8 - x53 * x87 - x94 * x95 - x101 * x102;
+            let x108 = x106 * x107;
+            let x109 = x55 - x58 * x87 - x94 * x97 - x101 * x104;
+            let x110 = x106 * x109;
+            let x111 = 1.0 / (x2 - x53 * x88 - x95 * x96 - x102 * x103 - x107 * x108);
+            let x112 = x58 * x88 + x96 * x97 + x103 * x104 + x108 * x109;
+            let x113 = x111 * x112;
+            let x114 = 1.0
+                / (0.00034 - x58 * x89 - x97 * x98 - x104 * x105 - x109 * x110
+                    - x112 * x113);
+            let x115 = x77 * x85 - c1 * x80;
+            let x116 = x77 * x86 - c1 * x82 - x92 * x115;
+            let x117 = x77 * x87 - c1 * x83 - x94 * x115 - x101 * x116;
+            let x118 = x77 * x88 - (x67 * x78 + x64 * x76) - x96 * x115 - x103 * x116
+                - x108 * x117;
+            let x119 = x77 * x89 - x98 * x115 - x105 * x116 - x110 * x117 + x113 * x118;
+            let x120 = s1 * x80 + x75 * x85;
+            let x121 = x92 * x120 - (s1 * x82 + x75 * x86);
+            let x122 = x94 * x120 - (s1 * x83 + x75 * x87) - x101 * x121;
+            let x123 = x66 * x78 - x64 * x74 - x75 * x88 + x96 * x120 - x103 * x121
+                - x108 * x122;
+            let x124 = x98 * x120 - x75 * x89 - x105 * x121 - x110 * x122 + x113 * x123;
+            let x125 = s1 * (x77 - s1 * x59) + c1 * (x75 - c1 * x59) - x81 * x92;
+            let x126 = s1 * (x77 - x69) + c1 * (x75 - x68) - x81 * x94 - x101 * x125;
+            let x127 = x66 * x76 + x67 * x74 + x81 * x96 + x103 * x125 + x108 * x126;
+            let x128 = x81 * x98 + x105 * x125 + x110 * x126 + x113 * x127;
+            let x129 = s1 - s1 * x92;
+            let x130 = s1 - s1 * x94 - x101 * x129;
+            let x131 = x66 - s1 * x96 - x103 * x129 - x108 * x130;
+            let x132 = x71 - s1 * x98 - x105 * x129 - x110 * x130 + x113 * x131;
+            let x133 = c1 * x92 - c1;
+            let x134 = c1 * x94 - c1 - x101 * x133;
+            let x135 = x67 + c1 * x96 - x103 * x133 - x108 * x134;
+            let x136 = c1 * x98 - x72 - x105 * x133 - x110 * x134 + x113 * x135;
+            let x137 = x85 * x92 - x86;
+            let x138 = x85 * x94 - x87 - x101 * x137;
+            let x139 = x85 * x96 - (x64 + x88) - x103 * x137 - x108 * x138;
+            let x140 = x85 * x98 - (x73 + x89) - x105 * x137 - x110 * x138 + x113 * x139;
+            let x141 = x77 * x84;
+            let x142 = x75 * x84;
+            let x143 = x90 * x120;
+            let x144 = x99 * x121;
+            let x145 = x106 * x122;
+            let x146 = x111 * x123;
+            let x147 = x114 * x124;
+            let x148 = x116 * x144 - (x77 * x142 + x115 * x143) + x117 * x145
+                + x118 * x146 + x119 * x147;
+            let x149 = x81 * x90;
+            let x150 = x99 * x125;
+            let x151 = x106 * x126;
+            let x152 = x111 * x127;
+            let x153 = x114 * x128;
+            let x154 = x115 * x149 + x116 * x150 + x117 * x151 - x118 * x152
+                - x119 * x153;
+            let x155 = s1 * x90;
+            let x156 = x99 * x129;
+            let x157 = x106 * x130;
+            let x158 = x111 * x131;
+            let x159 = x114 * x132;
+            let x160 = x115 * x155 + x116 * x156 + x117 * x157 + x118 * x158
+                + x119 * x159;
+            let x161 = c1 * x90;
+            let x162 = x99 * x133;
+            let x163 = x106 * x134;
+            let x164 = x111 * x135;
+            let x165 = x114 * x136;
+            let x166 = x116 * x162 - x115 * x161 + x117 * x163 + x118 * x164
+                + x119 * x165;
+            let x167 = x85 * x90;
+            let x168 = x99 * x137;
+            let x169 = x106 * x138;
+            let x170 = x111 * x139;
+            let x171 = x114 * x140;
+            let x172 = x116 * x168 - (x141 + x115 * x167) + x117 * x169 + x118 * x170
+                + x119 * x171;
+            let x173 = 1.0
+                / (x77 * x141 + x115 * (x90 * x115) + x116 * (x99 * x116)
+                    + x117 * (x106 * x117) + x118 * (x111 * x118)
+                    + x119 * (x114 * x119));
+            let x174 = x148 * x173;
+            let x175 = x154 * x173;
+            let x176 = x160 * x173;
+            let x177 = x166 * x173;
+            let x178 = x172 * x173;
+            let x179 = 1.0
+                / (x75 * x142 + x120 * x143 + x121 * x144 + x122 * x145 + x123 * x146
+                    + x124 * x147 - x148 * x174);
+            let x180 = x121 * x150 - x120 * x149 + x122 * x151 - x123 * x152
+                - x124 * x153 - x154 * x174;
+            let x181 = x179 * x180;
+            let x182 = x121 * x156 - x120 * x155 + x122 * x157 + x123 * x158
+                + x124 * x159 - x160 * x174;
+            let x183 = x179 * x182;
+            let x184 = x120 * x161 + x121 * x162 + x122 * x163 + x123 * x164
+                + x124 * x165 - x166 * x174;
+            let x185 = x179 * x184;
+            let x186 = x142 + x120 * x167 + x121 * x168 + x122 * x169 + x123 * x170
+                + x124 * x171 - x172 * x174;
+            let x187 = x179 * x186;
+            let x188 = 1.0
+                / (x81 * x149 + x125 * x150 + x126 * x151 + x127 * x152 + x128 * x153
+                    - x154 * x175 - x180 * x181);
+            let x189 = x81 * x155 + x125 * x156 + x126 * x157 - x127 * x158 - x128 * x159
+                - x160 * x175 - x181 * x182;
+            let x190 = x188 * x189;
+            let x191 = x125 * x162 - x81 * x161 + x126 * x163 - x127 * x164 - x128 * x165
+                - x166 * x175 - x181 * x184;
+            let x192 = x188 * x191;
+            let x193 = x125 * x168 - x81 * x167 + x126 * x169 - x127 * x170 - x128 * x171
+                - x172 * x175 - x181 * x186;
+            let x194 = x188 * x193;
+            let x195 = 1.0
+                / (s1 * x155 + x129 * x156 + x130 * x157 + x131 * x158 + x132 * x159
+                    - x160 * x176 - x182 * x183 - x189 * x190);
+            let x196 = x129 * x162 - s1 * x161 + x130 * x163 + x131 * x164 + x132 * x165
+                - x166 * x176 - x183 * x184 - x190 * x191;
+            let x197 = x195 * x196;
+            let x198 = x129 * x168 - s1 * x167 + x130 * x169 + x131 * x170 + x132 * x171
+                - x172 * x176 - x183 * x186 - x190 * x193;
+            let x199 = x195 * x198;
+            let x200 = 1.0
+                / (c1 * x161 + x133 * x162 + x134 * x163 + x135 * x164 + x136 * x165
+                    - x166 * x177 - x184 * x185 - x191 * x192 - x196 * x197);
+            let x201 = c1 * x167 + x133 * x168 + x134 * x169 + x135 * x170 + x136 * x171
+                - x172 * x177 - x185 * x186 - x192 * x193 - x197 * x198;
+            let x202 = x200 * x201;
+            let x203 = 1.0
+                / (x84 + x85 * x167 + x137 * x168 + x138 * x169 + x139 * x170
+                    + x140 * x171 - x172 * x178 - x186 * x187 - x193 * x194 - x198 * x199
+                    - x201 * x202);
+            let x204 = x174 * x181 - x175;
+            let x205 = x174 * x183 - x176 - x190 * x204;
+            let x206 = x174 * x185 - x177 - x192 * x204 - x197 * x205;
+            let x207 = x203
+                * (x174 * x187 - x178 - x194 * x204 - x199 * x205 - x202 * x206);
+            let x208 = x200 * x206 - x202 * x207;
+            let x209 = x195 * x205 - x197 * x208 - x199 * x207;
+            let x210 = x188 * x204 - x190 * x209 - x192 * x208 - x194 * x207;
+            let x211 = x174 * x179 + x181 * x210 + x183 * x209 + x185 * x208
+                + x187 * x207;
+            let x212 = -x211;
+            let x213 = x181 * x190 - x183;
+            let x214 = x181 * x192 - x185 - x197 * x213;
+            let x215 = x203 * (x181 * x194 - x187 - x199 * x213 - x202 * x214);
+            let x216 = x200 * x214 - x202 * x215;
+            let x217 = x195 * x213 - x197 * x216 - x199 * x215;
+            let x218 = x181 * x188 + x190 * x217 + x192 * x216 + x194 * x215;
+            let x219 = -x218;
+            let x220 = x190 * x197 - x192;
+            let x221 = x203 * (x190 * x199 - x194 - x202 * x220);
+            let x222 = x200 * x220 - x202 * x221;
+            let x223 = x190 * x195 + x197 * x222 + x199 * x221;
+            let x224 = -x223;
+            let x225 = x203 * (x197 * x202 - x199);
+            let x226 = x197 * x200 + x202 * x225;
+            let x227 = -x226;
+            let x228 = x202 * x203;
+            let x229 = -x228;
+            [
+                [
+                    (x173 + x174 * x211 - x175 * x210 - x176 * x209 - x177 * x208
+                        - x178 * x207)
+                        .0,
+                    (x212).0,
+                    (x210).0,
+                    (x209).0,
+                    (x208).0,
+                    (x207).0,
+                ],
+                [
+                    (x212).0,
+                    (x179 + x181 * x218 - x183 * x217 - x185 * x216 - x187 * x215).0,
+                    (x219).0,
+                    (x217).0,
+                    (x216).0,
+                    (x215).0,
+                ],
+                [
+                    (x210).0,
+                    (x219).0,
+                    (x188 + x190 * x223 - x192 * x222 - x194 * x221).0,
+                    (x224).0,
+                    (x222).0,
+                    (x221).0,
+                ],
+                [
+                    (x209).0,
+                    (x217).0,
+                    (x224).0,
+                    (x195 + x197 * x226 - x199 * x225).0,
+                    (x227).0,
+                    (x225).0,
+                ],
+                [
+                    (x208).0,
+                    (x216).0,
+                    (x222).0,
+                    (x227).0,
+                    (x200 + x202 * x228).0,
+                    (x229).0,
+                ],
+                [(x207).0, (x215).0, (x221).0, (x225).0, (x229).0, (x203).0],
+            ]
+        }
+        /// [`super::task_space_inertia`] of eight states at once: every joint vector is `[joint][lane]`, every output has the lane innermost.
+        #[must_use]
+        #[inline]
+        pub fn task_space_inertia(q: &[[f32; 8]; 6]) -> [[[f32; 8]; 6]; 6] {
+            #[cfg(target_feature = "avx")] { task_space_inertia_lanes::<8>(q) }
+            #[cfg(not(target_feature = "avx"))]
+            {
+                let (a, b) = (
+                    task_space_inertia_lanes::<4>(&low(q)),
+                    task_space_inertia_lanes::<4>(&high(q)),
+                );
+                [
+                    [
+                        join(a[0][0], b[0][0]),
+                        join(a[0][1], b[0][1]),
+                        join(a[0][2], b[0][2]),
+                        join(a[0][3], b[0][3]),
+                        join(a[0][4], b[0][4]),
+                        join(a[0][5], b[0][5]),
+                    ],
+                    [
+                        join(a[1][0], b[1][0]),
+                        join(a[1][1], b[1][1]),
+                        join(a[1][2], b[1][2]),
+                        join(a[1][3], b[1][3]),
+                        join(a[1][4], b[1][4]),
+                        join(a[1][5], b[1][5]),
+                    ],
+                    [
+                        join(a[2][0], b[2][0]),
+                        join(a[2][1], b[2][1]),
+                        join(a[2][2], b[2][2]),
+                        join(a[2][3], b[2][3]),
+                        join(a[2][4], b[2][4]),
+                        join(a[2][5], b[2][5]),
+                    ],
+                    [
+                        join(a[3][0], b[3][0]),
+                        join(a[3][1], b[3][1]),
+                        join(a[3][2], b[3][2]),
+                        join(a[3][3], b[3][3]),
+                        join(a[3][4], b[3][4]),
+                        join(a[3][5], b[3][5]),
+                    ],
+                    [
+                        join(a[4][0], b[4][0]),
+                        join(a[4][1], b[4][1]),
+                        join(a[4][2], b[4][2]),
+                        join(a[4][3], b[4][3]),
+                        join(a[4][4], b[4][4]),
+                        join(a[4][5], b[4][5]),
+                    ],
+                    [
+                        join(a[5][0], b[5][0]),
+                        join(a[5][1], b[5][1]),
+                        join(a[5][2], b[5][2]),
+                        join(a[5][3], b[5][3]),
+                        join(a[5][4], b[5][4]),
+                        join(a[5][5], b[5][5]),
+                    ],
+                ]
+            }
+        }
+    }
 }
 /// The same functions over nalgebra types (`SVector`, `SMatrix`,
 /// `IsometryMatrix3`), converting once and changing no value:

@@ -8,7 +8,9 @@
 //! `no_std` (`std` with the `fma` feature), no allocation, no `unsafe`, no panics, no branches, no
 //! dependencies: trigonometry is kanegen's own branch-free [`sin_cos`]
 //! (max abs error 2.2e-16 for |x| ≤ 1e5). The [`f32`](mod@f32) module has
-//! the same functions in single precision. With the `nalgebra` feature,
+//! the same functions in single precision, and [`f32::x8`] its batch
+//! functions for eight states at once (one AVX register), as [`x4`] has
+//! for four `f64` states. With the `nalgebra` feature,
 //! `na` (and `na::f32`) has them over nalgebra types (`SVector`, `SMatrix`,
 //! `IsometryMatrix3`), bit for bit the same values; the default build has
 //! no dependency.

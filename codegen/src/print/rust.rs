@@ -343,6 +343,9 @@ pub struct Layout<'a> {
     pub math: &'a MathBackend,
     /// Also print `pub mod x4` with the batch functions (four states at once).
     pub x4: bool,
+    /// Also print `pub mod x8` inside `pub mod f32` (if that is printed):
+    /// the batch functions for eight `f32` states at once.
+    pub x8: bool,
     /// Write `a · b ± c` as one fused multiply–add, `mul_add(a, b, c)`
     /// ([`crate::schedule::fused`]).
     pub fma: bool,
@@ -373,10 +376,14 @@ pub fn module(
     tokens.extend(module_items(model, schedules, Precision::F64, layout.math, layout.fma, &mut texts)?);
     texts.at_depth(depth + 1);
     if layout.x4 {
-        tokens.extend(lanes::module(schedules, layout.math, layout.fma, &mut texts)?);
+        tokens.extend(lanes::module(schedules, Precision::F64, layout.math, layout.fma, &mut texts)?);
     }
     if layout.f32 {
-        let items = module_items(model, schedules, Precision::F32, layout.math, layout.fma, &mut texts)?;
+        let mut items = module_items(model, schedules, Precision::F32, layout.math, layout.fma, &mut texts)?;
+        if layout.x8 {
+            texts.at_depth(depth + 2);
+            items.extend(lanes::module(schedules, Precision::F32, layout.math, layout.fma, &mut texts)?);
+        }
         tokens.extend(quote! {
             /// The same functions in single precision, for microcontrollers
             /// with a single-precision FPU.

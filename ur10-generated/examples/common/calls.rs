@@ -35,10 +35,17 @@ pub fn lanes(x: [f64; 6]) -> [[f64; 4]; 6] {
     x.map(|v| [v, v + 0.1, v - 0.2, v * 0.5])
 }
 
+/// Eight single-precision lanes: those of [`lanes`], then the same four
+/// scaled by 1.01.
+pub fn lanes8(x: [f64; 6]) -> [[f32; 8]; 6] {
+    lanes(x).map(|l| core::array::from_fn(|k| (l[k % 4] * if k < 4 { 1.0 } else { 1.01 }) as f32))
+}
+
 /// One call of each function, by name, its result kept alive by `black_box`
 /// (the first fourteen in the generated C's order; the inertial-parameter
-/// functions, then the task-space ones and the inverse kinematics, come last).
-pub const CALLS: [(&str, fn()); 37] = [
+/// functions, then the task-space ones, the inverse kinematics and the
+/// eight-lane `f32::x8` batch, come last).
+pub const CALLS: [(&str, fn()); 41] = [
     ("forward_kinematics", || {
         black_box(ur10::forward_kinematics(black_box(&Q)));
     }),
@@ -149,5 +156,21 @@ pub const CALLS: [(&str, fn()); 37] = [
     }),
     ("inverse_kinematics_near", || {
         black_box(ur10::inverse_kinematics_near(black_box(&POSE), black_box(&Q)));
+    }),
+    ("f32::x8::forward_kinematics", || {
+        black_box(ur10::f32::x8::forward_kinematics(black_box(&lanes8(Q))));
+    }),
+    ("f32::x8::torques", || {
+        black_box(ur10::f32::x8::torques(black_box(&lanes8(Q)), black_box(&lanes8(QD)), black_box(&lanes8(QDD))));
+    }),
+    ("f32::x8::mass_matrix", || {
+        black_box(ur10::f32::x8::mass_matrix(black_box(&lanes8(Q))));
+    }),
+    ("f32::x8::forward_dynamics", || {
+        black_box(ur10::f32::x8::forward_dynamics(
+            black_box(&lanes8(Q)),
+            black_box(&lanes8(QD)),
+            black_box(&lanes8(TAU)),
+        ));
     }),
 ];
