@@ -108,12 +108,12 @@ print(f"| function | target | ratio per round | median | |")
 print(f"|---|---|---|---|---|")
 for bench, states, call, target, optional in targets:
     rs = ratios[bench]
+    goal = f"{target}x" if target else "none,"
     name = bench.split("/")[1] + (f" ({bench.split('/')[2]}, per state)" if states > 1 else "")
     if not rs:
-        print(f"| {name} | {f"{target}x" if target else "no target,"} {label(call)} | not benchmarked yet: no `{bench}` in benches/dynamics.rs | | |")
+        print(f"| {name} | {goal} {label(call)} | not benchmarked yet: no `{bench}` in benches/dynamics.rs | | |")
         continue
     med = statistics.median(rs)
-    goal = f"{target}x" if target else "none,"
     verdict = "" if target is None else ("met" if med >= target else "missed")
     print(f"| {name} | {goal} `{label(call).split(' (')[0]}` | {' / '.join(f'{x:.1f}x' for x in rs)} | {med:.1f}x | {verdict} |")
 EOF
