@@ -26,15 +26,56 @@ use crate::scalar::Scalar;
 /// orientation only, as `τ` does not depend on the base position, N·m/rad
 /// and N/rad in the angular ones), `∂τ/∂v` (N·s/m, N·m·s/rad). `∂τ/∂v̇` is
 /// the mass matrix. Pinocchio's `computeRNEADerivatives`.
+///
+/// The recursion reads the base orientation and the base's linear velocity
+/// `v_b` only through the classical acceleration of the base origin,
+/// `v̇₀ = a_b + ω × v_b − R(q)ᵀ g` ([`floating::rnea`]), so by the chain rule
+/// their six columns are `P · ∂v̇₀/∂x` with `P = ∂τ/∂v̇₀ = ∂τ/∂a_b`
+/// (`NV × 3`, three forward-mode directions): `∂τ/∂v_b = P [ω]×` and
+/// `∂τ/∂θ_k = −P ∂(R(q)ᵀ g)/∂θ_k` (exact for any quaternion, as
+/// `base_rotation` is written). Forward mode along `v_b` and `θ` itself
+/// carries six directions through every body; `P` is three, and the two
+/// products with 3 × 3 matrices cost 18 · 3 · 5 operations or fewer: on
+/// Solo12 `torques_derivatives` 8,973 → 8,605 operations (the three base
+/// angular columns, which go through every `ω_i`, stay the dearest: 3,610).
+/// The joints' and the base's angular columns are forward-mode derivatives
+/// of the recursion.
 pub fn torques_derivatives<S: Differentiable>(
     mb: &MultiBody,
     q: &[S],
     v: &[S],
     a: &[S],
 ) -> (Vec<S>, Matrix<S>, Matrix<S>) {
+    let nv = mb.nv();
     let (q_t, v_t, a_t) = (lift(q), lift(v), lift(a));
-    let (tau, dq) = S::jacobian_along(|x| floating::rnea(mb, x, &v_t, &a_t), q, &tangent_directions(q));
-    let (_, dv) = S::jacobian(|x| floating::rnea(mb, &q_t, x, &a_t), v);
+    let units = |range: std::ops::Range<usize>, len: usize| -> Vec<Vec<S>> {
+        range.map(|k| (0..len).map(|i| S::from_f64(f64::from(u8::from(i == k)))).collect()).collect()
+    };
+    let tangents = tangent_directions(q);
+    let (tau, p) = S::jacobian_along(|x| floating::rnea(mb, &q_t, &v_t, x), a, &units(0..3, nv));
+    let (_, dq_joints) = S::jacobian_along(|x| floating::rnea(mb, x, &v_t, &a_t), q, &tangents[6..]);
+    let (_, dv_angular) = S::jacobian_along(|x| floating::rnea(mb, &q_t, x, &a_t), v, &units(3..nv, nv));
+    // ∂(R(q)ᵀ g)/∂θ_k (3 × 3, a column per direction), and [ω]×.
+    let gravity = |x: &[S::Tangent]| base_rotation(x).tr_mul_vec(&Vec3::constant(mb.gravity)).0.to_vec();
+    let (_, dg) = S::jacobian_along(gravity, q, &tangents[3..6]);
+    let [wx, wy, wz] = [3, 4, 5].map(|i| v[i].clone());
+    let zero = S::zero;
+    let cross = [[zero(), -wz.clone(), wy.clone()], [wz, zero(), -wx.clone()], [-wy, wx, zero()]];
+    // P times a 3 × 3 matrix whose entries `m(j, k)` are given.
+    let times = |m: &dyn Fn(usize, usize) -> S, i: usize, k: usize| -> S {
+        (1..3).fold(p[i][0].clone() * m(0, k), |acc, j| acc + p[i][j].clone() * m(j, k))
+    };
+    let orientation = |j: usize, k: usize| -dg[j][k].clone();
+    let linear_velocity = |j: usize, k: usize| cross[j][k].clone();
+    let dq = (0..nv)
+        .map(|i| {
+            let base = (0..3).map(|_| S::zero()).chain((0..3).map(|k| times(&orientation, i, k)));
+            base.chain(dq_joints[i].iter().cloned()).collect()
+        })
+        .collect();
+    let dv = (0..nv)
+        .map(|i| (0..3).map(|k| times(&linear_velocity, i, k)).chain(dv_angular[i].iter().cloned()).collect())
+        .collect();
     (tau, dq, dv)
 }
 
