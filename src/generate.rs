@@ -81,6 +81,9 @@ pub enum GenerateError {
     /// A C-only option with `--lang rust`.
     #[error("{0} applies to --lang c only (a Rust module is named by the `mod` that includes it)")]
     COnly(&'static str),
+    /// A Rust-only option with `--lang c`.
+    #[error("{0} applies to --lang rust only: the C has no batch functions (call the scalar ones per state)")]
+    RustOnly(&'static str),
     /// `--lang c` without `--out DIR`.
     #[error("--lang c writes two files (NAME.h and NAME.c): name their directory with --out DIR")]
     COutNeedsDir,
@@ -151,6 +154,9 @@ pub fn generate(req: &Request) -> Result<Report, GenerateError> {
         (Some(out), Lang::C) => crate::output::check_dir(out)?,
         (None, Lang::C) => return Err(GenerateError::COutNeedsDir),
         (None, Lang::Rust) => {}
+    }
+    if req.lang == Lang::C && req.x8 {
+        return Err(GenerateError::RustOnly("--x8"));
     }
     if req.lang == Lang::Rust {
         match (&req.prefix, req.unicode_comments) {

@@ -224,6 +224,12 @@ fn x8_adds_the_eight_lane_f32_batch_and_the_module_compiles() {
         .unwrap();
     assert!(check.status.success(), "{}", String::from_utf8_lossy(&check.stderr));
     std::fs::remove_dir_all(&dir).unwrap();
+    // The C has no batch: --x8 there is an error, and no file is written.
+    let c_dir = std::env::temp_dir().join(format!("kanegen-cli-x8-c-{}", std::process::id()));
+    let o = kanegen(&["generate", "robots/ur10.toml", "--lang", "c", "--x8", "--out", c_dir.to_str().unwrap()]);
+    let err = String::from_utf8(o.stderr).unwrap();
+    assert!(!o.status.success() && err.contains("--x8 applies to --lang rust only"), "{err}");
+    assert!(!c_dir.join("ur10.c").exists() && !c_dir.join("ur10.h").exists());
 }
 
 #[test]
