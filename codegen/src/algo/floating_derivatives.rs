@@ -55,18 +55,11 @@ pub fn torques_derivatives<S: Differentiable>(
     let (tau, p) = S::jacobian_along(|x| floating::rnea(mb, &q_t, &v_t, x), a, &units(0..3, nv));
     let (_, dq_joints) = S::jacobian_along(|x| floating::rnea(mb, x, &v_t, &a_t), q, &tangents[6..]);
     let (_, dv_angular) = S::jacobian_along(|x| floating::rnea(mb, &q_t, x, &a_t), v, &units(3..nv, nv));
-    // ∂(R(q)ᵀ g)/∂θ_k (3 × 3, a column per direction), and [ω]×.
-    let gravity = |x: &[S::Tangent]| base_rotation(x).tr_mul_vec(&Vec3::constant(mb.gravity)).0.to_vec();
-    let (_, dg) = S::jacobian_along(gravity, q, &tangents[3..6]);
-    let [wx, wy, wz] = [3, 4, 5].map(|i| v[i].clone());
-    let zero = S::zero;
-    let cross = [[zero(), -wz.clone(), wy.clone()], [wz, zero(), -wx.clone()], [-wy, wx, zero()]];
-    // P times a 3 × 3 matrix whose entries `m(j, k)` are given.
-    let times = |m: &dyn Fn(usize, usize) -> S, i: usize, k: usize| -> S {
-        (1..3).fold(p[i][0].clone() * m(0, k), |acc, j| acc + p[i][j].clone() * m(j, k))
+    let (orientation, linear_velocity) = base_acceleration_partials(mb, q, v);
+    // P times a 3 × 3 matrix.
+    let times = |m: &[[S; 3]; 3], i: usize, k: usize| -> S {
+        (1..3).fold(p[i][0].clone() * m[0][k].clone(), |acc, j| acc + p[i][j].clone() * m[j][k].clone())
     };
-    let orientation = |j: usize, k: usize| -dg[j][k].clone();
-    let linear_velocity = |j: usize, k: usize| cross[j][k].clone();
     let dq = (0..nv)
         .map(|i| {
             let base = (0..3).map(|_| S::zero()).chain((0..3).map(|k| times(&orientation, i, k)));
@@ -79,6 +72,21 @@ pub fn torques_derivatives<S: Differentiable>(
     (tau, dq, dv)
 }
 
+/// `∂v̇₀/∂θ` and `∂v̇₀/∂v_b` (3 × 3, a column per direction) of the base
+/// origin's classical acceleration `v̇₀ = a_b + ω × v_b − R(q)ᵀ g`, the one
+/// place [`floating::rnea`] reads the base orientation and linear
+/// velocity: `−∂(R(q)ᵀ g)/∂θ_k` along the tangent directions (m/s² per
+/// rad), and `[ω]×` (1/s).
+fn base_acceleration_partials<S: Differentiable>(mb: &MultiBody, q: &[S], v: &[S]) -> ([[S; 3]; 3], [[S; 3]; 3]) {
+    let gravity = |x: &[S::Tangent]| base_rotation(x).tr_mul_vec(&Vec3::constant(mb.gravity)).0.to_vec();
+    let (_, dg) = S::jacobian_along(gravity, q, &tangent_directions(q)[3..6]);
+    let orientation = std::array::from_fn(|j| std::array::from_fn(|k| -dg[j][k].clone()));
+    let [wx, wy, wz] = [3, 4, 5].map(|i| v[i].clone());
+    let zero = S::zero;
+    let cross = [[zero(), -wz.clone(), wy.clone()], [wz, zero(), -wx.clone()], [-wy, wx, zero()]];
+    (orientation, cross)
+}
+
 /// `(v̇, ∂v̇/∂q, ∂v̇/∂v, ∂v̇/∂τ)` of [`floating::forward_dynamics`]
 /// (`[T; NV]`, `[[T; NV]; NV]` twice, `[[T; NU]; NV]`): by Carpentier &
 /// Mansard's identity (RSS 2018) at the computed `v̇`, differentiating
@@ -88,7 +96,13 @@ pub fn torques_derivatives<S: Differentiable>(
 /// `computeABADerivatives` returns all `NV` columns of `M⁻¹`). Each
 /// column is one solve with the LDLᵀ of the reversed `M` of
 /// [`floating::forward_dynamics`] (no fill-in on a tree), not a product
-/// with a dense `M⁻¹`.
+/// with a dense `M⁻¹`, except the six that need none: the base
+/// orientation's and linear velocity's columns of `∂ID` are
+/// `P ∂v̇₀/∂x` with `P = ∂ID/∂a_b = M[:, 0..3]` ([`torques_derivatives`]),
+/// so theirs of `∂v̇` are `−M⁻¹ M[:, 0..3] ∂v̇₀/∂x`: `−∂v̇₀/∂x` in the three
+/// rows of `a_b` and zero below (the orientation only turns gravity, the
+/// linear velocity only enters through `ω × v_b`). On Solo12 that is six
+/// solves fewer.
 pub fn forward_dynamics_derivatives<S: Differentiable>(
     mb: &MultiBody,
     q: &[S],
@@ -106,13 +120,24 @@ pub fn forward_dynamics_derivatives<S: Differentiable>(
         x
     };
     let nv = mb.nv();
-    let minus_solved = |m: &Matrix<S>| -> Matrix<S> {
-        let columns: Vec<Vec<S>> = (0..nv).map(|j| solve(m.iter().map(|row| -row[j].clone()).collect())).collect();
-        rows_of(&columns, nv)
+    // −∂v̇₀/∂x in the rows of a_b: a column of ∂v̇ without a solve.
+    let in_base_rows = |m: &[[S; 3]; 3], k: usize| -> Vec<S> {
+        (0..nv).map(|i| if i < 3 { -m[i][k].clone() } else { S::zero() }).collect()
     };
+    let (orientation, linear_velocity) = base_acceleration_partials(mb, q, v);
+    let minus_solved = |m: &Matrix<S>, j: usize| solve(m.iter().map(|row| -row[j].clone()).collect());
+    let dq_columns: Vec<Vec<S>> = (0..nv)
+        .map(|j| match j {
+            0..3 => vec![S::zero(); nv],
+            3..6 => in_base_rows(&orientation, j - 3),
+            _ => minus_solved(&dq, j),
+        })
+        .collect();
+    let dv_columns: Vec<Vec<S>> =
+        (0..nv).map(|j| if j < 3 { in_base_rows(&linear_velocity, j) } else { minus_solved(&dv, j) }).collect();
     let unit = |k: usize| (0..nv).map(|i| S::from_f64(f64::from(u8::from(i == k)))).collect::<Vec<S>>();
     let dtau: Vec<Vec<S>> = (nv - mb.nu()..nv).map(|k| solve(unit(k))).collect();
-    (vd, minus_solved(&dq), minus_solved(&dv), rows_of(&dtau, nv))
+    (vd, rows_of(&dq_columns, nv), rows_of(&dv_columns, nv), rows_of(&dtau, nv))
 }
 
 /// The matrix whose columns are `columns` (each of `rows` values).
