@@ -102,7 +102,8 @@ fn base_acceleration_partials<S: Differentiable>(mb: &MultiBody, q: &[S], v: &[S
 /// so theirs of `∂v̇` are `−M⁻¹ M[:, 0..3] ∂v̇₀/∂x`: `−∂v̇₀/∂x` in the three
 /// rows of `a_b` and zero below (the orientation only turns gravity, the
 /// linear velocity only enters through `ω × v_b`). On Solo12 that is six
-/// solves fewer.
+/// solves fewer. `∂v̇/∂τ`'s joint block is exactly symmetric (half of it
+/// mirrored).
 pub fn forward_dynamics_derivatives<S: Differentiable>(
     mb: &MultiBody,
     q: &[S],
@@ -136,7 +137,21 @@ pub fn forward_dynamics_derivatives<S: Differentiable>(
     let dv_columns: Vec<Vec<S>> =
         (0..nv).map(|j| if j < 3 { in_base_rows(&linear_velocity, j) } else { minus_solved(&dv, j) }).collect();
     let unit = |k: usize| (0..nv).map(|i| S::from_f64(f64::from(u8::from(i == k)))).collect::<Vec<S>>();
-    let dtau: Vec<Vec<S>> = (nv - mb.nu()..nv).map(|k| solve(unit(k))).collect();
+    // M⁻¹'s joint columns. In the joints' rows only the upper part of each
+    // is read (rows up to its joint: in the reversed order the back
+    // substitution reaches them first), the rest mirrored, so the block is
+    // exactly symmetric and the other half of those back substitutions is
+    // never computed.
+    let first = nv - mb.nu();
+    let solved: Vec<Vec<S>> = (first..nv).map(|k| solve(unit(k))).collect();
+    let entry = |i: usize, k: usize| {
+        if i < first || i <= k {
+            solved[k - first][i].clone()
+        } else {
+            solved[i - first][k].clone()
+        }
+    };
+    let dtau: Vec<Vec<S>> = (first..nv).map(|k| (0..nv).map(|i| entry(i, k)).collect()).collect();
     (vd, rows_of(&dq_columns, nv), rows_of(&dv_columns, nv), rows_of(&dtau, nv))
 }
 
