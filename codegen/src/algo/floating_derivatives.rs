@@ -47,14 +47,9 @@ pub fn torques_derivatives<S: Differentiable>(
     a: &[S],
 ) -> (Vec<S>, Matrix<S>, Matrix<S>) {
     let nv = mb.nv();
-    let (q_t, v_t, a_t) = (lift(q), lift(v), lift(a));
-    let units = |range: std::ops::Range<usize>, len: usize| -> Vec<Vec<S>> {
-        range.map(|k| (0..len).map(|i| S::from_f64(f64::from(u8::from(i == k)))).collect()).collect()
-    };
-    let tangents = tangent_directions(q);
-    let (tau, p) = S::jacobian_along(|x| floating::rnea(mb, &q_t, &v_t, x), a, &units(0..3, nv));
-    let (_, dq_joints) = S::jacobian_along(|x| floating::rnea(mb, x, &v_t, &a_t), q, &tangents[6..]);
-    let (_, dv_angular) = S::jacobian_along(|x| floating::rnea(mb, &q_t, x, &a_t), v, &units(3..nv, nv));
+    let (q_t, v_t) = (lift(q), lift(v));
+    let (tau, p) = S::jacobian_along(|x| floating::rnea(mb, &q_t, &v_t, x), a, &unit_vectors(0..3, nv));
+    let (_, dq_joints, dv_angular) = forward_mode_columns(mb, q, v, a);
     let (orientation, linear_velocity) = base_acceleration_partials(mb, q, v);
     // P times a 3 × 3 matrix.
     let times = |m: &[[S; 3]; 3], i: usize, k: usize| -> S {
@@ -70,6 +65,28 @@ pub fn torques_derivatives<S: Differentiable>(
         .map(|i| (0..3).map(|k| times(&linear_velocity, i, k)).chain(dv_angular[i].iter().cloned()).collect())
         .collect();
     (tau, dq, dv)
+}
+
+/// The unit vectors `e_k` of length `len`, one for each `k` of `range`.
+fn unit_vectors<S: Scalar>(range: std::ops::Range<usize>, len: usize) -> Vec<Vec<S>> {
+    range.map(|k| (0..len).map(|i| S::from_f64(f64::from(u8::from(i == k)))).collect()).collect()
+}
+
+/// `τ` of [`floating::rnea`] and the columns of its derivatives that are
+/// taken by forward mode: `∂τ/∂q` along the joints' tangent directions
+/// (`NV × N`) and `∂τ/∂v` along the base's angular and the joints' rates
+/// (`NV × (NV − 3)`). The other six come from [`base_acceleration_partials`].
+fn forward_mode_columns<S: Differentiable>(
+    mb: &MultiBody,
+    q: &[S],
+    v: &[S],
+    a: &[S],
+) -> (Vec<S>, Matrix<S>, Matrix<S>) {
+    let (q_t, v_t, a_t) = (lift(q), lift(v), lift(a));
+    let (tau, dq_joints) = S::jacobian_along(|x| floating::rnea(mb, x, &v_t, &a_t), q, &tangent_directions(q)[6..]);
+    let (_, dv_angular) =
+        S::jacobian_along(|x| floating::rnea(mb, &q_t, x, &a_t), v, &unit_vectors(3..mb.nv(), mb.nv()));
+    (tau, dq_joints, dv_angular)
 }
 
 /// `∂v̇₀/∂θ` and `∂v̇₀/∂v_b` (3 × 3, a column per direction) of the base
@@ -111,7 +128,7 @@ pub fn forward_dynamics_derivatives<S: Differentiable>(
     tau: &[S],
 ) -> (Vec<S>, Matrix<S>, Matrix<S>, Matrix<S>) {
     let vd = floating::forward_dynamics(mb, q, v, tau);
-    let (_, dq, dv) = torques_derivatives(mb, q, v, &vd);
+    let (_, dq_joints, dv_angular) = forward_mode_columns(mb, q, v, &vd);
     let (l, _, inv) = ldlt(&reversed(&floating::mass_matrix(mb, q)));
     // M⁻¹ r, in the reversed order of the factors.
     let solve = |mut r: Vec<S>| {
@@ -131,19 +148,19 @@ pub fn forward_dynamics_derivatives<S: Differentiable>(
         .map(|j| match j {
             0..3 => vec![S::zero(); nv],
             3..6 => in_base_rows(&orientation, j - 3),
-            _ => minus_solved(&dq, j),
+            _ => minus_solved(&dq_joints, j - 6),
         })
         .collect();
-    let dv_columns: Vec<Vec<S>> =
-        (0..nv).map(|j| if j < 3 { in_base_rows(&linear_velocity, j) } else { minus_solved(&dv, j) }).collect();
-    let unit = |k: usize| (0..nv).map(|i| S::from_f64(f64::from(u8::from(i == k)))).collect::<Vec<S>>();
+    let dv_columns: Vec<Vec<S>> = (0..nv)
+        .map(|j| if j < 3 { in_base_rows(&linear_velocity, j) } else { minus_solved(&dv_angular, j - 3) })
+        .collect();
     // M⁻¹'s joint columns. In the joints' rows only the upper part of each
     // is read (rows up to its joint: in the reversed order the back
     // substitution reaches them first), the rest mirrored, so the block is
     // exactly symmetric and the other half of those back substitutions is
     // never computed.
     let first = nv - mb.nu();
-    let solved: Vec<Vec<S>> = (first..nv).map(|k| solve(unit(k))).collect();
+    let solved: Vec<Vec<S>> = unit_vectors(first..nv, nv).into_iter().map(solve).collect();
     let entry = |i: usize, k: usize| {
         if i < first || i <= k {
             solved[k - first][i].clone()

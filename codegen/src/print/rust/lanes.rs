@@ -26,7 +26,7 @@ use quote::{format_ident, quote};
 
 /// The number of states a batch function of `prec` evaluates at once: one
 /// AVX register's worth, two SSE registers (4 `f64`, 8 `f32`).
-pub fn lanes(prec: Precision) -> usize {
+fn lanes(prec: Precision) -> usize {
     2 * prec.sse_lanes()
 }
 
@@ -40,12 +40,13 @@ fn words(n: usize) -> String {
 }
 
 /// The batch module's name: `x4`, `x8`.
-pub fn module_name(prec: Precision) -> String {
+fn module_name(prec: Precision) -> String {
     format!("x{}", lanes(prec))
 }
 
 /// The `Lanes<L>` type, its arithmetic, the lane-wise `sin_cos`, and the
-/// helpers that split four lanes into two halves and join them again.
+/// helpers that split a batch into two halves (one SSE register each) and
+/// join them again.
 fn lanes_type(prec: Precision, sin_cos: bool, sign: bool, math: &MathBackend) -> TokenStream {
     let t = format_ident!("{}", prec.name());
     let (all, half) = (lanes(prec), prec.sse_lanes());
@@ -110,7 +111,6 @@ fn lanes_type(prec: Precision, sin_cos: bool, sign: bool, math: &MathBackend) ->
     let doc = format!(" `L` `{}` lanes with lane-wise arithmetic.", prec.name());
     let (lo, hi): (Vec<Literal>, Vec<Literal>) =
         ((0..half).map(Literal::usize_unsuffixed).collect(), (half..all).map(Literal::usize_unsuffixed).collect());
-    let halves: Vec<Literal> = (0..half).map(Literal::usize_unsuffixed).collect();
     let span = |from: usize, to: usize| {
         if to == from + 1 {
             format!("{from} and {to}")
@@ -158,7 +158,7 @@ fn lanes_type(prec: Precision, sin_cos: bool, sign: bool, math: &MathBackend) ->
         #[doc = #join_doc]
         #[inline(always)]
         fn join(low: [#t; #half_lit], high: [#t; #half_lit]) -> [#t; #all_lit] {
-            [#(low[#halves]),*, #(high[#halves]),*]
+            [#(low[#lo]),*, #(high[#lo]),*]
         }
     }
 }
