@@ -164,6 +164,20 @@ fn refuses_to_overwrite_its_input() {
     std::fs::remove_dir_all(&dir).unwrap();
 }
 
+/// Type-checks the Rust module `file` as a library crate (`rustc
+/// --emit=metadata`, its output in `dir`); fails with rustc's message.
+fn type_checks(dir: &std::path::Path, file: &std::path::Path) {
+    let rustc = std::env::var("RUSTC").unwrap_or_else(|_| "rustc".into());
+    let check = Command::new(rustc)
+        .args(["--edition", "2021", "--crate-type", "lib", "--emit=metadata"])
+        .arg("--out-dir")
+        .arg(dir)
+        .arg(file)
+        .output()
+        .unwrap();
+    assert!(check.status.success(), "{}", String::from_utf8_lossy(&check.stderr));
+}
+
 #[test]
 fn a_function_named_twice_is_generated_once_and_the_module_compiles() {
     let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("generate-twice-{}", std::process::id()));
@@ -185,15 +199,7 @@ fn a_function_named_twice_is_generated_once_and_the_module_compiles() {
     assert_eq!(code.matches("pub fn gravity(").count(), 3);
     assert_eq!(err.lines().filter(|l| l.trim_start().starts_with("torques ")).count(), 1, "{err}");
     // Type-check the module as a crate (E0428 would be a duplicate definition).
-    let rustc = std::env::var("RUSTC").unwrap_or_else(|_| "rustc".into());
-    let check = Command::new(rustc)
-        .args(["--edition", "2021", "--crate-type", "lib", "--emit=metadata"])
-        .arg("--out-dir")
-        .arg(&dir)
-        .arg(&file)
-        .output()
-        .unwrap();
-    assert!(check.status.success(), "{}", String::from_utf8_lossy(&check.stderr));
+    type_checks(&dir, &file);
     std::fs::remove_dir_all(&dir).unwrap();
 }
 
@@ -214,15 +220,7 @@ fn x8_adds_the_eight_lane_f32_batch_and_the_module_compiles() {
     assert_eq!(code.matches("pub fn inverse_kinematics(").count(), 2);
     assert!(code.contains("pub mod x8") && code.contains("struct Lanes<const L: usize>([f32; L]);"));
     assert!(code.contains("q: &[[f32; 8]; 6]"), "the x8 functions take eight f32 lanes");
-    let rustc = std::env::var("RUSTC").unwrap_or_else(|_| "rustc".into());
-    let check = Command::new(rustc)
-        .args(["--edition", "2021", "--crate-type", "lib", "--emit=metadata"])
-        .arg("--out-dir")
-        .arg(&dir)
-        .arg(&file)
-        .output()
-        .unwrap();
-    assert!(check.status.success(), "{}", String::from_utf8_lossy(&check.stderr));
+    type_checks(&dir, &file);
     std::fs::remove_dir_all(&dir).unwrap();
     // The C has no batch: --x8 there is an error, and no file is written.
     let c_dir = std::env::temp_dir().join(format!("kanegen-cli-x8-c-{}", std::process::id()));

@@ -115,19 +115,7 @@ fn run(fma: bool, cpu: &str, states: &[[[[f64; 4]; 6]; 4]]) -> Vec<u64> {
 fn printed_bits(exe: &std::path::Path, states: &[[[[f64; 4]; 6]; 4]]) -> Vec<u64> {
     let input: String =
         states.iter().flatten().flatten().flatten().map(|x| format!("{:016x}\n", x.to_bits())).collect();
-    let mut child = std::process::Command::new(exe)
-        .stdin(std::process::Stdio::piped())
-        .stdout(std::process::Stdio::piped())
-        .spawn()
-        .unwrap();
-    // Written from another thread: the C driver prints as it reads, and its
-    // output outgrows a pipe's buffer before it has read all its input.
-    let mut stdin = child.stdin.take().unwrap();
-    let writer = std::thread::spawn(move || std::io::Write::write_all(&mut stdin, input.as_bytes()));
-    let out = child.wait_with_output().unwrap();
-    writer.join().unwrap().unwrap();
-    assert!(out.status.success(), "{} failed", exe.display());
-    String::from_utf8(out.stdout).unwrap().lines().map(|l| u64::from_str_radix(l, 16).unwrap()).collect()
+    generated_code::run_with_input(exe, input).lines().map(|l| u64::from_str_radix(l, 16).unwrap()).collect()
 }
 
 /// Whether this CPU runs x86-64-v3 code (AVX2 and FMA).

@@ -5,6 +5,7 @@
 //! program that reads states and prints the outputs' bits), on random
 //! states over the joints' ranges.
 
+use kanegen::codegen::rng::SplitMix64 as Rng;
 use kanegen::codegen::{Config, Function, Robot};
 use kanegen::ur10::f32 as ur10;
 
@@ -13,24 +14,14 @@ use crate::generated_code;
 /// Batches of eight states each.
 const BATCHES: usize = 32;
 
-/// A small deterministic generator (xorshift), uniform in (−scale, scale).
-struct Rng(u64);
-impl Rng {
-    fn next(&mut self, scale: f32) -> f32 {
-        self.0 ^= self.0 << 13;
-        self.0 ^= self.0 >> 7;
-        self.0 ^= self.0 << 17;
-        scale * (2.0 * (self.0 >> 40) as f32 / (1u64 << 24) as f32 - 1.0)
-    }
-}
-
 /// One batch: `[q, q̇, q̈, τ][joint][lane]` (rad, rad/s, rad/s², N·m).
 type Batch = [[[f32; 8]; 6]; 4];
 
 fn states() -> Vec<Batch> {
-    let mut rng = Rng(0x8_1a9e_5eed);
+    let mut rng = Rng::new(0x8_1a9e_5eed);
     let scales = [3.0, 2.0, 5.0, 20.0];
-    (0..BATCHES).map(|_| scales.map(|s| std::array::from_fn(|_| std::array::from_fn(|_| rng.next(s))))).collect()
+    let mut draw = |s: f64| rng.uniform(-s, s) as f32;
+    (0..BATCHES).map(|_| scales.map(|s| std::array::from_fn(|_| std::array::from_fn(|_| draw(s))))).collect()
 }
 
 /// The bits of one lane's scalar outputs, in the order `x8_bits` gives the
@@ -174,22 +165,9 @@ fn x8_lanes_built_for_x86_64_v3_equal_the_baseline_scalar_f32_functions() {
     let dir = generated_code::scratch("lanes-x8-x86-64-v3");
     generated_code::rustc(&dir, &program(), &["-C", "target-cpu=x86-64-v3", "-o", "lanes"]);
     let input: String = states.iter().flatten().flatten().flatten().map(|x| format!("{:08x}\n", x.to_bits())).collect();
-    let out = std::process::Command::new(dir.join("lanes"))
-        .stdin(std::process::Stdio::piped())
-        .stdout(std::process::Stdio::piped())
-        .spawn()
-        .and_then(|mut child| {
-            let mut stdin = child.stdin.take().unwrap();
-            let writer = std::thread::spawn(move || std::io::Write::write_all(&mut stdin, input.as_bytes()));
-            let out = child.wait_with_output();
-            writer.join().unwrap().unwrap();
-            out
-        })
-        .unwrap();
+    let printed = generated_code::run_with_input(&dir.join("lanes"), input);
     std::fs::remove_dir_all(&dir).unwrap();
-    assert!(out.status.success());
-    let got: Vec<u32> =
-        String::from_utf8(out.stdout).unwrap().lines().map(|l| u32::from_str_radix(l, 16).unwrap()).collect();
+    let got: Vec<u32> = printed.lines().map(|l| u32::from_str_radix(l, 16).unwrap()).collect();
     let expected = expected(&states);
     assert_eq!(got.len(), BATCHES * 8 * PER_LANE);
     let differing = got.iter().zip(&expected).filter(|(a, b)| a != b).count();

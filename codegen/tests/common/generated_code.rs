@@ -86,6 +86,24 @@ fn rustc_with(dir: &Path, source: &str, opt: &str, args: &[&str]) {
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
 }
 
+/// Runs `exe` with `input` on its stdin and returns its stdout; fails the
+/// test if it fails. The input is written from another thread: a program
+/// that prints as it reads outgrows a pipe's buffer before it has read all
+/// its input.
+pub fn run_with_input(exe: &Path, input: String) -> String {
+    let mut child = std::process::Command::new(exe)
+        .stdin(std::process::Stdio::piped())
+        .stdout(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    let mut stdin = child.stdin.take().unwrap();
+    let writer = std::thread::spawn(move || std::io::Write::write_all(&mut stdin, input.as_bytes()));
+    let out = child.wait_with_output().unwrap();
+    writer.join().unwrap().unwrap();
+    assert!(out.status.success(), "{} failed", exe.display());
+    String::from_utf8(out.stdout).unwrap()
+}
+
 /// Compiles `code` and `exports` (`#[no_mangle]` wrappers, so that the
 /// `#[inline]` functions are emitted) with `rustc -O --emit asm` and returns
 /// the assembly's mnemonics.
